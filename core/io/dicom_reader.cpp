@@ -1,0 +1,223 @@
+// DICOM: one (multi-frame) file or a folder series, through GDCM.
+//
+// Why GDCM and not OpenImageIO's DICOM reader: OIIO reads one DICOM file as a rendered 2D image
+// (via DCMTK's DicomImage) and exposes neither ImagePositionPatient / ImageOrientationPatient
+// nor the raw stored values plus RescaleSlope/Intercept reliably, so it cannot order a series
+// along the slice normal or recover Hounsfield units. GDCM gives the stored pixels, the
+// rescale, origin, direction cosines and spacing per file, decodes the compressed transfer
+// syntaxes (JPEG, JPEG-LS, JPEG 2000, RLE) and its writer lets the tests build real series.
+#include <gdcmImageReader.h>
+#include <gdcmStringFilter.h>
+#include <gdcmTrace.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/io/folder_listing.h"
+#include "core/io/format_readers.h"
+
+namespace vs::io {
+
+namespace {
+
+bool scalar_type_from_gdcm(gdcm::PixelFormat::ScalarType gdcm_type, ScalarType& type) {
+    switch (gdcm_type) {
+        case gdcm::PixelFormat::UINT8: type = ScalarType::u8; return true;
+        case gdcm::PixelFormat::INT8: type = ScalarType::i8; return true;
+        case gdcm::PixelFormat::UINT16: type = ScalarType::u16; return true;
+        case gdcm::PixelFormat::INT16: type = ScalarType::i16; return true;
+        case gdcm::PixelFormat::UINT32: type = ScalarType::u32; return true;
+        case gdcm::PixelFormat::INT32: type = ScalarType::i32; return true;
+        case gdcm::PixelFormat::FLOAT32: type = ScalarType::f32; return true;
+        case gdcm::PixelFormat::FLOAT64: type = ScalarType::f64; return true;
+        default: return false;
+    }
+}
+
+// One decoded file: its frames' stored values already rescaled to float.
+struct DicomSlice {
+    std::string file;
+    int columns = 0, rows = 0, frames = 0;
+    ScalarType type = ScalarType::u8;
+    glm::dvec3 position{0.0};  // ImagePositionPatient
+    glm::dvec3 normal{0.0, 0.0, 1.0};  // row x column direction cosines
+    glm::dvec3 spacing{1.0};   // PixelSpacing (x, y) and GDCM's slice spacing
+    std::string series_uid;
+    long instance_number = 0;
+    std::vector<float> values;
+};
+
+std::string tag_string(const gdcm::File& file, gdcm::Tag tag) {
+    gdcm::StringFilter filter;
+    filter.SetFile(file);
+    std::string value = filter.ToString(tag);
+    while (!value.empty() && (value.back() == ' ' || value.back() == '\0')) value.pop_back();
+    return value;
+}
+
+// Decodes `file`; returns false if it is not a DICOM image at all (so folders may hold other
+// files), fails through `ctx` if it is one we cannot use.
+bool read_slice(const LoadContext& ctx, const std::string& file, DicomSlice& slice) {
+    gdcm::ImageReader reader;
+    reader.SetFileName(file.c_str());
+    if (!reader.Read()) return false;
+    const gdcm::Image& image = reader.GetImage();
+    const unsigned int* dims = image.GetDimensions();
+    const gdcm::PixelFormat& format = image.GetPixelFormat();
+    if (format.GetSamplesPerPixel() != 1)
+        ctx.fail_in(file, "DICOM image has " + std::to_string(format.GetSamplesPerPixel()) +
+                              " samples per pixel; only greyscale is read");
+    if (!scalar_type_from_gdcm(format.GetScalarType(), slice.type))
+        ctx.fail_in(file, std::string("unsupported DICOM pixel format ") + format.GetScalarTypeAsString());
+    slice.file = file;
+    const std::int64_t frames = image.GetNumberOfDimensions() >= 3 ? dims[2] : 1;
+    const std::size_t voxels = checked_voxel_count(ctx, dims[0], dims[1], frames);
+    slice.columns = int(dims[0]);
+    slice.rows = int(dims[1]);
+    slice.frames = int(frames);
+    const std::size_t bytes = byte_count(voxels, slice.type);
+    if (image.GetBufferLength() != bytes)
+        ctx.fail_in(file, "DICOM pixel data size disagrees with its rows, columns and bits allocated");
+    std::vector<unsigned char> buffer(bytes);
+    if (!image.GetBuffer(reinterpret_cast<char*>(buffer.data())))
+        ctx.fail_in(file, "cannot decode DICOM pixel data (truncated or corrupt)");
+    // GDCM hands back stored values in host byte order; the modality rescale makes them
+    // physical (Hounsfield units for CT).
+    convert_samples(ctx, buffer.data(), voxels, slice.type, false, slice.values, 0.0, 0.0);
+    const double slope = image.GetSlope(), intercept = image.GetIntercept();
+    if (slope != 1.0 || intercept != 0.0)
+        for (float& v : slice.values) v = float(slope * double(v) + intercept);
+
+    const double* origin = image.GetOrigin();
+    const double* cosines = image.GetDirectionCosines();
+    const double* spacing = image.GetSpacing();
+    slice.position = {origin[0], origin[1], origin[2]};
+    const glm::dvec3 row{cosines[0], cosines[1], cosines[2]}, col{cosines[3], cosines[4], cosines[5]};
+    const glm::dvec3 normal{row.y * col.z - row.z * col.y, row.z * col.x - row.x * col.z,
+                            row.x * col.y - row.y * col.x};
+    const double length = std::sqrt(normal.x * normal.x + normal.y * normal.y + normal.z * normal.z);
+    if (length > 1e-6) slice.normal = normal / length;
+    for (int a = 0; a < 3; ++a)
+        slice.spacing[a] = std::isfinite(spacing[a]) && spacing[a] > 0 ? spacing[a] : 1.0;
+    slice.series_uid = tag_string(reader.GetFile(), gdcm::Tag(0x0020, 0x000e));
+    slice.instance_number = std::strtol(tag_string(reader.GetFile(), gdcm::Tag(0x0020, 0x0013)).c_str(), nullptr, 10);
+    return true;
+}
+
+void quiet_gdcm() {
+    // GDCM's own warnings go to stderr; our errors say what matters.
+    gdcm::Trace::WarningOff();
+    gdcm::Trace::ErrorOff();
+    gdcm::Trace::DebugOff();
+}
+
+double dot(const glm::dvec3& a, const glm::dvec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+// Orders slices along the slice normal by ImagePositionPatient, and returns the slice spacing:
+// the median gap between neighbours, which one missing slice cannot skew.
+double sort_along_normal(const LoadContext& ctx, std::vector<DicomSlice>& slices) {
+    const glm::dvec3 normal = slices.front().normal;
+    auto distance = [&](const DicomSlice& s) { return dot(s.position, normal); };
+    const bool positions_known = std::any_of(slices.begin(), slices.end(), [&](const DicomSlice& s) {
+        return std::fabs(distance(s) - distance(slices.front())) > 1e-6;
+    });
+    if (!positions_known) {
+        // No usable ImagePositionPatient (e.g. secondary capture): fall back to InstanceNumber
+        // and the slice spacing GDCM derived from SpacingBetweenSlices / SliceThickness.
+        std::stable_sort(slices.begin(), slices.end(), [](const DicomSlice& a, const DicomSlice& b) {
+            return a.instance_number < b.instance_number;
+        });
+        return slices.front().spacing.z;
+    }
+    std::stable_sort(slices.begin(), slices.end(), [&](const DicomSlice& a, const DicomSlice& b) {
+        return distance(a) < distance(b);
+    });
+    std::vector<double> gaps;
+    for (std::size_t n = 1; n < slices.size(); ++n) {
+        const double gap = distance(slices[n]) - distance(slices[n - 1]);
+        if (gap < 1e-4)
+            ctx.fail("two DICOM slices lie at the same position (" + display_name(slices[n - 1].file) +
+                     " and " + display_name(slices[n].file) + "): duplicate or mixed series");
+        gaps.push_back(gap);
+    }
+    std::nth_element(gaps.begin(), gaps.begin() + std::ptrdiff_t(gaps.size() / 2), gaps.end());
+    return gaps[gaps.size() / 2];
+}
+
+VolumePtr read_dicom_series(const LoadContext& ctx, const std::vector<std::string>& files) {
+    std::vector<DicomSlice> slices;
+    std::size_t done = 0;
+    for (const auto& file : files) {
+        DicomSlice slice;
+        if (read_slice(ctx, file, slice)) {
+            if (!slices.empty()) {
+                const DicomSlice& first = slices.front();
+                if (slice.columns != first.columns || slice.rows != first.rows || slice.frames != 1 ||
+                    first.frames != 1) {
+                    ctx.fail("mixed DICOM slice sizes: " + display_name(first.file) + " is " +
+                             std::to_string(first.columns) + "x" + std::to_string(first.rows) + "x" +
+                             std::to_string(first.frames) + ", " + display_name(file) + " is " +
+                             std::to_string(slice.columns) + "x" + std::to_string(slice.rows) + "x" +
+                             std::to_string(slice.frames));
+                }
+                if (slice.series_uid != first.series_uid)
+                    ctx.fail("folder holds more than one DICOM series (" + display_name(first.file) +
+                             " and " + display_name(file) + " differ in SeriesInstanceUID)");
+                // Fail before the slices add up to more than a volume may hold.
+                checked_voxel_count(ctx, first.columns, first.rows, std::int64_t(slices.size()) + 1);
+            }
+            slices.push_back(std::move(slice));
+        }
+        ctx.progress(0.9 * double(++done) / double(files.size()));
+    }
+    if (slices.empty())
+        ctx.fail(files.size() == 1 ? "not a readable DICOM image" : "folder holds no readable DICOM images");
+
+    const DicomSlice& first = slices.front();
+    const int nx = first.columns, ny = first.rows;
+    int nz = first.frames;
+    double slice_spacing = first.spacing.z;
+    if (slices.size() > 1) {
+        slice_spacing = sort_along_normal(ctx, slices);
+        nz = int(slices.size());
+    }
+    const std::size_t slice_voxels = std::size_t(nx) * std::size_t(ny) * std::size_t(slices.front().frames);
+    std::vector<float> values(checked_voxel_count(ctx, nx, ny, nz));
+    for (std::size_t n = 0; n < slices.size(); ++n)
+        std::copy(slices[n].values.begin(), slices[n].values.end(), values.begin() + std::ptrdiff_t(n * slice_voxels));
+    const glm::dvec3 spacing{slices.front().spacing.x, slices.front().spacing.y, slice_spacing};
+    return make_volume(ctx, nx, ny, nz, spacing, std::move(values), slices.front().type);
+}
+
+}  // namespace
+
+bool folder_has_dicom(const std::string& folder) {
+    std::error_code ec;
+    for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+        std::error_code type_ec;
+        if (!it->is_regular_file(type_ec)) continue;
+        std::string ext = it->path().extension().string();
+        std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+        if (ext == ".dcm") return true;
+        // A DICOM Part 10 file: 128-byte preamble, then "DICM".
+        char magic[132] = {};
+        std::ifstream in(it->path(), std::ios::binary);
+        if (in.read(magic, sizeof magic) && std::memcmp(magic + 128, "DICM", 4) == 0) return true;
+    }
+    return false;
+}
+
+VolumePtr read_dicom(const LoadContext& ctx) {
+    quiet_gdcm();
+    std::error_code ec;
+    if (std::filesystem::is_directory(ctx.path(), ec))
+        return read_dicom_series(ctx, list_slice_files(ctx, ctx.path()));
+    regular_file_size(ctx, ctx.path());
+    return read_dicom_series(ctx, {ctx.path()});
+}
+
+}  // namespace vs::io

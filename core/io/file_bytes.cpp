@@ -1,0 +1,122 @@
+// Plain and zlib/gzip file reading for every reader that does its own data I/O.
+#include "core/io/file_bytes.h"
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+
+namespace vs::io {
+
+namespace {
+
+constexpr std::size_t kIoChunk = std::size_t(1) << 22;  // 4 MiB between progress reports
+
+std::ifstream open_at(const LoadContext& ctx, const std::string& file, std::uintmax_t offset) {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) ctx.fail_in(file, "cannot open file for reading");
+    in.seekg(std::streamoff(offset));
+    if (!in) ctx.fail_in(file, "cannot seek to byte " + std::to_string(offset));
+    return in;
+}
+
+}  // namespace
+
+std::vector<unsigned char> read_file_bytes(const LoadContext& ctx, const std::string& file,
+                                           std::uintmax_t offset, std::size_t length,
+                                           double from, double to) {
+    const std::uintmax_t size = regular_file_size(ctx, file);
+    if (offset > size || size - offset < length) {
+        std::ostringstream m;
+        m << "truncated data: needs " << length << " bytes from byte " << offset
+          << " but the file holds " << size << " bytes";
+        ctx.fail_in(file, m.str());
+    }
+    std::ifstream in = open_at(ctx, file, offset);
+    std::vector<unsigned char> bytes(length);
+    for (std::size_t done = 0; done < length;) {
+        const std::size_t n = std::min(kIoChunk, length - done);
+        in.read(reinterpret_cast<char*>(bytes.data() + done), std::streamsize(n));
+        if (std::size_t(in.gcount()) != n) ctx.fail_in(file, "read error (file changed while loading?)");
+        done += n;
+        ctx.progress(from + (to - from) * double(done) / double(length));
+    }
+    return bytes;
+}
+
+std::uintmax_t max_inflated_bytes(std::uintmax_t compressed) {
+    constexpr std::uintmax_t kMaxDeflateRatio = 1032;
+    return compressed * kMaxDeflateRatio + 1024;  // + room for tiny streams' fixed overhead
+}
+
+std::vector<unsigned char> inflate_file(const LoadContext& ctx, const std::string& file,
+                                        std::uintmax_t offset, std::size_t expected,
+                                        double from, double to) {
+    const std::uintmax_t size = regular_file_size(ctx, file);
+    if (offset >= size) ctx.fail_in(file, "compressed data missing: the file ends at byte " +
+                                              std::to_string(size));
+    if (max_inflated_bytes(size - offset) < expected) {
+        std::ostringstream m;
+        m << "truncated data: " << (size - offset) << " compressed bytes cannot hold the "
+          << expected << " bytes the header promises";
+        ctx.fail_in(file, m.str());
+    }
+    std::ifstream in = open_at(ctx, file, offset);
+
+    z_stream zs{};
+    // 15 window bits + 32: accept both zlib and gzip headers (MetaImage writes zlib, .gz gzip).
+    if (inflateInit2(&zs, 15 + 32) != Z_OK) ctx.fail_in(file, "cannot initialise zlib");
+    struct Guard {
+        z_stream* zs;
+        ~Guard() { inflateEnd(zs); }
+    } guard{&zs};
+
+    std::vector<unsigned char> out;
+    out.reserve(std::min(expected, kIoChunk));
+    std::vector<unsigned char> input(1 << 16);
+    unsigned char probe = 0;  // one byte past `expected` reveals a stream that is too long
+    int status = Z_OK;
+    while (status != Z_STREAM_END) {
+        if (zs.avail_in == 0) {
+            in.read(reinterpret_cast<char*>(input.data()), std::streamsize(input.size()));
+            zs.next_in = input.data();
+            zs.avail_in = uInt(in.gcount());
+            if (zs.avail_in == 0) break;  // input exhausted before the stream ended
+        }
+        if (out.size() < expected) {
+            const std::size_t grow = std::min(expected - out.size(), kIoChunk);
+            const std::size_t had = out.size();
+            out.resize(had + grow);
+            zs.next_out = out.data() + had;
+            zs.avail_out = uInt(grow);
+            status = inflate(&zs, Z_NO_FLUSH);
+            out.resize(had + (grow - zs.avail_out));
+            ctx.progress(from + (to - from) * double(out.size()) / double(std::max<std::size_t>(expected, 1)));
+        } else {
+            zs.next_out = &probe;
+            zs.avail_out = 1;
+            status = inflate(&zs, Z_NO_FLUSH);
+            if (zs.avail_out == 0) {
+                std::ostringstream m;
+                m << "header and data sizes disagree: the compressed data holds more than the "
+                  << expected << " bytes the header describes";
+                ctx.fail_in(file, m.str());
+            }
+        }
+        if (status == Z_NEED_DICT || status == Z_DATA_ERROR || status == Z_MEM_ERROR ||
+            status == Z_STREAM_ERROR) {
+            ctx.fail_in(file, std::string("corrupt compressed data (zlib: ") +
+                                  (zs.msg ? zs.msg : zError(status)) + ")");
+        }
+    }
+    if (status != Z_STREAM_END || out.size() != expected) {
+        std::ostringstream m;
+        m << "truncated compressed data: got " << out.size() << " of the " << expected
+          << " bytes the header describes";
+        ctx.fail_in(file, m.str());
+    }
+    return out;
+}
+
+}  // namespace vs::io

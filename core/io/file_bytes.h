@@ -1,0 +1,32 @@
+// Reading a file's bytes, plain or zlib/gzip-compressed, with sizes checked before allocating.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/io/loader_support.h"
+
+namespace vs::io {
+
+// Exactly `length` bytes of `file` starting at `offset`; fails naming the file if it holds
+// fewer (so a truncated file is an error, not a short read) — checked before allocating.
+std::vector<unsigned char> read_file_bytes(const LoadContext& ctx, const std::string& file,
+                                           std::uintmax_t offset, std::size_t length,
+                                           double from = 0.0, double to = 1.0);
+
+// Inflates the zlib or gzip stream (detected from its header) that starts at `offset` into
+// exactly `expected` bytes. The output grows only as data actually decompresses, so a header
+// claiming a huge volume over a tiny stream never causes a huge allocation. Fails naming the
+// file on a corrupt stream, a stream that ends early, or one holding more than expected.
+std::vector<unsigned char> inflate_file(const LoadContext& ctx, const std::string& file,
+                                        std::uintmax_t offset, std::size_t expected,
+                                        double from = 0.0, double to = 1.0);
+
+// Deflate cannot compress better than about 1032:1, so a compressed stream of `compressed`
+// bytes can never hold more than this many; readers whose library allocates the full size
+// up front (teem, nifticlib) check against it first.
+std::uintmax_t max_inflated_bytes(std::uintmax_t compressed);
+
+}  // namespace vs::io

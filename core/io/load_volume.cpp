@@ -1,0 +1,102 @@
+// load_volume(): picks the reader from the path's extension (or its first bytes) and runs it.
+#include "core/io/load_volume.h"
+
+#include <algorithm>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+
+#include "core/io/format_readers.h"
+
+namespace vs {
+
+namespace {
+
+using Reader = VolumePtr (*)(const io::LoadContext&);
+
+std::string lower_case(std::string s) {
+    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return s;
+}
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+Reader reader_by_extension(const std::string& path) {
+    const std::string name = lower_case(io::display_name(path));
+    static const struct {
+        const char* suffix;
+        Reader reader;
+    } kSuffixes[] = {
+        {".nrrd", io::read_nrrd},       {".nhdr", io::read_nrrd},
+        {".nii", io::read_nifti},       {".nii.gz", io::read_nifti},
+        {".hdr", io::read_nifti},       {".img", io::read_nifti},
+        {".img.gz", io::read_nifti},    {".mha", io::read_metaimage},
+        {".mhd", io::read_metaimage},   {".dcm", io::read_dicom},
+        {".tif", io::read_image_stack}, {".tiff", io::read_image_stack},
+        {".raw", io::read_raw_by_name},
+    };
+    for (const auto& entry : kSuffixes)
+        if (ends_with(name, entry.suffix)) return entry.reader;
+    return nullptr;
+}
+
+// For files whose extension says nothing: the formats' magic numbers.
+Reader reader_by_contents(const std::string& path) {
+    char head[352] = {};
+    std::ifstream in(path, std::ios::binary);
+    in.read(head, sizeof head);
+    const auto got = std::size_t(in.gcount());
+    if (got >= 4 && std::memcmp(head, "NRRD", 4) == 0) return io::read_nrrd;
+    if (got >= 348 && (std::memcmp(head + 344, "n+1", 4) == 0)) return io::read_nifti;
+    if (got >= 8 && (std::memcmp(head + 4, "n+2", 4) == 0)) return io::read_nifti;
+    if (got >= 132 && std::memcmp(head + 128, "DICM", 4) == 0) return io::read_dicom;
+    if (got >= 4 && (std::memcmp(head, "II*\0", 4) == 0 || std::memcmp(head, "MM\0*", 4) == 0))
+        return io::read_image_stack;
+    return nullptr;
+}
+
+VolumePtr load_volume_unguarded(const io::LoadContext& ctx, const std::string& path,
+                               const LoadOptions& options) {
+    ctx.progress(0.0);
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (!std::filesystem::exists(status)) ctx.fail("no such file or folder");
+
+    VolumePtr volume;
+    if (options.raw) {
+        volume = io::read_raw(ctx, *options.raw);
+    } else if (std::filesystem::is_directory(status)) {
+        volume = io::folder_has_dicom(path) ? io::read_dicom(ctx) : io::read_image_stack(ctx);
+    } else {
+        Reader reader = reader_by_extension(path);
+        if (!reader) reader = reader_by_contents(path);
+        if (!reader)
+            ctx.fail("unrecognised volume format (expected .nrrd .nhdr .nii[.gz] .hdr/.img .mha "
+                     ".mhd .dcm .tif[f] name_XxYxZ_type.raw, a DICOM or image folder, or an "
+                     "explicit raw layout)");
+        volume = reader(ctx);
+    }
+    ctx.progress(1.0);
+    return volume;
+}
+
+}  // namespace
+
+VolumePtr load_volume(const std::string& path, const LoadOptions& options) {
+    const io::LoadContext ctx(path, options);
+    // Libraries may throw their own exceptions (GDCM, OIIO, std::bad_alloc); callers get only
+    // VolumeLoadError, always naming the file.
+    try {
+        return load_volume_unguarded(ctx, path, options);
+    } catch (const VolumeLoadError&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        ctx.fail("not enough memory to load this volume");
+    } catch (const std::exception& e) {
+        ctx.fail(e.what());
+    }
+}
+
+}  // namespace vs

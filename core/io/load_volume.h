@@ -1,0 +1,42 @@
+// The one entry point that reads a volume file or folder in any supported format.
+#pragma once
+
+#include <atomic>
+#include <functional>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "core/volume.h"
+
+namespace vs {
+
+// Every loader failure: the message names the file and the problem, ready to show a user.
+class VolumeLoadError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// Explicit layout for headerless raw files (`--raw 256,256,113:uint16:be:1,1,2`).
+struct RawLayout {
+    int nx = 0, ny = 0, nz = 0;
+    ScalarType type = ScalarType::u8;
+    bool big_endian = false;
+    glm::dvec3 spacing{1.0, 1.0, 1.0};
+    std::size_t header_bytes = 0;
+};
+
+// Parses "NX,NY,NZ:type[:le|be[:SX,SY,SZ]]"; throws VolumeLoadError naming what is wrong.
+RawLayout parse_raw_layout(const std::string& text);
+
+struct LoadOptions {
+    std::optional<RawLayout> raw;              // forces the raw reader with this layout
+    std::function<void(double)> progress;      // fraction done in [0,1]; may be empty
+    const std::atomic<bool>* cancel = nullptr;  // set to true to abandon the load
+};
+
+// Reads `path` (a file, or a folder of DICOM slices or numbered 2D images), choosing the
+// format from the extension and contents. Throws VolumeLoadError on any failure.
+VolumePtr load_volume(const std::string& path, const LoadOptions& options = {});
+
+}  // namespace vs

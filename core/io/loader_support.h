@@ -1,0 +1,68 @@
+// Helpers every format reader shares: error wording, progress/cancel, safe sizes, sample conversion.
+#pragma once
+
+#include <bit>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "core/io/load_volume.h"
+
+namespace vs::io {
+
+// What one load is doing: the file it names in errors and how it reports progress / cancels.
+class LoadContext {
+public:
+    LoadContext(std::string path, const LoadOptions& options);
+
+    const std::string& path() const { return path_; }
+
+    // Throws VolumeLoadError("<path>: <problem>"); every reader words its errors through this.
+    [[noreturn]] void fail(const std::string& problem) const;
+    // Like fail(), for a problem in a file other than the one being loaded (a detached data file).
+    [[noreturn]] void fail_in(const std::string& file, const std::string& problem) const;
+
+    // Reports `fraction` (clamped to [0,1], never going backwards) and throws if cancelled.
+    void progress(double fraction) const;
+    void throw_if_cancelled() const;
+
+private:
+    std::string path_;
+    const LoadOptions& options_;
+    mutable double last_fraction_ = 0.0;
+};
+
+// nx*ny*nz as a voxel count, refusing (with a clear error) non-positive or overflowing
+// dimensions and anything above Volume::kMaxVoxels, before anything is allocated.
+std::size_t checked_voxel_count(const LoadContext& ctx, std::int64_t nx, std::int64_t ny,
+                                std::int64_t nz);
+// count * element bytes, which cannot overflow once the count has passed checked_voxel_count.
+std::size_t byte_count(std::size_t voxels, ScalarType type);
+
+// Scalar types by the names the raw convention and the --raw flag use ("uint16", "float32").
+bool scalar_type_from_name(std::string_view name, ScalarType& type);
+
+// Converts `count` samples of `type` from `bytes` into `out` (resized), swapping byte order
+// when `swap_bytes`; reports progress over [from, to] and honours cancellation on the way.
+void convert_samples(const LoadContext& ctx, const void* bytes, std::size_t count,
+                     ScalarType type, bool swap_bytes, std::vector<float>& out,
+                     double from = 0.0, double to = 1.0);
+
+constexpr bool host_is_big_endian() {
+    return std::endian::native == std::endian::big;
+}
+
+// Builds the Volume, turning the constructor's std::invalid_argument into a VolumeLoadError.
+VolumePtr make_volume(const LoadContext& ctx, int nx, int ny, int nz, glm::dvec3 spacing,
+                      std::vector<float> values, ScalarType source_type);
+
+// The file name without folders, used as the volume's display name.
+std::string display_name(const std::string& path);
+
+// Size of a regular file; fails (naming `file`) if it is missing or not a regular file, so a
+// header can never point a reader at a device, a pipe or a folder.
+std::uintmax_t regular_file_size(const LoadContext& ctx, const std::string& file);
+
+}  // namespace vs::io

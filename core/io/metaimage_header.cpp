@@ -1,0 +1,173 @@
+// Hand parser for MetaImage headers (no light MetaIO library in Debian; see metaimage_header.h).
+#include "core/io/metaimage_header.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <sstream>
+#include <vector>
+
+namespace vs::io {
+
+namespace {
+
+std::string_view trim(std::string_view s) {
+    const auto is_space = [](char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; };
+    while (!s.empty() && is_space(s.front())) s.remove_prefix(1);
+    while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
+    return s;
+}
+
+std::vector<std::string_view> words(std::string_view s) {
+    std::vector<std::string_view> out;
+    std::size_t n = 0;
+    while (n < s.size()) {
+        while (n < s.size() && (s[n] == ' ' || s[n] == '\t')) ++n;
+        const std::size_t start = n;
+        while (n < s.size() && s[n] != ' ' && s[n] != '\t') ++n;
+        if (n > start) out.push_back(s.substr(start, n - start));
+    }
+    return out;
+}
+
+class HeaderFields {
+public:
+    HeaderFields(const LoadContext& ctx, std::map<std::string, std::string> fields)
+        : ctx_(ctx), fields_(std::move(fields)) {}
+
+    const std::string* find(const std::string& key) const {
+        const auto it = fields_.find(key);
+        return it == fields_.end() ? nullptr : &it->second;
+    }
+    const std::string& require(const std::string& key) const {
+        const std::string* value = find(key);
+        if (!value) ctx_.fail("MetaImage header has no " + key);
+        return *value;
+    }
+    bool boolean(const std::string& key, bool fallback) const {
+        const std::string* value = find(key);
+        if (!value) return fallback;
+        std::string v = *value;
+        std::transform(v.begin(), v.end(), v.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+        if (v == "true" || v == "1") return true;
+        if (v == "false" || v == "0") return false;
+        ctx_.fail("MetaImage " + key + " must be True or False, got \"" + *value + "\"");
+    }
+    template <typename T>
+    std::vector<T> numbers(const std::string& key, std::size_t count) const {
+        std::vector<T> out;
+        for (auto word : words(require(key))) {
+            T value{};
+            const auto [ptr, ec] = std::from_chars(word.data(), word.data() + word.size(), value);
+            if (ec != std::errc() || ptr != word.data() + word.size())
+                ctx_.fail("MetaImage " + key + " holds \"" + std::string(word) + "\", not a number");
+            out.push_back(value);
+        }
+        if (out.size() != count)
+            ctx_.fail("MetaImage " + key + " needs " + std::to_string(count) + " values, got " +
+                      std::to_string(out.size()));
+        return out;
+    }
+
+private:
+    const LoadContext& ctx_;
+    std::map<std::string, std::string> fields_;
+};
+
+bool scalar_type_from_metaimage(const std::string& name, ScalarType& type) {
+    static const std::map<std::string, ScalarType> kTypes = {
+        {"MET_UCHAR", ScalarType::u8},   {"MET_CHAR", ScalarType::i8},
+        {"MET_USHORT", ScalarType::u16}, {"MET_SHORT", ScalarType::i16},
+        {"MET_UINT", ScalarType::u32},   {"MET_INT", ScalarType::i32},
+        {"MET_FLOAT", ScalarType::f32},  {"MET_DOUBLE", ScalarType::f64}};
+    const auto it = kTypes.find(name);
+    if (it == kTypes.end()) return false;
+    type = it->second;
+    return true;
+}
+
+}  // namespace
+
+MetaImageHeader parse_metaimage_header(const LoadContext& ctx, std::string_view text) {
+    // Lines of "Key = Value" up to ElementDataFile, which the format requires to be last.
+    std::map<std::string, std::string> fields;
+    std::size_t pos = 0;
+    std::size_t data_start = std::string_view::npos;
+    while (pos < text.size()) {
+        std::size_t end = text.find('\n', pos);
+        const std::size_t next = end == std::string_view::npos ? text.size() : end + 1;
+        const std::string_view line = trim(text.substr(pos, next - pos));
+        pos = next;
+        if (line.empty()) continue;
+        const std::size_t eq = line.find('=');
+        if (eq == std::string_view::npos)
+            ctx.fail("MetaImage header line \"" + std::string(line.substr(0, 60)) + "\" has no '='");
+        const std::string key(trim(line.substr(0, eq)));
+        fields[key] = std::string(trim(line.substr(eq + 1)));
+        if (key == "ElementDataFile") {
+            data_start = pos;
+            break;
+        }
+    }
+    if (data_start == std::string_view::npos)
+        ctx.fail("MetaImage header has no ElementDataFile line (or it is not within the first "
+                 "64 KiB)");
+    const HeaderFields header(ctx, std::move(fields));
+
+    MetaImageHeader result;
+    result.local_data_offset = data_start;
+    if (const auto* object = header.find("ObjectType"); object && *object != "Image")
+        ctx.fail("MetaImage ObjectType \"" + *object + "\" is not Image");
+    const auto ndims = header.numbers<int>("NDims", 1)[0];
+    if (ndims < 1 || ndims > 3)
+        ctx.fail("MetaImage NDims " + std::to_string(ndims) + ": only 1D-3D volumes are read");
+    const auto dims = header.numbers<std::int64_t>("DimSize", std::size_t(ndims));
+    std::copy(dims.begin(), dims.end(), result.dims);
+    checked_voxel_count(ctx, result.dims[0], result.dims[1], result.dims[2]);
+
+    const std::string& type_name = header.require("ElementType");
+    if (!scalar_type_from_metaimage(type_name, result.type))
+        ctx.fail("unsupported MetaImage ElementType \"" + type_name +
+                 "\" (MET_UCHAR MET_CHAR MET_USHORT MET_SHORT MET_UINT MET_INT MET_FLOAT MET_DOUBLE)");
+    if (const auto* channels = header.find("ElementNumberOfChannels"); channels && *channels != "1")
+        ctx.fail("MetaImage has " + *channels + " channels per voxel; only scalar volumes are read");
+    if (!header.boolean("BinaryData", true)) ctx.fail("ASCII MetaImage data is not supported");
+
+    // ElementSpacing is the grid step; older writers give only ElementSize.
+    const char* spacing_key = header.find("ElementSpacing") ? "ElementSpacing"
+                              : header.find("ElementSize")  ? "ElementSize" : nullptr;
+    if (spacing_key) {
+        const auto spacing = header.numbers<double>(spacing_key, std::size_t(ndims));
+        for (int a = 0; a < ndims; ++a) {
+            if (!std::isfinite(spacing[std::size_t(a)]) || spacing[std::size_t(a)] <= 0)
+                ctx.fail(std::string("MetaImage ") + spacing_key + " must be positive numbers");
+            result.spacing[a] = spacing[std::size_t(a)];
+        }
+    }
+    result.big_endian = header.boolean("BinaryDataByteOrderMSB",
+                                       header.boolean("ElementByteOrderMSB", false));
+    result.compressed = header.boolean("CompressedData", false);
+    if (header.find("CompressedDataSize")) {
+        const auto size = header.numbers<std::int64_t>("CompressedDataSize", 1)[0];
+        if (size <= 0) ctx.fail("MetaImage CompressedDataSize must be positive");
+        result.compressed_size = std::uintmax_t(size);
+    }
+    if (header.find("HeaderSize")) {
+        result.header_size = header.numbers<std::int64_t>("HeaderSize", 1)[0];
+        if (result.header_size < -1) ctx.fail("MetaImage HeaderSize must be -1 or more");
+        if (result.header_size == -1 && result.compressed)
+            ctx.fail("MetaImage HeaderSize -1 cannot be used with compressed data");
+    }
+
+    const std::string& data_file = header.require("ElementDataFile");
+    if (data_file == "LIST" || data_file.find('%') != std::string::npos ||
+        words(data_file).size() > 1)
+        ctx.fail("MetaImage ElementDataFile \"" + data_file +
+                 "\": file lists and numbered slice patterns are not supported");
+    if (data_file.empty()) ctx.fail("MetaImage ElementDataFile is empty");
+    if (data_file != "LOCAL") result.data_file = data_file;
+    return result;
+}
+
+}  // namespace vs::io

@@ -1,0 +1,176 @@
+// NRRD (.nrrd, .nhdr + detached data) through teem, with the header checked before teem allocates.
+#include <teem/nrrd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <mutex>
+#include <sstream>
+#include <string_view>
+
+#include "core/io/file_bytes.h"
+#include "core/io/format_readers.h"
+
+namespace vs::io {
+
+namespace {
+
+// teem's error stack (biff) is global state: one NRRD load at a time.
+std::mutex g_teem_mutex;
+
+// teem's error text is a stack of "[nrrd] function: problem" lines, innermost last; the
+// innermost one says what is actually wrong.
+std::string take_teem_error() {
+    char* text = biffGetDone(NRRD);
+    std::string all = text ? text : "";
+    std::free(text);
+    while (!all.empty() && (all.back() == '\n' || all.back() == ' ')) all.pop_back();
+    const auto line_start = all.find_last_of('\n');
+    std::string innermost = line_start == std::string::npos ? all : all.substr(line_start + 1);
+    const auto colon = innermost.find(": ");
+    if (innermost.rfind("[nrrd]", 0) == 0 && colon != std::string::npos)
+        innermost = innermost.substr(colon + 2);
+    return innermost.empty() ? "unreadable NRRD" : innermost;
+}
+
+struct TeemNrrd {
+    Nrrd* nrrd = nrrdNew();
+    NrrdIoState* io = nrrdIoStateNew();
+    ~TeemNrrd() {
+        nrrdNuke(nrrd);
+        nrrdIoStateNix(io);
+    }
+};
+
+bool scalar_type_from_teem(int teem_type, ScalarType& type) {
+    switch (teem_type) {
+        case nrrdTypeChar: type = ScalarType::i8; return true;
+        case nrrdTypeUChar: type = ScalarType::u8; return true;
+        case nrrdTypeShort: type = ScalarType::i16; return true;
+        case nrrdTypeUShort: type = ScalarType::u16; return true;
+        case nrrdTypeInt: type = ScalarType::i32; return true;
+        case nrrdTypeUInt: type = ScalarType::u32; return true;
+        case nrrdTypeFloat: type = ScalarType::f32; return true;
+        case nrrdTypeDouble: type = ScalarType::f64; return true;
+        default: return false;
+    }
+}
+
+// A "data file: name%03d.raw min max step" pattern is a printf format from the file: allow
+// only one %d-style conversion (flags and width), so it can never read arbitrary arguments.
+bool is_safe_number_pattern(const std::string& format) {
+    int conversions = 0;
+    for (std::size_t n = 0; n < format.size(); ++n) {
+        if (format[n] != '%') continue;
+        std::size_t k = n + 1;
+        while (k < format.size() && std::string_view("0123456789-+ ").find(format[k]) != std::string_view::npos) ++k;
+        if (k >= format.size() || format[k] != 'd' || k - n > 8) return false;
+        ++conversions;
+        n = k;
+    }
+    return conversions == 1;
+}
+
+// The data files a header names (resolved against the header's folder), or the header file
+// itself when the data is attached.
+std::vector<std::string> data_files(const LoadContext& ctx, const NrrdIoState& io) {
+    std::vector<std::string> files;
+    const std::filesystem::path folder = io.path ? io.path : "";
+    auto resolve = [&](const char* name) {
+        const std::filesystem::path p(name);
+        return (p.is_absolute() ? p : folder / p).string();
+    };
+    if (io.dataFNFormat) {
+        if (!is_safe_number_pattern(io.dataFNFormat))
+            ctx.fail(std::string("detached data file pattern \"") + io.dataFNFormat +
+                     "\" must hold exactly one %d");
+        if (io.dataFNStep == 0) ctx.fail("detached data file pattern has step 0");
+        const long long count =
+            (static_cast<long long>(io.dataFNMax) - io.dataFNMin) / io.dataFNStep + 1;
+        if (count <= 0 || count > Volume::kMaxVoxels) ctx.fail("detached data file pattern is empty");
+        for (long long n = 0; n < count; ++n) {
+            char name[4096];
+            std::snprintf(name, sizeof name, io.dataFNFormat, int(io.dataFNMin + n * io.dataFNStep));
+            files.push_back(resolve(name));
+        }
+    } else if (io.dataFNArr && io.dataFNArr->len > 0) {
+        for (unsigned n = 0; n < io.dataFNArr->len; ++n) {
+            if (std::string(io.dataFN[n]) == "-")
+                ctx.fail("data file \"-\" (standard input) is not supported");
+            files.push_back(resolve(io.dataFN[n]));
+        }
+    } else {
+        files.push_back(ctx.path());
+    }
+    return files;
+}
+
+// Checks that the data the header describes can exist in the files that hold it, so that
+// teem's up-front allocation of the full size can never exceed what the files could supply.
+void check_data_fits(const LoadContext& ctx, const NrrdIoState& io, std::size_t expected_bytes) {
+    std::uintmax_t available = 0;
+    for (const auto& file : data_files(ctx, io)) available += regular_file_size(ctx, file);
+    std::uintmax_t capacity = 0;
+    std::string encoding = io.encoding ? io.encoding->name : "unknown";
+    if (io.encoding == nrrdEncodingRaw) capacity = available;
+    else if (io.encoding == nrrdEncodingGzip) capacity = max_inflated_bytes(available);
+    else if (io.encoding == nrrdEncodingAscii) capacity = available * 8;  // >= 1 char per value
+    else if (io.encoding == nrrdEncodingHex) capacity = available / 2;
+    else ctx.fail("unsupported NRRD encoding \"" + encoding + "\" (raw, gzip, ascii, hex)");
+    if (capacity < expected_bytes) {
+        std::ostringstream m;
+        m << "truncated data: the header describes " << expected_bytes << " bytes but the "
+          << encoding << " data file(s) hold only " << available << " bytes";
+        ctx.fail(m.str());
+    }
+}
+
+}  // namespace
+
+VolumePtr read_nrrd(const LoadContext& ctx) {
+    std::lock_guard<std::mutex> lock(g_teem_mutex);
+    regular_file_size(ctx, ctx.path());
+    TeemNrrd header;
+    // Pass 1: the header alone. teem still checks that detached data files can be opened.
+    nrrdIoStateSet(header.io, nrrdIoStateSkipData, AIR_TRUE);
+    if (nrrdLoad(header.nrrd, ctx.path().c_str(), header.io) != 0)
+        ctx.fail("cannot read NRRD header: " + take_teem_error());
+    if (header.io->format != nrrdFormatNRRD) ctx.fail("not a NRRD file");
+    const Nrrd& h = *header.nrrd;
+    ScalarType type{};
+    if (!scalar_type_from_teem(h.type, type))
+        ctx.fail(std::string("unsupported NRRD type \"") +
+                 airEnumStr(nrrdType, h.type) + "\" (8/16/32-bit integers, float, double)");
+    if (h.dim < 1 || h.dim > 3)
+        ctx.fail("NRRD has " + std::to_string(h.dim) + " axes; only 1D-3D scalar volumes are read");
+    std::int64_t dims[3] = {1, 1, 1};
+    for (unsigned a = 0; a < h.dim; ++a)
+        dims[a] = std::int64_t(std::min<std::size_t>(h.axis[a].size, std::size_t(Volume::kMaxVoxels) + 1));
+    const std::size_t voxels = checked_voxel_count(ctx, dims[0], dims[1], dims[2]);
+    check_data_fits(ctx, *header.io, byte_count(voxels, type));
+    ctx.progress(0.05);
+
+    // Pass 2: the data. teem decodes, decompresses and byte-swaps to native order itself.
+    TeemNrrd full;
+    if (nrrdLoad(full.nrrd, ctx.path().c_str(), full.io) != 0)
+        ctx.fail("cannot read NRRD data: " + take_teem_error());
+    if (full.nrrd->type != h.type || nrrdElementNumber(full.nrrd) != voxels || !full.nrrd->data)
+        ctx.fail("NRRD changed between reading its header and its data");
+    ctx.progress(0.7);
+
+    glm::dvec3 spacing{1.0, 1.0, 1.0};
+    for (unsigned a = 0; a < h.dim; ++a) {
+        double value = 0.0;
+        double direction[NRRD_SPACE_DIM_MAX];
+        // Spacing from "spacings", or the norm of the axis's "space directions" vector.
+        const int status = nrrdSpacingCalculate(full.nrrd, a, &value, direction);
+        if ((status == nrrdSpacingStatusScalarNoSpace || status == nrrdSpacingStatusScalarWithSpace ||
+             status == nrrdSpacingStatusDirection) && std::isfinite(value) && value != 0.0)
+            spacing[int(a)] = std::fabs(value);
+    }
+    std::vector<float> values;
+    convert_samples(ctx, full.nrrd->data, voxels, type, false, values, 0.7, 0.95);
+    return make_volume(ctx, int(dims[0]), int(dims[1]), int(dims[2]), spacing, std::move(values), type);
+}
+
+}  // namespace vs::io

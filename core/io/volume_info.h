@@ -1,0 +1,14 @@
+// A human-readable summary of a loaded volume, printed by `vseeds --info PATH`.
+#pragma once
+
+#include <string>
+
+#include "core/volume.h"
+
+namespace vs {
+
+// Several lines: name, dimensions, source type, spacing and extent, value range, non-finite
+// count, value percentiles and a coarse 16-bin histogram bar.
+std::string describe_volume(const Volume& volume);
+
+}  // namespace vs

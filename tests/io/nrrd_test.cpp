@@ -1,0 +1,210 @@
+// NRRD: round trips through teem's own writer (all types, raw/gzip, both endians, attached and
+// detached), spacing from "spacings" and "space directions", CThead, and bad headers/data.
+#include <gtest/gtest.h>
+#include <teem/nrrd.h>
+
+#include <filesystem>
+
+#include "core/io/load_volume.h"
+#include "io_test_helpers.h"
+
+namespace vs {
+namespace {
+
+using test::Grid;
+
+int teem_type(ScalarType type) {
+    switch (type) {
+        case ScalarType::u8: return nrrdTypeUChar;
+        case ScalarType::i8: return nrrdTypeChar;
+        case ScalarType::u16: return nrrdTypeUShort;
+        case ScalarType::i16: return nrrdTypeShort;
+        case ScalarType::u32: return nrrdTypeUInt;
+        case ScalarType::i32: return nrrdTypeInt;
+        case ScalarType::f32: return nrrdTypeFloat;
+        case ScalarType::f64: return nrrdTypeDouble;
+    }
+    return nrrdTypeUnknown;
+}
+
+struct NrrdWrite {
+    const NrrdEncoding* encoding = nrrdEncodingRaw;
+    int endian = airEndianLittle;
+    bool space_directions = false;  // else "spacings"
+};
+
+// Saves `grid` (+offset) as `type` through teem's nrrdSave; spacing (0.5, 1.5, 2.5).
+void save_with_teem(const std::string& path, const Grid& grid, ScalarType type, double offset,
+                    const NrrdWrite& how) {
+    // teem's writer records io->endian but writes memory as it is (unu swaps beforehand), so
+    // the samples are laid out in the byte order the header will declare.
+    auto samples = test::encode_samples(grid.values(offset), type, how.endian == airEndianBig);
+    Nrrd* nrrd = nrrdNew();
+    size_t sizes[3] = {size_t(grid.nx), size_t(grid.ny), size_t(grid.nz)};
+    ASSERT_EQ(nrrdWrap_nva(nrrd, samples.data(), teem_type(type), 3, sizes), 0);
+    if (how.space_directions) {
+        nrrdSpaceSet(nrrd, nrrdSpaceRightAnteriorSuperior);
+        // Oblique axes: only the vectors' norms (0.5, 1.5, 2.5) are the grid spacing.
+        const double dirs[3][3] = {{0.3, 0.4, 0.0}, {0.0, 0.9, 1.2}, {2.5, 0.0, 0.0}};
+        for (int a = 0; a < 3; ++a)
+            for (int c = 0; c < 3; ++c) nrrd->axis[a].spaceDirection[c] = dirs[a][c];
+    } else {
+        nrrdAxisInfoSet_va(nrrd, nrrdAxisInfoSpacing, 0.5, 1.5, 2.5);
+    }
+    NrrdIoState* io = nrrdIoStateNew();
+    io->encoding = how.encoding;
+    io->endian = how.endian;
+    const int status = nrrdSave(path.c_str(), nrrd, io);
+    nrrdIoStateNix(io);
+    nrrdNix(nrrd);  // the samples are ours
+    ASSERT_EQ(status, 0) << biffGetDone(NRRD);
+}
+
+double offset_for(ScalarType type) {
+    return (type == ScalarType::i8 || type == ScalarType::i16 || type == ScalarType::i32 ||
+            type == ScalarType::f32 || type == ScalarType::f64) ? -60.0 : 0.0;
+}
+
+TEST(NrrdRoundTrip, EveryTypeEncodingAndEndianness) {
+    test::TempDir dir;
+    const Grid grid;
+    for (ScalarType type : test::all_scalar_types()) {
+        for (const NrrdEncoding* encoding : {nrrdEncodingRaw, nrrdEncodingGzip}) {
+            for (int endian : {airEndianLittle, airEndianBig}) {
+                for (const char* ext : {".nrrd", ".nhdr"}) {
+                    const std::string path = dir.file(std::string(scalar_type_name(type)) + "_" +
+                                                      encoding->name + "_" + std::to_string(endian) + ext);
+                    SCOPED_TRACE(path);
+                    save_with_teem(path, grid, type, offset_for(type), {encoding, endian});
+                    const VolumePtr volume = load_volume(path);
+                    EXPECT_EQ(volume->source_type(), type);
+                    EXPECT_EQ(volume->spacing(), glm::dvec3(0.5, 1.5, 2.5));
+                    test::expect_grid(*volume, grid, offset_for(type));
+                }
+            }
+        }
+    }
+}
+
+TEST(NrrdRoundTrip, SpacingFromSpaceDirectionNorms) {
+    test::TempDir dir;
+    const Grid grid;
+    const std::string path = dir.file("oblique.nrrd");
+    save_with_teem(path, grid, ScalarType::i16, -5, {nrrdEncodingRaw, airEndianLittle, true});
+    const VolumePtr volume = load_volume(path);
+    EXPECT_NEAR(volume->spacing().x, 0.5, 1e-12);
+    EXPECT_NEAR(volume->spacing().y, 1.5, 1e-12);
+    EXPECT_NEAR(volume->spacing().z, 2.5, 1e-12);
+    test::expect_grid(*volume, grid, -5);
+}
+
+TEST(NrrdRealData, CTheadMatchesTeemsOwnReading) {
+    const std::string path = std::string(VSEEDS_SHARED_DATA) + "/cthead/CThead.nhdr";
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " is absent (shared data not installed)";
+    const VolumePtr volume = load_volume(path);
+    EXPECT_EQ(volume->dims(), glm::ivec3(256, 256, 113));
+    EXPECT_EQ(volume->source_type(), ScalarType::u16);
+    EXPECT_EQ(volume->spacing(), glm::dvec3(1, 1, 2));
+    EXPECT_EQ(volume->range().min, 0.0f);
+    EXPECT_EQ(volume->range().max, 3272.0f);
+    Nrrd* nrrd = nrrdNew();
+    ASSERT_EQ(nrrdLoad(nrrd, path.c_str(), nullptr), 0);
+    const auto* teem_values = static_cast<const unsigned short*>(nrrd->data);
+    for (std::size_t n = 0; n < volume->voxel_count(); n += 997)
+        ASSERT_EQ(volume->values()[n], float(teem_values[n])) << "voxel " << n;
+    nrrdNuke(nrrd);
+}
+
+// A header with the given fields and `data` appended after the blank line.
+std::string attached_nrrd(const std::string& fields, const std::string& data = "") {
+    return "NRRD0004\n" + fields + "\n" + data;
+}
+
+TEST(NrrdBadInput, TruncatedRawData) {
+    test::TempDir dir;
+    const std::string path = dir.file("short.nrrd");
+    test::write_file(path, attached_nrrd("type: uint16\ndimension: 3\nsizes: 4 4 4\nendian: little\nencoding: raw\n",
+                                         std::string(20, 'x')));
+    test::expect_load_error(path, {"truncated"});
+}
+
+TEST(NrrdBadInput, HugeSizesAreRefusedBeforeAllocating) {
+    test::TempDir dir;
+    const std::string per_axis = dir.file("huge.nrrd");
+    test::write_file(per_axis, attached_nrrd(
+        "type: float\ndimension: 3\nsizes: 2147483648 2 2\nendian: little\nencoding: raw\n", "xx"));
+    test::expect_load_error(per_axis, {"exceed the limit"});
+    // 2^93 elements: teem's own overflow check answers first.
+    const std::string product = dir.file("product.nrrd");
+    test::write_file(product, attached_nrrd(
+        "type: float\ndimension: 3\nsizes: 2147483648 2147483648 2147483648\nendian: little\nencoding: raw\n", "xx"));
+    test::expect_load_error(product, {"too large"});
+    // Within the voxel limit, but a tiny gzip stream cannot hold 4 GiB.
+    const std::string gz = dir.file("bomb.nrrd");
+    test::write_file(gz, attached_nrrd("type: float\ndimension: 3\nsizes: 1024 1024 1024\nendian: little\nencoding: gzip\n",
+                                       std::string(100, 'x')));
+    test::expect_load_error(gz, {"truncated", "4294967296 bytes"});
+}
+
+TEST(NrrdBadInput, ZeroSize) {
+    test::TempDir dir;
+    const std::string path = dir.file("zero.nrrd");
+    test::write_file(path, attached_nrrd("type: uint8\ndimension: 3\nsizes: 4 0 4\nencoding: raw\n"));
+    test::expect_load_error(path, {"NRRD header"});
+}
+
+TEST(NrrdBadInput, UnknownTypeAndEncoding) {
+    test::TempDir dir;
+    const std::string type = dir.file("type.nrrd");
+    test::write_file(type, attached_nrrd("type: quaternion\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n",
+                                         std::string(8, 'x')));
+    test::expect_load_error(type, {"cannot read NRRD header", "type"});
+    const std::string encoding = dir.file("encoding.nrrd");
+    test::write_file(encoding, attached_nrrd("type: uint8\ndimension: 3\nsizes: 2 2 2\nencoding: zstd\n",
+                                             std::string(8, 'x')));
+    test::expect_load_error(encoding, {"cannot read NRRD header", "encoding"});
+    const std::string int64 = dir.file("int64.nrrd");
+    test::write_file(int64, attached_nrrd("type: int64\ndimension: 3\nsizes: 2 2 2\nendian: little\nencoding: raw\n",
+                                          std::string(64, 'x')));
+    test::expect_load_error(int64, {"unsupported NRRD type"});
+}
+
+TEST(NrrdBadInput, MissingDetachedDataFile) {
+    test::TempDir dir;
+    const std::string path = dir.file("detached.nhdr");
+    test::write_file(path, "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n"
+                           "data file: nowhere.raw\n");
+    test::expect_load_error(path, {"nowhere.raw"});
+}
+
+TEST(NrrdBadInput, CorruptGzipStream) {
+    test::TempDir dir;
+    const Grid grid;
+    const std::string path = dir.file("corrupt.nhdr");
+    save_with_teem(path, grid, ScalarType::u8, 0, {nrrdEncodingGzip, airEndianLittle});
+    const std::string data = dir.file("corrupt.raw.gz");
+    ASSERT_TRUE(std::filesystem::exists(data));
+    auto bytes = test::read_file(data);
+    for (std::size_t n = 10; n < bytes.size(); ++n) bytes[n] ^= 0x5A;  // keep the gzip magic
+    test::write_file(data, bytes);
+    test::expect_load_error(path, {"cannot read NRRD data"});
+}
+
+TEST(NrrdBadInput, StandardInputAsDataFileIsRefused) {
+    test::TempDir dir;
+    const std::string path = dir.file("stdin.nhdr");
+    test::write_file(path, "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n"
+                           "data file: /dev/zero\n");
+    test::expect_load_error(path, {"/dev/zero", "not a regular file"});
+}
+
+TEST(NrrdBadInput, FourDimensionsAreRefused) {
+    test::TempDir dir;
+    const std::string path = dir.file("4d.nrrd");
+    test::write_file(path, attached_nrrd("type: uint8\ndimension: 4\nsizes: 2 2 2 2\nencoding: raw\n",
+                                         std::string(16, 'x')));
+    test::expect_load_error(path, {"4 axes"});
+}
+
+}  // namespace
+}  // namespace vs
