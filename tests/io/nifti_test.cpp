@@ -1,0 +1,242 @@
+// NIfTI: round trips through nifticlib's own writer (NIfTI-1 .nii/.nii.gz/.hdr+.img, NIfTI-2,
+// every type), scl_slope/scl_inter and pixdim, a real ITK example file, and bad input.
+#include <gtest/gtest.h>
+#include <nifti2_io.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+
+#include "core/io/load_volume.h"
+#include "io_test_helpers.h"
+
+namespace vs {
+namespace {
+
+using test::Grid;
+
+int nifti_datatype(ScalarType type) {
+    switch (type) {
+        case ScalarType::u8: return DT_UINT8;
+        case ScalarType::i8: return DT_INT8;
+        case ScalarType::u16: return DT_UINT16;
+        case ScalarType::i16: return DT_INT16;
+        case ScalarType::u32: return DT_UINT32;
+        case ScalarType::i32: return DT_INT32;
+        case ScalarType::f32: return DT_FLOAT32;
+        case ScalarType::f64: return DT_FLOAT64;
+    }
+    return DT_UNKNOWN;
+}
+
+struct NiftiWrite {
+    int file_type = NIFTI_FTYPE_NIFTI1_1;
+    double slope = 0.0, intercept = 0.0;
+    glm::dvec3 pixdim{0.8, 0.9, 2.5};
+};
+
+// Writes `grid` (+offset) as `type` with nifti_image_write; `path` picks .nii/.nii.gz/.hdr.
+void write_with_nifticlib(const std::string& path, const Grid& grid, ScalarType type, double offset,
+                          const NiftiWrite& how) {
+    const int64_t dims[8] = {3, grid.nx, grid.ny, grid.nz, 1, 1, 1, 1};
+    nifti_image* nim = nifti_make_new_nim(dims, nifti_datatype(type), 1);
+    ASSERT_NE(nim, nullptr);
+    ASSERT_EQ(nifti_set_filenames(nim, path.c_str(), 0, 1), 0);
+    nim->nifti_type = how.file_type;  // after set_filenames, which guesses a type from the name
+    const auto samples = test::encode_samples(grid.values(offset), type, std::endian::native == std::endian::big);
+    std::memcpy(nim->data, samples.data(), samples.size());
+    nim->dx = nim->pixdim[1] = how.pixdim.x;
+    nim->dy = nim->pixdim[2] = how.pixdim.y;
+    nim->dz = nim->pixdim[3] = how.pixdim.z;
+    nim->scl_slope = how.slope;
+    nim->scl_inter = how.intercept;
+    if (how.file_type == NIFTI_FTYPE_NIFTI2_1) {
+        // Debian's nifticlib 3.0.1 computes a data offset of 0 for single-file NIfTI-2 and
+        // overwrites its own header, so the header comes from nifticlib's converter and the
+        // file is assembled here: 540-byte header, 4-byte extension flag, data at 544.
+        nim->iname_offset = 544;
+        nifti_2_header header{};
+        ASSERT_EQ(nifti_convert_nim2n2hdr(nim, &header), 0);
+        std::vector<unsigned char> bytes(544, 0);
+        std::memcpy(bytes.data(), &header, sizeof header);
+        bytes.insert(bytes.end(), samples.begin(), samples.end());
+        const bool gzip = path.size() > 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
+        test::write_file(path, gzip ? test::compress(bytes, true) : bytes);
+    } else {
+        nifti_image_write(nim);
+    }
+    nifti_image_free(nim);
+    ASSERT_TRUE(std::filesystem::exists(path)) << "nifticlib did not write " << path;
+}
+
+double offset_for(ScalarType type) {
+    return (type == ScalarType::i8 || type == ScalarType::i16 || type == ScalarType::i32 ||
+            type == ScalarType::f32 || type == ScalarType::f64) ? -60.0 : 0.0;
+}
+
+TEST(NiftiRoundTrip, EveryTypeAndFileKind) {
+    test::TempDir dir;
+    const Grid grid;
+    const std::pair<const char*, int> kinds[] = {{".nii", NIFTI_FTYPE_NIFTI1_1},
+                                                 {".nii.gz", NIFTI_FTYPE_NIFTI1_1},
+                                                 {".hdr", NIFTI_FTYPE_NIFTI1_2},
+                                                 {"_v2.hdr", NIFTI_FTYPE_NIFTI2_2},
+                                                 {"_v2.nii", NIFTI_FTYPE_NIFTI2_1},
+                                                 {"_v2.nii.gz", NIFTI_FTYPE_NIFTI2_1}};
+    for (ScalarType type : test::all_scalar_types()) {
+        for (const auto& [suffix, file_type] : kinds) {
+            const std::string path = dir.file(std::string(scalar_type_name(type)) + suffix);
+            SCOPED_TRACE(path);
+            NiftiWrite how;
+            how.file_type = file_type;
+            write_with_nifticlib(path, grid, type, offset_for(type), how);
+            const VolumePtr volume = load_volume(path);
+            EXPECT_EQ(volume->source_type(), type);
+            EXPECT_NEAR(volume->spacing().x, 0.8, 1e-6);
+            EXPECT_NEAR(volume->spacing().y, 0.9, 1e-6);
+            EXPECT_NEAR(volume->spacing().z, 2.5, 1e-6);
+            test::expect_grid(*volume, grid, offset_for(type));
+        }
+    }
+}
+
+TEST(NiftiRoundTrip, VersionTwoHeaderIsReallyWritten) {
+    test::TempDir dir;
+    const std::string path = dir.file("v2.nii");
+    NiftiWrite how;
+    how.file_type = NIFTI_FTYPE_NIFTI2_1;
+    write_with_nifticlib(path, Grid{}, ScalarType::u8, 0, how);
+    const auto bytes = test::read_file(path);
+    ASSERT_GE(bytes.size(), 544u);
+    EXPECT_EQ(std::memcmp(bytes.data() + 4, "n+2", 3), 0);  // NIfTI-2 magic
+}
+
+TEST(NiftiRoundTrip, AppliesSlopeAndIntercept) {
+    test::TempDir dir;
+    const Grid grid;
+    const std::string path = dir.file("scaled.nii");
+    NiftiWrite how;
+    how.slope = 2.0;
+    how.intercept = -1024.0;
+    write_with_nifticlib(path, grid, ScalarType::i16, 0, how);
+    const VolumePtr volume = load_volume(path);
+    EXPECT_EQ(volume->source_type(), ScalarType::i16);
+    for (int k = 0; k < grid.nz; ++k)
+        for (int j = 0; j < grid.ny; ++j)
+            for (int i = 0; i < grid.nx; ++i)
+                ASSERT_FLOAT_EQ(volume->at(i, j, k), float(2.0 * grid.value(i, j, k) - 1024.0));
+}
+
+TEST(NiftiRoundTrip, UnsetPixdimMeansUnitSpacing) {
+    test::TempDir dir;
+    const std::string path = dir.file("nopixdim.nii");
+    NiftiWrite how;
+    how.pixdim = {0.0, -2.0, 1.0};  // 0: unset; negative: a flipped axis, same step
+    write_with_nifticlib(path, Grid{}, ScalarType::u8, 0, how);
+    EXPECT_EQ(load_volume(path)->spacing(), glm::dvec3(1.0, 2.0, 1.0));
+}
+
+// The real MR head from Debian's insighttoolkit5-examples (tests/io/fetch_real_data.sh).
+TEST(NiftiRealData, ItkKmeansExample) {
+    const char* env = std::getenv("VSEEDS_REAL_NIFTI");
+    const std::string path = env ? env : std::string(VSEEDS_REAL_DATA_DIR) + "/KmeansTest_T1UCharRaw.nii.gz";
+    if (!std::filesystem::exists(path))
+        GTEST_SKIP() << path << " is absent: run tests/io/fetch_real_data.sh " << VSEEDS_REAL_DATA_DIR
+                     << " (or set VSEEDS_REAL_NIFTI)";
+    const VolumePtr volume = load_volume(path);
+    EXPECT_EQ(volume->source_type(), ScalarType::u8);
+    EXPECT_GT(volume->nx(), 16);
+    EXPECT_GT(volume->ny(), 16);
+    EXPECT_GT(volume->nz(), 16);
+    EXPECT_GT(volume->range().max, volume->range().min);
+    // Cross-check against nifticlib's own reading of the same file.
+    nifti_image* nim = nifti_image_read(path.c_str(), 1);
+    ASSERT_NE(nim, nullptr);
+    ASSERT_EQ(std::size_t(nim->nvox), volume->voxel_count());
+    const auto* raw = static_cast<const unsigned char*>(nim->data);
+    const double slope = nim->scl_slope != 0.0 ? nim->scl_slope : 1.0;
+    const double inter = nim->scl_slope != 0.0 ? nim->scl_inter : 0.0;
+    for (std::size_t n = 0; n < volume->voxel_count(); n += 101)
+        ASSERT_FLOAT_EQ(volume->values()[n], float(slope * raw[n] + inter)) << "voxel " << n;
+    nifti_image_free(nim);
+}
+
+TEST(NiftiBadInput, TruncatedData) {
+    test::TempDir dir;
+    const std::string path = dir.file("cut.nii");
+    write_with_nifticlib(path, Grid{}, ScalarType::f32, 0, {});
+    auto bytes = test::read_file(path);
+    bytes.resize(bytes.size() - 40);
+    test::write_file(path, bytes);
+    test::expect_load_error(path, {"truncated"});
+}
+
+TEST(NiftiBadInput, TruncatedGzip) {
+    test::TempDir dir;
+    Grid big;
+    big.nx = big.ny = big.nz = 40;
+    const std::string path = dir.file("cut.nii.gz");
+    write_with_nifticlib(path, big, ScalarType::f32, 0, {});
+    auto bytes = test::read_file(path);
+    bytes.resize(bytes.size() / 2);
+    test::write_file(path, bytes);
+    test::expect_load_error(path, {"truncated"});
+}
+
+// Rewrites the int16 dim[] of a NIfTI-1 header in place (offset 40, native order as written).
+void patch_nifti1_dims(const std::string& path, std::int16_t nx, std::int16_t ny, std::int16_t nz,
+                       std::int16_t ndim = 3, std::int16_t nt = 1) {
+    auto bytes = test::read_file(path);
+    const std::int16_t dims[5] = {ndim, nx, ny, nz, nt};
+    std::memcpy(bytes.data() + 40, dims, sizeof dims);
+    test::write_file(path, bytes);
+}
+
+TEST(NiftiBadInput, HeaderClaimsMoreThanTheFileHolds) {
+    test::TempDir dir;
+    const std::string path = dir.file("liar.nii");
+    write_with_nifticlib(path, Grid{}, ScalarType::u8, 0, {});
+    patch_nifti1_dims(path, 32000, 32000, 32000);  // 3.3e13 voxels: above the volume limit
+    test::expect_load_error(path, {"exceed the limit"});
+    patch_nifti1_dims(path, 1000, 1000, 100);  // 1e8 bytes promised, 408 held
+    test::expect_load_error(path, {"truncated", "100000000 bytes"});
+}
+
+TEST(NiftiBadInput, FourDimensionalSeriesIsRefused) {
+    test::TempDir dir;
+    const std::string path = dir.file("4d.nii");
+    write_with_nifticlib(path, Grid{}, ScalarType::u8, 0, {});
+    patch_nifti1_dims(path, 5, 4, 1, 4, 3);
+    test::expect_load_error(path, {"only 3D scalar volumes"});
+}
+
+TEST(NiftiBadInput, UnsupportedDatatype) {
+    test::TempDir dir;
+    const std::string path = dir.file("rgb.nii");
+    const int64_t dims[8] = {3, 4, 4, 4, 1, 1, 1, 1};
+    nifti_image* nim = nifti_make_new_nim(dims, DT_RGB24, 1);
+    nifti_set_filenames(nim, path.c_str(), 0, 1);
+    nifti_image_write(nim);
+    nifti_image_free(nim);
+    test::expect_load_error(path, {"unsupported NIfTI datatype", "RGB"});
+}
+
+TEST(NiftiBadInput, MissingImageFile) {
+    test::TempDir dir;
+    const std::string path = dir.file("pair.hdr");
+    NiftiWrite how;
+    how.file_type = NIFTI_FTYPE_NIFTI1_2;
+    write_with_nifticlib(path, Grid{}, ScalarType::u8, 0, how);
+    std::filesystem::remove(dir.file("pair.img"));
+    test::expect_load_error(path, {"pair.img"});
+}
+
+TEST(NiftiBadInput, GarbageHeader) {
+    test::TempDir dir;
+    const std::string path = dir.file("garbage.nii");
+    test::write_file(path, std::string(400, 'z'));
+    test::expect_load_error(path, {"not a readable NIfTI"});
+}
+
+}  // namespace
+}  // namespace vs
