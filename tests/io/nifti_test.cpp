@@ -144,7 +144,6 @@ TEST(NiftiRealData, ItkKmeansExample) {
         GTEST_SKIP() << path << " is absent: run tests/io/fetch_real_data.sh " << VSEEDS_REAL_DATA_DIR
                      << " (or set VSEEDS_REAL_NIFTI)";
     const VolumePtr volume = load_volume(path);
-    EXPECT_EQ(volume->source_type(), ScalarType::u8);
     EXPECT_GT(volume->nx(), 16);
     EXPECT_GT(volume->ny(), 16);
     EXPECT_GT(volume->nz(), 16);
@@ -153,11 +152,20 @@ TEST(NiftiRealData, ItkKmeansExample) {
     nifti_image* nim = nifti_image_read(path.c_str(), 1);
     ASSERT_NE(nim, nullptr);
     ASSERT_EQ(std::size_t(nim->nvox), volume->voxel_count());
-    const auto* raw = static_cast<const unsigned char*>(nim->data);
+    // Despite its name the file holds int16; compare whichever integer type it declares.
+    EXPECT_EQ(nifti_datatype(volume->source_type()), nim->datatype);
     const double slope = nim->scl_slope != 0.0 ? nim->scl_slope : 1.0;
     const double inter = nim->scl_slope != 0.0 ? nim->scl_inter : 0.0;
+    auto raw_value = [&](std::size_t n) -> double {
+        switch (nim->datatype) {
+            case DT_UINT8: return static_cast<const std::uint8_t*>(nim->data)[n];
+            case DT_INT16: return static_cast<const std::int16_t*>(nim->data)[n];
+            case DT_UINT16: return static_cast<const std::uint16_t*>(nim->data)[n];
+            default: ADD_FAILURE() << "unexpected datatype " << nim->datatype; return 0;
+        }
+    };
     for (std::size_t n = 0; n < volume->voxel_count(); n += 101)
-        ASSERT_FLOAT_EQ(volume->values()[n], float(slope * raw[n] + inter)) << "voxel " << n;
+        ASSERT_FLOAT_EQ(volume->values()[n], float(slope * raw_value(n) + inter)) << "voxel " << n;
     nifti_image_free(nim);
 }
 
