@@ -100,6 +100,10 @@ MetaImageHeader parse_metaimage_header(const LoadContext& ctx, std::string_view 
         const std::string_view line = trim(text.substr(pos, next - pos));
         pos = next;
         if (line.empty()) continue;
+        // Binary bytes before ElementDataFile: the header ended without naming its data.
+        if (std::any_of(line.begin(), line.end(),
+                        [](char c) { return static_cast<unsigned char>(c) < 0x20 && c != '\t'; }))
+            break;
         const std::size_t eq = line.find('=');
         if (eq == std::string_view::npos)
             ctx.fail("MetaImage header line \"" + std::string(line.substr(0, 60)) + "\" has no '='");
@@ -111,8 +115,8 @@ MetaImageHeader parse_metaimage_header(const LoadContext& ctx, std::string_view 
         }
     }
     if (data_start == std::string_view::npos)
-        ctx.fail("MetaImage header has no ElementDataFile line (or it is not within the first "
-                 "64 KiB)");
+        ctx.fail("MetaImage header has no ElementDataFile line (it must end the text header, "
+                 "within the first 64 KiB)");
     const HeaderFields header(ctx, std::move(fields));
 
     MetaImageHeader result;
