@@ -15,6 +15,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <mutex>
 #include <sstream>
 
 #include "core/io/folder_listing.h"
@@ -23,6 +24,26 @@
 namespace vs::io {
 
 namespace {
+
+// GDCM's diagnostics (gdcm::Trace) are global; loads take turns so each read's warnings are its own.
+std::mutex g_gdcm_mutex;
+
+// GDCM reports some damage only as a warning and still returns the image: a truncated file
+// has its pixel data zero-padded with "Incomplete Pixel Data found". Warnings go to this
+// stream (never to stderr) and are checked after each read.
+std::ostringstream& gdcm_warnings() {
+    static std::ostringstream stream;
+    return stream;
+}
+
+void capture_gdcm_diagnostics() {
+    gdcm::Trace::SetWarningStream(gdcm_warnings());
+    gdcm::Trace::SetErrorStream(gdcm_warnings());
+    gdcm::Trace::SetDebugStream(gdcm_warnings());
+    gdcm::Trace::WarningOn();
+    gdcm::Trace::ErrorOn();
+    gdcm::Trace::DebugOff();
+}
 
 bool scalar_type_from_gdcm(gdcm::PixelFormat::ScalarType gdcm_type, ScalarType& type) {
     switch (gdcm_type) {
@@ -64,7 +85,10 @@ std::string tag_string(const gdcm::File& file, gdcm::Tag tag) {
 bool read_slice(const LoadContext& ctx, const std::string& file, DicomSlice& slice) {
     gdcm::ImageReader reader;
     reader.SetFileName(file.c_str());
+    gdcm_warnings().str("");
     if (!reader.Read()) return false;
+    if (gdcm_warnings().str().find("Incomplete Pixel Data") != std::string::npos)
+        ctx.fail_in(file, "truncated DICOM pixel data");
     const gdcm::Image& image = reader.GetImage();
     const unsigned int* dims = image.GetDimensions();
     const gdcm::PixelFormat& format = image.GetPixelFormat();
@@ -108,13 +132,6 @@ bool read_slice(const LoadContext& ctx, const std::string& file, DicomSlice& sli
     return true;
 }
 
-void quiet_gdcm() {
-    // GDCM's own warnings go to stderr; our errors say what matters.
-    gdcm::Trace::WarningOff();
-    gdcm::Trace::ErrorOff();
-    gdcm::Trace::DebugOff();
-}
-
 double dot(const glm::dvec3& a, const glm::dvec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
 // Orders slices along the slice normal by ImagePositionPatient, and returns the slice spacing:
@@ -148,7 +165,8 @@ double sort_along_normal(const LoadContext& ctx, std::vector<DicomSlice>& slices
     return gaps[gaps.size() / 2];
 }
 
-VolumePtr read_dicom_series(const LoadContext& ctx, const std::vector<std::string>& files) {
+VolumePtr read_dicom_series(const LoadContext& ctx, const std::vector<std::string>& files,
+                            bool is_folder) {
     std::vector<DicomSlice> slices;
     std::size_t done = 0;
     for (const auto& file : files) {
@@ -175,7 +193,7 @@ VolumePtr read_dicom_series(const LoadContext& ctx, const std::vector<std::strin
         ctx.progress(0.9 * double(++done) / double(files.size()));
     }
     if (slices.empty())
-        ctx.fail(files.size() == 1 ? "not a readable DICOM image" : "folder holds no readable DICOM images");
+        ctx.fail(is_folder ? "folder holds no readable DICOM images" : "not a readable DICOM image");
 
     const DicomSlice& first = slices.front();
     const int nx = first.columns, ny = first.rows;
@@ -212,12 +230,13 @@ bool folder_has_dicom(const std::string& folder) {
 }
 
 VolumePtr read_dicom(const LoadContext& ctx) {
-    quiet_gdcm();
+    std::lock_guard<std::mutex> lock(g_gdcm_mutex);
+    capture_gdcm_diagnostics();
     std::error_code ec;
     if (std::filesystem::is_directory(ctx.path(), ec))
-        return read_dicom_series(ctx, list_slice_files(ctx, ctx.path()));
+        return read_dicom_series(ctx, list_slice_files(ctx, ctx.path()), true);
     regular_file_size(ctx, ctx.path());
-    return read_dicom_series(ctx, {ctx.path()});
+    return read_dicom_series(ctx, {ctx.path()}, false);
 }
 
 }  // namespace vs::io

@@ -1,0 +1,203 @@
+// DICOM: synthetic series written with GDCM's ImageWriter — sorting along the slice normal,
+// rescale, spacing — and the series problems a folder can have.
+#include <gdcmAttribute.h>
+#include <gdcmImageWriter.h>
+#include <gdcmMediaStorage.h>
+#include <gdcmUIDGenerator.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "core/io/load_volume.h"
+#include "io_test_helpers.h"
+
+namespace vs {
+namespace {
+
+using test::Grid;
+
+struct SliceSpec {
+    int columns = 5, rows = 4;
+    glm::dvec3 position{0.0};
+    const double* cosines = nullptr;  // row then column direction; axial when null
+    double slope = 1.0, intercept = 0.0;
+    std::string series_uid;
+};
+
+// One CT slice of int16 values through GDCM's writer, with ImagePositionPatient,
+// ImageOrientationPatient, PixelSpacing (0.7, 0.6) and RescaleSlope/Intercept.
+void write_slice(const std::string& path, const SliceSpec& spec, const std::vector<double>& values) {
+    static const double kAxial[6] = {1, 0, 0, 0, 1, 0};
+    gdcm::ImageWriter writer;
+    gdcm::Image& image = writer.GetImage();
+    // Three dimensions (depth 1): with two, GDCM keeps only x and y of the origin.
+    image.SetNumberOfDimensions(3);
+    image.SetDimension(2, 1);
+    image.SetDimension(0, unsigned(spec.columns));
+    image.SetDimension(1, unsigned(spec.rows));
+    image.SetPixelFormat(gdcm::PixelFormat::INT16);
+    image.SetPhotometricInterpretation(gdcm::PhotometricInterpretation::MONOCHROME2);
+    image.SetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+    const double origin[3] = {spec.position.x, spec.position.y, spec.position.z};
+    image.SetOrigin(origin);
+    image.SetDirectionCosines(spec.cosines ? spec.cosines : kAxial);
+    image.SetSpacing(0, 0.7);
+    image.SetSpacing(1, 0.6);
+    image.SetSpacing(2, 1.0);
+    image.SetSlope(spec.slope);
+    image.SetIntercept(spec.intercept);
+    const auto bytes = test::encode_samples(values, ScalarType::i16, false);
+    gdcm::DataElement pixels(gdcm::Tag(0x7fe0, 0x0010));
+    pixels.SetByteValue(reinterpret_cast<const char*>(bytes.data()), uint32_t(bytes.size()));
+    image.SetDataElement(pixels);
+
+    gdcm::DataSet& ds = writer.GetFile().GetDataSet();
+    gdcm::Attribute<0x0008, 0x0016> sop_class;  // CT Image Storage: the image plane module is kept
+    sop_class.SetValue(gdcm::MediaStorage::GetMSString(gdcm::MediaStorage::CTImageStorage));
+    ds.Replace(sop_class.GetAsDataElement());
+    gdcm::Attribute<0x0008, 0x0060> modality;
+    modality.SetValue("CT");
+    ds.Replace(modality.GetAsDataElement());
+    gdcm::Attribute<0x0020, 0x000e> series;
+    series.SetValue(spec.series_uid);
+    ds.Replace(series.GetAsDataElement());
+    writer.SetFileName(path.c_str());
+    ASSERT_TRUE(writer.Write()) << "GDCM could not write " << path;
+}
+
+std::vector<double> slice_values(const Grid& grid, int k) {
+    std::vector<double> out;
+    for (int j = 0; j < grid.ny; ++j)
+        for (int i = 0; i < grid.nx; ++i) out.push_back(grid.value(i, j, k));
+    return out;
+}
+
+std::string new_series_uid() {
+    gdcm::UIDGenerator generator;
+    return generator.Generate();
+}
+
+// Writes the grid's slices with positions ascending along `normal` but file names in
+// the opposite order, so only a position sort recovers the volume.
+void write_series(const test::TempDir& dir, const Grid& grid, const SliceSpec& base,
+                  const glm::dvec3& normal, double gap) {
+    for (int k = 0; k < grid.nz; ++k) {
+        SliceSpec spec = base;
+        spec.position = base.position + normal * (gap * k);
+        write_slice(dir.file("IM" + std::to_string(grid.nz - k) + ".dcm"), spec, slice_values(grid, k));
+    }
+}
+
+TEST(DicomSeries, SortsByPositionAndAppliesRescale) {
+    test::TempDir dir;
+    Grid grid;
+    grid.nz = 6;
+    SliceSpec base;
+    base.position = {-10, 20, 30};
+    base.slope = 2.0;
+    base.intercept = -1024.0;
+    base.series_uid = new_series_uid();
+    write_series(dir, grid, base, {0, 0, 1}, 2.5);
+    const VolumePtr volume = load_volume(dir.path().string());
+    EXPECT_EQ(volume->source_type(), ScalarType::i16);
+    EXPECT_NEAR(volume->spacing().x, 0.7, 1e-9);
+    EXPECT_NEAR(volume->spacing().y, 0.6, 1e-9);
+    EXPECT_NEAR(volume->spacing().z, 2.5, 1e-9);
+    ASSERT_EQ(volume->dims(), glm::ivec3(5, 4, 6));
+    for (int k = 0; k < grid.nz; ++k)
+        for (int j = 0; j < grid.ny; ++j)
+            for (int i = 0; i < grid.nx; ++i)
+                ASSERT_FLOAT_EQ(volume->at(i, j, k), float(2.0 * grid.value(i, j, k) - 1024.0))
+                    << "voxel " << i << "," << j << "," << k;
+}
+
+TEST(DicomSeries, ObliqueSeriesSortsAlongItsNormal) {
+    test::TempDir dir;
+    Grid grid;
+    // Rows along (0,1,0), columns along (0,0,-1): the slice normal is (-1,0,0), so slices
+    // further along the normal have *smaller* x — a sort on raw z or x would get it wrong.
+    static const double kSagittal[6] = {0, 1, 0, 0, 0, -1};
+    SliceSpec base;
+    base.cosines = kSagittal;
+    base.series_uid = new_series_uid();
+    write_series(dir, grid, base, {-1, 0, 0}, 1.25);
+    const VolumePtr volume = load_volume(dir.path().string());
+    EXPECT_NEAR(volume->spacing().z, 1.25, 1e-9);
+    test::expect_grid(*volume, grid);
+}
+
+TEST(DicomSeries, SingleFileLoads) {
+    test::TempDir dir;
+    SliceSpec spec;
+    spec.series_uid = new_series_uid();
+    Grid grid;
+    grid.nz = 1;
+    const std::string path = dir.file("one.dcm");
+    write_slice(path, spec, slice_values(grid, 0));
+    test::expect_grid(*load_volume(path), grid);
+}
+
+TEST(DicomBadInput, MixedSliceSizes) {
+    test::TempDir dir;
+    const Grid grid;
+    SliceSpec base;
+    base.series_uid = new_series_uid();
+    write_series(dir, grid, base, {0, 0, 1}, 1.0);
+    SliceSpec odd = base;
+    odd.columns = 3;
+    odd.rows = 3;
+    odd.position = {0, 0, 10};
+    write_slice(dir.file("IM9.dcm"), odd, std::vector<double>(9, 1.0));
+    test::expect_load_error(dir.path().string(), {"mixed DICOM slice sizes", "5x4", "3x3"});
+}
+
+TEST(DicomBadInput, TwoSeriesInOneFolder) {
+    test::TempDir dir;
+    const Grid grid;
+    SliceSpec a;
+    a.series_uid = new_series_uid();
+    write_slice(dir.file("a.dcm"), a, slice_values(grid, 0));
+    SliceSpec b;
+    b.series_uid = new_series_uid();
+    b.position = {0, 0, 5};
+    write_slice(dir.file("b.dcm"), b, slice_values(grid, 1));
+    test::expect_load_error(dir.path().string(), {"more than one DICOM series"});
+}
+
+TEST(DicomBadInput, DuplicatePositions) {
+    test::TempDir dir;
+    const Grid grid;
+    SliceSpec spec;
+    spec.series_uid = new_series_uid();
+    write_slice(dir.file("a.dcm"), spec, slice_values(grid, 0));
+    write_slice(dir.file("b.dcm"), spec, slice_values(grid, 1));
+    write_slice(dir.file("c.dcm"), [&] { SliceSpec s = spec; s.position.z = 3; return s; }(),
+                slice_values(grid, 2));
+    test::expect_load_error(dir.path().string(), {"same position"});
+}
+
+TEST(DicomBadInput, FolderWithoutReadableDicom) {
+    test::TempDir dir;
+    test::write_file(dir.file("broken.dcm"), std::string(300, 'x'));
+    test::expect_load_error(dir.path().string(), {"no readable DICOM images"});
+    test::expect_load_error(dir.file("broken.dcm"), {"not a readable DICOM image"});
+}
+
+TEST(DicomBadInput, TruncatedPixelData) {
+    test::TempDir dir;
+    SliceSpec spec;
+    spec.series_uid = new_series_uid();
+    Grid grid;
+    grid.nx = grid.ny = 64;
+    grid.nz = 1;
+    const std::string path = dir.file("cut.dcm");
+    write_slice(path, {64, 64, {}, nullptr, 1.0, 0.0, spec.series_uid}, slice_values(grid, 0));
+    auto bytes = test::read_file(path);
+    bytes.resize(bytes.size() - 4000);
+    test::write_file(path, bytes);
+    test::expect_load_error(path, {"truncated DICOM pixel data"});
+}
+
+}  // namespace
+}  // namespace vs
