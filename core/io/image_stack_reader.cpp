@@ -91,10 +91,18 @@ VolumePtr read_multipage(const LoadContext& ctx) {
     if (!input) ctx.fail("cannot open image: " + oiio_error(nullptr));
     StackLayout layout;
     std::vector<float> values;
-    for (int page = 0; input->seek_subimage(page, 0); ++page) {
-        append_image(ctx, *input, page, ctx.path(), layout, values);
+    int pages = 0;
+    for (; input->seek_subimage(pages, 0); ++pages) {
+        append_image(ctx, *input, pages, ctx.path(), layout, values);
         ctx.progress(0.5);  // the page count is unknown until the end
     }
+    // Seeking past the last page fails quietly; a page chain that breaks off (a truncated
+    // file) fails with libtiff's "Failed to read directory at offset N", which OIIO passes on.
+    // OIIO has no page count to compare against (no "oiio:subimages" for TIFF), so the text
+    // is the only signal of a cut-off stack.
+    const std::string seek_error = input->geterror();
+    if (seek_error.find("directory") != std::string::npos)
+        ctx.fail("truncated or corrupt image after page " + std::to_string(pages) + ": " + seek_error);
     if (values.empty()) ctx.fail("image holds no readable pages");
     return finish(ctx, layout, std::move(values));
 }

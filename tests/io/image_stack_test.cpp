@@ -1,0 +1,140 @@
+// Image stacks through OIIO: multi-page TIFFs of every type OIIO writes, folders of numbered
+// images in natural order, and mixed or unreadable folders.
+#include <OpenImageIO/imageio.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "core/io/folder_listing.h"
+#include "core/io/load_volume.h"
+#include "io_test_helpers.h"
+
+namespace vs {
+namespace {
+
+using OIIO::TypeDesc;
+using test::Grid;
+
+TypeDesc oiio_type(ScalarType type) {
+    switch (type) {
+        case ScalarType::u8: return TypeDesc::UINT8;
+        case ScalarType::i8: return TypeDesc::INT8;
+        case ScalarType::u16: return TypeDesc::UINT16;
+        case ScalarType::i16: return TypeDesc::INT16;
+        case ScalarType::u32: return TypeDesc::UINT32;
+        case ScalarType::i32: return TypeDesc::INT32;
+        case ScalarType::f32: return TypeDesc::FLOAT;
+        case ScalarType::f64: return TypeDesc::DOUBLE;
+    }
+    return TypeDesc::UNKNOWN;
+}
+
+std::vector<unsigned char> slice_samples(const Grid& grid, int k, ScalarType type, double offset) {
+    std::vector<double> values;
+    for (int j = 0; j < grid.ny; ++j)
+        for (int i = 0; i < grid.nx; ++i) values.push_back(grid.value(i, j, k) + offset);
+    return test::encode_samples(values, type, std::endian::native == std::endian::big);
+}
+
+// All slices of `grid` as pages of one TIFF, written through OIIO's multi-subimage API.
+void write_multipage_tiff(const std::string& path, const Grid& grid, ScalarType type, double offset) {
+    auto out = OIIO::ImageOutput::create(path);
+    ASSERT_TRUE(out);
+    ASSERT_TRUE(out->supports("multiimage"));
+    std::vector<OIIO::ImageSpec> specs(std::size_t(grid.nz), OIIO::ImageSpec(grid.nx, grid.ny, 1, oiio_type(type)));
+    ASSERT_TRUE(out->open(path, grid.nz, specs.data())) << out->geterror();
+    for (int k = 0; k < grid.nz; ++k) {
+        if (k > 0) ASSERT_TRUE(out->open(path, specs[std::size_t(k)], OIIO::ImageOutput::AppendSubimage));
+        ASSERT_TRUE(out->write_image(oiio_type(type), slice_samples(grid, k, type, offset).data()))
+            << out->geterror();
+    }
+    out->close();
+}
+
+void write_image(const std::string& path, int width, int height, ScalarType type,
+                 const std::vector<unsigned char>& samples, int channels = 1) {
+    auto out = OIIO::ImageOutput::create(path);
+    ASSERT_TRUE(out) << path;
+    ASSERT_TRUE(out->open(path, OIIO::ImageSpec(width, height, channels, oiio_type(type))));
+    ASSERT_TRUE(out->write_image(oiio_type(type), samples.data())) << out->geterror();
+    out->close();
+}
+
+double offset_for(ScalarType type) {
+    return (type == ScalarType::i8 || type == ScalarType::i16 || type == ScalarType::i32 ||
+            type == ScalarType::f32 || type == ScalarType::f64) ? -60.0 : 0.0;
+}
+
+TEST(TiffStack, MultiPageEveryType) {
+    test::TempDir dir;
+    const Grid grid;
+    for (ScalarType type : test::all_scalar_types()) {
+        const std::string path = dir.file(std::string(scalar_type_name(type)) + ".tif");
+        SCOPED_TRACE(path);
+        write_multipage_tiff(path, grid, type, offset_for(type));
+        const VolumePtr volume = load_volume(path);
+        EXPECT_EQ(volume->source_type(), type);
+        test::expect_grid(*volume, grid, offset_for(type));
+    }
+}
+
+TEST(ImageFolder, NumberedSlicesInNaturalOrder) {
+    test::TempDir dir;
+    Grid grid;
+    grid.nz = 12;  // slice2 must come before slice10
+    for (int k = 0; k < grid.nz; ++k)
+        write_image(dir.file("slice" + std::to_string(k + 1) + ".png"), grid.nx, grid.ny,
+                    ScalarType::u16, slice_samples(grid, k, ScalarType::u16, 0));
+    test::write_file(dir.file("README.txt"), "notes that are not an image");
+    const VolumePtr volume = load_volume(dir.path().string());
+    EXPECT_EQ(volume->source_type(), ScalarType::u16);
+    test::expect_grid(*volume, grid);
+}
+
+TEST(ImageFolder, ColourSlicesReadTheirFirstChannel) {
+    test::TempDir dir;
+    const Grid grid;
+    for (int k = 0; k < grid.nz; ++k) {
+        const auto grey = slice_samples(grid, k, ScalarType::u8, 0);
+        std::vector<unsigned char> rgb;
+        for (unsigned char v : grey) rgb.insert(rgb.end(), {v, 255, 0});
+        write_image(dir.file("s" + std::to_string(k) + ".png"), grid.nx, grid.ny, ScalarType::u8, rgb, 3);
+    }
+    test::expect_grid(*load_volume(dir.path().string()), grid);
+}
+
+TEST(NaturalSort, OrdersDigitRunsByValue) {
+    std::vector<std::string> names = {"img10.tif", "img2.tif", "img1.tif", "img02b.tif", "a.tif"};
+    std::sort(names.begin(), names.end(), io::natural_less);
+    EXPECT_EQ(names, (std::vector<std::string>{"a.tif", "img1.tif", "img2.tif", "img02b.tif", "img10.tif"}));
+}
+
+TEST(ImageFolderBadInput, MixedImageSizes) {
+    test::TempDir dir;
+    write_image(dir.file("1.png"), 4, 4, ScalarType::u8, std::vector<unsigned char>(16, 1));
+    write_image(dir.file("2.png"), 5, 4, ScalarType::u8, std::vector<unsigned char>(20, 1));
+    test::expect_load_error(dir.path().string(), {"mixed image sizes", "4x4", "5x4"});
+}
+
+TEST(ImageFolderBadInput, EmptyFolderAndNoImages) {
+    test::TempDir dir;
+    test::expect_load_error(dir.path().string(), {"folder is empty"});
+    test::write_file(dir.file("notes.txt"), "hello");
+    test::write_file(dir.file("data.bin"), std::vector<unsigned char>(64, 7));
+    test::expect_load_error(dir.path().string(), {"no readable images"});
+}
+
+TEST(TiffBadInput, TruncatedTiff) {
+    test::TempDir dir;
+    Grid grid;
+    grid.nx = grid.ny = 64;
+    const std::string path = dir.file("cut.tif");
+    write_multipage_tiff(path, grid, ScalarType::u16, 0);
+    auto bytes = test::read_file(path);
+    bytes.resize(bytes.size() / 3);
+    test::write_file(path, bytes);
+    test::expect_load_error(path, {"truncated or corrupt image"});
+}
+
+}  // namespace
+}  // namespace vs
