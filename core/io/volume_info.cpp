@@ -14,7 +14,8 @@ namespace {
 constexpr int kFineBins = 4096;   // percentiles are read off this histogram
 constexpr int kCoarseBins = 16;   // the bar shown to the user
 
-// The value below which `fraction` of the voxels lie, to within one fine bin.
+// The value below which `fraction` of the voxels lie, to within one fine bin. The bin's lower
+// edge is reported: integer data sits exactly there, so a volume of zeros reports 0, not 0.01.
 double percentile(const std::vector<std::uint64_t>& bins, std::uint64_t total, double fraction,
                   ValueRange range) {
     const double target = fraction * double(total);
@@ -22,7 +23,7 @@ double percentile(const std::vector<std::uint64_t>& bins, std::uint64_t total, d
     for (std::size_t b = 0; b < bins.size(); ++b) {
         seen += bins[b];
         if (double(seen) >= target && seen > 0)
-            return range.min + range.span() * (double(b) + 0.5) / double(bins.size());
+            return range.min + range.span() * double(b) / double(bins.size());
     }
     return range.max;
 }
