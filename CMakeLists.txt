@@ -1,0 +1,42 @@
+# VolumeSeeds: an interactive volume explorer after Ma, Cohen & Painter, "Volume Seeds" (1991).
+cmake_minimum_required(VERSION 3.25)
+project(VolumeSeeds VERSION 0.1 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(VSEEDS_STRICT "Treat warnings as errors (CI turns this on)" OFF)
+option(VSEEDS_BUILD_UI "Build the Dear ImGui explorer (needs GLFW, OpenGL, ImGui)" ON)
+option(VSEEDS_BUILD_TESTS "Build the GoogleTest suite" ON)
+set(VSEEDS_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address;undefined' or 'thread'")
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(Warnings)
+include(Sanitizers)
+
+find_package(Threads REQUIRED)
+find_package(TBB REQUIRED)
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+# Debian's OpenImageIO CMake config names /usr/include/opencv4 even without OpenCV installed,
+# which CMake rejects; its pkg-config file is correct, so the project uses that.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+add_library(OpenImageIO::OpenImageIO ALIAS PkgConfig::OIIO)
+find_package(ZLIB REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(app)
+if(VSEEDS_BUILD_UI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
+  add_subdirectory(ui)
+endif()
+if(VSEEDS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

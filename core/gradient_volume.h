@@ -1,0 +1,54 @@
+// The volume interleaved with its precomputed gradient, read by one trilinear fetch per sample.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include <glm/common.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "core/scene.h"
+
+namespace vs {
+
+// Per voxel (value, dv/dx, dv/dy, dv/dz), gradient in world units. Interleaving the value with
+// the gradient makes a sample one pass over 8 neighbouring 16-byte cells instead of 4 passes.
+class GradientVolume {
+public:
+    GradientVolume(const Volume& volume, GradientMethod method);
+
+    // Trilinear interpolation at a voxel-space point, clamped to the data box. T is float for
+    // the fast path and double for the reference mode.
+    template <class T>
+    glm::vec<4, T> sample(glm::vec<3, T> q) const {
+        using V3 = glm::vec<3, T>;
+        q = glm::clamp(q, V3(0), V3(max_index_));
+        glm::ivec3 i0(q);
+        i0 = glm::min(i0, last_cell_);
+        const V3 f = q - V3(i0);
+        const glm::vec4* c = cells_.data() + index(i0.x, i0.y, i0.z);
+        const std::size_t dx = step_.x, dy = step_.y, dz = step_.z;
+        using V4 = glm::vec<4, T>;
+        auto mix = [](const V4& a, const V4& b, T t) { return a + (b - a) * t; };
+        const V4 c00 = mix(V4(c[0]), V4(c[dx]), f.x);
+        const V4 c10 = mix(V4(c[dy]), V4(c[dy + dx]), f.x);
+        const V4 c01 = mix(V4(c[dz]), V4(c[dz + dx]), f.x);
+        const V4 c11 = mix(V4(c[dz + dy]), V4(c[dz + dy + dx]), f.x);
+        return mix(mix(c00, c10, f.y), mix(c01, c11, f.y), f.z);
+    }
+
+    std::size_t bytes() const { return cells_.size() * sizeof(glm::vec4); }
+
+private:
+    std::size_t index(int i, int j, int k) const {
+        return (std::size_t(k) * dims_.y + j) * dims_.x + i;
+    }
+    glm::ivec3 dims_;
+    glm::vec3 max_index_;
+    glm::ivec3 last_cell_;    // the last cell origin along each axis (0 for single-voxel axes)
+    glm::ivec3 step_;         // index offsets to the +1 neighbour, 0 on single-voxel axes
+    std::vector<glm::vec4> cells_;
+};
+
+}  // namespace vs

@@ -1,0 +1,85 @@
+// Runs a per-pixel function over an image region in parallel tiles, coarse to fine (4, 2, 1).
+#pragma once
+
+#include <chrono>
+#include <vector>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include "core/cancel.h"
+#include "core/image.h"
+#include "core/renderer.h"
+
+namespace vs {
+
+// Which pixels of an image a render touches (the overlay region); empty bits = all of bounds.
+struct PixelMask {
+    Rect bounds;
+    int width = 0;
+    std::vector<std::uint8_t> bits;  // width x height, or empty for "every pixel of bounds"
+    bool contains(int x, int y) const {
+        return bits.empty() || bits[std::size_t(y) * width + x] != 0;
+    }
+    bool any_in(int x0, int y0, int x1, int y1) const {
+        for (int y = y0; y < y1; ++y)
+            for (int x = x0; x < x1; ++x)
+                if (contains(x, y)) return true;
+        return false;
+    }
+};
+
+using RenderClock = std::chrono::steady_clock;
+
+inline double ms_since(RenderClock::time_point start) {
+    return std::chrono::duration<double, std::milli>(RenderClock::now() - start).count();
+}
+
+// At stride s every pixel on the s-grid (absolute image coordinates) not computed at a coarser
+// level is computed and its value fills the s x s block it heads, inside the mask; stride 1
+// computes each remaining pixel once, so the final image does not depend on progressiveness.
+template <class Shade>
+void run_levels(Image& image, const PixelMask& mask, bool progressive, const CancelToken& cancel,
+                RenderClock::time_point start, RenderStats& stats, const LevelCallback& on_level,
+                Shade&& shade) {
+    const Rect r = mask.bounds;
+    if (r.empty()) return;
+    // Tiles sit on an absolute 32-pixel grid, so no progressive block straddles two tiles and
+    // no pixel is computed (or its cache slot written) twice.
+    constexpr int kTile = 32;
+    const int first_x = r.x0 / kTile, first_y = r.y0 / kTile;
+    const int tiles_x = (r.x1 + kTile - 1) / kTile - first_x;
+    const int tiles_y = (r.y1 + kTile - 1) / kTile - first_y;
+    const std::vector<int> strides = progressive ? std::vector<int>{4, 2, 1} : std::vector<int>{1};
+    for (const int s : strides) {
+        const bool skip_coarser = progressive && s < 4;
+        tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y), [&](const tbb::blocked_range<int>& range) {
+            for (int t = range.begin(); t != range.end(); ++t) {
+                if (cancel.cancelled()) return;
+                const int ax = (first_x + t % tiles_x) * kTile, ay = (first_y + t / tiles_x) * kTile;
+                const int tx0 = std::max(ax, r.x0), ty0 = std::max(ay, r.y0);
+                const int tx1 = std::min(ax + kTile, r.x1), ty1 = std::min(ay + kTile, r.y1);
+                // Grid pixels whose block meets this tile; the block is clipped to the tile so
+                // that no two tiles write one pixel.
+                for (int gy = ty0 - ty0 % s; gy < ty1; gy += s) {
+                    for (int gx = tx0 - tx0 % s; gx < tx1; gx += s) {
+                        if (skip_coarser && gx % (2 * s) == 0 && gy % (2 * s) == 0) continue;
+                        const int bx0 = std::max(gx, tx0), by0 = std::max(gy, ty0);
+                        const int bx1 = std::min(gx + s, tx1), by1 = std::min(gy + s, ty1);
+                        if (!mask.any_in(bx0, by0, bx1, by1)) continue;
+                        const glm::vec3 c = shade(gx, gy);
+                        for (int y = by0; y < by1; ++y)
+                            for (int x = bx0; x < bx1; ++x)
+                                if (mask.contains(x, y)) image.at(x, y) = c;
+                    }
+                }
+            }
+        });
+        if (cancel.cancelled()) throw RenderCancelled{};
+        const LevelReport level{s, ms_since(start), r};
+        stats.levels.push_back(level);
+        if (on_level) on_level(image, level);
+    }
+}
+
+}  // namespace vs

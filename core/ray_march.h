@@ -1,0 +1,138 @@
+// Per-ray work shared by every render path: geometry, fresh sampling, and front-to-back compositing.
+#pragma once
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "core/gradient_volume.h"
+#include "core/render_setup.h"
+
+namespace vs {
+
+// Where a pixel's ray meets the data box. Segment boundaries lie on one grid of planes
+// (orthographic) or spheres about the eye (perspective), t = k * step, shared by all rays, so
+// neighbouring rays sample a surface at the same depth and no wood-grain rings appear where
+// their entry points differ. The first and last segments are cut by the box; every sample sits
+// at its segment's midpoint and its opacity is corrected by that segment's actual length, so a
+// uniform slab integrates exactly whatever the step (DESIGN §3).
+struct RayGeometry {
+    float t_in = 0.0f, t_out = 0.0f;
+    float t_grid = 0.0f;  // the grid plane at or before t_in: segment i starts at t_grid + i step
+    std::uint32_t n = 0;
+};
+
+inline RayGeometry ray_geometry(const Ray& ray, const Box& box, double step) {
+    double t0, t1;
+    if (!clip_ray(ray, box, t0, t1)) return {};
+    const double k0 = std::floor(t0 / step);
+    const double count = std::ceil(t1 / step) - k0;
+    const std::uint32_t n = std::uint32_t(std::clamp(count, 1.0, 1.0e8));
+    return {float(t0), float(t1), float(k0 * step), n};
+}
+
+// The running state of one ray being composited.
+template <class T>
+struct RayState {
+    using V3 = glm::vec<3, T>;
+    V3 origin, dir;                // the ray: origin + t dir, unit dir
+    T t_in, t_out, t_grid, step;   // see RayGeometry; step in world units
+    T inv_dt0;
+    int seed_lo = 0, seed_hi = 0;  // samples [seed_lo, seed_hi) may have B > 0
+    V3 colour{T(0)};
+    T trans = T(1);
+
+    // Sample i's segment: its midpoint parameter and its length.
+    T segment_start(int i) const { return std::max(t_in, t_grid + step * T(i)); }
+    T segment_end(int i) const { return std::min(t_out, t_grid + step * T(i + 1)); }
+    T midpoint(int i) const { return T(0.5) * (segment_start(i) + segment_end(i)); }
+    T exponent(int i) const { return std::max(segment_end(i) - segment_start(i), T(0)) * inv_dt0; }
+    V3 position(int i) const { return origin + dir * midpoint(i); }
+};
+
+template <class T>
+RayState<T> begin_ray(const RenderSetup& s, const Ray& ray, const RayGeometry& g) {
+    RayState<T> st;
+    st.origin = glm::vec<3, T>(ray.origin);
+    st.dir = glm::vec<3, T>(ray.dir);
+    st.t_in = T(g.t_in);
+    st.t_out = T(g.t_out);
+    st.t_grid = T(g.t_grid);
+    st.step = T(s.step);
+    st.inv_dt0 = T(1.0 / s.voxel_step);
+    if (s.matte.active) {
+        // Only inside some seed's sphere can B be non-zero; elsewhere gamma = mn exactly.
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (const Seed& seed : s.matte.seeds) {
+            double a, b;
+            if (!ray_sphere_interval(ray, seed.position, seed.radius, a, b)) continue;
+            lo = std::min(lo, a);
+            hi = std::max(hi, b);
+        }
+        if (hi > lo) {
+            const double first = std::floor((lo - g.t_grid) / s.step) - 1.0;
+            const double last = std::ceil((hi - g.t_grid) / s.step) + 1.0;
+            st.seed_lo = int(std::clamp(first, 0.0, double(g.n)));
+            st.seed_hi = int(std::clamp(last, 0.0, double(g.n)));
+        }
+    }
+    return st;
+}
+
+// Adds sample i with data value `value`, shade S and classification (rgb, opacity per dt0).
+template <class T>
+inline void composite_sample(const RenderSetup& s, RayState<T>& st, int i, T value, T shade,
+                             const glm::vec<4, T>& cls) {
+    if (!(cls.w > T(0))) return;  // gamma * 0 = 0: nothing the matte can do
+    T b = T(0), gamma = T(1);
+    if (s.matte.active) {
+        if (i >= st.seed_lo && i < st.seed_hi) b = s.matte.weight(st.position(i), value);
+        gamma = s.matte.gamma(b);
+    }
+    const T a = std::clamp(gamma * cls.w, T(0), T(1));
+    if (!(a > T(0))) return;
+    const T alpha = a >= T(1) ? T(1) : T(1) - std::pow(T(1) - a, st.exponent(i));
+    glm::vec<3, T> rgb(cls);
+    if (s.matte.active && s.matte.desaturate) {
+        const T luma = T(0.2126) * rgb.x + T(0.7152) * rgb.y + T(0.0722) * rgb.z;
+        rgb = glm::vec<3, T>(luma) + (rgb - glm::vec<3, T>(luma)) * b;
+    }
+    st.colour += rgb * (st.trans * alpha * shade);
+    st.trans *= T(1) - alpha;
+}
+
+template <class T>
+glm::vec3 finish_ray(const RenderSetup& s, const RayState<T>& st) {
+    return glm::vec3(st.colour + glm::vec<3, T>(s.scene->image.background) * st.trans);
+}
+
+// Samples one ray fresh: trilinear value and gradient, shading, classification through
+// `classify(value) -> vec4` (the table, or the exact maps in reference mode). `visit(i, V, S)`
+// sees every sample (the cache fill stores them); `ert` > 0 allows early termination.
+template <class T, class Classify, class Visit>
+glm::vec3 march_fresh(const RenderSetup& s, const GradientVolume& grad, const Ray& ray,
+                      const RayGeometry& g, const Classify& classify, Visit&& visit, double ert,
+                      bool composite) {
+    using V3 = glm::vec<3, T>;
+    RayState<T> st = begin_ray<T>(s, ray, g);
+    const V3 inv_spacing = V3(1.0 / s.spacing);
+    const V3 eye = -st.dir;
+    const double r = s.box.bounding_radius();
+    // d(p) is affine along the ray: d(origin) + t (dir . f) / 2R.
+    const T depth0 = T(s.depth(ray.origin));
+    const T depth_rate = r > 0 ? T(glm::dot(ray.dir, s.camera.forward()) / (2.0 * r)) : T(0);
+    for (std::uint32_t i = 0; i < g.n; ++i) {
+        const T t = st.midpoint(int(i));
+        const glm::vec<4, T> vg = grad.sample<T>((st.origin + st.dir * t) * inv_spacing);
+        const T shade = s.shader.shade(V3(vg.y, vg.z, vg.w), eye, depth0 + depth_rate * t);
+        visit(i, vg.x, shade);
+        if (!composite) continue;
+        composite_sample(s, st, int(i), vg.x, shade, glm::vec<4, T>(classify(vg.x)));
+        if (st.trans < T(ert)) break;
+    }
+    return finish_ray(s, st);
+}
+
+}  // namespace vs

@@ -1,0 +1,25 @@
+// The gradient volume cache and the RenderCaches handle.
+#include "render_caches.h"
+
+#include "core/renderer.h"
+
+namespace vs {
+
+const GradientVolume& RenderCachesImpl::gradient(const Volume& volume, GradientMethod method) {
+    if (!gradient_ || gradient_volume_id_ != volume.id() || gradient_method_ != method) {
+        gradient_.reset();
+        gradient_ = std::make_unique<GradientVolume>(volume, method);
+        gradient_volume_id_ = volume.id();
+        gradient_method_ = method;
+    }
+    return *gradient_;
+}
+
+RenderCaches::RenderCaches() : impl_(std::make_unique<RenderCachesImpl>()) {}
+RenderCaches::~RenderCaches() = default;
+std::size_t RenderCaches::sample_cache_bytes() const {
+    return impl_->samples.complete ? impl_->samples.bytes() : 0;
+}
+void RenderCaches::clear() { impl_ = std::make_unique<RenderCachesImpl>(); }
+
+}  // namespace vs

@@ -1,0 +1,36 @@
+// What the renderer keeps between frames, each piece under a key of all its inputs.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/gradient_volume.h"
+#include "core/image.h"
+#include "core/sample_cache.h"
+
+namespace vs {
+
+class RenderCachesImpl {
+public:
+    // The gradient volume for (volume, method), built on first use.
+    const GradientVolume& gradient(const Volume& volume, GradientMethod method);
+
+    SampleCache samples;
+
+    // The last finished composite, for overlays: valid while its sample cache and composite
+    // key still hold; `seeds` are the seeds it was composited with.
+    struct LastFrame {
+        bool valid = false;
+        std::string cache_key, composite_key;
+        std::vector<Seed> seeds;
+        Image image;
+    } last;
+
+private:
+    std::uint64_t gradient_volume_id_ = 0;
+    GradientMethod gradient_method_ = GradientMethod::central;
+    std::unique_ptr<GradientVolume> gradient_;
+};
+
+}  // namespace vs

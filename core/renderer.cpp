@@ -1,0 +1,247 @@
+// The renderer's paths: fresh (filling the sample cache), re-composite, overlay and reference.
+#include "renderer.h"
+
+#include <atomic>
+
+#include "core/overlay_region.h"
+#include "core/pixel_scheduler.h"
+#include "core/ray_march.h"
+#include "core/render_caches.h"
+#include "core/scene_json.h"
+
+namespace vs {
+namespace {
+
+// Cached composites may stop once transmittance falls below this: the pixel then differs from
+// the untruncated sum by at most 2^-12 (max S + |background|), under 1/16 of a display level.
+constexpr double kCompositeErt = 1.0 / 4096.0;
+
+struct Counters {
+    std::atomic<std::uint64_t> rays{0}, samples{0}, visited{0}, pixels{0};
+    void add(std::uint64_t r, std::uint64_t s, std::uint64_t v) {
+        rays.fetch_add(r, std::memory_order_relaxed);
+        samples.fetch_add(s, std::memory_order_relaxed);
+        visited.fetch_add(v, std::memory_order_relaxed);
+        pixels.fetch_add(1, std::memory_order_relaxed);
+    }
+};
+
+// One frame in flight: the setup, the caches and the per-pixel functions of every path.
+class Frame {
+public:
+    Frame(const Scene& scene, RenderCachesImpl& caches, const CancelToken& cancel,
+          const LevelCallback& on_level)
+        : scene_(scene), caches_(caches), cancel_(cancel), on_level_(on_level),
+          start_(RenderClock::now()), setup_(make_render_setup(scene)),
+          grad_(caches.gradient(*scene.volume.data, scene.sampling.gradient)),
+          background_(scene.image.background) {}
+
+    RenderResult run() {
+        RenderResult result;
+        RenderStats& st = result.stats;
+        const int w = scene_.image.width, h = scene_.image.height;
+        auto& last = caches_.last;
+        if (setup_->reference) {
+            caches_.last.valid = false;
+            st.path = "reference";
+            result.image = Image(w, h);
+            run_levels(result.image, full(), false, cancel_, start_, st, on_level_,
+                       [&](int x, int y) { return reference_pixel(x, y); });
+        } else if (!scene_.render.cache) {
+            caches_.samples = SampleCache{};
+            caches_.last.valid = false;
+            st.path = "fresh";
+            result.image = Image(w, h);
+            run_levels(result.image, full(), scene_.render.progressive, cancel_, start_, st, on_level_,
+                       [&](int x, int y) { return fresh_pixel(x, y); });
+        } else {
+            const std::string key = sample_cache_key(scene_);
+            const std::string ckey = composite_key(scene_);
+            SampleCache& cache = caches_.samples;
+            if (cache.complete && cache.key == key) {
+                const bool same_composite = last.valid && last.cache_key == key && last.composite_key == ckey;
+                if (same_composite && last.seeds == scene_.matte.seeds) {
+                    st.path = "unchanged";
+                    result.image = last.image;
+                } else if (same_composite && scene_.render.overlay && scene_.matte.enabled) {
+                    st.path = "overlay";
+                    result.image = last.image;
+                    const PixelMask mask = overlay_mask(*setup_, cache, changed_seeds(last.seeds, scene_.matte.seeds));
+                    run_levels(result.image, mask, scene_.render.progressive, cancel_, start_, st, on_level_,
+                               [&](int x, int y) { return cached_pixel(x, y); });
+                } else {
+                    st.path = "recomposite";
+                    result.image = Image(w, h);
+                    run_levels(result.image, full(), scene_.render.progressive, cancel_, start_, st, on_level_,
+                               [&](int x, int y) { return cached_pixel(x, y); });
+                }
+            } else {
+                st.path = "fresh";
+                result.image = Image(w, h);
+                fill_cache_and_render(result.image, st, key);
+            }
+            last.valid = true;
+            last.cache_key = key;
+            last.composite_key = ckey;
+            last.seeds = scene_.matte.seeds;
+            last.image = result.image;
+        }
+        st.cache_bytes = caches_.samples.complete ? caches_.samples.bytes() : 0;
+        st.cache_stride = caches_.samples.complete ? caches_.samples.stride : 0;
+        st.rays = counters_.rays;
+        st.samples = counters_.samples;
+        st.samples_visited = counters_.visited;
+        st.pixels_recomputed = counters_.pixels;
+        st.ms = ms_since(start_);
+        return result;
+    }
+
+private:
+    PixelMask full() const { return {{0, 0, scene_.image.width, scene_.image.height}, 0, {}}; }
+
+    static std::vector<Seed> changed_seeds(const std::vector<Seed>& before, const std::vector<Seed>& after) {
+        std::vector<Seed> changed;
+        auto differ = [](const std::vector<Seed>& a, const std::vector<Seed>& b, std::vector<Seed>& out) {
+            std::vector<bool> used(b.size(), false);
+            for (const Seed& s : a) {
+                bool found = false;
+                for (std::size_t i = 0; i < b.size() && !found; ++i)
+                    if (!used[i] && b[i] == s) used[i] = found = true;
+                if (!found) out.push_back(s);
+            }
+        };
+        differ(before, after, changed);
+        differ(after, before, changed);
+        return changed;
+    }
+
+    glm::vec3 reference_pixel(int x, int y) {
+        const Ray ray = setup_->camera.pixel_ray(x, y);
+        const RayGeometry g = ray_geometry(ray, setup_->box, setup_->step);
+        if (g.n == 0) return background_;
+        auto exact = [&](double v) {
+            return glm::dvec4(setup_->colour(v), setup_->opacity(v));
+        };
+        counters_.add(1, g.n, g.n);
+        return march_fresh<double>(*setup_, grad_, ray, g, exact, [](std::uint32_t, double, double) {}, 0.0, true);
+    }
+
+    glm::vec3 fresh_pixel(int x, int y) {
+        const Ray ray = setup_->camera.pixel_ray(x, y);
+        const RayGeometry g = ray_geometry(ray, setup_->box, setup_->step);
+        return fresh_ray(ray, g);
+    }
+
+    glm::vec3 fresh_ray(const Ray& ray, const RayGeometry& g) {
+        if (g.n == 0) return background_;
+        std::uint32_t taken = 0;
+        const glm::vec3 c = march_fresh<float>(
+            *setup_, grad_, ray, g, [&](float v) { return setup_->table.lookup(v); },
+            [&](std::uint32_t, float, float) { ++taken; }, setup_->ert, true);
+        counters_.add(1, taken, taken);
+        return c;
+    }
+
+    // A pixel from the cache, or sampled fresh where the cache holds only the base level.
+    glm::vec3 cached_pixel(int x, int y) {
+        const SampleCache& cache = caches_.samples;
+        if (!cache.has_pixel(x, y)) return fresh_pixel(x, y);
+        const RayGeometry& g = cache.geometry(x, y);
+        if (g.n == 0) return background_;
+        return composite_cached(setup_->camera.pixel_ray(x, y), g, cache.offset(x, y), 0);
+    }
+
+    glm::vec3 composite_cached(const Ray& ray, const RayGeometry& g, std::uint64_t offset, std::uint64_t sampled) {
+        const SampleCache& cache = caches_.samples;
+        const ClassificationTable& table = setup_->table;
+        RayState<float> st = begin_ray<float>(*setup_, ray, g);
+        const float ert = float(std::max(setup_->ert, kCompositeErt));
+        std::uint64_t visited = 0;
+        for (std::uint32_t c0 = 0; c0 < g.n && st.trans >= ert; c0 += SampleCache::kChunk) {
+            const std::uint64_t at = offset + c0;
+            // A chunk whose whole value range classifies transparent adds nothing, whatever
+            // the matte (gamma multiplies a zero opacity).
+            if (table.transparent_between(cache.chunk_min(at), cache.chunk_max(at))) continue;
+            const std::uint32_t end = std::min<std::uint32_t>(c0 + SampleCache::kChunk, g.n);
+            for (std::uint32_t i = c0; i < end; ++i) {
+                const float v = cache.value(offset + i);
+                composite_sample(*setup_, st, int(i), v, cache.shade(offset + i), table.lookup(v));
+            }
+            visited += end - c0;
+        }
+        counters_.add(sampled > 0 ? 1 : 0, sampled, visited);
+        return finish_ray(*setup_, st);
+    }
+
+    void fill_cache_and_render(Image& image, RenderStats& st, const std::string& key) {
+        const int w = scene_.image.width, h = scene_.image.height;
+        std::vector<RayGeometry> rays(std::size_t(w) * h);
+        tbb::parallel_for(0, h, [&](int y) {
+            for (int x = 0; x < w; ++x)
+                rays[std::size_t(y) * w + x] = ray_geometry(setup_->camera.pixel_ray(x, y), setup_->box, setup_->step);
+        });
+        const double budget = scene_.render.cache_budget_mb * 1024.0 * 1024.0;
+        const int bits = scene_.sampling.value_bits;
+        int stride = 0;
+        if (double(SampleCache::bytes_needed(rays, w, 1, bits)) <= budget)
+            stride = 1;
+        else if (double(SampleCache::bytes_needed(rays, w, 4, bits)) <= budget)
+            stride = 4;
+        SampleCache& cache = caches_.samples;
+        cache = SampleCache{};
+        if (stride == 0) {
+            run_levels(image, full(), scene_.render.progressive, cancel_, start_, st, on_level_,
+                       [&](int x, int y) { return fresh_ray(setup_->camera.pixel_ray(x, y), rays[std::size_t(y) * w + x]); });
+            return;
+        }
+        cache.allocate(rays, w, h, stride, bits, scene_.volume.data->range(), setup_->shader.max_shade());
+        run_levels(image, full(), scene_.render.progressive, cancel_, start_, st, on_level_, [&](int x, int y) {
+            const Ray ray = setup_->camera.pixel_ray(x, y);
+            const RayGeometry& g = rays[std::size_t(y) * w + x];
+            if (!cache.has_pixel(x, y)) return fresh_ray(ray, g);
+            if (g.n == 0) return background_;
+            // Sampling to the end of the ray (no early termination) so later opacity edits
+            // can reveal anything; then the pixel is composited from what was stored, exactly
+            // as every later re-composite will do it.
+            const std::uint64_t offset = cache.offset(x, y);
+            march_fresh<float>(*setup_, grad_, ray, g, [](float) { return glm::vec4(0.0f); },
+                               [&](std::uint32_t i, float v, float s) { cache.store(offset + i, v, s); }, 0.0, false);
+            return composite_cached(ray, g, offset, g.n);
+        });
+        cache.key = key;
+        cache.complete = true;
+    }
+
+    const Scene& scene_;
+    RenderCachesImpl& caches_;
+    const CancelToken& cancel_;
+    const LevelCallback& on_level_;
+    RenderClock::time_point start_;
+    std::unique_ptr<RenderSetup> setup_;
+    const GradientVolume& grad_;
+    glm::vec3 background_;
+    Counters counters_;
+};
+
+}  // namespace
+
+RenderResult render(const Scene& scene, RenderCaches& caches, const CancelToken& cancel,
+                    const LevelCallback& on_level) {
+    validate_scene(scene);
+    if (!scene.volume.data) throw SceneError("scene key \"volume\": no volume is loaded");
+    try {
+        return Frame(scene, caches.impl(), cancel, on_level).run();
+    } catch (const RenderCancelled&) {
+        caches.impl().last.valid = false;
+        if (!caches.impl().samples.complete) caches.impl().samples = SampleCache{};
+        throw;
+    }
+}
+
+RenderResult render_once(const Scene& scene) {
+    RenderCaches caches;
+    CancelToken never;
+    return render(scene, caches, never);
+}
+
+}  // namespace vs

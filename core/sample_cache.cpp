@@ -1,0 +1,72 @@
+// Sizing, allocation and quantisation scales of the sample cache.
+#include "sample_cache.h"
+
+namespace vs {
+
+namespace {
+std::uint64_t padded(std::uint64_t n) { return (n + SampleCache::kChunk - 1) / SampleCache::kChunk * SampleCache::kChunk; }
+std::uint64_t cached_samples(const std::vector<RayGeometry>& rays, int width, int stride) {
+    std::uint64_t n = 0;
+    const std::size_t per_row = std::size_t(width);
+    for (std::size_t p = 0; p < rays.size(); ++p) {
+        const int x = int(p % per_row), y = int(p / per_row);
+        if (x % stride == 0 && y % stride == 0) n += padded(rays[p].n);
+    }
+    return n;
+}
+// Value, shade, and the chunk's min/max spread over its samples.
+double bytes_per_sample(int value_bits) { return (value_bits == 8 ? 1 : 2) + 2 + 4.0 / SampleCache::kChunk; }
+}  // namespace
+
+std::size_t SampleCache::bytes_needed(const std::vector<RayGeometry>& rays, int width, int stride,
+                                      int value_bits) {
+    const std::size_t pixels = rays.size() / std::size_t(stride * stride) + 1;
+    return std::size_t(double(cached_samples(rays, width, stride)) * bytes_per_sample(value_bits)) +
+           pixels * (sizeof(RayGeometry) + sizeof(std::uint64_t));
+}
+
+void SampleCache::allocate(const std::vector<RayGeometry>& rays, int w, int h, int s, int bits,
+                           ValueRange range, double max_shade) {
+    width = w;
+    height = h;
+    stride = s;
+    value_bits = bits;
+    complete = false;
+    const int cols = (w + s - 1) / s, rows = (h + s - 1) / s;
+    rays_.assign(std::size_t(cols) * rows, RayGeometry{});
+    offsets_.assign(rays_.size(), 0);
+    std::uint64_t total = 0;
+    for (int y = 0; y < h; y += s) {
+        for (int x = 0; x < w; x += s) {
+            const std::size_t p = pixel(x, y);
+            rays_[p] = rays[std::size_t(y) * w + x];
+            offsets_[p] = total;
+            total += padded(rays_[p].n);
+        }
+    }
+    samples_ = total;
+    values8_.clear();
+    values16_.clear();
+    if (bits == 8)
+        values8_.resize(total);
+    else
+        values16_.resize(total);
+    shades_.resize(total);
+    chunk_min_.assign(total / kChunk, 0xFFFF);
+    chunk_max_.assign(total / kChunk, 0);
+    q_max_ = bits == 8 ? 255.0 : 65535.0;
+    value_min_ = range.min;
+    // A constant volume has no span: every value quantises to 0 and decodes to the minimum.
+    value_to_q_ = range.span() > 0 ? q_max_ / double(range.span()) : 0.0;
+    q_to_value_ = double(range.span()) / q_max_;
+    shade_to_q_ = max_shade > 0 ? 65535.0 / max_shade : 0.0;
+    q_to_shade_ = max_shade / 65535.0;
+}
+
+std::size_t SampleCache::bytes() const {
+    return values8_.size() + values16_.size() * 2 + shades_.size() * 2 +
+           (chunk_min_.size() + chunk_max_.size()) * 2 +
+           rays_.size() * (sizeof(RayGeometry) + sizeof(std::uint64_t));
+}
+
+}  // namespace vs

@@ -1,0 +1,76 @@
+// The paper's sample cache: per ray its geometry, per sample the quantised value and shade.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/ray_march.h"
+
+namespace vs {
+
+class SampleCache {
+public:
+    // What the cache was built for; any difference means it cannot be reused (see cache_key).
+    std::string key;
+    int width = 0, height = 0;
+    int value_bits = 16;
+    int stride = 1;           // 1: every pixel cached; 4: only the progressive base level
+    bool complete = false;    // false while filling or after a cancelled fill
+
+    // Sizes the cache for the given ray geometries (only pixels on the `stride` grid) and
+    // returns its byte size; nothing is allocated.
+    static std::size_t bytes_needed(const std::vector<RayGeometry>& rays, int width, int stride,
+                                    int value_bits);
+    void allocate(const std::vector<RayGeometry>& rays, int width, int height, int stride,
+                  int value_bits, ValueRange range, double max_shade);
+
+    bool has_pixel(int x, int y) const { return x % stride == 0 && y % stride == 0; }
+    const RayGeometry& geometry(int x, int y) const { return rays_[pixel(x, y)]; }
+    std::uint64_t offset(int x, int y) const { return offsets_[pixel(x, y)]; }
+
+    // Ray offsets are multiples of kChunk, so every chunk belongs to one ray and the thread
+    // filling that ray owns its min/max: no locking.
+    static constexpr std::uint64_t kChunk = 16;
+
+    void store(std::uint64_t at, float value, float shade) {
+        const double qd = std::clamp((double(value) - value_min_) * value_to_q_, 0.0, q_max_);
+        const std::uint16_t q = std::uint16_t(qd + 0.5);
+        if (value_bits == 8)
+            values8_[at] = std::uint8_t(q);
+        else
+            values16_[at] = q;
+        shades_[at] = std::uint16_t(std::clamp(double(shade) * shade_to_q_, 0.0, 65535.0) + 0.5);
+        const std::uint64_t c = at / kChunk;
+        chunk_min_[c] = std::min(chunk_min_[c], q);
+        chunk_max_[c] = std::max(chunk_max_[c], q);
+    }
+    // The value range of the samples in chunk `at / kChunk`.
+    float chunk_min(std::uint64_t at) const { return decode(chunk_min_[at / kChunk]); }
+    float chunk_max(std::uint64_t at) const { return decode(chunk_max_[at / kChunk]); }
+    float value(std::uint64_t at) const { return decode(value_bits == 8 ? values8_[at] : values16_[at]); }
+    float shade(std::uint64_t at) const { return float(shades_[at] * q_to_shade_); }
+    std::uint16_t raw_value(std::uint64_t at) const {
+        return value_bits == 8 ? values8_[at] : values16_[at];
+    }
+
+    std::size_t bytes() const;
+    std::uint64_t sample_count() const { return samples_; }
+
+private:
+    float decode(std::uint16_t q) const { return float(value_min_ + double(q) * q_to_value_); }
+    std::size_t pixel(int x, int y) const {
+        return std::size_t(y / stride) * std::size_t((width + stride - 1) / stride) + x / stride;
+    }
+    std::vector<RayGeometry> rays_;
+    std::vector<std::uint64_t> offsets_;
+    std::vector<std::uint8_t> values8_;
+    std::vector<std::uint16_t> values16_;
+    std::vector<std::uint16_t> shades_;  // unorm16 of S / max S: uniform precision over the range
+    std::vector<std::uint16_t> chunk_min_, chunk_max_;  // quantised, per kChunk samples
+    std::uint64_t samples_ = 0;
+    double value_min_ = 0, value_to_q_ = 0, q_to_value_ = 0, q_max_ = 0;
+    double shade_to_q_ = 0, q_to_shade_ = 0;
+};
+
+}  // namespace vs

@@ -1,0 +1,85 @@
+// A scalar volume on a regular grid: voxel values, spacing, and derived statistics.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace vs {
+
+// The scalar type the data had in its file. Values are held as float in memory: every
+// 8- and 16-bit type is exact in float, and 32/64-bit types keep 24 significant bits, far
+// beyond what the 16-bit sample cache or an 8-bit display can resolve.
+enum class ScalarType { u8, i8, u16, i16, u32, i32, f32, f64 };
+
+const char* scalar_type_name(ScalarType t);
+std::size_t scalar_type_size(ScalarType t);
+
+struct ValueRange {
+    float min = 0.0f;
+    float max = 0.0f;
+    float span() const { return max - min; }
+};
+
+// Immutable once built; shared between the scene, caches and worker threads.
+class Volume {
+public:
+    // Refuses (throws std::invalid_argument) dimensions <= 0, a voxel count above
+    // kMaxVoxels, a data size that does not match, or a spacing that is not finite and > 0.
+    Volume(int nx, int ny, int nz, glm::dvec3 spacing, std::vector<float> values,
+           ScalarType source_type, std::string name);
+
+    static constexpr std::int64_t kMaxVoxels = std::int64_t(1) << 31;
+
+    int nx() const { return dims_[0]; }
+    int ny() const { return dims_[1]; }
+    int nz() const { return dims_[2]; }
+    glm::ivec3 dims() const { return {dims_[0], dims_[1], dims_[2]}; }
+    std::size_t voxel_count() const { return values_.size(); }
+    glm::dvec3 spacing() const { return spacing_; }
+    // One voxel step dt0 = min(spacing), in world units (DESIGN §2).
+    double voxel_step() const;
+    // World-space extent of the data box [0, n-1] * spacing.
+    glm::dvec3 world_extent() const;
+
+    ScalarType source_type() const { return source_type_; }
+    const std::string& name() const { return name_; }
+    // A process-unique id: caches keyed on it are never reused for another volume.
+    std::uint64_t id() const { return id_; }
+
+    const std::vector<float>& values() const { return values_; }
+    float at(int i, int j, int k) const {
+        return values_[index(i, j, k)];
+    }
+    std::size_t index(int i, int j, int k) const {
+        return (std::size_t(k) * std::size_t(dims_[1]) + std::size_t(j)) * std::size_t(dims_[0]) +
+               std::size_t(i);
+    }
+
+    ValueRange range() const { return range_; }
+    // How many non-finite voxels were replaced by the range minimum when the volume was built.
+    std::size_t non_finite_count() const { return non_finite_; }
+
+    // Counts of voxel values in `bins` equal bins over range(); computed once, then cached.
+    std::vector<std::uint64_t> histogram(int bins = 256) const;
+
+private:
+    int dims_[3];
+    glm::dvec3 spacing_;
+    std::vector<float> values_;
+    ScalarType source_type_;
+    std::string name_;
+    std::uint64_t id_;
+    ValueRange range_;
+    std::size_t non_finite_ = 0;
+    struct HistogramCache;
+    std::shared_ptr<HistogramCache> histogram_cache_;
+};
+
+using VolumePtr = std::shared_ptr<const Volume>;
+
+}  // namespace vs

@@ -1,0 +1,88 @@
+// vseeds-render as a user runs it: outputs, stats, and one clear line for each bad input.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CliRun {
+    int code;
+    std::string err;
+};
+
+const std::string kBinary = std::string(VSEEDS_BINARY_DIR) + "/app/vseeds-render";
+
+CliRun run(const std::string& args) {
+    const std::string err_file = ::testing::TempDir() + "/vseeds_cli_stderr.txt";
+    const int status = std::system((kBinary + " " + args + " 2> " + err_file + " > /dev/null").c_str());
+    std::ifstream in(err_file);
+    std::string err((std::istreambuf_iterator<char>(in)), {});
+    return {WEXITSTATUS(status), err};
+}
+
+std::string temp(const std::string& name) {
+    const std::string dir = ::testing::TempDir() + "/vseeds_cli";
+    fs::create_directories(dir);
+    const std::string path = dir + "/" + name;
+    fs::remove(path);
+    return path;
+}
+
+TEST(Cli, RendersTheDefaultSceneWithStats) {
+    const std::string out = temp("default.png"), stats = temp("stats.json");
+    const CliRun r = run("-o " + out + " --stats " + stats + " --set image.width=64 --set image.height=48");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(out));
+    std::ifstream in(stats);
+    const auto j = nlohmann::json::parse(in);
+    EXPECT_GT(j["ms"].get<double>(), 0.0);
+    EXPECT_GT(j["rays"].get<int>(), 0);
+    EXPECT_GT(j["samples"].get<long>(), 0);
+    EXPECT_EQ(j["path"], "fresh");
+}
+
+TEST(Cli, WritesExrAndTiff) {
+    for (const char* name : {"x.exr", "x.tiff", "x.tif"}) {
+        const std::string out = temp(name);
+        const CliRun r = run("-o " + out + " --set image.width=16 --set image.height=16");
+        EXPECT_EQ(r.code, 0) << r.err;
+        EXPECT_TRUE(fs::exists(out)) << name;
+    }
+}
+
+void expect_refused(const std::string& args, const std::string& fragment) {
+    const std::string out = temp("refused.png");
+    const CliRun r = run(args + " -o " + out);
+    EXPECT_NE(r.code, 0) << args;
+    EXPECT_FALSE(fs::exists(out)) << args;
+    EXPECT_NE(r.err.find(fragment), std::string::npos) << "stderr: " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "not one line: " << r.err;
+}
+
+TEST(Cli, BadInputExitsNonZeroWithOneLineAndNoOutput) {
+    expect_refused("/no/such/scene.json", "cannot open scene file");
+    expect_refused("--set colour.keys=[]", "unknown scene key \"colour\"");
+    expect_refused("--set lighting.depth_cue.k=0", "lighting.depth_cue.k");
+    expect_refused("--set volume.size=[64,-1,64]", "volume.size");
+    expect_refused("--set image.width=100000 --set image.height=100000", "image.width");
+    expect_refused("--set volume.phantom=teapot", "unknown phantom");
+    expect_refused("--volume /no/such/volume.nrrd", "/no/such/volume.nrrd");
+    const std::string bad = temp("bad.json");
+    std::ofstream(bad) << "{ \"camera\": ";
+    expect_refused(bad, "not valid JSON");
+}
+
+TEST(Cli, UnsupportedOutputExtensionIsRefused) {
+    const CliRun r = run("-o " + temp("x.bmp"));
+    EXPECT_NE(r.code, 0);
+    EXPECT_NE(r.err.find(".png"), std::string::npos);
+}
+
+}  // namespace

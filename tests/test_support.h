@@ -1,0 +1,40 @@
+// Small scene builders shared by the test suites.
+#pragma once
+
+#include <cmath>
+
+#include "core/phantoms.h"
+#include "core/renderer.h"
+#include "core/scene.h"
+
+namespace vs::testing {
+
+// A scene over `volume` with ambient-only shading (S = 1), white colour and no depth cue:
+// pixels then read directly as accumulated opacity.
+inline Scene ambient_scene(VolumePtr volume, int width, int height) {
+    Scene s;
+    s.volume.data = std::move(volume);
+    s.image.width = width;
+    s.image.height = height;
+    s.lighting.ka = 1.0;
+    s.lighting.kd = 0.0;
+    s.lighting.ks = 0.0;
+    s.lighting.depth_cue = false;
+    s.colour_map.keys = {{-1e9, {1, 1, 1}}, {1e9, {1, 1, 1}}};
+    s.matte.enabled = false;
+    s.render.progressive = false;
+    return s;
+}
+
+// A constant opacity a0 per voxel step over every value.
+inline OpacityMapSettings constant_opacity(double a0) {
+    return {{{-1e9, a0}, {1e9, a0}}, OpacityInterpolation::linear};
+}
+
+inline bool finite_pixels(const Image& im) {
+    for (const auto& p : im.pixels)
+        if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return false;
+    return true;
+}
+
+}  // namespace vs::testing
