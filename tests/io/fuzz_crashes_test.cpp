@@ -20,15 +20,24 @@ TEST(FuzzCrashes, EveryRecordedCrashIsNowAnError) {
         const std::string name = entry.path().filename().string();
         const auto dash = name.find('-');
         if (!entry.is_regular_file() || dash == std::string::npos) continue;
-        const std::string path = dir.file("input." + name.substr(0, dash));
-        std::filesystem::copy_file(entry.path(), path, std::filesystem::copy_options::overwrite_existing);
+        const std::string format = name.substr(0, dash);
         SCOPED_TRACE(name);
+        ++replayed;
+        if (format == "layout") {  // the raw-layout fuzzer feeds text to parse_raw_layout
+            const auto bytes = test::read_file(entry.path().string());
+            try {
+                parse_raw_layout(std::string(bytes.begin(), bytes.end()));
+            } catch (const VolumeLoadError&) {
+            }
+            continue;
+        }
+        const std::string path = dir.file("input." + format);
+        std::filesystem::copy_file(entry.path(), path, std::filesystem::copy_options::overwrite_existing);
         try {
             load_volume(path);
         } catch (const VolumeLoadError& e) {
             EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
         }
-        ++replayed;
     }
     std::cout << "replayed " << replayed << " recorded fuzz crash input(s)\n";
 }

@@ -1,0 +1,48 @@
+// libFuzzer harness for the volume header parsers: each input is saved as a file of one
+// format (VSEEDS_FUZZ_FORMAT, e.g. "nrrd") and loaded; only VolumeLoadError may come out.
+// Format "layout" fuzzes parse_raw_layout() on the input text instead.
+#include <unistd.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/io/load_volume.h"
+
+#ifndef VSEEDS_FUZZ_FORMAT
+#error "build with -DVSEEDS_FUZZ_FORMAT=\"nrrd\" (or nii, mha, layout)"
+#endif
+
+namespace {
+
+const std::string& input_path() {
+    static const std::string path = [] {
+        const auto dir = std::filesystem::temp_directory_path() /
+                         ("vseeds-fuzz-" + std::to_string(::getpid()));
+        std::filesystem::create_directories(dir);
+        return (dir / ("input." VSEEDS_FUZZ_FORMAT)).string();
+    }();
+    return path;
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+    const std::string format = VSEEDS_FUZZ_FORMAT;
+    try {
+        if (format == "layout") {
+            vs::parse_raw_layout(std::string(reinterpret_cast<const char*>(data), size));
+        } else {
+            {
+                std::ofstream out(input_path(), std::ios::binary | std::ios::trunc);
+                out.write(reinterpret_cast<const char*>(data), std::streamsize(size));
+            }
+            vs::load_volume(input_path());
+        }
+    } catch (const vs::VolumeLoadError&) {
+        // the expected answer to a bad file
+    }
+    return 0;
+}

@@ -1,0 +1,61 @@
+#!/usr/bin/env bash
+# Builds the loader fuzzers with clang + libFuzzer + ASan (outside the CMake build) and runs
+# each on its seed corpus for SECONDS. Usage: tests/fuzz/run_fuzz.sh SECONDS [FORMAT...]
+# Formats: nrrd nii mha layout (default: all). Exits non-zero if any fuzzer found a crash;
+# the crashing input is saved as tests/fuzz/crashes/<format>-crash-<hash>, which
+# tests/io/fuzz_crashes_test.cpp then replays in the normal test suite.
+set -euo pipefail
+
+seconds=${1:?usage: run_fuzz.sh SECONDS [FORMAT...]}
+shift
+formats=("$@")
+[[ ${#formats[@]} -gt 0 ]] || formats=(nrrd nii mha layout)
+
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/../.." && pwd)
+build=${VSEEDS_FUZZ_BUILD_DIR:-${TMPDIR:-/tmp}/vseeds-build-fuzz}
+mkdir -p "$build/obj" "$here/crashes"
+
+cxx=${CXX_FUZZ:-clang++}
+flags=(-std=c++20 -g -O1 -fno-omit-frame-pointer -DGLM_FORCE_XYZW_ONLY -I"$root"
+       -isystem /usr/include/nifti -isystem /usr/include/gdcm-3.0
+       $(pkg-config --cflags OpenImageIO | sed 's|-I/usr/include/opencv4||'))
+libs=(-lteem -lnifti2 -lgdcmMSFF -lgdcmDSED -lgdcmCommon
+      $(pkg-config --libs OpenImageIO) -lz -ltbb -lpthread)
+
+# The loader sources, instrumented for coverage and ASan; rebuilt only when changed.
+sources=("$root/core/volume.cpp" "$root"/core/io/*.cpp)
+objects=()
+for src in "${sources[@]}"; do
+  obj="$build/obj/$(basename "${src%.cpp}").o"
+  if [[ ! -f "$obj" || "$src" -nt "$obj" || -n "$(find "$root/core" -name '*.h' -newer "$obj" -print -quit)" ]]; then
+    echo "run_fuzz: compiling $(basename "$src")"
+    "$cxx" "${flags[@]}" -fsanitize=fuzzer-no-link,address -c "$src" -o "$obj"
+  fi
+  objects+=("$obj")
+done
+
+status=0
+for format in "${formats[@]}"; do
+  corpus="$here/corpus/$format"
+  [[ -d "$corpus" ]] || { echo "run_fuzz: no seed corpus $corpus" >&2; exit 2; }
+  binary="$build/fuzz_$format"
+  "$cxx" "${flags[@]}" -fsanitize=fuzzer,address -DVSEEDS_FUZZ_FORMAT="\"$format\"" \
+    "$here/fuzz_loader.cpp" "${objects[@]}" "${libs[@]}" -o "$binary"
+  # New inputs go to a scratch copy so the committed seed corpus stays small.
+  work="$build/corpus-$format"
+  mkdir -p "$work"
+  echo "run_fuzz: fuzzing $format for ${seconds}s"
+  # malloc_limit makes any absurd allocation a reported crash, not just an OOM later.
+  if ! ASAN_OPTIONS=fast_unwind_on_malloc=0 LSAN_OPTIONS="suppressions=$here/lsan.supp:print_suppressions=0" \
+       "$binary" "$work" "$corpus" -max_total_time="$seconds" -timeout=10 \
+       -rss_limit_mb=2048 -malloc_limit_mb=1024 -max_len=4096 \
+       -artifact_prefix="$here/crashes/$format-" -print_final_stats=1 >"$build/fuzz_$format.log" 2>&1; then
+    echo "run_fuzz: $format fuzzer FOUND A CRASH (see $build/fuzz_$format.log):" >&2
+    grep -E "ERROR|SUMMARY|Test unit written" "$build/fuzz_$format.log" | head -n 5 >&2 || true
+    status=1
+  else
+    grep -E "stat::number_of_executed_units|cov:" "$build/fuzz_$format.log" | tail -n 2 | sed "s/^/run_fuzz: $format: /"
+  fi
+done
+exit $status
