@@ -44,7 +44,9 @@ void write_multipage_tiff(const std::string& path, const Grid& grid, ScalarType 
     std::vector<OIIO::ImageSpec> specs(std::size_t(grid.nz), OIIO::ImageSpec(grid.nx, grid.ny, 1, oiio_type(type)));
     ASSERT_TRUE(out->open(path, grid.nz, specs.data())) << out->geterror();
     for (int k = 0; k < grid.nz; ++k) {
-        if (k > 0) ASSERT_TRUE(out->open(path, specs[std::size_t(k)], OIIO::ImageOutput::AppendSubimage));
+        if (k > 0) {
+            ASSERT_TRUE(out->open(path, specs[std::size_t(k)], OIIO::ImageOutput::AppendSubimage));
+        }
         ASSERT_TRUE(out->write_image(oiio_type(type), slice_samples(grid, k, type, offset).data()))
             << out->geterror();
     }

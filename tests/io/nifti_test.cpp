@@ -57,9 +57,9 @@ void write_with_nifticlib(const std::string& path, const Grid& grid, ScalarType 
         nim->iname_offset = 544;
         nifti_2_header header{};
         ASSERT_EQ(nifti_convert_nim2n2hdr(nim, &header), 0);
-        std::vector<unsigned char> bytes(544, 0);
+        std::vector<unsigned char> bytes(544 + samples.size(), 0);
         std::memcpy(bytes.data(), &header, sizeof header);
-        bytes.insert(bytes.end(), samples.begin(), samples.end());
+        std::memcpy(bytes.data() + 544, samples.data(), samples.size());
         const bool gzip = path.size() > 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
         test::write_file(path, gzip ? test::compress(bytes, true) : bytes);
     } else {
