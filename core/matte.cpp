@@ -5,7 +5,7 @@ namespace vs {
 
 Matte Matte::from_scene(const Scene& scene, double voxel_step) {
     Matte m;
-    m.active = scene.matte.enabled && !scene.matte.seeds.empty();
+    m.active = scene.matte.enabled;
     m.enhance = scene.matte.enhance_opacity;
     m.desaturate = scene.matte.desaturate;
     m.mn = scene.matte.mn;

@@ -25,7 +25,7 @@ T seed_falloff(T d, T r) {
 }
 
 struct Matte {
-    bool active = false;      // matte enabled and at least one seed: otherwise gamma = 1, no desaturation
+    bool active = false;      // matte enabled; with no seeds B = 0 everywhere, so gamma = mn (DESIGN §3)
     bool enhance = true;      // apply gamma to opacity
     bool desaturate = false;
     double mn = 1.0, mx = 1.0;

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/composite_tables.h"
 #include "core/gradient_volume.h"
 #include "core/image.h"
 #include "core/sample_cache.h"
@@ -17,6 +18,7 @@ public:
     const GradientVolume& gradient(const Volume& volume, GradientMethod method);
 
     SampleCache samples;
+    CompositeTables tables;  // for the current maps; rebuilt when tables.key changes
 
     // The last finished composite, for overlays: valid while its sample cache and composite
     // key still hold; `seeds` are the seeds it was composited with.

@@ -58,6 +58,7 @@ public:
             const std::string key = sample_cache_key(scene_);
             const std::string ckey = composite_key(scene_);
             SampleCache& cache = caches_.samples;
+            prepare_tables();
             if (cache.complete && cache.key == key) {
                 const bool same_composite = last.valid && last.cache_key == key && last.composite_key == ckey;
                 if (same_composite && last.seeds == scene_.matte.seeds) {
@@ -153,24 +154,57 @@ private:
 
     glm::vec3 composite_cached(const Ray& ray, const RayGeometry& g, std::uint64_t offset, std::uint64_t sampled) {
         const SampleCache& cache = caches_.samples;
-        const ClassificationTable& table = setup_->table;
+        return cache.value_bits == 8 ? composite_cached(cache.values8(), ray, g, offset, sampled)
+                                     : composite_cached(cache.values16(), ray, g, offset, sampled);
+    }
+
+    // The re-composite inner loop: per chunk a transparency test on its value range; per
+    // sample one table read for interior segments outside every seed's sphere, and the general
+    // composite_sample only for the two cut end segments and inside seed spans.
+    template <class Q>
+    glm::vec3 composite_cached(const Q* values, const Ray& ray, const RayGeometry& g, std::uint64_t offset,
+                               std::uint64_t sampled) {
+        const SampleCache& cache = caches_.samples;
+        const CompositeTables& tables = *tables_;
+        const std::uint16_t* shades = cache.shades();
+        const float shade_scale = cache.shade_scale();
         RayState<float> st = begin_ray<float>(*setup_, ray, g);
         const float ert = float(std::max(setup_->ert, kCompositeErt));
+        const int last = int(g.n) - 1;
         std::uint64_t visited = 0;
         for (std::uint32_t c0 = 0; c0 < g.n && st.trans >= ert; c0 += SampleCache::kChunk) {
             const std::uint64_t at = offset + c0;
             // A chunk whose whole value range classifies transparent adds nothing, whatever
             // the matte (gamma multiplies a zero opacity).
-            if (table.transparent_between(cache.chunk_min(at), cache.chunk_max(at))) continue;
+            if (tables.transparent_between(cache.chunk_min(at), cache.chunk_max(at))) continue;
             const std::uint32_t end = std::min<std::uint32_t>(c0 + SampleCache::kChunk, g.n);
             for (std::uint32_t i = c0; i < end; ++i) {
-                const float v = cache.value(offset + i);
-                composite_sample(*setup_, st, int(i), v, cache.shade(offset + i), table.lookup(v));
+                const Q q = values[offset + i];
+                const float shade = float(shades[offset + i]) * shade_scale;
+                const int k = int(i);
+                if (k == 0 || k == last || (k >= st.seed_lo && k < st.seed_hi)) {
+                    composite_sample(*setup_, st, k, cache.decode(q), shade, tables.classes[q]);
+                } else {
+                    const glm::vec4& e = tables.interior[q];
+                    st.colour += glm::vec3(e) * (st.trans * shade);
+                    st.trans *= 1.0f - e.w;
+                }
             }
             visited += end - c0;
         }
         counters_.add(sampled > 0 ? 1 : 0, sampled, visited);
         return finish_ray(*setup_, st);
+    }
+
+    // Makes tables_ point at tables for the current maps, building them only when they changed.
+    void prepare_tables() {
+        CompositeTables& t = caches_.tables;
+        const std::string key = composite_tables_key(*setup_, scene_.sampling.value_bits, composite_key(scene_));
+        if (t.key != key) {
+            build_composite_tables(*setup_, scene_.sampling.value_bits, t);
+            t.key = key;
+        }
+        tables_ = &t;
     }
 
     void fill_cache_and_render(Image& image, RenderStats& st, const std::string& key) {
@@ -221,6 +255,7 @@ private:
     const GradientVolume& grad_;
     glm::vec3 background_;
     Counters counters_;
+    const CompositeTables* tables_ = nullptr;
 };
 
 }  // namespace

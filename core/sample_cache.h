@@ -45,20 +45,19 @@ public:
         chunk_min_[c] = std::min(chunk_min_[c], q);
         chunk_max_[c] = std::max(chunk_max_[c], q);
     }
-    // The value range of the samples in chunk `at / kChunk`.
-    float chunk_min(std::uint64_t at) const { return decode(chunk_min_[at / kChunk]); }
-    float chunk_max(std::uint64_t at) const { return decode(chunk_max_[at / kChunk]); }
-    float value(std::uint64_t at) const { return decode(value_bits == 8 ? values8_[at] : values16_[at]); }
-    float shade(std::uint64_t at) const { return float(shades_[at] * q_to_shade_); }
-    std::uint16_t raw_value(std::uint64_t at) const {
-        return value_bits == 8 ? values8_[at] : values16_[at];
-    }
+    // The quantised value range of the samples in chunk `at / kChunk`.
+    std::uint16_t chunk_min(std::uint64_t at) const { return chunk_min_[at / kChunk]; }
+    std::uint16_t chunk_max(std::uint64_t at) const { return chunk_max_[at / kChunk]; }
+    const std::uint8_t* values8() const { return values8_.data(); }
+    const std::uint16_t* values16() const { return values16_.data(); }
+    const std::uint16_t* shades() const { return shades_.data(); }
+    float shade_scale() const { return float(q_to_shade_); }
+    float decode(std::uint16_t q) const { return float(value_min_ + double(q) * q_to_value_); }
 
     std::size_t bytes() const;
     std::uint64_t sample_count() const { return samples_; }
 
 private:
-    float decode(std::uint16_t q) const { return float(value_min_ + double(q) * q_to_value_); }
     std::size_t pixel(int x, int y) const {
         return std::size_t(y / stride) * std::size_t((width + stride - 1) / stride) + x / stride;
     }

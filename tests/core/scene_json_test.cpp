@@ -103,6 +103,7 @@ TEST(SceneJson, OverridesSetNestedKeysAndCreateSections) {
 
 TEST(SceneJson, SaveIsAtomicAndReloads) {
     const std::string dir = ::testing::TempDir() + "/vseeds_scene_save";
+    std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     const std::string path = dir + "/session.vseeds.json";
     Scene s = default_scene();

@@ -1,0 +1,226 @@
+// The sample cache: re-composites match fresh renders, and the renderer picks the right path.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/scene_json.h"
+#include "test_support.h"
+
+namespace vs {
+namespace {
+
+Scene small_head() {
+    Scene s;
+    static const VolumePtr head = make_head_phantom({64, 64, 32});
+    s.volume.data = head;
+    s.image.width = s.image.height = 48;
+    s.camera.eye_dir = glm::normalize(glm::dvec3(0.4, -1, 0.3));
+    s.colour_map.keys = {{0, {0, 0, 0}}, {1000, {0.9, 0.6, 0.5}}, {2400, {1, 1, 1}}};
+    s.opacity_map.points = {{0, 0}, {500, 0}, {800, 0.1}, {1000, 0}, {1600, 0}, {2400, 0.5}};
+    s.matte.enabled = false;
+    s.render.progressive = false;
+    return s;
+}
+
+Scene small_ml() {
+    Scene s;
+    static const VolumePtr ml = make_marschner_lobb_phantom({33, 33, 33});
+    s.volume.data = ml;
+    s.image.width = s.image.height = 48;
+    s.camera.eye_dir = glm::normalize(glm::dvec3(-0.3, -1, 0.5));
+    s.matte.enabled = false;
+    s.render.progressive = false;
+    return s;
+}
+
+// A random edit of the colour and opacity maps across the volume's value range.
+void random_maps(Scene& s, std::mt19937& rng) {
+    const ValueRange r = s.volume.data->range();
+    std::uniform_real_distribution<double> u(0, 1);
+    s.colour_map.keys.clear();
+    s.opacity_map.points.clear();
+    const int keys = 2 + int(u(rng) * 4), points = 2 + int(u(rng) * 6);
+    for (int i = 0; i < keys; ++i) s.colour_map.keys.push_back({r.min + u(rng) * r.span(), {u(rng), u(rng), u(rng)}});
+    for (int i = 0; i < points; ++i) s.opacity_map.points.push_back({r.min + u(rng) * r.span(), u(rng) * u(rng)});
+    s.opacity_map.interpolation = u(rng) < 0.5 ? OpacityInterpolation::linear : OpacityInterpolation::monotone_cubic;
+    s.colour_map.space = u(rng) < 0.5 ? ColourSpace::rgb : ColourSpace::oklab;
+}
+
+// Max abs difference between re-composites and fresh (uncached) renders over `edits` edits.
+double worst_recomposite_error(Scene base, int bits, int edits, std::uint32_t seed) {
+    std::mt19937 rng(seed);
+    base.sampling.value_bits = bits;
+    RenderCaches caches;
+    CancelToken never;
+    EXPECT_EQ(render(base, caches, never).stats.path, "fresh");
+    double worst = 0.0;
+    for (int e = 0; e < edits; ++e) {
+        Scene edited = base;
+        random_maps(edited, rng);
+        const RenderResult cached = render(edited, caches, never);
+        EXPECT_EQ(cached.stats.path, "recomposite") << "edit " << e;
+        Scene fresh = edited;
+        fresh.render.cache = false;
+        worst = std::max(worst, compare_images(cached.image, render_once(fresh).image).max_abs);
+    }
+    return worst;
+}
+
+TEST(SampleCache, SixteenBitRecompositeMatchesFreshRenderWithinOneLevel) {
+    EXPECT_LE(worst_recomposite_error(small_head(), 16, 100, 1), 1.0 / 255);
+    EXPECT_LE(worst_recomposite_error(small_ml(), 16, 100, 2), 1.0 / 255);
+}
+
+// 8-bit values: a sample's value moves by up to half a quantisation step, span / 510 (4.7 data
+// units on the head's 0..2400), so its opacity moves by up to that times the map's steepest
+// slope. The random maps here put points as close as ~1% of the span apart, slopes of up to
+// ~0.5 per 24 units, so one sample's opacity can move by ~0.1 and a thin band crossed in two
+// or three samples by a few display levels. Measured worst over these seeded edits: head
+// 15.6/255, Marschner-Lobb 5.4/255 (the head's values sit on a few tissue levels, which
+// quantisation shifts as a block). Stated bound: 20/255 max abs for 8 bits. A broken cache
+// (wrong sample, wrong ray, wrong scale) shows errors of 100/255 and more.
+TEST(SampleCache, EightBitRecompositeErrorIsBounded) {
+    const double head = worst_recomposite_error(small_head(), 8, 50, 3);
+    const double ml = worst_recomposite_error(small_ml(), 8, 50, 4);
+    std::cout << "8-bit worst max abs: head " << head * 255 << "/255, marschner-lobb " << ml * 255 << "/255\n";
+    EXPECT_LE(head, 20.0 / 255);
+    EXPECT_LE(ml, 20.0 / 255);
+}
+
+// Renders `base` (filling the cache), then `changed`, and returns the second path.
+std::string path_after_change(const Scene& base, const Scene& changed) {
+    RenderCaches caches;
+    CancelToken never;
+    render(base, caches, never);
+    return render(changed, caches, never).stats.path;
+}
+
+TEST(SampleCache, EveryKeyFieldForcesAFreshRender) {
+    const Scene base = small_head();
+    std::vector<std::pair<std::string, Scene>> cases;
+    auto add = [&](const std::string& name, auto edit) {
+        Scene s = base;
+        edit(s);
+        cases.emplace_back(name, s);
+    };
+    add("volume", [](Scene& s) { s.volume.data = make_head_phantom({64, 64, 32}); });  // equal data, another volume
+    add("image.width", [](Scene& s) { s.image.width = 40; });
+    add("image.height", [](Scene& s) { s.image.height = 40; });
+    add("camera.projection", [](Scene& s) { s.camera.projection = Projection::perspective; });
+    add("camera.target", [](Scene& s) { s.camera.target = glm::dvec3(30, 30, 30); });
+    add("camera.eye_dir", [](Scene& s) { s.camera.eye_dir = {0, -1, 0}; });
+    add("camera.up", [](Scene& s) { s.camera.up = {0, 1, 1}; });
+    add("camera.height", [](Scene& s) { s.camera.height = 100.0; });
+    add("camera.fov_y_deg", [](Scene& s) { s.camera.fov_y_deg = 20; });
+    add("camera.distance", [](Scene& s) { s.camera.distance = 500.0; });
+    add("sampling.step", [](Scene& s) { s.sampling.step = 0.7; });
+    add("sampling.value_bits", [](Scene& s) { s.sampling.value_bits = 8; });
+    add("sampling.gradient", [](Scene& s) { s.sampling.gradient = GradientMethod::sobel; });
+    add("lighting.ka", [](Scene& s) { s.lighting.ka = 0.3; });
+    add("lighting.kd", [](Scene& s) { s.lighting.kd = 0.3; });
+    add("lighting.ks", [](Scene& s) { s.lighting.ks = 0.5; });
+    add("lighting.m", [](Scene& s) { s.lighting.m = 3; });
+    add("lighting.light_dir", [](Scene& s) { s.lighting.light_dir = {1, 0, 1}; });
+    add("lighting.two_sided", [](Scene& s) { s.lighting.two_sided = false; });
+    add("lighting.depth_cue", [](Scene& s) { s.lighting.depth_cue = false; });
+    add("lighting.k", [](Scene& s) { s.lighting.k = 2.0; });
+    add("render.reference", [](Scene& s) { s.render.reference = true; });
+    for (const auto& [name, scene] : cases) {
+        const std::string path = path_after_change(base, scene);
+        EXPECT_TRUE(path == "fresh" || path == "reference") << name << " gave " << path;
+    }
+}
+
+TEST(SampleCache, EveryNonKeyFieldReusesTheCache) {
+    const Scene base = small_head();
+    std::vector<std::pair<std::string, Scene>> cases;
+    auto add = [&](const std::string& name, auto edit) {
+        Scene s = base;
+        edit(s);
+        cases.emplace_back(name, s);
+    };
+    add("colour_map.keys", [](Scene& s) { s.colour_map.keys[1].rgb = {0, 1, 0}; });
+    add("colour_map.space", [](Scene& s) { s.colour_map.space = ColourSpace::oklab; });
+    add("opacity_map.points", [](Scene& s) { s.opacity_map.points[2].alpha = 0.3; });
+    add("opacity_map.interpolation", [](Scene& s) { s.opacity_map.interpolation = OpacityInterpolation::linear; });
+    add("matte.enabled", [](Scene& s) { s.matte.enabled = true; });
+    add("matte.mn", [](Scene& s) { s.matte.enabled = true; s.matte.mn = 0.5; });
+    add("matte.seeds", [](Scene& s) { s.matte.seeds = {{{30, 30, 30}, 10}}; });
+    add("matte.desaturate", [](Scene& s) { s.matte.desaturate = true; });
+    add("cut.enabled", [](Scene& s) { s.cut.enabled = true; });
+    add("image.background", [](Scene& s) { s.image.background = {0.2, 0.2, 0.3}; });
+    add("render.ert", [](Scene& s) { s.render.ert = 0.01; });
+    add("render.progressive", [](Scene& s) { s.render.progressive = true; s.image.background = {0, 0, 1}; });
+    for (const auto& [name, scene] : cases) {
+        const std::string path = path_after_change(base, scene);
+        EXPECT_TRUE(path == "recomposite" || path == "overlay") << name << " gave " << path;
+    }
+}
+
+TEST(SampleCache, UnchangedSceneIsNotRecomputed) {
+    EXPECT_EQ(path_after_change(small_head(), small_head()), "unchanged");
+}
+
+TEST(SampleCache, DisabledCacheRendersFreshEveryTime) {
+    Scene s = small_head();
+    s.render.cache = false;
+    RenderCaches caches;
+    CancelToken never;
+    for (int i = 0; i < 3; ++i) {
+        s.opacity_map.points[2].alpha = 0.1 + 0.1 * i;
+        const RenderResult r = render(s, caches, never);
+        EXPECT_EQ(r.stats.path, "fresh");
+        EXPECT_EQ(r.stats.cache_bytes, 0u);
+    }
+}
+
+TEST(SampleCache, OverBudgetKeepsOnlyTheBaseLevelAndStaysCorrect) {
+    Scene s = small_head();
+    RenderCaches caches;
+    CancelToken never;
+    const RenderResult full = render(s, caches, never);
+    ASSERT_EQ(full.stats.cache_stride, 1);
+    // A budget between the base level's size and the full cache's.
+    Scene tight = s;
+    tight.render.cache_budget_mb = double(full.stats.cache_bytes) / (1024.0 * 1024.0) / 4.0;
+    RenderCaches small;
+    const RenderResult base = render(tight, small, never);
+    EXPECT_EQ(base.stats.cache_stride, 4);
+    EXPECT_LE(base.stats.cache_bytes, tight.render.cache_budget_mb * 1024 * 1024);
+    tight.opacity_map.points[2].alpha = 0.2;
+    const RenderResult edited = render(tight, small, never);
+    EXPECT_EQ(edited.stats.path, "recomposite");
+    Scene fresh = tight;
+    fresh.render.cache = false;
+    EXPECT_LE(compare_images(edited.image, render_once(fresh).image).max_abs, 1.0 / 255);
+    Scene none = s;
+    none.render.cache_budget_mb = 0;
+    EXPECT_EQ(render_once(none).stats.cache_stride, 0);
+}
+
+TEST(SampleCache, CacheOfOneVolumeIsNeverUsedForAnother) {
+    Scene a = small_head();
+    Scene b = a;
+    b.volume.data = make_uniform_phantom({64, 64, 32}, 900.0f);
+    RenderCaches caches;
+    CancelToken never;
+    render(a, caches, never);
+    const RenderResult rb = render(b, caches, never);
+    EXPECT_EQ(rb.stats.path, "fresh");
+    Scene b_fresh = b;
+    b_fresh.render.cache = false;
+    EXPECT_LE(compare_images(rb.image, render_once(b_fresh).image).max_abs, 1.0 / 255);
+}
+
+TEST(SampleCache, CancelledFillLeavesNoHalfCache) {
+    Scene s = small_head();
+    RenderCaches caches;
+    CancelToken cancelled;
+    cancelled.cancel();
+    EXPECT_THROW(render(s, caches, cancelled), RenderCancelled);
+    CancelToken never;
+    EXPECT_EQ(render(s, caches, never).stats.path, "fresh");
+}
+
+}  // namespace
+}  // namespace vs

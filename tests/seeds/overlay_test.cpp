@@ -1,0 +1,147 @@
+// Overlay rendering equals a full re-composite; progressive levels end in the same image.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/overlay_region.h"
+#include "test_support.h"
+
+namespace vs {
+namespace {
+
+Scene head_scene() {
+    Scene s;
+    static const VolumePtr head = make_head_phantom({64, 64, 32});
+    s.volume.data = head;
+    s.image.width = s.image.height = 64;
+    s.camera.eye_dir = glm::normalize(glm::dvec3(0.3, -1, 0.2));
+    s.colour_map.keys = {{0, {0, 0, 0}}, {1000, {0.9, 0.6, 0.5}}, {2400, {1, 1, 1}}};
+    s.opacity_map.points = {{0, 0}, {500, 0}, {800, 0.1}, {1000, 0}, {1600, 0}, {2400, 0.5}};
+    s.matte.enabled = true;
+    s.matte.mn = 0.2;
+    s.matte.mx = 1.5;
+    s.render.progressive = false;
+    return s;
+}
+
+TEST(Overlay, EqualsAFullRecompositeForRandomSeedEdits) {
+    std::mt19937 rng(99);
+    std::uniform_real_distribution<double> u(0, 1);
+    Scene s = head_scene();
+    s.matte.seeds = {{{128, 128, 128}, 40}};
+    s.cut.enabled = true;
+    s.cut.normal = glm::normalize(glm::dvec3(0.3, 1, 0.2));
+    RenderCaches overlay_caches, full_caches;
+    CancelToken never;
+    render(s, overlay_caches, never);
+    Scene full = s;
+    full.render.overlay = false;
+    render(full, full_caches, never);
+    int overlays = 0;
+    for (int step = 0; step < 100; ++step) {
+        auto random_position = [&] {
+            // Mostly inside the 256 mm head box, sometimes near its faces or well outside.
+            return glm::dvec3(u(rng), u(rng), u(rng)) * 340.0 - 42.0;
+        };
+        const double op = u(rng);
+        if ((op < 0.3 || s.matte.seeds.empty()) && s.matte.seeds.size() < 4)
+            s.matte.seeds.push_back({random_position(), 5 + 60 * u(rng)});
+        else if (op < 0.5 && !s.matte.seeds.empty())
+            s.matte.seeds.erase(s.matte.seeds.begin() + std::ptrdiff_t(u(rng) * double(s.matte.seeds.size())));
+        else if (op < 0.75)
+            s.matte.seeds[std::size_t(u(rng) * double(s.matte.seeds.size()))].position = random_position();
+        else
+            s.matte.seeds[std::size_t(u(rng) * double(s.matte.seeds.size()))].radius = 2 + 80 * u(rng);
+        const RenderResult o = render(s, overlay_caches, never);
+        overlays += o.stats.path == "overlay";
+        full = s;
+        full.render.overlay = false;
+        const RenderResult f = render(full, full_caches, never);
+        ASSERT_EQ(f.stats.path, "recomposite");
+        ASSERT_LE(compare_images(o.image, f.image).max_abs, 1e-6) << "step " << step;
+    }
+    EXPECT_EQ(overlays, 100);
+}
+
+TEST(Overlay, RecomputesOnlyPixelsNearTheChangedSeed) {
+    Scene s = head_scene();
+    s.matte.seeds = {{{100, 80, 150}, 20}};
+    RenderCaches caches;
+    CancelToken never;
+    render(s, caches, never);
+    s.matte.seeds[0].position = {110, 80, 150};
+    const RenderResult r = render(s, caches, never);
+    EXPECT_EQ(r.stats.path, "overlay");
+    EXPECT_GT(r.stats.pixels_recomputed, 0u);
+    EXPECT_LT(r.stats.pixels_recomputed, std::uint64_t(64 * 64 / 4));
+}
+
+TEST(Overlay, SphereBoundsHoldTheSphereImage) {
+    CameraSettings c;
+    c.eye_dir = glm::normalize(glm::dvec3(0.2, -1, 0.4));
+    c.height = 100.0;
+    const Box box{glm::dvec3(0), glm::dvec3(100)};
+    for (Projection p : {Projection::orthographic, Projection::perspective}) {
+        c.projection = p;
+        const Camera cam(c, 80, 60, box);
+        const glm::dvec3 centre(40, 55, 60);
+        const Rect r = sphere_screen_bounds(cam, centre, 12.0, 80, 60);
+        for (int y = 0; y < 60; ++y)
+            for (int x = 0; x < 80; ++x) {
+                double a, b;
+                if (ray_sphere_interval(cam.pixel_ray(x, y), centre, 12.0, a, b) && (p == Projection::orthographic || b > 0)) {
+                    EXPECT_TRUE(x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1) << x << "," << y;
+                }
+            }
+    }
+}
+
+class Progressive : public ::testing::TestWithParam<bool> {};
+
+TEST_P(Progressive, FinalLevelEqualsANonProgressiveRender) {
+    const bool cache = GetParam();
+    Scene s = head_scene();
+    s.matte.seeds = {{{128, 100, 128}, 50}};
+    s.render.cache = cache;
+    s.render.progressive = true;
+    std::vector<int> strides;
+    RenderCaches caches;
+    CancelToken never;
+    const RenderResult p = render(s, caches, never, [&](const Image&, const LevelReport& l) { strides.push_back(l.stride); });
+    EXPECT_EQ(strides, (std::vector<int>{4, 2, 1}));
+    Scene flat = s;
+    flat.render.progressive = false;
+    EXPECT_EQ(compare_images(p.image, render_once(flat).image).max_abs, 0.0);
+    if (!cache) return;
+    // The overlay region refines the same way and ends equal too.
+    s.matte.seeds[0].position = {140, 100, 120};
+    strides.clear();
+    const RenderResult o = render(s, caches, never, [&](const Image&, const LevelReport& l) { strides.push_back(l.stride); });
+    EXPECT_EQ(o.stats.path, "overlay");
+    EXPECT_EQ(strides, (std::vector<int>{4, 2, 1}));
+    RenderCaches other;
+    flat = s;
+    render(flat, other, never);
+    EXPECT_LE(compare_images(o.image, render(flat, other, never).image).max_abs, 1e-6);
+}
+
+TEST_P(Progressive, FirstLevelIsCoarseBlocks) {
+    Scene s = head_scene();
+    s.render.cache = GetParam();
+    s.render.progressive = true;
+    s.matte.enabled = false;
+    RenderCaches caches;
+    CancelToken never;
+    Image first;
+    render(s, caches, never, [&](const Image& im, const LevelReport& l) {
+        if (l.stride == 4) first = im;
+    });
+    ASSERT_EQ(first.width, 64);
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) ASSERT_EQ(first.at(x, y), first.at(x / 4 * 4, y / 4 * 4));
+}
+
+INSTANTIATE_TEST_SUITE_P(CachedAndFresh, Progressive, ::testing::Bool());
+
+}  // namespace
+}  // namespace vs
