@@ -3,6 +3,7 @@
 
 #include <array>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -66,6 +67,11 @@ struct ColourKey {
 struct ColourMapSettings {
     std::vector<ColourKey> keys;  // empty: a grey ramp over the volume's value range
     ColourSpace space = ColourSpace::rgb;
+    // A built-in preset (core/maps/colour_presets.h) that stands instead of `keys`; it is placed
+    // onto the volume's value range when the map is evaluated, since only then is it known.
+    std::string preset;
+    // The ParaView colour-map file `keys` were read from; saving writes this reference.
+    std::string file;
 };
 
 enum class OpacityInterpolation { linear, monotone_cubic };
@@ -78,6 +84,11 @@ struct OpacityPoint {
 struct OpacityMapSettings {
     std::vector<OpacityPoint> points;  // empty: a linear ramp 0..1 over the value range
     OpacityInterpolation interpolation = OpacityInterpolation::monotone_cubic;
+    // A built-in preset (core/maps/opacity_presets.h) or a template (core/maps/opacity_templates.h)
+    // that stands instead of `points`, resolved against the value range when evaluated.
+    std::string preset;
+    std::string template_name;
+    std::map<std::string, double> template_params;  // missing ones default from the value range
 };
 
 struct Seed {

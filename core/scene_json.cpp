@@ -10,6 +10,11 @@
 
 #include <unistd.h>
 
+#include "core/maps/colour_presets.h"
+#include "core/maps/opacity_presets.h"
+#include "core/maps/opacity_templates.h"
+#include "core/maps/paraview_json.h"
+
 namespace vs {
 namespace {
 
@@ -165,9 +170,15 @@ void read_lighting(const json& j, LightingSettings& l) {
     });
 }
 
-void read_colour_map(const json& j, ColourMapSettings& c) {
+// A map is given by exactly one source: explicit keys, a preset, or a ParaView file (read now,
+// so a bad file fails the scene load and names itself). A preset's or file's colour space
+// applies unless "space" is also given.
+void read_colour_map(const json& j, ColourMapSettings& c, const std::string& base_dir) {
     ObjectReader r(j, "colour_map");
+    int sources = 0;
+    std::optional<ColourSpace> space, source_space;
     r.with("keys", [&](const json& x, const std::string& p) {
+        ++sources;
         if (!x.is_array()) fail(p, "must be an array of [value, r, g, b]");
         c.keys.clear();
         for (std::size_t i = 0; i < x.size(); ++i) {
@@ -175,12 +186,39 @@ void read_colour_map(const json& j, ColourMapSettings& c) {
             c.keys.push_back({n[0], {n[1], n[2], n[3]}});
         }
     });
-    r.with("space", [&](const json& x, const std::string& p) { c.space = choice(x, p, kSpaces); });
+    r.with("preset", [&](const json& x, const std::string& p) {
+        ++sources;
+        c.preset = string(x, p);
+        const ColourPreset* preset = find_colour_preset(c.preset);
+        if (!preset) fail(p, "\"" + c.preset + "\" is not one of " + colour_preset_names());
+        source_space = preset->space;
+    });
+    r.with("file", [&](const json& x, const std::string& p) {
+        ++sources;
+        c.file = string(x, p);
+        if (!base_dir.empty() && std::filesystem::path(c.file).is_relative())
+            c.file = (std::filesystem::path(base_dir) / c.file).lexically_normal().string();
+        try {
+            NamedColourMap m = read_paraview_colour_map(c.file);
+            c.keys = std::move(m.keys);
+            source_space = m.space;
+        } catch (const MapFileError& e) {
+            fail(p, e.what());
+        }
+    });
+    r.with("space", [&](const json& x, const std::string& p) { space = choice(x, p, kSpaces); });
+    if (sources > 1) fail("colour_map", "give only one of keys, preset or file");
+    if (space || source_space) c.space = space ? *space : *source_space;
 }
 
+// Explicit points, a preset, or a template with parameters (in data units; missing ones
+// default from the value range when the map is evaluated).
 void read_opacity_map(const json& j, OpacityMapSettings& o) {
     ObjectReader r(j, "opacity_map");
+    int sources = 0;
+    std::optional<OpacityInterpolation> interpolation, source_interpolation;
     r.with("points", [&](const json& x, const std::string& p) {
+        ++sources;
         if (!x.is_array()) fail(p, "must be an array of [value, opacity]");
         o.points.clear();
         for (std::size_t i = 0; i < x.size(); ++i) {
@@ -188,9 +226,33 @@ void read_opacity_map(const json& j, OpacityMapSettings& o) {
             o.points.push_back({n[0], n[1]});
         }
     });
-    r.with("interpolation", [&](const json& x, const std::string& p) {
-        o.interpolation = choice(x, p, kInterpolations);
+    r.with("preset", [&](const json& x, const std::string& p) {
+        ++sources;
+        o.preset = string(x, p);
+        const OpacityPreset* preset = find_opacity_preset(o.preset);
+        if (!preset) fail(p, "\"" + o.preset + "\" is not one of " + opacity_preset_names());
+        source_interpolation = preset->interpolation;
     });
+    const OpacityTemplate* shape = nullptr;
+    r.with("template", [&](const json& x, const std::string& p) {
+        ++sources;
+        o.template_name = string(x, p);
+        shape = find_opacity_template(o.template_name);
+        if (!shape) fail(p, "\"" + o.template_name + "\" is not one of " + opacity_template_names());
+    });
+    r.with("params", [&](const json& x, const std::string& p) {
+        if (!shape) fail(p, "needs a \"template\"");
+        if (!x.is_object()) fail(p, "must be an object of numbers");
+        o.template_params.clear();
+        for (const auto& item : x.items()) {
+            const double v = number(item.value(), p + "." + item.key());
+            if (auto problem = template_param_problem(*shape, item.key(), v)) fail(p + "." + item.key(), *problem);
+            o.template_params[item.key()] = v;
+        }
+    });
+    r.with("interpolation", [&](const json& x, const std::string& p) { interpolation = choice(x, p, kInterpolations); });
+    if (sources > 1) fail("opacity_map", "give only one of points, preset or template");
+    if (interpolation || source_interpolation) o.interpolation = interpolation ? *interpolation : *source_interpolation;
 }
 
 void read_matte(const json& j, MatteSettings& m) {
@@ -253,7 +315,7 @@ Scene scene_from_json(const json& j, const std::string& base_dir) {
         sr.with("gradient", [&](const json& y, const std::string& p) { s.sampling.gradient = choice(y, p, kGradients); });
     });
     r.with("lighting", [&](const json& x, const std::string&) { read_lighting(x, s.lighting); });
-    r.with("colour_map", [&](const json& x, const std::string&) { read_colour_map(x, s.colour_map); });
+    r.with("colour_map", [&](const json& x, const std::string&) { read_colour_map(x, s.colour_map, base_dir); });
     r.with("opacity_map", [&](const json& x, const std::string&) { read_opacity_map(x, s.opacity_map); });
     r.with("matte", [&](const json& x, const std::string&) { read_matte(x, s.matte); });
     r.with("cut", [&](const json& x, const std::string&) { read_cut(x, s.cut); });
@@ -280,6 +342,21 @@ json scene_to_json(const Scene& s) {
     for (const OpacityPoint& p : s.opacity_map.points) points.push_back({p.value, p.alpha});
     for (const Seed& seed : s.matte.seeds)
         seeds.push_back({{"position", vec3_json(seed.position)}, {"radius", radius_json(seed.radius)}});
+    // A map is saved as its source, so a preset, file or template stays one when reloaded
+    // (and a preset follows the volume's range rather than freezing the one it was saved with).
+    json colour_map = {{"space", name_of(s.colour_map.space, kSpaces)}};
+    if (!s.colour_map.preset.empty()) colour_map["preset"] = s.colour_map.preset;
+    else if (!s.colour_map.file.empty()) colour_map["file"] = s.colour_map.file;
+    else colour_map["keys"] = keys;
+    json opacity_map = {{"interpolation", name_of(s.opacity_map.interpolation, kInterpolations)}};
+    if (!s.opacity_map.template_name.empty()) {
+        opacity_map["template"] = s.opacity_map.template_name;
+        opacity_map["params"] = s.opacity_map.template_params;
+    } else if (!s.opacity_map.preset.empty()) {
+        opacity_map["preset"] = s.opacity_map.preset;
+    } else {
+        opacity_map["points"] = points;
+    }
     return {
         {"format", "vseeds-scene"},
         {"version", 1},
@@ -297,9 +374,8 @@ json scene_to_json(const Scene& s) {
         {"lighting", {{"ka", s.lighting.ka}, {"kd", s.lighting.kd}, {"ks", s.lighting.ks}, {"m", s.lighting.m},
                       {"light_dir", vec3_json(s.lighting.light_dir)}, {"two_sided", s.lighting.two_sided},
                       {"depth_cue", {{"enabled", s.lighting.depth_cue}, {"k", s.lighting.k}}}}},
-        {"colour_map", {{"keys", keys}, {"space", name_of(s.colour_map.space, kSpaces)}}},
-        {"opacity_map", {{"points", points},
-                         {"interpolation", name_of(s.opacity_map.interpolation, kInterpolations)}}},
+        {"colour_map", colour_map},
+        {"opacity_map", opacity_map},
         {"matte", {{"enabled", s.matte.enabled}, {"mn", s.matte.mn}, {"mx", s.matte.mx},
                    {"enhance_opacity", s.matte.enhance_opacity}, {"desaturate", s.matte.desaturate},
                    {"seeds", seeds}}},

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/maps/map_resolve.h"
+
 namespace vs {
 
 glm::dvec3 linear_srgb_to_oklab(glm::dvec3 c) {
@@ -66,7 +68,7 @@ glm::dvec3 oklab_to_display(glm::dvec3 lab) {
 }  // namespace
 
 ColourFunction::ColourFunction(const ColourMapSettings& settings, ValueRange range)
-    : keys_(sorted_unique(settings.keys)), space_(settings.space) {
+    : keys_(sorted_unique(resolved_keys(settings, range))), space_(settings.space) {
     if (keys_.empty()) keys_ = {{range.min, glm::dvec3(0.0)}, {range.max, glm::dvec3(1.0)}};
     for (ColourKey& k : keys_) k.rgb = clamp01(k.rgb);
 }
@@ -84,7 +86,7 @@ glm::dvec3 ColourFunction::operator()(double v) const {
 }
 
 OpacityFunction::OpacityFunction(const OpacityMapSettings& settings, ValueRange range)
-    : points_(sorted_unique(settings.points)), interpolation_(settings.interpolation) {
+    : points_(sorted_unique(resolved_points(settings, range))), interpolation_(settings.interpolation) {
     if (points_.empty()) points_ = {{range.min, 0.0}, {range.max, 1.0}};
     for (OpacityPoint& p : points_) p.alpha = std::isfinite(p.alpha) ? std::clamp(p.alpha, 0.0, 1.0) : 0.0;
     // Fritsch-Carlson tangents: zero at local extrema and limited so the cubic stays monotone

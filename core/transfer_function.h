@@ -17,7 +17,8 @@ glm::dvec3 oklab_to_linear_srgb(glm::dvec3 lab);
 class ColourFunction {
 public:
     // Keys are sorted by value; of keys sharing a value the last one wins. Empty keys give a
-    // grey ramp over `range`.
+    // grey ramp over `range`. A preset stands instead of the keys, placed onto `range`
+    // (core/maps/map_resolve.h); likewise a preset or template for OpacityFunction.
     ColourFunction(const ColourMapSettings& settings, ValueRange range);
     glm::dvec3 operator()(double value) const;
     const std::vector<ColourKey>& keys() const { return keys_; }

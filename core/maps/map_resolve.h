@@ -1,0 +1,21 @@
+// Turns a map's source (explicit keys/points, a preset or a template) into data-unit keys/points.
+#pragma once
+
+#include <vector>
+
+#include "core/scene.h"
+
+namespace vs {
+
+// The keys the map stands for over `range`: a preset's keys placed onto the range (normalised
+// presets stretched over it), otherwise `keys` as given. An unknown preset name (possible only
+// for scenes built in code; parsing refuses it) falls back to `keys`, so rendering never throws.
+std::vector<ColourKey> resolved_keys(const ColourMapSettings& map, ValueRange range);
+// Likewise for opacity: a template, else a preset, else `points`.
+std::vector<OpacityPoint> resolved_points(const OpacityMapSettings& map, ValueRange range);
+
+// Normalised position t in [0, 1] -> data value over `range`, and back (0 for an empty range).
+double from_unit(double t, ValueRange range);
+double to_unit(double value, ValueRange range);
+
+}  // namespace vs
