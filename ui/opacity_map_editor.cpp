@@ -1,0 +1,225 @@
+// The opacity map maker (issue 7). Click the plot to add a point, drag to move it, right-click
+// to delete it; the curve is drawn by evaluating the core's OpacityFunction, the very function
+// the renderer tabulates, so the plot cannot disagree with the image.
+#include "opacity_map_editor.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <unordered_map>
+
+#include <imgui.h>
+
+#include "core/maps/histogram_log.h"
+#include "core/maps/map_edit.h"
+#include "core/maps/map_resolve.h"
+#include "core/maps/opacity_presets.h"
+#include "core/maps/opacity_templates.h"
+#include "core/maps/paraview_json.h"
+#include "core/transfer_function.h"
+#include "ui/histogram_plot.h"
+
+namespace vs {
+namespace {
+
+struct OpacityEditorState {
+    int selected = -1;
+    int dragging = -1;
+    bool log_axis = false;
+    std::string path = "opacity_map.json";
+    std::string status;
+};
+
+// Per-widget state between frames; ImGui runs on the UI thread only.
+OpacityEditorState& state_for(ImGuiID id) {
+    static std::unordered_map<ImGuiID, OpacityEditorState> states;
+    return states[id];
+}
+
+constexpr float kPlotHeight = 160.0f, kHitPixels = 7.0f, kPad = 6.0f;
+
+void draw_plot(ImDrawList* draw, const PlotFrame& f, const OpacityFunction& opacity,
+               const std::vector<float>& heights, int selected) {
+    const ImVec2 tl(float(f.left), float(f.top)), br(float(f.right), float(f.bottom));
+    draw->AddRectFilled(ImVec2(tl.x - kPad, tl.y - kPad), ImVec2(br.x + kPad, br.y + kPad), IM_COL32(25, 25, 28, 255));
+    ui::draw_histogram(draw, tl, br, heights, IM_COL32(90, 90, 100, 255));
+    // Grid lines at quarters, or at decades where the log axis spreads out small opacities.
+    const std::vector<double> grid = f.log_opacity ? std::vector<double>{0.001, 0.01, 0.1} : std::vector<double>{0.25, 0.5, 0.75};
+    for (double a : grid) {
+        const float y = float(f.y_of(a));
+        draw->AddLine(ImVec2(tl.x, y), ImVec2(br.x, y), IM_COL32(60, 60, 70, 255));
+    }
+    std::vector<ImVec2> curve;
+    for (double x = f.left; x <= f.right + 0.5; x += 2.0)
+        curve.emplace_back(float(x), float(f.y_of(opacity(f.value_of(x)))));
+    draw->AddPolyline(curve.data(), int(curve.size()), IM_COL32(255, 210, 90, 255), 0, 2.0f);
+    const auto& points = opacity.points();
+    for (std::size_t i = 0; i < points.size(); ++i) {
+        const ImVec2 c(float(f.x_of(points[i].value)), float(f.y_of(points[i].alpha)));
+        if (c.x < tl.x - 1 || c.x > br.x + 1) continue;
+        draw->AddCircleFilled(c, 4.5f, int(i) == selected ? IM_COL32(255, 120, 40, 255) : IM_COL32(240, 240, 240, 255));
+    }
+}
+
+// Widgets for the template's parameters; true when one changed.
+bool edit_template_params(const OpacityTemplate& t, TemplateParams& params, ValueRange range) {
+    bool changed = false;
+    params = complete_params(t, params, range);
+    for (const TemplateParam& p : t.params) {
+        double& v = params[p.name];
+        const double speed = p.kind == ParamKind::opacity ? 0.005 : std::max(double(range.span()) / 500.0, 1e-6);
+        const double lo = p.kind == ParamKind::width ? speed * 0.01 : (p.kind == ParamKind::opacity ? 0.0 : -1e300);
+        const double hi = p.kind == ParamKind::opacity ? 1.0 : 1e300;
+        if (ImGui::DragScalar(p.name.c_str(), ImGuiDataType_Double, &v, float(speed), &lo, &hi, "%.4g",
+                              ImGuiSliderFlags_AlwaysClamp))
+            changed = true;
+    }
+    return changed;
+}
+
+}  // namespace
+
+bool opacity_map_editor(const char* id, OpacityMapSettings& map, ValueRange range,
+                        const std::vector<std::uint64_t>& histogram) {
+    ImGui::PushID(id);
+    OpacityEditorState& st = state_for(ImGui::GetID("state"));
+    bool changed = false;
+    // The points as the renderer sees them (template or preset resolved, sorted, merged).
+    std::vector<OpacityPoint> points = OpacityFunction(map, range).points();
+    auto commit = [&] {
+        map.points = points;
+        map.preset.clear();
+        map.template_name.clear();
+        map.template_params.clear();
+        changed = true;
+    };
+
+    const float width = std::max(ImGui::GetContentRegionAvail().x, 50.0f);
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    ImGui::InvisibleButton("plot", ImVec2(width, kPlotHeight + 2 * kPad),
+                           ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
+    const PlotFrame frame{range, origin.x + kPad, origin.x + width - kPad, origin.y + kPad,
+                          origin.y + kPad + kPlotHeight, st.log_axis};
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+
+    if (ImGui::IsItemActivated() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+        if (auto hit = hit_point(points, frame, mouse.x, mouse.y, kHitPixels)) {
+            st.selected = st.dragging = int(*hit);
+        } else {
+            st.selected = st.dragging =
+                int(insert_sorted(points, OpacityPoint{frame.value_of(mouse.x), frame.alpha_of(mouse.y)}));
+            commit();
+        }
+    }
+    if (st.dragging >= 0 && st.dragging < int(points.size()) && ImGui::IsItemActive() &&
+        ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) {
+        OpacityPoint& p = points[std::size_t(st.dragging)];
+        const OpacityPoint before = p;
+        move_to(points, std::size_t(st.dragging), frame.value_of(mouse.x), range);
+        p.alpha = frame.alpha_of(mouse.y);
+        if (p.value != before.value || p.alpha != before.alpha) commit();
+    }
+    if (!ImGui::IsItemActive()) st.dragging = -1;
+    if (ImGui::IsItemHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Right))
+        if (auto hit = hit_point(points, frame, mouse.x, mouse.y, kHitPixels); hit && erase_keeping_one(points, *hit)) {
+            st.selected = -1;
+            commit();
+        }
+    if (ImGui::IsItemHovered() && st.dragging < 0)
+        ImGui::SetTooltip("value %.4g, opacity %.4g\nclick: add point, drag: move, right-click: delete",
+                          frame.value_of(mouse.x), frame.alpha_of(mouse.y));
+
+    draw_plot(ImGui::GetWindowDrawList(), frame, OpacityFunction(map, range), log_histogram(histogram), st.selected);
+    ImGui::Text("%.4g", double(range.min));
+    ImGui::SameLine(std::max(width - ImGui::CalcTextSize("0000000000").x, 0.0f));
+    ImGui::Text("%10.4g", double(range.max));
+
+    if (st.selected >= int(points.size())) st.selected = -1;
+    if (st.selected >= 0) {
+        OpacityPoint& p = points[std::size_t(st.selected)];
+        double value = p.value, alpha = p.alpha;
+        const double zero = 0.0, one = 1.0;
+        ImGui::SetNextItemWidth(width * 0.35f);
+        if (ImGui::DragScalar("value", ImGuiDataType_Double, &value, std::max(float(range.span()) / 500.0f, 1e-6f))) {
+            move_to(points, std::size_t(st.selected), value, range);
+            commit();
+        }
+        ImGui::SameLine();
+        ImGui::SetNextItemWidth(width * 0.35f);
+        if (ImGui::DragScalar("opacity", ImGuiDataType_Double, &alpha, 0.002f, &zero, &one, "%.4f",
+                              ImGuiSliderFlags_AlwaysClamp)) {
+            p.alpha = alpha;
+            commit();
+        }
+    }
+
+    ImGui::Checkbox("log opacity axis", &st.log_axis);
+    ImGui::SameLine();
+    int interpolation = map.interpolation == OpacityInterpolation::linear ? 0 : 1;
+    const char* interpolations[] = {"linear", "monotone cubic"};
+    ImGui::SetNextItemWidth(width * 0.3f);
+    if (ImGui::Combo("interpolation", &interpolation, interpolations, 2)) {
+        map.interpolation = interpolation == 0 ? OpacityInterpolation::linear : OpacityInterpolation::monotone_cubic;
+        changed = true;
+    }
+
+    ImGui::SetNextItemWidth(width * 0.3f);
+    if (ImGui::BeginCombo("preset", map.preset.empty() ? "(none)" : map.preset.c_str())) {
+        for (const OpacityPreset& p : opacity_presets())
+            if (ImGui::Selectable(p.name.c_str(), p.name == map.preset)) {
+                map.preset = p.name;
+                map.interpolation = p.interpolation;
+                map.template_name.clear();
+                map.template_params.clear();
+                map.points = resolved_points(map, range);
+                st.selected = -1;
+                changed = true;
+            }
+        ImGui::EndCombo();
+    }
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(width * 0.3f);
+    if (ImGui::BeginCombo("template", map.template_name.empty() ? "(none)" : map.template_name.c_str())) {
+        for (const OpacityTemplate& t : opacity_templates())
+            if (ImGui::Selectable(t.name.c_str(), t.name == map.template_name)) {
+                map.template_name = t.name;
+                map.template_params = complete_params(t, {}, range);
+                map.preset.clear();
+                map.points = resolved_points(map, range);
+                st.selected = -1;
+                changed = true;
+            }
+        ImGui::EndCombo();
+    }
+    if (const OpacityTemplate* t = find_opacity_template(map.template_name)) {
+        // The template stays the map's source while its parameters are edited; dragging a
+        // point instead turns the map into explicit points.
+        if (edit_template_params(*t, map.template_params, range)) {
+            map.points = resolved_points(map, range);
+            changed = true;
+        }
+    }
+
+    const int pressed = ui::path_row("##opacity_path", st.path, "load", "save");
+    try {
+        if (pressed == 1) {
+            const NamedOpacityMap m = read_paraview_opacity_map(st.path);
+            points = m.points;
+            commit();
+            map.interpolation = m.interpolation;
+            st.selected = -1;
+            st.status = "loaded \"" + m.name + "\" (" + std::to_string(m.points.size()) + " points)";
+        } else if (pressed == 2) {
+            write_paraview_opacity_map({std::filesystem::path(st.path).stem().string(), map.interpolation, points},
+                                       st.path);
+            st.status = "saved " + std::to_string(points.size()) + " points";
+        }
+    } catch (const MapFileError& e) {
+        st.status = e.what();
+    }
+    if (!st.status.empty()) ImGui::TextWrapped("%s", st.status.c_str());
+    ImGui::PopID();
+    return changed;
+}
+
+}  // namespace vs
