@@ -14,6 +14,7 @@
 #include "core/renderer.h"
 #include "core/scene_json.h"
 #include "core/scene_volume.h"
+#include "slice_output.h"
 
 namespace vs {
 namespace {
@@ -21,7 +22,7 @@ namespace {
 using nlohmann::json;
 
 struct CliOptions {
-    std::string scene_path, output, stats_path, volume_path, raw, info_path, sequence_path;
+    std::string scene_path, output, stats_path, volume_path, raw, info_path, sequence_path, slice_output;
     std::vector<std::string> overrides;
     bool reference = false;
 };
@@ -96,8 +97,10 @@ int run(const CliOptions& o) {
         std::cout << describe_volume(*load_volume(o.info_path, lo));
         return 0;
     }
-    if (o.output.empty() && o.sequence_path.empty()) throw CliError("no output: give -o OUT.png|.exr|.tiff");
+    if (o.output.empty() && o.sequence_path.empty() && o.slice_output.empty())
+        throw CliError("no output: give -o OUT.png|.exr|.tiff");
     if (!o.output.empty()) check_output_path(o.output);
+    if (!o.slice_output.empty()) check_output_path(o.slice_output);
     json scene_json;
     std::string base_dir;
     Scene scene = assemble_scene(o, scene_json, base_dir);
@@ -136,6 +139,8 @@ int run(const CliOptions& o) {
     if (scene.volume.data->non_finite_count() > 0)
         std::cerr << "vseeds-render: note: " << scene.volume.data->non_finite_count()
                   << " NaN/Inf voxels were set to the minimum value\n";
+    if (!o.slice_output.empty()) write_image(render_slice_view(scene), o.slice_output);
+    if (o.output.empty() && o.sequence_path.empty()) return 0;
     RenderCaches caches;
     CancelToken never;
     json stats = json::array();
@@ -173,6 +178,7 @@ int run_render_cli(int argc, char** argv) {
     app.add_option("--raw", o.raw, "layout of a headerless raw volume: NX,NY,NZ:type[:le|be[:SX,SY,SZ]]");
     app.add_option("--info", o.info_path, "print a summary of a volume file and exit");
     app.add_option("--sequence", o.sequence_path, "JSON list of {\"set\": {...}, \"out\": FILE} steps rendered in order");
+    app.add_option("--slice-out", o.slice_output, "also write the slicer's view: the cut plane through the first seed");
     app.add_flag("--reference", o.reference, "reference mode: double precision, 1/16 voxel steps, no cache");
     try {
         app.parse(argc, argv);
