@@ -1,0 +1,151 @@
+// The Controls pane: the paper's r, mn, mx; the cut-away; rendering, sampling and lighting
+// settings; and the seed list.
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <string>
+
+#include <imgui.h>
+
+#include "ui/panes.h"
+#include "ui/widgets.h"
+
+namespace vs::ui {
+namespace {
+
+double box_diagonal(const Volume& v) { return std::max(glm::length(v.world_extent()), 1.0); }
+
+bool seed_controls(ExplorerState& st) {
+    Scene& s = st.scene;
+    MatteSettings& m = s.matte;
+    const Volume& v = *s.volume.data;
+    bool changed = false;
+    Seed* sel = st.selected >= 0 && st.selected < int(m.seeds.size()) ? &m.seeds[st.selected] : nullptr;
+    double r = sel ? sel->radius : st.new_seed_radius;
+    const bool infinite = std::isinf(r);
+    if (infinite) ImGui::BeginDisabled();
+    double shown = infinite ? box_diagonal(v) : r;
+    if (slider("r", shown, 0.5 * v.voxel_step(), box_diagonal(v), "Seed radius (world units): the matte falls off as "
+               "cos^2 to zero at r. Applies to the selected seed and to new seeds.", "%.1f", true)) {
+        r = shown;
+        changed = true;
+    }
+    if (infinite) ImGui::EndDisabled();
+    ImGui::SameLine();
+    bool inf = infinite;
+    if (checkbox("inf", inf, "Infinite radius: the seed covers the whole volume (with the cut: a half-space cut).")) {
+        r = inf ? kInf : box_diagonal(v) * 0.25;
+        changed = true;
+    }
+    if (changed) {
+        st.new_seed_radius = r;
+        if (sel) sel->radius = r;
+    }
+    changed |= slider("mn", m.mn, 0.0, 1.0, "Opacity scale far from every seed (gamma at B = 0).");
+    changed |= slider("mx", m.mx, 0.0, 4.0, "Opacity scale at a seed (gamma at B = 1); above 1 enhances.");
+    changed |= checkbox("Matte", m.enabled, "Apply the seed matte; off renders as if there were no seeds.");
+    ImGui::SameLine();
+    changed |= checkbox("Enhance opacity", m.enhance_opacity, "Scale opacity by gamma = mn + (mx - mn) B near seeds.");
+    changed |= checkbox("Desaturate", m.desaturate, "Fade colour to grey away from the seeds.");
+    return changed;
+}
+
+bool cut_controls(Scene& s) {
+    CutSettings& c = s.cut;
+    const Volume& v = *s.volume.data;
+    bool changed = checkbox("Cut Away", c.enabled, "Cut away the data in front of the slice plane through each seed (C).");
+    double r_cut = c.r_cut.value_or(2.0 * v.voxel_step());
+    if (slider("r_cut", r_cut, 0.0, 20.0 * v.voxel_step(), "Width of the smooth cut edge (world units).", "%.2f")) {
+        c.r_cut = r_cut;
+        changed = true;
+    }
+    bool selective = c.values.has_value();
+    const ValueRange range = v.range();
+    if (checkbox("Selective cut", selective, "Cut only samples whose value lies in the range below (e.g. skin, "
+                 "not bone).")) {
+        c.values = selective ? std::optional<std::array<double, 2>>({range.min, range.min + 0.5 * range.span()})
+                             : std::nullopt;
+        changed = true;
+    }
+    if (c.values) {
+        float lo = float((*c.values)[0]), hi = float((*c.values)[1]);
+        const float speed = std::max(range.span() / 500.0f, 1e-6f);
+        if (ImGui::DragFloatRange2("values", &lo, &hi, speed, range.min, range.max, "%.0f", "%.0f")) {
+            c.values = std::array<double, 2>{lo, std::max(lo, hi)};
+            changed = true;
+        }
+        tooltip("Data values [lo, hi] the cut applies to.");
+    }
+    return changed;
+}
+
+bool render_controls(ExplorerState& st) {
+    Scene& s = st.scene;
+    RenderSettings& r = s.render;
+    bool changed = checkbox("Cache samples", r.cache, "Keep every ray's samples so map and seed edits re-composite "
+                            "without re-sampling.");
+    ImGui::SameLine();
+    changed |= checkbox("Use overlays", r.overlay, "After a seed edit, re-composite only the pixels near the old and new seed.");
+    changed |= checkbox("Progressive", r.progressive, "Show a coarse image first (every 4th, then 2nd pixel), then refine.");
+    ImGui::SameLine();
+    checkbox("Show Mapping", st.show_mapping, "Draw the colour and opacity maps over the render view.");
+    changed |= slider("step", s.sampling.step, 0.1, 2.0, "Sample spacing along rays in voxel steps (smaller: finer, slower).",
+                      "%.2f", true);
+    int bits = s.sampling.value_bits;
+    ImGui::TextUnformatted("value bits");
+    ImGui::SameLine();
+    if (ImGui::RadioButton("8", &bits, 8)) changed = true;
+    tooltip("Cache values with 8 bits: half the memory, coarser re-composites.");
+    ImGui::SameLine();
+    if (ImGui::RadioButton("16", &bits, 16)) changed = true;
+    tooltip("Cache values with 16 bits: re-composites match fresh renders.");
+    s.sampling.value_bits = bits;
+
+    static const int kSizes[] = {128, 192, 256, 384, 512, 768, 1024};
+    const std::string current = std::to_string(s.image.width) + " x " + std::to_string(s.image.height);
+    if (ImGui::BeginCombo("resolution", current.c_str())) {
+        for (const int n : kSizes) {
+            const std::string label = std::to_string(n) + " x " + std::to_string(n);
+            if (ImGui::Selectable(label.c_str(), s.image.width == n && s.image.height == n)) {
+                s.image.width = s.image.height = n;
+                changed = true;
+            }
+        }
+        ImGui::EndCombo();
+    }
+    tooltip("Rendered image size in pixels (fresh renders cost in proportion to the pixel count).");
+    changed |= colour3("background", s.image.background, "Colour behind the volume.");
+    return changed;
+}
+
+bool lighting_controls(Scene& s) {
+    LightingSettings& l = s.lighting;
+    bool changed = slider("ka", l.ka, 0.0, 1.0, "Ambient coefficient.");
+    changed |= slider("kd", l.kd, 0.0, 1.0, "Diffuse coefficient.");
+    changed |= slider("ks", l.ks, 0.0, 1.0, "Specular coefficient.");
+    changed |= slider("m", l.m, 1.0, 100.0, "Specular exponent (larger: smaller, sharper highlights).", "%.0f", true);
+    changed |= direction("light", l.light_dir, "Light direction in camera space: azimuth and elevation from the viewer "
+                         "(0, 0 is a headlight).");
+    changed |= checkbox("Two-sided", l.two_sided, "Light both faces of a surface (|N.L|).");
+    ImGui::SameLine();
+    changed |= checkbox("Depth cue", l.depth_cue, "Darken with depth: shade / (d + k).");
+    if (l.depth_cue)
+        changed |= slider("k", l.k, 0.05, 4.0, "Depth-cue constant k (> 0): smaller darkens the back more.", "%.2f", true);
+    return changed;
+}
+
+}  // namespace
+
+bool controls_pane(ExplorerState& st) {
+    bool changed = false;
+    ImGui::PushItemWidth(-6.0f * ImGui::GetFontSize());
+    if (ImGui::CollapsingHeader("Seeds and matte", ImGuiTreeNodeFlags_DefaultOpen)) changed |= seed_controls(st);
+    if (ImGui::CollapsingHeader("Cut-away", ImGuiTreeNodeFlags_DefaultOpen)) changed |= cut_controls(st.scene);
+    if (ImGui::CollapsingHeader("Seed list", ImGuiTreeNodeFlags_DefaultOpen)) changed |= seed_list(st);
+    if (ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) changed |= render_controls(st);
+    if (ImGui::CollapsingHeader("Lighting")) changed |= lighting_controls(st.scene);
+    ImGui::PopItemWidth();
+    return changed;
+}
+
+}  // namespace vs::ui

@@ -1,0 +1,293 @@
+// One explorer frame: poll the load job and the render mailbox, draw the panes, apply shortcuts,
+// and publish the edited scene to the worker as an immutable snapshot.
+#include "explorer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include "core/image_io.h"
+#include "core/scene_json.h"
+#include "core/scene_volume.h"
+#include "ui/panes.h"
+#include "ui/recent_files.h"
+#include "ui/scene_edits.h"
+#include "ui/widgets.h"
+
+namespace vs::ui {
+namespace {
+
+bool is_scene_file(const std::string& path) {
+    std::string ext = std::filesystem::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return ext == ".json";
+}
+
+std::string trimmed(std::string s) {
+    const char* space = " \t\r\n\"'";
+    s.erase(0, s.find_first_not_of(space));
+    s.erase(s.find_last_not_of(space) + 1);
+    return s;
+}
+
+std::string describe(const Volume& v) {
+    const glm::ivec3 d = v.dims();
+    return std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z) + " " +
+           scalar_type_name(v.source_type());
+}
+
+// Every pane is a fixed window laid out by layout_panes, so the panes follow the window size.
+bool begin_pane(const char* title, const PaneRect& r, ImGuiWindowFlags extra = 0) {
+    ImGui::SetNextWindowPos(r.pos);
+    ImGui::SetNextWindowSize(r.size);
+    const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus | extra;
+    return ImGui::Begin(title, nullptr, flags);
+}
+
+}  // namespace
+
+Explorer::Explorer(const ExplorerOptions& options) : options_(options) {
+    initial_ = default_scene();
+    initial_.image.width = initial_.image.height = options.render_size;
+    if (options_.remember_recent) state.recent = load_recent_files();
+    if (options.open.empty()) {
+        load_path_.clear();
+        load_is_scene_file_ = true;
+        load_ = std::make_unique<VolumeLoadJob>(initial_, "the head phantom");
+    } else {
+        open_path(options.open);
+    }
+}
+
+Explorer::~Explorer() = default;
+
+void Explorer::open_path(const std::string& raw_path) {
+    const std::string path = trimmed(raw_path);
+    if (path.empty()) return state.say("Type the path of a volume or a scene file to open.", true);
+    if (load_) return state.say("Still loading " + load_->label() + ": press Esc to cancel it first.", true);
+    const std::string name = std::filesystem::path(path).filename().string();
+    Scene s;
+    if (is_scene_file(path)) {
+        try {
+            s = load_scene_file(path);
+        } catch (const std::exception& e) {
+            return state.say(e.what(), true);
+        }
+        state.scene_path = path;
+        load_is_scene_file_ = true;
+    } else {
+        std::error_code ec;
+        const std::filesystem::path abs = std::filesystem::absolute(path, ec);
+        s.volume.path = ec ? path : abs.string();
+        load_is_scene_file_ = false;
+    }
+    load_path_ = path;
+    state.say("Loading " + name + "...", false);
+    load_ = std::make_unique<VolumeLoadJob>(std::move(s), name);
+}
+
+void Explorer::cancel_load() {
+    if (load_) load_->cancel();
+}
+
+void Explorer::poll_load() {
+    if (!load_ || !load_->done()) return;
+    std::unique_ptr<VolumeLoadJob> job = std::move(load_);
+    if (!job->result()) {
+        state.say(job->error(), true);
+        // With nothing open yet the explorer still shows something to explore.
+        if (!state.scene.volume.data && !job->cancelled()) {
+            load_is_scene_file_ = true;
+            load_path_.clear();
+            load_ = std::make_unique<VolumeLoadJob>(initial_, "the head phantom");
+        }
+        return;
+    }
+    Scene s = std::move(*job->result());
+    const bool first = !state.scene.volume.data;
+    if (!load_is_scene_file_) s = scene_for_new_volume(first ? initial_ : state.scene, s.volume);
+    const bool keep_message = first && state.message.error;
+    state.scene = std::move(s);
+    state.selected = state.scene.matte.seeds.empty() ? -1 : 0;
+    state.slicer = SlicerState{};
+    state.edit();
+    if (!load_path_.empty()) {
+        add_recent_file(state.recent, load_path_);
+        if (options_.remember_recent) save_recent_files(state.recent);
+    }
+    if (!keep_message) state.say("Opened " + job->label() + " (" + describe(*state.scene.volume.data) + ").", false);
+}
+
+void Explorer::poll_render() {
+    if (std::optional<RenderUpdate> u = worker_.take()) {
+        if (u->image) {
+            render_texture_.upload(*u->image, u->dirty);
+            shown_image_ = u->image;
+        }
+        if (u->finished) {
+            state.shown_version = u->version;
+            state.render_error = u->error;
+            if (u->error.empty()) {
+                state.stats = u->stats;
+                state.has_stats = true;
+            }
+        }
+    }
+    state.rendering = worker_.busy();
+}
+
+void Explorer::publish() {
+    if (!state.scene.volume.data) return;
+    state.published_version += 1;
+    worker_.submit(std::make_shared<const Scene>(state.scene), state.published_version);
+    state.stale = false;
+}
+
+void Explorer::sync_cut_normal() {
+    Scene& s = state.scene;
+    if (!s.cut.enabled || !state.slicer.placed) return;
+    const glm::dvec3 n = cut_normal_for(s, state.slicer.plane);
+    if (glm::length(n - s.cut.normal) > 1e-9) {
+        s.cut.normal = n;
+        state.edit();
+    }
+}
+
+void Explorer::save_scene(const std::string& raw_path) {
+    const std::string path = trimmed(raw_path);
+    if (path.empty()) return state.say("Type a scene file name (name.vseeds.json) to save to.", true);
+    try {
+        save_scene_file(state.scene, path);
+        state.scene_path = path;
+        state.say("Saved the scene to " + path + ".", false);
+    } catch (const std::exception& e) {
+        state.say(e.what(), true);
+    }
+}
+
+void Explorer::export_image(const std::string& raw_path) {
+    const std::string path = trimmed(raw_path);
+    if (path.empty() || !is_supported_image_path(path))
+        return state.say("Export needs a file name ending in .png, .exr, .tif or .tiff.", true);
+    if (!shown_image_) return state.say("Nothing has been rendered yet.", true);
+    try {
+        write_image(*shown_image_, path);
+        state.export_path = path;
+        state.say("Exported the image to " + path + (worker_.busy() ? " (a newer render is still running)." : "."),
+                  false);
+    } catch (const std::exception& e) {
+        state.say(e.what(), true);
+    }
+}
+
+bool Explorer::idle(double now) const {
+    const SlicerState& sl = state.slicer;
+    const bool slicer_settled = now - sl.last_motion > kSlicerSettleSeconds && !sl.resample;
+    return !load_ && worker_.idle() && (!state.stale || !state.live) && slicer_settled;
+}
+
+void Explorer::shortcuts() {
+    const ImGuiIO& io = ImGui::GetIO();
+    if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false) && load_) cancel_load();
+    if (io.WantTextInput) return;  // letters typed into a field are text, not commands
+    const bool ctrl = io.KeyCtrl;
+    auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
+    if (ctrl && pressed(GLFW_KEY_O)) state.focus_open_field = true;
+    if (ctrl && pressed(GLFW_KEY_S)) save_scene(state.scene_path.empty() ? "scene.vseeds.json" : state.scene_path);
+    if (ctrl && pressed(GLFW_KEY_E)) export_image(state.export_path.empty() ? "vseeds.png" : state.export_path);
+    if (ctrl || !state.scene.volume.data) return;
+    if (pressed(GLFW_KEY_R)) {
+        reset_view(state.scene, initial_);
+        state.slicer.placed = false;
+        state.edit();
+    }
+    if (pressed(GLFW_KEY_C)) {
+        state.scene.cut.enabled = !state.scene.cut.enabled;
+        state.edit();
+    }
+    auto& seeds = state.scene.matte.seeds;
+    if (pressed(GLFW_KEY_DELETE) && state.selected >= 0 && state.selected < int(seeds.size())) {
+        seeds.erase(seeds.begin() + state.selected);
+        state.selected = seeds.empty() ? -1 : std::min(state.selected, int(seeds.size()) - 1);
+        state.edit();
+    }
+}
+
+void Explorer::load_progress_window() {
+    if (!load_) return;
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    const float w = std::min(display.x * 0.6f, 36.0f * ImGui::GetFontSize());
+    ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowSize(ImVec2(w, 0.0f));
+    ImGui::Begin("Loading", nullptr,
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                     ImGuiWindowFlags_NoSavedSettings);
+    ImGui::TextWrapped("Loading %s", load_->label().c_str());
+    ImGui::ProgressBar(float(load_->progress()), ImVec2(-1.0f, 0.0f));
+    if (ImGui::Button("Cancel")) cancel_load();
+    tooltip("Stop loading (Esc).");
+    ImGui::End();
+}
+
+void Explorer::frame(double now) {
+    state.edited = false;
+    state.render_requested = false;
+    poll_load();
+    poll_render();
+    const Layout layout = layout_panes(ImGui::GetIO().DisplaySize, ImGui::GetFrameHeightWithSpacing());
+    if (begin_pane("##files", layout.files, ImGuiWindowFlags_NoTitleBar)) file_bar(*this);
+    ImGui::End();
+    if (state.scene.volume.data) {
+        if (begin_pane("Controls", layout.controls) && controls_pane(state)) state.edit();
+        ImGui::End();
+        if (begin_pane("Slicer", layout.slicer, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse) &&
+            slicer_view(state, slice_display_, now))
+            state.edit();
+        ImGui::End();
+        if (begin_pane("Render", layout.render, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse) &&
+            render_view(state, render_texture_))
+            state.edit();
+        ImGui::End();
+        if (begin_pane("Maps", layout.maps) && maps_pane(state.scene)) state.edit();
+        ImGui::End();
+    }
+    load_progress_window();
+    shortcuts();
+    sync_cut_normal();
+    if (state.edited) state.stale = true;
+    if ((state.stale && state.live) || state.render_requested) publish();
+}
+
+nlohmann::json Explorer::state_json() const {
+    using nlohmann::json;
+    const Scene& s = state.scene;
+    json seeds = json::array();
+    for (const Seed& seed : s.matte.seeds)
+        seeds.push_back({{"position", {seed.position.x, seed.position.y, seed.position.z}},
+                         {"radius", std::isinf(seed.radius) ? json("inf") : json(seed.radius)}});
+    json j = {{"seeds", seeds},
+              {"selected", state.selected},
+              {"message", {{"text", state.message.text}, {"error", state.message.error}}},
+              {"loading", bool(load_)},
+              {"render",
+               {{"path", state.has_stats ? state.stats.path : ""},
+                {"ms", state.stats.ms},
+                {"cache_bytes", state.stats.cache_bytes},
+                {"error", state.render_error},
+                {"published_version", state.published_version},
+                {"shown_version", state.shown_version}}}};
+    const SlicePlane& p = state.slicer.plane;
+    j["slice"] = {{"centre", {p.centre.x, p.centre.y, p.centre.z}}, {"normal", {p.normal.x, p.normal.y, p.normal.z}}};
+    if (s.volume.data) {
+        const glm::ivec3 d = s.volume.data->dims();
+        j["volume"] = {{"name", s.volume.data->name()}, {"dims", {d.x, d.y, d.z}}};
+        j["scene"] = scene_to_json(s);
+    }
+    return j;
+}
+
+}  // namespace vs::ui

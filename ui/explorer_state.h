@@ -1,0 +1,54 @@
+// The explorer's UI-thread state: the editable scene and everything the panes share.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/renderer.h"
+#include "core/scene.h"
+#include "core/slice.h"
+
+namespace vs::ui {
+
+struct SlicerState {
+    SlicePlane plane;
+    bool placed = false;          // false: re-frame from the camera on the next frame
+    bool resample = true;         // the plane, volume or view size changed
+    bool maps_changed = true;     // re-tabulate the colour map LUT
+    double last_motion = -1e9;    // time of the last drag or wheel step (seconds)
+    int sampled_w = 0, sampled_h = 0;
+};
+
+struct Message {
+    std::string text;
+    bool error = false;
+};
+
+struct ExplorerState {
+    Scene scene;               // the editable scene; scene.volume.data is loaded
+    bool edited = false;       // a pane changed the scene this frame
+    bool render_requested = false;
+    bool live = true;          // publish every edit; otherwise only on Render
+    bool show_mapping = false;
+    int selected = -1;         // index into scene.matte.seeds, -1 for none
+    double new_seed_radius = 20.0;
+    SlicerState slicer;
+    Message message;
+    std::vector<std::string> recent;
+    std::string open_path, scene_path, export_path;
+    bool focus_open_field = false;
+
+    // What the render view shows: the newest finished render's stats, or why it failed.
+    RenderStats stats;
+    bool has_stats = false;
+    std::string render_error;
+    bool rendering = false;
+    std::uint64_t published_version = 0, shown_version = 0;
+    bool stale = false;        // edits not yet published (Live off)
+
+    void edit() { edited = true; slicer.maps_changed = true; }
+    void say(std::string text, bool is_error) { message = {std::move(text), is_error}; }
+};
+
+}  // namespace vs::ui

@@ -1,0 +1,76 @@
+// The files bar: open a volume or scene (path field, recent files), save the scene, export the
+// image, and the message line where every file error appears.
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "ui/explorer.h"
+#include "ui/panes.h"
+#include "ui/widgets.h"
+
+namespace vs::ui {
+namespace {
+
+// A path field that runs `action` on Enter; returns true when Enter was pressed.
+bool path_field(const char* id, const char* hint, std::string& path, float width, const char* tip) {
+    ImGui::SetNextItemWidth(width);
+    const bool entered = ImGui::InputTextWithHint(id, hint, &path, ImGuiInputTextFlags_EnterReturnsTrue);
+    tooltip(tip);
+    return entered;
+}
+
+}  // namespace
+
+void file_bar(Explorer& ex) {
+    ExplorerState& st = ex.state;
+    const ImGuiStyle& style = ImGui::GetStyle();
+    const float avail = ImGui::GetContentRegionAvail().x;
+    const float button = ImGui::CalcTextSize("Export").x + 2.0f * style.FramePadding.x;
+    const float field = std::max((avail - 3.0f * button - ImGui::GetFrameHeight() - 9.0f * style.ItemSpacing.x) / 3.0f, 60.0f);
+
+    if (st.focus_open_field) {
+        ImGui::SetKeyboardFocusHere();
+        st.focus_open_field = false;
+    }
+    if (path_field("##open", "volume or scene.vseeds.json (or drop a file here)", st.open_path, field,
+                   "A volume (raw with dims in its name, NRRD, NIfTI, MetaImage, DICOM folder, TIFF stack) or a "
+                   "scene file. Enter opens it (Ctrl+O)."))
+        ex.open_path(st.open_path);
+    ImGui::SameLine();
+    if (ImGui::Button("Open")) ex.open_path(st.open_path);
+    tooltip("Open the volume or scene named in the field (Ctrl+O focuses the field).");
+    ImGui::SameLine(0.0f, 2.0f);
+    if (ImGui::BeginCombo("##recent", nullptr, ImGuiComboFlags_NoPreview)) {
+        if (st.recent.empty()) ImGui::TextDisabled("No recent files");
+        for (const std::string& f : st.recent)
+            if (ImGui::Selectable(f.c_str())) {
+                st.open_path = f;
+                ex.open_path(f);
+            }
+        ImGui::EndCombo();
+    }
+    tooltip("Recently opened files.");
+
+    ImGui::SameLine(0.0f, 4.0f * style.ItemSpacing.x);
+    if (path_field("##scene", "scene.vseeds.json", st.scene_path, field,
+                   "Scene file to save to (Ctrl+S); Enter saves. Writing is atomic."))
+        ex.save_scene(st.scene_path);
+    ImGui::SameLine();
+    if (ImGui::Button("Save")) ex.save_scene(st.scene_path);
+    tooltip("Save the complete scene (maps, seeds, camera, settings) to the file named on the left (Ctrl+S).");
+
+    ImGui::SameLine(0.0f, 4.0f * style.ItemSpacing.x);
+    if (path_field("##export", "image.png | .exr | .tiff", st.export_path, field,
+                   "Image file to export to (Ctrl+E): PNG 8-bit, TIFF 16-bit, EXR float."))
+        ex.export_image(st.export_path);
+    ImGui::SameLine();
+    if (ImGui::Button("Export")) ex.export_image(st.export_path);
+    tooltip("Write the rendered image at full resolution to the file named on the left (Ctrl+E).");
+
+    if (st.message.error)
+        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", st.message.text.c_str());
+    else
+        ImGui::TextDisabled("%s", st.message.text.c_str());
+    if (!st.message.text.empty()) tooltip(st.message.text.c_str());
+}
+
+}  // namespace vs::ui

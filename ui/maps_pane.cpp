@@ -1,0 +1,27 @@
+// The Maps pane: the colour and opacity map makers side by side over the volume's value range.
+#include <imgui.h>
+
+#include "ui/colour_map_editor.h"
+#include "ui/opacity_map_editor.h"
+#include "ui/panes.h"
+
+namespace vs::ui {
+
+bool maps_pane(Scene& scene) {
+    const Volume& v = *scene.volume.data;
+    bool changed = false;
+    if (ImGui::BeginTable("##maps", 2, ImGuiTableFlags_Resizable | ImGuiTableFlags_BordersInnerV)) {
+        ImGui::TableNextColumn();
+        ImGui::BeginChild("##colour");
+        changed |= colour_map_editor("colour", scene.colour_map, v.range());
+        ImGui::EndChild();
+        ImGui::TableNextColumn();
+        ImGui::BeginChild("##opacity");
+        changed |= opacity_map_editor("opacity", scene.opacity_map, v.range(), v.histogram(256));
+        ImGui::EndChild();
+        ImGui::EndTable();
+    }
+    return changed;
+}
+
+}  // namespace vs::ui

@@ -1,0 +1,42 @@
+// The explorer's panes, one function each, and the layout that places them in the window.
+#pragma once
+
+#include <imgui.h>
+
+#include "core/scene.h"
+#include "ui/explorer_state.h"
+
+namespace vs::ui {
+
+class Explorer;
+class ImageTexture;
+class SliceDisplay;
+
+struct PaneRect {
+    ImVec2 pos, size;
+};
+
+struct Layout {
+    PaneRect files, controls, slicer, render, maps;
+};
+
+// Files bar across the top, controls on the left, slicer and render view side by side, the map
+// makers under them; sizes follow the window. `line` is one ImGui frame height with spacing.
+Layout layout_panes(ImVec2 display, float line);
+
+// How long after the last drag or wheel step the slicer waits before sampling at full resolution.
+inline constexpr double kSlicerSettleSeconds = 0.15;
+
+// Each pane draws into the current window; those editing the scene return true on a change.
+void file_bar(Explorer& explorer);
+bool controls_pane(ExplorerState& state);
+bool seed_list(ExplorerState& state);
+bool maps_pane(Scene& scene);
+bool slicer_view(ExplorerState& state, SliceDisplay& display, double now);
+bool render_view(ExplorerState& state, const ImageTexture& texture);
+
+// The colour map as a gradient bar and the opacity map as a curve, in [min, max] (Show Mapping
+// over the render view, and the read-only maps).
+void draw_map_preview(ImDrawList* draw, ImVec2 min, ImVec2 max, const Scene& scene);
+
+}  // namespace vs::ui

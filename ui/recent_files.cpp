@@ -1,0 +1,46 @@
+// Recent files as one path per line; failures to read or write are not worth bothering the user.
+#include "recent_files.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+namespace vs::ui {
+namespace {
+
+std::filesystem::path recent_path() {
+    if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "vseeds" / "recent.txt";
+    if (const char* home = std::getenv("HOME"); home && *home)
+        return std::filesystem::path(home) / ".config" / "vseeds" / "recent.txt";
+    return {};
+}
+
+}  // namespace
+
+std::vector<std::string> load_recent_files() {
+    std::vector<std::string> files;
+    const auto path = recent_path();
+    if (path.empty()) return files;
+    std::ifstream in(path);
+    for (std::string line; std::getline(in, line) && files.size() < kMaxRecentFiles;)
+        if (!line.empty()) files.push_back(line);
+    return files;
+}
+
+void save_recent_files(const std::vector<std::string>& files) {
+    const auto path = recent_path();
+    if (path.empty()) return;
+    std::error_code ec;
+    std::filesystem::create_directories(path.parent_path(), ec);
+    std::ofstream out(path);
+    for (const std::string& f : files) out << f << '\n';
+}
+
+void add_recent_file(std::vector<std::string>& files, const std::string& path) {
+    files.erase(std::remove(files.begin(), files.end(), path), files.end());
+    files.insert(files.begin(), path);
+    if (files.size() > kMaxRecentFiles) files.resize(kMaxRecentFiles);
+}
+
+}  // namespace vs::ui

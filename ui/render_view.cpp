@@ -1,0 +1,149 @@
+// The render view: the progressive volume rendering with seed markers and Show Mapping. Drag
+// orbits, right-drag pans, the wheel zooms, ctrl-click plants a seed on the surface under the
+// cursor; a Render button, the Live toggle and a status line of what the renderer did.
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include <imgui.h>
+
+#include "core/navigation.h"
+#include "core/picking.h"
+#include "ui/image_texture.h"
+#include "ui/panes.h"
+#include "ui/scene_edits.h"
+#include "ui/widgets.h"
+
+namespace vs::ui {
+namespace {
+
+constexpr float kClickSlop = 3.0f;
+
+void toolbar(ExplorerState& st) {
+    if (ImGui::Button("Render")) st.render_requested = true;
+    tooltip("Render the current settings now (with Live off, edits wait for this).");
+    ImGui::SameLine();
+    checkbox("Live", st.live, "Render after every edit.");
+    ImGui::SameLine();
+    ImGui::TextDisabled("(?)");
+    tooltip("Drag: orbit.  Right-drag: pan.  Wheel: zoom.\nCtrl-click: plant the seed on the surface under the cursor;"
+            " ctrl+shift-click adds one.\nR resets the view.");
+    if (st.stale && !st.live) {
+        ImGui::SameLine();
+        ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "edited: press Render");
+    } else if (st.rendering) {
+        ImGui::SameLine();
+        ImGui::TextColored(ImVec4(0.5f, 0.8f, 1.0f, 1.0f), "rendering...");
+    }
+}
+
+void status_line(const ExplorerState& st) {
+    if (!st.render_error.empty()) {
+        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", st.render_error.c_str());
+        return;
+    }
+    if (!st.has_stats) {
+        ImGui::TextDisabled("rendering the first frame...");
+        return;
+    }
+    const RenderStats& s = st.stats;
+    // The paper's three cases: sampled fresh, re-composited from the cache, or an overlay.
+    const char* path = s.path == "recomposite" ? "cache (re-composite)" : s.path == "unchanged" ? "cache (unchanged)"
+                                                                                                : s.path.c_str();
+    const double mb = double(s.cache_bytes) / (1024.0 * 1024.0);
+    ImGui::TextDisabled("%s  %.0f ms   cache %.1f MB%s", path, s.ms, mb,
+                        s.cache_stride == 4 ? " (over budget: base level only)" : "");
+}
+
+// Continuous image coordinates of a screen point, for an image drawn into [min, min + size].
+glm::dvec2 to_image(ImVec2 p, ImVec2 min, ImVec2 size, const Scene& s) {
+    return {(p.x - min.x) * s.image.width / size.x, (p.y - min.y) * s.image.height / size.y};
+}
+
+void draw_seeds(ImDrawList* draw, const ExplorerState& st, ImVec2 min, ImVec2 size) {
+    const Scene& s = st.scene;
+    const Camera cam(s.camera, s.image.width, s.image.height, data_box(*s.volume.data));
+    const float k = size.y / float(s.image.height);
+    draw->PushClipRect(min, ImVec2(min.x + size.x, min.y + size.y), true);
+    for (int i = 0; i < int(s.matte.seeds.size()); ++i) {
+        const Seed& seed = s.matte.seeds[i];
+        double x, y;
+        if (!cam.project(seed.position, x, y)) continue;
+        // project() gives pixel-centre coordinates; the texture's pixel i spans [i, i + 1).
+        const ImVec2 c(min.x + float(x + 0.5) * k, min.y + float(y + 0.5) * k);
+        const ImU32 colour = i == st.selected ? IM_COL32(255, 220, 60, 220) : IM_COL32(90, 220, 255, 200);
+        draw->AddCircle(c, 4.0f, colour, 16, 2.0f);
+    }
+    draw->PopClipRect();
+}
+
+}  // namespace
+
+bool render_view(ExplorerState& st, const ImageTexture& texture) {
+    Scene& s = st.scene;
+    toolbar(st);
+    ImVec2 avail = ImGui::GetContentRegionAvail();
+    avail.y -= ImGui::GetTextLineHeightWithSpacing();
+    // Fit the image into the pane, keeping its aspect ratio, centred.
+    const float aspect = float(s.image.width) / float(s.image.height);
+    ImVec2 size(avail.x, avail.x / aspect);
+    if (size.y > avail.y) size = ImVec2(avail.y * aspect, avail.y);
+    size = ImVec2(std::max(std::floor(size.x), 8.0f), std::max(std::floor(size.y), 8.0f));
+    const ImVec2 cursor = ImGui::GetCursorScreenPos();
+    const ImVec2 min(cursor.x + std::floor((avail.x - size.x) * 0.5f), cursor.y);
+    ImGui::SetCursorScreenPos(min);
+    ImGui::InvisibleButton("##render", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
+    const bool active = ImGui::IsItemActive(), hovered = ImGui::IsItemHovered();
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    const ImVec2 max(min.x + size.x, min.y + size.y);
+    if (!texture.empty())
+        draw->AddImage(ImTextureID(std::intptr_t(texture.id())), min, max);
+    else
+        draw->AddRectFilled(min, max, IM_COL32(20, 20, 24, 255));
+
+    const ImGuiIO& io = ImGui::GetIO();
+    const Box box = data_box(*s.volume.data);
+    const CameraSettings before = resolve_camera(s.camera, box);
+    CameraSettings cam = before;
+    bool changed = false;
+    const glm::dvec2 delta(io.MouseDelta.x * s.image.height / size.y, io.MouseDelta.y * s.image.height / size.y);
+    const bool moved = io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f;
+    if (active && moved && ImGui::IsMouseDragging(ImGuiMouseButton_Left, kClickSlop) && !io.KeyCtrl) {
+        const glm::dvec2 to = to_image(io.MousePos, min, size, s);
+        cam = orbit_camera(cam, to - delta, to, s.image.width, s.image.height);
+        changed = true;
+    }
+    if (active && moved && ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0.0f)) {
+        cam = pan_camera(cam, delta, s.image.height);
+        changed = true;
+    }
+    if (hovered && io.MouseWheel != 0.0f) {
+        cam = zoom_camera(cam, std::pow(1.1, double(io.MouseWheel)));
+        changed = true;
+    }
+    if (changed) s.camera = cam;
+    if (ImGui::IsItemDeactivated() && io.KeyCtrl && ImGui::IsMouseReleased(ImGuiMouseButton_Left) &&
+        io.MouseDragMaxDistanceSqr[0] <= kClickSlop * kClickSlop) {
+        const glm::dvec2 at = to_image(io.MouseClickedPos[0], min, size, s);
+        try {
+            if (const auto p = pick_surface(s, at.x, at.y)) {
+                st.selected = plant_seed(s, *p, st.selected, io.KeyShift, st.new_seed_radius);
+                changed = true;
+            } else {
+                st.say("Nothing visible under the cursor to plant a seed on.", true);
+            }
+        } catch (const std::exception& e) {
+            st.say(e.what(), true);
+        }
+    }
+    draw_seeds(draw, st, min, size);
+    if (st.show_mapping) {
+        const float h = std::min(size.y * 0.3f, 8.0f * ImGui::GetFontSize());
+        draw_map_preview(draw, ImVec2(min.x + 8.0f, max.y - h - 8.0f), ImVec2(max.x - 8.0f, max.y - 8.0f), s);
+    }
+    ImGui::SetCursorScreenPos(ImVec2(cursor.x, max.y + ImGui::GetStyle().ItemSpacing.y));
+    status_line(st);
+    return changed;
+}
+
+}  // namespace vs::ui

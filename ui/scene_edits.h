@@ -1,0 +1,27 @@
+// Edits the explorer makes to a scene on the user's behalf: planting seeds, the cut normal, the
+// view reset, and the scene a newly opened volume starts with. No ImGui or GL here.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include "core/scene.h"
+#include "core/slice.h"
+
+namespace vs::ui {
+
+// Puts a seed at p: a new one when `add` or none exists, else moves the `selected` one (or the
+// first). Turns the matte on if it was off. Returns the seed's index.
+int plant_seed(Scene& scene, glm::dvec3 p, int selected, bool add, double radius);
+
+// The slice plane's normal turned away from the scene's viewer (dot with camera forward >= 0).
+glm::dvec3 cut_normal_for(const Scene& scene, const SlicePlane& plane);
+
+// The view the scene opened with: camera direction from `initial`, target, height and distance
+// back to their defaults.
+void reset_view(Scene& scene, const Scene& initial);
+
+// The scene for a volume opened by path: the current settings, camera and seeds reset; the maps
+// kept when they suit the new value range, else a bone colour map and an opacity ramp.
+Scene scene_for_new_volume(const Scene& current, const VolumeSettings& volume);
+
+}  // namespace vs::ui

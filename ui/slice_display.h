@@ -1,0 +1,38 @@
+// The slicer's GPU side: the slice values and colour-map LUT as textures, drawn by the shaders
+// in shaders/slice.* from inside ImGui's draw list.
+#pragma once
+
+#include <cstdint>
+
+#include <glm/vec3.hpp>
+#include <imgui.h>
+
+#include "core/scene.h"
+#include "core/slice.h"
+
+namespace vs::ui {
+
+class SliceDisplay {
+public:
+    SliceDisplay();  // needs a current GL context
+    ~SliceDisplay();
+    SliceDisplay(const SliceDisplay&) = delete;
+    SliceDisplay& operator=(const SliceDisplay&) = delete;
+
+    void upload_slice(const SliceImage& slice);
+    // Tabulates the scene's colour and opacity maps over `range` (ColourFunction/OpacityFunction).
+    void upload_maps(const ColourMapSettings& colour, const OpacityMapSettings& opacity, ValueRange range);
+    // Queues drawing the slice into the screen rectangle [min, max] of the current window.
+    void draw(ImDrawList* list, ImVec2 min, ImVec2 max, glm::vec3 outside);
+    bool has_slice() const { return slice_width_ > 0; }
+
+private:
+    static void draw_callback(const ImDrawList* list, const ImDrawCmd* cmd);
+    std::uint32_t program_ = 0, vao_ = 0, slice_tex_ = 0, lut_tex_ = 0;
+    int slice_width_ = 0, slice_height_ = 0;
+    // Read by the draw callback, which runs later in the same frame.
+    ImVec2 min_, max_;
+    glm::vec3 outside_{0.0f};
+};
+
+}  // namespace vs::ui

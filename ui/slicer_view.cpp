@@ -1,0 +1,118 @@
+// The data slicer: an oblique slice in the current colour map. Drag turns the plane (arcball),
+// shift-drag pans, the wheel moves it along its normal; a click plants the seed under the
+// cursor, shift-click adds one. Coarse while moving, full resolution once still.
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <imgui.h>
+
+#include "core/navigation.h"
+#include "ui/panes.h"
+#include "ui/scene_edits.h"
+#include "ui/slice_display.h"
+#include "ui/widgets.h"
+
+namespace vs::ui {
+namespace {
+
+constexpr float kClickSlop = 3.0f;  // pixels a press may move and still count as a click
+constexpr int kCoarseDivisor = 3;   // slice resolution while the plane moves
+
+glm::dvec2 local(ImVec2 p, ImVec2 origin) { return {p.x - origin.x, p.y - origin.y}; }
+
+void draw_seeds(ImDrawList* draw, const ExplorerState& st, ImVec2 origin, ImVec2 size) {
+    const SlicePlane& plane = st.slicer.plane;
+    const double px_per_unit = size.y / plane.height;
+    const auto& seeds = st.scene.matte.seeds;
+    draw->PushClipRect(origin, ImVec2(origin.x + size.x, origin.y + size.y), true);
+    for (int i = 0; i < int(seeds.size()); ++i) {
+        const glm::dvec2 p = slice_project(plane, seeds[i].position, int(size.x), int(size.y));
+        const ImVec2 c(origin.x + float(p.x), origin.y + float(p.y));
+        const double r = sphere_slice_radius(plane, seeds[i].position, seeds[i].radius);
+        const bool meets = r > 0.0;
+        const ImU32 colour = i == st.selected ? IM_COL32(255, 220, 60, 255) : IM_COL32(90, 220, 255, 255);
+        const ImU32 faint = (colour & 0x00FFFFFF) | 0x70000000;
+        const float arm = 6.0f;
+        draw->AddLine(ImVec2(c.x - arm, c.y), ImVec2(c.x + arm, c.y), meets ? colour : faint, 2.0f);
+        draw->AddLine(ImVec2(c.x, c.y - arm), ImVec2(c.x, c.y + arm), meets ? colour : faint, 2.0f);
+        if (meets && std::isfinite(r)) draw->AddCircle(c, float(r * px_per_unit), colour, 64, 1.5f);
+    }
+    draw->PopClipRect();
+}
+
+}  // namespace
+
+bool slicer_view(ExplorerState& st, SliceDisplay& display, double now) {
+    const Scene& scene = st.scene;
+    const Volume& volume = *scene.volume.data;
+    SlicerState& sl = st.slicer;
+    if (!sl.placed) {
+        const Box box = data_box(volume);
+        sl.plane = default_slice_plane(Camera(scene.camera, scene.image.width, scene.image.height, box), box);
+        sl.placed = true;
+        sl.resample = true;
+    }
+    const ImVec2 origin = ImGui::GetCursorScreenPos();
+    ImVec2 size = ImGui::GetContentRegionAvail();
+    size.y -= ImGui::GetTextLineHeightWithSpacing();
+    size = ImVec2(std::max(std::floor(size.x), 8.0f), std::max(std::floor(size.y), 8.0f));
+    const int w = int(size.x), h = int(size.y);
+
+    ImGui::InvisibleButton("##slice", size);
+    const ImGuiIO& io = ImGui::GetIO();
+    const bool active = ImGui::IsItemActive(), hovered = ImGui::IsItemHovered();
+    bool changed = false;
+    const SlicePlane before = sl.plane;
+    if (active && ImGui::IsMouseDragging(ImGuiMouseButton_Left, kClickSlop) &&
+        (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) {
+        const glm::dvec2 to = local(io.MousePos, origin);
+        const glm::dvec2 delta(io.MouseDelta.x, io.MouseDelta.y);
+        sl.plane = io.KeyShift ? pan_slice(sl.plane, delta, h) : rotate_slice(sl.plane, to - delta, to, w, h);
+    }
+    if (hovered && io.MouseWheel != 0.0f) sl.plane = push_slice(sl.plane, io.MouseWheel * 2.0 * volume.voxel_step());
+    if (ImGui::IsItemDeactivated() && io.MouseDragMaxDistanceSqr[0] <= kClickSlop * kClickSlop) {
+        const glm::dvec2 at = local(io.MouseClickedPos[0], origin);
+        const glm::dvec3 p = slice_point(sl.plane, at.x, at.y, w, h);
+        if (inside_box(data_box(volume), p)) {
+            st.selected = plant_seed(st.scene, p, st.selected, io.KeyShift, st.new_seed_radius);
+            changed = true;
+        } else {
+            st.say("Click inside the volume to plant a seed.", true);
+        }
+    }
+    if (sl.plane.centre != before.centre || sl.plane.normal != before.normal || sl.plane.u != before.u) {
+        sl.last_motion = now;
+        sl.resample = true;
+    }
+    const bool moving = now - sl.last_motion < kSlicerSettleSeconds;
+    const int divisor = moving ? kCoarseDivisor : 1;
+    const float fb = io.DisplayFramebufferScale.y;
+    const int sw = std::max(int(w * fb) / divisor, 1), sh = std::max(int(h * fb) / divisor, 1);
+    if (sl.resample || sw != sl.sampled_w || sh != sl.sampled_h) {
+        display.upload_slice(sample_slice(volume, sl.plane, sw, sh));
+        sl.sampled_w = sw;
+        sl.sampled_h = sh;
+        sl.resample = false;  // settling changes the resolution, which samples again
+    }
+    if (sl.maps_changed) {
+        display.upload_maps(scene.colour_map, scene.opacity_map, volume.range());
+        sl.maps_changed = false;
+    }
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    display.draw(draw, origin, ImVec2(origin.x + size.x, origin.y + size.y), glm::vec3(0.12f, 0.12f, 0.14f));
+    draw_seeds(draw, st, origin, size);
+    // The line under the slice: where the cursor is, or how to use the view.
+    const double offset = glm::dot(sl.plane.centre - data_box(volume).centre(), sl.plane.normal);
+    if (hovered) {
+        const glm::dvec3 p = slice_point(sl.plane, io.MousePos.x - origin.x, io.MousePos.y - origin.y, w, h);
+        ImGui::TextDisabled("(%.1f, %.1f, %.1f)  click: seed  shift-click: add  drag: turn  shift-drag: pan  wheel: move",
+                            p.x, p.y, p.z);
+    } else {
+        ImGui::TextDisabled("normal (%.2f, %.2f, %.2f)  offset %.1f%s", sl.plane.normal.x, sl.plane.normal.y,
+                            sl.plane.normal.z, offset, moving ? "  (coarse)" : "");
+    }
+    return changed;
+}
+
+}  // namespace vs::ui

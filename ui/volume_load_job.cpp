@@ -1,0 +1,31 @@
+// The load thread: load_scene_volume with a progress callback and the job's cancel flag.
+#include "volume_load_job.h"
+
+#include <exception>
+
+#include "core/scene_volume.h"
+
+namespace vs::ui {
+
+VolumeLoadJob::VolumeLoadJob(Scene scene, std::string label) : label_(std::move(label)) {
+    thread_ = std::thread([this, s = std::move(scene)]() mutable {
+        try {
+            LoadOptions options;
+            options.progress = [this](double f) { progress_.store(f); };
+            options.cancel = &cancel_;
+            load_scene_volume(s, options);
+            if (!cancel_.load()) result_ = std::move(s);
+            else error_ = "Loading " + label_ + " was cancelled.";
+        } catch (const std::exception& e) {
+            error_ = cancel_.load() ? "Loading " + label_ + " was cancelled." : std::string(e.what());
+        }
+        done_.store(true);
+    });
+}
+
+VolumeLoadJob::~VolumeLoadJob() {
+    cancel_.store(true);
+    thread_.join();
+}
+
+}  // namespace vs::ui

@@ -1,0 +1,69 @@
+// ImGui widgets that edit doubles and glm vectors, which ImGui only knows as floats.
+#include "widgets.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+#include <imgui.h>
+
+namespace vs::ui {
+
+void tooltip(const char* text) {
+    if (text && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", text);
+}
+
+bool checkbox(const char* label, bool& value, const char* tip) {
+    const bool changed = ImGui::Checkbox(label, &value);
+    tooltip(tip);
+    return changed;
+}
+
+bool slider(const char* label, double& value, double lo, double hi, const char* tip, const char* format,
+            bool logarithmic) {
+    float f = float(value);
+    const ImGuiSliderFlags flags = logarithmic ? ImGuiSliderFlags_Logarithmic : ImGuiSliderFlags_None;
+    const bool changed = ImGui::SliderFloat(label, &f, float(lo), float(hi), format, flags) && double(f) != value;
+    tooltip(tip);
+    if (changed) value = f;
+    return changed;
+}
+
+bool slider(const char* label, int& value, int lo, int hi, const char* tip) {
+    const bool changed = ImGui::SliderInt(label, &value, lo, hi);
+    tooltip(tip);
+    return changed;
+}
+
+bool drag3(const char* label, glm::dvec3& value, float speed, const char* tip) {
+    float f[3] = {float(value.x), float(value.y), float(value.z)};
+    const bool changed = ImGui::DragFloat3(label, f, speed, 0.0f, 0.0f, "%.1f");
+    tooltip(tip);
+    if (changed) value = {f[0], f[1], f[2]};
+    return changed;
+}
+
+bool colour3(const char* label, glm::dvec3& value, const char* tip) {
+    float f[3] = {float(value.x), float(value.y), float(value.z)};
+    const bool changed = ImGui::ColorEdit3(label, f, ImGuiColorEditFlags_Float);
+    tooltip(tip);
+    if (changed) value = {f[0], f[1], f[2]};
+    return changed;
+}
+
+bool direction(const char* label, glm::dvec3& dir, const char* tip) {
+    const glm::dvec3 d = glm::length(dir) > 0 ? glm::normalize(dir) : glm::dvec3(0, 0, 1);
+    // Azimuth about the view's y axis from +z (toward the viewer), elevation toward +y.
+    float angles[2] = {float(glm::degrees(std::atan2(d.x, d.z))), float(glm::degrees(std::asin(std::clamp(d.y, -1.0, 1.0))))};
+    const bool changed = ImGui::SliderFloat2(label, angles, -180.0f, 180.0f, "%.0f deg");
+    tooltip(tip);
+    if (changed) {
+        const double az = glm::radians(double(angles[0]));
+        const double el = glm::radians(std::clamp(double(angles[1]), -90.0, 90.0));
+        dir = {std::cos(el) * std::sin(az), std::sin(el), std::cos(el) * std::cos(az)};
+    }
+    return changed;
+}
+
+}  // namespace vs::ui

@@ -1,0 +1,21 @@
+// Small ImGui helpers over plain data: each edits a value in place, shows its tooltip, and
+// returns true on the frame the value changed.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+namespace vs::ui {
+
+// Shows `text` as the tooltip of the last item when it is hovered.
+void tooltip(const char* text);
+
+bool checkbox(const char* label, bool& value, const char* tip);
+bool slider(const char* label, double& value, double lo, double hi, const char* tip,
+            const char* format = "%.3f", bool logarithmic = false);
+bool slider(const char* label, int& value, int lo, int hi, const char* tip);
+bool drag3(const char* label, glm::dvec3& value, float speed, const char* tip);
+bool colour3(const char* label, glm::dvec3& value, const char* tip);
+// A direction as azimuth/elevation sliders (degrees); keeps the vector unit length.
+bool direction(const char* label, glm::dvec3& dir, const char* tip);
+
+}  // namespace vs::ui
