@@ -47,7 +47,27 @@ GradientVolume::GradientVolume(const Volume& v, GradientMethod method)
         return sum / weight / (h * sp[axis]);
     };
     const bool sobel = method == GradientMethod::sobel;
+    // Interior voxels with central differences need none of the general border handling.
+    const glm::dvec3 inv2h = 0.5 / sp;
+    const std::size_t sx = 1, sy = std::size_t(n.x), sz = std::size_t(n.x) * n.y;
+    const float* data = v.values().data();
     tbb::parallel_for(0, n.z, [&](int k) {
+        if (!sobel && k > 0 && k + 1 < n.z && n.x > 2 && n.y > 2) {
+            for (int j = 0; j < n.y; ++j) {
+                for (int i = 0; i < n.x; ++i) {
+                    if (j == 0 || j + 1 == n.y || i == 0 || i + 1 == n.x) {
+                        cells_[index(i, j, k)] = glm::vec4(v.at(i, j, k), derivative(i, j, k, 0, false),
+                                                           derivative(i, j, k, 1, false), derivative(i, j, k, 2, false));
+                        continue;
+                    }
+                    const std::size_t c = index(i, j, k);
+                    cells_[c] = glm::vec4(data[c], float((data[c + sx] - data[c - sx]) * inv2h.x),
+                                          float((data[c + sy] - data[c - sy]) * inv2h.y),
+                                          float((data[c + sz] - data[c - sz]) * inv2h.z));
+                }
+            }
+            return;
+        }
         for (int j = 0; j < n.y; ++j)
             for (int i = 0; i < n.x; ++i)
                 cells_[index(i, j, k)] =

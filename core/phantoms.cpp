@@ -88,6 +88,9 @@ VolumePtr make_head_phantom(glm::ivec3 n) {
     auto value = [&](int i, int j, int k) {
         const glm::dvec3 p = glm::dvec3(i, j, k) * spacing;
         const double rho = ellipsoid_norm(p, head_centre, head_axes);
+        // Air around the head (the nose reaches rho 1.15, the neck lies below c.z - 40): most
+        // voxels end here, which keeps the build well under a second.
+        if (rho > 1.25 && p.z > c.z - 40) return 0.0f;
         // Soft tissue: the head, a nose, and a neck below it.
         double soft = inside(rho, 1.0, w);
         soft = std::max(soft, inside(ellipsoid_norm(p, c + glm::dvec3(0, -104, 2), {11, 16, 22}), 1.0, 0.08));

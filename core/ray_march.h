@@ -9,6 +9,7 @@
 
 #include "core/gradient_volume.h"
 #include "core/render_setup.h"
+#include "core/skip_grid.h"
 
 namespace vs {
 
@@ -108,13 +109,28 @@ glm::vec3 finish_ray(const RenderSetup& s, const RayState<T>& st) {
     return glm::vec3(st.colour + glm::vec<3, T>(s.scene->image.background) * st.trans);
 }
 
+// The first sample index after i whose midpoint lies past where the ray leaves block b.
+template <class T>
+std::uint32_t sample_after_block(const RayState<T>& st, const SkipGrid& grid, glm::ivec3 b, std::uint32_t i) {
+    const glm::dvec3 lo = grid.block_lo(b), hi = grid.block_hi(b);
+    double t_exit = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a) {
+        if (st.dir[a] == T(0)) continue;
+        const double bound = st.dir[a] > T(0) ? hi[a] : lo[a];
+        t_exit = std::min(t_exit, (bound - double(st.origin[a])) / double(st.dir[a]));
+    }
+    const double next = std::ceil((t_exit - double(st.t_grid)) / double(st.step) - 0.5);
+    return std::uint32_t(std::max(double(i) + 1.0, std::min(next, 4.0e9)));
+}
+
 // Samples one ray fresh: trilinear value and gradient, shading, classification through
 // `classify(value) -> vec4` (the table, or the exact maps in reference mode). `visit(i, V, S)`
-// sees every sample (the cache fill stores them); `ert` > 0 allows early termination.
+// sees every sample (the cache fill stores them); `ert` > 0 allows early termination and a
+// `skip` grid jumps over blocks that classify transparent (neither may be used while filling).
 template <class T, class Classify, class Visit>
 glm::vec3 march_fresh(const RenderSetup& s, const GradientVolume& grad, const Ray& ray,
                       const RayGeometry& g, const Classify& classify, Visit&& visit, double ert,
-                      bool composite) {
+                      bool composite, const SkipGrid* skip = nullptr) {
     using V3 = glm::vec<3, T>;
     RayState<T> st = begin_ray<T>(s, ray, g);
     const V3 inv_spacing = V3(1.0 / s.spacing);
@@ -125,7 +141,15 @@ glm::vec3 march_fresh(const RenderSetup& s, const GradientVolume& grad, const Ra
     const T depth_rate = r > 0 ? T(glm::dot(ray.dir, s.camera.forward()) / (2.0 * r)) : T(0);
     for (std::uint32_t i = 0; i < g.n; ++i) {
         const T t = st.midpoint(int(i));
-        const glm::vec<4, T> vg = grad.sample<T>((st.origin + st.dir * t) * inv_spacing);
+        const V3 q = (st.origin + st.dir * t) * inv_spacing;
+        if (skip) {
+            const glm::ivec3 b = skip->block_of(glm::vec3(q));
+            if (skip->transparent(b)) {
+                i = sample_after_block(st, *skip, b, i) - 1;
+                continue;
+            }
+        }
+        const glm::vec<4, T> vg = grad.sample<T>(q);
         const T shade = s.shader.shade(V3(vg.y, vg.z, vg.w), eye, depth0 + depth_rate * t);
         visit(i, vg.x, shade);
         if (!composite) continue;

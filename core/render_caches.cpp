@@ -15,6 +15,14 @@ const GradientVolume& RenderCachesImpl::gradient(const Volume& volume, GradientM
     return *gradient_;
 }
 
+const BlockRanges& RenderCachesImpl::block_ranges(const Volume& volume) {
+    if (!ranges_ || ranges_volume_id_ != volume.id()) {
+        ranges_ = std::make_unique<BlockRanges>(volume);
+        ranges_volume_id_ = volume.id();
+    }
+    return *ranges_;
+}
+
 RenderCaches::RenderCaches() : impl_(std::make_unique<RenderCachesImpl>()) {}
 RenderCaches::~RenderCaches() = default;
 std::size_t RenderCaches::sample_cache_bytes() const {

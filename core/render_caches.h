@@ -9,6 +9,7 @@
 #include "core/gradient_volume.h"
 #include "core/image.h"
 #include "core/sample_cache.h"
+#include "core/skip_grid.h"
 
 namespace vs {
 
@@ -16,6 +17,9 @@ class RenderCachesImpl {
 public:
     // The gradient volume for (volume, method), built on first use.
     const GradientVolume& gradient(const Volume& volume, GradientMethod method);
+
+    // The block value ranges of a volume, built on first use.
+    const BlockRanges& block_ranges(const Volume& volume);
 
     SampleCache samples;
     CompositeTables tables;  // for the current maps; rebuilt when tables.key changes
@@ -33,6 +37,8 @@ private:
     std::uint64_t gradient_volume_id_ = 0;
     GradientMethod gradient_method_ = GradientMethod::central;
     std::unique_ptr<GradientVolume> gradient_;
+    std::uint64_t ranges_volume_id_ = 0;
+    std::unique_ptr<BlockRanges> ranges_;
 };
 
 }  // namespace vs

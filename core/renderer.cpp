@@ -12,8 +12,9 @@
 namespace vs {
 namespace {
 
-// Cached composites may stop once transmittance falls below this: the pixel then differs from
-// the untruncated sum by at most 2^-12 (max S + |background|), under 1/16 of a display level.
+// Composites (fresh or cached; never the reference or a cache fill) may stop once transmittance
+// falls below this: the pixel then differs from the untruncated sum by at most
+// 2^-12 (max S + |background|), under 1/16 of a display level.
 constexpr double kCompositeErt = 1.0 / 4096.0;
 
 struct Counters {
@@ -52,6 +53,7 @@ public:
             caches_.last.valid = false;
             st.path = "fresh";
             result.image = Image(w, h);
+            prepare_skip_grid();
             run_levels(result.image, full(), scene_.render.progressive, cancel_, start_, st, on_level_,
                        [&](int x, int y) { return fresh_pixel(x, y); });
         } else {
@@ -60,6 +62,7 @@ public:
             SampleCache& cache = caches_.samples;
             prepare_tables();
             if (cache.complete && cache.key == key) {
+                if (cache.stride != 1) prepare_skip_grid();  // pixels off the cached base level
                 const bool same_composite = last.valid && last.cache_key == key && last.composite_key == ckey;
                 if (same_composite && last.seeds == scene_.matte.seeds) {
                     st.path = "unchanged";
@@ -138,7 +141,7 @@ private:
         std::uint32_t taken = 0;
         const glm::vec3 c = march_fresh<float>(
             *setup_, grad_, ray, g, [&](float v) { return setup_->table.lookup(v); },
-            [&](std::uint32_t, float, float) { ++taken; }, setup_->ert, true);
+            [&](std::uint32_t, float, float) { ++taken; }, std::max(setup_->ert, kCompositeErt), true, skip_.get());
         counters_.add(1, taken, taken);
         return c;
     }
@@ -196,6 +199,11 @@ private:
         return finish_ray(*setup_, st);
     }
 
+    // Empty-space skipping for fresh samples that are composited but not cached.
+    void prepare_skip_grid() {
+        skip_ = std::make_unique<SkipGrid>(caches_.block_ranges(*scene_.volume.data), setup_->table, setup_->spacing);
+    }
+
     // Makes tables_ point at tables for the current maps, building them only when they changed.
     void prepare_tables() {
         CompositeTables& t = caches_.tables;
@@ -223,6 +231,7 @@ private:
             stride = 4;
         SampleCache& cache = caches_.samples;
         cache = SampleCache{};
+        prepare_skip_grid();  // for pixels sampled without caching
         if (stride == 0) {
             run_levels(image, full(), scene_.render.progressive, cancel_, start_, st, on_level_,
                        [&](int x, int y) { return fresh_ray(setup_->camera.pixel_ray(x, y), rays[std::size_t(y) * w + x]); });
@@ -256,6 +265,7 @@ private:
     glm::vec3 background_;
     Counters counters_;
     const CompositeTables* tables_ = nullptr;
+    std::unique_ptr<SkipGrid> skip_;
 };
 
 }  // namespace

@@ -45,13 +45,9 @@ void SampleCache::allocate(const std::vector<RayGeometry>& rays, int w, int h, i
         }
     }
     samples_ = total;
-    values8_.clear();
-    values16_.clear();
-    if (bits == 8)
-        values8_.resize(total);
-    else
-        values16_.resize(total);
-    shades_.resize(total);
+    values8_.reset(bits == 8 ? total : 0);
+    values16_.reset(bits == 8 ? 0 : total);
+    shades_.reset(total);
     chunk_min_.assign(total / kChunk, 0xFFFF);
     chunk_max_.assign(total / kChunk, 0);
     q_max_ = bits == 8 ? 255.0 : 65535.0;

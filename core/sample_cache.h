@@ -2,12 +2,32 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/ray_march.h"
 
 namespace vs {
+
+// A fixed-size array left uninitialised: the cache's sample arrays are hundreds of megabytes
+// and every element is written by the fill, so zeroing them first would only cost time.
+template <class T>
+class UninitialisedArray {
+public:
+    void reset(std::size_t n) {
+        data_.reset(n ? new T[n] : nullptr);
+        size_ = n;
+    }
+    T& operator[](std::size_t i) { return data_[i]; }
+    const T& operator[](std::size_t i) const { return data_[i]; }
+    const T* data() const { return data_.get(); }
+    std::size_t size() const { return size_; }
+
+private:
+    std::unique_ptr<T[]> data_;
+    std::size_t size_ = 0;
+};
 
 class SampleCache {
 public:
@@ -63,9 +83,9 @@ private:
     }
     std::vector<RayGeometry> rays_;
     std::vector<std::uint64_t> offsets_;
-    std::vector<std::uint8_t> values8_;
-    std::vector<std::uint16_t> values16_;
-    std::vector<std::uint16_t> shades_;  // unorm16 of S / max S: uniform precision over the range
+    UninitialisedArray<std::uint8_t> values8_;
+    UninitialisedArray<std::uint16_t> values16_;
+    UninitialisedArray<std::uint16_t> shades_;  // unorm16 of S / max S: uniform precision over the range
     std::vector<std::uint16_t> chunk_min_, chunk_max_;  // quantised, per kChunk samples
     std::uint64_t samples_ = 0;
     double value_min_ = 0, value_to_q_ = 0, q_to_value_ = 0, q_max_ = 0;

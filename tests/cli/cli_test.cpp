@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 #include <nlohmann/json.hpp>
 
 namespace {
@@ -20,7 +22,10 @@ struct CliRun {
 const std::string kBinary = std::string(VSEEDS_BINARY_DIR) + "/app/vseeds-render";
 
 CliRun run(const std::string& args) {
-    const std::string err_file = ::testing::TempDir() + "/vseeds_cli_stderr.txt";
+    // One file per call and process: CTest runs these tests in parallel.
+    static int calls = 0;
+    const std::string err_file = ::testing::TempDir() + "/vseeds_cli_stderr_" + std::to_string(::getpid()) + "_" +
+                                 std::to_string(++calls) + ".txt";
     const int status = std::system((kBinary + " " + args + " 2> " + err_file + " > /dev/null").c_str());
     std::ifstream in(err_file);
     std::string err((std::istreambuf_iterator<char>(in)), {});
@@ -28,7 +33,7 @@ CliRun run(const std::string& args) {
 }
 
 std::string temp(const std::string& name) {
-    const std::string dir = ::testing::TempDir() + "/vseeds_cli";
+    const std::string dir = ::testing::TempDir() + "/vseeds_cli_" + std::to_string(::getpid());
     fs::create_directories(dir);
     const std::string path = dir + "/" + name;
     fs::remove(path);
