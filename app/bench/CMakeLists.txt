@@ -1,0 +1,17 @@
+# vseeds-bench: the performance and accuracy harness (DESIGN §8), and its CTest smoke run.
+add_executable(vseeds-bench vseeds_bench.cpp bench_scenes.cpp bench_timing.cpp bench_paths.cpp bench_sweep.cpp
+                            bench_vtk.cpp bench_report.cpp bench_plot.cpp bench_plan.cpp)
+target_link_libraries(vseeds-bench PRIVATE vseeds_core vseeds_warnings CLI11::CLI11)
+target_compile_definitions(vseeds-bench PRIVATE
+  VSEEDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  VSEEDS_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  VSEEDS_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+
+if(BUILD_TESTING OR VSEEDS_BUILD_TESTS)
+  # app/ is configured before the top level calls enable_testing(); enabling it here as well
+  # makes this directory write its CTestTestfile, so the smoke test is not silently dropped.
+  enable_testing()
+  add_test(NAME vseeds_bench_smoke
+           COMMAND vseeds-bench --quick --smoke --no-assets --out ${CMAKE_CURRENT_BINARY_DIR}/smoke-out)
+  set_tests_properties(vseeds_bench_smoke PROPERTIES TIMEOUT 120 LABELS bench)
+endif()

@@ -1,0 +1,45 @@
+// Runs the path measures in sequence on one RenderCaches so the renderer picks each path itself.
+#include "bench_paths.h"
+
+namespace vs::bench {
+
+const std::vector<MeasureSpec>& measure_specs() {
+    static const std::vector<MeasureSpec> specs = {
+        {"cold", "fresh", "first render, empty caches (gradients built)"},
+        {"fresh", "fresh", "fresh render after a camera move"},
+        {"first_level", "fresh", "first progressive level (stride 4) after a camera move"},
+        {"recomposite_opacity", "recomposite", "re-composite after an opacity edit"},
+        {"recomposite_colour", "recomposite", "re-composite after a colour edit"},
+        {"overlay", "overlay", "overlay after a seed move"},
+    };
+    return specs;
+}
+
+std::vector<PathRow> measure_paths(const BenchScene& b, int size, const Repeats& repeats) {
+    Scene base = b.scene;
+    set_image_size(base, size, size);
+    Scene scene = base;
+    RenderCaches caches;
+    std::vector<PathRow> rows;
+    for (const MeasureSpec& m : measure_specs()) {
+        const std::string measure = m.measure;
+        Edit edit;
+        if (measure == "cold") edit = [&](Scene&) { caches.clear(); };
+        else if (measure == "fresh" || measure == "first_level") edit = [&](Scene& s) { toggle_camera(s, base); };
+        else if (measure == "recomposite_opacity") edit = [&](Scene& s) { toggle_opacity(s, base); };
+        else if (measure == "recomposite_colour") edit = [&](Scene& s) { toggle_colour(s, base); };
+        else edit = [&](Scene& s) { toggle_seed(s, base); };
+        scene.render.progressive = measure == "first_level";
+        const std::string what = b.name + " " + std::to_string(size) + "^2 " + measure;
+        const Timing t = time_renders(what, scene, caches, edit, m.path, repeats);
+        PathRow row{b.name, size, size, measure, m.path};
+        row.ms = summarize(measure == "first_level" ? t.first_level_ms : t.ms);
+        row.cpu = summarize(t.cpu_ms);
+        row.cache_bytes = t.last_stats.cache_bytes;
+        row.pixels = t.last_stats.pixels_recomputed;
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+}  // namespace vs::bench

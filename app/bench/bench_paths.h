@@ -1,0 +1,35 @@
+// The interactive paths of one scene at one image size: what each edit costs, as medians.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "bench_scenes.h"
+#include "bench_timing.h"
+
+namespace vs::bench {
+
+struct PathRow {
+    std::string scene;
+    int width = 0, height = 0;
+    std::string measure;  // cold, fresh, first_level, recomposite_opacity, recomposite_colour, overlay
+    std::string path;     // the renderer's path, as asserted
+    Summary ms;   // wall time of render(); for first_level, of RenderStats.levels[0].ms
+    Summary cpu;  // process CPU time of render() (for first_level: of the whole render)
+    std::size_t cache_bytes = 0;
+    std::uint64_t pixels = 0;  // pixels recomputed by the last counted render
+};
+
+// The measures in the order they run, with the renderer path each must take.
+struct MeasureSpec {
+    const char* measure;
+    const char* path;
+    const char* what;  // a phrase for tables
+};
+const std::vector<MeasureSpec>& measure_specs();
+
+// Runs every measure on `b` at size x size with one RenderCaches (the cold measure clears it
+// before each render, so it includes building the gradient volume).
+std::vector<PathRow> measure_paths(const BenchScene& b, int size, const Repeats& repeats);
+
+}  // namespace vs::bench

@@ -1,0 +1,164 @@
+// CSV and markdown for vseeds-bench: one table per question, ratios only between same-run numbers.
+#include "bench_report.h"
+
+#include <cstdarg>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <stdexcept>
+
+namespace vs::bench {
+namespace {
+
+std::string fmt(const char* f, ...) {
+    char buf[512];
+    va_list args;
+    va_start(args, f);
+    std::vsnprintf(buf, sizeof buf, f, args);
+    va_end(args);
+    return buf;
+}
+
+// Which VTK timing corresponds to each of our measures ("" = VTK has no such operation).
+std::string vtk_counterpart(const std::string& measure) {
+    static const std::map<std::string, std::string> m = {
+        {"cold", "first"}, {"fresh", "camera"}, {"first_level", "camera"},
+        {"recomposite_opacity", "opacity"}, {"recomposite_colour", "colour"}};
+    const auto it = m.find(measure);
+    return it == m.end() ? "" : it->second;
+}
+
+const VtkTimes* find_vtk(const BenchResults& r, const std::string& scene, int size) {
+    for (const VtkTimes& v : r.vtk)
+        if (v.scene == scene && v.size == size) return &v;
+    return nullptr;
+}
+
+const VtkTimes::Op* vtk_op(const VtkTimes* v, const std::string& which) {
+    if (!v || which.empty()) return nullptr;
+    if (which == "first") return &v->first;
+    if (which == "camera") return &v->camera;
+    if (which == "opacity") return &v->opacity;
+    return &v->colour;
+}
+
+std::ofstream open_out(const std::string& path) {
+    std::ofstream out(path);
+    if (!out) throw std::runtime_error("cannot write " + path);
+    return out;
+}
+
+std::string mb(std::size_t bytes) { return fmt("%.1f", double(bytes) / (1024.0 * 1024.0)); }
+
+std::string ert_text(double e) {
+    if (e < 0) return "-";
+    if (e == 0) return "0";
+    return fmt("1/%.0f", 1.0 / e);
+}
+
+std::string paths_table(const BenchResults& r) {
+    std::string s = "| scene | image | measure | path | ours wall ms | ours CPU ms | n | VTK op | VTK wall ms | VTK CPU ms | "
+                    "wall ours/VTK | CPU ours/VTK | cache MB |\n"
+                    "|---|---|---|---|---:|---:|---:|---|---:|---:|---:|---:|---:|\n";
+    for (const PathRow& p : r.paths) {
+        const std::string which = vtk_counterpart(p.measure);
+        const VtkTimes::Op* v = vtk_op(find_vtk(r, p.scene, p.width), which);
+        // first_level has no CPU time of its own (the level is part of one render call).
+        const bool level = p.measure == "first_level";
+        const std::string cpu = level ? "-" : fmt("%.1f", p.cpu.median);
+        s += fmt("| %s | %d^2 | %s | %s | %.1f | %s | %d | %s | %s | %s | %s | %s | %s |\n", p.scene.c_str(), p.width,
+                 p.measure.c_str(), p.path.c_str(), p.ms.median, cpu.c_str(), p.ms.n, v ? which.c_str() : "-",
+                 v ? fmt("%.1f", v->wall.median).c_str() : "-", v ? fmt("%.1f", v->cpu.median).c_str() : "-",
+                 v ? fmt("%.2f", p.ms.median / v->wall.median).c_str() : "-",
+                 v && !level ? fmt("%.2f", p.cpu.median / v->cpu.median).c_str() : "-", mb(p.cache_bytes).c_str());
+    }
+    return s;
+}
+
+// DESIGN §8: 512^2, a 256^3 volume, step 0.5, shading on.
+std::string budget_table(const BenchResults& r) {
+    struct Budget { const char* measure; double ms; };
+    const Budget budgets[] = {{"recomposite_opacity", 15}, {"recomposite_colour", 15}, {"overlay", 5},
+                              {"fresh", 50}, {"first_level", 10}};
+    std::string s = "| measure (marschner-lobb-256, 512^2, step 0.5) | budget ms | ours ms | standing |\n|---|---:|---:|---|\n";
+    bool any = false;
+    for (const Budget& b : budgets)
+        for (const PathRow& p : r.paths)
+            if (p.scene == "marschner-lobb-256" && p.width == 512 && p.measure == b.measure) {
+                any = true;
+                const double x = p.ms.median / b.ms;
+                s += fmt("| %s | %.0f | %.1f | %s |\n", b.measure, b.ms, p.ms.median,
+                         x <= 1 ? "met" : fmt("%.1fx over", x).c_str());
+            }
+    return any ? s : "(the budget case, marschner-lobb-256 at 512^2, was not part of this run)\n";
+}
+
+std::string sweep_table(const BenchResults& r) {
+    std::string s = "| scene | renderer | path | image | step | bits | gradient | ert | wall ms | CPU ms | RMSE | max abs | Pareto |\n"
+                    "|---|---|---|---|---:|---:|---|---:|---:|---:|---:|---:|:-:|\n";
+    for (const SweepRow& w : r.sweep)
+        s += fmt("| %s | %s | %s | %d^2 | %g | %s | %s | %s | %.1f | %.1f | %.5f | %.4f | %s |\n", w.scene.c_str(),
+                 w.renderer.c_str(), w.path.c_str(), w.size, w.step, w.bits ? fmt("%d", w.bits).c_str() : "-",
+                 w.gradient.c_str(), ert_text(w.ert).c_str(), w.ms.median, w.cpu.median, w.rmse, w.max_abs,
+                 w.pareto ? "*" : "");
+    return s;
+}
+
+}  // namespace
+
+void write_paths_csv(const BenchResults& r, const std::string& path) {
+    std::ofstream out = open_out(path);
+    out << "scene,width,height,measure,path,median_ms,min_ms,max_ms,runs,median_cpu_ms,cache_bytes,pixels_recomputed,"
+           "vtk_op,vtk_median_ms,vtk_median_cpu_ms,vtk_runs,wall_ratio_ours_over_vtk,cpu_ratio_ours_over_vtk\n";
+    for (const PathRow& p : r.paths) {
+        const std::string which = vtk_counterpart(p.measure);
+        const VtkTimes::Op* v = vtk_op(find_vtk(r, p.scene, p.width), which);
+        out << fmt("%s,%d,%d,%s,%s,%.3f,%.3f,%.3f,%d,%.3f,%zu,%llu,", p.scene.c_str(), p.width, p.height,
+                   p.measure.c_str(), p.path.c_str(), p.ms.median, p.ms.min, p.ms.max, p.ms.n, p.cpu.median,
+                   p.cache_bytes, static_cast<unsigned long long>(p.pixels))
+            << (v ? fmt("%s,%.3f,%.3f,%d,%.4f,%.4f", which.c_str(), v->wall.median, v->cpu.median, v->wall.n,
+                        p.ms.median / v->wall.median, p.cpu.median / v->cpu.median)
+                  : ",,,,,")
+            << "\n";
+    }
+}
+
+void write_sweep_csv(const BenchResults& r, const std::string& path) {
+    std::ofstream out = open_out(path);
+    out << "scene,renderer,path,size,step,value_bits,gradient,ert,median_ms,min_ms,max_ms,runs,median_cpu_ms,rmse,"
+           "max_abs,error_against,pareto\n";
+    for (const SweepRow& w : r.sweep)
+        out << fmt("%s,%s,%s,%d,%g,%d,%s,%g,%.3f,%.3f,%.3f,%d,%.3f,%.6g,%.6g,%s,%d\n", w.scene.c_str(),
+                   w.renderer.c_str(), w.path.c_str(), w.size, w.step, w.bits, w.gradient.c_str(), w.ert, w.ms.median,
+                   w.ms.min, w.ms.max, w.ms.n, w.cpu.median, w.rmse, w.max_abs, w.error_against.c_str(),
+                   w.pareto ? 1 : 0);
+}
+
+std::string summary_markdown(const BenchResults& r, const std::vector<std::string>& plots) {
+    std::string s = "# vseeds-bench results (" + r.mode + " run)\n\n";
+    for (const std::string& n : r.notes) s += "- " + n + "\n";
+    if (!r.vtk_version.empty()) s += "- VTK " + r.vtk_version + ", vtkFixedPointVolumeRayCastMapper, 2 threads\n";
+    s += fmt("- run took %.1f s\n\n", r.total_seconds);
+    s += "## Interactive paths: ours against VTK (same run)\n\n"
+         "Wall time of one `vs::render` call, median over the counted runs (a warm-up excluded); the path column "
+         "is the one the renderer reported and the harness asserted. `first_level` is `RenderStats.levels[0].ms` "
+         "of a progressive fresh render. CPU is the process CPU time (all threads) of the same calls: other "
+         "engineers' builds share this machine, so wall times carry their load while CPU times say how much work "
+         "a render was. VTK's times are `vtkRenderWindow::Render()` medians (wall and CPU); VTK has no overlay, and "
+         "its `camera` re-render is set beside both our fresh render and our first level.\n\n";
+    s += paths_table(r);
+    s += "\n## DESIGN §8 budgets\n\n" + budget_table(r);
+    if (!r.sweep.empty()) {
+        s += "\n## Time against error\n\n"
+             "Our error is against the reference mode (double precision, 1/16-voxel steps) of the same gradient "
+             "method; VTK's is against VTK at a 10x finer step. RMSE and max abs are over all channels in [0,1] "
+             "(VTK's from its 8-bit window). `*` marks the Pareto front (time vs RMSE) within each "
+             "scene/renderer/path. The fresh path runs with `render.cache=false`, so `value_bits` does not apply "
+             "to it; the re-composite path is timed after an opacity edit.\n\n";
+        s += sweep_table(r);
+        for (const std::string& p : plots) s += "\n![" + p + "](" + p + ")\n";
+    }
+    return s;
+}
+
+}  // namespace vs::bench

@@ -1,0 +1,176 @@
+// vseeds-bench: times every interactive path, sweeps time against error, and runs VTK beside us.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <tbb/info.h>
+
+#include "bench_plan.h"
+#include "bench_plot.h"
+#include "bench_report.h"
+#include "bench_vtk.h"
+
+namespace fs = std::filesystem;
+using namespace vs::bench;
+
+namespace {
+
+std::string load_average() {
+    std::ifstream in("/proc/loadavg");
+    std::string a, b, c;
+    in >> a >> b >> c;
+    return a + " " + b + " " + c;
+}
+
+std::optional<BenchScene> build_scene(const SceneSpec& spec, std::vector<std::string>& notes) {
+    if (spec.phantom.empty()) {
+        std::string why;
+        auto b = load_file_scene(spec.name, spec.path, why);
+        if (!b) {
+            notes.push_back("skipped " + spec.name + " (" + spec.path + "): " + why);
+            std::printf("skipping %s: %s\n", spec.name.c_str(), why.c_str());
+        }
+        return b;
+    }
+    return make_phantom_scene(spec.name, spec.phantom, spec.size);
+}
+
+VtkTimes vtk_times(const std::string& scene, int size, const nlohmann::json& t) {
+    auto s = [&](const std::string& k) {
+        return VtkTimes::Op{summarize(t.at(k).get<std::vector<double>>()),
+                            summarize(t.at(k + "_cpu").get<std::vector<double>>())};
+    };
+    return {scene, size, s("first"), s("opacity"), s("colour"), s("camera")};
+}
+
+void add_vtk_convergence(BenchResults& r, const std::string& scene, int size, const nlohmann::json& rows) {
+    for (const auto& row : rows) {
+        SweepRow w{scene, "vtk", "fresh", size, row.at("step").get<double>(), 0, "vtk", -1.0,
+                   summarize(row.at("ms").get<std::vector<double>>()),
+                   summarize(row.at("cpu_ms").get<std::vector<double>>()), row.at("rmse").get<double>(),
+                   row.at("max_abs").get<double>(), "VTK at a 10x finer step"};
+        r.sweep.push_back(w);
+    }
+}
+
+void run_scene(const Plan& plan, const BenchScene& b, VtkRunner* vtk, BenchResults& r) {
+    for (const int size : plan.sizes) {
+        std::printf("%s at %dx%d: interactive paths\n", b.name.c_str(), size, size);
+        std::fflush(stdout);
+        for (const PathRow& row : measure_paths(b, size, plan.repeats)) {
+            std::printf("  %-20s %-11s %9.1f ms  (n=%d)\n", row.measure.c_str(), row.path.c_str(), row.ms.median, row.ms.n);
+            r.paths.push_back(row);
+        }
+    }
+    const bool swept = std::find(plan.sweep_scenes.begin(), plan.sweep_scenes.end(), b.name) != plan.sweep_scenes.end();
+    if (swept) {
+        std::printf("%s: time against error at %dx%d\n", b.name.c_str(), plan.sweep_size, plan.sweep_size);
+        for (const SweepRow& w : run_sweep(b, plan.sweep_size, plan.grid, plan.repeats)) r.sweep.push_back(w);
+    }
+    if (!vtk) return;
+    try {
+        std::printf("%s: VTK timings\n", b.name.c_str());
+        std::fflush(stdout);
+        const nlohmann::json t = vtk->timings(b, plan.sizes, plan.vtk_repeats);
+        for (const int size : plan.sizes) r.vtk.push_back(vtk_times(b.name, size, t.at("timing").at(std::to_string(size))));
+        r.vtk_version = t.value("vtk_version", "");
+        if (swept) {
+            std::printf("%s: VTK convergence\n", b.name.c_str());
+            std::fflush(stdout);
+            const nlohmann::json c = vtk->convergence(b, plan.sweep_size, plan.grid.steps, 10.0, plan.vtk_repeats);
+            add_vtk_convergence(r, b.name, plan.sweep_size, c.at("convergence"));
+        }
+    } catch (const std::exception& e) {
+        r.notes.push_back("VTK comparison for " + b.name + " failed: " + e.what());
+        std::printf("VTK comparison for %s failed: %s\n", b.name.c_str(), e.what());
+    }
+}
+
+void write_outputs(BenchResults& r, const std::string& out, const std::string& assets) {
+    fs::create_directories(out);
+    mark_pareto(r.sweep);
+    std::string why;
+    const std::vector<std::string> plots = plot_sweep(r, out, why);
+    if (!why.empty()) r.notes.push_back(why);
+    write_paths_csv(r, out + "/paths.csv");
+    write_sweep_csv(r, out + "/time_vs_error.csv");
+    const std::string md = summary_markdown(r, plots);
+    std::ofstream(out + "/summary.md") << md;
+    std::printf("\n%s", md.c_str());
+    if (assets.empty()) return;
+    fs::create_directories(assets);
+    for (const std::string f : {"paths.csv", "time_vs_error.csv", "summary.md"})
+        fs::copy_file(out + "/" + f, assets + "/" + f, fs::copy_options::overwrite_existing);
+    for (const std::string& p : plots) fs::copy_file(out + "/" + p, assets + "/" + p, fs::copy_options::overwrite_existing);
+    std::printf("\nwrote %s and %s\n", out.c_str(), assets.c_str());
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"vseeds-bench: time the renderer's paths, sweep time against error, compare with VTK"};
+    bool quick = false, smoke = false, no_vtk = false, no_assets = false;
+    std::string out = "bench-out", assets, cthead = VSEEDS_SHARED_DATA "/cthead/CThead.nhdr";
+    std::string python = "/usr/bin/python3";
+    std::vector<int> sizes;
+    std::vector<std::string> only;
+    app.add_flag("--quick", quick, "a small subset that finishes in under two minutes");
+    app.add_flag("--smoke", smoke, "with --quick: a tiny run (< 20 s) that checks the harness, no VTK");
+    app.add_option("--out", out, "folder for CSVs, plots and summary.md");
+    app.add_option("--assets", assets, "also copy the results here (default for a full run: assets/bench/)");
+    app.add_flag("--no-assets", no_assets, "do not copy the results into assets/");
+    app.add_flag("--no-vtk", no_vtk, "skip the VTK comparison");
+    app.add_option("--cthead", cthead, "the CT head volume (skipped if it does not load)");
+    app.add_option("--python", python, "the Python that has VTK (python3-vtk9)");
+    app.add_option("--sizes", sizes, "image sizes instead of the mode's");
+    app.add_option("--scenes", only, "only these scenes (names as printed)");
+    CLI11_PARSE(app, argc, argv);
+
+    const auto start = std::chrono::steady_clock::now();
+    const std::string mode = smoke ? "smoke" : quick ? "quick" : "full";
+    Plan plan = make_plan(mode, cthead);
+    if (!sizes.empty()) plan.sizes = sizes;
+    if (!only.empty())
+        std::erase_if(plan.scenes, [&](const SceneSpec& s) { return std::find(only.begin(), only.end(), s.name) == only.end(); });
+    if (assets.empty() && mode == "full" && !no_assets) assets = VSEEDS_SOURCE_DIR "/assets/bench";
+    if (no_assets) assets.clear();
+
+    BenchResults r;
+    r.mode = mode;
+    r.notes.push_back("machine: " + std::to_string(std::thread::hardware_concurrency()) + " hardware threads, oneTBB " +
+                      std::to_string(tbb::info::default_concurrency()) + " threads; load average at start " + load_average());
+    r.notes.push_back("scenes: step 0.5 voxel, 16-bit cache, central gradients, shading on (ka 0.1, kd 0.7, ks 0.2, "
+                      "m 10, headlight), depth cue off, linear opacity, matte on with one seed; repeats: " +
+                      std::to_string(plan.repeats.warmup) + " warm-up, then " + std::to_string(plan.repeats.min_runs) +
+                      ".." + std::to_string(plan.repeats.max_runs) + " counted");
+
+    std::optional<VtkRunner> vtk;
+    if (plan.vtk && !no_vtk) {
+        fs::create_directories(out);
+        vtk.emplace(VtkOptions{python, VSEEDS_BENCH_DIR "/vtk_reference.py", out + "/vtk", 2});
+        std::string why;
+        if (!vtk->available(why)) {
+            r.notes.push_back("VTK comparison skipped: " + why);
+            std::printf("VTK comparison skipped: %s\n", why.c_str());
+            vtk.reset();
+        }
+    } else {
+        r.notes.push_back("VTK comparison not run in this mode");
+    }
+
+    try {
+        for (const SceneSpec& spec : plan.scenes)
+            if (const auto b = build_scene(spec, r.notes)) run_scene(plan, *b, vtk ? &*vtk : nullptr, r);
+    } catch (const PathMismatch& e) {
+        std::fprintf(stderr, "vseeds-bench: %s\n", e.what());
+        return 1;
+    }
+    r.notes.push_back("load average at end " + load_average());
+    r.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    write_outputs(r, out, assets);
+    return 0;
+}
