@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "core/atomic_file.h"
 #include "core/image_io.h"
 #include "core/io/load_volume.h"
 #include "core/io/volume_info.h"
@@ -54,18 +55,6 @@ json stats_json(const RenderStats& s, const std::string& out) {
             {"cache_level", s.cache_stride == 0 ? "none" : (s.cache_stride == 1 ? "full" : "base")},
             {"levels", levels},
             {"out", out}};
-}
-
-void write_text_atomically(const std::string& path, const std::string& text) {
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream f(tmp, std::ios::trunc);
-        f << text;
-        if (!f) throw CliError("cannot write \"" + path + "\"");
-    }
-    std::error_code ec;
-    std::filesystem::rename(tmp, path, ec);
-    if (ec) throw CliError("cannot write \"" + path + "\": " + ec.message());
 }
 
 void check_output_path(const std::string& path) {
@@ -161,7 +150,11 @@ int run(const CliOptions& o) {
         stats.push_back(stats_json(r.stats, outs[i]));
     }
     if (!o.stats_path.empty())
-        write_text_atomically(o.stats_path, (o.sequence_path.empty() ? stats[0] : stats).dump(2) + "\n");
+        try {
+            write_file_atomically(o.stats_path, (o.sequence_path.empty() ? stats[0] : stats).dump(2) + "\n");
+        } catch (const std::runtime_error& e) {
+            throw CliError("stats file \"" + o.stats_path + "\" " + e.what());
+        }
     return 0;
 }
 

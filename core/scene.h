@@ -98,7 +98,8 @@ struct Seed {
 };
 
 struct MatteSettings {
-    bool enabled = true;
+    // Off unless a scene asks: with the matte on and no seeds, gamma = mn fades everything.
+    bool enabled = false;
     double mn = 0.2;
     double mx = 1.0;
     bool enhance_opacity = true;

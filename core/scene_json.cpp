@@ -1,6 +1,8 @@
 // Scene <-> JSON with strict key and type checking, atomic saving and --set overrides.
 #include "scene_json.h"
 
+#include "core/atomic_file.h"
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -8,7 +10,6 @@
 #include <set>
 #include <sstream>
 
-#include <unistd.h>
 
 #include "core/maps/colour_presets.h"
 #include "core/maps/opacity_presets.h"
@@ -401,24 +402,10 @@ Scene load_scene_file(const std::string& path) {
 }
 
 void save_scene_file(const Scene& scene, const std::string& path) {
-    namespace fs = std::filesystem;
-    const fs::path target(path);
-    const fs::path tmp = target.parent_path() / (target.filename().string() + ".tmp-" + std::to_string(::getpid()));
-    {
-        std::ofstream out(tmp, std::ios::trunc);
-        out << scene_to_json(scene).dump(2) << "\n";
-        out.flush();
-        if (!out) {
-            std::error_code ec;
-            fs::remove(tmp, ec);
-            throw SceneError("cannot write scene file \"" + path + "\"");
-        }
-    }
-    std::error_code ec;
-    fs::rename(tmp, target, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        throw SceneError("cannot replace scene file \"" + path + "\": " + ec.message());
+    try {
+        write_file_atomically(path, scene_to_json(scene).dump(2) + "\n");
+    } catch (const std::runtime_error& e) {
+        throw SceneError("scene file \"" + path + "\" " + e.what());
     }
 }
 

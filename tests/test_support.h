@@ -31,6 +31,21 @@ inline OpacityMapSettings constant_opacity(double a0) {
     return {{{-1e9, a0}, {1e9, a0}}, OpacityInterpolation::linear};
 }
 
+// The head phantom at 64x64x32 with skin and bone maps, seen obliquely, matte off: small
+// enough for hundreds of renders in a test.
+inline Scene small_head_scene(int pixels) {
+    static const VolumePtr head = make_head_phantom({64, 64, 32});
+    Scene s;
+    s.volume.data = head;
+    s.image.width = s.image.height = pixels;
+    s.camera.eye_dir = glm::normalize(glm::dvec3(0.4, -1, 0.3));
+    s.colour_map.keys = {{0, {0, 0, 0}}, {1000, {0.9, 0.6, 0.5}}, {2400, {1, 1, 1}}};
+    s.opacity_map.points = {{0, 0}, {500, 0}, {800, 0.1}, {1000, 0}, {1600, 0}, {2400, 0.5}};
+    s.matte.enabled = false;
+    s.render.progressive = false;
+    return s;
+}
+
 inline bool finite_pixels(const Image& im) {
     for (const auto& p : im.pixels)
         if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return false;

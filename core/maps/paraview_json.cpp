@@ -1,11 +1,12 @@
 // Reading and writing ParaView preset JSON for colour and opacity maps.
 #include "paraview_json.h"
 
+#include "core/atomic_file.h"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 
-#include <unistd.h>
 
 namespace vs {
 namespace {
@@ -61,24 +62,10 @@ void check_unit(double v, const std::string& what, const std::string& source) {
 }
 
 void write_atomically(const json& j, const std::string& path) {
-    namespace fs = std::filesystem;
-    const fs::path target(path);
-    const fs::path tmp = target.parent_path() / (target.filename().string() + ".tmp-" + std::to_string(::getpid()));
-    {
-        std::ofstream out(tmp, std::ios::trunc);
-        out << j.dump(2) << "\n";
-        out.flush();
-        if (!out) {
-            std::error_code ec;
-            fs::remove(tmp, ec);
-            throw MapFileError("map file \"" + path + "\": cannot be written");
-        }
-    }
-    std::error_code ec;
-    fs::rename(tmp, target, ec);
-    if (ec) {
-        fs::remove(tmp, ec);
-        throw MapFileError("map file \"" + path + "\": cannot be replaced: " + ec.message());
+    try {
+        write_file_atomically(path, j.dump(2) + "\n");
+    } catch (const std::runtime_error& e) {
+        throw MapFileError("map file \"" + path + "\": " + e.what());
     }
 }
 

@@ -9,18 +9,7 @@
 namespace vs {
 namespace {
 
-Scene small_head() {
-    Scene s;
-    static const VolumePtr head = make_head_phantom({64, 64, 32});
-    s.volume.data = head;
-    s.image.width = s.image.height = 48;
-    s.camera.eye_dir = glm::normalize(glm::dvec3(0.4, -1, 0.3));
-    s.colour_map.keys = {{0, {0, 0, 0}}, {1000, {0.9, 0.6, 0.5}}, {2400, {1, 1, 1}}};
-    s.opacity_map.points = {{0, 0}, {500, 0}, {800, 0.1}, {1000, 0}, {1600, 0}, {2400, 0.5}};
-    s.matte.enabled = false;
-    s.render.progressive = false;
-    return s;
-}
+Scene small_head() { return testing::small_head_scene(48); }
 
 Scene small_ml() {
     Scene s;
