@@ -112,7 +112,12 @@ void Explorer::poll_load() {
     if (!load_is_scene_file_) s = scene_for_new_volume(first ? initial_ : state.scene, s.volume);
     const bool keep_message = first && state.message.error;
     state.scene = std::move(s);
-    state.selected = state.scene.matte.seeds.empty() ? -1 : 0;
+    const auto& seeds = state.scene.matte.seeds;
+    state.selected = seeds.empty() ? -1 : 0;
+    // New seeds start at the first seed's size, or a tenth of the volume's diagonal.
+    state.new_seed_radius = !seeds.empty() && std::isfinite(seeds[0].radius)
+                                ? seeds[0].radius
+                                : 0.1 * glm::length(state.scene.volume.data->world_extent());
     state.slicer = SlicerState{};
     state.edit();
     if (!load_path_.empty()) {
@@ -280,6 +285,7 @@ nlohmann::json Explorer::state_json() const {
                 {"error", state.render_error},
                 {"published_version", state.published_version},
                 {"shown_version", state.shown_version}}}};
+    j["rects"] = state.rects;
     const SlicePlane& p = state.slicer.plane;
     j["slice"] = {{"centre", {p.centre.x, p.centre.y, p.centre.z}}, {"normal", {p.normal.x, p.normal.y, p.normal.z}}};
     if (s.volume.data) {

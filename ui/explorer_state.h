@@ -1,7 +1,9 @@
 // The explorer's UI-thread state: the editable scene and everything the panes share.
 #pragma once
 
+#include <array>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -46,6 +48,10 @@ struct ExplorerState {
     bool rendering = false;
     std::uint64_t published_version = 0, shown_version = 0;
     bool stale = false;        // edits not yet published (Live off)
+
+    // Where the views and fields were drawn this frame (x0, y0, x1, y1 in window coordinates),
+    // for the state dump that tests place their replayed clicks by.
+    std::map<std::string, std::array<float, 4>> rects;
 
     void edit() { edited = true; slicer.maps_changed = true; }
     void say(std::string text, bool is_error) { message = {std::move(text), is_error}; }

@@ -35,6 +35,7 @@ void file_bar(Explorer& ex) {
                    "A volume (raw with dims in its name, NRRD, NIfTI, MetaImage, DICOM folder, TIFF stack) or a "
                    "scene file. Enter opens it (Ctrl+O)."))
         ex.open_path(st.open_path);
+    record_rect(st, "open_field");
     ImGui::SameLine();
     if (ImGui::Button("Open")) ex.open_path(st.open_path);
     tooltip("Open the volume or scene named in the field (Ctrl+O focuses the field).");
@@ -54,6 +55,7 @@ void file_bar(Explorer& ex) {
     if (path_field("##scene", "scene.vseeds.json", st.scene_path, field,
                    "Scene file to save to (Ctrl+S); Enter saves. Writing is atomic."))
         ex.save_scene(st.scene_path);
+    record_rect(st, "scene_field");
     ImGui::SameLine();
     if (ImGui::Button("Save")) ex.save_scene(st.scene_path);
     tooltip("Save the complete scene (maps, seeds, camera, settings) to the file named on the left (Ctrl+S).");
@@ -62,15 +64,18 @@ void file_bar(Explorer& ex) {
     if (path_field("##export", "image.png | .exr | .tiff", st.export_path, field,
                    "Image file to export to (Ctrl+E): PNG 8-bit, TIFF 16-bit, EXR float."))
         ex.export_image(st.export_path);
+    record_rect(st, "export_field");
     ImGui::SameLine();
     if (ImGui::Button("Export")) ex.export_image(st.export_path);
     tooltip("Write the rendered image at full resolution to the file named on the left (Ctrl+E).");
 
+    const ImVec2 message_min = ImGui::GetCursorScreenPos();
     if (st.message.error)
         ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", st.message.text.c_str());
     else
         ImGui::TextDisabled("%s", st.message.text.c_str());
     if (!st.message.text.empty()) tooltip(st.message.text.c_str());
+    record_rect(st, "message", message_min, ImVec2(message_min.x + avail, ImGui::GetItemRectMax().y));
 }
 
 }  // namespace vs::ui

@@ -1,9 +1,18 @@
-// Pane placement: fixed proportions with minimum sizes, recomputed every frame from the window.
+// Pane placement: fixed proportions with minimum sizes, recomputed every frame from the window;
+// and the record of where things were drawn.
 #include <algorithm>
 
 #include "ui/panes.h"
 
 namespace vs::ui {
+
+void record_rect(ExplorerState& state, const char* name) {
+    record_rect(state, name, ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
+}
+
+void record_rect(ExplorerState& state, const char* name, ImVec2 min, ImVec2 max) {
+    state.rects[name] = {min.x, min.y, max.x, max.y};
+}
 
 Layout layout_panes(ImVec2 display, float line) {
     Layout l;

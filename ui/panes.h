@@ -35,6 +35,10 @@ bool maps_pane(Scene& scene);
 bool slicer_view(ExplorerState& state, SliceDisplay& display, double now);
 bool render_view(ExplorerState& state, const ImageTexture& texture);
 
+// Records the last item's rectangle (or [min, max]) under `name` in state.rects.
+void record_rect(ExplorerState& state, const char* name);
+void record_rect(ExplorerState& state, const char* name, ImVec2 min, ImVec2 max);
+
 // The colour map as a gradient bar and the opacity map as a curve, in [min, max] (Show Mapping
 // over the render view, and the read-only maps).
 void draw_map_preview(ImDrawList* draw, ImVec2 min, ImVec2 max, const Scene& scene);

@@ -93,6 +93,7 @@ bool render_view(ExplorerState& st, const ImageTexture& texture) {
     const ImVec2 min(cursor.x + std::floor((avail.x - size.x) * 0.5f), cursor.y);
     ImGui::SetCursorScreenPos(min);
     ImGui::InvisibleButton("##render", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
+    record_rect(st, "render");
     const bool active = ImGui::IsItemActive(), hovered = ImGui::IsItemHovered();
     ImDrawList* draw = ImGui::GetWindowDrawList();
     const ImVec2 max(min.x + size.x, min.y + size.y);

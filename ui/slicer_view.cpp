@@ -60,6 +60,7 @@ bool slicer_view(ExplorerState& st, SliceDisplay& display, double now) {
     const int w = int(size.x), h = int(size.y);
 
     ImGui::InvisibleButton("##slice", size);
+    record_rect(st, "slicer");
     const ImGuiIO& io = ImGui::GetIO();
     const bool active = ImGui::IsItemActive(), hovered = ImGui::IsItemHovered();
     bool changed = false;

@@ -1,0 +1,20 @@
+# UI smoke tests: the real vseeds binary under Xvfb, driven by replayed input (ui/replay.h),
+# checked through its state dump and screenshots. Built only with the explorer.
+if(NOT TARGET vseeds)
+  return()
+endif()
+find_program(VSEEDS_XVFB_RUN xvfb-run)
+if(NOT VSEEDS_XVFB_RUN)
+  message(WARNING "xvfb-run not found (package xvfb): the explorer's UI tests are not built")
+  return()
+endif()
+add_executable(vseeds_ui_tests ui_test.cpp ui_test_helpers.cpp)
+target_link_libraries(vseeds_ui_tests PRIVATE vseeds_core vseeds_warnings GTest::gtest_main)
+target_include_directories(vseeds_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_definitions(vseeds_ui_tests PRIVATE
+  VSEEDS_EXPLORER="$<TARGET_FILE:vseeds>" VSEEDS_XVFB_RUN="${VSEEDS_XVFB_RUN}"
+  VSEEDS_UI_TEST_DIR="${CMAKE_CURRENT_BINARY_DIR}/work")
+add_dependencies(vseeds_ui_tests vseeds)
+# One X server at a time: xvfb-run -a can hand two simultaneous starts the same display.
+gtest_discover_tests(vseeds_ui_tests DISCOVERY_TIMEOUT 60
+                     PROPERTIES LABELS ui RESOURCE_LOCK xvfb TIMEOUT 120)

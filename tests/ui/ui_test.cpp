@@ -1,0 +1,225 @@
+// The explorer end to end under Xvfb: start-up with each kind of argument, seed planting in the
+// slicer, orbiting in the render view, load errors in the window, and scene save/reload.
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "core/image_io.h"
+#include "ui_test_helpers.h"
+
+namespace vs::testing {
+namespace {
+
+using nlohmann::json;
+
+json at(const std::array<float, 2>& p, json extra = json::object()) {
+    extra["type"] = "move";
+    extra["x"] = p[0];
+    extra["y"] = p[1];
+    return extra;
+}
+
+// A corner of the controls pane: the cursor parks there so no view shows hover effects.
+const json kParkCursor = {{"type", "move"}, {"x", 20}, {"y", 700}, {"shift", false}, {"ctrl", false}};
+
+std::array<float, 4> rect_of(const json& state, const char* name) {
+    return state.at("rects").at(name).get<std::array<float, 4>>();
+}
+
+TEST(Explorer, StartsOnTheHeadPhantomWithNoArgument) {
+    const std::string dir = test_folder("no_argument");
+    const ExplorerRun r = run_explorer(dir, {"--screenshot", dir + "/shot.png"});
+    ASSERT_EQ(r.exit_code, 0) << r.log;
+    EXPECT_EQ(r.state["volume"]["dims"], json({256, 256, 128}));
+    EXPECT_FALSE(r.state["message"]["error"].get<bool>()) << r.state["message"];
+    EXPECT_EQ(r.state["render"]["path"], "fresh");
+    EXPECT_EQ(r.state["render"]["error"], "");
+    const Image shot = read_image(dir + "/shot.png");
+    EXPECT_EQ(shot.width, 1100);
+    // The head is in the middle of the render view: it is not the background there.
+    const auto c = centre_of(r.state, "render");
+    EXPECT_GT(shot.at(int(c[0]), int(c[1])).x, 0.05f);
+}
+
+TEST(Explorer, OpensARawVolumeNamedOnTheCommandLine) {
+    const std::string dir = test_folder("raw_volume");
+    const std::string raw = dir + "/x_32x32x32_uint8.raw";
+    {
+        std::ofstream out(raw, std::ios::binary);
+        for (int k = 0; k < 32; ++k)
+            for (int j = 0; j < 32; ++j)
+                for (int i = 0; i < 32; ++i) {
+                    const double d = std::hypot(i - 15.5, j - 15.5, k - 15.5);
+                    out.put(char(std::uint8_t(d < 12.0 ? 250.0 - 10.0 * d : 0.0)));
+                }
+    }
+    const ExplorerRun r = run_explorer(dir, {raw, "--screenshot", dir + "/shot.png"});
+    ASSERT_EQ(r.exit_code, 0) << r.log;
+    EXPECT_EQ(r.state["volume"]["dims"], json({32, 32, 32}));
+    EXPECT_NE(r.state["message"]["text"].get<std::string>().find("x_32x32x32_uint8.raw"), std::string::npos);
+    EXPECT_FALSE(r.state["message"]["error"].get<bool>());
+    EXPECT_EQ(r.state["render"]["error"], "");
+    EXPECT_EQ(r.state["scene"]["image"]["width"], 96);  // --render-size for scenes the explorer makes
+    const Image shot = read_image(dir + "/shot.png");
+    const auto c = centre_of(r.state, "render");
+    EXPECT_GT(shot.at(int(c[0]), int(c[1])).x, 0.05f) << "the ball is not visible";
+}
+
+TEST(Explorer, OpensASceneFile) {
+    const std::string dir = test_folder("scene_file");
+    write_small_scene(dir + "/small.vseeds.json");
+    const ExplorerRun r = run_explorer(dir, {dir + "/small.vseeds.json", "--screenshot", dir + "/shot.png"});
+    ASSERT_EQ(r.exit_code, 0) << r.log;
+    EXPECT_EQ(r.state["volume"]["dims"], json({96, 96, 48}));
+    ASSERT_EQ(r.state["seeds"].size(), 1u);
+    EXPECT_EQ(r.state["seeds"][0]["position"], json({5.0, 5.0, 5.0}));
+    EXPECT_TRUE(r.state["scene"]["matte"]["enabled"].get<bool>());
+    EXPECT_EQ(r.state["render"]["path"], "fresh");
+}
+
+TEST(Explorer, ABadPathShowsTheErrorInTheWindow) {
+    const std::string dir = test_folder("bad_path");
+    write_small_scene(dir + "/small.vseeds.json");
+    const std::string bad = dir + "/no_such_volume.nrrd";
+    // The layout is the same in every run of one window size; a first run tells where things are.
+    const ExplorerRun layout = run_explorer(dir, {dir + "/small.vseeds.json", "--screenshot", dir + "/layout.png"});
+    ASSERT_EQ(layout.exit_code, 0) << layout.log;
+    const json events = {{{"type", "wait_idle"}},
+                         at(centre_of(layout.state, "open_field")),
+                         {{"type", "down"}, {"button", 0}},
+                         {{"type", "up"}, {"button", 0}},
+                         {{"type", "text"}, {"text", bad}},
+                         {{"type", "key"}, {"key", "Enter"}},
+                         kParkCursor,
+                         {{"type", "wait"}, {"frames", 10}},
+                         {{"type", "wait_idle"}},
+                         {{"type", "screenshot"}, {"path", dir + "/shot.png"}}};
+    const ExplorerRun r = run_explorer(dir, {dir + "/small.vseeds.json"}, events);
+    ASSERT_EQ(r.exit_code, 0) << r.log;
+    EXPECT_TRUE(r.state["message"]["error"].get<bool>());
+    EXPECT_NE(r.state["message"]["text"].get<std::string>().find("no_such_volume.nrrd"), std::string::npos)
+        << r.state["message"];
+    EXPECT_EQ(r.state["volume"]["dims"], json({96, 96, 48})) << "the open volume must stay open";
+    // The message line is drawn in the error colour.
+    const Image shot = read_image(dir + "/shot.png");
+    const auto m = rect_of(r.state, "message");
+    int red = 0;
+    for (int y = int(m[1]); y < int(m[3]); ++y)
+        for (int x = int(m[0]); x < int(m[2]); ++x)
+            if (shot.at(x, y).x > 0.8f && shot.at(x, y).y < 0.6f) ++red;
+    EXPECT_GT(red, 50);
+}
+
+TEST(Explorer, AClickInTheSlicerPlantsASeedAndTheRenderChangesOnlyAroundIt) {
+    const std::string dir = test_folder("plant_seed");
+    // mn = 0: only what lies within a seed's sphere is visible, so the new seed must show.
+    write_small_scene(dir + "/small.vseeds.json", 0.0);
+    const ExplorerRun layout = run_explorer(dir, {dir + "/small.vseeds.json", "--screenshot", dir + "/layout.png"});
+    ASSERT_EQ(layout.exit_code, 0) << layout.log;
+    // A quarter of the slicer's height above its centre: on the slice through the head's
+    // middle that is inside the skull, whose bone the new seed's sphere takes in.
+    const auto slicer = rect_of(layout.state, "slicer");
+    const auto c = centre_of(layout.state, "slicer");
+    const std::array<float, 2> click{c[0], c[1] - 0.25f * (slicer[3] - slicer[1])};
+    const json events = {{{"type", "wait_idle"}},
+                         kParkCursor,
+                         {{"type", "wait"}, {"frames", 3}},
+                         {{"type", "screenshot"}, {"path", dir + "/before.png"}},
+                         at(click, {{"shift", true}}),
+                         {{"type", "down"}, {"button", 0}},
+                         {{"type", "up"}, {"button", 0}},
+                         kParkCursor,
+                         {{"type", "wait_idle"}},
+                         {{"type", "screenshot"}, {"path", dir + "/after.png"}}};
+    const ExplorerRun r = run_explorer(dir, {dir + "/small.vseeds.json"}, events);
+    ASSERT_EQ(r.exit_code, 0) << r.log;
+    ASSERT_EQ(r.state["seeds"].size(), 2u) << "shift-click adds a seed";
+    EXPECT_EQ(r.state["selected"], 1);
+    EXPECT_EQ(r.state["render"]["path"], "overlay");
+    const Disc seed = seed_on_screen(r.state, 1);
+    const Disc old_seed = seed_on_screen(r.state, 0);
+    const double k = (rect_of(r.state, "render")[3] - rect_of(r.state, "render")[1]) / 96.0;
+    // Both markers change (one appears, the other is no longer selected); they are set apart
+    // so that only rendered pixels count for the sphere, whose edge is widened by a pixel block.
+    const RegionDiff d = diff_in_rect(read_image(dir + "/before.png"), read_image(dir + "/after.png"),
+                                      rect_of(r.state, "render"),
+                                      {{seed.x, seed.y, 8.0}, {old_seed.x, old_seed.y, 8.0},
+                                       {seed.x, seed.y, seed.r + 2.0 * k}});
+    EXPECT_GT(d.in_disc[2], 300) << "the rendering must change around the new seed";
+    EXPECT_EQ(d.outside, 0) << "and nowhere else";
+}
+
+TEST(Explorer, ADragInTheRenderViewOrbitsTheCamera) {
+    const std::string dir = test_folder("orbit");
+    write_small_scene(dir + "/small.vseeds.json");
+    const ExplorerRun layout = run_explorer(dir, {dir + "/small.vseeds.json", "--screenshot", dir + "/layout.png"});
+    ASSERT_EQ(layout.exit_code, 0) << layout.log;
+    const auto c = centre_of(layout.state, "render");
+    json events = {{{"type", "wait_idle"}}, kParkCursor, {{"type", "wait"}, {"frames", 3}},
+                   {{"type", "screenshot"}, {"path", dir + "/before.png"}}, at(c), {{"type", "down"}, {"button", 0}}};
+    for (int i = 1; i <= 8; ++i) events.push_back(at({c[0] + 8.0f * i, c[1] + 2.0f * i}));
+    for (const json& e : json::array({{{"type", "up"}, {"button", 0}}, kParkCursor, {{"type", "wait_idle"}},
+                                      {{"type", "screenshot"}, {"path", dir + "/after.png"}}}))
+        events.push_back(e);
+    const ExplorerRun r = run_explorer(dir, {dir + "/small.vseeds.json"}, events);
+    ASSERT_EQ(r.exit_code, 0) << r.log;
+    EXPECT_NE(r.state["scene"]["camera"]["eye_dir"], layout.state["scene"]["camera"]["eye_dir"]);
+    EXPECT_EQ(r.state["render"]["path"], "fresh");
+    const auto rect = rect_of(r.state, "render");
+    const RegionDiff d = diff_in_rect(read_image(dir + "/before.png"), read_image(dir + "/after.png"), rect);
+    EXPECT_GT(d.total, int(0.03 * (rect[2] - rect[0]) * (rect[3] - rect[1])));
+}
+
+TEST(Explorer, SavingAndReopeningASceneReproducesTheImage) {
+    const std::string dir = test_folder("save_reload");
+    write_small_scene(dir + "/small.vseeds.json");
+    const ExplorerRun layout = run_explorer(dir, {dir + "/small.vseeds.json", "--screenshot", dir + "/layout.png"});
+    ASSERT_EQ(layout.exit_code, 0) << layout.log;
+    const std::string saved = dir + "/saved.vseeds.json", exported = dir + "/export.png";
+    const json events = {{{"type", "wait_idle"}},
+                         at(centre_of(layout.state, "slicer"), {{"shift", true}}),
+                         {{"type", "down"}, {"button", 0}},
+                         {{"type", "up"}, {"button", 0}},
+                         kParkCursor,
+                         {{"type", "key"}, {"key", "C"}},  // the cut-away, along the slice normal
+                         {{"type", "wait_idle"}},
+                         at(centre_of(layout.state, "scene_field")),
+                         {{"type", "down"}, {"button", 0}},
+                         {{"type", "up"}, {"button", 0}},
+                         {{"type", "key"}, {"key", "A"}, {"ctrl", true}},  // select the old name
+                         {{"type", "text"}, {"text", saved}},
+                         {{"type", "key"}, {"key", "Enter"}},
+                         at(centre_of(layout.state, "export_field")),
+                         {{"type", "down"}, {"button", 0}},
+                         {{"type", "up"}, {"button", 0}},
+                         {{"type", "text"}, {"text", exported}},
+                         {{"type", "key"}, {"key", "Enter"}},
+                         kParkCursor,
+                         {{"type", "wait"}, {"frames", 3}},
+                         {{"type", "screenshot"}, {"path", dir + "/first.png"}}};
+    const ExplorerRun first = run_explorer(dir, {dir + "/small.vseeds.json"}, events);
+    ASSERT_EQ(first.exit_code, 0) << first.log;
+    ASSERT_TRUE(std::filesystem::exists(saved)) << first.state["message"];
+    EXPECT_TRUE(first.state["scene"]["cut"]["enabled"].get<bool>());
+    const Image exported_image = read_image(exported);
+    EXPECT_EQ(exported_image.width, 96);
+
+    const ExplorerRun second = run_explorer(dir, {saved, "--screenshot", dir + "/second.png"});
+    ASSERT_EQ(second.exit_code, 0) << second.log;
+    EXPECT_EQ(second.state["seeds"], first.state["seeds"]);
+    EXPECT_EQ(second.state["scene"]["cut"], first.state["scene"]["cut"]);
+    // The seed markers differ only in which one is selected; everything else must match.
+    std::vector<Disc> markers;
+    for (int i = 0; i < 2; ++i) {
+        const Disc s = seed_on_screen(second.state, i);
+        markers.push_back({s.x, s.y, 8.0});
+    }
+    const RegionDiff d = diff_in_rect(read_image(dir + "/first.png"), read_image(dir + "/second.png"),
+                                      rect_of(second.state, "render"), markers);
+    EXPECT_EQ(d.outside, 0);
+}
+
+}  // namespace
+}  // namespace vs::testing

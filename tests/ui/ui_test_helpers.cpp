@@ -1,0 +1,94 @@
+// Helpers that run the explorer binary under Xvfb and read back what it wrote.
+#include "ui_test_helpers.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "core/camera.h"
+#include "core/scene_json.h"
+#include "core/scene_volume.h"
+
+namespace vs::testing {
+
+using nlohmann::json;
+
+std::string test_folder(const std::string& name) {
+    const std::filesystem::path dir = std::filesystem::path(VSEEDS_UI_TEST_DIR) / name;
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir.string();
+}
+
+void write_small_scene(const std::string& path, double mn) {
+    Scene s = default_scene();
+    s.volume.size = glm::ivec3(96, 96, 48);
+    s.image.width = s.image.height = 96;
+    s.camera.height.reset();  // frame the smaller phantom
+    s.matte.enabled = true;
+    s.matte.mn = mn;
+    s.matte.seeds = {{{0.0, 0.0, 0.0}, 40.0}};
+    save_scene_file(s, path);
+}
+
+ExplorerRun run_explorer(const std::string& dir, const std::vector<std::string>& args, const json& events) {
+    const std::string state = dir + "/state.json", log = dir + "/stderr.txt";
+    std::filesystem::remove(state);
+    std::ostringstream cmd;
+    cmd << VSEEDS_XVFB_RUN << " -a -s '-screen 0 1600x1000x24' " << VSEEDS_EXPLORER;
+    for (const std::string& a : args) cmd << " '" << a << "'";
+    cmd << " --size 1100x750 --render-size 96 --timeout 90 --state '" << state << "'";
+    if (!events.is_null()) {
+        std::ofstream(dir + "/events.json") << events.dump(1);
+        cmd << " --replay '" << dir << "/events.json'";
+    }
+    cmd << " 2> '" << log << "'";
+    ExplorerRun run;
+    const int status = std::system(cmd.str().c_str());
+    run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    std::ifstream in(state);
+    if (in) run.state = json::parse(in, nullptr, false);
+    std::ifstream err(log);
+    run.log.assign(std::istreambuf_iterator<char>(err), {});
+    return run;
+}
+
+std::array<float, 2> centre_of(const json& state, const std::string& name) {
+    const auto r = state.at("rects").at(name).get<std::array<float, 4>>();
+    return {0.5f * (r[0] + r[2]), 0.5f * (r[1] + r[3])};
+}
+
+Disc seed_on_screen(const json& state, int i) {
+    Scene s = scene_from_json(state.at("scene"));
+    load_scene_volume(s);
+    const Camera cam(s.camera, s.image.width, s.image.height, data_box(*s.volume.data));
+    const Seed& seed = s.matte.seeds.at(std::size_t(i));
+    const auto rect = state.at("rects").at("render").get<std::array<float, 4>>();
+    const double k = (rect[3] - rect[1]) / s.image.height;  // screen pixels per image pixel
+    double x = 0, y = 0;
+    cam.project(seed.position, x, y);
+    return {rect[0] + (x + 0.5) * k, rect[1] + (y + 0.5) * k, seed.radius / cam.pixel_size_at(seed.position) * k};
+}
+
+RegionDiff diff_in_rect(const Image& a, const Image& b, const std::array<float, 4>& rect,
+                        const std::vector<Disc>& discs, double tolerance) {
+    RegionDiff d;
+    d.in_disc.assign(discs.size(), 0);
+    for (int y = int(rect[1]); y < int(rect[3]); ++y) {
+        for (int x = int(rect[0]); x < int(rect[2]); ++x) {
+            const glm::vec3 delta = glm::abs(a.at(x, y) - b.at(x, y));
+            if (std::max({delta.x, delta.y, delta.z}) <= tolerance) continue;
+            ++d.total;
+            std::size_t i = 0;
+            while (i < discs.size() && std::hypot(x + 0.5 - discs[i].x, y + 0.5 - discs[i].y) > discs[i].r) ++i;
+            if (i < discs.size()) ++d.in_disc[i];
+            else ++d.outside;
+        }
+    }
+    return d;
+}
+
+}  // namespace vs::testing

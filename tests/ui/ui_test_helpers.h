@@ -1,0 +1,54 @@
+// Running the explorer headless for the UI tests: scenes and volumes on disk, replay scripts,
+// the state dump, and screenshot regions.
+#pragma once
+
+#include <array>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/image.h"
+
+namespace vs::testing {
+
+// A fresh folder for one test under the build tree.
+std::string test_folder(const std::string& name);
+
+// A small head-phantom scene (fast to render) with one seed of radius 40 in a corner of the box,
+// where there is nothing to see, and the matte's mn as given; written to `path`.
+void write_small_scene(const std::string& path, double mn = 0.2);
+
+struct ExplorerRun {
+    int exit_code = -1;
+    nlohmann::json state;  // the --state dump (null when it was not written)
+    std::string log;       // stderr
+};
+
+// Runs `vseeds ARGS --size 1100x750 --render-size 96 --state DIR/state.json` under xvfb-run,
+// with `events` (if not null) written to DIR/events.json and passed as --replay.
+ExplorerRun run_explorer(const std::string& dir, const std::vector<std::string>& args,
+                 const nlohmann::json& events = nullptr);
+
+// The centre of a recorded rectangle (state["rects"][name]).
+std::array<float, 2> centre_of(const nlohmann::json& state, const std::string& name);
+
+struct Disc {
+    double x, y, r;
+};
+
+// Seed i of the state's scene as drawn in the render view: its projection's centre and the
+// screen radius of its sphere, in window coordinates.
+Disc seed_on_screen(const nlohmann::json& state, int i);
+
+// Pixels of `a` and `b` inside rect [x0, y0, x1, y1] that differ by more than `tolerance` in
+// any channel: per disc (a pixel counts for the first disc holding it) and outside them all.
+struct RegionDiff {
+    std::vector<int> in_disc;
+    int outside = 0;
+    int total = 0;
+};
+RegionDiff diff_in_rect(const Image& a, const Image& b, const std::array<float, 4>& rect,
+                        const std::vector<Disc>& discs = {}, double tolerance = 2.5 / 255.0);
+
+}  // namespace vs::testing
