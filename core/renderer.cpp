@@ -1,7 +1,7 @@
 // The renderer's paths: fresh (filling the sample cache), re-composite, overlay and reference.
 #include "renderer.h"
 
-#include <atomic>
+#include <tbb/enumerable_thread_specific.h>
 
 #include "core/overlay_region.h"
 #include "core/pixel_scheduler.h"
@@ -17,14 +17,31 @@ namespace {
 // 2^-12 (max S + |background|), under 1/16 of a display level.
 constexpr double kCompositeErt = 1.0 / 4096.0;
 
-struct Counters {
-    std::atomic<std::uint64_t> rays{0}, samples{0}, visited{0}, pixels{0};
+// Per-thread tallies, summed once at the end: shared atomics bounced one cache line between
+// the cores on every pixel.
+class Counters {
+public:
     void add(std::uint64_t r, std::uint64_t s, std::uint64_t v) {
-        rays.fetch_add(r, std::memory_order_relaxed);
-        samples.fetch_add(s, std::memory_order_relaxed);
-        visited.fetch_add(v, std::memory_order_relaxed);
-        pixels.fetch_add(1, std::memory_order_relaxed);
+        Tally& t = local_.local();
+        t.rays += r;
+        t.samples += s;
+        t.visited += v;
+        t.pixels += 1;
     }
+    void report(RenderStats& st) const {
+        for (const Tally& t : local_) {
+            st.rays += t.rays;
+            st.samples += t.samples;
+            st.samples_visited += t.visited;
+            st.pixels_recomputed += t.pixels;
+        }
+    }
+
+private:
+    struct Tally {
+        std::uint64_t rays = 0, samples = 0, visited = 0, pixels = 0;
+    };
+    tbb::enumerable_thread_specific<Tally> local_;
 };
 
 // One frame in flight: the setup, the caches and the per-pixel functions of every path.
@@ -92,10 +109,7 @@ public:
         }
         st.cache_bytes = caches_.samples.complete ? caches_.samples.bytes() : 0;
         st.cache_stride = caches_.samples.complete ? caches_.samples.stride : 0;
-        st.rays = counters_.rays;
-        st.samples = counters_.samples;
-        st.samples_visited = counters_.visited;
-        st.pixels_recomputed = counters_.pixels;
+        counters_.report(st);
         st.ms = ms_since(start_);
         return result;
     }
@@ -157,19 +171,18 @@ private:
 
     glm::vec3 composite_cached(const Ray& ray, const RayGeometry& g, std::uint64_t offset, std::uint64_t sampled) {
         const SampleCache& cache = caches_.samples;
-        return cache.value_bits == 8 ? composite_cached(cache.values8(), ray, g, offset, sampled)
-                                     : composite_cached(cache.values16(), ray, g, offset, sampled);
+        return cache.value_bits == 8 ? composite_cached(cache.samples8(), ray, g, offset, sampled)
+                                     : composite_cached(cache.samples16(), ray, g, offset, sampled);
     }
 
     // The re-composite inner loop: per chunk a transparency test on its value range; per
     // sample one table read for interior segments outside every seed's sphere, and the general
     // composite_sample only for the two cut end segments and inside seed spans.
-    template <class Q>
-    glm::vec3 composite_cached(const Q* values, const Ray& ray, const RayGeometry& g, std::uint64_t offset,
+    template <class Sample>
+    glm::vec3 composite_cached(const Sample* samples, const Ray& ray, const RayGeometry& g, std::uint64_t offset,
                                std::uint64_t sampled) {
         const SampleCache& cache = caches_.samples;
         const CompositeTables& tables = *tables_;
-        const std::uint16_t* shades = cache.shades();
         const float shade_scale = cache.shade_scale();
         RayState<float> st = begin_ray<float>(*setup_, ray, g);
         const float ert = float(std::max(setup_->ert, kCompositeErt));
@@ -182,8 +195,9 @@ private:
             if (tables.transparent_between(cache.chunk_min(at), cache.chunk_max(at))) continue;
             const std::uint32_t end = std::min<std::uint32_t>(c0 + SampleCache::kChunk, g.n);
             for (std::uint32_t i = c0; i < end; ++i) {
-                const Q q = values[offset + i];
-                const float shade = float(shades[offset + i]) * shade_scale;
+                const Sample sample = samples[offset + i];
+                const auto q = sample.value;
+                const float shade = float(sample.shade) * shade_scale;
                 const int k = int(i);
                 if (k == 0 || k == last || (k >= st.seed_lo && k < st.seed_hi)) {
                     composite_sample(*setup_, st, k, cache.decode(q), shade, tables.classes[q]);

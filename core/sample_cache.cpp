@@ -15,7 +15,9 @@ std::uint64_t cached_samples(const std::vector<RayGeometry>& rays, int width, in
     return n;
 }
 // Value, shade, and the chunk's min/max spread over its samples.
-double bytes_per_sample(int value_bits) { return (value_bits == 8 ? 1 : 2) + 2 + 4.0 / SampleCache::kChunk; }
+double bytes_per_sample(int value_bits) {
+    return double(value_bits == 8 ? sizeof(CachedSample8) : sizeof(CachedSample16)) + 4.0 / SampleCache::kChunk;
+}
 }  // namespace
 
 std::size_t SampleCache::bytes_needed(const std::vector<RayGeometry>& rays, int width, int stride,
@@ -45,9 +47,8 @@ void SampleCache::allocate(const std::vector<RayGeometry>& rays, int w, int h, i
         }
     }
     samples_ = total;
-    values8_.reset(bits == 8 ? total : 0);
-    values16_.reset(bits == 8 ? 0 : total);
-    shades_.reset(total);
+    samples8_.reset(bits == 8 ? total : 0);
+    samples16_.reset(bits == 8 ? 0 : total);
     chunk_min_.assign(total / kChunk, 0xFFFF);
     chunk_max_.assign(total / kChunk, 0);
     q_max_ = bits == 8 ? 255.0 : 65535.0;
@@ -60,7 +61,7 @@ void SampleCache::allocate(const std::vector<RayGeometry>& rays, int w, int h, i
 }
 
 std::size_t SampleCache::bytes() const {
-    return values8_.size() + values16_.size() * 2 + shades_.size() * 2 +
+    return samples8_.size() * sizeof(CachedSample8) + samples16_.size() * sizeof(CachedSample16) +
            (chunk_min_.size() + chunk_max_.size()) * 2 +
            rays_.size() * (sizeof(RayGeometry) + sizeof(std::uint64_t));
 }

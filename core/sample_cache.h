@@ -29,6 +29,21 @@ private:
     std::size_t size_ = 0;
 };
 
+// One cached sample: quantised value and unorm16 shade side by side, so a chunk of 16 is one
+// 64-byte line (16-bit values) or 48 bytes (8-bit): one memory access where the re-composite
+// jumps into a ray.
+struct CachedSample16 {
+    std::uint16_t value;
+    std::uint16_t shade;
+};
+#pragma pack(push, 1)
+struct CachedSample8 {
+    std::uint8_t value;
+    std::uint16_t shade;
+};
+#pragma pack(pop)
+static_assert(sizeof(CachedSample8) == 3, "8-bit samples take three bytes");
+
 class SampleCache {
 public:
     // What the cache was built for; any difference means it cannot be reused (see cache_key).
@@ -56,11 +71,11 @@ public:
     void store(std::uint64_t at, float value, float shade) {
         const double qd = std::clamp((double(value) - value_min_) * value_to_q_, 0.0, q_max_);
         const std::uint16_t q = std::uint16_t(qd + 0.5);
+        const auto s = std::uint16_t(std::clamp(double(shade) * shade_to_q_, 0.0, 65535.0) + 0.5);
         if (value_bits == 8)
-            values8_[at] = std::uint8_t(q);
+            samples8_[at] = {std::uint8_t(q), s};
         else
-            values16_[at] = q;
-        shades_[at] = std::uint16_t(std::clamp(double(shade) * shade_to_q_, 0.0, 65535.0) + 0.5);
+            samples16_[at] = {q, s};
         const std::uint64_t c = at / kChunk;
         chunk_min_[c] = std::min(chunk_min_[c], q);
         chunk_max_[c] = std::max(chunk_max_[c], q);
@@ -68,9 +83,8 @@ public:
     // The quantised value range of the samples in chunk `at / kChunk`.
     std::uint16_t chunk_min(std::uint64_t at) const { return chunk_min_[at / kChunk]; }
     std::uint16_t chunk_max(std::uint64_t at) const { return chunk_max_[at / kChunk]; }
-    const std::uint8_t* values8() const { return values8_.data(); }
-    const std::uint16_t* values16() const { return values16_.data(); }
-    const std::uint16_t* shades() const { return shades_.data(); }
+    const CachedSample8* samples8() const { return samples8_.data(); }
+    const CachedSample16* samples16() const { return samples16_.data(); }
     float shade_scale() const { return float(q_to_shade_); }
     float decode(std::uint16_t q) const { return float(value_min_ + double(q) * q_to_value_); }
 
@@ -83,9 +97,9 @@ private:
     }
     std::vector<RayGeometry> rays_;
     std::vector<std::uint64_t> offsets_;
-    UninitialisedArray<std::uint8_t> values8_;
-    UninitialisedArray<std::uint16_t> values16_;
-    UninitialisedArray<std::uint16_t> shades_;  // unorm16 of S / max S: uniform precision over the range
+    // Shades are unorm16 of S / max S: uniform precision over the whole range of S.
+    UninitialisedArray<CachedSample8> samples8_;
+    UninitialisedArray<CachedSample16> samples16_;
     std::vector<std::uint16_t> chunk_min_, chunk_max_;  // quantised, per kChunk samples
     std::uint64_t samples_ = 0;
     double value_min_ = 0, value_to_q_ = 0, q_to_value_ = 0, q_max_ = 0;
