@@ -73,6 +73,10 @@ void draw_seeds(ImDrawList* draw, const ExplorerState& st, ImVec2 min, ImVec2 si
         const ImVec2 c(min.x + float(x + 0.5) * k, min.y + float(y + 0.5) * k);
         const ImU32 colour = i == st.selected ? IM_COL32(255, 220, 60, 220) : IM_COL32(90, 220, 255, 200);
         draw->AddCircle(c, 4.0f, colour, 16, 2.0f);
+        // The selected seed's sphere as seen from the camera, faintly, to judge its reach.
+        if (i == st.selected && std::isfinite(seed.radius))
+            draw->AddCircle(c, float(seed.radius / cam.pixel_size_at(seed.position)) * k, (colour & 0x00FFFFFF) | 0x60000000,
+                            64, 1.0f);
     }
     draw->PopClipRect();
 }

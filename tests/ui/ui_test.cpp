@@ -74,7 +74,7 @@ TEST(Explorer, OpensASceneFile) {
     ASSERT_EQ(r.exit_code, 0) << r.log;
     EXPECT_EQ(r.state["volume"]["dims"], json({96, 96, 48}));
     ASSERT_EQ(r.state["seeds"].size(), 1u);
-    EXPECT_EQ(r.state["seeds"][0]["position"], json({5.0, 5.0, 5.0}));
+    EXPECT_EQ(r.state["seeds"][0]["position"], json({0.0, 0.0, 0.0}));
     EXPECT_TRUE(r.state["scene"]["matte"]["enabled"].get<bool>());
     EXPECT_EQ(r.state["render"]["path"], "fresh");
 }
@@ -141,13 +141,14 @@ TEST(Explorer, AClickInTheSlicerPlantsASeedAndTheRenderChangesOnlyAroundIt) {
     const Disc seed = seed_on_screen(r.state, 1);
     const Disc old_seed = seed_on_screen(r.state, 0);
     const double k = (rect_of(r.state, "render")[3] - rect_of(r.state, "render")[1]) / 96.0;
-    // Both markers change (one appears, the other is no longer selected); they are set apart
-    // so that only rendered pixels count for the sphere, whose edge is widened by a pixel block.
+    // Both markers change (one appears, the other is no longer selected, losing its outline);
+    // they are set apart so that only rendered pixels count for the new sphere, whose edge is
+    // widened by a pixel block.
     const RegionDiff d = diff_in_rect(read_image(dir + "/before.png"), read_image(dir + "/after.png"),
                                       rect_of(r.state, "render"),
-                                      {{seed.x, seed.y, 8.0}, {old_seed.x, old_seed.y, 8.0},
-                                       {seed.x, seed.y, seed.r + 2.0 * k}});
-    EXPECT_GT(d.in_disc[2], 300) << "the rendering must change around the new seed";
+                                      {{seed.x, seed.y, 8.0}, {old_seed.x, old_seed.y, 8.0}, outline_of(old_seed),
+                                       outline_of(seed), {seed.x, seed.y, seed.r + 2.0 * k}});
+    EXPECT_GT(d.in_disc[4], 300) << "the rendering must change around the new seed";
     EXPECT_EQ(d.outside, 0) << "and nowhere else";
 }
 
@@ -215,6 +216,7 @@ TEST(Explorer, SavingAndReopeningASceneReproducesTheImage) {
     for (int i = 0; i < 2; ++i) {
         const Disc s = seed_on_screen(second.state, i);
         markers.push_back({s.x, s.y, 8.0});
+        markers.push_back(outline_of(s));
     }
     const RegionDiff d = diff_in_rect(read_image(dir + "/first.png"), read_image(dir + "/second.png"),
                                       rect_of(second.state, "render"), markers);

@@ -83,7 +83,11 @@ RegionDiff diff_in_rect(const Image& a, const Image& b, const std::array<float, 
             if (std::max({delta.x, delta.y, delta.z}) <= tolerance) continue;
             ++d.total;
             std::size_t i = 0;
-            while (i < discs.size() && std::hypot(x + 0.5 - discs[i].x, y + 0.5 - discs[i].y) > discs[i].r) ++i;
+            auto holds = [&](const Disc& c) {
+                const double r = std::hypot(x + 0.5 - c.x, y + 0.5 - c.y);
+                return r <= c.r && r >= c.inner;
+            };
+            while (i < discs.size() && !holds(discs[i])) ++i;
             if (i < discs.size()) ++d.in_disc[i];
             else ++d.outside;
         }

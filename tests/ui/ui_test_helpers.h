@@ -2,6 +2,7 @@
 // the state dump, and screenshot regions.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <string>
 #include <vector>
@@ -33,9 +34,13 @@ ExplorerRun run_explorer(const std::string& dir, const std::vector<std::string>&
 // The centre of a recorded rectangle (state["rects"][name]).
 std::array<float, 2> centre_of(const nlohmann::json& state, const std::string& name);
 
+// A disc, or with `inner` > 0 a ring (inner <= distance <= r), in window coordinates.
 struct Disc {
-    double x, y, r;
+    double x, y, r, inner = 0.0;
 };
+
+// The render view draws the selected seed's sphere outline: a ring of 2 px either side.
+inline Disc outline_of(const Disc& seed) { return {seed.x, seed.y, seed.r + 2.0, std::max(seed.r - 2.0, 0.0)}; }
 
 // Seed i of the state's scene as drawn in the render view: its projection's centre and the
 // screen radius of its sphere, in window coordinates.
