@@ -8,10 +8,12 @@ target_compile_definitions(vseeds-bench PRIVATE
   VSEEDS_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 
 if(BUILD_TESTING OR VSEEDS_BUILD_TESTS)
-  # app/ is configured before the top level calls enable_testing(); enabling it here as well
-  # makes this directory write its CTestTestfile, so the smoke test is not silently dropped.
-  enable_testing()
-  add_test(NAME vseeds_bench_smoke
-           COMMAND vseeds-bench --quick --smoke --no-assets --out ${CMAKE_CURRENT_BINARY_DIR}/smoke-out)
-  set_tests_properties(vseeds_bench_smoke PROPERTIES TIMEOUT 120 LABELS bench)
+  # app/ is configured before the top level calls enable_testing(), so a test added here would
+  # never reach a CTestTestfile; deferring the calls to the end of the top directory registers
+  # the smoke test there, after testing is enabled.
+  cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL
+    add_test NAME vseeds_bench_smoke
+             COMMAND vseeds-bench --quick --smoke --no-assets --out ${CMAKE_CURRENT_BINARY_DIR}/smoke-out)
+  cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL
+    set_tests_properties vseeds_bench_smoke PROPERTIES TIMEOUT 120 LABELS bench)
 endif()

@@ -32,7 +32,7 @@ Plan make_plan(const std::string& mode, const std::string& cthead) {
     } else {
         p.scenes = {ml128, ml256, head, ct};
         p.sizes = {256, 512, 1024};
-        p.repeats = {1, 3, 9, 20.0};
+        p.repeats = {1, 3, 7, 10.0};
         p.sweep_scenes = {"marschner-lobb-256", "head-256x256x128"};
         p.sweep_size = 128;
         p.grid = full_grid;

@@ -26,6 +26,19 @@ std::string load_average() {
     return a + " " + b + " " + c;
 }
 
+// The commit measured, and whether the working tree differed from it (others edit it live).
+std::string source_revision() {
+    const std::string cmd = "git -C '" VSEEDS_SOURCE_DIR "' describe --always --dirty 2>/dev/null";
+    std::string rev;
+    if (FILE* p = popen(cmd.c_str(), "r")) {
+        char buf[128];
+        while (std::fgets(buf, sizeof buf, p)) rev += buf;
+        pclose(p);
+    }
+    while (!rev.empty() && (rev.back() == '\n' || rev.back() == ' ')) rev.pop_back();
+    return rev.empty() ? "unknown" : rev;
+}
+
 std::optional<BenchScene> build_scene(const SceneSpec& spec, std::vector<std::string>& notes) {
     if (spec.phantom.empty()) {
         std::string why;
@@ -117,7 +130,7 @@ int main(int argc, char** argv) {
     std::string out = "bench-out", assets, cthead = VSEEDS_SHARED_DATA "/cthead/CThead.nhdr";
     std::string python = "/usr/bin/python3";
     std::vector<int> sizes;
-    std::vector<std::string> only;
+    std::vector<std::string> only, sweep_only;
     app.add_flag("--quick", quick, "a small subset that finishes in under two minutes");
     app.add_flag("--smoke", smoke, "with --quick: a tiny run (< 20 s) that checks the harness, no VTK");
     app.add_option("--out", out, "folder for CSVs, plots and summary.md");
@@ -128,12 +141,14 @@ int main(int argc, char** argv) {
     app.add_option("--python", python, "the Python that has VTK (python3-vtk9)");
     app.add_option("--sizes", sizes, "image sizes instead of the mode's");
     app.add_option("--scenes", only, "only these scenes (names as printed)");
+    app.add_option("--sweep-scenes", sweep_only, "sweep time against error on these scenes instead of the mode's");
     CLI11_PARSE(app, argc, argv);
 
     const auto start = std::chrono::steady_clock::now();
     const std::string mode = smoke ? "smoke" : quick ? "quick" : "full";
     Plan plan = make_plan(mode, cthead);
     if (!sizes.empty()) plan.sizes = sizes;
+    if (!sweep_only.empty()) plan.sweep_scenes = sweep_only;
     if (!only.empty())
         std::erase_if(plan.scenes, [&](const SceneSpec& s) { return std::find(only.begin(), only.end(), s.name) == only.end(); });
     if (assets.empty() && mode == "full" && !no_assets) assets = VSEEDS_SOURCE_DIR "/assets/bench";
@@ -143,6 +158,7 @@ int main(int argc, char** argv) {
     r.mode = mode;
     r.notes.push_back("machine: " + std::to_string(std::thread::hardware_concurrency()) + " hardware threads, oneTBB " +
                       std::to_string(tbb::info::default_concurrency()) + " threads; load average at start " + load_average());
+    r.notes.push_back("source: " + source_revision() + " (as built; \"dirty\" means uncommitted edits in the tree)");
     r.notes.push_back("scenes: step 0.5 voxel, 16-bit cache, central gradients, shading on (ka 0.1, kd 0.7, ks 0.2, "
                       "m 10, headlight), depth cue off, linear opacity, matte on with one seed; repeats: " +
                       std::to_string(plan.repeats.warmup) + " warm-up, then " + std::to_string(plan.repeats.min_runs) +
