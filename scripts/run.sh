@@ -5,8 +5,8 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${VSEEDS_BUILD_DIR:-$root/build}"
 "$root/scripts/setup.sh" "$build"
-if [ -x "$build/app/vseeds" ]; then
-  exec "$build/app/vseeds" "$@"
+if [ -x "$build/ui/vseeds" ]; then
+  exec "$build/ui/vseeds" "$@"
 fi
 # Until the explorer is built, show the default scene as an image.
 out="$build/default-scene.png"

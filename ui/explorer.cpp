@@ -148,7 +148,9 @@ void Explorer::poll_render() {
 void Explorer::publish() {
     if (!state.scene.volume.data) return;
     state.published_version += 1;
-    worker_.submit(std::make_shared<const Scene>(state.scene), state.published_version);
+    auto snapshot = std::make_shared<Scene>(state.scene);
+    if (state.camera_dragging) snapshot->render.cache = false;
+    worker_.submit(std::move(snapshot), state.published_version);
     state.stale = false;
 }
 

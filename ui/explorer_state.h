@@ -48,6 +48,10 @@ struct ExplorerState {
     bool rendering = false;
     std::uint64_t published_version = 0, shown_version = 0;
     bool stale = false;        // edits not yet published (Live off)
+    // The camera is being dragged: snapshots then skip the sample cache (a fill samples every
+    // ray to its end, many times the work of an early-terminating, space-skipping render) and
+    // the release publishes once more with the cache, so edits after it re-composite.
+    bool camera_dragging = false;
 
     // Where the views and fields were drawn this frame (x0, y0, x1, y1 in window coordinates),
     // for the state dump that tests place their replayed clicks by.

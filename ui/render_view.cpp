@@ -127,6 +127,10 @@ bool render_view(ExplorerState& st, const ImageTexture& texture) {
         changed = true;
     }
     if (changed) s.camera = cam;
+    const bool dragging = active && (ImGui::IsMouseDragging(ImGuiMouseButton_Left, kClickSlop) ||
+                                     ImGui::IsMouseDragging(ImGuiMouseButton_Right, kClickSlop));
+    if (st.camera_dragging && !dragging) changed = true;  // released: render once more, cached
+    st.camera_dragging = dragging;
     if (ImGui::IsItemDeactivated() && io.KeyCtrl && ImGui::IsMouseReleased(ImGuiMouseButton_Left) &&
         io.MouseDragMaxDistanceSqr[0] <= kClickSlop * kClickSlop) {
         const glm::dvec2 at = to_image(io.MouseClickedPos[0], min, size, s);
