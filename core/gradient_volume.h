@@ -21,7 +21,7 @@ public:
     // Trilinear interpolation at a voxel-space point, clamped to the data box. T is float for
     // the fast path and double for the reference mode.
     template <class T>
-    glm::vec<4, T> sample(glm::vec<3, T> q) const {
+    [[gnu::always_inline]] inline glm::vec<4, T> sample(glm::vec<3, T> q) const {
         using V3 = glm::vec<3, T>;
         q = glm::clamp(q, V3(0), V3(max_index_));
         glm::ivec3 i0(q);

@@ -244,9 +244,12 @@ private:
         else if (double(SampleCache::bytes_needed(rays, w, 4, bits)) <= budget)
             stride = 4;
         SampleCache& cache = caches_.samples;
-        cache = SampleCache{};
+        // Invalid until the fill completes; allocate() below reuses the arrays' memory.
+        cache.complete = false;
+        cache.key.clear();
         prepare_skip_grid();  // for pixels sampled without caching
         if (stride == 0) {
+            cache = SampleCache{};
             run_levels(image, full(), scene_.render.progressive, cancel_, start_, st, on_level_,
                        [&](int x, int y) { return fresh_ray(setup_->camera.pixel_ray(x, y), rays[std::size_t(y) * w + x]); });
             return;

@@ -15,8 +15,13 @@ namespace vs {
 template <class T>
 class UninitialisedArray {
 public:
+    // Keeps the old block when it is big enough and not wastefully so: a re-fill after a camera
+    // move then writes into pages already mapped instead of faulting in hundreds of MB again.
     void reset(std::size_t n) {
-        data_.reset(n ? new T[n] : nullptr);
+        if (n > capacity_ || n < capacity_ / 2) {
+            data_.reset(n ? new T[n] : nullptr);
+            capacity_ = n;
+        }
         size_ = n;
     }
     T& operator[](std::size_t i) { return data_[i]; }
@@ -26,7 +31,7 @@ public:
 
 private:
     std::unique_ptr<T[]> data_;
-    std::size_t size_ = 0;
+    std::size_t size_ = 0, capacity_ = 0;
 };
 
 // One cached sample: quantised value and unorm16 shade side by side, so a chunk of 16 is one

@@ -34,7 +34,7 @@ struct Shader {
                 const glm::vec<3, T> h_sum = eye + l;
                 const T h_len = glm::length(h_sum);
                 // E = -L has no half vector: the highlight is then taken as zero.
-                if (h_len > T(1e-12)) s += T(ks) * std::pow(facing(glm::dot(h_sum / h_len, n)), T(m));
+                if (h_len > T(1e-12)) s += T(ks) * power(facing(glm::dot(h_sum / h_len, n)));
             }
         }
         return s / divisor;
@@ -43,6 +43,17 @@ struct Shader {
     double max_shade() const { return (ka + kd + ks) / (depth_cue ? k : 1.0); }
 
 private:
+    // x^m; the usual small integer exponents by repeated squaring, far cheaper than pow().
+    template <class T>
+    T power(T x) const {
+        if (m >= 0.0 && m <= 64.0 && m == std::floor(m)) {
+            T result = T(1);
+            for (unsigned e = unsigned(m); e; e >>= 1, x *= x)
+                if (e & 1u) result *= x;
+            return result;
+        }
+        return std::pow(x, T(m));
+    }
     template <class T>
     T facing(T c) const {
         c = two_sided ? std::abs(c) : std::max(c, T(0));
