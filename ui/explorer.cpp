@@ -259,7 +259,7 @@ void Explorer::frame(double now) {
             render_view(state, render_texture_))
             state.edit();
         ImGui::End();
-        if (begin_pane("Maps", layout.maps) && maps_pane(state.scene)) state.edit();
+        if (begin_pane("Maps", layout.maps) && maps_pane(state)) state.edit();
         ImGui::End();
     }
     load_progress_window();

@@ -7,7 +7,8 @@
 
 namespace vs::ui {
 
-bool maps_pane(Scene& scene) {
+bool maps_pane(ExplorerState& st) {
+    Scene& scene = st.scene;
     const Volume& v = *scene.volume.data;
     bool changed = false;
     if (ImGui::BeginTable("##maps", 2, ImGuiTableFlags_Resizable | ImGuiTableFlags_BordersInnerV)) {
@@ -15,10 +16,12 @@ bool maps_pane(Scene& scene) {
         ImGui::BeginChild("##colour");
         changed |= colour_map_editor("colour", scene.colour_map, v.range());
         ImGui::EndChild();
+        record_rect(st, "colour_map");  // each editor's first row is its bar / plot (tests aim there)
         ImGui::TableNextColumn();
         ImGui::BeginChild("##opacity");
         changed |= opacity_map_editor("opacity", scene.opacity_map, v.range(), v.histogram(256));
         ImGui::EndChild();
+        record_rect(st, "opacity_map");
         ImGui::EndTable();
     }
     return changed;

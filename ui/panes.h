@@ -31,7 +31,7 @@ inline constexpr double kSlicerSettleSeconds = 0.15;
 void file_bar(Explorer& explorer);
 bool controls_pane(ExplorerState& state);
 bool seed_list(ExplorerState& state);
-bool maps_pane(Scene& scene);
+bool maps_pane(ExplorerState& state);
 bool slicer_view(ExplorerState& state, SliceDisplay& display, double now);
 bool render_view(ExplorerState& state, const ImageTexture& texture);
 

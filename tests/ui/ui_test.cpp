@@ -1,6 +1,7 @@
 // The explorer end to end under Xvfb: start-up with each kind of argument, seed planting in the
 // slicer, orbiting in the render view, load errors in the window, and scene save/reload.
 #include <cstdint>
+#include <functional>
 #include <filesystem>
 #include <fstream>
 
@@ -221,6 +222,83 @@ TEST(Explorer, SavingAndReopeningASceneReproducesTheImage) {
     const RegionDiff d = diff_in_rect(read_image(dir + "/first.png"), read_image(dir + "/second.png"),
                                       rect_of(second.state, "render"), markers);
     EXPECT_EQ(d.outside, 0);
+}
+
+}  // namespace
+}  // namespace vs::testing
+
+namespace vs::testing {
+namespace {
+
+// Drags from `from` to `to` in eight steps with the left button held.
+void drag(json& events, std::array<float, 2> from, std::array<float, 2> to) {
+    events.push_back(at(from));
+    events.push_back({{"type", "down"}, {"button", 0}});
+    for (int i = 1; i <= 8; ++i)
+        events.push_back(at({from[0] + (to[0] - from[0]) * i / 8.0f, from[1] + (to[1] - from[1]) * i / 8.0f}));
+    events.push_back({{"type", "up"}, {"button", 0}});
+}
+
+// Runs `edit` events between a before and an after screenshot; returns the run.
+ExplorerRun run_map_edit(const std::string& dir, const std::function<void(json&, const json&)>& edit, json& layout_state) {
+    write_small_scene(dir + "/small.vseeds.json");
+    const ExplorerRun layout = run_explorer(dir, {dir + "/small.vseeds.json", "--screenshot", dir + "/layout.png"});
+    EXPECT_EQ(layout.exit_code, 0) << layout.log;
+    layout_state = layout.state;
+    json events = {{{"type", "wait_idle"}}, kParkCursor, {{"type", "wait"}, {"frames", 3}},
+                   {{"type", "screenshot"}, {"path", dir + "/before.png"}}};
+    edit(events, layout.state);
+    for (const json& e : json::array({kParkCursor, {{"type", "wait"}, {"frames", 5}}, {{"type", "wait_idle"}},
+                                      {{"type", "screenshot"}, {"path", dir + "/after.png"}}}))
+        events.push_back(e);
+    return run_explorer(dir, {dir + "/small.vseeds.json"}, events);
+}
+
+TEST(ExplorerMaps, AddingAColourKeyAndDraggingItRecoloursTheRender) {
+    const std::string dir = test_folder("colour_key");
+    json layout;
+    const ExplorerRun r = run_map_edit(dir, [](json& events, const json& state) {
+        const auto m = rect_of(state, "colour_map");
+        // The gradient bar is the editor's first row, below the child window's padding.
+        // Between the skin-tone key (1000) and the red one (1250) a click adds a key.
+        const float w = m[2] - m[0];
+        const std::array<float, 2> add{m[0] + 0.46f * w, m[1] + 20.0f};
+        events.push_back(at(add));
+        events.push_back({{"type", "down"}, {"button", 0}});
+        events.push_back({{"type", "up"}, {"button", 0}});
+        events.push_back({{"type", "wait"}, {"frames", 3}});
+        // The bone key at 2000 (past the child's 8-pixel padding and the bar's 6-pixel end pad)
+        // dragged to ~2350 pulls the bone (2400) toward the red of the vessel keys.
+        const float pad = 6.0f, left = m[0] + 8.0f + pad, inner = w - 16.0f - 2 * pad;
+        drag(events, {left + inner * (2000.0f / 2400.0f), m[1] + 20.0f}, {left + inner * (2350.0f / 2400.0f), m[1] + 20.0f});
+    }, layout);
+    ASSERT_EQ(r.exit_code, 0) << r.log;
+    EXPECT_EQ(r.state["scene"]["colour_map"]["keys"].size(), layout["scene"]["colour_map"]["keys"].size() + 1);
+    EXPECT_NE(r.state["render"]["path"], "fresh") << "a colour edit re-composites";
+    const auto rect = rect_of(r.state, "render");
+    const RegionDiff d = diff_in_rect(read_image(dir + "/before.png"), read_image(dir + "/after.png"), rect);
+    EXPECT_GT(d.total, 100) << "the render did not change";
+}
+
+TEST(ExplorerMaps, AddingAndDraggingAnOpacityPointChangesTheRender) {
+    const std::string dir = test_folder("opacity_point");
+    json layout;
+    const ExplorerRun r = run_map_edit(dir, [](json& events, const json& state) {
+        const auto m = rect_of(state, "opacity_map");
+        // A fifth along the plot is the skin's value band; the point starts high and is dragged.
+        const std::array<float, 2> point{m[0] + 0.2f * (m[2] - m[0]), m[1] + 40.0f};
+        events.push_back(at(point));
+        events.push_back({{"type", "down"}, {"button", 0}});
+        events.push_back({{"type", "up"}, {"button", 0}});
+        events.push_back({{"type", "wait"}, {"frames", 3}});
+        drag(events, point, {point[0], point[1] + 60.0f});
+    }, layout);
+    ASSERT_EQ(r.exit_code, 0) << r.log;
+    EXPECT_EQ(r.state["scene"]["opacity_map"]["points"].size(), layout["scene"]["opacity_map"]["points"].size() + 1);
+    EXPECT_NE(r.state["render"]["path"], "fresh") << "an opacity edit re-composites";
+    const auto rect = rect_of(r.state, "render");
+    const RegionDiff d = diff_in_rect(read_image(dir + "/before.png"), read_image(dir + "/after.png"), rect);
+    EXPECT_GT(d.total, 100) << "the render did not change";
 }
 
 }  // namespace
