@@ -1,39 +1,41 @@
-// Per-edit lookup tables over the cache's quantised values, so a re-composite does no pow().
+// Per-edit lookup table for interior cache samples, so a re-composite does no pow() there.
 #pragma once
 
-#include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <glm/vec4.hpp>
 
+#include "core/ray_march.h"
 #include "core/render_setup.h"
 
 namespace vs {
 
-// Everything a cached composite looks up by quantised value q. They depend only on the maps,
-// the matte's mn/toggles, the step and the quantisation (never on seeds), so one set serves a
-// whole series of overlays.
+// For a full interior segment with B = 0, on the classification table's grid of
+// ClassificationTable::kSize values over the range: (rgb' * alpha, alpha), alpha already
+// corrected for the segment length and gamma = mn (or 1), rgb' desaturated where the matte says
+// so. It depends on the maps, the matte's mn and toggles and the step, never on seeds, so one
+// table serves a run of overlays; at 4096 entries (64 KB) it stays in the core's cache, where a
+// table per 16-bit value (1 MB) missed on nearly every sample.
 struct CompositeTables {
     std::string key;
-    // (rgb, opacity per dt0) of the dequantised value: what the general per-sample path uses.
-    std::vector<glm::vec4> classes;
-    // For a full interior segment with B = 0: (rgb' * alpha, alpha), alpha already corrected for
-    // the segment length and gamma = mn (or 1), rgb' desaturated where the matte says so.
+    std::unique_ptr<AlphaCorrection> interior_alpha;  // for seed-span samples of full length
     std::vector<glm::vec4> interior;
-    // opaque_prefix[q] = number of values below q with non-zero opacity; a run of samples
-    // whose values span [lo, hi] is transparent when the count over it is zero.
-    std::vector<std::uint32_t> opaque_prefix;
+    float min = 0.0f, scale = 0.0f;  // value -> continuous table index
 
-    bool transparent_between(std::uint16_t lo, std::uint16_t hi) const {
-        return opaque_prefix[std::size_t(hi) + 1] == opaque_prefix[lo];
+    glm::vec4 lookup(float value) const {
+        float x = (value - min) * scale;
+        x = x < 0.0f ? 0.0f : (x > float(ClassificationTable::kSize - 1) ? float(ClassificationTable::kSize - 1) : x);
+        const int i = int(x);
+        const int j = i + 1 < ClassificationTable::kSize ? i + 1 : i;
+        return interior[i] + (interior[j] - interior[i]) * (x - float(i));
     }
 };
 
-// The key under which tables can be reused: composite key, quantisation and step.
-std::string composite_tables_key(const RenderSetup& setup, int value_bits, const std::string& composite_key);
+// The key under which a table can be reused: composite key and step.
+std::string composite_tables_key(const RenderSetup& setup, const std::string& composite_key);
 
-// Builds the tables for quantised values q = 0 .. 2^bits - 1 decoding to min + q span / (2^bits - 1).
-void build_composite_tables(const RenderSetup& setup, int value_bits, CompositeTables& tables);
+void build_composite_tables(const RenderSetup& setup, CompositeTables& tables);
 
 }  // namespace vs

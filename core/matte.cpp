@@ -3,6 +3,15 @@
 
 namespace vs {
 
+FalloffTable::FalloffTable() {
+    for (int i = 0; i <= kSize; ++i) v_[i] = float(seed_falloff(std::sqrt(double(i) / kSize), 1.0));
+}
+
+const FalloffTable& FalloffTable::instance() {
+    static const FalloffTable table;
+    return table;
+}
+
 Matte Matte::from_scene(const Scene& scene, double voxel_step) {
     Matte m;
     m.active = scene.matte.enabled;

@@ -1,7 +1,9 @@
 // Per-ray work shared by every render path: geometry, fresh sampling, and front-to-back compositing.
 #pragma once
 
+#include <array>
 #include <cmath>
+#include <type_traits>
 
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
@@ -82,10 +84,35 @@ RayState<T> begin_ray(const RenderSetup& s, const Ray& ray, const RayGeometry& g
     return st;
 }
 
+// 1 - (1 - a)^e for the interior exponent e = step / dt0, tabulated over a: the per-sample
+// pow() of the seed spans. Linear interpolation is within 1e-6 up to a = 0.98; past that the
+// curve steepens (for e < 1 its slope is unbounded at a = 1) and pow() is used.
+class AlphaCorrection {
+public:
+    static constexpr int kSize = 4096;
+    static constexpr float kLimit = 0.98f;
+    explicit AlphaCorrection(double exponent) : exponent_(float(exponent)) {
+        for (int i = 0; i <= kSize; ++i)
+            v_[std::size_t(i)] = 1.0f - float(std::pow(1.0 - double(kLimit) * i / kSize, exponent));
+    }
+    float operator()(float a) const {
+        if (a >= kLimit) return a >= 1.0f ? 1.0f : 1.0f - std::pow(1.0f - a, exponent_);
+        const float x = a * (float(kSize) / kLimit);
+        const int i = int(x);
+        return v_[std::size_t(i)] + (v_[std::size_t(i) + 1] - v_[std::size_t(i)]) * (x - float(i));
+    }
+
+private:
+    float exponent_;
+    std::array<float, kSize + 1> v_;
+};
+
 // Adds sample i with data value `value`, shade S and classification (rgb, opacity per dt0).
+// `interior` (optional) is the opacity correction for a full-length segment, for callers that
+// know sample i is one.
 template <class T>
 inline void composite_sample(const RenderSetup& s, RayState<T>& st, int i, T value, T shade,
-                             const glm::vec<4, T>& cls) {
+                             const glm::vec<4, T>& cls, const AlphaCorrection* interior = nullptr) {
     if (!(cls.w > T(0))) return;  // gamma * 0 = 0: nothing the matte can do
     T b = T(0), gamma = T(1);
     if (s.matte.active) {
@@ -94,7 +121,12 @@ inline void composite_sample(const RenderSetup& s, RayState<T>& st, int i, T val
     }
     const T a = std::clamp(gamma * cls.w, T(0), T(1));
     if (!(a > T(0))) return;
-    const T alpha = a >= T(1) ? T(1) : T(1) - std::pow(T(1) - a, st.exponent(i));
+    T alpha;
+    if constexpr (std::is_same_v<T, float>) {
+        alpha = interior ? (*interior)(a) : (a >= 1.0f ? 1.0f : 1.0f - std::pow(1.0f - a, st.exponent(i)));
+    } else {
+        alpha = a >= T(1) ? T(1) : T(1) - std::pow(T(1) - a, st.exponent(i));
+    }
     glm::vec<3, T> rgb(cls);
     if (s.matte.active && s.matte.desaturate) {
         const T luma = T(0.2126) * rgb.x + T(0.7152) * rgb.y + T(0.0722) * rgb.z;

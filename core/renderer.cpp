@@ -192,17 +192,20 @@ private:
             const std::uint64_t at = offset + c0;
             // A chunk whose whole value range classifies transparent adds nothing, whatever
             // the matte (gamma multiplies a zero opacity).
-            if (tables.transparent_between(cache.chunk_min(at), cache.chunk_max(at))) continue;
+            if (setup_->table.transparent_between(cache.decode(cache.chunk_min(at)), cache.decode(cache.chunk_max(at))))
+                continue;
             const std::uint32_t end = std::min<std::uint32_t>(c0 + SampleCache::kChunk, g.n);
             for (std::uint32_t i = c0; i < end; ++i) {
                 const Sample sample = samples[offset + i];
-                const auto q = sample.value;
+                const float v = cache.decode(sample.value);
                 const float shade = float(sample.shade) * shade_scale;
                 const int k = int(i);
-                if (k == 0 || k == last || (k >= st.seed_lo && k < st.seed_hi)) {
-                    composite_sample(*setup_, st, k, cache.decode(q), shade, tables.classes[q]);
+                if (k == 0 || k == last) {
+                    composite_sample(*setup_, st, k, v, shade, setup_->table.lookup(v));
+                } else if (k >= st.seed_lo && k < st.seed_hi) {
+                    composite_sample(*setup_, st, k, v, shade, setup_->table.lookup(v), tables.interior_alpha.get());
                 } else {
-                    const glm::vec4& e = tables.interior[q];
+                    const glm::vec4 e = tables.lookup(v);
                     st.colour += glm::vec3(e) * (st.trans * shade);
                     st.trans *= 1.0f - e.w;
                 }
@@ -221,9 +224,9 @@ private:
     // Makes tables_ point at tables for the current maps, building them only when they changed.
     void prepare_tables() {
         CompositeTables& t = caches_.tables;
-        const std::string key = composite_tables_key(*setup_, scene_.sampling.value_bits, composite_key(scene_));
+        const std::string key = composite_tables_key(*setup_, composite_key(scene_));
         if (t.key != key) {
-            build_composite_tables(*setup_, scene_.sampling.value_bits, t);
+            build_composite_tables(*setup_, t);
             t.key = key;
         }
         tables_ = &t;
