@@ -76,6 +76,24 @@ TEST(SampleCache, EightBitRecompositeErrorIsBounded) {
     EXPECT_LE(ml, 20.0 / 255);
 }
 
+// Copies of a base scene, each with one named edit.
+class Variants {
+public:
+    explicit Variants(Scene base) : base_(std::move(base)) {}
+    template <class Edit>
+    void add(const std::string& name, Edit edit) {
+        Scene s = base_;
+        edit(s);
+        items_.emplace_back(name, std::move(s));
+    }
+    auto begin() const { return items_.begin(); }
+    auto end() const { return items_.end(); }
+
+private:
+    Scene base_;
+    std::vector<std::pair<std::string, Scene>> items_;
+};
+
 // Renders `base` (filling the cache), then `changed`, and returns the second path.
 std::string path_after_change(const Scene& base, const Scene& changed) {
     RenderCaches caches;
@@ -86,34 +104,29 @@ std::string path_after_change(const Scene& base, const Scene& changed) {
 
 TEST(SampleCache, EveryKeyFieldForcesAFreshRender) {
     const Scene base = small_head();
-    std::vector<std::pair<std::string, Scene>> cases;
-    auto add = [&](const std::string& name, auto edit) {
-        Scene s = base;
-        edit(s);
-        cases.emplace_back(name, s);
-    };
-    add("volume", [](Scene& s) { s.volume.data = make_head_phantom({64, 64, 32}); });  // equal data, another volume
-    add("image.width", [](Scene& s) { s.image.width = 40; });
-    add("image.height", [](Scene& s) { s.image.height = 40; });
-    add("camera.projection", [](Scene& s) { s.camera.projection = Projection::perspective; });
-    add("camera.target", [](Scene& s) { s.camera.target = glm::dvec3(30, 30, 30); });
-    add("camera.eye_dir", [](Scene& s) { s.camera.eye_dir = {0, -1, 0}; });
-    add("camera.up", [](Scene& s) { s.camera.up = {0, 1, 1}; });
-    add("camera.height", [](Scene& s) { s.camera.height = 100.0; });
-    add("camera.fov_y_deg", [](Scene& s) { s.camera.fov_y_deg = 20; });
-    add("camera.distance", [](Scene& s) { s.camera.distance = 500.0; });
-    add("sampling.step", [](Scene& s) { s.sampling.step = 0.7; });
-    add("sampling.value_bits", [](Scene& s) { s.sampling.value_bits = 8; });
-    add("sampling.gradient", [](Scene& s) { s.sampling.gradient = GradientMethod::sobel; });
-    add("lighting.ka", [](Scene& s) { s.lighting.ka = 0.3; });
-    add("lighting.kd", [](Scene& s) { s.lighting.kd = 0.3; });
-    add("lighting.ks", [](Scene& s) { s.lighting.ks = 0.5; });
-    add("lighting.m", [](Scene& s) { s.lighting.m = 3; });
-    add("lighting.light_dir", [](Scene& s) { s.lighting.light_dir = {1, 0, 1}; });
-    add("lighting.two_sided", [](Scene& s) { s.lighting.two_sided = false; });
-    add("lighting.depth_cue", [](Scene& s) { s.lighting.depth_cue = false; });
-    add("lighting.k", [](Scene& s) { s.lighting.k = 2.0; });
-    add("render.reference", [](Scene& s) { s.render.reference = true; });
+    Variants cases(base);
+    cases.add("volume", [](Scene& s) { s.volume.data = make_head_phantom({64, 64, 32}); });  // equal data, another volume
+    cases.add("image.width", [](Scene& s) { s.image.width = 40; });
+    cases.add("image.height", [](Scene& s) { s.image.height = 40; });
+    cases.add("camera.projection", [](Scene& s) { s.camera.projection = Projection::perspective; });
+    cases.add("camera.target", [](Scene& s) { s.camera.target = glm::dvec3(30, 30, 30); });
+    cases.add("camera.eye_dir", [](Scene& s) { s.camera.eye_dir = {0, -1, 0}; });
+    cases.add("camera.up", [](Scene& s) { s.camera.up = {0, 1, 1}; });
+    cases.add("camera.height", [](Scene& s) { s.camera.height = 100.0; });
+    cases.add("camera.fov_y_deg", [](Scene& s) { s.camera.fov_y_deg = 20; });
+    cases.add("camera.distance", [](Scene& s) { s.camera.distance = 500.0; });
+    cases.add("sampling.step", [](Scene& s) { s.sampling.step = 0.7; });
+    cases.add("sampling.value_bits", [](Scene& s) { s.sampling.value_bits = 8; });
+    cases.add("sampling.gradient", [](Scene& s) { s.sampling.gradient = GradientMethod::sobel; });
+    cases.add("lighting.ka", [](Scene& s) { s.lighting.ka = 0.3; });
+    cases.add("lighting.kd", [](Scene& s) { s.lighting.kd = 0.3; });
+    cases.add("lighting.ks", [](Scene& s) { s.lighting.ks = 0.5; });
+    cases.add("lighting.m", [](Scene& s) { s.lighting.m = 3; });
+    cases.add("lighting.light_dir", [](Scene& s) { s.lighting.light_dir = {1, 0, 1}; });
+    cases.add("lighting.two_sided", [](Scene& s) { s.lighting.two_sided = false; });
+    cases.add("lighting.depth_cue", [](Scene& s) { s.lighting.depth_cue = false; });
+    cases.add("lighting.k", [](Scene& s) { s.lighting.k = 2.0; });
+    cases.add("render.reference", [](Scene& s) { s.render.reference = true; });
     for (const auto& [name, scene] : cases) {
         const std::string path = path_after_change(base, scene);
         EXPECT_TRUE(path == "fresh" || path == "reference") << name << " gave " << path;
@@ -122,24 +135,19 @@ TEST(SampleCache, EveryKeyFieldForcesAFreshRender) {
 
 TEST(SampleCache, EveryNonKeyFieldReusesTheCache) {
     const Scene base = small_head();
-    std::vector<std::pair<std::string, Scene>> cases;
-    auto add = [&](const std::string& name, auto edit) {
-        Scene s = base;
-        edit(s);
-        cases.emplace_back(name, s);
-    };
-    add("colour_map.keys", [](Scene& s) { s.colour_map.keys[1].rgb = {0, 1, 0}; });
-    add("colour_map.space", [](Scene& s) { s.colour_map.space = ColourSpace::oklab; });
-    add("opacity_map.points", [](Scene& s) { s.opacity_map.points[2].alpha = 0.3; });
-    add("opacity_map.interpolation", [](Scene& s) { s.opacity_map.interpolation = OpacityInterpolation::linear; });
-    add("matte.enabled", [](Scene& s) { s.matte.enabled = true; });
-    add("matte.mn", [](Scene& s) { s.matte.enabled = true; s.matte.mn = 0.5; });
-    add("matte.seeds", [](Scene& s) { s.matte.seeds = {{{30, 30, 30}, 10}}; });
-    add("matte.desaturate", [](Scene& s) { s.matte.desaturate = true; });
-    add("cut.enabled", [](Scene& s) { s.cut.enabled = true; });
-    add("image.background", [](Scene& s) { s.image.background = {0.2, 0.2, 0.3}; });
-    add("render.ert", [](Scene& s) { s.render.ert = 0.01; });
-    add("render.progressive", [](Scene& s) { s.render.progressive = true; s.image.background = {0, 0, 1}; });
+    Variants cases(base);
+    cases.add("colour_map.keys", [](Scene& s) { s.colour_map.keys[1].rgb = {0, 1, 0}; });
+    cases.add("colour_map.space", [](Scene& s) { s.colour_map.space = ColourSpace::oklab; });
+    cases.add("opacity_map.points", [](Scene& s) { s.opacity_map.points[2].alpha = 0.3; });
+    cases.add("opacity_map.interpolation", [](Scene& s) { s.opacity_map.interpolation = OpacityInterpolation::linear; });
+    cases.add("matte.enabled", [](Scene& s) { s.matte.enabled = true; });
+    cases.add("matte.mn", [](Scene& s) { s.matte.enabled = true; s.matte.mn = 0.5; });
+    cases.add("matte.seeds", [](Scene& s) { s.matte.seeds = {{{30, 30, 30}, 10}}; });
+    cases.add("matte.desaturate", [](Scene& s) { s.matte.desaturate = true; });
+    cases.add("cut.enabled", [](Scene& s) { s.cut.enabled = true; });
+    cases.add("image.background", [](Scene& s) { s.image.background = {0.2, 0.2, 0.3}; });
+    cases.add("render.ert", [](Scene& s) { s.render.ert = 0.01; });
+    cases.add("render.progressive", [](Scene& s) { s.render.progressive = true; s.image.background = {0, 0, 1}; });
     for (const auto& [name, scene] : cases) {
         const std::string path = path_after_change(base, scene);
         EXPECT_TRUE(path == "recomposite" || path == "overlay") << name << " gave " << path;
