@@ -1,6 +1,9 @@
 #!/usr/bin/env bash
 # Builds and tests VolumeSeeds under ASan+UBSan (every test) and under TSan (the threaded renderer tests).
 # Usage: scripts/sanitize.sh [asan|tsan|all]   (environment: ASAN_BUILD, TSAN_BUILD, JOBS, TSAN_TESTS)
+# TSan caveat: against Debian's libtbb (not built with TSan) the TSan stage reports the spawn and
+# join of every parallel_for as races (see scripts/tsan.supp); until oneTBB is built with
+# -fsanitize=thread, `scripts/sanitize.sh asan` is the stage that can gate.
 # Exits non-zero when a test fails or any sanitizer report appears in the test output.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
