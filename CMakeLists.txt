@@ -15,9 +15,26 @@ option(VSEEDS_BUILD_UI "Build the Dear ImGui explorer (needs GLFW, OpenGL, ImGui
 option(VSEEDS_BUILD_TESTS "Build the GoogleTest suite" ON)
 set(VSEEDS_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address;undefined' or 'thread'")
 
-list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
-include(Warnings)
-include(Sanitizers)
+# vseeds_warnings: an INTERFACE target with the project's warning flags (errors with VSEEDS_STRICT).
+add_library(vseeds_warnings INTERFACE)
+target_compile_options(vseeds_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow=local
+                       -Wno-missing-field-initializers
+                       # GCC 12 reports false -Wrestrict overlaps inside std::string
+                       # concatenation at -O2 and above (GCC bug 105651).
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+if(VSEEDS_STRICT)
+  target_compile_options(vseeds_warnings INTERFACE -Werror)
+endif()
+
+# VSEEDS_SANITIZE (e.g. "address;undefined" or "thread") applies to every target in the build.
+if(VSEEDS_SANITIZE)
+  list(JOIN VSEEDS_SANITIZE "," _vseeds_san)
+  add_compile_options(-fsanitize=${_vseeds_san} -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${_vseeds_san})
+  if("undefined" IN_LIST VSEEDS_SANITIZE)
+    add_compile_options(-fno-sanitize-recover=undefined)
+  endif()
+endif()
 
 find_package(Threads REQUIRED)
 find_package(TBB REQUIRED)
