@@ -133,9 +133,12 @@ int run(const CliOptions& o) {
     RenderCaches caches;
     CancelToken never;
     json stats = json::array();
-    RenderResult first = render(scene, caches, never);
-    if (!o.output.empty()) write_image(first.image, o.output);
-    stats.push_back(stats_json(first.stats, o.output));
+    {
+        // Scoped so its image is freed before the next render allocates one (see allocator_policy.h).
+        const RenderResult first = render(scene, caches, never);
+        if (!o.output.empty()) write_image(first.image, o.output);
+        stats.push_back(stats_json(first.stats, o.output));
+    }
     for (std::size_t i = 0; i < steps.size(); ++i) {
         Scene& step = steps[i];
         // The same loaded volume serves every step unless the step names another one.

@@ -4,9 +4,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/allocator_policy.h"
 #include "ui/app.h"
 
 int main(int argc, char** argv) {
+    vs::keep_image_blocks_in_heap();
     vs::ui::AppOptions o;
     std::string size;
     CLI::App app{"VolumeSeeds explorer: plant seeds on a slice, cut away, explore a volume."};

@@ -8,6 +8,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include "core/huge_page_array.h"
 #include "core/scene.h"
 
 namespace vs {
@@ -48,7 +49,7 @@ private:
     glm::vec3 max_index_;
     glm::ivec3 last_cell_;    // the last cell origin along each axis (0 for single-voxel axes)
     glm::ivec3 step_;         // index offsets to the +1 neighbour, 0 on single-voxel axes
-    std::vector<glm::vec4> cells_;
+    HugePageArray<glm::vec4> cells_;
 };
 
 }  // namespace vs

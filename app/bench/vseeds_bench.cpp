@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <tbb/info.h>
 
+#include "core/allocator_policy.h"
 #include "bench_plan.h"
 #include "bench_plot.h"
 #include "bench_report.h"
@@ -125,6 +126,7 @@ void write_outputs(BenchResults& r, const std::string& out, const std::string& a
 }  // namespace
 
 int main(int argc, char** argv) {
+    vs::keep_image_blocks_in_heap();
     CLI::App app{"vseeds-bench: time the renderer's paths, sweep time against error, compare with VTK"};
     bool quick = false, smoke = false, no_vtk = false, no_assets = false;
     std::string out = "bench-out", assets, cthead = VSEEDS_SHARED_DATA "/cthead/CThead.nhdr";
