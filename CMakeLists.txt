@@ -13,6 +13,7 @@ endif()
 option(VSEEDS_STRICT "Treat warnings as errors (CI turns this on)" OFF)
 option(VSEEDS_BUILD_UI "Build the Dear ImGui explorer (needs GLFW, OpenGL, ImGui)" ON)
 option(VSEEDS_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(VSEEDS_NATIVE "Compile for this machine's CPU (-march=native): the renderer's sample loops vectorise with its vector units" ON)
 set(VSEEDS_SANITIZE "" CACHE STRING "Sanitizers to build with: '', 'address;undefined' or 'thread'")
 
 # vseeds_warnings: an INTERFACE target with the project's warning flags (errors with VSEEDS_STRICT).
@@ -25,6 +26,19 @@ target_compile_options(vseeds_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshad
 if(VSEEDS_STRICT)
   target_compile_options(vseeds_warnings INTERFACE -Werror)
 endif()
+
+# The project is built where it runs (scripts/setup.sh), so it may use every instruction the
+# CPU has; the compositing loops are written for the vectoriser and gain most from gathers.
+if(VSEEDS_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-march=native VSEEDS_HAS_MARCH_NATIVE)
+  if(VSEEDS_HAS_MARCH_NATIVE)
+    add_compile_options(-march=native)
+  endif()
+endif()
+# Nothing here reads floating-point exception flags; without this GCC keeps every float
+# comparison a branch (it might trap) and vectorises none of the compositing loops.
+add_compile_options(-fno-trapping-math)
 
 # VSEEDS_SANITIZE (e.g. "address;undefined" or "thread") applies to every target in the build.
 if(VSEEDS_SANITIZE)

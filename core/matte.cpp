@@ -3,15 +3,6 @@
 
 namespace vs {
 
-FalloffTable::FalloffTable() {
-    for (int i = 0; i <= kSize; ++i) v_[i] = float(seed_falloff(std::sqrt(double(i) / kSize), 1.0));
-}
-
-const FalloffTable& FalloffTable::instance() {
-    static const FalloffTable table;
-    return table;
-}
-
 Matte Matte::from_scene(const Scene& scene, double voxel_step) {
     Matte m;
     m.active = scene.matte.enabled;
@@ -29,6 +20,90 @@ Matte Matte::from_scene(const Scene& scene, double voxel_step) {
         m.cut_hi = std::max((*scene.cut.values)[0], (*scene.cut.values)[1]);
     }
     return m;
+}
+
+bool Matte::support(const Ray& ray, const Seed& seed, double& t0, double& t1) const {
+    if (!ray_sphere_interval(ray, seed.position, seed.radius, t0, t1)) return false;
+    if (!cut || selective || std::isinf(r_cut)) return true;
+    // The cut factor is 0 where delta = (p - s) . n <= -r_cut (or < 0 when r_cut is 0); delta
+    // is affine along the ray.
+    const double limit = -std::max(r_cut, 0.0);
+    const double d0 = glm::dot(ray.origin - seed.position, cut_normal);
+    const double rate = glm::dot(ray.dir, cut_normal);
+    if (rate == 0.0) return d0 >= limit;
+    const double t_plane = (limit - d0) / rate;
+    if (rate > 0.0)
+        t0 = std::max(t0, t_plane);
+    else
+        t1 = std::min(t1, t_plane);
+    return t0 <= t1;
+}
+
+void MatteAlongRay::reset(const Matte& m, const Ray& ray) {
+    matte_ = &m;
+    ray_ = ray;
+    count_ = 0;
+    overflow_ = false;
+    cut_zero_ = !(m.r_cut > 0.0);
+    inv_rcut2_ = m.r_cut > 0.0 ? float(1.0 / (m.r_cut * m.r_cut)) : 0.0f;
+}
+
+void MatteAlongRay::add(const Seed& seed) {
+    if (count_ == kInline) {
+        overflow_ = true;
+        return;
+    }
+    const glm::dvec3 oc = ray_.origin - seed.position;
+    const double t_closest = -glm::dot(oc, ray_.dir);
+    const double h2 = std::max(glm::dot(oc, oc) - t_closest * t_closest, 0.0);
+    Term& term = terms_[std::size_t(count_++)];
+    term.t_closest = float(t_closest);
+    term.h2 = float(h2);
+    term.whole = std::isinf(seed.radius);
+    term.inv_r2 = term.whole ? 0.0f : float(1.0 / (seed.radius * seed.radius));
+    term.delta0 = float(glm::dot(oc, matte_->cut_normal));
+    term.delta_rate = float(glm::dot(ray_.dir, matte_->cut_normal));
+}
+
+namespace {
+
+// One seed's factor of B at n samples, max-ed into b[]. Written for GCC's vectoriser (see
+// chunk_lanes.h): arrays as __restrict parameters, and flags as 0/1 floats combined by
+// multiplication rather than per-lane bools or branches (either makes it give up). Each blend
+// x m + y (1 - m) with m in {0, 1} is exact.
+void seed_weights(const float* __restrict t, const float* __restrict v, int n, float t_closest, float h2,
+                  float inv_r2, bool whole, float delta0, float delta_rate, bool cut, bool selective, float lo,
+                  float hi, bool cut_zero, float inv_rcut2, float* __restrict b) {
+    const float inv_r2_used = whole ? 0.0f : inv_r2;  // beta(0) = 1: r = inf
+    const float cut_kept = cut_zero ? 0.0f : 1.0f;     // r_cut = 0 removes the whole front
+    const float cut_on = cut ? 1.0f : 0.0f, cut_selective = selective ? 1.0f : 0.0f;
+    for (int j = 0; j < n; ++j) {
+        const float dt = t[j] - t_closest;
+        const float bj = seed_falloff_sq((dt * dt + h2) * inv_r2_used);
+        const float delta = delta0 + delta_rate * t[j];
+        const float kept = seed_falloff_sq(delta * delta * inv_rcut2) * cut_kept;
+        const float in_range = (v[j] >= lo ? 1.0f : 0.0f) * (v[j] <= hi ? 1.0f : 0.0f);
+        const float cut_here = cut_on * (in_range * cut_selective + (1.0f - cut_selective));
+        const float applies = cut_here * (delta < 0.0f ? 1.0f : 0.0f);
+        const float cut_bj = bj * (kept * applies + (1.0f - applies));
+        b[j] = b[j] > cut_bj ? b[j] : cut_bj;
+    }
+}
+
+}  // namespace
+
+void MatteAlongRay::weights(const float* t, const float* v, int n, float* b) const {
+    if (overflow_) {
+        for (int j = 0; j < n; ++j) b[j] = weight(t[j], v[j]);
+        return;
+    }
+    for (int j = 0; j < n; ++j) b[j] = 0.0f;
+    for (int k = 0; k < count_; ++k) {
+        const Term& term = terms_[std::size_t(k)];
+        seed_weights(t, v, n, term.t_closest, term.h2, term.inv_r2, term.whole, term.delta0,
+                     term.delta_rate, matte_->cut, matte_->selective, float(matte_->cut_lo), float(matte_->cut_hi),
+                     cut_zero_, inv_rcut2_, b);
+    }
 }
 
 bool ray_sphere_interval(const Ray& ray, glm::dvec3 c, double r, double& t0, double& t1) {

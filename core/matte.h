@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <type_traits>
@@ -25,24 +26,28 @@ T seed_falloff(T d, T r) {
     return c * c;
 }
 
-// beta(d, r) as a function of u = d^2 / r^2 in [0, 1): smooth in u (its slope tends to -pi^2/4
-// at u = 0), so 1024 intervals with linear interpolation are within 1e-6 of cos^2, and a
-// sample needs neither sqrt nor cos. The fast (float) path uses it; the reference uses cos.
-class FalloffTable {
-public:
-    static constexpr int kSize = 1024;
-    static const FalloffTable& instance();
-    float operator()(float u) const {
-        if (!(u < 1.0f)) return 0.0f;
-        const float x = std::max(u, 0.0f) * float(kSize);
-        const int i = int(x);
-        return v_[i] + (v_[i + 1] - v_[i]) * (x - float(i));
-    }
-
-private:
-    FalloffTable();
-    float v_[kSize + 1];
-};
+// beta(d, r) as a function of u = d^2 / r^2: (1 + cos(pi sqrt(u))) / 2, zero from u = 1 on.
+// It is entire in u (cos(pi sqrt(u)) = sum (-pi^2 u)^k / (2k)!), so its Taylor polynomial of
+// degree 9 is within 2e-7 of cos^2 on [0, 1] in float: no sqrt, no cos, no table to gather
+// from, just FMAs the vectoriser can use. Selects, not branches, and NaN gives 0. The fast
+// (float) paths use it; the reference uses cos.
+[[gnu::always_inline]] inline float seed_falloff_sq(float u) {
+    constexpr float c[] = {1.0f,
+                           -2.4674011002723395f,
+                           2.029356063208384f,
+                           -0.6676313844272946f,
+                           0.11766531517944656f,
+                           -0.012903445695007025f,
+                           0.000964787154701961f,
+                           -5.2319052462422825e-05f,
+                           2.151534793516472e-06f,
+                           -6.93947623110688e-08f};
+    const float x = u > 0.0f ? (u < 1.0f ? u : 1.0f) : 0.0f;
+    float p = c[9];
+    for (int k = 8; k >= 0; --k) p = p * x + c[k];
+    p = p > 0.0f ? p : 0.0f;
+    return u < 1.0f ? p : 0.0f;
+}
 
 struct Matte {
     bool active = false;      // matte enabled; with no seeds B = 0 everywhere, so gamma = mn (DESIGN §3)
@@ -58,12 +63,12 @@ struct Matte {
 
     static Matte from_scene(const Scene& scene, double voxel_step);
 
-    // B(p) = max_k beta(|p - s_k|, r_k) cut_k(p); `value` is V for the selective cut.
+    // B(p) = max_k beta(|p - s_k|, r_k) cut_k(p), exactly (cos); `value` is V for the
+    // selective cut. The float paths use MatteAlongRay instead.
     template <class T>
     T weight(const glm::vec<3, T>& p, T value) const {
-        if constexpr (std::is_same_v<T, float>) return weight_fast(p, value);
         T best = T(0);
-        const bool cut_here = cut && (!selective || (value >= T(cut_lo) && value <= T(cut_hi)));
+        const bool cut_here = cuts(value);
         for (const Seed& s : seeds) {
             const glm::vec<3, T> d = p - glm::vec<3, T>(s.position);
             T b = seed_falloff(glm::length(d), T(s.radius));
@@ -75,28 +80,66 @@ struct Matte {
         }
         return best;
     }
-    // weight() in float through the falloff table (d^2 / r^2, no sqrt, no cos).
-    float weight_fast(const glm::vec3& p, float value) const {
-        const FalloffTable& falloff = FalloffTable::instance();
+    // Whether the cut applies to a sample of this value.
+    template <class T>
+    bool cuts(T value) const {
+        return cut && (!selective || (value >= T(cut_lo) && value <= T(cut_hi)));
+    }
+    // The parameter interval [t0, t1] along a ray outside which this seed's factor of B is 0:
+    // its sphere, and with a cut that applies to every value, only the part no further than
+    // r_cut in front of the cut plane. False when the seed cannot touch the ray.
+    bool support(const Ray& ray, const Seed& seed, double& t0, double& t1) const;
+
+    template <class T>
+    T gamma(T b) const {
+        return enhance ? T(mn) + T(mx - mn) * b : T(1);
+    }
+};
+
+// B along one ray in float, for the seeds whose support meets it. Along the ray the squared
+// distance to a seed is (t - t_c)^2 + h^2 (t_c the closest approach, h^2 its squared distance,
+// both found once per ray in double, so nothing large cancels in float), and the cut's signed
+// distance is affine in t: a sample costs a few multiplies and two falloff polynomials, with
+// no sqrt, cos, table or division. Rays meeting more than kInline seeds fall back to the exact weight.
+class MatteAlongRay {
+public:
+    static constexpr int kInline = 4;
+    void reset(const Matte& m, const Ray& ray);
+    void add(const Seed& seed);
+    [[gnu::always_inline]] float weight(float t, float value) const {
+        if (overflow_) return float(matte_->weight(ray_.origin + ray_.dir * double(t), double(value)));
+        const bool cut_here = matte_->cuts(value);
         float best = 0.0f;
-        const bool cut_here = cut && (!selective || (value >= float(cut_lo) && value <= float(cut_hi)));
-        const float inv_rcut2 = r_cut > 0 ? float(1.0 / (r_cut * r_cut)) : 0.0f;
-        for (const Seed& s : seeds) {
-            if (!(s.radius > 0.0)) continue;
-            const glm::vec3 d = p - glm::vec3(s.position);
-            float b = std::isinf(s.radius) ? 1.0f : falloff(glm::dot(d, d) / float(s.radius * s.radius));
+        for (int k = 0; k < count_; ++k) {
+            const Term& term = terms_[std::size_t(k)];
+            const float dt = t - term.t_closest;
+            float b = term.whole ? 1.0f : seed_falloff_sq((dt * dt + term.h2) * term.inv_r2);
             if (b > 0.0f && cut_here) {
-                const float delta = glm::dot(d, glm::vec3(cut_normal));
-                if (delta < 0.0f) b *= r_cut > 0 ? falloff(delta * delta * inv_rcut2) : 0.0f;
+                const float delta = term.delta0 + term.delta_rate * t;
+                if (delta < 0.0f) b *= cut_zero_ ? 0.0f : seed_falloff_sq(delta * delta * inv_rcut2_);
             }
             best = std::max(best, b);
         }
         return best;
     }
-    template <class T>
-    T gamma(T b) const {
-        return enhance ? T(mn) + T(mx - mn) * b : T(1);
-    }
+
+    // weight() for n samples at parameters t[] with values v[], into b[]: one vectorised pass
+    // per seed over the samples (see seed_weights).
+    void weights(const float* t, const float* v, int n, float* b) const;
+
+private:
+    struct Term {
+        float t_closest, h2, inv_r2;
+        bool whole;                 // r = inf: beta = 1
+        float delta0, delta_rate;   // (p(t) - s) . n = delta0 + delta_rate t
+    };
+    const Matte* matte_ = nullptr;
+    Ray ray_;
+    std::array<Term, kInline> terms_{};
+    int count_ = 0;
+    bool overflow_ = false;
+    bool cut_zero_ = false;  // r_cut = 0: the front half-space is cut completely
+    float inv_rcut2_ = 0.0f;
 };
 
 // Parameter interval [t0, t1] along a ray inside a seed's sphere; false when it misses.

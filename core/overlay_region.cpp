@@ -42,16 +42,17 @@ PixelMask overlay_mask(const RenderSetup& s, const SampleCache& cache, const std
                 const Ray ray = s.camera.pixel_ray(x, y);
                 double a, b;
                 if (!ray_sphere_interval(ray, seed.position, seed.radius, a, b)) continue;
+                // One step of margin, as begin_ray allows when it builds the seed span.
                 double t0, t1;
                 if (cache.has_pixel(x, y)) {
                     const RayGeometry& g = cache.geometry(x, y);
                     if (g.n == 0) continue;
-                    t0 = double(g.t_in) - s.step;
-                    t1 = double(g.t_out) + s.step;
+                    t0 = double(g.t_in);
+                    t1 = double(g.t_out);
                 } else if (!clip_ray(ray, s.box, t0, t1)) {
                     continue;
                 }
-                if (b >= t0 && a <= t1) mask.bits[std::size_t(y) * w + x] = 1;
+                if (b >= t0 - s.step && a <= t1 + s.step) mask.bits[std::size_t(y) * w + x] = 1;
             }
         });
     }

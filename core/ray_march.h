@@ -44,6 +44,7 @@ struct RayState {
     T t_in, t_out, t_grid, step;   // see RayGeometry; step in world units
     T inv_dt0;
     int seed_lo = 0, seed_hi = 0;  // samples [seed_lo, seed_hi) may have B > 0
+    MatteAlongRay matte;           // B there, for the float paths
     V3 colour{T(0)};
     T trans = T(1);
 
@@ -67,12 +68,19 @@ RayState<T> begin_ray(const RenderSetup& s, const Ray& ray, const RayGeometry& g
     st.inv_dt0 = T(1.0 / s.voxel_step);
     if (s.matte.active) {
         // Only inside some seed's sphere can B be non-zero; elsewhere gamma = mn exactly.
+        // Each seed's support is clipped to the ray's extent first (one step of margin, the
+        // same test the overlay mask makes), so a seed that misses this ray's part of the box
+        // cannot stretch the span of another: a seed the overlay does not revisit leaves the
+        // span, and so every sample's path, as it was.
+        const double near = double(g.t_in) - s.step, far = double(g.t_out) + s.step;
+        if constexpr (std::is_same_v<T, float>) st.matte.reset(s.matte, ray);
         double lo = std::numeric_limits<double>::infinity(), hi = -lo;
         for (const Seed& seed : s.matte.seeds) {
             double a, b;
-            if (!ray_sphere_interval(ray, seed.position, seed.radius, a, b)) continue;
-            lo = std::min(lo, a);
-            hi = std::max(hi, b);
+            if (!s.matte.support(ray, seed, a, b) || b < near || a > far) continue;
+            if constexpr (std::is_same_v<T, float>) st.matte.add(seed);
+            lo = std::min(lo, std::max(a, near));
+            hi = std::max(hi, std::min(b, far));
         }
         if (hi > lo) {
             const double first = std::floor((lo - g.t_grid) / s.step) - 1.0;
@@ -97,8 +105,14 @@ public:
     }
     float operator()(float a) const {
         if (a >= kLimit) return a >= 1.0f ? 1.0f : 1.0f - std::pow(1.0f - a, exponent_);
-        const float x = a * (float(kSize) / kLimit);
-        const int i = int(x);
+        return below_limit(a);
+    }
+    const float* table() const { return v_.data(); }
+    // The table part alone, branch-free for a in [0, 1]; exact only for a < kLimit (callers
+    // that vectorise it redo the others with operator()).
+    float below_limit(float a) const {
+        const float x = (a < kLimit ? a : kLimit) * (float(kSize) / kLimit);
+        const int i = std::min(int(x), kSize - 1);
         return v_[std::size_t(i)] + (v_[std::size_t(i) + 1] - v_[std::size_t(i)]) * (x - float(i));
     }
 
@@ -109,18 +123,25 @@ private:
 
 // Adds sample i with data value `value`, shade S and classification (rgb, opacity per dt0).
 // `interior` (optional) is the opacity correction for a full-length segment, for callers that
-// know sample i is one.
+// know sample i is one. Those callers (the re-composite's seed spans) get no early returns:
+// a transparent sample then adds exactly 0 and multiplies by exactly 1, and the branch on the
+// data it saves was mispredicted often enough to cost more than the sample.
 template <class T>
-inline void composite_sample(const RenderSetup& s, RayState<T>& st, int i, T value, T shade,
+[[gnu::always_inline]] inline void composite_sample(const RenderSetup& s, RayState<T>& st, int i, T value, T shade,
                              const glm::vec<4, T>& cls, const AlphaCorrection* interior = nullptr) {
-    if (!(cls.w > T(0))) return;  // gamma * 0 = 0: nothing the matte can do
+    if (!interior && !(cls.w > T(0))) return;  // gamma * 0 = 0: nothing the matte can do
     T b = T(0), gamma = T(1);
     if (s.matte.active) {
-        if (i >= st.seed_lo && i < st.seed_hi) b = s.matte.weight(st.position(i), value);
+        if (i >= st.seed_lo && i < st.seed_hi) {
+            if constexpr (std::is_same_v<T, float>)
+                b = st.matte.weight(st.midpoint(i), value);
+            else
+                b = s.matte.weight(st.position(i), value);
+        }
         gamma = s.matte.gamma(b);
     }
     const T a = std::clamp(gamma * cls.w, T(0), T(1));
-    if (!(a > T(0))) return;
+    if (!interior && !(a > T(0))) return;
     T alpha;
     if constexpr (std::is_same_v<T, float>) {
         alpha = interior ? (*interior)(a) : (a >= 1.0f ? 1.0f : 1.0f - std::pow(1.0f - a, st.exponent(i)));

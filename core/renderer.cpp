@@ -3,6 +3,7 @@
 
 #include <tbb/enumerable_thread_specific.h>
 
+#include "core/chunk_lanes.h"
 #include "core/overlay_region.h"
 #include "core/pixel_scheduler.h"
 #include "core/ray_march.h"
@@ -175,45 +176,76 @@ private:
                                      : composite_cached(cache.samples16(), ray, g, offset, sampled);
     }
 
-    // The re-composite inner loop: per chunk a transparency test on its value range; per
-    // sample one table read for interior segments outside every seed's sphere, and the general
-    // composite_sample only for the two cut end segments and inside seed spans.
+    // The re-composite inner loop, chunk by chunk (see chunk_lanes.h), with a transparency test
+    // on each chunk's value range first. A chunk outside the ray's seed span and away from its
+    // cut end segments has B = 0, so it is applied as a unit from its ChunkComposite, built
+    // from the interior table the first time and reused by later overlays; other chunks go
+    // through the general per-sample matte and opacity correction. Every cached path follows
+    // this one rule, so an overlay pixel equals the full re-composite's exactly.
     template <class Sample>
     glm::vec3 composite_cached(const Sample* samples, const Ray& ray, const RayGeometry& g, std::uint64_t offset,
                                std::uint64_t sampled) {
-        const SampleCache& cache = caches_.samples;
+        SampleCache& cache = caches_.samples;
         const CompositeTables& tables = *tables_;
-        const float shade_scale = cache.shade_scale();
         RayState<float> st = begin_ray<float>(*setup_, ray, g);
         const float ert = float(std::max(setup_->ert, kCompositeErt));
         const int last = int(g.n) - 1;
+        // The samples read one by one: the first chunk, and the seed span.
+        cache.prefetch(offset, 0, std::min<std::uint32_t>(g.n, SampleCache::kChunk), g.n);
+        if (st.seed_hi > st.seed_lo) cache.prefetch(offset, std::uint32_t(st.seed_lo), std::uint32_t(st.seed_hi), 0);
         std::uint64_t visited = 0;
+        ChunkLanes lanes;
         for (std::uint32_t c0 = 0; c0 < g.n && st.trans >= ert; c0 += SampleCache::kChunk) {
             const std::uint64_t at = offset + c0;
             // A chunk whose whole value range classifies transparent adds nothing, whatever
             // the matte (gamma multiplies a zero opacity).
-            if (setup_->table.transparent_between(cache.decode(cache.chunk_min(at)), cache.decode(cache.chunk_max(at))))
-                continue;
+            const ChunkRecord& chunk = cache.chunk(at);
+            if (setup_->table.transparent_between(cache.decode(chunk.min), cache.decode(chunk.max))) continue;
             const std::uint32_t end = std::min<std::uint32_t>(c0 + SampleCache::kChunk, g.n);
-            for (std::uint32_t i = c0; i < end; ++i) {
-                const Sample sample = samples[offset + i];
-                const float v = cache.decode(sample.value);
-                const float shade = float(sample.shade) * shade_scale;
-                const int k = int(i);
-                if (k == 0 || k == last) {
-                    composite_sample(*setup_, st, k, v, shade, setup_->table.lookup(v));
-                } else if (k >= st.seed_lo && k < st.seed_hi) {
-                    composite_sample(*setup_, st, k, v, shade, setup_->table.lookup(v), tables.interior_alpha.get());
+            const int n = int(end - c0);
+            const bool plain = c0 > 0 && int(end) <= last && (int(end) <= st.seed_lo || int(c0) >= st.seed_hi);
+            if (plain) {
+                const ChunkComposite* stored = cache.chunk_composite(chunk);
+                ChunkComposite cc;
+                if (stored) {
+                    cc = *stored;
                 } else {
-                    const glm::vec4 e = tables.lookup(v);
-                    st.colour += glm::vec3(e) * (st.trans * shade);
-                    st.trans *= 1.0f - e.w;
+                    plain_lanes(cache, samples, at, n, tables, lanes);
+                    cc = lanes.composite();
+                    cache.set_chunk_composite(at, cc);
+                    visited += std::uint64_t(n);
                 }
+                st.colour += cc.colour * st.trans;
+                st.trans *= cc.trans;
+                continue;
             }
-            visited += end - c0;
+            general_lanes(*setup_, st, cache, samples, offset, int(c0), n, tables, last, lanes);
+            lanes.apply(st.colour, st.trans);
+            visited += std::uint64_t(n);
         }
         counters_.add(sampled > 0 ? 1 : 0, sampled, visited);
         return finish_ray(*setup_, st);
+    }
+
+    // Builds the composite of every chunk of a freshly filled ray that the composite did not
+    // reach (it stopped where the ray became opaque), while the samples are still in the core's
+    // cache: a later overlay whose cut-away lets the ray run deeper then finds them ready
+    // instead of reading and compositing them itself.
+    void complete_chunk_composites(std::uint64_t offset, std::uint32_t n) {
+        SampleCache& cache = caches_.samples;
+        ChunkLanes lanes;
+        for (std::uint32_t c0 = SampleCache::kChunk; c0 + SampleCache::kChunk < n; c0 += SampleCache::kChunk) {
+            const std::uint64_t at = offset + c0;
+            const ChunkRecord& chunk = cache.chunk(at);
+            if (cache.chunk_composite(chunk) ||
+                setup_->table.transparent_between(cache.decode(chunk.min), cache.decode(chunk.max)))
+                continue;
+            if (cache.value_bits == 8)
+                plain_lanes(cache, cache.samples8(), at, int(SampleCache::kChunk), *tables_, lanes);
+            else
+                plain_lanes(cache, cache.samples16(), at, int(SampleCache::kChunk), *tables_, lanes);
+            cache.set_chunk_composite(at, lanes.composite());
+        }
     }
 
     // Empty-space skipping for fresh samples that are composited but not cached.
@@ -230,6 +262,13 @@ private:
             t.key = key;
         }
         tables_ = &t;
+        bind_chunk_composites();
+    }
+
+    // Chunk composites built under other tables (or another fill) are forgotten.
+    void bind_chunk_composites() {
+        SampleCache& cache = caches_.samples;
+        if (cache.composites_key() != tables_->key) cache.invalidate_chunk_composites(tables_->key);
     }
 
     void fill_cache_and_render(Image& image, RenderStats& st, const std::string& key) {
@@ -258,6 +297,7 @@ private:
             return;
         }
         cache.allocate(rays, w, h, stride, bits, scene_.volume.data->range(), setup_->shader.max_shade());
+        bind_chunk_composites();
         run_levels(image, full(), scene_.render.progressive, cancel_, start_, st, on_level_, [&](int x, int y) {
             const Ray ray = setup_->camera.pixel_ray(x, y);
             const RayGeometry& g = rays[std::size_t(y) * w + x];
@@ -269,7 +309,9 @@ private:
             const std::uint64_t offset = cache.offset(x, y);
             march_fresh<float>(*setup_, grad_, ray, g, [](float) { return glm::vec4(0.0f); },
                                [&](std::uint32_t i, float v, float s) { cache.store(offset + i, v, s); }, 0.0, false);
-            return composite_cached(ray, g, offset, g.n);
+            const glm::vec3 c = composite_cached(ray, g, offset, g.n);
+            complete_chunk_composites(offset, g.n);
+            return c;
         });
         cache.key = key;
         cache.complete = true;

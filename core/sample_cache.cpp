@@ -1,6 +1,8 @@
 // Sizing, allocation and quantisation scales of the sample cache.
 #include "sample_cache.h"
 
+#include <algorithm>
+
 namespace vs {
 
 namespace {
@@ -14,9 +16,10 @@ std::uint64_t cached_samples(const std::vector<RayGeometry>& rays, int width, in
     }
     return n;
 }
-// Value, shade, and the chunk's min/max spread over its samples.
+// Value, shade, and the chunk's min/max, composite and epoch spread over its samples.
 double bytes_per_sample(int value_bits) {
-    return double(value_bits == 8 ? sizeof(CachedSample8) : sizeof(CachedSample16)) + 4.0 / SampleCache::kChunk;
+    return double(value_bits == 8 ? sizeof(CachedSample8) : sizeof(CachedSample16)) +
+           double(sizeof(ChunkRecord)) / SampleCache::kChunk;
 }
 }  // namespace
 
@@ -49,8 +52,10 @@ void SampleCache::allocate(const std::vector<RayGeometry>& rays, int w, int h, i
     samples_ = total;
     samples8_.reset(bits == 8 ? total : 0);
     samples16_.reset(bits == 8 ? 0 : total);
-    chunk_min_.assign(total / kChunk, 0xFFFF);
-    chunk_max_.assign(total / kChunk, 0);
+    chunks_.reset(total / kChunk);
+    std::fill_n(chunks_.data(), chunks_.size(), ChunkRecord{0xFFFF, 0, 0, {}});
+    epoch_ = 1;
+    composites_key_.clear();
     q_max_ = bits == 8 ? 255.0 : 65535.0;
     value_min_ = range.min;
     // A constant volume has no span: every value quantises to 0 and decodes to the minimum.
@@ -58,11 +63,32 @@ void SampleCache::allocate(const std::vector<RayGeometry>& rays, int w, int h, i
     q_to_value_ = double(range.span()) / q_max_;
     shade_to_q_ = max_shade > 0 ? 65535.0 / max_shade : 0.0;
     q_to_shade_ = max_shade / 65535.0;
+    decode_min_ = float(value_min_);
+    decode_step_ = float(q_to_value_);
+}
+
+void SampleCache::invalidate_chunk_composites(const std::string& tables_key) {
+    composites_key_ = tables_key;
+    if (++epoch_ == 0) {  // wrapped: old epochs would come back to life
+        for (std::size_t c = 0; c < chunks_.size(); ++c) chunks_[c].epoch = 0;
+        epoch_ = 1;
+    }
+}
+
+void SampleCache::prefetch(std::uint64_t offset, std::uint32_t lo, std::uint32_t hi, std::uint32_t n) const {
+    constexpr std::uint64_t kLine = 64;
+    const std::uint64_t size = value_bits == 8 ? sizeof(CachedSample8) : sizeof(CachedSample16);
+    const char* s = value_bits == 8 ? reinterpret_cast<const char*>(samples8_.data() + offset)
+                                    : reinterpret_cast<const char*>(samples16_.data() + offset);
+    for (std::uint64_t b = lo * size; b < hi * size; b += kLine) __builtin_prefetch(s + b);
+    const char* c = reinterpret_cast<const char*>(chunks_.data() + offset / kChunk);
+    const std::uint64_t chunk_bytes = (n + kChunk - 1) / kChunk * sizeof(ChunkRecord);
+    for (std::uint64_t b = 0; b < chunk_bytes; b += kLine) __builtin_prefetch(c + b);
 }
 
 std::size_t SampleCache::bytes() const {
     return samples8_.size() * sizeof(CachedSample8) + samples16_.size() * sizeof(CachedSample16) +
-           (chunk_min_.size() + chunk_max_.size()) * 2 +
+           chunks_.size() * sizeof(ChunkRecord) +
            rays_.size() * (sizeof(RayGeometry) + sizeof(std::uint64_t));
 }
 

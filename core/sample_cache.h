@@ -6,33 +6,12 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec3.hpp>
+
+#include "core/huge_page_array.h"
 #include "core/ray_march.h"
 
 namespace vs {
-
-// A fixed-size array left uninitialised: the cache's sample arrays are hundreds of megabytes
-// and every element is written by the fill, so zeroing them first would only cost time.
-template <class T>
-class UninitialisedArray {
-public:
-    // Keeps the old block when it is big enough and not wastefully so: a re-fill after a camera
-    // move then writes into pages already mapped instead of faulting in hundreds of MB again.
-    void reset(std::size_t n) {
-        if (n > capacity_ || n < capacity_ / 2) {
-            data_.reset(n ? new T[n] : nullptr);
-            capacity_ = n;
-        }
-        size_ = n;
-    }
-    T& operator[](std::size_t i) { return data_[i]; }
-    const T& operator[](std::size_t i) const { return data_[i]; }
-    const T* data() const { return data_.get(); }
-    std::size_t size() const { return size_; }
-
-private:
-    std::unique_ptr<T[]> data_;
-    std::size_t size_ = 0, capacity_ = 0;
-};
 
 // One cached sample: quantised value and unorm16 shade side by side, so a chunk of 16 is one
 // 64-byte line (16-bit values) or 48 bytes (8-bit): one memory access where the re-composite
@@ -48,6 +27,24 @@ struct CachedSample8 {
 };
 #pragma pack(pop)
 static_assert(sizeof(CachedSample8) == 3, "8-bit samples take three bytes");
+
+// What the cache keeps per chunk of kChunk samples of one ray, side by side so that a ray's
+// chunk records are one sequential stream: the quantised value range (for the transparency
+// test), and the chunk's samples composited on their own with B = 0 through the interior table
+// (the colour they add in front of transmittance 1, and the transmittance they leave; a ray
+// applies it as colour += trans * colour_c, trans *= trans_c). The composite depends only on
+// the samples and the maps, never on the seeds, so the chunks of a ray outside its seed span
+// are composited once and reused by every overlay until the maps change; `epoch` says whether
+// it was built under the current tables.
+struct ChunkComposite {
+    glm::vec3 colour;
+    float trans;
+};
+struct ChunkRecord {
+    std::uint16_t min, max;
+    std::uint8_t epoch;
+    ChunkComposite composite;
+};
 
 class SampleCache {
 public:
@@ -81,17 +78,32 @@ public:
             samples8_[at] = {std::uint8_t(q), s};
         else
             samples16_[at] = {q, s};
-        const std::uint64_t c = at / kChunk;
-        chunk_min_[c] = std::min(chunk_min_[c], q);
-        chunk_max_[c] = std::max(chunk_max_[c], q);
+        ChunkRecord& c = chunks_[at / kChunk];
+        c.min = std::min(c.min, q);
+        c.max = std::max(c.max, q);
     }
-    // The quantised value range of the samples in chunk `at / kChunk`.
-    std::uint16_t chunk_min(std::uint64_t at) const { return chunk_min_[at / kChunk]; }
-    std::uint16_t chunk_max(std::uint64_t at) const { return chunk_max_[at / kChunk]; }
+    // The record of chunk `at / kChunk`: value range, and the composite (see ChunkRecord).
+    const ChunkRecord& chunk(std::uint64_t at) const { return chunks_[at / kChunk]; }
+    // Chunk composites are valid for one set of composite tables (their key); a new key or a
+    // new fill forgets them all in O(1) by moving to the next epoch.
+    const std::string& composites_key() const { return composites_key_; }
+    void invalidate_chunk_composites(const std::string& tables_key);
+    const ChunkComposite* chunk_composite(const ChunkRecord& c) const {
+        return c.epoch == epoch_ ? &c.composite : nullptr;
+    }
+    void set_chunk_composite(std::uint64_t at, const ChunkComposite& cc) {
+        ChunkRecord& c = chunks_[at / kChunk];
+        c.composite = cc;
+        c.epoch = epoch_;
+    }
+    // Starts fetching samples [lo, hi) of the n-sample ray at `offset` and its chunk records,
+    // so the misses of one ray overlap instead of following each other chunk by chunk.
+    void prefetch(std::uint64_t offset, std::uint32_t lo, std::uint32_t hi, std::uint32_t n) const;
+
     const CachedSample8* samples8() const { return samples8_.data(); }
     const CachedSample16* samples16() const { return samples16_.data(); }
     float shade_scale() const { return float(q_to_shade_); }
-    float decode(std::uint16_t q) const { return float(value_min_ + double(q) * q_to_value_); }
+    float decode(std::uint16_t q) const { return decode_min_ + float(q) * decode_step_; }
 
     std::size_t bytes() const;
     std::uint64_t sample_count() const { return samples_; }
@@ -103,12 +115,15 @@ private:
     std::vector<RayGeometry> rays_;
     std::vector<std::uint64_t> offsets_;
     // Shades are unorm16 of S / max S: uniform precision over the whole range of S.
-    UninitialisedArray<CachedSample8> samples8_;
-    UninitialisedArray<CachedSample16> samples16_;
-    std::vector<std::uint16_t> chunk_min_, chunk_max_;  // quantised, per kChunk samples
+    HugePageArray<CachedSample8> samples8_;
+    HugePageArray<CachedSample16> samples16_;
+    HugePageArray<ChunkRecord> chunks_;
+    std::uint8_t epoch_ = 1;  // a chunk's composite is valid iff its epoch equals this
+    std::string composites_key_;
     std::uint64_t samples_ = 0;
     double value_min_ = 0, value_to_q_ = 0, q_to_value_ = 0, q_max_ = 0;
     double shade_to_q_ = 0, q_to_shade_ = 0;
+    float decode_min_ = 0, decode_step_ = 0;
 };
 
 }  // namespace vs

@@ -153,14 +153,4 @@ ClassificationTable::ClassificationTable(const Scene& scene, ValueRange range)
     : ClassificationTable(ColourFunction(scene.colour_map, range),
                           OpacityFunction(scene.opacity_map, range), range) {}
 
-bool ClassificationTable::transparent_between(float lo, float hi) const {
-    auto index = [&](float v) {
-        return std::clamp(int((v - min_) * scale_), 0, kSize - 1);
-    };
-    // lookup() interpolates between neighbours, so widen by one entry on each side.
-    const int a = std::max(index(lo) - 1, 0);
-    const int b = std::min(index(hi) + 2, kSize - 1);
-    return opaque_prefix_[b + 1] - opaque_prefix_[a] == 0;
-}
-
 }  // namespace vs

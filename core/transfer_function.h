@@ -1,6 +1,8 @@
 // Colour and opacity maps as functions of the data value, and the lookup table the renderer uses.
 #pragma once
 
+#include <algorithm>
+
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -61,8 +63,19 @@ public:
         const float f = x - float(i);
         return entries_[i] + (entries_[j] - entries_[i]) * f;
     }
+    // The entries as kSize x (r, g, b, opacity) floats, and value -> continuous index, for
+    // loops that look up many samples at once (see chunk_lanes.h).
+    const float* raw() const { return &entries_[0].x; }
+    float index_min() const { return min_; }
+    float index_scale() const { return scale_; }
     // True when every value in [lo, hi] classifies to zero opacity (empty-space skipping).
-    bool transparent_between(float lo, float hi) const;
+    bool transparent_between(float lo, float hi) const {
+        auto index = [&](float v) { return std::clamp(int((v - min_) * scale_), 0, kSize - 1); };
+        // lookup() interpolates between neighbours, so widen by one entry on each side.
+        const int a = std::max(index(lo) - 1, 0);
+        const int b = std::min(index(hi) + 2, kSize - 1);
+        return opaque_prefix_[std::size_t(b) + 1] - opaque_prefix_[std::size_t(a)] == 0;
+    }
 
 private:
     float min_, scale_;

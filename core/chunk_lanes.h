@@ -1,0 +1,177 @@
+// Compositing one chunk of cached samples in two passes: independent per-sample work, then the recurrence.
+#pragma once
+
+#include <cmath>
+
+#include <glm/vec3.hpp>
+
+#include "core/composite_tables.h"
+#include "core/ray_march.h"
+#include "core/render_setup.h"
+#include "core/sample_cache.h"
+
+namespace vs {
+
+// A sample's work (dequantise, classify, matte, opacity correction) does not depend on the
+// samples before it; only `colour += trans * c; trans *= 1 - alpha` does. Done sample by sample,
+// each sample's chain of table reads (well over 100 cycles) left the core waiting, since only
+// a few samples fit in its out-of-order window. Here the first pass runs over the whole chunk
+// as plain loops over arrays, which the compiler vectorises (gathers for the tables), and the
+// second applies the short recurrence. Every cached composite goes through these, so overlays,
+// re-composites and the fill's composite agree to the bit.
+struct ChunkLanes {
+    static constexpr int kMax = int(SampleCache::kChunk);
+    int n = 0;
+    alignas(64) float r[kMax], g[kMax], b[kMax];  // colour * alpha * shade
+    alignas(64) float keep[kMax];                 // 1 - alpha
+
+    void apply(glm::vec3& colour, float& trans) const {
+        for (int j = 0; j < n; ++j) {
+            colour.x += r[j] * trans;
+            colour.y += g[j] * trans;
+            colour.z += b[j] * trans;
+            trans *= keep[j];
+        }
+    }
+    ChunkComposite composite() const {
+        ChunkComposite cc{glm::vec3(0.0f), 1.0f};
+        apply(cc.colour, cc.trans);
+        return cc;
+    }
+};
+
+// Dequantised values and shades of samples [first, first + n) of a ray at `offset`.
+template <class Sample>
+inline void unpack_samples(const SampleCache& cache, const Sample* samples, std::uint64_t at, int n,
+                           float* value, float* shade) {
+    const float shade_scale = cache.shade_scale();
+    for (int j = 0; j < n; ++j) {
+        const Sample s = samples[at + std::uint64_t(j)];
+        value[j] = cache.decode(s.value);
+        shade[j] = float(s.shade) * shade_scale;
+    }
+}
+
+// The kernels below are written for GCC's vectoriser, which is particular: every table and
+// array is a __restrict parameter (restrict on a local pointer is not enough), clamps are
+// written out as selects (a helper function or std::clamp, which returns a reference, makes it
+// give up), and tables are indexed from their base pointer with plain ints.
+namespace lanes {
+
+// Rows of an (r, g, b, a) table of ClassificationTable::kSize entries, linearly interpolated
+// at n values (index (value - lo) * scale, clamped), into four arrays.
+inline void table_rows(const float* __restrict value, const float* __restrict rows, float lo, float scale,
+                       float* __restrict r, float* __restrict g, float* __restrict b, float* __restrict a, int n) {
+    constexpr int size = ClassificationTable::kSize;
+    const float top = float(size - 1);
+    for (int j = 0; j < n; ++j) {
+        float x = (value[j] - lo) * scale;
+        x = x > 0.0f ? x : 0.0f;  // NaN-safe: NaN becomes 0
+        x = x > top ? top : x;
+        const int i = int(x);
+        const int i1 = i + 1 < size ? i + 1 : size - 1;
+        const float f = x - float(i);
+        r[j] = rows[4 * i] + (rows[4 * i1] - rows[4 * i]) * f;
+        g[j] = rows[4 * i + 1] + (rows[4 * i1 + 1] - rows[4 * i + 1]) * f;
+        b[j] = rows[4 * i + 2] + (rows[4 * i1 + 2] - rows[4 * i + 2]) * f;
+        a[j] = rows[4 * i + 3] + (rows[4 * i1 + 3] - rows[4 * i + 3]) * f;
+    }
+}
+
+// Interior-table composite terms, from the table's premultiplied, corrected rows (r, g, b,
+// alpha) in place: rgb * shade, and 1 - alpha.
+inline void interior_terms(const float* __restrict shade, float* __restrict r, float* __restrict g,
+                           float* __restrict b, float* __restrict keep, int n) {
+    for (int j = 0; j < n; ++j) {
+        r[j] *= shade[j];
+        g[j] *= shade[j];
+        b[j] *= shade[j];
+        keep[j] = 1.0f - keep[j];
+    }
+}
+
+// General composite terms from classified rgb and opacity with matte weights `weight`:
+// gamma = gamma0 + gamma1 B, opacity a (kept for the caller's fix-ups), the interior opacity
+// correction from `alpha_table` (exact below AlphaCorrection::kLimit), desaturation towards
+// Rec.709 luma by B when `grey` (rgb is updated in place), and the premultiplied colour.
+inline void general_terms(const float* __restrict shade, const float* __restrict weight,
+                          const float* __restrict opacity, float gamma0, float gamma1, bool grey,
+                          const float* __restrict alpha_table, float* __restrict a, float* __restrict cr,
+                          float* __restrict cg, float* __restrict cb, float* __restrict r, float* __restrict g,
+                          float* __restrict b, float* __restrict keep, int n) {
+    constexpr int alpha_size = AlphaCorrection::kSize;
+    const float limit = AlphaCorrection::kLimit;
+    const float alpha_scale = float(alpha_size) / limit;
+    // Desaturation is luma + (rgb - luma) B; as a 0/1 float (exact blend, no per-lane bool).
+    const float hue_from_weight = grey ? 1.0f : 0.0f;
+    for (int j = 0; j < n; ++j) {
+        float aj = (gamma0 + gamma1 * weight[j]) * opacity[j];
+        aj = aj > 0.0f ? aj : 0.0f;
+        aj = aj > 1.0f ? 1.0f : aj;
+        a[j] = aj;
+        const float y = (aj < limit ? aj : limit) * alpha_scale;
+        const int k = int(y) < alpha_size - 1 ? int(y) : alpha_size - 1;
+        const float alpha = alpha_table[k] + (alpha_table[k + 1] - alpha_table[k]) * (y - float(k));
+        const float luma = 0.2126f * cr[j] + 0.7152f * cg[j] + 0.0722f * cb[j];
+        const float hue = weight[j] * hue_from_weight + (1.0f - hue_from_weight);  // B, or 1
+        cr[j] = luma + (cr[j] - luma) * hue;
+        cg[j] = luma + (cg[j] - luma) * hue;
+        cb[j] = luma + (cb[j] - luma) * hue;
+        const float w = alpha * shade[j];
+        r[j] = cr[j] * w;
+        g[j] = cg[j] * w;
+        b[j] = cb[j] * w;
+        keep[j] = 1.0f - alpha;
+    }
+}
+
+}  // namespace lanes
+
+// A chunk with B = 0 through the interior table (premultiplied, length- and mn-corrected).
+template <class Sample>
+void plain_lanes(const SampleCache& cache, const Sample* samples, std::uint64_t at, int n,
+                 const CompositeTables& tables, ChunkLanes& out) {
+    alignas(64) float value[ChunkLanes::kMax], shade[ChunkLanes::kMax];
+    unpack_samples(cache, samples, at, n, value, shade);
+    lanes::table_rows(value, &tables.interior[0].x, tables.min, tables.scale, out.r, out.g, out.b, out.keep, n);
+    lanes::interior_terms(shade, out.r, out.g, out.b, out.keep, n);
+    out.n = n;
+}
+
+// Samples [k0, k0 + n) of a ray in general: the matte's B, gamma, desaturation, and the
+// opacity correction for each segment's own length (the cut end segments are shorter).
+template <class Sample>
+void general_lanes(const RenderSetup& s, const RayState<float>& st, const SampleCache& cache, const Sample* samples,
+                   std::uint64_t offset, int k0, int n, const CompositeTables& tables, int last, ChunkLanes& out) {
+    constexpr int kMax = ChunkLanes::kMax;
+    alignas(64) float value[kMax], shade[kMax], t[kMax], b[kMax], a[kMax];
+    alignas(64) float cr[kMax], cg[kMax], cb[kMax], opacity[kMax];
+    unpack_samples(cache, samples, offset + std::uint64_t(k0), n, value, shade);
+    const Matte& m = s.matte;
+    if (m.active) {
+        for (int j = 0; j < n; ++j) t[j] = st.midpoint(k0 + j);
+        st.matte.weights(t, value, n, b);
+    } else {
+        for (int j = 0; j < n; ++j) b[j] = 0.0f;
+    }
+    // Without enhancement gamma = 1; without desaturation the colour is kept.
+    const float gamma0 = m.active && m.enhance ? float(m.mn) : 1.0f;
+    const float gamma1 = m.active && m.enhance ? float(m.mx - m.mn) : 0.0f;
+    lanes::table_rows(value, s.table.raw(), s.table.index_min(), s.table.index_scale(), cr, cg, cb, opacity, n);
+    lanes::general_terms(shade, b, opacity, gamma0, gamma1, m.active && m.desaturate, tables.interior_alpha->table(),
+                         a, cr, cg, cb, out.r, out.g, out.b, out.keep, n);
+    // The few samples the table cannot serve: nearly opaque ones, and the end segments.
+    for (int j = 0; j < n; ++j) {
+        const int k = k0 + j;
+        if (a[j] < AlphaCorrection::kLimit && k != 0 && k != last) continue;
+        const float alpha = a[j] >= 1.0f ? 1.0f : 1.0f - std::pow(1.0f - a[j], st.exponent(k));
+        const float w = alpha * shade[j];
+        out.r[j] = cr[j] * w;
+        out.g[j] = cg[j] * w;
+        out.b[j] = cb[j] * w;
+        out.keep[j] = 1.0f - alpha;
+    }
+    out.n = n;
+}
+
+}  // namespace vs
