@@ -92,8 +92,9 @@ inline void interior_terms(const float* __restrict shade, float* __restrict r, f
 
 // General composite terms from classified rgb and opacity with matte weights `weight`:
 // gamma = gamma0 + gamma1 B, opacity a (kept for the caller's fix-ups), the interior opacity
-// correction from `alpha_table` (exact below AlphaCorrection::kLimit), desaturation towards
-// Rec.709 luma by B when `grey` (rgb is updated in place), and the premultiplied colour.
+// correction by `Law` (the table is exact only below AlphaCorrection::kLimit), desaturation
+// towards Rec.709 luma by B when `grey` (rgb is updated in place), and the premultiplied colour.
+template <AlphaCorrection::Law Law>
 inline void general_terms(const float* __restrict shade, const float* __restrict weight,
                           const float* __restrict opacity, float gamma0, float gamma1, bool grey,
                           const float* __restrict alpha_table, float* __restrict a, float* __restrict cr,
@@ -109,9 +110,18 @@ inline void general_terms(const float* __restrict shade, const float* __restrict
         aj = aj > 0.0f ? aj : 0.0f;
         aj = aj > 1.0f ? 1.0f : aj;
         a[j] = aj;
-        const float y = (aj < limit ? aj : limit) * alpha_scale;
-        const int k = int(y) < alpha_size - 1 ? int(y) : alpha_size - 1;
-        const float alpha = alpha_table[k] + (alpha_table[k + 1] - alpha_table[k]) * (y - float(k));
+        float alpha;
+        if constexpr (Law == AlphaCorrection::Law::identity) {
+            alpha = aj;
+        } else if constexpr (Law == AlphaCorrection::Law::square_root) {
+            alpha = 1.0f - std::sqrt(1.0f - aj);
+        } else if constexpr (Law == AlphaCorrection::Law::fourth_root) {
+            alpha = 1.0f - std::sqrt(std::sqrt(1.0f - aj));
+        } else {
+            const float y = (aj < limit ? aj : limit) * alpha_scale;
+            const int k = int(y) < alpha_size - 1 ? int(y) : alpha_size - 1;
+            alpha = alpha_table[k] + (alpha_table[k + 1] - alpha_table[k]) * (y - float(k));
+        }
         const float luma = 0.2126f * cr[j] + 0.7152f * cg[j] + 0.0722f * cb[j];
         const float hue = weight[j] * hue_from_weight + (1.0f - hue_from_weight);  // B, or 1
         cr[j] = luma + (cr[j] - luma) * hue;
@@ -158,12 +168,38 @@ void general_lanes(const RenderSetup& s, const RayState<float>& st, const Sample
     const float gamma0 = m.active && m.enhance ? float(m.mn) : 1.0f;
     const float gamma1 = m.active && m.enhance ? float(m.mx - m.mn) : 0.0f;
     lanes::table_rows(value, s.table.raw(), s.table.index_min(), s.table.index_scale(), cr, cg, cb, opacity, n);
-    lanes::general_terms(shade, b, opacity, gamma0, gamma1, m.active && m.desaturate, tables.interior_alpha->table(),
-                         a, cr, cg, cb, out.r, out.g, out.b, out.keep, n);
-    // The few samples the table cannot serve: nearly opaque ones, and the end segments.
+    const AlphaCorrection& correction = *tables.interior_alpha;
+    const bool grey = m.active && m.desaturate;
+    const float* table = correction.table();
+    using Law = AlphaCorrection::Law;
+    switch (correction.law()) {
+    case Law::identity:
+        lanes::general_terms<Law::identity>(shade, b, opacity, gamma0, gamma1, grey, table, a, cr, cg, cb, out.r,
+                                            out.g, out.b, out.keep, n);
+        break;
+    case Law::square_root:
+        lanes::general_terms<Law::square_root>(shade, b, opacity, gamma0, gamma1, grey, table, a, cr, cg, cb, out.r,
+                                               out.g, out.b, out.keep, n);
+        break;
+    case Law::fourth_root:
+        lanes::general_terms<Law::fourth_root>(shade, b, opacity, gamma0, gamma1, grey, table, a, cr, cg, cb, out.r,
+                                               out.g, out.b, out.keep, n);
+        break;
+    case Law::table:
+        lanes::general_terms<Law::table>(shade, b, opacity, gamma0, gamma1, grey, table, a, cr, cg, cb, out.r, out.g,
+                                         out.b, out.keep, n);
+        break;
+    }
+    // The samples the interior correction does not serve: the end segments (shorter), and
+    // nearly opaque ones when it is the table.
+    const bool table_law = correction.law() == Law::table;
+    if (!table_law && k0 > 0 && k0 + n - 1 < last) {
+        out.n = n;
+        return;
+    }
     for (int j = 0; j < n; ++j) {
         const int k = k0 + j;
-        if (a[j] < AlphaCorrection::kLimit && k != 0 && k != last) continue;
+        if ((!table_law || a[j] < AlphaCorrection::kLimit) && k != 0 && k != last) continue;
         const float alpha = a[j] >= 1.0f ? 1.0f : 1.0f - std::pow(1.0f - a[j], st.exponent(k));
         const float w = alpha * shade[j];
         out.r[j] = cr[j] * w;

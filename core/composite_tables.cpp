@@ -22,7 +22,8 @@ void build_composite_tables(const RenderSetup& s, CompositeTables& t) {
     const bool grey = m.active && m.desaturate;
     // A full interior segment is exactly one step long (DESIGN §3's dt_i / dt0).
     const float exponent = float(s.step / s.voxel_step);
-    t.interior_alpha = std::make_unique<AlphaCorrection>(s.step / s.voxel_step);
+    // The step in voxel units as the scene gives it: step / dt0 need not round back to 0.5.
+    t.interior_alpha = std::make_unique<AlphaCorrection>(s.scene->sampling.step);
     for (int i = 0; i < n; ++i) {
         const glm::vec4 c = s.table.lookup(float(double(range.min) + double(range.span()) * i / (n - 1)));
         const float a = std::clamp(gamma0 * c.w, 0.0f, 1.0f);

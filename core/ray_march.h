@@ -92,44 +92,41 @@ RayState<T> begin_ray(const RenderSetup& s, const Ray& ray, const RayGeometry& g
     return st;
 }
 
-// 1 - (1 - a)^e for the interior exponent e = step / dt0, tabulated over a: the per-sample
-// pow() of the seed spans. Linear interpolation is within 1e-6 up to a = 0.98; past that the
-// curve steepens (for e < 1 its slope is unbounded at a = 1) and pow() is used.
+// 1 - (1 - a)^e for the interior exponent e = step / dt0: the opacity correction of every
+// full-length segment in a seed span. The common steps have exact closed forms (e = 1: a;
+// e = 1/2: 1 - sqrt(1 - a); e = 1/4: the square root twice), which vectorise to a few
+// instructions; other steps use a table, linear interpolation being within 1e-6 up to
+// a = 0.98, past which the curve steepens (for e < 1 its slope is unbounded at a = 1) and
+// callers use pow().
 class AlphaCorrection {
 public:
+    enum class Law { identity, square_root, fourth_root, table };
     static constexpr int kSize = 4096;
     static constexpr float kLimit = 0.98f;
     explicit AlphaCorrection(double exponent) : exponent_(float(exponent)) {
+        law_ = exponent == 1.0 ? Law::identity
+             : exponent == 0.5 ? Law::square_root
+             : exponent == 0.25 ? Law::fourth_root
+                                : Law::table;
         for (int i = 0; i <= kSize; ++i)
             v_[std::size_t(i)] = 1.0f - float(std::pow(1.0 - double(kLimit) * i / kSize, exponent));
     }
-    float operator()(float a) const {
-        if (a >= kLimit) return a >= 1.0f ? 1.0f : 1.0f - std::pow(1.0f - a, exponent_);
-        return below_limit(a);
-    }
+    Law law() const { return law_; }
+    float exponent() const { return exponent_; }
     const float* table() const { return v_.data(); }
-    // The table part alone, branch-free for a in [0, 1]; exact only for a < kLimit (callers
-    // that vectorise it redo the others with operator()).
-    float below_limit(float a) const {
-        const float x = (a < kLimit ? a : kLimit) * (float(kSize) / kLimit);
-        const int i = std::min(int(x), kSize - 1);
-        return v_[std::size_t(i)] + (v_[std::size_t(i) + 1] - v_[std::size_t(i)]) * (x - float(i));
-    }
 
 private:
     float exponent_;
+    Law law_;
     std::array<float, kSize + 1> v_;
 };
 
-// Adds sample i with data value `value`, shade S and classification (rgb, opacity per dt0).
-// `interior` (optional) is the opacity correction for a full-length segment, for callers that
-// know sample i is one. Those callers (the re-composite's seed spans) get no early returns:
-// a transparent sample then adds exactly 0 and multiplies by exactly 1, and the branch on the
-// data it saves was mispredicted often enough to cost more than the sample.
+// Adds sample i with data value `value`, shade S and classification (rgb, opacity per dt0):
+// the fresh and reference paths, one sample at a time (cached composites use chunk_lanes.h).
 template <class T>
-[[gnu::always_inline]] inline void composite_sample(const RenderSetup& s, RayState<T>& st, int i, T value, T shade,
-                             const glm::vec<4, T>& cls, const AlphaCorrection* interior = nullptr) {
-    if (!interior && !(cls.w > T(0))) return;  // gamma * 0 = 0: nothing the matte can do
+inline void composite_sample(const RenderSetup& s, RayState<T>& st, int i, T value, T shade,
+                             const glm::vec<4, T>& cls) {
+    if (!(cls.w > T(0))) return;  // gamma * 0 = 0: nothing the matte can do
     T b = T(0), gamma = T(1);
     if (s.matte.active) {
         if (i >= st.seed_lo && i < st.seed_hi) {
@@ -141,13 +138,8 @@ template <class T>
         gamma = s.matte.gamma(b);
     }
     const T a = std::clamp(gamma * cls.w, T(0), T(1));
-    if (!interior && !(a > T(0))) return;
-    T alpha;
-    if constexpr (std::is_same_v<T, float>) {
-        alpha = interior ? (*interior)(a) : (a >= 1.0f ? 1.0f : 1.0f - std::pow(1.0f - a, st.exponent(i)));
-    } else {
-        alpha = a >= T(1) ? T(1) : T(1) - std::pow(T(1) - a, st.exponent(i));
-    }
+    if (!(a > T(0))) return;
+    const T alpha = a >= T(1) ? T(1) : T(1) - std::pow(T(1) - a, st.exponent(i));
     glm::vec<3, T> rgb(cls);
     if (s.matte.active && s.matte.desaturate) {
         const T luma = T(0.2126) * rgb.x + T(0.7152) * rgb.y + T(0.0722) * rgb.z;

@@ -205,14 +205,16 @@ private:
             const int n = int(end - c0);
             const bool plain = c0 > 0 && int(end) <= last && (int(end) <= st.seed_lo || int(c0) >= st.seed_hi);
             if (plain) {
-                const ChunkComposite* stored = cache.chunk_composite(chunk);
+                // With overlays off, no chunk composite is kept or reused: every pixel is
+                // composited from its samples (the same arithmetic, so the same bits).
+                const ChunkComposite* stored = scene_.render.overlay ? cache.chunk_composite(chunk) : nullptr;
                 ChunkComposite cc;
                 if (stored) {
                     cc = *stored;
                 } else {
                     plain_lanes(cache, samples, at, n, tables, lanes);
                     cc = lanes.composite();
-                    cache.set_chunk_composite(at, cc);
+                    if (scene_.render.overlay) cache.set_chunk_composite(at, cc);
                     visited += std::uint64_t(n);
                 }
                 st.colour += cc.colour * st.trans;
@@ -310,7 +312,7 @@ private:
             march_fresh<float>(*setup_, grad_, ray, g, [](float) { return glm::vec4(0.0f); },
                                [&](std::uint32_t i, float v, float s) { cache.store(offset + i, v, s); }, 0.0, false);
             const glm::vec3 c = composite_cached(ray, g, offset, g.n);
-            complete_chunk_composites(offset, g.n);
+            if (scene_.render.overlay) complete_chunk_composites(offset, g.n);
             return c;
         });
         cache.key = key;

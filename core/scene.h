@@ -116,6 +116,9 @@ struct CutSettings {
 
 struct RenderSettings {
     bool cache = true;
+    // Overlay machinery: seed edits re-composite only the pixels they touch, and each chunk's
+    // seed-independent composite is kept for reuse. Off: every render composites every pixel
+    // from its samples (the brute-force reference for the overlay, and a little less memory).
     bool overlay = true;
     bool progressive = true;
     double ert = 0.0;            // early ray termination threshold on transmittance; 0 = off
