@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include <tbb/parallel_for.h>
+#include "core/parallel_for.h"
 
 namespace vs {
 
@@ -51,7 +51,7 @@ GradientVolume::GradientVolume(const Volume& v, GradientMethod method)
     const glm::dvec3 inv2h = 0.5 / sp;
     const std::size_t sx = 1, sy = std::size_t(n.x), sz = std::size_t(n.x) * n.y;
     const float* data = v.values().data();
-    tbb::parallel_for(0, n.z, [&](int k) {
+    parallel_for(0, n.z, [&](int k) {
         if (!sobel && k > 0 && k + 1 < n.z && n.x > 2 && n.y > 2) {
             for (int j = 0; j < n.y; ++j) {
                 for (int i = 0; i < n.x; ++i) {

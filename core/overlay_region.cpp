@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "core/parallel_for.h"
+
 namespace vs {
 
 Rect sphere_screen_bounds(const Camera& camera, glm::dvec3 c, double r, int w, int h) {
@@ -35,7 +37,7 @@ PixelMask overlay_mask(const RenderSetup& s, const SampleCache& cache, const std
         const Rect r = sphere_screen_bounds(s.camera, seed.position, seed.radius, w, h);
         if (r.empty()) continue;
         bounds = bounds.united(r);
-        tbb::parallel_for(r.y0, r.y1, [&](int y) {
+        parallel_for(r.y0, r.y1, [&](int y) {
             for (int x = r.x0; x < r.x1; ++x) {
                 // Base-level-only caches: pixels off the cached grid are re-sampled there, so
                 // the same test on their own ray geometry is what matters.

@@ -7,7 +7,7 @@
 
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
-#include <tbb/parallel_for.h>
+#include "core/parallel_for.h"
 
 namespace vs {
 namespace {
@@ -16,7 +16,7 @@ namespace {
 template <class F>
 std::vector<float> fill(glm::ivec3 n, F f) {
     std::vector<float> v(std::size_t(n.x) * n.y * n.z);
-    tbb::parallel_for(0, n.z, [&](int k) {
+    parallel_for(0, n.z, [&](int k) {
         for (int j = 0; j < n.y; ++j)
             for (int i = 0; i < n.x; ++i)
                 v[(std::size_t(k) * n.y + j) * n.x + i] = f(i, j, k);

@@ -4,11 +4,9 @@
 #include <chrono>
 #include <vector>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include "core/cancel.h"
 #include "core/image.h"
+#include "core/parallel_for.h"
 #include "core/renderer.h"
 
 namespace vs {
@@ -53,7 +51,7 @@ void run_levels(Image& image, const PixelMask& mask, bool progressive, const Can
     const std::vector<int> strides = progressive ? std::vector<int>{4, 2, 1} : std::vector<int>{1};
     for (const int s : strides) {
         const bool skip_coarser = progressive && s < 4;
-        tbb::parallel_for(tbb::blocked_range<int>(0, tiles_x * tiles_y), [&](const tbb::blocked_range<int>& range) {
+        parallel_for_range(IndexRange(0, tiles_x * tiles_y), [&](const IndexRange& range) {
             for (int t = range.begin(); t != range.end(); ++t) {
                 if (cancel.cancelled()) return;
                 const int ax = (first_x + t % tiles_x) * kTile, ay = (first_y + t / tiles_x) * kTile;

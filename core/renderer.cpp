@@ -276,7 +276,7 @@ private:
     void fill_cache_and_render(Image& image, RenderStats& st, const std::string& key) {
         const int w = scene_.image.width, h = scene_.image.height;
         std::vector<RayGeometry> rays(std::size_t(w) * h);
-        tbb::parallel_for(0, h, [&](int y) {
+        parallel_for(0, h, [&](int y) {
             for (int x = 0; x < w; ++x)
                 rays[std::size_t(y) * w + x] = ray_geometry(setup_->camera.pixel_ray(x, y), setup_->box, setup_->step);
         });

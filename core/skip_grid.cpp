@@ -3,7 +3,7 @@
 
 #include <algorithm>
 
-#include <tbb/parallel_for.h>
+#include "core/parallel_for.h"
 
 namespace vs {
 
@@ -13,7 +13,7 @@ BlockRanges::BlockRanges(const Volume& v) {
     const std::size_t count = std::size_t(blocks_.x) * blocks_.y * blocks_.z;
     min_.assign(count, 0.0f);
     max_.assign(count, 0.0f);
-    tbb::parallel_for(0, blocks_.z, [&](int bz) {
+    parallel_for(0, blocks_.z, [&](int bz) {
         for (int by = 0; by < blocks_.y; ++by) {
             for (int bx = 0; bx < blocks_.x; ++bx) {
                 const glm::ivec3 lo = glm::ivec3(bx, by, bz) * kBlock;

@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
-#include <tbb/parallel_for.h>
+#include "core/parallel_for.h"
 
 #include "core/trilinear.h"
 
@@ -55,7 +55,7 @@ SliceImage sample_slice(const Volume& volume, const SlicePlane& plane, int w, in
     const double inv_span = range.span() > 0 ? 1.0 / range.span() : 0.0;
     const glm::dvec3 spacing = volume.spacing();
     const Box box = data_box(volume);
-    tbb::parallel_for(0, h, [&](int y) {
+    parallel_for(0, h, [&](int y) {
         for (int x = 0; x < w; ++x) {
             const glm::dvec3 p = slice_point(plane, x + 0.5, y + 0.5, w, h);
             if (!inside_box(box, p)) continue;

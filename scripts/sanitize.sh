@@ -1,9 +1,8 @@
 #!/usr/bin/env bash
-# Builds and tests VolumeSeeds under ASan+UBSan (every test) and under TSan (the threaded renderer tests).
-# Usage: scripts/sanitize.sh [asan|tsan|all]   (environment: ASAN_BUILD, TSAN_BUILD, JOBS, TSAN_TESTS)
-# TSan caveat: against Debian's libtbb (not built with TSan) the TSan stage reports the spawn and
-# join of every parallel_for as races (see scripts/tsan.supp); until oneTBB is built with
-# -fsanitize=thread, `scripts/sanitize.sh asan` is the stage that can gate.
+# Builds and tests VolumeSeeds under ASan+UBSan and under TSan (every test but the long sweeps).
+# Usage: scripts/sanitize.sh [asan|tsan|all]   (environment: ASAN_BUILD, TSAN_BUILD, JOBS, TSAN_EXCLUDE)
+# A TSan build runs the core's parallel loops on std::threads rather than through Debian's
+# libtbb.so, which is not built with TSan (core/parallel_for.h says why).
 # Exits non-zero when a test fails or any sanitizer report appears in the test output.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -11,13 +10,9 @@ which="${1:-all}"
 jobs="${JOBS:-2}"
 asan_build="${ASAN_BUILD:-$root/build-asan}"
 tsan_build="${TSAN_BUILD:-$root/build-tsan}"
-# Every test renders through oneTBB, so TSan gets a bounded, representative subset: the sample
-# cache (fill, re-composite, unchanged, over budget, a fill cancelled from another thread), the
-# overlay and matte paths, the uniform slabs (fresh and progressive), the CLI, and the bench
-# smoke run, which drives every path on one set of caches. The convergence and stability
-# sweeps are left out: under TSan's slowdown they alone would take most of the time budget
-# and run the same threaded code.
-tsan_tests="${TSAN_TESTS:-^(SampleCache|Overlay|MatteEdgeCases|Silhouette|Cli)\.|(^|/)UniformSlab\.|^vseeds_bench_smoke\$}"
+# Under TSan every suite runs except the convergence and stability sweeps: under TSan's slowdown
+# they alone would take most of CI's time, and they run the same threaded paths as the rest.
+tsan_exclude="${TSAN_EXCLUDE:-^(Convergence|StabilitySweep)\\.}"
 
 # Lines that only a sanitizer prints; a match anywhere in the test output fails the run, even
 # where a test harness swallowed the exit code.
@@ -55,10 +50,10 @@ if [[ "$which" == all || "$which" == asan ]]; then
   unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS
 fi
 if [[ "$which" == all || "$which" == tsan ]]; then
-  echo "== TSan: $tsan_build (tests matching: $tsan_tests)"
+  echo "== TSan: $tsan_build (all tests but those matching $tsan_exclude)"
   configure_and_build "$tsan_build" "thread"
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/scripts/tsan.supp"
-  run_ctest "$tsan_build" ctest-tsan.log -R "$tsan_tests" || failed=1
+  run_ctest "$tsan_build" ctest-tsan.log -E "$tsan_exclude" || failed=1
   unset TSAN_OPTIONS
 fi
 if ((failed)); then

@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # Sets everything up (packages, a strict-warnings build) and runs every test: the CTest suites,
-# a bounded fuzzing run of the header parsers, and the suites again under ASan+UBSan.
-# TSan (scripts/sanitize.sh tsan) is not run: Debian's libtbb is not built with TSan, so TSan
-# cannot see parallel_for's start and join and reports hundreds of false races across them.
+# a bounded fuzzing run of the header parsers, and the suites again under ASan+UBSan and under
+# TSan (scripts/sanitize.sh).
 # VSEEDS_QUICK=1 runs only the CTest suites (for a fast edit-test loop).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -19,4 +18,4 @@ if [[ "${VSEEDS_QUICK:-0}" == 1 ]]; then exit 0; fi
 echo "== Fuzzing the header parsers, 20 s per format"
 "$root/tests/fuzz/run_fuzz.sh" 20
 echo "== Sanitizers"
-JOBS="$(nproc)" "$root/scripts/sanitize.sh" asan
+JOBS="$(nproc)" "$root/scripts/sanitize.sh" all
