@@ -82,6 +82,13 @@ void write_state(const std::string& path, const Explorer& explorer, const FrameT
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
+// Whether this frame carries input: pointer motion, wheel, a button or a drag held, typing.
+bool has_input(const ImGuiIO& io) {
+    return io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f || io.MouseWheel != 0.0f ||
+           io.MouseWheelH != 0.0f || ImGui::IsAnyMouseDown() || ImGui::IsAnyItemActive() ||
+           !io.InputQueueCharacters.empty();
+}
+
 }  // namespace
 
 int run_app(const AppOptions& options) {
@@ -126,10 +133,17 @@ int run_app(const AppOptions& options) {
         FrameTimes times;
         const Clock::time_point start = Clock::now();
         int idle_frames = 0;
-        bool was_idle = false;
+        bool was_idle = false, was_rendering = false;
+        double last_input = 0.0;
         while (!glfwWindowShouldClose(window)) {
-            // Sleep in the event wait only when nothing is changing; otherwise draw at display rate.
+            // Sleep in the event wait when nothing is changing. While the renderer works and the
+            // user does not, draw ~15 frames a second (any event wakes the wait at once): each
+            // frame costs the UI thread CPU (under Xvfb, llvmpipe rasterises on the CPU: 60
+            // frames a second took about a core from the renderer), and the image only changes
+            // when a level arrives. Replays keep drawing every frame, as their timing expects.
+            const bool quiet_render = was_rendering && !replay && seconds_since(start) - last_input > 0.5;
             if (!headless && was_idle) glfwWaitEventsTimeout(0.25);
+            else if (quiet_render) glfwWaitEventsTimeout(1.0 / 15.0);
             else glfwPollEvents();
             const Clock::time_point frame_start = Clock::now();
             const double now = seconds_since(start);
@@ -143,6 +157,7 @@ int run_app(const AppOptions& options) {
             const bool rendering = explorer.rendering();
 
             ImGui::NewFrame();
+            if (has_input(ImGui::GetIO())) last_input = now;
             explorer.frame(now);
             ImGui::Render();
             int fw = 0, fh = 0;
@@ -153,6 +168,7 @@ int run_app(const AppOptions& options) {
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
             was_idle = explorer.idle(now);
+            was_rendering = rendering;
             idle_frames = was_idle ? idle_frames + 1 : 0;
             const bool done = headless && (replay ? replay->finished() : idle_frames >= 3);
             try {
