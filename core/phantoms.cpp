@@ -7,6 +7,7 @@
 
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
+
 #include "core/parallel_for.h"
 
 namespace vs {

@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include <glm/geometric.hpp>
-#include "core/parallel_for.h"
 
+#include "core/parallel_for.h"
 #include "core/trilinear.h"
 
 namespace vs {

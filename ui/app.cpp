@@ -133,7 +133,7 @@ int run_app(const AppOptions& options) {
         FrameTimes times;
         const Clock::time_point start = Clock::now();
         int idle_frames = 0;
-        bool was_idle = false, was_rendering = false;
+        bool was_idle = false;
         double last_input = 0.0;
         while (!glfwWindowShouldClose(window)) {
             // Sleep in the event wait when nothing is changing. While the renderer works and the
@@ -141,7 +141,7 @@ int run_app(const AppOptions& options) {
             // frame costs the UI thread CPU (under Xvfb, llvmpipe rasterises on the CPU: 60
             // frames a second took about a core from the renderer), and the image only changes
             // when a level arrives. Replays keep drawing every frame, as their timing expects.
-            const bool quiet_render = was_rendering && !replay && seconds_since(start) - last_input > 0.5;
+            const bool quiet_render = !replay && explorer.rendering() && seconds_since(start) - last_input > 0.5;
             if (!headless && was_idle) glfwWaitEventsTimeout(0.25);
             else if (quiet_render) glfwWaitEventsTimeout(1.0 / 15.0);
             else glfwPollEvents();
@@ -168,7 +168,6 @@ int run_app(const AppOptions& options) {
             ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
             was_idle = explorer.idle(now);
-            was_rendering = rendering;
             idle_frames = was_idle ? idle_frames + 1 : 0;
             const bool done = headless && (replay ? replay->finished() : idle_frames >= 3);
             try {
