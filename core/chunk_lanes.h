@@ -3,6 +3,10 @@
 
 #include <cmath>
 
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
 #include <glm/vec3.hpp>
 
 #include "core/composite_tables.h"
@@ -16,7 +20,8 @@ namespace vs {
 // samples before it; only `colour += trans * c; trans *= 1 - alpha` does. Done sample by sample,
 // each sample's chain of table reads (well over 100 cycles) left the core waiting, since only
 // a few samples fit in its out-of-order window. Here the first pass runs over the whole chunk
-// as plain loops over arrays, which the compiler vectorises (gathers for the tables), and the
+// as plain loops over arrays, which the compiler vectorises (the table reads are written by
+// hand, see lanes::table_rows), and the
 // second applies the short recurrence. Every cached composite goes through these, so overlays,
 // re-composites and the fill's composite agree to the bit.
 struct ChunkLanes {
@@ -60,21 +65,66 @@ namespace lanes {
 
 // Rows of an (r, g, b, a) table of ClassificationTable::kSize entries, linearly interpolated
 // at n values (index (value - lo) * scale, clamped), into four arrays.
+//
+// Written by hand with SSE (the x86-64 baseline) because what GCC makes of the plain loop is
+// sixteen 4-lane gathers per 8 samples with 64-bit indices and spills, which profiled as over
+// half of a re-composite: here each sample is two 16-byte row loads and a lerp, and four
+// samples are transposed into the four arrays. Other targets take the plain loop.
 inline void table_rows(const float* __restrict value, const float* __restrict rows, float lo, float scale,
                        float* __restrict r, float* __restrict g, float* __restrict b, float* __restrict a, int n) {
     constexpr int size = ClassificationTable::kSize;
     const float top = float(size - 1);
+    // Row index and fraction; the index stops one short of the top so that row i + 1 always
+    // exists (at the top, f = 1 selects the last row).
+    alignas(64) int row[SampleCache::kChunk];
+    alignas(64) float frac[SampleCache::kChunk];
     for (int j = 0; j < n; ++j) {
         float x = (value[j] - lo) * scale;
         x = x > 0.0f ? x : 0.0f;  // NaN-safe: NaN becomes 0
         x = x > top ? top : x;
-        const int i = int(x);
-        const int i1 = i + 1 < size ? i + 1 : size - 1;
-        const float f = x - float(i);
-        r[j] = rows[4 * i] + (rows[4 * i1] - rows[4 * i]) * f;
-        g[j] = rows[4 * i + 1] + (rows[4 * i1 + 1] - rows[4 * i + 1]) * f;
-        b[j] = rows[4 * i + 2] + (rows[4 * i1 + 2] - rows[4 * i + 2]) * f;
-        a[j] = rows[4 * i + 3] + (rows[4 * i1 + 3] - rows[4 * i + 3]) * f;
+        int i = int(x);
+        i = i < size - 2 ? i : size - 2;
+        row[j] = 4 * i;
+        frac[j] = x - float(i);
+    }
+    int j = 0;
+#if defined(__SSE2__)
+    auto lerp_row = [&](int k) {
+        const __m128 r0 = _mm_loadu_ps(rows + row[k]);
+        const __m128 r1 = _mm_loadu_ps(rows + row[k] + 4);
+        return _mm_add_ps(r0, _mm_mul_ps(_mm_sub_ps(r1, r0), _mm_set1_ps(frac[k])));
+    };
+#if defined(__AVX__)
+    // Eight at a time with 32-byte stores: the kernels that read these arrays load 32 bytes,
+    // and a load that spans two 16-byte stores cannot be forwarded from them (a stall of over
+    // ten cycles, which profiled as 7% of a re-composite).
+    for (; j + 8 <= n; j += 8) {
+        __m128 v0 = lerp_row(j), v1 = lerp_row(j + 1), v2 = lerp_row(j + 2), v3 = lerp_row(j + 3);
+        __m128 w0 = lerp_row(j + 4), w1 = lerp_row(j + 5), w2 = lerp_row(j + 6), w3 = lerp_row(j + 7);
+        _MM_TRANSPOSE4_PS(v0, v1, v2, v3);
+        _MM_TRANSPOSE4_PS(w0, w1, w2, w3);
+        _mm256_storeu_ps(r + j, _mm256_set_m128(w0, v0));
+        _mm256_storeu_ps(g + j, _mm256_set_m128(w1, v1));
+        _mm256_storeu_ps(b + j, _mm256_set_m128(w2, v2));
+        _mm256_storeu_ps(a + j, _mm256_set_m128(w3, v3));
+    }
+#endif
+    for (; j + 4 <= n; j += 4) {
+        __m128 v0 = lerp_row(j), v1 = lerp_row(j + 1), v2 = lerp_row(j + 2), v3 = lerp_row(j + 3);
+        _MM_TRANSPOSE4_PS(v0, v1, v2, v3);
+        _mm_storeu_ps(r + j, v0);
+        _mm_storeu_ps(g + j, v1);
+        _mm_storeu_ps(b + j, v2);
+        _mm_storeu_ps(a + j, v3);
+    }
+#endif
+    for (; j < n; ++j) {
+        const float* p = rows + row[j];
+        const float f = frac[j];
+        r[j] = p[0] + (p[4] - p[0]) * f;
+        g[j] = p[1] + (p[5] - p[1]) * f;
+        b[j] = p[2] + (p[6] - p[2]) * f;
+        a[j] = p[3] + (p[7] - p[3]) * f;
     }
 }
 
