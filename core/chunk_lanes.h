@@ -21,9 +21,9 @@ namespace vs {
 // each sample's chain of table reads (well over 100 cycles) left the core waiting, since only
 // a few samples fit in its out-of-order window. Here the first pass runs over the whole chunk
 // as plain loops over arrays, which the compiler vectorises (the table reads are written by
-// hand, see lanes::table_rows), and the
-// second applies the short recurrence. Every cached composite goes through these, so overlays,
-// re-composites and the fill's composite agree to the bit.
+// hand, see lanes::table_rows), and the second applies the short recurrence. Every cached
+// composite goes through these, so overlays, re-composites and the fill's composite agree to
+// the bit.
 struct ChunkLanes {
     static constexpr int kMax = int(SampleCache::kChunk);
     int n = 0;
