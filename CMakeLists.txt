@@ -39,6 +39,10 @@ endif()
 # Nothing here reads floating-point exception flags; without this GCC keeps every float
 # comparison a branch (it might trap) and vectorises none of the compositing loops.
 add_compile_options(-fno-trapping-math)
+# Nor does anything read errno after a maths call; with errno kept, std::sqrt is a scalar
+# instruction plus a branch to the library for negative inputs, and no loop that takes a square
+# root (the opacity correction for half-voxel steps) vectorises.
+add_compile_options(-fno-math-errno)
 
 # VSEEDS_SANITIZE (e.g. "address;undefined" or "thread") applies to every target in the build.
 if(VSEEDS_SANITIZE)

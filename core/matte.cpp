@@ -90,6 +90,18 @@ void seed_weights(const float* __restrict t, const float* __restrict v, int n, f
     }
 }
 
+// seed_weights without a cut: the same factor (there the cut's blend is exactly x 1) without
+// the cut's falloff, which is half the work of a sample.
+void sphere_weights(const float* __restrict t, int n, float t_closest, float h2, float inv_r2, bool whole,
+                    float* __restrict b) {
+    const float inv_r2_used = whole ? 0.0f : inv_r2;
+    for (int j = 0; j < n; ++j) {
+        const float dt = t[j] - t_closest;
+        const float bj = seed_falloff_sq((dt * dt + h2) * inv_r2_used);
+        b[j] = b[j] > bj ? b[j] : bj;
+    }
+}
+
 }  // namespace
 
 void MatteAlongRay::weights(const float* t, const float* v, int n, float* b) const {
@@ -100,6 +112,10 @@ void MatteAlongRay::weights(const float* t, const float* v, int n, float* b) con
     for (int j = 0; j < n; ++j) b[j] = 0.0f;
     for (int k = 0; k < count_; ++k) {
         const Term& term = terms_[std::size_t(k)];
+        if (!matte_->cut) {
+            sphere_weights(t, n, term.t_closest, term.h2, term.inv_r2, term.whole, b);
+            continue;
+        }
         seed_weights(t, v, n, term.t_closest, term.h2, term.inv_r2, term.whole, term.delta0,
                      term.delta_rate, matte_->cut, matte_->selective, float(matte_->cut_lo), float(matte_->cut_hi),
                      cut_zero_, inv_rcut2_, b);
