@@ -190,41 +190,53 @@ private:
         RayState<float> st = begin_ray<float>(*setup_, ray, g);
         const float ert = float(std::max(setup_->ert, kCompositeErt));
         const int last = int(g.n) - 1;
+        const bool reuse = scene_.render.overlay;
         // The samples read one by one: the first chunk, and the seed span.
         cache.prefetch(offset, 0, std::min<std::uint32_t>(g.n, SampleCache::kChunk), g.n);
         if (st.seed_hi > st.seed_lo) cache.prefetch(offset, std::uint32_t(st.seed_lo), std::uint32_t(st.seed_hi), 0);
         std::uint64_t visited = 0;
         ChunkLanes lanes;
-        for (std::uint32_t c0 = 0; c0 < g.n && st.trans >= ert; c0 += SampleCache::kChunk) {
+        // The running composite in locals: `st` is handed to general_lanes by reference, so
+        // its members would be stored and reloaded around every chunk.
+        glm::vec3 colour = st.colour;
+        float trans = st.trans;
+        for (std::uint32_t c0 = 0; c0 < g.n && trans >= ert; c0 += SampleCache::kChunk) {
             const std::uint64_t at = offset + c0;
-            // A chunk whose whole value range classifies transparent adds nothing, whatever
-            // the matte (gamma multiplies a zero opacity).
             const ChunkRecord& chunk = cache.chunk(at);
-            if (setup_->table.transparent_between(cache.decode(chunk.min), cache.decode(chunk.max))) continue;
             const std::uint32_t end = std::min<std::uint32_t>(c0 + SampleCache::kChunk, g.n);
             const int n = int(end - c0);
             const bool plain = c0 > 0 && int(end) <= last && (int(end) <= st.seed_lo || int(c0) >= st.seed_hi);
+            // With overlays off, no chunk composite is kept or reused: every pixel is
+            // composited from its samples (the same arithmetic, so the same bits).
+            const ChunkComposite* stored = plain && reuse ? cache.chunk_composite(chunk) : nullptr;
+            if (stored) {
+                colour += stored->colour * trans;
+                trans *= stored->trans;
+                continue;
+            }
+            // A chunk whose whole value range classifies transparent adds nothing, whatever
+            // the matte (gamma multiplies a zero opacity). Where it is plain its composite is
+            // kept as the identity, which applies exactly as a no-op (c + 0 t, t x 1), so
+            // later walks skip this test.
+            if (setup_->table.transparent_between(cache.decode(chunk.min), cache.decode(chunk.max))) {
+                if (plain && reuse) cache.set_chunk_composite(at, ChunkComposite{glm::vec3(0.0f), 1.0f});
+                continue;
+            }
             if (plain) {
-                // With overlays off, no chunk composite is kept or reused: every pixel is
-                // composited from its samples (the same arithmetic, so the same bits).
-                const ChunkComposite* stored = scene_.render.overlay ? cache.chunk_composite(chunk) : nullptr;
-                ChunkComposite cc;
-                if (stored) {
-                    cc = *stored;
-                } else {
-                    plain_lanes(cache, samples, at, n, tables, lanes);
-                    cc = lanes.composite();
-                    if (scene_.render.overlay) cache.set_chunk_composite(at, cc);
-                    visited += std::uint64_t(n);
-                }
-                st.colour += cc.colour * st.trans;
-                st.trans *= cc.trans;
+                plain_lanes(cache, samples, at, n, tables, lanes);
+                const ChunkComposite cc = lanes.composite();
+                if (reuse) cache.set_chunk_composite(at, cc);
+                visited += std::uint64_t(n);
+                colour += cc.colour * trans;
+                trans *= cc.trans;
                 continue;
             }
             general_lanes(*setup_, st, cache, samples, offset, int(c0), n, tables, last, lanes);
-            lanes.apply(st.colour, st.trans);
+            lanes.apply(colour, trans);
             visited += std::uint64_t(n);
         }
+        st.colour = colour;
+        st.trans = trans;
         counters_.add(sampled > 0 ? 1 : 0, sampled, visited);
         return finish_ray(*setup_, st);
     }
@@ -239,9 +251,11 @@ private:
         for (std::uint32_t c0 = SampleCache::kChunk; c0 + SampleCache::kChunk < n; c0 += SampleCache::kChunk) {
             const std::uint64_t at = offset + c0;
             const ChunkRecord& chunk = cache.chunk(at);
-            if (cache.chunk_composite(chunk) ||
-                setup_->table.transparent_between(cache.decode(chunk.min), cache.decode(chunk.max)))
+            if (cache.chunk_composite(chunk)) continue;
+            if (setup_->table.transparent_between(cache.decode(chunk.min), cache.decode(chunk.max))) {
+                cache.set_chunk_composite(at, ChunkComposite{glm::vec3(0.0f), 1.0f});  // as composite_cached does
                 continue;
+            }
             if (cache.value_bits == 8)
                 plain_lanes(cache, cache.samples8(), at, int(SampleCache::kChunk), *tables_, lanes);
             else
