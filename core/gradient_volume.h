@@ -2,7 +2,12 @@
 #pragma once
 
 #include <memory>
+#include <type_traits>
 #include <vector>
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 #include <glm/common.hpp>
 #include <glm/vec3.hpp>
@@ -30,6 +35,21 @@ public:
         const V3 f = q - V3(i0);
         const glm::vec4* c = cells_.data() + index(i0.x, i0.y, i0.z);
         const std::size_t dx = step_.x, dy = step_.y, dz = step_.z;
+#if defined(__SSE2__)
+        // The float path (every fresh and cache-fill sample) with each cell one 16-byte load:
+        // GCC keeps glm's vec4 arithmetic scalar, four loads and lerps per cell.
+        if constexpr (std::is_same_v<T, float>) {
+            auto cell = [&](std::size_t o) { return _mm_loadu_ps(&c[o].x); };
+            auto mix = [](__m128 a, __m128 b, float t) { return _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(b, a), _mm_set1_ps(t))); };
+            const __m128 c00 = mix(cell(0), cell(dx), f.x);
+            const __m128 c10 = mix(cell(dy), cell(dy + dx), f.x);
+            const __m128 c01 = mix(cell(dz), cell(dz + dx), f.x);
+            const __m128 c11 = mix(cell(dz + dy), cell(dz + dy + dx), f.x);
+            glm::vec4 out;
+            _mm_storeu_ps(&out.x, mix(mix(c00, c10, f.y), mix(c01, c11, f.y), f.z));
+            return out;
+        }
+#endif
         using V4 = glm::vec<4, T>;
         auto mix = [](const V4& a, const V4& b, T t) { return a + (b - a) * t; };
         const V4 c00 = mix(V4(c[0]), V4(c[dx]), f.x);

@@ -168,22 +168,32 @@ std::uint32_t sample_after_block(const RayState<T>& st, const SkipGrid& grid, gl
     return std::uint32_t(std::max(double(i) + 1.0, std::min(next, 4.0e9)));
 }
 
-// Samples one ray fresh: trilinear value and gradient, shading, classification through
-// `classify(value) -> vec4` (the table, or the exact maps in reference mode). `visit(i, V, S)`
-// sees every sample (the cache fill stores them); `ert` > 0 allows early termination and a
-// `skip` grid jumps over blocks that classify transparent (neither may be used while filling).
+// The depth-cue distance d along a ray; d(p) is affine along it: d(origin) + t (dir . f) / 2R.
+template <class T>
+struct DepthAlongRay {
+    T d0, rate;
+    DepthAlongRay(const RenderSetup& s, const Ray& ray) {
+        const double r = s.box.bounding_radius();
+        d0 = T(s.depth(ray.origin));
+        rate = r > 0 ? T(glm::dot(ray.dir, s.camera.forward()) / (2.0 * r)) : T(0);
+    }
+    T at(T t) const { return d0 + rate * t; }
+};
+
+// Samples one ray fresh and composites it: trilinear value and gradient, shading,
+// classification through `classify(value) -> vec4` (the table, or the exact maps in reference
+// mode). `visit(i, V, S)` sees every sample taken; `ert` > 0 allows early termination and a
+// `skip` grid jumps over blocks that classify transparent. (The cache fill samples every ray
+// to its end: cache_fill.h.)
 template <class T, class Classify, class Visit>
 glm::vec3 march_fresh(const RenderSetup& s, const GradientVolume& grad, const Ray& ray,
                       const RayGeometry& g, const Classify& classify, Visit&& visit, double ert,
-                      bool composite, const SkipGrid* skip = nullptr) {
+                      const SkipGrid* skip = nullptr) {
     using V3 = glm::vec<3, T>;
     RayState<T> st = begin_ray<T>(s, ray, g);
     const V3 inv_spacing = V3(1.0 / s.spacing);
     const V3 eye = -st.dir;
-    const double r = s.box.bounding_radius();
-    // d(p) is affine along the ray: d(origin) + t (dir . f) / 2R.
-    const T depth0 = T(s.depth(ray.origin));
-    const T depth_rate = r > 0 ? T(glm::dot(ray.dir, s.camera.forward()) / (2.0 * r)) : T(0);
+    const DepthAlongRay<T> depth(s, ray);
     for (std::uint32_t i = 0; i < g.n; ++i) {
         const T t = st.midpoint(int(i));
         const V3 q = (st.origin + st.dir * t) * inv_spacing;
@@ -195,9 +205,8 @@ glm::vec3 march_fresh(const RenderSetup& s, const GradientVolume& grad, const Ra
             }
         }
         const glm::vec<4, T> vg = grad.sample<T>(q);
-        const T shade = s.shader.shade(V3(vg.y, vg.z, vg.w), eye, depth0 + depth_rate * t);
+        const T shade = s.shader.shade(V3(vg.y, vg.z, vg.w), eye, depth.at(t));
         visit(i, vg.x, shade);
-        if (!composite) continue;
         composite_sample(s, st, int(i), vg.x, shade, glm::vec<4, T>(classify(vg.x)));
         if (st.trans < T(ert)) break;
     }

@@ -3,6 +3,7 @@
 
 #include <tbb/enumerable_thread_specific.h>
 
+#include "core/cache_fill.h"
 #include "core/chunk_lanes.h"
 #include "core/overlay_region.h"
 #include "core/pixel_scheduler.h"
@@ -142,7 +143,7 @@ private:
             return glm::dvec4(setup_->colour(v), setup_->opacity(v));
         };
         counters_.add(1, g.n, g.n);
-        return march_fresh<double>(*setup_, grad_, ray, g, exact, [](std::uint32_t, double, double) {}, 0.0, true);
+        return march_fresh<double>(*setup_, grad_, ray, g, exact, [](std::uint32_t, double, double) {}, 0.0);
     }
 
     glm::vec3 fresh_pixel(int x, int y) {
@@ -156,7 +157,7 @@ private:
         std::uint32_t taken = 0;
         const glm::vec3 c = march_fresh<float>(
             *setup_, grad_, ray, g, [&](float v) { return setup_->table.lookup(v); },
-            [&](std::uint32_t, float, float) { ++taken; }, std::max(setup_->ert, kCompositeErt), true, skip_.get());
+            [&](std::uint32_t, float, float) { ++taken; }, std::max(setup_->ert, kCompositeErt), skip_.get());
         counters_.add(1, taken, taken);
         return c;
     }
@@ -323,8 +324,7 @@ private:
             // can reveal anything; then the pixel is composited from what was stored, exactly
             // as every later re-composite will do it.
             const std::uint64_t offset = cache.offset(x, y);
-            march_fresh<float>(*setup_, grad_, ray, g, [](float) { return glm::vec4(0.0f); },
-                               [&](std::uint32_t i, float v, float s) { cache.store(offset + i, v, s); }, 0.0, false);
+            fill_ray(*setup_, grad_, ray, g, cache, offset);
             const glm::vec3 c = composite_cached(ray, g, offset, g.n);
             if (scene_.render.overlay) complete_chunk_composites(offset, g.n);
             return c;

@@ -52,8 +52,7 @@ void SampleCache::allocate(const std::vector<RayGeometry>& rays, int w, int h, i
     samples_ = total;
     samples8_.reset(bits == 8 ? total : 0);
     samples16_.reset(bits == 8 ? 0 : total);
-    chunks_.reset(total / kChunk);
-    std::fill_n(chunks_.data(), chunks_.size(), ChunkRecord{0xFFFF, 0, 0, {}});
+    chunks_.reset(total / kChunk);  // written by store_chunk
     epoch_ = 1;
     composites_key_.clear();
     q_max_ = bits == 8 ? 255.0 : 65535.0;

@@ -1,6 +1,7 @@
 // The paper's sample cache: per ray its geometry, per sample the quantised value and shade.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -67,20 +68,37 @@ public:
     std::uint64_t offset(int x, int y) const { return offsets_[pixel(x, y)]; }
 
     // Ray offsets are multiples of kChunk, so every chunk belongs to one ray and the thread
-    // filling that ray owns its min/max: no locking.
+    // filling that ray owns its record: no locking.
     static constexpr std::uint64_t kChunk = 16;
 
-    void store(std::uint64_t at, float value, float shade) {
-        const double qd = std::clamp((double(value) - value_min_) * value_to_q_, 0.0, q_max_);
-        const std::uint16_t q = std::uint16_t(qd + 0.5);
-        const auto s = std::uint16_t(std::clamp(double(shade) * shade_to_q_, 0.0, 65535.0) + 0.5);
+    // Stores samples [at, at + n) of one chunk (at a multiple of kChunk, n <= kChunk: all the
+    // ray has there) and writes the chunk's record: its value range, and no composite yet.
+    // Plain loops over the lanes, which vectorise. Each chunk is stored once, whole, so
+    // allocate() leaves the records unwritten: initialising them first cost a pass over
+    // ~100 MB before the first progressive level could start.
+    void store_chunk(std::uint64_t at, const float* __restrict value, const float* __restrict shade, int n) {
+        alignas(64) std::uint16_t q[kChunk], s[kChunk];
+        const double lo = value_min_, to_q = value_to_q_, top = q_max_, to_s = shade_to_q_;
+        for (int j = 0; j < n; ++j) {
+            double qd = (double(value[j]) - lo) * to_q;
+            qd = qd > 0.0 ? qd : 0.0;  // NaN-safe: NaN becomes 0
+            qd = qd < top ? qd : top;
+            double sd = double(shade[j]) * to_s;
+            sd = sd > 0.0 ? sd : 0.0;
+            sd = sd < 65535.0 ? sd : 65535.0;
+            q[j] = std::uint16_t(qd + 0.5);
+            s[j] = std::uint16_t(sd + 0.5);
+        }
+        std::uint16_t q_lo = 0xFFFF, q_hi = 0;
+        for (int j = 0; j < n; ++j) {
+            q_lo = q[j] < q_lo ? q[j] : q_lo;
+            q_hi = q[j] > q_hi ? q[j] : q_hi;
+        }
         if (value_bits == 8)
-            samples8_[at] = {std::uint8_t(q), s};
+            for (int j = 0; j < n; ++j) samples8_[at + std::uint64_t(j)] = {std::uint8_t(q[j]), s[j]};
         else
-            samples16_[at] = {q, s};
-        ChunkRecord& c = chunks_[at / kChunk];
-        c.min = std::min(c.min, q);
-        c.max = std::max(c.max, q);
+            for (int j = 0; j < n; ++j) samples16_[at + std::uint64_t(j)] = {q[j], s[j]};
+        chunks_[at / kChunk] = ChunkRecord{q_lo, q_hi, 0, {}};
     }
     // The record of chunk `at / kChunk`: value range, and the composite (see ChunkRecord).
     const ChunkRecord& chunk(std::uint64_t at) const { return chunks_[at / kChunk]; }

@@ -22,42 +22,91 @@ struct Shader {
     // `depth` the depth-cue distance d in [0,1].
     template <class T>
     T shade(const glm::vec<3, T>& gradient, const glm::vec<3, T>& eye, T depth) const {
-        // Rounding can put a sample a hair outside the bounding sphere; d is clamped to [0, 1].
-        const T divisor = depth_cue ? std::clamp(depth, T(0), T(1)) + T(k) : T(1);
-        T s = T(ka);
-        const T g = glm::length(gradient);
-        if (g > T(min_gradient) && (kd != 0.0 || ks != 0.0)) {
-            const glm::vec<3, T> n = -gradient / g;
-            const glm::vec<3, T> l(light);
-            if (kd != 0.0) s += T(kd) * facing(glm::dot(n, l));
-            if (ks != 0.0) {
-                const glm::vec<3, T> h_sum = eye + l;
-                const T h_len = glm::length(h_sum);
-                // E = -L has no half vector: the highlight is then taken as zero.
-                if (h_len > T(1e-12)) s += T(ks) * power(facing(glm::dot(h_sum / h_len, n)));
+        T s;
+        shade_lanes(&gradient.x, &gradient.y, &gradient.z, &depth, eye, &s, 1);
+        return s;
+    }
+
+    // shade() for n samples of one ray (E is the same for all): plain loops over arrays,
+    // which the compiler vectorises for the cache fill. Terms whose coefficient is zero are
+    // skipped whole, and E + L, the same for every sample, is normalised once.
+    template <class T>
+    void shade_lanes(const T* __restrict gx, const T* __restrict gy, const T* __restrict gz,
+                     const T* __restrict depth, const glm::vec<3, T>& eye, T* __restrict out, int n) const {
+        constexpr int kMaxLanes = 16;
+        const glm::vec<3, T> l(light);
+        const T gmin = T(min_gradient), ambient = T(ka), cue = T(k);
+        for (int j0 = 0; j0 < n; j0 += kMaxLanes) {
+            const int m_lanes = n - j0 < kMaxLanes ? n - j0 : kMaxLanes;
+            // -gradient / |gradient| where |gradient| > min_gradient; elsewhere no normal
+            // (lit = 0: ambient only).
+            alignas(64) T nx[kMaxLanes], ny[kMaxLanes], nz[kMaxLanes], lit[kMaxLanes], s[kMaxLanes];
+            for (int j = 0; j < m_lanes; ++j) {
+                const T x = gx[j0 + j], y = gy[j0 + j], z = gz[j0 + j];
+                const T g = std::sqrt(x * x + y * y + z * z);
+                const bool has_normal = g > gmin;
+                const T inv = T(-1) / (has_normal ? g : T(1));
+                nx[j] = x * inv;
+                ny[j] = y * inv;
+                nz[j] = z * inv;
+                lit[j] = has_normal ? T(1) : T(0);
+                s[j] = ambient;
+            }
+            if (kd != 0.0) {
+                const T kd_t = T(kd);
+                for (int j = 0; j < m_lanes; ++j)
+                    s[j] += kd_t * lit[j] * facing(nx[j] * l.x + ny[j] * l.y + nz[j] * l.z);
+            }
+            const glm::vec<3, T> h_sum = eye + l;
+            const T h_len = glm::length(h_sum);
+            // E = -L has no half vector: the highlight is then taken as zero.
+            if (ks != 0.0 && h_len > T(1e-12)) {
+                const glm::vec<3, T> h = h_sum / h_len;
+                alignas(64) T c[kMaxLanes];
+                for (int j = 0; j < m_lanes; ++j) c[j] = facing(nx[j] * h.x + ny[j] * h.y + nz[j] * h.z);
+                power_lanes(c, m_lanes);
+                const T ks_t = T(ks);
+                for (int j = 0; j < m_lanes; ++j) s[j] += ks_t * lit[j] * c[j];
+            }
+            if (depth_cue) {
+                // Rounding can put a sample a hair outside the bounding sphere; d is clamped
+                // to [0, 1].
+                for (int j = 0; j < m_lanes; ++j) {
+                    T d = depth[j0 + j];
+                    d = d > T(0) ? d : T(0);
+                    d = d < T(1) ? d : T(1);
+                    out[j0 + j] = s[j] / (d + cue);
+                }
+            } else {
+                for (int j = 0; j < m_lanes; ++j) out[j0 + j] = s[j];
             }
         }
-        return s / divisor;
     }
     // The largest S any sample can take; scales the 16-bit shade in the sample cache.
     double max_shade() const { return (ka + kd + ks) / (depth_cue ? k : 1.0); }
 
 private:
-    // x^m; the usual small integer exponents by repeated squaring, far cheaper than pow().
+    // x^m in place; the usual small integer exponents by repeated squaring, far cheaper than
+    // pow(), with the loop over the exponent's bits outside the loop over lanes.
     template <class T>
-    T power(T x) const {
+    void power_lanes(T* __restrict x, int n) const {
         if (m >= 0.0 && m <= 64.0 && m == std::floor(m)) {
-            T result = T(1);
-            for (unsigned e = unsigned(m); e; e >>= 1, x *= x)
-                if (e & 1u) result *= x;
-            return result;
+            alignas(64) T result[16];
+            for (int j = 0; j < n; ++j) result[j] = T(1);
+            for (unsigned e = unsigned(m); e; e >>= 1) {
+                if (e & 1u)
+                    for (int j = 0; j < n; ++j) result[j] *= x[j];
+                for (int j = 0; j < n; ++j) x[j] *= x[j];
+            }
+            for (int j = 0; j < n; ++j) x[j] = result[j];
+            return;
         }
-        return std::pow(x, T(m));
+        for (int j = 0; j < n; ++j) x[j] = std::pow(x[j], T(m));
     }
     template <class T>
     T facing(T c) const {
-        c = two_sided ? std::abs(c) : std::max(c, T(0));
-        return std::min(c, T(1));
+        c = two_sided ? std::abs(c) : (c > T(0) ? c : T(0));
+        return c < T(1) ? c : T(1);
     }
 };
 
