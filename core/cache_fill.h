@@ -22,22 +22,24 @@ namespace vs {
 inline void fill_ray(const RenderSetup& s, const GradientVolume& grad, const Ray& ray, const RayGeometry& g,
                      SampleCache& cache, std::uint64_t offset) {
     constexpr std::uint32_t kChunk = SampleCache::kChunk;
+    static_assert(int(kChunk) <= GradientVolume::kLanes, "a chunk is fetched in one call");
     const RayState<float> st = begin_ray<float>(s, ray, g);
     const glm::vec3 inv_spacing(1.0 / s.spacing);
     const glm::vec3 eye = -st.dir;
     const DepthAlongRay<float> depth(s, ray);
     for (std::uint32_t c0 = 0; c0 < g.n; c0 += kChunk) {
         const int n = int(std::min(kChunk, g.n - c0));
-        alignas(64) float value[kChunk], gx[kChunk], gy[kChunk], gz[kChunk], d[kChunk], shade[kChunk];
+        alignas(64) float qx[kChunk], qy[kChunk], qz[kChunk], d[kChunk];
         for (int j = 0; j < n; ++j) {
             const float t = st.midpoint(int(c0) + j);
-            const glm::vec4 vg = grad.sample<float>((st.origin + st.dir * t) * inv_spacing);
-            value[j] = vg.x;
-            gx[j] = vg.y;
-            gy[j] = vg.z;
-            gz[j] = vg.w;
+            const glm::vec3 q = (st.origin + st.dir * t) * inv_spacing;
+            qx[j] = q.x;
+            qy[j] = q.y;
+            qz[j] = q.z;
             d[j] = depth.at(t);
         }
+        alignas(64) float value[kChunk], gx[kChunk], gy[kChunk], gz[kChunk], shade[kChunk];
+        grad.sample_lanes(qx, qy, qz, n, value, gx, gy, gz);
         s.shader.shade_lanes(gx, gy, gz, d, eye, shade, n);
         cache.store_chunk(offset + c0, value, shade, n);
     }

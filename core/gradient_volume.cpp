@@ -2,6 +2,11 @@
 #include "gradient_volume.h"
 
 #include <algorithm>
+#include <cstdint>
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 #include "core/parallel_for.h"
 
@@ -74,6 +79,65 @@ GradientVolume::GradientVolume(const Volume& v, GradientMethod method)
                     glm::vec4(v.at(i, j, k), derivative(i, j, k, 0, sobel),
                               derivative(i, j, k, 1, sobel), derivative(i, j, k, 2, sobel));
     });
+}
+
+void GradientVolume::sample_lanes(const float* __restrict qx, const float* __restrict qy,
+                                  const float* __restrict qz, int n, float* __restrict value,
+                                  float* __restrict gx, float* __restrict gy, float* __restrict gz) const {
+    alignas(64) int base[kLanes];
+    alignas(64) float fx[kLanes], fy[kLanes], fz[kLanes];
+    const float mx = max_index_.x, my = max_index_.y, mz = max_index_.z;
+    const int lx = last_cell_.x, ly = last_cell_.y, lz = last_cell_.z;
+    // Cell indices fit 32-bit lanes: a Volume has at most 2^31 voxels (Volume::kMaxVoxels).
+    static_assert(Volume::kMaxVoxels <= std::int64_t(1) << 31);
+    const int row = step_.y, slice = step_.z;  // 0 along single-voxel axes, where the index is 0
+    // As sample(): clamped to the data box (NaN to 0), the cell's corner no further than the
+    // last cell, the fractions from that corner.
+    for (int j = 0; j < n; ++j) {
+        float x = qx[j] > 0.0f ? qx[j] : 0.0f, y = qy[j] > 0.0f ? qy[j] : 0.0f, z = qz[j] > 0.0f ? qz[j] : 0.0f;
+        x = x < mx ? x : mx;
+        y = y < my ? y : my;
+        z = z < mz ? z : mz;
+        int i = int(x), k = int(y), l = int(z);
+        i = i < lx ? i : lx;
+        k = k < ly ? k : ly;
+        l = l < lz ? l : lz;
+        fx[j] = x - float(i);
+        fy[j] = y - float(k);
+        fz[j] = z - float(l);
+        base[j] = l * slice + k * row + i;
+    }
+    const glm::vec4* cells = cells_.data();
+    const std::size_t dx = step_.x, dy = step_.y, dz = step_.z;
+    int j = 0;
+#if defined(__SSE2__)
+    auto at = [&](int p) {
+        const float* c = &cells[base[p]].x;
+        auto cell = [&](std::size_t o) { return _mm_loadu_ps(c + 4 * o); };
+        auto mix = [](__m128 a, __m128 b, __m128 t) { return _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(b, a), t)); };
+        const __m128 tx = _mm_set1_ps(fx[p]), ty = _mm_set1_ps(fy[p]), tz = _mm_set1_ps(fz[p]);
+        const __m128 c00 = mix(cell(0), cell(dx), tx);
+        const __m128 c10 = mix(cell(dy), cell(dy + dx), tx);
+        const __m128 c01 = mix(cell(dz), cell(dz + dx), tx);
+        const __m128 c11 = mix(cell(dz + dy), cell(dz + dy + dx), tx);
+        return mix(mix(c00, c10, ty), mix(c01, c11, ty), tz);
+    };
+    for (; j + 4 <= n; j += 4) {
+        __m128 a = at(j), b = at(j + 1), c = at(j + 2), d = at(j + 3);
+        _MM_TRANSPOSE4_PS(a, b, c, d);
+        _mm_storeu_ps(value + j, a);
+        _mm_storeu_ps(gx + j, b);
+        _mm_storeu_ps(gy + j, c);
+        _mm_storeu_ps(gz + j, d);
+    }
+#endif
+    for (; j < n; ++j) {
+        const glm::vec4 s = sample<float>(glm::vec3(qx[j], qy[j], qz[j]));
+        value[j] = s.x;
+        gx[j] = s.y;
+        gy[j] = s.z;
+        gz[j] = s.w;
+    }
 }
 
 }  // namespace vs

@@ -59,6 +59,14 @@ public:
         return mix(mix(c00, c10, f.y), mix(c01, c11, f.y), f.z);
     }
 
+    // sample<float> at n <= kLanes voxel-space points (qx, qy, qz), into the value and the
+    // gradient's three components: the cell arithmetic as loops over the lanes, which
+    // vectorise, then per point its eight cells as 16-byte loads and the lerps, four points
+    // transposed into the four arrays at a time. The cache fill's fetch.
+    static constexpr int kLanes = 16;
+    void sample_lanes(const float* qx, const float* qy, const float* qz, int n, float* value, float* gx,
+                      float* gy, float* gz) const;
+
     std::size_t bytes() const { return cells_.size() * sizeof(glm::vec4); }
 
 private:

@@ -36,12 +36,18 @@ struct Shader {
         constexpr int kMaxLanes = 16;
         const glm::vec<3, T> l(light);
         const T gmin = T(min_gradient), ambient = T(ka), cue = T(k);
+        const glm::vec<3, T> h_sum = eye + l;
+        const T h_len = glm::length(h_sum);
+        // E = -L has no half vector: the highlight is then taken as zero.
+        const bool specular = ks != 0.0 && h_len > T(1e-12);
+        const glm::vec<3, T> h = specular ? h_sum / h_len : glm::vec<3, T>(0);
         for (int j0 = 0; j0 < n; j0 += kMaxLanes) {
-            const int m_lanes = n - j0 < kMaxLanes ? n - j0 : kMaxLanes;
+            const int lanes = n - j0 < kMaxLanes ? n - j0 : kMaxLanes;
+            T* __restrict s = out + j0;
             // -gradient / |gradient| where |gradient| > min_gradient; elsewhere no normal
             // (lit = 0: ambient only).
-            alignas(64) T nx[kMaxLanes], ny[kMaxLanes], nz[kMaxLanes], lit[kMaxLanes], s[kMaxLanes];
-            for (int j = 0; j < m_lanes; ++j) {
+            alignas(64) T nx[kMaxLanes], ny[kMaxLanes], nz[kMaxLanes], lit[kMaxLanes];
+            for (int j = 0; j < lanes; ++j) {
                 const T x = gx[j0 + j], y = gy[j0 + j], z = gz[j0 + j];
                 const T g = std::sqrt(x * x + y * y + z * z);
                 const bool has_normal = g > gmin;
@@ -54,31 +60,25 @@ struct Shader {
             }
             if (kd != 0.0) {
                 const T kd_t = T(kd);
-                for (int j = 0; j < m_lanes; ++j)
+                for (int j = 0; j < lanes; ++j)
                     s[j] += kd_t * lit[j] * facing(nx[j] * l.x + ny[j] * l.y + nz[j] * l.z);
             }
-            const glm::vec<3, T> h_sum = eye + l;
-            const T h_len = glm::length(h_sum);
-            // E = -L has no half vector: the highlight is then taken as zero.
-            if (ks != 0.0 && h_len > T(1e-12)) {
-                const glm::vec<3, T> h = h_sum / h_len;
+            if (specular) {
                 alignas(64) T c[kMaxLanes];
-                for (int j = 0; j < m_lanes; ++j) c[j] = facing(nx[j] * h.x + ny[j] * h.y + nz[j] * h.z);
-                power_lanes(c, m_lanes);
+                for (int j = 0; j < lanes; ++j) c[j] = facing(nx[j] * h.x + ny[j] * h.y + nz[j] * h.z);
+                power_lanes(c, lanes);
                 const T ks_t = T(ks);
-                for (int j = 0; j < m_lanes; ++j) s[j] += ks_t * lit[j] * c[j];
+                for (int j = 0; j < lanes; ++j) s[j] += ks_t * lit[j] * c[j];
             }
             if (depth_cue) {
                 // Rounding can put a sample a hair outside the bounding sphere; d is clamped
                 // to [0, 1].
-                for (int j = 0; j < m_lanes; ++j) {
+                for (int j = 0; j < lanes; ++j) {
                     T d = depth[j0 + j];
                     d = d > T(0) ? d : T(0);
                     d = d < T(1) ? d : T(1);
-                    out[j0 + j] = s[j] / (d + cue);
+                    s[j] /= d + cue;
                 }
-            } else {
-                for (int j = 0; j < m_lanes; ++j) out[j0 + j] = s[j];
             }
         }
     }
@@ -87,18 +87,25 @@ struct Shader {
 
 private:
     // x^m in place; the usual small integer exponents by repeated squaring, far cheaper than
-    // pow(), with the loop over the exponent's bits outside the loop over lanes.
+    // pow(), with the loop over the exponent's bits outside the loops over lanes. (The last
+    // step multiplies into x rather than copying the result back: GCC makes a copy loop a
+    // memcpy call, which for 16 floats costs more than the arithmetic.)
     template <class T>
     void power_lanes(T* __restrict x, int n) const {
         if (m >= 0.0 && m <= 64.0 && m == std::floor(m)) {
+            unsigned e = unsigned(m);
+            if (e == 0) {
+                for (int j = 0; j < n; ++j) x[j] = T(1);
+                return;
+            }
             alignas(64) T result[16];
             for (int j = 0; j < n; ++j) result[j] = T(1);
-            for (unsigned e = unsigned(m); e; e >>= 1) {
+            for (; e > 1; e >>= 1) {
                 if (e & 1u)
                     for (int j = 0; j < n; ++j) result[j] *= x[j];
                 for (int j = 0; j < n; ++j) x[j] *= x[j];
             }
-            for (int j = 0; j < n; ++j) x[j] = result[j];
+            for (int j = 0; j < n; ++j) x[j] *= result[j];  // the top bit
             return;
         }
         for (int j = 0; j < n; ++j) x[j] = std::pow(x[j], T(m));

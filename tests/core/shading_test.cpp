@@ -2,6 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+
+#include <glm/geometric.hpp>
+#include <glm/vec2.hpp>
 
 #include "core/shading.h"
 
@@ -66,6 +70,38 @@ TEST(Shading, HugeExponentStaysFinite) {
     EXPECT_TRUE(std::isfinite(v));
     EXPECT_GE(v, 0.0);
     EXPECT_LE(v, 1.0);
+}
+
+// The lane version the cache fill uses, in float over several blocks of lanes, against the
+// one-sample shade in double, for each combination of the terms that are skipped or special.
+TEST(Shading, LanesMatchOneSampleShadeInDouble) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> u(-3.0f, 3.0f), d(-0.1f, 1.1f);
+    constexpr int n = 37;
+    float gx[n], gy[n], gz[n], depth[n], out[n];
+    for (int j = 0; j < n; ++j) {
+        gx[j] = u(rng);
+        gy[j] = u(rng);
+        gz[j] = u(rng);
+        depth[j] = d(rng);
+    }
+    gx[3] = gy[3] = gz[3] = 0.0f;   // no normal: ambient only
+    gx[5] = 1e-8f, gy[5] = gz[5] = 0.0f;  // below min_gradient
+    const glm::dvec3 eye = glm::normalize(glm::dvec3(0.3, -0.2, 1.0));
+    for (const bool two_sided : {true, false})
+        for (const bool cue : {true, false})
+            for (const double m : {0.0, 1.0, 10.0, 2.5})
+                for (const glm::dvec2 kdks : {glm::dvec2(0.7, 0.2), glm::dvec2(0.0, 0.2), glm::dvec2(0.7, 0.0)}) {
+                    Shader s{0.1, kdks.x, kdks.y, m, two_sided, cue, 0.5, glm::normalize(glm::dvec3(0.2, 0.4, 1.0)),
+                             1e-6};
+                    s.shade_lanes(gx, gy, gz, depth, glm::vec3(eye), out, n);
+                    for (int j = 0; j < n; ++j) {
+                        const double want = s.shade(glm::dvec3(gx[j], gy[j], gz[j]), eye, double(depth[j]));
+                        EXPECT_NEAR(out[j], want, 2e-5 * (1.0 + want))
+                            << "lane " << j << " two_sided " << two_sided << " cue " << cue << " m " << m << " kd "
+                            << kdks.x << " ks " << kdks.y;
+                    }
+                }
 }
 
 }  // namespace
