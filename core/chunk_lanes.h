@@ -198,17 +198,18 @@ void plain_lanes(const SampleCache& cache, const Sample* samples, std::uint64_t 
     out.n = n;
 }
 
-// Samples [k0, k0 + n) of a ray in general: the matte's B, gamma, desaturation, and the
-// opacity correction for each segment's own length (the cut end segments are shorter).
-template <class Sample>
-void general_lanes(const RenderSetup& s, const RayState<float>& st, const SampleCache& cache, const Sample* samples,
-                   std::uint64_t offset, int k0, int n, const CompositeTables& tables, int last, ChunkLanes& out) {
+// Samples [k0, k0 + n) of a ray in general, from their values and shades: the matte's B,
+// gamma, desaturation, and the opacity correction for each segment's own length (the cut end
+// segments are shorter). `in_seed_span` false says the samples lie outside the ray's seed span,
+// where B = 0 exactly, so it is not evaluated.
+inline void general_lanes(const RenderSetup& s, const RayState<float>& st, const float* value, const float* shade,
+                          int k0, int n, const CompositeTables& tables, int last, bool in_seed_span,
+                          ChunkLanes& out) {
     constexpr int kMax = ChunkLanes::kMax;
-    alignas(64) float value[kMax], shade[kMax], t[kMax], b[kMax], a[kMax];
+    alignas(64) float t[kMax], b[kMax], a[kMax];
     alignas(64) float cr[kMax], cg[kMax], cb[kMax], opacity[kMax];
-    unpack_samples(cache, samples, offset + std::uint64_t(k0), n, value, shade);
     const Matte& m = s.matte;
-    if (m.active) {
+    if (m.active && in_seed_span) {
         for (int j = 0; j < n; ++j) t[j] = st.midpoint(k0 + j);
         st.matte.weights(t, value, n, b);
     } else {
@@ -258,6 +259,15 @@ void general_lanes(const RenderSetup& s, const RayState<float>& st, const Sample
         out.keep[j] = 1.0f - alpha;
     }
     out.n = n;
+}
+
+// general_lanes for cached samples [k0, k0 + n) of the ray at `offset`.
+template <class Sample>
+void general_lanes(const RenderSetup& s, const RayState<float>& st, const SampleCache& cache, const Sample* samples,
+                   std::uint64_t offset, int k0, int n, const CompositeTables& tables, int last, ChunkLanes& out) {
+    alignas(64) float value[ChunkLanes::kMax], shade[ChunkLanes::kMax];
+    unpack_samples(cache, samples, offset + std::uint64_t(k0), n, value, shade);
+    general_lanes(s, st, value, shade, k0, n, tables, last, true, out);
 }
 
 }  // namespace vs

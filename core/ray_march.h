@@ -122,19 +122,14 @@ private:
 };
 
 // Adds sample i with data value `value`, shade S and classification (rgb, opacity per dt0):
-// the fresh and reference paths, one sample at a time (cached composites use chunk_lanes.h).
+// the reference path, one sample at a time (the float paths use chunk_lanes.h).
 template <class T>
 inline void composite_sample(const RenderSetup& s, RayState<T>& st, int i, T value, T shade,
                              const glm::vec<4, T>& cls) {
     if (!(cls.w > T(0))) return;  // gamma * 0 = 0: nothing the matte can do
     T b = T(0), gamma = T(1);
     if (s.matte.active) {
-        if (i >= st.seed_lo && i < st.seed_hi) {
-            if constexpr (std::is_same_v<T, float>)
-                b = st.matte.weight(st.midpoint(i), value);
-            else
-                b = s.matte.weight(st.position(i), value);
-        }
+        if (i >= st.seed_lo && i < st.seed_hi) b = T(s.matte.weight(st.position(i), value));
         gamma = s.matte.gamma(b);
     }
     const T a = std::clamp(gamma * cls.w, T(0), T(1));
@@ -180,15 +175,13 @@ struct DepthAlongRay {
     T at(T t) const { return d0 + rate * t; }
 };
 
-// Samples one ray fresh and composites it: trilinear value and gradient, shading,
-// classification through `classify(value) -> vec4` (the table, or the exact maps in reference
-// mode). `visit(i, V, S)` sees every sample taken; `ert` > 0 allows early termination and a
-// `skip` grid jumps over blocks that classify transparent. (The cache fill samples every ray
-// to its end: cache_fill.h.)
-template <class T, class Classify, class Visit>
-glm::vec3 march_fresh(const RenderSetup& s, const GradientVolume& grad, const Ray& ray,
-                      const RayGeometry& g, const Classify& classify, Visit&& visit, double ert,
-                      const SkipGrid* skip = nullptr) {
+// Samples one ray fresh and composites it sample by sample, every sample to the ray's end:
+// trilinear value and gradient, shading, classification through `classify(value) -> vec4`.
+// The reference mode's path (T = double, the exact maps); the float paths go a chunk at a time
+// (fresh_march.h, cache_fill.h).
+template <class T, class Classify>
+glm::vec3 march_reference(const RenderSetup& s, const GradientVolume& grad, const Ray& ray,
+                          const RayGeometry& g, const Classify& classify) {
     using V3 = glm::vec<3, T>;
     RayState<T> st = begin_ray<T>(s, ray, g);
     const V3 inv_spacing = V3(1.0 / s.spacing);
@@ -196,19 +189,9 @@ glm::vec3 march_fresh(const RenderSetup& s, const GradientVolume& grad, const Ra
     const DepthAlongRay<T> depth(s, ray);
     for (std::uint32_t i = 0; i < g.n; ++i) {
         const T t = st.midpoint(int(i));
-        const V3 q = (st.origin + st.dir * t) * inv_spacing;
-        if (skip) {
-            const glm::ivec3 b = skip->block_of(glm::vec3(q));
-            if (skip->transparent(b)) {
-                i = sample_after_block(st, *skip, b, i) - 1;
-                continue;
-            }
-        }
-        const glm::vec<4, T> vg = grad.sample<T>(q);
+        const glm::vec<4, T> vg = grad.sample<T>((st.origin + st.dir * t) * inv_spacing);
         const T shade = s.shader.shade(V3(vg.y, vg.z, vg.w), eye, depth.at(t));
-        visit(i, vg.x, shade);
         composite_sample(s, st, int(i), vg.x, shade, glm::vec<4, T>(classify(vg.x)));
-        if (st.trans < T(ert)) break;
     }
     return finish_ray(s, st);
 }

@@ -5,6 +5,7 @@
 
 #include "core/cache_fill.h"
 #include "core/chunk_lanes.h"
+#include "core/fresh_march.h"
 #include "core/overlay_region.h"
 #include "core/pixel_scheduler.h"
 #include "core/ray_march.h"
@@ -73,6 +74,7 @@ public:
             st.path = "fresh";
             result.image = Image(w, h);
             prepare_skip_grid();
+            prepare_tables();
             run_levels(result.image, full(), scene_.render.progressive, cancel_, start_, st, on_level_,
                        [&](int x, int y) { return fresh_pixel(x, y); });
         } else {
@@ -143,7 +145,7 @@ private:
             return glm::dvec4(setup_->colour(v), setup_->opacity(v));
         };
         counters_.add(1, g.n, g.n);
-        return march_fresh<double>(*setup_, grad_, ray, g, exact, [](std::uint32_t, double, double) {}, 0.0);
+        return march_reference<double>(*setup_, grad_, ray, g, exact);
     }
 
     glm::vec3 fresh_pixel(int x, int y) {
@@ -155,9 +157,8 @@ private:
     glm::vec3 fresh_ray(const Ray& ray, const RayGeometry& g) {
         if (g.n == 0) return background_;
         std::uint32_t taken = 0;
-        const glm::vec3 c = march_fresh<float>(
-            *setup_, grad_, ray, g, [&](float v) { return setup_->table.lookup(v); },
-            [&](std::uint32_t, float, float) { ++taken; }, std::max(setup_->ert, kCompositeErt), skip_.get());
+        const glm::vec3 c = march_fresh_lanes(*setup_, grad_, ray, g, *tables_,
+                                              float(std::max(setup_->ert, kCompositeErt)), skip_.get(), taken);
         counters_.add(1, taken, taken);
         return c;
     }
