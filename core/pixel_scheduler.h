@@ -2,6 +2,8 @@
 #pragma once
 
 #include <chrono>
+#include <cstddef>
+#include <type_traits>
 #include <vector>
 
 #include "core/cancel.h"
@@ -36,10 +38,15 @@ inline double ms_since(RenderClock::time_point start) {
 // At stride s every pixel on the s-grid (absolute image coordinates) not computed at a coarser
 // level is computed and its value fills the s x s block it heads, inside the mask; stride 1
 // computes each remaining pixel once, so the final image does not depend on progressiveness.
-template <class Shade>
+// With a `preview(x, y)` the first level (stride 4) is drawn with it instead, and its pixels
+// are computed with `shade` again at stride 2: for a filling render, a preview that neither
+// samples to the end of the ray nor stores shows the new view sooner, and the cache is
+// filled behind it.
+template <class Shade, class Preview = std::nullptr_t>
 void run_levels(Image& image, const PixelMask& mask, bool progressive, const CancelToken& cancel,
                 RenderClock::time_point start, RenderStats& stats, const LevelCallback& on_level,
-                Shade&& shade) {
+                Shade&& shade, Preview&& preview = nullptr) {
+    constexpr bool has_preview = !std::is_same_v<std::decay_t<Preview>, std::nullptr_t>;
     const Rect r = mask.bounds;
     if (r.empty()) return;
     // Tiles sit on an absolute 32-pixel grid, so no progressive block straddles two tiles and
@@ -50,7 +57,9 @@ void run_levels(Image& image, const PixelMask& mask, bool progressive, const Can
     const int tiles_y = (r.y1 + kTile - 1) / kTile - first_y;
     const std::vector<int> strides = progressive ? std::vector<int>{4, 2, 1} : std::vector<int>{1};
     for (const int s : strides) {
-        const bool skip_coarser = progressive && s < 4;
+        [[maybe_unused]] const bool previewing = has_preview && progressive && s == 4;
+        // Pixels computed at a coarser level are skipped, unless that level was the preview.
+        const bool skip_coarser = progressive && s < 4 && !(has_preview && s == 2);
         parallel_for_range(IndexRange(0, tiles_x * tiles_y), [&](const IndexRange& range) {
             for (int t = range.begin(); t != range.end(); ++t) {
                 if (cancel.cancelled()) return;
@@ -65,7 +74,11 @@ void run_levels(Image& image, const PixelMask& mask, bool progressive, const Can
                         const int bx0 = std::max(gx, tx0), by0 = std::max(gy, ty0);
                         const int bx1 = std::min(gx + s, tx1), by1 = std::min(gy + s, ty1);
                         if (!mask.any_in(bx0, by0, bx1, by1)) continue;
-                        const glm::vec3 c = shade(gx, gy);
+                        glm::vec3 c;
+                        if constexpr (has_preview)
+                            c = previewing ? preview(gx, gy) : shade(gx, gy);
+                        else
+                            c = shade(gx, gy);
                         for (int y = by0; y < by1; ++y)
                             for (int x = bx0; x < bx1; ++x)
                                 if (mask.contains(x, y)) image.at(x, y) = c;

@@ -329,6 +329,10 @@ private:
             const glm::vec3 c = composite_cached(ray, g, offset, g.n);
             if (scene_.render.overlay) complete_chunk_composites(offset, g.n);
             return c;
+        }, [&](int x, int y) {
+            // The first level uncached (early termination and skipping: a few times less work
+            // per ray than a fill); those pixels are filled at the next level.
+            return fresh_ray(setup_->camera.pixel_ray(x, y), rays[std::size_t(y) * w + x]);
         });
         cache.key = key;
         cache.complete = true;

@@ -1,6 +1,7 @@
 // Overlay rendering equals a full re-composite; progressive levels end in the same image.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <random>
 
 #include "core/overlay_region.h"
@@ -133,6 +134,37 @@ TEST_P(Progressive, FirstLevelIsCoarseBlocks) {
     ASSERT_EQ(first.width, 64);
     for (int y = 0; y < 64; ++y)
         for (int x = 0; x < 64; ++x) ASSERT_EQ(first.at(x, y), first.at(x / 4 * 4, y / 4 * 4));
+}
+
+// A filling render draws its first level uncached (a preview) and fills those pixels at the
+// next level; the preview differs from the final pixels of its grid only by the cache's
+// quantisation.
+TEST_P(Progressive, FirstLevelShowsTheFinalPixelsOfItsGrid) {
+    Scene s = head_scene();
+    s.render.cache = GetParam();
+    s.render.progressive = true;
+    s.matte.seeds = {{{128, 100, 128}, 50}};
+    RenderCaches caches;
+    CancelToken never;
+    Image first;
+    const RenderResult r = render(s, caches, never, [&](const Image& im, const LevelReport& l) {
+        if (l.stride == 4) first = im;
+    });
+    Image grid_first(16, 16), grid_final(16, 16);
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 16; ++x) {
+            grid_first.at(x, y) = first.at(4 * x, 4 * y);
+            grid_final.at(x, y) = r.image.at(4 * x, 4 * y);
+        }
+    const ImageError e = compare_images(grid_first, grid_final);
+    std::printf("first level against the final grid pixels: max %.3g, rms %.3g\n", e.max_abs, e.rmse);
+    if (!GetParam()) {
+        EXPECT_EQ(e.max_abs, 0.0);  // the same uncached samples
+        return;
+    }
+    EXPECT_GT(e.max_abs, 0.0);  // the preview really is uncached
+    EXPECT_LE(e.max_abs, 1e-3);  // measured 2.8e-6 (16-bit cache)
+    EXPECT_LE(e.rmse, 1e-4);
 }
 
 INSTANTIATE_TEST_SUITE_P(CachedAndFresh, Progressive, ::testing::Bool());
