@@ -63,7 +63,7 @@ public:
     // gradient's three components: the cell arithmetic as loops over the lanes, which
     // vectorise, then per point its eight cells as 16-byte loads and the lerps, four points
     // transposed into the four arrays at a time. The cache fill's fetch.
-    static constexpr int kLanes = 16;
+    static constexpr int kLanes = 32;
     void sample_lanes(const float* qx, const float* qy, const float* qz, int n, float* value, float* gx,
                       float* gy, float* gz) const;
 

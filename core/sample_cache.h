@@ -14,8 +14,8 @@
 
 namespace vs {
 
-// One cached sample: quantised value and unorm16 shade side by side, so a chunk of 16 is one
-// 64-byte line (16-bit values) or 48 bytes (8-bit): one memory access where the re-composite
+// One cached sample: quantised value and unorm16 shade side by side, so a chunk of 32 is two
+// 64-byte lines (16-bit values) or 96 bytes (8-bit), read together where the re-composite
 // jumps into a ray.
 struct CachedSample16 {
     std::uint16_t value;
@@ -68,8 +68,11 @@ public:
     std::uint64_t offset(int x, int y) const { return offsets_[pixel(x, y)]; }
 
     // Ray offsets are multiples of kChunk, so every chunk belongs to one ray and the thread
-    // filling that ray owns its record: no locking.
-    static constexpr std::uint64_t kChunk = 16;
+    // filling that ray owns its record: no locking. 32 samples (16 voxels at the usual half
+    // step): against 16, fills are 15% and re-composites 10% faster (per-chunk overhead, half
+    // the records) and overlays as fast (Marschner-Lobb 256^3 and the CT head at 512^2); 64
+    // made re-composites and overlays slower (coarser transparency tests and seed spans).
+    static constexpr std::uint64_t kChunk = 32;
 
     // Stores samples [at, at + n) of one chunk (at a multiple of kChunk, n <= kChunk: all the
     // ray has there) and writes the chunk's record: its value range, and no composite yet.
