@@ -153,8 +153,15 @@ inline void general_terms(const float* __restrict shade, const float* __restrict
     constexpr int alpha_size = AlphaCorrection::kSize;
     const float limit = AlphaCorrection::kLimit;
     const float alpha_scale = float(alpha_size) / limit;
-    // Desaturation is luma + (rgb - luma) B; as a 0/1 float (exact blend, no per-lane bool).
-    const float hue_from_weight = grey ? 1.0f : 0.0f;
+    // Desaturation is luma + (rgb - luma) B, in its own loop so that scenes without it skip it.
+    if (grey) {
+        for (int j = 0; j < n; ++j) {
+            const float luma = 0.2126f * cr[j] + 0.7152f * cg[j] + 0.0722f * cb[j];
+            cr[j] = luma + (cr[j] - luma) * weight[j];
+            cg[j] = luma + (cg[j] - luma) * weight[j];
+            cb[j] = luma + (cb[j] - luma) * weight[j];
+        }
+    }
     for (int j = 0; j < n; ++j) {
         float aj = (gamma0 + gamma1 * weight[j]) * opacity[j];
         aj = aj > 0.0f ? aj : 0.0f;
@@ -172,11 +179,6 @@ inline void general_terms(const float* __restrict shade, const float* __restrict
             const int k = int(y) < alpha_size - 1 ? int(y) : alpha_size - 1;
             alpha = alpha_table[k] + (alpha_table[k + 1] - alpha_table[k]) * (y - float(k));
         }
-        const float luma = 0.2126f * cr[j] + 0.7152f * cg[j] + 0.0722f * cb[j];
-        const float hue = weight[j] * hue_from_weight + (1.0f - hue_from_weight);  // B, or 1
-        cr[j] = luma + (cr[j] - luma) * hue;
-        cg[j] = luma + (cg[j] - luma) * hue;
-        cb[j] = luma + (cb[j] - luma) * hue;
         const float w = alpha * shade[j];
         r[j] = cr[j] * w;
         g[j] = cg[j] * w;
