@@ -21,26 +21,39 @@ namespace vs {
 // each sample's chain of table reads (well over 100 cycles) left the core waiting, since only
 // a few samples fit in its out-of-order window. Here the first pass runs over the whole chunk
 // as plain loops over arrays, which the compiler vectorises (the table reads are written by
-// hand, see lanes::table_rows), and the second applies the short recurrence. Every cached
-// composite goes through these, so overlays, re-composites and the fill's composite agree to
-// the bit.
+// hand, see lanes::table_rows), and the second composites the chunk on its own (composite()),
+// which a walk then applies as a unit. Every composite goes through these (cached and fresh),
+// so overlays, re-composites and the fill's composite agree to the bit.
 struct ChunkLanes {
     static constexpr int kMax = int(SampleCache::kChunk);
     int n = 0;
     alignas(64) float r[kMax], g[kMax], b[kMax];  // colour * alpha * shade
     alignas(64) float keep[kMax];                 // 1 - alpha
 
-    void apply(glm::vec3& colour, float& trans) const {
-        for (int j = 0; j < n; ++j) {
-            colour.x += r[j] * trans;
-            colour.y += g[j] * trans;
-            colour.z += b[j] * trans;
-            trans *= keep[j];
-        }
-    }
+    // The chunk composited on its own, in front of transmittance 1. Sample by sample, each
+    // sample waits for the one before (an FMA per channel, ~4 cycles), and over a whole chunk
+    // that chain outlasted the out-of-order window; here four runs of a quarter chunk are
+    // composited independently (their chains overlap) and then combined front to back.
     ChunkComposite composite() const {
-        ChunkComposite cc{glm::vec3(0.0f), 1.0f};
-        apply(cc.colour, cc.trans);
+        constexpr int kRuns = 4, kRun = kMax / kRuns;
+        static_assert(kMax % kRuns == 0, "runs divide the chunk");
+        glm::vec3 colour[kRuns];
+        float trans[kRuns];
+        for (int q = 0; q < kRuns; ++q) {
+            glm::vec3 c(0.0f);
+            float t = 1.0f;
+            const int end = n < (q + 1) * kRun ? n : (q + 1) * kRun;
+            for (int j = q * kRun; j < end; ++j) {
+                c.x += r[j] * t;
+                c.y += g[j] * t;
+                c.z += b[j] * t;
+                t *= keep[j];
+            }
+            colour[q] = c;
+            trans[q] = t;
+        }
+        ChunkComposite cc{colour[0], trans[0]};
+        for (int q = 1; q < kRuns; ++q) cc.apply({colour[q], trans[q]});
         return cc;
     }
 };

@@ -25,10 +25,9 @@ inline glm::vec3 march_fresh_lanes(const RenderSetup& s, const GradientVolume& g
     const glm::vec3 inv_spacing(1.0 / s.spacing);
     const int last = int(g.n) - 1;
     ChunkLanes lanes;
-    // The running composite in locals (general_lanes reads `st` by reference).
-    glm::vec3 colour = st.colour;
-    float trans = st.trans;
-    for (std::uint32_t i = 0; i < g.n && trans >= ert;) {
+    // The running composite in a local (general_lanes reads `st` by reference).
+    ChunkComposite acc{st.colour, st.trans};
+    for (std::uint32_t i = 0; i < g.n && acc.trans >= ert;) {
         if (skip) {
             const glm::ivec3 b = skip->block_of((st.origin + st.dir * st.midpoint(int(i))) * inv_spacing);
             if (skip->transparent(b)) {
@@ -41,12 +40,12 @@ inline glm::vec3 march_fresh_lanes(const RenderSetup& s, const GradientVolume& g
         sampler.sample(int(i), n, value, shade);
         const bool in_seed_span = int(i) < st.seed_hi && int(i) + n > st.seed_lo;
         general_lanes(s, st, value, shade, int(i), n, tables, last, in_seed_span, lanes);
-        lanes.apply(colour, trans);
+        acc.apply(lanes.composite());
         taken += std::uint32_t(n);
         i += std::uint32_t(n);
     }
-    st.colour = colour;
-    st.trans = trans;
+    st.colour = acc.colour;
+    st.trans = acc.trans;
     return finish_ray(s, st);
 }
 

@@ -198,11 +198,10 @@ private:
         if (st.seed_hi > st.seed_lo) cache.prefetch(offset, std::uint32_t(st.seed_lo), std::uint32_t(st.seed_hi), 0);
         std::uint64_t visited = 0;
         ChunkLanes lanes;
-        // The running composite in locals: `st` is handed to general_lanes by reference, so
+        // The running composite in a local: `st` is handed to general_lanes by reference, so
         // its members would be stored and reloaded around every chunk.
-        glm::vec3 colour = st.colour;
-        float trans = st.trans;
-        for (std::uint32_t c0 = 0; c0 < g.n && trans >= ert; c0 += SampleCache::kChunk) {
+        ChunkComposite acc{st.colour, st.trans};
+        for (std::uint32_t c0 = 0; c0 < g.n && acc.trans >= ert; c0 += SampleCache::kChunk) {
             const std::uint64_t at = offset + c0;
             const ChunkRecord& chunk = cache.chunk(at);
             const std::uint32_t end = std::min<std::uint32_t>(c0 + SampleCache::kChunk, g.n);
@@ -212,8 +211,7 @@ private:
             // composited from its samples (the same arithmetic, so the same bits).
             const ChunkComposite* stored = plain && reuse ? cache.chunk_composite(chunk) : nullptr;
             if (stored) {
-                colour += stored->colour * trans;
-                trans *= stored->trans;
+                acc.apply(*stored);
                 continue;
             }
             // A chunk whose whole value range classifies transparent adds nothing, whatever
@@ -229,16 +227,15 @@ private:
                 const ChunkComposite cc = lanes.composite();
                 if (reuse) cache.set_chunk_composite(at, cc);
                 visited += std::uint64_t(n);
-                colour += cc.colour * trans;
-                trans *= cc.trans;
+                acc.apply(cc);
                 continue;
             }
             general_lanes(*setup_, st, cache, samples, offset, int(c0), n, tables, last, lanes);
-            lanes.apply(colour, trans);
+            acc.apply(lanes.composite());
             visited += std::uint64_t(n);
         }
-        st.colour = colour;
-        st.trans = trans;
+        st.colour = acc.colour;
+        st.trans = acc.trans;
         counters_.add(sampled > 0 ? 1 : 0, sampled, visited);
         return finish_ray(*setup_, st);
     }

@@ -40,6 +40,11 @@ static_assert(sizeof(CachedSample8) == 3, "8-bit samples take three bytes");
 struct ChunkComposite {
     glm::vec3 colour;
     float trans;
+    // Composites `behind` after this (front to back): the one combining step of every walk.
+    void apply(const ChunkComposite& behind) {
+        colour += behind.colour * trans;
+        trans *= behind.trans;
+    }
 };
 struct ChunkRecord {
     std::uint16_t min, max;
