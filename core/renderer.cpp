@@ -82,18 +82,23 @@ public:
             const std::string ckey = composite_key(scene_);
             SampleCache& cache = caches_.samples;
             prepare_tables();
+            bool image_is_last = false;  // result.image is already a copy of last.image
             if (cache.complete && cache.key == key) {
                 if (cache.stride != 1) prepare_skip_grid();  // pixels off the cached base level
                 const bool same_composite = last.valid && last.cache_key == key && last.composite_key == ckey;
                 if (same_composite && last.seeds == scene_.matte.seeds) {
                     st.path = "unchanged";
                     result.image = last.image;
+                    image_is_last = true;
                 } else if (same_composite && scene_.render.overlay && scene_.matte.enabled) {
+                    // Painted over the previous image in place, then copied out once (a cancel
+                    // leaves it half painted, and render() then marks it invalid).
                     st.path = "overlay";
-                    result.image = last.image;
                     const PixelMask mask = overlay_mask(*setup_, cache, changed_seeds(last.seeds, scene_.matte.seeds));
-                    run_levels(result.image, mask, scene_.render.progressive, cancel_, start_, st, on_level_,
+                    run_levels(last.image, mask, scene_.render.progressive, cancel_, start_, st, on_level_,
                                [&](int x, int y) { return cached_pixel(x, y); });
+                    result.image = last.image;
+                    image_is_last = true;
                 } else {
                     st.path = "recomposite";
                     result.image = Image(w, h);
@@ -109,7 +114,7 @@ public:
             last.cache_key = key;
             last.composite_key = ckey;
             last.seeds = scene_.matte.seeds;
-            last.image = result.image;
+            if (!image_is_last) last.image = result.image;
         }
         st.cache_bytes = caches_.samples.complete ? caches_.samples.bytes() : 0;
         st.cache_stride = caches_.samples.complete ? caches_.samples.stride : 0;
@@ -356,7 +361,9 @@ RenderResult render(const Scene& scene, RenderCaches& caches, const CancelToken&
     if (!scene.volume.data) throw SceneError("scene key \"volume\": no volume is loaded");
     try {
         return Frame(scene, caches.impl(), cancel, on_level).run();
-    } catch (const RenderCancelled&) {
+    } catch (...) {
+        // Cancelled or failed: the previous image may be half painted by an overlay, and a
+        // fill that did not complete is no cache.
         caches.impl().last.valid = false;
         if (!caches.impl().samples.complete) caches.impl().samples = SampleCache{};
         throw;

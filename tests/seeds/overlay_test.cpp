@@ -91,6 +91,30 @@ TEST(Overlay, SphereBoundsHoldTheSphereImage) {
     }
 }
 
+// An overlay paints over the previous image in place. Cancelled after its first level, it
+// leaves that image half painted, so the next render must not reuse it: neither when the seed
+// goes back (which would otherwise look "unchanged") nor when the move is made again.
+TEST(Overlay, CancelledOverlayLeavesNoHalfPaintedImage) {
+    Scene s = head_scene();
+    s.render.progressive = true;
+    s.matte.seeds = {{{128, 100, 128}, 50}};
+    RenderCaches caches;
+    CancelToken never;
+    const Image before = render(s, caches, never).image;
+    Scene moved = s;
+    moved.matte.seeds[0].position = {150, 100, 120};
+    const Image after = render(moved, caches, never).image;
+    render(s, caches, never);
+    CancelToken cancel;
+    EXPECT_THROW(render(moved, caches, cancel, [&](const Image&, const LevelReport&) { cancel.cancel(); }),
+                 RenderCancelled);
+    EXPECT_EQ(compare_images(render(s, caches, never).image, before).max_abs, 0.0);
+    EXPECT_THROW(render(moved, caches, cancel, [&](const Image&, const LevelReport&) { cancel.cancel(); }),
+                 RenderCancelled);
+    cancel.reset();
+    EXPECT_EQ(compare_images(render(moved, caches, cancel).image, after).max_abs, 0.0);
+}
+
 class Progressive : public ::testing::TestWithParam<bool> {};
 
 TEST_P(Progressive, FinalLevelEqualsANonProgressiveRender) {
