@@ -3,16 +3,13 @@
 
 #include <cmath>
 
-#if defined(__SSE2__)
-#include <immintrin.h>
-#endif
-
 #include <glm/vec3.hpp>
 
 #include "core/composite_tables.h"
 #include "core/ray_march.h"
 #include "core/render_setup.h"
 #include "core/sample_cache.h"
+#include "core/sse_lanes.h"
 
 namespace vs {
 
@@ -103,33 +100,9 @@ inline void table_rows(const float* __restrict value, const float* __restrict ro
     int j = 0;
 #if defined(__SSE2__)
     auto lerp_row = [&](int k) {
-        const __m128 r0 = _mm_loadu_ps(rows + row[k]);
-        const __m128 r1 = _mm_loadu_ps(rows + row[k] + 4);
-        return _mm_add_ps(r0, _mm_mul_ps(_mm_sub_ps(r1, r0), _mm_set1_ps(frac[k])));
+        return sse::lerp(_mm_loadu_ps(rows + row[k]), _mm_loadu_ps(rows + row[k] + 4), _mm_set1_ps(frac[k]));
     };
-#if defined(__AVX__)
-    // Eight at a time with 32-byte stores: the kernels that read these arrays load 32 bytes,
-    // and a load that spans two 16-byte stores cannot be forwarded from them (a stall of over
-    // ten cycles, which profiled as 7% of a re-composite).
-    for (; j + 8 <= n; j += 8) {
-        __m128 v0 = lerp_row(j), v1 = lerp_row(j + 1), v2 = lerp_row(j + 2), v3 = lerp_row(j + 3);
-        __m128 w0 = lerp_row(j + 4), w1 = lerp_row(j + 5), w2 = lerp_row(j + 6), w3 = lerp_row(j + 7);
-        _MM_TRANSPOSE4_PS(v0, v1, v2, v3);
-        _MM_TRANSPOSE4_PS(w0, w1, w2, w3);
-        _mm256_storeu_ps(r + j, _mm256_set_m128(w0, v0));
-        _mm256_storeu_ps(g + j, _mm256_set_m128(w1, v1));
-        _mm256_storeu_ps(b + j, _mm256_set_m128(w2, v2));
-        _mm256_storeu_ps(a + j, _mm256_set_m128(w3, v3));
-    }
-#endif
-    for (; j + 4 <= n; j += 4) {
-        __m128 v0 = lerp_row(j), v1 = lerp_row(j + 1), v2 = lerp_row(j + 2), v3 = lerp_row(j + 3);
-        _MM_TRANSPOSE4_PS(v0, v1, v2, v3);
-        _mm_storeu_ps(r + j, v0);
-        _mm_storeu_ps(g + j, v1);
-        _mm_storeu_ps(b + j, v2);
-        _mm_storeu_ps(a + j, v3);
-    }
+    j = sse::store_rows_as_columns(lerp_row, n, r, g, b, a);
 #endif
     for (; j < n; ++j) {
         const float* p = rows + row[j];

@@ -4,10 +4,6 @@
 #include <algorithm>
 #include <cstdint>
 
-#if defined(__SSE2__)
-#include <immintrin.h>
-#endif
-
 #include "core/parallel_for.h"
 
 namespace vs {
@@ -112,24 +108,9 @@ void GradientVolume::sample_lanes(const float* __restrict qx, const float* __res
     int j = 0;
 #if defined(__SSE2__)
     auto at = [&](int p) {
-        const float* c = &cells[base[p]].x;
-        auto cell = [&](std::size_t o) { return _mm_loadu_ps(c + 4 * o); };
-        auto mix = [](__m128 a, __m128 b, __m128 t) { return _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(b, a), t)); };
-        const __m128 tx = _mm_set1_ps(fx[p]), ty = _mm_set1_ps(fy[p]), tz = _mm_set1_ps(fz[p]);
-        const __m128 c00 = mix(cell(0), cell(dx), tx);
-        const __m128 c10 = mix(cell(dy), cell(dy + dx), tx);
-        const __m128 c01 = mix(cell(dz), cell(dz + dx), tx);
-        const __m128 c11 = mix(cell(dz + dy), cell(dz + dy + dx), tx);
-        return mix(mix(c00, c10, ty), mix(c01, c11, ty), tz);
+        return trilinear(cells + base[p], dx, dy, dz, _mm_set1_ps(fx[p]), _mm_set1_ps(fy[p]), _mm_set1_ps(fz[p]));
     };
-    for (; j + 4 <= n; j += 4) {
-        __m128 a = at(j), b = at(j + 1), c = at(j + 2), d = at(j + 3);
-        _MM_TRANSPOSE4_PS(a, b, c, d);
-        _mm_storeu_ps(value + j, a);
-        _mm_storeu_ps(gx + j, b);
-        _mm_storeu_ps(gy + j, c);
-        _mm_storeu_ps(gz + j, d);
-    }
+    j = sse::store_rows_as_columns(at, n, value, gx, gy, gz);
 #endif
     for (; j < n; ++j) {
         const glm::vec4 s = sample<float>(glm::vec3(qx[j], qy[j], qz[j]));

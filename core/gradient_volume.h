@@ -5,16 +5,13 @@
 #include <type_traits>
 #include <vector>
 
-#if defined(__SSE2__)
-#include <immintrin.h>
-#endif
-
 #include <glm/common.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 #include "core/huge_page_array.h"
 #include "core/scene.h"
+#include "core/sse_lanes.h"
 
 namespace vs {
 
@@ -39,14 +36,8 @@ public:
         // The float path (every fresh and cache-fill sample) with each cell one 16-byte load:
         // GCC keeps glm's vec4 arithmetic scalar, four loads and lerps per cell.
         if constexpr (std::is_same_v<T, float>) {
-            auto cell = [&](std::size_t o) { return _mm_loadu_ps(&c[o].x); };
-            auto mix = [](__m128 a, __m128 b, float t) { return _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(b, a), _mm_set1_ps(t))); };
-            const __m128 c00 = mix(cell(0), cell(dx), f.x);
-            const __m128 c10 = mix(cell(dy), cell(dy + dx), f.x);
-            const __m128 c01 = mix(cell(dz), cell(dz + dx), f.x);
-            const __m128 c11 = mix(cell(dz + dy), cell(dz + dy + dx), f.x);
             glm::vec4 out;
-            _mm_storeu_ps(&out.x, mix(mix(c00, c10, f.y), mix(c01, c11, f.y), f.z));
+            _mm_storeu_ps(&out.x, trilinear(c, dx, dy, dz, _mm_set1_ps(f.x), _mm_set1_ps(f.y), _mm_set1_ps(f.z)));
             return out;
         }
 #endif
@@ -70,6 +61,19 @@ public:
     std::size_t bytes() const { return cells_.size() * sizeof(glm::vec4); }
 
 private:
+#if defined(__SSE2__)
+    // The eight cells from corner c (neighbours dx, dy, dz cells away) interpolated at fractions
+    // (tx, ty, tz), each cell one 16-byte load.
+    static __m128 trilinear(const glm::vec4* c, std::size_t dx, std::size_t dy, std::size_t dz, __m128 tx,
+                            __m128 ty, __m128 tz) {
+        auto cell = [&](std::size_t o) { return _mm_loadu_ps(&c[o].x); };
+        const __m128 c00 = sse::lerp(cell(0), cell(dx), tx);
+        const __m128 c10 = sse::lerp(cell(dy), cell(dy + dx), tx);
+        const __m128 c01 = sse::lerp(cell(dz), cell(dz + dx), tx);
+        const __m128 c11 = sse::lerp(cell(dz + dy), cell(dz + dy + dx), tx);
+        return sse::lerp(sse::lerp(c00, c10, ty), sse::lerp(c01, c11, ty), tz);
+    }
+#endif
     std::size_t index(int i, int j, int k) const {
         return (std::size_t(k) * dims_.y + j) * dims_.x + i;
     }

@@ -177,10 +177,44 @@ private:
         return composite_cached(setup_->camera.pixel_ray(x, y), g, cache.offset(x, y), 0);
     }
 
-    glm::vec3 composite_cached(const Ray& ray, const RayGeometry& g, std::uint64_t offset, std::uint64_t sampled) {
+    // f(samples) with the cache's sample array of its value width.
+    template <class F>
+    decltype(auto) with_samples(F&& f) const {
         const SampleCache& cache = caches_.samples;
-        return cache.value_bits == 8 ? composite_cached(cache.samples8(), ray, g, offset, sampled)
-                                     : composite_cached(cache.samples16(), ray, g, offset, sampled);
+        return cache.value_bits == 8 ? f(cache.samples8()) : f(cache.samples16());
+    }
+
+    glm::vec3 composite_cached(const Ray& ray, const RayGeometry& g, std::uint64_t offset, std::uint64_t sampled) {
+        return with_samples([&](const auto* samples) { return composite_cached(samples, ray, g, offset, sampled); });
+    }
+
+    // A chunk whose whole value range classifies transparent adds nothing, whatever the matte
+    // (gamma multiplies a zero opacity).
+    bool transparent(const ChunkRecord& chunk) const {
+        const SampleCache& cache = caches_.samples;
+        return setup_->table.transparent_between(cache.decode(chunk.min), cache.decode(chunk.max));
+    }
+
+    // The B = 0 composite of the plain chunk of n samples at `at`: the stored one, or built
+    // from its samples through the interior table (the identity where its range is
+    // transparent, which applies exactly as a no-op: c + 0 t, t x 1) and stored when `keep`,
+    // so that later walks neither read its samples nor test its range again. Counts the
+    // samples it reads into `visited`.
+    template <class Sample>
+    ChunkComposite plain_chunk(const Sample* samples, std::uint64_t at, int n, bool keep, ChunkLanes& lanes,
+                               std::uint64_t& visited) {
+        SampleCache& cache = caches_.samples;
+        const ChunkRecord& chunk = cache.chunk(at);
+        if (keep)
+            if (const ChunkComposite* stored = cache.chunk_composite(chunk)) return *stored;
+        ChunkComposite cc{glm::vec3(0.0f), 1.0f};
+        if (!transparent(chunk)) {
+            plain_lanes(cache, samples, at, n, *tables_, lanes);
+            cc = lanes.composite();
+            visited += std::uint64_t(n);
+        }
+        if (keep) cache.set_chunk_composite(at, cc);
+        return cc;
     }
 
     // The re-composite inner loop, chunk by chunk (see chunk_lanes.h), with a transparency test
@@ -207,34 +241,16 @@ private:
         // its members would be stored and reloaded around every chunk.
         ChunkComposite acc{st.colour, st.trans};
         for (std::uint32_t c0 = 0; c0 < g.n && acc.trans >= ert; c0 += SampleCache::kChunk) {
-            const std::uint64_t at = offset + c0;
-            const ChunkRecord& chunk = cache.chunk(at);
             const std::uint32_t end = std::min<std::uint32_t>(c0 + SampleCache::kChunk, g.n);
             const int n = int(end - c0);
             const bool plain = c0 > 0 && int(end) <= last && (int(end) <= st.seed_lo || int(c0) >= st.seed_hi);
             // With overlays off, no chunk composite is kept or reused: every pixel is
             // composited from its samples (the same arithmetic, so the same bits).
-            const ChunkComposite* stored = plain && reuse ? cache.chunk_composite(chunk) : nullptr;
-            if (stored) {
-                acc.apply(*stored);
-                continue;
-            }
-            // A chunk whose whole value range classifies transparent adds nothing, whatever
-            // the matte (gamma multiplies a zero opacity). Where it is plain its composite is
-            // kept as the identity, which applies exactly as a no-op (c + 0 t, t x 1), so
-            // later walks skip this test.
-            if (setup_->table.transparent_between(cache.decode(chunk.min), cache.decode(chunk.max))) {
-                if (plain && reuse) cache.set_chunk_composite(at, ChunkComposite{glm::vec3(0.0f), 1.0f});
-                continue;
-            }
             if (plain) {
-                plain_lanes(cache, samples, at, n, tables, lanes);
-                const ChunkComposite cc = lanes.composite();
-                if (reuse) cache.set_chunk_composite(at, cc);
-                visited += std::uint64_t(n);
-                acc.apply(cc);
+                acc.apply(plain_chunk(samples, offset + c0, n, reuse, lanes, visited));
                 continue;
             }
+            if (transparent(cache.chunk(offset + c0))) continue;
             general_lanes(*setup_, st, cache, samples, offset, int(c0), n, tables, last, lanes);
             acc.apply(lanes.composite());
             visited += std::uint64_t(n);
@@ -250,22 +266,12 @@ private:
     // cache: a later overlay whose cut-away lets the ray run deeper then finds them ready
     // instead of reading and compositing them itself.
     void complete_chunk_composites(std::uint64_t offset, std::uint32_t n) {
-        SampleCache& cache = caches_.samples;
-        ChunkLanes lanes;
-        for (std::uint32_t c0 = SampleCache::kChunk; c0 + SampleCache::kChunk < n; c0 += SampleCache::kChunk) {
-            const std::uint64_t at = offset + c0;
-            const ChunkRecord& chunk = cache.chunk(at);
-            if (cache.chunk_composite(chunk)) continue;
-            if (setup_->table.transparent_between(cache.decode(chunk.min), cache.decode(chunk.max))) {
-                cache.set_chunk_composite(at, ChunkComposite{glm::vec3(0.0f), 1.0f});  // as composite_cached does
-                continue;
-            }
-            if (cache.value_bits == 8)
-                plain_lanes(cache, cache.samples8(), at, int(SampleCache::kChunk), *tables_, lanes);
-            else
-                plain_lanes(cache, cache.samples16(), at, int(SampleCache::kChunk), *tables_, lanes);
-            cache.set_chunk_composite(at, lanes.composite());
-        }
+        with_samples([&](const auto* samples) {
+            ChunkLanes lanes;
+            std::uint64_t visited = 0;
+            for (std::uint32_t c0 = SampleCache::kChunk; c0 + SampleCache::kChunk < n; c0 += SampleCache::kChunk)
+                plain_chunk(samples, offset + c0, int(SampleCache::kChunk), true, lanes, visited);
+        });
     }
 
     // Empty-space skipping for fresh samples that are composited but not cached.

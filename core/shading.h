@@ -33,7 +33,6 @@ struct Shader {
     template <class T>
     void shade_lanes(const T* __restrict gx, const T* __restrict gy, const T* __restrict gz,
                      const T* __restrict depth, const glm::vec<3, T>& eye, T* __restrict out, int n) const {
-        constexpr int kMaxLanes = 16;
         const glm::vec<3, T> l(light);
         const T gmin = T(min_gradient), ambient = T(ka), cue = T(k);
         const glm::vec<3, T> h_sum = eye + l;
@@ -41,12 +40,12 @@ struct Shader {
         // E = -L has no half vector: the highlight is then taken as zero.
         const bool specular = ks != 0.0 && h_len > T(1e-12);
         const glm::vec<3, T> h = specular ? h_sum / h_len : glm::vec<3, T>(0);
-        for (int j0 = 0; j0 < n; j0 += kMaxLanes) {
-            const int lanes = n - j0 < kMaxLanes ? n - j0 : kMaxLanes;
+        for (int j0 = 0; j0 < n; j0 += kShadeLanes) {
+            const int lanes = n - j0 < kShadeLanes ? n - j0 : kShadeLanes;
             T* __restrict s = out + j0;
             // -gradient / |gradient| where |gradient| > min_gradient; elsewhere no normal
             // (lit = 0: ambient only).
-            alignas(64) T nx[kMaxLanes], ny[kMaxLanes], nz[kMaxLanes], lit[kMaxLanes];
+            alignas(64) T nx[kShadeLanes], ny[kShadeLanes], nz[kShadeLanes], lit[kShadeLanes];
             for (int j = 0; j < lanes; ++j) {
                 const T x = gx[j0 + j], y = gy[j0 + j], z = gz[j0 + j];
                 const T g = std::sqrt(x * x + y * y + z * z);
@@ -64,7 +63,7 @@ struct Shader {
                     s[j] += kd_t * lit[j] * facing(nx[j] * l.x + ny[j] * l.y + nz[j] * l.z);
             }
             if (specular) {
-                alignas(64) T c[kMaxLanes];
+                alignas(64) T c[kShadeLanes];
                 for (int j = 0; j < lanes; ++j) c[j] = facing(nx[j] * h.x + ny[j] * h.y + nz[j] * h.z);
                 power_lanes(c, lanes);
                 const T ks_t = T(ks);
@@ -86,10 +85,12 @@ struct Shader {
     double max_shade() const { return (ka + kd + ks) / (depth_cue ? k : 1.0); }
 
 private:
-    // x^m in place; the usual small integer exponents by repeated squaring, far cheaper than
-    // pow(), with the loop over the exponent's bits outside the loops over lanes. (The last
-    // step multiplies into x rather than copying the result back: GCC makes a copy loop a
-    // memcpy call, which for 16 floats costs more than the arithmetic.)
+    static constexpr int kShadeLanes = 16;  // shade_lanes works through its lanes in blocks of this
+
+    // x^m in place (n <= kShadeLanes); the usual small integer exponents by repeated squaring,
+    // far cheaper than pow(), with the loop over the exponent's bits outside the loops over
+    // lanes. (The last step multiplies into x rather than copying the result back: GCC makes a
+    // copy loop a memcpy call, which for 16 floats costs more than the arithmetic.)
     template <class T>
     void power_lanes(T* __restrict x, int n) const {
         if (m >= 0.0 && m <= 64.0 && m == std::floor(m)) {
@@ -98,7 +99,7 @@ private:
                 for (int j = 0; j < n; ++j) x[j] = T(1);
                 return;
             }
-            alignas(64) T result[16];
+            alignas(64) T result[kShadeLanes];
             for (int j = 0; j < n; ++j) result[j] = T(1);
             for (; e > 1; e >>= 1) {
                 if (e & 1u)
