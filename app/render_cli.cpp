@@ -8,13 +8,13 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
-#include "core/atomic_file.h"
-#include "core/image_io.h"
+#include "core/util/atomic_file.h"
+#include "core/util/image_io.h"
 #include "core/io/load_volume.h"
 #include "core/io/volume_info.h"
-#include "core/renderer.h"
-#include "core/scene_json.h"
-#include "core/scene_volume.h"
+#include "core/render/renderer.h"
+#include "core/scene_file/scene_json.h"
+#include "core/scene_file/scene_volume.h"
 #include "slice_output.h"
 
 namespace vs {

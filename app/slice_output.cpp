@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "core/camera.h"
-#include "core/slice.h"
-#include "core/transfer_function.h"
+#include "core/view/camera.h"
+#include "core/view/slice.h"
+#include "core/maps/transfer_function.h"
 
 namespace vs {
 

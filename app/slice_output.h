@@ -1,8 +1,8 @@
 // The slicer's view as an image file: the cut plane through the first seed, in the colour map.
 #pragma once
 
-#include "core/image.h"
-#include "core/scene.h"
+#include "core/util/image.h"
+#include "core/scene/scene.h"
 
 namespace vs {
 

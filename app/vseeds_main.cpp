@@ -4,7 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "core/allocator_policy.h"
+#include "core/util/allocator_policy.h"
 #include "ui/app.h"
 
 int main(int argc, char** argv) {

@@ -1,5 +1,5 @@
 // vseeds-render: renders a scene headless to PNG, EXR or TIFF through the same core as the explorer.
-#include "core/allocator_policy.h"
+#include "core/util/allocator_policy.h"
 #include "render_cli.h"
 
 int main(int argc, char** argv) {

@@ -1,7 +1,6 @@
 # vseeds_core: the renderer and everything it needs. It must never see GLFW, ImGui or OpenGL.
-file(GLOB VSEEDS_CORE_SOURCES CONFIGURE_DEPENDS
-     ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/io/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/maps/*.cpp)
+# Every .cpp below core/, in the concept folders that core/layers.txt orders.
+file(GLOB_RECURSE VSEEDS_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(vseeds_core STATIC ${VSEEDS_CORE_SOURCES})
 target_include_directories(vseeds_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(vseeds_core PUBLIC GLM_FORCE_XYZW_ONLY)

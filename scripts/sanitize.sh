@@ -2,7 +2,7 @@
 # Builds and tests VolumeSeeds under ASan+UBSan and under TSan (every test but the long sweeps).
 # Usage: scripts/sanitize.sh [asan|tsan|all]   (environment: ASAN_BUILD, TSAN_BUILD, JOBS, TSAN_EXCLUDE)
 # A TSan build runs the core's parallel loops on std::threads rather than through Debian's
-# libtbb.so, which is not built with TSan (core/parallel_for.h says why).
+# libtbb.so, which is not built with TSan (core/util/parallel_for.h says why).
 # Exits non-zero when a test fails or any sanitizer report appears in the test output.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"

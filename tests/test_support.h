@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "core/phantoms.h"
-#include "core/renderer.h"
-#include "core/scene.h"
+#include "core/io/phantoms.h"
+#include "core/render/renderer.h"
+#include "core/scene/scene.h"
 
 namespace vs::testing {
 

@@ -13,7 +13,7 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
-#include "core/image_io.h"
+#include "core/util/image_io.h"
 #include "ui/frame_times.h"
 #include "ui/gl.h"
 #include "ui/replay.h"

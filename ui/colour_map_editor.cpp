@@ -13,7 +13,7 @@
 #include "core/maps/map_edit.h"
 #include "core/maps/map_resolve.h"
 #include "core/maps/paraview_json.h"
-#include "core/transfer_function.h"
+#include "core/maps/transfer_function.h"
 #include "ui/histogram_plot.h"
 
 namespace vs {

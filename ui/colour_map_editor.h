@@ -2,7 +2,7 @@
 // interpolation and ParaView JSON import/export. Edits plain ColourMapSettings.
 #pragma once
 
-#include "core/scene.h"
+#include "core/scene/scene.h"
 
 namespace vs {
 

@@ -9,9 +9,9 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
-#include "core/image_io.h"
-#include "core/scene_json.h"
-#include "core/scene_volume.h"
+#include "core/util/image_io.h"
+#include "core/scene_file/scene_json.h"
+#include "core/scene_file/scene_volume.h"
 #include "ui/panes.h"
 #include "ui/recent_files.h"
 #include "ui/scene_edits.h"

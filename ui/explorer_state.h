@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "core/renderer.h"
-#include "core/scene.h"
-#include "core/slice.h"
+#include "core/render/renderer.h"
+#include "core/scene/scene.h"
+#include "core/view/slice.h"
 
 namespace vs::ui {
 

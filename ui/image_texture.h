@@ -3,7 +3,7 @@
 
 #include <cstdint>
 
-#include "core/image.h"
+#include "core/util/image.h"
 
 namespace vs::ui {
 

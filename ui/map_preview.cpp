@@ -2,7 +2,7 @@
 // the same ColourFunction/OpacityFunction the renderer tabulates.
 #include <algorithm>
 
-#include "core/transfer_function.h"
+#include "core/maps/transfer_function.h"
 #include "ui/panes.h"
 
 namespace vs::ui {

@@ -16,7 +16,7 @@
 #include "core/maps/opacity_presets.h"
 #include "core/maps/opacity_templates.h"
 #include "core/maps/paraview_json.h"
-#include "core/transfer_function.h"
+#include "core/maps/transfer_function.h"
 #include "ui/histogram_plot.h"
 
 namespace vs {

@@ -3,7 +3,7 @@
 
 #include <imgui.h>
 
-#include "core/scene.h"
+#include "core/scene/scene.h"
 #include "ui/explorer_state.h"
 
 namespace vs::ui {

@@ -7,8 +7,8 @@
 
 #include <imgui.h>
 
-#include "core/navigation.h"
-#include "core/picking.h"
+#include "core/view/navigation.h"
+#include "core/render/picking.h"
 #include "ui/image_texture.h"
 #include "ui/panes.h"
 #include "ui/scene_edits.h"

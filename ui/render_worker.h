@@ -10,7 +10,7 @@
 #include <string>
 #include <thread>
 
-#include "core/renderer.h"
+#include "core/render/renderer.h"
 
 namespace vs::ui {
 

@@ -5,7 +5,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "core/transfer_function.h"
+#include "core/maps/transfer_function.h"
 
 namespace vs::ui {
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "core/transfer_function.h"
+#include "core/maps/transfer_function.h"
 #include "embedded_shaders.h"
 #include "ui/gl.h"
 

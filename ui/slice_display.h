@@ -7,8 +7,8 @@
 #include <glm/vec3.hpp>
 #include <imgui.h>
 
-#include "core/scene.h"
-#include "core/slice.h"
+#include "core/scene/scene.h"
+#include "core/view/slice.h"
 
 namespace vs::ui {
 

@@ -7,7 +7,7 @@
 #include <glm/geometric.hpp>
 #include <imgui.h>
 
-#include "core/navigation.h"
+#include "core/view/navigation.h"
 #include "ui/panes.h"
 #include "ui/scene_edits.h"
 #include "ui/slice_display.h"

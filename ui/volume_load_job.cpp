@@ -3,7 +3,7 @@
 
 #include <exception>
 
-#include "core/scene_volume.h"
+#include "core/scene_file/scene_volume.h"
 
 namespace vs::ui {
 

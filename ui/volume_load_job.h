@@ -7,7 +7,7 @@
 #include <string>
 #include <thread>
 
-#include "core/scene.h"
+#include "core/scene/scene.h"
 
 namespace vs::ui {
 

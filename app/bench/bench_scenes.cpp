@@ -5,8 +5,8 @@
 
 #include <glm/glm.hpp>
 
-#include "core/camera.h"
-#include "core/scene_volume.h"
+#include "core/view/camera.h"
+#include "core/scene_file/scene_volume.h"
 
 namespace vs::bench {
 namespace {

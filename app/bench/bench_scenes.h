@@ -4,7 +4,7 @@
 #include <optional>
 #include <string>
 
-#include "core/scene.h"
+#include "core/scene/scene.h"
 
 namespace vs::bench {
 

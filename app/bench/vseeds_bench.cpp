@@ -9,7 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <tbb/info.h>
 
-#include "core/allocator_policy.h"
+#include "core/util/allocator_policy.h"
 #include "bench_plan.h"
 #include "bench_plot.h"
 #include "bench_report.h"

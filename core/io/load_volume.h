@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/volume.h"
+#include "core/volume/volume.h"
 
 namespace vs {
 

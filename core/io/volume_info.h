@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "core/volume.h"
+#include "core/volume/volume.h"
 
 namespace vs {
 

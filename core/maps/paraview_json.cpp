@@ -1,7 +1,7 @@
 // Reading and writing ParaView preset JSON for colour and opacity maps.
 #include "paraview_json.h"
 
-#include "core/atomic_file.h"
+#include "core/util/atomic_file.h"
 
 #include <cmath>
 #include <filesystem>

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/scene.h"
+#include "core/scene/scene.h"
 
 namespace vs {
 

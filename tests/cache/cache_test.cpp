@@ -3,7 +3,7 @@
 
 #include <random>
 
-#include "core/scene_json.h"
+#include "core/scene_file/scene_json.h"
 #include "test_support.h"
 
 namespace vs {

@@ -24,7 +24,7 @@ libs=(-lteem -lnifti2 -lgdcmMSFF -lgdcmDSED -lgdcmCommon
       $(pkg-config --libs OpenImageIO) -lz -ltbb -lpthread)
 
 # The loader sources, instrumented for coverage and ASan; rebuilt only when changed.
-sources=("$root/core/volume.cpp" "$root"/core/io/*.cpp)
+sources=("$root/core/volume/volume.cpp" "$root"/core/io/*.cpp)
 objects=()
 for src in "${sources[@]}"; do
   obj="$build/obj/$(basename "${src%.cpp}").o"

@@ -5,7 +5,7 @@
 
 #include "core/maps/colour_presets.h"
 #include "core/maps/map_resolve.h"
-#include "core/transfer_function.h"
+#include "core/maps/transfer_function.h"
 
 namespace vs {
 namespace {

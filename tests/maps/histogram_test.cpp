@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "core/maps/histogram_log.h"
-#include "core/volume.h"
+#include "core/volume/volume.h"
 
 namespace vs {
 namespace {

@@ -2,7 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "core/maps/map_edit.h"
-#include "core/transfer_function.h"
+#include "core/maps/transfer_function.h"
 
 namespace vs {
 namespace {

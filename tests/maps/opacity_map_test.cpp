@@ -7,7 +7,7 @@
 #include "core/maps/map_resolve.h"
 #include "core/maps/opacity_presets.h"
 #include "core/maps/opacity_templates.h"
-#include "core/transfer_function.h"
+#include "core/maps/transfer_function.h"
 
 namespace vs {
 namespace {

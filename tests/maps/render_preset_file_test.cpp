@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/image_io.h"
-#include "core/transfer_function.h"
+#include "core/util/image_io.h"
+#include "core/maps/transfer_function.h"
 #include "maps_test_support.h"
 
 namespace vs {

@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 
 #include "core/maps/colour_presets.h"
-#include "core/scene_json.h"
-#include "core/transfer_function.h"
+#include "core/scene_file/scene_json.h"
+#include "core/maps/transfer_function.h"
 #include "maps_test_support.h"
 
 namespace vs {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-#include "core/matte.h"
+#include "core/seeds/matte.h"
 
 namespace vs {
 namespace {

@@ -3,7 +3,7 @@
 
 #include <functional>
 
-#include "core/matte.h"
+#include "core/seeds/matte.h"
 #include "test_support.h"
 
 namespace vs {

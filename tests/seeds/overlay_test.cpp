@@ -4,7 +4,7 @@
 #include <cstdio>
 #include <random>
 
-#include "core/overlay_region.h"
+#include "core/render/overlay_region.h"
 #include "test_support.h"
 
 namespace vs {

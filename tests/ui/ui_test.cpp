@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/image_io.h"
+#include "core/util/image_io.h"
 #include "ui_test_helpers.h"
 
 namespace vs::testing {

@@ -8,9 +8,9 @@
 #include <fstream>
 #include <sstream>
 
-#include "core/camera.h"
-#include "core/scene_json.h"
-#include "core/scene_volume.h"
+#include "core/view/camera.h"
+#include "core/scene_file/scene_json.h"
+#include "core/scene_file/scene_volume.h"
 
 namespace vs::testing {
 

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/image.h"
+#include "core/util/image.h"
 
 namespace vs::testing {
 

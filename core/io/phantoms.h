@@ -1,0 +1,30 @@
+// Built-in analytic volumes shared by tests, benchmarks and the demo: known answers, no files.
+#pragma once
+
+#include <string>
+
+#include <glm/vec3.hpp>
+
+#include "core/volume/volume.h"
+
+namespace vs {
+
+// Every voxel equal to `value`.
+VolumePtr make_uniform_phantom(glm::ivec3 size, float value);
+// v = 1 - |p - c| / R: 1 at the centre, 0 on the sphere, negative outside; c is the box centre
+// and R = sphere_phantom_radius(size) in voxel (= world) units.
+VolumePtr make_sphere_phantom(glm::ivec3 size);
+double sphere_phantom_radius(glm::ivec3 size);
+// Marschner & Lobb's test signal (fM = 6, alpha = 0.25) over [-1,1]^3; values in [0,1].
+VolumePtr make_marschner_lobb_phantom(glm::ivec3 size);
+double marschner_lobb(double x, double y, double z);
+// A CT-like head (air 0, soft tissue ~1040, brain 1035, ventricles 1005, vessels 1300,
+// skull 2400) with spacing (1,1,2), like the paper's CT head; default 256x256x128.
+VolumePtr make_head_phantom(glm::ivec3 size);
+
+// Builds a phantom by name ("uniform", "sphere", "marschner-lobb", "head"); size (0,0,0) means
+// the phantom's default. Throws std::invalid_argument naming an unknown phantom.
+VolumePtr make_phantom(const std::string& name, glm::ivec3 size, float value);
+glm::ivec3 default_phantom_size(const std::string& name);
+
+}  // namespace vs

@@ -1,0 +1,86 @@
+// Colour and opacity maps as functions of the data value, and the lookup table the renderer uses.
+#pragma once
+
+#include <algorithm>
+
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "core/scene/scene.h"
+
+namespace vs {
+
+glm::dvec3 linear_srgb_to_oklab(glm::dvec3 rgb);
+glm::dvec3 oklab_to_linear_srgb(glm::dvec3 lab);
+
+// Piecewise interpolation between colour keys, in RGB or Oklab; constant beyond the ends.
+class ColourFunction {
+public:
+    // Keys are sorted by value; of keys sharing a value the last one wins. Empty keys give a
+    // grey ramp over `range`. A preset stands instead of the keys, placed onto `range`
+    // (core/maps/map_resolve.h); likewise a preset or template for OpacityFunction.
+    ColourFunction(const ColourMapSettings& settings, ValueRange range);
+    glm::dvec3 operator()(double value) const;
+    const std::vector<ColourKey>& keys() const { return keys_; }
+
+private:
+    std::vector<ColourKey> keys_;
+    ColourSpace space_;
+};
+
+// Opacity per voxel step as a function of value: linear, or monotone cubic (Fritsch-Carlson),
+// which never leaves the [min, max] of the two neighbouring points; always within [0, 1].
+class OpacityFunction {
+public:
+    OpacityFunction(const OpacityMapSettings& settings, ValueRange range);
+    double operator()(double value) const;
+    const std::vector<OpacityPoint>& points() const { return points_; }
+
+private:
+    std::vector<OpacityPoint> points_;
+    std::vector<double> slopes_;  // monotone-cubic tangents at the points
+    OpacityInterpolation interpolation_;
+};
+
+// Colour and opacity tabulated at kSize evenly spaced values over the volume's range and read
+// with linear interpolation: one table serves fresh renders (exact V) and re-composites
+// (dequantised V), so both classify identically.
+class ClassificationTable {
+public:
+    static constexpr int kSize = 4096;
+    ClassificationTable(const ColourFunction& colour, const OpacityFunction& opacity,
+                        ValueRange range);
+    ClassificationTable(const Scene& scene, ValueRange range);
+
+    // rgb in .xyz, opacity per voxel step in .w.
+    glm::vec4 lookup(float value) const {
+        float x = (value - min_) * scale_;
+        x = x < 0.0f ? 0.0f : (x > float(kSize - 1) ? float(kSize - 1) : x);
+        const int i = int(x);
+        const int j = i + 1 < kSize ? i + 1 : i;
+        const float f = x - float(i);
+        return entries_[i] + (entries_[j] - entries_[i]) * f;
+    }
+    // The entries as kSize x (r, g, b, opacity) floats, and value -> continuous index, for
+    // loops that look up many samples at once (see chunk_lanes.h).
+    const float* raw() const { return &entries_[0].x; }
+    float index_min() const { return min_; }
+    float index_scale() const { return scale_; }
+    // True when every value in [lo, hi] classifies to zero opacity (empty-space skipping).
+    bool transparent_between(float lo, float hi) const {
+        auto index = [&](float v) { return std::clamp(int((v - min_) * scale_), 0, kSize - 1); };
+        // lookup() interpolates between neighbours, so widen by one entry on each side.
+        const int a = std::max(index(lo) - 1, 0);
+        const int b = std::min(index(hi) + 2, kSize - 1);
+        return opaque_prefix_[std::size_t(b) + 1] - opaque_prefix_[std::size_t(a)] == 0;
+    }
+
+private:
+    float min_, scale_;
+    std::vector<glm::vec4> entries_;
+    std::vector<int> opaque_prefix_;  // count of entries with opacity > 0 up to each index
+};
+
+}  // namespace vs

@@ -1,0 +1,261 @@
+// Compositing one chunk of cached samples in two passes: independent per-sample work, then the recurrence.
+#pragma once
+
+#include <cmath>
+
+#include <glm/vec3.hpp>
+
+#include "core/march/composite_tables.h"
+#include "core/march/ray_march.h"
+#include "core/march/render_setup.h"
+#include "core/cache/sample_cache.h"
+#include "core/util/sse_lanes.h"
+
+namespace vs {
+
+// A sample's work (dequantise, classify, matte, opacity correction) does not depend on the
+// samples before it; only `colour += trans * c; trans *= 1 - alpha` does. Done sample by sample,
+// each sample's chain of table reads (well over 100 cycles) left the core waiting, since only
+// a few samples fit in its out-of-order window. Here the first pass runs over the whole chunk
+// as plain loops over arrays, which the compiler vectorises (the table reads are written by
+// hand, see lanes::table_rows), and the second composites the chunk on its own (composite()),
+// which a walk then applies as a unit. Every composite goes through these (cached and fresh),
+// so overlays, re-composites and the fill's composite agree to the bit.
+struct ChunkLanes {
+    static constexpr int kMax = int(SampleCache::kChunk);
+    int n = 0;
+    alignas(64) float r[kMax], g[kMax], b[kMax];  // colour * alpha * shade
+    alignas(64) float keep[kMax];                 // 1 - alpha
+
+    // The chunk composited on its own, in front of transmittance 1. Sample by sample, each
+    // sample waits for the one before (an FMA per channel, ~4 cycles); here four runs of a
+    // quarter chunk are composited independently, so their chains can overlap, and then
+    // combined front to back (re-composites ~5% faster than one chain).
+    ChunkComposite composite() const {
+        constexpr int kRuns = 4, kRun = kMax / kRuns;
+        static_assert(kMax % kRuns == 0, "runs divide the chunk");
+        glm::vec3 colour[kRuns];
+        float trans[kRuns];
+        for (int q = 0; q < kRuns; ++q) {
+            glm::vec3 c(0.0f);
+            float t = 1.0f;
+            const int end = n < (q + 1) * kRun ? n : (q + 1) * kRun;
+            for (int j = q * kRun; j < end; ++j) {
+                c.x += r[j] * t;
+                c.y += g[j] * t;
+                c.z += b[j] * t;
+                t *= keep[j];
+            }
+            colour[q] = c;
+            trans[q] = t;
+        }
+        ChunkComposite cc{colour[0], trans[0]};
+        for (int q = 1; q < kRuns; ++q) cc.apply({colour[q], trans[q]});
+        return cc;
+    }
+};
+
+// Dequantised values and shades of samples [first, first + n) of a ray at `offset`.
+template <class Sample>
+inline void unpack_samples(const SampleCache& cache, const Sample* samples, std::uint64_t at, int n,
+                           float* value, float* shade) {
+    const float shade_scale = cache.shade_scale();
+    for (int j = 0; j < n; ++j) {
+        const Sample s = samples[at + std::uint64_t(j)];
+        value[j] = cache.decode(s.value);
+        shade[j] = float(s.shade) * shade_scale;
+    }
+}
+
+// The kernels below are written for GCC's vectoriser, which is particular: every table and
+// array is a __restrict parameter (restrict on a local pointer is not enough), clamps are
+// written out as selects (a helper function or std::clamp, which returns a reference, makes it
+// give up), and tables are indexed from their base pointer with plain ints.
+namespace lanes {
+
+// Rows of an (r, g, b, a) table of ClassificationTable::kSize entries, linearly interpolated
+// at n values (index (value - lo) * scale, clamped), into four arrays.
+//
+// Written by hand with SSE (the x86-64 baseline) because what GCC makes of the plain loop is
+// sixteen 4-lane gathers per 8 samples with 64-bit indices and spills, which profiled as over
+// half of a re-composite: here each sample is two 16-byte row loads and a lerp, and four
+// samples are transposed into the four arrays. Other targets take the plain loop.
+inline void table_rows(const float* __restrict value, const float* __restrict rows, float lo, float scale,
+                       float* __restrict r, float* __restrict g, float* __restrict b, float* __restrict a, int n) {
+    constexpr int size = ClassificationTable::kSize;
+    const float top = float(size - 1);
+    // Row index and fraction; the index stops one short of the top so that row i + 1 always
+    // exists (at the top, f = 1 selects the last row).
+    alignas(64) int row[SampleCache::kChunk];
+    alignas(64) float frac[SampleCache::kChunk];
+    for (int j = 0; j < n; ++j) {
+        float x = (value[j] - lo) * scale;
+        x = x > 0.0f ? x : 0.0f;  // NaN-safe: NaN becomes 0
+        x = x > top ? top : x;
+        int i = int(x);
+        i = i < size - 2 ? i : size - 2;
+        row[j] = 4 * i;
+        frac[j] = x - float(i);
+    }
+    int j = 0;
+#if defined(__SSE2__)
+    auto lerp_row = [&](int k) {
+        return sse::lerp(_mm_loadu_ps(rows + row[k]), _mm_loadu_ps(rows + row[k] + 4), _mm_set1_ps(frac[k]));
+    };
+    j = sse::store_rows_as_columns(lerp_row, n, r, g, b, a);
+#endif
+    for (; j < n; ++j) {
+        const float* p = rows + row[j];
+        const float f = frac[j];
+        r[j] = p[0] + (p[4] - p[0]) * f;
+        g[j] = p[1] + (p[5] - p[1]) * f;
+        b[j] = p[2] + (p[6] - p[2]) * f;
+        a[j] = p[3] + (p[7] - p[3]) * f;
+    }
+}
+
+// Interior-table composite terms, from the table's premultiplied, corrected rows (r, g, b,
+// alpha) in place: rgb * shade, and 1 - alpha.
+inline void interior_terms(const float* __restrict shade, float* __restrict r, float* __restrict g,
+                           float* __restrict b, float* __restrict keep, int n) {
+    for (int j = 0; j < n; ++j) {
+        r[j] *= shade[j];
+        g[j] *= shade[j];
+        b[j] *= shade[j];
+        keep[j] = 1.0f - keep[j];
+    }
+}
+
+// General composite terms from classified rgb and opacity with matte weights `weight`:
+// gamma = gamma0 + gamma1 B, opacity a (kept for the caller's fix-ups), the interior opacity
+// correction by `Law` (the table is exact only below AlphaCorrection::kLimit), desaturation
+// towards Rec.709 luma by B when `grey` (rgb is updated in place), and the premultiplied colour.
+template <AlphaCorrection::Law Law>
+inline void general_terms(const float* __restrict shade, const float* __restrict weight,
+                          const float* __restrict opacity, float gamma0, float gamma1, bool grey,
+                          const float* __restrict alpha_table, float* __restrict a, float* __restrict cr,
+                          float* __restrict cg, float* __restrict cb, float* __restrict r, float* __restrict g,
+                          float* __restrict b, float* __restrict keep, int n) {
+    constexpr int alpha_size = AlphaCorrection::kSize;
+    const float limit = AlphaCorrection::kLimit;
+    const float alpha_scale = float(alpha_size) / limit;
+    // Desaturation is luma + (rgb - luma) B, in its own loop so that scenes without it skip it.
+    if (grey) {
+        for (int j = 0; j < n; ++j) {
+            const float luma = 0.2126f * cr[j] + 0.7152f * cg[j] + 0.0722f * cb[j];
+            cr[j] = luma + (cr[j] - luma) * weight[j];
+            cg[j] = luma + (cg[j] - luma) * weight[j];
+            cb[j] = luma + (cb[j] - luma) * weight[j];
+        }
+    }
+    for (int j = 0; j < n; ++j) {
+        float aj = (gamma0 + gamma1 * weight[j]) * opacity[j];
+        aj = aj > 0.0f ? aj : 0.0f;
+        aj = aj > 1.0f ? 1.0f : aj;
+        a[j] = aj;
+        float alpha;
+        if constexpr (Law == AlphaCorrection::Law::identity) {
+            alpha = aj;
+        } else if constexpr (Law == AlphaCorrection::Law::square_root) {
+            alpha = 1.0f - std::sqrt(1.0f - aj);
+        } else if constexpr (Law == AlphaCorrection::Law::fourth_root) {
+            alpha = 1.0f - std::sqrt(std::sqrt(1.0f - aj));
+        } else {
+            const float y = (aj < limit ? aj : limit) * alpha_scale;
+            const int k = int(y) < alpha_size - 1 ? int(y) : alpha_size - 1;
+            alpha = alpha_table[k] + (alpha_table[k + 1] - alpha_table[k]) * (y - float(k));
+        }
+        const float w = alpha * shade[j];
+        r[j] = cr[j] * w;
+        g[j] = cg[j] * w;
+        b[j] = cb[j] * w;
+        keep[j] = 1.0f - alpha;
+    }
+}
+
+}  // namespace lanes
+
+// A chunk with B = 0 through the interior table (premultiplied, length- and mn-corrected).
+template <class Sample>
+void plain_lanes(const SampleCache& cache, const Sample* samples, std::uint64_t at, int n,
+                 const CompositeTables& tables, ChunkLanes& out) {
+    alignas(64) float value[ChunkLanes::kMax], shade[ChunkLanes::kMax];
+    unpack_samples(cache, samples, at, n, value, shade);
+    lanes::table_rows(value, &tables.interior[0].x, tables.min, tables.scale, out.r, out.g, out.b, out.keep, n);
+    lanes::interior_terms(shade, out.r, out.g, out.b, out.keep, n);
+    out.n = n;
+}
+
+// Samples [k0, k0 + n) of a ray in general, from their values and shades: the matte's B,
+// gamma, desaturation, and the opacity correction for each segment's own length (the cut end
+// segments are shorter). `in_seed_span` false says the samples lie outside the ray's seed span,
+// where B = 0 exactly, so it is not evaluated.
+inline void general_lanes(const RenderSetup& s, const RayState<float>& st, const float* value, const float* shade,
+                          int k0, int n, const CompositeTables& tables, int last, bool in_seed_span,
+                          ChunkLanes& out) {
+    constexpr int kMax = ChunkLanes::kMax;
+    alignas(64) float t[kMax], b[kMax], a[kMax];
+    alignas(64) float cr[kMax], cg[kMax], cb[kMax], opacity[kMax];
+    const Matte& m = s.matte;
+    if (m.active && in_seed_span) {
+        for (int j = 0; j < n; ++j) t[j] = st.midpoint(k0 + j);
+        st.matte.weights(t, value, n, b);
+    } else {
+        for (int j = 0; j < n; ++j) b[j] = 0.0f;
+    }
+    // Without enhancement gamma = 1; without desaturation the colour is kept.
+    const float gamma0 = m.active && m.enhance ? float(m.mn) : 1.0f;
+    const float gamma1 = m.active && m.enhance ? float(m.mx - m.mn) : 0.0f;
+    lanes::table_rows(value, s.table.raw(), s.table.index_min(), s.table.index_scale(), cr, cg, cb, opacity, n);
+    const AlphaCorrection& correction = *tables.interior_alpha;
+    const bool grey = m.active && m.desaturate;
+    const float* table = correction.table();
+    using Law = AlphaCorrection::Law;
+    switch (correction.law()) {
+    case Law::identity:
+        lanes::general_terms<Law::identity>(shade, b, opacity, gamma0, gamma1, grey, table, a, cr, cg, cb, out.r,
+                                            out.g, out.b, out.keep, n);
+        break;
+    case Law::square_root:
+        lanes::general_terms<Law::square_root>(shade, b, opacity, gamma0, gamma1, grey, table, a, cr, cg, cb, out.r,
+                                               out.g, out.b, out.keep, n);
+        break;
+    case Law::fourth_root:
+        lanes::general_terms<Law::fourth_root>(shade, b, opacity, gamma0, gamma1, grey, table, a, cr, cg, cb, out.r,
+                                               out.g, out.b, out.keep, n);
+        break;
+    case Law::table:
+        lanes::general_terms<Law::table>(shade, b, opacity, gamma0, gamma1, grey, table, a, cr, cg, cb, out.r, out.g,
+                                         out.b, out.keep, n);
+        break;
+    }
+    // The samples the interior correction does not serve: the end segments (shorter), and
+    // nearly opaque ones when it is the table.
+    const bool table_law = correction.law() == Law::table;
+    if (!table_law && k0 > 0 && k0 + n - 1 < last) {
+        out.n = n;
+        return;
+    }
+    for (int j = 0; j < n; ++j) {
+        const int k = k0 + j;
+        if ((!table_law || a[j] < AlphaCorrection::kLimit) && k != 0 && k != last) continue;
+        const float alpha = a[j] >= 1.0f ? 1.0f : 1.0f - std::pow(1.0f - a[j], st.exponent(k));
+        const float w = alpha * shade[j];
+        out.r[j] = cr[j] * w;
+        out.g[j] = cg[j] * w;
+        out.b[j] = cb[j] * w;
+        out.keep[j] = 1.0f - alpha;
+    }
+    out.n = n;
+}
+
+// general_lanes for cached samples [k0, k0 + n) of the ray at `offset`.
+template <class Sample>
+void general_lanes(const RenderSetup& s, const RayState<float>& st, const SampleCache& cache, const Sample* samples,
+                   std::uint64_t offset, int k0, int n, const CompositeTables& tables, int last, ChunkLanes& out) {
+    alignas(64) float value[ChunkLanes::kMax], shade[ChunkLanes::kMax];
+    unpack_samples(cache, samples, offset + std::uint64_t(k0), n, value, shade);
+    general_lanes(s, st, value, shade, k0, n, tables, last, true, out);
+}
+
+}  // namespace vs

@@ -1,0 +1,52 @@
+// Sampling and compositing one ray fresh, a chunk at a time: the float path of renders that do not read the cache.
+#pragma once
+
+#include <algorithm>
+
+#include "core/march/chunk_lanes.h"
+#include "core/march/ray_sampler.h"
+#include "core/march/skip_grid.h"
+
+namespace vs {
+
+// Fresh samples of the ray in chunks of RaySampler::kLanes, composited with the same lanes as
+// cached samples (general_lanes: matte, gamma, desaturation, opacity correction), so a fresh
+// pixel differs from a cached one only by the cache's quantisation. Before each chunk, blocks
+// of `skip` that classify transparent are jumped over; the ray stops once its transmittance is
+// below `ert`, checked after each chunk (a chunk's samples past that point are still
+// composited: a little more accurate, never less). `taken` counts the samples taken.
+inline glm::vec3 march_fresh_lanes(const RenderSetup& s, const GradientVolume& grad, const Ray& ray,
+                                   const RayGeometry& g, const CompositeTables& tables, float ert,
+                                   const SkipGrid* skip, std::uint32_t& taken) {
+    constexpr int kLanes = RaySampler::kLanes;
+    static_assert(kLanes <= ChunkLanes::kMax, "general_lanes takes a whole sampled chunk");
+    RayState<float> st = begin_ray<float>(s, ray, g);
+    const RaySampler sampler(s, grad, ray, st);
+    const glm::vec3 inv_spacing(1.0 / s.spacing);
+    const int last = int(g.n) - 1;
+    ChunkLanes lanes;
+    // The running composite in a local (general_lanes reads `st` by reference).
+    ChunkComposite acc{st.colour, st.trans};
+    for (std::uint32_t i = 0; i < g.n && acc.trans >= ert;) {
+        if (skip) {
+            const glm::ivec3 b = skip->block_of((st.origin + st.dir * st.midpoint(int(i))) * inv_spacing);
+            if (skip->transparent(b)) {
+                i = sample_after_block(st, *skip, b, i);
+                continue;
+            }
+        }
+        const int n = int(std::min<std::uint32_t>(kLanes, g.n - i));
+        alignas(64) float value[kLanes], shade[kLanes];
+        sampler.sample(int(i), n, value, shade);
+        const bool in_seed_span = int(i) < st.seed_hi && int(i) + n > st.seed_lo;
+        general_lanes(s, st, value, shade, int(i), n, tables, last, in_seed_span, lanes);
+        acc.apply(lanes.composite());
+        taken += std::uint32_t(n);
+        i += std::uint32_t(n);
+    }
+    st.colour = acc.colour;
+    st.trans = acc.trans;
+    return finish_ray(s, st);
+}
+
+}  // namespace vs

@@ -1,0 +1,179 @@
+// Per-ray work shared by every render path: fresh sampling and front-to-back compositing.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <type_traits>
+
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include "core/march/gradient_volume.h"
+#include "core/march/render_setup.h"
+#include "core/march/skip_grid.h"
+#include "core/view/ray_geometry.h"
+
+namespace vs {
+
+// The running state of one ray being composited.
+template <class T>
+struct RayState {
+    using V3 = glm::vec<3, T>;
+    V3 origin, dir;                // the ray: origin + t dir, unit dir
+    T t_in, t_out, t_grid, step;   // see RayGeometry; step in world units
+    T inv_dt0;
+    int seed_lo = 0, seed_hi = 0;  // samples [seed_lo, seed_hi) may have B > 0
+    MatteAlongRay matte;           // B there, for the float paths
+    V3 colour{T(0)};
+    T trans = T(1);
+
+    // Sample i's segment: its midpoint parameter and its length.
+    T segment_start(int i) const { return std::max(t_in, t_grid + step * T(i)); }
+    T segment_end(int i) const { return std::min(t_out, t_grid + step * T(i + 1)); }
+    T midpoint(int i) const { return T(0.5) * (segment_start(i) + segment_end(i)); }
+    T exponent(int i) const { return std::max(segment_end(i) - segment_start(i), T(0)) * inv_dt0; }
+    V3 position(int i) const { return origin + dir * midpoint(i); }
+};
+
+template <class T>
+RayState<T> begin_ray(const RenderSetup& s, const Ray& ray, const RayGeometry& g) {
+    RayState<T> st;
+    st.origin = glm::vec<3, T>(ray.origin);
+    st.dir = glm::vec<3, T>(ray.dir);
+    st.t_in = T(g.t_in);
+    st.t_out = T(g.t_out);
+    st.t_grid = T(g.t_grid);
+    st.step = T(s.step);
+    st.inv_dt0 = T(1.0 / s.voxel_step);
+    if (s.matte.active) {
+        // Only inside some seed's sphere can B be non-zero; elsewhere gamma = mn exactly.
+        // Each seed's support is clipped to the ray's extent first (one step of margin, the
+        // same test the overlay mask makes), so a seed that misses this ray's part of the box
+        // cannot stretch the span of another: a seed the overlay does not revisit leaves the
+        // span, and so every sample's path, as it was.
+        const double near = double(g.t_in) - s.step, far = double(g.t_out) + s.step;
+        if constexpr (std::is_same_v<T, float>) st.matte.reset(s.matte, ray);
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (const Seed& seed : s.matte.seeds) {
+            double a, b;
+            if (!s.matte.support(ray, seed, a, b) || b < near || a > far) continue;
+            if constexpr (std::is_same_v<T, float>) st.matte.add(seed);
+            lo = std::min(lo, std::max(a, near));
+            hi = std::max(hi, std::min(b, far));
+        }
+        if (hi > lo) {
+            const double first = std::floor((lo - g.t_grid) / s.step) - 1.0;
+            const double last = std::ceil((hi - g.t_grid) / s.step) + 1.0;
+            st.seed_lo = int(std::clamp(first, 0.0, double(g.n)));
+            st.seed_hi = int(std::clamp(last, 0.0, double(g.n)));
+        }
+    }
+    return st;
+}
+
+// 1 - (1 - a)^e for the interior exponent e = step / dt0: the opacity correction of every
+// full-length segment in a seed span. The common steps have exact closed forms (e = 1: a;
+// e = 1/2: 1 - sqrt(1 - a); e = 1/4: the square root twice), which vectorise to a few
+// instructions; other steps use a table, linear interpolation being within 1e-6 up to
+// a = 0.98, past which the curve steepens (for e < 1 its slope is unbounded at a = 1) and
+// callers use pow().
+class AlphaCorrection {
+public:
+    enum class Law { identity, square_root, fourth_root, table };
+    static constexpr int kSize = 4096;
+    static constexpr float kLimit = 0.98f;
+    explicit AlphaCorrection(double exponent) : exponent_(float(exponent)) {
+        law_ = exponent == 1.0 ? Law::identity
+             : exponent == 0.5 ? Law::square_root
+             : exponent == 0.25 ? Law::fourth_root
+                                : Law::table;
+        for (int i = 0; i <= kSize; ++i)
+            v_[std::size_t(i)] = 1.0f - float(std::pow(1.0 - double(kLimit) * i / kSize, exponent));
+    }
+    Law law() const { return law_; }
+    float exponent() const { return exponent_; }
+    const float* table() const { return v_.data(); }
+
+private:
+    float exponent_;
+    Law law_;
+    std::array<float, kSize + 1> v_;
+};
+
+// Adds sample i with data value `value`, shade S and classification (rgb, opacity per dt0):
+// the reference path, one sample at a time (the float paths use chunk_lanes.h).
+template <class T>
+inline void composite_sample(const RenderSetup& s, RayState<T>& st, int i, T value, T shade,
+                             const glm::vec<4, T>& cls) {
+    if (!(cls.w > T(0))) return;  // gamma * 0 = 0: nothing the matte can do
+    T b = T(0), gamma = T(1);
+    if (s.matte.active) {
+        if (i >= st.seed_lo && i < st.seed_hi) b = T(s.matte.weight(st.position(i), value));
+        gamma = s.matte.gamma(b);
+    }
+    const T a = std::clamp(gamma * cls.w, T(0), T(1));
+    if (!(a > T(0))) return;
+    const T alpha = a >= T(1) ? T(1) : T(1) - std::pow(T(1) - a, st.exponent(i));
+    glm::vec<3, T> rgb(cls);
+    if (s.matte.active && s.matte.desaturate) {
+        const T luma = T(0.2126) * rgb.x + T(0.7152) * rgb.y + T(0.0722) * rgb.z;
+        rgb = glm::vec<3, T>(luma) + (rgb - glm::vec<3, T>(luma)) * b;
+    }
+    st.colour += rgb * (st.trans * alpha * shade);
+    st.trans *= T(1) - alpha;
+}
+
+template <class T>
+glm::vec3 finish_ray(const RenderSetup& s, const RayState<T>& st) {
+    return glm::vec3(st.colour + glm::vec<3, T>(s.scene->image.background) * st.trans);
+}
+
+// The first sample index after i whose midpoint lies past where the ray leaves block b.
+template <class T>
+std::uint32_t sample_after_block(const RayState<T>& st, const SkipGrid& grid, glm::ivec3 b, std::uint32_t i) {
+    const glm::dvec3 lo = grid.block_lo(b), hi = grid.block_hi(b);
+    double t_exit = std::numeric_limits<double>::infinity();
+    for (int a = 0; a < 3; ++a) {
+        if (st.dir[a] == T(0)) continue;
+        const double bound = st.dir[a] > T(0) ? hi[a] : lo[a];
+        t_exit = std::min(t_exit, (bound - double(st.origin[a])) / double(st.dir[a]));
+    }
+    const double next = std::ceil((t_exit - double(st.t_grid)) / double(st.step) - 0.5);
+    return std::uint32_t(std::max(double(i) + 1.0, std::min(next, 4.0e9)));
+}
+
+// The depth-cue distance d along a ray; d(p) is affine along it: d(origin) + t (dir . f) / 2R.
+template <class T>
+struct DepthAlongRay {
+    T d0, rate;
+    DepthAlongRay(const RenderSetup& s, const Ray& ray) {
+        const double r = s.box.bounding_radius();
+        d0 = T(s.depth(ray.origin));
+        rate = r > 0 ? T(glm::dot(ray.dir, s.camera.forward()) / (2.0 * r)) : T(0);
+    }
+    T at(T t) const { return d0 + rate * t; }
+};
+
+// Samples one ray fresh and composites it sample by sample, every sample to the ray's end:
+// trilinear value and gradient, shading, classification through `classify(value) -> vec4`.
+// The reference mode's path (T = double, the exact maps); the float paths go a chunk at a time
+// (fresh_march.h, cache_fill.h).
+template <class T, class Classify>
+glm::vec3 march_reference(const RenderSetup& s, const GradientVolume& grad, const Ray& ray,
+                          const RayGeometry& g, const Classify& classify) {
+    using V3 = glm::vec<3, T>;
+    RayState<T> st = begin_ray<T>(s, ray, g);
+    const V3 inv_spacing = V3(1.0 / s.spacing);
+    const V3 eye = -st.dir;
+    const DepthAlongRay<T> depth(s, ray);
+    for (std::uint32_t i = 0; i < g.n; ++i) {
+        const T t = st.midpoint(int(i));
+        const glm::vec<4, T> vg = grad.sample<T>((st.origin + st.dir * t) * inv_spacing);
+        const T shade = s.shader.shade(V3(vg.y, vg.z, vg.w), eye, depth.at(t));
+        composite_sample(s, st, int(i), vg.x, shade, glm::vec<4, T>(classify(vg.x)));
+    }
+    return finish_ray(s, st);
+}
+
+}  // namespace vs

@@ -1,0 +1,40 @@
+// Everything a frame needs, resolved once from the scene: camera, box, shader, matte, maps.
+#pragma once
+
+#include <memory>
+
+#include "core/view/camera.h"
+#include "core/seeds/matte.h"
+#include "core/scene/scene.h"
+#include "core/march/shading.h"
+#include "core/maps/transfer_function.h"
+
+namespace vs {
+
+struct RenderSetup {
+    const Scene* scene;
+    VolumePtr volume;
+    Box box;
+    Camera camera;
+    Shader shader;
+    Matte matte;
+    ColourFunction colour;
+    OpacityFunction opacity;
+    ClassificationTable table;
+    glm::dvec3 spacing;
+    double voxel_step;   // dt0, world units
+    double step;         // sample spacing, world units
+    double ert;          // transmittance below which a composite may stop (0 = never)
+    bool reference;
+
+    // Depth-cue distance d(p) in [0,1] inside the volume (DESIGN §2).
+    double depth(glm::dvec3 p) const {
+        const double r = box.bounding_radius();
+        return r > 0 ? (glm::dot(p - box.centre(), camera.forward()) + r) / (2.0 * r) : 0.0;
+    }
+};
+
+// Builds the setup; the scene must have passed validate_scene and hold its volume.
+std::unique_ptr<RenderSetup> make_render_setup(const Scene& scene);
+
+}  // namespace vs

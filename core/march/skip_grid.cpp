@@ -1,0 +1,48 @@
+// Block value ranges (with apron) and their classification for empty-space skipping.
+#include "skip_grid.h"
+
+#include <algorithm>
+
+#include "core/util/parallel_for.h"
+
+namespace vs {
+
+BlockRanges::BlockRanges(const Volume& v) {
+    const glm::ivec3 n = v.dims();
+    blocks_ = glm::max((n + kBlock - 1) / kBlock, glm::ivec3(1));
+    const std::size_t count = std::size_t(blocks_.x) * blocks_.y * blocks_.z;
+    min_.assign(count, 0.0f);
+    max_.assign(count, 0.0f);
+    parallel_for(0, blocks_.z, [&](int bz) {
+        for (int by = 0; by < blocks_.y; ++by) {
+            for (int bx = 0; bx < blocks_.x; ++bx) {
+                const glm::ivec3 lo = glm::ivec3(bx, by, bz) * kBlock;
+                const glm::ivec3 hi = glm::min(lo + kBlock, n - 1);  // the apron: one voxel past
+                float mn = v.at(lo.x, lo.y, lo.z), mx = mn;
+                for (int k = lo.z; k <= hi.z; ++k)
+                    for (int j = lo.y; j <= hi.y; ++j)
+                        for (int i = lo.x; i <= hi.x; ++i) {
+                            const float x = v.at(i, j, k);
+                            mn = std::min(mn, x);
+                            mx = std::max(mx, x);
+                        }
+                const std::size_t b = (std::size_t(bz) * blocks_.y + by) * blocks_.x + bx;
+                min_[b] = mn;
+                max_[b] = mx;
+            }
+        }
+    });
+}
+
+SkipGrid::SkipGrid(const BlockRanges& r, const ClassificationTable& table, glm::dvec3 spacing)
+    : blocks_(r.blocks()), spacing_(spacing), flags_(r.min().size()) {
+    for (std::size_t b = 0; b < flags_.size(); ++b)
+        flags_[b] = table.transparent_between(r.min()[b], r.max()[b]) ? 1 : 0;
+}
+
+double SkipGrid::transparent_fraction() const {
+    if (flags_.empty()) return 0.0;
+    return double(std::count(flags_.begin(), flags_.end(), 1)) / double(flags_.size());
+}
+
+}  // namespace vs

@@ -1,0 +1,54 @@
+// Empty-space skipping: per 8^3 block the value range, and per frame which blocks are transparent.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "core/maps/transfer_function.h"
+#include "core/volume/volume.h"
+
+namespace vs {
+
+// The min and max of every block's voxels, including the one-voxel apron that trilinear
+// samples inside the block reach; built once per volume.
+class BlockRanges {
+public:
+    static constexpr int kBlock = 8;
+    explicit BlockRanges(const Volume& volume);
+    glm::ivec3 blocks() const { return blocks_; }
+    const std::vector<float>& min() const { return min_; }
+    const std::vector<float>& max() const { return max_; }
+
+private:
+    glm::ivec3 blocks_;
+    std::vector<float> min_, max_;
+};
+
+// Which blocks classify to zero opacity under the current maps. A sample inside such a block
+// has a value within the block's range, hence zero opacity whatever the matte (gamma scales
+// zero), so skipping it changes nothing.
+class SkipGrid {
+public:
+    SkipGrid(const BlockRanges& ranges, const ClassificationTable& table, glm::dvec3 spacing);
+
+    bool transparent(glm::ivec3 b) const {
+        return flags_[(std::size_t(b.z) * blocks_.y + b.y) * blocks_.x + b.x] != 0;
+    }
+    // The block holding voxel-space point q (clamped to the grid).
+    glm::ivec3 block_of(glm::vec3 q) const {
+        return glm::clamp(glm::ivec3(q * (1.0f / BlockRanges::kBlock)), glm::ivec3(0), blocks_ - 1);
+    }
+    // World-space bounds of block b.
+    glm::dvec3 block_lo(glm::ivec3 b) const { return glm::dvec3(b * BlockRanges::kBlock) * spacing_; }
+    glm::dvec3 block_hi(glm::ivec3 b) const { return glm::dvec3((b + 1) * BlockRanges::kBlock) * spacing_; }
+    double transparent_fraction() const;
+
+private:
+    glm::ivec3 blocks_;
+    glm::dvec3 spacing_;
+    std::vector<std::uint8_t> flags_;
+};
+
+}  // namespace vs

@@ -1,0 +1,33 @@
+// The gradient volume cache and the RenderCaches handle.
+#include "render_caches.h"
+
+#include "core/render/renderer.h"
+
+namespace vs {
+
+const GradientVolume& RenderCachesImpl::gradient(const Volume& volume, GradientMethod method) {
+    if (!gradient_ || gradient_volume_id_ != volume.id() || gradient_method_ != method) {
+        gradient_.reset();
+        gradient_ = std::make_unique<GradientVolume>(volume, method);
+        gradient_volume_id_ = volume.id();
+        gradient_method_ = method;
+    }
+    return *gradient_;
+}
+
+const BlockRanges& RenderCachesImpl::block_ranges(const Volume& volume) {
+    if (!ranges_ || ranges_volume_id_ != volume.id()) {
+        ranges_ = std::make_unique<BlockRanges>(volume);
+        ranges_volume_id_ = volume.id();
+    }
+    return *ranges_;
+}
+
+RenderCaches::RenderCaches() : impl_(std::make_unique<RenderCachesImpl>()) {}
+RenderCaches::~RenderCaches() = default;
+std::size_t RenderCaches::sample_cache_bytes() const {
+    return impl_->samples.complete ? impl_->samples.bytes() : 0;
+}
+void RenderCaches::clear() { impl_ = std::make_unique<RenderCachesImpl>(); }
+
+}  // namespace vs

@@ -1,0 +1,44 @@
+// What the renderer keeps between frames, each piece under a key of all its inputs.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/march/composite_tables.h"
+#include "core/march/gradient_volume.h"
+#include "core/util/image.h"
+#include "core/cache/sample_cache.h"
+#include "core/march/skip_grid.h"
+
+namespace vs {
+
+class RenderCachesImpl {
+public:
+    // The gradient volume for (volume, method), built on first use.
+    const GradientVolume& gradient(const Volume& volume, GradientMethod method);
+
+    // The block value ranges of a volume, built on first use.
+    const BlockRanges& block_ranges(const Volume& volume);
+
+    SampleCache samples;
+    CompositeTables tables;  // for the current maps; rebuilt when tables.key changes
+
+    // The last finished composite, for overlays: valid while its sample cache and composite
+    // key still hold; `seeds` are the seeds it was composited with.
+    struct LastFrame {
+        bool valid = false;
+        std::string cache_key, composite_key;
+        std::vector<Seed> seeds;
+        Image image;
+    } last;
+
+private:
+    std::uint64_t gradient_volume_id_ = 0;
+    GradientMethod gradient_method_ = GradientMethod::central;
+    std::unique_ptr<GradientVolume> gradient_;
+    std::uint64_t ranges_volume_id_ = 0;
+    std::unique_ptr<BlockRanges> ranges_;
+};
+
+}  // namespace vs

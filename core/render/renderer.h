@@ -1,0 +1,41 @@
+// The renderer: a pure function of a scene plus caches, choosing fresh, re-composite or overlay.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/render/render_types.h"
+#include "core/scene/scene.h"
+#include "core/util/cancel.h"
+
+namespace vs {
+
+class RenderCachesImpl;
+
+// What survives between renders: gradient volume, sample cache, the last image for overlays.
+// One RenderCaches serves one render at a time.
+class RenderCaches {
+public:
+    RenderCaches();
+    ~RenderCaches();
+    RenderCaches(const RenderCaches&) = delete;
+    RenderCaches& operator=(const RenderCaches&) = delete;
+    std::size_t sample_cache_bytes() const;
+    void clear();
+    RenderCachesImpl& impl() { return *impl_; }
+
+private:
+    std::unique_ptr<RenderCachesImpl> impl_;
+};
+
+// Renders `scene` (validated, volume loaded). Throws RenderCancelled when `cancel` fires, and
+// SceneError for a scene that fails validation.
+RenderResult render(const Scene& scene, RenderCaches& caches, const CancelToken& cancel,
+                    const LevelCallback& on_level = {});
+
+// Convenience for tests and tools: a one-off render with fresh caches.
+RenderResult render_once(const Scene& scene);
+
+}  // namespace vs

@@ -1,0 +1,148 @@
+// The scene: every parameter of a rendering, as plain data shared by the CLI, explorer and tests.
+#pragma once
+
+#include <array>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "core/volume/volume.h"
+
+namespace vs {
+
+struct VolumeSettings {
+    std::string path;                 // a file or folder; resolved against the scene's folder
+    std::string phantom = "head";     // used when path is empty: uniform, sphere, marschner-lobb, head
+    std::optional<glm::ivec3> size;   // phantom size; each phantom has its own default
+    double value = 1.0;               // the uniform phantom's value
+    std::string raw;                  // explicit raw layout, "NX,NY,NZ:type[:le|be[:SX,SY,SZ]]"
+    VolumePtr data;                   // the loaded volume (not serialised)
+};
+
+struct ImageSettings {
+    int width = 512;
+    int height = 512;
+    glm::dvec3 background{0.0, 0.0, 0.0};
+};
+
+enum class Projection { orthographic, perspective };
+
+struct CameraSettings {
+    Projection projection = Projection::orthographic;
+    std::optional<glm::dvec3> target;   // default: the centre of the data box
+    glm::dvec3 eye_dir{0.0, -1.0, 0.0};
+    glm::dvec3 up{0.0, 0.0, 1.0};
+    std::optional<double> height;       // orthographic view height; default: the box diagonal
+    double fov_y_deg = 30.0;
+    std::optional<double> distance;     // perspective eye distance; default: 2 box diagonals
+};
+
+enum class GradientMethod { central, sobel };
+
+struct SamplingSettings {
+    double step = 0.5;  // in voxel steps dt0
+    int value_bits = 16;
+    GradientMethod gradient = GradientMethod::central;
+};
+
+struct LightingSettings {
+    double ka = 0.1, kd = 0.7, ks = 0.2, m = 10.0;
+    glm::dvec3 light_dir{0.0, 0.0, 1.0};  // camera space: x right, y up, z toward the viewer
+    bool two_sided = true;
+    bool depth_cue = true;
+    double k = 1.0;
+};
+
+enum class ColourSpace { rgb, oklab };
+
+struct ColourKey {
+    double value;
+    glm::dvec3 rgb;
+};
+
+struct ColourMapSettings {
+    std::vector<ColourKey> keys;  // empty: a grey ramp over the volume's value range
+    ColourSpace space = ColourSpace::rgb;
+    // A built-in preset (core/maps/colour_presets.h) that stands instead of `keys`; it is placed
+    // onto the volume's value range when the map is evaluated, since only then is it known.
+    std::string preset;
+    // The ParaView colour-map file `keys` were read from; saving writes this reference.
+    std::string file;
+};
+
+enum class OpacityInterpolation { linear, monotone_cubic };
+
+struct OpacityPoint {
+    double value;
+    double alpha;
+};
+
+struct OpacityMapSettings {
+    std::vector<OpacityPoint> points;  // empty: a linear ramp 0..1 over the value range
+    OpacityInterpolation interpolation = OpacityInterpolation::monotone_cubic;
+    // A built-in preset (core/maps/opacity_presets.h) or a template (core/maps/opacity_templates.h)
+    // that stands instead of `points`, resolved against the value range when evaluated.
+    std::string preset;
+    std::string template_name;
+    std::map<std::string, double> template_params;  // missing ones default from the value range
+};
+
+struct Seed {
+    glm::dvec3 position{0.0};
+    double radius = 20.0;  // world units; may be +infinity
+    bool operator==(const Seed&) const = default;
+};
+
+struct MatteSettings {
+    // Off unless a scene asks: with the matte on and no seeds, gamma = mn fades everything.
+    bool enabled = false;
+    double mn = 0.2;
+    double mx = 1.0;
+    bool enhance_opacity = true;
+    bool desaturate = false;
+    std::vector<Seed> seeds;
+};
+
+struct CutSettings {
+    bool enabled = false;
+    glm::dvec3 normal{0.0, 1.0, 0.0};  // points away from the viewer
+    std::optional<double> r_cut;       // world units; default 2 voxel steps
+    std::optional<std::array<double, 2>> values;  // selective cut: only V in [lo, hi]
+};
+
+struct RenderSettings {
+    bool cache = true;
+    // Overlay machinery: seed edits re-composite only the pixels they touch, and each chunk's
+    // seed-independent composite is kept for reuse. Off: every render composites every pixel
+    // from its samples (the brute-force reference for the overlay, and a little less memory).
+    bool overlay = true;
+    bool progressive = true;
+    double ert = 0.0;            // early ray termination threshold on transmittance; 0 = off
+    double cache_budget_mb = 2048;
+    bool reference = false;      // double precision, 1/16 voxel step, no cache, no ERT
+};
+
+struct Scene {
+    VolumeSettings volume;
+    ImageSettings image;
+    CameraSettings camera;
+    SamplingSettings sampling;
+    LightingSettings lighting;
+    ColourMapSettings colour_map;
+    OpacityMapSettings opacity_map;
+    MatteSettings matte;
+    CutSettings cut;
+    RenderSettings render;
+};
+
+// Limits that make absurd requests a clear error rather than an allocation crash.
+inline constexpr int kMaxImageSide = 8192;
+inline constexpr double kMinStep = 1.0 / 256.0;
+inline constexpr double kMaxStep = 1.0e4;
+inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+}  // namespace vs

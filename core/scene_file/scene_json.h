@@ -1,0 +1,33 @@
+// The scene file (.vseeds.json): parse with validation, write completely, override keys.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/scene/scene.h"
+#include "core/scene/scene_validation.h"
+
+namespace vs {
+
+// Parses a scene; missing keys take their defaults, unknown keys and wrong types are errors.
+// Relative volume paths are resolved against `base_dir` (the scene file's folder).
+Scene scene_from_json(const nlohmann::json& j, const std::string& base_dir = "");
+nlohmann::json scene_to_json(const Scene& scene);
+
+Scene load_scene_file(const std::string& path);
+// Writes atomically: a temporary file beside the target, then a rename, so a crash or a full
+// disk never leaves a half-written session behind.
+void save_scene_file(const Scene& scene, const std::string& path);
+
+// Applies `key.path=JSON` (e.g. `camera.height=200`, `matte.seeds=[...]`) to a scene's JSON.
+// A value that is not valid JSON is taken as a string. Throws SceneError on a bad path.
+void apply_override(nlohmann::json& scene_json, const std::string& assignment);
+
+// The parts of the scene a sample cache depends on, and the parts a composite depends on
+// beyond the cache, each as a canonical string: equal strings mean reusable results.
+std::string sample_cache_key(const Scene& scene);
+std::string composite_key(const Scene& scene);
+
+}  // namespace vs

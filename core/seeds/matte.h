@@ -1,0 +1,148 @@
+// The volume-seed matte B(p): cos^2 falloff around each seed, times the virtual cut-away.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <type_traits>
+#include <vector>
+
+#include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
+
+#include "core/view/camera.h"
+#include "core/scene/scene.h"
+
+namespace vs {
+
+// beta(d, r) = cos^2(pi d / 2r) for d < r, else 0; r <= 0 gives 0, r = inf gives 1.
+template <class T>
+T seed_falloff(T d, T r) {
+    if (!(r > T(0))) return T(0);
+    if (std::isinf(r)) return T(1);
+    if (d >= r) return T(0);
+    const T c = std::cos(T(std::numbers::pi) * d / (T(2) * r));
+    return c * c;
+}
+
+// beta(d, r) as a function of u = d^2 / r^2: (1 + cos(pi sqrt(u))) / 2, zero from u = 1 on.
+// It is entire in u (cos(pi sqrt(u)) = sum (-pi^2 u)^k / (2k)!), so its Taylor polynomial of
+// degree 9 is within 2e-7 of cos^2 on [0, 1] in float: no sqrt, no cos, no table to gather
+// from, just FMAs the vectoriser can use. Selects, not branches, and NaN gives 0. The fast
+// (float) paths use it; the reference uses cos.
+[[gnu::always_inline]] inline float seed_falloff_sq(float u) {
+    constexpr float c[] = {1.0f,
+                           -2.4674011002723395f,
+                           2.029356063208384f,
+                           -0.6676313844272946f,
+                           0.11766531517944656f,
+                           -0.012903445695007025f,
+                           0.000964787154701961f,
+                           -5.2319052462422825e-05f,
+                           2.151534793516472e-06f,
+                           -6.93947623110688e-08f};
+    const float x = u > 0.0f ? (u < 1.0f ? u : 1.0f) : 0.0f;
+    float p = c[9];
+    for (int k = 8; k >= 0; --k) p = p * x + c[k];
+    p = p > 0.0f ? p : 0.0f;
+    return u < 1.0f ? p : 0.0f;
+}
+
+struct Matte {
+    bool active = false;      // matte enabled; with no seeds B = 0 everywhere, so gamma = mn (DESIGN §3)
+    bool enhance = true;      // apply gamma to opacity
+    bool desaturate = false;
+    double mn = 1.0, mx = 1.0;
+    std::vector<Seed> seeds;
+    bool cut = false;
+    glm::dvec3 cut_normal{0, 1, 0};  // unit, away from the viewer
+    double r_cut = 2.0;
+    bool selective = false;
+    double cut_lo = 0, cut_hi = 0;
+
+    static Matte from_scene(const Scene& scene, double voxel_step);
+
+    // B(p) = max_k beta(|p - s_k|, r_k) cut_k(p), exactly (cos); `value` is V for the
+    // selective cut. The float paths use MatteAlongRay instead.
+    template <class T>
+    T weight(const glm::vec<3, T>& p, T value) const {
+        T best = T(0);
+        const bool cut_here = cuts(value);
+        for (const Seed& s : seeds) {
+            const glm::vec<3, T> d = p - glm::vec<3, T>(s.position);
+            T b = seed_falloff(glm::length(d), T(s.radius));
+            if (b > T(0) && cut_here) {
+                const T delta = glm::dot(d, glm::vec<3, T>(cut_normal));
+                if (delta < T(0)) b *= seed_falloff(-delta, T(r_cut));
+            }
+            best = std::max(best, b);
+        }
+        return best;
+    }
+    // Whether the cut applies to a sample of this value.
+    template <class T>
+    bool cuts(T value) const {
+        return cut && (!selective || (value >= T(cut_lo) && value <= T(cut_hi)));
+    }
+    // The parameter interval [t0, t1] along a ray outside which this seed's factor of B is 0:
+    // its sphere, and with a cut that applies to every value, only the part no further than
+    // r_cut in front of the cut plane. False when the seed cannot touch the ray.
+    bool support(const Ray& ray, const Seed& seed, double& t0, double& t1) const;
+
+    template <class T>
+    T gamma(T b) const {
+        return enhance ? T(mn) + T(mx - mn) * b : T(1);
+    }
+};
+
+// B along one ray in float, for the seeds whose support meets it. Along the ray the squared
+// distance to a seed is (t - t_c)^2 + h^2 (t_c the closest approach, h^2 its squared distance,
+// both found once per ray in double, so nothing large cancels in float), and the cut's signed
+// distance is affine in t: a sample costs a few multiplies and two falloff polynomials, with
+// no sqrt, cos, table or division. Rays meeting more than kInline seeds fall back to the exact weight.
+class MatteAlongRay {
+public:
+    static constexpr int kInline = 4;
+    void reset(const Matte& m, const Ray& ray);
+    void add(const Seed& seed);
+    [[gnu::always_inline]] float weight(float t, float value) const {
+        if (overflow_) return float(matte_->weight(ray_.origin + ray_.dir * double(t), double(value)));
+        const bool cut_here = matte_->cuts(value);
+        float best = 0.0f;
+        for (int k = 0; k < count_; ++k) {
+            const Term& term = terms_[std::size_t(k)];
+            const float dt = t - term.t_closest;
+            float b = term.whole ? 1.0f : seed_falloff_sq((dt * dt + term.h2) * term.inv_r2);
+            if (b > 0.0f && cut_here) {
+                const float delta = term.delta0 + term.delta_rate * t;
+                if (delta < 0.0f) b *= cut_zero_ ? 0.0f : seed_falloff_sq(delta * delta * inv_rcut2_);
+            }
+            best = std::max(best, b);
+        }
+        return best;
+    }
+
+    // weight() for n samples at parameters t[] with values v[], into b[]: one vectorised pass
+    // per seed over the samples (see seed_weights).
+    void weights(const float* t, const float* v, int n, float* b) const;
+
+private:
+    struct Term {
+        float t_closest, h2, inv_r2;
+        bool whole;                 // r = inf: beta = 1
+        float delta0, delta_rate;   // (p(t) - s) . n = delta0 + delta_rate t
+    };
+    const Matte* matte_ = nullptr;
+    Ray ray_;
+    std::array<Term, kInline> terms_{};
+    int count_ = 0;
+    bool overflow_ = false;
+    bool cut_zero_ = false;  // r_cut = 0: the front half-space is cut completely
+    float inv_rcut2_ = 0.0f;
+};
+
+// Parameter interval [t0, t1] along a ray inside a seed's sphere; false when it misses.
+bool ray_sphere_interval(const Ray& ray, glm::dvec3 centre, double radius, double& t0, double& t1);
+
+}  // namespace vs
