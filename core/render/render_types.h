@@ -38,4 +38,11 @@ struct RenderResult {
 // you keep) and what changed.
 using LevelCallback = std::function<void(const Image&, const LevelReport&)>;
 
+// How a render may run, apart from what it shows. The explorer renders camera drags with
+// `use_cache` off: a drag's frames are thrown away at once, so filling a cache for them would
+// only slow them down. Off means the same as the scene's render.cache off.
+struct RenderPolicy {
+    bool use_cache = true;
+};
+
 }  // namespace vs

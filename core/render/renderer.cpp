@@ -51,8 +51,9 @@ private:
 class Frame {
 public:
     Frame(const Scene& scene, RenderCachesImpl& caches, const CancelToken& cancel,
-          const LevelCallback& on_level)
+          const LevelCallback& on_level, const RenderPolicy& policy)
         : scene_(scene), caches_(caches), cancel_(cancel), on_level_(on_level),
+          use_cache_(scene.render.cache && policy.use_cache),
           start_(RenderClock::now()), setup_(make_render_setup(scene)),
           grad_(caches.gradient(*scene.volume.data, scene.sampling.gradient)),
           background_(scene.image.background) {}
@@ -68,7 +69,7 @@ public:
             result.image = Image(w, h);
             run_levels(result.image, full(), false, cancel_, start_, st, on_level_,
                        [&](int x, int y) { return reference_pixel(x, y); });
-        } else if (!scene_.render.cache) {
+        } else if (!use_cache_) {
             caches_.samples = SampleCache{};
             caches_.last.valid = false;
             st.path = "fresh";
@@ -350,6 +351,7 @@ private:
     RenderCachesImpl& caches_;
     const CancelToken& cancel_;
     const LevelCallback& on_level_;
+    const bool use_cache_;
     RenderClock::time_point start_;
     std::unique_ptr<RenderSetup> setup_;
     const GradientVolume& grad_;
@@ -362,11 +364,11 @@ private:
 }  // namespace
 
 RenderResult render(const Scene& scene, RenderCaches& caches, const CancelToken& cancel,
-                    const LevelCallback& on_level) {
+                    const LevelCallback& on_level, const RenderPolicy& policy) {
     validate_scene(scene);
     if (!scene.volume.data) throw SceneError("scene key \"volume\": no volume is loaded");
     try {
-        return Frame(scene, caches.impl(), cancel, on_level).run();
+        return Frame(scene, caches.impl(), cancel, on_level, policy).run();
     } catch (...) {
         // Cancelled or failed: the previous image may be half painted by an overlay, and a
         // fill that did not complete is no cache.

@@ -33,7 +33,7 @@ private:
 // Renders `scene` (validated, volume loaded). Throws RenderCancelled when `cancel` fires, and
 // SceneError for a scene that fails validation.
 RenderResult render(const Scene& scene, RenderCaches& caches, const CancelToken& cancel,
-                    const LevelCallback& on_level = {});
+                    const LevelCallback& on_level = {}, const RenderPolicy& policy = {});
 
 // Convenience for tests and tools: a one-off render with fresh caches.
 RenderResult render_once(const Scene& scene);
