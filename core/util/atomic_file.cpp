@@ -1,32 +1,116 @@
-// A temporary file in the target's folder (same file system, so the rename is atomic).
+// The one atomic writer of the project: POSIX calls, because iostreams report neither which step
+// failed nor errno, and cannot fsync; a stream that "succeeded" on a full disk left empty files.
 #include "atomic_file.h"
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
-#include <fstream>
 
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace vs {
+namespace {
 
-void write_file_atomically(const std::string& path, const std::string& text) {
-    namespace fs = std::filesystem;
-    const fs::path target(path);
-    const fs::path tmp = target.parent_path() / ("." + target.filename().string() + ".tmp-" + std::to_string(::getpid()));
+namespace fs = std::filesystem;
+
+constexpr const char* kTmpTag = ".vseeds-tmp-";
+constexpr std::size_t kNameMax = 255;  // NAME_MAX of every file system we write to
+
+std::runtime_error failure(const std::string& step) {
+    return std::runtime_error(step + ": " + std::strerror(errno));
+}
+
+// The file that is really replaced: a symbolic link's target (resolved against the link's
+// folder), so writing through a link keeps the link.
+fs::path resolve_links(fs::path target) {
     std::error_code ec;
-    {
-        std::ofstream out(tmp, std::ios::trunc);
-        out << text;
-        out.flush();
-        if (!out) {
-            fs::remove(tmp, ec);
-            throw std::runtime_error("cannot be written");
-        }
+    for (int hops = 0; hops < 40 && fs::is_symlink(fs::symlink_status(target, ec)); ++hops) {
+        const fs::path next = fs::read_symlink(target, ec);
+        if (ec) break;
+        target = next.is_absolute() ? next : target.parent_path() / next;
     }
-    fs::rename(tmp, target, ec);
-    if (ec) {
-        const std::string why = ec.message();
-        fs::remove(tmp, ec);
-        throw std::runtime_error("cannot be replaced: " + why);
+    return target;
+}
+
+// The prefix of every temporary for `name`, cut so that prefix + pid fits in kNameMax bytes.
+std::string temporary_prefix(const std::string& name) {
+    const std::size_t room = kNameMax - 1 - std::strlen(kTmpTag) - 20;
+    return "." + name.substr(0, room) + kTmpTag;
+}
+
+// Removes temporaries of this file whose writer no longer runs (killed mid-write).
+void remove_stale_temporaries(const fs::path& target) {
+    const std::string prefix = temporary_prefix(target.filename().string());
+    std::error_code ec;
+    const fs::path folder = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+    for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+        const std::string name = it->path().filename().string();
+        if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+        char* rest = nullptr;
+        const long pid = std::strtol(name.c_str() + prefix.size(), &rest, 10);
+        if (pid <= 0 || *rest != '\0') continue;
+        if (pid != ::getpid() && ::kill(pid_t(pid), 0) == 0) continue;  // another writer at work
+        if (pid != ::getpid() && errno != ESRCH) continue;
+        std::error_code ignore;
+        fs::remove(it->path(), ignore);
+    }
+}
+
+void write_all(int fd, std::string_view bytes) {
+    while (!bytes.empty()) {
+        const ssize_t n = ::write(fd, bytes.data(), bytes.size());
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) throw failure("cannot be written");
+        if (n == 0) {
+            errno = ENOSPC;
+            throw failure("cannot be written");
+        }
+        bytes.remove_prefix(std::size_t(n));
+    }
+}
+
+}  // namespace
+
+std::string atomic_temporary_name(const std::string& path, long pid) {
+    const fs::path target(path);
+    return (target.parent_path() / (temporary_prefix(target.filename().string()) + std::to_string(pid))).string();
+}
+
+void write_file_atomically(const std::string& path, std::string_view bytes) {
+    const fs::path target = resolve_links(fs::path(path));
+    struct stat existing {};
+    const bool exists = ::stat(target.c_str(), &existing) == 0;
+    if (exists && S_ISDIR(existing.st_mode)) throw std::runtime_error("is a folder, not a file");
+    if (exists && !S_ISREG(existing.st_mode)) throw std::runtime_error("is not a regular file");
+    remove_stale_temporaries(target);
+
+    const std::string tmp = atomic_temporary_name(target.string(), ::getpid());
+    ::unlink(tmp.c_str());  // our own leftover from an earlier failed attempt
+    const mode_t mode = exists ? (existing.st_mode & 07777) : 0666;
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, mode);
+    if (fd < 0) throw failure("cannot be written");
+    try {
+        write_all(fd, bytes);
+        // open() applied the umask; an existing file keeps exactly its own bits.
+        if (exists && ::fchmod(fd, mode) != 0) throw failure("cannot keep its permissions");
+        if (::fsync(fd) != 0) throw failure("cannot be written");
+    } catch (...) {
+        ::close(fd);
+        ::unlink(tmp.c_str());
+        throw;
+    }
+    if (::close(fd) != 0) {
+        const auto error = failure("cannot be written");
+        ::unlink(tmp.c_str());
+        throw error;
+    }
+    if (::rename(tmp.c_str(), target.c_str()) != 0) {
+        const auto error = failure("cannot be replaced");
+        ::unlink(tmp.c_str());
+        throw error;
     }
 }
 
