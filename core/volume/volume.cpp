@@ -10,6 +10,44 @@
 #include <stdexcept>
 
 namespace vs {
+namespace {
+
+// Spacings a renderer in float can use: positions, distances and their squares stay finite and
+// keep precision, and a ray crosses the long axis in a bounded number of samples.
+constexpr double kMinSpacing = 1e-6, kMaxSpacing = 1e6, kMaxAnisotropy = 1e4;
+// Differences of values over a voxel step (gradients), and their squares in the shading, must
+// stay finite in float: FLT_MAX is 3.4e38, so |gradient| is kept below 1e18.
+constexpr double kMaxValueSlope = 1e18;
+
+void check_spacing(glm::dvec3 sp) {
+    std::ostringstream m;
+    m << "voxel spacing (" << sp.x << ", " << sp.y << ", " << sp.z << ") ";
+    for (int a = 0; a < 3; ++a)
+        if (!std::isfinite(sp[a]) || sp[a] <= 0.0)
+            throw std::invalid_argument(m.str() + "must be finite and positive");
+    const double lo = std::min({sp.x, sp.y, sp.z}), hi = std::max({sp.x, sp.y, sp.z});
+    if (lo < kMinSpacing || hi > kMaxSpacing) {
+        m << "is out of range: each must be between " << kMinSpacing << " and " << kMaxSpacing;
+        throw std::invalid_argument(m.str());
+    }
+    if (hi / lo > kMaxAnisotropy) {
+        m << "is too anisotropic: the largest may be at most " << kMaxAnisotropy << " times the smallest";
+        throw std::invalid_argument(m.str());
+    }
+}
+
+void check_value_range(ValueRange r, double voxel_step) {
+    const double span = double(r.max) - double(r.min);
+    if (span / voxel_step > kMaxValueSlope || span > double(std::numeric_limits<float>::max())) {
+        std::ostringstream m;
+        m << "value range " << r.min << " .. " << r.max << " is too wide to render in float "
+          << "(max - min over the voxel step must stay below " << kMaxValueSlope << "); rescale the data";
+        throw std::invalid_argument(m.str());
+    }
+}
+
+}  // namespace
+
 
 const char* scalar_type_name(ScalarType t) {
     switch (t) {
@@ -76,14 +114,7 @@ Volume::Volume(int nx, int ny, int nz, glm::dvec3 spacing, std::vector<float> va
           << " values, got " << values_.size();
         throw std::invalid_argument(m.str());
     }
-    for (int a = 0; a < 3; ++a) {
-        if (!std::isfinite(spacing_[a]) || spacing_[a] <= 0.0) {
-            std::ostringstream m;
-            m << "voxel spacing must be finite and positive, got (" << spacing_.x << ", "
-              << spacing_.y << ", " << spacing_.z << ")";
-            throw std::invalid_argument(m.str());
-        }
-    }
+    check_spacing(spacing_);
     float lo = std::numeric_limits<float>::infinity();
     float hi = -lo;
     for (float v : values_) {
@@ -95,12 +126,13 @@ Volume::Volume(int nx, int ny, int nz, glm::dvec3 spacing, std::vector<float> va
         }
     }
     if (non_finite_ == values_.size()) lo = hi = 0.0f;
-    // DESIGN §7: NaN/Inf voxels are zeroed to the range minimum, and the count is reported once
-    // by whoever loads the volume.
+    // NaN/Inf voxels are set to the range minimum, and whoever loads the volume reports the
+    // count once.
     if (non_finite_ > 0)
         for (float& v : values_)
             if (!std::isfinite(v)) v = lo;
     range_ = {lo, hi};
+    check_value_range(range_, voxel_step());
 }
 
 double Volume::voxel_step() const { return std::min({spacing_.x, spacing_.y, spacing_.z}); }

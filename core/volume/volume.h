@@ -28,8 +28,9 @@ struct ValueRange {
 // Immutable once built; shared between the scene, caches and worker threads.
 class Volume {
 public:
-    // Refuses (throws std::invalid_argument) dimensions <= 0, a voxel count above
-    // kMaxVoxels, a data size that does not match, or a spacing that is not finite and > 0.
+    // Refuses (throws std::invalid_argument) dimensions <= 0, a voxel count above kMaxVoxels,
+    // a data size that does not match, a spacing outside [1e-6, 1e6] or more anisotropic than
+    // 1e4, and values whose range the float kernels cannot difference without overflow.
     Volume(int nx, int ny, int nz, glm::dvec3 spacing, std::vector<float> values,
            ScalarType source_type, std::string name);
 
@@ -41,7 +42,7 @@ public:
     glm::ivec3 dims() const { return {dims_[0], dims_[1], dims_[2]}; }
     std::size_t voxel_count() const { return values_.size(); }
     glm::dvec3 spacing() const { return spacing_; }
-    // One voxel step dt0 = min(spacing), in world units (DESIGN §2).
+    // One voxel step dt0 = min(spacing), in world units (core/README.md, Coordinates).
     double voxel_step() const;
     // World-space extent of the data box [0, n-1] * spacing.
     glm::dvec3 world_extent() const;
