@@ -1,4 +1,4 @@
-// The colour map maker (issue 7). Click the bar to add a key, drag a key to move it,
+// The colour map maker. Click the bar to add a key, drag a key to move it,
 // right-click to delete it; the selected key gets a colour picker and a value field.
 #include "colour_map_editor.h"
 

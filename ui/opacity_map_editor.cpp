@@ -1,4 +1,4 @@
-// The opacity map maker (issue 7). Click the plot to add a point, drag to move it, right-click
+// The opacity map maker. Click the plot to add a point, drag to move it, right-click
 // to delete it; the curve is drawn by evaluating the core's OpacityFunction, the very function
 // the renderer tabulates, so the plot cannot disagree with the image.
 #include "opacity_map_editor.h"

@@ -1,4 +1,4 @@
-# vseeds-bench: the performance and accuracy harness (DESIGN §8), and its CTest smoke run.
+# vseeds-bench: the speed and accuracy harness (core/README.md, Accuracy and budgets); its CTest smoke run.
 add_executable(vseeds-bench vseeds_bench.cpp bench_scenes.cpp bench_timing.cpp bench_paths.cpp bench_sweep.cpp
                             bench_vtk.cpp bench_report.cpp bench_plot.cpp bench_plan.cpp)
 target_link_libraries(vseeds-bench PRIVATE vseeds_core vseeds_warnings CLI11::CLI11)

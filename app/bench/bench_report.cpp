@@ -75,7 +75,7 @@ std::string paths_table(const BenchResults& r) {
     return s;
 }
 
-// DESIGN §8: 512^2, a 256^3 volume, step 0.5, shading on.
+// The speed budgets (core/README.md, Accuracy and budgets): 512^2, a 256^3 volume, step 0.5, shading on.
 std::string budget_table(const BenchResults& r) {
     struct Budget { const char* measure; double ms; };
     const Budget budgets[] = {{"recomposite_opacity", 15}, {"recomposite_colour", 15}, {"overlay", 5},
@@ -147,7 +147,7 @@ std::string summary_markdown(const BenchResults& r, const std::vector<std::strin
          "a render was. VTK's times are `vtkRenderWindow::Render()` medians (wall and CPU); VTK has no overlay, and "
          "its `camera` re-render is set beside both our fresh render and our first level.\n\n";
     s += paths_table(r);
-    s += "\n## DESIGN §8 budgets\n\n" + budget_table(r);
+    s += "\n## Speed budgets\n\n" + budget_table(r);
     if (!r.sweep.empty()) {
         s += "\n## Time against error\n\n"
              "Our error is against the reference mode (double precision, 1/16-voxel steps) of the same gradient "

@@ -19,7 +19,7 @@ def volume_data(req):
     image = vtk.vtkImageData()
     image.SetDimensions(*req["dims"])
     image.SetSpacing(*req["spacing"])
-    image.SetOrigin(0.0, 0.0, 0.0)  # voxel (i,j,k) at (i,j,k)*spacing, as in DESIGN §2
+    image.SetOrigin(0.0, 0.0, 0.0)  # voxel (i,j,k) at (i,j,k)*spacing, as in core/README.md, Coordinates
     scalars = numpy_support.numpy_to_vtk(values, deep=True, array_type=vtk.VTK_FLOAT)
     scalars.SetName("values")
     image.GetPointData().SetScalars(scalars)

@@ -20,7 +20,7 @@ void build_composite_tables(const RenderSetup& s, CompositeTables& t) {
     const Matte& m = s.matte;
     const float gamma0 = m.active ? float(m.gamma(0.0)) : 1.0f;
     const bool grey = m.active && m.desaturate;
-    // A full interior segment is exactly one step long (DESIGN §3's dt_i / dt0).
+    // A full interior segment is exactly one step long: dt_i / dt0 = step / dt0.
     const float exponent = float(s.step / s.voxel_step);
     // The step in voxel units as the scene gives it: step / dt0 need not round back to 0.5.
     t.interior_alpha = std::make_unique<AlphaCorrection>(s.scene->sampling.step);

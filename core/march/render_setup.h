@@ -27,7 +27,7 @@ struct RenderSetup {
     double ert;          // transmittance below which a composite may stop (0 = never)
     bool reference;
 
-    // Depth-cue distance d(p) in [0,1] inside the volume (DESIGN §2).
+    // Depth-cue distance d(p) in [0,1] inside the volume (core/README.md, Coordinates).
     double depth(glm::dvec3 p) const {
         const double r = box.bounding_radius();
         return r > 0 ? (glm::dot(p - box.centre(), camera.forward()) + r) / (2.0 * r) : 0.0;

@@ -50,7 +50,7 @@ T seed_falloff(T d, T r) {
 }
 
 struct Matte {
-    bool active = false;      // matte enabled; with no seeds B = 0 everywhere, so gamma = mn (DESIGN §3)
+    bool active = false;      // matte enabled; with no seeds B = 0 everywhere, so gamma = mn
     bool enhance = true;      // apply gamma to opacity
     bool desaturate = false;
     double mn = 1.0, mx = 1.0;

@@ -1,4 +1,4 @@
-// Image comparison: the error measure of DESIGN §7 (RMSE and max abs, in [0,1] units).
+// Image comparison: RMSE and max abs in [0,1] units (core/README.md, Reference mode).
 #include "image.h"
 
 #include <cmath>

@@ -1,4 +1,4 @@
-// OpenImageIO output with explicit quantisation, so 8-bit files follow DESIGN §3 exactly.
+// OpenImageIO output with explicit quantisation, so 8-bit files are round(255 clamp(x, 0, 1)) exactly.
 #include "image_io.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Ray generation per DESIGN §2 and slab clipping against the data box.
+// Ray generation (core/README.md, Coordinates) and slab clipping against the data box.
 #include "camera.h"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Pixel rays for the orthographic and perspective cameras of DESIGN §2, and ray-box clipping.
+// Pixel rays of the orthographic and perspective cameras (core/README.md, Coordinates); box clipping.
 #pragma once
 
 #include <glm/vec3.hpp>

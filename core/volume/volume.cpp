@@ -95,7 +95,7 @@ Volume::Volume(int nx, int ny, int nz, glm::dvec3 spacing, std::vector<float> va
         }
     }
     if (non_finite_ == values_.size()) lo = hi = 0.0f;
-    // DESIGN §7: NaN/Inf voxels are zeroed to the range minimum, and the count is reported once
+    // NaN/Inf voxels are zeroed to the range minimum, and the count is reported once
     // by whoever loads the volume.
     if (non_finite_ > 0)
         for (float& v : values_)

@@ -41,7 +41,7 @@ public:
     glm::ivec3 dims() const { return {dims_[0], dims_[1], dims_[2]}; }
     std::size_t voxel_count() const { return values_.size(); }
     glm::dvec3 spacing() const { return spacing_; }
-    // One voxel step dt0 = min(spacing), in world units (DESIGN §2).
+    // One voxel step dt0 = min(spacing), in world units (core/README.md, Coordinates).
     double voxel_step() const;
     // World-space extent of the data box [0, n-1] * spacing.
     glm::dvec3 world_extent() const;

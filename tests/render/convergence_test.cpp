@@ -35,7 +35,7 @@ TEST(Convergence, ErrorAgainstReferenceFallsWithTheStep) {
 }
 
 TEST(Convergence, DefaultHeadSceneIsWithinTheAccuracyBudget) {
-    // DESIGN §7: RMSE <= 1/255 against the reference at default settings (at a small image to
+    // The accuracy budget: RMSE <= 1/255 against the reference at default settings (at a small image to
     // keep the reference affordable).
     Scene s = default_scene();
     load_scene_volume(s);
