@@ -40,6 +40,8 @@ TEST(FuzzCrashes, EveryRecordedCrashIsNowAnError) {
         }
     }
     std::cout << "replayed " << replayed << " recorded fuzz crash input(s)\n";
+    // A moved or emptied folder must not turn this test green by replaying nothing.
+    EXPECT_GT(replayed, 0) << "no <format>-<name> crash file in " << folder;
 }
 
 }  // namespace
