@@ -62,6 +62,12 @@ void check_output_path(const std::string& path) {
         throw CliError("output \"" + path + "\" must end in .png, .exr, .tif or .tiff");
 }
 
+// --volume and --raw stand in for the scene's volume, in the scene and in every sequence step.
+void apply_command_line_volume(const CliOptions& o, Scene& scene) {
+    if (!o.volume_path.empty()) scene.volume.path = o.volume_path;
+    if (!o.raw.empty()) scene.volume.raw = o.raw;
+}
+
 // Builds the scene: file (or the default), overrides, command-line volume; then validates it.
 Scene assemble_scene(const CliOptions& o, json& scene_json, std::string& base_dir) {
     if (o.scene_path.empty()) {
@@ -72,64 +78,66 @@ Scene assemble_scene(const CliOptions& o, json& scene_json, std::string& base_di
     }
     for (const std::string& s : o.overrides) apply_override(scene_json, s);
     Scene scene = scene_from_json(scene_json, base_dir);
-    if (!o.volume_path.empty()) scene.volume.path = o.volume_path;
-    if (!o.raw.empty()) scene.volume.raw = o.raw;
+    apply_command_line_volume(o, scene);
     if (o.reference) scene.render.reference = true;
     validate_scene(scene);
     return scene;
 }
 
-int run(const CliOptions& o) {
-    if (!o.info_path.empty()) {
-        LoadOptions lo;
-        if (!o.raw.empty()) lo.raw = parse_raw_layout(o.raw);
-        std::cout << describe_volume(*load_volume(o.info_path, lo));
-        return 0;
-    }
+int print_volume_info(const CliOptions& o) {
+    LoadOptions lo;
+    if (!o.raw.empty()) lo.raw = parse_raw_layout(o.raw);
+    std::cout << describe_volume(*load_volume(o.info_path, lo));
+    return 0;
+}
+
+void check_outputs(const CliOptions& o) {
     if (o.output.empty() && o.sequence_path.empty() && o.slice_output.empty())
         throw CliError("no output: give -o OUT.png|.exr|.tiff");
     if (!o.output.empty()) check_output_path(o.output);
     if (!o.slice_output.empty()) check_output_path(o.slice_output);
-    json scene_json;
-    std::string base_dir;
-    Scene scene = assemble_scene(o, scene_json, base_dir);
+}
 
-    // Check the whole sequence before rendering anything, so a typo in step 5 costs nothing.
-    std::vector<Scene> steps;
-    std::vector<std::string> outs;
-    if (!o.sequence_path.empty()) {
-        const json seq = read_json_file(o.sequence_path, "sequence file");
-        if (!seq.is_array()) throw CliError("sequence file \"" + o.sequence_path + "\" must be a JSON list of steps");
-        json current = scene_json;
-        for (std::size_t i = 0; i < seq.size(); ++i) {
-            const json& step = seq[i];
-            const std::string where = "sequence step " + std::to_string(i + 1);
-            if (!step.is_object()) throw CliError(where + " must be an object with \"set\" and \"out\"");
-            for (const auto& item : step.items())
-                if (item.key() != "set" && item.key() != "out")
-                    throw CliError(where + ": unknown key \"" + item.key() + "\"");
-            if (step.contains("set")) {
-                if (!step["set"].is_object()) throw CliError(where + ": \"set\" must be an object");
-                for (const auto& item : step["set"].items())
-                    apply_override(current, item.key() + "=" + item.value().dump());
-            }
-            Scene next = scene_from_json(current, base_dir);
-            if (!o.volume_path.empty()) next.volume.path = o.volume_path;
-            if (!o.raw.empty()) next.volume.raw = o.raw;
-            validate_scene(next);
-            std::string out = step.value("out", std::string());
-            if (!out.empty()) check_output_path(out);
-            steps.push_back(std::move(next));
-            outs.push_back(out);
-        }
+struct SequenceStep {
+    Scene scene;
+    std::string out;  // empty: rendered for its statistics only
+};
+
+// One step's scene: its "set" applied to `current` (cumulatively), then validated.
+SequenceStep read_sequence_step(const CliOptions& o, const json& step, const std::string& where,
+                                json& current, const std::string& base_dir) {
+    if (!step.is_object()) throw CliError(where + " must be an object with \"set\" and \"out\"");
+    for (const auto& item : step.items())
+        if (item.key() != "set" && item.key() != "out") throw CliError(where + ": unknown key \"" + item.key() + "\"");
+    if (step.contains("set")) {
+        if (!step["set"].is_object()) throw CliError(where + ": \"set\" must be an object");
+        for (const auto& item : step["set"].items()) apply_override(current, item.key() + "=" + item.value().dump());
     }
+    SequenceStep s{scene_from_json(current, base_dir), step.value("out", std::string())};
+    apply_command_line_volume(o, s.scene);
+    validate_scene(s.scene);
+    if (!s.out.empty()) check_output_path(s.out);
+    return s;
+}
 
-    load_scene_volume(scene);
-    if (scene.volume.data->non_finite_count() > 0)
-        std::cerr << "vseeds-render: note: " << scene.volume.data->non_finite_count()
-                  << " NaN/Inf voxels were set to the minimum value\n";
-    if (!o.slice_output.empty()) write_image(render_slice_view(scene), o.slice_output);
-    if (o.output.empty() && o.sequence_path.empty()) return 0;
+// The whole sequence, checked before anything renders, so a typo in step 5 costs nothing.
+std::vector<SequenceStep> read_sequence(const CliOptions& o, const json& scene_json, const std::string& base_dir) {
+    std::vector<SequenceStep> steps;
+    if (o.sequence_path.empty()) return steps;
+    const json seq = read_json_file(o.sequence_path, "sequence file");
+    if (!seq.is_array()) throw CliError("sequence file \"" + o.sequence_path + "\" must be a JSON list of steps");
+    json current = scene_json;
+    for (std::size_t i = 0; i < seq.size(); ++i)
+        steps.push_back(read_sequence_step(o, seq[i], "sequence step " + std::to_string(i + 1), current, base_dir));
+    return steps;
+}
+
+bool same_volume_source(const VolumeSettings& a, const VolumeSettings& b) {
+    return a.path == b.path && a.phantom == b.phantom && a.size == b.size && a.value == b.value && a.raw == b.raw;
+}
+
+// Renders the scene, then each step on the same caches; returns the stats of every render.
+json render_all(const CliOptions& o, const Scene& scene, std::vector<SequenceStep>& steps) {
     RenderCaches caches;
     CancelToken never;
     json stats = json::array();
@@ -139,19 +147,34 @@ int run(const CliOptions& o) {
         if (!o.output.empty()) write_image(first.image, o.output);
         stats.push_back(stats_json(first.stats, o.output));
     }
-    for (std::size_t i = 0; i < steps.size(); ++i) {
-        Scene& step = steps[i];
+    for (SequenceStep& step : steps) {
         // The same loaded volume serves every step unless the step names another one.
-        if (step.volume.path == scene.volume.path && step.volume.phantom == scene.volume.phantom &&
-            step.volume.size == scene.volume.size && step.volume.value == scene.volume.value &&
-            step.volume.raw == scene.volume.raw)
-            step.volume.data = scene.volume.data;
+        if (same_volume_source(step.scene.volume, scene.volume))
+            step.scene.volume.data = scene.volume.data;
         else
-            load_scene_volume(step);
-        RenderResult r = render(step, caches, never);
-        if (!outs[i].empty()) write_image(r.image, outs[i]);
-        stats.push_back(stats_json(r.stats, outs[i]));
+            load_scene_volume(step.scene);
+        RenderResult r = render(step.scene, caches, never);
+        if (!step.out.empty()) write_image(r.image, step.out);
+        stats.push_back(stats_json(r.stats, step.out));
     }
+    return stats;
+}
+
+int run(const CliOptions& o) {
+    if (!o.info_path.empty()) return print_volume_info(o);
+    check_outputs(o);
+    json scene_json;
+    std::string base_dir;
+    Scene scene = assemble_scene(o, scene_json, base_dir);
+    std::vector<SequenceStep> steps = read_sequence(o, scene_json, base_dir);
+
+    load_scene_volume(scene);
+    if (scene.volume.data->non_finite_count() > 0)
+        std::cerr << "vseeds-render: note: " << scene.volume.data->non_finite_count()
+                  << " NaN/Inf voxels were set to the minimum value\n";
+    if (!o.slice_output.empty()) write_image(render_slice_view(scene), o.slice_output);
+    if (o.output.empty() && o.sequence_path.empty()) return 0;
+    const json stats = render_all(o, scene, steps);
     if (!o.stats_path.empty())
         try {
             write_file_atomically(o.stats_path, (o.sequence_path.empty() ? stats[0] : stats).dump(2) + "\n");
