@@ -53,7 +53,10 @@ std::string env_or(const char* name, const std::string& fallback) {
 fs::path golden_dir() { return env_or("VSEEDS_GOLDEN_DIR", VSEEDS_GOLDEN_DIR); }
 std::string renderer() { return env_or("VSEEDS_GOLDEN_RENDER", VSEEDS_RENDER); }
 bool regenerating() { return env_or("VSEEDS_GOLDEN_REGENERATE", "0") == "1"; }
-double max_abs_limit() { return std::stod(env_or("VSEEDS_GOLDEN_MAX_ABS", std::to_string(kMaxAbs))); }
+double max_abs_limit() {
+    const std::string v = env_or("VSEEDS_GOLDEN_MAX_ABS", "");
+    return v.empty() ? kMaxAbs : std::stod(v);
+}
 
 struct Case {
     std::string name;
@@ -79,6 +82,10 @@ std::vector<Case> load_cases() {
             if (!std::regex_match(name, valid_name)) throw std::runtime_error("case name \"" + name + "\" must be [A-Za-z0-9_]+");
             for (const Case& seen : cases)
                 if (seen.name == name) throw std::runtime_error("case \"" + name + "\" appears twice");
+            // Every render must say which path it is meant to take, or the check has nothing to check.
+            if (!c.contains("path")) throw std::runtime_error("case \"" + name + "\" has no \"path\"");
+            for (const json& step : c.value("steps", json::array()))
+                if (!step.contains("path")) throw std::runtime_error("a step of case \"" + name + "\" has no \"path\"");
             cases.push_back({name, c, defaults, ""});
         }
         return cases;
