@@ -1,7 +1,9 @@
 // Image stacks through OpenImageIO: a multi-page TIFF, or a folder of numbered 2D images.
 #include <OpenImageIO/imageio.h>
 
+#include <cctype>
 #include <filesystem>
+#include <set>
 #include <sstream>
 
 #include "core/io/folder_listing.h"
@@ -70,8 +72,12 @@ void append_image(const LoadContext& ctx, OIIO::ImageInput& input, int subimage,
     checked_voxel_count(ctx, layout.width, layout.height, std::int64_t(slices_after));
     const std::size_t pixels = std::size_t(spec.width) * std::size_t(spec.height);
     std::vector<unsigned char> bytes(pixels * read_as.size());
-    if (!input.read_image(subimage, 0, 0, 1, read_as, bytes.data()))
-        ctx.fail_in(file, "cannot read image data: " + oiio_error(&input));
+    // A truncated slice may "succeed" with the missing rows zeroed; OpenImageIO still records
+    // libtiff's or libpng's complaint, so any error text makes the slice unreadable.
+    const bool read = input.read_image(subimage, 0, 0, 1, read_as, bytes.data());
+    const std::string complaint = input.geterror();
+    if (!read || !complaint.empty())
+        ctx.fail_in(file, "cannot read image data: " + (complaint.empty() ? oiio_error(&input) : complaint));
     std::vector<float> slice;
     convert_samples(ctx, bytes.data(), pixels, read_as == TypeDesc::FLOAT ? ScalarType::f32 : type,
                     false, slice, 0.0, 0.0);
@@ -107,18 +113,62 @@ VolumePtr read_multipage(const LoadContext& ctx) {
     return finish(ctx, layout, std::move(values));
 }
 
+// True for a file whose extension names an image format OpenImageIO reads: such a file in a
+// slice folder is a slice and must load; anything else (notes, checksums) is passed over.
+bool is_image_file(const std::string& path) {
+    static const std::set<std::string> extensions = [] {
+        std::set<std::string> all;
+        // "tiff:tif,tiff;png:png;..." — every format OpenImageIO was built with.
+        std::istringstream formats(OIIO::get_string_attribute("extension_list"));
+        for (std::string format; std::getline(formats, format, ';');) {
+            std::istringstream list(format.substr(format.find(':') + 1));
+            for (std::string ext; std::getline(list, ext, ',');) all.insert(ext);
+        }
+        return all;
+    }();
+    std::string ext = std::filesystem::path(path).extension().string();
+    if (ext.empty()) return false;
+    ext.erase(0, 1);
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return extensions.count(ext) > 0;
+}
+
+// The number a slice's name ends in before its extension ("ct_0012.png" -> 12), or -1.
+long slice_number(const std::string& path) {
+    const std::string stem = std::filesystem::path(path).stem().string();
+    std::size_t i = stem.size();
+    while (i > 0 && std::isdigit(static_cast<unsigned char>(stem[i - 1]))) --i;
+    if (i == stem.size() || stem.size() - i > 9) return -1;
+    return std::stol(stem.substr(i));
+}
+
+// A numbered series must not skip a number: a missing slice would silently shift every slice
+// after it and shorten the volume.
+void check_no_missing_slice(const LoadContext& ctx, const std::vector<std::string>& slices) {
+    for (std::size_t i = 1; i < slices.size(); ++i) {
+        const long a = slice_number(slices[i - 1]), b = slice_number(slices[i]);
+        if (a < 0 || b < 0) return;  // not a numbered series: natural order is all there is
+        if (b != a + 1 && b != a)
+            ctx.fail("slice numbers jump from " + display_name(slices[i - 1]) + " to " + display_name(slices[i]) +
+                     ": " + std::to_string(b - a - 1) + " slice(s) missing");
+    }
+}
+
 VolumePtr read_folder(const LoadContext& ctx) {
-    const auto files = list_slice_files(ctx, ctx.path());
+    std::vector<std::string> slices;
+    for (const auto& file : list_slice_files(ctx, ctx.path()))
+        if (is_image_file(file)) slices.push_back(file);
+    if (slices.empty()) ctx.fail("folder holds no readable images");
+    check_no_missing_slice(ctx, slices);
     StackLayout layout;
     std::vector<float> values;
     std::size_t done = 0;
-    for (const auto& file : files) {
-        // Files OIIO cannot open (notes, checksums) are skipped; a folder of none is an error.
-        if (auto input = OIIO::ImageInput::open(file)) append_image(ctx, *input, 0, file, layout, values);
-        else (void)OIIO::geterror();  // clear the error so it does not leak into a later message
-        ctx.progress(0.95 * double(++done) / double(files.size()));
+    for (const auto& file : slices) {
+        auto input = OIIO::ImageInput::open(file);
+        if (!input) ctx.fail_in(file, "slice cannot be read: " + oiio_error(nullptr));
+        append_image(ctx, *input, 0, file, layout, values);
+        ctx.progress(0.95 * double(++done) / double(slices.size()));
     }
-    if (values.empty()) ctx.fail("folder holds no readable images");
     return finish(ctx, layout, std::move(values));
 }
 

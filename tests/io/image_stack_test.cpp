@@ -138,5 +138,47 @@ TEST(TiffBadInput, TruncatedTiff) {
     test::expect_load_error(path, {"truncated or corrupt image"});
 }
 
+
+// Every bad slice of a numbered folder is an error naming that slice: corrupt, empty, not an
+// image though named like one, truncated; and a number missing from the series.
+TEST(ImageFolderBadInput, ABadSliceIsAnErrorThatNamesIt) {
+    Grid grid;
+    grid.nx = grid.ny = 64;
+    grid.nz = 32;
+    using Damage = void (*)(const std::string&);
+    const std::pair<const char*, Damage> damages[] = {
+        {"corrupt", [](const std::string& p) {
+             auto b = test::read_file(p);
+             for (std::size_t i = 40; i < b.size(); ++i) b[i] = static_cast<unsigned char>(i * 31);
+             test::write_file(p, b);
+         }},
+        {"empty", [](const std::string& p) { test::write_file(p, std::vector<unsigned char>{}); }},
+        {"not an image", [](const std::string& p) { test::write_file(p, "plain text named like a slice"); }},
+        {"truncated", [](const std::string& p) {
+             auto b = test::read_file(p);
+             b.resize(b.size() / 2);
+             test::write_file(p, b);
+         }},
+    };
+    for (const char* ext : {".png", ".tif"}) {
+        for (const auto& [what, damage] : damages) {
+            SCOPED_TRACE(std::string(what) + " " + ext);
+            test::TempDir dir;
+            for (int k = 0; k < grid.nz; ++k)
+                write_image(dir.file("slice" + std::to_string(k + 1) + ext), grid.nx, grid.ny, ScalarType::u16,
+                            slice_samples(grid, k, ScalarType::u16, 0));
+            damage(dir.file(std::string("slice17") + ext));
+            test::expect_load_error(dir.path().string(), {std::string("slice17") + ext});
+        }
+    }
+}
+
+TEST(ImageFolderBadInput, AMissingSliceIsAnError) {
+    test::TempDir dir;
+    for (int k : {1, 2, 3, 5, 6})
+        write_image(dir.file("ct_" + std::to_string(k) + ".png"), 4, 4, ScalarType::u8, std::vector<unsigned char>(16, 1));
+    test::expect_load_error(dir.path().string(), {"ct_3.png", "ct_5.png", "1 slice(s) missing"});
+}
+
 }  // namespace
 }  // namespace vs
