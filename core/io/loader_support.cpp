@@ -3,11 +3,14 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
+#include <type_traits>
 
 namespace vs::io {
 
@@ -86,6 +89,16 @@ void convert_typed(const LoadContext& ctx, const unsigned char* bytes, std::size
             if (swap_bytes) std::reverse(raw, raw + sizeof(T));
             T value;
             std::memcpy(&value, raw, sizeof(T));
+            if constexpr (std::is_same_v<T, double>) {
+                // A finite double beyond float's range would become Inf and then pass for a
+                // NaN/Inf voxel; say what it really is.
+                if (std::isfinite(value) && std::fabs(value) > double(std::numeric_limits<float>::max())) {
+                    std::ostringstream m;
+                    m << "voxel " << n << " holds " << value << ", beyond the float range (+-"
+                      << std::numeric_limits<float>::max() << ") the renderer works in; rescale the data";
+                    ctx.fail(m.str());
+                }
+            }
             out[n] = static_cast<float>(value);
         }
         ctx.progress(from + (to - from) * double(end) / double(count));

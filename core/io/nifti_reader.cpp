@@ -2,6 +2,7 @@
 #include <nifti2_io.h>
 
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <mutex>
 #include <sstream>
@@ -89,10 +90,21 @@ VolumePtr read_nifti(const LoadContext& ctx) {
 
     std::vector<float> values;
     convert_samples(ctx, nim.data, voxels, type, false, values, 0.7, 0.9);
-    // scl_slope 0 means "no scaling" (NIfTI-1 §scl_slope); otherwise value = slope * v + inter.
+    // scl_slope 0 means "no scaling" (the NIfTI-1 standard); otherwise value = slope * v + inter.
     if (std::isfinite(nim.scl_slope) && std::isfinite(nim.scl_inter) && nim.scl_slope != 0.0 &&
         (nim.scl_slope != 1.0 || nim.scl_inter != 0.0)) {
-        for (float& v : values) v = float(nim.scl_slope * double(v) + nim.scl_inter);
+        for (float& v : values) {
+            const double scaled = nim.scl_slope * double(v) + nim.scl_inter;
+            // Scaling a finite voxel past float's range would turn it into Inf, which then
+            // passes for a NaN/Inf voxel and zeroes the whole volume: refuse it instead.
+            if (std::isfinite(v) && !(std::fabs(scaled) <= double(std::numeric_limits<float>::max()))) {
+                std::ostringstream m;
+                m << "scl_slope " << nim.scl_slope << " and scl_inter " << nim.scl_inter << " scale the value " << v
+                  << " to " << scaled << ", beyond the float range the renderer works in";
+                ctx.fail(m.str());
+            }
+            v = float(scaled);
+        }
     }
     ctx.progress(0.95);
     const glm::dvec3 spacing{voxel_size(nim.pixdim[1]), voxel_size(nim.pixdim[2]),

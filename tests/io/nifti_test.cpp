@@ -246,5 +246,17 @@ TEST(NiftiBadInput, GarbageHeader) {
     test::expect_load_error(path, {"not a readable NIfTI"});
 }
 
+
+// A slope that scales finite data past float's range is refused, not turned into a zero volume.
+TEST(NiftiBadInput, SlopeBeyondFloatRange) {
+    test::TempDir dir;
+    const Grid grid;
+    NiftiWrite how;
+    how.slope = 3e38;
+    const std::string path = dir.file("huge_slope.nii");
+    write_with_nifticlib(path, grid, ScalarType::u8, 0, how);
+    test::expect_load_error(path, {"huge_slope.nii", "scl_slope", "beyond the float range"});
+}
+
 }  // namespace
 }  // namespace vs

@@ -147,5 +147,16 @@ TEST(RawBadInput, ExplicitLayoutDisagreesWithFile) {
     test::expect_load_error(path, {"sizes disagree", "needs 128 bytes"}, options);
 }
 
+
+// Finite doubles beyond float's range are said to be that, not counted as NaN/Inf voxels.
+TEST(RawBadInput, DoublesBeyondFloatRange) {
+    test::TempDir dir;
+    for (double big : {1e300, -1e300, 4e38}) {
+        const std::string path = dir.file("big_2x2x2_float64.raw");
+        test::write_file(path, test::encode_samples({0, 1, 2, big, 4, 5, 6, 7}, ScalarType::f64, false));
+        test::expect_load_error(path, {"big_2x2x2_float64.raw", "voxel 3", "beyond the float range"});
+    }
+}
+
 }  // namespace
 }  // namespace vs
