@@ -5,6 +5,8 @@
 #include <fstream>
 #include <iostream>
 
+#include <unistd.h>
+
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
@@ -62,10 +64,12 @@ void check_output_path(const std::string& path) {
         throw CliError("output \"" + path + "\" must end in .png, .exr, .tif or .tiff");
 }
 
-// --volume and --raw stand in for the scene's volume, in the scene and in every sequence step.
-void apply_command_line_volume(const CliOptions& o, Scene& scene) {
+// --volume and --raw stand in for the scene's volume, and --reference asks for the reference
+// mode, in the scene and in every sequence step alike.
+void apply_command_line(const CliOptions& o, Scene& scene) {
     if (!o.volume_path.empty()) scene.volume.path = o.volume_path;
     if (!o.raw.empty()) scene.volume.raw = o.raw;
+    if (o.reference) scene.render.reference = true;
 }
 
 // Builds the scene: file (or the default), overrides, command-line volume; then validates it.
@@ -78,8 +82,7 @@ Scene assemble_scene(const CliOptions& o, json& scene_json, std::string& base_di
     }
     for (const std::string& s : o.overrides) apply_override(scene_json, s);
     Scene scene = scene_from_json(scene_json, base_dir);
-    apply_command_line_volume(o, scene);
-    if (o.reference) scene.render.reference = true;
+    apply_command_line(o, scene);
     validate_scene(scene);
     return scene;
 }
@@ -91,11 +94,26 @@ int print_volume_info(const CliOptions& o) {
     return 0;
 }
 
+// An output's folder must exist and take files, checked before anything renders.
+void check_destination(const std::string& path, const char* what) {
+    namespace fs = std::filesystem;
+    const fs::path folder = fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+    std::error_code ec;
+    if (!fs::is_directory(folder, ec))
+        throw CliError(std::string(what) + " \"" + path + "\": folder \"" + folder.string() + "\" does not exist");
+    if (fs::is_directory(path, ec)) throw CliError(std::string(what) + " \"" + path + "\" is a folder, not a file");
+    if (::access(folder.c_str(), W_OK) != 0)
+        throw CliError(std::string(what) + " \"" + path + "\": folder \"" + folder.string() + "\" is not writable");
+}
+
 void check_outputs(const CliOptions& o) {
     if (o.output.empty() && o.sequence_path.empty() && o.slice_output.empty())
         throw CliError("no output: give -o OUT.png|.exr|.tiff");
     if (!o.output.empty()) check_output_path(o.output);
     if (!o.slice_output.empty()) check_output_path(o.slice_output);
+    if (!o.output.empty()) check_destination(o.output, "output");
+    if (!o.slice_output.empty()) check_destination(o.slice_output, "slice output");
+    if (!o.stats_path.empty()) check_destination(o.stats_path, "stats file");
 }
 
 struct SequenceStep {
@@ -113,10 +131,15 @@ SequenceStep read_sequence_step(const CliOptions& o, const json& step, const std
         if (!step["set"].is_object()) throw CliError(where + ": \"set\" must be an object");
         for (const auto& item : step["set"].items()) apply_override(current, item.key() + "=" + item.value().dump());
     }
+    if (step.contains("out") && !step["out"].is_string())
+        throw CliError(where + ": \"out\" must be a file name, got " + std::string(step["out"].type_name()));
     SequenceStep s{scene_from_json(current, base_dir), step.value("out", std::string())};
-    apply_command_line_volume(o, s.scene);
+    apply_command_line(o, s.scene);
     validate_scene(s.scene);
-    if (!s.out.empty()) check_output_path(s.out);
+    if (!s.out.empty()) {
+        check_output_path(s.out);
+        check_destination(s.out, (where + " output").c_str());
+    }
     return s;
 }
 
@@ -136,25 +159,33 @@ bool same_volume_source(const VolumeSettings& a, const VolumeSettings& b) {
     return a.path == b.path && a.phantom == b.phantom && a.size == b.size && a.value == b.value && a.raw == b.raw;
 }
 
-// Renders the scene, then each step on the same caches; returns the stats of every render.
-json render_all(const CliOptions& o, const Scene& scene, std::vector<SequenceStep>& steps) {
-    RenderCaches caches;
-    CancelToken never;
-    json stats = json::array();
-    {
-        // Scoped so its image is freed before the next render allocates one (see allocator_policy.h).
-        const RenderResult first = render(scene, caches, never);
-        if (!o.output.empty()) write_image(first.image, o.output);
-        stats.push_back(stats_json(first.stats, o.output));
-    }
+// Images waiting to be written: nothing is written until every render has succeeded, so a
+// failure in step 5 leaves no output of steps 1 to 4 behind.
+using PendingImages = std::vector<std::pair<std::string, Image>>;
+
+// Every step's volume, loaded before anything renders: the same loaded volume serves every step
+// unless the step names another one.
+void load_step_volumes(const Scene& scene, std::vector<SequenceStep>& steps) {
     for (SequenceStep& step : steps) {
-        // The same loaded volume serves every step unless the step names another one.
         if (same_volume_source(step.scene.volume, scene.volume))
             step.scene.volume.data = scene.volume.data;
         else
             load_scene_volume(step.scene);
+    }
+}
+
+// Renders the scene, then each step on the same caches; returns the stats of every render.
+json render_all(const CliOptions& o, const Scene& scene, const std::vector<SequenceStep>& steps,
+                PendingImages& pending) {
+    RenderCaches caches;
+    CancelToken never;
+    json stats = json::array();
+    RenderResult first = render(scene, caches, never);
+    if (!o.output.empty()) pending.emplace_back(o.output, std::move(first.image));
+    stats.push_back(stats_json(first.stats, o.output));
+    for (const SequenceStep& step : steps) {
         RenderResult r = render(step.scene, caches, never);
-        if (!step.out.empty()) write_image(r.image, step.out);
+        if (!step.out.empty()) pending.emplace_back(step.out, std::move(r.image));
         stats.push_back(stats_json(r.stats, step.out));
     }
     return stats;
@@ -169,13 +200,16 @@ int run(const CliOptions& o) {
     std::vector<SequenceStep> steps = read_sequence(o, scene_json, base_dir);
 
     load_scene_volume(scene);
+    load_step_volumes(scene, steps);
     if (scene.volume.data->non_finite_count() > 0)
         std::cerr << "vseeds-render: note: " << scene.volume.data->non_finite_count()
                   << " NaN/Inf voxels were set to the minimum value\n";
-    if (!o.slice_output.empty()) write_image(render_slice_view(scene), o.slice_output);
-    if (o.output.empty() && o.sequence_path.empty()) return 0;
-    const json stats = render_all(o, scene, steps);
-    if (!o.stats_path.empty())
+    PendingImages pending;
+    if (!o.slice_output.empty()) pending.emplace_back(o.slice_output, render_slice_view(scene));
+    json stats;
+    if (!o.output.empty() || !o.sequence_path.empty()) stats = render_all(o, scene, steps, pending);
+    for (const auto& [path, image] : pending) write_image(image, path);
+    if (!o.stats_path.empty() && !stats.is_null())
         try {
             write_file_atomically(o.stats_path, (o.sequence_path.empty() ? stats[0] : stats).dump(2) + "\n");
         } catch (const std::runtime_error& e) {
@@ -191,7 +225,8 @@ int run_render_cli(int argc, char** argv) {
     CliOptions o;
     app.add_option("scene", o.scene_path, "scene file (.vseeds.json); default: the built-in head phantom scene");
     app.add_option("-o,--output", o.output, "output image: .png (8-bit), .tif/.tiff (16-bit), .exr (float)");
-    app.add_option("--set", o.overrides, "override a scene key: key.path=JSON (repeatable)");
+    // One value per --set, so a scene file after "--set KEY=VALUE" is the scene, not an override.
+    app.add_option("--set", o.overrides, "override a scene key: key.path=JSON (repeatable)")->allow_extra_args(false);
     app.add_option("--stats", o.stats_path, "write render statistics (JSON) to this file");
     app.add_option("--volume", o.volume_path, "render this volume file or folder instead of the scene's");
     app.add_option("--raw", o.raw, "layout of a headerless raw volume: NX,NY,NZ:type[:le|be[:SX,SY,SZ]]");

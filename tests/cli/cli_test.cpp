@@ -90,4 +90,53 @@ TEST(Cli, UnsupportedOutputExtensionIsRefused) {
     EXPECT_NE(r.err.find(".png"), std::string::npos);
 }
 
+
+// Nothing is written before a failure: a bad step, a missing folder for any output, or a bad
+// "out" leaves no output of the renders that came before it.
+TEST(CliPartialOutput, NothingIsWrittenWhenAnyPartFails) {
+    const std::string out = temp("partial.png"), step1 = temp("partial_step1.png"), slice = temp("partial_slice.png");
+    const std::string small = " --set image.width=24 --set image.height=24 ";
+    int sequences = 0;
+    const auto seq = [&](const std::string& steps) {
+        const std::string path = temp("partial_seq" + std::to_string(++sequences) + ".json");
+        std::ofstream(path) << steps;
+        return path;
+    };
+    const std::string step1_json = "{\"set\": {\"camera.height\": 200}, \"out\": \"" + step1 + "\"}";
+    const std::pair<std::string, std::string> cases[] = {
+        {"-o " + out + small + "--sequence " + seq("[" + step1_json + ", {\"set\": {\"volume.path\": \"/no/such.nrrd\"}}]"),
+         "/no/such.nrrd"},
+        {"-o " + out + small + "--sequence " + seq("[" + step1_json + ", {\"out\": \"/no/such/folder/x.png\"}]"),
+         "does not exist"},
+        {"-o " + out + small + "--sequence " + seq("[" + step1_json + ", {\"out\": 5}]"), "sequence step 2: \"out\""},
+        {"-o " + out + small + "--slice-out " + slice + " --stats /no/such/folder/s.json", "stats file"},
+        {"--slice-out " + slice + " -o /no/such/folder/o.png" + small, "does not exist"},
+    };
+    for (const auto& [args, message] : cases) {
+        const CliRun r = run(args);
+        EXPECT_NE(r.code, 0) << args;
+        EXPECT_NE(r.err.find(message), std::string::npos) << args << ": " << r.err;
+        for (const std::string& f : {out, step1, slice}) EXPECT_FALSE(fs::exists(f)) << f << " written for " << args;
+    }
+}
+
+// --reference applies to every render of a sequence, not only the first.
+TEST(CliSequence, ReferenceAppliesToEveryStep) {
+    const std::string seq = temp("reference_seq.json"), stats = temp("reference_stats.json");
+    std::ofstream(seq) << "[{\"set\": {\"camera.height\": 220}}, {\"set\": {\"opacity_map.points\": [[0, 0], [3000, 0.5]]}}]";
+    const CliRun r = run("--reference --set image.width=16 --set image.height=16 --sequence " + seq + " --stats " + stats);
+    ASSERT_EQ(r.code, 0) << r.err;
+    std::ifstream in(stats);
+    for (const auto& render : nlohmann::json::parse(in)) EXPECT_EQ(render["path"], "reference");
+}
+
+// A scene file after "--set KEY=VALUE" is the scene, not a second override.
+TEST(CliArguments, ASceneAfterASetIsTheScene) {
+    const std::string scene = temp("after_set.vseeds.json"), out = temp("after_set.png");
+    std::ofstream(scene) << "{\"image\": {\"width\": 20, \"height\": 10}}";
+    const CliRun r = run("--set camera.height=100 " + scene + " -o " + out);
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(fs::exists(out));
+}
+
 }  // namespace
