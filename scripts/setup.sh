@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Installs the Debian packages VolumeSeeds needs (only the missing ones), then configures and builds.
-# Usage: scripts/setup.sh [BUILD_DIR]   (environment: VSEEDS_STRICT=ON, VSEEDS_SANITIZE=..., JOBS=N)
+# Usage: scripts/setup.sh [BUILD_DIR]   (environment: VSEEDS_STRICT=OFF, VSEEDS_SANITIZE=..., JOBS=N)
+# run.sh and test.sh configure build/ identically (warnings as errors: the tree builds without
+# warnings on Debian 12), so running one after the other rebuilds nothing.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${1:-$root/build}"
@@ -19,5 +21,5 @@ if ((${#missing[@]})); then
 fi
 
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE="${BUILD_TYPE:-Release}" \
-      -DVSEEDS_STRICT="${VSEEDS_STRICT:-OFF}" -DVSEEDS_SANITIZE="${VSEEDS_SANITIZE:-}" >/dev/null
+      -DVSEEDS_STRICT="${VSEEDS_STRICT:-ON}" -DVSEEDS_SANITIZE="${VSEEDS_SANITIZE:-}" >/dev/null
 cmake --build "$build" -j "${JOBS:-$(nproc)}"

@@ -6,7 +6,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${VSEEDS_BUILD_DIR:-$root/build}"
-VSEEDS_STRICT=ON "$root/scripts/setup.sh" "$build"
+"$root/scripts/setup.sh" "$build"
 
 # A real MR volume from Debian's insighttoolkit5-examples (the test skips if it can't be had).
 "$root/tests/io/fetch_real_data.sh" "$build/real-data"
