@@ -7,6 +7,7 @@
 // rescale, origin, direction cosines and spacing per file, decodes the compressed transfer
 // syntaxes (JPEG, JPEG-LS, JPEG 2000, RLE) and its writer lets the tests build real series.
 #include <gdcmImageReader.h>
+#include <gdcmReader.h>
 #include <gdcmStringFilter.h>
 #include <gdcmTrace.h>
 
@@ -65,6 +66,7 @@ struct DicomSlice {
     int columns = 0, rows = 0, frames = 0;
     ScalarType type = ScalarType::u8;
     glm::dvec3 position{0.0};  // ImagePositionPatient
+    bool has_position = false;  // the file has ImagePositionPatient (GDCM reports 0,0,0 without)
     glm::dvec3 normal{0.0, 0.0, 1.0};  // row x column direction cosines
     glm::dvec3 spacing{1.0};   // PixelSpacing (x, y) and GDCM's slice spacing
     std::string series_uid;
@@ -78,6 +80,29 @@ std::string tag_string(const gdcm::File& file, gdcm::Tag tag) {
     std::string value = filter.ToString(tag);
     while (!value.empty() && (value.back() == ' ' || value.back() == '\0')) value.pop_back();
     return value;
+}
+
+// Whether the file says where its slice lies — ImagePositionPatient, or for enhanced
+// multi-frame objects the per-frame functional groups GDCM takes the origin from (without
+// either GDCM reports 0,0,0) — and without it the header's slice gap: SpacingBetweenSlices,
+// else SliceThickness. A second, header-only read: GDCM's image reader keeps none of these.
+void read_slice_geometry_tags(const std::string& file, DicomSlice& slice) {
+    const gdcm::Tag position(0x0020, 0x0032), between(0x0018, 0x0088), thickness(0x0018, 0x0050),
+        per_frame(0x5200, 0x9230);
+    gdcm::Reader reader;
+    reader.SetFileName(file.c_str());
+    if (!reader.ReadSelectedTags({between, thickness, position, per_frame})) return;
+    const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
+    const auto present = [&](const gdcm::Tag& t) { return ds.FindDataElement(t) && !ds.GetDataElement(t).IsEmpty(); };
+    slice.has_position = present(position) || present(per_frame);
+    if (slice.has_position) return;
+    for (const gdcm::Tag& tag : {between, thickness}) {
+        const double gap = std::strtod(tag_string(reader.GetFile(), tag).c_str(), nullptr);
+        if (std::isfinite(gap) && gap > 0) {
+            slice.spacing.z = gap;
+            return;
+        }
+    }
 }
 
 // Decodes `file`; returns false if it is not a DICOM image at all (so folders may hold other
@@ -127,6 +152,7 @@ bool read_slice(const LoadContext& ctx, const std::string& file, DicomSlice& sli
     if (length > 1e-6) slice.normal = normal / length;
     for (int a = 0; a < 3; ++a)
         slice.spacing[a] = std::isfinite(spacing[a]) && spacing[a] > 0 ? spacing[a] : 1.0;
+    read_slice_geometry_tags(file, slice);
     slice.series_uid = tag_string(reader.GetFile(), gdcm::Tag(0x0020, 0x000e));
     slice.instance_number = std::strtol(tag_string(reader.GetFile(), gdcm::Tag(0x0020, 0x0013)).c_str(), nullptr, 10);
     return true;
@@ -134,15 +160,30 @@ bool read_slice(const LoadContext& ctx, const std::string& file, DicomSlice& sli
 
 double dot(const glm::dvec3& a, const glm::dvec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
+// Slices positioned along the normal must be evenly spaced: an uneven gap is a missing slice or
+// a mixed series, and stacking them at one spacing would distort the anatomy without a word.
+void check_even_gaps(const LoadContext& ctx, const std::vector<DicomSlice>& slices,
+                     const std::vector<double>& gaps, double spacing) {
+    for (std::size_t n = 0; n < gaps.size(); ++n)
+        if (std::fabs(gaps[n] - spacing) > std::max(1e-3, 0.01 * spacing)) {
+            std::ostringstream m;
+            m << "DICOM slices are not evenly spaced: " << display_name(slices[n].file) << " to "
+              << display_name(slices[n + 1].file) << " is " << gaps[n] << " mm, the series' spacing "
+              << spacing << " mm (a missing slice or a mixed series; uneven series are not resampled)";
+            ctx.fail(m.str());
+        }
+}
+
 // Orders slices along the slice normal by ImagePositionPatient, and returns the slice spacing:
-// the median gap between neighbours, which one missing slice cannot skew.
+// the median gap between neighbours, which every gap must then match.
 double sort_along_normal(const LoadContext& ctx, std::vector<DicomSlice>& slices) {
     const glm::dvec3 normal = slices.front().normal;
     auto distance = [&](const DicomSlice& s) { return dot(s.position, normal); };
-    const bool positions_known = std::any_of(slices.begin(), slices.end(), [&](const DicomSlice& s) {
-        return std::fabs(distance(s) - distance(slices.front())) > 1e-6;
-    });
-    if (!positions_known) {
+    for (const DicomSlice& s : slices)
+        if (s.has_position != slices.front().has_position)
+            ctx.fail_in((s.has_position ? slices.front() : s).file,
+                        "this DICOM slice has no ImagePositionPatient while others of its series do");
+    if (!slices.front().has_position) {
         // No usable ImagePositionPatient (e.g. secondary capture): fall back to InstanceNumber
         // and the slice spacing GDCM derived from SpacingBetweenSlices / SliceThickness.
         std::stable_sort(slices.begin(), slices.end(), [](const DicomSlice& a, const DicomSlice& b) {
@@ -161,8 +202,11 @@ double sort_along_normal(const LoadContext& ctx, std::vector<DicomSlice>& slices
                      " and " + display_name(slices[n].file) + "): duplicate or mixed series");
         gaps.push_back(gap);
     }
-    std::nth_element(gaps.begin(), gaps.begin() + std::ptrdiff_t(gaps.size() / 2), gaps.end());
-    return gaps[gaps.size() / 2];
+    std::vector<double> sorted = gaps;
+    std::nth_element(sorted.begin(), sorted.begin() + std::ptrdiff_t(sorted.size() / 2), sorted.end());
+    const double spacing = sorted[sorted.size() / 2];
+    check_even_gaps(ctx, slices, gaps, spacing);
+    return spacing;
 }
 
 VolumePtr read_dicom_series(const LoadContext& ctx, const std::vector<std::string>& files,

@@ -3,7 +3,9 @@
 #include <gdcmAttribute.h>
 #include <gdcmImageWriter.h>
 #include <gdcmMediaStorage.h>
+#include <gdcmReader.h>
 #include <gdcmUIDGenerator.h>
+#include <gdcmWriter.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -197,6 +199,72 @@ TEST(DicomBadInput, TruncatedPixelData) {
     bytes.resize(bytes.size() - 4000);
     test::write_file(path, bytes);
     test::expect_load_error(path, {"truncated DICOM pixel data"});
+}
+
+
+// Rewrites a slice without ImagePositionPatient, with an InstanceNumber and, if > 0, a
+// SliceThickness: what secondary captures and some exports look like.
+void strip_position(const std::string& path, int instance, double thickness) {
+    gdcm::Reader reader;
+    reader.SetFileName(path.c_str());
+    ASSERT_TRUE(reader.Read());
+    gdcm::DataSet& ds = reader.GetFile().GetDataSet();
+    ds.Remove(gdcm::Tag(0x0020, 0x0032));
+    ds.Remove(gdcm::Tag(0x5200, 0x9229));  // the writer's functional groups carry the position too
+    ds.Remove(gdcm::Tag(0x5200, 0x9230));
+    gdcm::Attribute<0x0020, 0x0013> number;
+    number.SetValue(instance);
+    ds.Replace(number.GetAsDataElement());
+    if (thickness > 0) {
+        gdcm::Attribute<0x0018, 0x0050> t;
+        t.SetValue(thickness);
+        ds.Replace(t.GetAsDataElement());
+    }
+    gdcm::Writer writer;
+    writer.SetFile(reader.GetFile());
+    writer.SetFileName(path.c_str());
+    ASSERT_TRUE(writer.Write());
+}
+
+TEST(DicomBadInput, UnevenSlicePositions) {
+    test::TempDir dir;
+    Grid grid;
+    grid.nz = 8;
+    SliceSpec spec;
+    spec.series_uid = new_series_uid();
+    const double z[] = {0, 1, 2, 3, 10, 11, 12, 30};
+    for (int k = 0; k < grid.nz; ++k) {
+        spec.position.z = z[k];
+        write_slice(dir.file("s" + std::to_string(k) + ".dcm"), spec, slice_values(grid, k));
+    }
+    test::expect_load_error(dir.path().string(), {"not evenly spaced", "s3.dcm", "s4.dcm", "7 mm"});
+}
+
+TEST(DicomBadInput, OneSliceWithoutPosition) {
+    test::TempDir dir;
+    Grid grid;
+    grid.nz = 4;
+    SliceSpec base;
+    base.series_uid = new_series_uid();
+    write_series(dir, grid, base, {0, 0, 1}, 2.0);
+    strip_position(dir.file("IM2.dcm"), 3, 0);
+    test::expect_load_error(dir.path().string(), {"IM2.dcm", "no ImagePositionPatient"});
+}
+
+TEST(DicomSeries, WithoutPositionsSliceThicknessIsTheSpacing) {
+    test::TempDir dir;
+    Grid grid;
+    grid.nz = 4;
+    SliceSpec base;
+    base.series_uid = new_series_uid();
+    for (int k = 0; k < grid.nz; ++k) {
+        const std::string path = dir.file("x" + std::to_string(grid.nz - k) + ".dcm");
+        write_slice(path, base, slice_values(grid, k));
+        strip_position(path, k + 1, 3.0);  // InstanceNumber gives the order
+    }
+    const VolumePtr volume = load_volume(dir.path().string());
+    EXPECT_NEAR(volume->spacing().z, 3.0, 1e-9);
+    test::expect_grid(*volume, grid);
 }
 
 }  // namespace
