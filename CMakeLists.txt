@@ -67,10 +67,11 @@ add_library(OpenImageIO::OpenImageIO ALIAS PkgConfig::OIIO)
 find_package(ZLIB REQUIRED)
 
 add_subdirectory(core)
-add_subdirectory(app)
-if(VSEEDS_BUILD_UI AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
+# ui/ before app/: app/ builds the explorer executable when ui/ made its library.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
   add_subdirectory(ui)
 endif()
+add_subdirectory(app)
 if(VSEEDS_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

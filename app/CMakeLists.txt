@@ -1,4 +1,10 @@
 # Thin executables over vseeds_core: the headless renderer (and, with the UI, the explorer).
 add_executable(vseeds-render vseeds_render.cpp render_cli.cpp slice_output.cpp)
 target_link_libraries(vseeds-render PRIVATE vseeds_core vseeds_warnings CLI11::CLI11)
+if(TARGET vseeds_ui)
+  add_executable(vseeds vseeds_main.cpp)
+  target_link_libraries(vseeds PRIVATE vseeds_ui vseeds_warnings CLI11::CLI11)
+  # At build/ui/vseeds, where scripts/run.sh, the README and the UI tests have always found it.
+  set_target_properties(vseeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/ui)
+endif()
 add_subdirectory(bench)

@@ -1,4 +1,10 @@
-# The explorer, vseeds: Dear ImGui panes over vseeds_core in a GLFW window (OpenGL 3.3 core).
+# The explorer's libraries: vseeds_explorer_core (ui/session, no GL, always built) and, with
+# VSEEDS_BUILD_UI, vseeds_ui: Dear ImGui panes in a GLFW window (OpenGL 3.3 core). The vseeds
+# executable over them is built in app/.
+add_subdirectory(session)
+if(NOT VSEEDS_BUILD_UI)
+  return()
+endif()
 find_package(OpenGL REQUIRED)
 # Debian's libimgui.a carries the GLFW and OpenGL3 backends; stb is its font rasteriser.
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui stb)
@@ -18,9 +24,9 @@ add_custom_command(
 
 # Every ui/*.cpp is part of the explorer, including the map makers other people write here.
 file(GLOB VSEEDS_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(vseeds ${PROJECT_SOURCE_DIR}/app/vseeds_main.cpp ${VSEEDS_UI_SOURCES} ${VSEEDS_SHADER_HEADER})
-target_include_directories(vseeds PRIVATE ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
-target_compile_definitions(vseeds PRIVATE GLFW_INCLUDE_NONE
+add_library(vseeds_ui STATIC ${VSEEDS_UI_SOURCES} ${VSEEDS_SHADER_HEADER})
+target_include_directories(vseeds_ui PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_definitions(vseeds_ui PRIVATE GLFW_INCLUDE_NONE
                            VSEEDS_FONT_PATH="/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")
-target_link_libraries(vseeds PRIVATE vseeds_core vseeds_warnings PkgConfig::IMGUI PkgConfig::GLFW OpenGL::GL
-                      CLI11::CLI11)
+target_link_libraries(vseeds_ui PUBLIC vseeds_explorer_core PkgConfig::IMGUI
+                      PRIVATE vseeds_warnings PkgConfig::GLFW OpenGL::GL)

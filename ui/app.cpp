@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <optional>
 #include <thread>
 
@@ -13,10 +12,11 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
+#include "core/util/atomic_file.h"
 #include "core/util/image_io.h"
-#include "ui/frame_times.h"
 #include "ui/gl.h"
 #include "ui/replay.h"
+#include "ui/session/frame_times.h"
 
 namespace vs::ui {
 namespace {
@@ -29,6 +29,7 @@ struct WindowInput {
 
 void on_drop(GLFWwindow* window, int count, const char** paths) {
     auto* input = static_cast<WindowInput*>(glfwGetWindowUserPointer(window));
+    if (!input) return;  // before the frame loop runs, or after it ended
     for (int i = 0; i < count; ++i) input->drops.emplace_back(paths[i]);
 }
 
@@ -71,13 +72,7 @@ void write_screenshot(const std::string& path, GLFWwindow* window) {
 void write_state(const std::string& path, const Explorer& explorer, const FrameTimes& times) {
     nlohmann::json j = explorer.state_json();
     j["frame_times"] = times.summary();
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream out(tmp);
-        out << j.dump(2) << '\n';
-        if (!out) throw std::runtime_error("cannot write " + path);
-    }
-    std::filesystem::rename(tmp, path);
+    write_file_atomically(path, j.dump(2) + '\n');
 }
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -89,6 +84,150 @@ bool has_input(const ImGuiIO& io) {
            !io.InputQueueCharacters.empty();
 }
 
+// The window with a current OpenGL 3.3 core context, or null (reported on stderr).
+GLFWwindow* open_window(const AppOptions& options, bool headless) {
+    glfwSetErrorCallback(on_glfw_error);
+    if (!glfwInit()) return std::fprintf(stderr, "vseeds: cannot start GLFW (is there a display?)\n"), nullptr;
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
+    GLFWwindow* window = glfwCreateWindow(options.width, options.height, "VolumeSeeds", nullptr, nullptr);
+    if (!window) {
+        glfwTerminate();
+        return std::fprintf(stderr, "vseeds: cannot open an OpenGL 3.3 core window\n"), nullptr;
+    }
+    glfwMakeContextCurrent(window);
+    glfwSwapInterval(headless ? 0 : 1);
+    glfwSetDropCallback(window, on_drop);
+    float sx = 1.0f, sy = 1.0f;
+    glfwGetWindowContentScale(window, &sx, &sy);
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    set_up_style(std::max(sy, 1.0f));
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+    return window;
+}
+
+void close_window(GLFWwindow* window) {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+    glfwDestroyWindow(window);
+    glfwTerminate();
+}
+
+// The frame loop around one Explorer: input, one explorer frame, drawing, the headless
+// outputs, and pacing.
+class FrameLoop {
+public:
+    FrameLoop(const AppOptions& options, std::optional<Replay>& replay, GLFWwindow* window)
+        : options_(options), replay_(replay), window_(window), headless_(replay || !options.screenshot.empty()),
+          explorer_(options.explorer) {
+        glfwSetWindowUserPointer(window, &input_);
+    }
+    ~FrameLoop() { glfwSetWindowUserPointer(window_, nullptr); }
+
+    // Runs until the window closes or a headless run is done; returns the exit code.
+    int run() {
+        int code = 0;
+        while (!glfwWindowShouldClose(window_) && (code = frame()) < 0) {}
+        code = std::max(code, 0);
+        if (!options_.state.empty() && !write_outputs("", options_.state)) code = 1;
+        if (headless_) std::fprintf(stderr, "vseeds: frame times %s\n", times_.summary().dump().c_str());
+        return code;
+    }
+
+private:
+    // Sleep in the event wait when nothing is changing. While the renderer works and the user
+    // does not, draw ~15 frames a second (any event wakes the wait at once): each frame costs
+    // the UI thread CPU (under Xvfb, llvmpipe rasterises on the CPU: 60 frames a second took
+    // about a core from the renderer), and the image only changes when a level arrives.
+    // Replays keep drawing every frame, as their timing expects.
+    void wait_for_events() {
+        const bool quiet_render = !replay_ && explorer_.rendering() && seconds_since(start_) - last_input_ > 0.5;
+        if (!headless_ && was_idle_) glfwWaitEventsTimeout(0.25);
+        else if (quiet_render) glfwWaitEventsTimeout(1.0 / 15.0);
+        else glfwPollEvents();
+    }
+
+    // One frame; -1 to go on, else the exit code.
+    int frame() {
+        wait_for_events();
+        const Clock::time_point frame_start = Clock::now();
+        const double now = seconds_since(start_);
+        ImGui_ImplOpenGL3_NewFrame();
+        ImGui_ImplGlfw_NewFrame();
+        ReplayInput replayed;
+        if (replay_) {
+            replayed = replay_->advance(now, was_idle_);
+            write_replay_input(replayed, ImGui::GetIO());
+        }
+        input_.drops.insert(input_.drops.end(), replayed.drops.begin(), replayed.drops.end());
+        for (const std::string& path : input_.drops) explorer_.open_path(path);
+        input_.drops.clear();
+        const bool rendering = explorer_.rendering();
+        ImGui::NewFrame();
+        if (has_input(ImGui::GetIO())) last_input_ = now;
+        explorer_.frame(now);
+        draw();
+        was_idle_ = explorer_.idle(now);
+        idle_frames_ = was_idle_ ? idle_frames_ + 1 : 0;
+        const bool done = headless_ && (replay_ ? replay_->finished() : idle_frames_ >= 3);
+        if (!write_outputs(replayed.screenshot, replayed.state) ||
+            (done && !options_.screenshot.empty() && !write_outputs(options_.screenshot, "")))
+            return 1;
+        glfwSwapBuffers(window_);
+        times_.add(seconds_since(frame_start) * 1000.0, rendering);
+        if (done) return 0;
+        if (headless_ && now > options_.timeout_s) {
+            std::fprintf(stderr, "vseeds: gave up after %.0f s waiting on %s\n", options_.timeout_s,
+                         replay_ ? replay_->waiting_on().c_str() : "the renderer to go idle");
+            return 2;
+        }
+        // At most ~60 frames a second where swapping does not wait for the display (Xvfb).
+        const double spent = seconds_since(frame_start);
+        if (spent < 1.0 / 60.0) std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / 60.0 - spent));
+        return -1;
+    }
+
+    void draw() {
+        ImGui::Render();
+        int fw = 0, fh = 0;
+        glfwGetFramebufferSize(window_, &fw, &fh);
+        glViewport(0, 0, fw, fh);
+        glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
+        glClear(GL_COLOR_BUFFER_BIT);
+        ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    }
+
+    // Writes a screenshot and a state dump where named; false (reported) when one failed.
+    bool write_outputs(const std::string& screenshot, const std::string& state) {
+        try {
+            if (!screenshot.empty()) write_screenshot(screenshot, window_);
+            if (!state.empty()) write_state(state, explorer_, times_);
+            return true;
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "vseeds: %s\n", e.what());
+            return false;
+        }
+    }
+
+    const AppOptions& options_;
+    std::optional<Replay>& replay_;
+    GLFWwindow* window_;
+    const bool headless_;
+    WindowInput input_;
+    Explorer explorer_;
+    FrameTimes times_;
+    const Clock::time_point start_ = Clock::now();
+    int idle_frames_ = 0;
+    bool was_idle_ = false;
+    double last_input_ = 0.0;
+};
+
 }  // namespace
 
 int run_app(const AppOptions& options) {
@@ -99,114 +238,14 @@ int run_app(const AppOptions& options) {
         std::fprintf(stderr, "vseeds: %s\n", e.what());
         return 1;
     }
-    const bool headless = replay || !options.screenshot.empty();
-
-    glfwSetErrorCallback(on_glfw_error);
-    if (!glfwInit()) return std::fprintf(stderr, "vseeds: cannot start GLFW (is there a display?)\n"), 1;
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-    glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
-    GLFWwindow* window = glfwCreateWindow(options.width, options.height, "VolumeSeeds", nullptr, nullptr);
-    if (!window) {
-        glfwTerminate();
-        return std::fprintf(stderr, "vseeds: cannot open an OpenGL 3.3 core window\n"), 1;
-    }
-    glfwMakeContextCurrent(window);
-    glfwSwapInterval(headless ? 0 : 1);
-    WindowInput input;
-    glfwSetWindowUserPointer(window, &input);
-    glfwSetDropCallback(window, on_drop);
-
-    float sx = 1.0f, sy = 1.0f;
-    glfwGetWindowContentScale(window, &sx, &sy);
-    IMGUI_CHECKVERSION();
-    ImGui::CreateContext();
-    set_up_style(std::max(sy, 1.0f));
-    ImGui_ImplGlfw_InitForOpenGL(window, true);
-    ImGui_ImplOpenGL3_Init("#version 330 core");
-
+    GLFWwindow* window = open_window(options, replay || !options.screenshot.empty());
+    if (!window) return 1;
     int code = 0;
     {
-        Explorer explorer(options.explorer);
-        FrameTimes times;
-        const Clock::time_point start = Clock::now();
-        int idle_frames = 0;
-        bool was_idle = false;
-        double last_input = 0.0;
-        while (!glfwWindowShouldClose(window)) {
-            // Sleep in the event wait when nothing is changing. While the renderer works and the
-            // user does not, draw ~15 frames a second (any event wakes the wait at once): each
-            // frame costs the UI thread CPU (under Xvfb, llvmpipe rasterises on the CPU: 60
-            // frames a second took about a core from the renderer), and the image only changes
-            // when a level arrives. Replays keep drawing every frame, as their timing expects.
-            const bool quiet_render = !replay && explorer.rendering() && seconds_since(start) - last_input > 0.5;
-            if (!headless && was_idle) glfwWaitEventsTimeout(0.25);
-            else if (quiet_render) glfwWaitEventsTimeout(1.0 / 15.0);
-            else glfwPollEvents();
-            const Clock::time_point frame_start = Clock::now();
-            const double now = seconds_since(start);
-            ImGui_ImplOpenGL3_NewFrame();
-            ImGui_ImplGlfw_NewFrame();
-            ReplayActions actions;
-            if (replay) actions = replay->advance(ImGui::GetIO(), now, was_idle);
-            input.drops.insert(input.drops.end(), actions.drops.begin(), actions.drops.end());
-            for (const std::string& path : input.drops) explorer.open_path(path);
-            input.drops.clear();
-            const bool rendering = explorer.rendering();
-
-            ImGui::NewFrame();
-            if (has_input(ImGui::GetIO())) last_input = now;
-            explorer.frame(now);
-            ImGui::Render();
-            int fw = 0, fh = 0;
-            glfwGetFramebufferSize(window, &fw, &fh);
-            glViewport(0, 0, fw, fh);
-            glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
-            glClear(GL_COLOR_BUFFER_BIT);
-            ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-
-            was_idle = explorer.idle(now);
-            idle_frames = was_idle ? idle_frames + 1 : 0;
-            const bool done = headless && (replay ? replay->finished() : idle_frames >= 3);
-            try {
-                if (!actions.screenshot.empty()) write_screenshot(actions.screenshot, window);
-                if (!actions.state.empty()) write_state(actions.state, explorer, times);
-                if (done && !options.screenshot.empty()) write_screenshot(options.screenshot, window);
-            } catch (const std::exception& e) {
-                std::fprintf(stderr, "vseeds: %s\n", e.what());
-                code = 1;
-                break;
-            }
-            glfwSwapBuffers(window);
-            times.add(seconds_since(frame_start) * 1000.0, rendering);
-            if (done) break;
-            if (headless && now > options.timeout_s) {
-                std::fprintf(stderr, "vseeds: gave up after %.0f s waiting on %s\n", options.timeout_s,
-                             replay ? replay->waiting_on().c_str() : "the renderer to go idle");
-                code = 2;
-                break;
-            }
-            // At most ~60 frames a second where swapping does not wait for the display (Xvfb).
-            const double spent = seconds_since(frame_start);
-            if (spent < 1.0 / 60.0) std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / 60.0 - spent));
-        }
-        if (!options.state.empty()) {
-            try {
-                write_state(options.state, explorer, times);
-            } catch (const std::exception& e) {
-                std::fprintf(stderr, "vseeds: %s\n", e.what());
-                code = 1;
-            }
-        }
-        if (headless) std::fprintf(stderr, "vseeds: frame times %s\n", times.summary().dump().c_str());
+        FrameLoop loop(options, replay, window);  // the explorer's GL objects go before the context
+        code = loop.run();
     }
-    ImGui_ImplOpenGL3_Shutdown();
-    ImGui_ImplGlfw_Shutdown();
-    ImGui::DestroyContext();
-    glfwDestroyWindow(window);
-    glfwTerminate();
+    close_window(window);
     return code;
 }
 

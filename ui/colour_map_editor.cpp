@@ -1,11 +1,10 @@
-// The colour map maker (issue 7). Click the bar to add a key, drag a key to move it,
-// right-click to delete it; the selected key gets a colour picker and a value field.
+// The colour map maker. Click the bar to add a key, drag a key to move it, right-click to
+// delete it; the selected key gets a colour picker and a value field.
 #include "colour_map_editor.h"
 
 #include <algorithm>
 #include <filesystem>
 #include <string>
-#include <unordered_map>
 
 #include <imgui.h>
 
@@ -16,21 +15,25 @@
 #include "core/maps/transfer_function.h"
 #include "ui/histogram_plot.h"
 
-namespace vs {
-namespace {
+namespace vs::ui {
 
-// Per-widget state between frames; ImGui runs on the UI thread only, so a plain map will do.
-struct ColourEditorState {
-    int selected = -1;
-    int dragging = -1;
-    std::string path = "colour_map.json";
-    std::string status;
+// The keys as the renderer sees them (preset resolved, sorted, merged): every edit starts from
+// these and turns the map into explicit keys.
+struct ColourMapEditor::Edit {
+    ColourMapSettings& map;
+    ValueRange range;
+    std::vector<ColourKey> keys = ColourFunction(map, range).keys();
+    bool changed = false;
+
+    void commit() {
+        map.keys = keys;
+        map.preset.clear();
+        map.file.clear();
+        changed = true;
+    }
 };
 
-ColourEditorState& state_for(ImGuiID id) {
-    static std::unordered_map<ImGuiID, ColourEditorState> states;
-    return states[id];
-}
+namespace {
 
 ImU32 to_u32(glm::dvec3 c) { return ImGui::GetColorU32(ImVec4(float(c.x), float(c.y), float(c.z), 1.0f)); }
 
@@ -65,80 +68,87 @@ void draw_markers(ImDrawList* draw, const PlotFrame& frame, const std::vector<Co
 
 }  // namespace
 
-bool colour_map_editor(const char* id, ColourMapSettings& map, ValueRange range) {
-    ImGui::PushID(id);
-    ColourEditorState& st = state_for(ImGui::GetID("state"));
-    bool changed = false;
-    // The keys as the renderer sees them (preset resolved, sorted, merged): every edit starts
-    // from these and turns the map into explicit keys.
-    std::vector<ColourKey> keys = ColourFunction(map, range).keys();
-    auto commit = [&] {
-        map.keys = keys;
-        map.preset.clear();
-        map.file.clear();
-        changed = true;
-    };
-
+bool ColourMapEditor::draw(ColourMapSettings& map, ValueRange range) {
+    ImGui::PushID(id_.c_str());
+    Edit edit{map, range};
     const float width = std::max(ImGui::GetContentRegionAvail().x, 50.0f);
+    bar(edit, width);
+    key_fields(edit);
+    source_row(edit, width);
+    file_row(edit);
+    ImGui::PopID();
+    return edit.changed;
+}
+
+void ColourMapEditor::bar(Edit& edit, float width) {
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     ImGui::InvisibleButton("bar", ImVec2(width, kBarHeight + kMarkerHeight),
                            ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
     const float pad = kMarkerHeight * 0.5f;  // room for the end markers
-    const PlotFrame frame{range, origin.x + pad, origin.x + width - pad, origin.y, origin.y + kBarHeight};
-    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    const PlotFrame frame{edit.range, origin.x + pad, origin.x + width - pad, origin.y, origin.y + kBarHeight};
+    bar_mouse(edit, frame);
+    ImDrawList* draw = ImGui::GetWindowDrawList();
+    draw_bar(draw, frame, ColourFunction(edit.map, edit.range));
+    draw_markers(draw, frame, edit.keys, selected_);
+}
 
+void ColourMapEditor::bar_mouse(Edit& edit, const PlotFrame& frame) {
+    std::vector<ColourKey>& keys = edit.keys;
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
     if (ImGui::IsItemActivated() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
         if (auto hit = hit_key(keys, frame, mouse.x, kHitPixels)) {
-            st.selected = st.dragging = int(*hit);
+            selected_ = dragging_ = int(*hit);
         } else {
             const double v = frame.value_of(mouse.x);
-            st.selected = st.dragging = int(insert_sorted(keys, ColourKey{v, ColourFunction(map, range)(v)}));
-            commit();
+            selected_ = dragging_ = int(insert_sorted(keys, ColourKey{v, ColourFunction(edit.map, edit.range)(v)}));
+            edit.commit();
         }
     }
-    if (st.dragging >= 0 && st.dragging < int(keys.size()) && ImGui::IsItemActive() &&
+    if (dragging_ >= 0 && dragging_ < int(keys.size()) && ImGui::IsItemActive() &&
         ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) {
-        const double before = keys[st.dragging].value;
-        move_to(keys, std::size_t(st.dragging), frame.value_of(mouse.x), range);
-        if (keys[st.dragging].value != before) commit();
+        const double before = keys[dragging_].value;
+        move_to(keys, std::size_t(dragging_), frame.value_of(mouse.x), edit.range);
+        if (keys[dragging_].value != before) edit.commit();
     }
-    if (!ImGui::IsItemActive()) st.dragging = -1;
+    if (!ImGui::IsItemActive()) dragging_ = -1;
     if (ImGui::IsItemHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Right))
         if (auto hit = hit_key(keys, frame, mouse.x, kHitPixels); hit && erase_keeping_one(keys, *hit)) {
-            st.selected = -1;
-            commit();
+            selected_ = -1;
+            edit.commit();
         }
-    if (ImGui::IsItemHovered() && st.dragging < 0)
+    if (ImGui::IsItemHovered() && dragging_ < 0)
         ImGui::SetTooltip("%.4g\nclick: add key, drag: move, right-click: delete", frame.value_of(mouse.x));
+}
 
-    ImDrawList* draw = ImGui::GetWindowDrawList();
-    draw_bar(draw, frame, ColourFunction(map, range));
-    draw_markers(draw, frame, keys, st.selected);
-
-    if (st.selected >= int(keys.size())) st.selected = -1;
-    if (st.selected >= 0) {
-        ColourKey& k = keys[std::size_t(st.selected)];
-        float rgb[3] = {float(k.rgb.x), float(k.rgb.y), float(k.rgb.z)};
-        if (ImGui::ColorEdit3("key colour", rgb, ImGuiColorEditFlags_Float)) {
-            k.rgb = glm::clamp(glm::dvec3(rgb[0], rgb[1], rgb[2]), glm::dvec3(0.0), glm::dvec3(1.0));
-            commit();
-        }
-        double value = k.value;
-        const float speed = std::max(float(range.span()) / 500.0f, 1e-6f);
-        if (ImGui::DragScalar("key value", ImGuiDataType_Double, &value, speed)) {
-            move_to(keys, std::size_t(st.selected), value, range);
-            commit();
-        }
-    } else {
+void ColourMapEditor::key_fields(Edit& edit) {
+    if (selected_ >= int(edit.keys.size())) selected_ = -1;
+    if (selected_ < 0) {
         ImGui::TextDisabled("select a key to edit its colour");
+        return;
     }
+    ColourKey& k = edit.keys[std::size_t(selected_)];
+    float rgb[3] = {float(k.rgb.x), float(k.rgb.y), float(k.rgb.z)};
+    if (ImGui::ColorEdit3("key colour", rgb, ImGuiColorEditFlags_Float)) {
+        k.rgb = glm::clamp(glm::dvec3(rgb[0], rgb[1], rgb[2]), glm::dvec3(0.0), glm::dvec3(1.0));
+        edit.commit();
+    }
+    double value = k.value;
+    const float speed = std::max(float(edit.range.span()) / 500.0f, 1e-6f);
+    if (ImGui::DragScalar("key value", ImGuiDataType_Double, &value, speed)) {
+        move_to(edit.keys, std::size_t(selected_), value, edit.range);
+        edit.commit();
+    }
+}
 
+void ColourMapEditor::source_row(Edit& edit, float width) {
+    ColourMapSettings& map = edit.map;
+    const ValueRange range = edit.range;
     int space = map.space == ColourSpace::oklab ? 1 : 0;
     const char* spaces[] = {"RGB", "Oklab"};
     ImGui::SetNextItemWidth(width * 0.3f);
     if (ImGui::Combo("interpolation", &space, spaces, 2)) {
         map.space = space == 1 ? ColourSpace::oklab : ColourSpace::rgb;
-        changed = true;
+        edit.changed = true;
     }
     ImGui::SameLine();
     ImGui::SetNextItemWidth(width * 0.3f);
@@ -150,40 +160,41 @@ bool colour_map_editor(const char* id, ColourMapSettings& map, ValueRange range)
                 map.space = p.space;
                 map.file.clear();
                 map.keys = resolved_keys(map, range);
-                st.selected = -1;
-                changed = true;
+                selected_ = -1;
+                edit.changed = true;
             }
         ImGui::EndCombo();
     }
     ImGui::SameLine();
     if (ImGui::Button("fit to range")) {
         // ParaView's "rescale to data range": for maps written in 0..1 or for another volume.
-        keys = rescale_keys(keys, range);
-        commit();
+        edit.keys = rescale_keys(edit.keys, range);
+        edit.commit();
     }
+}
 
-    const int pressed = ui::path_row("##colour_path", st.path, "import", "export");
+void ColourMapEditor::file_row(Edit& edit) {
+    ColourMapSettings& map = edit.map;
+    const int pressed = path_row("##colour_path", path_, "import", "export");
     try {
         if (pressed == 1) {
-            const NamedColourMap m = read_paraview_colour_map(st.path);
+            const NamedColourMap m = read_paraview_colour_map(path_);
             map.keys = m.keys;
             map.space = m.space;
             map.preset.clear();
-            map.file = st.path;
-            st.selected = -1;
-            st.status = "imported \"" + m.name + "\" (" + std::to_string(m.keys.size()) + " keys)";
-            changed = true;
+            map.file = path_;
+            selected_ = -1;
+            status_ = "imported \"" + m.name + "\" (" + std::to_string(m.keys.size()) + " keys)";
+            edit.changed = true;
         } else if (pressed == 2) {
-            const std::string name = std::filesystem::path(st.path).stem().string();
-            write_paraview_colour_map({name, map.space, keys}, st.path);
-            st.status = "exported " + std::to_string(keys.size()) + " keys";
+            const std::string name = std::filesystem::path(path_).stem().string();
+            write_paraview_colour_map({name, map.space, edit.keys}, path_);
+            status_ = "exported " + std::to_string(edit.keys.size()) + " keys";
         }
     } catch (const MapFileError& e) {
-        st.status = e.what();
+        status_ = e.what();
     }
-    if (!st.status.empty()) ImGui::TextWrapped("%s", st.status.c_str());
-    ImGui::PopID();
-    return changed;
+    if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
 }
 
-}  // namespace vs
+}  // namespace vs::ui

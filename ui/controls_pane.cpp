@@ -20,8 +20,8 @@ bool seed_controls(ExplorerState& st) {
     MatteSettings& m = s.matte;
     const Volume& v = *s.volume.data;
     bool changed = false;
-    Seed* sel = st.selected >= 0 && st.selected < int(m.seeds.size()) ? &m.seeds[st.selected] : nullptr;
-    double r = sel ? sel->radius : st.new_seed_radius;
+    const Seed* sel = selected_seed(s, st.seeds);
+    double r = sel ? sel->radius : st.seeds.new_radius;
     const bool infinite = std::isinf(r);
     if (infinite) ImGui::BeginDisabled();
     double shown = infinite ? box_diagonal(v) : r;
@@ -37,10 +37,7 @@ bool seed_controls(ExplorerState& st) {
         r = inf ? kInf : box_diagonal(v) * 0.25;
         changed = true;
     }
-    if (changed) {
-        st.new_seed_radius = r;
-        if (sel) sel->radius = r;
-    }
+    if (changed) set_radius(s, st.seeds, r);
     changed |= slider("mn", m.mn, 0.0, 1.0, "Opacity scale far from every seed (gamma at B = 0).");
     changed |= slider("mx", m.mx, 0.0, 4.0, "Opacity scale at a seed (gamma at B = 1); above 1 enhances.");
     changed |= checkbox("Matte", m.enabled, "Apply the seed matte; off renders as if there were no seeds.");

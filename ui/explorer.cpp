@@ -13,8 +13,9 @@
 #include "core/scene_file/scene_json.h"
 #include "core/scene_file/scene_volume.h"
 #include "ui/panes.h"
-#include "ui/recent_files.h"
-#include "ui/scene_edits.h"
+#include "ui/session/recent_files.h"
+#include "ui/session/scene_edits.h"
+#include "ui/session/seed_edits.h"
 #include "ui/widgets.h"
 
 namespace vs::ui {
@@ -112,12 +113,7 @@ void Explorer::poll_load() {
     if (!load_is_scene_file_) s = scene_for_new_volume(first ? initial_ : state.scene, s.volume);
     const bool keep_message = first && state.message.error;
     state.scene = std::move(s);
-    const auto& seeds = state.scene.matte.seeds;
-    state.selected = seeds.empty() ? -1 : 0;
-    // New seeds start at the first seed's size, or a tenth of the volume's diagonal.
-    state.new_seed_radius = !seeds.empty() && std::isfinite(seeds[0].radius)
-                                ? seeds[0].radius
-                                : 0.1 * glm::length(state.scene.volume.data->world_extent());
+    state.seeds = seed_tool_for(state.scene);
     state.slicer = SlicerState{};
     state.edit();
     if (!load_path_.empty()) {
@@ -148,9 +144,11 @@ void Explorer::poll_render() {
 void Explorer::publish() {
     if (!state.scene.volume.data) return;
     state.published_version += 1;
-    auto snapshot = std::make_shared<Scene>(state.scene);
-    if (state.camera_dragging) snapshot->render.cache = false;
-    worker_.submit(std::move(snapshot), state.published_version);
+    RenderRequest request;
+    request.scene = std::make_shared<const Scene>(state.scene);
+    request.policy.use_cache = !state.camera_dragging;
+    request.version = state.published_version;
+    worker_.submit(std::move(request));
     state.stale = false;
 }
 
@@ -216,12 +214,7 @@ void Explorer::shortcuts() {
         state.scene.cut.enabled = !state.scene.cut.enabled;
         state.edit();
     }
-    auto& seeds = state.scene.matte.seeds;
-    if (pressed(GLFW_KEY_DELETE) && state.selected >= 0 && state.selected < int(seeds.size())) {
-        seeds.erase(seeds.begin() + state.selected);
-        state.selected = seeds.empty() ? -1 : std::min(state.selected, int(seeds.size()) - 1);
-        state.edit();
-    }
+    if (pressed(GLFW_KEY_DELETE) && delete_seed(state.scene, state.seeds, state.seeds.selected)) state.edit();
 }
 
 void Explorer::load_progress_window() {
@@ -259,7 +252,7 @@ void Explorer::frame(double now) {
             render_view(state, render_texture_))
             state.edit();
         ImGui::End();
-        if (begin_pane("Maps", layout.maps) && maps_pane(state)) state.edit();
+        if (begin_pane("Maps", layout.maps) && maps_pane_.draw(state)) state.edit();
         ImGui::End();
     }
     load_progress_window();
@@ -277,7 +270,7 @@ nlohmann::json Explorer::state_json() const {
         seeds.push_back({{"position", {seed.position.x, seed.position.y, seed.position.z}},
                          {"radius", std::isinf(seed.radius) ? json("inf") : json(seed.radius)}});
     json j = {{"seeds", seeds},
-              {"selected", state.selected},
+              {"selected", state.seeds.selected},
               {"message", {{"text", state.message.text}, {"error", state.message.error}}},
               {"loading", bool(load_)},
               {"render",

@@ -7,11 +7,12 @@
 
 #include <nlohmann/json.hpp>
 
-#include "ui/explorer_state.h"
 #include "ui/image_texture.h"
-#include "ui/render_worker.h"
+#include "ui/panes.h"
+#include "ui/session/explorer_state.h"
+#include "ui/session/render_worker.h"
+#include "ui/session/volume_load_job.h"
 #include "ui/slice_display.h"
-#include "ui/volume_load_job.h"
 
 namespace vs::ui {
 
@@ -60,6 +61,7 @@ private:
     ImageTexture render_texture_;
     std::shared_ptr<const Image> shown_image_;  // the pixels the texture holds (for export)
     SliceDisplay slice_display_;
+    MapsPane maps_pane_;
 };
 
 }  // namespace vs::ui

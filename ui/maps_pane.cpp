@@ -1,25 +1,23 @@
 // The Maps pane: the colour and opacity map makers side by side over the volume's value range.
 #include <imgui.h>
 
-#include "ui/colour_map_editor.h"
-#include "ui/opacity_map_editor.h"
 #include "ui/panes.h"
 
 namespace vs::ui {
 
-bool maps_pane(ExplorerState& st) {
+bool MapsPane::draw(ExplorerState& st) {
     Scene& scene = st.scene;
     const Volume& v = *scene.volume.data;
     bool changed = false;
     if (ImGui::BeginTable("##maps", 2, ImGuiTableFlags_Resizable | ImGuiTableFlags_BordersInnerV)) {
         ImGui::TableNextColumn();
         ImGui::BeginChild("##colour");
-        changed |= colour_map_editor("colour", scene.colour_map, v.range());
+        changed |= colour_.draw(scene.colour_map, v.range());
         ImGui::EndChild();
         record_rect(st, "colour_map");  // each editor's first row is its bar / plot (tests aim there)
         ImGui::TableNextColumn();
         ImGui::BeginChild("##opacity");
-        changed |= opacity_map_editor("opacity", scene.opacity_map, v.range(), v.histogram(256));
+        changed |= opacity_.draw(scene.opacity_map, v.range(), v.histogram(256));
         ImGui::EndChild();
         record_rect(st, "opacity_map");
         ImGui::EndTable();

@@ -1,12 +1,11 @@
-// The opacity map maker (issue 7). Click the plot to add a point, drag to move it, right-click
-// to delete it; the curve is drawn by evaluating the core's OpacityFunction, the very function
-// the renderer tabulates, so the plot cannot disagree with the image.
+// The opacity map maker. Click the plot to add a point, drag to move it, right-click to delete
+// it; the curve is drawn by evaluating the core's OpacityFunction, the very function the
+// renderer tabulates, so the plot cannot disagree with the image.
 #include "opacity_map_editor.h"
 
 #include <algorithm>
 #include <filesystem>
 #include <string>
-#include <unordered_map>
 
 #include <imgui.h>
 
@@ -19,22 +18,25 @@
 #include "core/maps/transfer_function.h"
 #include "ui/histogram_plot.h"
 
-namespace vs {
-namespace {
+namespace vs::ui {
 
-struct OpacityEditorState {
-    int selected = -1;
-    int dragging = -1;
-    bool log_axis = false;
-    std::string path = "opacity_map.json";
-    std::string status;
+// The points as the renderer sees them (template or preset resolved, sorted, merged).
+struct OpacityMapEditor::Edit {
+    OpacityMapSettings& map;
+    ValueRange range;
+    std::vector<OpacityPoint> points = OpacityFunction(map, range).points();
+    bool changed = false;
+
+    void commit() {
+        map.points = points;
+        map.preset.clear();
+        map.template_name.clear();
+        map.template_params.clear();
+        changed = true;
+    }
 };
 
-// Per-widget state between frames; ImGui runs on the UI thread only.
-OpacityEditorState& state_for(ImGuiID id) {
-    static std::unordered_map<ImGuiID, OpacityEditorState> states;
-    return states[id];
-}
+namespace {
 
 constexpr float kPlotHeight = 160.0f, kHitPixels = 7.0f, kPad = 6.0f;
 
@@ -42,7 +44,7 @@ void draw_plot(ImDrawList* draw, const PlotFrame& f, const OpacityFunction& opac
                const std::vector<float>& heights, int selected) {
     const ImVec2 tl(float(f.left), float(f.top)), br(float(f.right), float(f.bottom));
     draw->AddRectFilled(ImVec2(tl.x - kPad, tl.y - kPad), ImVec2(br.x + kPad, br.y + kPad), IM_COL32(25, 25, 28, 255));
-    ui::draw_histogram(draw, tl, br, heights, IM_COL32(90, 90, 100, 255));
+    draw_histogram(draw, tl, br, heights, IM_COL32(90, 90, 100, 255));
     // Grid lines at quarters, or at decades where the log axis spreads out small opacities.
     const std::vector<double> grid = f.log_opacity ? std::vector<double>{0.001, 0.01, 0.1} : std::vector<double>{0.25, 0.5, 0.75};
     for (double a : grid) {
@@ -79,88 +81,94 @@ bool edit_template_params(const OpacityTemplate& t, TemplateParams& params, Valu
 
 }  // namespace
 
-bool opacity_map_editor(const char* id, OpacityMapSettings& map, ValueRange range,
-                        const std::vector<std::uint64_t>& histogram) {
-    ImGui::PushID(id);
-    OpacityEditorState& st = state_for(ImGui::GetID("state"));
-    bool changed = false;
-    // The points as the renderer sees them (template or preset resolved, sorted, merged).
-    std::vector<OpacityPoint> points = OpacityFunction(map, range).points();
-    auto commit = [&] {
-        map.points = points;
-        map.preset.clear();
-        map.template_name.clear();
-        map.template_params.clear();
-        changed = true;
-    };
-
+bool OpacityMapEditor::draw(OpacityMapSettings& map, ValueRange range, const std::vector<std::uint64_t>& histogram) {
+    ImGui::PushID(id_.c_str());
+    Edit edit{map, range};
     const float width = std::max(ImGui::GetContentRegionAvail().x, 50.0f);
+    plot(edit, width, histogram);
+    point_fields(edit, width);
+    source_rows(edit, width);
+    file_row(edit);
+    ImGui::PopID();
+    return edit.changed;
+}
+
+void OpacityMapEditor::plot(Edit& edit, float width, const std::vector<std::uint64_t>& histogram) {
+    const ValueRange range = edit.range;
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     ImGui::InvisibleButton("plot", ImVec2(width, kPlotHeight + 2 * kPad),
                            ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
     const PlotFrame frame{range, origin.x + kPad, origin.x + width - kPad, origin.y + kPad,
-                          origin.y + kPad + kPlotHeight, st.log_axis};
-    const ImVec2 mouse = ImGui::GetIO().MousePos;
-
-    if (ImGui::IsItemActivated() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
-        if (auto hit = hit_point(points, frame, mouse.x, mouse.y, kHitPixels)) {
-            st.selected = st.dragging = int(*hit);
-        } else {
-            st.selected = st.dragging =
-                int(insert_sorted(points, OpacityPoint{frame.value_of(mouse.x), frame.alpha_of(mouse.y)}));
-            commit();
-        }
-    }
-    if (st.dragging >= 0 && st.dragging < int(points.size()) && ImGui::IsItemActive() &&
-        ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) {
-        OpacityPoint& p = points[std::size_t(st.dragging)];
-        const OpacityPoint before = p;
-        move_to(points, std::size_t(st.dragging), frame.value_of(mouse.x), range);
-        p.alpha = frame.alpha_of(mouse.y);
-        if (p.value != before.value || p.alpha != before.alpha) commit();
-    }
-    if (!ImGui::IsItemActive()) st.dragging = -1;
-    if (ImGui::IsItemHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Right))
-        if (auto hit = hit_point(points, frame, mouse.x, mouse.y, kHitPixels); hit && erase_keeping_one(points, *hit)) {
-            st.selected = -1;
-            commit();
-        }
-    if (ImGui::IsItemHovered() && st.dragging < 0)
-        ImGui::SetTooltip("value %.4g, opacity %.4g\nclick: add point, drag: move, right-click: delete",
-                          frame.value_of(mouse.x), frame.alpha_of(mouse.y));
-
-    draw_plot(ImGui::GetWindowDrawList(), frame, OpacityFunction(map, range), log_histogram(histogram), st.selected);
+                          origin.y + kPad + kPlotHeight, log_axis_};
+    plot_mouse(edit, frame);
+    draw_plot(ImGui::GetWindowDrawList(), frame, OpacityFunction(edit.map, range), log_histogram(histogram), selected_);
     ImGui::Text("%.4g", double(range.min));
     ImGui::SameLine(std::max(width - ImGui::CalcTextSize("0000000000").x, 0.0f));
     ImGui::Text("%10.4g", double(range.max));
+}
 
-    if (st.selected >= int(points.size())) st.selected = -1;
-    if (st.selected >= 0) {
-        OpacityPoint& p = points[std::size_t(st.selected)];
-        double value = p.value, alpha = p.alpha;
-        const double zero = 0.0, one = 1.0;
-        ImGui::SetNextItemWidth(width * 0.35f);
-        if (ImGui::DragScalar("value", ImGuiDataType_Double, &value, std::max(float(range.span()) / 500.0f, 1e-6f))) {
-            move_to(points, std::size_t(st.selected), value, range);
-            commit();
-        }
-        ImGui::SameLine();
-        ImGui::SetNextItemWidth(width * 0.35f);
-        if (ImGui::DragScalar("opacity", ImGuiDataType_Double, &alpha, 0.002f, &zero, &one, "%.4f",
-                              ImGuiSliderFlags_AlwaysClamp)) {
-            p.alpha = alpha;
-            commit();
+void OpacityMapEditor::plot_mouse(Edit& edit, const PlotFrame& frame) {
+    std::vector<OpacityPoint>& points = edit.points;
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    if (ImGui::IsItemActivated() && ImGui::IsMouseClicked(ImGuiMouseButton_Left)) {
+        if (auto hit = hit_point(points, frame, mouse.x, mouse.y, kHitPixels)) {
+            selected_ = dragging_ = int(*hit);
+        } else {
+            selected_ = dragging_ =
+                int(insert_sorted(points, OpacityPoint{frame.value_of(mouse.x), frame.alpha_of(mouse.y)}));
+            edit.commit();
         }
     }
+    if (dragging_ >= 0 && dragging_ < int(points.size()) && ImGui::IsItemActive() &&
+        ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) {
+        OpacityPoint& p = points[std::size_t(dragging_)];
+        const OpacityPoint before = p;
+        move_to(points, std::size_t(dragging_), frame.value_of(mouse.x), edit.range);
+        p.alpha = frame.alpha_of(mouse.y);
+        if (p.value != before.value || p.alpha != before.alpha) edit.commit();
+    }
+    if (!ImGui::IsItemActive()) dragging_ = -1;
+    if (ImGui::IsItemHovered() && ImGui::IsMouseClicked(ImGuiMouseButton_Right))
+        if (auto hit = hit_point(points, frame, mouse.x, mouse.y, kHitPixels); hit && erase_keeping_one(points, *hit)) {
+            selected_ = -1;
+            edit.commit();
+        }
+    if (ImGui::IsItemHovered() && dragging_ < 0)
+        ImGui::SetTooltip("value %.4g, opacity %.4g\nclick: add point, drag: move, right-click: delete",
+                          frame.value_of(mouse.x), frame.alpha_of(mouse.y));
+}
 
-    ImGui::Checkbox("log opacity axis", &st.log_axis);
+void OpacityMapEditor::point_fields(Edit& edit, float width) {
+    if (selected_ >= int(edit.points.size())) selected_ = -1;
+    if (selected_ < 0) return;
+    OpacityPoint& p = edit.points[std::size_t(selected_)];
+    double value = p.value, alpha = p.alpha;
+    const double zero = 0.0, one = 1.0;
+    ImGui::SetNextItemWidth(width * 0.35f);
+    if (ImGui::DragScalar("value", ImGuiDataType_Double, &value, std::max(float(edit.range.span()) / 500.0f, 1e-6f))) {
+        move_to(edit.points, std::size_t(selected_), value, edit.range);
+        edit.commit();
+    }
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(width * 0.35f);
+    if (ImGui::DragScalar("opacity", ImGuiDataType_Double, &alpha, 0.002f, &zero, &one, "%.4f",
+                          ImGuiSliderFlags_AlwaysClamp)) {
+        p.alpha = alpha;
+        edit.commit();
+    }
+}
+
+void OpacityMapEditor::source_rows(Edit& edit, float width) {
+    OpacityMapSettings& map = edit.map;
+    const ValueRange range = edit.range;
+    ImGui::Checkbox("log opacity axis", &log_axis_);
     ImGui::SameLine();
     int interpolation = map.interpolation == OpacityInterpolation::linear ? 0 : 1;
     const char* interpolations[] = {"linear", "monotone cubic"};
     ImGui::SetNextItemWidth(width * 0.3f);
     if (ImGui::Combo("interpolation", &interpolation, interpolations, 2)) {
         map.interpolation = interpolation == 0 ? OpacityInterpolation::linear : OpacityInterpolation::monotone_cubic;
-        changed = true;
+        edit.changed = true;
     }
 
     ImGui::SetNextItemWidth(width * 0.3f);
@@ -172,8 +180,8 @@ bool opacity_map_editor(const char* id, OpacityMapSettings& map, ValueRange rang
                 map.template_name.clear();
                 map.template_params.clear();
                 map.points = resolved_points(map, range);
-                st.selected = -1;
-                changed = true;
+                selected_ = -1;
+                edit.changed = true;
             }
         ImGui::EndCombo();
     }
@@ -186,8 +194,8 @@ bool opacity_map_editor(const char* id, OpacityMapSettings& map, ValueRange rang
                 map.template_params = complete_params(t, {}, range);
                 map.preset.clear();
                 map.points = resolved_points(map, range);
-                st.selected = -1;
-                changed = true;
+                selected_ = -1;
+                edit.changed = true;
             }
         ImGui::EndCombo();
     }
@@ -196,30 +204,31 @@ bool opacity_map_editor(const char* id, OpacityMapSettings& map, ValueRange rang
         // point instead turns the map into explicit points.
         if (edit_template_params(*t, map.template_params, range)) {
             map.points = resolved_points(map, range);
-            changed = true;
+            edit.changed = true;
         }
     }
-
-    const int pressed = ui::path_row("##opacity_path", st.path, "load", "save");
-    try {
-        if (pressed == 1) {
-            const NamedOpacityMap m = read_paraview_opacity_map(st.path);
-            points = m.points;
-            commit();
-            map.interpolation = m.interpolation;
-            st.selected = -1;
-            st.status = "loaded \"" + m.name + "\" (" + std::to_string(m.points.size()) + " points)";
-        } else if (pressed == 2) {
-            write_paraview_opacity_map({std::filesystem::path(st.path).stem().string(), map.interpolation, points},
-                                       st.path);
-            st.status = "saved " + std::to_string(points.size()) + " points";
-        }
-    } catch (const MapFileError& e) {
-        st.status = e.what();
-    }
-    if (!st.status.empty()) ImGui::TextWrapped("%s", st.status.c_str());
-    ImGui::PopID();
-    return changed;
 }
 
-}  // namespace vs
+void OpacityMapEditor::file_row(Edit& edit) {
+    OpacityMapSettings& map = edit.map;
+    const int pressed = path_row("##opacity_path", path_, "load", "save");
+    try {
+        if (pressed == 1) {
+            const NamedOpacityMap m = read_paraview_opacity_map(path_);
+            edit.points = m.points;
+            edit.commit();
+            map.interpolation = m.interpolation;
+            selected_ = -1;
+            status_ = "loaded \"" + m.name + "\" (" + std::to_string(m.points.size()) + " points)";
+        } else if (pressed == 2) {
+            write_paraview_opacity_map({std::filesystem::path(path_).stem().string(), map.interpolation, edit.points},
+                                       path_);
+            status_ = "saved " + std::to_string(edit.points.size()) + " points";
+        }
+    } catch (const MapFileError& e) {
+        status_ = e.what();
+    }
+    if (!status_.empty()) ImGui::TextWrapped("%s", status_.c_str());
+}
+
+}  // namespace vs::ui

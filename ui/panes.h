@@ -4,7 +4,9 @@
 #include <imgui.h>
 
 #include "core/scene/scene.h"
-#include "ui/explorer_state.h"
+#include "ui/colour_map_editor.h"
+#include "ui/opacity_map_editor.h"
+#include "ui/session/explorer_state.h"
 
 namespace vs::ui {
 
@@ -31,9 +33,18 @@ inline constexpr double kSlicerSettleSeconds = 0.15;
 void file_bar(Explorer& explorer);
 bool controls_pane(ExplorerState& state);
 bool seed_list(ExplorerState& state);
-bool maps_pane(ExplorerState& state);
 bool slicer_view(ExplorerState& state, SliceDisplay& display, double now);
 bool render_view(ExplorerState& state, const ImageTexture& texture);
+
+// The colour and opacity map makers side by side; owns their state between frames.
+class MapsPane {
+public:
+    bool draw(ExplorerState& state);
+
+private:
+    ColourMapEditor colour_{"colour"};
+    OpacityMapEditor opacity_{"opacity"};
+};
 
 // Records the last item's rectangle (or [min, max]) under `name` in state.rects.
 void record_rect(ExplorerState& state, const char* name);

@@ -11,7 +11,7 @@
 #include "core/render/picking.h"
 #include "ui/image_texture.h"
 #include "ui/panes.h"
-#include "ui/scene_edits.h"
+#include "ui/session/seed_edits.h"
 #include "ui/widgets.h"
 
 namespace vs::ui {
@@ -71,10 +71,10 @@ void draw_seeds(ImDrawList* draw, const ExplorerState& st, ImVec2 min, ImVec2 si
         if (!cam.project(seed.position, x, y)) continue;
         // project() gives pixel-centre coordinates; the texture's pixel i spans [i, i + 1).
         const ImVec2 c(min.x + float(x + 0.5) * k, min.y + float(y + 0.5) * k);
-        const ImU32 colour = i == st.selected ? IM_COL32(255, 220, 60, 220) : IM_COL32(90, 220, 255, 200);
+        const ImU32 colour = i == st.seeds.selected ? IM_COL32(255, 220, 60, 220) : IM_COL32(90, 220, 255, 200);
         draw->AddCircle(c, 4.0f, colour, 16, 2.0f);
         // The selected seed's sphere as seen from the camera, faintly, to judge its reach.
-        if (i == st.selected && std::isfinite(seed.radius))
+        if (i == st.seeds.selected && std::isfinite(seed.radius))
             draw->AddCircle(c, float(seed.radius / cam.pixel_size_at(seed.position)) * k, (colour & 0x00FFFFFF) | 0x60000000,
                             64, 1.0f);
     }
@@ -136,7 +136,7 @@ bool render_view(ExplorerState& st, const ImageTexture& texture) {
         const glm::dvec2 at = to_image(io.MouseClickedPos[0], min, size, s);
         try {
             if (const auto p = pick_surface(s, at.x, at.y)) {
-                st.selected = plant_seed(s, *p, st.selected, io.KeyShift, st.new_seed_radius);
+                plant_seed(s, st.seeds, *p, io.KeyShift);
                 changed = true;
             } else {
                 st.say("Nothing visible under the cursor to plant a seed on.", true);

@@ -1,13 +1,36 @@
-// The seed list: select a seed, move it, set its radius, delete it.
+// The seed list: select a seed, move it, set its radius, delete it (through ui/session/seed_edits.h).
 #include <cmath>
 #include <string>
 
 #include <imgui.h>
 
 #include "ui/panes.h"
+#include "ui/session/seed_edits.h"
 #include "ui/widgets.h"
 
 namespace vs::ui {
+namespace {
+
+// The selected seed's radius field; true when it changed.
+bool radius_row(ExplorerState& st, const Seed& s) {
+    ImGui::Indent();
+    ImGui::SetNextItemWidth(-2.5f * ImGui::GetFrameHeight());
+    bool changed = false;
+    if (!std::isinf(s.radius)) {
+        float r = float(s.radius);
+        if (ImGui::DragFloat("radius", &r, 0.25f, 0.0f, 1e6f, "%.1f")) {
+            set_radius(st.scene, st.seeds, r);
+            changed = true;
+        }
+        tooltip("The selected seed's radius (world units).");
+    } else {
+        ImGui::TextDisabled("radius: infinite");
+    }
+    ImGui::Unindent();
+    return changed;
+}
+
+}  // namespace
 
 bool seed_list(ExplorerState& st) {
     auto& seeds = st.scene.matte.seeds;
@@ -19,41 +42,22 @@ bool seed_list(ExplorerState& st) {
     int remove = -1;
     for (int i = 0; i < int(seeds.size()); ++i) {
         ImGui::PushID(i);
-        Seed& s = seeds[i];
         const std::string label = "Seed " + std::to_string(i + 1);
-        if (ImGui::Selectable(label.c_str(), st.selected == i, ImGuiSelectableFlags_AllowItemOverlap,
+        if (ImGui::Selectable(label.c_str(), st.seeds.selected == i, ImGuiSelectableFlags_AllowItemOverlap,
                               ImVec2(ImGui::CalcTextSize("Seed 00").x, 0.0f)))
-            st.selected = i;
+            select_seed(st.scene, st.seeds, i);
         tooltip("Select this seed: clicks in the slicer move it, r sets its radius, Delete removes it.");
         ImGui::SameLine();
         ImGui::SetNextItemWidth(-2.5f * ImGui::GetFrameHeight());
-        changed |= drag3("##pos", s.position, 0.5f, "Seed position (world units); drag to move it.");
+        glm::dvec3 p = seeds[std::size_t(i)].position;
+        if (drag3("##pos", p, 0.5f, "Seed position (world units); drag to move it.")) changed |= move_seed(st.scene, st.seeds, i, p);
         ImGui::SameLine();
         if (ImGui::SmallButton("x")) remove = i;
         tooltip("Delete this seed (Delete deletes the selected one).");
-        if (st.selected == i) {
-            ImGui::Indent();
-            ImGui::SetNextItemWidth(-2.5f * ImGui::GetFrameHeight());
-            if (!std::isinf(s.radius)) {
-                float r = float(s.radius);
-                if (ImGui::DragFloat("radius", &r, 0.25f, 0.0f, 1e6f, "%.1f")) {
-                    s.radius = r;
-                    st.new_seed_radius = r;
-                    changed = true;
-                }
-                tooltip("The selected seed's radius (world units).");
-            } else {
-                ImGui::TextDisabled("radius: infinite");
-            }
-            ImGui::Unindent();
-        }
+        if (st.seeds.selected == i) changed |= radius_row(st, seeds[std::size_t(i)]);
         ImGui::PopID();
     }
-    if (remove >= 0) {
-        seeds.erase(seeds.begin() + remove);
-        if (st.selected >= int(seeds.size())) st.selected = int(seeds.size()) - 1;
-        changed = true;
-    }
+    if (remove >= 0) changed |= delete_seed(st.scene, st.seeds, remove);
     return changed;
 }
 

@@ -9,7 +9,7 @@
 
 #include "core/view/navigation.h"
 #include "ui/panes.h"
-#include "ui/scene_edits.h"
+#include "ui/session/seed_edits.h"
 #include "ui/slice_display.h"
 #include "ui/widgets.h"
 
@@ -31,7 +31,7 @@ void draw_seeds(ImDrawList* draw, const ExplorerState& st, ImVec2 origin, ImVec2
         const ImVec2 c(origin.x + float(p.x), origin.y + float(p.y));
         const double r = sphere_slice_radius(plane, seeds[i].position, seeds[i].radius);
         const bool meets = r > 0.0;
-        const ImU32 colour = i == st.selected ? IM_COL32(255, 220, 60, 255) : IM_COL32(90, 220, 255, 255);
+        const ImU32 colour = i == st.seeds.selected ? IM_COL32(255, 220, 60, 255) : IM_COL32(90, 220, 255, 255);
         const ImU32 faint = (colour & 0x00FFFFFF) | 0x70000000;
         const float arm = 6.0f;
         draw->AddLine(ImVec2(c.x - arm, c.y), ImVec2(c.x + arm, c.y), meets ? colour : faint, 2.0f);
@@ -76,7 +76,7 @@ bool slicer_view(ExplorerState& st, SliceDisplay& display, double now) {
         const glm::dvec2 at = local(io.MouseClickedPos[0], origin);
         const glm::dvec3 p = slice_point(sl.plane, at.x, at.y, w, h);
         if (inside_box(data_box(volume), p)) {
-            st.selected = plant_seed(st.scene, p, st.selected, io.KeyShift, st.new_seed_radius);
+            plant_seed(st.scene, st.seeds, p, io.KeyShift);
             changed = true;
         } else {
             st.say("Click inside the volume to plant a seed.", true);

@@ -1,4 +1,4 @@
-// The render thread's loop: take the newest snapshot, render it through vs::render, post levels.
+// The render thread's loop: take the newest request, render it through vs::render, post levels.
 #include "render_worker.h"
 
 #include <exception>
@@ -24,7 +24,8 @@ public:
 
 }  // namespace
 
-RenderWorker::RenderWorker() : thread_([this] { run(); }) {}
+RenderWorker::RenderWorker(RenderFunction render_function)
+    : render_function_(std::move(render_function)), thread_([this] { run(); }) {}
 
 RenderWorker::~RenderWorker() {
     {
@@ -36,12 +37,11 @@ RenderWorker::~RenderWorker() {
     thread_.join();
 }
 
-void RenderWorker::submit(std::shared_ptr<const Scene> scene, std::uint64_t version) {
+void RenderWorker::submit(RenderRequest request) {
     {
         std::lock_guard lock(mutex_);
-        queued_ = std::move(scene);
-        queued_version_ = version;
-        if (running_ && running_version_ < version) cancel_.cancel();
+        if (running_ && running_version_ < request.version) cancel_.cancel();
+        queued_ = std::move(request);
     }
     wake_.notify_all();
 }
@@ -79,51 +79,56 @@ void RenderWorker::post(RenderUpdate update) {
     mailbox_ = std::move(update);
 }
 
+void RenderWorker::render_one(const RenderRequest& request) {
+    const std::uint64_t version = request.version;
+    RenderUpdate final_update;
+    final_update.version = version;
+    try {
+        RenderResult r = render_function_(*request.scene, caches_, cancel_,
+                                          [&](const Image& image, const LevelReport& level) {
+                                              // A level finished after a newer request came is stale.
+                                              if (cancel_.cancelled()) return;
+                                              RenderUpdate u;
+                                              u.version = version;
+                                              u.image = std::make_shared<const Image>(image);
+                                              u.dirty = level.dirty;
+                                              u.stride = level.stride;
+                                              post(std::move(u));
+                                          },
+                                          request.policy);
+        final_update.image = std::make_shared<const Image>(std::move(r.image));
+        // The levels already carried the pixels; the final post only reports the stats
+        // (an "unchanged" render had no levels and changes nothing).
+        final_update.dirty = r.stats.levels.empty() ? Rect{} : r.stats.levels.back().dirty;
+        final_update.finished = true;
+        final_update.stats = std::move(r.stats);
+    } catch (const RenderCancelled&) {
+        return;  // a newer request (or shutdown) replaced it: it is never reported as finished
+    } catch (const std::exception& e) {
+        final_update.finished = true;
+        final_update.error = e.what();
+    }
+    post(std::move(final_update));
+}
+
 void RenderWorker::run() {
     lower_this_thread_priority();
     tbb::task_arena arena;
     LowPriorityObserver observer(arena);
     for (;;) {
-        std::shared_ptr<const Scene> scene;
-        std::uint64_t version = 0;
+        RenderRequest request;
         {
             std::unique_lock lock(mutex_);
             wake_.wait(lock, [&] { return quit_ || queued_; });
             if (quit_) return;
-            scene = std::move(queued_);
+            request = std::move(*queued_);
             queued_.reset();
-            version = running_version_ = queued_version_;
+            running_version_ = request.version;
             running_ = true;
             // Reset under the lock: a submit() between here and the render cancels it again.
             cancel_.reset();
         }
-        RenderUpdate final_update;
-        final_update.version = version;
-        bool cancelled = false;
-        try {
-            RenderResult r = arena.execute([&] {
-                return render(*scene, caches_, cancel_, [&](const Image& image, const LevelReport& level) {
-                    RenderUpdate u;
-                    u.version = version;
-                    u.image = std::make_shared<const Image>(image);
-                    u.dirty = level.dirty;
-                    u.stride = level.stride;
-                    post(std::move(u));
-                });
-            });
-            final_update.image = std::make_shared<const Image>(std::move(r.image));
-            // The levels already carried the pixels; the final post only reports the stats
-            // (an "unchanged" render had no levels and changes nothing).
-            final_update.dirty = r.stats.levels.empty() ? Rect{} : r.stats.levels.back().dirty;
-            final_update.finished = true;
-            final_update.stats = std::move(r.stats);
-        } catch (const RenderCancelled&) {
-            cancelled = true;
-        } catch (const std::exception& e) {
-            final_update.finished = true;
-            final_update.error = e.what();
-        }
-        if (!cancelled) post(std::move(final_update));
+        arena.execute([&] { render_one(request); });
         std::lock_guard lock(mutex_);
         running_ = false;
     }

@@ -1,9 +1,10 @@
-// The explorer's render thread: renders the newest scene snapshot, cancelling stale ones, and
-// hands progressive levels back through a mailbox the UI polls once a frame.
+// The explorer's render thread: renders the newest request, cancelling stale ones, and hands
+// progressive levels back through a mailbox the UI polls once a frame.
 #pragma once
 
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -13,6 +14,14 @@
 #include "core/render/renderer.h"
 
 namespace vs::ui {
+
+// What to render: the user's scene as it was published, how to render it, and which
+// publication it is (versions only grow; a newer one makes every older one stale).
+struct RenderRequest {
+    std::shared_ptr<const Scene> scene;
+    RenderPolicy policy;
+    std::uint64_t version = 0;
+};
 
 // What the worker has produced since the UI last looked: the image so far (a private copy)
 // and the union of every rectangle that changed, so a missed level is never lost.
@@ -26,30 +35,35 @@ struct RenderUpdate {
     std::string error;   // the scene could not be rendered
 };
 
+// vs::render's signature; tests substitute one that pauses, to order events between threads.
+using RenderFunction = std::function<RenderResult(const Scene&, RenderCaches&, const CancelToken&,
+                                                  const LevelCallback&, const RenderPolicy&)>;
+
 class RenderWorker {
 public:
-    RenderWorker();
-    ~RenderWorker();
+    explicit RenderWorker(RenderFunction render_function = &vs::render);
+    ~RenderWorker();  // cancels a render in flight and waits for the thread
     RenderWorker(const RenderWorker&) = delete;
     RenderWorker& operator=(const RenderWorker&) = delete;
 
-    // Queues a snapshot, replacing any queued one, and cancels an older render in flight.
-    void submit(std::shared_ptr<const Scene> scene, std::uint64_t version);
+    // Queues a request, replacing any queued one, and cancels an older render in flight.
+    void submit(RenderRequest request);
     // Never blocks on a render: the lock is only held while the mailbox is swapped.
     std::optional<RenderUpdate> take();
     // Nothing queued, nothing rendering, nothing waiting in the mailbox.
     bool idle() const;
-    // True while a render is in flight.
+    // True while a render is queued or in flight.
     bool busy() const;
 
 private:
     void run();
+    void render_one(const RenderRequest& request);
     void post(RenderUpdate update);
 
+    RenderFunction render_function_;
     mutable std::mutex mutex_;
     std::condition_variable wake_;
-    std::shared_ptr<const Scene> queued_;
-    std::uint64_t queued_version_ = 0;
+    std::optional<RenderRequest> queued_;
     std::uint64_t running_version_ = 0;
     bool running_ = false;
     bool quit_ = false;

@@ -9,18 +9,6 @@
 
 namespace vs::ui {
 
-int plant_seed(Scene& scene, glm::dvec3 p, int selected, bool add, double radius) {
-    auto& seeds = scene.matte.seeds;
-    scene.matte.enabled = true;
-    if (add || seeds.empty()) {
-        seeds.push_back({p, radius});
-        return int(seeds.size()) - 1;
-    }
-    const int i = selected >= 0 && selected < int(seeds.size()) ? selected : 0;
-    seeds[i].position = p;
-    return i;
-}
-
 glm::dvec3 cut_normal_for(const Scene& scene, const SlicePlane& plane) {
     const glm::dvec3 forward = -scene.camera.eye_dir;
     return glm::dot(plane.normal, forward) >= 0.0 ? plane.normal : -plane.normal;

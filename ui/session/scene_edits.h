@@ -1,5 +1,5 @@
-// Edits the explorer makes to a scene on the user's behalf: planting seeds, the cut normal, the
-// view reset, and the scene a newly opened volume starts with. No ImGui or GL here.
+// Edits the explorer makes to a scene on the user's behalf: the cut normal, the view reset, and
+// the scene a newly opened volume starts with (seed edits: ui/session/seed_edits.h). No ImGui or GL here.
 #pragma once
 
 #include <glm/vec3.hpp>
@@ -8,10 +8,6 @@
 #include "core/view/slice.h"
 
 namespace vs::ui {
-
-// Puts a seed at p: a new one when `add` or none exists, else moves the `selected` one (or the
-// first). Turns the matte on if it was off. Returns the seed's index.
-int plant_seed(Scene& scene, glm::dvec3 p, int selected, bool add, double radius);
 
 // The slice plane's normal turned away from the scene's viewer (dot with camera forward >= 0).
 glm::dvec3 cut_normal_for(const Scene& scene, const SlicePlane& plane);

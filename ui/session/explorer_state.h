@@ -10,6 +10,7 @@
 #include "core/render/renderer.h"
 #include "core/scene/scene.h"
 #include "core/view/slice.h"
+#include "ui/session/seed_edits.h"
 
 namespace vs::ui {
 
@@ -33,8 +34,7 @@ struct ExplorerState {
     bool render_requested = false;
     bool live = true;          // publish every edit; otherwise only on Render
     bool show_mapping = false;
-    int selected = -1;         // index into scene.matte.seeds, -1 for none
-    double new_seed_radius = 20.0;
+    SeedTool seeds;            // the selected seed and the radius of new ones
     SlicerState slicer;
     Message message;
     std::vector<std::string> recent;
@@ -48,9 +48,9 @@ struct ExplorerState {
     bool rendering = false;
     std::uint64_t published_version = 0, shown_version = 0;
     bool stale = false;        // edits not yet published (Live off)
-    // The camera is being dragged: snapshots then skip the sample cache (a fill samples every
-    // ray to its end, many times the work of an early-terminating, space-skipping render) and
-    // the release publishes once more with the cache, so edits after it re-composite.
+    // The camera is being dragged: its renders then skip the sample cache (RenderPolicy; a fill
+    // samples every ray to its end, many times the work of an early-terminating, space-skipping
+    // render) and the release publishes once more with the cache, so edits after it re-composite.
     bool camera_dragging = false;
 
     // Where the views and fields were drawn this frame (x0, y0, x1, y1 in window coordinates),

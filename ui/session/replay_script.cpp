@@ -1,0 +1,123 @@
+// Parsing and stepping through a replay script.
+#include "replay_script.h"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+#include <utility>
+
+namespace vs::ui {
+
+using nlohmann::json;
+
+std::optional<ReplayKey> parse_replay_key(const std::string& name) {
+    if (name.size() == 1) {
+        const char c = char(std::toupper(static_cast<unsigned char>(name[0])));
+        if ((c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9')) return ReplayKey{c};
+    }
+    static const std::pair<const char*, NamedKey> kNamed[] = {
+        {"Delete", NamedKey::Delete}, {"Escape", NamedKey::Escape},       {"Enter", NamedKey::Enter},
+        {"Tab", NamedKey::Tab},       {"Backspace", NamedKey::Backspace}, {"Space", NamedKey::Space}};
+    for (const auto& [n, key] : kNamed)
+        if (name == n) return ReplayKey{0, key};
+    return std::nullopt;
+}
+
+ReplayEvent parse_replay_event(const json& j) {
+    ReplayEvent e;
+    e.type = j.at("type").get<std::string>();
+    if (j.contains("t")) e.t = j["t"].get<double>();
+    if (j.contains("x") || j.contains("y")) {
+        e.x = j.at("x").get<float>();
+        e.y = j.at("y").get<float>();
+        e.has_pos = true;
+    }
+    if (j.contains("button")) e.button = j["button"].get<int>();
+    if (j.contains("dy")) e.dy = j["dy"].get<float>();
+    if (j.contains("frames")) e.frames = std::max(j["frames"].get<int>(), 1);
+    if (j.contains("shift")) e.shift = j["shift"].get<bool>() ? 1 : 0;
+    if (j.contains("ctrl")) e.ctrl = j["ctrl"].get<bool>() ? 1 : 0;
+    for (const char* k : {"text", "path"})
+        if (j.contains(k)) e.text = j[k].get<std::string>();
+    if (e.type == "key") {
+        e.key = parse_replay_key(j.at("key").get<std::string>());
+        if (!e.key) throw std::runtime_error("unknown key \"" + j["key"].get<std::string>() + "\"");
+    }
+    static const char* kTypes[] = {"move", "down", "up", "wheel", "key", "text", "drop",
+                                   "wait_idle", "wait", "screenshot", "state"};
+    if (std::find(std::begin(kTypes), std::end(kTypes), e.type) == std::end(kTypes))
+        throw std::runtime_error("unknown event type \"" + e.type + "\"");
+    if (e.button < 0 || e.button > 2) throw std::runtime_error("button must be 0, 1 or 2");
+    if ((e.type == "drop" || e.type == "screenshot" || e.type == "state") && e.text.empty())
+        throw std::runtime_error("a " + e.type + " event needs a \"path\"");
+    return e;
+}
+
+Replay::Replay(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error("cannot read the replay file " + path);
+    const json j = json::parse(in, nullptr, false);
+    if (j.is_discarded() || !j.is_array()) throw std::runtime_error(path + ": a replay is a JSON array of events");
+    for (std::size_t i = 0; i < j.size(); ++i) {
+        try {
+            events_.push_back(parse_replay_event(j[i]));
+        } catch (const std::exception& e) {
+            throw std::runtime_error(path + ": event " + std::to_string(i) + ": " + e.what());
+        }
+    }
+}
+
+std::string Replay::waiting_on() const {
+    if (next_ >= events_.size()) return "the end";
+    return "event " + std::to_string(next_) + " (" + events_[next_].type + ")";
+}
+
+void Replay::fire(const ReplayEvent& e, ReplayInput& input) {
+    frames_left_ = 0;
+    key_restore_shift_ = shift_;
+    key_restore_ctrl_ = ctrl_;
+    if (e.shift >= 0) shift_ = e.shift == 1;
+    if (e.ctrl >= 0) ctrl_ = e.ctrl == 1;
+    if (e.has_pos) {
+        mouse_x_ = e.x;
+        mouse_y_ = e.y;
+    }
+    if (e.type == "down") down_[e.button] = true;
+    if (e.type == "up") down_[e.button] = false;
+    if (e.type == "wheel") input.wheel += e.dy;
+    if (e.type == "text") input.text = e.text;
+    if (e.type == "drop") input.drops.push_back(e.text);
+    if (e.type == "screenshot") input.screenshot = e.text;
+    if (e.type == "state") input.state = e.text;
+    if (e.type == "key") input.press = release_key_ = e.key;
+}
+
+ReplayInput Replay::advance(double now, bool idle) {
+    ReplayInput input;
+    if (start_ < 0.0) start_ = now;
+    idle_frames_ = idle ? idle_frames_ + 1 : 0;
+    if (release_key_) {
+        input.release = std::exchange(release_key_, std::nullopt);
+        shift_ = key_restore_shift_;
+        ctrl_ = key_restore_ctrl_;
+    } else if (next_ < events_.size()) {
+        const ReplayEvent& e = events_[next_];
+        bool fired = e.t < 0.0 || now - start_ >= e.t;
+        if (fired && e.type == "wait") fired = ++frames_left_ >= e.frames;
+        if (fired && e.type == "wait_idle") fired = idle_frames_ >= 2;
+        if (fired) {
+            ++next_;
+            fire(e, input);
+        }
+    }
+    input.mouse_x = mouse_x_;
+    input.mouse_y = mouse_y_;
+    std::copy(std::begin(down_), std::end(down_), std::begin(input.down));
+    input.shift = shift_;
+    input.ctrl = ctrl_;
+    return input;
+}
+
+}  // namespace vs::ui

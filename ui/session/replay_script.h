@@ -1,0 +1,87 @@
+// Recorded-input playback for headless tests: a JSON list of timed mouse, key, text and file
+// events, stepped once a frame into the input the explorer sees that frame (ui/replay.h writes
+// it into ImGui's IO, exactly where the platform backend writes real input).
+//
+// [{"type": "move", "x": 300, "y": 200}, {"type": "down", "button": 0}, {"type": "up"},
+//  {"type": "key", "key": "C", "ctrl": false}, {"type": "wheel", "dy": 1}, {"type": "text", "text": "a"},
+//  {"type": "drop", "path": "x.raw"}, {"type": "wait_idle"}, {"type": "wait", "frames": 5},
+//  {"type": "screenshot", "path": "a.png"}, {"type": "state", "path": "a.json"}]
+// Any event may carry "t" (seconds since the start: it waits until then) and "shift"/"ctrl"
+// (held from that event on; for a key, during that press only). Each event takes at least one frame; a key press takes two.
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace vs::ui {
+
+// A key a replay can press: a letter (upper case) or digit, or one of the named keys.
+enum class NamedKey { Delete, Escape, Enter, Tab, Backspace, Space };
+struct ReplayKey {
+    char ascii = 0;  // 'A'-'Z' or '0'-'9'; 0 for a named key
+    NamedKey named = NamedKey::Delete;
+};
+
+// Letters, digits, "Delete", "Escape", "Enter", "Tab", "Backspace", "Space"; nullopt when unknown.
+std::optional<ReplayKey> parse_replay_key(const std::string& name);
+
+struct ReplayEvent {
+    std::string type;
+    double t = -1.0;
+    float x = 0.0f, y = 0.0f;
+    bool has_pos = false;
+    int button = 0;
+    float dy = 0.0f;
+    std::optional<ReplayKey> key;
+    int frames = 1;
+    int shift = -1, ctrl = -1;  // -1: unchanged
+    std::string text;           // text, drop, screenshot and state paths
+};
+
+// Throws std::runtime_error saying what is wrong with the event.
+ReplayEvent parse_replay_event(const nlohmann::json& j);
+
+// The replay's input for one frame and what the app must do on its behalf.
+struct ReplayInput {
+    float mouse_x = -1.0f, mouse_y = -1.0f;
+    bool down[3] = {false, false, false};
+    bool shift = false, ctrl = false;
+    float wheel = 0.0f;
+    std::string text;                      // typed this frame
+    std::optional<ReplayKey> press, release;
+    std::vector<std::string> drops;
+    std::string screenshot, state;
+};
+
+class Replay {
+public:
+    // Reads the script; throws std::runtime_error naming the file and the bad event.
+    explicit Replay(const std::string& path);
+    explicit Replay(std::vector<ReplayEvent> events) : events_(std::move(events)) {}
+
+    // Once per frame: fires the event that is due. `idle` says whether the explorer had nothing
+    // left to do at the end of the previous frame.
+    ReplayInput advance(double now, bool idle);
+    bool finished() const { return next_ >= events_.size() && !release_key_; }
+    // The event the replay is waiting on, for a timeout message.
+    std::string waiting_on() const;
+
+private:
+    void fire(const ReplayEvent& e, ReplayInput& input);
+
+    std::vector<ReplayEvent> events_;
+    std::size_t next_ = 0;
+    double start_ = -1.0;
+    int frames_left_ = 0;     // of a "wait"
+    int idle_frames_ = 0;     // consecutive idle frames seen by a "wait_idle"
+    float mouse_x_ = -1.0f, mouse_y_ = -1.0f;
+    bool down_[3] = {false, false, false};
+    bool shift_ = false, ctrl_ = false;
+    std::optional<ReplayKey> release_key_;  // a key pressed last frame, released this one
+    bool key_restore_shift_ = false, key_restore_ctrl_ = false;  // modifiers after that release
+};
+
+}  // namespace vs::ui

@@ -1,0 +1,48 @@
+// Every seed edit the explorer makes (add, move, delete, select, set radius), with one rule for
+// which seed is selected afterwards, so every pane and key binding agrees. No ImGui or GL here.
+//
+// The rule: the seed an operation touches becomes the selected one. Deleting a seed keeps the
+// selected seed selected when it was another one; deleting the selected seed selects the seed
+// that took its place in the list, else the one before it, else none.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include "core/scene/scene.h"
+
+namespace vs::ui {
+
+// The selection and the radius new seeds get; `selected` is an index into the scene's seeds
+// or -1. Functions below take the scene whose seeds it indexes.
+struct SeedTool {
+    int selected = -1;
+    double new_radius = 20.0;
+};
+
+// The selected seed, or null when there is none (or the index no longer fits the scene).
+Seed* selected_seed(Scene& scene, const SeedTool& tool);
+
+// Selects seed i; an index out of range selects none.
+void select_seed(const Scene& scene, SeedTool& tool, int i);
+
+// Appends a seed of the tool's radius at p and selects it; turns the matte on.
+void add_seed(Scene& scene, SeedTool& tool, glm::dvec3 p);
+
+// Moves seed i to p and selects it; false (and nothing changes) when i is out of range.
+bool move_seed(Scene& scene, SeedTool& tool, int i, glm::dvec3 p);
+
+// A click's seed: a new one at p when `add` or there is none, else the selected seed (or the
+// first) moved to p. Turns the matte on.
+void plant_seed(Scene& scene, SeedTool& tool, glm::dvec3 p, bool add);
+
+// Removes seed i (see the rule above); false when i is out of range.
+bool delete_seed(Scene& scene, SeedTool& tool, int i);
+
+// Sets the radius new seeds get, and the selected seed's (kInf for an infinite one).
+void set_radius(Scene& scene, SeedTool& tool, double radius);
+
+// The tool for a newly opened scene: its first seed selected, new seeds that seed's size (or,
+// without a finite one, a tenth of the volume's diagonal; the volume must be loaded).
+SeedTool seed_tool_for(const Scene& scene);
+
+}  // namespace vs::ui
