@@ -1,0 +1,207 @@
+// The render worker's hand-off between its thread and the UI's: the newest request wins, a stale
+// render is cancelled and never reported finished, untaken levels merge, the last level always
+// arrives, requests carry their policy, and shutdown stops a render in flight.
+#include <atomic>
+#include <chrono>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/render/renderer.h"
+#include "worker_test_helpers.h"
+
+namespace vs::testing {
+namespace {
+
+using ui::RenderRequest;
+using ui::RenderUpdate;
+using ui::RenderWorker;
+
+int variant_of(const Scene& s) { return int(s.image.background.x * 100.0 + 0.5); }
+
+// What a synchronous render() of the same request gives.
+Image render_now(const RenderRequest& request) {
+    RenderCaches caches;
+    const CancelToken never;
+    return render(*request.scene, caches, never, {}, request.policy).image;
+}
+
+std::vector<std::uint64_t> finished_versions(const std::vector<RenderUpdate>& updates) {
+    std::vector<std::uint64_t> v;
+    for (const RenderUpdate& u : updates)
+        if (u.finished) v.push_back(u.version);
+    return v;
+}
+
+TEST(RenderWorker, TheNewestOfSeveralQuickRequestsIsTheOnlyOneFinished) {
+    Gate first_started, release;
+    std::mutex mutex;
+    std::vector<int> rendered;  // the variant of every scene the worker began
+    RenderWorker worker([&](const Scene& s, RenderCaches& c, const CancelToken& t, const LevelCallback& l,
+                            const RenderPolicy& p) {
+        bool first;
+        {
+            std::lock_guard lock(mutex);
+            first = rendered.empty();
+            rendered.push_back(variant_of(s));
+        }
+        if (first) {
+            first_started.open();
+            release.wait();
+        }
+        return render(s, c, t, l, p);
+    });
+    worker.submit(request_for(tiny_scene(1), 1));
+    ASSERT_TRUE(first_started.wait());
+    for (int v = 2; v <= 5; ++v) worker.submit(request_for(tiny_scene(v), std::uint64_t(v)));
+    release.open();
+    const std::vector<RenderUpdate> updates = drain(worker);
+    EXPECT_EQ(rendered, (std::vector<int>{1, 5})) << "queued requests replace each other";
+    EXPECT_EQ(finished_versions(updates), std::vector<std::uint64_t>{5});
+    for (const RenderUpdate& u : updates) EXPECT_EQ(u.version, 5u) << "the cancelled render posted a level";
+}
+
+// The stale render reaches its first level, a newer request arrives while that level is being
+// handed over, and the render stops before its next level: no more of it is posted.
+TEST(RenderWorker, AStaleRenderIsCancelledAtItsNextLevelAndNeverFinished) {
+    Gate at_first_level, resume;
+    std::atomic<bool> stale_cancelled{false};
+    std::atomic<int> calls{0};
+    RenderWorker worker([&](const Scene& s, RenderCaches& c, const CancelToken& t, const LevelCallback& l,
+                            const RenderPolicy& p) {
+        if (calls++ > 0) return render(s, c, t, l, p);
+        int levels = 0;
+        try {
+            return render(s, c, t, [&](const Image& im, const LevelReport& r) {
+                if (levels++ == 0) {
+                    at_first_level.open();
+                    resume.wait();
+                }
+                l(im, r);
+            }, p);
+        } catch (const RenderCancelled&) {
+            stale_cancelled = levels == 1;
+            throw;
+        }
+    });
+    worker.submit(request_for(tiny_scene(1), 1));
+    ASSERT_TRUE(at_first_level.wait());
+    const auto newest = tiny_scene(2);
+    worker.submit(request_for(newest, 2));
+    resume.open();
+    const std::vector<RenderUpdate> updates = drain(worker);
+    EXPECT_TRUE(stale_cancelled) << "the stale render went on past its first level";
+    EXPECT_EQ(finished_versions(updates), std::vector<std::uint64_t>{2});
+    for (const RenderUpdate& u : updates) EXPECT_EQ(u.version, 2u) << "a stale level was posted after the newer request";
+    ASSERT_FALSE(updates.empty());
+    EXPECT_EQ(updates.back().image->pixels, render_now(request_for(newest, 2)).pixels);
+}
+
+TEST(RenderWorker, LevelsPostedBeforeTheUiTakesThemMergeIntoOneRectangle) {
+    Gate posted, release;
+    RenderWorker worker([&](const Scene&, RenderCaches&, const CancelToken&, const LevelCallback& l,
+                            const RenderPolicy&) {
+        Image im(32, 32);
+        l(im, LevelReport{4, 0.0, Rect{0, 0, 8, 8}});
+        l(im, LevelReport{2, 0.0, Rect{16, 20, 32, 24}});
+        posted.open();
+        release.wait();
+        RenderResult r{im, {}};
+        r.stats.levels.push_back(LevelReport{1, 0.0, Rect{4, 4, 6, 6}});
+        return r;
+    });
+    worker.submit(request_for(tiny_scene(1), 1));
+    ASSERT_TRUE(posted.wait());
+    const std::optional<RenderUpdate> u = worker.take();
+    ASSERT_TRUE(u);
+    EXPECT_FALSE(u->finished);
+    EXPECT_EQ(u->version, 1u);
+    EXPECT_EQ(u->stride, 2);
+    const Rect d = u->dirty;
+    EXPECT_EQ((std::vector<int>{d.x0, d.y0, d.x1, d.y1}), (std::vector<int>{0, 0, 32, 24}));
+    EXPECT_FALSE(worker.take()) << "a taken update is gone from the mailbox";
+    release.open();
+    const std::vector<RenderUpdate> rest = drain(worker);
+    ASSERT_EQ(rest.size(), 1u);
+    EXPECT_TRUE(rest[0].finished);
+    EXPECT_EQ(rest[0].dirty.x0, 4);
+    EXPECT_EQ(rest[0].dirty.x1, 6);
+}
+
+// Requests arrive in bursts while the "UI" takes updates whenever it likes and copies their
+// dirty rectangles into its texture: after the last burst the texture is the newest scene.
+TEST(RenderWorker, TheFinalLevelOfTheNewestRequestAlwaysArrives) {
+    RenderWorker worker;
+    Image texture;
+    RenderUpdate last;  // the last update the "UI" took
+    auto show = [&](const RenderUpdate& u) {
+        apply(texture, u);
+        last = u;
+    };
+    std::uint64_t version = 0;
+    RenderRequest newest;
+    for (int burst = 0; burst < 6; ++burst) {
+        for (int i = 0; i < 1 + burst % 3; ++i) {
+            newest = request_for(tiny_scene(int(version % 7)), version + 1, burst % 2 == 0);
+            worker.submit(newest);
+            ++version;
+            if (auto u = worker.take()) show(*u);
+        }
+        if (burst % 2 == 1)
+            for (const RenderUpdate& u : drain(worker)) show(u);
+    }
+    for (const RenderUpdate& u : drain(worker)) show(u);
+    EXPECT_TRUE(last.finished);
+    EXPECT_EQ(last.version, version);
+    EXPECT_EQ(texture.pixels, render_now(newest).pixels);
+}
+
+TEST(RenderWorker, TheRequestsPolicyReachesTheRendererAndTheSceneStaysAsPublished) {
+    RenderWorker worker;
+    const auto scene = tiny_scene(1);
+    ASSERT_TRUE(scene->render.cache);
+    worker.submit(request_for(scene, 1, false));
+    std::vector<RenderUpdate> u = drain(worker);
+    ASSERT_FALSE(u.empty());
+    EXPECT_EQ(u.back().stats.cache_stride, 0) << "use_cache off renders without the sample cache";
+    EXPECT_EQ(u.back().stats.cache_bytes, 0u);
+    worker.submit(request_for(scene, 2, true));
+    u = drain(worker);
+    ASSERT_FALSE(u.empty());
+    EXPECT_GT(u.back().stats.cache_stride, 0) << "the scene's own cache setting applies again";
+}
+
+TEST(RenderWorker, ShutdownCancelsARenderInFlight) {
+    Gate started;
+    std::atomic<bool> saw_cancel{false};
+    const auto t0 = std::chrono::steady_clock::now();
+    {
+        RenderWorker worker([&](const Scene& s, RenderCaches& c, const CancelToken& t, const LevelCallback& l,
+                                const RenderPolicy& p) {
+            started.open();
+            // A long render, as far as the worker knows: it ends when cancelled (or gives up).
+            while (!t.cancelled() && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(20))
+                std::this_thread::sleep_for(std::chrono::milliseconds(1));
+            saw_cancel = t.cancelled();
+            return render(s, c, t, l, p);
+        });
+        worker.submit(request_for(tiny_scene(1), 1));
+        ASSERT_TRUE(started.wait());
+    }
+    EXPECT_TRUE(saw_cancel);
+    EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(10));
+}
+
+TEST(RenderWorker, ShutdownRightAfterARealRequestReturns) {
+    for (int i = 0; i < 5; ++i) {
+        RenderWorker worker;
+        worker.submit(request_for(tiny_scene(i), 1));
+        if (i % 2) worker.submit(request_for(tiny_scene(i + 1), 2));
+    }
+    SUCCEED();
+}
+
+}  // namespace
+}  // namespace vs::testing

@@ -1,0 +1,63 @@
+// Gates, tiny scenes and mailbox draining for the render worker's tests.
+#include "worker_test_helpers.h"
+
+#include <thread>
+
+#include <glm/geometric.hpp>
+
+#include "test_support.h"
+
+namespace vs::testing {
+
+void Gate::open() {
+    {
+        std::lock_guard lock(mutex_);
+        open_ = true;
+    }
+    cv_.notify_all();
+}
+
+bool Gate::wait(std::chrono::seconds deadline) {
+    std::unique_lock lock(mutex_);
+    return cv_.wait_for(lock, deadline, [&] { return open_; });
+}
+
+std::shared_ptr<const Scene> tiny_scene(int variant) {
+    Scene s = small_head_scene(32);
+    s.render.progressive = true;
+    s.camera.eye_dir = glm::normalize(glm::dvec3(0.4 + 0.1 * variant, -1.0, 0.3));
+    s.image.background = glm::dvec3(variant / 100.0, 0.0, 0.0);
+    return std::make_shared<const Scene>(std::move(s));
+}
+
+ui::RenderRequest request_for(std::shared_ptr<const Scene> scene, std::uint64_t version, bool use_cache) {
+    ui::RenderRequest r;
+    r.scene = std::move(scene);
+    r.policy.use_cache = use_cache;
+    r.version = version;
+    return r;
+}
+
+std::vector<ui::RenderUpdate> drain(ui::RenderWorker& worker) {
+    std::vector<ui::RenderUpdate> out;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (std::chrono::steady_clock::now() < deadline) {
+        if (auto u = worker.take()) out.push_back(std::move(*u));
+        else if (worker.idle()) break;
+        else std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+    return out;
+}
+
+void apply(Image& texture, const ui::RenderUpdate& update) {
+    if (!update.image) return;
+    const Image& im = *update.image;
+    if (texture.width != im.width || texture.height != im.height) {
+        texture = im;  // a new size uploads the whole image
+        return;
+    }
+    for (int y = update.dirty.y0; y < update.dirty.y1; ++y)
+        for (int x = update.dirty.x0; x < update.dirty.x1; ++x) texture.at(x, y) = im.at(x, y);
+}
+
+}  // namespace vs::testing
