@@ -130,8 +130,11 @@ TEST(RenderWorker, LevelsPostedBeforeTheUiTakesThemMergeIntoOneRectangle) {
     EXPECT_EQ(rest[0].dirty.x1, 6);
 }
 
-// Requests arrive in bursts while the "UI" takes updates whenever it likes and copies their
-// dirty rectangles into its texture: after the last burst the texture is the newest scene.
+// Seed moves arrive in bursts while the "UI" takes updates whenever it likes and copies their
+// dirty rectangles into its texture: after the last burst the texture is the newest scene, so
+// no level's rectangle was lost on the way. The last burst ends with the UI stalled through
+// three renders: the last two put the seed on one side of the view, the one before them the
+// other, whose pixels only the merged rectangle brings back.
 TEST(RenderWorker, TheFinalLevelOfTheNewestRequestAlwaysArrives) {
     RenderWorker worker;
     Image texture;
@@ -142,12 +145,17 @@ TEST(RenderWorker, TheFinalLevelOfTheNewestRequestAlwaysArrives) {
     };
     std::uint64_t version = 0;
     RenderRequest newest;
-    for (int burst = 0; burst < 6; ++burst) {
+    for (int burst = 0; burst < 9; ++burst) {
         for (int i = 0; i < 1 + burst % 3; ++i) {
-            newest = request_for(tiny_scene(int(version % 7)), version + 1, burst % 2 == 0);
+            newest = request_for(tiny_seed_scene(int(version + 2)), version + 1);
             worker.submit(newest);
             ++version;
-            if (auto u = worker.take()) show(*u);
+            if (burst % 3 == 2) {
+                // The UI stalls: renders finish one after another with nobody taking them.
+                while (worker.busy()) std::this_thread::sleep_for(std::chrono::microseconds(200));
+            } else if (auto u = worker.take()) {
+                show(*u);
+            }
         }
         if (burst % 2 == 1)
             for (const RenderUpdate& u : drain(worker)) show(u);
@@ -156,6 +164,7 @@ TEST(RenderWorker, TheFinalLevelOfTheNewestRequestAlwaysArrives) {
     EXPECT_TRUE(last.finished);
     EXPECT_EQ(last.version, version);
     EXPECT_EQ(texture.pixels, render_now(newest).pixels);
+    EXPECT_EQ(last.stats.path, "overlay") << "the test meant to hand over partial rectangles";
 }
 
 TEST(RenderWorker, TheRequestsPolicyReachesTheRendererAndTheSceneStaysAsPublished) {

@@ -30,6 +30,22 @@ std::shared_ptr<const Scene> tiny_scene(int variant) {
     return std::make_shared<const Scene>(std::move(s));
 }
 
+std::shared_ptr<const Scene> tiny_seed_scene(int variant) {
+    static const VolumePtr ball = make_sphere_phantom({32, 32, 32});
+    Scene s = ambient_scene(ball, 32, 32);
+    s.render.progressive = true;
+    s.opacity_map = constant_opacity(0.05);
+    s.camera.eye_dir = glm::normalize(glm::dvec3(0.2, -1.0, 0.1));
+    s.matte.enabled = true;
+    s.matte.mn = 0.0;  // nothing shows away from the seed, so every move changes pixels
+    // Near the four corners of the view, far apart, so a move's rectangle can miss where the
+    // seed was two moves before (variants 0, 1 are one side of the view, 2, 3 the other).
+    const glm::dvec3 e = ball->world_extent();
+    static const glm::dvec3 kPlaces[] = {{0.25, 0.5, 0.25}, {0.75, 0.5, 0.25}, {0.25, 0.5, 0.75}, {0.75, 0.5, 0.75}};
+    s.matte.seeds = {{kPlaces[variant % 4] * e, 0.15 * e.x}};
+    return std::make_shared<const Scene>(std::move(s));
+}
+
 ui::RenderRequest request_for(std::shared_ptr<const Scene> scene, std::uint64_t version, bool use_cache) {
     ui::RenderRequest r;
     r.scene = std::move(scene);
