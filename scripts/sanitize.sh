@@ -3,6 +3,8 @@
 # Usage: scripts/sanitize.sh [asan|tsan|all]   (environment: ASAN_BUILD, TSAN_BUILD, JOBS, TSAN_EXCLUDE)
 # A TSan build runs the core's parallel loops on std::threads rather than through Debian's
 # libtbb.so, which is not built with TSan (core/util/parallel_for.h says why).
+# VSEEDS_BUILD_UI=OFF leaves out only the window: the explorer's GL-free core (ui/session: the
+# render worker's hand-off between threads, the load job) and its tests are built and run here.
 # Exits non-zero when a test fails or any sanitizer report appears in the test output.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
