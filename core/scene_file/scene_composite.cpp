@@ -1,0 +1,194 @@
+// Composite scene fields: format tag, raw layout, map sources and seeds, read and written by hand.
+#include "scene_composite.h"
+
+#include <stdexcept>
+
+#include "core/maps/colour_presets.h"
+#include "core/maps/opacity_presets.h"
+#include "core/maps/opacity_templates.h"
+#include "core/maps/paraview_json.h"
+#include "core/scene_file/json_read.h"
+
+namespace vs {
+namespace {
+
+using nlohmann::json;
+
+void read_format(const json& x, const std::string& p, Scene&, const std::string&) {
+    if (read_string(x, p) != "vseeds-scene") fail_key(p, "must be \"vseeds-scene\"");
+}
+void read_version(const json& x, const std::string& p, Scene&, const std::string&) {
+    if (read_integer(x, p) != 1) fail_key(p, "version " + x.dump() + " is not supported (only 1)");
+}
+void read_raw(const json& x, const std::string& p, Scene& s, const std::string&) {
+    s.volume.raw = x.is_null() ? "" : read_string(x, p);
+}
+
+// A map's source is exactly one of its source keys (check_section counts them). A preset's or
+// file's colour space applies unless "space", read after the sources, says otherwise.
+void read_colour_keys(const json& x, const std::string& p, Scene& s, const std::string&) {
+    if (!x.is_array()) fail_key(p, "must be an array of [value, r, g, b]");
+    ColourMapSettings& c = s.colour_map;
+    c.keys.clear();
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const auto n = read_numbers(x[i], p + "[" + std::to_string(i) + "]", 4);
+        c.keys.push_back({n[0], {n[1], n[2], n[3]}});
+    }
+}
+void read_colour_preset(const json& x, const std::string& p, Scene& s, const std::string&) {
+    ColourMapSettings& c = s.colour_map;
+    c.preset = read_string(x, p);
+    const ColourPreset* preset = find_colour_preset(c.preset);
+    if (!preset) fail_key(p, "\"" + c.preset + "\" is not one of " + colour_preset_names());
+    c.space = preset->space;
+}
+// The file is read now, so a bad file fails the scene load and names itself.
+void read_colour_file(const json& x, const std::string& p, Scene& s, const std::string& base_dir) {
+    ColourMapSettings& c = s.colour_map;
+    c.file = resolve_scene_path(read_string(x, p), base_dir);
+    try {
+        NamedColourMap m = read_paraview_colour_map(c.file);
+        c.keys = std::move(m.keys);
+        c.space = m.space;
+    } catch (const MapFileError& e) {
+        fail_key(p, e.what());
+    }
+}
+
+void read_opacity_points(const json& x, const std::string& p, Scene& s, const std::string&) {
+    if (!x.is_array()) fail_key(p, "must be an array of [value, opacity]");
+    OpacityMapSettings& o = s.opacity_map;
+    o.points.clear();
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const auto n = read_numbers(x[i], p + "[" + std::to_string(i) + "]", 2);
+        o.points.push_back({n[0], n[1]});
+    }
+}
+void read_opacity_preset(const json& x, const std::string& p, Scene& s, const std::string&) {
+    OpacityMapSettings& o = s.opacity_map;
+    o.preset = read_string(x, p);
+    const OpacityPreset* preset = find_opacity_preset(o.preset);
+    if (!preset) fail_key(p, "\"" + o.preset + "\" is not one of " + opacity_preset_names());
+    o.interpolation = preset->interpolation;
+}
+void read_opacity_template(const json& x, const std::string& p, Scene& s, const std::string&) {
+    OpacityMapSettings& o = s.opacity_map;
+    o.template_name = read_string(x, p);
+    if (!find_opacity_template(o.template_name))
+        fail_key(p, "\"" + o.template_name + "\" is not one of " + opacity_template_names());
+}
+// Parameters in data units; missing ones default from the value range when the map is evaluated.
+void read_opacity_params(const json& x, const std::string& p, Scene& s, const std::string&) {
+    OpacityMapSettings& o = s.opacity_map;
+    const OpacityTemplate* shape = o.template_name.empty() ? nullptr : find_opacity_template(o.template_name);
+    if (!shape) fail_key(p, "needs a \"template\"");
+    if (!x.is_object()) fail_key(p, "must be an object of numbers");
+    o.template_params.clear();
+    for (const auto& item : x.items()) {
+        const double v = read_number(item.value(), p + "." + item.key());
+        if (auto problem = template_param_problem(*shape, item.key(), v)) fail_key(p + "." + item.key(), *problem);
+        o.template_params[item.key()] = v;
+    }
+}
+
+void read_seeds(const json& x, const std::string& p, Scene& s, const std::string&) {
+    if (!x.is_array()) fail_key(p, "must be an array of seeds");
+    s.matte.seeds.clear();
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        Seed seed;
+        ObjectReader sr(x[i], p + "[" + std::to_string(i) + "]");
+        sr.with("position", [&](const json& y, const std::string& q) { seed.position = read_vec3(y, q); });
+        sr.with("radius", [&](const json& y, const std::string& q) { seed.radius = read_radius(y, q); });
+        s.matte.seeds.push_back(seed);
+    }
+}
+
+json vec3_json(glm::dvec3 v) { return json::array({v.x, v.y, v.z}); }
+
+std::optional<json> write_seeds(const Scene& s) {
+    json seeds = json::array();
+    for (const Seed& seed : s.matte.seeds)
+        seeds.push_back({{"position", vec3_json(seed.position)},
+                         {"radius", std::isinf(seed.radius) ? json("inf") : json(seed.radius)}});
+    return seeds;
+}
+
+// A map is saved as its source, so a preset, file or template stays one when reloaded (and a
+// preset follows the volume's range rather than freezing the one it was saved with).
+std::optional<json> write_colour_keys(const Scene& s) {
+    const ColourMapSettings& c = s.colour_map;
+    if (!c.preset.empty() || !c.file.empty()) return std::nullopt;
+    json keys = json::array();
+    for (const ColourKey& k : c.keys) keys.push_back({k.value, k.rgb.x, k.rgb.y, k.rgb.z});
+    return keys;
+}
+std::optional<json> write_colour_preset(const Scene& s) {
+    if (s.colour_map.preset.empty()) return std::nullopt;
+    return s.colour_map.preset;
+}
+std::optional<json> write_colour_file(const Scene& s) {
+    if (!s.colour_map.preset.empty() || s.colour_map.file.empty()) return std::nullopt;
+    return s.colour_map.file;
+}
+std::optional<json> write_opacity_points(const Scene& s) {
+    const OpacityMapSettings& o = s.opacity_map;
+    if (!o.template_name.empty() || !o.preset.empty()) return std::nullopt;
+    json points = json::array();
+    for (const OpacityPoint& p : o.points) points.push_back({p.value, p.alpha});
+    return points;
+}
+std::optional<json> write_opacity_preset(const Scene& s) {
+    if (!s.opacity_map.template_name.empty() || s.opacity_map.preset.empty()) return std::nullopt;
+    return s.opacity_map.preset;
+}
+std::optional<json> write_opacity_template(const Scene& s) {
+    if (s.opacity_map.template_name.empty()) return std::nullopt;
+    return s.opacity_map.template_name;
+}
+std::optional<json> write_opacity_params(const Scene& s) {
+    if (s.opacity_map.template_name.empty()) return std::nullopt;
+    return json(s.opacity_map.template_params);
+}
+
+const CompositeField kComposites[] = {
+    {"format", read_format, [](const Scene&) -> std::optional<json> { return "vseeds-scene"; }},
+    {"version", read_version, [](const Scene&) -> std::optional<json> { return 1; }},
+    {"volume.raw", read_raw, [](const Scene& s) -> std::optional<json> { return s.volume.raw; }},
+    {"colour_map.keys", read_colour_keys, write_colour_keys},
+    {"colour_map.preset", read_colour_preset, write_colour_preset},
+    {"colour_map.file", read_colour_file, write_colour_file},
+    {"opacity_map.points", read_opacity_points, write_opacity_points},
+    {"opacity_map.preset", read_opacity_preset, write_opacity_preset},
+    {"opacity_map.template", read_opacity_template, write_opacity_template},
+    {"opacity_map.params", read_opacity_params, write_opacity_params},
+    {"matte.seeds", read_seeds, write_seeds},
+};
+
+struct OneSource {
+    const char* section;
+    const char* keys[3];
+    const char* message;
+};
+const OneSource kOneSource[] = {
+    {"colour_map", {"keys", "preset", "file"}, "give only one of keys, preset or file"},
+    {"opacity_map", {"points", "preset", "template"}, "give only one of points, preset or template"},
+};
+
+}  // namespace
+
+const CompositeField& composite_field(const std::string& key) {
+    for (const CompositeField& c : kComposites)
+        if (key == c.key) return c;
+    throw std::logic_error("scene field \"" + key + "\" is composite but has no reader");
+}
+
+void check_section(const std::string& section, const json& j) {
+    for (const OneSource& rule : kOneSource) {
+        if (section != rule.section) continue;
+        int sources = 0;
+        for (const char* key : rule.keys) sources += j.contains(key) ? 1 : 0;
+        if (sources > 1) fail_key(section, rule.message);
+    }
+}
+
+}  // namespace vs

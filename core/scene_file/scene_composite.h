@@ -1,0 +1,28 @@
+// The hand-written readers and writers of the field table's composite rows (map sources, seeds,
+// the format tag): fields whose reading involves other fields or files.
+#pragma once
+
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/scene/scene.h"
+
+namespace vs {
+
+struct CompositeField {
+    const char* key;
+    // Reads the value at `path`; `base_dir` is the scene file's folder.
+    void (*read)(const nlohmann::json& value, const std::string& path, Scene& scene, const std::string& base_dir);
+    // The value to save, or nothing when the key is left out (a map source not in use).
+    std::optional<nlohmann::json> (*write)(const Scene& scene);
+};
+
+// The reader and writer of a composite row; throws std::logic_error for a key without one.
+const CompositeField& composite_field(const std::string& key);
+
+// The checks across a section's keys, once they are read: one source per map.
+void check_section(const std::string& section, const nlohmann::json& j);
+
+}  // namespace vs
