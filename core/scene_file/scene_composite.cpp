@@ -1,6 +1,8 @@
 // Composite scene fields: format tag, raw layout, map sources and seeds, read and written by hand.
 #include "scene_composite.h"
 
+#include <algorithm>
+#include <iterator>
 #include <stdexcept>
 
 #include "core/maps/colour_presets.h"
@@ -164,14 +166,17 @@ const CompositeField kComposites[] = {
     {"matte.seeds", read_seeds, write_seeds},
 };
 
+// A map's source keys, of which a section may hold one; `companion` belongs to source `owner`.
 struct OneSource {
     const char* section;
     const char* keys[3];
     const char* message;
+    const char* owner = nullptr;
+    const char* companion = nullptr;
 };
 const OneSource kOneSource[] = {
     {"colour_map", {"keys", "preset", "file"}, "give only one of keys, preset or file"},
-    {"opacity_map", {"points", "preset", "template"}, "give only one of points, preset or template"},
+    {"opacity_map", {"points", "preset", "template"}, "give only one of points, preset or template", "template", "params"},
 };
 
 }  // namespace
@@ -188,6 +193,20 @@ void check_section(const std::string& section, const json& j) {
         int sources = 0;
         for (const char* key : rule.keys) sources += j.contains(key) ? 1 : 0;
         if (sources > 1) fail_key(section, rule.message);
+    }
+}
+
+void drop_other_sources(json& scene_json, const std::string& key) {
+    for (const OneSource& rule : kOneSource) {
+        const std::string prefix = std::string(rule.section) + ".";
+        if (key.compare(0, prefix.size(), prefix) != 0) continue;
+        const std::string set = key.substr(prefix.size());
+        if (std::find(std::begin(rule.keys), std::end(rule.keys), set) == std::end(rule.keys)) continue;
+        auto section = scene_json.find(rule.section);
+        if (section == scene_json.end() || !section->is_object()) continue;
+        for (const char* other : rule.keys)
+            if (set != other) section->erase(other);
+        if (rule.companion && set != rule.owner) section->erase(rule.companion);
     }
 }
 

@@ -25,4 +25,9 @@ const CompositeField& composite_field(const std::string& key);
 // The checks across a section's keys, once they are read: one source per map.
 void check_section(const std::string& section, const nlohmann::json& j);
 
+// Before an override sets one source key of a map (`colour_map.preset`), removes the map's other
+// source keys (and what belongs only to them, a template's params), so the new source replaces
+// the old one instead of clashing with it.
+void drop_other_sources(nlohmann::json& scene_json, const std::string& key);
+
 }  // namespace vs

@@ -1,6 +1,8 @@
 // Scene file overrides: `--set key.path=JSON` applied to a scene's JSON.
 #include "scene_json.h"
 
+#include "core/scene_file/scene_composite.h"
+
 #include <sstream>
 #include <vector>
 
@@ -23,6 +25,7 @@ void apply_override(json& j, const std::string& assignment) {
         if (part.empty()) throw SceneError("override \"" + assignment + "\" has an empty key");
         keys.push_back(part);
     }
+    drop_other_sources(j, path);
     for (std::size_t i = 0; i < keys.size(); ++i) {
         if (node->is_null()) *node = json::object();  // a section the scene left to defaults
         if (!node->is_object()) throw SceneError("override \"" + path + "\": \"" + keys[i - 1] + "\" is not an object");

@@ -22,7 +22,8 @@ Scene load_scene_file(const std::string& path);
 void save_scene_file(const Scene& scene, const std::string& path);
 
 // Applies `key.path=JSON` (e.g. `camera.height=200`, `matte.seeds=[...]`) to a scene's JSON.
-// A value that is not valid JSON is taken as a string. Throws SceneError on a bad path.
+// A value that is not valid JSON is taken as a string. Setting one source of a map (keys, preset,
+// file; points, preset, template) replaces the map's other source. Throws SceneError on a bad path.
 void apply_override(nlohmann::json& scene_json, const std::string& assignment);
 
 // The parts of the scene a sample cache depends on, and the parts a composite depends on

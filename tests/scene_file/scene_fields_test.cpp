@@ -1,0 +1,114 @@
+// The field table's promises: every composite row has its reader, every field has an example,
+// and a change of each field makes the renderer redo what its "invalidates" column says.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <vector>
+
+#include "core/render/renderer.h"
+#include "core/scene/scene_fields.h"
+#include "core/scene_file/scene_composite.h"
+#include "core/scene_file/scene_json.h"
+#include "core/scene_file/scene_volume.h"
+
+namespace vs {
+namespace {
+
+using nlohmann::json;
+
+// The one place that reads a render's path, so a change of RenderStats::path's type touches
+// one line.
+std::string path_name(const RenderStats& stats) { return stats.path; }
+
+// The render path a change of a field must lead to. A reference render never uses the caches,
+// so a field that asks for one shows as "reference" rather than "fresh".
+std::string expected_path(Invalidates what, const Scene& changed) {
+    switch (what) {
+        case Invalidates::samples: return changed.render.reference ? "reference" : "fresh";
+        case Invalidates::composite: return "recomposite";
+        case Invalidates::seeds: return "overlay";
+        case Invalidates::none: return "unchanged";
+    }
+    return "?";
+}
+
+// A tiny scene with the cache, the matte with a seed and an opacity template on, so changes of
+// seeds overlay and a template's params have a template to belong to.
+const char* kBase = R"({"volume": {"phantom": "sphere", "size": [16, 16, 16]},
+    "image": {"width": 16, "height": 16}, "opacity_map": {"template": "ramp"},
+    "matte": {"enabled": true, "seeds": [{"position": [8, 8, 8], "radius": 4}]}, "render": {"cache": true}})";
+
+// The files the table's examples name, in the folder the scene is read against.
+std::string example_dir() {
+    const auto dir = std::filesystem::path(::testing::TempDir()) / "vseeds_scene_fields";
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "v_16x16x16_uint8.raw", std::ios::binary) << std::string(16 * 16 * 16, '\x40');
+    std::ofstream(dir / "map.json") << R"([{"Name": "m", "ColorSpace": "RGB", "RGBPoints": [0, 1, 0, 0, 1, 0, 0, 1]}])";
+    return dir.string();
+}
+
+Scene ready(const json& j, const std::string& dir) {
+    Scene s = scene_from_json(j, dir);
+    validate_scene(s);
+    return s;
+}
+
+TEST(SceneFields, CompositeRowsHaveReadersAndEveryFieldAnExample) {
+    for (const SceneField& f : scene_fields()) {
+        if (std::holds_alternative<Composite>(f.access)) {
+            EXPECT_NO_THROW(composite_field(f.key)) << f.key;
+        }
+        const bool single_valued = std::string(f.key) == "format" || std::string(f.key) == "version";
+        EXPECT_EQ(f.example == nullptr, single_valued) << f.key << ": give an example value";
+        EXPECT_NE(*f.doc, '\0') << f.key << ": give a doc line";
+    }
+}
+
+TEST(SceneFields, EachChangeRedoesWhatTheTableSays) {
+    const std::string dir = example_dir();
+    const json base = json::parse(kBase);
+    for (const SceneField& f : scene_fields()) {
+        if (!f.example) continue;
+        SCOPED_TRACE(f.key);
+        Scene before = ready(base, dir);
+        load_scene_volume(before);
+        json changed_json = base;
+        apply_override(changed_json, std::string(f.key) + "=" + f.example);
+        Scene after = ready(changed_json, dir);
+        ASSERT_NE(scene_to_json(after), scene_to_json(before)) << "the example changes nothing";
+        if (changed_json["volume"] == base["volume"]) after.volume.data = before.volume.data;
+        else load_scene_volume(after);
+        RenderCaches caches;
+        CancelToken never;
+        ASSERT_EQ(path_name(render(before, caches, never).stats), "fresh");
+        EXPECT_EQ(path_name(render(after, caches, never).stats), expected_path(f.invalidates, after))
+            << f.key << " is declared to invalidate " << invalidates_name(f.invalidates);
+    }
+}
+
+TEST(SceneFields, OverridingOneMapSourceReplacesTheOthers) {
+    const std::string dir = example_dir();
+    json j = scene_to_json(ready(json::parse(kBase), dir));
+    apply_override(j, "colour_map.preset=grayscale");
+    EXPECT_EQ(ready(j, dir).colour_map.preset, "grayscale");
+    apply_override(j, "colour_map.file=map.json");
+    Scene s = ready(j, dir);
+    EXPECT_TRUE(s.colour_map.preset.empty());
+    EXPECT_EQ(s.colour_map.file, dir + "/map.json");
+    apply_override(j, "colour_map.keys=[[0, 0, 0, 0]]");
+    EXPECT_EQ(ready(j, dir).colour_map.keys.size(), 1u);
+    apply_override(j, "opacity_map.params={\"opacity\": 0.5}");  // a template's params keep it
+    EXPECT_EQ(ready(j, dir).opacity_map.template_name, "ramp");
+    apply_override(j, "opacity_map.preset=ct-bone");  // drops the template and its params
+    s = ready(j, dir);
+    EXPECT_EQ(s.opacity_map.preset, "ct-bone");
+    EXPECT_TRUE(s.opacity_map.template_name.empty());
+    apply_override(j, "opacity_map.template=tent");
+    EXPECT_EQ(ready(j, dir).opacity_map.template_name, "tent");
+    // Within one file two sources still clash.
+    EXPECT_THROW(scene_from_json(json::parse(R"({"colour_map": {"preset": "hot", "keys": []}})")), SceneError);
+}
+
+}  // namespace
+}  // namespace vs
