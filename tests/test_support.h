@@ -20,7 +20,7 @@ inline Scene ambient_scene(VolumePtr volume, int width, int height) {
     s.lighting.kd = 0.0;
     s.lighting.ks = 0.0;
     s.lighting.depth_cue = false;
-    s.colour_map.keys = {{-1e9, {1, 1, 1}}, {1e9, {1, 1, 1}}};
+    s.colour_map.explicit_keys() = {{-1e9, {1, 1, 1}}, {1e9, {1, 1, 1}}};
     s.matte.enabled = false;
     s.render.progressive = false;
     return s;
@@ -28,7 +28,7 @@ inline Scene ambient_scene(VolumePtr volume, int width, int height) {
 
 // A constant opacity a0 per voxel step over every value.
 inline OpacityMapSettings constant_opacity(double a0) {
-    return {{{-1e9, a0}, {1e9, a0}}, OpacityInterpolation::linear};
+    return {OpacityPoints{{-1e9, a0}, {1e9, a0}}, OpacityInterpolation::linear};
 }
 
 // The head phantom at 64x64x32 with skin and bone maps, seen obliquely, matte off: small
@@ -39,8 +39,8 @@ inline Scene small_head_scene(int pixels) {
     s.volume.data = head;
     s.image.width = s.image.height = pixels;
     s.camera.eye_dir = glm::normalize(glm::dvec3(0.4, -1, 0.3));
-    s.colour_map.keys = {{0, {0, 0, 0}}, {1000, {0.9, 0.6, 0.5}}, {2400, {1, 1, 1}}};
-    s.opacity_map.points = {{0, 0}, {500, 0}, {800, 0.1}, {1000, 0}, {1600, 0}, {2400, 0.5}};
+    s.colour_map.explicit_keys() = {{0, {0, 0, 0}}, {1000, {0.9, 0.6, 0.5}}, {2400, {1, 1, 1}}};
+    s.opacity_map.explicit_points() = {{0, 0}, {500, 0}, {800, 0.1}, {1000, 0}, {1600, 0}, {2400, 0.5}};
     s.matte.enabled = false;
     s.render.progressive = false;
     return s;

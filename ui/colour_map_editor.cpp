@@ -73,9 +73,7 @@ bool colour_map_editor(const char* id, ColourMapSettings& map, ValueRange range)
     // from these and turns the map into explicit keys.
     std::vector<ColourKey> keys = ColourFunction(map, range).keys();
     auto commit = [&] {
-        map.keys = keys;
-        map.preset.clear();
-        map.file.clear();
+        map.source = keys;
         changed = true;
     };
 
@@ -142,14 +140,15 @@ bool colour_map_editor(const char* id, ColourMapSettings& map, ValueRange range)
     }
     ImGui::SameLine();
     ImGui::SetNextItemWidth(width * 0.3f);
-    const std::string current = !map.preset.empty() ? map.preset : (!map.file.empty() ? "(file)" : "(custom)");
+    const auto* preset = std::get_if<ColourPresetSource>(&map.source);
+    const std::string preset_name = preset ? preset->name : "";
+    const std::string current =
+        preset ? preset_name : (std::holds_alternative<ColourFileSource>(map.source) ? "(file)" : "(custom)");
     if (ImGui::BeginCombo("preset", current.c_str())) {
         for (const ColourPreset& p : colour_presets())
-            if (ImGui::Selectable(p.name.c_str(), p.name == map.preset)) {
-                map.preset = p.name;
+            if (ImGui::Selectable(p.name.c_str(), p.name == preset_name)) {
+                map.source = ColourPresetSource{p.name};
                 map.space = p.space;
-                map.file.clear();
-                map.keys = resolved_keys(map, range);
                 st.selected = -1;
                 changed = true;
             }
@@ -166,10 +165,8 @@ bool colour_map_editor(const char* id, ColourMapSettings& map, ValueRange range)
     try {
         if (pressed == 1) {
             const NamedColourMap m = read_paraview_colour_map(st.path);
-            map.keys = m.keys;
+            map.source = ColourFileSource{st.path, m.keys};
             map.space = m.space;
-            map.preset.clear();
-            map.file = st.path;
             st.selected = -1;
             st.status = "imported \"" + m.name + "\" (" + std::to_string(m.keys.size()) + " keys)";
             changed = true;

@@ -87,10 +87,7 @@ bool opacity_map_editor(const char* id, OpacityMapSettings& map, ValueRange rang
     // The points as the renderer sees them (template or preset resolved, sorted, merged).
     std::vector<OpacityPoint> points = OpacityFunction(map, range).points();
     auto commit = [&] {
-        map.points = points;
-        map.preset.clear();
-        map.template_name.clear();
-        map.template_params.clear();
+        map.source = points;
         changed = true;
     };
 
@@ -164,14 +161,13 @@ bool opacity_map_editor(const char* id, OpacityMapSettings& map, ValueRange rang
     }
 
     ImGui::SetNextItemWidth(width * 0.3f);
-    if (ImGui::BeginCombo("preset", map.preset.empty() ? "(none)" : map.preset.c_str())) {
+    const auto* preset = std::get_if<OpacityPresetSource>(&map.source);
+    const std::string preset_name = preset ? preset->name : "";
+    if (ImGui::BeginCombo("preset", preset ? preset_name.c_str() : "(none)")) {
         for (const OpacityPreset& p : opacity_presets())
-            if (ImGui::Selectable(p.name.c_str(), p.name == map.preset)) {
-                map.preset = p.name;
+            if (ImGui::Selectable(p.name.c_str(), p.name == preset_name)) {
+                map.source = OpacityPresetSource{p.name};
                 map.interpolation = p.interpolation;
-                map.template_name.clear();
-                map.template_params.clear();
-                map.points = resolved_points(map, range);
                 st.selected = -1;
                 changed = true;
             }
@@ -179,25 +175,22 @@ bool opacity_map_editor(const char* id, OpacityMapSettings& map, ValueRange rang
     }
     ImGui::SameLine();
     ImGui::SetNextItemWidth(width * 0.3f);
-    if (ImGui::BeginCombo("template", map.template_name.empty() ? "(none)" : map.template_name.c_str())) {
+    auto* shape = std::get_if<OpacityTemplateSource>(&map.source);
+    const std::string template_name = shape ? shape->name : "";
+    if (ImGui::BeginCombo("template", shape ? template_name.c_str() : "(none)")) {
         for (const OpacityTemplate& t : opacity_templates())
-            if (ImGui::Selectable(t.name.c_str(), t.name == map.template_name)) {
-                map.template_name = t.name;
-                map.template_params = complete_params(t, {}, range);
-                map.preset.clear();
-                map.points = resolved_points(map, range);
+            if (ImGui::Selectable(t.name.c_str(), t.name == template_name)) {
+                map.source = OpacityTemplateSource{t.name, complete_params(t, {}, range)};
                 st.selected = -1;
                 changed = true;
             }
         ImGui::EndCombo();
     }
-    if (const OpacityTemplate* t = find_opacity_template(map.template_name)) {
+    shape = std::get_if<OpacityTemplateSource>(&map.source);
+    if (const OpacityTemplate* t = shape ? find_opacity_template(shape->name) : nullptr) {
         // The template stays the map's source while its parameters are edited; dragging a
         // point instead turns the map into explicit points.
-        if (edit_template_params(*t, map.template_params, range)) {
-            map.points = resolved_points(map, range);
-            changed = true;
-        }
+        if (edit_template_params(*t, shape->params, range)) changed = true;
     }
 
     const int pressed = ui::path_row("##opacity_path", st.path, "load", "save");

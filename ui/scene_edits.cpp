@@ -64,10 +64,9 @@ Scene scene_for_new_volume(const Scene& current, const VolumeSettings& volume) {
     s.cut.r_cut.reset();
     if (!maps_suit(current, volume.data->range())) {
         s.colour_map = ColourMapSettings{};
-        s.colour_map.preset = "bone";
+        s.colour_map.source = ColourPresetSource{"bone"};
         s.opacity_map = OpacityMapSettings{};
-        s.opacity_map.template_name = "ramp";
-        s.opacity_map.template_params = {{"opacity", 0.5}};
+        s.opacity_map.source = OpacityTemplateSource{"ramp", {{"opacity", 0.5}}};
     }
     return s;
 }

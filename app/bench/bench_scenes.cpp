@@ -46,25 +46,25 @@ void set_common(Scene& s) {
 void set_maps_for(Scene& s, const std::string& phantom) {
     if (phantom == "marschner-lobb") {
         // A shell around the 0.5 level set of the signal (values lie in [0, 1]).
-        s.colour_map.keys = {{0.0, {0.1, 0.2, 0.8}}, {0.5, {0.9, 0.5, 0.2}}, {1.0, {1, 1, 1}}};
-        s.opacity_map.points = {{0.0, 0.0}, {0.35, 0.0}, {0.5, 0.4}, {0.65, 0.0}, {1.0, 0.0}};
+        s.colour_map.explicit_keys() = {{0.0, {0.1, 0.2, 0.8}}, {0.5, {0.9, 0.5, 0.2}}, {1.0, {1, 1, 1}}};
+        s.opacity_map.explicit_points() = {{0.0, 0.0}, {0.35, 0.0}, {0.5, 0.4}, {0.65, 0.0}, {1.0, 0.0}};
     } else {
         // The head phantom and the CT head share the CT value scale: the default scene's maps.
         const Scene d = default_scene();
-        s.colour_map.keys = d.colour_map.keys;
-        s.opacity_map.points = d.opacity_map.points;
+        s.colour_map.explicit_keys() = (*d.colour_map.keys());
+        s.opacity_map.explicit_points() = (*d.opacity_map.points());
     }
 }
 
 bool same_opacity(const Scene& a, const Scene& b) {
-    for (std::size_t i = 0; i < a.opacity_map.points.size(); ++i)
-        if (a.opacity_map.points[i].alpha != b.opacity_map.points[i].alpha) return false;
+    for (std::size_t i = 0; i < (*a.opacity_map.points()).size(); ++i)
+        if ((*a.opacity_map.points())[i].alpha != (*b.opacity_map.points())[i].alpha) return false;
     return true;
 }
 
 bool same_colour(const Scene& a, const Scene& b) {
-    for (std::size_t i = 0; i < a.colour_map.keys.size(); ++i)
-        if (a.colour_map.keys[i].rgb != b.colour_map.keys[i].rgb) return false;
+    for (std::size_t i = 0; i < (*a.colour_map.keys()).size(); ++i)
+        if ((*a.colour_map.keys())[i].rgb != (*b.colour_map.keys())[i].rgb) return false;
     return true;
 }
 
@@ -110,16 +110,16 @@ void toggle_camera(Scene& s, const Scene& base) {
 
 void toggle_opacity(Scene& s, const Scene& base) {
     const bool at_base = same_opacity(s, base);
-    s.opacity_map.points = base.opacity_map.points;
+    s.opacity_map.explicit_points() = (*base.opacity_map.points());
     if (at_base)
-        for (OpacityPoint& p : s.opacity_map.points) p.alpha *= 0.9;
+        for (OpacityPoint& p : s.opacity_map.explicit_points()) p.alpha *= 0.9;
 }
 
 void toggle_colour(Scene& s, const Scene& base) {
     const bool at_base = same_colour(s, base);
-    s.colour_map.keys = base.colour_map.keys;
+    s.colour_map.explicit_keys() = (*base.colour_map.keys());
     if (at_base)
-        for (ColourKey& k : s.colour_map.keys) k.rgb *= 0.9;
+        for (ColourKey& k : s.colour_map.explicit_keys()) k.rgb *= 0.9;
 }
 
 void toggle_seed(Scene& s, const Scene& base) {

@@ -25,8 +25,8 @@ json vec(glm::dvec3 v) { return json::array({v.x, v.y, v.z}); }
 // The parts of a scene's maps VTK needs, in its terms.
 json maps_json(const Scene& s) {
     json colours = json::array(), opacities = json::array();
-    for (const ColourKey& k : s.colour_map.keys) colours.push_back({k.value, k.rgb.x, k.rgb.y, k.rgb.z});
-    for (const OpacityPoint& p : s.opacity_map.points) opacities.push_back({p.value, p.alpha});
+    for (const ColourKey& k : (*s.colour_map.keys())) colours.push_back({k.value, k.rgb.x, k.rgb.y, k.rgb.z});
+    for (const OpacityPoint& p : (*s.opacity_map.points())) opacities.push_back({p.value, p.alpha});
     return {{"colour", colours}, {"opacity", opacities}};
 }
 

@@ -13,25 +13,36 @@ double to_unit(double value, ValueRange range) {
     return range.span() > 0 ? (value - range.min) / double(range.span()) : 0.0;
 }
 
+namespace {
+
+// A preset's keys or points onto the range: normalised ones are stretched over it.
+template <class T>
+std::vector<T> placed(std::vector<T> items, bool normalised, ValueRange range) {
+    if (normalised)
+        for (T& item : items) item.value = from_unit(item.value, range);
+    return items;
+}
+
+}  // namespace
+
 std::vector<ColourKey> resolved_keys(const ColourMapSettings& map, ValueRange range) {
-    const ColourPreset* preset = map.preset.empty() ? nullptr : find_colour_preset(map.preset);
-    if (!preset) return map.keys;
-    std::vector<ColourKey> keys = preset->keys;
-    if (preset->normalised)
-        for (ColourKey& k : keys) k.value = from_unit(k.value, range);
-    return keys;
+    if (const auto* named = std::get_if<ColourPresetSource>(&map.source)) {
+        const ColourPreset* preset = find_colour_preset(named->name);
+        return preset ? placed(preset->keys, preset->normalised, range) : std::vector<ColourKey>{};
+    }
+    return *map.keys();
 }
 
 std::vector<OpacityPoint> resolved_points(const OpacityMapSettings& map, ValueRange range) {
-    if (!map.template_name.empty())
-        if (const OpacityTemplate* t = find_opacity_template(map.template_name))
-            return template_points(*t, map.template_params, range);
-    const OpacityPreset* preset = map.preset.empty() ? nullptr : find_opacity_preset(map.preset);
-    if (!preset) return map.points;
-    std::vector<OpacityPoint> points = preset->points;
-    if (preset->normalised)
-        for (OpacityPoint& p : points) p.value = from_unit(p.value, range);
-    return points;
+    if (const auto* shape = std::get_if<OpacityTemplateSource>(&map.source)) {
+        const OpacityTemplate* t = find_opacity_template(shape->name);
+        return t ? template_points(*t, shape->params, range) : std::vector<OpacityPoint>{};
+    }
+    if (const auto* named = std::get_if<OpacityPresetSource>(&map.source)) {
+        const OpacityPreset* preset = find_opacity_preset(named->name);
+        return preset ? placed(preset->points, preset->normalised, range) : std::vector<OpacityPoint>{};
+    }
+    return *map.points();
 }
 
 }  // namespace vs

@@ -8,10 +8,11 @@
 namespace vs {
 
 // The keys the map stands for over `range`: a preset's keys placed onto the range (normalised
-// presets stretched over it), otherwise `keys` as given. An unknown preset name (possible only
-// for scenes built in code; parsing refuses it) falls back to `keys`, so rendering never throws.
+// presets stretched over it), otherwise the explicit or file keys as given. An unknown preset
+// name (possible only for scenes built in code; parsing refuses it) gives no keys, the default
+// ramp, so rendering never throws.
 std::vector<ColourKey> resolved_keys(const ColourMapSettings& map, ValueRange range);
-// Likewise for opacity: a template, else a preset, else `points`.
+// Likewise for opacity: a template's points, a preset's, or the explicit points.
 std::vector<OpacityPoint> resolved_points(const OpacityMapSettings& map, ValueRange range);
 
 // Normalised position t in [0, 1] -> data value over `range`, and back (0 for an empty range).

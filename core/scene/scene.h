@@ -6,6 +6,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -64,14 +65,28 @@ struct ColourKey {
     glm::dvec3 rgb;
 };
 
+using ColourKeys = std::vector<ColourKey>;  // explicit keys; empty: a grey ramp over the value range
+// A built-in preset (core/maps/colour_presets.h), placed onto the volume's value range when the
+// map is evaluated, since only then is it known.
+struct ColourPresetSource {
+    std::string name;
+};
+// A ParaView colour-map file and the keys read from it; saving writes the reference.
+struct ColourFileSource {
+    std::string path;
+    ColourKeys keys;
+};
+// Where a colour map's keys come from: exactly one source.
+using ColourMapSource = std::variant<ColourKeys, ColourPresetSource, ColourFileSource>;
+
 struct ColourMapSettings {
-    std::vector<ColourKey> keys;  // empty: a grey ramp over the volume's value range
+    ColourMapSource source;
     ColourSpace space = ColourSpace::rgb;
-    // A built-in preset (core/maps/colour_presets.h) that stands instead of `keys`; it is placed
-    // onto the volume's value range when the map is evaluated, since only then is it known.
-    std::string preset;
-    // The ParaView colour-map file `keys` were read from; saving writes this reference.
-    std::string file;
+
+    // The keys the map holds (explicit, or read from a file); null for a preset.
+    const ColourKeys* keys() const;
+    // Makes explicit keys the source (the current ones if it is already) and returns them.
+    ColourKeys& explicit_keys();
 };
 
 enum class OpacityInterpolation { linear, monotone_cubic };
@@ -81,14 +96,26 @@ struct OpacityPoint {
     double alpha;
 };
 
+using OpacityPoints = std::vector<OpacityPoint>;  // explicit points; empty: a linear ramp 0..1
+// A built-in preset (core/maps/opacity_presets.h), resolved against the value range when evaluated.
+struct OpacityPresetSource {
+    std::string name;
+};
+// A template (core/maps/opacity_templates.h) with its parameters in data units; missing ones
+// default from the value range when the map is evaluated.
+struct OpacityTemplateSource {
+    std::string name;
+    std::map<std::string, double> params;
+};
+// Where an opacity map's points come from: exactly one source.
+using OpacityMapSource = std::variant<OpacityPoints, OpacityPresetSource, OpacityTemplateSource>;
+
 struct OpacityMapSettings {
-    std::vector<OpacityPoint> points;  // empty: a linear ramp 0..1 over the value range
+    OpacityMapSource source;
     OpacityInterpolation interpolation = OpacityInterpolation::monotone_cubic;
-    // A built-in preset (core/maps/opacity_presets.h) or a template (core/maps/opacity_templates.h)
-    // that stands instead of `points`, resolved against the value range when evaluated.
-    std::string preset;
-    std::string template_name;
-    std::map<std::string, double> template_params;  // missing ones default from the value range
+
+    const OpacityPoints* points() const;  // the explicit points; null for a preset or template
+    OpacityPoints& explicit_points();     // makes explicit points the source and returns them
 };
 
 struct Seed {
@@ -144,5 +171,19 @@ inline constexpr int kMaxImageSide = 8192;
 inline constexpr double kMinStep = 1.0 / 256.0;
 inline constexpr double kMaxStep = 1.0e4;
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
+
+inline const ColourKeys* ColourMapSettings::keys() const {
+    if (const auto* file = std::get_if<ColourFileSource>(&source)) return &file->keys;
+    return std::get_if<ColourKeys>(&source);
+}
+inline ColourKeys& ColourMapSettings::explicit_keys() {
+    if (!std::holds_alternative<ColourKeys>(source)) source = ColourKeys{};
+    return std::get<ColourKeys>(source);
+}
+inline const OpacityPoints* OpacityMapSettings::points() const { return std::get_if<OpacityPoints>(&source); }
+inline OpacityPoints& OpacityMapSettings::explicit_points() {
+    if (!std::holds_alternative<OpacityPoints>(source)) source = OpacityPoints{};
+    return std::get<OpacityPoints>(source);
+}
 
 }  // namespace vs

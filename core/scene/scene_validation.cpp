@@ -50,10 +50,10 @@ void validate_scene(const Scene& s) {
     check(glm::length(glm::cross(glm::normalize(c.eye_dir), c.up)) > 1e-9 * glm::length(c.up), "camera.up",
           "must not be zero or parallel to camera.eye_dir");
     check(glm::length(s.lighting.light_dir) > 1e-12, "lighting.light_dir", "must not be zero");
-    for (const ColourKey& k : s.colour_map.keys)
+    for (const ColourKey& k : s.colour_map.keys() ? *s.colour_map.keys() : ColourKeys{})
         check(glm::all(glm::greaterThanEqual(k.rgb, glm::dvec3(0))) && glm::all(glm::lessThanEqual(k.rgb, glm::dvec3(1))),
               "colour_map.keys", "colours must be in [0, 1]");
-    for (const OpacityPoint& p : s.opacity_map.points)
+    for (const OpacityPoint& p : s.opacity_map.points() ? *s.opacity_map.points() : OpacityPoints{})
         check(p.alpha >= 0 && p.alpha <= 1, "opacity_map.points", "opacities must be in [0, 1]");
     for (const Seed& seed : s.matte.seeds)
         check(seed.radius >= 0, "matte.seeds", "radius must be >= 0 or \"inf\"");

@@ -30,28 +30,27 @@ void read_raw(const json& x, const std::string& p, Scene& s, const std::string&)
 // file's colour space applies unless "space", read after the sources, says otherwise.
 void read_colour_keys(const json& x, const std::string& p, Scene& s, const std::string&) {
     if (!x.is_array()) fail_key(p, "must be an array of [value, r, g, b]");
-    ColourMapSettings& c = s.colour_map;
-    c.keys.clear();
+    ColourKeys keys;
     for (std::size_t i = 0; i < x.size(); ++i) {
         const auto n = read_numbers(x[i], p + "[" + std::to_string(i) + "]", 4);
-        c.keys.push_back({n[0], {n[1], n[2], n[3]}});
+        keys.push_back({n[0], {n[1], n[2], n[3]}});
     }
+    s.colour_map.source = std::move(keys);
 }
 void read_colour_preset(const json& x, const std::string& p, Scene& s, const std::string&) {
-    ColourMapSettings& c = s.colour_map;
-    c.preset = read_string(x, p);
-    const ColourPreset* preset = find_colour_preset(c.preset);
-    if (!preset) fail_key(p, "\"" + c.preset + "\" is not one of " + colour_preset_names());
-    c.space = preset->space;
+    const std::string name = read_string(x, p);
+    const ColourPreset* preset = find_colour_preset(name);
+    if (!preset) fail_key(p, "\"" + name + "\" is not one of " + colour_preset_names());
+    s.colour_map.source = ColourPresetSource{name};
+    s.colour_map.space = preset->space;
 }
 // The file is read now, so a bad file fails the scene load and names itself.
 void read_colour_file(const json& x, const std::string& p, Scene& s, const std::string& base_dir) {
-    ColourMapSettings& c = s.colour_map;
-    c.file = resolve_scene_path(read_string(x, p), base_dir);
+    const std::string path = resolve_scene_path(read_string(x, p), base_dir);
     try {
-        NamedColourMap m = read_paraview_colour_map(c.file);
-        c.keys = std::move(m.keys);
-        c.space = m.space;
+        NamedColourMap m = read_paraview_colour_map(path);
+        s.colour_map.source = ColourFileSource{path, std::move(m.keys)};
+        s.colour_map.space = m.space;
     } catch (const MapFileError& e) {
         fail_key(p, e.what());
     }
@@ -59,37 +58,36 @@ void read_colour_file(const json& x, const std::string& p, Scene& s, const std::
 
 void read_opacity_points(const json& x, const std::string& p, Scene& s, const std::string&) {
     if (!x.is_array()) fail_key(p, "must be an array of [value, opacity]");
-    OpacityMapSettings& o = s.opacity_map;
-    o.points.clear();
+    OpacityPoints points;
     for (std::size_t i = 0; i < x.size(); ++i) {
         const auto n = read_numbers(x[i], p + "[" + std::to_string(i) + "]", 2);
-        o.points.push_back({n[0], n[1]});
+        points.push_back({n[0], n[1]});
     }
+    s.opacity_map.source = std::move(points);
 }
 void read_opacity_preset(const json& x, const std::string& p, Scene& s, const std::string&) {
-    OpacityMapSettings& o = s.opacity_map;
-    o.preset = read_string(x, p);
-    const OpacityPreset* preset = find_opacity_preset(o.preset);
-    if (!preset) fail_key(p, "\"" + o.preset + "\" is not one of " + opacity_preset_names());
-    o.interpolation = preset->interpolation;
+    const std::string name = read_string(x, p);
+    const OpacityPreset* preset = find_opacity_preset(name);
+    if (!preset) fail_key(p, "\"" + name + "\" is not one of " + opacity_preset_names());
+    s.opacity_map.source = OpacityPresetSource{name};
+    s.opacity_map.interpolation = preset->interpolation;
 }
 void read_opacity_template(const json& x, const std::string& p, Scene& s, const std::string&) {
-    OpacityMapSettings& o = s.opacity_map;
-    o.template_name = read_string(x, p);
-    if (!find_opacity_template(o.template_name))
-        fail_key(p, "\"" + o.template_name + "\" is not one of " + opacity_template_names());
+    const std::string name = read_string(x, p);
+    if (!find_opacity_template(name)) fail_key(p, "\"" + name + "\" is not one of " + opacity_template_names());
+    s.opacity_map.source = OpacityTemplateSource{name, {}};
 }
 // Parameters in data units; missing ones default from the value range when the map is evaluated.
 void read_opacity_params(const json& x, const std::string& p, Scene& s, const std::string&) {
-    OpacityMapSettings& o = s.opacity_map;
-    const OpacityTemplate* shape = o.template_name.empty() ? nullptr : find_opacity_template(o.template_name);
+    auto* source = std::get_if<OpacityTemplateSource>(&s.opacity_map.source);
+    const OpacityTemplate* shape = source ? find_opacity_template(source->name) : nullptr;
     if (!shape) fail_key(p, "needs a \"template\"");
     if (!x.is_object()) fail_key(p, "must be an object of numbers");
-    o.template_params.clear();
+    source->params.clear();
     for (const auto& item : x.items()) {
         const double v = read_number(item.value(), p + "." + item.key());
         if (auto problem = template_param_problem(*shape, item.key(), v)) fail_key(p + "." + item.key(), *problem);
-        o.template_params[item.key()] = v;
+        source->params[item.key()] = v;
     }
 }
 
@@ -116,40 +114,47 @@ std::optional<json> write_seeds(const Scene& s) {
 }
 
 // A map is saved as its source, so a preset, file or template stays one when reloaded (and a
-// preset follows the volume's range rather than freezing the one it was saved with).
+// preset follows the volume's range rather than freezing the one it was saved with). Each source
+// key is written only for its own source.
+template <class Source, class F>
+auto when_source(F f) {
+    return [f](const auto& source) -> std::optional<json> {
+        if (const auto* s = std::get_if<Source>(&source)) return f(*s);
+        return std::nullopt;
+    };
+}
+
 std::optional<json> write_colour_keys(const Scene& s) {
-    const ColourMapSettings& c = s.colour_map;
-    if (!c.preset.empty() || !c.file.empty()) return std::nullopt;
-    json keys = json::array();
-    for (const ColourKey& k : c.keys) keys.push_back({k.value, k.rgb.x, k.rgb.y, k.rgb.z});
-    return keys;
+    return when_source<ColourKeys>([](const ColourKeys& keys) {
+        json out = json::array();
+        for (const ColourKey& k : keys) out.push_back({k.value, k.rgb.x, k.rgb.y, k.rgb.z});
+        return out;
+    })(s.colour_map.source);
 }
 std::optional<json> write_colour_preset(const Scene& s) {
-    if (s.colour_map.preset.empty()) return std::nullopt;
-    return s.colour_map.preset;
+    return when_source<ColourPresetSource>([](const ColourPresetSource& p) { return json(p.name); })(s.colour_map.source);
 }
 std::optional<json> write_colour_file(const Scene& s) {
-    if (!s.colour_map.preset.empty() || s.colour_map.file.empty()) return std::nullopt;
-    return s.colour_map.file;
+    return when_source<ColourFileSource>([](const ColourFileSource& f) { return json(f.path); })(s.colour_map.source);
 }
 std::optional<json> write_opacity_points(const Scene& s) {
-    const OpacityMapSettings& o = s.opacity_map;
-    if (!o.template_name.empty() || !o.preset.empty()) return std::nullopt;
-    json points = json::array();
-    for (const OpacityPoint& p : o.points) points.push_back({p.value, p.alpha});
-    return points;
+    return when_source<OpacityPoints>([](const OpacityPoints& points) {
+        json out = json::array();
+        for (const OpacityPoint& p : points) out.push_back({p.value, p.alpha});
+        return out;
+    })(s.opacity_map.source);
 }
 std::optional<json> write_opacity_preset(const Scene& s) {
-    if (!s.opacity_map.template_name.empty() || s.opacity_map.preset.empty()) return std::nullopt;
-    return s.opacity_map.preset;
+    return when_source<OpacityPresetSource>([](const OpacityPresetSource& p) { return json(p.name); })(
+        s.opacity_map.source);
 }
 std::optional<json> write_opacity_template(const Scene& s) {
-    if (s.opacity_map.template_name.empty()) return std::nullopt;
-    return s.opacity_map.template_name;
+    return when_source<OpacityTemplateSource>([](const OpacityTemplateSource& t) { return json(t.name); })(
+        s.opacity_map.source);
 }
 std::optional<json> write_opacity_params(const Scene& s) {
-    if (s.opacity_map.template_name.empty()) return std::nullopt;
-    return json(s.opacity_map.template_params);
+    return when_source<OpacityTemplateSource>([](const OpacityTemplateSource& t) { return json(t.params); })(
+        s.opacity_map.source);
 }
 
 const CompositeField kComposites[] = {

@@ -27,13 +27,13 @@ Scene default_scene() {
     s.camera.eye_dir = glm::normalize(glm::dvec3(0.45, -1.0, 0.25));
     s.camera.up = {0.0, 0.0, 1.0};
     s.camera.height = 330.0;
-    s.colour_map.keys = {{0, {0, 0, 0}}, {400, {0.95, 0.7, 0.55}}, {1000, {0.95, 0.7, 0.55}}, {1250, {0.9, 0.3, 0.25}},
+    s.colour_map.source = ColourKeys{{0, {0, 0, 0}}, {400, {0.95, 0.7, 0.55}}, {1000, {0.95, 0.7, 0.55}}, {1250, {0.9, 0.3, 0.25}},
                          {1350, {0.95, 0.35, 0.3}}, {2000, {1.0, 0.93, 0.82}},  {3000, {1, 1, 1}}};
     // Skin shows as the air-tissue boundary (values between air and tissue occur only there),
     // vessels as a narrow band, bone as a ramp.
     // A wider vessel band would blur them; a narrower one aliases at half-voxel steps (RMSE
     // against the reference rises past 1/255 at 1240..1380).
-    s.opacity_map.points = {{0, 0},      {500, 0},    {800, 0.12}, {1000, 0.0}, {1100, 0.0},
+    s.opacity_map.source = OpacityPoints{{0, 0},      {500, 0},    {800, 0.12}, {1000, 0.0}, {1100, 0.0},
                             {1300, 0.4}, {1500, 0.0}, {1600, 0.0}, {2400, 0.5}, {3272, 0.6}};
     s.matte.enabled = false;
     s.matte.mn = 0.15;

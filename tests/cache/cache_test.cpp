@@ -26,11 +26,11 @@ Scene small_ml() {
 void random_maps(Scene& s, std::mt19937& rng) {
     const ValueRange r = s.volume.data->range();
     std::uniform_real_distribution<double> u(0, 1);
-    s.colour_map.keys.clear();
-    s.opacity_map.points.clear();
+    s.colour_map.explicit_keys().clear();
+    s.opacity_map.explicit_points().clear();
     const int keys = 2 + int(u(rng) * 4), points = 2 + int(u(rng) * 6);
-    for (int i = 0; i < keys; ++i) s.colour_map.keys.push_back({r.min + u(rng) * r.span(), {u(rng), u(rng), u(rng)}});
-    for (int i = 0; i < points; ++i) s.opacity_map.points.push_back({r.min + u(rng) * r.span(), u(rng) * u(rng)});
+    for (int i = 0; i < keys; ++i) s.colour_map.explicit_keys().push_back({r.min + u(rng) * r.span(), {u(rng), u(rng), u(rng)}});
+    for (int i = 0; i < points; ++i) s.opacity_map.explicit_points().push_back({r.min + u(rng) * r.span(), u(rng) * u(rng)});
     s.opacity_map.interpolation = u(rng) < 0.5 ? OpacityInterpolation::linear : OpacityInterpolation::monotone_cubic;
     s.colour_map.space = u(rng) < 0.5 ? ColourSpace::rgb : ColourSpace::oklab;
 }
@@ -136,9 +136,9 @@ TEST(SampleCache, EveryKeyFieldForcesAFreshRender) {
 TEST(SampleCache, EveryNonKeyFieldReusesTheCache) {
     const Scene base = small_head();
     Variants cases(base);
-    cases.add("colour_map.keys", [](Scene& s) { s.colour_map.keys[1].rgb = {0, 1, 0}; });
+    cases.add("colour_map.keys", [](Scene& s) { s.colour_map.explicit_keys()[1].rgb = {0, 1, 0}; });
     cases.add("colour_map.space", [](Scene& s) { s.colour_map.space = ColourSpace::oklab; });
-    cases.add("opacity_map.points", [](Scene& s) { s.opacity_map.points[2].alpha = 0.3; });
+    cases.add("opacity_map.points", [](Scene& s) { s.opacity_map.explicit_points()[2].alpha = 0.3; });
     cases.add("opacity_map.interpolation", [](Scene& s) { s.opacity_map.interpolation = OpacityInterpolation::linear; });
     cases.add("matte.enabled", [](Scene& s) { s.matte.enabled = true; });
     cases.add("matte.mn", [](Scene& s) { s.matte.enabled = true; s.matte.mn = 0.5; });
@@ -164,7 +164,7 @@ TEST(SampleCache, DisabledCacheRendersFreshEveryTime) {
     RenderCaches caches;
     CancelToken never;
     for (int i = 0; i < 3; ++i) {
-        s.opacity_map.points[2].alpha = 0.1 + 0.1 * i;
+        s.opacity_map.explicit_points()[2].alpha = 0.1 + 0.1 * i;
         const RenderResult r = render(s, caches, never);
         EXPECT_EQ(r.stats.path, "fresh");
         EXPECT_EQ(r.stats.cache_bytes, 0u);
@@ -184,7 +184,7 @@ TEST(SampleCache, OverBudgetKeepsOnlyTheBaseLevelAndStaysCorrect) {
     const RenderResult base = render(tight, small, never);
     EXPECT_EQ(base.stats.cache_stride, 4);
     EXPECT_LE(base.stats.cache_bytes, tight.render.cache_budget_mb * 1024 * 1024);
-    tight.opacity_map.points[2].alpha = 0.2;
+    tight.opacity_map.explicit_points()[2].alpha = 0.2;
     const RenderResult edited = render(tight, small, never);
     EXPECT_EQ(edited.stats.path, "recomposite");
     Scene fresh = tight;

@@ -17,7 +17,7 @@ void expect_rgb(glm::dvec3 got, glm::dvec3 want, double tol, const std::string& 
 }
 
 ColourMapSettings three_keys(ColourSpace space) {
-    return {{{0, {0, 0, 0}}, {10, {1, 0, 0}}, {20, {1, 1, 1}}}, space};
+    return {ColourKeys{{0, {0, 0, 0}}, {10, {1, 0, 0}}, {20, {1, 1, 1}}}, space};
 }
 
 TEST(ColourMap, RgbIsExactAtKeysAndLinearBetween) {
@@ -36,11 +36,11 @@ TEST(ColourMap, OklabIsExactAtKeysAndPerceptualBetween) {
     expect_rgb(f(20), {1, 1, 1}, 1e-6, "key 20");
     // Halfway from black to white in Oklab is L = 0.5: linear luminance 0.125, which sRGB
     // encodes as 0.3895 (RGB interpolation would give 0.5).
-    const ColourFunction grey({{{0, {0, 0, 0}}, {1, {1, 1, 1}}}, ColourSpace::oklab}, {0, 1});
+    const ColourFunction grey({ColourKeys{{0, {0, 0, 0}}, {1, {1, 1, 1}}}, ColourSpace::oklab}, {0, 1});
     const double srgb_of_eighth = 1.055 * std::pow(0.125, 1 / 2.4) - 0.055;
     expect_rgb(grey(0.5), glm::dvec3(srgb_of_eighth), 1e-4, "Oklab midpoint grey");
     // Between two equal colours every space gives that colour.
-    const ColourFunction flat({{{0, {0.2, 0.6, 0.4}}, {1, {0.2, 0.6, 0.4}}}, ColourSpace::oklab}, {0, 1});
+    const ColourFunction flat({ColourKeys{{0, {0.2, 0.6, 0.4}}, {1, {0.2, 0.6, 0.4}}}, ColourSpace::oklab}, {0, 1});
     expect_rgb(flat(0.37), {0.2, 0.6, 0.4}, 1e-6, "constant segment");
 }
 
@@ -59,7 +59,7 @@ TEST(ColourMap, OklabRoundTripsLinearSrgb) {
 
 TEST(ColourMap, NormalisedPresetIsStretchedOverTheRange) {
     ColourMapSettings map;
-    map.preset = "grayscale";
+    map.source = ColourPresetSource{"grayscale"};
     const ColourFunction f(map, {100, 300});
     expect_rgb(f(100), {0, 0, 0}, 1e-12, "range min");
     expect_rgb(f(150), {0.25, 0.25, 0.25}, 1e-12, "quarter");
@@ -68,7 +68,7 @@ TEST(ColourMap, NormalisedPresetIsStretchedOverTheRange) {
 
 TEST(ColourMap, DataUnitPresetIgnoresTheRange) {
     ColourMapSettings map;
-    map.preset = "ct-bone";
+    map.source = ColourPresetSource{"ct-bone"};
     const ColourPreset* p = find_colour_preset("ct-bone");
     ASSERT_NE(p, nullptr);
     ASSERT_FALSE(p->normalised);
@@ -103,7 +103,7 @@ TEST(ColourMap, EveryPresetIsValidAndEvaluates) {
             EXPECT_EQ(p.keys.back().value, 1.0);
         }
         ColourMapSettings map;
-        map.preset = p.name;
+        map.source = ColourPresetSource{p.name};
         map.space = p.space;
         const ColourFunction f(map, {0, 3272});
         expect_rgb(f(p.normalised ? 3272.0 : p.keys.back().value), p.keys.back().rgb, 1e-6, "last key");

@@ -37,7 +37,7 @@ TEST(OpacitySpline, StaysInRangeForAdversarialPoints) {
 
 TEST(OpacitySpline, MonotoneCubicDoesNotOvershootASharpStep) {
     // A step next to a plateau: an ordinary cubic spline rings above 1 and below 0 here.
-    const OpacityFunction f({{{0, 0}, {10, 0}, {11, 1}, {20, 1}}, OpacityInterpolation::monotone_cubic}, {0, 20});
+    const OpacityFunction f({OpacityPoints{{0, 0}, {10, 0}, {11, 1}, {20, 1}}, OpacityInterpolation::monotone_cubic}, {0, 20});
     for (int i = 0; i <= 2000; ++i) {
         const double v = 20.0 * i / 2000, a = f(v);
         if (v <= 10) { EXPECT_EQ(a, 0.0) << v; }
@@ -111,9 +111,7 @@ TEST(OpacityTemplate, ParameterProblemsAreNamed) {
 
 TEST(OpacityTemplate, ResolvesThroughTheOpacityFunction) {
     OpacityMapSettings map;
-    map.points = {{0, 1}};  // ignored: the template is the source
-    map.template_name = "window-level";
-    map.template_params = {{"centre", 50}, {"width", 20}};
+    map.source = OpacityTemplateSource{"window-level", {{"centre", 50}, {"width", 20}}};
     map.interpolation = OpacityInterpolation::linear;
     const OpacityFunction f(map, {0, 100});
     EXPECT_EQ(f(30), 0.0);
@@ -133,7 +131,7 @@ TEST(OpacityPreset, EveryPresetIsValidAndStaysInRange) {
             if (i > 0) { EXPECT_LT(p.points[i - 1].value, p.points[i].value); }
         }
         OpacityMapSettings map;
-        map.preset = p.name;
+        map.source = OpacityPresetSource{p.name};
         const ValueRange range = p.normalised ? ValueRange{-3, 7} : ValueRange{0, 3272};
         const std::vector<OpacityPoint> resolved = resolved_points(map, range);
         ASSERT_EQ(resolved.size(), p.points.size());

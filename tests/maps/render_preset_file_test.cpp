@@ -56,7 +56,7 @@ TEST(RenderPresetFile, LabFilesInterpolateInOklab) {
     const glm::vec3 c = render_centre(testing::fresh_dir("render_lab"),
                                       R"([{"ColorSpace": "Lab", "RGBPoints": [0, 0, 0, 0, 10, 1, 1, 1]}])", 5);
     // Oklab's midpoint grey is sRGB 0.3895, well away from RGB's 0.5.
-    const glm::dvec3 want = ColourFunction({{{0, {0, 0, 0}}, {10, {1, 1, 1}}}, ColourSpace::oklab}, {0, 10})(5);
+    const glm::dvec3 want = ColourFunction({ColourKeys{{0, {0, 0, 0}}, {10, {1, 1, 1}}}, ColourSpace::oklab}, {0, 10})(5);
     EXPECT_NEAR(want.x, 0.3895, 1e-3);
     EXPECT_NEAR(c.x, want.x, 1e-3);
     EXPECT_NEAR(c.y, want.y, 1e-3);

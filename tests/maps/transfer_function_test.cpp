@@ -9,7 +9,7 @@ namespace vs {
 namespace {
 
 TEST(ColourFunction, InterpolatesLinearlyInRgbAndClampsAtTheEnds) {
-    ColourMapSettings c{{{0, {0, 0, 0}}, {10, {1, 0.5, 0}}}, ColourSpace::rgb};
+    ColourMapSettings c{ColourKeys{{0, {0, 0, 0}}, {10, {1, 0.5, 0}}}, ColourSpace::rgb};
     const ColourFunction f(c, {0, 10});
     EXPECT_NEAR(f(5).x, 0.5, 1e-12);
     EXPECT_NEAR(f(5).y, 0.25, 1e-12);
@@ -25,7 +25,7 @@ TEST(ColourFunction, OklabRoundTripAndEndpoints) {
         EXPECT_NEAR(back.y, c.y, 1e-6);
         EXPECT_NEAR(back.z, c.z, 1e-6);
     }
-    ColourMapSettings c{{{0, {1, 0, 0}}, {1, {0, 0, 1}}}, ColourSpace::oklab};
+    ColourMapSettings c{ColourKeys{{0, {1, 0, 0}}, {1, {0, 0, 1}}}, ColourSpace::oklab};
     const ColourFunction f(c, {0, 1});
     EXPECT_NEAR(f(0).x, 1.0, 1e-6);
     EXPECT_NEAR(f(1).z, 1.0, 1e-6);
@@ -36,7 +36,7 @@ TEST(ColourFunction, OklabRoundTripAndEndpoints) {
 }
 
 TEST(OpacityFunction, DuplicatesKeepTheLastAndUnsortedPointsAreSorted) {
-    OpacityMapSettings o{{{10, 1.0}, {0, 0.0}, {5, 0.2}, {5, 0.6}}, OpacityInterpolation::linear};
+    OpacityMapSettings o{OpacityPoints{{10, 1.0}, {0, 0.0}, {5, 0.2}, {5, 0.6}}, OpacityInterpolation::linear};
     const OpacityFunction f(o, {0, 10});
     EXPECT_NEAR(f(5), 0.6, 1e-12);
     EXPECT_NEAR(f(2.5), 0.3, 1e-12);
@@ -53,7 +53,7 @@ TEST(OpacityFunction, MonotoneCubicNeverLeavesItsNeighboursRange) {
         for (int i = 0; i < n; ++i) {
             // Adversarial: duplicates, unsorted, steps, values outside [0,1] (clamped).
             const double v = trial % 3 == 0 ? std::round(value(rng) / 20) * 20 : value(rng);
-            o.points.push_back({v, trial % 4 == 0 ? std::round(alpha(rng)) : alpha(rng)});
+            o.explicit_points().push_back({v, trial % 4 == 0 ? std::round(alpha(rng)) : alpha(rng)});
         }
         const OpacityFunction f(o, {-100, 100});
         const auto& p = f.points();
@@ -74,7 +74,7 @@ TEST(OpacityFunction, MonotoneCubicNeverLeavesItsNeighboursRange) {
 }
 
 TEST(OpacityFunction, MonotoneCubicPassesThroughItsPoints) {
-    OpacityMapSettings o{{{0, 0}, {1, 0.1}, {2, 0.9}, {3, 1.0}}, OpacityInterpolation::monotone_cubic};
+    OpacityMapSettings o{OpacityPoints{{0, 0}, {1, 0.1}, {2, 0.9}, {3, 1.0}}, OpacityInterpolation::monotone_cubic};
     const OpacityFunction f(o, {0, 3});
     EXPECT_NEAR(f(1), 0.1, 1e-12);
     EXPECT_NEAR(f(2), 0.9, 1e-12);
@@ -83,8 +83,8 @@ TEST(OpacityFunction, MonotoneCubicPassesThroughItsPoints) {
 }
 
 TEST(ClassificationTable, MatchesTheExactMapsAndReportsTransparentRanges) {
-    ColourMapSettings c{{{0, {0, 0, 0}}, {100, {1, 1, 1}}}, ColourSpace::rgb};
-    OpacityMapSettings o{{{0, 0}, {40, 0}, {60, 0.5}, {100, 0.5}}, OpacityInterpolation::linear};
+    ColourMapSettings c{ColourKeys{{0, {0, 0, 0}}, {100, {1, 1, 1}}}, ColourSpace::rgb};
+    OpacityMapSettings o{OpacityPoints{{0, 0}, {40, 0}, {60, 0.5}, {100, 0.5}}, OpacityInterpolation::linear};
     const ColourFunction cf(c, {0, 100});
     const OpacityFunction of(o, {0, 100});
     const ClassificationTable t(cf, of, {0, 100});

@@ -12,8 +12,8 @@ Scene ml_scene() {
     s.volume.data = make_marschner_lobb_phantom({41, 41, 41});
     s.image.width = s.image.height = 48;
     s.camera.eye_dir = glm::normalize(glm::dvec3(0.4, -1, 0.6));
-    s.colour_map.keys = {{0, {0.2, 0.3, 0.9}}, {0.5, {0.9, 0.9, 0.9}}, {1, {1, 0.4, 0.1}}};
-    s.opacity_map = {{{0, 0}, {0.4, 0}, {0.55, 0.3}, {0.7, 0.0}, {1, 0.0}}, OpacityInterpolation::monotone_cubic};
+    s.colour_map.explicit_keys() = {{0, {0.2, 0.3, 0.9}}, {0.5, {0.9, 0.9, 0.9}}, {1, {1, 0.4, 0.1}}};
+    s.opacity_map = {OpacityPoints{{0, 0}, {0.4, 0}, {0.55, 0.3}, {0.7, 0.0}, {1, 0.0}}, OpacityInterpolation::monotone_cubic};
     s.matte.enabled = false;
     s.render.progressive = false;
     return s;

@@ -13,7 +13,7 @@ namespace {
 // The sphere phantom with opacity 1 where v >= 0.5, i.e. a solid ball of radius R/2.
 Scene ball_scene() {
     Scene s = testing::ambient_scene(make_sphere_phantom({33, 33, 33}), 32, 32);
-    s.opacity_map = {{{0.49, 0.0}, {0.5, 1.0}}, OpacityInterpolation::linear};
+    s.opacity_map = {OpacityPoints{{0.49, 0.0}, {0.5, 1.0}}, OpacityInterpolation::linear};
     return s;
 }
 

@@ -41,9 +41,9 @@ TEST(StabilitySweep, FiveHundredRandomScenesGiveFinitePixelsInRange) {
         s.lighting = {uni(0, 1), uni(0, 1), uni(0, 1), pick(3) ? uni(0, 100) : 1e6,
                       {uni(-1, 1), uni(-1, 1), 1}, pick(2) == 0, pick(2) == 0, pick(3) ? uni(0.01, 2) : 1e-9};
         const double a0 = pick(3) ? uni(0, 1) : double(pick(2));
-        s.opacity_map = {{{-1, 0}, {0.5, a0}, {2, a0 * uni(0, 1)}},
+        s.opacity_map = {OpacityPoints{{-1, 0}, {0.5, a0}, {2, a0 * uni(0, 1)}},
                          pick(2) ? OpacityInterpolation::linear : OpacityInterpolation::monotone_cubic};
-        s.colour_map.keys = {{0, {uni(0, 1), uni(0, 1), uni(0, 1)}}, {1, {uni(0, 1), uni(0, 1), uni(0, 1)}}};
+        s.colour_map.explicit_keys() = {{0, {uni(0, 1), uni(0, 1), uni(0, 1)}}, {1, {uni(0, 1), uni(0, 1), uni(0, 1)}}};
         s.matte.enabled = pick(2);
         s.matte.mn = pick(3) ? uni(0, 1) : 2.0;  // sometimes mn > mx
         s.matte.mx = pick(3) ? uni(0, 2) : 50.0;

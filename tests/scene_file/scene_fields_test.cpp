@@ -91,21 +91,19 @@ TEST(SceneFields, OverridingOneMapSourceReplacesTheOthers) {
     const std::string dir = example_dir();
     json j = scene_to_json(ready(json::parse(kBase), dir));
     apply_override(j, "colour_map.preset=grayscale");
-    EXPECT_EQ(ready(j, dir).colour_map.preset, "grayscale");
+    EXPECT_EQ(std::get<ColourPresetSource>(ready(j, dir).colour_map.source).name, "grayscale");
     apply_override(j, "colour_map.file=map.json");
     Scene s = ready(j, dir);
-    EXPECT_TRUE(s.colour_map.preset.empty());
-    EXPECT_EQ(s.colour_map.file, dir + "/map.json");
+    EXPECT_EQ(std::get<ColourFileSource>(s.colour_map.source).path, dir + "/map.json");
     apply_override(j, "colour_map.keys=[[0, 0, 0, 0]]");
-    EXPECT_EQ(ready(j, dir).colour_map.keys.size(), 1u);
+    EXPECT_EQ(ready(j, dir).colour_map.keys()->size(), 1u);
     apply_override(j, "opacity_map.params={\"opacity\": 0.5}");  // a template's params keep it
-    EXPECT_EQ(ready(j, dir).opacity_map.template_name, "ramp");
+    EXPECT_EQ(std::get<OpacityTemplateSource>(ready(j, dir).opacity_map.source).name, "ramp");
     apply_override(j, "opacity_map.preset=ct-bone");  // drops the template and its params
     s = ready(j, dir);
-    EXPECT_EQ(s.opacity_map.preset, "ct-bone");
-    EXPECT_TRUE(s.opacity_map.template_name.empty());
+    EXPECT_EQ(std::get<OpacityPresetSource>(s.opacity_map.source).name, "ct-bone");
     apply_override(j, "opacity_map.template=tent");
-    EXPECT_EQ(ready(j, dir).opacity_map.template_name, "tent");
+    EXPECT_EQ(std::get<OpacityTemplateSource>(ready(j, dir).opacity_map.source).name, "tent");
     // Within one file two sources still clash.
     EXPECT_THROW(scene_from_json(json::parse(R"({"colour_map": {"preset": "hot", "keys": []}})")), SceneError);
 }

@@ -46,7 +46,7 @@ TEST(SceneJson, DesignExampleParsesAndMissingKeysTakeDefaults) {
       "render": { "cache": true, "overlay": true, "progressive": true, "ert": 0.0 } })");
     const Scene s = scene_from_json(j, "/data/scenes");
     EXPECT_EQ(s.volume.path, "/data/scenes/CThead.nhdr");
-    EXPECT_EQ(s.colour_map.keys.size(), 3u);
+    EXPECT_EQ(s.colour_map.keys()->size(), 3u);
     EXPECT_EQ(s.matte.seeds[0].radius, 40);
     EXPECT_EQ(s.render.cache_budget_mb, 2048);  // absent: default
     const Scene empty = scene_from_json(json::object());

@@ -92,7 +92,7 @@ INSTANTIATE_TEST_SUITE_P(FreshAndCached, MatteIntegral, ::testing::Bool());
 
 TEST(Desaturation, PureRedOutsideTheSeedBecomesRec709Grey) {
     Scene s = matte_scene(true);
-    s.colour_map.keys = {{0, {1, 0, 0}}, {2, {1, 0, 0}}};
+    s.colour_map.explicit_keys() = {{0, {1, 0, 0}}, {2, {1, 0, 0}}};
     s.matte.enhance_opacity = false;
     s.matte.desaturate = true;
     s.matte.seeds = {{{16, 31.5, 15}, 4.0}};

@@ -14,7 +14,7 @@ Scene sphere_scene(int pixels) {
     s.camera.eye_dir = glm::normalize(glm::dvec3(0.3, -1.0, 0.5));
     s.camera.up = {0, 0, 1};
     s.camera.height = 64.0;
-    s.opacity_map = {{{-2, 0}, {-0.002, 0}, {0.0, 1}, {2, 1}}, OpacityInterpolation::linear};
+    s.opacity_map = {OpacityPoints{{-2, 0}, {-0.002, 0}, {0.0, 1}, {2, 1}}, OpacityInterpolation::linear};
     s.sampling.step = 0.25;
     return s;
 }
@@ -58,7 +58,7 @@ TEST(Camera, PixelCentresFollowTheDesignConvention) {
 
 TEST(Camera, NarrowPerspectiveConvergesToOrthographic) {
     Scene ortho = sphere_scene(64);
-    ortho.opacity_map = {{{-2, 0}, {0.0, 0.0}, {1.0, 0.3}, {2, 0.3}}, OpacityInterpolation::linear};
+    ortho.opacity_map = {OpacityPoints{{-2, 0}, {0.0, 0.0}, {1.0, 0.3}, {2, 0.3}}, OpacityInterpolation::linear};
     const Image a = render_once(ortho).image;
     double previous = 1e9;
     for (double fov : {8.0, 2.0, 0.25}) {
