@@ -25,7 +25,7 @@ using nlohmann::json;
 struct CliOptions {
     std::string scene_path, output, stats_path, volume_path, raw, info_path, sequence_path, slice_output;
     std::vector<std::string> overrides;
-    bool reference = false;
+    bool reference = false, list_keys = false;
 };
 
 // Every error the CLI reports is one line on stderr.
@@ -80,6 +80,10 @@ Scene assemble_scene(const CliOptions& o, json& scene_json, std::string& base_di
 }
 
 int run(const CliOptions& o) {
+    if (o.list_keys) {
+        std::cout << scene_keys_markdown();
+        return 0;
+    }
     if (!o.info_path.empty()) {
         LoadOptions lo;
         if (!o.raw.empty()) lo.raw = parse_raw_layout(o.raw);
@@ -175,6 +179,7 @@ int run_render_cli(int argc, char** argv) {
     app.add_option("--info", o.info_path, "print a summary of a volume file and exit");
     app.add_option("--sequence", o.sequence_path, "JSON list of {\"set\": {...}, \"out\": FILE} steps rendered in order");
     app.add_option("--slice-out", o.slice_output, "also write the slicer's view: the cut plane through the first seed");
+    app.add_flag("--list-keys", o.list_keys, "print the scene file's keys as a markdown table and exit");
     app.add_flag("--reference", o.reference, "reference mode: double precision, 1/16 voxel steps, no cache");
     try {
         app.parse(argc, argv);

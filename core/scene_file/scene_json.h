@@ -17,6 +17,10 @@ Scene scene_from_json(const nlohmann::json& j, const std::string& base_dir = "")
 nlohmann::json scene_to_json(const Scene& scene);
 
 Scene load_scene_file(const std::string& path);
+
+// The scene keys as a markdown table (key, type, default, range, what a change redoes, meaning),
+// from the field table; README.md's "Scenes" section holds it (tests/scene_file checks).
+std::string scene_keys_markdown();
 // Writes atomically: a temporary file beside the target, then a rename, so a crash or a full
 // disk never leaves a half-written session behind.
 void save_scene_file(const Scene& scene, const std::string& path);
