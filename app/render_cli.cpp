@@ -10,6 +10,7 @@
 
 #include "core/util/atomic_file.h"
 #include "core/util/image_io.h"
+#include "core/util/json_depth.h"
 #include "core/io/load_volume.h"
 #include "core/io/volume_info.h"
 #include "core/render/renderer.h"
@@ -35,9 +36,10 @@ public:
 };
 
 json read_json_file(const std::string& path, const char* what) {
-    std::ifstream in(path);
-    if (!in) throw CliError(std::string("cannot open ") + what + " \"" + path + "\"");
-    json j = json::parse(in, nullptr, false);
+    const std::optional<std::string> text = read_text_file(path);
+    if (!text) throw CliError(std::string("cannot open ") + what + " \"" + path + "\"");
+    if (auto problem = json_depth_problem(*text)) throw CliError(std::string(what) + " \"" + path + "\" " + *problem);
+    json j = json::parse(*text, nullptr, false);
     if (j.is_discarded()) throw CliError(std::string(what) + " \"" + path + "\" is not valid JSON");
     return j;
 }

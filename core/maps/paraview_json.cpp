@@ -2,6 +2,7 @@
 #include "paraview_json.h"
 
 #include "core/util/atomic_file.h"
+#include "core/util/json_depth.h"
 
 #include <cmath>
 #include <filesystem>
@@ -70,10 +71,11 @@ void write_atomically(const json& j, const std::string& path) {
 }
 
 json read_json(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) fail(path, "cannot be opened");
+    const std::optional<std::string> text = read_text_file(path);
+    if (!text) fail(path, "cannot be opened");
+    if (auto problem = json_depth_problem(*text)) fail(path, *problem);
     try {
-        return json::parse(in);
+        return json::parse(*text);
     } catch (const json::parse_error& e) {
         fail(path, std::string("is not valid JSON: ") + e.what());
     }

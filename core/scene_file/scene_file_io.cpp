@@ -1,20 +1,21 @@
 // Loading and saving scene files.
 #include <filesystem>
-#include <fstream>
 
 #include "core/scene_file/scene_json.h"
 #include "core/util/atomic_file.h"
+#include "core/util/json_depth.h"
 
 namespace vs {
 
 using nlohmann::json;
 
 Scene load_scene_file(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw SceneError("cannot open scene file \"" + path + "\"");
+    const std::optional<std::string> text = read_text_file(path);
+    if (!text) throw SceneError("cannot open scene file \"" + path + "\"");
+    if (auto problem = json_depth_problem(*text)) throw SceneError("scene file \"" + path + "\" " + *problem);
     json j;
     try {
-        j = json::parse(in);
+        j = json::parse(*text);
     } catch (const json::parse_error& e) {
         throw SceneError("scene file \"" + path + "\" is not valid JSON: " + e.what());
     }

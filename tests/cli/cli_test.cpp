@@ -84,6 +84,13 @@ TEST(Cli, BadInputExitsNonZeroWithOneLineAndNoOutput) {
     expect_refused(bad, "not valid JSON");
 }
 
+TEST(Cli, DeeplyNestedJsonIsRefusedBeforeParsing) {
+    const std::string deep = temp("deep.json");
+    std::ofstream(deep) << std::string(100000, '[') << std::string(100000, ']');
+    expect_refused(deep, "scene file \"" + deep + "\" is nested deeper than 64 levels");
+    expect_refused("--sequence " + deep, "sequence file \"" + deep + "\" is nested deeper");
+}
+
 TEST(Cli, UnsupportedOutputExtensionIsRefused) {
     const CliRun r = run("-o " + temp("x.bmp"));
     EXPECT_NE(r.code, 0);
