@@ -28,14 +28,20 @@ void read_raw(const json& x, const std::string& p, Scene& s, const std::string&)
 
 // A map's source is exactly one of its source keys (check_section counts them). A preset's or
 // file's colour space applies unless "space", read after the sources, says otherwise.
+// An array of fixed-length number arrays, such as [[value, r, g, b], ...], made into items.
+template <std::size_t N, class Make>
+auto read_rows(const json& x, const std::string& p, const char* row, Make make) {
+    if (!x.is_array()) fail_key(p, std::string("must be an array of ") + row);
+    std::vector<decltype(make(std::vector<double>{}))> items;
+    for (std::size_t i = 0; i < x.size(); ++i)
+        items.push_back(make(read_numbers(x[i], p + "[" + std::to_string(i) + "]", N)));
+    return items;
+}
+
 void read_colour_keys(const json& x, const std::string& p, Scene& s, const std::string&) {
-    if (!x.is_array()) fail_key(p, "must be an array of [value, r, g, b]");
-    ColourKeys keys;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-        const auto n = read_numbers(x[i], p + "[" + std::to_string(i) + "]", 4);
-        keys.push_back({n[0], {n[1], n[2], n[3]}});
-    }
-    s.colour_map.source = std::move(keys);
+    s.colour_map.source = read_rows<4>(x, p, "[value, r, g, b]", [](const std::vector<double>& n) {
+        return ColourKey{n[0], {n[1], n[2], n[3]}};
+    });
 }
 void read_colour_preset(const json& x, const std::string& p, Scene& s, const std::string&) {
     const std::string name = read_string(x, p);
@@ -57,13 +63,9 @@ void read_colour_file(const json& x, const std::string& p, Scene& s, const std::
 }
 
 void read_opacity_points(const json& x, const std::string& p, Scene& s, const std::string&) {
-    if (!x.is_array()) fail_key(p, "must be an array of [value, opacity]");
-    OpacityPoints points;
-    for (std::size_t i = 0; i < x.size(); ++i) {
-        const auto n = read_numbers(x[i], p + "[" + std::to_string(i) + "]", 2);
-        points.push_back({n[0], n[1]});
-    }
-    s.opacity_map.source = std::move(points);
+    s.opacity_map.source = read_rows<2>(x, p, "[value, opacity]", [](const std::vector<double>& n) {
+        return OpacityPoint{n[0], n[1]};
+    });
 }
 void read_opacity_preset(const json& x, const std::string& p, Scene& s, const std::string&) {
     const std::string name = read_string(x, p);
