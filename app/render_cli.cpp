@@ -12,6 +12,7 @@
 
 #include "core/util/atomic_file.h"
 #include "core/util/image_io.h"
+#include "core/util/json_depth.h"
 #include "core/io/load_volume.h"
 #include "core/io/volume_info.h"
 #include "core/render/renderer.h"
@@ -27,7 +28,7 @@ using nlohmann::json;
 struct CliOptions {
     std::string scene_path, output, stats_path, volume_path, raw, info_path, sequence_path, slice_output;
     std::vector<std::string> overrides;
-    bool reference = false;
+    bool reference = false, list_keys = false;
 };
 
 // Every error the CLI reports is one line on stderr.
@@ -37,9 +38,10 @@ public:
 };
 
 json read_json_file(const std::string& path, const char* what) {
-    std::ifstream in(path);
-    if (!in) throw CliError(std::string("cannot open ") + what + " \"" + path + "\"");
-    json j = json::parse(in, nullptr, false);
+    const std::optional<std::string> text = read_text_file(path);
+    if (!text) throw CliError(std::string("cannot open ") + what + " \"" + path + "\"");
+    if (auto problem = json_depth_problem(*text)) throw CliError(std::string(what) + " \"" + path + "\" " + *problem);
+    json j = json::parse(*text, nullptr, false);
     if (j.is_discarded()) throw CliError(std::string(what) + " \"" + path + "\" is not valid JSON");
     return j;
 }
@@ -192,6 +194,10 @@ json render_all(const CliOptions& o, const Scene& scene, const std::vector<Seque
 }
 
 int run(const CliOptions& o) {
+    if (o.list_keys) {
+        std::cout << scene_keys_markdown();
+        return 0;
+    }
     if (!o.info_path.empty()) return print_volume_info(o);
     check_outputs(o);
     json scene_json;
@@ -233,6 +239,7 @@ int run_render_cli(int argc, char** argv) {
     app.add_option("--info", o.info_path, "print a summary of a volume file and exit");
     app.add_option("--sequence", o.sequence_path, "JSON list of {\"set\": {...}, \"out\": FILE} steps rendered in order");
     app.add_option("--slice-out", o.slice_output, "also write the slicer's view: the cut plane through the first seed");
+    app.add_flag("--list-keys", o.list_keys, "print the scene file's keys as a markdown table and exit");
     app.add_flag("--reference", o.reference, "reference mode: double precision, 1/16 voxel steps, no cache");
     try {
         app.parse(argc, argv);

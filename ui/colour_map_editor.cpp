@@ -26,9 +26,7 @@ struct ColourMapEditor::Edit {
     bool changed = false;
 
     void commit() {
-        map.keys = keys;
-        map.preset.clear();
-        map.file.clear();
+        map.source = keys;
         changed = true;
     }
 };
@@ -152,14 +150,15 @@ void ColourMapEditor::source_row(Edit& edit, float width) {
     }
     ImGui::SameLine();
     ImGui::SetNextItemWidth(width * 0.3f);
-    const std::string current = !map.preset.empty() ? map.preset : (!map.file.empty() ? "(file)" : "(custom)");
+    const auto* preset = std::get_if<ColourPresetSource>(&map.source);
+    const std::string preset_name = preset ? preset->name : "";
+    const std::string current =
+        preset ? preset_name : (std::holds_alternative<ColourFileSource>(map.source) ? "(file)" : "(custom)");
     if (ImGui::BeginCombo("preset", current.c_str())) {
         for (const ColourPreset& p : colour_presets())
-            if (ImGui::Selectable(p.name.c_str(), p.name == map.preset)) {
-                map.preset = p.name;
+            if (ImGui::Selectable(p.name.c_str(), p.name == preset_name)) {
+                map.source = ColourPresetSource{p.name};
                 map.space = p.space;
-                map.file.clear();
-                map.keys = resolved_keys(map, range);
                 selected_ = -1;
                 edit.changed = true;
             }
@@ -179,10 +178,8 @@ void ColourMapEditor::file_row(Edit& edit) {
     try {
         if (pressed == 1) {
             const NamedColourMap m = read_paraview_colour_map(path_);
-            map.keys = m.keys;
+            map.source = ColourFileSource{path_, m.keys};
             map.space = m.space;
-            map.preset.clear();
-            map.file = path_;
             selected_ = -1;
             status_ = "imported \"" + m.name + "\" (" + std::to_string(m.keys.size()) + " keys)";
             edit.changed = true;

@@ -17,12 +17,17 @@ Scene scene_from_json(const nlohmann::json& j, const std::string& base_dir = "")
 nlohmann::json scene_to_json(const Scene& scene);
 
 Scene load_scene_file(const std::string& path);
+
+// The scene keys as a markdown table (key, type, default, range, what a change redoes, meaning),
+// from the field table; README.md's "Scenes" section holds it (tests/scene_file checks).
+std::string scene_keys_markdown();
 // Writes atomically: a temporary file beside the target, then a rename, so a crash or a full
 // disk never leaves a half-written session behind.
 void save_scene_file(const Scene& scene, const std::string& path);
 
 // Applies `key.path=JSON` (e.g. `camera.height=200`, `matte.seeds=[...]`) to a scene's JSON.
-// A value that is not valid JSON is taken as a string. Throws SceneError on a bad path.
+// A value that is not valid JSON is taken as a string. Setting one source of a map (keys, preset,
+// file; points, preset, template) replaces the map's other source. Throws SceneError on a bad path.
 void apply_override(nlohmann::json& scene_json, const std::string& assignment);
 
 // The parts of the scene a sample cache depends on, and the parts a composite depends on
