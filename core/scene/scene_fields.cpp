@@ -8,6 +8,17 @@
 namespace vs {
 namespace {
 
+// The cache stores a shade as unorm16 of S / max S, and max S = (ka + kd + ks) / k: with
+// k >= 0.01 the far samples (S near (ka + kd + ks) / (1 + k)) keep 1/650 of relative precision,
+// within the cached-against-fresh bound; k = 1e-6 left them all at 0 (a black image). Weights up
+// to 1000 keep max S finite in float.
+constexpr double kMinDepthCueK = 0.01;
+constexpr double kMaxLightWeight = 1000;
+
+}  // namespace
+
+namespace {
+
 // A plain field from an accessor lambda, e.g. member([](Scene& s) -> auto& { return s.image.width; }).
 template <class F>
 auto member(F f) {
@@ -39,7 +50,7 @@ const SceneField kFields[] = {
     {"image.height", member([](Scene& s) -> auto& { return s.image.height; }), I::samples, "in pixels", "24",
      {.min = 1, .max = kMaxImageSide, .show_value = true}},
     {"image.background", member([](Scene& s) -> auto& { return s.image.background; }), I::composite,
-     "RGB behind the volume", "[0.5, 0.5, 0.5]"},
+     "RGB behind the volume", "[0.5, 0.5, 0.5]", {.min = 0, .max = 1000}},
     {"camera.projection", member([](Scene& s) -> auto& { return s.camera.projection; }), I::samples,
      "parallel rays, or rays from an eye", "\"perspective\""},
     {"camera.target", member([](Scene& s) -> auto& { return s.camera.target; }), I::samples,
@@ -62,11 +73,11 @@ const SceneField kFields[] = {
     {"sampling.gradient", member([](Scene& s) -> auto& { return s.sampling.gradient; }), I::samples,
      "gradient estimate for shading", "\"sobel\""},
     {"lighting.ka", member([](Scene& s) -> auto& { return s.lighting.ka; }), I::samples, "ambient weight", "0.2",
-     {.min = 0, .phrase = "ka, kd and ks must be >= 0", .reported_as = "lighting"}},
+     {.min = 0, .max = kMaxLightWeight, .phrase = "ka, kd and ks must be between 0 and 1000", .reported_as = "lighting"}},
     {"lighting.kd", member([](Scene& s) -> auto& { return s.lighting.kd; }), I::samples, "diffuse weight", "0.5",
-     {.min = 0, .phrase = "ka, kd and ks must be >= 0", .reported_as = "lighting"}},
+     {.min = 0, .max = kMaxLightWeight, .phrase = "ka, kd and ks must be between 0 and 1000", .reported_as = "lighting"}},
     {"lighting.ks", member([](Scene& s) -> auto& { return s.lighting.ks; }), I::samples, "specular weight", "0.3",
-     {.min = 0, .phrase = "ka, kd and ks must be >= 0", .reported_as = "lighting"}},
+     {.min = 0, .max = kMaxLightWeight, .phrase = "ka, kd and ks must be between 0 and 1000", .reported_as = "lighting"}},
     {"lighting.m", member([](Scene& s) -> auto& { return s.lighting.m; }), I::samples, "specular exponent", "20",
      {.min = 0, .max = 1e6}},
     {"lighting.light_dir", member([](Scene& s) -> auto& { return s.lighting.light_dir; }), I::samples,
@@ -76,7 +87,10 @@ const SceneField kFields[] = {
     {"lighting.depth_cue.enabled", member([](Scene& s) -> auto& { return s.lighting.depth_cue; }), I::samples,
      "dim with depth (the paper's eq. 3)", "false"},
     {"lighting.depth_cue.k", member([](Scene& s) -> auto& { return s.lighting.k; }), I::samples,
-     "depth cue constant", "2", {.min = 0, .min_open = true, .phrase = "must be > 0 (it divides the shading)"}},
+     "depth cue constant", "2",
+     {.min = kMinDepthCueK, .max = 1e6,
+      .phrase = "must be between 0.01 and 1e6 (it divides the shading; a smaller k leaves the cached shade too coarse)",
+      .show_value = true}},
     {"colour_map.keys", Composite{"[[value, r, g, b], ...]"}, I::composite,
      "explicit keys; empty: a grey ramp over the value range", "[[0, 0, 0, 0], [1, 1, 1, 1]]"},
     {"colour_map.preset", Composite{"string"}, I::composite,

@@ -1,6 +1,8 @@
 // Range and consistency checks of a scene, shared by the scene file, the CLI and the renderer.
 #include "scene_validation.h"
 
+#include <sstream>
+
 #include <glm/geometric.hpp>
 #include <glm/vector_relational.hpp>
 
@@ -8,6 +10,13 @@
 
 namespace vs {
 namespace {
+
+// 1e-07 rather than std::to_string's 0.000000.
+std::string shortest(double v) {
+    std::ostringstream out;
+    out << v;
+    return out.str();
+}
 
 [[noreturn]] void fail(const std::string& path, const std::string& what) {
     throw SceneError("scene key \"" + path + "\": " + what);
@@ -20,13 +29,16 @@ void check_ranges(const Scene& s) {
         auto check = [&](auto value) {
             if (f.range.admits(double(value))) return;
             fail(f.range.reported_as ? f.range.reported_as : f.key,
-                 f.range.problem() + (f.range.show_value ? ", got " + std::to_string(value) : ""));
+                 f.range.problem() + (f.range.show_value ? ", got " + shortest(double(value)) : ""));
         };
         std::visit(
             [&](const auto& access) {
                 using A = std::decay_t<decltype(access)>;
                 if constexpr (std::is_same_v<A, Member<int>> || std::is_same_v<A, Member<double>>)
                     check(access.get(s));
+                else if constexpr (std::is_same_v<A, Member<glm::dvec3>>) {
+                    for (int c = 0; c < 3; ++c) check(access.get(s)[c]);
+                }
                 else if constexpr (std::is_same_v<A, Member<std::optional<double>>>) {
                     if (const auto& v = access.get(s)) check(*v);
                 } else {

@@ -32,7 +32,8 @@ double read_number(const json& v, const std::string& path) {
 
 int read_integer(const json& v, const std::string& path) {
     const double d = read_number(v, path);
-    if (d != std::floor(d) || std::abs(d) > 2.0e9) fail_key(path, "must be an integer");
+    if (d != std::floor(d)) fail_key(path, "must be an integer");
+    if (std::abs(d) > 2.0e9) fail_key(path, "must be an integer between -2e9 and 2e9");
     return int(d);
 }
 

@@ -60,6 +60,22 @@ TEST(SampleCache, SixteenBitRecompositeMatchesFreshRenderWithinOneLevel) {
     EXPECT_LE(worst_recomposite_error(small_ml(), 16, 100, 2), 1.0 / 255);
 }
 
+// The smallest depth-cue k the scene accepts still keeps the cached shade within one display
+// level of a fresh render: k = 1e-6 once left every cached shade at 0 (a black image).
+TEST(SampleCache, SmallestDepthCueKeepsTheCachedShadeExact) {
+    Scene s = testing::small_head_scene(48);
+    s.lighting.k = 0.01;
+    RenderCaches caches;
+    CancelToken never;
+    render(s, caches, never);
+    s.opacity_map.explicit_points() = {{0, 0}, {500, 0}, {800, 0.2}, {1000, 0}, {1600, 0}, {2400, 0.7}};
+    const RenderResult cached = render(s, caches, never);
+    ASSERT_EQ(cached.stats.path, "recomposite");
+    s.render.cache = false;
+    const ImageError e = compare_images(cached.image, render_once(s).image);
+    EXPECT_LE(e.max_abs, 1.0 / 255);
+}
+
 // 8-bit values: a sample's value moves by up to half a quantisation step, span / 510 (4.7 data
 // units on the head's 0..2400), so its opacity moves by up to that times the map's steepest
 // slope. The random maps here put points as close as ~1% of the span apart, slopes of up to

@@ -71,9 +71,18 @@ TEST(SceneJson, EachMalformedSceneNamesItsProblem) {
     expect_error(R"({"image":{"width":"big"}})", "image.width\": must be a number");
     expect_error(R"({"image":{"width":-5}})", "image.width");
     expect_error(R"({"image":{"width":100000,"height":100000}})", "image.width\": must be between 1 and 8192");
-    expect_error(R"({"lighting":{"depth_cue":{"k":0}}})", "lighting.depth_cue.k\": must be > 0");
+    expect_error(R"({"lighting":{"depth_cue":{"k":0}}})", "lighting.depth_cue.k\": must be between 0.01 and 1e6");
     expect_error(R"({"lighting":{"depth_cue":{"k":-1}}})", "lighting.depth_cue.k");
     expect_error(R"({"sampling":{"step":0}})", "sampling.step");
+    // Extreme values: each refused by name, with the value it got written readably.
+    expect_error(R"({"lighting":{"ka":1e39}})", "ka, kd and ks must be between 0 and 1000");
+    expect_error(R"({"lighting":{"ks":1e4}})", "ka, kd and ks must be between 0 and 1000");
+    expect_error(R"({"lighting":{"depth_cue":{"k":1e-6}}})", "lighting.depth_cue.k\": must be between 0.01");
+    expect_error(R"({"lighting":{"depth_cue":{"k":1e-45}}})", "got 1e-45");
+    expect_error(R"({"image":{"background":[1e300,0,0]}})", "image.background");
+    expect_error(R"({"image":{"background":[0,-1,0]}})", "image.background");
+    expect_error(R"({"image":{"width":1e10}})", "image.width\": must be an integer between");
+    expect_error(R"({"sampling":{"step":1e-7}})", "got 1e-07");
     expect_error(R"({"sampling":{"value_bits":12}})", "sampling.value_bits\": must be 8 or 16");
     expect_error(R"({"sampling":{"gradient":"fancy"}})", "\"fancy\" is not one of central, sobel");
     expect_error(R"({"camera":{"eye_dir":[0,0,1],"up":[0,0,2]}})", "camera.up");
