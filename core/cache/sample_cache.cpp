@@ -54,7 +54,7 @@ void SampleCache::allocate(const std::vector<RayGeometry>& rays, int w, int h, i
     samples16_.reset(bits == 8 ? 0 : total);
     chunks_.reset(total / kChunk);  // written by store_chunk
     epoch_ = 1;
-    composites_key_.clear();
+    composites_key_.reset();
     q_max_ = bits == 8 ? 255.0 : 65535.0;
     value_min_ = range.min;
     // A constant volume has no span: every value quantises to 0 and decodes to the minimum.
@@ -66,7 +66,7 @@ void SampleCache::allocate(const std::vector<RayGeometry>& rays, int w, int h, i
     decode_step_ = float(q_to_value_);
 }
 
-void SampleCache::invalidate_chunk_composites(const std::string& tables_key) {
+void SampleCache::invalidate_chunk_composites(const CompositeTablesKey& tables_key) {
     composites_key_ = tables_key;
     if (++epoch_ == 0) {  // wrapped: old epochs would come back to life
         for (std::size_t c = 0; c < chunks_.size(); ++c) chunks_[c].epoch = 0;

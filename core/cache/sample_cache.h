@@ -4,11 +4,12 @@
 #include <algorithm>
 #include <cstdint>
 #include <memory>
-#include <string>
+#include <optional>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
+#include "core/cache/cache_keys.h"
 #include "core/util/huge_page_array.h"
 #include "core/view/ray_geometry.h"
 
@@ -54,8 +55,8 @@ struct ChunkRecord {
 
 class SampleCache {
 public:
-    // What the cache was built for; any difference means it cannot be reused (see cache_key).
-    std::string key;
+    // What the cache was filled for, valid while `complete`: any difference means it cannot be reused.
+    SampleKey key;
     int width = 0, height = 0;
     int value_bits = 16;
     int stride = 1;           // 1: every pixel cached; 4: only the progressive base level
@@ -110,10 +111,10 @@ public:
     }
     // The record of chunk `at / kChunk`: value range, and the composite (see ChunkRecord).
     const ChunkRecord& chunk(std::uint64_t at) const { return chunks_[at / kChunk]; }
-    // Chunk composites are valid for one set of composite tables (their key); a new key or a
-    // new fill forgets them all in O(1) by moving to the next epoch.
-    const std::string& composites_key() const { return composites_key_; }
-    void invalidate_chunk_composites(const std::string& tables_key);
+    // Chunk composites are valid for one set of composite tables (their key; none after a
+    // fill); a new key or a new fill forgets them all in O(1) by moving to the next epoch.
+    const std::optional<CompositeTablesKey>& composites_key() const { return composites_key_; }
+    void invalidate_chunk_composites(const CompositeTablesKey& tables_key);
     const ChunkComposite* chunk_composite(const ChunkRecord& c) const {
         return c.epoch == epoch_ ? &c.composite : nullptr;
     }
@@ -145,7 +146,7 @@ private:
     HugePageArray<CachedSample16> samples16_;
     HugePageArray<ChunkRecord> chunks_;
     std::uint8_t epoch_ = 1;  // a chunk's composite is valid iff its epoch equals this
-    std::string composites_key_;
+    std::optional<CompositeTablesKey> composites_key_;
     std::uint64_t samples_ = 0;
     double value_min_ = 0, value_to_q_ = 0, q_to_value_ = 0, q_max_ = 0;
     double shade_to_q_ = 0, q_to_shade_ = 0;

@@ -5,10 +5,8 @@
 
 namespace vs {
 
-std::string composite_tables_key(const RenderSetup& s, const std::string& composite_key) {
-    const ValueRange r = s.volume->range();
-    return composite_key + "|" + std::to_string(s.step) + "|" + std::to_string(s.voxel_step) + "|" +
-           std::to_string(r.min) + "|" + std::to_string(r.max);
+CompositeTablesKey composite_tables_key(const RenderSetup& s, const CompositeKey& composite) {
+    return {composite, s.step, s.voxel_step, s.volume->range()};
 }
 
 void build_composite_tables(const RenderSetup& s, CompositeTables& t) {

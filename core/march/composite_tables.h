@@ -2,11 +2,12 @@
 #pragma once
 
 #include <memory>
-#include <string>
+#include <optional>
 #include <vector>
 
 #include <glm/vec4.hpp>
 
+#include "core/cache/cache_keys.h"
 #include "core/march/ray_march.h"
 #include "core/march/render_setup.h"
 
@@ -19,7 +20,7 @@ namespace vs {
 // table serves a run of overlays; at 4096 entries (64 KB) it stays in the core's cache, where a
 // table per 16-bit value (1 MB) missed on nearly every sample.
 struct CompositeTables {
-    std::string key;
+    std::optional<CompositeTablesKey> key;  // none until first built
     std::unique_ptr<AlphaCorrection> interior_alpha;  // for seed-span samples of full length
     std::vector<glm::vec4> interior;
     float min = 0.0f, scale = 0.0f;  // value -> continuous table index
@@ -33,8 +34,8 @@ struct CompositeTables {
     }
 };
 
-// The key under which a table can be reused: composite key and step.
-std::string composite_tables_key(const RenderSetup& setup, const std::string& composite_key);
+// The key under which the tables can be reused: the composite, the step and the value range.
+CompositeTablesKey composite_tables_key(const RenderSetup& setup, const CompositeKey& composite);
 
 void build_composite_tables(const RenderSetup& setup, CompositeTables& tables);
 

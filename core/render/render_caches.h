@@ -2,9 +2,9 @@
 #pragma once
 
 #include <memory>
-#include <string>
 #include <vector>
 
+#include "core/cache/cache_keys.h"
 #include "core/march/composite_tables.h"
 #include "core/march/gradient_volume.h"
 #include "core/util/image.h"
@@ -28,7 +28,8 @@ public:
     // key still hold; `seeds` are the seeds it was composited with.
     struct LastFrame {
         bool valid = false;
-        std::string cache_key, composite_key;
+        SampleKey sample_key;
+        CompositeKey composite_key;
         std::vector<Seed> seeds;
         Image image;
     } last;

@@ -10,7 +10,7 @@
 #include "core/render/pixel_scheduler.h"
 #include "core/march/ray_march.h"
 #include "core/render/render_caches.h"
-#include "core/scene_file/scene_json.h"
+#include "core/scene/scene_validation.h"
 
 namespace vs {
 namespace {
@@ -75,18 +75,18 @@ public:
             st.path = "fresh";
             result.image = Image(w, h);
             prepare_skip_grid();
-            prepare_tables();
+            prepare_tables(composite_key(scene_));
             run_levels(result.image, full(), scene_.render.progressive, cancel_, start_, st, on_level_,
                        [&](int x, int y) { return fresh_pixel(x, y); });
         } else {
-            const std::string key = sample_cache_key(scene_);
-            const std::string ckey = composite_key(scene_);
+            const SampleKey key = sample_key(scene_);
+            const CompositeKey ckey = composite_key(scene_);
             SampleCache& cache = caches_.samples;
-            prepare_tables();
+            prepare_tables(ckey);
             bool image_is_last = false;  // result.image is already a copy of last.image
             if (cache.complete && cache.key == key) {
                 if (cache.stride != 1) prepare_skip_grid();  // pixels off the cached base level
-                const bool same_composite = last.valid && last.cache_key == key && last.composite_key == ckey;
+                const bool same_composite = last.valid && last.sample_key == key && last.composite_key == ckey;
                 if (same_composite && last.seeds == scene_.matte.seeds) {
                     st.path = "unchanged";
                     result.image = last.image;
@@ -112,7 +112,7 @@ public:
                 fill_cache_and_render(result.image, st, key);
             }
             last.valid = true;
-            last.cache_key = key;
+            last.sample_key = key;
             last.composite_key = ckey;
             last.seeds = scene_.matte.seeds;
             if (!image_is_last) last.image = result.image;
@@ -281,9 +281,9 @@ private:
     }
 
     // Makes tables_ point at tables for the current maps, building them only when they changed.
-    void prepare_tables() {
+    void prepare_tables(const CompositeKey& composite) {
         CompositeTables& t = caches_.tables;
-        const std::string key = composite_tables_key(*setup_, composite_key(scene_));
+        const CompositeTablesKey key = composite_tables_key(*setup_, composite);
         if (t.key != key) {
             build_composite_tables(*setup_, t);
             t.key = key;
@@ -295,10 +295,10 @@ private:
     // Chunk composites built under other tables (or another fill) are forgotten.
     void bind_chunk_composites() {
         SampleCache& cache = caches_.samples;
-        if (cache.composites_key() != tables_->key) cache.invalidate_chunk_composites(tables_->key);
+        if (cache.composites_key() != tables_->key) cache.invalidate_chunk_composites(*tables_->key);
     }
 
-    void fill_cache_and_render(Image& image, RenderStats& st, const std::string& key) {
+    void fill_cache_and_render(Image& image, RenderStats& st, const SampleKey& key) {
         const int w = scene_.image.width, h = scene_.image.height;
         std::vector<RayGeometry> rays(std::size_t(w) * h);
         parallel_for(0, h, [&](int y) {
@@ -315,7 +315,7 @@ private:
         SampleCache& cache = caches_.samples;
         // Invalid until the fill completes; allocate() below reuses the arrays' memory.
         cache.complete = false;
-        cache.key.clear();
+        cache.key = {};
         prepare_skip_grid();  // for pixels sampled without caching
         if (stride == 0) {
             cache = SampleCache{};

@@ -39,6 +39,7 @@ struct CameraSettings {
     std::optional<double> height;       // orthographic view height; default: the box diagonal
     double fov_y_deg = 30.0;
     std::optional<double> distance;     // perspective eye distance; default: 2 box diagonals
+    bool operator==(const CameraSettings&) const = default;
 };
 
 enum class GradientMethod { central, sobel };
@@ -47,6 +48,7 @@ struct SamplingSettings {
     double step = 0.5;  // in voxel steps dt0
     int value_bits = 16;
     GradientMethod gradient = GradientMethod::central;
+    bool operator==(const SamplingSettings&) const = default;
 };
 
 struct LightingSettings {
@@ -55,6 +57,7 @@ struct LightingSettings {
     bool two_sided = true;
     bool depth_cue = true;
     double k = 1.0;
+    bool operator==(const LightingSettings&) const = default;
 };
 
 enum class ColourSpace { rgb, oklab };
@@ -62,6 +65,7 @@ enum class ColourSpace { rgb, oklab };
 struct ColourKey {
     double value;
     glm::dvec3 rgb;
+    bool operator==(const ColourKey&) const = default;
 };
 
 struct ColourMapSettings {
@@ -79,6 +83,7 @@ enum class OpacityInterpolation { linear, monotone_cubic };
 struct OpacityPoint {
     double value;
     double alpha;
+    bool operator==(const OpacityPoint&) const = default;
 };
 
 struct OpacityMapSettings {
@@ -105,6 +110,7 @@ struct MatteSettings {
     bool enhance_opacity = true;
     bool desaturate = false;
     std::vector<Seed> seeds;
+    bool operator==(const MatteSettings&) const = default;
 };
 
 struct CutSettings {
@@ -112,6 +118,7 @@ struct CutSettings {
     glm::dvec3 normal{0.0, 1.0, 0.0};  // points away from the viewer
     std::optional<double> r_cut;       // world units; default 2 voxel steps
     std::optional<std::array<double, 2>> values;  // selective cut: only V in [lo, hi]
+    bool operator==(const CutSettings&) const = default;
 };
 
 struct RenderSettings {

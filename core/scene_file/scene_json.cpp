@@ -432,21 +432,4 @@ void apply_override(json& j, const std::string& assignment) {
     *node = value;
 }
 
-std::string sample_cache_key(const Scene& s) {
-    const json j = scene_to_json(s);
-    json key = {{"volume", s.volume.data ? s.volume.data->id() : 0},
-                {"width", s.image.width}, {"height", s.image.height},
-                {"camera", j["camera"]}, {"sampling", j["sampling"]}, {"lighting", j["lighting"]},
-                {"reference", s.render.reference}};
-    return key.dump();
-}
-
-std::string composite_key(const Scene& s) {
-    json j = scene_to_json(s);
-    j["matte"].erase("seeds");
-    json key = {{"colour_map", j["colour_map"]}, {"opacity_map", j["opacity_map"]}, {"matte", j["matte"]},
-                {"cut", j["cut"]}, {"background", j["image"]["background"]}, {"ert", s.render.ert}};
-    return key.dump();
-}
-
 }  // namespace vs

@@ -25,9 +25,4 @@ void save_scene_file(const Scene& scene, const std::string& path);
 // A value that is not valid JSON is taken as a string. Throws SceneError on a bad path.
 void apply_override(nlohmann::json& scene_json, const std::string& assignment);
 
-// The parts of the scene a sample cache depends on, and the parts a composite depends on
-// beyond the cache, each as a canonical string: equal strings mean reusable results.
-std::string sample_cache_key(const Scene& scene);
-std::string composite_key(const Scene& scene);
-
 }  // namespace vs

@@ -23,6 +23,7 @@ struct ValueRange {
     float min = 0.0f;
     float max = 0.0f;
     float span() const { return max - min; }
+    bool operator==(const ValueRange&) const = default;
 };
 
 // Immutable once built; shared between the scene, caches and worker threads.

@@ -1,0 +1,22 @@
+// The keys of the sample cache and of composites, read off a scene.
+#include "cache_keys.h"
+
+#include "core/maps/map_resolve.h"
+
+namespace vs {
+
+SampleKey sample_key(const Scene& s) {
+    return {s.volume.data ? s.volume.data->id() : 0, s.image.width, s.image.height, s.camera, s.sampling,
+            s.lighting, s.render.reference};
+}
+
+CompositeKey composite_key(const Scene& s) {
+    const ValueRange range = s.volume.data ? s.volume.data->range() : ValueRange{};
+    CompositeKey key{resolved_keys(s.colour_map, range), s.colour_map.space,
+                     resolved_points(s.opacity_map, range), s.opacity_map.interpolation,
+                     s.matte, s.cut, s.image.background, s.render.ert};
+    key.matte.seeds.clear();
+    return key;
+}
+
+}  // namespace vs
