@@ -45,7 +45,7 @@ json read_json_file(const std::string& path, const char* what) {
 json stats_json(const RenderStats& s, const std::string& out) {
     json levels = json::array();
     for (const LevelReport& l : s.levels) levels.push_back({{"stride", l.stride}, {"ms", l.ms}});
-    return {{"path", s.path},
+    return {{"path", to_string(s.path)},
             {"ms", s.ms},
             {"rays", s.rays},
             {"samples", s.samples},

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <ostream>
 
 #include "core/io/phantoms.h"
 #include "core/render/renderer.h"
@@ -53,3 +54,8 @@ inline bool finite_pixels(const Image& im) {
 }
 
 }  // namespace vs::testing
+
+namespace vs {
+// GoogleTest prints a failing path by its name rather than as bytes.
+inline void PrintTo(RenderPath path, std::ostream* os) { *os << to_string(path); }
+}  // namespace vs

@@ -281,7 +281,7 @@ nlohmann::json Explorer::state_json() const {
               {"message", {{"text", state.message.text}, {"error", state.message.error}}},
               {"loading", bool(load_)},
               {"render",
-               {{"path", state.has_stats ? state.stats.path : ""},
+               {{"path", state.has_stats ? to_string(state.stats.path) : ""},
                 {"ms", state.stats.ms},
                 {"cache_bytes", state.stats.cache_bytes},
                 {"error", state.render_error},

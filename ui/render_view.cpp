@@ -48,8 +48,9 @@ void status_line(const ExplorerState& st) {
     }
     const RenderStats& s = st.stats;
     // The paper's three cases: sampled fresh, re-composited from the cache, or an overlay.
-    const char* path = s.path == "recomposite" ? "cache (re-composite)" : s.path == "unchanged" ? "cache (unchanged)"
-                                                                                                : s.path.c_str();
+    const char* path = s.path == RenderPath::recomposite ? "cache (re-composite)"
+                       : s.path == RenderPath::unchanged ? "cache (unchanged)"
+                                                         : to_string(s.path);
     const double mb = double(s.cache_bytes) / (1024.0 * 1024.0);
     ImGui::TextDisabled("%s  %.0f ms   cache %.1f MB%s", path, s.ms, mb,
                         s.cache_stride == 4 ? " (over budget: base level only)" : "");

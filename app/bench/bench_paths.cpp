@@ -5,12 +5,12 @@ namespace vs::bench {
 
 const std::vector<MeasureSpec>& measure_specs() {
     static const std::vector<MeasureSpec> specs = {
-        {"cold", "fresh", "first render, empty caches (gradients built)"},
-        {"fresh", "fresh", "fresh render after a camera move"},
-        {"first_level", "fresh", "first progressive level (stride 4) after a camera move"},
-        {"recomposite_opacity", "recomposite", "re-composite after an opacity edit"},
-        {"recomposite_colour", "recomposite", "re-composite after a colour edit"},
-        {"overlay", "overlay", "overlay after a seed move"},
+        {"cold", RenderPath::fresh, "first render, empty caches (gradients built)"},
+        {"fresh", RenderPath::fresh, "fresh render after a camera move"},
+        {"first_level", RenderPath::fresh, "first progressive level (stride 4) after a camera move"},
+        {"recomposite_opacity", RenderPath::recomposite, "re-composite after an opacity edit"},
+        {"recomposite_colour", RenderPath::recomposite, "re-composite after a colour edit"},
+        {"overlay", RenderPath::overlay, "overlay after a seed move"},
     };
     return specs;
 }

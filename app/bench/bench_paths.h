@@ -13,7 +13,7 @@ struct PathRow {
     std::string scene;
     int width = 0, height = 0;
     std::string measure;  // cold, fresh, first_level, recomposite_opacity, recomposite_colour, overlay
-    std::string path;     // the renderer's path, as asserted
+    RenderPath path = RenderPath::fresh;  // the renderer's path, as asserted
     Summary ms;   // wall time of render(); for first_level, of RenderStats.levels[0].ms
     Summary cpu;  // process CPU time of render() (for first_level: of the whole render)
     std::size_t cache_bytes = 0;
@@ -23,7 +23,7 @@ struct PathRow {
 // The measures in the order they run, with the renderer path each must take.
 struct MeasureSpec {
     const char* measure;
-    const char* path;
+    RenderPath path;
     const char* what;  // a phrase for tables
 };
 const std::vector<MeasureSpec>& measure_specs();

@@ -41,7 +41,7 @@ std::vector<std::string> plot_sweep(const BenchResults& r, const std::string& di
     std::map<std::string, std::map<std::string, std::vector<const SweepRow*>>> by_scene;
     std::map<std::string, int> sizes;
     for (const SweepRow& w : r.sweep) {
-        by_scene[w.scene][w.renderer + " " + w.path].push_back(&w);
+        by_scene[w.scene][w.renderer + " " + to_string(w.path)].push_back(&w);
         sizes[w.scene] = w.size;
     }
     std::vector<std::string> pngs;

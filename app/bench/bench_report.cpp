@@ -67,7 +67,7 @@ std::string paths_table(const BenchResults& r) {
         const bool level = p.measure == "first_level";
         const std::string cpu = level ? "-" : fmt("%.1f", p.cpu.median);
         s += fmt("| %s | %d^2 | %s | %s | %.1f | %s | %d | %s | %s | %s | %s | %s | %s |\n", p.scene.c_str(), p.width,
-                 p.measure.c_str(), p.path.c_str(), p.ms.median, cpu.c_str(), p.ms.n, v ? which.c_str() : "-",
+                 p.measure.c_str(), to_string(p.path), p.ms.median, cpu.c_str(), p.ms.n, v ? which.c_str() : "-",
                  v ? fmt("%.1f", v->wall.median).c_str() : "-", v ? fmt("%.1f", v->cpu.median).c_str() : "-",
                  v ? fmt("%.2f", p.ms.median / v->wall.median).c_str() : "-",
                  v && !level ? fmt("%.2f", p.cpu.median / v->cpu.median).c_str() : "-", mb(p.cache_bytes).c_str());
@@ -98,7 +98,7 @@ std::string sweep_table(const BenchResults& r) {
                     "|---|---|---|---|---:|---:|---|---:|---:|---:|---:|---:|:-:|\n";
     for (const SweepRow& w : r.sweep)
         s += fmt("| %s | %s | %s | %d^2 | %g | %s | %s | %s | %.1f | %.1f | %.5f | %.4f | %s |\n", w.scene.c_str(),
-                 w.renderer.c_str(), w.path.c_str(), w.size, w.step, w.bits ? fmt("%d", w.bits).c_str() : "-",
+                 w.renderer.c_str(), to_string(w.path), w.size, w.step, w.bits ? fmt("%d", w.bits).c_str() : "-",
                  w.gradient.c_str(), ert_text(w.ert).c_str(), w.ms.median, w.cpu.median, w.rmse, w.max_abs,
                  w.pareto ? "*" : "");
     return s;
@@ -114,7 +114,7 @@ void write_paths_csv(const BenchResults& r, const std::string& path) {
         const std::string which = vtk_counterpart(p.measure);
         const VtkTimes::Op* v = vtk_op(find_vtk(r, p.scene, p.width), which);
         out << fmt("%s,%d,%d,%s,%s,%.3f,%.3f,%.3f,%d,%.3f,%zu,%llu,", p.scene.c_str(), p.width, p.height,
-                   p.measure.c_str(), p.path.c_str(), p.ms.median, p.ms.min, p.ms.max, p.ms.n, p.cpu.median,
+                   p.measure.c_str(), to_string(p.path), p.ms.median, p.ms.min, p.ms.max, p.ms.n, p.cpu.median,
                    p.cache_bytes, static_cast<unsigned long long>(p.pixels))
             << (v ? fmt("%s,%.3f,%.3f,%d,%.4f,%.4f", which.c_str(), v->wall.median, v->cpu.median, v->wall.n,
                         p.ms.median / v->wall.median, p.cpu.median / v->cpu.median)
@@ -129,7 +129,7 @@ void write_sweep_csv(const BenchResults& r, const std::string& path) {
            "max_abs,error_against,pareto\n";
     for (const SweepRow& w : r.sweep)
         out << fmt("%s,%s,%s,%d,%g,%d,%s,%g,%.3f,%.3f,%.3f,%d,%.3f,%.6g,%.6g,%s,%d\n", w.scene.c_str(),
-                   w.renderer.c_str(), w.path.c_str(), w.size, w.step, w.bits, w.gradient.c_str(), w.ert, w.ms.median,
+                   w.renderer.c_str(), to_string(w.path), w.size, w.step, w.bits, w.gradient.c_str(), w.ert, w.ms.median,
                    w.ms.min, w.ms.max, w.ms.n, w.cpu.median, w.rmse, w.max_abs, w.error_against.c_str(),
                    w.pareto ? 1 : 0);
 }

@@ -34,10 +34,10 @@ std::vector<SweepRow> run_sweep(const BenchScene& b, int size, const SweepGrid& 
                 s.render.ert = ert;
                 s.render.cache = false;
                 Image last;
-                const Timing t = time_renders("sweep fresh", s, caches, [](Scene&) {}, "fresh", repeats,
+                const Timing t = time_renders("sweep fresh", s, caches, [](Scene&) {}, RenderPath::fresh, repeats,
                                               [&](const Scene&, const RenderResult& r) { last = r.image; });
                 const ImageError e = compare_images(last, ref.image);
-                rows.push_back({b.name, "vseeds", "fresh", size, step, 0, gradient_name(gradient), ert,
+                rows.push_back({b.name, "vseeds", RenderPath::fresh, size, step, 0, gradient_name(gradient), ert,
                                 summarize(t.ms), summarize(t.cpu_ms), e.rmse, e.max_abs, against});
             }
             for (const int bits : grid.bits) {
@@ -45,14 +45,14 @@ std::vector<SweepRow> run_sweep(const BenchScene& b, int size, const SweepGrid& 
                 s.sampling.gradient = gradient;
                 s.sampling.step = step;
                 s.sampling.value_bits = bits;
-                time_renders("sweep cache fill", s, caches, [](Scene&) {}, "fresh", Repeats{0, 1, 1, 0.0});
+                time_renders("sweep cache fill", s, caches, [](Scene&) {}, RenderPath::fresh, Repeats{0, 1, 1, 0.0});
                 for (const double ert : grid.erts) {
                     s.render.ert = ert;
                     Image at_base;
                     // Opacity edits alternate away from and back to the reference's maps; the
                     // error is that of a re-composite at the reference's maps.
                     const Timing t = time_renders(
-                        "sweep recomposite", s, caches, [&](Scene& x) { toggle_opacity(x, base); }, "recomposite",
+                        "sweep recomposite", s, caches, [&](Scene& x) { toggle_opacity(x, base); }, RenderPath::recomposite,
                         repeats, [&](const Scene& x, const RenderResult& r) {
                             if (maps_at_base(x, base)) at_base = r.image;
                         });
@@ -61,7 +61,7 @@ std::vector<SweepRow> run_sweep(const BenchScene& b, int size, const SweepGrid& 
                         at_base = render(s, caches, CancelToken{}).image;
                     }
                     const ImageError e = compare_images(at_base, ref.image);
-                    rows.push_back({b.name, "vseeds", "recomposite", size, step, bits, gradient_name(gradient), ert,
+                    rows.push_back({b.name, "vseeds", RenderPath::recomposite, size, step, bits, gradient_name(gradient), ert,
                                     summarize(t.ms), summarize(t.cpu_ms), e.rmse, e.max_abs, against});
                 }
             }
@@ -73,7 +73,7 @@ std::vector<SweepRow> run_sweep(const BenchScene& b, int size, const SweepGrid& 
 }
 
 void mark_pareto(std::vector<SweepRow>& rows) {
-    std::map<std::tuple<std::string, std::string, std::string>, std::vector<SweepRow*>> groups;
+    std::map<std::tuple<std::string, std::string, RenderPath>, std::vector<SweepRow*>> groups;
     for (SweepRow& r : rows) groups[{r.scene, r.renderer, r.path}].push_back(&r);
     for (auto& [key, group] : groups) {
         // Fastest first (ties: more accurate first); a row is on the front when it is more

@@ -19,7 +19,7 @@ struct SweepGrid {
 struct SweepRow {
     std::string scene;
     std::string renderer;  // "vseeds" or "vtk"
-    std::string path;      // "fresh" (render.cache=false) or "recomposite" (after an opacity edit)
+    RenderPath path = RenderPath::fresh;  // fresh (render.cache=false) or recomposite (after an opacity edit)
     int size = 0;
     double step = 0.0;
     int bits = 0;               // 0: not applicable

@@ -30,7 +30,7 @@ double process_cpu_ms() {
 }  // namespace
 
 Timing time_renders(const std::string& what, Scene& scene, RenderCaches& caches, const Edit& edit,
-                    const std::string& expected_path, const Repeats& repeats, const Observe& observe) {
+                    RenderPath expected_path, const Repeats& repeats, const Observe& observe) {
     using Clock = std::chrono::steady_clock;
     const CancelToken never;
     Timing t;
@@ -47,8 +47,8 @@ Timing time_renders(const std::string& what, Scene& scene, RenderCaches& caches,
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
         const double cpu = process_cpu_ms() - cpu_start;
         if (r.stats.path != expected_path)
-            throw PathMismatch(what + ": expected the \"" + expected_path + "\" path, the renderer took \"" +
-                               r.stats.path + "\"");
+            throw PathMismatch(what + ": expected the \"" + to_string(expected_path) + "\" path, the renderer took \"" +
+                               to_string(r.stats.path) + "\"");
         if (observe) observe(scene, r);
         if (warmup) continue;
         t.ms.push_back(ms);

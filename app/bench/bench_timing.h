@@ -45,6 +45,6 @@ using Observe = std::function<void(const Scene&, const RenderResult&)>;
 // Applies `edit` then renders, warm-up plus counted runs, all with the same caches. Throws
 // PathMismatch naming `what` if any render reports another path than `expected_path`.
 Timing time_renders(const std::string& what, Scene& scene, RenderCaches& caches, const Edit& edit,
-                    const std::string& expected_path, const Repeats& repeats, const Observe& observe = {});
+                    RenderPath expected_path, const Repeats& repeats, const Observe& observe = {});
 
 }  // namespace vs::bench

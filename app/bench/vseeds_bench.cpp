@@ -63,7 +63,7 @@ VtkTimes vtk_times(const std::string& scene, int size, const nlohmann::json& t) 
 
 void add_vtk_convergence(BenchResults& r, const std::string& scene, int size, const nlohmann::json& rows) {
     for (const auto& row : rows) {
-        SweepRow w{scene, "vtk", "fresh", size, row.at("step").get<double>(), 0, "vtk", -1.0,
+        SweepRow w{scene, "vtk", vs::RenderPath::fresh, size, row.at("step").get<double>(), 0, "vtk", -1.0,
                    summarize(row.at("ms").get<std::vector<double>>()),
                    summarize(row.at("cpu_ms").get<std::vector<double>>()), row.at("rmse").get<double>(),
                    row.at("max_abs").get<double>(), "VTK at a 10x finer step"};
@@ -76,7 +76,7 @@ void run_scene(const Plan& plan, const BenchScene& b, VtkRunner* vtk, BenchResul
         std::printf("%s at %dx%d: interactive paths\n", b.name.c_str(), size, size);
         std::fflush(stdout);
         for (const PathRow& row : measure_paths(b, size, plan.repeats)) {
-            std::printf("  %-20s %-11s %9.1f ms  (n=%d)\n", row.measure.c_str(), row.path.c_str(), row.ms.median, row.ms.n);
+            std::printf("  %-20s %-11s %9.1f ms  (n=%d)\n", row.measure.c_str(), to_string(row.path), row.ms.median, row.ms.n);
             r.paths.push_back(row);
         }
     }

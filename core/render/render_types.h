@@ -1,10 +1,13 @@
 // What a render reports: its image, its statistics and each progressive level as it finishes.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
-#include <string>
+#include <optional>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/util/image.h"
@@ -17,8 +20,39 @@ struct LevelReport {
     Rect dirty;         // the part of the image that changed
 };
 
+// Which way a render went: the paper's three cases, and two more.
+enum class RenderPath {
+    fresh,        // sampled from the volume (filling the sample cache where it may)
+    recomposite,  // every pixel composited again from the sample cache
+    overlay,      // only the pixels a seed edit touches, composited over the previous image
+    unchanged,    // the previous image: nothing it depends on changed
+    reference,    // the double-precision reference mode
+};
+
+// The names the CLI's stats and the explorer's state write; nothing inside the renderer uses them.
+inline constexpr std::array<std::pair<RenderPath, std::string_view>, 5> kRenderPathNames{{
+    {RenderPath::fresh, "fresh"},
+    {RenderPath::recomposite, "recomposite"},
+    {RenderPath::overlay, "overlay"},
+    {RenderPath::unchanged, "unchanged"},
+    {RenderPath::reference, "reference"},
+}};
+
+constexpr const char* to_string(RenderPath path) {
+    for (const auto& [p, name] : kRenderPathNames)
+        if (p == path) return name.data();
+    return "";
+}
+
+// The path a name stands for; nullopt for any other string.
+constexpr std::optional<RenderPath> parse_render_path(std::string_view name) {
+    for (const auto& [p, n] : kRenderPathNames)
+        if (n == name) return p;
+    return std::nullopt;
+}
+
 struct RenderStats {
-    std::string path;               // fresh, recomposite, overlay, unchanged, reference
+    RenderPath path = RenderPath::fresh;
     double ms = 0.0;
     std::uint64_t rays = 0;         // rays that met the volume
     std::uint64_t samples = 0;      // samples taken fresh (trilinear + shading)

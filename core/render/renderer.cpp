@@ -65,14 +65,14 @@ public:
         auto& last = caches_.last;
         if (setup_->reference) {
             caches_.last.valid = false;
-            st.path = "reference";
+            st.path = RenderPath::reference;
             result.image = Image(w, h);
             run_levels(result.image, full(), false, cancel_, start_, st, on_level_,
                        [&](int x, int y) { return reference_pixel(x, y); });
         } else if (!use_cache_) {
             caches_.samples = SampleCache{};
             caches_.last.valid = false;
-            st.path = "fresh";
+            st.path = RenderPath::fresh;
             result.image = Image(w, h);
             prepare_skip_grid();
             prepare_tables(composite_key(scene_));
@@ -88,26 +88,26 @@ public:
                 if (cache.stride != 1) prepare_skip_grid();  // pixels off the cached base level
                 const bool same_composite = last.valid && last.sample_key == key && last.composite_key == ckey;
                 if (same_composite && last.seeds == scene_.matte.seeds) {
-                    st.path = "unchanged";
+                    st.path = RenderPath::unchanged;
                     result.image = last.image;
                     image_is_last = true;
                 } else if (same_composite && scene_.render.overlay && scene_.matte.enabled) {
                     // Painted over the previous image in place, then copied out once (a cancel
                     // leaves it half painted, and render() then marks it invalid).
-                    st.path = "overlay";
+                    st.path = RenderPath::overlay;
                     const PixelMask mask = overlay_mask(*setup_, cache, changed_seeds(last.seeds, scene_.matte.seeds));
                     run_levels(last.image, mask, scene_.render.progressive, cancel_, start_, st, on_level_,
                                [&](int x, int y) { return cached_pixel(x, y); });
                     result.image = last.image;
                     image_is_last = true;
                 } else {
-                    st.path = "recomposite";
+                    st.path = RenderPath::recomposite;
                     result.image = Image(w, h);
                     run_levels(result.image, full(), scene_.render.progressive, cancel_, start_, st, on_level_,
                                [&](int x, int y) { return cached_pixel(x, y); });
                 }
             } else {
-                st.path = "fresh";
+                st.path = RenderPath::fresh;
                 result.image = Image(w, h);
                 fill_cache_and_render(result.image, st, key);
             }

@@ -48,7 +48,7 @@ TEST(CacheKeys, AColourMapFileChangedOnDiskRecompositesInItsNewColours) {
     RenderCaches caches;
     CancelToken never;
     const RenderResult before = render(first, caches, never);
-    EXPECT_EQ(before.stats.path, "fresh");
+    EXPECT_EQ(before.stats.path, RenderPath::fresh);
     expect_colour(centre(before.image), red);
 
     testing::write_text(dir + "/map.json", paraview_map(blue));
@@ -56,7 +56,7 @@ TEST(CacheKeys, AColourMapFileChangedOnDiskRecompositesInItsNewColours) {
     ASSERT_EQ(again.colour_map.file, first.colour_map.file);
     again.volume.data = first.volume.data;
     const RenderResult after = render(again, caches, never);
-    EXPECT_EQ(after.stats.path, "recomposite");
+    EXPECT_EQ(after.stats.path, RenderPath::recomposite);
     expect_colour(centre(after.image), blue);
 }
 
@@ -87,7 +87,7 @@ TEST(CacheKeys, AVolumeFileChangedOnDiskIsSampledAgain) {
     write_ramp_volume(path, true);
     load_scene_volume(s);
     const RenderResult after = render(s, caches, never);
-    EXPECT_EQ(after.stats.path, "fresh");
+    EXPECT_EQ(after.stats.path, RenderPath::fresh);
     Scene uncached = s;
     uncached.render.cache = false;
     EXPECT_LE(compare_images(after.image, render_once(uncached).image).max_abs, 1.0 / 255);

@@ -41,13 +41,13 @@ double worst_recomposite_error(Scene base, int bits, int edits, std::uint32_t se
     base.sampling.value_bits = bits;
     RenderCaches caches;
     CancelToken never;
-    EXPECT_EQ(render(base, caches, never).stats.path, "fresh");
+    EXPECT_EQ(render(base, caches, never).stats.path, RenderPath::fresh);
     double worst = 0.0;
     for (int e = 0; e < edits; ++e) {
         Scene edited = base;
         random_maps(edited, rng);
         const RenderResult cached = render(edited, caches, never);
-        EXPECT_EQ(cached.stats.path, "recomposite") << "edit " << e;
+        EXPECT_EQ(cached.stats.path, RenderPath::recomposite) << "edit " << e;
         Scene fresh = edited;
         fresh.render.cache = false;
         worst = std::max(worst, compare_images(cached.image, render_once(fresh).image).max_abs);
@@ -95,7 +95,7 @@ private:
 };
 
 // Renders `base` (filling the cache), then `changed`, and returns the second path.
-std::string path_after_change(const Scene& base, const Scene& changed) {
+RenderPath path_after_change(const Scene& base, const Scene& changed) {
     RenderCaches caches;
     CancelToken never;
     render(base, caches, never);
@@ -128,8 +128,8 @@ TEST(SampleCache, EveryKeyFieldForcesAFreshRender) {
     cases.add("lighting.k", [](Scene& s) { s.lighting.k = 2.0; });
     cases.add("render.reference", [](Scene& s) { s.render.reference = true; });
     for (const auto& [name, scene] : cases) {
-        const std::string path = path_after_change(base, scene);
-        EXPECT_TRUE(path == "fresh" || path == "reference") << name << " gave " << path;
+        const RenderPath path = path_after_change(base, scene);
+        EXPECT_TRUE(path == RenderPath::fresh || path == RenderPath::reference) << name << " gave " << to_string(path);
     }
 }
 
@@ -149,13 +149,13 @@ TEST(SampleCache, EveryNonKeyFieldReusesTheCache) {
     cases.add("render.ert", [](Scene& s) { s.render.ert = 0.01; });
     cases.add("render.progressive", [](Scene& s) { s.render.progressive = true; s.image.background = {0, 0, 1}; });
     for (const auto& [name, scene] : cases) {
-        const std::string path = path_after_change(base, scene);
-        EXPECT_TRUE(path == "recomposite" || path == "overlay") << name << " gave " << path;
+        const RenderPath path = path_after_change(base, scene);
+        EXPECT_TRUE(path == RenderPath::recomposite || path == RenderPath::overlay) << name << " gave " << to_string(path);
     }
 }
 
 TEST(SampleCache, UnchangedSceneIsNotRecomputed) {
-    EXPECT_EQ(path_after_change(small_head(), small_head()), "unchanged");
+    EXPECT_EQ(path_after_change(small_head(), small_head()), RenderPath::unchanged);
 }
 
 TEST(SampleCache, DisabledCacheRendersFreshEveryTime) {
@@ -166,7 +166,7 @@ TEST(SampleCache, DisabledCacheRendersFreshEveryTime) {
     for (int i = 0; i < 3; ++i) {
         s.opacity_map.points[2].alpha = 0.1 + 0.1 * i;
         const RenderResult r = render(s, caches, never);
-        EXPECT_EQ(r.stats.path, "fresh");
+        EXPECT_EQ(r.stats.path, RenderPath::fresh);
         EXPECT_EQ(r.stats.cache_bytes, 0u);
     }
 }
@@ -186,7 +186,7 @@ TEST(SampleCache, OverBudgetKeepsOnlyTheBaseLevelAndStaysCorrect) {
     EXPECT_LE(base.stats.cache_bytes, tight.render.cache_budget_mb * 1024 * 1024);
     tight.opacity_map.points[2].alpha = 0.2;
     const RenderResult edited = render(tight, small, never);
-    EXPECT_EQ(edited.stats.path, "recomposite");
+    EXPECT_EQ(edited.stats.path, RenderPath::recomposite);
     Scene fresh = tight;
     fresh.render.cache = false;
     EXPECT_LE(compare_images(edited.image, render_once(fresh).image).max_abs, 1.0 / 255);
@@ -203,7 +203,7 @@ TEST(SampleCache, CacheOfOneVolumeIsNeverUsedForAnother) {
     CancelToken never;
     render(a, caches, never);
     const RenderResult rb = render(b, caches, never);
-    EXPECT_EQ(rb.stats.path, "fresh");
+    EXPECT_EQ(rb.stats.path, RenderPath::fresh);
     Scene b_fresh = b;
     b_fresh.render.cache = false;
     EXPECT_LE(compare_images(rb.image, render_once(b_fresh).image).max_abs, 1.0 / 255);
@@ -216,7 +216,7 @@ TEST(SampleCache, CancelledFillLeavesNoHalfCache) {
     cancelled.cancel();
     EXPECT_THROW(render(s, caches, cancelled), RenderCancelled);
     CancelToken never;
-    EXPECT_EQ(render(s, caches, never).stats.path, "fresh");
+    EXPECT_EQ(render(s, caches, never).stats.path, RenderPath::fresh);
 }
 
 }  // namespace

@@ -48,11 +48,11 @@ TEST(Overlay, EqualsAFullRecompositeForRandomSeedEdits) {
         else
             s.matte.seeds[std::size_t(u(rng) * double(s.matte.seeds.size()))].radius = 2 + 80 * u(rng);
         const RenderResult o = render(s, overlay_caches, never);
-        overlays += o.stats.path == "overlay";
+        overlays += o.stats.path == RenderPath::overlay;
         full = s;
         full.render.overlay = false;
         const RenderResult f = render(full, full_caches, never);
-        ASSERT_EQ(f.stats.path, "recomposite");
+        ASSERT_EQ(f.stats.path, RenderPath::recomposite);
         ASSERT_LE(compare_images(o.image, f.image).max_abs, 1e-6) << "step " << step;
     }
     EXPECT_EQ(overlays, 100);
@@ -66,7 +66,7 @@ TEST(Overlay, RecomputesOnlyPixelsNearTheChangedSeed) {
     render(s, caches, never);
     s.matte.seeds[0].position = {110, 80, 150};
     const RenderResult r = render(s, caches, never);
-    EXPECT_EQ(r.stats.path, "overlay");
+    EXPECT_EQ(r.stats.path, RenderPath::overlay);
     EXPECT_GT(r.stats.pixels_recomputed, 0u);
     EXPECT_LT(r.stats.pixels_recomputed, std::uint64_t(64 * 64 / 4));
 }
@@ -136,7 +136,7 @@ TEST_P(Progressive, FinalLevelEqualsANonProgressiveRender) {
     s.matte.seeds[0].position = {140, 100, 120};
     strides.clear();
     const RenderResult o = render(s, caches, never, [&](const Image&, const LevelReport& l) { strides.push_back(l.stride); });
-    EXPECT_EQ(o.stats.path, "overlay");
+    EXPECT_EQ(o.stats.path, RenderPath::overlay);
     EXPECT_EQ(strides, (std::vector<int>{4, 2, 1}));
     RenderCaches other;
     flat = s;

@@ -35,7 +35,7 @@ TEST(Explorer, StartsOnTheHeadPhantomWithNoArgument) {
     ASSERT_EQ(r.exit_code, 0) << r.log;
     EXPECT_EQ(r.state["volume"]["dims"], json({256, 256, 128}));
     EXPECT_FALSE(r.state["message"]["error"].get<bool>()) << r.state["message"];
-    EXPECT_EQ(r.state["render"]["path"], "fresh");
+    EXPECT_EQ(render_path(r.state), RenderPath::fresh);
     EXPECT_EQ(r.state["render"]["error"], "");
     const Image shot = read_image(dir + "/shot.png");
     EXPECT_EQ(shot.width, 1100);
@@ -77,7 +77,7 @@ TEST(Explorer, OpensASceneFile) {
     ASSERT_EQ(r.state["seeds"].size(), 1u);
     EXPECT_EQ(r.state["seeds"][0]["position"], json({0.0, 0.0, 0.0}));
     EXPECT_TRUE(r.state["scene"]["matte"]["enabled"].get<bool>());
-    EXPECT_EQ(r.state["render"]["path"], "fresh");
+    EXPECT_EQ(render_path(r.state), RenderPath::fresh);
 }
 
 TEST(Explorer, ABadPathShowsTheErrorInTheWindow) {
@@ -138,7 +138,7 @@ TEST(Explorer, AClickInTheSlicerPlantsASeedAndTheRenderChangesOnlyAroundIt) {
     ASSERT_EQ(r.exit_code, 0) << r.log;
     ASSERT_EQ(r.state["seeds"].size(), 2u) << "shift-click adds a seed";
     EXPECT_EQ(r.state["selected"], 1);
-    EXPECT_EQ(r.state["render"]["path"], "overlay");
+    EXPECT_EQ(render_path(r.state), RenderPath::overlay);
     const Disc seed = seed_on_screen(r.state, 1);
     const Disc old_seed = seed_on_screen(r.state, 0);
     const double k = (rect_of(r.state, "render")[3] - rect_of(r.state, "render")[1]) / 96.0;
@@ -168,7 +168,7 @@ TEST(Explorer, ADragInTheRenderViewOrbitsTheCamera) {
     const ExplorerRun r = run_explorer(dir, {dir + "/small.vseeds.json"}, events);
     ASSERT_EQ(r.exit_code, 0) << r.log;
     EXPECT_NE(r.state["scene"]["camera"]["eye_dir"], layout.state["scene"]["camera"]["eye_dir"]);
-    EXPECT_EQ(r.state["render"]["path"], "fresh");
+    EXPECT_EQ(render_path(r.state), RenderPath::fresh);
     const auto rect = rect_of(r.state, "render");
     const RegionDiff d = diff_in_rect(read_image(dir + "/before.png"), read_image(dir + "/after.png"), rect);
     EXPECT_GT(d.total, int(0.03 * (rect[2] - rect[0]) * (rect[3] - rect[1])));
@@ -274,7 +274,7 @@ TEST(ExplorerMaps, AddingAColourKeyAndDraggingItRecoloursTheRender) {
     }, layout);
     ASSERT_EQ(r.exit_code, 0) << r.log;
     EXPECT_EQ(r.state["scene"]["colour_map"]["keys"].size(), layout["scene"]["colour_map"]["keys"].size() + 1);
-    EXPECT_NE(r.state["render"]["path"], "fresh") << "a colour edit re-composites";
+    EXPECT_NE(render_path(r.state), RenderPath::fresh) << "a colour edit re-composites";
     const auto rect = rect_of(r.state, "render");
     const RegionDiff d = diff_in_rect(read_image(dir + "/before.png"), read_image(dir + "/after.png"), rect);
     EXPECT_GT(d.total, 100) << "the render did not change";
@@ -295,7 +295,7 @@ TEST(ExplorerMaps, AddingAndDraggingAnOpacityPointChangesTheRender) {
     }, layout);
     ASSERT_EQ(r.exit_code, 0) << r.log;
     EXPECT_EQ(r.state["scene"]["opacity_map"]["points"].size(), layout["scene"]["opacity_map"]["points"].size() + 1);
-    EXPECT_NE(r.state["render"]["path"], "fresh") << "an opacity edit re-composites";
+    EXPECT_NE(render_path(r.state), RenderPath::fresh) << "an opacity edit re-composites";
     const auto rect = rect_of(r.state, "render");
     const RegionDiff d = diff_in_rect(read_image(dir + "/before.png"), read_image(dir + "/after.png"), rect);
     EXPECT_GT(d.total, 100) << "the render did not change";

@@ -4,12 +4,15 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include "core/render/render_types.h"
 #include "core/util/image.h"
+#include "test_support.h"
 
 namespace vs::testing {
 
@@ -25,6 +28,14 @@ struct ExplorerRun {
     nlohmann::json state;  // the --state dump (null when it was not written)
     std::string log;       // stderr
 };
+
+// The path of the explorer's last render, from its state dump: nullopt before the first render
+// or for a name that is no path.
+inline std::optional<RenderPath> render_path(const nlohmann::json& state) {
+    const nlohmann::json::json_pointer at("/render/path");
+    if (!state.contains(at) || !state[at].is_string()) return std::nullopt;
+    return parse_render_path(state[at].get<std::string>());
+}
 
 // Runs `vseeds ARGS --size 1100x750 --render-size 96 --state DIR/state.json` under xvfb-run,
 // with `events` (if not null) written to DIR/events.json and passed as --replay.
