@@ -24,9 +24,12 @@ public:
     RenderCaches& operator=(const RenderCaches&) = delete;
     std::size_t sample_cache_bytes() const;
     void clear();
-    RenderCachesImpl& impl() { return *impl_; }
 
 private:
+    // What the caches hold, and when it is valid, is the renderer's business alone.
+    friend RenderResult render(const Scene&, RenderCaches&, const CancelToken&, const LevelCallback&,
+                               const RenderPolicy&);
+    RenderCachesImpl& impl() { return *impl_; }
     std::unique_ptr<RenderCachesImpl> impl_;
 };
 
