@@ -2,14 +2,12 @@
 #pragma once
 
 #include <memory>
-#include <vector>
 
-#include "core/cache/cache_keys.h"
+#include "core/cache/sample_cache.h"
 #include "core/march/composite_tables.h"
 #include "core/march/gradient_volume.h"
-#include "core/util/image.h"
-#include "core/cache/sample_cache.h"
 #include "core/march/skip_grid.h"
+#include "core/render/path_choice.h"
 
 namespace vs {
 
@@ -24,15 +22,7 @@ public:
     SampleCache samples;
     CompositeTables tables;  // for the current maps; rebuilt when tables.key changes
 
-    // The last finished composite, for overlays: valid while its sample cache and composite
-    // key still hold; `seeds` are the seeds it was composited with.
-    struct LastFrame {
-        bool valid = false;
-        SampleKey sample_key;
-        CompositeKey composite_key;
-        std::vector<Seed> seeds;
-        Image image;
-    } last;
+    LastFrame last;  // for overlays and unchanged frames
 
 private:
     std::uint64_t gradient_volume_id_ = 0;

@@ -1,0 +1,41 @@
+// The frame's setup, its tallies, and the composite tables and skip grid it prepares on demand.
+#include "frame.h"
+
+namespace vs {
+
+void Counters::report(RenderStats& st) const {
+    for (const Tally& t : local_) {
+        st.rays += t.rays;
+        st.samples += t.samples;
+        st.samples_visited += t.visited;
+        st.pixels_recomputed += t.pixels;
+    }
+}
+
+Frame::Frame(const Scene& s, RenderCachesImpl& c, const CancelToken& cancel_token, const LevelCallback& level,
+             const RenderPolicy& policy)
+    : scene(s), caches(c), cancel(cancel_token), on_level(level), use_cache(s.render.cache && policy.use_cache),
+      start(RenderClock::now()), setup(make_render_setup(s)), grad(c.gradient(*s.volume.data, s.sampling.gradient)),
+      background(s.image.background) {}
+
+void Frame::prepare_skip_grid() {
+    skip = std::make_unique<SkipGrid>(caches.block_ranges(*scene.volume.data), setup->table, setup->spacing);
+}
+
+void Frame::prepare_tables(const CompositeKey& composite) {
+    CompositeTables& t = caches.tables;
+    const CompositeTablesKey key = composite_tables_key(*setup, composite);
+    if (t.key != key) {
+        build_composite_tables(*setup, t);
+        t.key = key;
+    }
+    tables = &t;
+    bind_chunk_composites();
+}
+
+void Frame::bind_chunk_composites() {
+    SampleCache& cache = caches.samples;
+    if (cache.composites_key() != tables->key) cache.invalidate_chunk_composites(*tables->key);
+}
+
+}  // namespace vs

@@ -1,0 +1,86 @@
+// One frame in flight: what every render path reads, and how a path runs its progressive levels.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+#include <memory>
+#include <utility>
+
+#include <tbb/enumerable_thread_specific.h>
+
+#include "core/march/composite_tables.h"
+#include "core/march/gradient_volume.h"
+#include "core/march/render_setup.h"
+#include "core/march/skip_grid.h"
+#include "core/render/pixel_scheduler.h"
+#include "core/render/render_caches.h"
+#include "core/render/render_types.h"
+#include "core/util/cancel.h"
+
+namespace vs {
+
+// Composites (fresh or cached; never the reference or a cache fill) may stop once transmittance
+// falls below this: the pixel then differs from the untruncated sum by at most
+// 2^-12 (max S + |background|), under 1/16 of a display level.
+constexpr double kCompositeErt = 1.0 / 4096.0;
+
+// Per-thread tallies, summed once at the end: shared atomics bounced one cache line between
+// the cores on every pixel.
+class Counters {
+public:
+    void add(std::uint64_t r, std::uint64_t s, std::uint64_t v) {
+        Tally& t = local_.local();
+        t.rays += r;
+        t.samples += s;
+        t.visited += v;
+        t.pixels += 1;
+    }
+    void report(RenderStats& st) const;
+
+private:
+    struct Tally {
+        std::uint64_t rays = 0, samples = 0, visited = 0, pixels = 0;
+    };
+    tbb::enumerable_thread_specific<Tally> local_;
+};
+
+struct Frame {
+    // Builds the render setup, and the gradient volume if the caches do not hold it yet.
+    Frame(const Scene& scene, RenderCachesImpl& caches, const CancelToken& cancel, const LevelCallback& on_level,
+          const RenderPolicy& policy);
+
+    const Scene& scene;
+    RenderCachesImpl& caches;
+    const CancelToken& cancel;
+    const LevelCallback& on_level;
+    const bool use_cache;  // the scene's render.cache and the policy's
+    const RenderClock::time_point start;
+    const std::unique_ptr<RenderSetup> setup;
+    const GradientVolume& grad;
+    const glm::vec3 background;
+    Counters counters;
+    const CompositeTables* tables = nullptr;  // set by prepare_tables
+    std::unique_ptr<SkipGrid> skip;           // set by prepare_skip_grid
+
+    int width() const { return scene.image.width; }
+    int height() const { return scene.image.height; }
+    PixelMask full() const { return {{0, 0, width(), height()}, 0, {}}; }
+    float composite_ert() const { return float(std::max(setup->ert, kCompositeErt)); }
+
+    // Empty-space skipping for fresh samples that are composited but not cached.
+    void prepare_skip_grid();
+    // Points `tables` at tables for the current maps, building them only when they changed.
+    void prepare_tables(const CompositeKey& composite);
+    // Chunk composites built under other tables (or by another fill) are forgotten.
+    void bind_chunk_composites();
+
+    // shade(x, y) over `mask` of `image`, coarse to fine when the scene is progressive; see
+    // run_levels for `preview`.
+    template <class Shade, class Preview = std::nullptr_t>
+    void run(Image& image, const PixelMask& mask, RenderStats& st, Shade&& shade, Preview&& preview = nullptr) {
+        run_levels(image, mask, scene.render.progressive, cancel, start, st, on_level, std::forward<Shade>(shade),
+                   std::forward<Preview>(preview));
+    }
+};
+
+}  // namespace vs

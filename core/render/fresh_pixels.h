@@ -1,0 +1,37 @@
+// Pixels sampled from the volume and composited at once, without the cache: the reference
+// mode's, in double, and the fast path's (early termination, empty-space skipping).
+#pragma once
+
+#include <cstdint>
+
+#include "core/march/fresh_march.h"
+#include "core/march/ray_march.h"
+#include "core/render/frame.h"
+
+namespace vs {
+
+inline glm::vec3 reference_pixel(Frame& f, int x, int y) {
+    const RenderSetup& s = *f.setup;
+    const Ray ray = s.camera.pixel_ray(x, y);
+    const RayGeometry g = ray_geometry(ray, s.box, s.step);
+    if (g.n == 0) return f.background;
+    auto exact = [&](double v) { return glm::dvec4(s.colour(v), s.opacity(v)); };
+    f.counters.add(1, g.n, g.n);
+    return march_reference<double>(s, f.grad, ray, g, exact);
+}
+
+// Needs the frame's tables, and its skip grid for skipping.
+inline glm::vec3 fresh_ray(Frame& f, const Ray& ray, const RayGeometry& g) {
+    if (g.n == 0) return f.background;
+    std::uint32_t taken = 0;
+    const glm::vec3 c = march_fresh_lanes(*f.setup, f.grad, ray, g, *f.tables, f.composite_ert(), f.skip.get(), taken);
+    f.counters.add(1, taken, taken);
+    return c;
+}
+
+inline glm::vec3 fresh_pixel(Frame& f, int x, int y) {
+    const Ray ray = f.setup->camera.pixel_ray(x, y);
+    return fresh_ray(f, ray, ray_geometry(ray, f.setup->box, f.setup->step));
+}
+
+}  // namespace vs
