@@ -1,5 +1,4 @@
-// Pixels composited from the sample cache: the one walk that re-composites, overlays and the
-// cache fill's own composite all share, so that they agree to the bit.
+// Pixels composited from the sample cache: one walk for re-composites, overlays and fills alike.
 #pragma once
 
 #include <algorithm>

@@ -1,5 +1,4 @@
-// The fresh pass that fills the sample cache: every ray sampled to its end and stored, then
-// composited from what was stored, exactly as every later re-composite will do it.
+// The fresh pass that fills the sample cache and composites each pixel from what it stored.
 #include "core/march/cache_fill.h"
 #include "core/render/cached_pixels.h"
 #include "core/render/render_passes.h"
@@ -65,7 +64,8 @@ void fill_pass(Frame& f, Image& image, RenderStats& st, const SampleKey& key) {
         if (!cache.has_pixel(x, y)) return fresh_ray(f, ray, g);
         if (g.n == 0) return f.background;
         // Sampling to the end of the ray (no early termination) so later opacity edits
-        // can reveal anything.
+        // can reveal anything; then the pixel is composited from what was stored, exactly
+        // as every later re-composite will do it.
         const std::uint64_t offset = cache.offset(x, y);
         fill_ray(*f.setup, f.grad, ray, g, cache, offset);
         const glm::vec3 c = composite_cached(f, ray, g, offset, g.n);

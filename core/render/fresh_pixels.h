@@ -1,5 +1,4 @@
-// Pixels sampled from the volume and composited at once, without the cache: the reference
-// mode's, in double, and the fast path's (early termination, empty-space skipping).
+// Pixels sampled from the volume without the cache: the reference mode's, and the fast path's.
 #pragma once
 
 #include <cstdint>
@@ -20,7 +19,8 @@ inline glm::vec3 reference_pixel(Frame& f, int x, int y) {
     return march_reference<double>(s, f.grad, ray, g, exact);
 }
 
-// Needs the frame's tables, and its skip grid for skipping.
+// With early termination, and empty-space skipping where the frame prepared its skip grid;
+// needs the frame's tables.
 inline glm::vec3 fresh_ray(Frame& f, const Ray& ray, const RayGeometry& g) {
     if (g.n == 0) return f.background;
     std::uint32_t taken = 0;

@@ -1,5 +1,4 @@
-// The cache keys follow file contents: a map or volume file changed on disk and read again is a
-// new key, though its name is the same.
+// The cache keys follow file contents: a map or volume file changed on disk is a new key.
 #include <gtest/gtest.h>
 
 #include <cstdint>
