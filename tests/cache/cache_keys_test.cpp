@@ -52,7 +52,9 @@ TEST(CacheKeys, AColourMapFileChangedOnDiskRecompositesInItsNewColours) {
 
     testing::write_text(dir + "/map.json", paraview_map(blue));
     Scene again = load_scene_file(scene_path);
-    ASSERT_EQ(again.colour_map.file, first.colour_map.file);
+    // Re-imported under the same name: only the file's contents differ.
+    ASSERT_EQ(std::get<ColourFileSource>(again.colour_map.source).path,
+              std::get<ColourFileSource>(first.colour_map.source).path);
     again.volume.data = first.volume.data;
     const RenderResult after = render(again, caches, never);
     EXPECT_EQ(after.stats.path, RenderPath::recomposite);
@@ -75,7 +77,7 @@ TEST(CacheKeys, AVolumeFileChangedOnDiskIsSampledAgain) {
     write_ramp_volume(path, false);
     Scene s = testing::ambient_scene(nullptr, 16, 16);
     s.volume.path = path;
-    s.colour_map.keys = {{0, {0, 0, 0}}, {140, {1, 1, 1}}};
+    s.colour_map.explicit_keys() = {{0, {0, 0, 0}}, {140, {1, 1, 1}}};
     s.opacity_map = testing::constant_opacity(0.5);
     load_scene_volume(s);
     RenderCaches caches;

@@ -70,7 +70,7 @@ TEST(SampleCache, SmallestDepthCueKeepsTheCachedShadeExact) {
     render(s, caches, never);
     s.opacity_map.explicit_points() = {{0, 0}, {500, 0}, {800, 0.2}, {1000, 0}, {1600, 0}, {2400, 0.7}};
     const RenderResult cached = render(s, caches, never);
-    ASSERT_EQ(cached.stats.path, "recomposite");
+    ASSERT_EQ(cached.stats.path, RenderPath::recomposite);
     s.render.cache = false;
     const ImageError e = compare_images(cached.image, render_once(s).image);
     EXPECT_LE(e.max_abs, 1.0 / 255);

@@ -164,7 +164,7 @@ TEST(RenderWorker, TheFinalLevelOfTheNewestRequestAlwaysArrives) {
     EXPECT_TRUE(last.finished);
     EXPECT_EQ(last.version, version);
     EXPECT_EQ(texture.pixels, render_now(newest).pixels);
-    EXPECT_EQ(last.stats.path, "overlay") << "the test meant to hand over partial rectangles";
+    EXPECT_EQ(last.stats.path, RenderPath::overlay) << "the test meant to hand over partial rectangles";
 }
 
 TEST(RenderWorker, TheRequestsPolicyReachesTheRendererAndTheSceneStaysAsPublished) {

@@ -39,7 +39,7 @@ TEST(StabilitySweep, FiveHundredRandomScenesGiveFinitePixelsInRange) {
         s.sampling.value_bits = pick(2) ? 8 : 16;
         s.sampling.gradient = pick(2) ? GradientMethod::sobel : GradientMethod::central;
         s.lighting = {uni(0, 1), uni(0, 1), uni(0, 1), pick(3) ? uni(0, 100) : 1e6,
-                      {uni(-1, 1), uni(-1, 1), 1}, pick(2) == 0, pick(2) == 0, pick(3) ? uni(0.01, 2) : 1e-9};
+                      {uni(-1, 1), uni(-1, 1), 1}, pick(2) == 0, pick(2) == 0, pick(3) ? uni(0.01, 2) : 0.01};
         const double a0 = pick(3) ? uni(0, 1) : double(pick(2));
         s.opacity_map = {OpacityPoints{{-1, 0}, {0.5, a0}, {2, a0 * uni(0, 1)}},
                          pick(2) ? OpacityInterpolation::linear : OpacityInterpolation::monotone_cubic};

@@ -19,7 +19,7 @@ using nlohmann::json;
 
 // The one place that reads a render's path, so a change of RenderStats::path's type touches
 // one line.
-std::string path_name(const RenderStats& stats) { return stats.path; }
+std::string path_name(const RenderStats& stats) { return to_string(stats.path); }
 
 // The render path a change of a field must lead to. A reference render never uses the caches,
 // so a field that asks for one shows as "reference" rather than "fresh".
