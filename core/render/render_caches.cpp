@@ -28,6 +28,10 @@ RenderCaches::~RenderCaches() = default;
 std::size_t RenderCaches::sample_cache_bytes() const {
     return impl_->samples.complete ? impl_->samples.bytes() : 0;
 }
-void RenderCaches::clear() { impl_ = std::make_unique<RenderCachesImpl>(); }
+void RenderCaches::clear() {
+    // The old caches go first, so their blocks are free for the new ones to reuse warm.
+    impl_.reset();
+    impl_ = std::make_unique<RenderCachesImpl>();
+}
 
 }  // namespace vs
