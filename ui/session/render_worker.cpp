@@ -19,6 +19,9 @@ void lower_this_thread_priority() { setpriority(PRIO_PROCESS, static_cast<id_t>(
 class LowPriorityObserver : public tbb::task_scheduler_observer {
 public:
     explicit LowPriorityObserver(tbb::task_arena& arena) : tbb::task_scheduler_observer(arena) { observe(true); }
+    // Unregistered here, before this class is gone: oneTBB may still call on_scheduler_entry
+    // while the base destructor runs (a race on the vptr, which TSan reports).
+    ~LowPriorityObserver() override { observe(false); }
     void on_scheduler_entry(bool) override { lower_this_thread_priority(); }
 };
 
