@@ -37,13 +37,11 @@ public:
     using std::runtime_error::runtime_error;
 };
 
-json read_json_file(const std::string& path, const char* what) {
-    const std::optional<std::string> text = read_text_file(path);
-    if (!text) throw CliError(std::string("cannot open ") + what + " \"" + path + "\"");
-    if (auto problem = json_depth_problem(*text)) throw CliError(std::string(what) + " \"" + path + "\" " + *problem);
-    json j = json::parse(*text, nullptr, false);
-    if (j.is_discarded()) throw CliError(std::string(what) + " \"" + path + "\" is not valid JSON");
-    return j;
+json read_json_input(const std::string& path, const char* what) {
+    JsonFile file = read_json_file(path);
+    if (file.unreadable) throw CliError(std::string("cannot open ") + what + " \"" + path + "\"");
+    if (!file.value) throw CliError(std::string(what) + " \"" + path + "\" " + file.problem);
+    return std::move(*file.value);
 }
 
 json stats_json(const RenderStats& s, const std::string& out) {
@@ -79,7 +77,7 @@ Scene assemble_scene(const CliOptions& o, json& scene_json, std::string& base_di
     if (o.scene_path.empty()) {
         scene_json = scene_to_json(default_scene());
     } else {
-        scene_json = read_json_file(o.scene_path, "scene file");
+        scene_json = read_json_input(o.scene_path, "scene file");
         base_dir = std::filesystem::path(o.scene_path).parent_path().string();
     }
     for (const std::string& s : o.overrides) apply_override(scene_json, s);
@@ -149,7 +147,7 @@ SequenceStep read_sequence_step(const CliOptions& o, const json& step, const std
 std::vector<SequenceStep> read_sequence(const CliOptions& o, const json& scene_json, const std::string& base_dir) {
     std::vector<SequenceStep> steps;
     if (o.sequence_path.empty()) return steps;
-    const json seq = read_json_file(o.sequence_path, "sequence file");
+    const json seq = read_json_input(o.sequence_path, "sequence file");
     if (!seq.is_array()) throw CliError("sequence file \"" + o.sequence_path + "\" must be a JSON list of steps");
     json current = scene_json;
     for (std::size_t i = 0; i < seq.size(); ++i)

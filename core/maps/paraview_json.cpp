@@ -71,14 +71,9 @@ void write_atomically(const json& j, const std::string& path) {
 }
 
 json read_json(const std::string& path) {
-    const std::optional<std::string> text = read_text_file(path);
-    if (!text) fail(path, "cannot be opened");
-    if (auto problem = json_depth_problem(*text)) fail(path, *problem);
-    try {
-        return json::parse(*text);
-    } catch (const json::parse_error& e) {
-        fail(path, std::string("is not valid JSON: ") + e.what());
-    }
+    JsonFile file = read_json_file(path);
+    if (!file.value) fail(path, file.problem);
+    return std::move(*file.value);
 }
 
 }  // namespace

@@ -10,16 +10,10 @@ namespace vs {
 using nlohmann::json;
 
 Scene load_scene_file(const std::string& path) {
-    const std::optional<std::string> text = read_text_file(path);
-    if (!text) throw SceneError("cannot open scene file \"" + path + "\"");
-    if (auto problem = json_depth_problem(*text)) throw SceneError("scene file \"" + path + "\" " + *problem);
-    json j;
-    try {
-        j = json::parse(*text);
-    } catch (const json::parse_error& e) {
-        throw SceneError("scene file \"" + path + "\" is not valid JSON: " + e.what());
-    }
-    return scene_from_json(j, std::filesystem::path(path).parent_path().string());
+    const JsonFile file = read_json_file(path);
+    if (file.unreadable) throw SceneError("cannot open scene file \"" + path + "\"");
+    if (!file.value) throw SceneError("scene file \"" + path + "\" " + file.problem);
+    return scene_from_json(*file.value, std::filesystem::path(path).parent_path().string());
 }
 
 void save_scene_file(const Scene& scene, const std::string& path) {

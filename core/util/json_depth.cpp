@@ -25,10 +25,16 @@ std::optional<std::string> json_depth_problem(std::string_view text, int max_dep
     return std::nullopt;
 }
 
-std::optional<std::string> read_text_file(const std::string& path) {
+JsonFile read_json_file(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in) return std::nullopt;
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    if (!in) return {std::nullopt, true, "cannot be opened"};
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (auto problem = json_depth_problem(text)) return {std::nullopt, false, *problem};
+    try {
+        return {nlohmann::json::parse(text), false, ""};
+    } catch (const nlohmann::json::parse_error& e) {
+        return {std::nullopt, false, std::string("is not valid JSON: ") + e.what()};
+    }
 }
 
 }  // namespace vs
