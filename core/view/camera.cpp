@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 namespace vs {
@@ -19,6 +21,21 @@ Box data_box(const Volume& v) {
             b.lo[a] = -0.5 * v.spacing()[a];
             b.hi[a] = 0.5 * v.spacing()[a];
         }
+    }
+    return b;
+}
+
+Box world_box(const Volume& v) {
+    const Box grid = data_box(v);
+    const PhysicalSpace& space = v.physical_space();
+    Box b{glm::dvec3(std::numeric_limits<double>::infinity()),
+          glm::dvec3(-std::numeric_limits<double>::infinity())};
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::dvec3 g{(corner & 1) ? grid.hi.x : grid.lo.x, (corner & 2) ? grid.hi.y : grid.lo.y,
+                           (corner & 4) ? grid.hi.z : grid.lo.z};
+        const glm::dvec3 w = space.world_from_grid(g);
+        b.lo = glm::min(b.lo, w);
+        b.hi = glm::max(b.hi, w);
     }
     return b;
 }

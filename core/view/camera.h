@@ -13,7 +13,7 @@ struct Ray {
     double t_min;    // rays start here: -inf for orthographic, 0 (the eye) for perspective
 };
 
-// World-space axis-aligned box of the data: [0, n-1] * spacing, widened to one voxel on any
+// Grid-space axis-aligned box of the data: [0, n-1] * spacing, widened to one voxel on any
 // axis with a single voxel so that 1xN and 1x1xN volumes remain visible.
 struct Box {
     glm::dvec3 lo, hi;
@@ -22,6 +22,9 @@ struct Box {
 };
 
 Box data_box(const Volume& volume);
+// The axis-aligned box in world (physical) space around the data box's eight corners; equal to
+// data_box() when the volume's physical space is the identity.
+Box world_box(const Volume& volume);
 
 // Clips a ray to the box: returns false when it misses, else [t0, t1] with t0 >= ray.t_min.
 bool clip_ray(const Ray& ray, const Box& box, double& t0, double& t1);

@@ -137,6 +137,12 @@ Volume::Volume(int nx, int ny, int nz, glm::dvec3 spacing, std::vector<float> va
 
 double Volume::voxel_step() const { return std::min({spacing_.x, spacing_.y, spacing_.z}); }
 
+void Volume::set_physical_space(const PhysicalSpace& space) {
+    if (const char* problem = space.problem())
+        throw std::invalid_argument(std::string("volume orientation: ") + problem);
+    physical_ = space;
+}
+
 glm::dvec3 Volume::world_extent() const {
     return glm::dvec3(nx() - 1, ny() - 1, nz() - 1) * spacing_;
 }

@@ -5,9 +5,12 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/vec3.hpp>
+
+#include "core/volume/physical_space.h"
 
 namespace vs {
 
@@ -48,6 +51,15 @@ public:
     // World-space extent of the data box [0, n-1] * spacing.
     glm::dvec3 world_extent() const;
 
+    // Where the grid sits in physical space (identity unless the file said otherwise).
+    const PhysicalSpace& physical_space() const { return physical_; }
+    // Set by loaders before the volume is shared; throws std::invalid_argument naming the
+    // problem when PhysicalSpace::problem() finds one.
+    void set_physical_space(const PhysicalSpace& space);
+    // The file's modality code where it has one ("CT", "MR", ...), else empty.
+    const std::string& modality() const { return modality_; }
+    void set_modality(std::string modality) { modality_ = std::move(modality); }
+
     ScalarType source_type() const { return source_type_; }
     const std::string& name() const { return name_; }
     // A process-unique id: caches keyed on it are never reused for another volume.
@@ -75,6 +87,8 @@ private:
     std::vector<float> values_;
     ScalarType source_type_;
     std::string name_;
+    PhysicalSpace physical_;
+    std::string modality_;
     std::uint64_t id_;
     ValueRange range_;
     std::size_t non_finite_ = 0;

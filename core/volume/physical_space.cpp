@@ -1,0 +1,42 @@
+// The rigid map between grid space and physical (world) space, and its validity check.
+#include "physical_space.h"
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+namespace vs {
+
+bool PhysicalSpace::is_identity() const {
+    return origin == glm::dvec3(0.0) && directions == glm::dmat3(1.0);
+}
+
+// The directions are orthonormal (problem() is checked when a volume takes them), so the
+// inverse is the transpose.
+glm::dvec3 PhysicalSpace::grid_from_world(glm::dvec3 p) const {
+    return glm::transpose(directions) * (p - origin);
+}
+
+glm::dvec3 PhysicalSpace::grid_direction(glm::dvec3 world_dir) const {
+    return glm::transpose(directions) * world_dir;
+}
+
+const char* PhysicalSpace::problem() const {
+    for (int a = 0; a < 3; ++a) {
+        if (!std::isfinite(origin[a])) return "the origin is not finite";
+        for (int b = 0; b < 3; ++b)
+            if (!std::isfinite(directions[a][b])) return "the axis directions are not finite";
+    }
+    constexpr double kTolerance = 1e-4;
+    for (int a = 0; a < 3; ++a) {
+        if (std::abs(glm::length(directions[a]) - 1.0) > kTolerance)
+            return "an axis direction is not a unit vector";
+        for (int b = a + 1; b < 3; ++b)
+            if (std::abs(glm::dot(directions[a], directions[b])) > kTolerance)
+                return "the axis directions are not perpendicular (a sheared grid is not supported)";
+    }
+    return nullptr;
+}
+
+}  // namespace vs
