@@ -13,6 +13,7 @@
 #include "core/util/atomic_file.h"
 #include "core/util/image_io.h"
 #include "core/util/json_depth.h"
+#include "core/util/memory_budget.h"
 #include "core/io/load_volume.h"
 #include "core/io/volume_info.h"
 #include "core/render/renderer.h"
@@ -39,7 +40,7 @@ public:
 
 json read_json_input(const std::string& path, const char* what) {
     JsonFile file = read_json_file(path);
-    if (file.unreadable) throw CliError(std::string("cannot open ") + what + " \"" + path + "\"");
+    if (file.unreadable) throw CliError(std::string("cannot open ") + what + " \"" + path + "\": it " + file.problem);
     if (!file.value) throw CliError(std::string(what) + " \"" + path + "\" " + file.problem);
     return std::move(*file.value);
 }
@@ -250,7 +251,7 @@ int run_render_cli(int argc, char** argv) {
     try {
         return run(o);
     } catch (const std::exception& e) {
-        std::cerr << "vseeds-render: error: " << e.what() << "\n";
+        std::cerr << "vseeds-render: error: " << error_message(e) << "\n";
         return 1;
     }
 }

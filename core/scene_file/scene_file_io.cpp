@@ -11,7 +11,7 @@ using nlohmann::json;
 
 Scene load_scene_file(const std::string& path) {
     const JsonFile file = read_json_file(path);
-    if (file.unreadable) throw SceneError("cannot open scene file \"" + path + "\"");
+    if (file.unreadable) throw SceneError("cannot open scene file \"" + path + "\": it " + file.problem);
     if (!file.value) throw SceneError("scene file \"" + path + "\" " + file.problem);
     return scene_from_json(*file.value, std::filesystem::path(path).parent_path().string());
 }

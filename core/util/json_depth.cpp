@@ -1,8 +1,13 @@
-// The JSON nesting scan and whole-file reading for JSON inputs.
+// The JSON nesting and duplicate-key checks and whole-file reading for JSON inputs.
 #include "json_depth.h"
 
+#include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <set>
+#include <system_error>
+#include <vector>
 
 namespace vs {
 
@@ -25,13 +30,74 @@ std::optional<std::string> json_depth_problem(std::string_view text, int max_dep
     return std::nullopt;
 }
 
+namespace {
+
+// Parses `text` (throwing nlohmann's parse_error when malformed), noting in `problem` the first
+// key an object repeats: one pass for both jobs.
+nlohmann::json parse_noting_duplicates(std::string_view text, std::optional<std::string>& problem) {
+    using json = nlohmann::json;
+    // The keys seen so far in each object being parsed, innermost last, and the key that led
+    // into each level, so the message can name where the duplicate sits.
+    std::vector<std::set<std::string>> seen;
+    std::vector<std::string> trail;
+    const json::parser_callback_t note_keys = [&](int depth, json::parse_event_t event, json& parsed) {
+        switch (event) {
+            case json::parse_event_t::object_start: seen.emplace_back(); break;
+            case json::parse_event_t::object_end: seen.pop_back(); break;
+            case json::parse_event_t::key: {
+                const auto& key = parsed.get_ref<const std::string&>();
+                trail.resize(std::size_t(std::max(depth, 1)));
+                trail.back() = key;
+                if (!seen.empty() && !seen.back().insert(key).second && !problem) {
+                    std::string where;
+                    // Levels with no key are arrays: "seeds[].r".
+                    for (const auto& k : trail) where += k.empty() ? "[]" : (where.empty() ? "" : ".") + k;
+                    problem = "has the key \"" + where + "\" twice (JSON keys must be unique)";
+                }
+                break;
+            }
+            default: break;
+        }
+        return true;
+    };
+    return json::parse(text, note_keys);
+}
+
+}  // namespace
+
+std::optional<std::string> duplicate_key_problem(std::string_view text) {
+    std::optional<std::string> problem;
+    try {
+        (void)parse_noting_duplicates(text, problem);
+    } catch (const nlohmann::json::exception&) {
+        return std::nullopt;  // malformed: the real parse reports it
+    }
+    return problem;
+}
+
 JsonFile read_json_file(const std::string& path) {
+    // A folder, FIFO or device would make the stream fail obscurely or block forever.
+    std::error_code ec;
+    const auto status = std::filesystem::status(path, ec);
+    if (ec || !std::filesystem::exists(status)) return {std::nullopt, true, "does not exist"};
+    if (std::filesystem::is_directory(status)) return {std::nullopt, true, "is a folder, not a file"};
+    if (!std::filesystem::is_regular_file(status))
+        return {std::nullopt, true, "is not a regular file (a FIFO, socket or device cannot be read as JSON)"};
+    if (std::filesystem::file_size(path, ec) > kMaxJsonBytes)
+        return {std::nullopt, false, "is larger than " + std::to_string(kMaxJsonBytes >> 20) + " MB, too large for a JSON input"};
     std::ifstream in(path, std::ios::binary);
     if (!in) return {std::nullopt, true, "cannot be opened"};
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return parse_json_text(text);
+}
+
+JsonFile parse_json_text(std::string_view text) {
     if (auto problem = json_depth_problem(text)) return {std::nullopt, false, *problem};
     try {
-        return {nlohmann::json::parse(text), false, ""};
+        std::optional<std::string> duplicate;
+        nlohmann::json value = parse_noting_duplicates(text, duplicate);
+        if (duplicate) return {std::nullopt, false, *duplicate};
+        return {std::move(value), false, ""};
     } catch (const nlohmann::json::parse_error& e) {
         return {std::nullopt, false, std::string("is not valid JSON: ") + e.what()};
     }

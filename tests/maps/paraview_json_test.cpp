@@ -94,7 +94,7 @@ TEST(ParaViewJson, BadFilesAreRefusedWithAMessage) {
         read_paraview_colour_map("/nonexistent/map.json");
         ADD_FAILURE() << "a missing file was accepted";
     } catch (const MapFileError& e) {
-        EXPECT_NE(std::string(e.what()).find("\"/nonexistent/map.json\": cannot be opened"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("\"/nonexistent/map.json\": does not exist"), std::string::npos);
     }
 }
 

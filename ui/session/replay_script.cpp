@@ -3,10 +3,10 @@
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
-#include <iterator>
 #include <stdexcept>
 #include <utility>
+
+#include "core/util/json_depth.h"
 
 namespace vs::ui {
 
@@ -56,10 +56,10 @@ ReplayEvent parse_replay_event(const json& j) {
 }
 
 Replay::Replay(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw std::runtime_error("cannot read the replay file " + path);
-    const json j = json::parse(in, nullptr, false);
-    if (j.is_discarded() || !j.is_array()) throw std::runtime_error(path + ": a replay is a JSON array of events");
+    const JsonFile file = read_json_file(path);
+    if (!file.value) throw std::runtime_error("the replay file " + path + " " + file.problem);
+    const json& j = *file.value;
+    if (!j.is_array()) throw std::runtime_error(path + ": a replay is a JSON array of events");
     for (std::size_t i = 0; i < j.size(); ++i) {
         try {
             events_.push_back(parse_replay_event(j[i]));
