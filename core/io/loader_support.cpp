@@ -1,6 +1,8 @@
 // Shared reader helpers: error wording, progress/cancel, overflow-safe sizes, sample conversion.
 #include "core/io/loader_support.h"
 
+#include "core/util/memory_budget.h"
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -50,7 +52,16 @@ std::size_t checked_voxel_count(const LoadContext& ctx, std::int64_t nx, std::in
         m << "dimensions " << dims.str() << " exceed the limit of " << limit << " voxels";
         ctx.fail(m.str());
     }
+    if (auto shortfall = volume_memory_shortfall(nx, ny, nz)) ctx.fail(*shortfall);
     return std::size_t(nx * ny * nz);
+}
+
+std::optional<std::string> volume_memory_shortfall(std::int64_t nx, std::int64_t ny, std::int64_t nz) {
+    const std::uint64_t needed = std::uint64_t(nx) * std::uint64_t(ny) * std::uint64_t(nz) * kRenderBytesPerVoxel;
+    std::ostringstream what;
+    what << "a " << nx << "x" << ny << "x" << nz << " volume (" << kRenderBytesPerVoxel
+         << " bytes per voxel to load and render)";
+    return memory_shortfall(needed, what.str());
 }
 
 std::size_t byte_count(std::size_t voxels, ScalarType type) {

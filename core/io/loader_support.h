@@ -4,6 +4,7 @@
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -35,9 +36,17 @@ private:
 };
 
 // nx*ny*nz as a voxel count, refusing (with a clear error) non-positive or overflowing
-// dimensions and anything above Volume::kMaxVoxels, before anything is allocated.
+// dimensions, anything above Volume::kMaxVoxels and volumes the machine's available memory
+// cannot hold, before anything is allocated.
 std::size_t checked_voxel_count(const LoadContext& ctx, std::int64_t nx, std::int64_t ny,
                                 std::int64_t nz);
+// What a volume of nx*ny*nz voxels costs resident once it renders: the float values the Volume
+// keeps and the float4 (value, gradient) copy the kernels sample (core/march/gradient_volume.h).
+inline constexpr std::uint64_t kRenderBytesPerVoxel = 4 + 16;
+// "a 2048x2048x512 volume needs about 43 GB of memory to load and render ..." when the machine
+// has less memory available than that (core/util/memory_budget.h), else nothing.
+std::optional<std::string> volume_memory_shortfall(std::int64_t nx, std::int64_t ny, std::int64_t nz);
+
 // count * element bytes, which cannot overflow once the count has passed checked_voxel_count.
 std::size_t byte_count(std::size_t voxels, ScalarType type);
 

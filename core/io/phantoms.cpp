@@ -8,6 +8,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
+#include "core/io/loader_support.h"
 #include "core/util/parallel_for.h"
 
 namespace vs {
@@ -142,6 +143,8 @@ glm::ivec3 default_phantom_size(const std::string& name) {
 
 VolumePtr make_phantom(const std::string& name, glm::ivec3 size, float value) {
     if (size == glm::ivec3(0)) size = default_phantom_size(name);
+    if (auto shortfall = io::volume_memory_shortfall(size.x, size.y, size.z))
+        throw std::runtime_error("phantom \"" + name + "\": " + *shortfall);
     if (name == "uniform") return make_uniform_phantom(size, value);
     if (name == "sphere") return make_sphere_phantom(size);
     if (name == "marschner-lobb") return make_marschner_lobb_phantom(size);

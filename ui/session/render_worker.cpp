@@ -9,6 +9,8 @@
 #include <tbb/task_arena.h>
 #include <tbb/task_scheduler_observer.h>
 
+#include "core/util/memory_budget.h"
+
 namespace vs::ui {
 namespace {
 
@@ -109,7 +111,7 @@ void RenderWorker::render_one(const RenderRequest& request) {
         return;  // a newer request (or shutdown) replaced it: it is never reported as finished
     } catch (const std::exception& e) {
         final_update.finished = true;
-        final_update.error = e.what();
+        final_update.error = error_message(e);
     }
     post(std::move(final_update));
 }

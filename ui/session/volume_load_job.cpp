@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "core/scene_file/scene_volume.h"
+#include "core/util/memory_budget.h"
 
 namespace vs::ui {
 
@@ -17,7 +18,7 @@ VolumeLoadJob::VolumeLoadJob(Scene scene, std::string label) : label_(std::move(
             if (!cancel_.load()) result_ = std::move(s);
             else error_ = "Loading " + label_ + " was cancelled.";
         } catch (const std::exception& e) {
-            error_ = cancel_.load() ? "Loading " + label_ + " was cancelled." : std::string(e.what());
+            error_ = cancel_.load() ? "Loading " + label_ + " was cancelled." : error_message(e);
         }
         done_.store(true);
     });

@@ -1,0 +1,30 @@
+// How much memory the machine can give us, and refusing work that would not fit before allocating.
+#pragma once
+
+#include <cstdint>
+#include <exception>
+#include <optional>
+#include <string>
+
+namespace vs {
+
+// Bytes the kernel says can be allocated without swapping (MemAvailable in /proc/meminfo),
+// lowered to what is left under the process's cgroup memory limit when there is one; nothing
+// when neither can be read (then no estimate is refused).
+std::optional<std::uint64_t> available_memory_bytes();
+
+// "1.5 GB", "340 MB", "12 KB": sizes in messages, decimal units as `free -h --si` prints them.
+std::string format_bytes(std::uint64_t bytes);
+
+// A sentence saying that `what` needs about `needed` bytes but only `available` are available,
+// when needed > available; else nothing. The available figure is a parameter so tests can pick it.
+std::optional<std::string> memory_shortfall(std::uint64_t needed, std::uint64_t available,
+                                            const std::string& what);
+// The same against available_memory_bytes().
+std::optional<std::string> memory_shortfall(std::uint64_t needed, const std::string& what);
+
+// e.what(), except that std::bad_alloc (whose what() is "std::bad_alloc") becomes a sentence
+// saying memory ran out and how much is available now.
+std::string error_message(const std::exception& e);
+
+}  // namespace vs
