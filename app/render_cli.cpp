@@ -18,6 +18,7 @@
 #include "core/io/volume_info.h"
 #include "core/render/renderer.h"
 #include "core/scene_file/scene_json.h"
+#include "core/scene_file/scene_sequence.h"
 #include "core/scene_file/scene_volume.h"
 #include "slice_output.h"
 
@@ -117,42 +118,18 @@ void check_outputs(const CliOptions& o) {
     if (!o.stats_path.empty()) check_destination(o.stats_path, "stats file");
 }
 
-struct SequenceStep {
-    Scene scene;
-    std::string out;  // empty: rendered for its statistics only
-};
-
-// One step's scene: its "set" applied to `current` (cumulatively), then validated.
-SequenceStep read_sequence_step(const CliOptions& o, const json& step, const std::string& where,
-                                json& current, const std::string& base_dir) {
-    if (!step.is_object()) throw CliError(where + " must be an object with \"set\" and \"out\"");
-    for (const auto& item : step.items())
-        if (item.key() != "set" && item.key() != "out") throw CliError(where + ": unknown key \"" + item.key() + "\"");
-    if (step.contains("set")) {
-        if (!step["set"].is_object()) throw CliError(where + ": \"set\" must be an object");
-        for (const auto& item : step["set"].items()) apply_override(current, item.key() + "=" + item.value().dump());
-    }
-    if (step.contains("out") && !step["out"].is_string())
-        throw CliError(where + ": \"out\" must be a file name, got " + std::string(step["out"].type_name()));
-    SequenceStep s{scene_from_json(current, base_dir), step.value("out", std::string())};
-    apply_command_line(o, s.scene);
-    validate_scene(s.scene);
-    if (!s.out.empty()) {
-        check_output_path(s.out);
-        check_destination(s.out, (where + " output").c_str());
-    }
-    return s;
-}
-
-// The whole sequence, checked before anything renders, so a typo in step 5 costs nothing.
+// The whole sequence, checked (outputs included) before anything renders.
 std::vector<SequenceStep> read_sequence(const CliOptions& o, const json& scene_json, const std::string& base_dir) {
-    std::vector<SequenceStep> steps;
-    if (o.sequence_path.empty()) return steps;
+    if (o.sequence_path.empty()) return {};
     const json seq = read_json_input(o.sequence_path, "sequence file");
     if (!seq.is_array()) throw CliError("sequence file \"" + o.sequence_path + "\" must be a JSON list of steps");
-    json current = scene_json;
-    for (std::size_t i = 0; i < seq.size(); ++i)
-        steps.push_back(read_sequence_step(o, seq[i], "sequence step " + std::to_string(i + 1), current, base_dir));
+    std::vector<SequenceStep> steps =
+        read_sequence_steps(seq, scene_json, base_dir, [&o](Scene& scene) { apply_command_line(o, scene); });
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        if (steps[i].out.empty()) continue;
+        check_output_path(steps[i].out);
+        check_destination(steps[i].out, ("sequence step " + std::to_string(i + 1) + " output").c_str());
+    }
     return steps;
 }
 

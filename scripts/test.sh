@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sets everything up (packages, a strict-warnings build) and runs every test: the CTest suites,
-# a bounded fuzzing run of the header parsers, and the suites again under ASan+UBSan and under
+# a bounded fuzzing run of the header parsers and scene readers, and the suites again under ASan+UBSan and under
 # TSan (scripts/sanitize.sh).
 # VSEEDS_QUICK=1 runs only the CTest suites (for a fast edit-test loop).
 set -euo pipefail
@@ -15,7 +15,7 @@ echo "== CTest suites"
 (cd "$build" && ctest --output-on-failure -j "$(nproc)" --timeout 900)
 
 if [[ "${VSEEDS_QUICK:-0}" == 1 ]]; then exit 0; fi
-echo "== Fuzzing the header parsers, 20 s per format"
+echo "== Fuzzing the header parsers and the scene readers, 20 s per format"
 "$root/tests/fuzz/run_fuzz.sh" 20
 echo "== Sanitizers"
 JOBS="$(nproc)" "$root/scripts/sanitize.sh" all

@@ -1,15 +1,17 @@
 #!/usr/bin/env bash
-# Builds the loader fuzzers with clang + libFuzzer + ASan (outside the CMake build) and runs
-# each on its seed corpus for SECONDS. Usage: tests/fuzz/run_fuzz.sh SECONDS [FORMAT...]
-# Formats: nrrd nii mha layout (default: all). Exits non-zero if any fuzzer found a crash;
+# Builds the fuzzers with clang + libFuzzer + ASan (outside the CMake build) and runs each on
+# its seed corpus for SECONDS. Usage: tests/fuzz/run_fuzz.sh SECONDS [FORMAT...]
+# Formats: nrrd nii mha layout (volume headers, fuzz_loader.cpp) and scene sequence set (scene
+# files, sequence files, --set overrides, fuzz_scene.cpp); default: all. Exits non-zero if any fuzzer found a crash;
 # the crashing input is saved as tests/fuzz/crashes/<format>-crash-<hash>, which
-# tests/io/fuzz_crashes_test.cpp then replays in the normal test suite.
+# tests/io/fuzz_crashes_test.cpp and tests/scene_file/fuzz_crashes_test.cpp then replay in the
+# normal test suite.
 set -euo pipefail
 
 seconds=${1:?usage: run_fuzz.sh SECONDS [FORMAT...]}
 shift
 formats=("$@")
-[[ ${#formats[@]} -gt 0 ]] || formats=(nrrd nii mha layout)
+[[ ${#formats[@]} -gt 0 ]] || formats=(nrrd nii mha layout scene sequence set)
 
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -23,11 +25,14 @@ flags=(-std=c++20 -g -O1 -fno-omit-frame-pointer -DGLM_FORCE_XYZW_ONLY -I"$root"
 libs=(-lteem -lnifti2 -lgdcmMSFF -lgdcmDSED -lgdcmCommon
       $(pkg-config --libs OpenImageIO) -lz -ltbb -lpthread)
 
-# The loader sources, instrumented for coverage and ASan; rebuilt only when changed.
-sources=("$root/core/volume/volume.cpp" "$root"/core/io/*.cpp)
+# The core folders the loaders and the scene reader need (core/layers.txt: everything below
+# view/), instrumented for coverage and ASan; rebuilt only when changed.
+sources=()
+for folder in util volume scene io maps scene_file; do sources+=("$root"/core/$folder/*.cpp); done
 objects=()
 for src in "${sources[@]}"; do
-  obj="$build/obj/$(basename "${src%.cpp}").o"
+  rel="${src#$root/core/}"
+  obj="$build/obj/${rel//\//_}"; obj="${obj%.cpp}.o"
   if [[ ! -f "$obj" || "$src" -nt "$obj" || -n "$(find "$root/core" -name '*.h' -newer "$obj" -print -quit)" ]]; then
     echo "run_fuzz: compiling $(basename "$src")"
     "$cxx" "${flags[@]}" -fsanitize=fuzzer-no-link,address -c "$src" -o "$obj"
@@ -40,8 +45,9 @@ for format in "${formats[@]}"; do
   corpus="$here/corpus/$format"
   [[ -d "$corpus" ]] || { echo "run_fuzz: no seed corpus $corpus" >&2; exit 2; }
   binary="$build/fuzz_$format"
+  case "$format" in scene|sequence|set) harness="$here/fuzz_scene.cpp" ;; *) harness="$here/fuzz_loader.cpp" ;; esac
   "$cxx" "${flags[@]}" -fsanitize=fuzzer,address -DVSEEDS_FUZZ_FORMAT="\"$format\"" \
-    "$here/fuzz_loader.cpp" "${objects[@]}" "${libs[@]}" -o "$binary"
+    "$harness" "${objects[@]}" "${libs[@]}" -o "$binary"
   # New inputs go to a scratch copy so the committed seed corpus stays small.
   work="$build/corpus-$format"
   mkdir -p "$work"
