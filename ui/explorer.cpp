@@ -56,9 +56,7 @@ Explorer::Explorer(const ExplorerOptions& options) : options_(options) {
     initial_.image.width = initial_.image.height = options.render_size;
     if (options_.remember_recent) state.recent = load_recent_files();
     if (options.open.empty()) {
-        load_path_.clear();
-        load_is_scene_file_ = true;
-        load_ = std::make_unique<VolumeLoadJob>(initial_, "the head phantom");
+        load_default_volume();
     } else {
         open_path(options.open);
     }
@@ -76,7 +74,9 @@ void Explorer::open_path(const std::string& raw_path) {
         try {
             s = load_scene_file(path);
         } catch (const std::exception& e) {
-            return state.say(e.what(), true);
+            state.say(e.what(), true);
+            if (!state.scene.volume.data) load_default_volume();
+            return;
         }
         state.scene_path = path;
         load_is_scene_file_ = true;
@@ -91,6 +91,14 @@ void Explorer::open_path(const std::string& raw_path) {
     load_ = std::make_unique<VolumeLoadJob>(std::move(s), name);
 }
 
+// With nothing open yet (no file given, or the first file failed) the explorer still shows
+// something to explore: the default scene on the head phantom; an error message stays up.
+void Explorer::load_default_volume() {
+    load_path_.clear();
+    load_is_scene_file_ = true;
+    load_ = std::make_unique<VolumeLoadJob>(initial_, "the head phantom");
+}
+
 void Explorer::cancel_load() {
     if (load_) load_->cancel();
 }
@@ -101,11 +109,7 @@ void Explorer::poll_load() {
     if (!job->result()) {
         state.say(job->error(), true);
         // With nothing open yet the explorer still shows something to explore.
-        if (!state.scene.volume.data && !job->cancelled()) {
-            load_is_scene_file_ = true;
-            load_path_.clear();
-            load_ = std::make_unique<VolumeLoadJob>(initial_, "the head phantom");
-        }
+        if (!state.scene.volume.data && !job->cancelled()) load_default_volume();
         return;
     }
     Scene s = std::move(*job->result());

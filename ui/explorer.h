@@ -46,6 +46,7 @@ public:
 
 private:
     void poll_load();
+    void load_default_volume();
     void poll_render();
     void publish();
     void sync_cut_normal();

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include "core/util/image_io.h"
 #include "ui_test_helpers.h"
 
@@ -111,6 +113,25 @@ TEST(Explorer, ABadPathShowsTheErrorInTheWindow) {
         for (int x = int(m[0]); x < int(m[2]); ++x)
             if (shot.at(x, y).x > 0.8f && shot.at(x, y).y < 0.6f) ++red;
     EXPECT_GT(red, 50);
+}
+
+// A scene file that cannot be used (invalid JSON, or a FIFO that would block a reader) leaves
+// the explorer on the head phantom with the error shown, and a --screenshot run still ends.
+TEST(Explorer, AnUnusableSceneFileFallsBackToTheHeadPhantomWithTheError) {
+    const std::string dir = test_folder("bad_scene");
+    const std::string invalid = dir + "/broken.vseeds.json", fifo = dir + "/pipe.vseeds.json";
+    std::ofstream(invalid) << "{\"image\": {\"width\": 64,";
+    std::filesystem::remove(fifo);
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    for (const std::string& scene : {invalid, fifo}) {
+        SCOPED_TRACE(scene);
+        const ExplorerRun r = run_explorer(dir, {scene, "--screenshot", dir + "/shot.png"});
+        ASSERT_EQ(r.exit_code, 0) << r.log;
+        EXPECT_EQ(r.state["volume"]["dims"], json({256, 256, 128}));
+        EXPECT_TRUE(r.state["message"]["error"].get<bool>()) << r.state["message"];
+        EXPECT_NE(r.state["message"]["text"].get<std::string>().find(scene), std::string::npos) << r.state["message"];
+        EXPECT_EQ(r.state["render"]["error"], "");
+    }
 }
 
 TEST(Explorer, AClickInTheSlicerPlantsASeedAndTheRenderChangesOnlyAroundIt) {
