@@ -134,7 +134,8 @@ std::vector<SequenceStep> read_sequence(const CliOptions& o, const json& scene_j
 }
 
 bool same_volume_source(const VolumeSettings& a, const VolumeSettings& b) {
-    return a.path == b.path && a.phantom == b.phantom && a.size == b.size && a.value == b.value && a.raw == b.raw;
+    return a.path == b.path && a.phantom == b.phantom && a.size == b.size && a.value == b.value && a.raw == b.raw &&
+           a.frame == b.frame;
 }
 
 // Images waiting to be written: nothing is written until every render has succeeded, so a
@@ -186,6 +187,7 @@ int run(const CliOptions& o) {
     if (scene.volume.data->non_finite_count() > 0)
         std::cerr << "vseeds-render: note: " << scene.volume.data->non_finite_count()
                   << " NaN/Inf voxels were set to the minimum value\n";
+    for (const std::string& note : scene.volume.data->notes()) std::cerr << "vseeds-render: note: " << note << "\n";
     PendingImages pending;
     if (!o.slice_output.empty()) pending.emplace_back(o.slice_output, render_slice_view(scene));
     json stats;

@@ -11,6 +11,7 @@ target_compile_definitions(vseeds_core PUBLIC GLM_FORCE_XYZW_ONLY)
 find_library(VSEEDS_TEEM_LIBRARY teem REQUIRED)
 find_path(VSEEDS_TEEM_INCLUDE_DIR teem/nrrd.h REQUIRED)
 find_library(VSEEDS_NIFTI2_LIBRARY nifti2 REQUIRED)
+find_library(VSEEDS_ZNZ_LIBRARY znz REQUIRED)  # nifticlib's plain/gzip file layer, used directly too
 find_path(VSEEDS_NIFTI_INCLUDE_DIR nifti2_io.h PATH_SUFFIXES nifti REQUIRED)
 set(GDCM_SKIP_USE_VTK ON)
 find_package(GDCM REQUIRED)
@@ -18,7 +19,7 @@ add_library(vseeds_volume_libs INTERFACE)
 target_include_directories(vseeds_volume_libs SYSTEM INTERFACE
   ${VSEEDS_TEEM_INCLUDE_DIR} ${VSEEDS_NIFTI_INCLUDE_DIR} ${GDCM_INCLUDE_DIRS})
 target_link_libraries(vseeds_volume_libs INTERFACE
-  ${VSEEDS_TEEM_LIBRARY} ${VSEEDS_NIFTI2_LIBRARY} gdcmMSFF OpenImageIO::OpenImageIO ZLIB::ZLIB)
+  ${VSEEDS_TEEM_LIBRARY} ${VSEEDS_NIFTI2_LIBRARY} ${VSEEDS_ZNZ_LIBRARY} gdcmMSFF OpenImageIO::OpenImageIO ZLIB::ZLIB)
 target_link_libraries(vseeds_core
   PUBLIC glm::glm nlohmann_json::nlohmann_json TBB::tbb Threads::Threads
   PRIVATE vseeds_warnings vseeds_volume_libs)

@@ -124,7 +124,11 @@ void Explorer::poll_load() {
         add_recent_file(state.recent, load_path_);
         if (options_.remember_recent) save_recent_files(state.recent);
     }
-    if (!keep_message) state.say("Opened " + job->label() + " (" + describe(*state.scene.volume.data) + ").", false);
+    if (!keep_message) {
+        std::string text = "Opened " + job->label() + " (" + describe(*state.scene.volume.data) + ").";
+        for (const std::string& note : state.scene.volume.data->notes()) text += " Note: " + note + ".";
+        state.say(text, false);
+    }
 }
 
 void Explorer::poll_render() {

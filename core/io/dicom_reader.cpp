@@ -71,6 +71,7 @@ struct DicomSlice {
     glm::dvec3 spacing{1.0};   // PixelSpacing (x, y) and GDCM's slice spacing
     std::string series_uid;
     long instance_number = 0;
+    bool monochrome1 = false;  // PhotometricInterpretation MONOCHROME1: the lowest value shows white
     std::vector<float> values;
 };
 
@@ -105,6 +106,19 @@ void read_slice_geometry_tags(const std::string& file, DicomSlice& slice) {
     }
 }
 
+// MONOCHROME1 (common in CR and DX radiographs) displays its lowest value white; every map and
+// preset here reads high values as dense and bright, as MONOCHROME2 does. So the values are
+// mirrored within their range, v -> min + max - v, which keeps the range and the histogram's
+// shape, and the user is told.
+void invert_monochrome1(const LoadContext& ctx, std::vector<float>& values) {
+    const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+    if (lo == values.end()) return;
+    const double sum = double(*lo) + double(*hi);
+    for (float& v : values) v = float(sum - double(v));
+    ctx.note("PhotometricInterpretation is MONOCHROME1 (lowest value shows white): values were "
+             "inverted within their range so that bright means dense, as in MONOCHROME2");
+}
+
 // Decodes `file`; returns false if it is not a DICOM image at all (so folders may hold other
 // files), fails through `ctx` if it is one we cannot use.
 bool read_slice(const LoadContext& ctx, const std::string& file, DicomSlice& slice) {
@@ -123,6 +137,7 @@ bool read_slice(const LoadContext& ctx, const std::string& file, DicomSlice& sli
     if (!scalar_type_from_gdcm(format.GetScalarType(), slice.type))
         ctx.fail_in(file, std::string("unsupported DICOM pixel format ") + format.GetScalarTypeAsString());
     slice.file = file;
+    slice.monochrome1 = image.GetPhotometricInterpretation() == gdcm::PhotometricInterpretation::MONOCHROME1;
     const std::int64_t frames = image.GetNumberOfDimensions() >= 3 ? dims[2] : 1;
     const std::size_t voxels = checked_voxel_count(ctx, dims[0], dims[1], frames);
     slice.columns = int(dims[0]);
@@ -251,6 +266,7 @@ VolumePtr read_dicom_series(const LoadContext& ctx, const std::vector<std::strin
     std::vector<float> values(checked_voxel_count(ctx, nx, ny, nz));
     for (std::size_t n = 0; n < slices.size(); ++n)
         std::copy(slices[n].values.begin(), slices[n].values.end(), values.begin() + std::ptrdiff_t(n * slice_voxels));
+    if (first.monochrome1) invert_monochrome1(ctx, values);
     const glm::dvec3 spacing{slices.front().spacing.x, slices.front().spacing.y, slice_spacing};
     return make_volume(ctx, nx, ny, nz, spacing, std::move(values), slices.front().type);
 }

@@ -43,6 +43,7 @@ struct StackLayout {
     ScalarType type = ScalarType::u8;
     TypeDesc read_as;
     std::string first_file;
+    int channels = 1;
 };
 
 // Appends one 2D image (the current subimage of `input`) to `values`, as raw samples of the
@@ -59,7 +60,7 @@ void append_image(const LoadContext& ctx, OIIO::ImageInput& input, int subimage,
         ctx.fail_in(file, std::string("unsupported pixel type ") + spec.format.c_str());
     if (layout.first_file.empty()) {
         checked_voxel_count(ctx, spec.width, spec.height, 1);
-        layout = {spec.width, spec.height, type, read_as, file};
+        layout = {spec.width, spec.height, type, read_as, file, spec.nchannels};
     } else if (spec.width != layout.width || spec.height != layout.height || type != layout.type) {
         std::ostringstream m;
         m << "mixed image sizes or types: " << display_name(layout.first_file) << " is "
@@ -86,6 +87,9 @@ void append_image(const LoadContext& ctx, OIIO::ImageInput& input, int subimage,
 
 VolumePtr finish(const LoadContext& ctx, const StackLayout& layout, std::vector<float> values) {
     const int depth = int(values.size() / (std::size_t(layout.width) * std::size_t(layout.height)));
+    if (layout.channels > 1)
+        ctx.note("the images have " + std::to_string(layout.channels) +
+                 " channels; the first was read (the grey value of greyscale images saved as colour)");
     // 2D image formats carry no reliable slice spacing (TIFF resolution is print DPI): unit spacing.
     return make_volume(ctx, layout.width, layout.height, depth, {1.0, 1.0, 1.0}, std::move(values),
                        layout.type);

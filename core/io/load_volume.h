@@ -33,6 +33,9 @@ struct LoadOptions {
     std::optional<RawLayout> raw;              // forces the raw reader with this layout
     std::function<void(double)> progress;      // fraction done in [0,1]; may be empty
     const std::atomic<bool>* cancel = nullptr;  // set to true to abandon the load
+    // For 4-D files (a time series, or several components per voxel): which 3-D volume along
+    // the fourth axis to read. Files with three axes accept only 0.
+    int frame = 0;
 };
 
 // Reads `path` (a file, or a folder of DICOM slices or numbered 2D images), choosing the

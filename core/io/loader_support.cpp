@@ -64,6 +64,21 @@ std::optional<std::string> volume_memory_shortfall(std::int64_t nx, std::int64_t
     return memory_shortfall(needed, what.str());
 }
 
+void check_frame(const LoadContext& ctx, std::int64_t frames, const std::string& what) {
+    if (ctx.frame() < 0 || ctx.frame() >= frames) {
+        std::ostringstream m;
+        m << "volume.frame " << ctx.frame() << " is out of range: the file holds " << frames << " "
+          << (frames == 1 ? "volume" : what) << " (frames 0.." << frames - 1 << ")";
+        ctx.fail(m.str());
+    }
+    if (frames > 1) {
+        std::ostringstream m;
+        m << "the file holds " << frames << " " << what << "; frame " << ctx.frame()
+          << " was read (scene key volume.frame picks another)";
+        ctx.note(m.str());
+    }
+}
+
 std::size_t byte_count(std::size_t voxels, ScalarType type) {
     return voxels * scalar_type_size(type);
 }
@@ -138,8 +153,10 @@ void convert_samples(const LoadContext& ctx, const void* bytes, std::size_t coun
 VolumePtr make_volume(const LoadContext& ctx, int nx, int ny, int nz, glm::dvec3 spacing,
                       std::vector<float> values, ScalarType source_type) {
     try {
-        return std::make_shared<const Volume>(nx, ny, nz, spacing, std::move(values), source_type,
-                                              display_name(ctx.path()));
+        auto volume = std::make_shared<Volume>(nx, ny, nz, spacing, std::move(values), source_type,
+                                               display_name(ctx.path()));
+        for (const std::string& note : ctx.notes()) volume->add_note(note);
+        return volume;
     } catch (const std::invalid_argument& e) {
         ctx.fail(e.what());
     }

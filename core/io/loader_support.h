@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "core/io/load_volume.h"
@@ -19,6 +20,8 @@ public:
     LoadContext(std::string path, const LoadOptions& options);
 
     const std::string& path() const { return path_; }
+    // Which 3-D volume of a 4-D file to read (LoadOptions::frame).
+    int frame() const { return options_.frame; }
 
     // Throws VolumeLoadError("<path>: <problem>"); every reader words its errors through this.
     [[noreturn]] void fail(const std::string& problem) const;
@@ -29,9 +32,15 @@ public:
     void progress(double fraction) const;
     void throw_if_cancelled() const;
 
+    // A sentence for the user about how the file was read (an ignored scale, an inverted
+    // photometric, a chosen frame); make_volume hands them to the Volume.
+    void note(std::string sentence) const { notes_.push_back(std::move(sentence)); }
+    const std::vector<std::string>& notes() const { return notes_; }
+
 private:
     std::string path_;
     const LoadOptions& options_;
+    mutable std::vector<std::string> notes_;
     mutable double last_fraction_ = 0.0;
 };
 
@@ -46,6 +55,11 @@ inline constexpr std::uint64_t kRenderBytesPerVoxel = 4 + 16;
 // "a 2048x2048x512 volume needs about 43 GB of memory to load and render ..." when the machine
 // has less memory available than that (core/util/memory_budget.h), else nothing.
 std::optional<std::string> volume_memory_shortfall(std::int64_t nx, std::int64_t ny, std::int64_t nz);
+
+// Checks the requested frame against the `frames` a file holds along its fourth axis (`what`:
+// "time frames", "components"), failing with a message that names both; for a file with more
+// than one, notes which was read.
+void check_frame(const LoadContext& ctx, std::int64_t frames, const std::string& what);
 
 // count * element bytes, which cannot overflow once the count has passed checked_voxel_count.
 std::size_t byte_count(std::size_t voxels, ScalarType type);
@@ -63,7 +77,8 @@ constexpr bool host_is_big_endian() {
     return std::endian::native == std::endian::big;
 }
 
-// Builds the Volume, turning the constructor's std::invalid_argument into a VolumeLoadError.
+// Builds the Volume, turning the constructor's std::invalid_argument into a VolumeLoadError;
+// the context's notes go with it.
 VolumePtr make_volume(const LoadContext& ctx, int nx, int ny, int nz, glm::dvec3 spacing,
                       std::vector<float> values, ScalarType source_type);
 

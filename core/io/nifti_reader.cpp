@@ -1,7 +1,10 @@
 // NIfTI-1/-2 (.nii, .nii.gz, .hdr/.img) through nifticlib, with header sizes checked before it allocates.
 #include <nifti2_io.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <cstdlib>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -42,6 +45,41 @@ double voxel_size(double pixdim) {
     return std::isfinite(pixdim) && pixdim != 0.0 ? std::fabs(pixdim) : 1.0;
 }
 
+// nifticlib replaces NaN and Inf floats by 0 as it reads (nifti_read_buffer) and says nothing;
+// every other format keeps them, so the loader counts them and sets them to the minimum. So the
+// float data's bytes are read once more through nifticlib's own znz reader (plain or gzip), and
+// the voxels that were not finite become NaN again for the Volume to count.
+void restore_non_finite(const LoadContext& ctx, const nifti_image& nim, const std::string& data_file,
+                        std::uintmax_t start, ScalarType type, std::vector<float>& values) {
+    if (type != ScalarType::f32 && type != ScalarType::f64) return;
+    znzFile file = znzopen(data_file.c_str(), "rb", nifti_is_gzfile(data_file.c_str()));
+    if (znz_isnull(file)) ctx.fail_in(data_file, "cannot be opened again to check for NaN/Inf voxels");
+    const bool swap = nim.byteorder != nifti_short_order();
+    const std::size_t size = scalar_type_size(type);
+    std::vector<unsigned char> chunk(size * 65536);
+    bool ok = znzseek(file, znz_off_t(start), SEEK_SET) >= 0;
+    for (std::size_t done = 0; ok && done < values.size();) {
+        const std::size_t n = std::min<std::size_t>(65536, values.size() - done);
+        ok = znzread(chunk.data(), size, n, file) == n;
+        for (std::size_t i = 0; ok && i < n; ++i) {
+            unsigned char* bytes = chunk.data() + i * size;
+            if (swap) std::reverse(bytes, bytes + size);
+            double v = 0.0;
+            if (type == ScalarType::f32) {
+                float f;
+                std::memcpy(&f, bytes, sizeof f);
+                v = f;
+            } else {
+                std::memcpy(&v, bytes, sizeof v);
+            }
+            if (!std::isfinite(v)) values[done + i] = std::numeric_limits<float>::quiet_NaN();
+        }
+        done += n;
+    }
+    znzclose(file);
+    if (!ok) ctx.fail_in(data_file, "truncated or corrupt image data");
+}
+
 }  // namespace
 
 VolumePtr read_nifti(const LoadContext& ctx) {
@@ -59,15 +97,27 @@ VolumePtr read_nifti(const LoadContext& ctx) {
     if (!scalar_type_from_nifti(nim.datatype, type))
         ctx.fail(std::string("unsupported NIfTI datatype \"") + nifti_datatype_string(nim.datatype) +
                  "\" (8/16/32-bit integers, float32, float64)");
-    for (int d = 4; d <= 7 && d <= nim.dim[0]; ++d)
-        if (nim.dim[d] > 1)
-            ctx.fail("NIfTI has " + std::to_string(nim.dim[0]) +
-                     " dimensions with more than one sample; only 3D scalar volumes are read");
+    // A fourth axis is a time series (dim[4]) or components per voxel (dim[5], e.g. vectors);
+    // one 3-D volume along it is read. More than one such axis is refused.
+    int frame_axis = 0;
+    for (int d = 4; d <= 7 && d <= nim.dim[0]; ++d) {
+        if (nim.dim[d] <= 1) continue;
+        if (frame_axis != 0 || d > 5)
+            ctx.fail("NIfTI has more than one axis beyond the third with more than one sample (dim = " +
+                     std::to_string(nim.dim[4]) + ", " + std::to_string(nim.dim[5]) + ", " +
+                     std::to_string(nim.dim[6]) + ", " + std::to_string(nim.dim[7]) +
+                     "); only 3-D volumes, time series and multi-component volumes are read");
+        frame_axis = d;
+    }
+    const std::int64_t frames = frame_axis ? nim.dim[frame_axis] : 1;
+    check_frame(ctx, frames, frame_axis == 5 ? "components per voxel" : "time frames");
     const std::int64_t nx = nim.dim[0] >= 1 ? nim.dim[1] : 1;
     const std::int64_t ny = nim.dim[0] >= 2 ? nim.dim[2] : 1;
     const std::int64_t nz = nim.dim[0] >= 3 ? nim.dim[3] : 1;
     const std::size_t voxels = checked_voxel_count(ctx, nx, ny, nz);
     const std::size_t bytes = byte_count(voxels, type);
+    // Every frame must be in the file (the size check), though only one is read.
+    const std::uintmax_t file_bytes = std::uintmax_t(bytes) * std::uintmax_t(frames);
 
     if (!nim.iname) ctx.fail("NIfTI header names no image data file");
     const std::string data_file = nim.iname;
@@ -75,24 +125,44 @@ VolumePtr read_nifti(const LoadContext& ctx) {
     const std::uintmax_t offset = nim.iname_offset > 0 ? std::uintmax_t(nim.iname_offset) : 0;
     const bool compressed = nifti_is_gzfile(data_file.c_str());
     const std::uintmax_t capacity = compressed ? max_inflated_bytes(size) : size;
-    if (capacity < offset || capacity - offset < bytes) {
+    if (capacity < offset || capacity - offset < file_bytes) {
         std::ostringstream m;
-        m << "truncated data: the header describes " << bytes << " bytes from byte " << offset
+        m << "truncated data: the header describes " << file_bytes << " bytes from byte " << offset
           << " but the " << (compressed ? "compressed " : "") << "file holds " << size << " bytes";
         ctx.fail_in(data_file, m.str());
     }
     ctx.progress(0.05);
 
-    // nifticlib reads, decompresses and byte-swaps to native order.
-    if (nifti_image_load(&nim) != 0 || !nim.data)
-        ctx.fail_in(data_file, "truncated or corrupt image data");
-    ctx.progress(0.7);
-
+    // nifticlib reads, decompresses and byte-swaps to native order; for a 4-D file it reads the
+    // one frame ("collapsing" the other axes: -1 keeps an axis whole, an index picks one slice).
     std::vector<float> values;
-    convert_samples(ctx, nim.data, voxels, type, false, values, 0.7, 0.9);
+    if (frame_axis == 0) {
+        if (nifti_image_load(&nim) != 0 || !nim.data) ctx.fail_in(data_file, "truncated or corrupt image data");
+        ctx.progress(0.7);
+        convert_samples(ctx, nim.data, voxels, type, false, values, 0.7, 0.9);
+    } else {
+        std::int64_t collapse[8] = {0, -1, -1, -1, -1, -1, -1, -1};
+        collapse[frame_axis] = ctx.frame();
+        void* frame_data = nullptr;
+        const std::int64_t read = nifti_read_collapsed_image(&nim, collapse, &frame_data);
+        const std::unique_ptr<void, decltype(&std::free)> owned(frame_data, &std::free);
+        if (read != std::int64_t(bytes) || !frame_data) ctx.fail_in(data_file, "truncated or corrupt image data");
+        ctx.progress(0.7);
+        convert_samples(ctx, frame_data, voxels, type, false, values, 0.7, 0.9);
+    }
+    restore_non_finite(ctx, nim, data_file, offset + std::uintmax_t(bytes) * std::uintmax_t(ctx.frame()), type, values);
     // scl_slope 0 means "no scaling" (the NIfTI-1 standard); otherwise value = slope * v + inter.
-    if (std::isfinite(nim.scl_slope) && std::isfinite(nim.scl_inter) && nim.scl_slope != 0.0 &&
-        (nim.scl_slope != 1.0 || nim.scl_inter != 0.0)) {
+    // A slope or intercept that is not finite cannot scale anything: the data is read unscaled,
+    // and the user is told, as when a slope of 0 comes with an intercept it then ignores.
+    const bool finite_scale = std::isfinite(nim.scl_slope) && std::isfinite(nim.scl_inter);
+    if (!finite_scale || (nim.scl_slope == 0.0 && nim.scl_inter != 0.0)) {
+        std::ostringstream m;
+        m << "scl_slope " << nim.scl_slope << " and scl_inter " << nim.scl_inter
+          << (finite_scale ? " (a slope of 0 means no scaling)" : " are not finite")
+          << ": the data is read unscaled";
+        ctx.note(m.str());
+    }
+    if (finite_scale && nim.scl_slope != 0.0 && (nim.scl_slope != 1.0 || nim.scl_inter != 0.0)) {
         for (float& v : values) {
             const double scaled = nim.scl_slope * double(v) + nim.scl_inter;
             // Scaling a finite voxel past float's range would turn it into Inf, which then

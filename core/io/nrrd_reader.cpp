@@ -1,6 +1,7 @@
 // NRRD (.nrrd, .nhdr + detached data) through teem, with the header checked before teem allocates.
 #include <teem/nrrd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -125,6 +126,25 @@ void check_data_fits(const LoadContext& ctx, const NrrdIoState& io, std::size_t 
     }
 }
 
+// The axis of a 4-D NRRD that holds frames rather than space: the one axis outside the space
+// directions, else the one range axis (kind vector, RGB-color, list ...: components per voxel),
+// else the last (a time axis by convention). Sets `components` when it is a range axis.
+unsigned frame_axis_of(const LoadContext& ctx, const Nrrd& h, bool& components) {
+    unsigned spatial[NRRD_DIM_MAX], range[NRRD_DIM_MAX];
+    const unsigned n_spatial = nrrdSpatialAxesGet(&h, spatial);
+    const unsigned n_range = nrrdRangeAxesGet(&h, range);
+    unsigned axis = h.dim - 1;
+    if (n_spatial == 3) {
+        axis = 0 + 1 + 2 + 3 - spatial[0] - spatial[1] - spatial[2];
+    } else if (n_range == 1) {
+        axis = range[0];
+    } else if (n_range > 1) {
+        ctx.fail("NRRD has " + std::to_string(n_range) + " non-spatial axes; one is allowed besides three spatial ones");
+    }
+    components = n_range > 0 && std::find(range, range + n_range, axis) != range + n_range;
+    return axis;
+}
+
 }  // namespace
 
 VolumePtr read_nrrd(const LoadContext& ctx) {
@@ -141,25 +161,43 @@ VolumePtr read_nrrd(const LoadContext& ctx) {
     if (!scalar_type_from_teem(h.type, type))
         ctx.fail(std::string("unsupported NRRD type \"") +
                  airEnumStr(nrrdType, h.type) + "\" (8/16/32-bit integers, float, double)");
-    if (h.dim < 1 || h.dim > 3)
-        ctx.fail("NRRD has " + std::to_string(h.dim) + " axes; only 1D-3D scalar volumes are read");
-    std::int64_t dims[3] = {1, 1, 1};
-    for (unsigned a = 0; a < h.dim; ++a)
-        dims[a] = std::int64_t(std::min<std::size_t>(h.axis[a].size, std::size_t(Volume::kMaxVoxels) + 1));
+    if (h.dim < 1 || h.dim > 4)
+        ctx.fail("NRRD has " + std::to_string(h.dim) + " axes; only 1-D to 3-D volumes and 4-D series are read");
+    // A 4-D file holds frames (time) or components along one axis; one 3-D volume is read.
+    bool components = false;
+    const bool series = h.dim == 4;
+    const unsigned frame_axis = series ? frame_axis_of(ctx, h, components) : 0;
+    const auto clamped = [&](unsigned a) {
+        return std::int64_t(std::min<std::size_t>(h.axis[a].size, std::size_t(Volume::kMaxVoxels) + 1));
+    };
+    std::int64_t dims[3] = {1, 1, 1}, frames = 1;
+    for (unsigned a = 0, d = 0; a < h.dim; ++a) {
+        if (series && a == frame_axis) frames = clamped(a);
+        else dims[d++] = clamped(a);
+    }
     const std::size_t voxels = checked_voxel_count(ctx, dims[0], dims[1], dims[2]);
-    check_data_fits(ctx, *header.io, byte_count(voxels, type));
+    check_frame(ctx, frames, components ? "components per voxel" : "time frames");
+    check_data_fits(ctx, *header.io, byte_count(voxels, type) * std::size_t(frames));
     ctx.progress(0.05);
 
     // Pass 2: the data. teem decodes, decompresses and byte-swaps to native order itself.
     TeemNrrd full;
     if (nrrdLoad(full.nrrd, ctx.path().c_str(), full.io) != 0)
         ctx.fail("cannot read NRRD data: " + take_teem_error());
-    if (full.nrrd->type != h.type || nrrdElementNumber(full.nrrd) != voxels || !full.nrrd->data)
+    if (full.nrrd->type != h.type || nrrdElementNumber(full.nrrd) != voxels * std::size_t(frames) ||
+        !full.nrrd->data)
         ctx.fail("NRRD changed between reading its header and its data");
+    // teem's slice keeps the other axes' spacings and space directions.
+    if (series) {
+        TeemNrrd frame;
+        if (nrrdSlice(frame.nrrd, full.nrrd, frame_axis, std::size_t(ctx.frame())) != 0)
+            ctx.fail("cannot take frame " + std::to_string(ctx.frame()) + ": " + take_teem_error());
+        std::swap(full.nrrd, frame.nrrd);
+    }
     ctx.progress(0.7);
 
     glm::dvec3 spacing{1.0, 1.0, 1.0};
-    for (unsigned a = 0; a < h.dim; ++a) {
+    for (unsigned a = 0; a < full.nrrd->dim; ++a) {
         double value = 0.0;
         double direction[NRRD_SPACE_DIM_MAX];
         // Spacing from "spacings", or the norm of the axis's "space directions" vector.

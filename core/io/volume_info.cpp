@@ -69,6 +69,7 @@ std::string describe_volume(const Volume& volume) {
     out << "\n"
         << "histogram:   |" << histogram_bar(fine) << "| " << kCoarseBins << " bins from "
         << range.min << " to " << range.max << " (log scale)\n";
+    for (const std::string& note : volume.notes()) out << "note:        " << note << "\n";
     return out.str();
 }
 

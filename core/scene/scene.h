@@ -21,6 +21,7 @@ struct VolumeSettings {
     std::optional<glm::ivec3> size;   // phantom size; each phantom has its own default
     double value = 1.0;               // the uniform phantom's value
     std::string raw;                  // explicit raw layout, "NX,NY,NZ:type[:le|be[:SX,SY,SZ]]"
+    int frame = 0;                    // index along a 4-D file's fourth axis (time or component)
     VolumePtr data;                   // the loaded volume (not serialised)
 };
 

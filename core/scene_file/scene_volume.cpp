@@ -11,12 +11,15 @@ void load_scene_volume(Scene& scene, const LoadOptions& options) {
     if (!v.path.empty()) {
         LoadOptions o = options;
         if (!v.raw.empty()) o.raw = parse_raw_layout(v.raw);
+        o.frame = v.frame;
         v.data = load_volume(v.path, o);
         return;
     }
     try {
         v.data = make_phantom(v.phantom, v.size.value_or(glm::ivec3(0)), float(v.value));
     } catch (const std::invalid_argument& e) {
+        throw SceneError(std::string("scene key \"volume\": ") + e.what());
+    } catch (const std::runtime_error& e) {  // too big for this machine's memory
         throw SceneError(std::string("scene key \"volume\": ") + e.what());
     }
 }

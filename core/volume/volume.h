@@ -75,6 +75,12 @@ public:
     }
 
     ValueRange range() const { return range_; }
+    // Sentences for the user about how the file was read (an ignored scale, an inverted
+    // photometric, a chosen frame), added by the loader before the volume is shared; --info,
+    // the CLI and the explorer show them.
+    const std::vector<std::string>& notes() const { return notes_; }
+    void add_note(std::string note) { notes_.push_back(std::move(note)); }
+
     // How many non-finite voxels were replaced by the range minimum when the volume was built.
     std::size_t non_finite_count() const { return non_finite_; }
 
@@ -89,6 +95,7 @@ private:
     std::string name_;
     PhysicalSpace physical_;
     std::string modality_;
+    std::vector<std::string> notes_;
     std::uint64_t id_;
     ValueRange range_;
     std::size_t non_finite_ = 0;

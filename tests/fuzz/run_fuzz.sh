@@ -22,7 +22,7 @@ cxx=${CXX_FUZZ:-clang++}
 flags=(-std=c++20 -g -O1 -fno-omit-frame-pointer -DGLM_FORCE_XYZW_ONLY -I"$root"
        -isystem /usr/include/nifti -isystem /usr/include/gdcm-3.0
        $(pkg-config --cflags OpenImageIO | sed 's|-I/usr/include/opencv4||'))
-libs=(-lteem -lnifti2 -lgdcmMSFF -lgdcmDSED -lgdcmCommon
+libs=(-lteem -lnifti2 -lznz -lgdcmMSFF -lgdcmDSED -lgdcmCommon
       $(pkg-config --libs OpenImageIO) -lz -ltbb -lpthread)
 
 # The core folders the loaders and the scene reader need (core/layers.txt: everything below

@@ -25,6 +25,7 @@ struct SliceSpec {
     const double* cosines = nullptr;  // row then column direction; axial when null
     double slope = 1.0, intercept = 0.0;
     std::string series_uid;
+    bool monochrome1 = false;
 };
 
 // One CT slice of int16 values through GDCM's writer, with ImagePositionPatient,
@@ -39,7 +40,8 @@ void write_slice(const std::string& path, const SliceSpec& spec, const std::vect
     image.SetDimension(0, unsigned(spec.columns));
     image.SetDimension(1, unsigned(spec.rows));
     image.SetPixelFormat(gdcm::PixelFormat::INT16);
-    image.SetPhotometricInterpretation(gdcm::PhotometricInterpretation::MONOCHROME2);
+    image.SetPhotometricInterpretation(spec.monochrome1 ? gdcm::PhotometricInterpretation::MONOCHROME1
+                                                        : gdcm::PhotometricInterpretation::MONOCHROME2);
     image.SetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
     const double origin[3] = {spec.position.x, spec.position.y, spec.position.z};
     image.SetOrigin(origin);
@@ -138,6 +140,27 @@ TEST(DicomSeries, SingleFileLoads) {
     const std::string path = dir.file("one.dcm");
     write_slice(path, spec, slice_values(grid, 0));
     test::expect_grid(*load_volume(path), grid);
+}
+
+// MONOCHROME1 shows its lowest value white: the values are mirrored within their range, and a
+// note says so.
+TEST(DicomSeries, MonochromeOneIsInvertedWithANote) {
+    test::TempDir dir;
+    Grid grid;
+    grid.nz = 3;
+    SliceSpec base;
+    base.monochrome1 = true;
+    base.series_uid = new_series_uid();
+    write_series(dir, grid, base, {0, 0, 1}, 1.0);
+    const VolumePtr volume = load_volume(dir.path().string());
+    double lo = 1e30, hi = -1e30;
+    for (double v : grid.values()) lo = std::min(lo, v), hi = std::max(hi, v);
+    for (int k = 0; k < grid.nz; ++k)
+        for (int j = 0; j < grid.ny; ++j)
+            for (int i = 0; i < grid.nx; ++i)
+                ASSERT_FLOAT_EQ(volume->at(i, j, k), float(lo + hi - grid.value(i, j, k)));
+    ASSERT_EQ(volume->notes().size(), 1u);
+    EXPECT_NE(volume->notes()[0].find("MONOCHROME1"), std::string::npos);
 }
 
 TEST(DicomBadInput, MixedSliceSizes) {

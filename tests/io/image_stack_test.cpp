@@ -102,7 +102,10 @@ TEST(ImageFolder, ColourSlicesReadTheirFirstChannel) {
         for (unsigned char v : grey) rgb.insert(rgb.end(), {v, 255, 0});
         write_image(dir.file("s" + std::to_string(k) + ".png"), grid.nx, grid.ny, ScalarType::u8, rgb, 3);
     }
-    test::expect_grid(*load_volume(dir.path().string()), grid);
+    const VolumePtr volume = load_volume(dir.path().string());
+    test::expect_grid(*volume, grid);
+    ASSERT_EQ(volume->notes().size(), 1u);  // and the user is told which channel was read
+    EXPECT_NE(volume->notes()[0].find("3 channels; the first was read"), std::string::npos) << volume->notes()[0];
 }
 
 TEST(NaturalSort, OrdersDigitRunsByValue) {

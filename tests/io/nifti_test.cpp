@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 #include <nifti2_io.h>
 
+#include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <cstring>
 #include <filesystem>
 
@@ -33,6 +35,7 @@ struct NiftiWrite {
     int file_type = NIFTI_FTYPE_NIFTI1_1;
     double slope = 0.0, intercept = 0.0;
     glm::dvec3 pixdim{0.8, 0.9, 2.5};
+    std::vector<double> values;  // instead of the grid's, when not empty
 };
 
 // Writes `grid` (+offset) as `type` with nifti_image_write; `path` picks .nii/.nii.gz/.hdr.
@@ -43,7 +46,8 @@ void write_with_nifticlib(const std::string& path, const Grid& grid, ScalarType 
     ASSERT_NE(nim, nullptr);
     ASSERT_EQ(nifti_set_filenames(nim, path.c_str(), 0, 1), 0);
     nim->nifti_type = how.file_type;  // after set_filenames, which guesses a type from the name
-    const auto samples = test::encode_samples(grid.values(offset), type, std::endian::native == std::endian::big);
+    const auto samples = test::encode_samples(how.values.empty() ? grid.values(offset) : how.values, type,
+                                              std::endian::native == std::endian::big);
     std::memcpy(nim->data, samples.data(), samples.size());
     nim->dx = nim->pixdim[1] = how.pixdim.x;
     nim->dy = nim->pixdim[2] = how.pixdim.y;
@@ -210,12 +214,71 @@ TEST(NiftiBadInput, HeaderClaimsMoreThanTheFileHolds) {
     test::expect_load_error(path, {"truncated", "100000000 bytes"});
 }
 
-TEST(NiftiBadInput, FourDimensionalSeriesIsRefused) {
+// A float32 series of `frames` volumes along dim[axis] (4: time, 5: components); frame t holds
+// the grid's values plus 100 t.
+void write_series_with_nifticlib(const std::string& path, const Grid& grid, int frames, int axis) {
+    std::int64_t dims[8] = {axis, grid.nx, grid.ny, grid.nz, 1, 1, 1, 1};
+    dims[axis] = frames;
+    nifti_image* nim = nifti_make_new_nim(dims, DT_FLOAT32, 1);
+    ASSERT_NE(nim, nullptr);
+    ASSERT_EQ(nifti_set_filenames(nim, path.c_str(), 0, 1), 0);
+    const std::vector<double> values = grid.values();
+    auto* data = static_cast<float*>(nim->data);
+    for (int t = 0; t < frames; ++t)
+        for (std::size_t n = 0; n < values.size(); ++n) data[std::size_t(t) * values.size() + n] = float(values[n] + 100.0 * t);
+    nifti_image_write(nim);
+    nifti_image_free(nim);
+}
+
+TEST(NiftiFrames, OneFrameOfATimeSeriesOrOneComponentIsRead) {
+    for (const int axis : {4, 5}) {
+        SCOPED_TRACE(axis);
+        test::TempDir dir;
+        const Grid grid;
+        const std::string path = dir.file("series.nii.gz");
+        write_series_with_nifticlib(path, grid, 3, axis);
+        for (const int frame : {0, 2}) {
+            LoadOptions options;
+            options.frame = frame;
+            const VolumePtr volume = load_volume(path, options);
+            test::expect_grid(*volume, grid, 100.0 * frame);
+            ASSERT_EQ(volume->notes().size(), 1u);
+            EXPECT_NE(volume->notes()[0].find(axis == 4 ? "3 time frames" : "3 components"), std::string::npos)
+                << volume->notes()[0];
+        }
+        LoadOptions beyond;
+        beyond.frame = 3;
+        test::expect_load_error(path, {"volume.frame 3 is out of range", "frames 0..2"}, beyond);
+    }
+}
+
+TEST(NiftiFrames, AThreeDimensionalFileHasOnlyFrameZero) {
+    test::TempDir dir;
+    const std::string path = dir.file("plain.nii");
+    write_with_nifticlib(path, Grid{}, ScalarType::u8, 0, {});
+    EXPECT_TRUE(load_volume(path)->notes().empty());
+    LoadOptions options;
+    options.frame = 1;
+    test::expect_load_error(path, {"volume.frame 1 is out of range", "1 volume"}, options);
+}
+
+TEST(NiftiBadInput, TwoAxesBeyondTheThirdAreRefused) {
+    test::TempDir dir;
+    const std::string path = dir.file("5d.nii");
+    const std::int64_t dims[8] = {5, 4, 4, 4, 2, 3, 1, 1};
+    nifti_image* nim = nifti_make_new_nim(dims, DT_UINT8, 1);
+    nifti_set_filenames(nim, path.c_str(), 0, 1);
+    nifti_image_write(nim);
+    nifti_image_free(nim);
+    test::expect_load_error(path, {"more than one axis beyond the third"});
+}
+
+TEST(NiftiBadInput, TruncatedSeriesIsRefused) {
     test::TempDir dir;
     const std::string path = dir.file("4d.nii");
     write_with_nifticlib(path, Grid{}, ScalarType::u8, 0, {});
-    patch_nifti1_dims(path, 5, 4, 1, 4, 3);
-    test::expect_load_error(path, {"only 3D scalar volumes"});
+    patch_nifti1_dims(path, 5, 4, 3, 4, 3);  // promises 3 frames, holds one
+    test::expect_load_error(path, {"truncated"});
 }
 
 TEST(NiftiBadInput, UnsupportedDatatype) {
@@ -256,6 +319,42 @@ TEST(NiftiBadInput, SlopeBeyondFloatRange) {
     const std::string path = dir.file("huge_slope.nii");
     write_with_nifticlib(path, grid, ScalarType::u8, 0, how);
     test::expect_load_error(path, {"huge_slope.nii", "scl_slope", "beyond the float range"});
+}
+
+// NaN and Inf voxels are counted (and set to the minimum) as in every other format.
+TEST(NiftiRoundTrip, NonFiniteVoxelsAreCounted) {
+    test::TempDir dir;
+    const Grid grid;
+    NiftiWrite how;
+    how.values = grid.values();
+    how.values[3] = std::nan("");
+    how.values[7] = std::numeric_limits<double>::infinity();
+    how.values[11] = -std::numeric_limits<double>::infinity();
+    const std::string path = dir.file("nan.nii");
+    write_with_nifticlib(path, grid, ScalarType::f32, 0, how);
+    const VolumePtr volume = load_volume(path);
+    EXPECT_EQ(volume->non_finite_count(), 3u);
+    EXPECT_EQ(volume->values()[3], volume->range().min);
+}
+
+// A slope of NaN or Inf cannot scale anything: the data is read unscaled and a note says so.
+// (A slope of 0 means "no scaling"; nifticlib's writer then stores no intercept either.)
+TEST(NiftiRoundTrip, UnusableSlopeIsIgnoredWithANote) {
+    for (const double slope : {std::nan(""), std::numeric_limits<double>::infinity()}) {
+        SCOPED_TRACE(slope);
+        test::TempDir dir;
+        const Grid grid;
+        NiftiWrite how;
+        how.slope = slope;
+        how.intercept = 5.0;
+        const std::string path = dir.file("slope.nii");
+        write_with_nifticlib(path, grid, ScalarType::u8, 0, how);
+        const VolumePtr volume = load_volume(path);
+        test::expect_grid(*volume, grid);
+        ASSERT_EQ(volume->notes().size(), 1u);
+        EXPECT_NE(volume->notes()[0].find("scl_slope"), std::string::npos) << volume->notes()[0];
+        EXPECT_NE(volume->notes()[0].find("unscaled"), std::string::npos) << volume->notes()[0];
+    }
 }
 
 }  // namespace

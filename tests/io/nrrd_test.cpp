@@ -139,11 +139,11 @@ TEST(NrrdBadInput, HugeSizesAreRefusedBeforeAllocating) {
     test::write_file(product, attached_nrrd(
         "type: float\ndimension: 3\nsizes: 2147483648 2147483648 2147483648\nendian: little\nencoding: raw\n", "xx"));
     test::expect_load_error(product, {"too large"});
-    // Within the voxel limit, but a tiny gzip stream cannot hold 4 GiB.
+    // Within the voxel limit and this machine's memory, but a tiny gzip stream cannot hold 2 GiB.
     const std::string gz = dir.file("bomb.nrrd");
-    test::write_file(gz, attached_nrrd("type: float\ndimension: 3\nsizes: 1024 1024 1024\nendian: little\nencoding: gzip\n",
+    test::write_file(gz, attached_nrrd("type: float\ndimension: 3\nsizes: 512 1024 1024\nendian: little\nencoding: gzip\n",
                                        std::string(100, 'x')));
-    test::expect_load_error(gz, {"truncated", "4294967296 bytes"});
+    test::expect_load_error(gz, {"truncated", "2147483648 bytes"});
 }
 
 TEST(NrrdBadInput, ZeroSize) {
@@ -198,12 +198,55 @@ TEST(NrrdBadInput, StandardInputAsDataFileIsRefused) {
     test::expect_load_error(path, {"/dev/zero", "not a regular file"});
 }
 
-TEST(NrrdBadInput, FourDimensionsAreRefused) {
+// Float frames of the grid plus 100 t, in the axis order `sizes` gives (the frame axis first
+// or last), after the header `fields`.
+std::string series_data(const Grid& grid, int frames, bool frame_axis_first) {
+    const std::vector<double> values = grid.values();
+    std::vector<double> out(values.size() * std::size_t(frames));
+    for (int t = 0; t < frames; ++t)
+        for (std::size_t n = 0; n < values.size(); ++n)
+            out[frame_axis_first ? n * std::size_t(frames) + std::size_t(t) : std::size_t(t) * values.size() + n] =
+                values[n] + 100.0 * t;
+    const auto bytes = test::encode_samples(out, ScalarType::f32, false);
+    return {bytes.begin(), bytes.end()};
+}
+
+TEST(NrrdFrames, TimeSeriesAndComponentsReadOneVolume) {
+    const Grid grid;
+    const std::string size3 = std::to_string(grid.nx) + " " + std::to_string(grid.ny) + " " + std::to_string(grid.nz);
+    struct Case {
+        std::string fields;
+        bool first;
+        std::string note;
+    } cases[] = {
+        {"sizes: " + size3 + " 3\nkinds: domain domain domain time\n", false, "3 time frames"},
+        {"sizes: 3 " + size3 + "\nkinds: vector domain domain domain\n", true, "3 components"},
+        {"space: left-posterior-superior\nsizes: " + size3 + " 3\nspace directions: (1,0,0) (0,2,0) (0,0,3) none\n",
+         false, "3 time frames"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.fields);
+        test::TempDir dir;
+        const std::string path = dir.file("series.nrrd");
+        test::write_file(path, attached_nrrd("type: float\ndimension: 4\n" + c.fields + "endian: little\nencoding: raw\n",
+                                             series_data(grid, 3, c.first)));
+        LoadOptions options;
+        options.frame = 2;
+        const VolumePtr volume = load_volume(path, options);
+        test::expect_grid(*volume, grid, 200.0);
+        ASSERT_EQ(volume->notes().size(), 1u);
+        EXPECT_NE(volume->notes()[0].find(c.note), std::string::npos) << volume->notes()[0];
+        options.frame = 3;
+        test::expect_load_error(path, {"volume.frame 3 is out of range"}, options);
+    }
+}
+
+TEST(NrrdBadInput, FiveDimensionsAreRefused) {
     test::TempDir dir;
-    const std::string path = dir.file("4d.nrrd");
-    test::write_file(path, attached_nrrd("type: uint8\ndimension: 4\nsizes: 2 2 2 2\nencoding: raw\n",
-                                         std::string(16, 'x')));
-    test::expect_load_error(path, {"4 axes"});
+    const std::string path = dir.file("5d.nrrd");
+    test::write_file(path, attached_nrrd("type: uint8\ndimension: 5\nsizes: 2 2 2 2 2\nencoding: raw\n",
+                                         std::string(32, 'x')));
+    test::expect_load_error(path, {"5 axes"});
 }
 
 }  // namespace
