@@ -19,6 +19,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "core/io/file_geometry.h"
 #include "core/io/folder_listing.h"
 #include "core/io/format_readers.h"
 
@@ -68,6 +69,9 @@ struct DicomSlice {
     glm::dvec3 position{0.0};  // ImagePositionPatient
     bool has_position = false;  // the file has ImagePositionPatient (GDCM reports 0,0,0 without)
     glm::dvec3 normal{0.0, 0.0, 1.0};  // row x column direction cosines
+    glm::dvec3 row{1.0, 0.0, 0.0}, column{0.0, 1.0, 0.0};  // ImageOrientationPatient
+    bool has_orientation = false;  // the file has ImageOrientationPatient (GDCM reports identity without)
+    std::string modality;          // Modality (0008,0060): CT, MR, ...
     glm::dvec3 spacing{1.0};   // PixelSpacing (x, y) and GDCM's slice spacing
     std::string series_uid;
     long instance_number = 0;
@@ -88,12 +92,14 @@ std::string tag_string(const gdcm::File& file, gdcm::Tag tag) {
 // else SliceThickness. A second, header-only read: GDCM's image reader keeps none of these.
 void read_slice_geometry_tags(const std::string& file, DicomSlice& slice) {
     const gdcm::Tag position(0x0020, 0x0032), between(0x0018, 0x0088), thickness(0x0018, 0x0050),
-        per_frame(0x5200, 0x9230);
+        per_frame(0x5200, 0x9230), orientation(0x0020, 0x0037), shared(0x5200, 0x9229), modality(0x0008, 0x0060);
     gdcm::Reader reader;
     reader.SetFileName(file.c_str());
-    if (!reader.ReadSelectedTags({between, thickness, position, per_frame})) return;
+    if (!reader.ReadSelectedTags({modality, between, thickness, position, orientation, shared, per_frame})) return;
     const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
     const auto present = [&](const gdcm::Tag& t) { return ds.FindDataElement(t) && !ds.GetDataElement(t).IsEmpty(); };
+    slice.modality = tag_string(reader.GetFile(), modality);
+    slice.has_orientation = present(orientation) || present(shared) || present(per_frame);
     slice.has_position = present(position) || present(per_frame);
     if (slice.has_position) return;
     for (const gdcm::Tag& tag : {between, thickness}) {
@@ -149,7 +155,11 @@ bool read_slice(const LoadContext& ctx, const std::string& file, DicomSlice& sli
     const glm::dvec3 normal{row.y * col.z - row.z * col.y, row.z * col.x - row.x * col.z,
                             row.x * col.y - row.y * col.x};
     const double length = std::sqrt(normal.x * normal.x + normal.y * normal.y + normal.z * normal.z);
-    if (length > 1e-6) slice.normal = normal / length;
+    if (length > 1e-6) {
+        slice.normal = normal / length;
+        slice.row = row;
+        slice.column = col;
+    }
     for (int a = 0; a < 3; ++a)
         slice.spacing[a] = std::isfinite(spacing[a]) && spacing[a] > 0 ? spacing[a] : 1.0;
     read_slice_geometry_tags(file, slice);
@@ -209,6 +219,16 @@ double sort_along_normal(const LoadContext& ctx, std::vector<DicomSlice>& slices
     return spacing;
 }
 
+// The series' place in LPS (DICOM's own patient space): the first slice's ImagePositionPatient
+// after sorting along the normal, and the row, column and normal directions; k runs along the
+// normal toward increasing slice position, as the sort ordered it (core/README.md, Coordinates).
+FileGeometry dicom_geometry(const LoadContext& ctx, const DicomSlice& first, glm::dvec3 spacing) {
+    if (!first.has_orientation && !first.has_position) return {spacing, PhysicalSpace{}};
+    const glm::dmat3 axes(first.row * spacing.x, first.column * spacing.y, first.normal * spacing.z);
+    return geometry_from_axes(ctx, axes, first.has_position ? first.position : glm::dvec3(0.0),
+                              first.has_orientation, spacing);
+}
+
 VolumePtr read_dicom_series(const LoadContext& ctx, const std::vector<std::string>& files,
                             bool is_folder) {
     std::vector<DicomSlice> slices;
@@ -252,7 +272,8 @@ VolumePtr read_dicom_series(const LoadContext& ctx, const std::vector<std::strin
     for (std::size_t n = 0; n < slices.size(); ++n)
         std::copy(slices[n].values.begin(), slices[n].values.end(), values.begin() + std::ptrdiff_t(n * slice_voxels));
     const glm::dvec3 spacing{slices.front().spacing.x, slices.front().spacing.y, slice_spacing};
-    return make_volume(ctx, nx, ny, nz, spacing, std::move(values), slices.front().type);
+    return make_volume(ctx, nx, ny, nz, dicom_geometry(ctx, slices.front(), spacing), std::move(values),
+                       slices.front().type, slices.front().modality);
 }
 
 }  // namespace

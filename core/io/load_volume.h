@@ -33,6 +33,11 @@ struct LoadOptions {
     std::optional<RawLayout> raw;              // forces the raw reader with this layout
     std::function<void(double)> progress;      // fraction done in [0,1]; may be empty
     const std::atomic<bool>* cancel = nullptr;  // set to true to abandon the load
+    // Replace what the file says (scene keys volume.spacing / volume.origin); each override
+    // that changes the file's value is reported through `note`, which may be empty.
+    std::optional<glm::dvec3> spacing;
+    std::optional<glm::dvec3> origin;
+    std::function<void(const std::string&)> note;
 };
 
 // Reads `path` (a file, or a folder of DICOM slices or numbered 2D images), choosing the

@@ -124,16 +124,6 @@ void convert_samples(const LoadContext& ctx, const void* bytes, std::size_t coun
     }
 }
 
-VolumePtr make_volume(const LoadContext& ctx, int nx, int ny, int nz, glm::dvec3 spacing,
-                      std::vector<float> values, ScalarType source_type) {
-    try {
-        return std::make_shared<const Volume>(nx, ny, nz, spacing, std::move(values), source_type,
-                                              display_name(ctx.path()));
-    } catch (const std::invalid_argument& e) {
-        ctx.fail(e.what());
-    }
-}
-
 std::string display_name(const std::string& path) {
     std::filesystem::path p(path);
     if (!p.has_filename()) p = p.parent_path();  // "folder/" names the folder

@@ -18,6 +18,7 @@ public:
     LoadContext(std::string path, const LoadOptions& options);
 
     const std::string& path() const { return path_; }
+    const LoadOptions& options() const { return options_; }
 
     // Throws VolumeLoadError("<path>: <problem>"); every reader words its errors through this.
     [[noreturn]] void fail(const std::string& problem) const;
@@ -54,7 +55,9 @@ constexpr bool host_is_big_endian() {
     return std::endian::native == std::endian::big;
 }
 
-// Builds the Volume, turning the constructor's std::invalid_argument into a VolumeLoadError.
+// Builds the Volume with the identity physical space (and the overrides the options carry),
+// turning the constructor's std::invalid_argument into a VolumeLoadError. file_geometry.h has
+// the overload for files that say where they sit.
 VolumePtr make_volume(const LoadContext& ctx, int nx, int ny, int nz, glm::dvec3 spacing,
                       std::vector<float> values, ScalarType source_type);
 

@@ -2,7 +2,9 @@
 #include "core/io/metaimage_header.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
+#include <initializer_list>
 #include <cmath>
 #include <map>
 #include <sstream>
@@ -87,6 +89,64 @@ bool scalar_type_from_metaimage(const std::string& name, ScalarType& type) {
     return true;
 }
 
+// The first of `keys` the header has, or nullptr (MetaIO accepts several names for one field).
+const char* first_key(const HeaderFields& header, std::initializer_list<const char*> keys) {
+    for (const char* key : keys)
+        if (header.find(key)) return key;
+    return nullptr;
+}
+
+// AnatomicalOrientation letters in ITK's (legacy SpatialOrientation) convention, which names
+// where each axis comes FROM: "RAI" is the identity in LPS (i runs right to left, j anterior
+// to posterior, k inferior to superior), as ITK writes it for an image with identity
+// directions. Returns false for "???" (unknown) or a missing key.
+bool directions_from_letters(const LoadContext& ctx, const std::string& code, int ndims, glm::dmat3& d) {
+    if (code.find('?') != std::string::npos) return false;
+    bool used[3] = {false, false, false};
+    if (int(code.size()) != ndims) ctx.fail("MetaImage AnatomicalOrientation \"" + code + "\" needs " + std::to_string(ndims) + " letters");
+    for (int a = 0; a < ndims; ++a) {
+        static constexpr std::string_view kFrom = "RLAPIS";  // R: +x, L: -x, A: +y, P: -y, I: +z, S: -z
+        const auto n = kFrom.find(char(std::toupper(static_cast<unsigned char>(code[std::size_t(a)]))));
+        if (n == std::string_view::npos || used[n / 2])
+            ctx.fail("MetaImage AnatomicalOrientation \"" + code + "\" is not one of R/L, A/P, I/S per axis");
+        used[n / 2] = true;
+        d[a] = glm::dvec3(0.0);
+        d[a][int(n / 2)] = n % 2 == 0 ? 1.0 : -1.0;
+    }
+    return true;
+}
+
+// Where the grid sits: Offset (or Position, Origin); the direction matrix TransformMatrix (or
+// Rotation, Orientation), whose consecutive groups of NDims numbers are the directions of the
+// axes i, j, k in turn, as ITK's MetaImageIO reads it; else the AnatomicalOrientation letters.
+PhysicalSpace metaimage_space(const LoadContext& ctx, const HeaderFields& header, int ndims, glm::dvec3 spacing) {
+    glm::dvec3 origin(0.0);
+    if (const char* key = first_key(header, {"Offset", "Position", "Origin"})) {
+        const auto v = header.numbers<double>(key, std::size_t(ndims));
+        for (int a = 0; a < ndims; ++a) origin[a] = v[std::size_t(a)];
+    }
+    glm::dmat3 d(0.0);
+    for (int a = 0; a < ndims; ++a) d[a][a] = 1.0;
+    bool anatomical = false;
+    if (const char* key = first_key(header, {"TransformMatrix", "Rotation", "Orientation"})) {
+        const auto v = header.numbers<double>(key, std::size_t(ndims * ndims));
+        d = glm::dmat3(0.0);
+        for (int a = 0; a < ndims; ++a)
+            for (int r = 0; r < ndims; ++r) d[a][r] = v[std::size_t(a * ndims + r)];
+        anatomical = true;
+    } else if (const auto* letters = header.find("AnatomicalOrientation")) {
+        anatomical = directions_from_letters(ctx, *letters, ndims, d);
+    }
+    glm::dmat3 axes(0.0);
+    for (int a = 0; a < 3; ++a) axes[a] = d[a] * spacing[a];
+    // Spacing stays ElementSpacing: the matrix holds unit directions, so its lengths are not steps.
+    FileGeometry g = geometry_from_axes(ctx, axes, origin, anatomical, spacing);
+    for (int a = 0; a < ndims; ++a)
+        if (std::abs(g.spacing[a] - spacing[a]) > 1e-3 * spacing[a])
+            ctx.fail("MetaImage direction matrix column " + std::to_string(a) + " is not a unit vector");
+    return g.space;
+}
+
 }  // namespace
 
 MetaImageHeader parse_metaimage_header(const LoadContext& ctx, std::string_view text) {
@@ -149,6 +209,7 @@ MetaImageHeader parse_metaimage_header(const LoadContext& ctx, std::string_view 
             result.spacing[a] = spacing[std::size_t(a)];
         }
     }
+    result.space = metaimage_space(ctx, header, ndims, result.spacing);
     result.big_endian = header.boolean("BinaryDataByteOrderMSB",
                                        header.boolean("ElementByteOrderMSB", false));
     result.compressed = header.boolean("CompressedData", false);

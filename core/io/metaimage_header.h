@@ -7,6 +7,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/io/file_geometry.h"
 #include "core/io/loader_support.h"
 
 namespace vs::io {
@@ -15,6 +16,8 @@ struct MetaImageHeader {
     std::int64_t dims[3] = {1, 1, 1};
     ScalarType type = ScalarType::u8;
     glm::dvec3 spacing{1.0, 1.0, 1.0};
+    // Offset / TransformMatrix / AnatomicalOrientation, in LPS (ITK's and MetaIO's world).
+    PhysicalSpace space;
     bool big_endian = false;
     bool compressed = false;
     std::optional<std::uintmax_t> compressed_size;  // CompressedDataSize, when given

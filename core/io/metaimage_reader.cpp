@@ -74,7 +74,7 @@ VolumePtr read_metaimage(const LoadContext& ctx) {
     convert_samples(ctx, data.data(), voxels, header.type, header.big_endian != host_is_big_endian(),
                     values, 0.7, 0.95);
     return make_volume(ctx, int(header.dims[0]), int(header.dims[1]), int(header.dims[2]),
-                       header.spacing, std::move(values), header.type);
+                       FileGeometry{header.spacing, header.space}, std::move(values), header.type);
 }
 
 }  // namespace vs::io

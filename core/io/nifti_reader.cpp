@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "core/io/file_bytes.h"
+#include "core/io/file_geometry.h"
 #include "core/io/format_readers.h"
 
 namespace vs::io {
@@ -40,6 +41,18 @@ bool scalar_type_from_nifti(int datatype, ScalarType& type) {
 // and an unset one means unit spacing.
 double voxel_size(double pixdim) {
     return std::isfinite(pixdim) && pixdim != 0.0 ? std::fabs(pixdim) : 1.0;
+}
+
+// The grid's place in LPS: the sform when its code says it means something, else the qform
+// (nifticlib has already built qto_xyz from the quaternion, pixdim and qfac), else none, with
+// the unit spacing pixdim gives (core/README.md, Coordinates). NIfTI's world is RAS.
+FileGeometry nifti_geometry(const LoadContext& ctx, const nifti_image& nim, glm::dvec3 spacing) {
+    const nifti_dmat44* m = nim.sform_code > 0 ? &nim.sto_xyz : nim.qform_code > 0 ? &nim.qto_xyz : nullptr;
+    if (!m) return {spacing, PhysicalSpace{}};
+    glm::dmat3 axes;
+    for (int a = 0; a < 3; ++a) axes[a] = lps_from_ras({m->m[0][a], m->m[1][a], m->m[2][a]});
+    // Axes beyond dim[0] (a 2D image) have no meaningful column; the matrix still gives one.
+    return geometry_from_axes(ctx, axes, lps_from_ras({m->m[0][3], m->m[1][3], m->m[2][3]}), true, spacing);
 }
 
 }  // namespace
@@ -109,7 +122,7 @@ VolumePtr read_nifti(const LoadContext& ctx) {
     ctx.progress(0.95);
     const glm::dvec3 spacing{voxel_size(nim.pixdim[1]), voxel_size(nim.pixdim[2]),
                              voxel_size(nim.pixdim[3])};
-    return make_volume(ctx, int(nx), int(ny), int(nz), spacing, std::move(values), type);
+    return make_volume(ctx, int(nx), int(ny), int(nz), nifti_geometry(ctx, nim, spacing), std::move(values), type);
 }
 
 }  // namespace vs::io

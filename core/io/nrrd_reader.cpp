@@ -9,6 +9,7 @@
 #include <string_view>
 
 #include "core/io/file_bytes.h"
+#include "core/io/file_geometry.h"
 #include "core/io/format_readers.h"
 
 namespace vs::io {
@@ -125,6 +126,47 @@ void check_data_fits(const LoadContext& ctx, const NrrdIoState& io, std::size_t 
     }
 }
 
+// How a NRRD "space" maps to LPS (a sign per world axis), and whether it is patient space.
+// teem's own header: scanner-xyz is LPS for a patient lying normally in the scanner; the
+// generic 3D-right-handed space is taken as is; a left-handed one has z negated so that the
+// world stays right-handed (what is drawn is then a rotation of the data, never a mirror).
+bool lps_signs(const LoadContext& ctx, int space, glm::dvec3& sign) {
+    switch (space) {
+        case nrrdSpaceLeftPosteriorSuperior:
+        case nrrdSpaceLeftPosteriorSuperiorTime: sign = {1, 1, 1}; return true;
+        case nrrdSpaceRightAnteriorSuperior:
+        case nrrdSpaceRightAnteriorSuperiorTime: sign = {-1, -1, 1}; return true;
+        case nrrdSpaceLeftAnteriorSuperior:
+        case nrrdSpaceLeftAnteriorSuperiorTime: sign = {1, -1, 1}; return true;
+        case nrrdSpaceScannerXYZ:
+        case nrrdSpaceScannerXYZTime: sign = {1, 1, 1}; return true;
+        case nrrdSpace3DLeftHanded:
+        case nrrdSpace3DLeftHandedTime: sign = {1, 1, -1}; return false;
+        case nrrdSpaceRightUp:
+        case nrrdSpaceRightDown:
+            ctx.fail(std::string("NRRD space \"") + airEnumStr(nrrdSpace, space) + "\" is 2D; a volume needs a 3D space");
+        default: sign = {1, 1, 1}; return false;  // 3D-right-handed, or only "space dimension: 3"
+    }
+}
+
+// Origin and directions from "space origin" / "space directions", in LPS (core/README.md,
+// Coordinates). Axes without a direction keep `spacing` and are completed perpendicular.
+FileGeometry nrrd_geometry(const LoadContext& ctx, const Nrrd& n, glm::dvec3 spacing) {
+    if (n.spaceDim != 3 && n.spaceDim != 4)
+        ctx.fail("NRRD space dimension " + std::to_string(n.spaceDim) + ": only 3D spaces (or 3D + time) are read");
+    glm::dvec3 sign;
+    const bool anatomical = lps_signs(ctx, n.space, sign);
+    glm::dmat3 axes(0.0);
+    for (unsigned a = 0; a < n.dim; ++a) {
+        const double* d = n.axis[a].spaceDirection;
+        if (!std::isfinite(d[0])) continue;  // "none": this axis has no direction
+        axes[int(a)] = sign * glm::dvec3(d[0], d[1], d[2]);
+    }
+    glm::dvec3 origin(0.0);
+    if (std::isfinite(n.spaceOrigin[0])) origin = sign * glm::dvec3(n.spaceOrigin[0], n.spaceOrigin[1], n.spaceOrigin[2]);
+    return geometry_from_axes(ctx, axes, origin, anatomical, spacing);
+}
+
 }  // namespace
 
 VolumePtr read_nrrd(const LoadContext& ctx) {
@@ -168,9 +210,11 @@ VolumePtr read_nrrd(const LoadContext& ctx) {
              status == nrrdSpacingStatusDirection) && std::isfinite(value) && value != 0.0)
             spacing[int(a)] = std::fabs(value);
     }
+    const FileGeometry geometry = full.nrrd->spaceDim > 0 ? nrrd_geometry(ctx, *full.nrrd, spacing)
+                                                          : FileGeometry{spacing, PhysicalSpace{}};
     std::vector<float> values;
     convert_samples(ctx, full.nrrd->data, voxels, type, false, values, 0.7, 0.95);
-    return make_volume(ctx, int(dims[0]), int(dims[1]), int(dims[2]), spacing, std::move(values), type);
+    return make_volume(ctx, int(dims[0]), int(dims[1]), int(dims[2]), geometry, std::move(values), type);
 }
 
 }  // namespace vs::io

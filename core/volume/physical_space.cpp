@@ -22,6 +22,20 @@ glm::dvec3 PhysicalSpace::grid_direction(glm::dvec3 world_dir) const {
     return glm::transpose(directions) * world_dir;
 }
 
+std::string orientation_code(const PhysicalSpace& space) {
+    // LPS world: +x points to the patient's left, +y posterior, +z superior.
+    static constexpr char kPositive[] = {'L', 'P', 'S'}, kNegative[] = {'R', 'A', 'I'};
+    std::string code;
+    for (int a = 0; a < 3; ++a) {
+        const glm::dvec3 d = space.directions[a];
+        int major = 0;
+        for (int r = 1; r < 3; ++r)
+            if (std::abs(d[r]) > std::abs(d[major])) major = r;
+        code += d[major] >= 0.0 ? kPositive[major] : kNegative[major];
+    }
+    return code;
+}
+
 const char* PhysicalSpace::problem() const {
     for (int a = 0; a < 3; ++a) {
         if (!std::isfinite(origin[a])) return "the origin is not finite";

@@ -1,6 +1,8 @@
 // Where a volume's grid sits in the patient's physical space (LPS millimetres): origin and axes.
 #pragma once
 
+#include <string>
+
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
@@ -31,5 +33,10 @@ struct PhysicalSpace {
 
     bool operator==(const PhysicalSpace&) const = default;
 };
+
+// Three letters, one per grid axis i, j, k: the anatomical direction (L/R, P/A, S/I in LPS)
+// that the axis points toward most, as DICOM viewers and nifticlib name them ("to" letters).
+// The identity is "LPS"; a NIfTI-style RAS grid is "RAS".
+std::string orientation_code(const PhysicalSpace& space);
 
 }  // namespace vs

@@ -1,0 +1,37 @@
+// A file's voxel axes in physical space (LPS mm per voxel step) turned into spacing plus PhysicalSpace.
+#pragma once
+
+#include <glm/mat3x3.hpp>
+#include <glm/vec3.hpp>
+
+#include "core/io/loader_support.h"
+
+namespace vs::io {
+
+// What a header says about where its grid sits: spacing and the rigid map to LPS millimetres.
+struct FileGeometry {
+    glm::dvec3 spacing{1.0};
+    PhysicalSpace space;
+};
+
+// The geometry of axis vectors `axes` (column a: the LPS step of one voxel along grid axis a)
+// and the first voxel's centre `origin` (core/README.md, Coordinates). Spacing is each column's
+// length and the directions are the normalised columns. A zero column (an axis the file gives
+// no direction for, as in a 2D image) is completed perpendicular to the others with spacing
+// `fallback_spacing[a]`. Sheared axes (not perpendicular within 1e-4) are refused through `ctx`,
+// naming the angle: a sheared grid would need resampling, which the renderer never does.
+FileGeometry geometry_from_axes(const LoadContext& ctx, const glm::dmat3& axes, glm::dvec3 origin,
+                                bool anatomical, glm::dvec3 fallback_spacing = glm::dvec3(1.0));
+
+// RAS (NIfTI's space) to LPS and back: negate x and y. An involution.
+inline glm::dvec3 lps_from_ras(glm::dvec3 p) { return {-p.x, -p.y, p.z}; }
+
+// `file` with the options' spacing / origin overrides applied; each one that changes what the
+// file said is reported through options.note, naming `source`.
+FileGeometry overridden_geometry(const FileGeometry& file, const LoadOptions& options, const std::string& source);
+
+// Makes a volume and hands it its physical space (after overrides) and modality before it is shared.
+VolumePtr make_volume(const LoadContext& ctx, int nx, int ny, int nz, const FileGeometry& geometry,
+                      std::vector<float> values, ScalarType source_type, std::string modality = {});
+
+}  // namespace vs::io
