@@ -11,9 +11,9 @@ namespace vs {
 
 Image render_slice_view(const Scene& scene) {
     const Volume& volume = *scene.volume.data;
-    const Box box = data_box(volume);
+    const Box box = world_box(volume);  // the plane, camera and seeds are all in world space
     const int w = scene.image.width, h = scene.image.height;
-    const Camera camera(scene.camera, w, h, box);
+    const Camera camera = world_camera(scene.camera, w, h, volume);
     SlicePlane plane = default_slice_plane(camera, box);
     plane.centre = scene.matte.seeds.empty() ? box.centre() : scene.matte.seeds.front().position;
     plane.normal = scene.cut.normal;

@@ -11,9 +11,20 @@ std::unique_ptr<RenderSetup> make_render_setup(const Scene& scene) {
     const Box box = data_box(v);
     const double dt0 = v.voxel_step();
     const ValueRange range = v.range();
-    Camera camera(scene.camera, scene.image.width, scene.image.height, box);
+    // The one place world space meets grid space: the camera (its defaults framing the world
+    // box), the seeds' centres and the cut normal move into grid space by the rigid map, so
+    // distances, radii, steps and the depth cue are unchanged and the kernels never know.
+    const PhysicalSpace& space = v.physical_space();
+    const Camera camera =
+        world_camera(scene.camera, scene.image.width, scene.image.height, v).in_grid_space(space);
+    Matte matte = Matte::from_scene(scene, dt0);
+    if (!space.is_identity()) {
+        for (Seed& seed : matte.seeds) seed.position = space.grid_from_world(seed.position);
+        matte.cut_normal = space.grid_direction(matte.cut_normal);
+    }
 
     const LightingSettings& l = scene.lighting;
+    // The light is fixed to the camera, so the grid camera's basis carries it to grid space too.
     Shader shader{l.ka, l.kd, l.ks, l.m, l.two_sided, l.depth_cue, l.k,
                   camera.to_world(glm::normalize(l.light_dir)),
                   1e-6 * double(range.span()) / dt0};
@@ -23,7 +34,7 @@ std::unique_ptr<RenderSetup> make_render_setup(const Scene& scene) {
     ClassificationTable table(colour, opacity, range);
     const bool reference = scene.render.reference;
     return std::unique_ptr<RenderSetup>(new RenderSetup{
-        &scene, scene.volume.data, box, camera, shader, Matte::from_scene(scene, dt0),
+        &scene, scene.volume.data, box, camera, shader, std::move(matte),
         std::move(colour), std::move(opacity), std::move(table), v.spacing(), dt0,
         (reference ? 1.0 / 16.0 : scene.sampling.step) * dt0, reference ? 0.0 : scene.render.ert,
         reference});

@@ -1,4 +1,6 @@
 // Everything a frame needs, resolved once from the scene: camera, box, shader, matte, maps.
+// Everything in it is in grid space (core/README.md, Coordinates): the scene's world-space
+// camera, seeds, cut and light are carried there once, in make_render_setup.
 #pragma once
 
 #include <memory>
@@ -26,6 +28,9 @@ struct RenderSetup {
     double step;         // sample spacing, world units
     double ert;          // transmittance below which a composite may stop (0 = never)
     bool reference;
+
+    // The volume's rigid map between grid space (where everything here lives) and world space.
+    const PhysicalSpace& space() const { return volume->physical_space(); }
 
     // Depth-cue distance d(p) in [0,1] inside the volume (core/README.md, Coordinates).
     double depth(glm::dvec3 p) const {

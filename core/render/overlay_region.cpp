@@ -33,7 +33,9 @@ PixelMask overlay_mask(const RenderSetup& s, const SampleCache& cache, const std
     mask.width = w;
     mask.bits.assign(std::size_t(w) * h, 0);
     Rect bounds;
-    for (const Seed& seed : changed) {
+    for (const Seed& world_seed : changed) {
+        // The scene's seeds are in world space, the setup's camera in grid space.
+        const Seed seed{s.space().grid_from_world(world_seed.position), world_seed.radius};
         const Rect r = sphere_screen_bounds(s.camera, seed.position, seed.radius, w, h);
         if (r.empty()) continue;
         bounds = bounds.united(r);

@@ -21,7 +21,7 @@ std::optional<glm::dvec3> pick_surface(const Scene& scene, double x, double y, d
         const glm::dvec3 p(st.position(int(i)));
         const float v = sample_trilinear(*s.volume, p * inv_spacing);
         composite_sample(s, st, int(i), v, 1.0f, s.table.lookup(v));
-        if (st.trans <= stop) return p;
+        if (st.trans <= stop) return s.space().world_from_grid(p);  // the setup is in grid space
     }
     return std::nullopt;
 }

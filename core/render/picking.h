@@ -12,7 +12,8 @@ namespace vs {
 // The first sample along the ray of image pixel coordinates (x, y) (continuous: the centre of
 // pixel (i, j) is (i + 0.5, j + 0.5)) where the accumulated opacity reaches `threshold`, with the
 // scene's maps and matte exactly as the renderer composites them; nullopt when the ray leaves
-// the volume first. The scene must be valid and hold its volume.
+// the volume first. The point is in world space (core/README.md, Coordinates). The scene must
+// be valid and hold its volume.
 std::optional<glm::dvec3> pick_surface(const Scene& scene, double x, double y, double threshold = 0.5);
 
 }  // namespace vs

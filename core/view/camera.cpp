@@ -82,6 +82,21 @@ Camera::Camera(const CameraSettings& settings, int width, int height, const Box&
         scale_ = *s.height / height;
 }
 
+Camera world_camera(const CameraSettings& settings, int width, int height, const Volume& volume) {
+    return Camera(settings, width, height, world_box(volume));
+}
+
+Camera Camera::in_grid_space(const PhysicalSpace& space) const {
+    Camera c = *this;
+    if (space.is_identity()) return c;  // bit-identical to the camera it was
+    c.target_ = space.grid_from_world(target_);
+    c.eye_ = space.grid_from_world(eye_);
+    c.forward_ = space.grid_direction(forward_);
+    c.right_ = space.grid_direction(right_);
+    c.up_ = space.grid_direction(up_);
+    return c;
+}
+
 glm::dvec3 Camera::to_world(glm::dvec3 c) const { return right_ * c.x + up_ * c.y - forward_ * c.z; }
 
 Ray Camera::pixel_ray(double x, double y) const {

@@ -48,6 +48,12 @@ public:
     // World length covered by one pixel at point p (for screen-space bounds of spheres).
     double pixel_size_at(glm::dvec3 p) const;
 
+    // This camera with its eye, target and basis carried into the volume's grid space by the
+    // rigid map (core/README.md, Coordinates): its rays are the same rays, in grid coordinates,
+    // so step lengths and pixel sizes are unchanged. The basis may become left-handed (a
+    // flipped axis); nothing recomputes it, so that is harmless. A copy for the identity.
+    Camera in_grid_space(const PhysicalSpace& space) const;
+
 private:
     glm::dvec3 target_, forward_, right_, up_, eye_;
     double scale_;  // world units per pixel (ortho) or tangent units per pixel (perspective)
@@ -58,5 +64,8 @@ private:
 // Camera defaults resolved for a box: target at its centre, view height its diagonal,
 // perspective distance two diagonals.
 CameraSettings resolve_camera(const CameraSettings& settings, const Box& box);
+
+// The scene's camera in world space, its defaults resolved against the volume's world_box.
+Camera world_camera(const CameraSettings& settings, int width, int height, const Volume& volume);
 
 }  // namespace vs

@@ -45,6 +45,10 @@ bool inside_box(const Box& box, glm::dvec3 p) {
            p.z <= box.hi.z;
 }
 
+bool inside_volume(const Volume& volume, glm::dvec3 p) {
+    return inside_box(data_box(volume), volume.physical_space().grid_from_world(p));
+}
+
 SliceImage sample_slice(const Volume& volume, const SlicePlane& plane, int w, int h) {
     SliceImage img;
     img.width = w;
@@ -55,9 +59,10 @@ SliceImage sample_slice(const Volume& volume, const SlicePlane& plane, int w, in
     const double inv_span = range.span() > 0 ? 1.0 / range.span() : 0.0;
     const glm::dvec3 spacing = volume.spacing();
     const Box box = data_box(volume);
+    const PhysicalSpace& space = volume.physical_space();
     parallel_for(0, h, [&](int y) {
         for (int x = 0; x < w; ++x) {
-            const glm::dvec3 p = slice_point(plane, x + 0.5, y + 0.5, w, h);
+            const glm::dvec3 p = space.grid_from_world(slice_point(plane, x + 0.5, y + 0.5, w, h));
             if (!inside_box(box, p)) continue;
             const std::size_t i = std::size_t(y) * w + x;
             img.inside[i] = 1.0f;

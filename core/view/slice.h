@@ -1,4 +1,4 @@
-// The data slicer's oblique plane: sampling it from a volume and mapping slice pixels to 3D.
+// The data slicer's oblique plane (in world space): sampling it from a volume and mapping slice pixels to 3D.
 #pragma once
 
 #include <vector>
@@ -38,6 +38,9 @@ glm::dvec2 slice_project(const SlicePlane& plane, glm::dvec3 p, int w, int h, do
 // True when p lies in the closed box.
 bool inside_box(const Box& box, glm::dvec3 p);
 
+// True when the world point p lies in the volume's data box (which is oriented in world space).
+bool inside_volume(const Volume& volume, glm::dvec3 p);
+
 // One slice image: per pixel the value normalised to the volume's range [0, 1] and whether the
 // pixel's point lies inside the data box.
 struct SliceImage {
@@ -46,7 +49,8 @@ struct SliceImage {
     std::vector<float> inside;  // 1 inside the data box, 0 outside
 };
 
-// Samples the plane trilinearly at every pixel centre (in parallel).
+// Samples the world-space plane trilinearly at every pixel centre (in parallel), each point
+// carried into grid space by the volume's rigid map (core/README.md, Coordinates).
 SliceImage sample_slice(const Volume& volume, const SlicePlane& plane, int w, int h);
 
 // The radius of the circle where a sphere meets the plane; 0 when they do not meet.
