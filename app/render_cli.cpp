@@ -155,8 +155,16 @@ std::vector<SequenceStep> read_sequence(const CliOptions& o, const json& scene_j
     return steps;
 }
 
+// Loads print their notes (a scene override replacing the file's spacing or origin) to stderr.
+LoadOptions note_options() {
+    LoadOptions o;
+    o.note = [](const std::string& text) { std::cerr << "vseeds-render: note: " << text << "\n"; };
+    return o;
+}
+
 bool same_volume_source(const VolumeSettings& a, const VolumeSettings& b) {
-    return a.path == b.path && a.phantom == b.phantom && a.size == b.size && a.value == b.value && a.raw == b.raw;
+    return a.path == b.path && a.phantom == b.phantom && a.size == b.size && a.value == b.value && a.raw == b.raw &&
+           a.spacing == b.spacing && a.origin == b.origin;
 }
 
 // Images waiting to be written: nothing is written until every render has succeeded, so a
@@ -170,7 +178,7 @@ void load_step_volumes(const Scene& scene, std::vector<SequenceStep>& steps) {
         if (same_volume_source(step.scene.volume, scene.volume))
             step.scene.volume.data = scene.volume.data;
         else
-            load_scene_volume(step.scene);
+            load_scene_volume(step.scene, note_options());
     }
 }
 
@@ -203,7 +211,7 @@ int run(const CliOptions& o) {
     Scene scene = assemble_scene(o, scene_json, base_dir);
     std::vector<SequenceStep> steps = read_sequence(o, scene_json, base_dir);
 
-    load_scene_volume(scene);
+    load_scene_volume(scene, note_options());
     load_step_volumes(scene, steps);
     if (scene.volume.data->non_finite_count() > 0)
         std::cerr << "vseeds-render: note: " << scene.volume.data->non_finite_count()

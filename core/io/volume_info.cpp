@@ -45,6 +45,26 @@ std::string histogram_bar(const std::vector<std::uint64_t>& fine) {
     return bar;
 }
 
+// Where the grid sits in world space (LPS mm; core/README.md, Coordinates), and the modality.
+std::string geometry_lines(const Volume& volume) {
+    std::ostringstream out;
+    out << std::setprecision(6);
+    const PhysicalSpace& space = volume.physical_space();
+    const glm::dvec3 o = space.origin;
+    out << "origin:      " << o.x << ", " << o.y << ", " << o.z << " (LPS mm, first voxel's centre)\n";
+    const char* axis_names[] = {"i", "j", "k"};
+    for (int a = 0; a < 3; ++a) {
+        const glm::dvec3 d = space.directions[a];
+        out << (a == 0 ? "directions:  " : "             ") << axis_names[a] << " -> " << d.x << ", " << d.y << ", "
+            << d.z << "\n";
+    }
+    out << "orientation: " << orientation_code(space)
+        << (space.anatomical ? " (patient space from the file)" : " (the file states no patient orientation)")
+        << "\n"
+        << "modality:    " << (volume.modality().empty() ? "unknown" : volume.modality()) << "\n";
+    return out.str();
+}
+
 }  // namespace
 
 std::string describe_volume(const Volume& volume) {
@@ -59,6 +79,7 @@ std::string describe_volume(const Volume& volume) {
         << "source type: " << scalar_type_name(volume.source_type()) << "\n"
         << "spacing:     " << spacing.x << ", " << spacing.y << ", " << spacing.z << " (extent "
         << extent.x << " x " << extent.y << " x " << extent.z << ")\n"
+        << geometry_lines(volume)
         << "value range: " << range.min << " .. " << range.max << "\n"
         << "non-finite:  " << volume.non_finite_count() << " voxels (replaced by the minimum)\n";
     const auto fine = volume.histogram(kFineBins);

@@ -7,7 +7,8 @@
 
 namespace vs {
 
-// Several lines: name, dimensions, source type, spacing and extent, value range, non-finite
+// Several lines: name, dimensions, source type, spacing and extent, origin, directions,
+// orientation code and modality, value range, non-finite
 // count, value percentiles and a coarse 16-bin histogram bar.
 std::string describe_volume(const Volume& volume);
 

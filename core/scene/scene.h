@@ -21,6 +21,11 @@ struct VolumeSettings {
     std::optional<glm::ivec3> size;   // phantom size; each phantom has its own default
     double value = 1.0;               // the uniform phantom's value
     std::string raw;                  // explicit raw layout, "NX,NY,NZ:type[:le|be[:SX,SY,SZ]]"
+    // Overrides of what the file says (core/README.md, Coordinates), for formats without
+    // geometry (TIFF stacks, image folders) or headers that are wrong: mm per voxel, and the
+    // world (LPS) position of the first voxel's centre. null: the file's own.
+    std::optional<glm::dvec3> spacing;
+    std::optional<glm::dvec3> origin;
     VolumePtr data;                   // the loaded volume (not serialised)
 };
 

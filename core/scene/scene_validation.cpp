@@ -41,6 +41,9 @@ void check_ranges(const Scene& s) {
                 }
                 else if constexpr (std::is_same_v<A, Member<std::optional<double>>>) {
                     if (const auto& v = access.get(s)) check(*v);
+                } else if constexpr (std::is_same_v<A, Member<std::optional<glm::dvec3>>>) {
+                    if (const auto& v = access.get(s))
+                        for (int c = 0; c < 3; ++c) check((*v)[c]);
                 } else {
                     throw std::logic_error(std::string("scene field ") + f.key + " has a range but is no number");
                 }

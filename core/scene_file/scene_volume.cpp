@@ -1,21 +1,39 @@
 // Volume resolution for scenes, and the built-in default scene.
 #include "scene_volume.h"
 
+#include "core/io/file_geometry.h"
 #include "core/io/phantoms.h"
 #include "core/scene_file/scene_json.h"
 
 namespace vs {
 
+namespace {
+
+// A phantom with the scene's spacing / origin overrides: a copy, as phantoms are built whole.
+VolumePtr with_overrides(VolumePtr phantom, const LoadOptions& o) {
+    if (!o.spacing && !o.origin) return phantom;
+    const io::FileGeometry g =
+        io::overridden_geometry({phantom->spacing(), phantom->physical_space()}, o, "phantom " + phantom->name());
+    auto copy = std::make_shared<Volume>(phantom->nx(), phantom->ny(), phantom->nz(), g.spacing, phantom->values(),
+                                         phantom->source_type(), phantom->name());
+    copy->set_physical_space(g.space);
+    return copy;
+}
+
+}  // namespace
+
 void load_scene_volume(Scene& scene, const LoadOptions& options) {
     VolumeSettings& v = scene.volume;
+    LoadOptions o = options;
+    o.spacing = v.spacing;
+    o.origin = v.origin;
     if (!v.path.empty()) {
-        LoadOptions o = options;
         if (!v.raw.empty()) o.raw = parse_raw_layout(v.raw);
         v.data = load_volume(v.path, o);
         return;
     }
     try {
-        v.data = make_phantom(v.phantom, v.size.value_or(glm::ivec3(0)), float(v.value));
+        v.data = with_overrides(make_phantom(v.phantom, v.size.value_or(glm::ivec3(0)), float(v.value)), o);
     } catch (const std::invalid_argument& e) {
         throw SceneError(std::string("scene key \"volume\": ") + e.what());
     }
