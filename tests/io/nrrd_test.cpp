@@ -44,8 +44,9 @@ void save_with_teem(const std::string& path, const Grid& grid, ScalarType type, 
     ASSERT_EQ(nrrdWrap_nva(nrrd, samples.data(), teem_type(type), 3, sizes), 0);
     if (how.space_directions) {
         nrrdSpaceSet(nrrd, nrrdSpaceRightAnteriorSuperior);
-        // Oblique axes: only the vectors' norms (0.5, 1.5, 2.5) are the grid spacing.
-        const double dirs[3][3] = {{0.3, 0.4, 0.0}, {0.0, 0.9, 1.2}, {2.5, 0.0, 0.0}};
+        // Oblique (perpendicular) axes: only the vectors' norms (0.5, 1.5, 2.5) are the grid
+        // spacing. Sheared ones are refused (orientation_headers_test.cpp).
+        const double dirs[3][3] = {{0.3, 0.4, 0.0}, {-1.2, 0.9, 0.0}, {0.0, 0.0, 2.5}};
         for (int a = 0; a < 3; ++a)
             for (int c = 0; c < 3; ++c) nrrd->axis[a].spaceDirection[c] = dirs[a][c];
     } else {

@@ -1,0 +1,186 @@
+// Writes one world object on differently oriented grids through teem, nifticlib, GDCM and a MetaImage header.
+#include "oriented_fixture_helpers.h"
+
+#include <gdcmAttribute.h>
+#include <gdcmImageWriter.h>
+#include <gdcmMediaStorage.h>
+#include <gdcmUIDGenerator.h>
+#include <gtest/gtest.h>
+#include <nifti2_io.h>
+#include <teem/nrrd.h>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "io_test_helpers.h"
+
+namespace vs::test {
+
+const std::vector<Storage>& storages() {
+    static const std::vector<Storage> kStorages = {
+        {"identity", {0, 1, 2}, {1, 1, 1}},
+        {"flipped", {0, 1, 2}, {-1, 1, -1}},
+        {"axis-cycled", {1, 2, 0}, {-1, 1, -1}},
+        {"mirrored", {0, 1, 2}, {-1, 1, 1}},
+    };
+    return kStorages;
+}
+
+double world_object(glm::dvec3 p) {
+    auto blob = [&](glm::dvec3 c, double r, double v) {
+        const glm::dvec3 d = (p - c) / r;
+        return v * std::exp(-(d.x * d.x + d.y * d.y + d.z * d.z));
+    };
+    return blob({6, 7, 5}, 4.0, 900) + blob({13, 5, 10}, 2.5, 1500) + blob({9, 14, 9}, 2.0, 1200) +
+           blob({15, 15, 3}, 1.5, 2000);
+}
+
+StoredGrid store_object(const Storage& st, glm::ivec3 world_dims, glm::dvec3 world_spacing) {
+    StoredGrid g;
+    glm::dvec3 origin(0.0);
+    for (int a = 0; a < 3; ++a) {
+        const int w = st.axis[a];
+        g.dims[a] = world_dims[w];
+        g.spacing[a] = world_spacing[w];
+        g.space.directions[a] = glm::dvec3(0.0);
+        g.space.directions[a][w] = double(st.sign[a]);
+        // A reversed axis starts at the far side of the world box.
+        if (st.sign[a] < 0) origin[w] = (world_dims[w] - 1) * world_spacing[w];
+    }
+    g.space.origin = origin;
+    g.space.anatomical = true;
+    for (int k = 0; k < g.dims.z; ++k)
+        for (int j = 0; j < g.dims.y; ++j)
+            for (int i = 0; i < g.dims.x; ++i)
+                g.values.push_back(float(world_object(g.space.world_from_grid(glm::dvec3(i, j, k) * g.spacing))));
+    return g;
+}
+
+namespace {
+
+// The LPS step of one voxel along grid axis a.
+glm::dvec3 axis_step(const StoredGrid& g, int a) { return g.space.directions[a] * g.spacing[a]; }
+
+}  // namespace
+
+void write_nrrd_oriented(const std::string& path, const StoredGrid& g, const std::string& space_name) {
+    const bool ras = space_name == "RAS";
+    const glm::dvec3 sign = ras ? glm::dvec3(-1, -1, 1) : glm::dvec3(1);
+    Nrrd* nrrd = nrrdNew();
+    std::vector<float> data = g.values;
+    const std::size_t sizes[3] = {std::size_t(g.dims.x), std::size_t(g.dims.y), std::size_t(g.dims.z)};
+    ASSERT_EQ(nrrdWrap_nva(nrrd, data.data(), nrrdTypeFloat, 3, sizes), 0);
+    ASSERT_EQ(nrrdSpaceSet(nrrd, ras ? nrrdSpaceRightAnteriorSuperior : nrrdSpaceLeftPosteriorSuperior), 0);
+    double dirs[3][NRRD_SPACE_DIM_MAX] = {};
+    for (int a = 0; a < 3; ++a)
+        for (int r = 0; r < 3; ++r) dirs[a][r] = sign[r] * axis_step(g, a)[r];
+    nrrdAxisInfoSet_va(nrrd, nrrdAxisInfoSpaceDirection, dirs[0], dirs[1], dirs[2]);
+    const double origin[3] = {sign.x * g.space.origin.x, sign.y * g.space.origin.y, sign.z * g.space.origin.z};
+    ASSERT_EQ(nrrdSpaceOriginSet(nrrd, origin), 0);
+    const int status = nrrdSave(path.c_str(), nrrd, nullptr);
+    nrrdNix(nrrd);  // the samples are ours
+    ASSERT_EQ(status, 0) << "teem could not write " << path;
+}
+
+void write_nifti_oriented(const std::string& path, const StoredGrid& g, bool use_qform) {
+    const int64_t dims[8] = {3, g.dims.x, g.dims.y, g.dims.z, 1, 1, 1, 1};
+    nifti_image* nim = nifti_make_new_nim(dims, DT_FLOAT32, 1);
+    ASSERT_NE(nim, nullptr);
+    ASSERT_EQ(nifti_set_filenames(nim, path.c_str(), 0, 1), 0);
+    std::memcpy(nim->data, g.values.data(), g.values.size() * sizeof(float));
+    // RAS: negate the LPS x and y rows.
+    nifti_dmat44 m{};
+    for (int a = 0; a < 3; ++a) {
+        const glm::dvec3 step = axis_step(g, a);
+        m.m[0][a] = -step.x;
+        m.m[1][a] = -step.y;
+        m.m[2][a] = step.z;
+    }
+    m.m[0][3] = -g.space.origin.x;
+    m.m[1][3] = -g.space.origin.y;
+    m.m[2][3] = g.space.origin.z;
+    m.m[3][3] = 1.0;
+    nim->dx = nim->pixdim[1] = g.spacing.x;
+    nim->dy = nim->pixdim[2] = g.spacing.y;
+    nim->dz = nim->pixdim[3] = g.spacing.z;
+    if (use_qform) {
+        nim->qform_code = NIFTI_XFORM_SCANNER_ANAT;
+        nim->sform_code = 0;
+        double dx, dy, dz;
+        nifti_dmat44_to_quatern(m, &nim->quatern_b, &nim->quatern_c, &nim->quatern_d, &nim->qoffset_x,
+                                &nim->qoffset_y, &nim->qoffset_z, &dx, &dy, &dz, &nim->qfac);
+        nim->pixdim[0] = nim->qfac;
+    } else {
+        nim->qform_code = 0;
+        nim->sform_code = NIFTI_XFORM_SCANNER_ANAT;
+        nim->sto_xyz = m;
+    }
+    nifti_image_write(nim);
+    nifti_image_free(nim);
+}
+
+void write_metaimage_oriented(const std::string& path, const StoredGrid& g) {
+    std::ostringstream h;
+    h << "ObjectType = Image\nNDims = 3\nBinaryData = True\nBinaryDataByteOrderMSB = False\n";
+    h << "TransformMatrix =";
+    for (int a = 0; a < 3; ++a)
+        for (int r = 0; r < 3; ++r) h << " " << g.space.directions[a][r];
+    h << "\nOffset = " << g.space.origin.x << " " << g.space.origin.y << " " << g.space.origin.z << "\n";
+    h << "ElementSpacing = " << g.spacing.x << " " << g.spacing.y << " " << g.spacing.z << "\n";
+    h << "DimSize = " << g.dims.x << " " << g.dims.y << " " << g.dims.z << "\n";
+    h << "ElementType = MET_FLOAT\nElementDataFile = LOCAL\n";
+    std::string bytes = h.str();
+    bytes.append(reinterpret_cast<const char*>(g.values.data()), g.values.size() * sizeof(float));
+    write_file(path, bytes);
+}
+
+void write_dicom_oriented(const std::string& folder, const StoredGrid& g) {
+    gdcm::UIDGenerator uid;
+    const std::string series = uid.Generate();
+    const glm::dvec3 row = g.space.directions[0], column = g.space.directions[1];
+    const double cosines[6] = {row.x, row.y, row.z, column.x, column.y, column.z};
+    const std::size_t slice = std::size_t(g.dims.x) * g.dims.y;
+    for (int k = 0; k < g.dims.z; ++k) {
+        gdcm::ImageWriter writer;
+        gdcm::Image& image = writer.GetImage();
+        image.SetNumberOfDimensions(3);  // with two, GDCM keeps only x and y of the origin
+        image.SetDimension(0, unsigned(g.dims.x));
+        image.SetDimension(1, unsigned(g.dims.y));
+        image.SetDimension(2, 1);
+        image.SetPixelFormat(gdcm::PixelFormat::INT16);
+        image.SetPhotometricInterpretation(gdcm::PhotometricInterpretation::MONOCHROME2);
+        image.SetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
+        const glm::dvec3 p = g.space.world_from_grid({0.0, 0.0, k * g.spacing.z});
+        const double origin[3] = {p.x, p.y, p.z};
+        image.SetOrigin(origin);
+        image.SetDirectionCosines(cosines);
+        image.SetSpacing(0, g.spacing.x);
+        image.SetSpacing(1, g.spacing.y);
+        image.SetSpacing(2, g.spacing.z);
+        std::vector<double> values(g.values.begin() + std::ptrdiff_t(k * slice),
+                                   g.values.begin() + std::ptrdiff_t((k + 1) * slice));
+        for (double& v : values) v = std::round(v);
+        const auto bytes = encode_samples(values, ScalarType::i16, false);
+        gdcm::DataElement pixels(gdcm::Tag(0x7fe0, 0x0010));
+        pixels.SetByteValue(reinterpret_cast<const char*>(bytes.data()), uint32_t(bytes.size()));
+        image.SetDataElement(pixels);
+        gdcm::DataSet& ds = writer.GetFile().GetDataSet();
+        gdcm::Attribute<0x0008, 0x0016> sop_class;
+        sop_class.SetValue(gdcm::MediaStorage::GetMSString(gdcm::MediaStorage::CTImageStorage));
+        ds.Replace(sop_class.GetAsDataElement());
+        gdcm::Attribute<0x0008, 0x0060> modality;
+        modality.SetValue("CT");
+        ds.Replace(modality.GetAsDataElement());
+        gdcm::Attribute<0x0020, 0x000e> series_uid;
+        series_uid.SetValue(series);
+        ds.Replace(series_uid.GetAsDataElement());
+        // File names against slice order, so only the position sort gets it right.
+        const std::string path = folder + "/IM" + std::to_string(1000 - k) + ".dcm";
+        writer.SetFileName(path.c_str());
+        ASSERT_TRUE(writer.Write()) << "GDCM could not write " << path;
+    }
+}
+
+}  // namespace vs::test

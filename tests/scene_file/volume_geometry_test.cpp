@@ -1,0 +1,104 @@
+// Scene keys volume.spacing / volume.origin: they override the file's geometry with a note, and
+// survive a session (scene file) round trip; with them the file's own geometry comes back.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "core/scene/scene_validation.h"
+#include "core/scene_file/scene_json.h"
+#include "core/scene_file/scene_volume.h"
+#include "core/view/camera.h"
+
+namespace vs {
+namespace {
+
+// A NRRD with its own spacing, origin and directions (LPS), in a fresh folder.
+std::string write_oriented_nrrd(const std::filesystem::path& folder) {
+    std::filesystem::create_directories(folder);
+    const std::string path = (folder / "v.nhdr").string();
+    std::ofstream(path) << "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 3 2\n"
+                           "space: left-posterior-superior\n"
+                           "space directions: (0,2,0) (-1,0,0) (0,0,3)\nspace origin: (4,5,6)\n"
+                           "encoding: ascii\n\n0 1 2 3 4 5 6 7 8 9 10 11\n";
+    return path;
+}
+
+std::filesystem::path temp_folder(const char* name) {
+    return std::filesystem::temp_directory_path() / (std::string("vseeds_geometry_") + name + "_" +
+                                                     std::to_string(::testing::UnitTest::GetInstance()->random_seed()));
+}
+
+TEST(VolumeGeometryKeys, OverrideTheFilesSpacingAndOriginWithANote) {
+    const auto folder = temp_folder("override");
+    Scene s;
+    s.volume.path = write_oriented_nrrd(folder);
+    load_scene_volume(s);
+    EXPECT_EQ(s.volume.data->spacing(), glm::dvec3(2, 1, 3));
+    EXPECT_EQ(s.volume.data->physical_space().origin, glm::dvec3(4, 5, 6));
+
+    s.volume.spacing = glm::dvec3(0.5, 0.25, 4);
+    s.volume.origin = glm::dvec3(-1, -2, -3);
+    std::vector<std::string> notes;
+    LoadOptions o;
+    o.note = [&](const std::string& n) { notes.push_back(n); };
+    load_scene_volume(s, o);
+    const Volume& v = *s.volume.data;
+    EXPECT_EQ(v.spacing(), glm::dvec3(0.5, 0.25, 4));
+    EXPECT_EQ(v.physical_space().origin, glm::dvec3(-1, -2, -3));
+    // The directions stay the file's; the world box follows the new spacing and origin.
+    EXPECT_EQ(v.physical_space().directions[0], glm::dvec3(0, 1, 0));
+    const Box box = world_box(v);
+    EXPECT_DOUBLE_EQ(box.lo.x, -1 - 0.25 * 2);  // j runs along -x over 2 steps of 0.25
+    EXPECT_DOUBLE_EQ(box.hi.y, -2 + 0.5);
+    ASSERT_EQ(notes.size(), 2u);
+    EXPECT_NE(notes[0].find("volume.spacing"), std::string::npos) << notes[0];
+    EXPECT_NE(notes[0].find("[2, 1, 3]"), std::string::npos) << notes[0];
+    EXPECT_NE(notes[1].find("volume.origin"), std::string::npos) << notes[1];
+    std::filesystem::remove_all(folder);
+}
+
+TEST(VolumeGeometryKeys, ApplyToPhantomsToo) {
+    Scene s;
+    s.volume.phantom = "sphere";
+    s.volume.size = glm::ivec3(8, 8, 8);
+    s.volume.spacing = glm::dvec3(2, 2, 2);
+    s.volume.origin = glm::dvec3(10, 0, 0);
+    load_scene_volume(s);
+    EXPECT_EQ(s.volume.data->spacing(), glm::dvec3(2, 2, 2));
+    EXPECT_EQ(world_box(*s.volume.data).lo, glm::dvec3(10, 0, 0));
+    EXPECT_EQ(world_box(*s.volume.data).hi, glm::dvec3(24, 14, 14));
+}
+
+TEST(VolumeGeometryKeys, SessionRoundTripKeepsOverridesAndTheFileGivesTheRest) {
+    const auto folder = temp_folder("session");
+    Scene s;
+    s.volume.path = write_oriented_nrrd(folder);
+    s.volume.origin = glm::dvec3(7, 8, 9);
+    const std::string session = (folder / "session.json").string();
+    save_scene_file(s, session);
+    Scene back = load_scene_file(session);
+    EXPECT_EQ(back.volume.origin, s.volume.origin);
+    EXPECT_FALSE(back.volume.spacing.has_value());
+    load_scene_volume(back);
+    const PhysicalSpace& space = back.volume.data->physical_space();
+    EXPECT_EQ(space.origin, glm::dvec3(7, 8, 9));
+    EXPECT_EQ(space.directions[1], glm::dvec3(-1, 0, 0));  // from the file, not the session
+    EXPECT_EQ(back.volume.data->spacing(), glm::dvec3(2, 1, 3));
+    std::filesystem::remove_all(folder);
+}
+
+TEST(VolumeGeometryKeys, SetFromTheCommandLineSyntax) {
+    nlohmann::json j = scene_to_json(default_scene());
+    apply_override(j, "volume.spacing=[1,1,2.5]");
+    apply_override(j, "volume.origin=[-90,-120,40]");
+    const Scene s = scene_from_json(j);
+    EXPECT_EQ(s.volume.spacing, glm::dvec3(1, 1, 2.5));
+    EXPECT_EQ(s.volume.origin, glm::dvec3(-90, -120, 40));
+    nlohmann::json bad = scene_to_json(default_scene());
+    apply_override(bad, "volume.spacing=[1,0,1]");
+    EXPECT_THROW(validate_scene(scene_from_json(bad)), SceneError);
+}
+
+}  // namespace
+}  // namespace vs
