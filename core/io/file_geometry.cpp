@@ -84,7 +84,7 @@ FileGeometry overridden_geometry(const FileGeometry& file, const LoadOptions& op
     FileGeometry g = file;
     auto note = [&](const char* key, glm::dvec3 from, glm::dvec3 to) {
         if (options.note && from != to)
-            options.note(source + ": " + key + " " + vec3_text(to) + " overrides the file's " + vec3_text(from));
+            options.note(source + ": " + key + " " + vec3_text(to) + " overrides the stored " + vec3_text(from));
     };
     if (options.spacing) {
         note("volume.spacing", file.spacing, *options.spacing);

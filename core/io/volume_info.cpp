@@ -50,11 +50,12 @@ std::string geometry_lines(const Volume& volume) {
     std::ostringstream out;
     out << std::setprecision(6);
     const PhysicalSpace& space = volume.physical_space();
-    const glm::dvec3 o = space.origin;
+    // Adding 0 turns a -0 (from a sign flip in the reader) into 0 for printing.
+    const glm::dvec3 o = space.origin + 0.0;
     out << "origin:      " << o.x << ", " << o.y << ", " << o.z << " (LPS mm, first voxel's centre)\n";
     const char* axis_names[] = {"i", "j", "k"};
     for (int a = 0; a < 3; ++a) {
-        const glm::dvec3 d = space.directions[a];
+        const glm::dvec3 d = space.directions[a] + 0.0;
         out << (a == 0 ? "directions:  " : "             ") << axis_names[a] << " -> " << d.x << ", " << d.y << ", "
             << d.z << "\n";
     }

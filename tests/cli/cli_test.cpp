@@ -147,3 +147,42 @@ TEST(CliArguments, ASceneAfterASetIsTheScene) {
 }
 
 }  // namespace
+
+namespace {
+
+// stdout of one run (for --info), with its exit code.
+CliRun run_stdout(const std::string& args) {
+    const std::string out_file = temp("stdout.txt");
+    const int status = std::system((kBinary + " " + args + " > " + out_file + " 2>/dev/null").c_str());
+    std::ifstream in(out_file);
+    return {WEXITSTATUS(status), std::string((std::istreambuf_iterator<char>(in)), {})};
+}
+
+TEST(Cli, InfoPrintsOriginDirectionsAndOrientation) {
+    const std::string path = temp("ras.nhdr");
+    std::ofstream(path) << "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 2 2\nspace: right-anterior-superior\n"
+                           "space directions: (0,-1.5,0) (0,0,2) (-0.5,0,0)\nspace origin: (10,20,30)\n"
+                           "encoding: ascii\n\n0 1 2 3 4 5 6 7\n";
+    const CliRun r = run_stdout("--info " + path);
+    ASSERT_EQ(r.code, 0);
+    // RAS (10, 20, 30) is LPS (-10, -20, 30); i points posterior, j superior, k left.
+    EXPECT_NE(r.err.find("origin:      -10, -20, 30"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("i -> 0, 1, 0"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("k -> 1, 0, 0"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("orientation: PSL (patient space"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("modality:    unknown"), std::string::npos) << r.err;
+}
+
+TEST(Cli, VolumeSpacingOverrideIsSetAndNoted) {
+    const std::string out = temp("spaced.png");
+    const CliRun r = run("-o " + out + " --set volume.phantom='\"sphere\"' --set 'volume.spacing=[2,2,3]'"
+                         " --set image.width=16 --set image.height=16");
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.err.find("note: phantom"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("volume.spacing [2, 2, 3] overrides the stored [1, 1, 1]"), std::string::npos) << r.err;
+    const CliRun bad = run("-o " + out + " --set 'volume.spacing=[2,0,3]'");
+    EXPECT_NE(bad.code, 0);
+    EXPECT_NE(bad.err.find("volume.spacing"), std::string::npos) << bad.err;
+}
+
+}  // namespace

@@ -53,7 +53,7 @@ TEST(VolumeGeometryKeys, OverrideTheFilesSpacingAndOriginWithANote) {
     EXPECT_DOUBLE_EQ(box.hi.y, -2 + 0.5);
     ASSERT_EQ(notes.size(), 2u);
     EXPECT_NE(notes[0].find("volume.spacing"), std::string::npos) << notes[0];
-    EXPECT_NE(notes[0].find("[2, 1, 3]"), std::string::npos) << notes[0];
+    EXPECT_NE(notes[0].find("overrides the stored [2, 1, 3]"), std::string::npos) << notes[0];
     EXPECT_NE(notes[1].find("volume.origin"), std::string::npos) << notes[1];
     std::filesystem::remove_all(folder);
 }
