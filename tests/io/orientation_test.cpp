@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/io/load_volume.h"
+#include "core/io/phantoms.h"
 #include "core/render/picking.h"
 #include "core/view/camera.h"
 #include "core/view/slice.h"
@@ -155,6 +156,31 @@ TEST(Orientation, DicomStoredThreeWaysRendersTheSame) {
         test::write_dicom_oriented(folder, g);
         return folder;
     }, true);  // a DICOM series' k axis is row x column: right-handed grids only
+}
+
+// An oblique grid (no axis along the world's): the default camera frames the world box, and
+// picking finds the ball's front where world geometry puts it, toward the world camera.
+TEST(Orientation, ObliqueGridPicksTheBallWhereTheWorldSaysItIs) {
+    const VolumePtr sphere = make_sphere_phantom({33, 33, 33});
+    auto v = std::make_shared<Volume>(33, 33, 33, glm::dvec3(1.0), sphere->values(), sphere->source_type(), "oblique");
+    PhysicalSpace space;
+    const double a = 0.6, b = -0.4;
+    const glm::dmat3 rz(std::cos(a), std::sin(a), 0, -std::sin(a), std::cos(a), 0, 0, 0, 1);
+    const glm::dmat3 rx(1, 0, 0, 0, std::cos(b), std::sin(b), 0, -std::sin(b), std::cos(b));
+    space.directions = rx * rz;
+    space.origin = {100, -50, 20};
+    v->set_physical_space(space);
+    Scene s = testing::ambient_scene(v, 32, 32);
+    s.opacity_map = {OpacityPoints{{0.49, 0.0}, {0.5, 1.0}}, OpacityInterpolation::linear};
+    s.camera.eye_dir = glm::normalize(glm::dvec3(1, -0.5, 0.3));
+    s.camera.up = {0, 0, 1};
+    const glm::dvec3 centre = space.world_from_grid(data_box(*v).centre());
+    EXPECT_LT(glm::length(world_box(*v).centre() - centre), 1e-9);
+    const auto hit = pick_surface(s, 16.0, 16.0);
+    ASSERT_TRUE(hit.has_value());
+    const glm::dvec3 d = *hit - centre;
+    EXPECT_NEAR(glm::dot(d, s.camera.eye_dir), 0.5 * sphere_phantom_radius({33, 33, 33}), 0.75);
+    EXPECT_NEAR(glm::length(d - s.camera.eye_dir * glm::dot(d, s.camera.eye_dir)), 0.0, 0.75);
 }
 
 }  // namespace
