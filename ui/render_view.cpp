@@ -63,7 +63,7 @@ glm::dvec2 to_image(ImVec2 p, ImVec2 min, ImVec2 size, const Scene& s) {
 
 void draw_seeds(ImDrawList* draw, const ExplorerState& st, ImVec2 min, ImVec2 size) {
     const Scene& s = st.scene;
-    const Camera cam(s.camera, s.image.width, s.image.height, data_box(*s.volume.data));
+    const Camera cam = world_camera(s.camera, s.image.width, s.image.height, *s.volume.data);
     const float k = size.y / float(s.image.height);
     draw->PushClipRect(min, ImVec2(min.x + size.x, min.y + size.y), true);
     for (int i = 0; i < int(s.matte.seeds.size()); ++i) {
@@ -108,7 +108,7 @@ bool render_view(ExplorerState& st, const ImageTexture& texture) {
         draw->AddRectFilled(min, max, IM_COL32(20, 20, 24, 255));
 
     const ImGuiIO& io = ImGui::GetIO();
-    const Box box = data_box(*s.volume.data);
+    const Box box = world_box(*s.volume.data);  // the camera is in world space
     const CameraSettings before = resolve_camera(s.camera, box);
     CameraSettings cam = before;
     bool changed = false;

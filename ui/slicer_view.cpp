@@ -48,8 +48,8 @@ bool slicer_view(ExplorerState& st, SliceDisplay& display, double now) {
     const Volume& volume = *scene.volume.data;
     SlicerState& sl = st.slicer;
     if (!sl.placed) {
-        const Box box = data_box(volume);
-        sl.plane = default_slice_plane(Camera(scene.camera, scene.image.width, scene.image.height, box), box);
+        const Box box = world_box(volume);  // the slice plane is in world space
+        sl.plane = default_slice_plane(world_camera(scene.camera, scene.image.width, scene.image.height, volume), box);
         sl.placed = true;
         sl.resample = true;
     }
@@ -75,7 +75,7 @@ bool slicer_view(ExplorerState& st, SliceDisplay& display, double now) {
     if (ImGui::IsItemDeactivated() && io.MouseDragMaxDistanceSqr[0] <= kClickSlop * kClickSlop) {
         const glm::dvec2 at = local(io.MouseClickedPos[0], origin);
         const glm::dvec3 p = slice_point(sl.plane, at.x, at.y, w, h);
-        if (inside_box(data_box(volume), p)) {
+        if (inside_volume(volume, p)) {
             plant_seed(st.scene, st.seeds, p, io.KeyShift);
             changed = true;
         } else {
@@ -104,7 +104,7 @@ bool slicer_view(ExplorerState& st, SliceDisplay& display, double now) {
     display.draw(draw, origin, ImVec2(origin.x + size.x, origin.y + size.y), glm::vec3(0.12f, 0.12f, 0.14f));
     draw_seeds(draw, st, origin, size);
     // The line under the slice: where the cursor is, or how to use the view.
-    const double offset = glm::dot(sl.plane.centre - data_box(volume).centre(), sl.plane.normal);
+    const double offset = glm::dot(sl.plane.centre - world_box(volume).centre(), sl.plane.normal);
     if (hovered) {
         const glm::dvec3 p = slice_point(sl.plane, io.MousePos.x - origin.x, io.MousePos.y - origin.y, w, h);
         ImGui::TextDisabled("(%.1f, %.1f, %.1f)  click: seed  shift-click: add  drag: turn  shift-drag: pan  wheel: move",
