@@ -39,10 +39,10 @@ enum class Projection { orthographic, perspective };
 
 struct CameraSettings {
     Projection projection = Projection::orthographic;
-    std::optional<glm::dvec3> target;   // default: the centre of the data box
+    std::optional<glm::dvec3> target;   // world space; default: the centre of the world box
     glm::dvec3 eye_dir{0.0, -1.0, 0.0};
     glm::dvec3 up{0.0, 0.0, 1.0};
-    std::optional<double> height;       // orthographic view height; default: the box diagonal
+    std::optional<double> height;       // orthographic view height; default: the world box diagonal
     double fov_y_deg = 30.0;
     std::optional<double> distance;     // perspective eye distance; default: 2 box diagonals
     bool operator==(const CameraSettings&) const = default;

@@ -48,7 +48,7 @@ public:
     glm::dvec3 spacing() const { return spacing_; }
     // One voxel step dt0 = min(spacing), in world units (core/README.md, Coordinates).
     double voxel_step() const;
-    // World-space extent of the data box [0, n-1] * spacing.
+    // Grid-space extent of the data box [0, n-1] * spacing (the same lengths in world space).
     glm::dvec3 world_extent() const;
 
     // Where the grid sits in physical space (identity unless the file said otherwise).
