@@ -135,7 +135,7 @@ std::vector<SequenceStep> read_sequence(const CliOptions& o, const json& scene_j
 
 bool same_volume_source(const VolumeSettings& a, const VolumeSettings& b) {
     return a.path == b.path && a.phantom == b.phantom && a.size == b.size && a.value == b.value && a.raw == b.raw &&
-           a.frame == b.frame;
+           a.frame == b.frame && a.spacing == b.spacing && a.origin == b.origin;
 }
 
 // Images waiting to be written: nothing is written until every render has succeeded, so a
@@ -149,7 +149,11 @@ void load_step_volumes(const Scene& scene, std::vector<SequenceStep>& steps) {
         if (same_volume_source(step.scene.volume, scene.volume))
             step.scene.volume.data = scene.volume.data;
         else
+        {
             load_scene_volume(step.scene);
+            for (const std::string& note : step.scene.volume.data->notes())
+                std::cerr << "vseeds-render: note: " << note << "\n";
+        }
     }
 }
 

@@ -22,6 +22,7 @@ public:
     const std::string& path() const { return path_; }
     // Which 3-D volume of a 4-D file to read (LoadOptions::frame).
     int frame() const { return options_.frame; }
+    const LoadOptions& options() const { return options_; }
 
     // Throws VolumeLoadError("<path>: <problem>"); every reader words its errors through this.
     [[noreturn]] void fail(const std::string& problem) const;
@@ -77,8 +78,9 @@ constexpr bool host_is_big_endian() {
     return std::endian::native == std::endian::big;
 }
 
-// Builds the Volume, turning the constructor's std::invalid_argument into a VolumeLoadError;
-// the context's notes go with it.
+// Builds the Volume with the identity physical space (and the overrides the options carry),
+// turning the constructor's std::invalid_argument into a VolumeLoadError. file_geometry.h has
+// the overload for files that say where they sit. The context's notes go with it.
 VolumePtr make_volume(const LoadContext& ctx, int nx, int ny, int nz, glm::dvec3 spacing,
                       std::vector<float> values, ScalarType source_type);
 

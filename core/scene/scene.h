@@ -22,6 +22,11 @@ struct VolumeSettings {
     double value = 1.0;               // the uniform phantom's value
     std::string raw;                  // explicit raw layout, "NX,NY,NZ:type[:le|be[:SX,SY,SZ]]"
     int frame = 0;                    // index along a 4-D file's fourth axis (time or component)
+    // Overrides of what the file says (core/README.md, Coordinates), for formats without
+    // geometry (TIFF stacks, image folders) or headers that are wrong: mm per voxel, and the
+    // world (LPS) position of the first voxel's centre. null: the file's own.
+    std::optional<glm::dvec3> spacing;
+    std::optional<glm::dvec3> origin;
     VolumePtr data;                   // the loaded volume (not serialised)
 };
 
@@ -35,10 +40,10 @@ enum class Projection { orthographic, perspective };
 
 struct CameraSettings {
     Projection projection = Projection::orthographic;
-    std::optional<glm::dvec3> target;   // default: the centre of the data box
+    std::optional<glm::dvec3> target;   // world space; default: the centre of the world box
     glm::dvec3 eye_dir{0.0, -1.0, 0.0};
     glm::dvec3 up{0.0, 0.0, 1.0};
-    std::optional<double> height;       // orthographic view height; default: the box diagonal
+    std::optional<double> height;       // orthographic view height; default: the world box diagonal
     double fov_y_deg = 30.0;
     std::optional<double> distance;     // perspective eye distance; default: 2 box diagonals
     bool operator==(const CameraSettings&) const = default;
