@@ -1,4 +1,4 @@
-// Sizing, allocation and quantisation scales of the sample cache.
+// Sizing, allocation and quantisation scales of the sample cache, and its directory prefetch.
 #include "sample_cache.h"
 
 #include <algorithm>
@@ -6,28 +6,40 @@
 namespace vs {
 
 namespace {
-std::uint64_t padded(std::uint64_t n) { return (n + SampleCache::kChunk - 1) / SampleCache::kChunk * SampleCache::kChunk; }
-std::uint64_t cached_samples(const std::vector<RayGeometry>& rays, int width, int stride) {
+std::uint64_t chunks_of(std::uint32_t n) { return (n + SampleCache::kChunk - 1) / SampleCache::kChunk; }
+std::uint64_t cached_chunks(const std::vector<RayGeometry>& rays, int width, int stride) {
     std::uint64_t n = 0;
     const std::size_t per_row = std::size_t(width);
     for (std::size_t p = 0; p < rays.size(); ++p) {
         const int x = int(p % per_row), y = int(p / per_row);
-        if (x % stride == 0 && y % stride == 0) n += padded(rays[p].n);
+        if (x % stride == 0 && y % stride == 0) n += chunks_of(rays[p].n);
     }
     return n;
 }
-// Value, shade, and the chunk's min/max, composite and epoch spread over its samples.
-double bytes_per_sample(int value_bits) {
-    return double(value_bits == 8 ? sizeof(CachedSample8) : sizeof(CachedSample16)) +
-           double(sizeof(ChunkRecord)) / SampleCache::kChunk;
+std::size_t sample_bytes(int value_bits) {
+    return value_bits == 8 ? sizeof(CachedSample8) : sizeof(CachedSample16);
 }
+constexpr std::size_t kPerRay = sizeof(RayGeometry) + sizeof(std::uint64_t) + sizeof(std::uint32_t);
 }  // namespace
 
 std::size_t SampleCache::bytes_needed(const std::vector<RayGeometry>& rays, int width, int stride,
                                       int value_bits) {
     const std::size_t pixels = rays.size() / std::size_t(stride * stride) + 1;
-    return std::size_t(double(cached_samples(rays, width, stride)) * bytes_per_sample(value_bits)) +
-           pixels * (sizeof(RayGeometry) + sizeof(std::uint64_t));
+    const std::uint64_t chunks = cached_chunks(rays, width, stride);
+    return std::size_t(chunks) * sizeof(ChunkEntry) + ChunkPool::bytes_for(chunks, sample_bytes(value_bits), kChunk) +
+           pixels * kPerRay;
+}
+
+void SampleCache::clear() {
+    key = {};
+    complete = false;
+    width = height = 0;
+    rays_.clear();
+    first_.clear();
+    known_.clear();
+    directory_.reset(0);
+    pool_.release();
+    composites_key_.reset();
 }
 
 void SampleCache::allocate(const std::vector<RayGeometry>& rays, int w, int h, int s, int bits,
@@ -39,20 +51,19 @@ void SampleCache::allocate(const std::vector<RayGeometry>& rays, int w, int h, i
     complete = false;
     const int cols = (w + s - 1) / s, rows = (h + s - 1) / s;
     rays_.assign(std::size_t(cols) * rows, RayGeometry{});
-    offsets_.assign(rays_.size(), 0);
+    first_.assign(rays_.size(), 0);
+    known_.assign(rays_.size(), 0);
     std::uint64_t total = 0;
     for (int y = 0; y < h; y += s) {
         for (int x = 0; x < w; x += s) {
-            const std::size_t p = pixel(x, y);
+            const std::size_t p = ray_index(x, y);
             rays_[p] = rays[std::size_t(y) * w + x];
-            offsets_[p] = total;
-            total += padded(rays_[p].n);
+            first_[p] = total;
+            total += chunks_of(rays_[p].n);
         }
     }
-    samples_ = total;
-    samples8_.reset(bits == 8 ? total : 0);
-    samples16_.reset(bits == 8 ? 0 : total);
-    chunks_.reset(total / kChunk);  // written by store_chunk
+    directory_.reset(total);  // entries are written as walks reach them
+    pool_.reset(total, sample_bytes(bits), kChunk);
     epoch_ = 1;
     composites_key_.reset();
     q_max_ = bits == 8 ? 255.0 : 65535.0;
@@ -69,26 +80,28 @@ void SampleCache::allocate(const std::vector<RayGeometry>& rays, int w, int h, i
 void SampleCache::invalidate_chunk_composites(const CompositeTablesKey& tables_key) {
     composites_key_ = tables_key;
     if (++epoch_ == 0) {  // wrapped: old epochs would come back to life
-        for (std::size_t c = 0; c < chunks_.size(); ++c) chunks_[c].epoch = 0;
+        pool_.for_each_state([](ChunkState& c) { c.epoch = 0; });
         epoch_ = 1;
     }
 }
 
-void SampleCache::prefetch(std::uint64_t offset, std::uint32_t lo, std::uint32_t hi, std::uint32_t n) const {
+void SampleCache::prefetch_directory(std::size_t ray) const {
     constexpr std::uint64_t kLine = 64;
-    const std::uint64_t size = value_bits == 8 ? sizeof(CachedSample8) : sizeof(CachedSample16);
-    const char* s = value_bits == 8 ? reinterpret_cast<const char*>(samples8_.data() + offset)
-                                    : reinterpret_cast<const char*>(samples16_.data() + offset);
-    for (std::uint64_t b = lo * size; b < hi * size; b += kLine) __builtin_prefetch(s + b);
-    const char* c = reinterpret_cast<const char*>(chunks_.data() + offset / kChunk);
-    const std::uint64_t chunk_bytes = (n + kChunk - 1) / kChunk * sizeof(ChunkRecord);
-    for (std::uint64_t b = 0; b < chunk_bytes; b += kLine) __builtin_prefetch(c + b);
+    const char* d = reinterpret_cast<const char*>(directory_.data() + first_[ray]);
+    const std::uint64_t bytes = chunks_of(rays_[ray].n) * sizeof(ChunkEntry);
+    for (std::uint64_t b = 0; b < bytes; b += kLine) __builtin_prefetch(d + b);
+}
+
+void SampleCache::prefetch_chunk(const ChunkEntry& e) const {
+    constexpr std::size_t kLine = 64;
+    __builtin_prefetch(&pool_.state(e.slot));
+    const char* s = value_bits == 8 ? reinterpret_cast<const char*>(pool_.samples<CachedSample8>(e.slot))
+                                    : reinterpret_cast<const char*>(pool_.samples<CachedSample16>(e.slot));
+    for (std::size_t b = 0; b < kChunk * sample_bytes(value_bits); b += kLine) __builtin_prefetch(s + b);
 }
 
 std::size_t SampleCache::bytes() const {
-    return samples8_.size() * sizeof(CachedSample8) + samples16_.size() * sizeof(CachedSample16) +
-           chunks_.size() * sizeof(ChunkRecord) +
-           rays_.size() * (sizeof(RayGeometry) + sizeof(std::uint64_t));
+    return directory_.size() * sizeof(ChunkEntry) + pool_.bytes() + rays_.size() * kPerRay;
 }
 
 }  // namespace vs

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -10,6 +11,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/cache/cache_keys.h"
+#include "core/cache/chunk_pool.h"
 #include "core/util/huge_page_array.h"
 #include "core/view/ray_geometry.h"
 
@@ -30,29 +32,24 @@ struct CachedSample8 {
 #pragma pack(pop)
 static_assert(sizeof(CachedSample8) == 3, "8-bit samples take three bytes");
 
-// What the cache keeps per chunk of kChunk samples of one ray, side by side so that a ray's
-// chunk records are one sequential stream: the quantised value range (for the transparency
-// test), and the chunk's samples composited on their own with B = 0 through the interior table
-// (the colour they add in front of transmittance 1, and the transmittance they leave; a ray
-// applies it as colour += trans * colour_c, trans *= trans_c). The composite depends only on
-// the samples and the maps, never on the seeds, so the chunks of a ray outside its seed span
-// are composited once and reused by every overlay until the maps change; `epoch` says whether
-// it was built under the current tables.
-struct ChunkComposite {
-    glm::vec3 colour;
-    float trans;
-    // Composites `behind` after this (front to back): the one combining step of every walk.
-    void apply(const ChunkComposite& behind) {
-        colour += behind.colour * trans;
-        trans *= behind.trans;
-    }
-};
-struct ChunkRecord {
+// What the cache keeps per chunk of kChunk samples of one ray, in the ray's directory (one
+// sequential stream per ray): the quantised value range, for the transparency test, and the
+// pool slot of its samples. A chunk the fill did not need (its range classified transparent)
+// has no slot; its range is then the conservative one of the skip grid's blocks its samples
+// fall in, apron included, so the transparency test still holds for it under any later maps.
+struct ChunkEntry {
+    std::uint32_t slot;  // ChunkPool::kNone: not sampled
     std::uint16_t min, max;
-    std::uint8_t epoch;
-    ChunkComposite composite;
+    bool sampled() const { return slot != ChunkPool::kNone; }
 };
 
+// The lazy sample cache. Per ray: its geometry, where its directory starts, and how many of
+// its chunks have an entry yet (`known`): a ray's walk stops where the composite became
+// opaque, and the chunks behind have no entry until a later walk reaches them. A chunk gets
+// an entry when a walk first reaches it (value range only), and samples when a walk finds it
+// visible; either is written whole before it is published (the slot before the entry, the
+// entry before `known`), and only the thread rendering the ray's pixel touches it, so a
+// cancelled render leaves every ray consistent.
 class SampleCache {
 public:
     // What the cache was filled for, valid while `complete`: any difference means it cannot be reused.
@@ -62,30 +59,50 @@ public:
     int stride = 1;           // 1: every pixel cached; 4: only the progressive base level
     bool complete = false;    // false while filling or after a cancelled fill
 
-    // Sizes the cache for the given ray geometries (only pixels on the `stride` grid) and
-    // returns its byte size; nothing is allocated.
+    SampleCache() = default;
+    SampleCache(const SampleCache&) = delete;
+    SampleCache& operator=(const SampleCache&) = delete;
+    // Forgets everything; the pool keeps its blocks for the next fill.
+    void clear();
+
+    // The cache's worst-case size for the given ray geometries (only pixels on the `stride`
+    // grid): every chunk of every ray sampled. The budget is held against this, so that no
+    // later edit can make the cache outgrow it. Nothing is allocated.
     static std::size_t bytes_needed(const std::vector<RayGeometry>& rays, int width, int stride,
                                     int value_bits);
+    // An empty cache for these rays: directories sized, no chunk known, no sample taken.
     void allocate(const std::vector<RayGeometry>& rays, int width, int height, int stride,
                   int value_bits, ValueRange range, double max_shade);
 
     bool has_pixel(int x, int y) const { return x % stride == 0 && y % stride == 0; }
-    const RayGeometry& geometry(int x, int y) const { return rays_[pixel(x, y)]; }
-    std::uint64_t offset(int x, int y) const { return offsets_[pixel(x, y)]; }
+    // The index of pixel (x, y)'s ray (it must be on the grid).
+    std::size_t ray_index(int x, int y) const {
+        return std::size_t(y / stride) * std::size_t((width + stride - 1) / stride) + x / stride;
+    }
+    const RayGeometry& geometry(int x, int y) const { return rays_[ray_index(x, y)]; }
+    const RayGeometry& geometry(std::size_t ray) const { return rays_[ray]; }
 
-    // Ray offsets are multiples of kChunk, so every chunk belongs to one ray and the thread
-    // filling that ray owns its record: no locking. 32 samples (16 voxels at the usual half
-    // step): against 16, fills are 15% and re-composites 10% faster (per-chunk overhead, half
-    // the records) and overlays as fast (Marschner-Lobb 256^3 and the CT head at 512^2); 64
-    // made re-composites and overlays slower (coarser transparency tests and seed spans).
+    // 32 samples (16 voxels at the usual half step): against 16, fills are 15% and
+    // re-composites 10% faster (per-chunk overhead, half the records) and overlays as fast
+    // (Marschner-Lobb 256^3 and the CT head at 512^2); 64 made re-composites and overlays
+    // slower (coarser transparency tests and seed spans).
     static constexpr std::uint64_t kChunk = 32;
 
-    // Stores samples [at, at + n) of one chunk (at a multiple of kChunk, n <= kChunk: all the
-    // ray has there) and writes the chunk's record: its value range, and no composite yet.
-    // Plain loops over the lanes, which vectorise. Each chunk is stored once, whole, so
-    // allocate() leaves the records unwritten: initialising them first cost a pass over
-    // ~100 MB before the first progressive level could start.
-    void store_chunk(std::uint64_t at, const float* __restrict value, const float* __restrict shade, int n) {
+    // The ray's chunks with an entry, and entry c (c < known(ray)).
+    std::uint32_t known(std::size_t ray) const { return known_[ray]; }
+    const ChunkEntry& entry(std::size_t ray, std::uint32_t c) const { return directory_[first_[ray] + c]; }
+    // Records chunk `known(ray)` as not sampled, with the conservative value range [lo, hi].
+    void add_unsampled(std::size_t ray, float lo, float hi) {
+        const std::uint16_t q_lo = quantise_floor(lo), q_hi = quantise_ceil(hi);
+        directory_[first_[ray] + known_[ray]] = ChunkEntry{ChunkPool::kNone, q_lo, q_hi};
+        ++known_[ray];
+    }
+
+    // Stores the n samples (n <= kChunk: all the ray has there) of chunk c (< known(ray)) of
+    // a ray in a new slot and then points the chunk's entry at it, with the samples' value
+    // range and no composite yet. Plain loops over the lanes, which vectorise.
+    void store_chunk(std::size_t ray, std::uint32_t c, const float* __restrict value, const float* __restrict shade,
+                     int n) {
         alignas(64) std::uint16_t q[kChunk], s[kChunk];
         const double lo = value_min_, to_q = value_to_q_, top = q_max_, to_s = shade_to_q_;
         for (int j = 0; j < n; ++j) {
@@ -103,51 +120,64 @@ public:
             q_lo = q[j] < q_lo ? q[j] : q_lo;
             q_hi = q[j] > q_hi ? q[j] : q_hi;
         }
-        if (value_bits == 8)
-            for (int j = 0; j < n; ++j) samples8_[at + std::uint64_t(j)] = {std::uint8_t(q[j]), s[j]};
-        else
-            for (int j = 0; j < n; ++j) samples16_[at + std::uint64_t(j)] = {q[j], s[j]};
-        chunks_[at / kChunk] = ChunkRecord{q_lo, q_hi, 0, {}};
+        const std::uint32_t slot = pool_.take();
+        if (value_bits == 8) {
+            CachedSample8* out = pool_.samples<CachedSample8>(slot);
+            for (int j = 0; j < n; ++j) out[j] = {std::uint8_t(q[j]), s[j]};
+        } else {
+            CachedSample16* out = pool_.samples<CachedSample16>(slot);
+            for (int j = 0; j < n; ++j) out[j] = {q[j], s[j]};
+        }
+        pool_.state(slot).epoch = 0;
+        directory_[first_[ray] + c] = ChunkEntry{slot, q_lo, q_hi};
     }
-    // The record of chunk `at / kChunk`: value range, and the composite (see ChunkRecord).
-    const ChunkRecord& chunk(std::uint64_t at) const { return chunks_[at / kChunk]; }
+    // The samples of a sampled chunk, of the cache's value width.
+    template <class Sample>
+    const Sample* chunk_samples(const ChunkEntry& e) const { return pool_.samples<Sample>(e.slot); }
+
     // Chunk composites are valid for one set of composite tables (their key; none after a
     // fill); a new key or a new fill forgets them all in O(1) by moving to the next epoch.
     const std::optional<CompositeTablesKey>& composites_key() const { return composites_key_; }
     void invalidate_chunk_composites(const CompositeTablesKey& tables_key);
-    const ChunkComposite* chunk_composite(const ChunkRecord& c) const {
+    const ChunkComposite* chunk_composite(const ChunkEntry& e) const {
+        const ChunkState& c = pool_.state(e.slot);
         return c.epoch == epoch_ ? &c.composite : nullptr;
     }
-    void set_chunk_composite(std::uint64_t at, const ChunkComposite& cc) {
-        ChunkRecord& c = chunks_[at / kChunk];
+    void set_chunk_composite(const ChunkEntry& e, const ChunkComposite& cc) {
+        ChunkState& c = pool_.state(e.slot);
         c.composite = cc;
         c.epoch = epoch_;
     }
-    // Starts fetching samples [lo, hi) of the n-sample ray at `offset` and its chunk records,
-    // so the misses of one ray overlap instead of following each other chunk by chunk.
-    void prefetch(std::uint64_t offset, std::uint32_t lo, std::uint32_t hi, std::uint32_t n) const;
+    // Starts fetching the ray's directory, so that its misses overlap.
+    void prefetch_directory(std::size_t ray) const;
+    // Starts fetching a sampled chunk's samples and composite.
+    void prefetch_chunk(const ChunkEntry& e) const;
 
-    const CachedSample8* samples8() const { return samples8_.data(); }
-    const CachedSample16* samples16() const { return samples16_.data(); }
     float shade_scale() const { return float(q_to_shade_); }
     float decode(std::uint16_t q) const { return decode_min_ + float(q) * decode_step_; }
 
+    // What the cache holds now: directories, rays and the pool's blocks.
     std::size_t bytes() const;
-    std::uint64_t sample_count() const { return samples_; }
+    // Samples stored so far, and the samples of every chunk of every ray.
+    std::uint64_t samples_stored() const { return pool_.slots_taken() * kChunk; }
+    std::uint64_t sample_capacity() const { return std::uint64_t(directory_.size()) * kChunk; }
 
 private:
-    std::size_t pixel(int x, int y) const {
-        return std::size_t(y / stride) * std::size_t((width + stride - 1) / stride) + x / stride;
+    std::uint16_t quantise_floor(float v) const {
+        const double q = std::floor((double(v) - value_min_) * value_to_q_);
+        return std::uint16_t(q > 0.0 ? (q < q_max_ ? q : q_max_) : 0.0);
+    }
+    std::uint16_t quantise_ceil(float v) const {
+        const double q = std::ceil((double(v) - value_min_) * value_to_q_);
+        return std::uint16_t(q > 0.0 ? (q < q_max_ ? q : q_max_) : 0.0);
     }
     std::vector<RayGeometry> rays_;
-    std::vector<std::uint64_t> offsets_;
-    // Shades are unorm16 of S / max S: uniform precision over the whole range of S.
-    HugePageArray<CachedSample8> samples8_;
-    HugePageArray<CachedSample16> samples16_;
-    HugePageArray<ChunkRecord> chunks_;
+    std::vector<std::uint64_t> first_;   // each ray's first directory entry
+    std::vector<std::uint32_t> known_;   // each ray's chunks with an entry
+    HugePageArray<ChunkEntry> directory_;
+    ChunkPool pool_;
     std::uint8_t epoch_ = 1;  // a chunk's composite is valid iff its epoch equals this
     std::optional<CompositeTablesKey> composites_key_;
-    std::uint64_t samples_ = 0;
     double value_min_ = 0, value_to_q_ = 0, q_to_value_ = 0, q_max_ = 0;
     double shade_to_q_ = 0, q_to_shade_ = 0;
     float decode_min_ = 0, decode_step_ = 0;

@@ -55,13 +55,12 @@ struct ChunkLanes {
     }
 };
 
-// Dequantised values and shades of samples [first, first + n) of a ray at `offset`.
+// Dequantised values and shades of the n samples of one cached chunk.
 template <class Sample>
-inline void unpack_samples(const SampleCache& cache, const Sample* samples, std::uint64_t at, int n,
-                           float* value, float* shade) {
+inline void unpack_samples(const SampleCache& cache, const Sample* samples, int n, float* value, float* shade) {
     const float shade_scale = cache.shade_scale();
     for (int j = 0; j < n; ++j) {
-        const Sample s = samples[at + std::uint64_t(j)];
+        const Sample s = samples[j];
         value[j] = cache.decode(s.value);
         shade[j] = float(s.shade) * shade_scale;
     }
@@ -175,12 +174,14 @@ inline void general_terms(const float* __restrict shade, const float* __restrict
 
 }  // namespace lanes
 
-// A chunk with B = 0 through the interior table (premultiplied, length- and mn-corrected).
+// A cached chunk of n samples with B = 0 through the interior table (premultiplied, length-
+// and mn-corrected).
 template <class Sample>
-void plain_lanes(const SampleCache& cache, const Sample* samples, std::uint64_t at, int n,
-                 const CompositeTables& tables, ChunkLanes& out) {
+void plain_lanes(const SampleCache& cache, const Sample* samples, int n, const CompositeTables& tables,
+                 ChunkLanes& out) {
     alignas(64) float value[ChunkLanes::kMax], shade[ChunkLanes::kMax];
-    unpack_samples(cache, samples, at, n, value, shade);
+    if (n <= 0) __builtin_unreachable();  // a chunk has samples (tells the compiler `value` is written)
+    unpack_samples(cache, samples, n, value, shade);
     lanes::table_rows(value, &tables.interior[0].x, tables.min, tables.scale, out.r, out.g, out.b, out.keep, n);
     lanes::interior_terms(shade, out.r, out.g, out.b, out.keep, n);
     out.n = n;
@@ -249,12 +250,12 @@ inline void general_lanes(const RenderSetup& s, const RayState<float>& st, const
     out.n = n;
 }
 
-// general_lanes for cached samples [k0, k0 + n) of the ray at `offset`.
+// general_lanes for the cached chunk holding samples [k0, k0 + n) of a ray.
 template <class Sample>
 void general_lanes(const RenderSetup& s, const RayState<float>& st, const SampleCache& cache, const Sample* samples,
-                   std::uint64_t offset, int k0, int n, const CompositeTables& tables, int last, ChunkLanes& out) {
+                   int k0, int n, const CompositeTables& tables, int last, ChunkLanes& out) {
     alignas(64) float value[ChunkLanes::kMax], shade[ChunkLanes::kMax];
-    unpack_samples(cache, samples, offset + std::uint64_t(k0), n, value, shade);
+    unpack_samples(cache, samples, n, value, shade);
     general_lanes(s, st, value, shade, k0, n, tables, last, true, out);
 }
 

@@ -20,8 +20,8 @@ public:
     RaySampler(const RenderSetup& s, const GradientVolume& grad, const Ray& ray, const RayState<float>& st)
         : s_(s), grad_(grad), st_(st), inv_spacing_(1.0 / s.spacing), eye_(-st.dir), depth_(s, ray) {}
 
-    void sample(int k0, int n, float* value, float* shade) const {
-        alignas(64) float qx[kLanes], qy[kLanes], qz[kLanes], d[kLanes];
+    // Voxel-space positions and depth-cue distances of samples [k0, k0 + n).
+    void positions(int k0, int n, float* qx, float* qy, float* qz, float* d) const {
         for (int j = 0; j < n; ++j) {
             const float t = st_.midpoint(k0 + j);
             const glm::vec3 q = (st_.origin + st_.dir * t) * inv_spacing_;
@@ -30,9 +30,18 @@ public:
             qz[j] = q.z;
             d[j] = depth_.at(t);
         }
+    }
+    // Value and shade at n positions from positions().
+    void sample_at(const float* qx, const float* qy, const float* qz, const float* d, int n, float* value,
+                   float* shade) const {
         alignas(64) float gx[kLanes], gy[kLanes], gz[kLanes];
         grad_.sample_lanes(qx, qy, qz, n, value, gx, gy, gz);
         s_.shader.shade_lanes(gx, gy, gz, d, eye_, shade, n);
+    }
+    void sample(int k0, int n, float* value, float* shade) const {
+        alignas(64) float qx[kLanes], qy[kLanes], qz[kLanes], d[kLanes];
+        positions(k0, n, qx, qy, qz, d);
+        sample_at(qx, qy, qz, d, n, value, shade);
     }
 
 private:

@@ -20,6 +20,15 @@ public:
     glm::ivec3 blocks() const { return blocks_; }
     const std::vector<float>& min() const { return min_; }
     const std::vector<float>& max() const { return max_; }
+    // The index of the block holding voxel-space point (x, y, z), clamped to the grid: the
+    // same block SkipGrid::block_of names.
+    int index_of(float x, float y, float z) const {
+        auto axis = [](float q, int n) {
+            const int b = int(q * (1.0f / kBlock));
+            return b < 0 ? 0 : (b < n ? b : n - 1);
+        };
+        return (axis(z, blocks_.z) * blocks_.y + axis(y, blocks_.y)) * blocks_.x + axis(x, blocks_.x);
+    }
 
 private:
     glm::ivec3 blocks_;

@@ -1,5 +1,4 @@
-// The fresh pass that fills the sample cache and composites each pixel from what it stored.
-#include "core/march/cache_fill.h"
+// The fresh pass that fills the lazy sample cache and composites each pixel from what it stored.
 #include "core/render/cached_pixels.h"
 #include "core/render/render_passes.h"
 
@@ -25,19 +24,6 @@ int cache_stride(const Frame& f, const std::vector<RayGeometry>& rays) {
     return 0;
 }
 
-// Builds the composite of every chunk of a freshly filled ray that the composite did not
-// reach (it stopped where the ray became opaque), while the samples are still in the core's
-// cache: a later overlay whose cut-away lets the ray run deeper then finds them ready
-// instead of reading and compositing them itself.
-void complete_chunk_composites(Frame& f, std::uint64_t offset, std::uint32_t n) {
-    with_samples(f.caches.samples, [&](const auto* samples) {
-        ChunkLanes lanes;
-        std::uint64_t visited = 0;
-        for (std::uint32_t c0 = SampleCache::kChunk; c0 + SampleCache::kChunk < n; c0 += SampleCache::kChunk)
-            plain_chunk(f, samples, offset + c0, int(SampleCache::kChunk), true, lanes, visited);
-    });
-}
-
 }  // namespace
 
 void fill_pass(Frame& f, Image& image, RenderStats& st, const SampleKey& key) {
@@ -45,35 +31,29 @@ void fill_pass(Frame& f, Image& image, RenderStats& st, const SampleKey& key) {
     const std::vector<RayGeometry> rays = frame_rays(f);
     const int stride = cache_stride(f, rays);
     SampleCache& cache = f.caches.samples;
-    // Invalid until the fill completes; allocate() below reuses the arrays' memory.
+    // Invalid until the fill completes; allocate() below reuses the pool's blocks.
     cache.complete = false;
     cache.key = {};
     f.prepare_skip_grid();  // for pixels sampled without caching
     auto uncached = [&](int x, int y) { return fresh_ray(f, f.setup->camera.pixel_ray(x, y), rays[std::size_t(y) * w + x]); };
     if (stride == 0) {
-        cache = SampleCache{};
+        cache.clear();
         f.run(image, f.full(), st, uncached);
         return;
     }
     cache.allocate(rays, w, f.height(), stride, f.scene.sampling.value_bits, f.scene.volume.data->range(),
                    f.setup->shader.max_shade());
     f.bind_chunk_composites();
+    f.prepare_cached_walks();
+    // A fill is the cached walk on empty rays: it samples what this scene shows (early
+    // termination and skipping, as an uncached render), stores it, and composites each pixel
+    // from what it stored, exactly as every later re-composite will.
     auto fill = [&](int x, int y) {
-        const Ray ray = f.setup->camera.pixel_ray(x, y);
-        const RayGeometry& g = rays[std::size_t(y) * w + x];
-        if (!cache.has_pixel(x, y)) return fresh_ray(f, ray, g);
-        if (g.n == 0) return f.background;
-        // Sampling to the end of the ray (no early termination) so later opacity edits
-        // can reveal anything; then the pixel is composited from what was stored, exactly
-        // as every later re-composite will do it.
-        const std::uint64_t offset = cache.offset(x, y);
-        fill_ray(*f.setup, f.grad, ray, g, cache, offset);
-        const glm::vec3 c = composite_cached(f, ray, g, offset, g.n);
-        if (f.scene.render.overlay) complete_chunk_composites(f, offset, g.n);
-        return c;
+        if (!cache.has_pixel(x, y)) return uncached(x, y);
+        return cached_pixel(f, x, y);
     };
-    // The first level uncached (early termination and skipping: a few times less work per ray
-    // than a fill); those pixels are filled at the next level.
+    // The first level uncached (nothing quantised or stored, so a little sooner); those
+    // pixels are filled at the next level.
     f.run(image, f.full(), st, fill, uncached);
     cache.key = key;
     cache.complete = true;

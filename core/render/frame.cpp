@@ -22,6 +22,11 @@ void Frame::prepare_skip_grid() {
     skip = std::make_unique<SkipGrid>(caches.block_ranges(*scene.volume.data), setup->table, setup->spacing);
 }
 
+void Frame::prepare_cached_walks() {
+    ranges = &caches.block_ranges(*scene.volume.data);
+    if (caches.samples.stride != 1) prepare_skip_grid();
+}
+
 void Frame::prepare_tables(const CompositeKey& composite) {
     CompositeTables& t = caches.tables;
     const CompositeTablesKey key = composite_tables_key(*setup, composite);

@@ -61,6 +61,7 @@ struct Frame {
     Counters counters;
     const CompositeTables* tables = nullptr;  // set by prepare_tables
     std::unique_ptr<SkipGrid> skip;           // set by prepare_skip_grid
+    const BlockRanges* ranges = nullptr;      // set by prepare_cached_walks
 
     int width() const { return scene.image.width; }
     int height() const { return scene.image.height; }
@@ -69,6 +70,10 @@ struct Frame {
 
     // Empty-space skipping for fresh samples that are composited but not cached.
     void prepare_skip_grid();
+    // What walks of the lazy sample cache need besides the tables: the block value ranges
+    // (built on the volume's first use, so not inside the parallel walk), and the skip grid
+    // for pixels off a base-level cache.
+    void prepare_cached_walks();
     // Points `tables` at tables for the current maps, building them only when they changed.
     void prepare_tables(const CompositeKey& composite);
     // Chunk composites built under other tables (or by another fill) are forgotten.

@@ -1,4 +1,4 @@
-// The passes that composite from a complete sample cache: every pixel, or an overlay's region.
+// The passes that composite from a complete sample cache (sampling what they newly need): every pixel, or an overlay's region.
 #include "core/render/cached_pixels.h"
 #include "core/render/overlay_region.h"
 #include "core/render/render_passes.h"
@@ -23,20 +23,15 @@ std::vector<Seed> changed_seeds(const std::vector<Seed>& before, const std::vect
     return changed;
 }
 
-// Pixels off a base-level cache are sampled fresh, with skipping.
-void prepare_cached_pixels(Frame& f) {
-    if (f.caches.samples.stride != 1) f.prepare_skip_grid();
-}
-
 }  // namespace
 
 void recomposite_pass(Frame& f, Image& image, RenderStats& st) {
-    prepare_cached_pixels(f);
+    f.prepare_cached_walks();
     f.run(image, f.full(), st, [&](int x, int y) { return cached_pixel(f, x, y); });
 }
 
 void overlay_pass(Frame& f, Image& last, const std::vector<Seed>& last_seeds, RenderStats& st) {
-    prepare_cached_pixels(f);
+    f.prepare_cached_walks();
     const PixelMask mask = overlay_mask(*f.setup, f.caches.samples, changed_seeds(last_seeds, f.scene.matte.seeds));
     f.run(last, mask, st, [&](int x, int y) { return cached_pixel(f, x, y); });
 }

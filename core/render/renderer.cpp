@@ -54,7 +54,7 @@ RenderResult run_frame(Frame& f) {
         result.image = Image(f.width(), f.height());
         reference_pass(f, result.image, st);
     } else if (!f.use_cache) {
-        caches.samples = SampleCache{};
+        caches.samples.clear();
         caches.last.valid = false;
         result.image = Image(f.width(), f.height());
         f.prepare_tables(now.composite);
@@ -85,7 +85,7 @@ RenderResult render(const Scene& scene, RenderCaches& caches, const CancelToken&
         // Cancelled or failed: the previous image may be half painted by an overlay, and a
         // fill that did not complete is no cache.
         impl.last.valid = false;
-        if (!impl.samples.complete) impl.samples = SampleCache{};
+        if (!impl.samples.complete) impl.samples.clear();
         throw;
     }
 }

@@ -3,7 +3,10 @@
 
 #include <random>
 
+#include "core/cache/sample_cache.h"
+#include "core/march/render_setup.h"
 #include "core/scene_file/scene_json.h"
+#include "core/view/ray_geometry.h"
 #include "test_support.h"
 
 namespace vs {
@@ -193,9 +196,18 @@ TEST(SampleCache, OverBudgetKeepsOnlyTheBaseLevelAndStaysCorrect) {
     CancelToken never;
     const RenderResult full = render(s, caches, never);
     ASSERT_EQ(full.stats.cache_stride, 1);
-    // A budget between the base level's size and the full cache's.
+    // A budget between the base level's worst-case size and the full cache's (the budget is
+    // held against the worst case: every chunk of every ray sampled).
+    const std::unique_ptr<RenderSetup> setup = make_render_setup(s);
+    std::vector<RayGeometry> rays;
+    for (int y = 0; y < s.image.height; ++y)
+        for (int x = 0; x < s.image.width; ++x) rays.push_back(ray_geometry(setup->camera.pixel_ray(x, y), setup->box, setup->step));
+    const double worst = double(SampleCache::bytes_needed(rays, s.image.width, 1, s.sampling.value_bits));
+    const double worst_base = double(SampleCache::bytes_needed(rays, s.image.width, 4, s.sampling.value_bits));
+    EXPECT_LE(double(full.stats.cache_bytes), worst);
+    ASSERT_LT(worst_base, worst);
     Scene tight = s;
-    tight.render.cache_budget_mb = double(full.stats.cache_bytes) / (1024.0 * 1024.0) / 4.0;
+    tight.render.cache_budget_mb = (worst_base + worst) / 2 / (1024.0 * 1024.0);
     RenderCaches small;
     const RenderResult base = render(tight, small, never);
     EXPECT_EQ(base.stats.cache_stride, 4);

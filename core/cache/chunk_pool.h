@@ -1,0 +1,116 @@
+// The sample cache's storage: slots of one chunk's samples and composite, handed out as sampling proceeds.
+#pragma once
+
+#include <atomic>
+#include <cstddef>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include <tbb/enumerable_thread_specific.h>
+
+#include <glm/vec3.hpp>
+
+namespace vs {
+
+// What a chunk composited on its own with B = 0 gives: the colour it adds in front of
+// transmittance 1 and the transmittance it leaves; a ray applies it as
+// colour += trans * colour_c, trans *= trans_c.
+struct ChunkComposite {
+    glm::vec3 colour;
+    float trans;
+    // Composites `behind` after this (front to back): the one combining step of every walk.
+    void apply(const ChunkComposite& behind) {
+        colour += behind.colour * trans;
+        trans *= behind.trans;
+    }
+};
+
+// A sampled chunk's stored composite, valid while `epoch` is the cache's (see SampleCache).
+struct ChunkState {
+    ChunkComposite composite;
+    std::uint8_t epoch;
+};
+
+// Only the chunks a render actually sampled take memory: a slot holds one chunk's samples
+// (kChunk of them, `sample_bytes` each) and its ChunkState. Slots come in blocks of kSlots,
+// allocated when first needed; each thread takes runs of kRun slots under a lock and hands
+// them out alone, so a chunk store takes no lock. A reset keeps the blocks (a re-fill after a
+// camera move writes into pages already mapped), and a destroyed pool gives its blocks to a
+// process-wide free list that the next pool draws from first: a fresh block costs the kernel
+// a page-zeroing pass over it, which made the first render after RenderCaches::clear() slow.
+class ChunkPool {
+public:
+    static constexpr std::uint32_t kNone = 0xFFFFFFFFu;  // "no slot": the chunk is not sampled
+    static constexpr int kSlotShift = 10;
+    static constexpr std::uint32_t kSlots = 1u << kSlotShift;
+    static constexpr std::uint32_t kRun = 64;
+
+    ChunkPool() = default;
+    ChunkPool(const ChunkPool&) = delete;
+    ChunkPool& operator=(const ChunkPool&) = delete;
+    ~ChunkPool();
+
+    // The most bytes a pool reset for `max_slots` slots can hold: whole blocks, and a part-used
+    // run per thread.
+    static std::size_t bytes_for(std::uint64_t max_slots, std::size_t sample_bytes, std::size_t chunk_samples);
+
+    // Room for up to `max_slots` slots of chunks of `chunk_samples` samples of `sample_bytes`
+    // each; nothing is allocated until slots are taken. Forgets every slot handed out.
+    void reset(std::uint64_t max_slots, std::size_t sample_bytes, std::size_t chunk_samples);
+
+    // Gives every block back (to the free list) and forgets every slot.
+    void release();
+
+    // A slot for the calling thread (safe to call from several threads at once).
+    std::uint32_t take();
+
+    ChunkState& state(std::uint32_t slot) { return states(slot >> kSlotShift)[slot & (kSlots - 1)]; }
+    const ChunkState& state(std::uint32_t slot) const {
+        return const_cast<ChunkPool*>(this)->state(slot);
+    }
+    template <class Sample>
+    Sample* samples(std::uint32_t slot) {
+        return reinterpret_cast<Sample*>(blocks_[slot >> kSlotShift] + states_bytes()) +
+               std::size_t(slot & (kSlots - 1)) * chunk_samples_;
+    }
+    template <class Sample>
+    const Sample* samples(std::uint32_t slot) const {
+        return const_cast<ChunkPool*>(this)->samples<Sample>(slot);
+    }
+
+    // Calls f(state) for every slot handed out so far (not concurrently with take()).
+    template <class F>
+    void for_each_state(F&& f) {
+        const std::uint64_t used = next_;
+        for (std::uint64_t s = 0; s < used; ++s)
+            if (blocks_[s >> kSlotShift]) f(state(std::uint32_t(s)));
+    }
+
+    std::size_t bytes() const;            // blocks held
+    std::size_t block_bytes() const { return block_bytes(sample_bytes_, chunk_samples_); }
+    std::uint64_t slots_taken() const { return next_; }
+
+private:
+    struct Cursor {
+        std::uint64_t next = 0, end = 0;
+        std::uint64_t generation = 0;  // runs of an earlier reset are void
+    };
+    static std::size_t block_bytes(std::size_t sample_bytes, std::size_t chunk_samples) {
+        return std::size_t(kSlots) * (sizeof(ChunkState) + chunk_samples * sample_bytes);
+    }
+    static std::uint64_t capacity_for(std::uint64_t max_slots);
+    static std::size_t blocks_for(std::uint64_t capacity) { return std::size_t((capacity + kSlots - 1) / kSlots); }
+    std::size_t states_bytes() const { return std::size_t(kSlots) * sizeof(ChunkState); }
+    ChunkState* states(std::size_t block) { return reinterpret_cast<ChunkState*>(blocks_[block]); }
+    void release_blocks();
+
+    std::vector<char*> blocks_;  // sized at reset; null until a run first reaches the block
+    std::size_t sample_bytes_ = 0, chunk_samples_ = 0;
+    std::uint64_t next_ = 0, capacity_ = 0, generation_ = 0;
+    std::mutex mutex_;  // guards next_ and block allocation
+    tbb::enumerable_thread_specific<Cursor> cursors_;
+};
+
+}  // namespace vs

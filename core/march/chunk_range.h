@@ -1,0 +1,37 @@
+// A chunk's conservative value range before it is sampled: what lets the lazy cache skip it exactly.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+
+#include "core/march/ray_sampler.h"
+#include "core/march/skip_grid.h"
+
+namespace vs {
+
+// The range [lo, hi] of every value samples [k0, k0 + n) of the ray can take: the union of the
+// value ranges of the blocks their positions fall in (each with the one-voxel apron that
+// trilinear samples reach). Positions are RaySampler's own, so the block of a sample is the
+// block its cells are read from; a position a rounding error away from a block face reads the
+// neighbouring voxel with a weight of that error, which moves the value by far less than the
+// one-entry margin ClassificationTable::transparent_between adds.
+inline void chunk_value_range(const RaySampler& sampler, const BlockRanges& ranges, int k0, int n, float& lo,
+                              float& hi) {
+    constexpr int kLanes = RaySampler::kLanes;
+    alignas(64) float qx[kLanes], qy[kLanes], qz[kLanes], d[kLanes];
+    alignas(64) int block[kLanes];
+    sampler.positions(k0, n, qx, qy, qz, d);
+    for (int j = 0; j < n; ++j) block[j] = ranges.index_of(qx[j], qy[j], qz[j]);
+    const float* mins = ranges.min().data();
+    const float* maxs = ranges.max().data();
+    float a = std::numeric_limits<float>::infinity(), b = -a;
+    for (int j = 0; j < n; ++j) {
+        if (j > 0 && block[j] == block[j - 1]) continue;
+        a = mins[block[j]] < a ? mins[block[j]] : a;
+        b = maxs[block[j]] > b ? maxs[block[j]] : b;
+    }
+    lo = a;
+    hi = b;
+}
+
+}  // namespace vs

@@ -1,0 +1,245 @@
+// The lazy sample cache: whatever was sampled when, every cached image equals an uncached fresh render.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "core/march/render_setup.h"
+#include "core/view/camera.h"
+#include "core/view/ray_geometry.h"
+#include "test_support.h"
+
+namespace vs {
+namespace {
+
+constexpr double kLevel = 1.0 / 255;
+
+// The image the scene gives without any cache: what every cached path must equal.
+Image uncached(Scene s) {
+    s.render.cache = false;
+    return render_once(s).image;
+}
+
+double error_against_uncached(const RenderResult& r, const Scene& s) {
+    return compare_images(r.image, uncached(s)).max_abs;
+}
+
+// The head phantom with opaque soft tissue: the skin stops every ray that meets it (with ERT),
+// and the bone behind it is never sampled by the fill.
+Scene opaque_skin_head() {
+    Scene s = testing::small_head_scene(40);
+    s.opacity_map.explicit_points() = {{0, 0}, {700, 0}, {900, 1}, {1100, 1}, {1300, 0}, {2000, 0}, {2400, 0.8}};
+    return s;
+}
+
+TEST(LazyCache, FillSamplesOnlyWhatTheSceneShows) {
+    Scene s = opaque_skin_head();
+    RenderCaches caches;
+    CancelToken never;
+    const RenderResult fill = render(s, caches, never);
+    ASSERT_EQ(fill.stats.path, RenderPath::fresh);
+    // Every sample of every ray, as the old fill took them.
+    const std::unique_ptr<RenderSetup> setup_ptr = make_render_setup(s);
+    const RenderSetup& setup = *setup_ptr;
+    std::uint64_t every = 0;
+    for (int y = 0; y < s.image.height; ++y)
+        for (int x = 0; x < s.image.width; ++x) every += ray_geometry(setup.camera.pixel_ray(x, y), setup.box, setup.step).n;
+    EXPECT_LT(fill.stats.samples, every / 2) << "early termination and skipping in the fill";
+    EXPECT_LE(error_against_uncached(fill, s), kLevel);
+}
+
+// Skin made transparent after a fill that stopped at it: the re-composite samples the tails
+// behind the skin itself and shows the bone exactly.
+TEST(LazyCache, RevealAfterEarlyTermination) {
+    Scene s = opaque_skin_head();
+    RenderCaches caches;
+    CancelToken never;
+    render(s, caches, never);
+    s.opacity_map.explicit_points() = {{0, 0}, {700, 0}, {900, 0.02}, {1100, 0.02}, {1300, 0}, {2000, 0}, {2400, 0.8}};
+    const RenderResult reveal = render(s, caches, never);
+    ASSERT_EQ(reveal.stats.path, RenderPath::recomposite);
+    EXPECT_GT(reveal.stats.samples, 0u) << "the tails behind the skin had to be sampled";
+    EXPECT_LE(error_against_uncached(reveal, s), kLevel);
+    // What it sampled is kept: the same maps again sample nothing new.
+    s.colour_map.explicit_keys()[1].rgb = {0.5, 0.9, 0.5};
+    const RenderResult again = render(s, caches, never);
+    ASSERT_EQ(again.stats.path, RenderPath::recomposite);
+    EXPECT_EQ(again.stats.samples, 0u);
+    EXPECT_LE(error_against_uncached(again, s), kLevel);
+}
+
+// Bone and air transparent at the fill: chunks whose conservative range holds only such
+// values are not sampled (on this small phantom every 8^3 block with bone also holds soft
+// tissue, but air blocks are pure); making them visible samples them, exactly.
+TEST(LazyCache, ChunkInTransparentRangeMadeVisible) {
+    Scene s = testing::small_head_scene(40);
+    s.opacity_map.explicit_points() = {{0, 0}, {800, 0}, {1000, 0.05}, {1100, 0}, {2400, 0}};
+    RenderCaches caches;
+    CancelToken never;
+    const RenderResult fill = render(s, caches, never);
+    EXPECT_LE(error_against_uncached(fill, s), kLevel);
+    s.opacity_map.explicit_points() = {{0, 0}, {800, 0}, {1000, 0.05}, {1100, 0}, {2000, 0}, {2400, 0.6}};
+    const RenderResult shown = render(s, caches, never);
+    ASSERT_EQ(shown.stats.path, RenderPath::recomposite);
+    EXPECT_LE(error_against_uncached(shown, s), kLevel);
+    // Air made visible: every chunk that was skipped as empty is sampled now.
+    s.opacity_map.explicit_points() = {{0, 0.01}, {100, 0.01}, {200, 0}, {2400, 0}};
+    const RenderResult air = render(s, caches, never);
+    ASSERT_EQ(air.stats.path, RenderPath::recomposite);
+    EXPECT_GT(air.stats.samples, 0u);
+    EXPECT_LE(error_against_uncached(air, s), kLevel);
+}
+
+// A re-composite cancelled after its first progressive level (which sampled some tails), then
+// the same edit again: the cache was left consistent, and the result is exact.
+TEST(LazyCache, CancelInTheMiddleOfLazySamplingThenSameEditIsExact) {
+    Scene s = opaque_skin_head();
+    s.render.progressive = true;
+    RenderCaches caches;
+    CancelToken never;
+    render(s, caches, never);
+    s.opacity_map.explicit_points() = {{0, 0}, {700, 0}, {900, 0.03}, {1100, 0.03}, {1300, 0}, {2000, 0}, {2400, 0.7}};
+    CancelToken cancel;
+    int levels = 0;
+    const LevelCallback cancel_after_first = [&](const Image&, const LevelReport&) {
+        ++levels;
+        cancel.cancel();
+    };
+    EXPECT_THROW(render(s, caches, cancel, cancel_after_first), RenderCancelled);
+    EXPECT_EQ(levels, 1);
+    const RenderResult after = render(s, caches, never);
+    EXPECT_EQ(after.stats.path, RenderPath::recomposite);
+    EXPECT_LE(error_against_uncached(after, s), kLevel);
+    // The cancelled render's samples were kept: finishing took fewer than the whole reveal.
+    RenderCaches other;
+    Scene before = opaque_skin_head();
+    before.render.progressive = true;
+    render(before, other, never);
+    const RenderResult whole = render(s, other, never);
+    EXPECT_LT(after.stats.samples, whole.stats.samples);
+    EXPECT_LE(compare_images(after.image, whole.image).max_abs, 1e-6);
+}
+
+// One random edit of the kinds an explorer session makes.
+class RandomEdits {
+public:
+    explicit RandomEdits(std::uint32_t seed) : rng_(seed) {}
+
+    void apply(Scene& s) {
+        const ValueRange r = s.volume.data->range();
+        const Box box = data_box(*s.volume.data);
+        const glm::dvec3 size = box.hi - box.lo;
+        switch (pick(9)) {
+        case 0: {  // camera move
+            glm::dvec3 d = s.camera.eye_dir + glm::dvec3(u(-0.3, 0.3), u(-0.3, 0.3), u(-0.3, 0.3));
+            s.camera.eye_dir = glm::normalize(d);
+            break;
+        }
+        case 1: {  // a band of values made opaque, or visible from nothing
+            const double lo = u(r.min, r.max), hi = lo + u(0.02, 0.3) * r.span();
+            set_band(s, lo, hi, u(0.05, 1.0));
+            break;
+        }
+        case 2: {  // a band made transparent (opaque material removed)
+            const double lo = u(r.min, r.max), hi = lo + u(0.05, 0.5) * r.span();
+            set_band(s, lo, hi, 0.0);
+            break;
+        }
+        case 3:  // colour edit
+            for (ColourKey& k : s.colour_map.explicit_keys()) k.rgb = {u(0, 1), u(0, 1), u(0, 1)};
+            break;
+        case 4:  // seed planted
+            s.matte.enabled = true;
+            s.matte.seeds.push_back({box.lo + glm::dvec3(u(0, 1), u(0, 1), u(0, 1)) * size,
+                                     u(0.1, 0.4) * glm::length(size)});
+            break;
+        case 5:  // seed moved (or planted when there is none)
+            s.matte.enabled = true;
+            if (s.matte.seeds.empty()) s.matte.seeds.push_back({box.centre(), 0.2 * glm::length(size)});
+            s.matte.seeds[pick(int(s.matte.seeds.size()))].position += glm::dvec3(u(-1, 1), u(-1, 1), u(-1, 1)) * 0.1 * size;
+            break;
+        case 6:  // cut on or off, sometimes selective
+            s.cut.enabled = !s.cut.enabled;
+            s.cut.normal = glm::normalize(glm::dvec3(u(-1, 1), u(0.2, 1), u(-1, 1)));
+            if (pick(2) == 0) {
+                const double lo = u(r.min, r.max);
+                s.cut.values = std::array<double, 2>{lo, lo + u(0.1, 0.6) * r.span()};
+            } else {
+                s.cut.values.reset();
+            }
+            break;
+        case 7:  // what scales opacity: mn, mx (enhancing above 1), enhance-opacity
+            s.matte.mn = u(0, 1.5);
+            s.matte.mx = u(0.5, 4.0);
+            s.matte.enhance_opacity = pick(4) != 0;
+            break;
+        default:  // termination threshold and the overlay machinery
+            s.render.ert = pick(2) ? 0.0 : u(0.0, 1.0 / 1024);
+            s.matte.desaturate = pick(2) == 0;
+            break;
+        }
+    }
+
+private:
+    double u(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng_); }
+    int pick(int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng_); }
+    // Opacity `a` over [lo, hi], the points outside it kept.
+    static void set_band(Scene& s, double lo, double hi, double a) {
+        OpacityPoints& p = s.opacity_map.explicit_points();
+        OpacityPoints out;
+        for (const OpacityPoint& q : p)
+            if (q.value < lo || q.value > hi) out.push_back(q);
+        out.push_back({lo, a});
+        out.push_back({hi, a});
+        std::sort(out.begin(), out.end(), [](const OpacityPoint& x, const OpacityPoint& y) { return x.value < y.value; });
+        p = out;
+    }
+    std::mt19937 rng_;
+};
+
+Scene sequence_start(int k) {
+    Scene s;
+    if (k % 2 == 0) {
+        s = testing::small_head_scene(32);
+    } else {
+        static const VolumePtr ml = make_marschner_lobb_phantom({33, 33, 33});
+        s.volume.data = ml;
+        s.image.width = s.image.height = 32;
+        s.camera.eye_dir = glm::normalize(glm::dvec3(-0.3, -1, 0.5));
+        s.colour_map.explicit_keys() = {{0, {0.1, 0.2, 0.8}}, {0.5, {0.9, 0.5, 0.2}}, {1, {1, 1, 1}}};
+        s.opacity_map.explicit_points() = {{0, 0}, {0.35, 0}, {0.5, 0.6}, {0.65, 0}, {1, 0}};
+        s.matte.enabled = false;
+    }
+    s.render.progressive = k % 3 == 0;
+    // A threshold as large as 1/255 would let two exact renders differ by about that much
+    // (they may stop a chunk apart): the bound holds for thresholds well below it.
+    s.render.ert = 1.0 / 1024;
+    return s;
+}
+
+// 200 seeded sequences of edits; after each step the cached image (whatever path the renderer
+// took: fill, re-composite with lazy sampling, overlay) equals an uncached fresh render.
+TEST(LazyCache, RandomEditSequencesMatchUncachedRenders) {
+    constexpr int kSequences = 200, kSteps = 6;
+    int lazy_recomposites = 0, overlays = 0;
+    for (int k = 0; k < kSequences; ++k) {
+        RandomEdits edits(std::uint32_t(1000 + k));
+        Scene s = sequence_start(k);
+        RenderCaches caches;
+        CancelToken never;
+        for (int step = 0; step < kSteps; ++step) {
+            if (step > 0) edits.apply(s);
+            const RenderResult r = render(s, caches, never);
+            if (r.stats.path != RenderPath::fresh && r.stats.samples > 0) ++lazy_recomposites;
+            if (r.stats.path == RenderPath::overlay) ++overlays;
+            const double e = error_against_uncached(r, s);
+            ASSERT_LE(e, kLevel) << "sequence " << k << " step " << step << " path " << to_string(r.stats.path);
+        }
+    }
+    // The sequences exercise what they are meant to.
+    EXPECT_GT(lazy_recomposites, 20);
+    EXPECT_GT(overlays, 10);
+}
+
+}  // namespace
+}  // namespace vs
