@@ -1,6 +1,8 @@
 // Runs the path measures in sequence on one RenderCaches so the renderer picks each path itself.
 #include "bench_paths.h"
 
+#include "core/render/renderer.h"
+
 namespace vs::bench {
 
 const std::vector<MeasureSpec>& measure_specs() {
@@ -11,6 +13,8 @@ const std::vector<MeasureSpec>& measure_specs() {
         {"recomposite_opacity", RenderPath::recomposite, "re-composite after an opacity edit"},
         {"recomposite_colour", RenderPath::recomposite, "re-composite after a colour edit"},
         {"overlay", RenderPath::overlay, "overlay after a seed move"},
+        {"reveal", RenderPath::recomposite,
+         "re-composite right after a camera move's fill, skin made transparent to show bone (samples what it newly reaches)"},
     };
     return specs;
 }
@@ -28,7 +32,16 @@ std::vector<PathRow> measure_paths(const BenchScene& b, int size, const Repeats&
         else if (measure == "fresh" || measure == "first_level") edit = [&](Scene& s) { toggle_camera(s, base); };
         else if (measure == "recomposite_opacity") edit = [&](Scene& s) { toggle_opacity(s, base); };
         else if (measure == "recomposite_colour") edit = [&](Scene& s) { toggle_colour(s, base); };
-        else edit = [&](Scene& s) { toggle_seed(s, base); };
+        else if (measure == "overlay") edit = [&](Scene& s) { toggle_seed(s, base); };
+        else edit = [&](Scene& s) {
+            // Each reveal follows a fill of a new view (untimed), so it finds the tails behind
+            // the skin unsampled, as after a real camera move.
+            toggle_camera(s, base);
+            s.opacity_map.explicit_points() = *base.opacity_map.points();
+            const CancelToken never;
+            render(s, caches, never);
+            reveal_bone(s, base);
+        };
         scene.render.progressive = measure == "first_level";
         const std::string what = b.name + " " + std::to_string(size) + "^2 " + measure;
         const Timing t = time_renders(what, scene, caches, edit, m.path, repeats);

@@ -23,7 +23,10 @@ std::string fmt(const char* f, ...) {
 std::string vtk_counterpart(const std::string& measure) {
     static const std::map<std::string, std::string> m = {
         {"cold", "first"}, {"fresh", "camera"}, {"first_level", "camera"},
-        {"recomposite_opacity", "opacity"}, {"recomposite_colour", "colour"}};
+        {"recomposite_opacity", "opacity"}, {"recomposite_colour", "colour"},
+        // VTK re-renders every opacity edit in full; its re-render after the 0.9 scaling is the
+        // nearest operation it has (a reveal makes its rays run deeper, so no faster for it).
+        {"reveal", "opacity"}};
     const auto it = m.find(measure);
     return it == m.end() ? "" : it->second;
 }

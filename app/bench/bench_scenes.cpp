@@ -128,6 +128,19 @@ void toggle_seed(Scene& s, const Scene& base) {
     seed.position = seed.position == b.position ? b.position + glm::dvec3(0.25 * b.radius, 0, 0) : b.position;
 }
 
+void reveal_bone(Scene& s, const Scene& base) {
+    OpacityPoints& points = s.opacity_map.explicit_points();
+    points = *base.opacity_map.points();
+    if (base.volume.data->range().span() <= 1.5) {
+        // Marschner-Lobb: the shell made transparent, and a band of high values it hid shown.
+        points = {{0.0, 0.0}, {0.7, 0.0}, {0.8, 0.4}, {0.9, 0.0}, {1.0, 0.0}};
+        return;
+    }
+    // CT scale: everything below bone (skin, soft tissue, vessels) made transparent.
+    for (OpacityPoint& p : points)
+        if (p.value < 1600) p.alpha = 0.0;
+}
+
 bool maps_at_base(const Scene& s, const Scene& base) {
     return same_opacity(s, base) && same_colour(s, base);
 }

@@ -29,6 +29,9 @@ void toggle_colour(Scene& s, const Scene& base);   // every colour scaled by 0.9
 void toggle_seed(Scene& s, const Scene& base);     // the seed moved by a quarter of its radius
 
 // True when the colour and opacity maps are those of `base` (the reference's maps).
+// The reveal edit: material in front of the bone (or, on Marschner-Lobb, the shell) made
+// transparent, and on Marschner-Lobb a band of values hidden until now shown.
+void reveal_bone(Scene& s, const Scene& base);
 bool maps_at_base(const Scene& s, const Scene& base);
 
 }  // namespace vs::bench
