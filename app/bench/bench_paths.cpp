@@ -9,6 +9,7 @@ const std::vector<MeasureSpec>& measure_specs() {
     static const std::vector<MeasureSpec> specs = {
         {"cold", RenderPath::fresh, "first render, empty caches (gradients built)"},
         {"fresh", RenderPath::fresh, "fresh render after a camera move"},
+        {"drag_uncached", RenderPath::fresh, "fresh render after a camera move with the cache off (as explorer drags)"},
         {"first_level", RenderPath::fresh, "first progressive level (stride 4) after a camera move"},
         {"recomposite_opacity", RenderPath::recomposite, "re-composite after an opacity edit"},
         {"recomposite_colour", RenderPath::recomposite, "re-composite after a colour edit"},
@@ -29,7 +30,7 @@ std::vector<PathRow> measure_paths(const BenchScene& b, int size, const Repeats&
         const std::string measure = m.measure;
         Edit edit;
         if (measure == "cold") edit = [&](Scene&) { caches.clear(); };
-        else if (measure == "fresh" || measure == "first_level") edit = [&](Scene& s) { toggle_camera(s, base); };
+        else if (measure == "fresh" || measure == "drag_uncached" || measure == "first_level") edit = [&](Scene& s) { toggle_camera(s, base); };
         else if (measure == "recomposite_opacity") edit = [&](Scene& s) { toggle_opacity(s, base); };
         else if (measure == "recomposite_colour") edit = [&](Scene& s) { toggle_colour(s, base); };
         else if (measure == "overlay") edit = [&](Scene& s) { toggle_seed(s, base); };
@@ -43,6 +44,7 @@ std::vector<PathRow> measure_paths(const BenchScene& b, int size, const Repeats&
             reveal_bone(s, base);
         };
         scene.render.progressive = measure == "first_level";
+        scene.render.cache = measure != "drag_uncached";
         const std::string what = b.name + " " + std::to_string(size) + "^2 " + measure;
         const Timing t = time_renders(what, scene, caches, edit, m.path, repeats);
         PathRow row{b.name, size, size, measure, m.path};

@@ -9,18 +9,15 @@
 
 namespace vs {
 
-// The range [lo, hi] of every value samples [k0, k0 + n) of the ray can take: the union of the
-// value ranges of the blocks their positions fall in (each with the one-voxel apron that
-// trilinear samples reach). Positions are RaySampler's own, so the block of a sample is the
-// block its cells are read from; a position a rounding error away from a block face reads the
+// The range [lo, hi] of every value n samples at voxel-space positions (qx, qy, qz) from
+// RaySampler::positions can take: the union of the value ranges of the blocks they fall in (each with the one-voxel apron that
+// trilinear samples reach). The block of a sample is then the block its cells are read from; a position a rounding error away from a block face reads the
 // neighbouring voxel with a weight of that error, which moves the value by far less than the
 // one-entry margin ClassificationTable::transparent_between adds.
-inline void chunk_value_range(const RaySampler& sampler, const BlockRanges& ranges, int k0, int n, float& lo,
-                              float& hi) {
+inline void chunk_value_range(const BlockRanges& ranges, const float* qx, const float* qy, const float* qz, int n,
+                              float& lo, float& hi) {
     constexpr int kLanes = RaySampler::kLanes;
-    alignas(64) float qx[kLanes], qy[kLanes], qz[kLanes], d[kLanes];
     alignas(64) int block[kLanes];
-    sampler.positions(k0, n, qx, qy, qz, d);
     for (int j = 0; j < n; ++j) block[j] = ranges.index_of(qx[j], qy[j], qz[j]);
     const float* mins = ranges.min().data();
     const float* maxs = ranges.max().data();

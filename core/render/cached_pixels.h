@@ -83,17 +83,22 @@ glm::vec3 composite_cached(Frame& f, const Sample*, const Ray& ray, std::size_t 
     for (std::uint32_t c = 0, c0 = 0; c0 < g.n && acc.trans >= ert; ++c, c0 += kChunk) {
         const std::uint32_t end = std::min<std::uint32_t>(c0 + kChunk, g.n);
         const int n = int(end - c0);
-        if (c == cache.known(r)) {
+        // Sample positions, found once for a chunk met for the first time.
+        alignas(64) float qx[kChunk], qy[kChunk], qz[kChunk], d[kChunk];
+        const bool first_visit = c == cache.known(r);
+        if (first_visit) {
             float lo, hi;
-            chunk_value_range(sampler, *f.ranges, int(c0), n, lo, hi);
+            sampler.positions(int(c0), n, qx, qy, qz, d);
+            chunk_value_range(*f.ranges, qx, qy, qz, n, lo, hi);
             cache.add_unsampled(r, lo, hi);
         } else if (c + 1 < cache.known(r) && cache.entry(r, c + 1).sampled()) {
             cache.prefetch_chunk(cache.entry(r, c + 1));
         }
         if (!cache.entry(r, c).sampled()) {
             if (transparent(f, cache.entry(r, c))) continue;
+            if (!first_visit) sampler.positions(int(c0), n, qx, qy, qz, d);
             alignas(64) float value[kChunk], shade[kChunk];
-            sampler.sample(int(c0), n, value, shade);
+            sampler.sample_at(qx, qy, qz, d, n, value, shade);
             cache.store_chunk(r, c, value, shade, n);
             sampled += std::uint64_t(n);
         }
