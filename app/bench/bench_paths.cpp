@@ -52,6 +52,7 @@ std::vector<PathRow> measure_paths(const BenchScene& b, int size, const Repeats&
         row.cpu = summarize(t.cpu_ms);
         row.cache_bytes = t.last_stats.cache_bytes;
         row.pixels = t.last_stats.pixels_recomputed;
+        row.samples = t.last_stats.samples;
         rows.push_back(row);
     }
     return rows;

@@ -18,6 +18,7 @@ struct PathRow {
     Summary cpu;  // process CPU time of render() (for first_level: of the whole render)
     std::size_t cache_bytes = 0;
     std::uint64_t pixels = 0;  // pixels recomputed by the last counted render
+    std::uint64_t samples = 0;  // samples the last counted render took fresh (the lazy cache's work)
 };
 
 // The measures in the order they run, with the renderer path each must take.

@@ -112,13 +112,14 @@ std::string sweep_table(const BenchResults& r) {
 void write_paths_csv(const BenchResults& r, const std::string& path) {
     std::ofstream out = open_out(path);
     out << "scene,width,height,measure,path,median_ms,min_ms,max_ms,runs,median_cpu_ms,cache_bytes,pixels_recomputed,"
-           "vtk_op,vtk_median_ms,vtk_median_cpu_ms,vtk_runs,wall_ratio_ours_over_vtk,cpu_ratio_ours_over_vtk\n";
+           "samples_fresh,vtk_op,vtk_median_ms,vtk_median_cpu_ms,vtk_runs,wall_ratio_ours_over_vtk,cpu_ratio_ours_over_vtk\n";
     for (const PathRow& p : r.paths) {
         const std::string which = vtk_counterpart(p.measure);
         const VtkTimes::Op* v = vtk_op(find_vtk(r, p.scene, p.width), which);
-        out << fmt("%s,%d,%d,%s,%s,%.3f,%.3f,%.3f,%d,%.3f,%zu,%llu,", p.scene.c_str(), p.width, p.height,
+        out << fmt("%s,%d,%d,%s,%s,%.3f,%.3f,%.3f,%d,%.3f,%zu,%llu,%llu,", p.scene.c_str(), p.width, p.height,
                    p.measure.c_str(), to_string(p.path), p.ms.median, p.ms.min, p.ms.max, p.ms.n, p.cpu.median,
-                   p.cache_bytes, static_cast<unsigned long long>(p.pixels))
+                   p.cache_bytes, static_cast<unsigned long long>(p.pixels),
+                   static_cast<unsigned long long>(p.samples))
             << (v ? fmt("%s,%.3f,%.3f,%d,%.4f,%.4f", which.c_str(), v->wall.median, v->cpu.median, v->wall.n,
                         p.ms.median / v->wall.median, p.cpu.median / v->cpu.median)
                   : ",,,,,")
