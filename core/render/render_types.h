@@ -74,7 +74,8 @@ using LevelCallback = std::function<void(const Image&, const LevelReport&)>;
 
 // How a render may run, apart from what it shows. The explorer renders camera drags with
 // `use_cache` off: a drag's frames are thrown away at once, so filling a cache for them would
-// only slow them down. Off means the same as the scene's render.cache off.
+// only slow them down (even lazy, a fill costs 1.1-1.9x the uncached render of the same view:
+// vseeds-bench `fresh` against `drag_uncached`). Off means the same as the scene's render.cache off.
 struct RenderPolicy {
     bool use_cache = true;
 };
