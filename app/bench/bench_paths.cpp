@@ -1,16 +1,21 @@
 // Runs the path measures in sequence on one RenderCaches so the renderer picks each path itself.
 #include "bench_paths.h"
 
+#include "core/render/renderer.h"
+
 namespace vs::bench {
 
 const std::vector<MeasureSpec>& measure_specs() {
     static const std::vector<MeasureSpec> specs = {
         {"cold", RenderPath::fresh, "first render, empty caches (gradients built)"},
         {"fresh", RenderPath::fresh, "fresh render after a camera move"},
+        {"drag_uncached", RenderPath::fresh, "fresh render after a camera move with the cache off (as explorer drags)"},
         {"first_level", RenderPath::fresh, "first progressive level (stride 4) after a camera move"},
         {"recomposite_opacity", RenderPath::recomposite, "re-composite after an opacity edit"},
         {"recomposite_colour", RenderPath::recomposite, "re-composite after a colour edit"},
         {"overlay", RenderPath::overlay, "overlay after a seed move"},
+        {"reveal", RenderPath::recomposite,
+         "re-composite right after a camera move's fill, skin made transparent to show bone (samples what it newly reaches)"},
     };
     return specs;
 }
@@ -25,11 +30,21 @@ std::vector<PathRow> measure_paths(const BenchScene& b, int size, const Repeats&
         const std::string measure = m.measure;
         Edit edit;
         if (measure == "cold") edit = [&](Scene&) { caches.clear(); };
-        else if (measure == "fresh" || measure == "first_level") edit = [&](Scene& s) { toggle_camera(s, base); };
+        else if (measure == "fresh" || measure == "drag_uncached" || measure == "first_level") edit = [&](Scene& s) { toggle_camera(s, base); };
         else if (measure == "recomposite_opacity") edit = [&](Scene& s) { toggle_opacity(s, base); };
         else if (measure == "recomposite_colour") edit = [&](Scene& s) { toggle_colour(s, base); };
-        else edit = [&](Scene& s) { toggle_seed(s, base); };
+        else if (measure == "overlay") edit = [&](Scene& s) { toggle_seed(s, base); };
+        else edit = [&](Scene& s) {
+            // Each reveal follows a fill of a new view (untimed), so it finds the tails behind
+            // the skin unsampled, as after a real camera move.
+            toggle_camera(s, base);
+            s.opacity_map.explicit_points() = *base.opacity_map.points();
+            const CancelToken never;
+            render(s, caches, never);
+            reveal_bone(s, base);
+        };
         scene.render.progressive = measure == "first_level";
+        scene.render.cache = measure != "drag_uncached";
         const std::string what = b.name + " " + std::to_string(size) + "^2 " + measure;
         const Timing t = time_renders(what, scene, caches, edit, m.path, repeats);
         PathRow row{b.name, size, size, measure, m.path};
@@ -37,6 +52,7 @@ std::vector<PathRow> measure_paths(const BenchScene& b, int size, const Repeats&
         row.cpu = summarize(t.cpu_ms);
         row.cache_bytes = t.last_stats.cache_bytes;
         row.pixels = t.last_stats.pixels_recomputed;
+        row.samples = t.last_stats.samples;
         rows.push_back(row);
     }
     return rows;

@@ -12,12 +12,13 @@ namespace vs::bench {
 struct PathRow {
     std::string scene;
     int width = 0, height = 0;
-    std::string measure;  // cold, fresh, first_level, recomposite_opacity, recomposite_colour, overlay
+    std::string measure;  // cold, fresh, drag_uncached, first_level, recomposite_opacity, recomposite_colour, overlay, reveal
     RenderPath path = RenderPath::fresh;  // the renderer's path, as asserted
     Summary ms;   // wall time of render(); for first_level, of RenderStats.levels[0].ms
     Summary cpu;  // process CPU time of render() (for first_level: of the whole render)
     std::size_t cache_bytes = 0;
     std::uint64_t pixels = 0;  // pixels recomputed by the last counted render
+    std::uint64_t samples = 0;  // samples the last counted render took fresh (the lazy cache's work)
 };
 
 // The measures in the order they run, with the renderer path each must take.

@@ -22,8 +22,11 @@ std::string fmt(const char* f, ...) {
 // Which VTK timing corresponds to each of our measures ("" = VTK has no such operation).
 std::string vtk_counterpart(const std::string& measure) {
     static const std::map<std::string, std::string> m = {
-        {"cold", "first"}, {"fresh", "camera"}, {"first_level", "camera"},
-        {"recomposite_opacity", "opacity"}, {"recomposite_colour", "colour"}};
+        {"cold", "first"}, {"fresh", "camera"}, {"drag_uncached", "camera"}, {"first_level", "camera"},
+        {"recomposite_opacity", "opacity"}, {"recomposite_colour", "colour"},
+        // VTK re-renders every opacity edit in full; its re-render after the 0.9 scaling is the
+        // nearest operation it has (a reveal makes its rays run deeper, so no faster for it).
+        {"reveal", "opacity"}};
     const auto it = m.find(measure);
     return it == m.end() ? "" : it->second;
 }
@@ -109,13 +112,14 @@ std::string sweep_table(const BenchResults& r) {
 void write_paths_csv(const BenchResults& r, const std::string& path) {
     std::ofstream out = open_out(path);
     out << "scene,width,height,measure,path,median_ms,min_ms,max_ms,runs,median_cpu_ms,cache_bytes,pixels_recomputed,"
-           "vtk_op,vtk_median_ms,vtk_median_cpu_ms,vtk_runs,wall_ratio_ours_over_vtk,cpu_ratio_ours_over_vtk\n";
+           "samples_fresh,vtk_op,vtk_median_ms,vtk_median_cpu_ms,vtk_runs,wall_ratio_ours_over_vtk,cpu_ratio_ours_over_vtk\n";
     for (const PathRow& p : r.paths) {
         const std::string which = vtk_counterpart(p.measure);
         const VtkTimes::Op* v = vtk_op(find_vtk(r, p.scene, p.width), which);
-        out << fmt("%s,%d,%d,%s,%s,%.3f,%.3f,%.3f,%d,%.3f,%zu,%llu,", p.scene.c_str(), p.width, p.height,
+        out << fmt("%s,%d,%d,%s,%s,%.3f,%.3f,%.3f,%d,%.3f,%zu,%llu,%llu,", p.scene.c_str(), p.width, p.height,
                    p.measure.c_str(), to_string(p.path), p.ms.median, p.ms.min, p.ms.max, p.ms.n, p.cpu.median,
-                   p.cache_bytes, static_cast<unsigned long long>(p.pixels))
+                   p.cache_bytes, static_cast<unsigned long long>(p.pixels),
+                   static_cast<unsigned long long>(p.samples))
             << (v ? fmt("%s,%.3f,%.3f,%d,%.4f,%.4f", which.c_str(), v->wall.median, v->cpu.median, v->wall.n,
                         p.ms.median / v->wall.median, p.cpu.median / v->cpu.median)
                   : ",,,,,")
