@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
     app.add_option("--screenshot", o.screenshot, "write the window to this image once the replay ends or the "
                    "renderer goes idle, then exit");
     app.add_option("--state", o.state, "write seeds, messages, render status and the scene as JSON at exit");
+    app.add_option("--config-dir", o.explorer.config_dir, "keep recent files and pane sizes in this folder "
+                   "(default: $XDG_CONFIG_HOME/vseeds; headless runs keep none unless given one)");
     app.add_option("--timeout", o.timeout_s, "headless runs give up after this many seconds (default 300)");
     CLI11_PARSE(app, argc, argv);
     if (!size.empty() && std::sscanf(size.c_str(), "%dx%d", &o.width, &o.height) != 2) {

@@ -25,11 +25,17 @@ bool seed_controls(ExplorerState& st) {
     const bool infinite = std::isinf(r);
     if (infinite) ImGui::BeginDisabled();
     double shown = infinite ? box_diagonal(v) : r;
-    if (slider("r", shown, 0.5 * v.voxel_step(), box_diagonal(v), "Seed radius (world units): the matte falls off as "
-               "cos^2 to zero at r. Applies to the selected seed and to new seeds.", "%.1f", true)) {
+    // A drag in world units: a fifth of a voxel step per pixel, Shift 10x coarser, Alt 100x
+    // finer (ImGui's drag modifiers), so 100 pixels move r by 20 voxel steps at most.
+    const double speed = 0.2 * v.voxel_step(), r_min = 0.5 * v.voxel_step(), r_max = box_diagonal(v);
+    if (ImGui::DragScalar("r", ImGuiDataType_Double, &shown, float(speed), &r_min, &r_max, "%.1f",
+                          ImGuiSliderFlags_AlwaysClamp) && shown != r) {
         r = shown;
         changed = true;
     }
+    record_rect(st, "r_field");
+    tooltip("Seed radius (world units): the matte falls off as cos^2 to zero at r. Applies to the selected seed and "
+            "to new seeds.\nDrag: 0.2 voxel per pixel; Shift: coarse (x10); Alt: fine (x0.01); Ctrl-click to type.");
     if (infinite) ImGui::EndDisabled();
     ImGui::SameLine();
     bool inf = infinite;

@@ -8,14 +8,19 @@
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>
+#include <imgui_stdlib.h>
 
 #include "core/util/image_io.h"
 #include "core/scene_file/scene_json.h"
 #include "core/scene_file/scene_volume.h"
+#include "ui/help_overlay.h"
 #include "ui/panes.h"
+#include "ui/splitter.h"
+#include "ui/session/config_folder.h"
 #include "ui/session/recent_files.h"
 #include "ui/session/scene_edits.h"
 #include "ui/session/seed_edits.h"
+#include "ui/session/session_files.h"
 #include "ui/widgets.h"
 
 namespace vs::ui {
@@ -54,7 +59,9 @@ bool begin_pane(const char* title, const PaneRect& r, ImGuiWindowFlags extra = 0
 Explorer::Explorer(const ExplorerOptions& options) : options_(options) {
     initial_ = default_scene();
     initial_.image.width = initial_.image.height = options.render_size;
-    if (options_.remember_recent) state.recent = load_recent_files();
+    if (options_.remember_recent || !options_.config_dir.empty()) config_ = config_folder(options_.config_dir);
+    state.recent = load_recent_files(config_);
+    pane_sizes_ = load_pane_sizes(config_).value_or(PaneSizes{});
     if (options.open.empty()) {
         load_path_.clear();
         load_is_scene_file_ = true;
@@ -79,6 +86,7 @@ void Explorer::open_path(const std::string& raw_path) {
             return state.say(e.what(), true);
         }
         state.scene_path = path;
+        state.scene_path_owned = is_users_own_session(path);
         load_is_scene_file_ = true;
     } else {
         std::error_code ec;
@@ -115,10 +123,21 @@ void Explorer::poll_load() {
     state.scene = std::move(s);
     state.seeds = seed_tool_for(state.scene);
     state.slicer = SlicerState{};
+    if (load_is_scene_file_ && !load_path_.empty())
+        if (const auto view = load_session_view(load_path_)) {
+            select_seed(state.scene, state.seeds, view->selected);
+            if (view->plane) {
+                state.slicer.plane = *view->plane;
+                state.slicer.placed = true;
+            }
+        }
     state.edit();
+    history_.reset(snapshot());
+    opened_scene_ = load_is_scene_file_ ? load_path_ : std::string();
+    gesture_.clear();
     if (!load_path_.empty()) {
         add_recent_file(state.recent, load_path_);
-        if (options_.remember_recent) save_recent_files(state.recent);
+        save_recent_files(config_, state.recent);
     }
     if (!keep_message) state.say("Opened " + job->label() + " (" + describe(*state.scene.volume.data) + ").", false);
 }
@@ -167,21 +186,73 @@ void Explorer::save_scene(const std::string& raw_path) {
     if (path.empty()) return state.say("Type a scene file name (name.vseeds.json) to save to.", true);
     try {
         save_scene_file(state.scene, path);
+        SessionView view{std::nullopt, state.seeds.selected};
+        if (state.slicer.placed) view.plane = state.slicer.plane;
+        save_session_view(path, view);
         state.scene_path = path;
-        state.say("Saved the scene to " + path + ".", false);
+        state.scene_path_owned = true;
+        std::error_code ec;
+        state.say("Saved the scene to " + std::filesystem::absolute(path, ec).string() + ".", false);
     } catch (const std::exception& e) {
         state.say(e.what(), true);
     }
 }
 
+void Explorer::save() {
+    // A typed name differs from the opened file: the user chose it, so it is theirs to write.
+    const bool opened_here = !opened_scene_.empty() && state.scene_path == opened_scene_;
+    if (state.scene_path.empty() || (opened_here && !state.scene_path_owned)) return ask_save_as();
+    save_scene(state.scene_path);
+}
+
+void Explorer::ask_save_as() {
+    std::error_code ec;
+    state.save_as_path = save_as_proposal(state.scene_path, std::filesystem::current_path(ec).string());
+    state.save_as_open = true;
+}
+
+void Explorer::show_open_dialog() { state.focus_open_field = true; }
+
+void Explorer::save_as_window() {
+    if (state.save_as_open) {
+        ImGui::OpenPopup("Save As");
+        state.save_as_open = false;
+    }
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.4f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowSize(ImVec2(std::min(display.x * 0.8f, 44.0f * ImGui::GetFontSize()), 0.0f));
+    if (!ImGui::BeginPopupModal("Save As", nullptr, ImGuiWindowFlags_NoSavedSettings)) return;
+    if (!state.scene_path_owned && !state.scene_path.empty())
+        ImGui::TextWrapped("%s is not your own session (a shipped example or a file you cannot write): save a copy.",
+                           state.scene_path.c_str());
+    ImGui::TextUnformatted("Scene file:");
+    ImGui::SetNextItemWidth(-1.0f);
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    const bool enter = ImGui::InputText("##save_as_path", &state.save_as_path, ImGuiInputTextFlags_EnterReturnsTrue);
+    record_rect(state, "save_as_field");
+    if (ImGui::Button("Save") || enter) {
+        save_scene(state.save_as_path);
+        if (!state.message.error) ImGui::CloseCurrentPopup();
+    }
+    record_rect(state, "save_as_save");
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) ImGui::CloseCurrentPopup();
+    state.rects["save_as_dialog"] = {ImGui::GetWindowPos().x, ImGui::GetWindowPos().y,
+                                     ImGui::GetWindowPos().x + ImGui::GetWindowWidth(),
+                                     ImGui::GetWindowPos().y + ImGui::GetWindowHeight()};
+    ImGui::EndPopup();
+}
+
 void Explorer::export_image(const std::string& raw_path) {
-    const std::string path = trimmed(raw_path);
-    if (path.empty() || !is_supported_image_path(path))
+    std::error_code ec;
+    const std::string path = export_path_for(trimmed(raw_path), state.scene_path_owned ? state.scene_path : "",
+                                             std::filesystem::current_path(ec).string());
+    if (!is_supported_image_path(path))
         return state.say("Export needs a file name ending in .png, .exr, .tif or .tiff.", true);
     if (!shown_image_) return state.say("Nothing has been rendered yet.", true);
     try {
         write_image(*shown_image_, path);
-        state.export_path = path;
+        state.export_path = path;  // shown in the field: the absolute path written
         state.say("Exported the image to " + path + (worker_.busy() ? " (a newer render is still running)." : "."),
                   false);
     } catch (const std::exception& e) {
@@ -189,21 +260,73 @@ void Explorer::export_image(const std::string& raw_path) {
     }
 }
 
+SceneSnapshot Explorer::snapshot() const {
+    SceneSnapshot s{std::make_shared<const Scene>(state.scene), state.seeds.selected, std::nullopt};
+    if (state.slicer.placed) s.plane = state.slicer.plane;
+    return s;
+}
+
+// An undo or redo goes through the same path as any edit: the restored scene is published, so
+// the renderer compares it with the last one and takes the overlay or re-composite path.
+void Explorer::restore(const SceneSnapshot& s) {
+    VolumePtr data = state.scene.volume.data;
+    state.scene = *s.scene;
+    state.scene.volume.data = data;  // the snapshot holds the same volume; keep the one in use
+    select_seed(state.scene, state.seeds, s.selected);
+    if (const Seed* seed = selected_seed(state.scene, state.seeds); seed && std::isfinite(seed->radius))
+        state.seeds.new_radius = seed->radius;
+    if (s.plane) {
+        state.slicer.plane = *s.plane;
+        state.slicer.placed = true;
+        state.slicer.resample = true;
+    }
+    state.edit();
+    restored_ = true;
+}
+
+void Explorer::undo() {
+    if (gesture_.pending()) {
+        gesture_.clear();
+        history_.commit(snapshot());
+    }
+    if (const auto s = history_.undo()) restore(*s);
+    else state.say("Nothing to undo.", false);
+}
+
+void Explorer::redo() {
+    if (gesture_.pending()) return state.say("Nothing to redo.", false);
+    if (const auto s = history_.redo()) restore(*s);
+    else state.say("Nothing to redo.", false);
+}
+
+// One history entry per edit gesture: a drag or slider motion ends when nothing is held.
+void Explorer::record_history(double now) {
+    const bool held = ImGui::IsAnyMouseDown() || ImGui::IsAnyItemActive();
+    if (state.edited && !restored_) gesture_.edited(now, held);
+    if (gesture_.ended(now, held)) history_.commit(snapshot());
+    restored_ = false;
+}
+
 bool Explorer::idle(double now) const {
     const SlicerState& sl = state.slicer;
     const bool slicer_settled = now - sl.last_motion > kSlicerSettleSeconds && !sl.resample;
-    return !load_ && worker_.idle() && (!state.stale || !state.live) && slicer_settled;
+    return !load_ && worker_.idle() && (!state.stale || !state.live) && slicer_settled && !gesture_.pending();
 }
 
 void Explorer::shortcuts() {
     const ImGuiIO& io = ImGui::GetIO();
     if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false) && load_) cancel_load();
     if (io.WantTextInput) return;  // letters typed into a field are text, not commands
+    if (ImGui::IsKeyPressed(GLFW_KEY_F1, false)) state.show_help = !state.show_help;
+    for (const ImWchar c : io.InputQueueCharacters)
+        if (c == '?') state.show_help = !state.show_help;
     const bool ctrl = io.KeyCtrl;
     auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
     if (ctrl && pressed(GLFW_KEY_O)) state.focus_open_field = true;
-    if (ctrl && pressed(GLFW_KEY_S)) save_scene(state.scene_path.empty() ? "scene.vseeds.json" : state.scene_path);
-    if (ctrl && pressed(GLFW_KEY_E)) export_image(state.export_path.empty() ? "vseeds.png" : state.export_path);
+    if (ctrl && pressed(GLFW_KEY_S)) io.KeyShift ? ask_save_as() : save();
+    if (ctrl && pressed(GLFW_KEY_Z)) io.KeyShift ? redo() : undo();
+    if (ctrl && pressed(GLFW_KEY_Y)) redo();
+    if (ctrl && pressed(GLFW_KEY_E)) export_image(state.export_path);
     if (ctrl || !state.scene.volume.data) return;
     if (pressed(GLFW_KEY_R)) {
         reset_view(state.scene, initial_);
@@ -214,6 +337,8 @@ void Explorer::shortcuts() {
         state.scene.cut.enabled = !state.scene.cut.enabled;
         state.edit();
     }
+    if (pressed(GLFW_KEY_F)) state.frame_seed_requested = true;
+    if (pressed(GLFW_KEY_P)) state.show_slice_plane = !state.show_slice_plane;
     if (pressed(GLFW_KEY_DELETE) && delete_seed(state.scene, state.seeds, state.seeds.selected)) state.edit();
 }
 
@@ -238,8 +363,11 @@ void Explorer::frame(double now) {
     state.render_requested = false;
     poll_load();
     poll_render();
-    const Layout layout = layout_panes(ImGui::GetIO().DisplaySize, ImGui::GetFrameHeightWithSpacing());
-    if (begin_pane("##files", layout.files, ImGuiWindowFlags_NoTitleBar)) file_bar(*this);
+    const Layout layout = layout_panes(ImGui::GetIO().DisplaySize, ImGui::GetFrameHeightWithSpacing(), pane_sizes_);
+    if (begin_pane("##files", layout.files, ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_MenuBar)) {
+        menu_bar(*this);
+        file_bar(*this);
+    }
     ImGui::End();
     if (state.scene.volume.data) {
         if (begin_pane("Controls", layout.controls) && controls_pane(state)) state.edit();
@@ -255,9 +383,19 @@ void Explorer::frame(double now) {
         if (begin_pane("Maps", layout.maps) && maps_pane_.draw(state)) state.edit();
         ImGui::End();
     }
+    if (state.scene.volume.data && pane_splitters(layout, pane_sizes_, state)) {
+        try {
+            save_pane_sizes(config_, pane_sizes_);
+        } catch (const std::exception& e) {
+            state.say(e.what(), true);
+        }
+    }
     load_progress_window();
+    save_as_window();
+    help_overlay(state.show_help);
     shortcuts();
     sync_cut_normal();
+    record_history(now);
     if (state.edited) state.stale = true;
     if ((state.stale && state.live) || state.render_requested) publish();
 }
@@ -281,6 +419,8 @@ nlohmann::json Explorer::state_json() const {
                 {"published_version", state.published_version},
                 {"shown_version", state.shown_version}}}};
     j["rects"] = state.rects;
+    j["pane_sizes"] = {{"controls", pane_sizes_.controls}, {"slicer", pane_sizes_.slicer}, {"maps", pane_sizes_.maps}};
+    j["history"] = {{"undo", history_.undo_count()}, {"redo", history_.redo_count()}, {"pending", gesture_.pending()}};
     const SlicePlane& p = state.slicer.plane;
     j["slice"] = {{"centre", {p.centre.x, p.centre.y, p.centre.z}}, {"normal", {p.normal.x, p.normal.y, p.normal.z}}};
     if (s.volume.data) {

@@ -2,6 +2,7 @@
 // runs one UI frame of panes at a time. Needs a current GL context and an ImGui frame.
 #pragma once
 
+#include <filesystem>
 #include <memory>
 #include <string>
 
@@ -10,7 +11,9 @@
 #include "ui/image_texture.h"
 #include "ui/panes.h"
 #include "ui/session/explorer_state.h"
+#include "ui/session/pane_sizes.h"
 #include "ui/session/render_worker.h"
+#include "ui/session/undo_history.h"
 #include "ui/session/volume_load_job.h"
 #include "ui/slice_display.h"
 
@@ -19,7 +22,10 @@ namespace vs::ui {
 struct ExplorerOptions {
     std::string open;         // a volume or a scene file; empty: the built-in head phantom
     int render_size = 384;    // image side for scenes the explorer makes (files keep theirs)
-    bool remember_recent = true;  // keep the recent-files list in the user's config folder
+    // Keep recent files and pane sizes in the config folder (ui/session/config_folder.h):
+    // `config_dir` when given, else the user's; headless runs keep nothing unless given one.
+    bool remember_recent = true;
+    std::string config_dir;
 };
 
 class Explorer {
@@ -33,8 +39,20 @@ public:
     // File actions (menus, keys, drag and drop and the replay all come through these).
     void open_path(const std::string& path);
     void save_scene(const std::string& path);
+    // Save (Ctrl+S): to the session's file when it is the user's own, else through Save As.
+    void save();
+    void ask_save_as();
+    // Writes the shown image; a relative or empty path is placed in the session's folder, and
+    // the message names the absolute path written.
     void export_image(const std::string& path);
+    void show_open_dialog();
     void cancel_load();
+    // Undo and redo of scene edits (ui/session/undo_history.h); a gesture still in progress is
+    // committed first, so Ctrl+Z during a quiet spell undoes the edit just made.
+    void undo();
+    void redo();
+    bool can_undo() const { return history_.can_undo() || gesture_.pending(); }
+    bool can_redo() const { return history_.can_redo() && !gesture_.pending(); }
 
     // No render queued or running, no load running, the slicer at full resolution.
     bool idle(double now) const;
@@ -51,6 +69,10 @@ private:
     void sync_cut_normal();
     void shortcuts();
     void load_progress_window();
+    void save_as_window();
+    SceneSnapshot snapshot() const;
+    void restore(const SceneSnapshot& s);
+    void record_history(double now);
 
     ExplorerOptions options_;
     Scene initial_;                // for "reset view"
@@ -58,10 +80,16 @@ private:
     std::unique_ptr<VolumeLoadJob> load_;
     bool load_is_scene_file_ = false;
     std::string load_path_;
+    std::string opened_scene_;     // the scene file the session came from (empty: none)
     ImageTexture render_texture_;
     std::shared_ptr<const Image> shown_image_;  // the pixels the texture holds (for export)
     SliceDisplay slice_display_;
     MapsPane maps_pane_;
+    std::filesystem::path config_;  // empty: remember nothing
+    PaneSizes pane_sizes_;
+    UndoHistory history_;
+    EditGesture gesture_;
+    bool restored_ = false;  // this frame's edit is an undo or redo, not a new entry
 };
 
 }  // namespace vs::ui

@@ -54,10 +54,11 @@ void file_bar(Explorer& ex) {
     ImGui::SameLine(0.0f, 4.0f * style.ItemSpacing.x);
     if (path_field("##scene", "scene.vseeds.json", st.scene_path, field,
                    "Scene file to save to (Ctrl+S); Enter saves. Writing is atomic."))
-        ex.save_scene(st.scene_path);
+        ex.save();
     record_rect(st, "scene_field");
     ImGui::SameLine();
-    if (ImGui::Button("Save")) ex.save_scene(st.scene_path);
+    if (ImGui::Button("Save")) ex.save();
+    record_rect(st, "save_button");
     tooltip("Save the complete scene (maps, seeds, camera, settings) to the file named on the left (Ctrl+S).");
 
     ImGui::SameLine(0.0f, 4.0f * style.ItemSpacing.x);

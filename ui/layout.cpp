@@ -1,6 +1,7 @@
-// Pane placement: fixed proportions with minimum sizes, recomputed every frame from the window;
+// Pane placement: the splitters' proportions with minimum sizes, recomputed every frame from the window;
 // and the record of where things were drawn.
 #include <algorithm>
+#include <cmath>
 
 #include "ui/panes.h"
 
@@ -14,20 +15,24 @@ void record_rect(ExplorerState& state, const char* name, ImVec2 min, ImVec2 max)
     state.rects[name] = {min.x, min.y, max.x, max.y};
 }
 
-Layout layout_panes(ImVec2 display, float line) {
+Layout layout_panes(ImVec2 display, float line, const PaneSizes& sizes) {
     Layout l;
-    const float files_h = 2.0f * line + 12.0f;
+    const float files_h = 3.0f * line + 6.0f;  // the menu bar, the file fields, the message line
     l.files = {{0, 0}, {display.x, files_h}};
     const float body_h = std::max(display.y - files_h, 1.0f);
-    const float controls_w = std::clamp(display.x * 0.24f, std::min(20.0f * line, display.x * 0.4f), 26.0f * line);
+    // A fraction, kept between a minimum and what leaves the other side its minimum.
+    auto share = [](double fraction, float total, float lo, float other_lo) {
+        const float hi = std::max(total - other_lo, 1.0f);
+        return std::floor(std::clamp(float(fraction) * total, std::min(lo, hi), hi));
+    };
+    const float controls_w = share(sizes.controls, display.x, 14.0f * line, 20.0f * line);
     l.controls = {{0, files_h}, {controls_w, body_h}};
     const float right_x = controls_w, right_w = std::max(display.x - controls_w, 1.0f);
-    const float maps_h = std::clamp(body_h * 0.3f, std::min(9.0f * line, body_h * 0.45f), 16.0f * line);
+    const float maps_h = share(sizes.maps, body_h, 6.0f * line, 8.0f * line);
     const float views_h = std::max(body_h - maps_h, 1.0f);
-    // The render view gets the larger share: it is what the slicer's edits are judged by.
-    const float half = std::floor(right_w * 0.46f);
-    l.slicer = {{right_x, files_h}, {half, views_h}};
-    l.render = {{right_x + half, files_h}, {right_w - half, views_h}};
+    const float slicer_w = share(sizes.slicer, right_w, 8.0f * line, 8.0f * line);
+    l.slicer = {{right_x, files_h}, {slicer_w, views_h}};
+    l.render = {{right_x + slicer_w, files_h}, {right_w - slicer_w, views_h}};
     l.maps = {{right_x, files_h + views_h}, {right_w, maps_h}};
     return l;
 }

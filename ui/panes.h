@@ -7,6 +7,7 @@
 #include "ui/colour_map_editor.h"
 #include "ui/opacity_map_editor.h"
 #include "ui/session/explorer_state.h"
+#include "ui/session/pane_sizes.h"
 
 namespace vs::ui {
 
@@ -23,14 +24,16 @@ struct Layout {
 };
 
 // Files bar across the top, controls on the left, slicer and render view side by side, the map
-// makers under them; sizes follow the window. `line` is one ImGui frame height with spacing.
-Layout layout_panes(ImVec2 display, float line);
+// makers under them; the splitters' fractions (ui/splitter.h) of the window, kept above minimum
+// sizes. `line` is one ImGui frame height with spacing.
+Layout layout_panes(ImVec2 display, float line, const PaneSizes& sizes);
 
 // How long after the last drag or wheel step the slicer waits before sampling at full resolution.
 inline constexpr double kSlicerSettleSeconds = 0.15;
 
 // Each pane draws into the current window; those editing the scene return true on a change.
 void file_bar(Explorer& explorer);
+void menu_bar(Explorer& explorer);
 bool controls_pane(ExplorerState& state);
 bool seed_list(ExplorerState& state);
 bool slicer_view(ExplorerState& state, SliceDisplay& display, double now);

@@ -1,17 +1,23 @@
-// The render view: the progressive volume rendering with seed markers and Show Mapping. Drag
-// orbits, right-drag pans, the wheel zooms, ctrl-click plants a seed on the surface under the
-// cursor; a Render button, the Live toggle and a status line of what the renderer did.
+// The render view: the progressive volume rendering with seed markers, the slice plane, the HUD
+// and Show Mapping. Drag orbits, right-drag pans, the wheel zooms, ctrl-click plants a new seed
+// on the surface the pixel displays, ctrl-drag slides the selected seed over it; a Render
+// button, the Live toggle and a status line of what the renderer did.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <string>
 
 #include <imgui.h>
 
 #include "core/view/navigation.h"
 #include "core/render/picking.h"
+#include "ui/hud.h"
 #include "ui/image_texture.h"
 #include "ui/panes.h"
+#include "ui/session/first_seed.h"
+#include "ui/session/scene_edits.h"
 #include "ui/session/seed_edits.h"
+#include "ui/slice_plane_overlay.h"
 #include "ui/widgets.h"
 
 namespace vs::ui {
@@ -26,8 +32,10 @@ void toolbar(ExplorerState& st) {
     checkbox("Live", st.live, "Render after every edit.");
     ImGui::SameLine();
     ImGui::TextDisabled("(?)");
-    tooltip("Drag: orbit.  Right-drag: pan.  Wheel: zoom.\nCtrl-click: plant the seed on the surface under the cursor;"
-            " ctrl+shift-click adds one.\nR resets the view.");
+    tooltip("Drag: orbit.  Right-drag: pan.  Wheel: zoom.\nCtrl-click: plant a new seed on the surface under the cursor;"
+            " ctrl-drag: slide the selected seed over the surface.\nF frames the selected seed, R resets the view, F1: all keys.");
+    ImGui::SameLine();
+    checkbox("Plane", st.show_slice_plane, "Draw the slicer's plane in the render view (P).");
     if (st.stale && !st.live) {
         ImGui::SameLine();
         ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "edited: press Render");
@@ -35,25 +43,6 @@ void toolbar(ExplorerState& st) {
         ImGui::SameLine();
         ImGui::TextColored(ImVec4(0.5f, 0.8f, 1.0f, 1.0f), "rendering...");
     }
-}
-
-void status_line(const ExplorerState& st) {
-    if (!st.render_error.empty()) {
-        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", st.render_error.c_str());
-        return;
-    }
-    if (!st.has_stats) {
-        ImGui::TextDisabled("rendering the first frame...");
-        return;
-    }
-    const RenderStats& s = st.stats;
-    // The paper's three cases: sampled fresh, re-composited from the cache, or an overlay.
-    const char* path = s.path == RenderPath::recomposite ? "cache (re-composite)"
-                       : s.path == RenderPath::unchanged ? "cache (unchanged)"
-                                                         : to_string(s.path);
-    const double mb = double(s.cache_bytes) / (1024.0 * 1024.0);
-    ImGui::TextDisabled("%s  %.0f ms   cache %.1f MB%s", path, s.ms, mb,
-                        s.cache_stride == 4 ? " (over budget: base level only)" : "");
 }
 
 // Continuous image coordinates of a screen point, for an image drawn into [min, min + size].
@@ -128,31 +117,49 @@ bool render_view(ExplorerState& st, const ImageTexture& texture) {
         changed = true;
     }
     if (changed) s.camera = cam;
-    const bool dragging = active && (ImGui::IsMouseDragging(ImGuiMouseButton_Left, kClickSlop) ||
+    const bool dragging = active && ((ImGui::IsMouseDragging(ImGuiMouseButton_Left, kClickSlop) && !io.KeyCtrl) ||
                                      ImGui::IsMouseDragging(ImGuiMouseButton_Right, kClickSlop));
     if (st.camera_dragging && !dragging) changed = true;  // released: render once more, cached
     st.camera_dragging = dragging;
-    if (ImGui::IsItemDeactivated() && io.KeyCtrl && ImGui::IsMouseReleased(ImGuiMouseButton_Left) &&
-        io.MouseDragMaxDistanceSqr[0] <= kClickSlop * kClickSlop) {
-        const glm::dvec2 at = to_image(io.MouseClickedPos[0], min, size, s);
+    // Ctrl-drag slides the selected seed over the displayed surface; a ctrl-click adds a seed.
+    const bool ctrl_drag = active && io.KeyCtrl && ImGui::IsMouseDragging(ImGuiMouseButton_Left, kClickSlop) && moved;
+    const bool ctrl_click = ImGui::IsItemDeactivated() && io.KeyCtrl && ImGui::IsMouseReleased(ImGuiMouseButton_Left) &&
+                            io.MouseDragMaxDistanceSqr[0] <= kClickSlop * kClickSlop;
+    if ((ctrl_drag && selected_seed(s, st.seeds)) || ctrl_click) {
+        const glm::dvec2 at = to_image(ctrl_click ? io.MouseClickedPos[0] : io.MousePos, min, size, s);
         try {
-            if (const auto p = pick_surface(s, at.x, at.y)) {
-                plant_seed(s, st.seeds, *p, io.KeyShift);
+            if (const auto p = pick_displayed_surface(s, at.x, at.y)) {
+                if (ctrl_click) {
+                    apply_first_seed_defaults(s, st.seeds);
+                    add_seed(s, st.seeds, *p);
+                    st.say("Planted seed " + std::to_string(st.seeds.selected + 1) + " on the surface.", false);
+                } else {
+                    move_seed(s, st.seeds, st.seeds.selected, *p);
+                    if (st.message.error) st.say("", false);
+                }
                 changed = true;
-            } else {
+            } else if (ctrl_click) {
                 st.say("Nothing visible under the cursor to plant a seed on.", true);
             }
         } catch (const std::exception& e) {
             st.say(e.what(), true);
         }
     }
+    if (st.frame_seed_requested) {
+        st.frame_seed_requested = false;
+        if (const Seed* seed = selected_seed(s, st.seeds)) {
+            frame_seed(s, *seed);
+            changed = true;
+        }
+    }
+    if (st.show_slice_plane && st.slicer.placed) draw_slice_plane(draw, s, st.slicer.plane, min, size);
     draw_seeds(draw, st, min, size);
     if (st.show_mapping) {
         const float h = std::min(size.y * 0.3f, 8.0f * ImGui::GetFontSize());
         draw_map_preview(draw, ImVec2(min.x + 8.0f, max.y - h - 8.0f), ImVec2(max.x - 8.0f, max.y - 8.0f), s);
     }
     ImGui::SetCursorScreenPos(ImVec2(cursor.x, max.y + ImGui::GetStyle().ItemSpacing.y));
-    status_line(st);
+    hud_line(st);
     return changed;
 }
 

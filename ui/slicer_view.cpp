@@ -1,6 +1,7 @@
-// The data slicer: an oblique slice in the current colour map. Drag turns the plane (arcball),
-// shift-drag pans, the wheel moves it along its normal; a click plants the seed under the
-// cursor, shift-click adds one. Coarse while moving, full resolution once still.
+// The data slicer: an oblique slice in the current colour map with the seeds' handles. A click
+// plants a new seed (never moves one); dragging a seed's marker moves it in the plane, dragging
+// its circle sets r; a drag elsewhere turns the plane (arcball), shift-drag pans, the wheel
+// moves it along its normal. Coarse while moving, full resolution once still.
 #include <algorithm>
 #include <cmath>
 
@@ -9,7 +10,9 @@
 
 #include "core/view/navigation.h"
 #include "ui/panes.h"
+#include "ui/session/first_seed.h"
 #include "ui/session/seed_edits.h"
+#include "ui/session/seed_handles.h"
 #include "ui/slice_display.h"
 #include "ui/widgets.h"
 
@@ -21,24 +24,42 @@ constexpr int kCoarseDivisor = 3;   // slice resolution while the plane moves
 
 glm::dvec2 local(ImVec2 p, ImVec2 origin) { return {p.x - origin.x, p.y - origin.y}; }
 
-void draw_seeds(ImDrawList* draw, const ExplorerState& st, ImVec2 origin, ImVec2 size) {
-    const SlicePlane& plane = st.slicer.plane;
-    const double px_per_unit = size.y / plane.height;
-    const auto& seeds = st.scene.matte.seeds;
+void draw_seeds(ImDrawList* draw, const ExplorerState& st, ImVec2 origin, ImVec2 size, const HandleHit& hover) {
+    const auto on_slice = seeds_on_slice(st.slicer.plane, st.scene.matte.seeds, int(size.x), int(size.y));
     draw->PushClipRect(origin, ImVec2(origin.x + size.x, origin.y + size.y), true);
-    for (int i = 0; i < int(seeds.size()); ++i) {
-        const glm::dvec2 p = slice_project(plane, seeds[i].position, int(size.x), int(size.y));
-        const ImVec2 c(origin.x + float(p.x), origin.y + float(p.y));
-        const double r = sphere_slice_radius(plane, seeds[i].position, seeds[i].radius);
-        const bool meets = r > 0.0;
+    for (int i = 0; i < int(on_slice.size()); ++i) {
+        const SeedOnSlice& s = on_slice[std::size_t(i)];
+        const ImVec2 c(origin.x + float(s.centre.x), origin.y + float(s.centre.y));
+        const bool meets = s.circle_px > 0.0 || std::isinf(st.scene.matte.seeds[std::size_t(i)].radius);
         const ImU32 colour = i == st.seeds.selected ? IM_COL32(255, 220, 60, 255) : IM_COL32(90, 220, 255, 255);
         const ImU32 faint = (colour & 0x00FFFFFF) | 0x70000000;
-        const float arm = 6.0f;
+        const bool marker_hot = hover.seed == i && hover.part == HandlePart::marker;
+        const bool circle_hot = hover.seed == i && hover.part == HandlePart::circle;
+        const float arm = marker_hot ? 9.0f : 6.0f;
         draw->AddLine(ImVec2(c.x - arm, c.y), ImVec2(c.x + arm, c.y), meets ? colour : faint, 2.0f);
         draw->AddLine(ImVec2(c.x, c.y - arm), ImVec2(c.x, c.y + arm), meets ? colour : faint, 2.0f);
-        if (meets && std::isfinite(r)) draw->AddCircle(c, float(r * px_per_unit), colour, 64, 1.5f);
+        if (marker_hot) draw->AddCircle(c, float(kMarkerGrabPx), colour, 24, 1.0f);
+        if (s.circle_px > 0.0) draw->AddCircle(c, float(s.circle_px), colour, 64, circle_hot ? 3.0f : 1.5f);
     }
     draw->PopClipRect();
+}
+
+// A press on a handle grabs it; the drag then moves the seed or sets its radius. True on a change.
+bool drag_handle(ExplorerState& st, ImVec2 origin, int w, int h) {
+    const ImGuiIO& io = ImGui::GetIO();
+    SlicerState& sl = st.slicer;
+    auto& seeds = st.scene.matte.seeds;
+    if (sl.grab_seed < 0 || sl.grab_seed >= int(seeds.size())) return false;
+    if (!ImGui::IsMouseDragging(ImGuiMouseButton_Left, kClickSlop) || (io.MouseDelta.x == 0.0f && io.MouseDelta.y == 0.0f))
+        return false;
+    const glm::dvec2 to = local(io.MousePos, origin), from = to - glm::dvec2(io.MouseDelta.x, io.MouseDelta.y);
+    const Seed seed = seeds[std::size_t(sl.grab_seed)];
+    if (sl.grab_part == 1)
+        return move_seed(st.scene, st.seeds, sl.grab_seed,
+                         dragged_seed_position(sl.plane, seed.position, from, to, w, h));
+    select_seed(st.scene, st.seeds, sl.grab_seed);
+    set_radius(st.scene, st.seeds, std::max(radius_through(sl.plane, seed.position, to, w, h), 0.0));
+    return true;
 }
 
 }  // namespace
@@ -63,25 +84,40 @@ bool slicer_view(ExplorerState& st, SliceDisplay& display, double now) {
     record_rect(st, "slicer");
     const ImGuiIO& io = ImGui::GetIO();
     const bool active = ImGui::IsItemActive(), hovered = ImGui::IsItemHovered();
+    const auto on_slice = seeds_on_slice(sl.plane, scene.matte.seeds, w, h);
+    const HandleHit hover = hovered && !active ? hit_seed_handle(on_slice, local(io.MousePos, origin), st.seeds.selected)
+                                               : HandleHit{};
+    if (ImGui::IsItemActivated()) {
+        const HandleHit grab = hit_seed_handle(on_slice, local(io.MouseClickedPos[0], origin), st.seeds.selected);
+        sl.grab_seed = grab.seed;
+        sl.grab_part = grab.part == HandlePart::marker ? 1 : grab.part == HandlePart::circle ? 2 : 0;
+        if (grab.seed >= 0) select_seed(st.scene, st.seeds, grab.seed);
+    }
     bool changed = false;
     const SlicePlane before = sl.plane;
-    if (active && ImGui::IsMouseDragging(ImGuiMouseButton_Left, kClickSlop) &&
-        (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) {
+    if (active && sl.grab_seed >= 0) {
+        changed |= drag_handle(st, origin, w, h);
+    } else if (active && ImGui::IsMouseDragging(ImGuiMouseButton_Left, kClickSlop) &&
+               (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) {
         const glm::dvec2 to = local(io.MousePos, origin);
         const glm::dvec2 delta(io.MouseDelta.x, io.MouseDelta.y);
         sl.plane = io.KeyShift ? pan_slice(sl.plane, delta, h) : rotate_slice(sl.plane, to - delta, to, w, h);
     }
     if (hovered && io.MouseWheel != 0.0f) sl.plane = push_slice(sl.plane, io.MouseWheel * 2.0 * volume.voxel_step());
-    if (ImGui::IsItemDeactivated() && io.MouseDragMaxDistanceSqr[0] <= kClickSlop * kClickSlop) {
+    // A click on empty slice plants a new seed; a click on a handle only selected it (above).
+    if (ImGui::IsItemDeactivated() && io.MouseDragMaxDistanceSqr[0] <= kClickSlop * kClickSlop && sl.grab_seed < 0) {
         const glm::dvec2 at = local(io.MouseClickedPos[0], origin);
         const glm::dvec3 p = slice_point(sl.plane, at.x, at.y, w, h);
         if (inside_box(data_box(volume), p)) {
-            plant_seed(st.scene, st.seeds, p, io.KeyShift);
+            apply_first_seed_defaults(st.scene, st.seeds);
+            add_seed(st.scene, st.seeds, p);
+            st.say("Planted seed " + std::to_string(st.seeds.selected + 1) + ".", false);
             changed = true;
         } else {
             st.say("Click inside the volume to plant a seed.", true);
         }
     }
+    if (ImGui::IsItemDeactivated()) sl.grab_seed = -1;
     if (sl.plane.centre != before.centre || sl.plane.normal != before.normal || sl.plane.u != before.u) {
         sl.last_motion = now;
         sl.resample = true;
@@ -102,13 +138,17 @@ bool slicer_view(ExplorerState& st, SliceDisplay& display, double now) {
     }
     ImDrawList* draw = ImGui::GetWindowDrawList();
     display.draw(draw, origin, ImVec2(origin.x + size.x, origin.y + size.y), glm::vec3(0.12f, 0.12f, 0.14f));
-    draw_seeds(draw, st, origin, size);
-    // The line under the slice: where the cursor is, or how to use the view.
+    draw_seeds(draw, st, origin, size, hover);
+    if (hover.part == HandlePart::marker) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeAll);
+    if (hover.part == HandlePart::circle) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeNESW);
+    // The line under the slice: where the cursor is and what a press there does, or the plane.
     const double offset = glm::dot(sl.plane.centre - data_box(volume).centre(), sl.plane.normal);
     if (hovered) {
         const glm::dvec3 p = slice_point(sl.plane, io.MousePos.x - origin.x, io.MousePos.y - origin.y, w, h);
-        ImGui::TextDisabled("(%.1f, %.1f, %.1f)  click: seed  shift-click: add  drag: turn  shift-drag: pan  wheel: move",
-                            p.x, p.y, p.z);
+        const char* hint = hover.part == HandlePart::marker   ? "drag: move seed"
+                           : hover.part == HandlePart::circle ? "drag: radius"
+                                                              : "click: new seed  drag: turn  wheel: move";
+        ImGui::TextDisabled("(%.1f, %.1f, %.1f)  %s", p.x, p.y, p.z, hint);
     } else {
         ImGui::TextDisabled("normal (%.2f, %.2f, %.2f)  offset %.1f%s", sl.plane.normal.x, sl.plane.normal.y,
                             sl.plane.normal.z, offset, moving ? "  (coarse)" : "");

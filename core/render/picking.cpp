@@ -7,23 +7,46 @@
 #include "core/volume/trilinear.h"
 
 namespace vs {
+namespace {
 
-std::optional<glm::dvec3> pick_surface(const Scene& scene, double x, double y, double threshold) {
-    const std::unique_ptr<RenderSetup> setup = make_render_setup(scene);
-    const RenderSetup& s = *setup;
+// Composites the ray of pixel (x, y) sample by sample; `stop(p, trans)` after each sample ends
+// the walk by returning true. Returns the point it stopped at, or nullopt at the ray's end.
+template <class Stop>
+std::optional<glm::dvec3> walk_ray(const RenderSetup& s, double x, double y, Stop stop) {
     // pixel_ray takes the pixel index and adds the half-pixel itself.
     const Ray ray = s.camera.pixel_ray(x - 0.5, y - 0.5);
     const RayGeometry g = ray_geometry(ray, s.box, s.step);
     RayState<float> st = begin_ray<float>(s, ray, g);
     const glm::dvec3 inv_spacing = 1.0 / s.spacing;
-    const float stop = float(1.0 - threshold);
     for (std::uint32_t i = 0; i < g.n; ++i) {
         const glm::dvec3 p(st.position(int(i)));
         const float v = sample_trilinear(*s.volume, p * inv_spacing);
         composite_sample(s, st, int(i), v, 1.0f, s.table.lookup(v));
-        if (st.trans <= stop) return p;
+        if (stop(st.trans)) return p;
     }
     return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<glm::dvec3> pick_surface(const Scene& scene, double x, double y, double threshold) {
+    const std::unique_ptr<RenderSetup> setup = make_render_setup(scene);
+    const float stop = float(1.0 - threshold);
+    return walk_ray(*setup, x, y, [&](float trans) { return trans <= stop; });
+}
+
+std::optional<glm::dvec3> pick_displayed_surface(const Scene& scene, double x, double y, double fraction,
+                                                 double min_alpha) {
+    const std::unique_ptr<RenderSetup> setup = make_render_setup(scene);
+    float final_trans = 1.0f;
+    walk_ray(*setup, x, y, [&](float trans) {
+        final_trans = trans;
+        return false;
+    });
+    const double alpha = 1.0 - double(final_trans);
+    if (alpha < min_alpha) return std::nullopt;
+    const float stop = float(1.0 - fraction * alpha);
+    return walk_ray(*setup, x, y, [&](float trans) { return trans <= stop; });
 }
 
 }  // namespace vs

@@ -15,4 +15,10 @@ namespace vs {
 // the volume first. The scene must be valid and hold its volume.
 std::optional<glm::dvec3> pick_surface(const Scene& scene, double x, double y, double threshold = 0.5);
 
+// The surface the pixel displays: the first sample where the accumulated opacity reaches
+// `fraction` of the opacity the ray ends with, so a surface the matte dims (mn small) is still
+// found; nullopt when the pixel's final opacity is below `min_alpha` (nothing visible there).
+std::optional<glm::dvec3> pick_displayed_surface(const Scene& scene, double x, double y, double fraction = 0.5,
+                                                 double min_alpha = 0.02);
+
 }  // namespace vs

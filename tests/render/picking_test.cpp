@@ -45,5 +45,32 @@ TEST(Picking, HonoursTheMatte) {
     EXPECT_TRUE(pick_surface(s, 16.0, 16.0).has_value());
 }
 
+TEST(Picking, TheDisplayedSurfaceIsFoundWhereTheMatteDimsIt) {
+    Scene s = ball_scene();
+    s.matte.enabled = true;
+    s.matte.mn = 0.01;  // far from the seed the ball is faint but still displayed
+    s.matte.seeds = {{{1, 1, 1}, 2.0}};
+    const Box box = data_box(*s.volume.data);
+    const Camera cam(s.camera, 32, 32, box);
+    EXPECT_FALSE(pick_surface(s, 16.0, 16.0).has_value()) << "a fixed opacity threshold is never reached";
+    const auto hit = pick_displayed_surface(s, 16.0, 16.0);
+    ASSERT_TRUE(hit.has_value());
+    // Half the pixel's opacity is gathered inside the ball's front half on the central ray.
+    const double ball = 0.5 * sphere_phantom_radius({33, 33, 33});
+    const double along = glm::dot(*hit - box.centre(), cam.eye_dir());
+    EXPECT_GT(along, -0.75);
+    EXPECT_LT(along, ball + 0.75);
+    EXPECT_FALSE(pick_displayed_surface(s, 0.5, 0.5).has_value()) << "the corner ray shows nothing";
+}
+
+TEST(Picking, TheDisplayedSurfaceOfAnOpaqueBallIsItsFront) {
+    const Scene s = ball_scene();
+    const Box box = data_box(*s.volume.data);
+    const Camera cam(s.camera, 32, 32, box);
+    const auto a = pick_surface(s, 16.0, 16.0), b = pick_displayed_surface(s, 16.0, 16.0);
+    ASSERT_TRUE(a && b);
+    EXPECT_NEAR(glm::dot(*b - box.centre(), cam.eye_dir()), glm::dot(*a - box.centre(), cam.eye_dir()), 0.75);
+}
+
 }  // namespace
 }  // namespace vs

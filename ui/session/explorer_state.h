@@ -21,6 +21,8 @@ struct SlicerState {
     bool maps_changed = true;     // re-tabulate the colour map LUT
     double last_motion = -1e9;    // time of the last drag or wheel step (seconds)
     int sampled_w = 0, sampled_h = 0;
+    int grab_seed = -1;           // the seed whose handle the current press holds
+    int grab_part = 0;            // 1: its marker (move), 2: its circle (radius); 0: the plane
 };
 
 struct Message {
@@ -34,11 +36,19 @@ struct ExplorerState {
     bool render_requested = false;
     bool live = true;          // publish every edit; otherwise only on Render
     bool show_mapping = false;
+    bool show_slice_plane = true;  // the slicer's plane drawn in the render view
+    bool frame_seed_requested = false;  // F: centre the render view on the selected seed
+    bool show_help = false;        // the keyboard and mouse help overlay (F1)
+    bool save_as_open = false;     // the Save As dialog is asked for
+    std::string save_as_path;      // its proposed file
     SeedTool seeds;            // the selected seed and the radius of new ones
     SlicerState slicer;
     Message message;
     std::vector<std::string> recent;
     std::string open_path, scene_path, export_path;
+    // scene_path is the user's own session: Save may overwrite it. False for a shipped example
+    // or a file that cannot be written, where Save asks for a new name instead.
+    bool scene_path_owned = false;
     bool focus_open_field = false;
 
     // What the render view shows: the newest finished render's stats, or why it failed.

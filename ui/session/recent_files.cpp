@@ -2,25 +2,21 @@
 #include "recent_files.h"
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
 namespace vs::ui {
 namespace {
 
-std::filesystem::path recent_path() {
-    if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg) return std::filesystem::path(xdg) / "vseeds" / "recent.txt";
-    if (const char* home = std::getenv("HOME"); home && *home)
-        return std::filesystem::path(home) / ".config" / "vseeds" / "recent.txt";
-    return {};
+std::filesystem::path recent_path(const std::filesystem::path& folder) {
+    return folder.empty() ? folder : folder / "recent.txt";
 }
 
 }  // namespace
 
-std::vector<std::string> load_recent_files() {
+std::vector<std::string> load_recent_files(const std::filesystem::path& folder) {
     std::vector<std::string> files;
-    const auto path = recent_path();
+    const auto path = recent_path(folder);
     if (path.empty()) return files;
     std::ifstream in(path);
     for (std::string line; std::getline(in, line) && files.size() < kMaxRecentFiles;)
@@ -28,8 +24,8 @@ std::vector<std::string> load_recent_files() {
     return files;
 }
 
-void save_recent_files(const std::vector<std::string>& files) {
-    const auto path = recent_path();
+void save_recent_files(const std::filesystem::path& folder, const std::vector<std::string>& files) {
+    const auto path = recent_path(folder);
     if (path.empty()) return;
     std::error_code ec;
     std::filesystem::create_directories(path.parent_path(), ec);

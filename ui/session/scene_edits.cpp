@@ -2,8 +2,10 @@
 #include "scene_edits.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
 
 #include "core/maps/transfer_function.h"
 
@@ -16,6 +18,14 @@ glm::dvec3 cut_normal_for(const Scene& scene, const SlicePlane& plane) {
 
 void reset_view(Scene& scene, const Scene& initial) {
     scene.camera = initial.camera;
+}
+
+void frame_seed(Scene& scene, const Seed& seed) {
+    scene.camera.target = seed.position;
+    if (!std::isfinite(seed.radius) || seed.radius <= 0.0) return;
+    const double height = 3.0 * seed.radius;
+    if (scene.camera.projection == Projection::orthographic) scene.camera.height = height;
+    else scene.camera.distance = 0.5 * height / std::tan(glm::radians(scene.camera.fov_y_deg) * 0.5);
 }
 
 namespace {

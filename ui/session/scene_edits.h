@@ -16,6 +16,10 @@ glm::dvec3 cut_normal_for(const Scene& scene, const SlicePlane& plane);
 // back to their defaults.
 void reset_view(Scene& scene, const Scene& initial);
 
+// Centres the camera on `seed` without turning it; a finite seed fills about 70% of the view
+// height (an orthographic height, or a perspective distance, of three radii).
+void frame_seed(Scene& scene, const Seed& seed);
+
 // The scene for a volume opened by path: the current settings, camera and seeds reset; the maps
 // kept when they suit the new value range, else a bone colour map and an opacity ramp.
 Scene scene_for_new_volume(const Scene& current, const VolumeSettings& volume);

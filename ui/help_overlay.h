@@ -1,0 +1,18 @@
+// The keyboard and mouse help overlay (F1 or ?), and the same table as text for the README.
+#pragma once
+
+namespace vs::ui {
+
+struct HelpRow {
+    const char* where;
+    const char* input;
+    const char* action;
+};
+// Every key and mouse gesture the explorer knows, grouped by where it works.
+extern const HelpRow kHelpRows[];
+extern const int kHelpRowCount;
+
+// Draws the overlay while `open`; its close button or Esc clears it.
+void help_overlay(bool& open);
+
+}  // namespace vs::ui

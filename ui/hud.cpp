@@ -1,0 +1,32 @@
+// The HUD line: the worker's last render statistics and ImGui's running frame-rate average.
+#include "hud.h"
+
+#include <imgui.h>
+
+namespace vs::ui {
+
+void hud_line(const ExplorerState& st) {
+    if (!st.render_error.empty()) {
+        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", st.render_error.c_str());
+        return;
+    }
+    const ImGuiIO& io = ImGui::GetIO();
+    const float ui_ms = io.Framerate > 0.0f ? 1000.0f / io.Framerate : 0.0f;
+    if (!st.has_stats) {
+        ImGui::TextDisabled("rendering the first frame...   UI %.0f fps", io.Framerate);
+        return;
+    }
+    const RenderStats& s = st.stats;
+    // The paper's three cases: sampled fresh, re-composited from the cache, or an overlay.
+    const char* path = s.path == RenderPath::recomposite ? "cache (re-composite)"
+                       : s.path == RenderPath::unchanged ? "cache (unchanged)"
+                                                         : to_string(s.path);
+    const double mb = double(s.cache_bytes) / (1024.0 * 1024.0);
+    ImGui::TextDisabled("%s %.0f ms  cache %.0f MB%s   UI %.0f fps (%.1f ms)", path, s.ms, mb,
+                        s.cache_stride == 4 ? " (over budget)" : "", io.Framerate, ui_ms);
+    if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Last render: its path (fresh samples, cache re-composite or overlay), its time and the "
+                          "sample cache's size.\nUI: the explorer's own frame rate and frame time.");
+}
+
+}  // namespace vs::ui

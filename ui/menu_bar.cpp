@@ -1,0 +1,40 @@
+// The menu bar over the files bar: File, Edit (undo and redo), View and Help, each item naming
+// its shortcut; every action goes through the Explorer like its key does.
+#include <imgui.h>
+
+#include "ui/explorer.h"
+#include "ui/panes.h"
+
+namespace vs::ui {
+
+void menu_bar(Explorer& ex) {
+    ExplorerState& st = ex.state;
+    if (!ImGui::BeginMenuBar()) return;
+    if (ImGui::BeginMenu("File")) {
+        if (ImGui::MenuItem("Open...", "Ctrl+O")) ex.show_open_dialog();
+        if (ImGui::MenuItem("Save", "Ctrl+S", false, bool(st.scene.volume.data))) ex.save();
+        if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S", false, bool(st.scene.volume.data))) ex.ask_save_as();
+        if (ImGui::MenuItem("Export image", "Ctrl+E", false, bool(st.scene.volume.data))) ex.export_image(st.export_path);
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Edit")) {
+        if (ImGui::MenuItem("Undo", "Ctrl+Z", false, ex.can_undo())) ex.undo();
+        if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z / Ctrl+Y", false, ex.can_redo())) ex.redo();
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("View")) {
+        ImGui::MenuItem("Slice plane in 3D", "P", &st.show_slice_plane);
+        ImGui::MenuItem("Show Mapping", nullptr, &st.show_mapping);
+        if (ImGui::MenuItem("Frame selected seed", "F", false, st.seeds.selected >= 0)) st.frame_seed_requested = true;
+        ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Help")) {
+        ImGui::MenuItem("Keyboard and mouse", "F1", &st.show_help);
+        ImGui::EndMenu();
+    }
+    record_rect(st, "menu_bar", ImGui::GetWindowPos(),
+                ImVec2(ImGui::GetWindowPos().x + ImGui::GetWindowWidth(), ImGui::GetWindowPos().y + ImGui::GetFrameHeight()));
+    ImGui::EndMenuBar();
+}
+
+}  // namespace vs::ui
