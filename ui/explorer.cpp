@@ -221,7 +221,8 @@ void Explorer::save_as_window() {
     const ImVec2 display = ImGui::GetIO().DisplaySize;
     ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.4f), ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowSize(ImVec2(std::min(display.x * 0.8f, 44.0f * ImGui::GetFontSize()), 0.0f));
-    if (!ImGui::BeginPopupModal("Save As", nullptr, ImGuiWindowFlags_NoSavedSettings)) return;
+    save_as_shown_ = ImGui::BeginPopupModal("Save As", nullptr, ImGuiWindowFlags_NoSavedSettings);
+    if (!save_as_shown_) return;
     if (!state.scene_path_owned && !state.scene_path.empty())
         ImGui::TextWrapped("%s is not your own session (a shipped example or a file you cannot write): save a copy.",
                            state.scene_path.c_str());
@@ -419,6 +420,8 @@ nlohmann::json Explorer::state_json() const {
                 {"published_version", state.published_version},
                 {"shown_version", state.shown_version}}}};
     j["rects"] = state.rects;
+    j["show_slice_plane"] = state.show_slice_plane;
+    j["save_as_open"] = save_as_shown_;
     j["pane_sizes"] = {{"controls", pane_sizes_.controls}, {"slicer", pane_sizes_.slicer}, {"maps", pane_sizes_.maps}};
     j["history"] = {{"undo", history_.undo_count()}, {"redo", history_.redo_count()}, {"pending", gesture_.pending()}};
     const SlicePlane& p = state.slicer.plane;

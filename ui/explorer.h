@@ -89,7 +89,8 @@ private:
     PaneSizes pane_sizes_;
     UndoHistory history_;
     EditGesture gesture_;
-    bool restored_ = false;  // this frame's edit is an undo or redo, not a new entry
+    bool restored_ = false;
+    bool save_as_shown_ = false;  // the Save As dialog was on screen this frame  // this frame's edit is an undo or redo, not a new entry
 };
 
 }  // namespace vs::ui
