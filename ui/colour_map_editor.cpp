@@ -13,6 +13,7 @@
 #include "core/maps/map_resolve.h"
 #include "core/maps/paraview_json.h"
 #include "core/maps/transfer_function.h"
+#include "ui/widgets.h"
 #include "ui/histogram_plot.h"
 
 namespace vs::ui {
@@ -164,7 +165,7 @@ void ColourMapEditor::source_row(Edit& edit, float width) {
             }
         ImGui::EndCombo();
     }
-    ImGui::SameLine();
+    same_line_if_room(ImGui::CalcTextSize("fit to range").x + 2.0f * ImGui::GetStyle().FramePadding.x);
     if (ImGui::Button("fit to range")) {
         // ParaView's "rescale to data range": for maps written in 0..1 or for another volume.
         edit.keys = rescale_keys(edit.keys, range);

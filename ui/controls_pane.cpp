@@ -146,7 +146,8 @@ bool controls_pane(ExplorerState& st) {
     if (ImGui::CollapsingHeader("Cut-away", ImGuiTreeNodeFlags_DefaultOpen)) changed |= cut_controls(st.scene);
     if (ImGui::CollapsingHeader("Seed list", ImGuiTreeNodeFlags_DefaultOpen)) changed |= seed_list(st);
     if (ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) changed |= render_controls(st);
-    if (ImGui::CollapsingHeader("Lighting")) changed |= lighting_controls(st.scene);
+    // Open by default: with it the pane is full at 1280 x 800 rather than half empty.
+    if (ImGui::CollapsingHeader("Lighting", ImGuiTreeNodeFlags_DefaultOpen)) changed |= lighting_controls(st.scene);
     ImGui::PopItemWidth();
     return changed;
 }

@@ -211,7 +211,14 @@ void Explorer::ask_save_as() {
     state.save_as_open = true;
 }
 
-void Explorer::show_open_dialog() { state.focus_open_field = true; }
+// The in-app browser, starting in the session's folder (or the working folder).
+void Explorer::show_open_dialog() {
+    std::error_code ec;
+    const std::string folder = state.scene_path.empty()
+                                   ? std::filesystem::current_path(ec).string()
+                                   : std::filesystem::absolute(state.scene_path, ec).parent_path().string();
+    browser_.open(folder);
+}
 
 void Explorer::save_as_window() {
     if (state.save_as_open) {
@@ -323,7 +330,7 @@ void Explorer::shortcuts() {
         if (c == '?') state.show_help = !state.show_help;
     const bool ctrl = io.KeyCtrl;
     auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
-    if (ctrl && pressed(GLFW_KEY_O)) state.focus_open_field = true;
+    if (ctrl && pressed(GLFW_KEY_O)) show_open_dialog();
     if (ctrl && pressed(GLFW_KEY_S)) io.KeyShift ? ask_save_as() : save();
     if (ctrl && pressed(GLFW_KEY_Z)) io.KeyShift ? redo() : undo();
     if (ctrl && pressed(GLFW_KEY_Y)) redo();
@@ -381,7 +388,7 @@ void Explorer::frame(double now) {
             render_view(state, render_texture_))
             state.edit();
         ImGui::End();
-        if (begin_pane("Maps", layout.maps) && maps_pane_.draw(state)) state.edit();
+        if (begin_pane("Maps", layout.maps, ImGuiWindowFlags_NoScrollbar) && maps_pane_.draw(state)) state.edit();
         ImGui::End();
     }
     if (state.scene.volume.data && pane_splitters(layout, pane_sizes_, state)) {
@@ -394,6 +401,10 @@ void Explorer::frame(double now) {
     load_progress_window();
     save_as_window();
     help_overlay(state.show_help);
+    if (const std::string chosen = browser_.draw(state); !chosen.empty()) {
+        state.open_path = chosen;
+        open_path(chosen);
+    }
     shortcuts();
     sync_cut_normal();
     record_history(now);

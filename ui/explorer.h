@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ui/file_browser.h"
 #include "ui/image_texture.h"
 #include "ui/panes.h"
 #include "ui/session/explorer_state.h"
@@ -87,6 +88,7 @@ private:
     MapsPane maps_pane_;
     std::filesystem::path config_;  // empty: remember nothing
     PaneSizes pane_sizes_;
+    FileBrowser browser_;
     UndoHistory history_;
     EditGesture gesture_;
     bool restored_ = false;

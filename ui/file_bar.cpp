@@ -37,8 +37,9 @@ void file_bar(Explorer& ex) {
         ex.open_path(st.open_path);
     record_rect(st, "open_field");
     ImGui::SameLine();
-    if (ImGui::Button("Open")) ex.open_path(st.open_path);
-    tooltip("Open the volume or scene named in the field (Ctrl+O focuses the field).");
+    if (ImGui::Button("Open")) st.open_path.empty() ? ex.show_open_dialog() : ex.open_path(st.open_path);
+    record_rect(st, "open_button");
+    tooltip("Open the volume or scene named in the field; with the field empty, browse (Ctrl+O browses).");
     ImGui::SameLine(0.0f, 2.0f);
     if (ImGui::BeginCombo("##recent", nullptr, ImGuiComboFlags_NoPreview)) {
         if (st.recent.empty()) ImGui::TextDisabled("No recent files");

@@ -17,6 +17,7 @@
 #include "core/maps/paraview_json.h"
 #include "core/maps/transfer_function.h"
 #include "ui/histogram_plot.h"
+#include "ui/widgets.h"
 
 namespace vs::ui {
 
@@ -35,7 +36,10 @@ struct OpacityMapEditor::Edit {
 
 namespace {
 
-constexpr float kPlotHeight = 160.0f, kHitPixels = 7.0f, kPad = 6.0f;
+constexpr float kMaxPlotHeight = 160.0f, kMinPlotHeight = 60.0f, kHitPixels = 7.0f, kPad = 6.0f;
+// Rows under the plot (value labels, point fields, interpolation, preset and template, file):
+// the plot gives up height to them so the presets are never below a scroll.
+constexpr float kRowsUnderPlot = 6.0f;
 
 void draw_plot(ImDrawList* draw, const PlotFrame& f, const OpacityFunction& opacity,
                const std::vector<float>& heights, int selected) {
@@ -93,10 +97,13 @@ bool OpacityMapEditor::draw(OpacityMapSettings& map, ValueRange range, const std
 void OpacityMapEditor::plot(Edit& edit, float width, const std::vector<std::uint64_t>& histogram) {
     const ValueRange range = edit.range;
     const ImVec2 origin = ImGui::GetCursorScreenPos();
-    ImGui::InvisibleButton("plot", ImVec2(width, kPlotHeight + 2 * kPad),
+    const float plot_height = std::clamp(ImGui::GetContentRegionAvail().y - 2 * kPad -
+                                             kRowsUnderPlot * ImGui::GetFrameHeightWithSpacing(),
+                                         kMinPlotHeight, kMaxPlotHeight);
+    ImGui::InvisibleButton("plot", ImVec2(width, plot_height + 2 * kPad),
                            ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
     const PlotFrame frame{range, origin.x + kPad, origin.x + width - kPad, origin.y + kPad,
-                          origin.y + kPad + kPlotHeight, log_axis_};
+                          origin.y + kPad + plot_height, log_axis_};
     plot_mouse(edit, frame);
     draw_plot(ImGui::GetWindowDrawList(), frame, OpacityFunction(edit.map, range), log_histogram(histogram), selected_);
     ImGui::Text("%.4g", double(range.min));
@@ -181,7 +188,7 @@ void OpacityMapEditor::source_rows(Edit& edit, float width) {
             }
         ImGui::EndCombo();
     }
-    ImGui::SameLine();
+    same_line_if_room(width * 0.3f + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize("template").x);
     ImGui::SetNextItemWidth(width * 0.3f);
     auto* shape = std::get_if<OpacityTemplateSource>(&map.source);
     const std::string template_name = shape ? shape->name : "";

@@ -6,6 +6,10 @@
 
 namespace vs::ui {
 
+// SameLine() when an item `width` pixels wide still fits on the current line, else a new line:
+// labels wrap instead of being clipped in a narrow pane.
+void same_line_if_room(float width);
+
 // Shows `text` as the tooltip of the last item when it is hovered.
 void tooltip(const char* text);
 

@@ -8,8 +8,9 @@ if(NOT VSEEDS_XVFB_RUN)
   message(WARNING "xvfb-run not found (package xvfb): the explorer's UI tests are not built")
   return()
 endif()
-add_executable(vseeds_ui_tests ui_test.cpp explorer_edits_test.cpp ui_test_helpers.cpp)
-target_link_libraries(vseeds_ui_tests PRIVATE vseeds_core vseeds_warnings GTest::gtest_main)
+add_executable(vseeds_ui_tests ui_test.cpp explorer_edits_test.cpp file_browser_test.cpp ui_test_helpers.cpp
+               dicom_fixture.cpp)
+target_link_libraries(vseeds_ui_tests PRIVATE vseeds_core vseeds_volume_libs vseeds_warnings GTest::gtest_main)
 target_include_directories(vseeds_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(vseeds_ui_tests PRIVATE
   VSEEDS_EXPLORER="$<TARGET_FILE:vseeds>" VSEEDS_XVFB_RUN="${VSEEDS_XVFB_RUN}"
