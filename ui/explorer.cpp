@@ -436,7 +436,8 @@ nlohmann::json Explorer::state_json() const {
     j["pane_sizes"] = {{"controls", pane_sizes_.controls}, {"slicer", pane_sizes_.slicer}, {"maps", pane_sizes_.maps}};
     j["history"] = {{"undo", history_.undo_count()}, {"redo", history_.redo_count()}, {"pending", gesture_.pending()}};
     const SlicePlane& p = state.slicer.plane;
-    j["slice"] = {{"centre", {p.centre.x, p.centre.y, p.centre.z}}, {"normal", {p.normal.x, p.normal.y, p.normal.z}}};
+    j["slice"] = {{"centre", {p.centre.x, p.centre.y, p.centre.z}}, {"normal", {p.normal.x, p.normal.y, p.normal.z}},
+                  {"height", p.height}};
     if (s.volume.data) {
         const glm::ivec3 d = s.volume.data->dims();
         j["volume"] = {{"name", s.volume.data->name()}, {"dims", {d.x, d.y, d.z}}};

@@ -8,7 +8,8 @@ struct HelpRow {
     const char* input;
     const char* action;
 };
-// Every key and mouse gesture the explorer knows, grouped by where it works.
+// Every key and mouse gesture the explorer knows, grouped by where it works (README.md's
+// explorer section has the same table: change both).
 extern const HelpRow kHelpRows[];
 extern const int kHelpRowCount;
 
