@@ -39,7 +39,7 @@ namespace {
 constexpr float kMaxPlotHeight = 160.0f, kMinPlotHeight = 60.0f, kHitPixels = 7.0f, kPad = 6.0f;
 // Rows under the plot (value labels, point fields, interpolation, preset and template, file):
 // the plot gives up height to them so the presets are never below a scroll.
-constexpr float kRowsUnderPlot = 6.0f;
+constexpr float kRowsUnderPlot = 4.5f;
 
 void draw_plot(ImDrawList* draw, const PlotFrame& f, const OpacityFunction& opacity,
                const std::vector<float>& heights, int selected) {

@@ -46,7 +46,7 @@ bool seed_list(ExplorerState& st) {
         if (ImGui::Selectable(label.c_str(), st.seeds.selected == i, ImGuiSelectableFlags_AllowItemOverlap,
                               ImVec2(ImGui::CalcTextSize("Seed 00").x, 0.0f)))
             select_seed(st.scene, st.seeds, i);
-        tooltip("Select this seed: clicks in the slicer move it, r sets its radius, Delete removes it.");
+        tooltip("Select this seed: drag its cross in the slicer to move it, its circle or r to size it, Delete removes it.");
         ImGui::SameLine();
         ImGui::SetNextItemWidth(-2.5f * ImGui::GetFrameHeight());
         glm::dvec3 p = seeds[std::size_t(i)].position;

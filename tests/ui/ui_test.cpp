@@ -291,7 +291,7 @@ TEST(ExplorerMaps, AddingAndDraggingAnOpacityPointChangesTheRender) {
         events.push_back({{"type", "down"}, {"button", 0}});
         events.push_back({{"type", "up"}, {"button", 0}});
         events.push_back({{"type", "wait"}, {"frames", 3}});
-        drag(events, point, {point[0], point[1] + 60.0f});
+        drag(events, point, {point[0], point[1] + 20.0f});  // the plot may be as short as 60 px
     }, layout);
     ASSERT_EQ(r.exit_code, 0) << r.log;
     EXPECT_EQ(r.state["scene"]["opacity_map"]["points"].size(), layout["scene"]["opacity_map"]["points"].size() + 1);
