@@ -7,26 +7,13 @@
 #include <iomanip>
 #include <sstream>
 
+#include "core/volume/value_stats.h"
+
 namespace vs {
 
 namespace {
 
-constexpr int kFineBins = 4096;   // percentiles are read off this histogram
 constexpr int kCoarseBins = 16;   // the bar shown to the user
-
-// The value below which `fraction` of the voxels lie, to within one fine bin. The bin's lower
-// edge is reported: integer data sits exactly there, so a volume of zeros reports 0, not 0.01.
-double percentile(const std::vector<std::uint64_t>& bins, std::uint64_t total, double fraction,
-                  ValueRange range) {
-    const double target = fraction * double(total);
-    std::uint64_t seen = 0;
-    for (std::size_t b = 0; b < bins.size(); ++b) {
-        seen += bins[b];
-        if (double(seen) >= target && seen > 0)
-            return range.min + range.span() * double(b) / double(bins.size());
-    }
-    return range.max;
-}
 
 // One character per coarse bin, its height on a log scale so small populations still show.
 std::string histogram_bar(const std::vector<std::uint64_t>& fine) {
@@ -61,11 +48,10 @@ std::string describe_volume(const Volume& volume) {
         << extent.x << " x " << extent.y << " x " << extent.z << ")\n"
         << "value range: " << range.min << " .. " << range.max << "\n"
         << "non-finite:  " << volume.non_finite_count() << " voxels (replaced by the minimum)\n";
-    const auto fine = volume.histogram(kFineBins);
-    const std::uint64_t total = volume.voxel_count();
+    const auto fine = volume.histogram(kStatsBins);
     out << "percentiles:";
     for (const double p : {0.01, 0.25, 0.5, 0.75, 0.99})
-        out << " p" << int(p * 100) << "=" << percentile(fine, total, p, range);
+        out << " p" << int(p * 100) << "=" << histogram_percentile(fine, p, range);
     out << "\n"
         << "histogram:   |" << histogram_bar(fine) << "| " << kCoarseBins << " bins from "
         << range.min << " to " << range.max << " (log scale)\n";

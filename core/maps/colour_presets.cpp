@@ -43,6 +43,18 @@ const std::vector<ColourPreset>& colour_presets() {
           {3272, {1, 1, 1}}}},
         {"ct-bone", ColourSpace::rgb, false,
          {{0, {0, 0, 0}}, {1400, {0.55, 0.42, 0.30}}, {2000, {0.90, 0.84, 0.72}}, {3272, {1, 1, 1}}}},
+        // The two CT maps above in Hounsfield units (CThead numbers are about HU + 1024), for CT
+        // whose rescale has been applied.
+        {"ct-hu-skin-bone", ColourSpace::rgb, false,
+         {{-1024, {0, 0, 0}},
+          {-524, {0.55, 0.25, 0.15}},
+          {-124, {0.93, 0.70, 0.58}},
+          {126, {0.93, 0.70, 0.58}},
+          {376, {0.90, 0.82, 0.66}},
+          {976, {1.00, 0.96, 0.88}},
+          {2248, {1, 1, 1}}}},
+        {"ct-hu-bone", ColourSpace::rgb, false,
+         {{-1024, {0, 0, 0}}, {376, {0.55, 0.42, 0.30}}, {976, {0.90, 0.84, 0.72}}, {2248, {1, 1, 1}}}},
         // After 3D Slicer's "MR-Default": dark reds through tan to white for T1 intensities.
         {"mri-warm", ColourSpace::rgb, true,
          {{0, {0, 0, 0}},

@@ -12,6 +12,11 @@ const std::vector<OpacityPreset>& opacity_presets() {
         {"ct-bone", I::monotone_cubic, false, {{0, 0}, {1400, 0}, {2000, 0.4}, {2600, 0.8}, {3272, 0.8}}},
         {"ct-skin-bone", I::monotone_cubic, false,
          {{0, 0}, {500, 0}, {800, 0.1}, {1000, 0}, {1400, 0}, {2000, 0.4}, {2600, 0.8}, {3272, 0.8}}},
+        // The same three in Hounsfield units (CThead numbers are about HU + 1024).
+        {"ct-hu-skin", I::monotone_cubic, false, {{-1024, 0}, {-524, 0}, {-124, 0.5}, {2248, 0.5}}},
+        {"ct-hu-bone", I::monotone_cubic, false, {{-1024, 0}, {376, 0}, {976, 0.4}, {1576, 0.8}, {2248, 0.8}}},
+        {"ct-hu-skin-bone", I::monotone_cubic, false,
+         {{-1024, 0}, {-524, 0}, {-224, 0.1}, {-24, 0}, {376, 0}, {976, 0.4}, {1576, 0.8}, {2248, 0.8}}},
         // T1 MRI: background and CSF dark, tissue bright; intensities have no fixed units.
         {"mri-brain", I::monotone_cubic, true, {{0, 0}, {0.1, 0}, {0.3, 0.05}, {0.6, 0.2}, {1, 0.5}}},
         {"mri-surface", I::monotone_cubic, true, {{0, 0}, {0.08, 0}, {0.2, 0.6}, {1, 0.6}}},

@@ -1,0 +1,74 @@
+// Preset choice on open by modality and histogram.
+#include "map_choice.h"
+
+#include <algorithm>
+#include <iomanip>
+#include <sstream>
+
+#include "core/volume/value_stats.h"
+
+namespace vs {
+
+const char* value_units_name(ValueUnits u) {
+    switch (u) {
+        case ValueUnits::hounsfield: return "Hounsfield units";
+        case ValueUnits::ct_stored: return "CT numbers from 0 (uncalibrated)";
+        case ValueUnits::relative: return "relative";
+    }
+    return "?";
+}
+
+namespace {
+
+bool integer_type(ScalarType t) { return t != ScalarType::f32 && t != ScalarType::f64; }
+
+std::string format_value(double v) {
+    std::ostringstream out;
+    out << std::setprecision(4) << v;
+    return out.str();
+}
+
+}  // namespace
+
+ValueUnits value_units(const Volume& v) {
+    const ValueRange r = v.range();
+    const bool ct = v.modality() == "CT";
+    if (ct && r.min < -500.0f) return ValueUnits::hounsfield;
+    if (ct) return ValueUnits::ct_stored;
+    if (!v.modality().empty()) return ValueUnits::relative;
+    const auto bins = v.histogram(kStatsBins);
+    if (r.min <= -900.0f && r.max >= 300.0f && histogram_fraction(bins, r, -1100.0, -850.0) >= 0.01)
+        return ValueUnits::hounsfield;
+    if (integer_type(v.source_type()) && r.min >= -50.0f && r.min <= 50.0f && r.max >= 1500.0f && r.max <= 4095.0f &&
+        histogram_fraction(bins, r, r.min, r.min + 300.0) >= 0.2 &&
+        histogram_fraction(bins, r, r.min + 900.0, r.min + 1200.0) >= 0.02)
+        return ValueUnits::ct_stored;
+    return ValueUnits::relative;
+}
+
+MapChoice choose_maps(const Volume& v) {
+    MapChoice c;
+    const ValueUnits units = value_units(v);
+    if (units != ValueUnits::relative) {
+        const char* name = units == ValueUnits::hounsfield ? "ct-hu-skin-bone" : "ct-skin-bone";
+        c.colour.source = ColourPresetSource{name};
+        c.opacity.source = OpacityPresetSource{name};
+        c.why = std::string("maps: ") + name + " (" + value_units_name(units) + ")";
+        return c;
+    }
+    const ValueRange r = v.range();
+    const auto bins = v.histogram(kStatsBins);
+    const double t = otsu_threshold(bins, r);
+    const double top = std::max(histogram_percentile(bins, 0.99, r), t + 1e-6 * std::max(double(r.span()), 1.0));
+    c.colour.source = ColourPresetSource{"mri-warm"};
+    OpacityPoints points;
+    for (const OpacityPoint p : {OpacityPoint{r.min, 0.0}, OpacityPoint{t, 0.0}, OpacityPoint{t + 0.25 * (top - t), 0.6},
+                                 OpacityPoint{r.max, 0.6}})
+        if (points.empty() || p.value > points.back().value) points.push_back(p);
+    c.opacity.source = points;
+    c.opacity.interpolation = OpacityInterpolation::linear;
+    c.why = "maps: mri-warm, opacity from the histogram (object above " + format_value(t) + ")";
+    return c;
+}
+
+}  // namespace vs

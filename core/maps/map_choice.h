@@ -1,0 +1,38 @@
+// The colour and opacity maps a newly opened volume starts with, chosen by its modality and
+// histogram: Hounsfield presets for calibrated CT, CThead-unit presets for CT stored without
+// rescale, and maps placed by the histogram for everything else (MRI, microscopy, phantoms).
+#pragma once
+
+#include <string>
+
+#include "core/scene/scene.h"
+
+namespace vs {
+
+enum class ValueUnits {
+    hounsfield,  // CT with the rescale applied: air at -1000, water at 0
+    ct_stored,   // CT numbers stored from 0 (air) as in the CThead data: about HU + 1024
+    relative,    // no fixed meaning: maps follow the histogram
+};
+const char* value_units_name(ValueUnits u);
+
+// Modality CT with air below -500, or (no modality) a range reaching -900 with a HU air peak
+// (>= 1 % of voxels in -1100..-850) and bone above 300: hounsfield. Modality CT otherwise, or
+// (no modality) integer data from about 0 to 1500..4095 whose histogram shows air at the bottom
+// (>= 20 % of voxels within 300 of the minimum) and soft tissue 900..1200 above it (>= 2 %):
+// ct_stored. Everything else: relative.
+ValueUnits value_units(const Volume& volume);
+
+struct MapChoice {
+    ColourMapSettings colour;
+    OpacityMapSettings opacity;
+    std::string why;  // one line for the user: what was chosen and from what
+};
+
+// Hounsfield and stored CT: the skin-and-bone presets in their units. Relative: the warm MRI
+// colours over the range, and an opacity that is zero up to Otsu's threshold between background
+// and object and rises to a surface by a quarter of the way to the 99th percentile (so the
+// background never fogs the view).
+MapChoice choose_maps(const Volume& volume);
+
+}  // namespace vs
