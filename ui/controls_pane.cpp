@@ -7,6 +7,7 @@
 
 #include <imgui.h>
 
+#include "ui/info_pane.h"
 #include "ui/panes.h"
 #include "ui/widgets.h"
 
@@ -141,6 +142,7 @@ bool controls_pane(ExplorerState& st) {
     if (ImGui::CollapsingHeader("Seed list", ImGuiTreeNodeFlags_DefaultOpen)) changed |= seed_list(st);
     if (ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) changed |= render_controls(st);
     if (ImGui::CollapsingHeader("Lighting")) changed |= lighting_controls(st.scene);
+    changed |= info_pane(st);
     ImGui::PopItemWidth();
     return changed;
 }

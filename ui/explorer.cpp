@@ -16,6 +16,8 @@
 #include "ui/session/recent_files.h"
 #include "ui/session/scene_edits.h"
 #include "ui/session/seed_edits.h"
+#include "ui/session/view_actions.h"
+#include "ui/view_buttons.h"
 #include "ui/widgets.h"
 
 namespace vs::ui {
@@ -110,9 +112,11 @@ void Explorer::poll_load() {
     }
     Scene s = std::move(*job->result());
     const bool first = !state.scene.volume.data;
-    if (!load_is_scene_file_) s = scene_for_new_volume(first ? initial_ : state.scene, s.volume);
+    std::string maps_note;
+    if (!load_is_scene_file_) s = scene_for_new_volume(first ? initial_ : state.scene, s.volume, state.keep_maps, &maps_note);
     const bool keep_message = first && state.message.error;
     state.scene = std::move(s);
+    state.opened_camera = state.scene.camera;
     state.seeds = seed_tool_for(state.scene);
     state.slicer = SlicerState{};
     state.edit();
@@ -120,7 +124,10 @@ void Explorer::poll_load() {
         add_recent_file(state.recent, load_path_);
         if (options_.remember_recent) save_recent_files(state.recent);
     }
-    if (!keep_message) state.say("Opened " + job->label() + " (" + describe(*state.scene.volume.data) + ").", false);
+    if (!keep_message)
+        state.say("Opened " + job->label() + " (" + describe(*state.scene.volume.data) + ")" +
+                      (maps_note.empty() ? "" : "; " + maps_note) + ".",
+                  false);
 }
 
 void Explorer::poll_render() {
@@ -205,11 +212,8 @@ void Explorer::shortcuts() {
     if (ctrl && pressed(GLFW_KEY_S)) save_scene(state.scene_path.empty() ? "scene.vseeds.json" : state.scene_path);
     if (ctrl && pressed(GLFW_KEY_E)) export_image(state.export_path.empty() ? "vseeds.png" : state.export_path);
     if (ctrl || !state.scene.volume.data) return;
-    if (pressed(GLFW_KEY_R)) {
-        reset_view(state.scene, initial_);
-        state.slicer.placed = false;
-        state.edit();
-    }
+    if (!io.KeyShift && pressed(GLFW_KEY_R)) reset_to_opened_view(state);
+    standard_view_keys(state);
     if (pressed(GLFW_KEY_C)) {
         state.scene.cut.enabled = !state.scene.cut.enabled;
         state.edit();
@@ -282,7 +286,10 @@ nlohmann::json Explorer::state_json() const {
                 {"shown_version", state.shown_version}}}};
     j["rects"] = state.rects;
     const SlicePlane& p = state.slicer.plane;
-    j["slice"] = {{"centre", {p.centre.x, p.centre.y, p.centre.z}}, {"normal", {p.normal.x, p.normal.y, p.normal.z}}};
+    j["slice"] = {{"centre", {p.centre.x, p.centre.y, p.centre.z}}, {"normal", {p.normal.x, p.normal.y, p.normal.z}},
+                  {"u", {p.u.x, p.u.y, p.u.z}}, {"v", {p.v.x, p.v.y, p.v.z}},
+                  {"window", {state.slicer.look.window.level, state.slicer.look.window.width}},
+                  {"colour_map", state.slicer.look.colour_map}};
     if (s.volume.data) {
         const glm::ivec3 d = s.volume.data->dims();
         j["volume"] = {{"name", s.volume.data->name()}, {"dims", {d.x, d.y, d.z}}};

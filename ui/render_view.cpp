@@ -9,9 +9,13 @@
 
 #include "core/view/navigation.h"
 #include "core/render/picking.h"
+#include "ui/data_probe.h"
 #include "ui/image_texture.h"
+#include "ui/orientation_marker.h"
 #include "ui/panes.h"
+#include "ui/scale_bar.h"
 #include "ui/session/seed_edits.h"
+#include "ui/view_buttons.h"
 #include "ui/widgets.h"
 
 namespace vs::ui {
@@ -27,7 +31,7 @@ void toolbar(ExplorerState& st) {
     ImGui::SameLine();
     ImGui::TextDisabled("(?)");
     tooltip("Drag: orbit.  Right-drag: pan.  Wheel: zoom.\nCtrl-click: plant the seed on the surface under the cursor;"
-            " ctrl+shift-click adds one.\nR resets the view.");
+            " ctrl+shift-click adds one.\nR resets the view; shift+A/P/L/R/S/I: standard views.");
     if (st.stale && !st.live) {
         ImGui::SameLine();
         ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "edited: press Render");
@@ -87,6 +91,7 @@ void draw_seeds(ImDrawList* draw, const ExplorerState& st, ImVec2 min, ImVec2 si
 bool render_view(ExplorerState& st, const ImageTexture& texture) {
     Scene& s = st.scene;
     toolbar(st);
+    bool view_changed = view_buttons(st);
     ImVec2 avail = ImGui::GetContentRegionAvail();
     avail.y -= ImGui::GetTextLineHeightWithSpacing();
     // Fit the image into the pane, keeping its aspect ratio, centred.
@@ -111,7 +116,7 @@ bool render_view(ExplorerState& st, const ImageTexture& texture) {
     const Box box = data_box(*s.volume.data);
     const CameraSettings before = resolve_camera(s.camera, box);
     CameraSettings cam = before;
-    bool changed = false;
+    bool changed = view_changed;
     const glm::dvec2 delta(io.MouseDelta.x * s.image.height / size.y, io.MouseDelta.y * s.image.height / size.y);
     const bool moved = io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f;
     if (active && moved && ImGui::IsMouseDragging(ImGuiMouseButton_Left, kClickSlop) && !io.KeyCtrl) {
@@ -147,6 +152,17 @@ bool render_view(ExplorerState& st, const ImageTexture& texture) {
         }
     }
     draw_seeds(draw, st, min, size);
+    {
+        const Camera view(s.camera, s.image.width, s.image.height, box);
+        const float r = std::min(36.0f, 0.1f * size.y);
+        draw_orientation_marker(draw, ImVec2(min.x + r * 1.5f, max.y - r * 1.5f), r, view,
+                                s.volume.data->physical_space().anatomical);
+        draw_scale_bar(draw, min, max, view.pixel_size_at(*resolve_camera(s.camera, box).target) * s.image.height / size.y);
+        if (hovered && !active) {
+            const auto probe = render_probe(s, to_image(io.MousePos, min, size, s), st.published_version);
+            draw_probe_label(draw, min, max, probe ? probe_text(*s.volume.data, *probe) : "no visible surface here");
+        }
+    }
     if (st.show_mapping) {
         const float h = std::min(size.y * 0.3f, 8.0f * ImGui::GetFontSize());
         draw_map_preview(draw, ImVec2(min.x + 8.0f, max.y - h - 8.0f), ImVec2(max.x - 8.0f, max.y - 8.0f), s);

@@ -13,7 +13,8 @@
 namespace vs::ui {
 namespace {
 
-constexpr int kLutSize = 1024;
+// Fine enough that a 40-unit brain window over a 4000-unit CT range still spans 40 texels.
+constexpr int kLutSize = 4096;
 
 GLuint compile(GLenum type, const char* source) {
     const GLuint s = glCreateShader(type);
@@ -95,6 +96,19 @@ void SliceDisplay::upload_maps(const ColourMapSettings& colour, const OpacityMap
         rgba[4 * i + 2] = float(rgb.z);
         rgba[4 * i + 3] = float(a(v));
     }
+    upload_lut(rgba);
+}
+
+void SliceDisplay::upload_window(WindowLevel window, ValueRange range) {
+    std::vector<float> rgba(4 * kLutSize, 1.0f);
+    for (int i = 0; i < kLutSize; ++i) {
+        const double v = range.min + double(range.span()) * i / (kLutSize - 1);
+        rgba[4 * i + 0] = rgba[4 * i + 1] = rgba[4 * i + 2] = float(window_grey(v, window));
+    }
+    upload_lut(rgba);
+}
+
+void SliceDisplay::upload_lut(const std::vector<float>& rgba) {
     glBindTexture(GL_TEXTURE_2D, lut_tex_);
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, kLutSize, 1, 0, GL_RGBA, GL_FLOAT, rgba.data());

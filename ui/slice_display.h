@@ -3,10 +3,12 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
 
 #include <glm/vec3.hpp>
 #include <imgui.h>
 
+#include "core/maps/window_level.h"
 #include "core/scene/scene.h"
 #include "core/view/slice.h"
 
@@ -22,11 +24,14 @@ public:
     void upload_slice(const SliceImage& slice);
     // Tabulates the scene's colour and opacity maps over `range` (ColourFunction/OpacityFunction).
     void upload_maps(const ColourMapSettings& colour, const OpacityMapSettings& opacity, ValueRange range);
+    // Tabulates greyscale window/level over `range` instead (window_grey).
+    void upload_window(WindowLevel window, ValueRange range);
     // Queues drawing the slice into the screen rectangle [min, max] of the current window.
     void draw(ImDrawList* list, ImVec2 min, ImVec2 max, glm::vec3 outside);
     bool has_slice() const { return slice_width_ > 0; }
 
 private:
+    void upload_lut(const std::vector<float>& rgba);
     static void draw_callback(const ImDrawList* list, const ImDrawCmd* cmd);
     std::uint32_t program_ = 0, vao_ = 0, slice_tex_ = 0, lut_tex_ = 0;
     int slice_width_ = 0, slice_height_ = 0;

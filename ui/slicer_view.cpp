@@ -1,6 +1,8 @@
-// The data slicer: an oblique slice in the current colour map. Drag turns the plane (arcball),
-// shift-drag pans, the wheel moves it along its normal; a click plants the seed under the
-// cursor, shift-click adds one. Coarse while moving, full resolution once still.
+// The data slicer: an axial, coronal, sagittal or view-facing slice in greyscale window/level or
+// the render's colour map, with edge labels, a scale bar and the data probe. Drag turns the
+// plane (arcball), shift-drag pans, right-drag sets the window, the wheel moves it along its
+// normal; a click plants the seed under the cursor, shift-click adds one. Coarse while moving,
+// full resolution once still.
 #include <algorithm>
 #include <cmath>
 
@@ -8,9 +10,14 @@
 #include <imgui.h>
 
 #include "core/view/navigation.h"
+#include "core/view/standard_views.h"
+#include "ui/data_probe.h"
 #include "ui/panes.h"
+#include "ui/scale_bar.h"
 #include "ui/session/seed_edits.h"
+#include "ui/session/view_actions.h"
 #include "ui/slice_display.h"
+#include "ui/view_buttons.h"
 #include "ui/widgets.h"
 
 namespace vs::ui {
@@ -41,15 +48,31 @@ void draw_seeds(ImDrawList* draw, const ExplorerState& st, ImVec2 origin, ImVec2
     draw->PopClipRect();
 }
 
+// The direction each edge of the slice faces: L/R/A/P/S/I (or +x, ... without anatomy).
+void draw_edge_labels(ImDrawList* draw, const SlicePlane& plane, ImVec2 min, ImVec2 max, bool anatomical) {
+    const ImU32 colour = IM_COL32(255, 230, 120, 230);
+    const ImVec2 mid(0.5f * (min.x + max.x), 0.5f * (min.y + max.y));
+    const auto put = [&](glm::dvec3 dir, ImVec2 at, ImVec2 align) {
+        const std::string label = direction_label(dir, anatomical);
+        const ImVec2 size = ImGui::CalcTextSize(label.c_str());
+        draw->AddText(ImVec2(at.x - align.x * size.x, at.y - align.y * size.y), colour, label.c_str());
+    };
+    const float m = 6.0f;
+    put(plane.u, ImVec2(max.x - m, mid.y), ImVec2(1.0f, 0.5f));
+    put(-plane.u, ImVec2(min.x + m, mid.y), ImVec2(0.0f, 0.5f));
+    put(plane.v, ImVec2(mid.x, min.y + m), ImVec2(0.5f, 0.0f));
+    put(-plane.v, ImVec2(mid.x, max.y - m), ImVec2(0.5f, 1.0f));
+}
+
 }  // namespace
 
 bool slicer_view(ExplorerState& st, SliceDisplay& display, double now) {
     const Scene& scene = st.scene;
     const Volume& volume = *scene.volume.data;
     SlicerState& sl = st.slicer;
+    slicer_toolbar(st);
     if (!sl.placed) {
-        const Box box = data_box(volume);
-        sl.plane = default_slice_plane(Camera(scene.camera, scene.image.width, scene.image.height, box), box);
+        sl.plane = slicer_plane(scene, sl.look.orientation);
         sl.placed = true;
         sl.resample = true;
     }
@@ -59,7 +82,7 @@ bool slicer_view(ExplorerState& st, SliceDisplay& display, double now) {
     size = ImVec2(std::max(std::floor(size.x), 8.0f), std::max(std::floor(size.y), 8.0f));
     const int w = int(size.x), h = int(size.y);
 
-    ImGui::InvisibleButton("##slice", size);
+    ImGui::InvisibleButton("##slice", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
     record_rect(st, "slicer");
     const ImGuiIO& io = ImGui::GetIO();
     const bool active = ImGui::IsItemActive(), hovered = ImGui::IsItemHovered();
@@ -71,8 +94,14 @@ bool slicer_view(ExplorerState& st, SliceDisplay& display, double now) {
         const glm::dvec2 delta(io.MouseDelta.x, io.MouseDelta.y);
         sl.plane = io.KeyShift ? pan_slice(sl.plane, delta, h) : rotate_slice(sl.plane, to - delta, to, w, h);
     }
+    if (active && !sl.look.colour_map && ImGui::IsMouseDragging(ImGuiMouseButton_Right, 0.0f) &&
+        (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) {
+        sl.look.window = drag_window(sl.look.window, io.MouseDelta.x, io.MouseDelta.y, h, volume.range());
+        sl.maps_changed = true;
+    }
     if (hovered && io.MouseWheel != 0.0f) sl.plane = push_slice(sl.plane, io.MouseWheel * 2.0 * volume.voxel_step());
-    if (ImGui::IsItemDeactivated() && io.MouseDragMaxDistanceSqr[0] <= kClickSlop * kClickSlop) {
+    if (ImGui::IsItemDeactivated() && ImGui::IsMouseReleased(ImGuiMouseButton_Left) &&
+        io.MouseDragMaxDistanceSqr[0] <= kClickSlop * kClickSlop) {
         const glm::dvec2 at = local(io.MouseClickedPos[0], origin);
         const glm::dvec3 p = slice_point(sl.plane, at.x, at.y, w, h);
         if (inside_box(data_box(volume), p)) {
@@ -97,21 +126,28 @@ bool slicer_view(ExplorerState& st, SliceDisplay& display, double now) {
         sl.resample = false;  // settling changes the resolution, which samples again
     }
     if (sl.maps_changed) {
-        display.upload_maps(scene.colour_map, scene.opacity_map, volume.range());
+        if (sl.look.colour_map)
+            display.upload_maps(scene.colour_map, scene.opacity_map, volume.range());
+        else
+            display.upload_window(sl.look.window, volume.range());
         sl.maps_changed = false;
     }
     ImDrawList* draw = ImGui::GetWindowDrawList();
     display.draw(draw, origin, ImVec2(origin.x + size.x, origin.y + size.y), glm::vec3(0.12f, 0.12f, 0.14f));
     draw_seeds(draw, st, origin, size);
-    // The line under the slice: where the cursor is, or how to use the view.
-    const double offset = glm::dot(sl.plane.centre - data_box(volume).centre(), sl.plane.normal);
+    const ImVec2 end(origin.x + size.x, origin.y + size.y);
+    draw_edge_labels(draw, sl.plane, origin, end, volume.physical_space().anatomical);
+    draw_scale_bar(draw, origin, end, sl.plane.height / h);
+    // The line under the slice: how to use the view, and the probe over the slice when hovered.
+    const double offset = glm::dot(sl.plane.centre - world_box(volume).centre(), sl.plane.normal);
     if (hovered) {
         const glm::dvec3 p = slice_point(sl.plane, io.MousePos.x - origin.x, io.MousePos.y - origin.y, w, h);
-        ImGui::TextDisabled("(%.1f, %.1f, %.1f)  click: seed  shift-click: add  drag: turn  shift-drag: pan  wheel: move",
-                            p.x, p.y, p.z);
+        const std::string probe = probe_text(volume, probe_voxel(volume, p));
+        ImGui::TextUnformatted(probe.c_str());
     } else {
-        ImGui::TextDisabled("normal (%.2f, %.2f, %.2f)  offset %.1f%s", sl.plane.normal.x, sl.plane.normal.y,
-                            sl.plane.normal.z, offset, moving ? "  (coarse)" : "");
+        ImGui::TextDisabled("offset %.1f%s  click: seed  shift-click: add  drag: turn  shift-drag: pan  right-drag: "
+                            "window/level  wheel: move",
+                            offset, moving ? "  (coarse)" : "");
     }
     return changed;
 }

@@ -11,6 +11,7 @@
 #include "core/scene/scene.h"
 #include "core/view/slice.h"
 #include "ui/session/seed_edits.h"
+#include "ui/session/slicer_look.h"
 
 namespace vs::ui {
 
@@ -21,6 +22,7 @@ struct SlicerState {
     bool maps_changed = true;     // re-tabulate the colour map LUT
     double last_motion = -1e9;    // time of the last drag or wheel step (seconds)
     int sampled_w = 0, sampled_h = 0;
+    SlicerLook look;              // orientation, greyscale window or colour map
 };
 
 struct Message {
@@ -36,6 +38,8 @@ struct ExplorerState {
     bool show_mapping = false;
     SeedTool seeds;            // the selected seed and the radius of new ones
     SlicerState slicer;
+    CameraSettings opened_camera;  // the camera the scene opened with, for "Reset view"
+    bool keep_maps = false;        // a newly opened volume keeps the current maps (when they suit it)
     Message message;
     std::vector<std::string> recent;
     std::string open_path, scene_path, export_path;

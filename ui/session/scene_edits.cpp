@@ -5,17 +5,15 @@
 
 #include <glm/geometric.hpp>
 
+#include "core/maps/map_choice.h"
 #include "core/maps/transfer_function.h"
+#include "core/view/standard_views.h"
 
 namespace vs::ui {
 
 glm::dvec3 cut_normal_for(const Scene& scene, const SlicePlane& plane) {
     const glm::dvec3 forward = -scene.camera.eye_dir;
     return glm::dot(plane.normal, forward) >= 0.0 ? plane.normal : -plane.normal;
-}
-
-void reset_view(Scene& scene, const Scene& initial) {
-    scene.camera = initial.camera;
 }
 
 namespace {
@@ -39,23 +37,24 @@ bool maps_suit(const Scene& s, ValueRange range) {
 
 }  // namespace
 
-Scene scene_for_new_volume(const Scene& current, const VolumeSettings& volume) {
+Scene scene_for_new_volume(const Scene& current, const VolumeSettings& volume, bool keep_maps, std::string* maps_note) {
     Scene s = current;
     s.volume = volume;
-    s.camera.target.reset();
-    s.camera.height.reset();
-    s.camera.distance.reset();
+    const Volume& v = *volume.data;
+    s.camera = default_view(v, double(s.image.width) / double(std::max(s.image.height, 1)), current.camera);
     s.matte.seeds.clear();
     s.matte.enabled = false;
     s.cut.enabled = false;
     s.cut.values.reset();
     s.cut.r_cut.reset();
-    if (!maps_suit(current, volume.data->range())) {
-        s.colour_map = ColourMapSettings{};
-        s.colour_map.source = ColourPresetSource{"bone"};
-        s.opacity_map = OpacityMapSettings{};
-        s.opacity_map.source = OpacityTemplateSource{"ramp", {{"opacity", 0.5}}};
+    if (keep_maps && maps_suit(current, v.range())) {
+        if (maps_note) *maps_note = "maps kept";
+        return s;
     }
+    MapChoice c = choose_maps(v);
+    s.colour_map = std::move(c.colour);
+    s.opacity_map = std::move(c.opacity);
+    if (maps_note) *maps_note = (keep_maps ? "the current maps do not suit this volume; " : "") + c.why;
     return s;
 }
 

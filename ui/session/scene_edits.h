@@ -1,6 +1,8 @@
-// Edits the explorer makes to a scene on the user's behalf: the cut normal, the view reset, and
+// Edits the explorer makes to a scene on the user's behalf: the cut normal and
 // the scene a newly opened volume starts with (seed edits: ui/session/seed_edits.h). No ImGui or GL here.
 #pragma once
+
+#include <string>
 
 #include <glm/vec3.hpp>
 
@@ -12,12 +14,11 @@ namespace vs::ui {
 // The slice plane's normal turned away from the scene's viewer (dot with camera forward >= 0).
 glm::dvec3 cut_normal_for(const Scene& scene, const SlicePlane& plane);
 
-// The view the scene opened with: camera direction from `initial`, target, height and distance
-// back to their defaults.
-void reset_view(Scene& scene, const Scene& initial);
-
-// The scene for a volume opened by path: the current settings, camera and seeds reset; the maps
-// kept when they suit the new value range, else a bone colour map and an opacity ramp.
-Scene scene_for_new_volume(const Scene& current, const VolumeSettings& volume);
+// The scene for a volume opened by path: the current settings, with the default view of the
+// volume (core/view/standard_views.h), no seeds, and the maps chosen for the volume
+// (core/maps/map_choice.h), unless `keep_maps` and the current maps suit the new value range.
+// `maps_note` (if given) receives what was done with the maps, for the user.
+Scene scene_for_new_volume(const Scene& current, const VolumeSettings& volume, bool keep_maps = false,
+                           std::string* maps_note = nullptr);
 
 }  // namespace vs::ui

@@ -1,0 +1,65 @@
+// View, slicer and map actions behind the explorer's buttons and keys.
+#include "view_actions.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/maps/map_choice.h"
+
+namespace vs::ui {
+namespace {
+
+double aspect(const Scene& s) { return double(s.image.width) / double(std::max(s.image.height, 1)); }
+
+}  // namespace
+
+void show_standard_view(ExplorerState& st, StandardView view) {
+    Scene& s = st.scene;
+    s.camera = standard_view(view, world_box(*s.volume.data), aspect(s), s.camera);
+    if (st.slicer.look.orientation == SlicerOrientation::view) st.slicer.placed = false;
+    st.edit();
+}
+
+void reset_to_opened_view(ExplorerState& st) {
+    st.scene.camera = st.opened_camera;
+    st.slicer.placed = false;
+    st.edit();
+}
+
+SlicePlane slicer_plane(const Scene& scene, SlicerOrientation o) {
+    const Volume& v = *scene.volume.data;
+    const Box box = world_box(v);
+    switch (o) {
+        case SlicerOrientation::axial: return standard_slice_plane(SliceOrientation::axial, box);
+        case SlicerOrientation::coronal: return standard_slice_plane(SliceOrientation::coronal, box);
+        case SlicerOrientation::sagittal: return standard_slice_plane(SliceOrientation::sagittal, box);
+        case SlicerOrientation::view: break;
+    }
+    return default_slice_plane(Camera(scene.camera, scene.image.width, scene.image.height, box), box);
+}
+
+void ensure_slicer_window(ExplorerState& st) {
+    SlicerLook& look = st.slicer.look;
+    if (look.window_set) return;
+    look.window = default_window(*st.scene.volume.data);
+    look.window_set = true;
+    st.slicer.maps_changed = true;
+}
+
+std::string reset_maps(ExplorerState& st) {
+    MapChoice c = choose_maps(*st.scene.volume.data);
+    st.scene.colour_map = std::move(c.colour);
+    st.scene.opacity_map = std::move(c.opacity);
+    st.edit();
+    return c.why;
+}
+
+double scale_bar_length(double longest) {
+    if (!(longest > 0.0) || !std::isfinite(longest)) return 0.0;
+    const double decade = std::pow(10.0, std::floor(std::log10(longest)));
+    for (const double m : {5.0, 2.0, 1.0})
+        if (m * decade <= longest * (1.0 + 1e-12)) return m * decade;
+    return decade;
+}
+
+}  // namespace vs::ui

@@ -1,0 +1,21 @@
+// One-entry cache of per-volume facts for the panes.
+#include "volume_facts.h"
+
+#include "core/volume/value_stats.h"
+
+namespace vs::ui {
+
+const VolumeFacts& volume_facts(const Volume& v) {
+    static VolumeFacts facts;
+    if (facts.volume_id == v.id()) return facts;
+    facts.volume_id = v.id();
+    facts.units = value_units(v);
+    const auto bins = v.histogram(kStatsBins);
+    facts.p1 = histogram_percentile(bins, 0.01, v.range());
+    facts.p50 = histogram_percentile(bins, 0.5, v.range());
+    facts.p99 = histogram_percentile(bins, 0.99, v.range());
+    facts.bytes = std::uint64_t(v.values().size() * sizeof(float));
+    return facts;
+}
+
+}  // namespace vs::ui

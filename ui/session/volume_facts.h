@@ -1,0 +1,22 @@
+// Facts about the open volume that take a pass over its voxels (units, percentiles), worked out
+// once per volume rather than every frame: the fine histogram they need would otherwise evict
+// the maps pane's coarse one from the volume's one-entry cache each frame.
+#pragma once
+
+#include <cstdint>
+
+#include "core/maps/map_choice.h"
+
+namespace vs::ui {
+
+struct VolumeFacts {
+    std::uint64_t volume_id = 0;
+    ValueUnits units = ValueUnits::relative;
+    double p1 = 0.0, p50 = 0.0, p99 = 0.0;  // percentiles of the values
+    std::uint64_t bytes = 0;                // resident voxel memory
+};
+
+// For the UI thread only: remembers the last volume asked about.
+const VolumeFacts& volume_facts(const Volume& volume);
+
+}  // namespace vs::ui

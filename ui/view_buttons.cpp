@@ -1,0 +1,115 @@
+// Standard views (core/view/standard_views.h) as buttons and shift+letter keys; the slicer's
+// orientation and window/level controls.
+#include "view_buttons.h"
+
+#include <algorithm>
+#include <iterator>
+#include <string>
+
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+
+#include "ui/panes.h"
+#include "ui/session/view_actions.h"
+#include "ui/session/volume_facts.h"
+#include "ui/widgets.h"
+
+namespace vs::ui {
+
+bool view_buttons(ExplorerState& st) {
+    bool changed = false;
+    for (const StandardView v : kStandardViews) {
+        ImGui::SameLine(0.0f, v == StandardView::anterior ? -1.0f : 2.0f);
+        const std::string id = std::string(standard_view_letter(v)) + "##view";
+        if (ImGui::SmallButton(id.c_str())) {
+            show_standard_view(st, v);
+            changed = true;
+        }
+        record_rect(st, (std::string("view ") + standard_view_letter(v)).c_str());
+        const std::string tip = std::string("View from ") + standard_view_name(v) + " (shift+" +
+                                standard_view_letter(v) + ")." +
+                                (st.scene.volume.data->physical_space().anatomical
+                                     ? ""
+                                     : "\nThis file states no patient orientation: the grid's axes are taken as LPS.");
+        tooltip(tip.c_str());
+    }
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Reset view")) {
+        reset_to_opened_view(st);
+        changed = true;
+    }
+    tooltip("Back to the camera the scene opened with (R).");
+    return changed;
+}
+
+bool standard_view_keys(ExplorerState& st) {
+    if (!ImGui::GetIO().KeyShift || ImGui::GetIO().KeyCtrl) return false;
+    static const int keys[] = {GLFW_KEY_A, GLFW_KEY_P, GLFW_KEY_L, GLFW_KEY_R, GLFW_KEY_S, GLFW_KEY_I};
+    for (std::size_t i = 0; i < std::size(keys); ++i) {
+        if (ImGui::IsKeyPressed(keys[i], false)) {
+            show_standard_view(st, kStandardViews[i]);
+            return true;
+        }
+    }
+    return false;
+}
+
+void slicer_toolbar(ExplorerState& st) {
+    SlicerState& sl = st.slicer;
+    SlicerLook& look = sl.look;
+    const Volume& v = *st.scene.volume.data;
+    static const char* names[] = {"Axial", "Coronal", "Sagittal", "View"};
+    static const char* tips[] = {"Axial plane through the data centre, seen from the feet (patient left on the right).",
+                                 "Coronal plane through the data centre, seen from the front.",
+                                 "Sagittal plane through the data centre, seen from the patient's left.",
+                                 "The plane through the data centre facing the render view (the paper's slicer)."};
+    for (int i = 0; i < 4; ++i) {
+        if (i) ImGui::SameLine(0.0f, 2.0f);
+        const bool on = int(look.orientation) == i;
+        if (on) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
+        if (ImGui::SmallButton(names[i])) {
+            look.orientation = SlicerOrientation(i);
+            sl.placed = false;
+        }
+        if (on) ImGui::PopStyleColor();
+        record_rect(st, (std::string("slicer ") + names[i]).c_str());
+        tooltip(tips[i]);
+    }
+    ImGui::SameLine();
+    if (checkbox("Colour map", look.colour_map, "Colour the slice with the render's colour map instead of greyscale "
+                 "window/level."))
+        sl.maps_changed = true;
+    if (look.colour_map) return;
+    ensure_slicer_window(st);
+    const float speed = std::max(v.range().span() / 1000.0f, 1e-6f);
+    float wl[2] = {float(look.window.width), float(look.window.level)};
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(9.0f * ImGui::GetFontSize());
+    if (ImGui::DragFloat2("W/L", wl, speed, 0.0f, 0.0f, "%.0f")) {
+        look.window = {double(wl[1]), std::max(double(wl[0]), double(speed))};
+        sl.maps_changed = true;
+    }
+    record_rect(st, "slicer window");
+    tooltip("Window width and level in data units. Right-drag in the slice: left/right narrows/widens the window, "
+            "up/down lowers/raises the level.");
+    ImGui::SameLine();
+    const bool hounsfield = volume_facts(v).units == ValueUnits::hounsfield;
+    ImGui::SetNextItemWidth(7.0f * ImGui::GetFontSize());
+    if (ImGui::BeginCombo("##window preset", hounsfield ? "CT window" : "Levels")) {
+        if (hounsfield)
+            for (const WindowPreset& p : ct_window_presets())
+                if (ImGui::Selectable(p.name.c_str())) {
+                    look.window = p.window;
+                    sl.maps_changed = true;
+                }
+        if (ImGui::Selectable("Auto (1-99 %)")) {
+            look.window = percentile_window(v);
+            sl.maps_changed = true;
+        }
+        ImGui::EndCombo();
+    }
+    tooltip(hounsfield ? "CT windows in Hounsfield units, or auto-levels from the 1st to the 99th percentile."
+                       : "Auto-levels: black and white at the 1st and 99th percentiles of the values.");
+}
+
+}  // namespace vs::ui
