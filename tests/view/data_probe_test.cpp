@@ -1,6 +1,7 @@
 // The data probe reads the voxel nearest the point, through the volume's physical space.
 #include <gtest/gtest.h>
 
+#include "core/render/picking.h"
 #include "core/view/data_probe.h"
 
 namespace vs {
@@ -42,6 +43,34 @@ TEST(DataProbe, OffTheGridIsOutsideWithNoValue) {
     EXPECT_FALSE(probe_voxel(*v, {-0.6, 0, 0}).inside);
     EXPECT_TRUE(probe_voxel(*v, {-0.4, 0, 0}).inside);
     EXPECT_FALSE(probe_voxel(*v, {0, 0, 15.0 + 1.6}).inside);
+}
+
+}  // namespace
+}  // namespace vs
+
+namespace vs {
+namespace {
+
+// The render view's probe: the first visible surface under a pixel, then its nearest voxel.
+TEST(DataProbe, InTheRenderViewItReadsTheFirstVisibleSurface) {
+    const int n = 32;
+    std::vector<float> v(std::size_t(n) * n * n, 0.0f);
+    for (int k = 0; k < n; ++k)
+        for (int j = 16; j < n; ++j)  // the far half (+y) is solid: 500
+            for (int i = 0; i < n; ++i) v[(std::size_t(k) * n + j) * n + i] = 500.0f;
+    Scene s;
+    s.volume.data = std::make_shared<Volume>(n, n, n, glm::dvec3(1.0), std::move(v), ScalarType::i16, "half");
+    s.image.width = s.image.height = 32;
+    s.camera.eye_dir = {0, -1, 0};  // seen from -y: the solid half's face at j = 16 comes first
+    s.camera.up = {0, 0, 1};
+    s.opacity_map = {OpacityPoints{{0, 0}, {250, 0}, {260, 1}, {500, 1}}, OpacityInterpolation::linear};
+    s.matte.enabled = false;
+    const auto p = pick_surface(s, 16.0, 16.0);
+    ASSERT_TRUE(p.has_value());
+    const ProbeSample probe = probe_voxel(*s.volume.data, *p);
+    ASSERT_TRUE(probe.inside);
+    EXPECT_NEAR(probe.voxel.y, 16, 1);
+    EXPECT_EQ(probe.value, s.volume.data->at(probe.voxel.x, probe.voxel.y, probe.voxel.z));
 }
 
 }  // namespace
