@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <iterator>
+#include <optional>
 #include <string>
 
 #include <GLFW/glfw3.h>
@@ -15,6 +16,17 @@
 #include "ui/widgets.h"
 
 namespace vs::ui {
+namespace {
+
+// Continues the line when an item `width` wide still fits in the window, else starts a new one,
+// so narrow panes wrap the toolbar instead of clipping its end.
+void same_line_if_fits(float width) {
+    const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+    const float used = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x;
+    if (used + width <= right) ImGui::SameLine();
+}
+
+}  // namespace
 
 bool view_buttons(ExplorerState& st) {
     bool changed = false;
@@ -83,8 +95,9 @@ void slicer_toolbar(ExplorerState& st) {
     ensure_slicer_window(st);
     const float speed = std::max(v.range().span() / 1000.0f, 1e-6f);
     float wl[2] = {float(look.window.width), float(look.window.level)};
-    ImGui::SameLine();
-    ImGui::SetNextItemWidth(9.0f * ImGui::GetFontSize());
+    const float font = ImGui::GetFontSize();
+    same_line_if_fits(11.0f * font);
+    ImGui::SetNextItemWidth(9.0f * font);
     if (ImGui::DragFloat2("W/L", wl, speed, 0.0f, 0.0f, "%.0f")) {
         look.window = {double(wl[1]), std::max(double(wl[0]), double(speed))};
         sl.maps_changed = true;
@@ -92,14 +105,15 @@ void slicer_toolbar(ExplorerState& st) {
     record_rect(st, "slicer window");
     tooltip("Window width and level in data units. Right-drag in the slice: left/right narrows/widens the window, "
             "up/down lowers/raises the level.");
-    ImGui::SameLine();
-    const bool hounsfield = volume_facts(v).units == ValueUnits::hounsfield;
-    ImGui::SetNextItemWidth(7.0f * ImGui::GetFontSize());
-    if (ImGui::BeginCombo("##window preset", hounsfield ? "CT window" : "Levels")) {
-        if (hounsfield)
+    // CT windows in the data's own numbers: HU as they are, stored CT shifted by its offset.
+    const std::optional<double> offset = hounsfield_offset(volume_facts(v).units);
+    same_line_if_fits(7.0f * font);
+    ImGui::SetNextItemWidth(7.0f * font);
+    if (ImGui::BeginCombo("##window preset", offset ? "CT window" : "Levels")) {
+        if (offset)
             for (const WindowPreset& p : ct_window_presets())
                 if (ImGui::Selectable(p.name.c_str())) {
-                    look.window = p.window;
+                    look.window = {p.window.level + *offset, p.window.width};
                     sl.maps_changed = true;
                 }
         if (ImGui::Selectable("Auto (1-99 %)")) {
@@ -108,8 +122,11 @@ void slicer_toolbar(ExplorerState& st) {
         }
         ImGui::EndCombo();
     }
-    tooltip(hounsfield ? "CT windows in Hounsfield units, or auto-levels from the 1st to the 99th percentile."
-                       : "Auto-levels: black and white at the 1st and 99th percentiles of the values.");
+    record_rect(st, "slicer window preset");
+    tooltip(!offset ? "Auto-levels: black and white at the 1st and 99th percentiles of the values."
+            : *offset == 0.0 ? "CT windows in Hounsfield units, or auto-levels from the 1st to the 99th percentile."
+                             : "CT windows moved into this data's CT numbers (HU + 1024), or auto-levels from the 1st "
+                               "to the 99th percentile.");
 }
 
 }  // namespace vs::ui

@@ -18,6 +18,15 @@ const char* value_units_name(ValueUnits u) {
     return "?";
 }
 
+std::optional<double> hounsfield_offset(ValueUnits u) {
+    switch (u) {
+        case ValueUnits::hounsfield: return 0.0;
+        case ValueUnits::ct_stored: return 1024.0;
+        case ValueUnits::relative: break;
+    }
+    return std::nullopt;
+}
+
 namespace {
 
 bool integer_type(ScalarType t) { return t != ScalarType::f32 && t != ScalarType::f64; }

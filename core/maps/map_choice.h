@@ -3,6 +3,7 @@
 // rescale, and maps placed by the histogram for everything else (MRI, microscopy, phantoms).
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "core/scene/scene.h"
@@ -15,6 +16,9 @@ enum class ValueUnits {
     relative,    // no fixed meaning: maps follow the histogram
 };
 const char* value_units_name(ValueUnits u);
+// What to add to a Hounsfield value to get the data's own number: 0 for hounsfield, 1024 for
+// ct_stored (air at 0, water at about 1024, as in the CThead presets); nullopt for relative.
+std::optional<double> hounsfield_offset(ValueUnits u);
 
 // Modality CT with air below -500, or (no modality) a range reaching -900 with a HU air peak
 // (>= 1 % of voxels in -1100..-850) and bone above 300: hounsfield. Modality CT otherwise, or

@@ -69,6 +69,12 @@ TEST(MapChoice, TheModalityOverridesTheHistogram) {
     EXPECT_EQ(value_units(*three_classes(0, 0.1, 500, 0.1, 900, ScalarType::u16, "CT")), ValueUnits::ct_stored);
 }
 
+TEST(MapChoice, HounsfieldOffsetsPerUnits) {
+    EXPECT_EQ(hounsfield_offset(ValueUnits::hounsfield), 0.0);
+    EXPECT_EQ(hounsfield_offset(ValueUnits::ct_stored), 1024.0);
+    EXPECT_FALSE(hounsfield_offset(ValueUnits::relative).has_value());
+}
+
 TEST(MapChoice, ConstantDataStillGetsValidMaps) {
     const VolumePtr v = three_classes(7, 1.0, 7, 0.0, 7, ScalarType::u8);
     const MapChoice c = choose_maps(*v);
