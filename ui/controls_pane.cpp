@@ -7,6 +7,7 @@
 
 #include <imgui.h>
 
+#include "ui/info_pane.h"
 #include "ui/panes.h"
 #include "ui/widgets.h"
 
@@ -148,6 +149,7 @@ bool controls_pane(ExplorerState& st) {
     if (ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) changed |= render_controls(st);
     // Open by default: with it the pane is full at 1280 x 800 rather than half empty.
     if (ImGui::CollapsingHeader("Lighting", ImGuiTreeNodeFlags_DefaultOpen)) changed |= lighting_controls(st.scene);
+    changed |= info_pane(st);
     ImGui::PopItemWidth();
     return changed;
 }

@@ -11,6 +11,7 @@
 #include "core/scene/scene.h"
 #include "core/view/slice.h"
 #include "ui/session/seed_edits.h"
+#include "ui/session/slicer_look.h"
 
 namespace vs::ui {
 
@@ -23,6 +24,7 @@ struct SlicerState {
     int sampled_w = 0, sampled_h = 0;
     int grab_seed = -1;           // the seed whose handle the current press holds
     int grab_part = 0;            // 1: its marker (move), 2: its circle (radius); 0: the plane
+    SlicerLook look;              // orientation, greyscale window or colour map
 };
 
 struct Message {
@@ -43,6 +45,8 @@ struct ExplorerState {
     std::string save_as_path;      // its proposed file
     SeedTool seeds;            // the selected seed and the radius of new ones
     SlicerState slicer;
+    CameraSettings opened_camera;  // the camera the scene opened with, for "Reset view"
+    bool keep_maps = false;        // a newly opened volume keeps the current maps (when they suit it)
     Message message;
     std::vector<std::string> recent;
     std::string open_path, scene_path, export_path;
