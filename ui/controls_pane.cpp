@@ -7,6 +7,7 @@
 
 #include <imgui.h>
 
+#include "ui/frame_slider.h"
 #include "ui/info_pane.h"
 #include "ui/panes.h"
 #include "ui/widgets.h"
@@ -143,6 +144,7 @@ bool lighting_controls(Scene& s) {
 bool controls_pane(ExplorerState& st) {
     bool changed = false;
     ImGui::PushItemWidth(-6.0f * ImGui::GetFontSize());
+    frame_slider(st);  // 4-D files only
     if (ImGui::CollapsingHeader("Seeds and matte", ImGuiTreeNodeFlags_DefaultOpen)) changed |= seed_controls(st);
     if (ImGui::CollapsingHeader("Cut-away", ImGuiTreeNodeFlags_DefaultOpen)) changed |= cut_controls(st.scene);
     if (ImGui::CollapsingHeader("Seed list", ImGuiTreeNodeFlags_DefaultOpen)) changed |= seed_list(st);

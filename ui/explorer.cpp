@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <utility>
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>
@@ -109,6 +110,18 @@ void Explorer::load_default_volume() {
     load_ = std::make_unique<VolumeLoadJob>(initial_, "the head phantom");
 }
 
+// Another frame of the open 4-D file: the same scene with volume.frame changed, read in the
+// background like any volume; when it arrives only the data is swapped, so maps, seeds, the
+// slicer and the undo history stay as they are.
+void Explorer::load_frame(int frame) {
+    if (load_) return state.say("Still loading " + load_->label() + ": press Esc to cancel it first.", true);
+    Scene s = state.scene;
+    s.volume.frame = frame;
+    s.volume.data.reset();
+    load_is_frame_ = true;
+    load_ = std::make_unique<VolumeLoadJob>(std::move(s), "frame " + std::to_string(frame));
+}
+
 void Explorer::cancel_load() {
     if (load_) load_->cancel();
 }
@@ -116,6 +129,14 @@ void Explorer::cancel_load() {
 void Explorer::poll_load() {
     if (!load_ || !load_->done()) return;
     std::unique_ptr<VolumeLoadJob> job = std::move(load_);
+    if (std::exchange(load_is_frame_, false)) {
+        if (!job->result()) return state.say(job->error(), true);
+        state.scene.volume = job->result()->volume;
+        state.edit();
+        return state.say("Showing " + job->label() + " of " + std::to_string(state.scene.volume.data->frame_count()) +
+                             " (" + describe(*state.scene.volume.data) + ").",
+                         false);
+    }
     if (!job->result()) {
         state.say(job->error(), true);
         // With nothing open yet the explorer still shows something to explore.
@@ -380,6 +401,10 @@ void Explorer::frame(double now) {
     state.edited = false;
     state.render_requested = false;
     poll_load();
+    if (state.requested_frame) {
+        load_frame(*state.requested_frame);
+        state.requested_frame.reset();
+    }
     poll_render();
     const Layout layout = layout_panes(ImGui::GetIO().DisplaySize, ImGui::GetFrameHeightWithSpacing(), pane_sizes_);
     if (begin_pane("##files", layout.files, ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_MenuBar)) {

@@ -67,7 +67,7 @@ bool info_pane(ExplorerState& st) {
         row("type", scalar_type_name(v.source_type()));
         row("spacing", triple(v.spacing()) + " mm");
         row("origin", triple(space.origin) + " mm");
-        row("orientation", orientation_code(space.directions) +
+        row("orientation", orientation_code(space) +
                                (space.anatomical ? "" : " (assumed: the file states no patient orientation)"));
         char range[96];
         std::snprintf(range, sizeof range, "%g .. %g", double(v.range().min), double(v.range().max));
@@ -77,6 +77,9 @@ bool info_pane(ExplorerState& st) {
         row("percentiles", pct);
         row("units", value_units_name(f.units));
         row("memory", bytes_text(f.bytes));
+        if (v.frame_count() > 1)
+            row("frames", std::to_string(v.frame_count()) + " along the fourth axis; this is frame " +
+                              std::to_string(s.volume.frame));
         row("source", !s.volume.path.empty() ? s.volume.path : !s.volume.phantom.empty() ? "phantom: " + s.volume.phantom : "?");
         row("modality", v.modality().empty() ? "(not in the file)" : v.modality());
         ImGui::EndTable();

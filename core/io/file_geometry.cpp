@@ -112,6 +112,7 @@ VolumePtr make_volume(const LoadContext& ctx, int nx, int ny, int nz, const File
         volume->set_physical_space(geometry.space);
         volume->set_modality(std::move(modality));
         for (std::string& note : notes) volume->add_note(std::move(note));
+        volume->set_frame_count(ctx.frames());
         return volume;
     } catch (const std::invalid_argument& e) {
         ctx.fail(e.what());

@@ -65,6 +65,7 @@ std::optional<std::string> volume_memory_shortfall(std::int64_t nx, std::int64_t
 }
 
 void check_frame(const LoadContext& ctx, std::int64_t frames, const std::string& what) {
+    ctx.set_frames(int(std::min<std::int64_t>(frames, std::numeric_limits<int>::max())));
     if (ctx.frame() < 0 || ctx.frame() >= frames) {
         std::ostringstream m;
         m << "volume.frame " << ctx.frame() << " is out of range: the file holds " << frames << " "

@@ -37,11 +37,15 @@ public:
     // photometric, a chosen frame); make_volume hands them to the Volume.
     void note(std::string sentence) const { notes_.push_back(std::move(sentence)); }
     const std::vector<std::string>& notes() const { return notes_; }
+    // The frames check_frame found (1 until then); make_volume hands it to the Volume.
+    int frames() const { return frames_; }
+    void set_frames(int frames) const { frames_ = frames; }
 
 private:
     std::string path_;
     const LoadOptions& options_;
     mutable std::vector<std::string> notes_;
+    mutable int frames_ = 1;
     mutable double last_fraction_ = 0.0;
 };
 

@@ -95,10 +95,4 @@ std::string direction_label(glm::dvec3 dir, bool anatomical) {
     return std::string(positive ? "+" : "-") + char('x' + axis);
 }
 
-std::string orientation_code(const glm::dmat3& directions) {
-    std::string code;
-    for (int c = 0; c < 3; ++c) code += direction_label(directions[c], true);
-    return code;
-}
-
 }  // namespace vs

@@ -48,8 +48,4 @@ const char* slice_orientation_name(SliceOrientation o);
 // component, ties to the earlier axis.
 std::string direction_label(glm::dvec3 dir, bool anatomical);
 
-// The orientation code of a grid: for each of i, j, k the letter of the direction it increases
-// toward ("LPS" for the identity in LPS world, "RAS" for NIfTI's usual storage).
-std::string orientation_code(const glm::dmat3& directions);
-
 }  // namespace vs

@@ -80,6 +80,10 @@ public:
     // the CLI and the explorer show them.
     const std::vector<std::string>& notes() const { return notes_; }
     void add_note(std::string note) { notes_.push_back(std::move(note)); }
+    // How many 3-D volumes the file holds along a fourth axis (time frames or components; 1 for
+    // a 3-D file); this is one of them (the scene key volume.frame chose which).
+    int frame_count() const { return frame_count_; }
+    void set_frame_count(int frames) { frame_count_ = frames; }
 
     // How many non-finite voxels were replaced by the range minimum when the volume was built.
     std::size_t non_finite_count() const { return non_finite_; }
@@ -96,6 +100,7 @@ private:
     PhysicalSpace physical_;
     std::string modality_;
     std::vector<std::string> notes_;
+    int frame_count_ = 1;
     std::uint64_t id_;
     ValueRange range_;
     std::size_t non_finite_ = 0;

@@ -1,5 +1,6 @@
 // The explorer end to end under Xvfb: start-up with each kind of argument, seed planting in the
 // slicer, orbiting in the render view, load errors in the window, and scene save/reload.
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <filesystem>
@@ -132,6 +133,43 @@ TEST(Explorer, AnUnusableSceneFileFallsBackToTheHeadPhantomWithTheError) {
         EXPECT_NE(r.state["message"]["text"].get<std::string>().find(scene), std::string::npos) << r.state["message"];
         EXPECT_EQ(r.state["render"]["error"], "");
     }
+}
+
+// A 4-D file opens on frame 0 with a frame slider; a click at the slider's end reads the last
+// frame, and only the data changes (the maps stay).
+TEST(Explorer, TheFrameSliderReadsAnotherFrameOfA4DFile) {
+    const std::string dir = test_folder("frames");
+    const std::string path = dir + "/series.nrrd";
+    {
+        std::ofstream out(path, std::ios::binary);
+        out << "NRRD0004\ntype: float\ndimension: 4\nsizes: 24 24 24 3\nkinds: domain domain domain time\n"
+               "endian: little\nencoding: raw\n\n";
+        for (int t = 0; t < 3; ++t)
+            for (int k = 0; k < 24; ++k)
+                for (int j = 0; j < 24; ++j)
+                    for (int i = 0; i < 24; ++i) {
+                        const float v = std::hypot(i - 11.5, j - 11.5, k - 11.5) < 8.0 ? 100.0f * float(t + 1) : 0.0f;
+                        out.write(reinterpret_cast<const char*>(&v), sizeof v);
+                    }
+    }
+    const ExplorerRun first = run_explorer(dir, {path, "--screenshot", dir + "/first.png"});
+    ASSERT_EQ(first.exit_code, 0) << first.log;
+    ASSERT_TRUE(first.state["rects"].contains("frame_slider")) << "no frame slider for a 4-D file";
+    EXPECT_EQ(first.state["scene"]["volume"]["frame"], 0);
+    const auto r = rect_of(first.state, "frame_slider");
+    const json events = {{{"type", "wait_idle"}},
+                         at({r[2] - 3.0f, 0.5f * (r[1] + r[3])}),
+                         {{"type", "down"}, {"button", 0}},
+                         {{"type", "up"}, {"button", 0}},
+                         kParkCursor,
+                         {{"type", "wait"}, {"frames", 10}},
+                         {{"type", "wait_idle"}}};
+    const ExplorerRun r2 = run_explorer(dir, {path}, events);
+    ASSERT_EQ(r2.exit_code, 0) << r2.log;
+    EXPECT_EQ(r2.state["scene"]["volume"]["frame"], 2) << r2.state["message"];
+    EXPECT_NE(r2.state["message"]["text"].get<std::string>().find("Showing frame 2"), std::string::npos)
+        << r2.state["message"];
+    EXPECT_EQ(r2.state["scene"]["colour_map"], first.state["scene"]["colour_map"]) << "the maps must stay";
 }
 
 TEST(Explorer, AClickInTheSlicerPlantsASeedAndTheRenderChangesOnlyAroundIt) {

@@ -122,10 +122,18 @@ TEST(DirectionLabels, NearestAxisAndGridNamesWithoutAnatomy) {
     EXPECT_EQ(direction_label({0.2, -0.9, 0.3}, true), "A");
     EXPECT_EQ(direction_label({0.2, -0.9, 0.3}, false), "-y");
     EXPECT_EQ(direction_label({0.0, 0.0, -1.0}, true), "I");
-    EXPECT_EQ(orientation_code(glm::dmat3(1.0)), "LPS");
-    EXPECT_EQ(orientation_code(glm::dmat3(glm::dvec3(-1, 0, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, 0, 1))), "RAS");
+    // The volume's orientation code names each grid axis by the label of the way it runs.
+    const auto code = [](glm::dmat3 d) {
+        PhysicalSpace s;
+        s.directions = d;
+        return orientation_code(s);
+    };
+    EXPECT_EQ(code(glm::dmat3(1.0)), "LPS");
+    EXPECT_EQ(code(glm::dmat3(glm::dvec3(-1, 0, 0), glm::dvec3(0, -1, 0), glm::dvec3(0, 0, 1))), "RAS");
     // An axis swap: i runs superior, j left, k anterior.
-    EXPECT_EQ(orientation_code(glm::dmat3(glm::dvec3(0, 0, 1), glm::dvec3(1, 0, 0), glm::dvec3(0, -1, 0))), "SLA");
+    const glm::dmat3 swap(glm::dvec3(0, 0, 1), glm::dvec3(1, 0, 0), glm::dvec3(0, -1, 0));
+    EXPECT_EQ(code(swap), "SLA");
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(std::string(1, code(swap)[std::size_t(c)]), direction_label(swap[c], true));
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <cstdint>
 #include <map>
 #include <string>
@@ -47,6 +48,7 @@ struct ExplorerState {
     SlicerState slicer;
     CameraSettings opened_camera;  // the camera the scene opened with, for "Reset view"
     bool keep_maps = false;        // a newly opened volume keeps the current maps (when they suit it)
+    std::optional<int> requested_frame;  // the frame slider asks for another frame of a 4-D file
     Message message;
     std::vector<std::string> recent;
     std::string open_path, scene_path, export_path;
