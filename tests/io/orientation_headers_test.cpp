@@ -163,7 +163,8 @@ TEST(OrientationHeaders, MetaImageTransformMatrixRowsAreAxisDirections) {
     test::TempDir dir;
     const std::string path = dir.file("m.mhd");
     test::write_file(path, metaimage("TransformMatrix = 0 1 0 0 0 1 1 0 0\nOffset = 5 -6 7\nAnatomicalOrientation = RAI\n"));
-    const PhysicalSpace& s = load_volume(path)->physical_space();
+    const VolumePtr volume_kept = load_volume(path);  // the space is a member: keep the volume
+    const PhysicalSpace& s = volume_kept->physical_space();
     EXPECT_EQ(s.directions[0], glm::dvec3(0, 1, 0));
     EXPECT_EQ(s.directions[1], glm::dvec3(0, 0, 1));
     EXPECT_EQ(s.directions[2], glm::dvec3(1, 0, 0));
