@@ -15,18 +15,7 @@ namespace {
 
 using nlohmann::json;
 
-json at(const std::array<float, 2>& p, json extra = json::object()) {
-    extra["type"] = "move";
-    extra["x"] = p[0];
-    extra["y"] = p[1];
-    return extra;
-}
-
 const json kPark = {{"type", "move"}, {"x", 20}, {"y", 740}, {"shift", false}, {"ctrl", false}};
-
-std::array<float, 4> rect_of(const json& state, const char* name) {
-    return state.at("rects").at(name).get<std::array<float, 4>>();
-}
 
 json key(const char* k, bool ctrl = false, bool shift = false) {
     return {{"type", "key"}, {"key", k}, {"ctrl", ctrl}, {"shift", shift}};

@@ -18,19 +18,8 @@ namespace {
 
 using nlohmann::json;
 
-json at(const std::array<float, 2>& p, json extra = json::object()) {
-    extra["type"] = "move";
-    extra["x"] = p[0];
-    extra["y"] = p[1];
-    return extra;
-}
-
 // A corner of the controls pane: the cursor parks there so no view shows hover effects.
 const json kParkCursor = {{"type", "move"}, {"x", 20}, {"y", 700}, {"shift", false}, {"ctrl", false}};
-
-std::array<float, 4> rect_of(const json& state, const char* name) {
-    return state.at("rects").at(name).get<std::array<float, 4>>();
-}
 
 TEST(Explorer, StartsOnTheHeadPhantomWithNoArgument) {
     const std::string dir = test_folder("no_argument");

@@ -42,6 +42,19 @@ inline std::optional<RenderPath> render_path(const nlohmann::json& state) {
 ExplorerRun run_explorer(const std::string& dir, const std::vector<std::string>& args,
                  const nlohmann::json& events = nullptr);
 
+// A replay "move" event to window point `p`, with any extra fields (modifier keys) in `extra`.
+inline nlohmann::json at(const std::array<float, 2>& p, nlohmann::json extra = nlohmann::json::object()) {
+    extra["type"] = "move";
+    extra["x"] = p[0];
+    extra["y"] = p[1];
+    return extra;
+}
+
+// A recorded rectangle [x0, y0, x1, y1] (state["rects"][name]).
+inline std::array<float, 4> rect_of(const nlohmann::json& state, const char* name) {
+    return state.at("rects").at(name).get<std::array<float, 4>>();
+}
+
 // The centre of a recorded rectangle (state["rects"][name]).
 std::array<float, 2> centre_of(const nlohmann::json& state, const std::string& name);
 
