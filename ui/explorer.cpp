@@ -18,6 +18,7 @@
 #include "ui/panes.h"
 #include "ui/splitter.h"
 #include "ui/session/config_folder.h"
+#include "ui/session/geometry_edits.h"
 #include "ui/session/recent_files.h"
 #include "ui/session/scene_edits.h"
 #include "ui/session/seed_edits.h"
@@ -110,16 +111,17 @@ void Explorer::load_default_volume() {
     load_ = std::make_unique<VolumeLoadJob>(initial_, "the head phantom");
 }
 
-// Another frame of the open 4-D file: the same scene with volume.frame changed, read in the
-// background like any volume; when it arrives only the data is swapped, so maps, seeds, the
-// slicer and the undo history stay as they are.
-void Explorer::load_frame(int frame) {
+// The open file again with other volume settings (another frame of a 4-D file, or a geometry
+// correction), read in the background like any volume; when it arrives only the data is
+// swapped, so maps, seeds, the slicer and the undo history stay as they are. A geometry change
+// carries the seeds onto the same voxels and shows the default view of the corrected volume.
+void Explorer::reload_volume(const VolumeRequest& request) {
     if (load_) return state.say("Still loading " + load_->label() + ": press Esc to cancel it first.", true);
     Scene s = state.scene;
-    s.volume.frame = frame;
+    s.volume = request.volume;
     s.volume.data.reset();
-    load_is_frame_ = true;
-    load_ = std::make_unique<VolumeLoadJob>(std::move(s), "frame " + std::to_string(frame));
+    load_is_reload_ = true;
+    load_ = std::make_unique<VolumeLoadJob>(std::move(s), request.label);
 }
 
 void Explorer::cancel_load() {
@@ -129,13 +131,23 @@ void Explorer::cancel_load() {
 void Explorer::poll_load() {
     if (!load_ || !load_->done()) return;
     std::unique_ptr<VolumeLoadJob> job = std::move(load_);
-    if (std::exchange(load_is_frame_, false)) {
+    if (std::exchange(load_is_reload_, false)) {
         if (!job->result()) return state.say(job->error(), true);
-        state.scene.volume = job->result()->volume;
+        const VolumeSettings& read = job->result()->volume;
+        const bool moved = carry_scene_to_geometry(state.scene, read.data);
+        state.scene.volume = read;
+        if (moved) {
+            state.opened_camera = state.scene.camera;
+            state.slicer = SlicerState{};
+            history_.reset(snapshot());  // earlier snapshots hold the old geometry's world
+        }
         state.edit();
-        return state.say("Showing " + job->label() + " of " + std::to_string(state.scene.volume.data->frame_count()) +
-                             " (" + describe(*state.scene.volume.data) + ").",
-                         false);
+        std::string text = "Showing " + job->label() +
+                           (read.data->frame_count() > 1 ? " of " + std::to_string(read.data->frame_count()) : "") + " (" +
+                           describe(*read.data) + ").";
+        if (moved)
+            for (const std::string& note : read.data->notes()) text += " Note: " + note + ".";
+        return state.say(text, false);
     }
     if (!job->result()) {
         state.say(job->error(), true);
@@ -401,9 +413,9 @@ void Explorer::frame(double now) {
     state.edited = false;
     state.render_requested = false;
     poll_load();
-    if (state.requested_frame) {
-        load_frame(*state.requested_frame);
-        state.requested_frame.reset();
+    if (state.requested_volume) {
+        reload_volume(*state.requested_volume);
+        state.requested_volume.reset();
     }
     poll_render();
     const Layout layout = layout_panes(ImGui::GetIO().DisplaySize, ImGui::GetFrameHeightWithSpacing(), pane_sizes_);

@@ -66,7 +66,7 @@ public:
 private:
     void poll_load();
     void load_default_volume();
-    void load_frame(int frame);
+    void reload_volume(const VolumeRequest& request);
     void poll_render();
     void publish();
     void sync_cut_normal();
@@ -82,7 +82,7 @@ private:
     RenderWorker worker_;
     std::unique_ptr<VolumeLoadJob> load_;
     bool load_is_scene_file_ = false;
-    bool load_is_frame_ = false;  // the load reads another frame of the open file: only the data changes
+    bool load_is_reload_ = false;  // the load reads the open file again (a frame, a geometry fix): only the data changes
     std::string load_path_;
     std::string opened_scene_;     // the scene file the session came from (empty: none)
     ImageTexture render_texture_;

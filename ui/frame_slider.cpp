@@ -21,8 +21,15 @@ void frame_slider(ExplorerState& st) {
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.7f);
     ImGui::SliderInt("##frame", &frame, 0, frames - 1);
     record_rect(st, "frame_slider");  // the slider alone, without its label
-    if (ImGui::IsItemDeactivatedAfterEdit() && frame != st.scene.volume.frame) st.requested_frame = frame;
-    storage->SetInt(dragged, ImGui::IsItemActive() ? frame : st.requested_frame.value_or(st.scene.volume.frame));
+    if (ImGui::IsItemDeactivatedAfterEdit() && frame != st.scene.volume.frame) {
+        VolumeSettings v = st.scene.volume;
+        v.frame = frame;
+        v.data.reset();
+        st.requested_volume = VolumeRequest{std::move(v), "frame " + std::to_string(frame)};
+    }
+    storage->SetInt(dragged, ImGui::IsItemActive()   ? frame
+                             : st.requested_volume ? st.requested_volume->volume.frame
+                                                   : st.scene.volume.frame);
     tooltip(("The file holds " + std::to_string(frames) + " volumes along its fourth axis (time frames or "
              "components); release the slider to read another (scene key volume.frame).").c_str());
     ImGui::SameLine();

@@ -8,6 +8,7 @@
 
 #include "core/view/standard_views.h"
 #include "ui/panes.h"
+#include "ui/session/geometry_edits.h"
 #include "ui/session/view_actions.h"
 #include "ui/session/volume_facts.h"
 #include "ui/widgets.h"
@@ -51,6 +52,58 @@ bool map_defaults_controls(ExplorerState& st) {
     return false;
 }
 
+// A row whose value the user may correct: three numbers, applied on Enter.
+bool triple_field_row(const char* name, const char* id, glm::dvec3& value, const char* help) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextDisabled("%s", name);
+    ImGui::TableNextColumn();
+    ImGui::SetNextItemWidth(-FLT_MIN);
+    const bool entered = ImGui::InputScalarN(id, ImGuiDataType_Double, &value.x, 3, nullptr, nullptr, "%g",
+                                             ImGuiInputTextFlags_EnterReturnsTrue);
+    tooltip(help);
+    return entered;
+}
+
+// The file read again with corrected geometry (the reload keeps maps and carries the seeds).
+void request_geometry(ExplorerState& st, VolumeSettings v, std::string label) {
+    v.data.reset();
+    st.requested_volume = VolumeRequest{std::move(v), std::move(label)};
+}
+
+void orientation_controls(ExplorerState& st, const Volume& v) {
+    static constexpr const char* kFlips[3] = {"Flip L-R", "Flip A-P", "Flip S-I"};
+    static constexpr const char* kRects[3] = {"flip_lr", "flip_ap", "flip_si"};
+    static constexpr const char* kHelp[3] = {
+        "Mirror the volume left to right: the grid axis pointing left is taken to point right.",
+        "Turn the volume front to back: the grid axis pointing posterior is taken to point anterior.",
+        "Turn the volume upside down: for files that state no orientation and store slices from the "
+        "crown down (the CT head), this puts the head upright."};
+    for (int pair = 0; pair < 3; ++pair) {
+        if (pair > 0) ImGui::SameLine();
+        const bool clicked = ImGui::SmallButton(kFlips[pair]);
+        record_rect(st, kRects[pair]);
+        if (clicked) {
+            VolumeSettings fixed = with_flipped_axis(st.scene.volume, v, pair);
+            const std::string label = "orientation " + fixed.orientation;
+            request_geometry(st, std::move(fixed), label);
+        }
+        tooltip((std::string(kHelp[pair]) + " Saved in the session as volume.orientation.").c_str());
+    }
+    const VolumeSettings& open = st.scene.volume;
+    if (open.spacing || open.origin || !open.orientation.empty()) {
+        ImGui::SameLine();
+        if (ImGui::SmallButton("File's geometry")) {
+            VolumeSettings file = open;
+            file.spacing.reset();
+            file.origin.reset();
+            file.orientation.clear();
+            request_geometry(st, std::move(file), "the file's own geometry");
+        }
+        tooltip("Drop the spacing, origin and orientation corrections and read what the file states.");
+    }
+}
+
 }  // namespace
 
 bool info_pane(ExplorerState& st) {
@@ -65,10 +118,17 @@ bool info_pane(ExplorerState& st) {
         row("dims", std::to_string(d.x) + " x " + std::to_string(d.y) + " x " + std::to_string(d.z) + " (" +
                         std::to_string(v.voxel_count()) + " voxels)");
         row("type", scalar_type_name(v.source_type()));
-        row("spacing", triple(v.spacing()) + " mm");
-        row("origin", triple(space.origin) + " mm");
+        glm::dvec3 spacing = v.spacing(), origin = space.origin;
+        if (triple_field_row("spacing (mm)", "##spacing", spacing,
+                             "Voxel size in mm; type a correction and press Enter (scene key volume.spacing). TIFF "
+                             "stacks and image folders state none and open with 1, 1, 1."))
+            request_geometry(st, [&] { VolumeSettings o = s.volume; o.spacing = spacing; return o; }(), "spacing " + triple(spacing));
+        if (triple_field_row("origin (mm)", "##origin", origin,
+                             "World (LPS mm) position of the first voxel's centre; type a correction and press Enter "
+                             "(scene key volume.origin)."))
+            request_geometry(st, [&] { VolumeSettings o = s.volume; o.origin = origin; return o; }(), "origin " + triple(origin));
         row("orientation", orientation_code(space) +
-                               (space.anatomical ? "" : " (assumed: the file states no patient orientation)"));
+                               (space.anatomical ? "" : " (assumed: the file states no patient orientation; the Flip buttons below correct it)"));
         char range[96];
         std::snprintf(range, sizeof range, "%g .. %g", double(v.range().min), double(v.range().max));
         row("range", range);
@@ -84,6 +144,7 @@ bool info_pane(ExplorerState& st) {
         row("modality", v.modality().empty() ? "(not in the file)" : v.modality());
         ImGui::EndTable();
     }
+    orientation_controls(st, v);
     return map_defaults_controls(st);
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 
 #include <glm/geometric.hpp>
 
@@ -94,6 +95,19 @@ FileGeometry overridden_geometry(const FileGeometry& file, const LoadOptions& op
         note("volume.origin", file.space.origin, *options.origin);
         g.space.origin = *options.origin;
     }
+    if (!options.orientation.empty()) {
+        std::string problem;
+        const auto directions = directions_from_code(options.orientation, &problem);
+        if (!directions || options.orientation.size() != 3) {
+            throw std::invalid_argument("volume.orientation: " +
+                                        (directions ? "orientation \"" + options.orientation + "\" needs three letters" : problem));
+        }
+        g.space.directions = *directions;
+        g.space.anatomical = true;
+        const std::string stored = orientation_code(file.space) + (file.space.anatomical ? "" : " (assumed; the file states none)");
+        if (g.space.directions != file.space.directions || !file.space.anatomical)
+            notes.push_back(source + ": volume.orientation " + orientation_code(g.space) + " overrides the stored " + stored);
+    }
     return g;
 }
 
@@ -105,8 +119,8 @@ VolumePtr make_volume(const LoadContext& ctx, int nx, int ny, int nz, glm::dvec3
 VolumePtr make_volume(const LoadContext& ctx, int nx, int ny, int nz, const FileGeometry& file_geometry,
                       std::vector<float> values, ScalarType source_type, std::string modality) {
     std::vector<std::string> notes = ctx.notes();
-    const FileGeometry geometry = overridden_geometry(file_geometry, ctx.options(), ctx.path(), notes);
     try {
+        const FileGeometry geometry = overridden_geometry(file_geometry, ctx.options(), ctx.path(), notes);
         auto volume = std::make_shared<Volume>(nx, ny, nz, geometry.spacing, std::move(values), source_type,
                                                display_name(ctx.path()));
         volume->set_physical_space(geometry.space);

@@ -26,8 +26,9 @@ FileGeometry geometry_from_axes(const LoadContext& ctx, const glm::dmat3& axes, 
 // RAS (NIfTI's space) to LPS and back: negate x and y. An involution.
 inline glm::dvec3 lps_from_ras(glm::dvec3 p) { return {-p.x, -p.y, p.z}; }
 
-// `file` with the options' spacing / origin overrides applied; each one that changes what the
-// file said adds a sentence to `notes`, naming `source`.
+// `file` with the options' spacing / origin / orientation overrides applied; each one that
+// changes what the file said adds a sentence to `notes`, naming `source`. Throws
+// std::invalid_argument for an orientation code that names no grid.
 FileGeometry overridden_geometry(const FileGeometry& file, const LoadOptions& options, const std::string& source,
                                  std::vector<std::string>& notes);
 

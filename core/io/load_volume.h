@@ -36,10 +36,13 @@ struct LoadOptions {
     // For 4-D files (a time series, or several components per voxel): which 3-D volume along
     // the fourth axis to read. Files with three axes accept only 0.
     int frame = 0;
-    // Replace what the file says (scene keys volume.spacing / volume.origin); each override
-    // that changes the file's value becomes one of the volume's notes.
+    // Replace what the file says (scene keys volume.spacing / volume.origin /
+    // volume.orientation); each override that changes the file's value becomes one of the
+    // volume's notes. `orientation` is a code such as "LPI" (directions_from_code), "" for the
+    // file's own; it makes the volume anatomically oriented.
     std::optional<glm::dvec3> spacing;
     std::optional<glm::dvec3> origin;
+    std::string orientation;
 };
 
 // Reads `path` (a file, or a folder of DICOM slices or numbered 2D images), choosing the

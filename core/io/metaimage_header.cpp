@@ -102,17 +102,17 @@ const char* first_key(const HeaderFields& header, std::initializer_list<const ch
 // directions. Returns false for "???" (unknown) or a missing key.
 bool directions_from_letters(const LoadContext& ctx, const std::string& code, int ndims, glm::dmat3& d) {
     if (code.find('?') != std::string::npos) return false;
-    bool used[3] = {false, false, false};
     if (int(code.size()) != ndims) ctx.fail("MetaImage AnatomicalOrientation \"" + code + "\" needs " + std::to_string(ndims) + " letters");
-    for (int a = 0; a < ndims; ++a) {
-        static constexpr std::string_view kFrom = "RLAPIS";  // R: +x, L: -x, A: +y, P: -y, I: +z, S: -z
-        const auto n = kFrom.find(char(std::toupper(static_cast<unsigned char>(code[std::size_t(a)]))));
-        if (n == std::string_view::npos || used[n / 2])
-            ctx.fail("MetaImage AnatomicalOrientation \"" + code + "\" is not one of R/L, A/P, I/S per axis");
-        used[n / 2] = true;
-        d[a] = glm::dvec3(0.0);
-        d[a][int(n / 2)] = n % 2 == 0 ? 1.0 : -1.0;
+    // "From" letters name the opposite end of each axis from the "to" letters directions_from_code reads.
+    std::string to = code;
+    for (char& c : to) {
+        static constexpr std::string_view kFrom = "RLAPIS", kTo = "LRPASI";
+        const auto n = kFrom.find(char(std::toupper(static_cast<unsigned char>(c))));
+        c = n == std::string_view::npos ? '?' : kTo[n];
     }
+    const auto directions = directions_from_code(to);
+    if (!directions) ctx.fail("MetaImage AnatomicalOrientation \"" + code + "\" is not one of R/L, A/P, I/S per axis");
+    for (int a = 0; a < ndims; ++a) d[a] = (*directions)[a];
     return true;
 }
 

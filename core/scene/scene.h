@@ -27,6 +27,9 @@ struct VolumeSettings {
     // world (LPS) position of the first voxel's centre. null: the file's own.
     std::optional<glm::dvec3> spacing;
     std::optional<glm::dvec3> origin;
+    // The grid axes' anatomical directions, "LPS", "LPI", "RAS"... ("to" letters, as --info
+    // prints them), for files that state none or state it wrongly; "": the file's own.
+    std::string orientation;
     VolumePtr data;                   // the loaded volume (not serialised)
 };
 

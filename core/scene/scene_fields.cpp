@@ -53,6 +53,10 @@ const SceneField kFields[] = {
      {.min = 1e-6, .max = 1e6}},
     {"volume.origin", member([](Scene& s) -> auto& { return s.volume.origin; }), I::samples,
      "world (LPS mm) position of the first voxel's centre, overriding the file's; null: the file's", "[-90, -120, 40]"},
+    {"volume.orientation", member([](Scene& s) -> auto& { return s.volume.orientation; }), I::samples,
+     "where the grid axes i, j, k point, one letter each of L/R, P/A, S/I (LPS is the identity), overriding "
+     "the file's; \"\": the file's own",
+     "\"LPI\""},
     {"image.width", member([](Scene& s) -> auto& { return s.image.width; }), I::samples, "in pixels", "24",
      {.min = 1, .max = kMaxImageSide, .show_value = true}},
     {"image.height", member([](Scene& s) -> auto& { return s.image.height; }), I::samples, "in pixels", "24",

@@ -73,6 +73,11 @@ void validate_scene(const Scene& s) {
     for (const Seed& seed : s.matte.seeds)
         check(seed.radius >= 0, "matte.seeds", "radius must be >= 0 or \"inf\"");
     check(glm::length(s.cut.normal) > 1e-12, "cut.normal", "must not be zero");
+    if (!s.volume.orientation.empty()) {
+        std::string problem;
+        check(directions_from_code(s.volume.orientation, &problem).has_value(), "volume.orientation", problem);
+        check(s.volume.orientation.size() == 3, "volume.orientation", "needs three letters, one per grid axis, such as LPI");
+    }
     if (s.volume.path.empty()) {
         check(!s.volume.size || (s.volume.size->x >= 1 && s.volume.size->y >= 1 && s.volume.size->z >= 1 &&
                                  double(s.volume.size->x) * s.volume.size->y * s.volume.size->z <= 1024.0 * 1024 * 1024),

@@ -11,7 +11,7 @@ namespace {
 
 // A phantom with the scene's spacing / origin overrides: a copy, as phantoms are built whole.
 VolumePtr with_overrides(VolumePtr phantom, const LoadOptions& o) {
-    if (!o.spacing && !o.origin) return phantom;
+    if (!o.spacing && !o.origin && o.orientation.empty()) return phantom;
     std::vector<std::string> notes;
     const io::FileGeometry g =
         io::overridden_geometry({phantom->spacing(), phantom->physical_space()}, o, "phantom " + phantom->name(), notes);
@@ -29,6 +29,7 @@ void load_scene_volume(Scene& scene, const LoadOptions& options) {
     LoadOptions o = options;
     o.spacing = v.spacing;
     o.origin = v.origin;
+    o.orientation = v.orientation;
     if (!v.path.empty()) {
         if (!v.raw.empty()) o.raw = parse_raw_layout(v.raw);
         o.frame = v.frame;

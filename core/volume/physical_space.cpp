@@ -1,6 +1,7 @@
 // The rigid map between grid space and physical (world) space, and its validity check.
 #include "physical_space.h"
 
+#include <cctype>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -34,6 +35,27 @@ std::string orientation_code(const PhysicalSpace& space) {
         code += d[major] >= 0.0 ? kPositive[major] : kNegative[major];
     }
     return code;
+}
+
+std::optional<glm::dmat3> directions_from_code(std::string_view code, std::string* problem) {
+    auto refuse = [&](const std::string& why) -> std::optional<glm::dmat3> {
+        if (problem) *problem = "orientation \"" + std::string(code) + "\" " + why;
+        return std::nullopt;
+    };
+    if (code.empty() || code.size() > 3) return refuse("needs one letter per grid axis, such as LPS or RAS");
+    // Letter pairs in LPS world order: +x / -x, +y / -y, +z / -z.
+    static constexpr std::string_view kLetters = "LRPASI";
+    glm::dmat3 d(1.0);
+    bool used[3] = {false, false, false};
+    for (std::size_t a = 0; a < code.size(); ++a) {
+        const auto n = kLetters.find(char(std::toupper(static_cast<unsigned char>(code[a]))));
+        if (n == std::string_view::npos) return refuse("has a letter that is not one of L, R, P, A, S, I");
+        if (used[n / 2]) return refuse("names the " + std::string(n / 2 == 0 ? "L-R" : n / 2 == 1 ? "P-A" : "S-I") + " axis twice");
+        used[n / 2] = true;
+        d[int(a)] = glm::dvec3(0.0);
+        d[int(a)][int(n / 2)] = n % 2 == 0 ? 1.0 : -1.0;
+    }
+    return d;
 }
 
 const char* PhysicalSpace::problem() const {

@@ -1,7 +1,9 @@
 // Where a volume's grid sits in the patient's physical space (LPS millimetres): origin and axes.
 #pragma once
 
+#include <optional>
 #include <string>
+#include <string_view>
 
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
@@ -38,5 +40,10 @@ struct PhysicalSpace {
 // that the axis points toward most, as DICOM viewers and nifticlib name them ("to" letters).
 // The identity is "LPS"; a NIfTI-style RAS grid is "RAS".
 std::string orientation_code(const PhysicalSpace& space);
+
+// The inverse for signed-permutation grids: the directions that `code` names, one "to" letter
+// per grid axis (up to three; axes past the code keep the identity). std::nullopt, with
+// `problem` saying why, when a letter is not one of L/R, P/A, S/I or a pair is used twice.
+std::optional<glm::dmat3> directions_from_code(std::string_view code, std::string* problem = nullptr);
 
 }  // namespace vs

@@ -1,5 +1,6 @@
-// Scene keys volume.spacing / volume.origin: they override the file's geometry with a note, and
-// survive a session (scene file) round trip; with them the file's own geometry comes back.
+// Scene keys volume.spacing / volume.origin / volume.orientation: they override the file's
+// geometry with a note, and survive a session (scene file) round trip; with them the file's own
+// geometry comes back.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include "core/scene_file/scene_json.h"
 #include "core/scene_file/scene_volume.h"
 #include "core/view/camera.h"
+#include "core/view/standard_views.h"
 
 namespace vs {
 namespace {
@@ -96,6 +98,58 @@ TEST(VolumeGeometryKeys, SetFromTheCommandLineSyntax) {
     nlohmann::json bad = scene_to_json(default_scene());
     apply_override(bad, "volume.spacing=[1,0,1]");
     EXPECT_THROW(validate_scene(scene_from_json(bad)), SceneError);
+}
+
+// A file that states no orientation (spacings only) and stores its slices from the top down,
+// like the CT head: volume.orientation "LPI" names that, and the volume then opens upright.
+TEST(VolumeGeometryKeys, OrientationOverridesAFileThatStatesNone) {
+    const auto folder = temp_folder("orientation");
+    std::filesystem::create_directories(folder);
+    Scene s;
+    s.volume.path = (folder / "top_down.nhdr").string();
+    // Voxel (0, 0, 0) is the bright one: the top of the object, if slices run downward.
+    std::ofstream(s.volume.path) << "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 2 3\nspacings: 1 1 2\n"
+                                    "encoding: ascii\n\n9 0 0 0 0 0 0 0 0 0 0 0\n";
+    load_scene_volume(s);
+    EXPECT_FALSE(s.volume.data->physical_space().anatomical);
+    EXPECT_TRUE(s.volume.data->notes().empty());
+
+    s.volume.orientation = "LPI";
+    validate_scene(s);
+    load_scene_volume(s);
+    const Volume& v = *s.volume.data;
+    EXPECT_TRUE(v.physical_space().anatomical);
+    EXPECT_EQ(orientation_code(v.physical_space()), "LPI");
+    EXPECT_EQ(v.physical_space().directions[2], glm::dvec3(0, 0, -1));
+    ASSERT_EQ(v.notes().size(), 1u);
+    EXPECT_NE(v.notes()[0].find("volume.orientation LPI overrides the stored LPS (assumed"), std::string::npos)
+        << v.notes()[0];
+    // The bright voxel is now the highest point of the world box, and the default view looks at
+    // it from the front with superior up.
+    const glm::dvec3 bright = v.physical_space().world_from_grid(glm::dvec3(0.0));
+    EXPECT_DOUBLE_EQ(bright.z, world_box(v).hi.z);
+    const CameraSettings view = default_view(v, 1.0);
+    EXPECT_EQ(view.up, glm::dvec3(0, 0, 1));
+
+    // Round trip through a session file.
+    const std::string session = (folder / "session.json").string();
+    save_scene_file(s, session);
+    EXPECT_EQ(load_scene_file(session).volume.orientation, "LPI");
+    std::filesystem::remove_all(folder);
+}
+
+TEST(VolumeGeometryKeys, BadOrientationCodesAreRefusedByName) {
+    for (const char* code : {"LPX", "LLS", "LP", "LPSI"}) {
+        SCOPED_TRACE(code);
+        Scene s = default_scene();
+        s.volume.orientation = code;
+        try {
+            validate_scene(s);
+            ADD_FAILURE() << "accepted";
+        } catch (const SceneError& e) {
+            EXPECT_NE(std::string(e.what()).find("volume.orientation"), std::string::npos) << e.what();
+        }
+    }
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // The explorer's standard views, reset view, slicer orientation and window/level drag, end to
 // end under Xvfb through replayed clicks, keys and drags.
+#include <cmath>
 #include <fstream>
 
 #include <glm/geometric.hpp>
@@ -86,6 +87,46 @@ TEST(ExplorerViews, TheSlicerStartsAxialAndARightDragSetsTheWindow) {
     const RegionDiff d = diff_in_rect(read_image(dir + "/before.png"), read_image(dir + "/after.png"), slicer);
     EXPECT_GT(d.total, int(0.05 * (slicer[2] - slicer[0]) * (slicer[3] - slicer[1]))) << "the slice re-greyed";
     EXPECT_TRUE(r.state["seeds"].size() == 1) << "a right-drag plants no seed";
+}
+
+// A volume whose file states no orientation and stores its slices from the top down: the
+// information pane's "Flip S-I" reads it again as LPI, which turns it upright (superior up in the
+// anterior view), keeps its maps, and tells the user what it did.
+TEST(ExplorerViews, FlipSIInTheInformationPaneTurnsAnUnorientedVolumeUpright) {
+    const std::string dir = test_folder("flip_si");
+    const std::string path = dir + "/top_down.nhdr";
+    {
+        std::ofstream out(path);
+        out << "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 16 16 16\nspacings: 1 1 2\nencoding: ascii\n\n";
+        for (int k = 0; k < 16; ++k)
+            for (int j = 0; j < 16; ++j)
+                for (int i = 0; i < 16; ++i) out << (std::hypot(i - 7.5, j - 7.5, k - 4.0) < 5.0 ? 200 : 0) << ' ';
+    }
+    // The information pane sits at the foot of the controls: scroll there first.
+    const json scroll = json::array({move_to(60, 300), {{"type", "wheel"}, {"dy", -30}}, {{"type", "wait"}, {"frames", 3}},
+                                     {{"type", "wheel"}, {"dy", -30}}, {{"type", "wait"}, {"frames", 3}}});
+    json find = {{{"type", "wait_idle"}}};
+    append(find, scroll);
+    const ExplorerRun layout = run_explorer(dir, {path}, find);
+    ASSERT_EQ(layout.exit_code, 0) << layout.log;
+    ASSERT_TRUE(layout.state["rects"].contains("flip_si")) << layout.state["rects"];
+    EXPECT_EQ(layout.state["scene"]["volume"]["orientation"], "");
+    const json maps = layout.state["scene"]["opacity_map"];
+
+    json events = {{{"type", "wait_idle"}}};
+    append(events, scroll);
+    append(events, click_on(layout.state, "flip_si"));
+    append(events, {kPark, {{"type", "wait"}, {"frames", 10}}, {{"type", "wait_idle"}}});
+    const ExplorerRun r = run_explorer(dir, {path}, events);
+    ASSERT_EQ(r.exit_code, 0) << r.log;
+    EXPECT_EQ(r.state["scene"]["volume"]["orientation"], "LPI") << r.state["message"];
+    const std::string message = r.state["message"]["text"].get<std::string>();
+    EXPECT_NE(message.find("Showing orientation LPI"), std::string::npos) << message;
+    EXPECT_NE(message.find("overrides the stored LPS"), std::string::npos) << message;
+    EXPECT_EQ(vec(r.state["scene"]["camera"]["up"]), glm::dvec3(0, 0, 1));
+    EXPECT_EQ(vec(r.state["scene"]["camera"]["eye_dir"]), glm::dvec3(0, -1, 0));
+    EXPECT_EQ(r.state["scene"]["opacity_map"], maps) << "the maps must stay";
+    EXPECT_EQ(r.state["render"]["error"], "");
 }
 
 }  // namespace

@@ -28,6 +28,13 @@ struct SlicerState {
     SlicerLook look;              // orientation, greyscale window or colour map
 };
 
+// The open file read again with other volume settings (another frame of a 4-D file, a corrected
+// spacing, origin or orientation): only the data is swapped when it arrives.
+struct VolumeRequest {
+    VolumeSettings volume;   // data empty
+    std::string label;       // "frame 3", "orientation LPI"
+};
+
 struct Message {
     std::string text;
     bool error = false;
@@ -48,7 +55,7 @@ struct ExplorerState {
     SlicerState slicer;
     CameraSettings opened_camera;  // the camera the scene opened with, for "Reset view"
     bool keep_maps = false;        // a newly opened volume keeps the current maps (when they suit it)
-    std::optional<int> requested_frame;  // the frame slider asks for another frame of a 4-D file
+    std::optional<VolumeRequest> requested_volume;  // the frame slider or the information pane asks
     Message message;
     std::vector<std::string> recent;
     std::string open_path, scene_path, export_path;
