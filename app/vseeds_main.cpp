@@ -22,6 +22,8 @@ int main(int argc, char** argv) {
     app.add_option("--state", o.state, "write seeds, messages, render status and the scene as JSON at exit");
     app.add_option("--config-dir", o.explorer.config_dir, "keep recent files and pane sizes in this folder "
                    "(default: $XDG_CONFIG_HOME/vseeds; headless runs keep none unless given one)");
+    app.add_option("--ui-scale", o.ui_scale, "text and widget scale, e.g. 1.5 (default: the monitor's content scale)")
+        ->check(CLI::Range(0.5f, 4.0f));
     app.add_option("--timeout", o.timeout_s, "headless runs give up after this many seconds (default 300)");
     CLI11_PARSE(app, argc, argv);
     if (!size.empty() && std::sscanf(size.c_str(), "%dx%d", &o.width, &o.height) != 2) {

@@ -105,7 +105,9 @@ GLFWwindow* open_window(const AppOptions& options, bool headless) {
     glfwGetWindowContentScale(window, &sx, &sy);
     IMGUI_CHECKVERSION();
     ImGui::CreateContext();
-    set_up_style(std::max(sy, 1.0f));
+    // The monitor's content scale (GLFW reports it for HiDPI screens and desktop scaling) unless
+    // the user chose one; below 1 text becomes unreadable, so the monitor's is not taken below 1.
+    set_up_style(options.ui_scale > 0.0f ? options.ui_scale : std::max(sy, 1.0f));
     ImGui_ImplGlfw_InitForOpenGL(window, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
     return window;

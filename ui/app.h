@@ -15,6 +15,7 @@ struct AppOptions {
     std::string screenshot;          // write the window's pixels here, then exit
     std::string state;               // write Explorer::state_json here at exit
     double timeout_s = 300.0;        // headless runs give up after this long
+    float ui_scale = 0.0f;           // text and widget scale; 0: the monitor's content scale
 };
 
 // Runs until the window closes (or, headless, until the replay and screenshot are done).

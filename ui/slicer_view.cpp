@@ -6,6 +6,7 @@
 // resolution once still.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <glm/geometric.hpp>
 #include <imgui.h>
@@ -183,12 +184,12 @@ bool slicer_view(ExplorerState& st, SliceDisplay& display, double now) {
         const char* hint = hover.part == HandlePart::marker   ? "drag: move seed"
                            : hover.part == HandlePart::circle ? "drag: radius"
                                                               : "click: new seed";
-        const std::string probe = probe_text(volume, probe_voxel(volume, p)) + "   " + hint;
-        ImGui::TextUnformatted(probe.c_str());
+        hint_line(probe_text(volume, probe_voxel(volume, p)) + " ", {hint}, false);
     } else {
-        ImGui::TextDisabled("offset %.1f%s  click: new seed  drag: turn  shift-drag: pan  right-drag: "
-                            "window/level  wheel: move",
-                            offset, moving ? "  (coarse)" : "");
+        char lead[64];
+        std::snprintf(lead, sizeof lead, "offset %.1f%s", offset, moving ? "  (coarse)" : "");
+        hint_line(lead, {"click: new seed", "drag: turn", "shift-drag: pan", "right-drag: window/level", "wheel: move"},
+                  true);
     }
     return changed;
 }

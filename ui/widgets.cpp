@@ -15,6 +15,33 @@ void same_line_if_room(float width) {
     if (line_end <= ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x) ImGui::SameLine();
 }
 
+void hint_line(const std::string& lead, std::initializer_list<const char*> hints, bool dim) {
+    const float room = ImGui::GetContentRegionAvail().x;
+    const float gap = ImGui::CalcTextSize("  ").x, more = ImGui::CalcTextSize("  (more)").x;
+    std::string line = lead, all;
+    float width = ImGui::CalcTextSize(lead.c_str()).x;
+    bool cut = false;
+    for (const char* h : hints) {
+        all += std::string(all.empty() ? "" : "\n") + h;
+        if (cut) continue;
+        const float w = gap + ImGui::CalcTextSize(h).x;
+        // The last hint needs no room for "(more)" after it.
+        const bool last = h == *(hints.end() - 1);
+        if (width + w + (last ? 0.0f : more) > room) {
+            cut = true;
+            continue;
+        }
+        line += std::string(line.empty() ? "" : "  ") + h;
+        width += w;
+    }
+    if (cut) line += "  (more)";
+    if (dim)
+        ImGui::TextDisabled("%s", line.c_str());
+    else
+        ImGui::TextUnformatted(line.c_str());
+    if (cut) tooltip(all.c_str());
+}
+
 void tooltip(const char* text) {
     if (text && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", text);
 }

@@ -2,6 +2,9 @@
 // returns true on the frame the value changed.
 #pragma once
 
+#include <initializer_list>
+#include <string>
+
 #include <glm/vec3.hpp>
 
 namespace vs::ui {
@@ -9,6 +12,10 @@ namespace vs::ui {
 // SameLine() when an item `width` pixels wide still fits on the current line, else a new line:
 // labels wrap instead of being clipped in a narrow pane.
 void same_line_if_room(float width);
+
+// One status line: `lead`, then as many of `hints` as fit the pane's width; when some do not, a
+// "(more)" whose tooltip lists them all, so nothing is cut mid-word at any width or text scale.
+void hint_line(const std::string& lead, std::initializer_list<const char*> hints, bool dim);
 
 // Shows `text` as the tooltip of the last item when it is hovered.
 void tooltip(const char* text);
