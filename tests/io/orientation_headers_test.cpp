@@ -172,6 +172,22 @@ TEST(OrientationHeaders, MetaImageTransformMatrixRowsAreAxisDirections) {
     EXPECT_EQ(orientation_code(s), "PSL");
 }
 
+// A file ITK 5.2 wrote itself (tests/io/fixtures/itk_oriented_writer.cxx, built against Debian's
+// libinsighttoolkit5-dev): an axis swap with flips, anisotropic spacing and an offset. ITK's
+// TransformIndexToPhysicalPoint put its one bright voxel, index (2, 1, 3), at (1, -21, 32); it
+// wrote TransformMatrix "0 -1 0 0 0 1 -1 0 0" and AnatomicalOrientation "PIL".
+TEST(OrientationHeaders, MetaImageWrittenByItkPutsItsVoxelWhereItkDoes) {
+    const VolumePtr v = load_volume(VSEEDS_SOURCE_DIR "/tests/io/fixtures/itk_oriented.mha");
+    ASSERT_EQ(v->dims(), glm::ivec3(3, 4, 5));
+    EXPECT_EQ(v->at(2, 1, 3), 255.0f);
+    const PhysicalSpace& s = v->physical_space();
+    const glm::dvec3 world = s.world_from_grid(glm::dvec3(2, 1, 3) * v->spacing());
+    EXPECT_NEAR(glm::length(world - glm::dvec3(1, -21, 32)), 0.0, 1e-9) << world.x << " " << world.y << " " << world.z;
+    // ITK's "from" letters PIL name the same grid as our "to" letters ASR.
+    EXPECT_EQ(orientation_code(s), "ASR");
+    EXPECT_TRUE(s.anatomical);
+}
+
 // The series' origin is the ImagePositionPatient GDCM reports for the first slice along the
 // normal, its directions GDCM's cosines and their cross product; Modality is kept.
 TEST(OrientationHeaders, DicomSeriesMatchesGdcmsFirstSlice) {
