@@ -1,10 +1,7 @@
 // DICOM: synthetic series written with GDCM's ImageWriter — sorting along the slice normal,
 // rescale, spacing — and the series problems a folder can have.
 #include <gdcmAttribute.h>
-#include <gdcmImageWriter.h>
-#include <gdcmMediaStorage.h>
 #include <gdcmReader.h>
-#include <gdcmUIDGenerator.h>
 #include <gdcmWriter.h>
 #include <gtest/gtest.h>
 
@@ -12,74 +9,22 @@
 #include <filesystem>
 
 #include "core/io/load_volume.h"
+#include "dicom_slice_writer.h"
 #include "io_test_helpers.h"
 
 namespace vs {
 namespace {
 
 using test::Grid;
-
-struct SliceSpec {
-    int columns = 5, rows = 4;
-    glm::dvec3 position{0.0};
-    const double* cosines = nullptr;  // row then column direction; axial when null
-    double slope = 1.0, intercept = 0.0;
-    std::string series_uid;
-    bool monochrome1 = false;
-};
-
-// One CT slice of int16 values through GDCM's writer, with ImagePositionPatient,
-// ImageOrientationPatient, PixelSpacing (0.7, 0.6) and RescaleSlope/Intercept.
-void write_slice(const std::string& path, const SliceSpec& spec, const std::vector<double>& values) {
-    static const double kAxial[6] = {1, 0, 0, 0, 1, 0};
-    gdcm::ImageWriter writer;
-    gdcm::Image& image = writer.GetImage();
-    // Three dimensions (depth 1): with two, GDCM keeps only x and y of the origin.
-    image.SetNumberOfDimensions(3);
-    image.SetDimension(2, 1);
-    image.SetDimension(0, unsigned(spec.columns));
-    image.SetDimension(1, unsigned(spec.rows));
-    image.SetPixelFormat(gdcm::PixelFormat::INT16);
-    image.SetPhotometricInterpretation(spec.monochrome1 ? gdcm::PhotometricInterpretation::MONOCHROME1
-                                                        : gdcm::PhotometricInterpretation::MONOCHROME2);
-    image.SetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
-    const double origin[3] = {spec.position.x, spec.position.y, spec.position.z};
-    image.SetOrigin(origin);
-    image.SetDirectionCosines(spec.cosines ? spec.cosines : kAxial);
-    image.SetSpacing(0, 0.7);
-    image.SetSpacing(1, 0.6);
-    image.SetSpacing(2, 1.0);
-    image.SetSlope(spec.slope);
-    image.SetIntercept(spec.intercept);
-    const auto bytes = test::encode_samples(values, ScalarType::i16, false);
-    gdcm::DataElement pixels(gdcm::Tag(0x7fe0, 0x0010));
-    pixels.SetByteValue(reinterpret_cast<const char*>(bytes.data()), uint32_t(bytes.size()));
-    image.SetDataElement(pixels);
-
-    gdcm::DataSet& ds = writer.GetFile().GetDataSet();
-    gdcm::Attribute<0x0008, 0x0016> sop_class;  // CT Image Storage: the image plane module is kept
-    sop_class.SetValue(gdcm::MediaStorage::GetMSString(gdcm::MediaStorage::CTImageStorage));
-    ds.Replace(sop_class.GetAsDataElement());
-    gdcm::Attribute<0x0008, 0x0060> modality;
-    modality.SetValue("CT");
-    ds.Replace(modality.GetAsDataElement());
-    gdcm::Attribute<0x0020, 0x000e> series;
-    series.SetValue(spec.series_uid);
-    ds.Replace(series.GetAsDataElement());
-    writer.SetFileName(path.c_str());
-    ASSERT_TRUE(writer.Write()) << "GDCM could not write " << path;
-}
+using test::new_series_uid;
+using test::SliceSpec;
+using test::write_slice;
 
 std::vector<double> slice_values(const Grid& grid, int k) {
     std::vector<double> out;
     for (int j = 0; j < grid.ny; ++j)
         for (int i = 0; i < grid.nx; ++i) out.push_back(grid.value(i, j, k));
     return out;
-}
-
-std::string new_series_uid() {
-    gdcm::UIDGenerator generator;
-    return generator.Generate();
 }
 
 // Writes the grid's slices with positions ascending along `normal` but file names in

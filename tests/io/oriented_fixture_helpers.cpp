@@ -1,10 +1,6 @@
 // Writes one world object on differently oriented grids through teem, nifticlib, GDCM and a MetaImage header.
 #include "oriented_fixture_helpers.h"
 
-#include <gdcmAttribute.h>
-#include <gdcmImageWriter.h>
-#include <gdcmMediaStorage.h>
-#include <gdcmUIDGenerator.h>
 #include <gtest/gtest.h>
 #include <nifti2_io.h>
 #include <teem/nrrd.h>
@@ -14,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "dicom_slice_writer.h"
 #include "io_test_helpers.h"
 
 namespace vs::test {
@@ -137,49 +134,23 @@ void write_metaimage_oriented(const std::string& path, const StoredGrid& g) {
 }
 
 void write_dicom_oriented(const std::string& folder, const StoredGrid& g) {
-    gdcm::UIDGenerator uid;
-    const std::string series = uid.Generate();
+    SliceSpec spec;
+    spec.columns = g.dims.x;
+    spec.rows = g.dims.y;
+    spec.series_uid = new_series_uid();
     const glm::dvec3 row = g.space.directions[0], column = g.space.directions[1];
     const double cosines[6] = {row.x, row.y, row.z, column.x, column.y, column.z};
+    spec.cosines = cosines;
+    spec.column_spacing = g.spacing.x;
+    spec.row_spacing = g.spacing.y;
+    spec.slice_spacing = g.spacing.z;
     const std::size_t slice = std::size_t(g.dims.x) * g.dims.y;
     for (int k = 0; k < g.dims.z; ++k) {
-        gdcm::ImageWriter writer;
-        gdcm::Image& image = writer.GetImage();
-        image.SetNumberOfDimensions(3);  // with two, GDCM keeps only x and y of the origin
-        image.SetDimension(0, unsigned(g.dims.x));
-        image.SetDimension(1, unsigned(g.dims.y));
-        image.SetDimension(2, 1);
-        image.SetPixelFormat(gdcm::PixelFormat::INT16);
-        image.SetPhotometricInterpretation(gdcm::PhotometricInterpretation::MONOCHROME2);
-        image.SetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
-        const glm::dvec3 p = g.space.world_from_grid({0.0, 0.0, k * g.spacing.z});
-        const double origin[3] = {p.x, p.y, p.z};
-        image.SetOrigin(origin);
-        image.SetDirectionCosines(cosines);
-        image.SetSpacing(0, g.spacing.x);
-        image.SetSpacing(1, g.spacing.y);
-        image.SetSpacing(2, g.spacing.z);
-        std::vector<double> values(g.values.begin() + std::ptrdiff_t(k * slice),
-                                   g.values.begin() + std::ptrdiff_t((k + 1) * slice));
-        for (double& v : values) v = std::round(v);
-        const auto bytes = encode_samples(values, ScalarType::i16, false);
-        gdcm::DataElement pixels(gdcm::Tag(0x7fe0, 0x0010));
-        pixels.SetByteValue(reinterpret_cast<const char*>(bytes.data()), uint32_t(bytes.size()));
-        image.SetDataElement(pixels);
-        gdcm::DataSet& ds = writer.GetFile().GetDataSet();
-        gdcm::Attribute<0x0008, 0x0016> sop_class;
-        sop_class.SetValue(gdcm::MediaStorage::GetMSString(gdcm::MediaStorage::CTImageStorage));
-        ds.Replace(sop_class.GetAsDataElement());
-        gdcm::Attribute<0x0008, 0x0060> modality;
-        modality.SetValue("CT");
-        ds.Replace(modality.GetAsDataElement());
-        gdcm::Attribute<0x0020, 0x000e> series_uid;
-        series_uid.SetValue(series);
-        ds.Replace(series_uid.GetAsDataElement());
+        spec.position = g.space.world_from_grid({0.0, 0.0, k * g.spacing.z});
+        const std::vector<double> values(g.values.begin() + std::ptrdiff_t(k * slice),
+                                         g.values.begin() + std::ptrdiff_t((k + 1) * slice));
         // File names against slice order, so only the position sort gets it right.
-        const std::string path = folder + "/IM" + std::to_string(1000 - k) + ".dcm";
-        writer.SetFileName(path.c_str());
-        ASSERT_TRUE(writer.Write()) << "GDCM could not write " << path;
+        write_slice(folder + "/IM" + std::to_string(1000 - k) + ".dcm", spec, values);
     }
 }
 

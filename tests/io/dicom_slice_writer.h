@@ -1,0 +1,29 @@
+// One synthetic DICOM slice written with GDCM's ImageWriter, with the image plane module a
+// reader needs: the one writer the io and ui tests build their series from.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+namespace vs::test {
+
+struct SliceSpec {
+    int columns = 5, rows = 4;
+    glm::dvec3 position{0.0};
+    const double* cosines = nullptr;  // row then column direction; axial when null
+    double slope = 1.0, intercept = 0.0;
+    std::string series_uid;
+    bool monochrome1 = false;
+    // Unequal by default, so a reader that swaps rows and columns is caught.
+    double column_spacing = 0.7, row_spacing = 0.6, slice_spacing = 1.0;
+};
+
+// `values` (rows x columns, row-major; rounded to int16) as a CT slice at `path`. Throws
+// std::runtime_error when GDCM cannot write it.
+void write_slice(const std::string& path, const SliceSpec& spec, const std::vector<double>& values);
+
+std::string new_series_uid();
+
+}  // namespace vs::test
