@@ -1,6 +1,7 @@
 // The fresh pass that fills the lazy sample cache and composites each pixel from what it stored.
 #include "core/render/cached_pixels.h"
 #include "core/render/render_passes.h"
+#include "core/util/memory_budget.h"
 
 namespace vs {
 namespace {
@@ -17,7 +18,9 @@ std::vector<RayGeometry> frame_rays(const Frame& f) {
 
 // The finest cache the budget holds: 1 (every pixel), 4 (the progressive base level) or 0 (none).
 int cache_stride(const Frame& f, const std::vector<RayGeometry>& rays) {
-    const double budget = f.scene.render.cache_budget_mb * 1024.0 * 1024.0;
+    const auto& mb = f.scene.render.cache_budget_mb;
+    const double budget =
+        mb ? *mb * 1024.0 * 1024.0 : double(default_cache_budget(available_memory_bytes(), f.caches.samples.bytes()));
     const int bits = f.scene.sampling.value_bits;
     if (double(SampleCache::bytes_needed(rays, f.width(), 1, bits)) <= budget) return 1;
     if (double(SampleCache::bytes_needed(rays, f.width(), 4, bits)) <= budget) return 4;

@@ -165,7 +165,9 @@ struct RenderSettings {
     bool overlay = true;
     bool progressive = true;
     double ert = 0.0;            // early ray termination threshold on transmittance; 0 = off
-    double cache_budget_mb = 2048;
+    // Over it only the progressive base level is cached; null: half of the memory available
+    // (default_cache_budget).
+    std::optional<double> cache_budget_mb;
     bool reference = false;      // double precision, 1/16 voxel step, no cache, no ERT
 };
 

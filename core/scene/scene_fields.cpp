@@ -148,7 +148,8 @@ const SceneField kFields[] = {
     {"render.ert", member([](Scene& s) -> auto& { return s.render.ert; }), I::composite,
      "early ray termination threshold on transmittance; 0: off", "0.1", {.min = 0, .max = 1, .max_open = true}},
     {"render.cache_budget_mb", member([](Scene& s) -> auto& { return s.render.cache_budget_mb; }), I::none,
-     "over it only the progressive base level is cached", "100", {.min = 0}},
+     "over it only the progressive base level is cached; null: half of the memory available when the render "
+     "starts (plus what the cache already holds)", "100", {.min = 0}},
     {"render.reference", member([](Scene& s) -> auto& { return s.render.reference; }), I::samples,
      "double precision, 1/16 voxel steps, no cache, no ERT", "true"},
 };

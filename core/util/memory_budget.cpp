@@ -43,6 +43,12 @@ std::optional<std::uint64_t> available_memory_bytes() {
     return mem ? mem : group;
 }
 
+std::uint64_t default_cache_budget(std::optional<std::uint64_t> available, std::uint64_t already_held) {
+    // Half, so the volume, the image and the rest of the machine keep the other half.
+    if (!available) return std::uint64_t(2048) << 20;
+    return (*available + already_held) / 2;
+}
+
 std::string format_bytes(std::uint64_t bytes) {
     static constexpr const char* kUnits[] = {"bytes", "KB", "MB", "GB", "TB", "PB", "EB"};
     double value = double(bytes);

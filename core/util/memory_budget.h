@@ -13,6 +13,11 @@ namespace vs {
 // when neither can be read (then no estimate is refused).
 std::optional<std::uint64_t> available_memory_bytes();
 
+// The sample cache's budget when the scene sets none: half of the memory available now plus
+// what the cache already holds (a refill frees that first, so counting it keeps the budget
+// steady from render to render), or 2 GiB when the available memory cannot be read.
+std::uint64_t default_cache_budget(std::optional<std::uint64_t> available, std::uint64_t already_held);
+
 // "1.5 GB", "340 MB", "12 KB": sizes in messages, decimal units as `free -h --si` prints them.
 std::string format_bytes(std::uint64_t bytes);
 

@@ -211,7 +211,7 @@ TEST(SampleCache, OverBudgetKeepsOnlyTheBaseLevelAndStaysCorrect) {
     RenderCaches small;
     const RenderResult base = render(tight, small, never);
     EXPECT_EQ(base.stats.cache_stride, 4);
-    EXPECT_LE(base.stats.cache_bytes, tight.render.cache_budget_mb * 1024 * 1024);
+    EXPECT_LE(base.stats.cache_bytes, *tight.render.cache_budget_mb * 1024 * 1024);
     tight.opacity_map.explicit_points()[2].alpha = 0.2;
     const RenderResult edited = render(tight, small, never);
     EXPECT_EQ(edited.stats.path, RenderPath::recomposite);

@@ -48,7 +48,7 @@ TEST(SceneJson, DesignExampleParsesAndMissingKeysTakeDefaults) {
     EXPECT_EQ(s.volume.path, "/data/scenes/CThead.nhdr");
     EXPECT_EQ(s.colour_map.keys()->size(), 3u);
     EXPECT_EQ(s.matte.seeds[0].radius, 40);
-    EXPECT_EQ(s.render.cache_budget_mb, 2048);  // absent: default
+    EXPECT_FALSE(s.render.cache_budget_mb.has_value());  // absent: a share of the memory available
     const Scene empty = scene_from_json(json::object());
     EXPECT_EQ(empty.image.width, 512);
     EXPECT_EQ(empty.volume.phantom, "head");

@@ -31,6 +31,15 @@ TEST(MemoryBudget, AvailableMemoryIsReadOnLinux) {
     EXPECT_GT(*available, 0u);
 }
 
+TEST(MemoryBudget, TheDefaultCacheBudgetIsHalfOfWhatIsAvailableCountingTheCacheItself) {
+    const std::uint64_t gib = std::uint64_t(1) << 30;
+    EXPECT_EQ(default_cache_budget(8 * gib, 0), 4 * gib);
+    // A cache of 1 GiB already held: 7 GiB left available gives the same budget as before.
+    EXPECT_EQ(default_cache_budget(7 * gib, gib), 4 * gib);
+    EXPECT_EQ(default_cache_budget(std::nullopt, 0), 2 * gib);
+    EXPECT_EQ(default_cache_budget(0, 0), 0u);
+}
+
 TEST(MemoryBudget, BadAllocBecomesASentence) {
     const std::string m = error_message(std::bad_alloc());
     EXPECT_EQ(m.find("std::bad_alloc"), std::string::npos) << m;
