@@ -1,80 +1,146 @@
-// Central-difference and Sobel gradients in world units, one-sided at the borders.
+// Building the compact cells (two passes: the gradient's largest component, then the integers) and the exact reference fetch.
 #include "gradient_volume.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <vector>
 
+#include "core/io/loader_support.h"
 #include "core/util/parallel_for.h"
 
 namespace vs {
 
-GradientVolume::GradientVolume(const Volume& v, GradientMethod method)
-    : dims_(v.dims()), cells_(v.voxel_count()) {
-    max_index_ = glm::vec3(dims_ - 1);
-    last_cell_ = glm::max(dims_ - 2, glm::ivec3(0));
-    step_ = glm::ivec3(dims_.x > 1 ? 1 : 0, dims_.y > 1 ? dims_.x : 0,
-                       dims_.z > 1 ? dims_.x * dims_.y : 0);
-    const glm::dvec3 sp = v.spacing();
-    const glm::ivec3 n = dims_;
-    auto at = [&](int i, int j, int k) {
-        return double(v.at(std::clamp(i, 0, n.x - 1), std::clamp(j, 0, n.y - 1),
-                           std::clamp(k, 0, n.z - 1)));
+// The memory check before loading counts these cells.
+static_assert(sizeof(CompactCell) == io::kCellBytesPerVoxel);
+
+namespace {
+
+// Calls body(k, index, value, gx, gy, gz) for every voxel of slice k, in order, the gradient in
+// float as the cells have always been built. Interior voxels with central differences need
+// none of the operator's border handling.
+template <class Body>
+void slice_gradients(const Volume& v, const GradientOperator& op, int k, const Body& body) {
+    const glm::ivec3 n = v.dims();
+    auto index = [&](int i, int j) { return (std::size_t(k) * n.y + j) * n.x + i; };
+    auto general = [&](int i, int j) {
+        const glm::dvec4 c = op.cell(i, j, k);
+        body(index(i, j), float(c.x), float(c.y), float(c.z), float(c.w));
     };
-    // The distance between the two samples a difference spans: 2 inside, 1 at a border
-    // (one-sided), and no derivative at all along a single-voxel axis.
-    auto span = [&](int i, int count) {
-        return double(std::min(i + 1, count - 1) - std::max(i - 1, 0));
-    };
-    // d/daxis at (i,j,k) with the smoothing weights w(-1), w(0), w(+1) across the other two axes.
-    auto derivative = [&](int i, int j, int k, int axis, bool sobel) {
-        glm::ivec3 p(i, j, k), e(0);
-        e[axis] = 1;
-        const double h = span(p[axis], n[axis]);
-        if (h == 0.0) return 0.0;
-        glm::ivec3 u(0), w(0);
-        u[(axis + 1) % 3] = 1;
-        w[(axis + 2) % 3] = 1;
-        double sum = 0.0, weight = 0.0;
-        for (int a = -1; a <= 1; ++a) {
-            for (int b = -1; b <= 1; ++b) {
-                if (!sobel && (a != 0 || b != 0)) continue;
-                const double wt = (a == 0 ? 2.0 : 1.0) * (b == 0 ? 2.0 : 1.0);
-                const glm::ivec3 q = p + u * a + w * b;
-                const glm::ivec3 hi = glm::min(q + e, n - 1), lo = glm::max(q - e, glm::ivec3(0));
-                sum += wt * (at(hi.x, hi.y, hi.z) - at(lo.x, lo.y, lo.z));
-                weight += wt;
-            }
-        }
-        return sum / weight / (h * sp[axis]);
-    };
-    const bool sobel = method == GradientMethod::sobel;
-    // Interior voxels with central differences need none of the general border handling.
-    const glm::dvec3 inv2h = 0.5 / sp;
+    if (op.sobel() || k == 0 || k + 1 >= n.z || n.x <= 2 || n.y <= 2) {
+        for (int j = 0; j < n.y; ++j)
+            for (int i = 0; i < n.x; ++i) general(i, j);
+        return;
+    }
+    const glm::dvec3 inv2h = 0.5 / v.spacing();
     const std::size_t sx = 1, sy = std::size_t(n.x), sz = std::size_t(n.x) * n.y;
     const float* data = v.values().data();
-    parallel_for(0, n.z, [&](int k) {
-        if (!sobel && k > 0 && k + 1 < n.z && n.x > 2 && n.y > 2) {
-            for (int j = 0; j < n.y; ++j) {
-                for (int i = 0; i < n.x; ++i) {
-                    if (j == 0 || j + 1 == n.y || i == 0 || i + 1 == n.x) {
-                        cells_[index(i, j, k)] = glm::vec4(v.at(i, j, k), derivative(i, j, k, 0, false),
-                                                           derivative(i, j, k, 1, false), derivative(i, j, k, 2, false));
-                        continue;
-                    }
-                    const std::size_t c = index(i, j, k);
-                    cells_[c] = glm::vec4(data[c], float((data[c + sx] - data[c - sx]) * inv2h.x),
-                                          float((data[c + sy] - data[c - sy]) * inv2h.y),
-                                          float((data[c + sz] - data[c - sz]) * inv2h.z));
-                }
+    for (int j = 0; j < n.y; ++j) {
+        for (int i = 0; i < n.x; ++i) {
+            if (j == 0 || j + 1 == n.y || i == 0 || i + 1 == n.x) {
+                general(i, j);
+                continue;
             }
-            return;
+            const std::size_t c = index(i, j);
+            body(c, data[c], float((data[c + sx] - data[c - sx]) * inv2h.x), float((data[c + sy] - data[c - sy]) * inv2h.y),
+                 float((data[c + sz] - data[c - sz]) * inv2h.z));
         }
-        for (int j = 0; j < n.y; ++j)
-            for (int i = 0; i < n.x; ++i)
-                cells_[index(i, j, k)] =
-                    glm::vec4(v.at(i, j, k), derivative(i, j, k, 0, sobel),
-                              derivative(i, j, k, 1, sobel), derivative(i, j, k, 2, sobel));
+    }
+}
+
+// The first pass: the largest gradient component and whether every value - min is an integer.
+CellQuantisation measure(const Volume& v, const GradientOperator& op) {
+    const int nz = v.nz();
+    std::vector<float> slice_max(std::size_t(nz), 0.0f);
+    std::vector<std::uint8_t> slice_integral(std::size_t(nz), 1);
+    const double min = v.range().min;
+    parallel_for(0, nz, [&](int k) {
+        float m = 0.0f;
+        bool integral = true;
+        slice_gradients(v, op, k, [&](std::size_t, float value, float gx, float gy, float gz) {
+            m = std::max({m, std::abs(gx), std::abs(gy), std::abs(gz)});
+            const double d = double(value) - min;  // exact: both are floats
+            integral = integral && d == std::floor(d);
+        });
+        slice_max[std::size_t(k)] = m;
+        slice_integral[std::size_t(k)] = integral;
     });
+    const float max_gradient = *std::max_element(slice_max.begin(), slice_max.end());
+    const bool integral = std::all_of(slice_integral.begin(), slice_integral.end(), [](std::uint8_t b) { return b != 0; });
+    return CellQuantisation(v.range(), integral, max_gradient);
+}
+
+}  // namespace
+
+GradientVolume::GradientVolume(const Volume& v, GradientMethod method)
+    : op_(v, method), dims_(v.dims()), quant_(measure(v, op_)), cells_(v.voxel_count()) {
+    max_index_ = glm::vec3(dims_ - 1);
+    last_cell_ = glm::max(dims_ - 2, glm::ivec3(0));
+    step_ = glm::ivec3(dims_.x > 1 ? 1 : 0, dims_.y > 1 ? dims_.x : 0, dims_.z > 1 ? dims_.x * dims_.y : 0);
+    scale_[0] = quant_.value_scale;
+    scale_[1] = scale_[2] = scale_[3] = quant_.gradient_scale;
+    offset_[0] = quant_.value_offset;
+    offset_[1] = offset_[2] = offset_[3] = 0.0f;
+    CompactCell* cells = cells_.data();
+    parallel_for(0, dims_.z, [&](int k) {
+        slice_gradients(v, op_, k, [&](std::size_t c, float value, float gx, float gy, float gz) {
+            cells[c] = CompactCell{quant_.quantise_value(value), quant_.quantise_gradient(gx),
+                                   quant_.quantise_gradient(gy), quant_.quantise_gradient(gz)};
+        });
+    });
+}
+
+glm::dvec4 GradientVolume::sample_exact(glm::ivec3 i0, glm::dvec3 f) const {
+    glm::dvec4 c[2][2][2];  // the eight corners' (value, gradient), [z][y][x]
+    const glm::ivec3 n = dims_;
+    if (glm::all(glm::greaterThanEqual(i0, glm::ivec3(1))) && glm::all(glm::lessThan(i0 + 2, n))) {
+        // Away from the borders the operator needs no clamping: the 4^3 voxels around the
+        // cell, read once, give all eight corners (the same differences as
+        // GradientOperator::derivative, which the reference would otherwise evaluate with its
+        // border handling 24 times per sample).
+        double b[64];
+        const float* data = op_.volume().values().data();
+        for (int z = 0; z < 4; ++z)
+            for (int y = 0; y < 4; ++y) {
+                const float* row = data + index(i0.x - 1, i0.y - 1 + y, i0.z - 1 + z);
+                for (int x = 0; x < 4; ++x) b[z * 16 + y * 4 + x] = double(row[x]);
+            }
+        const int stride[3] = {1, 4, 16};
+        const glm::dvec3 inv2h = 0.5 / op_.volume().spacing();
+        for (int z = 0; z < 2; ++z)
+            for (int y = 0; y < 2; ++y)
+                for (int x = 0; x < 2; ++x) {
+                    const int at = (z + 1) * 16 + (y + 1) * 4 + (x + 1);
+                    glm::dvec4& out = c[z][y][x];
+                    out.x = b[at];
+                    for (int axis = 0; axis < 3; ++axis) {
+                        const int se = stride[axis], su = stride[(axis + 1) % 3], sw = stride[(axis + 2) % 3];
+                        double d = b[at + se] - b[at - se];
+                        if (op_.sobel()) {
+                            d = 0.0;
+                            for (int u = -1; u <= 1; ++u)
+                                for (int w = -1; w <= 1; ++w) {
+                                    const int o = at + u * su + w * sw;
+                                    d += (u == 0 ? 2.0 : 1.0) * (w == 0 ? 2.0 : 1.0) * (b[o + se] - b[o - se]);
+                                }
+                            d /= 16.0;
+                        }
+                        out[axis + 1] = d * inv2h[axis];
+                    }
+                }
+    } else {
+        // The +1 corner is the same voxel along single-voxel axes, as the cells' zero steps.
+        const glm::ivec3 i1 = i0 + glm::ivec3(glm::notEqual(step_, glm::ivec3(0)));
+        for (int z = 0; z < 2; ++z)
+            for (int y = 0; y < 2; ++y)
+                for (int x = 0; x < 2; ++x) c[z][y][x] = op_.cell(x ? i1.x : i0.x, y ? i1.y : i0.y, z ? i1.z : i0.z);
+    }
+    auto mix = [](const glm::dvec4& a, const glm::dvec4& b, double t) { return a + (b - a) * t; };
+    const glm::dvec4 c00 = mix(c[0][0][0], c[0][0][1], f.x);
+    const glm::dvec4 c10 = mix(c[0][1][0], c[0][1][1], f.x);
+    const glm::dvec4 c01 = mix(c[1][0][0], c[1][0][1], f.x);
+    const glm::dvec4 c11 = mix(c[1][1][0], c[1][1][1], f.x);
+    return mix(mix(c00, c10, f.y), mix(c01, c11, f.y), f.z);
 }
 
 void GradientVolume::sample_lanes(const float* __restrict qx, const float* __restrict qy,
@@ -103,13 +169,10 @@ void GradientVolume::sample_lanes(const float* __restrict qx, const float* __res
         fz[j] = z - float(l);
         base[j] = l * slice + k * row + i;
     }
-    const glm::vec4* cells = cells_.data();
-    const std::size_t dx = step_.x, dy = step_.y, dz = step_.z;
     int j = 0;
 #if defined(__SSE2__)
-    auto at = [&](int p) {
-        return trilinear(cells + base[p], dx, dy, dz, _mm_set1_ps(fx[p]), _mm_set1_ps(fy[p]), _mm_set1_ps(fz[p]));
-    };
+    const CompactCell* cells = cells_.data();
+    auto at = [&](int p) { return trilinear(cells + base[p], fx[p], fy[p], fz[p]); };
     j = sse::store_rows_as_columns(at, n, value, gx, gy, gz);
 #endif
     for (; j < n; ++j) {
