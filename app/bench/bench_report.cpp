@@ -96,6 +96,15 @@ std::string budget_table(const BenchResults& r) {
     return any ? s : "(the budget case, marschner-lobb-256 at 512^2, was not part of this run)\n";
 }
 
+std::string memory_table(const BenchResults& r) {
+    std::string s = "| scene | voxels | values B/voxel | cells B/voxel | skip grid B/voxel | total B/voxel | total MB |\n"
+                    "|---|---:|---:|---:|---:|---:|---:|\n";
+    for (const MemoryRow& m : r.memory)
+        s += fmt("| %s | %zu | %.2f | %.2f | %.3f | %.2f | %s |\n", m.scene.c_str(), m.voxels, m.per_voxel(m.values),
+                 m.per_voxel(m.cells), m.per_voxel(m.skip), m.per_voxel(m.total()), mb(m.total()).c_str());
+    return s;
+}
+
 std::string sweep_table(const BenchResults& r) {
     std::string s = "| scene | renderer | path | image | step | bits | gradient | ert | wall ms | CPU ms | RMSE | max abs | Pareto |\n"
                     "|---|---|---|---|---:|---:|---|---:|---:|---:|---:|---:|:-:|\n";
@@ -152,6 +161,11 @@ std::string summary_markdown(const BenchResults& r, const std::vector<std::strin
          "its `camera` re-render is set beside both our fresh render and our first level.\n\n";
     s += paths_table(r);
     s += "\n## Speed budgets\n\n" + budget_table(r);
+    s += "\n## Resident memory besides the sample cache\n\n"
+         "Bytes of what a render keeps per volume, counted from the objects themselves: the Volume's float "
+         "values, the compact value and gradient cells the kernels sample, the skip grid's block ranges. The "
+         "sample cache is the `cache MB` column above.\n\n" +
+         memory_table(r);
     if (!r.sweep.empty()) {
         s += "\n## Time against error\n\n"
              "Our error is against the reference mode (double precision, 1/16-voxel steps) of the same gradient "

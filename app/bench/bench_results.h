@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_memory.h"
 #include "bench_paths.h"
 #include "bench_sweep.h"
 
@@ -21,6 +22,7 @@ struct VtkTimes {
 
 struct BenchResults {
     std::vector<PathRow> paths;
+    std::vector<MemoryRow> memory;
     std::vector<VtkTimes> vtk;
     std::vector<SweepRow> sweep;
     std::vector<std::string> notes;  // skipped parts, machine load, settings: said in the summary

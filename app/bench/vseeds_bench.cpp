@@ -72,6 +72,9 @@ void add_vtk_convergence(BenchResults& r, const std::string& scene, int size, co
 }
 
 void run_scene(const Plan& plan, const BenchScene& b, VtkRunner* vtk, BenchResults& r) {
+    r.memory.push_back(measure_memory(b));
+    const MemoryRow& m = r.memory.back();
+    std::printf("%s: %.2f bytes per voxel resident besides the sample cache\n", b.name.c_str(), m.per_voxel(m.total()));
     for (const int size : plan.sizes) {
         std::printf("%s at %dx%d: interactive paths\n", b.name.c_str(), size, size);
         std::fflush(stdout);

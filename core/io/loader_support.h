@@ -54,10 +54,14 @@ private:
 // cannot hold, before anything is allocated.
 std::size_t checked_voxel_count(const LoadContext& ctx, std::int64_t nx, std::int64_t ny,
                                 std::int64_t nz);
-// What a volume of nx*ny*nz voxels costs resident once it renders: the float values the Volume
-// keeps and the float4 (value, gradient) copy the kernels sample (core/march/gradient_volume.h).
-inline constexpr std::uint64_t kRenderBytesPerVoxel = 4 + 16;
-// "a 2048x2048x512 volume needs about 43 GB of memory to load and render ..." when the machine
+// What a volume of nx*ny*nz voxels costs resident once it renders, besides the sample cache:
+// the float values the Volume keeps and the compact cells of four 16-bit integers (value,
+// gradient) the kernels sample (core/march/gradient_volume.h; the skip grid's block ranges add
+// 1/64 byte, within the rounding of the memory check).
+inline constexpr std::uint64_t kValueBytesPerVoxel = 4;
+inline constexpr std::uint64_t kCellBytesPerVoxel = 8;
+inline constexpr std::uint64_t kRenderBytesPerVoxel = kValueBytesPerVoxel + kCellBytesPerVoxel;
+// "a 2048x2048x512 volume needs about 26 GB of memory to load and render ..." when the machine
 // has less memory available than that (core/util/memory_budget.h), else nothing.
 std::optional<std::string> volume_memory_shortfall(std::int64_t nx, std::int64_t ny, std::int64_t nz);
 

@@ -7,6 +7,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "core/io/loader_support.h"
 #include "core/volume/value_stats.h"
 
 namespace vs {
@@ -70,6 +71,12 @@ std::string describe_volume(const Volume& volume) {
         << geometry_lines(volume)
         << "value range: " << range.min << " .. " << range.max << "\n"
         << "non-finite:  " << volume.non_finite_count() << " voxels (replaced by the minimum)\n";
+    // What rendering it keeps resident, the figure the memory check before loading uses.
+    const double resident_mb = double(volume.voxel_count()) * double(io::kRenderBytesPerVoxel) / (1024.0 * 1024.0);
+    out << "resident:    " << io::kRenderBytesPerVoxel << " bytes per voxel to render (" << io::kValueBytesPerVoxel
+        << " for the values, " << io::kCellBytesPerVoxel << " for the compact value and gradient cells), "
+        << std::fixed << std::setprecision(1) << resident_mb << " MB, besides the sample cache\n"
+        << std::defaultfloat << std::setprecision(6);
     const auto fine = volume.histogram(kStatsBins);
     out << "percentiles:";
     for (const double p : {0.01, 0.25, 0.5, 0.75, 0.99})

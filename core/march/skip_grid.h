@@ -20,6 +20,7 @@ public:
     glm::ivec3 blocks() const { return blocks_; }
     const std::vector<float>& min() const { return min_; }
     const std::vector<float>& max() const { return max_; }
+    std::size_t bytes() const { return (min_.size() + max_.size()) * sizeof(float); }
     // The index of the block holding voxel-space point (x, y, z), clamped to the grid: the
     // same block SkipGrid::block_of names.
     int index_of(float x, float y, float z) const {

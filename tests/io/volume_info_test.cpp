@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "core/io/loader_support.h"
 #include "core/io/volume_info.h"
 
 namespace vs {
@@ -18,6 +19,9 @@ TEST(VolumeInfo, DescribesEveryFact) {
                              "extent 1.5 x 2 x 2", "0 .. 23", "non-finite:  1 voxels", "p50=",
                              "16 bins"})
         EXPECT_NE(text.find(part), std::string::npos) << "missing \"" << part << "\" in:\n" << text;
+    // The resident figure is the memory check's.
+    const std::string resident = "resident:    " + std::to_string(io::kRenderBytesPerVoxel) + " bytes per voxel";
+    EXPECT_NE(text.find(resident), std::string::npos) << text;
 }
 
 TEST(VolumeInfo, HistogramBarShowsWhereValuesAre) {

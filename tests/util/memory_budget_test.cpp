@@ -38,7 +38,7 @@ TEST(MemoryBudget, BadAllocBecomesASentence) {
     EXPECT_EQ(error_message(std::runtime_error("plain")), "plain");
 }
 
-// The largest volume the voxel limit lets through costs 2^31 * 20 bytes = 43 GB to render.
+// The largest volume the voxel limit lets through costs 2^31 * 12 bytes = 26 GB to render.
 TEST(MemoryBudget, VolumesBeyondAvailableMemoryAreRefusedBeforeAllocating) {
     const auto available = available_memory_bytes();
     ASSERT_TRUE(available);

@@ -1,0 +1,20 @@
+// Resident bytes per voxel: the objects a render builds, counted, not the constant the memory check uses.
+#include "bench_memory.h"
+
+#include "core/march/gradient_volume.h"
+#include "core/march/skip_grid.h"
+
+namespace vs::bench {
+
+MemoryRow measure_memory(const BenchScene& b) {
+    const Volume& volume = *b.scene.volume.data;
+    MemoryRow row;
+    row.scene = b.name;
+    row.voxels = volume.voxel_count();
+    row.values = volume.values().size() * sizeof(float);
+    row.cells = GradientVolume(volume, b.scene.sampling.gradient).bytes();
+    row.skip = BlockRanges(volume).bytes();
+    return row;
+}
+
+}  // namespace vs::bench
