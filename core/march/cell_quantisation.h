@@ -34,25 +34,26 @@ struct CellQuantisation {
         const double scale = value_exact ? 1.0 : span / kValueSteps;
         // Centred on zero: the integers span [-32768, 32767] at most, and small-span data
         // keeps small integers, whose float blend rounds least.
-        half_steps_ = std::ceil(steps / 2.0);
-        min_ = double(range.min);
-        inv_value_scale_ = 1.0 / scale;
+        const double half_steps = std::ceil(steps / 2.0);
+        min_ = range.min;
+        half_steps_ = float(half_steps);
+        inv_value_scale_ = float(1.0 / scale);
         value_scale = float(scale);
-        value_offset = float(min_ + half_steps_ * scale);
+        value_offset = float(double(range.min) + half_steps * scale);
         gradient_scale = float(max_gradient / kGradientSteps);
-        inv_gradient_scale_ = max_gradient > 0.0 ? kGradientSteps / max_gradient : 0.0;
+        inv_gradient_scale_ = max_gradient > 0.0 ? float(kGradientSteps / max_gradient) : 0.0f;
     }
 
-    std::int16_t quantise_value(double v) const {
-        const double s = std::nearbyint((v - min_) * inv_value_scale_) - half_steps_;
-        return std::int16_t(std::clamp(s, -32768.0, 32767.0));
+    // In float, so the build's row loops vectorise: for exact data v - min is exact, otherwise
+    // the rounding adds a few 1e-3 of a step to the half step of the bound.
+    std::int16_t quantise_value(float v) const {
+        const float s = std::nearbyint((v - min_) * inv_value_scale_) - half_steps_;
+        return std::int16_t(std::clamp(s, -32768.0f, 32767.0f));
     }
-    std::int16_t quantise_gradient(double g) const {
-        const double s = std::nearbyint(g * inv_gradient_scale_);
-        return std::int16_t(std::clamp(s, -double(kGradientSteps), double(kGradientSteps)));
+    std::int16_t quantise_gradient(float g) const {
+        const float s = std::nearbyint(g * inv_gradient_scale_);
+        return std::int16_t(std::clamp(s, -float(kGradientSteps), float(kGradientSteps)));
     }
-    float value(double s) const { return float(s * value_scale + value_offset); }
-    float gradient(double s) const { return float(s * gradient_scale); }
 
     // The largest difference between a cell's dequantised value (gradient component) and the
     // float it stands for, before float rounding; a trilinear blend of cells is a convex
@@ -64,7 +65,7 @@ struct CellQuantisation {
     bool value_exact;
 
 private:
-    double min_, half_steps_, inv_value_scale_, inv_gradient_scale_;
+    float min_, half_steps_, inv_value_scale_, inv_gradient_scale_;
 };
 
 }  // namespace vs

@@ -16,57 +16,88 @@ static_assert(sizeof(CompactCell) == io::kCellBytesPerVoxel);
 
 namespace {
 
-// Calls body(k, index, value, gx, gy, gz) for every voxel of slice k, in order, the gradient in
-// float as the cells have always been built. Interior voxels with central differences need
-// none of the operator's border handling.
-template <class Body>
-void slice_gradients(const Volume& v, const GradientOperator& op, int k, const Body& body) {
+// Calls row(first, value, gx, gy, gz) for every row of slice k, the arrays holding the row's
+// values and float gradients (n.x each, `first` the row's first voxel index). Interior voxels
+// need none of the operator's border handling: the same differences with direct offsets, in
+// loops that vectorise.
+template <class Row>
+void slice_gradients(const Volume& v, const GradientOperator& op, int k, const Row& row) {
     const glm::ivec3 n = v.dims();
-    auto index = [&](int i, int j) { return (std::size_t(k) * n.y + j) * n.x + i; };
-    auto general = [&](int i, int j) {
-        const glm::dvec4 c = op.cell(i, j, k);
-        body(index(i, j), float(c.x), float(c.y), float(c.z), float(c.w));
-    };
-    if (op.sobel() || k == 0 || k + 1 >= n.z || n.x <= 2 || n.y <= 2) {
-        for (int j = 0; j < n.y; ++j)
-            for (int i = 0; i < n.x; ++i) general(i, j);
-        return;
-    }
+    std::vector<float> buffer(4 * std::size_t(n.x));
+    float* __restrict value = buffer.data();
+    float* __restrict gx = value + n.x;
+    float* __restrict gy = gx + n.x;
+    float* __restrict gz = gy + n.x;
+    const bool fast_slice = k > 0 && k + 1 < n.z && n.x > 2 && n.y > 2;
     const glm::dvec3 inv2h = 0.5 / v.spacing();
-    const std::size_t sx = 1, sy = std::size_t(n.x), sz = std::size_t(n.x) * n.y;
-    const float* data = v.values().data();
-    for (int j = 0; j < n.y; ++j) {
-        for (int i = 0; i < n.x; ++i) {
-            if (j == 0 || j + 1 == n.y || i == 0 || i + 1 == n.x) {
-                general(i, j);
-                continue;
+    const std::ptrdiff_t sy = n.x, sz = std::ptrdiff_t(n.x) * n.y;
+    // The operator's Sobel difference along offset se, weights (1, 2, 1) across su and sw.
+    auto sobel = [](const float* p, std::ptrdiff_t se, std::ptrdiff_t su, std::ptrdiff_t sw) {
+        double sum = 0.0;
+        for (int a = -1; a <= 1; ++a)
+            for (int b = -1; b <= 1; ++b) {
+                const float* q = p + a * su + b * sw;
+                sum += (a == 0 ? 2.0 : 1.0) * (b == 0 ? 2.0 : 1.0) * (double(q[se]) - double(q[-se]));
             }
-            const std::size_t c = index(i, j);
-            body(c, data[c], float((data[c + sx] - data[c - sx]) * inv2h.x), float((data[c + sy] - data[c - sy]) * inv2h.y),
-                 float((data[c + sz] - data[c - sz]) * inv2h.z));
+        return sum / 16.0;
+    };
+    for (int j = 0; j < n.y; ++j) {
+        const std::size_t first = (std::size_t(k) * n.y + j) * n.x;
+        auto general = [&](int i) {
+            const glm::dvec4 c = op.cell(i, j, k);
+            value[i] = float(c.x);
+            gx[i] = float(c.y);
+            gy[i] = float(c.z);
+            gz[i] = float(c.w);
+        };
+        if (fast_slice && j > 0 && j + 1 < n.y) {
+            general(0);
+            general(n.x - 1);
+            const float* d = v.values().data() + first;
+            if (op.sobel()) {
+                for (int i = 1; i + 1 < n.x; ++i) {
+                    value[i] = d[i];
+                    gx[i] = float(sobel(d + i, 1, sy, sz) * inv2h.x);
+                    gy[i] = float(sobel(d + i, sy, sz, 1) * inv2h.y);
+                    gz[i] = float(sobel(d + i, sz, 1, sy) * inv2h.z);
+                }
+            } else {
+                for (int i = 1; i + 1 < n.x; ++i) {
+                    value[i] = d[i];
+                    gx[i] = float((d[i + 1] - d[i - 1]) * inv2h.x);
+                    gy[i] = float((d[i + sy] - d[i - sy]) * inv2h.y);
+                    gz[i] = float((d[i + sz] - d[i - sz]) * inv2h.z);
+                }
+            }
+        } else {
+            for (int i = 0; i < n.x; ++i) general(i);
         }
+        row(first, value, gx, gy, gz);
     }
 }
 
-// The first pass: the largest gradient component and whether every value - min is an integer.
+// The first pass: the largest gradient component, and whether every value - min is an
+// integer (tested as: the minimum and every value are integers).
 CellQuantisation measure(const Volume& v, const GradientOperator& op) {
-    const int nz = v.nz();
+    const int nx = v.nx(), nz = v.nz();
     std::vector<float> slice_max(std::size_t(nz), 0.0f);
     std::vector<std::uint8_t> slice_integral(std::size_t(nz), 1);
-    const double min = v.range().min;
     parallel_for(0, nz, [&](int k) {
         float m = 0.0f;
         bool integral = true;
-        slice_gradients(v, op, k, [&](std::size_t, float value, float gx, float gy, float gz) {
-            m = std::max({m, std::abs(gx), std::abs(gy), std::abs(gz)});
-            const double d = double(value) - min;  // exact: both are floats
-            integral = integral && d == std::floor(d);
+        slice_gradients(v, op, k, [&](std::size_t, const float* value, const float* gx, const float* gy, const float* gz) {
+            for (int i = 0; i < nx; ++i) {
+                m = std::max(m, std::max(std::abs(gx[i]), std::max(std::abs(gy[i]), std::abs(gz[i]))));
+                integral &= value[i] == std::floor(value[i]);
+            }
         });
         slice_max[std::size_t(k)] = m;
         slice_integral[std::size_t(k)] = integral;
     });
     const float max_gradient = *std::max_element(slice_max.begin(), slice_max.end());
-    const bool integral = std::all_of(slice_integral.begin(), slice_integral.end(), [](std::uint8_t b) { return b != 0; });
+    const float min = v.range().min;
+    const bool integral = min == std::floor(min) &&
+                          std::all_of(slice_integral.begin(), slice_integral.end(), [](std::uint8_t b) { return b != 0; });
     return CellQuantisation(v.range(), integral, max_gradient);
 }
 
@@ -82,10 +113,14 @@ GradientVolume::GradientVolume(const Volume& v, GradientMethod method)
     offset_[0] = quant_.value_offset;
     offset_[1] = offset_[2] = offset_[3] = 0.0f;
     CompactCell* cells = cells_.data();
+    const int nx = dims_.x;
+    const CellQuantisation q = quant_;
     parallel_for(0, dims_.z, [&](int k) {
-        slice_gradients(v, op_, k, [&](std::size_t c, float value, float gx, float gy, float gz) {
-            cells[c] = CompactCell{quant_.quantise_value(value), quant_.quantise_gradient(gx),
-                                   quant_.quantise_gradient(gy), quant_.quantise_gradient(gz)};
+        slice_gradients(v, op_, k, [&](std::size_t first, const float* value, const float* gx, const float* gy, const float* gz) {
+            CompactCell* out = cells + first;
+            for (int i = 0; i < nx; ++i)
+                out[i] = CompactCell{q.quantise_value(value[i]), q.quantise_gradient(gx[i]), q.quantise_gradient(gy[i]),
+                                     q.quantise_gradient(gz[i])};
         });
     });
 }
