@@ -6,8 +6,10 @@
 namespace vs {
 
 SampleKey sample_key(const Scene& s) {
-    return {s.volume.data ? s.volume.data->id() : 0, s.image.width, s.image.height, s.camera, s.sampling,
-            s.lighting, s.render.reference};
+    SampleKey key{s.volume.data ? s.volume.data->id() : 0, s.image.width, s.image.height, s.camera, s.sampling,
+                  s.lighting, s.render.reference};
+    key.sampling.preintegrated = false;
+    return key;
 }
 
 CompositeKey composite_key(const Scene& s) {
@@ -16,6 +18,7 @@ CompositeKey composite_key(const Scene& s) {
                      resolved_points(s.opacity_map, range), s.opacity_map.interpolation,
                      s.matte, s.cut, s.image.background, s.render.ert};
     key.matte.seeds.clear();
+    key.preintegrated = s.sampling.preintegrated && !s.render.reference;
     return key;
 }
 

@@ -12,6 +12,7 @@ namespace vs {
 
 // Everything a sample cache's samples depend on: the volume, the rays (image size and camera),
 // where along them and how finely they are sampled, and the shading stored with each sample.
+// sampling.preintegrated is left false here: it changes how samples composite, not the samples.
 // Here, below the renderer, because the sample cache keeps the key it was filled under.
 struct SampleKey {
     // Every Volume gets a new id when it is built, so a file re-loaded after it changed on disk
@@ -38,6 +39,7 @@ struct CompositeKey {
     CutSettings cut;
     glm::dvec3 background{0.0};
     double ert = 0.0;
+    bool preintegrated = false;  // sampling.preintegrated, off in the reference mode
     bool operator==(const CompositeKey&) const = default;
 };
 

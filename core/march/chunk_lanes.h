@@ -113,6 +113,63 @@ inline void table_rows(const float* __restrict value, const float* __restrict ro
     }
 }
 
+// Rows of a PreintegrationTable's (r, g, b, a) table at n (front, back) pairs, bilinearly
+// interpolated, into four arrays: as table_rows, with four row loads a pair (two adjacent
+// in each of two rows of the table).
+inline void pair_rows(const float* __restrict front, const float* __restrict back, const float* __restrict rows,
+                      int size, float lo, float scale, float* __restrict r, float* __restrict g,
+                      float* __restrict b, float* __restrict a, int n) {
+    const float top = float(size - 1);
+    const int stride = 4 * size;
+    alignas(64) int base[SampleCache::kChunk];
+    alignas(64) float ffront[SampleCache::kChunk], fback[SampleCache::kChunk];
+    for (int j = 0; j < n; ++j) {
+        float x = (front[j] - lo) * scale;
+        x = x > 0.0f ? x : 0.0f;  // NaN-safe: NaN becomes 0
+        x = x > top ? top : x;
+        float y = (back[j] - lo) * scale;
+        y = y > 0.0f ? y : 0.0f;
+        y = y > top ? top : y;
+        int i = int(x), k = int(y);
+        i = i < size - 2 ? i : size - 2;
+        k = k < size - 2 ? k : size - 2;
+        base[j] = i * stride + 4 * k;
+        ffront[j] = x - float(i);
+        fback[j] = y - float(k);
+    }
+    int j = 0;
+#if defined(__SSE2__)
+    auto lerp_pair = [&](int q) {
+        const float* p = rows + base[q];
+        const __m128 fb = _mm_set1_ps(fback[q]);
+        const __m128 near = sse::lerp(_mm_loadu_ps(p), _mm_loadu_ps(p + 4), fb);
+        const __m128 far = sse::lerp(_mm_loadu_ps(p + stride), _mm_loadu_ps(p + stride + 4), fb);
+        return sse::lerp(near, far, _mm_set1_ps(ffront[q]));
+    };
+    j = sse::store_rows_as_columns(lerp_pair, n, r, g, b, a);
+#endif
+    for (; j < n; ++j) {
+        const float* p = rows + base[j];
+        const float* q = p + stride;
+        const float fb = fback[j], ff = ffront[j];
+        float out[4];
+        for (int c = 0; c < 4; ++c) {
+            const float near = p[c] + (p[c + 4] - p[c]) * fb, far = q[c] + (q[c + 4] - q[c]) * fb;
+            out[c] = near + (far - near) * ff;
+        }
+        r[j] = out[0];
+        g[j] = out[1];
+        b[j] = out[2];
+        a[j] = out[3];
+    }
+}
+
+// Each sample's front value: the sample before it, `prev` for the first.
+inline void front_values(const float* __restrict value, float prev, float* __restrict front, int n) {
+    front[0] = prev;
+    for (int j = 1; j < n; ++j) front[j] = value[j - 1];
+}
+
 // Interior-table composite terms, from the table's premultiplied, corrected rows (r, g, b,
 // alpha) in place: rgb * shade, and 1 - alpha.
 inline void interior_terms(const float* __restrict shade, float* __restrict r, float* __restrict g,
@@ -175,14 +232,21 @@ inline void general_terms(const float* __restrict shade, const float* __restrict
 }  // namespace lanes
 
 // A cached chunk of n samples with B = 0 through the interior table (premultiplied, length-
-// and mn-corrected).
+// and mn-corrected), or the pre-integrated one, `prev` being the value before the chunk.
 template <class Sample>
-void plain_lanes(const SampleCache& cache, const Sample* samples, int n, const CompositeTables& tables,
+void plain_lanes(const SampleCache& cache, const Sample* samples, int n, const CompositeTables& tables, float prev,
                  ChunkLanes& out) {
     alignas(64) float value[ChunkLanes::kMax], shade[ChunkLanes::kMax];
     if (n <= 0) __builtin_unreachable();  // a chunk has samples (tells the compiler `value` is written)
     unpack_samples(cache, samples, n, value, shade);
-    lanes::table_rows(value, &tables.interior[0].x, tables.min, tables.scale, out.r, out.g, out.b, out.keep, n);
+    if (tables.preintegrated) {
+        alignas(64) float front[ChunkLanes::kMax];
+        lanes::front_values(value, prev, front, n);
+        const PreintegrationTable& p = tables.pairs;
+        lanes::pair_rows(front, value, &p.interior[0].x, p.size, p.min, p.scale, out.r, out.g, out.b, out.keep, n);
+    } else {
+        lanes::table_rows(value, &tables.interior[0].x, tables.min, tables.scale, out.r, out.g, out.b, out.keep, n);
+    }
     lanes::interior_terms(shade, out.r, out.g, out.b, out.keep, n);
     out.n = n;
 }
@@ -190,16 +254,25 @@ void plain_lanes(const SampleCache& cache, const Sample* samples, int n, const C
 // Samples [k0, k0 + n) of a ray in general, from their values and shades: the matte's B,
 // gamma, desaturation, and the opacity correction for each segment's own length (the cut end
 // segments are shorter). `in_seed_span` false says the samples lie outside the ray's seed span,
-// where B = 0 exactly, so it is not evaluated.
+// where B = 0 exactly, so it is not evaluated. Pre-integrated, each sample's classification is
+// its segment's equivalent one, from the value before it (`prev` before the first) to its own,
+// and B is taken at the middle of that segment (core/README.md, Compositing).
 inline void general_lanes(const RenderSetup& s, const RayState<float>& st, const float* value, const float* shade,
-                          int k0, int n, const CompositeTables& tables, int last, bool in_seed_span,
+                          int k0, int n, const CompositeTables& tables, int last, bool in_seed_span, float prev,
                           ChunkLanes& out) {
     constexpr int kMax = ChunkLanes::kMax;
     alignas(64) float t[kMax], b[kMax], a[kMax];
     alignas(64) float cr[kMax], cg[kMax], cb[kMax], opacity[kMax];
     const Matte& m = s.matte;
     if (m.active && in_seed_span) {
-        for (int j = 0; j < n; ++j) t[j] = st.midpoint(k0 + j);
+        if (tables.preintegrated) {
+            for (int j = 0; j < n; ++j) {
+                const int k = k0 + j;
+                t[j] = k > 0 ? 0.5f * (st.midpoint(k - 1) + st.midpoint(k)) : st.midpoint(k);
+            }
+        } else {
+            for (int j = 0; j < n; ++j) t[j] = st.midpoint(k0 + j);
+        }
         st.matte.weights(t, value, n, b);
     } else {
         for (int j = 0; j < n; ++j) b[j] = 0.0f;
@@ -207,7 +280,14 @@ inline void general_lanes(const RenderSetup& s, const RayState<float>& st, const
     // Without enhancement gamma = 1; without desaturation the colour is kept.
     const float gamma0 = m.active && m.enhance ? float(m.mn) : 1.0f;
     const float gamma1 = m.active && m.enhance ? float(m.mx - m.mn) : 0.0f;
-    lanes::table_rows(value, s.table.raw(), s.table.index_min(), s.table.index_scale(), cr, cg, cb, opacity, n);
+    if (tables.preintegrated) {
+        alignas(64) float front[kMax];
+        lanes::front_values(value, prev, front, n);
+        const PreintegrationTable& p = tables.pairs;
+        lanes::pair_rows(front, value, &p.equivalent[0].x, p.size, p.min, p.scale, cr, cg, cb, opacity, n);
+    } else {
+        lanes::table_rows(value, s.table.raw(), s.table.index_min(), s.table.index_scale(), cr, cg, cb, opacity, n);
+    }
     const AlphaCorrection& correction = *tables.interior_alpha;
     const bool grey = m.active && m.desaturate;
     const float* table = correction.table();
@@ -253,10 +333,10 @@ inline void general_lanes(const RenderSetup& s, const RayState<float>& st, const
 // general_lanes for the cached chunk holding samples [k0, k0 + n) of a ray.
 template <class Sample>
 void general_lanes(const RenderSetup& s, const RayState<float>& st, const SampleCache& cache, const Sample* samples,
-                   int k0, int n, const CompositeTables& tables, int last, ChunkLanes& out) {
+                   int k0, int n, const CompositeTables& tables, int last, float prev, ChunkLanes& out) {
     alignas(64) float value[ChunkLanes::kMax], shade[ChunkLanes::kMax];
     unpack_samples(cache, samples, n, value, shade);
-    general_lanes(s, st, value, shade, k0, n, tables, last, true, out);
+    general_lanes(s, st, value, shade, k0, n, tables, last, true, k0 > 0 ? prev : value[0], out);
 }
 
 }  // namespace vs

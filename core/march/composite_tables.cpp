@@ -24,12 +24,10 @@ void build_composite_tables(const RenderSetup& s, CompositeTables& t) {
     t.interior_alpha = std::make_unique<AlphaCorrection>(s.scene->sampling.step);
     for (int i = 0; i < n; ++i) {
         const glm::vec4 c = s.table.lookup(float(double(range.min) + double(range.span()) * i / (n - 1)));
-        const float a = std::clamp(gamma0 * c.w, 0.0f, 1.0f);
-        const float alpha = a >= 1.0f ? 1.0f : (a > 0.0f ? 1.0f - std::pow(1.0f - a, exponent) : 0.0f);
-        glm::vec3 rgb(c);
-        if (grey) rgb = glm::vec3(0.2126f * rgb.x + 0.7152f * rgb.y + 0.0722f * rgb.z);
-        t.interior[std::size_t(i)] = glm::vec4(rgb * alpha, alpha);
+        t.interior[std::size_t(i)] = interior_entry(c, gamma0, exponent, grey);
     }
+    t.preintegrated = s.preintegrated;
+    if (t.preintegrated) build_preintegration(s.table, range, gamma0, exponent, grey, t.pairs);
 }
 
 }  // namespace vs

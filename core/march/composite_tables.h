@@ -8,6 +8,7 @@
 #include <glm/vec4.hpp>
 
 #include "core/cache/cache_keys.h"
+#include "core/march/preintegration.h"
 #include "core/march/ray_march.h"
 #include "core/march/render_setup.h"
 
@@ -24,6 +25,17 @@ struct CompositeTables {
     std::unique_ptr<AlphaCorrection> interior_alpha;  // for seed-span samples of full length
     std::vector<glm::vec4> interior;
     float min = 0.0f, scale = 0.0f;  // value -> continuous table index
+    // With sampling.preintegrated, segments classify by their (front, back) values instead.
+    bool preintegrated = false;
+    PreintegrationTable pairs;  // built only when preintegrated
+
+    // Whether every segment whose front and back values lie in [lo, hi] adds nothing: the
+    // classification is transparent there, widened, when pre-integrated, by one table node
+    // each side (a bilinear read mixes in the neighbouring nodes' intervals).
+    bool transparent_between(const ClassificationTable& table, float lo, float hi) const {
+        if (!preintegrated) return table.transparent_between(lo, hi);
+        return table.transparent_between(lo - pairs.node_span, hi + pairs.node_span);
+    }
 
     glm::vec4 lookup(float value) const {
         float x = (value - min) * scale;
@@ -34,7 +46,8 @@ struct CompositeTables {
     }
 };
 
-// The key under which the tables can be reused: the composite, the step and the value range.
+// The key under which the tables can be reused: the composite, the step, the value range and
+// whether segments are pre-integrated.
 CompositeTablesKey composite_tables_key(const RenderSetup& setup, const CompositeKey& composite);
 
 void build_composite_tables(const RenderSetup& setup, CompositeTables& tables);

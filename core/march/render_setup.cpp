@@ -37,7 +37,7 @@ std::unique_ptr<RenderSetup> make_render_setup(const Scene& scene) {
         &scene, scene.volume.data, box, camera, shader, std::move(matte),
         std::move(colour), std::move(opacity), std::move(table), v.spacing(), dt0,
         (reference ? 1.0 / 16.0 : scene.sampling.step) * dt0, reference ? 0.0 : scene.render.ert,
-        reference});
+        reference, scene.sampling.preintegrated && !reference});
 }
 
 }  // namespace vs

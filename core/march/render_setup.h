@@ -28,6 +28,7 @@ struct RenderSetup {
     double step;         // sample spacing, world units
     double ert;          // transmittance below which a composite may stop (0 = never)
     bool reference;
+    bool preintegrated;  // sampling.preintegrated, never in the reference mode
 
     // The volume's rigid map between grid space (where everything here lives) and world space.
     const PhysicalSpace& space() const { return volume->physical_space(); }

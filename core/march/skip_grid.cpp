@@ -35,7 +35,7 @@ BlockRanges::BlockRanges(const Volume& v) {
 }
 
 SkipGrid::SkipGrid(const BlockRanges& r, const ClassificationTable& table, glm::dvec3 spacing)
-    : blocks_(r.blocks()), spacing_(spacing), flags_(r.min().size()) {
+    : ranges_(&r), blocks_(r.blocks()), spacing_(spacing), flags_(r.min().size()) {
     for (std::size_t b = 0; b < flags_.size(); ++b)
         flags_[b] = table.transparent_between(r.min()[b], r.max()[b]) ? 1 : 0;
 }

@@ -45,6 +45,12 @@ public:
     bool transparent(glm::ivec3 b) const {
         return flags_[(std::size_t(b.z) * blocks_.y + b.y) * blocks_.x + b.x] != 0;
     }
+    // The value range of block b's voxels (with apron), for tests wider than transparent(b).
+    void range(glm::ivec3 b, float& lo, float& hi) const {
+        const std::size_t i = (std::size_t(b.z) * blocks_.y + b.y) * blocks_.x + b.x;
+        lo = ranges_->min()[i];
+        hi = ranges_->max()[i];
+    }
     // The block holding voxel-space point q (clamped to the grid).
     glm::ivec3 block_of(glm::vec3 q) const {
         return glm::clamp(glm::ivec3(q * (1.0f / BlockRanges::kBlock)), glm::ivec3(0), blocks_ - 1);
@@ -55,6 +61,7 @@ public:
     double transparent_fraction() const;
 
 private:
+    const BlockRanges* ranges_;  // outlives the grid (the render caches keep it per volume)
     glm::ivec3 blocks_;
     glm::dvec3 spacing_;
     std::vector<std::uint8_t> flags_;

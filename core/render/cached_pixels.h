@@ -23,25 +23,31 @@ decltype(auto) with_sample_type(const SampleCache& cache, F&& f) {
 
 // A chunk whose whole value range classifies transparent adds nothing, whatever the matte
 // (gamma multiplies a zero opacity); for a chunk not sampled the range is the conservative one.
-inline bool transparent(const Frame& f, const ChunkEntry& chunk) {
+// Pre-integrated, its first segment starts at the value before it, which lies in
+// [front_lo, front_hi], so the range tested includes that.
+inline bool transparent(const Frame& f, const ChunkEntry& chunk, float front_lo, float front_hi) {
     const SampleCache& cache = f.caches.samples;
-    return f.setup->table.transparent_between(cache.decode(chunk.min), cache.decode(chunk.max));
+    float lo = cache.decode(chunk.min), hi = cache.decode(chunk.max);
+    if (f.tables->preintegrated) lo = std::min(lo, front_lo), hi = std::max(hi, front_hi);
+    return f.tables->transparent_between(f.setup->table, lo, hi);
 }
 
 // The B = 0 composite of the sampled plain chunk `e` of n samples: the stored one, or built
-// from its samples through the interior table (the identity where its range is transparent,
+// from its samples through the interior table (the identity where `clear()` says it is transparent,
 // which applies exactly as a no-op: c + 0 t, t x 1) and stored when `keep`, so that later
-// walks neither read its samples nor test its range again. Counts the samples it reads into
-// `visited`.
-template <class Sample>
-ChunkComposite plain_chunk(Frame& f, const ChunkEntry& e, int n, bool keep, ChunkLanes& lanes,
-                           std::uint64_t& visited) {
+// walks neither read its samples nor test its range again. `front()` gives the value before
+// the chunk (pre-integrated), asked only when the samples are read. Counts the samples it
+// reads into `visited`.
+template <class Sample, class Clear, class Front>
+ChunkComposite plain_chunk(Frame& f, const ChunkEntry& e, int n, bool keep, const Clear& clear, const Front& front,
+                           ChunkLanes& lanes, std::uint64_t& visited) {
     SampleCache& cache = f.caches.samples;
     if (keep)
         if (const ChunkComposite* stored = cache.chunk_composite(e)) return *stored;
     ChunkComposite cc{glm::vec3(0.0f), 1.0f};
-    if (!transparent(f, e)) {
-        plain_lanes(cache, cache.chunk_samples<Sample>(e), n, *f.tables, lanes);
+    if (!clear()) {
+        const float prev = f.tables->preintegrated ? front() : 0.0f;
+        plain_lanes(cache, cache.chunk_samples<Sample>(e), n, *f.tables, prev, lanes);
         cc = lanes.composite();
         visited += std::uint64_t(n);
     }
@@ -61,7 +67,10 @@ ChunkComposite plain_chunk(Frame& f, const ChunkEntry& e, int n, bool keep, Chun
 // table the first time and reused by later overlays; other chunks go through the general
 // per-sample matte and opacity correction. Every cached path follows this one rule, and a
 // chunk's samples do not depend on when they were taken, so an overlay pixel equals the full
-// re-composite's exactly.
+// re-composite's exactly. Pre-integrated, a chunk's first segment starts at the last sample of
+// the chunk before: known when that chunk is sampled, else its value range stands in for the
+// transparency test, and a chunk that is composited after one never sampled has that one
+// sampled and stored first (so the value before is always the cached one, whatever the walk).
 template <class Sample>
 glm::vec3 composite_cached(Frame& f, const Sample*, const Ray& ray, std::size_t r) {
     constexpr std::uint32_t kChunk = SampleCache::kChunk;
@@ -80,6 +89,21 @@ glm::vec3 composite_cached(Frame& f, const Sample*, const Ray& ray, std::size_t 
     // The running composite in a local: `st` is handed to general_lanes by reference, so
     // its members would be stored and reloaded around every chunk.
     ChunkComposite acc{st.colour, st.trans};
+    // Chunk c's samples, sampled and stored now.
+    auto sample_chunk = [&](std::uint32_t c, const float* qx, const float* qy, const float* qz, const float* d,
+                            int n) {
+        alignas(64) float value[kChunk], shade[kChunk];
+        sampler.sample_at(qx, qy, qz, d, n, value, shade);
+        cache.store_chunk(r, c, value, shade, n);
+        sampled += std::uint64_t(n);
+    };
+    auto last_value = [&](std::uint32_t c) {
+        const ChunkEntry& e = cache.entry(r, c);
+        return cache.decode(cache.chunk_samples<Sample>(e)[kChunk - 1].value);
+    };
+    // Pre-integrated: the range of the value before the chunk (one value when it is known).
+    float front_lo = 0.0f, front_hi = 0.0f;
+    bool front_known = false;
     for (std::uint32_t c = 0, c0 = 0; c0 < g.n && acc.trans >= ert; ++c, c0 += kChunk) {
         const std::uint32_t end = std::min<std::uint32_t>(c0 + kChunk, g.n);
         const int n = int(end - c0);
@@ -94,26 +118,51 @@ glm::vec3 composite_cached(Frame& f, const Sample*, const Ray& ray, std::size_t 
         } else if (c + 1 < cache.known(r) && cache.entry(r, c + 1).sampled()) {
             cache.prefetch_chunk(cache.entry(r, c + 1));
         }
+        // The first chunk's first segment has no front: it classifies as its own value alone.
+        if (c == 0 && tables.preintegrated) front_lo = cache.decode(cache.entry(r, 0).min), front_hi = cache.decode(cache.entry(r, 0).max);
+        // The value before chunk c (c > 0), sampling the chunk before when it never was.
+        auto front = [&]() {
+            if (!front_known) {
+                if (!cache.entry(r, c - 1).sampled()) {
+                    alignas(64) float px[kChunk], py[kChunk], pz[kChunk], pd[kChunk];
+                    sampler.positions(int(c0 - kChunk), int(kChunk), px, py, pz, pd);
+                    sample_chunk(c - 1, px, py, pz, pd, int(kChunk));
+                }
+                front_lo = front_hi = last_value(c - 1);
+                front_known = true;
+            }
+            return front_lo;
+        };
+        // Ends this chunk's step: what the next chunk's segments start from.
+        auto next_front = [&]() {
+            if (!tables.preintegrated) return;
+            const ChunkEntry& e = cache.entry(r, c);
+            front_known = e.sampled() && n == int(kChunk);
+            if (front_known) front_lo = front_hi = last_value(c);
+            else front_lo = cache.decode(e.min), front_hi = cache.decode(e.max);
+        };
         if (!cache.entry(r, c).sampled()) {
-            if (transparent(f, cache.entry(r, c))) continue;
+            if (transparent(f, cache.entry(r, c), front_lo, front_hi)) {
+                next_front();
+                continue;
+            }
             if (!first_visit) sampler.positions(int(c0), n, qx, qy, qz, d);
-            alignas(64) float value[kChunk], shade[kChunk];
-            sampler.sample_at(qx, qy, qz, d, n, value, shade);
-            cache.store_chunk(r, c, value, shade, n);
-            sampled += std::uint64_t(n);
+            sample_chunk(c, qx, qy, qz, d, n);
         }
         const ChunkEntry& e = cache.entry(r, c);
         const bool plain = c0 > 0 && int(end) <= last && (int(end) <= st.seed_lo || int(c0) >= st.seed_hi);
+        auto clear = [&]() { return transparent(f, e, front_lo, front_hi); };
         // With overlays off, no chunk composite is kept or reused: every pixel is
         // composited from its samples (the same arithmetic, so the same bits).
         if (plain) {
-            acc.apply(plain_chunk<Sample>(f, e, n, reuse, lanes, visited));
-            continue;
+            acc.apply(plain_chunk<Sample>(f, e, n, reuse, clear, front, lanes, visited));
+        } else if (!clear()) {
+            const float prev = tables.preintegrated && c0 > 0 ? front() : 0.0f;
+            general_lanes(*f.setup, st, cache, cache.chunk_samples<Sample>(e), int(c0), n, tables, last, prev, lanes);
+            acc.apply(lanes.composite());
+            visited += std::uint64_t(n);
         }
-        if (transparent(f, e)) continue;
-        general_lanes(*f.setup, st, cache, cache.chunk_samples<Sample>(e), int(c0), n, tables, last, lanes);
-        acc.apply(lanes.composite());
-        visited += std::uint64_t(n);
+        next_front();
     }
     st.colour = acc.colour;
     st.trans = acc.trans;

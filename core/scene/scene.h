@@ -55,6 +55,7 @@ struct SamplingSettings {
     double step = 0.5;  // in voxel steps dt0
     int value_bits = 16;
     GradientMethod gradient = GradientMethod::central;
+    bool preintegrated = false;  // classify segments by their end values (core/README.md, Classification)
     bool operator==(const SamplingSettings&) const = default;
 };
 

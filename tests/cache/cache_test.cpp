@@ -166,6 +166,7 @@ TEST(SampleCache, EveryNonKeyFieldReusesTheCache) {
     cases.add("cut.enabled", [](Scene& s) { s.cut.enabled = true; });
     cases.add("image.background", [](Scene& s) { s.image.background = {0.2, 0.2, 0.3}; });
     cases.add("render.ert", [](Scene& s) { s.render.ert = 0.01; });
+    cases.add("sampling.preintegrated", [](Scene& s) { s.sampling.preintegrated = true; });
     cases.add("render.progressive", [](Scene& s) { s.render.progressive = true; s.image.background = {0, 0, 1}; });
     for (const auto& [name, scene] : cases) {
         const RenderPath path = path_after_change(base, scene);
