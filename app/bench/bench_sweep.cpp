@@ -26,47 +26,53 @@ std::vector<SweepRow> run_sweep(const BenchScene& b, int size, const SweepGrid& 
 
         // One RenderCaches per gradient method keeps its gradient volume across the grid.
         RenderCaches caches;
-        for (const double step : grid.steps) {
-            for (const double ert : grid.erts) {
-                Scene s = base;
-                s.sampling.gradient = gradient;
-                s.sampling.step = step;
-                s.render.ert = ert;
-                s.render.cache = false;
-                Image last;
-                const Timing t = time_renders("sweep fresh", s, caches, [](Scene&) {}, RenderPath::fresh, repeats,
-                                              [&](const Scene&, const RenderResult& r) { last = r.image; });
-                const ImageError e = compare_images(last, ref.image);
-                rows.push_back({b.name, "vseeds", RenderPath::fresh, size, step, 0, gradient_name(gradient), ert,
-                                summarize(t.ms), summarize(t.cpu_ms), e.rmse, e.max_abs, against});
-            }
-            for (const int bits : grid.bits) {
-                Scene s = base;
-                s.sampling.gradient = gradient;
-                s.sampling.step = step;
-                s.sampling.value_bits = bits;
-                time_renders("sweep cache fill", s, caches, [](Scene&) {}, RenderPath::fresh, Repeats{0, 1, 1, 0.0});
+        // Pre-integrated classification is its own renderer row, so it gets its own Pareto front and curve.
+        for (const bool pre : grid.preintegrated) {
+            const char* renderer = pre ? "vseeds-preintegrated" : "vseeds";
+            for (const double step : grid.steps) {
                 for (const double ert : grid.erts) {
+                    Scene s = base;
+                    s.sampling.preintegrated = pre;
+                    s.sampling.gradient = gradient;
+                    s.sampling.step = step;
                     s.render.ert = ert;
-                    Image at_base;
-                    // Opacity edits alternate away from and back to the reference's maps; the
-                    // error is that of a re-composite at the reference's maps.
-                    const Timing t = time_renders(
-                        "sweep recomposite", s, caches, [&](Scene& x) { toggle_opacity(x, base); }, RenderPath::recomposite,
-                        repeats, [&](const Scene& x, const RenderResult& r) {
-                            if (maps_at_base(x, base)) at_base = r.image;
-                        });
-                    if (at_base.pixels.empty()) {  // an odd run count ended away from the base maps
-                        toggle_opacity(s, base);
-                        at_base = render(s, caches, CancelToken{}).image;
-                    }
-                    const ImageError e = compare_images(at_base, ref.image);
-                    rows.push_back({b.name, "vseeds", RenderPath::recomposite, size, step, bits, gradient_name(gradient), ert,
+                    s.render.cache = false;
+                    Image last;
+                    const Timing t = time_renders("sweep fresh", s, caches, [](Scene&) {}, RenderPath::fresh, repeats,
+                                                  [&](const Scene&, const RenderResult& r) { last = r.image; });
+                    const ImageError e = compare_images(last, ref.image);
+                    rows.push_back({b.name, renderer, RenderPath::fresh, size, step, 0, gradient_name(gradient), ert,
                                     summarize(t.ms), summarize(t.cpu_ms), e.rmse, e.max_abs, against});
                 }
+                for (const int bits : grid.bits) {
+                    Scene s = base;
+                    s.sampling.preintegrated = pre;
+                    s.sampling.gradient = gradient;
+                    s.sampling.step = step;
+                    s.sampling.value_bits = bits;
+                    time_renders("sweep cache fill", s, caches, [](Scene&) {}, RenderPath::fresh, Repeats{0, 1, 1, 0.0});
+                    for (const double ert : grid.erts) {
+                        s.render.ert = ert;
+                        Image at_base;
+                        // Opacity edits alternate away from and back to the reference's maps; the
+                        // error is that of a re-composite at the reference's maps.
+                        const Timing t = time_renders(
+                            "sweep recomposite", s, caches, [&](Scene& x) { toggle_opacity(x, base); }, RenderPath::recomposite,
+                            repeats, [&](const Scene& x, const RenderResult& r) {
+                                if (maps_at_base(x, base)) at_base = r.image;
+                            });
+                        if (at_base.pixels.empty()) {  // an odd run count ended away from the base maps
+                            toggle_opacity(s, base);
+                            at_base = render(s, caches, CancelToken{}).image;
+                        }
+                        const ImageError e = compare_images(at_base, ref.image);
+                        rows.push_back({b.name, renderer, RenderPath::recomposite, size, step, bits, gradient_name(gradient), ert,
+                                        summarize(t.ms), summarize(t.cpu_ms), e.rmse, e.max_abs, against});
+                    }
+                }
+                std::printf("  swept %s step %g %s%s\n", b.name.c_str(), step, gradient_name(gradient), pre ? " pre-integrated" : "");
+                std::fflush(stdout);
             }
-            std::printf("  swept %s step %g %s\n", b.name.c_str(), step, gradient_name(gradient));
-            std::fflush(stdout);
         }
     }
     return rows;

@@ -14,11 +14,12 @@ struct SweepGrid {
     std::vector<int> bits;       // value_bits of the cache (the fresh path has no cache: not swept)
     std::vector<GradientMethod> gradients;
     std::vector<double> erts;    // early-termination thresholds on transmittance
+    std::vector<bool> preintegrated{false, true};  // sampling.preintegrated
 };
 
 struct SweepRow {
     std::string scene;
-    std::string renderer;  // "vseeds" or "vtk"
+    std::string renderer;  // "vseeds", "vseeds-preintegrated" or "vtk"
     RenderPath path = RenderPath::fresh;  // fresh (render.cache=false) or recomposite (after an opacity edit)
     int size = 0;
     double step = 0.0;

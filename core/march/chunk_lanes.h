@@ -313,14 +313,19 @@ inline void general_lanes(const RenderSetup& s, const RayState<float>& st, const
     // The samples the interior correction does not serve: the end segments (shorter), and
     // nearly opaque ones when it is the table.
     const bool table_law = correction.law() == Law::table;
-    if (!table_law && k0 > 0 && k0 + n - 1 < last) {
+    // Pre-integrated, samples 0, 1 and last have segments of their own length (RayState::
+    // preintegrated_exponent); plain, samples 0 and last.
+    const bool pre = tables.preintegrated;
+    const int first_full = pre ? 2 : 1;
+    if (!table_law && k0 >= first_full && k0 + n - 1 < last) {
         out.n = n;
         return;
     }
     for (int j = 0; j < n; ++j) {
         const int k = k0 + j;
-        if ((!table_law || a[j] < AlphaCorrection::kLimit) && k != 0 && k != last) continue;
-        const float alpha = a[j] >= 1.0f ? 1.0f : 1.0f - std::pow(1.0f - a[j], st.exponent(k));
+        if ((!table_law || a[j] < AlphaCorrection::kLimit) && k >= first_full && k != last) continue;
+        const float e = pre ? st.preintegrated_exponent(k, last) : st.exponent(k);
+        const float alpha = a[j] >= 1.0f ? 1.0f : 1.0f - std::pow(1.0f - a[j], e);
         const float w = alpha * shade[j];
         out.r[j] = cr[j] * w;
         out.g[j] = cg[j] * w;

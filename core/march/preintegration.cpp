@@ -9,6 +9,9 @@ namespace {
 // Opacity 1 per dt0 is infinite extinction: capped (extinction 16 per dt0) so means stay finite.
 constexpr double kMaxOpacity = 1.0 - 1e-7;
 
+// The parts a segment's colour integral is split into (see build_preintegration).
+constexpr int kParts = 4;
+
 double extinction(double a) { return -std::log1p(-std::min(std::max(a, 0.0), kMaxOpacity)); }
 
 }  // namespace
@@ -32,45 +35,56 @@ void build_preintegration(const ClassificationTable& table, ValueRange range, fl
                 prefix_colour[std::size_t(k - 1)] + 0.5 * (colour_tau[std::size_t(k - 1)] + colour_tau[std::size_t(k)]);
         }
     }
-    // The prefix integrals at each node's continuous fine index, and the node's own entry.
-    const std::size_t nodes = std::size_t(size);
-    std::vector<double> node_tau(nodes), node_x(nodes);
-    std::vector<glm::dvec3> node_colour(nodes);
-    std::vector<glm::vec4> node_entry(nodes);
-    for (int i = 0; i < size; ++i) {
-        const double x = double(i) * (fine - 1) / (size - 1);
+    // The prefix integrals at a continuous fine index x.
+    struct Prefix {
+        double tau;
+        glm::dvec3 colour;
+    };
+    auto prefix_at = [&](double x) {
         const int k = std::min(int(x), fine - 2);
         const double f = x - k;
         const std::size_t a = std::size_t(k), b = a + 1;
         // The integral of the linear integrand from entry k to x.
         const double w0 = f - 0.5 * f * f, w1 = 0.5 * f * f;
-        node_tau[std::size_t(i)] = prefix_tau[a] + w0 * tau[a] + w1 * tau[b];
-        node_colour[std::size_t(i)] = prefix_colour[a] + w0 * colour_tau[a] + w1 * colour_tau[b];
-        node_x[std::size_t(i)] = x;
-        const glm::vec4 lo = glm::make_vec4(rows + 4 * k), hi = glm::make_vec4(rows + 4 * (k + 1));
-        node_entry[std::size_t(i)] = lo + (hi - lo) * float(f);
-    }
+        return Prefix{prefix_tau[a] + w0 * tau[a] + w1 * tau[b], prefix_colour[a] + w0 * colour_tau[a] + w1 * colour_tau[b]};
+    };
     out.size = size;
     out.equivalent.resize(std::size_t(size) * size);
     out.interior.resize(std::size_t(size) * size);
     out.min = range.min;
     out.scale = range.span() > 0 ? float((size - 1) / double(range.span())) : 0.0f;
     out.node_span = float(double(range.span()) / (size - 1));
+    const double to_fine = double(fine - 1) / (size - 1);
     for (int f = 0; f < size; ++f) {
+        const double xf = f * to_fine;
         for (int b = 0; b < size; ++b) {
             const std::size_t at = std::size_t(f) * size + std::size_t(b);
-            glm::vec4 e = node_entry[std::size_t(f)];
+            const double xb = b * to_fine;
+            glm::vec4 e = table.lookup(float(double(range.min) + double(range.span()) * f / (size - 1)));
             if (b != f) {
-                const double depth = node_tau[std::size_t(b)] - node_tau[std::size_t(f)];
-                const double mean = depth / (node_x[std::size_t(b)] - node_x[std::size_t(f)]);
-                // Both differences change sign together (the integrands are >= 0), so the
-                // ratios are positive; an interval with no extinction keeps the midpoint's colour.
+                // The segment in kParts parts, each with its optical depth and extinction-
+                // weighted colour, composited front to back: the colour of the parts behind
+                // is seen through those in front (one part alone would weigh them equally).
+                Prefix front = prefix_at(xf);
+                const Prefix back = prefix_at(xb);
+                glm::dvec3 rgb(0.0);
+                double trans = 1.0;
+                for (int part = 1; part <= kParts; ++part) {
+                    const Prefix next = part == kParts ? back : prefix_at(xf + (xb - xf) * part / kParts);
+                    const double depth = next.tau - front.tau;  // same sign as xb - xf
+                    if (std::abs(depth) > 1e-12) {
+                        const double alpha = -std::expm1(-double(exponent) * depth / (xb - xf));
+                        rgb += trans * alpha * (next.colour - front.colour) / depth;
+                        trans *= 1.0 - alpha;
+                    }
+                    front = next;
+                }
+                const double mean = (back.tau - prefix_at(xf).tau) / (xb - xf);
+                const double alpha = 1.0 - trans;
+                // An interval with no extinction keeps the midpoint's colour.
                 const glm::vec4 mid = table.lookup(
                     float(double(range.min) + double(range.span()) * 0.5 * (f + b) / (size - 1)));
-                const glm::dvec3 rgb =
-                    std::abs(depth) > 1e-12 ? (node_colour[std::size_t(b)] - node_colour[std::size_t(f)]) / depth
-                                            : glm::dvec3(mid);
-                e = glm::vec4(glm::vec3(rgb), float(-std::expm1(-mean)));
+                e = glm::vec4(alpha > 1e-12 ? glm::vec3(rgb / alpha) : glm::vec3(mid), float(-std::expm1(-mean)));
             }
             out.equivalent[at] = e;
             out.interior[at] = interior_entry(e, gamma0, exponent, grey);

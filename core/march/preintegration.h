@@ -26,16 +26,17 @@ inline glm::vec4 interior_entry(const glm::vec4& c, float gamma0, float exponent
 
 // Over kSize x kSize (front, back) value pairs evenly spaced over the volume's range, row =
 // front (core/README.md, Classification):
-// - `equivalent`: the classification (rgb, a per dt0) of a segment along which the value runs
-//   linearly from front to back: a gives the segment's optical depth (a = 1 - exp(-mean
-//   extinction), the extinction of opacity a being -ln(1 - a) per dt0), rgb is the colour
-//   averaged with the extinction as weight. Neither depends on the segment's length, so the
-//   general path corrects a for any length, gamma and desaturation exactly as a plain sample's.
+// - `equivalent`: the classification (rgb, a per dt0) of a full-length segment along which
+//   the value runs linearly from front to back: a gives the segment's optical depth (a = 1 -
+//   exp(-mean extinction), the extinction of opacity a being -ln(1 - a) per dt0), so any
+//   length, gamma and desaturation correct it as a plain sample's; rgb is the colour the
+//   segment shows divided by its opacity, found by compositing it in four parts, each with its
+//   extinction-weighted colour (so the back of a dense segment is seen through its front).
 // - `interior`: interior_entry of `equivalent` for a full-length segment with B = 0.
 // Built from prefix integrals of the extinction and of colour times extinction over the
-// classification table's 4096 entries: O(kSize^2), one exp and one pow an entry.
+// classification table's 4096 entries: O(kSize^2), five exps and one pow an entry.
 struct PreintegrationTable {
-    static constexpr int kSize = 256;
+    static constexpr int kSize = 128;  // see core/README.md, Classification, for the choice
     int size = 0;  // kSize when built (tests build other sizes to measure the error)
     std::vector<glm::vec4> equivalent, interior;
     float min = 0.0f, scale = 0.0f;  // value -> continuous node index

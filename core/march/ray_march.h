@@ -34,6 +34,13 @@ struct RayState {
     T midpoint(int i) const { return T(0.5) * (segment_start(i) + segment_end(i)); }
     T exponent(int i) const { return std::max(segment_end(i) - segment_start(i), T(0)) * inv_dt0; }
     V3 position(int i) const { return origin + dir * midpoint(i); }
+    // Pre-integrated, sample i's segment runs from the sample before (the ray's entry for the
+    // first) to sample i (the ray's exit for the last, `last`): the same total length as the
+    // plain segments, with no half segment lost at either end.
+    T preintegrated_exponent(int i, int last) const {
+        const T start = i == 0 ? t_in : midpoint(i - 1), end = i == last ? t_out : midpoint(i);
+        return std::max(end - start, T(0)) * inv_dt0;
+    }
 };
 
 template <class T>

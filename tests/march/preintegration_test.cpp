@@ -27,13 +27,14 @@ VolumePtr ramp_along_y(int ny) {
 }
 
 TEST(PreintegrationTable, StepFunctionMatchesTheClosedFormAtTheNodes) {
-    // Value range [0, 255] over 256 nodes: node i is value i. Opacity a0 on [100.5, 140.5].
+    // Value range [0, 255] over 256 nodes (a size the table is built at for this test): node i
+    // is value i. Opacity a0 on [100.5, 140.5].
     const ValueRange range{0.0f, 255.0f};
     Scene s;
     s.opacity_map = band_opacity(100.5, 140.5, 0.3, 1e-4);
     const ClassificationTable table(s, range);
     PreintegrationTable t;
-    build_preintegration(table, range, 1.0f, 1.0f, false, t);
+    build_preintegration(table, range, 1.0f, 1.0f, false, t, 256);
     const double tau = -std::log(1.0 - 0.3);
     for (int f : {90, 100, 110, 139, 141, 150}) {
         for (int b : {80, 95, 101, 120, 145, 200}) {
@@ -65,7 +66,7 @@ TEST(PreintegrationTable, SegmentOfOneValueIsThatValuesClassification) {
 }
 
 // Rays along y through the ramp 0..31, ambient white, black background: pixel = 1 - T. The
-// value moves 8 table nodes per voxel (a table resolves a segment whose values move by more
+// value moves 4 table nodes per voxel (a table resolves a segment whose values move by more
 // than a node or two; real data moves far faster than a ramp over the whole range).
 Scene ramp_scene(double step, bool preintegrated, bool cache) {
     Scene s = ambient_scene(ramp_along_y(32), 2, 2);
