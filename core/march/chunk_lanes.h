@@ -170,6 +170,13 @@ inline void front_values(const float* __restrict value, float prev, float* __res
     for (int j = 1; j < n; ++j) front[j] = value[j - 1];
 }
 
+// Each segment's shade: the mean of its two ends' (`prev` before the first), the trapezoid
+// rule; the back end's alone is a first-order error that cost more than pre-integration won.
+inline void segment_shades(const float* __restrict shade, float prev, float* __restrict out, int n) {
+    out[0] = 0.5f * (prev + shade[0]);
+    for (int j = 1; j < n; ++j) out[j] = 0.5f * (shade[j - 1] + shade[j]);
+}
+
 // Interior-table composite terms, from the table's premultiplied, corrected rows (r, g, b,
 // alpha) in place: rgb * shade, and 1 - alpha.
 inline void interior_terms(const float* __restrict shade, float* __restrict r, float* __restrict g,
@@ -232,11 +239,12 @@ inline void general_terms(const float* __restrict shade, const float* __restrict
 }  // namespace lanes
 
 // A cached chunk of n samples with B = 0 through the interior table (premultiplied, length-
-// and mn-corrected), or the pre-integrated one, `prev` being the value before the chunk.
+// and mn-corrected), or the pre-integrated one, `prev` and `prev_shade` being the value and
+// shade of the sample before the chunk.
 template <class Sample>
 void plain_lanes(const SampleCache& cache, const Sample* samples, int n, const CompositeTables& tables, float prev,
-                 ChunkLanes& out) {
-    alignas(64) float value[ChunkLanes::kMax], shade[ChunkLanes::kMax];
+                 float prev_shade, ChunkLanes& out) {
+    alignas(64) float value[ChunkLanes::kMax], shade[ChunkLanes::kMax], seg_shade[ChunkLanes::kMax];
     if (n <= 0) __builtin_unreachable();  // a chunk has samples (tells the compiler `value` is written)
     unpack_samples(cache, samples, n, value, shade);
     if (tables.preintegrated) {
@@ -244,10 +252,12 @@ void plain_lanes(const SampleCache& cache, const Sample* samples, int n, const C
         lanes::front_values(value, prev, front, n);
         const PreintegrationTable& p = tables.pairs;
         lanes::pair_rows(front, value, &p.interior[0].x, p.size, p.min, p.scale, out.r, out.g, out.b, out.keep, n);
+        lanes::segment_shades(shade, prev_shade, seg_shade, n);
+        lanes::interior_terms(seg_shade, out.r, out.g, out.b, out.keep, n);
     } else {
         lanes::table_rows(value, &tables.interior[0].x, tables.min, tables.scale, out.r, out.g, out.b, out.keep, n);
+        lanes::interior_terms(shade, out.r, out.g, out.b, out.keep, n);
     }
-    lanes::interior_terms(shade, out.r, out.g, out.b, out.keep, n);
     out.n = n;
 }
 
@@ -256,13 +266,14 @@ void plain_lanes(const SampleCache& cache, const Sample* samples, int n, const C
 // segments are shorter). `in_seed_span` false says the samples lie outside the ray's seed span,
 // where B = 0 exactly, so it is not evaluated. Pre-integrated, each sample's classification is
 // its segment's equivalent one, from the value before it (`prev` before the first) to its own,
-// and B is taken at the middle of that segment (core/README.md, Compositing).
+// its shade the mean of its ends' (`prev_shade` before the first), and B is taken at the
+// middle of that segment (core/README.md, Classification).
 inline void general_lanes(const RenderSetup& s, const RayState<float>& st, const float* value, const float* shade,
                           int k0, int n, const CompositeTables& tables, int last, bool in_seed_span, float prev,
-                          ChunkLanes& out) {
+                          float prev_shade, ChunkLanes& out) {
     constexpr int kMax = ChunkLanes::kMax;
     alignas(64) float t[kMax], b[kMax], a[kMax];
-    alignas(64) float cr[kMax], cg[kMax], cb[kMax], opacity[kMax];
+    alignas(64) float cr[kMax], cg[kMax], cb[kMax], opacity[kMax], shade_of_segment[kMax];
     const Matte& m = s.matte;
     if (m.active && in_seed_span) {
         if (tables.preintegrated) {
@@ -285,6 +296,8 @@ inline void general_lanes(const RenderSetup& s, const RayState<float>& st, const
         lanes::front_values(value, prev, front, n);
         const PreintegrationTable& p = tables.pairs;
         lanes::pair_rows(front, value, &p.equivalent[0].x, p.size, p.min, p.scale, cr, cg, cb, opacity, n);
+        lanes::segment_shades(shade, prev_shade, shade_of_segment, n);
+        shade = shade_of_segment;
     } else {
         lanes::table_rows(value, s.table.raw(), s.table.index_min(), s.table.index_scale(), cr, cg, cb, opacity, n);
     }
@@ -338,10 +351,12 @@ inline void general_lanes(const RenderSetup& s, const RayState<float>& st, const
 // general_lanes for the cached chunk holding samples [k0, k0 + n) of a ray.
 template <class Sample>
 void general_lanes(const RenderSetup& s, const RayState<float>& st, const SampleCache& cache, const Sample* samples,
-                   int k0, int n, const CompositeTables& tables, int last, float prev, ChunkLanes& out) {
+                   int k0, int n, const CompositeTables& tables, int last, float prev, float prev_shade,
+                   ChunkLanes& out) {
     alignas(64) float value[ChunkLanes::kMax], shade[ChunkLanes::kMax];
     unpack_samples(cache, samples, n, value, shade);
-    general_lanes(s, st, value, shade, k0, n, tables, last, true, k0 > 0 ? prev : value[0], out);
+    general_lanes(s, st, value, shade, k0, n, tables, last, true, k0 > 0 ? prev : value[0],
+                  k0 > 0 ? prev_shade : shade[0], out);
 }
 
 }  // namespace vs

@@ -32,7 +32,7 @@ inline glm::vec3 march_fresh_lanes(const RenderSetup& s, const GradientVolume& g
     // The running composite in a local (general_lanes reads `st` by reference).
     ChunkComposite acc{st.colour, st.trans};
     const bool pre = tables.preintegrated;
-    float prev = 0.0f;  // pre-integrated: the value of sample i - 1, once i > 0
+    float prev = 0.0f, prev_shade = 0.0f;  // pre-integrated: sample i - 1's, once i > 0
     for (std::uint32_t i = 0; i < g.n && acc.trans >= ert;) {
         if (skip) {
             const glm::ivec3 b = skip->block_of((st.origin + st.dir * st.midpoint(int(i))) * inv_spacing);
@@ -46,8 +46,7 @@ inline glm::vec3 march_fresh_lanes(const RenderSetup& s, const GradientVolume& g
             if (skippable) {
                 i = sample_after_block(st, *skip, b, i);
                 if (pre && i < g.n) {
-                    float shade_before;
-                    sampler.sample(int(i) - 1, 1, &prev, &shade_before);
+                    sampler.sample(int(i) - 1, 1, &prev, &prev_shade);
                     ++taken;
                 }
                 continue;
@@ -58,9 +57,11 @@ inline glm::vec3 march_fresh_lanes(const RenderSetup& s, const GradientVolume& g
         sampler.sample(int(i), n, value, shade);
         const bool in_seed_span = int(i) < st.seed_hi && int(i) + n > st.seed_lo;
         // The first sample's segment has no front: it classifies as its own value alone.
-        general_lanes(s, st, value, shade, int(i), n, tables, last, in_seed_span, i > 0 ? prev : value[0], lanes);
+        general_lanes(s, st, value, shade, int(i), n, tables, last, in_seed_span, i > 0 ? prev : value[0],
+                      i > 0 ? prev_shade : shade[0], lanes);
         acc.apply(lanes.composite());
         prev = value[n - 1];
+        prev_shade = shade[n - 1];
         taken += std::uint32_t(n);
         i += std::uint32_t(n);
     }

@@ -35,8 +35,8 @@ inline bool transparent(const Frame& f, const ChunkEntry& chunk, float front_lo,
 // The B = 0 composite of the sampled plain chunk `e` of n samples: the stored one, or built
 // from its samples through the interior table (the identity where `clear()` says it is transparent,
 // which applies exactly as a no-op: c + 0 t, t x 1) and stored when `keep`, so that later
-// walks neither read its samples nor test its range again. `front()` gives the value before
-// the chunk (pre-integrated), asked only when the samples are read. Counts the samples it
+// walks neither read its samples nor test its range again. `front(shade)` gives the value
+// and shade before the chunk (pre-integrated), asked only when the samples are read. Counts the samples it
 // reads into `visited`.
 template <class Sample, class Clear, class Front>
 ChunkComposite plain_chunk(Frame& f, const ChunkEntry& e, int n, bool keep, const Clear& clear, const Front& front,
@@ -46,8 +46,9 @@ ChunkComposite plain_chunk(Frame& f, const ChunkEntry& e, int n, bool keep, cons
         if (const ChunkComposite* stored = cache.chunk_composite(e)) return *stored;
     ChunkComposite cc{glm::vec3(0.0f), 1.0f};
     if (!clear()) {
-        const float prev = f.tables->preintegrated ? front() : 0.0f;
-        plain_lanes(cache, cache.chunk_samples<Sample>(e), n, *f.tables, prev, lanes);
+        float prev = 0.0f, prev_shade = 0.0f;
+        if (f.tables->preintegrated) prev = front(prev_shade);
+        plain_lanes(cache, cache.chunk_samples<Sample>(e), n, *f.tables, prev, prev_shade, lanes);
         cc = lanes.composite();
         visited += std::uint64_t(n);
     }
@@ -97,12 +98,15 @@ glm::vec3 composite_cached(Frame& f, const Sample*, const Ray& ray, std::size_t 
         cache.store_chunk(r, c, value, shade, n);
         sampled += std::uint64_t(n);
     };
-    auto last_value = [&](std::uint32_t c) {
-        const ChunkEntry& e = cache.entry(r, c);
-        return cache.decode(cache.chunk_samples<Sample>(e)[kChunk - 1].value);
+    // The value and shade of chunk c's last sample.
+    auto last_sample = [&](std::uint32_t c, float& shade) {
+        const Sample last_one = cache.chunk_samples<Sample>(cache.entry(r, c))[kChunk - 1];
+        shade = float(last_one.shade) * cache.shade_scale();
+        return cache.decode(last_one.value);
     };
-    // Pre-integrated: the range of the value before the chunk (one value when it is known).
-    float front_lo = 0.0f, front_hi = 0.0f;
+    // Pre-integrated: the range of the value before the chunk (one value, with its shade, when
+    // it is known).
+    float front_lo = 0.0f, front_hi = 0.0f, front_shade = 0.0f;
     bool front_known = false;
     for (std::uint32_t c = 0, c0 = 0; c0 < g.n && acc.trans >= ert; ++c, c0 += kChunk) {
         const std::uint32_t end = std::min<std::uint32_t>(c0 + kChunk, g.n);
@@ -120,17 +124,18 @@ glm::vec3 composite_cached(Frame& f, const Sample*, const Ray& ray, std::size_t 
         }
         // The first chunk's first segment has no front: it classifies as its own value alone.
         if (c == 0 && tables.preintegrated) front_lo = cache.decode(cache.entry(r, 0).min), front_hi = cache.decode(cache.entry(r, 0).max);
-        // The value before chunk c (c > 0), sampling the chunk before when it never was.
-        auto front = [&]() {
+        // The value and shade before chunk c (c > 0), sampling the chunk before when it never was.
+        auto front = [&](float& shade) {
             if (!front_known) {
                 if (!cache.entry(r, c - 1).sampled()) {
                     alignas(64) float px[kChunk], py[kChunk], pz[kChunk], pd[kChunk];
                     sampler.positions(int(c0 - kChunk), int(kChunk), px, py, pz, pd);
                     sample_chunk(c - 1, px, py, pz, pd, int(kChunk));
                 }
-                front_lo = front_hi = last_value(c - 1);
+                front_lo = front_hi = last_sample(c - 1, front_shade);
                 front_known = true;
             }
+            shade = front_shade;
             return front_lo;
         };
         // Ends this chunk's step: what the next chunk's segments start from.
@@ -138,7 +143,7 @@ glm::vec3 composite_cached(Frame& f, const Sample*, const Ray& ray, std::size_t 
             if (!tables.preintegrated) return;
             const ChunkEntry& e = cache.entry(r, c);
             front_known = e.sampled() && n == int(kChunk);
-            if (front_known) front_lo = front_hi = last_value(c);
+            if (front_known) front_lo = front_hi = last_sample(c, front_shade);
             else front_lo = cache.decode(e.min), front_hi = cache.decode(e.max);
         };
         if (!cache.entry(r, c).sampled()) {
@@ -157,8 +162,10 @@ glm::vec3 composite_cached(Frame& f, const Sample*, const Ray& ray, std::size_t 
         if (plain) {
             acc.apply(plain_chunk<Sample>(f, e, n, reuse, clear, front, lanes, visited));
         } else if (!clear()) {
-            const float prev = tables.preintegrated && c0 > 0 ? front() : 0.0f;
-            general_lanes(*f.setup, st, cache, cache.chunk_samples<Sample>(e), int(c0), n, tables, last, prev, lanes);
+            float prev = 0.0f, prev_shade = 0.0f;
+            if (tables.preintegrated && c0 > 0) prev = front(prev_shade);
+            general_lanes(*f.setup, st, cache, cache.chunk_samples<Sample>(e), int(c0), n, tables, last, prev,
+                          prev_shade, lanes);
             acc.apply(lanes.composite());
             visited += std::uint64_t(n);
         }

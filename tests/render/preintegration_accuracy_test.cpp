@@ -38,15 +38,14 @@ TEST(PreintegrationAccuracy, SharpBandAtCoarseStepsAgainstTheReference) {
         std::printf("sharp band: step %.2f %s rmse %.3e\n", step, pre ? "pre-integrated" : "plain", e);
         return e;
     };
-    // Measured (RMSE, pre-integrated / plain): step 2 1.9e-2 / 2.6e-2, step 1 1.2e-2 / 1.4e-2,
-    // step 0.5 5.7e-3 / 5.6e-3, plain step 0.25 2.4e-3. The aim, pre-integrated step 1 as
-    // accurate as plain step 0.25, is not reached (core/README.md, Classification, says why);
-    // what is asserted is what holds: better at the coarse steps, no worse at 0.5, and
-    // converging as the step falls.
+    // Measured (RMSE, pre-integrated / plain): step 2 1.39e-2 / 2.63e-2, step 1 7.6e-3 / 1.39e-2,
+    // step 0.5 3.4e-3 / 5.6e-3, plain step 0.25 2.4e-3. The aim, pre-integrated step 1 as
+    // accurate as plain step 0.25, is not reached (core/README.md, Classification); what is
+    // asserted is what holds, with a margin: well below plain at every step, and converging.
     const double pre2 = rmse(2.0, true), pre1 = rmse(1.0, true), pre_half = rmse(0.5, true);
-    EXPECT_LT(pre2, 0.85 * rmse(2.0, false));
-    EXPECT_LT(pre1, 0.95 * rmse(1.0, false));
-    EXPECT_LT(pre_half, 1.05 * rmse(0.5, false));
+    EXPECT_LT(pre2, 0.65 * rmse(2.0, false));
+    EXPECT_LT(pre1, 0.65 * rmse(1.0, false));
+    EXPECT_LT(pre_half, 0.7 * rmse(0.5, false));
     EXPECT_LT(pre_half, pre1);
     EXPECT_LT(pre1, pre2);
 }
