@@ -96,6 +96,10 @@ bool render_controls(ExplorerState& st) {
     checkbox("Show Mapping", st.show_mapping, "Draw the colour and opacity maps over the render view.");
     changed |= slider("step", s.sampling.step, 0.1, 2.0, "Sample spacing along rays in voxel steps (smaller: finer, slower).",
                       "%.2f", true);
+    changed |= checkbox("Pre-integrated", s.sampling.preintegrated,
+                        "Classify each segment between two samples by both its end values, so thin opacity bands "
+                        "show without slab rings at coarse steps (about half the error at the same step); toggling "
+                        "re-composites from the cache (scene key sampling.preintegrated).");
     int bits = s.sampling.value_bits;
     ImGui::TextUnformatted("value bits");
     ImGui::SameLine();
