@@ -98,7 +98,8 @@ JsonFile parse_json_text(std::string_view text) {
         nlohmann::json value = parse_noting_duplicates(text, duplicate);
         if (duplicate) return {std::nullopt, false, *duplicate};
         return {std::move(value), false, ""};
-    } catch (const nlohmann::json::parse_error& e) {
+    } catch (const nlohmann::json::exception& e) {
+        // A syntax error, or a number too large for a double (1e400: out_of_range 406).
         return {std::nullopt, false, std::string("is not valid JSON: ") + e.what()};
     }
 }

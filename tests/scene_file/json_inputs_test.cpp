@@ -57,6 +57,20 @@ TEST(JsonInputs, SceneWithADuplicateKeyIsRefused) {
     EXPECT_NE(what.find("\"image.width\" twice"), std::string::npos) << what;
 }
 
+// A number beyond double's range is nlohmann's out_of_range, not a parse_error: it must be a
+// refusal naming the file like any malformed JSON (a sequence fuzzer found it escaping).
+TEST(JsonInputs, ANumberTooLargeForADoubleIsRefusedAsInvalidJson) {
+    const JsonFile parsed = parse_json_text("[1e400]");
+    EXPECT_FALSE(parsed.value);
+    EXPECT_NE(parsed.problem.find("is not valid JSON"), std::string::npos) << parsed.problem;
+    EXPECT_NE(parsed.problem.find("number overflow"), std::string::npos) << parsed.problem;
+    const std::string path = temp_path("overflow.vseeds.json");
+    std::ofstream(path) << R"({"image": {"width": 1e400}})";
+    const std::string what = refusal([](const std::string& p) { return load_scene_file(p); }, path);
+    EXPECT_NE(what.find(path), std::string::npos) << what;
+    EXPECT_NE(what.find("number overflow"), std::string::npos) << what;
+}
+
 TEST(JsonInputs, FolderIsNamedAsAFolder) {
     const std::string dir = temp_path("folder.json");
     fs::create_directories(dir);
