@@ -34,6 +34,12 @@ inline OpacityMapSettings constant_opacity(double a0) {
 
 // The head phantom at 64x64x32 with skin and bone maps, seen obliquely, matte off: small
 // enough for hundreds of renders in a test.
+// The image the scene gives without any cache: what every cached path must equal.
+inline Image uncached_image(Scene s) {
+    s.render.cache = false;
+    return render_once(s).image;
+}
+
 inline Scene small_head_scene(int pixels) {
     static const VolumePtr head = make_head_phantom({64, 64, 32});
     Scene s;

@@ -29,12 +29,16 @@ std::vector<SweepRow> run_sweep(const BenchScene& b, int size, const SweepGrid& 
         // Pre-integrated classification is its own renderer row, so it gets its own Pareto front and curve.
         for (const bool pre : grid.preintegrated) {
             const char* renderer = pre ? "vseeds-preintegrated" : "vseeds";
+            auto at_step = [&](double step) {
+                Scene s = base;
+                s.sampling.preintegrated = pre;
+                s.sampling.gradient = gradient;
+                s.sampling.step = step;
+                return s;
+            };
             for (const double step : grid.steps) {
                 for (const double ert : grid.erts) {
-                    Scene s = base;
-                    s.sampling.preintegrated = pre;
-                    s.sampling.gradient = gradient;
-                    s.sampling.step = step;
+                    Scene s = at_step(step);
                     s.render.ert = ert;
                     s.render.cache = false;
                     Image last;
@@ -45,10 +49,7 @@ std::vector<SweepRow> run_sweep(const BenchScene& b, int size, const SweepGrid& 
                                     summarize(t.ms), summarize(t.cpu_ms), e.rmse, e.max_abs, against});
                 }
                 for (const int bits : grid.bits) {
-                    Scene s = base;
-                    s.sampling.preintegrated = pre;
-                    s.sampling.gradient = gradient;
-                    s.sampling.step = step;
+                    Scene s = at_step(step);
                     s.sampling.value_bits = bits;
                     time_renders("sweep cache fill", s, caches, [](Scene&) {}, RenderPath::fresh, Repeats{0, 1, 1, 0.0});
                     for (const double ert : grid.erts) {

@@ -14,14 +14,8 @@ namespace {
 
 constexpr double kLevel = 1.0 / 255;
 
-// The image the scene gives without any cache: what every cached path must equal.
-Image uncached(Scene s) {
-    s.render.cache = false;
-    return render_once(s).image;
-}
-
 double error_against_uncached(const RenderResult& r, const Scene& s) {
-    return compare_images(r.image, uncached(s)).max_abs;
+    return compare_images(r.image, testing::uncached_image(s)).max_abs;
 }
 
 // The head phantom with opaque soft tissue: the skin stops every ray that meets it (with ERT),

@@ -143,9 +143,7 @@ TEST(Preintegration, CachedRecompositeMatchesFreshWithinOneLevel) {
     edited.matte.mn = 0.3;
     const RenderResult cached = render(edited, caches, never);
     ASSERT_EQ(cached.stats.path, RenderPath::recomposite);
-    Scene fresh = edited;
-    fresh.render.cache = false;
-    EXPECT_LT(compare_images(cached.image, render_once(fresh).image).max_abs, 1.0 / 255);
+    EXPECT_LT(compare_images(cached.image, testing::uncached_image(edited)).max_abs, 1.0 / 255);
 }
 
 TEST(Preintegration, TogglingItRecompositesWithoutResampling) {
@@ -157,9 +155,7 @@ TEST(Preintegration, TogglingItRecompositesWithoutResampling) {
     s.sampling.preintegrated = true;
     const RenderResult r = render(s, caches, never);
     EXPECT_EQ(r.stats.path, RenderPath::recomposite);
-    Scene fresh = s;
-    fresh.render.cache = false;
-    EXPECT_LT(compare_images(r.image, render_once(fresh).image).max_abs, 1.0 / 255);
+    EXPECT_LT(compare_images(r.image, testing::uncached_image(s)).max_abs, 1.0 / 255);
 }
 
 TEST(Preintegration, OverlayEqualsAFullRecomposite) {
@@ -192,9 +188,7 @@ TEST(Preintegration, SkippingStaysExact) {
     Scene s = matte_head(false);
     s.matte.enabled = false;
     s.sampling.step = 2.0;
-    Scene fresh = s;
-    fresh.render.cache = false;
-    EXPECT_LT(compare_images(render_once(s).image, render_once(fresh).image).max_abs, 1.0 / 255);
+    EXPECT_LT(compare_images(render_once(s).image, testing::uncached_image(s)).max_abs, 1.0 / 255);
 }
 
 }  // namespace
