@@ -11,7 +11,7 @@ MemoryRow measure_memory(const BenchScene& b) {
     MemoryRow row;
     row.scene = b.name;
     row.voxels = volume.voxel_count();
-    row.values = volume.values().size() * sizeof(float);
+    row.values = volume.voxels().bytes();
     row.cells = GradientVolume(volume, b.scene.sampling.gradient).bytes();
     row.skip = BlockRanges(volume).bytes();
     return row;

@@ -51,7 +51,7 @@ bool VtkRunner::available(std::string& why_not) {
 std::string VtkRunner::raw_file(const BenchScene& b) {
     const std::string path = o_.work_dir + "/" + b.name + ".f32.raw";
     if (!fs::exists(path)) {
-        const std::vector<float>& v = b.scene.volume.data->values();
+        const std::vector<float> v = b.scene.volume.data->voxels().to_floats();
         std::ofstream out(path, std::ios::binary);
         out.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size() * sizeof(float)));
         if (!out) throw std::runtime_error("cannot write " + path);

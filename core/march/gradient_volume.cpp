@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "core/io/loader_support.h"
@@ -32,11 +34,11 @@ void slice_gradients(const Volume& v, const GradientOperator& op, int k, const R
     const glm::dvec3 inv2h = 0.5 / v.spacing();
     const std::ptrdiff_t sy = n.x, sz = std::ptrdiff_t(n.x) * n.y;
     // The operator's Sobel difference along offset se, weights (1, 2, 1) across su and sw.
-    auto sobel = [](const float* p, std::ptrdiff_t se, std::ptrdiff_t su, std::ptrdiff_t sw) {
+    auto sobel = [](const auto* p, std::ptrdiff_t se, std::ptrdiff_t su, std::ptrdiff_t sw) {
         double sum = 0.0;
         for (int a = -1; a <= 1; ++a)
             for (int b = -1; b <= 1; ++b) {
-                const float* q = p + a * su + b * sw;
+                const auto* q = p + a * su + b * sw;
                 sum += (a == 0 ? 2.0 : 1.0) * (b == 0 ? 2.0 : 1.0) * (double(q[se]) - double(q[-se]));
             }
         return sum / 16.0;
@@ -53,22 +55,24 @@ void slice_gradients(const Volume& v, const GradientOperator& op, int k, const R
         if (fast_slice && j > 0 && j + 1 < n.y) {
             general(0);
             general(n.x - 1);
-            const float* d = v.values().data() + first;
-            if (op.sobel()) {
-                for (int i = 1; i + 1 < n.x; ++i) {
-                    value[i] = d[i];
-                    gx[i] = float(sobel(d + i, 1, sy, sz) * inv2h.x);
-                    gy[i] = float(sobel(d + i, sy, sz, 1) * inv2h.y);
-                    gz[i] = float(sobel(d + i, sz, 1, sy) * inv2h.z);
+            v.voxels().visit([&](const auto* data) {
+                const auto* d = data + first;
+                if (op.sobel()) {
+                    for (int i = 1; i + 1 < n.x; ++i) {
+                        value[i] = d[i];
+                        gx[i] = float(sobel(d + i, 1, sy, sz) * inv2h.x);
+                        gy[i] = float(sobel(d + i, sy, sz, 1) * inv2h.y);
+                        gz[i] = float(sobel(d + i, sz, 1, sy) * inv2h.z);
+                    }
+                } else {
+                    for (int i = 1; i + 1 < n.x; ++i) {
+                        value[i] = d[i];
+                        gx[i] = float((d[i + 1] - d[i - 1]) * inv2h.x);
+                        gy[i] = float((d[i + sy] - d[i - sy]) * inv2h.y);
+                        gz[i] = float((d[i + sz] - d[i - sz]) * inv2h.z);
+                    }
                 }
-            } else {
-                for (int i = 1; i + 1 < n.x; ++i) {
-                    value[i] = d[i];
-                    gx[i] = float((d[i + 1] - d[i - 1]) * inv2h.x);
-                    gy[i] = float((d[i + sy] - d[i - sy]) * inv2h.y);
-                    gz[i] = float((d[i + sz] - d[i - sz]) * inv2h.z);
-                }
-            }
+            });
         } else {
             for (int i = 0; i < n.x; ++i) general(i);
         }
@@ -103,8 +107,17 @@ CellQuantisation measure(const Volume& v, const GradientOperator& op) {
 
 }  // namespace
 
+namespace {
+const Volume& checked_for_cells(const Volume& v) {
+    if (v.voxel_count() > GradientVolume::kMaxCellVoxels)
+        throw std::invalid_argument("compact gradient cells hold at most 2^31 voxels; this volume has " +
+                                    std::to_string(v.voxel_count()));
+    return v;
+}
+}  // namespace
+
 GradientVolume::GradientVolume(const Volume& v, GradientMethod method)
-    : op_(v, method), dims_(v.dims()), quant_(measure(v, op_)), cells_(v.voxel_count()) {
+    : op_(checked_for_cells(v), method), dims_(v.dims()), quant_(measure(v, op_)), cells_(v.voxel_count()) {
     max_index_ = glm::vec3(dims_ - 1);
     last_cell_ = glm::max(dims_ - 2, glm::ivec3(0));
     step_ = glm::ivec3(dims_.x > 1 ? 1 : 0, dims_.y > 1 ? dims_.x : 0, dims_.z > 1 ? dims_.x * dims_.y : 0);
@@ -134,12 +147,13 @@ glm::dvec4 GradientVolume::sample_exact(glm::ivec3 i0, glm::dvec3 f) const {
         // GradientOperator::derivative, which the reference would otherwise evaluate with its
         // border handling 24 times per sample).
         double b[64];
-        const float* data = op_.volume().values().data();
-        for (int z = 0; z < 4; ++z)
-            for (int y = 0; y < 4; ++y) {
-                const float* row = data + index(i0.x - 1, i0.y - 1 + y, i0.z - 1 + z);
-                for (int x = 0; x < 4; ++x) b[z * 16 + y * 4 + x] = double(row[x]);
-            }
+        op_.volume().voxels().visit([&](const auto* data) {
+            for (int z = 0; z < 4; ++z)
+                for (int y = 0; y < 4; ++y) {
+                    const auto* row = data + index(i0.x - 1, i0.y - 1 + y, i0.z - 1 + z);
+                    for (int x = 0; x < 4; ++x) b[z * 16 + y * 4 + x] = double(row[x]);
+                }
+        });
         const int stride[3] = {1, 4, 16};
         const glm::dvec3 inv2h = 0.5 / op_.volume().spacing();
         for (int z = 0; z < 2; ++z)
@@ -185,8 +199,7 @@ void GradientVolume::sample_lanes(const float* __restrict qx, const float* __res
     alignas(64) float fx[kLanes], fy[kLanes], fz[kLanes];
     const float mx = max_index_.x, my = max_index_.y, mz = max_index_.z;
     const int lx = last_cell_.x, ly = last_cell_.y, lz = last_cell_.z;
-    // Cell indices fit 32-bit lanes: a Volume has at most 2^31 voxels (Volume::kMaxVoxels).
-    static_assert(Volume::kMaxVoxels <= std::int64_t(1) << 31);
+    // Cell indices fit 32-bit lanes: the constructor refuses cells for more than 2^31 voxels.
     const int row = step_.y, slice = step_.z;  // 0 along single-voxel axes, where the index is 0
     // As sample(): clamped to the data box (NaN to 0), the cell's corner no further than the
     // last cell, the fractions from that corner.

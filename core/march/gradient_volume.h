@@ -24,6 +24,9 @@ namespace vs {
 // which must outlive it (RenderCaches rebuilds it for every new volume).
 class GradientVolume {
 public:
+    // Cell indices are 32-bit in the lane kernels.
+    static constexpr std::size_t kMaxCellVoxels = std::size_t(1) << 31;
+    // Throws std::invalid_argument for a volume of more than kMaxCellVoxels voxels.
     GradientVolume(const Volume& volume, GradientMethod method);
 
     // Trilinear interpolation at a voxel-space point, clamped to the data box. T is float for

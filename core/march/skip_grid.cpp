@@ -2,6 +2,7 @@
 #include "skip_grid.h"
 
 #include <algorithm>
+#include <type_traits>
 
 #include "core/util/parallel_for.h"
 
@@ -13,24 +14,28 @@ BlockRanges::BlockRanges(const Volume& v) {
     const std::size_t count = std::size_t(blocks_.x) * blocks_.y * blocks_.z;
     min_.assign(count, 0.0f);
     max_.assign(count, 0.0f);
-    parallel_for(0, blocks_.z, [&](int bz) {
-        for (int by = 0; by < blocks_.y; ++by) {
-            for (int bx = 0; bx < blocks_.x; ++bx) {
-                const glm::ivec3 lo = glm::ivec3(bx, by, bz) * kBlock;
-                const glm::ivec3 hi = glm::min(lo + kBlock, n - 1);  // the apron: one voxel past
-                float mn = v.at(lo.x, lo.y, lo.z), mx = mn;
-                for (int k = lo.z; k <= hi.z; ++k)
-                    for (int j = lo.y; j <= hi.y; ++j)
-                        for (int i = lo.x; i <= hi.x; ++i) {
-                            const float x = v.at(i, j, k);
-                            mn = std::min(mn, x);
-                            mx = std::max(mx, x);
+    v.voxels().visit([&](const auto* data) {
+        using T = std::remove_cv_t<std::remove_pointer_t<decltype(data)>>;
+        parallel_for(0, blocks_.z, [&](int bz) {
+            for (int by = 0; by < blocks_.y; ++by) {
+                for (int bx = 0; bx < blocks_.x; ++bx) {
+                    const glm::ivec3 lo = glm::ivec3(bx, by, bz) * kBlock;
+                    const glm::ivec3 hi = glm::min(lo + kBlock, n - 1);  // the apron: one voxel past
+                    T mn = data[v.index(lo.x, lo.y, lo.z)], mx = mn;
+                    for (int k = lo.z; k <= hi.z; ++k)
+                        for (int j = lo.y; j <= hi.y; ++j) {
+                            const T* row = data + v.index(0, j, k);
+                            for (int i = lo.x; i <= hi.x; ++i) {
+                                mn = std::min(mn, row[i]);
+                                mx = std::max(mx, row[i]);
+                            }
                         }
-                const std::size_t b = (std::size_t(bz) * blocks_.y + by) * blocks_.x + bx;
-                min_[b] = mn;
-                max_[b] = mx;
+                    const std::size_t b = (std::size_t(bz) * blocks_.y + by) * blocks_.x + bx;
+                    min_[b] = float(mn);
+                    max_[b] = float(mx);
+                }
             }
-        }
+        });
     });
 }
 

@@ -9,13 +9,13 @@ namespace vs {
 
 namespace {
 
-// A phantom with the scene's spacing / origin overrides: a copy, as phantoms are built whole.
+// A phantom with the scene's spacing / origin overrides: a new Volume sharing the voxels.
 VolumePtr with_overrides(VolumePtr phantom, const LoadOptions& o) {
     if (!o.spacing && !o.origin && o.orientation.empty()) return phantom;
     std::vector<std::string> notes;
     const io::FileGeometry g =
         io::overridden_geometry({phantom->spacing(), phantom->physical_space()}, o, "phantom " + phantom->name(), notes);
-    auto copy = std::make_shared<Volume>(phantom->nx(), phantom->ny(), phantom->nz(), g.spacing, phantom->values(),
+    auto copy = std::make_shared<Volume>(phantom->nx(), phantom->ny(), phantom->nz(), g.spacing, phantom->voxels(),
                                          phantom->source_type(), phantom->name());
     copy->set_physical_space(g.space);
     for (std::string& note : notes) copy->add_note(std::move(note));

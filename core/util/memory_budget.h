@@ -18,6 +18,13 @@ std::optional<std::uint64_t> available_memory_bytes();
 // steady from render to render), or 2 GiB when the available memory cannot be read.
 std::uint64_t default_cache_budget(std::optional<std::uint64_t> available, std::uint64_t already_held);
 
+// Whether a volume of `voxels` keeps its gradients as compact cells (8 bytes per voxel, the
+// fastest fetch) rather than computing them from the voxels on the fly: when the cells take at
+// most 2 GiB and at most a quarter of the available memory (all of it when that is unknown).
+// sampling.gradient_storage "auto" follows this; the memory check before loading counts the
+// cells exactly when it is true.
+bool gradient_cells_fit(std::uint64_t voxels, std::optional<std::uint64_t> available);
+
 // "1.5 GB", "340 MB", "12 KB": sizes in messages, decimal units as `free -h --si` prints them.
 std::string format_bytes(std::uint64_t bytes);
 

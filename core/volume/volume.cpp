@@ -8,6 +8,7 @@
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 
 namespace vs {
 namespace {
@@ -84,13 +85,43 @@ std::uint64_t next_volume_id() {
     static std::atomic<std::uint64_t> counter{1};
     return counter++;
 }
+
+// The finite range of the voxels and how many are not finite (only float data can have any).
+template <class T>
+ValueRange finite_range(const T* p, std::size_t n, std::size_t& non_finite) {
+    if constexpr (std::is_floating_point_v<T>) {
+        float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+        for (std::size_t i = 0; i < n; ++i) {
+            if (std::isfinite(p[i])) {
+                lo = std::min(lo, p[i]);
+                hi = std::max(hi, p[i]);
+            } else {
+                ++non_finite;
+            }
+        }
+        if (non_finite == n) lo = hi = 0.0f;
+        return {lo, hi};
+    } else {
+        T lo = std::numeric_limits<T>::max(), hi = std::numeric_limits<T>::lowest();
+        for (std::size_t i = 0; i < n; ++i) {  // vectorises: no branch
+            lo = std::min(lo, p[i]);
+            hi = std::max(hi, p[i]);
+        }
+        return {float(lo), float(hi)};
+    }
+}
+
 }  // namespace
 
 Volume::Volume(int nx, int ny, int nz, glm::dvec3 spacing, std::vector<float> values,
                ScalarType source_type, std::string name)
+    : Volume(nx, ny, nz, spacing, VoxelStorage::from_floats(std::move(values)), source_type, std::move(name)) {}
+
+Volume::Volume(int nx, int ny, int nz, glm::dvec3 spacing, VoxelStorage voxels, ScalarType source_type,
+               std::string name)
     : dims_{nx, ny, nz},
       spacing_(spacing),
-      values_(std::move(values)),
+      voxels_(std::move(voxels)),
       source_type_(source_type),
       name_(std::move(name)),
       id_(next_volume_id()),
@@ -108,30 +139,24 @@ Volume::Volume(int nx, int ny, int nz, glm::dvec3 spacing, std::vector<float> va
           << kMaxVoxels << " voxels";
         throw std::invalid_argument(m.str());
     }
-    if (std::size_t(count) != values_.size()) {
+    if (std::size_t(count) != voxels_.count()) {
         std::ostringstream m;
         m << "volume of " << nx << "x" << ny << "x" << nz << " needs " << count
-          << " values, got " << values_.size();
+          << " values, got " << voxels_.count();
         throw std::invalid_argument(m.str());
     }
     check_spacing(spacing_);
-    float lo = std::numeric_limits<float>::infinity();
-    float hi = -lo;
-    for (float v : values_) {
-        if (std::isfinite(v)) {
-            lo = std::min(lo, v);
-            hi = std::max(hi, v);
-        } else {
-            ++non_finite_;
-        }
-    }
-    if (non_finite_ == values_.size()) lo = hi = 0.0f;
+    range_ = voxels_.visit([&](const auto* p) { return finite_range(p, voxels_.count(), non_finite_); });
     // NaN/Inf voxels are set to the range minimum, and whoever loads the volume reports the
-    // count once.
-    if (non_finite_ > 0)
-        for (float& v : values_)
-            if (!std::isfinite(v)) v = lo;
-    range_ = {lo, hi};
+    // count once. Mapped memory cannot be written, so the loader copies such data first.
+    if (non_finite_ > 0) {
+        if (voxels_.is_borrowed())
+            throw std::invalid_argument("mapped float voxels include " + std::to_string(non_finite_) +
+                                        " NaN or infinite values, which cannot be replaced in the map");
+        float* v = voxels_.mutable_as<float>();
+        for (std::size_t i = 0; i < voxels_.count(); ++i)
+            if (!std::isfinite(v[i])) v[i] = range_.min;
+    }
     check_value_range(range_, voxel_step());
 }
 
@@ -153,10 +178,24 @@ std::vector<std::uint64_t> Volume::histogram(int bins) const {
     if (histogram_cache_->bins != bins) {
         std::vector<std::uint64_t> counts(std::size_t(bins), 0);
         const double span = range_.span();
-        for (float v : values_) {
-            int b = span > 0 ? int((double(v) - range_.min) / span * bins) : 0;
-            counts[std::size_t(std::clamp(b, 0, bins - 1))]++;
-        }
+        auto bin_of = [&](double v) {
+            const int b = span > 0 ? int((v - range_.min) / span * bins) : 0;
+            return std::size_t(std::clamp(b, 0, bins - 1));
+        };
+        voxels_.visit([&](const auto* p) {
+            using T = std::remove_cv_t<std::remove_pointer_t<decltype(p)>>;
+            if constexpr (std::is_integral_v<T>) {
+                // Count each integer value once, then bin the at most 65536 values: the same bins
+                // as binning every voxel, without a division per voxel of a big scan.
+                std::vector<std::uint64_t> per_value(std::size_t(1) << (8 * sizeof(T)), 0);
+                constexpr int lowest = std::numeric_limits<T>::lowest();
+                for (std::size_t i = 0; i < voxels_.count(); ++i) per_value[std::size_t(int(p[i]) - lowest)]++;
+                for (std::size_t v = 0; v < per_value.size(); ++v)
+                    if (per_value[v]) counts[bin_of(double(int(v) + lowest))] += per_value[v];
+            } else {
+                for (std::size_t i = 0; i < voxels_.count(); ++i) counts[bin_of(double(p[i]))]++;
+            }
+        });
         histogram_cache_->counts = std::move(counts);
         histogram_cache_->bins = bins;
     }

@@ -11,16 +11,10 @@
 #include <glm/vec3.hpp>
 
 #include "core/volume/physical_space.h"
+#include "core/volume/scalar_type.h"
+#include "core/volume/voxel_storage.h"
 
 namespace vs {
-
-// The scalar type the data had in its file. Values are held as float in memory: every
-// 8- and 16-bit type is exact in float, and 32/64-bit types keep 24 significant bits, far
-// beyond what the 16-bit sample cache or an 8-bit display can resolve.
-enum class ScalarType { u8, i8, u16, i16, u32, i32, f32, f64 };
-
-const char* scalar_type_name(ScalarType t);
-std::size_t scalar_type_size(ScalarType t);
 
 struct ValueRange {
     float min = 0.0f;
@@ -34,17 +28,23 @@ class Volume {
 public:
     // Refuses (throws std::invalid_argument) dimensions <= 0, a voxel count above kMaxVoxels,
     // a data size that does not match, a spacing outside [1e-6, 1e6] or more anisotropic than
-    // 1e4, and values whose range the float kernels cannot difference without overflow.
+    // 1e4, values whose range the float kernels cannot difference without overflow, and
+    // borrowed (mapped) float voxels that are not all finite (they cannot be replaced in place:
+    // the loader copies such data into owned storage first).
+    Volume(int nx, int ny, int nz, glm::dvec3 spacing, VoxelStorage voxels, ScalarType source_type,
+           std::string name);
+    // The same with float voxels (phantoms, tests), kept as f32.
     Volume(int nx, int ny, int nz, glm::dvec3 spacing, std::vector<float> values,
            ScalarType source_type, std::string name);
 
-    static constexpr std::int64_t kMaxVoxels = std::int64_t(1) << 31;
+    // 2^34 voxels (a 2048^3 scan; 4096x4096x1024): every voxel index is a std::size_t.
+    static constexpr std::int64_t kMaxVoxels = std::int64_t(1) << 34;
 
     int nx() const { return dims_[0]; }
     int ny() const { return dims_[1]; }
     int nz() const { return dims_[2]; }
     glm::ivec3 dims() const { return {dims_[0], dims_[1], dims_[2]}; }
-    std::size_t voxel_count() const { return values_.size(); }
+    std::size_t voxel_count() const { return voxels_.count(); }
     glm::dvec3 spacing() const { return spacing_; }
     // One voxel step dt0 = min(spacing), in world units (core/README.md, Coordinates).
     double voxel_step() const;
@@ -65,10 +65,9 @@ public:
     // A process-unique id: caches keyed on it are never reused for another volume.
     std::uint64_t id() const { return id_; }
 
-    const std::vector<float>& values() const { return values_; }
-    float at(int i, int j, int k) const {
-        return values_[index(i, j, k)];
-    }
+    // The voxels at their own width (x fastest). Loops over them use voxels().visit.
+    const VoxelStorage& voxels() const { return voxels_; }
+    float at(int i, int j, int k) const { return voxels_.at(index(i, j, k)); }
     std::size_t index(int i, int j, int k) const {
         return (std::size_t(k) * std::size_t(dims_[1]) + std::size_t(j)) * std::size_t(dims_[0]) +
                std::size_t(i);
@@ -94,7 +93,7 @@ public:
 private:
     int dims_[3];
     glm::dvec3 spacing_;
-    std::vector<float> values_;
+    VoxelStorage voxels_;
     ScalarType source_type_;
     std::string name_;
     PhysicalSpace physical_;

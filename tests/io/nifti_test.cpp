@@ -169,7 +169,7 @@ TEST(NiftiRealData, ItkKmeansExample) {
         }
     };
     for (std::size_t n = 0; n < volume->voxel_count(); n += 101)
-        ASSERT_FLOAT_EQ(volume->values()[n], float(slope * raw_value(n) + inter)) << "voxel " << n;
+        ASSERT_FLOAT_EQ(volume->voxels().at(n), float(slope * raw_value(n) + inter)) << "voxel " << n;
     nifti_image_free(nim);
 }
 
@@ -334,7 +334,7 @@ TEST(NiftiRoundTrip, NonFiniteVoxelsAreCounted) {
     write_with_nifticlib(path, grid, ScalarType::f32, 0, how);
     const VolumePtr volume = load_volume(path);
     EXPECT_EQ(volume->non_finite_count(), 3u);
-    EXPECT_EQ(volume->values()[3], volume->range().min);
+    EXPECT_EQ(volume->voxels().at(3), volume->range().min);
 }
 
 // A slope of NaN or Inf cannot scale anything: the data is read unscaled and a note says so.

@@ -112,7 +112,7 @@ TEST(NrrdRealData, CTheadMatchesTeemsOwnReading) {
     ASSERT_EQ(nrrdLoad(nrrd, path.c_str(), nullptr), 0);
     const auto* teem_values = static_cast<const unsigned short*>(nrrd->data);
     for (std::size_t n = 0; n < volume->voxel_count(); n += 997)
-        ASSERT_EQ(volume->values()[n], float(teem_values[n])) << "voxel " << n;
+        ASSERT_EQ(volume->voxels().at(n), float(teem_values[n])) << "voxel " << n;
     nrrdNuke(nrrd);
 }
 
@@ -133,7 +133,7 @@ TEST(NrrdBadInput, HugeSizesAreRefusedBeforeAllocating) {
     test::TempDir dir;
     const std::string per_axis = dir.file("huge.nrrd");
     test::write_file(per_axis, attached_nrrd(
-        "type: float\ndimension: 3\nsizes: 2147483648 2 2\nendian: little\nencoding: raw\n", "xx"));
+        "type: float\ndimension: 3\nsizes: 2147483648 2 16\nendian: little\nencoding: raw\n", "xx"));
     test::expect_load_error(per_axis, {"exceed the limit"});
     // 2^93 elements: teem's own overflow check answers first.
     const std::string product = dir.file("product.nrrd");

@@ -69,7 +69,7 @@ glm::ivec2 brightest_pixel(const Image& a) {
 
 // The same voxels with the identity physical space: what a reader that ignored orientation gives.
 VolumePtr without_orientation(const Volume& v) {
-    return std::make_shared<const Volume>(v.nx(), v.ny(), v.nz(), v.spacing(), v.values(), v.source_type(), v.name());
+    return std::make_shared<const Volume>(v.nx(), v.ny(), v.nz(), v.spacing(), v.voxels(), v.source_type(), v.name());
 }
 
 void expect_space_near(const PhysicalSpace& got, const PhysicalSpace& want, const std::string& what) {
@@ -162,7 +162,7 @@ TEST(Orientation, DicomStoredThreeWaysRendersTheSame) {
 // picking finds the ball's front where world geometry puts it, toward the world camera.
 TEST(Orientation, ObliqueGridPicksTheBallWhereTheWorldSaysItIs) {
     const VolumePtr sphere = make_sphere_phantom({33, 33, 33});
-    auto v = std::make_shared<Volume>(33, 33, 33, glm::dvec3(1.0), sphere->values(), sphere->source_type(), "oblique");
+    auto v = std::make_shared<Volume>(33, 33, 33, glm::dvec3(1.0), sphere->voxels(), sphere->source_type(), "oblique");
     PhysicalSpace space;
     const double a = 0.6, b = -0.4;
     const glm::dmat3 rz(std::cos(a), std::sin(a), 0, -std::sin(a), std::cos(a), 0, 0, 0, 1);

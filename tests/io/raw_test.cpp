@@ -133,7 +133,7 @@ TEST(RawBadInput, OverflowingAndZeroDimensions) {
     const std::string zero = dir.file("v_0x2x2_uint8.raw");
     test::write_file(zero, std::vector<unsigned char>(8, 0));
     test::expect_load_error(zero, {"must all be positive"});
-    const std::string too_many = dir.file("v_65536x65536x2_uint8.raw");  // 2^33 voxels
+    const std::string too_many = dir.file("v_65536x65536x8_uint8.raw");  // 2^35 voxels
     test::write_file(too_many, std::vector<unsigned char>(8, 0));
     test::expect_load_error(too_many, {"exceed the limit"});
 }

@@ -14,7 +14,7 @@ const VolumeFacts& volume_facts(const Volume& v) {
     facts.p1 = histogram_percentile(bins, 0.01, v.range());
     facts.p50 = histogram_percentile(bins, 0.5, v.range());
     facts.p99 = histogram_percentile(bins, 0.99, v.range());
-    facts.bytes = std::uint64_t(v.values().size() * sizeof(float));
+    facts.bytes = std::uint64_t(v.voxels().bytes());
     return facts;
 }
 
