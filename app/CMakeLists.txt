@@ -1,6 +1,9 @@
 # Thin executables over vseeds_core: the headless renderer (and, with the UI, the explorer).
 add_executable(vseeds-render vseeds_render.cpp render_cli.cpp slice_output.cpp)
 target_link_libraries(vseeds-render PRIVATE vseeds_core vseeds_warnings CLI11::CLI11)
+# Big test volumes without holding them in memory: a phantom written to a raw file in slabs.
+add_executable(vseeds-phantom vseeds_phantom.cpp)
+target_link_libraries(vseeds-phantom PRIVATE vseeds_core vseeds_warnings CLI11::CLI11)
 if(TARGET vseeds_ui)
   add_executable(vseeds vseeds_main.cpp)
   target_link_libraries(vseeds PRIVATE vseeds_ui vseeds_warnings CLI11::CLI11)

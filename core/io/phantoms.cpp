@@ -50,15 +50,17 @@ double sphere_phantom_radius(glm::ivec3 n) {
     return 0.4 * double(std::min({n.x, n.y, n.z}) - 1);
 }
 
-VolumePtr make_sphere_phantom(glm::ivec3 n) {
+namespace {
+auto sphere_field(glm::ivec3 n) {
     const glm::dvec3 c = glm::dvec3(n - 1) * 0.5;
     const double r = std::max(sphere_phantom_radius(n), 1e-6);
-    return std::make_shared<Volume>(
-        n.x, n.y, n.z, glm::dvec3(1.0),
-        fill(n, [&](int i, int j, int k) {
-            return float(1.0 - glm::length(glm::dvec3(i, j, k) - c) / r);
-        }),
-        ScalarType::f32, "sphere");
+    return [c, r](int i, int j, int k) { return float(1.0 - glm::length(glm::dvec3(i, j, k) - c) / r); };
+}
+}  // namespace
+
+VolumePtr make_sphere_phantom(glm::ivec3 n) {
+    return std::make_shared<Volume>(n.x, n.y, n.z, glm::dvec3(1.0), fill(n, sphere_field(n)), ScalarType::f32,
+                                    "sphere");
 }
 
 double marschner_lobb(double x, double y, double z) {
@@ -68,26 +70,33 @@ double marschner_lobb(double x, double y, double z) {
     return (1.0 - std::sin(pi * z / 2.0) + alpha * (1.0 + rho_r)) / (2.0 * (1.0 + alpha));
 }
 
+namespace {
+auto marschner_lobb_field(glm::ivec3 n) {
+    return [n](int i, int j, int k) {
+        auto coord = [](int q, int count) { return count > 1 ? -1.0 + 2.0 * q / (count - 1) : 0.0; };
+        return float(marschner_lobb(coord(i, n.x), coord(j, n.y), coord(k, n.z)));
+    };
+}
+}  // namespace
+
 VolumePtr make_marschner_lobb_phantom(glm::ivec3 n) {
-    auto coord = [](int i, int count) { return count > 1 ? -1.0 + 2.0 * i / (count - 1) : 0.0; };
-    return std::make_shared<Volume>(
-        n.x, n.y, n.z, glm::dvec3(1.0),
-        fill(n, [&](int i, int j, int k) {
-            return float(marschner_lobb(coord(i, n.x), coord(j, n.y), coord(k, n.z)));
-        }),
-        ScalarType::f32, "marschner-lobb");
+    return std::make_shared<Volume>(n.x, n.y, n.z, glm::dvec3(1.0), fill(n, marschner_lobb_field(n)),
+                                    ScalarType::f32, "marschner-lobb");
 }
 
-VolumePtr make_head_phantom(glm::ivec3 n) {
-    // Anatomy is laid out in a 256 mm cube; the spacing makes any grid cover it (1,1,2 at the
-    // default 256x256x128, like the paper's CT head).
-    const glm::dvec3 spacing = glm::dvec3(256.0) / glm::dvec3(n);
+namespace {
+// Anatomy is laid out in a 256 mm cube; the spacing makes any grid cover it (1,1,2 at the
+// default 256x256x128, like the paper's CT head).
+glm::dvec3 head_spacing(glm::ivec3 n) { return glm::dvec3(256.0) / glm::dvec3(n); }
+
+auto head_field(glm::ivec3 n) {
+    const glm::dvec3 spacing = head_spacing(n);
     const glm::dvec3 c(128.0, 128.0, 128.0);
     const glm::dvec3 head_axes(88.0, 106.0, 100.0), head_centre = c + glm::dvec3(0, 0, 12);
     // Edges about five voxels wide, like the partial-volume blur of a CT scanner; sharper edges
     // alias into wood-grain rings at half-voxel steps.
     const double w = 2.5 / 100.0;
-    auto value = [&](int i, int j, int k) {
+    return [=](int i, int j, int k) {
         const glm::dvec3 p = glm::dvec3(i, j, k) * spacing;
         const double rho = ellipsoid_norm(p, head_centre, head_axes);
         // Air around the head (the nose reaches rho 1.15, the neck lies below c.z - 40): most
@@ -132,13 +141,25 @@ VolumePtr make_head_phantom(glm::ivec3 n) {
         v = lerp(v, 1300.0, vessel);
         return float(v);
     };
-    return std::make_shared<Volume>(n.x, n.y, n.z, spacing, fill(n, value), ScalarType::u16,
-                                    "head");
+}
+}  // namespace
+
+VolumePtr make_head_phantom(glm::ivec3 n) {
+    return std::make_shared<Volume>(n.x, n.y, n.z, head_spacing(n), fill(n, head_field(n)), ScalarType::u16, "head");
 }
 
 glm::ivec3 default_phantom_size(const std::string& name) {
     if (name == "head") return {256, 256, 128};
     return {64, 64, 64};
+}
+
+PhantomField phantom_field(const std::string& name, glm::ivec3 size, float value) {
+    if (size == glm::ivec3(0)) size = default_phantom_size(name);
+    if (name == "uniform") return {name, glm::dvec3(1.0), [value](int, int, int) { return value; }};
+    if (name == "sphere") return {name, glm::dvec3(1.0), sphere_field(size)};
+    if (name == "marschner-lobb") return {name, glm::dvec3(1.0), marschner_lobb_field(size)};
+    if (name == "head") return {name, head_spacing(size), head_field(size)};
+    throw std::invalid_argument("unknown phantom \"" + name + "\" (known: uniform, sphere, marschner-lobb, head)");
 }
 
 VolumePtr make_phantom(const std::string& name, glm::ivec3 size, float value) {

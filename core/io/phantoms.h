@@ -1,6 +1,7 @@
 // Built-in analytic volumes shared by tests, benchmarks and the demo: known answers, no files.
 #pragma once
 
+#include <functional>
 #include <string>
 
 #include <glm/vec3.hpp>
@@ -26,5 +27,15 @@ VolumePtr make_head_phantom(glm::ivec3 size);
 // the phantom's default. Throws std::invalid_argument naming an unknown phantom.
 VolumePtr make_phantom(const std::string& name, glm::ivec3 size, float value);
 glm::ivec3 default_phantom_size(const std::string& name);
+
+// A phantom as a function of the voxel index, for writing volumes too big to build in memory
+// (core/io/phantom_writer.h): the same values make_phantom's volume holds.
+struct PhantomField {
+    std::string name;
+    glm::dvec3 spacing;
+    std::function<float(int, int, int)> value;
+};
+// Throws std::invalid_argument naming an unknown phantom.
+PhantomField phantom_field(const std::string& name, glm::ivec3 size, float value = 0.0f);
 
 }  // namespace vs
