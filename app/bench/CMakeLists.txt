@@ -1,9 +1,11 @@
 # vseeds-bench: the speed and accuracy harness (core/README.md, Accuracy and budgets); its CTest smoke run.
 add_executable(vseeds-bench vseeds_bench.cpp bench_scenes.cpp bench_timing.cpp bench_paths.cpp bench_sweep.cpp
-                            bench_vtk.cpp bench_report.cpp bench_plot.cpp bench_plan.cpp bench_memory.cpp)
+                            bench_vtk.cpp bench_report.cpp bench_plot.cpp bench_plan.cpp bench_memory.cpp bench_big.cpp)
 target_link_libraries(vseeds-bench PRIVATE vseeds_core vseeds_warnings CLI11::CLI11)
+add_dependencies(vseeds-bench vseeds-render)  # the big-volume case runs it as a child
 target_compile_definitions(vseeds-bench PRIVATE
   VSEEDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  VSEEDS_RENDER_EXE="$<TARGET_FILE:vseeds-render>"
   VSEEDS_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   VSEEDS_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 

@@ -11,7 +11,7 @@ namespace vs::bench {
 struct MemoryRow {
     std::string scene;
     std::size_t voxels = 0;
-    std::size_t values = 0;  // the Volume's float values
+    std::size_t values = 0;  // the Volume's voxels at their own width
     std::size_t cells = 0;   // the GradientVolume's compact cells
     std::size_t skip = 0;    // the skip grid's block ranges
     std::size_t total() const { return values + cells + skip; }

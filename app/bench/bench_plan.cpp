@@ -36,6 +36,7 @@ Plan make_plan(const std::string& mode, const std::string& cthead) {
         p.sweep_scenes = {"marschner-lobb-256", "head-256x256x128"};
         p.sweep_size = 128;
         p.grid = full_grid;
+        p.big = 1024;
     }
     return p;
 }

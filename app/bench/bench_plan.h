@@ -28,6 +28,8 @@ struct Plan {
     SweepGrid grid;
     bool vtk = true;
     int vtk_repeats = 5;
+    int big = 0;        // edge of the big-volume case (0: none), rendered at big_image^2
+    int big_image = 512;
 };
 
 // The plan for `mode`; `cthead` is the CT head's path (skipped by the run if it will not load).

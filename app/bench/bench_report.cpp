@@ -105,6 +105,16 @@ std::string memory_table(const BenchResults& r) {
     return s;
 }
 
+std::string big_table(const BenchResults& r) {
+    std::string s = "| volume | file GB | image | cache | open + render s | peak RSS GB | peak RSS B/voxel | result |\n"
+                    "|---|---:|---:|---|---:|---:|---:|---|\n";
+    for (const BigVolumeRow& b : r.big)
+        s += fmt("| head %dx%dx%d uint16 | %.2f | %d^2 | %s | %.1f | %.2f | %.2f | %s |\n", b.size.x, b.size.y, b.size.z,
+                 b.file_gb, b.image, b.cache ? "on" : "off", b.wall_s, b.peak_rss_gb, b.bytes_per_voxel,
+                 b.exit_code == 0 ? "ok" : ("exit " + std::to_string(b.exit_code) + ": " + b.error).c_str());
+    return s;
+}
+
 std::string sweep_table(const BenchResults& r) {
     std::string s = "| scene | renderer | path | image | step | bits | gradient | ert | wall ms | CPU ms | RMSE | max abs | Pareto |\n"
                     "|---|---|---|---|---:|---:|---|---:|---:|---:|---:|---:|:-:|\n";
@@ -162,10 +172,17 @@ std::string summary_markdown(const BenchResults& r, const std::vector<std::strin
     s += paths_table(r);
     s += "\n## Speed budgets\n\n" + budget_table(r);
     s += "\n## Resident memory besides the sample cache\n\n"
-         "Bytes of what a render keeps per volume, counted from the objects themselves: the Volume's float "
-         "values, the compact value and gradient cells the kernels sample, the skip grid's block ranges. The "
-         "sample cache is the `cache MB` column above.\n\n" +
+         "Bytes of what a render keeps per volume, counted from the objects themselves: the Volume's voxels "
+         "at their own width, the compact value and gradient cells the kernels sample, the skip grid's block "
+         "ranges. The sample cache is the `cache MB` column above.\n\n" +
          memory_table(r);
+    if (!r.big.empty())
+        s += "\n## Big volumes\n\n"
+             "The head phantom written as a uint16 raw file (`vseeds-phantom`), then opened and rendered by "
+             "`vseeds-render --volume FILE` in a child process: its wall time from start to exit (open, build, one "
+             "render, write the PNG) and its peak resident set from `wait4` (which counts the file's mapped pages "
+             "it touched). The file is written once and reused.\n\n" +
+             big_table(r);
     if (!r.sweep.empty()) {
         s += "\n## Time against error\n\n"
              "Our error is against the reference mode (double precision, 1/16-voxel steps) of the same gradient "

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_big.h"
 #include "bench_memory.h"
 #include "bench_paths.h"
 #include "bench_sweep.h"
@@ -23,6 +24,7 @@ struct VtkTimes {
 struct BenchResults {
     std::vector<PathRow> paths;
     std::vector<MemoryRow> memory;
+    std::vector<BigVolumeRow> big;
     std::vector<VtkTimes> vtk;
     std::vector<SweepRow> sweep;
     std::vector<std::string> notes;  // skipped parts, machine load, settings: said in the summary

@@ -10,6 +10,7 @@
 #include <tbb/info.h>
 
 #include "core/util/allocator_policy.h"
+#include "bench_big.h"
 #include "bench_plan.h"
 #include "bench_plot.h"
 #include "bench_report.h"
@@ -136,6 +137,8 @@ int main(int argc, char** argv) {
     std::string python = "/usr/bin/python3";
     std::vector<int> sizes;
     std::vector<std::string> only, sweep_only;
+    int big = -1;
+    std::string big_folder;
     app.add_flag("--quick", quick, "a small subset that finishes in under two minutes");
     app.add_flag("--smoke", smoke, "with --quick: a tiny run (< 20 s) that checks the harness, no VTK");
     app.add_option("--out", out, "folder for CSVs, plots and summary.md");
@@ -147,6 +150,8 @@ int main(int argc, char** argv) {
     app.add_option("--sizes", sizes, "image sizes instead of the mode's");
     app.add_option("--scenes", only, "only these scenes (names as printed)");
     app.add_option("--sweep-scenes", sweep_only, "sweep time against error on these scenes instead of the mode's");
+    app.add_option("--big", big, "edge of the big uint16 volume case, e.g. 1024 (0: skip; the full run's default is 1024)");
+    app.add_option("--big-folder", big_folder, "where the big volume's raw file is written and reused (default: OUT/big)");
     CLI11_PARSE(app, argc, argv);
 
     const auto start = std::chrono::steady_clock::now();
@@ -154,6 +159,7 @@ int main(int argc, char** argv) {
     Plan plan = make_plan(mode, cthead);
     if (!sizes.empty()) plan.sizes = sizes;
     if (!sweep_only.empty()) plan.sweep_scenes = sweep_only;
+    if (big >= 0) plan.big = big;
     if (!only.empty())
         std::erase_if(plan.scenes, [&](const SceneSpec& s) { return std::find(only.begin(), only.end(), s.name) == only.end(); });
     if (assets.empty() && mode == "full" && !no_assets) assets = VSEEDS_SOURCE_DIR "/assets/bench";
@@ -189,6 +195,16 @@ int main(int argc, char** argv) {
     } catch (const PathMismatch& e) {
         std::fprintf(stderr, "vseeds-bench: %s\n", e.what());
         return 1;
+    }
+    if (plan.big > 0) {
+        std::printf("big volume %d^3 at %d^2\n", plan.big, plan.big_image);
+        std::fflush(stdout);
+        try {
+            r.big = run_big_volume(VSEEDS_RENDER_EXE, big_folder.empty() ? out + "/big" : big_folder, glm::ivec3(plan.big), plan.big_image);
+        } catch (const std::exception& e) {
+            r.notes.push_back(std::string("big-volume case failed: ") + e.what());
+            std::printf("big-volume case failed: %s\n", e.what());
+        }
     }
     r.notes.push_back("load average at end " + load_average());
     r.total_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -1,0 +1,93 @@
+// The big-volume case: a slab-written phantom, rendered by a child vseeds-render, timed and its peak RSS read from wait4.
+#include "bench_big.h"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+
+#include "core/io/phantom_writer.h"
+
+extern char** environ;
+
+namespace vs::bench {
+namespace {
+
+// Runs argv to completion; the peak RSS of the child alone (its own rusage, not the bench's).
+int run_child(const std::vector<std::string>& args, const std::string& stderr_file, double& wall_s, double& peak_rss_gb) {
+    std::vector<char*> argv;
+    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_addopen(&actions, 2, stderr_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const auto start = std::chrono::steady_clock::now();
+    pid_t pid = 0;
+    const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    if (spawned != 0) throw std::runtime_error("cannot start " + args[0]);
+    int status = 0;
+    rusage usage{};
+    if (wait4(pid, &status, 0, &usage) != pid) throw std::runtime_error("lost the child " + args[0]);
+    wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    peak_rss_gb = double(usage.ru_maxrss) * 1024.0 / 1e9;  // ru_maxrss is in KiB on Linux
+    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+std::string last_line(const std::string& file) {
+    std::ifstream in(file);
+    std::string line, last;
+    while (std::getline(in, line))
+        if (!line.empty()) last = line;
+    return last;
+}
+
+}  // namespace
+
+std::vector<BigVolumeRow> run_big_volume(const std::string& render_exe, const std::string& folder, glm::ivec3 size,
+                                         int image) {
+    namespace fs = std::filesystem;
+    fs::create_directories(folder);
+    const std::string file = (fs::path(folder) / io::phantom_raw_name("head", size, ScalarType::u16)).string();
+    double write_s = 0.0;
+    if (!fs::exists(file)) {
+        std::printf("  writing %s\n", file.c_str());
+        std::fflush(stdout);
+        const auto start = std::chrono::steady_clock::now();
+        io::write_phantom_raw(phantom_field("head", size), size, ScalarType::u16, file);
+        write_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+    const double voxels = double(size.x) * double(size.y) * double(size.z);
+    std::vector<BigVolumeRow> rows;
+    for (const bool cache : {true, false}) {
+        BigVolumeRow row;
+        row.size = size;
+        row.file = file;
+        row.file_gb = double(fs::file_size(file)) / 1e9;
+        row.write_s = rows.empty() ? write_s : 0.0;
+        row.image = image;
+        row.cache = cache;
+        const std::string dim = std::to_string(image);
+        const std::string out = (fs::path(folder) / ("big_" + std::string(cache ? "cached" : "uncached") + ".png")).string();
+        const std::string err = out + ".stderr";
+        row.exit_code = run_child({render_exe, "--volume", file, "--set", "image.width=" + dim, "--set", "image.height=" + dim,
+                                   "--set", std::string("render.cache=") + (cache ? "true" : "false"), "-o", out},
+                                  err, row.wall_s, row.peak_rss_gb);
+        row.bytes_per_voxel = row.peak_rss_gb * 1e9 / voxels;
+        if (row.exit_code != 0) row.error = last_line(err);
+        std::printf("  %dx%dx%d at %d^2, cache %s: %.1f s, peak RSS %.2f GB (%.2f B/voxel)%s%s\n", size.x, size.y, size.z,
+                    image, cache ? "on" : "off", row.wall_s, row.peak_rss_gb, row.bytes_per_voxel,
+                    row.error.empty() ? "" : ": ", row.error.c_str());
+        std::fflush(stdout);
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+}  // namespace vs::bench
