@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <mutex>
 #include <sstream>
 #include <stdexcept>
@@ -74,10 +75,11 @@ std::size_t scalar_type_size(ScalarType t) {
     return 0;
 }
 
+// Every bin count asked for so far (the panes ask for 256 and the statistics for 4096; a scan of
+// a big volume takes a second, so neither may push the other out).
 struct Volume::HistogramCache {
     std::mutex mutex;
-    int bins = 0;
-    std::vector<std::uint64_t> counts;
+    std::map<int, std::vector<std::uint64_t>> counts;
 };
 
 namespace {
@@ -175,7 +177,8 @@ glm::dvec3 Volume::world_extent() const {
 std::vector<std::uint64_t> Volume::histogram(int bins) const {
     bins = std::clamp(bins, 1, 1 << 16);
     std::lock_guard<std::mutex> lock(histogram_cache_->mutex);
-    if (histogram_cache_->bins != bins) {
+    auto& cached = histogram_cache_->counts[bins];
+    if (cached.empty()) {
         std::vector<std::uint64_t> counts(std::size_t(bins), 0);
         const double span = range_.span();
         auto bin_of = [&](double v) {
@@ -196,10 +199,9 @@ std::vector<std::uint64_t> Volume::histogram(int bins) const {
                 for (std::size_t i = 0; i < voxels_.count(); ++i) counts[bin_of(double(p[i]))]++;
             }
         });
-        histogram_cache_->counts = std::move(counts);
-        histogram_cache_->bins = bins;
+        cached = std::move(counts);
     }
-    return histogram_cache_->counts;
+    return cached;
 }
 
 }  // namespace vs

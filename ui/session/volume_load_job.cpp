@@ -15,6 +15,9 @@ VolumeLoadJob::VolumeLoadJob(Scene scene, std::string label) : label_(std::move(
             options.progress = [this](double f) { progress_.store(f); };
             options.cancel = &cancel_;
             load_scene_volume(s, options);
+            // The maps pane's histogram, counted here: on a big volume it takes a second, which
+            // the UI thread would otherwise spend in its first frame.
+            if (s.volume.data) s.volume.data->histogram(256);
             if (!cancel_.load()) result_ = std::move(s);
             else error_ = "Loading " + label_ + " was cancelled.";
         } catch (const std::exception& e) {
