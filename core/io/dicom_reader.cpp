@@ -288,8 +288,10 @@ VolumePtr read_dicom_series(const LoadContext& ctx, const std::vector<std::strin
         std::copy(slices[n].values.begin(), slices[n].values.end(), values.begin() + std::ptrdiff_t(n * slice_voxels));
     if (first.monochrome1) invert_monochrome1(ctx, values);
     const glm::dvec3 spacing{slices.front().spacing.x, slices.front().spacing.y, slice_spacing};
-    return make_volume(ctx, nx, ny, nz, dicom_geometry(ctx, slices.front(), spacing), std::move(values),
-                       slices.front().type, slices.front().modality);
+    // Held as float32: the modality rescale (and MONOCHROME1's inversion) make the values physical
+    // units that the stored integer type need not hold; the memory check counted 4 bytes.
+    return make_volume(ctx, nx, ny, nz, dicom_geometry(ctx, slices.front(), spacing),
+                       VoxelStorage::from_floats(std::move(values)), slices.front().type, slices.front().modality);
 }
 
 }  // namespace

@@ -23,9 +23,7 @@ std::ifstream open_at(const LoadContext& ctx, const std::string& file, std::uint
 
 }  // namespace
 
-std::vector<unsigned char> read_file_bytes(const LoadContext& ctx, const std::string& file,
-                                           std::uintmax_t offset, std::size_t length,
-                                           double from, double to) {
+void check_file_holds(const LoadContext& ctx, const std::string& file, std::uintmax_t offset, std::size_t length) {
     const std::uintmax_t size = regular_file_size(ctx, file);
     if (offset > size || size - offset < length) {
         std::ostringstream m;
@@ -33,16 +31,30 @@ std::vector<unsigned char> read_file_bytes(const LoadContext& ctx, const std::st
           << " but the file holds " << size << " bytes";
         ctx.fail_in(file, m.str());
     }
-    std::ifstream in = open_at(ctx, file, offset);
+}
+
+std::vector<unsigned char> read_file_bytes(const LoadContext& ctx, const std::string& file,
+                                           std::uintmax_t offset, std::size_t length,
+                                           double from, double to) {
+    // Checked before allocating, so a header claiming a huge volume never causes a huge allocation.
+    check_file_holds(ctx, file, offset, length);
     std::vector<unsigned char> bytes(length);
+    read_file_into(ctx, file, offset, bytes.data(), length, from, to);
+    return bytes;
+}
+
+void read_file_into(const LoadContext& ctx, const std::string& file, std::uintmax_t offset, void* destination,
+                    std::size_t length, double from, double to) {
+    check_file_holds(ctx, file, offset, length);
+    std::ifstream in = open_at(ctx, file, offset);
+    auto* bytes = static_cast<char*>(destination);
     for (std::size_t done = 0; done < length;) {
         const std::size_t n = std::min(kIoChunk, length - done);
-        in.read(reinterpret_cast<char*>(bytes.data() + done), std::streamsize(n));
+        in.read(bytes + done, std::streamsize(n));
         if (std::size_t(in.gcount()) != n) ctx.fail_in(file, "read error (file changed while loading?)");
         done += n;
         ctx.progress(from + (to - from) * double(done) / double(length));
     }
-    return bytes;
 }
 
 std::uintmax_t max_inflated_bytes(std::uintmax_t compressed) {

@@ -10,11 +10,18 @@
 
 namespace vs::io {
 
+// Fails naming the file ("truncated data: needs N bytes from byte O but the file holds S bytes")
+// when it holds fewer than `length` bytes from `offset`.
+void check_file_holds(const LoadContext& ctx, const std::string& file, std::uintmax_t offset, std::size_t length);
+
 // Exactly `length` bytes of `file` starting at `offset`; fails naming the file if it holds
 // fewer (so a truncated file is an error, not a short read) — checked before allocating.
 std::vector<unsigned char> read_file_bytes(const LoadContext& ctx, const std::string& file,
                                            std::uintmax_t offset, std::size_t length,
                                            double from = 0.0, double to = 1.0);
+// The same into `destination`, which holds at least `length` bytes.
+void read_file_into(const LoadContext& ctx, const std::string& file, std::uintmax_t offset, void* destination,
+                    std::size_t length, double from = 0.0, double to = 1.0);
 
 // Inflates the zlib or gzip stream (detected from its header) that starts at `offset` into
 // exactly `expected` bytes. The output grows only as data actually decompresses, so a header

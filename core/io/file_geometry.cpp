@@ -112,16 +112,16 @@ FileGeometry overridden_geometry(const FileGeometry& file, const LoadOptions& op
 }
 
 VolumePtr make_volume(const LoadContext& ctx, int nx, int ny, int nz, glm::dvec3 spacing,
-                      std::vector<float> values, ScalarType source_type) {
-    return make_volume(ctx, nx, ny, nz, FileGeometry{spacing, PhysicalSpace{}}, std::move(values), source_type);
+                      VoxelStorage voxels, ScalarType source_type) {
+    return make_volume(ctx, nx, ny, nz, FileGeometry{spacing, PhysicalSpace{}}, std::move(voxels), source_type);
 }
 
 VolumePtr make_volume(const LoadContext& ctx, int nx, int ny, int nz, const FileGeometry& file_geometry,
-                      std::vector<float> values, ScalarType source_type, std::string modality) {
+                      VoxelStorage voxels, ScalarType source_type, std::string modality) {
     std::vector<std::string> notes = ctx.notes();
     try {
         const FileGeometry geometry = overridden_geometry(file_geometry, ctx.options(), ctx.path(), notes);
-        auto volume = std::make_shared<Volume>(nx, ny, nz, geometry.spacing, std::move(values), source_type,
+        auto volume = std::make_shared<Volume>(nx, ny, nz, geometry.spacing, std::move(voxels), source_type,
                                                display_name(ctx.path()));
         volume->set_physical_space(geometry.space);
         volume->set_modality(std::move(modality));

@@ -34,6 +34,6 @@ FileGeometry overridden_geometry(const FileGeometry& file, const LoadOptions& op
 
 // Makes a volume and hands it its physical space (after overrides) and modality before it is shared.
 VolumePtr make_volume(const LoadContext& ctx, int nx, int ny, int nz, const FileGeometry& geometry,
-                      std::vector<float> values, ScalarType source_type, std::string modality = {});
+                      VoxelStorage voxels, ScalarType source_type, std::string modality = {});
 
 }  // namespace vs::io

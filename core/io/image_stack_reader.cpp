@@ -91,8 +91,8 @@ VolumePtr finish(const LoadContext& ctx, const StackLayout& layout, std::vector<
         ctx.note("the images have " + std::to_string(layout.channels) +
                  " channels; the first was read (the grey value of greyscale images saved as colour)");
     // 2D image formats carry no reliable slice spacing (TIFF resolution is print DPI): unit spacing.
-    return make_volume(ctx, layout.width, layout.height, depth, {1.0, 1.0, 1.0}, std::move(values),
-                       layout.type);
+    return make_volume(ctx, layout.width, layout.height, depth, {1.0, 1.0, 1.0},
+                       VoxelStorage::from_floats(std::move(values)), layout.type);
 }
 
 VolumePtr read_multipage(const LoadContext& ctx) {

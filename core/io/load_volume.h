@@ -43,6 +43,9 @@ struct LoadOptions {
     std::optional<glm::dvec3> spacing;
     std::optional<glm::dvec3> origin;
     std::string orientation;
+    // Map uncompressed data files into memory where their layout allows (core/README.md,
+    // Loading); false reads them into memory instead (tests compare the two).
+    bool map_files = true;
 };
 
 // Reads `path` (a file, or a folder of DICOM slices or numbered 2D images), choosing the

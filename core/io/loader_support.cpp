@@ -40,28 +40,44 @@ void LoadContext::progress(double fraction) const {
 }
 
 std::size_t checked_voxel_count(const LoadContext& ctx, std::int64_t nx, std::int64_t ny,
-                                std::int64_t nz) {
+                                std::int64_t nz, ScalarType source) {
     std::ostringstream dims;
     dims << nx << "x" << ny << "x" << nz;
     if (nx <= 0 || ny <= 0 || nz <= 0)
         ctx.fail("dimensions " + dims.str() + " must all be positive");
-    // Each factor is checked against the limit before multiplying, so no product can overflow.
+    // Each axis is a Volume's int, so nx * ny cannot overflow; the third factor is compared by
+    // division, so no product is formed beyond the limit.
+    constexpr std::int64_t kMaxAxis = std::numeric_limits<int>::max();
+    if (nx > kMaxAxis || ny > kMaxAxis || nz > kMaxAxis) {
+        std::ostringstream m;
+        m << "dimensions " << dims.str() << " exceed the limit of " << kMaxAxis << " voxels along an axis";
+        ctx.fail(m.str());
+    }
     const std::int64_t limit = Volume::kMaxVoxels;
-    if (nx > limit || ny > limit || nz > limit || nx * ny > limit || nx * ny * nz > limit) {
+    if (nx * ny > limit || nz > limit / (nx * ny)) {
         std::ostringstream m;
         m << "dimensions " << dims.str() << " exceed the limit of " << limit << " voxels";
         ctx.fail(m.str());
     }
-    if (auto shortfall = volume_memory_shortfall(nx, ny, nz)) ctx.fail(*shortfall);
+    if (auto shortfall = volume_memory_shortfall(nx, ny, nz, source)) ctx.fail(*shortfall);
     return std::size_t(nx * ny * nz);
 }
 
-std::optional<std::string> volume_memory_shortfall(std::int64_t nx, std::int64_t ny, std::int64_t nz) {
-    const std::uint64_t needed = std::uint64_t(nx) * std::uint64_t(ny) * std::uint64_t(nz) * kRenderBytesPerVoxel;
+std::uint64_t resident_bytes_per_voxel(StorageType storage, std::uint64_t voxels,
+                                       std::optional<std::uint64_t> available) {
+    return storage_type_size(storage) + (gradient_cells_fit(voxels, available) ? kCellBytesPerVoxel : 0);
+}
+
+std::optional<std::string> volume_memory_shortfall(std::int64_t nx, std::int64_t ny, std::int64_t nz,
+                                                   ScalarType source) {
+    const auto available = available_memory_bytes();
+    if (!available) return std::nullopt;
+    const std::uint64_t voxels = std::uint64_t(nx) * std::uint64_t(ny) * std::uint64_t(nz);
+    const std::uint64_t per_voxel = resident_bytes_per_voxel(storage_type_for(source), voxels, available);
     std::ostringstream what;
-    what << "a " << nx << "x" << ny << "x" << nz << " volume (" << kRenderBytesPerVoxel
+    what << "a " << nx << "x" << ny << "x" << nz << " " << scalar_type_name(source) << " volume (" << per_voxel
          << " bytes per voxel to load and render)";
-    return memory_shortfall(needed, what.str());
+    return memory_shortfall(voxels * per_voxel, *available, what.str());
 }
 
 void check_frame(const LoadContext& ctx, std::int64_t frames, const std::string& what) {
@@ -103,20 +119,23 @@ bool scalar_type_from_name(std::string_view name, ScalarType& type) {
 
 namespace {
 
-template <typename T>
+// Converts From samples (swapped when asked) to To; counts the integers float cannot hold
+// exactly (beyond 2^24) in `inexact`.
+template <typename From, typename To>
 void convert_typed(const LoadContext& ctx, const unsigned char* bytes, std::size_t count,
-                   bool swap_bytes, float* out, double from, double to) {
+                   bool swap_bytes, To* out, double from, double to, std::size_t& inexact) {
+    constexpr double kExactInFloat = double(1 << 24);
     // Chunks keep progress smooth and cancellation prompt without a check per voxel.
     constexpr std::size_t kChunk = std::size_t(1) << 20;
     for (std::size_t begin = 0; begin < count; begin += kChunk) {
         const std::size_t end = std::min(count, begin + kChunk);
         for (std::size_t n = begin; n < end; ++n) {
-            unsigned char raw[sizeof(T)];
-            std::memcpy(raw, bytes + n * sizeof(T), sizeof(T));
-            if (swap_bytes) std::reverse(raw, raw + sizeof(T));
-            T value;
-            std::memcpy(&value, raw, sizeof(T));
-            if constexpr (std::is_same_v<T, double>) {
+            unsigned char raw[sizeof(From)];
+            std::memcpy(raw, bytes + n * sizeof(From), sizeof(From));
+            if (swap_bytes) std::reverse(raw, raw + sizeof(From));
+            From value;
+            std::memcpy(&value, raw, sizeof(From));
+            if constexpr (std::is_same_v<From, double>) {
                 // A finite double beyond float's range would become Inf and then pass for a
                 // NaN/Inf voxel; say what it really is.
                 if (std::isfinite(value) && std::fabs(value) > double(std::numeric_limits<float>::max())) {
@@ -126,29 +145,100 @@ void convert_typed(const LoadContext& ctx, const unsigned char* bytes, std::size
                     ctx.fail(m.str());
                 }
             }
-            out[n] = static_cast<float>(value);
+            if constexpr (std::is_integral_v<From> && sizeof(From) == 4)
+                if (std::fabs(double(value)) > kExactInFloat) ++inexact;
+            out[n] = static_cast<To>(value);
         }
         ctx.progress(from + (to - from) * double(end) / double(count));
     }
 }
 
+// Calls f(From{}) with From the C++ type of `type`.
+template <typename F>
+decltype(auto) with_scalar_type(ScalarType type, F&& f) {
+    switch (type) {
+        case ScalarType::u8: return f(std::uint8_t{});
+        case ScalarType::i8: return f(std::int8_t{});
+        case ScalarType::u16: return f(std::uint16_t{});
+        case ScalarType::i16: return f(std::int16_t{});
+        case ScalarType::u32: return f(std::uint32_t{});
+        case ScalarType::i32: return f(std::int32_t{});
+        case ScalarType::f32: return f(float{});
+        case ScalarType::f64: break;
+    }
+    return f(double{});
+}
+
 }  // namespace
+
+void note_float32_storage(const LoadContext& ctx, ScalarType type, std::size_t inexact) {
+    std::ostringstream m;
+    m << scalar_type_name(type) << " voxels are held as float32, the widest type the renderer stores";
+    if (type == ScalarType::f64)
+        m << ": digits beyond float's 7 significant ones are lost";
+    else if (inexact > 0)
+        m << ": " << inexact << " voxels lie beyond +-2^24 (16777216) and were rounded to the nearest float";
+    else
+        m << " (every value is below 2^24, so none changed)";
+    ctx.note(m.str());
+}
 
 void convert_samples(const LoadContext& ctx, const void* bytes, std::size_t count,
                      ScalarType type, bool swap_bytes, std::vector<float>& out, double from,
                      double to) {
     out.resize(count);
+    std::size_t inexact = 0;
     const auto* in = static_cast<const unsigned char*>(bytes);
-    switch (type) {
-        case ScalarType::u8: return convert_typed<std::uint8_t>(ctx, in, count, false, out.data(), from, to);
-        case ScalarType::i8: return convert_typed<std::int8_t>(ctx, in, count, false, out.data(), from, to);
-        case ScalarType::u16: return convert_typed<std::uint16_t>(ctx, in, count, swap_bytes, out.data(), from, to);
-        case ScalarType::i16: return convert_typed<std::int16_t>(ctx, in, count, swap_bytes, out.data(), from, to);
-        case ScalarType::u32: return convert_typed<std::uint32_t>(ctx, in, count, swap_bytes, out.data(), from, to);
-        case ScalarType::i32: return convert_typed<std::int32_t>(ctx, in, count, swap_bytes, out.data(), from, to);
-        case ScalarType::f32: return convert_typed<float>(ctx, in, count, swap_bytes, out.data(), from, to);
-        case ScalarType::f64: return convert_typed<double>(ctx, in, count, swap_bytes, out.data(), from, to);
+    with_scalar_type(type, [&](auto sample) {
+        using From = decltype(sample);
+        convert_typed<From, float>(ctx, in, count, swap_bytes && sizeof(From) > 1, out.data(), from, to, inexact);
+    });
+}
+
+void convert_in_place(const LoadContext& ctx, VoxelStorage& storage, ScalarType type, bool swap_bytes, double from,
+                      double to) {
+    if (type == ScalarType::f64 || storage.type() != storage_type_for(type))
+        throw std::logic_error("convert_in_place: the storage cannot hold this type in place");
+    std::size_t inexact = 0;
+    auto* data = static_cast<unsigned char*>(storage.mutable_data());
+    const std::size_t count = storage.count();
+    // Each element is read whole before its slot is written, and both have the same size.
+    with_scalar_type(type, [&](auto sample) {
+        using From = decltype(sample);
+        if constexpr (std::is_same_v<From, std::uint32_t> || std::is_same_v<From, std::int32_t>) {
+            convert_typed<From, float>(ctx, data, count, swap_bytes, reinterpret_cast<float*>(data), from, to, inexact);
+        } else if constexpr (!std::is_same_v<From, double> && sizeof(From) > 1) {
+            if (swap_bytes)
+                convert_typed<From, From>(ctx, data, count, true, reinterpret_cast<From*>(data), from, to, inexact);
+        }
+    });
+    ctx.progress(to);
+    if (type == ScalarType::u32 || type == ScalarType::i32) note_float32_storage(ctx, type, inexact);
+}
+
+VoxelStorage owned_voxels(const LoadContext& ctx, const void* bytes, std::size_t count, ScalarType type,
+                          bool swap_bytes, double from, double to) {
+    VoxelStorage storage = VoxelStorage::allocate(storage_type_for(type), count);
+    const auto* in = static_cast<const unsigned char*>(bytes);
+    if (type == ScalarType::f64) {
+        std::size_t inexact = 0;
+        convert_typed<double, float>(ctx, in, count, swap_bytes, static_cast<float*>(storage.mutable_data()), from, to,
+                                     inexact);
+        note_float32_storage(ctx, type, inexact);
+        return storage;
     }
+    // Copied as they are (in chunks, for progress and cancellation), then swapped or converted.
+    constexpr std::size_t kChunk = std::size_t(1) << 24;
+    auto* out = static_cast<unsigned char*>(storage.mutable_data());
+    const std::size_t total = byte_count(count, type);
+    const double middle = from + (to - from) * 0.5;
+    for (std::size_t begin = 0; begin < total; begin += kChunk) {
+        const std::size_t n = std::min(kChunk, total - begin);
+        std::memcpy(out + begin, in + begin, n);
+        ctx.progress(from + (middle - from) * double(begin + n) / double(total));
+    }
+    convert_in_place(ctx, storage, type, swap_bytes, middle, to);
+    return storage;
 }
 
 std::string display_name(const std::string& path) {

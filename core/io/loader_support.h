@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/io/load_volume.h"
+#include "core/volume/voxel_storage.h"
 
 namespace vs::io {
 
@@ -51,19 +52,25 @@ private:
 
 // nx*ny*nz as a voxel count, refusing (with a clear error) non-positive or overflowing
 // dimensions, anything above Volume::kMaxVoxels and volumes the machine's available memory
-// cannot hold, before anything is allocated.
+// cannot hold at the storage width of `source` (see resident_bytes_per_voxel), before anything
+// is allocated. Callers that do not know the type yet get the widest storage, f32.
 std::size_t checked_voxel_count(const LoadContext& ctx, std::int64_t nx, std::int64_t ny,
-                                std::int64_t nz);
-// What a volume of nx*ny*nz voxels costs resident once it renders, besides the sample cache:
-// the float values the Volume keeps and the compact cells of four 16-bit integers (value,
-// gradient) the kernels sample (core/march/gradient_volume.h; the skip grid's block ranges add
-// 1/64 byte, within the rounding of the memory check).
-inline constexpr std::uint64_t kValueBytesPerVoxel = 4;
+                                std::int64_t nz, ScalarType source = ScalarType::f32);
+// The compact cells of four 16-bit integers (value, gradient) the kernels sample where they are
+// kept (core/march/gradient_volume.h; the skip grid's block ranges add 1/64 byte, within the
+// rounding of the memory check).
 inline constexpr std::uint64_t kCellBytesPerVoxel = 8;
-inline constexpr std::uint64_t kRenderBytesPerVoxel = kValueBytesPerVoxel + kCellBytesPerVoxel;
+// What a volume of `voxels` voxels stored as `storage` costs resident once it renders, besides
+// the sample cache: the voxels at their own width, plus the cells when gradient_cells_fit says
+// they are kept (core/util/memory_budget.h). A mapped file counts at full width too: rendering
+// reads every voxel, so all its pages become resident, and though the page cache may drop them
+// again under pressure, a volume whose pages keep being dropped renders at disk speed.
+std::uint64_t resident_bytes_per_voxel(StorageType storage, std::uint64_t voxels,
+                                       std::optional<std::uint64_t> available);
 // "a 2048x2048x512 volume needs about 26 GB of memory to load and render ..." when the machine
 // has less memory available than that (core/util/memory_budget.h), else nothing.
-std::optional<std::string> volume_memory_shortfall(std::int64_t nx, std::int64_t ny, std::int64_t nz);
+std::optional<std::string> volume_memory_shortfall(std::int64_t nx, std::int64_t ny, std::int64_t nz,
+                                                   ScalarType source = ScalarType::f32);
 
 // Checks the requested frame against the `frames` a file holds along its fourth axis (`what`:
 // "time frames", "components"), failing with a message that names both; for a file with more
@@ -82,6 +89,20 @@ void convert_samples(const LoadContext& ctx, const void* bytes, std::size_t coun
                      ScalarType type, bool swap_bytes, std::vector<float>& out,
                      double from = 0.0, double to = 1.0);
 
+// The same samples into owned storage at the data's own width (storage_type_for(type)):
+// u8, i8, u16, i16 and f32 as they are (swapped when `swap_bytes`), u32, i32 and f64 converted
+// to f32 with a note saying so and what precision was lost (core/README.md, Loading).
+VoxelStorage owned_voxels(const LoadContext& ctx, const void* bytes, std::size_t count, ScalarType type,
+                          bool swap_bytes, double from = 0.0, double to = 1.0);
+// The same for samples of `type` already copied as they are into `storage` (which
+// storage_type_for(type) must describe; not f64, whose samples are wider): swaps and converts
+// them where they lie, so a big file is never held twice. Throws std::logic_error otherwise.
+void convert_in_place(const LoadContext& ctx, VoxelStorage& storage, ScalarType type, bool swap_bytes,
+                      double from = 0.0, double to = 1.0);
+// The note owned_voxels leaves for u32, i32 and f64 data held as f32, `inexact` being how many
+// integers lay beyond 2^24 (float's exact range); readers that convert on their own path use it too.
+void note_float32_storage(const LoadContext& ctx, ScalarType type, std::size_t inexact);
+
 constexpr bool host_is_big_endian() {
     return std::endian::native == std::endian::big;
 }
@@ -90,7 +111,7 @@ constexpr bool host_is_big_endian() {
 // turning the constructor's std::invalid_argument into a VolumeLoadError. file_geometry.h has
 // the overload for files that say where they sit. The context's notes go with it.
 VolumePtr make_volume(const LoadContext& ctx, int nx, int ny, int nz, glm::dvec3 spacing,
-                      std::vector<float> values, ScalarType source_type);
+                      VoxelStorage voxels, ScalarType source_type);
 
 // The file name without folders, used as the volume's display name.
 std::string display_name(const std::string& path);

@@ -5,6 +5,7 @@
 
 #include "core/io/file_bytes.h"
 #include "core/io/format_readers.h"
+#include "core/io/mapped_voxels.h"
 #include "core/io/metaimage_header.h"
 
 namespace vs::io {
@@ -28,7 +29,7 @@ VolumePtr read_metaimage(const LoadContext& ctx) {
     const std::uintmax_t header_file_size = regular_file_size(ctx, ctx.path());
     const MetaImageHeader header =
         parse_metaimage_header(ctx, read_header_text(ctx, header_file_size));
-    const std::size_t voxels = checked_voxel_count(ctx, header.dims[0], header.dims[1], header.dims[2]);
+    const std::size_t voxels = checked_voxel_count(ctx, header.dims[0], header.dims[1], header.dims[2], header.type);
     const std::size_t bytes = byte_count(voxels, header.type);
 
     // The data: after the header in this file (LOCAL), or in a file beside the header.
@@ -49,7 +50,7 @@ VolumePtr read_metaimage(const LoadContext& ctx) {
     }
     ctx.progress(0.02);
 
-    std::vector<unsigned char> data;
+    const FileGeometry geometry{header.spacing, header.space};
     if (header.compressed) {
         if (header.compressed_size && offset <= data_file_size &&
             *header.compressed_size > data_file_size - offset) {
@@ -58,23 +59,24 @@ VolumePtr read_metaimage(const LoadContext& ctx) {
                                        " bytes but the file holds " +
                                        std::to_string(data_file_size - offset) + " after the header");
         }
-        data = inflate_file(ctx, data_file, offset, bytes, 0.02, 0.7);
-    } else {
-        if (offset > data_file_size || data_file_size - offset != bytes) {
-            std::ostringstream m;
-            m << "header and data sizes disagree: " << header.dims[0] << "x" << header.dims[1]
-              << "x" << header.dims[2] << " " << scalar_type_name(header.type) << " needs "
-              << bytes << " bytes of data but the file holds "
-              << (offset > data_file_size ? 0 : data_file_size - offset);
-            ctx.fail_in(data_file, m.str());
-        }
-        data = read_file_bytes(ctx, data_file, offset, bytes, 0.02, 0.7);
+        const auto data = inflate_file(ctx, data_file, offset, bytes, 0.02, 0.7);
+        return make_volume(ctx, int(header.dims[0]), int(header.dims[1]), int(header.dims[2]), geometry,
+                           owned_voxels(ctx, data.data(), voxels, header.type,
+                                        header.big_endian != host_is_big_endian(), 0.7, 0.95),
+                           header.type);
     }
-    std::vector<float> values;
-    convert_samples(ctx, data.data(), voxels, header.type, header.big_endian != host_is_big_endian(),
-                    values, 0.7, 0.95);
-    return make_volume(ctx, int(header.dims[0]), int(header.dims[1]), int(header.dims[2]),
-                       FileGeometry{header.spacing, header.space}, std::move(values), header.type);
+    if (offset > data_file_size || data_file_size - offset != bytes) {
+        std::ostringstream m;
+        m << "header and data sizes disagree: " << header.dims[0] << "x" << header.dims[1]
+          << "x" << header.dims[2] << " " << scalar_type_name(header.type) << " needs "
+          << bytes << " bytes of data but the file holds "
+          << (offset > data_file_size ? 0 : data_file_size - offset);
+        ctx.fail_in(data_file, m.str());
+    }
+    // Uncompressed: mapped where the layout allows (a MET_DOUBLE or foreign-endian file is read).
+    return make_volume(ctx, int(header.dims[0]), int(header.dims[1]), int(header.dims[2]), geometry,
+                       file_voxels(ctx, data_file, offset, voxels, header.type, header.big_endian, 0.02, 0.95),
+                       header.type);
 }
 
 }  // namespace vs::io

@@ -13,6 +13,7 @@
 #include "core/io/file_bytes.h"
 #include "core/io/file_geometry.h"
 #include "core/io/format_readers.h"
+#include "core/io/mapped_voxels.h"
 
 namespace vs::io {
 
@@ -127,7 +128,7 @@ VolumePtr read_nifti(const LoadContext& ctx) {
     const std::int64_t nx = nim.dim[0] >= 1 ? nim.dim[1] : 1;
     const std::int64_t ny = nim.dim[0] >= 2 ? nim.dim[2] : 1;
     const std::int64_t nz = nim.dim[0] >= 3 ? nim.dim[3] : 1;
-    const std::size_t voxels = checked_voxel_count(ctx, nx, ny, nz);
+    const std::size_t voxels = checked_voxel_count(ctx, nx, ny, nz, type);
     const std::size_t bytes = byte_count(voxels, type);
     // Every frame must be in the file (the size check), though only one is read.
     const std::uintmax_t file_bytes = std::uintmax_t(bytes) * std::uintmax_t(frames);
@@ -146,24 +147,6 @@ VolumePtr read_nifti(const LoadContext& ctx) {
     }
     ctx.progress(0.05);
 
-    // nifticlib reads, decompresses and byte-swaps to native order; for a 4-D file it reads the
-    // one frame ("collapsing" the other axes: -1 keeps an axis whole, an index picks one slice).
-    std::vector<float> values;
-    if (frame_axis == 0) {
-        if (nifti_image_load(&nim) != 0 || !nim.data) ctx.fail_in(data_file, "truncated or corrupt image data");
-        ctx.progress(0.7);
-        convert_samples(ctx, nim.data, voxels, type, false, values, 0.7, 0.9);
-    } else {
-        std::int64_t collapse[8] = {0, -1, -1, -1, -1, -1, -1, -1};
-        collapse[frame_axis] = ctx.frame();
-        void* frame_data = nullptr;
-        const std::int64_t read = nifti_read_collapsed_image(&nim, collapse, &frame_data);
-        const std::unique_ptr<void, decltype(&std::free)> owned(frame_data, &std::free);
-        if (read != std::int64_t(bytes) || !frame_data) ctx.fail_in(data_file, "truncated or corrupt image data");
-        ctx.progress(0.7);
-        convert_samples(ctx, frame_data, voxels, type, false, values, 0.7, 0.9);
-    }
-    restore_non_finite(ctx, nim, data_file, offset + std::uintmax_t(bytes) * std::uintmax_t(ctx.frame()), type, values);
     // scl_slope 0 means "no scaling" (the NIfTI-1 standard); otherwise value = slope * v + inter.
     // A slope or intercept that is not finite cannot scale anything: the data is read unscaled,
     // and the user is told, as when a slope of 0 comes with an intercept it then ignores.
@@ -175,24 +158,70 @@ VolumePtr read_nifti(const LoadContext& ctx) {
           << ": the data is read unscaled";
         ctx.note(m.str());
     }
-    if (finite_scale && nim.scl_slope != 0.0 && (nim.scl_slope != 1.0 || nim.scl_inter != 0.0)) {
+    const bool scaled = finite_scale && nim.scl_slope != 0.0 && (nim.scl_slope != 1.0 || nim.scl_inter != 0.0);
+    const glm::dvec3 spacing{voxel_size(nim.pixdim[1]), voxel_size(nim.pixdim[2]),
+                             voxel_size(nim.pixdim[3])};
+    // The frame is one contiguous block when the axes before its own (dim[4] for a component
+    // axis) hold one sample each, as for every 3-D file and time series.
+    const bool frame_contiguous = frame_axis == 0 || frame_axis == 4 || nim.dim[4] <= 1;
+    // Uncompressed and unscaled: the file's own bytes are the voxels, mapped where the byte
+    // order and alignment allow (file_voxels), and NaN/Inf stay as they are in the file.
+    if (!compressed && !scaled && frame_contiguous) {
+        const std::uintmax_t start = offset + std::uintmax_t(bytes) * std::uintmax_t(ctx.frame());
+        // nifti_short_order() is the host's order in nifticlib's terms.
+        const bool big_endian = host_is_big_endian() != (nim.byteorder != nifti_short_order());
+        return make_volume(ctx, int(nx), int(ny), int(nz), nifti_geometry(ctx, nim, spacing),
+                           file_voxels(ctx, data_file, start, voxels, type, big_endian, 0.05, 0.95), type);
+    }
+
+    // nifticlib reads, decompresses and byte-swaps to native order; for a 4-D file it reads the
+    // one frame ("collapsing" the other axes: -1 keeps an axis whole, an index picks one slice).
+    const void* data = nullptr;
+    std::unique_ptr<void, decltype(&std::free)> frame_data(nullptr, &std::free);
+    if (frame_axis == 0) {
+        if (nifti_image_load(&nim) != 0 || !nim.data) ctx.fail_in(data_file, "truncated or corrupt image data");
+        data = nim.data;
+    } else {
+        std::int64_t collapse[8] = {0, -1, -1, -1, -1, -1, -1, -1};
+        collapse[frame_axis] = ctx.frame();
+        void* frame = nullptr;
+        const std::int64_t read = nifti_read_collapsed_image(&nim, collapse, &frame);
+        frame_data.reset(frame);
+        if (read != std::int64_t(bytes) || !frame) ctx.fail_in(data_file, "truncated or corrupt image data");
+        data = frame;
+    }
+    ctx.progress(0.7);
+    const bool integer_storage = type == ScalarType::u8 || type == ScalarType::i8 || type == ScalarType::u16 ||
+                                 type == ScalarType::i16;
+    if (!scaled && integer_storage)  // at its own width; integers have no NaN for nifticlib to hide
+        return make_volume(ctx, int(nx), int(ny), int(nz), nifti_geometry(ctx, nim, spacing),
+                           owned_voxels(ctx, data, voxels, type, false, 0.7, 0.95), type);
+    std::vector<float> values;
+    convert_samples(ctx, data, voxels, type, false, values, 0.7, 0.9);
+    restore_non_finite(ctx, nim, data_file, offset + std::uintmax_t(bytes) * std::uintmax_t(ctx.frame()), type, values);
+    if (scaled) {
         for (float& v : values) {
-            const double scaled = nim.scl_slope * double(v) + nim.scl_inter;
+            const double result = nim.scl_slope * double(v) + nim.scl_inter;
             // Scaling a finite voxel past float's range would turn it into Inf, which then
             // passes for a NaN/Inf voxel and zeroes the whole volume: refuse it instead.
-            if (std::isfinite(v) && !(std::fabs(scaled) <= double(std::numeric_limits<float>::max()))) {
+            if (std::isfinite(v) && !(std::fabs(result) <= double(std::numeric_limits<float>::max()))) {
                 std::ostringstream m;
                 m << "scl_slope " << nim.scl_slope << " and scl_inter " << nim.scl_inter << " scale the value " << v
-                  << " to " << scaled << ", beyond the float range the renderer works in";
+                  << " to " << result << ", beyond the float range the renderer works in";
                 ctx.fail(m.str());
             }
-            v = float(scaled);
+            v = float(result);
         }
     }
     ctx.progress(0.95);
-    const glm::dvec3 spacing{voxel_size(nim.pixdim[1]), voxel_size(nim.pixdim[2]),
-                             voxel_size(nim.pixdim[3])};
-    return make_volume(ctx, int(nx), int(ny), int(nz), nifti_geometry(ctx, nim, spacing), std::move(values), type);
+    // Scaled data is float by nature; unscaled u32, i32 and f64 are held as float32 too.
+    if (!scaled && (type == ScalarType::u32 || type == ScalarType::i32 || type == ScalarType::f64)) {
+        const auto inexact = std::count_if(values.begin(), values.end(),
+                                           [](float v) { return std::fabs(v) > float(1 << 24); });
+        note_float32_storage(ctx, type, std::size_t(inexact));
+    }
+    return make_volume(ctx, int(nx), int(ny), int(nz), nifti_geometry(ctx, nim, spacing),
+                       VoxelStorage::from_floats(std::move(values)), type);
 }
 
 }  // namespace vs::io

@@ -3,7 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <filesystem>
 #include <mutex>
 #include <sstream>
@@ -12,6 +14,7 @@
 #include "core/io/file_bytes.h"
 #include "core/io/file_geometry.h"
 #include "core/io/format_readers.h"
+#include "core/io/mapped_voxels.h"
 
 namespace vs::io {
 
@@ -177,7 +180,8 @@ FileGeometry nrrd_geometry(const LoadContext& ctx, const Nrrd& n, glm::dvec3 spa
     glm::dvec3 sign;
     const bool anatomical = lps_signs(ctx, n.space, sign);
     glm::dmat3 axes(0.0);
-    for (unsigned a = 0; a < n.dim; ++a) {
+    // A mapped 4-D file has its frames on the last axis, which is not a grid axis.
+    for (unsigned a = 0; a < n.dim && a < 3; ++a) {
         const double* d = n.axis[a].spaceDirection;
         if (!std::isfinite(d[0])) continue;  // "none": this axis has no direction
         axes[int(a)] = sign * glm::dvec3(d[0], d[1], d[2]);
@@ -185,6 +189,70 @@ FileGeometry nrrd_geometry(const LoadContext& ctx, const Nrrd& n, glm::dvec3 spa
     glm::dvec3 origin(0.0);
     if (std::isfinite(n.spaceOrigin[0])) origin = sign * glm::dvec3(n.spaceOrigin[0], n.spaceOrigin[1], n.spaceOrigin[2]);
     return geometry_from_axes(ctx, axes, origin, anatomical, spacing);
+}
+
+// The three spatial axes' spacings, skipping axis `skip` (a 4-D file's frame axis), from
+// "spacings" or the norm of each axis's "space directions" vector; 1 where neither is given.
+glm::dvec3 axis_spacings(const Nrrd& n, unsigned skip) {
+    glm::dvec3 spacing{1.0, 1.0, 1.0};
+    for (unsigned a = 0, d = 0; a < n.dim && d < 3; ++a) {
+        if (a == skip) continue;
+        double value = 0.0;
+        double direction[NRRD_SPACE_DIM_MAX];
+        const int status = nrrdSpacingCalculate(&n, a, &value, direction);
+        if ((status == nrrdSpacingStatusScalarNoSpace || status == nrrdSpacingStatusScalarWithSpace ||
+             status == nrrdSpacingStatusDirection) && std::isfinite(value) && value != 0.0)
+            spacing[int(d)] = std::fabs(value);
+        ++d;
+    }
+    return spacing;
+}
+
+// Where the data starts in its (single) file, after the header and the line and byte skips,
+// or -1 when teem cannot say: the header is read once more with the data file kept open, and
+// its position is where teem would start reading. Closing that file is left to the caller.
+long data_position(const std::string& path) {
+    TeemNrrd probe;
+    nrrdIoStateSet(probe.io, nrrdIoStateSkipData, AIR_TRUE);
+    nrrdIoStateSet(probe.io, nrrdIoStateKeepNrrdDataFileOpen, AIR_TRUE);
+    if (nrrdLoad(probe.nrrd, path.c_str(), probe.io) != 0) {
+        take_teem_error();  // it read the first time, so this cannot happen; teem then reads the data
+        return -1;
+    }
+    if (!probe.io->dataFile) return -1;
+    const long position = std::ftell(probe.io->dataFile);
+    std::fclose(probe.io->dataFile);
+    probe.io->dataFile = nullptr;
+    return position;
+}
+
+struct MappableData {
+    std::string file;
+    std::uintmax_t offset = 0;
+};
+
+// The file and byte offset of the voxels when they can be mapped rather than decoded by teem:
+// raw encoding in a single file with a known start, and for a 4-D file only when the frames
+// are the slowest axis (each frame is then one contiguous block). Whether the byte order, type
+// and alignment allow a map is file_voxels' decision; it reads the same bytes otherwise.
+std::optional<MappableData> mappable_data(const LoadContext& ctx, const NrrdIoState& io, const Nrrd& h,
+                                          ScalarType type, std::size_t voxels, bool series, unsigned frame_axis) {
+    if (io.encoding != nrrdEncodingRaw || io.dataFSkip) return std::nullopt;
+    if (series && frame_axis != h.dim - 1) return std::nullopt;
+    const auto files = data_files(ctx, io);
+    if (files.size() != 1) return std::nullopt;
+    const long data_start = data_position(ctx.path());
+    if (data_start < 0) return std::nullopt;
+    const std::uintmax_t frame_bytes = byte_count(voxels, type);
+    MappableData data{files.front(), std::uintmax_t(data_start) + frame_bytes * std::uintmax_t(ctx.frame())};
+    // "byte skip: -1": the data is the last bytes of the file (teem does not apply it early).
+    if (io.byteSkip == -1) {
+        const std::uintmax_t size = regular_file_size(ctx, data.file);
+        const std::uintmax_t all_frames = frame_bytes * std::uintmax_t(ctx.frames());
+        if (size < all_frames) return std::nullopt;  // check_data_fits has refused this already
+        data.offset = size - all_frames + frame_bytes * std::uintmax_t(ctx.frame());
+    }
+    return data;
 }
 
 }  // namespace
@@ -221,6 +289,15 @@ VolumePtr read_nrrd(const LoadContext& ctx) {
     check_frame(ctx, frames, components ? "components per voxel" : "time frames");
     check_data_fits(ctx, *header.io, byte_count(voxels, type) * std::size_t(frames));
     ctx.progress(0.05);
+    if (const auto mapped = mappable_data(ctx, *header.io, h, type, voxels, series, frame_axis)) {
+        const glm::dvec3 spacing = axis_spacings(h, series ? frame_axis : NRRD_DIM_MAX);
+        const FileGeometry geometry =
+            h.spaceDim > 0 ? nrrd_geometry(ctx, h, spacing) : FileGeometry{spacing, PhysicalSpace{}};
+        const bool big_endian = header.io->endian == airEndianBig;
+        return make_volume(ctx, int(dims[0]), int(dims[1]), int(dims[2]), geometry,
+                           file_voxels(ctx, mapped->file, mapped->offset, voxels, type, big_endian, 0.05, 0.95),
+                           type);
+    }
 
     // Pass 2: the data. teem decodes, decompresses and byte-swaps to native order itself.
     TeemNrrd full;
@@ -238,21 +315,12 @@ VolumePtr read_nrrd(const LoadContext& ctx) {
     }
     ctx.progress(0.7);
 
-    glm::dvec3 spacing{1.0, 1.0, 1.0};
-    for (unsigned a = 0; a < full.nrrd->dim; ++a) {
-        double value = 0.0;
-        double direction[NRRD_SPACE_DIM_MAX];
-        // Spacing from "spacings", or the norm of the axis's "space directions" vector.
-        const int status = nrrdSpacingCalculate(full.nrrd, a, &value, direction);
-        if ((status == nrrdSpacingStatusScalarNoSpace || status == nrrdSpacingStatusScalarWithSpace ||
-             status == nrrdSpacingStatusDirection) && std::isfinite(value) && value != 0.0)
-            spacing[int(a)] = std::fabs(value);
-    }
+    const glm::dvec3 spacing = axis_spacings(*full.nrrd, NRRD_DIM_MAX);
     const FileGeometry geometry = full.nrrd->spaceDim > 0 ? nrrd_geometry(ctx, *full.nrrd, spacing)
                                                           : FileGeometry{spacing, PhysicalSpace{}};
-    std::vector<float> values;
-    convert_samples(ctx, full.nrrd->data, voxels, type, false, values, 0.7, 0.95);
-    return make_volume(ctx, int(dims[0]), int(dims[1]), int(dims[2]), geometry, std::move(values), type);
+    // teem has already swapped the data to native order.
+    return make_volume(ctx, int(dims[0]), int(dims[1]), int(dims[2]), geometry,
+                       owned_voxels(ctx, full.nrrd->data, voxels, type, false, 0.7, 0.95), type);
 }
 
 }  // namespace vs::io

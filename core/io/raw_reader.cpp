@@ -5,8 +5,8 @@
 #include <regex>
 #include <sstream>
 
-#include "core/io/file_bytes.h"
 #include "core/io/format_readers.h"
+#include "core/io/mapped_voxels.h"
 
 namespace vs {
 
@@ -68,7 +68,7 @@ RawLayout parse_raw_layout(const std::string& text) {
 namespace io {
 
 VolumePtr read_raw(const LoadContext& ctx, const RawLayout& layout) {
-    const std::size_t voxels = checked_voxel_count(ctx, layout.nx, layout.ny, layout.nz);
+    const std::size_t voxels = checked_voxel_count(ctx, layout.nx, layout.ny, layout.nz, layout.type);
     const std::size_t bytes = byte_count(voxels, layout.type);
     const std::uintmax_t size = regular_file_size(ctx, ctx.path());
     if (size != layout.header_bytes + std::uintmax_t(bytes)) {
@@ -78,12 +78,9 @@ VolumePtr read_raw(const LoadContext& ctx, const RawLayout& layout) {
           << layout.header_bytes + bytes << " bytes but the file holds " << size;
         ctx.fail(m.str());
     }
-    const auto data = read_file_bytes(ctx, ctx.path(), layout.header_bytes, bytes, 0.0, 0.6);
-    std::vector<float> values;
-    convert_samples(ctx, data.data(), voxels, layout.type,
-                    layout.big_endian != host_is_big_endian(), values, 0.6, 0.95);
-    return make_volume(ctx, layout.nx, layout.ny, layout.nz, layout.spacing, std::move(values),
-                       layout.type);
+    VoxelStorage storage =
+        file_voxels(ctx, ctx.path(), layout.header_bytes, voxels, layout.type, layout.big_endian, 0.0, 0.95);
+    return make_volume(ctx, layout.nx, layout.ny, layout.nz, layout.spacing, std::move(storage), layout.type);
 }
 
 VolumePtr read_raw_by_name(const LoadContext& ctx) {
@@ -102,17 +99,18 @@ VolumePtr read_raw_by_name(const LoadContext& ctx) {
         if (digits.size() > 12 || !parse_number(digits, dims[a]))
             ctx.fail("dimension \"" + digits + "\" in the file name is too large");
     }
-    checked_voxel_count(ctx, dims[0], dims[1], dims[2]);
     RawLayout layout;
-    layout.nx = int(dims[0]);
-    layout.ny = int(dims[1]);
-    layout.nz = int(dims[2]);
     std::string type_name = m[4].str();
     std::transform(type_name.begin(), type_name.end(), type_name.begin(),
                    [](unsigned char c) { return char(std::tolower(c)); });
     if (!scalar_type_from_name(type_name, layout.type))
         ctx.fail("unknown type \"" + type_name + "\" in the file name (uint8 int8 uint16 int16 "
                  "uint32 int32 float32 float64)");
+    // Before narrowing to int: the dimensions are within the voxel limit once this passes.
+    checked_voxel_count(ctx, dims[0], dims[1], dims[2], layout.type);
+    layout.nx = int(dims[0]);
+    layout.ny = int(dims[1]);
+    layout.nz = int(dims[2]);
     return read_raw(ctx, layout);
 }
 

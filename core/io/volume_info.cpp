@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "core/io/loader_support.h"
+#include "core/io/mapped_voxels.h"
+#include "core/util/memory_budget.h"
 #include "core/volume/value_stats.h"
 
 namespace vs {
@@ -54,6 +56,35 @@ std::string geometry_lines(const Volume& volume) {
     return out.str();
 }
 
+// How the voxels are held: their storage type, and mapped from the file or read into memory.
+std::string storage_line(const Volume& volume) {
+    const VoxelStorage& voxels = volume.voxels();
+    std::ostringstream out;
+    out << "storage:     " << storage_type_name(voxels.type()) << " voxels, ";
+    if (const auto map = io::mapped_file_of(volume))
+        out << "mapped from " << map->path() << " (the page cache holds them)\n";
+    else
+        out << "read into memory\n";
+    return out.str();
+}
+
+// What rendering it keeps resident, the figure the memory check before loading uses.
+std::string resident_line(const Volume& volume) {
+    const std::uint64_t voxels = volume.voxel_count();
+    const StorageType type = volume.voxels().type();
+    const std::uint64_t per_voxel = io::resident_bytes_per_voxel(type, voxels, available_memory_bytes());
+    const std::uint64_t value_bytes = storage_type_size(type);
+    std::ostringstream out;
+    out << "resident:    " << per_voxel << " bytes per voxel to render (" << value_bytes << " for the voxels";
+    if (per_voxel > value_bytes)
+        out << ", " << io::kCellBytesPerVoxel << " for the compact value and gradient cells";
+    else
+        out << "; no gradient cells at this size: gradients are computed from the voxels";
+    out << "), " << std::fixed << std::setprecision(1) << double(voxels * per_voxel) / (1024.0 * 1024.0)
+        << " MB, besides the sample cache\n";
+    return out.str();
+}
+
 }  // namespace
 
 std::string describe_volume(const Volume& volume) {
@@ -71,12 +102,7 @@ std::string describe_volume(const Volume& volume) {
         << geometry_lines(volume)
         << "value range: " << range.min << " .. " << range.max << "\n"
         << "non-finite:  " << volume.non_finite_count() << " voxels (replaced by the minimum)\n";
-    // What rendering it keeps resident, the figure the memory check before loading uses.
-    const double resident_mb = double(volume.voxel_count()) * double(io::kRenderBytesPerVoxel) / (1024.0 * 1024.0);
-    out << "resident:    " << io::kRenderBytesPerVoxel << " bytes per voxel to render (" << io::kValueBytesPerVoxel
-        << " for the values, " << io::kCellBytesPerVoxel << " for the compact value and gradient cells), "
-        << std::fixed << std::setprecision(1) << resident_mb << " MB, besides the sample cache\n"
-        << std::defaultfloat << std::setprecision(6);
+    out << storage_line(volume) << resident_line(volume);
     const auto fine = volume.histogram(kStatsBins);
     out << "percentiles:";
     for (const double p : {0.01, 0.25, 0.5, 0.75, 0.99})

@@ -41,12 +41,21 @@ TEST(LoadVolume, ProgressRisesToOne) {
     grid.nx = grid.ny = grid.nz = 128;  // > 1 MiB voxels, so conversion reports in chunks
     const std::string path = dir.file("cube_128x128x128_uint16.raw");
     test::write_file(path, test::encode_samples(grid.values(), ScalarType::u16, false));
+    // Read (not mapped), the file is copied in chunks, each reporting.
     std::vector<double> reports;
     LoadOptions options;
+    options.map_files = false;
     options.progress = [&](double f) { reports.push_back(f); };
     load_volume(path, options);
     ASSERT_GE(reports.size(), 4u);
     EXPECT_EQ(reports.front(), 0.0);
+    EXPECT_EQ(reports.back(), 1.0);
+    for (std::size_t n = 1; n < reports.size(); ++n) EXPECT_GE(reports[n], reports[n - 1]);
+    // Mapped, there is nothing to copy, but progress still ends at one.
+    reports.clear();
+    options.map_files = true;
+    ASSERT_TRUE(load_volume(path, options)->voxels().is_borrowed());
+    ASSERT_FALSE(reports.empty());
     EXPECT_EQ(reports.back(), 1.0);
     for (std::size_t n = 1; n < reports.size(); ++n) EXPECT_GE(reports[n], reports[n - 1]);
 }

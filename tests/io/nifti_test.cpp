@@ -357,5 +357,41 @@ TEST(NiftiRoundTrip, UnusableSlopeIsIgnoredWithANote) {
     }
 }
 
+// Uncompressed, unscaled .nii and .hdr/.img of a storage type are mapped from vox_offset;
+// .nii.gz, scaled files and converted types are read; both paths give the same voxels.
+TEST(NiftiMapped, UncompressedFilesAreMappedEveryTypeAgreesWithTheReadPath) {
+    test::TempDir dir;
+    const Grid grid;
+    for (const ScalarType type : test::all_scalar_types()) {
+        const bool storage_type = type != ScalarType::u32 && type != ScalarType::i32 && type != ScalarType::f64;
+        for (const char* ext : {".nii", ".hdr", ".nii.gz"}) {
+            const std::string path = dir.file(std::string("m_") + scalar_type_name(type) + ext);
+            NiftiWrite how;
+            if (std::string(ext) == ".hdr") how.file_type = NIFTI_FTYPE_NIFTI1_2;  // .hdr + .img
+            write_with_nifticlib(path, grid, type, offset_for(type), how);
+            SCOPED_TRACE(path);
+            LoadOptions read_only;
+            read_only.map_files = false;
+            const auto mapped = load_volume(path);
+            const auto read = load_volume(path, read_only);
+            test::expect_grid(*mapped, grid, offset_for(type));
+            EXPECT_EQ(mapped->voxels().is_borrowed(), storage_type && std::string(ext) != ".nii.gz");
+            EXPECT_FALSE(read->voxels().is_borrowed());
+            EXPECT_EQ(mapped->voxels().type(), storage_type_for(type));
+            EXPECT_EQ(read->voxels().type(), storage_type_for(type));
+            EXPECT_EQ(mapped->voxels().to_floats(), read->voxels().to_floats());
+        }
+    }
+    // Scaled data becomes float32 and is read, never mapped.
+    NiftiWrite scaled;
+    scaled.slope = 2.0;
+    scaled.intercept = -1.0;
+    write_with_nifticlib(dir.file("scaled.nii"), grid, ScalarType::u8, 0.0, scaled);
+    const auto volume = load_volume(dir.file("scaled.nii"));
+    EXPECT_FALSE(volume->voxels().is_borrowed());
+    EXPECT_EQ(volume->voxels().type(), StorageType::f32);
+    EXPECT_EQ(volume->at(1, 0, 0), float(2.0 * grid.value(1, 0, 0) - 1.0));
+}
+
 }  // namespace
 }  // namespace vs

@@ -19,9 +19,10 @@ TEST(VolumeInfo, DescribesEveryFact) {
                              "extent 1.5 x 2 x 2", "0 .. 23", "non-finite:  1 voxels", "p50=",
                              "16 bins"})
         EXPECT_NE(text.find(part), std::string::npos) << "missing \"" << part << "\" in:\n" << text;
-    // The resident figure is the memory check's.
-    const std::string resident = "resident:    " + std::to_string(io::kRenderBytesPerVoxel) + " bytes per voxel";
-    EXPECT_NE(text.find(resident), std::string::npos) << text;
+    // Built from floats, the voxels are f32: 4 bytes, plus the 8 of the cells a tiny volume keeps.
+    EXPECT_NE(text.find("storage:     float32 voxels, read into memory"), std::string::npos) << text;
+    EXPECT_NE(text.find("resident:    12 bytes per voxel to render (4 for the voxels, 8 for the compact"), std::string::npos)
+        << text;
 }
 
 TEST(VolumeInfo, HistogramBarShowsWhereValuesAre) {

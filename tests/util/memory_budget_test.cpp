@@ -47,19 +47,21 @@ TEST(MemoryBudget, BadAllocBecomesASentence) {
     EXPECT_EQ(error_message(std::runtime_error("plain")), "plain");
 }
 
-// The largest volume the voxel limit lets through costs 2^31 * 12 bytes = 26 GB to render.
+// The largest float volume the voxel limit lets through, 4096x4096x1024 (2^34 voxels), holds 4
+// bytes per voxel, 64 GiB; its cells (128 GiB) are beyond what gradient_cells_fit keeps.
 TEST(MemoryBudget, VolumesBeyondAvailableMemoryAreRefusedBeforeAllocating) {
     const auto available = available_memory_bytes();
     ASSERT_TRUE(available);
-    const std::uint64_t needed = (std::uint64_t(1) << 31) * io::kRenderBytesPerVoxel;
-    if (*available >= needed) GTEST_SKIP() << "this machine has room for a 2^31-voxel volume";
-    const auto m = io::volume_memory_shortfall(2048, 2048, 512);
+    const std::uint64_t needed = (std::uint64_t(1) << 34) * 4;
+    if (*available >= needed) GTEST_SKIP() << "this machine has room for a 2^34-voxel float volume";
+    const auto m = io::volume_memory_shortfall(4096, 4096, 1024);
     ASSERT_TRUE(m);
-    EXPECT_NE(m->find("2048x2048x512"), std::string::npos) << *m;
+    EXPECT_NE(m->find("4096x4096x1024"), std::string::npos) << *m;
+    EXPECT_NE(m->find("4 bytes per voxel"), std::string::npos) << *m;
     EXPECT_NE(m->find("available"), std::string::npos) << *m;
     try {
-        make_phantom("uniform", {2048, 2048, 512}, 1.0f);
-        ADD_FAILURE() << "a 2^31-voxel phantom was built";
+        make_phantom("uniform", {4096, 4096, 1024}, 1.0f);
+        ADD_FAILURE() << "a 2^34-voxel phantom was built";
     } catch (const std::runtime_error& e) {
         EXPECT_NE(std::string(e.what()).find("needs about"), std::string::npos) << e.what();
     }
