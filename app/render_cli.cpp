@@ -15,6 +15,7 @@
 #include "core/util/json_depth.h"
 #include "core/util/memory_budget.h"
 #include "core/io/load_volume.h"
+#include "core/io/mapped_voxels.h"
 #include "core/io/volume_info.h"
 #include "core/render/renderer.h"
 #include "core/scene_file/scene_json.h"
@@ -196,6 +197,11 @@ int run(const CliOptions& o) {
     if (!o.slice_output.empty()) pending.emplace_back(o.slice_output, render_slice_view(scene));
     json stats;
     if (!o.output.empty() || !o.sequence_path.empty()) stats = render_all(o, scene, steps, pending);
+    // A mapped file that shrank under the render read as zeros there: the images are wrong.
+    if (const auto change = io::mapped_file_change(*scene.volume.data)) {
+        if (const auto map = io::mapped_file_of(*scene.volume.data); map && map->damaged()) throw CliError(*change);
+        std::cerr << "vseeds-render: warning: " << *change << "\n";
+    }
     for (const auto& [path, image] : pending) write_image(image, path);
     if (!o.stats_path.empty() && !stats.is_null())
         try {

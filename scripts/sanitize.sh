@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Builds and tests VolumeSeeds under ASan+UBSan and under TSan (every test but the long sweeps).
+# Builds and tests VolumeSeeds under ASan+UBSan and under TSan (every test but the long sweeps
+# and the CTest label "big": volumes of hundreds of MB, too slow under a sanitizer's slowdown).
 # Usage: scripts/sanitize.sh [asan|tsan|all]   (environment: ASAN_BUILD, TSAN_BUILD, JOBS, TSAN_EXCLUDE)
 # A TSan build runs the core's parallel loops on std::threads rather than through Debian's
 # libtbb.so, which is not built with TSan (core/util/parallel_for.h says why).
@@ -48,14 +49,14 @@ if [[ "$which" == all || "$which" == asan ]]; then
   # stacks are needed for the suppression to match.
   export LSAN_OPTIONS="suppressions=$root/tests/fuzz/lsan.supp:fast_unwind_on_malloc=0:print_suppressions=0"
   export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-  run_ctest "$asan_build" ctest-asan.log || failed=1
+  run_ctest "$asan_build" ctest-asan.log -LE big || failed=1
   unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS
 fi
 if [[ "$which" == all || "$which" == tsan ]]; then
   echo "== TSan: $tsan_build (all tests but those matching $tsan_exclude)"
   configure_and_build "$tsan_build" "thread"
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/scripts/tsan.supp"
-  run_ctest "$tsan_build" ctest-tsan.log -E "$tsan_exclude" || failed=1
+  run_ctest "$tsan_build" ctest-tsan.log -E "$tsan_exclude" -LE big || failed=1
   unset TSAN_OPTIONS
 fi
 if ((failed)); then
