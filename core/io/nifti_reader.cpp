@@ -128,7 +128,10 @@ VolumePtr read_nifti(const LoadContext& ctx) {
     const std::int64_t nx = nim.dim[0] >= 1 ? nim.dim[1] : 1;
     const std::int64_t ny = nim.dim[0] >= 2 ? nim.dim[2] : 1;
     const std::int64_t nz = nim.dim[0] >= 3 ? nim.dim[3] : 1;
-    const std::size_t voxels = checked_voxel_count(ctx, nx, ny, nz, type);
+    const bool finite_scale = std::isfinite(nim.scl_slope) && std::isfinite(nim.scl_inter);
+    const bool scaled = finite_scale && nim.scl_slope != 0.0 && (nim.scl_slope != 1.0 || nim.scl_inter != 0.0);
+    // Scaled data is held as float32 whatever the file's type: the memory check counts that.
+    const std::size_t voxels = checked_voxel_count(ctx, nx, ny, nz, scaled ? ScalarType::f32 : type);
     const std::size_t bytes = byte_count(voxels, type);
     // Every frame must be in the file (the size check), though only one is read.
     const std::uintmax_t file_bytes = std::uintmax_t(bytes) * std::uintmax_t(frames);
@@ -150,7 +153,6 @@ VolumePtr read_nifti(const LoadContext& ctx) {
     // scl_slope 0 means "no scaling" (the NIfTI-1 standard); otherwise value = slope * v + inter.
     // A slope or intercept that is not finite cannot scale anything: the data is read unscaled,
     // and the user is told, as when a slope of 0 comes with an intercept it then ignores.
-    const bool finite_scale = std::isfinite(nim.scl_slope) && std::isfinite(nim.scl_inter);
     if (!finite_scale || (nim.scl_slope == 0.0 && nim.scl_inter != 0.0)) {
         std::ostringstream m;
         m << "scl_slope " << nim.scl_slope << " and scl_inter " << nim.scl_inter
@@ -158,7 +160,6 @@ VolumePtr read_nifti(const LoadContext& ctx) {
           << ": the data is read unscaled";
         ctx.note(m.str());
     }
-    const bool scaled = finite_scale && nim.scl_slope != 0.0 && (nim.scl_slope != 1.0 || nim.scl_inter != 0.0);
     const glm::dvec3 spacing{voxel_size(nim.pixdim[1]), voxel_size(nim.pixdim[2]),
                              voxel_size(nim.pixdim[3])};
     // The frame is one contiguous block when the axes before its own (dim[4] for a component
