@@ -46,12 +46,12 @@ struct StackLayout {
     int channels = 1;
 };
 
-// Appends one 2D image (the current subimage of `input`) to `values`, as raw samples of the
-// file's own type converted through convert_samples — OIIO's float conversion would
-// normalise integers to [0,1] and lose the data's real values. Colour images are read by
+// Appends one 2D image (the current subimage of `input`) to `samples`, as raw samples of the
+// file's own type (native order), kept at that width until finish() — OIIO's float conversion
+// would normalise integers to [0,1] and lose the data's real values. Colour images are read by
 // their first channel, which is the grey value of the greyscale-as-RGB slices scanners write.
 void append_image(const LoadContext& ctx, OIIO::ImageInput& input, int subimage,
-                  const std::string& file, StackLayout& layout, std::vector<float>& values) {
+                  const std::string& file, StackLayout& layout, std::vector<unsigned char>& samples) {
     const OIIO::ImageSpec& spec = input.spec();
     if (spec.depth > 1) ctx.fail_in(file, "volume images (depth > 1) are not read as slices");
     ScalarType type{};
@@ -59,7 +59,7 @@ void append_image(const LoadContext& ctx, OIIO::ImageInput& input, int subimage,
     if (!scalar_type_from_oiio(spec.format, type, read_as))
         ctx.fail_in(file, std::string("unsupported pixel type ") + spec.format.c_str());
     if (layout.first_file.empty()) {
-        checked_voxel_count(ctx, spec.width, spec.height, 1);
+        checked_voxel_count(ctx, spec.width, spec.height, 1, type);
         layout = {spec.width, spec.height, type, read_as, file, spec.nchannels};
     } else if (spec.width != layout.width || spec.height != layout.height || type != layout.type) {
         std::ostringstream m;
@@ -69,30 +69,33 @@ void append_image(const LoadContext& ctx, OIIO::ImageInput& input, int subimage,
           << " is " << spec.width << "x" << spec.height << " " << scalar_type_name(type);
         ctx.fail(m.str());
     }
-    const std::size_t slices_after = values.size() / (std::size_t(layout.width) * std::size_t(layout.height)) + 1;
-    checked_voxel_count(ctx, layout.width, layout.height, std::int64_t(slices_after));
     const std::size_t pixels = std::size_t(spec.width) * std::size_t(spec.height);
-    std::vector<unsigned char> bytes(pixels * read_as.size());
+    const std::size_t slice_bytes = pixels * read_as.size();
+    const std::size_t slices_after = samples.size() / slice_bytes + 1;
+    checked_voxel_count(ctx, layout.width, layout.height, std::int64_t(slices_after), layout.type);
+    const std::size_t had = samples.size();
+    samples.resize(had + slice_bytes);
+    unsigned char* bytes = samples.data() + had;
     // A truncated slice may "succeed" with the missing rows zeroed; OpenImageIO still records
     // libtiff's or libpng's complaint, so any error text makes the slice unreadable.
-    const bool read = input.read_image(subimage, 0, 0, 1, read_as, bytes.data());
+    const bool read = input.read_image(subimage, 0, 0, 1, read_as, bytes);
     const std::string complaint = input.geterror();
     if (!read || !complaint.empty())
         ctx.fail_in(file, "cannot read image data: " + (complaint.empty() ? oiio_error(&input) : complaint));
-    std::vector<float> slice;
-    convert_samples(ctx, bytes.data(), pixels, read_as == TypeDesc::FLOAT ? ScalarType::f32 : type,
-                    false, slice, 0.0, 0.0);
-    values.insert(values.end(), slice.begin(), slice.end());
 }
 
-VolumePtr finish(const LoadContext& ctx, const StackLayout& layout, std::vector<float> values) {
-    const int depth = int(values.size() / (std::size_t(layout.width) * std::size_t(layout.height)));
+// The stack at its own width (owned_voxels: u32, i32 and f64 become f32 with a note).
+VolumePtr finish(const LoadContext& ctx, const StackLayout& layout, const std::vector<unsigned char>& samples) {
+    const std::size_t pixels = std::size_t(layout.width) * std::size_t(layout.height);
+    const std::size_t count = samples.size() / layout.read_as.size();
+    const int depth = int(count / pixels);
+    const ScalarType sample_type = layout.read_as == TypeDesc::FLOAT ? ScalarType::f32 : layout.type;
     if (layout.channels > 1)
         ctx.note("the images have " + std::to_string(layout.channels) +
                  " channels; the first was read (the grey value of greyscale images saved as colour)");
     // 2D image formats carry no reliable slice spacing (TIFF resolution is print DPI): unit spacing.
     return make_volume(ctx, layout.width, layout.height, depth, {1.0, 1.0, 1.0},
-                       VoxelStorage::from_floats(std::move(values)), layout.type);
+                       owned_voxels(ctx, samples.data(), count, sample_type, false, 0.95, 0.98), layout.type);
 }
 
 VolumePtr read_multipage(const LoadContext& ctx) {
@@ -100,10 +103,10 @@ VolumePtr read_multipage(const LoadContext& ctx) {
     auto input = OIIO::ImageInput::open(ctx.path());
     if (!input) ctx.fail("cannot open image: " + oiio_error(nullptr));
     StackLayout layout;
-    std::vector<float> values;
+    std::vector<unsigned char> samples;
     int pages = 0;
     for (; input->seek_subimage(pages, 0); ++pages) {
-        append_image(ctx, *input, pages, ctx.path(), layout, values);
+        append_image(ctx, *input, pages, ctx.path(), layout, samples);
         ctx.progress(0.5);  // the page count is unknown until the end
     }
     // Seeking past the last page fails quietly; a page chain that breaks off (a truncated
@@ -113,8 +116,8 @@ VolumePtr read_multipage(const LoadContext& ctx) {
     const std::string seek_error = input->geterror();
     if (seek_error.find("directory") != std::string::npos)
         ctx.fail("truncated or corrupt image after page " + std::to_string(pages) + ": " + seek_error);
-    if (values.empty()) ctx.fail("image holds no readable pages");
-    return finish(ctx, layout, std::move(values));
+    if (samples.empty()) ctx.fail("image holds no readable pages");
+    return finish(ctx, layout, samples);
 }
 
 // True for a file whose extension names an image format OpenImageIO reads: such a file in a
@@ -165,15 +168,15 @@ VolumePtr read_folder(const LoadContext& ctx) {
     if (slices.empty()) ctx.fail("folder holds no readable images");
     check_no_missing_slice(ctx, slices);
     StackLayout layout;
-    std::vector<float> values;
+    std::vector<unsigned char> samples;
     std::size_t done = 0;
     for (const auto& file : slices) {
         auto input = OIIO::ImageInput::open(file);
         if (!input) ctx.fail_in(file, "slice cannot be read: " + oiio_error(nullptr));
-        append_image(ctx, *input, 0, file, layout, values);
+        append_image(ctx, *input, 0, file, layout, samples);
         ctx.progress(0.95 * double(++done) / double(slices.size()));
     }
-    return finish(ctx, layout, std::move(values));
+    return finish(ctx, layout, samples);
 }
 
 }  // namespace

@@ -76,6 +76,7 @@ TEST(TiffStack, MultiPageEveryType) {
         write_multipage_tiff(path, grid, type, offset_for(type));
         const VolumePtr volume = load_volume(path);
         EXPECT_EQ(volume->source_type(), type);
+        EXPECT_EQ(volume->voxels().type(), storage_type_for(type)) << "held at the data's own width";
         test::expect_grid(*volume, grid, offset_for(type));
     }
 }
@@ -90,6 +91,7 @@ TEST(ImageFolder, NumberedSlicesInNaturalOrder) {
     test::write_file(dir.file("README.txt"), "notes that are not an image");
     const VolumePtr volume = load_volume(dir.path().string());
     EXPECT_EQ(volume->source_type(), ScalarType::u16);
+    EXPECT_EQ(volume->voxels().type(), StorageType::u16);
     test::expect_grid(*volume, grid);
 }
 
