@@ -17,8 +17,8 @@ namespace vs {
 // composited: a little more accurate, never less). `taken` counts the samples taken.
 // Pre-integrated, each sample's segment starts at the value before it, carried across chunks;
 // a block is skipped only when the values from that one through the block's range are all
-// transparent, and the value before the sample after the block is taken alone (so the segment
-// that leaves a skipped block knows where it starts).
+// transparent, and the chunk after a skipped block starts one sample early, so the segment
+// that leaves the block knows where it starts.
 inline glm::vec3 march_fresh_lanes(const RenderSetup& s, const GradientVolume& grad, const Ray& ray,
                                    const RayGeometry& g, const CompositeTables& tables, float ert,
                                    const SkipGrid* skip, std::uint32_t& taken) {
@@ -33,35 +33,53 @@ inline glm::vec3 march_fresh_lanes(const RenderSetup& s, const GradientVolume& g
     ChunkComposite acc{st.colour, st.trans};
     const bool pre = tables.preintegrated;
     float prev = 0.0f, prev_shade = 0.0f;  // pre-integrated: sample i - 1's, once i > 0
+    // Pre-integrated, after a skipped block sample i - 1 (inside that block, so its value lies
+    // in [pending_lo, pending_hi]) is taken only when the next chunk is sampled: rays crossing
+    // long runs of transparent blocks take no sample per block.
+    bool front_pending = false;
+    float pending_lo = 0.0f, pending_hi = 0.0f;
     for (std::uint32_t i = 0; i < g.n && acc.trans >= ert;) {
         if (skip) {
             const glm::ivec3 b = skip->block_of((st.origin + st.dir * st.midpoint(int(i))) * inv_spacing);
             bool skippable = skip->transparent(b);
+            float lo = 0.0f, hi = 0.0f;
             if (skippable && pre) {
-                float lo, hi;
                 skip->range(b, lo, hi);
-                if (i > 0) lo = std::min(lo, prev), hi = std::max(hi, prev);
+                if (front_pending) lo = std::min(lo, pending_lo), hi = std::max(hi, pending_hi);
+                else if (i > 0) lo = std::min(lo, prev), hi = std::max(hi, prev);
                 skippable = tables.transparent_between(s.table, lo, hi);
             }
             if (skippable) {
                 i = sample_after_block(st, *skip, b, i);
-                if (pre && i < g.n) {
-                    sampler.sample(int(i) - 1, 1, &prev, &prev_shade);
-                    ++taken;
+                if (pre) {
+                    skip->range(b, pending_lo, pending_hi);
+                    front_pending = true;
                 }
                 continue;
             }
         }
-        const int n = int(std::min<std::uint32_t>(kLanes, g.n - i));
         alignas(64) float value[kLanes], shade[kLanes];
-        sampler.sample(int(i), n, value, shade);
+        const float* v = value;
+        const float* sh = shade;
+        int n = int(std::min<std::uint32_t>(kLanes, g.n - i));
+        if (front_pending) {
+            // One chunk from sample i - 1: its first lane is the front of sample i's segment.
+            n = int(std::min<std::uint32_t>(kLanes, g.n - i + 1));
+            sampler.sample(int(i) - 1, n, value, shade);
+            prev = value[0];
+            prev_shade = shade[0];
+            ++v, ++sh, --n, ++taken;
+            front_pending = false;
+        } else {
+            sampler.sample(int(i), n, value, shade);
+        }
         const bool in_seed_span = int(i) < st.seed_hi && int(i) + n > st.seed_lo;
         // The first sample's segment has no front: it classifies as its own value alone.
-        general_lanes(s, st, value, shade, int(i), n, tables, last, in_seed_span, i > 0 ? prev : value[0],
-                      i > 0 ? prev_shade : shade[0], lanes);
+        general_lanes(s, st, v, sh, int(i), n, tables, last, in_seed_span, i > 0 ? prev : v[0], i > 0 ? prev_shade : sh[0],
+                      lanes);
         acc.apply(lanes.composite());
-        prev = value[n - 1];
-        prev_shade = shade[n - 1];
+        prev = v[n - 1];
+        prev_shade = sh[n - 1];
         taken += std::uint32_t(n);
         i += std::uint32_t(n);
     }
