@@ -11,6 +11,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "core/io/mapped_voxels.h"
 #include "core/util/image_io.h"
 #include "core/scene_file/scene_json.h"
 #include "core/scene_file/scene_volume.h"
@@ -409,6 +410,17 @@ void Explorer::load_progress_window() {
     ImGui::End();
 }
 
+// A volume mapped from its file shows whatever the file holds now: when the file shrank, was
+// replaced or was rewritten, say so (once per change) and that a reload is the cure. A stat
+// a second is all it costs.
+void Explorer::check_mapped_file(double now) {
+    if (!state.scene.volume.data || now - mapped_file_checked_ < 1.0) return;
+    mapped_file_checked_ = now;
+    const auto change = io::mapped_file_change(*state.scene.volume.data);
+    if (change && *change != mapped_file_warning_) state.say("Warning: " + *change + ".", true);
+    mapped_file_warning_ = change.value_or("");
+}
+
 void Explorer::frame(double now) {
     state.edited = false;
     state.render_requested = false;
@@ -418,6 +430,7 @@ void Explorer::frame(double now) {
         state.requested_volume.reset();
     }
     poll_render();
+    check_mapped_file(now);
     const Layout layout = layout_panes(ImGui::GetIO().DisplaySize, ImGui::GetFrameHeightWithSpacing(), pane_sizes_);
     if (begin_pane("##files", layout.files, ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_MenuBar)) {
         menu_bar(*this);

@@ -68,6 +68,7 @@ private:
     void load_default_volume();
     void reload_volume(const VolumeRequest& request);
     void poll_render();
+    void check_mapped_file(double now);
     void publish();
     void sync_cut_normal();
     void shortcuts();
@@ -94,6 +95,8 @@ private:
     FileBrowser browser_;
     UndoHistory history_;
     EditGesture gesture_;
+    double mapped_file_checked_ = 0.0;   // when check_mapped_file last looked (seconds)
+    std::string mapped_file_warning_;     // what it last said, so it is said once
     bool restored_ = false;
     bool save_as_shown_ = false;  // the Save As dialog was on screen this frame  // this frame's edit is an undo or redo, not a new entry
 };
