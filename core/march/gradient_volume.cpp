@@ -1,13 +1,17 @@
-// Building the compact cells (a cheap pass for the gradient's largest component, then the integers) and the exact reference fetch.
+// Building the compact cells (a cheap pass for the gradient's largest component, then the integers), the on-the-fly fetch and the exact reference fetch.
 #include "gradient_volume.h"
 
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "core/io/loader_support.h"
+#include "core/march/gradient_on_the_fly.h"
+#include "core/util/memory_budget.h"
 #include "core/util/parallel_for.h"
 
 namespace vs {
@@ -159,15 +163,42 @@ CellQuantisation measure(const Volume& v, const GradientOperator& op) {
 
 }  // namespace
 
-GradientVolume::GradientVolume(const Volume& v, GradientMethod method)
-    : op_(v, method), dims_(v.dims()), quant_(measure(v, op_)), cells_(v.voxel_count()) {
+GradientStorage GradientVolume::resolve_storage(GradientStorage storage, std::uint64_t voxels) {
+    if (storage != GradientStorage::automatic) return storage;
+    return gradient_cells_fit(voxels, available_memory_bytes()) ? GradientStorage::cells : GradientStorage::on_the_fly;
+}
+
+namespace {
+
+// Nothing is quantised on the fly: the value map is the identity over the range and there is
+// no gradient step (and no measuring pass).
+CellQuantisation quantisation_for(const Volume& v, const GradientOperator& op, bool on_the_fly) {
+    return on_the_fly ? CellQuantisation(v.range(), true, 0.0) : measure(v, op);
+}
+
+}  // namespace
+
+GradientVolume::GradientVolume(const Volume& v, GradientMethod method, GradientStorage storage)
+    : op_(v, method), dims_(v.dims()),
+      on_the_fly_(resolve_storage(storage, v.voxel_count()) == GradientStorage::on_the_fly),
+      quant_(quantisation_for(v, op_, on_the_fly_)) {
     max_index_ = glm::vec3(dims_ - 1);
     last_cell_ = glm::max(dims_ - 2, glm::ivec3(0));
     step_ = glm::ivec3(dims_.x > 1 ? 1 : 0, dims_.y > 1 ? dims_.x : 0, dims_.z > 1 ? dims_.x * dims_.y : 0);
+    inv2h_ = glm::vec3(0.5 / v.spacing());
     scale_[0] = quant_.value_scale;
     scale_[1] = scale_[2] = scale_[3] = quant_.gradient_scale;
     offset_[0] = quant_.value_offset;
     offset_[1] = offset_[2] = offset_[3] = 0.0f;
+    if (on_the_fly_) {
+        voxels_ = v.values().data();
+        on_the_fly_lanes_ = &GradientVolume::on_the_fly_lanes<float>;
+        return;
+    }
+    if (std::uint64_t(v.voxel_count()) > std::uint64_t(1) << 31)
+        throw std::invalid_argument("sampling.gradient_storage: compact gradient cells take at most 2^31 voxels; this "
+                                    "volume has " + std::to_string(v.voxel_count()) + " (use \"on_the_fly\" or \"auto\")");
+    cells_.reset(v.voxel_count());
     CompactCell* cells = cells_.data();
     const int nx = dims_.x;
     const CellQuantisation q = quant_;
@@ -179,6 +210,36 @@ GradientVolume::GradientVolume(const Volume& v, GradientMethod method)
                                      q.quantise_gradient(gz[i])};
         });
     });
+}
+
+// As sample(): each point clamped to the data box (NaN to 0), its cell's corner no further than
+// the last cell, the fractions from that corner. Central differences on cells whose 4^3
+// neighbourhood is inside take central_on_the_fly; the rest (the borders' one-sided
+// differences, and Sobel, a slower generic path) take the exact fetch's corners in double.
+template <class T>
+void GradientVolume::on_the_fly_lanes(const GradientVolume& g, const float* __restrict qx, const float* __restrict qy,
+                                      const float* __restrict qz, int n, float* __restrict value, float* __restrict gx,
+                                      float* __restrict gy, float* __restrict gz) {
+    const T* __restrict data = static_cast<const T*>(g.voxels_);
+    const glm::ivec3 lo(1), hi = g.dims_ - 3;  // the cell origins with no border handling
+    const bool central = !g.op_.sobel();
+    const std::ptrdiff_t row = g.dims_.x, slice = std::ptrdiff_t(g.dims_.x) * g.dims_.y;
+    for (int j = 0; j < n; ++j) {
+        const glm::vec3 q = glm::min(glm::max(glm::vec3(qx[j], qy[j], qz[j]), glm::vec3(0.0f)), g.max_index_);
+        const glm::ivec3 i0 = glm::min(glm::ivec3(q), g.last_cell_);
+        const glm::vec3 f = q - glm::vec3(i0);
+        glm::vec4 s;
+        if (central && glm::all(glm::greaterThanEqual(i0, lo)) && glm::all(glm::lessThanEqual(i0, hi))) {
+            s = central_on_the_fly(data + (std::ptrdiff_t(i0.z) * slice + std::ptrdiff_t(i0.y) * row + i0.x), row, slice,
+                                   f, g.inv2h_);
+        } else {
+            s = glm::vec4(g.sample_exact(i0, glm::dvec3(f)));
+        }
+        value[j] = s.x;
+        gx[j] = s.y;
+        gy[j] = s.z;
+        gz[j] = s.w;
+    }
 }
 
 glm::dvec4 GradientVolume::sample_exact(glm::ivec3 i0, glm::dvec3 f) const {
@@ -237,6 +298,7 @@ glm::dvec4 GradientVolume::sample_exact(glm::ivec3 i0, glm::dvec3 f) const {
 void GradientVolume::sample_lanes(const float* __restrict qx, const float* __restrict qy,
                                   const float* __restrict qz, int n, float* __restrict value,
                                   float* __restrict gx, float* __restrict gy, float* __restrict gz) const {
+    if (on_the_fly_) return on_the_fly_lanes_(*this, qx, qy, qz, n, value, gx, gy, gz);
     alignas(64) int base[kLanes];
     alignas(64) float fx[kLanes], fy[kLanes], fz[kLanes];
     const float mx = max_index_.x, my = max_index_.y, mz = max_index_.z;

@@ -1,4 +1,4 @@
-// The volume's values and precomputed gradients as compact 8-byte cells, read by one trilinear fetch per sample.
+// The volume's values and gradients for the samplers: compact 8-byte cells read by one trilinear fetch, or computed from the voxels on the fly.
 #pragma once
 
 #include <cstdint>
@@ -22,9 +22,22 @@ namespace vs {
 // the reference mode (sample<double>) evaluates the GradientOperator on the Volume's own
 // values in double, so it does not inherit the quantisation. Keeps a reference to the Volume,
 // which must outlive it (RenderCaches rebuilds it for every new volume).
+//
+// Stored on the fly (GradientStorage::on_the_fly) it keeps no cells: the float path reads the
+// Volume's voxels and differences them at the sample's eight corners with the same operator
+// (central_on_the_fly inside, sample_exact's corners at the borders and for Sobel), so it is
+// the blend of unquantised cells up to float rounding. The mode is chosen once, here; callers
+// see the same interface either way.
 class GradientVolume {
 public:
-    GradientVolume(const Volume& volume, GradientMethod method);
+    // `automatic` resolves with resolve_storage(). Cells are refused (std::invalid_argument)
+    // for more than 2^31 voxels, whose cell indices would not fit the lanes' 32 bits.
+    GradientVolume(const Volume& volume, GradientMethod method, GradientStorage storage = GradientStorage::cells);
+
+    // cells or on_the_fly: `automatic` keeps cells exactly when gradient_cells_fit() says they
+    // fit the memory available now.
+    static GradientStorage resolve_storage(GradientStorage storage, std::uint64_t voxels);
+    GradientStorage storage() const { return on_the_fly_ ? GradientStorage::on_the_fly : GradientStorage::cells; }
 
     // Trilinear interpolation at a voxel-space point, clamped to the data box. T is float for
     // the fast path and double for the reference mode.
@@ -38,6 +51,11 @@ public:
         if constexpr (std::is_same_v<T, double>) {
             return sample_exact(i0, f);
         } else {
+            if (on_the_fly_) {
+                glm::vec4 out;
+                on_the_fly_lanes_(*this, &q.x, &q.y, &q.z, 1, &out.x, &out.y, &out.z, &out.w);
+                return out;
+            }
             const CompactCell* c = cells_.data() + index(i0.x, i0.y, i0.z);
 #if defined(__SSE2__)
             glm::vec4 out;
@@ -65,12 +83,20 @@ public:
     void sample_lanes(const float* qx, const float* qy, const float* qz, int n, float* value, float* gx,
                       float* gy, float* gz) const;
 
-    // What the integers stand for, and the stated bounds of the float path against the floats.
+    // What the integers stand for, and the stated bounds of the float path against the floats
+    // (with cells only: on the fly nothing is quantised and these bounds are not measured).
     const CellQuantisation& quantisation() const { return quant_; }
+    // The cells' bytes: 0 on the fly.
     std::size_t bytes() const { return cells_.size() * sizeof(CompactCell); }
 
 private:
     glm::dvec4 sample_exact(glm::ivec3 i0, glm::dvec3 f) const;
+    // sample_lanes on the fly for voxels of type T (one of these is chosen when built).
+    template <class T>
+    static void on_the_fly_lanes(const GradientVolume& g, const float* qx, const float* qy, const float* qz, int n,
+                                 float* value, float* gx, float* gy, float* gz);
+    using LanesKernel = void (*)(const GradientVolume&, const float*, const float*, const float*, int, float*, float*,
+                                 float*, float*);
 #if defined(__SSE2__)
     // Cell c + o as four floats of its integers.
     static __m128 widen(const CompactCell* c) {
@@ -116,10 +142,14 @@ private:
     glm::vec3 max_index_;
     glm::ivec3 last_cell_;    // the last cell origin along each axis (0 for single-voxel axes)
     glm::ivec3 step_;         // index offsets to the +1 neighbour, 0 on single-voxel axes
+    bool on_the_fly_;  // before quant_, which it decides
     CellQuantisation quant_;
     alignas(16) float scale_[4];   // (value_scale, gradient_scale x 3)
     alignas(16) float offset_[4];  // (value_offset, 0, 0, 0)
     HugePageArray<CompactCell> cells_;
+    LanesKernel on_the_fly_lanes_ = nullptr;
+    const void* voxels_ = nullptr;  // on the fly: the Volume's first voxel
+    glm::vec3 inv2h_;               // 1 / (2 spacing)
 };
 
 }  // namespace vs

@@ -53,6 +53,9 @@ struct CameraSettings {
 };
 
 enum class GradientMethod { central, sobel };
+// Where the float path's gradients come from (core/README.md, Sampling): compact cells built
+// once, or the voxels themselves at every sample; automatic keeps cells when they fit.
+enum class GradientStorage { automatic, cells, on_the_fly };
 
 struct SamplingSettings {
     double step = 0.5;  // in voxel steps dt0

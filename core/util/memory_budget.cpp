@@ -49,6 +49,13 @@ std::uint64_t default_cache_budget(std::optional<std::uint64_t> available, std::
     return (*available + already_held) / 2;
 }
 
+bool gradient_cells_fit(std::uint64_t voxels, std::optional<std::uint64_t> available) {
+    constexpr std::uint64_t kCellBytes = 8, kMaxCellBytes = std::uint64_t(2) << 30;
+    if (voxels > kMaxCellBytes / kCellBytes) return false;  // also keeps the product from overflowing
+    const std::uint64_t bytes = voxels * kCellBytes;
+    return !available || bytes <= *available / 4;
+}
+
 std::string format_bytes(std::uint64_t bytes) {
     static constexpr const char* kUnits[] = {"bytes", "KB", "MB", "GB", "TB", "PB", "EB"};
     double value = double(bytes);

@@ -18,6 +18,11 @@ std::optional<std::uint64_t> available_memory_bytes();
 // steady from render to render), or 2 GiB when the available memory cannot be read.
 std::uint64_t default_cache_budget(std::optional<std::uint64_t> available, std::uint64_t already_held);
 
+// Whether the compact gradient cells (8 bytes a voxel) of a volume of `voxels` are kept:
+// at most 2 GiB, and at most a quarter of the `available` memory when that is known.
+// sampling.gradient_storage = "auto" keeps cells exactly when this is true.
+bool gradient_cells_fit(std::uint64_t voxels, std::optional<std::uint64_t> available);
+
 // "1.5 GB", "340 MB", "12 KB": sizes in messages, decimal units as `free -h --si` prints them.
 std::string format_bytes(std::uint64_t bytes);
 
