@@ -12,7 +12,7 @@ MemoryRow measure_memory(const BenchScene& b) {
     row.scene = b.name;
     row.voxels = volume.voxel_count();
     row.values = volume.values().size() * sizeof(float);
-    row.cells = GradientVolume(volume, b.scene.sampling.gradient).bytes();
+    row.cells = GradientVolume(volume, b.scene.sampling.gradient, b.scene.sampling.gradient_storage).bytes();
     row.skip = BlockRanges(volume).bytes();
     return row;
 }

@@ -225,7 +225,10 @@ void GradientVolume::on_the_fly_lanes(const GradientVolume& g, const float* __re
     const bool central = !g.op_.sobel();
     const std::ptrdiff_t row = g.dims_.x, slice = std::ptrdiff_t(g.dims_.x) * g.dims_.y;
     for (int j = 0; j < n; ++j) {
-        const glm::vec3 q = glm::min(glm::max(glm::vec3(qx[j], qy[j], qz[j]), glm::vec3(0.0f)), g.max_index_);
+        // Selects, as in sample_lanes, so NaN clamps to 0.
+        glm::vec3 q(qx[j] > 0.0f ? qx[j] : 0.0f, qy[j] > 0.0f ? qy[j] : 0.0f, qz[j] > 0.0f ? qz[j] : 0.0f);
+        q = glm::vec3(q.x < g.max_index_.x ? q.x : g.max_index_.x, q.y < g.max_index_.y ? q.y : g.max_index_.y,
+                      q.z < g.max_index_.z ? q.z : g.max_index_.z);
         const glm::ivec3 i0 = glm::min(glm::ivec3(q), g.last_cell_);
         const glm::vec3 f = q - glm::vec3(i0);
         glm::vec4 s;

@@ -5,12 +5,13 @@
 
 namespace vs {
 
-const GradientVolume& RenderCachesImpl::gradient(const Volume& volume, GradientMethod method) {
-    if (!gradient_ || gradient_volume_id_ != volume.id() || gradient_method_ != method) {
-        gradient_.reset();
-        gradient_ = std::make_unique<GradientVolume>(volume, method);
+const GradientVolume& RenderCachesImpl::gradient(const Volume& volume, GradientMethod method, GradientStorage storage) {
+    if (!gradient_ || gradient_volume_id_ != volume.id() || gradient_method_ != method || gradient_storage_ != storage) {
+        gradient_.reset();  // the old cells go first
+        gradient_ = std::make_unique<GradientVolume>(volume, method, storage);
         gradient_volume_id_ = volume.id();
         gradient_method_ = method;
+        gradient_storage_ = storage;
     }
     return *gradient_;
 }

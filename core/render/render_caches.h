@@ -13,8 +13,10 @@ namespace vs {
 
 class RenderCachesImpl {
 public:
-    // The gradient volume for (volume, method), built on first use.
-    const GradientVolume& gradient(const Volume& volume, GradientMethod method);
+    // The gradient volume for (volume, method, storage), built on first use. Keyed on the
+    // storage asked for, so "auto" decides once per volume rather than with every render's
+    // free memory.
+    const GradientVolume& gradient(const Volume& volume, GradientMethod method, GradientStorage storage);
 
     // The block value ranges of a volume, built on first use.
     const BlockRanges& block_ranges(const Volume& volume);
@@ -27,6 +29,7 @@ public:
 private:
     std::uint64_t gradient_volume_id_ = 0;
     GradientMethod gradient_method_ = GradientMethod::central;
+    GradientStorage gradient_storage_ = GradientStorage::automatic;
     std::unique_ptr<GradientVolume> gradient_;
     std::uint64_t ranges_volume_id_ = 0;
     std::unique_ptr<BlockRanges> ranges_;

@@ -62,6 +62,7 @@ struct SamplingSettings {
     int value_bits = 16;
     GradientMethod gradient = GradientMethod::central;
     bool preintegrated = false;  // classify segments by their end values (core/README.md, Classification)
+    GradientStorage gradient_storage = GradientStorage::automatic;
     bool operator==(const SamplingSettings&) const = default;
 };
 

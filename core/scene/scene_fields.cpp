@@ -84,6 +84,10 @@ const SceneField kFields[] = {
      "precision of the cached values", "8", {.one_of = {8, 16}}},
     {"sampling.gradient", member([](Scene& s) -> auto& { return s.sampling.gradient; }), I::samples,
      "gradient estimate for shading", "\"sobel\""},
+    {"sampling.gradient_storage", member([](Scene& s) -> auto& { return s.sampling.gradient_storage; }), I::samples,
+     "gradients from compact cells (8 B/voxel) or from the voxels at every sample; auto: cells when they fit "
+     "(at most 2 GiB and a quarter of the available memory)",
+     "\"on_the_fly\""},
     {"sampling.preintegrated", member([](Scene& s) -> auto& { return s.sampling.preintegrated; }), I::composite,
      "classify each segment by the values at its two ends (pre-integration): sharp maps at coarse steps",
      "true"},
@@ -174,6 +178,8 @@ constexpr std::pair<const char*, Projection> kProjections[] = {{"orthographic", 
                                                                {"perspective", Projection::perspective}};
 constexpr std::pair<const char*, GradientMethod> kGradients[] = {{"central", GradientMethod::central},
                                                                  {"sobel", GradientMethod::sobel}};
+constexpr std::pair<const char*, GradientStorage> kGradientStorages[] = {
+    {"auto", GradientStorage::automatic}, {"cells", GradientStorage::cells}, {"on_the_fly", GradientStorage::on_the_fly}};
 constexpr std::pair<const char*, ColourSpace> kSpaces[] = {{"rgb", ColourSpace::rgb}, {"oklab", ColourSpace::oklab}};
 constexpr std::pair<const char*, OpacityInterpolation> kInterpolations[] = {
     {"linear", OpacityInterpolation::linear}, {"monotone-cubic", OpacityInterpolation::monotone_cubic}};
@@ -273,6 +279,7 @@ std::string field_type_text(const SceneField& field) {
 
 EnumNames<Projection> enum_names(Projection) { return kProjections; }
 EnumNames<GradientMethod> enum_names(GradientMethod) { return kGradients; }
+EnumNames<GradientStorage> enum_names(GradientStorage) { return kGradientStorages; }
 EnumNames<ColourSpace> enum_names(ColourSpace) { return kSpaces; }
 EnumNames<OpacityInterpolation> enum_names(OpacityInterpolation) { return kInterpolations; }
 

@@ -1,0 +1,111 @@
+// Rendering with on-the-fly gradients: as accurate as the cells against the reference, and every cached path as exact as with cells.
+#include <gtest/gtest.h>
+
+#include "core/io/phantoms.h"
+#include "test_support.h"
+
+namespace vs {
+namespace {
+
+Scene with_storage(Scene s, GradientStorage storage) {
+    s.sampling.gradient_storage = storage;
+    return s;
+}
+
+// Shaded Marschner-Lobb, whose image depends on the gradients everywhere.
+Scene marschner_lobb_scene() {
+    static const VolumePtr ml = make_marschner_lobb_phantom({41, 41, 41});
+    Scene s;
+    s.volume.data = ml;
+    s.image.width = s.image.height = 48;
+    s.camera.eye_dir = glm::normalize(glm::dvec3(0.3, -1, 0.5));
+    s.colour_map.explicit_keys() = {{0, {1, 0.9, 0.7}}, {1, {1, 0.9, 0.7}}};
+    s.opacity_map.explicit_points() = {{0, 0}, {0.45, 0}, {0.5, 0.6}, {0.55, 0}, {1, 0}};
+    s.matte.enabled = false;
+    s.render.progressive = false;
+    return s;
+}
+
+// The head with a seed (enhancement, desaturation) and a cut: the general composite paths.
+Scene matte_head() {
+    Scene s = testing::small_head_scene(48);
+    s.matte.enabled = true;
+    s.matte.desaturate = true;
+    s.matte.seeds = {{{32, 32, 16}, 14}};
+    s.cut.enabled = true;
+    return with_storage(s, GradientStorage::on_the_fly);
+}
+
+TEST(GradientStorageRender, OnTheFlyNoWorseThanCellsAgainstTheReference) {
+    for (const GradientMethod m : {GradientMethod::central, GradientMethod::sobel}) {
+        Scene s = marschner_lobb_scene();
+        s.sampling.gradient = m;
+        Scene ref = s;
+        ref.render.reference = true;
+        const Image reference = render_once(ref).image;
+        const double cells = compare_images(render_once(with_storage(s, GradientStorage::cells)).image, reference).rmse;
+        const double fly = compare_images(render_once(with_storage(s, GradientStorage::on_the_fly)).image, reference).rmse;
+        // Both errors are mostly the float path's step and cache quantisation, which the two
+        // share; the cells add their gradient quantisation, the on-the-fly path only float rounding.
+        EXPECT_LE(fly, cells * (1.0 + 1e-3)) << (m == GradientMethod::sobel ? "sobel" : "central");
+        EXPECT_GT(cells, 0.0);
+    }
+}
+
+TEST(GradientStorageRender, ChangingTheStorageResamples) {
+    RenderCaches caches;
+    CancelToken never;
+    Scene s = marschner_lobb_scene();
+    render(with_storage(s, GradientStorage::cells), caches, never);
+    const RenderResult fly = render(with_storage(s, GradientStorage::on_the_fly), caches, never);
+    EXPECT_EQ(fly.stats.path, RenderPath::fresh);
+    EXPECT_LT(compare_images(fly.image, testing::uncached_image(with_storage(s, GradientStorage::on_the_fly))).max_abs,
+              1.0 / 255);
+}
+
+TEST(GradientStorageRender, CachedRecompositeMatchesFreshOnTheFly) {
+    RenderCaches caches;
+    CancelToken never;
+    Scene base = matte_head();
+    ASSERT_EQ(render(base, caches, never).stats.path, RenderPath::fresh);
+    Scene edited = base;
+    edited.opacity_map.explicit_points()[3].alpha = 0.3;  // an opacity edit re-composites
+    edited.matte.mn = 0.5;
+    const RenderResult cached = render(edited, caches, never);
+    ASSERT_EQ(cached.stats.path, RenderPath::recomposite);
+    // As with cells: fresh and cached differ only by the sample cache's quantisation.
+    EXPECT_LT(compare_images(cached.image, testing::uncached_image(edited)).max_abs, 1.0 / 255);
+}
+
+TEST(GradientStorageRender, OverlayEqualsAFullRecompositeOnTheFly) {
+    CancelToken never;
+    Scene base = matte_head();
+    Scene moved = base;
+    moved.matte.seeds = {{{28, 36, 14}, 12}};
+    RenderCaches overlay_caches;
+    render(base, overlay_caches, never);
+    const RenderResult overlay = render(moved, overlay_caches, never);
+    ASSERT_EQ(overlay.stats.path, RenderPath::overlay);
+    RenderCaches full_caches;
+    render(base, full_caches, never);
+    Scene full = moved;
+    full.render.overlay = false;
+    const RenderResult recomposite = render(full, full_caches, never);
+    ASSERT_EQ(recomposite.stats.path, RenderPath::recomposite);
+    EXPECT_EQ(compare_images(overlay.image, recomposite.image).max_abs, 0.0);
+}
+
+TEST(GradientStorageRender, ProgressiveAndSkippingStayExactOnTheFly) {
+    Scene s = matte_head();
+    const Image direct = render_once(s).image;
+    Scene progressive = s;
+    progressive.render.progressive = true;
+    EXPECT_LT(compare_images(render_once(progressive).image, direct).max_abs, 1.0 / 255);
+    Scene plain = s;
+    plain.matte.enabled = false;
+    plain.sampling.step = 2.0;
+    EXPECT_LT(compare_images(render_once(plain).image, testing::uncached_image(plain)).max_abs, 1.0 / 255);
+}
+
+}  // namespace
+}  // namespace vs
