@@ -214,8 +214,9 @@ GradientVolume::GradientVolume(const Volume& v, GradientMethod method, GradientS
 
 // As sample(): each point clamped to the data box (NaN to 0), its cell's corner no further than
 // the last cell, the fractions from that corner. Central differences on cells whose 4^3
-// neighbourhood is inside take central_on_the_fly; the rest (the borders' one-sided
-// differences, and Sobel, a slower generic path) take the exact fetch's corners in double.
+// neighbourhood is inside take central_on_the_fly (twelve row loads with SSE4.1), those at the
+// borders central_at_border; Sobel, a slower generic path, takes the exact fetch's corners in
+// double.
 template <class T>
 void GradientVolume::on_the_fly_lanes(const GradientVolume& g, const float* __restrict qx, const float* __restrict qy,
                                       const float* __restrict qz, int n, float* __restrict value, float* __restrict gx,
@@ -224,25 +225,57 @@ void GradientVolume::on_the_fly_lanes(const GradientVolume& g, const float* __re
     const glm::ivec3 lo(1), hi = g.dims_ - 3;  // the cell origins with no border handling
     const bool central = !g.op_.sobel();
     const std::ptrdiff_t row = g.dims_.x, slice = std::ptrdiff_t(g.dims_.x) * g.dims_.y;
+    alignas(64) std::ptrdiff_t base[kLanes];
+    alignas(64) float fx[kLanes], fy[kLanes], fz[kLanes];
+    alignas(64) glm::ivec3 corner[kLanes];
+    bool inside[kLanes];
     for (int j = 0; j < n; ++j) {
         // Selects, as in sample_lanes, so NaN clamps to 0.
         glm::vec3 q(qx[j] > 0.0f ? qx[j] : 0.0f, qy[j] > 0.0f ? qy[j] : 0.0f, qz[j] > 0.0f ? qz[j] : 0.0f);
         q = glm::vec3(q.x < g.max_index_.x ? q.x : g.max_index_.x, q.y < g.max_index_.y ? q.y : g.max_index_.y,
                       q.z < g.max_index_.z ? q.z : g.max_index_.z);
         const glm::ivec3 i0 = glm::min(glm::ivec3(q), g.last_cell_);
-        const glm::vec3 f = q - glm::vec3(i0);
-        glm::vec4 s;
-        if (central && glm::all(glm::greaterThanEqual(i0, lo)) && glm::all(glm::lessThanEqual(i0, hi))) {
-            s = central_on_the_fly(data + (std::ptrdiff_t(i0.z) * slice + std::ptrdiff_t(i0.y) * row + i0.x), row, slice,
-                                   f, g.inv2h_);
-        } else {
-            s = glm::vec4(g.sample_exact(i0, glm::dvec3(f)));
-        }
+        fx[j] = q.x - float(i0.x);
+        fy[j] = q.y - float(i0.y);
+        fz[j] = q.z - float(i0.z);
+        corner[j] = i0;
+        base[j] = std::ptrdiff_t(i0.z) * slice + std::ptrdiff_t(i0.y) * row + i0.x;
+        inside[j] = central && glm::all(glm::greaterThanEqual(i0, lo)) && glm::all(glm::lessThanEqual(i0, hi));
+    }
+    // Central differences at the borders in float, Sobel by the exact fetch's corners.
+    const glm::vec3 inv_h = 2.0f * g.inv2h_;
+    auto border = [&](int l) {
+        const glm::vec3 f(fx[l], fy[l], fz[l]);
+        return central ? central_at_border(data, g.dims_, corner[l], g.step_, f, inv_h)
+                       : glm::vec4(g.sample_exact(corner[l], glm::dvec3(f)));
+    };
+    int j = 0;
+#if defined(__SSE4_1__)
+    const __m128 scale = _mm_setr_ps(1.0f, g.inv2h_.x, g.inv2h_.y, g.inv2h_.z);
+    auto at = [&](int l) {
+        if (inside[l]) return central_on_the_fly_sse(data + base[l], row, slice, fx[l], fy[l], fz[l], scale);
+        const glm::vec4 s = border(l);
+        return _mm_loadu_ps(&s.x);
+    };
+    j = sse::store_rows_as_columns(at, n, value, gx, gy, gz);
+    for (; j < n; ++j) {
+        alignas(16) float s[4];
+        _mm_store_ps(s, at(j));
+        value[j] = s[0];
+        gx[j] = s[1];
+        gy[j] = s[2];
+        gz[j] = s[3];
+    }
+#else
+    for (; j < n; ++j) {
+        const glm::vec3 f(fx[j], fy[j], fz[j]);
+        const glm::vec4 s = inside[j] ? central_on_the_fly(data + base[j], row, slice, f, g.inv2h_) : border(j);
         value[j] = s.x;
         gx[j] = s.y;
         gy[j] = s.z;
         gz[j] = s.w;
     }
+#endif
 }
 
 glm::dvec4 GradientVolume::sample_exact(glm::ivec3 i0, glm::dvec3 f) const {
