@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/io/loader_support.h"
@@ -45,11 +46,11 @@ void slice_gradients(const Volume& v, const GradientOperator& op, int k, const R
     const glm::dvec3 inv2h = 0.5 / v.spacing();
     const std::ptrdiff_t sy = n.x, sz = std::ptrdiff_t(n.x) * n.y;
     // The operator's Sobel difference along offset se, weights (1, 2, 1) across su and sw.
-    auto sobel = [](const float* p, std::ptrdiff_t se, std::ptrdiff_t su, std::ptrdiff_t sw) {
+    auto sobel = [](const auto* p, std::ptrdiff_t se, std::ptrdiff_t su, std::ptrdiff_t sw) {
         double sum = 0.0;
         for (int a = -1; a <= 1; ++a)
             for (int b = -1; b <= 1; ++b) {
-                const float* q = p + a * su + b * sw;
+                const auto* q = p + a * su + b * sw;
                 sum += (a == 0 ? 2.0 : 1.0) * (b == 0 ? 2.0 : 1.0) * (double(q[se]) - double(q[-se]));
             }
         return sum / 16.0;
@@ -65,22 +66,24 @@ void slice_gradients(const Volume& v, const GradientOperator& op, int k, const R
         if (interior) {
             general(0);
             general(n.x - 1);
-            const float* d = v.values().data() + first;
-            if (op.sobel()) {
-                for (int i = 1; i + 1 < n.x; ++i) {
-                    value[i] = d[i];
-                    gx[i] = float(sobel(d + i, 1, sy, sz) * inv2h.x);
-                    gy[i] = float(sobel(d + i, sy, sz, 1) * inv2h.y);
-                    gz[i] = float(sobel(d + i, sz, 1, sy) * inv2h.z);
+            v.voxels().visit([&](const auto* data) {
+                const auto* d = data + first;
+                if (op.sobel()) {
+                    for (int i = 1; i + 1 < n.x; ++i) {
+                        value[i] = d[i];
+                        gx[i] = float(sobel(d + i, 1, sy, sz) * inv2h.x);
+                        gy[i] = float(sobel(d + i, sy, sz, 1) * inv2h.y);
+                        gz[i] = float(sobel(d + i, sz, 1, sy) * inv2h.z);
+                    }
+                } else {
+                    for (int i = 1; i + 1 < n.x; ++i) {
+                        value[i] = d[i];
+                        gx[i] = float((d[i + 1] - d[i - 1]) * inv2h.x);
+                        gy[i] = float((d[i + sy] - d[i - sy]) * inv2h.y);
+                        gz[i] = float((d[i + sz] - d[i - sz]) * inv2h.z);
+                    }
                 }
-            } else {
-                for (int i = 1; i + 1 < n.x; ++i) {
-                    value[i] = d[i];
-                    gx[i] = float((d[i + 1] - d[i - 1]) * inv2h.x);
-                    gy[i] = float((d[i + sy] - d[i - sy]) * inv2h.y);
-                    gz[i] = float((d[i + sz] - d[i - sz]) * inv2h.z);
-                }
-            }
+            });
         } else {
             for (int i = 0; i < n.x; ++i) general(i);
         }
@@ -130,19 +133,25 @@ CellQuantisation measure(const Volume& v, const GradientOperator& op) {
                 // The absolute differences compared as their bit patterns, which order
                 // non-negative finite floats as their values do: GCC vectorises integer maxima,
                 // not float ones (it must keep NaN and -0 semantics).
-                const float* __restrict d = v.values().data() + first;
+                // Narrow integers convert exactly, and their differences are exact in float
+                // as in the build's integer arithmetic; they are integral by type.
                 const std::ptrdiff_t row = sy, slice = sz;
                 std::uint32_t rx = 0, ry = 0, rz = 0;
                 int non_integral = 0;
-                for (int i = 1; i + 1 < nx; ++i) {
-                    const std::uint32_t ax = std::bit_cast<std::uint32_t>(std::abs(d[i + 1] - d[i - 1]));
-                    const std::uint32_t ay = std::bit_cast<std::uint32_t>(std::abs(d[i + row] - d[i - row]));
-                    const std::uint32_t az = std::bit_cast<std::uint32_t>(std::abs(d[i + slice] - d[i - slice]));
-                    rx = ax > rx ? ax : rx;
-                    ry = ay > ry ? ay : ry;
-                    rz = az > rz ? az : rz;
-                    non_integral += d[i] != std::floor(d[i]);
-                }
+                v.voxels().visit([&](const auto* data) {
+                    using T = std::remove_cv_t<std::remove_pointer_t<decltype(data)>>;
+                    const T* __restrict d = data + first;
+                    for (int i = 1; i + 1 < nx; ++i) {
+                        const std::uint32_t ax = std::bit_cast<std::uint32_t>(std::abs(float(d[i + 1]) - float(d[i - 1])));
+                        const std::uint32_t ay = std::bit_cast<std::uint32_t>(std::abs(float(d[i + row]) - float(d[i - row])));
+                        const std::uint32_t az =
+                            std::bit_cast<std::uint32_t>(std::abs(float(d[i + slice]) - float(d[i - slice])));
+                        rx = ax > rx ? ax : rx;
+                        ry = ay > ry ? ay : ry;
+                        rz = az > rz ? az : rz;
+                        if constexpr (std::is_floating_point_v<T>) non_integral += d[i] != std::floor(d[i]);
+                    }
+                });
                 dx = std::max(dx, std::bit_cast<float>(rx));
                 dy = std::max(dy, std::bit_cast<float>(ry));
                 dz = std::max(dz, std::bit_cast<float>(rz));
@@ -171,9 +180,14 @@ GradientStorage GradientVolume::resolve_storage(GradientStorage storage, std::ui
 namespace {
 
 // Nothing is quantised on the fly: the value map is the identity over the range and there is
-// no gradient step (and no measuring pass).
+// no gradient step (and no measuring pass). Cells are refused before measuring when their
+// indices would not fit.
 CellQuantisation quantisation_for(const Volume& v, const GradientOperator& op, bool on_the_fly) {
-    return on_the_fly ? CellQuantisation(v.range(), true, 0.0) : measure(v, op);
+    if (on_the_fly) return CellQuantisation(v.range(), true, 0.0);
+    if (v.voxel_count() > GradientVolume::kMaxCellVoxels)
+        throw std::invalid_argument("sampling.gradient_storage: compact gradient cells hold at most 2^31 voxels; this "
+                                    "volume has " + std::to_string(v.voxel_count()) + " (use \"on_the_fly\" or \"auto\")");
+    return measure(v, op);
 }
 
 }  // namespace
@@ -191,13 +205,14 @@ GradientVolume::GradientVolume(const Volume& v, GradientMethod method, GradientS
     offset_[0] = quant_.value_offset;
     offset_[1] = offset_[2] = offset_[3] = 0.0f;
     if (on_the_fly_) {
-        voxels_ = v.values().data();
-        on_the_fly_lanes_ = &GradientVolume::on_the_fly_lanes<float>;
+        // The kernel for the voxels' own element type, chosen once.
+        v.voxels().visit([&](const auto* data) {
+            using T = std::remove_cv_t<std::remove_pointer_t<decltype(data)>>;
+            voxels_ = data;
+            on_the_fly_lanes_ = &GradientVolume::on_the_fly_lanes<T>;
+        });
         return;
     }
-    if (std::uint64_t(v.voxel_count()) > std::uint64_t(1) << 31)
-        throw std::invalid_argument("sampling.gradient_storage: compact gradient cells take at most 2^31 voxels; this "
-                                    "volume has " + std::to_string(v.voxel_count()) + " (use \"on_the_fly\" or \"auto\")");
     cells_.reset(v.voxel_count());
     CompactCell* cells = cells_.data();
     const int nx = dims_.x;
@@ -287,12 +302,13 @@ glm::dvec4 GradientVolume::sample_exact(glm::ivec3 i0, glm::dvec3 f) const {
         // GradientOperator::derivative, which the reference would otherwise evaluate with its
         // border handling 24 times per sample).
         double b[64];
-        const float* data = op_.volume().values().data();
-        for (int z = 0; z < 4; ++z)
-            for (int y = 0; y < 4; ++y) {
-                const float* row = data + index(i0.x - 1, i0.y - 1 + y, i0.z - 1 + z);
-                for (int x = 0; x < 4; ++x) b[z * 16 + y * 4 + x] = double(row[x]);
-            }
+        op_.volume().voxels().visit([&](const auto* data) {
+            for (int z = 0; z < 4; ++z)
+                for (int y = 0; y < 4; ++y) {
+                    const auto* row = data + index(i0.x - 1, i0.y - 1 + y, i0.z - 1 + z);
+                    for (int x = 0; x < 4; ++x) b[z * 16 + y * 4 + x] = double(row[x]);
+                }
+        });
         const int stride[3] = {1, 4, 16};
         const glm::dvec3 inv2h = 0.5 / op_.volume().spacing();
         for (int z = 0; z < 2; ++z)
@@ -339,8 +355,7 @@ void GradientVolume::sample_lanes(const float* __restrict qx, const float* __res
     alignas(64) float fx[kLanes], fy[kLanes], fz[kLanes];
     const float mx = max_index_.x, my = max_index_.y, mz = max_index_.z;
     const int lx = last_cell_.x, ly = last_cell_.y, lz = last_cell_.z;
-    // Cell indices fit 32-bit lanes: a Volume has at most 2^31 voxels (Volume::kMaxVoxels).
-    static_assert(Volume::kMaxVoxels <= std::int64_t(1) << 31);
+    // Cell indices fit 32-bit lanes: the constructor refuses cells for more than 2^31 voxels.
     const int row = step_.y, slice = step_.z;  // 0 along single-voxel axes, where the index is 0
     // As sample(): clamped to the data box (NaN to 0), the cell's corner no further than the
     // last cell, the fractions from that corner.

@@ -25,13 +25,16 @@ namespace vs {
 //
 // Stored on the fly (GradientStorage::on_the_fly) it keeps no cells: the float path reads the
 // Volume's voxels and differences them at the sample's eight corners with the same operator
-// (central_on_the_fly inside, sample_exact's corners at the borders and for Sobel), so it is
+// (central_on_the_fly inside, central_at_border at the borders, sample_exact's corners for
+// Sobel), so it is
 // the blend of unquantised cells up to float rounding. The mode is chosen once, here; callers
 // see the same interface either way.
 class GradientVolume {
 public:
+    // Cell indices are 32-bit in the lane kernels.
+    static constexpr std::size_t kMaxCellVoxels = std::size_t(1) << 31;
     // `automatic` resolves with resolve_storage(). Cells are refused (std::invalid_argument)
-    // for more than 2^31 voxels, whose cell indices would not fit the lanes' 32 bits.
+    // for a volume of more than kMaxCellVoxels voxels.
     GradientVolume(const Volume& volume, GradientMethod method, GradientStorage storage = GradientStorage::cells);
 
     // cells or on_the_fly: `automatic` keeps cells exactly when gradient_cells_fit() says they

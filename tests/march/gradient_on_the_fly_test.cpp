@@ -6,11 +6,14 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <type_traits>
+#include <utility>
 
 #include "core/io/phantoms.h"
 #include "core/march/gradient_volume.h"
 #include "core/util/memory_budget.h"
 #include "core/volume/volume.h"
+#include "core/volume/voxel_storage.h"
 
 namespace vs {
 namespace {
@@ -90,6 +93,52 @@ TEST(GradientOnTheFly, MatchesTheExactFetchAndTheCells) {
         expect_on_the_fly_exact(random_volume({12, 10, 8}, 2, true), m);
         expect_on_the_fly_exact(*make_marschner_lobb_phantom({24, 24, 24}), m);
     }
+}
+
+// A volume of T over most of T's range (so signed types have negative voxels and the widening's
+// sign matters), stored at its own width, and the same values as floats.
+template <class T>
+std::pair<Volume, Volume> typed_and_float(glm::ivec3 n, unsigned seed) {
+    std::mt19937 rng(seed);
+    const bool is_float = std::is_floating_point_v<T>;
+    std::uniform_real_distribution<double> u(is_float ? -1000.0 : double(std::numeric_limits<T>::lowest()),
+                                             is_float ? 3000.0 : double(std::numeric_limits<T>::max()));
+    const std::size_t count = std::size_t(n.x) * n.y * n.z;
+    VoxelStorage storage = VoxelStorage::allocate(storage_type_of<T>(), count);
+    std::vector<float> floats(count);
+    T* out = storage.mutable_as<T>();
+    for (std::size_t i = 0; i < count; ++i) {
+        out[i] = T(u(rng));
+        floats[i] = float(out[i]);
+    }
+    const glm::dvec3 h(1.0, 0.7, 2.0);
+    return {Volume(n.x, n.y, n.z, h, std::move(storage), ScalarType::u16, "typed"),
+            Volume(n.x, n.y, n.z, h, std::move(floats), ScalarType::f32, "floats")};
+}
+
+template <class T>
+void expect_every_type_exact() {
+    for (const glm::ivec3 n : {glm::ivec3(9, 8, 7), glm::ivec3(1, 1, 6), glm::ivec3(2, 2, 2)}) {
+        const auto [typed, floats] = typed_and_float<T>(n, 9);
+        SCOPED_TRACE(testing::Message() << storage_type_name(typed.voxels().type()) << " " << n.x << "x" << n.y << "x" << n.z);
+        expect_on_the_fly_exact(typed, GradientMethod::central);
+        expect_on_the_fly_exact(typed, GradientMethod::sobel);
+        // Widening is exact, so the kernel for T gives the float kernel's results to the bit.
+        const GradientVolume a(typed, GradientMethod::central, GradientStorage::on_the_fly);
+        const GradientVolume b(floats, GradientMethod::central, GradientStorage::on_the_fly);
+        for (const glm::vec3 p : points(typed, 200, 12)) {
+            const glm::vec4 sa = a.sample<float>(p), sb = b.sample<float>(p);
+            for (int k = 0; k < 4; ++k) ASSERT_EQ(sa[k], sb[k]) << "component " << k << " at " << p.x << " " << p.y << " " << p.z;
+        }
+    }
+}
+
+TEST(GradientOnTheFly, EveryStorageType) {
+    expect_every_type_exact<std::uint8_t>();
+    expect_every_type_exact<std::int8_t>();
+    expect_every_type_exact<std::uint16_t>();
+    expect_every_type_exact<std::int16_t>();
+    expect_every_type_exact<float>();
 }
 
 TEST(GradientOnTheFly, ThinAndTinyVolumes) {
