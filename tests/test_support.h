@@ -40,6 +40,22 @@ inline Image uncached_image(Scene s) {
     return render_once(s).image;
 }
 
+// After rendering `base`, the overlay that `moved` (a seed edit) gives, and the full
+// re-composite of `moved` in caches of their own: the two must be equal to the bit.
+struct OverlayAndRecomposite {
+    RenderResult overlay, recomposite;
+};
+inline OverlayAndRecomposite overlay_and_recomposite(const Scene& base, const Scene& moved) {
+    CancelToken never;
+    RenderCaches overlay_caches, full_caches;
+    render(base, overlay_caches, never);
+    RenderResult overlay = render(moved, overlay_caches, never);
+    render(base, full_caches, never);
+    Scene full = moved;
+    full.render.overlay = false;
+    return {std::move(overlay), render(full, full_caches, never)};
+}
+
 inline Scene small_head_scene(int pixels) {
     static const VolumePtr head = make_head_phantom({64, 64, 32});
     Scene s;

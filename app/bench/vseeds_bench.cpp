@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 #include <tbb/info.h>
 
+#include "core/scene/scene_fields.h"
 #include "core/util/allocator_policy.h"
 #include "bench_plan.h"
 #include "bench_plot.h"
@@ -147,7 +148,16 @@ int main(int argc, char** argv) {
     app.add_option("--sizes", sizes, "image sizes instead of the mode's");
     app.add_option("--scenes", only, "only these scenes (names as printed)");
     app.add_option("--sweep-scenes", sweep_only, "sweep time against error on these scenes instead of the mode's");
+    std::string storage_name = "auto";
+    std::vector<std::string> storage_names;
+    for (const auto& [name, value] : vs::enum_names(vs::GradientStorage{})) storage_names.emplace_back(name);
+    app.add_option("--gradient-storage", storage_name,
+                   "sampling.gradient_storage for every scene: compare cells with on_the_fly (default auto)")
+        ->check(CLI::IsMember(storage_names));
     CLI11_PARSE(app, argc, argv);
+    vs::GradientStorage storage = vs::GradientStorage::automatic;
+    for (const auto& [name, value] : vs::enum_names(vs::GradientStorage{}))
+        if (storage_name == name) storage = value;
 
     const auto start = std::chrono::steady_clock::now();
     const std::string mode = smoke ? "smoke" : quick ? "quick" : "full";
@@ -167,7 +177,7 @@ int main(int argc, char** argv) {
     r.notes.push_back("scenes: step 0.5 voxel, 16-bit cache, central gradients, shading on (ka 0.1, kd 0.7, ks 0.2, "
                       "m 10, headlight), depth cue off, linear opacity, matte on with one seed; repeats: " +
                       std::to_string(plan.repeats.warmup) + " warm-up, then " + std::to_string(plan.repeats.min_runs) +
-                      ".." + std::to_string(plan.repeats.max_runs) + " counted");
+                      ".." + std::to_string(plan.repeats.max_runs) + " counted; gradient storage " + storage_name);
 
     std::optional<VtkRunner> vtk;
     if (plan.vtk && !no_vtk) {
@@ -185,7 +195,10 @@ int main(int argc, char** argv) {
 
     try {
         for (const SceneSpec& spec : plan.scenes)
-            if (const auto b = build_scene(spec, r.notes)) run_scene(plan, *b, vtk ? &*vtk : nullptr, r);
+            if (auto b = build_scene(spec, r.notes)) {
+                b->scene.sampling.gradient_storage = storage;
+                run_scene(plan, *b, vtk ? &*vtk : nullptr, r);
+            }
     } catch (const PathMismatch& e) {
         std::fprintf(stderr, "vseeds-bench: %s\n", e.what());
         return 1;

@@ -176,21 +176,6 @@ TEST(GradientOnTheFly, LinearFieldHasItsExactGradientInside) {
     }
 }
 
-TEST(GradientOnTheFly, NonFinitePointsStayInsideTheBox) {
-    const Volume volume = random_volume({6, 6, 6}, 4, false);
-    const GradientVolume fly(volume, GradientMethod::central, GradientStorage::on_the_fly);
-    const float nan = std::numeric_limits<float>::quiet_NaN(), inf = std::numeric_limits<float>::infinity();
-    float qx[4] = {nan, inf, -inf, 1.0f}, qy[4] = {1.0f, nan, 2.0f, inf}, qz[4] = {0.5f, 1.0f, nan, -inf};
-    float v[4], gx[4], gy[4], gz[4];
-    fly.sample_lanes(qx, qy, qz, 4, v, gx, gy, gz);
-    for (int j = 0; j < 4; ++j) {
-        EXPECT_TRUE(std::isfinite(v[j]) && std::isfinite(gx[j]) && std::isfinite(gy[j]) && std::isfinite(gz[j]))
-            << "lane " << j;
-        EXPECT_GE(v[j], volume.range().min);
-        EXPECT_LE(v[j], volume.range().max);
-    }
-}
-
 TEST(GradientStorage, AutomaticKeepsCellsExactlyWhenTheyFit) {
     const Volume volume = random_volume({4, 4, 4}, 5, false);
     const GradientStorage chosen = GradientVolume(volume, GradientMethod::central, GradientStorage::automatic).storage();

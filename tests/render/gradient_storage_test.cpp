@@ -78,19 +78,11 @@ TEST(GradientStorageRender, CachedRecompositeMatchesFreshOnTheFly) {
 }
 
 TEST(GradientStorageRender, OverlayEqualsAFullRecompositeOnTheFly) {
-    CancelToken never;
     Scene base = matte_head();
     Scene moved = base;
     moved.matte.seeds = {{{28, 36, 14}, 12}};
-    RenderCaches overlay_caches;
-    render(base, overlay_caches, never);
-    const RenderResult overlay = render(moved, overlay_caches, never);
+    const auto [overlay, recomposite] = testing::overlay_and_recomposite(base, moved);
     ASSERT_EQ(overlay.stats.path, RenderPath::overlay);
-    RenderCaches full_caches;
-    render(base, full_caches, never);
-    Scene full = moved;
-    full.render.overlay = false;
-    const RenderResult recomposite = render(full, full_caches, never);
     ASSERT_EQ(recomposite.stats.path, RenderPath::recomposite);
     EXPECT_EQ(compare_images(overlay.image, recomposite.image).max_abs, 0.0);
 }
