@@ -40,6 +40,15 @@ inline Image uncached_image(Scene s) {
     return render_once(s).image;
 }
 
+// `edited` rendered in the caches that rendering `base` (into new ones) left: the path the
+// edit takes from there, and its image.
+inline RenderResult render_after(const Scene& base, const Scene& edited) {
+    CancelToken never;
+    RenderCaches caches;
+    render(base, caches, never);
+    return render(edited, caches, never);
+}
+
 // After rendering `base`, the overlay that `moved` (a seed edit) gives, and the full
 // re-composite of `moved` in caches of their own: the two must be equal to the bit.
 struct OverlayAndRecomposite {

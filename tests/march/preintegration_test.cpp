@@ -134,14 +134,11 @@ Scene matte_head(bool progressive) {
 }
 
 TEST(Preintegration, CachedRecompositeMatchesFreshWithinOneLevel) {
-    RenderCaches caches;
-    CancelToken never;
-    Scene base = matte_head(false);
-    ASSERT_EQ(render(base, caches, never).stats.path, RenderPath::fresh);
+    const Scene base = matte_head(false);
     Scene edited = base;
     edited.opacity_map.explicit_points()[3].alpha = 0.7;  // an opacity edit re-composites
     edited.matte.mn = 0.3;
-    const RenderResult cached = render(edited, caches, never);
+    const RenderResult cached = testing::render_after(base, edited);
     ASSERT_EQ(cached.stats.path, RenderPath::recomposite);
     EXPECT_LT(compare_images(cached.image, testing::uncached_image(edited)).max_abs, 1.0 / 255);
 }

@@ -64,14 +64,11 @@ TEST(GradientStorageRender, ChangingTheStorageResamples) {
 }
 
 TEST(GradientStorageRender, CachedRecompositeMatchesFreshOnTheFly) {
-    RenderCaches caches;
-    CancelToken never;
-    Scene base = matte_head();
-    ASSERT_EQ(render(base, caches, never).stats.path, RenderPath::fresh);
+    const Scene base = matte_head();
     Scene edited = base;
     edited.opacity_map.explicit_points()[3].alpha = 0.3;  // an opacity edit re-composites
     edited.matte.mn = 0.5;
-    const RenderResult cached = render(edited, caches, never);
+    const RenderResult cached = testing::render_after(base, edited);
     ASSERT_EQ(cached.stats.path, RenderPath::recomposite);
     // As with cells: fresh and cached differ only by the sample cache's quantisation.
     EXPECT_LT(compare_images(cached.image, testing::uncached_image(edited)).max_abs, 1.0 / 255);
