@@ -135,22 +135,26 @@ CellQuantisation measure(const Volume& v, const GradientOperator& op) {
                 // not float ones (it must keep NaN and -0 semantics).
                 // Narrow integers convert exactly, and their differences are exact in float
                 // as in the build's integer arithmetic; they are integral by type.
+                // Locals of the lambda, so the maxima stay in registers and the loop vectorises.
                 const std::ptrdiff_t row = sy, slice = sz;
                 std::uint32_t rx = 0, ry = 0, rz = 0;
                 int non_integral = 0;
                 v.voxels().visit([&](const auto* data) {
                     using T = std::remove_cv_t<std::remove_pointer_t<decltype(data)>>;
                     const T* __restrict d = data + first;
+                    std::uint32_t mx = 0, my = 0, mz = 0;
+                    int n_non_integral = 0;
                     for (int i = 1; i + 1 < nx; ++i) {
                         const std::uint32_t ax = std::bit_cast<std::uint32_t>(std::abs(float(d[i + 1]) - float(d[i - 1])));
                         const std::uint32_t ay = std::bit_cast<std::uint32_t>(std::abs(float(d[i + row]) - float(d[i - row])));
                         const std::uint32_t az =
                             std::bit_cast<std::uint32_t>(std::abs(float(d[i + slice]) - float(d[i - slice])));
-                        rx = ax > rx ? ax : rx;
-                        ry = ay > ry ? ay : ry;
-                        rz = az > rz ? az : rz;
-                        if constexpr (std::is_floating_point_v<T>) non_integral += d[i] != std::floor(d[i]);
+                        mx = ax > mx ? ax : mx;
+                        my = ay > my ? ay : my;
+                        mz = az > mz ? az : mz;
+                        if constexpr (std::is_floating_point_v<T>) n_non_integral += d[i] != std::floor(d[i]);
                     }
+                    rx = mx, ry = my, rz = mz, non_integral = n_non_integral;
                 });
                 dx = std::max(dx, std::bit_cast<float>(rx));
                 dy = std::max(dy, std::bit_cast<float>(ry));
