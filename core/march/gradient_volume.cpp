@@ -1,14 +1,18 @@
-// Building the compact cells (two passes: the gradient's largest component, then the integers) and the exact reference fetch.
+// Building the compact cells (a cheap pass for the gradient's largest component, then the integers), the on-the-fly fetch and the exact reference fetch.
 #include "gradient_volume.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "core/io/loader_support.h"
+#include "core/march/gradient_on_the_fly.h"
+#include "core/util/memory_budget.h"
 #include "core/util/parallel_for.h"
 
 namespace vs {
@@ -18,10 +22,19 @@ static_assert(sizeof(CompactCell) == io::kCellBytesPerVoxel);
 
 namespace {
 
+// Calls row(j, first, interior) for every row j of slice k (`first` its first voxel index):
+// when `interior`, voxels 1 .. n.x - 2 need none of the operator's border handling (the same
+// differences with direct offsets, in loops that vectorise) and only voxels 0 and n.x - 1 do;
+// otherwise every voxel of the row does.
+template <class Row>
+void for_each_row(glm::ivec3 n, int k, const Row& row) {
+    const bool fast_slice = k > 0 && k + 1 < n.z && n.x > 2 && n.y > 2;
+    for (int j = 0; j < n.y; ++j)
+        row(j, (std::size_t(k) * n.y + j) * n.x, fast_slice && j > 0 && j + 1 < n.y);
+}
+
 // Calls row(first, value, gx, gy, gz) for every row of slice k, the arrays holding the row's
-// values and float gradients (n.x each, `first` the row's first voxel index). Interior voxels
-// need none of the operator's border handling: the same differences with direct offsets, in
-// loops that vectorise.
+// values and float gradients (n.x each, `first` the row's first voxel index).
 template <class Row>
 void slice_gradients(const Volume& v, const GradientOperator& op, int k, const Row& row) {
     const glm::ivec3 n = v.dims();
@@ -30,7 +43,6 @@ void slice_gradients(const Volume& v, const GradientOperator& op, int k, const R
     float* __restrict gx = value + n.x;
     float* __restrict gy = gx + n.x;
     float* __restrict gz = gy + n.x;
-    const bool fast_slice = k > 0 && k + 1 < n.z && n.x > 2 && n.y > 2;
     const glm::dvec3 inv2h = 0.5 / v.spacing();
     const std::ptrdiff_t sy = n.x, sz = std::ptrdiff_t(n.x) * n.y;
     // The operator's Sobel difference along offset se, weights (1, 2, 1) across su and sw.
@@ -43,8 +55,7 @@ void slice_gradients(const Volume& v, const GradientOperator& op, int k, const R
             }
         return sum / 16.0;
     };
-    for (int j = 0; j < n.y; ++j) {
-        const std::size_t first = (std::size_t(k) * n.y + j) * n.x;
+    for_each_row(n, k, [&](int j, std::size_t first, bool interior) {
         auto general = [&](int i) {
             const glm::dvec4 c = op.cell(i, j, k);
             value[i] = float(c.x);
@@ -52,7 +63,7 @@ void slice_gradients(const Volume& v, const GradientOperator& op, int k, const R
             gy[i] = float(c.z);
             gz[i] = float(c.w);
         };
-        if (fast_slice && j > 0 && j + 1 < n.y) {
+        if (interior) {
             general(0);
             general(n.x - 1);
             v.voxels().visit([&](const auto* data) {
@@ -77,24 +88,82 @@ void slice_gradients(const Volume& v, const GradientOperator& op, int k, const R
             for (int i = 0; i < n.x; ++i) general(i);
         }
         row(first, value, gx, gy, gz);
-    }
+    });
 }
 
 // The first pass: the largest gradient component, and whether every value - min is an
-// integer (tested as: the minimum and every value are integers).
+// integer (tested as: the minimum and every value are integers). For central differences the
+// interior needs no gradients at all: a component there is float(float(d[+1] - d[-1]) * inv2h)
+// as slice_gradients computes it, which rounds monotonically in |d[+1] - d[-1]|, so the largest
+// one is the largest absolute difference along the axis times inv2h, exactly. That leaves a
+// loop of subtractions and maxima the compiler vectorises (the build's two passes cost 1.9x
+// one; now about 1.15x). Sobel, and the voxels that need the operator's border handling, go
+// through the gradients themselves.
 CellQuantisation measure(const Volume& v, const GradientOperator& op) {
-    const int nx = v.nx(), nz = v.nz();
+    const glm::ivec3 n = v.dims();
+    const int nx = n.x, nz = n.z;
+    const glm::dvec3 inv2h = 0.5 / v.spacing();
+    const std::ptrdiff_t sy = nx, sz = std::ptrdiff_t(nx) * n.y;
     std::vector<float> slice_max(std::size_t(nz), 0.0f);
     std::vector<std::uint8_t> slice_integral(std::size_t(nz), 1);
     parallel_for(0, nz, [&](int k) {
         float m = 0.0f;
         bool integral = true;
-        slice_gradients(v, op, k, [&](std::size_t, const float* value, const float* gx, const float* gy, const float* gz) {
-            for (int i = 0; i < nx; ++i) {
-                m = std::max(m, std::max(std::abs(gx[i]), std::max(std::abs(gy[i]), std::abs(gz[i]))));
-                integral &= value[i] == std::floor(value[i]);
-            }
-        });
+        auto take = [&](float value, float gx, float gy, float gz) {
+            m = std::max(m, std::max(std::abs(gx), std::max(std::abs(gy), std::abs(gz))));
+            integral &= value == std::floor(value);
+        };
+        if (op.sobel()) {
+            slice_gradients(v, op, k, [&](std::size_t, const float* value, const float* gx, const float* gy, const float* gz) {
+                for (int i = 0; i < nx; ++i) take(value[i], gx[i], gy[i], gz[i]);
+            });
+        } else {
+            float dx = 0.0f, dy = 0.0f, dz = 0.0f;  // the interior's largest |d[+1] - d[-1]| per axis
+            for_each_row(n, k, [&](int j, std::size_t first, bool interior) {
+                auto general = [&](int i) {
+                    const glm::dvec4 c = op.cell(i, j, k);
+                    take(float(c.x), float(c.y), float(c.z), float(c.w));
+                };
+                if (!interior) {
+                    for (int i = 0; i < nx; ++i) general(i);
+                    return;
+                }
+                general(0);
+                general(nx - 1);
+                // The absolute differences compared as their bit patterns, which order
+                // non-negative finite floats as their values do: GCC vectorises integer maxima,
+                // not float ones (it must keep NaN and -0 semantics).
+                // Narrow integers convert exactly, and their differences are exact in float
+                // as in the build's integer arithmetic; they are integral by type.
+                // Locals of the lambda, so the maxima stay in registers and the loop vectorises.
+                const std::ptrdiff_t row = sy, slice = sz;
+                std::uint32_t rx = 0, ry = 0, rz = 0;
+                int non_integral = 0;
+                v.voxels().visit([&](const auto* data) {
+                    using T = std::remove_cv_t<std::remove_pointer_t<decltype(data)>>;
+                    const T* __restrict d = data + first;
+                    std::uint32_t mx = 0, my = 0, mz = 0;
+                    int n_non_integral = 0;
+                    for (int i = 1; i + 1 < nx; ++i) {
+                        const std::uint32_t ax = std::bit_cast<std::uint32_t>(std::abs(float(d[i + 1]) - float(d[i - 1])));
+                        const std::uint32_t ay = std::bit_cast<std::uint32_t>(std::abs(float(d[i + row]) - float(d[i - row])));
+                        const std::uint32_t az =
+                            std::bit_cast<std::uint32_t>(std::abs(float(d[i + slice]) - float(d[i - slice])));
+                        mx = ax > mx ? ax : mx;
+                        my = ay > my ? ay : my;
+                        mz = az > mz ? az : mz;
+                        if constexpr (std::is_floating_point_v<T>) n_non_integral += d[i] != std::floor(d[i]);
+                    }
+                    rx = mx, ry = my, rz = mz, non_integral = n_non_integral;
+                });
+                dx = std::max(dx, std::bit_cast<float>(rx));
+                dy = std::max(dy, std::bit_cast<float>(ry));
+                dz = std::max(dz, std::bit_cast<float>(rz));
+                integral &= non_integral == 0;
+            });
+            m = std::max(m, std::max(float(double(dx) * inv2h.x),
+                                     std::max(float(double(dy) * inv2h.y), float(double(dz) * inv2h.z))));
+        }
         slice_max[std::size_t(k)] = m;
         slice_integral[std::size_t(k)] = integral;
     });
@@ -107,24 +176,48 @@ CellQuantisation measure(const Volume& v, const GradientOperator& op) {
 
 }  // namespace
 
-namespace {
-const Volume& checked_for_cells(const Volume& v) {
-    if (v.voxel_count() > GradientVolume::kMaxCellVoxels)
-        throw std::invalid_argument("compact gradient cells hold at most 2^31 voxels; this volume has " +
-                                    std::to_string(v.voxel_count()));
-    return v;
+GradientStorage GradientVolume::resolve_storage(GradientStorage storage, std::uint64_t voxels) {
+    if (storage != GradientStorage::automatic) return storage;
+    return gradient_cells_fit(voxels, available_memory_bytes()) ? GradientStorage::cells : GradientStorage::on_the_fly;
 }
+
+namespace {
+
+// Nothing is quantised on the fly: the value map is the identity over the range and there is
+// no gradient step (and no measuring pass). Cells are refused before measuring when their
+// indices would not fit.
+CellQuantisation quantisation_for(const Volume& v, const GradientOperator& op, bool on_the_fly) {
+    if (on_the_fly) return CellQuantisation(v.range(), true, 0.0);
+    if (v.voxel_count() > GradientVolume::kMaxCellVoxels)
+        throw std::invalid_argument("sampling.gradient_storage: compact gradient cells hold at most 2^31 voxels; this "
+                                    "volume has " + std::to_string(v.voxel_count()) + " (use \"on_the_fly\" or \"auto\")");
+    return measure(v, op);
+}
+
 }  // namespace
 
-GradientVolume::GradientVolume(const Volume& v, GradientMethod method)
-    : op_(checked_for_cells(v), method), dims_(v.dims()), quant_(measure(v, op_)), cells_(v.voxel_count()) {
+GradientVolume::GradientVolume(const Volume& v, GradientMethod method, GradientStorage storage)
+    : op_(v, method), dims_(v.dims()),
+      on_the_fly_(resolve_storage(storage, v.voxel_count()) == GradientStorage::on_the_fly),
+      quant_(quantisation_for(v, op_, on_the_fly_)) {
     max_index_ = glm::vec3(dims_ - 1);
     last_cell_ = glm::max(dims_ - 2, glm::ivec3(0));
     step_ = glm::ivec3(dims_.x > 1 ? 1 : 0, dims_.y > 1 ? dims_.x : 0, dims_.z > 1 ? dims_.x * dims_.y : 0);
+    inv2h_ = glm::vec3(0.5 / v.spacing());
     scale_[0] = quant_.value_scale;
     scale_[1] = scale_[2] = scale_[3] = quant_.gradient_scale;
     offset_[0] = quant_.value_offset;
     offset_[1] = offset_[2] = offset_[3] = 0.0f;
+    if (on_the_fly_) {
+        // The kernel for the voxels' own element type, chosen once.
+        v.voxels().visit([&](const auto* data) {
+            using T = std::remove_cv_t<std::remove_pointer_t<decltype(data)>>;
+            voxels_ = data;
+            on_the_fly_lanes_ = &GradientVolume::on_the_fly_lanes<T>;
+        });
+        return;
+    }
+    cells_.reset(v.voxel_count());
     CompactCell* cells = cells_.data();
     const int nx = dims_.x;
     const CellQuantisation q = quant_;
@@ -136,6 +229,72 @@ GradientVolume::GradientVolume(const Volume& v, GradientMethod method)
                                      q.quantise_gradient(gz[i])};
         });
     });
+}
+
+// As sample(): each point clamped to the data box (NaN to 0), its cell's corner no further than
+// the last cell, the fractions from that corner. Central differences on cells whose 4^3
+// neighbourhood is inside take central_on_the_fly (twelve row loads with SSE4.1), those at the
+// borders central_at_border; Sobel, a slower generic path, takes the exact fetch's corners in
+// double.
+template <class T>
+void GradientVolume::on_the_fly_lanes(const GradientVolume& g, const float* __restrict qx, const float* __restrict qy,
+                                      const float* __restrict qz, int n, float* __restrict value, float* __restrict gx,
+                                      float* __restrict gy, float* __restrict gz) {
+    const T* __restrict data = static_cast<const T*>(g.voxels_);
+    const glm::ivec3 lo(1), hi = g.dims_ - 3;  // the cell origins with no border handling
+    const bool central = !g.op_.sobel();
+    const std::ptrdiff_t row = g.dims_.x, slice = std::ptrdiff_t(g.dims_.x) * g.dims_.y;
+    alignas(64) std::ptrdiff_t base[kLanes];
+    alignas(64) float fx[kLanes], fy[kLanes], fz[kLanes];
+    alignas(64) glm::ivec3 corner[kLanes];
+    bool inside[kLanes];
+    for (int j = 0; j < n; ++j) {
+        // Selects, as in sample_lanes, so NaN clamps to 0.
+        glm::vec3 q(qx[j] > 0.0f ? qx[j] : 0.0f, qy[j] > 0.0f ? qy[j] : 0.0f, qz[j] > 0.0f ? qz[j] : 0.0f);
+        q = glm::vec3(q.x < g.max_index_.x ? q.x : g.max_index_.x, q.y < g.max_index_.y ? q.y : g.max_index_.y,
+                      q.z < g.max_index_.z ? q.z : g.max_index_.z);
+        const glm::ivec3 i0 = glm::min(glm::ivec3(q), g.last_cell_);
+        fx[j] = q.x - float(i0.x);
+        fy[j] = q.y - float(i0.y);
+        fz[j] = q.z - float(i0.z);
+        corner[j] = i0;
+        base[j] = std::ptrdiff_t(i0.z) * slice + std::ptrdiff_t(i0.y) * row + i0.x;
+        inside[j] = central && glm::all(glm::greaterThanEqual(i0, lo)) && glm::all(glm::lessThanEqual(i0, hi));
+    }
+    // Central differences at the borders in float, Sobel by the exact fetch's corners.
+    const glm::vec3 inv_h = 2.0f * g.inv2h_;
+    auto border = [&](int l) {
+        const glm::vec3 f(fx[l], fy[l], fz[l]);
+        return central ? central_at_border(data, g.dims_, corner[l], g.step_, f, inv_h)
+                       : glm::vec4(g.sample_exact(corner[l], glm::dvec3(f)));
+    };
+    int j = 0;
+#if defined(__SSE4_1__)
+    const __m128 scale = _mm_setr_ps(1.0f, g.inv2h_.x, g.inv2h_.y, g.inv2h_.z);
+    auto at = [&](int l) {
+        if (inside[l]) return central_on_the_fly_sse(data + base[l], row, slice, fx[l], fy[l], fz[l], scale);
+        const glm::vec4 s = border(l);
+        return _mm_loadu_ps(&s.x);
+    };
+    j = sse::store_rows_as_columns(at, n, value, gx, gy, gz);
+    for (; j < n; ++j) {
+        alignas(16) float s[4];
+        _mm_store_ps(s, at(j));
+        value[j] = s[0];
+        gx[j] = s[1];
+        gy[j] = s[2];
+        gz[j] = s[3];
+    }
+#else
+    for (; j < n; ++j) {
+        const glm::vec3 f(fx[j], fy[j], fz[j]);
+        const glm::vec4 s = inside[j] ? central_on_the_fly(data + base[j], row, slice, f, g.inv2h_) : border(j);
+        value[j] = s.x;
+        gx[j] = s.y;
+        gy[j] = s.z;
+        gz[j] = s.w;
+    }
+#endif
 }
 
 glm::dvec4 GradientVolume::sample_exact(glm::ivec3 i0, glm::dvec3 f) const {
@@ -195,6 +354,7 @@ glm::dvec4 GradientVolume::sample_exact(glm::ivec3 i0, glm::dvec3 f) const {
 void GradientVolume::sample_lanes(const float* __restrict qx, const float* __restrict qy,
                                   const float* __restrict qz, int n, float* __restrict value,
                                   float* __restrict gx, float* __restrict gy, float* __restrict gz) const {
+    if (on_the_fly_) return on_the_fly_lanes_(*this, qx, qy, qz, n, value, gx, gy, gz);
     alignas(64) int base[kLanes];
     alignas(64) float fx[kLanes], fy[kLanes], fz[kLanes];
     const float mx = max_index_.x, my = max_index_.y, mz = max_index_.z;

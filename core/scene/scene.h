@@ -53,12 +53,16 @@ struct CameraSettings {
 };
 
 enum class GradientMethod { central, sobel };
+// Where the float path's gradients come from (core/README.md, Sampling): compact cells built
+// once, or the voxels themselves at every sample; automatic keeps cells when they fit.
+enum class GradientStorage { automatic, cells, on_the_fly };
 
 struct SamplingSettings {
     double step = 0.5;  // in voxel steps dt0
     int value_bits = 16;
     GradientMethod gradient = GradientMethod::central;
     bool preintegrated = false;  // classify segments by their end values (core/README.md, Classification)
+    GradientStorage gradient_storage = GradientStorage::automatic;
     bool operator==(const SamplingSettings&) const = default;
 };
 

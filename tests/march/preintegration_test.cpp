@@ -134,14 +134,11 @@ Scene matte_head(bool progressive) {
 }
 
 TEST(Preintegration, CachedRecompositeMatchesFreshWithinOneLevel) {
-    RenderCaches caches;
-    CancelToken never;
-    Scene base = matte_head(false);
-    ASSERT_EQ(render(base, caches, never).stats.path, RenderPath::fresh);
+    const Scene base = matte_head(false);
     Scene edited = base;
     edited.opacity_map.explicit_points()[3].alpha = 0.7;  // an opacity edit re-composites
     edited.matte.mn = 0.3;
-    const RenderResult cached = render(edited, caches, never);
+    const RenderResult cached = testing::render_after(base, edited);
     ASSERT_EQ(cached.stats.path, RenderPath::recomposite);
     EXPECT_LT(compare_images(cached.image, testing::uncached_image(edited)).max_abs, 1.0 / 255);
 }
@@ -159,19 +156,11 @@ TEST(Preintegration, TogglingItRecompositesWithoutResampling) {
 }
 
 TEST(Preintegration, OverlayEqualsAFullRecomposite) {
-    CancelToken never;
     Scene base = matte_head(false);
     Scene moved = base;
     moved.matte.seeds = {{{28, 36, 14}, 12}};
-    RenderCaches overlay_caches;
-    render(base, overlay_caches, never);
-    const RenderResult overlay = render(moved, overlay_caches, never);
+    const auto [overlay, recomposite] = testing::overlay_and_recomposite(base, moved);
     ASSERT_EQ(overlay.stats.path, RenderPath::overlay);
-    RenderCaches full_caches;
-    render(base, full_caches, never);
-    Scene full = moved;
-    full.render.overlay = false;
-    const RenderResult recomposite = render(full, full_caches, never);
     ASSERT_EQ(recomposite.stats.path, RenderPath::recomposite);
     EXPECT_EQ(compare_images(overlay.image, recomposite.image).max_abs, 0.0);
 }
