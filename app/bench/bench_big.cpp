@@ -76,7 +76,11 @@ std::vector<BigVolumeRow> run_big_volume(const std::string& render_exe, const st
         const std::string dim = std::to_string(image);
         const std::string out = (fs::path(folder) / ("big_" + std::string(cache ? "cached" : "uncached") + ".png")).string();
         const std::string err = out + ".stderr";
-        row.exit_code = run_child({render_exe, "--volume", file, "--set", "image.width=" + dim, "--set", "image.height=" + dim,
+        // The raw name gives no spacing: the head's own (a 256 mm cube) keeps it a head in the default view.
+        const glm::dvec3 sp = phantom_field("head", size).spacing;
+        const std::string spacing = "volume.spacing=[" + std::to_string(sp.x) + "," + std::to_string(sp.y) + "," +
+                                    std::to_string(sp.z) + "]";
+        row.exit_code = run_child({render_exe, "--volume", file, "--set", spacing, "--set", "image.width=" + dim, "--set", "image.height=" + dim,
                                    "--set", std::string("render.cache=") + (cache ? "true" : "false"), "-o", out},
                                   err, row.wall_s, row.peak_rss_gb);
         row.bytes_per_voxel = row.peak_rss_gb * 1e9 / voxels;
