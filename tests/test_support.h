@@ -4,6 +4,8 @@
 #include <cmath>
 #include <ostream>
 
+#include <gtest/gtest.h>
+
 #include "core/io/phantoms.h"
 #include "core/render/renderer.h"
 #include "core/scene/scene.h"
@@ -47,6 +49,18 @@ inline RenderResult render_after(const Scene& base, const Scene& edited) {
     RenderCaches caches;
     render(base, caches, never);
     return render(edited, caches, never);
+}
+
+// The opacity edit every cached-against-fresh check makes: point 3 to `alpha` and the matte's mn
+// to `mn`. Rendered after `base`, it must re-composite (asserted) and equal an uncached fresh
+// render of the edit within the cache's quantisation (1/255).
+inline void expect_recomposite_matches_fresh(const Scene& base, double alpha, double mn) {
+    Scene edited = base;
+    edited.opacity_map.explicit_points()[3].alpha = alpha;
+    edited.matte.mn = mn;
+    const RenderResult cached = render_after(base, edited);
+    ASSERT_EQ(cached.stats.path, RenderPath::recomposite);
+    EXPECT_LT(compare_images(cached.image, uncached_image(edited)).max_abs, 1.0 / 255);
 }
 
 // After rendering `base`, the overlay that `moved` (a seed edit) gives, and the full

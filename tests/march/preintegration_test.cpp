@@ -134,13 +134,7 @@ Scene matte_head(bool progressive) {
 }
 
 TEST(Preintegration, CachedRecompositeMatchesFreshWithinOneLevel) {
-    const Scene base = matte_head(false);
-    Scene edited = base;
-    edited.opacity_map.explicit_points()[3].alpha = 0.7;  // an opacity edit re-composites
-    edited.matte.mn = 0.3;
-    const RenderResult cached = testing::render_after(base, edited);
-    ASSERT_EQ(cached.stats.path, RenderPath::recomposite);
-    EXPECT_LT(compare_images(cached.image, testing::uncached_image(edited)).max_abs, 1.0 / 255);
+    testing::expect_recomposite_matches_fresh(matte_head(false), 0.7, 0.3);
 }
 
 TEST(Preintegration, TogglingItRecompositesWithoutResampling) {

@@ -64,14 +64,8 @@ TEST(GradientStorageRender, ChangingTheStorageResamples) {
 }
 
 TEST(GradientStorageRender, CachedRecompositeMatchesFreshOnTheFly) {
-    const Scene base = matte_head();
-    Scene edited = base;
-    edited.opacity_map.explicit_points()[3].alpha = 0.3;  // an opacity edit re-composites
-    edited.matte.mn = 0.5;
-    const RenderResult cached = testing::render_after(base, edited);
-    ASSERT_EQ(cached.stats.path, RenderPath::recomposite);
     // As with cells: fresh and cached differ only by the sample cache's quantisation.
-    EXPECT_LT(compare_images(cached.image, testing::uncached_image(edited)).max_abs, 1.0 / 255);
+    testing::expect_recomposite_matches_fresh(matte_head(), 0.3, 0.5);
 }
 
 TEST(GradientStorageRender, OverlayEqualsAFullRecompositeOnTheFly) {
