@@ -4,6 +4,7 @@
 #include <exception>
 
 #include "core/scene_file/scene_volume.h"
+#include "core/volume/value_stats.h"
 #include "core/util/memory_budget.h"
 
 namespace vs::ui {
@@ -15,9 +16,13 @@ VolumeLoadJob::VolumeLoadJob(Scene scene, std::string label) : label_(std::move(
             options.progress = [this](double f) { progress_.store(f); };
             options.cancel = &cancel_;
             load_scene_volume(s, options);
-            // The maps pane's histogram, counted here: on a big volume it takes a second, which
-            // the UI thread would otherwise spend in its first frame.
-            if (s.volume.data) s.volume.data->histogram(256);
+            // The maps pane's histogram and the statistics' (maps on open, the information
+            // pane), counted here: on a big volume each takes most of a second, which the UI
+            // thread would otherwise spend in the frame the volume arrives.
+            if (s.volume.data) {
+                s.volume.data->histogram(256);
+                s.volume.data->histogram(kStatsBins);
+            }
             if (!cancel_.load()) result_ = std::move(s);
             else error_ = "Loading " + label_ + " was cancelled.";
         } catch (const std::exception& e) {
