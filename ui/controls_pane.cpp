@@ -110,6 +110,26 @@ bool render_controls(ExplorerState& st) {
     tooltip("Cache values with 16 bits: re-composites match fresh renders.");
     s.sampling.value_bits = bits;
 
+    // Gradient estimate and where gradients come from: both resample, as the scene keys say.
+    static const char* kMethods[] = {"central", "Sobel"};
+    int method = s.sampling.gradient == GradientMethod::sobel ? 1 : 0;
+    if (ImGui::Combo("gradient", &method, kMethods, 2)) {
+        s.sampling.gradient = method == 1 ? GradientMethod::sobel : GradientMethod::central;
+        changed = true;
+    }
+    tooltip("Gradient for shading: central differences, or Sobel (smoother, for noisy data; slower on the fly) "
+            "(scene key sampling.gradient).");
+    static const char* kStorage[] = {"auto", "cells", "on the fly"};  // in GradientStorage order
+    static_assert(int(GradientStorage::automatic) == 0 && int(GradientStorage::on_the_fly) == 2);
+    int storage = int(s.sampling.gradient_storage);
+    if (ImGui::Combo("storage", &storage, kStorage, 3)) {
+        s.sampling.gradient_storage = GradientStorage(storage);
+        changed = true;
+    }
+    tooltip("Where gradients come from. cells: precomputed, 8 bytes per voxel, the fastest sampling; on the fly: computed from the voxels at "
+            "every sample, no memory, about 1.5x the sampling time; auto: cells when they take at most 2 GiB and a "
+            "quarter of the free memory (scene key sampling.gradient_storage).");
+
     static const int kSizes[] = {128, 192, 256, 384, 512, 768, 1024};
     const std::string current = std::to_string(s.image.width) + " x " + std::to_string(s.image.height);
     if (ImGui::BeginCombo("resolution", current.c_str())) {
