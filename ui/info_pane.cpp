@@ -30,9 +30,17 @@ std::string triple(glm::dvec3 v, const char* format = "%g, %g, %g") {
     return s;
 }
 
-std::string bytes_text(std::uint64_t b) {
-    char s[64];
-    std::snprintf(s, sizeof s, "%.1f MB (%llu bytes)", double(b) / (1024.0 * 1024.0), static_cast<unsigned long long>(b));
+// What rendering keeps resident besides the sample cache, per voxel and in all: the voxels at
+// their own width, plus the compact gradient cells when the scene's storage keeps them (the same
+// rule the render caches follow), as --info says it.
+std::string resident_text(const Volume& v, const VolumeFacts& f, GradientStorage storage) {
+    const bool cells = storage == GradientStorage::cells || (storage == GradientStorage::automatic && f.cells_fit);
+    const std::uint64_t cell_bytes = cells ? 8 * std::uint64_t(v.voxel_count()) : 0;
+    const double per_voxel = double(f.bytes + cell_bytes) / double(v.voxel_count());
+    char s[192];
+    std::snprintf(s, sizeof s, "%.0f B/voxel, %.1f MB (%s voxels, %s; %s)", per_voxel,
+                  double(f.bytes + cell_bytes) / (1024.0 * 1024.0), storage_type_name(v.voxels().type()),
+                  f.mapped ? "mapped from the file" : "in memory", cells ? "gradient cells" : "gradients on the fly");
     return s;
 }
 
@@ -136,7 +144,7 @@ bool info_pane(ExplorerState& st) {
         std::snprintf(pct, sizeof pct, "p1 %g  p50 %g  p99 %g", f.p1, f.p50, f.p99);
         row("percentiles", pct);
         row("units", value_units_name(f.units));
-        row("memory", bytes_text(f.bytes));
+        row("resident", resident_text(v, f, s.sampling.gradient_storage));
         if (v.frame_count() > 1)
             row("frames", std::to_string(v.frame_count()) + " along the fourth axis; this is frame " +
                               std::to_string(s.volume.frame));

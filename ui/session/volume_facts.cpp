@@ -1,6 +1,8 @@
 // One-entry cache of per-volume facts for the panes.
 #include "volume_facts.h"
 
+#include "core/io/mapped_voxels.h"
+#include "core/util/memory_budget.h"
 #include "core/volume/value_stats.h"
 
 namespace vs::ui {
@@ -15,6 +17,8 @@ const VolumeFacts& volume_facts(const Volume& v) {
     facts.p50 = histogram_percentile(bins, 0.5, v.range());
     facts.p99 = histogram_percentile(bins, 0.99, v.range());
     facts.bytes = std::uint64_t(v.voxels().bytes());
+    facts.mapped = io::mapped_file_of(v) != nullptr;
+    facts.cells_fit = gradient_cells_fit(v.voxel_count(), available_memory_bytes());
     return facts;
 }
 
