@@ -79,6 +79,9 @@ void apply_command_line(const CliOptions& o, Scene& scene) {
 Scene assemble_scene(const CliOptions& o, json& scene_json, std::string& base_dir) {
     if (o.scene_path.empty()) {
         scene_json = scene_to_json(default_scene());
+        // The default scene frames the head phantom (a 330 mm view); another volume is framed
+        // by its own box, unless an override says otherwise.
+        if (!o.volume_path.empty() || !o.raw.empty()) scene_json["camera"]["height"] = nullptr;
     } else {
         scene_json = read_json_input(o.scene_path, "scene file");
         base_dir = std::filesystem::path(o.scene_path).parent_path().string();
