@@ -123,12 +123,18 @@ void expect_every_type_exact() {
         SCOPED_TRACE(testing::Message() << storage_type_name(typed.voxels().type()) << " " << n.x << "x" << n.y << "x" << n.z);
         expect_on_the_fly_exact(typed, GradientMethod::central);
         expect_on_the_fly_exact(typed, GradientMethod::sobel);
-        // Widening is exact, so the kernel for T gives the float kernel's results to the bit.
+        // Widening is exact, so the kernel for T computes what the float kernel computes; the two
+        // instantiations may still round differently (the compiler is free to, for instance by
+        // fusing a multiply-add in one and not the other; in the sanitizer build they differed in
+        // the last bit), so they agree within twice the rounding each has against the exact blend.
         const GradientVolume a(typed, GradientMethod::central, GradientStorage::on_the_fly);
         const GradientVolume b(floats, GradientMethod::central, GradientStorage::on_the_fly);
+        const Rounding r(floats);
         for (const glm::vec3 p : points(typed, 200, 12)) {
             const glm::vec4 sa = a.sample<float>(p), sb = b.sample<float>(p);
-            for (int k = 0; k < 4; ++k) ASSERT_EQ(sa[k], sb[k]) << "component " << k << " at " << p.x << " " << p.y << " " << p.z;
+            for (int k = 0; k < 4; ++k)
+                ASSERT_NEAR(sa[k], sb[k], 2.0 * (k == 0 ? r.value : r.gradient))
+                    << "component " << k << " at " << p.x << " " << p.y << " " << p.z;
         }
     }
 }
