@@ -79,6 +79,15 @@ inline OverlayAndRecomposite overlay_and_recomposite(const Scene& base, const Sc
     return {std::move(overlay), render(full, full_caches, never)};
 }
 
+// After rendering `base`, the seed edit `moved` must take the overlay path and give the full
+// re-composite's image to the bit.
+inline void expect_overlay_equals_recomposite(const Scene& base, const Scene& moved) {
+    const auto [overlay, recomposite] = overlay_and_recomposite(base, moved);
+    ASSERT_EQ(overlay.stats.path, RenderPath::overlay);
+    ASSERT_EQ(recomposite.stats.path, RenderPath::recomposite);
+    EXPECT_EQ(compare_images(overlay.image, recomposite.image).max_abs, 0.0);
+}
+
 inline Scene small_head_scene(int pixels) {
     static const VolumePtr head = make_head_phantom({64, 64, 32});
     Scene s;

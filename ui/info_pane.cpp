@@ -6,6 +6,7 @@
 
 #include <imgui.h>
 
+#include "core/io/loader_support.h"
 #include "core/view/standard_views.h"
 #include "ui/panes.h"
 #include "ui/session/geometry_edits.h"
@@ -34,8 +35,8 @@ std::string triple(glm::dvec3 v, const char* format = "%g, %g, %g") {
 // their own width, plus the compact gradient cells when the scene's storage keeps them (the same
 // rule the render caches follow), as --info says it.
 std::string resident_text(const Volume& v, const VolumeFacts& f, GradientStorage storage) {
-    const bool cells = storage == GradientStorage::cells || (storage == GradientStorage::automatic && f.cells_fit);
-    const std::uint64_t cell_bytes = cells ? 8 * std::uint64_t(v.voxel_count()) : 0;
+    const bool cells = storage == GradientStorage::automatic ? f.auto_keeps_cells : storage == GradientStorage::cells;
+    const std::uint64_t cell_bytes = cells ? io::kCellBytesPerVoxel * std::uint64_t(v.voxel_count()) : 0;
     const double per_voxel = double(f.bytes + cell_bytes) / double(v.voxel_count());
     char s[192];
     std::snprintf(s, sizeof s, "%.0f B/voxel, %.1f MB (%s voxels, %s; %s)", per_voxel,

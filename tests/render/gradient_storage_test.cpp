@@ -72,10 +72,7 @@ TEST(GradientStorageRender, OverlayEqualsAFullRecompositeOnTheFly) {
     Scene base = matte_head();
     Scene moved = base;
     moved.matte.seeds = {{{28, 36, 14}, 12}};
-    const auto [overlay, recomposite] = testing::overlay_and_recomposite(base, moved);
-    ASSERT_EQ(overlay.stats.path, RenderPath::overlay);
-    ASSERT_EQ(recomposite.stats.path, RenderPath::recomposite);
-    EXPECT_EQ(compare_images(overlay.image, recomposite.image).max_abs, 0.0);
+    testing::expect_overlay_equals_recomposite(base, moved);
 }
 
 TEST(GradientStorageRender, ProgressiveAndSkippingStayExactOnTheFly) {

@@ -2,7 +2,7 @@
 #include "volume_facts.h"
 
 #include "core/io/mapped_voxels.h"
-#include "core/util/memory_budget.h"
+#include "core/march/gradient_volume.h"
 #include "core/volume/value_stats.h"
 
 namespace vs::ui {
@@ -18,7 +18,8 @@ const VolumeFacts& volume_facts(const Volume& v) {
     facts.p99 = histogram_percentile(bins, 0.99, v.range());
     facts.bytes = std::uint64_t(v.voxels().bytes());
     facts.mapped = io::mapped_file_of(v) != nullptr;
-    facts.cells_fit = gradient_cells_fit(v.voxel_count(), available_memory_bytes());
+    facts.auto_keeps_cells =
+        GradientVolume::resolve_storage(GradientStorage::automatic, v.voxel_count()) == GradientStorage::cells;
     return facts;
 }
 

@@ -15,7 +15,7 @@ struct VolumeFacts {
     double p1 = 0.0, p50 = 0.0, p99 = 0.0;  // percentiles of the values
     std::uint64_t bytes = 0;                // the voxels at their own width
     bool mapped = false;                    // the voxels are a map of the file, not a copy
-    bool cells_fit = false;                 // sampling.gradient_storage "auto" keeps cells
+    bool auto_keeps_cells = false;          // sampling.gradient_storage "auto" resolves to cells
 };
 
 // For the UI thread only: remembers the last volume asked about.
