@@ -17,6 +17,7 @@
 #include "core/io/load_volume.h"
 #include "core/io/mapped_voxels.h"
 #include "core/io/volume_info.h"
+#include "core/maps/map_choice.h"
 #include "core/render/renderer.h"
 #include "core/scene_file/scene_json.h"
 #include "core/scene_file/scene_sequence.h"
@@ -91,6 +92,24 @@ Scene assemble_scene(const CliOptions& o, json& scene_json, std::string& base_di
     apply_command_line(o, scene);
     validate_scene(scene);
     return scene;
+}
+
+bool overrides_key(const CliOptions& o, const std::string& key) {
+    for (const std::string& s : o.overrides)
+        if (s.compare(0, key.size(), key) == 0 && (s.size() == key.size() || s[key.size()] == '.' || s[key.size()] == '='))
+            return true;
+    return false;
+}
+
+// The default scene's maps are placed for the head phantom's values; a volume given with
+// --volume or --raw and no scene file starts with the maps the explorer would choose for it
+// (core/maps/map_choice.h), unless an override sets them.
+void choose_maps_for_command_line_volume(const CliOptions& o, Scene& scene) {
+    if (!o.scene_path.empty() || (o.volume_path.empty() && o.raw.empty())) return;
+    MapChoice c = choose_maps(*scene.volume.data);
+    if (!overrides_key(o, "colour_map")) scene.colour_map = std::move(c.colour);
+    if (!overrides_key(o, "opacity_map")) scene.opacity_map = std::move(c.opacity);
+    std::cerr << "vseeds-render: note: " << c.why << "\n";
 }
 
 int print_volume_info(const CliOptions& o) {
@@ -191,6 +210,7 @@ int run(const CliOptions& o) {
     std::vector<SequenceStep> steps = read_sequence(o, scene_json, base_dir);
 
     load_scene_volume(scene);
+    choose_maps_for_command_line_volume(o, scene);
     load_step_volumes(scene, steps);
     if (scene.volume.data->non_finite_count() > 0)
         std::cerr << "vseeds-render: note: " << scene.volume.data->non_finite_count()

@@ -185,4 +185,29 @@ TEST(Cli, VolumeSpacingOverrideIsSetAndNoted) {
     EXPECT_NE(bad.err.find("volume.spacing"), std::string::npos) << bad.err;
 }
 
+// The default scene's maps are placed for the head phantom (nothing below 500 is visible); a
+// volume given with --volume takes maps chosen for its own histogram, unless an override sets
+// them. samples counts what the render sampled: zero when every value is transparent.
+TEST(Cli, VolumeWithoutASceneTakesMapsChosenForIt) {
+    const std::string raw = temp("ball.raw"), out = temp("ball.png"), stats = temp("ball.json");
+    {
+        std::ofstream f(raw, std::ios::binary);
+        for (int z = 0; z < 24; ++z)
+            for (int y = 0; y < 24; ++y)
+                for (int x = 0; x < 24; ++x) {
+                    const int r2 = (x - 12) * (x - 12) + (y - 12) * (y - 12) + (z - 12) * (z - 12);
+                    f.put(char(r2 < 64 ? 100 : 0));
+                }
+    }
+    auto samples = [&](const std::string& extra) {
+        const CliRun r = run("--volume " + raw + " --raw 24,24,24:uint8 -o " + out + " --stats " + stats +
+                             " --set image.width=32 --set image.height=32 " + extra);
+        EXPECT_EQ(r.code, 0) << r.err;
+        std::ifstream in(stats);
+        return nlohmann::json::parse(in)["samples"].get<long>();
+    };
+    EXPECT_GT(samples(""), 0);
+    EXPECT_EQ(samples("--set 'opacity_map.points=[[0,0],[500,0]]'"), 0);
+}
+
 }  // namespace
