@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <type_traits>
 
 #include <glm/common.hpp>
@@ -13,6 +14,7 @@
 #include "core/scene/scene.h"
 #include "core/util/huge_page_array.h"
 #include "core/util/sse_lanes.h"
+#include "core/volume/voxel_bricks.h"
 
 namespace vs {
 
@@ -35,7 +37,11 @@ public:
     static constexpr std::size_t kMaxCellVoxels = std::size_t(1) << 31;
     // `automatic` resolves with resolve_storage(). Cells are refused (std::invalid_argument)
     // for a volume of more than kMaxCellVoxels voxels.
-    GradientVolume(const Volume& volume, GradientMethod method, GradientStorage storage = GradientStorage::cells);
+    // `bricks` (of this volume's voxels), when given, are what the on-the-fly fetch reads for
+    // interior cells with central differences (bit-identical to the linear voxels; ignored
+    // with cells or Sobel). The GradientVolume keeps them alive.
+    GradientVolume(const Volume& volume, GradientMethod method, GradientStorage storage = GradientStorage::cells,
+                   std::shared_ptr<const VoxelBricks> bricks = nullptr);
 
     // cells or on_the_fly: `automatic` keeps cells exactly when gradient_cells_fit() says they
     // fit the memory available now.
@@ -91,6 +97,8 @@ public:
     const CellQuantisation& quantisation() const { return quant_; }
     // The cells' bytes: 0 on the fly.
     std::size_t bytes() const { return cells_.size() * sizeof(CompactCell); }
+    // The bricks the on-the-fly fetch reads, or null (core/README.md, Volumes).
+    const VoxelBricks* bricks() const { return bricks_.get(); }
 
 private:
     glm::dvec4 sample_exact(glm::ivec3 i0, glm::dvec3 f) const;
@@ -152,6 +160,7 @@ private:
     HugePageArray<CompactCell> cells_;
     LanesKernel on_the_fly_lanes_ = nullptr;
     const void* voxels_ = nullptr;  // on the fly: the Volume's first voxel
+    std::shared_ptr<const VoxelBricks> bricks_;  // on the fly with central differences, if given
     glm::vec3 inv2h_;               // 1 / (2 spacing)
 };
 
