@@ -159,10 +159,19 @@ int main(int argc, char** argv) {
     app.add_option("--gradient-storage", storage_name,
                    "sampling.gradient_storage for every scene: compare cells with on_the_fly (default auto)")
         ->check(CLI::IsMember(storage_names));
+    std::string bricks_name = "auto";
+    std::vector<std::string> brick_names;
+    for (const auto& [name, value] : vs::enum_names(vs::BrickLayout{})) brick_names.emplace_back(name);
+    app.add_option("--bricks", bricks_name,
+                   "sampling.bricks for every scene: compare on with off under --gradient-storage on_the_fly (default auto)")
+        ->check(CLI::IsMember(brick_names));
     CLI11_PARSE(app, argc, argv);
     vs::GradientStorage storage = vs::GradientStorage::automatic;
     for (const auto& [name, value] : vs::enum_names(vs::GradientStorage{}))
         if (storage_name == name) storage = value;
+    vs::BrickLayout bricks = vs::BrickLayout::automatic;
+    for (const auto& [name, value] : vs::enum_names(vs::BrickLayout{}))
+        if (bricks_name == name) bricks = value;
 
     const auto start = std::chrono::steady_clock::now();
     const std::string mode = smoke ? "smoke" : quick ? "quick" : "full";
@@ -183,7 +192,8 @@ int main(int argc, char** argv) {
     r.notes.push_back("scenes: step 0.5 voxel, 16-bit cache, central gradients, shading on (ka 0.1, kd 0.7, ks 0.2, "
                       "m 10, headlight), depth cue off, linear opacity, matte on with one seed; repeats: " +
                       std::to_string(plan.repeats.warmup) + " warm-up, then " + std::to_string(plan.repeats.min_runs) +
-                      ".." + std::to_string(plan.repeats.max_runs) + " counted; gradient storage " + storage_name);
+                      ".." + std::to_string(plan.repeats.max_runs) + " counted; gradient storage " + storage_name +
+                      ", bricks " + bricks_name);
 
     std::optional<VtkRunner> vtk;
     if (plan.vtk && !no_vtk) {
@@ -203,6 +213,7 @@ int main(int argc, char** argv) {
         for (const SceneSpec& spec : plan.scenes)
             if (auto b = build_scene(spec, r.notes)) {
                 b->scene.sampling.gradient_storage = storage;
+                b->scene.sampling.bricks = bricks;
                 run_scene(plan, *b, vtk ? &*vtk : nullptr, r);
             }
     } catch (const PathMismatch& e) {

@@ -196,6 +196,13 @@ CellQuantisation quantisation_for(const Volume& v, const GradientOperator& op, b
 
 }  // namespace
 
+bool GradientVolume::wants_bricks(BrickLayout layout, GradientStorage resolved, GradientMethod method,
+                                  std::uint64_t voxels, StorageType type) {
+    if (resolved != GradientStorage::on_the_fly || method != GradientMethod::central) return false;
+    return layout == BrickLayout::on ||
+           (layout == BrickLayout::automatic && VoxelBricks::auto_fits(voxels, type, available_memory_bytes()));
+}
+
 GradientVolume::GradientVolume(const Volume& v, GradientMethod method, GradientStorage storage,
                                std::shared_ptr<const VoxelBricks> bricks)
     : op_(v, method), dims_(v.dims()),

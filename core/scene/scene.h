@@ -56,6 +56,9 @@ enum class GradientMethod { central, sobel };
 // Where the float path's gradients come from (core/README.md, Sampling): compact cells built
 // once, or the voxels themselves at every sample; automatic keeps cells when they fit.
 enum class GradientStorage { automatic, cells, on_the_fly };
+// Whether the on-the-fly fetch reads a bricked copy of the voxels (core/README.md, Volumes):
+// automatic bricks exactly where it pays (on the fly, central differences, a large volume).
+enum class BrickLayout { automatic, off, on };
 
 struct SamplingSettings {
     double step = 0.5;  // in voxel steps dt0
@@ -63,6 +66,7 @@ struct SamplingSettings {
     GradientMethod gradient = GradientMethod::central;
     bool preintegrated = false;  // classify segments by their end values (core/README.md, Classification)
     GradientStorage gradient_storage = GradientStorage::automatic;
+    BrickLayout bricks = BrickLayout::automatic;  // changes where voxels are read, never a sample
     bool operator==(const SamplingSettings&) const = default;
 };
 
