@@ -3,6 +3,7 @@
 
 #include "core/march/gradient_volume.h"
 #include "core/march/skip_grid.h"
+#include "core/render/render_caches.h"
 
 namespace vs::bench {
 
@@ -12,7 +13,12 @@ MemoryRow measure_memory(const BenchScene& b) {
     row.scene = b.name;
     row.voxels = volume.voxel_count();
     row.values = volume.voxels().bytes();
-    row.cells = GradientVolume(volume, b.scene.sampling.gradient, b.scene.sampling.gradient_storage).bytes();
+    // Through the render caches, so the bricks are decided and built as a render builds them.
+    RenderCachesImpl caches;
+    const GradientVolume& g =
+        caches.gradient(volume, b.scene.sampling.gradient, b.scene.sampling.gradient_storage, b.scene.sampling.bricks);
+    row.cells = g.bytes();
+    row.bricks = g.bricks() ? g.bricks()->bytes() : 0;
     row.skip = BlockRanges(volume).bytes();
     return row;
 }
