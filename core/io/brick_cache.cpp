@@ -88,7 +88,7 @@ VoxelBricks map_bricks(const Volume& volume, const std::string& path, std::uint6
 void write_cache_file(const Volume& volume, const Header& header, const std::string& path,
                       const BrickBuildControl& control) {
     const std::string tmp = atomic_temporary_name(path, long(::getpid()));
-    const int fd = ::open(tmp.c_str(), O_RDWR | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    int fd = ::open(tmp.c_str(), O_RDWR | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
     if (fd < 0) throw failure("cannot create " + tmp);
     void* map = MAP_FAILED;
     const std::size_t total = kHeaderBytes + header.payload_bytes;
@@ -106,19 +106,13 @@ void write_cache_file(const Volume& volume, const Header& header, const std::str
         // The header goes last: a file cut short by a crash has none, and is rebuilt.
         if (::pwrite(fd, &header, sizeof header, 0) != ssize_t(sizeof header) || ::fdatasync(fd) != 0)
             throw failure("cannot write the header of " + tmp);
-        if (::close(fd) != 0) {
-            ::unlink(tmp.c_str());
-            throw failure("cannot close " + tmp);
-        }
-        if (::rename(tmp.c_str(), path.c_str()) != 0) {
-            const int e = errno;
-            ::unlink(tmp.c_str());
-            errno = e;
-            throw failure("cannot rename " + tmp + " to " + path);
-        }
+        const int closed = ::close(fd);
+        fd = -1;  // closed either way: its number may be another thread's file now
+        if (closed != 0) throw failure("cannot close " + tmp);
+        if (::rename(tmp.c_str(), path.c_str()) != 0) throw failure("cannot rename " + tmp + " to " + path);
     } catch (...) {
         if (map != MAP_FAILED) ::munmap(map, total);
-        if (fcntl(fd, F_GETFD) != -1) ::close(fd);
+        if (fd >= 0) ::close(fd);
         ::unlink(tmp.c_str());
         throw;
     }
