@@ -157,9 +157,9 @@ int main(int argc, char** argv) {
     std::vector<std::string> storage_names;
     for (const auto& [name, value] : vs::enum_names(vs::GradientStorage{})) storage_names.emplace_back(name);
     app.add_option("--gradient-storage", storage_name,
-                   "sampling.gradient_storage for every scene: compare cells with on_the_fly (default auto)")
+                   "sampling.gradient_storage for every scene: compare cells with on_the_fly (default off)")
         ->check(CLI::IsMember(storage_names));
-    std::string bricks_name = "auto";
+    std::string bricks_name = "off";
     std::vector<std::string> brick_names;
     for (const auto& [name, value] : vs::enum_names(vs::BrickLayout{})) brick_names.emplace_back(name);
     app.add_option("--bricks", bricks_name,
@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
     vs::GradientStorage storage = vs::GradientStorage::automatic;
     for (const auto& [name, value] : vs::enum_names(vs::GradientStorage{}))
         if (storage_name == name) storage = value;
-    vs::BrickLayout bricks = vs::BrickLayout::automatic;
+    vs::BrickLayout bricks = vs::BrickLayout::off;
     for (const auto& [name, value] : vs::enum_names(vs::BrickLayout{}))
         if (bricks_name == name) bricks = value;
 

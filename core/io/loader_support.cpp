@@ -2,7 +2,6 @@
 #include "core/io/loader_support.h"
 
 #include "core/util/memory_budget.h"
-#include "core/volume/voxel_bricks.h"
 
 #include <algorithm>
 #include <bit>
@@ -66,10 +65,7 @@ std::size_t checked_voxel_count(const LoadContext& ctx, std::int64_t nx, std::in
 
 std::uint64_t resident_bytes_per_voxel(StorageType storage, std::uint64_t voxels,
                                        std::optional<std::uint64_t> available) {
-    if (gradient_cells_fit(voxels, available)) return storage_type_size(storage) + kCellBytesPerVoxel;
-    // On the fly; where "auto" bricks them, the bricked copy too.
-    return storage_type_size(storage) +
-           (VoxelBricks::auto_fits(voxels, storage, available) ? VoxelBricks::bytes_per_voxel_rounded_up(storage) : 0);
+    return storage_type_size(storage) + (gradient_cells_fit(voxels, available) ? kCellBytesPerVoxel : 0);
 }
 
 std::optional<std::string> volume_memory_shortfall(std::int64_t nx, std::int64_t ny, std::int64_t nz,

@@ -62,8 +62,7 @@ std::size_t checked_voxel_count(const LoadContext& ctx, std::int64_t nx, std::in
 inline constexpr std::uint64_t kCellBytesPerVoxel = 8;
 // What a volume of `voxels` voxels stored as `storage` costs resident once it renders, besides
 // the sample cache: the voxels at their own width, plus the cells when gradient_cells_fit says
-// they are kept (core/util/memory_budget.h), else the bricked copy sampling.bricks "auto" makes
-// at that size (core/volume/voxel_bricks.h, rounded up to whole bytes). A mapped file counts at full width too: rendering
+// they are kept (core/util/memory_budget.h). A mapped file counts at full width too: rendering
 // reads every voxel, so all its pages become resident, and though the page cache may drop them
 // again under pressure, a volume whose pages keep being dropped renders at disk speed.
 std::uint64_t resident_bytes_per_voxel(StorageType storage, std::uint64_t voxels,

@@ -76,11 +76,8 @@ std::string resident_line(const Volume& volume) {
     const std::uint64_t value_bytes = storage_type_size(type);
     std::ostringstream out;
     out << "resident:    " << per_voxel << " bytes per voxel to render (" << value_bytes << " for the voxels";
-    if (per_voxel == value_bytes + io::kCellBytesPerVoxel)
+    if (per_voxel > value_bytes)
         out << ", " << io::kCellBytesPerVoxel << " for the compact value and gradient cells";
-    else if (per_voxel > value_bytes)
-        out << ", " << per_voxel - value_bytes
-            << " for the bricked copy the gradients are computed from (sampling.bricks auto)";
     else
         out << "; no gradient cells at this size: gradients are computed from the voxels";
     out << "), " << std::fixed << std::setprecision(1) << double(voxels * per_voxel) / (1024.0 * 1024.0)

@@ -196,11 +196,8 @@ CellQuantisation quantisation_for(const Volume& v, const GradientOperator& op, b
 
 }  // namespace
 
-bool GradientVolume::wants_bricks(BrickLayout layout, GradientStorage resolved, GradientMethod method,
-                                  std::uint64_t voxels, StorageType type) {
-    if (resolved != GradientStorage::on_the_fly || method != GradientMethod::central) return false;
-    return layout == BrickLayout::on ||
-           (layout == BrickLayout::automatic && VoxelBricks::auto_fits(voxels, type, available_memory_bytes()));
+bool GradientVolume::wants_bricks(BrickLayout layout, GradientStorage resolved, GradientMethod method) {
+    return layout == BrickLayout::on && resolved == GradientStorage::on_the_fly && method == GradientMethod::central;
 }
 
 GradientVolume::GradientVolume(const Volume& v, GradientMethod method, GradientStorage storage,

@@ -47,10 +47,9 @@ public:
     // fit the memory available now.
     static GradientStorage resolve_storage(GradientStorage storage, std::uint64_t voxels);
     // Whether the on-the-fly fetch should read bricks (core/README.md, Volumes): never with
-    // cells or Sobel (they read no voxels per sample, or not through the bricked kernel); `on`
-    // always otherwise; `automatic` when VoxelBricks::auto_fits says so for the memory available now.
-    static bool wants_bricks(BrickLayout layout, GradientStorage resolved, GradientMethod method,
-                             std::uint64_t voxels, StorageType type);
+    // cells or Sobel (they read no voxels per sample, or not through the bricked kernel), and
+    // only when asked for (`on`).
+    static bool wants_bricks(BrickLayout layout, GradientStorage resolved, GradientMethod method);
     GradientStorage storage() const { return on_the_fly_ ? GradientStorage::on_the_fly : GradientStorage::cells; }
 
     // Trilinear interpolation at a voxel-space point, clamped to the data box. T is float for

@@ -14,7 +14,7 @@ const GradientVolume& RenderCachesImpl::gradient(const Volume& volume, GradientM
         // Resolved once here, so that the bricks follow the storage actually chosen.
         const GradientStorage resolved = GradientVolume::resolve_storage(storage, volume.voxel_count());
         std::shared_ptr<const VoxelBricks> use;
-        if (GradientVolume::wants_bricks(bricks, resolved, method, volume.voxel_count(), volume.voxels().type())) {
+        if (GradientVolume::wants_bricks(bricks, resolved, method)) {
             if (!bricks_ || bricks_volume_id_ != volume.id()) {
                 bricks_.reset();
                 // Mapped voxels: from the brick cache file, written on first use (core/README.md,
@@ -50,6 +50,7 @@ RenderCaches::~RenderCaches() = default;
 std::size_t RenderCaches::sample_cache_bytes() const {
     return impl_->samples.complete ? impl_->samples.bytes() : 0;
 }
+const std::string& RenderCaches::bricks_note() const { return impl_->bricks_note(); }
 void RenderCaches::clear() {
     // The old caches go first, so their blocks are free for the new ones to reuse warm.
     impl_.reset();

@@ -20,7 +20,7 @@ public:
     // `bricks` says whether its on-the-fly fetch reads a bricked copy of the voxels, built
     // (or mapped from the brick cache file) once per volume.
     const GradientVolume& gradient(const Volume& volume, GradientMethod method, GradientStorage storage,
-                                   BrickLayout bricks = BrickLayout::automatic);
+                                   BrickLayout bricks = BrickLayout::off);
 
     // Why the bricks of the current volume are not in their cache file (an unwritable folder,
     // a full disk), or empty.
@@ -38,7 +38,7 @@ private:
     std::uint64_t gradient_volume_id_ = 0;
     GradientMethod gradient_method_ = GradientMethod::central;
     GradientStorage gradient_storage_ = GradientStorage::automatic;
-    BrickLayout gradient_bricks_ = BrickLayout::automatic;
+    BrickLayout gradient_bricks_ = BrickLayout::off;
     std::unique_ptr<GradientVolume> gradient_;
     std::uint64_t bricks_volume_id_ = 0;
     std::shared_ptr<const VoxelBricks> bricks_;

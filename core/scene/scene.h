@@ -57,8 +57,8 @@ enum class GradientMethod { central, sobel };
 // once, or the voxels themselves at every sample; automatic keeps cells when they fit.
 enum class GradientStorage { automatic, cells, on_the_fly };
 // Whether the on-the-fly fetch reads a bricked copy of the voxels (core/README.md, Volumes):
-// automatic bricks exactly where it pays (on the fly, central differences, a large volume).
-enum class BrickLayout { automatic, off, on };
+// off by default, since measured the bricks gain at most 7% and cost a slow first open.
+enum class BrickLayout { off, on };
 
 struct SamplingSettings {
     double step = 0.5;  // in voxel steps dt0
@@ -66,7 +66,7 @@ struct SamplingSettings {
     GradientMethod gradient = GradientMethod::central;
     bool preintegrated = false;  // classify segments by their end values (core/README.md, Classification)
     GradientStorage gradient_storage = GradientStorage::automatic;
-    BrickLayout bricks = BrickLayout::automatic;  // changes where voxels are read, never a sample
+    BrickLayout bricks = BrickLayout::off;  // changes where voxels are read, never a sample
     bool operator==(const SamplingSettings&) const = default;
 };
 

@@ -90,8 +90,7 @@ const SceneField kFields[] = {
      "\"on_the_fly\""},
     {"sampling.bricks", member([](Scene& s) -> auto& { return s.sampling.bricks; }), I::none,
      "on-the-fly gradients read a bricked copy of the voxels (bit-identical samples; 1.31x the voxels' bytes, "
-     "cached in a file for mapped volumes); auto: on from 2^30 voxels when they take at most a quarter of the "
-     "available memory",
+     "cached in a file for mapped volumes); off by default: at most 7% faster, and a slow first open",
      "\"on\""},
     {"sampling.preintegrated", member([](Scene& s) -> auto& { return s.sampling.preintegrated; }), I::composite,
      "classify each segment by the values at its two ends (pre-integration): sharp maps at coarse steps",
@@ -186,7 +185,7 @@ constexpr std::pair<const char*, GradientMethod> kGradients[] = {{"central", Gra
 constexpr std::pair<const char*, GradientStorage> kGradientStorages[] = {
     {"auto", GradientStorage::automatic}, {"cells", GradientStorage::cells}, {"on_the_fly", GradientStorage::on_the_fly}};
 constexpr std::pair<const char*, BrickLayout> kBrickLayouts[] = {
-    {"auto", BrickLayout::automatic}, {"off", BrickLayout::off}, {"on", BrickLayout::on}};
+    {"off", BrickLayout::off}, {"on", BrickLayout::on}};
 constexpr std::pair<const char*, ColourSpace> kSpaces[] = {{"rgb", ColourSpace::rgb}, {"oklab", ColourSpace::oklab}};
 constexpr std::pair<const char*, OpacityInterpolation> kInterpolations[] = {
     {"linear", OpacityInterpolation::linear}, {"monotone-cubic", OpacityInterpolation::monotone_cubic}};

@@ -37,22 +37,6 @@ public:
     static constexpr std::ptrdiff_t kRow = kSide, kSlice = std::ptrdiff_t(kSide) * kSide;
     static constexpr std::size_t kBrickElements = std::size_t(kSide) * kSide * kSide;
 
-    // sampling.bricks "auto" bricks on-the-fly volumes from this many voxels on (1024^3), where
-    // the measurement showed a gain (core/README.md, Volumes), when auto_fits says so.
-    static constexpr std::uint64_t kAutoVoxels = std::uint64_t(1) << 30;
-    // Whether "auto" bricks `voxels` voxels of `type`: from kAutoVoxels on, when the bricks take
-    // at most a quarter of the `available` memory (as the gradient cells' rule); never when the
-    // available memory is unknown. An accelerator must not make a volume too big to open.
-    static bool auto_fits(std::uint64_t voxels, StorageType type, std::optional<std::uint64_t> available) {
-        return voxels >= kAutoVoxels && available && voxels * bytes_per_voxel_rounded_up(type) <= *available / 4;
-    }
-    // Bytes per voxel the bricks of `type` take, rounded up (the apron and the bricks cut at
-    // the borders make it more than the voxels' own width: (B + 3)^3 / B^3 of it and more).
-    static std::uint64_t bytes_per_voxel_rounded_up(StorageType type) {
-        const std::uint64_t per_brick = std::uint64_t(storage_type_size(type)) * kBrickElements;
-        const std::uint64_t cells = std::uint64_t(kBrick) * kBrick * kBrick;
-        return (per_brick + cells - 1) / cells;
-    }
 
     // The number of bricks along each axis, and the elements all of them hold, for `dims`.
     static glm::ivec3 brick_counts(glm::ivec3 dims);

@@ -106,19 +106,17 @@ TEST(BrickCache, ACorruptCacheFileIsRebuilt) {
     expect_same_bricks(cut.bricks, *v);
 }
 
+// A folder under /proc cannot be created, not even by root (who writes into read-only folders,
+// so a chmod-ed folder would test nothing when the tests run as root, as in CI).
 TEST(BrickCache, AnUnwritableFolderFallsBackToMemoryWithANote) {
-    if (::geteuid() == 0) GTEST_SKIP() << "root writes into read-only folders";
     TempDir dir;
-    const std::string cache = dir.file("locked");
-    fs::create_directories(cache);
-    fs::permissions(cache, fs::perms::owner_read | fs::perms::owner_exec);
+    const std::string cache = "/proc/vseeds_bricks_locked";
     const VolumePtr v = mapped_volume(dir.file("v.raw"));
     const io::CachedBricks b = io::cached_bricks(*v, cache);
-    fs::permissions(cache, fs::perms::owner_all);
     EXPECT_FALSE(b.mapped);
     EXPECT_FALSE(b.bricks.is_borrowed());
     EXPECT_NE(b.note.find("in memory"), std::string::npos) << b.note;
-    EXPECT_NE(b.note.find("locked"), std::string::npos) << b.note;
+    EXPECT_NE(b.note.find("vseeds_bricks_locked"), std::string::npos) << b.note;
     expect_same_bricks(b.bricks, *v);
 }
 

@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cmath>
 #include <filesystem>
 #include <limits>
 
@@ -11,7 +10,6 @@
 #include "core/io/loader_support.h"
 #include "core/io/mapped_voxels.h"
 #include "core/io/volume_info.h"
-#include "core/volume/voxel_bricks.h"
 #include "io_test_helpers.h"
 
 namespace vs {
@@ -292,17 +290,10 @@ TEST(MappedLoaders, ResidentBytesFollowTheStorageAndTheCellRule) {
     const std::uint64_t plenty = std::uint64_t(64) << 30;
     EXPECT_EQ(io::resident_bytes_per_voxel(StorageType::u8, 1000, plenty), 1 + io::kCellBytesPerVoxel);
     EXPECT_EQ(io::resident_bytes_per_voxel(StorageType::f32, 1000, plenty), 4 + io::kCellBytesPerVoxel);
-    // 1024^3 voxels would need 8 GiB of cells, beyond the 2 GiB the rule allows: the voxels
-    // and, at this size, their bricked copy: 2 (B + 3)^3 / B^3 bytes, rounded up.
+    // 1024^3 voxels would need 8 GiB of cells, beyond the 2 GiB the rule allows: the voxels alone.
     const std::uint64_t giga_voxels = std::uint64_t(1) << 30;
-    const double b = VoxelBricks::kBrick, bricked = 2.0 * (b + 3) * (b + 3) * (b + 3) / (b * b * b);
-    const std::uint64_t with_bricks = 2u + std::uint64_t(std::ceil(bricked));
-    EXPECT_EQ(io::resident_bytes_per_voxel(StorageType::u16, giga_voxels, plenty), with_bricks);
-    // Bricks at most a quarter of the memory available, and none when that is unknown.
-    EXPECT_EQ(io::resident_bytes_per_voxel(StorageType::u16, giga_voxels, std::uint64_t(8) << 30), 2u);
+    EXPECT_EQ(io::resident_bytes_per_voxel(StorageType::u16, giga_voxels, plenty), 2u);
     EXPECT_EQ(io::resident_bytes_per_voxel(StorageType::u16, giga_voxels, std::nullopt), 2u);
-    // Below the bricks' threshold, on the fly: the voxels alone.
-    EXPECT_EQ(io::resident_bytes_per_voxel(StorageType::u16, giga_voxels - 1, std::uint64_t(1) << 30), 2u);
 }
 
 }  // namespace
