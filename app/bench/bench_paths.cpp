@@ -1,6 +1,8 @@
 // Runs the path measures in sequence on one RenderCaches so the renderer picks each path itself.
 #include "bench_paths.h"
 
+#include <algorithm>
+
 #include "core/render/renderer.h"
 
 namespace vs::bench {
@@ -20,7 +22,8 @@ const std::vector<MeasureSpec>& measure_specs() {
     return specs;
 }
 
-std::vector<PathRow> measure_paths(const BenchScene& b, int size, const Repeats& repeats) {
+std::vector<PathRow> measure_paths(const BenchScene& b, int size, const Repeats& repeats,
+                                   const std::vector<std::string>& only) {
     Scene base = b.scene;
     set_image_size(base, size, size);
     Scene scene = base;
@@ -28,6 +31,7 @@ std::vector<PathRow> measure_paths(const BenchScene& b, int size, const Repeats&
     std::vector<PathRow> rows;
     for (const MeasureSpec& m : measure_specs()) {
         const std::string measure = m.measure;
+        if (!only.empty() && measure != "fresh" && std::find(only.begin(), only.end(), measure) == only.end()) continue;
         Edit edit;
         if (measure == "cold") edit = [&](Scene&) { caches.clear(); };
         else if (measure == "fresh" || measure == "drag_uncached" || measure == "first_level") edit = [&](Scene& s) { toggle_camera(s, base); };
@@ -53,6 +57,7 @@ std::vector<PathRow> measure_paths(const BenchScene& b, int size, const Repeats&
         row.cache_bytes = t.last_stats.cache_bytes;
         row.pixels = t.last_stats.pixels_recomputed;
         row.samples = t.last_stats.samples;
+        row.visited = t.last_stats.samples_visited;
         rows.push_back(row);
     }
     return rows;

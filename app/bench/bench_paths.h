@@ -19,6 +19,7 @@ struct PathRow {
     std::size_t cache_bytes = 0;
     std::uint64_t pixels = 0;  // pixels recomputed by the last counted render
     std::uint64_t samples = 0;  // samples the last counted render took fresh (the lazy cache's work)
+    std::uint64_t visited = 0;  // samples the last counted render composited (fresh or from the cache)
 };
 
 // The measures in the order they run, with the renderer path each must take.
@@ -30,7 +31,9 @@ struct MeasureSpec {
 const std::vector<MeasureSpec>& measure_specs();
 
 // Runs every measure on `b` at size x size with one RenderCaches (the cold measure clears it
-// before each render, so it includes building the gradient volume).
-std::vector<PathRow> measure_paths(const BenchScene& b, int size, const Repeats& repeats);
+// before each render, so it includes building the gradient volume). A non-empty `only` keeps
+// just those measures, and "fresh", which fills the cache the edits after it need.
+std::vector<PathRow> measure_paths(const BenchScene& b, int size, const Repeats& repeats,
+                                   const std::vector<std::string>& only = {});
 
 }  // namespace vs::bench

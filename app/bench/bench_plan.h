@@ -30,6 +30,7 @@ struct Plan {
     int vtk_repeats = 5;
     int big = 0;        // edge of the big-volume case (0: none), rendered at big_image^2
     int big_image = 512;
+    std::vector<std::string> measures;  // only these path measures (and "fresh"); empty: all
 };
 
 // The plan for `mode`; `cthead` is the CT head's path (skipped by the run if it will not load).

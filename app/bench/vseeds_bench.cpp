@@ -80,8 +80,11 @@ void run_scene(const Plan& plan, const BenchScene& b, VtkRunner* vtk, BenchResul
     for (const int size : plan.sizes) {
         std::printf("%s at %dx%d: interactive paths\n", b.name.c_str(), size, size);
         std::fflush(stdout);
-        for (const PathRow& row : measure_paths(b, size, plan.repeats)) {
-            std::printf("  %-20s %-11s %9.1f ms  (n=%d)\n", row.measure.c_str(), to_string(row.path), row.ms.median, row.ms.n);
+        for (const PathRow& row : measure_paths(b, size, plan.repeats, plan.measures)) {
+            // CPU ns per composited sample: the re-composite's and overlay's cost model.
+            const double ns = row.visited > 0 ? row.cpu.median * 1e6 / double(row.visited) : 0.0;
+            std::printf("  %-20s %-11s %9.1f ms  %9.1f ms CPU  %6.2f ns CPU/visited sample  (n=%d)\n",
+                        row.measure.c_str(), to_string(row.path), row.ms.median, row.cpu.median, ns, row.ms.n);
             r.paths.push_back(row);
         }
     }
@@ -159,6 +162,10 @@ int main(int argc, char** argv) {
     app.add_option("--gradient-storage", storage_name,
                    "sampling.gradient_storage for every scene: compare cells with on_the_fly (default auto)")
         ->check(CLI::IsMember(storage_names));
+    bool preintegrated = false;
+    app.add_flag("--preintegrated", preintegrated, "sampling.preintegrated on for every scene's path measures");
+    std::vector<std::string> measures;
+    app.add_option("--measures", measures, "only these path measures (fresh always runs: it fills the cache)");
     CLI11_PARSE(app, argc, argv);
     vs::GradientStorage storage = vs::GradientStorage::automatic;
     for (const auto& [name, value] : vs::enum_names(vs::GradientStorage{}))
@@ -170,6 +177,7 @@ int main(int argc, char** argv) {
     if (!sizes.empty()) plan.sizes = sizes;
     if (!sweep_only.empty()) plan.sweep_scenes = sweep_only;
     if (big >= 0) plan.big = big;
+    plan.measures = measures;
     if (!only.empty())
         std::erase_if(plan.scenes, [&](const SceneSpec& s) { return std::find(only.begin(), only.end(), s.name) == only.end(); });
     if (assets.empty() && mode == "full" && !no_assets) assets = VSEEDS_SOURCE_DIR "/assets/bench";
@@ -203,6 +211,7 @@ int main(int argc, char** argv) {
         for (const SceneSpec& spec : plan.scenes)
             if (auto b = build_scene(spec, r.notes)) {
                 b->scene.sampling.gradient_storage = storage;
+                if (preintegrated) b->scene.sampling.preintegrated = true;
                 run_scene(plan, *b, vtk ? &*vtk : nullptr, r);
             }
     } catch (const PathMismatch& e) {

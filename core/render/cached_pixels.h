@@ -164,8 +164,9 @@ glm::vec3 composite_cached(Frame& f, const Sample*, const Ray& ray, std::size_t 
         } else if (!clear()) {
             float prev = 0.0f, prev_shade = 0.0f;
             if (tables.preintegrated && c0 > 0) prev = front(prev_shade);
-            general_lanes(*f.setup, st, cache, cache.chunk_samples<Sample>(e), int(c0), n, tables, last, prev,
-                          prev_shade, lanes);
+            const bool in_seed_span = int(c0) < st.seed_hi && int(end) > st.seed_lo;
+            general_lanes(*f.setup, st, cache, cache.chunk_samples<Sample>(e), int(c0), n, tables, last, in_seed_span,
+                          prev, prev_shade, lanes);
             acc.apply(lanes.composite());
             visited += std::uint64_t(n);
         }
