@@ -120,6 +120,18 @@ inline void unpack_samples(const SampleCache& cache, const Sample* samples, int 
 // give up), and tables are indexed from their base pointer with plain ints.
 namespace lanes {
 
+#if defined(__SSE2__)
+// a + (b - a) t as one FMA where there is one (the table reads' lerps were a third of their
+// arithmetic as a multiply and an add).
+[[gnu::always_inline]] inline __m128 lerp(__m128 a, __m128 b, __m128 t) {
+#if defined(__FMA__)
+    return _mm_fmadd_ps(_mm_sub_ps(b, a), t, a);
+#else
+    return sse::lerp(a, b, t);
+#endif
+}
+#endif
+
 // Rows of an (r, g, b, a) table of ClassificationTable::kSize entries, linearly interpolated
 // at n values (index (value - lo) * scale, clamped), into four arrays.
 //
@@ -147,7 +159,7 @@ inline void table_rows(const float* __restrict value, const float* __restrict ro
     int j = 0;
 #if defined(__SSE2__)
     auto lerp_row = [&](int k) {
-        return sse::lerp(_mm_loadu_ps(rows + row[k]), _mm_loadu_ps(rows + row[k] + 4), _mm_set1_ps(frac[k]));
+        return lerp(_mm_loadu_ps(rows + row[k]), _mm_loadu_ps(rows + row[k] + 4), _mm_set1_ps(frac[k]));
     };
     j = sse::store_rows_as_columns(lerp_row, n, r, g, b, a);
 #endif
@@ -161,38 +173,43 @@ inline void table_rows(const float* __restrict value, const float* __restrict ro
     }
 }
 
-// Rows of a PreintegrationTable's (r, g, b, a) table at n (front, back) pairs, bilinearly
-// interpolated, into four arrays: as table_rows, with four row loads a pair (two adjacent
-// in each of two rows of the table).
-inline void pair_rows(const float* __restrict front, const float* __restrict back, const float* __restrict rows,
-                      int size, float lo, float scale, float* __restrict r, float* __restrict g,
-                      float* __restrict b, float* __restrict a, int n) {
+// Rows of a PreintegrationTable's (r, g, b, a) table at the n segments (value[j - 1],
+// value[j]) (`prev` standing for value[-1]), bilinearly interpolated, into four arrays: as
+// table_rows, with four row loads a pair (two adjacent in each of two rows of the table). A
+// segment's front is the segment before's back, so each value's node and fraction are found
+// once.
+inline void pair_rows(float prev, const float* __restrict value, const float* __restrict rows, int size, float lo,
+                      float scale, float* __restrict r, float* __restrict g, float* __restrict b,
+                      float* __restrict a, int n) {
     const float top = float(size - 1);
     const int stride = 4 * size;
-    alignas(64) int base[SampleCache::kChunk];
-    alignas(64) float ffront[SampleCache::kChunk], fback[SampleCache::kChunk];
-    for (int j = 0; j < n; ++j) {
-        float x = (front[j] - lo) * scale;
+    // The segments' ends, prev first, and the node and fraction of each.
+    alignas(64) float ends[SampleCache::kChunk + 1];
+    alignas(64) int node[SampleCache::kChunk + 1];
+    alignas(64) float frac[SampleCache::kChunk + 1];
+    ends[0] = prev;
+    for (int j = 0; j < n; ++j) ends[j + 1] = value[j];
+    for (int j = 0; j <= n; ++j) {
+        float x = (ends[j] - lo) * scale;
         x = x > 0.0f ? x : 0.0f;  // NaN-safe: NaN becomes 0
         x = x > top ? top : x;
-        float y = (back[j] - lo) * scale;
-        y = y > 0.0f ? y : 0.0f;
-        y = y > top ? top : y;
-        int i = int(x), k = int(y);
+        int i = int(x);
         i = i < size - 2 ? i : size - 2;
-        k = k < size - 2 ? k : size - 2;
-        base[j] = i * stride + 4 * k;
-        ffront[j] = x - float(i);
-        fback[j] = y - float(k);
+        node[j] = i;
+        frac[j] = x - float(i);
     }
+    alignas(64) int base[SampleCache::kChunk];
+    for (int j = 0; j < n; ++j) base[j] = node[j] * stride + 4 * node[j + 1];
+    const float* ffront = frac;
+    const float* fback = frac + 1;
     int j = 0;
 #if defined(__SSE2__)
     auto lerp_pair = [&](int q) {
         const float* p = rows + base[q];
         const __m128 fb = _mm_set1_ps(fback[q]);
-        const __m128 near = sse::lerp(_mm_loadu_ps(p), _mm_loadu_ps(p + 4), fb);
-        const __m128 far = sse::lerp(_mm_loadu_ps(p + stride), _mm_loadu_ps(p + stride + 4), fb);
-        return sse::lerp(near, far, _mm_set1_ps(ffront[q]));
+        const __m128 near = lerp(_mm_loadu_ps(p), _mm_loadu_ps(p + 4), fb);
+        const __m128 far = lerp(_mm_loadu_ps(p + stride), _mm_loadu_ps(p + stride + 4), fb);
+        return lerp(near, far, _mm_set1_ps(ffront[q]));
     };
     j = sse::store_rows_as_columns(lerp_pair, n, r, g, b, a);
 #endif
@@ -210,12 +227,6 @@ inline void pair_rows(const float* __restrict front, const float* __restrict bac
         b[j] = out[2];
         a[j] = out[3];
     }
-}
-
-// Each sample's front value: the sample before it, `prev` for the first.
-inline void front_values(const float* __restrict value, float prev, float* __restrict front, int n) {
-    front[0] = prev;
-    for (int j = 1; j < n; ++j) front[j] = value[j - 1];
 }
 
 // Each segment's shade: the mean of its two ends' (`prev` before the first), the trapezoid
@@ -296,10 +307,8 @@ void plain_lanes(const SampleCache& cache, const Sample* samples, int n, const C
     if (n <= 0) __builtin_unreachable();  // a chunk has samples (tells the compiler `value` is written)
     unpack_samples(cache, samples, n, value, shade);
     if (tables.preintegrated) {
-        alignas(64) float front[ChunkLanes::kMax];
-        lanes::front_values(value, prev, front, n);
         const PreintegrationTable& p = tables.pairs;
-        lanes::pair_rows(front, value, &p.interior[0].x, p.size, p.min, p.scale, out.r, out.g, out.b, out.keep, n);
+        lanes::pair_rows(prev, value, &p.interior[0].x, p.size, p.min, p.scale, out.r, out.g, out.b, out.keep, n);
         lanes::segment_shades(shade, prev_shade, seg_shade, n);
         lanes::interior_terms(seg_shade, out.r, out.g, out.b, out.keep, n);
     } else {
@@ -340,10 +349,8 @@ inline void general_lanes(const RenderSetup& s, const RayState<float>& st, const
     const float gamma0 = m.active && m.enhance ? float(m.mn) : 1.0f;
     const float gamma1 = m.active && m.enhance ? float(m.mx - m.mn) : 0.0f;
     if (tables.preintegrated) {
-        alignas(64) float front[kMax];
-        lanes::front_values(value, prev, front, n);
         const PreintegrationTable& p = tables.pairs;
-        lanes::pair_rows(front, value, &p.equivalent[0].x, p.size, p.min, p.scale, cr, cg, cb, opacity, n);
+        lanes::pair_rows(prev, value, &p.equivalent[0].x, p.size, p.min, p.scale, cr, cg, cb, opacity, n);
         lanes::segment_shades(shade, prev_shade, shade_of_segment, n);
         shade = shade_of_segment;
     } else {
