@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cmath>
+#include <type_traits>
 
 #include <glm/vec3.hpp>
 
@@ -30,8 +31,12 @@ struct ChunkLanes {
     // The chunk composited on its own, in front of transmittance 1. Sample by sample, each
     // sample waits for the one before (an FMA per channel, ~4 cycles); here four runs of a
     // quarter chunk are composited independently, so their chains can overlap, and then
-    // combined front to back (re-composites ~5% faster than one chain).
+    // combined front to back (re-composites ~5% faster than one chain). A full chunk with
+    // AVX2 goes through composite_scan() instead.
     ChunkComposite composite() const {
+#if defined(__AVX2__) && defined(__FMA__)
+        if (n == kMax) return composite_scan();
+#endif
         constexpr int kRuns = 4, kRun = kMax / kRuns;
         static_assert(kMax % kRuns == 0, "runs divide the chunk");
         glm::vec3 colour[kRuns];
@@ -53,6 +58,49 @@ struct ChunkLanes {
         for (int q = 1; q < kRuns; ++q) cc.apply({colour[q], trans[q]});
         return cc;
     }
+
+#if defined(__AVX2__) && defined(__FMA__)
+    // The recurrence without a chain through every sample: the transmittance in front of
+    // sample j is the product of keep over the samples before it, found for eight samples at
+    // once by a log-step scan (three shifted multiplies), times the product over the vectors
+    // before; the colour is then a dot product of the terms with those transmittances, eight
+    // FMAs wide. Only the carry between the four vectors is serial. The profile had the
+    // four-run recurrence at over a third of the walk's own time (core/README.md, Compositing).
+    ChunkComposite composite_scan() const {
+        static_assert(kMax % 8 == 0, "whole vectors");
+        const __m256 ones = _mm256_set1_ps(1.0f);
+        const __m256i by1 = _mm256_setr_epi32(0, 0, 1, 2, 3, 4, 5, 6);
+        const __m256i by2 = _mm256_setr_epi32(0, 0, 0, 1, 2, 3, 4, 5);
+        const __m256i by4 = _mm256_setr_epi32(0, 0, 0, 0, 0, 1, 2, 3);
+        const __m256i top = _mm256_set1_epi32(7);
+        // x shifted up by k lanes, ones shifted in.
+        auto shifted = [&](__m256 x, __m256i by, auto low_lanes) {
+            return _mm256_blend_ps(_mm256_permutevar8x32_ps(x, by), ones, decltype(low_lanes)::value);
+        };
+        using L1 = std::integral_constant<int, 0x01>;
+        using L2 = std::integral_constant<int, 0x03>;
+        using L4 = std::integral_constant<int, 0x0F>;
+        __m256 carry = ones, sr = _mm256_setzero_ps(), sg = sr, sb = sr;
+        for (int q = 0; q < kMax; q += 8) {
+            __m256 p = _mm256_load_ps(keep + q);  // becomes the inclusive product within the vector
+            p = _mm256_mul_ps(p, shifted(p, by1, L1{}));
+            p = _mm256_mul_ps(p, shifted(p, by2, L2{}));
+            p = _mm256_mul_ps(p, shifted(p, by4, L4{}));
+            const __m256 in_front = _mm256_mul_ps(carry, shifted(p, by1, L1{}));
+            sr = _mm256_fmadd_ps(_mm256_load_ps(r + q), in_front, sr);
+            sg = _mm256_fmadd_ps(_mm256_load_ps(g + q), in_front, sg);
+            sb = _mm256_fmadd_ps(_mm256_load_ps(b + q), in_front, sb);
+            carry = _mm256_mul_ps(carry, _mm256_permutevar8x32_ps(p, top));
+        }
+        auto sum = [](__m256 v) {
+            __m128 x = _mm_add_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
+            x = _mm_add_ps(x, _mm_movehl_ps(x, x));
+            x = _mm_add_ss(x, _mm_shuffle_ps(x, x, 1));
+            return _mm_cvtss_f32(x);
+        };
+        return {glm::vec3(sum(sr), sum(sg), sum(sb)), _mm256_cvtss_f32(carry)};
+    }
+#endif
 };
 
 // Dequantised values and shades of the n samples of one cached chunk.
@@ -71,6 +119,18 @@ inline void unpack_samples(const SampleCache& cache, const Sample* samples, int 
 // written out as selects (a helper function or std::clamp, which returns a reference, makes it
 // give up), and tables are indexed from their base pointer with plain ints.
 namespace lanes {
+
+#if defined(__SSE2__)
+// a + (b - a) t as one FMA where there is one (the table reads' lerps were a third of their
+// arithmetic as a multiply and an add).
+[[gnu::always_inline]] inline __m128 lerp(__m128 a, __m128 b, __m128 t) {
+#if defined(__FMA__)
+    return _mm_fmadd_ps(_mm_sub_ps(b, a), t, a);
+#else
+    return sse::lerp(a, b, t);
+#endif
+}
+#endif
 
 // Rows of an (r, g, b, a) table of ClassificationTable::kSize entries, linearly interpolated
 // at n values (index (value - lo) * scale, clamped), into four arrays.
@@ -99,7 +159,7 @@ inline void table_rows(const float* __restrict value, const float* __restrict ro
     int j = 0;
 #if defined(__SSE2__)
     auto lerp_row = [&](int k) {
-        return sse::lerp(_mm_loadu_ps(rows + row[k]), _mm_loadu_ps(rows + row[k] + 4), _mm_set1_ps(frac[k]));
+        return lerp(_mm_loadu_ps(rows + row[k]), _mm_loadu_ps(rows + row[k] + 4), _mm_set1_ps(frac[k]));
     };
     j = sse::store_rows_as_columns(lerp_row, n, r, g, b, a);
 #endif
@@ -113,38 +173,43 @@ inline void table_rows(const float* __restrict value, const float* __restrict ro
     }
 }
 
-// Rows of a PreintegrationTable's (r, g, b, a) table at n (front, back) pairs, bilinearly
-// interpolated, into four arrays: as table_rows, with four row loads a pair (two adjacent
-// in each of two rows of the table).
-inline void pair_rows(const float* __restrict front, const float* __restrict back, const float* __restrict rows,
-                      int size, float lo, float scale, float* __restrict r, float* __restrict g,
-                      float* __restrict b, float* __restrict a, int n) {
+// Rows of a PreintegrationTable's (r, g, b, a) table at the n segments (value[j - 1],
+// value[j]) (`prev` standing for value[-1]), bilinearly interpolated, into four arrays: as
+// table_rows, with four row loads a pair (two adjacent in each of two rows of the table). A
+// segment's front is the segment before's back, so each value's node and fraction are found
+// once.
+inline void pair_rows(float prev, const float* __restrict value, const float* __restrict rows, int size, float lo,
+                      float scale, float* __restrict r, float* __restrict g, float* __restrict b,
+                      float* __restrict a, int n) {
     const float top = float(size - 1);
     const int stride = 4 * size;
-    alignas(64) int base[SampleCache::kChunk];
-    alignas(64) float ffront[SampleCache::kChunk], fback[SampleCache::kChunk];
-    for (int j = 0; j < n; ++j) {
-        float x = (front[j] - lo) * scale;
+    // The segments' ends, prev first, and the node and fraction of each.
+    alignas(64) float ends[SampleCache::kChunk + 1];
+    alignas(64) int node[SampleCache::kChunk + 1];
+    alignas(64) float frac[SampleCache::kChunk + 1];
+    ends[0] = prev;
+    for (int j = 0; j < n; ++j) ends[j + 1] = value[j];
+    for (int j = 0; j <= n; ++j) {
+        float x = (ends[j] - lo) * scale;
         x = x > 0.0f ? x : 0.0f;  // NaN-safe: NaN becomes 0
         x = x > top ? top : x;
-        float y = (back[j] - lo) * scale;
-        y = y > 0.0f ? y : 0.0f;
-        y = y > top ? top : y;
-        int i = int(x), k = int(y);
+        int i = int(x);
         i = i < size - 2 ? i : size - 2;
-        k = k < size - 2 ? k : size - 2;
-        base[j] = i * stride + 4 * k;
-        ffront[j] = x - float(i);
-        fback[j] = y - float(k);
+        node[j] = i;
+        frac[j] = x - float(i);
     }
+    alignas(64) int base[SampleCache::kChunk];
+    for (int j = 0; j < n; ++j) base[j] = node[j] * stride + 4 * node[j + 1];
+    const float* ffront = frac;
+    const float* fback = frac + 1;
     int j = 0;
 #if defined(__SSE2__)
     auto lerp_pair = [&](int q) {
         const float* p = rows + base[q];
         const __m128 fb = _mm_set1_ps(fback[q]);
-        const __m128 near = sse::lerp(_mm_loadu_ps(p), _mm_loadu_ps(p + 4), fb);
-        const __m128 far = sse::lerp(_mm_loadu_ps(p + stride), _mm_loadu_ps(p + stride + 4), fb);
-        return sse::lerp(near, far, _mm_set1_ps(ffront[q]));
+        const __m128 near = lerp(_mm_loadu_ps(p), _mm_loadu_ps(p + 4), fb);
+        const __m128 far = lerp(_mm_loadu_ps(p + stride), _mm_loadu_ps(p + stride + 4), fb);
+        return lerp(near, far, _mm_set1_ps(ffront[q]));
     };
     j = sse::store_rows_as_columns(lerp_pair, n, r, g, b, a);
 #endif
@@ -162,12 +227,6 @@ inline void pair_rows(const float* __restrict front, const float* __restrict bac
         b[j] = out[2];
         a[j] = out[3];
     }
-}
-
-// Each sample's front value: the sample before it, `prev` for the first.
-inline void front_values(const float* __restrict value, float prev, float* __restrict front, int n) {
-    front[0] = prev;
-    for (int j = 1; j < n; ++j) front[j] = value[j - 1];
 }
 
 // Each segment's shade: the mean of its two ends' (`prev` before the first), the trapezoid
@@ -248,10 +307,8 @@ void plain_lanes(const SampleCache& cache, const Sample* samples, int n, const C
     if (n <= 0) __builtin_unreachable();  // a chunk has samples (tells the compiler `value` is written)
     unpack_samples(cache, samples, n, value, shade);
     if (tables.preintegrated) {
-        alignas(64) float front[ChunkLanes::kMax];
-        lanes::front_values(value, prev, front, n);
         const PreintegrationTable& p = tables.pairs;
-        lanes::pair_rows(front, value, &p.interior[0].x, p.size, p.min, p.scale, out.r, out.g, out.b, out.keep, n);
+        lanes::pair_rows(prev, value, &p.interior[0].x, p.size, p.min, p.scale, out.r, out.g, out.b, out.keep, n);
         lanes::segment_shades(shade, prev_shade, seg_shade, n);
         lanes::interior_terms(seg_shade, out.r, out.g, out.b, out.keep, n);
     } else {
@@ -292,10 +349,8 @@ inline void general_lanes(const RenderSetup& s, const RayState<float>& st, const
     const float gamma0 = m.active && m.enhance ? float(m.mn) : 1.0f;
     const float gamma1 = m.active && m.enhance ? float(m.mx - m.mn) : 0.0f;
     if (tables.preintegrated) {
-        alignas(64) float front[kMax];
-        lanes::front_values(value, prev, front, n);
         const PreintegrationTable& p = tables.pairs;
-        lanes::pair_rows(front, value, &p.equivalent[0].x, p.size, p.min, p.scale, cr, cg, cb, opacity, n);
+        lanes::pair_rows(prev, value, &p.equivalent[0].x, p.size, p.min, p.scale, cr, cg, cb, opacity, n);
         lanes::segment_shades(shade, prev_shade, shade_of_segment, n);
         shade = shade_of_segment;
     } else {
@@ -348,14 +403,15 @@ inline void general_lanes(const RenderSetup& s, const RayState<float>& st, const
     out.n = n;
 }
 
-// general_lanes for the cached chunk holding samples [k0, k0 + n) of a ray.
+// general_lanes for the cached chunk holding samples [k0, k0 + n) of a ray (`in_seed_span` as
+// there: a ray's end chunks are general for their short segments, mostly away from the seeds).
 template <class Sample>
 void general_lanes(const RenderSetup& s, const RayState<float>& st, const SampleCache& cache, const Sample* samples,
-                   int k0, int n, const CompositeTables& tables, int last, float prev, float prev_shade,
-                   ChunkLanes& out) {
+                   int k0, int n, const CompositeTables& tables, int last, bool in_seed_span, float prev,
+                   float prev_shade, ChunkLanes& out) {
     alignas(64) float value[ChunkLanes::kMax], shade[ChunkLanes::kMax];
     unpack_samples(cache, samples, n, value, shade);
-    general_lanes(s, st, value, shade, k0, n, tables, last, true, k0 > 0 ? prev : value[0],
+    general_lanes(s, st, value, shade, k0, n, tables, last, in_seed_span, k0 > 0 ? prev : value[0],
                   k0 > 0 ? prev_shade : shade[0], out);
 }
 
