@@ -2,7 +2,10 @@
 #pragma once
 
 #include <cmath>
+#include <limits>
 #include <ostream>
+#include <random>
+#include <type_traits>
 
 #include <gtest/gtest.h>
 
@@ -99,6 +102,21 @@ inline Scene small_head_scene(int pixels) {
     s.matte.enabled = false;
     s.render.progressive = false;
     return s;
+}
+
+// A volume of random voxels of T over most of T's range (so signed types have negative voxels
+// and the widening's sign matters), stored at its own width, with anisotropic spacing.
+template <class T>
+Volume random_typed_volume(glm::ivec3 n, unsigned seed) {
+    std::mt19937 rng(seed);
+    const bool is_float = std::is_floating_point_v<T>;
+    std::uniform_real_distribution<double> u(is_float ? -1000.0 : double(std::numeric_limits<T>::lowest()),
+                                             is_float ? 3000.0 : double(std::numeric_limits<T>::max()));
+    const std::size_t count = std::size_t(n.x) * n.y * n.z;
+    VoxelStorage storage = VoxelStorage::allocate(storage_type_of<T>(), count);
+    T* out = storage.mutable_as<T>();
+    for (std::size_t i = 0; i < count; ++i) out[i] = T(u(rng));
+    return Volume(n.x, n.y, n.z, {1.0, 0.7, 2.0}, std::move(storage), ScalarType::u16, "typed");
 }
 
 inline bool finite_pixels(const Image& im) {

@@ -131,6 +131,22 @@ void write_outputs(BenchResults& r, const std::string& out, const std::string& a
     std::printf("\nwrote %s and %s\n", out.c_str(), assets.c_str());
 }
 
+// An option taking one of a scene enum's names, as scene files spell them.
+template <class E>
+void add_enum_option(CLI::App& app, const std::string& flag, std::string& name, const std::string& help) {
+    std::vector<std::string> names;
+    for (const auto& [n, value] : vs::enum_names(E{})) names.emplace_back(n);
+    app.add_option(flag, name, help)->check(CLI::IsMember(names));
+}
+
+// The enum value of a name add_enum_option accepted.
+template <class E>
+E enum_named(const std::string& name) {
+    for (const auto& [n, value] : vs::enum_names(E{}))
+        if (name == n) return value;
+    throw std::invalid_argument("no such name: " + name);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -156,29 +172,20 @@ int main(int argc, char** argv) {
     app.add_option("--sweep-scenes", sweep_only, "sweep time against error on these scenes instead of the mode's");
     app.add_option("--big", big, "edge of the big uint16 volume case, e.g. 1024 (0: skip; the full run's default is 1024)");
     app.add_option("--big-folder", big_folder, "where the big volume's raw file is written and reused (default: OUT/big)");
-    std::string storage_name = "auto";
-    std::vector<std::string> storage_names;
-    for (const auto& [name, value] : vs::enum_names(vs::GradientStorage{})) storage_names.emplace_back(name);
-    app.add_option("--gradient-storage", storage_name,
-                   "sampling.gradient_storage for every scene: compare cells with on_the_fly (default auto)")
-        ->check(CLI::IsMember(storage_names));
-    std::string bricks_name = "off";
-    std::vector<std::string> brick_names;
-    for (const auto& [name, value] : vs::enum_names(vs::BrickLayout{})) brick_names.emplace_back(name);
-    app.add_option("--bricks", bricks_name,
-                   "sampling.bricks for every scene: compare on with off under --gradient-storage on_the_fly (default off)")
-        ->check(CLI::IsMember(brick_names));
+    std::string storage_name = "auto", bricks_name = "off";
+    add_enum_option<vs::GradientStorage>(
+        app, "--gradient-storage", storage_name,
+        "sampling.gradient_storage for every scene: compare cells with on_the_fly (default auto)");
+    add_enum_option<vs::BrickLayout>(
+        app, "--bricks", bricks_name,
+        "sampling.bricks for every scene: compare on with off under --gradient-storage on_the_fly (default off)");
     bool preintegrated = false;
     app.add_flag("--preintegrated", preintegrated, "sampling.preintegrated on for every scene's path measures");
     std::vector<std::string> measures;
     app.add_option("--measures", measures, "only these path measures (fresh always runs: it fills the cache)");
     CLI11_PARSE(app, argc, argv);
-    vs::GradientStorage storage = vs::GradientStorage::automatic;
-    for (const auto& [name, value] : vs::enum_names(vs::GradientStorage{}))
-        if (storage_name == name) storage = value;
-    vs::BrickLayout bricks = vs::BrickLayout::off;
-    for (const auto& [name, value] : vs::enum_names(vs::BrickLayout{}))
-        if (bricks_name == name) bricks = value;
+    const auto storage = enum_named<vs::GradientStorage>(storage_name);
+    const auto bricks = enum_named<vs::BrickLayout>(bricks_name);
 
     const auto start = std::chrono::steady_clock::now();
     const std::string mode = smoke ? "smoke" : quick ? "quick" : "full";

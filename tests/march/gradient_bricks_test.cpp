@@ -11,6 +11,7 @@
 #include "core/march/gradient_volume.h"
 #include "core/volume/volume.h"
 #include "core/volume/voxel_bricks.h"
+#include "test_support.h"
 
 namespace vs {
 namespace {
@@ -18,18 +19,6 @@ namespace {
 constexpr int B = VoxelBricks::kBrick;
 constexpr int L = GradientVolume::kLanes;
 
-template <class T>
-Volume typed_volume(glm::ivec3 n, unsigned seed) {
-    std::mt19937 rng(seed);
-    const bool is_float = std::is_floating_point_v<T>;
-    std::uniform_real_distribution<double> u(is_float ? -1000.0 : double(std::numeric_limits<T>::lowest()),
-                                             is_float ? 3000.0 : double(std::numeric_limits<T>::max()));
-    const std::size_t count = std::size_t(n.x) * n.y * n.z;
-    VoxelStorage storage = VoxelStorage::allocate(storage_type_of<T>(), count);
-    T* out = storage.mutable_as<T>();
-    for (std::size_t i = 0; i < count; ++i) out[i] = T(u(rng));
-    return Volume(n.x, n.y, n.z, {1.0, 0.7, 2.0}, std::move(storage), ScalarType::u16, "typed");
-}
 
 // Random points over the box and beyond (clamped), plus points in the last cells and on
 // brick boundaries.
@@ -53,8 +42,8 @@ std::vector<glm::vec3> points(glm::ivec3 n, unsigned seed) {
 
 template <class T>
 void expect_bit_identical(glm::ivec3 n) {
-    SCOPED_TRACE(testing::Message() << storage_type_name(storage_type_of<T>()) << " " << n.x << "x" << n.y << "x" << n.z);
-    const Volume volume = typed_volume<T>(n, 5);
+    SCOPED_TRACE(::testing::Message() << storage_type_name(storage_type_of<T>()) << " " << n.x << "x" << n.y << "x" << n.z);
+    const Volume volume = testing::random_typed_volume<T>(n, 5);
     auto bricks = std::make_shared<const VoxelBricks>(VoxelBricks::build(volume.voxels(), n));
     const GradientVolume plain(volume, GradientMethod::central, GradientStorage::on_the_fly);
     const GradientVolume bricked(volume, GradientMethod::central, GradientStorage::on_the_fly, bricks);
@@ -93,15 +82,15 @@ TEST(GradientBricks, BitIdenticalToTheLinearVoxelsI16) { expect_every_size<std::
 TEST(GradientBricks, BitIdenticalToTheLinearVoxelsF32) { expect_every_size<float>(); }
 
 TEST(GradientBricks, SobelAndCellsIgnoreTheBricks) {
-    const Volume volume = typed_volume<std::uint16_t>({20, 20, 20}, 2);
+    const Volume volume = testing::random_typed_volume<std::uint16_t>({20, 20, 20}, 2);
     auto bricks = std::make_shared<const VoxelBricks>(VoxelBricks::build(volume.voxels(), volume.dims()));
     EXPECT_EQ(GradientVolume(volume, GradientMethod::sobel, GradientStorage::on_the_fly, bricks).bricks(), nullptr);
     EXPECT_EQ(GradientVolume(volume, GradientMethod::central, GradientStorage::cells, bricks).bricks(), nullptr);
 }
 
 TEST(GradientBricks, RefusesBricksOfAnotherVolume) {
-    const Volume volume = typed_volume<std::uint16_t>({20, 20, 20}, 2);
-    const Volume other = typed_volume<std::uint8_t>({20, 20, 20}, 2);
+    const Volume volume = testing::random_typed_volume<std::uint16_t>({20, 20, 20}, 2);
+    const Volume other = testing::random_typed_volume<std::uint8_t>({20, 20, 20}, 2);
     auto bricks = std::make_shared<const VoxelBricks>(VoxelBricks::build(other.voxels(), other.dims()));
     EXPECT_THROW(GradientVolume(volume, GradientMethod::central, GradientStorage::on_the_fly, bricks),
                  std::invalid_argument);

@@ -12,6 +12,7 @@
 #include "core/io/phantoms.h"
 #include "core/march/gradient_volume.h"
 #include "core/util/memory_budget.h"
+#include "test_support.h"
 #include "core/volume/volume.h"
 #include "core/volume/voxel_storage.h"
 
@@ -99,28 +100,17 @@ TEST(GradientOnTheFly, MatchesTheExactFetchAndTheCells) {
 // sign matters), stored at its own width, and the same values as floats.
 template <class T>
 std::pair<Volume, Volume> typed_and_float(glm::ivec3 n, unsigned seed) {
-    std::mt19937 rng(seed);
-    const bool is_float = std::is_floating_point_v<T>;
-    std::uniform_real_distribution<double> u(is_float ? -1000.0 : double(std::numeric_limits<T>::lowest()),
-                                             is_float ? 3000.0 : double(std::numeric_limits<T>::max()));
-    const std::size_t count = std::size_t(n.x) * n.y * n.z;
-    VoxelStorage storage = VoxelStorage::allocate(storage_type_of<T>(), count);
-    std::vector<float> floats(count);
-    T* out = storage.mutable_as<T>();
-    for (std::size_t i = 0; i < count; ++i) {
-        out[i] = T(u(rng));
-        floats[i] = float(out[i]);
-    }
-    const glm::dvec3 h(1.0, 0.7, 2.0);
-    return {Volume(n.x, n.y, n.z, h, std::move(storage), ScalarType::u16, "typed"),
-            Volume(n.x, n.y, n.z, h, std::move(floats), ScalarType::f32, "floats")};
+    Volume typed = testing::random_typed_volume<T>(n, seed);
+    std::vector<float> floats = typed.voxels().to_floats();
+    Volume as_floats(n.x, n.y, n.z, typed.spacing(), std::move(floats), ScalarType::f32, "floats");
+    return {std::move(typed), std::move(as_floats)};
 }
 
 template <class T>
 void expect_every_type_exact() {
     for (const glm::ivec3 n : {glm::ivec3(9, 8, 7), glm::ivec3(1, 1, 6), glm::ivec3(2, 2, 2)}) {
         const auto [typed, floats] = typed_and_float<T>(n, 9);
-        SCOPED_TRACE(testing::Message() << storage_type_name(typed.voxels().type()) << " " << n.x << "x" << n.y << "x" << n.z);
+        SCOPED_TRACE(::testing::Message() << storage_type_name(typed.voxels().type()) << " " << n.x << "x" << n.y << "x" << n.z);
         expect_on_the_fly_exact(typed, GradientMethod::central);
         expect_on_the_fly_exact(typed, GradientMethod::sobel);
         // Widening is exact, so the kernel for T computes what the float kernel computes; the two
@@ -152,7 +142,7 @@ TEST(GradientOnTheFly, ThinAndTinyVolumes) {
         SCOPED_TRACE(m == GradientMethod::sobel ? "sobel" : "central");
         for (const glm::ivec3 n : {glm::ivec3(1, 1, 9), glm::ivec3(9, 1, 1), glm::ivec3(2, 2, 2), glm::ivec3(1, 1, 1),
                                    glm::ivec3(3, 3, 3), glm::ivec3(4, 4, 4), glm::ivec3(5, 2, 7), glm::ivec3(4, 1, 5)}) {
-            SCOPED_TRACE(testing::Message() << n.x << "x" << n.y << "x" << n.z);
+            SCOPED_TRACE(::testing::Message() << n.x << "x" << n.y << "x" << n.z);
             expect_on_the_fly_exact(random_volume(n, 3, false), m);
         }
     }
