@@ -73,7 +73,7 @@ inline glm::vec3 march_fresh_lanes(const RenderSetup& s, const GradientVolume& g
         } else {
             sampler.sample(int(i), n, value, shade);
         }
-        const bool in_seed_span = int(i) < st.seed_hi && int(i) + n > st.seed_lo;
+        const bool in_seed_span = st.touches_seeds(int(i), int(i) + n);
         // The first sample's segment has no front: it classifies as its own value alone.
         general_lanes(s, st, v, sh, int(i), n, tables, last, in_seed_span, i > 0 ? prev : v[0], i > 0 ? prev_shade : sh[0],
                       lanes);

@@ -28,6 +28,9 @@ struct RayState {
     V3 colour{T(0)};
     T trans = T(1);
 
+    // Whether samples [first, end) reach the seed span, where the matte must be evaluated.
+    bool touches_seeds(int first, int end) const { return first < seed_hi && end > seed_lo; }
+
     // Sample i's segment: its midpoint parameter and its length.
     T segment_start(int i) const { return std::max(t_in, t_grid + step * T(i)); }
     T segment_end(int i) const { return std::min(t_out, t_grid + step * T(i + 1)); }

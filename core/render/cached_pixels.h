@@ -155,7 +155,8 @@ glm::vec3 composite_cached(Frame& f, const Sample*, const Ray& ray, std::size_t 
             sample_chunk(c, qx, qy, qz, d, n);
         }
         const ChunkEntry& e = cache.entry(r, c);
-        const bool plain = c0 > 0 && int(end) <= last && (int(end) <= st.seed_lo || int(c0) >= st.seed_hi);
+        const bool in_seed_span = st.touches_seeds(int(c0), int(end));
+        const bool plain = c0 > 0 && int(end) <= last && !in_seed_span;
         auto clear = [&]() { return transparent(f, e, front_lo, front_hi); };
         // With overlays off, no chunk composite is kept or reused: every pixel is
         // composited from its samples (the same arithmetic, so the same bits).
@@ -164,7 +165,6 @@ glm::vec3 composite_cached(Frame& f, const Sample*, const Ray& ray, std::size_t 
         } else if (!clear()) {
             float prev = 0.0f, prev_shade = 0.0f;
             if (tables.preintegrated && c0 > 0) prev = front(prev_shade);
-            const bool in_seed_span = int(c0) < st.seed_hi && int(end) > st.seed_lo;
             general_lanes(*f.setup, st, cache, cache.chunk_samples<Sample>(e), int(c0), n, tables, last, in_seed_span,
                           prev, prev_shade, lanes);
             acc.apply(lanes.composite());

@@ -71,25 +71,15 @@ void VoxelBricks::fill(const VoxelStorage& voxels, glm::ivec3 dims, void* out, c
     });
 }
 
+// Both in a VoxelStorage, which already keeps memory owned (huge pages) or borrowed.
 VoxelBricks VoxelBricks::build(const VoxelStorage& voxels, glm::ivec3 dims, const BrickBuildControl& control) {
-    VoxelBricks b;
-    b.type_ = voxels.type();
-    b.dims_ = dims;
-    b.bricks_ = brick_counts(dims);
-    b.own_ = std::make_shared<HugePageArray<std::byte>>(element_count(dims) * storage_type_size(b.type_));
-    fill(voxels, dims, b.own_->data(), control);
-    b.data_ = b.own_->data();
-    return b;
+    VoxelStorage storage = VoxelStorage::allocate(voxels.type(), element_count(dims));
+    fill(voxels, dims, storage.mutable_data(), control);
+    return VoxelBricks(std::move(storage), dims);
 }
 
 VoxelBricks VoxelBricks::borrowed(StorageType type, glm::ivec3 dims, const void* data, std::shared_ptr<const void> owner) {
-    VoxelBricks b;
-    b.type_ = type;
-    b.dims_ = dims;
-    b.bricks_ = brick_counts(dims);
-    b.data_ = data;
-    b.owner_ = std::move(owner);
-    return b;
+    return VoxelBricks(VoxelStorage::borrowed(type, data, element_count(dims), std::move(owner)), dims);
 }
 
 }  // namespace vs

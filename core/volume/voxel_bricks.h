@@ -5,12 +5,10 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
-#include <optional>
 
 #include <glm/vec3.hpp>
 
 #include "core/util/cancel.h"
-#include "core/util/huge_page_array.h"
 #include "core/volume/voxel_storage.h"
 
 namespace vs {
@@ -37,7 +35,6 @@ public:
     static constexpr std::ptrdiff_t kRow = kSide, kSlice = std::ptrdiff_t(kSide) * kSide;
     static constexpr std::size_t kBrickElements = std::size_t(kSide) * kSide * kSide;
 
-
     // The number of bricks along each axis, and the elements all of them hold, for `dims`.
     static glm::ivec3 brick_counts(glm::ivec3 dims);
     static std::size_t element_count(glm::ivec3 dims);
@@ -51,13 +48,13 @@ public:
     // Bricks someone else keeps (a cache file map), alive as long as `owner` is.
     static VoxelBricks borrowed(StorageType type, glm::ivec3 dims, const void* data, std::shared_ptr<const void> owner);
 
-    bool empty() const { return data_ == nullptr; }
-    StorageType type() const { return type_; }
+    bool empty() const { return storage_.data() == nullptr; }
+    StorageType type() const { return storage_.type(); }
     glm::ivec3 dims() const { return dims_; }
-    const void* data() const { return data_; }
-    std::size_t bytes() const { return element_count(dims_) * storage_type_size(type_); }
+    const void* data() const { return storage_.data(); }
+    std::size_t bytes() const { return storage_.bytes(); }
     // True when the bricks live in a file map rather than in memory we own.
-    bool is_borrowed() const { return owner_ != nullptr; }
+    bool is_borrowed() const { return storage_.is_borrowed(); }
 
     // The element index of voxel i (0 <= i < dims) in the brick holding cell origin i; its
     // neighbours are kRow and kSlice away (up to 1 before and 2 after along each axis).
@@ -69,11 +66,10 @@ public:
     }
 
 private:
-    StorageType type_ = StorageType::f32;
+    VoxelBricks(VoxelStorage storage, glm::ivec3 dims)
+        : storage_(std::move(storage)), dims_(dims), bricks_(brick_counts(dims)) {}
+    VoxelStorage storage_;  // the bricks' elements: owned (huge pages) or in a cache file's map
     glm::ivec3 dims_{0}, bricks_{0};
-    const void* data_ = nullptr;
-    std::shared_ptr<const void> owner_;           // a file map, when borrowed
-    std::shared_ptr<HugePageArray<std::byte>> own_;  // our memory, when built
 };
 
 }  // namespace vs
