@@ -173,30 +173,90 @@ inline void table_rows(const float* __restrict value, const float* __restrict ro
     }
 }
 
-// Rows of a PreintegrationTable's (r, g, b, a) table at the n segments (value[j - 1],
-// value[j]) (`prev` standing for value[-1]), bilinearly interpolated, into four arrays: as
-// table_rows, with four row loads a pair (two adjacent in each of two rows of the table). A
-// segment's front is the segment before's back, so each value's node and fraction are found
-// once.
-inline void pair_rows(float prev, const float* __restrict value, const float* __restrict rows, int size, float lo,
-                      float scale, float* __restrict r, float* __restrict g, float* __restrict b,
+// Adds a PairTable's residual to the n segments' bilinear reads (r, g, b, a), clamped at 0:
+// its weighted mean over each segment's values (PairTable), from the residual's integral at
+// the two ends, each read once, or from the residual at the middle for ends less than one
+// classification entry apart, where the integral's difference would cancel. `y` holds the n + 1
+// ends' continuous classification-table indices. Plain loops: only chunks whose values see a
+// nonzero residual come here.
+inline void add_residual(const PreintegrationTable& table, const PairTable& pair_table, const float* __restrict y,
+                         float* __restrict r, float* __restrict g, float* __restrict b, float* __restrict a,
+                         int n) {
+    constexpr int fine = ClassificationTable::kSize;
+    constexpr int kEnds = SampleCache::kChunk + 1;
+    const glm::vec4* __restrict residual = pair_table.residual.data();
+    const glm::vec4* __restrict integral = pair_table.residual_integral.data();
+    const float nodes_per_entry = 1.0f / table.fine_per_node;
+    // Per end its row and fraction; per segment the factor of the integral's difference (0 for
+    // ends less than an entry apart) or of the residual at the middle (0 otherwise), with one
+    // division: residual_weight(d) / dy, or residual_weight(d) alone.
+    alignas(64) int end_row[kEnds], mid_row[SampleCache::kChunk];
+    alignas(64) float end_frac[kEnds], span_factor[SampleCache::kChunk], mid_weight[SampleCache::kChunk],
+        mid_frac[SampleCache::kChunk];
+    for (int j = 0; j <= n; ++j) {
+        int k = int(y[j]);
+        k = k < fine - 2 ? k : fine - 2;
+        end_row[j] = k;
+        end_frac[j] = y[j] - float(k);
+    }
+    for (int j = 0; j < n; ++j) {
+        const float dy = y[j + 1] - y[j];
+        const float ady = dy > 0.0f ? dy : -dy;
+        const float d = ady * nodes_per_entry;
+        const float d2 = d * d;
+        const bool wide = ady >= 1.0f;
+        const float factor = 1.0f / ((d2 > 1.0f ? d2 : 1.0f) * (wide ? dy : 1.0f));
+        span_factor[j] = wide ? factor : 0.0f;
+        mid_weight[j] = wide ? 0.0f : factor;
+        const float m = 0.5f * (y[j] + y[j + 1]);
+        int k = int(m);
+        k = k < fine - 2 ? k : fine - 2;
+        mid_row[j] = k;
+        mid_frac[j] = m - float(k);
+    }
+    auto read = [](const glm::vec4* __restrict t, int k, float f) { return t[k] + (t[k + 1] - t[k]) * f; };
+    glm::vec4 at_front = read(integral, end_row[0], end_frac[0]);
+    for (int j = 0; j < n; ++j) {
+        const glm::vec4 at_back = read(integral, end_row[j + 1], end_frac[j + 1]);
+        glm::vec4 mean = (at_back - at_front) * span_factor[j];
+        if (mid_weight[j] != 0.0f) mean += read(residual, mid_row[j], mid_frac[j]) * mid_weight[j];
+        at_front = at_back;
+        r[j] = std::max(r[j] + mean.x, 0.0f);
+        g[j] = std::max(g[j] + mean.y, 0.0f);
+        b[j] = std::max(b[j] + mean.z, 0.0f);
+        a[j] = std::max(a[j] + mean.w, 0.0f);
+    }
+}
+
+// A PreintegrationTable's PairTable at the n segments (value[j - 1], value[j]) (`prev`
+// standing for value[-1]), bilinearly interpolated, into four arrays, plus the residual where
+// the segments' values see one (add_residual): as table_rows, with four row loads a pair (two
+// adjacent in each of two rows of the table). A segment's front is the segment before's back,
+// so each value's node and fraction are found once.
+inline void pair_rows(float prev, const float* __restrict value, const PreintegrationTable& table,
+                      const PairTable& pair_table, float* __restrict r, float* __restrict g, float* __restrict b,
                       float* __restrict a, int n) {
+    constexpr int kEnds = SampleCache::kChunk + 1;
+    if (n <= 0) __builtin_unreachable();  // a chunk has samples (tells the compiler `x` is written)
+    const int size = table.size;
+    const float lo = table.min, scale = table.scale;
+    const float* __restrict rows = &pair_table.pairs[0].x;
     const float top = float(size - 1);
     const int stride = 4 * size;
-    // The segments' ends, prev first, and the node and fraction of each.
-    alignas(64) float ends[SampleCache::kChunk + 1];
-    alignas(64) int node[SampleCache::kChunk + 1];
-    alignas(64) float frac[SampleCache::kChunk + 1];
+    // The segments' ends, prev first, and the continuous node index, node and fraction of each.
+    alignas(64) float ends[kEnds], x[kEnds], frac[kEnds];
+    alignas(64) int node[kEnds];
     ends[0] = prev;
     for (int j = 0; j < n; ++j) ends[j + 1] = value[j];
     for (int j = 0; j <= n; ++j) {
-        float x = (ends[j] - lo) * scale;
-        x = x > 0.0f ? x : 0.0f;  // NaN-safe: NaN becomes 0
-        x = x > top ? top : x;
-        int i = int(x);
+        float xj = (ends[j] - lo) * scale;
+        xj = xj > 0.0f ? xj : 0.0f;  // NaN-safe: NaN becomes 0
+        xj = xj > top ? top : xj;
+        int i = int(xj);
         i = i < size - 2 ? i : size - 2;
+        x[j] = xj;
         node[j] = i;
-        frac[j] = x - float(i);
+        frac[j] = xj - float(i);
     }
     alignas(64) int base[SampleCache::kChunk];
     for (int j = 0; j < n; ++j) base[j] = node[j] * stride + 4 * node[j + 1];
@@ -227,6 +287,18 @@ inline void pair_rows(float prev, const float* __restrict value, const float* __
         b[j] = out[2];
         a[j] = out[3];
     }
+    // Most maps are linear within a node nearly everywhere, where the residual is zero. (Over
+    // the nodes, whose integer reduction vectorises where the floats' does not.)
+    int node_lo = node[0], node_hi = node[0];
+    for (int q = 1; q <= n; ++q) {
+        node_lo = node[q] < node_lo ? node[q] : node_lo;
+        node_hi = node[q] > node_hi ? node[q] : node_hi;
+    }
+    const float fine_per_node = table.fine_per_node;
+    if (!pair_table.residual_between(float(node_lo) * fine_per_node, float(node_hi + 1) * fine_per_node)) return;
+    alignas(64) float y[kEnds];
+    for (int q = 0; q <= n; ++q) y[q] = x[q] * fine_per_node;
+    add_residual(table, pair_table, y, r, g, b, a, n);
 }
 
 // Each segment's shade: the mean of its two ends' (`prev` before the first), the trapezoid
@@ -308,7 +380,7 @@ void plain_lanes(const SampleCache& cache, const Sample* samples, int n, const C
     unpack_samples(cache, samples, n, value, shade);
     if (tables.preintegrated) {
         const PreintegrationTable& p = tables.pairs;
-        lanes::pair_rows(prev, value, &p.interior[0].x, p.size, p.min, p.scale, out.r, out.g, out.b, out.keep, n);
+        lanes::pair_rows(prev, value, p, p.interior, out.r, out.g, out.b, out.keep, n);
         lanes::segment_shades(shade, prev_shade, seg_shade, n);
         lanes::interior_terms(seg_shade, out.r, out.g, out.b, out.keep, n);
     } else {
@@ -350,7 +422,7 @@ inline void general_lanes(const RenderSetup& s, const RayState<float>& st, const
     const float gamma1 = m.active && m.enhance ? float(m.mx - m.mn) : 0.0f;
     if (tables.preintegrated) {
         const PreintegrationTable& p = tables.pairs;
-        lanes::pair_rows(prev, value, &p.equivalent[0].x, p.size, p.min, p.scale, cr, cg, cb, opacity, n);
+        lanes::pair_rows(prev, value, p, p.equivalent, cr, cg, cb, opacity, n);
         lanes::segment_shades(shade, prev_shade, shade_of_segment, n);
         shade = shade_of_segment;
     } else {

@@ -2,6 +2,7 @@
 #include "preintegration.h"
 
 #include <glm/gtc/type_ptr.hpp>
+#include <glm/vector_relational.hpp>
 
 namespace vs {
 namespace {
@@ -13,6 +14,38 @@ constexpr double kMaxOpacity = 1.0 - 1e-7;
 constexpr int kParts = 4;
 
 double extinction(double a) { return -std::log1p(-std::min(std::max(a, 0.0), kMaxOpacity)); }
+
+// A residual entry below this in every channel is taken as zero, so that the lanes skip the
+// residual for chunks whose values see none (where the maps are linear within a node, the
+// residual is the table's own rounding, well below this).
+constexpr float kResidualFloor = 1.0f / 1024.0f;
+
+// A table's residual at every classification entry k, `classification(k)` minus the table's
+// bilinear read at (v_k, v_k), its trapezoid integral and the count of nonzero entries.
+template <class Classification>
+void fill_residual(PairTable& t, int size, double to_fine, Classification classification) {
+    constexpr int fine = ClassificationTable::kSize;
+    t.residual.assign(std::size_t(fine), glm::vec4(0.0f));
+    t.residual_integral.assign(std::size_t(fine), glm::vec4(0.0f));
+    t.nonzero_before.assign(std::size_t(fine) + 1, 0);
+    glm::dvec4 sum(0.0), last(0.0);
+    for (int k = 0; k < fine; ++k) {
+        const double x = std::min(k / to_fine, double(size - 1));
+        const int i = std::min(int(x), size - 2);
+        const float f = float(x - i);
+        const glm::vec4* p = &t.pairs[std::size_t(i) * size + std::size_t(i)];
+        const glm::vec4 lo = p[0] + (p[1] - p[0]) * f, hi = p[size] + (p[size + 1] - p[size]) * f;
+        glm::vec4 r = classification(k) - (lo + (hi - lo) * f);
+        const bool zero = glm::all(glm::lessThan(glm::abs(r), glm::vec4(kResidualFloor)));
+        if (zero) r = glm::vec4(0.0f);
+        const glm::dvec4 rd(r);
+        if (k > 0) sum += 0.5 * (last + rd);
+        last = rd;
+        t.residual[std::size_t(k)] = r;
+        t.residual_integral[std::size_t(k)] = glm::vec4(sum);
+        t.nonzero_before[std::size_t(k) + 1] = std::uint16_t(t.nonzero_before[std::size_t(k)] + (zero ? 0 : 1));
+    }
+}
 
 }  // namespace
 
@@ -49,8 +82,8 @@ void build_preintegration(const ClassificationTable& table, ValueRange range, fl
         return Prefix{prefix_tau[a] + w0 * tau[a] + w1 * tau[b], prefix_colour[a] + w0 * colour_tau[a] + w1 * colour_tau[b]};
     };
     out.size = size;
-    out.equivalent.resize(std::size_t(size) * size);
-    out.interior.resize(std::size_t(size) * size);
+    out.equivalent.pairs.resize(std::size_t(size) * size);
+    out.interior.pairs.resize(std::size_t(size) * size);
     out.min = range.min;
     out.scale = range.span() > 0 ? float((size - 1) / double(range.span())) : 0.0f;
     out.node_span = float(double(range.span()) / (size - 1));
@@ -86,10 +119,20 @@ void build_preintegration(const ClassificationTable& table, ValueRange range, fl
                     float(double(range.min) + double(range.span()) * 0.5 * (f + b) / (size - 1)));
                 e = glm::vec4(alpha > 1e-12 ? glm::vec3(rgb / alpha) : glm::vec3(mid), float(-std::expm1(-mean)));
             }
-            out.equivalent[at] = e;
-            out.interior[at] = interior_entry(e, gamma0, exponent, grey);
+            out.equivalent.pairs[at] = e;
+            out.interior.pairs[at] = interior_entry(e, gamma0, exponent, grey);
         }
     }
+    // The residuals (the classification, and its interior entry, minus the tables' bilinear
+    // read at (v, v)) at every classification entry v.
+    out.fine_per_node = float(to_fine);
+    fill_residual(out.equivalent, size, to_fine, [&](int k) {
+        return glm::vec4(rows[4 * k], rows[4 * k + 1], rows[4 * k + 2], rows[4 * k + 3]);
+    });
+    fill_residual(out.interior, size, to_fine, [&](int k) {
+        const glm::vec4 c(rows[4 * k], rows[4 * k + 1], rows[4 * k + 2], rows[4 * k + 3]);
+        return interior_entry(c, gamma0, exponent, grey);
+    });
 }
 
 }  // namespace vs

@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <vector>
 
+#include <glm/common.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -24,8 +26,42 @@ inline glm::vec4 interior_entry(const glm::vec4& c, float gamma0, float exponent
     return glm::vec4(rgb * alpha, alpha);
 }
 
-// Over kSize x kSize (front, back) value pairs evenly spaced over the volume's range, row =
-// front (core/README.md, Classification):
+// One pre-integrated table over kSize x kSize (front, back) value pairs evenly spaced over the
+// volume's range, row = front, and its residual. Nodes alone blur every feature of the
+// classification narrower than a node, and a short segment (its ends less than a node apart)
+// reads nearly only the table's diagonal: pre-integrated renders converged, as the step shrank,
+// to the classification resampled at kSize nodes instead of to the classification (on a sphere
+// with a sharp shell they grew worse than plain sampling below step 1). The residual is the
+// classification minus the bilinear read of the diagonal, at the classification table's
+// entries; a segment adds its mean over the segment's values, weighted by residual_weight
+// (core/README.md, Classification, has the measurements behind both): a segment of one value
+// then classifies as a plain sample does, and long ones read the table nearly alone. The mean
+// comes from the residual's running integral at the two ends (each end read once, shared by
+// the segments either side), or, for ends less than one entry apart, where that difference
+// would cancel, from the residual at the middle.
+struct PairTable {
+    std::vector<glm::vec4> pairs;              // kSize x kSize
+    std::vector<glm::vec4> residual;           // ClassificationTable::kSize
+    std::vector<glm::vec4> residual_integral;  // ClassificationTable::kSize: up to each entry
+    std::vector<std::uint16_t> nonzero_before;  // kSize + 1: residual entries below k not zero
+
+    // Whether any residual entry a read at continuous classification indices in [y_lo, y_hi]
+    // interpolates from is nonzero (else the residual adds exactly nothing there).
+    bool residual_between(float y_lo, float y_hi) const {
+        constexpr int fine = ClassificationTable::kSize;
+        const int a = std::clamp(int(y_lo), 0, fine - 1), b = std::clamp(int(y_hi) + 2, 0, fine);
+        return b > a && nonzero_before[std::size_t(b)] != nonzero_before[std::size_t(a)];
+    }
+};
+
+// The residual's weight for a segment whose ends lie d nodes apart: 1 up to one node, then
+// 1 / d^2.
+inline float residual_weight(float d) {
+    const float d2 = d * d;
+    return d2 > 1.0f ? 1.0f / d2 : 1.0f;
+}
+
+// Over the (front, back) value pairs (core/README.md, Classification):
 // - `equivalent`: the classification (rgb, a per dt0) of a full-length segment along which
 //   the value runs linearly from front to back: a gives the segment's optical depth (a = 1 -
 //   exp(-mean extinction), the extinction of opacity a being -ln(1 - a) per dt0), so any
@@ -38,12 +74,14 @@ inline glm::vec4 interior_entry(const glm::vec4& c, float gamma0, float exponent
 struct PreintegrationTable {
     static constexpr int kSize = 128;  // see core/README.md, Classification, for the choice
     int size = 0;  // kSize when built (tests build other sizes to measure the error)
-    std::vector<glm::vec4> equivalent, interior;
+    PairTable equivalent, interior;
     float min = 0.0f, scale = 0.0f;  // value -> continuous node index
     float node_span = 0.0f;           // the value interval between two nodes
+    float fine_per_node = 0.0f;       // classification table entries per node interval
 
-    // Bilinear lookup (for tests and single segments; the lanes read the rows directly).
-    glm::vec4 lookup(const std::vector<glm::vec4>& t, float front, float back) const {
+    // Bilinear lookup with the residual (for tests and single segments; the lanes read the
+    // rows directly).
+    glm::vec4 lookup(const PairTable& t, float front, float back) const {
         auto at = [&](float v, int& i) {
             float x = (v - min) * scale;
             x = x > 0.0f ? x : 0.0f;
@@ -53,9 +91,22 @@ struct PreintegrationTable {
         };
         int i, k;
         const float ff = at(front, i), fb = at(back, k);
-        const glm::vec4* p = &t[std::size_t(i) * size + k];
+        const glm::vec4* p = &t.pairs[std::size_t(i) * size + k];
         const glm::vec4 lo = p[0] + (p[1] - p[0]) * fb, hi = p[size] + (p[size + 1] - p[size]) * fb;
-        return lo + (hi - lo) * ff;
+        glm::vec4 e = lo + (hi - lo) * ff;
+        constexpr int fine = ClassificationTable::kSize;
+        auto read = [&](const std::vector<glm::vec4>& r, float y) {
+            const int j = std::min(int(y), fine - 2);
+            return r[std::size_t(j)] + (r[std::size_t(j) + 1] - r[std::size_t(j)]) * (y - float(j));
+        };
+        const float xf = float(i) + ff, xb = float(k) + fb;
+        const float yf = xf * fine_per_node, yb = xb * fine_per_node;
+        const float w = residual_weight(std::abs(xb - xf));
+        if (std::abs(yb - yf) >= 1.0f)
+            e += (read(t.residual_integral, yb) - read(t.residual_integral, yf)) * (w / (yb - yf));
+        else
+            e += read(t.residual, 0.5f * (yf + yb)) * w;
+        return glm::max(e, glm::vec4(0.0f));
     }
 };
 

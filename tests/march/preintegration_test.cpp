@@ -60,8 +60,38 @@ TEST(PreintegrationTable, SegmentOfOneValueIsThatValuesClassification) {
     for (int i = 0; i < PreintegrationTable::kSize; i += 17) {
         const float v = float(i) / (PreintegrationTable::kSize - 1);
         const glm::vec4 c = table.lookup(v), e = t.lookup(t.equivalent, v, v);
-        EXPECT_NEAR(e.w, c.w, 1e-5) << v;
-        EXPECT_NEAR(e.x, c.x, 1e-5) << v;
+        // To the residual's one-entry mean (4e-5 at the range's ends, where it is one-sided).
+        EXPECT_NEAR(e.w, c.w, 1e-4) << v;
+        EXPECT_NEAR(e.x, c.x, 1e-4) << v;
+    }
+}
+
+TEST(PreintegrationTable, SegmentOfOneValueBetweenNodesIsThatValuesClassification) {
+    // A band with edges far narrower than a node (a node is 1/127 of the range, the edges
+    // 1/2000): between nodes a segment of one value classifies as a plain sample of it, to the
+    // classification table's entry (the residual's mean is taken over one entry), not as the
+    // classification resampled at the nodes.
+    const ValueRange range{0.0f, 1.0f};
+    Scene s;
+    s.opacity_map = band_opacity(0.4003, 0.4604, 0.5, 5e-4);
+    s.colour_map.explicit_keys() = {{0.40, {0.9, 0.3, 0.2}}, {0.46, {0.2, 0.5, 0.9}}};
+    const ClassificationTable table(s, range);
+    for (bool grey : {false, true}) {
+        PreintegrationTable t;
+        build_preintegration(table, range, 0.8f, 0.5f, grey, t);
+        double worst = 0.0;
+        for (int i = 0; i <= 4000; ++i) {
+            const float v = 0.38f + 0.1f * float(i) / 4000.0f;
+            const glm::vec4 c = table.lookup(v), e = t.lookup(t.equivalent, v, v);
+            const glm::vec4 ci = interior_entry(c, 0.8f, 0.5f, grey), ei = t.lookup(t.interior, v, v);
+            for (int k = 0; k < 4; ++k) {
+                worst = std::max({worst, std::abs(double(e[k]) - c[k]), std::abs(double(ei[k]) - ci[k])});
+            }
+        }
+        // An edge rises 0.5 over 2 entries (5e-4 of the range, 4095 entries): a one-entry
+        // mean is off by up to a quarter of that at the edge's ends (measured 0.06); without
+        // the residual the error was the whole band edge, 0.5.
+        EXPECT_LT(worst, 0.1) << "grey " << grey;
     }
 }
 
