@@ -187,9 +187,8 @@ inline void add_residual(const PreintegrationTable& table, const PairTable& pair
     const glm::vec4* __restrict residual = pair_table.residual.data();
     const glm::vec4* __restrict integral = pair_table.residual_integral.data();
     const float nodes_per_entry = 1.0f / table.fine_per_node;
-    // Per end its row and fraction; per segment the factor of the integral's difference (0 for
-    // ends less than an entry apart) or of the residual at the middle (0 otherwise), with one
-    // division: residual_weight(d) / dy, or residual_weight(d) alone.
+    // Per end its row and fraction; per segment its ResidualFactors and its middle's row and
+    // fraction.
     alignas(64) int end_row[kEnds], mid_row[SampleCache::kChunk];
     alignas(64) float end_frac[kEnds], span_factor[SampleCache::kChunk], mid_weight[SampleCache::kChunk],
         mid_frac[SampleCache::kChunk];
@@ -200,14 +199,9 @@ inline void add_residual(const PreintegrationTable& table, const PairTable& pair
         end_frac[j] = y[j] - float(k);
     }
     for (int j = 0; j < n; ++j) {
-        const float dy = y[j + 1] - y[j];
-        const float ady = dy > 0.0f ? dy : -dy;
-        const float d = ady * nodes_per_entry;
-        const float d2 = d * d;
-        const bool wide = ady >= 1.0f;
-        const float factor = 1.0f / ((d2 > 1.0f ? d2 : 1.0f) * (wide ? dy : 1.0f));
-        span_factor[j] = wide ? factor : 0.0f;
-        mid_weight[j] = wide ? 0.0f : factor;
+        const ResidualFactors use = ResidualFactors::of(y[j], y[j + 1], nodes_per_entry);
+        span_factor[j] = use.span_factor;
+        mid_weight[j] = use.mid_weight;
         const float m = 0.5f * (y[j] + y[j + 1]);
         int k = int(m);
         k = k < fine - 2 ? k : fine - 2;

@@ -33,8 +33,8 @@ inline glm::vec4 interior_entry(const glm::vec4& c, float gamma0, float exponent
 // to the classification resampled at kSize nodes instead of to the classification (on a sphere
 // with a sharp shell they grew worse than plain sampling below step 1). The residual is the
 // classification minus the bilinear read of the diagonal, at the classification table's
-// entries; a segment adds its mean over the segment's values, weighted by residual_weight
-// (core/README.md, Classification, has the measurements behind both): a segment of one value
+// entries; a segment adds its mean over the segment's values, weighted (ResidualFactors;
+// core/README.md, Classification, has the measurements behind both): a segment of one value
 // then classifies as a plain sample does, and long ones read the table nearly alone. The mean
 // comes from the residual's running integral at the two ends (each end read once, shared by
 // the segments either side), or, for ends less than one entry apart, where that difference
@@ -43,7 +43,7 @@ struct PairTable {
     std::vector<glm::vec4> pairs;              // kSize x kSize
     std::vector<glm::vec4> residual;           // ClassificationTable::kSize
     std::vector<glm::vec4> residual_integral;  // ClassificationTable::kSize: up to each entry
-    std::vector<std::uint16_t> nonzero_before;  // kSize + 1: residual entries below k not zero
+    std::vector<std::uint16_t> nonzero_before;  // ClassificationTable::kSize + 1: nonzero entries below k
 
     // Whether any residual entry a read at continuous classification indices in [y_lo, y_hi]
     // interpolates from is nonzero (else the residual adds exactly nothing there).
@@ -54,12 +54,25 @@ struct PairTable {
     }
 };
 
-// The residual's weight for a segment whose ends lie d nodes apart: 1 up to one node, then
-// 1 / d^2.
-inline float residual_weight(float d) {
-    const float d2 = d * d;
-    return d2 > 1.0f ? 1.0f / d2 : 1.0f;
-}
+// How a segment adds the residual (see PairTable), from its ends' continuous classification-
+// table indices: `span_factor` times the difference of the residual's integral at the back and
+// the front, plus `mid_weight` times the residual at the middle; one of the two is 0. The weight
+// is 1 for ends up to one node apart, then 1 / d^2 for d nodes; the mean over the values is the
+// integral's difference over their distance, or, for ends less than one entry apart (where the
+// difference would cancel), the residual at the middle. One division. The lanes and
+// PreintegrationTable::lookup both take it from here.
+struct ResidualFactors {
+    float span_factor, mid_weight;
+    static ResidualFactors of(float y_front, float y_back, float nodes_per_entry) {
+        const float dy = y_back - y_front;
+        const float ady = dy > 0.0f ? dy : -dy;
+        const float d = ady * nodes_per_entry;
+        const float d2 = d * d;
+        const bool wide = ady >= 1.0f;
+        const float factor = 1.0f / ((d2 > 1.0f ? d2 : 1.0f) * (wide ? dy : 1.0f));
+        return {wide ? factor : 0.0f, wide ? 0.0f : factor};
+    }
+};
 
 // Over the (front, back) value pairs (core/README.md, Classification):
 // - `equivalent`: the classification (rgb, a per dt0) of a full-length segment along which
@@ -99,13 +112,10 @@ struct PreintegrationTable {
             const int j = std::min(int(y), fine - 2);
             return r[std::size_t(j)] + (r[std::size_t(j) + 1] - r[std::size_t(j)]) * (y - float(j));
         };
-        const float xf = float(i) + ff, xb = float(k) + fb;
-        const float yf = xf * fine_per_node, yb = xb * fine_per_node;
-        const float w = residual_weight(std::abs(xb - xf));
-        if (std::abs(yb - yf) >= 1.0f)
-            e += (read(t.residual_integral, yb) - read(t.residual_integral, yf)) * (w / (yb - yf));
-        else
-            e += read(t.residual, 0.5f * (yf + yb)) * w;
+        const float yf = (float(i) + ff) * fine_per_node, yb = (float(k) + fb) * fine_per_node;
+        const ResidualFactors use = ResidualFactors::of(yf, yb, 1.0f / fine_per_node);
+        e += (read(t.residual_integral, yb) - read(t.residual_integral, yf)) * use.span_factor +
+             read(t.residual, 0.5f * (yf + yb)) * use.mid_weight;
         return glm::max(e, glm::vec4(0.0f));
     }
 };
