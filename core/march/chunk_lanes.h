@@ -179,41 +179,16 @@ inline void table_rows(const float* __restrict value, const float* __restrict ro
 // classification entry apart, where the integral's difference would cancel. `y` holds the n + 1
 // ends' continuous classification-table indices. Plain loops: only chunks whose values see a
 // nonzero residual come here.
-inline void add_residual(const PreintegrationTable& table, const PairTable& pair_table, const float* __restrict y,
+inline void add_residual(const PairTable& pair_table, float fine_per_node, const float* __restrict y,
                          float* __restrict r, float* __restrict g, float* __restrict b, float* __restrict a,
                          int n) {
-    constexpr int fine = ClassificationTable::kSize;
-    constexpr int kEnds = SampleCache::kChunk + 1;
-    const glm::vec4* __restrict residual = pair_table.residual.data();
-    const glm::vec4* __restrict integral = pair_table.residual_integral.data();
-    const float nodes_per_entry = 1.0f / table.fine_per_node;
-    // Per end its row and fraction; per segment its ResidualFactors and its middle's row and
-    // fraction.
-    alignas(64) int end_row[kEnds], mid_row[SampleCache::kChunk];
-    alignas(64) float end_frac[kEnds], span_factor[SampleCache::kChunk], mid_weight[SampleCache::kChunk],
-        mid_frac[SampleCache::kChunk];
-    for (int j = 0; j <= n; ++j) {
-        int k = int(y[j]);
-        k = k < fine - 2 ? k : fine - 2;
-        end_row[j] = k;
-        end_frac[j] = y[j] - float(k);
-    }
+    const float nodes_per_entry = 1.0f / fine_per_node;
+    glm::vec4 at_front = PairTable::read(pair_table.residual_integral, y[0]);
     for (int j = 0; j < n; ++j) {
+        const glm::vec4 at_back = PairTable::read(pair_table.residual_integral, y[j + 1]);
         const ResidualFactors use = ResidualFactors::of(y[j], y[j + 1], nodes_per_entry);
-        span_factor[j] = use.span_factor;
-        mid_weight[j] = use.mid_weight;
-        const float m = 0.5f * (y[j] + y[j + 1]);
-        int k = int(m);
-        k = k < fine - 2 ? k : fine - 2;
-        mid_row[j] = k;
-        mid_frac[j] = m - float(k);
-    }
-    auto read = [](const glm::vec4* __restrict t, int k, float f) { return t[k] + (t[k + 1] - t[k]) * f; };
-    glm::vec4 at_front = read(integral, end_row[0], end_frac[0]);
-    for (int j = 0; j < n; ++j) {
-        const glm::vec4 at_back = read(integral, end_row[j + 1], end_frac[j + 1]);
-        glm::vec4 mean = (at_back - at_front) * span_factor[j];
-        if (mid_weight[j] != 0.0f) mean += read(residual, mid_row[j], mid_frac[j]) * mid_weight[j];
+        glm::vec4 mean = (at_back - at_front) * use.span_factor;
+        if (use.mid_weight != 0.0f) mean += PairTable::read(pair_table.residual, 0.5f * (y[j] + y[j + 1])) * use.mid_weight;
         at_front = at_back;
         r[j] = std::max(r[j] + mean.x, 0.0f);
         g[j] = std::max(g[j] + mean.y, 0.0f);
@@ -231,26 +206,25 @@ inline void pair_rows(float prev, const float* __restrict value, const Preintegr
                       const PairTable& pair_table, float* __restrict r, float* __restrict g, float* __restrict b,
                       float* __restrict a, int n) {
     constexpr int kEnds = SampleCache::kChunk + 1;
-    if (n <= 0) __builtin_unreachable();  // a chunk has samples (tells the compiler `x` is written)
+    if (n <= 0) __builtin_unreachable();  // a chunk has samples (tells the compiler `node` is written)
     const int size = table.size;
     const float lo = table.min, scale = table.scale;
     const float* __restrict rows = &pair_table.pairs[0].x;
     const float top = float(size - 1);
     const int stride = 4 * size;
-    // The segments' ends, prev first, and the continuous node index, node and fraction of each.
-    alignas(64) float ends[kEnds], x[kEnds], frac[kEnds];
+    // The segments' ends, prev first, and the node and fraction of each.
+    alignas(64) float ends[kEnds], frac[kEnds];
     alignas(64) int node[kEnds];
     ends[0] = prev;
     for (int j = 0; j < n; ++j) ends[j + 1] = value[j];
     for (int j = 0; j <= n; ++j) {
-        float xj = (ends[j] - lo) * scale;
-        xj = xj > 0.0f ? xj : 0.0f;  // NaN-safe: NaN becomes 0
-        xj = xj > top ? top : xj;
-        int i = int(xj);
+        float x = (ends[j] - lo) * scale;
+        x = x > 0.0f ? x : 0.0f;  // NaN-safe: NaN becomes 0
+        x = x > top ? top : x;
+        int i = int(x);
         i = i < size - 2 ? i : size - 2;
-        x[j] = xj;
         node[j] = i;
-        frac[j] = xj - float(i);
+        frac[j] = x - float(i);
     }
     alignas(64) int base[SampleCache::kChunk];
     for (int j = 0; j < n; ++j) base[j] = node[j] * stride + 4 * node[j + 1];
@@ -291,8 +265,8 @@ inline void pair_rows(float prev, const float* __restrict value, const Preintegr
     const float fine_per_node = table.fine_per_node;
     if (!pair_table.residual_between(float(node_lo) * fine_per_node, float(node_hi + 1) * fine_per_node)) return;
     alignas(64) float y[kEnds];
-    for (int q = 0; q <= n; ++q) y[q] = x[q] * fine_per_node;
-    add_residual(table, pair_table, y, r, g, b, a, n);
+    for (int q = 0; q <= n; ++q) y[q] = (float(node[q]) + frac[q]) * fine_per_node;  // node + frac is x exactly
+    add_residual(pair_table, fine_per_node, y, r, g, b, a, n);
 }
 
 // Each segment's shade: the mean of its two ends' (`prev` before the first), the trapezoid

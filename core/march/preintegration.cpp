@@ -30,12 +30,8 @@ void fill_residual(PairTable& t, int size, double to_fine, Classification classi
     t.nonzero_before.assign(std::size_t(fine) + 1, 0);
     glm::dvec4 sum(0.0), last(0.0);
     for (int k = 0; k < fine; ++k) {
-        const double x = std::min(k / to_fine, double(size - 1));
-        const int i = std::min(int(x), size - 2);
-        const float f = float(x - i);
-        const glm::vec4* p = &t.pairs[std::size_t(i) * size + std::size_t(i)];
-        const glm::vec4 lo = p[0] + (p[1] - p[0]) * f, hi = p[size] + (p[size + 1] - p[size]) * f;
-        glm::vec4 r = classification(k) - (lo + (hi - lo) * f);
+        const float x = float(std::min(k / to_fine, double(size - 1)));
+        glm::vec4 r = classification(k) - t.bilinear(size, x, x);
         const bool zero = glm::all(glm::lessThan(glm::abs(r), glm::vec4(kResidualFloor)));
         if (zero) r = glm::vec4(0.0f);
         const glm::dvec4 rd(r);

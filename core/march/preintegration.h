@@ -52,6 +52,22 @@ struct PairTable {
         const int a = std::clamp(int(y_lo), 0, fine - 1), b = std::clamp(int(y_hi) + 2, 0, fine);
         return b > a && nonzero_before[std::size_t(b)] != nonzero_before[std::size_t(a)];
     }
+
+    // `pairs` (of `size` x `size` nodes) read bilinearly at continuous node indices in
+    // [0, size - 1], front then back.
+    glm::vec4 bilinear(int size, float x_front, float x_back) const {
+        const int i = std::min(int(x_front), size - 2), k = std::min(int(x_back), size - 2);
+        const float ff = x_front - float(i), fb = x_back - float(k);
+        const glm::vec4* p = &pairs[std::size_t(i) * std::size_t(size) + std::size_t(k)];
+        const glm::vec4 lo = p[0] + (p[1] - p[0]) * fb, hi = p[size] + (p[size + 1] - p[size]) * fb;
+        return lo + (hi - lo) * ff;
+    }
+
+    // `residual` or `residual_integral` read linearly at a continuous classification index.
+    static glm::vec4 read(const std::vector<glm::vec4>& t, float y) {
+        const int k = std::min(int(y), ClassificationTable::kSize - 2);
+        return t[std::size_t(k)] + (t[std::size_t(k) + 1] - t[std::size_t(k)]) * (y - float(k));
+    }
 };
 
 // How a segment adds the residual (see PairTable), from its ends' continuous classification-
@@ -95,27 +111,17 @@ struct PreintegrationTable {
     // Bilinear lookup with the residual (for tests and single segments; the lanes read the
     // rows directly).
     glm::vec4 lookup(const PairTable& t, float front, float back) const {
-        auto at = [&](float v, int& i) {
-            float x = (v - min) * scale;
-            x = x > 0.0f ? x : 0.0f;
-            x = x > float(size - 1) ? float(size - 1) : x;
-            i = std::min(int(x), size - 2);
-            return x - float(i);
+        auto at = [&](float v) {
+            const float x = (v - min) * scale;
+            return x > 0.0f ? (x < float(size - 1) ? x : float(size - 1)) : 0.0f;
         };
-        int i, k;
-        const float ff = at(front, i), fb = at(back, k);
-        const glm::vec4* p = &t.pairs[std::size_t(i) * size + k];
-        const glm::vec4 lo = p[0] + (p[1] - p[0]) * fb, hi = p[size] + (p[size + 1] - p[size]) * fb;
-        glm::vec4 e = lo + (hi - lo) * ff;
-        constexpr int fine = ClassificationTable::kSize;
-        auto read = [&](const std::vector<glm::vec4>& r, float y) {
-            const int j = std::min(int(y), fine - 2);
-            return r[std::size_t(j)] + (r[std::size_t(j) + 1] - r[std::size_t(j)]) * (y - float(j));
-        };
-        const float yf = (float(i) + ff) * fine_per_node, yb = (float(k) + fb) * fine_per_node;
+        const float xf = at(front), xb = at(back);
+        const float yf = xf * fine_per_node, yb = xb * fine_per_node;
         const ResidualFactors use = ResidualFactors::of(yf, yb, 1.0f / fine_per_node);
-        e += (read(t.residual_integral, yb) - read(t.residual_integral, yf)) * use.span_factor +
-             read(t.residual, 0.5f * (yf + yb)) * use.mid_weight;
+        const glm::vec4 e = t.bilinear(size, xf, xb) +
+                            (PairTable::read(t.residual_integral, yb) - PairTable::read(t.residual_integral, yf)) *
+                                use.span_factor +
+                            PairTable::read(t.residual, 0.5f * (yf + yb)) * use.mid_weight;
         return glm::max(e, glm::vec4(0.0f));
     }
 };
