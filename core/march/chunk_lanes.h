@@ -175,21 +175,27 @@ inline void table_rows(const float* __restrict value, const float* __restrict ro
 
 // Adds a PairTable's residual to the n segments' bilinear reads (r, g, b, a), clamped at 0:
 // its weighted mean over each segment's values (PairTable), from the residual's integral at
-// the two ends, each read once, or from the residual at the middle for ends less than one
-// classification entry apart, where the integral's difference would cancel. `y` holds the n + 1
-// ends' continuous classification-table indices. Plain loops: only chunks whose values see a
-// nonzero residual come here.
+// the two ends, or from the residual at the middle for ends less than one classification entry
+// apart, where the integral's difference would cancel. `y` holds the n + 1 ends' continuous
+// classification-table indices. Only chunks whose values see a nonzero residual come here,
+// and only their segments that see one do the reads.
 inline void add_residual(const PairTable& pair_table, float fine_per_node, const float* __restrict y,
                          float* __restrict r, float* __restrict g, float* __restrict b, float* __restrict a,
                          int n) {
     const float nodes_per_entry = 1.0f / fine_per_node;
-    glm::vec4 at_front = PairTable::read(pair_table.residual_integral, y[0]);
     for (int j = 0; j < n; ++j) {
-        const glm::vec4 at_back = PairTable::read(pair_table.residual_integral, y[j + 1]);
+        // Most segments of such a chunk see none of the residual's nonzero entries either.
+        const float y_lo = y[j] < y[j + 1] ? y[j] : y[j + 1], y_hi = y[j] < y[j + 1] ? y[j + 1] : y[j];
+        if (!pair_table.residual_between(y_lo, y_hi)) continue;
         const ResidualFactors use = ResidualFactors::of(y[j], y[j + 1], nodes_per_entry);
-        glm::vec4 mean = (at_back - at_front) * use.span_factor;
-        if (use.mid_weight != 0.0f) mean += PairTable::read(pair_table.residual, 0.5f * (y[j] + y[j + 1])) * use.mid_weight;
-        at_front = at_back;
+        glm::vec4 mean(0.0f);
+        if (use.span_factor != 0.0f) {
+            mean = (PairTable::read(pair_table.residual_integral, y[j + 1]) -
+                    PairTable::read(pair_table.residual_integral, y[j])) *
+                   use.span_factor;
+        } else {
+            mean = PairTable::read(pair_table.residual, 0.5f * (y[j] + y[j + 1])) * use.mid_weight;
+        }
         r[j] = std::max(r[j] + mean.x, 0.0f);
         g[j] = std::max(g[j] + mean.y, 0.0f);
         b[j] = std::max(b[j] + mean.z, 0.0f);

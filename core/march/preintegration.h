@@ -36,9 +36,9 @@ inline glm::vec4 interior_entry(const glm::vec4& c, float gamma0, float exponent
 // entries; a segment adds its mean over the segment's values, weighted (ResidualFactors;
 // core/README.md, Classification, has the measurements behind both): a segment of one value
 // then classifies as a plain sample does, and long ones read the table nearly alone. The mean
-// comes from the residual's running integral at the two ends (each end read once, shared by
-// the segments either side), or, for ends less than one entry apart, where that difference
-// would cancel, from the residual at the middle.
+// comes from the residual's running integral at the two ends or, for ends less than one entry
+// apart, where that difference would cancel, from the residual at the middle; a segment whose
+// values see no nonzero entry skips it (`residual_between`).
 struct PairTable {
     std::vector<glm::vec4> pairs;              // kSize x kSize
     std::vector<glm::vec4> residual;           // ClassificationTable::kSize
