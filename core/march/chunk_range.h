@@ -47,14 +47,21 @@ inline void chunk_value_range(const BlockRanges& ranges, const float* qx, const 
         if (j == 0) first = _mm256_permutevar8x32_epi32(block, zero);
         // Lanes past n repeat the first sample's block.
         if (n - j < 8) block = _mm256_blendv_epi8(first, block, _mm256_cmpgt_epi32(_mm256_set1_epi32(n - j), lane));
-        vlo = _mm256_min_ps(vlo, _mm256_i32gather_ps(ranges.min().data(), block, 4));
-        vhi = _mm256_max_ps(vhi, _mm256_i32gather_ps(ranges.max().data(), block, 4));
+        // Four blocks' (lo, hi) per gather, as 64-bit lanes: (lo0 hi0 lo1 hi1 ...).
+        const auto* spans = reinterpret_cast<const long long*>(ranges.spans());
+        for (int half = 0; half < 2; ++half) {
+            const __m128i four = half ? _mm256_extracti128_si256(block, 1) : _mm256_castsi256_si128(block);
+            const __m256 pairs = _mm256_castsi256_ps(_mm256_i32gather_epi64(spans, four, 8));
+            vlo = _mm256_min_ps(vlo, pairs);
+            vhi = _mm256_max_ps(vhi, pairs);
+        }
     }
+    // The even lanes of vlo are minima of lo, the odd lanes of vhi maxima of hi.
     alignas(32) float l[8], h[8];
     _mm256_store_ps(l, vlo);
     _mm256_store_ps(h, vhi);
-    float a = l[0], b = h[0];
-    for (int k = 1; k < 8; ++k) a = l[k] < a ? l[k] : a, b = h[k] > b ? h[k] : b;
+    float a = l[0], b = h[1];
+    for (int k = 2; k < 8; k += 2) a = l[k] < a ? l[k] : a, b = h[k + 1] > b ? h[k + 1] : b;
     lo = a;
     hi = b;
 #else
@@ -64,8 +71,7 @@ inline void chunk_value_range(const BlockRanges& ranges, const float* qx, const 
     for (int j = 0; j < n; ++j) block[j] = ranges.index_of(qx[j], qy[j], qz[j]);
     // A short chunk repeats its first block, so every run reads kLanes / kRuns blocks.
     for (int j = n; j < kLanes; ++j) block[j] = block[0];
-    const float* mins = ranges.min().data();
-    const float* maxs = ranges.max().data();
+    const BlockRanges::Span* spans = ranges.spans();
     // Every sample's block, repeats included, over a fixed count in kRuns independent runs:
     // a single min/max chain (a compare and a select per sample, each waiting for the last)
     // took a fifth of a fill's time, and skipping repeats with a branch mispredicts at every
@@ -74,7 +80,7 @@ inline void chunk_value_range(const BlockRanges& ranges, const float* qx, const 
     for (int k = 0; k < kRuns; ++k) a[k] = std::numeric_limits<float>::infinity(), b[k] = -a[k];
     for (int q = 0; q < kLanes; q += kRuns)
         for (int k = 0; k < kRuns; ++k) {
-            const float mn = mins[block[q + k]], mx = maxs[block[q + k]];
+            const float mn = spans[block[q + k]].lo, mx = spans[block[q + k]].hi;
             a[k] = mn < a[k] ? mn : a[k];
             b[k] = mx > b[k] ? mx : b[k];
         }

@@ -12,8 +12,7 @@ BlockRanges::BlockRanges(const Volume& v) {
     const glm::ivec3 n = v.dims();
     blocks_ = glm::max((n + kBlock - 1) / kBlock, glm::ivec3(1));
     const std::size_t count = std::size_t(blocks_.x) * blocks_.y * blocks_.z;
-    min_.assign(count, 0.0f);
-    max_.assign(count, 0.0f);
+    spans_.assign(count, Span{0.0f, 0.0f});
     v.voxels().visit([&](const auto* data) {
         using T = std::remove_cv_t<std::remove_pointer_t<decltype(data)>>;
         parallel_for(0, blocks_.z, [&](int bz) {
@@ -31,8 +30,7 @@ BlockRanges::BlockRanges(const Volume& v) {
                             }
                         }
                     const std::size_t b = (std::size_t(bz) * blocks_.y + by) * blocks_.x + bx;
-                    min_[b] = float(mn);
-                    max_[b] = float(mx);
+                    spans_[b] = Span{float(mn), float(mx)};
                 }
             }
         });
@@ -40,9 +38,9 @@ BlockRanges::BlockRanges(const Volume& v) {
 }
 
 SkipGrid::SkipGrid(const BlockRanges& r, const ClassificationTable& table, glm::dvec3 spacing)
-    : ranges_(&r), blocks_(r.blocks()), spacing_(spacing), flags_(r.min().size()) {
+    : ranges_(&r), blocks_(r.blocks()), spacing_(spacing), flags_(r.count()) {
     for (std::size_t b = 0; b < flags_.size(); ++b)
-        flags_[b] = table.transparent_between(r.min()[b], r.max()[b]) ? 1 : 0;
+        flags_[b] = table.transparent_between(r.span(b).lo, r.span(b).hi) ? 1 : 0;
 }
 
 double SkipGrid::transparent_fraction() const {

@@ -17,10 +17,15 @@ class BlockRanges {
 public:
     static constexpr int kBlock = 8;
     explicit BlockRanges(const Volume& volume);
+    // A block's value range. Min and max side by side: a lookup touches one cache line.
+    struct Span {
+        float lo, hi;
+    };
     glm::ivec3 blocks() const { return blocks_; }
-    const std::vector<float>& min() const { return min_; }
-    const std::vector<float>& max() const { return max_; }
-    std::size_t bytes() const { return (min_.size() + max_.size()) * sizeof(float); }
+    std::size_t count() const { return spans_.size(); }
+    const Span& span(std::size_t b) const { return spans_[b]; }
+    const Span* spans() const { return spans_.data(); }
+    std::size_t bytes() const { return spans_.size() * sizeof(Span); }
     // The index of the block holding voxel-space point (x, y, z), clamped to the grid: the
     // same block SkipGrid::block_of names.
     int index_of(float x, float y, float z) const {
@@ -33,8 +38,9 @@ public:
 
 private:
     glm::ivec3 blocks_;
-    std::vector<float> min_, max_;
+    std::vector<Span> spans_;
 };
+static_assert(sizeof(BlockRanges::Span) == 8, "one 64-bit lane per block in chunk_value_range");
 
 // Which blocks classify to zero opacity under the current maps. A sample inside such a block
 // has a value within the block's range, hence zero opacity whatever the matte (gamma scales
@@ -49,8 +55,8 @@ public:
     // The value range of block b's voxels (with apron), for tests wider than transparent(b).
     void range(glm::ivec3 b, float& lo, float& hi) const {
         const std::size_t i = (std::size_t(b.z) * blocks_.y + b.y) * blocks_.x + b.x;
-        lo = ranges_->min()[i];
-        hi = ranges_->max()[i];
+        lo = ranges_->span(i).lo;
+        hi = ranges_->span(i).hi;
     }
     // The block holding voxel-space point q (clamped to the grid).
     glm::ivec3 block_of(glm::vec3 q) const {

@@ -41,8 +41,8 @@ TEST(ChunkValueRange, IsTheUnionOfEverySamplesBlockRange) {
         float want_lo = std::numeric_limits<float>::infinity(), want_hi = -want_lo;
         for (int j = 0; j < n; ++j) {
             const int b = ranges.index_of(qx[j], qy[j], qz[j]);
-            want_lo = std::min(want_lo, ranges.min()[std::size_t(b)]);
-            want_hi = std::max(want_hi, ranges.max()[std::size_t(b)]);
+            want_lo = std::min(want_lo, ranges.span(std::size_t(b)).lo);
+            want_hi = std::max(want_hi, ranges.span(std::size_t(b)).hi);
         }
         float lo = 0.0f, hi = 0.0f;
         chunk_value_range(ranges, qx, qy, qz, n, lo, hi);
