@@ -19,7 +19,7 @@ std::uint64_t cached_chunks(const std::vector<RayGeometry>& rays, int width, int
 std::size_t sample_bytes(int value_bits) {
     return value_bits == 8 ? sizeof(CachedSample8) : sizeof(CachedSample16);
 }
-constexpr std::size_t kPerRay = sizeof(RayGeometry) + sizeof(std::uint64_t) + sizeof(std::uint32_t);
+constexpr std::size_t kPerRay = sizeof(RayGeometry) + sizeof(std::uint64_t) + sizeof(std::uint32_t) + sizeof(RayPrefix);
 }  // namespace
 
 std::size_t SampleCache::bytes_needed(const std::vector<RayGeometry>& rays, int width, int stride,
@@ -37,6 +37,7 @@ void SampleCache::clear() {
     rays_.clear();
     first_.clear();
     known_.clear();
+    prefixes_.clear();
     directory_.reset(0);
     pool_.release();
     composites_key_.reset();
@@ -53,6 +54,7 @@ void SampleCache::allocate(const std::vector<RayGeometry>& rays, int w, int h, i
     rays_.assign(std::size_t(cols) * rows, RayGeometry{});
     first_.assign(rays_.size(), 0);
     known_.assign(rays_.size(), 0);
+    prefixes_.assign(rays_.size(), RayPrefix{});
     std::uint64_t total = 0;
     for (int y = 0; y < h; y += s) {
         for (int x = 0; x < w; x += s) {
@@ -81,6 +83,7 @@ void SampleCache::invalidate_chunk_composites(const CompositeTablesKey& tables_k
     composites_key_ = tables_key;
     if (++epoch_ == 0) {  // wrapped: old epochs would come back to life
         pool_.for_each_state([](ChunkState& c) { c.epoch = 0; });
+        for (RayPrefix& p : prefixes_) p.epoch = 0;
         epoch_ = 1;
     }
 }

@@ -43,6 +43,17 @@ struct ChunkEntry {
     bool sampled() const { return slot != ChunkPool::kNone; }
 };
 
+// Where a walk of one ray stood in front of chunk `chunk`: its running composite and, pre-
+// integrated, the value before that chunk. Kept per ray (SampleCache::ray_prefix) so that a
+// walk whose seed span starts further back can begin there (core/README.md, Overlay).
+struct RayPrefix {
+    ChunkComposite acc{glm::vec3(0.0f), 1.0f};
+    float front_lo = 0.0f, front_hi = 0.0f, front_shade = 0.0f;
+    std::uint32_t chunk = 0;  // 0: none kept
+    std::uint8_t epoch = 0;   // valid iff the cache's chunk-composite epoch
+    bool front_known = false;
+};
+
 // The lazy sample cache. Per ray: its geometry, where its directory starts, and how many of
 // its chunks have an entry yet (`known`): a ray's walk stops where the composite became
 // opaque, and the chunks behind have no entry until a later walk reaches them. A chunk gets
@@ -148,6 +159,17 @@ public:
         c.composite = cc;
         c.epoch = epoch_;
     }
+    // The ray's kept prefix, if one is valid for the current composite tables (else null).
+    // The walks keep one only in front of their seed span, where no seed reaches, so it holds
+    // for any later seeds whose span starts at or behind its chunk.
+    const RayPrefix* ray_prefix(std::size_t ray) const {
+        const RayPrefix& p = prefixes_[ray];
+        return p.chunk > 0 && p.epoch == epoch_ ? &p : nullptr;
+    }
+    void set_ray_prefix(std::size_t ray, const RayPrefix& p) {
+        prefixes_[ray] = p;
+        prefixes_[ray].epoch = epoch_;
+    }
     // Starts fetching the ray's directory, so that its misses overlap.
     void prefetch_directory(std::size_t ray) const;
     // Starts fetching a sampled chunk's samples and composite.
@@ -174,6 +196,7 @@ private:
     std::vector<RayGeometry> rays_;
     std::vector<std::uint64_t> first_;   // each ray's first directory entry
     std::vector<std::uint32_t> known_;   // each ray's chunks with an entry
+    std::vector<RayPrefix> prefixes_;    // each ray's kept prefix
     HugePageArray<ChunkEntry> directory_;
     ChunkPool pool_;
     std::uint8_t epoch_ = 1;  // a chunk's composite is valid iff its epoch equals this

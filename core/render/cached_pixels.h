@@ -108,7 +108,32 @@ glm::vec3 composite_cached(Frame& f, const Sample*, const Ray& ray, std::size_t 
     // it is known).
     float front_lo = 0.0f, front_hi = 0.0f, front_shade = 0.0f;
     bool front_known = false;
-    for (std::uint32_t c = 0, c0 = 0; c0 < g.n && acc.trans >= ert; ++c, c0 += kChunk) {
+    // The chunks in front of the seed span do not depend on the seeds: with composites kept,
+    // the walk starts from the ray's kept prefix where that lies in front of this span (and
+    // this walk would have reached it: the transmittance only falls), and keeps its own
+    // prefix kPrefixMargin chunks in front of the span, so that a seed moved a little toward
+    // the eye still finds it. The prefix is this same walk's composite up to there, so the
+    // pixel is the same bits.
+    constexpr std::uint32_t kNoSpan = ~std::uint32_t(0), kPrefixMargin = 1;
+    const std::uint32_t span_chunk = st.seed_hi > st.seed_lo ? std::uint32_t(st.seed_lo) / kChunk : kNoSpan;
+    const std::uint32_t keep_at = span_chunk == kNoSpan || span_chunk <= kPrefixMargin ? 0 : span_chunk - kPrefixMargin;
+    std::uint32_t start = 0;
+    if (reuse)
+        if (const RayPrefix* p = cache.ray_prefix(r); p && p->chunk <= span_chunk && p->acc.trans >= ert) {
+            start = p->chunk;
+            acc = p->acc;
+            front_lo = p->front_lo, front_hi = p->front_hi, front_shade = p->front_shade;
+            front_known = p->front_known;
+        }
+    for (std::uint32_t c = start, c0 = start * kChunk; c0 < g.n && acc.trans >= ert; ++c, c0 += kChunk) {
+        if (reuse && c == keep_at && c > start) {
+            RayPrefix p;
+            p.acc = acc;
+            p.front_lo = front_lo, p.front_hi = front_hi, p.front_shade = front_shade;
+            p.front_known = front_known;
+            p.chunk = c;
+            cache.set_ray_prefix(r, p);
+        }
         const std::uint32_t end = std::min<std::uint32_t>(c0 + kChunk, g.n);
         const int n = int(end - c0);
         // Sample positions, found once for a chunk met for the first time.

@@ -58,6 +58,42 @@ double worst_recomposite_error(Scene base, int bits, int edits, std::uint32_t se
     return worst;
 }
 
+// A ray's kept prefix (its walk's composite in front of the seed span) lives exactly as long
+// as the chunk composites: valid until the composite tables change (every epoch, including one
+// that wraps around) or the cache is filled anew.
+TEST(SampleCache, RayPrefixIsKeptOnlyForTheTablesItWasMadeWith) {
+    SampleCache cache;
+    const std::vector<RayGeometry> rays(4, RayGeometry{0.0f, 40.0f, 0.0f, 80});
+    cache.allocate(rays, 2, 2, 1, 16, ValueRange{0.0f, 1.0f}, 1.0);
+    EXPECT_EQ(cache.ray_prefix(1), nullptr) << "none before a walk keeps one";
+    RayPrefix p;
+    p.acc = {glm::vec3(0.25f, 0.5f, 0.125f), 0.5f};
+    p.chunk = 2;
+    p.front_known = true;
+    p.front_lo = p.front_hi = 0.75f;
+    cache.set_ray_prefix(1, p);
+    const RayPrefix* kept = cache.ray_prefix(1);
+    ASSERT_NE(kept, nullptr);
+    EXPECT_EQ(kept->chunk, 2u);
+    EXPECT_EQ(kept->acc.trans, 0.5f);
+    EXPECT_EQ(kept->acc.colour, glm::vec3(0.25f, 0.5f, 0.125f));
+    EXPECT_EQ(kept->front_lo, 0.75f);
+    EXPECT_EQ(cache.ray_prefix(0), nullptr) << "only the ray it was kept for";
+    CompositeTablesKey key;
+    cache.invalidate_chunk_composites(key);
+    EXPECT_EQ(cache.ray_prefix(1), nullptr) << "new tables";
+    // Kept again, then 255 more epochs: the 8-bit epoch wraps and must not bring it back.
+    cache.set_ray_prefix(1, p);
+    for (int i = 0; i < 255; ++i) {
+        key.step = double(i + 1);
+        cache.invalidate_chunk_composites(key);
+        ASSERT_EQ(cache.ray_prefix(1), nullptr) << "after " << i + 1 << " new tables";
+    }
+    cache.set_ray_prefix(1, p);
+    cache.allocate(rays, 2, 2, 1, 16, ValueRange{0.0f, 1.0f}, 1.0);
+    EXPECT_EQ(cache.ray_prefix(1), nullptr) << "a new fill";
+}
+
 TEST(SampleCache, SixteenBitRecompositeMatchesFreshRenderWithinOneLevel) {
     EXPECT_LE(worst_recomposite_error(small_head(), 16, 100, 1), 1.0 / 255);
     EXPECT_LE(worst_recomposite_error(small_ml(), 16, 100, 2), 1.0 / 255);

@@ -58,6 +58,38 @@ TEST(Overlay, EqualsAFullRecompositeForRandomSeedEdits) {
     EXPECT_EQ(overlays, 100);
 }
 
+// A walk keeps each ray's composite in front of its seed span and a later overlay starts there
+// when its own span lies behind it: a seed stepped along the line of sight, away from the eye
+// (prefixes used and kept further back) and back past where it started (prefixes that now lie
+// in the span, which must not be used), gives the full re-composite's bits, plain and
+// pre-integrated.
+class OverlayPrefix : public ::testing::TestWithParam<bool> {};
+
+TEST_P(OverlayPrefix, SeedSteppedAlongTheLineOfSightGivesTheFullRecompositesBits) {
+    Scene s = head_scene();
+    s.sampling.preintegrated = GetParam();
+    const glm::dvec3 centre(128, 128, 128), away = -s.camera.eye_dir;
+    s.matte.seeds = {{centre, 25}};
+    RenderCaches overlay_caches, full_caches;
+    CancelToken never;
+    render(s, overlay_caches, never);
+    Scene full = s;
+    full.render.overlay = false;
+    render(full, full_caches, never);
+    const double offsets[] = {8, 16, 32, 48, 64, 24, -16, -64, -100, 0, 60, -90};
+    for (double offset : offsets) {
+        s.matte.seeds[0].position = centre + away * offset;
+        const RenderResult o = render(s, overlay_caches, never);
+        ASSERT_EQ(o.stats.path, RenderPath::overlay);
+        full = s;
+        full.render.overlay = false;
+        const RenderResult f = render(full, full_caches, never);
+        ASSERT_EQ(compare_images(o.image, f.image).max_abs, 0.0) << "seed at offset " << offset;
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(PlainAndPreintegrated, OverlayPrefix, ::testing::Bool());
+
 TEST(Overlay, RecomputesOnlyPixelsNearTheChangedSeed) {
     Scene s = head_scene();
     s.matte.seeds = {{{100, 80, 150}, 20}};
