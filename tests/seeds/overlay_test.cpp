@@ -3,6 +3,7 @@
 
 #include <cstdio>
 #include <random>
+#include <utility>
 
 #include "core/render/overlay_region.h"
 #include "test_support.h"
@@ -19,6 +20,19 @@ Scene head_scene() {
     return s;
 }
 
+// A scene rendered twice, on caches of its own each: as the explorer does (overlays on) and as
+// a full re-composite (render.overlay off), which an overlay must equal.
+struct OverlayAndFull {
+    RenderCaches overlay_caches, full_caches;
+    CancelToken never;
+    std::pair<RenderResult, RenderResult> render_both(const Scene& s) {
+        Scene full = s;
+        full.render.overlay = false;
+        RenderResult o = render(s, overlay_caches, never);
+        return {std::move(o), render(full, full_caches, never)};
+    }
+};
+
 TEST(Overlay, EqualsAFullRecompositeForRandomSeedEdits) {
     std::mt19937 rng(99);
     std::uniform_real_distribution<double> u(0, 1);
@@ -26,12 +40,8 @@ TEST(Overlay, EqualsAFullRecompositeForRandomSeedEdits) {
     s.matte.seeds = {{{128, 128, 128}, 40}};
     s.cut.enabled = true;
     s.cut.normal = glm::normalize(glm::dvec3(0.3, 1, 0.2));
-    RenderCaches overlay_caches, full_caches;
-    CancelToken never;
-    render(s, overlay_caches, never);
-    Scene full = s;
-    full.render.overlay = false;
-    render(full, full_caches, never);
+    OverlayAndFull both;
+    both.render_both(s);
     int overlays = 0;
     for (int step = 0; step < 100; ++step) {
         auto random_position = [&] {
@@ -47,11 +57,8 @@ TEST(Overlay, EqualsAFullRecompositeForRandomSeedEdits) {
             s.matte.seeds[std::size_t(u(rng) * double(s.matte.seeds.size()))].position = random_position();
         else
             s.matte.seeds[std::size_t(u(rng) * double(s.matte.seeds.size()))].radius = 2 + 80 * u(rng);
-        const RenderResult o = render(s, overlay_caches, never);
+        const auto [o, f] = both.render_both(s);
         overlays += o.stats.path == RenderPath::overlay;
-        full = s;
-        full.render.overlay = false;
-        const RenderResult f = render(full, full_caches, never);
         ASSERT_EQ(f.stats.path, RenderPath::recomposite);
         ASSERT_LE(compare_images(o.image, f.image).max_abs, 1e-6) << "step " << step;
     }
@@ -70,20 +77,13 @@ TEST_P(OverlayPrefix, SeedSteppedAlongTheLineOfSightGivesTheFullRecompositesBits
     s.sampling.preintegrated = GetParam();
     const glm::dvec3 centre(128, 128, 128), away = -s.camera.eye_dir;
     s.matte.seeds = {{centre, 25}};
-    RenderCaches overlay_caches, full_caches;
-    CancelToken never;
-    render(s, overlay_caches, never);
-    Scene full = s;
-    full.render.overlay = false;
-    render(full, full_caches, never);
+    OverlayAndFull both;
+    both.render_both(s);
     const double offsets[] = {8, 16, 32, 48, 64, 24, -16, -64, -100, 0, 60, -90};
     for (double offset : offsets) {
         s.matte.seeds[0].position = centre + away * offset;
-        const RenderResult o = render(s, overlay_caches, never);
+        const auto [o, f] = both.render_both(s);
         ASSERT_EQ(o.stats.path, RenderPath::overlay);
-        full = s;
-        full.render.overlay = false;
-        const RenderResult f = render(full, full_caches, never);
         ASSERT_EQ(compare_images(o.image, f.image).max_abs, 0.0) << "seed at offset " << offset;
     }
 }
