@@ -159,9 +159,16 @@ public:
         c.composite = cc;
         c.epoch = epoch_;
     }
-    // The ray's kept prefix, if one is valid for the current composite tables (else null).
-    // The walks keep one only in front of their seed span, where no seed reaches, so it holds
-    // for any later seeds whose span starts at or behind its chunk.
+    // Ray prefixes are kept only where overlays can use them (the matte on): room for one per
+    // ray, made before a walk (not concurrently with one) and forgotten by the next fill.
+    void keep_ray_prefixes() {
+        if (prefixes_.size() != rays_.size()) prefixes_.assign(rays_.size(), RayPrefix{});
+    }
+    bool keeps_ray_prefixes() const { return !prefixes_.empty(); }
+    // The ray's kept prefix, if one is valid for the current composite tables (else null;
+    // keeps_ray_prefixes() must hold). The walks keep one only in front of their seed span,
+    // where no seed reaches, so it holds for any later seeds whose span starts at or behind
+    // its chunk.
     const RayPrefix* ray_prefix(std::size_t ray) const {
         const RayPrefix& p = prefixes_[ray];
         return p.chunk > 0 && p.epoch == epoch_ ? &p : nullptr;

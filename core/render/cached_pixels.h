@@ -118,7 +118,8 @@ glm::vec3 composite_cached(Frame& f, const Sample*, const Ray& ray, std::size_t 
     const std::uint32_t span_chunk = st.seed_hi > st.seed_lo ? std::uint32_t(st.seed_lo) / kChunk : kNoSpan;
     const std::uint32_t keep_at = span_chunk == kNoSpan || span_chunk <= kPrefixMargin ? 0 : span_chunk - kPrefixMargin;
     std::uint32_t start = 0;
-    if (reuse)
+    const bool prefixes = reuse && cache.keeps_ray_prefixes();
+    if (prefixes)
         if (const RayPrefix* p = cache.ray_prefix(r); p && p->chunk <= span_chunk && p->acc.trans >= ert) {
             start = p->chunk;
             acc = p->acc;
@@ -126,7 +127,7 @@ glm::vec3 composite_cached(Frame& f, const Sample*, const Ray& ray, std::size_t 
             front_known = p->front_known;
         }
     for (std::uint32_t c = start, c0 = start * kChunk; c0 < g.n && acc.trans >= ert; ++c, c0 += kChunk) {
-        if (reuse && c == keep_at && c > start) {
+        if (prefixes && c == keep_at && c > start) {
             RayPrefix p;
             p.acc = acc;
             p.front_lo = front_lo, p.front_hi = front_hi, p.front_shade = front_shade;

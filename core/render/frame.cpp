@@ -24,6 +24,8 @@ void Frame::prepare_skip_grid() {
 
 void Frame::prepare_cached_walks() {
     ranges = &caches.block_ranges(*scene.volume.data);
+    // Only with the matte on can a later render be an overlay, which is what the prefixes serve.
+    if (setup->matte.active && scene.render.overlay) caches.samples.keep_ray_prefixes();
     if (caches.samples.stride != 1) prepare_skip_grid();
 }
 

@@ -65,6 +65,9 @@ TEST(SampleCache, RayPrefixIsKeptOnlyForTheTablesItWasMadeWith) {
     SampleCache cache;
     const std::vector<RayGeometry> rays(4, RayGeometry{0.0f, 40.0f, 0.0f, 80});
     cache.allocate(rays, 2, 2, 1, 16, ValueRange{0.0f, 1.0f}, 1.0);
+    EXPECT_FALSE(cache.keeps_ray_prefixes()) << "no room until a walk asks for it";
+    cache.keep_ray_prefixes();
+    ASSERT_TRUE(cache.keeps_ray_prefixes());
     EXPECT_EQ(cache.ray_prefix(1), nullptr) << "none before a walk keeps one";
     RayPrefix p;
     p.acc = {glm::vec3(0.25f, 0.5f, 0.125f), 0.5f};
@@ -91,7 +94,27 @@ TEST(SampleCache, RayPrefixIsKeptOnlyForTheTablesItWasMadeWith) {
     }
     cache.set_ray_prefix(1, p);
     cache.allocate(rays, 2, 2, 1, 16, ValueRange{0.0f, 1.0f}, 1.0);
+    EXPECT_FALSE(cache.keeps_ray_prefixes()) << "a new fill";
+    cache.keep_ray_prefixes();
     EXPECT_EQ(cache.ray_prefix(1), nullptr) << "a new fill";
+}
+
+// The prefixes serve overlays, which need the matte: without it a fill keeps none. With a
+// matte that changes nothing (mn = mx = 1) the same chunks are sampled, so the two caches
+// differ by exactly one prefix per ray.
+TEST(SampleCache, RayPrefixesTakeMemoryOnlyWithTheMatteOn) {
+    Scene off = small_head();
+    off.render.progressive = false;
+    Scene on = off;
+    on.matte.enabled = true;
+    on.matte.mn = on.matte.mx = 1.0;
+    on.matte.seeds = {{{128, 128, 128}, 30}};
+    RenderCaches without, with;
+    CancelToken never;
+    render(off, without, never);
+    render(on, with, never);
+    const std::size_t rays = std::size_t(off.image.width) * std::size_t(off.image.height);
+    EXPECT_EQ(with.sample_cache_bytes() - without.sample_cache_bytes(), rays * sizeof(RayPrefix));
 }
 
 TEST(SampleCache, SixteenBitRecompositeMatchesFreshRenderWithinOneLevel) {
