@@ -105,7 +105,9 @@ glm::vec3 composite_cached(Frame& f, const Sample*, const Ray& ray, std::size_t 
         return cache.decode(last_one.value);
     };
     // Pre-integrated: the range of the value before the chunk (one value, with its shade, when
-    // it is known).
+    // it is known). Four scalars, not one struct shared with RayPrefix: grouped, they made
+    // re-composites 5-8% slower (the quick bench, alternated runs), the lambdas below taking
+    // the struct by reference.
     float front_lo = 0.0f, front_hi = 0.0f, front_shade = 0.0f;
     bool front_known = false;
     // The chunks in front of the seed span do not depend on the seeds: with composites kept,
