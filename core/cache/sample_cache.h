@@ -109,12 +109,17 @@ public:
         ++known_[ray];
     }
 
-    // Stores the n samples (n <= kChunk: all the ray has there) of chunk c (< known(ray)) of
-    // a ray in a new slot and then points the chunk's entry at it, with the samples' value
-    // range and no composite yet. Plain loops over the lanes, which vectorise.
-    void store_chunk(std::size_t ray, std::uint32_t c, const float* __restrict value, const float* __restrict shade,
-                     int n) {
-        alignas(64) std::uint16_t q[kChunk], s[kChunk];
+    // One chunk's samples quantised as the cache stores them, with their range.
+    struct QuantisedChunk {
+        alignas(64) std::uint16_t value[kChunk];
+        alignas(64) std::uint16_t shade[kChunk];
+        std::uint16_t min, max;
+        int n;
+    };
+    // Quantises the n samples (n <= kChunk: all the ray has there) of one chunk. Plain loops
+    // over the lanes, which vectorise.
+    void quantise_chunk(const float* __restrict value, const float* __restrict shade, int n,
+                        QuantisedChunk& out) const {
         const double lo = value_min_, to_q = value_to_q_, top = q_max_, to_s = shade_to_q_;
         for (int j = 0; j < n; ++j) {
             double qd = (double(value[j]) - lo) * to_q;
@@ -123,24 +128,36 @@ public:
             double sd = double(shade[j]) * to_s;
             sd = sd > 0.0 ? sd : 0.0;
             sd = sd < 65535.0 ? sd : 65535.0;
-            q[j] = std::uint16_t(qd + 0.5);
-            s[j] = std::uint16_t(sd + 0.5);
+            out.value[j] = std::uint16_t(qd + 0.5);
+            out.shade[j] = std::uint16_t(sd + 0.5);
         }
         std::uint16_t q_lo = 0xFFFF, q_hi = 0;
         for (int j = 0; j < n; ++j) {
-            q_lo = q[j] < q_lo ? q[j] : q_lo;
-            q_hi = q[j] > q_hi ? q[j] : q_hi;
+            q_lo = out.value[j] < q_lo ? out.value[j] : q_lo;
+            q_hi = out.value[j] > q_hi ? out.value[j] : q_hi;
         }
+        out.min = q_lo;
+        out.max = q_hi;
+        out.n = n;
+    }
+    // Stores chunk c's (< known(ray)) quantised samples in a new slot and then points the
+    // chunk's entry at it, with the samples' value range and no composite yet.
+    void store_chunk(std::size_t ray, std::uint32_t c, const QuantisedChunk& q) {
         const std::uint32_t slot = pool_.take();
         if (value_bits == 8) {
             CachedSample8* out = pool_.samples<CachedSample8>(slot);
-            for (int j = 0; j < n; ++j) out[j] = {std::uint8_t(q[j]), s[j]};
+            for (int j = 0; j < q.n; ++j) out[j] = {std::uint8_t(q.value[j]), q.shade[j]};
         } else {
             CachedSample16* out = pool_.samples<CachedSample16>(slot);
-            for (int j = 0; j < n; ++j) out[j] = {q[j], s[j]};
+            for (int j = 0; j < q.n; ++j) out[j] = {q.value[j], q.shade[j]};
         }
         pool_.state(slot).epoch = 0;
-        directory_[first_[ray] + c] = ChunkEntry{slot, q_lo, q_hi};
+        directory_[first_[ray] + c] = ChunkEntry{slot, q.min, q.max};
+    }
+    // Records chunk c (< known(ray)) as not sampled with its samples' exact range: sampling
+    // is deterministic, so a walk that later samples it stores samples of this very range.
+    void keep_range_only(std::size_t ray, std::uint32_t c, const QuantisedChunk& q) {
+        directory_[first_[ray] + c] = ChunkEntry{ChunkPool::kNone, q.min, q.max};
     }
     // The samples of a sampled chunk, of the cache's value width.
     template <class Sample>

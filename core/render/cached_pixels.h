@@ -90,12 +90,12 @@ glm::vec3 composite_cached(Frame& f, const Sample*, const Ray& ray, std::size_t 
     // The running composite in a local: `st` is handed to general_lanes by reference, so
     // its members would be stored and reloaded around every chunk.
     ChunkComposite acc{st.colour, st.trans};
-    // Chunk c's samples, sampled and stored now.
-    auto sample_chunk = [&](std::uint32_t c, const float* qx, const float* qy, const float* qz, const float* d,
-                            int n) {
+    // A chunk's samples, sampled and quantised now.
+    SampleCache::QuantisedChunk taken;
+    auto sample_chunk = [&](const float* qx, const float* qy, const float* qz, const float* d, int n) {
         alignas(64) float value[kChunk], shade[kChunk];
         sampler.sample_at(qx, qy, qz, d, n, value, shade);
-        cache.store_chunk(r, c, value, shade, n);
+        cache.quantise_chunk(value, shade, n, taken);
         sampled += std::uint64_t(n);
     };
     // The value and shade of chunk c's last sample.
@@ -158,7 +158,8 @@ glm::vec3 composite_cached(Frame& f, const Sample*, const Ray& ray, std::size_t 
                 if (!cache.entry(r, c - 1).sampled()) {
                     alignas(64) float px[kChunk], py[kChunk], pz[kChunk], pd[kChunk];
                     sampler.positions(int(c0 - kChunk), int(kChunk), px, py, pz, pd);
-                    sample_chunk(c - 1, px, py, pz, pd, int(kChunk));
+                    sample_chunk(px, py, pz, pd, int(kChunk));
+                    cache.store_chunk(r, c - 1, taken);
                 }
                 front_lo = front_hi = last_sample(c - 1, front_shade);
                 front_known = true;
@@ -180,7 +181,18 @@ glm::vec3 composite_cached(Frame& f, const Sample*, const Ray& ray, std::size_t 
                 continue;
             }
             if (!first_visit) sampler.positions(int(c0), n, qx, qy, qz, d);
-            sample_chunk(c, qx, qy, qz, d, n);
+            sample_chunk(qx, qy, qz, d, n);
+            // The conservative range let through a chunk whose samples all classify
+            // transparent (mostly the skip grid's apron at surfaces): plain, it needs only its
+            // exact range, and a later walk that finds that visible samples it again. Pre-
+            // integrated its samples are kept, as the next chunk's first segment starts at its
+            // last one.
+            if (!tables.preintegrated &&
+                transparent(f, ChunkEntry{ChunkPool::kNone, taken.min, taken.max}, front_lo, front_hi)) {
+                cache.keep_range_only(r, c, taken);
+                continue;
+            }
+            cache.store_chunk(r, c, taken);
         }
         const ChunkEntry& e = cache.entry(r, c);
         const bool in_seed_span = st.touches_seeds(int(c0), int(end));

@@ -59,6 +59,7 @@ struct RenderStats {
     std::uint64_t samples_visited = 0;  // samples composited (fresh or from the cache)
     std::uint64_t pixels_recomputed = 0;
     std::size_t cache_bytes = 0;
+    std::uint64_t samples_cached = 0;  // samples the sample cache holds after it, in whole chunks
     int cache_stride = 0;           // 0 no cache, 1 full, 4 base level only (over budget)
     std::vector<LevelReport> levels;
 };

@@ -65,6 +65,7 @@ RenderResult run_frame(Frame& f) {
         run_cached_path(f, now, result);
     }
     st.cache_bytes = caches.samples.complete ? caches.samples.bytes() : 0;
+    st.samples_cached = caches.samples.complete ? caches.samples.samples_stored() : 0;
     st.cache_stride = caches.samples.complete ? caches.samples.stride : 0;
     f.counters.report(st);
     st.ms = ms_since(f.start);

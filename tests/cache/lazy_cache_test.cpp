@@ -84,6 +84,31 @@ TEST(LazyCache, ChunkInTransparentRangeMadeVisible) {
     EXPECT_LE(error_against_uncached(air, s), kLevel);
 }
 
+// A narrow band: the skip grid's conservative ranges (8^3 blocks with their apron) let the
+// fill sample many chunks whose samples all lie outside it. Plain, those keep only their exact
+// range, so the cache stores fewer samples than the fill took; pre-integrated, they are kept
+// (the next chunk starts at their last sample). Widening the band samples them again, exactly.
+TEST(LazyCache, ChunkWhoseSamplesAreAllTransparentKeepsOnlyItsRange) {
+    for (const bool preintegrated : {false, true}) {
+        SCOPED_TRACE(preintegrated ? "pre-integrated" : "plain");
+        Scene s = testing::small_head_scene(40);
+        s.sampling.preintegrated = preintegrated;
+        s.opacity_map.explicit_points() = {{0, 0}, {950, 0}, {1000, 0.1}, {1050, 0}, {2400, 0}};
+        RenderCaches caches;
+        CancelToken never;
+        const RenderResult fill = render(s, caches, never);
+        ASSERT_EQ(fill.stats.path, RenderPath::fresh);
+        EXPECT_LE(error_against_uncached(fill, s), kLevel);
+        if (preintegrated) EXPECT_GE(fill.stats.samples_cached, fill.stats.samples);
+        else EXPECT_LT(fill.stats.samples_cached, fill.stats.samples * 3 / 4);
+        s.opacity_map.explicit_points() = {{0, 0}, {700, 0}, {1000, 0.1}, {1300, 0}, {2400, 0}};
+        const RenderResult wider = render(s, caches, never);
+        ASSERT_EQ(wider.stats.path, RenderPath::recomposite);
+        EXPECT_GT(wider.stats.samples, 0u);
+        EXPECT_LE(error_against_uncached(wider, s), kLevel);
+    }
+}
+
 // A re-composite cancelled after its first progressive level (which sampled some tails), then
 // the same edit again: the cache was left consistent, and the result is exact.
 TEST(LazyCache, CancelInTheMiddleOfLazySamplingThenSameEditIsExact) {
