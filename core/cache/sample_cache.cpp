@@ -20,8 +20,6 @@ std::size_t sample_bytes(int value_bits) {
     return value_bits == 8 ? sizeof(CachedSample8) : sizeof(CachedSample16);
 }
 constexpr std::size_t kPerRay = sizeof(RayGeometry) + sizeof(std::uint64_t) + sizeof(std::uint32_t);
-// The worst case holds a ray prefix for every ray too (kept where the matte is on).
-constexpr std::size_t kPerRayAtMost = kPerRay + sizeof(RayPrefix);
 }  // namespace
 
 std::size_t SampleCache::bytes_needed(const std::vector<RayGeometry>& rays, int width, int stride,
@@ -29,7 +27,7 @@ std::size_t SampleCache::bytes_needed(const std::vector<RayGeometry>& rays, int 
     const std::size_t pixels = rays.size() / std::size_t(stride * stride) + 1;
     const std::uint64_t chunks = cached_chunks(rays, width, stride);
     return std::size_t(chunks) * sizeof(ChunkEntry) + ChunkPool::bytes_for(chunks, sample_bytes(value_bits), kChunk) +
-           pixels * kPerRayAtMost;
+           pixels * kPerRay + RayPrefixTable::bytes_at_most(pixels);  // a prefix for every ray at worst
 }
 
 void SampleCache::clear() {
@@ -39,7 +37,7 @@ void SampleCache::clear() {
     rays_.clear();
     first_.clear();
     known_.clear();
-    prefixes_ = {};
+    prefixes_.reset(0);
     directory_.reset(0);
     pool_.release();
     composites_key_.reset();
@@ -56,7 +54,7 @@ void SampleCache::allocate(const std::vector<RayGeometry>& rays, int w, int h, i
     rays_.assign(std::size_t(cols) * rows, RayGeometry{});
     first_.assign(rays_.size(), 0);
     known_.assign(rays_.size(), 0);
-    prefixes_.clear();  // keeps its capacity for the next walk that keeps prefixes
+    prefixes_.reset(0);
     std::uint64_t total = 0;
     for (int y = 0; y < h; y += s) {
         for (int x = 0; x < w; x += s) {
@@ -85,7 +83,7 @@ void SampleCache::invalidate_chunk_composites(const CompositeTablesKey& tables_k
     composites_key_ = tables_key;
     if (++epoch_ == 0) {  // wrapped: old epochs would come back to life
         pool_.for_each_state([](ChunkState& c) { c.epoch = 0; });
-        for (RayPrefix& p : prefixes_) p.epoch = 0;
+        prefixes_.for_each([](RayPrefix& p) { p.epoch = 0; });
         epoch_ = 1;
     }
 }
@@ -107,7 +105,7 @@ void SampleCache::prefetch_chunk(const ChunkEntry& e) const {
 
 std::size_t SampleCache::bytes() const {
     return directory_.size() * sizeof(ChunkEntry) + pool_.bytes() + rays_.size() * kPerRay +
-           prefixes_.capacity() * sizeof(RayPrefix);
+           prefixes_.bytes();
 }
 
 }  // namespace vs

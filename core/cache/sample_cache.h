@@ -12,6 +12,7 @@
 
 #include "core/cache/cache_keys.h"
 #include "core/cache/chunk_pool.h"
+#include "core/cache/ray_prefix_table.h"
 #include "core/util/huge_page_array.h"
 #include "core/view/ray_geometry.h"
 
@@ -41,17 +42,6 @@ struct ChunkEntry {
     std::uint32_t slot;  // ChunkPool::kNone: not sampled
     std::uint16_t min, max;
     bool sampled() const { return slot != ChunkPool::kNone; }
-};
-
-// Where a walk of one ray stood in front of chunk `chunk`: its running composite and, pre-
-// integrated, the value before that chunk. Kept per ray (SampleCache::ray_prefix) so that a
-// walk whose seed span starts further back can begin there (core/README.md, Overlay).
-struct RayPrefix {
-    ChunkComposite acc{glm::vec3(0.0f), 1.0f};
-    float front_lo = 0.0f, front_hi = 0.0f, front_shade = 0.0f;
-    std::uint32_t chunk = 0;  // 0: none kept
-    std::uint8_t epoch = 0;   // valid iff the cache's chunk-composite epoch
-    bool front_known = false;
 };
 
 // The lazy sample cache. Per ray: its geometry, where its directory starts, and how many of
@@ -176,23 +166,24 @@ public:
         c.composite = cc;
         c.epoch = epoch_;
     }
-    // Ray prefixes are kept only where overlays can use them (the matte on): room for one per
-    // ray, made before a walk (not concurrently with one) and forgotten by the next fill.
+    // Ray prefixes are kept only where overlays can use them (the matte on): a table for one
+    // per ray, made before a walk (not concurrently with one) and forgotten by the next fill;
+    // its memory is taken by the rays that keep one (RayPrefixTable).
     void keep_ray_prefixes() {
-        if (prefixes_.size() != rays_.size()) prefixes_.assign(rays_.size(), RayPrefix{});
+        if (prefixes_.rays() != rays_.size()) prefixes_.reset(rays_.size());
     }
-    bool keeps_ray_prefixes() const { return !prefixes_.empty(); }
+    bool keeps_ray_prefixes() const { return prefixes_.rays() != 0; }
     // The ray's kept prefix, if one is valid for the current composite tables (else null;
     // keeps_ray_prefixes() must hold). The walks keep one only in front of their seed span,
     // where no seed reaches, so it holds for any later seeds whose span starts at or behind
     // its chunk.
     const RayPrefix* ray_prefix(std::size_t ray) const {
-        const RayPrefix& p = prefixes_[ray];
-        return p.chunk > 0 && p.epoch == epoch_ ? &p : nullptr;
+        const RayPrefix* p = prefixes_.find(ray);
+        return p && p->chunk > 0 && p->epoch == epoch_ ? p : nullptr;
     }
-    void set_ray_prefix(std::size_t ray, const RayPrefix& p) {
-        prefixes_[ray] = p;
-        prefixes_[ray].epoch = epoch_;
+    void set_ray_prefix(std::size_t ray, RayPrefix p) {
+        p.epoch = epoch_;
+        prefixes_.store(ray, p);
     }
     // Starts fetching the ray's directory, so that its misses overlap.
     void prefetch_directory(std::size_t ray) const;
@@ -220,7 +211,7 @@ private:
     std::vector<RayGeometry> rays_;
     std::vector<std::uint64_t> first_;   // each ray's first directory entry
     std::vector<std::uint32_t> known_;   // each ray's chunks with an entry
-    std::vector<RayPrefix> prefixes_;    // each ray's kept prefix
+    RayPrefixTable prefixes_;            // each ray's kept prefix
     HugePageArray<ChunkEntry> directory_;
     ChunkPool pool_;
     std::uint8_t epoch_ = 1;  // a chunk's composite is valid iff its epoch equals this

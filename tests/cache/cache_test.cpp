@@ -101,8 +101,9 @@ TEST(SampleCache, RayPrefixIsKeptOnlyForTheTablesItWasMadeWith) {
 
 // The prefixes serve overlays, which need the matte: without it a fill keeps none. With a
 // matte that changes nothing (mn = mx = 1) the same chunks are sampled, so the two caches
-// differ by exactly one prefix per ray.
-TEST(SampleCache, RayPrefixesTakeMemoryOnlyWithTheMatteOn) {
+// differ by the prefix table alone, and only the rays whose seed span lies behind the front
+// chunks keep one: a small seed takes a small part of a prefix for every ray.
+TEST(SampleCache, RayPrefixesTakeMemoryOnlyWhereTheSeedsAre) {
     Scene off = small_head();
     off.render.progressive = false;
     Scene on = off;
@@ -114,7 +115,9 @@ TEST(SampleCache, RayPrefixesTakeMemoryOnlyWithTheMatteOn) {
     render(off, without, never);
     render(on, with, never);
     const std::size_t rays = std::size_t(off.image.width) * std::size_t(off.image.height);
-    EXPECT_EQ(with.sample_cache_bytes() - without.sample_cache_bytes(), rays * sizeof(RayPrefix));
+    const std::size_t table = with.sample_cache_bytes() - without.sample_cache_bytes();
+    EXPECT_GT(table, rays / RayPrefixTable::kRun * sizeof(void*)) << "some ray kept one";
+    EXPECT_LT(table, RayPrefixTable::bytes_at_most(rays) / 4);
 }
 
 TEST(SampleCache, SixteenBitRecompositeMatchesFreshRenderWithinOneLevel) {
