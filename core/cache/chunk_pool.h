@@ -27,14 +27,11 @@ struct ChunkComposite {
     }
 };
 
-// A sampled chunk's stored composite, valid while `epoch` is the cache's (see SampleCache).
-struct ChunkState {
-    ChunkComposite composite;
-    std::uint8_t epoch;
-};
-
 // Only the chunks a render actually sampled take memory: a slot holds one chunk's samples
-// (kChunk of them, `sample_bytes` each) and its ChunkState. Slots come in blocks of kSlots,
+// (kChunk of them, `sample_bytes` each), its stored composite and that composite's epoch
+// (valid while it is the cache's, see SampleCache). A block keeps its slots' composites, then
+// their epochs, then their samples, each side by side: the epochs apart from the composites
+// take one byte a slot where padding made them four. Slots come in blocks of kSlots,
 // allocated when first needed; each thread takes runs of kRun slots under a lock and hands
 // them out alone, so a chunk store takes no lock. A reset keeps the blocks (a re-fill after a
 // camera move writes into pages already mapped), and a destroyed pool gives its blocks to a
@@ -66,13 +63,15 @@ public:
     // A slot for the calling thread (safe to call from several threads at once).
     std::uint32_t take();
 
-    ChunkState& state(std::uint32_t slot) { return states(slot >> kSlotShift)[slot & (kSlots - 1)]; }
-    const ChunkState& state(std::uint32_t slot) const {
-        return const_cast<ChunkPool*>(this)->state(slot);
+    ChunkComposite& composite(std::uint32_t slot) { return composites(slot >> kSlotShift)[slot & (kSlots - 1)]; }
+    const ChunkComposite& composite(std::uint32_t slot) const {
+        return const_cast<ChunkPool*>(this)->composite(slot);
     }
+    std::uint8_t& epoch(std::uint32_t slot) { return epochs(slot >> kSlotShift)[slot & (kSlots - 1)]; }
+    const std::uint8_t& epoch(std::uint32_t slot) const { return const_cast<ChunkPool*>(this)->epoch(slot); }
     template <class Sample>
     Sample* samples(std::uint32_t slot) {
-        return reinterpret_cast<Sample*>(blocks_[slot >> kSlotShift] + states_bytes()) +
+        return reinterpret_cast<Sample*>(blocks_[slot >> kSlotShift] + kStatesBytes) +
                std::size_t(slot & (kSlots - 1)) * chunk_samples_;
     }
     template <class Sample>
@@ -80,12 +79,12 @@ public:
         return const_cast<ChunkPool*>(this)->samples<Sample>(slot);
     }
 
-    // Calls f(state) for every slot handed out so far (not concurrently with take()).
+    // Calls f(epoch) for every slot handed out so far (not concurrently with take()).
     template <class F>
-    void for_each_state(F&& f) {
+    void for_each_epoch(F&& f) {
         const std::uint64_t used = next_;
         for (std::uint64_t s = 0; s < used; ++s)
-            if (blocks_[s >> kSlotShift]) f(state(std::uint32_t(s)));
+            if (blocks_[s >> kSlotShift]) f(epoch(std::uint32_t(s)));
     }
 
     std::size_t bytes() const;            // blocks held
@@ -97,13 +96,19 @@ private:
         std::uint64_t next = 0, end = 0;
         std::uint64_t generation = 0;  // runs of an earlier reset are void
     };
+    // A block's composites and epochs, ahead of its samples (a multiple of 64 bytes, so the
+    // samples start on a cache line).
+    static constexpr std::size_t kStatesBytes = std::size_t(kSlots) * (sizeof(ChunkComposite) + 1);
+    static_assert(kStatesBytes % 64 == 0, "samples start on a cache line");
     static std::size_t block_bytes(std::size_t sample_bytes, std::size_t chunk_samples) {
-        return std::size_t(kSlots) * (sizeof(ChunkState) + chunk_samples * sample_bytes);
+        return kStatesBytes + std::size_t(kSlots) * chunk_samples * sample_bytes;
     }
     static std::uint64_t capacity_for(std::uint64_t max_slots);
     static std::size_t blocks_for(std::uint64_t capacity) { return std::size_t((capacity + kSlots - 1) / kSlots); }
-    std::size_t states_bytes() const { return std::size_t(kSlots) * sizeof(ChunkState); }
-    ChunkState* states(std::size_t block) { return reinterpret_cast<ChunkState*>(blocks_[block]); }
+    ChunkComposite* composites(std::size_t block) { return reinterpret_cast<ChunkComposite*>(blocks_[block]); }
+    std::uint8_t* epochs(std::size_t block) {
+        return reinterpret_cast<std::uint8_t*>(blocks_[block] + std::size_t(kSlots) * sizeof(ChunkComposite));
+    }
     void release_blocks();
 
     std::vector<char*> blocks_;  // sized at reset; null until a run first reaches the block

@@ -2,6 +2,7 @@
 #include "sample_cache.h"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace vs {
 
@@ -19,7 +20,7 @@ std::uint64_t cached_chunks(const std::vector<RayGeometry>& rays, int width, int
 std::size_t sample_bytes(int value_bits) {
     return value_bits == 8 ? sizeof(CachedSample8) : sizeof(CachedSample16);
 }
-constexpr std::size_t kPerRay = sizeof(RayGeometry) + sizeof(std::uint64_t) + sizeof(std::uint32_t);
+constexpr std::size_t kPerRay = sizeof(RayGeometry) + 2 * sizeof(std::uint32_t);
 }  // namespace
 
 std::size_t SampleCache::bytes_needed(const std::vector<RayGeometry>& rays, int width, int stride,
@@ -60,8 +61,10 @@ void SampleCache::allocate(const std::vector<RayGeometry>& rays, int w, int h, i
         for (int x = 0; x < w; x += s) {
             const std::size_t p = ray_index(x, y);
             rays_[p] = rays[std::size_t(y) * w + x];
-            first_[p] = total;
+            first_[p] = std::uint32_t(total);
             total += chunks_of(rays_[p].n);
+            // The pool's slot indices are 32-bit too: it refuses such a cache as well.
+            if (total >= ChunkPool::kNone) throw std::length_error("sample cache: more chunks than a 32-bit index holds");
         }
     }
     directory_.reset(total);  // entries are written as walks reach them
@@ -82,7 +85,7 @@ void SampleCache::allocate(const std::vector<RayGeometry>& rays, int w, int h, i
 void SampleCache::invalidate_chunk_composites(const CompositeTablesKey& tables_key) {
     composites_key_ = tables_key;
     if (++epoch_ == 0) {  // wrapped: old epochs would come back to life
-        pool_.for_each_state([](ChunkState& c) { c.epoch = 0; });
+        pool_.for_each_epoch([](std::uint8_t& e) { e = 0; });
         prefixes_.for_each([](RayPrefix& p) { p.epoch = 0; });
         epoch_ = 1;
     }
@@ -90,14 +93,15 @@ void SampleCache::invalidate_chunk_composites(const CompositeTablesKey& tables_k
 
 void SampleCache::prefetch_directory(std::size_t ray) const {
     constexpr std::uint64_t kLine = 64;
-    const char* d = reinterpret_cast<const char*>(directory_.data() + first_[ray]);
+    const char* d = reinterpret_cast<const char*>(directory_.data() + std::size_t(first_[ray]));
     const std::uint64_t bytes = chunks_of(rays_[ray].n) * sizeof(ChunkEntry);
     for (std::uint64_t b = 0; b < bytes; b += kLine) __builtin_prefetch(d + b);
 }
 
 void SampleCache::prefetch_chunk(const ChunkEntry& e) const {
     constexpr std::size_t kLine = 64;
-    __builtin_prefetch(&pool_.state(e.slot));
+    __builtin_prefetch(&pool_.composite(e.slot));
+    __builtin_prefetch(&pool_.epoch(e.slot));
     const char* s = value_bits == 8 ? reinterpret_cast<const char*>(pool_.samples<CachedSample8>(e.slot))
                                     : reinterpret_cast<const char*>(pool_.samples<CachedSample16>(e.slot));
     for (std::size_t b = 0; b < kChunk * sample_bytes(value_bits); b += kLine) __builtin_prefetch(s + b);

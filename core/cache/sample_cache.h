@@ -91,11 +91,11 @@ public:
 
     // The ray's chunks with an entry, and entry c (c < known(ray)).
     std::uint32_t known(std::size_t ray) const { return known_[ray]; }
-    const ChunkEntry& entry(std::size_t ray, std::uint32_t c) const { return directory_[first_[ray] + c]; }
+    const ChunkEntry& entry(std::size_t ray, std::uint32_t c) const { return directory_[std::size_t(first_[ray]) + c]; }
     // Records chunk `known(ray)` as not sampled, with the conservative value range [lo, hi].
     void add_unsampled(std::size_t ray, float lo, float hi) {
         const std::uint16_t q_lo = quantise_floor(lo), q_hi = quantise_ceil(hi);
-        directory_[first_[ray] + known_[ray]] = ChunkEntry{ChunkPool::kNone, q_lo, q_hi};
+        directory_[std::size_t(first_[ray]) + known_[ray]] = ChunkEntry{ChunkPool::kNone, q_lo, q_hi};
         ++known_[ray];
     }
 
@@ -141,13 +141,13 @@ public:
             CachedSample16* out = pool_.samples<CachedSample16>(slot);
             for (int j = 0; j < q.n; ++j) out[j] = {q.value[j], q.shade[j]};
         }
-        pool_.state(slot).epoch = 0;
-        directory_[first_[ray] + c] = ChunkEntry{slot, q.min, q.max};
+        pool_.epoch(slot) = 0;
+        directory_[std::size_t(first_[ray]) + c] = ChunkEntry{slot, q.min, q.max};
     }
     // Records chunk c (< known(ray)) as not sampled with its samples' exact range: sampling
     // is deterministic, so a walk that later samples it stores samples of this very range.
     void keep_range_only(std::size_t ray, std::uint32_t c, const QuantisedChunk& q) {
-        directory_[first_[ray] + c] = ChunkEntry{ChunkPool::kNone, q.min, q.max};
+        directory_[std::size_t(first_[ray]) + c] = ChunkEntry{ChunkPool::kNone, q.min, q.max};
     }
     // The samples of a sampled chunk, of the cache's value width.
     template <class Sample>
@@ -158,13 +158,11 @@ public:
     const std::optional<CompositeTablesKey>& composites_key() const { return composites_key_; }
     void invalidate_chunk_composites(const CompositeTablesKey& tables_key);
     const ChunkComposite* chunk_composite(const ChunkEntry& e) const {
-        const ChunkState& c = pool_.state(e.slot);
-        return c.epoch == epoch_ ? &c.composite : nullptr;
+        return pool_.epoch(e.slot) == epoch_ ? &pool_.composite(e.slot) : nullptr;
     }
     void set_chunk_composite(const ChunkEntry& e, const ChunkComposite& cc) {
-        ChunkState& c = pool_.state(e.slot);
-        c.composite = cc;
-        c.epoch = epoch_;
+        pool_.composite(e.slot) = cc;
+        pool_.epoch(e.slot) = epoch_;
     }
     // Ray prefixes are kept only where overlays can use them (the matte on): a table for one
     // per ray, made before a walk (not concurrently with one) and forgotten by the next fill;
@@ -209,7 +207,7 @@ private:
         return std::uint16_t(q > 0.0 ? (q < q_max_ ? q : q_max_) : 0.0);
     }
     std::vector<RayGeometry> rays_;
-    std::vector<std::uint64_t> first_;   // each ray's first directory entry
+    std::vector<std::uint32_t> first_;   // each ray's first directory entry (fewer than 2^32: see allocate)
     std::vector<std::uint32_t> known_;   // each ray's chunks with an entry
     RayPrefixTable prefixes_;            // each ray's kept prefix
     HugePageArray<ChunkEntry> directory_;
