@@ -66,7 +66,8 @@ std::uint64_t ChunkPool::capacity_for(std::uint64_t max_slots) {
 }
 
 std::size_t ChunkPool::bytes_for(std::uint64_t max_slots, std::size_t sample_bytes, std::size_t chunk_samples) {
-    return blocks_for(capacity_for(max_slots)) * block_bytes(sample_bytes, chunk_samples);
+    const std::size_t blocks = blocks_for(capacity_for(max_slots));
+    return blocks * block_bytes(sample_bytes, chunk_samples) + LazyBlocks<CompositeBlock>::bytes_at_most(blocks);
 }
 
 void ChunkPool::release_blocks() {
@@ -80,6 +81,7 @@ void ChunkPool::release_blocks() {
 void ChunkPool::release() {
     release_blocks();
     blocks_.clear();
+    composites_.reset(0);
     next_ = capacity_ = 0;
     ++generation_;
 }
@@ -97,6 +99,7 @@ void ChunkPool::reset(std::uint64_t max_slots, std::size_t sample_bytes, std::si
     for (std::size_t b = blocks; b < blocks_.size(); ++b)
         if (blocks_[b]) free_blocks().give(blocks_[b], block_bytes());
     blocks_.resize(blocks, nullptr);
+    composites_.reset(blocks);  // stored composites of earlier slots must not outlive them
     next_ = 0;
     ++generation_;
 }
@@ -121,7 +124,7 @@ std::size_t ChunkPool::bytes() const {
     std::size_t n = 0;
     for (const char* b : blocks_)
         if (b) n += block_bytes();
-    return n;
+    return n + composites_.bytes();
 }
 
 }  // namespace vs

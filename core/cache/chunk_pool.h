@@ -12,6 +12,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/util/lazy_blocks.h"
+
 namespace vs {
 
 // What a chunk composited on its own with B = 0 gives: the colour it adds in front of
@@ -28,15 +30,15 @@ struct ChunkComposite {
 };
 
 // Only the chunks a render actually sampled take memory: a slot holds one chunk's samples
-// (kChunk of them, `sample_bytes` each), its stored composite and that composite's epoch
-// (valid while it is the cache's, see SampleCache). A block keeps its slots' composites, then
-// their epochs, then their samples, each side by side: the epochs apart from the composites
-// take one byte a slot where padding made them four. Slots come in blocks of kSlots,
-// allocated when first needed; each thread takes runs of kRun slots under a lock and hands
-// them out alone, so a chunk store takes no lock. A reset keeps the blocks (a re-fill after a
-// camera move writes into pages already mapped), and a destroyed pool gives its blocks to a
-// process-wide free list that the next pool draws from first: a fresh block costs the kernel
-// a page-zeroing pass over it, which made the first render after RenderCaches::clear() slow.
+// (kChunk of them, `sample_bytes` each). Slots come in blocks of kSlots, allocated when first
+// needed; each thread takes runs of kRun slots under a lock and hands them out alone, so a
+// chunk store takes no lock. A reset keeps the blocks (a re-fill after a camera move writes
+// into pages already mapped), and a destroyed pool gives its blocks to a process-wide free
+// list that the next pool draws from first: a fresh block costs the kernel a page-zeroing pass
+// over it, which made the first render after RenderCaches::clear() slow.
+// A slot's stored composite (and its epoch: valid while it is the cache's, see SampleCache)
+// lives apart, in a block of composites allocated when a walk first stores one for a slot of
+// that block: only overlays store them, so they take memory where the seeds are.
 class ChunkPool {
 public:
     static constexpr std::uint32_t kNone = 0xFFFFFFFFu;  // "no slot": the chunk is not sampled
@@ -63,15 +65,28 @@ public:
     // A slot for the calling thread (safe to call from several threads at once).
     std::uint32_t take();
 
-    ChunkComposite& composite(std::uint32_t slot) { return composites(slot >> kSlotShift)[slot & (kSlots - 1)]; }
-    const ChunkComposite& composite(std::uint32_t slot) const {
-        return const_cast<ChunkPool*>(this)->composite(slot);
+    // The slot's stored composite if it was stored in `epoch`, else null.
+    const ChunkComposite* composite(std::uint32_t slot, std::uint8_t epoch) const {
+        const CompositeBlock* b = composites_.find(slot >> kSlotShift);
+        const std::uint32_t i = slot & (kSlots - 1);
+        return b && b->epoch[i] == epoch ? &b->composite[i] : nullptr;
     }
-    std::uint8_t& epoch(std::uint32_t slot) { return epochs(slot >> kSlotShift)[slot & (kSlots - 1)]; }
-    const std::uint8_t& epoch(std::uint32_t slot) const { return const_cast<ChunkPool*>(this)->epoch(slot); }
+    // Stores it (safe to call from several threads at once, for distinct slots).
+    void set_composite(std::uint32_t slot, const ChunkComposite& cc, std::uint8_t epoch) {
+        CompositeBlock& b = composites_.get(slot >> kSlotShift);
+        const std::uint32_t i = slot & (kSlots - 1);
+        b.composite[i] = cc;
+        b.epoch[i] = epoch;
+    }
+    void prefetch_composite(std::uint32_t slot) const {
+        if (const CompositeBlock* b = composites_.find(slot >> kSlotShift)) {
+            __builtin_prefetch(&b->composite[slot & (kSlots - 1)]);
+            __builtin_prefetch(&b->epoch[slot & (kSlots - 1)]);
+        }
+    }
     template <class Sample>
     Sample* samples(std::uint32_t slot) {
-        return reinterpret_cast<Sample*>(blocks_[slot >> kSlotShift] + kStatesBytes) +
+        return reinterpret_cast<Sample*>(blocks_[slot >> kSlotShift]) +
                std::size_t(slot & (kSlots - 1)) * chunk_samples_;
     }
     template <class Sample>
@@ -79,12 +94,13 @@ public:
         return const_cast<ChunkPool*>(this)->samples<Sample>(slot);
     }
 
-    // Calls f(epoch) for every slot handed out so far (not concurrently with take()).
+    // Calls f(epoch) for the epoch of every stored composite's block (not concurrently with
+    // set_composite()).
     template <class F>
     void for_each_epoch(F&& f) {
-        const std::uint64_t used = next_;
-        for (std::uint64_t s = 0; s < used; ++s)
-            if (blocks_[s >> kSlotShift]) f(epoch(std::uint32_t(s)));
+        composites_.for_each([&](CompositeBlock& b) {
+            for (std::uint8_t& e : b.epoch) f(e);
+        });
     }
 
     std::size_t bytes() const;            // blocks held
@@ -96,22 +112,21 @@ private:
         std::uint64_t next = 0, end = 0;
         std::uint64_t generation = 0;  // runs of an earlier reset are void
     };
-    // A block's composites and epochs, ahead of its samples (a multiple of 64 bytes, so the
-    // samples start on a cache line).
-    static constexpr std::size_t kStatesBytes = std::size_t(kSlots) * (sizeof(ChunkComposite) + 1);
-    static_assert(kStatesBytes % 64 == 0, "samples start on a cache line");
+    // A block's slots' composites, then their epochs: one byte a slot, where beside each
+    // composite padding made it four. Value-initialised, so every epoch starts at 0 (none).
+    struct CompositeBlock {
+        ChunkComposite composite[kSlots];
+        std::uint8_t epoch[kSlots];
+    };
     static std::size_t block_bytes(std::size_t sample_bytes, std::size_t chunk_samples) {
-        return kStatesBytes + std::size_t(kSlots) * chunk_samples * sample_bytes;
+        return std::size_t(kSlots) * chunk_samples * sample_bytes;
     }
     static std::uint64_t capacity_for(std::uint64_t max_slots);
     static std::size_t blocks_for(std::uint64_t capacity) { return std::size_t((capacity + kSlots - 1) / kSlots); }
-    ChunkComposite* composites(std::size_t block) { return reinterpret_cast<ChunkComposite*>(blocks_[block]); }
-    std::uint8_t* epochs(std::size_t block) {
-        return reinterpret_cast<std::uint8_t*>(blocks_[block] + std::size_t(kSlots) * sizeof(ChunkComposite));
-    }
     void release_blocks();
 
     std::vector<char*> blocks_;  // sized at reset; null until a run first reaches the block
+    LazyBlocks<CompositeBlock> composites_;  // one per block of slots; emptied at every reset
     std::size_t sample_bytes_ = 0, chunk_samples_ = 0;
     std::uint64_t next_ = 0, capacity_ = 0, generation_ = 0;
     std::mutex mutex_;  // guards next_ and block allocation

@@ -100,8 +100,7 @@ void SampleCache::prefetch_directory(std::size_t ray) const {
 
 void SampleCache::prefetch_chunk(const ChunkEntry& e) const {
     constexpr std::size_t kLine = 64;
-    __builtin_prefetch(&pool_.composite(e.slot));
-    __builtin_prefetch(&pool_.epoch(e.slot));
+    pool_.prefetch_composite(e.slot);
     const char* s = value_bits == 8 ? reinterpret_cast<const char*>(pool_.samples<CachedSample8>(e.slot))
                                     : reinterpret_cast<const char*>(pool_.samples<CachedSample16>(e.slot));
     for (std::size_t b = 0; b < kChunk * sample_bytes(value_bits); b += kLine) __builtin_prefetch(s + b);

@@ -141,7 +141,6 @@ public:
             CachedSample16* out = pool_.samples<CachedSample16>(slot);
             for (int j = 0; j < q.n; ++j) out[j] = {q.value[j], q.shade[j]};
         }
-        pool_.epoch(slot) = 0;
         directory_[std::size_t(first_[ray]) + c] = ChunkEntry{slot, q.min, q.max};
     }
     // Records chunk c (< known(ray)) as not sampled with its samples' exact range: sampling
@@ -158,11 +157,10 @@ public:
     const std::optional<CompositeTablesKey>& composites_key() const { return composites_key_; }
     void invalidate_chunk_composites(const CompositeTablesKey& tables_key);
     const ChunkComposite* chunk_composite(const ChunkEntry& e) const {
-        return pool_.epoch(e.slot) == epoch_ ? &pool_.composite(e.slot) : nullptr;
+        return pool_.composite(e.slot, epoch_);
     }
     void set_chunk_composite(const ChunkEntry& e, const ChunkComposite& cc) {
-        pool_.composite(e.slot) = cc;
-        pool_.epoch(e.slot) = epoch_;
+        pool_.set_composite(e.slot, cc, epoch_);
     }
     // Ray prefixes are kept only where overlays can use them (the matte on): a table for one
     // per ray, made before a walk (not concurrently with one) and forgotten by the next fill;

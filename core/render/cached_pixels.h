@@ -34,15 +34,16 @@ inline bool transparent(const Frame& f, const ChunkEntry& chunk, float front_lo,
 
 // The B = 0 composite of the sampled plain chunk `e` of n samples: the stored one, or built
 // from its samples through the interior table (the identity where `clear()` says it is transparent,
-// which applies exactly as a no-op: c + 0 t, t x 1) and stored when `keep`, so that later
-// walks neither read its samples nor test its range again. `front(shade)` gives the value
+// which applies exactly as a no-op: c + 0 t, t x 1). With `reuse` a stored one is used, and
+// with `keep` a built one is stored, so that later walks neither read its samples nor test its
+// range again. `front(shade)` gives the value
 // and shade before the chunk (pre-integrated), asked only when the samples are read. Counts the samples it
 // reads into `visited`.
 template <class Sample, class Clear, class Front>
-ChunkComposite plain_chunk(Frame& f, const ChunkEntry& e, int n, bool keep, const Clear& clear, const Front& front,
-                           ChunkLanes& lanes, std::uint64_t& visited) {
+ChunkComposite plain_chunk(Frame& f, const ChunkEntry& e, int n, bool reuse, bool keep, const Clear& clear,
+                           const Front& front, ChunkLanes& lanes, std::uint64_t& visited) {
     SampleCache& cache = f.caches.samples;
-    if (keep)
+    if (reuse)
         if (const ChunkComposite* stored = cache.chunk_composite(e)) return *stored;
     ChunkComposite cc{glm::vec3(0.0f), 1.0f};
     if (!clear()) {
@@ -65,7 +66,8 @@ ChunkComposite plain_chunk(Frame& f, const ChunkEntry& e, int n, bool keep, cons
 // what used to be opaque; the test is the walk itself, so nothing that scales opacity needs
 // predicting. Then the old rule: a chunk outside the ray's seed span and away from its cut end
 // segments has B = 0 and is applied as a unit from its ChunkComposite, built from the interior
-// table the first time and reused by later overlays; other chunks go through the general
+// table the first time and, by overlays, stored for the later ones (only overlays store them,
+// so their memory follows the seeds; any walk uses those still valid); other chunks go through the general
 // per-sample matte and opacity correction. Every cached path follows this one rule, and a
 // chunk's samples do not depend on when they were taken, so an overlay pixel equals the full
 // re-composite's exactly. Pre-integrated, a chunk's first segment starts at the last sample of
@@ -83,7 +85,7 @@ glm::vec3 composite_cached(Frame& f, const Sample*, const Ray& ray, std::size_t 
     const RaySampler sampler(*f.setup, f.grad, ray, st);
     const float ert = f.composite_ert();
     const int last = int(g.n) - 1;
-    const bool reuse = f.scene.render.overlay;
+    const bool reuse = f.scene.render.overlay, keep = reuse && f.overlay_pass;
     cache.prefetch_directory(r);
     std::uint64_t visited = 0, sampled = 0;
     ChunkLanes lanes;
@@ -201,7 +203,7 @@ glm::vec3 composite_cached(Frame& f, const Sample*, const Ray& ray, std::size_t 
         // With overlays off, no chunk composite is kept or reused: every pixel is
         // composited from its samples (the same arithmetic, so the same bits).
         if (plain) {
-            acc.apply(plain_chunk<Sample>(f, e, n, reuse, clear, front, lanes, visited));
+            acc.apply(plain_chunk<Sample>(f, e, n, reuse, keep, clear, front, lanes, visited));
         } else if (!clear()) {
             float prev = 0.0f, prev_shade = 0.0f;
             if (tables.preintegrated && c0 > 0) prev = front(prev_shade);

@@ -62,6 +62,8 @@ struct Frame {
     const CompositeTables* tables = nullptr;  // set by prepare_tables
     std::unique_ptr<SkipGrid> skip;           // set by prepare_skip_grid
     const BlockRanges* ranges = nullptr;      // set by prepare_cached_walks
+    // Set by the overlay pass: its walks store the chunk composites that later overlays reuse.
+    bool overlay_pass = false;
 
     int width() const { return scene.image.width; }
     int height() const { return scene.image.height; }

@@ -32,6 +32,7 @@ void recomposite_pass(Frame& f, Image& image, RenderStats& st) {
 
 void overlay_pass(Frame& f, Image& last, const std::vector<Seed>& last_seeds, RenderStats& st) {
     f.prepare_cached_walks();
+    f.overlay_pass = true;
     const PixelMask mask = overlay_mask(*f.setup, f.caches.samples, changed_seeds(last_seeds, f.scene.matte.seeds));
     f.run(last, mask, st, [&](int x, int y) { return cached_pixel(f, x, y); });
 }

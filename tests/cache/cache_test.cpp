@@ -120,6 +120,40 @@ TEST(SampleCache, RayPrefixesTakeMemoryOnlyWhereTheSeedsAre) {
     EXPECT_LT(table, RayPrefixTable::bytes_at_most(rays) / 4);
 }
 
+// Chunk composites serve overlays alone, so only overlays store them: neither a fill nor a
+// full re-composite takes memory for them, an overlay does, and what it stored gives the next
+// overlay the full re-composite's bits.
+TEST(SampleCache, ChunkCompositesAreStoredByOverlaysOnly) {
+    Scene s = small_head();
+    s.render.progressive = false;
+    s.matte.enabled = true;
+    s.matte.seeds = {{{128, 128, 128}, 30}};
+    RenderCaches caches;
+    CancelToken never;
+    render(s, caches, never);
+    const std::size_t after_fill = caches.sample_cache_bytes();
+    s.colour_map.explicit_keys()[1].rgb = {0.5, 0.9, 0.5};
+    ASSERT_EQ(render(s, caches, never).stats.path, RenderPath::recomposite);
+    EXPECT_EQ(caches.sample_cache_bytes(), after_fill) << "a full re-composite stores no composites";
+    s.matte.seeds[0].position.x += 8;
+    ASSERT_EQ(render(s, caches, never).stats.path, RenderPath::overlay);
+    const std::size_t after_overlay = caches.sample_cache_bytes();
+    EXPECT_GT(after_overlay, after_fill) << "an overlay stores the composites later overlays reuse";
+    s.matte.seeds[0].position.x -= 4;
+    const RenderResult overlay = render(s, caches, never);
+    ASSERT_EQ(overlay.stats.path, RenderPath::overlay);
+    RenderCaches other;
+    Scene full = s;
+    full.render.overlay = false;
+    render(full, other, never);
+    full.colour_map.explicit_keys()[1].rgb = {0.5, 0.9, 0.6};
+    render(full, other, never);
+    full.colour_map.explicit_keys()[1].rgb = {0.5, 0.9, 0.5};
+    const RenderResult whole = render(full, other, never);
+    ASSERT_EQ(whole.stats.path, RenderPath::recomposite);
+    EXPECT_EQ(compare_images(overlay.image, whole.image).max_abs, 0.0);
+}
+
 TEST(SampleCache, SixteenBitRecompositeMatchesFreshRenderWithinOneLevel) {
     EXPECT_LE(worst_recomposite_error(small_head(), 16, 100, 1), 1.0 / 255);
     EXPECT_LE(worst_recomposite_error(small_ml(), 16, 100, 2), 1.0 / 255);
