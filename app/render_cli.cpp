@@ -58,6 +58,7 @@ json stats_json(const RenderStats& s, const std::string& out) {
             {"samples_visited", s.samples_visited},
             {"pixels_recomputed", s.pixels_recomputed},
             {"cache_bytes", s.cache_bytes},
+            {"samples_cached", s.samples_cached},
             {"cache_level", s.cache_stride == 0 ? "none" : (s.cache_stride == 1 ? "full" : "base")},
             {"levels", levels},
             {"out", out}};

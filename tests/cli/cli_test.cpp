@@ -50,6 +50,8 @@ TEST(Cli, RendersTheDefaultSceneWithStats) {
     EXPECT_GT(j["ms"].get<double>(), 0.0);
     EXPECT_GT(j["rays"].get<int>(), 0);
     EXPECT_GT(j["samples"].get<long>(), 0);
+    EXPECT_GT(j["samples_cached"].get<long>(), 0);
+    EXPECT_EQ(j["samples_cached"].get<long>() % 32, 0) << "whole chunks";
     EXPECT_EQ(j["path"], "fresh");
 }
 
