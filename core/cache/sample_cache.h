@@ -35,9 +35,10 @@ static_assert(sizeof(CachedSample8) == 3, "8-bit samples take three bytes");
 
 // What the cache keeps per chunk of kChunk samples of one ray, in the ray's directory (one
 // sequential stream per ray): the quantised value range, for the transparency test, and the
-// pool slot of its samples. A chunk the fill did not need (its range classified transparent)
-// has no slot; its range is then the conservative one of the skip grid's blocks its samples
-// fall in, apron included, so the transparency test still holds for it under any later maps.
+// pool slot of its samples. A chunk no walk needed (its range classified transparent) has no
+// slot; its range is then the conservative one of the skip grid's blocks its samples fall in,
+// apron included, or, where a walk sampled it and found every sample transparent, its samples'
+// own quantised range; either way the transparency test holds for it under any later maps.
 struct ChunkEntry {
     std::uint32_t slot;  // ChunkPool::kNone: not sampled
     std::uint16_t min, max;
@@ -48,7 +49,7 @@ struct ChunkEntry {
 // its chunks have an entry yet (`known`): a ray's walk stops where the composite became
 // opaque, and the chunks behind have no entry until a later walk reaches them. A chunk gets
 // an entry when a walk first reaches it (value range only), and samples when a walk finds it
-// visible; either is written whole before it is published (the slot before the entry, the
+// visible (plain, only if one of them is: else its exact range alone); either is written whole before it is published (the slot before the entry, the
 // entry before `known`), and only the thread rendering the ray's pixel touches it, so a
 // cancelled render leaves every ray consistent.
 class SampleCache {

@@ -60,7 +60,8 @@ ChunkComposite plain_chunk(Frame& f, const ChunkEntry& e, int n, bool reuse, boo
 // The walk of one cached ray, chunk by chunk (see chunk_lanes.h), front to back until the
 // composite is opaque. The cache is lazy (core/README.md, Sample cache): a chunk the ray
 // reaches for the first time gets its entry with a conservative value range, and a chunk not
-// sampled yet is sampled, stored and kept the first time a walk finds its range visible. So
+// sampled yet is sampled, stored and kept the first time a walk finds its range visible
+// (plain, a chunk whose samples then all classify transparent keeps only their range). So
 // a fill is this walk on an empty ray, and a re-composite or overlay samples exactly what the
 // new maps, matte, seeds or cut newly reach: chunks of a range made visible, and tails behind
 // what used to be opaque; the test is the walk itself, so nothing that scales opacity needs

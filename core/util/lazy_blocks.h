@@ -28,7 +28,6 @@ public:
         blocks_ = std::make_unique<std::atomic<Block*>[]>(count);
         for (std::size_t i = 0; i < count; ++i) blocks_[i].store(nullptr, std::memory_order_relaxed);
     }
-    std::size_t size() const { return count_; }
 
     // Block i, or null where none was allocated.
     Block* find(std::size_t i) const { return blocks_[i].load(std::memory_order_acquire); }
