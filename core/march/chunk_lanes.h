@@ -237,13 +237,31 @@ inline void pair_rows(float prev, const float* __restrict value, const Preintegr
     const float* ffront = frac;
     const float* fback = frac + 1;
     int j = 0;
-#if defined(__SSE2__)
+    // The front lerp first, at the back node and the one after, then the back lerp between
+    // the two (PairTable::bilinear's order, which the residual is taken against).
+#if defined(__AVX2__)
+    // A row and its neighbour are adjacent: one 32-byte load for both, so two loads a pair
+    // where four 16-byte ones were, and the front lerp on both at once (pre-integrated
+    // re-composites spent nearly half their time in this function).
     auto lerp_pair = [&](int q) {
         const float* p = rows + base[q];
-        const __m128 fb = _mm_set1_ps(fback[q]);
-        const __m128 near = lerp(_mm_loadu_ps(p), _mm_loadu_ps(p + 4), fb);
-        const __m128 far = lerp(_mm_loadu_ps(p + stride), _mm_loadu_ps(p + stride + 4), fb);
-        return lerp(near, far, _mm_set1_ps(ffront[q]));
+        const __m256 near = _mm256_loadu_ps(p), far = _mm256_loadu_ps(p + stride);
+        const __m256 ff = _mm256_set1_ps(ffront[q]);
+#if defined(__FMA__)
+        const __m256 at_back = _mm256_fmadd_ps(_mm256_sub_ps(far, near), ff, near);
+#else
+        const __m256 at_back = _mm256_add_ps(near, _mm256_mul_ps(_mm256_sub_ps(far, near), ff));
+#endif
+        return lerp(_mm256_castps256_ps128(at_back), _mm256_extractf128_ps(at_back, 1), _mm_set1_ps(fback[q]));
+    };
+    j = sse::store_rows_as_columns(lerp_pair, n, r, g, b, a);
+#elif defined(__SSE2__)
+    auto lerp_pair = [&](int q) {
+        const float* p = rows + base[q];
+        const __m128 ff = _mm_set1_ps(ffront[q]);
+        const __m128 at_back = lerp(_mm_loadu_ps(p), _mm_loadu_ps(p + stride), ff);
+        const __m128 after = lerp(_mm_loadu_ps(p + 4), _mm_loadu_ps(p + stride + 4), ff);
+        return lerp(at_back, after, _mm_set1_ps(fback[q]));
     };
     j = sse::store_rows_as_columns(lerp_pair, n, r, g, b, a);
 #endif
@@ -253,8 +271,8 @@ inline void pair_rows(float prev, const float* __restrict value, const Preintegr
         const float fb = fback[j], ff = ffront[j];
         float out[4];
         for (int c = 0; c < 4; ++c) {
-            const float near = p[c] + (p[c + 4] - p[c]) * fb, far = q[c] + (q[c + 4] - q[c]) * fb;
-            out[c] = near + (far - near) * ff;
+            const float at_back = p[c] + (q[c] - p[c]) * ff, after = p[c + 4] + (q[c + 4] - p[c + 4]) * ff;
+            out[c] = at_back + (after - at_back) * fb;
         }
         r[j] = out[0];
         g[j] = out[1];

@@ -59,8 +59,9 @@ struct PairTable {
         const int i = std::min(int(x_front), size - 2), k = std::min(int(x_back), size - 2);
         const float ff = x_front - float(i), fb = x_back - float(k);
         const glm::vec4* p = &pairs[std::size_t(i) * std::size_t(size) + std::size_t(k)];
-        const glm::vec4 lo = p[0] + (p[1] - p[0]) * fb, hi = p[size] + (p[size + 1] - p[size]) * fb;
-        return lo + (hi - lo) * ff;
+        // Front first, as the lanes do (pair_rows).
+        const glm::vec4 at_back = p[0] + (p[size] - p[0]) * ff, after = p[1] + (p[size + 1] - p[1]) * ff;
+        return at_back + (after - at_back) * fb;
     }
 
     // `residual` or `residual_integral` read linearly at a continuous classification index.
