@@ -183,10 +183,18 @@ inline void add_residual(const PairTable& pair_table, float fine_per_node, const
                          float* __restrict r, float* __restrict g, float* __restrict b, float* __restrict a,
                          int n) {
     const float nodes_per_entry = 1.0f / fine_per_node;
+    // Most segments of such a chunk see none of the residual's nonzero entries either: the
+    // test for all of them first, in one loop that vectorises (tested one by one, in the
+    // loop below, it was a third of the pre-integrated re-composite's table reads on the
+    // head phantom).
+    alignas(64) int sees[SampleCache::kChunk];
+    const std::int32_t* __restrict before = pair_table.nonzero_before.data();
     for (int j = 0; j < n; ++j) {
-        // Most segments of such a chunk see none of the residual's nonzero entries either.
         const float y_lo = y[j] < y[j + 1] ? y[j] : y[j + 1], y_hi = y[j] < y[j + 1] ? y[j + 1] : y[j];
-        if (!pair_table.residual_between(y_lo, y_hi)) continue;
+        sees[j] = PairTable::residual_between(before, y_lo, y_hi) ? 1 : 0;
+    }
+    for (int j = 0; j < n; ++j) {
+        if (!sees[j]) continue;
         const ResidualFactors use = ResidualFactors::of(y[j], y[j + 1], nodes_per_entry);
         glm::vec4 mean(0.0f);
         if (use.span_factor != 0.0f) {

@@ -39,7 +39,7 @@ void fill_residual(PairTable& t, int size, double to_fine, Classification classi
         last = rd;
         t.residual[std::size_t(k)] = r;
         t.residual_integral[std::size_t(k)] = glm::vec4(sum);
-        t.nonzero_before[std::size_t(k) + 1] = std::uint16_t(t.nonzero_before[std::size_t(k)] + (zero ? 0 : 1));
+        t.nonzero_before[std::size_t(k) + 1] = t.nonzero_before[std::size_t(k)] + (zero ? 0 : 1);
     }
 }
 

@@ -43,15 +43,21 @@ struct PairTable {
     std::vector<glm::vec4> pairs;              // kSize x kSize
     std::vector<glm::vec4> residual;           // ClassificationTable::kSize
     std::vector<glm::vec4> residual_integral;  // ClassificationTable::kSize: up to each entry
-    std::vector<std::uint16_t> nonzero_before;  // ClassificationTable::kSize + 1: nonzero entries below k
+    // ClassificationTable::kSize + 1: the nonzero entries below k (32-bit, so that the lanes'
+    // per-segment test vectorises as a gather).
+    std::vector<std::int32_t> nonzero_before;
 
     // Whether any residual entry a read at continuous classification indices in [y_lo, y_hi]
-    // interpolates from is nonzero (else the residual adds exactly nothing there).
-    bool residual_between(float y_lo, float y_hi) const {
+    // (y_lo <= y_hi) interpolates from is nonzero (else the residual adds exactly nothing
+    // there). Written out for the vectoriser, as the lanes' kernels are (see chunk_lanes.h).
+    static bool residual_between(const std::int32_t* __restrict nonzero_before, float y_lo, float y_hi) {
         constexpr int fine = ClassificationTable::kSize;
-        const int a = std::clamp(int(y_lo), 0, fine - 1), b = std::clamp(int(y_hi) + 2, 0, fine);
-        return b > a && nonzero_before[std::size_t(b)] != nonzero_before[std::size_t(a)];
+        int a = int(y_lo), b = int(y_hi) + 2;
+        a = a < 0 ? 0 : (a > fine - 1 ? fine - 1 : a);
+        b = b < 0 ? 0 : (b > fine ? fine : b);
+        return (b > a) & (nonzero_before[b] != nonzero_before[a]);
     }
+    bool residual_between(float y_lo, float y_hi) const { return residual_between(nonzero_before.data(), y_lo, y_hi); }
 
     // `pairs` (of `size` x `size` nodes) read bilinearly at continuous node indices in
     // [0, size - 1], front then back.
