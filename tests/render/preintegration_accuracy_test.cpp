@@ -91,5 +91,22 @@ TEST(PreintegrationAccuracy, SharpShellInSmoothDataAgainstTheReference) {
     EXPECT_LT(rmse(0.25, true), plain_quarter);
 }
 
+// The head phantom (128x128x64 at 128^2) with the band on soft tissue: hard tissue boundaries,
+// so the value jumps within a voxel. Pre-integration wins at every step, but step 1 misses
+// plain step 0.25 by about a tenth; the miss is the diffuse shading, which varies across a
+// segment in a way the trapezoid of its two ends' shades does not follow (with kd = 0 step 1
+// beats plain step 0.25: 8.0e-4 against 8.9e-4; core/README.md, Classification, has what was
+// tried).
+TEST(PreintegrationAccuracy, SharpBandOnSoftTissueAgainstTheReference) {
+    static const VolumePtr head = make_head_phantom({128, 128, 64});
+    const ErrorAgainstTheReference rmse(sharp_band_scene(head, 128, 1040.0 / 2400.0));
+    // Measured (RMSE, pre-integrated / plain): step 1 4.4e-3 / 1.4e-2, step 0.5 1.7e-3 / -,
+    // plain step 0.25 4.0e-3.
+    const double pre1 = rmse(1.0, true), pre_half = rmse(0.5, true), plain_quarter = rmse(0.25, false);
+    EXPECT_LT(pre1, 0.5 * rmse(1.0, false));
+    EXPECT_LT(pre_half, 0.6 * plain_quarter);
+    EXPECT_LT(pre1, 1.25 * plain_quarter);
+}
+
 }  // namespace
 }  // namespace vs
