@@ -131,6 +131,16 @@ namespace lanes {
 #endif
 }
 #endif
+#if defined(__AVX2__)
+// The same on eight lanes (two table rows at once).
+[[gnu::always_inline]] inline __m256 lerp(__m256 a, __m256 b, __m256 t) {
+#if defined(__FMA__)
+    return _mm256_fmadd_ps(_mm256_sub_ps(b, a), t, a);
+#else
+    return _mm256_add_ps(a, _mm256_mul_ps(_mm256_sub_ps(b, a), t));
+#endif
+}
+#endif
 
 // Rows of an (r, g, b, a) table of ClassificationTable::kSize entries, linearly interpolated
 // at n values (index (value - lo) * scale, clamped), into four arrays.
@@ -253,13 +263,7 @@ inline void pair_rows(float prev, const float* __restrict value, const Preintegr
     // re-composites spent nearly half their time in this function).
     auto lerp_pair = [&](int q) {
         const float* p = rows + base[q];
-        const __m256 near = _mm256_loadu_ps(p), far = _mm256_loadu_ps(p + stride);
-        const __m256 ff = _mm256_set1_ps(ffront[q]);
-#if defined(__FMA__)
-        const __m256 at_back = _mm256_fmadd_ps(_mm256_sub_ps(far, near), ff, near);
-#else
-        const __m256 at_back = _mm256_add_ps(near, _mm256_mul_ps(_mm256_sub_ps(far, near), ff));
-#endif
+        const __m256 at_back = lerp(_mm256_loadu_ps(p), _mm256_loadu_ps(p + stride), _mm256_set1_ps(ffront[q]));
         return lerp(_mm256_castps256_ps128(at_back), _mm256_extractf128_ps(at_back, 1), _mm_set1_ps(fback[q]));
     };
     j = sse::store_rows_as_columns(lerp_pair, n, r, g, b, a);

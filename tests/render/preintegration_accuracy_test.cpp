@@ -92,7 +92,8 @@ TEST(PreintegrationAccuracy, SharpShellInSmoothDataAgainstTheReference) {
 }
 
 // The head phantom (128x128x64 at 128^2) with the band on soft tissue: hard tissue boundaries,
-// so the value jumps within a voxel. Pre-integration wins at every step, but step 1 misses
+// so the value jumps within a voxel. Pre-integrated step 1 has under a third of plain step 1's
+// error and step 0.5 under half of plain step 0.25's, but step 1 misses
 // plain step 0.25 by about a tenth; the miss is the diffuse shading, which varies across a
 // segment in a way the trapezoid of its two ends' shades does not follow (with kd = 0 step 1
 // beats plain step 0.25: 8.0e-4 against 8.9e-4; core/README.md, Classification, has what was
