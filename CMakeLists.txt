@@ -10,6 +10,18 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+# A compiler cache, where installed, lets the three builds of a test run (plain, ASan, TSan) and
+# every worktree of the project reuse what was compiled before; it never changes an object.
+find_program(VSEEDS_CCACHE ccache)
+if(VSEEDS_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  # Paths below the source folder are hashed relative to it, so a fresh clone elsewhere (CI's)
+  # hits what this one compiled.
+  set(_vseeds_launcher ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}
+      CCACHE_NOHASHDIR=true ${VSEEDS_CCACHE})
+  set(CMAKE_C_COMPILER_LAUNCHER ${_vseeds_launcher})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${_vseeds_launcher})
+endif()
+
 option(VSEEDS_STRICT "Treat warnings as errors (CI turns this on)" OFF)
 option(VSEEDS_BUILD_UI "Build the Dear ImGui explorer (needs GLFW, OpenGL, ImGui)" ON)
 option(VSEEDS_BUILD_TESTS "Build the GoogleTest suite" ON)
