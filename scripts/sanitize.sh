@@ -19,6 +19,9 @@ tsan_exclude="${TSAN_EXCLUDE:-^(Convergence|StabilitySweep)\\.}"
 
 # Lines that only a sanitizer prints; a match anywhere in the test output fails the run, even
 # where a test harness swallowed the exit code.
+source "$root/scripts/stage_timer.sh"
+trap stages_report EXIT
+
 reports='ERROR: AddressSanitizer|ERROR: LeakSanitizer|WARNING: ThreadSanitizer|runtime error:|SUMMARY: (Address|Thread|UndefinedBehavior|Leak)Sanitizer'
 
 configure_and_build() {  # build_dir sanitizers
@@ -42,8 +45,9 @@ run_ctest() {  # build_dir log_name ctest_args...
 
 failed=0
 if [[ "$which" == all || "$which" == asan ]]; then
-  echo "== ASan + UBSan: $asan_build"
+  stage "ASan + UBSan build: $asan_build"
   configure_and_build "$asan_build" "address;undefined"
+  stage "ASan + UBSan tests"
   export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:strict_string_checks=1:check_initialization_order=1"
   # teem leaks inside its own reader on malformed headers (see tests/fuzz/lsan.supp); full
   # stacks are needed for the suppression to match.
@@ -53,8 +57,9 @@ if [[ "$which" == all || "$which" == asan ]]; then
   unset ASAN_OPTIONS LSAN_OPTIONS UBSAN_OPTIONS
 fi
 if [[ "$which" == all || "$which" == tsan ]]; then
-  echo "== TSan: $tsan_build (all tests but those matching $tsan_exclude)"
+  stage "TSan build: $tsan_build"
   configure_and_build "$tsan_build" "thread"
+  stage "TSan tests (all but those matching $tsan_exclude)"
   export TSAN_OPTIONS="halt_on_error=1:second_deadlock_stack=1:suppressions=$root/scripts/tsan.supp"
   run_ctest "$tsan_build" ctest-tsan.log -E "$tsan_exclude" -LE big || failed=1
   unset TSAN_OPTIONS

@@ -19,6 +19,9 @@ build=${VSEEDS_FUZZ_BUILD_DIR:-${TMPDIR:-/tmp}/vseeds-build-fuzz}
 mkdir -p "$build/obj" "$here/crashes"
 
 cxx=${CXX_FUZZ:-clang++}
+# A compiler cache, where installed, serves a fresh clone's objects (paths hashed relative to it).
+launcher=()
+if command -v ccache >/dev/null; then launcher=(env CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=true ccache); fi
 flags=(-std=c++20 -g -O1 -fno-omit-frame-pointer -DGLM_FORCE_XYZW_ONLY -I"$root"
        -isystem /usr/include/nifti -isystem /usr/include/gdcm-3.0
        $(pkg-config --cflags OpenImageIO | sed 's|-I/usr/include/opencv4||'))
@@ -35,7 +38,7 @@ for src in "${sources[@]}"; do
   obj="$build/obj/${rel//\//_}"; obj="${obj%.cpp}.o"
   if [[ ! -f "$obj" || "$src" -nt "$obj" || -n "$(find "$root/core" -name '*.h' -newer "$obj" -print -quit)" ]]; then
     echo "run_fuzz: compiling $(basename "$src")"
-    "$cxx" "${flags[@]}" -fsanitize=fuzzer-no-link,address -c "$src" -o "$obj"
+    "${launcher[@]}" "$cxx" "${flags[@]}" -fsanitize=fuzzer-no-link,address -c "$src" -o "$obj"
   fi
   objects+=("$obj")
 done
