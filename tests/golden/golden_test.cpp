@@ -33,8 +33,8 @@ using json = nlohmann::ordered_json;
 // max abs should then stay near 1e-6 (VSEEDS_GOLDEN_MAX_ABS=1e-5 makes that the limit). Speed
 // work may go as far as the project's cached-against-fresh bound, 1/255 max abs, so that is
 // the default max-abs limit. Max abs alone would pass a small error spread over the whole
-// image, so RMSE has a limit too, 1e-4, set from measurements made with these goldens (the
-// README has the table): renders are bit-identical run to run, at 1 or 2 threads; an uncached
+// image, so RMSE has a limit too, 1e-4, set from measurements made with these goldens
+// (tests/golden/README.md has the table): renders are bit-identical run to run, at 1 or 2 threads; an uncached
 // render of each case is within 1.1e-5 RMSE of its cached golden (1.7e-4 max abs), and early
 // termination at 1/1024 within 6.5e-5; a real change costs more: colours 0.2% darker 2.6e-4
 // and up (max abs at most 1.5e-3), colour keys moved by 20 of 3272 3.6e-4 and up, a step of 0.55
