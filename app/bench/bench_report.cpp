@@ -1,14 +1,19 @@
 // CSV and markdown for vseeds-bench: one table per question, ratios only between same-run numbers.
 #include "bench_report.h"
 
+#include <algorithm>
 #include <cstdarg>
 #include <cstdio>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <stdexcept>
 
 namespace vs::bench {
 namespace {
+
+// The image size of the summary's first table: the size the speed budgets and the README speak of.
+constexpr int kHeadlineSize = 512;
 
 std::string fmt(const char* f, ...) {
     char buf[512];
@@ -96,6 +101,49 @@ std::string budget_table(const BenchResults& r) {
     return any ? s : "(the budget case, marschner-lobb-256 at 512^2, was not part of this run)\n";
 }
 
+// The few numbers a reader asks first, one row per scene at one image size: our wall ms with the
+// CPU ratio ours/VTK of the same run. A seed move is set against VTK's camera re-render, since
+// VTK has no overlay and re-renders everything for it.
+std::string headline_table(const BenchResults& r, int size) {
+    struct Column { const char* measure; const char* title; };
+    const Column columns[] = {{"fresh", "fill after a camera move"}, {"drag_uncached", "camera move, cache off (drags)"},
+                              {"first_level", "first progressive level"}, {"recomposite_opacity", "opacity edit"},
+                              {"reveal", "reveal"}, {"overlay", "seed move"}};
+    std::string s = "| scene |";
+    for (const Column& c : columns) s += std::string(" ") + c.title + " |";
+    s += " VTK after a camera move | VTK after an opacity edit | cache MB after the fill |\n|---|";
+    for (std::size_t i = 0; i < std::size(columns) + 3; ++i) s += "---:|";
+    s += "\n";
+    std::vector<std::string> scenes;
+    for (const PathRow& p : r.paths)
+        if (p.width == size && std::find(scenes.begin(), scenes.end(), p.scene) == scenes.end()) scenes.push_back(p.scene);
+    for (const std::string& scene : scenes) {
+        const VtkTimes* v = find_vtk(r, scene, size);
+        s += "| " + scene + " |";
+        double cache = 0.0;
+        for (const Column& c : columns) {
+            const PathRow* row = nullptr;
+            for (const PathRow& p : r.paths)
+                if (p.scene == scene && p.width == size && p.measure == c.measure) row = &p;
+            if (!row) {
+                s += " - |";
+                continue;
+            }
+            if (row->measure == std::string("fresh")) cache = double(row->cache_bytes) / (1024.0 * 1024.0);
+            std::string which = vtk_counterpart(row->measure);
+            if (row->measure == std::string("overlay")) which = "camera";
+            const VtkTimes::Op* op = vtk_op(v, which);
+            const bool level = row->measure == std::string("first_level");
+            const double ratio = !op ? 0.0 : level ? row->ms.median / op->wall.median : row->cpu.median / op->cpu.median;
+            // Two significant digits for the small ratios (a seed move's is about 0.02).
+            s += fmt(" %.1f", row->ms.median) + (op ? fmt(ratio < 0.1 ? " (%.3f)" : " (%.2f)", ratio) : std::string()) + " |";
+        }
+        s += v ? fmt(" %.1f | %.1f |", v->camera.wall.median, v->opacity.wall.median) : std::string(" - | - |");
+        s += fmt(" %.1f |\n", cache);
+    }
+    return scenes.empty() ? fmt("(no path was measured at %d^2 in this run)\n", size) : s;
+}
+
 std::string memory_table(const BenchResults& r) {
     std::string s =
         "| scene | voxels | values B/voxel | cells B/voxel | bricks B/voxel | skip grid B/voxel | total B/voxel | total MB |\n"
@@ -159,11 +207,52 @@ void write_sweep_csv(const BenchResults& r, const std::string& path) {
                    w.pareto ? 1 : 0);
 }
 
+std::vector<SweepRow> read_sweep_csv(const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw std::runtime_error("cannot read " + path);
+    std::string line;
+    std::getline(in, line);  // the header write_sweep_csv writes
+    std::vector<SweepRow> rows;
+    while (std::getline(in, line)) {
+        if (line.empty()) continue;
+        std::vector<std::string> f;
+        std::stringstream cells(line);
+        for (std::string cell; std::getline(cells, cell, ',');) f.push_back(cell);
+        if (f.size() != 17) throw std::runtime_error(path + ": a row without the 17 columns of time_vs_error.csv");
+        SweepRow w;
+        w.scene = f[0];
+        w.renderer = f[1];
+        const auto rp = parse_render_path(f[2]);
+        if (!rp) throw std::runtime_error(path + ": unknown path \"" + f[2] + "\"");
+        w.path = *rp;
+        w.size = std::stoi(f[3]);
+        w.step = std::stod(f[4]);
+        w.bits = std::stoi(f[5]);
+        w.gradient = f[6];
+        w.ert = std::stod(f[7]);
+        w.ms = {std::stod(f[8]), std::stod(f[9]), std::stod(f[10]), std::stoi(f[11])};
+        w.cpu.median = std::stod(f[12]);
+        w.rmse = std::stod(f[13]);
+        w.max_abs = std::stod(f[14]);
+        w.error_against = f[15];
+        w.pareto = f[16] == "1";
+        rows.push_back(w);
+    }
+    return rows;
+}
+
 std::string summary_markdown(const BenchResults& r, const std::vector<std::string>& plots) {
     std::string s = "# vseeds-bench results (" + r.mode + " run)\n\n";
     for (const std::string& n : r.notes) s += "- " + n + "\n";
     if (!r.vtk_version.empty()) s += "- VTK " + r.vtk_version + ", vtkFixedPointVolumeRayCastMapper, 2 threads\n";
     s += fmt("- run took %.1f s\n\n", r.total_seconds);
+    const int headline = kHeadlineSize;
+    s += fmt("## Ours against VTK at %d^2\n\n", headline) +
+         "Our wall ms, median, with in brackets the CPU time ours over VTK's in the same run (for the first level, "
+         "which has no CPU time of its own, the wall time over VTK's camera re-render). VTK has no matte and no "
+         "overlay: the seed move is set against its camera re-render, the reveal against its opacity re-render. "
+         "The full table is below.\n\n" +
+         headline_table(r, headline);
     s += "## Interactive paths: ours against VTK (same run)\n\n"
          "Wall time of one `vs::render` call, median over the counted runs (a warm-up excluded); the path column "
          "is the one the renderer reported and the harness asserted. `first_level` is `RenderStats.levels[0].ms` "

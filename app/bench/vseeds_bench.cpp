@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <thread>
@@ -27,6 +28,14 @@ std::string load_average() {
     std::string a, b, c;
     in >> a >> b >> c;
     return a + " " + b + " " + c;
+}
+
+// When the run started, so a reader can tell a current table from an old one.
+std::string utc_now() {
+    const std::time_t t = std::time(nullptr);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M UTC", std::gmtime(&t));
+    return buf;
 }
 
 // The commit measured, and whether the working tree differed from it (others edit it live).
@@ -131,6 +140,26 @@ void write_outputs(BenchResults& r, const std::string& out, const std::string& a
     std::printf("\nwrote %s and %s\n", out.c_str(), assets.c_str());
 }
 
+// Draws the plots of an earlier run's sweep again (after a change to the plot code).
+int replot_sweep(const std::string& csv, const std::string& out, const std::string& assets) {
+    try {
+        BenchResults r;
+        r.sweep = read_sweep_csv(csv);
+        fs::create_directories(out);
+        std::string why;
+        const std::vector<std::string> plots = plot_sweep(r, out, why);
+        if (!why.empty()) throw std::runtime_error(why);
+        for (const std::string& p : plots) {
+            if (!assets.empty()) fs::copy_file(out + "/" + p, assets + "/" + p, fs::copy_options::overwrite_existing);
+            std::printf("wrote %s/%s\n", assets.empty() ? out.c_str() : assets.c_str(), p.c_str());
+        }
+        return 0;
+    } catch (const std::exception& e) {
+        std::fprintf(stderr, "vseeds-bench: %s\n", e.what());
+        return 1;
+    }
+}
+
 // An option taking one of a scene enum's names, as scene files spell them.
 template <class E>
 void add_enum_option(CLI::App& app, const std::string& flag, std::string& name, const std::string& help) {
@@ -183,7 +212,11 @@ int main(int argc, char** argv) {
     app.add_flag("--preintegrated", preintegrated, "sampling.preintegrated on for every scene's path measures");
     std::vector<std::string> measures;
     app.add_option("--measures", measures, "only these path measures (fresh always runs: it fills the cache)");
+    std::string replot;
+    app.add_option("--replot", replot, "only draw the time-against-error plots again from this time_vs_error.csv, into "
+                                       "--out (and --assets if given)");
     CLI11_PARSE(app, argc, argv);
+    if (!replot.empty()) return replot_sweep(replot, out, assets);
     const auto storage = enum_named<vs::GradientStorage>(storage_name);
     const auto bricks = enum_named<vs::BrickLayout>(bricks_name);
 
@@ -203,6 +236,7 @@ int main(int argc, char** argv) {
     r.mode = mode;
     r.notes.push_back("machine: " + std::to_string(std::thread::hardware_concurrency()) + " hardware threads, oneTBB " +
                       std::to_string(tbb::info::default_concurrency()) + " threads; load average at start " + load_average());
+    r.notes.push_back("date: " + utc_now());
     r.notes.push_back("source: " + source_revision() + " (as built; \"dirty\" means uncommitted edits in the tree)");
     r.notes.push_back("scenes: step 0.5 voxel, 16-bit cache, central gradients, shading on (ka 0.1, kd 0.7, ks 0.2, "
                       "m 10, headlight), depth cue off, linear opacity, matte on with one seed; repeats: " +
