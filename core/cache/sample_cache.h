@@ -86,7 +86,7 @@ public:
 
     // 32 samples (16 voxels at the usual half step): against 16, fills are 15% and
     // re-composites 10% faster (per-chunk overhead, half the records) and overlays as fast
-    // (Marschner-Lobb 256^3 and the CT head at 512^2); 64 made re-composites and overlays
+    // (Marschner-Lobb 256^3 and the CT head at 512^2); 64 makes re-composites and overlays
     // slower (coarser transparency tests and seed spans).
     static constexpr std::uint64_t kChunk = 32;
 

@@ -32,7 +32,7 @@ TEST(LazyCache, FillSamplesOnlyWhatTheSceneShows) {
     CancelToken never;
     const RenderResult fill = render(s, caches, never);
     ASSERT_EQ(fill.stats.path, RenderPath::fresh);
-    // Every sample of every ray, as the old fill took them.
+    // Every sample of every ray: what a fill that sampled whole rays would take.
     const std::unique_ptr<RenderSetup> setup_ptr = make_render_setup(s);
     const RenderSetup& setup = *setup_ptr;
     std::uint64_t every = 0;

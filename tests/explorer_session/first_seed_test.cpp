@@ -57,7 +57,7 @@ TEST(FirstSeed, ItsRegionStandsOutInTheDefaultView) {
     std::printf("first seed: inside %.3f outside %.3f ratio %.2f\n", c.inside, c.outside, c.ratio());
     EXPECT_GT(c.ratio(), 2.0);
 
-    // The old defaults (a tenth of the diagonal, mn 0.2, mx 1) for comparison, not asserted.
+    // Other defaults (a tenth of the diagonal, mn 0.2, mx 1; docs/experiments.md) for comparison, not asserted.
     Scene old = s;
     old.matte.mn = 0.2;
     old.matte.mx = 1.0;

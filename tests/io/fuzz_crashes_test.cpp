@@ -1,5 +1,5 @@
 // Replays every input the fuzzers ever crashed on (tests/fuzz/crashes/) through load_volume:
-// each must now end in a VolumeLoadError or a volume, never a crash.
+// each must end in a VolumeLoadError or a volume, never a crash.
 #include <gtest/gtest.h>
 
 #include <filesystem>

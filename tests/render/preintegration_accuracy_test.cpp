@@ -96,8 +96,8 @@ TEST(PreintegrationAccuracy, SharpShellInSmoothDataAgainstTheReference) {
 // error and step 0.5 under half of plain step 0.25's, but step 1 misses
 // plain step 0.25 by about a tenth; the miss is the diffuse shading, which varies across a
 // segment in a way the trapezoid of its two ends' shades does not follow (with kd = 0 step 1
-// beats plain step 0.25: 8.0e-4 against 8.9e-4; core/README.md, Classification, has what was
-// tried).
+// beats plain step 0.25: 8.0e-4 against 8.9e-4; core/README.md, Classification, has why, and
+// docs/experiments.md the shading variants measured).
 TEST(PreintegrationAccuracy, SharpBandOnSoftTissueAgainstTheReference) {
     static const VolumePtr head = make_head_phantom({128, 128, 64});
     const ErrorAgainstTheReference rmse(sharp_band_scene(head, 128, 1040.0 / 2400.0));
