@@ -252,7 +252,7 @@ std::string summary_markdown(const BenchResults& r, const std::vector<std::strin
          "which has no CPU time of its own, the wall time over VTK's camera re-render). VTK has no matte and no "
          "overlay: the seed move is set against its camera re-render, the reveal against its opacity re-render. "
          "The full table is below.\n\n" +
-         headline_table(r, headline);
+         headline_table(r, headline) + "\n";
     s += "## Interactive paths: ours against VTK (same run)\n\n"
          "Wall time of one `vs::render` call, median over the counted runs (a warm-up excluded); the path column "
          "is the one the renderer reported and the harness asserted. `first_level` is `RenderStats.levels[0].ms` "
