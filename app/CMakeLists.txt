@@ -7,7 +7,7 @@ target_link_libraries(vseeds-phantom PRIVATE vseeds_core vseeds_warnings CLI11::
 if(TARGET vseeds_ui)
   add_executable(vseeds vseeds_main.cpp)
   target_link_libraries(vseeds PRIVATE vseeds_ui vseeds_warnings CLI11::CLI11)
-  # At build/ui/vseeds, where scripts/run.sh, the README and the UI tests have always found it.
+  # At build/ui/vseeds, where scripts/run.sh, the README and the UI tests find it.
   set_target_properties(vseeds PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/ui)
 endif()
 add_subdirectory(bench)

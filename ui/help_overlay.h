@@ -1,4 +1,4 @@
-// The keyboard and mouse help overlay (F1 or ?), and the same table as text for the README.
+// The keyboard and mouse help overlay (F1 or ?) and the table of gestures it shows.
 #pragma once
 
 namespace vs::ui {
@@ -9,7 +9,7 @@ struct HelpRow {
     const char* action;
 };
 // Every key and mouse gesture the explorer knows, grouped by where it works (README.md's
-// explorer section has the same table: change both).
+// explorer section shows the same gestures, some rows merged: change both).
 extern const HelpRow kHelpRows[];
 extern const int kHelpRowCount;
 

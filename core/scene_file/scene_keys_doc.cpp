@@ -1,4 +1,4 @@
-// The README's table of scene keys, generated from the field table (vseeds-render --list-keys).
+// docs/scenes.md's table of scene keys, generated from the field table (vseeds-render --list-keys).
 #include <algorithm>
 
 #include "core/scene/scene_fields.h"
