@@ -475,11 +475,7 @@ void Explorer::frame(double now) {
 nlohmann::json Explorer::state_json() const {
     using nlohmann::json;
     const Scene& s = state.scene;
-    json seeds = json::array();
-    for (const Seed& seed : s.matte.seeds)
-        seeds.push_back({{"position", {seed.position.x, seed.position.y, seed.position.z}},
-                         {"radius", std::isinf(seed.radius) ? json("inf") : json(seed.radius)}});
-    json j = {{"seeds", seeds},
+    json j = {{"seeds", seeds_to_json(s.matte.seeds)},
               {"selected", state.seeds.selected},
               {"message", {{"text", state.message.text}, {"error", state.message.error}}},
               {"loading", bool(load_)},

@@ -10,6 +10,7 @@
 #include "core/maps/opacity_templates.h"
 #include "core/maps/paraview_json.h"
 #include "core/scene_file/json_read.h"
+#include "core/scene_file/scene_json.h"
 
 namespace vs {
 namespace {
@@ -107,13 +108,7 @@ void read_seeds(const json& x, const std::string& p, Scene& s, const std::string
 
 json vec3_json(glm::dvec3 v) { return json::array({v.x, v.y, v.z}); }
 
-std::optional<json> write_seeds(const Scene& s) {
-    json seeds = json::array();
-    for (const Seed& seed : s.matte.seeds)
-        seeds.push_back({{"position", vec3_json(seed.position)},
-                         {"radius", std::isinf(seed.radius) ? json("inf") : json(seed.radius)}});
-    return seeds;
-}
+std::optional<json> write_seeds(const Scene& s) { return seeds_to_json(s.matte.seeds); }
 
 // A map is saved as its source, so a preset, file or template stays one when reloaded (and a
 // preset follows the volume's range rather than freezing the one it was saved with). Each source
@@ -215,6 +210,14 @@ void drop_other_sources(json& scene_json, const std::string& key) {
             if (set != other) section->erase(other);
         if (rule.companion && set != rule.owner) section->erase(rule.companion);
     }
+}
+
+json seeds_to_json(const std::vector<Seed>& seeds) {
+    json j = json::array();
+    for (const Seed& seed : seeds)
+        j.push_back({{"position", vec3_json(seed.position)},
+                     {"radius", std::isinf(seed.radius) ? json("inf") : json(seed.radius)}});
+    return j;
 }
 
 }  // namespace vs

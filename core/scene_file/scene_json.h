@@ -3,6 +3,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -15,6 +16,8 @@ namespace vs {
 // Relative volume paths are resolved against `base_dir` (the scene file's folder).
 Scene scene_from_json(const nlohmann::json& j, const std::string& base_dir = "");
 nlohmann::json scene_to_json(const Scene& scene);
+// The value of the scene key matte.seeds (the explorer's state dump writes its seeds with it).
+nlohmann::json seeds_to_json(const std::vector<Seed>& seeds);
 
 Scene load_scene_file(const std::string& path);
 
