@@ -17,13 +17,12 @@ namespace {
 
 double box_diagonal(const Volume& v) { return std::max(glm::length(v.world_extent()), 1.0); }
 
-bool seed_controls(ExplorerState& st) {
-    Scene& s = st.scene;
+bool seed_controls(Scene& s, SeedTool& tool, PaneRects& rects) {
     MatteSettings& m = s.matte;
     const Volume& v = *s.volume.data;
     bool changed = false;
-    const Seed* sel = selected_seed(s, st.seeds);
-    double r = sel ? sel->radius : st.seeds.new_radius;
+    const Seed* sel = selected_seed(s, tool);
+    double r = sel ? sel->radius : tool.new_radius;
     const bool infinite = std::isinf(r);
     if (infinite) ImGui::BeginDisabled();
     double shown = infinite ? box_diagonal(v) : r;
@@ -35,7 +34,7 @@ bool seed_controls(ExplorerState& st) {
         r = shown;
         changed = true;
     }
-    record_rect(st, "r_field");
+    record_rect(rects, "r_field");
     tooltip("Seed radius (world units): the matte falls off as cos^2 to zero at r. Applies to the selected seed and "
             "to new seeds.\nDrag: 0.2 voxel per pixel; Shift: coarse (x10); Alt: fine (x0.01); Ctrl-click to type.");
     if (infinite) ImGui::EndDisabled();
@@ -45,7 +44,7 @@ bool seed_controls(ExplorerState& st) {
         r = inf ? kInf : box_diagonal(v) * 0.25;
         changed = true;
     }
-    if (changed) set_radius(s, st.seeds, r);
+    if (changed) set_radius(s, tool, r);
     changed |= slider("mn", m.mn, 0.0, 1.0, "Opacity scale far from every seed (gamma at B = 0).");
     changed |= slider("mx", m.mx, 0.0, 4.0, "Opacity scale at a seed (gamma at B = 1); above 1 enhances.");
     changed |= checkbox("Matte", m.enabled, "Apply the seed matte; off renders as if there were no seeds.");
@@ -84,8 +83,7 @@ bool cut_controls(Scene& s) {
     return changed;
 }
 
-bool render_controls(ExplorerState& st) {
-    Scene& s = st.scene;
+bool render_controls(Scene& s, ViewToggles& view) {
     RenderSettings& r = s.render;
     bool changed = checkbox("Cache samples", r.cache, "Keep every ray's samples so map and seed edits re-composite "
                             "without re-sampling.");
@@ -93,7 +91,7 @@ bool render_controls(ExplorerState& st) {
     changed |= checkbox("Use overlays", r.overlay, "After a seed edit, re-composite only the pixels near the old and new seed.");
     changed |= checkbox("Progressive", r.progressive, "Show a coarse image first (every 4th, then 2nd pixel), then refine.");
     ImGui::SameLine();
-    checkbox("Show Mapping", st.show_mapping, "Draw the colour and opacity maps over the render view.");
+    checkbox("Show Mapping", view.show_mapping, "Draw the colour and opacity maps over the render view.");
     changed |= slider("step", s.sampling.step, 0.1, 2.0, "Sample spacing along rays in voxel steps (smaller: finer, slower).",
                       "%.2f", true);
     changed |= checkbox("Pre-integrated", s.sampling.preintegrated,
@@ -111,7 +109,7 @@ bool render_controls(ExplorerState& st) {
     s.sampling.value_bits = bits;
 
     // Gradient estimate and where gradients come from: both resample, as the scene keys say.
-    static const char* kMethods[] = {"central", "Sobel"};
+    constexpr const char* kMethods[] = {"central", "Sobel"};
     int method = s.sampling.gradient == GradientMethod::sobel ? 1 : 0;
     if (ImGui::Combo("gradient", &method, kMethods, 2)) {
         s.sampling.gradient = method == 1 ? GradientMethod::sobel : GradientMethod::central;
@@ -119,7 +117,7 @@ bool render_controls(ExplorerState& st) {
     }
     tooltip("Gradient for shading: central differences, or Sobel (smoother, for noisy data; slower on the fly) "
             "(scene key sampling.gradient).");
-    static const char* kStorage[] = {"auto", "cells", "on the fly"};  // in GradientStorage order
+    constexpr const char* kStorage[] = {"auto", "cells", "on the fly"};  // in GradientStorage order
     static_assert(int(GradientStorage::automatic) == 0 && int(GradientStorage::on_the_fly) == 2);
     int storage = int(s.sampling.gradient_storage);
     if (ImGui::Combo("storage", &storage, kStorage, 3)) {
@@ -130,7 +128,7 @@ bool render_controls(ExplorerState& st) {
             "every sample, no memory, about 1.5x the sampling time; auto: cells when they take at most 2 GiB and a "
             "quarter of the free memory (scene key sampling.gradient_storage).");
 
-    static const int kSizes[] = {128, 192, 256, 384, 512, 768, 1024};
+    constexpr int kSizes[] = {128, 192, 256, 384, 512, 768, 1024};
     const std::string current = std::to_string(s.image.width) + " x " + std::to_string(s.image.height);
     if (ImGui::BeginCombo("resolution", current.c_str())) {
         for (const int n : kSizes) {
@@ -165,17 +163,18 @@ bool lighting_controls(Scene& s) {
 
 }  // namespace
 
-bool controls_pane(ExplorerState& st) {
+bool controls_pane(EditedScene& st, SeedTool& seeds, ViewToggles& view, FileSession& files, Message& message,
+                   PaneRects& rects) {
     bool changed = false;
     ImGui::PushItemWidth(-6.0f * ImGui::GetFontSize());
-    frame_slider(st);  // 4-D files only
-    if (ImGui::CollapsingHeader("Seeds and matte", ImGuiTreeNodeFlags_DefaultOpen)) changed |= seed_controls(st);
+    frame_slider(st, files, rects);  // 4-D files only
+    if (ImGui::CollapsingHeader("Seeds and matte", ImGuiTreeNodeFlags_DefaultOpen)) changed |= seed_controls(st.scene, seeds, rects);
     if (ImGui::CollapsingHeader("Cut-away", ImGuiTreeNodeFlags_DefaultOpen)) changed |= cut_controls(st.scene);
-    if (ImGui::CollapsingHeader("Seed list", ImGuiTreeNodeFlags_DefaultOpen)) changed |= seed_list(st);
-    if (ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) changed |= render_controls(st);
+    if (ImGui::CollapsingHeader("Seed list", ImGuiTreeNodeFlags_DefaultOpen)) changed |= seed_list(st.scene, seeds);
+    if (ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) changed |= render_controls(st.scene, view);
     // Open by default: with it the pane is full at 1280 x 800 rather than half empty.
     if (ImGui::CollapsingHeader("Lighting", ImGuiTreeNodeFlags_DefaultOpen)) changed |= lighting_controls(st.scene);
-    changed |= info_pane(st);
+    changed |= info_pane(st, files, message, rects);
     ImGui::PopItemWidth();
     return changed;
 }

@@ -4,28 +4,25 @@
 #include <cstdio>
 
 #include "core/render/picking.h"
-#include "ui/session/volume_facts.h"
 
 namespace vs::ui {
 
-std::string probe_text(const Volume& v, const ProbeSample& s) {
+std::string probe_text(VolumeFactsCache& facts, const Volume& v, const ProbeSample& s) {
     if (!s.inside) return "outside the data";
-    const char* unit = volume_facts(v).units == ValueUnits::hounsfield ? " HU" : "";
+    const char* unit = facts.of(v).units == ValueUnits::hounsfield ? " HU" : "";
     char text[200];
     std::snprintf(text, sizeof text, "%g%s  voxel (%d, %d, %d)  world (%.1f, %.1f, %.1f) mm", double(s.value), unit,
                   s.voxel.x, s.voxel.y, s.voxel.z, s.world.x, s.world.y, s.world.z);
     return text;
 }
 
-std::optional<ProbeSample> render_probe(const Scene& scene, glm::dvec2 at, std::uint64_t version) {
-    static glm::dvec2 last_at{-1e9};
-    static std::uint64_t last_version = ~std::uint64_t(0), last_volume = 0;
-    static std::optional<ProbeSample> last;
+std::optional<ProbeSample> render_probe(ProbeCache& cache, const Scene& scene, glm::dvec2 at, std::uint64_t version) {
+    std::optional<ProbeSample>& last = cache.sample;
     const std::uint64_t volume = scene.volume.data->id();
-    if (at == last_at && version == last_version && volume == last_volume) return last;
-    last_at = at;
-    last_version = version;
-    last_volume = volume;
+    if (at == cache.at && version == cache.version && volume == cache.volume) return last;
+    cache.at = at;
+    cache.version = version;
+    cache.volume = volume;
     last.reset();
     try {
         if (const auto p = pick_surface(scene, at.x, at.y)) last = probe_voxel(*scene.volume.data, *p);

@@ -11,15 +11,19 @@
 
 #include "core/scene/scene.h"
 #include "core/view/data_probe.h"
+#include "ui/session/explorer_state.h"
 
 namespace vs::ui {
 
 // "1043 HU  voxel (12, 40, 7)  world (12.0, 40.0, 14.0) mm", or "outside the data".
-std::string probe_text(const Volume& volume, const ProbeSample& sample);
+// `facts` knows the volume's units.
+std::string probe_text(VolumeFactsCache& facts, const Volume& volume, const ProbeSample& sample);
 
 // The probe at the first visible surface under image point `at` (pick_surface), recomputed only
-// when the point or `scene_version` changes; nullopt when nothing visible is there.
-std::optional<ProbeSample> render_probe(const Scene& scene, glm::dvec2 at, std::uint64_t scene_version);
+// when the point, `scene_version` or the volume changes (`cache` keeps the last answer); nullopt
+// when nothing visible is there.
+std::optional<ProbeSample> render_probe(ProbeCache& cache, const Scene& scene, glm::dvec2 at,
+                                        std::uint64_t scene_version);
 
 // The probe text on a dark band along the top of a view.
 void draw_probe_label(ImDrawList* draw, ImVec2 min, ImVec2 max, const std::string& text);

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -12,6 +13,7 @@
 #include "ui/image_texture.h"
 #include "ui/panes.h"
 #include "ui/session/explorer_state.h"
+#include "ui/session/load_purpose.h"
 #include "ui/session/pane_sizes.h"
 #include "ui/session/render_worker.h"
 #include "ui/session/undo_history.h"
@@ -64,9 +66,19 @@ public:
     ExplorerState state;
 
 private:
+    // The running load and what it is for.
+    struct Load {
+        std::unique_ptr<VolumeLoadJob> job;
+        LoadPurpose purpose;
+    };
+
+    void start_load(Scene scene, std::string label, LoadPurpose purpose);
     void poll_load();
+    void take_reloaded_volume(VolumeLoadJob& job);
+    void take_opened_scene(VolumeLoadJob& job, const LoadPurpose& purpose);
     void load_default_volume();
     void reload_volume(const VolumeRequest& request);
+    void mark_maps_changed();
     void poll_render();
     void check_mapped_file(double now);
     void publish();
@@ -81,11 +93,7 @@ private:
     ExplorerOptions options_;
     Scene initial_;                // for "reset view"
     RenderWorker worker_;
-    std::unique_ptr<VolumeLoadJob> load_;
-    bool load_is_scene_file_ = false;
-    bool load_is_reload_ = false;  // the load reads the open file again (a frame, a geometry fix): only the data changes
-    std::string load_path_;
-    std::string opened_scene_;     // the scene file the session came from (empty: none)
+    std::optional<Load> load_;
     ImageTexture render_texture_;
     std::shared_ptr<const Image> shown_image_;  // the pixels the texture holds (for export)
     SliceDisplay slice_display_;
@@ -97,8 +105,8 @@ private:
     EditGesture gesture_;
     double mapped_file_checked_ = 0.0;   // when check_mapped_file last looked (seconds)
     std::string mapped_file_warning_;     // what it last said, so it is said once
-    bool restored_ = false;
-    bool save_as_shown_ = false;  // the Save As dialog was on screen this frame  // this frame's edit is an undo or redo, not a new entry
+    bool restored_ = false;       // this frame's edit is an undo or redo, not a new entry
+    bool save_as_shown_ = false;  // the Save As dialog was on screen this frame
 };
 
 }  // namespace vs::ui

@@ -21,7 +21,9 @@ bool path_field(const char* id, const char* hint, std::string& path, float width
 }  // namespace
 
 void file_bar(Explorer& ex) {
-    ExplorerState& st = ex.state;
+    FileSession& st = ex.state.files;
+    const Message& message = ex.state.message;
+    PaneRects& rects = ex.state.rects;
     const ImGuiStyle& style = ImGui::GetStyle();
     const float avail = ImGui::GetContentRegionAvail().x;
     const float button = ImGui::CalcTextSize("Export").x + 2.0f * style.FramePadding.x;
@@ -35,10 +37,10 @@ void file_bar(Explorer& ex) {
                    "A volume (raw with dims in its name, NRRD, NIfTI, MetaImage, DICOM folder, TIFF stack) or a "
                    "scene file. Enter opens it (Ctrl+O)."))
         ex.open_path(st.open_path);
-    record_rect(st, "open_field");
+    record_rect(rects, "open_field");
     ImGui::SameLine();
     if (ImGui::Button("Open")) st.open_path.empty() ? ex.show_open_dialog() : ex.open_path(st.open_path);
-    record_rect(st, "open_button");
+    record_rect(rects, "open_button");
     tooltip("Open the volume or scene named in the field; with the field empty, browse (Ctrl+O browses).");
     ImGui::SameLine(0.0f, 2.0f);
     if (ImGui::BeginCombo("##recent", nullptr, ImGuiComboFlags_NoPreview)) {
@@ -56,28 +58,28 @@ void file_bar(Explorer& ex) {
     if (path_field("##scene", "scene.vseeds.json", st.scene_path, field,
                    "Scene file to save to (Ctrl+S); Enter saves. Writing is atomic."))
         ex.save();
-    record_rect(st, "scene_field");
+    record_rect(rects, "scene_field");
     ImGui::SameLine();
     if (ImGui::Button("Save")) ex.save();
-    record_rect(st, "save_button");
+    record_rect(rects, "save_button");
     tooltip("Save the complete scene (maps, seeds, camera, settings) to the file named on the left (Ctrl+S).");
 
     ImGui::SameLine(0.0f, 4.0f * style.ItemSpacing.x);
     if (path_field("##export", "image.png | .exr | .tiff", st.export_path, field,
                    "Image file to export to (Ctrl+E): PNG 8-bit, TIFF 16-bit, EXR float."))
         ex.export_image(st.export_path);
-    record_rect(st, "export_field");
+    record_rect(rects, "export_field");
     ImGui::SameLine();
     if (ImGui::Button("Export")) ex.export_image(st.export_path);
     tooltip("Write the rendered image at full resolution to the file named on the left (Ctrl+E).");
 
     const ImVec2 message_min = ImGui::GetCursorScreenPos();
-    if (st.message.error)
-        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", st.message.text.c_str());
+    if (message.error)
+        ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", message.text.c_str());
     else
-        ImGui::TextDisabled("%s", st.message.text.c_str());
-    if (!st.message.text.empty()) tooltip(st.message.text.c_str());
-    record_rect(st, "message", message_min, ImVec2(message_min.x + avail, ImGui::GetItemRectMax().y));
+        ImGui::TextDisabled("%s", message.text.c_str());
+    if (!message.text.empty()) tooltip(message.text.c_str());
+    record_rect(rects, "message", message_min, ImVec2(message_min.x + avail, ImGui::GetItemRectMax().y));
 }
 
 }  // namespace vs::ui

@@ -59,7 +59,7 @@ void FileBrowser::select(int i) {
     }
 }
 
-std::string FileBrowser::draw(ExplorerState& st) {
+std::string FileBrowser::draw(const std::vector<std::string>& recent, PaneRects& rects) {
     if (open_requested_) {
         ImGui::OpenPopup("Open");
         open_requested_ = false;
@@ -82,7 +82,7 @@ std::string FileBrowser::draw(ExplorerState& st) {
     ImGui::SameLine();
     ImGui::SetNextItemWidth(-ImGui::CalcTextSize("all files").x - 3.0f * ImGui::GetFrameHeight());
     if (ImGui::InputText("##folder", &folder_field_, ImGuiInputTextFlags_EnterReturnsTrue)) enter(folder_field_);
-    record_rect(st, "browser_folder");
+    record_rect(rects, "browser_folder");
     ImGui::SameLine();
     if (ImGui::Checkbox("all files", &all_files_)) enter(folder_);
     if (ImGui::IsItemHovered())
@@ -93,7 +93,7 @@ std::string FileBrowser::draw(ExplorerState& st) {
     const float list_h = std::max(ImGui::GetContentRegionAvail().y - bottom, 4.0f * ImGui::GetFrameHeight());
     ImGui::BeginChild("##places", ImVec2(ImGui::GetContentRegionAvail().x * 0.25f, list_h), true);
     ImGui::TextDisabled("Places");
-    for (const std::string& p : browser_places(st.recent, fs::current_path().string()))
+    for (const std::string& p : browser_places(recent, fs::current_path().string()))
         if (ImGui::Selectable(p.c_str(), p == folder_)) enter(p);
     ImGui::EndChild();
     ImGui::SameLine();
@@ -114,7 +114,7 @@ std::string FileBrowser::draw(ExplorerState& st) {
                 chosen = chosen_path();
             }
         }
-        record_rect(st, ("browser:" + e.name).c_str());
+        record_rect(rects, ("browser:" + e.name).c_str());
     }
     if (entries_.empty()) ImGui::TextDisabled("No volumes or scenes here (tick \"all files\" to see everything).");
     ImGui::EndChild();
@@ -126,7 +126,7 @@ std::string FileBrowser::draw(ExplorerState& st) {
     if (!can_open) ImGui::BeginDisabled();
     if (ImGui::Button("Open")) chosen = chosen_path();
     if (!can_open) ImGui::EndDisabled();
-    record_rect(st, "browser_open");
+    record_rect(rects, "browser_open");
     ImGui::SameLine();
     if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) ImGui::CloseCurrentPopup();
     if (!chosen.empty()) ImGui::CloseCurrentPopup();

@@ -16,8 +16,9 @@ class FileBrowser {
 public:
     // Opens the dialog in `folder` (empty: the working folder).
     void open(const std::string& folder);
-    // Draws the dialog while open; returns the path the user chose to open, else empty.
-    std::string draw(ExplorerState& state);
+    // Draws the dialog while open (its places include the folders of `recent`); returns the path
+    // the user chose to open, else empty.
+    std::string draw(const std::vector<std::string>& recent, PaneRects& rects);
 
 private:
     void enter(const std::string& folder);

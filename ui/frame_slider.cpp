@@ -10,7 +10,7 @@
 
 namespace vs::ui {
 
-void frame_slider(ExplorerState& st) {
+void frame_slider(const EditedScene& st, FileSession& files, PaneRects& rects) {
     const int frames = st.scene.volume.data ? st.scene.volume.data->frame_count() : 1;
     if (frames <= 1) return;
     // The dragged value lives in ImGui's storage, so the slider follows the cursor while the
@@ -20,15 +20,15 @@ void frame_slider(ExplorerState& st) {
     int frame = storage->GetInt(dragged, st.scene.volume.frame);
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.7f);
     ImGui::SliderInt("##frame", &frame, 0, frames - 1);
-    record_rect(st, "frame_slider");  // the slider alone, without its label
+    record_rect(rects, "frame_slider");  // the slider alone, without its label
     if (ImGui::IsItemDeactivatedAfterEdit() && frame != st.scene.volume.frame) {
         VolumeSettings v = st.scene.volume;
         v.frame = frame;
         v.data.reset();
-        st.requested_volume = VolumeRequest{std::move(v), "frame " + std::to_string(frame)};
+        files.requested_volume = VolumeRequest{std::move(v), "frame " + std::to_string(frame)};
     }
     storage->SetInt(dragged, ImGui::IsItemActive()   ? frame
-                             : st.requested_volume ? st.requested_volume->volume.frame
+                             : files.requested_volume ? files.requested_volume->volume.frame
                                                    : st.scene.volume.frame);
     tooltip(("The file holds " + std::to_string(frames) + " volumes along its fourth axis (time frames or "
              "components); release the slider to read another (scene key volume.frame).").c_str());

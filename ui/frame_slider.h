@@ -6,7 +6,7 @@
 namespace vs::ui {
 
 // Draws nothing for a 3-D volume. Each frame is a whole volume read, so the slider shows the
-// frame under the cursor while dragged and asks for it (state.requested_frame) once, on release.
-void frame_slider(ExplorerState& st);
+// frame under the cursor while dragged and asks for it (files.requested_volume) once, on release.
+void frame_slider(const EditedScene& st, FileSession& files, PaneRects& rects);
 
 }  // namespace vs::ui

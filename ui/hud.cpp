@@ -5,7 +5,7 @@
 
 namespace vs::ui {
 
-void hud_line(const ExplorerState& st) {
+void hud_line(const RenderStatus& st) {
     if (!st.render_error.empty()) {
         ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", st.render_error.c_str());
         return;

@@ -6,6 +6,6 @@
 
 namespace vs::ui {
 
-void hud_line(const ExplorerState& state);
+void hud_line(const RenderStatus& render);
 
 }  // namespace vs::ui

@@ -49,12 +49,12 @@ std::string resident_text(const Volume& v, const VolumeFacts& f, GradientStorage
 
 namespace {
 
-bool map_defaults_controls(ExplorerState& st) {
-    checkbox("Keep maps", st.keep_maps, "Keep these maps for the next volume opened (when they suit its values); "
+bool map_defaults_controls(EditedScene& st, FileSession& files, Message& message) {
+    checkbox("Keep maps", files.keep_maps, "Keep these maps for the next volume opened (when they suit its values); "
              "otherwise each volume opens with maps chosen for its modality and histogram.");
     ImGui::SameLine();
     if (ImGui::SmallButton("Reset maps")) {
-        st.say(reset_maps(st), false);
+        message.say(reset_maps(st), false);
         return true;
     }
     tooltip("Replace the colour and opacity maps by the ones chosen for this volume on open.");
@@ -75,15 +75,15 @@ bool triple_field_row(const char* name, const char* id, glm::dvec3& value, const
 }
 
 // The file read again with corrected geometry (the reload keeps maps and carries the seeds).
-void request_geometry(ExplorerState& st, VolumeSettings v, std::string label) {
+void request_geometry(FileSession& files, VolumeSettings v, std::string label) {
     v.data.reset();
-    st.requested_volume = VolumeRequest{std::move(v), std::move(label)};
+    files.requested_volume = VolumeRequest{std::move(v), std::move(label)};
 }
 
-void orientation_controls(ExplorerState& st, const Volume& v) {
-    static constexpr const char* kFlips[3] = {"Flip L-R", "Flip A-P", "Flip S-I"};
-    static constexpr const char* kRects[3] = {"flip_lr", "flip_ap", "flip_si"};
-    static constexpr const char* kHelp[3] = {
+void orientation_controls(const EditedScene& st, FileSession& files, PaneRects& rects, const Volume& v) {
+    constexpr const char* kFlips[3] = {"Flip L-R", "Flip A-P", "Flip S-I"};
+    constexpr const char* kRects[3] = {"flip_lr", "flip_ap", "flip_si"};
+    constexpr const char* kHelp[3] = {
         "Mirror the volume left to right: the grid axis pointing left is taken to point right.",
         "Turn the volume front to back: the grid axis pointing posterior is taken to point anterior.",
         "Turn the volume upside down: for files that state no orientation and store slices from the "
@@ -91,11 +91,11 @@ void orientation_controls(ExplorerState& st, const Volume& v) {
     for (int pair = 0; pair < 3; ++pair) {
         if (pair > 0) ImGui::SameLine();
         const bool clicked = ImGui::SmallButton(kFlips[pair]);
-        record_rect(st, kRects[pair]);
+        record_rect(rects, kRects[pair]);
         if (clicked) {
             VolumeSettings fixed = with_flipped_axis(st.scene.volume, v, pair);
             const std::string label = "orientation " + fixed.orientation;
-            request_geometry(st, std::move(fixed), label);
+            request_geometry(files, std::move(fixed), label);
         }
         tooltip((std::string(kHelp[pair]) + " Saved in the session as volume.orientation.").c_str());
     }
@@ -107,7 +107,7 @@ void orientation_controls(ExplorerState& st, const Volume& v) {
             file.spacing.reset();
             file.origin.reset();
             file.orientation.clear();
-            request_geometry(st, std::move(file), "the file's own geometry");
+            request_geometry(files, std::move(file), "the file's own geometry");
         }
         tooltip("Drop the spacing, origin and orientation corrections and read what the file states.");
     }
@@ -115,11 +115,11 @@ void orientation_controls(ExplorerState& st, const Volume& v) {
 
 }  // namespace
 
-bool info_pane(ExplorerState& st) {
+bool info_pane(EditedScene& st, FileSession& files, Message& message, PaneRects& rects) {
     if (!ImGui::CollapsingHeader("Information", ImGuiTreeNodeFlags_DefaultOpen)) return false;
     const Scene& s = st.scene;
     const Volume& v = *s.volume.data;
-    const VolumeFacts& f = volume_facts(v);
+    const VolumeFacts& f = st.facts.of(v);
     const PhysicalSpace& space = v.physical_space();
     if (ImGui::BeginTable("##info", 2, ImGuiTableFlags_SizingStretchProp)) {
         const glm::ivec3 d = v.dims();
@@ -131,11 +131,11 @@ bool info_pane(ExplorerState& st) {
         if (triple_field_row("spacing (mm)", "##spacing", spacing,
                              "Voxel size in mm; type a correction and press Enter (scene key volume.spacing). TIFF "
                              "stacks and image folders state none and open with 1, 1, 1."))
-            request_geometry(st, [&] { VolumeSettings o = s.volume; o.spacing = spacing; return o; }(), "spacing " + triple(spacing));
+            request_geometry(files, [&] { VolumeSettings o = s.volume; o.spacing = spacing; return o; }(), "spacing " + triple(spacing));
         if (triple_field_row("origin (mm)", "##origin", origin,
                              "World (LPS mm) position of the first voxel's centre; type a correction and press Enter "
                              "(scene key volume.origin)."))
-            request_geometry(st, [&] { VolumeSettings o = s.volume; o.origin = origin; return o; }(), "origin " + triple(origin));
+            request_geometry(files, [&] { VolumeSettings o = s.volume; o.origin = origin; return o; }(), "origin " + triple(origin));
         row("orientation", orientation_code(space) +
                                (space.anatomical ? "" : " (assumed: the file states no patient orientation; the Flip buttons below correct it)"));
         char range[96];
@@ -153,8 +153,8 @@ bool info_pane(ExplorerState& st) {
         row("modality", v.modality().empty() ? "(not in the file)" : v.modality());
         ImGui::EndTable();
     }
-    orientation_controls(st, v);
-    return map_defaults_controls(st);
+    orientation_controls(st, files, rects, v);
+    return map_defaults_controls(st, files, message);
 }
 
 }  // namespace vs::ui

@@ -8,6 +8,6 @@ namespace vs::ui {
 
 // A collapsing section in the current window, ending with "Keep maps" and "Reset maps"; true
 // when the maps changed.
-bool info_pane(ExplorerState& state);
+bool info_pane(EditedScene& scene, FileSession& files, Message& message, PaneRects& rects);
 
 }  // namespace vs::ui

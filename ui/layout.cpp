@@ -7,12 +7,12 @@
 
 namespace vs::ui {
 
-void record_rect(ExplorerState& state, const char* name) {
-    record_rect(state, name, ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
+void record_rect(PaneRects& rects, const char* name) {
+    record_rect(rects, name, ImGui::GetItemRectMin(), ImGui::GetItemRectMax());
 }
 
-void record_rect(ExplorerState& state, const char* name, ImVec2 min, ImVec2 max) {
-    state.rects[name] = {min.x, min.y, max.x, max.y};
+void record_rect(PaneRects& rects, const char* name, ImVec2 min, ImVec2 max) {
+    rects[name] = {min.x, min.y, max.x, max.y};
 }
 
 Layout layout_panes(ImVec2 display, float line, const PaneSizes& sizes) {

@@ -5,8 +5,7 @@
 
 namespace vs::ui {
 
-bool MapsPane::draw(ExplorerState& st) {
-    Scene& scene = st.scene;
+bool MapsPane::draw(Scene& scene, PaneRects& rects) {
     const Volume& v = *scene.volume.data;
     bool changed = false;
     if (ImGui::BeginTable("##maps", 2, ImGuiTableFlags_Resizable | ImGuiTableFlags_BordersInnerV)) {
@@ -14,12 +13,12 @@ bool MapsPane::draw(ExplorerState& st) {
         ImGui::BeginChild("##colour");
         changed |= colour_.draw(scene.colour_map, v.range());
         ImGui::EndChild();
-        record_rect(st, "colour_map");  // each editor's first row is its bar / plot (tests aim there)
+        record_rect(rects, "colour_map");  // each editor's first row is its bar / plot (tests aim there)
         ImGui::TableNextColumn();
         ImGui::BeginChild("##opacity");
         changed |= opacity_.draw(scene.opacity_map, v.range(), v.histogram(256));
         ImGui::EndChild();
-        record_rect(st, "opacity_map");
+        record_rect(rects, "opacity_map");
         ImGui::EndTable();
     }
     return changed;

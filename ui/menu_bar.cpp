@@ -9,12 +9,13 @@ namespace vs::ui {
 
 void menu_bar(Explorer& ex) {
     ExplorerState& st = ex.state;
+    ViewToggles& view = st.view;
     if (!ImGui::BeginMenuBar()) return;
     if (ImGui::BeginMenu("File")) {
         if (ImGui::MenuItem("Open...", "Ctrl+O")) ex.show_open_dialog();
         if (ImGui::MenuItem("Save", "Ctrl+S", false, bool(st.scene.volume.data))) ex.save();
         if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S", false, bool(st.scene.volume.data))) ex.ask_save_as();
-        if (ImGui::MenuItem("Export image", "Ctrl+E", false, bool(st.scene.volume.data))) ex.export_image(st.export_path);
+        if (ImGui::MenuItem("Export image", "Ctrl+E", false, bool(st.scene.volume.data))) ex.export_image(st.files.export_path);
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Edit")) {
@@ -23,16 +24,16 @@ void menu_bar(Explorer& ex) {
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("View")) {
-        ImGui::MenuItem("Slice plane in 3D", "P", &st.show_slice_plane);
-        ImGui::MenuItem("Show Mapping", nullptr, &st.show_mapping);
-        if (ImGui::MenuItem("Frame selected seed", "F", false, st.seeds.selected >= 0)) st.frame_seed_requested = true;
+        ImGui::MenuItem("Slice plane in 3D", "P", &view.show_slice_plane);
+        ImGui::MenuItem("Show Mapping", nullptr, &view.show_mapping);
+        if (ImGui::MenuItem("Frame selected seed", "F", false, st.seeds.selected >= 0)) view.frame_seed_requested = true;
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Help")) {
-        ImGui::MenuItem("Keyboard and mouse", "F1", &st.show_help);
+        ImGui::MenuItem("Keyboard and mouse", "F1", &view.show_help);
         ImGui::EndMenu();
     }
-    record_rect(st, "menu_bar", ImGui::GetWindowPos(),
+    record_rect(st.rects, "menu_bar", ImGui::GetWindowPos(),
                 ImVec2(ImGui::GetWindowPos().x + ImGui::GetWindowWidth(), ImGui::GetWindowPos().y + ImGui::GetFrameHeight()));
     ImGui::EndMenuBar();
 }

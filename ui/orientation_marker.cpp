@@ -13,7 +13,7 @@ namespace vs::ui {
 
 void draw_orientation_marker(ImDrawList* draw, ImVec2 centre, float length, const Camera& cam, bool anatomical) {
     // As 3D Slicer colours them: x (left-right) red, y (anterior-posterior) green, z blue.
-    static const ImU32 colours[3] = {IM_COL32(230, 80, 80, 255), IM_COL32(90, 210, 90, 255), IM_COL32(100, 140, 255, 255)};
+    constexpr ImU32 colours[3] = {IM_COL32(230, 80, 80, 255), IM_COL32(90, 210, 90, 255), IM_COL32(100, 140, 255, 255)};
     std::array<int, 3> order{0, 1, 2};
     const auto depth = [&](int a) { return glm::dot(glm::dvec3(a == 0, a == 1, a == 2), cam.forward()); };
     std::sort(order.begin(), order.end(), [&](int a, int b) { return depth(a) > depth(b); });  // farthest first

@@ -31,27 +31,33 @@ Layout layout_panes(ImVec2 display, float line, const PaneSizes& sizes);
 // How long after the last drag or wheel step the slicer waits before sampling at full resolution.
 inline constexpr double kSlicerSettleSeconds = 0.15;
 
-// Each pane draws into the current window; those editing the scene return true on a change.
+// Each pane draws into the current window and takes the concept structs it reads or edits
+// (ui/session/explorer_state.h); those editing the scene return true on a change. The file bar
+// and the menu act through the Explorer's file and undo actions.
 void file_bar(Explorer& explorer);
 void menu_bar(Explorer& explorer);
-bool controls_pane(ExplorerState& state);
-bool seed_list(ExplorerState& state);
-bool slicer_view(ExplorerState& state, SliceDisplay& display, double now);
-bool render_view(ExplorerState& state, const ImageTexture& texture);
+bool controls_pane(EditedScene& scene, SeedTool& seeds, ViewToggles& view, FileSession& files, Message& message,
+                   PaneRects& rects);
+bool seed_list(Scene& scene, SeedTool& seeds);
+bool slicer_view(EditedScene& scene, SeedTool& seeds, SlicerState& slicer, Message& message, PaneRects& rects,
+                 SliceDisplay& display, double now);
+bool render_view(EditedScene& scene, SeedTool& seeds, SlicerState& slicer, ViewToggles& toggles, RenderStatus& render,
+                 Message& message, PaneRects& rects, const ImageTexture& texture);
 
-// The colour and opacity map makers side by side; owns their state between frames.
+// The colour and opacity map makers side by side; owns their state (the keys selected and
+// dragged, the file rows) between frames.
 class MapsPane {
 public:
-    bool draw(ExplorerState& state);
+    bool draw(Scene& scene, PaneRects& rects);
 
 private:
     ColourMapEditor colour_{"colour"};
     OpacityMapEditor opacity_{"opacity"};
 };
 
-// Records the last item's rectangle (or [min, max]) under `name` in state.rects.
-void record_rect(ExplorerState& state, const char* name);
-void record_rect(ExplorerState& state, const char* name, ImVec2 min, ImVec2 max);
+// Records the last item's rectangle (or [min, max]) under `name`.
+void record_rect(PaneRects& rects, const char* name);
+void record_rect(PaneRects& rects, const char* name, ImVec2 min, ImVec2 max);
 
 // The colour map as a gradient bar and the opacity map as a curve, in [min, max] (Show Mapping
 // over the render view, and the read-only maps).

@@ -29,7 +29,7 @@ namespace {
 
 constexpr float kClickSlop = 3.0f;
 
-void toolbar(ExplorerState& st) {
+void toolbar(RenderStatus& st, ViewToggles& view) {
     if (ImGui::Button("Render")) st.render_requested = true;
     tooltip("Render the current settings now (with Live off, edits wait for this).");
     ImGui::SameLine();
@@ -40,7 +40,7 @@ void toolbar(ExplorerState& st) {
             " ctrl-drag: slide the selected seed over the surface.\nF frames the selected seed, R resets the view;"
             " shift+A/P/L/R/S/I: standard views.  F1: all keys.");
     ImGui::SameLine();
-    checkbox("Plane", st.show_slice_plane, "Draw the slicer's plane in the render view (P).");
+    checkbox("Plane", view.show_slice_plane, "Draw the slicer's plane in the render view (P).");
     if (st.stale && !st.live) {
         ImGui::SameLine();
         ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "edited: press Render");
@@ -55,8 +55,7 @@ glm::dvec2 to_image(ImVec2 p, ImVec2 min, ImVec2 size, const Scene& s) {
     return {(p.x - min.x) * s.image.width / size.x, (p.y - min.y) * s.image.height / size.y};
 }
 
-void draw_seeds(ImDrawList* draw, const ExplorerState& st, ImVec2 min, ImVec2 size) {
-    const Scene& s = st.scene;
+void draw_seeds(ImDrawList* draw, const Scene& s, int selected, ImVec2 min, ImVec2 size) {
     const Camera cam = world_camera(s.camera, s.image.width, s.image.height, *s.volume.data);
     const float k = size.y / float(s.image.height);
     draw->PushClipRect(min, ImVec2(min.x + size.x, min.y + size.y), true);
@@ -66,10 +65,10 @@ void draw_seeds(ImDrawList* draw, const ExplorerState& st, ImVec2 min, ImVec2 si
         if (!cam.project(seed.position, x, y)) continue;
         // project() gives pixel-centre coordinates; the texture's pixel i spans [i, i + 1).
         const ImVec2 c(min.x + float(x + 0.5) * k, min.y + float(y + 0.5) * k);
-        const ImU32 colour = i == st.seeds.selected ? IM_COL32(255, 220, 60, 220) : IM_COL32(90, 220, 255, 200);
+        const ImU32 colour = i == selected ? IM_COL32(255, 220, 60, 220) : IM_COL32(90, 220, 255, 200);
         draw->AddCircle(c, 4.0f, colour, 16, 2.0f);
         // The selected seed's sphere as seen from the camera, faintly, to judge its reach.
-        if (i == st.seeds.selected && std::isfinite(seed.radius))
+        if (i == selected && std::isfinite(seed.radius))
             draw->AddCircle(c, float(seed.radius / cam.pixel_size_at(seed.position)) * k, (colour & 0x00FFFFFF) | 0x60000000,
                             64, 1.0f);
     }
@@ -78,10 +77,11 @@ void draw_seeds(ImDrawList* draw, const ExplorerState& st, ImVec2 min, ImVec2 si
 
 }  // namespace
 
-bool render_view(ExplorerState& st, const ImageTexture& texture) {
+bool render_view(EditedScene& st, SeedTool& seeds, SlicerState& slicer, ViewToggles& toggles, RenderStatus& render,
+                 Message& message, PaneRects& rects, const ImageTexture& texture) {
     Scene& s = st.scene;
-    toolbar(st);
-    bool view_changed = view_buttons(st);
+    toolbar(render, toggles);
+    bool view_changed = view_buttons(st, slicer, rects);
     ImVec2 avail = ImGui::GetContentRegionAvail();
     avail.y -= ImGui::GetTextLineHeightWithSpacing();
     // Fit the image into the pane, keeping its aspect ratio, centred.
@@ -93,7 +93,7 @@ bool render_view(ExplorerState& st, const ImageTexture& texture) {
     const ImVec2 min(cursor.x + std::floor((avail.x - size.x) * 0.5f), cursor.y);
     ImGui::SetCursorScreenPos(min);
     ImGui::InvisibleButton("##render", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
-    record_rect(st, "render");
+    record_rect(rects, "render");
     const bool active = ImGui::IsItemActive(), hovered = ImGui::IsItemHovered();
     ImDrawList* draw = ImGui::GetWindowDrawList();
     const ImVec2 max(min.x + size.x, min.y + size.y);
@@ -125,41 +125,41 @@ bool render_view(ExplorerState& st, const ImageTexture& texture) {
     if (changed) s.camera = cam;
     const bool dragging = active && ((ImGui::IsMouseDragging(ImGuiMouseButton_Left, kClickSlop) && !io.KeyCtrl) ||
                                      ImGui::IsMouseDragging(ImGuiMouseButton_Right, kClickSlop));
-    if (st.camera_dragging && !dragging) changed = true;  // released: render once more, cached
-    st.camera_dragging = dragging;
+    if (render.camera_dragging && !dragging) changed = true;  // released: render once more, cached
+    render.camera_dragging = dragging;
     // Ctrl-drag slides the selected seed over the displayed surface; a ctrl-click adds a seed.
     const bool ctrl_drag = active && io.KeyCtrl && ImGui::IsMouseDragging(ImGuiMouseButton_Left, kClickSlop) && moved;
     const bool ctrl_click = ImGui::IsItemDeactivated() && io.KeyCtrl && ImGui::IsMouseReleased(ImGuiMouseButton_Left) &&
                             io.MouseDragMaxDistanceSqr[0] <= kClickSlop * kClickSlop;
-    if ((ctrl_drag && selected_seed(s, st.seeds)) || ctrl_click) {
+    if ((ctrl_drag && selected_seed(s, seeds)) || ctrl_click) {
         const glm::dvec2 at = to_image(ctrl_click ? io.MouseClickedPos[0] : io.MousePos, min, size, s);
         try {
             if (const auto p = pick_displayed_surface(s, at.x, at.y)) {
                 if (ctrl_click) {
-                    apply_first_seed_defaults(s, st.seeds);
-                    add_seed(s, st.seeds, *p);
-                    st.say("Planted seed " + std::to_string(st.seeds.selected + 1) + " on the surface.", false);
+                    apply_first_seed_defaults(s, seeds);
+                    add_seed(s, seeds, *p);
+                    message.say("Planted seed " + std::to_string(seeds.selected + 1) + " on the surface.", false);
                 } else {
-                    move_seed(s, st.seeds, st.seeds.selected, *p);
-                    if (st.message.error) st.say("", false);
+                    move_seed(s, seeds, seeds.selected, *p);
+                    if (message.error) message.say("", false);
                 }
                 changed = true;
             } else if (ctrl_click) {
-                st.say("Nothing visible under the cursor to plant a seed on.", true);
+                message.say("Nothing visible under the cursor to plant a seed on.", true);
             }
         } catch (const std::exception& e) {
-            st.say(e.what(), true);
+            message.say(e.what(), true);
         }
     }
-    if (st.frame_seed_requested) {
-        st.frame_seed_requested = false;
-        if (const Seed* seed = selected_seed(s, st.seeds)) {
+    if (toggles.frame_seed_requested) {
+        toggles.frame_seed_requested = false;
+        if (const Seed* seed = selected_seed(s, seeds)) {
             frame_seed(s, *seed);
             changed = true;
         }
     }
-    if (st.show_slice_plane && st.slicer.placed) draw_slice_plane(draw, s, st.slicer.plane, min, size);
-    draw_seeds(draw, st, min, size);
+    if (toggles.show_slice_plane && slicer.placed) draw_slice_plane(draw, s, slicer.plane, min, size);
+    draw_seeds(draw, s, seeds.selected, min, size);
     {
         const Camera view(s.camera, s.image.width, s.image.height, box);
         const float r = std::min(36.0f, 0.1f * size.y);
@@ -167,16 +167,16 @@ bool render_view(ExplorerState& st, const ImageTexture& texture) {
                                 s.volume.data->physical_space().anatomical);
         draw_scale_bar(draw, min, max, view.pixel_size_at(*resolve_camera(s.camera, box).target) * s.image.height / size.y);
         if (hovered && !active) {
-            const auto probe = render_probe(s, to_image(io.MousePos, min, size, s), st.published_version);
-            draw_probe_label(draw, min, max, probe ? probe_text(*s.volume.data, *probe) : "no visible surface here");
+            const auto probe = render_probe(render.probe, s, to_image(io.MousePos, min, size, s), render.published_version);
+            draw_probe_label(draw, min, max, probe ? probe_text(st.facts, *s.volume.data, *probe) : "no visible surface here");
         }
     }
-    if (st.show_mapping) {
+    if (toggles.show_mapping) {
         const float h = std::min(size.y * 0.3f, 8.0f * ImGui::GetFontSize());
         draw_map_preview(draw, ImVec2(min.x + 8.0f, max.y - h - 8.0f), ImVec2(max.x - 8.0f, max.y - 8.0f), s);
     }
     ImGui::SetCursorScreenPos(ImVec2(cursor.x, max.y + ImGui::GetStyle().ItemSpacing.y));
-    hud_line(st);
+    hud_line(render);
     return changed;
 }
 

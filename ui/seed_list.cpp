@@ -12,14 +12,14 @@ namespace vs::ui {
 namespace {
 
 // The selected seed's radius field; true when it changed.
-bool radius_row(ExplorerState& st, const Seed& s) {
+bool radius_row(Scene& scene, SeedTool& tool, const Seed& s) {
     ImGui::Indent();
     ImGui::SetNextItemWidth(-2.5f * ImGui::GetFrameHeight());
     bool changed = false;
     if (!std::isinf(s.radius)) {
         float r = float(s.radius);
         if (ImGui::DragFloat("radius", &r, 0.25f, 0.0f, 1e6f, "%.1f")) {
-            set_radius(st.scene, st.seeds, r);
+            set_radius(scene, tool, r);
             changed = true;
         }
         tooltip("The selected seed's radius (world units).");
@@ -32,8 +32,8 @@ bool radius_row(ExplorerState& st, const Seed& s) {
 
 }  // namespace
 
-bool seed_list(ExplorerState& st) {
-    auto& seeds = st.scene.matte.seeds;
+bool seed_list(Scene& scene, SeedTool& tool) {
+    auto& seeds = scene.matte.seeds;
     if (seeds.empty()) {
         ImGui::TextDisabled("Click in the slicer to plant a seed.");
         return false;
@@ -43,21 +43,21 @@ bool seed_list(ExplorerState& st) {
     for (int i = 0; i < int(seeds.size()); ++i) {
         ImGui::PushID(i);
         const std::string label = "Seed " + std::to_string(i + 1);
-        if (ImGui::Selectable(label.c_str(), st.seeds.selected == i, ImGuiSelectableFlags_AllowItemOverlap,
+        if (ImGui::Selectable(label.c_str(), tool.selected == i, ImGuiSelectableFlags_AllowItemOverlap,
                               ImVec2(ImGui::CalcTextSize("Seed 00").x, 0.0f)))
-            select_seed(st.scene, st.seeds, i);
+            select_seed(scene, tool, i);
         tooltip("Select this seed: drag its cross in the slicer to move it, its circle or r to size it, Delete removes it.");
         ImGui::SameLine();
         ImGui::SetNextItemWidth(-2.5f * ImGui::GetFrameHeight());
         glm::dvec3 p = seeds[std::size_t(i)].position;
-        if (drag3("##pos", p, 0.5f, "Seed position (world units); drag to move it.")) changed |= move_seed(st.scene, st.seeds, i, p);
+        if (drag3("##pos", p, 0.5f, "Seed position (world units); drag to move it.")) changed |= move_seed(scene, tool, i, p);
         ImGui::SameLine();
         if (ImGui::SmallButton("x")) remove = i;
         tooltip("Delete this seed (Delete deletes the selected one).");
-        if (st.seeds.selected == i) changed |= radius_row(st, seeds[std::size_t(i)]);
+        if (tool.selected == i) changed |= radius_row(scene, tool, seeds[std::size_t(i)]);
         ImGui::PopID();
     }
-    if (remove >= 0) changed |= delete_seed(st.scene, st.seeds, remove);
+    if (remove >= 0) changed |= delete_seed(scene, tool, remove);
     return changed;
 }
 

@@ -32,14 +32,15 @@ constexpr int kCoarseDivisor = 3;   // slice resolution while the plane moves
 
 glm::dvec2 local(ImVec2 p, ImVec2 origin) { return {p.x - origin.x, p.y - origin.y}; }
 
-void draw_seeds(ImDrawList* draw, const ExplorerState& st, ImVec2 origin, ImVec2 size, const HandleHit& hover) {
-    const auto on_slice = seeds_on_slice(st.slicer.plane, st.scene.matte.seeds, int(size.x), int(size.y));
+void draw_seeds(ImDrawList* draw, const SlicePlane& plane, const std::vector<Seed>& seeds, int selected, ImVec2 origin,
+                ImVec2 size, const HandleHit& hover) {
+    const auto on_slice = seeds_on_slice(plane, seeds, int(size.x), int(size.y));
     draw->PushClipRect(origin, ImVec2(origin.x + size.x, origin.y + size.y), true);
     for (int i = 0; i < int(on_slice.size()); ++i) {
         const SeedOnSlice& s = on_slice[std::size_t(i)];
         const ImVec2 c(origin.x + float(s.centre.x), origin.y + float(s.centre.y));
-        const bool meets = s.circle_px > 0.0 || std::isinf(st.scene.matte.seeds[std::size_t(i)].radius);
-        const ImU32 colour = i == st.seeds.selected ? IM_COL32(255, 220, 60, 255) : IM_COL32(90, 220, 255, 255);
+        const bool meets = s.circle_px > 0.0 || std::isinf(seeds[std::size_t(i)].radius);
+        const ImU32 colour = i == selected ? IM_COL32(255, 220, 60, 255) : IM_COL32(90, 220, 255, 255);
         const ImU32 faint = (colour & 0x00FFFFFF) | 0x70000000;
         const bool marker_hot = hover.seed == i && hover.part == HandlePart::marker;
         const bool circle_hot = hover.seed == i && hover.part == HandlePart::circle;
@@ -53,20 +54,18 @@ void draw_seeds(ImDrawList* draw, const ExplorerState& st, ImVec2 origin, ImVec2
 }
 
 // A press on a handle grabs it; the drag then moves the seed or sets its radius. True on a change.
-bool drag_handle(ExplorerState& st, ImVec2 origin, int w, int h) {
+bool drag_handle(Scene& scene, SeedTool& tool, const SlicerState& sl, ImVec2 origin, int w, int h) {
     const ImGuiIO& io = ImGui::GetIO();
-    SlicerState& sl = st.slicer;
-    auto& seeds = st.scene.matte.seeds;
+    const auto& seeds = scene.matte.seeds;
     if (sl.grab_seed < 0 || sl.grab_seed >= int(seeds.size())) return false;
     if (!ImGui::IsMouseDragging(ImGuiMouseButton_Left, kClickSlop) || (io.MouseDelta.x == 0.0f && io.MouseDelta.y == 0.0f))
         return false;
     const glm::dvec2 to = local(io.MousePos, origin), from = to - glm::dvec2(io.MouseDelta.x, io.MouseDelta.y);
     const Seed seed = seeds[std::size_t(sl.grab_seed)];
     if (sl.grab_part == 1)
-        return move_seed(st.scene, st.seeds, sl.grab_seed,
-                         dragged_seed_position(sl.plane, seed.position, from, to, w, h));
-    select_seed(st.scene, st.seeds, sl.grab_seed);
-    set_radius(st.scene, st.seeds, std::max(radius_through(sl.plane, seed.position, to, w, h), 0.0));
+        return move_seed(scene, tool, sl.grab_seed, dragged_seed_position(sl.plane, seed.position, from, to, w, h));
+    select_seed(scene, tool, sl.grab_seed);
+    set_radius(scene, tool, std::max(radius_through(sl.plane, seed.position, to, w, h), 0.0));
     return true;
 }
 
@@ -88,11 +87,11 @@ void draw_edge_labels(ImDrawList* draw, const SlicePlane& plane, ImVec2 min, ImV
 
 }  // namespace
 
-bool slicer_view(ExplorerState& st, SliceDisplay& display, double now) {
+bool slicer_view(EditedScene& st, SeedTool& seeds, SlicerState& sl, Message& message, PaneRects& rects,
+                 SliceDisplay& display, double now) {
     const Scene& scene = st.scene;
     const Volume& volume = *scene.volume.data;
-    SlicerState& sl = st.slicer;
-    slicer_toolbar(st);
+    slicer_toolbar(st, sl, rects);
     if (!sl.placed) {
         sl.plane = slicer_plane(scene, sl.look.orientation);
         sl.placed = true;
@@ -105,22 +104,22 @@ bool slicer_view(ExplorerState& st, SliceDisplay& display, double now) {
     const int w = int(size.x), h = int(size.y);
 
     ImGui::InvisibleButton("##slice", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
-    record_rect(st, "slicer");
+    record_rect(rects, "slicer");
     const ImGuiIO& io = ImGui::GetIO();
     const bool active = ImGui::IsItemActive(), hovered = ImGui::IsItemHovered();
     const auto on_slice = seeds_on_slice(sl.plane, scene.matte.seeds, w, h);
-    const HandleHit hover = hovered && !active ? hit_seed_handle(on_slice, local(io.MousePos, origin), st.seeds.selected)
+    const HandleHit hover = hovered && !active ? hit_seed_handle(on_slice, local(io.MousePos, origin), seeds.selected)
                                                : HandleHit{};
     if (ImGui::IsItemActivated()) {
-        const HandleHit grab = hit_seed_handle(on_slice, local(io.MouseClickedPos[0], origin), st.seeds.selected);
+        const HandleHit grab = hit_seed_handle(on_slice, local(io.MouseClickedPos[0], origin), seeds.selected);
         sl.grab_seed = grab.seed;
         sl.grab_part = grab.part == HandlePart::marker ? 1 : grab.part == HandlePart::circle ? 2 : 0;
-        if (grab.seed >= 0) select_seed(st.scene, st.seeds, grab.seed);
+        if (grab.seed >= 0) select_seed(st.scene, seeds, grab.seed);
     }
     bool changed = false;
     const SlicePlane before = sl.plane;
     if (active && sl.grab_seed >= 0) {
-        changed |= drag_handle(st, origin, w, h);
+        changed |= drag_handle(st.scene, seeds, sl, origin, w, h);
     } else if (active && ImGui::IsMouseDragging(ImGuiMouseButton_Left, kClickSlop) &&
                (io.MouseDelta.x != 0.0f || io.MouseDelta.y != 0.0f)) {
         const glm::dvec2 to = local(io.MousePos, origin);
@@ -139,12 +138,12 @@ bool slicer_view(ExplorerState& st, SliceDisplay& display, double now) {
         const glm::dvec2 at = local(io.MouseClickedPos[0], origin);
         const glm::dvec3 p = slice_point(sl.plane, at.x, at.y, w, h);
         if (inside_volume(volume, p)) {
-            apply_first_seed_defaults(st.scene, st.seeds);
-            add_seed(st.scene, st.seeds, p);
-            st.say("Planted seed " + std::to_string(st.seeds.selected + 1) + ".", false);
+            apply_first_seed_defaults(st.scene, seeds);
+            add_seed(st.scene, seeds, p);
+            message.say("Planted seed " + std::to_string(seeds.selected + 1) + ".", false);
             changed = true;
         } else {
-            st.say("Click inside the volume to plant a seed.", true);
+            message.say("Click inside the volume to plant a seed.", true);
         }
     }
     if (ImGui::IsItemDeactivated()) sl.grab_seed = -1;
@@ -171,7 +170,7 @@ bool slicer_view(ExplorerState& st, SliceDisplay& display, double now) {
     }
     ImDrawList* draw = ImGui::GetWindowDrawList();
     display.draw(draw, origin, ImVec2(origin.x + size.x, origin.y + size.y), glm::vec3(0.12f, 0.12f, 0.14f));
-    draw_seeds(draw, st, origin, size, hover);
+    draw_seeds(draw, sl.plane, scene.matte.seeds, seeds.selected, origin, size, hover);
     if (hover.part == HandlePart::marker) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeAll);
     if (hover.part == HandlePart::circle) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeNESW);
     const ImVec2 end(origin.x + size.x, origin.y + size.y);
@@ -184,7 +183,7 @@ bool slicer_view(ExplorerState& st, SliceDisplay& display, double now) {
         const char* hint = hover.part == HandlePart::marker   ? "drag: move seed"
                            : hover.part == HandlePart::circle ? "drag: radius"
                                                               : "click: new seed";
-        hint_line(probe_text(volume, probe_voxel(volume, p)) + " ", {hint}, false);
+        hint_line(probe_text(st.facts, volume, probe_voxel(volume, p)) + " ", {hint}, false);
     } else {
         char lead[64];
         std::snprintf(lead, sizeof lead, "offset %.1f%s", offset, moving ? "  (coarse)" : "");

@@ -28,16 +28,16 @@ void same_line_if_fits(float width) {
 
 }  // namespace
 
-bool view_buttons(ExplorerState& st) {
+bool view_buttons(EditedScene& st, SlicerState& slicer, PaneRects& rects) {
     bool changed = false;
     for (const StandardView v : kStandardViews) {
         ImGui::SameLine(0.0f, v == StandardView::anterior ? -1.0f : 2.0f);
         const std::string id = std::string(standard_view_letter(v)) + "##view";
         if (ImGui::SmallButton(id.c_str())) {
-            show_standard_view(st, v);
+            show_standard_view(st, slicer, v);
             changed = true;
         }
-        record_rect(st, (std::string("view ") + standard_view_letter(v)).c_str());
+        record_rect(rects, (std::string("view ") + standard_view_letter(v)).c_str());
         const std::string tip = std::string("View from ") + standard_view_name(v) + " (shift+" +
                                 standard_view_letter(v) + ")." +
                                 (st.scene.volume.data->physical_space().anatomical
@@ -47,31 +47,30 @@ bool view_buttons(ExplorerState& st) {
     }
     ImGui::SameLine();
     if (ImGui::SmallButton("Reset view")) {
-        reset_to_opened_view(st);
+        reset_to_opened_view(st, slicer);
         changed = true;
     }
     tooltip("Back to the camera the scene opened with (R).");
     return changed;
 }
 
-bool standard_view_keys(ExplorerState& st) {
+bool standard_view_keys(EditedScene& st, SlicerState& slicer) {
     if (!ImGui::GetIO().KeyShift || ImGui::GetIO().KeyCtrl) return false;
-    static const int keys[] = {GLFW_KEY_A, GLFW_KEY_P, GLFW_KEY_L, GLFW_KEY_R, GLFW_KEY_S, GLFW_KEY_I};
+    constexpr int keys[] = {GLFW_KEY_A, GLFW_KEY_P, GLFW_KEY_L, GLFW_KEY_R, GLFW_KEY_S, GLFW_KEY_I};
     for (std::size_t i = 0; i < std::size(keys); ++i) {
         if (ImGui::IsKeyPressed(keys[i], false)) {
-            show_standard_view(st, kStandardViews[i]);
+            show_standard_view(st, slicer, kStandardViews[i]);
             return true;
         }
     }
     return false;
 }
 
-void slicer_toolbar(ExplorerState& st) {
-    SlicerState& sl = st.slicer;
+void slicer_toolbar(EditedScene& st, SlicerState& sl, PaneRects& rects) {
     SlicerLook& look = sl.look;
     const Volume& v = *st.scene.volume.data;
-    static const char* names[] = {"Axial", "Coronal", "Sagittal", "View"};
-    static const char* tips[] = {"Axial plane through the data centre, seen from the feet (patient left on the right).",
+    constexpr const char* names[] = {"Axial", "Coronal", "Sagittal", "View"};
+    constexpr const char* tips[] = {"Axial plane through the data centre, seen from the feet (patient left on the right).",
                                  "Coronal plane through the data centre, seen from the front.",
                                  "Sagittal plane through the data centre, seen from the patient's left.",
                                  "The plane through the data centre facing the render view (the paper's slicer)."};
@@ -84,7 +83,7 @@ void slicer_toolbar(ExplorerState& st) {
             sl.placed = false;
         }
         if (on) ImGui::PopStyleColor();
-        record_rect(st, (std::string("slicer ") + names[i]).c_str());
+        record_rect(rects, (std::string("slicer ") + names[i]).c_str());
         tooltip(tips[i]);
     }
     ImGui::SameLine();
@@ -92,7 +91,7 @@ void slicer_toolbar(ExplorerState& st) {
                  "window/level."))
         sl.maps_changed = true;
     if (look.colour_map) return;
-    ensure_slicer_window(st);
+    ensure_slicer_window(st, sl);
     const float speed = std::max(v.range().span() / 1000.0f, 1e-6f);
     float wl[2] = {float(look.window.width), float(look.window.level)};
     const float font = ImGui::GetFontSize();
@@ -102,11 +101,11 @@ void slicer_toolbar(ExplorerState& st) {
         look.window = {double(wl[1]), std::max(double(wl[0]), double(speed))};
         sl.maps_changed = true;
     }
-    record_rect(st, "slicer window");
+    record_rect(rects, "slicer window");
     tooltip("Window width and level in data units. Right-drag in the slice: left/right narrows/widens the window, "
             "up/down lowers/raises the level.");
     // CT windows in the data's own numbers: HU as they are, stored CT shifted by its offset.
-    const std::optional<double> offset = hounsfield_offset(volume_facts(v).units);
+    const std::optional<double> offset = hounsfield_offset(st.facts.of(v).units);
     same_line_if_fits(7.0f * font);
     ImGui::SetNextItemWidth(7.0f * font);
     if (ImGui::BeginCombo("##window preset", offset ? "CT window" : "Levels")) {
@@ -122,7 +121,7 @@ void slicer_toolbar(ExplorerState& st) {
         }
         ImGui::EndCombo();
     }
-    record_rect(st, "slicer window preset");
+    record_rect(rects, "slicer window preset");
     tooltip(!offset ? "Auto-levels: black and white at the 1st and 99th percentiles of the values."
             : *offset == 0.0 ? "CT windows in Hounsfield units, or auto-levels from the 1st to the 99th percentile."
                              : "CT windows moved into this data's CT numbers (HU + 1024), or auto-levels from the 1st "

@@ -7,10 +7,10 @@
 namespace vs::ui {
 
 // A P L R S I and Reset view, on the current line; true when the camera changed.
-bool view_buttons(ExplorerState& state);
+bool view_buttons(EditedScene& scene, SlicerState& slicer, PaneRects& rects);
 // Shift+A, P, L, R, S, I: the standard views (R alone resets the view, in the explorer).
-bool standard_view_keys(ExplorerState& state);
-// The slicer's toolbar line; changes to the look set state.slicer.maps_changed or .placed.
-void slicer_toolbar(ExplorerState& state);
+bool standard_view_keys(EditedScene& scene, SlicerState& slicer);
+// The slicer's toolbar line; changes to the look set slicer.maps_changed or .placed.
+void slicer_toolbar(EditedScene& scene, SlicerState& slicer, PaneRects& rects);
 
 }  // namespace vs::ui

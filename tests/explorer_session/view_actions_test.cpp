@@ -31,9 +31,9 @@ TEST(ViewActions, ResetViewReturnsToTheOpenedCameraNotAFixedDefault) {
     st.scene.volume.data = make_head_phantom({16, 16, 16});
     st.scene.camera.eye_dir = {1, 0, 0};  // as a scene file might say
     st.opened_camera = st.scene.camera;
-    show_standard_view(st, StandardView::superior);
+    show_standard_view(st, st.slicer, StandardView::superior);
     EXPECT_EQ(st.scene.camera.eye_dir, glm::dvec3(0, 0, 1));
-    reset_to_opened_view(st);
+    reset_to_opened_view(st, st.slicer);
     EXPECT_EQ(st.scene.camera, st.opened_camera);
     EXPECT_FALSE(st.slicer.placed);
 }

@@ -1,4 +1,6 @@
-// The explorer's UI-thread state: the editable scene and everything the panes share.
+// The explorer's UI-thread state by concept: the edited scene, seeds, slicer, view toggles, the
+// file session, the render status, the message line and where things were drawn. Each pane takes
+// only the concept structs it reads or edits; ExplorerState composes them.
 #pragma once
 
 #include <array>
@@ -8,24 +10,47 @@
 #include <string>
 #include <vector>
 
+#include <glm/vec2.hpp>
+
 #include "core/render/renderer.h"
 #include "core/scene/scene.h"
+#include "core/view/data_probe.h"
 #include "core/view/slice.h"
 #include "ui/session/seed_edits.h"
 #include "ui/session/slicer_look.h"
+#include "ui/session/volume_facts.h"
 
 namespace vs::ui {
+
+// The scene being edited, the camera it opened with (for "Reset view"), whether this frame
+// changed it, and the facts about its volume the panes show.
+struct EditedScene {
+    Scene scene;               // the editable scene; scene.volume.data is loaded
+    CameraSettings opened_camera;
+    bool edited = false;       // a pane changed the scene this frame
+    VolumeFactsCache facts;
+
+    void edit() { edited = true; }
+};
 
 struct SlicerState {
     SlicePlane plane;
     bool placed = false;          // false: re-frame from the camera on the next frame
     bool resample = true;         // the plane, volume or view size changed
-    bool maps_changed = true;     // re-tabulate the colour map LUT
+    bool maps_changed = true;     // re-tabulate the colour map LUT (set by every scene edit)
     double last_motion = -1e9;    // time of the last drag or wheel step (seconds)
     int sampled_w = 0, sampled_h = 0;
     int grab_seed = -1;           // the seed whose handle the current press holds
     int grab_part = 0;            // 1: its marker (move), 2: its circle (radius); 0: the plane
     SlicerLook look;              // orientation, greyscale window or colour map
+};
+
+// What the views draw over the images, and the requests keys and menus make of the render view.
+struct ViewToggles {
+    bool show_mapping = false;
+    bool show_slice_plane = true;       // the slicer's plane drawn in the render view
+    bool frame_seed_requested = false;  // F: centre the render view on the selected seed
+    bool show_help = false;             // the keyboard and mouse help overlay (F1)
 };
 
 // The open file read again with other volume settings (another frame of a 4-D file, a corrected
@@ -35,53 +60,70 @@ struct VolumeRequest {
     std::string label;       // "frame 3", "orientation LPI"
 };
 
-struct Message {
-    std::string text;
-    bool error = false;
-};
-
-struct ExplorerState {
-    Scene scene;               // the editable scene; scene.volume.data is loaded
-    bool edited = false;       // a pane changed the scene this frame
-    bool render_requested = false;
-    bool live = true;          // publish every edit; otherwise only on Render
-    bool show_mapping = false;
-    bool show_slice_plane = true;  // the slicer's plane drawn in the render view
-    bool frame_seed_requested = false;  // F: centre the render view on the selected seed
-    bool show_help = false;        // the keyboard and mouse help overlay (F1)
-    bool save_as_open = false;     // the Save As dialog is asked for
-    std::string save_as_path;      // its proposed file
-    SeedTool seeds;            // the selected seed and the radius of new ones
-    SlicerState slicer;
-    CameraSettings opened_camera;  // the camera the scene opened with, for "Reset view"
-    bool keep_maps = false;        // a newly opened volume keeps the current maps (when they suit it)
-    std::optional<VolumeRequest> requested_volume;  // the frame slider or the information pane asks
-    Message message;
+// The files the session reads and writes, what the file fields hold, and the dialogs over them.
+struct FileSession {
     std::vector<std::string> recent;
     std::string open_path, scene_path, export_path;
     // scene_path is the user's own session: Save may overwrite it. False for a shipped example
     // or a file that cannot be written, where Save asks for a new name instead.
     bool scene_path_owned = false;
+    std::string opened_scene;      // the scene file the session came from (empty: none)
     bool focus_open_field = false;
+    bool save_as_open = false;     // the Save As dialog is asked for
+    std::string save_as_path;      // its proposed file
+    bool keep_maps = false;        // a newly opened volume keeps the current maps (when they suit it)
+    std::optional<VolumeRequest> requested_volume;  // the frame slider or the information pane asks
+};
 
-    // What the render view shows: the newest finished render's stats, or why it failed.
+// The render probe's last answer, recomputed only when the point, the published scene or the
+// volume changes (a pick walks the rays).
+struct ProbeCache {
+    glm::dvec2 at{-1e9};
+    std::uint64_t version = ~std::uint64_t(0), volume = 0;
+    std::optional<ProbeSample> sample;
+};
+
+// What is published to the render worker and what the render view shows: the newest finished
+// render's stats, or why it failed.
+struct RenderStatus {
+    bool live = true;          // publish every edit; otherwise only on Render
+    bool render_requested = false;
+    bool rendering = false;
     RenderStats stats;
     bool has_stats = false;
     std::string render_error;
-    bool rendering = false;
     std::uint64_t published_version = 0, shown_version = 0;
     bool stale = false;        // edits not yet published (Live off)
     // The camera is being dragged: its renders then skip the sample cache (RenderPolicy; a fill
     // samples every ray to its end, many times the work of an early-terminating, space-skipping
     // render) and the release publishes once more with the cache, so edits after it re-composite.
     bool camera_dragging = false;
+    ProbeCache probe;
+};
 
-    // Where the views and fields were drawn this frame (x0, y0, x1, y1 in window coordinates),
-    // for the state dump that tests place their replayed clicks by.
-    std::map<std::string, std::array<float, 4>> rects;
+// The message line under the file fields.
+struct Message {
+    std::string text;
+    bool error = false;
 
-    void edit() { edited = true; slicer.maps_changed = true; }
-    void say(std::string text, bool is_error) { message = {std::move(text), is_error}; }
+    void say(std::string t, bool is_error) { *this = {std::move(t), is_error}; }
+};
+
+// Where the views and fields were drawn this frame (x0, y0, x1, y1 in window coordinates), for
+// the state dump that tests place their replayed clicks by.
+using PaneRects = std::map<std::string, std::array<float, 4>>;
+
+// The whole state: the edited scene with each concept beside it.
+struct ExplorerState : EditedScene {
+    SeedTool seeds;            // the selected seed and the radius of new ones
+    SlicerState slicer;
+    ViewToggles view;
+    FileSession files;
+    RenderStatus render;
+    Message message;
+    PaneRects rects;
+
+    void say(std::string text, bool is_error) { message.say(std::move(text), is_error); }
 };
 
 }  // namespace vs::ui

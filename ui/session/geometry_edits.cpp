@@ -10,7 +10,7 @@
 namespace vs::ui {
 
 VolumeSettings with_flipped_axis(const VolumeSettings& open, const Volume& volume, int pair) {
-    static constexpr char kPairs[3][2] = {{'L', 'R'}, {'P', 'A'}, {'S', 'I'}};
+    constexpr char kPairs[3][2] = {{'L', 'R'}, {'P', 'A'}, {'S', 'I'}};
     std::string code = orientation_code(volume.physical_space());
     for (char& c : code)
         if (c == kPairs[pair][0] || c == kPairs[pair][1]) c = c == kPairs[pair][0] ? kPairs[pair][1] : kPairs[pair][0];

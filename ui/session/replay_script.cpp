@@ -17,7 +17,7 @@ std::optional<ReplayKey> parse_replay_key(const std::string& name) {
         const char c = char(std::toupper(static_cast<unsigned char>(name[0])));
         if ((c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9')) return ReplayKey{c};
     }
-    static const std::pair<const char*, NamedKey> kNamed[] = {
+    constexpr std::pair<const char*, NamedKey> kNamed[] = {
         {"Delete", NamedKey::Delete}, {"Escape", NamedKey::Escape},       {"Enter", NamedKey::Enter},
         {"Tab", NamedKey::Tab},       {"Backspace", NamedKey::Backspace}, {"Space", NamedKey::Space}};
     for (const auto& [n, key] : kNamed)
@@ -45,7 +45,7 @@ ReplayEvent parse_replay_event(const json& j) {
         e.key = parse_replay_key(j.at("key").get<std::string>());
         if (!e.key) throw std::runtime_error("unknown key \"" + j["key"].get<std::string>() + "\"");
     }
-    static const char* kTypes[] = {"move", "down", "up", "wheel", "key", "text", "drop",
+    constexpr const char* kTypes[] = {"move", "down", "up", "wheel", "key", "text", "drop",
                                    "wait_idle", "wait", "screenshot", "state"};
     if (std::find(std::begin(kTypes), std::end(kTypes), e.type) == std::end(kTypes))
         throw std::runtime_error("unknown event type \"" + e.type + "\"");

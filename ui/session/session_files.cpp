@@ -1,6 +1,8 @@
 // Session file rules: ownership, Save As proposals, export paths and the session view file.
 #include "session_files.h"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -28,6 +30,19 @@ json vec(glm::dvec3 v) { return {v.x, v.y, v.z}; }
 glm::dvec3 vec(const json& j) { return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()}; }
 
 }  // namespace
+
+std::string trimmed_path(std::string s) {
+    const char* space = " \t\r\n\"'";
+    s.erase(0, s.find_first_not_of(space));
+    s.erase(s.find_last_not_of(space) + 1);
+    return s;
+}
+
+bool is_scene_file_path(const std::string& path) {
+    std::string ext = fs::path(path).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return ext == ".json";
+}
 
 bool is_users_own_session(const std::string& path) {
     if (path.empty()) return false;

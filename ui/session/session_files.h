@@ -10,6 +10,12 @@
 
 namespace vs::ui {
 
+// A typed, pasted or dropped path without the blanks and quotes around it.
+std::string trimmed_path(std::string path);
+
+// True for a name ending in .json (any case): the explorer opens it as a scene file.
+bool is_scene_file_path(const std::string& path);
+
 // True when Save may overwrite `path` without asking: it is not inside a folder named
 // "assets" (the examples shipped with VolumeSeeds) and, if it exists, it can be written.
 bool is_users_own_session(const std::string& path);

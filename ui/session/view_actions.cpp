@@ -13,16 +13,16 @@ double aspect(const Scene& s) { return double(s.image.width) / double(std::max(s
 
 }  // namespace
 
-void show_standard_view(ExplorerState& st, StandardView view) {
+void show_standard_view(EditedScene& st, SlicerState& slicer, StandardView view) {
     Scene& s = st.scene;
     s.camera = standard_view(view, world_box(*s.volume.data), aspect(s), s.camera);
-    if (st.slicer.look.orientation == SlicerOrientation::view) st.slicer.placed = false;
+    if (slicer.look.orientation == SlicerOrientation::view) slicer.placed = false;
     st.edit();
 }
 
-void reset_to_opened_view(ExplorerState& st) {
+void reset_to_opened_view(EditedScene& st, SlicerState& slicer) {
     st.scene.camera = st.opened_camera;
-    st.slicer.placed = false;
+    slicer.placed = false;
     st.edit();
 }
 
@@ -38,15 +38,15 @@ SlicePlane slicer_plane(const Scene& scene, SlicerOrientation o) {
     return default_slice_plane(Camera(scene.camera, scene.image.width, scene.image.height, box), box);
 }
 
-void ensure_slicer_window(ExplorerState& st) {
-    SlicerLook& look = st.slicer.look;
+void ensure_slicer_window(const EditedScene& st, SlicerState& slicer) {
+    SlicerLook& look = slicer.look;
     if (look.window_set) return;
     look.window = default_window(*st.scene.volume.data);
     look.window_set = true;
-    st.slicer.maps_changed = true;
+    slicer.maps_changed = true;
 }
 
-std::string reset_maps(ExplorerState& st) {
+std::string reset_maps(EditedScene& st) {
     MapChoice c = choose_maps(*st.scene.volume.data);
     st.scene.colour_map = std::move(c.colour);
     st.scene.opacity_map = std::move(c.opacity);

@@ -10,20 +10,20 @@
 namespace vs::ui {
 
 // The scene camera set to a standard view of the volume, fitted to the image's aspect.
-void show_standard_view(ExplorerState& state, StandardView view);
+void show_standard_view(EditedScene& scene, SlicerState& slicer, StandardView view);
 
 // Back to the camera the scene file or the default view gave when the scene was opened.
-void reset_to_opened_view(ExplorerState& state);
+void reset_to_opened_view(EditedScene& scene, SlicerState& slicer);
 
 // The slicer's plane for an orientation: a standard plane through the data centre, or the plane
 // facing the render camera.
 SlicePlane slicer_plane(const Scene& scene, SlicerOrientation orientation);
 
 // The volume's default window when none is set yet (called once a frame by the slicer).
-void ensure_slicer_window(ExplorerState& state);
+void ensure_slicer_window(const EditedScene& scene, SlicerState& slicer);
 
 // The maps the volume would open with (core/maps/map_choice.h); returns the note for the user.
-std::string reset_maps(ExplorerState& state);
+std::string reset_maps(EditedScene& scene);
 
 // The longest "round" length (1, 2 or 5 times a power of ten) not above `longest`, for a scale
 // bar that may be at most that long; 0 for a non-positive or non-finite input.

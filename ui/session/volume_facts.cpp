@@ -7,8 +7,8 @@
 
 namespace vs::ui {
 
-const VolumeFacts& volume_facts(const Volume& v) {
-    static VolumeFacts facts;
+const VolumeFacts& VolumeFactsCache::of(const Volume& v) {
+    VolumeFacts& facts = facts_;
     if (facts.volume_id == v.id()) return facts;
     facts.volume_id = v.id();
     facts.units = value_units(v);

@@ -18,7 +18,13 @@ struct VolumeFacts {
     bool auto_keeps_cells = false;          // sampling.gradient_storage "auto" resolves to cells
 };
 
-// For the UI thread only: remembers the last volume asked about.
-const VolumeFacts& volume_facts(const Volume& volume);
+// Remembers the facts of the last volume asked about (the explorer keeps one in its state).
+class VolumeFactsCache {
+public:
+    const VolumeFacts& of(const Volume& volume);
+
+private:
+    VolumeFacts facts_;
+};
 
 }  // namespace vs::ui
