@@ -1,0 +1,171 @@
+// The explorer's load job: opening a volume or scene file, the head phantom when nothing is
+// open, re-reading the open file with other volume settings, and taking each result in.
+#include "explorer.h"
+
+#include <filesystem>
+#include <utility>
+#include <variant>
+
+#include <imgui.h>
+
+#include "core/scene_file/scene_json.h"
+#include "core/scene_file/scene_volume.h"
+#include "ui/session/geometry_edits.h"
+#include "ui/session/recent_files.h"
+#include "ui/session/scene_edits.h"
+#include "ui/session/seed_edits.h"
+#include "ui/session/session_files.h"
+#include "ui/widgets.h"
+
+namespace vs::ui {
+namespace {
+
+std::string describe(const Volume& v) {
+    const glm::ivec3 d = v.dims();
+    return std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z) + " " +
+           scalar_type_name(v.source_type());
+}
+
+}  // namespace
+
+void Explorer::start_load(Scene scene, std::string label, LoadPurpose purpose) {
+    load_ = Load{std::make_unique<VolumeLoadJob>(std::move(scene), std::move(label)), std::move(purpose)};
+}
+
+void Explorer::open_path(const std::string& raw_path) {
+    const std::string path = trimmed_path(raw_path);
+    if (path.empty()) return state.say("Type the path of a volume or a scene file to open.", true);
+    if (load_) return state.say("Still loading " + load_->job->label() + ": press Esc to cancel it first.", true);
+    const std::string name = std::filesystem::path(path).filename().string();
+    Scene s;
+    LoadPurpose purpose;
+    if (is_scene_file_path(path)) {
+        try {
+            s = load_scene_file(path);
+        } catch (const std::exception& e) {
+            state.say(e.what(), true);
+            if (!state.scene.volume.data) load_default_volume();
+            return;
+        }
+        state.files.scene_path = path;
+        state.files.scene_path_owned = is_users_own_session(path);
+        purpose = LoadSceneFile{path};
+    } else {
+        std::error_code ec;
+        const std::filesystem::path abs = std::filesystem::absolute(path, ec);
+        s.volume.path = ec ? path : abs.string();
+        purpose = LoadVolumeFile{path};
+    }
+    state.say("Loading " + name + "...", false);
+    start_load(std::move(s), name, std::move(purpose));
+}
+
+// With nothing open yet (no file given, or the first file failed) the explorer still shows
+// something to explore: the default scene on the head phantom; an error message stays up.
+void Explorer::load_default_volume() { start_load(initial_, "the head phantom", LoadDefaultScene{}); }
+
+// The open file again with other volume settings (another frame of a 4-D file, or a geometry
+// correction), read in the background like any volume; when it arrives only the data is
+// swapped, so maps, seeds, the slicer and the undo history stay as they are. A geometry change
+// carries the seeds onto the same voxels and shows the default view of the corrected volume.
+void Explorer::reload_volume(const VolumeRequest& request) {
+    if (load_) return state.say("Still loading " + load_->job->label() + ": press Esc to cancel it first.", true);
+    Scene s = state.scene;
+    s.volume = request.volume;
+    s.volume.data.reset();
+    start_load(std::move(s), request.label, LoadReloadedVolume{});
+}
+
+void Explorer::cancel_load() {
+    if (load_) load_->job->cancel();
+}
+
+void Explorer::poll_load() {
+    if (!load_ || !load_->job->done()) return;
+    const Load load = std::move(*load_);
+    load_.reset();
+    if (std::holds_alternative<LoadReloadedVolume>(load.purpose)) return take_reloaded_volume(*load.job);
+    if (!load.job->result()) {
+        state.say(load.job->error(), true);
+        // With nothing open yet the explorer still shows something to explore.
+        if (!state.scene.volume.data && !load.job->cancelled()) load_default_volume();
+        return;
+    }
+    take_opened_scene(*load.job, load.purpose);
+}
+
+void Explorer::take_reloaded_volume(VolumeLoadJob& job) {
+    if (!job.result()) return state.say(job.error(), true);
+    const VolumeSettings& read = job.result()->volume;
+    const bool moved = carry_scene_to_geometry(state.scene, read.data);
+    state.scene.volume = read;
+    if (moved) {
+        state.opened_camera = state.scene.camera;
+        state.slicer = SlicerState{};
+        history_.reset(snapshot());  // earlier snapshots hold the old geometry's world
+    }
+    state.edit();
+    std::string text = "Showing " + job.label() +
+                       (read.data->frame_count() > 1 ? " of " + std::to_string(read.data->frame_count()) : "") + " (" +
+                       describe(*read.data) + ").";
+    if (moved)
+        for (const std::string& note : read.data->notes()) text += " Note: " + note + ".";
+    state.say(text, false);
+}
+
+// A new scene replaces the open one whole: its camera becomes the opened view, its seeds the
+// selection, the slicer starts afresh and the undo history starts from it.
+void Explorer::take_opened_scene(VolumeLoadJob& job, const LoadPurpose& purpose) {
+    const auto* volume_file = std::get_if<LoadVolumeFile>(&purpose);
+    const auto* scene_file = std::get_if<LoadSceneFile>(&purpose);
+    Scene s = std::move(*job.result());
+    const bool first = !state.scene.volume.data;
+    std::string maps_note;
+    if (volume_file)
+        s = scene_for_new_volume(first ? initial_ : state.scene, s.volume, state.files.keep_maps, &maps_note);
+    const bool keep_message = first && state.message.error;
+    state.scene = std::move(s);
+    state.opened_camera = state.scene.camera;
+    state.seeds = seed_tool_for(state.scene);
+    state.slicer = SlicerState{};
+    if (scene_file)
+        if (const auto view = load_session_view(scene_file->path)) {
+            select_seed(state.scene, state.seeds, view->selected);
+            if (view->plane) {
+                state.slicer.plane = *view->plane;
+                state.slicer.placed = true;
+            }
+        }
+    state.edit();
+    history_.reset(snapshot());
+    state.files.opened_scene = scene_file ? scene_file->path : std::string();
+    gesture_.clear();
+    if (const std::string* path = scene_file ? &scene_file->path : volume_file ? &volume_file->path : nullptr) {
+        add_recent_file(state.files.recent, *path);
+        save_recent_files(config_, state.files.recent);
+    }
+    if (!keep_message) {
+        std::string text = "Opened " + job.label() + " (" + describe(*state.scene.volume.data) + ")" +
+                           (maps_note.empty() ? "" : "; " + maps_note) + ".";
+        for (const std::string& note : state.scene.volume.data->notes()) text += " Note: " + note + ".";
+        state.say(text, false);
+    }
+}
+
+void Explorer::load_progress_window() {
+    if (!load_) return;
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    const float w = std::min(display.x * 0.6f, 36.0f * ImGui::GetFontSize());
+    ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowSize(ImVec2(w, 0.0f));
+    ImGui::Begin("Loading", nullptr,
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                     ImGuiWindowFlags_NoSavedSettings);
+    ImGui::TextWrapped("Loading %s", load_->job->label().c_str());
+    ImGui::ProgressBar(float(load_->job->progress()), ImVec2(-1.0f, 0.0f));
+    if (ImGui::Button("Cancel")) cancel_load();
+    tooltip("Stop loading (Esc).");
+    ImGui::End();
+}
+
+}  // namespace vs::ui
