@@ -1,5 +1,4 @@
-// One explorer frame: poll the load job and the render mailbox, draw the panes, apply shortcuts,
-// and publish the edited scene to the worker as an immutable snapshot.
+// The explorer's frame: polls the load and the render, draws the panes and publishes the scene.
 #include "explorer.h"
 
 #include <utility>

@@ -1,5 +1,4 @@
-// The explorer's file actions: save (to the session's own file or through Save As), the Save As
-// dialog, the Open browser and image export.
+// The explorer's file actions: Save, the Save As dialog, the Open browser and image export.
 #include "explorer.h"
 
 #include <algorithm>

@@ -1,5 +1,4 @@
-// The explorer's undo and redo: snapshots of the scene with the selection and slice plane, one
-// history entry per edit gesture.
+// The explorer's undo and redo: scene snapshots, one history entry per edit gesture.
 #include "explorer.h"
 
 #include <cmath>

@@ -1,5 +1,4 @@
-// The explorer's load job: opening a volume or scene file, the head phantom when nothing is
-// open, re-reading the open file with other volume settings, and taking each result in.
+// The explorer's load job: starts each load, shows its progress and takes its result in.
 #include "explorer.h"
 
 #include <filesystem>
