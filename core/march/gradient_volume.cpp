@@ -96,8 +96,8 @@ void slice_gradients(const Volume& v, const GradientOperator& op, int k, const R
 // interior needs no gradients at all: a component there is float(float(d[+1] - d[-1]) * inv2h)
 // as slice_gradients computes it, which rounds monotonically in |d[+1] - d[-1]|, so the largest
 // one is the largest absolute difference along the axis times inv2h, exactly. That leaves a
-// loop of subtractions and maxima the compiler vectorises (the build's two passes cost 1.9x
-// one; now about 1.15x). Sobel, and the voxels that need the operator's border handling, go
+// loop of subtractions and maxima the compiler vectorises (the build's two passes cost about
+// 1.15x one, against 1.9x with the gradients). Sobel, and the voxels that need the operator's border handling, go
 // through the gradients themselves.
 CellQuantisation measure(const Volume& v, const GradientOperator& op) {
     const glm::ivec3 n = v.dims();

@@ -61,8 +61,8 @@ struct ChunkLanes {
     // sample j is the product of keep over the samples before it, found for eight samples at
     // once by a log-step scan (three shifted multiplies), times the product over the vectors
     // before; the colour is then a dot product of the terms with those transmittances, eight
-    // FMAs wide. Only the carry between the four vectors is serial. The profile had the
-    // four-run recurrence at over a third of the walk's own time (core/README.md, Compositing).
+    // FMAs wide. Only the carry between the four vectors is serial. Profiled, the four-run
+    // recurrence takes over a third of the walk's own time (core/README.md, Compositing).
     ChunkComposite composite_scan() const {
         static_assert(kMax % 8 == 0, "whole vectors");
         const __m256 ones = _mm256_set1_ps(1.0f);

@@ -19,8 +19,8 @@ namespace vs {
 namespace lanes {
 
 #if defined(__SSE2__)
-// a + (b - a) t as one FMA where there is one (the table reads' lerps were a third of their
-// arithmetic as a multiply and an add).
+// a + (b - a) t as one FMA where there is one (as a multiply and an add, the table reads'
+// lerps are a third of their arithmetic).
 [[gnu::always_inline]] inline __m128 lerp(__m128 a, __m128 b, __m128 t) {
 #if defined(__FMA__)
     return _mm_fmadd_ps(_mm_sub_ps(b, a), t, a);
@@ -93,7 +93,7 @@ inline void add_residual(const PairTable& pair_table, float fine_per_node, const
     const float nodes_per_entry = 1.0f / fine_per_node;
     // Most segments of such a chunk see none of the residual's nonzero entries either: the
     // test for all of them first, in one loop that vectorises (tested one by one, in the
-    // loop below, it was a third of the pre-integrated re-composite's table reads on the
+    // loop below, it measured a third of the pre-integrated re-composite's table reads on the
     // head phantom).
     alignas(64) int sees[SampleCache::kChunk];
     const std::int32_t* __restrict before = pair_table.nonzero_before.data();
@@ -157,8 +157,8 @@ inline void pair_rows(float prev, const float* __restrict value, const Preintegr
     // the two (PairTable::bilinear's order, which the residual is taken against).
 #if defined(__AVX2__)
     // A row and its neighbour are adjacent: one 32-byte load for both, so two loads a pair
-    // where four 16-byte ones were, and the front lerp on both at once (pre-integrated
-    // re-composites spent nearly half their time in this function).
+    // instead of four 16-byte ones, and the front lerp on both at once (this function is the
+    // largest part of a pre-integrated re-composite's time).
     auto lerp_pair = [&](int q) {
         const float* p = rows + base[q];
         const __m256 at_back = lerp(_mm256_loadu_ps(p), _mm256_loadu_ps(p + stride), _mm256_set1_ps(ffront[q]));

@@ -1,0 +1,297 @@
+// The walk of one cached ray: its steps (enter a chunk, sample it, keep its range, composite it) as one type.
+#pragma once
+
+#include <algorithm>
+#include <cstdint>
+
+#include "core/cache/sample_cache.h"
+#include "core/march/chunk_lanes.h"
+#include "core/march/chunk_range.h"
+#include "core/march/ray_march.h"
+#include "core/march/ray_sampler.h"
+#include "core/render/frame.h"
+
+namespace vs {
+
+// A chunk whose whole value range classifies transparent adds nothing, whatever the matte
+// (gamma multiplies a zero opacity); for a chunk not sampled the range is the conservative one.
+// Pre-integrated, its first segment starts at the value before it, which lies in
+// [front_lo, front_hi], so the range tested includes that.
+inline bool transparent(const Frame& f, const ChunkEntry& chunk, float front_lo, float front_hi) {
+    const SampleCache& cache = f.caches.samples;
+    float lo = cache.decode(chunk.min), hi = cache.decode(chunk.max);
+    if (f.tables->preintegrated) lo = std::min(lo, front_lo), hi = std::max(hi, front_hi);
+    return f.tables->transparent_between(f.setup->table, lo, hi);
+}
+
+// The B = 0 composite of the sampled plain chunk `e` of n samples: the stored one, or built
+// from its samples through the interior table (the identity where `clear()` says it is
+// transparent, which applies exactly as a no-op: c + 0 t, t x 1). With `reuse` a stored one is
+// used, and with `keep` a built one is stored, so that later walks neither read its samples nor
+// test its range again. `front(shade)` gives the value and shade before the chunk
+// (pre-integrated), asked only when the samples are read. Counts the samples it reads into
+// `visited`.
+template <class Sample, class Clear, class Front>
+ChunkComposite plain_chunk(Frame& f, const ChunkEntry& e, int n, bool reuse, bool keep, const Clear& clear,
+                           const Front& front, ChunkLanes& lanes, std::uint64_t& visited) {
+    SampleCache& cache = f.caches.samples;
+    if (reuse)
+        if (const ChunkComposite* stored = cache.chunk_composite(e)) return *stored;
+    ChunkComposite cc{glm::vec3(0.0f), 1.0f};
+    if (!clear()) {
+        float prev = 0.0f, prev_shade = 0.0f;
+        if (f.tables->preintegrated) prev = front(prev_shade);
+        plain_lanes(cache, cache.chunk_samples<Sample>(e), n, *f.tables, prev, prev_shade, lanes);
+        cc = lanes.composite();
+        visited += std::uint64_t(n);
+    }
+    if (keep) cache.set_chunk_composite(e, cc);
+    return cc;
+}
+
+// What a cached ray's walk hands to the sampler and the lane kernels. Their addresses go into
+// calls that are not inlined, so they live in an object of their own, apart from the walk's
+// running composite (CachedWalk), which then stays in registers instead of being stored and
+// reloaded around every chunk.
+struct CachedRay {
+    CachedRay(Frame& frame, const Ray& ray, std::size_t index)
+        : f(frame), cache(frame.caches.samples), tables(*frame.tables), r(index), g(cache.geometry(index)),
+          st(begin_ray<float>(*frame.setup, ray, g)), sampler(*frame.setup, frame.grad, ray, st) {}
+    Frame& f;
+    SampleCache& cache;
+    const CompositeTables& tables;
+    const std::size_t r;
+    const RayGeometry& g;
+    RayState<float> st;
+    const RaySampler sampler;
+    ChunkLanes lanes;
+    SampleCache::QuantisedChunk taken;  // a chunk's samples, sampled and quantised by the walk
+};
+
+// The walk of one cached ray, chunk by chunk (see chunk_lanes.h), front to back until the
+// composite is opaque. The cache is lazy (core/README.md, Sample cache): a chunk the ray
+// reaches for the first time gets its entry with a conservative value range (enter), and a
+// chunk not sampled yet is sampled, stored and kept the first time a walk finds its range
+// visible (sample; plain, a chunk whose samples then all classify transparent keeps only their
+// range, keep_range). So a fill is this walk on an empty ray, and a re-composite or overlay
+// samples exactly what the new maps, matte, seeds or cut newly reach: chunks of a range made
+// visible, and tails behind what used to be opaque; the test is the walk itself, so nothing
+// that scales opacity needs predicting. Every cached path composites with one rule
+// (composite), and a chunk's samples do not depend on when they were taken, so an overlay
+// pixel equals the full re-composite's exactly.
+template <class Sample>
+class CachedWalk {
+public:
+    static constexpr std::uint32_t kChunk = SampleCache::kChunk;
+    static_assert(int(kChunk) <= RaySampler::kLanes, "a chunk is sampled in one call");
+
+    explicit CachedWalk(CachedRay& ray)
+        : ray_(ray), ert_(ray.f.composite_ert()), last_(int(ray.g.n) - 1), reuse_(ray.f.scene.render.overlay),
+          keep_(reuse_ && ray.f.overlay_pass), acc_{ray.st.colour, ray.st.trans} {}
+
+    // The pixel: every chunk's steps in order, then the ray's finish.
+    [[gnu::always_inline]] glm::vec3 run() {
+        SampleCache& cache = ray_.cache;
+        cache.prefetch_directory(ray_.r);
+        const std::uint32_t start = resume();
+        for (std::uint32_t c = start, c0 = start * kChunk; c0 < ray_.g.n && acc_.trans >= ert_; ++c, c0 += kChunk) {
+            if (prefixes_ && c == keep_at_ && c > start) keep_prefix(c);
+            Chunk k;
+            k.c = c;
+            k.c0 = c0;
+            k.end = std::min<std::uint32_t>(c0 + kChunk, ray_.g.n);
+            k.n = int(k.end - c0);
+            enter(k);
+            if (!cache.entry(ray_.r, c).sampled()) {
+                if (transparent(ray_.f, cache.entry(ray_.r, c), front_lo_, front_hi_)) {
+                    next_front(k);
+                    continue;
+                }
+                sample(k);
+                if (keep_range(k)) continue;
+                cache.store_chunk(ray_.r, c, ray_.taken);
+            }
+            composite(k);
+            next_front(k);
+        }
+        return finish();
+    }
+
+private:
+    // One chunk of the walk: samples [c0, end) of the ray, chunk c, and their sample positions
+    // (found once for a chunk met for the first time, else only when it is sampled).
+    struct Chunk {
+        std::uint32_t c = 0, c0 = 0, end = 0;
+        int n = 0;
+        bool first_visit = false;
+        alignas(64) float qx[kChunk], qy[kChunk], qz[kChunk], d[kChunk];
+    };
+
+    // The chunks in front of the seed span do not depend on the seeds: with composites kept,
+    // the walk starts from the ray's kept prefix where that lies in front of this span (and
+    // this walk would have reached it: the transmittance only falls), and keeps its own
+    // prefix kPrefixMargin chunks in front of the span, so that a seed moved a little toward
+    // the eye still finds it. The prefix is this same walk's composite up to there, so the
+    // pixel is the same bits. Returns the chunk the walk starts at.
+    [[gnu::always_inline]] std::uint32_t resume() {
+        const RayState<float>& st = ray_.st;
+        span_chunk_ = st.seed_hi > st.seed_lo ? std::uint32_t(st.seed_lo) / kChunk : kNoSpan;
+        keep_at_ = span_chunk_ == kNoSpan || span_chunk_ <= kPrefixMargin ? 0 : span_chunk_ - kPrefixMargin;
+        prefixes_ = reuse_ && ray_.cache.keeps_ray_prefixes();
+        if (prefixes_)
+            if (const RayPrefix* p = ray_.cache.ray_prefix(ray_.r); p && p->chunk <= span_chunk_ && p->acc.trans >= ert_) {
+                acc_ = p->acc;
+                front_lo_ = p->front_lo, front_hi_ = p->front_hi, front_shade_ = p->front_shade;
+                front_known_ = p->front_known;
+                return p->chunk;
+            }
+        return 0;
+    }
+
+    // Keeps the composite in front of chunk c as the ray's prefix.
+    [[gnu::always_inline]] void keep_prefix(std::uint32_t c) {
+        RayPrefix p;
+        p.acc = acc_;
+        p.front_lo = front_lo_, p.front_hi = front_hi_, p.front_shade = front_shade_;
+        p.front_known = front_known_;
+        p.chunk = c;
+        ray_.cache.set_ray_prefix(ray_.r, p);
+    }
+
+    // Enters chunk k: met for the first time, its positions and conservative value range give
+    // it an entry; else the next chunk's samples are prefetched. The first chunk's first
+    // segment has no front: pre-integrated, it classifies as its own value alone.
+    [[gnu::always_inline]] void enter(Chunk& k) {
+        SampleCache& cache = ray_.cache;
+        const std::size_t r = ray_.r;
+        k.first_visit = k.c == cache.known(r);
+        if (k.first_visit) {
+            float lo, hi;
+            ray_.sampler.positions(int(k.c0), k.n, k.qx, k.qy, k.qz, k.d);
+            chunk_value_range(*ray_.f.ranges, k.qx, k.qy, k.qz, k.n, lo, hi);
+            cache.add_unsampled(r, lo, hi);
+        } else if (k.c + 1 < cache.known(r) && cache.entry(r, k.c + 1).sampled()) {
+            cache.prefetch_chunk(cache.entry(r, k.c + 1));
+        }
+        if (k.c == 0 && ray_.tables.preintegrated)
+            front_lo_ = cache.decode(cache.entry(r, 0).min), front_hi_ = cache.decode(cache.entry(r, 0).max);
+    }
+
+    // Samples n positions and quantises them into ray_.taken.
+    [[gnu::always_inline]] void take(const float* qx, const float* qy, const float* qz, const float* d, int n) {
+        alignas(64) float value[kChunk], shade[kChunk];
+        ray_.sampler.sample_at(qx, qy, qz, d, n, value, shade);
+        ray_.cache.quantise_chunk(value, shade, n, ray_.taken);
+        sampled_ += std::uint64_t(n);
+    }
+
+    // Samples chunk k, whose range was found visible.
+    [[gnu::always_inline]] void sample(Chunk& k) {
+        if (!k.first_visit) ray_.sampler.positions(int(k.c0), k.n, k.qx, k.qy, k.qz, k.d);
+        take(k.qx, k.qy, k.qz, k.d, k.n);
+    }
+
+    // The conservative range let through a chunk whose samples all classify transparent
+    // (mostly the skip grid's apron at surfaces): plain, it needs only its exact range, which is
+    // kept (true: the chunk adds nothing), and a later walk that finds that visible samples it
+    // again. Pre-integrated its samples are kept, as the next chunk's first segment starts at
+    // its last one.
+    [[gnu::always_inline]] bool keep_range(const Chunk& k) {
+        const SampleCache::QuantisedChunk& taken = ray_.taken;
+        if (ray_.tables.preintegrated ||
+            !transparent(ray_.f, ChunkEntry{ChunkPool::kNone, taken.min, taken.max}, front_lo_, front_hi_))
+            return false;
+        ray_.cache.keep_range_only(ray_.r, k.c, taken);
+        return true;
+    }
+
+    // The value and shade of chunk c's last sample.
+    [[gnu::always_inline]] float last_sample(std::uint32_t c, float& shade) const {
+        const SampleCache& cache = ray_.cache;
+        const Sample last_one = cache.chunk_samples<Sample>(cache.entry(ray_.r, c))[kChunk - 1];
+        shade = float(last_one.shade) * cache.shade_scale();
+        return cache.decode(last_one.value);
+    }
+
+    // Pre-integrated, a chunk's first segment starts at the last sample of the chunk before:
+    // known when that chunk is sampled, else its value range stands in for the transparency
+    // test, and a chunk that is composited after one never sampled has that one sampled and
+    // stored first (so the value before is always the cached one, whatever the walk). The value
+    // and shade before chunk k (k.c > 0).
+    [[gnu::always_inline]] float front(const Chunk& k, float& shade) {
+        if (!front_known_) {
+            SampleCache& cache = ray_.cache;
+            if (!cache.entry(ray_.r, k.c - 1).sampled()) {
+                alignas(64) float px[kChunk], py[kChunk], pz[kChunk], pd[kChunk];
+                ray_.sampler.positions(int(k.c0 - kChunk), int(kChunk), px, py, pz, pd);
+                take(px, py, pz, pd, int(kChunk));
+                cache.store_chunk(ray_.r, k.c - 1, ray_.taken);
+            }
+            front_lo_ = front_hi_ = last_sample(k.c - 1, front_shade_);
+            front_known_ = true;
+        }
+        shade = front_shade_;
+        return front_lo_;
+    }
+
+    // Ends chunk k's step: what the next chunk's segments start from.
+    [[gnu::always_inline]] void next_front(const Chunk& k) {
+        if (!ray_.tables.preintegrated) return;
+        const ChunkEntry& e = ray_.cache.entry(ray_.r, k.c);
+        front_known_ = e.sampled() && k.n == int(kChunk);
+        if (front_known_) front_lo_ = front_hi_ = last_sample(k.c, front_shade_);
+        else front_lo_ = ray_.cache.decode(e.min), front_hi_ = ray_.cache.decode(e.max);
+    }
+
+    // Composites the sampled chunk k. A chunk outside the ray's seed span and away from its cut
+    // end segments has B = 0 and is applied as a unit from its ChunkComposite, built from the
+    // interior table the first time and, by overlays, stored for the later ones (only overlays
+    // store them, so their memory follows the seeds; any walk uses those still valid). Other
+    // chunks go through the general per-sample matte and opacity correction. With overlays
+    // off, no chunk composite is kept or reused: every pixel is composited from its samples
+    // (the same arithmetic, so the same bits).
+    [[gnu::always_inline]] void composite(const Chunk& k) {
+        SampleCache& cache = ray_.cache;
+        const ChunkEntry& e = cache.entry(ray_.r, k.c);
+        const bool in_seed_span = ray_.st.touches_seeds(int(k.c0), int(k.end));
+        const bool plain = k.c0 > 0 && int(k.end) <= last_ && !in_seed_span;
+        auto clear = [&]() { return transparent(ray_.f, e, front_lo_, front_hi_); };
+        if (plain) {
+            auto before = [&](float& shade) { return front(k, shade); };
+            acc_.apply(plain_chunk<Sample>(ray_.f, e, k.n, reuse_, keep_, clear, before, ray_.lanes, visited_));
+        } else if (!clear()) {
+            float prev = 0.0f, prev_shade = 0.0f;
+            if (ray_.tables.preintegrated && k.c0 > 0) prev = front(k, prev_shade);
+            general_lanes(*ray_.f.setup, ray_.st, cache, cache.chunk_samples<Sample>(e), int(k.c0), k.n, ray_.tables,
+                          last_, in_seed_span, prev, prev_shade, ray_.lanes);
+            acc_.apply(ray_.lanes.composite());
+            visited_ += std::uint64_t(k.n);
+        }
+    }
+
+    // The ray's colour from the running composite, and the frame's counters.
+    [[gnu::always_inline]] glm::vec3 finish() {
+        ray_.st.colour = acc_.colour;
+        ray_.st.trans = acc_.trans;
+        ray_.f.counters.add(sampled_ > 0 ? 1 : 0, sampled_, visited_);
+        return finish_ray(*ray_.f.setup, ray_.st);
+    }
+
+    static constexpr std::uint32_t kNoSpan = ~std::uint32_t(0), kPrefixMargin = 1;
+    CachedRay& ray_;
+    const float ert_;
+    const int last_;
+    const bool reuse_, keep_;
+    bool prefixes_ = false;
+    std::uint32_t span_chunk_ = kNoSpan, keep_at_ = 0;
+    std::uint64_t visited_ = 0, sampled_ = 0;
+    // The running composite (starting from the ray state's).
+    ChunkComposite acc_;
+    // Pre-integrated: the range of the value before the chunk (one value, with its shade, when
+    // it is known). Four scalars, not one struct shared with RayPrefix: grouped, with the steps
+    // taking the struct by reference, re-composites measured 5-8% slower.
+    float front_lo_ = 0.0f, front_hi_ = 0.0f, front_shade_ = 0.0f;
+    bool front_known_ = false;
+};
+
+}  // namespace vs
