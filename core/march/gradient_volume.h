@@ -112,6 +112,8 @@ private:
                                  float* value, float* gx, float* gy, float* gz);
     using LanesKernel = void (*)(const GradientVolume&, const float*, const float*, const float*, int, float*, float*,
                                  float*, float*);
+    // on_the_fly_lanes for the voxels' element type (gradient_fetch.cpp).
+    static LanesKernel on_the_fly_kernel(const VoxelStorage& voxels);
 #if defined(__SSE2__)
     // Cell c + o as four floats of its integers.
     static __m128 widen(const CompactCell* c) {
