@@ -195,7 +195,6 @@ json render_all(const CliOptions& o, const Scene& scene, const std::vector<Seque
         if (!step.out.empty()) pending.emplace_back(step.out, std::move(r.image));
         stats.push_back(stats_json(r.stats, step.out));
     }
-    if (!caches.bricks_note().empty()) std::cerr << "vseeds-render: note: " << caches.bricks_note() << "\n";
     return stats;
 }
 

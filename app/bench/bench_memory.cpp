@@ -13,12 +13,10 @@ MemoryRow measure_memory(const BenchScene& b) {
     row.scene = b.name;
     row.voxels = volume.voxel_count();
     row.values = volume.voxels().bytes();
-    // Through the render caches, so the bricks are decided and built as a render builds them.
+    // Through the render caches, so the storage is decided as a render decides it.
     RenderCachesImpl caches;
-    const GradientVolume& g =
-        caches.gradient(volume, b.scene.sampling.gradient, b.scene.sampling.gradient_storage, b.scene.sampling.bricks);
+    const GradientVolume& g = caches.gradient(volume, b.scene.sampling.gradient, b.scene.sampling.gradient_storage);
     row.cells = g.bytes();
-    row.bricks = g.bricks() ? g.bricks()->bytes() : 0;
     row.skip = BlockRanges(volume).bytes();
     return row;
 }

@@ -14,12 +14,11 @@ struct MemoryRow {
     std::size_t values = 0;  // the Volume's voxels at their own width
     std::size_t cells = 0;   // the GradientVolume's compact cells
     std::size_t skip = 0;    // the skip grid's block ranges
-    std::size_t bricks = 0;  // the on-the-fly fetch's bricked copy of the voxels (sampling.bricks)
-    std::size_t total() const { return values + cells + skip + bricks; }
+    std::size_t total() const { return values + cells + skip; }
     double per_voxel(std::size_t bytes) const { return voxels ? double(bytes) / double(voxels) : 0.0; }
 };
 
-// Builds the scene's gradient volume (with its bricks) and block ranges as a render would, and counts their bytes.
+// Builds the scene's gradient volume and block ranges as a render would, and counts their bytes.
 MemoryRow measure_memory(const BenchScene& b);
 
 }  // namespace vs::bench

@@ -98,11 +98,11 @@ std::string budget_table(const BenchResults& r) {
 
 std::string memory_table(const BenchResults& r) {
     std::string s =
-        "| scene | voxels | values B/voxel | cells B/voxel | bricks B/voxel | skip grid B/voxel | total B/voxel | total MB |\n"
-        "|---|---:|---:|---:|---:|---:|---:|---:|\n";
+        "| scene | voxels | values B/voxel | cells B/voxel | skip grid B/voxel | total B/voxel | total MB |\n"
+        "|---|---:|---:|---:|---:|---:|---:|\n";
     for (const MemoryRow& m : r.memory)
-        s += fmt("| %s | %zu | %.2f | %.2f | %.2f | %.3f | %.2f | %s |\n", m.scene.c_str(), m.voxels, m.per_voxel(m.values),
-                 m.per_voxel(m.cells), m.per_voxel(m.bricks), m.per_voxel(m.skip), m.per_voxel(m.total()),
+        s += fmt("| %s | %zu | %.2f | %.2f | %.3f | %.2f | %s |\n", m.scene.c_str(), m.voxels, m.per_voxel(m.values),
+                 m.per_voxel(m.cells), m.per_voxel(m.skip), m.per_voxel(m.total()),
                  mb(m.total()).c_str());
     return s;
 }
@@ -175,8 +175,8 @@ std::string summary_markdown(const BenchResults& r, const std::vector<std::strin
     s += "\n## Speed budgets\n\n" + budget_table(r);
     s += "\n## Resident memory besides the sample cache\n\n"
          "Bytes of what a render keeps per volume, counted from the objects themselves: the Volume's voxels "
-         "at their own width, the compact value and gradient cells the kernels sample, the bricked copy the "
-         "on-the-fly fetch reads (sampling.bricks), the skip grid's block ranges. The sample cache is the `cache MB` column above.\n\n" +
+         "at their own width, the compact value and gradient cells the kernels sample, "
+         "the skip grid's block ranges. The sample cache is the `cache MB` column above.\n\n" +
          memory_table(r);
     if (!r.big.empty())
         s += "\n## Big volumes\n\n"

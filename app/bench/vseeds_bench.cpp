@@ -172,20 +172,16 @@ int main(int argc, char** argv) {
     app.add_option("--sweep-scenes", sweep_only, "sweep time against error on these scenes instead of the mode's");
     app.add_option("--big", big, "edge of the big uint16 volume case, e.g. 1024 (0: skip; the full run's default is 1024)");
     app.add_option("--big-folder", big_folder, "where the big volume's raw file is written and reused (default: OUT/big)");
-    std::string storage_name = "auto", bricks_name = "off";
+    std::string storage_name = "auto";
     add_enum_option<vs::GradientStorage>(
         app, "--gradient-storage", storage_name,
         "sampling.gradient_storage for every scene: compare cells with on_the_fly (default auto)");
-    add_enum_option<vs::BrickLayout>(
-        app, "--bricks", bricks_name,
-        "sampling.bricks for every scene: compare on with off under --gradient-storage on_the_fly (default off)");
     bool preintegrated = false;
     app.add_flag("--preintegrated", preintegrated, "sampling.preintegrated on for every scene's path measures");
     std::vector<std::string> measures;
     app.add_option("--measures", measures, "only these path measures (fresh always runs: it fills the cache)");
     CLI11_PARSE(app, argc, argv);
     const auto storage = enum_named<vs::GradientStorage>(storage_name);
-    const auto bricks = enum_named<vs::BrickLayout>(bricks_name);
 
     const auto start = std::chrono::steady_clock::now();
     const std::string mode = smoke ? "smoke" : quick ? "quick" : "full";
@@ -207,8 +203,7 @@ int main(int argc, char** argv) {
     r.notes.push_back("scenes: step 0.5 voxel, 16-bit cache, central gradients, shading on (ka 0.1, kd 0.7, ks 0.2, "
                       "m 10, headlight), depth cue off, linear opacity, matte on with one seed; repeats: " +
                       std::to_string(plan.repeats.warmup) + " warm-up, then " + std::to_string(plan.repeats.min_runs) +
-                      ".." + std::to_string(plan.repeats.max_runs) + " counted; gradient storage " + storage_name +
-                      ", bricks " + bricks_name);
+                      ".." + std::to_string(plan.repeats.max_runs) + " counted; gradient storage " + storage_name);
 
     std::optional<VtkRunner> vtk;
     if (plan.vtk && !no_vtk) {
@@ -228,7 +223,6 @@ int main(int argc, char** argv) {
         for (const SceneSpec& spec : plan.scenes)
             if (auto b = build_scene(spec, r.notes)) {
                 b->scene.sampling.gradient_storage = storage;
-                b->scene.sampling.bricks = bricks;
                 if (preintegrated) b->scene.sampling.preintegrated = true;
                 run_scene(plan, *b, vtk ? &*vtk : nullptr, r);
             }

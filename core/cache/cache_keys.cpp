@@ -9,7 +9,6 @@ SampleKey sample_key(const Scene& s) {
     SampleKey key{s.volume.data ? s.volume.data->id() : 0, s.image.width, s.image.height, s.camera, s.sampling,
                   s.lighting, s.render.reference};
     key.sampling.preintegrated = false;
-    key.sampling.bricks = BrickLayout::off;  // where voxels are read, never what a sample is
     return key;
 }
 

@@ -28,11 +28,6 @@ void GradientVolume::on_the_fly_lanes(const GradientVolume& g, const float* __re
     const glm::ivec3 lo(1), hi = g.dims_ - 3;  // the cell origins with no border handling
     const bool central = !g.op_.sobel();
     const std::ptrdiff_t row = g.dims_.x, slice = std::ptrdiff_t(g.dims_.x) * g.dims_.y;
-    // Interior cells read the bricks when there are any (core/README.md, Volumes): the same
-    // kernel on the same values, only the addressing differs, so the result is bit-identical.
-    const VoxelBricks* bricks = g.bricks_.get();
-    const T* __restrict src = bricks ? static_cast<const T*>(bricks->data()) : data;
-    const std::ptrdiff_t src_row = bricks ? VoxelBricks::kRow : row, src_slice = bricks ? VoxelBricks::kSlice : slice;
     alignas(64) std::ptrdiff_t base[kLanes];
     alignas(64) float fx[kLanes], fy[kLanes], fz[kLanes];
     alignas(64) glm::ivec3 corner[kLanes];
@@ -47,7 +42,7 @@ void GradientVolume::on_the_fly_lanes(const GradientVolume& g, const float* __re
         fy[j] = q.y - float(i0.y);
         fz[j] = q.z - float(i0.z);
         corner[j] = i0;
-        base[j] = bricks ? std::ptrdiff_t(bricks->offset(i0)) : std::ptrdiff_t(i0.z) * slice + std::ptrdiff_t(i0.y) * row + i0.x;
+        base[j] = std::ptrdiff_t(i0.z) * slice + std::ptrdiff_t(i0.y) * row + i0.x;
         inside[j] = central && glm::all(glm::greaterThanEqual(i0, lo)) && glm::all(glm::lessThanEqual(i0, hi));
     }
     // Central differences at the borders in float, Sobel by the exact fetch's corners.
@@ -61,7 +56,7 @@ void GradientVolume::on_the_fly_lanes(const GradientVolume& g, const float* __re
 #if defined(__SSE4_1__)
     const __m128 scale = _mm_setr_ps(1.0f, g.inv2h_.x, g.inv2h_.y, g.inv2h_.z);
     auto at = [&](int l) {
-        if (inside[l]) return central_on_the_fly_sse(src + base[l], src_row, src_slice, fx[l], fy[l], fz[l], scale);
+        if (inside[l]) return central_on_the_fly_sse(data + base[l], row, slice, fx[l], fy[l], fz[l], scale);
         const glm::vec4 s = border(l);
         return _mm_loadu_ps(&s.x);
     };
@@ -77,7 +72,7 @@ void GradientVolume::on_the_fly_lanes(const GradientVolume& g, const float* __re
 #else
     for (; j < n; ++j) {
         const glm::vec3 f(fx[j], fy[j], fz[j]);
-        const glm::vec4 s = inside[j] ? central_on_the_fly(src + base[j], src_row, src_slice, f, g.inv2h_) : border(j);
+        const glm::vec4 s = inside[j] ? central_on_the_fly(data + base[j], row, slice, f, g.inv2h_) : border(j);
         value[j] = s.x;
         gx[j] = s.y;
         gy[j] = s.z;

@@ -35,12 +35,7 @@ CellQuantisation quantisation_for(const Volume& v, const GradientOperator& op, b
 
 }  // namespace
 
-bool GradientVolume::wants_bricks(BrickLayout layout, GradientStorage resolved, GradientMethod method) {
-    return layout == BrickLayout::on && resolved == GradientStorage::on_the_fly && method == GradientMethod::central;
-}
-
-GradientVolume::GradientVolume(const Volume& v, GradientMethod method, GradientStorage storage,
-                               std::shared_ptr<const VoxelBricks> bricks)
+GradientVolume::GradientVolume(const Volume& v, GradientMethod method, GradientStorage storage)
     : op_(v, method), dims_(v.dims()),
       on_the_fly_(resolve_storage(storage, v.voxel_count()) == GradientStorage::on_the_fly),
       quant_(quantisation_for(v, op_, on_the_fly_)) {
@@ -56,11 +51,6 @@ GradientVolume::GradientVolume(const Volume& v, GradientMethod method, GradientS
         // The kernel for the voxels' own element type, chosen once.
         v.voxels().visit([&](const auto* data) { voxels_ = data; });
         on_the_fly_lanes_ = on_the_fly_kernel(v.voxels());
-        if (bricks && !op_.sobel()) {
-            if (bricks->type() != v.voxels().type() || bricks->dims() != dims_)
-                throw std::invalid_argument("GradientVolume: the bricks are not of this volume's voxels");
-            bricks_ = std::move(bricks);
-        }
         return;
     }
     cells_.reset(v.voxel_count());

@@ -2,7 +2,6 @@
 #pragma once
 
 #include <cstdint>
-#include <memory>
 #include <type_traits>
 
 #include <glm/common.hpp>
@@ -14,7 +13,6 @@
 #include "core/scene/scene.h"
 #include "core/util/huge_page_array.h"
 #include "core/util/sse_lanes.h"
-#include "core/volume/voxel_bricks.h"
 
 namespace vs {
 
@@ -37,19 +35,11 @@ public:
     static constexpr std::size_t kMaxCellVoxels = std::size_t(1) << 31;
     // `automatic` resolves with resolve_storage(). Cells are refused (std::invalid_argument)
     // for a volume of more than kMaxCellVoxels voxels.
-    // `bricks` (of this volume's voxels), when given, are what the on-the-fly fetch reads for
-    // interior cells with central differences (bit-identical to the linear voxels; ignored
-    // with cells or Sobel). The GradientVolume keeps them alive.
-    GradientVolume(const Volume& volume, GradientMethod method, GradientStorage storage = GradientStorage::cells,
-                   std::shared_ptr<const VoxelBricks> bricks = nullptr);
+    GradientVolume(const Volume& volume, GradientMethod method, GradientStorage storage = GradientStorage::cells);
 
     // cells or on_the_fly: `automatic` keeps cells exactly when gradient_cells_fit() says they
     // fit the memory available now.
     static GradientStorage resolve_storage(GradientStorage storage, std::uint64_t voxels);
-    // Whether the on-the-fly fetch should read bricks (core/README.md, Volumes): never with
-    // cells or Sobel (they read no voxels per sample, or not through the bricked kernel), and
-    // only when asked for (`on`).
-    static bool wants_bricks(BrickLayout layout, GradientStorage resolved, GradientMethod method);
     GradientStorage storage() const { return on_the_fly_ ? GradientStorage::on_the_fly : GradientStorage::cells; }
 
     // Trilinear interpolation at a voxel-space point, clamped to the data box. T is float for
@@ -101,8 +91,6 @@ public:
     const CellQuantisation& quantisation() const { return quant_; }
     // The cells' bytes: 0 on the fly.
     std::size_t bytes() const { return cells_.size() * sizeof(CompactCell); }
-    // The bricks the on-the-fly fetch reads, or null (core/README.md, Volumes).
-    const VoxelBricks* bricks() const { return bricks_.get(); }
 
 private:
     glm::dvec4 sample_exact(glm::ivec3 i0, glm::dvec3 f) const;
@@ -166,7 +154,6 @@ private:
     HugePageArray<CompactCell> cells_;
     LanesKernel on_the_fly_lanes_ = nullptr;
     const void* voxels_ = nullptr;  // on the fly: the Volume's first voxel
-    std::shared_ptr<const VoxelBricks> bricks_;  // on the fly with central differences, if given
     glm::vec3 inv2h_;               // 1 / (2 spacing)
 };
 

@@ -15,7 +15,7 @@ void Counters::report(RenderStats& st) const {
 Frame::Frame(const Scene& s, RenderCachesImpl& c, const CancelToken& cancel_token, const LevelCallback& level,
              const RenderPolicy& policy)
     : scene(s), caches(c), cancel(cancel_token), on_level(level), use_cache(s.render.cache && policy.use_cache),
-      start(RenderClock::now()), setup(make_render_setup(s)), grad(c.gradient(*s.volume.data, s.sampling.gradient, s.sampling.gradient_storage, s.sampling.bricks)),
+      start(RenderClock::now()), setup(make_render_setup(s)), grad(c.gradient(*s.volume.data, s.sampling.gradient, s.sampling.gradient_storage)),
       background(s.image.background) {}
 
 void Frame::prepare_skip_grid() {

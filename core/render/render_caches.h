@@ -1,8 +1,8 @@
 // What the renderer keeps between frames, each piece under a key of all its inputs.
 #pragma once
 
+#include <cstdint>
 #include <memory>
-#include <string>
 
 #include "core/cache/sample_cache.h"
 #include "core/march/composite_tables.h"
@@ -17,14 +17,7 @@ public:
     // The gradient volume for (volume, method, storage), built on first use. Keyed on the
     // storage asked for, so "auto" decides once per volume rather than with every render's
     // free memory.
-    // `bricks` says whether its on-the-fly fetch reads a bricked copy of the voxels, built
-    // (or mapped from the brick cache file) once per volume.
-    const GradientVolume& gradient(const Volume& volume, GradientMethod method, GradientStorage storage,
-                                   BrickLayout bricks = BrickLayout::off);
-
-    // Why the bricks of the current volume are not in their cache file (an unwritable folder,
-    // a full disk), or empty.
-    const std::string& bricks_note() const { return bricks_note_; }
+    const GradientVolume& gradient(const Volume& volume, GradientMethod method, GradientStorage storage);
 
     // The block value ranges of a volume, built on first use.
     const BlockRanges& block_ranges(const Volume& volume);
@@ -38,11 +31,7 @@ private:
     std::uint64_t gradient_volume_id_ = 0;
     GradientMethod gradient_method_ = GradientMethod::central;
     GradientStorage gradient_storage_ = GradientStorage::automatic;
-    BrickLayout gradient_bricks_ = BrickLayout::off;
     std::unique_ptr<GradientVolume> gradient_;
-    std::uint64_t bricks_volume_id_ = 0;
-    std::shared_ptr<const VoxelBricks> bricks_;
-    std::string bricks_note_;
     std::uint64_t ranges_volume_id_ = 0;
     std::unique_ptr<BlockRanges> ranges_;
 };

@@ -23,8 +23,6 @@ public:
     RenderCaches(const RenderCaches&) = delete;
     RenderCaches& operator=(const RenderCaches&) = delete;
     std::size_t sample_cache_bytes() const;
-    // Why the bricks asked for (sampling.bricks on) are not from their cache file; empty otherwise.
-    const std::string& bricks_note() const;
     void clear();
 
 private:

@@ -56,9 +56,6 @@ enum class GradientMethod { central, sobel };
 // Where the float path's gradients come from (core/README.md, Sampling): compact cells built
 // once, or the voxels themselves at every sample; automatic keeps cells when they fit.
 enum class GradientStorage { automatic, cells, on_the_fly };
-// Whether the on-the-fly fetch reads a bricked copy of the voxels (core/README.md, Volumes):
-// off by default, since measured the bricks gain at most 7% and cost a slow first open.
-enum class BrickLayout { off, on };
 
 struct SamplingSettings {
     double step = 0.5;  // in voxel steps dt0
@@ -66,7 +63,6 @@ struct SamplingSettings {
     GradientMethod gradient = GradientMethod::central;
     bool preintegrated = false;  // classify segments by their end values (core/README.md, Classification)
     GradientStorage gradient_storage = GradientStorage::automatic;
-    BrickLayout bricks = BrickLayout::off;  // changes where voxels are read, never a sample
     bool operator==(const SamplingSettings&) const = default;
 };
 

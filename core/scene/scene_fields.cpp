@@ -88,10 +88,6 @@ const SceneField kFields[] = {
      "gradients from compact cells (8 B/voxel) or from the voxels at every sample; auto: cells when they fit "
      "(at most 2 GiB and a quarter of the available memory)",
      "\"on_the_fly\""},
-    {"sampling.bricks", member([](Scene& s) -> auto& { return s.sampling.bricks; }), I::none,
-     "on-the-fly gradients read a bricked copy of the voxels (bit-identical samples; 1.31x the voxels' bytes, "
-     "cached in a file for mapped volumes); off by default: at most 7% faster, and a slow first open",
-     "\"on\""},
     {"sampling.preintegrated", member([](Scene& s) -> auto& { return s.sampling.preintegrated; }), I::composite,
      "classify each segment by the values at its two ends (pre-integration): sharp maps at coarse steps",
      "true"},
@@ -184,8 +180,6 @@ constexpr std::pair<const char*, GradientMethod> kGradients[] = {{"central", Gra
                                                                  {"sobel", GradientMethod::sobel}};
 constexpr std::pair<const char*, GradientStorage> kGradientStorages[] = {
     {"auto", GradientStorage::automatic}, {"cells", GradientStorage::cells}, {"on_the_fly", GradientStorage::on_the_fly}};
-constexpr std::pair<const char*, BrickLayout> kBrickLayouts[] = {
-    {"off", BrickLayout::off}, {"on", BrickLayout::on}};
 constexpr std::pair<const char*, ColourSpace> kSpaces[] = {{"rgb", ColourSpace::rgb}, {"oklab", ColourSpace::oklab}};
 constexpr std::pair<const char*, OpacityInterpolation> kInterpolations[] = {
     {"linear", OpacityInterpolation::linear}, {"monotone-cubic", OpacityInterpolation::monotone_cubic}};
@@ -286,7 +280,6 @@ std::string field_type_text(const SceneField& field) {
 EnumNames<Projection> enum_names(Projection) { return kProjections; }
 EnumNames<GradientMethod> enum_names(GradientMethod) { return kGradients; }
 EnumNames<GradientStorage> enum_names(GradientStorage) { return kGradientStorages; }
-EnumNames<BrickLayout> enum_names(BrickLayout) { return kBrickLayouts; }
 EnumNames<ColourSpace> enum_names(ColourSpace) { return kSpaces; }
 EnumNames<OpacityInterpolation> enum_names(OpacityInterpolation) { return kInterpolations; }
 

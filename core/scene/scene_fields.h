@@ -40,7 +40,7 @@ using FieldAccess =
     std::variant<Member<bool>, Member<int>, Member<double>, Member<std::string>, Member<glm::dvec3>,
                  Member<std::optional<double>>, Member<std::optional<glm::dvec3>>, Member<std::optional<glm::ivec3>>,
                  Member<std::optional<std::array<double, 2>>>, Member<Projection>, Member<GradientMethod>,
-                 Member<GradientStorage>, Member<BrickLayout>, Member<ColourSpace>, Member<OpacityInterpolation>, PathMember, Composite>;
+                 Member<GradientStorage>, Member<ColourSpace>, Member<OpacityInterpolation>, PathMember, Composite>;
 
 // The values a number may take. A violation reads "scene key "K": must be ...", generated from
 // the bounds unless `phrase` says it otherwise; `show_value` adds ", got V" (and states a closed
@@ -85,7 +85,6 @@ using EnumNames = std::span<const std::pair<const char*, E>>;
 EnumNames<Projection> enum_names(Projection);
 EnumNames<GradientMethod> enum_names(GradientMethod);
 EnumNames<GradientStorage> enum_names(GradientStorage);
-EnumNames<BrickLayout> enum_names(BrickLayout);
 EnumNames<ColourSpace> enum_names(ColourSpace);
 EnumNames<OpacityInterpolation> enum_names(OpacityInterpolation);
 

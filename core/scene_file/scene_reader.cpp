@@ -1,4 +1,7 @@
 // Reading a scene from JSON, section by section as the field table (core/scene/scene_fields.h) lays them out.
+#include <iostream>
+#include <utility>
+
 #include "core/scene_file/json_read.h"
 #include "core/scene_file/scene_composite.h"
 #include "core/scene_file/scene_json.h"
@@ -46,6 +49,11 @@ void read_field(const SceneField& f, const json& x, const std::string& p, Scene&
         f.access);
 }
 
+// Keys the scene no longer has, with why: accepted and ignored, with a note on stderr, so that
+// scene files that still set them load as before.
+constexpr std::pair<const char*, const char*> kRetiredKeys[] = {
+    {"sampling.bricks", "on-the-fly gradients read the voxels as stored; there is no bricked copy"}};
+
 // Reads every key of `section` in table order, then its cross-key checks; unknown keys are
 // reported by the ObjectReader once all known ones are read.
 void read_section(const json& j, const std::string& section, Scene& s, const std::string& base_dir) {
@@ -55,6 +63,14 @@ void read_section(const json& j, const std::string& section, Scene& s, const std
         r.with(child, [&](const json& x, const std::string& p) {
             if (const SceneField* f = find_scene_field(key)) read_field(*f, x, p, s, base_dir);
             else read_section(x, key, s, base_dir);
+        });
+    }
+    for (const auto& [retired, why] : kRetiredKeys) {
+        const std::string k = retired;
+        const std::size_t dot = k.rfind('.');
+        if ((dot == std::string::npos ? std::string() : k.substr(0, dot)) != section) continue;
+        r.with(k.substr(dot + 1), [&, why = why](const json&, const std::string& p) {
+            std::cerr << "vseeds: note: scene key \"" << p << "\" is retired and ignored (" << why << ")\n";
         });
     }
     check_section(section, j);

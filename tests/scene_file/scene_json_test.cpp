@@ -96,6 +96,18 @@ TEST(SceneJson, EachMalformedSceneNamesItsProblem) {
     expect_error(R"([1,2])", "must be an object");
 }
 
+TEST(SceneJson, RetiredKeyIsIgnoredWithANote) {
+    testing::internal::CaptureStderr();
+    const Scene s = scene_from_json(json::parse(R"({"sampling":{"bricks":"on","step":0.25}})"));
+    const std::string err = testing::internal::GetCapturedStderr();
+    EXPECT_EQ(s.sampling.step, 0.25);
+    Scene expected;
+    expected.sampling.step = 0.25;
+    EXPECT_EQ(s.sampling, expected.sampling);
+    EXPECT_NE(err.find("\"sampling.bricks\" is retired and ignored"), std::string::npos) << err;
+    expect_error(R"({"sampling":{"brick":"on"}})", "unknown scene key \"sampling.brick\"");
+}
+
 TEST(SceneJson, OverridesSetNestedKeysAndCreateSections) {
     json j = json::object();
     apply_override(j, "camera.height=200");
