@@ -49,8 +49,8 @@ void read_field(const SceneField& f, const json& x, const std::string& p, Scene&
         f.access);
 }
 
-// Keys the scene no longer has, with why: accepted and ignored, with a note on stderr, so that
-// scene files that still set them load as before.
+// Retired keys, with why: accepted and ignored, with a note on stderr, so that scene files that
+// set them still load.
 constexpr std::pair<const char*, const char*> kRetiredKeys[] = {
     {"sampling.bricks", "on-the-fly gradients read the voxels as stored; there is no bricked copy"}};
 

@@ -1,7 +1,6 @@
 // The first seed's defaults make its region stand out: measured in a render as the mean
 // luminance inside the seed's screen footprint against the mean over the rest of the head.
 #include <cmath>
-#include <cstdio>
 
 #include <gtest/gtest.h>
 
@@ -54,16 +53,16 @@ TEST(FirstSeed, ItsRegionStandsOutInTheDefaultView) {
     add_seed(s, tool, *p);
     EXPECT_NEAR(s.matte.seeds[0].radius, kFirstSeedViewFraction * view_height(s), 1e-9);
     const Contrast c = footprint_contrast(s, render_once(s).image, head);
-    std::printf("first seed: inside %.3f outside %.3f ratio %.2f\n", c.inside, c.outside, c.ratio());
-    EXPECT_GT(c.ratio(), 2.0);
+    EXPECT_GT(c.ratio(), 2.0) << "inside " << c.inside << " outside " << c.outside;
 
-    // The old defaults (a tenth of the diagonal, mn 0.2, mx 1) for comparison, not asserted.
-    Scene old = s;
-    old.matte.mn = 0.2;
-    old.matte.mx = 1.0;
-    old.matte.seeds[0].radius = 0.1 * glm::length(s.volume.data->world_extent());
-    const Contrast o = footprint_contrast(old, render_once(old).image, head);
-    std::printf("old defaults: inside %.3f outside %.3f ratio %.2f\n", o.inside, o.outside, o.ratio());
+    // The scene's matte (mn 0.2, mx 1) and the seed tool's radius (a tenth of the diagonal),
+    // which apply_first_seed_defaults replaces, make the region stand out less.
+    Scene plain = s;
+    plain.matte.mn = 0.2;
+    plain.matte.mx = 1.0;
+    plain.matte.seeds[0].radius = 0.1 * glm::length(s.volume.data->world_extent());
+    const Contrast o = footprint_contrast(plain, render_once(plain).image, head);
+    EXPECT_LT(o.ratio(), c.ratio()) << "inside " << o.inside << " outside " << o.outside;
 }
 
 TEST(FirstSeed, OnlyTheFirstSeedChangesTheMatte) {
