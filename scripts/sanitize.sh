@@ -13,9 +13,10 @@ which="${1:-all}"
 jobs="${JOBS:-2}"
 asan_build="${ASAN_BUILD:-$root/build-asan}"
 tsan_build="${TSAN_BUILD:-$root/build-tsan}"
-# Under TSan every suite runs except the convergence and stability sweeps: under TSan's slowdown
-# they alone would take most of CI's time, and they run the same threaded paths as the rest.
-tsan_exclude="${TSAN_EXCLUDE:-^(Convergence|StabilitySweep)\\.}"
+# Under TSan every suite runs except the convergence and stability sweeps and the README's
+# commands: under TSan's slowdown they alone would take most of CI's time, and they run the same
+# threaded paths as the rest (the README's commands are the CLI's, which its own tests cover).
+tsan_exclude="${TSAN_EXCLUDE:-^(Convergence|StabilitySweep|ReadmeCommands)\\.}"
 
 # Lines that only a sanitizer prints; a match anywhere in the test output fails the run, even
 # where a test harness swallowed the exit code.
