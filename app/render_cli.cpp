@@ -105,9 +105,9 @@ bool overrides_key(const CliOptions& o, const std::string& key) {
 // The default scene's maps are placed for the head phantom's values; a volume given with
 // --volume or --raw and no scene file starts with the maps the explorer would choose for it
 // (core/maps/map_choice.h), unless an override sets them.
-void choose_maps_for_command_line_volume(const CliOptions& o, Scene& scene) {
+void choose_maps_for_command_line_volume(const CliOptions& o, Scene& scene, const Volume& volume) {
     if (!o.scene_path.empty() || (o.volume_path.empty() && o.raw.empty())) return;
-    MapChoice c = choose_maps(*scene.volume.data);
+    MapChoice c = choose_maps(volume);
     if (!overrides_key(o, "colour_map")) scene.colour_map = std::move(c.colour);
     if (!overrides_key(o, "opacity_map")) scene.opacity_map = std::move(c.opacity);
     std::cerr << "vseeds-render: note: " << c.why << "\n";
@@ -157,41 +157,37 @@ std::vector<SequenceStep> read_sequence(const CliOptions& o, const json& scene_j
     return steps;
 }
 
-bool same_volume_source(const VolumeSettings& a, const VolumeSettings& b) {
-    return a.path == b.path && a.phantom == b.phantom && a.size == b.size && a.value == b.value && a.raw == b.raw &&
-           a.frame == b.frame && a.spacing == b.spacing && a.origin == b.origin;
-}
-
 // Images waiting to be written: nothing is written until every render has succeeded, so a
 // failure in step 5 leaves no output of steps 1 to 4 behind.
 using PendingImages = std::vector<std::pair<std::string, Image>>;
 
-// Every step's volume, loaded before anything renders: the same loaded volume serves every step
-// unless the step names another one.
-void load_step_volumes(const Scene& scene, std::vector<SequenceStep>& steps) {
-    for (SequenceStep& step : steps) {
-        if (same_volume_source(step.scene.volume, scene.volume))
-            step.scene.volume.data = scene.volume.data;
-        else
-        {
-            load_scene_volume(step.scene);
-            for (const std::string& note : step.scene.volume.data->notes())
-                std::cerr << "vseeds-render: note: " << note << "\n";
-        }
-    }
+void print_notes(const Volume& volume) {
+    for (const std::string& note : volume.notes()) std::cerr << "vseeds-render: note: " << note << "\n";
+}
+
+// Every step's volume, loaded before anything renders (step_volumes says which reuse the
+// scene's).
+std::vector<VolumePtr> load_step_volumes(const Scene& scene, const VolumePtr& volume,
+                                         const std::vector<SequenceStep>& steps) {
+    return step_volumes(scene, volume, steps, [](const Scene& step) {
+        VolumePtr loaded = load_scene_volume(step);
+        print_notes(*loaded);
+        return loaded;
+    });
 }
 
 // Renders the scene, then each step on the same caches; returns the stats of every render.
-json render_all(const CliOptions& o, const Scene& scene, const std::vector<SequenceStep>& steps,
-                PendingImages& pending) {
+json render_all(const CliOptions& o, const Scene& scene, const VolumePtr& volume, const std::vector<SequenceStep>& steps,
+                const std::vector<VolumePtr>& volumes, PendingImages& pending) {
     RenderCaches caches;
     CancelToken never;
     json stats = json::array();
-    RenderResult first = render(scene, caches, never);
+    RenderResult first = render(scene, volume, caches, never);
     if (!o.output.empty()) pending.emplace_back(o.output, std::move(first.image));
     stats.push_back(stats_json(first.stats, o.output));
-    for (const SequenceStep& step : steps) {
-        RenderResult r = render(step.scene, caches, never);
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        const SequenceStep& step = steps[i];
+        RenderResult r = render(step.scene, volumes[i], caches, never);
         if (!step.out.empty()) pending.emplace_back(step.out, std::move(r.image));
         stats.push_back(stats_json(r.stats, step.out));
     }
@@ -211,20 +207,20 @@ int run(const CliOptions& o) {
     Scene scene = assemble_scene(o, scene_json, base_dir);
     std::vector<SequenceStep> steps = read_sequence(o, scene_json, base_dir);
 
-    load_scene_volume(scene);
-    choose_maps_for_command_line_volume(o, scene);
-    load_step_volumes(scene, steps);
-    if (scene.volume.data->non_finite_count() > 0)
-        std::cerr << "vseeds-render: note: " << scene.volume.data->non_finite_count()
+    const VolumePtr volume = load_scene_volume(scene);
+    choose_maps_for_command_line_volume(o, scene, *volume);
+    const std::vector<VolumePtr> volumes = load_step_volumes(scene, volume, steps);
+    if (volume->non_finite_count() > 0)
+        std::cerr << "vseeds-render: note: " << volume->non_finite_count()
                   << " NaN/Inf voxels were set to the minimum value\n";
-    for (const std::string& note : scene.volume.data->notes()) std::cerr << "vseeds-render: note: " << note << "\n";
+    print_notes(*volume);
     PendingImages pending;
-    if (!o.slice_output.empty()) pending.emplace_back(o.slice_output, render_slice_view(scene));
+    if (!o.slice_output.empty()) pending.emplace_back(o.slice_output, render_slice_view(scene, *volume));
     json stats;
-    if (!o.output.empty() || !o.sequence_path.empty()) stats = render_all(o, scene, steps, pending);
+    if (!o.output.empty() || !o.sequence_path.empty()) stats = render_all(o, scene, volume, steps, volumes, pending);
     // A mapped file that shrank under the render read as zeros there: the images are wrong.
-    if (const auto change = io::mapped_file_change(*scene.volume.data)) {
-        if (const auto map = io::mapped_file_of(*scene.volume.data); map && map->damaged()) throw CliError(*change);
+    if (const auto change = io::mapped_file_change(*volume)) {
+        if (const auto map = io::mapped_file_of(*volume); map && map->damaged()) throw CliError(*change);
         std::cerr << "vseeds-render: warning: " << *change << "\n";
     }
     for (const auto& [path, image] : pending) write_image(image, path);

@@ -9,8 +9,7 @@
 
 namespace vs {
 
-Image render_slice_view(const Scene& scene) {
-    const Volume& volume = *scene.volume.data;
+Image render_slice_view(const Scene& scene, const Volume& volume) {
     const Box box = world_box(volume);  // the plane, camera and seeds are all in world space
     const int w = scene.image.width, h = scene.image.height;
     const Camera camera = world_camera(scene.camera, w, h, volume);

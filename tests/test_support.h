@@ -15,11 +15,10 @@
 
 namespace vs::testing {
 
-// A scene over `volume` with ambient-only shading (S = 1), white colour and no depth cue:
+// A scene with ambient-only shading (S = 1), white colour and no depth cue:
 // pixels then read directly as accumulated opacity.
-inline Scene ambient_scene(VolumePtr volume, int width, int height) {
+inline Scene ambient_scene(int width, int height) {
     Scene s;
-    s.volume.data = std::move(volume);
     s.image.width = width;
     s.image.height = height;
     s.lighting.ka = 1.0;
@@ -37,33 +36,31 @@ inline OpacityMapSettings constant_opacity(double a0) {
     return {OpacityPoints{{-1e9, a0}, {1e9, a0}}, OpacityInterpolation::linear};
 }
 
-// The head phantom at 64x64x32 with skin and bone maps, seen obliquely, matte off: small
-// enough for hundreds of renders in a test.
 // The image the scene gives without any cache: what every cached path must equal.
-inline Image uncached_image(Scene s) {
+inline Image uncached_image(Scene s, const VolumePtr& volume) {
     s.render.cache = false;
-    return render_once(s).image;
+    return render_once(s, volume).image;
 }
 
 // `edited` rendered in the caches that rendering `base` (into new ones) left: the path the
 // edit takes from there, and its image.
-inline RenderResult render_after(const Scene& base, const Scene& edited) {
+inline RenderResult render_after(const Scene& base, const Scene& edited, const VolumePtr& volume) {
     CancelToken never;
     RenderCaches caches;
-    render(base, caches, never);
-    return render(edited, caches, never);
+    render(base, volume, caches, never);
+    return render(edited, volume, caches, never);
 }
 
 // The opacity edit every cached-against-fresh check makes: point 3 to `alpha` and the matte's mn
 // to `mn`. Rendered after `base`, it must re-composite (asserted) and equal an uncached fresh
 // render of the edit within the cache's quantisation (1/255).
-inline void expect_recomposite_matches_fresh(const Scene& base, double alpha, double mn) {
+inline void expect_recomposite_matches_fresh(const Scene& base, const VolumePtr& volume, double alpha, double mn) {
     Scene edited = base;
     edited.opacity_map.explicit_points()[3].alpha = alpha;
     edited.matte.mn = mn;
-    const RenderResult cached = render_after(base, edited);
+    const RenderResult cached = render_after(base, edited, volume);
     ASSERT_EQ(cached.stats.path, RenderPath::recomposite);
-    EXPECT_LT(compare_images(cached.image, uncached_image(edited)).max_abs, 1.0 / 255);
+    EXPECT_LT(compare_images(cached.image, uncached_image(edited, volume)).max_abs, 1.0 / 255);
 }
 
 // After rendering `base`, the overlay that `moved` (a seed edit) gives, and the full
@@ -71,30 +68,35 @@ inline void expect_recomposite_matches_fresh(const Scene& base, double alpha, do
 struct OverlayAndRecomposite {
     RenderResult overlay, recomposite;
 };
-inline OverlayAndRecomposite overlay_and_recomposite(const Scene& base, const Scene& moved) {
+inline OverlayAndRecomposite overlay_and_recomposite(const Scene& base, const Scene& moved, const VolumePtr& volume) {
     CancelToken never;
     RenderCaches overlay_caches, full_caches;
-    render(base, overlay_caches, never);
-    RenderResult overlay = render(moved, overlay_caches, never);
-    render(base, full_caches, never);
+    render(base, volume, overlay_caches, never);
+    RenderResult overlay = render(moved, volume, overlay_caches, never);
+    render(base, volume, full_caches, never);
     Scene full = moved;
     full.render.overlay = false;
-    return {std::move(overlay), render(full, full_caches, never)};
+    return {std::move(overlay), render(full, volume, full_caches, never)};
 }
 
 // After rendering `base`, the seed edit `moved` must take the overlay path and give the full
 // re-composite's image to the bit.
-inline void expect_overlay_equals_recomposite(const Scene& base, const Scene& moved) {
-    const auto [overlay, recomposite] = overlay_and_recomposite(base, moved);
+inline void expect_overlay_equals_recomposite(const Scene& base, const Scene& moved, const VolumePtr& volume) {
+    const auto [overlay, recomposite] = overlay_and_recomposite(base, moved, volume);
     ASSERT_EQ(overlay.stats.path, RenderPath::overlay);
     ASSERT_EQ(recomposite.stats.path, RenderPath::recomposite);
     EXPECT_EQ(compare_images(overlay.image, recomposite.image).max_abs, 0.0);
 }
 
-inline Scene small_head_scene(int pixels) {
+// The head phantom at 64x64x32: small enough for hundreds of renders in a test.
+inline const VolumePtr& small_head() {
     static const VolumePtr head = make_head_phantom({64, 64, 32});
+    return head;
+}
+
+// A scene for small_head() with skin and bone maps, seen obliquely, matte off.
+inline Scene small_head_scene(int pixels) {
     Scene s;
-    s.volume.data = head;
     s.image.width = s.image.height = pixels;
     s.camera.eye_dir = glm::normalize(glm::dvec3(0.4, -1, 0.3));
     s.colour_map.explicit_keys() = {{0, {0, 0, 0}}, {1000, {0.9, 0.6, 0.5}}, {2400, {1, 1, 1}}};

@@ -20,7 +20,7 @@ double box_diagonal(const Volume& v) { return std::max(glm::length(v.world_exten
 bool seed_controls(ExplorerState& st) {
     Scene& s = st.scene;
     MatteSettings& m = s.matte;
-    const Volume& v = *s.volume.data;
+    const Volume& v = *st.volume;
     bool changed = false;
     const Seed* sel = selected_seed(s, st.seeds);
     double r = sel ? sel->radius : st.seeds.new_radius;
@@ -55,9 +55,8 @@ bool seed_controls(ExplorerState& st) {
     return changed;
 }
 
-bool cut_controls(Scene& s) {
+bool cut_controls(Scene& s, const Volume& v) {
     CutSettings& c = s.cut;
-    const Volume& v = *s.volume.data;
     bool changed = checkbox("Cut Away", c.enabled, "Cut away the data in front of the slice plane through each seed (C).");
     double r_cut = c.r_cut.value_or(2.0 * v.voxel_step());
     if (slider("r_cut", r_cut, 0.0, 20.0 * v.voxel_step(), "Width of the smooth cut edge (world units).", "%.2f")) {
@@ -170,7 +169,7 @@ bool controls_pane(ExplorerState& st) {
     ImGui::PushItemWidth(-6.0f * ImGui::GetFontSize());
     frame_slider(st);  // 4-D files only
     if (ImGui::CollapsingHeader("Seeds and matte", ImGuiTreeNodeFlags_DefaultOpen)) changed |= seed_controls(st);
-    if (ImGui::CollapsingHeader("Cut-away", ImGuiTreeNodeFlags_DefaultOpen)) changed |= cut_controls(st.scene);
+    if (ImGui::CollapsingHeader("Cut-away", ImGuiTreeNodeFlags_DefaultOpen)) changed |= cut_controls(st.scene, *st.volume);
     if (ImGui::CollapsingHeader("Seed list", ImGuiTreeNodeFlags_DefaultOpen)) changed |= seed_list(st);
     if (ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) changed |= render_controls(st);
     // Open by default: with it the pane is full at 1280 x 800 rather than half empty.

@@ -17,18 +17,18 @@ std::string probe_text(const Volume& v, const ProbeSample& s) {
     return text;
 }
 
-std::optional<ProbeSample> render_probe(const Scene& scene, glm::dvec2 at, std::uint64_t version) {
+std::optional<ProbeSample> render_probe(const Scene& scene, const VolumePtr& data, glm::dvec2 at, std::uint64_t version) {
     static glm::dvec2 last_at{-1e9};
     static std::uint64_t last_version = ~std::uint64_t(0), last_volume = 0;
     static std::optional<ProbeSample> last;
-    const std::uint64_t volume = scene.volume.data->id();
+    const std::uint64_t volume = data->id();
     if (at == last_at && version == last_version && volume == last_volume) return last;
     last_at = at;
     last_version = version;
     last_volume = volume;
     last.reset();
     try {
-        if (const auto p = pick_surface(scene, at.x, at.y)) last = probe_voxel(*scene.volume.data, *p);
+        if (const auto p = pick_surface(scene, data, at.x, at.y)) last = probe_voxel(*data, *p);
     } catch (const std::exception&) {
         // An invalid scene mid-edit: no probe this frame; the render view says what is wrong.
     }

@@ -87,7 +87,7 @@ void Explorer::open_path(const std::string& raw_path) {
             s = load_scene_file(path);
         } catch (const std::exception& e) {
             state.say(e.what(), true);
-            if (!state.scene.volume.data) load_default_volume();
+            if (!state.volume) load_default_volume();
             return;
         }
         state.scene_path = path;
@@ -120,7 +120,6 @@ void Explorer::reload_volume(const VolumeRequest& request) {
     if (load_) return state.say("Still loading " + load_->label() + ": press Esc to cancel it first.", true);
     Scene s = state.scene;
     s.volume = request.volume;
-    s.volume.data.reset();
     load_is_reload_ = true;
     load_ = std::make_unique<VolumeLoadJob>(std::move(s), request.label);
 }
@@ -134,9 +133,10 @@ void Explorer::poll_load() {
     std::unique_ptr<VolumeLoadJob> job = std::move(load_);
     if (std::exchange(load_is_reload_, false)) {
         if (!job->result()) return state.say(job->error(), true);
-        const VolumeSettings& read = job->result()->volume;
-        const bool moved = carry_scene_to_geometry(state.scene, read.data);
-        state.scene.volume = read;
+        const VolumePtr data = job->result()->volume;
+        const bool moved = carry_scene_to_geometry(state.scene, *state.volume, *data);
+        state.volume = data;
+        state.scene.volume = job->result()->scene.volume;
         if (moved) {
             state.opened_camera = state.scene.camera;
             state.slicer = SlicerState{};
@@ -144,26 +144,28 @@ void Explorer::poll_load() {
         }
         state.edit();
         std::string text = "Showing " + job->label() +
-                           (read.data->frame_count() > 1 ? " of " + std::to_string(read.data->frame_count()) : "") + " (" +
-                           describe(*read.data) + ").";
+                           (data->frame_count() > 1 ? " of " + std::to_string(data->frame_count()) : "") + " (" +
+                           describe(*data) + ").";
         if (moved)
-            for (const std::string& note : read.data->notes()) text += " Note: " + note + ".";
+            for (const std::string& note : data->notes()) text += " Note: " + note + ".";
         return state.say(text, false);
     }
     if (!job->result()) {
         state.say(job->error(), true);
         // With nothing open yet the explorer still shows something to explore.
-        if (!state.scene.volume.data && !job->cancelled()) load_default_volume();
+        if (!state.volume && !job->cancelled()) load_default_volume();
         return;
     }
-    Scene s = std::move(*job->result());
-    const bool first = !state.scene.volume.data;
+    LoadedScene loaded = std::move(*job->result());
+    const bool first = !state.volume;
     std::string maps_note;
-    if (!load_is_scene_file_) s = scene_for_new_volume(first ? initial_ : state.scene, s.volume, state.keep_maps, &maps_note);
+    if (!load_is_scene_file_)
+        loaded.scene = scene_for_new_volume(first ? initial_ : state.scene, loaded, state.keep_maps, &maps_note);
     const bool keep_message = first && state.message.error;
-    state.scene = std::move(s);
+    state.scene = std::move(loaded.scene);
+    state.volume = std::move(loaded.volume);
     state.opened_camera = state.scene.camera;
-    state.seeds = seed_tool_for(state.scene);
+    state.seeds = seed_tool_for(state.scene, *state.volume);
     state.slicer = SlicerState{};
     if (load_is_scene_file_ && !load_path_.empty())
         if (const auto view = load_session_view(load_path_)) {
@@ -182,9 +184,9 @@ void Explorer::poll_load() {
         save_recent_files(config_, state.recent);
     }
     if (!keep_message) {
-        std::string text = "Opened " + job->label() + " (" + describe(*state.scene.volume.data) + ")" +
+        std::string text = "Opened " + job->label() + " (" + describe(*state.volume) + ")" +
                            (maps_note.empty() ? "" : "; " + maps_note) + ".";
-        for (const std::string& note : state.scene.volume.data->notes()) text += " Note: " + note + ".";
+        for (const std::string& note : state.volume->notes()) text += " Note: " + note + ".";
         state.say(text, false);
     }
 }
@@ -208,10 +210,9 @@ void Explorer::poll_render() {
 }
 
 void Explorer::publish() {
-    if (!state.scene.volume.data) return;
+    if (!state.volume) return;
     state.published_version += 1;
-    RenderRequest request;
-    request.scene = std::make_shared<const Scene>(state.scene);
+    RenderRequest request{std::make_shared<const Scene>(state.scene), state.volume};
     request.policy.use_cache = !state.camera_dragging;
     request.version = state.published_version;
     worker_.submit(std::move(request));
@@ -324,9 +325,7 @@ SceneSnapshot Explorer::snapshot() const {
 // An undo or redo goes through the same path as any edit: the restored scene is published, so
 // the renderer compares it with the last one and takes the overlay or re-composite path.
 void Explorer::restore(const SceneSnapshot& s) {
-    VolumePtr data = state.scene.volume.data;
     state.scene = *s.scene;
-    state.scene.volume.data = data;  // the snapshot holds the same volume; keep the one in use
     select_seed(state.scene, state.seeds, s.selected);
     if (const Seed* seed = selected_seed(state.scene, state.seeds); seed && std::isfinite(seed->radius))
         state.seeds.new_radius = seed->radius;
@@ -382,7 +381,7 @@ void Explorer::shortcuts() {
     if (ctrl && pressed(GLFW_KEY_Z)) io.KeyShift ? redo() : undo();
     if (ctrl && pressed(GLFW_KEY_Y)) redo();
     if (ctrl && pressed(GLFW_KEY_E)) export_image(state.export_path);
-    if (ctrl || !state.scene.volume.data) return;
+    if (ctrl || !state.volume) return;
     if (!io.KeyShift && pressed(GLFW_KEY_R)) reset_to_opened_view(state);
     standard_view_keys(state);
     if (pressed(GLFW_KEY_C)) {
@@ -414,9 +413,9 @@ void Explorer::load_progress_window() {
 // replaced or was rewritten, say so (once per change) and that a reload is the cure. A stat
 // a second is all it costs.
 void Explorer::check_mapped_file(double now) {
-    if (!state.scene.volume.data || now - mapped_file_checked_ < 1.0) return;
+    if (!state.volume || now - mapped_file_checked_ < 1.0) return;
     mapped_file_checked_ = now;
-    const auto change = io::mapped_file_change(*state.scene.volume.data);
+    const auto change = io::mapped_file_change(*state.volume);
     if (change && *change != mapped_file_warning_) state.say("Warning: " + *change + ".", true);
     mapped_file_warning_ = change.value_or("");
 }
@@ -437,7 +436,7 @@ void Explorer::frame(double now) {
         file_bar(*this);
     }
     ImGui::End();
-    if (state.scene.volume.data) {
+    if (state.volume) {
         if (begin_pane("Controls", layout.controls) && controls_pane(state)) state.edit();
         ImGui::End();
         if (begin_pane("Slicer", layout.slicer, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse) &&
@@ -451,7 +450,7 @@ void Explorer::frame(double now) {
         if (begin_pane("Maps", layout.maps, ImGuiWindowFlags_NoScrollbar) && maps_pane_.draw(state)) state.edit();
         ImGui::End();
     }
-    if (state.scene.volume.data && pane_splitters(layout, pane_sizes_, state)) {
+    if (state.volume && pane_splitters(layout, pane_sizes_, state)) {
         try {
             save_pane_sizes(config_, pane_sizes_);
         } catch (const std::exception& e) {
@@ -500,9 +499,9 @@ nlohmann::json Explorer::state_json() const {
                   {"height", p.height}, {"u", {p.u.x, p.u.y, p.u.z}}, {"v", {p.v.x, p.v.y, p.v.z}},
                   {"window", {state.slicer.look.window.level, state.slicer.look.window.width}},
                   {"colour_map", state.slicer.look.colour_map}};
-    if (s.volume.data) {
-        const glm::ivec3 d = s.volume.data->dims();
-        j["volume"] = {{"name", s.volume.data->name()}, {"dims", {d.x, d.y, d.z}}};
+    if (state.volume) {
+        const glm::ivec3 d = state.volume->dims();
+        j["volume"] = {{"name", state.volume->name()}, {"dims", {d.x, d.y, d.z}}};
         j["scene"] = scene_to_json(s);
     }
     return j;

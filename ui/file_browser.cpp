@@ -74,7 +74,7 @@ std::string FileBrowser::draw(ExplorerState& st) {
     }
     std::string chosen;
     if (preview_job_ && preview_job_->done()) {
-        preview_ = preview_job_->result() ? describe_volume(*preview_job_->result()->volume.data) : preview_job_->error();
+        preview_ = preview_job_->result() ? describe_volume(*preview_job_->result()->volume) : preview_job_->error();
         preview_job_.reset();
     }
     // The folder row.

@@ -11,7 +11,7 @@
 namespace vs::ui {
 
 void frame_slider(ExplorerState& st) {
-    const int frames = st.scene.volume.data ? st.scene.volume.data->frame_count() : 1;
+    const int frames = st.volume ? st.volume->frame_count() : 1;
     if (frames <= 1) return;
     // The dragged value lives in ImGui's storage, so the slider follows the cursor while the
     // open frame stays what was read.
@@ -24,7 +24,6 @@ void frame_slider(ExplorerState& st) {
     if (ImGui::IsItemDeactivatedAfterEdit() && frame != st.scene.volume.frame) {
         VolumeSettings v = st.scene.volume;
         v.frame = frame;
-        v.data.reset();
         st.requested_volume = VolumeRequest{std::move(v), "frame " + std::to_string(frame)};
     }
     storage->SetInt(dragged, ImGui::IsItemActive()   ? frame

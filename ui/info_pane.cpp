@@ -76,7 +76,6 @@ bool triple_field_row(const char* name, const char* id, glm::dvec3& value, const
 
 // The file read again with corrected geometry (the reload keeps maps and carries the seeds).
 void request_geometry(ExplorerState& st, VolumeSettings v, std::string label) {
-    v.data.reset();
     st.requested_volume = VolumeRequest{std::move(v), std::move(label)};
 }
 
@@ -118,7 +117,7 @@ void orientation_controls(ExplorerState& st, const Volume& v) {
 bool info_pane(ExplorerState& st) {
     if (!ImGui::CollapsingHeader("Information", ImGuiTreeNodeFlags_DefaultOpen)) return false;
     const Scene& s = st.scene;
-    const Volume& v = *s.volume.data;
+    const Volume& v = *st.volume;
     const VolumeFacts& f = volume_facts(v);
     const PhysicalSpace& space = v.physical_space();
     if (ImGui::BeginTable("##info", 2, ImGuiTableFlags_SizingStretchProp)) {

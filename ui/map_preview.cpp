@@ -7,8 +7,7 @@
 
 namespace vs::ui {
 
-void draw_map_preview(ImDrawList* draw, ImVec2 min, ImVec2 max, const Scene& scene) {
-    const ValueRange range = scene.volume.data->range();
+void draw_map_preview(ImDrawList* draw, ImVec2 min, ImVec2 max, const Scene& scene, const ValueRange& range) {
     const ColourFunction colour(scene.colour_map, range);
     const OpacityFunction opacity(scene.opacity_map, range);
     const float w = max.x - min.x, h = max.y - min.y;

@@ -7,7 +7,7 @@ namespace vs::ui {
 
 bool MapsPane::draw(ExplorerState& st) {
     Scene& scene = st.scene;
-    const Volume& v = *scene.volume.data;
+    const Volume& v = *st.volume;
     bool changed = false;
     if (ImGui::BeginTable("##maps", 2, ImGuiTableFlags_Resizable | ImGuiTableFlags_BordersInnerV)) {
         ImGui::TableNextColumn();

@@ -12,9 +12,9 @@ void menu_bar(Explorer& ex) {
     if (!ImGui::BeginMenuBar()) return;
     if (ImGui::BeginMenu("File")) {
         if (ImGui::MenuItem("Open...", "Ctrl+O")) ex.show_open_dialog();
-        if (ImGui::MenuItem("Save", "Ctrl+S", false, bool(st.scene.volume.data))) ex.save();
-        if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S", false, bool(st.scene.volume.data))) ex.ask_save_as();
-        if (ImGui::MenuItem("Export image", "Ctrl+E", false, bool(st.scene.volume.data))) ex.export_image(st.export_path);
+        if (ImGui::MenuItem("Save", "Ctrl+S", false, bool(st.volume))) ex.save();
+        if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S", false, bool(st.volume))) ex.ask_save_as();
+        if (ImGui::MenuItem("Export image", "Ctrl+E", false, bool(st.volume))) ex.export_image(st.export_path);
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Edit")) {

@@ -55,6 +55,6 @@ void record_rect(ExplorerState& state, const char* name, ImVec2 min, ImVec2 max)
 
 // The colour map as a gradient bar and the opacity map as a curve, in [min, max] (Show Mapping
 // over the render view, and the read-only maps).
-void draw_map_preview(ImDrawList* draw, ImVec2 min, ImVec2 max, const Scene& scene);
+void draw_map_preview(ImDrawList* draw, ImVec2 min, ImVec2 max, const Scene& scene, const ValueRange& range);
 
 }  // namespace vs::ui

@@ -57,7 +57,7 @@ glm::dvec2 to_image(ImVec2 p, ImVec2 min, ImVec2 size, const Scene& s) {
 
 void draw_seeds(ImDrawList* draw, const ExplorerState& st, ImVec2 min, ImVec2 size) {
     const Scene& s = st.scene;
-    const Camera cam = world_camera(s.camera, s.image.width, s.image.height, *s.volume.data);
+    const Camera cam = world_camera(s.camera, s.image.width, s.image.height, *st.volume);
     const float k = size.y / float(s.image.height);
     draw->PushClipRect(min, ImVec2(min.x + size.x, min.y + size.y), true);
     for (int i = 0; i < int(s.matte.seeds.size()); ++i) {
@@ -103,7 +103,7 @@ bool render_view(ExplorerState& st, const ImageTexture& texture) {
         draw->AddRectFilled(min, max, IM_COL32(20, 20, 24, 255));
 
     const ImGuiIO& io = ImGui::GetIO();
-    const Box box = world_box(*s.volume.data);  // the camera is in world space
+    const Box box = world_box(*st.volume);  // the camera is in world space
     const CameraSettings before = resolve_camera(s.camera, box);
     CameraSettings cam = before;
     bool changed = view_changed;
@@ -134,9 +134,9 @@ bool render_view(ExplorerState& st, const ImageTexture& texture) {
     if ((ctrl_drag && selected_seed(s, st.seeds)) || ctrl_click) {
         const glm::dvec2 at = to_image(ctrl_click ? io.MouseClickedPos[0] : io.MousePos, min, size, s);
         try {
-            if (const auto p = pick_displayed_surface(s, at.x, at.y)) {
+            if (const auto p = pick_displayed_surface(s, st.volume, at.x, at.y)) {
                 if (ctrl_click) {
-                    apply_first_seed_defaults(s, st.seeds);
+                    apply_first_seed_defaults(s, *st.volume, st.seeds);
                     add_seed(s, st.seeds, *p);
                     st.say("Planted seed " + std::to_string(st.seeds.selected + 1) + " on the surface.", false);
                 } else {
@@ -158,22 +158,23 @@ bool render_view(ExplorerState& st, const ImageTexture& texture) {
             changed = true;
         }
     }
-    if (st.show_slice_plane && st.slicer.placed) draw_slice_plane(draw, s, st.slicer.plane, min, size);
+    if (st.show_slice_plane && st.slicer.placed) draw_slice_plane(draw, s, *st.volume, st.slicer.plane, min, size);
     draw_seeds(draw, st, min, size);
     {
         const Camera view(s.camera, s.image.width, s.image.height, box);
         const float r = std::min(36.0f, 0.1f * size.y);
         draw_orientation_marker(draw, ImVec2(min.x + r * 1.5f, max.y - r * 1.5f), r, view,
-                                s.volume.data->physical_space().anatomical);
+                                st.volume->physical_space().anatomical);
         draw_scale_bar(draw, min, max, view.pixel_size_at(*resolve_camera(s.camera, box).target) * s.image.height / size.y);
         if (hovered && !active) {
-            const auto probe = render_probe(s, to_image(io.MousePos, min, size, s), st.published_version);
-            draw_probe_label(draw, min, max, probe ? probe_text(*s.volume.data, *probe) : "no visible surface here");
+            const auto probe = render_probe(s, st.volume, to_image(io.MousePos, min, size, s), st.published_version);
+            draw_probe_label(draw, min, max, probe ? probe_text(*st.volume, *probe) : "no visible surface here");
         }
     }
     if (st.show_mapping) {
         const float h = std::min(size.y * 0.3f, 8.0f * ImGui::GetFontSize());
-        draw_map_preview(draw, ImVec2(min.x + 8.0f, max.y - h - 8.0f), ImVec2(max.x - 8.0f, max.y - 8.0f), s);
+        draw_map_preview(draw, ImVec2(min.x + 8.0f, max.y - h - 8.0f), ImVec2(max.x - 8.0f, max.y - 8.0f), s,
+                         st.volume->range());
     }
     ImGui::SetCursorScreenPos(ImVec2(cursor.x, max.y + ImGui::GetStyle().ItemSpacing.y));
     hud_line(st);

@@ -90,11 +90,11 @@ void draw_edge_labels(ImDrawList* draw, const SlicePlane& plane, ImVec2 min, ImV
 
 bool slicer_view(ExplorerState& st, SliceDisplay& display, double now) {
     const Scene& scene = st.scene;
-    const Volume& volume = *scene.volume.data;
+    const Volume& volume = *st.volume;
     SlicerState& sl = st.slicer;
     slicer_toolbar(st);
     if (!sl.placed) {
-        sl.plane = slicer_plane(scene, sl.look.orientation);
+        sl.plane = slicer_plane(scene, volume, sl.look.orientation);
         sl.placed = true;
         sl.resample = true;
     }
@@ -139,7 +139,7 @@ bool slicer_view(ExplorerState& st, SliceDisplay& display, double now) {
         const glm::dvec2 at = local(io.MouseClickedPos[0], origin);
         const glm::dvec3 p = slice_point(sl.plane, at.x, at.y, w, h);
         if (inside_volume(volume, p)) {
-            apply_first_seed_defaults(st.scene, st.seeds);
+            apply_first_seed_defaults(st.scene, *st.volume, st.seeds);
             add_seed(st.scene, st.seeds, p);
             st.say("Planted seed " + std::to_string(st.seeds.selected + 1) + ".", false);
             changed = true;

@@ -40,7 +40,7 @@ bool view_buttons(ExplorerState& st) {
         record_rect(st, (std::string("view ") + standard_view_letter(v)).c_str());
         const std::string tip = std::string("View from ") + standard_view_name(v) + " (shift+" +
                                 standard_view_letter(v) + ")." +
-                                (st.scene.volume.data->physical_space().anatomical
+                                (st.volume->physical_space().anatomical
                                      ? ""
                                      : "\nThis file states no patient orientation: the grid's axes are taken as LPS.");
         tooltip(tip.c_str());
@@ -69,7 +69,7 @@ bool standard_view_keys(ExplorerState& st) {
 void slicer_toolbar(ExplorerState& st) {
     SlicerState& sl = st.slicer;
     SlicerLook& look = sl.look;
-    const Volume& v = *st.scene.volume.data;
+    const Volume& v = *st.volume;
     static const char* names[] = {"Axial", "Coronal", "Sagittal", "View"};
     static const char* tips[] = {"Axial plane through the data centre, seen from the feet (patient left on the right).",
                                  "Coronal plane through the data centre, seen from the front.",

@@ -8,7 +8,7 @@
 namespace vs::bench {
 
 MemoryRow measure_memory(const BenchScene& b) {
-    const Volume& volume = *b.scene.volume.data;
+    const Volume& volume = *b.volume;
     MemoryRow row;
     row.scene = b.name;
     row.voxels = volume.voxel_count();

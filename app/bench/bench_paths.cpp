@@ -44,13 +44,13 @@ std::vector<PathRow> measure_paths(const BenchScene& b, int size, const Repeats&
             toggle_camera(s, base);
             s.opacity_map.explicit_points() = *base.opacity_map.points();
             const CancelToken never;
-            render(s, caches, never);
-            reveal_bone(s, base);
+            render(s, b.volume, caches, never);
+            reveal_bone(s, base, *b.volume);
         };
         scene.render.progressive = measure == "first_level";
         scene.render.cache = measure != "drag_uncached";
         const std::string what = b.name + " " + std::to_string(size) + "^2 " + measure;
-        const Timing t = time_renders(what, scene, caches, edit, m.path, repeats);
+        const Timing t = time_renders(what, scene, b.volume, caches, edit, m.path, repeats);
         PathRow row{b.name, size, size, measure, m.path};
         row.ms = summarize(measure == "first_level" ? t.first_level_ms : t.ms);
         row.cpu = summarize(t.cpu_ms);

@@ -12,7 +12,7 @@ namespace vs::bench {
 namespace {
 
 // Maps, lighting, camera and seed shared by every bench scene; volume-specific maps come after.
-void set_common(Scene& s) {
+void set_common(Scene& s, const Volume& volume) {
     s.image.background = {0, 0, 0};
     s.sampling = {0.5, 16, GradientMethod::central};
     // Depth cue off: VTK has none, and the comparison should be the same work.
@@ -26,7 +26,7 @@ void set_common(Scene& s) {
 
     // The camera of the default scene, written out in full (target and height resolved) so the
     // VTK script renders exactly this view.
-    const Box box = data_box(*s.volume.data);
+    const Box box = data_box(volume);
     s.camera.projection = Projection::orthographic;
     s.camera.eye_dir = glm::normalize(glm::dvec3(0.45, -1.0, 0.25));
     s.camera.up = {0.0, 0.0, 1.0};
@@ -71,26 +71,26 @@ bool same_colour(const Scene& a, const Scene& b) {
 }  // namespace
 
 BenchScene make_phantom_scene(const std::string& name, const std::string& phantom, glm::ivec3 size) {
-    BenchScene b{name, Scene{}};
+    BenchScene b{name, Scene{}, nullptr};
     b.scene.volume.phantom = phantom;
     b.scene.volume.size = size;
-    load_scene_volume(b.scene);
-    set_common(b.scene);
+    b.volume = load_scene_volume(b.scene);
+    set_common(b.scene, *b.volume);
     set_maps_for(b.scene, phantom);
     return b;
 }
 
 std::optional<BenchScene> load_file_scene(const std::string& name, const std::string& path,
                                           std::string& why_not) {
-    BenchScene b{name, Scene{}};
+    BenchScene b{name, Scene{}, nullptr};
     b.scene.volume.path = path;
     try {
-        load_scene_volume(b.scene);
+        b.volume = load_scene_volume(b.scene);
     } catch (const std::exception& e) {
         why_not = e.what();
         return std::nullopt;
     }
-    set_common(b.scene);
+    set_common(b.scene, *b.volume);
     set_maps_for(b.scene, "ct");
     return b;
 }
@@ -128,10 +128,10 @@ void toggle_seed(Scene& s, const Scene& base) {
     seed.position = seed.position == b.position ? b.position + glm::dvec3(0.25 * b.radius, 0, 0) : b.position;
 }
 
-void reveal_bone(Scene& s, const Scene& base) {
+void reveal_bone(Scene& s, const Scene& base, const Volume& volume) {
     OpacityPoints& points = s.opacity_map.explicit_points();
     points = *base.opacity_map.points();
-    if (base.volume.data->range().span() <= 1.5) {
+    if (volume.range().span() <= 1.5) {
         // Marschner-Lobb: the shell made transparent, and a band of high values it hid shown.
         points = {{0.0, 0.0}, {0.7, 0.0}, {0.8, 0.4}, {0.9, 0.0}, {1.0, 0.0}};
         return;

@@ -5,12 +5,14 @@
 #include <string>
 
 #include "core/scene/scene.h"
+#include "core/volume/volume.h"
 
 namespace vs::bench {
 
 struct BenchScene {
     std::string name;  // e.g. "marschner-lobb-256", used in tables and file names
-    Scene scene;       // volume loaded; the base state every edit toggles away from and back to
+    Scene scene;       // the base state every edit toggles away from and back to
+    VolumePtr volume;  // the volume scene.volume names
 };
 
 // A built-in phantom at `size` with maps that show its structure.
@@ -31,7 +33,7 @@ void toggle_seed(Scene& s, const Scene& base);     // the seed moved by a quarte
 // True when the colour and opacity maps are those of `base` (the reference's maps).
 // The reveal edit: material in front of the bone (or, on Marschner-Lobb, the shell) made
 // transparent, and on Marschner-Lobb a band of values hidden until now shown.
-void reveal_bone(Scene& s, const Scene& base);
+void reveal_bone(Scene& s, const Scene& base, const Volume& volume);
 bool maps_at_base(const Scene& s, const Scene& base);
 
 }  // namespace vs::bench

@@ -19,7 +19,7 @@ std::vector<SweepRow> run_sweep(const BenchScene& b, int size, const SweepGrid& 
         Scene ref_scene = base;
         ref_scene.sampling.gradient = gradient;
         ref_scene.render.reference = true;
-        const RenderResult ref = render_once(ref_scene);
+        const RenderResult ref = render_once(ref_scene, b.volume);
         std::printf("  reference %s %dx%d %s: %.0f ms\n", b.name.c_str(), size, size, gradient_name(gradient), ref.stats.ms);
         std::fflush(stdout);
         const std::string against = std::string("reference mode (") + gradient_name(gradient) + ")";
@@ -42,7 +42,7 @@ std::vector<SweepRow> run_sweep(const BenchScene& b, int size, const SweepGrid& 
                     s.render.ert = ert;
                     s.render.cache = false;
                     Image last;
-                    const Timing t = time_renders("sweep fresh", s, caches, [](Scene&) {}, RenderPath::fresh, repeats,
+                    const Timing t = time_renders("sweep fresh", s, b.volume, caches, [](Scene&) {}, RenderPath::fresh, repeats,
                                                   [&](const Scene&, const RenderResult& r) { last = r.image; });
                     const ImageError e = compare_images(last, ref.image);
                     rows.push_back({b.name, renderer, RenderPath::fresh, size, step, 0, gradient_name(gradient), ert,
@@ -51,20 +51,20 @@ std::vector<SweepRow> run_sweep(const BenchScene& b, int size, const SweepGrid& 
                 for (const int bits : grid.bits) {
                     Scene s = at_step(step);
                     s.sampling.value_bits = bits;
-                    time_renders("sweep cache fill", s, caches, [](Scene&) {}, RenderPath::fresh, Repeats{0, 1, 1, 0.0});
+                    time_renders("sweep cache fill", s, b.volume, caches, [](Scene&) {}, RenderPath::fresh, Repeats{0, 1, 1, 0.0});
                     for (const double ert : grid.erts) {
                         s.render.ert = ert;
                         Image at_base;
                         // Opacity edits alternate away from and back to the reference's maps; the
                         // error is that of a re-composite at the reference's maps.
                         const Timing t = time_renders(
-                            "sweep recomposite", s, caches, [&](Scene& x) { toggle_opacity(x, base); }, RenderPath::recomposite,
+                            "sweep recomposite", s, b.volume, caches, [&](Scene& x) { toggle_opacity(x, base); }, RenderPath::recomposite,
                             repeats, [&](const Scene& x, const RenderResult& r) {
                                 if (maps_at_base(x, base)) at_base = r.image;
                             });
                         if (at_base.pixels.empty()) {  // an odd run count ended away from the base maps
                             toggle_opacity(s, base);
-                            at_base = render(s, caches, CancelToken{}).image;
+                            at_base = render(s, b.volume, caches, CancelToken{}).image;
                         }
                         const ImageError e = compare_images(at_base, ref.image);
                         rows.push_back({b.name, renderer, RenderPath::recomposite, size, step, bits, gradient_name(gradient), ert,

@@ -29,8 +29,8 @@ double process_cpu_ms() {
 
 }  // namespace
 
-Timing time_renders(const std::string& what, Scene& scene, RenderCaches& caches, const Edit& edit,
-                    RenderPath expected_path, const Repeats& repeats, const Observe& observe) {
+Timing time_renders(const std::string& what, Scene& scene, const VolumePtr& volume, RenderCaches& caches,
+                    const Edit& edit, RenderPath expected_path, const Repeats& repeats, const Observe& observe) {
     using Clock = std::chrono::steady_clock;
     const CancelToken never;
     Timing t;
@@ -43,7 +43,7 @@ Timing time_renders(const std::string& what, Scene& scene, RenderCaches& caches,
         edit(scene);
         const double cpu_start = process_cpu_ms();
         const auto start = Clock::now();
-        RenderResult r = render(scene, caches, never);
+        RenderResult r = render(scene, volume, caches, never);
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
         const double cpu = process_cpu_ms() - cpu_start;
         if (r.stats.path != expected_path)

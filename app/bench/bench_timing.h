@@ -42,9 +42,9 @@ using Edit = std::function<void(Scene&)>;
 // Called after every render (warm-up included) with the scene it rendered and the result.
 using Observe = std::function<void(const Scene&, const RenderResult&)>;
 
-// Applies `edit` then renders, warm-up plus counted runs, all with the same caches. Throws
+// Applies `edit` then renders `scene` over `volume`, warm-up plus counted runs, all with the same caches. Throws
 // PathMismatch naming `what` if any render reports another path than `expected_path`.
-Timing time_renders(const std::string& what, Scene& scene, RenderCaches& caches, const Edit& edit,
-                    RenderPath expected_path, const Repeats& repeats, const Observe& observe = {});
+Timing time_renders(const std::string& what, Scene& scene, const VolumePtr& volume, RenderCaches& caches,
+                    const Edit& edit, RenderPath expected_path, const Repeats& repeats, const Observe& observe = {});
 
 }  // namespace vs::bench

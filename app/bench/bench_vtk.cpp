@@ -51,7 +51,7 @@ bool VtkRunner::available(std::string& why_not) {
 std::string VtkRunner::raw_file(const BenchScene& b) {
     const std::string path = o_.work_dir + "/" + b.name + ".f32.raw";
     if (!fs::exists(path)) {
-        const std::vector<float> v = b.scene.volume.data->voxels().to_floats();
+        const std::vector<float> v = b.volume->voxels().to_floats();
         std::ofstream out(path, std::ios::binary);
         out.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size() * sizeof(float)));
         if (!out) throw std::runtime_error("cannot write " + path);
@@ -61,7 +61,7 @@ std::string VtkRunner::raw_file(const BenchScene& b) {
 
 json VtkRunner::run(const BenchScene& b, json request) {
     const Scene& s = b.scene;
-    const Volume& vol = *s.volume.data;
+    const Volume& vol = *b.volume;
     Scene moved = s, edited = s;
     toggle_camera(moved, s);
     toggle_opacity(edited, s);

@@ -5,16 +5,16 @@
 
 namespace vs {
 
-SampleKey sample_key(const Scene& s) {
-    SampleKey key{s.volume.data ? s.volume.data->id() : 0, s.image.width, s.image.height, s.camera, s.sampling,
+SampleKey sample_key(const Scene& s, const Volume& volume) {
+    SampleKey key{volume.id(), s.image.width, s.image.height, s.camera, s.sampling,
                   s.lighting, s.render.reference};
     key.sampling.preintegrated = false;
     key.sampling.bricks = BrickLayout::off;  // where voxels are read, never what a sample is
     return key;
 }
 
-CompositeKey composite_key(const Scene& s) {
-    const ValueRange range = s.volume.data ? s.volume.data->range() : ValueRange{};
+CompositeKey composite_key(const Scene& s, const Volume& volume) {
+    const ValueRange range = volume.range();
     CompositeKey key{resolved_keys(s.colour_map, range), s.colour_map.space,
                      resolved_points(s.opacity_map, range), s.opacity_map.interpolation,
                      s.matte, s.cut, s.image.background, s.render.ert};

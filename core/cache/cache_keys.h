@@ -7,6 +7,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/scene/scene.h"
+#include "core/volume/volume.h"
 
 namespace vs {
 
@@ -54,8 +55,8 @@ struct CompositeTablesKey {
     bool operator==(const CompositeTablesKey&) const = default;
 };
 
-SampleKey sample_key(const Scene& scene);
-// Presets and templates resolve against the loaded volume's range (an empty one without it).
-CompositeKey composite_key(const Scene& scene);
+SampleKey sample_key(const Scene& scene, const Volume& volume);
+// Presets and templates resolve against the volume's range.
+CompositeKey composite_key(const Scene& scene, const Volume& volume);
 
 }  // namespace vs

@@ -5,9 +5,9 @@
 
 namespace vs {
 
-std::unique_ptr<RenderSetup> make_render_setup(const Scene& scene) {
-    if (!scene.volume.data) throw std::logic_error("make_render_setup: the scene has no volume");
-    const Volume& v = *scene.volume.data;
+std::unique_ptr<RenderSetup> make_render_setup(const Scene& scene, VolumePtr volume) {
+    if (!volume) throw std::logic_error("make_render_setup: no volume");
+    const Volume& v = *volume;
     const Box box = data_box(v);
     const double dt0 = v.voxel_step();
     const ValueRange range = v.range();
@@ -34,7 +34,7 @@ std::unique_ptr<RenderSetup> make_render_setup(const Scene& scene) {
     ClassificationTable table(colour, opacity, range);
     const bool reference = scene.render.reference;
     return std::unique_ptr<RenderSetup>(new RenderSetup{
-        &scene, scene.volume.data, box, camera, shader, std::move(matte),
+        &scene, std::move(volume), box, camera, shader, std::move(matte),
         std::move(colour), std::move(opacity), std::move(table), v.spacing(), dt0,
         (reference ? 1.0 / 16.0 : scene.sampling.step) * dt0, reference ? 0.0 : scene.render.ert,
         reference, scene.sampling.preintegrated && !reference});

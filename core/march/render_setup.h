@@ -40,7 +40,7 @@ struct RenderSetup {
     }
 };
 
-// Builds the setup; the scene must have passed validate_scene and hold its volume.
-std::unique_ptr<RenderSetup> make_render_setup(const Scene& scene);
+// Builds the setup for `scene` over `volume`; the scene must have passed validate_scene.
+std::unique_ptr<RenderSetup> make_render_setup(const Scene& scene, VolumePtr volume);
 
 }  // namespace vs

@@ -44,7 +44,7 @@ void fill_pass(Frame& f, Image& image, RenderStats& st, const SampleKey& key) {
         f.run(image, f.full(), st, uncached);
         return;
     }
-    cache.allocate(rays, w, f.height(), stride, f.scene.sampling.value_bits, f.scene.volume.data->range(),
+    cache.allocate(rays, w, f.height(), stride, f.scene.sampling.value_bits, f.volume.range(),
                    f.setup->shader.max_shade());
     f.bind_chunk_composites();
     f.prepare_cached_walks();

@@ -12,18 +12,18 @@ void Counters::report(RenderStats& st) const {
     }
 }
 
-Frame::Frame(const Scene& s, RenderCachesImpl& c, const CancelToken& cancel_token, const LevelCallback& level,
+Frame::Frame(const Scene& s, const VolumePtr& v, RenderCachesImpl& c, const CancelToken& cancel_token, const LevelCallback& level,
              const RenderPolicy& policy)
-    : scene(s), caches(c), cancel(cancel_token), on_level(level), use_cache(s.render.cache && policy.use_cache),
-      start(RenderClock::now()), setup(make_render_setup(s)), grad(c.gradient(*s.volume.data, s.sampling.gradient, s.sampling.gradient_storage, s.sampling.bricks)),
+    : scene(s), volume(*v), caches(c), cancel(cancel_token), on_level(level), use_cache(s.render.cache && policy.use_cache),
+      start(RenderClock::now()), setup(make_render_setup(s, v)), grad(c.gradient(*v, s.sampling.gradient, s.sampling.gradient_storage, s.sampling.bricks)),
       background(s.image.background) {}
 
 void Frame::prepare_skip_grid() {
-    skip = std::make_unique<SkipGrid>(caches.block_ranges(*scene.volume.data), setup->table, setup->spacing);
+    skip = std::make_unique<SkipGrid>(caches.block_ranges(volume), setup->table, setup->spacing);
 }
 
 void Frame::prepare_cached_walks() {
-    ranges = &caches.block_ranges(*scene.volume.data);
+    ranges = &caches.block_ranges(volume);
     // Only with the matte on can a later render be an overlay, which is what the prefixes serve.
     if (setup->matte.active && scene.render.overlay) caches.samples.keep_ray_prefixes();
     if (caches.samples.stride != 1) prepare_skip_grid();

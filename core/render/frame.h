@@ -46,10 +46,11 @@ private:
 
 struct Frame {
     // Builds the render setup, and the gradient volume if the caches do not hold it yet.
-    Frame(const Scene& scene, RenderCachesImpl& caches, const CancelToken& cancel, const LevelCallback& on_level,
+    Frame(const Scene& scene, const VolumePtr& volume, RenderCachesImpl& caches, const CancelToken& cancel, const LevelCallback& on_level,
           const RenderPolicy& policy);
 
     const Scene& scene;
+    const Volume& volume;
     RenderCachesImpl& caches;
     const CancelToken& cancel;
     const LevelCallback& on_level;

@@ -3,7 +3,9 @@
 
 namespace vs {
 
-FrameKeys frame_keys(const Scene& scene) { return {sample_key(scene), composite_key(scene)}; }
+FrameKeys frame_keys(const Scene& scene, const Volume& volume) {
+    return {sample_key(scene, volume), composite_key(scene, volume)};
+}
 
 RenderPath choose_path(const Scene& scene, bool use_cache, const SampleKey* cached, const LastFrame& last,
                        const FrameKeys& now) {

@@ -15,7 +15,7 @@ struct FrameKeys {
     SampleKey samples;
     CompositeKey composite;
 };
-FrameKeys frame_keys(const Scene& scene);
+FrameKeys frame_keys(const Scene& scene, const Volume& volume);
 
 // The last finished composite, for overlays: valid while its sample cache and composite key
 // still hold; `seeds` are the seeds it was composited with.

@@ -29,15 +29,16 @@ std::optional<glm::dvec3> walk_ray(const RenderSetup& s, double x, double y, Sto
 
 }  // namespace
 
-std::optional<glm::dvec3> pick_surface(const Scene& scene, double x, double y, double threshold) {
-    const std::unique_ptr<RenderSetup> setup = make_render_setup(scene);
+std::optional<glm::dvec3> pick_surface(const Scene& scene, const VolumePtr& volume, double x, double y,
+                                        double threshold) {
+    const std::unique_ptr<RenderSetup> setup = make_render_setup(scene, volume);
     const float stop = float(1.0 - threshold);
     return walk_ray(*setup, x, y, [&](float trans) { return trans <= stop; });
 }
 
-std::optional<glm::dvec3> pick_displayed_surface(const Scene& scene, double x, double y, double fraction,
-                                                 double min_alpha) {
-    const std::unique_ptr<RenderSetup> setup = make_render_setup(scene);
+std::optional<glm::dvec3> pick_displayed_surface(const Scene& scene, const VolumePtr& volume, double x, double y,
+                                                 double fraction, double min_alpha) {
+    const std::unique_ptr<RenderSetup> setup = make_render_setup(scene, volume);
     float final_trans = 1.0f;
     walk_ray(*setup, x, y, [&](float trans) {
         final_trans = trans;

@@ -6,6 +6,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/scene/scene.h"
+#include "core/volume/volume.h"
 
 namespace vs {
 
@@ -13,13 +14,14 @@ namespace vs {
 // pixel (i, j) is (i + 0.5, j + 0.5)) where the accumulated opacity reaches `threshold`, with the
 // scene's maps and matte exactly as the renderer composites them; nullopt when the ray leaves
 // the volume first. The point is in world space (core/README.md, Coordinates). The scene must
-// be valid and hold its volume.
-std::optional<glm::dvec3> pick_surface(const Scene& scene, double x, double y, double threshold = 0.5);
+// be valid and `volume` the one its settings name.
+std::optional<glm::dvec3> pick_surface(const Scene& scene, const VolumePtr& volume, double x, double y,
+                                        double threshold = 0.5);
 
 // The surface the pixel displays: the first sample where the accumulated opacity reaches
 // `fraction` of the opacity the ray ends with, so a surface the matte dims (mn small) is still
 // found; nullopt when the pixel's final opacity is below `min_alpha` (nothing visible there).
-std::optional<glm::dvec3> pick_displayed_surface(const Scene& scene, double x, double y, double fraction = 0.5,
-                                                 double min_alpha = 0.02);
+std::optional<glm::dvec3> pick_displayed_surface(const Scene& scene, const VolumePtr& volume, double x, double y,
+                                                 double fraction = 0.5, double min_alpha = 0.02);
 
 }  // namespace vs

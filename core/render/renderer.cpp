@@ -46,7 +46,7 @@ RenderResult run_frame(Frame& f) {
     RenderResult result;
     RenderStats& st = result.stats;
     RenderCachesImpl& caches = f.caches;
-    const FrameKeys now = frame_keys(f.scene);
+    const FrameKeys now = frame_keys(f.scene, f.volume);
     st.path = choose_path(f.scene, f.use_cache, caches.samples.complete ? &caches.samples.key : nullptr,
                           caches.last, now);
     if (st.path == RenderPath::reference) {
@@ -74,13 +74,13 @@ RenderResult run_frame(Frame& f) {
 
 }  // namespace
 
-RenderResult render(const Scene& scene, RenderCaches& caches, const CancelToken& cancel,
+RenderResult render(const Scene& scene, const VolumePtr& volume, RenderCaches& caches, const CancelToken& cancel,
                     const LevelCallback& on_level, const RenderPolicy& policy) {
     validate_scene(scene);
-    if (!scene.volume.data) throw SceneError("scene key \"volume\": no volume is loaded");
+    if (!volume) throw SceneError("scene key \"volume\": no volume is loaded");
     RenderCachesImpl& impl = caches.impl();
     try {
-        Frame frame(scene, impl, cancel, on_level, policy);
+        Frame frame(scene, volume, impl, cancel, on_level, policy);
         return run_frame(frame);
     } catch (...) {
         // Cancelled or failed: the previous image may be half painted by an overlay, and a
@@ -91,10 +91,10 @@ RenderResult render(const Scene& scene, RenderCaches& caches, const CancelToken&
     }
 }
 
-RenderResult render_once(const Scene& scene) {
+RenderResult render_once(const Scene& scene, const VolumePtr& volume) {
     RenderCaches caches;
     CancelToken never;
-    return render(scene, caches, never);
+    return render(scene, volume, caches, never);
 }
 
 }  // namespace vs

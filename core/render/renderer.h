@@ -9,6 +9,7 @@
 #include "core/render/render_types.h"
 #include "core/scene/scene.h"
 #include "core/util/cancel.h"
+#include "core/volume/volume.h"
 
 namespace vs {
 
@@ -29,18 +30,19 @@ public:
 
 private:
     // What the caches hold, and when it is valid, is the renderer's business alone.
-    friend RenderResult render(const Scene&, RenderCaches&, const CancelToken&, const LevelCallback&,
+    friend RenderResult render(const Scene&, const VolumePtr&, RenderCaches&, const CancelToken&, const LevelCallback&,
                                const RenderPolicy&);
     RenderCachesImpl& impl() { return *impl_; }
     std::unique_ptr<RenderCachesImpl> impl_;
 };
 
-// Renders `scene` (validated, volume loaded). Throws RenderCancelled when `cancel` fires, and
-// SceneError for a scene that fails validation.
-RenderResult render(const Scene& scene, RenderCaches& caches, const CancelToken& cancel,
+// Renders `scene` over `volume`, the volume its settings name (load_scene_volume). Throws
+// RenderCancelled when `cancel` fires, and SceneError for a scene that fails validation or a
+// null volume.
+RenderResult render(const Scene& scene, const VolumePtr& volume, RenderCaches& caches, const CancelToken& cancel,
                     const LevelCallback& on_level = {}, const RenderPolicy& policy = {});
 
 // Convenience for tests and tools: a one-off render with fresh caches.
-RenderResult render_once(const Scene& scene);
+RenderResult render_once(const Scene& scene, const VolumePtr& volume);
 
 }  // namespace vs

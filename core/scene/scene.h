@@ -1,4 +1,5 @@
 // The scene: every parameter of a rendering, as plain data shared by the CLI, explorer and tests.
+// It describes the volume and never holds it: the loaded volume travels beside the scene.
 #pragma once
 
 #include <array>
@@ -30,7 +31,9 @@ struct VolumeSettings {
     // The grid axes' anatomical directions, "LPS", "LPI", "RAS"... ("to" letters, as --info
     // prints them), for files that state none or state it wrongly; "": the file's own.
     std::string orientation;
-    VolumePtr data;                   // the loaded volume (not serialised)
+    // Two settings that compare equal name the same voxels in the same place: a volume loaded
+    // for one serves the other.
+    bool operator==(const VolumeSettings&) const = default;
 };
 
 struct ImageSettings {

@@ -47,4 +47,13 @@ std::vector<SequenceStep> read_sequence_steps(const json& sequence, const json& 
     return steps;
 }
 
+std::vector<VolumePtr> step_volumes(const Scene& scene, const VolumePtr& volume, const std::vector<SequenceStep>& steps,
+                                    const std::function<VolumePtr(const Scene&)>& load) {
+    std::vector<VolumePtr> volumes;
+    volumes.reserve(steps.size());
+    for (const SequenceStep& step : steps)
+        volumes.push_back(step.scene.volume == scene.volume ? volume : load(step.scene));
+    return volumes;
+}
+
 }  // namespace vs

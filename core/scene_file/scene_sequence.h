@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/scene/scene.h"
+#include "core/volume/volume.h"
 
 namespace vs {
 
@@ -24,5 +25,11 @@ struct SequenceStep {
 std::vector<SequenceStep> read_sequence_steps(const nlohmann::json& sequence, const nlohmann::json& scene_json,
                                               const std::string& base_dir,
                                               const std::function<void(Scene&)>& adjust = {});
+
+// The volume each step renders: `volume`, loaded for `scene`, wherever the step's volume
+// settings equal the scene's (so a camera sweep never reloads), else what `load` gives for the
+// step's scene.
+std::vector<VolumePtr> step_volumes(const Scene& scene, const VolumePtr& volume, const std::vector<SequenceStep>& steps,
+                                    const std::function<VolumePtr(const Scene&)>& load);
 
 }  // namespace vs

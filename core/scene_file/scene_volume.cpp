@@ -24,8 +24,8 @@ VolumePtr with_overrides(VolumePtr phantom, const LoadOptions& o) {
 
 }  // namespace
 
-void load_scene_volume(Scene& scene, const LoadOptions& options) {
-    VolumeSettings& v = scene.volume;
+VolumePtr load_scene_volume(const Scene& scene, const LoadOptions& options) {
+    const VolumeSettings& v = scene.volume;
     LoadOptions o = options;
     o.spacing = v.spacing;
     o.origin = v.origin;
@@ -33,11 +33,10 @@ void load_scene_volume(Scene& scene, const LoadOptions& options) {
     if (!v.path.empty()) {
         if (!v.raw.empty()) o.raw = parse_raw_layout(v.raw);
         o.frame = v.frame;
-        v.data = load_volume(v.path, o);
-        return;
+        return load_volume(v.path, o);
     }
     try {
-        v.data = with_overrides(make_phantom(v.phantom, v.size.value_or(glm::ivec3(0)), float(v.value)), o);
+        return with_overrides(make_phantom(v.phantom, v.size.value_or(glm::ivec3(0)), float(v.value)), o);
     } catch (const std::invalid_argument& e) {
         throw SceneError(std::string("scene key \"volume\": ") + e.what());
     } catch (const std::runtime_error& e) {  // too big for this machine's memory

@@ -6,8 +6,15 @@
 
 namespace vs {
 
-// Fills scene.volume.data. Throws VolumeLoadError (file problems) or SceneError (bad phantom).
-void load_scene_volume(Scene& scene, const LoadOptions& options = {});
+// A scene and the volume its settings name, as a load hands them over.
+struct LoadedScene {
+    Scene scene;
+    VolumePtr volume;
+};
+
+// The volume scene.volume names. Throws VolumeLoadError (file problems) or SceneError (bad
+// phantom).
+VolumePtr load_scene_volume(const Scene& scene, const LoadOptions& options = {});
 
 // The scene the CLI and the explorer open with no arguments: the head phantom with maps that
 // show translucent skin over the skull and the vessels.

@@ -43,10 +43,10 @@ TEST(CacheKeys, AColourMapFileChangedOnDiskRecompositesInItsNewColours) {
     const glm::dvec3 red(1, 0, 0), blue(0, 0, 1);
     testing::write_text(dir + "/map.json", paraview_map(red));
     Scene first = load_scene_file(scene_path);
-    load_scene_volume(first);
+    const VolumePtr volume = load_scene_volume(first);
     RenderCaches caches;
     CancelToken never;
-    const RenderResult before = render(first, caches, never);
+    const RenderResult before = render(first, volume, caches, never);
     EXPECT_EQ(before.stats.path, RenderPath::fresh);
     expect_colour(centre(before.image), red);
 
@@ -55,8 +55,7 @@ TEST(CacheKeys, AColourMapFileChangedOnDiskRecompositesInItsNewColours) {
     // Re-imported under the same name: only the file's contents differ.
     ASSERT_EQ(std::get<ColourFileSource>(again.colour_map.source).path,
               std::get<ColourFileSource>(first.colour_map.source).path);
-    again.volume.data = first.volume.data;
-    const RenderResult after = render(again, caches, never);
+    const RenderResult after = render(again, volume, caches, never);
     EXPECT_EQ(after.stats.path, RenderPath::recomposite);
     expect_colour(centre(after.image), blue);
 }
@@ -75,23 +74,23 @@ TEST(CacheKeys, AVolumeFileChangedOnDiskIsSampledAgain) {
     const std::string dir = testing::fresh_dir("cache_keys_volume_file");
     const std::string path = dir + "/ramp_8x8x8_uint8.raw";
     write_ramp_volume(path, false);
-    Scene s = testing::ambient_scene(nullptr, 16, 16);
+    Scene s = testing::ambient_scene(16, 16);
     s.volume.path = path;
     s.colour_map.explicit_keys() = {{0, {0, 0, 0}}, {140, {1, 1, 1}}};
     s.opacity_map = testing::constant_opacity(0.5);
-    load_scene_volume(s);
+    const VolumePtr first = load_scene_volume(s);
     RenderCaches caches;
     CancelToken never;
-    const RenderResult before = render(s, caches, never);
+    const RenderResult before = render(s, first, caches, never);
 
     // Same path, same size, same value range: only the contents tell the two apart.
     write_ramp_volume(path, true);
-    load_scene_volume(s);
-    const RenderResult after = render(s, caches, never);
+    const VolumePtr again = load_scene_volume(s);
+    const RenderResult after = render(s, again, caches, never);
     EXPECT_EQ(after.stats.path, RenderPath::fresh);
     Scene uncached = s;
     uncached.render.cache = false;
-    EXPECT_LE(compare_images(after.image, render_once(uncached).image).max_abs, 1.0 / 255);
+    EXPECT_LE(compare_images(after.image, render_once(uncached, again).image).max_abs, 1.0 / 255);
     EXPECT_GT(compare_images(after.image, before.image).max_abs, 0.1);
 }
 

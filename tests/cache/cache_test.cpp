@@ -13,11 +13,14 @@ namespace vs {
 namespace {
 
 Scene small_head() { return testing::small_head_scene(48); }
+const VolumePtr& head_volume() { return testing::small_head(); }
 
+const VolumePtr& ml_volume() {
+    static const VolumePtr ml = make_marschner_lobb_phantom({33, 33, 33});
+    return ml;
+}
 Scene small_ml() {
     Scene s;
-    static const VolumePtr ml = make_marschner_lobb_phantom({33, 33, 33});
-    s.volume.data = ml;
     s.image.width = s.image.height = 48;
     s.camera.eye_dir = glm::normalize(glm::dvec3(-0.3, -1, 0.5));
     s.matte.enabled = false;
@@ -26,8 +29,7 @@ Scene small_ml() {
 }
 
 // A random edit of the colour and opacity maps across the volume's value range.
-void random_maps(Scene& s, std::mt19937& rng) {
-    const ValueRange r = s.volume.data->range();
+void random_maps(Scene& s, const ValueRange& r, std::mt19937& rng) {
     std::uniform_real_distribution<double> u(0, 1);
     s.colour_map.explicit_keys().clear();
     s.opacity_map.explicit_points().clear();
@@ -39,21 +41,21 @@ void random_maps(Scene& s, std::mt19937& rng) {
 }
 
 // Max abs difference between re-composites and fresh (uncached) renders over `edits` edits.
-double worst_recomposite_error(Scene base, int bits, int edits, std::uint32_t seed) {
+double worst_recomposite_error(Scene base, const VolumePtr& volume, int bits, int edits, std::uint32_t seed) {
     std::mt19937 rng(seed);
     base.sampling.value_bits = bits;
     RenderCaches caches;
     CancelToken never;
-    EXPECT_EQ(render(base, caches, never).stats.path, RenderPath::fresh);
+    EXPECT_EQ(render(base, volume, caches, never).stats.path, RenderPath::fresh);
     double worst = 0.0;
     for (int e = 0; e < edits; ++e) {
         Scene edited = base;
-        random_maps(edited, rng);
-        const RenderResult cached = render(edited, caches, never);
+        random_maps(edited, volume->range(), rng);
+        const RenderResult cached = render(edited, volume, caches, never);
         EXPECT_EQ(cached.stats.path, RenderPath::recomposite) << "edit " << e;
         Scene fresh = edited;
         fresh.render.cache = false;
-        worst = std::max(worst, compare_images(cached.image, render_once(fresh).image).max_abs);
+        worst = std::max(worst, compare_images(cached.image, render_once(fresh, volume).image).max_abs);
     }
     return worst;
 }
@@ -112,8 +114,8 @@ TEST(SampleCache, RayPrefixesTakeMemoryOnlyWhereTheSeedsAre) {
     on.matte.seeds = {{{128, 128, 128}, 30}};
     RenderCaches without, with;
     CancelToken never;
-    render(off, without, never);
-    render(on, with, never);
+    render(off, head_volume(), without, never);
+    render(on, head_volume(), with, never);
     const std::size_t rays = std::size_t(off.image.width) * std::size_t(off.image.height);
     const std::size_t table = with.sample_cache_bytes() - without.sample_cache_bytes();
     EXPECT_GT(table, rays / RayPrefixTable::kRun * sizeof(void*)) << "some ray kept one";
@@ -130,33 +132,33 @@ TEST(SampleCache, ChunkCompositesAreStoredByOverlaysOnly) {
     s.matte.seeds = {{{128, 128, 128}, 30}};
     RenderCaches caches;
     CancelToken never;
-    render(s, caches, never);
+    render(s, head_volume(), caches, never);
     const std::size_t after_fill = caches.sample_cache_bytes();
     s.colour_map.explicit_keys()[1].rgb = {0.5, 0.9, 0.5};
-    ASSERT_EQ(render(s, caches, never).stats.path, RenderPath::recomposite);
+    ASSERT_EQ(render(s, head_volume(), caches, never).stats.path, RenderPath::recomposite);
     EXPECT_EQ(caches.sample_cache_bytes(), after_fill) << "a full re-composite stores no composites";
     s.matte.seeds[0].position.x += 8;
-    ASSERT_EQ(render(s, caches, never).stats.path, RenderPath::overlay);
+    ASSERT_EQ(render(s, head_volume(), caches, never).stats.path, RenderPath::overlay);
     const std::size_t after_overlay = caches.sample_cache_bytes();
     EXPECT_GT(after_overlay, after_fill) << "an overlay stores the composites later overlays reuse";
     s.matte.seeds[0].position.x -= 4;
-    const RenderResult overlay = render(s, caches, never);
+    const RenderResult overlay = render(s, head_volume(), caches, never);
     ASSERT_EQ(overlay.stats.path, RenderPath::overlay);
     RenderCaches other;
     Scene full = s;
     full.render.overlay = false;
-    render(full, other, never);
+    render(full, head_volume(), other, never);
     full.colour_map.explicit_keys()[1].rgb = {0.5, 0.9, 0.6};
-    render(full, other, never);
+    render(full, head_volume(), other, never);
     full.colour_map.explicit_keys()[1].rgb = {0.5, 0.9, 0.5};
-    const RenderResult whole = render(full, other, never);
+    const RenderResult whole = render(full, head_volume(), other, never);
     ASSERT_EQ(whole.stats.path, RenderPath::recomposite);
     EXPECT_EQ(compare_images(overlay.image, whole.image).max_abs, 0.0);
 }
 
 TEST(SampleCache, SixteenBitRecompositeMatchesFreshRenderWithinOneLevel) {
-    EXPECT_LE(worst_recomposite_error(small_head(), 16, 100, 1), 1.0 / 255);
-    EXPECT_LE(worst_recomposite_error(small_ml(), 16, 100, 2), 1.0 / 255);
+    EXPECT_LE(worst_recomposite_error(small_head(), head_volume(), 16, 100, 1), 1.0 / 255);
+    EXPECT_LE(worst_recomposite_error(small_ml(), ml_volume(), 16, 100, 2), 1.0 / 255);
 }
 
 // The smallest depth-cue k the scene accepts still keeps the cached shade within one display
@@ -166,12 +168,12 @@ TEST(SampleCache, SmallestDepthCueKeepsTheCachedShadeExact) {
     s.lighting.k = 0.01;
     RenderCaches caches;
     CancelToken never;
-    render(s, caches, never);
+    render(s, head_volume(), caches, never);
     s.opacity_map.explicit_points() = {{0, 0}, {500, 0}, {800, 0.2}, {1000, 0}, {1600, 0}, {2400, 0.7}};
-    const RenderResult cached = render(s, caches, never);
+    const RenderResult cached = render(s, head_volume(), caches, never);
     ASSERT_EQ(cached.stats.path, RenderPath::recomposite);
     s.render.cache = false;
-    const ImageError e = compare_images(cached.image, render_once(s).image);
+    const ImageError e = compare_images(cached.image, render_once(s, head_volume()).image);
     EXPECT_LE(e.max_abs, 1.0 / 255);
 }
 
@@ -184,8 +186,8 @@ TEST(SampleCache, SmallestDepthCueKeepsTheCachedShadeExact) {
 // quantisation shifts as a block). Stated bound: 20/255 max abs for 8 bits. A broken cache
 // (wrong sample, wrong ray, wrong scale) shows errors of 100/255 and more.
 TEST(SampleCache, EightBitRecompositeErrorIsBounded) {
-    const double head = worst_recomposite_error(small_head(), 8, 50, 3);
-    const double ml = worst_recomposite_error(small_ml(), 8, 50, 4);
+    const double head = worst_recomposite_error(small_head(), head_volume(), 8, 50, 3);
+    const double ml = worst_recomposite_error(small_ml(), ml_volume(), 8, 50, 4);
     std::cout << "8-bit worst max abs: head " << head * 255 << "/255, marschner-lobb " << ml * 255 << "/255\n";
     EXPECT_LE(head, 20.0 / 255);
     EXPECT_LE(ml, 20.0 / 255);
@@ -210,17 +212,19 @@ private:
 };
 
 // Renders `base` (filling the cache), then `changed`, and returns the second path.
-RenderPath path_after_change(const Scene& base, const Scene& changed) {
+// `changed_volume`: the volume `changed` is rendered over.
+RenderPath path_after_change(const Scene& base, const Scene& changed, const VolumePtr& changed_volume = head_volume()) {
     RenderCaches caches;
     CancelToken never;
-    render(base, caches, never);
-    return render(changed, caches, never).stats.path;
+    render(base, head_volume(), caches, never);
+    return render(changed, changed_volume, caches, never).stats.path;
 }
 
 TEST(SampleCache, EveryKeyFieldForcesAFreshRender) {
     const Scene base = small_head();
     Variants cases(base);
-    cases.add("volume", [](Scene& s) { s.volume.data = make_head_phantom({64, 64, 32}); });  // equal data, another volume
+    // Equal data, another volume.
+    EXPECT_EQ(path_after_change(base, base, make_head_phantom({64, 64, 32})), RenderPath::fresh) << "volume";
     cases.add("image.width", [](Scene& s) { s.image.width = 40; });
     cases.add("image.height", [](Scene& s) { s.image.height = 40; });
     cases.add("camera.projection", [](Scene& s) { s.camera.projection = Projection::perspective; });
@@ -281,7 +285,7 @@ TEST(SampleCache, DisabledCacheRendersFreshEveryTime) {
     CancelToken never;
     for (int i = 0; i < 3; ++i) {
         s.opacity_map.explicit_points()[2].alpha = 0.1 + 0.1 * i;
-        const RenderResult r = render(s, caches, never);
+        const RenderResult r = render(s, head_volume(), caches, never);
         EXPECT_EQ(r.stats.path, RenderPath::fresh);
         EXPECT_EQ(r.stats.cache_bytes, 0u);
     }
@@ -291,11 +295,11 @@ TEST(SampleCache, OverBudgetKeepsOnlyTheBaseLevelAndStaysCorrect) {
     Scene s = small_head();
     RenderCaches caches;
     CancelToken never;
-    const RenderResult full = render(s, caches, never);
+    const RenderResult full = render(s, head_volume(), caches, never);
     ASSERT_EQ(full.stats.cache_stride, 1);
     // A budget between the base level's worst-case size and the full cache's (the budget is
     // held against the worst case: every chunk of every ray sampled).
-    const std::unique_ptr<RenderSetup> setup = make_render_setup(s);
+    const std::unique_ptr<RenderSetup> setup = make_render_setup(s, head_volume());
     std::vector<RayGeometry> rays;
     for (int y = 0; y < s.image.height; ++y)
         for (int x = 0; x < s.image.width; ++x) rays.push_back(ray_geometry(setup->camera.pixel_ray(x, y), setup->box, setup->step));
@@ -306,32 +310,31 @@ TEST(SampleCache, OverBudgetKeepsOnlyTheBaseLevelAndStaysCorrect) {
     Scene tight = s;
     tight.render.cache_budget_mb = (worst_base + worst) / 2 / (1024.0 * 1024.0);
     RenderCaches small;
-    const RenderResult base = render(tight, small, never);
+    const RenderResult base = render(tight, head_volume(), small, never);
     EXPECT_EQ(base.stats.cache_stride, 4);
     EXPECT_LE(base.stats.cache_bytes, *tight.render.cache_budget_mb * 1024 * 1024);
     tight.opacity_map.explicit_points()[2].alpha = 0.2;
-    const RenderResult edited = render(tight, small, never);
+    const RenderResult edited = render(tight, head_volume(), small, never);
     EXPECT_EQ(edited.stats.path, RenderPath::recomposite);
     Scene fresh = tight;
     fresh.render.cache = false;
-    EXPECT_LE(compare_images(edited.image, render_once(fresh).image).max_abs, 1.0 / 255);
+    EXPECT_LE(compare_images(edited.image, render_once(fresh, head_volume()).image).max_abs, 1.0 / 255);
     Scene none = s;
     none.render.cache_budget_mb = 0;
-    EXPECT_EQ(render_once(none).stats.cache_stride, 0);
+    EXPECT_EQ(render_once(none, head_volume()).stats.cache_stride, 0);
 }
 
 TEST(SampleCache, CacheOfOneVolumeIsNeverUsedForAnother) {
-    Scene a = small_head();
-    Scene b = a;
-    b.volume.data = make_uniform_phantom({64, 64, 32}, 900.0f);
+    const Scene s = small_head();
+    const VolumePtr other = make_uniform_phantom({64, 64, 32}, 900.0f);
     RenderCaches caches;
     CancelToken never;
-    render(a, caches, never);
-    const RenderResult rb = render(b, caches, never);
+    render(s, head_volume(), caches, never);
+    const RenderResult rb = render(s, other, caches, never);
     EXPECT_EQ(rb.stats.path, RenderPath::fresh);
-    Scene b_fresh = b;
-    b_fresh.render.cache = false;
-    EXPECT_LE(compare_images(rb.image, render_once(b_fresh).image).max_abs, 1.0 / 255);
+    Scene fresh = s;
+    fresh.render.cache = false;
+    EXPECT_LE(compare_images(rb.image, render_once(fresh, other).image).max_abs, 1.0 / 255);
 }
 
 TEST(SampleCache, CancelledFillLeavesNoHalfCache) {
@@ -339,9 +342,9 @@ TEST(SampleCache, CancelledFillLeavesNoHalfCache) {
     RenderCaches caches;
     CancelToken cancelled;
     cancelled.cancel();
-    EXPECT_THROW(render(s, caches, cancelled), RenderCancelled);
+    EXPECT_THROW(render(s, head_volume(), caches, cancelled), RenderCancelled);
     CancelToken never;
-    EXPECT_EQ(render(s, caches, never).stats.path, RenderPath::fresh);
+    EXPECT_EQ(render(s, head_volume(), caches, never).stats.path, RenderPath::fresh);
 }
 
 }  // namespace

@@ -14,8 +14,9 @@ namespace {
 
 constexpr double kLevel = 1.0 / 255;
 
-double error_against_uncached(const RenderResult& r, const Scene& s) {
-    return compare_images(r.image, testing::uncached_image(s)).max_abs;
+double error_against_uncached(const RenderResult& r, const Scene& s,
+                              const VolumePtr& volume = testing::small_head()) {
+    return compare_images(r.image, testing::uncached_image(s, volume)).max_abs;
 }
 
 // The head phantom with opaque soft tissue: the skin stops every ray that meets it (with ERT),
@@ -30,10 +31,10 @@ TEST(LazyCache, FillSamplesOnlyWhatTheSceneShows) {
     Scene s = opaque_skin_head();
     RenderCaches caches;
     CancelToken never;
-    const RenderResult fill = render(s, caches, never);
+    const RenderResult fill = render(s, testing::small_head(), caches, never);
     ASSERT_EQ(fill.stats.path, RenderPath::fresh);
     // Every sample of every ray, as the old fill took them.
-    const std::unique_ptr<RenderSetup> setup_ptr = make_render_setup(s);
+    const std::unique_ptr<RenderSetup> setup_ptr = make_render_setup(s, testing::small_head());
     const RenderSetup& setup = *setup_ptr;
     std::uint64_t every = 0;
     for (int y = 0; y < s.image.height; ++y)
@@ -48,15 +49,15 @@ TEST(LazyCache, RevealAfterEarlyTermination) {
     Scene s = opaque_skin_head();
     RenderCaches caches;
     CancelToken never;
-    render(s, caches, never);
+    render(s, testing::small_head(), caches, never);
     s.opacity_map.explicit_points() = {{0, 0}, {700, 0}, {900, 0.02}, {1100, 0.02}, {1300, 0}, {2000, 0}, {2400, 0.8}};
-    const RenderResult reveal = render(s, caches, never);
+    const RenderResult reveal = render(s, testing::small_head(), caches, never);
     ASSERT_EQ(reveal.stats.path, RenderPath::recomposite);
     EXPECT_GT(reveal.stats.samples, 0u) << "the tails behind the skin had to be sampled";
     EXPECT_LE(error_against_uncached(reveal, s), kLevel);
     // What it sampled is kept: the same maps again sample nothing new.
     s.colour_map.explicit_keys()[1].rgb = {0.5, 0.9, 0.5};
-    const RenderResult again = render(s, caches, never);
+    const RenderResult again = render(s, testing::small_head(), caches, never);
     ASSERT_EQ(again.stats.path, RenderPath::recomposite);
     EXPECT_EQ(again.stats.samples, 0u);
     EXPECT_LE(error_against_uncached(again, s), kLevel);
@@ -70,15 +71,15 @@ TEST(LazyCache, ChunkInTransparentRangeMadeVisible) {
     s.opacity_map.explicit_points() = {{0, 0}, {800, 0}, {1000, 0.05}, {1100, 0}, {2400, 0}};
     RenderCaches caches;
     CancelToken never;
-    const RenderResult fill = render(s, caches, never);
+    const RenderResult fill = render(s, testing::small_head(), caches, never);
     EXPECT_LE(error_against_uncached(fill, s), kLevel);
     s.opacity_map.explicit_points() = {{0, 0}, {800, 0}, {1000, 0.05}, {1100, 0}, {2000, 0}, {2400, 0.6}};
-    const RenderResult shown = render(s, caches, never);
+    const RenderResult shown = render(s, testing::small_head(), caches, never);
     ASSERT_EQ(shown.stats.path, RenderPath::recomposite);
     EXPECT_LE(error_against_uncached(shown, s), kLevel);
     // Air made visible: every chunk that was skipped as empty is sampled now.
     s.opacity_map.explicit_points() = {{0, 0.01}, {100, 0.01}, {200, 0}, {2400, 0}};
-    const RenderResult air = render(s, caches, never);
+    const RenderResult air = render(s, testing::small_head(), caches, never);
     ASSERT_EQ(air.stats.path, RenderPath::recomposite);
     EXPECT_GT(air.stats.samples, 0u);
     EXPECT_LE(error_against_uncached(air, s), kLevel);
@@ -96,13 +97,13 @@ TEST(LazyCache, ChunkWhoseSamplesAreAllTransparentKeepsOnlyItsRange) {
         s.opacity_map.explicit_points() = {{0, 0}, {950, 0}, {1000, 0.1}, {1050, 0}, {2400, 0}};
         RenderCaches caches;
         CancelToken never;
-        const RenderResult fill = render(s, caches, never);
+        const RenderResult fill = render(s, testing::small_head(), caches, never);
         ASSERT_EQ(fill.stats.path, RenderPath::fresh);
         EXPECT_LE(error_against_uncached(fill, s), kLevel);
         if (preintegrated) EXPECT_GE(fill.stats.samples_cached, fill.stats.samples);
         else EXPECT_LT(fill.stats.samples_cached, fill.stats.samples * 3 / 4);
         s.opacity_map.explicit_points() = {{0, 0}, {700, 0}, {1000, 0.1}, {1300, 0}, {2400, 0}};
-        const RenderResult wider = render(s, caches, never);
+        const RenderResult wider = render(s, testing::small_head(), caches, never);
         ASSERT_EQ(wider.stats.path, RenderPath::recomposite);
         EXPECT_GT(wider.stats.samples, 0u);
         EXPECT_LE(error_against_uncached(wider, s), kLevel);
@@ -116,7 +117,7 @@ TEST(LazyCache, CancelInTheMiddleOfLazySamplingThenSameEditIsExact) {
     s.render.progressive = true;
     RenderCaches caches;
     CancelToken never;
-    render(s, caches, never);
+    render(s, testing::small_head(), caches, never);
     s.opacity_map.explicit_points() = {{0, 0}, {700, 0}, {900, 0.03}, {1100, 0.03}, {1300, 0}, {2000, 0}, {2400, 0.7}};
     CancelToken cancel;
     int levels = 0;
@@ -124,17 +125,17 @@ TEST(LazyCache, CancelInTheMiddleOfLazySamplingThenSameEditIsExact) {
         ++levels;
         cancel.cancel();
     };
-    EXPECT_THROW(render(s, caches, cancel, cancel_after_first), RenderCancelled);
+    EXPECT_THROW(render(s, testing::small_head(), caches, cancel, cancel_after_first), RenderCancelled);
     EXPECT_EQ(levels, 1);
-    const RenderResult after = render(s, caches, never);
+    const RenderResult after = render(s, testing::small_head(), caches, never);
     EXPECT_EQ(after.stats.path, RenderPath::recomposite);
     EXPECT_LE(error_against_uncached(after, s), kLevel);
     // The cancelled render's samples were kept: finishing took fewer than the whole reveal.
     RenderCaches other;
     Scene before = opaque_skin_head();
     before.render.progressive = true;
-    render(before, other, never);
-    const RenderResult whole = render(s, other, never);
+    render(before, testing::small_head(), other, never);
+    const RenderResult whole = render(s, testing::small_head(), other, never);
     EXPECT_LT(after.stats.samples, whole.stats.samples);
     EXPECT_LE(compare_images(after.image, whole.image).max_abs, 1e-6);
 }
@@ -144,9 +145,9 @@ class RandomEdits {
 public:
     explicit RandomEdits(std::uint32_t seed) : rng_(seed) {}
 
-    void apply(Scene& s) {
-        const ValueRange r = s.volume.data->range();
-        const Box box = data_box(*s.volume.data);
+    void apply(Scene& s, const Volume& volume) {
+        const ValueRange r = volume.range();
+        const Box box = data_box(volume);
         const glm::dvec3 size = box.hi - box.lo;
         switch (pick(9)) {
         case 0: {  // camera move
@@ -216,13 +217,17 @@ private:
     std::mt19937 rng_;
 };
 
+// Sequence k's volume: the head for even k, Marschner-Lobb for odd.
+const VolumePtr& sequence_volume(int k) {
+    static const VolumePtr ml = make_marschner_lobb_phantom({33, 33, 33});
+    return k % 2 == 0 ? testing::small_head() : ml;
+}
+
 Scene sequence_start(int k) {
     Scene s;
     if (k % 2 == 0) {
         s = testing::small_head_scene(32);
     } else {
-        static const VolumePtr ml = make_marschner_lobb_phantom({33, 33, 33});
-        s.volume.data = ml;
         s.image.width = s.image.height = 32;
         s.camera.eye_dir = glm::normalize(glm::dvec3(-0.3, -1, 0.5));
         s.colour_map.explicit_keys() = {{0, {0.1, 0.2, 0.8}}, {0.5, {0.9, 0.5, 0.2}}, {1, {1, 1, 1}}};
@@ -244,14 +249,15 @@ TEST(LazyCache, RandomEditSequencesMatchUncachedRenders) {
     for (int k = 0; k < kSequences; ++k) {
         RandomEdits edits(std::uint32_t(1000 + k));
         Scene s = sequence_start(k);
+        const VolumePtr& volume = sequence_volume(k);
         RenderCaches caches;
         CancelToken never;
         for (int step = 0; step < kSteps; ++step) {
-            if (step > 0) edits.apply(s);
-            const RenderResult r = render(s, caches, never);
+            if (step > 0) edits.apply(s, *volume);
+            const RenderResult r = render(s, volume, caches, never);
             if (r.stats.path != RenderPath::fresh && r.stats.samples > 0) ++lazy_recomposites;
             if (r.stats.path == RenderPath::overlay) ++overlays;
-            const double e = error_against_uncached(r, s);
+            const double e = error_against_uncached(r, s, volume);
             ASSERT_LE(e, kLevel) << "sequence " << k << " step " << step << " path " << to_string(r.stats.path);
         }
     }

@@ -24,7 +24,7 @@ struct Contrast {
 // Mean luminance of `im` inside the seed's projected sphere and over the other pixels where
 // `head` (the unmatted render) shows something.
 Contrast footprint_contrast(const Scene& s, const Image& im, const Image& head) {
-    const Camera cam(s.camera, s.image.width, s.image.height, data_box(*s.volume.data));
+    const Camera cam(s.camera, s.image.width, s.image.height, data_box(*small_head()));
     const Seed& seed = s.matte.seeds.at(0);
     double x = 0, y = 0;
     cam.project(seed.position, x, y);
@@ -45,15 +45,16 @@ Contrast footprint_contrast(const Scene& s, const Image& im, const Image& head) 
 TEST(FirstSeed, ItsRegionStandsOutInTheDefaultView) {
     Scene s = small_head_scene(96);
     s.colour_map.explicit_keys() = {{0, {0.5, 0.5, 0.5}}, {2400, {1, 1, 1}}};  // luminance follows opacity
-    const Image head = render_once(s).image;
+    const VolumePtr& volume = small_head();
+    const Image head = render_once(s, volume).image;
     // Planted as a ctrl-click would: on the displayed surface under the view's centre.
-    const auto p = pick_displayed_surface(s, 48.0, 48.0);
+    const auto p = pick_displayed_surface(s, volume, 48.0, 48.0);
     ASSERT_TRUE(p.has_value());
-    SeedTool tool = seed_tool_for(s);
-    ASSERT_TRUE(apply_first_seed_defaults(s, tool));
+    SeedTool tool = seed_tool_for(s, *volume);
+    ASSERT_TRUE(apply_first_seed_defaults(s, *volume, tool));
     add_seed(s, tool, *p);
-    EXPECT_NEAR(s.matte.seeds[0].radius, kFirstSeedViewFraction * view_height(s), 1e-9);
-    const Contrast c = footprint_contrast(s, render_once(s).image, head);
+    EXPECT_NEAR(s.matte.seeds[0].radius, kFirstSeedViewFraction * view_height(s, *volume), 1e-9);
+    const Contrast c = footprint_contrast(s, render_once(s, volume).image, head);
     std::printf("first seed: inside %.3f outside %.3f ratio %.2f\n", c.inside, c.outside, c.ratio());
     EXPECT_GT(c.ratio(), 2.0);
 
@@ -61,8 +62,8 @@ TEST(FirstSeed, ItsRegionStandsOutInTheDefaultView) {
     Scene old = s;
     old.matte.mn = 0.2;
     old.matte.mx = 1.0;
-    old.matte.seeds[0].radius = 0.1 * glm::length(s.volume.data->world_extent());
-    const Contrast o = footprint_contrast(old, render_once(old).image, head);
+    old.matte.seeds[0].radius = 0.1 * glm::length(volume->world_extent());
+    const Contrast o = footprint_contrast(old, render_once(old, volume).image, head);
     std::printf("old defaults: inside %.3f outside %.3f ratio %.2f\n", o.inside, o.outside, o.ratio());
 }
 
@@ -71,7 +72,7 @@ TEST(FirstSeed, OnlyTheFirstSeedChangesTheMatte) {
     s.matte.seeds = {{{0, 0, 0}, 5.0}};
     s.matte.mn = 0.3;
     SeedTool tool{0, 5.0};
-    EXPECT_FALSE(apply_first_seed_defaults(s, tool));
+    EXPECT_FALSE(apply_first_seed_defaults(s, *small_head(), tool));
     EXPECT_EQ(s.matte.mn, 0.3);
     EXPECT_EQ(tool.new_radius, 5.0);
 }

@@ -25,7 +25,7 @@ int variant_of(const Scene& s) { return int(s.image.background.x * 100.0 + 0.5);
 Image render_now(const RenderRequest& request) {
     RenderCaches caches;
     const CancelToken never;
-    return render(*request.scene, caches, never, {}, request.policy).image;
+    return render(*request.scene, request.volume, caches, never, {}, request.policy).image;
 }
 
 std::vector<std::uint64_t> finished_versions(const std::vector<RenderUpdate>& updates) {
@@ -39,8 +39,8 @@ TEST(RenderWorker, TheNewestOfSeveralQuickRequestsIsTheOnlyOneFinished) {
     Gate first_started, release;
     std::mutex mutex;
     std::vector<int> rendered;  // the variant of every scene the worker began
-    RenderWorker worker([&](const Scene& s, RenderCaches& c, const CancelToken& t, const LevelCallback& l,
-                            const RenderPolicy& p) {
+    RenderWorker worker([&](const Scene& s, const VolumePtr& v, RenderCaches& c, const CancelToken& t,
+                            const LevelCallback& l, const RenderPolicy& p) {
         bool first;
         {
             std::lock_guard lock(mutex);
@@ -51,7 +51,7 @@ TEST(RenderWorker, TheNewestOfSeveralQuickRequestsIsTheOnlyOneFinished) {
             first_started.open();
             release.wait();
         }
-        return render(s, c, t, l, p);
+        return render(s, v, c, t, l, p);
     });
     worker.submit(request_for(tiny_scene(1), 1));
     ASSERT_TRUE(first_started.wait());
@@ -69,12 +69,12 @@ TEST(RenderWorker, AStaleRenderIsCancelledAtItsNextLevelAndNeverFinished) {
     Gate at_first_level, resume;
     std::atomic<bool> stale_cancelled{false};
     std::atomic<int> calls{0};
-    RenderWorker worker([&](const Scene& s, RenderCaches& c, const CancelToken& t, const LevelCallback& l,
-                            const RenderPolicy& p) {
-        if (calls++ > 0) return render(s, c, t, l, p);
+    RenderWorker worker([&](const Scene& s, const VolumePtr& v, RenderCaches& c, const CancelToken& t,
+                            const LevelCallback& l, const RenderPolicy& p) {
+        if (calls++ > 0) return render(s, v, c, t, l, p);
         int levels = 0;
         try {
-            return render(s, c, t, [&](const Image& im, const LevelReport& r) {
+            return render(s, v, c, t, [&](const Image& im, const LevelReport& r) {
                 if (levels++ == 0) {
                     at_first_level.open();
                     resume.wait();
@@ -101,8 +101,8 @@ TEST(RenderWorker, AStaleRenderIsCancelledAtItsNextLevelAndNeverFinished) {
 
 TEST(RenderWorker, LevelsPostedBeforeTheUiTakesThemMergeIntoOneRectangle) {
     Gate posted, release;
-    RenderWorker worker([&](const Scene&, RenderCaches&, const CancelToken&, const LevelCallback& l,
-                            const RenderPolicy&) {
+    RenderWorker worker([&](const Scene&, const VolumePtr&, RenderCaches&, const CancelToken&,
+                            const LevelCallback& l, const RenderPolicy&) {
         Image im(32, 32);
         l(im, LevelReport{4, 0.0, Rect{0, 0, 8, 8}});
         l(im, LevelReport{2, 0.0, Rect{16, 20, 32, 24}});
@@ -170,7 +170,7 @@ TEST(RenderWorker, TheFinalLevelOfTheNewestRequestAlwaysArrives) {
 TEST(RenderWorker, TheRequestsPolicyReachesTheRendererAndTheSceneStaysAsPublished) {
     RenderWorker worker;
     const auto scene = tiny_scene(1);
-    ASSERT_TRUE(scene->render.cache);
+    ASSERT_TRUE(scene.scene->render.cache);
     worker.submit(request_for(scene, 1, false));
     std::vector<RenderUpdate> u = drain(worker);
     ASSERT_FALSE(u.empty());
@@ -187,14 +187,14 @@ TEST(RenderWorker, ShutdownCancelsARenderInFlight) {
     std::atomic<bool> saw_cancel{false};
     const auto t0 = std::chrono::steady_clock::now();
     {
-        RenderWorker worker([&](const Scene& s, RenderCaches& c, const CancelToken& t, const LevelCallback& l,
-                                const RenderPolicy& p) {
+        RenderWorker worker([&](const Scene& s, const VolumePtr& v, RenderCaches& c, const CancelToken& t,
+                                const LevelCallback& l, const RenderPolicy& p) {
             started.open();
             // A long render, as far as the worker knows: it ends when cancelled (or gives up).
             while (!t.cancelled() && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(20))
                 std::this_thread::sleep_for(std::chrono::milliseconds(1));
             saw_cancel = t.cancelled();
-            return render(s, c, t, l, p);
+            return render(s, v, c, t, l, p);
         });
         worker.submit(request_for(tiny_scene(1), 1));
         ASSERT_TRUE(started.wait());

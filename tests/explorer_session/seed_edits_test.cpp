@@ -115,13 +115,13 @@ TEST(SeedEdits, TheRadiusAppliesToTheSelectedSeedAndToNewOnes) {
 TEST(SeedEdits, ANewScenesToolSelectsItsFirstSeedAndTakesItsRadius) {
     Scene s = scene_with_seeds(2);
     s.matte.seeds[0].radius = 9.0;
-    SeedTool t = seed_tool_for(s);
+    SeedTool t = seed_tool_for(s, *small_head());
     EXPECT_EQ(t.selected, 0);
     EXPECT_EQ(t.new_radius, 9.0);
     s.matte.seeds.clear();
-    t = seed_tool_for(s);
+    t = seed_tool_for(s, *small_head());
     EXPECT_EQ(t.selected, -1);
-    EXPECT_NEAR(t.new_radius, 0.1 * glm::length(s.volume.data->world_extent()), 1e-9);
+    EXPECT_NEAR(t.new_radius, 0.1 * glm::length(small_head()->world_extent()), 1e-9);
 }
 
 }  // namespace

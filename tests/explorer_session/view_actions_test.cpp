@@ -12,12 +12,6 @@
 namespace vs::ui {
 namespace {
 
-VolumeSettings volume_of(std::shared_ptr<Volume> v) {
-    VolumeSettings s;
-    s.data = std::move(v);
-    return s;
-}
-
 // 16^3 of u8 MRI-like data: half background, half tissue.
 std::shared_ptr<Volume> mri_like() {
     std::vector<float> v(16 * 16 * 16);
@@ -28,7 +22,7 @@ std::shared_ptr<Volume> mri_like() {
 TEST(ViewActions, ResetViewReturnsToTheOpenedCameraNotAFixedDefault) {
     ExplorerState st;
     st.scene = default_scene();
-    st.scene.volume.data = make_head_phantom({16, 16, 16});
+    st.volume = make_head_phantom({16, 16, 16});
     st.scene.camera.eye_dir = {1, 0, 0};  // as a scene file might say
     st.opened_camera = st.scene.camera;
     show_standard_view(st, StandardView::superior);
@@ -40,10 +34,9 @@ TEST(ViewActions, ResetViewReturnsToTheOpenedCameraNotAFixedDefault) {
 
 TEST(ViewActions, ANewVolumeOpensOnTheDefaultViewWithItsOwnMaps) {
     Scene current = default_scene();
-    current.volume.data = make_head_phantom({16, 16, 16});
     current.camera.eye_dir = {0.3, 0.2, 0.9};
     std::string note;
-    const Scene s = scene_for_new_volume(current, volume_of(mri_like()), false, &note);
+    const Scene s = scene_for_new_volume(current, {Scene{}, mri_like()}, false, &note);
     EXPECT_EQ(s.camera.eye_dir, glm::dvec3(0, -1, 0));
     EXPECT_EQ(s.camera.up, glm::dvec3(0, 0, 1));
     ASSERT_TRUE(std::holds_alternative<ColourPresetSource>(s.colour_map.source));
@@ -53,18 +46,17 @@ TEST(ViewActions, ANewVolumeOpensOnTheDefaultViewWithItsOwnMaps) {
 
 TEST(ViewActions, KeepMapsKeepsThemOnlyWhenAsked) {
     Scene current = default_scene();
-    current.volume.data = mri_like();
     current.colour_map.source = ColourPresetSource{"viridis"};
     current.opacity_map.source = OpacityPoints{{0, 0}, {50, 0.3}, {100, 0.5}};
-    const Scene kept = scene_for_new_volume(current, volume_of(mri_like()), true);
+    const Scene kept = scene_for_new_volume(current, {Scene{}, mri_like()}, true);
     EXPECT_EQ(std::get<ColourPresetSource>(kept.colour_map.source).name, "viridis");
-    const Scene fresh = scene_for_new_volume(current, volume_of(mri_like()), false);
+    const Scene fresh = scene_for_new_volume(current, {Scene{}, mri_like()}, false);
     EXPECT_EQ(std::get<ColourPresetSource>(fresh.colour_map.source).name, "mri-warm");
 }
 
 TEST(ViewActions, ResetMapsRestoresTheChoiceOnOpen) {
     ExplorerState st;
-    st.scene.volume.data = mri_like();
+    st.volume = mri_like();
     st.scene.colour_map.source = ColourPresetSource{"hot"};
     const std::string why = reset_maps(st);
     EXPECT_EQ(std::get<ColourPresetSource>(st.scene.colour_map.source).name, "mri-warm");
@@ -74,13 +66,13 @@ TEST(ViewActions, ResetMapsRestoresTheChoiceOnOpen) {
 
 TEST(ViewActions, TheSlicerStartsAxialThroughTheCentre) {
     Scene s;
-    s.volume.data = mri_like();
-    const SlicePlane p = slicer_plane(s, SlicerLook{}.orientation);
+    const VolumePtr volume = mri_like();
+    const SlicePlane p = slicer_plane(s, *volume, SlicerLook{}.orientation);
     EXPECT_EQ(p.normal, glm::dvec3(0, 0, 1));
-    EXPECT_EQ(p.centre, world_box(*s.volume.data).centre());
+    EXPECT_EQ(p.centre, world_box(*volume).centre());
     // "View" faces the render camera.
     s.camera.eye_dir = {1, 0, 0};
-    EXPECT_NEAR(glm::dot(slicer_plane(s, SlicerOrientation::view).normal, glm::dvec3(-1, 0, 0)), 1.0, 1e-12);
+    EXPECT_NEAR(glm::dot(slicer_plane(s, *volume, SlicerOrientation::view).normal, glm::dvec3(-1, 0, 0)), 1.0, 1e-12);
 }
 
 TEST(ScaleBar, RoundLengthsNotAboveTheLimit) {

@@ -22,17 +22,17 @@ bool Gate::wait(std::chrono::seconds deadline) {
     return cv_.wait_for(lock, deadline, [&] { return open_; });
 }
 
-std::shared_ptr<const Scene> tiny_scene(int variant) {
+Published tiny_scene(int variant) {
     Scene s = small_head_scene(32);
     s.render.progressive = true;
     s.camera.eye_dir = glm::normalize(glm::dvec3(0.4 + 0.1 * variant, -1.0, 0.3));
     s.image.background = glm::dvec3(variant / 100.0, 0.0, 0.0);
-    return std::make_shared<const Scene>(std::move(s));
+    return {std::make_shared<const Scene>(std::move(s)), small_head()};
 }
 
-std::shared_ptr<const Scene> tiny_seed_scene(int variant) {
+Published tiny_seed_scene(int variant) {
     static const VolumePtr ball = make_sphere_phantom({32, 32, 32});
-    Scene s = ambient_scene(ball, 32, 32);
+    Scene s = ambient_scene(32, 32);
     s.render.progressive = true;
     s.opacity_map = constant_opacity(0.05);
     s.camera.eye_dir = glm::normalize(glm::dvec3(0.2, -1.0, 0.1));
@@ -43,12 +43,13 @@ std::shared_ptr<const Scene> tiny_seed_scene(int variant) {
     const glm::dvec3 e = ball->world_extent();
     static const glm::dvec3 kPlaces[] = {{0.25, 0.5, 0.25}, {0.75, 0.5, 0.25}, {0.25, 0.5, 0.75}, {0.75, 0.5, 0.75}};
     s.matte.seeds = {{kPlaces[variant % 4] * e, 0.15 * e.x}};
-    return std::make_shared<const Scene>(std::move(s));
+    return {std::make_shared<const Scene>(std::move(s)), ball};
 }
 
-ui::RenderRequest request_for(std::shared_ptr<const Scene> scene, std::uint64_t version, bool use_cache) {
+ui::RenderRequest request_for(const Published& published, std::uint64_t version, bool use_cache) {
     ui::RenderRequest r;
-    r.scene = std::move(scene);
+    r.scene = published.scene;
+    r.volume = published.volume;
     r.policy.use_cache = use_cache;
     r.version = version;
     return r;

@@ -25,18 +25,24 @@ private:
     bool open_ = false;
 };
 
+// A published scene and the volume it names, as the explorer hands them to the worker.
+struct Published {
+    std::shared_ptr<const Scene> scene;
+    VolumePtr volume;
+};
+
 // The small head phantom at 32x32 pixels, progressive, seen from a direction that `variant`
 // turns, with its background's red channel set to variant / 100 so a render function can
 // tell requests apart.
-std::shared_ptr<const Scene> tiny_scene(int variant);
+Published tiny_scene(int variant);
 
 // A 32x32 view of the 32-cubed sphere phantom with constant opacity, the matte on, nothing
 // shown away from the seed, and one seed that `variant` puts near one of four corners: after
 // the first, renders re-composite only around the seed (the overlay path), so their levels
 // change part of the image.
-std::shared_ptr<const Scene> tiny_seed_scene(int variant);
+Published tiny_seed_scene(int variant);
 
-ui::RenderRequest request_for(std::shared_ptr<const Scene> scene, std::uint64_t version, bool use_cache = true);
+ui::RenderRequest request_for(const Published& published, std::uint64_t version, bool use_cache = true);
 
 // Takes every update the worker posts until it is idle (nothing queued, running or waiting).
 std::vector<ui::RenderUpdate> drain(ui::RenderWorker& worker);

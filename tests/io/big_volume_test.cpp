@@ -56,9 +56,9 @@ TEST(BigMappedVolume, Uint16At512CubedMapsAndRenders) {
     EXPECT_EQ(volume->range().max, 1015.0f);
 
     // The ball is opaque, the rest transparent: the centre pixel is white, the corners black.
-    Scene scene = testing::ambient_scene(volume, 64, 64);
+    Scene scene = testing::ambient_scene(64, 64);
     scene.opacity_map.explicit_points() = {{0, 0}, {999, 0}, {1000, 0.5}, {2000, 0.5}};
-    const Image image = render_once(scene).image;
+    const Image image = render_once(scene, volume).image;
     ASSERT_TRUE(testing::finite_pixels(image));
     EXPECT_GT(image.at(32, 32).x, 0.95f);
     EXPECT_LT(image.at(0, 0).x, 0.02f);

@@ -27,9 +27,8 @@ const glm::ivec3 kWorldDims{18, 17, 13};
 const glm::dvec3 kWorldSpacing{1.0, 1.2, 0.9};
 
 // A shaded, depth-cued scene with a seed and a cut, all placed in world space.
-Scene world_scene(VolumePtr volume, Projection projection) {
+Scene world_scene(Projection projection) {
     Scene s;
-    s.volume.data = std::move(volume);
     s.image.width = 40;
     s.image.height = 36;
     s.camera.projection = projection;
@@ -98,12 +97,12 @@ void expect_same_renders(const std::function<std::string(const test::TempDir&, c
             ASSERT_EQ(volume->dims(), grid.dims) << storage.name;
             for (int a = 0; a < 3; ++a) EXPECT_NEAR(volume->spacing()[a], grid.spacing[a], 1e-5) << storage.name;
             expect_space_near(volume->physical_space(), grid.space, storage.name);
-            const Scene scene = world_scene(volume, projection);
-            const Image image = render_once(scene).image;
+            const Scene scene = world_scene(projection);
+            const Image image = render_once(scene, volume).image;
             if (!reference) pick_at = brightest_pixel(image);
             Scene unmatted = scene;  // the matte's mn would keep the opacity below the threshold
             unmatted.matte.enabled = false;
-            const auto pick = pick_surface(unmatted, pick_at.x + 0.5, pick_at.y + 0.5, 0.2);
+            const auto pick = pick_surface(unmatted, volume, pick_at.x + 0.5, pick_at.y + 0.5, 0.2);
             if (!reference) {
                 ASSERT_GT(max_value(image), 0.2) << "the object must be visible";
                 reference = image;
@@ -118,7 +117,7 @@ void expect_same_renders(const std::function<std::string(const test::TempDir&, c
             ASSERT_TRUE(pick.has_value()) << storage.name;
             EXPECT_LT(glm::length(*pick - *reference_pick), 1e-3) << storage.name << ": picking returns world points";
             if (std::string(storage.name) == "flipped") {
-                const Image ignored = render_once(world_scene(without_orientation(*volume), projection)).image;
+                const Image ignored = render_once(world_scene(projection), without_orientation(*volume)).image;
                 EXPECT_GT(max_difference(ignored, *reference), 0.05) << "the object must be asymmetric enough";
             }
         }
@@ -170,13 +169,13 @@ TEST(Orientation, ObliqueGridPicksTheBallWhereTheWorldSaysItIs) {
     space.directions = rx * rz;
     space.origin = {100, -50, 20};
     v->set_physical_space(space);
-    Scene s = testing::ambient_scene(v, 32, 32);
+    Scene s = testing::ambient_scene(32, 32);
     s.opacity_map = {OpacityPoints{{0.49, 0.0}, {0.5, 1.0}}, OpacityInterpolation::linear};
     s.camera.eye_dir = glm::normalize(glm::dvec3(1, -0.5, 0.3));
     s.camera.up = {0, 0, 1};
     const glm::dvec3 centre = space.world_from_grid(data_box(*v).centre());
     EXPECT_LT(glm::length(world_box(*v).centre() - centre), 1e-9);
-    const auto hit = pick_surface(s, 16.0, 16.0);
+    const auto hit = pick_surface(s, v, 16.0, 16.0);
     ASSERT_TRUE(hit.has_value());
     const glm::dvec3 d = *hit - centre;
     EXPECT_NEAR(glm::dot(d, s.camera.eye_dir), 0.5 * sphere_phantom_radius({33, 33, 33}), 0.75);

@@ -99,7 +99,7 @@ TEST(PreintegrationTable, SegmentOfOneValueBetweenNodesIsThatValuesClassificatio
 // value moves 4 table nodes per voxel (a table resolves a segment whose values move by more
 // than a node or two; real data moves far faster than a ramp over the whole range).
 Scene ramp_scene(double step, bool preintegrated, bool cache) {
-    Scene s = ambient_scene(ramp_along_y(32), 2, 2);
+    Scene s = ambient_scene(2, 2);
     s.camera.eye_dir = {0, -1, 0};
     s.camera.up = {0, 0, 1};
     s.camera.height = 2.0;
@@ -115,10 +115,11 @@ TEST(Preintegration, LinearRampThroughAStepFunctionIsExact) {
     // The ray crosses 3.4 voxels of opacity 0.4 per voxel: T = 0.6^3.4, whatever the step
     // (to the classification table's entry, 31 / 4095 of a voxel at each edge: T moves 3e-3).
     const double expected = 1.0 - std::pow(0.6, 3.4);
+    const VolumePtr ramp = ramp_along_y(32);
     for (double step : {2.0, 1.5, 1.0, 0.5}) {
         for (bool cache : {false, true}) {
-            const Image pre = render_once(ramp_scene(step, true, cache)).image;
-            const Image plain = render_once(ramp_scene(step, false, cache)).image;
+            const Image pre = render_once(ramp_scene(step, true, cache), ramp).image;
+            const Image plain = render_once(ramp_scene(step, false, cache), ramp).image;
             EXPECT_NEAR(pre.at(1, 1).x, expected, 3e-3) << "step " << step << " cache " << cache;
             // Plain sampling sees whole samples of the band: far off at these steps.
             if (step >= 1.0) {
@@ -132,7 +133,8 @@ class PreintegratedSlab : public ::testing::TestWithParam<std::tuple<double, boo
 
 TEST_P(PreintegratedSlab, StaysStepIndependent) {
     const auto [step, cache] = GetParam();
-    Scene s = ambient_scene(make_uniform_phantom({8, 16, 8}, 3.0f), 8, 8);
+    const VolumePtr slab = make_uniform_phantom({8, 16, 8}, 3.0f);
+    Scene s = ambient_scene(8, 8);
     s.camera.eye_dir = {0, -1, 0};
     s.camera.up = {0, 0, 1};
     s.camera.height = 6.0;
@@ -140,7 +142,7 @@ TEST_P(PreintegratedSlab, StaysStepIndependent) {
     s.sampling.preintegrated = true;
     s.render.cache = cache;
     s.opacity_map = constant_opacity(0.1);
-    const RenderResult r = render_once(s);
+    const RenderResult r = render_once(s, slab);
     const double expected = 1.0 - std::pow(0.9, 15.0);
     for (const auto& p : r.image.pixels) ASSERT_NEAR(p.x, expected, 1e-4) << "step " << step;
 }
@@ -164,7 +166,7 @@ Scene matte_head(bool progressive) {
 }
 
 TEST(Preintegration, CachedRecompositeMatchesFreshWithinOneLevel) {
-    testing::expect_recomposite_matches_fresh(matte_head(false), 0.7, 0.3);
+    testing::expect_recomposite_matches_fresh(matte_head(false), testing::small_head(), 0.7, 0.3);
 }
 
 TEST(Preintegration, TogglingItRecompositesWithoutResampling) {
@@ -172,23 +174,23 @@ TEST(Preintegration, TogglingItRecompositesWithoutResampling) {
     CancelToken never;
     Scene s = matte_head(false);
     s.sampling.preintegrated = false;
-    render(s, caches, never);
+    render(s, testing::small_head(), caches, never);
     s.sampling.preintegrated = true;
-    const RenderResult r = render(s, caches, never);
+    const RenderResult r = render(s, testing::small_head(), caches, never);
     EXPECT_EQ(r.stats.path, RenderPath::recomposite);
-    EXPECT_LT(compare_images(r.image, testing::uncached_image(s)).max_abs, 1.0 / 255);
+    EXPECT_LT(compare_images(r.image, testing::uncached_image(s, testing::small_head())).max_abs, 1.0 / 255);
 }
 
 TEST(Preintegration, OverlayEqualsAFullRecomposite) {
     Scene base = matte_head(false);
     Scene moved = base;
     moved.matte.seeds = {{{28, 36, 14}, 12}};
-    testing::expect_overlay_equals_recomposite(base, moved);
+    testing::expect_overlay_equals_recomposite(base, moved, testing::small_head());
 }
 
 TEST(Preintegration, ProgressiveLevelsEndAtTheFullRender) {
-    const Image progressive = render_once(matte_head(true)).image;
-    const Image direct = render_once(matte_head(false)).image;
+    const Image progressive = render_once(matte_head(true), testing::small_head()).image;
+    const Image direct = render_once(matte_head(false), testing::small_head()).image;
     EXPECT_LT(compare_images(progressive, direct).max_abs, 1.0 / 255);
 }
 
@@ -198,7 +200,8 @@ TEST(Preintegration, SkippingStaysExact) {
     Scene s = matte_head(false);
     s.matte.enabled = false;
     s.sampling.step = 2.0;
-    EXPECT_LT(compare_images(render_once(s).image, testing::uncached_image(s)).max_abs, 1.0 / 255);
+    const Image image = render_once(s, testing::small_head()).image;
+    EXPECT_LT(compare_images(image, testing::uncached_image(s, testing::small_head())).max_abs, 1.0 / 255);
 }
 
 }  // namespace

@@ -16,7 +16,7 @@ struct Fixture {
     Fixture() {
         scene.matte.enabled = true;
         scene.matte.seeds = {{{30, 30, 15}, 10}};
-        now = frame_keys(scene);
+        now = frame_keys(scene, *testing::small_head());
         last = {true, now, scene.matte.seeds, {}};
     }
     RenderPath path(bool use_cache = true) const { return choose_path(scene, use_cache, &now.samples, last, now); }

@@ -11,18 +11,23 @@ namespace vs {
 namespace {
 
 // The sphere phantom with opacity 1 where v >= 0.5, i.e. a solid ball of radius R/2.
+const VolumePtr& ball_volume() {
+    static const VolumePtr ball = make_sphere_phantom({33, 33, 33});
+    return ball;
+}
+
 Scene ball_scene() {
-    Scene s = testing::ambient_scene(make_sphere_phantom({33, 33, 33}), 32, 32);
+    Scene s = testing::ambient_scene(32, 32);
     s.opacity_map = {OpacityPoints{{0.49, 0.0}, {0.5, 1.0}}, OpacityInterpolation::linear};
     return s;
 }
 
 TEST(Picking, FindsTheFrontOfAnOpaqueBall) {
     const Scene s = ball_scene();
-    const Box box = data_box(*s.volume.data);
+    const Box box = data_box(*ball_volume());
     const Camera cam(s.camera, 32, 32, box);
     const double ball = 0.5 * sphere_phantom_radius({33, 33, 33});
-    const auto hit = pick_surface(s, 16.0, 16.0);
+    const auto hit = pick_surface(s, ball_volume(), 16.0, 16.0);
     ASSERT_TRUE(hit.has_value());
     // On the central ray the ball's front is at distance R/2 from the centre, toward the viewer.
     const glm::dvec3 d = *hit - box.centre();
@@ -32,7 +37,7 @@ TEST(Picking, FindsTheFrontOfAnOpaqueBall) {
 
 TEST(Picking, MissesWhereTheRayMeetsNothingOpaque) {
     const Scene s = ball_scene();
-    EXPECT_FALSE(pick_surface(s, 0.5, 0.5).has_value());  // the corner ray passes beside the ball
+    EXPECT_FALSE(pick_surface(s, ball_volume(), 0.5, 0.5).has_value());  // the corner ray passes beside the ball
 }
 
 TEST(Picking, HonoursTheMatte) {
@@ -40,9 +45,9 @@ TEST(Picking, HonoursTheMatte) {
     s.matte.enabled = true;
     s.matte.mn = 0.0;  // outside every seed nothing is visible
     s.matte.seeds = {{{1, 1, 1}, 2.0}};
-    EXPECT_FALSE(pick_surface(s, 16.0, 16.0).has_value());
-    s.matte.seeds = {{data_box(*s.volume.data).centre(), 100.0}};
-    EXPECT_TRUE(pick_surface(s, 16.0, 16.0).has_value());
+    EXPECT_FALSE(pick_surface(s, ball_volume(), 16.0, 16.0).has_value());
+    s.matte.seeds = {{data_box(*ball_volume()).centre(), 100.0}};
+    EXPECT_TRUE(pick_surface(s, ball_volume(), 16.0, 16.0).has_value());
 }
 
 TEST(Picking, TheDisplayedSurfaceIsFoundWhereTheMatteDimsIt) {
@@ -50,24 +55,24 @@ TEST(Picking, TheDisplayedSurfaceIsFoundWhereTheMatteDimsIt) {
     s.matte.enabled = true;
     s.matte.mn = 0.01;  // far from the seed the ball is faint but still displayed
     s.matte.seeds = {{{1, 1, 1}, 2.0}};
-    const Box box = data_box(*s.volume.data);
+    const Box box = data_box(*ball_volume());
     const Camera cam(s.camera, 32, 32, box);
-    EXPECT_FALSE(pick_surface(s, 16.0, 16.0).has_value()) << "a fixed opacity threshold is never reached";
-    const auto hit = pick_displayed_surface(s, 16.0, 16.0);
+    EXPECT_FALSE(pick_surface(s, ball_volume(), 16.0, 16.0).has_value()) << "a fixed opacity threshold is never reached";
+    const auto hit = pick_displayed_surface(s, ball_volume(), 16.0, 16.0);
     ASSERT_TRUE(hit.has_value());
     // Half the pixel's opacity is gathered inside the ball's front half on the central ray.
     const double ball = 0.5 * sphere_phantom_radius({33, 33, 33});
     const double along = glm::dot(*hit - box.centre(), cam.eye_dir());
     EXPECT_GT(along, -0.75);
     EXPECT_LT(along, ball + 0.75);
-    EXPECT_FALSE(pick_displayed_surface(s, 0.5, 0.5).has_value()) << "the corner ray shows nothing";
+    EXPECT_FALSE(pick_displayed_surface(s, ball_volume(), 0.5, 0.5).has_value()) << "the corner ray shows nothing";
 }
 
 TEST(Picking, TheDisplayedSurfaceOfAnOpaqueBallIsItsFront) {
     const Scene s = ball_scene();
-    const Box box = data_box(*s.volume.data);
+    const Box box = data_box(*ball_volume());
     const Camera cam(s.camera, 32, 32, box);
-    const auto a = pick_surface(s, 16.0, 16.0), b = pick_displayed_surface(s, 16.0, 16.0);
+    const auto a = pick_surface(s, ball_volume(), 16.0, 16.0), b = pick_displayed_surface(s, ball_volume(), 16.0, 16.0);
     ASSERT_TRUE(a && b);
     EXPECT_NEAR(glm::dot(*b - box.centre(), cam.eye_dir()), glm::dot(*a - box.centre(), cam.eye_dir()), 0.75);
 }

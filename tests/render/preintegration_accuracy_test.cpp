@@ -13,7 +13,6 @@ namespace {
 // edges 0.002 of the range wide, coloured across its width.
 Scene sharp_band_scene(const VolumePtr& volume, int pixels, double centre) {
     Scene s;
-    s.volume.data = volume;
     s.image.width = s.image.height = pixels;
     s.camera.eye_dir = glm::normalize(glm::dvec3(0.4, -1, 0.6));
     const ValueRange r = volume->range();
@@ -29,23 +28,24 @@ Scene sharp_band_scene(const VolumePtr& volume, int pixels, double centre) {
 // RMSE against the reference mode of `scene` at a step, plain or pre-integrated.
 class ErrorAgainstTheReference {
 public:
-    explicit ErrorAgainstTheReference(Scene scene) : scene_(std::move(scene)) {
+    ErrorAgainstTheReference(Scene scene, VolumePtr volume) : scene_(std::move(scene)), volume_(std::move(volume)) {
         Scene ref = scene_;
         ref.render.reference = true;
-        reference_ = render_once(ref).image;
+        reference_ = render_once(ref, volume_).image;
     }
     double operator()(double step, bool pre) const {
         Scene s = scene_;
         s.sampling.step = step;
         s.sampling.preintegrated = pre;
-        const double e = compare_images(render_once(s).image, reference_).rmse;
-        std::printf("%s: step %.2f %s rmse %.3e\n", s.volume.data->name().c_str(), step,
+        const double e = compare_images(render_once(s, volume_).image, reference_).rmse;
+        std::printf("%s: step %.2f %s rmse %.3e\n", volume_->name().c_str(), step,
                     pre ? "pre-integrated" : "plain", e);
         return e;
     }
 
 private:
     Scene scene_;
+    VolumePtr volume_;
     Image reference_;
 };
 
@@ -53,7 +53,7 @@ private:
 // voxel step (a period of about ten voxels).
 TEST(PreintegrationAccuracy, SharpBandAtCoarseStepsAgainstTheReference) {
     static const VolumePtr ml = make_marschner_lobb_phantom({128, 128, 128});
-    const ErrorAgainstTheReference rmse(sharp_band_scene(ml, 128, 0.5));
+    const ErrorAgainstTheReference rmse(sharp_band_scene(ml, 128, 0.5), ml);
     // Measured (RMSE, pre-integrated / plain): step 2 1.39e-2 / 2.63e-2, step 1 7.6e-3 / 1.39e-2,
     // step 0.5 3.4e-3 / 5.6e-3, plain step 0.25 2.4e-3. The aim, pre-integrated step 1 as
     // accurate as plain step 0.25, is not reached (core/README.md, Classification); what is
@@ -77,7 +77,7 @@ TEST(PreintegrationAccuracy, SharpShellInSmoothDataAgainstTheReference) {
     s.lighting.ka = 1.0;
     s.lighting.kd = s.lighting.ks = 0.0;
     s.lighting.depth_cue = false;
-    const ErrorAgainstTheReference rmse(s);
+    const ErrorAgainstTheReference rmse(s, sphere);
     // Measured (RMSE, pre-integrated / plain): step 2 7.1e-4 / 1.5e-2, step 1 7.6e-4 / 6.5e-3,
     // step 0.5 1.1e-3 / 2.8e-3, step 0.25 4.9e-4 / 9.2e-4.
     const double plain_quarter = rmse(0.25, false);
@@ -100,7 +100,7 @@ TEST(PreintegrationAccuracy, SharpShellInSmoothDataAgainstTheReference) {
 // tried).
 TEST(PreintegrationAccuracy, SharpBandOnSoftTissueAgainstTheReference) {
     static const VolumePtr head = make_head_phantom({128, 128, 64});
-    const ErrorAgainstTheReference rmse(sharp_band_scene(head, 128, 1040.0 / 2400.0));
+    const ErrorAgainstTheReference rmse(sharp_band_scene(head, 128, 1040.0 / 2400.0), head);
     // Measured (RMSE, pre-integrated / plain): step 1 4.4e-3 / 1.4e-2, step 0.5 1.7e-3 / -,
     // plain step 0.25 4.0e-3.
     const double pre1 = rmse(1.0, true), pre_half = rmse(0.5, true), plain_quarter = rmse(0.25, false);

@@ -22,7 +22,7 @@ TEST(StabilitySweep, FiveHundredRandomScenesGiveFinitePixelsInRange) {
                                  ScalarType::f32, "anisotropic")};
     for (int trial = 0; trial < 500; ++trial) {
         Scene s;
-        s.volume.data = volumes[std::size_t(pick(int(volumes.size())))];
+        const VolumePtr& volume = volumes[std::size_t(pick(int(volumes.size())))];
         s.image.width = 1 + pick(12);
         s.image.height = 1 + pick(12);
         s.image.background = {uni(0, 1), uni(0, 1), uni(0, 1)};
@@ -35,7 +35,7 @@ TEST(StabilitySweep, FiveHundredRandomScenesGiveFinitePixelsInRange) {
         const double steps[] = {kMinStep, 0.01, 0.3, 1.0, 7.0, 1e4};
         s.sampling.step = pick(3) ? uni(0.1, 2) : steps[pick(6)];
         // 15000 voxel steps deep: tiny steps there would be minutes of honest work, not a test.
-        if (s.volume.data->name() == "anisotropic") s.sampling.step = std::max(s.sampling.step, 1.0);
+        if (volume->name() == "anisotropic") s.sampling.step = std::max(s.sampling.step, 1.0);
         s.sampling.value_bits = pick(2) ? 8 : 16;
         s.sampling.gradient = pick(2) ? GradientMethod::sobel : GradientMethod::central;
         s.lighting = {uni(0, 1), uni(0, 1), uni(0, 1), pick(3) ? uni(0, 100) : 1e6,
@@ -59,7 +59,7 @@ TEST(StabilitySweep, FiveHundredRandomScenesGiveFinitePixelsInRange) {
         s.render.ert = pick(2) ? 0.0 : uni(0, 0.5);
         s.render.progressive = pick(2);
         ASSERT_NO_THROW(validate_scene(s)) << "trial " << trial;
-        const Image im = render_once(s).image;
+        const Image im = render_once(s, volume).image;
         const LightingSettings& l = s.lighting;
         const double max_s = (l.ka + l.kd + l.ks) / (l.depth_cue ? l.k : 1.0);
         const double bound = std::max(max_s, 1.0) * (1 + 1e-4);

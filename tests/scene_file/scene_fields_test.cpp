@@ -72,17 +72,16 @@ TEST(SceneFields, EachChangeRedoesWhatTheTableSays) {
         if (!f.example) continue;
         SCOPED_TRACE(f.key);
         Scene before = ready(base, dir);
-        load_scene_volume(before);
+        const VolumePtr before_volume = load_scene_volume(before);
         json changed_json = base;
         apply_override(changed_json, std::string(f.key) + "=" + f.example);
         Scene after = ready(changed_json, dir);
         ASSERT_NE(scene_to_json(after), scene_to_json(before)) << "the example changes nothing";
-        if (changed_json["volume"] == base["volume"]) after.volume.data = before.volume.data;
-        else load_scene_volume(after);
+        const VolumePtr after_volume = changed_json["volume"] == base["volume"] ? before_volume : load_scene_volume(after);
         RenderCaches caches;
         CancelToken never;
-        ASSERT_EQ(path_name(render(before, caches, never).stats), "fresh");
-        EXPECT_EQ(path_name(render(after, caches, never).stats), expected_path(f.invalidates, after))
+        ASSERT_EQ(path_name(render(before, before_volume, caches, never).stats), "fresh");
+        EXPECT_EQ(path_name(render(after, after_volume, caches, never).stats), expected_path(f.invalidates, after))
             << f.key << " is declared to invalidate " << invalidates_name(f.invalidates);
     }
 }

@@ -35,14 +35,14 @@ TEST(VolumeGeometryKeys, OverrideTheFilesSpacingAndOriginWithANote) {
     const auto folder = temp_folder("override");
     Scene s;
     s.volume.path = write_oriented_nrrd(folder);
-    load_scene_volume(s);
-    EXPECT_EQ(s.volume.data->spacing(), glm::dvec3(2, 1, 3));
-    EXPECT_EQ(s.volume.data->physical_space().origin, glm::dvec3(4, 5, 6));
+    const VolumePtr stored = load_scene_volume(s);
+    EXPECT_EQ(stored->spacing(), glm::dvec3(2, 1, 3));
+    EXPECT_EQ(stored->physical_space().origin, glm::dvec3(4, 5, 6));
 
     s.volume.spacing = glm::dvec3(0.5, 0.25, 4);
     s.volume.origin = glm::dvec3(-1, -2, -3);
-    load_scene_volume(s);
-    const Volume& v = *s.volume.data;
+    const VolumePtr overridden = load_scene_volume(s);
+    const Volume& v = *overridden;
     const std::vector<std::string>& notes = v.notes();
     EXPECT_EQ(v.spacing(), glm::dvec3(0.5, 0.25, 4));
     EXPECT_EQ(v.physical_space().origin, glm::dvec3(-1, -2, -3));
@@ -64,10 +64,10 @@ TEST(VolumeGeometryKeys, ApplyToPhantomsToo) {
     s.volume.size = glm::ivec3(8, 8, 8);
     s.volume.spacing = glm::dvec3(2, 2, 2);
     s.volume.origin = glm::dvec3(10, 0, 0);
-    load_scene_volume(s);
-    EXPECT_EQ(s.volume.data->spacing(), glm::dvec3(2, 2, 2));
-    EXPECT_EQ(world_box(*s.volume.data).lo, glm::dvec3(10, 0, 0));
-    EXPECT_EQ(world_box(*s.volume.data).hi, glm::dvec3(24, 14, 14));
+    const VolumePtr v = load_scene_volume(s);
+    EXPECT_EQ(v->spacing(), glm::dvec3(2, 2, 2));
+    EXPECT_EQ(world_box(*v).lo, glm::dvec3(10, 0, 0));
+    EXPECT_EQ(world_box(*v).hi, glm::dvec3(24, 14, 14));
 }
 
 TEST(VolumeGeometryKeys, SessionRoundTripKeepsOverridesAndTheFileGivesTheRest) {
@@ -80,11 +80,11 @@ TEST(VolumeGeometryKeys, SessionRoundTripKeepsOverridesAndTheFileGivesTheRest) {
     Scene back = load_scene_file(session);
     EXPECT_EQ(back.volume.origin, s.volume.origin);
     EXPECT_FALSE(back.volume.spacing.has_value());
-    load_scene_volume(back);
-    const PhysicalSpace& space = back.volume.data->physical_space();
+    const VolumePtr v = load_scene_volume(back);
+    const PhysicalSpace& space = v->physical_space();
     EXPECT_EQ(space.origin, glm::dvec3(7, 8, 9));
     EXPECT_EQ(space.directions[1], glm::dvec3(-1, 0, 0));  // from the file, not the session
-    EXPECT_EQ(back.volume.data->spacing(), glm::dvec3(2, 1, 3));
+    EXPECT_EQ(v->spacing(), glm::dvec3(2, 1, 3));
     std::filesystem::remove_all(folder);
 }
 
@@ -110,14 +110,14 @@ TEST(VolumeGeometryKeys, OrientationOverridesAFileThatStatesNone) {
     // Voxel (0, 0, 0) is the bright one: the top of the object, if slices run downward.
     std::ofstream(s.volume.path) << "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 2 3\nspacings: 1 1 2\n"
                                     "encoding: ascii\n\n9 0 0 0 0 0 0 0 0 0 0 0\n";
-    load_scene_volume(s);
-    EXPECT_FALSE(s.volume.data->physical_space().anatomical);
-    EXPECT_TRUE(s.volume.data->notes().empty());
+    const VolumePtr stored = load_scene_volume(s);
+    EXPECT_FALSE(stored->physical_space().anatomical);
+    EXPECT_TRUE(stored->notes().empty());
 
     s.volume.orientation = "LPI";
     validate_scene(s);
-    load_scene_volume(s);
-    const Volume& v = *s.volume.data;
+    const VolumePtr upright = load_scene_volume(s);
+    const Volume& v = *upright;
     EXPECT_TRUE(v.physical_space().anatomical);
     EXPECT_EQ(orientation_code(v.physical_space()), "LPI");
     EXPECT_EQ(v.physical_space().directions[2], glm::dvec3(0, 0, -1));

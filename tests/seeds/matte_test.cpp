@@ -14,8 +14,14 @@ namespace {
 constexpr double kA0 = 0.05;
 const glm::dvec3 kSeed(16, 31.5, 15);  // on the ray of pixel (16, 16)
 
+const VolumePtr& slab() {
+    static const VolumePtr slab = make_uniform_phantom({32, 64, 32}, 1.0f);
+    return slab;
+}
+
+// A scene for slab().
 Scene matte_scene(bool cache) {
-    Scene s = testing::ambient_scene(make_uniform_phantom({32, 64, 32}, 1.0f), 32, 32);
+    Scene s = testing::ambient_scene(32, 32);
     s.camera.eye_dir = {0, -1, 0};
     s.camera.up = {0, 0, 1};
     s.camera.height = 32.0;
@@ -47,7 +53,7 @@ class MatteIntegral : public ::testing::TestWithParam<bool> {};
 
 TEST_P(MatteIntegral, PixelsAtSeveralDistancesMatchTheLineIntegral) {
     const Scene s = matte_scene(GetParam());
-    const Image im = render_once(s).image;
+    const Image im = render_once(s, slab()).image;
     for (int dx : {0, 3, 6, 9, 12}) {
         const double expected = line_integral(16 + dx, 16, [&](glm::dvec3 p) {
             return gamma_of(s, seed_falloff(glm::length(p - kSeed), 10.0));
@@ -61,7 +67,7 @@ TEST_P(MatteIntegral, CutAwayLeavesTheHemisphereBehindThePlanePlusTheRamp) {
     s.cut.enabled = true;
     s.cut.normal = {0, 1, 0};
     s.cut.r_cut = 3.0;
-    const Image im = render_once(s).image;
+    const Image im = render_once(s, slab()).image;
     for (int dx : {0, 4, 8}) {
         const double expected = line_integral(16 + dx, 16, [&](glm::dvec3 p) {
             const double delta = p.y - kSeed.y;
@@ -83,9 +89,9 @@ TEST_P(MatteIntegral, SelectiveCutAppliesOnlyInsideItsValueRange) {
     plain.cut.enabled = false;
     Scene full_cut = inside;
     full_cut.cut.values.reset();
-    EXPECT_NEAR(render_once(inside).image.at(16, 16).x, render_once(full_cut).image.at(16, 16).x, 1e-6);
-    EXPECT_NEAR(render_once(outside).image.at(16, 16).x, render_once(plain).image.at(16, 16).x, 1e-6);
-    EXPECT_LT(render_once(inside).image.at(16, 16).x, render_once(outside).image.at(16, 16).x - 0.01);
+    EXPECT_NEAR(render_once(inside, slab()).image.at(16, 16).x, render_once(full_cut, slab()).image.at(16, 16).x, 1e-6);
+    EXPECT_NEAR(render_once(outside, slab()).image.at(16, 16).x, render_once(plain, slab()).image.at(16, 16).x, 1e-6);
+    EXPECT_LT(render_once(inside, slab()).image.at(16, 16).x, render_once(outside, slab()).image.at(16, 16).x - 0.01);
 }
 
 INSTANTIATE_TEST_SUITE_P(FreshAndCached, MatteIntegral, ::testing::Bool());
@@ -96,7 +102,7 @@ TEST(Desaturation, PureRedOutsideTheSeedBecomesRec709Grey) {
     s.matte.enhance_opacity = false;
     s.matte.desaturate = true;
     s.matte.seeds = {{{16, 31.5, 15}, 4.0}};
-    const Image im = render_once(s).image;
+    const Image im = render_once(s, slab()).image;
     const double a = 1 - std::pow(1 - kA0, 63.0);
     const glm::vec3 far = im.at(2, 2);
     EXPECT_NEAR(far.x, 0.2126 * a, 1e-4);
@@ -107,7 +113,7 @@ TEST(Desaturation, PureRedOutsideTheSeedBecomesRec709Grey) {
     EXPECT_NEAR(centre.y, centre.z, 1e-6);
 }
 
-double centre_pixel(Scene s) { return render_once(s).image.at(16, 16).x; }
+double centre_pixel(Scene s) { return render_once(s, slab()).image.at(16, 16).x; }
 
 TEST(MatteEdgeCases, RadiusZeroIsNoSeedAndInfiniteRadiusIsEverywhere) {
     Scene none = matte_scene(true);
@@ -132,7 +138,7 @@ TEST(MatteEdgeCases, CutWithZeroRampAndPlaneParallelToRaysStayFinite) {
                 }), 2e-3);
     s.cut.normal = {1, 0, 0};  // parallel to the rays: the x < seed half of the sphere is cut
     s.cut.r_cut = 2.0;
-    const Image im = render_once(s).image;
+    const Image im = render_once(s, slab()).image;
     EXPECT_TRUE(testing::finite_pixels(im));
     EXPECT_LT(im.at(12, 16).x, im.at(20, 16).x - 0.01);
 }
@@ -154,12 +160,12 @@ TEST(MatteEdgeCases, MnAboveMxInvertsAndHugeMxIsClamped) {
     Scene inverted = matte_scene(true);
     inverted.matte.mn = 1.0;
     inverted.matte.mx = 0.1;
-    const Image im = render_once(inverted).image;
+    const Image im = render_once(inverted, slab()).image;
     EXPECT_LT(im.at(16, 16).x, im.at(2, 2).x - 0.01);
     Scene huge = matte_scene(true);
     huge.matte.mx = 50.0;
     huge.opacity_map = testing::constant_opacity(0.5);
-    const Image h = render_once(huge).image;
+    const Image h = render_once(huge, slab()).image;
     EXPECT_TRUE(testing::finite_pixels(h));
     for (const auto& p : h.pixels) EXPECT_LE(p.x, 1.0f + 1e-6f);
     EXPECT_NEAR(h.at(16, 16).x, 1.0, 1e-4);  // gamma a0 = 25 clamps to 1: opaque

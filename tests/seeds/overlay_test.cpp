@@ -28,8 +28,8 @@ struct OverlayAndFull {
     std::pair<RenderResult, RenderResult> render_both(const Scene& s) {
         Scene full = s;
         full.render.overlay = false;
-        RenderResult o = render(s, overlay_caches, never);
-        return {std::move(o), render(full, full_caches, never)};
+        RenderResult o = render(s, testing::small_head(), overlay_caches, never);
+        return {std::move(o), render(full, testing::small_head(), full_caches, never)};
     }
 };
 
@@ -95,9 +95,9 @@ TEST(Overlay, RecomputesOnlyPixelsNearTheChangedSeed) {
     s.matte.seeds = {{{100, 80, 150}, 20}};
     RenderCaches caches;
     CancelToken never;
-    render(s, caches, never);
+    render(s, testing::small_head(), caches, never);
     s.matte.seeds[0].position = {110, 80, 150};
-    const RenderResult r = render(s, caches, never);
+    const RenderResult r = render(s, testing::small_head(), caches, never);
     EXPECT_EQ(r.stats.path, RenderPath::overlay);
     EXPECT_GT(r.stats.pixels_recomputed, 0u);
     EXPECT_LT(r.stats.pixels_recomputed, std::uint64_t(64 * 64 / 4));
@@ -132,19 +132,19 @@ TEST(Overlay, CancelledOverlayLeavesNoHalfPaintedImage) {
     s.matte.seeds = {{{128, 100, 128}, 50}};
     RenderCaches caches;
     CancelToken never;
-    const Image before = render(s, caches, never).image;
+    const Image before = render(s, testing::small_head(), caches, never).image;
     Scene moved = s;
     moved.matte.seeds[0].position = {150, 100, 120};
-    const Image after = render(moved, caches, never).image;
-    render(s, caches, never);
+    const Image after = render(moved, testing::small_head(), caches, never).image;
+    render(s, testing::small_head(), caches, never);
     CancelToken cancel;
-    EXPECT_THROW(render(moved, caches, cancel, [&](const Image&, const LevelReport&) { cancel.cancel(); }),
+    EXPECT_THROW(render(moved, testing::small_head(), caches, cancel, [&](const Image&, const LevelReport&) { cancel.cancel(); }),
                  RenderCancelled);
-    EXPECT_EQ(compare_images(render(s, caches, never).image, before).max_abs, 0.0);
-    EXPECT_THROW(render(moved, caches, cancel, [&](const Image&, const LevelReport&) { cancel.cancel(); }),
+    EXPECT_EQ(compare_images(render(s, testing::small_head(), caches, never).image, before).max_abs, 0.0);
+    EXPECT_THROW(render(moved, testing::small_head(), caches, cancel, [&](const Image&, const LevelReport&) { cancel.cancel(); }),
                  RenderCancelled);
     cancel.reset();
-    EXPECT_EQ(compare_images(render(moved, caches, cancel).image, after).max_abs, 0.0);
+    EXPECT_EQ(compare_images(render(moved, testing::small_head(), caches, cancel).image, after).max_abs, 0.0);
 }
 
 class Progressive : public ::testing::TestWithParam<bool> {};
@@ -158,22 +158,22 @@ TEST_P(Progressive, FinalLevelEqualsANonProgressiveRender) {
     std::vector<int> strides;
     RenderCaches caches;
     CancelToken never;
-    const RenderResult p = render(s, caches, never, [&](const Image&, const LevelReport& l) { strides.push_back(l.stride); });
+    const RenderResult p = render(s, testing::small_head(), caches, never, [&](const Image&, const LevelReport& l) { strides.push_back(l.stride); });
     EXPECT_EQ(strides, (std::vector<int>{4, 2, 1}));
     Scene flat = s;
     flat.render.progressive = false;
-    EXPECT_EQ(compare_images(p.image, render_once(flat).image).max_abs, 0.0);
+    EXPECT_EQ(compare_images(p.image, render_once(flat, testing::small_head()).image).max_abs, 0.0);
     if (!cache) return;
     // The overlay region refines the same way and ends equal too.
     s.matte.seeds[0].position = {140, 100, 120};
     strides.clear();
-    const RenderResult o = render(s, caches, never, [&](const Image&, const LevelReport& l) { strides.push_back(l.stride); });
+    const RenderResult o = render(s, testing::small_head(), caches, never, [&](const Image&, const LevelReport& l) { strides.push_back(l.stride); });
     EXPECT_EQ(o.stats.path, RenderPath::overlay);
     EXPECT_EQ(strides, (std::vector<int>{4, 2, 1}));
     RenderCaches other;
     flat = s;
-    render(flat, other, never);
-    EXPECT_LE(compare_images(o.image, render(flat, other, never).image).max_abs, 1e-6);
+    render(flat, testing::small_head(), other, never);
+    EXPECT_LE(compare_images(o.image, render(flat, testing::small_head(), other, never).image).max_abs, 1e-6);
 }
 
 TEST_P(Progressive, FirstLevelIsCoarseBlocks) {
@@ -184,7 +184,7 @@ TEST_P(Progressive, FirstLevelIsCoarseBlocks) {
     RenderCaches caches;
     CancelToken never;
     Image first;
-    render(s, caches, never, [&](const Image& im, const LevelReport& l) {
+    render(s, testing::small_head(), caches, never, [&](const Image& im, const LevelReport& l) {
         if (l.stride == 4) first = im;
     });
     ASSERT_EQ(first.width, 64);
@@ -203,7 +203,7 @@ TEST_P(Progressive, FirstLevelShowsTheFinalPixelsOfItsGrid) {
     RenderCaches caches;
     CancelToken never;
     Image first;
-    const RenderResult r = render(s, caches, never, [&](const Image& im, const LevelReport& l) {
+    const RenderResult r = render(s, testing::small_head(), caches, never, [&](const Image& im, const LevelReport& l) {
         if (l.stride == 4) first = im;
     });
     Image grid_first(16, 16), grid_final(16, 16);

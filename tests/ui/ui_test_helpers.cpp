@@ -63,8 +63,8 @@ std::array<float, 2> centre_of(const json& state, const std::string& name) {
 
 Disc seed_on_screen(const json& state, int i) {
     Scene s = scene_from_json(state.at("scene"));
-    load_scene_volume(s);
-    const Camera cam = world_camera(s.camera, s.image.width, s.image.height, *s.volume.data);
+    const VolumePtr volume = load_scene_volume(s);
+    const Camera cam = world_camera(s.camera, s.image.width, s.image.height, *volume);
     const Seed& seed = s.matte.seeds.at(std::size_t(i));
     const auto rect = state.at("rects").at("render").get<std::array<float, 4>>();
     const double k = (rect[3] - rect[1]) / s.image.height;  // screen pixels per image pixel

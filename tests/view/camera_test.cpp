@@ -8,9 +8,14 @@ namespace vs {
 namespace {
 
 // Opaque wherever v > 0, i.e. inside the sphere.
+const VolumePtr& sphere() {
+    static const VolumePtr sphere = make_sphere_phantom({65, 65, 65});
+    return sphere;
+}
+
+// A scene for sphere().
 Scene sphere_scene(int pixels) {
-    const glm::ivec3 n(65, 65, 65);
-    Scene s = testing::ambient_scene(make_sphere_phantom(n), pixels, pixels);
+    Scene s = testing::ambient_scene(pixels, pixels);
     s.camera.eye_dir = glm::normalize(glm::dvec3(0.3, -1.0, 0.5));
     s.camera.up = {0, 0, 1};
     s.camera.height = 64.0;
@@ -22,7 +27,7 @@ Scene sphere_scene(int pixels) {
 TEST(Silhouette, SphereMatchesAnalyticDisc) {
     const int px = 128;
     const Scene s = sphere_scene(px);
-    const Image im = render_once(s).image;
+    const Image im = render_once(s, sphere()).image;
     const double radius_px = sphere_phantom_radius({65, 65, 65}) / (64.0 / px);
     int mismatched = 0, checked = 0;
     for (int y = 0; y < px; ++y) {
@@ -59,14 +64,14 @@ TEST(Camera, PixelCentresFollowTheDesignConvention) {
 TEST(Camera, NarrowPerspectiveConvergesToOrthographic) {
     Scene ortho = sphere_scene(64);
     ortho.opacity_map = {OpacityPoints{{-2, 0}, {0.0, 0.0}, {1.0, 0.3}, {2, 0.3}}, OpacityInterpolation::linear};
-    const Image a = render_once(ortho).image;
+    const Image a = render_once(ortho, sphere()).image;
     double previous = 1e9;
     for (double fov : {8.0, 2.0, 0.25}) {
         Scene persp = ortho;
         persp.camera.projection = Projection::perspective;
         persp.camera.fov_y_deg = fov;
         persp.camera.distance = *ortho.camera.height / (2.0 * std::tan(fov * M_PI / 360.0));
-        const ImageError e = compare_images(a, render_once(persp).image);
+        const ImageError e = compare_images(a, render_once(persp, sphere()).image);
         EXPECT_LT(e.rmse, previous);
         previous = e.rmse;
     }
@@ -74,14 +79,15 @@ TEST(Camera, NarrowPerspectiveConvergesToOrthographic) {
 }
 
 TEST(Camera, InsideTheVolumePerspectiveStartsAtTheEye) {
-    Scene s = testing::ambient_scene(make_uniform_phantom({16, 16, 16}, 1.0f), 8, 8);
+    const VolumePtr cube = make_uniform_phantom({16, 16, 16}, 1.0f);
+    Scene s = testing::ambient_scene(8, 8);
     s.camera.projection = Projection::perspective;
     s.camera.target = glm::dvec3(7.5, 7.5, 7.5);
     s.camera.eye_dir = {0, -1, 0};
     s.camera.distance = 2.0;  // eye at y = 5.5, inside
     s.camera.fov_y_deg = 1.0;
     s.opacity_map = testing::constant_opacity(0.1);
-    const Image im = render_once(s).image;
+    const Image im = render_once(s, cube).image;
     // From y = 5.5 to the far face at y = 15: 9.5 voxel steps (to within the narrow cone).
     EXPECT_NEAR(im.at(4, 4).x, 1 - std::pow(0.9, 9.5), 2e-3);
 }

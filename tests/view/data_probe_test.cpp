@@ -58,19 +58,19 @@ TEST(DataProbe, InTheRenderViewItReadsTheFirstVisibleSurface) {
     for (int k = 0; k < n; ++k)
         for (int j = 16; j < n; ++j)  // the far half (+y) is solid: 500
             for (int i = 0; i < n; ++i) v[(std::size_t(k) * n + j) * n + i] = 500.0f;
+    const VolumePtr half = std::make_shared<Volume>(n, n, n, glm::dvec3(1.0), std::move(v), ScalarType::i16, "half");
     Scene s;
-    s.volume.data = std::make_shared<Volume>(n, n, n, glm::dvec3(1.0), std::move(v), ScalarType::i16, "half");
     s.image.width = s.image.height = 32;
     s.camera.eye_dir = {0, -1, 0};  // seen from -y: the solid half's face at j = 16 comes first
     s.camera.up = {0, 0, 1};
     s.opacity_map = {OpacityPoints{{0, 0}, {250, 0}, {260, 1}, {500, 1}}, OpacityInterpolation::linear};
     s.matte.enabled = false;
-    const auto p = pick_surface(s, 16.0, 16.0);
+    const auto p = pick_surface(s, half, 16.0, 16.0);
     ASSERT_TRUE(p.has_value());
-    const ProbeSample probe = probe_voxel(*s.volume.data, *p);
+    const ProbeSample probe = probe_voxel(*half, *p);
     ASSERT_TRUE(probe.inside);
     EXPECT_NEAR(probe.voxel.y, 16, 1);
-    EXPECT_EQ(probe.value, s.volume.data->at(probe.voxel.x, probe.voxel.y, probe.voxel.z));
+    EXPECT_EQ(probe.value, half->at(probe.voxel.x, probe.voxel.y, probe.voxel.z));
 }
 
 }  // namespace

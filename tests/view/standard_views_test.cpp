@@ -44,16 +44,16 @@ glm::dvec2 bright_centroid(const Image& im) {
     return count ? sum / double(count) : glm::dvec2(-1.0);
 }
 
-Scene head_scene(StandardView v, bool use_default) {
-    const VolumePtr head = asymmetric_head();
-    Scene s = testing::ambient_scene(head, 64, 64);
+Scene head_scene(const Volume& head, StandardView v, bool use_default) {
+    Scene s = testing::ambient_scene(64, 64);
     s.opacity_map = {OpacityPoints{{0, 0}, {0.4, 0}, {0.6, 1}, {1, 1}}, OpacityInterpolation::linear};
-    s.camera = use_default ? default_view(*head, 1.0) : standard_view(v, world_box(*head), 1.0);
+    s.camera = use_default ? default_view(head, 1.0) : standard_view(v, world_box(head), 1.0);
     return s;
 }
 
 TEST(StandardViews, TheAsymmetricHeadOpensUprightFromTheFront) {
-    const glm::dvec2 c = bright_centroid(render_once(head_scene(StandardView::anterior, true)).image);
+    const VolumePtr head = asymmetric_head();
+    const glm::dvec2 c = bright_centroid(render_once(head_scene(*head, StandardView::anterior, true), head).image);
     EXPECT_LT(c.y, 32.0 - 8.0) << "superior must be at the top";
     EXPECT_GT(c.x, 32.0 + 8.0) << "seen from the front, the patient's left is on the screen's right";
 }
@@ -72,8 +72,9 @@ TEST(StandardViews, EachViewPutsTheBlobWhereTheConventionSays) {
         {StandardView::superior, -1, -1},  // from above, anterior up: the patient's left on the screen's left
         {StandardView::inferior, +1, -1},  // from below, anterior up: left on the right
     };
+    const VolumePtr head = asymmetric_head();
     for (const Case& c : cases) {
-        const glm::dvec2 p = bright_centroid(render_once(head_scene(c.view, false)).image) - glm::dvec2(32.0);
+        const glm::dvec2 p = bright_centroid(render_once(head_scene(*head, c.view, false), head).image) - glm::dvec2(32.0);
         EXPECT_EQ(p.x > 4.0 ? 1 : p.x < -4.0 ? -1 : 0, c.right) << standard_view_name(c.view);
         EXPECT_EQ(p.y > 4.0 ? 1 : p.y < -4.0 ? -1 : 0, c.down) << standard_view_name(c.view);
     }

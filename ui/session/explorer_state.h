@@ -31,8 +31,8 @@ struct SlicerState {
 // The open file read again with other volume settings (another frame of a 4-D file, a corrected
 // spacing, origin or orientation): only the data is swapped when it arrives.
 struct VolumeRequest {
-    VolumeSettings volume;   // data empty
-    std::string label;       // "frame 3", "orientation LPI"
+    VolumeSettings volume;
+    std::string label;  // "frame 3", "orientation LPI"
 };
 
 struct Message {
@@ -41,7 +41,8 @@ struct Message {
 };
 
 struct ExplorerState {
-    Scene scene;               // the editable scene; scene.volume.data is loaded
+    Scene scene;               // the editable scene
+    VolumePtr volume;          // the volume scene.volume names; null until one is open
     bool edited = false;       // a pane changed the scene this frame
     bool render_requested = false;
     bool live = true;          // publish every edit; otherwise only on Render

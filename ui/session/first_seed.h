@@ -19,10 +19,10 @@ inline constexpr double kFirstSeedMn = 0.1;
 inline constexpr double kFirstSeedMx = 1.5;
 
 // The world height the scene's camera shows at its target.
-double view_height(const Scene& scene);
+double view_height(const Scene& scene, const Volume& volume);
 
 // When the scene has no seeds yet: sets mn, mx, opacity enhancement and the radius new seeds get
 // by the rule above. Returns false (nothing changes) when there already is a seed.
-bool apply_first_seed_defaults(Scene& scene, SeedTool& tool);
+bool apply_first_seed_defaults(Scene& scene, const Volume& volume, SeedTool& tool);
 
 }  // namespace vs::ui

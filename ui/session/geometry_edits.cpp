@@ -16,25 +16,21 @@ VolumeSettings with_flipped_axis(const VolumeSettings& open, const Volume& volum
         if (c == kPairs[pair][0] || c == kPairs[pair][1]) c = c == kPairs[pair][0] ? kPairs[pair][1] : kPairs[pair][0];
     VolumeSettings v = open;
     v.orientation = code;
-    v.data.reset();
     return v;
 }
 
-bool carry_scene_to_geometry(Scene& scene, const VolumePtr& reloaded) {
-    const VolumePtr old = scene.volume.data;
-    scene.volume.data = reloaded;
-    if (!old || (old->physical_space() == reloaded->physical_space() && old->spacing() == reloaded->spacing()))
-        return false;
-    const PhysicalSpace& from = old->physical_space();
-    const PhysicalSpace& to = reloaded->physical_space();
+bool carry_scene_to_geometry(Scene& scene, const Volume& old, const Volume& reloaded) {
+    if (old.physical_space() == reloaded.physical_space() && old.spacing() == reloaded.spacing()) return false;
+    const PhysicalSpace& from = old.physical_space();
+    const PhysicalSpace& to = reloaded.physical_space();
     // Through voxel indices, so a spacing change moves seeds with their voxels.
     auto carry_point = [&](glm::dvec3 p) {
-        return to.world_from_grid(from.grid_from_world(p) / old->spacing() * reloaded->spacing());
+        return to.world_from_grid(from.grid_from_world(p) / old.spacing() * reloaded.spacing());
     };
     for (Seed& seed : scene.matte.seeds) seed.position = carry_point(seed.position);
     scene.cut.normal = glm::normalize(to.world_direction(from.grid_direction(scene.cut.normal)));
     const double aspect = double(scene.image.width) / double(std::max(scene.image.height, 1));
-    scene.camera = default_view(*reloaded, aspect, scene.camera);
+    scene.camera = default_view(reloaded, aspect, scene.camera);
     return true;
 }
 

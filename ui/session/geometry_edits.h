@@ -4,6 +4,7 @@
 #pragma once
 
 #include "core/scene/scene.h"
+#include "core/volume/volume.h"
 
 namespace vs::ui {
 
@@ -11,10 +12,10 @@ namespace vs::ui {
 // (0: L-R, 1: P-A, 2: S-I): the grid axis pointing along that pair points the other way.
 VolumeSettings with_flipped_axis(const VolumeSettings& open, const Volume& volume, int pair);
 
-// Carries `scene` (seeds, cut normal) from the volume it was made for onto `reloaded`, the same
-// grid read with other geometry, so every seed stays on the same voxels; then shows the new
+// Carries `scene` (seeds, cut normal) from `old`, the volume it was made for, onto `reloaded`,
+// the same grid read with other geometry, so every seed stays on the same voxels; then shows the new
 // volume from its default view (anterior, superior up once it is anatomically oriented).
 // Returns whether the geometry changed at all.
-bool carry_scene_to_geometry(Scene& scene, const VolumePtr& reloaded);
+bool carry_scene_to_geometry(Scene& scene, const Volume& old, const Volume& reloaded);
 
 }  // namespace vs::ui

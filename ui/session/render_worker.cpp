@@ -89,7 +89,7 @@ void RenderWorker::render_one(const RenderRequest& request) {
     RenderUpdate final_update;
     final_update.version = version;
     try {
-        RenderResult r = render_function_(*request.scene, caches_, cancel_,
+        RenderResult r = render_function_(*request.scene, request.volume, caches_, cancel_,
                                           [&](const Image& image, const LevelReport& level) {
                                               // A level finished after a newer request came is stale.
                                               if (cancel_.cancelled()) return;

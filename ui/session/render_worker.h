@@ -19,6 +19,7 @@ namespace vs::ui {
 // publication it is (versions only grow; a newer one makes every older one stale).
 struct RenderRequest {
     std::shared_ptr<const Scene> scene;
+    VolumePtr volume;  // the volume scene->volume names
     RenderPolicy policy;
     std::uint64_t version = 0;
 };
@@ -36,7 +37,7 @@ struct RenderUpdate {
 };
 
 // vs::render's signature; tests substitute one that pauses, to order events between threads.
-using RenderFunction = std::function<RenderResult(const Scene&, RenderCaches&, const CancelToken&,
+using RenderFunction = std::function<RenderResult(const Scene&, const VolumePtr&, RenderCaches&, const CancelToken&,
                                                   const LevelCallback&, const RenderPolicy&)>;
 
 class RenderWorker {

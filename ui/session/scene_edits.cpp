@@ -47,10 +47,10 @@ bool maps_suit(const Scene& s, ValueRange range) {
 
 }  // namespace
 
-Scene scene_for_new_volume(const Scene& current, const VolumeSettings& volume, bool keep_maps, std::string* maps_note) {
+Scene scene_for_new_volume(const Scene& current, const LoadedScene& opened, bool keep_maps, std::string* maps_note) {
     Scene s = current;
-    s.volume = volume;
-    const Volume& v = *volume.data;
+    s.volume = opened.scene.volume;
+    const Volume& v = *opened.volume;
     s.camera = default_view(v, double(s.image.width) / double(std::max(s.image.height, 1)), current.camera);
     s.matte.seeds.clear();
     s.matte.enabled = false;

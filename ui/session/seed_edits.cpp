@@ -54,13 +54,13 @@ void set_radius(Scene& scene, SeedTool& tool, double radius) {
     if (Seed* s = selected_seed(scene, tool)) s->radius = radius;
 }
 
-SeedTool seed_tool_for(const Scene& scene) {
+SeedTool seed_tool_for(const Scene& scene, const Volume& volume) {
     const auto& seeds = scene.matte.seeds;
     SeedTool tool;
     tool.selected = seeds.empty() ? -1 : 0;
     tool.new_radius = !seeds.empty() && std::isfinite(seeds[0].radius)
                           ? seeds[0].radius
-                          : 0.1 * glm::length(scene.volume.data->world_extent());
+                          : 0.1 * glm::length(volume.world_extent());
     return tool;
 }
 

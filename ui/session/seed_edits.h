@@ -43,6 +43,6 @@ void set_radius(Scene& scene, SeedTool& tool, double radius);
 
 // The tool for a newly opened scene: its first seed selected, new seeds that seed's size (or,
 // without a finite one, a tenth of the volume's diagonal; the volume must be loaded).
-SeedTool seed_tool_for(const Scene& scene);
+SeedTool seed_tool_for(const Scene& scene, const Volume& volume);
 
 }  // namespace vs::ui

@@ -15,7 +15,7 @@ double aspect(const Scene& s) { return double(s.image.width) / double(std::max(s
 
 void show_standard_view(ExplorerState& st, StandardView view) {
     Scene& s = st.scene;
-    s.camera = standard_view(view, world_box(*s.volume.data), aspect(s), s.camera);
+    s.camera = standard_view(view, world_box(*st.volume), aspect(s), s.camera);
     if (st.slicer.look.orientation == SlicerOrientation::view) st.slicer.placed = false;
     st.edit();
 }
@@ -26,8 +26,7 @@ void reset_to_opened_view(ExplorerState& st) {
     st.edit();
 }
 
-SlicePlane slicer_plane(const Scene& scene, SlicerOrientation o) {
-    const Volume& v = *scene.volume.data;
+SlicePlane slicer_plane(const Scene& scene, const Volume& v, SlicerOrientation o) {
     const Box box = world_box(v);
     switch (o) {
         case SlicerOrientation::axial: return standard_slice_plane(SliceOrientation::axial, box);
@@ -41,13 +40,13 @@ SlicePlane slicer_plane(const Scene& scene, SlicerOrientation o) {
 void ensure_slicer_window(ExplorerState& st) {
     SlicerLook& look = st.slicer.look;
     if (look.window_set) return;
-    look.window = default_window(*st.scene.volume.data);
+    look.window = default_window(*st.volume);
     look.window_set = true;
     st.slicer.maps_changed = true;
 }
 
 std::string reset_maps(ExplorerState& st) {
-    MapChoice c = choose_maps(*st.scene.volume.data);
+    MapChoice c = choose_maps(*st.volume);
     st.scene.colour_map = std::move(c.colour);
     st.scene.opacity_map = std::move(c.opacity);
     st.edit();

@@ -17,7 +17,7 @@ void reset_to_opened_view(ExplorerState& state);
 
 // The slicer's plane for an orientation: a standard plane through the data centre, or the plane
 // facing the render camera.
-SlicePlane slicer_plane(const Scene& scene, SlicerOrientation orientation);
+SlicePlane slicer_plane(const Scene& scene, const Volume& v, SlicerOrientation orientation);
 
 // The volume's default window when none is set yet (called once a frame by the slicer).
 void ensure_slicer_window(ExplorerState& state);

@@ -15,15 +15,13 @@ VolumeLoadJob::VolumeLoadJob(Scene scene, std::string label) : label_(std::move(
             LoadOptions options;
             options.progress = [this](double f) { progress_.store(f); };
             options.cancel = &cancel_;
-            load_scene_volume(s, options);
+            VolumePtr volume = load_scene_volume(s, options);
             // The maps pane's histogram and the statistics' (maps on open, the information
             // pane), counted here: on a big volume each takes most of a second, which the UI
             // thread would otherwise spend in the frame the volume arrives.
-            if (s.volume.data) {
-                s.volume.data->histogram(256);
-                s.volume.data->histogram(kStatsBins);
-            }
-            if (!cancel_.load()) result_ = std::move(s);
+            volume->histogram(256);
+            volume->histogram(kStatsBins);
+            if (!cancel_.load()) result_ = LoadedScene{std::move(s), std::move(volume)};
             else error_ = "Loading " + label_ + " was cancelled.";
         } catch (const std::exception& e) {
             error_ = cancel_.load() ? "Loading " + label_ + " was cancelled." : error_message(e);

@@ -7,7 +7,7 @@
 #include <string>
 #include <thread>
 
-#include "core/scene/scene.h"
+#include "core/scene_file/scene_volume.h"
 
 namespace vs::ui {
 
@@ -25,8 +25,8 @@ public:
     void cancel() { cancel_.store(true); }
     bool cancelled() const { return cancel_.load(); }
 
-    // After done(): the scene with its volume loaded, or nullopt and error() says why.
-    std::optional<Scene>& result() { return result_; }
+    // After done(): the scene with its volume, or nullopt and error() says why.
+    std::optional<LoadedScene>& result() { return result_; }
     const std::string& error() const { return error_; }
 
 private:
@@ -34,7 +34,7 @@ private:
     std::atomic<double> progress_{0.0};
     std::atomic<bool> cancel_{false};
     std::atomic<bool> done_{false};
-    std::optional<Scene> result_;  // written by the thread before done_, read after
+    std::optional<LoadedScene> result_;  // written by the thread before done_, read after
     std::string error_;
     std::thread thread_;
 };
