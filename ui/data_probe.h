@@ -10,6 +10,7 @@
 #include <imgui.h>
 
 #include "core/scene/scene.h"
+#include "core/volume/volume.h"
 #include "core/view/data_probe.h"
 
 namespace vs::ui {

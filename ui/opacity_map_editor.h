@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/scene/scene.h"
+#include "core/volume/volume.h"
 
 namespace vs {
 struct PlotFrame;

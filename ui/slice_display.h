@@ -10,6 +10,7 @@
 
 #include "core/maps/window_level.h"
 #include "core/scene/scene.h"
+#include "core/volume/volume.h"
 #include "core/view/slice.h"
 
 namespace vs::ui {

@@ -5,6 +5,7 @@
 #include <imgui.h>
 
 #include "core/scene/scene.h"
+#include "core/volume/volume.h"
 #include "core/view/slice.h"
 
 namespace vs::ui {

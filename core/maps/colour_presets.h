@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-#include "core/scene/scene.h"
+#include "core/maps/map_settings.h"
 
 namespace vs {
 

@@ -6,7 +6,8 @@
 #include <optional>
 #include <string>
 
-#include "core/scene/scene.h"
+#include "core/maps/map_settings.h"
+#include "core/volume/volume.h"
 
 namespace vs {
 

@@ -8,7 +8,8 @@
 #include <optional>
 #include <vector>
 
-#include "core/scene/scene.h"
+#include "core/maps/map_settings.h"
+#include "core/volume/volume.h"
 
 namespace vs {
 

@@ -3,7 +3,8 @@
 
 #include <vector>
 
-#include "core/scene/scene.h"
+#include "core/maps/map_settings.h"
+#include "core/volume/volume.h"
 
 namespace vs {
 

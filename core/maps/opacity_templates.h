@@ -7,7 +7,8 @@
 #include <string_view>
 #include <vector>
 
-#include "core/scene/scene.h"
+#include "core/maps/map_settings.h"
+#include "core/volume/volume.h"
 
 namespace vs {
 

@@ -9,7 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/scene/scene.h"
+#include "core/maps/map_settings.h"
 
 namespace vs {
 

@@ -149,8 +149,8 @@ ClassificationTable::ClassificationTable(const ColourFunction& colour,
     }
 }
 
-ClassificationTable::ClassificationTable(const Scene& scene, ValueRange range)
-    : ClassificationTable(ColourFunction(scene.colour_map, range),
-                          OpacityFunction(scene.opacity_map, range), range) {}
+ClassificationTable::ClassificationTable(const ColourMapSettings& colour, const OpacityMapSettings& opacity,
+                                         ValueRange range)
+    : ClassificationTable(ColourFunction(colour, range), OpacityFunction(opacity, range), range) {}
 
 }  // namespace vs

@@ -8,7 +8,8 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include "core/scene/scene.h"
+#include "core/maps/map_settings.h"
+#include "core/volume/volume.h"
 
 namespace vs {
 
@@ -52,7 +53,7 @@ public:
     static constexpr int kSize = 4096;
     ClassificationTable(const ColourFunction& colour, const OpacityFunction& opacity,
                         ValueRange range);
-    ClassificationTable(const Scene& scene, ValueRange range);
+    ClassificationTable(const ColourMapSettings& colour, const OpacityMapSettings& opacity, ValueRange range);
 
     // rgb in .xyz, opacity per voxel step in .w.
     glm::vec4 lookup(float value) const {

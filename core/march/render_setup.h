@@ -6,7 +6,7 @@
 #include <memory>
 
 #include "core/view/camera.h"
-#include "core/seeds/matte.h"
+#include "core/matte/matte.h"
 #include "core/scene/scene.h"
 #include "core/march/shading.h"
 #include "core/maps/transfer_function.h"

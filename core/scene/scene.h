@@ -1,18 +1,16 @@
 // The scene: every parameter of a rendering, as plain data shared by the CLI, explorer and tests.
-// It describes the volume and never holds it: the loaded volume travels beside the scene.
+// It describes the volume and never holds it: the loaded volume travels beside the scene. The
+// maps' and seeds' vocabularies live in their own folders; the scene composes them.
 #pragma once
 
-#include <array>
 #include <limits>
-#include <map>
 #include <optional>
 #include <string>
-#include <variant>
-#include <vector>
 
 #include <glm/glm.hpp>
 
-#include "core/volume/volume.h"
+#include "core/maps/map_settings.h"
+#include "core/seeds/seed_settings.h"
 
 namespace vs {
 
@@ -82,93 +80,6 @@ struct LightingSettings {
     bool operator==(const LightingSettings&) const = default;
 };
 
-enum class ColourSpace { rgb, oklab };
-
-struct ColourKey {
-    double value;
-    glm::dvec3 rgb;
-    bool operator==(const ColourKey&) const = default;
-};
-
-using ColourKeys = std::vector<ColourKey>;  // explicit keys; empty: a grey ramp over the value range
-// A built-in preset (core/maps/colour_presets.h), placed onto the volume's value range when the
-// map is evaluated, since only then is it known.
-struct ColourPresetSource {
-    std::string name;
-};
-// A ParaView colour-map file and the keys read from it; saving writes the reference.
-struct ColourFileSource {
-    std::string path;
-    ColourKeys keys;
-};
-// Where a colour map's keys come from: exactly one source.
-using ColourMapSource = std::variant<ColourKeys, ColourPresetSource, ColourFileSource>;
-
-struct ColourMapSettings {
-    ColourMapSource source;
-    ColourSpace space = ColourSpace::rgb;
-
-    // The keys the map holds (explicit, or read from a file); null for a preset.
-    const ColourKeys* keys() const;
-    // Makes explicit keys the source (the current ones if it is already) and returns them.
-    ColourKeys& explicit_keys();
-};
-
-enum class OpacityInterpolation { linear, monotone_cubic };
-
-struct OpacityPoint {
-    double value;
-    double alpha;
-    bool operator==(const OpacityPoint&) const = default;
-};
-
-using OpacityPoints = std::vector<OpacityPoint>;  // explicit points; empty: a linear ramp 0..1
-// A built-in preset (core/maps/opacity_presets.h), resolved against the value range when evaluated.
-struct OpacityPresetSource {
-    std::string name;
-};
-// A template (core/maps/opacity_templates.h) with its parameters in data units; missing ones
-// default from the value range when the map is evaluated.
-struct OpacityTemplateSource {
-    std::string name;
-    std::map<std::string, double> params;
-};
-// Where an opacity map's points come from: exactly one source.
-using OpacityMapSource = std::variant<OpacityPoints, OpacityPresetSource, OpacityTemplateSource>;
-
-struct OpacityMapSettings {
-    OpacityMapSource source;
-    OpacityInterpolation interpolation = OpacityInterpolation::monotone_cubic;
-
-    const OpacityPoints* points() const;  // the explicit points; null for a preset or template
-    OpacityPoints& explicit_points();     // makes explicit points the source and returns them
-};
-
-struct Seed {
-    glm::dvec3 position{0.0};
-    double radius = 20.0;  // world units; may be +infinity
-    bool operator==(const Seed&) const = default;
-};
-
-struct MatteSettings {
-    // Off unless a scene asks: with the matte on and no seeds, gamma = mn fades everything.
-    bool enabled = false;
-    double mn = 0.2;
-    double mx = 1.0;
-    bool enhance_opacity = true;
-    bool desaturate = false;
-    std::vector<Seed> seeds;
-    bool operator==(const MatteSettings&) const = default;
-};
-
-struct CutSettings {
-    bool enabled = false;
-    glm::dvec3 normal{0.0, 1.0, 0.0};  // points away from the viewer
-    std::optional<double> r_cut;       // world units; default 2 voxel steps
-    std::optional<std::array<double, 2>> values;  // selective cut: only V in [lo, hi]
-    bool operator==(const CutSettings&) const = default;
-};
-
 struct RenderSettings {
     bool cache = true;
     // Overlay machinery: seed edits re-composite only the pixels they touch, and each chunk's
@@ -201,19 +112,5 @@ inline constexpr int kMaxImageSide = 8192;
 inline constexpr double kMinStep = 1.0 / 256.0;
 inline constexpr double kMaxStep = 1.0e4;
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
-
-inline const ColourKeys* ColourMapSettings::keys() const {
-    if (const auto* file = std::get_if<ColourFileSource>(&source)) return &file->keys;
-    return std::get_if<ColourKeys>(&source);
-}
-inline ColourKeys& ColourMapSettings::explicit_keys() {
-    if (!std::holds_alternative<ColourKeys>(source)) source = ColourKeys{};
-    return std::get<ColourKeys>(source);
-}
-inline const OpacityPoints* OpacityMapSettings::points() const { return std::get_if<OpacityPoints>(&source); }
-inline OpacityPoints& OpacityMapSettings::explicit_points() {
-    if (!std::holds_alternative<OpacityPoints>(source)) source = OpacityPoints{};
-    return std::get<OpacityPoints>(source);
-}
 
 }  // namespace vs

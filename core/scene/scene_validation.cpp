@@ -7,6 +7,7 @@
 #include <glm/vector_relational.hpp>
 
 #include "core/scene/scene_fields.h"
+#include "core/volume/physical_space.h"
 
 namespace vs {
 namespace {

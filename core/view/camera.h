@@ -4,6 +4,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/scene/scene.h"
+#include "core/volume/volume.h"
 
 namespace vs {
 

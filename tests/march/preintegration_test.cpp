@@ -32,7 +32,7 @@ TEST(PreintegrationTable, StepFunctionMatchesTheClosedFormAtTheNodes) {
     const ValueRange range{0.0f, 255.0f};
     Scene s;
     s.opacity_map = band_opacity(100.5, 140.5, 0.3, 1e-4);
-    const ClassificationTable table(s, range);
+    const ClassificationTable table(s.colour_map, s.opacity_map, range);
     PreintegrationTable t;
     build_preintegration(table, range, 1.0f, 1.0f, false, t, 256);
     const double tau = -std::log(1.0 - 0.3);
@@ -54,7 +54,7 @@ TEST(PreintegrationTable, SegmentOfOneValueIsThatValuesClassification) {
     Scene s;
     s.opacity_map = {OpacityPoints{{0, 0}, {0.4, 0.6}, {1, 0.1}}, OpacityInterpolation::monotone_cubic};
     s.colour_map.explicit_keys() = {{0, {1, 0, 0}}, {1, {0, 0, 1}}};
-    const ClassificationTable table(s, range);
+    const ClassificationTable table(s.colour_map, s.opacity_map, range);
     PreintegrationTable t;
     build_preintegration(table, range, 1.0f, 0.5f, false, t);
     for (int i = 0; i < PreintegrationTable::kSize; i += 17) {
@@ -75,7 +75,7 @@ TEST(PreintegrationTable, SegmentOfOneValueBetweenNodesIsThatValuesClassificatio
     Scene s;
     s.opacity_map = band_opacity(0.4003, 0.4604, 0.5, 5e-4);
     s.colour_map.explicit_keys() = {{0.40, {0.9, 0.3, 0.2}}, {0.46, {0.2, 0.5, 0.9}}};
-    const ClassificationTable table(s, range);
+    const ClassificationTable table(s.colour_map, s.opacity_map, range);
     for (bool grey : {false, true}) {
         PreintegrationTable t;
         build_preintegration(table, range, 0.8f, 0.5f, grey, t);

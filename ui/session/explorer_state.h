@@ -10,6 +10,7 @@
 
 #include "core/render/renderer.h"
 #include "core/scene/scene.h"
+#include "core/volume/volume.h"
 #include "core/view/slice.h"
 #include "ui/session/seed_edits.h"
 #include "ui/session/slicer_look.h"

@@ -10,6 +10,7 @@
 #pragma once
 
 #include "core/scene/scene.h"
+#include "core/volume/volume.h"
 #include "ui/session/seed_edits.h"
 
 namespace vs::ui {

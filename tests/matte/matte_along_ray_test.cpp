@@ -4,7 +4,7 @@
 #include <cmath>
 #include <random>
 
-#include "core/seeds/matte.h"
+#include "core/matte/matte.h"
 
 namespace vs {
 namespace {

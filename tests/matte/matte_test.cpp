@@ -3,7 +3,7 @@
 
 #include <functional>
 
-#include "core/seeds/matte.h"
+#include "core/matte/matte.h"
 #include "test_support.h"
 
 namespace vs {
