@@ -17,7 +17,8 @@ std::string probe_text(const Volume& v, const ProbeSample& s) {
     return text;
 }
 
-std::optional<ProbeSample> render_probe(const Scene& scene, const VolumePtr& data, glm::dvec2 at, std::uint64_t version) {
+std::optional<ProbeSample> render_probe(const Scene& scene, const VolumePtr& data, glm::dvec2 at,
+                                        std::uint64_t version) {
     static glm::dvec2 last_at{-1e9};
     static std::uint64_t last_version = ~std::uint64_t(0), last_volume = 0;
     static std::optional<ProbeSample> last;

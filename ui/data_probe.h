@@ -20,7 +20,8 @@ std::string probe_text(const Volume& volume, const ProbeSample& sample);
 
 // The probe at the first visible surface under image point `at` (pick_surface), recomputed only
 // when the point or `scene_version` changes; nullopt when nothing visible is there.
-std::optional<ProbeSample> render_probe(const Scene& scene, const VolumePtr& data, glm::dvec2 at, std::uint64_t scene_version);
+std::optional<ProbeSample> render_probe(const Scene& scene, const VolumePtr& data, glm::dvec2 at,
+                                        std::uint64_t scene_version);
 
 // The probe text on a dark band along the top of a view.
 void draw_probe_label(ImDrawList* draw, ImVec2 min, ImVec2 max, const std::string& text);

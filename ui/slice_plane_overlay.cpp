@@ -6,7 +6,8 @@
 
 namespace vs::ui {
 
-void draw_slice_plane(ImDrawList* draw, const Scene& scene, const Volume& volume, const SlicePlane& plane, ImVec2 min, ImVec2 size) {
+void draw_slice_plane(ImDrawList* draw, const Scene& scene, const Volume& volume, const SlicePlane& plane, ImVec2 min,
+                      ImVec2 size) {
     // The data box is axis-aligned in grid space, so the plane meets it there; the corners then
     // go back to world space, where the camera is.
     const PhysicalSpace& space = volume.physical_space();

@@ -12,6 +12,7 @@ namespace vs::ui {
 
 // Draws the polygon over the image drawn at [min, min + size] (image pixels scaled by
 // size.y / image height), clipped to it.
-void draw_slice_plane(ImDrawList* draw, const Scene& scene, const Volume& volume, const SlicePlane& plane, ImVec2 min, ImVec2 size);
+void draw_slice_plane(ImDrawList* draw, const Scene& scene, const Volume& volume, const SlicePlane& plane, ImVec2 min,
+                      ImVec2 size);
 
 }  // namespace vs::ui

@@ -46,8 +46,8 @@ private:
 
 struct Frame {
     // Builds the render setup, and the gradient volume if the caches do not hold it yet.
-    Frame(const Scene& scene, const VolumePtr& volume, RenderCachesImpl& caches, const CancelToken& cancel, const LevelCallback& on_level,
-          const RenderPolicy& policy);
+    Frame(const Scene& scene, const VolumePtr& volume, RenderCachesImpl& caches, const CancelToken& cancel,
+          const LevelCallback& on_level, const RenderPolicy& policy);
 
     const Scene& scene;
     const Volume& volume;

@@ -138,10 +138,12 @@ TEST(Overlay, CancelledOverlayLeavesNoHalfPaintedImage) {
     const Image after = render(moved, testing::small_head(), caches, never).image;
     render(s, testing::small_head(), caches, never);
     CancelToken cancel;
-    EXPECT_THROW(render(moved, testing::small_head(), caches, cancel, [&](const Image&, const LevelReport&) { cancel.cancel(); }),
+    EXPECT_THROW(render(moved, testing::small_head(), caches, cancel,
+                        [&](const Image&, const LevelReport&) { cancel.cancel(); }),
                  RenderCancelled);
     EXPECT_EQ(compare_images(render(s, testing::small_head(), caches, never).image, before).max_abs, 0.0);
-    EXPECT_THROW(render(moved, testing::small_head(), caches, cancel, [&](const Image&, const LevelReport&) { cancel.cancel(); }),
+    EXPECT_THROW(render(moved, testing::small_head(), caches, cancel,
+                        [&](const Image&, const LevelReport&) { cancel.cancel(); }),
                  RenderCancelled);
     cancel.reset();
     EXPECT_EQ(compare_images(render(moved, testing::small_head(), caches, cancel).image, after).max_abs, 0.0);
@@ -158,7 +160,8 @@ TEST_P(Progressive, FinalLevelEqualsANonProgressiveRender) {
     std::vector<int> strides;
     RenderCaches caches;
     CancelToken never;
-    const RenderResult p = render(s, testing::small_head(), caches, never, [&](const Image&, const LevelReport& l) { strides.push_back(l.stride); });
+    const RenderResult p = render(s, testing::small_head(), caches, never,
+                                  [&](const Image&, const LevelReport& l) { strides.push_back(l.stride); });
     EXPECT_EQ(strides, (std::vector<int>{4, 2, 1}));
     Scene flat = s;
     flat.render.progressive = false;
@@ -167,7 +170,8 @@ TEST_P(Progressive, FinalLevelEqualsANonProgressiveRender) {
     // The overlay region refines the same way and ends equal too.
     s.matte.seeds[0].position = {140, 100, 120};
     strides.clear();
-    const RenderResult o = render(s, testing::small_head(), caches, never, [&](const Image&, const LevelReport& l) { strides.push_back(l.stride); });
+    const RenderResult o = render(s, testing::small_head(), caches, never,
+                                  [&](const Image&, const LevelReport& l) { strides.push_back(l.stride); });
     EXPECT_EQ(o.stats.path, RenderPath::overlay);
     EXPECT_EQ(strides, (std::vector<int>{4, 2, 1}));
     RenderCaches other;
