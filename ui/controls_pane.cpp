@@ -17,9 +17,8 @@ namespace {
 
 double box_diagonal(const Volume& v) { return std::max(glm::length(v.world_extent()), 1.0); }
 
-bool seed_controls(Scene& s, SeedTool& tool, PaneRects& rects) {
+bool seed_controls(Scene& s, const Volume& v, SeedTool& tool, PaneRects& rects) {
     MatteSettings& m = s.matte;
-    const Volume& v = *s.volume.data;
     bool changed = false;
     const Seed* sel = selected_seed(s, tool);
     double r = sel ? sel->radius : tool.new_radius;
@@ -54,9 +53,8 @@ bool seed_controls(Scene& s, SeedTool& tool, PaneRects& rects) {
     return changed;
 }
 
-bool cut_controls(Scene& s) {
+bool cut_controls(Scene& s, const Volume& v) {
     CutSettings& c = s.cut;
-    const Volume& v = *s.volume.data;
     bool changed = checkbox("Cut Away", c.enabled, "Cut away the data in front of the slice plane through each seed (C).");
     double r_cut = c.r_cut.value_or(2.0 * v.voxel_step());
     if (slider("r_cut", r_cut, 0.0, 20.0 * v.voxel_step(), "Width of the smooth cut edge (world units).", "%.2f")) {
@@ -168,8 +166,8 @@ bool controls_pane(EditedScene& st, SeedTool& seeds, ViewToggles& view, FileSess
     bool changed = false;
     ImGui::PushItemWidth(-6.0f * ImGui::GetFontSize());
     frame_slider(st, files, rects);  // 4-D files only
-    if (ImGui::CollapsingHeader("Seeds and matte", ImGuiTreeNodeFlags_DefaultOpen)) changed |= seed_controls(st.scene, seeds, rects);
-    if (ImGui::CollapsingHeader("Cut-away", ImGuiTreeNodeFlags_DefaultOpen)) changed |= cut_controls(st.scene);
+    if (ImGui::CollapsingHeader("Seeds and matte", ImGuiTreeNodeFlags_DefaultOpen)) changed |= seed_controls(st.scene, *st.volume, seeds, rects);
+    if (ImGui::CollapsingHeader("Cut-away", ImGuiTreeNodeFlags_DefaultOpen)) changed |= cut_controls(st.scene, *st.volume);
     if (ImGui::CollapsingHeader("Seed list", ImGuiTreeNodeFlags_DefaultOpen)) changed |= seed_list(st.scene, seeds);
     if (ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) changed |= render_controls(st.scene, view);
     // Open by default: with it the pane is full at 1280 x 800 rather than half empty.

@@ -16,16 +16,17 @@ std::string probe_text(VolumeFactsCache& facts, const Volume& v, const ProbeSamp
     return text;
 }
 
-std::optional<ProbeSample> render_probe(ProbeCache& cache, const Scene& scene, glm::dvec2 at, std::uint64_t version) {
+std::optional<ProbeSample> render_probe(ProbeCache& cache, const Scene& scene, const VolumePtr& data, glm::dvec2 at,
+                                        std::uint64_t version) {
     std::optional<ProbeSample>& last = cache.sample;
-    const std::uint64_t volume = scene.volume.data->id();
+    const std::uint64_t volume = data->id();
     if (at == cache.at && version == cache.version && volume == cache.volume) return last;
     cache.at = at;
     cache.version = version;
     cache.volume = volume;
     last.reset();
     try {
-        if (const auto p = pick_surface(scene, at.x, at.y)) last = probe_voxel(*scene.volume.data, *p);
+        if (const auto p = pick_surface(scene, data, at.x, at.y)) last = probe_voxel(*data, *p);
     } catch (const std::exception&) {
         // An invalid scene mid-edit: no probe this frame; the render view says what is wrong.
     }

@@ -67,10 +67,11 @@ void Explorer::poll_render() {
 }
 
 void Explorer::publish() {
-    if (!state.scene.volume.data) return;
+    if (!state.volume) return;
     state.render.published_version += 1;
     RenderRequest request;
     request.scene = std::make_shared<const Scene>(state.scene);
+    request.volume = state.volume;
     request.policy.use_cache = !state.render.camera_dragging;
     request.version = state.render.published_version;
     worker_.submit(std::move(request));
@@ -107,7 +108,7 @@ void Explorer::shortcuts() {
     if (ctrl && pressed(GLFW_KEY_Z)) io.KeyShift ? redo() : undo();
     if (ctrl && pressed(GLFW_KEY_Y)) redo();
     if (ctrl && pressed(GLFW_KEY_E)) export_image(state.files.export_path);
-    if (ctrl || !state.scene.volume.data) return;
+    if (ctrl || !state.volume) return;
     if (!io.KeyShift && pressed(GLFW_KEY_R)) reset_to_opened_view(state, state.slicer);
     standard_view_keys(state, state.slicer);
     if (pressed(GLFW_KEY_C)) {
@@ -123,9 +124,9 @@ void Explorer::shortcuts() {
 // replaced or was rewritten, say so (once per change) and that a reload is the cure. A stat
 // a second is all it costs.
 void Explorer::check_mapped_file(double now) {
-    if (!state.scene.volume.data || now - mapped_file_checked_ < 1.0) return;
+    if (!state.volume || now - mapped_file_checked_ < 1.0) return;
     mapped_file_checked_ = now;
-    const auto change = io::mapped_file_change(*state.scene.volume.data);
+    const auto change = io::mapped_file_change(*state.volume);
     if (change && *change != mapped_file_warning_) state.say("Warning: " + *change + ".", true);
     mapped_file_warning_ = change.value_or("");
 }
@@ -147,7 +148,7 @@ void Explorer::frame(double now) {
     }
     ImGui::End();
     ExplorerState& st = state;
-    if (state.scene.volume.data) {
+    if (state.volume) {
         if (begin_pane("Controls", layout.controls) &&
             controls_pane(st, st.seeds, st.view, st.files, st.message, st.rects))
             state.edit();
@@ -161,11 +162,11 @@ void Explorer::frame(double now) {
             render_view(st, st.seeds, st.slicer, st.view, st.render, st.message, st.rects, render_texture_))
             state.edit();
         ImGui::End();
-        if (begin_pane("Maps", layout.maps, ImGuiWindowFlags_NoScrollbar) && maps_pane_.draw(st.scene, st.rects))
+        if (begin_pane("Maps", layout.maps, ImGuiWindowFlags_NoScrollbar) && maps_pane_.draw(st.scene, *st.volume, st.rects))
             state.edit();
         ImGui::End();
     }
-    if (state.scene.volume.data && pane_splitters(layout, pane_sizes_, state.rects)) {
+    if (state.volume && pane_splitters(layout, pane_sizes_, state.rects)) {
         try {
             save_pane_sizes(config_, pane_sizes_);
         } catch (const std::exception& e) {
@@ -217,9 +218,9 @@ nlohmann::json Explorer::state_json() const {
                   {"height", p.height}, {"u", {p.u.x, p.u.y, p.u.z}}, {"v", {p.v.x, p.v.y, p.v.z}},
                   {"window", {state.slicer.look.window.level, state.slicer.look.window.width}},
                   {"colour_map", state.slicer.look.colour_map}};
-    if (s.volume.data) {
-        const glm::ivec3 d = s.volume.data->dims();
-        j["volume"] = {{"name", s.volume.data->name()}, {"dims", {d.x, d.y, d.z}}};
+    if (state.volume) {
+        const glm::ivec3 d = state.volume->dims();
+        j["volume"] = {{"name", state.volume->name()}, {"dims", {d.x, d.y, d.z}}};
         j["scene"] = scene_to_json(s);
     }
     return j;

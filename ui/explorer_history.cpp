@@ -18,9 +18,7 @@ SceneSnapshot Explorer::snapshot() const {
 // An undo or redo goes through the same path as any edit: the restored scene is published, so
 // the renderer compares it with the last one and takes the overlay or re-composite path.
 void Explorer::restore(const SceneSnapshot& s) {
-    VolumePtr data = state.scene.volume.data;
     state.scene = *s.scene;
-    state.scene.volume.data = data;  // the snapshot holds the same volume; keep the one in use
     select_seed(state.scene, state.seeds, s.selected);
     if (const Seed* seed = selected_seed(state.scene, state.seeds); seed && std::isfinite(seed->radius))
         state.seeds.new_radius = seed->radius;

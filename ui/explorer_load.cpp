@@ -43,7 +43,7 @@ void Explorer::open_path(const std::string& raw_path) {
             s = load_scene_file(path);
         } catch (const std::exception& e) {
             state.say(e.what(), true);
-            if (!state.scene.volume.data) load_default_volume();
+            if (!state.volume) load_default_volume();
             return;
         }
         state.files.scene_path = path;
@@ -71,7 +71,6 @@ void Explorer::reload_volume(const VolumeRequest& request) {
     if (load_) return state.say("Still loading " + load_->job->label() + ": press Esc to cancel it first.", true);
     Scene s = state.scene;
     s.volume = request.volume;
-    s.volume.data.reset();
     start_load(std::move(s), request.label, LoadReloadedVolume{});
 }
 
@@ -87,7 +86,7 @@ void Explorer::poll_load() {
     if (!load.job->result()) {
         state.say(load.job->error(), true);
         // With nothing open yet the explorer still shows something to explore.
-        if (!state.scene.volume.data && !load.job->cancelled()) load_default_volume();
+        if (!state.volume && !load.job->cancelled()) load_default_volume();
         return;
     }
     take_opened_scene(*load.job, load.purpose);
@@ -95,9 +94,10 @@ void Explorer::poll_load() {
 
 void Explorer::take_reloaded_volume(VolumeLoadJob& job) {
     if (!job.result()) return state.say(job.error(), true);
-    const VolumeSettings& read = job.result()->volume;
-    const bool moved = carry_scene_to_geometry(state.scene, read.data);
-    state.scene.volume = read;
+    const VolumePtr data = job.result()->volume;
+    const bool moved = carry_scene_to_geometry(state.scene, *state.volume, *data);
+    state.volume = data;
+    state.scene.volume = job.result()->scene.volume;
     if (moved) {
         state.opened_camera = state.scene.camera;
         state.slicer = SlicerState{};
@@ -105,10 +105,10 @@ void Explorer::take_reloaded_volume(VolumeLoadJob& job) {
     }
     state.edit();
     std::string text = "Showing " + job.label() +
-                       (read.data->frame_count() > 1 ? " of " + std::to_string(read.data->frame_count()) : "") + " (" +
-                       describe(*read.data) + ").";
+                       (data->frame_count() > 1 ? " of " + std::to_string(data->frame_count()) : "") + " (" +
+                       describe(*data) + ").";
     if (moved)
-        for (const std::string& note : read.data->notes()) text += " Note: " + note + ".";
+        for (const std::string& note : data->notes()) text += " Note: " + note + ".";
     state.say(text, false);
 }
 
@@ -117,15 +117,16 @@ void Explorer::take_reloaded_volume(VolumeLoadJob& job) {
 void Explorer::take_opened_scene(VolumeLoadJob& job, const LoadPurpose& purpose) {
     const auto* volume_file = std::get_if<LoadVolumeFile>(&purpose);
     const auto* scene_file = std::get_if<LoadSceneFile>(&purpose);
-    Scene s = std::move(*job.result());
-    const bool first = !state.scene.volume.data;
+    LoadedScene loaded = std::move(*job.result());
+    const bool first = !state.volume;
     std::string maps_note;
     if (volume_file)
-        s = scene_for_new_volume(first ? initial_ : state.scene, s.volume, state.files.keep_maps, &maps_note);
+        loaded.scene = scene_for_new_volume(first ? initial_ : state.scene, loaded, state.files.keep_maps, &maps_note);
     const bool keep_message = first && state.message.error;
-    state.scene = std::move(s);
+    state.scene = std::move(loaded.scene);
+    state.volume = std::move(loaded.volume);
     state.opened_camera = state.scene.camera;
-    state.seeds = seed_tool_for(state.scene);
+    state.seeds = seed_tool_for(state.scene, *state.volume);
     state.slicer = SlicerState{};
     if (scene_file)
         if (const auto view = load_session_view(scene_file->path)) {
@@ -144,9 +145,9 @@ void Explorer::take_opened_scene(VolumeLoadJob& job, const LoadPurpose& purpose)
         save_recent_files(config_, state.files.recent);
     }
     if (!keep_message) {
-        std::string text = "Opened " + job.label() + " (" + describe(*state.scene.volume.data) + ")" +
+        std::string text = "Opened " + job.label() + " (" + describe(*state.volume) + ")" +
                            (maps_note.empty() ? "" : "; " + maps_note) + ".";
-        for (const std::string& note : state.scene.volume.data->notes()) text += " Note: " + note + ".";
+        for (const std::string& note : state.volume->notes()) text += " Note: " + note + ".";
         state.say(text, false);
     }
 }

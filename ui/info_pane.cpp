@@ -76,7 +76,6 @@ bool triple_field_row(const char* name, const char* id, glm::dvec3& value, const
 
 // The file read again with corrected geometry (the reload keeps maps and carries the seeds).
 void request_geometry(FileSession& files, VolumeSettings v, std::string label) {
-    v.data.reset();
     files.requested_volume = VolumeRequest{std::move(v), std::move(label)};
 }
 
@@ -118,7 +117,7 @@ void orientation_controls(const EditedScene& st, FileSession& files, PaneRects& 
 bool info_pane(EditedScene& st, FileSession& files, Message& message, PaneRects& rects) {
     if (!ImGui::CollapsingHeader("Information", ImGuiTreeNodeFlags_DefaultOpen)) return false;
     const Scene& s = st.scene;
-    const Volume& v = *s.volume.data;
+    const Volume& v = *st.volume;
     const VolumeFacts& f = st.facts.of(v);
     const PhysicalSpace& space = v.physical_space();
     if (ImGui::BeginTable("##info", 2, ImGuiTableFlags_SizingStretchProp)) {

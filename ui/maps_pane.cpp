@@ -5,8 +5,7 @@
 
 namespace vs::ui {
 
-bool MapsPane::draw(Scene& scene, PaneRects& rects) {
-    const Volume& v = *scene.volume.data;
+bool MapsPane::draw(Scene& scene, const Volume& v, PaneRects& rects) {
     bool changed = false;
     if (ImGui::BeginTable("##maps", 2, ImGuiTableFlags_Resizable | ImGuiTableFlags_BordersInnerV)) {
         ImGui::TableNextColumn();

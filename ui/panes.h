@@ -48,7 +48,7 @@ bool render_view(EditedScene& scene, SeedTool& seeds, SlicerState& slicer, ViewT
 // dragged, the file rows) between frames.
 class MapsPane {
 public:
-    bool draw(Scene& scene, PaneRects& rects);
+    bool draw(Scene& scene, const Volume& volume, PaneRects& rects);
 
 private:
     ColourMapEditor colour_{"colour"};
@@ -61,6 +61,6 @@ void record_rect(PaneRects& rects, const char* name, ImVec2 min, ImVec2 max);
 
 // The colour map as a gradient bar and the opacity map as a curve, in [min, max] (Show Mapping
 // over the render view, and the read-only maps).
-void draw_map_preview(ImDrawList* draw, ImVec2 min, ImVec2 max, const Scene& scene);
+void draw_map_preview(ImDrawList* draw, ImVec2 min, ImVec2 max, const Scene& scene, const ValueRange& range);
 
 }  // namespace vs::ui

@@ -90,10 +90,10 @@ void draw_edge_labels(ImDrawList* draw, const SlicePlane& plane, ImVec2 min, ImV
 bool slicer_view(EditedScene& st, SeedTool& seeds, SlicerState& sl, Message& message, PaneRects& rects,
                  SliceDisplay& display, double now) {
     const Scene& scene = st.scene;
-    const Volume& volume = *scene.volume.data;
+    const Volume& volume = *st.volume;
     slicer_toolbar(st, sl, rects);
     if (!sl.placed) {
-        sl.plane = slicer_plane(scene, sl.look.orientation);
+        sl.plane = slicer_plane(scene, volume, sl.look.orientation);
         sl.placed = true;
         sl.resample = true;
     }
@@ -138,7 +138,7 @@ bool slicer_view(EditedScene& st, SeedTool& seeds, SlicerState& sl, Message& mes
         const glm::dvec2 at = local(io.MouseClickedPos[0], origin);
         const glm::dvec3 p = slice_point(sl.plane, at.x, at.y, w, h);
         if (inside_volume(volume, p)) {
-            apply_first_seed_defaults(st.scene, seeds);
+            apply_first_seed_defaults(st.scene, *st.volume, seeds);
             add_seed(st.scene, seeds, p);
             message.say("Planted seed " + std::to_string(seeds.selected + 1) + ".", false);
             changed = true;

@@ -40,7 +40,7 @@ bool view_buttons(EditedScene& st, SlicerState& slicer, PaneRects& rects) {
         record_rect(rects, (std::string("view ") + standard_view_letter(v)).c_str());
         const std::string tip = std::string("View from ") + standard_view_name(v) + " (shift+" +
                                 standard_view_letter(v) + ")." +
-                                (st.scene.volume.data->physical_space().anatomical
+                                (st.volume->physical_space().anatomical
                                      ? ""
                                      : "\nThis file states no patient orientation: the grid's axes are taken as LPS.");
         tooltip(tip.c_str());
@@ -68,7 +68,7 @@ bool standard_view_keys(EditedScene& st, SlicerState& slicer) {
 
 void slicer_toolbar(EditedScene& st, SlicerState& sl, PaneRects& rects) {
     SlicerLook& look = sl.look;
-    const Volume& v = *st.scene.volume.data;
+    const Volume& v = *st.volume;
     constexpr const char* names[] = {"Axial", "Coronal", "Sagittal", "View"};
     constexpr const char* tips[] = {"Axial plane through the data centre, seen from the feet (patient left on the right).",
                                  "Coronal plane through the data centre, seen from the front.",

@@ -16,16 +16,18 @@
 #include "core/scene/scene.h"
 #include "core/view/data_probe.h"
 #include "core/view/slice.h"
+#include "core/volume/volume.h"
 #include "ui/session/seed_edits.h"
 #include "ui/session/slicer_look.h"
 #include "ui/session/volume_facts.h"
 
 namespace vs::ui {
 
-// The scene being edited, the camera it opened with (for "Reset view"), whether this frame
-// changed it, and the facts about its volume the panes show.
+// The scene being edited, the volume it names, the camera it opened with (for "Reset view"),
+// whether this frame changed it, and the facts about its volume the panes show.
 struct EditedScene {
-    Scene scene;               // the editable scene; scene.volume.data is loaded
+    Scene scene;               // the editable scene
+    VolumePtr volume;          // the volume scene.volume names; null until one is open
     CameraSettings opened_camera;
     bool edited = false;       // a pane changed the scene this frame
     VolumeFactsCache facts;
@@ -56,8 +58,8 @@ struct ViewToggles {
 // The open file read again with other volume settings (another frame of a 4-D file, a corrected
 // spacing, origin or orientation): only the data is swapped when it arrives.
 struct VolumeRequest {
-    VolumeSettings volume;   // data empty
-    std::string label;       // "frame 3", "orientation LPI"
+    VolumeSettings volume;
+    std::string label;  // "frame 3", "orientation LPI"
 };
 
 // The files the session reads and writes, what the file fields hold, and the dialogs over them.
