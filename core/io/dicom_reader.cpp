@@ -12,6 +12,7 @@
 #include <gdcmTrace.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -19,8 +20,10 @@
 #include <mutex>
 #include <sstream>
 
+#include "core/io/dicom_structure.h"
 #include "core/io/file_geometry.h"
 #include "core/io/folder_listing.h"
+#include "core/io/isolated_parse.h"
 #include "core/io/format_readers.h"
 
 namespace vs::io {
@@ -125,13 +128,12 @@ void invert_monochrome1(const LoadContext& ctx, std::vector<float>& values) {
              "inverted within their range so that bright means dense, as in MONOCHROME2");
 }
 
-// Decodes `file`; returns false if it is not a DICOM image at all (so folders may hold other
-// files), fails through `ctx` if it is one we cannot use.
-bool read_slice(const LoadContext& ctx, const std::string& file, DicomSlice& slice) {
+// Decodes `file` with GDCM, which must already have survived it (read_slice).
+bool decode_slice(const LoadContext& ctx, const std::string& file, DicomSlice& slice) {
     gdcm::ImageReader reader;
     reader.SetFileName(file.c_str());
     gdcm_warnings().str("");
-    if (!reader.Read()) return false;
+    if (!reader.Read()) ctx.fail_in(file, "GDCM cannot read this DICOM image");
     if (gdcm_warnings().str().find("Incomplete Pixel Data") != std::string::npos)
         ctx.fail_in(file, "truncated DICOM pixel data");
     const gdcm::Image& image = reader.GetImage();
@@ -160,7 +162,7 @@ bool read_slice(const LoadContext& ctx, const std::string& file, DicomSlice& sli
     convert_samples(ctx, buffer.data(), voxels, slice.type, false, slice.values, 0.0, 0.0);
     const double slope = image.GetSlope(), intercept = image.GetIntercept();
     if (slope != 1.0 || intercept != 0.0)
-        for (float& v : slice.values) v = float(slope * double(v) + intercept);
+        rescale_values(ctx, file, slice.values, slope, intercept, "RescaleSlope", "RescaleIntercept");
 
     const double* origin = image.GetOrigin();
     const double* cosines = image.GetDirectionCosines();
@@ -183,7 +185,69 @@ bool read_slice(const LoadContext& ctx, const std::string& file, DicomSlice& sli
     return true;
 }
 
+// Decodes `file`; returns false if it is not a DICOM image at all (so folders may hold other
+// files), fails through `ctx` if it is one we cannot use.
+bool read_slice(const LoadContext& ctx, const std::string& file, DicomSlice& slice) {
+    if (display_name(file) == "DICOMDIR") return false;  // the media's index, not a slice
+    if (!std::ifstream(file, std::ios::binary))
+        ctx.fail_in(file, std::string("cannot be read (") + std::strerror(errno) + ")");
+    // GDCM only sees files whose structure holds together, and parses each first in a child
+    // process: it asserts (aborting the process) on headers whose values are damaged, e.g. an
+    // ImageOrientationPatient that is not six numbers, which no structure check can foresee.
+    const DicomStructure structure = check_dicom_structure(file);
+    if (!structure.part10) return false;
+    if (!structure.problem.empty()) ctx.fail_in(file, structure.problem);
+    if (!structure.has_pixel_data) ctx.fail_in(file, "this DICOM file has no PixelData (7FE0,0010)");
+    const std::string problem = isolated_parse_problem([&] {
+        DicomSlice scratch;
+        decode_slice(LoadContext(ctx.path(), LoadOptions{}), file, scratch);
+    });
+    if (!problem.empty()) ctx.fail_in(file, "damaged DICOM header: GDCM's parse of it " + problem);
+    return decode_slice(ctx, file, slice);
+}
+
 double dot(const glm::dvec3& a, const glm::dvec3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+double length(const glm::dvec3& a) { return std::sqrt(dot(a, a)); }
+
+std::string triple(const glm::dvec3& v) {
+    std::ostringstream m;
+    m << v.x << "\\" << v.y << "\\" << v.z;
+    return m.str();
+}
+
+// Slices stack into one grid only when they share its plane and pixel size: a localizer among
+// axial slices, or a series with two PixelSpacings, would otherwise be drawn at the wrong place
+// or size without a word.
+void check_same_grid(const LoadContext& ctx, const DicomSlice& first, const DicomSlice& slice) {
+    if (first.has_orientation && slice.has_orientation &&
+        (length(first.row - slice.row) > 1e-4 || length(first.column - slice.column) > 1e-4))
+        ctx.fail("DICOM slices differ in ImageOrientationPatient: " + display_name(first.file) + " has " +
+                 triple(first.row) + "\\" + triple(first.column) + ", " + display_name(slice.file) + " has " +
+                 triple(slice.row) + "\\" + triple(slice.column) + " (a localizer or a mixed series)");
+    for (int a = 0; a < 2; ++a)
+        if (std::fabs(first.spacing[a] - slice.spacing[a]) > 1e-4 * std::max(first.spacing[a], slice.spacing[a])) {
+            std::ostringstream m;
+            m << "DICOM slices differ in PixelSpacing: " << display_name(first.file) << " has " << first.spacing.y
+              << "\\" << first.spacing.x << " mm, " << display_name(slice.file) << " has " << slice.spacing.y
+              << "\\" << slice.spacing.x << " mm (slices of different pixel sizes are not resampled)";
+            ctx.fail(m.str());
+        }
+}
+
+// A series whose positions step sideways off the slice normal (a tilted gantry) is a sheared
+// grid; stacking it orthogonally would misplace every slice but the first, so it is refused.
+void check_no_tilt(const LoadContext& ctx, const DicomSlice& a, const DicomSlice& b) {
+    const glm::dvec3 step = b.position - a.position;
+    const double along = dot(step, a.normal);
+    const double across = length(step - a.normal * along);
+    if (across > std::max(1e-3, 0.01 * std::fabs(along))) {
+        std::ostringstream m;
+        m << "DICOM slice positions step " << std::atan2(across, std::fabs(along)) * 180.0 / 3.14159265358979
+          << " degrees off the slice normal from " << display_name(a.file) << " to " << display_name(b.file)
+          << " (a tilted gantry: sheared series are not resampled)";
+        ctx.fail(m.str());
+    }
+}
 
 // Slices positioned along the normal must be evenly spaced: an uneven gap is a missing slice or
 // a mixed series, and stacking them at one spacing would distort the anatomy without a word.
@@ -225,6 +289,7 @@ double sort_along_normal(const LoadContext& ctx, std::vector<DicomSlice>& slices
         if (gap < 1e-4)
             ctx.fail("two DICOM slices lie at the same position (" + display_name(slices[n - 1].file) +
                      " and " + display_name(slices[n].file) + "): duplicate or mixed series");
+        check_no_tilt(ctx, slices[n - 1], slices[n]);
         gaps.push_back(gap);
     }
     std::vector<double> sorted = gaps;
@@ -264,6 +329,8 @@ VolumePtr read_dicom_series(const LoadContext& ctx, const std::vector<std::strin
                 if (slice.series_uid != first.series_uid)
                     ctx.fail("folder holds more than one DICOM series (" + display_name(first.file) +
                              " and " + display_name(file) + " differ in SeriesInstanceUID)");
+                // A slice missing its image plane module is refused by the position sort instead.
+                if (slice.has_position == first.has_position) check_same_grid(ctx, first, slice);
                 // Fail before the slices add up to more than a volume may hold.
                 checked_voxel_count(ctx, first.columns, first.rows, std::int64_t(slices.size()) + 1);
             }
@@ -271,8 +338,9 @@ VolumePtr read_dicom_series(const LoadContext& ctx, const std::vector<std::strin
         }
         ctx.progress(0.9 * double(++done) / double(files.size()));
     }
-    if (slices.empty())
-        ctx.fail(is_folder ? "folder holds no readable DICOM images" : "not a readable DICOM image");
+    if (slices.empty() && !is_folder)
+        ctx.fail("not a readable DICOM image: " + check_dicom_structure(files.front()).problem);
+    if (slices.empty()) ctx.fail("folder holds no readable DICOM images");
 
     const DicomSlice& first = slices.front();
     const int nx = first.columns, ny = first.rows;

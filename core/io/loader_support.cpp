@@ -247,6 +247,20 @@ std::string display_name(const std::string& path) {
     return p.filename().string();
 }
 
+void rescale_values(const LoadContext& ctx, const std::string& file, std::vector<float>& values, double slope,
+                    double intercept, const char* slope_key, const char* intercept_key) {
+    for (float& v : values) {
+        const double result = slope * double(v) + intercept;
+        if (std::isfinite(v) && !(std::fabs(result) <= double(std::numeric_limits<float>::max()))) {
+            std::ostringstream m;
+            m << slope_key << " " << slope << " and " << intercept_key << " " << intercept << " scale the value " << v
+              << " to " << result << ", beyond the float range the renderer works in";
+            ctx.fail_in(file, m.str());
+        }
+        v = float(result);
+    }
+}
+
 std::uintmax_t regular_file_size(const LoadContext& ctx, const std::string& file) {
     std::error_code ec;
     const auto status = std::filesystem::status(file, ec);

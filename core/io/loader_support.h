@@ -113,6 +113,12 @@ constexpr bool host_is_big_endian() {
 VolumePtr make_volume(const LoadContext& ctx, int nx, int ny, int nz, glm::dvec3 spacing,
                       VoxelStorage voxels, ScalarType source_type);
 
+// value = slope * v + intercept for every voxel, failing (naming `file`) when a finite voxel
+// would land beyond float's range: the Inf would pass for a non-finite voxel and blank the
+// volume. `slope_key` and `intercept_key` are the header's names for the two.
+void rescale_values(const LoadContext& ctx, const std::string& file, std::vector<float>& values, double slope,
+                    double intercept, const char* slope_key, const char* intercept_key);
+
 // The file name without folders, used as the volume's display name.
 std::string display_name(const std::string& path);
 

@@ -200,20 +200,7 @@ VolumePtr read_nifti(const LoadContext& ctx) {
     std::vector<float> values;
     convert_samples(ctx, data, voxels, type, false, values, 0.7, 0.9);
     restore_non_finite(ctx, nim, data_file, offset + std::uintmax_t(bytes) * std::uintmax_t(ctx.frame()), type, values);
-    if (scaled) {
-        for (float& v : values) {
-            const double result = nim.scl_slope * double(v) + nim.scl_inter;
-            // Scaling a finite voxel past float's range would turn it into Inf, which then
-            // passes for a NaN/Inf voxel and zeroes the whole volume: refuse it instead.
-            if (std::isfinite(v) && !(std::fabs(result) <= double(std::numeric_limits<float>::max()))) {
-                std::ostringstream m;
-                m << "scl_slope " << nim.scl_slope << " and scl_inter " << nim.scl_inter << " scale the value " << v
-                  << " to " << result << ", beyond the float range the renderer works in";
-                ctx.fail(m.str());
-            }
-            v = float(result);
-        }
-    }
+    if (scaled) rescale_values(ctx, data_file, values, nim.scl_slope, nim.scl_inter, "scl_slope", "scl_inter");
     ctx.progress(0.95);
     // Scaled data is float by nature; unscaled u32, i32 and f64 are held as float32 too.
     if (!scaled && (type == ScalarType::u32 || type == ScalarType::i32 || type == ScalarType::f64)) {
