@@ -139,7 +139,16 @@ VolumePtr read_nifti(const LoadContext& ctx) {
     if (!nim.iname) ctx.fail("NIfTI header names no image data file");
     const std::string data_file = nim.iname;
     const std::uintmax_t size = regular_file_size(ctx, data_file);
-    const std::uintmax_t offset = nim.iname_offset > 0 ? std::uintmax_t(nim.iname_offset) : 0;
+    // A single file keeps its voxels after the header and the 4-byte extension flag (byte 352 in
+    // NIfTI-1, 544 in NIfTI-2); nifticlib raises a smaller vox_offset only to the header's size,
+    // so header bytes would be read as voxels. A separate image file starts anywhere but before 0.
+    const bool one_file = nim.nifti_type == NIFTI_FTYPE_NIFTI1_1 || nim.nifti_type == NIFTI_FTYPE_NIFTI2_1;
+    const std::int64_t first_voxel = !one_file ? 0 : nim.nifti_type == NIFTI_FTYPE_NIFTI2_1 ? 544 : 352;
+    if (nim.iname_offset < first_voxel)
+        ctx.fail("vox_offset lies " + std::string(one_file ? "inside the header: a single-file NIfTI keeps its voxels from byte " +
+                                                                 std::to_string(first_voxel) + " on"
+                                                           : "before the start of the image file"));
+    const std::uintmax_t offset = std::uintmax_t(nim.iname_offset);
     const bool compressed = nifti_is_gzfile(data_file.c_str());
     const std::uintmax_t capacity = compressed ? max_inflated_bytes(size) : size;
     if (capacity < offset || capacity - offset < file_bytes) {
