@@ -1,6 +1,7 @@
 // Image stacks through OpenImageIO: a multi-page TIFF, or a folder of numbered 2D images.
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <set>
@@ -46,6 +47,27 @@ struct StackLayout {
     int channels = 1;
 };
 
+// No image compression used in TIFF and the other stack formats packs more than this many
+// bytes into one: deflate stops near 1032:1, LZW's 12-bit codes near 2730:1, PackBits at 64:1.
+constexpr std::uintmax_t kMaxCompressionRatio = 4096;
+
+// An image's pixels cannot outgrow what its file could hold: checked before the buffer is
+// allocated and before the library reads, so a tiny file claiming 65535x65535 is refused at
+// once rather than after gigabytes of allocation and a screen of library errors.
+void check_claimed_size(const LoadContext& ctx, const std::string& file, const OIIO::ImageSpec& spec,
+                        std::uintmax_t claimed) {
+    const std::uintmax_t size = regular_file_size(ctx, file);
+    const std::string compression = spec.get_string_attribute("compression", "none");
+    const bool packed = !compression.empty() && compression != "none";
+    const std::uintmax_t room = packed ? size * kMaxCompressionRatio : size;
+    if (claimed > room) {
+        std::ostringstream m;
+        m << "truncated or corrupt image: " << spec.width << "x" << spec.height << " pixels need " << claimed
+          << " bytes but the " << (packed ? compression + "-compressed " : "") << "file holds " << size << " bytes";
+        ctx.fail_in(file, m.str());
+    }
+}
+
 // Appends one 2D image (the current subimage of `input`) to `samples`, as raw samples of the
 // file's own type (native order), kept at that width until finish() — OIIO's float conversion
 // would normalise integers to [0,1] and lose the data's real values. Colour images are read by
@@ -71,6 +93,7 @@ void append_image(const LoadContext& ctx, OIIO::ImageInput& input, int subimage,
     }
     const std::size_t pixels = std::size_t(spec.width) * std::size_t(spec.height);
     const std::size_t slice_bytes = pixels * read_as.size();
+    check_claimed_size(ctx, file, spec, pixels * spec.format.size() * std::size_t(std::max(spec.nchannels, 1)));
     const std::size_t slices_after = samples.size() / slice_bytes + 1;
     checked_voxel_count(ctx, layout.width, layout.height, std::int64_t(slices_after), layout.type);
     const std::size_t had = samples.size();
