@@ -7,9 +7,11 @@
 #include <cstdlib>
 #include <optional>
 #include <filesystem>
+#include <fstream>
 #include <mutex>
 #include <sstream>
 #include <string_view>
+#include <vector>
 
 #include "core/io/file_bytes.h"
 #include "core/io/file_geometry.h"
@@ -74,6 +76,50 @@ bool is_safe_number_pattern(const std::string& format) {
         n = k;
     }
     return conversions == 1;
+}
+
+// teem opens the detached data files while it reads the header, and opening a FIFO (or a
+// device) for reading can block for ever: the names the header gives are checked first to be
+// regular files, relative ones against the header's folder as teem resolves them.
+void check_detached_files(const LoadContext& ctx) {
+    std::ifstream in(ctx.path(), std::ios::binary);
+    const std::filesystem::path folder = std::filesystem::path(ctx.path()).parent_path();
+    const auto check = [&](const std::string& name) {
+        const std::filesystem::path p(name);
+        if (name != "-") regular_file_size(ctx, (p.is_absolute() ? p : folder / p).string());
+    };
+    bool list = false;
+    std::string line;
+    for (int lines = 0; std::getline(in, line) && lines < 100000; ++lines) {
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (list) {
+            if (!line.empty()) check(line);
+            continue;
+        }
+        if (line.empty()) return;  // the header ends; attached data may follow
+        const std::size_t colon = line.find(':');
+        const std::string key = line.substr(0, colon);
+        if (colon == std::string::npos || (key != "data file" && key != "datafile")) continue;
+        std::istringstream value(line.substr(colon + 1));
+        std::vector<std::string> words;
+        for (std::string word; value >> word;) words.push_back(word);
+        if (words.empty()) return;
+        if (words[0] == "LIST") {
+            list = true;
+        } else if (words.size() >= 4 && is_safe_number_pattern(words[0])) {
+            const long long min = std::atoll(words[1].c_str()), max = std::atoll(words[2].c_str()),
+                            step = std::atoll(words[3].c_str());
+            if (step == 0 || (max - min) / step < 0 || (max - min) / step >= Volume::kMaxVoxels) return;
+            for (long long n = min; step > 0 ? n <= max : n >= max; n += step) {
+                char name[4096];
+                std::snprintf(name, sizeof name, words[0].c_str(), int(n));
+                check(name);
+            }
+        } else {
+            const std::size_t start = line.find_first_not_of(' ', colon + 1);
+            check(start == std::string::npos ? "" : line.substr(start));
+        }
+    }
 }
 
 // The data files a header names (resolved against the header's folder), or the header file
@@ -260,6 +306,7 @@ std::optional<MappableData> mappable_data(const LoadContext& ctx, const NrrdIoSt
 VolumePtr read_nrrd(const LoadContext& ctx) {
     std::lock_guard<std::mutex> lock(g_teem_mutex);
     regular_file_size(ctx, ctx.path());
+    check_detached_files(ctx);
     TeemNrrd header;
     // Pass 1: the header alone. teem still checks that detached data files can be opened.
     nrrdIoStateSet(header.io, nrrdIoStateSkipData, AIR_TRUE);
