@@ -72,7 +72,8 @@ void write_screenshot(const std::string& path, GLFWwindow* window) {
 void write_state(const std::string& path, const Explorer& explorer, const FrameTimes& times) {
     nlohmann::json j = explorer.state_json();
     j["frame_times"] = times.summary();
-    write_file_atomically(path, j.dump(2) + '\n');
+    // A state dump reports; a file name that is not UTF-8 shows with U+FFFD for its bad bytes.
+    write_file_atomically(path, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n');
 }
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }

@@ -19,6 +19,10 @@ Scene load_scene_file(const std::string& path) {
 void save_scene_file(const Scene& scene, const std::string& path) {
     try {
         write_file_atomically(path, scene_to_json(scene).dump(2) + "\n");
+    } catch (const nlohmann::json::type_error&) {
+        // JSON text is UTF-8; a volume or map path with other bytes cannot be written into it.
+        throw SceneError("scene file \"" + path + "\" cannot be written: a path in the scene is not valid UTF-8 "
+                         "(rename the file to save a scene that names it)");
     } catch (const std::runtime_error& e) {
         throw SceneError("scene file \"" + path + "\" " + e.what());
     }

@@ -1,5 +1,6 @@
 // The JSON nesting and duplicate-key checks and whole-file reading for JSON inputs.
 #include "json_depth.h"
+#include "text_file.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -76,19 +77,9 @@ std::optional<std::string> duplicate_key_problem(std::string_view text) {
 }
 
 JsonFile read_json_file(const std::string& path) {
-    // A folder, FIFO or device would make the stream fail obscurely or block forever.
-    std::error_code ec;
-    const auto status = std::filesystem::status(path, ec);
-    if (ec || !std::filesystem::exists(status)) return {std::nullopt, true, "does not exist"};
-    if (std::filesystem::is_directory(status)) return {std::nullopt, true, "is a folder, not a file"};
-    if (!std::filesystem::is_regular_file(status))
-        return {std::nullopt, true, "is not a regular file (a FIFO, socket or device cannot be read as JSON)"};
-    if (std::filesystem::file_size(path, ec) > kMaxJsonBytes)
-        return {std::nullopt, false, "is larger than " + std::to_string(kMaxJsonBytes >> 20) + " MB, too large for a JSON input"};
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return {std::nullopt, true, "cannot be opened"};
-    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    return parse_json_text(text);
+    TextFile file = read_text_file(path, kMaxJsonBytes);
+    if (!file.text) return {std::nullopt, file.unreadable, file.problem};
+    return parse_json_text(*file.text);
 }
 
 JsonFile parse_json_text(std::string_view text) {

@@ -2,11 +2,11 @@
 #include "pane_sizes.h"
 
 #include <algorithm>
-#include <fstream>
 #include <stdexcept>
 
 #include <nlohmann/json.hpp>
 
+#include "config_folder.h"
 #include "core/util/atomic_file.h"
 
 namespace vs::ui {
@@ -18,9 +18,9 @@ PaneSizes clamped(PaneSizes s) {
 
 std::optional<PaneSizes> load_pane_sizes(const std::filesystem::path& folder) {
     if (folder.empty()) return std::nullopt;
-    std::ifstream in(folder / "layout.json");
-    if (!in) return std::nullopt;
-    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    const auto text = read_side_file(folder / "layout.json");
+    if (!text) return std::nullopt;
+    const nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
     if (!j.is_object()) return std::nullopt;
     PaneSizes s;
     try {

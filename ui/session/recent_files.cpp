@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+
+#include "config_folder.h"
 
 namespace vs::ui {
 namespace {
@@ -18,7 +21,9 @@ std::vector<std::string> load_recent_files(const std::filesystem::path& folder) 
     std::vector<std::string> files;
     const auto path = recent_path(folder);
     if (path.empty()) return files;
-    std::ifstream in(path);
+    const auto text = read_side_file(path);
+    if (!text) return files;
+    std::istringstream in(*text);
     for (std::string line; std::getline(in, line) && files.size() < kMaxRecentFiles;)
         if (!line.empty()) files.push_back(line);
     return files;

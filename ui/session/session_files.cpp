@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include "config_folder.h"
 #include "core/util/atomic_file.h"
 
 namespace vs::ui {
@@ -102,9 +103,9 @@ void save_session_view(const std::string& scene_path, const SessionView& view) {
 }
 
 std::optional<SessionView> load_session_view(const std::string& scene_path) {
-    std::ifstream in(session_view_path(scene_path));
-    if (!in) return std::nullopt;
-    const json j = json::parse(in, nullptr, false);
+    const auto text = read_side_file(session_view_path(scene_path));
+    if (!text) return std::nullopt;
+    const json j = json::parse(*text, nullptr, false);
     if (j.is_discarded() || !j.is_object()) return std::nullopt;
     SessionView v;
     try {

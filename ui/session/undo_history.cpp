@@ -9,7 +9,10 @@ namespace vs::ui {
 
 UndoHistory::Entry UndoHistory::entry_for(SceneSnapshot s) {
     // The selection alone is no edit: selecting a seed adds no entry.
-    std::string key = s.scene ? scene_to_json(*s.scene).dump() : std::string();
+    // The key only compares snapshots, so a path that is not UTF-8 (a Linux file name may hold
+    // any bytes) is compared with its bad bytes replaced rather than thrown on.
+    std::string key = s.scene ? scene_to_json(*s.scene).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)
+                              : std::string();
     return {std::move(s), std::move(key)};
 }
 
