@@ -94,8 +94,15 @@ void read_opacity_params(const json& x, const std::string& p, Scene& s, const st
     }
 }
 
+// Far more seeds than anyone places by hand, yet a bound: a ray tests every seed, and a sample
+// inside many seeds' spheres weighs each of them, so work grows with pixels x seeds.
+constexpr std::size_t kMaxSeeds = 1024;
+
 void read_seeds(const json& x, const std::string& p, Scene& s, const std::string&) {
     if (!x.is_array()) fail_key(p, "must be an array of seeds");
+    if (x.size() > kMaxSeeds)
+        fail_key(p, "holds " + std::to_string(x.size()) + " seeds; at most " + std::to_string(kMaxSeeds) +
+                        " are allowed");
     s.matte.seeds.clear();
     for (std::size_t i = 0; i < x.size(); ++i) {
         Seed seed;
