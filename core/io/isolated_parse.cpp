@@ -41,6 +41,9 @@ std::string isolated_parse_problem(const std::function<void()>& parse, int secon
     }
     if (WIFSIGNALED(status))
         return "was killed by signal " + std::to_string(WTERMSIG(status)) + " (" + ::strsignal(WTERMSIG(status)) + ")";
+    // The child ends with 0 unless something cut it short (a sanitizer's report, an exit() in
+    // the library): the parse did not finish either way.
+    if (WEXITSTATUS(status) != 0) return "ended with status " + std::to_string(WEXITSTATUS(status));
     return "";
 }
 

@@ -8,7 +8,8 @@
 namespace vs::io {
 
 // Runs `parse` in a forked child whose stderr is discarded, and returns why the child did not
-// finish ("was killed by signal 6 (Aborted)", "took longer than 60 s"), or "" when it finished.
+// finish ("was killed by signal 6 (Aborted)", "ended with status 1", "took longer than 60 s"),
+// or "" when it finished.
 // Whatever `parse` throws ends the child normally: refusing the file is the parent's job when it
 // parses again. `parse` must use nothing another thread may hold locked at the fork (no
 // progress callbacks into the caller).
