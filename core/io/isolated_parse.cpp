@@ -17,6 +17,9 @@ std::string isolated_parse_problem(const std::function<void()>& parse, int secon
     const pid_t child = ::fork();
     if (child < 0) return std::string("cannot start the header check (") + std::strerror(errno) + ")";
     if (child == 0) {
+        // The process's own handlers (a crash reporter, a fuzzer's) must not treat the child's
+        // death as the parent's: the default action lets the parent see the signal.
+        for (const int sig : {SIGABRT, SIGSEGV, SIGBUS, SIGFPE, SIGILL}) ::signal(sig, SIG_DFL);
         // The library's assertion text would otherwise reach the user's terminal as our output.
         const int null = ::open("/dev/null", O_WRONLY);
         if (null >= 0) ::dup2(null, STDERR_FILENO);
