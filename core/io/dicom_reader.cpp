@@ -152,6 +152,8 @@ bool decode_slice(const LoadContext& ctx, const std::string& file, DicomSlice& s
     slice.rows = int(dims[1]);
     slice.frames = int(frames);
     const std::size_t bytes = byte_count(voxels, slice.type);
+    const gdcm::TransferSyntax& syntax = image.GetTransferSyntax();
+    check_pixel_room(ctx, file, bytes, syntax.IsEncapsulated(), syntax == gdcm::TransferSyntax::DeflatedExplicitVRLittleEndian);
     if (image.GetBufferLength() != bytes)
         ctx.fail_in(file, "DICOM pixel data size disagrees with its rows, columns and bits allocated");
     std::vector<unsigned char> buffer(bytes);

@@ -1,6 +1,8 @@
 // The DICOM structure walk that stands between a damaged file and GDCM's assertions.
 #include "core/io/dicom_structure.h"
 
+#include "core/io/file_bytes.h"
+
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -209,6 +211,21 @@ DicomStructure check_dicom_structure(const std::string& file) {
     out.problem = walker.problem();
     out.has_pixel_data = walker.has_pixel_data() || ts == "1.2.840.10008.1.2.1.99";
     return out;
+}
+
+void check_pixel_room(const LoadContext& ctx, const std::string& file, std::uintmax_t bytes, bool encapsulated,
+                      bool deflated) {
+    // JPEG-LS run mode and JPEG 2000 pack a uniform slice far tighter than deflate does; no real
+    // slice is 65536 times smaller than its pixels.
+    constexpr std::uintmax_t kMaxImageCompression = 65536;
+    const std::uintmax_t size = regular_file_size(ctx, file);
+    const std::uintmax_t room = encapsulated ? size * kMaxImageCompression : deflated ? max_inflated_bytes(size) : size;
+    if (bytes > room) {
+        std::ostringstream m;
+        m << "DICOM pixel data claims " << bytes << " bytes of pixels but the "
+          << (encapsulated ? "compressed " : deflated ? "deflated " : "") << "file holds " << size << " bytes";
+        ctx.fail_in(file, m.str());
+    }
 }
 
 }  // namespace vs::io

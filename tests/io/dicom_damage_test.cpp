@@ -1,5 +1,8 @@
 // Damaged DICOM files and inconsistent series: each is refused with one error naming the file,
 // never an abort inside GDCM, a silently dropped slice or a silently skewed grid.
+#include <gdcmImageChangeTransferSyntax.h>
+#include <gdcmImageReader.h>
+#include <gdcmImageWriter.h>
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -107,6 +110,40 @@ TEST(DicomDamage, AHugePixelDataLengthIsRefusedBeforeAllocating) {
     test::write_file(file, bytes);
     const auto start = std::chrono::steady_clock::now();
     test::expect_load_error(file, {"huge.dcm", "(7FE0,0010)", "claims 4294967280 bytes"});
+    EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
+}
+
+// `file` rewritten with its pixels RLE-compressed, as GDCM encapsulates them.
+void compress_rle(const std::string& file) {
+    gdcm::ImageReader reader;
+    reader.SetFileName(file.c_str());
+    ASSERT_TRUE(reader.Read());
+    gdcm::ImageChangeTransferSyntax change;
+    change.SetTransferSyntax(gdcm::TransferSyntax::RLELossless);
+    change.SetInput(reader.GetImage());
+    ASSERT_TRUE(change.Change());
+    gdcm::ImageWriter writer;
+    writer.SetFile(reader.GetFile());
+    writer.SetImage(change.GetOutput());
+    writer.SetFileName(file.c_str());
+    ASSERT_TRUE(writer.Write());
+}
+
+TEST(DicomDamage, ACompressedSliceClaimingHugeRowsAndColumnsIsRefusedBeforeAllocating) {
+    test::TempDir dir;
+    const std::string file = dir.file("rle.dcm");
+    write_slice(file, square_slice(test::new_series_uid()), ramp(256));
+    compress_rle(file);
+    std::vector<unsigned char> bytes = test::read_file(file);
+    for (const unsigned char element : {0x10, 0x11}) {  // Rows, Columns: US, length 2
+        const unsigned char tag[] = {0x28, 0x00, element, 0x00, 'U', 'S', 0x02, 0x00};
+        const auto it = std::search(bytes.begin(), bytes.end(), std::begin(tag), std::end(tag));
+        ASSERT_NE(it, bytes.end());
+        it[8] = it[9] = 0xff;
+    }
+    test::write_file(file, bytes);
+    const auto start = std::chrono::steady_clock::now();
+    test::expect_load_error(file, {"rle.dcm", "claims 8589672450 bytes of pixels", "compressed file holds"});
     EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(1));
 }
 
