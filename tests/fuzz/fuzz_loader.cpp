@@ -1,5 +1,6 @@
 // libFuzzer harness for the volume header parsers: each input is saved as a file of one
-// format (VSEEDS_FUZZ_FORMAT, e.g. "nrrd") and loaded; only VolumeLoadError may come out.
+// format (VSEEDS_FUZZ_FORMAT: "nrrd", "nii", "mha", "dcm", "tif") and loaded, through the
+// format library's own parse (teem, nifticlib, GDCM, OpenImageIO); only VolumeLoadError may come out.
 // Format "layout" fuzzes parse_raw_layout() on the input text instead.
 #include <unistd.h>
 
@@ -12,7 +13,7 @@
 #include "core/io/load_volume.h"
 
 #ifndef VSEEDS_FUZZ_FORMAT
-#error "build with -DVSEEDS_FUZZ_FORMAT=\"nrrd\" (or nii, mha, layout)"
+#error "build with -DVSEEDS_FUZZ_FORMAT=\"nrrd\" (or nii, mha, dcm, tif, layout)"
 #endif
 
 namespace {

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Builds the fuzzers with clang + libFuzzer + ASan (outside the CMake build) and runs each on
 # its seed corpus for SECONDS. Usage: tests/fuzz/run_fuzz.sh SECONDS [FORMAT...]
-# Formats: nrrd nii mha layout (volume headers, fuzz_loader.cpp) and scene sequence set (scene
+# Formats: nrrd nii mha dcm tif layout (volume headers, DICOM through GDCM's parse, TIFF
+# through OpenImageIO and libtiff: fuzz_loader.cpp) and scene sequence set (scene
 # files, sequence files, --set overrides, fuzz_scene.cpp); default: all. Exits non-zero if any fuzzer found a crash;
 # the crashing input is saved as tests/fuzz/crashes/<format>-crash-<hash>, which
 # tests/io/fuzz_crashes_test.cpp and tests/scene_file/fuzz_crashes_test.cpp then replay in the
@@ -11,7 +12,7 @@ set -euo pipefail
 seconds=${1:?usage: run_fuzz.sh SECONDS [FORMAT...]}
 shift
 formats=("$@")
-[[ ${#formats[@]} -gt 0 ]] || formats=(nrrd nii mha layout scene sequence set)
+[[ ${#formats[@]} -gt 0 ]] || formats=(nrrd nii mha dcm tif layout scene sequence set)
 
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
