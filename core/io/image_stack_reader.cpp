@@ -54,16 +54,19 @@ constexpr std::uintmax_t kMaxCompressionRatio = 4096;
 // An image's pixels cannot outgrow what its file could hold: checked before the buffer is
 // allocated and before the library reads, so a tiny file claiming 65535x65535 is refused at
 // once rather than after gigabytes of allocation and a screen of library errors.
-void check_claimed_size(const LoadContext& ctx, const std::string& file, const OIIO::ImageSpec& spec,
+void check_claimed_size(const LoadContext& ctx, const std::string& file, const OIIO::ImageInput& input,
                         std::uintmax_t claimed) {
+    const OIIO::ImageSpec& spec = input.spec();
     const std::uintmax_t size = regular_file_size(ctx, file);
+    // Only a TIFF says when it is stored uncompressed; PNG is always deflated, and other formats
+    // are held to the compression bound too.
     const std::string compression = spec.get_string_attribute("compression", "none");
-    const bool packed = !compression.empty() && compression != "none";
+    const bool packed = std::string(input.format_name()) != "tiff" || (!compression.empty() && compression != "none");
     const std::uintmax_t room = packed ? size * kMaxCompressionRatio : size;
     if (claimed > room) {
         std::ostringstream m;
         m << "truncated or corrupt image: " << spec.width << "x" << spec.height << " pixels need " << claimed
-          << " bytes but the " << (packed ? compression + "-compressed " : "") << "file holds " << size << " bytes";
+          << " bytes but the " << (packed ? "compressed " : "") << "file holds " << size << " bytes";
         ctx.fail_in(file, m.str());
     }
 }
@@ -93,7 +96,7 @@ void append_image(const LoadContext& ctx, OIIO::ImageInput& input, int subimage,
     }
     const std::size_t pixels = std::size_t(spec.width) * std::size_t(spec.height);
     const std::size_t slice_bytes = pixels * read_as.size();
-    check_claimed_size(ctx, file, spec, pixels * spec.format.size() * std::size_t(std::max(spec.nchannels, 1)));
+    check_claimed_size(ctx, file, input, pixels * spec.format.size() * std::size_t(std::max(spec.nchannels, 1)));
     const std::size_t slices_after = samples.size() / slice_bytes + 1;
     checked_voxel_count(ctx, layout.width, layout.height, std::int64_t(slices_after), layout.type);
     const std::size_t had = samples.size();
