@@ -16,15 +16,14 @@ json scene_with_seeds(std::size_t count) {
 
 TEST(SceneSeeds, AtMost1024SeedsAreRead) {
     EXPECT_EQ(scene_from_json(scene_with_seeds(1024)).matte.seeds.size(), 1024u);
+    std::string message = "no error";
     try {
         scene_from_json(scene_with_seeds(20000));
-        FAIL() << "20000 seeds were accepted";
     } catch (const SceneError& e) {
-        const std::string message = e.what();
-        EXPECT_NE(message.find("matte.seeds"), std::string::npos) << message;
-        EXPECT_NE(message.find("20000 seeds"), std::string::npos) << message;
-        EXPECT_NE(message.find("1024"), std::string::npos) << message;
+        message = e.what();
     }
+    for (const char* part : {"matte.seeds", "20000 seeds", "1024"})
+        EXPECT_NE(message.find(part), std::string::npos) << message;
 }
 
 }  // namespace
