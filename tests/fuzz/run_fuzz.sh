@@ -56,11 +56,18 @@ for format in "${formats[@]}"; do
   work="$build/corpus-$format"
   mkdir -p "$work"
   echo "run_fuzz: fuzzing $format for ${seconds}s"
+  # Artifacts land in the build folder first: the DICOM loader parses in a forked child, which
+  # inherits libFuzzer's memory limit and writes an artifact when it trips it, though the parent
+  # only sees a refused file. Only a run that fails keeps its artifacts for the replay tests.
+  artifacts="$build/artifacts-$format"
+  rm -rf "$artifacts"
+  mkdir -p "$artifacts"
   # malloc_limit makes any absurd allocation a reported crash, not just an OOM later.
   if ! ASAN_OPTIONS=fast_unwind_on_malloc=0 LSAN_OPTIONS="suppressions=$here/lsan.supp:print_suppressions=0" \
        "$binary" "$work" "$corpus" -max_total_time="$seconds" -timeout=10 \
        -rss_limit_mb=2048 -malloc_limit_mb=1024 -max_len=4096 \
-       -artifact_prefix="$here/crashes/$format-" -print_final_stats=1 >"$build/fuzz_$format.log" 2>&1; then
+       -artifact_prefix="$artifacts/$format-" -print_final_stats=1 >"$build/fuzz_$format.log" 2>&1; then
+    cp "$artifacts"/* "$here/crashes/" 2>/dev/null || true
     echo "run_fuzz: $format fuzzer FOUND A CRASH (see $build/fuzz_$format.log):" >&2
     grep -E "ERROR|SUMMARY|Test unit written" "$build/fuzz_$format.log" | head -n 5 >&2 || true
     status=1
