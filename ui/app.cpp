@@ -16,22 +16,13 @@
 #include "core/util/image_io.h"
 #include "ui/gl.h"
 #include "ui/replay.h"
+#include "ui/window_input.h"
 #include "ui/session/frame_times.h"
 
 namespace vs::ui {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-
-struct WindowInput {
-    std::vector<std::string> drops;
-};
-
-void on_drop(GLFWwindow* window, int count, const char** paths) {
-    auto* input = static_cast<WindowInput*>(glfwGetWindowUserPointer(window));
-    if (!input) return;  // before the frame loop runs, or after it ended
-    for (int i = 0; i < count; ++i) input->drops.emplace_back(paths[i]);
-}
 
 void on_glfw_error(int code, const char* text) { std::fprintf(stderr, "vseeds: GLFW error %d: %s\n", code, text); }
 
@@ -101,7 +92,6 @@ GLFWwindow* open_window(const AppOptions& options, bool headless) {
     }
     glfwMakeContextCurrent(window);
     glfwSwapInterval(headless ? 0 : 1);
-    glfwSetDropCallback(window, on_drop);
     float sx = 1.0f, sy = 1.0f;
     glfwGetWindowContentScale(window, &sx, &sy);
     IMGUI_CHECKVERSION();
@@ -109,7 +99,8 @@ GLFWwindow* open_window(const AppOptions& options, bool headless) {
     // The monitor's content scale (GLFW reports it for HiDPI screens and desktop scaling) unless
     // the user chose one; below 1 text becomes unreadable, so the monitor's is not taken below 1.
     set_up_style(options.ui_scale > 0.0f ? options.ui_scale : std::max(sy, 1.0f));
-    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    // Our own callbacks feed the input queue (ui/window_input.h), which writes ImGui's input.
+    ImGui_ImplGlfw_InitForOpenGL(window, false);
     ImGui_ImplOpenGL3_Init("#version 330 core");
     return window;
 }
@@ -129,14 +120,14 @@ public:
     FrameLoop(const AppOptions& options, std::optional<Replay>& replay, GLFWwindow* window)
         : options_(options), replay_(replay), window_(window), headless_(replay || !options.screenshot.empty()),
           explorer_(options.explorer) {
-        glfwSetWindowUserPointer(window, &input_);
+        attach_window_input(window, &input_);
     }
-    ~FrameLoop() { glfwSetWindowUserPointer(window_, nullptr); }
+    ~FrameLoop() { attach_window_input(window_, nullptr); }
 
     // Runs until the window closes or a headless run is done; returns the exit code.
     int run() {
         int code = 0;
-        while (!glfwWindowShouldClose(window_) && (code = frame()) < 0) {}
+        while ((code = frame()) < 0) {}
         code = std::max(code, 0);
         if (!options_.state.empty() && !write_outputs("", options_.state)) code = 1;
         if (headless_) std::fprintf(stderr, "vseeds: frame times %s\n", times_.summary().dump().c_str());
@@ -151,7 +142,8 @@ private:
     // Replays keep drawing every frame, as their timing expects.
     void wait_for_events() {
         const bool quiet_render = !replay_ && explorer_.rendering() && seconds_since(start_) - last_input_ > 0.5;
-        if (!headless_ && was_idle_) glfwWaitEventsTimeout(0.25);
+        if (!input_.queue.empty()) glfwPollEvents();  // queued input waits for no event
+        else if (!headless_ && was_idle_) glfwWaitEventsTimeout(0.25);
         else if (quiet_render) glfwWaitEventsTimeout(1.0 / 15.0);
         else glfwPollEvents();
     }
@@ -166,7 +158,14 @@ private:
         ReplayInput replayed;
         if (replay_) {
             replayed = replay_->advance(now, was_idle_);
-            write_replay_input(replayed, ImGui::GetIO());
+            queue_replay_input(replayed, input_.queue);
+            if (replayed.close) glfwSetWindowShouldClose(window_, GLFW_TRUE);
+        }
+        write_input_frame(input_.queue.next_frame(), ImGui::GetIO());
+        // Closing the window is a quit request: the explorer asks about unsaved changes first.
+        if (glfwWindowShouldClose(window_)) {
+            glfwSetWindowShouldClose(window_, GLFW_FALSE);
+            explorer_.request_quit();
         }
         input_.drops.insert(input_.drops.end(), replayed.drops.begin(), replayed.drops.end());
         for (const std::string& path : input_.drops) explorer_.open_path(path);
@@ -176,9 +175,11 @@ private:
         if (has_input(ImGui::GetIO())) last_input_ = now;
         explorer_.frame(now);
         draw();
-        was_idle_ = explorer_.idle(now);
+        if (replayed.stall_ms > 0.0) std::this_thread::sleep_for(std::chrono::duration<double, std::milli>(replayed.stall_ms));
+        was_idle_ = explorer_.idle(now) && input_.queue.empty();
         idle_frames_ = was_idle_ ? idle_frames_ + 1 : 0;
-        const bool done = headless_ && (replay_ ? replay_->finished() : idle_frames_ >= 3);
+        if (explorer_.quit_confirmed()) return 0;
+        const bool done = headless_ && (replay_ ? replay_->finished() && input_.queue.empty() : idle_frames_ >= 3);
         if (!write_outputs(replayed.screenshot, replayed.state) ||
             (done && !options_.screenshot.empty() && !write_outputs(options_.screenshot, "")))
             return 1;

@@ -97,6 +97,9 @@ bool Explorer::idle(double now) const {
 void Explorer::shortcuts() {
     const ImGuiIO& io = ImGui::GetIO();
     if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false) && load_) cancel_load();
+    if (unsaved_shown_) return;  // the prompt takes its own keys; nothing may change under it
+    // Quit works from a text field too: no field takes Ctrl+Q.
+    if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) return request_quit();
     if (io.WantTextInput) return;  // letters typed into a field are text, not commands
     if (ImGui::IsKeyPressed(GLFW_KEY_F1, false)) state.view.show_help = !state.view.show_help;
     for (const ImWchar c : io.InputQueueCharacters)
@@ -175,6 +178,8 @@ void Explorer::frame(double now) {
     }
     load_progress_window();
     save_as_window();
+    unsaved_changes_window();
+    finish_save_for_prompt();
     help_overlay(state.view.show_help);
     if (const std::string chosen = browser_.draw(state.files.recent, state.rects); !chosen.empty()) {
         state.files.open_path = chosen;
@@ -211,6 +216,10 @@ nlohmann::json Explorer::state_json() const {
     j["rects"] = state.rects;
     j["show_slice_plane"] = state.view.show_slice_plane;
     j["save_as_open"] = save_as_shown_;
+    j["unsaved_prompt_open"] = unsaved_shown_;
+    j["unsaved"] = has_unsaved_changes();
+    j["seed_numbers"] = seed_numbers(s, state.seeds);
+    j["open_path"] = state.files.open_path;
     j["pane_sizes"] = {{"controls", pane_sizes_.controls}, {"slicer", pane_sizes_.slicer}, {"maps", pane_sizes_.maps}};
     j["history"] = {{"undo", history_.undo_count()}, {"redo", history_.redo_count()}, {"pending", gesture_.pending()}};
     const SlicePlane& p = state.slicer.plane;
@@ -218,6 +227,9 @@ nlohmann::json Explorer::state_json() const {
                   {"height", p.height}, {"u", {p.u.x, p.u.y, p.u.z}}, {"v", {p.v.x, p.v.y, p.v.z}},
                   {"window", {state.slicer.look.window.level, state.slicer.look.window.width}},
                   {"colour_map", state.slicer.look.colour_map}};
+    constexpr const char* kOrientations[] = {"axial", "coronal", "sagittal", "view"};
+    const auto& lit = state.slicer.highlighted;
+    j["slice"]["highlighted"] = lit ? nlohmann::json(kOrientations[int(*lit)]) : nlohmann::json();
     if (state.volume) {
         const glm::ivec3 d = state.volume->dims();
         j["volume"] = {{"name", state.volume->name()}, {"dims", {d.x, d.y, d.z}}};

@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <variant>
 
 #include <nlohmann/json.hpp>
 
@@ -40,6 +41,7 @@ public:
     void frame(double now);
 
     // File actions (menus, keys, drag and drop and the replay all come through these).
+    // Opening another file with unsaved changes asks first (the unsaved-changes prompt).
     void open_path(const std::string& path);
     void save_scene(const std::string& path);
     // Save (Ctrl+S): to the session's file when it is the user's own, else through Save As.
@@ -57,6 +59,13 @@ public:
     bool can_undo() const { return history_.can_undo() || gesture_.pending(); }
     bool can_redo() const { return history_.can_redo() && !gesture_.pending(); }
 
+    // Quit (File > Quit, Ctrl+Q, closing the window): at once when nothing is unsaved, else once
+    // the prompt is answered Save (and the save succeeded) or Discard; Cancel keeps the session.
+    void request_quit();
+    bool quit_confirmed() const { return quit_confirmed_; }
+    // The scene differs from the one last saved or opened (computed when asked: it compares JSON).
+    bool has_unsaved_changes() const;
+
     // No render queued or running, no load running, the slicer at full resolution.
     bool idle(double now) const;
     bool rendering() const { return worker_.busy(); }
@@ -72,7 +81,21 @@ private:
         LoadPurpose purpose;
     };
 
+    // What waits on the unsaved-changes prompt.
+    struct PendingQuit {};
+    struct PendingOpen {
+        std::string path;
+    };
+    using PendingAction = std::variant<PendingQuit, PendingOpen>;
+
     void start_load(Scene scene, std::string label, LoadPurpose purpose);
+    void open_now(const std::string& path);
+    void ask_before(PendingAction action);
+    void proceed();
+    void unsaved_changes_window();
+    void finish_save_for_prompt();
+    void mark_saved();
+    void say_history_step(bool undoing, const Scene& before, const std::vector<int>& before_numbers);
     void poll_load();
     void take_reloaded_volume(VolumeLoadJob& job);
     void take_opened_scene(VolumeLoadJob& job, const LoadPurpose& purpose);
@@ -107,6 +130,12 @@ private:
     std::string mapped_file_warning_;     // what it last said, so it is said once
     bool restored_ = false;       // this frame's edit is an undo or redo, not a new entry
     bool save_as_shown_ = false;  // the Save As dialog was on screen this frame
+    std::string saved_key_;       // scene_key of the scene last saved or opened
+    std::optional<PendingAction> pending_;  // asked about on the unsaved-changes prompt
+    bool ask_unsaved_ = false;    // open the prompt on the next frame
+    bool unsaved_shown_ = false;  // the prompt was on screen this frame
+    bool saving_for_prompt_ = false;  // the prompt's Save went to Save As; go on once it closes
+    bool quit_confirmed_ = false;
 };
 
 }  // namespace vs::ui

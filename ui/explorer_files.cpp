@@ -10,6 +10,7 @@
 
 #include "core/scene_file/scene_json.h"
 #include "core/util/image_io.h"
+#include "ui/session/seed_edits.h"
 #include "ui/session/session_files.h"
 
 namespace vs::ui {
@@ -19,11 +20,12 @@ void Explorer::save_scene(const std::string& raw_path) {
     if (path.empty()) return state.say("Type a scene file name (name.vseeds.json) to save to.", true);
     try {
         save_scene_file(state.scene, path);
-        SessionView view{std::nullopt, state.seeds.selected};
+        SessionView view{std::nullopt, state.seeds.selected, seed_numbers(state.scene, state.seeds)};
         if (state.slicer.placed) view.plane = state.slicer.plane;
         save_session_view(path, view);
         state.files.scene_path = path;
         state.files.scene_path_owned = true;
+        mark_saved();
         std::error_code ec;
         state.say("Saved the scene to " + std::filesystem::absolute(path, ec).string() + ".", false);
     } catch (const std::exception& e) {

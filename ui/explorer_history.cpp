@@ -1,16 +1,20 @@
 // The explorer's undo and redo: scene snapshots, one history entry per edit gesture.
 #include "explorer.h"
 
+#include <cctype>
 #include <cmath>
+#include <string>
 
 #include <imgui.h>
 
+#include "ui/session/change_words.h"
 #include "ui/session/seed_edits.h"
 
 namespace vs::ui {
 
 SceneSnapshot Explorer::snapshot() const {
-    SceneSnapshot s{std::make_shared<const Scene>(state.scene), state.seeds.selected, std::nullopt};
+    SceneSnapshot s{std::make_shared<const Scene>(state.scene), state.seeds.selected, std::nullopt,
+                    seed_numbers(state.scene, state.seeds)};
     if (state.slicer.placed) s.plane = state.slicer.plane;
     return s;
 }
@@ -20,6 +24,7 @@ SceneSnapshot Explorer::snapshot() const {
 void Explorer::restore(const SceneSnapshot& s) {
     state.scene = *s.scene;
     select_seed(state.scene, state.seeds, s.selected);
+    set_seed_numbers(state.scene, state.seeds, s.seed_numbers);
     if (const Seed* seed = selected_seed(state.scene, state.seeds); seed && std::isfinite(seed->radius))
         state.seeds.new_radius = seed->radius;
     if (s.plane) {
@@ -31,26 +36,61 @@ void Explorer::restore(const SceneSnapshot& s) {
     restored_ = true;
 }
 
+// "Undid: planted seed 2." The words describe the edit stepped over: for an undo from the
+// restored scene to the one left, for a redo from the one left to the restored scene.
+void Explorer::say_history_step(bool undoing, const Scene& before, const std::vector<int>& before_numbers) {
+    const std::vector<int> now_numbers = seed_numbers(state.scene, state.seeds);
+    const std::string words = undoing ? describe_change(state.scene, now_numbers, before, before_numbers)
+                                      : describe_change(before, before_numbers, state.scene, now_numbers);
+    const std::string verb = undoing ? "Undid" : "Redid";
+    state.say(words.empty() ? verb + " the last edit." : verb + ": " + words + ".", false);
+}
+
 void Explorer::undo() {
     if (gesture_.pending()) {
         gesture_.clear();
         history_.commit(snapshot());
     }
-    if (const auto s = history_.undo()) restore(*s);
-    else state.say("Nothing to undo.", false);
+    const Scene before = state.scene;
+    const std::vector<int> numbers = seed_numbers(state.scene, state.seeds);
+    if (const auto s = history_.undo()) {
+        restore(*s);
+        say_history_step(true, before, numbers);
+    } else {
+        state.say("Nothing to undo.", false);
+    }
 }
 
 void Explorer::redo() {
     if (gesture_.pending()) return state.say("Nothing to redo.", false);
-    if (const auto s = history_.redo()) restore(*s);
-    else state.say("Nothing to redo.", false);
+    const Scene before = state.scene;
+    const std::vector<int> numbers = seed_numbers(state.scene, state.seeds);
+    if (const auto s = history_.redo()) {
+        restore(*s);
+        say_history_step(false, before, numbers);
+    } else {
+        state.say("Nothing to redo.", false);
+    }
 }
 
-// One history entry per edit gesture: a drag or slider motion ends when nothing is held.
+// One history entry per edit gesture: a drag or slider motion ends when nothing is held. A
+// finished gesture that moved or deleted seeds says so ("Moved seed 3."); plants say so as they
+// happen, with where they landed.
 void Explorer::record_history(double now) {
     const bool held = ImGui::IsAnyMouseDown() || ImGui::IsAnyItemActive();
     if (state.edited && !restored_) gesture_.edited(now, held);
-    if (gesture_.ended(now, held)) history_.commit(snapshot());
+    if (gesture_.ended(now, held)) {
+        const SceneSnapshot* present = history_.present();
+        const SceneSnapshot before = present ? *present : SceneSnapshot{};
+        if (history_.commit(snapshot()) && before.scene) {
+            std::string words = describe_change(*before.scene, before.seed_numbers, state.scene,
+                                                seed_numbers(state.scene, state.seeds));
+            if (is_seed_move_or_delete(words)) {
+                words[0] = char(std::toupper(static_cast<unsigned char>(words[0])));
+                state.say(words + ".", false);
+            }
+        }
+    }
     restored_ = false;
 }
 

@@ -14,6 +14,7 @@
 #include "ui/session/scene_edits.h"
 #include "ui/session/seed_edits.h"
 #include "ui/session/session_files.h"
+#include "ui/session/view_actions.h"
 #include "ui/widgets.h"
 
 namespace vs::ui {
@@ -35,6 +36,13 @@ void Explorer::open_path(const std::string& raw_path) {
     const std::string path = trimmed_path(raw_path);
     if (path.empty()) return state.say("Type the path of a volume or a scene file to open.", true);
     if (load_) return state.say("Still loading " + load_->job->label() + ": press Esc to cancel it first.", true);
+    if (has_unsaved_changes()) return ask_before(PendingOpen{path});
+    open_now(path);
+}
+
+// A failed open leaves the session as it was: the path field goes back to the file that is
+// open, and the error stays in the message line.
+void Explorer::open_now(const std::string& path) {
     const std::string name = std::filesystem::path(path).filename().string();
     Scene s;
     LoadPurpose purpose;
@@ -43,11 +51,10 @@ void Explorer::open_path(const std::string& raw_path) {
             s = load_scene_file(path);
         } catch (const std::exception& e) {
             state.say(e.what(), true);
+            state.files.open_path = state.files.opened_path;
             if (!state.volume) load_default_volume();
             return;
         }
-        state.files.scene_path = path;
-        state.files.scene_path_owned = is_users_own_session(path);
         purpose = LoadSceneFile{path};
     } else {
         std::error_code ec;
@@ -85,6 +92,7 @@ void Explorer::poll_load() {
     if (std::holds_alternative<LoadReloadedVolume>(load.purpose)) return take_reloaded_volume(*load.job);
     if (!load.job->result()) {
         state.say(load.job->error(), true);
+        state.files.open_path = state.files.opened_path;
         // With nothing open yet the explorer still shows something to explore.
         if (!state.volume && !load.job->cancelled()) load_default_volume();
         return;
@@ -131,18 +139,29 @@ void Explorer::take_opened_scene(VolumeLoadJob& job, const LoadPurpose& purpose)
     if (scene_file)
         if (const auto view = load_session_view(scene_file->path)) {
             select_seed(state.scene, state.seeds, view->selected);
+            set_seed_numbers(state.scene, state.seeds, view->seed_numbers);
             if (view->plane) {
                 state.slicer.plane = *view->plane;
                 state.slicer.placed = true;
+                state.slicer.look.orientation =
+                    shown_orientation(state.scene, *state.volume, *view->plane).value_or(state.slicer.look.orientation);
             }
         }
     state.edit();
     history_.reset(snapshot());
-    state.files.opened_scene = scene_file ? scene_file->path : std::string();
+    mark_saved();
+    FileSession& files = state.files;
+    files.opened_scene = scene_file ? scene_file->path : std::string();
+    if (scene_file) {
+        files.scene_path = scene_file->path;
+        files.scene_path_owned = is_users_own_session(scene_file->path);
+    }
     gesture_.clear();
-    if (const std::string* path = scene_file ? &scene_file->path : volume_file ? &volume_file->path : nullptr) {
-        add_recent_file(state.files.recent, *path);
-        save_recent_files(config_, state.files.recent);
+    const std::string* path = scene_file ? &scene_file->path : volume_file ? &volume_file->path : nullptr;
+    files.opened_path = files.open_path = path ? *path : std::string();
+    if (path) {
+        add_recent_file(files.recent, *path);
+        save_recent_files(config_, files.recent);
     }
     if (!keep_message) {
         std::string text = "Opened " + job.label() + " (" + describe(*state.volume) + ")" +

@@ -16,6 +16,8 @@ void menu_bar(Explorer& ex) {
         if (ImGui::MenuItem("Save", "Ctrl+S", false, bool(st.volume))) ex.save();
         if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S", false, bool(st.volume))) ex.ask_save_as();
         if (ImGui::MenuItem("Export image", "Ctrl+E", false, bool(st.volume))) ex.export_image(st.files.export_path);
+        ImGui::Separator();
+        if (ImGui::MenuItem("Quit", "Ctrl+Q")) ex.request_quit();
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Edit")) {

@@ -138,7 +138,7 @@ bool render_view(EditedScene& st, SeedTool& seeds, SlicerState& slicer, ViewTogg
                 if (ctrl_click) {
                     apply_first_seed_defaults(s, *st.volume, seeds);
                     add_seed(s, seeds, *p);
-                    message.say("Planted seed " + std::to_string(seeds.selected + 1) + " on the surface.", false);
+                    message.say("Planted seed " + std::to_string(seed_number(s, seeds, seeds.selected)) + " on the surface.", false);
                 } else {
                     move_seed(s, seeds, seeds.selected, *p);
                     if (message.error) message.say("", false);

@@ -1,7 +1,9 @@
-// A replay frame's input as ImGui input events, with GLFW's key codes.
+// A replay frame's input as input-queue events, with GLFW's key codes.
 #include "replay.h"
 
 #include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_internal.h>
 
 namespace vs::ui {
 
@@ -18,17 +20,34 @@ int glfw_key(const ReplayKey& key) {
     return GLFW_KEY_UNKNOWN;
 }
 
-void write_replay_input(const ReplayInput& input, ImGuiIO& io) {
-    if (input.release) io.KeysDown[glfw_key(*input.release)] = false;
-    if (input.press) io.KeysDown[glfw_key(*input.press)] = true;
-    io.MouseWheel += input.wheel;
-    if (!input.text.empty()) io.AddInputCharactersUTF8(input.text.c_str());
-    io.MousePos = ImVec2(input.mouse_x, input.mouse_y);
-    for (int b = 0; b < 3; ++b) io.MouseDown[b] = input.down[b];
-    io.KeyShift = input.shift;
-    io.KeyCtrl = input.ctrl;
-    io.KeysDown[GLFW_KEY_LEFT_SHIFT] = input.shift;
-    io.KeysDown[GLFW_KEY_LEFT_CONTROL] = input.ctrl;
+void queue_replay_input(const ReplayInput& input, InputQueue& q) {
+    if (input.mouse_x >= 0.0f || input.mouse_y >= 0.0f) q.move(glm::vec2(input.mouse_x, input.mouse_y));
+    auto modifiers = [&](bool down) {
+        if (input.shift == down) q.key(GLFW_KEY_LEFT_SHIFT, down, true);
+        if (input.ctrl == down) q.key(GLFW_KEY_LEFT_CONTROL, down, true);
+    };
+    modifiers(true);
+    if (input.release) q.key(glfw_key(*input.release), false);
+    if (input.press) q.key(glfw_key(*input.press), true);
+    if (input.tap) {
+        q.key(glfw_key(*input.tap), true);
+        q.key(glfw_key(*input.tap), false);
+    }
+    for (int b = 0; b < 3; ++b)
+        if (b != input.click) q.button(b, input.down[b]);
+    if (input.click >= 0) {
+        q.button(input.click, true);
+        q.button(input.click, false);
+    }
+    modifiers(false);
+    for (const char* s = input.text.c_str(); *s;) {
+        unsigned int c = 0;
+        const int n = ImTextCharFromUtf8(&c, s, nullptr);
+        if (n <= 0) break;
+        q.character(c);
+        s += n;
+    }
+    if (input.wheel != 0.0f) q.wheel(glm::vec2(0.0f, input.wheel));
 }
 
 }  // namespace vs::ui

@@ -42,7 +42,7 @@ bool seed_list(Scene& scene, SeedTool& tool) {
     int remove = -1;
     for (int i = 0; i < int(seeds.size()); ++i) {
         ImGui::PushID(i);
-        const std::string label = "Seed " + std::to_string(i + 1);
+        const std::string label = "Seed " + std::to_string(seed_number(scene, tool, i));
         if (ImGui::Selectable(label.c_str(), tool.selected == i, ImGuiSelectableFlags_AllowItemOverlap,
                               ImVec2(ImGui::CalcTextSize("Seed 00").x, 0.0f)))
             select_seed(scene, tool, i);

@@ -140,7 +140,7 @@ bool slicer_view(EditedScene& st, SeedTool& seeds, SlicerState& sl, Message& mes
         if (inside_volume(volume, p)) {
             apply_first_seed_defaults(st.scene, *st.volume, seeds);
             add_seed(st.scene, seeds, p);
-            message.say("Planted seed " + std::to_string(seeds.selected + 1) + ".", false);
+            message.say("Planted seed " + std::to_string(seed_number(scene, seeds, seeds.selected)) + ".", false);
             changed = true;
         } else {
             message.say("Click inside the volume to plant a seed.", true);

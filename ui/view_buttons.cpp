@@ -74,9 +74,12 @@ void slicer_toolbar(EditedScene& st, SlicerState& sl, PaneRects& rects) {
                                  "Coronal plane through the data centre, seen from the front.",
                                  "Sagittal plane through the data centre, seen from the patient's left.",
                                  "The plane through the data centre facing the render view (the paper's slicer)."};
+    // The highlight says which plane is shown, not which button was pressed last.
+    const std::optional<SlicerOrientation> shown = sl.highlighted =
+        sl.placed ? shown_orientation(st.scene, v, sl.plane, look.orientation) : look.orientation;
     for (int i = 0; i < 4; ++i) {
         if (i) ImGui::SameLine(0.0f, 2.0f);
-        const bool on = int(look.orientation) == i;
+        const bool on = shown && int(*shown) == i;
         if (on) ImGui::PushStyleColor(ImGuiCol_Button, ImGui::GetStyleColorVec4(ImGuiCol_ButtonActive));
         if (ImGui::SmallButton(names[i])) {
             look.orientation = SlicerOrientation(i);

@@ -45,6 +45,7 @@ struct SlicerState {
     int grab_seed = -1;           // the seed whose handle the current press holds
     int grab_part = 0;            // 1: its marker (move), 2: its circle (radius); 0: the plane
     SlicerLook look;              // orientation, greyscale window or colour map
+    std::optional<SlicerOrientation> highlighted;  // the orientation button lit: the plane shown
 };
 
 // What the views draw over the images, and the requests keys and menus make of the render view.
@@ -70,6 +71,7 @@ struct FileSession {
     // or a file that cannot be written, where Save asks for a new name instead.
     bool scene_path_owned = false;
     std::string opened_scene;      // the scene file the session came from (empty: none)
+    std::string opened_path;       // the volume or scene file shown (empty: the built-in phantom)
     bool focus_open_field = false;
     bool save_as_open = false;     // the Save As dialog is asked for
     std::string save_as_path;      // its proposed file

@@ -39,17 +39,20 @@ ReplayEvent parse_replay_event(const json& j) {
     if (j.contains("frames")) e.frames = std::max(j["frames"].get<int>(), 1);
     if (j.contains("shift")) e.shift = j["shift"].get<bool>() ? 1 : 0;
     if (j.contains("ctrl")) e.ctrl = j["ctrl"].get<bool>() ? 1 : 0;
+    if (j.contains("ms")) e.ms = j["ms"].get<double>();
     for (const char* k : {"text", "path"})
         if (j.contains(k)) e.text = j[k].get<std::string>();
-    if (e.type == "key") {
+    if (e.type == "key" || e.type == "tap") {
         e.key = parse_replay_key(j.at("key").get<std::string>());
         if (!e.key) throw std::runtime_error("unknown key \"" + j["key"].get<std::string>() + "\"");
     }
     constexpr const char* kTypes[] = {"move", "down", "up", "wheel", "key", "text", "drop",
-                                   "wait_idle", "wait", "screenshot", "state"};
+                                   "wait_idle", "wait", "screenshot", "state", "tap", "click", "stall", "close"};
     if (std::find(std::begin(kTypes), std::end(kTypes), e.type) == std::end(kTypes))
         throw std::runtime_error("unknown event type \"" + e.type + "\"");
     if (e.button < 0 || e.button > 2) throw std::runtime_error("button must be 0, 1 or 2");
+    if (e.type == "stall" && !(e.ms > 0.0 && e.ms <= 60000.0))
+        throw std::runtime_error("a stall needs \"ms\" between 0 and 60000");
     if ((e.type == "drop" || e.type == "screenshot" || e.type == "state") && e.text.empty())
         throw std::runtime_error("a " + e.type + " event needs a \"path\"");
     return e;
@@ -92,6 +95,16 @@ void Replay::fire(const ReplayEvent& e, ReplayInput& input) {
     if (e.type == "screenshot") input.screenshot = e.text;
     if (e.type == "state") input.state = e.text;
     if (e.type == "key") input.press = release_key_ = e.key;
+    if (e.type == "tap") {
+        input.tap = e.key;
+        restore_after_tap_ = true;
+    }
+    if (e.type == "click") {
+        input.click = e.button;
+        down_[e.button] = false;
+    }
+    if (e.type == "stall") input.stall_ms = e.ms;
+    if (e.type == "close") input.close = true;
 }
 
 ReplayInput Replay::advance(double now, bool idle) {
@@ -117,6 +130,10 @@ ReplayInput Replay::advance(double now, bool idle) {
     std::copy(std::begin(down_), std::end(down_), std::begin(input.down));
     input.shift = shift_;
     input.ctrl = ctrl_;
+    if (std::exchange(restore_after_tap_, false)) {
+        shift_ = key_restore_shift_;
+        ctrl_ = key_restore_ctrl_;
+    }
     return input;
 }
 

@@ -5,9 +5,15 @@
 // [{"type": "move", "x": 300, "y": 200}, {"type": "down", "button": 0}, {"type": "up"},
 //  {"type": "key", "key": "C", "ctrl": false}, {"type": "wheel", "dy": 1}, {"type": "text", "text": "a"},
 //  {"type": "drop", "path": "x.raw"}, {"type": "wait_idle"}, {"type": "wait", "frames": 5},
-//  {"type": "screenshot", "path": "a.png"}, {"type": "state", "path": "a.json"}]
+//  {"type": "screenshot", "path": "a.png"}, {"type": "state", "path": "a.json"},
+//  {"type": "tap", "key": "Z", "ctrl": true}, {"type": "click", "button": 0}, {"type": "stall", "ms": 300},
+//  {"type": "close"}]
 // Any event may carry "t" (seconds since the start: it waits until then) and "shift"/"ctrl"
-// (held from that event on; for a key, during that press only). Each event takes at least one frame; a key press takes two.
+// (held from that event on; for a key or a tap, during that press only). Each event takes at
+// least one frame; a key press takes two. A tap (a key) and a click (a button) are pressed and
+// released within one frame, as a quick tap arrives during a slow frame; a stall makes its frame
+// take that long; close asks to close the window, as the window manager's close button does.
+// The app feeds all of it through the same input queue as real input (ui/session/input_queue.h).
 #pragma once
 
 #include <optional>
@@ -39,6 +45,7 @@ struct ReplayEvent {
     int frames = 1;
     int shift = -1, ctrl = -1;  // -1: unchanged
     std::string text;           // text, drop, screenshot and state paths
+    double ms = 0.0;            // a stall's length
 };
 
 // Throws std::runtime_error saying what is wrong with the event.
@@ -52,6 +59,10 @@ struct ReplayInput {
     float wheel = 0.0f;
     std::string text;                      // typed this frame
     std::optional<ReplayKey> press, release;
+    std::optional<ReplayKey> tap;          // pressed and released this frame
+    int click = -1;                        // a button pressed and released this frame
+    double stall_ms = 0.0;                 // the app makes this frame take this long
+    bool close = false;                    // the window is asked to close
     std::vector<std::string> drops;
     std::string screenshot, state;
 };
@@ -82,6 +93,7 @@ private:
     bool shift_ = false, ctrl_ = false;
     std::optional<ReplayKey> release_key_;  // a key pressed last frame, released this one
     bool key_restore_shift_ = false, key_restore_ctrl_ = false;  // modifiers after that release
+    bool restore_after_tap_ = false;  // a tap's modifiers are restored once its frame is out
 };
 
 }  // namespace vs::ui

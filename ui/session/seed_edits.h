@@ -4,7 +4,14 @@
 // The rule: the seed an operation touches becomes the selected one. Deleting a seed keeps the
 // selected seed selected when it was another one; deleting the selected seed selects the seed
 // that took its place in the list, else the one before it, else none.
+//
+// Seeds keep their numbers: seed 2 stays "seed 2" when seed 1 is deleted, and a new seed gets one
+// more than the highest number used in this session, never one used before, even by a seed that
+// was deleted or undone: the status line and the history name seeds by number, so a number
+// names one seed for the whole session (docs/explorer.md, "Seeds").
 #pragma once
+
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -13,12 +20,25 @@
 
 namespace vs::ui {
 
-// The selection and the radius new seeds get; `selected` is an index into the scene's seeds
-// or -1. Functions below take the scene whose seeds it indexes.
+// The selection, the radius new seeds get and the seeds' numbers; `selected` is an index into the
+// scene's seeds or -1. Functions below take the scene whose seeds it indexes.
 struct SeedTool {
     int selected = -1;
     double new_radius = 20.0;
+    std::vector<int> numbers;  // seed i's number, numbers[i]; 1, 2, ... when they do not fit the scene
+    int next_number = 1;       // the number the next new seed gets
 };
+
+// The number seed i is shown with.
+int seed_number(const Scene& scene, const SeedTool& tool, int i);
+
+// The numbers of all the scene's seeds (1, 2, ... where the tool's do not fit the scene).
+std::vector<int> seed_numbers(const Scene& scene, const SeedTool& tool);
+
+// Takes `numbers` (from a session file or an undo step) when they fit the scene's seeds (as many,
+// positive, distinct), else numbers the seeds 1, 2, ...; the next new seed's number stays above
+// every number used.
+void set_seed_numbers(const Scene& scene, SeedTool& tool, std::vector<int> numbers);
 
 // The selected seed, or null when there is none (or the index no longer fits the scene).
 Seed* selected_seed(Scene& scene, const SeedTool& tool);

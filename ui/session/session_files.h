@@ -1,10 +1,11 @@
 // Where the explorer saves and exports: whether a scene file is the user's own session, the
 // Save As proposal, absolute export paths in the session's folder, and the explorer's own part
-// of a session (slice plane, selected seed) in a file beside the scene. No ImGui or GL here.
+// of a session (slice plane, selected seed, seed numbers) in a file beside the scene. No ImGui or GL here.
 #pragma once
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/view/slice.h"
 
@@ -32,6 +33,7 @@ std::string export_path_for(const std::string& path, const std::string& scene_pa
 struct SessionView {
     std::optional<SlicePlane> plane;
     int selected = -1;
+    std::vector<int> seed_numbers;  // the seeds' numbers (ui/session/seed_edits.h); empty: 1, 2, ...
 };
 
 // "NAME.explorer.json" beside "NAME.json" (or beside any other name).

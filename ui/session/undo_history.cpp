@@ -7,14 +7,18 @@
 
 namespace vs::ui {
 
+// The key only compares scenes, so a path that is not UTF-8 (a Linux file name may hold any
+// bytes) is compared with its bad bytes replaced rather than thrown on.
+std::string scene_key(const Scene& scene) {
+    return scene_to_json(scene).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 UndoHistory::Entry UndoHistory::entry_for(SceneSnapshot s) {
     // The selection alone is no edit: selecting a seed adds no entry.
-    // The key only compares snapshots, so a path that is not UTF-8 (a Linux file name may hold
-    // any bytes) is compared with its bad bytes replaced rather than thrown on.
-    std::string key = s.scene ? scene_to_json(*s.scene).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)
-                              : std::string();
+    std::string key = s.scene ? scene_key(*s.scene) : std::string();
     return {std::move(s), std::move(key)};
 }
+
 
 void UndoHistory::reset(SceneSnapshot present) {
     undo_.clear();

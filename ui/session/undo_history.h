@@ -7,19 +7,26 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/scene/scene.h"
 #include "core/view/slice.h"
 
 namespace vs::ui {
 
-// One history entry: the whole scene (shared, never modified), which seed was selected and
-// where the slicer's plane was (the cut-away's normal follows it, so it must come back too).
+// One history entry: the whole scene (shared, never modified), which seed was selected, the
+// seeds' numbers (ui/session/seed_edits.h) and where the slicer's plane was (the cut-away's
+// normal follows it, so it must come back too).
 struct SceneSnapshot {
     std::shared_ptr<const Scene> scene;
     int selected = -1;
     std::optional<SlicePlane> plane;
+    std::vector<int> seed_numbers;
 };
+
+// The scene as the history compares it: its JSON, with the bad bytes of a path that is not UTF-8
+// replaced. Two scenes with the same key save the same file.
+std::string scene_key(const Scene& scene);
 
 inline constexpr std::size_t kUndoDepth = 100;
 
@@ -39,6 +46,9 @@ public:
     // Steps back or forward; the new present, or nullopt when there is nothing to step to.
     std::optional<SceneSnapshot> undo();
     std::optional<SceneSnapshot> redo();
+
+    // The present entry (null before reset).
+    const SceneSnapshot* present() const { return present_ ? &present_->snapshot : nullptr; }
 
     bool can_undo() const { return !undo_.empty(); }
     bool can_redo() const { return !redo_.empty(); }

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/geometric.hpp>
+
 #include "core/maps/map_choice.h"
 
 namespace vs::ui {
@@ -35,6 +37,18 @@ SlicePlane slicer_plane(const Scene& scene, const Volume& v, SlicerOrientation o
         case SlicerOrientation::view: break;
     }
     return default_slice_plane(Camera(scene.camera, scene.image.width, scene.image.height, box), box);
+}
+
+std::optional<SlicerOrientation> shown_orientation(const Scene& scene, const Volume& v, const SlicePlane& plane,
+                                                   std::optional<SlicerOrientation> preferred) {
+    auto matches = [&](SlicerOrientation o) {
+        return std::abs(glm::dot(slicer_plane(scene, v, o).normal, plane.normal)) > 1.0 - 1e-6;
+    };
+    if (preferred && matches(*preferred)) return preferred;
+    for (const SlicerOrientation o : {SlicerOrientation::axial, SlicerOrientation::coronal, SlicerOrientation::sagittal,
+                                      SlicerOrientation::view})
+        if (matches(o)) return o;
+    return std::nullopt;
 }
 
 void ensure_slicer_window(const EditedScene& st, SlicerState& slicer) {

@@ -2,6 +2,7 @@
 // opened with, the slicer's planes and window, "reset maps", and the scale bar's length.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "core/view/standard_views.h"
@@ -18,6 +19,13 @@ void reset_to_opened_view(EditedScene& scene, SlicerState& slicer);
 // The slicer's plane for an orientation: a standard plane through the data centre, or the plane
 // facing the render camera.
 SlicePlane slicer_plane(const Scene& scene, const Volume& v, SlicerOrientation orientation);
+
+// The orientation whose plane the slicer shows, judged from the plane itself (its normal along the
+// orientation's, either way round), so a plane restored from a session or turned by hand is
+// labelled truthfully; `preferred` wins when it matches too (an axis-aligned view is also
+// axial, coronal or sagittal). Nullopt when the plane matches none.
+std::optional<SlicerOrientation> shown_orientation(const Scene& scene, const Volume& v, const SlicePlane& plane,
+                                                   std::optional<SlicerOrientation> preferred = std::nullopt);
 
 // The volume's default window when none is set yet (called once a frame by the slicer).
 void ensure_slicer_window(const EditedScene& scene, SlicerState& slicer);

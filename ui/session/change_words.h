@@ -1,0 +1,22 @@
+// What an edit changed, in words for the status line ("planted seed 2", "moved seed 3", "edited
+// the opacity map"), so undo, redo, moves and deletes are reported. No ImGui or GL here.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "core/scene/scene.h"
+
+namespace vs::ui {
+
+// The change from `before` to `after`, seeds named by their numbers (seed_edits.h): a planted or
+// deleted seed first, then a moved or resized one, then the first part of the scene that differs;
+// empty when the scenes are the same.
+std::string describe_change(const Scene& before, const std::vector<int>& before_numbers, const Scene& after,
+                            const std::vector<int>& after_numbers);
+
+// True when the words name a seed moved or deleted (what the status line reports when such an
+// edit ends; plants report themselves as they happen).
+bool is_seed_move_or_delete(const std::string& words);
+
+}  // namespace vs::ui
