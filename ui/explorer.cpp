@@ -5,6 +5,7 @@
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include "core/io/mapped_voxels.h"
 #include "core/scene_file/scene_json.h"
@@ -29,6 +30,14 @@ bool begin_pane(const char* title, const PaneRect& r, ImGuiWindowFlags extra = 0
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus | extra;
     return ImGui::Begin(title, nullptr, flags);
+}
+
+// A text field is being edited now, at the end of this frame. Not io.WantTextInput: that says
+// whether one was at the start of the frame, so the shortcut just after a Return that ended the
+// editing would still go to the field.
+bool text_field_active() {
+    const ImGuiID id = ImGui::GetActiveID();
+    return id != 0 && ImGui::GetInputTextState(id) != nullptr;
 }
 
 }  // namespace
@@ -100,7 +109,7 @@ void Explorer::shortcuts() {
     if (unsaved_shown_) return;  // the prompt takes its own keys; nothing may change under it
     // Quit works from a text field too: no field takes Ctrl+Q.
     if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) return request_quit();
-    if (io.WantTextInput) return;  // letters typed into a field are text, not commands
+    if (text_field_active()) return;  // letters typed into a field are text, not commands
     if (ImGui::IsKeyPressed(GLFW_KEY_F1, false)) state.view.show_help = !state.view.show_help;
     for (const ImWchar c : io.InputQueueCharacters)
         if (c == '?') state.view.show_help = !state.view.show_help;

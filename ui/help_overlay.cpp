@@ -26,6 +26,7 @@ const HelpRow kHelpRows[] = {
     {"Anywhere", "Ctrl+Shift+Z, Ctrl+Y", "redo"},
     {"Anywhere", "Ctrl+O / Ctrl+S / Ctrl+Shift+S", "open / save / save as"},
     {"Anywhere", "Ctrl+E", "export the rendered image"},
+    {"Anywhere", "Ctrl+Q", "quit (asks first when changes are unsaved)"},
     {"Anywhere", "F", "frame the selected seed in the render view"},
     {"Anywhere", "R", "reset the view"},
     {"Anywhere", "C", "cut-away on/off"},

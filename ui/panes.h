@@ -38,7 +38,7 @@ void file_bar(Explorer& explorer);
 void menu_bar(Explorer& explorer);
 bool controls_pane(EditedScene& scene, SeedTool& seeds, ViewToggles& view, FileSession& files, Message& message,
                    PaneRects& rects);
-bool seed_list(Scene& scene, SeedTool& seeds);
+bool seed_list(Scene& scene, SeedTool& seeds, PaneRects& rects);
 bool slicer_view(EditedScene& scene, SeedTool& seeds, SlicerState& slicer, Message& message, PaneRects& rects,
                  SliceDisplay& display, double now);
 bool render_view(EditedScene& scene, SeedTool& seeds, SlicerState& slicer, ViewToggles& toggles, RenderStatus& render,

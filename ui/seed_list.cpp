@@ -32,7 +32,7 @@ bool radius_row(Scene& scene, SeedTool& tool, const Seed& s) {
 
 }  // namespace
 
-bool seed_list(Scene& scene, SeedTool& tool) {
+bool seed_list(Scene& scene, SeedTool& tool, PaneRects& rects) {
     auto& seeds = scene.matte.seeds;
     if (seeds.empty()) {
         ImGui::TextDisabled("Click in the slicer to plant a seed.");
@@ -46,6 +46,7 @@ bool seed_list(Scene& scene, SeedTool& tool) {
         if (ImGui::Selectable(label.c_str(), tool.selected == i, ImGuiSelectableFlags_AllowItemOverlap,
                               ImVec2(ImGui::CalcTextSize("Seed 00").x, 0.0f)))
             select_seed(scene, tool, i);
+        record_rect(rects, label.c_str());
         tooltip("Select this seed: drag its cross in the slicer to move it, its circle or r to size it, Delete removes it.");
         ImGui::SameLine();
         ImGui::SetNextItemWidth(-2.5f * ImGui::GetFrameHeight());
