@@ -75,6 +75,29 @@ TEST(ReplayScript, AKeyIsPressedForOneFrameWithItsModifiersAndReleasedTheNext) {
     EXPECT_TRUE(r.finished());
 }
 
+TEST(ReplayScript, ATapAndAClickPressAndReleaseInOneFrameAndAStallSaysHowLong) {
+    Replay r = replay_of({{{"type", "tap"}, {"key", "Z"}, {"ctrl", true}},
+                          {{"type", "click"}, {"button", 0}, {"x", 5}, {"y", 6}},
+                          {{"type", "stall"}, {"ms", 250}},
+                          {{"type", "close"}}});
+    ReplayInput f = r.advance(0.0, false);
+    ASSERT_TRUE(f.tap);
+    EXPECT_EQ(f.tap->ascii, 'Z');
+    EXPECT_TRUE(f.ctrl) << "held during the tap";
+    EXPECT_FALSE(f.press);
+    f = r.advance(0.1, false);
+    EXPECT_FALSE(f.ctrl) << "and released with it";
+    EXPECT_FALSE(f.release) << "a tap has no release frame of its own";
+    EXPECT_EQ(f.click, 0);
+    EXPECT_FALSE(f.down[0]) << "a click leaves the button up";
+    EXPECT_EQ(f.mouse_x, 5.0f);
+    EXPECT_EQ(r.advance(0.2, false).stall_ms, 250.0);
+    EXPECT_TRUE(r.advance(0.3, false).close);
+    EXPECT_TRUE(r.finished());
+    EXPECT_THROW(parse_replay_event({{"type", "stall"}}), std::runtime_error) << "a stall needs its length";
+    EXPECT_THROW(parse_replay_event({{"type", "tap"}, {"key", "F13"}}), std::runtime_error);
+}
+
 TEST(ReplayScript, WaitIdleWaitsForTwoIdleFramesAndWaitCountsFrames) {
     Replay r = replay_of({{{"type", "wait_idle"}}, {{"type", "wait"}, {"frames", 3}}, {{"type", "state"}, {"path", "s.json"}}});
     r.advance(0.0, true);

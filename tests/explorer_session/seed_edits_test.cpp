@@ -124,5 +124,35 @@ TEST(SeedEdits, ANewScenesToolSelectsItsFirstSeedAndTakesItsRadius) {
     EXPECT_NEAR(t.new_radius, 0.1 * glm::length(small_head()->world_extent()), 1e-9);
 }
 
+TEST(SeedNumbers, SeedsKeepTheirNumbersAndNewOnesNeverReuseOne) {
+    Scene s = scene_with_seeds(3);
+    SeedTool t = seed_tool_for(s, *small_head());
+    EXPECT_EQ(seed_numbers(s, t), (std::vector<int>{1, 2, 3}));
+    ASSERT_TRUE(delete_seed(s, t, 0));
+    EXPECT_EQ(seed_numbers(s, t), (std::vector<int>{2, 3})) << "seed 2 stays seed 2";
+    EXPECT_EQ(seed_number(s, t, 0), 2);
+    ASSERT_TRUE(delete_seed(s, t, 1));  // seed 3, the highest
+    add_seed(s, t, {7, 7, 7});
+    EXPECT_EQ(seed_numbers(s, t), (std::vector<int>{2, 4})) << "3 was used in this session";
+}
+
+TEST(SeedNumbers, NumbersFromAFileOrAnUndoStepAreTakenOnlyWhenTheyFit) {
+    Scene s = scene_with_seeds(2);
+    SeedTool t = seed_tool_for(s, *small_head());
+    set_seed_numbers(s, t, {5, 9});
+    EXPECT_EQ(seed_numbers(s, t), (std::vector<int>{5, 9}));
+    add_seed(s, t, {1, 1, 1});
+    EXPECT_EQ(seed_number(s, t, 2), 10);
+    set_seed_numbers(s, t, {1, 2, 3});  // an undo step back: the counter stays above 10
+    add_seed(s, t, {2, 2, 2});
+    EXPECT_EQ(seed_number(s, t, 3), 11);
+    for (const std::vector<int>& bad : {std::vector<int>{1, 1, 2, 3}, {0, 1, 2, 3}, {1, 2}}) {
+        set_seed_numbers(s, t, bad);
+        EXPECT_EQ(seed_numbers(s, t), (std::vector<int>{1, 2, 3, 4})) << "as many, positive and distinct, or 1, 2, ...";
+    }
+    s.matte.seeds.pop_back();  // an edit that bypassed the tool: the numbers no longer fit
+    EXPECT_EQ(seed_number(s, t, 2), 3);
+}
+
 }  // namespace
 }  // namespace vs::testing

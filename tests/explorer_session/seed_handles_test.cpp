@@ -107,10 +107,11 @@ TEST(SessionFiles, TheSessionViewRoundTrips) {
     EXPECT_EQ(session_view_path(scene), (dir / "s.vseeds.explorer.json").string());
     SlicePlane p = z_plane();
     p.centre = {1, 2, 3};
-    save_session_view(scene, {p, 2});
+    save_session_view(scene, {p, 2, {2, 3, 7}});
     const auto back = load_session_view(scene);
     ASSERT_TRUE(back && back->plane);
     EXPECT_EQ(back->selected, 2);
+    EXPECT_EQ(back->seed_numbers, (std::vector<int>{2, 3, 7}));
     EXPECT_NEAR(glm::length(back->plane->centre - p.centre), 0.0, 1e-12);
     EXPECT_NEAR(glm::length(back->plane->normal - p.normal), 0.0, 1e-12);
     std::ofstream(session_view_path(scene)) << "{ broken";

@@ -75,6 +75,25 @@ TEST(ViewActions, TheSlicerStartsAxialThroughTheCentre) {
     EXPECT_NEAR(glm::dot(slicer_plane(s, *volume, SlicerOrientation::view).normal, glm::dvec3(-1, 0, 0)), 1.0, 1e-12);
 }
 
+TEST(ViewActions, TheShownOrientationComesFromThePlaneItself) {
+    Scene s;
+    s.camera.eye_dir = {1, 0, 0};  // the view faces along x: the sagittal plane is the view's too
+    const VolumePtr volume = mri_like();
+    const SlicePlane coronal = slicer_plane(s, *volume, SlicerOrientation::coronal);
+    EXPECT_EQ(shown_orientation(s, *volume, coronal, SlicerOrientation::axial), SlicerOrientation::coronal)
+        << "a coronal plane is coronal whatever was last chosen";
+    SlicePlane pushed = coronal;
+    pushed.centre += 3.0 * pushed.normal;
+    pushed.normal = -pushed.normal;
+    EXPECT_EQ(shown_orientation(s, *volume, pushed), SlicerOrientation::coronal) << "moved or seen from behind";
+    const SlicePlane sagittal = slicer_plane(s, *volume, SlicerOrientation::sagittal);
+    EXPECT_EQ(shown_orientation(s, *volume, sagittal), SlicerOrientation::sagittal);
+    EXPECT_EQ(shown_orientation(s, *volume, sagittal, SlicerOrientation::view), SlicerOrientation::view);
+    SlicePlane turned = coronal;
+    turned.normal = glm::normalize(glm::dvec3(0.3, 1.0, 0.2));
+    EXPECT_FALSE(shown_orientation(s, *volume, turned, SlicerOrientation::coronal)) << "a turned plane is none";
+}
+
 TEST(ScaleBar, RoundLengthsNotAboveTheLimit) {
     EXPECT_DOUBLE_EQ(scale_bar_length(73.0), 50.0);
     EXPECT_DOUBLE_EQ(scale_bar_length(50.0), 50.0);
