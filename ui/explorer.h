@@ -92,6 +92,7 @@ private:
     void open_now(const std::string& path);
     void ask_before(PendingAction action);
     void proceed();
+    void drop_pending();
     void unsaved_changes_window();
     void finish_save_for_prompt();
     void mark_saved();

@@ -28,6 +28,12 @@ void Explorer::ask_before(PendingAction action) {
     ask_unsaved_ = true;
 }
 
+// Nothing waits any more; a field that named the file to open goes back to the one that is open.
+void Explorer::drop_pending() {
+    if (pending_ && std::holds_alternative<PendingOpen>(*pending_)) state.files.open_path = state.files.opened_path;
+    pending_.reset();
+}
+
 void Explorer::proceed() {
     if (!pending_) return;
     const PendingAction action = std::move(*pending_);
@@ -42,7 +48,7 @@ void Explorer::finish_save_for_prompt() {
     if (!saving_for_prompt_ || save_as_shown_ || state.files.save_as_open) return;
     saving_for_prompt_ = false;
     if (!has_unsaved_changes()) proceed();
-    else pending_.reset();
+    else drop_pending();
 }
 
 void Explorer::unsaved_changes_window() {
@@ -73,7 +79,7 @@ void Explorer::unsaved_changes_window() {
         save();
         if (state.files.save_as_open) saving_for_prompt_ = true;  // Save As asks for a file first
         else if (!has_unsaved_changes()) proceed();
-        else pending_.reset();  // the save failed: its message says why, and nothing is lost
+        else drop_pending();  // the save failed: its message says why, and nothing is lost
     }
     record_rect(state.rects, "unsaved_save");
     tooltip("Save the session (as Ctrl+S does), then go on.");
@@ -87,7 +93,7 @@ void Explorer::unsaved_changes_window() {
     ImGui::SameLine();
     if (ImGui::Button("Cancel") || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false)) {
         ImGui::CloseCurrentPopup();
-        pending_.reset();
+        drop_pending();
     }
     record_rect(state.rects, "unsaved_cancel");
     tooltip("Keep the session open as it is (Esc).");

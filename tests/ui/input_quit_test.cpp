@@ -117,16 +117,17 @@ TEST(ExplorerQuit, AnUnsavedSeedAsksOnCloseQuitAndOpenAndCancelKeepsTheSession) 
     EXPECT_EQ(r.state["seeds"].size(), 2u) << "the other scene was not opened";
     EXPECT_EQ(r.state["scene"]["volume"], layout.state["scene"]["volume"]);
     EXPECT_TRUE(r.state["unsaved"].get<bool>());
+    EXPECT_EQ(r.state["open_path"], dir + "/small.vseeds.json") << "the field names the file still open";
     EXPECT_EQ(scene_from_json(read_json(dir + "/small.vseeds.json")).matte.seeds.size(), 1u) << "nothing saved";
 }
 
-// The prompt's buttons, placed by a run that stops with the prompt open.
-json prompt_layout(const std::string& dir, const json& layout) {
+// The prompt's buttons, placed by a run of `args` that stops with the prompt open.
+json prompt_layout(const std::string& dir, const json& layout, const std::vector<std::string>& args) {
     json events = plant_then(layout);
     events.push_back(key("Q", true));
     events.push_back({{"type", "wait"}, {"frames", 5}});
     events.push_back({{"type", "state"}, {"path", dir + "/prompt.json"}});
-    const ExplorerRun r = run_explorer(dir, {dir + "/small.vseeds.json"}, events);
+    const ExplorerRun r = run_explorer(dir, args, events);
     EXPECT_EQ(r.exit_code, 0) << r.log;
     return read_json(dir + "/prompt.json");
 }
@@ -136,7 +137,7 @@ TEST(ExplorerQuit, DiscardQuitsWithoutSavingAndSaveWritesTheSessionThenQuits) {
     const std::string scene = dir + "/small.vseeds.json";
     write_small_scene(scene);
     const ExplorerRun layout = layout_run(dir, scene);
-    const json prompt = prompt_layout(dir, layout.state);
+    const json prompt = prompt_layout(dir, layout.state, {scene});
     ASSERT_TRUE(prompt["unsaved_prompt_open"].get<bool>());
     for (const char* answer : {"unsaved_discard", "unsaved_save"}) {
         json events = plant_then(layout.state);
@@ -150,6 +151,31 @@ TEST(ExplorerQuit, DiscardQuitsWithoutSavingAndSaveWritesTheSessionThenQuits) {
         const std::size_t saved = scene_from_json(read_json(scene)).matte.seeds.size();
         EXPECT_EQ(saved, std::string(answer) == "unsaved_save" ? 2u : 1u) << answer;
     }
+}
+
+TEST(ExplorerQuit, SaveWithNoFileOfItsOwnGoesThroughSaveAsAndQuitsOnceSaved) {
+    const std::string dir = test_folder("quit_save_as");
+    const std::string copy = dir + "/mine.vseeds.json";
+    const ExplorerRun layout = run_explorer(dir, {"--screenshot", dir + "/layout.png"});  // the head phantom
+    ASSERT_EQ(layout.exit_code, 0) << layout.log;
+    const json prompt = prompt_layout(dir, layout.state, {});
+    ASSERT_TRUE(prompt["unsaved_prompt_open"].get<bool>()) << prompt["message"];
+    json events = plant_then(layout.state);
+    events.push_back(key("Q", true));
+    events.push_back({{"type", "wait"}, {"frames", 5}});
+    click(events, centre_of(prompt, "unsaved_save"));
+    events.push_back({{"type", "wait"}, {"frames", 5}});
+    events.push_back({{"type", "state"}, {"path", dir + "/save_as.json"}});
+    events.push_back(key("A", true));  // select the proposed name in the focused field
+    events.push_back({{"type", "text"}, {"text", copy}});
+    events.push_back(key("Enter"));
+    after_quit(events, dir);
+    const ExplorerRun r = run_explorer(dir, {}, events);
+    ASSERT_EQ(r.exit_code, 0) << r.log;
+    EXPECT_TRUE(read_json(dir + "/save_as.json")["save_as_open"].get<bool>()) << "Save asks for a file first";
+    ASSERT_TRUE(std::filesystem::exists(copy)) << r.state["message"];
+    EXPECT_EQ(scene_from_json(read_json(copy)).matte.seeds.size(), layout.state["seeds"].size() + 1);
+    EXPECT_FALSE(std::filesystem::exists(dir + "/still_running.png")) << "the quit goes on once saved";
 }
 
 }  // namespace
