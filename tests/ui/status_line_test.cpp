@@ -28,10 +28,7 @@ TEST(ExplorerStatus, SeedsKeepTheirNumbersAndUndoRedoMovesAndDeletesAreReported)
     click(events, p2);  // seed 2
     click(events, p3);  // seed 3
     settle_and_shoot(events, dir, "three");
-    const ExplorerRun three_layout = [&] {
-        json e = events;
-        return run_explorer(dir, {scene}, e);
-    }();
+    const ExplorerRun three_layout = run_explorer(dir, {scene}, events);  // where the seed list's rows are
     ASSERT_EQ(three_layout.exit_code, 0) << three_layout.log;
     click(events, centre_of(three_layout.state, "Seed 1"));  // select seed 1 in the list
     events.push_back(kPark);
