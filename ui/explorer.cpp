@@ -5,6 +5,7 @@
 
 #include <GLFW/glfw3.h>
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include "core/io/mapped_voxels.h"
 #include "core/scene_file/scene_json.h"
@@ -29,6 +30,14 @@ bool begin_pane(const char* title, const PaneRect& r, ImGuiWindowFlags extra = 0
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus | extra;
     return ImGui::Begin(title, nullptr, flags);
+}
+
+// A text field is being edited now, at the end of this frame. Not io.WantTextInput: that says
+// whether one was at the start of the frame, so the shortcut just after a Return that ended the
+// editing would still go to the field.
+bool text_field_active() {
+    const ImGuiID id = ImGui::GetActiveID();
+    return id != 0 && ImGui::GetInputTextState(id) != nullptr;
 }
 
 }  // namespace
@@ -97,7 +106,10 @@ bool Explorer::idle(double now) const {
 void Explorer::shortcuts() {
     const ImGuiIO& io = ImGui::GetIO();
     if (ImGui::IsKeyPressed(GLFW_KEY_ESCAPE, false) && load_) cancel_load();
-    if (io.WantTextInput) return;  // letters typed into a field are text, not commands
+    if (unsaved_shown_) return;  // the prompt takes its own keys; nothing may change under it
+    // Quit works from a text field too: no field takes Ctrl+Q.
+    if (io.KeyCtrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) return request_quit();
+    if (text_field_active()) return;  // letters typed into a field are text, not commands
     if (ImGui::IsKeyPressed(GLFW_KEY_F1, false)) state.view.show_help = !state.view.show_help;
     for (const ImWchar c : io.InputQueueCharacters)
         if (c == '?') state.view.show_help = !state.view.show_help;
@@ -175,6 +187,8 @@ void Explorer::frame(double now) {
     }
     load_progress_window();
     save_as_window();
+    unsaved_changes_window();
+    finish_save_for_prompt();
     help_overlay(state.view.show_help);
     if (const std::string chosen = browser_.draw(state.files.recent, state.rects); !chosen.empty()) {
         state.files.open_path = chosen;
@@ -211,6 +225,10 @@ nlohmann::json Explorer::state_json() const {
     j["rects"] = state.rects;
     j["show_slice_plane"] = state.view.show_slice_plane;
     j["save_as_open"] = save_as_shown_;
+    j["unsaved_prompt_open"] = unsaved_shown_;
+    j["unsaved"] = has_unsaved_changes();
+    j["seed_numbers"] = seed_numbers(s, state.seeds);
+    j["open_path"] = state.files.open_path;
     j["pane_sizes"] = {{"controls", pane_sizes_.controls}, {"slicer", pane_sizes_.slicer}, {"maps", pane_sizes_.maps}};
     j["history"] = {{"undo", history_.undo_count()}, {"redo", history_.redo_count()}, {"pending", gesture_.pending()}};
     const SlicePlane& p = state.slicer.plane;
@@ -218,6 +236,9 @@ nlohmann::json Explorer::state_json() const {
                   {"height", p.height}, {"u", {p.u.x, p.u.y, p.u.z}}, {"v", {p.v.x, p.v.y, p.v.z}},
                   {"window", {state.slicer.look.window.level, state.slicer.look.window.width}},
                   {"colour_map", state.slicer.look.colour_map}};
+    constexpr const char* kOrientations[] = {"axial", "coronal", "sagittal", "view"};
+    const auto& lit = state.slicer.highlighted;
+    j["slice"]["highlighted"] = lit ? nlohmann::json(kOrientations[int(*lit)]) : nlohmann::json();
     if (state.volume) {
         const glm::ivec3 d = state.volume->dims();
         j["volume"] = {{"name", state.volume->name()}, {"dims", {d.x, d.y, d.z}}};
