@@ -23,11 +23,13 @@ using ColourKeys = std::vector<ColourKey>;  // explicit keys; empty: a grey ramp
 // map is evaluated, since only then is it known.
 struct ColourPresetSource {
     std::string name;
+    bool operator==(const ColourPresetSource&) const = default;
 };
 // A ParaView colour-map file and the keys read from it; saving writes the reference.
 struct ColourFileSource {
     std::string path;
     ColourKeys keys;
+    bool operator==(const ColourFileSource&) const = default;
 };
 // Where a colour map's keys come from: exactly one source.
 using ColourMapSource = std::variant<ColourKeys, ColourPresetSource, ColourFileSource>;
@@ -40,6 +42,7 @@ struct ColourMapSettings {
     const ColourKeys* keys() const;
     // Makes explicit keys the source (the current ones if it is already) and returns them.
     ColourKeys& explicit_keys();
+    bool operator==(const ColourMapSettings&) const = default;
 };
 
 enum class OpacityInterpolation { linear, monotone_cubic };
@@ -54,12 +57,14 @@ using OpacityPoints = std::vector<OpacityPoint>;  // explicit points; empty: a l
 // A built-in preset (core/maps/opacity_presets.h), resolved against the value range when evaluated.
 struct OpacityPresetSource {
     std::string name;
+    bool operator==(const OpacityPresetSource&) const = default;
 };
 // A template (core/maps/opacity_templates.h) with its parameters in data units; missing ones
 // default from the value range when the map is evaluated.
 struct OpacityTemplateSource {
     std::string name;
     std::map<std::string, double> params;
+    bool operator==(const OpacityTemplateSource&) const = default;
 };
 // Where an opacity map's points come from: exactly one source.
 using OpacityMapSource = std::variant<OpacityPoints, OpacityPresetSource, OpacityTemplateSource>;
@@ -70,6 +75,7 @@ struct OpacityMapSettings {
 
     const OpacityPoints* points() const;  // the explicit points; null for a preset or template
     OpacityPoints& explicit_points();     // makes explicit points the source and returns them
+    bool operator==(const OpacityMapSettings&) const = default;
 };
 
 inline const ColourKeys* ColourMapSettings::keys() const {

@@ -136,16 +136,27 @@ const SceneField kFields[] = {
      "the matte scales opacity as well as colour", "false"},
     {"matte.desaturate", member([](Scene& s) -> auto& { return s.matte.desaturate; }), I::composite,
      "grey outside the seeds", "true"},
-    {"matte.seeds", Composite{"[{\"position\": [x, y, z], \"radius\": number or \"inf\"}, ...]"}, I::seeds,
-     "seed spheres in world units", "[{\"position\": [4, 4, 4], \"radius\": 3}]"},
+    {"matte.seeds",
+     Composite{"[{\"position\": [x, y, z], \"radius\": number or \"inf\", \"opacity_map\": {...} or null, "
+               "\"colour_map\": {...} or null, \"cut_normal\": [x, y, z] or null}, ...]"},
+     I::seeds,
+     "seed spheres in world units; a seed's own maps (read like the global ones) blend with the global maps "
+     "inside its region; cut_normal: its own cut plane",
+     "[{\"position\": [4, 4, 4], \"radius\": 3}]"},
     {"cut.enabled", member([](Scene& s) -> auto& { return s.cut.enabled; }), I::composite,
-     "cut away what lies in front of the first seed", "true"},
+     "cut away what lies in front of a plane through each seed, inside the seed's region", "true"},
+    {"cut.facing", member([](Scene& s) -> auto& { return s.cut.facing; }), I::composite,
+     "normal: the planes face along cut.normal (or a seed's cut_normal); viewer: they face the camera",
+     "\"viewer\""},
     {"cut.normal", member([](Scene& s) -> auto& { return s.cut.normal; }), I::composite,
      "the cut plane's normal, pointing away from the viewer", "[1, 0, 0]"},
     {"cut.r_cut", member([](Scene& s) -> auto& { return s.cut.r_cut; }), I::composite,
-     "cut radius in world units; null: 2 voxel steps", "3", {.min = 0}},
+     "width of the cut's soft edge in front of the plane, world units; null: 2 voxel steps", "3", {.min = 0}},
     {"cut.values", member([](Scene& s) -> auto& { return s.cut.values; }), I::composite,
      "selective cut: only values in [lo, hi] are cut; null: all", "[0.2, 0.8]"},
+    {"cut.floor", member([](Scene& s) -> auto& { return s.cut.floor; }), I::composite,
+     "what the matte's gamma falls to in front of the plane: 0 removes; null: matte.mn (the paper)", "0",
+     {.min = 0}},
     {"render.cache", member([](Scene& s) -> auto& { return s.render.cache; }), I::samples,
      "keep the samples for re-composites", "false"},
     {"render.overlay", member([](Scene& s) -> auto& { return s.render.overlay; }), I::none,
@@ -183,6 +194,8 @@ constexpr std::pair<const char*, GradientStorage> kGradientStorages[] = {
 constexpr std::pair<const char*, ColourSpace> kSpaces[] = {{"rgb", ColourSpace::rgb}, {"oklab", ColourSpace::oklab}};
 constexpr std::pair<const char*, OpacityInterpolation> kInterpolations[] = {
     {"linear", OpacityInterpolation::linear}, {"monotone-cubic", OpacityInterpolation::monotone_cubic}};
+constexpr std::pair<const char*, CutFacing> kCutFacings[] = {{"normal", CutFacing::normal},
+                                                             {"viewer", CutFacing::viewer}};
 
 template <class E>
 std::string names_text(EnumNames<E> names) {
@@ -282,5 +295,6 @@ EnumNames<GradientMethod> enum_names(GradientMethod) { return kGradients; }
 EnumNames<GradientStorage> enum_names(GradientStorage) { return kGradientStorages; }
 EnumNames<ColourSpace> enum_names(ColourSpace) { return kSpaces; }
 EnumNames<OpacityInterpolation> enum_names(OpacityInterpolation) { return kInterpolations; }
+EnumNames<CutFacing> enum_names(CutFacing) { return kCutFacings; }
 
 }  // namespace vs

@@ -66,13 +66,26 @@ void validate_scene(const Scene& s) {
     check(glm::length(glm::cross(glm::normalize(c.eye_dir), c.up)) > 1e-9 * glm::length(c.up), "camera.up",
           "must not be zero or parallel to camera.eye_dir");
     check(glm::length(s.lighting.light_dir) > 1e-12, "lighting.light_dir", "must not be zero");
-    for (const ColourKey& k : s.colour_map.keys() ? *s.colour_map.keys() : ColourKeys{})
-        check(glm::all(glm::greaterThanEqual(k.rgb, glm::dvec3(0))) && glm::all(glm::lessThanEqual(k.rgb, glm::dvec3(1))),
-              "colour_map.keys", "colours must be in [0, 1]");
-    for (const OpacityPoint& p : s.opacity_map.points() ? *s.opacity_map.points() : OpacityPoints{})
-        check(p.alpha >= 0 && p.alpha <= 1, "opacity_map.points", "opacities must be in [0, 1]");
-    for (const Seed& seed : s.matte.seeds)
+    // The global maps and each seed's own, under the key that names them.
+    auto check_colours = [&](const ColourMapSettings& m, const std::string& key) {
+        for (const ColourKey& k : m.keys() ? *m.keys() : ColourKeys{})
+            check(glm::all(glm::greaterThanEqual(k.rgb, glm::dvec3(0))) && glm::all(glm::lessThanEqual(k.rgb, glm::dvec3(1))),
+                  key + ".keys", "colours must be in [0, 1]");
+    };
+    auto check_opacities = [&](const OpacityMapSettings& m, const std::string& key) {
+        for (const OpacityPoint& p : m.points() ? *m.points() : OpacityPoints{})
+            check(p.alpha >= 0 && p.alpha <= 1, key + ".points", "opacities must be in [0, 1]");
+    };
+    check_colours(s.colour_map, "colour_map");
+    check_opacities(s.opacity_map, "opacity_map");
+    for (std::size_t i = 0; i < s.matte.seeds.size(); ++i) {
+        const Seed& seed = s.matte.seeds[i];
+        const std::string key = "matte.seeds[" + std::to_string(i) + "]";
         check(seed.radius >= 0, "matte.seeds", "radius must be >= 0 or \"inf\"");
+        if (seed.colour_map) check_colours(*seed.colour_map, key + ".colour_map");
+        if (seed.opacity_map) check_opacities(*seed.opacity_map, key + ".opacity_map");
+        if (seed.cut_normal) check(glm::length(*seed.cut_normal) > 1e-12, key + ".cut_normal", "must not be zero");
+    }
     check(glm::length(s.cut.normal) > 1e-12, "cut.normal", "must not be zero");
     if (!s.volume.orientation.empty()) {
         std::string problem;

@@ -98,7 +98,7 @@ void read_opacity_params(const json& x, const std::string& p, Scene& s, const st
 // inside many seeds' spheres weighs each of them, so work grows with pixels x seeds.
 constexpr std::size_t kMaxSeeds = 1024;
 
-void read_seeds(const json& x, const std::string& p, Scene& s, const std::string&) {
+void read_seeds(const json& x, const std::string& p, Scene& s, const std::string& base_dir) {
     if (!x.is_array()) fail_key(p, "must be an array of seeds");
     if (x.size() > kMaxSeeds)
         fail_key(p, "holds " + std::to_string(x.size()) + " seeds; at most " + std::to_string(kMaxSeeds) +
@@ -109,7 +109,24 @@ void read_seeds(const json& x, const std::string& p, Scene& s, const std::string
         ObjectReader sr(x[i], p + "[" + std::to_string(i) + "]");
         sr.with("position", [&](const json& y, const std::string& q) { seed.position = read_vec3(y, q); });
         sr.with("radius", [&](const json& y, const std::string& q) { seed.radius = read_radius(y, q); });
-        s.matte.seeds.push_back(seed);
+        sr.with("opacity_map", [&](const json& y, const std::string& q) {
+            if (y.is_null()) return;
+            Scene own;
+            own.opacity_map = {};
+            read_scene_section(y, "opacity_map", q, own, base_dir);
+            seed.opacity_map = own.opacity_map;
+        });
+        sr.with("colour_map", [&](const json& y, const std::string& q) {
+            if (y.is_null()) return;
+            Scene own;
+            own.colour_map = {};
+            read_scene_section(y, "colour_map", q, own, base_dir);
+            seed.colour_map = own.colour_map;
+        });
+        sr.with("cut_normal", [&](const json& y, const std::string& q) {
+            if (!y.is_null()) seed.cut_normal = read_vec3(y, q);
+        });
+        s.matte.seeds.push_back(std::move(seed));
     }
 }
 
@@ -196,12 +213,12 @@ const CompositeField& composite_field(const std::string& key) {
     throw std::logic_error("scene field \"" + key + "\" is composite but has no reader");
 }
 
-void check_section(const std::string& section, const json& j) {
+void check_section(const std::string& section, const std::string& path, const json& j) {
     for (const OneSource& rule : kOneSource) {
         if (section != rule.section) continue;
         int sources = 0;
         for (const char* key : rule.keys) sources += j.contains(key) ? 1 : 0;
-        if (sources > 1) fail_key(section, rule.message);
+        if (sources > 1) fail_key(path, rule.message);
     }
 }
 
@@ -221,9 +238,22 @@ void drop_other_sources(json& scene_json, const std::string& key) {
 
 json seeds_to_json(const std::vector<Seed>& seeds) {
     json j = json::array();
-    for (const Seed& seed : seeds)
-        j.push_back({{"position", vec3_json(seed.position)},
-                     {"radius", std::isinf(seed.radius) ? json("inf") : json(seed.radius)}});
+    for (const Seed& seed : seeds) {
+        json one = {{"position", vec3_json(seed.position)},
+                    {"radius", std::isinf(seed.radius) ? json("inf") : json(seed.radius)}};
+        if (seed.opacity_map) {
+            Scene own;
+            own.opacity_map = *seed.opacity_map;
+            one["opacity_map"] = scene_section_to_json(own, "opacity_map");
+        }
+        if (seed.colour_map) {
+            Scene own;
+            own.colour_map = *seed.colour_map;
+            one["colour_map"] = scene_section_to_json(own, "colour_map");
+        }
+        if (seed.cut_normal) one["cut_normal"] = vec3_json(*seed.cut_normal);
+        j.push_back(std::move(one));
+    }
     return j;
 }
 

@@ -22,8 +22,17 @@ struct CompositeField {
 // The reader and writer of a composite row; throws std::logic_error for a key without one.
 const CompositeField& composite_field(const std::string& key);
 
-// The checks across a section's keys, once they are read: one source per map.
-void check_section(const std::string& section, const nlohmann::json& j);
+// The checks across a section's keys, once they are read: one source per map. `path` names the
+// section in messages.
+void check_section(const std::string& section, const std::string& path, const nlohmann::json& j);
+
+// Reads one section of the field table ("opacity_map") from `j` into `scene` by the same rules
+// as a whole scene; `path` names it in messages ("matte.seeds[0].opacity_map"). A seed's own
+// maps are read so, into a scratch scene. (In scene_reader.cpp.)
+void read_scene_section(const nlohmann::json& j, const std::string& section, const std::string& path, Scene& scene,
+                        const std::string& base_dir);
+// The keys of one section of `scene` as the scene writer writes them. (In scene_writer.cpp.)
+nlohmann::json scene_section_to_json(const Scene& scene, const std::string& section);
 
 // Before an override sets one source key of a map (`colour_map.preset`), removes the map's other
 // source keys (and what belongs only to them, a template's params), so the new source replaces

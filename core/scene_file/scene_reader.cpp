@@ -56,13 +56,15 @@ constexpr std::pair<const char*, const char*> kRetiredKeys[] = {
 
 // Reads every key of `section` in table order, then its cross-key checks; unknown keys are
 // reported by the ObjectReader once all known ones are read.
-void read_section(const json& j, const std::string& section, Scene& s, const std::string& base_dir) {
-    ObjectReader r(j, section);
+// `path` names the section in messages: the section itself, or where a seed's map sits.
+void read_section(const json& j, const std::string& section, const std::string& path, Scene& s,
+                  const std::string& base_dir) {
+    ObjectReader r(j, path);
     for (const std::string& child : scene_section_children(section)) {
-        const std::string key = r.key_path(child);
+        const std::string key = section.empty() ? child : section + "." + child;
         r.with(child, [&](const json& x, const std::string& p) {
             if (const SceneField* f = find_scene_field(key)) read_field(*f, x, p, s, base_dir);
-            else read_section(x, key, s, base_dir);
+            else read_section(x, key, p, s, base_dir);
         });
     }
     for (const auto& [retired, why] : kRetiredKeys) {
@@ -73,15 +75,20 @@ void read_section(const json& j, const std::string& section, Scene& s, const std
             std::cerr << "vseeds: note: scene key \"" << p << "\" is retired and ignored (" << why << ")\n";
         });
     }
-    check_section(section, j);
+    check_section(section, path, j);
 }
 
 }  // namespace
 
 Scene scene_from_json(const json& j, const std::string& base_dir) {
     Scene s;
-    read_section(j, "", s, base_dir);
+    read_section(j, "", "", s, base_dir);
     return s;
+}
+
+void read_scene_section(const json& j, const std::string& section, const std::string& path, Scene& scene,
+                        const std::string& base_dir) {
+    read_section(j, section, path, scene, base_dir);
 }
 
 }  // namespace vs

@@ -47,4 +47,17 @@ json scene_to_json(const Scene& s) {
     return j;
 }
 
+json scene_section_to_json(const Scene& s, const std::string& section) {
+    const std::string prefix = section + ".";
+    json j = json::object();
+    for (const SceneField& f : scene_fields()) {
+        const std::string key = f.key;
+        if (key.compare(0, prefix.size(), prefix) != 0) continue;
+        std::string pointer = "/" + key.substr(prefix.size());
+        std::replace(pointer.begin(), pointer.end(), '.', '/');
+        if (auto value = field_json(f, s)) j[json::json_pointer(pointer)] = std::move(*value);
+    }
+    return j;
+}
+
 }  // namespace vs

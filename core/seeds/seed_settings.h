@@ -7,11 +7,19 @@
 
 #include <glm/vec3.hpp>
 
+#include "core/maps/map_settings.h"
+
 namespace vs {
 
 struct Seed {
     glm::dvec3 position{0.0};
     double radius = 20.0;  // world units; may be +infinity
+    // The seed's own maps, blended with the global ones by the seed's matte weight inside its
+    // region (core/README.md, "Seeds with their own maps"); null: the global map (the paper).
+    std::optional<OpacityMapSettings> opacity_map;
+    std::optional<ColourMapSettings> colour_map;
+    // This seed's cut plane normal, pointing away from the viewer; null: the cut's.
+    std::optional<glm::dvec3> cut_normal;
     bool operator==(const Seed&) const = default;
 };
 
@@ -26,11 +34,19 @@ struct MatteSettings {
     bool operator==(const MatteSettings&) const = default;
 };
 
+// Which way the cut planes face: along `normal` (or a seed's own), or toward the viewer (the
+// plane through each seed is perpendicular to the camera's viewing direction).
+enum class CutFacing { normal, viewer };
+
 struct CutSettings {
     bool enabled = false;
+    CutFacing facing = CutFacing::normal;
     glm::dvec3 normal{0.0, 1.0, 0.0};  // points away from the viewer
     std::optional<double> r_cut;       // world units; default 2 voxel steps
     std::optional<std::array<double, 2>> values;  // selective cut: only V in [lo, hi]
+    // What gamma falls to in front of a seed's plane inside its region: 0 removes what lies
+    // there; null: the matte's mn, the paper's virtual cut (de-emphasised, not removed).
+    std::optional<double> floor;
     bool operator==(const CutSettings&) const = default;
 };
 

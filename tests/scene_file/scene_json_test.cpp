@@ -29,6 +29,33 @@ TEST(SceneJson, RoundTripLosesNothing) {
     EXPECT_EQ(back.matte.seeds[0], s.matte.seeds[0]);
 }
 
+// A seed's own maps are read and written by the global maps' rules: every source kind survives.
+TEST(SceneJson, SeedMapsAndCutKeysRoundTrip) {
+    Scene s = default_scene();
+    Seed a{{1, 2, 3}, 4.5};
+    a.opacity_map = OpacityMapSettings{OpacityPoints{{10, 0}, {20, 0.8}, {30, 0}}, OpacityInterpolation::linear};
+    a.colour_map = ColourMapSettings{ColourKeys{{0, {1, 0, 0}}, {40, {1, 1, 0}}}, ColourSpace::oklab};
+    a.cut_normal = glm::dvec3(0, 0, 1);
+    Seed b{{7, 8, 9}, kInf};
+    b.opacity_map = OpacityMapSettings{OpacityTemplateSource{"tent", {{"centre", 15.0}}}, OpacityInterpolation::linear};
+    b.colour_map = ColourMapSettings{ColourPresetSource{"viridis"}, ColourSpace::rgb};
+    s.matte.seeds = {a, b, Seed{{0, 0, 0}, 2}};
+    s.cut.facing = CutFacing::viewer;
+    s.cut.floor = 0.0;
+    const json j = scene_to_json(s);
+    EXPECT_FALSE(j["matte"]["seeds"][2].contains("opacity_map")) << "a seed without maps writes none";
+    const Scene back = scene_from_json(j);
+    EXPECT_EQ(scene_to_json(back), j);
+    ASSERT_EQ(back.matte.seeds.size(), 3u);
+    EXPECT_EQ(back.matte.seeds[0], a);
+    EXPECT_EQ(back.matte.seeds[1].opacity_map, b.opacity_map);
+    EXPECT_EQ(back.matte.seeds[1].colour_map->source, b.colour_map->source);
+    EXPECT_FALSE(back.matte.seeds[2].opacity_map.has_value());
+    EXPECT_EQ(back.cut.facing, CutFacing::viewer);
+    EXPECT_EQ(back.cut.floor, 0.0);
+    EXPECT_FALSE(default_scene().cut.floor.has_value()) << "the paper's cut is the default";
+}
+
 TEST(SceneJson, DesignExampleParsesAndMissingKeysTakeDefaults) {
     const json j = json::parse(R"({ "format": "vseeds-scene", "version": 1,
       "volume": { "path": "CThead.nhdr" },
@@ -90,6 +117,18 @@ TEST(SceneJson, EachMalformedSceneNamesItsProblem) {
     expect_error(R"({"matte":{"seeds":[{"position":[1,2,3],"radius":"huge"}]}})", "must be a number or \"inf\"");
     expect_error(R"({"matte":{"seeds":[{"position":[1,2,3],"radius":-1}]}})", "radius must be >= 0");
     expect_error(R"({"volume":{"size":[64,-64,64]}})", "volume.size");
+    expect_error(R"({"matte":{"seeds":[{"position":[1,2,3],"opacity_map":{"pts":[]}}]}})",
+                 "unknown scene key \"matte.seeds[0].opacity_map.pts\"");
+    expect_error(R"({"matte":{"seeds":[{"position":[1,2,3],"opacity_map":{"points":[[0,2]]}}]}})",
+                 "matte.seeds[0].opacity_map.points\": opacities must be in [0, 1]");
+    expect_error(R"({"matte":{"seeds":[{"position":[1,2,3],"colour_map":{"preset":"nope"}}]}})",
+                 "matte.seeds[0].colour_map.preset");
+    expect_error(R"({"matte":{"seeds":[{"position":[1,2,3],"opacity_map":{"points":[],"preset":"ct-bone"}}]}})",
+                 "matte.seeds[0].opacity_map\": give only one of points, preset or template");
+    expect_error(R"({"matte":{"seeds":[{"position":[1,2,3],"cut_normal":[0,0,0]}]}})",
+                 "matte.seeds[0].cut_normal\": must not be zero");
+    expect_error(R"({"cut":{"floor":-1}})", "cut.floor");
+    expect_error(R"({"cut":{"facing":"up"}})", "\"up\" is not one of normal, viewer");
     expect_error(R"({"opacity_map":{"points":[[0,2]]}})", "opacities must be in [0, 1]");
     expect_error(R"({"render":{"ert":1.5}})", "render.ert");
     expect_error(R"({"version":2})", "version 2 is not supported");
