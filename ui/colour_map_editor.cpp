@@ -13,8 +13,9 @@
 #include "core/maps/map_resolve.h"
 #include "core/maps/paraview_json.h"
 #include "core/maps/transfer_function.h"
-#include "ui/widgets.h"
 #include "ui/histogram_plot.h"
+#include "ui/panes.h"
+#include "ui/widgets.h"
 
 namespace vs::ui {
 
@@ -23,6 +24,7 @@ namespace vs::ui {
 struct ColourMapEditor::Edit {
     ColourMapSettings& map;
     ValueRange range;
+    const ValueFormat& format;
     std::vector<ColourKey> keys = ColourFunction(map, range).keys();
     bool changed = false;
 
@@ -67,13 +69,13 @@ void draw_markers(ImDrawList* draw, const PlotFrame& frame, const std::vector<Co
 
 }  // namespace
 
-bool ColourMapEditor::draw(ColourMapSettings& map, ValueRange range) {
+bool ColourMapEditor::draw(ColourMapSettings& map, ValueRange range, const ValueFormat& format, PaneRects& rects) {
     ImGui::PushID(id_.c_str());
-    Edit edit{map, range};
+    Edit edit{map, range, format};
     const float width = std::max(ImGui::GetContentRegionAvail().x, 50.0f);
     bar(edit, width);
-    key_fields(edit);
-    source_row(edit, width);
+    key_fields(edit, rects);
+    source_row(edit, width, rects);
     file_row(edit);
     ImGui::PopID();
     return edit.changed;
@@ -98,15 +100,18 @@ void ColourMapEditor::bar_mouse(Edit& edit, const PlotFrame& frame) {
         if (auto hit = hit_key(keys, frame, mouse.x, kHitPixels)) {
             selected_ = dragging_ = int(*hit);
         } else {
-            const double v = frame.value_of(mouse.x);
-            selected_ = dragging_ = int(insert_sorted(keys, ColourKey{v, ColourFunction(edit.map, edit.range)(v)}));
+            const double v = edit.format.round(frame.value_of(mouse.x));
+            const std::size_t i = insert_sorted(keys, ColourKey{v, ColourFunction(edit.map, edit.range)(v)});
+            move_to(keys, i, v, edit.range, edit.format.min_gap);
+            selected_ = dragging_ = int(i);
             edit.commit();
         }
     }
     if (dragging_ >= 0 && dragging_ < int(keys.size()) && ImGui::IsItemActive() &&
         ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) {
         const double before = keys[dragging_].value;
-        move_to(keys, std::size_t(dragging_), frame.value_of(mouse.x), edit.range);
+        move_to(keys, std::size_t(dragging_), edit.format.round(frame.value_of(mouse.x)), edit.range,
+                edit.format.min_gap);
         if (keys[dragging_].value != before) edit.commit();
     }
     if (!ImGui::IsItemActive()) dragging_ = -1;
@@ -116,30 +121,38 @@ void ColourMapEditor::bar_mouse(Edit& edit, const PlotFrame& frame) {
             edit.commit();
         }
     if (ImGui::IsItemHovered() && dragging_ < 0)
-        ImGui::SetTooltip("%.4g\nclick: add key, drag: move, right-click: delete", frame.value_of(mouse.x));
+        tooltip_above((edit.format.text(frame.value_of(mouse.x)) + "\nclick: add key, drag: move, right-click: delete")
+                          .c_str());
 }
 
-void ColourMapEditor::key_fields(Edit& edit) {
+// Both rows are drawn whether a key is selected or not (disabled without one), so selecting a
+// key moves nothing under the mouse.
+void ColourMapEditor::key_fields(Edit& edit, PaneRects& rects) {
     if (selected_ >= int(edit.keys.size())) selected_ = -1;
-    if (selected_ < 0) {
-        ImGui::TextDisabled("select a key to edit its colour");
-        return;
-    }
-    ColourKey& k = edit.keys[std::size_t(selected_)];
+    const bool none = selected_ < 0;
+    ColourKey blank{0.0, glm::dvec3(0.5)};
+    ColourKey& k = none ? blank : edit.keys[std::size_t(selected_)];
+    if (none) ImGui::BeginDisabled();
     float rgb[3] = {float(k.rgb.x), float(k.rgb.y), float(k.rgb.z)};
-    if (ImGui::ColorEdit3("key colour", rgb, ImGuiColorEditFlags_Float)) {
+    // No swatch tooltip: it would open over the value field below.
+    if (ImGui::ColorEdit3("key colour", rgb, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_NoTooltip) && !none) {
         k.rgb = glm::clamp(glm::dvec3(rgb[0], rgb[1], rgb[2]), glm::dvec3(0.0), glm::dvec3(1.0));
         edit.commit();
     }
+    record_rect(rects, "colour_key_colour");
+    tooltip(none ? "Select a key (click the bar) to edit its colour and value." : nullptr);
     double value = k.value;
-    const float speed = std::max(float(edit.range.span()) / 500.0f, 1e-6f);
-    if (ImGui::DragScalar("key value", ImGuiDataType_Double, &value, speed)) {
-        move_to(edit.keys, std::size_t(selected_), value, edit.range);
+    const float speed = float(std::max(double(edit.range.span()) / 500.0, edit.format.step));
+    if (ImGui::DragScalar("key value", ImGuiDataType_Double, &value, speed, nullptr, nullptr,
+                          none ? "-" : edit.format.printf.c_str()) && !none) {
+        move_to(edit.keys, std::size_t(selected_), edit.format.round(value), edit.range, edit.format.min_gap);
         edit.commit();
     }
+    record_rect(rects, "colour_key_value");
+    if (none) ImGui::EndDisabled();
 }
 
-void ColourMapEditor::source_row(Edit& edit, float width) {
+void ColourMapEditor::source_row(Edit& edit, float width, PaneRects& rects) {
     ColourMapSettings& map = edit.map;
     const ValueRange range = edit.range;
     int space = map.space == ColourSpace::oklab ? 1 : 0;
@@ -149,6 +162,7 @@ void ColourMapEditor::source_row(Edit& edit, float width) {
         map.space = space == 1 ? ColourSpace::oklab : ColourSpace::rgb;
         edit.changed = true;
     }
+    record_rect(rects, "colour_interpolation");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(width * 0.3f);
     const auto* preset = std::get_if<ColourPresetSource>(&map.source);

@@ -4,6 +4,7 @@
 #include "opacity_map_editor.h"
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -17,6 +18,7 @@
 #include "core/maps/paraview_json.h"
 #include "core/maps/transfer_function.h"
 #include "ui/histogram_plot.h"
+#include "ui/panes.h"
 #include "ui/widgets.h"
 
 namespace vs::ui {
@@ -25,6 +27,7 @@ namespace vs::ui {
 struct OpacityMapEditor::Edit {
     OpacityMapSettings& map;
     ValueRange range;
+    const ValueFormat& format;
     std::vector<OpacityPoint> points = OpacityFunction(map, range).points();
     bool changed = false;
 
@@ -39,7 +42,7 @@ namespace {
 constexpr float kMaxPlotHeight = 160.0f, kMinPlotHeight = 60.0f, kHitPixels = 7.0f, kPad = 6.0f;
 // Rows under the plot (value labels, point fields, interpolation, preset and template, file):
 // the plot gives up height to them so the presets are never below a scroll.
-constexpr float kRowsUnderPlot = 4.5f;
+constexpr float kRowsUnderPlot = 5.0f;
 
 void draw_plot(ImDrawList* draw, const PlotFrame& f, const OpacityFunction& opacity,
                const std::vector<float>& heights, int selected) {
@@ -65,7 +68,7 @@ void draw_plot(ImDrawList* draw, const PlotFrame& f, const OpacityFunction& opac
 }
 
 // Widgets for the template's parameters; true when one changed.
-bool edit_template_params(const OpacityTemplate& t, TemplateParams& params, ValueRange range) {
+bool edit_template_params(const OpacityTemplate& t, TemplateParams& params, ValueRange range, const ValueFormat& format) {
     bool changed = false;
     params = complete_params(t, params, range);
     for (const TemplateParam& p : t.params) {
@@ -73,7 +76,8 @@ bool edit_template_params(const OpacityTemplate& t, TemplateParams& params, Valu
         const double speed = p.kind == ParamKind::opacity ? 0.005 : std::max(double(range.span()) / 500.0, 1e-6);
         const double lo = p.kind == ParamKind::width ? speed * 0.01 : (p.kind == ParamKind::opacity ? 0.0 : -1e300);
         const double hi = p.kind == ParamKind::opacity ? 1.0 : 1e300;
-        if (ImGui::DragScalar(p.name.c_str(), ImGuiDataType_Double, &v, float(speed), &lo, &hi, "%.4g",
+        const char* shown = p.kind == ParamKind::opacity ? "%.3f" : format.printf.c_str();
+        if (ImGui::DragScalar(p.name.c_str(), ImGuiDataType_Double, &v, float(speed), &lo, &hi, shown,
                               ImGuiSliderFlags_AlwaysClamp))
             changed = true;
     }
@@ -82,13 +86,14 @@ bool edit_template_params(const OpacityTemplate& t, TemplateParams& params, Valu
 
 }  // namespace
 
-bool OpacityMapEditor::draw(OpacityMapSettings& map, ValueRange range, const std::vector<std::uint64_t>& histogram) {
+bool OpacityMapEditor::draw(OpacityMapSettings& map, ValueRange range, const ValueFormat& format,
+                            const std::vector<std::uint64_t>& histogram, PaneRects& rects) {
     ImGui::PushID(id_.c_str());
-    Edit edit{map, range};
+    Edit edit{map, range, format};
     const float width = std::max(ImGui::GetContentRegionAvail().x, 50.0f);
     plot(edit, width, histogram);
-    point_fields(edit, width);
-    source_rows(edit, width);
+    point_fields(edit, width, rects);
+    source_rows(edit, width, rects);
     file_row(edit);
     ImGui::PopID();
     return edit.changed;
@@ -106,9 +111,10 @@ void OpacityMapEditor::plot(Edit& edit, float width, const std::vector<std::uint
                           origin.y + kPad + plot_height, log_axis_};
     plot_mouse(edit, frame);
     draw_plot(ImGui::GetWindowDrawList(), frame, OpacityFunction(edit.map, range), log_histogram(histogram), selected_);
-    ImGui::Text("%.4g", double(range.min));
-    ImGui::SameLine(std::max(width - ImGui::CalcTextSize("0000000000").x, 0.0f));
-    ImGui::Text("%10.4g", double(range.max));
+    const std::string lo = edit.format.text(range.min), hi = edit.format.text(range.max);
+    ImGui::TextUnformatted(lo.c_str());
+    ImGui::SameLine(std::max(width - ImGui::CalcTextSize(hi.c_str()).x, 0.0f));
+    ImGui::TextUnformatted(hi.c_str());
 }
 
 void OpacityMapEditor::plot_mouse(Edit& edit, const PlotFrame& frame) {
@@ -118,8 +124,10 @@ void OpacityMapEditor::plot_mouse(Edit& edit, const PlotFrame& frame) {
         if (auto hit = hit_point(points, frame, mouse.x, mouse.y, kHitPixels)) {
             selected_ = dragging_ = int(*hit);
         } else {
-            selected_ = dragging_ =
-                int(insert_sorted(points, OpacityPoint{frame.value_of(mouse.x), frame.alpha_of(mouse.y)}));
+            const double v = edit.format.round(frame.value_of(mouse.x));
+            const std::size_t i = insert_sorted(points, OpacityPoint{v, frame.alpha_of(mouse.y)});
+            move_to(points, i, v, edit.range, edit.format.min_gap);
+            selected_ = dragging_ = int(i);
             edit.commit();
         }
     }
@@ -127,7 +135,8 @@ void OpacityMapEditor::plot_mouse(Edit& edit, const PlotFrame& frame) {
         ImGui::IsMouseDragging(ImGuiMouseButton_Left, 0.0f)) {
         OpacityPoint& p = points[std::size_t(dragging_)];
         const OpacityPoint before = p;
-        move_to(points, std::size_t(dragging_), frame.value_of(mouse.x), edit.range);
+        move_to(points, std::size_t(dragging_), edit.format.round(frame.value_of(mouse.x)), edit.range,
+                edit.format.min_gap);
         p.alpha = frame.alpha_of(mouse.y);
         if (p.value != before.value || p.alpha != before.alpha) edit.commit();
     }
@@ -137,32 +146,45 @@ void OpacityMapEditor::plot_mouse(Edit& edit, const PlotFrame& frame) {
             selected_ = -1;
             edit.commit();
         }
-    if (ImGui::IsItemHovered() && dragging_ < 0)
-        ImGui::SetTooltip("value %.4g, opacity %.4g\nclick: add point, drag: move, right-click: delete",
-                          frame.value_of(mouse.x), frame.alpha_of(mouse.y));
+    if (ImGui::IsItemHovered() && dragging_ < 0) {
+        char alpha[32];
+        std::snprintf(alpha, sizeof alpha, "%.3f", frame.alpha_of(mouse.y));
+        tooltip_above(("value " + edit.format.text(frame.value_of(mouse.x)) + ", opacity " + alpha +
+                       "\nclick: add point, drag: move, right-click: delete")
+                          .c_str());
+    }
 }
 
-void OpacityMapEditor::point_fields(Edit& edit, float width) {
+// The row is drawn whether a point is selected or not (disabled without one), so selecting a
+// point moves nothing under the mouse.
+void OpacityMapEditor::point_fields(Edit& edit, float width, PaneRects& rects) {
     if (selected_ >= int(edit.points.size())) selected_ = -1;
-    if (selected_ < 0) return;
-    OpacityPoint& p = edit.points[std::size_t(selected_)];
+    const bool none = selected_ < 0;
+    OpacityPoint blank{0.0, 0.0};
+    OpacityPoint& p = none ? blank : edit.points[std::size_t(selected_)];
+    if (none) ImGui::BeginDisabled();
     double value = p.value, alpha = p.alpha;
     const double zero = 0.0, one = 1.0;
+    const float speed = float(std::max(double(edit.range.span()) / 500.0, edit.format.step));
     ImGui::SetNextItemWidth(width * 0.35f);
-    if (ImGui::DragScalar("value", ImGuiDataType_Double, &value, std::max(float(edit.range.span()) / 500.0f, 1e-6f))) {
-        move_to(edit.points, std::size_t(selected_), value, edit.range);
+    if (ImGui::DragScalar("value", ImGuiDataType_Double, &value, speed, nullptr, nullptr,
+                          none ? "-" : edit.format.printf.c_str()) && !none) {
+        move_to(edit.points, std::size_t(selected_), edit.format.round(value), edit.range, edit.format.min_gap);
         edit.commit();
     }
+    record_rect(rects, "opacity_point_value");
+    tooltip(none ? "Select a point (click the plot) to edit its value and opacity." : nullptr);
     ImGui::SameLine();
     ImGui::SetNextItemWidth(width * 0.35f);
-    if (ImGui::DragScalar("opacity", ImGuiDataType_Double, &alpha, 0.002f, &zero, &one, "%.4f",
-                          ImGuiSliderFlags_AlwaysClamp)) {
+    if (ImGui::DragScalar("opacity", ImGuiDataType_Double, &alpha, 0.002f, &zero, &one, none ? "-" : "%.3f",
+                          ImGuiSliderFlags_AlwaysClamp) && !none) {
         p.alpha = alpha;
         edit.commit();
     }
+    if (none) ImGui::EndDisabled();
 }
 
-void OpacityMapEditor::source_rows(Edit& edit, float width) {
+void OpacityMapEditor::source_rows(Edit& edit, float width, PaneRects& rects) {
     OpacityMapSettings& map = edit.map;
     const ValueRange range = edit.range;
     ImGui::Checkbox("log opacity axis", &log_axis_);
@@ -174,6 +196,7 @@ void OpacityMapEditor::source_rows(Edit& edit, float width) {
         map.interpolation = interpolation == 0 ? OpacityInterpolation::linear : OpacityInterpolation::monotone_cubic;
         edit.changed = true;
     }
+    record_rect(rects, "opacity_interpolation");
 
     ImGui::SetNextItemWidth(width * 0.3f);
     const auto* preset = std::get_if<OpacityPresetSource>(&map.source);
@@ -205,7 +228,7 @@ void OpacityMapEditor::source_rows(Edit& edit, float width) {
     if (const OpacityTemplate* t = shape ? find_opacity_template(shape->name) : nullptr) {
         // The template stays the map's source while its parameters are edited; dragging a
         // point instead turns the map into explicit points.
-        if (edit_template_params(*t, shape->params, range)) edit.changed = true;
+        if (edit_template_params(*t, shape->params, range, edit.format)) edit.changed = true;
     }
 }
 

@@ -8,6 +8,8 @@
 
 #include "core/scene/scene.h"
 #include "core/volume/volume.h"
+#include "ui/session/explorer_state.h"
+#include "ui/session/value_format.h"
 
 namespace vs {
 struct PlotFrame;
@@ -23,15 +25,17 @@ public:
 
     // Draws inside the current ImGui window at the full available width. `histogram` holds
     // counts in equal bins over `range` (Volume::histogram); it may be empty. Returns true on
-    // a change.
-    bool draw(OpacityMapSettings& map, ValueRange range, const std::vector<std::uint64_t>& histogram);
+    // a change. `format` is how values show and round; the rows keep their place whether a point
+    // is selected or not. Records its controls' rects.
+    bool draw(OpacityMapSettings& map, ValueRange range, const ValueFormat& format,
+              const std::vector<std::uint64_t>& histogram, PaneRects& rects);
 
 private:
     struct Edit;  // one frame's edit of one map
     void plot(Edit& edit, float width, const std::vector<std::uint64_t>& histogram);
     void plot_mouse(Edit& edit, const PlotFrame& frame);
-    void point_fields(Edit& edit, float width);
-    void source_rows(Edit& edit, float width);
+    void point_fields(Edit& edit, float width, PaneRects& rects);
+    void source_rows(Edit& edit, float width, PaneRects& rects);
     void file_row(Edit& edit);
 
     std::string id_;

@@ -42,8 +42,49 @@ void hint_line(const std::string& lead, std::initializer_list<const char*> hints
     if (cut) tooltip(all.c_str());
 }
 
+namespace {
+
+// Tooltips wrap at this many font sizes: one long sentence stays a readable block.
+constexpr float kTooltipEms = 32.0f;
+
+ImVec2 tooltip_size(const char* text) {
+    const ImVec2 t = ImGui::CalcTextSize(text, nullptr, false, kTooltipEms * ImGui::GetFontSize());
+    const ImVec2 pad = ImGui::GetStyle().WindowPadding;
+    return ImVec2(t.x + 2.0f * pad.x, t.y + 2.0f * pad.y);
+}
+
+// The tooltip window at `pos` (its top-left corner), wrapped like tooltip_size measured it.
+void tooltip_at(const char* text, ImVec2 pos) {
+    ImGui::SetNextWindowPos(pos);
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(kTooltipEms * ImGui::GetFontSize());
+    ImGui::TextUnformatted(text);
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
+}
+
+}  // namespace
+
 void tooltip(const char* text) {
-    if (text && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s", text);
+    if (!text || !ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) return;
+    // Beside the item: right of it where the window has room, else left of it, else above it,
+    // so it never hides the controls under the item (ImGui's own place is under the mouse).
+    const ImVec2 size = tooltip_size(text), lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    const float gap = ImGui::GetStyle().ItemSpacing.x;
+    const float y = std::clamp(lo.y, 0.0f, std::max(display.y - size.y, 0.0f));
+    if (hi.x + gap + size.x <= display.x) return tooltip_at(text, ImVec2(hi.x + gap, y));
+    if (lo.x - gap - size.x >= 0.0f) return tooltip_at(text, ImVec2(lo.x - gap - size.x, y));
+    tooltip_above(text);
+}
+
+void tooltip_above(const char* text) {
+    const ImVec2 size = tooltip_size(text), lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    const float gap = ImGui::GetStyle().ItemSpacing.y;
+    const float x = std::clamp(ImGui::GetIO().MousePos.x, 0.0f, std::max(display.x - size.x, 0.0f));
+    // Below the item only when there is no room above it (an item at the window's top).
+    tooltip_at(text, ImVec2(x, lo.y - gap - size.y >= 0.0f ? lo.y - gap - size.y : hi.y + gap));
 }
 
 bool checkbox(const char* label, bool& value, const char* tip) {

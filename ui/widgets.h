@@ -17,8 +17,12 @@ void same_line_if_room(float width);
 // "(more)" whose tooltip lists them all, so nothing is cut mid-word at any width or text scale.
 void hint_line(const std::string& lead, std::initializer_list<const char*> hints, bool dim);
 
-// Shows `text` as the tooltip of the last item when it is hovered.
+// Shows `text` as the tooltip of the last item when it is hovered, wrapped, beside the item
+// (right of it, else left, else above) rather than under the mouse, over the controls below.
 void tooltip(const char* text);
+// Shows `text` as a tooltip above the last item at the mouse's x (below it only when there is no
+// room above), whatever is hovered: for a plot's readout, which the caller shows while hovered.
+void tooltip_above(const char* text);
 
 bool checkbox(const char* label, bool& value, const char* tip);
 bool slider(const char* label, double& value, double lo, double hi, const char* tip,

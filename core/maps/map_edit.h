@@ -53,17 +53,23 @@ std::size_t insert_sorted(std::vector<T>& items, T item) {
     return i;
 }
 
-// Moves item i to `value`, clamped strictly between its neighbours (so the order and the item
-// both survive) and into `range` where the neighbours leave it free.
+// Moves item i to `value`, clamped between its neighbours at least `min_gap` from each (the
+// smallest double step when 0), so the order and the item both survive and no two items
+// coincide, and into `range` where the neighbours leave it free. Neighbours closer than two
+// gaps leave it half way between them.
 template <class T>
-void move_to(std::vector<T>& items, std::size_t i, double value, ValueRange range) {
+void move_to(std::vector<T>& items, std::size_t i, double value, ValueRange range, double min_gap = 0.0) {
     const double inf = std::numeric_limits<double>::infinity();
-    const double lo = i > 0 ? std::nextafter(items[i - 1].value, inf) : double(range.min);
-    const double hi = i + 1 < items.size() ? std::nextafter(items[i + 1].value, -inf) : double(range.max);
+    const bool has_prev = i > 0, has_next = i + 1 < items.size();
+    double lo = !has_prev ? double(range.min)
+                          : (min_gap > 0.0 ? items[i - 1].value + min_gap : std::nextafter(items[i - 1].value, inf));
+    double hi = !has_next ? double(range.max)
+                          : (min_gap > 0.0 ? items[i + 1].value - min_gap : std::nextafter(items[i + 1].value, -inf));
+    if (has_prev && has_next && lo > hi) lo = hi = 0.5 * (items[i - 1].value + items[i + 1].value);
     items[i].value = value < lo ? lo : (value > hi ? hi : value);
     // A neighbour outside the range leaves lo > hi; then the neighbour bound wins.
-    if (i > 0 && !(items[i].value > items[i - 1].value)) items[i].value = lo;
-    if (i + 1 < items.size() && !(items[i].value < items[i + 1].value)) items[i].value = hi;
+    if (has_prev && !(items[i].value > items[i - 1].value)) items[i].value = lo;
+    if (has_next && !(items[i].value < items[i + 1].value)) items[i].value = hi;
 }
 
 // Deletes item i unless it is the last one left (an empty map silently means a default ramp,

@@ -76,6 +76,24 @@ TEST(MapEdit, MovingKeepsOrderAndStaysInRange) {
     EXPECT_LT(wide[0].value, 5.0);
 }
 
+// The map makers keep a minimum gap (a fraction of the value range): a key dragged onto its
+// neighbour stops that far from it rather than a double's step away, where both look like one.
+TEST(MapEdit, MovingKeepsTheMinimumGapFromTheNeighbours) {
+    std::vector<ColourKey> k = {{1000, {}}, {1400, {}}, {2000, {}}};
+    move_to(k, 0, 1400, {0, 2400}, 5.0);
+    EXPECT_EQ(k[0].value, 1395.0);
+    move_to(k, 2, 0, {0, 2400}, 5.0);
+    EXPECT_EQ(k[2].value, 1405.0);
+    std::vector<ColourKey> tight = {{0, {}}, {3, {}}, {8, {}}};
+    move_to(tight, 1, 7, {0, 2400}, 5.0);  // no room for two gaps: half way between them
+    EXPECT_EQ(tight[1].value, 4.0);
+    // Without a gap the old bound holds: just short of the neighbour.
+    std::vector<OpacityPoint> p = {{0, 0}, {50, 1}};
+    move_to(p, 0, 60, {0, 100});
+    EXPECT_LT(p[0].value, 50.0);
+    EXPECT_GT(p[0].value, 49.999);
+}
+
 TEST(MapEdit, DeletingNeverEmptiesTheMap) {
     std::vector<OpacityPoint> p = {{0, 0}, {1, 1}};
     EXPECT_TRUE(erase_keeping_one(p, 0));
