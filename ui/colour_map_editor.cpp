@@ -25,6 +25,7 @@ struct ColourMapEditor::Edit {
     ColourMapSettings& map;
     ValueRange range;
     const ValueFormat& format;
+    PaneRects& rects;  // where its controls were drawn, for the state dump
     std::vector<ColourKey> keys = ColourFunction(map, range).keys();
     bool changed = false;
 
@@ -71,11 +72,11 @@ void draw_markers(ImDrawList* draw, const PlotFrame& frame, const std::vector<Co
 
 bool ColourMapEditor::draw(ColourMapSettings& map, ValueRange range, const ValueFormat& format, PaneRects& rects) {
     ImGui::PushID(id_.c_str());
-    Edit edit{map, range, format};
+    Edit edit{map, range, format, rects};
     const float width = std::max(ImGui::GetContentRegionAvail().x, 50.0f);
     bar(edit, width);
-    key_fields(edit, rects);
-    source_row(edit, width, rects);
+    key_fields(edit);
+    source_row(edit, width);
     file_row(edit);
     ImGui::PopID();
     return edit.changed;
@@ -85,6 +86,7 @@ void ColourMapEditor::bar(Edit& edit, float width) {
     const ImVec2 origin = ImGui::GetCursorScreenPos();
     ImGui::InvisibleButton("bar", ImVec2(width, kBarHeight + kMarkerHeight),
                            ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
+    record_rect(edit.rects, "colour_bar");
     const float pad = kMarkerHeight * 0.5f;  // room for the end markers
     const PlotFrame frame{edit.range, origin.x + pad, origin.x + width - pad, origin.y, origin.y + kBarHeight};
     bar_mouse(edit, frame);
@@ -127,7 +129,7 @@ void ColourMapEditor::bar_mouse(Edit& edit, const PlotFrame& frame) {
 
 // Both rows are drawn whether a key is selected or not (disabled without one), so selecting a
 // key moves nothing under the mouse.
-void ColourMapEditor::key_fields(Edit& edit, PaneRects& rects) {
+void ColourMapEditor::key_fields(Edit& edit) {
     if (selected_ >= int(edit.keys.size())) selected_ = -1;
     const bool none = selected_ < 0;
     ColourKey blank{0.0, glm::dvec3(0.5)};
@@ -139,7 +141,7 @@ void ColourMapEditor::key_fields(Edit& edit, PaneRects& rects) {
         k.rgb = glm::clamp(glm::dvec3(rgb[0], rgb[1], rgb[2]), glm::dvec3(0.0), glm::dvec3(1.0));
         edit.commit();
     }
-    record_rect(rects, "colour_key_colour");
+    record_rect(edit.rects, "colour_key_colour");
     tooltip(none ? "Select a key (click the bar) to edit its colour and value." : nullptr);
     double value = k.value;
     const float speed = float(std::max(double(edit.range.span()) / 500.0, edit.format.step));
@@ -148,11 +150,11 @@ void ColourMapEditor::key_fields(Edit& edit, PaneRects& rects) {
         move_to(edit.keys, std::size_t(selected_), edit.format.round(value), edit.range, edit.format.min_gap);
         edit.commit();
     }
-    record_rect(rects, "colour_key_value");
+    record_rect(edit.rects, "colour_key_value");
     if (none) ImGui::EndDisabled();
 }
 
-void ColourMapEditor::source_row(Edit& edit, float width, PaneRects& rects) {
+void ColourMapEditor::source_row(Edit& edit, float width) {
     ColourMapSettings& map = edit.map;
     const ValueRange range = edit.range;
     int space = map.space == ColourSpace::oklab ? 1 : 0;
@@ -162,7 +164,7 @@ void ColourMapEditor::source_row(Edit& edit, float width, PaneRects& rects) {
         map.space = space == 1 ? ColourSpace::oklab : ColourSpace::rgb;
         edit.changed = true;
     }
-    record_rect(rects, "colour_interpolation");
+    record_rect(edit.rects, "colour_interpolation");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(width * 0.3f);
     const auto* preset = std::get_if<ColourPresetSource>(&map.source);

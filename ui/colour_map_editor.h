@@ -31,8 +31,8 @@ private:
     struct Edit;  // one frame's edit of one map
     void bar(Edit& edit, float width);
     void bar_mouse(Edit& edit, const PlotFrame& frame);
-    void key_fields(Edit& edit, PaneRects& rects);
-    void source_row(Edit& edit, float width, PaneRects& rects);
+    void key_fields(Edit& edit);
+    void source_row(Edit& edit, float width);
     void file_row(Edit& edit);
 
     std::string id_;

@@ -220,7 +220,8 @@ nlohmann::json Explorer::state_json() const {
                   {"colour_map", state.slicer.look.colour_map}};
     if (state.volume) {
         const glm::ivec3 d = state.volume->dims();
-        j["volume"] = {{"name", state.volume->name()}, {"dims", {d.x, d.y, d.z}}};
+        const ValueRange r = state.volume->range();
+        j["volume"] = {{"name", state.volume->name()}, {"dims", {d.x, d.y, d.z}}, {"range", {r.min, r.max}}};
         j["scene"] = scene_to_json(s);
     }
     return j;

@@ -28,6 +28,7 @@ struct OpacityMapEditor::Edit {
     OpacityMapSettings& map;
     ValueRange range;
     const ValueFormat& format;
+    PaneRects& rects;  // where its controls were drawn, for the state dump
     std::vector<OpacityPoint> points = OpacityFunction(map, range).points();
     bool changed = false;
 
@@ -89,11 +90,11 @@ bool edit_template_params(const OpacityTemplate& t, TemplateParams& params, Valu
 bool OpacityMapEditor::draw(OpacityMapSettings& map, ValueRange range, const ValueFormat& format,
                             const std::vector<std::uint64_t>& histogram, PaneRects& rects) {
     ImGui::PushID(id_.c_str());
-    Edit edit{map, range, format};
+    Edit edit{map, range, format, rects};
     const float width = std::max(ImGui::GetContentRegionAvail().x, 50.0f);
     plot(edit, width, histogram);
-    point_fields(edit, width, rects);
-    source_rows(edit, width, rects);
+    point_fields(edit, width);
+    source_rows(edit, width);
     file_row(edit);
     ImGui::PopID();
     return edit.changed;
@@ -107,6 +108,7 @@ void OpacityMapEditor::plot(Edit& edit, float width, const std::vector<std::uint
                                          kMinPlotHeight, kMaxPlotHeight);
     ImGui::InvisibleButton("plot", ImVec2(width, plot_height + 2 * kPad),
                            ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
+    record_rect(edit.rects, "opacity_plot");  // the plot is inset kPad on every side
     const PlotFrame frame{range, origin.x + kPad, origin.x + width - kPad, origin.y + kPad,
                           origin.y + kPad + plot_height, log_axis_};
     plot_mouse(edit, frame);
@@ -157,7 +159,7 @@ void OpacityMapEditor::plot_mouse(Edit& edit, const PlotFrame& frame) {
 
 // The row is drawn whether a point is selected or not (disabled without one), so selecting a
 // point moves nothing under the mouse.
-void OpacityMapEditor::point_fields(Edit& edit, float width, PaneRects& rects) {
+void OpacityMapEditor::point_fields(Edit& edit, float width) {
     if (selected_ >= int(edit.points.size())) selected_ = -1;
     const bool none = selected_ < 0;
     OpacityPoint blank{0.0, 0.0};
@@ -172,7 +174,7 @@ void OpacityMapEditor::point_fields(Edit& edit, float width, PaneRects& rects) {
         move_to(edit.points, std::size_t(selected_), edit.format.round(value), edit.range, edit.format.min_gap);
         edit.commit();
     }
-    record_rect(rects, "opacity_point_value");
+    record_rect(edit.rects, "opacity_point_value");
     tooltip(none ? "Select a point (click the plot) to edit its value and opacity." : nullptr);
     ImGui::SameLine();
     ImGui::SetNextItemWidth(width * 0.35f);
@@ -184,7 +186,7 @@ void OpacityMapEditor::point_fields(Edit& edit, float width, PaneRects& rects) {
     if (none) ImGui::EndDisabled();
 }
 
-void OpacityMapEditor::source_rows(Edit& edit, float width, PaneRects& rects) {
+void OpacityMapEditor::source_rows(Edit& edit, float width) {
     OpacityMapSettings& map = edit.map;
     const ValueRange range = edit.range;
     ImGui::Checkbox("log opacity axis", &log_axis_);
@@ -196,7 +198,7 @@ void OpacityMapEditor::source_rows(Edit& edit, float width, PaneRects& rects) {
         map.interpolation = interpolation == 0 ? OpacityInterpolation::linear : OpacityInterpolation::monotone_cubic;
         edit.changed = true;
     }
-    record_rect(rects, "opacity_interpolation");
+    record_rect(edit.rects, "opacity_interpolation");
 
     ImGui::SetNextItemWidth(width * 0.3f);
     const auto* preset = std::get_if<OpacityPresetSource>(&map.source);

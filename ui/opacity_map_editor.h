@@ -34,8 +34,8 @@ private:
     struct Edit;  // one frame's edit of one map
     void plot(Edit& edit, float width, const std::vector<std::uint64_t>& histogram);
     void plot_mouse(Edit& edit, const PlotFrame& frame);
-    void point_fields(Edit& edit, float width, PaneRects& rects);
-    void source_rows(Edit& edit, float width, PaneRects& rects);
+    void point_fields(Edit& edit, float width);
+    void source_rows(Edit& edit, float width);
     void file_row(Edit& edit);
 
     std::string id_;

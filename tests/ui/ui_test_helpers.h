@@ -50,6 +50,22 @@ inline nlohmann::json at(const std::array<float, 2>& p, nlohmann::json extra = n
     return extra;
 }
 
+// Drags from `from` to `to` in eight steps with the left button held.
+inline void drag(nlohmann::json& events, std::array<float, 2> from, std::array<float, 2> to) {
+    events.push_back(at(from));
+    events.push_back({{"type", "down"}, {"button", 0}});
+    for (int i = 1; i <= 8; ++i)
+        events.push_back(at({from[0] + (to[0] - from[0]) * i / 8.0f, from[1] + (to[1] - from[1]) * i / 8.0f}));
+    events.push_back({{"type", "up"}, {"button", 0}});
+}
+
+// A click of the left button at `p`, with any modifier keys in `modifiers`.
+inline void click(nlohmann::json& events, std::array<float, 2> p, nlohmann::json modifiers = nlohmann::json::object()) {
+    events.push_back(at(p, std::move(modifiers)));
+    events.push_back({{"type", "down"}, {"button", 0}});
+    events.push_back({{"type", "up"}, {"button", 0}});
+}
+
 // A recorded rectangle [x0, y0, x1, y1] (state["rects"][name]).
 inline std::array<float, 4> rect_of(const nlohmann::json& state, const char* name) {
     return state.at("rects").at(name).get<std::array<float, 4>>();
