@@ -1,0 +1,111 @@
+// The focus maps: the value under a seed, the robust spread around it, and the seed palette.
+#include "focus_maps.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+#include "core/volume/trilinear.h"
+
+namespace vs {
+namespace {
+
+// The voxel-space point of a world position.
+glm::dvec3 voxel_from_world(const Volume& v, glm::dvec3 world) {
+    return v.physical_space().grid_from_world(world) / v.spacing();
+}
+
+// Values of the voxels whose centres lie within `reach` (world units) of voxel-space point q, and
+// always the voxel nearest to q. The reach is at most kFocusSpreadSteps voxel steps, so this
+// reads at most 7^3 voxels, whatever the seed's radius.
+std::vector<float> neighbourhood(const Volume& v, glm::dvec3 q, double reach) {
+    const glm::ivec3 n = v.dims();
+    const glm::dvec3 sp = v.spacing();
+    int lo[3], hi[3];
+    for (int a = 0; a < 3; ++a) {
+        const double c = std::clamp(q[a], 0.0, double(n[a] - 1));
+        const double r = reach / sp[a];
+        lo[a] = std::clamp(int(std::ceil(c - r)), 0, n[a] - 1);
+        hi[a] = std::clamp(int(std::floor(c + r)), 0, n[a] - 1);
+        lo[a] = std::min(lo[a], int(std::lround(c)));
+        hi[a] = std::max(hi[a], int(std::lround(c)));
+    }
+    std::vector<float> values;
+    const double reach2 = reach * reach;
+    for (int k = lo[2]; k <= hi[2]; ++k)
+        for (int j = lo[1]; j <= hi[1]; ++j)
+            for (int i = lo[0]; i <= hi[0]; ++i) {
+                const glm::dvec3 d = (glm::dvec3(i, j, k) - q) * sp;
+                if (d.x * d.x + d.y * d.y + d.z * d.z <= reach2) values.push_back(v.at(i, j, k));
+            }
+    if (values.empty()) {
+        const auto at = [&](int a) { return std::clamp(int(std::lround(q[a])), 0, n[a] - 1); };
+        values.push_back(v.at(at(0), at(1), at(2)));
+    }
+    return values;
+}
+
+// The interquartile range of `values` (nearest-rank quartiles; reorders them).
+double interquartile_range(std::vector<float>& values) {
+    const auto rank = [&](double f) {
+        const std::size_t i = std::min(values.size() - 1, std::size_t(f * double(values.size() - 1) + 0.5));
+        std::nth_element(values.begin(), values.begin() + std::ptrdiff_t(i), values.end());
+        return double(values[i]);
+    };
+    const double q1 = rank(0.25);
+    const double q3 = rank(0.75);
+    return std::max(q3 - q1, 0.0);
+}
+
+}  // namespace
+
+glm::dvec3 seed_palette_colour(int seed_index) {
+    // Okabe and Ito's colour-blind-safe palette (without black), then white-ish grey: hues a
+    // viewer tells apart on the grey and bone of the default CT maps.
+    static constexpr std::array<glm::dvec3, kSeedPaletteSize> palette = {{
+        {0.90, 0.62, 0.00},  // orange
+        {0.34, 0.71, 0.91},  // sky blue
+        {0.00, 0.62, 0.45},  // bluish green
+        {0.94, 0.89, 0.26},  // yellow
+        {0.00, 0.45, 0.70},  // blue
+        {0.84, 0.37, 0.00},  // vermilion
+        {0.80, 0.47, 0.65},  // reddish purple
+        {0.60, 0.60, 0.60},  // grey
+    }};
+    const int k = ((seed_index % kSeedPaletteSize) + kSeedPaletteSize) % kSeedPaletteSize;
+    return palette[std::size_t(k)];
+}
+
+FocusMaps seed_focus_maps(const Volume& volume, glm::dvec3 position, double radius, int seed_index) {
+    FocusMaps out;
+    const ValueRange range = volume.range();
+    const double span = double(range.span());
+    glm::dvec3 q = voxel_from_world(volume, position);
+    for (int a = 0; a < 3; ++a)
+        if (!std::isfinite(q[a])) q[a] = 0.0;
+    const double centre = double(sample_trilinear(volume, q));
+    const double step = volume.voxel_step();
+    const double r = std::isfinite(radius) && radius > 0.0 ? radius : kFocusSpreadSteps * step;
+    std::vector<float> values = neighbourhood(volume, q, std::min(r, kFocusSpreadSteps * step));
+    // A constant volume has no span to take fractions of: a band one unit wide still marks it.
+    const double unit = span > 0.0 ? span : std::max(1.0, std::abs(centre));
+    const double half = std::clamp(interquartile_range(values), kFocusMinHalfWidth * unit,
+                                   kFocusMaxHalfWidth * unit);
+    out.centre = centre;
+    out.half_width = half;
+    // A plateau over the spread (the structure's own values at full peak) with soft edges of the
+    // same width, so a neighbouring tissue a little outside the band fades in rather than jumps.
+    out.opacity.source = OpacityTemplateSource{
+        "trapezoid", {{"lo", centre - half}, {"hi", centre + half}, {"edge", half}, {"opacity", kFocusOpacity}}};
+    out.opacity.interpolation = OpacityInterpolation::linear;
+    // The palette colour at the centre, darker below and lighter above, so shading is not the
+    // only cue to the values inside the band.
+    const glm::dvec3 c = seed_palette_colour(seed_index);
+    out.colour.source = ColourKeys{
+        {centre - 2.0 * half, c * 0.6}, {centre, c}, {centre + 2.0 * half, c + (glm::dvec3(1.0) - c) * 0.4}};
+    out.colour.space = ColourSpace::oklab;
+    return out;
+}
+
+}  // namespace vs
