@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "core/maps/map_resolve.h"
 
@@ -147,6 +148,15 @@ ClassificationTable::ClassificationTable(const ColourFunction& colour,
         entries_[i] = glm::vec4(glm::vec3(colour(v)), float(opacity(v)));
         opaque_prefix_[i + 1] = opaque_prefix_[i] + (entries_[i].w > 0.0f ? 1 : 0);
     }
+}
+
+void ClassificationTable::cover_opaque_of(const ClassificationTable& other) {
+    std::vector<int> prefix(kSize + 1, 0);
+    for (int i = 0; i < kSize; ++i) {
+        const bool opaque = opaque_prefix_[i + 1] > opaque_prefix_[i] || other.entries_[i].w > 0.0f;
+        prefix[i + 1] = prefix[i] + (opaque ? 1 : 0);
+    }
+    opaque_prefix_ = std::move(prefix);
 }
 
 ClassificationTable::ClassificationTable(const ColourMapSettings& colour, const OpacityMapSettings& opacity,

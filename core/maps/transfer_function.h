@@ -77,6 +77,10 @@ public:
         const int b = std::min(index(hi) + 2, kSize - 1);
         return opaque_prefix_[std::size_t(b) + 1] - opaque_prefix_[std::size_t(a)] == 0;
     }
+    // Counts `other`'s opaque entries as this table's for transparent_between (the entries
+    // themselves stay): the test then holds only where both tables are transparent. Both
+    // tables must be over the same range.
+    void cover_opaque_of(const ClassificationTable& other);
 
 private:
     float min_, scale_;

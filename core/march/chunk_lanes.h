@@ -10,6 +10,7 @@
 #include "core/march/lane_terms.h"
 #include "core/march/ray_march.h"
 #include "core/march/render_setup.h"
+#include "core/march/seed_blend_lanes.h"
 
 namespace vs {
 
@@ -59,7 +60,8 @@ inline void general_lanes(const RenderSetup& s, const RayState<float>& st, const
     alignas(64) float t[kMax], b[kMax], a[kMax];
     alignas(64) float cr[kMax], cg[kMax], cb[kMax], opacity[kMax], shade_of_segment[kMax];
     const Matte& m = s.matte;
-    if (m.active && in_seed_span) {
+    const bool matte_here = m.active && in_seed_span;
+    if (matte_here) {
         if (tables.preintegrated) {
             for (int j = 0; j < n; ++j) {
                 const int k = k0 + j;
@@ -68,13 +70,13 @@ inline void general_lanes(const RenderSetup& s, const RayState<float>& st, const
         } else {
             for (int j = 0; j < n; ++j) t[j] = st.midpoint(k0 + j);
         }
-        st.matte.weights(t, value, n, b);
+        if (!m.blends()) st.matte.weights(t, value, n, b);
     } else {
         for (int j = 0; j < n; ++j) b[j] = 0.0f;
     }
     // Without enhancement gamma = 1; without desaturation the colour is kept.
-    const float gamma0 = m.active && m.enhance ? float(m.mn) : 1.0f;
-    const float gamma1 = m.active && m.enhance ? float(m.mx - m.mn) : 0.0f;
+    float gamma0 = m.active && m.enhance ? float(m.mn) : 1.0f;
+    float gamma1 = m.active && m.enhance ? float(m.mx - m.mn) : 0.0f;
     if (tables.preintegrated) {
         const PreintegrationTable& p = tables.pairs;
         lanes::pair_rows(prev, value, p, p.equivalent, cr, cg, cb, opacity, n);
@@ -82,6 +84,12 @@ inline void general_lanes(const RenderSetup& s, const RayState<float>& st, const
         shade = shade_of_segment;
     } else {
         lanes::table_rows(value, s.table.raw(), s.table.index_min(), s.table.index_scale(), cr, cg, cb, opacity, n);
+    }
+    if (matte_here && m.blends()) {
+        // The seeds' own maps and the cut's floor: gamma(B, C) is folded into the opacity.
+        lanes::blend_seed_lanes(s, st, t, value, prev, tables.preintegrated, n, cr, cg, cb, opacity, b);
+        gamma0 = 1.0f;
+        gamma1 = 0.0f;
     }
     const AlphaCorrection& correction = *tables.interior_alpha;
     const bool grey = m.active && m.desaturate;

@@ -43,11 +43,17 @@ inline glm::vec3 march_fresh_lanes(const RenderSetup& s, const GradientVolume& g
             const glm::ivec3 b = skip->block_of((st.origin + st.dir * st.midpoint(int(i))) * inv_spacing);
             bool skippable = skip->transparent(b);
             float lo = 0.0f, hi = 0.0f;
-            if (skippable && pre) {
+            // A block the global maps hide may still show through a seed's own maps where the
+            // samples it would skip reach them.
+            const bool maps_here = skippable && st.maps_hi > st.maps_lo &&
+                                   st.touches_seed_maps(int(i), int(sample_after_block(st, *skip, b, i)));
+            if (skippable && (pre || maps_here)) {
                 skip->range(b, lo, hi);
-                if (front_pending) lo = std::min(lo, pending_lo), hi = std::max(hi, pending_hi);
-                else if (i > 0) lo = std::min(lo, prev), hi = std::max(hi, prev);
-                skippable = tables.transparent_between(s.table, lo, hi);
+                if (pre) {
+                    if (front_pending) lo = std::min(lo, pending_lo), hi = std::max(hi, pending_hi);
+                    else if (i > 0) lo = std::min(lo, prev), hi = std::max(hi, prev);
+                }
+                skippable = tables.transparent_between(visibility_table(s, maps_here), lo, hi);
             }
             if (skippable) {
                 i = sample_after_block(st, *skip, b, i);

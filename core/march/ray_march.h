@@ -24,12 +24,15 @@ struct RayState {
     T t_in, t_out, t_grid, step;   // see RayGeometry; step in world units
     T inv_dt0;
     int seed_lo = 0, seed_hi = 0;  // samples [seed_lo, seed_hi) may have B > 0
+    int maps_lo = 0, maps_hi = 0;  // samples [maps_lo, maps_hi) may see a seed's own maps
     MatteAlongRay matte;           // B there, for the float paths
     V3 colour{T(0)};
     T trans = T(1);
 
     // Whether samples [first, end) reach the seed span, where the matte must be evaluated.
     bool touches_seeds(int first, int end) const { return first < seed_hi && end > seed_lo; }
+    // Whether samples [first, end) reach where some seed's own maps apply.
+    bool touches_seed_maps(int first, int end) const { return first < maps_hi && end > maps_lo; }
 
     // Sample i's segment: its midpoint parameter and its length.
     T segment_start(int i) const { return std::max(t_in, t_grid + step * T(i)); }
@@ -64,20 +67,28 @@ RayState<T> begin_ray(const RenderSetup& s, const Ray& ray, const RayGeometry& g
         // span, and so every sample's path, as it was.
         const double near = double(g.t_in) - s.step, far = double(g.t_out) + s.step;
         if constexpr (std::is_same_v<T, float>) st.matte.reset(s.matte, ray);
-        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-        for (const Seed& seed : s.matte.seeds) {
+        const double inf = std::numeric_limits<double>::infinity();
+        double lo = inf, hi = -inf, maps_lo = inf, maps_hi = -inf;
+        for (std::size_t k = 0; k < s.matte.seeds.size(); ++k) {
+            const Seed& seed = s.matte.seeds[k];
             double a, b;
             if (!s.matte.support(ray, seed, a, b) || b < near || a > far) continue;
-            if constexpr (std::is_same_v<T, float>) st.matte.add(seed);
+            if constexpr (std::is_same_v<T, float>) st.matte.add(seed, int(k));
             lo = std::min(lo, std::max(a, near));
             hi = std::max(hi, std::min(b, far));
+            if (s.seed_maps.of(int(k))) {
+                maps_lo = std::min(maps_lo, std::max(a, near));
+                maps_hi = std::max(maps_hi, std::min(b, far));
+            }
         }
-        if (hi > lo) {
-            const double first = std::floor((lo - g.t_grid) / s.step) - 1.0;
-            const double last = std::ceil((hi - g.t_grid) / s.step) + 1.0;
-            st.seed_lo = int(std::clamp(first, 0.0, double(g.n)));
-            st.seed_hi = int(std::clamp(last, 0.0, double(g.n)));
-        }
+        // Sample indices of a parameter interval, one sample of margin each side.
+        auto samples_of = [&](double t0, double t1, int& first, int& end) {
+            if (!(t1 > t0)) return;
+            first = int(std::clamp(std::floor((t0 - g.t_grid) / s.step) - 1.0, 0.0, double(g.n)));
+            end = int(std::clamp(std::ceil((t1 - g.t_grid) / s.step) + 1.0, 0.0, double(g.n)));
+        };
+        samples_of(lo, hi, st.seed_lo, st.seed_hi);
+        samples_of(maps_lo, maps_hi, st.maps_lo, st.maps_hi);
     }
     return st;
 }
@@ -113,15 +124,49 @@ private:
 
 // Adds sample i with data value `value`, shade S and classification (rgb, opacity per dt0):
 // the reference path, one sample at a time (the float paths use chunk_lanes.h).
+// The matte's B and gamma at sample i, and the classification the seeds' own maps blend
+// `cls` into (core/README.md, "Seeds with their own maps"), exactly.
+template <class T>
+glm::vec<4, T> matte_sample(const RenderSetup& s, const RayState<T>& st, int i, T value, const glm::vec<4, T>& cls,
+                            T& b, T& gamma) {
+    const Matte& m = s.matte;
+    b = T(0);
+    if (!(i >= st.seed_lo && i < st.seed_hi)) {
+        gamma = m.gamma(T(0));
+        return cls;
+    }
+    if (!m.blends()) {
+        b = T(m.weight(st.position(i), value));
+        gamma = m.gamma(b);
+        return cls;
+    }
+    const glm::vec<3, T> p = st.position(i);
+    T c = T(0), sum = T(0), own = T(0), a_own = T(0);
+    glm::vec<3, T> ac_own(T(0));
+    for (std::size_t k = 0; k < m.seeds.size(); ++k) {
+        const auto w = m.seed_weight(m.seeds[k], p, value);
+        b = std::max(b, w.w);
+        c = std::max(c, w.beta - w.w);
+        sum += w.w;
+        const SeedClassification* maps = s.seed_maps.of(int(k));
+        if (!maps || !(w.w > T(0))) continue;
+        const T ak = T(maps->opacity(double(value)));
+        own += w.w;
+        a_own += w.w * ak;
+        ac_own += glm::vec<3, T>(maps->colour(double(value))) * (w.w * ak);
+    }
+    gamma = m.gamma(b, c);
+    return blend_seed_maps(cls, b, sum, own, a_own, ac_own);
+}
+
 template <class T>
 inline void composite_sample(const RenderSetup& s, RayState<T>& st, int i, T value, T shade,
-                             const glm::vec<4, T>& cls) {
-    if (!(cls.w > T(0))) return;  // gamma * 0 = 0: nothing the matte can do
+                             const glm::vec<4, T>& global) {
+    // gamma * 0 = 0: nothing the matte can do, unless a seed's own map lends opacity.
+    if (!(global.w > T(0)) && !(s.matte.active && s.matte.seed_maps)) return;
     T b = T(0), gamma = T(1);
-    if (s.matte.active) {
-        if (i >= st.seed_lo && i < st.seed_hi) b = T(s.matte.weight(st.position(i), value));
-        gamma = s.matte.gamma(b);
-    }
+    glm::vec<4, T> cls = global;
+    if (s.matte.active) cls = matte_sample(s, st, i, value, global, b, gamma);
     const T a = std::clamp(gamma * cls.w, T(0), T(1));
     if (!(a > T(0))) return;
     const T alpha = a >= T(1) ? T(1) : T(1) - std::pow(T(1) - a, st.exponent(i));

@@ -8,6 +8,7 @@
 #include "core/view/camera.h"
 #include "core/matte/matte.h"
 #include "core/scene/scene.h"
+#include "core/march/seed_maps.h"
 #include "core/march/shading.h"
 #include "core/maps/transfer_function.h"
 
@@ -29,6 +30,7 @@ struct RenderSetup {
     double ert;          // transmittance below which a composite may stop (0 = never)
     bool reference;
     bool preintegrated;  // sampling.preintegrated, never in the reference mode
+    SeedMaps seed_maps;  // the seeds' own maps (none when no seed has any)
 
     // The volume's rigid map between grid space (where everything here lives) and world space.
     const PhysicalSpace& space() const { return volume->physical_space(); }
@@ -39,6 +41,12 @@ struct RenderSetup {
         return r > 0 ? (glm::dot(p - box.centre(), camera.forward()) + r) / (2.0 * r) : 0.0;
     }
 };
+
+// The table whose transparency a sample's zero opacity is read from: the global one, or where
+// `seed_maps` (samples that may see a seed's own maps), the global one covering the seeds' maps.
+inline const ClassificationTable& visibility_table(const RenderSetup& s, bool seed_maps) {
+    return seed_maps && s.seed_maps.coverage ? *s.seed_maps.coverage : s.table;
+}
 
 // Builds the setup for `scene` over `volume`; the scene must have passed validate_scene.
 std::unique_ptr<RenderSetup> make_render_setup(const Scene& scene, VolumePtr volume);

@@ -13,6 +13,11 @@ Matte Matte::from_scene(const Scene& scene, double voxel_step) {
     m.seeds = scene.matte.seeds;
     m.cut = scene.cut.enabled;
     m.cut_normal = glm::normalize(scene.cut.normal);
+    for (Seed& seed : m.seeds) {
+        if (seed.cut_normal) seed.cut_normal = glm::normalize(*seed.cut_normal);
+        m.seed_maps = m.seed_maps || seed.opacity_map || seed.colour_map;
+    }
+    m.floor = scene.cut.floor.value_or(m.m0());
     m.r_cut = scene.cut.r_cut.value_or(2.0 * voxel_step);
     if (scene.cut.values) {
         m.selective = true;
@@ -24,12 +29,13 @@ Matte Matte::from_scene(const Scene& scene, double voxel_step) {
 
 bool Matte::support(const Ray& ray, const Seed& seed, double& t0, double& t1) const {
     if (!ray_sphere_interval(ray, seed.position, seed.radius, t0, t1)) return false;
-    if (!cut || selective || std::isinf(r_cut)) return true;
+    if (!cut || selective || std::isinf(r_cut) || removes()) return true;
     // The cut factor is 0 where delta = (p - s) . n <= -r_cut (or < 0 when r_cut is 0); delta
     // is affine along the ray.
     const double limit = -std::max(r_cut, 0.0);
-    const double d0 = glm::dot(ray.origin - seed.position, cut_normal);
-    const double rate = glm::dot(ray.dir, cut_normal);
+    const glm::dvec3& n = normal_of(seed);
+    const double d0 = glm::dot(ray.origin - seed.position, n);
+    const double rate = glm::dot(ray.dir, n);
     if (rate == 0.0) return d0 >= limit;
     const double t_plane = (limit - d0) / rate;
     if (rate > 0.0)
@@ -43,26 +49,30 @@ void MatteAlongRay::reset(const Matte& m, const Ray& ray) {
     matte_ = &m;
     ray_ = ray;
     count_ = 0;
+    extra_.clear();
     overflow_ = false;
     cut_zero_ = !(m.r_cut > 0.0);
     inv_rcut2_ = m.r_cut > 0.0 ? float(1.0 / (m.r_cut * m.r_cut)) : 0.0f;
 }
 
-void MatteAlongRay::add(const Seed& seed) {
+void MatteAlongRay::add(const Seed& seed, int index) {
     if (count_ == kInline) {
         overflow_ = true;
-        return;
+        // The general blend reads every seed's own weight, so it keeps them all.
+        if (!matte_->blends()) return;
     }
     const glm::dvec3 oc = ray_.origin - seed.position;
     const double t_closest = -glm::dot(oc, ray_.dir);
     const double h2 = std::max(glm::dot(oc, oc) - t_closest * t_closest, 0.0);
-    Term& term = terms_[std::size_t(count_++)];
+    Term& term = count_ < kInline ? terms_[std::size_t(count_++)] : extra_.emplace_back();
+    term.seed = index;
     term.t_closest = float(t_closest);
     term.h2 = float(h2);
     term.whole = std::isinf(seed.radius);
     term.inv_r2 = term.whole ? 0.0f : float(1.0 / (seed.radius * seed.radius));
-    term.delta0 = float(glm::dot(oc, matte_->cut_normal));
-    term.delta_rate = float(glm::dot(ray_.dir, matte_->cut_normal));
+    const glm::dvec3& n = matte_->normal_of(seed);
+    term.delta0 = float(glm::dot(oc, n));
+    term.delta_rate = float(glm::dot(ray_.dir, n));
 }
 
 namespace {
@@ -102,7 +112,35 @@ void sphere_weights(const float* __restrict t, int n, float t_closest, float h2,
     }
 }
 
+// One seed's beta_k and w_k = beta_k cut_k at n samples, stored (seed_weights max-es w_k into B
+// instead; the general blend needs each seed's own).
+void seed_term_lanes(const float* __restrict t, const float* __restrict v, int n, float t_closest, float h2,
+                     float inv_r2, bool whole, float delta0, float delta_rate, bool cut, bool selective, float lo,
+                     float hi, bool cut_zero, float inv_rcut2, float* __restrict beta, float* __restrict w) {
+    const float inv_r2_used = whole ? 0.0f : inv_r2;
+    const float cut_kept = cut_zero ? 0.0f : 1.0f;
+    const float cut_on = cut ? 1.0f : 0.0f, cut_selective = selective ? 1.0f : 0.0f;
+    for (int j = 0; j < n; ++j) {
+        const float dt = t[j] - t_closest;
+        const float bj = seed_falloff_sq((dt * dt + h2) * inv_r2_used);
+        const float delta = delta0 + delta_rate * t[j];
+        const float kept = seed_falloff_sq(delta * delta * inv_rcut2) * cut_kept;
+        const float in_range = (v[j] >= lo ? 1.0f : 0.0f) * (v[j] <= hi ? 1.0f : 0.0f);
+        const float cut_here = cut_on * (in_range * cut_selective + (1.0f - cut_selective));
+        const float applies = cut_here * (delta < 0.0f ? 1.0f : 0.0f);
+        beta[j] = bj;
+        w[j] = bj * (kept * applies + (1.0f - applies));
+    }
+}
+
 }  // namespace
+
+void MatteAlongRay::seed_terms(int k, const float* t, const float* v, int n, float* beta, float* w) const {
+    const Term& term = this->term(k);
+    const Matte& m = *matte_;
+    seed_term_lanes(t, v, n, term.t_closest, term.h2, term.inv_r2, term.whole, term.delta0, term.delta_rate, m.cut,
+                    m.selective, float(m.cut_lo), float(m.cut_hi), cut_zero_, inv_rcut2_, beta, w);
+}
 
 void MatteAlongRay::weights(const float* t, const float* v, int n, float* b) const {
     if (overflow_) {

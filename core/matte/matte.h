@@ -56,45 +56,93 @@ struct Matte {
     double mn = 1.0, mx = 1.0;
     std::vector<Seed> seeds;
     bool cut = false;
-    glm::dvec3 cut_normal{0, 1, 0};  // unit, away from the viewer
+    // The cut plane normal of seeds without their own (unit, away from the viewer); a seed's own
+    // cut_normal, when it has one, is unit too (from_scene normalises it).
+    glm::dvec3 cut_normal{0, 1, 0};
     double r_cut = 2.0;
     bool selective = false;
     double cut_lo = 0, cut_hi = 0;
+    // What gamma falls to in front of a seed's plane, deep inside its sphere: f in
+    // core/README.md, "Cuts that remove". Equal to m0() it changes nothing (the paper).
+    double floor = 1.0;
+    // Some seed has its own opacity or colour map (core/README.md, "Seeds with their own maps").
+    bool seed_maps = false;
 
     static Matte from_scene(const Scene& scene, double voxel_step);
+
+    // The plane normal seed s cuts with.
+    const glm::dvec3& normal_of(const Seed& s) const { return s.cut_normal ? *s.cut_normal : cut_normal; }
+    // gamma's ends: m0 where B = 0, m1 where B = 1 (1 and 1 without enhancement).
+    double m0() const { return enhance ? mn : 1.0; }
+    double m1() const { return enhance ? mx : 1.0; }
+    // The cut lowers gamma in front of the planes toward a floor other than m0: C matters.
+    bool removes() const { return cut && floor != m0(); }
+    // Samples need more than B: C, or the seeds' own maps (the general blend, not gamma(B)).
+    bool blends() const { return seed_maps || removes(); }
 
     // B(p) = max_k beta(|p - s_k|, r_k) cut_k(p), exactly (cos); `value` is V for the
     // selective cut. The float paths use MatteAlongRay instead.
     template <class T>
     T weight(const glm::vec<3, T>& p, T value) const {
         T best = T(0);
-        const bool cut_here = cuts(value);
-        for (const Seed& s : seeds) {
-            const glm::vec<3, T> d = p - glm::vec<3, T>(s.position);
-            T b = seed_falloff(glm::length(d), T(s.radius));
-            if (b > T(0) && cut_here) {
-                const T delta = glm::dot(d, glm::vec<3, T>(cut_normal));
-                if (delta < T(0)) b *= seed_falloff(-delta, T(r_cut));
-            }
-            best = std::max(best, b);
-        }
+        for (const Seed& s : seeds) best = std::max(best, seed_weight(s, p, value).w);
         return best;
+    }
+    // One seed's beta_k (its sphere's falloff) and w_k = beta_k cut_k at p, exactly.
+    template <class T>
+    struct SeedWeight {
+        T beta, w;
+    };
+    template <class T>
+    SeedWeight<T> seed_weight(const Seed& s, const glm::vec<3, T>& p, T value) const {
+        const glm::vec<3, T> d = p - glm::vec<3, T>(s.position);
+        const T b = seed_falloff(glm::length(d), T(s.radius));
+        T w = b;
+        if (b > T(0) && cuts(value)) {
+            const T delta = glm::dot(d, glm::vec<3, T>(normal_of(s)));
+            if (delta < T(0)) w *= seed_falloff(-delta, T(r_cut));
+        }
+        return {b, w};
     }
     // Whether the cut applies to a sample of this value.
     template <class T>
     bool cuts(T value) const {
         return cut && (!selective || (value >= T(cut_lo) && value <= T(cut_hi)));
     }
-    // The parameter interval [t0, t1] along a ray outside which this seed's factor of B is 0:
-    // its sphere, and with a cut that applies to every value, only the part no further than
-    // r_cut in front of the cut plane. False when the seed cannot touch the ray.
+    // The parameter interval [t0, t1] along a ray outside which this seed changes nothing: its
+    // sphere, and with a cut that applies to every value and does not remove (floor = m0), only
+    // the part no further than r_cut in front of the cut plane (further in front w_k = 0, and C,
+    // which is not 0 there, is multiplied by f - m0 = 0). False when the seed cannot touch the ray.
     bool support(const Ray& ray, const Seed& seed, double& t0, double& t1) const;
 
     template <class T>
     T gamma(T b) const {
         return enhance ? T(mn) + T(mx - mn) * b : T(1);
     }
+    // gamma = base + (m1 - base) B with base = m0 + (f - m0) C; gamma(b) where C = 0.
+    template <class T>
+    T gamma(T b, T c) const {
+        const T base = T(m0()) + T(floor - m0()) * c;
+        return base + (T(m1()) - base) * b;
+    }
 };
+
+// The classification a sample takes before the matte scales it (core/README.md, "Seeds with their
+// own maps"): `global` (rgb, opacity) blended by B with the seeds' own maps, given S = sum_k w_k,
+// and over the seeds with their own maps only, s_own = sum w_k, a_own = sum w_k a_k and
+// ac_own = sum w_k a_k c_k (seeds on the global maps take a_g and c_g). The colour is
+// opacity-weighted, so a transparent map lends no colour; outside every seed (S = 0) it is `global`.
+template <class T>
+glm::vec<4, T> blend_seed_maps(const glm::vec<4, T>& global, T b, T s, T s_own, T a_own,
+                               const glm::vec<3, T>& ac_own) {
+    if (!(s > T(0))) return global;
+    const T ag = global.w;
+    const glm::vec<3, T> cg(global);
+    const T rest = std::max(s - s_own, T(0));  // the global maps' share of the seeds
+    const T a = (T(1) - b) * ag + b * (a_own + rest * ag) / s;
+    const glm::vec<3, T> ac = cg * ((T(1) - b) * ag) + (ac_own + cg * (rest * ag)) * (b / s);
+    return {a > T(0) ? ac / a : cg, a};
+}
 
 // B along one ray in float, for the seeds whose support meets it. Along the ray the squared
 // distance to a seed is (t - t_c)^2 + h^2 (t_c the closest approach, h^2 its squared distance,
@@ -105,7 +153,8 @@ class MatteAlongRay {
 public:
     static constexpr int kInline = 4;
     void reset(const Matte& m, const Ray& ray);
-    void add(const Seed& seed);
+    // Adds seed number `index` of the matte (its own maps are looked up by that number).
+    void add(const Seed& seed, int index = -1);
     [[gnu::always_inline]] float weight(float t, float value) const {
         if (overflow_) return float(matte_->weight(ray_.origin + ray_.dir * double(t), double(value)));
         const bool cut_here = matte_->cuts(value);
@@ -127,15 +176,25 @@ public:
     // per seed over the samples (see seed_weights).
     void weights(const float* t, const float* v, int n, float* b) const;
 
+    // Every seed added, one by one, for the general blend (Matte::blends): how many, which seed
+    // of the matte each is, and its beta_k and w_k at n samples (t[], v[]) into beta[] and w[].
+    // Unlike weight(), no seed falls back to the exact B: past kInline they are kept here too.
+    int seed_count() const { return count_ + int(extra_.size()); }
+    int seed_index(int k) const { return term(k).seed; }
+    void seed_terms(int k, const float* t, const float* v, int n, float* beta, float* w) const;
+
 private:
     struct Term {
         float t_closest, h2, inv_r2;
         bool whole;                 // r = inf: beta = 1
         float delta0, delta_rate;   // (p(t) - s) . n = delta0 + delta_rate t
+        int seed;                   // its index in the matte's seeds
     };
+    const Term& term(int k) const { return k < count_ ? terms_[std::size_t(k)] : extra_[std::size_t(k - count_)]; }
     const Matte* matte_ = nullptr;
     Ray ray_;
     std::array<Term, kInline> terms_{};
+    std::vector<Term> extra_;  // seeds past kInline, kept only when the matte blends
     int count_ = 0;
     bool overflow_ = false;
     bool cut_zero_ = false;  // r_cut = 0: the front half-space is cut completely

@@ -17,11 +17,14 @@ namespace vs {
 // (gamma multiplies a zero opacity); for a chunk not sampled the range is the conservative one.
 // Pre-integrated, its first segment starts at the value before it, which lies in
 // [front_lo, front_hi], so the range tested includes that.
-inline bool transparent(const Frame& f, const ChunkEntry& chunk, float front_lo, float front_hi) {
+// Where the chunk reaches a seed's own maps (`seed_maps`), the test is theirs and the global
+// map's together (SeedMaps::coverage): a chunk the global maps hide is sampled once a seed's map
+// shows it.
+inline bool transparent(const Frame& f, const ChunkEntry& chunk, float front_lo, float front_hi, bool seed_maps) {
     const SampleCache& cache = f.caches.samples;
     float lo = cache.decode(chunk.min), hi = cache.decode(chunk.max);
     if (f.tables->preintegrated) lo = std::min(lo, front_lo), hi = std::max(hi, front_hi);
-    return f.tables->transparent_between(f.setup->table, lo, hi);
+    return f.tables->transparent_between(visibility_table(*f.setup, seed_maps), lo, hi);
 }
 
 // The B = 0 composite of the sampled plain chunk `e` of n samples: the stored one, or built
@@ -103,7 +106,7 @@ public:
             k.n = int(k.end - c0);
             enter(k);
             if (!cache.entry(ray_.r, c).sampled()) {
-                if (transparent(ray_.f, cache.entry(ray_.r, c), front_lo_, front_hi_)) {
+                if (transparent(ray_.f, cache.entry(ray_.r, c), front_lo_, front_hi_, seed_maps(k))) {
                     next_front(k);
                     continue;
                 }
@@ -177,6 +180,11 @@ private:
             front_lo_ = cache.decode(cache.entry(r, 0).min), front_hi_ = cache.decode(cache.entry(r, 0).max);
     }
 
+    // Whether chunk k reaches where a seed's own maps apply (its transparency is then theirs too).
+    [[gnu::always_inline]] bool seed_maps(const Chunk& k) const {
+        return ray_.st.touches_seed_maps(int(k.c0), int(k.end));
+    }
+
     // Samples n positions and quantises them into ray_.taken.
     [[gnu::always_inline]] void take(const float* qx, const float* qy, const float* qz, const float* d, int n) {
         alignas(64) float value[kChunk], shade[kChunk];
@@ -199,7 +207,8 @@ private:
     [[gnu::always_inline]] bool keep_range(const Chunk& k) {
         const SampleCache::QuantisedChunk& taken = ray_.taken;
         if (ray_.tables.preintegrated ||
-            !transparent(ray_.f, ChunkEntry{ChunkPool::kNone, taken.min, taken.max}, front_lo_, front_hi_))
+            !transparent(ray_.f, ChunkEntry{ChunkPool::kNone, taken.min, taken.max}, front_lo_, front_hi_,
+                         seed_maps(k)))
             return false;
         ray_.cache.keep_range_only(ray_.r, k.c, taken);
         return true;
@@ -255,7 +264,7 @@ private:
         const ChunkEntry& e = cache.entry(ray_.r, k.c);
         const bool in_seed_span = ray_.st.touches_seeds(int(k.c0), int(k.end));
         const bool plain = k.c0 > 0 && int(k.end) <= last_ && !in_seed_span;
-        auto clear = [&]() { return transparent(ray_.f, e, front_lo_, front_hi_); };
+        auto clear = [&]() { return transparent(ray_.f, e, front_lo_, front_hi_, seed_maps(k)); };
         if (plain) {
             auto before = [&](float& shade) { return front(k, shade); };
             acc_.apply(plain_chunk<Sample>(ray_.f, e, k.n, reuse_, keep_, clear, before, ray_.lanes, visited_));
