@@ -73,12 +73,28 @@ Scene reference_of(Scene s) {
     return s;
 }
 
+// The scene without the new keys: no seed maps, the paper's floor, the cut's own normal.
+Scene without_new_keys(Scene s) {
+    for (Seed& seed : s.matte.seeds) seed.opacity_map.reset(), seed.colour_map.reset(), seed.cut_normal.reset();
+    s.cut.floor.reset();
+    s.cut.facing = CutFacing::normal;
+    return s;
+}
+
+// The keys must matter in the image for the paths' agreement to mean anything.
+void expect_new_keys_matter(const Scene& s) {
+    const Image with = testing::uncached_image(s, testing::small_head());
+    const Image without = testing::uncached_image(without_new_keys(s), testing::small_head());
+    EXPECT_GT(compare_images(with, without).max_abs, 0.05);
+}
+
 class SeedMapsPaths : public ::testing::TestWithParam<Variant> {};
 
 // The fresh float path against the reference: the bound core/README.md states for the head
 // scene (RMSE 1/255), here with the seeds' blend, floor and planes.
 TEST_P(SeedMapsPaths, FreshIsWithinTheReferenceBound) {
     const Scene s = seeded_head(GetParam());
+    expect_new_keys_matter(s);
     const Image fresh = testing::uncached_image(s, testing::small_head());
     const Image reference = render_once(reference_of(s), testing::small_head()).image;
     EXPECT_LT(compare_images(fresh, reference).rmse, 1.0 / 255);
@@ -88,6 +104,7 @@ TEST_P(SeedMapsPaths, FreshIsWithinTheReferenceBound) {
 // 16-bit cache's bound, 1/255 max abs).
 TEST_P(SeedMapsPaths, FillAndRecompositeEqualFresh) {
     const Scene s = seeded_head(GetParam());
+    expect_new_keys_matter(s);
     const RenderResult fill = render_once(s, testing::small_head());
     ASSERT_EQ(fill.stats.path, RenderPath::fresh);
     EXPECT_LT(compare_images(fill.image, testing::uncached_image(s, testing::small_head())).max_abs, 1.0 / 255);
@@ -103,6 +120,7 @@ TEST_P(SeedMapsPaths, FillAndRecompositeEqualFresh) {
 // and within the cache's bound of a fresh render.
 TEST_P(SeedMapsPaths, ASeedMapEditIsAnOverlayOfItsPixels) {
     const Scene s = seeded_head(GetParam());
+    expect_new_keys_matter(s);
     Scene edited = s;
     auto& points = edited.matte.seeds[2].opacity_map->explicit_points();
     points = {{1500, 0}, {2400, 0.3}};
@@ -116,6 +134,7 @@ TEST_P(SeedMapsPaths, ASeedMapEditIsAnOverlayOfItsPixels) {
 
 // The last progressive level equals a non-progressive render exactly, cached and not.
 TEST_P(SeedMapsPaths, TheLastProgressiveLevelIsTheRender) {
+    expect_new_keys_matter(seeded_head(GetParam()));
     for (const bool cache : {false, true}) {
         Scene s = seeded_head(GetParam());
         s.render.cache = cache;
