@@ -10,6 +10,8 @@
 #include "ui/frame_slider.h"
 #include "ui/info_pane.h"
 #include "ui/panes.h"
+#include "ui/session/cut_edits.h"
+#include "ui/session/value_format.h"
 #include "ui/widgets.h"
 
 namespace vs::ui {
@@ -53,27 +55,55 @@ bool seed_controls(Scene& s, const Volume& v, SeedTool& tool, PaneRects& rects) 
     return changed;
 }
 
-bool cut_controls(Scene& s, const Volume& v) {
+bool cut_controls(Scene& s, const Volume& v, PaneRects& rects) {
     CutSettings& c = s.cut;
-    bool changed = checkbox("Cut Away", c.enabled, "Cut away the data in front of the slice plane through each seed (C).");
+    bool on = c.enabled;
+    bool changed = checkbox("Cut Away", on, "Open each seed's sphere toward the viewer: take away what lies in front of a "
+                            "plane through the seed (C; scene keys cut.*).") && set_cut_enabled(s, on);
+    record_rect(rects, "cut_enabled");
+    // What the front falls to: nothing (cut.floor 0), or the matte's mn, the paper's virtual cut.
+    const char* removal = !c.floor ? "fade to mn (paper)" : (*c.floor == 0.0 ? "remove" : "fade to floor");
+    if (ImGui::BeginCombo("removal", removal)) {
+        if (ImGui::Selectable("remove", c.floor == 0.0)) c.floor = 0.0, changed = true;
+        if (ImGui::Selectable("fade to mn (paper)", !c.floor)) c.floor.reset(), changed = true;
+        ImGui::EndCombo();
+    }
+    record_rect(rects, "cut_removal");
+    tooltip("remove: what lies in front of a seed's plane, inside its sphere, is taken away (cut.floor 0). fade to mn: "
+            "it falls back to the opacity scale mn, de-emphasised but still there: the paper's virtual cut "
+            "(cut.floor null).");
+    constexpr const char* kFacing[] = {"slicer plane", "facing the viewer"};  // in CutFacing order
+    static_assert(int(CutFacing::normal) == 0 && int(CutFacing::viewer) == 1);
+    int facing = int(c.facing);
+    if (ImGui::Combo("plane", &facing, kFacing, 2)) {
+        c.facing = CutFacing(facing);
+        changed = true;
+    }
+    record_rect(rects, "cut_plane");
+    tooltip("facing the viewer: every seed's plane faces the camera, so the cut opens toward you from any side "
+            "(cut.facing viewer). slicer plane: the selected seed cuts along the slicer's plane, and takes it again "
+            "when the slicer turns; each seed keeps the plane it was given (matte.seeds[k].cut_normal).");
     double r_cut = c.r_cut.value_or(2.0 * v.voxel_step());
-    if (slider("r_cut", r_cut, 0.0, 20.0 * v.voxel_step(), "Width of the smooth cut edge (world units).", "%.2f")) {
+    if (slider("edge width", r_cut, 0.0, 20.0 * v.voxel_step(), "Width of the cut's soft edge in front of the plane, "
+               "in world units (0: a sharp edge; cut.r_cut).", "%.2f")) {
         c.r_cut = r_cut;
         changed = true;
     }
     bool selective = c.values.has_value();
     const ValueRange range = v.range();
-    if (checkbox("Selective cut", selective, "Cut only samples whose value lies in the range below (e.g. skin, "
-                 "not bone).")) {
+    if (checkbox("Only values in [lo, hi]", selective, "Cut only samples whose value lies in the range below (e.g. "
+                 "skin, not bone; cut.values).")) {
         c.values = selective ? std::optional<std::array<double, 2>>({range.min, range.min + 0.5 * range.span()})
                              : std::nullopt;
         changed = true;
     }
     if (c.values) {
+        const ValueFormat format = value_format(v);
         float lo = float((*c.values)[0]), hi = float((*c.values)[1]);
         const float speed = std::max(range.span() / 500.0f, 1e-6f);
-        if (ImGui::DragFloatRange2("values", &lo, &hi, speed, range.min, range.max, "%.0f", "%.0f")) {
-            c.values = std::array<double, 2>{lo, std::max(lo, hi)};
+        if (ImGui::DragFloatRange2("lo, hi", &lo, &hi, speed, range.min, range.max, format.printf.c_str(),
+                                   format.printf.c_str())) {
+            c.values = std::array<double, 2>{format.round(lo), format.round(std::max(lo, hi))};
             changed = true;
         }
         tooltip("Data values [lo, hi] the cut applies to.");
@@ -167,7 +197,7 @@ bool controls_pane(EditedScene& st, SeedTool& seeds, ViewToggles& view, FileSess
     ImGui::PushItemWidth(-6.0f * ImGui::GetFontSize());
     frame_slider(st, files, rects);  // 4-D files only
     if (ImGui::CollapsingHeader("Seeds and matte", ImGuiTreeNodeFlags_DefaultOpen)) changed |= seed_controls(st.scene, *st.volume, seeds, rects);
-    if (ImGui::CollapsingHeader("Cut-away", ImGuiTreeNodeFlags_DefaultOpen)) changed |= cut_controls(st.scene, *st.volume);
+    if (ImGui::CollapsingHeader("Cut-away", ImGuiTreeNodeFlags_DefaultOpen)) changed |= cut_controls(st.scene, *st.volume, rects);
     if (ImGui::CollapsingHeader("Seed list", ImGuiTreeNodeFlags_DefaultOpen)) changed |= seed_list(st.scene, seeds);
     if (ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) changed |= render_controls(st.scene, view);
     // Open by default: with it the pane is full at 1280 x 800 rather than half empty.

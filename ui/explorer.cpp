@@ -13,6 +13,7 @@
 #include "ui/panes.h"
 #include "ui/splitter.h"
 #include "ui/session/config_folder.h"
+#include "ui/session/cut_edits.h"
 #include "ui/session/recent_files.h"
 #include "ui/session/scene_edits.h"
 #include "ui/session/seed_edits.h"
@@ -78,14 +79,18 @@ void Explorer::publish() {
     state.render.stale = false;
 }
 
+// In "slicer plane" mode the selected seed takes the slicer's normal when the user turns the
+// slicer, turns the cut on, chooses the mode or plants the seed; not when a scene opens, another
+// seed is selected or an undo restores a plane, so each seed keeps the plane it was given.
 void Explorer::sync_cut_normal() {
+    if (!state.slicer.placed) return;  // the slicer is re-placed on its next frame
     Scene& s = state.scene;
-    if (!s.cut.enabled || !state.slicer.placed) return;
-    const glm::dvec3 n = cut_normal_for(s, state.slicer.plane);
-    if (glm::length(n - s.cut.normal) > 1e-9) {
-        s.cut.normal = n;
-        state.edit();
-    }
+    CutSync now{s.cut.enabled, s.cut.facing, state.slicer.plane.normal, s.matte.seeds.size()};
+    const std::optional<CutSync> before = std::exchange(cut_sync_, now);
+    if (!before || restored_ || !s.cut.enabled) return;
+    const bool planted = now.seeds > before->seeds;
+    now.seeds = before->seeds;
+    if ((planted || !(now == *before)) && give_slicer_normal(s, state.seeds, state.slicer.plane)) state.edit();
 }
 
 bool Explorer::idle(double now) const {
@@ -111,10 +116,7 @@ void Explorer::shortcuts() {
     if (ctrl || !state.volume) return;
     if (!io.KeyShift && pressed(GLFW_KEY_R)) reset_to_opened_view(state, state.slicer);
     standard_view_keys(state, state.slicer);
-    if (pressed(GLFW_KEY_C)) {
-        state.scene.cut.enabled = !state.scene.cut.enabled;
-        state.edit();
-    }
+    if (pressed(GLFW_KEY_C) && set_cut_enabled(state.scene, !state.scene.cut.enabled)) state.edit();
     if (pressed(GLFW_KEY_F)) state.view.frame_seed_requested = true;
     if (pressed(GLFW_KEY_P)) state.view.show_slice_plane = !state.view.show_slice_plane;
     if (pressed(GLFW_KEY_DELETE) && delete_seed(state.scene, state.seeds, state.seeds.selected)) state.edit();

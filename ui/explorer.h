@@ -106,6 +106,15 @@ private:
     double mapped_file_checked_ = 0.0;   // when check_mapped_file last looked (seconds)
     std::string mapped_file_warning_;     // what it last said, so it is said once
     bool restored_ = false;       // this frame's edit is an undo or redo, not a new entry
+    // What sync_cut_normal saw last; reset when a scene opens.
+    struct CutSync {
+        bool enabled = false;
+        CutFacing facing = CutFacing::normal;
+        glm::dvec3 slicer_normal{0.0};
+        std::size_t seeds = 0;
+        bool operator==(const CutSync&) const = default;
+    };
+    std::optional<CutSync> cut_sync_;
     bool save_as_shown_ = false;  // the Save As dialog was on screen this frame
 };
 

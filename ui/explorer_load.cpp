@@ -128,6 +128,7 @@ void Explorer::take_opened_scene(VolumeLoadJob& job, const LoadPurpose& purpose)
     state.opened_camera = state.scene.camera;
     state.seeds = seed_tool_for(state.scene, *state.volume);
     state.slicer = SlicerState{};
+    cut_sync_.reset();
     if (scene_file)
         if (const auto view = load_session_view(scene_file->path)) {
             select_seed(state.scene, state.seeds, view->selected);

@@ -40,7 +40,8 @@ void toolbar(RenderStatus& st, ViewToggles& view) {
             " ctrl-drag: slide the selected seed over the surface.\nF frames the selected seed, R resets the view;"
             " shift+A/P/L/R/S/I: standard views.  F1: all keys.");
     ImGui::SameLine();
-    checkbox("Plane", view.show_slice_plane, "Draw the slicer's plane in the render view (P).");
+    checkbox("Plane", view.show_slice_plane, "Draw the slicer's plane in the render view, or with the cut on the "
+             "plane the selected seed cuts with, in red (P).");
     if (st.stale && !st.live) {
         ImGui::SameLine();
         ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "edited: press Render");
@@ -158,7 +159,12 @@ bool render_view(EditedScene& st, SeedTool& seeds, SlicerState& slicer, ViewTogg
             changed = true;
         }
     }
-    if (toggles.show_slice_plane && slicer.placed) draw_slice_plane(draw, s, *st.volume, slicer.plane, min, size);
+    // With the cut on, the plane shown is the one the selected seed cuts with, else the slicer's.
+    const Seed* cutting = s.cut.enabled ? selected_seed(s, seeds) : nullptr;
+    if (toggles.show_slice_plane && cutting)
+        draw_seed_cut_plane(draw, s, *st.volume, *cutting, min, size);
+    else if (toggles.show_slice_plane && slicer.placed)
+        draw_slice_plane(draw, s, *st.volume, slicer.plane, min, size);
     draw_seeds(draw, s, *st.volume, seeds.selected, min, size);
     {
         const Camera view(s.camera, s.image.width, s.image.height, box);

@@ -13,11 +13,6 @@
 
 namespace vs::ui {
 
-glm::dvec3 cut_normal_for(const Scene& scene, const SlicePlane& plane) {
-    const glm::dvec3 forward = -scene.camera.eye_dir;
-    return glm::dot(plane.normal, forward) >= 0.0 ? plane.normal : -plane.normal;
-}
-
 void frame_seed(Scene& scene, const Seed& seed) {
     scene.camera.target = seed.position;
     if (!std::isfinite(seed.radius) || seed.radius <= 0.0) return;

@@ -1,5 +1,6 @@
-// Edits the explorer makes to a scene on the user's behalf: the cut normal and
-// the scene a newly opened volume starts with (seed edits: ui/session/seed_edits.h). No ImGui or GL here.
+// Edits the explorer makes to a scene on the user's behalf: framing a seed and the scene a newly
+// opened volume starts with (seed edits: ui/session/seed_edits.h; the cut: ui/session/cut_edits.h).
+// No ImGui or GL here.
 #pragma once
 
 #include <string>
@@ -11,9 +12,6 @@
 #include "core/view/slice.h"
 
 namespace vs::ui {
-
-// The slice plane's normal turned away from the scene's viewer (dot with camera forward >= 0).
-glm::dvec3 cut_normal_for(const Scene& scene, const SlicePlane& plane);
 
 // Centres the camera on `seed` without turning it; a finite seed fills about 70% of the view
 // height (an orthographic height, or a perspective distance, of three radii).
