@@ -79,6 +79,25 @@ TEST(ExplorerCut, CTakesAwayWhatLiesInFrontOfTheSeedOnAPlaneFacingTheViewer) {
     EXPECT_GT(reddened_pixels(cut_image, with_plane, rect), 300) << "no cut plane drawn";
 }
 
+TEST(ExplorerCut, TurningTheCutOnIsOneStepThatUndoes) {
+    const std::string dir = test_folder("cut_undo");
+    write_cut_scene(dir + "/cut.vseeds.json");
+    const json events = {{{"type", "wait_idle"}}, kPark, key("C"), kSettle, {{"type", "wait_idle"}},
+                         {{"type", "state"}, {"path", dir + "/on.json"}},
+                         {{"type", "key"}, {"key", "Z"}, {"ctrl", true}}, kSettle, {{"type", "wait_idle"}}};
+    const ExplorerRun r = run_explorer(dir, {dir + "/cut.vseeds.json"}, events);
+    ASSERT_EQ(r.exit_code, 0) << r.log;
+    std::ifstream on_file(dir + "/on.json");
+    const json on = json::parse(on_file, nullptr, false);
+    ASSERT_FALSE(on.is_discarded());
+    EXPECT_EQ(on["scene"]["cut"]["floor"], 0.0);
+    EXPECT_EQ(on["scene"]["cut"]["facing"], "viewer");
+    const json& cut = r.state["scene"]["cut"];
+    EXPECT_FALSE(cut["enabled"].get<bool>());
+    EXPECT_TRUE(cut["floor"].is_null()) << "the undo restores the cut as it was: " << cut;
+    EXPECT_EQ(cut["facing"], "normal");
+}
+
 TEST(ExplorerCut, SlicerPlaneGivesTheSelectedSeedTheSlicersNormalAndEachSeedKeepsItsOwn) {
     const std::string dir = test_folder("cut_slicer_plane");
     write_small_scene(dir + "/small.vseeds.json");
