@@ -4,35 +4,16 @@
 #include <functional>
 
 #include "core/matte/matte.h"
-#include "test_support.h"
+#include "matte_slab.h"
 
 namespace vs {
 namespace {
 
-// A uniform block 32 x 64 x 32 seen along +y, one world unit per pixel, ambient only: a pixel
-// reads 1 - T with T = exp(sum ln(1 - clamp(gamma a0)) dt / dt0).
-constexpr double kA0 = 0.05;
-const glm::dvec3 kSeed(16, 31.5, 15);  // on the ray of pixel (16, 16)
-
-const VolumePtr& slab() {
-    static const VolumePtr slab = make_uniform_phantom({32, 64, 32}, 1.0f);
-    return slab;
-}
-
-// A scene for slab().
-Scene matte_scene(bool cache) {
-    Scene s = testing::ambient_scene(32, 32);
-    s.camera.eye_dir = {0, -1, 0};
-    s.camera.up = {0, 0, 1};
-    s.camera.height = 32.0;
-    s.opacity_map = testing::constant_opacity(kA0);
-    s.matte.enabled = true;
-    s.matte.mn = 0.2;
-    s.matte.mx = 1.6;
-    s.matte.seeds = {{kSeed, 10.0}};
-    s.render.cache = cache;
-    return s;
-}
+// The slab (matte_slab.h): a pixel reads 1 - T with T = exp(sum ln(1 - clamp(gamma a0)) dt / dt0).
+constexpr double kA0 = testing::kSlabA0;
+const glm::dvec3 kSeed = testing::kSlabSeed;
+using testing::slab;
+Scene matte_scene(bool cache) { return testing::slab_matte_scene(cache); }
 
 // 1 - T along the ray of pixel (px, py) for the matte weight b(p), integrated finely.
 double line_integral(int px, int py, const std::function<double(glm::dvec3)>& gamma) {

@@ -5,34 +5,19 @@
 #include <functional>
 
 #include "core/matte/matte.h"
-#include "test_support.h"
+#include "matte_slab.h"
 
 namespace vs {
 namespace {
 
-// As matte_test.cpp: a uniform block 32 x 64 x 32 (value 1) seen along +y, one world unit per
-// pixel, ambient only, background black, so a pixel is the composite of the classification
-// along its ray.
-constexpr double kA0 = 0.05, kA1 = 0.2;
-const glm::dvec3 kSeed(16, 31.5, 15);  // on the ray of pixel (16, 16)
+// The slab of matte_slab.h; path 0: fresh without the cache, 1: the cache's fill, 2: the reference mode.
+constexpr double kA0 = testing::kSlabA0, kA1 = 0.2;
+const glm::dvec3 kSeed = testing::kSlabSeed;
 constexpr double kR = 10.0;
-
-const VolumePtr& slab() {
-    static const VolumePtr slab = make_uniform_phantom({32, 64, 32}, 1.0f);
-    return slab;
-}
+using testing::slab;
 
 Scene base_scene(int path) {
-    Scene s = testing::ambient_scene(32, 32);
-    s.camera.eye_dir = {0, -1, 0};
-    s.camera.up = {0, 0, 1};
-    s.camera.height = 32.0;
-    s.opacity_map = testing::constant_opacity(kA0);
-    s.matte.enabled = true;
-    s.matte.mn = 0.2;
-    s.matte.mx = 1.6;
-    s.matte.seeds = {{kSeed, kR}};
-    s.render.cache = path == 1;
+    Scene s = testing::slab_matte_scene(path == 1);
     s.render.reference = path == 2;
     return s;
 }
