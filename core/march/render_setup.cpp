@@ -5,7 +5,7 @@
 
 namespace vs {
 
-std::unique_ptr<RenderSetup> make_render_setup(const Scene& scene, VolumePtr volume) {
+std::unique_ptr<RenderSetup> make_render_setup(const Scene& scene, VolumePtr volume, SeedMapsCache* seed_maps) {
     if (!volume) throw std::logic_error("make_render_setup: no volume");
     const Volume& v = *volume;
     const Box box = data_box(v);
@@ -52,7 +52,7 @@ std::unique_ptr<RenderSetup> make_render_setup(const Scene& scene, VolumePtr vol
     const Matte& m = setup->matte;
     setup->seed_maps = build_seed_maps(m, scene, setup->table, range, setup->preintegrated,
                                        m.active ? float(m.gamma(0.0)) : 1.0f, float(setup->step / dt0),
-                                       m.active && m.desaturate);
+                                       m.active && m.desaturate, seed_maps);
     return setup;
 }
 

@@ -48,7 +48,9 @@ inline const ClassificationTable& visibility_table(const RenderSetup& s, bool se
     return seed_maps && s.seed_maps.coverage ? *s.seed_maps.coverage : s.table;
 }
 
-// Builds the setup for `scene` over `volume`; the scene must have passed validate_scene.
-std::unique_ptr<RenderSetup> make_render_setup(const Scene& scene, VolumePtr volume);
+// Builds the setup for `scene` over `volume`; the scene must have passed validate_scene. The
+// seeds' own classifications come from `seed_maps` where it holds them (and are kept there).
+std::unique_ptr<RenderSetup> make_render_setup(const Scene& scene, VolumePtr volume,
+                                               SeedMapsCache* seed_maps = nullptr);
 
 }  // namespace vs

@@ -3,6 +3,7 @@
 
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "core/maps/transfer_function.h"
@@ -34,10 +35,36 @@ struct SeedMaps {
     }
 };
 
+// Everything one seed's classification is built from: its maps (the global one standing in for
+// a map it lacks) and the tables' range, pre-integration, gamma0, step and desaturation.
+struct SeedClassificationKey {
+    ColourMapSettings colour;
+    OpacityMapSettings opacity;
+    ValueRange range;
+    bool preintegrated = false;
+    float gamma0 = 1.0f, exponent = 1.0f;
+    bool grey = false;
+    bool operator==(const SeedClassificationKey&) const = default;
+};
+
+// The seeds' classifications of the last frame, so that a frame whose seeds kept their maps
+// (a seed moved, resized, planted or deleted) builds none again: a table costs about 0.5 ms,
+// pre-integrated pairs about 10 ms. Holds only the last frame's, so its memory follows the seeds.
+class SeedMapsCache {
+public:
+    std::shared_ptr<const SeedClassification> find(const SeedClassificationKey& key) const;
+    void keep(std::vector<std::pair<SeedClassificationKey, std::shared_ptr<const SeedClassification>>> entries) {
+        entries_ = std::move(entries);
+    }
+
+private:
+    std::vector<std::pair<SeedClassificationKey, std::shared_ptr<const SeedClassification>>> entries_;
+};
+
 // The own maps of the matte's seeds over `range`, with pre-integrated pairs for segments of
 // `exponent` dt0 when `preintegrated` (gamma0 and grey as the global pairs'); empty when no seed
-// has maps of its own.
+// has maps of its own. Classifications in `cache` are reused, and this frame's are kept there.
 SeedMaps build_seed_maps(const Matte& matte, const Scene& scene, const ClassificationTable& global, ValueRange range,
-                         bool preintegrated, float gamma0, float exponent, bool grey);
+                         bool preintegrated, float gamma0, float exponent, bool grey, SeedMapsCache* cache = nullptr);
 
 }  // namespace vs

@@ -15,7 +15,7 @@ void Counters::report(RenderStats& st) const {
 Frame::Frame(const Scene& s, const VolumePtr& v, RenderCachesImpl& c, const CancelToken& cancel_token,
              const LevelCallback& level, const RenderPolicy& policy)
     : scene(s), volume(*v), caches(c), cancel(cancel_token), on_level(level),
-      use_cache(s.render.cache && policy.use_cache), start(RenderClock::now()), setup(make_render_setup(s, v)),
+      use_cache(s.render.cache && policy.use_cache), start(RenderClock::now()), setup(make_render_setup(s, v, &c.seed_maps)),
       grad(c.gradient(*v, s.sampling.gradient, s.sampling.gradient_storage)),
       background(s.image.background) {}
 

@@ -7,6 +7,7 @@
 #include "core/cache/sample_cache.h"
 #include "core/march/composite_tables.h"
 #include "core/march/gradient_volume.h"
+#include "core/march/seed_maps.h"
 #include "core/march/skip_grid.h"
 #include "core/render/path_choice.h"
 
@@ -24,6 +25,7 @@ public:
 
     SampleCache samples;
     CompositeTables tables;  // for the current maps; rebuilt when tables.key changes
+    SeedMapsCache seed_maps;  // the last frame's seeds' own classifications
 
     LastFrame last;  // for overlays and unchanged frames
 
