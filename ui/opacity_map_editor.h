@@ -8,6 +8,8 @@
 
 #include "core/scene/scene.h"
 #include "core/volume/volume.h"
+#include "ui/session/explorer_state.h"
+#include "ui/session/value_format.h"
 
 namespace vs {
 struct PlotFrame;
@@ -23,8 +25,10 @@ public:
 
     // Draws inside the current ImGui window at the full available width. `histogram` holds
     // counts in equal bins over `range` (Volume::histogram); it may be empty. Returns true on
-    // a change.
-    bool draw(OpacityMapSettings& map, ValueRange range, const std::vector<std::uint64_t>& histogram);
+    // a change. `format` is how values show and round; the rows keep their place whether a point
+    // is selected or not. Records its controls' rects.
+    bool draw(OpacityMapSettings& map, ValueRange range, const ValueFormat& format,
+              const std::vector<std::uint64_t>& histogram, PaneRects& rects);
 
 private:
     struct Edit;  // one frame's edit of one map

@@ -28,20 +28,6 @@ inline nlohmann::json tap(const char* k, bool ctrl = false, bool shift = false) 
 // Makes the frame it fires in take `ms` milliseconds.
 inline nlohmann::json stall(double ms) { return {{"type", "stall"}, {"ms", ms}}; }
 
-inline void click(nlohmann::json& events, std::array<float, 2> p, nlohmann::json modifiers = nlohmann::json::object()) {
-    events.push_back(at(p, modifiers));
-    events.push_back({{"type", "down"}, {"button", 0}});
-    events.push_back({{"type", "up"}, {"button", 0}});
-}
-
-inline void drag(nlohmann::json& events, std::array<float, 2> from, std::array<float, 2> to) {
-    events.push_back(at(from));
-    events.push_back({{"type", "down"}, {"button", 0}});
-    for (int i = 1; i <= 8; ++i)
-        events.push_back(at({from[0] + (to[0] - from[0]) * i / 8.0f, from[1] + (to[1] - from[1]) * i / 8.0f}));
-    events.push_back({{"type", "up"}, {"button", 0}});
-}
-
 // Parks the cursor, waits for the explorer to settle and takes a screenshot named `name`.
 inline void settle_and_shoot(nlohmann::json& events, const std::string& dir, const std::string& name) {
     events.push_back(kPark);
