@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/util/atomic_file.h"
+#include "core/util/escaped_text.h"
 #include "core/util/image_io.h"
 #include "core/util/json_depth.h"
 #include "core/util/memory_budget.h"
@@ -61,7 +62,7 @@ json stats_json(const RenderStats& s, const std::string& out) {
             {"samples_cached", s.samples_cached},
             {"cache_level", s.cache_stride == 0 ? "none" : (s.cache_stride == 1 ? "full" : "base")},
             {"levels", levels},
-            {"out", out}};
+            {"out", escape_invalid_utf8(out)}};  // JSON holds only UTF-8; a path may be any bytes
 }
 
 void check_output_path(const std::string& path) {
@@ -157,12 +158,39 @@ std::vector<SequenceStep> read_sequence(const CliOptions& o, const json& scene_j
     return steps;
 }
 
-// Images waiting to be written: nothing is written until every render has succeeded, so a
-// failure in step 5 leaves no output of steps 1 to 4 behind.
-using PendingImages = std::vector<std::pair<std::string, Image>>;
+// Images waiting to be written, each with what it is for messages: nothing is written until
+// every render has succeeded, so a failure in step 5 leaves no output of steps 1 to 4 behind.
+struct PendingImage {
+    std::string what, path;
+    Image image;
+};
+using PendingImages = std::vector<PendingImage>;
+
+// Every output of the run, written as one set (core/util/atomic_file.h): if any of them cannot be
+// written (a full disk, a device, a rename that fails), none of them is left behind.
+void write_outputs(const PendingImages& images, const std::string& stats_path, const std::string& stats_text) {
+    StagedFiles files;
+    auto stage = [&files](const std::string& what, const std::string& path, const std::string& bytes) {
+        try {
+            files.stage(path, bytes);
+        } catch (const FileWriteError& e) {
+            throw CliError(what + " \"" + path + "\" " + e.what());
+        }
+    };
+    for (const PendingImage& p : images) stage(p.what, p.path, encode_image_file(p.image, p.path));
+    if (!stats_path.empty()) stage("stats file", stats_path, stats_text);
+    try {
+        files.commit();
+    } catch (const FileWriteError& e) {
+        std::string what = "stats file";
+        for (const PendingImage& p : images)
+            if (p.path == e.path()) what = p.what;
+        throw CliError(what + " \"" + e.path() + "\" " + e.what() + "; no output of this run was kept");
+    }
+}
 
 void print_notes(const Volume& volume) {
-    for (const std::string& note : volume.notes()) std::cerr << "vseeds-render: note: " << note << "\n";
+    for (const std::string& note : volume.notes()) std::cerr << "vseeds-render: note: " << one_line(note) << "\n";
 }
 
 // Every step's volume, loaded before anything renders (step_volumes says which reuse the
@@ -183,12 +211,13 @@ json render_all(const CliOptions& o, const Scene& scene, const VolumePtr& volume
     CancelToken never;
     json stats = json::array();
     RenderResult first = render(scene, volume, caches, never);
-    if (!o.output.empty()) pending.emplace_back(o.output, std::move(first.image));
+    if (!o.output.empty()) pending.push_back({"output", o.output, std::move(first.image)});
     stats.push_back(stats_json(first.stats, o.output));
     for (std::size_t i = 0; i < steps.size(); ++i) {
         const SequenceStep& step = steps[i];
         RenderResult r = render(step.scene, volumes[i], caches, never);
-        if (!step.out.empty()) pending.emplace_back(step.out, std::move(r.image));
+        if (!step.out.empty())
+            pending.push_back({"sequence step " + std::to_string(i + 1) + " output", step.out, std::move(r.image)});
         stats.push_back(stats_json(r.stats, step.out));
     }
     return stats;
@@ -214,21 +243,17 @@ int run(const CliOptions& o) {
                   << " NaN/Inf voxels were set to the minimum value\n";
     print_notes(*volume);
     PendingImages pending;
-    if (!o.slice_output.empty()) pending.emplace_back(o.slice_output, render_slice_view(scene, *volume));
+    if (!o.slice_output.empty()) pending.push_back({"slice output", o.slice_output, render_slice_view(scene, *volume)});
     json stats;
     if (!o.output.empty() || !o.sequence_path.empty()) stats = render_all(o, scene, volume, steps, volumes, pending);
     // A mapped file that shrank under the render read as zeros there: the images are wrong.
     if (const auto change = io::mapped_file_change(*volume)) {
         if (const auto map = io::mapped_file_of(*volume); map && map->damaged()) throw CliError(*change);
-        std::cerr << "vseeds-render: warning: " << *change << "\n";
+        std::cerr << "vseeds-render: warning: " << one_line(*change) << "\n";
     }
-    for (const auto& [path, image] : pending) write_image(image, path);
-    if (!o.stats_path.empty() && !stats.is_null())
-        try {
-            write_file_atomically(o.stats_path, (o.sequence_path.empty() ? stats[0] : stats).dump(2) + "\n");
-        } catch (const std::runtime_error& e) {
-            throw CliError("stats file \"" + o.stats_path + "\" " + e.what());
-        }
+    const bool with_stats = !o.stats_path.empty() && !stats.is_null();
+    write_outputs(pending, with_stats ? o.stats_path : "",
+                  with_stats ? (o.sequence_path.empty() ? stats[0] : stats).dump(2) + "\n" : "");
     return 0;
 }
 
@@ -254,13 +279,13 @@ int run_render_cli(int argc, char** argv) {
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        std::cerr << "vseeds-render: error: " << e.what() << " (see --help)\n";
+        std::cerr << "vseeds-render: error: " << one_line(e.what()) << " (see --help)\n";
         return 2;
     }
     try {
         return run(o);
     } catch (const std::exception& e) {
-        std::cerr << "vseeds-render: error: " << error_message(e) << "\n";
+        std::cerr << "vseeds-render: error: " << one_line(error_message(e)) << "\n";
         return 1;
     }
 }

@@ -19,8 +19,10 @@ namespace fs = std::filesystem;
 constexpr const char* kTmpTag = ".vseeds-tmp-";
 constexpr std::size_t kNameMax = 255;  // NAME_MAX of every file system we write to
 
-std::runtime_error failure(const std::string& step) {
-    return std::runtime_error(step + ": " + std::strerror(errno));
+constexpr const char* kBackupTag = ".old";  // a replaced file's old content during a commit
+
+FileWriteError failure(const std::string& path, const std::string& step) {
+    return FileWriteError(path, step + ": " + std::strerror(errno));
 }
 
 // The file that is really replaced: a symbolic link's target (resolved against the link's
@@ -41,7 +43,8 @@ std::string temporary_prefix(const std::string& name) {
     return "." + name.substr(0, room) + kTmpTag;
 }
 
-// Removes temporaries of this file whose writer no longer runs (killed mid-write).
+// Removes temporaries (and kept old contents) of this file whose writer no longer runs (killed
+// mid-write or mid-commit).
 void remove_stale_temporaries(const fs::path& target) {
     const std::string prefix = temporary_prefix(target.filename().string());
     std::error_code ec;
@@ -51,7 +54,7 @@ void remove_stale_temporaries(const fs::path& target) {
         if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
         char* rest = nullptr;
         const long pid = std::strtol(name.c_str() + prefix.size(), &rest, 10);
-        if (pid <= 0 || *rest != '\0') continue;
+        if (pid <= 0 || (*rest != '\0' && std::strcmp(rest, kBackupTag) != 0)) continue;
         if (pid != ::getpid() && ::kill(pid_t(pid), 0) == 0) continue;  // another writer at work
         if (pid != ::getpid() && errno != ESRCH) continue;
         std::error_code ignore;
@@ -59,14 +62,14 @@ void remove_stale_temporaries(const fs::path& target) {
     }
 }
 
-void write_all(int fd, std::string_view bytes) {
+void write_all(const std::string& path, int fd, std::string_view bytes) {
     while (!bytes.empty()) {
         const ssize_t n = ::write(fd, bytes.data(), bytes.size());
         if (n < 0 && errno == EINTR) continue;
-        if (n < 0) throw failure("cannot be written");
+        if (n < 0) throw failure(path, "cannot be written");
         if (n == 0) {
             errno = ENOSPC;
-            throw failure("cannot be written");
+            throw failure(path, "cannot be written");
         }
         bytes.remove_prefix(std::size_t(n));
     }
@@ -79,39 +82,92 @@ std::string atomic_temporary_name(const std::string& path, long pid) {
     return (target.parent_path() / (temporary_prefix(target.filename().string()) + std::to_string(pid))).string();
 }
 
-void write_file_atomically(const std::string& path, std::string_view bytes) {
-    const fs::path target = resolve_links(fs::path(path));
+StagedFiles::~StagedFiles() {
+    for (Entry& e : entries_) discard(e);
+}
+
+void StagedFiles::discard(Entry& e) {
+    if (!e.temporary.empty()) ::unlink(e.temporary.c_str());
+    e.temporary.clear();
+}
+
+void StagedFiles::stage(const std::string& path, std::string_view bytes) {
+    fs::path target = resolve_links(fs::path(path));
     struct stat existing {};
     const bool exists = ::stat(target.c_str(), &existing) == 0;
-    if (exists && S_ISDIR(existing.st_mode)) throw std::runtime_error("is a folder, not a file");
-    if (exists && !S_ISREG(existing.st_mode)) throw std::runtime_error("is not a regular file");
+    if (exists && S_ISDIR(existing.st_mode)) throw FileWriteError(path, "is a folder, not a file");
+    if (exists && !S_ISREG(existing.st_mode)) throw FileWriteError(path, "is not a regular file");
+    std::error_code ec;
+    if (const fs::path canonical = fs::weakly_canonical(target, ec); !ec) target = canonical;
+    for (auto it = entries_.begin(); it != entries_.end(); ++it)
+        if (it->target == target.string()) {  // staged before: the last content wins
+            discard(*it);
+            entries_.erase(it);
+            break;
+        }
     remove_stale_temporaries(target);
 
     const std::string tmp = atomic_temporary_name(target.string(), ::getpid());
     ::unlink(tmp.c_str());  // our own leftover from an earlier failed attempt
     const mode_t mode = exists ? (existing.st_mode & 07777) : 0666;
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, mode);
-    if (fd < 0) throw failure("cannot be written");
+    if (fd < 0) throw failure(path, "cannot be written");
     try {
-        write_all(fd, bytes);
+        write_all(path, fd, bytes);
         // open() applied the umask; an existing file keeps exactly its own bits.
-        if (exists && ::fchmod(fd, mode) != 0) throw failure("cannot keep its permissions");
-        if (::fsync(fd) != 0) throw failure("cannot be written");
+        if (exists && ::fchmod(fd, mode) != 0) throw failure(path, "cannot keep its permissions");
+        if (::fsync(fd) != 0) throw failure(path, "cannot be written");
     } catch (...) {
         ::close(fd);
         ::unlink(tmp.c_str());
         throw;
     }
     if (::close(fd) != 0) {
-        const auto error = failure("cannot be written");
+        const auto error = failure(path, "cannot be written");
         ::unlink(tmp.c_str());
         throw error;
     }
-    if (::rename(tmp.c_str(), target.c_str()) != 0) {
-        const auto error = failure("cannot be replaced");
-        ::unlink(tmp.c_str());
+    entries_.push_back({path, target.string(), tmp});
+}
+
+void StagedFiles::commit() {
+    // Each replaced file's old content, kept under a second name until every rename succeeded.
+    struct Done {
+        const Entry* entry;
+        std::string backup;  // empty: nothing to restore
+        bool existed;
+    };
+    std::vector<Done> done;
+    for (Entry& e : entries_) {
+        struct stat st {};
+        const bool existed = ::stat(e.target.c_str(), &st) == 0;
+        std::string backup = e.temporary + kBackupTag;
+        ::unlink(backup.c_str());
+        if (!existed || ::link(e.target.c_str(), backup.c_str()) != 0) backup.clear();
+        if (::rename(e.temporary.c_str(), e.target.c_str()) == 0) {
+            e.temporary.clear();
+            done.push_back({&e, std::move(backup), existed});
+            continue;
+        }
+        const FileWriteError error = failure(e.path, "cannot be replaced");
+        if (!backup.empty()) ::unlink(backup.c_str());
+        for (auto d = done.rbegin(); d != done.rend(); ++d) {
+            if (!d->backup.empty()) ::rename(d->backup.c_str(), d->entry->target.c_str());
+            else if (!d->existed) ::unlink(d->entry->target.c_str());
+        }
+        for (Entry& rest : entries_) discard(rest);
+        entries_.clear();
         throw error;
     }
+    for (const Done& d : done)
+        if (!d.backup.empty()) ::unlink(d.backup.c_str());
+    entries_.clear();
+}
+
+void write_file_atomically(const std::string& path, std::string_view bytes) {
+    StagedFiles file;
+    file.stage(path, bytes);
+    file.commit();
 }
 
 }  // namespace vs

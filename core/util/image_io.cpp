@@ -64,12 +64,17 @@ bool is_supported_image_path(const std::string& path) {
     return e == ".png" || e == ".exr" || e == ".tif" || e == ".tiff";
 }
 
-void write_image(const Image& image, const std::string& path) {
+std::string encode_image_file(const Image& image, const std::string& path) {
     if (!is_supported_image_path(path))
         throw ImageWriteError("cannot write \"" + path + "\": use a .png, .exr, .tif or .tiff file name");
     const std::vector<unsigned char> bytes = encode_image(image, path, extension(path));
+    return std::string(bytes.begin(), bytes.end());
+}
+
+void write_image(const Image& image, const std::string& path) {
+    const std::string bytes = encode_image_file(image, path);
     try {
-        write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+        write_file_atomically(path, bytes);
     } catch (const std::runtime_error& e) {
         throw ImageWriteError("\"" + path + "\" " + e.what());
     }

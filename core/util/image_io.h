@@ -16,7 +16,11 @@ public:
 // True for the extensions write_image accepts (.png, .exr, .tif, .tiff), case-insensitive.
 bool is_supported_image_path(const std::string& path);
 
-// Writes atomically (temporary file, then rename); 8-bit outputs are round(255 clamp(x, 0, 1)).
+// The bytes of the image file `path` names, encoded in memory (the extension picks the format);
+// 8-bit outputs are round(255 clamp(x, 0, 1)). Throws ImageWriteError.
+std::string encode_image_file(const Image& image, const std::string& path);
+
+// encode_image_file, then written atomically (temporary file, then rename).
 void write_image(const Image& image, const std::string& path);
 
 // Reads an image back as float RGB (tests and tools).

@@ -10,35 +10,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cli/cli_test_helpers.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
-struct CliRun {
-    int code;
-    std::string err;
-};
+using vs::cli_test::CliRun;
+using vs::cli_test::run;
+using vs::cli_test::temp;
 
-const std::string kBinary = std::string(VSEEDS_BINARY_DIR) + "/app/vseeds-render";
-
-CliRun run(const std::string& args) {
-    // One file per call and process: CTest runs these tests in parallel.
-    static int calls = 0;
-    const std::string err_file = ::testing::TempDir() + "/vseeds_cli_stderr_" + std::to_string(::getpid()) + "_" +
-                                 std::to_string(++calls) + ".txt";
-    const int status = std::system((kBinary + " " + args + " 2> " + err_file + " > /dev/null").c_str());
-    std::ifstream in(err_file);
-    std::string err((std::istreambuf_iterator<char>(in)), {});
-    return {WEXITSTATUS(status), err};
-}
-
-std::string temp(const std::string& name) {
-    const std::string dir = ::testing::TempDir() + "/vseeds_cli_" + std::to_string(::getpid());
-    fs::create_directories(dir);
-    const std::string path = dir + "/" + name;
-    fs::remove(path);
-    return path;
-}
+const std::string kBinary = vs::cli_test::binary();
 
 TEST(Cli, RendersTheDefaultSceneWithStats) {
     const std::string out = temp("default.png"), stats = temp("stats.json");

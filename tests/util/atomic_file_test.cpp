@@ -188,5 +188,51 @@ TEST_F(ScratchFolder, AFolderIsNotOverwritten) {
     }
 }
 
+// A set of files is all or none: a failure while staging leaves every target as it was.
+TEST_F(ScratchFolder, AStagedSetThatIsNotCommittedLeavesNothing) {
+    write_file_atomically((dir_ / "old.txt").string(), "old\n");
+    {
+        StagedFiles files;
+        files.stage((dir_ / "new.txt").string(), "new\n");
+        files.stage((dir_ / "old.txt").string(), "replaced\n");
+        EXPECT_THROW(files.stage((dir_ / "sub").string() + "/x.txt", "no folder\n"), FileWriteError);
+    }
+    EXPECT_FALSE(fs::exists(dir_ / "new.txt"));
+    EXPECT_EQ(read_all(dir_ / "old.txt"), "old\n");
+    EXPECT_EQ(stray_files(dir_, {"old.txt"}), 0) << "a temporary was left behind";
+}
+
+// A rename that fails part way through a commit undoes the renames before it: the new file is
+// removed, the replaced one has its old content again, and the error names the file that failed.
+TEST_F(ScratchFolder, ACommitThatFailsPartWayPutsEveryFileBack) {
+    const fs::path replaced = dir_ / "replaced.txt", fresh = dir_ / "fresh.txt", blocked = dir_ / "blocked.txt";
+    write_file_atomically(replaced.string(), "old\n");
+    StagedFiles files;
+    files.stage(replaced.string(), "new\n");
+    files.stage(fresh.string(), "fresh\n");
+    files.stage(blocked.string(), "blocked\n");
+    fs::create_directories(blocked / "inside");  // a folder that is not empty cannot be renamed over
+    try {
+        files.commit();
+        FAIL() << "the commit renamed a file over a folder";
+    } catch (const FileWriteError& e) {
+        EXPECT_EQ(e.path(), blocked.string());
+        EXPECT_NE(std::string(e.what()).find("cannot be replaced"), std::string::npos) << e.what();
+    }
+    EXPECT_EQ(read_all(replaced), "old\n");
+    EXPECT_FALSE(fs::exists(fresh));
+    EXPECT_EQ(stray_files(dir_, {"replaced.txt", "blocked.txt"}), 0) << "a temporary or a kept old file was left";
+}
+
+// The same file staged twice, under two spellings of its path, keeps the last content.
+TEST_F(ScratchFolder, AFileStagedTwiceKeepsTheLastContent) {
+    StagedFiles files;
+    files.stage((dir_ / "twice.txt").string(), "first\n");
+    files.stage((dir_ / "." / "twice.txt").string(), "second\n");
+    files.commit();
+    EXPECT_EQ(read_all(dir_ / "twice.txt"), "second\n");
+    EXPECT_EQ(stray_files(dir_, {"twice.txt"}), 0);
+}
+
 }  // namespace
 }  // namespace vs
