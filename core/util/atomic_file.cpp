@@ -95,6 +95,9 @@ void StagedFiles::stage(const std::string& path, std::string_view bytes) {
     fs::path target = resolve_links(fs::path(path));
     struct stat existing {};
     const bool exists = ::stat(target.c_str(), &existing) == 0;
+    // A link loop (ELOOP), a folder we may not search (EACCES): renaming over the path would
+    // replace what is there without knowing what it is.
+    if (!exists && errno != ENOENT) throw failure(path, "cannot be written");
     if (exists && S_ISDIR(existing.st_mode)) throw FileWriteError(path, "is a folder, not a file");
     if (exists && !S_ISREG(existing.st_mode)) throw FileWriteError(path, "is not a regular file");
     std::error_code ec;

@@ -79,6 +79,16 @@ TEST(CliOutputs, StatsThatCannotBeWrittenRemoveTheImage) {
                            {out, stats}, "stats file \"" + stats + "\" cannot be written: File too large");
 }
 
+// --stats naming a link loop is refused with errno's text; the link stays a link.
+TEST(CliOutputs, StatsOnALinkLoopKeepTheLink) {
+    const std::string out = temp("loop.png"), a = temp("loop_a.json"), b = temp("loop_b.json");
+    fs::create_symlink(b, a);
+    fs::create_symlink(a, b);
+    expect_nothing_written(run("-o " + out + kSmall + "--stats " + a), {out},
+                           "stats file \"" + a + "\" cannot be written: Too many levels of symbolic links");
+    EXPECT_TRUE(fs::is_symlink(fs::symlink_status(a)));
+}
+
 // JSON holds only UTF-8: a path with other bytes goes into the stats with those bytes escaped.
 TEST(CliOutputs, AnOutputPathThatIsNotUtf8IsEscapedInTheStats) {
     const std::string dir = temp("bytes");

@@ -234,5 +234,21 @@ TEST_F(ScratchFolder, AFileStagedTwiceKeepsTheLastContent) {
     EXPECT_EQ(stray_files(dir_, {"twice.txt"}), 0);
 }
 
+// A link loop is refused with errno's text, and the links stay as they were.
+TEST_F(ScratchFolder, ALinkLoopIsRefusedAndKept) {
+    const fs::path a = dir_ / "a.json", b = dir_ / "b.json";
+    fs::create_symlink("b.json", a);
+    fs::create_symlink("a.json", b);
+    try {
+        write_file_atomically(a.string(), "{}\n");
+        FAIL() << "wrote through a link loop";
+    } catch (const FileWriteError& e) {
+        EXPECT_NE(std::string(e.what()).find("Too many levels of symbolic links"), std::string::npos) << e.what();
+    }
+    EXPECT_TRUE(fs::is_symlink(fs::symlink_status(a)));
+    EXPECT_EQ(fs::read_symlink(a), "b.json");
+    EXPECT_EQ(stray_files(dir_, {"a.json", "b.json"}), 0);
+}
+
 }  // namespace
 }  // namespace vs
