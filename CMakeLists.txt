@@ -61,6 +61,8 @@ if(VSEEDS_SANITIZE)
   list(JOIN VSEEDS_SANITIZE "," _vseeds_san)
   add_compile_options(-fsanitize=${_vseeds_san} -fno-omit-frame-pointer -g)
   add_link_options(-fsanitize=${_vseeds_san})
+  # A sanitizer's report must reach stderr: core/util/held_stderr.h then holds nothing back.
+  add_compile_definitions(VSEEDS_SANITIZED)
   if("undefined" IN_LIST VSEEDS_SANITIZE)
     add_compile_options(-fno-sanitize-recover=undefined)
   endif()

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/util/held_stderr.h"
 #include "core/io/folder_listing.h"
 #include "core/io/format_readers.h"
 
@@ -33,9 +34,15 @@ bool scalar_type_from_oiio(TypeDesc format, ScalarType& type, TypeDesc& read_as)
     }
 }
 
-std::string oiio_error(const OIIO::ImageInput* input) {
-    std::string message = input ? input->geterror() : OIIO::geterror();
+// OpenImageIO's error text, one line: its messages are joined with "; ".
+std::string one_line_error(std::string message) {
     while (!message.empty() && message.back() == '\n') message.pop_back();
+    for (std::size_t at; (at = message.find('\n')) != std::string::npos;) message.replace(at, 1, "; ");
+    return message;
+}
+
+std::string oiio_error(const OIIO::ImageInput* input) {
+    const std::string message = one_line_error(input ? input->geterror() : OIIO::geterror());
     return message.empty() ? "unknown OpenImageIO error" : message;
 }
 
@@ -105,7 +112,7 @@ void append_image(const LoadContext& ctx, OIIO::ImageInput& input, int subimage,
     // A truncated slice may "succeed" with the missing rows zeroed; OpenImageIO still records
     // libtiff's or libpng's complaint, so any error text makes the slice unreadable.
     const bool read = input.read_image(subimage, 0, 0, 1, read_as, bytes);
-    const std::string complaint = input.geterror();
+    const std::string complaint = one_line_error(input.geterror());
     if (!read || !complaint.empty())
         ctx.fail_in(file, "cannot read image data: " + (complaint.empty() ? oiio_error(&input) : complaint));
 }
@@ -208,6 +215,8 @@ VolumePtr read_folder(const LoadContext& ctx) {
 }  // namespace
 
 VolumePtr read_image_stack(const LoadContext& ctx) {
+    // libpng and libjpeg print their own errors and warnings; OpenImageIO passes them on to us.
+    const HeldStderr quiet;
     std::error_code ec;
     return std::filesystem::is_directory(ctx.path(), ec) ? read_folder(ctx) : read_multipage(ctx);
 }

@@ -10,6 +10,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "core/util/held_stderr.h"
 #include "core/io/file_bytes.h"
 #include "core/io/file_geometry.h"
 #include "core/io/format_readers.h"
@@ -100,6 +101,7 @@ VolumePtr read_nifti(const LoadContext& ctx) {
     std::lock_guard<std::mutex> lock(g_nifti_mutex);
     regular_file_size(ctx, ctx.path());
     nifti_set_debug_level(0);  // our error says what is wrong; no stderr chatter
+    const HeldStderr quiet;       // and what nifticlib prints whatever the level ("** ERROR: ...")
 
     // Header only (read_data = 0): nifticlib allocates nvox * nbyper when loading data, so
     // sizes are checked against the data file first.

@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/util/held_stderr.h"
 #include "core/io/file_bytes.h"
 #include "core/io/file_geometry.h"
 #include "core/io/format_readers.h"
@@ -305,6 +306,8 @@ std::optional<MappableData> mappable_data(const LoadContext& ctx, const NrrdIoSt
 
 VolumePtr read_nrrd(const LoadContext& ctx) {
     std::lock_guard<std::mutex> lock(g_teem_mutex);
+    nrrdStateVerboseIO = 0;  // teem's warnings ("finished reading raw data, but file not at EOF")
+    const HeldStderr quiet;  // and anything else it prints: its errors come through biff
     regular_file_size(ctx, ctx.path());
     check_detached_files(ctx);
     TeemNrrd header;

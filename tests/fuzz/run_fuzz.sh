@@ -23,7 +23,7 @@ cxx=${CXX_FUZZ:-clang++}
 # A compiler cache, where installed, serves a fresh clone's objects (paths hashed relative to it).
 launcher=()
 if command -v ccache >/dev/null; then launcher=(env CCACHE_BASEDIR="$root" CCACHE_NOHASHDIR=true ccache); fi
-flags=(-std=c++20 -g -O1 -fno-omit-frame-pointer -DGLM_FORCE_XYZW_ONLY -I"$root"
+flags=(-std=c++20 -g -O1 -fno-omit-frame-pointer -DGLM_FORCE_XYZW_ONLY -DVSEEDS_SANITIZED -I"$root"
        -isystem /usr/include/nifti -isystem /usr/include/gdcm-3.0
        $(pkg-config --cflags OpenImageIO | sed 's|-I/usr/include/opencv4||'))
 libs=(-lteem -lnifti2 -lznz -lgdcmMSFF -lgdcmDSED -lgdcmCommon
