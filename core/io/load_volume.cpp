@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "core/util/path_status.h"
 #include "core/io/format_readers.h"
 
 namespace vs {
@@ -60,9 +61,9 @@ Reader reader_by_contents(const std::string& path) {
 VolumePtr load_volume_unguarded(const io::LoadContext& ctx, const std::string& path,
                                const LoadOptions& options) {
     ctx.progress(0.0);
+    if (const auto reason = unreachable_reason(path)) ctx.fail(is_missing(*reason) ? "no such file or folder" : *reason);
     std::error_code ec;
     const auto status = std::filesystem::status(path, ec);
-    if (!std::filesystem::exists(status)) ctx.fail("no such file or folder");
 
     VolumePtr volume;
     if (options.raw) {

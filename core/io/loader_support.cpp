@@ -2,6 +2,7 @@
 #include "core/io/loader_support.h"
 
 #include "core/util/memory_budget.h"
+#include "core/util/path_status.h"
 
 #include <algorithm>
 #include <bit>
@@ -262,9 +263,9 @@ void rescale_values(const LoadContext& ctx, const std::string& file, std::vector
 }
 
 std::uintmax_t regular_file_size(const LoadContext& ctx, const std::string& file) {
+    if (const auto reason = unreachable_reason(file)) ctx.fail_in(file, "file " + *reason);
     std::error_code ec;
     const auto status = std::filesystem::status(file, ec);
-    if (ec || !std::filesystem::exists(status)) ctx.fail_in(file, "file does not exist");
     if (!std::filesystem::is_regular_file(status)) ctx.fail_in(file, "not a regular file");
     const auto size = std::filesystem::file_size(file, ec);
     if (ec) ctx.fail_in(file, "cannot read its size (" + ec.message() + ")");

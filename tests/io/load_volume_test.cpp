@@ -16,6 +16,17 @@ TEST(LoadVolume, MissingPath) {
     test::expect_load_error("/nonexistent/folder/volume.nrrd", {"no such file or folder"});
 }
 
+// A link loop, for the volume itself or a data file its header names, is not a missing file.
+TEST(LoadVolume, ALinkLoopIsNotAMissingFile) {
+    test::TempDir dir;
+    std::filesystem::create_symlink("b.nrrd", dir.file("a.nrrd"));
+    std::filesystem::create_symlink("a.nrrd", dir.file("b.nrrd"));
+    test::expect_load_error(dir.file("a.nrrd"), {"Too many levels of symbolic links"});
+    test::write_file(dir.file("v.nhdr"), "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n"
+                                         "data file: a.nrrd\n");
+    test::expect_load_error(dir.file("v.nhdr"), {"a.nrrd", "Too many levels of symbolic links"});
+}
+
 TEST(LoadVolume, UnrecognisedFormat) {
     test::TempDir dir;
     const std::string path = dir.file("notes.xyz");
