@@ -1,6 +1,7 @@
 // Range and consistency checks of a scene, shared by the scene file, the CLI and the renderer.
 #include "scene_validation.h"
 
+#include <cmath>
 #include <sstream>
 
 #include <glm/geometric.hpp>
@@ -53,6 +54,16 @@ void check_ranges(const Scene& s) {
     }
 }
 
+// A direction is normalised where it is used, so its length must be a finite, non-zero double:
+// [1e300, 1e300, 0] overflows to an infinite length (and normalises to zero) and [1e-200, 0, 0]
+// squares to zero; both are refused on their own key rather than as a fault of another.
+void check_direction(const glm::dvec3& v, const std::string& key) {
+    const double length = glm::length(v);
+    if (v == glm::dvec3(0)) fail(key, "must not be zero");
+    if (!std::isfinite(length)) fail(key, "is too long: its length overflows; scale it down (a direction such as [1, 1, 0])");
+    if (!(length > 1e-12)) fail(key, "is too short to give a direction; scale it up (a direction such as [1, 1, 0])");
+}
+
 }  // namespace
 
 // Ranges come from the field table; what spans several values or fields is checked here.
@@ -62,10 +73,11 @@ void validate_scene(const Scene& s) {
     };
     check_ranges(s);
     const CameraSettings& c = s.camera;
-    check(glm::length(c.eye_dir) > 1e-12, "camera.eye_dir", "must not be zero");
+    check_direction(c.eye_dir, "camera.eye_dir");
+    check_direction(c.up, "camera.up");
     check(glm::length(glm::cross(glm::normalize(c.eye_dir), c.up)) > 1e-9 * glm::length(c.up), "camera.up",
           "must not be zero or parallel to camera.eye_dir");
-    check(glm::length(s.lighting.light_dir) > 1e-12, "lighting.light_dir", "must not be zero");
+    check_direction(s.lighting.light_dir, "lighting.light_dir");
     for (const ColourKey& k : s.colour_map.keys() ? *s.colour_map.keys() : ColourKeys{})
         check(glm::all(glm::greaterThanEqual(k.rgb, glm::dvec3(0))) && glm::all(glm::lessThanEqual(k.rgb, glm::dvec3(1))),
               "colour_map.keys", "colours must be in [0, 1]");
@@ -73,7 +85,7 @@ void validate_scene(const Scene& s) {
         check(p.alpha >= 0 && p.alpha <= 1, "opacity_map.points", "opacities must be in [0, 1]");
     for (const Seed& seed : s.matte.seeds)
         check(seed.radius >= 0, "matte.seeds", "radius must be >= 0 or \"inf\"");
-    check(glm::length(s.cut.normal) > 1e-12, "cut.normal", "must not be zero");
+    check_direction(s.cut.normal, "cut.normal");
     if (!s.volume.orientation.empty()) {
         std::string problem;
         check(directions_from_code(s.volume.orientation, &problem).has_value(), "volume.orientation", problem);

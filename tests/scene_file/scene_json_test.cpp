@@ -96,6 +96,17 @@ TEST(SceneJson, EachMalformedSceneNamesItsProblem) {
     expect_error(R"([1,2])", "must be an object");
 }
 
+// A direction whose length overflows or underflows is refused on its own key: [1e300, 1e300, 0]
+// once normalised to zero and blamed camera.up.
+TEST(SceneJson, ADirectionTooLongOrTooShortIsBlamedOnItsOwnKey) {
+    expect_error(R"({"camera":{"eye_dir":[1e300,1e300,0]}})", "\"camera.eye_dir\": is too long");
+    expect_error(R"({"camera":{"eye_dir":[1e-200,0,0]}})", "\"camera.eye_dir\": is too short");
+    expect_error(R"({"camera":{"up":[0,1e300,1e300]}})", "\"camera.up\": is too long");
+    expect_error(R"({"lighting":{"light_dir":[1e300,1e300,1e300]}})", "\"lighting.light_dir\": is too long");
+    expect_error(R"({"cut":{"normal":[1e300,0,1e300]}})", "\"cut.normal\": is too long");
+    expect_error(R"({"camera":{"eye_dir":[0,0,0]}})", "\"camera.eye_dir\": must not be zero");
+}
+
 TEST(SceneJson, RetiredKeyIsIgnoredWithANote) {
     testing::internal::CaptureStderr();
     const Scene s = scene_from_json(json::parse(R"({"sampling":{"bricks":"on","step":0.25}})"));
