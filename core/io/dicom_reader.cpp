@@ -7,8 +7,6 @@
 // rescale, origin, direction cosines and spacing per file, decodes the compressed transfer
 // syntaxes (JPEG, JPEG-LS, JPEG 2000, RLE) and its writer lets the tests build real series.
 #include <gdcmImageReader.h>
-#include <gdcmReader.h>
-#include <gdcmStringFilter.h>
 #include <gdcmTrace.h>
 
 #include <algorithm>
@@ -18,8 +16,10 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <sstream>
 
+#include "core/io/dicom_plane.h"
 #include "core/io/dicom_structure.h"
 #include "core/io/file_geometry.h"
 #include "core/io/folder_listing.h"
@@ -74,6 +74,7 @@ struct DicomSlice {
     glm::dvec3 normal{0.0, 0.0, 1.0};  // row x column direction cosines
     glm::dvec3 row{1.0, 0.0, 0.0}, column{0.0, 1.0, 0.0};  // ImageOrientationPatient
     bool has_orientation = false;  // the file has ImageOrientationPatient (GDCM reports identity without)
+    bool degenerate_orientation = false;  // its row and column are zero or parallel
     std::string modality;          // Modality (0008,0060): CT, MR, ...
     glm::dvec3 spacing{1.0};   // PixelSpacing (x, y) and GDCM's slice spacing
     std::string series_uid;
@@ -82,37 +83,17 @@ struct DicomSlice {
     std::vector<float> values;
 };
 
-std::string tag_string(const gdcm::File& file, gdcm::Tag tag) {
-    gdcm::StringFilter filter;
-    filter.SetFile(file);
-    std::string value = filter.ToString(tag);
-    while (!value.empty() && (value.back() == ' ' || value.back() == '\0')) value.pop_back();
-    return value;
-}
-
-// Whether the file says where its slice lies — ImagePositionPatient, or for enhanced
-// multi-frame objects the per-frame functional groups GDCM takes the origin from (without
-// either GDCM reports 0,0,0) — and without it the header's slice gap: SpacingBetweenSlices,
-// else SliceThickness. A second, header-only read: GDCM's image reader keeps none of these.
-void read_slice_geometry_tags(const std::string& file, DicomSlice& slice) {
-    const gdcm::Tag position(0x0020, 0x0032), between(0x0018, 0x0088), thickness(0x0018, 0x0050),
-        per_frame(0x5200, 0x9230), orientation(0x0020, 0x0037), shared(0x5200, 0x9229), modality(0x0008, 0x0060);
-    gdcm::Reader reader;
-    reader.SetFileName(file.c_str());
-    if (!reader.ReadSelectedTags({modality, between, thickness, position, orientation, shared, per_frame})) return;
-    const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
-    const auto present = [&](const gdcm::Tag& t) { return ds.FindDataElement(t) && !ds.GetDataElement(t).IsEmpty(); };
-    slice.modality = tag_string(reader.GetFile(), modality);
-    slice.has_orientation = present(orientation) || present(shared) || present(per_frame);
-    slice.has_position = present(position) || present(per_frame);
-    if (slice.has_position) return;
-    for (const gdcm::Tag& tag : {between, thickness}) {
-        const double gap = std::strtod(tag_string(reader.GetFile(), tag).c_str(), nullptr);
-        if (std::isfinite(gap) && gap > 0) {
-            slice.spacing.z = gap;
-            return;
-        }
-    }
+// The plane tags as stored (core/io/dicom_plane.h) applied to `slice`; returns the stored
+// ImagePositionPatient text when it is not three finite numbers (else "").
+std::string read_slice_geometry_tags(const std::string& file, DicomSlice& slice) {
+    const DicomPlaneTags tags = read_plane_tags(file);
+    slice.modality = tags.modality;
+    slice.has_orientation = tags.has_orientation;
+    slice.has_position = tags.has_position;
+    if (tags.row) slice.row = *tags.row;
+    if (tags.column) slice.column = *tags.column;
+    if (tags.slice_gap) slice.spacing.z = *tags.slice_gap;
+    return tags.bad_position;
 }
 
 // MONOCHROME1 (common in CR and DX radiographs) displays its lowest value white; every map and
@@ -170,20 +151,26 @@ bool decode_slice(const LoadContext& ctx, const std::string& file, DicomSlice& s
     const double* cosines = image.GetDirectionCosines();
     const double* spacing = image.GetSpacing();
     slice.position = {origin[0], origin[1], origin[2]};
-    const glm::dvec3 row{cosines[0], cosines[1], cosines[2]}, col{cosines[3], cosines[4], cosines[5]};
+    slice.row = {cosines[0], cosines[1], cosines[2]};
+    slice.column = {cosines[3], cosines[4], cosines[5]};
+    for (int a = 0; a < 3; ++a)
+        slice.spacing[a] = std::isfinite(spacing[a]) && spacing[a] > 0 ? spacing[a] : 1.0;
+    // The tags as stored: GDCM gives a default for a position it cannot parse and the identity
+    // for a degenerate orientation.
+    const std::string bad_position = read_slice_geometry_tags(file, slice);
+    if (!bad_position.empty())
+        ctx.fail_in(file, "ImagePositionPatient \"" + bad_position +
+                              "\" is not three finite numbers, so the slice has no place in the series");
+    const glm::dvec3 row = slice.row, col = slice.column;
     const glm::dvec3 normal{row.y * col.z - row.z * col.y, row.z * col.x - row.x * col.z,
                             row.x * col.y - row.y * col.x};
     const double length = std::sqrt(normal.x * normal.x + normal.y * normal.y + normal.z * normal.z);
-    if (length > 1e-6) {
-        slice.normal = normal / length;
-        slice.row = row;
-        slice.column = col;
-    }
-    for (int a = 0; a < 3; ++a)
-        slice.spacing[a] = std::isfinite(spacing[a]) && spacing[a] > 0 ? spacing[a] : 1.0;
-    read_slice_geometry_tags(file, slice);
-    slice.series_uid = tag_string(reader.GetFile(), gdcm::Tag(0x0020, 0x000e));
-    slice.instance_number = std::strtol(tag_string(reader.GetFile(), gdcm::Tag(0x0020, 0x0013)).c_str(), nullptr, 10);
+    // A zero or parallel row and column (degenerate ImageOrientationPatient) have no normal: the
+    // slices still sort along z, and dicom_geometry places the grid unrotated with a note.
+    slice.degenerate_orientation = !(length > 1e-6);
+    if (!slice.degenerate_orientation) slice.normal = normal / length;
+    slice.series_uid = dicom_tag_string(reader.GetFile(), gdcm::Tag(0x0020, 0x000e));
+    slice.instance_number = std::strtol(dicom_tag_string(reader.GetFile(), gdcm::Tag(0x0020, 0x0013)).c_str(), nullptr, 10);
     return true;
 }
 
@@ -306,9 +293,10 @@ double sort_along_normal(const LoadContext& ctx, std::vector<DicomSlice>& slices
 // normal toward increasing slice position, as the sort ordered it (core/README.md, Coordinates).
 FileGeometry dicom_geometry(const LoadContext& ctx, const DicomSlice& first, glm::dvec3 spacing) {
     if (!first.has_orientation && !first.has_position) return {spacing, PhysicalSpace{}};
-    const glm::dmat3 axes(first.row * spacing.x, first.column * spacing.y, first.normal * spacing.z);
+    const glm::dvec3 normal = first.has_orientation && first.degenerate_orientation ? glm::dvec3(0.0) : first.normal;
+    const glm::dmat3 axes(first.row * spacing.x, first.column * spacing.y, normal * spacing.z);
     return geometry_from_axes(ctx, axes, first.has_position ? first.position : glm::dvec3(0.0),
-                              first.has_orientation, spacing);
+                              first.has_orientation, spacing, {"ImageOrientationPatient"});
 }
 
 VolumePtr read_dicom_series(const LoadContext& ctx, const std::vector<std::string>& files,

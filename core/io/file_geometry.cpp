@@ -6,6 +6,7 @@
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include <glm/geometric.hpp>
 
@@ -24,10 +25,11 @@ glm::dvec3 any_perpendicular(glm::dvec3 a) {
 }  // namespace
 
 FileGeometry geometry_from_axes(const LoadContext& ctx, const glm::dmat3& axes, glm::dvec3 origin,
-                                bool anatomical, glm::dvec3 fallback_spacing) {
+                                bool anatomical, glm::dvec3 fallback_spacing, const AxisSource& source) {
     FileGeometry g;
     glm::dmat3 d(1.0);
     bool known[3];
+    std::string degenerate;
     for (int a = 0; a < 3; ++a) {
         for (int r = 0; r < 3; ++r)
             if (!std::isfinite(axes[a][r])) ctx.fail("the axis directions in the header are not finite numbers");
@@ -35,9 +37,22 @@ FileGeometry geometry_from_axes(const LoadContext& ctx, const glm::dmat3& axes, 
         known[a] = length > 0.0;
         g.spacing[a] = known[a] ? length : fallback_spacing[a];
         if (known[a]) d[a] = axes[a] / length;
+        if (!known[a] && (source.given >> a & 1u) && degenerate.empty())
+            degenerate = "grid axis " + std::to_string(a) + " has a zero direction";
     }
     for (int a = 0; a < 3; ++a)
         if (!std::isfinite(origin[a])) ctx.fail("the origin in the header is not a finite point");
+    for (int a = 0; a < 3; ++a)
+        for (int b = a + 1; b < 3; ++b)
+            if (known[a] && known[b] && std::abs(glm::dot(d[a], d[b])) > 1.0 - 1e-9 && degenerate.empty())
+                degenerate = "grid axes " + std::to_string(a) + " and " + std::to_string(b) + " are parallel";
+    if (!degenerate.empty()) {
+        ctx.note(std::string(source.field) + " is degenerate (" + degenerate +
+                 "), so it says nothing about the patient: the grid is placed unrotated at its origin, "
+                 "as for a file that states no orientation");
+        g.space.origin = origin;
+        return g;
+    }
     for (int a = 0; a < 3; ++a)
         for (int b = a + 1; b < 3; ++b) {
             const double cosine = glm::dot(d[a], d[b]);

@@ -14,14 +14,24 @@ struct FileGeometry {
     PhysicalSpace space;
 };
 
+// Which grid axes a header gives a direction for, and under which field name (for notes).
+struct AxisSource {
+    const char* field = "the axis directions";  // "space directions", "sform", "ImageOrientationPatient", ...
+    unsigned given = 0b111;                      // bit a: the file states axis a's direction
+};
+
 // The geometry of axis vectors `axes` (column a: the LPS step of one voxel along grid axis a)
 // and the first voxel's centre `origin` (core/README.md, Coordinates). Spacing is each column's
-// length and the directions are the normalised columns. A zero column (an axis the file gives
-// no direction for, as in a 2D image) is completed perpendicular to the others with spacing
-// `fallback_spacing[a]`. Sheared axes (not perpendicular within 1e-4) are refused through `ctx`,
-// naming the angle: a sheared grid would need resampling, which the renderer never does.
+// length and the directions are the normalised columns. A column the file gives no direction
+// for (not in `source.given`: a 2D image's third axis, NRRD's "none") is completed perpendicular
+// to the others with spacing `fallback_spacing[a]`. Sheared axes (not perpendicular within 1e-4)
+// are refused through `ctx`, naming the angle: a sheared grid would need resampling, which the
+// renderer never does. Degenerate directions (a given column that is zero, or two parallel
+// columns) say nothing about the patient: the grid is then placed unrotated at `origin`, not
+// anatomical, with the known lengths as spacing, and a note naming `source.field` says so.
 FileGeometry geometry_from_axes(const LoadContext& ctx, const glm::dmat3& axes, glm::dvec3 origin,
-                                bool anatomical, glm::dvec3 fallback_spacing = glm::dvec3(1.0));
+                                bool anatomical, glm::dvec3 fallback_spacing = glm::dvec3(1.0),
+                                const AxisSource& source = {});
 
 // RAS (NIfTI's space) to LPS and back: negate x and y. An involution.
 inline glm::dvec3 lps_from_ras(glm::dvec3 p) { return {-p.x, -p.y, p.z}; }

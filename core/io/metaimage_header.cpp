@@ -128,7 +128,9 @@ PhysicalSpace metaimage_space(const LoadContext& ctx, const HeaderFields& header
     glm::dmat3 d(0.0);
     for (int a = 0; a < ndims; ++a) d[a][a] = 1.0;
     bool anatomical = false;
+    AxisSource source{"MetaImage AnatomicalOrientation", (1u << ndims) - 1u};
     if (const char* key = first_key(header, {"TransformMatrix", "Rotation", "Orientation"})) {
+        source.field = key;
         const auto v = header.numbers<double>(key, std::size_t(ndims * ndims));
         d = glm::dmat3(0.0);
         for (int a = 0; a < ndims; ++a)
@@ -140,9 +142,9 @@ PhysicalSpace metaimage_space(const LoadContext& ctx, const HeaderFields& header
     glm::dmat3 axes(0.0);
     for (int a = 0; a < 3; ++a) axes[a] = d[a] * spacing[a];
     // Spacing stays ElementSpacing: the matrix holds unit directions, so its lengths are not steps.
-    FileGeometry g = geometry_from_axes(ctx, axes, origin, anatomical, spacing);
+    FileGeometry g = geometry_from_axes(ctx, axes, origin, anatomical, spacing, source);
     for (int a = 0; a < ndims; ++a)
-        if (std::abs(g.spacing[a] - spacing[a]) > 1e-3 * spacing[a])
+        if (g.space.anatomical && std::abs(g.spacing[a] - spacing[a]) > 1e-3 * spacing[a])
             ctx.fail("MetaImage direction matrix column " + std::to_string(a) + " is not a unit vector");
     return g.space;
 }

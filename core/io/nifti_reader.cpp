@@ -92,7 +92,8 @@ FileGeometry nifti_geometry(const LoadContext& ctx, const nifti_image& nim, glm:
     glm::dmat3 axes;
     for (int a = 0; a < 3; ++a) axes[a] = lps_from_ras({m->m[0][a], m->m[1][a], m->m[2][a]});
     // Axes beyond dim[0] (a 2D image) have no meaningful column; the matrix still gives one.
-    return geometry_from_axes(ctx, axes, lps_from_ras({m->m[0][3], m->m[1][3], m->m[2][3]}), true, spacing);
+    const AxisSource source{m == &nim.sto_xyz ? "NIfTI sform" : "NIfTI qform", (1u << unsigned(std::clamp<std::int64_t>(nim.ndim, 1, 3))) - 1u};
+    return geometry_from_axes(ctx, axes, lps_from_ras({m->m[0][3], m->m[1][3], m->m[2][3]}), true, spacing, source);
 }
 
 }  // namespace

@@ -227,15 +227,17 @@ FileGeometry nrrd_geometry(const LoadContext& ctx, const Nrrd& n, glm::dvec3 spa
     glm::dvec3 sign;
     const bool anatomical = lps_signs(ctx, n.space, sign);
     glm::dmat3 axes(0.0);
+    AxisSource source{"NRRD space directions", 0};
     // A mapped 4-D file has its frames on the last axis, which is not a grid axis.
     for (unsigned a = 0; a < n.dim && a < 3; ++a) {
         const double* d = n.axis[a].spaceDirection;
         if (!std::isfinite(d[0])) continue;  // "none": this axis has no direction
         axes[int(a)] = sign * glm::dvec3(d[0], d[1], d[2]);
+        source.given |= 1u << a;  // a zero vector here is stated, and degenerate
     }
     glm::dvec3 origin(0.0);
     if (std::isfinite(n.spaceOrigin[0])) origin = sign * glm::dvec3(n.spaceOrigin[0], n.spaceOrigin[1], n.spaceOrigin[2]);
-    return geometry_from_axes(ctx, axes, origin, anatomical, spacing);
+    return geometry_from_axes(ctx, axes, origin, anatomical, spacing, source);
 }
 
 // The three spatial axes' spacings, skipping axis `skip` (a 4-D file's frame axis), from

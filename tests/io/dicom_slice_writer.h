@@ -18,6 +18,9 @@ struct SliceSpec {
     bool monochrome1 = false;
     // Unequal by default, so a reader that swaps rows and columns is caught.
     double column_spacing = 0.7, row_spacing = 0.6, slice_spacing = 1.0;
+    // When set, the text stored as ImagePositionPatient / ImageOrientationPatient in place of
+    // what GDCM writes (which replaces a degenerate orientation by the identity): damaged headers.
+    std::string raw_position, raw_orientation;
 };
 
 // `values` (rows x columns, row-major; rounded to int16) as a CT slice at `path`. Throws

@@ -10,6 +10,8 @@
 #include <gdcmAttribute.h>
 #include <gdcmImageWriter.h>
 #include <gdcmMediaStorage.h>
+#include <gdcmReader.h>
+#include <gdcmWriter.h>
 #include <gdcmUIDGenerator.h>
 
 namespace vs::test {
@@ -59,6 +61,25 @@ void write_slice(const std::string& path, const SliceSpec& spec, const std::vect
     ds.Replace(series.GetAsDataElement());
     writer.SetFileName(path.c_str());
     if (!writer.Write()) throw std::runtime_error("GDCM could not write " + path);
+    if (spec.raw_position.empty() && spec.raw_orientation.empty()) return;
+    gdcm::Reader reader;
+    reader.SetFileName(path.c_str());
+    if (!reader.Read()) throw std::runtime_error("GDCM could not read back " + path);
+    gdcm::DataSet& stored = reader.GetFile().GetDataSet();
+    const auto replace = [&stored](gdcm::Tag tag, std::string text) {
+        if (text.empty()) return;
+        if (text.size() % 2) text += ' ';  // DICOM values have even lengths
+        gdcm::DataElement element(tag);
+        element.SetVR(gdcm::VR::DS);
+        element.SetByteValue(text.data(), uint32_t(text.size()));
+        stored.Replace(element);
+    };
+    replace(gdcm::Tag(0x0020, 0x0032), spec.raw_position);
+    replace(gdcm::Tag(0x0020, 0x0037), spec.raw_orientation);
+    gdcm::Writer rewriter;
+    rewriter.SetFile(reader.GetFile());
+    rewriter.SetFileName(path.c_str());
+    if (!rewriter.Write()) throw std::runtime_error("GDCM could not rewrite " + path);
 }
 
 std::string new_series_uid() {
