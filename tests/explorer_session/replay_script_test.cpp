@@ -40,6 +40,14 @@ TEST(ReplayScript, BadEventsAreRejectedWithTheReason) {
     EXPECT_NE(message({{"type", "key"}, {"key", "F13"}}).find("unknown key"), std::string::npos);
     EXPECT_NE(message({{"type", "down"}, {"button", 3}}).find("button"), std::string::npos);
     EXPECT_NE(message({{"type", "drop"}}).find("needs a \"path\""), std::string::npos);
+    // Numbers out of range, fractional or not numbers at all, rather than cast silently.
+    EXPECT_NE(message({{"type", "wait"}, {"frames", 1e10}}).find("\"frames\" must be an integer from 1 to"), std::string::npos);
+    EXPECT_NE(message({{"type", "wait"}, {"frames", 2.5}}).find("\"frames\" must be an integer"), std::string::npos);
+    EXPECT_NE(message({{"type", "wait"}, {"frames", 0}}).find("\"frames\""), std::string::npos);
+    EXPECT_NE(message({{"type", "down"}, {"button", 1e10}}).find("\"button\""), std::string::npos);
+    EXPECT_NE(message({{"type", "move"}, {"x", 1e300}, {"y", 0}}).find("\"x\" must be a number"), std::string::npos);
+    EXPECT_NE(message({{"type", "wait"}, {"t", "soon"}}).find("\"t\" must be a number"), std::string::npos);
+    EXPECT_EQ(message({{"type", "wait"}, {"frames", 1000}}), "accepted");
 }
 
 TEST(ReplayScript, AFileThatIsNotAnArrayNamesItself) {

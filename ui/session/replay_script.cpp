@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <stdexcept>
 #include <utility>
 
@@ -25,18 +26,43 @@ std::optional<ReplayKey> parse_replay_key(const std::string& name) {
     return std::nullopt;
 }
 
+namespace {
+
+// An integer field within [lo, hi]: nlohmann's get<int>() of 1e10 or 2.5 converts silently
+// (1e10 overflows), so the number is checked as a double first.
+int integer_field(const json& j, const char* key, int lo, int hi) {
+    const json& v = j.at(key);
+    const double d = v.is_number() ? v.get<double>() : std::nan("");
+    if (!(d >= lo && d <= hi) || d != std::floor(d))
+        throw std::runtime_error(std::string("\"") + key + "\" must be an integer from " + std::to_string(lo) + " to " +
+                                 std::to_string(hi) + ", got " + v.dump());
+    return int(d);
+}
+
+// A number field that must be finite (a time, a position, a wheel step).
+double finite_field(const json& j, const char* key) {
+    const json& v = j.at(key);
+    if (!v.is_number() || !std::isfinite(v.get<double>()) || std::abs(v.get<double>()) > 1e9)
+        throw std::runtime_error(std::string("\"") + key + "\" must be a number of at most 1e9, got " + v.dump());
+    return v.get<double>();
+}
+
+constexpr int kMaxWaitFrames = 1000000;  // about 4.6 hours at 60 frames a second
+
+}  // namespace
+
 ReplayEvent parse_replay_event(const json& j) {
     ReplayEvent e;
     e.type = j.at("type").get<std::string>();
-    if (j.contains("t")) e.t = j["t"].get<double>();
+    if (j.contains("t")) e.t = finite_field(j, "t");
     if (j.contains("x") || j.contains("y")) {
-        e.x = j.at("x").get<float>();
-        e.y = j.at("y").get<float>();
+        e.x = float(finite_field(j, "x"));
+        e.y = float(finite_field(j, "y"));
         e.has_pos = true;
     }
-    if (j.contains("button")) e.button = j["button"].get<int>();
-    if (j.contains("dy")) e.dy = j["dy"].get<float>();
-    if (j.contains("frames")) e.frames = std::max(j["frames"].get<int>(), 1);
+    if (j.contains("button")) e.button = integer_field(j, "button", 0, 2);
+    if (j.contains("dy")) e.dy = float(finite_field(j, "dy"));
+    if (j.contains("frames")) e.frames = integer_field(j, "frames", 1, kMaxWaitFrames);
     if (j.contains("shift")) e.shift = j["shift"].get<bool>() ? 1 : 0;
     if (j.contains("ctrl")) e.ctrl = j["ctrl"].get<bool>() ? 1 : 0;
     for (const char* k : {"text", "path"})

@@ -8,6 +8,8 @@
 //  {"type": "screenshot", "path": "a.png"}, {"type": "state", "path": "a.json"}]
 // Any event may carry "t" (seconds since the start: it waits until then) and "shift"/"ctrl"
 // (held from that event on; for a key, during that press only). Each event takes at least one frame; a key press takes two.
+// Numbers are checked, not cast: "frames" is an integer from 1 to 1000000, "button" 0 to 2, and
+// "t", "x", "y", "dy" finite numbers of at most 1e9 in size.
 #pragma once
 
 #include <optional>
