@@ -110,8 +110,14 @@ bool directions_from_letters(const LoadContext& ctx, const std::string& code, in
         const auto n = kFrom.find(char(std::toupper(static_cast<unsigned char>(c))));
         c = n == std::string_view::npos ? '?' : kTo[n];
     }
-    const auto directions = directions_from_code(to);
-    if (!directions) ctx.fail("MetaImage AnatomicalOrientation \"" + code + "\" is not one of R/L, A/P, I/S per axis");
+    std::string problem;
+    const auto directions = directions_from_code(to, &problem);
+    if (!directions) {
+        // The parser's reason is worded for the "to" letters; a repeated axis is said in the file's own.
+        const bool repeated = problem.find("twice") != std::string::npos;
+        ctx.fail("MetaImage AnatomicalOrientation \"" + code + "\" " +
+                 (repeated ? problem.substr(problem.find("names the")) : "is not one of R/L, A/P, I/S per axis"));
+    }
     for (int a = 0; a < ndims; ++a) d[a] = (*directions)[a];
     return true;
 }

@@ -158,6 +158,14 @@ TEST(OrientationHeaders, MetaImageAnatomicalOrientationIsItksFromConvention) {
     EXPECT_FALSE(load_volume(unknown)->physical_space().anatomical);
 }
 
+// Letters that name one axis twice are refused saying so, in the file's own letters.
+TEST(OrientationHeaders, MetaImageAnatomicalOrientationNamingAnAxisTwiceIsRefused) {
+    test::TempDir dir;
+    const std::string path = dir.file("arr.mha");
+    test::write_file(path, metaimage("AnatomicalOrientation = ARR\n"));
+    test::expect_load_error(path, {"AnatomicalOrientation \"ARR\" names the L-R axis twice"});
+}
+
 // TransformMatrix holds each axis's direction in turn (ITK's MetaImageIO), and wins over the letters.
 TEST(OrientationHeaders, MetaImageTransformMatrixRowsAreAxisDirections) {
     test::TempDir dir;

@@ -139,7 +139,7 @@ TEST(VolumeGeometryKeys, OrientationOverridesAFileThatStatesNone) {
 }
 
 TEST(VolumeGeometryKeys, BadOrientationCodesAreRefusedByName) {
-    for (const char* code : {"LPX", "LLS", "LP", "LPSI"}) {
+    for (const char* code : {"LPX", "LLS", "ARR", "LP", "LPSI"}) {
         SCOPED_TRACE(code);
         Scene s = default_scene();
         s.volume.orientation = code;
