@@ -176,7 +176,9 @@ MetaImageHeader parse_metaimage_header(const LoadContext& ctx, std::string_view 
         if (eq == std::string_view::npos)
             ctx.fail("MetaImage header line \"" + std::string(line.substr(0, 60)) + "\" has no '='");
         const std::string key(trim(line.substr(0, eq)));
-        fields[key] = std::string(trim(line.substr(eq + 1)));
+        // Two values for one key: which one the writer meant cannot be known, so neither is taken.
+        if (!fields.emplace(key, std::string(trim(line.substr(eq + 1)))).second)
+            ctx.fail("MetaImage header gives " + key + " twice; a key may appear once");
         if (key == "ElementDataFile") {
             data_start = pos;
             break;

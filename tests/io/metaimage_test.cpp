@@ -118,6 +118,8 @@ TEST(MetaImageBadInput, MissingAndMalformedKeys) {
         {local_header("DimSize = 2 2 2\nElementType = MET_UCHAR\nObjectType = Mesh\n"), {"ObjectType \"Mesh\""}},
         {"NDims = 5\nDimSize = 2 2 2 2 2\nElementType = MET_UCHAR\nElementDataFile = LOCAL\n", {"NDims 5"}},
         {"NDims = 3\nDimSize = 2 2 2\nElementType = MET_UCHAR\nElementDataFile = slice%03d.raw 1 2 1\n", {"patterns are not supported"}},
+        {local_header("DimSize = 2 2 2\nElementType = MET_UCHAR\nDimSize = 4 4 4\n"), {"gives DimSize twice"}},
+        {local_header("DimSize = 2 2 2\nElementType = MET_UCHAR\nOffset = 0 0 0\nOffset = 9 9 9\n"), {"gives Offset twice"}},
     };
     int n = 0;
     for (const auto& [text, parts] : cases) {
