@@ -183,12 +183,16 @@ long slice_number(const std::string& path) {
 }
 
 // A numbered series must not skip a number: a missing slice would silently shift every slice
-// after it and shorten the volume.
+// after it and shorten the volume. Nor may two files claim one number ("a_1" and "a_01"): which
+// of them is the slice cannot be known, and stacking both would lengthen the volume.
 void check_no_missing_slice(const LoadContext& ctx, const std::vector<std::string>& slices) {
     for (std::size_t i = 1; i < slices.size(); ++i) {
         const long a = slice_number(slices[i - 1]), b = slice_number(slices[i]);
         if (a < 0 || b < 0) return;  // not a numbered series: natural order is all there is
-        if (b != a + 1 && b != a)
+        if (b == a)
+            ctx.fail(display_name(slices[i - 1]) + " and " + display_name(slices[i]) + " both claim slice number " +
+                     std::to_string(a) + ": remove one (two series in one folder, or a copy)");
+        if (b != a + 1)
             ctx.fail("slice numbers jump from " + display_name(slices[i - 1]) + " to " + display_name(slices[i]) +
                      ": " + std::to_string(b - a - 1) + " slice(s) missing");
     }

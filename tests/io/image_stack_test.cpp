@@ -185,5 +185,12 @@ TEST(ImageFolderBadInput, AMissingSliceIsAnError) {
     test::expect_load_error(dir.path().string(), {"ct_3.png", "ct_5.png", "1 slice(s) missing"});
 }
 
+TEST(ImageFolderBadInput, TwoFilesClaimingOneSliceNumberAreAnError) {
+    test::TempDir dir;
+    for (const char* name : {"a_0.png", "a_1.png", "a_01.png", "a_2.png"})
+        write_image(dir.file(name), 4, 4, ScalarType::u8, std::vector<unsigned char>(16, 1));
+    test::expect_load_error(dir.path().string(), {"a_1.png", "a_01.png", "both claim slice number 1"});
+}
+
 }  // namespace
 }  // namespace vs
