@@ -131,4 +131,36 @@ std::vector<unsigned char> inflate_file(const LoadContext& ctx, const std::strin
     return out;
 }
 
+void check_compressed_stream_ends(const LoadContext& ctx, const std::string& file, double from, double to) {
+    const std::uintmax_t size = regular_file_size(ctx, file);
+    std::ifstream in = open_at(ctx, file, 0);
+    z_stream zs{};
+    if (inflateInit2(&zs, 15 + 32) != Z_OK) ctx.fail_in(file, "cannot initialise zlib");
+    struct Guard {
+        z_stream* zs;
+        ~Guard() { inflateEnd(zs); }
+    } guard{&zs};
+    std::vector<unsigned char> input(1 << 16), scratch(kIoChunk);
+    std::uintmax_t consumed = 0;
+    int status = Z_OK;
+    while (status != Z_STREAM_END) {
+        if (zs.avail_in == 0) {
+            in.read(reinterpret_cast<char*>(input.data()), std::streamsize(input.size()));
+            zs.next_in = input.data();
+            zs.avail_in = uInt(in.gcount());
+            consumed += zs.avail_in;
+            if (zs.avail_in == 0) break;
+            ctx.progress(from + (to - from) * double(consumed) / double(std::max<std::uintmax_t>(size, 1)));
+        }
+        zs.next_out = scratch.data();
+        zs.avail_out = uInt(scratch.size());
+        status = inflate(&zs, Z_NO_FLUSH);
+        if (status == Z_NEED_DICT || status == Z_DATA_ERROR || status == Z_MEM_ERROR || status == Z_STREAM_ERROR)
+            ctx.fail_in(file, std::string("corrupt compressed data (zlib: ") + (zs.msg ? zs.msg : zError(status)) + ")");
+    }
+    if (status != Z_STREAM_END)
+        ctx.fail_in(file, "truncated compressed data: the stream ends without its end (for gzip, the 8-byte trailer "
+                          "with the size and checksum), so the file was cut short");
+}
+
 }  // namespace vs::io

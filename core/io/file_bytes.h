@@ -31,6 +31,12 @@ std::vector<unsigned char> inflate_file(const LoadContext& ctx, const std::strin
                                         std::uintmax_t offset, std::size_t expected,
                                         double from = 0.0, double to = 1.0);
 
+// Inflates the whole zlib or gzip stream at the start of `file` without keeping its output, and
+// fails naming the file unless it ends properly: a gzip file cut short, even by only its 8-byte
+// trailer (CRC and size), or whose checksum disagrees. For readers whose library decompresses
+// on its own and does not say (nifticlib's znz layer reads a stream without its trailer).
+void check_compressed_stream_ends(const LoadContext& ctx, const std::string& file, double from = 0.0, double to = 1.0);
+
 // Deflate cannot compress better than about 1032:1, so a compressed stream of `compressed`
 // bytes can never hold more than this many; readers whose library allocates the full size
 // up front (teem, nifticlib) check against it first.

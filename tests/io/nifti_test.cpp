@@ -195,6 +195,24 @@ TEST(NiftiBadInput, TruncatedGzip) {
     test::expect_load_error(path, {"truncated"});
 }
 
+// Every voxel decompresses, but the gzip trailer (CRC and size) is gone, or its checksum is
+// wrong: the file was cut short or damaged, and nifticlib would not say.
+TEST(NiftiBadInput, GzipWithoutItsTrailerOrWithAWrongChecksum) {
+    test::TempDir dir;
+    for (const ScalarType type : {ScalarType::u8, ScalarType::f32}) {
+        const std::string path = dir.file("short.nii.gz");
+        write_with_nifticlib(path, Grid{}, type, 0, {});
+        auto bytes = test::read_file(path);
+        auto cut = bytes;
+        cut.resize(cut.size() - 8);
+        test::write_file(path, cut);
+        test::expect_load_error(path, {"truncated compressed data", "trailer"});
+        bytes[bytes.size() - 8] ^= 0xff;  // the CRC's first byte
+        test::write_file(path, bytes);
+        test::expect_load_error(path, {"corrupt compressed data", "incorrect data check"});
+    }
+}
+
 // Rewrites the int16 dim[] of a NIfTI-1 header in place (offset 40, native order as written).
 void patch_nifti1_dims(const std::string& path, std::int16_t nx, std::int16_t ny, std::int16_t nz,
                        std::int16_t ndim = 3, std::int16_t nt = 1) {
