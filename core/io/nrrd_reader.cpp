@@ -128,9 +128,15 @@ void check_detached_files(const LoadContext& ctx) {
 std::vector<std::string> data_files(const LoadContext& ctx, const NrrdIoState& io) {
     std::vector<std::string> files;
     const std::filesystem::path folder = io.path ? io.path : "";
+    // A detached data file that is the header itself would have the header's text read as voxels.
     auto resolve = [&](const char* name) {
         const std::filesystem::path p(name);
-        return (p.is_absolute() ? p : folder / p).string();
+        const std::string file = (p.is_absolute() ? p : folder / p).string();
+        std::error_code ec;
+        if (std::filesystem::equivalent(file, ctx.path(), ec))
+            ctx.fail(std::string("data file \"") + name + "\" is this header itself, whose text would be read as voxels "
+                     "(name the file that holds the data, or attach the data after the header's blank line)");
+        return file;
     };
     if (io.dataFNFormat) {
         if (!is_safe_number_pattern(io.dataFNFormat))

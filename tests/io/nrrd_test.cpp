@@ -178,6 +178,26 @@ TEST(NrrdBadInput, MissingDetachedDataFile) {
     test::expect_load_error(path, {"nowhere.raw"});
 }
 
+// A detached data file that is the header itself (by name, by ./name, through a link, or in a
+// list) is refused: the header's text would be read as voxels.
+TEST(NrrdBadInput, ADataFileNamingTheHeaderItselfIsRefused) {
+    test::TempDir dir;
+    test::write_file(dir.file("d1.raw"), std::vector<unsigned char>(16, 1));
+    std::filesystem::create_symlink("self3.nhdr", dir.file("link.nhdr"));
+    const std::pair<const char*, const char*> cases[] = {
+        {"self1.nhdr", "data file: self1.nhdr\n"},
+        {"self2.nhdr", "data file: ./self2.nhdr\n"},
+        {"self3.nhdr", "data file: link.nhdr\n"},
+        {"self4.nhdr", "data file: LIST\nself4.nhdr\nd1.raw\n"},
+    };
+    for (const auto& [name, data_file] : cases) {
+        SCOPED_TRACE(name);
+        const std::string path = dir.file(name);
+        test::write_file(path, std::string("NRRD0004\ntype: uint8\ndimension: 3\nsizes: 4 4 2\nencoding: raw\n") + data_file);
+        test::expect_load_error(path, {"is this header itself"});
+    }
+}
+
 TEST(NrrdBadInput, CorruptGzipStream) {
     test::TempDir dir;
     const Grid grid;
