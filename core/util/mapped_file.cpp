@@ -208,6 +208,10 @@ std::optional<std::string> MappedFile::changed_on_disk() const {
     if (stat(path_.c_str(), &st) != 0) return name + " was removed while open (the old data is still shown)";
     if (st.st_dev != device_ || st.st_ino != inode_)
         return name + " was replaced on disk while open (the old data is still shown); reload it";
+    // Shorter without a read past the new end (the render used copies of the voxels, such as the
+    // gradient cells): nothing read as zeros yet, but the file lost its tail all the same.
+    if (std::uint64_t(st.st_size) < file_size_)
+        return name + " shrank on disk while open (the data read before is still shown); reload it";
     if (std::uint64_t(st.st_size) != file_size_ || st.st_mtim.tv_sec != modified_.tv_sec ||
         st.st_mtim.tv_nsec != modified_.tv_nsec)
         return name + " changed on disk while open; reload it";

@@ -109,6 +109,20 @@ TEST(MappedFile, FileTruncatedUnderTheMapReadsZerosAndIsDamaged) {
     EXPECT_NE(change->find("reload"), std::string::npos) << *change;
 }
 
+// Truncated with no read past the new end (a render from copies such as the gradient cells):
+// not damaged, and still reported as shrunk rather than merely changed.
+TEST(MappedFile, FileTruncatedButNotReadPastItsEndSaysItShrank) {
+    TempDir dir;
+    const std::string path = dir.file("shorter.bin");
+    test::write_file(path, counting_bytes(4 * page_size()));
+    const auto map = MappedFile::open(path);
+    std::filesystem::resize_file(path, page_size());
+    EXPECT_FALSE(map->damaged());
+    const auto change = map->changed_on_disk();
+    ASSERT_TRUE(change);
+    EXPECT_NE(change->find("shorter.bin shrank on disk"), std::string::npos) << *change;
+}
+
 TEST(MappedFile, FileReplacedByRenameKeepsTheOldData) {
     TempDir dir;
     const std::string path = dir.file("replaced.bin");
