@@ -32,7 +32,7 @@ bool radius_row(Scene& scene, SeedTool& tool, const Seed& s) {
 
 }  // namespace
 
-bool seed_list(Scene& scene, SeedTool& tool) {
+bool seed_list(Scene& scene, SeedTool& tool, PaneRects& rects) {
     auto& seeds = scene.matte.seeds;
     if (seeds.empty()) {
         ImGui::TextDisabled("Click in the slicer to plant a seed.");
@@ -42,10 +42,11 @@ bool seed_list(Scene& scene, SeedTool& tool) {
     int remove = -1;
     for (int i = 0; i < int(seeds.size()); ++i) {
         ImGui::PushID(i);
-        const std::string label = "Seed " + std::to_string(i + 1);
+        const std::string label = "Seed " + std::to_string(seed_number(scene, tool, i));
         if (ImGui::Selectable(label.c_str(), tool.selected == i, ImGuiSelectableFlags_AllowItemOverlap,
                               ImVec2(ImGui::CalcTextSize("Seed 00").x, 0.0f)))
             select_seed(scene, tool, i);
+        record_rect(rects, label.c_str());
         tooltip("Select this seed: drag its cross in the slicer to move it, its circle or r to size it, Delete removes it.");
         ImGui::SameLine();
         ImGui::SetNextItemWidth(-2.5f * ImGui::GetFrameHeight());
