@@ -13,6 +13,7 @@
 #include <imgui.h>
 
 #include "core/util/atomic_file.h"
+#include "core/util/escaped_text.h"
 #include "core/util/image_io.h"
 #include "ui/gl.h"
 #include "ui/replay.h"
@@ -214,7 +215,7 @@ private:
             if (!state.empty()) write_state(state, explorer_, times_);
             return true;
         } catch (const std::exception& e) {
-            std::fprintf(stderr, "vseeds: %s\n", e.what());
+            std::fprintf(stderr, "vseeds: %s\n", one_line(e.what()).c_str());
             return false;
         }
     }
@@ -239,7 +240,7 @@ int run_app(const AppOptions& options) {
     try {
         if (!options.replay.empty()) replay.emplace(options.replay);
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "vseeds: %s\n", e.what());
+        std::fprintf(stderr, "vseeds: %s\n", one_line(e.what()).c_str());  // a path may hold a newline
         return 1;
     }
     GLFWwindow* window = open_window(options, replay || !options.screenshot.empty());

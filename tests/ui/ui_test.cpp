@@ -1,5 +1,6 @@
 // The explorer end to end under Xvfb: start-up with each kind of argument, seed planting in the
 // slicer, orbiting in the render view, load errors in the window, and scene save/reload.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <functional>
@@ -70,6 +71,15 @@ TEST(Explorer, OpensASceneFile) {
     EXPECT_EQ(r.state["seeds"][0]["position"], json({0.0, 0.0, 0.0}));
     EXPECT_TRUE(r.state["scene"]["matte"]["enabled"].get<bool>());
     EXPECT_EQ(render_path(r.state), RenderPath::fresh);
+}
+
+// An error naming a path with a newline stays one line on stderr, the newline escaped.
+TEST(Explorer, AnErrorNamingAPathWithANewlineIsOneLine) {
+    const std::string dir = test_folder("newline_path");
+    const ExplorerRun r = run_explorer(dir, {"--replay", dir + "/no\nsuch/events.json"});
+    EXPECT_NE(r.exit_code, 0);
+    EXPECT_EQ(std::count(r.log.begin(), r.log.end(), '\n'), 1) << r.log;
+    EXPECT_NE(r.log.find("no\\nsuch/events.json"), std::string::npos) << r.log;
 }
 
 TEST(Explorer, ABadPathShowsTheErrorInTheWindow) {

@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "core/util/escaped_text.h"
+
 namespace vs::ui {
 
 std::filesystem::path config_folder(const std::filesystem::path& override_folder) {
@@ -21,7 +23,7 @@ std::optional<std::string> read_side_file(const std::filesystem::path& path) {
 }
 
 void report_ignored_side_file(const std::filesystem::path& path, const std::string& problem) {
-    std::cerr << "vseeds: " << path.string() << " " << problem << "; ignored\n";
+    std::cerr << "vseeds: " << one_line(path.string() + " " + problem) << "; ignored\n";
 }
 
 }  // namespace vs::ui
