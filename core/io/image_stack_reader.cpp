@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "core/util/held_stderr.h"
 #include "core/io/folder_listing.h"
 #include "core/io/format_readers.h"
 
@@ -33,9 +34,15 @@ bool scalar_type_from_oiio(TypeDesc format, ScalarType& type, TypeDesc& read_as)
     }
 }
 
-std::string oiio_error(const OIIO::ImageInput* input) {
-    std::string message = input ? input->geterror() : OIIO::geterror();
+// OpenImageIO's error text, one line: its messages are joined with "; ".
+std::string one_line_error(std::string message) {
     while (!message.empty() && message.back() == '\n') message.pop_back();
+    for (std::size_t at; (at = message.find('\n')) != std::string::npos;) message.replace(at, 1, "; ");
+    return message;
+}
+
+std::string oiio_error(const OIIO::ImageInput* input) {
+    const std::string message = one_line_error(input ? input->geterror() : OIIO::geterror());
     return message.empty() ? "unknown OpenImageIO error" : message;
 }
 
@@ -105,7 +112,7 @@ void append_image(const LoadContext& ctx, OIIO::ImageInput& input, int subimage,
     // A truncated slice may "succeed" with the missing rows zeroed; OpenImageIO still records
     // libtiff's or libpng's complaint, so any error text makes the slice unreadable.
     const bool read = input.read_image(subimage, 0, 0, 1, read_as, bytes);
-    const std::string complaint = input.geterror();
+    const std::string complaint = one_line_error(input.geterror());
     if (!read || !complaint.empty())
         ctx.fail_in(file, "cannot read image data: " + (complaint.empty() ? oiio_error(&input) : complaint));
 }
@@ -176,12 +183,16 @@ long slice_number(const std::string& path) {
 }
 
 // A numbered series must not skip a number: a missing slice would silently shift every slice
-// after it and shorten the volume.
+// after it and shorten the volume. Nor may two files claim one number ("a_1" and "a_01"): which
+// of them is the slice cannot be known, and stacking both would lengthen the volume.
 void check_no_missing_slice(const LoadContext& ctx, const std::vector<std::string>& slices) {
     for (std::size_t i = 1; i < slices.size(); ++i) {
         const long a = slice_number(slices[i - 1]), b = slice_number(slices[i]);
         if (a < 0 || b < 0) return;  // not a numbered series: natural order is all there is
-        if (b != a + 1 && b != a)
+        if (b == a)
+            ctx.fail(display_name(slices[i - 1]) + " and " + display_name(slices[i]) + " both claim slice number " +
+                     std::to_string(a) + ": remove one (two series in one folder, or a copy)");
+        if (b != a + 1)
             ctx.fail("slice numbers jump from " + display_name(slices[i - 1]) + " to " + display_name(slices[i]) +
                      ": " + std::to_string(b - a - 1) + " slice(s) missing");
     }
@@ -208,6 +219,8 @@ VolumePtr read_folder(const LoadContext& ctx) {
 }  // namespace
 
 VolumePtr read_image_stack(const LoadContext& ctx) {
+    // libpng and libjpeg print their own errors and warnings; OpenImageIO passes them on to us.
+    const HeldStderr quiet;
     std::error_code ec;
     return std::filesystem::is_directory(ctx.path(), ec) ? read_folder(ctx) : read_multipage(ctx);
 }

@@ -110,8 +110,14 @@ bool directions_from_letters(const LoadContext& ctx, const std::string& code, in
         const auto n = kFrom.find(char(std::toupper(static_cast<unsigned char>(c))));
         c = n == std::string_view::npos ? '?' : kTo[n];
     }
-    const auto directions = directions_from_code(to);
-    if (!directions) ctx.fail("MetaImage AnatomicalOrientation \"" + code + "\" is not one of R/L, A/P, I/S per axis");
+    std::string problem;
+    const auto directions = directions_from_code(to, &problem);
+    if (!directions) {
+        // The parser's reason is worded for the "to" letters; a repeated axis is said in the file's own.
+        const bool repeated = problem.find("twice") != std::string::npos;
+        ctx.fail("MetaImage AnatomicalOrientation \"" + code + "\" " +
+                 (repeated ? problem.substr(problem.find("names the")) : "is not one of R/L, A/P, I/S per axis"));
+    }
     for (int a = 0; a < ndims; ++a) d[a] = (*directions)[a];
     return true;
 }
@@ -128,7 +134,9 @@ PhysicalSpace metaimage_space(const LoadContext& ctx, const HeaderFields& header
     glm::dmat3 d(0.0);
     for (int a = 0; a < ndims; ++a) d[a][a] = 1.0;
     bool anatomical = false;
+    AxisSource source{"MetaImage AnatomicalOrientation", (1u << ndims) - 1u};
     if (const char* key = first_key(header, {"TransformMatrix", "Rotation", "Orientation"})) {
+        source.field = key;
         const auto v = header.numbers<double>(key, std::size_t(ndims * ndims));
         d = glm::dmat3(0.0);
         for (int a = 0; a < ndims; ++a)
@@ -140,9 +148,9 @@ PhysicalSpace metaimage_space(const LoadContext& ctx, const HeaderFields& header
     glm::dmat3 axes(0.0);
     for (int a = 0; a < 3; ++a) axes[a] = d[a] * spacing[a];
     // Spacing stays ElementSpacing: the matrix holds unit directions, so its lengths are not steps.
-    FileGeometry g = geometry_from_axes(ctx, axes, origin, anatomical, spacing);
+    FileGeometry g = geometry_from_axes(ctx, axes, origin, anatomical, spacing, source);
     for (int a = 0; a < ndims; ++a)
-        if (std::abs(g.spacing[a] - spacing[a]) > 1e-3 * spacing[a])
+        if (g.space.anatomical && std::abs(g.spacing[a] - spacing[a]) > 1e-3 * spacing[a])
             ctx.fail("MetaImage direction matrix column " + std::to_string(a) + " is not a unit vector");
     return g.space;
 }
@@ -168,7 +176,9 @@ MetaImageHeader parse_metaimage_header(const LoadContext& ctx, std::string_view 
         if (eq == std::string_view::npos)
             ctx.fail("MetaImage header line \"" + std::string(line.substr(0, 60)) + "\" has no '='");
         const std::string key(trim(line.substr(0, eq)));
-        fields[key] = std::string(trim(line.substr(eq + 1)));
+        // Two values for one key: which one the writer meant cannot be known, so neither is taken.
+        if (!fields.emplace(key, std::string(trim(line.substr(eq + 1)))).second)
+            ctx.fail("MetaImage header gives " + key + " twice; a key may appear once");
         if (key == "ElementDataFile") {
             data_start = pos;
             break;

@@ -10,6 +10,7 @@
 #include <mutex>
 #include <sstream>
 
+#include "core/util/held_stderr.h"
 #include "core/io/file_bytes.h"
 #include "core/io/file_geometry.h"
 #include "core/io/format_readers.h"
@@ -91,7 +92,8 @@ FileGeometry nifti_geometry(const LoadContext& ctx, const nifti_image& nim, glm:
     glm::dmat3 axes;
     for (int a = 0; a < 3; ++a) axes[a] = lps_from_ras({m->m[0][a], m->m[1][a], m->m[2][a]});
     // Axes beyond dim[0] (a 2D image) have no meaningful column; the matrix still gives one.
-    return geometry_from_axes(ctx, axes, lps_from_ras({m->m[0][3], m->m[1][3], m->m[2][3]}), true, spacing);
+    const AxisSource source{m == &nim.sto_xyz ? "NIfTI sform" : "NIfTI qform", (1u << unsigned(std::clamp<std::int64_t>(nim.ndim, 1, 3))) - 1u};
+    return geometry_from_axes(ctx, axes, lps_from_ras({m->m[0][3], m->m[1][3], m->m[2][3]}), true, spacing, source);
 }
 
 }  // namespace
@@ -100,7 +102,11 @@ VolumePtr read_nifti(const LoadContext& ctx) {
     std::lock_guard<std::mutex> lock(g_nifti_mutex);
     regular_file_size(ctx, ctx.path());
     nifti_set_debug_level(0);  // our error says what is wrong; no stderr chatter
+    const HeldStderr quiet;       // and what nifticlib prints whatever the level ("** ERROR: ...")
 
+    // nifticlib's znz layer reads a gzip stream cut short, even by only its trailer, and says
+    // nothing (a bad checksum reads as a bad header): the stream is checked whole first.
+    if (nifti_is_gzfile(ctx.path().c_str())) check_compressed_stream_ends(ctx, ctx.path(), 0.0, 0.05);
     // Header only (read_data = 0): nifticlib allocates nvox * nbyper when loading data, so
     // sizes are checked against the data file first.
     NiftiImage image(nifti_image_read(ctx.path().c_str(), 0));
@@ -157,6 +163,7 @@ VolumePtr read_nifti(const LoadContext& ctx) {
           << " but the " << (compressed ? "compressed " : "") << "file holds " << size << " bytes";
         ctx.fail_in(data_file, m.str());
     }
+    if (compressed && data_file != ctx.path()) check_compressed_stream_ends(ctx, data_file, 0.0, 0.05);
     ctx.progress(0.05);
 
     // scl_slope 0 means "no scaling" (the NIfTI-1 standard); otherwise value = slope * v + inter.

@@ -13,6 +13,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/util/held_stderr.h"
 #include "core/io/file_bytes.h"
 #include "core/io/file_geometry.h"
 #include "core/io/format_readers.h"
@@ -127,9 +128,15 @@ void check_detached_files(const LoadContext& ctx) {
 std::vector<std::string> data_files(const LoadContext& ctx, const NrrdIoState& io) {
     std::vector<std::string> files;
     const std::filesystem::path folder = io.path ? io.path : "";
+    // A detached data file that is the header itself would have the header's text read as voxels.
     auto resolve = [&](const char* name) {
         const std::filesystem::path p(name);
-        return (p.is_absolute() ? p : folder / p).string();
+        const std::string file = (p.is_absolute() ? p : folder / p).string();
+        std::error_code ec;
+        if (std::filesystem::equivalent(file, ctx.path(), ec))
+            ctx.fail(std::string("data file \"") + name + "\" is this header itself, whose text would be read as voxels "
+                     "(name the file that holds the data, or attach the data after the header's blank line)");
+        return file;
     };
     if (io.dataFNFormat) {
         if (!is_safe_number_pattern(io.dataFNFormat))
@@ -226,15 +233,17 @@ FileGeometry nrrd_geometry(const LoadContext& ctx, const Nrrd& n, glm::dvec3 spa
     glm::dvec3 sign;
     const bool anatomical = lps_signs(ctx, n.space, sign);
     glm::dmat3 axes(0.0);
+    AxisSource source{"NRRD space directions", 0};
     // A mapped 4-D file has its frames on the last axis, which is not a grid axis.
     for (unsigned a = 0; a < n.dim && a < 3; ++a) {
         const double* d = n.axis[a].spaceDirection;
         if (!std::isfinite(d[0])) continue;  // "none": this axis has no direction
         axes[int(a)] = sign * glm::dvec3(d[0], d[1], d[2]);
+        source.given |= 1u << a;  // a zero vector here is stated, and degenerate
     }
     glm::dvec3 origin(0.0);
     if (std::isfinite(n.spaceOrigin[0])) origin = sign * glm::dvec3(n.spaceOrigin[0], n.spaceOrigin[1], n.spaceOrigin[2]);
-    return geometry_from_axes(ctx, axes, origin, anatomical, spacing);
+    return geometry_from_axes(ctx, axes, origin, anatomical, spacing, source);
 }
 
 // The three spatial axes' spacings, skipping axis `skip` (a 4-D file's frame axis), from
@@ -305,6 +314,8 @@ std::optional<MappableData> mappable_data(const LoadContext& ctx, const NrrdIoSt
 
 VolumePtr read_nrrd(const LoadContext& ctx) {
     std::lock_guard<std::mutex> lock(g_teem_mutex);
+    nrrdStateVerboseIO = 0;  // teem's warnings ("finished reading raw data, but file not at EOF")
+    const HeldStderr quiet;  // and anything else it prints: its errors come through biff
     regular_file_size(ctx, ctx.path());
     check_detached_files(ctx);
     TeemNrrd header;

@@ -14,6 +14,8 @@
 // released within one frame, as a quick tap arrives during a slow frame; a stall makes its frame
 // take that long; close asks to close the window, as the window manager's close button does.
 // The app feeds all of it through the same input queue as real input (ui/session/input_queue.h).
+// Numbers are checked, not cast: "frames" is an integer from 1 to 1000000, "button" 0 to 2, and
+// "t", "x", "y", "dy" finite numbers of at most 1e9 in size.
 #pragma once
 
 #include <optional>
