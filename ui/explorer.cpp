@@ -16,6 +16,7 @@
 #include "ui/session/recent_files.h"
 #include "ui/session/scene_edits.h"
 #include "ui/session/seed_edits.h"
+#include "ui/session/seed_maps.h"
 #include "ui/session/view_actions.h"
 #include "ui/view_buttons.h"
 
@@ -162,7 +163,7 @@ void Explorer::frame(double now) {
             render_view(st, st.seeds, st.slicer, st.view, st.render, st.message, st.rects, render_texture_))
             state.edit();
         ImGui::End();
-        if (begin_pane("Maps", layout.maps, ImGuiWindowFlags_NoScrollbar) && maps_pane_.draw(st.scene, *st.volume, st.rects))
+        if (begin_pane("Maps", layout.maps, ImGuiWindowFlags_NoScrollbar) && maps_pane_.draw(st.scene, *st.volume, st.seeds, st.rects))
             state.edit();
         ImGui::End();
     }
@@ -199,6 +200,7 @@ nlohmann::json Explorer::state_json() const {
     const Scene& s = state.scene;
     json j = {{"seeds", seeds_to_json(s.matte.seeds)},
               {"selected", state.seeds.selected},
+              {"maps_target", maps_target(s, state.seeds)},
               {"message", {{"text", state.message.text}, {"error", state.message.error}}},
               {"loading", bool(load_)},
               {"render",

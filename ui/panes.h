@@ -38,21 +38,25 @@ void file_bar(Explorer& explorer);
 void menu_bar(Explorer& explorer);
 bool controls_pane(EditedScene& scene, SeedTool& seeds, ViewToggles& view, FileSession& files, Message& message,
                    PaneRects& rects);
-bool seed_list(Scene& scene, SeedTool& seeds);
+// The seeds, each with a swatch of its own maps' colour (click: edit them in the Maps panel), and
+// for the selected one its radius and the Own maps / Use global maps toggle.
+bool seed_list(Scene& scene, const Volume& volume, SeedTool& seeds, PaneRects& rects);
 bool slicer_view(EditedScene& scene, SeedTool& seeds, SlicerState& slicer, Message& message, PaneRects& rects,
                  SliceDisplay& display, double now);
 bool render_view(EditedScene& scene, SeedTool& seeds, SlicerState& slicer, ViewToggles& toggles, RenderStatus& render,
                  Message& message, PaneRects& rects, const ImageTexture& texture);
 
-// The colour and opacity map makers side by side; owns their state (the keys selected and
-// dragged, the file rows) between frames.
+// The colour and opacity map makers side by side, under a selector of whose maps they edit
+// (the global ones or a seed's own, ui/session/seed_maps.h); owns their state (the keys selected
+// and dragged, the file rows) between frames, and starts it afresh when the target changes.
 class MapsPane {
 public:
-    bool draw(Scene& scene, const Volume& volume, PaneRects& rects);
+    bool draw(Scene& scene, const Volume& volume, SeedTool& seeds, PaneRects& rects);
 
 private:
     ColourMapEditor colour_{"colour"};
     OpacityMapEditor opacity_{"opacity"};
+    int target_ = -1;  // whose maps the editors' state belongs to
 };
 
 // Records the last item's rectangle (or [min, max]) under `name`.

@@ -17,7 +17,7 @@
 #include "ui/orientation_marker.h"
 #include "ui/panes.h"
 #include "ui/scale_bar.h"
-#include "ui/session/first_seed.h"
+#include "ui/session/seed_maps.h"
 #include "ui/session/scene_edits.h"
 #include "ui/session/seed_edits.h"
 #include "ui/slice_plane_overlay.h"
@@ -136,8 +136,7 @@ bool render_view(EditedScene& st, SeedTool& seeds, SlicerState& slicer, ViewTogg
         try {
             if (const auto p = pick_displayed_surface(s, st.volume, at.x, at.y)) {
                 if (ctrl_click) {
-                    apply_first_seed_defaults(s, *st.volume, seeds);
-                    add_seed(s, seeds, *p);
+                    plant_focused_seed(s, *st.volume, seeds, *p);
                     message.say("Planted seed " + std::to_string(seeds.selected + 1) + " on the surface.", false);
                 } else {
                     move_seed(s, seeds, seeds.selected, *p);

@@ -16,7 +16,7 @@
 #include "ui/data_probe.h"
 #include "ui/panes.h"
 #include "ui/scale_bar.h"
-#include "ui/session/first_seed.h"
+#include "ui/session/seed_maps.h"
 #include "ui/session/seed_edits.h"
 #include "ui/session/seed_handles.h"
 #include "ui/session/view_actions.h"
@@ -138,8 +138,7 @@ bool slicer_view(EditedScene& st, SeedTool& seeds, SlicerState& sl, Message& mes
         const glm::dvec2 at = local(io.MouseClickedPos[0], origin);
         const glm::dvec3 p = slice_point(sl.plane, at.x, at.y, w, h);
         if (inside_volume(volume, p)) {
-            apply_first_seed_defaults(st.scene, *st.volume, seeds);
-            add_seed(st.scene, seeds, p);
+            plant_focused_seed(st.scene, *st.volume, seeds, p);
             message.say("Planted seed " + std::to_string(seeds.selected + 1) + ".", false);
             changed = true;
         } else {

@@ -46,6 +46,8 @@ bool delete_seed(Scene& scene, SeedTool& tool, int i) {
     if (tool.selected > i) tool.selected -= 1;            // the same seed, one place earlier
     else if (tool.selected == i) tool.selected = std::min(i, n - 1);  // its successor, else the last
     if (!in_range(scene, tool.selected)) tool.selected = -1;
+    if (tool.maps_seed > i) tool.maps_seed -= 1;
+    else if (tool.maps_seed == i) tool.maps_seed = -1;
     return true;
 }
 

@@ -18,6 +18,7 @@ namespace vs::ui {
 struct SeedTool {
     int selected = -1;
     double new_radius = 20.0;
+    int maps_seed = -1;  // the seed whose own maps the Maps panel edits; -1: the global maps
 };
 
 // The selected seed, or null when there is none (or the index no longer fits the scene).
@@ -36,7 +37,8 @@ bool move_seed(Scene& scene, SeedTool& tool, int i, glm::dvec3 p);
 // first) moved to p. Turns the matte on.
 void plant_seed(Scene& scene, SeedTool& tool, glm::dvec3 p, bool add);
 
-// Removes seed i (see the rule above); false when i is out of range.
+// Removes seed i (see the rule above; the Maps panel's seed follows its seed, or goes back to
+// the global maps when that seed is deleted); false when i is out of range.
 bool delete_seed(Scene& scene, SeedTool& tool, int i);
 
 // Sets the radius new seeds get, and the selected seed's (kInf for an infinite one).
