@@ -15,40 +15,6 @@ namespace {
 
 using nlohmann::json;
 
-const json kPark = {{"type", "move"}, {"x", 20}, {"y", 740}, {"shift", false}, {"ctrl", false}};
-
-json key(const char* k, bool ctrl = false, bool shift = false) {
-    return {{"type", "key"}, {"key", k}, {"ctrl", ctrl}, {"shift", shift}};
-}
-
-void click(json& events, std::array<float, 2> p, json modifiers = json::object()) {
-    events.push_back(at(p, modifiers));
-    events.push_back({{"type", "down"}, {"button", 0}});
-    events.push_back({{"type", "up"}, {"button", 0}});
-}
-
-void drag(json& events, std::array<float, 2> from, std::array<float, 2> to) {
-    events.push_back(at(from));
-    events.push_back({{"type", "down"}, {"button", 0}});
-    for (int i = 1; i <= 8; ++i)
-        events.push_back(at({from[0] + (to[0] - from[0]) * i / 8.0f, from[1] + (to[1] - from[1]) * i / 8.0f}));
-    events.push_back({{"type", "up"}, {"button", 0}});
-}
-
-// Parks the cursor, waits for the explorer to settle and takes a screenshot named `name`.
-void settle_and_shoot(json& events, const std::string& dir, const std::string& name) {
-    events.push_back(kPark);
-    events.push_back({{"type", "wait"}, {"frames", 3}});
-    events.push_back({{"type", "wait_idle"}});
-    events.push_back({{"type", "screenshot"}, {"path", dir + "/" + name + ".png"}});
-    events.push_back({{"type", "state"}, {"path", dir + "/" + name + ".json"}});
-}
-
-json read_json(const std::string& path) {
-    std::ifstream in(path);
-    return json::parse(in, nullptr, false);
-}
-
 // Pixels that differ between two screenshots in the named views.
 int changed_pixels(const std::string& dir, const std::string& a, const std::string& b, const json& layout) {
     const Image ia = read_image(dir + "/" + a + ".png"), ib = read_image(dir + "/" + b + ".png");

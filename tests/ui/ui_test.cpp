@@ -278,15 +278,6 @@ TEST(Explorer, SavingAndReopeningASceneReproducesTheImage) {
 namespace vs::testing {
 namespace {
 
-// Drags from `from` to `to` in eight steps with the left button held.
-void drag(json& events, std::array<float, 2> from, std::array<float, 2> to) {
-    events.push_back(at(from));
-    events.push_back({{"type", "down"}, {"button", 0}});
-    for (int i = 1; i <= 8; ++i)
-        events.push_back(at({from[0] + (to[0] - from[0]) * i / 8.0f, from[1] + (to[1] - from[1]) * i / 8.0f}));
-    events.push_back({{"type", "up"}, {"button", 0}});
-}
-
 // Runs `edit` events between a before and an after screenshot; returns the run.
 ExplorerRun run_map_edit(const std::string& dir, const std::function<void(json&, const json&)>& edit, json& layout_state) {
     write_small_scene(dir + "/small.vseeds.json");

@@ -23,14 +23,14 @@ std::string test_folder(const std::string& name) {
     return dir.string();
 }
 
-void write_small_scene(const std::string& path, double mn) {
+void write_small_scene(const std::string& path, double mn, bool corner_seed) {
     Scene s = default_scene();
     s.volume.size = glm::ivec3(96, 96, 48);
     s.image.width = s.image.height = 96;
     s.camera.height.reset();  // frame the smaller phantom
-    s.matte.enabled = true;
+    s.matte.enabled = corner_seed;
     s.matte.mn = mn;
-    s.matte.seeds = {{{0.0, 0.0, 0.0}, 40.0}};
+    if (corner_seed) s.matte.seeds = {{{0.0, 0.0, 0.0}, 40.0}};
     save_scene_file(s, path);
 }
 
@@ -54,6 +54,35 @@ ExplorerRun run_explorer(const std::string& dir, const std::vector<std::string>&
     std::ifstream err(log);
     run.log.assign(std::istreambuf_iterator<char>(err), {});
     return run;
+}
+
+json key(const char* k, bool ctrl, bool shift) { return {{"type", "key"}, {"key", k}, {"ctrl", ctrl}, {"shift", shift}}; }
+
+void click(json& events, const std::array<float, 2>& p, const json& modifiers) {
+    events.push_back(at(p, modifiers));
+    events.push_back({{"type", "down"}, {"button", 0}});
+    events.push_back({{"type", "up"}, {"button", 0}});
+}
+
+void drag(json& events, const std::array<float, 2>& from, const std::array<float, 2>& to) {
+    events.push_back(at(from));
+    events.push_back({{"type", "down"}, {"button", 0}});
+    for (int i = 1; i <= 8; ++i)
+        events.push_back(at({from[0] + (to[0] - from[0]) * float(i) / 8.0f, from[1] + (to[1] - from[1]) * float(i) / 8.0f}));
+    events.push_back({{"type", "up"}, {"button", 0}});
+}
+
+void settle_and_shoot(json& events, const std::string& dir, const std::string& name) {
+    events.push_back({{"type", "move"}, {"x", 20}, {"y", 740}, {"shift", false}, {"ctrl", false}});
+    events.push_back({{"type", "wait"}, {"frames", 3}});
+    events.push_back({{"type", "wait_idle"}});
+    events.push_back({{"type", "screenshot"}, {"path", dir + "/" + name + ".png"}});
+    events.push_back({{"type", "state"}, {"path", dir + "/" + name + ".json"}});
+}
+
+json read_json(const std::string& path) {
+    std::ifstream in(path);
+    return json::parse(in, nullptr, false);
 }
 
 std::array<float, 2> centre_of(const json& state, const std::string& name) {

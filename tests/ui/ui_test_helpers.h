@@ -20,8 +20,9 @@ namespace vs::testing {
 std::string test_folder(const std::string& name);
 
 // A small head-phantom scene (fast to render) with one seed of radius 40 in a corner of the box,
-// where there is nothing to see, and the matte's mn as given; written to `path`.
-void write_small_scene(const std::string& path, double mn = 0.2);
+// where there is nothing to see (or, without `corner_seed`, no seed and the matte off), and the
+// matte's mn as given; written to `path`.
+void write_small_scene(const std::string& path, double mn = 0.2, bool corner_seed = true);
 
 struct ExplorerRun {
     int exit_code = -1;
@@ -49,6 +50,23 @@ inline nlohmann::json at(const std::array<float, 2>& p, nlohmann::json extra = n
     extra["y"] = p[1];
     return extra;
 }
+
+// A replay key press (a letter, digit or named key) with Ctrl and Shift held or not.
+nlohmann::json key(const char* k, bool ctrl = false, bool shift = false);
+
+// A left click at window point `p`, with any modifier keys in `modifiers`.
+void click(nlohmann::json& events, const std::array<float, 2>& p,
+           const nlohmann::json& modifiers = nlohmann::json::object());
+
+// A left-button drag from `from` to `to` in eight steps.
+void drag(nlohmann::json& events, const std::array<float, 2>& from, const std::array<float, 2>& to);
+
+// Parks the cursor at (20, 740), waits for the explorer to settle and writes DIR/NAME.png (a
+// screenshot) and DIR/NAME.json (the state dump).
+void settle_and_shoot(nlohmann::json& events, const std::string& dir, const std::string& name);
+
+// A JSON file (a state dump); a discarded value when it cannot be read or parsed.
+nlohmann::json read_json(const std::string& path);
 
 // A recorded rectangle [x0, y0, x1, y1] (state["rects"][name]).
 inline std::array<float, 4> rect_of(const nlohmann::json& state, const char* name) {
