@@ -122,5 +122,28 @@ TEST(ExplorerSeedMaps, TheSeedListTogglesASeedBetweenItsOwnMapsAndTheGlobalOnes)
     EXPECT_EQ(diff_in_rect(read_image(dir + "/planted.png"), read_image(dir + "/own.png"), view).total, 0);
 }
 
+TEST(ExplorerSeedMaps, TheEditingSelectorSwitchesTheMapsPanelBackToTheGlobalMaps) {
+    const std::string dir = test_folder("seed_maps_selector");
+    json layout;
+    const ExplorerRun r = plant_in_brain(dir, layout, [](json& events, const json& state) {
+        const auto combo = rect_of(state, "maps_target");
+        click(events, centre_of(state, "maps_target"));
+        events.push_back({{"type", "wait"}, {"frames", 2}});
+        // The combo's list opens under it: "Global maps" first.
+        click(events, {combo[0] + 20.0f, combo[3] + 0.5f * (combo[3] - combo[1]) + 4.0f});
+        events.push_back({{"type", "wait"}, {"frames", 2}});
+        const auto m = rect_of(state, "opacity_map");
+        click(events, {m[0] + 0.2f * (m[2] - m[0]), m[1] + 40.0f});
+        events.push_back({{"type", "wait"}, {"frames", 2}});
+    });
+    ASSERT_EQ(r.exit_code, 0) << r.log;
+    const json planted = read_json(dir + "/planted.json");
+    EXPECT_EQ(planted["maps_target"], 0);
+    EXPECT_EQ(r.state["maps_target"], -1) << "the selector chose the global maps";
+    EXPECT_EQ(r.state["scene"]["matte"]["seeds"][0], planted["scene"]["matte"]["seeds"][0]) << "the seed's maps stay";
+    EXPECT_EQ(r.state["scene"]["opacity_map"]["points"].size(), planted["scene"]["opacity_map"]["points"].size() + 1)
+        << "the click added a point to the global opacity map";
+}
+
 }  // namespace
 }  // namespace vs::testing
