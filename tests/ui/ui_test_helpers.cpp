@@ -58,20 +58,6 @@ ExplorerRun run_explorer(const std::string& dir, const std::vector<std::string>&
 
 json key(const char* k, bool ctrl, bool shift) { return {{"type", "key"}, {"key", k}, {"ctrl", ctrl}, {"shift", shift}}; }
 
-void click(json& events, const std::array<float, 2>& p, const json& modifiers) {
-    events.push_back(at(p, modifiers));
-    events.push_back({{"type", "down"}, {"button", 0}});
-    events.push_back({{"type", "up"}, {"button", 0}});
-}
-
-void drag(json& events, const std::array<float, 2>& from, const std::array<float, 2>& to) {
-    events.push_back(at(from));
-    events.push_back({{"type", "down"}, {"button", 0}});
-    for (int i = 1; i <= 8; ++i)
-        events.push_back(at({from[0] + (to[0] - from[0]) * float(i) / 8.0f, from[1] + (to[1] - from[1]) * float(i) / 8.0f}));
-    events.push_back({{"type", "up"}, {"button", 0}});
-}
-
 void settle_and_shoot(json& events, const std::string& dir, const std::string& name) {
     events.push_back({{"type", "move"}, {"x", 20}, {"y", 740}, {"shift", false}, {"ctrl", false}});
     events.push_back({{"type", "wait"}, {"frames", 3}});

@@ -51,22 +51,21 @@ inline nlohmann::json at(const std::array<float, 2>& p, nlohmann::json extra = n
     return extra;
 }
 
-// A replay key press (a letter, digit or named key) with Ctrl and Shift held or not.
-nlohmann::json key(const char* k, bool ctrl = false, bool shift = false);
+// Drags from `from` to `to` in eight steps with the left button held.
+inline void drag(nlohmann::json& events, std::array<float, 2> from, std::array<float, 2> to) {
+    events.push_back(at(from));
+    events.push_back({{"type", "down"}, {"button", 0}});
+    for (int i = 1; i <= 8; ++i)
+        events.push_back(at({from[0] + (to[0] - from[0]) * i / 8.0f, from[1] + (to[1] - from[1]) * i / 8.0f}));
+    events.push_back({{"type", "up"}, {"button", 0}});
+}
 
-// A left click at window point `p`, with any modifier keys in `modifiers`.
-void click(nlohmann::json& events, const std::array<float, 2>& p,
-           const nlohmann::json& modifiers = nlohmann::json::object());
-
-// A left-button drag from `from` to `to` in eight steps.
-void drag(nlohmann::json& events, const std::array<float, 2>& from, const std::array<float, 2>& to);
-
-// Parks the cursor at (20, 740), waits for the explorer to settle and writes DIR/NAME.png (a
-// screenshot) and DIR/NAME.json (the state dump).
-void settle_and_shoot(nlohmann::json& events, const std::string& dir, const std::string& name);
-
-// A JSON file (a state dump); a discarded value when it cannot be read or parsed.
-nlohmann::json read_json(const std::string& path);
+// A click of the left button at `p`, with any modifier keys in `modifiers`.
+inline void click(nlohmann::json& events, std::array<float, 2> p, nlohmann::json modifiers = nlohmann::json::object()) {
+    events.push_back(at(p, std::move(modifiers)));
+    events.push_back({{"type", "down"}, {"button", 0}});
+    events.push_back({{"type", "up"}, {"button", 0}});
+}
 
 // A recorded rectangle [x0, y0, x1, y1] (state["rects"][name]).
 inline std::array<float, 4> rect_of(const nlohmann::json& state, const char* name) {
@@ -75,6 +74,16 @@ inline std::array<float, 4> rect_of(const nlohmann::json& state, const char* nam
 
 // The centre of a recorded rectangle (state["rects"][name]).
 std::array<float, 2> centre_of(const nlohmann::json& state, const std::string& name);
+
+// A replay key press (a letter, digit or named key) with Ctrl and Shift held or not.
+nlohmann::json key(const char* k, bool ctrl = false, bool shift = false);
+
+// Parks the cursor at (20, 740), waits for the explorer to settle and writes DIR/NAME.png (a
+// screenshot) and DIR/NAME.json (the state dump).
+void settle_and_shoot(nlohmann::json& events, const std::string& dir, const std::string& name);
+
+// A JSON file (a state dump); a discarded value when it cannot be read or parsed.
+nlohmann::json read_json(const std::string& path);
 
 // A disc, or with `inner` > 0 a ring (inner <= distance <= r), in window coordinates.
 struct Disc {
