@@ -1,5 +1,5 @@
-// Replay events the UI tests build their scripts from: keys, taps, clicks, drags, and a settle
-// that parks the cursor, waits for the explorer to go idle and records a screenshot and state.
+// Replay events for the input-queue and quit tests: taps and stalls within one frame, and a
+// layout run (the plain keys, clicks, drags and settles are in ui_test_helpers.h).
 #pragma once
 
 #include <array>
@@ -15,11 +15,6 @@ namespace vs::testing {
 
 inline const nlohmann::json kPark = {{"type", "move"}, {"x", 20}, {"y", 740}, {"shift", false}, {"ctrl", false}};
 
-// A key pressed for one frame and released the next, with its modifiers held during the press.
-inline nlohmann::json key(const char* k, bool ctrl = false, bool shift = false) {
-    return {{"type", "key"}, {"key", k}, {"ctrl", ctrl}, {"shift", shift}};
-}
-
 // A key pressed and released within one frame, as a quick tap during a slow frame arrives.
 inline nlohmann::json tap(const char* k, bool ctrl = false, bool shift = false) {
     return {{"type", "tap"}, {"key", k}, {"ctrl", ctrl}, {"shift", shift}};
@@ -27,20 +22,6 @@ inline nlohmann::json tap(const char* k, bool ctrl = false, bool shift = false) 
 
 // Makes the frame it fires in take `ms` milliseconds.
 inline nlohmann::json stall(double ms) { return {{"type", "stall"}, {"ms", ms}}; }
-
-// Parks the cursor, waits for the explorer to settle and takes a screenshot named `name`.
-inline void settle_and_shoot(nlohmann::json& events, const std::string& dir, const std::string& name) {
-    events.push_back(kPark);
-    events.push_back({{"type", "wait"}, {"frames", 3}});
-    events.push_back({{"type", "wait_idle"}});
-    events.push_back({{"type", "screenshot"}, {"path", dir + "/" + name + ".png"}});
-    events.push_back({{"type", "state"}, {"path", dir + "/" + name + ".json"}});
-}
-
-inline nlohmann::json read_json(const std::string& path) {
-    std::ifstream in(path);
-    return nlohmann::json::parse(in, nullptr, false);
-}
 
 // A screenshot run of `scene` whose state dump gives the layout later replays click by.
 inline ExplorerRun layout_run(const std::string& dir, const std::string& scene) {
