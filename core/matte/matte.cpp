@@ -17,7 +17,7 @@ Matte Matte::from_scene(const Scene& scene, double voxel_step) {
         if (seed.cut_normal) seed.cut_normal = glm::normalize(*seed.cut_normal);
         m.seed_maps = m.seed_maps || seed.opacity_map || seed.colour_map;
     }
-    m.floor = scene.cut.floor.value_or(m.m0());
+    m.floor = scene.cut.floor;
     m.r_cut = scene.cut.r_cut.value_or(2.0 * voxel_step);
     if (scene.cut.values) {
         m.selective = true;

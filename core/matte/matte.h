@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <type_traits>
 #include <vector>
 
@@ -63,8 +64,8 @@ struct Matte {
     bool selective = false;
     double cut_lo = 0, cut_hi = 0;
     // What gamma falls to in front of a seed's plane, deep inside its sphere: f in
-    // core/README.md, "Cuts that remove". Equal to m0() it changes nothing (the paper).
-    double floor = 1.0;
+    // core/README.md, "Cuts that remove"; null, or equal to m0(), changes nothing (the paper).
+    std::optional<double> floor;
     // Some seed has its own opacity or colour map (core/README.md, "Seeds with their own maps").
     bool seed_maps = false;
 
@@ -76,7 +77,8 @@ struct Matte {
     double m0() const { return enhance ? mn : 1.0; }
     double m1() const { return enhance ? mx : 1.0; }
     // The cut lowers gamma in front of the planes toward a floor other than m0: C matters.
-    bool removes() const { return cut && floor != m0(); }
+    bool removes() const { return cut && f() != m0(); }
+    double f() const { return floor.value_or(m0()); }
     // Samples need more than B: C, or the seeds' own maps (the general blend, not gamma(B)).
     bool blends() const { return seed_maps || removes(); }
 
@@ -122,7 +124,7 @@ struct Matte {
     // gamma = base + (m1 - base) B with base = m0 + (f - m0) C; gamma(b) where C = 0.
     template <class T>
     T gamma(T b, T c) const {
-        const T base = T(m0()) + T(floor - m0()) * c;
+        const T base = T(m0()) + T(f() - m0()) * c;
         return base + (T(m1()) - base) * b;
     }
 };
