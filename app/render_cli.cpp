@@ -107,7 +107,7 @@ bool overrides_key(const CliOptions& o, const std::string& key) {
 // (core/maps/map_choice.h), unless an override sets them.
 void choose_maps_for_command_line_volume(const CliOptions& o, Scene& scene, const Volume& volume) {
     if (!o.scene_path.empty() || (o.volume_path.empty() && o.raw.empty())) return;
-    MapChoice c = choose_maps(volume);
+    MapChoice c = choose_maps(volume, scene.volume.units);
     if (!overrides_key(o, "colour_map")) scene.colour_map = std::move(c.colour);
     if (!overrides_key(o, "opacity_map")) scene.opacity_map = std::move(c.opacity);
     std::cerr << "vseeds-render: note: " << c.why << "\n";

@@ -7,9 +7,9 @@
 
 namespace vs::ui {
 
-std::string probe_text(VolumeFactsCache& facts, const Volume& v, const ProbeSample& s) {
+std::string probe_text(VolumeFactsCache& facts, const Volume& v, UnitsSetting units, const ProbeSample& s) {
     if (!s.inside) return "outside the data";
-    const char* unit = facts.of(v).units == ValueUnits::hounsfield ? " HU" : "";
+    const char* unit = facts.of(v, units).units == ValueUnits::hounsfield ? " HU" : "";
     char text[200];
     std::snprintf(text, sizeof text, "%g%s  voxel (%d, %d, %d)  world (%.1f, %.1f, %.1f) mm", double(s.value), unit,
                   s.voxel.x, s.voxel.y, s.voxel.z, s.world.x, s.world.y, s.world.z);

@@ -17,7 +17,7 @@ namespace vs::ui {
 
 // "1043 HU  voxel (12, 40, 7)  world (12.0, 40.0, 14.0) mm", or "outside the data".
 // `facts` knows the volume's units.
-std::string probe_text(VolumeFactsCache& facts, const Volume& volume, const ProbeSample& sample);
+std::string probe_text(VolumeFactsCache& facts, const Volume& volume, UnitsSetting units, const ProbeSample& sample);
 
 // The probe at the first visible surface under image point `at` (pick_surface), recomputed only
 // when the point, `scene_version` or the volume changes (`cache` keeps the last answer); nullopt

@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include "core/io/mapped_voxels.h"
+#include "core/maps/map_choice.h"
 #include "core/scene_file/scene_json.h"
 #include "core/scene_file/scene_volume.h"
 #include "ui/help_overlay.h"
@@ -220,7 +221,11 @@ nlohmann::json Explorer::state_json() const {
                   {"colour_map", state.slicer.look.colour_map}};
     if (state.volume) {
         const glm::ivec3 d = state.volume->dims();
-        j["volume"] = {{"name", state.volume->name()}, {"dims", {d.x, d.y, d.z}}};
+        const UnitsDecision units = decide_value_units(*state.volume, s.volume.units);
+        j["volume"] = {{"name", state.volume->name()},
+                       {"dims", {d.x, d.y, d.z}},
+                       {"anatomical", state.volume->physical_space().anatomical},
+                       {"units", {{"units", value_units_name(units.units)}, {"why", units.why}}}};
         j["scene"] = scene_to_json(s);
     }
     return j;

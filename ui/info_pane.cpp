@@ -112,13 +112,49 @@ void orientation_controls(const EditedScene& st, FileSession& files, PaneRects& 
     }
 }
 
+// What the values measure, as the file states it or as guessed, and the user's correction
+// (scene key volume.units): a choice re-chooses the maps and the slicer's window for the units,
+// one undoable edit.
+bool units_controls(EditedScene& st, Message& message, PaneRects& rects) {
+    struct Choice {
+        UnitsSetting setting;
+        const char* label;
+        const char* rect;
+        const char* help;
+    };
+    const bool stated = st.volume->value_calibration().units == StatedUnits::hounsfield ||
+                        st.volume->value_calibration().units == StatedUnits::other;
+    const Choice choices[] = {
+        {UnitsSetting::automatic, stated ? "As the file states" : "Guess", "units_auto",
+         "Believe what the file states its values measure; where it states nothing, guess from the modality and "
+         "the value range."},
+        {UnitsSetting::hounsfield, "HU", "units_hu", "The values are Hounsfield units: air -1000, water 0, bone 1000+."},
+        {UnitsSetting::ct_stored, "CT numbers offset by 1024", "units_ct_stored",
+         "The values are CT numbers stored from 0: air at 0, water at about 1024 (HU + 1024), as in the CT head."},
+        {UnitsSetting::relative, "Other", "units_other", "The values have no fixed unit (MRI, microscopy): maps follow the histogram."},
+    };
+    ImGui::TextDisabled("Values are");
+    bool changed = false;
+    for (const Choice& c : choices) {
+        same_line_if_room(ImGui::CalcTextSize(c.label).x + 3.0f * ImGui::GetFontSize());
+        if (ImGui::RadioButton(c.label, st.scene.volume.units == c.setting) && st.scene.volume.units != c.setting) {
+            const std::string maps = set_value_units(st, c.setting);
+            message.say("Values set to " + std::string(c.label) + " (volume.units); " + maps + ".", false);
+            changed = true;
+        }
+        record_rect(rects, c.rect);
+        tooltip((std::string(c.help) + " Saved in the session as volume.units; re-chooses the maps and windows.").c_str());
+    }
+    return changed;
+}
+
 }  // namespace
 
 bool info_pane(EditedScene& st, FileSession& files, Message& message, PaneRects& rects) {
     if (!ImGui::CollapsingHeader("Information", ImGuiTreeNodeFlags_DefaultOpen)) return false;
     const Scene& s = st.scene;
     const Volume& v = *st.volume;
-    const VolumeFacts& f = st.facts.of(v);
+    const VolumeFacts& f = st.facts.of(v, s.volume.units);
     const PhysicalSpace& space = v.physical_space();
     if (ImGui::BeginTable("##info", 2, ImGuiTableFlags_SizingStretchProp)) {
         const glm::ivec3 d = v.dims();
@@ -143,7 +179,7 @@ bool info_pane(EditedScene& st, FileSession& files, Message& message, PaneRects&
         char pct[96];
         std::snprintf(pct, sizeof pct, "p1 %g  p50 %g  p99 %g", f.p1, f.p50, f.p99);
         row("percentiles", pct);
-        row("units", value_units_name(f.units));
+        row("units", f.decision.why);
         row("resident", resident_text(v, f, s.sampling.gradient_storage));
         if (v.frame_count() > 1)
             row("frames", std::to_string(v.frame_count()) + " along the fourth axis; this is frame " +
@@ -152,8 +188,9 @@ bool info_pane(EditedScene& st, FileSession& files, Message& message, PaneRects&
         row("modality", v.modality().empty() ? "(not in the file)" : v.modality());
         ImGui::EndTable();
     }
+    const bool units_changed = units_controls(st, message, rects);
     orientation_controls(st, files, rects, v);
-    return map_defaults_controls(st, files, message);
+    return map_defaults_controls(st, files, message) || units_changed;
 }
 
 }  // namespace vs::ui

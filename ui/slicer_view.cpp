@@ -183,7 +183,7 @@ bool slicer_view(EditedScene& st, SeedTool& seeds, SlicerState& sl, Message& mes
         const char* hint = hover.part == HandlePart::marker   ? "drag: move seed"
                            : hover.part == HandlePart::circle ? "drag: radius"
                                                               : "click: new seed";
-        hint_line(probe_text(st.facts, volume, probe_voxel(volume, p)) + " ", {hint}, false);
+        hint_line(probe_text(st.facts, volume, st.scene.volume.units, probe_voxel(volume, p)) + " ", {hint}, false);
     } else {
         char lead[64];
         std::snprintf(lead, sizeof lead, "offset %.1f%s", offset, moving ? "  (coarse)" : "");

@@ -105,7 +105,7 @@ void slicer_toolbar(EditedScene& st, SlicerState& sl, PaneRects& rects) {
     tooltip("Window width and level in data units. Right-drag in the slice: left/right narrows/widens the window, "
             "up/down lowers/raises the level.");
     // CT windows in the data's own numbers: HU as they are, stored CT shifted by its offset.
-    const std::optional<double> offset = hounsfield_offset(st.facts.of(v).units);
+    const std::optional<double> offset = hounsfield_offset(st.facts.of(v, st.scene.volume.units).units);
     same_line_if_fits(7.0f * font);
     ImGui::SetNextItemWidth(7.0f * font);
     if (ImGui::BeginCombo("##window preset", offset ? "CT window" : "Levels")) {

@@ -12,6 +12,7 @@
 #include <gdcmTrace.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -75,6 +76,9 @@ struct DicomSlice {
     glm::dvec3 row{1.0, 0.0, 0.0}, column{0.0, 1.0, 0.0};  // ImageOrientationPatient
     bool has_orientation = false;  // the file has ImageOrientationPatient (GDCM reports identity without)
     std::string modality;          // Modality (0008,0060): CT, MR, ...
+    bool has_rescale = false;      // RescaleIntercept or RescaleSlope is in the file (or GDCM found a rescale)
+    std::string rescale_type;      // RescaleType (0028,1054): HU, US (unspecified), ...
+    double slope = 1.0, intercept = 0.0;
     glm::dvec3 spacing{1.0};   // PixelSpacing (x, y) and GDCM's slice spacing
     std::string series_uid;
     long instance_number = 0;
@@ -96,13 +100,18 @@ std::string tag_string(const gdcm::File& file, gdcm::Tag tag) {
 // else SliceThickness. A second, header-only read: GDCM's image reader keeps none of these.
 void read_slice_geometry_tags(const std::string& file, DicomSlice& slice) {
     const gdcm::Tag position(0x0020, 0x0032), between(0x0018, 0x0088), thickness(0x0018, 0x0050),
-        per_frame(0x5200, 0x9230), orientation(0x0020, 0x0037), shared(0x5200, 0x9229), modality(0x0008, 0x0060);
+        per_frame(0x5200, 0x9230), orientation(0x0020, 0x0037), shared(0x5200, 0x9229), modality(0x0008, 0x0060),
+        intercept(0x0028, 0x1052), slope(0x0028, 0x1053), rescale_type(0x0028, 0x1054);
     gdcm::Reader reader;
     reader.SetFileName(file.c_str());
-    if (!reader.ReadSelectedTags({modality, between, thickness, position, orientation, shared, per_frame})) return;
+    if (!reader.ReadSelectedTags({modality, intercept, slope, rescale_type, between, thickness, position, orientation,
+                                  shared, per_frame}))
+        return;
     const gdcm::DataSet& ds = reader.GetFile().GetDataSet();
     const auto present = [&](const gdcm::Tag& t) { return ds.FindDataElement(t) && !ds.GetDataElement(t).IsEmpty(); };
     slice.modality = tag_string(reader.GetFile(), modality);
+    slice.has_rescale = slice.has_rescale || present(intercept) || present(slope);
+    slice.rescale_type = tag_string(reader.GetFile(), rescale_type);
     slice.has_orientation = present(orientation) || present(shared) || present(per_frame);
     slice.has_position = present(position) || present(per_frame);
     if (slice.has_position) return;
@@ -163,6 +172,11 @@ bool decode_slice(const LoadContext& ctx, const std::string& file, DicomSlice& s
     // physical (Hounsfield units for CT).
     convert_samples(ctx, buffer.data(), voxels, slice.type, false, slice.values, 0.0, 0.0);
     const double slope = image.GetSlope(), intercept = image.GetIntercept();
+    slice.slope = slope;
+    slice.intercept = intercept;
+    // A rescale other than the identity comes from the file (an enhanced object keeps it in its
+    // functional groups, where the header-only read does not look).
+    slice.has_rescale = slice.has_rescale || slope != 1.0 || intercept != 0.0;
     if (slope != 1.0 || intercept != 0.0)
         rescale_values(ctx, file, slice.values, slope, intercept, "RescaleSlope", "RescaleIntercept");
 
@@ -311,6 +325,27 @@ FileGeometry dicom_geometry(const LoadContext& ctx, const DicomSlice& first, glm
                               first.has_orientation, spacing);
 }
 
+// What the series states its values measure: a rescale (the Modality LUT) makes CT values HU
+// (PS3.3 C.8.2.1: RescaleType is HU unless stated), RescaleType HU says so for any modality, and
+// a rescale of another modality (MR, PT) or another RescaleType gives values that are not HU.
+// A file with neither the rescale nor a modality states nothing.
+ValueCalibration dicom_calibration(const DicomSlice& first) {
+    std::ostringstream s;
+    s << "DICOM";
+    if (first.has_rescale) s << " RescaleIntercept " << first.intercept << ", RescaleSlope " << first.slope << ",";
+    if (!first.rescale_type.empty()) s << " RescaleType " << first.rescale_type << ",";
+    s << " Modality " << (first.modality.empty() ? "not stated" : first.modality);
+    const std::string statement = s.str();
+    std::string type = first.rescale_type;
+    for (char& c : type) c = char(std::toupper(static_cast<unsigned char>(c)));
+    if (type == "HU") return {StatedUnits::hounsfield, statement};
+    if (!type.empty() && type != "US") return {StatedUnits::other, statement};
+    if (!first.has_rescale) return {};
+    if (first.modality == "CT") return {StatedUnits::hounsfield, statement};
+    if (!first.modality.empty()) return {StatedUnits::other, statement};
+    return {StatedUnits::rescaled, statement};
+}
+
 VolumePtr read_dicom_series(const LoadContext& ctx, const std::vector<std::string>& files,
                             bool is_folder) {
     std::vector<DicomSlice> slices;
@@ -361,7 +396,8 @@ VolumePtr read_dicom_series(const LoadContext& ctx, const std::vector<std::strin
     // Held as float32: the modality rescale (and MONOCHROME1's inversion) make the values physical
     // units that the stored integer type need not hold; the memory check counted 4 bytes.
     return make_volume(ctx, nx, ny, nz, dicom_geometry(ctx, slices.front(), spacing),
-                       VoxelStorage::from_floats(std::move(values)), slices.front().type, slices.front().modality);
+                       VoxelStorage::from_floats(std::move(values)), slices.front().type, slices.front().modality,
+                       dicom_calibration(slices.front()));
 }
 
 }  // namespace

@@ -117,7 +117,8 @@ VolumePtr make_volume(const LoadContext& ctx, int nx, int ny, int nz, glm::dvec3
 }
 
 VolumePtr make_volume(const LoadContext& ctx, int nx, int ny, int nz, const FileGeometry& file_geometry,
-                      VoxelStorage voxels, ScalarType source_type, std::string modality) {
+                      VoxelStorage voxels, ScalarType source_type, std::string modality,
+                      ValueCalibration calibration) {
     std::vector<std::string> notes = ctx.notes();
     try {
         const FileGeometry geometry = overridden_geometry(file_geometry, ctx.options(), ctx.path(), notes);
@@ -125,6 +126,7 @@ VolumePtr make_volume(const LoadContext& ctx, int nx, int ny, int nz, const File
                                                display_name(ctx.path()));
         volume->set_physical_space(geometry.space);
         volume->set_modality(std::move(modality));
+        volume->set_value_calibration(std::move(calibration));
         for (std::string& note : notes) volume->add_note(std::move(note));
         volume->set_frame_count(ctx.frames());
         return volume;

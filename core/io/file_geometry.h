@@ -32,8 +32,10 @@ inline glm::dvec3 lps_from_ras(glm::dvec3 p) { return {-p.x, -p.y, p.z}; }
 FileGeometry overridden_geometry(const FileGeometry& file, const LoadOptions& options, const std::string& source,
                                  std::vector<std::string>& notes);
 
-// Makes a volume and hands it its physical space (after overrides) and modality before it is shared.
+// Makes a volume and hands it its physical space (after overrides), modality and what the file
+// states its values measure before it is shared.
 VolumePtr make_volume(const LoadContext& ctx, int nx, int ny, int nz, const FileGeometry& geometry,
-                      VoxelStorage voxels, ScalarType source_type, std::string modality = {});
+                      VoxelStorage voxels, ScalarType source_type, std::string modality = {},
+                      ValueCalibration calibration = {});
 
 }  // namespace vs::io

@@ -2,6 +2,7 @@
 #include <nifti2_io.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <cstdlib>
@@ -85,6 +86,28 @@ void restore_non_finite(const LoadContext& ctx, const nifti_image& nim, const st
 // The grid's place in LPS: the sform when its code says it means something, else the qform
 // (nifticlib has already built qto_xyz from the quaternion, pixdim and qfac), else none, with
 // the unit spacing pixdim gives (core/README.md, Coordinates). NIfTI's world is RAS.
+// What the header states its values measure: intent_name "HU" (or "Hounsfield") states HU; any
+// other intent (a statistic, labels, vectors) states values that are not HU; a rescale alone
+// (scl_slope, scl_inter) says the values are physical but not in which unit, since NIfTI names
+// no modality.
+ValueCalibration nifti_calibration(const nifti_image& nim, bool scaled) {
+    std::string name(nim.intent_name, strnlen(nim.intent_name, sizeof nim.intent_name));
+    while (!name.empty() && name.back() == ' ') name.pop_back();
+    std::string lower = name;
+    for (char& c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));
+    std::ostringstream s;
+    s << "NIfTI";
+    if (scaled) s << " scl_slope " << nim.scl_slope << ", scl_inter " << nim.scl_inter << ",";
+    if (!name.empty()) s << " intent_name \"" << name << "\",";
+    if (nim.intent_code != 0) s << " intent_code " << nim.intent_code << ",";
+    std::string statement = s.str();
+    if (statement.back() == ',') statement.pop_back();
+    if (lower == "hu" || lower == "hounsfield" || lower == "hounsfield units") return {StatedUnits::hounsfield, statement};
+    if (nim.intent_code != 0) return {StatedUnits::other, statement};
+    if (scaled) return {StatedUnits::rescaled, statement};
+    return {};
+}
+
 FileGeometry nifti_geometry(const LoadContext& ctx, const nifti_image& nim, glm::dvec3 spacing) {
     const nifti_dmat44* m = nim.sform_code > 0 ? &nim.sto_xyz : nim.qform_code > 0 ? &nim.qto_xyz : nullptr;
     if (!m) return {spacing, PhysicalSpace{}};
@@ -181,7 +204,8 @@ VolumePtr read_nifti(const LoadContext& ctx) {
         // nifti_short_order() is the host's order in nifticlib's terms.
         const bool big_endian = host_is_big_endian() != (nim.byteorder != nifti_short_order());
         return make_volume(ctx, int(nx), int(ny), int(nz), nifti_geometry(ctx, nim, spacing),
-                           file_voxels(ctx, data_file, start, voxels, type, big_endian, 0.05, 0.95), type);
+                           file_voxels(ctx, data_file, start, voxels, type, big_endian, 0.05, 0.95), type, {},
+                           nifti_calibration(nim, scaled));
     }
 
     // nifticlib reads, decompresses and byte-swaps to native order; for a 4-D file it reads the
@@ -205,7 +229,8 @@ VolumePtr read_nifti(const LoadContext& ctx) {
                                  type == ScalarType::i16;
     if (!scaled && integer_storage)  // at its own width; integers have no NaN for nifticlib to hide
         return make_volume(ctx, int(nx), int(ny), int(nz), nifti_geometry(ctx, nim, spacing),
-                           owned_voxels(ctx, data, voxels, type, false, 0.7, 0.95), type);
+                           owned_voxels(ctx, data, voxels, type, false, 0.7, 0.95), type, {},
+                           nifti_calibration(nim, scaled));
     std::vector<float> values;
     convert_samples(ctx, data, voxels, type, false, values, 0.7, 0.9);
     restore_non_finite(ctx, nim, data_file, offset + std::uintmax_t(bytes) * std::uintmax_t(ctx.frame()), type, values);
@@ -218,7 +243,7 @@ VolumePtr read_nifti(const LoadContext& ctx) {
         note_float32_storage(ctx, type, std::size_t(inexact));
     }
     return make_volume(ctx, int(nx), int(ny), int(nz), nifti_geometry(ctx, nim, spacing),
-                       VoxelStorage::from_floats(std::move(values)), type);
+                       VoxelStorage::from_floats(std::move(values)), type, {}, nifti_calibration(nim, scaled));
 }
 
 }  // namespace vs::io

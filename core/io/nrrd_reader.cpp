@@ -2,6 +2,7 @@
 #include <teem/nrrd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -301,6 +302,42 @@ std::optional<MappableData> mappable_data(const LoadContext& ctx, const NrrdIoSt
     return data;
 }
 
+std::string lowercase(std::string text) {
+    for (char& c : text) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return text;
+}
+
+// What the header states its values measure: the "sample units" field, or a key/value pair
+// named for the values' units ("units:=HU", as some writers put it). HU (or Hounsfield) states
+// Hounsfield units; any other unit states values that are not HU; neither states nothing.
+ValueCalibration nrrd_calibration(const Nrrd& n) {
+    std::string field, unit;
+    if (n.sampleUnits && *n.sampleUnits) {
+        field = "sample units";
+        unit = n.sampleUnits;
+    }
+    for (unsigned i = 0; unit.empty() && i < nrrdKeyValueSize(&n); ++i) {
+        char *key = nullptr, *value = nullptr;
+        nrrdKeyValueIndex(&n, &key, &value, i);
+        const std::string k = key ? lowercase(key) : "", v = value ? value : "";
+        if (!nrrdStateKeyValueReturnInternalPointers) {
+            std::free(key);
+            std::free(value);
+        }
+        if ((k == "units" || k == "sample units" || k == "sample_units" || k == "value units" || k == "value_units") &&
+            !v.empty()) {
+            field = k;
+            unit = v;
+        }
+    }
+    while (!unit.empty() && unit.back() == ' ') unit.pop_back();
+    if (unit.empty()) return {};
+    const std::string statement = "NRRD " + field + ": " + unit;
+    const std::string u = lowercase(unit);
+    if (u == "hu" || u == "hounsfield" || u == "hounsfield units") return {StatedUnits::hounsfield, statement};
+    return {StatedUnits::other, statement};
+}
+
 }  // namespace
 
 VolumePtr read_nrrd(const LoadContext& ctx) {
@@ -336,6 +373,7 @@ VolumePtr read_nrrd(const LoadContext& ctx) {
     check_frame(ctx, frames, components ? "components per voxel" : "time frames");
     check_data_fits(ctx, *header.io, byte_count(voxels, type) * std::size_t(frames));
     ctx.progress(0.05);
+    const ValueCalibration calibration = nrrd_calibration(h);
     if (const auto mapped = mappable_data(ctx, *header.io, h, type, voxels, series, frame_axis)) {
         const glm::dvec3 spacing = axis_spacings(h, series ? frame_axis : NRRD_DIM_MAX);
         const FileGeometry geometry =
@@ -343,7 +381,7 @@ VolumePtr read_nrrd(const LoadContext& ctx) {
         const bool big_endian = header.io->endian == airEndianBig;
         return make_volume(ctx, int(dims[0]), int(dims[1]), int(dims[2]), geometry,
                            file_voxels(ctx, mapped->file, mapped->offset, voxels, type, big_endian, 0.05, 0.95),
-                           type);
+                           type, {}, calibration);
     }
 
     // Pass 2: the data. teem decodes, decompresses and byte-swaps to native order itself.
@@ -367,7 +405,8 @@ VolumePtr read_nrrd(const LoadContext& ctx) {
                                                           : FileGeometry{spacing, PhysicalSpace{}};
     // teem has already swapped the data to native order.
     return make_volume(ctx, int(dims[0]), int(dims[1]), int(dims[2]), geometry,
-                       owned_voxels(ctx, full.nrrd->data, voxels, type, false, 0.7, 0.95), type);
+                       owned_voxels(ctx, full.nrrd->data, voxels, type, false, 0.7, 0.95), type, {},
+                       calibration);
 }
 
 }  // namespace vs::io

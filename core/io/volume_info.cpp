@@ -9,6 +9,7 @@
 
 #include "core/io/loader_support.h"
 #include "core/io/mapped_voxels.h"
+#include "core/maps/map_choice.h"
 #include "core/util/memory_budget.h"
 #include "core/volume/value_stats.h"
 
@@ -52,7 +53,8 @@ std::string geometry_lines(const Volume& volume) {
     out << "orientation: " << orientation_code(space)
         << (space.anatomical ? " (patient space from the file)" : " (the file states no patient orientation)")
         << "\n"
-        << "modality:    " << (volume.modality().empty() ? "unknown" : volume.modality()) << "\n";
+        << "modality:    " << (volume.modality().empty() ? "unknown" : volume.modality()) << "\n"
+        << "units:       " << decide_value_units(volume).why << "\n";
     return out.str();
 }
 

@@ -39,7 +39,10 @@ std::string format_value(double v) {
 
 }  // namespace
 
-ValueUnits value_units(const Volume& v) {
+namespace {
+
+// The guess from modality and histogram, for files that state no unit.
+ValueUnits guessed_units(const Volume& v) {
     const ValueRange r = v.range();
     const bool ct = v.modality() == "CT";
     if (ct && r.min < -500.0f) return ValueUnits::hounsfield;
@@ -55,9 +58,49 @@ ValueUnits value_units(const Volume& v) {
     return ValueUnits::relative;
 }
 
-MapChoice choose_maps(const Volume& v) {
+ValueUnits units_of(UnitsSetting s) {
+    switch (s) {
+        case UnitsSetting::hounsfield: return ValueUnits::hounsfield;
+        case UnitsSetting::ct_stored: return ValueUnits::ct_stored;
+        case UnitsSetting::relative:
+        case UnitsSetting::automatic: break;
+    }
+    return ValueUnits::relative;
+}
+
+}  // namespace
+
+UnitsDecision decide_value_units(const Volume& v, UnitsSetting setting) {
+    const ValueCalibration& c = v.value_calibration();
+    const std::string stated = c.statement.empty() ? "" : " (" + c.statement + ")";
+    if (setting != UnitsSetting::automatic) {
+        const ValueUnits u = units_of(setting);
+        return {u, UnitsBasis::corrected, std::string(value_units_name(u)) + ", as set (volume.units)"};
+    }
+    switch (c.units) {
+        case StatedUnits::hounsfield:
+            return {ValueUnits::hounsfield, UnitsBasis::stated, "Hounsfield units, stated by the file" + stated};
+        case StatedUnits::other:
+            return {ValueUnits::relative, UnitsBasis::stated, "not Hounsfield units, stated by the file" + stated};
+        case StatedUnits::rescaled: {
+            // A rescale was applied: values that look like CT are then HU, never stored CT numbers.
+            const ValueUnits u = guessed_units(v) == ValueUnits::relative ? ValueUnits::relative : ValueUnits::hounsfield;
+            return {u, UnitsBasis::guessed,
+                    std::string(value_units_name(u)) + ", guessed from the value range; the file states a rescale but no unit" + stated};
+        }
+        case StatedUnits::not_stated: break;
+    }
+    const ValueUnits u = guessed_units(v);
+    return {u, UnitsBasis::guessed,
+            std::string(value_units_name(u)) + ", guessed from the " + (v.modality().empty() ? "" : "modality and ") +
+                "value range (the file states no unit)"};
+}
+
+ValueUnits value_units(const Volume& v, UnitsSetting setting) { return decide_value_units(v, setting).units; }
+
+MapChoice choose_maps(const Volume& v, UnitsSetting setting) {
     MapChoice c;
-    const ValueUnits units = value_units(v);
+    const ValueUnits units = value_units(v, setting);
     if (units != ValueUnits::relative) {
         const char* name = units == ValueUnits::hounsfield ? "ct-hu-skin-bone" : "ct-skin-bone";
         c.colour.source = ColourPresetSource{name};

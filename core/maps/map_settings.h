@@ -12,6 +12,10 @@ namespace vs {
 
 enum class ColourSpace { rgb, oklab };
 
+// What the user says the values measure (scene key volume.units), over what the file states or
+// the range suggests (core/maps/map_choice.h): automatic believes the file, then the guess.
+enum class UnitsSetting { automatic, hounsfield, ct_stored, relative };
+
 struct ColourKey {
     double value;
     glm::dvec3 rgb;

@@ -27,8 +27,8 @@ WindowLevel percentile_window(const Volume& volume, double lo, double hi) {
     return {0.5 * (a + b), b - a};
 }
 
-WindowLevel default_window(const Volume& volume) {
-    if (value_units(volume) == ValueUnits::hounsfield) return ct_window_presets()[1].window;
+WindowLevel default_window(const Volume& volume, UnitsSetting units) {
+    if (value_units(volume, units) == ValueUnits::hounsfield) return ct_window_presets()[1].window;
     return percentile_window(volume);
 }
 

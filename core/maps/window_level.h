@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "core/maps/map_settings.h"
 #include "core/volume/volume.h"
 
 namespace vs {
@@ -29,8 +30,9 @@ const std::vector<WindowPreset>& ct_window_presets();
 // Black and white at the lo and hi percentiles of the values (1 % and 99 % by default).
 WindowLevel percentile_window(const Volume& volume, double lo = 0.01, double hi = 0.99);
 
-// The window a volume opens with: soft tissue for data in Hounsfield units, else percentiles.
-WindowLevel default_window(const Volume& volume);
+// The window a volume opens with: soft tissue for data in Hounsfield units (as
+// value_units(volume, units) decides them), else percentiles.
+WindowLevel default_window(const Volume& volume, UnitsSetting units = UnitsSetting::automatic);
 
 // A drag of (dx, dy) pixels in a view h pixels tall: right widens, down raises the level (as
 // most viewers do); a full view height changes either by the volume's value span.

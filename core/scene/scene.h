@@ -29,10 +29,19 @@ struct VolumeSettings {
     // The grid axes' anatomical directions, "LPS", "LPI", "RAS"... ("to" letters, as --info
     // prints them), for files that state none or state it wrongly; "": the file's own.
     std::string orientation;
-    // Two settings that compare equal name the same voxels in the same place: a volume loaded
-    // for one serves the other.
+    // What the values measure, correcting what the file states (or, stating nothing, what its
+    // range suggests); it chooses the maps and windows a volume opens with (core/maps/map_choice.h)
+    // and changes no voxel.
+    UnitsSetting units = UnitsSetting::automatic;
     bool operator==(const VolumeSettings&) const = default;
 };
+
+// Two settings that name the same voxels in the same place (they may differ in units, which no
+// loader reads): a volume loaded for one serves the other.
+inline bool same_voxels(VolumeSettings a, const VolumeSettings& b) {
+    a.units = b.units;
+    return a == b;
+}
 
 struct ImageSettings {
     int width = 512;

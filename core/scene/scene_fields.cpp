@@ -57,6 +57,12 @@ const SceneField kFields[] = {
      "where the grid axes i, j, k point, one letter each of L/R, P/A, S/I (LPS is the identity), overriding "
      "the file's; \"\": the file's own",
      "\"LPI\""},
+    {"volume.units", member([](Scene& s) -> auto& { return s.volume.units; }), I::none,
+     "what the values measure, for the maps and windows a volume opens with: auto believes the file's "
+     "statement (a DICOM CT rescale, NRRD sample units, a NIfTI intent) and guesses from the value range only "
+     "where it states none; hu: Hounsfield units; ct_stored: CT numbers stored from 0 (HU + 1024); relative: "
+     "no fixed meaning. Changes no voxel",
+     "\"hu\""},
     {"image.width", member([](Scene& s) -> auto& { return s.image.width; }), I::samples, "in pixels", "24",
      {.min = 1, .max = kMaxImageSide, .show_value = true}},
     {"image.height", member([](Scene& s) -> auto& { return s.image.height; }), I::samples, "in pixels", "24",
@@ -184,6 +190,11 @@ constexpr std::pair<const char*, ColourSpace> kSpaces[] = {{"rgb", ColourSpace::
 constexpr std::pair<const char*, OpacityInterpolation> kInterpolations[] = {
     {"linear", OpacityInterpolation::linear}, {"monotone-cubic", OpacityInterpolation::monotone_cubic}};
 
+constexpr std::pair<const char*, UnitsSetting> kUnits[] = {{"auto", UnitsSetting::automatic},
+                                                           {"hu", UnitsSetting::hounsfield},
+                                                           {"ct_stored", UnitsSetting::ct_stored},
+                                                           {"relative", UnitsSetting::relative}};
+
 template <class E>
 std::string names_text(EnumNames<E> names) {
     std::string text;
@@ -282,5 +293,6 @@ EnumNames<GradientMethod> enum_names(GradientMethod) { return kGradients; }
 EnumNames<GradientStorage> enum_names(GradientStorage) { return kGradientStorages; }
 EnumNames<ColourSpace> enum_names(ColourSpace) { return kSpaces; }
 EnumNames<OpacityInterpolation> enum_names(OpacityInterpolation) { return kInterpolations; }
+EnumNames<UnitsSetting> enum_names(UnitsSetting) { return kUnits; }
 
 }  // namespace vs

@@ -40,7 +40,8 @@ using FieldAccess =
     std::variant<Member<bool>, Member<int>, Member<double>, Member<std::string>, Member<glm::dvec3>,
                  Member<std::optional<double>>, Member<std::optional<glm::dvec3>>, Member<std::optional<glm::ivec3>>,
                  Member<std::optional<std::array<double, 2>>>, Member<Projection>, Member<GradientMethod>,
-                 Member<GradientStorage>, Member<ColourSpace>, Member<OpacityInterpolation>, PathMember, Composite>;
+                 Member<GradientStorage>, Member<ColourSpace>, Member<OpacityInterpolation>, Member<UnitsSetting>,
+                 PathMember, Composite>;
 
 // The values a number may take. A violation reads "scene key "K": must be ...", generated from
 // the bounds unless `phrase` says it otherwise; `show_value` adds ", got V" (and states a closed
@@ -87,6 +88,7 @@ EnumNames<GradientMethod> enum_names(GradientMethod);
 EnumNames<GradientStorage> enum_names(GradientStorage);
 EnumNames<ColourSpace> enum_names(ColourSpace);
 EnumNames<OpacityInterpolation> enum_names(OpacityInterpolation);
+EnumNames<UnitsSetting> enum_names(UnitsSetting);
 
 template <class E>
 const char* name_of(E value) {

@@ -52,7 +52,7 @@ std::vector<VolumePtr> step_volumes(const Scene& scene, const VolumePtr& volume,
     std::vector<VolumePtr> volumes;
     volumes.reserve(steps.size());
     for (const SequenceStep& step : steps)
-        volumes.push_back(step.scene.volume == scene.volume ? volume : load(step.scene));
+        volumes.push_back(same_voxels(step.scene.volume, scene.volume) ? volume : load(step.scene));
     return volumes;
 }
 

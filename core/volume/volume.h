@@ -12,6 +12,7 @@
 
 #include "core/volume/physical_space.h"
 #include "core/volume/scalar_type.h"
+#include "core/volume/value_calibration.h"
 #include "core/volume/voxel_storage.h"
 
 namespace vs {
@@ -59,6 +60,9 @@ public:
     // The file's modality code where it has one ("CT", "MR", ...), else empty.
     const std::string& modality() const { return modality_; }
     void set_modality(std::string modality) { modality_ = std::move(modality); }
+    // What the file states the values measure (core/volume/value_calibration.h); set by loaders.
+    const ValueCalibration& value_calibration() const { return calibration_; }
+    void set_value_calibration(ValueCalibration c) { calibration_ = std::move(c); }
 
     ScalarType source_type() const { return source_type_; }
     const std::string& name() const { return name_; }
@@ -98,6 +102,7 @@ private:
     std::string name_;
     PhysicalSpace physical_;
     std::string modality_;
+    ValueCalibration calibration_;
     std::vector<std::string> notes_;
     int frame_count_ = 1;
     std::uint64_t id_;

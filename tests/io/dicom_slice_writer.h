@@ -18,9 +18,15 @@ struct SliceSpec {
     bool monochrome1 = false;
     // Unequal by default, so a reader that swaps rows and columns is caught.
     double column_spacing = 0.7, row_spacing = 0.6, slice_spacing = 1.0;
+    // false: the file is written without RescaleIntercept and RescaleSlope (as some exports are).
+    bool rescale_tags = true;
+    std::string rescale_type;       // RescaleType (0028,1054) when not empty
+    std::string modality = "CT";    // Modality (0008,0060); empty leaves it out
+    bool unsigned_pixels = false;   // uint16 stored values instead of int16
 };
 
-// `values` (rows x columns, row-major; rounded to int16) as a CT slice at `path`. Throws
+// `values` (rows x columns, row-major; the stored values, rounded to int16 or uint16) as a slice
+// at `path`, CT unless the spec says otherwise. Throws
 // std::runtime_error when GDCM cannot write it.
 void write_slice(const std::string& path, const SliceSpec& spec, const std::vector<double>& values);
 

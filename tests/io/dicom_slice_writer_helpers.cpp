@@ -10,6 +10,8 @@
 #include <gdcmAttribute.h>
 #include <gdcmImageWriter.h>
 #include <gdcmMediaStorage.h>
+#include <gdcmReader.h>
+#include <gdcmWriter.h>
 #include <gdcmUIDGenerator.h>
 
 namespace vs::test {
@@ -23,7 +25,7 @@ void write_slice(const std::string& path, const SliceSpec& spec, const std::vect
     image.SetDimension(2, 1);
     image.SetDimension(0, unsigned(spec.columns));
     image.SetDimension(1, unsigned(spec.rows));
-    image.SetPixelFormat(gdcm::PixelFormat::INT16);
+    image.SetPixelFormat(spec.unsigned_pixels ? gdcm::PixelFormat::UINT16 : gdcm::PixelFormat::INT16);
     image.SetPhotometricInterpretation(spec.monochrome1 ? gdcm::PhotometricInterpretation::MONOCHROME1
                                                         : gdcm::PhotometricInterpretation::MONOCHROME2);
     image.SetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
@@ -35,11 +37,12 @@ void write_slice(const std::string& path, const SliceSpec& spec, const std::vect
     image.SetSpacing(2, spec.slice_spacing);
     image.SetSlope(spec.slope);
     image.SetIntercept(spec.intercept);
-    // Little-endian int16, as the transfer syntax says.
+    // Little-endian 16-bit words, as the transfer syntax says.
     std::vector<char> bytes;
     bytes.reserve(values.size() * 2);
     for (double v : values) {
-        const auto s = std::uint16_t(std::int16_t(std::clamp(std::lround(v), -32768L, 32767L)));
+        const auto s = spec.unsigned_pixels ? std::uint16_t(std::clamp(std::lround(v), 0L, 65535L))
+                                            : std::uint16_t(std::int16_t(std::clamp(std::lround(v), -32768L, 32767L)));
         bytes.push_back(char(s & 0xff));
         bytes.push_back(char(s >> 8));
     }
@@ -51,14 +54,42 @@ void write_slice(const std::string& path, const SliceSpec& spec, const std::vect
     gdcm::Attribute<0x0008, 0x0016> sop_class;  // CT Image Storage: the image plane module is kept
     sop_class.SetValue(gdcm::MediaStorage::GetMSString(gdcm::MediaStorage::CTImageStorage));
     ds.Replace(sop_class.GetAsDataElement());
-    gdcm::Attribute<0x0008, 0x0060> modality;
-    modality.SetValue("CT");
-    ds.Replace(modality.GetAsDataElement());
+    if (!spec.modality.empty()) {
+        gdcm::Attribute<0x0008, 0x0060> modality;
+        modality.SetValue(spec.modality);
+        ds.Replace(modality.GetAsDataElement());
+    }
     gdcm::Attribute<0x0020, 0x000e> series;
     series.SetValue(spec.series_uid);
     ds.Replace(series.GetAsDataElement());
     writer.SetFileName(path.c_str());
     if (!writer.Write()) throw std::runtime_error("GDCM could not write " + path);
+    const bool identity = spec.slope == 1.0 && spec.intercept == 0.0;
+    if (spec.rescale_tags != identity && spec.rescale_type.empty()) return;
+    // GDCM's image writer states a rescale exactly when it is not the identity: a file that
+    // states the identity, or leaves out a rescale, is edited after.
+    gdcm::Reader reader;
+    reader.SetFileName(path.c_str());
+    if (!reader.Read()) throw std::runtime_error("GDCM could not read back " + path);
+    gdcm::DataSet& written = reader.GetFile().GetDataSet();
+    if (!spec.rescale_tags) {
+        written.Remove(gdcm::Tag(0x0028, 0x1052));
+        written.Remove(gdcm::Tag(0x0028, 0x1053));
+    } else if (identity) {
+        gdcm::Attribute<0x0028, 0x1052> intercept{0.0};
+        gdcm::Attribute<0x0028, 0x1053> slope{1.0};
+        written.Replace(intercept.GetAsDataElement());
+        written.Replace(slope.GetAsDataElement());
+    }
+    if (!spec.rescale_type.empty()) {
+        gdcm::Attribute<0x0028, 0x1054> type;
+        type.SetValue(spec.rescale_type);
+        written.Replace(type.GetAsDataElement());
+    }
+    gdcm::Writer edited;
+    edited.SetFile(reader.GetFile());
+    edited.SetFileName(path.c_str());
+    if (!edited.Write()) throw std::runtime_error("GDCM could not write " + path);
 }
 
 std::string new_series_uid() {

@@ -77,7 +77,8 @@ TEST(SceneFields, EachChangeRedoesWhatTheTableSays) {
         apply_override(changed_json, std::string(f.key) + "=" + f.example);
         Scene after = ready(changed_json, dir);
         ASSERT_NE(scene_to_json(after), scene_to_json(before)) << "the example changes nothing";
-        const VolumePtr after_volume = changed_json["volume"] == base["volume"] ? before_volume : load_scene_volume(after);
+        // volume.units reads no voxel: the loaded volume serves the changed scene.
+        const VolumePtr after_volume = same_voxels(after.volume, before.volume) ? before_volume : load_scene_volume(after);
         RenderCaches caches;
         CancelToken never;
         ASSERT_EQ(path_name(render(before, before_volume, caches, never).stats), "fresh");

@@ -36,6 +36,13 @@ TEST(SequenceVolumes, EveryVolumeKeyChangedInAStepReloadsAndNothingElseDoes) {
         const std::string key = f.key;
         if (key.rfind("volume.", 0) != 0 || !f.example) continue;
         SCOPED_TRACE(key);
+        if (key == "volume.units") {  // what the values measure: no voxel is read again for it
+            const json sequence = json::parse(R"([{"set": {"volume.units": )" + std::string(f.example) + "}}]");
+            const std::vector<SequenceStep> steps = read_sequence_steps(sequence, scene_json, dir);
+            ASSERT_NE(steps[0].scene.volume.units, scene.volume.units);
+            EXPECT_EQ(step_volumes(scene, volume, steps, [](const Scene&) -> VolumePtr { return nullptr; })[0], volume);
+            continue;
+        }
         ++volume_keys;
         // Step 1 changes a key outside the volume; step 2 then changes the volume key.
         const json sequence = json::parse(R"([{"set": {"image.width": 8}}, {"set": {")" + key + R"(": )" +

@@ -95,4 +95,38 @@ RegionDiff diff_in_rect(const Image& a, const Image& b, const std::array<float, 
     return d;
 }
 
+namespace replay {
+
+json click_on(const json& state, const std::string& rect) {
+    const auto c = centre_of(state, rect);
+    return json::array({{{"type", "move"}, {"x", c[0]}, {"y", c[1]}},
+                        {{"type", "down"}, {"button", 0}},
+                        {{"type", "up"}, {"button", 0}}});
+}
+
+json key(const char* k, bool ctrl, bool shift) { return {{"type", "key"}, {"key", k}, {"ctrl", ctrl}, {"shift", shift}}; }
+
+void settle_and_record(json& events, const std::string& dir, const std::string& name) {
+    events.push_back({{"type", "move"}, {"x", 20}, {"y", 740}, {"shift", false}, {"ctrl", false}});
+    events.push_back({{"type", "wait"}, {"frames", 3}});
+    events.push_back({{"type", "wait_idle"}});
+    events.push_back({{"type", "screenshot"}, {"path", dir + "/" + name + ".png"}});
+    events.push_back({{"type", "state"}, {"path", dir + "/" + name + ".json"}});
+}
+
+void scroll_controls_down(json& events) {
+    events.push_back({{"type", "move"}, {"x", 60}, {"y", 300}});
+    for (int i = 0; i < 2; ++i) {
+        events.push_back({{"type", "wheel"}, {"dy", -30}});
+        events.push_back({{"type", "wait"}, {"frames", 3}});
+    }
+}
+
+json read_json(const std::string& path) {
+    std::ifstream in(path);
+    return json::parse(in, nullptr, false);
+}
+
+}  // namespace replay
+
 }  // namespace vs::testing

@@ -80,4 +80,20 @@ struct RegionDiff {
 RegionDiff diff_in_rect(const Image& a, const Image& b, const std::array<float, 4>& rect,
                         const std::vector<Disc>& discs = {}, double tolerance = 2.5 / 255.0);
 
+// Replay events the newer tests build their scripts from (a namespace of their own, so the
+// older test files' local helpers of the same names stay unambiguous).
+namespace replay {
+
+// Move to the centre of recorded rectangle `rect` and click the left button there.
+nlohmann::json click_on(const nlohmann::json& state, const std::string& rect);
+// A key press with modifiers: key("Z", true) is Ctrl+Z.
+nlohmann::json key(const char* k, bool ctrl = false, bool shift = false);
+// Parks the cursor, waits until the explorer is idle, then writes DIR/NAME.png and DIR/NAME.json.
+void settle_and_record(nlohmann::json& events, const std::string& dir, const std::string& name);
+// Wheel steps over the controls pane that bring its foot (the information pane) into view.
+void scroll_controls_down(nlohmann::json& events);
+nlohmann::json read_json(const std::string& path);
+
+}  // namespace replay
+
 }  // namespace vs::testing

@@ -61,7 +61,7 @@ Scene scene_for_new_volume(const Scene& current, const LoadedScene& opened, bool
         if (maps_note) *maps_note = "maps kept";
         return s;
     }
-    MapChoice c = choose_maps(v);
+    MapChoice c = choose_maps(v, s.volume.units);
     s.colour_map = std::move(c.colour);
     s.opacity_map = std::move(c.opacity);
     if (maps_note) *maps_note = (keep_maps ? "the current maps do not suit this volume; " : "") + c.why;

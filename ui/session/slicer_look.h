@@ -15,6 +15,7 @@ struct SlicerLook {
     bool colour_map = false;     // false: greyscale through the window below
     WindowLevel window;
     bool window_set = false;     // false: take the volume's default window on the next frame
+    UnitsSetting window_units = UnitsSetting::automatic;  // the volume.units the default was taken for
 };
 
 }  // namespace vs::ui

@@ -39,18 +39,25 @@ SlicePlane slicer_plane(const Scene& scene, const Volume& v, SlicerOrientation o
 
 void ensure_slicer_window(const EditedScene& st, SlicerState& slicer) {
     SlicerLook& look = slicer.look;
-    if (look.window_set) return;
-    look.window = default_window(*st.volume);
+    // A correction of what the values measure (volume.units, or its undo) re-chooses the window.
+    if (look.window_set && look.window_units == st.scene.volume.units) return;
+    look.window = default_window(*st.volume, st.scene.volume.units);
+    look.window_units = st.scene.volume.units;
     look.window_set = true;
     slicer.maps_changed = true;
 }
 
 std::string reset_maps(EditedScene& st) {
-    MapChoice c = choose_maps(*st.volume);
+    MapChoice c = choose_maps(*st.volume, st.scene.volume.units);
     st.scene.colour_map = std::move(c.colour);
     st.scene.opacity_map = std::move(c.opacity);
     st.edit();
     return c.why;
+}
+
+std::string set_value_units(EditedScene& st, UnitsSetting units) {
+    st.scene.volume.units = units;
+    return reset_maps(st);
 }
 
 double scale_bar_length(double longest) {

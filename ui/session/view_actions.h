@@ -19,11 +19,16 @@ void reset_to_opened_view(EditedScene& scene, SlicerState& slicer);
 // facing the render camera.
 SlicePlane slicer_plane(const Scene& scene, const Volume& v, SlicerOrientation orientation);
 
-// The volume's default window when none is set yet (called once a frame by the slicer).
+// The volume's default window when none is set yet, or when volume.units has changed since it
+// was taken (called once a frame by the slicer).
 void ensure_slicer_window(const EditedScene& scene, SlicerState& slicer);
 
 // The maps the volume would open with (core/maps/map_choice.h); returns the note for the user.
 std::string reset_maps(EditedScene& scene);
+
+// What the values measure set to `units` (scene key volume.units) and the maps chosen again for
+// it (the slicer's window follows in ensure_slicer_window); returns the maps' note.
+std::string set_value_units(EditedScene& scene, UnitsSetting units);
 
 // The longest "round" length (1, 2 or 5 times a power of ten) not above `longest`, for a scale
 // bar that may be at most that long; 0 for a non-positive or non-finite input.

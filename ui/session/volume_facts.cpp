@@ -7,11 +7,14 @@
 
 namespace vs::ui {
 
-const VolumeFacts& VolumeFactsCache::of(const Volume& v) {
+const VolumeFacts& VolumeFactsCache::of(const Volume& v, UnitsSetting units) {
     VolumeFacts& facts = facts_;
+    if (facts.volume_id == v.id() && facts.setting == units) return facts;
+    facts.setting = units;
+    facts.decision = decide_value_units(v, units);
+    facts.units = facts.decision.units;
     if (facts.volume_id == v.id()) return facts;
     facts.volume_id = v.id();
-    facts.units = value_units(v);
     const auto bins = v.histogram(kStatsBins);
     facts.p1 = histogram_percentile(bins, 0.01, v.range());
     facts.p50 = histogram_percentile(bins, 0.5, v.range());
