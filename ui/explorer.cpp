@@ -200,7 +200,8 @@ nlohmann::json Explorer::state_json() const {
     const Scene& s = state.scene;
     json j = {{"seeds", seeds_to_json(s.matte.seeds)},
               {"selected", state.seeds.selected},
-              {"message", {{"text", state.message.text}, {"error", state.message.error}}},
+              {"message",
+               {{"text", state.message.text}, {"error", state.message.error}, {"offer_flips", state.message.offer_flips}}},
               {"loading", bool(load_)},
               {"render",
                {{"path", state.render.has_stats ? to_string(state.render.stats.path) : ""},

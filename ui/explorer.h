@@ -75,6 +75,7 @@ private:
     void start_load(Scene scene, std::string label, LoadPurpose purpose);
     void poll_load();
     void take_reloaded_volume(VolumeLoadJob& job);
+    void take_restored_volume(VolumeLoadJob& job, const SceneSnapshot& s);
     void take_opened_scene(VolumeLoadJob& job, const LoadPurpose& purpose);
     void load_default_volume();
     void reload_volume(const VolumeRequest& request);
@@ -88,6 +89,7 @@ private:
     void save_as_window();
     SceneSnapshot snapshot() const;
     void restore(const SceneSnapshot& s);
+    void restore_in_place(const SceneSnapshot& s);
     void record_history(double now);
 
     ExplorerOptions options_;

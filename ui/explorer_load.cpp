@@ -1,6 +1,7 @@
 // The explorer's load job: starts each load, shows its progress and takes its result in.
 #include "explorer.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <utility>
 #include <variant>
@@ -9,6 +10,7 @@
 
 #include "core/scene_file/scene_json.h"
 #include "core/scene_file/scene_volume.h"
+#include "core/view/standard_views.h"
 #include "ui/session/geometry_edits.h"
 #include "ui/session/recent_files.h"
 #include "ui/session/scene_edits.h"
@@ -83,6 +85,8 @@ void Explorer::poll_load() {
     const Load load = std::move(*load_);
     load_.reset();
     if (std::holds_alternative<LoadReloadedVolume>(load.purpose)) return take_reloaded_volume(*load.job);
+    if (const auto* restored = std::get_if<LoadRestoredSnapshot>(&load.purpose))
+        return take_restored_volume(*load.job, restored->snapshot);
     if (!load.job->result()) {
         state.say(load.job->error(), true);
         // With nothing open yet the explorer still shows something to explore.
@@ -101,8 +105,9 @@ void Explorer::take_reloaded_volume(VolumeLoadJob& job) {
     if (moved) {
         state.opened_camera = state.scene.camera;
         state.slicer = SlicerState{};
-        history_.reset(snapshot());  // earlier snapshots hold the old geometry's world
     }
+    // An edit like any other: the history's earlier snapshots keep the old settings (and the old
+    // geometry's world), and undoing to one reads the file with them again (restore()).
     state.edit();
     std::string text = "Showing " + job.label() +
                        (data->frame_count() > 1 ? " of " + std::to_string(data->frame_count()) : "") + " (" +
@@ -110,6 +115,27 @@ void Explorer::take_reloaded_volume(VolumeLoadJob& job) {
     if (moved)
         for (const std::string& note : data->notes()) text += " Note: " + note + ".";
     state.say(text, false);
+}
+
+// The data an undo or redo asked for has arrived: the snapshot is restored whole over it (its
+// seeds and camera are in that data's world already), and the slicer starts afresh if the
+// geometry changed, as after the edit being undone.
+void Explorer::take_restored_volume(VolumeLoadJob& job, const SceneSnapshot& s) {
+    if (!job.result()) return state.say(job.error(), true);
+    const VolumePtr data = job.result()->volume;
+    const bool moved = data->physical_space() != state.volume->physical_space() || data->spacing() != state.volume->spacing();
+    state.volume = data;
+    if (moved) {
+        const SlicerLook look = state.slicer.look;
+        state.slicer = SlicerState{};
+        state.slicer.look = look;
+        const Scene& scene = *s.scene;
+        state.opened_camera =
+            default_view(*data, double(scene.image.width) / double(std::max(scene.image.height, 1)), scene.camera);
+    }
+    restore_in_place(s);
+    state.say("Back to " + job.label() + " (" + describe(*data) + ").", false);
+    state.message.offer_flips = !data->physical_space().anatomical && !state.scene.volume.path.empty();
 }
 
 // A new scene replaces the open one whole: its camera becomes the opened view, its seeds the
@@ -145,10 +171,17 @@ void Explorer::take_opened_scene(VolumeLoadJob& job, const LoadPurpose& purpose)
         save_recent_files(config_, state.files.recent);
     }
     if (!keep_message) {
-        std::string text = "Opened " + job.label() + " (" + describe(*state.volume) + ")" +
-                           (maps_note.empty() ? "" : "; " + maps_note) + ".";
+        // A file that states no orientation may show upside down or mirrored: say so first, next
+        // to the flips the message line then offers (a phantom's grid is its own, nothing to fix).
+        const bool unoriented = !state.volume->physical_space().anatomical && !state.scene.volume.path.empty();
+        std::string text = unoriented ? job.label() + " states no orientation: shown on its grid axes with +z up; flip it "
+                                        "if it is upside down or mirrored. "
+                                      : "";
+        text += "Opened " + job.label() + " (" + describe(*state.volume) + ")" +
+                (maps_note.empty() ? "" : "; " + maps_note) + ".";
         for (const std::string& note : state.volume->notes()) text += " Note: " + note + ".";
         state.say(text, false);
+        state.message.offer_flips = unoriented;
     }
 }
 

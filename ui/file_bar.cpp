@@ -5,6 +5,7 @@
 
 #include "ui/explorer.h"
 #include "ui/panes.h"
+#include "ui/session/geometry_edits.h"
 #include "ui/widgets.h"
 
 namespace vs::ui {
@@ -74,6 +75,15 @@ void file_bar(Explorer& ex) {
     tooltip("Write the rendered image at full resolution to the file named on the left (Ctrl+E).");
 
     const ImVec2 message_min = ImGui::GetCursorScreenPos();
+    if (message.offer_flips && ex.state.volume) {
+        constexpr const char* kRects[3] = {"message_flip_lr", "message_flip_ap", "message_flip_si"};
+        for (const int pair : {2, 0, 1}) {  // S-I first: the usual fix (slices stored crown down)
+            if (ImGui::SmallButton(kFlips[pair].name)) request_flip(ex.state, st, pair);
+            record_rect(rects, kRects[pair]);
+            tooltip((std::string(kFlips[pair].help) + " Also in the View menu; Ctrl+Z undoes it.").c_str());
+            ImGui::SameLine();
+        }
+    }
     if (message.error)
         ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", message.text.c_str());
     else

@@ -32,6 +32,8 @@ const HelpRow kHelpRows[] = {
     {"Anywhere", "P", "slice plane in the render view on/off"},
     {"Anywhere", "Delete", "delete the selected seed"},
     {"Anywhere", "F1 or ?", "this help"},
+    {"View menu", "Flip L-R / A-P / S-I", "mirror or turn the volume when its file states no orientation (the CT head "
+                                          "opens upside down: Flip S-I), or states it wrongly; Ctrl+Z undoes it"},
     {"r field", "drag / Shift-drag / Alt-drag", "change r: normal, 10x coarser, 100x finer; Ctrl-click types"},
     {"Pane borders", "drag", "resize the panes (remembered)"},
 };

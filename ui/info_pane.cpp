@@ -79,24 +79,14 @@ void request_geometry(FileSession& files, VolumeSettings v, std::string label) {
     files.requested_volume = VolumeRequest{std::move(v), std::move(label)};
 }
 
-void orientation_controls(const EditedScene& st, FileSession& files, PaneRects& rects, const Volume& v) {
-    constexpr const char* kFlips[3] = {"Flip L-R", "Flip A-P", "Flip S-I"};
+void orientation_controls(const EditedScene& st, FileSession& files, PaneRects& rects) {
     constexpr const char* kRects[3] = {"flip_lr", "flip_ap", "flip_si"};
-    constexpr const char* kHelp[3] = {
-        "Mirror the volume left to right: the grid axis pointing left is taken to point right.",
-        "Turn the volume front to back: the grid axis pointing posterior is taken to point anterior.",
-        "Turn the volume upside down: for files that state no orientation and store slices from the "
-        "crown down (the CT head), this puts the head upright."};
     for (int pair = 0; pair < 3; ++pair) {
         if (pair > 0) ImGui::SameLine();
-        const bool clicked = ImGui::SmallButton(kFlips[pair]);
+        const bool clicked = ImGui::SmallButton(kFlips[pair].name);
         record_rect(rects, kRects[pair]);
-        if (clicked) {
-            VolumeSettings fixed = with_flipped_axis(st.scene.volume, v, pair);
-            const std::string label = "orientation " + fixed.orientation;
-            request_geometry(files, std::move(fixed), label);
-        }
-        tooltip((std::string(kHelp[pair]) + " Saved in the session as volume.orientation.").c_str());
+        if (clicked) request_flip(st, files, pair);
+        tooltip((std::string(kFlips[pair].help) + " Saved in the session as volume.orientation; Ctrl+Z undoes it.").c_str());
     }
     const VolumeSettings& open = st.scene.volume;
     if (open.spacing || open.origin || !open.orientation.empty()) {
@@ -189,7 +179,7 @@ bool info_pane(EditedScene& st, FileSession& files, Message& message, PaneRects&
         ImGui::EndTable();
     }
     const bool units_changed = units_controls(st, message, rects);
-    orientation_controls(st, files, rects, v);
+    orientation_controls(st, files, rects);
     return map_defaults_controls(st, files, message) || units_changed;
 }
 

@@ -4,6 +4,7 @@
 
 #include "ui/explorer.h"
 #include "ui/panes.h"
+#include "ui/session/geometry_edits.h"
 
 namespace vs::ui {
 
@@ -23,10 +24,19 @@ void menu_bar(Explorer& ex) {
         if (ImGui::MenuItem("Redo", "Ctrl+Shift+Z / Ctrl+Y", false, ex.can_redo())) ex.redo();
         ImGui::EndMenu();
     }
-    if (ImGui::BeginMenu("View")) {
+    const bool view_open = ImGui::BeginMenu("View");
+    record_rect(st.rects, "menu_view");
+    if (view_open) {
         ImGui::MenuItem("Slice plane in 3D", "P", &view.show_slice_plane);
         ImGui::MenuItem("Show Mapping", nullptr, &view.show_mapping);
         if (ImGui::MenuItem("Frame selected seed", "F", false, st.seeds.selected >= 0)) view.frame_seed_requested = true;
+        ImGui::Separator();
+        // The orientation fixes for files that state none (or state it wrongly): undoable edits.
+        constexpr const char* kRects[3] = {"menu_flip_lr", "menu_flip_ap", "menu_flip_si"};
+        for (int pair = 0; pair < 3; ++pair) {
+            if (ImGui::MenuItem(kFlips[pair].name, nullptr, false, bool(st.volume))) request_flip(st, st.files, pair);
+            record_rect(st.rects, kRects[pair]);
+        }
         ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Help")) {

@@ -1,7 +1,14 @@
 // What the explorer tells a new user about the values and the orientation of the file just
 // opened, under Xvfb: a calibrated CT series is called HU with the file's statement in the
-// information pane, and its correction re-chooses the maps and windows, undoably.
+// information pane, and its correction re-chooses the maps and windows, undoably; a file that
+// states no orientation says so in the message line, which offers the flips, and the View
+// menu's flip turns it and is undone by Ctrl+Z.
+#include <cmath>
+#include <fstream>
+
 #include <gtest/gtest.h>
+
+#include "core/util/image_io.h"
 
 #include "dicom_fixture.h"
 #include "ui_test_helpers.h"
@@ -50,6 +57,61 @@ TEST(ExplorerCalibration, ACalibratedCtIsInHuAndTheCorrectionReChoosesTheMapsUnd
     EXPECT_EQ(undone["scene"]["volume"]["units"], "auto");
     EXPECT_EQ(colour_preset(undone), "ct-hu-skin-bone");
     EXPECT_EQ(undone["slice"]["window"], layout.state["slice"]["window"]);
+}
+
+// A 16^3 NRRD that states no orientation, a ball in its top half: upside down as it opens.
+std::string write_unoriented_nrrd(const std::string& dir) {
+    const std::string path = dir + "/top_down.nhdr";
+    std::ofstream out(path);
+    out << "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 16 16 16\nspacings: 1 1 2\nencoding: ascii\n\n";
+    for (int k = 0; k < 16; ++k)
+        for (int j = 0; j < 16; ++j)
+            for (int i = 0; i < 16; ++i) out << (std::hypot(i - 7.5, j - 7.5, k - 4.0) < 5.0 ? 200 : 0) << ' ';
+    return path;
+}
+
+TEST(ExplorerOrientation, AnUnorientedFileSaysSoAndTheViewMenuFlipIsUndoable) {
+    const std::string dir = test_folder("orientation_hint");
+    const std::string path = write_unoriented_nrrd(dir);
+    // Open the View menu at the end, so that the state dump holds its items' places.
+    const ExplorerRun plain = run_explorer(dir, {path, "--screenshot", dir + "/opened.png"});
+    ASSERT_EQ(plain.exit_code, 0) << plain.log;
+    json open_menu = {{{"type", "wait_idle"}}};
+    for (const json& e : click_on(plain.state, "menu_view")) open_menu.push_back(e);
+    open_menu.push_back({{"type", "wait"}, {"frames", 3}});
+    const ExplorerRun layout = run_explorer(dir, {path}, open_menu);
+    ASSERT_EQ(layout.exit_code, 0) << layout.log;
+    const std::string hint = plain.state["message"]["text"].get<std::string>();
+    EXPECT_NE(hint.find("top_down.nhdr states no orientation"), std::string::npos) << hint;
+    EXPECT_EQ(plain.state["message"]["offer_flips"], true);
+    EXPECT_TRUE(plain.state["rects"].contains("message_flip_si")) << "the message line offers the flips";
+    ASSERT_TRUE(layout.state["rects"].contains("menu_flip_si")) << layout.state["rects"];
+
+    json events = {{{"type", "wait_idle"}}};
+    settle_and_record(events, dir, "first");
+    for (const json& e : click_on(plain.state, "menu_view")) events.push_back(e);
+    events.push_back({{"type", "wait"}, {"frames", 3}});
+    for (const json& e : click_on(layout.state, "menu_flip_si")) events.push_back(e);
+    events.push_back({{"type", "wait"}, {"frames", 10}});
+    settle_and_record(events, dir, "flipped");
+    events.push_back(key("Z", true));
+    events.push_back({{"type", "wait"}, {"frames", 10}});
+    settle_and_record(events, dir, "undone");
+    const ExplorerRun r = run_explorer(dir, {path}, events);
+    ASSERT_EQ(r.exit_code, 0) << r.log;
+    const json flipped = read_json(dir + "/flipped.json"), undone = read_json(dir + "/undone.json");
+    EXPECT_EQ(flipped["scene"]["volume"]["orientation"], "LPI") << flipped["message"];
+    EXPECT_EQ(flipped["volume"]["anatomical"], true);
+    EXPECT_EQ(flipped["message"]["offer_flips"], false) << "the hint goes with the next message";
+    EXPECT_EQ(undone["scene"]["volume"]["orientation"], "") << undone["message"];
+    EXPECT_EQ(undone["volume"]["anatomical"], false);
+    EXPECT_NE(undone["message"]["text"].get<std::string>().find("Back to the file's own geometry"), std::string::npos)
+        << undone["message"];
+    const auto render = rect_of(plain.state, "render");
+    const Image first = read_image(dir + "/first.png");
+    EXPECT_GT(diff_in_rect(first, read_image(dir + "/flipped.png"), render).total, 50) << "the flip turns the render";
+    EXPECT_EQ(diff_in_rect(first, read_image(dir + "/undone.png"), render).total, 0) << "undo returns to the first image";
+    EXPECT_EQ(undone["scene"]["camera"], read_json(dir + "/first.json")["scene"]["camera"]);
 }
 
 }  // namespace

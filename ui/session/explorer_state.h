@@ -103,10 +103,12 @@ struct RenderStatus {
     ProbeCache probe;
 };
 
-// The message line under the file fields.
+// The message line under the file fields; with `offer_flips` it leads with the orientation
+// flips (a file that states no orientation was just opened). Any new message drops them.
 struct Message {
     std::string text;
     bool error = false;
+    bool offer_flips = false;
 
     void say(std::string t, bool is_error) { *this = {std::move(t), is_error}; }
 };

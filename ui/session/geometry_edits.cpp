@@ -19,6 +19,19 @@ VolumeSettings with_flipped_axis(const VolumeSettings& open, const Volume& volum
     return v;
 }
 
+const Flip kFlips[3] = {
+    {"Flip L-R", "Mirror the volume left to right: the grid axis pointing left is taken to point right."},
+    {"Flip A-P", "Turn the volume front to back: the grid axis pointing posterior is taken to point anterior."},
+    {"Flip S-I", "Turn the volume upside down: for files that state no orientation and store slices from the "
+                 "crown down (the CT head), this puts the head upright."},
+};
+
+void request_flip(const EditedScene& st, FileSession& files, int pair) {
+    VolumeSettings fixed = with_flipped_axis(st.scene.volume, *st.volume, pair);
+    std::string label = "orientation " + fixed.orientation;
+    files.requested_volume = VolumeRequest{std::move(fixed), std::move(label)};
+}
+
 bool carry_scene_to_geometry(Scene& scene, const Volume& old, const Volume& reloaded) {
     if (old.physical_space() == reloaded.physical_space() && old.spacing() == reloaded.spacing()) return false;
     const PhysicalSpace& from = old.physical_space();

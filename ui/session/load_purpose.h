@@ -4,6 +4,8 @@
 #include <string>
 #include <variant>
 
+#include "ui/session/undo_history.h"
+
 namespace vs::ui {
 
 // Nothing is open yet (no file given, or the first one failed): the default scene on the head
@@ -26,6 +28,13 @@ struct LoadSceneFile {
 // is swapped, so maps, seeds, the slicer and the undo history stay.
 struct LoadReloadedVolume {};
 
-using LoadPurpose = std::variant<LoadDefaultScene, LoadVolumeFile, LoadSceneFile, LoadReloadedVolume>;
+// An undo or redo to a snapshot whose volume settings name other voxels (a flip, another frame):
+// the file is read with them, then the snapshot is restored whole over it.
+struct LoadRestoredSnapshot {
+    SceneSnapshot snapshot;
+};
+
+using LoadPurpose =
+    std::variant<LoadDefaultScene, LoadVolumeFile, LoadSceneFile, LoadReloadedVolume, LoadRestoredSnapshot>;
 
 }  // namespace vs::ui
