@@ -12,7 +12,6 @@
 #include <gdcmTrace.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -25,6 +24,7 @@
 #include "core/io/file_geometry.h"
 #include "core/io/folder_listing.h"
 #include "core/io/isolated_parse.h"
+#include "core/io/value_statements.h"
 #include "core/io/format_readers.h"
 
 namespace vs::io {
@@ -325,27 +325,6 @@ FileGeometry dicom_geometry(const LoadContext& ctx, const DicomSlice& first, glm
                               first.has_orientation, spacing);
 }
 
-// What the series states its values measure: a rescale (the Modality LUT) makes CT values HU
-// (PS3.3 C.8.2.1: RescaleType is HU unless stated), RescaleType HU says so for any modality, and
-// a rescale of another modality (MR, PT) or another RescaleType gives values that are not HU.
-// A file with neither the rescale nor a modality states nothing.
-ValueCalibration dicom_calibration(const DicomSlice& first) {
-    std::ostringstream s;
-    s << "DICOM";
-    if (first.has_rescale) s << " RescaleIntercept " << first.intercept << ", RescaleSlope " << first.slope << ",";
-    if (!first.rescale_type.empty()) s << " RescaleType " << first.rescale_type << ",";
-    s << " Modality " << (first.modality.empty() ? "not stated" : first.modality);
-    const std::string statement = s.str();
-    std::string type = first.rescale_type;
-    for (char& c : type) c = char(std::toupper(static_cast<unsigned char>(c)));
-    if (type == "HU") return {StatedUnits::hounsfield, statement};
-    if (!type.empty() && type != "US") return {StatedUnits::other, statement};
-    if (!first.has_rescale) return {};
-    if (first.modality == "CT") return {StatedUnits::hounsfield, statement};
-    if (!first.modality.empty()) return {StatedUnits::other, statement};
-    return {StatedUnits::rescaled, statement};
-}
-
 VolumePtr read_dicom_series(const LoadContext& ctx, const std::vector<std::string>& files,
                             bool is_folder) {
     std::vector<DicomSlice> slices;
@@ -397,7 +376,8 @@ VolumePtr read_dicom_series(const LoadContext& ctx, const std::vector<std::strin
     // units that the stored integer type need not hold; the memory check counted 4 bytes.
     return make_volume(ctx, nx, ny, nz, dicom_geometry(ctx, slices.front(), spacing),
                        VoxelStorage::from_floats(std::move(values)), slices.front().type, slices.front().modality,
-                       dicom_calibration(slices.front()));
+                       dicom_calibration({first.has_rescale, first.slope, first.intercept, first.rescale_type,
+                                          first.modality}));
 }
 
 }  // namespace

@@ -2,7 +2,6 @@
 #include <nifti2_io.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstring>
 #include <cstdlib>
@@ -15,6 +14,7 @@
 #include "core/io/file_geometry.h"
 #include "core/io/format_readers.h"
 #include "core/io/mapped_voxels.h"
+#include "core/io/value_statements.h"
 
 namespace vs::io {
 
@@ -86,26 +86,10 @@ void restore_non_finite(const LoadContext& ctx, const nifti_image& nim, const st
 // The grid's place in LPS: the sform when its code says it means something, else the qform
 // (nifticlib has already built qto_xyz from the quaternion, pixdim and qfac), else none, with
 // the unit spacing pixdim gives (core/README.md, Coordinates). NIfTI's world is RAS.
-// What the header states its values measure: intent_name "HU" (or "Hounsfield") states HU; any
-// other intent (a statistic, labels, vectors) states values that are not HU; a rescale alone
-// (scl_slope, scl_inter) says the values are physical but not in which unit, since NIfTI names
-// no modality.
+// What the header states its values measure (core/io/value_statements.h).
 ValueCalibration nifti_calibration(const nifti_image& nim, bool scaled) {
-    std::string name(nim.intent_name, strnlen(nim.intent_name, sizeof nim.intent_name));
-    while (!name.empty() && name.back() == ' ') name.pop_back();
-    std::string lower = name;
-    for (char& c : lower) c = char(std::tolower(static_cast<unsigned char>(c)));
-    std::ostringstream s;
-    s << "NIfTI";
-    if (scaled) s << " scl_slope " << nim.scl_slope << ", scl_inter " << nim.scl_inter << ",";
-    if (!name.empty()) s << " intent_name \"" << name << "\",";
-    if (nim.intent_code != 0) s << " intent_code " << nim.intent_code << ",";
-    std::string statement = s.str();
-    if (statement.back() == ',') statement.pop_back();
-    if (lower == "hu" || lower == "hounsfield" || lower == "hounsfield units") return {StatedUnits::hounsfield, statement};
-    if (nim.intent_code != 0) return {StatedUnits::other, statement};
-    if (scaled) return {StatedUnits::rescaled, statement};
-    return {};
+    return io::nifti_calibration(std::string(nim.intent_name, strnlen(nim.intent_name, sizeof nim.intent_name)),
+                                 nim.intent_code, scaled, nim.scl_slope, nim.scl_inter);
 }
 
 FileGeometry nifti_geometry(const LoadContext& ctx, const nifti_image& nim, glm::dvec3 spacing) {

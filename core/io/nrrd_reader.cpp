@@ -2,7 +2,6 @@
 #include <teem/nrrd.h>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -18,6 +17,7 @@
 #include "core/io/file_geometry.h"
 #include "core/io/format_readers.h"
 #include "core/io/mapped_voxels.h"
+#include "core/io/value_statements.h"
 
 namespace vs::io {
 
@@ -302,40 +302,20 @@ std::optional<MappableData> mappable_data(const LoadContext& ctx, const NrrdIoSt
     return data;
 }
 
-std::string lowercase(std::string text) {
-    for (char& c : text) c = char(std::tolower(static_cast<unsigned char>(c)));
-    return text;
-}
-
-// What the header states its values measure: the "sample units" field, or a key/value pair
-// named for the values' units ("units:=HU", as some writers put it). HU (or Hounsfield) states
-// Hounsfield units; any other unit states values that are not HU; neither states nothing.
+// What the header states its values measure (core/io/value_statements.h): sample units and
+// the key/value pairs, copied out of teem.
 ValueCalibration nrrd_calibration(const Nrrd& n) {
-    std::string field, unit;
-    if (n.sampleUnits && *n.sampleUnits) {
-        field = "sample units";
-        unit = n.sampleUnits;
-    }
-    for (unsigned i = 0; unit.empty() && i < nrrdKeyValueSize(&n); ++i) {
+    std::vector<std::pair<std::string, std::string>> pairs;
+    for (unsigned i = 0; i < nrrdKeyValueSize(&n); ++i) {
         char *key = nullptr, *value = nullptr;
         nrrdKeyValueIndex(&n, &key, &value, i);
-        const std::string k = key ? lowercase(key) : "", v = value ? value : "";
+        pairs.emplace_back(key ? key : "", value ? value : "");
         if (!nrrdStateKeyValueReturnInternalPointers) {
             std::free(key);
             std::free(value);
         }
-        if ((k == "units" || k == "sample units" || k == "sample_units" || k == "value units" || k == "value_units") &&
-            !v.empty()) {
-            field = k;
-            unit = v;
-        }
     }
-    while (!unit.empty() && unit.back() == ' ') unit.pop_back();
-    if (unit.empty()) return {};
-    const std::string statement = "NRRD " + field + ": " + unit;
-    const std::string u = lowercase(unit);
-    if (u == "hu" || u == "hounsfield" || u == "hounsfield units") return {StatedUnits::hounsfield, statement};
-    return {StatedUnits::other, statement};
+    return io::nrrd_calibration(n.sampleUnits ? n.sampleUnits : "", pairs);
 }
 
 }  // namespace

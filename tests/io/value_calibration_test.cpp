@@ -10,6 +10,7 @@
 #include <ostream>
 
 #include "core/io/load_volume.h"
+#include "core/io/value_statements.h"
 #include "core/maps/map_choice.h"
 #include "core/maps/window_level.h"
 #include "dicom_slice_writer.h"
@@ -145,6 +146,17 @@ TEST(DicomCalibration, TheUsersSettingOverridesTheFile) {
     EXPECT_EQ(d.basis, UnitsBasis::corrected);
     EXPECT_STREQ(colour_preset(choose_maps(*v, UnitsSetting::ct_stored)), "ct-skin-bone");
     EXPECT_STREQ(colour_preset(choose_maps(*v, UnitsSetting::relative)), "mri-warm");
+}
+
+TEST(DicomCalibration, TheTagsDecideAsTheStandardSays) {
+    using io::dicom_calibration;
+    EXPECT_EQ(dicom_calibration({true, 1, -1024, "US", "CT"}).units, StatedUnits::hounsfield) << "US: unspecified";
+    EXPECT_EQ(dicom_calibration({true, 1, 0, "hu ", ""}).units, StatedUnits::hounsfield);
+    EXPECT_EQ(dicom_calibration({true, 1, 0, "OD", "CT"}).units, StatedUnits::other) << "optical density";
+    EXPECT_EQ(dicom_calibration({true, 0.01, 0, "", "PT"}).units, StatedUnits::other);
+    EXPECT_EQ(dicom_calibration({true, 2, -1024, "", ""}).units, StatedUnits::rescaled);
+    EXPECT_EQ(dicom_calibration({false, 1, 0, "", "CT"}).units, StatedUnits::not_stated);
+    EXPECT_EQ(dicom_calibration({false, 1, 0, "", "CT"}).statement, "");
 }
 
 // An int16 NIfTI of `values` with the given header fields.
