@@ -8,6 +8,7 @@
 #include <imgui_internal.h>
 
 #include "core/io/mapped_voxels.h"
+#include "core/maps/map_choice.h"
 #include "core/scene_file/scene_json.h"
 #include "core/scene_file/scene_volume.h"
 #include "ui/help_overlay.h"
@@ -217,7 +218,8 @@ nlohmann::json Explorer::state_json() const {
     json j = {{"seeds", seeds_to_json(s.matte.seeds)},
               {"selected", state.seeds.selected},
               {"maps_target", maps_target(s, state.seeds)},
-              {"message", {{"text", state.message.text}, {"error", state.message.error}}},
+              {"message",
+               {{"text", state.message.text}, {"error", state.message.error}, {"offer_flips", state.message.offer_flips}}},
               {"loading", bool(load_)},
               {"render",
                {{"path", state.render.has_stats ? to_string(state.render.stats.path) : ""},
@@ -246,7 +248,12 @@ nlohmann::json Explorer::state_json() const {
     if (state.volume) {
         const glm::ivec3 d = state.volume->dims();
         const ValueRange r = state.volume->range();
-        j["volume"] = {{"name", state.volume->name()}, {"dims", {d.x, d.y, d.z}}, {"range", {r.min, r.max}}};
+        const UnitsDecision units = decide_value_units(*state.volume, s.volume.units);
+        j["volume"] = {{"name", state.volume->name()},
+                       {"dims", {d.x, d.y, d.z}},
+                       {"range", {r.min, r.max}},
+                       {"anatomical", state.volume->physical_space().anatomical},
+                       {"units", {{"units", value_units_name(units.units)}, {"why", units.why}}}};
         j["scene"] = scene_to_json(s);
     }
     return j;

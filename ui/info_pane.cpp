@@ -79,24 +79,14 @@ void request_geometry(FileSession& files, VolumeSettings v, std::string label) {
     files.requested_volume = VolumeRequest{std::move(v), std::move(label)};
 }
 
-void orientation_controls(const EditedScene& st, FileSession& files, PaneRects& rects, const Volume& v) {
-    constexpr const char* kFlips[3] = {"Flip L-R", "Flip A-P", "Flip S-I"};
+void orientation_controls(const EditedScene& st, FileSession& files, PaneRects& rects) {
     constexpr const char* kRects[3] = {"flip_lr", "flip_ap", "flip_si"};
-    constexpr const char* kHelp[3] = {
-        "Mirror the volume left to right: the grid axis pointing left is taken to point right.",
-        "Turn the volume front to back: the grid axis pointing posterior is taken to point anterior.",
-        "Turn the volume upside down: for files that state no orientation and store slices from the "
-        "crown down (the CT head), this puts the head upright."};
     for (int pair = 0; pair < 3; ++pair) {
         if (pair > 0) ImGui::SameLine();
-        const bool clicked = ImGui::SmallButton(kFlips[pair]);
+        const bool clicked = ImGui::SmallButton(kFlips[pair].name);
         record_rect(rects, kRects[pair]);
-        if (clicked) {
-            VolumeSettings fixed = with_flipped_axis(st.scene.volume, v, pair);
-            const std::string label = "orientation " + fixed.orientation;
-            request_geometry(files, std::move(fixed), label);
-        }
-        tooltip((std::string(kHelp[pair]) + " Saved in the session as volume.orientation.").c_str());
+        if (clicked) request_flip(st, files, pair);
+        tooltip((std::string(kFlips[pair].help) + " Saved in the session as volume.orientation; Ctrl+Z undoes it.").c_str());
     }
     const VolumeSettings& open = st.scene.volume;
     if (open.spacing || open.origin || !open.orientation.empty()) {
@@ -112,13 +102,49 @@ void orientation_controls(const EditedScene& st, FileSession& files, PaneRects& 
     }
 }
 
+// What the values measure, as the file states it or as guessed, and the user's correction
+// (scene key volume.units): a choice re-chooses the maps and the slicer's window for the units,
+// one undoable edit.
+bool units_controls(EditedScene& st, Message& message, PaneRects& rects) {
+    struct Choice {
+        UnitsSetting setting;
+        const char* label;
+        const char* rect;
+        const char* help;
+    };
+    const bool stated = st.volume->value_calibration().units == StatedUnits::hounsfield ||
+                        st.volume->value_calibration().units == StatedUnits::other;
+    const Choice choices[] = {
+        {UnitsSetting::automatic, stated ? "As the file states" : "Guess", "units_auto",
+         "Believe what the file states its values measure; where it states nothing, guess from the modality and "
+         "the value range."},
+        {UnitsSetting::hounsfield, "HU", "units_hu", "The values are Hounsfield units: air -1000, water 0, bone 1000+."},
+        {UnitsSetting::ct_stored, "CT numbers offset by 1024", "units_ct_stored",
+         "The values are CT numbers stored from 0: air at 0, water at about 1024 (HU + 1024), as in the CT head."},
+        {UnitsSetting::relative, "Other", "units_other", "The values have no fixed unit (MRI, microscopy): maps follow the histogram."},
+    };
+    ImGui::TextDisabled("Values are");
+    bool changed = false;
+    for (const Choice& c : choices) {
+        same_line_if_room(ImGui::CalcTextSize(c.label).x + 3.0f * ImGui::GetFontSize());
+        if (ImGui::RadioButton(c.label, st.scene.volume.units == c.setting) && st.scene.volume.units != c.setting) {
+            const std::string maps = set_value_units(st, c.setting);
+            message.say("Values set to " + std::string(c.label) + " (volume.units); " + maps + ".", false);
+            changed = true;
+        }
+        record_rect(rects, c.rect);
+        tooltip((std::string(c.help) + " Saved in the session as volume.units; re-chooses the maps and windows.").c_str());
+    }
+    return changed;
+}
+
 }  // namespace
 
 bool info_pane(EditedScene& st, FileSession& files, Message& message, PaneRects& rects) {
     if (!ImGui::CollapsingHeader("Information", ImGuiTreeNodeFlags_DefaultOpen)) return false;
     const Scene& s = st.scene;
     const Volume& v = *st.volume;
-    const VolumeFacts& f = st.facts.of(v);
+    const VolumeFacts& f = st.facts.of(v, s.volume.units);
     const PhysicalSpace& space = v.physical_space();
     if (ImGui::BeginTable("##info", 2, ImGuiTableFlags_SizingStretchProp)) {
         const glm::ivec3 d = v.dims();
@@ -143,7 +169,7 @@ bool info_pane(EditedScene& st, FileSession& files, Message& message, PaneRects&
         char pct[96];
         std::snprintf(pct, sizeof pct, "p1 %g  p50 %g  p99 %g", f.p1, f.p50, f.p99);
         row("percentiles", pct);
-        row("units", value_units_name(f.units));
+        row("units", f.decision.why);
         row("resident", resident_text(v, f, s.sampling.gradient_storage));
         if (v.frame_count() > 1)
             row("frames", std::to_string(v.frame_count()) + " along the fourth axis; this is frame " +
@@ -152,8 +178,9 @@ bool info_pane(EditedScene& st, FileSession& files, Message& message, PaneRects&
         row("modality", v.modality().empty() ? "(not in the file)" : v.modality());
         ImGui::EndTable();
     }
-    orientation_controls(st, files, rects, v);
-    return map_defaults_controls(st, files, message);
+    const bool units_changed = units_controls(st, message, rects);
+    orientation_controls(st, files, rects);
+    return map_defaults_controls(st, files, message) || units_changed;
 }
 
 }  // namespace vs::ui

@@ -47,15 +47,20 @@ std::string dicom_tag_string(const gdcm::File& file, gdcm::Tag tag) {
 // either GDCM reports 0,0,0) — and without it the header's slice gap.
 DicomPlaneTags read_plane_tags(const std::string& file) {
     const gdcm::Tag position(0x0020, 0x0032), between(0x0018, 0x0088), thickness(0x0018, 0x0050),
-        per_frame(0x5200, 0x9230), orientation(0x0020, 0x0037), shared(0x5200, 0x9229), modality(0x0008, 0x0060);
+        per_frame(0x5200, 0x9230), orientation(0x0020, 0x0037), shared(0x5200, 0x9229), modality(0x0008, 0x0060),
+        intercept(0x0028, 0x1052), slope(0x0028, 0x1053), rescale_type(0x0028, 0x1054);
     DicomPlaneTags tags;
     gdcm::Reader reader;
     reader.SetFileName(file.c_str());
-    if (!reader.ReadSelectedTags({modality, between, thickness, position, orientation, shared, per_frame})) return tags;
+    if (!reader.ReadSelectedTags({modality, intercept, slope, rescale_type, between, thickness, position, orientation,
+                                  shared, per_frame}))
+        return tags;
     const gdcm::File& f = reader.GetFile();
     const gdcm::DataSet& ds = f.GetDataSet();
     const auto present = [&](const gdcm::Tag& t) { return ds.FindDataElement(t) && !ds.GetDataElement(t).IsEmpty(); };
     tags.modality = dicom_tag_string(f, modality);
+    tags.has_rescale = present(intercept) || present(slope);
+    tags.rescale_type = dicom_tag_string(f, rescale_type);
     tags.has_orientation = present(orientation) || present(shared) || present(per_frame);
     tags.has_position = present(position) || present(per_frame);
     if (present(orientation))

@@ -1,4 +1,5 @@
-// A DICOM slice's image plane tags as the file stores them, read apart from GDCM's image reader.
+// A DICOM slice's image plane and rescale tags as the file stores them, read apart from GDCM's
+// image reader.
 #pragma once
 
 #include <optional>
@@ -17,6 +18,8 @@ std::string dicom_tag_string(const gdcm::File& file, gdcm::Tag tag);
 // position it cannot parse and the identity for a degenerate orientation).
 struct DicomPlaneTags {
     std::string modality;          // Modality (0008,0060)
+    bool has_rescale = false;      // RescaleIntercept or RescaleSlope is in the file
+    std::string rescale_type;      // RescaleType (0028,1054): HU, US (unspecified), ...
     bool has_orientation = false;  // ImageOrientationPatient, or the functional groups
     bool has_position = false;     // ImagePositionPatient, or the per-frame functional groups
     // ImageOrientationPatient's row and column made unit length (a zero one stays zero), when

@@ -24,6 +24,7 @@
 #include "core/io/file_geometry.h"
 #include "core/io/folder_listing.h"
 #include "core/io/isolated_parse.h"
+#include "core/io/value_statements.h"
 #include "core/io/format_readers.h"
 
 namespace vs::io {
@@ -76,6 +77,9 @@ struct DicomSlice {
     bool has_orientation = false;  // the file has ImageOrientationPatient (GDCM reports identity without)
     bool degenerate_orientation = false;  // its row and column are zero or parallel
     std::string modality;          // Modality (0008,0060): CT, MR, ...
+    bool has_rescale = false;      // RescaleIntercept or RescaleSlope is in the file (or GDCM found a rescale)
+    std::string rescale_type;      // RescaleType (0028,1054): HU, US (unspecified), ...
+    double slope = 1.0, intercept = 0.0;
     glm::dvec3 spacing{1.0};   // PixelSpacing (x, y) and GDCM's slice spacing
     std::string series_uid;
     long instance_number = 0;
@@ -83,11 +87,13 @@ struct DicomSlice {
     std::vector<float> values;
 };
 
-// The plane tags as stored (core/io/dicom_plane.h) applied to `slice`; returns the stored
+// The plane and rescale tags as stored (core/io/dicom_plane.h) applied to `slice`; returns the stored
 // ImagePositionPatient text when it is not three finite numbers (else "").
 std::string read_slice_geometry_tags(const std::string& file, DicomSlice& slice) {
     const DicomPlaneTags tags = read_plane_tags(file);
     slice.modality = tags.modality;
+    slice.has_rescale = slice.has_rescale || tags.has_rescale;
+    slice.rescale_type = tags.rescale_type;
     slice.has_orientation = tags.has_orientation;
     slice.has_position = tags.has_position;
     if (tags.row) slice.row = *tags.row;
@@ -144,6 +150,11 @@ bool decode_slice(const LoadContext& ctx, const std::string& file, DicomSlice& s
     // physical (Hounsfield units for CT).
     convert_samples(ctx, buffer.data(), voxels, slice.type, false, slice.values, 0.0, 0.0);
     const double slope = image.GetSlope(), intercept = image.GetIntercept();
+    slice.slope = slope;
+    slice.intercept = intercept;
+    // A rescale other than the identity comes from the file (an enhanced object keeps it in its
+    // functional groups, where the header-only read does not look).
+    slice.has_rescale = slice.has_rescale || slope != 1.0 || intercept != 0.0;
     if (slope != 1.0 || intercept != 0.0)
         rescale_values(ctx, file, slice.values, slope, intercept, "RescaleSlope", "RescaleIntercept");
 
@@ -349,7 +360,9 @@ VolumePtr read_dicom_series(const LoadContext& ctx, const std::vector<std::strin
     // Held as float32: the modality rescale (and MONOCHROME1's inversion) make the values physical
     // units that the stored integer type need not hold; the memory check counted 4 bytes.
     return make_volume(ctx, nx, ny, nz, dicom_geometry(ctx, slices.front(), spacing),
-                       VoxelStorage::from_floats(std::move(values)), slices.front().type, slices.front().modality);
+                       VoxelStorage::from_floats(std::move(values)), slices.front().type, slices.front().modality,
+                       dicom_calibration({first.has_rescale, first.slope, first.intercept, first.rescale_type,
+                                          first.modality}));
 }
 
 }  // namespace

@@ -15,6 +15,7 @@
 #include "core/io/file_geometry.h"
 #include "core/io/format_readers.h"
 #include "core/io/mapped_voxels.h"
+#include "core/io/value_statements.h"
 
 namespace vs::io {
 
@@ -86,6 +87,12 @@ void restore_non_finite(const LoadContext& ctx, const nifti_image& nim, const st
 // The grid's place in LPS: the sform when its code says it means something, else the qform
 // (nifticlib has already built qto_xyz from the quaternion, pixdim and qfac), else none, with
 // the unit spacing pixdim gives (core/README.md, Coordinates). NIfTI's world is RAS.
+// What the header states its values measure (core/io/value_statements.h).
+ValueCalibration nifti_calibration(const nifti_image& nim, bool scaled) {
+    return io::nifti_calibration(std::string(nim.intent_name, strnlen(nim.intent_name, sizeof nim.intent_name)),
+                                 nim.intent_code, scaled, nim.scl_slope, nim.scl_inter);
+}
+
 FileGeometry nifti_geometry(const LoadContext& ctx, const nifti_image& nim, glm::dvec3 spacing) {
     const nifti_dmat44* m = nim.sform_code > 0 ? &nim.sto_xyz : nim.qform_code > 0 ? &nim.qto_xyz : nullptr;
     if (!m) return {spacing, PhysicalSpace{}};
@@ -188,7 +195,8 @@ VolumePtr read_nifti(const LoadContext& ctx) {
         // nifti_short_order() is the host's order in nifticlib's terms.
         const bool big_endian = host_is_big_endian() != (nim.byteorder != nifti_short_order());
         return make_volume(ctx, int(nx), int(ny), int(nz), nifti_geometry(ctx, nim, spacing),
-                           file_voxels(ctx, data_file, start, voxels, type, big_endian, 0.05, 0.95), type);
+                           file_voxels(ctx, data_file, start, voxels, type, big_endian, 0.05, 0.95), type, {},
+                           nifti_calibration(nim, scaled));
     }
 
     // nifticlib reads, decompresses and byte-swaps to native order; for a 4-D file it reads the
@@ -212,7 +220,8 @@ VolumePtr read_nifti(const LoadContext& ctx) {
                                  type == ScalarType::i16;
     if (!scaled && integer_storage)  // at its own width; integers have no NaN for nifticlib to hide
         return make_volume(ctx, int(nx), int(ny), int(nz), nifti_geometry(ctx, nim, spacing),
-                           owned_voxels(ctx, data, voxels, type, false, 0.7, 0.95), type);
+                           owned_voxels(ctx, data, voxels, type, false, 0.7, 0.95), type, {},
+                           nifti_calibration(nim, scaled));
     std::vector<float> values;
     convert_samples(ctx, data, voxels, type, false, values, 0.7, 0.9);
     restore_non_finite(ctx, nim, data_file, offset + std::uintmax_t(bytes) * std::uintmax_t(ctx.frame()), type, values);
@@ -225,7 +234,7 @@ VolumePtr read_nifti(const LoadContext& ctx) {
         note_float32_storage(ctx, type, std::size_t(inexact));
     }
     return make_volume(ctx, int(nx), int(ny), int(nz), nifti_geometry(ctx, nim, spacing),
-                       VoxelStorage::from_floats(std::move(values)), type);
+                       VoxelStorage::from_floats(std::move(values)), type, {}, nifti_calibration(nim, scaled));
 }
 
 }  // namespace vs::io

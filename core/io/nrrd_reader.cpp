@@ -18,6 +18,7 @@
 #include "core/io/file_geometry.h"
 #include "core/io/format_readers.h"
 #include "core/io/mapped_voxels.h"
+#include "core/io/value_statements.h"
 
 namespace vs::io {
 
@@ -310,6 +311,22 @@ std::optional<MappableData> mappable_data(const LoadContext& ctx, const NrrdIoSt
     return data;
 }
 
+// What the header states its values measure (core/io/value_statements.h): sample units and
+// the key/value pairs, copied out of teem.
+ValueCalibration nrrd_calibration(const Nrrd& n) {
+    std::vector<std::pair<std::string, std::string>> pairs;
+    for (unsigned i = 0; i < nrrdKeyValueSize(&n); ++i) {
+        char *key = nullptr, *value = nullptr;
+        nrrdKeyValueIndex(&n, &key, &value, i);
+        pairs.emplace_back(key ? key : "", value ? value : "");
+        if (!nrrdStateKeyValueReturnInternalPointers) {
+            std::free(key);
+            std::free(value);
+        }
+    }
+    return io::nrrd_calibration(n.sampleUnits ? n.sampleUnits : "", pairs);
+}
+
 }  // namespace
 
 VolumePtr read_nrrd(const LoadContext& ctx) {
@@ -347,6 +364,7 @@ VolumePtr read_nrrd(const LoadContext& ctx) {
     check_frame(ctx, frames, components ? "components per voxel" : "time frames");
     check_data_fits(ctx, *header.io, byte_count(voxels, type) * std::size_t(frames));
     ctx.progress(0.05);
+    const ValueCalibration calibration = nrrd_calibration(h);
     if (const auto mapped = mappable_data(ctx, *header.io, h, type, voxels, series, frame_axis)) {
         const glm::dvec3 spacing = axis_spacings(h, series ? frame_axis : NRRD_DIM_MAX);
         const FileGeometry geometry =
@@ -354,7 +372,7 @@ VolumePtr read_nrrd(const LoadContext& ctx) {
         const bool big_endian = header.io->endian == airEndianBig;
         return make_volume(ctx, int(dims[0]), int(dims[1]), int(dims[2]), geometry,
                            file_voxels(ctx, mapped->file, mapped->offset, voxels, type, big_endian, 0.05, 0.95),
-                           type);
+                           type, {}, calibration);
     }
 
     // Pass 2: the data. teem decodes, decompresses and byte-swaps to native order itself.
@@ -378,7 +396,8 @@ VolumePtr read_nrrd(const LoadContext& ctx) {
                                                           : FileGeometry{spacing, PhysicalSpace{}};
     // teem has already swapped the data to native order.
     return make_volume(ctx, int(dims[0]), int(dims[1]), int(dims[2]), geometry,
-                       owned_voxels(ctx, full.nrrd->data, voxels, type, false, 0.7, 0.95), type);
+                       owned_voxels(ctx, full.nrrd->data, voxels, type, false, 0.7, 0.95), type, {},
+                       calibration);
 }
 
 }  // namespace vs::io

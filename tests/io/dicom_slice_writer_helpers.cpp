@@ -25,7 +25,7 @@ void write_slice(const std::string& path, const SliceSpec& spec, const std::vect
     image.SetDimension(2, 1);
     image.SetDimension(0, unsigned(spec.columns));
     image.SetDimension(1, unsigned(spec.rows));
-    image.SetPixelFormat(gdcm::PixelFormat::INT16);
+    image.SetPixelFormat(spec.unsigned_pixels ? gdcm::PixelFormat::UINT16 : gdcm::PixelFormat::INT16);
     image.SetPhotometricInterpretation(spec.monochrome1 ? gdcm::PhotometricInterpretation::MONOCHROME1
                                                         : gdcm::PhotometricInterpretation::MONOCHROME2);
     image.SetTransferSyntax(gdcm::TransferSyntax::ExplicitVRLittleEndian);
@@ -37,11 +37,12 @@ void write_slice(const std::string& path, const SliceSpec& spec, const std::vect
     image.SetSpacing(2, spec.slice_spacing);
     image.SetSlope(spec.slope);
     image.SetIntercept(spec.intercept);
-    // Little-endian int16, as the transfer syntax says.
+    // Little-endian 16-bit words, as the transfer syntax says.
     std::vector<char> bytes;
     bytes.reserve(values.size() * 2);
     for (double v : values) {
-        const auto s = std::uint16_t(std::int16_t(std::clamp(std::lround(v), -32768L, 32767L)));
+        const auto s = spec.unsigned_pixels ? std::uint16_t(std::clamp(std::lround(v), 0L, 65535L))
+                                            : std::uint16_t(std::int16_t(std::clamp(std::lround(v), -32768L, 32767L)));
         bytes.push_back(char(s & 0xff));
         bytes.push_back(char(s >> 8));
     }
@@ -53,15 +54,22 @@ void write_slice(const std::string& path, const SliceSpec& spec, const std::vect
     gdcm::Attribute<0x0008, 0x0016> sop_class;  // CT Image Storage: the image plane module is kept
     sop_class.SetValue(gdcm::MediaStorage::GetMSString(gdcm::MediaStorage::CTImageStorage));
     ds.Replace(sop_class.GetAsDataElement());
-    gdcm::Attribute<0x0008, 0x0060> modality;
-    modality.SetValue("CT");
-    ds.Replace(modality.GetAsDataElement());
+    if (!spec.modality.empty()) {
+        gdcm::Attribute<0x0008, 0x0060> modality;
+        modality.SetValue(spec.modality);
+        ds.Replace(modality.GetAsDataElement());
+    }
     gdcm::Attribute<0x0020, 0x000e> series;
     series.SetValue(spec.series_uid);
     ds.Replace(series.GetAsDataElement());
     writer.SetFileName(path.c_str());
     if (!writer.Write()) throw std::runtime_error("GDCM could not write " + path);
-    if (spec.raw_position.empty() && spec.raw_orientation.empty()) return;
+    const bool identity = spec.slope == 1.0 && spec.intercept == 0.0;
+    const bool rescale_edits = spec.rescale_tags == identity || !spec.rescale_type.empty();
+    if (spec.raw_position.empty() && spec.raw_orientation.empty() && !rescale_edits) return;
+    // Edited after the image writer: it replaces a degenerate orientation by the identity, and
+    // states a rescale exactly when it is not the identity, so damaged plane tags, a stated
+    // identity rescale or a left-out rescale are written into the file read back.
     gdcm::Reader reader;
     reader.SetFileName(path.c_str());
     if (!reader.Read()) throw std::runtime_error("GDCM could not read back " + path);
@@ -76,6 +84,20 @@ void write_slice(const std::string& path, const SliceSpec& spec, const std::vect
     };
     replace(gdcm::Tag(0x0020, 0x0032), spec.raw_position);
     replace(gdcm::Tag(0x0020, 0x0037), spec.raw_orientation);
+    if (!spec.rescale_tags) {
+        stored.Remove(gdcm::Tag(0x0028, 0x1052));
+        stored.Remove(gdcm::Tag(0x0028, 0x1053));
+    } else if (identity) {
+        gdcm::Attribute<0x0028, 0x1052> intercept{0.0};
+        gdcm::Attribute<0x0028, 0x1053> slope{1.0};
+        stored.Replace(intercept.GetAsDataElement());
+        stored.Replace(slope.GetAsDataElement());
+    }
+    if (!spec.rescale_type.empty()) {
+        gdcm::Attribute<0x0028, 0x1054> type;
+        type.SetValue(spec.rescale_type);
+        stored.Replace(type.GetAsDataElement());
+    }
     gdcm::Writer rewriter;
     rewriter.SetFile(reader.GetFile());
     rewriter.SetFileName(path.c_str());

@@ -20,7 +20,6 @@ using nlohmann::json;
 const json kPark = {{"type", "move"}, {"x", 20}, {"y", 700}, {"shift", false}, {"ctrl", false}};
 const json kSettle = {{"type", "wait"}, {"frames", 3}};
 
-json key(const char* k) { return {{"type", "key"}, {"key", k}}; }
 json shot(const std::string& path) { return {{"type", "screenshot"}, {"path", path}}; }
 
 // The small head phantom with one seed at the head's centre, big enough to take in the front of

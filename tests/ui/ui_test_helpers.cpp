@@ -110,4 +110,23 @@ RegionDiff diff_in_rect(const Image& a, const Image& b, const std::array<float, 
     return d;
 }
 
+namespace replay {
+
+json click_on(const json& state, const std::string& rect) {
+    const auto c = centre_of(state, rect);
+    return json::array({{{"type", "move"}, {"x", c[0]}, {"y", c[1]}},
+                        {{"type", "down"}, {"button", 0}},
+                        {{"type", "up"}, {"button", 0}}});
+}
+
+void scroll_controls_down(json& events) {
+    events.push_back({{"type", "move"}, {"x", 60}, {"y", 300}});
+    for (int i = 0; i < 2; ++i) {
+        events.push_back({{"type", "wheel"}, {"dy", -30}});
+        events.push_back({{"type", "wait"}, {"frames", 3}});
+    }
+}
+
+}  // namespace replay
+
 }  // namespace vs::testing

@@ -107,4 +107,14 @@ struct RegionDiff {
 RegionDiff diff_in_rect(const Image& a, const Image& b, const std::array<float, 4>& rect,
                         const std::vector<Disc>& discs = {}, double tolerance = 2.5 / 255.0);
 
+// Replay events for clicking a recorded control and reaching the controls pane's foot.
+namespace replay {
+
+// Move to the centre of recorded rectangle `rect` and click the left button there.
+nlohmann::json click_on(const nlohmann::json& state, const std::string& rect);
+// Wheel steps over the controls pane that bring its foot (the information pane) into view.
+void scroll_controls_down(nlohmann::json& events);
+
+}  // namespace replay
+
 }  // namespace vs::testing
