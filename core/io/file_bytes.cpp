@@ -21,6 +21,46 @@ std::ifstream open_at(const LoadContext& ctx, const std::string& file, std::uint
     return in;
 }
 
+// A zlib inflate stream reading `in` through a buffer, for the readers of zlib and gzip data;
+// ends the stream when it goes out of scope. 15 window bits + 32: both zlib and gzip headers
+// (MetaImage writes zlib, .gz files gzip).
+class FileInflater {
+public:
+    FileInflater(const LoadContext& ctx, const std::string& file, std::ifstream& in)
+        : ctx_(ctx), file_(file), in_(in), input_(1 << 16) {
+        if (inflateInit2(&zs, 15 + 32) != Z_OK) ctx.fail_in(file, "cannot initialise zlib");
+    }
+    ~FileInflater() { inflateEnd(&zs); }
+    FileInflater(const FileInflater&) = delete;
+    FileInflater& operator=(const FileInflater&) = delete;
+
+    // Reads more input when the last is used up; the bytes read, 0 at the end of the file.
+    std::size_t refill() {
+        if (zs.avail_in != 0) return zs.avail_in;
+        in_.read(reinterpret_cast<char*>(input_.data()), std::streamsize(input_.size()));
+        zs.next_in = input_.data();
+        zs.avail_in = uInt(in_.gcount());
+        return zs.avail_in;
+    }
+    // Inflates into [out, out + n); fails naming the file when the data is corrupt.
+    int inflate_into(unsigned char* out, std::size_t n) {
+        zs.next_out = out;
+        zs.avail_out = uInt(n);
+        const int status = inflate(&zs, Z_NO_FLUSH);
+        if (status == Z_NEED_DICT || status == Z_DATA_ERROR || status == Z_MEM_ERROR || status == Z_STREAM_ERROR)
+            ctx_.fail_in(file_, std::string("corrupt compressed data (zlib: ") + (zs.msg ? zs.msg : zError(status)) +
+                                    ")");
+        return status;
+    }
+    z_stream zs{};
+
+private:
+    const LoadContext& ctx_;
+    const std::string& file_;
+    std::ifstream& in_;
+    std::vector<unsigned char> input_;
+};
+
 }  // namespace
 
 void check_file_holds(const LoadContext& ctx, const std::string& file, std::uintmax_t offset, std::size_t length) {
@@ -75,51 +115,28 @@ std::vector<unsigned char> inflate_file(const LoadContext& ctx, const std::strin
         ctx.fail_in(file, m.str());
     }
     std::ifstream in = open_at(ctx, file, offset);
-
-    z_stream zs{};
-    // 15 window bits + 32: accept both zlib and gzip headers (MetaImage writes zlib, .gz gzip).
-    if (inflateInit2(&zs, 15 + 32) != Z_OK) ctx.fail_in(file, "cannot initialise zlib");
-    struct Guard {
-        z_stream* zs;
-        ~Guard() { inflateEnd(zs); }
-    } guard{&zs};
-
+    FileInflater inflater(ctx, file, in);
     std::vector<unsigned char> out;
     out.reserve(std::min(expected, kIoChunk));
-    std::vector<unsigned char> input(1 << 16);
     unsigned char probe = 0;  // one byte past `expected` reveals a stream that is too long
     int status = Z_OK;
     while (status != Z_STREAM_END) {
-        if (zs.avail_in == 0) {
-            in.read(reinterpret_cast<char*>(input.data()), std::streamsize(input.size()));
-            zs.next_in = input.data();
-            zs.avail_in = uInt(in.gcount());
-            if (zs.avail_in == 0) break;  // input exhausted before the stream ended
-        }
+        if (inflater.refill() == 0) break;  // input exhausted before the stream ended
         if (out.size() < expected) {
             const std::size_t grow = std::min(expected - out.size(), kIoChunk);
             const std::size_t had = out.size();
             out.resize(had + grow);
-            zs.next_out = out.data() + had;
-            zs.avail_out = uInt(grow);
-            status = inflate(&zs, Z_NO_FLUSH);
-            out.resize(had + (grow - zs.avail_out));
+            status = inflater.inflate_into(out.data() + had, grow);
+            out.resize(had + (grow - inflater.zs.avail_out));
             ctx.progress(from + (to - from) * double(out.size()) / double(std::max<std::size_t>(expected, 1)));
         } else {
-            zs.next_out = &probe;
-            zs.avail_out = 1;
-            status = inflate(&zs, Z_NO_FLUSH);
-            if (zs.avail_out == 0) {
+            status = inflater.inflate_into(&probe, 1);
+            if (inflater.zs.avail_out == 0) {
                 std::ostringstream m;
                 m << "header and data sizes disagree: the compressed data holds more than the "
                   << expected << " bytes the header describes";
                 ctx.fail_in(file, m.str());
             }
-        }
-        if (status == Z_NEED_DICT || status == Z_DATA_ERROR || status == Z_MEM_ERROR ||
-            status == Z_STREAM_ERROR) {
-            ctx.fail_in(file, std::string("corrupt compressed data (zlib: ") +
-                                  (zs.msg ? zs.msg : zError(status)) + ")");
         }
     }
     if (status != Z_STREAM_END || out.size() != expected) {
@@ -134,29 +151,18 @@ std::vector<unsigned char> inflate_file(const LoadContext& ctx, const std::strin
 void check_compressed_stream_ends(const LoadContext& ctx, const std::string& file, double from, double to) {
     const std::uintmax_t size = regular_file_size(ctx, file);
     std::ifstream in = open_at(ctx, file, 0);
-    z_stream zs{};
-    if (inflateInit2(&zs, 15 + 32) != Z_OK) ctx.fail_in(file, "cannot initialise zlib");
-    struct Guard {
-        z_stream* zs;
-        ~Guard() { inflateEnd(zs); }
-    } guard{&zs};
-    std::vector<unsigned char> input(1 << 16), scratch(kIoChunk);
+    FileInflater inflater(ctx, file, in);
+    std::vector<unsigned char> scratch(kIoChunk);
     std::uintmax_t consumed = 0;
     int status = Z_OK;
     while (status != Z_STREAM_END) {
-        if (zs.avail_in == 0) {
-            in.read(reinterpret_cast<char*>(input.data()), std::streamsize(input.size()));
-            zs.next_in = input.data();
-            zs.avail_in = uInt(in.gcount());
-            consumed += zs.avail_in;
-            if (zs.avail_in == 0) break;
+        if (inflater.zs.avail_in == 0) {
+            const std::size_t got = inflater.refill();
+            if (got == 0) break;
+            consumed += got;
             ctx.progress(from + (to - from) * double(consumed) / double(std::max<std::uintmax_t>(size, 1)));
         }
-        zs.next_out = scratch.data();
-        zs.avail_out = uInt(scratch.size());
-        status = inflate(&zs, Z_NO_FLUSH);
-        if (status == Z_NEED_DICT || status == Z_DATA_ERROR || status == Z_MEM_ERROR || status == Z_STREAM_ERROR)
-            ctx.fail_in(file, std::string("corrupt compressed data (zlib: ") + (zs.msg ? zs.msg : zError(status)) + ")");
+        status = inflater.inflate_into(scratch.data(), scratch.size());
     }
     if (status != Z_STREAM_END)
         ctx.fail_in(file, "truncated compressed data: the stream ends without its end (for gzip, the 8-byte trailer "

@@ -81,6 +81,25 @@ namespace {
 // chunk_lanes.h): arrays as __restrict parameters, and flags as 0/1 floats combined by
 // multiplication rather than per-lane bools or branches (either makes it give up). Each blend
 // x m + y (1 - m) with m in {0, 1} is exact.
+// One seed's beta_k and w_k = beta_k cut_k at one sample, for the loops below; inlined into
+// them, so each stays one vectorised pass.
+struct LaneSeedTerm {
+    float beta, w;
+};
+[[gnu::always_inline]] inline LaneSeedTerm seed_term_at(float t, float v, float t_closest, float h2,
+                                                        float inv_r2_used, float delta0, float delta_rate,
+                                                        float cut_on, float cut_selective, float lo, float hi,
+                                                        float cut_kept, float inv_rcut2) {
+    const float dt = t - t_closest;
+    const float bj = seed_falloff_sq((dt * dt + h2) * inv_r2_used);
+    const float delta = delta0 + delta_rate * t;
+    const float kept = seed_falloff_sq(delta * delta * inv_rcut2) * cut_kept;
+    const float in_range = (v >= lo ? 1.0f : 0.0f) * (v <= hi ? 1.0f : 0.0f);
+    const float cut_here = cut_on * (in_range * cut_selective + (1.0f - cut_selective));
+    const float applies = cut_here * (delta < 0.0f ? 1.0f : 0.0f);
+    return {bj, bj * (kept * applies + (1.0f - applies))};
+}
+
 void seed_weights(const float* __restrict t, const float* __restrict v, int n, float t_closest, float h2,
                   float inv_r2, bool whole, float delta0, float delta_rate, bool cut, bool selective, float lo,
                   float hi, bool cut_zero, float inv_rcut2, float* __restrict b) {
@@ -88,14 +107,9 @@ void seed_weights(const float* __restrict t, const float* __restrict v, int n, f
     const float cut_kept = cut_zero ? 0.0f : 1.0f;     // r_cut = 0 removes the whole front
     const float cut_on = cut ? 1.0f : 0.0f, cut_selective = selective ? 1.0f : 0.0f;
     for (int j = 0; j < n; ++j) {
-        const float dt = t[j] - t_closest;
-        const float bj = seed_falloff_sq((dt * dt + h2) * inv_r2_used);
-        const float delta = delta0 + delta_rate * t[j];
-        const float kept = seed_falloff_sq(delta * delta * inv_rcut2) * cut_kept;
-        const float in_range = (v[j] >= lo ? 1.0f : 0.0f) * (v[j] <= hi ? 1.0f : 0.0f);
-        const float cut_here = cut_on * (in_range * cut_selective + (1.0f - cut_selective));
-        const float applies = cut_here * (delta < 0.0f ? 1.0f : 0.0f);
-        const float cut_bj = bj * (kept * applies + (1.0f - applies));
+        const float cut_bj = seed_term_at(t[j], v[j], t_closest, h2, inv_r2_used, delta0, delta_rate, cut_on,
+                                          cut_selective, lo, hi, cut_kept, inv_rcut2)
+                                 .w;
         b[j] = b[j] > cut_bj ? b[j] : cut_bj;
     }
 }
@@ -121,15 +135,10 @@ void seed_term_lanes(const float* __restrict t, const float* __restrict v, int n
     const float cut_kept = cut_zero ? 0.0f : 1.0f;
     const float cut_on = cut ? 1.0f : 0.0f, cut_selective = selective ? 1.0f : 0.0f;
     for (int j = 0; j < n; ++j) {
-        const float dt = t[j] - t_closest;
-        const float bj = seed_falloff_sq((dt * dt + h2) * inv_r2_used);
-        const float delta = delta0 + delta_rate * t[j];
-        const float kept = seed_falloff_sq(delta * delta * inv_rcut2) * cut_kept;
-        const float in_range = (v[j] >= lo ? 1.0f : 0.0f) * (v[j] <= hi ? 1.0f : 0.0f);
-        const float cut_here = cut_on * (in_range * cut_selective + (1.0f - cut_selective));
-        const float applies = cut_here * (delta < 0.0f ? 1.0f : 0.0f);
-        beta[j] = bj;
-        w[j] = bj * (kept * applies + (1.0f - applies));
+        const LaneSeedTerm term = seed_term_at(t[j], v[j], t_closest, h2, inv_r2_used, delta0, delta_rate, cut_on,
+                                               cut_selective, lo, hi, cut_kept, inv_rcut2);
+        beta[j] = term.beta;
+        w[j] = term.w;
     }
 }
 

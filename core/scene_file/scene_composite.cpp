@@ -98,6 +98,26 @@ void read_opacity_params(const json& x, const std::string& p, Scene& s, const st
 // inside many seeds' spheres weighs each of them, so work grows with pixels x seeds.
 constexpr std::size_t kMaxSeeds = 1024;
 
+// A seed's own map (null: none), read by the rules of the global map's section into a scratch
+// scene; `member` is that section's map in a Scene.
+template <class Map>
+std::optional<Map> read_seed_map(const json& y, const std::string& path, const char* section, Map Scene::*member,
+                                 const std::string& base_dir) {
+    if (y.is_null()) return std::nullopt;
+    Scene own;
+    own.*member = {};
+    read_scene_section(y, section, path, own, base_dir);
+    return own.*member;
+}
+
+// A seed's own map as the scene writer writes the global map's section.
+template <class Map>
+json seed_map_json(const Map& map, const char* section, Map Scene::*member) {
+    Scene own;
+    own.*member = map;
+    return scene_section_to_json(own, section);
+}
+
 void read_seeds(const json& x, const std::string& p, Scene& s, const std::string& base_dir) {
     if (!x.is_array()) fail_key(p, "must be an array of seeds");
     if (x.size() > kMaxSeeds)
@@ -110,18 +130,10 @@ void read_seeds(const json& x, const std::string& p, Scene& s, const std::string
         sr.with("position", [&](const json& y, const std::string& q) { seed.position = read_vec3(y, q); });
         sr.with("radius", [&](const json& y, const std::string& q) { seed.radius = read_radius(y, q); });
         sr.with("opacity_map", [&](const json& y, const std::string& q) {
-            if (y.is_null()) return;
-            Scene own;
-            own.opacity_map = {};
-            read_scene_section(y, "opacity_map", q, own, base_dir);
-            seed.opacity_map = own.opacity_map;
+            seed.opacity_map = read_seed_map(y, q, "opacity_map", &Scene::opacity_map, base_dir);
         });
         sr.with("colour_map", [&](const json& y, const std::string& q) {
-            if (y.is_null()) return;
-            Scene own;
-            own.colour_map = {};
-            read_scene_section(y, "colour_map", q, own, base_dir);
-            seed.colour_map = own.colour_map;
+            seed.colour_map = read_seed_map(y, q, "colour_map", &Scene::colour_map, base_dir);
         });
         sr.with("cut_normal", [&](const json& y, const std::string& q) {
             if (!y.is_null()) seed.cut_normal = read_vec3(y, q);
@@ -241,16 +253,8 @@ json seeds_to_json(const std::vector<Seed>& seeds) {
     for (const Seed& seed : seeds) {
         json one = {{"position", vec3_json(seed.position)},
                     {"radius", std::isinf(seed.radius) ? json("inf") : json(seed.radius)}};
-        if (seed.opacity_map) {
-            Scene own;
-            own.opacity_map = *seed.opacity_map;
-            one["opacity_map"] = scene_section_to_json(own, "opacity_map");
-        }
-        if (seed.colour_map) {
-            Scene own;
-            own.colour_map = *seed.colour_map;
-            one["colour_map"] = scene_section_to_json(own, "colour_map");
-        }
+        if (seed.opacity_map) one["opacity_map"] = seed_map_json(*seed.opacity_map, "opacity_map", &Scene::opacity_map);
+        if (seed.colour_map) one["colour_map"] = seed_map_json(*seed.colour_map, "colour_map", &Scene::colour_map);
         if (seed.cut_normal) one["cut_normal"] = vec3_json(*seed.cut_normal);
         j.push_back(std::move(one));
     }
