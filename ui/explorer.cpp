@@ -48,6 +48,10 @@ bool text_field_active() {
 Explorer::Explorer(const ExplorerOptions& options) : options_(options) {
     initial_ = default_scene();
     initial_.image.width = initial_.image.height = options.render_size;
+    // The explorer's own scenes cut by removing, on planes facing the viewer, so the Controls
+    // show from the start what Cut Away (C) will do; scene files keep the cut they state.
+    initial_.cut.floor = 0.0;
+    initial_.cut.facing = CutFacing::viewer;
     if (options_.remember_recent || !options_.config_dir.empty()) config_ = config_folder(options_.config_dir);
     state.files.recent = load_recent_files(config_);
     pane_sizes_ = load_pane_sizes(config_).value_or(PaneSizes{});
