@@ -106,6 +106,13 @@ inline Scene small_head_scene(int pixels) {
     return s;
 }
 
+// small_head_scene with `n` seeds at x = 0, 1, 2, ... (radius 5), so a seed's x names it.
+inline Scene scene_with_seeds(int n) {
+    Scene s = small_head_scene(8);
+    for (int i = 0; i < n; ++i) s.matte.seeds.push_back({glm::dvec3(i, 0, 0), 5.0});
+    return s;
+}
+
 // A volume of random voxels of T over most of T's range (so signed types have negative voxels
 // and the widening's sign matters), stored at its own width, with anisotropic spacing.
 template <class T>

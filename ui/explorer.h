@@ -96,6 +96,7 @@ private:
     void unsaved_changes_window();
     void finish_save_for_prompt();
     void mark_saved();
+    void step_history(bool undoing);  // undo() and redo()
     void say_history_step(bool undoing, const Scene& before, const std::vector<int>& before_numbers);
     void poll_load();
     void take_reloaded_volume(VolumeLoadJob& job);

@@ -59,34 +59,27 @@ void Explorer::say_history_step(bool undoing, const Scene& before, const std::ve
     state.say(words.empty() ? verb + " the last edit." : verb + ": " + words + ".", false);
 }
 
-void Explorer::undo() {
+// A gesture still in progress is committed before an undo (so it is what is undone) and leaves
+// nothing to redo.
+void Explorer::step_history(bool undoing) {
     if (load_) return state.say("Still loading " + load_->job->label() + ": press Esc to cancel it first.", true);
     if (gesture_.pending()) {
+        if (!undoing) return state.say("Nothing to redo.", false);
         gesture_.clear();
         history_.commit(snapshot());
     }
     const Scene before = state.scene;
     const std::vector<int> numbers = seed_numbers(state.scene, state.seeds);
-    if (const auto s = history_.undo()) {
+    if (const auto s = undoing ? history_.undo() : history_.redo()) {
         restore(*s);
-        say_history_step(true, before, numbers);
+        say_history_step(undoing, before, numbers);
     } else {
-        state.say("Nothing to undo.", false);
+        state.say(undoing ? "Nothing to undo." : "Nothing to redo.", false);
     }
 }
 
-void Explorer::redo() {
-    if (load_) return state.say("Still loading " + load_->job->label() + ": press Esc to cancel it first.", true);
-    if (gesture_.pending()) return state.say("Nothing to redo.", false);
-    const Scene before = state.scene;
-    const std::vector<int> numbers = seed_numbers(state.scene, state.seeds);
-    if (const auto s = history_.redo()) {
-        restore(*s);
-        say_history_step(false, before, numbers);
-    } else {
-        state.say("Nothing to redo.", false);
-    }
-}
+void Explorer::undo() { step_history(true); }
+void Explorer::redo() { step_history(false); }
 
 // One history entry per edit gesture: a drag or slider motion ends when nothing is held. A
 // finished gesture that moved or deleted seeds says so ("Moved seed 3."); plants say so as they

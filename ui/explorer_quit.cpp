@@ -67,7 +67,7 @@ void Explorer::unsaved_changes_window() {
         return;
     }
     const std::string& scene = state.files.scene_path;
-    const std::string what = scene.empty() ? "This session" : std::filesystem::path(scene).filename().string();
+    const std::string what = scene.empty() ? "The scene" : std::filesystem::path(scene).filename().string();
     const std::string then = std::holds_alternative<PendingQuit>(*pending_)
                                  ? "before quitting?"
                                  : "before opening " +

@@ -9,14 +9,8 @@ namespace {
 
 using namespace vs::ui;
 
-Scene with_seeds(int n) {
-    Scene s = small_head_scene(8);
-    for (int i = 0; i < n; ++i) s.matte.seeds.push_back({glm::dvec3(i, 0, 0), 5.0});
-    return s;
-}
-
 TEST(ChangeWords, SeedsAreNamedByTheirNumbersNotTheirPlaces) {
-    const Scene two = with_seeds(2), three = with_seeds(3);
+    const Scene two = scene_with_seeds(2), three = scene_with_seeds(3);
     EXPECT_EQ(describe_change(two, {2, 3}, three, {2, 3, 4}), "planted seed 4");
     Scene without_first = two;
     without_first.matte.seeds.erase(without_first.matte.seeds.begin());
@@ -35,7 +29,7 @@ TEST(ChangeWords, SeedsAreNamedByTheirNumbersNotTheirPlaces) {
 }
 
 TEST(ChangeWords, OtherEditsNameThePartOfTheScene) {
-    const Scene s = with_seeds(1);
+    const Scene s = scene_with_seeds(1);
     Scene camera = s;
     camera.camera.eye_dir = {1, 0, 0};
     EXPECT_EQ(describe_change(s, {1}, camera, {1}), "moved the camera");

@@ -9,13 +9,6 @@ namespace {
 
 using namespace vs::ui;
 
-// A scene with `n` seeds at x = 0, 1, 2, ... (radius 5), so a seed's x names it.
-Scene scene_with_seeds(int n) {
-    Scene s = small_head_scene(8);
-    for (int i = 0; i < n; ++i) s.matte.seeds.push_back({glm::dvec3(i, 0, 0), 5.0});
-    return s;
-}
-
 double selected_x(Scene& s, const SeedTool& t) { return selected_seed(s, t) ? selected_seed(s, t)->position.x : -1; }
 
 TEST(SeedEdits, AddingSelectsTheNewSeedAndTurnsTheMatteOn) {
@@ -133,7 +126,7 @@ TEST(SeedNumbers, SeedsKeepTheirNumbersAndNewOnesNeverReuseOne) {
     EXPECT_EQ(seed_number(s, t, 0), 2);
     ASSERT_TRUE(delete_seed(s, t, 1));  // seed 3, the highest
     add_seed(s, t, {7, 7, 7});
-    EXPECT_EQ(seed_numbers(s, t), (std::vector<int>{2, 4})) << "3 was used in this session";
+    EXPECT_EQ(seed_numbers(s, t), (std::vector<int>{2, 4})) << "3 was given before, to a seed now deleted";
 }
 
 TEST(SeedNumbers, NumbersFromAFileOrAnUndoStepAreTakenOnlyWhenTheyFit) {

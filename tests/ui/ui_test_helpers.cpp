@@ -110,6 +110,16 @@ RegionDiff diff_in_rect(const Image& a, const Image& b, const std::array<float, 
     return d;
 }
 
+std::string write_unoriented_nrrd(const std::string& dir) {
+    const std::string path = dir + "/top_down.nhdr";
+    std::ofstream out(path);
+    out << "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 16 16 16\nspacings: 1 1 2\nencoding: ascii\n\n";
+    for (int k = 0; k < 16; ++k)
+        for (int j = 0; j < 16; ++j)
+            for (int i = 0; i < 16; ++i) out << (std::hypot(i - 7.5, j - 7.5, k - 4.0) < 5.0 ? 200 : 0) << ' ';
+    return path;
+}
+
 namespace replay {
 
 json click_on(const json& state, const std::string& rect) {

@@ -107,6 +107,10 @@ struct RegionDiff {
 RegionDiff diff_in_rect(const Image& a, const Image& b, const std::array<float, 4>& rect,
                         const std::vector<Disc>& discs = {}, double tolerance = 2.5 / 255.0);
 
+// A 16^3 NRRD in `dir` that states no orientation, a ball in its top half: upside down as it
+// opens; returns its path.
+std::string write_unoriented_nrrd(const std::string& dir);
+
 // Replay events for clicking a recorded control and reaching the controls pane's foot.
 namespace replay {
 

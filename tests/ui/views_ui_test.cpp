@@ -94,14 +94,7 @@ TEST(ExplorerViews, TheSlicerStartsAxialAndARightDragSetsTheWindow) {
 // anterior view), keeps its maps, and tells the user what it did.
 TEST(ExplorerViews, FlipSIInTheInformationPaneTurnsAnUnorientedVolumeUpright) {
     const std::string dir = test_folder("flip_si");
-    const std::string path = dir + "/top_down.nhdr";
-    {
-        std::ofstream out(path);
-        out << "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 16 16 16\nspacings: 1 1 2\nencoding: ascii\n\n";
-        for (int k = 0; k < 16; ++k)
-            for (int j = 0; j < 16; ++j)
-                for (int i = 0; i < 16; ++i) out << (std::hypot(i - 7.5, j - 7.5, k - 4.0) < 5.0 ? 200 : 0) << ' ';
-    }
+    const std::string path = write_unoriented_nrrd(dir);
     // The information pane sits at the foot of the controls: scroll there first.
     const json scroll = json::array({move_to(60, 300), {{"type", "wheel"}, {"dy", -30}}, {{"type", "wait"}, {"frames", 3}},
                                      {{"type", "wheel"}, {"dy", -30}}, {{"type", "wait"}, {"frames", 3}}});

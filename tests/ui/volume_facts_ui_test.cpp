@@ -59,17 +59,6 @@ TEST(ExplorerCalibration, ACalibratedCtIsInHuAndTheCorrectionReChoosesTheMapsUnd
     EXPECT_EQ(undone["slice"]["window"], layout.state["slice"]["window"]);
 }
 
-// A 16^3 NRRD that states no orientation, a ball in its top half: upside down as it opens.
-std::string write_unoriented_nrrd(const std::string& dir) {
-    const std::string path = dir + "/top_down.nhdr";
-    std::ofstream out(path);
-    out << "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 16 16 16\nspacings: 1 1 2\nencoding: ascii\n\n";
-    for (int k = 0; k < 16; ++k)
-        for (int j = 0; j < 16; ++j)
-            for (int i = 0; i < 16; ++i) out << (std::hypot(i - 7.5, j - 7.5, k - 4.0) < 5.0 ? 200 : 0) << ' ';
-    return path;
-}
-
 TEST(ExplorerOrientation, AnUnorientedFileSaysSoAndTheViewMenuFlipIsUndoable) {
     const std::string dir = test_folder("orientation_hint");
     const std::string path = write_unoriented_nrrd(dir);

@@ -6,9 +6,9 @@
 // that took its place in the list, else the one before it, else none.
 //
 // Seeds keep their numbers: seed 2 stays "seed 2" when seed 1 is deleted, and a new seed gets one
-// more than the highest number used in this session, never one used before, even by a seed that
-// was deleted or undone: the status line and the history name seeds by number, so a number
-// names one seed for the whole session (docs/explorer.md, "Seeds").
+// more than the highest number given since the scene was opened, never one given before, even to
+// a seed that was deleted or undone: the status line and the history name seeds by number, so a
+// number names one seed while the scene is open (docs/explorer.md, "Seeds").
 #pragma once
 
 #include <vector>
