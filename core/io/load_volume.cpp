@@ -8,6 +8,7 @@
 
 #include "core/util/path_status.h"
 #include "core/io/format_readers.h"
+#include "core/volume/volume_box.h"
 
 namespace vs {
 
@@ -78,6 +79,15 @@ VolumePtr load_volume_unguarded(const io::LoadContext& ctx, const std::string& p
                      ".mhd .dcm .tif[f] name_XxYxZ_type.raw, a DICOM or image folder, or an "
                      "explicit raw layout)");
         volume = reader(ctx);
+    }
+    if (options.box_of) {
+        // The generic box read: the whole grid, then the box copied out.
+        const GridBox box = options.box_of(volume->dims());
+        try {
+            volume = copy_box(*volume, box);
+        } catch (const std::invalid_argument& e) {
+            ctx.fail(e.what());
+        }
     }
     ctx.progress(1.0);
     return volume;

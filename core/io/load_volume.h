@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/volume/volume.h"
+#include "core/volume/volume_part.h"
 
 namespace vs {
 
@@ -46,6 +47,13 @@ struct LoadOptions {
     // Map uncompressed data files into memory where their layout allows (core/README.md,
     // Loading); false reads them into memory instead (tests compare the two).
     bool map_files = true;
+    // Read only a box of the grid (a rank of a data-parallel render, core/volume/grid_split.h):
+    // called once the file's grid of `dims` voxels is known (after `frame` and the overrides),
+    // it returns the box to keep. The volume is then that box (Volume::dims() its size, its
+    // physical space where the box sits); a box outside the grid is a VolumeLoadError.
+    // Memory: where the format allows only the box is read; otherwise the file is read whole
+    // and the box copied out (core/io/README.md says which formats do which).
+    std::function<GridBox(glm::ivec3 dims)> box_of;
 };
 
 // Reads `path` (a file, or a folder of DICOM slices or numbered 2D images), choosing the

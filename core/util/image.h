@@ -23,6 +23,10 @@ struct Rect {
 struct Image {
     int width = 0, height = 0;
     std::vector<glm::vec3> pixels;
+    // Empty, or per pixel the transmittance left behind the colour: a partial image of a
+    // data-parallel render (core/parallel/partial_images.h), whose colour is premultiplied over
+    // no background and still lets that fraction of whatever lies behind it through.
+    std::vector<float> transmittance;
 
     Image() = default;
     Image(int w, int h, glm::vec3 fill = glm::vec3(0.0f))
@@ -30,6 +34,7 @@ struct Image {
     glm::vec3& at(int x, int y) { return pixels[std::size_t(y) * width + x]; }
     const glm::vec3& at(int x, int y) const { return pixels[std::size_t(y) * width + x]; }
     Rect bounds() const { return {0, 0, width, height}; }
+    bool partial() const { return !transmittance.empty(); }
 };
 
 // Root-mean-square and maximum absolute difference over all channels of two equal-size images.

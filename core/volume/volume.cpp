@@ -170,6 +170,30 @@ void Volume::set_physical_space(const PhysicalSpace& space) {
     physical_ = space;
 }
 
+void Volume::set_part(const VolumePart& part) {
+    auto fail = [](const std::string& what) { throw std::invalid_argument("volume part: " + what); };
+    auto text = [](glm::ivec3 v) {
+        return std::to_string(v.x) + "x" + std::to_string(v.y) + "x" + std::to_string(v.z);
+    };
+    const glm::ivec3 n = part.whole_dims;
+    if (part.held.size() != dims()) fail("holds " + text(part.held.size()) + " voxels but the volume has " + text(dims()));
+    for (int a = 0; a < 3; ++a) {
+        if (part.held.lo[a] < 0 || part.held.hi[a] > n[a])
+            fail("held box reaches outside the whole grid of " + text(n) + " voxels");
+        if (part.owned.lo[a] >= part.owned.hi[a] && n[a] > 1) fail("owned box is empty");
+        if (part.owned.lo[a] < part.held.lo[a] || part.owned.hi[a] > part.held.hi[a])
+            fail("owned box reaches outside the held one");
+    }
+    if (!(double(part.whole_min) <= double(range_.min) && double(range_.max) <= double(part.whole_max)))
+        fail("whole range [" + std::to_string(part.whole_min) + ", " + std::to_string(part.whole_max) +
+             "] does not contain this part's values [" + std::to_string(range_.min) + ", " +
+             std::to_string(range_.max) + "]");
+    if (const char* problem = part.whole_space.problem()) fail(std::string("whole grid orientation: ") + problem);
+    part_ = part;
+    range_ = ValueRange{part.whole_min, part.whole_max};
+    check_value_range(range_, voxel_step());
+}
+
 glm::dvec3 Volume::world_extent() const {
     return glm::dvec3(nx() - 1, ny() - 1, nz() - 1) * spacing_;
 }

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,6 +14,7 @@
 #include "core/volume/physical_space.h"
 #include "core/volume/scalar_type.h"
 #include "core/volume/value_calibration.h"
+#include "core/volume/volume_part.h"
 #include "core/volume/voxel_storage.h"
 
 namespace vs {
@@ -78,6 +80,14 @@ public:
     }
 
     ValueRange range() const { return range_; }
+
+    // Set when this volume holds one box of a larger grid (a rank of a data-parallel render,
+    // core/volume/volume_part.h), before the volume is shared: range() becomes the whole grid's
+    // (the renderer classifies and quantises over it). Throws std::invalid_argument when the part
+    // does not describe this volume (dims, a held box outside the whole grid, an owned box
+    // outside the held one, or a whole range that does not contain this volume's values).
+    void set_part(const VolumePart& part);
+    const std::optional<VolumePart>& part() const { return part_; }
     // Sentences for the user about how the file was read (an ignored scale, an inverted
     // photometric, a chosen frame), added by the loader before the volume is shared; --info,
     // the CLI and the explorer show them.
@@ -107,6 +117,7 @@ private:
     int frame_count_ = 1;
     std::uint64_t id_;
     ValueRange range_;
+    std::optional<VolumePart> part_;
     std::size_t non_finite_ = 0;
     struct HistogramCache;
     std::shared_ptr<HistogramCache> histogram_cache_;

@@ -1,0 +1,34 @@
+// A part of a volume already in memory.
+#include "volume_parts.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "core/volume/volume_box.h"
+
+namespace vs {
+
+VolumePart describe_part(glm::ivec3 whole_dims, const GridBox& owned, const GridBox& held,
+                         const PhysicalSpace& whole_space, ValueRange whole_range) {
+    VolumePart p;
+    p.whole_dims = whole_dims;
+    p.owned = owned;
+    p.held = held;
+    p.whole_space = whole_space;
+    p.whole_min = whole_range.min;
+    p.whole_max = whole_range.max;
+    return p;
+}
+
+VolumePtr extract_part(const Volume& whole, const GridSplit& split, int part, int ghost) {
+    if (part < 0 || std::size_t(part) >= split.owned.size())
+        throw std::invalid_argument("extract_part: no part " + std::to_string(part));
+    if (split.dims != whole.dims()) throw std::invalid_argument("extract_part: the split is of another grid");
+    const GridBox& owned = split.owned[std::size_t(part)];
+    const GridBox held = held_box(owned, whole.dims(), ghost);
+    std::shared_ptr<Volume> volume = copy_box(whole, held);
+    volume->set_part(describe_part(whole.dims(), owned, held, whole.physical_space(), whole.range()));
+    return volume;
+}
+
+}  // namespace vs
