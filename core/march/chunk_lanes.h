@@ -128,7 +128,8 @@ inline void general_lanes(const RenderSetup& s, const RayState<float>& st, const
         const int k = k0 + j;
         if ((!table_law || a[j] < AlphaCorrection::kLimit) && k >= first_full && k != last) continue;
         const float e = pre ? st.preintegrated_exponent(k, last) : st.exponent(k);
-        const float alpha = a[j] >= 1.0f ? 1.0f : 1.0f - std::pow(1.0f - a[j], e);
+        // A segment of no length adds nothing, however opaque (a part's lead sample).
+        const float alpha = !(e > 0.0f) ? 0.0f : a[j] >= 1.0f ? 1.0f : 1.0f - std::pow(1.0f - a[j], e);
         const float w = alpha * shade[j];
         out.r[j] = cr[j] * w;
         out.g[j] = cg[j] * w;

@@ -19,7 +19,7 @@ namespace vs {
 // a block is skipped only when the values from that one through the block's range are all
 // transparent, and the chunk after a skipped block starts one sample early, so the segment
 // that leaves the block knows where it starts.
-inline glm::vec3 march_fresh_lanes(const RenderSetup& s, const GradientVolume& grad, const Ray& ray,
+inline glm::vec4 march_fresh_lanes(const RenderSetup& s, const GradientVolume& grad, const Ray& ray,
                                    const RayGeometry& g, const CompositeTables& tables, float ert,
                                    const SkipGrid* skip, std::uint32_t& taken) {
     constexpr int kLanes = RaySampler::kLanes;
@@ -40,7 +40,8 @@ inline glm::vec3 march_fresh_lanes(const RenderSetup& s, const GradientVolume& g
     float pending_lo = 0.0f, pending_hi = 0.0f;
     for (std::uint32_t i = 0; i < g.n && acc.trans >= ert;) {
         if (skip) {
-            const glm::ivec3 b = skip->block_of((st.origin + st.dir * st.midpoint(int(i))) * inv_spacing);
+            const glm::ivec3 b =
+                skip->block_of((st.origin + st.dir * st.midpoint(int(i))) * inv_spacing - s.voxel_offset);
             bool skippable = skip->transparent(b);
             float lo = 0.0f, hi = 0.0f;
             // A block the global maps hide may still show through a seed's own maps where the

@@ -23,6 +23,7 @@ struct RayState {
     V3 origin, dir;                // the ray: origin + t dir, unit dir
     T t_in, t_out, t_grid, step;   // see RayGeometry; step in world units
     T inv_dt0;
+    bool lead = false, open_back = false;  // see RayGeometry: a part's run of the ray
     int seed_lo = 0, seed_hi = 0;  // samples [seed_lo, seed_hi) may have B > 0
     int maps_lo = 0, maps_hi = 0;  // samples [maps_lo, maps_hi) may see a seed's own maps
     MatteAlongRay matte;           // B there, for the float paths
@@ -38,13 +39,17 @@ struct RayState {
     T segment_start(int i) const { return std::max(t_in, t_grid + step * T(i)); }
     T segment_end(int i) const { return std::min(t_out, t_grid + step * T(i + 1)); }
     T midpoint(int i) const { return T(0.5) * (segment_start(i) + segment_end(i)); }
-    T exponent(int i) const { return std::max(segment_end(i) - segment_start(i), T(0)) * inv_dt0; }
+    T exponent(int i) const {
+        if (lead && i == 0) return T(0);
+        return std::max(segment_end(i) - segment_start(i), T(0)) * inv_dt0;
+    }
     V3 position(int i) const { return origin + dir * midpoint(i); }
     // Pre-integrated, sample i's segment runs from the sample before (the ray's entry for the
     // first) to sample i (the ray's exit for the last, `last`): the same total length as the
     // plain segments, with no half segment lost at either end.
     T preintegrated_exponent(int i, int last) const {
-        const T start = i == 0 ? t_in : midpoint(i - 1), end = i == last ? t_out : midpoint(i);
+        if (lead && i == 0) return T(0);
+        const T start = i == 0 ? t_in : midpoint(i - 1), end = i == last && !open_back ? t_out : midpoint(i);
         return std::max(end - start, T(0)) * inv_dt0;
     }
 };
@@ -59,6 +64,8 @@ RayState<T> begin_ray(const RenderSetup& s, const Ray& ray, const RayGeometry& g
     st.t_grid = T(g.t_grid);
     st.step = T(s.step);
     st.inv_dt0 = T(1.0 / s.voxel_step);
+    st.lead = g.lead;
+    st.open_back = g.open_back;
     if (s.matte.active) {
         // Only inside some seed's sphere can B be non-zero; elsewhere gamma = mn exactly.
         // Each seed's support is clipped to the ray's extent first (one step of margin, the
@@ -169,7 +176,9 @@ inline void composite_sample(const RenderSetup& s, RayState<T>& st, int i, T val
     if (s.matte.active) cls = matte_sample(s, st, i, value, global, b, gamma);
     const T a = std::clamp(gamma * cls.w, T(0), T(1));
     if (!(a > T(0))) return;
-    const T alpha = a >= T(1) ? T(1) : T(1) - std::pow(T(1) - a, st.exponent(i));
+    // A segment of no length adds nothing, however opaque (a part's lead sample).
+    const T e = st.exponent(i);
+    const T alpha = !(e > T(0)) ? T(0) : a >= T(1) ? T(1) : T(1) - std::pow(T(1) - a, e);
     glm::vec<3, T> rgb(cls);
     if (s.matte.active && s.matte.desaturate) {
         const T luma = T(0.2126) * rgb.x + T(0.7152) * rgb.y + T(0.0722) * rgb.z;
@@ -179,9 +188,11 @@ inline void composite_sample(const RenderSetup& s, RayState<T>& st, int i, T val
     st.trans *= T(1) - alpha;
 }
 
+// The pixel: the composite over the setup's background, and the transmittance left (which a
+// part's partial image keeps; its background is none).
 template <class T>
-glm::vec3 finish_ray(const RenderSetup& s, const RayState<T>& st) {
-    return glm::vec3(st.colour + glm::vec<3, T>(s.scene->image.background) * st.trans);
+glm::vec4 finish_ray(const RenderSetup& s, const RayState<T>& st) {
+    return glm::vec4(glm::vec3(st.colour + glm::vec<3, T>(s.background) * st.trans), float(st.trans));
 }
 
 // The first sample index after i whose midpoint lies past where the ray leaves block b.
@@ -215,7 +226,7 @@ struct DepthAlongRay {
 // The reference mode's path (T = double, the exact maps); the float paths go a chunk at a time
 // (fresh_march.h, cache_fill.h).
 template <class T, class Classify>
-glm::vec3 march_reference(const RenderSetup& s, const GradientVolume& grad, const Ray& ray,
+glm::vec4 march_reference(const RenderSetup& s, const GradientVolume& grad, const Ray& ray,
                           const RayGeometry& g, const Classify& classify) {
     using V3 = glm::vec<3, T>;
     RayState<T> st = begin_ray<T>(s, ray, g);
@@ -224,7 +235,7 @@ glm::vec3 march_reference(const RenderSetup& s, const GradientVolume& grad, cons
     const DepthAlongRay<T> depth(s, ray);
     for (std::uint32_t i = 0; i < g.n; ++i) {
         const T t = st.midpoint(int(i));
-        const glm::vec<4, T> vg = grad.sample<T>((st.origin + st.dir * t) * inv_spacing);
+        const glm::vec<4, T> vg = grad.sample<T>((st.origin + st.dir * t) * inv_spacing - V3(s.voxel_offset));
         const T shade = s.shader.shade(V3(vg.y, vg.z, vg.w), eye, depth.at(t));
         composite_sample(s, st, int(i), vg.x, shade, glm::vec<4, T>(classify(vg.x)));
     }

@@ -20,11 +20,12 @@ public:
     RaySampler(const RenderSetup& s, const GradientVolume& grad, const Ray& ray, const RayState<float>& st)
         : s_(s), grad_(grad), st_(st), inv_spacing_(1.0 / s.spacing), eye_(-st.dir), depth_(s, ray) {}
 
-    // Voxel-space positions and depth-cue distances of samples [k0, k0 + n).
+    // Voxel-space positions (of this volume's voxels: a part's are offset from the whole
+    // grid's) and depth-cue distances of samples [k0, k0 + n).
     void positions(int k0, int n, float* qx, float* qy, float* qz, float* d) const {
         for (int j = 0; j < n; ++j) {
             const float t = st_.midpoint(k0 + j);
-            const glm::vec3 q = (st_.origin + st_.dir * t) * inv_spacing_;
+            const glm::vec3 q = (st_.origin + st_.dir * t) * inv_spacing_ - s_.voxel_offset;
             qx[j] = q.x;
             qy[j] = q.y;
             qz[j] = q.z;

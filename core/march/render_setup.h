@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "core/view/camera.h"
+#include "core/view/ray_geometry.h"
 #include "core/matte/matte.h"
 #include "core/scene/scene.h"
 #include "core/march/seed_maps.h"
@@ -31,9 +32,20 @@ struct RenderSetup {
     bool reference;
     bool preintegrated;  // sampling.preintegrated, never in the reference mode
     SeedMaps seed_maps;  // the seeds' own maps (none when no seed has any)
+    // A part of a whole grid (Volume::part): everything above is in the whole grid's space and
+    // `box` is the whole grid's, the samplers subtract `voxel_offset` (the whole-grid index of
+    // the part's first voxel) to find the part's voxels, rays sample only the part's own run
+    // (ray_geometry), and there is no background: the image is partial.
+    const VolumePart* part = nullptr;
+    glm::vec3 voxel_offset{0.0f};
+    glm::vec3 background{0.0f};
 
-    // The volume's rigid map between grid space (where everything here lives) and world space.
-    const PhysicalSpace& space() const { return volume->physical_space(); }
+    // The volume's rigid map between grid space (where everything here lives) and world space:
+    // a part's is the whole grid's.
+    const PhysicalSpace& space() const { return part ? part->whole_space : volume->physical_space(); }
+
+    // Where the pixel ray meets the box, and for a part the run of its samples the part owns.
+    RayGeometry ray_geometry(const Ray& ray) const;
 
     // Depth-cue distance d(p) in [0,1] inside the volume (core/README.md, Coordinates).
     double depth(glm::dvec3 p) const {
@@ -47,6 +59,11 @@ struct RenderSetup {
 inline const ClassificationTable& visibility_table(const RenderSetup& s, bool seed_maps) {
     return seed_maps && s.seed_maps.coverage ? *s.seed_maps.coverage : s.table;
 }
+
+// The run of whole-ray geometry `g` whose samples `part` owns (RayGeometry: with a lead sample
+// before it unless it starts the ray); no samples (n = 0) where the part holds none of them.
+RayGeometry part_ray_geometry(const Ray& ray, const RayGeometry& g, const VolumePart& part, glm::dvec3 spacing,
+                              double step);
 
 // Builds the setup for `scene` over `volume`; the scene must have passed validate_scene. The
 // seeds' own classifications come from `seed_maps` where it holds them (and are kept there).

@@ -37,8 +37,8 @@ BlockRanges::BlockRanges(const Volume& v) {
     });
 }
 
-SkipGrid::SkipGrid(const BlockRanges& r, const ClassificationTable& table, glm::dvec3 spacing)
-    : ranges_(&r), blocks_(r.blocks()), spacing_(spacing), flags_(r.count()) {
+SkipGrid::SkipGrid(const BlockRanges& r, const ClassificationTable& table, glm::dvec3 spacing, glm::dvec3 origin)
+    : ranges_(&r), blocks_(r.blocks()), spacing_(spacing), origin_(origin), flags_(r.count()) {
     for (std::size_t b = 0; b < flags_.size(); ++b)
         flags_[b] = table.transparent_between(r.span(b).lo, r.span(b).hi) ? 1 : 0;
 }

@@ -47,7 +47,10 @@ static_assert(sizeof(BlockRanges::Span) == 8, "one 64-bit lane per block in chun
 // zero), so skipping it changes nothing.
 class SkipGrid {
 public:
-    SkipGrid(const BlockRanges& ranges, const ClassificationTable& table, glm::dvec3 spacing);
+    // `origin`: the grid-space position of the volume's first voxel (a part's, in the whole
+    // grid; 0 for a whole volume), so that block bounds are where the rays are.
+    SkipGrid(const BlockRanges& ranges, const ClassificationTable& table, glm::dvec3 spacing,
+             glm::dvec3 origin = glm::dvec3(0.0));
 
     bool transparent(glm::ivec3 b) const {
         return flags_[(std::size_t(b.z) * blocks_.y + b.y) * blocks_.x + b.x] != 0;
@@ -58,19 +61,19 @@ public:
         lo = ranges_->span(i).lo;
         hi = ranges_->span(i).hi;
     }
-    // The block holding voxel-space point q (clamped to the grid).
+    // The block holding voxel-space point q of this volume (clamped to the grid).
     glm::ivec3 block_of(glm::vec3 q) const {
         return glm::clamp(glm::ivec3(q * (1.0f / BlockRanges::kBlock)), glm::ivec3(0), blocks_ - 1);
     }
     // World-space bounds of block b.
-    glm::dvec3 block_lo(glm::ivec3 b) const { return glm::dvec3(b * BlockRanges::kBlock) * spacing_; }
-    glm::dvec3 block_hi(glm::ivec3 b) const { return glm::dvec3((b + 1) * BlockRanges::kBlock) * spacing_; }
+    glm::dvec3 block_lo(glm::ivec3 b) const { return origin_ + glm::dvec3(b * BlockRanges::kBlock) * spacing_; }
+    glm::dvec3 block_hi(glm::ivec3 b) const { return origin_ + glm::dvec3((b + 1) * BlockRanges::kBlock) * spacing_; }
     double transparent_fraction() const;
 
 private:
     const BlockRanges* ranges_;  // outlives the grid (the render caches keep it per volume)
     glm::ivec3 blocks_;
-    glm::dvec3 spacing_;
+    glm::dvec3 spacing_, origin_;
     std::vector<std::uint8_t> flags_;
 };
 

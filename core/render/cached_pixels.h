@@ -19,7 +19,7 @@ decltype(auto) with_sample_type(const SampleCache& cache, F&& f) {
 
 // The walk of cached ray r (CachedWalk) for the cache's sample type.
 template <class Sample>
-glm::vec3 composite_cached(Frame& f, const Sample*, const Ray& ray, std::size_t r) {
+glm::vec4 composite_cached(Frame& f, const Sample*, const Ray& ray, std::size_t r) {
     CachedRay cached(f, ray, r);
     return CachedWalk<Sample>(cached).run();
 }
@@ -27,11 +27,11 @@ glm::vec3 composite_cached(Frame& f, const Sample*, const Ray& ray, std::size_t 
 // A pixel from the cache (sampling what it newly needs), or sampled fresh where the cache
 // holds only the base level (which needs the frame's skip grid). Needs the frame's tables and
 // block ranges.
-inline glm::vec3 cached_pixel(Frame& f, int x, int y) {
+inline glm::vec4 cached_pixel(Frame& f, int x, int y) {
     const SampleCache& cache = f.caches.samples;
     if (!cache.has_pixel(x, y)) return fresh_pixel(f, x, y);
     const std::size_t r = cache.ray_index(x, y);
-    if (cache.geometry(r).n == 0) return f.background;
+    if (cache.geometry(r).n == 0) return f.empty_pixel();
     const Ray ray = f.setup->camera.pixel_ray(x, y);
     return with_sample_type(cache, [&](const auto* type) { return composite_cached(f, type, ray, r); });
 }

@@ -93,7 +93,7 @@ public:
           keep_(reuse_ && ray.f.overlay_pass), acc_{ray.st.colour, ray.st.trans} {}
 
     // The pixel: every chunk's steps in order, then the ray's finish.
-    [[gnu::always_inline]] glm::vec3 run() {
+    [[gnu::always_inline]] glm::vec4 run() {
         SampleCache& cache = ray_.cache;
         cache.prefetch_directory(ray_.r);
         const std::uint32_t start = resume();
@@ -279,7 +279,7 @@ private:
     }
 
     // The ray's colour from the running composite, and the frame's counters.
-    [[gnu::always_inline]] glm::vec3 finish() {
+    [[gnu::always_inline]] glm::vec4 finish() {
         ray_.st.colour = acc_.colour;
         ray_.st.trans = acc_.trans;
         ray_.f.counters.add(sampled_ > 0 ? 1 : 0, sampled_, visited_);

@@ -11,7 +11,7 @@ std::vector<RayGeometry> frame_rays(const Frame& f) {
     std::vector<RayGeometry> rays(std::size_t(w) * h);
     const RenderSetup& s = *f.setup;
     parallel_for(0, h, [&](int y) {
-        for (int x = 0; x < w; ++x) rays[std::size_t(y) * w + x] = ray_geometry(s.camera.pixel_ray(x, y), s.box, s.step);
+        for (int x = 0; x < w; ++x) rays[std::size_t(y) * w + x] = s.ray_geometry(s.camera.pixel_ray(x, y));
     });
     return rays;
 }

@@ -17,10 +17,11 @@ Frame::Frame(const Scene& s, const VolumePtr& v, RenderCachesImpl& c, const Canc
     : scene(s), volume(*v), caches(c), cancel(cancel_token), on_level(level),
       use_cache(s.render.cache && policy.use_cache), start(RenderClock::now()), setup(make_render_setup(s, v, &c.seed_maps)),
       grad(c.gradient(*v, s.sampling.gradient, s.sampling.gradient_storage)),
-      background(s.image.background) {}
+      background(setup->background) {}
 
 void Frame::prepare_skip_grid() {
-    skip = std::make_unique<SkipGrid>(caches.block_ranges(volume), setup->table, setup->spacing);
+    skip = std::make_unique<SkipGrid>(caches.block_ranges(volume), setup->table, setup->spacing,
+                                      glm::dvec3(setup->voxel_offset) * setup->spacing);
 }
 
 void Frame::prepare_cached_walks() {

@@ -58,13 +58,22 @@ struct Frame {
     const RenderClock::time_point start;
     const std::unique_ptr<RenderSetup> setup;
     const GradientVolume& grad;
-    const glm::vec3 background;
+    const glm::vec3 background;  // none for a part (RenderSetup::background)
     Counters counters;
     const CompositeTables* tables = nullptr;  // set by prepare_tables
     std::unique_ptr<SkipGrid> skip;           // set by prepare_skip_grid
     const BlockRanges* ranges = nullptr;      // set by prepare_cached_walks
     // Set by the overlay pass: its walks store the chunk composites that later overlays reuse.
     bool overlay_pass = false;
+
+    // A pixel whose ray misses the volume (or, for a part, holds none of its samples).
+    glm::vec4 empty_pixel() const { return glm::vec4(background, 1.0f); }
+    // A new image for this frame: partial (with transmittance) for a part.
+    Image new_image() const {
+        Image image(width(), height());
+        if (setup->part) image.transmittance.assign(image.pixels.size(), 1.0f);
+        return image;
+    }
 
     int width() const { return scene.image.width; }
     int height() const { return scene.image.height; }

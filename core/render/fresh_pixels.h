@@ -9,11 +9,11 @@
 
 namespace vs {
 
-inline glm::vec3 reference_pixel(Frame& f, int x, int y) {
+inline glm::vec4 reference_pixel(Frame& f, int x, int y) {
     const RenderSetup& s = *f.setup;
     const Ray ray = s.camera.pixel_ray(x, y);
-    const RayGeometry g = ray_geometry(ray, s.box, s.step);
-    if (g.n == 0) return f.background;
+    const RayGeometry g = s.ray_geometry(ray);
+    if (g.n == 0) return f.empty_pixel();
     auto exact = [&](double v) { return glm::dvec4(s.colour(v), s.opacity(v)); };
     f.counters.add(1, g.n, g.n);
     return march_reference<double>(s, f.grad, ray, g, exact);
@@ -21,17 +21,17 @@ inline glm::vec3 reference_pixel(Frame& f, int x, int y) {
 
 // With early termination, and empty-space skipping where the frame prepared its skip grid;
 // needs the frame's tables.
-inline glm::vec3 fresh_ray(Frame& f, const Ray& ray, const RayGeometry& g) {
-    if (g.n == 0) return f.background;
+inline glm::vec4 fresh_ray(Frame& f, const Ray& ray, const RayGeometry& g) {
+    if (g.n == 0) return f.empty_pixel();
     std::uint32_t taken = 0;
-    const glm::vec3 c = march_fresh_lanes(*f.setup, f.grad, ray, g, *f.tables, f.composite_ert(), f.skip.get(), taken);
+    const glm::vec4 c = march_fresh_lanes(*f.setup, f.grad, ray, g, *f.tables, f.composite_ert(), f.skip.get(), taken);
     f.counters.add(1, taken, taken);
     return c;
 }
 
-inline glm::vec3 fresh_pixel(Frame& f, int x, int y) {
+inline glm::vec4 fresh_pixel(Frame& f, int x, int y) {
     const Ray ray = f.setup->camera.pixel_ray(x, y);
-    return fresh_ray(f, ray, ray_geometry(ray, f.setup->box, f.setup->step));
+    return fresh_ray(f, ray, f.setup->ray_geometry(ray));
 }
 
 }  // namespace vs

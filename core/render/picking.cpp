@@ -15,12 +15,12 @@ template <class Stop>
 std::optional<glm::dvec3> walk_ray(const RenderSetup& s, double x, double y, Stop stop) {
     // pixel_ray takes the pixel index and adds the half-pixel itself.
     const Ray ray = s.camera.pixel_ray(x - 0.5, y - 0.5);
-    const RayGeometry g = ray_geometry(ray, s.box, s.step);
+    const RayGeometry g = s.ray_geometry(ray);
     RayState<float> st = begin_ray<float>(s, ray, g);
     const glm::dvec3 inv_spacing = 1.0 / s.spacing;
     for (std::uint32_t i = 0; i < g.n; ++i) {
         const glm::dvec3 p(st.position(int(i)));
-        const float v = sample_trilinear(*s.volume, p * inv_spacing);
+        const float v = sample_trilinear(*s.volume, p * inv_spacing - glm::dvec3(s.voxel_offset));
         composite_sample(s, st, int(i), v, 1.0f, s.table.lookup(v));
         if (stop(st.trans)) return s.space().world_from_grid(p);  // the setup is in grid space
     }

@@ -6,6 +6,8 @@
 #include <type_traits>
 #include <vector>
 
+#include <glm/vec4.hpp>
+
 #include "core/util/cancel.h"
 #include "core/util/image.h"
 #include "core/util/parallel_for.h"
@@ -35,6 +37,7 @@ inline double ms_since(RenderClock::time_point start) {
     return std::chrono::duration<double, std::milli>(RenderClock::now() - start).count();
 }
 
+// `shade(x, y)` gives the pixel's colour and transmittance (kept where the image is partial).
 // At stride s every pixel on the s-grid (absolute image coordinates) not computed at a coarser
 // level is computed and its value fills the s x s block it heads, inside the mask; stride 1
 // computes each remaining pixel once, so the final image does not depend on progressiveness.
@@ -74,14 +77,18 @@ void run_levels(Image& image, const PixelMask& mask, bool progressive, const Can
                         const int bx0 = std::max(gx, tx0), by0 = std::max(gy, ty0);
                         const int bx1 = std::min(gx + s, tx1), by1 = std::min(gy + s, ty1);
                         if (!mask.any_in(bx0, by0, bx1, by1)) continue;
-                        glm::vec3 c;
+                        glm::vec4 c;
                         if constexpr (has_preview)
                             c = previewing ? preview(gx, gy) : shade(gx, gy);
                         else
                             c = shade(gx, gy);
+                        const bool partial = image.partial();
                         for (int y = by0; y < by1; ++y)
                             for (int x = bx0; x < bx1; ++x)
-                                if (mask.contains(x, y)) image.at(x, y) = c;
+                                if (mask.contains(x, y)) {
+                                    image.at(x, y) = glm::vec3(c);
+                                    if (partial) image.transmittance[std::size_t(y) * image.width + x] = c.w;
+                                }
                     }
                 }
             }

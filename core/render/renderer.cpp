@@ -28,11 +28,11 @@ void run_cached_path(Frame& f, const FrameKeys& now, RenderResult& result) {
         image_is_last = true;
         break;
     case RenderPath::recomposite:
-        result.image = Image(f.width(), f.height());
+        result.image = f.new_image();
         recomposite_pass(f, result.image, st);
         break;
     default:  // fresh: sampled, and stored within the budget
-        result.image = Image(f.width(), f.height());
+        result.image = f.new_image();
         fill_pass(f, result.image, st, now.samples);
         break;
     }
@@ -51,12 +51,12 @@ RenderResult run_frame(Frame& f) {
                           caches.last, now);
     if (st.path == RenderPath::reference) {
         caches.last.valid = false;
-        result.image = Image(f.width(), f.height());
+        result.image = f.new_image();
         reference_pass(f, result.image, st);
     } else if (!f.use_cache) {
         caches.samples.clear();
         caches.last.valid = false;
-        result.image = Image(f.width(), f.height());
+        result.image = f.new_image();
         f.prepare_tables(now.composite);
         uncached_pass(f, result.image, st);
     } else {

@@ -13,21 +13,22 @@ namespace vs {
 
 double Box::bounding_radius() const { return 0.5 * glm::length(hi - lo); }
 
-Box data_box(const Volume& v) {
-    Box b{glm::dvec3(0.0), v.world_extent()};
-    const glm::ivec3 n = v.dims();
+Box data_box(const Volume& v) { return data_box(v.dims(), v.spacing()); }
+
+Box data_box(glm::ivec3 n, glm::dvec3 spacing) {
+    Box b{glm::dvec3(0.0), glm::dvec3(n - 1) * spacing};
     for (int a = 0; a < 3; ++a) {
         if (n[a] == 1) {
-            b.lo[a] = -0.5 * v.spacing()[a];
-            b.hi[a] = 0.5 * v.spacing()[a];
+            b.lo[a] = -0.5 * spacing[a];
+            b.hi[a] = 0.5 * spacing[a];
         }
     }
     return b;
 }
 
-Box world_box(const Volume& v) {
-    const Box grid = data_box(v);
-    const PhysicalSpace& space = v.physical_space();
+Box world_box(const Volume& v) { return world_box(data_box(v), v.physical_space()); }
+
+Box world_box(const Box& grid, const PhysicalSpace& space) {
     Box b{glm::dvec3(std::numeric_limits<double>::infinity()),
           glm::dvec3(-std::numeric_limits<double>::infinity())};
     for (int corner = 0; corner < 8; ++corner) {

@@ -15,10 +15,17 @@ namespace vs {
 // their entry points differ. The first and last segments are cut by the box; every sample sits
 // at its segment's midpoint and its opacity is corrected by that segment's actual length, so a
 // uniform slab integrates exactly whatever the step.
+//
+// A rank of a data-parallel render samples only a run of a ray's samples (part_ray_geometry in
+// core/march/render_setup.h): its geometry then starts at the run's first sample, or one sample
+// earlier (`lead`: that sample is taken for its value and shade, which the first owned segment
+// reads, and composited with zero length), and ends with the run (`open_back`: the last sample
+// is not the ray's last, so its segment is a full one).
 struct RayGeometry {
     float t_in = 0.0f, t_out = 0.0f;
     float t_grid = 0.0f;  // the grid plane at or before t_in: segment i starts at t_grid + i step
     std::uint32_t n = 0;
+    bool lead = false, open_back = false;  // a part's run of the ray, see above
 };
 
 inline RayGeometry ray_geometry(const Ray& ray, const Box& box, double step) {
