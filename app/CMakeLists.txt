@@ -1,6 +1,13 @@
-# Thin executables over vseeds_core: the headless renderer (and, with the UI, the explorer).
+# Thin executables over vseeds_core: the headless renderer, the render server (and, with the
+# UI, the explorer).
+# How a program opens its scene and reports a render, shared by vseeds-render and vseeds-server.
+add_library(vseeds_app_scene STATIC scene_source.cpp render_stats_json.cpp)
+target_link_libraries(vseeds_app_scene PUBLIC vseeds_core PRIVATE vseeds_warnings)
 add_executable(vseeds-render vseeds_render.cpp render_cli.cpp slice_output.cpp)
-target_link_libraries(vseeds-render PRIVATE vseeds_core vseeds_warnings CLI11::CLI11)
+target_link_libraries(vseeds-render PRIVATE vseeds_app_scene vseeds_core vseeds_warnings CLI11::CLI11)
+add_subdirectory(server)
+add_executable(vseeds-server vseeds_server.cpp)
+target_link_libraries(vseeds-server PRIVATE vseeds_server vseeds_warnings CLI11::CLI11)
 # Big test volumes without holding them in memory: a phantom written to a raw file in slabs.
 add_executable(vseeds-phantom vseeds_phantom.cpp)
 target_link_libraries(vseeds-phantom PRIVATE vseeds_core vseeds_warnings CLI11::CLI11)

@@ -13,16 +13,16 @@
 #include "core/util/atomic_file.h"
 #include "core/util/escaped_text.h"
 #include "core/util/image_io.h"
-#include "core/util/json_depth.h"
 #include "core/util/memory_budget.h"
 #include "core/io/load_volume.h"
 #include "core/io/mapped_voxels.h"
 #include "core/io/volume_info.h"
-#include "core/maps/map_choice.h"
 #include "core/render/renderer.h"
 #include "core/scene_file/scene_json.h"
 #include "core/scene_file/scene_sequence.h"
 #include "core/scene_file/scene_volume.h"
+#include "render_stats_json.h"
+#include "scene_source.h"
 #include "slice_output.h"
 
 namespace vs {
@@ -30,88 +30,14 @@ namespace {
 
 using nlohmann::json;
 
-struct CliOptions {
-    std::string scene_path, output, stats_path, volume_path, raw, info_path, sequence_path, slice_output;
-    std::vector<std::string> overrides;
-    bool reference = false, list_keys = false;
+struct CliOptions : SceneSource {
+    std::string output, stats_path, info_path, sequence_path, slice_output;
+    bool list_keys = false;
 };
-
-// Every error the CLI reports is one line on stderr.
-class CliError : public std::runtime_error {
-public:
-    using std::runtime_error::runtime_error;
-};
-
-json read_json_input(const std::string& path, const char* what) {
-    JsonFile file = read_json_file(path);
-    if (file.unreadable) throw CliError(std::string("cannot open ") + what + " \"" + path + "\": it " + file.problem);
-    if (!file.value) throw CliError(std::string(what) + " \"" + path + "\" " + file.problem);
-    return std::move(*file.value);
-}
-
-json stats_json(const RenderStats& s, const std::string& out) {
-    json levels = json::array();
-    for (const LevelReport& l : s.levels) levels.push_back({{"stride", l.stride}, {"ms", l.ms}});
-    return {{"path", to_string(s.path)},
-            {"ms", s.ms},
-            {"rays", s.rays},
-            {"samples", s.samples},
-            {"samples_visited", s.samples_visited},
-            {"pixels_recomputed", s.pixels_recomputed},
-            {"cache_bytes", s.cache_bytes},
-            {"samples_cached", s.samples_cached},
-            {"cache_level", s.cache_stride == 0 ? "none" : (s.cache_stride == 1 ? "full" : "base")},
-            {"levels", levels},
-            {"out", escape_invalid_utf8(out)}};  // JSON holds only UTF-8; a path may be any bytes
-}
 
 void check_output_path(const std::string& path) {
     if (!is_supported_image_path(path))
         throw CliError("output \"" + path + "\" must end in .png, .exr, .tif or .tiff");
-}
-
-// --volume and --raw stand in for the scene's volume, and --reference asks for the reference
-// mode, in the scene and in every sequence step alike.
-void apply_command_line(const CliOptions& o, Scene& scene) {
-    if (!o.volume_path.empty()) scene.volume.path = o.volume_path;
-    if (!o.raw.empty()) scene.volume.raw = o.raw;
-    if (o.reference) scene.render.reference = true;
-}
-
-// Builds the scene: file (or the default), overrides, command-line volume; then validates it.
-Scene assemble_scene(const CliOptions& o, json& scene_json, std::string& base_dir) {
-    if (o.scene_path.empty()) {
-        scene_json = scene_to_json(default_scene());
-        // The default scene frames the head phantom (a 330 mm view); another volume is framed
-        // by its own box, unless an override says otherwise.
-        if (!o.volume_path.empty() || !o.raw.empty()) scene_json["camera"]["height"] = nullptr;
-    } else {
-        scene_json = read_json_input(o.scene_path, "scene file");
-        base_dir = std::filesystem::path(o.scene_path).parent_path().string();
-    }
-    for (const std::string& s : o.overrides) apply_override(scene_json, s);
-    Scene scene = scene_from_json(scene_json, base_dir);
-    apply_command_line(o, scene);
-    validate_scene(scene);
-    return scene;
-}
-
-bool overrides_key(const CliOptions& o, const std::string& key) {
-    for (const std::string& s : o.overrides)
-        if (s.compare(0, key.size(), key) == 0 && (s.size() == key.size() || s[key.size()] == '.' || s[key.size()] == '='))
-            return true;
-    return false;
-}
-
-// The default scene's maps are placed for the head phantom's values; a volume given with
-// --volume or --raw and no scene file starts with the maps the explorer would choose for it
-// (core/maps/map_choice.h), unless an override sets them.
-void choose_maps_for_command_line_volume(const CliOptions& o, Scene& scene, const Volume& volume) {
-    if (!o.scene_path.empty() || (o.volume_path.empty() && o.raw.empty())) return;
-    MapChoice c = choose_maps(volume, scene.volume.units);
-    if (!overrides_key(o, "colour_map")) scene.colour_map = std::move(c.colour);
-    if (!overrides_key(o, "opacity_map")) scene.opacity_map = std::move(c.opacity);
-    std::cerr << "vseeds-render: note: " << c.why << "\n";
 }
 
 int print_volume_info(const CliOptions& o) {
@@ -236,7 +162,8 @@ int run(const CliOptions& o) {
     std::vector<SequenceStep> steps = read_sequence(o, scene_json, base_dir);
 
     const VolumePtr volume = load_scene_volume(scene);
-    choose_maps_for_command_line_volume(o, scene, *volume);
+    if (const std::string why = choose_maps_for_command_line_volume(o, scene, *volume); !why.empty())
+        std::cerr << "vseeds-render: note: " << why << "\n";
     const std::vector<VolumePtr> volumes = load_step_volumes(scene, volume, steps);
     if (volume->non_finite_count() > 0)
         std::cerr << "vseeds-render: note: " << volume->non_finite_count()

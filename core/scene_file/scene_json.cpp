@@ -34,4 +34,9 @@ void apply_override(json& j, const std::string& assignment) {
     *node = value;
 }
 
+void apply_overrides(json& j, const json& set) {
+    if (!set.is_object()) throw SceneError("\"set\" must be an object of \"key.path\": value");
+    for (const auto& item : set.items()) apply_override(j, item.key() + "=" + item.value().dump());
+}
+
 }  // namespace vs

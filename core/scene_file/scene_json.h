@@ -32,5 +32,8 @@ void save_scene_file(const Scene& scene, const std::string& path);
 // A value that is not valid JSON is taken as a string. Setting one source of a map (keys, preset,
 // file; points, preset, template) replaces the map's other source. Throws SceneError on a bad path.
 void apply_override(nlohmann::json& scene_json, const std::string& assignment);
+// Applies each `"key.path": JSON` of the object `set` in order, as apply_override does (a
+// sequence step's "set", a remote client's edit). Throws SceneError when `set` is no object.
+void apply_overrides(nlohmann::json& scene_json, const nlohmann::json& set);
 
 }  // namespace vs

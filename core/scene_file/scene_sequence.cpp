@@ -17,7 +17,7 @@ SequenceStep read_step(const json& step, const std::string& where, json& current
         if (item.key() != "set" && item.key() != "out") throw SceneError(where + ": unknown key \"" + item.key() + "\"");
     if (step.contains("set")) {
         if (!step["set"].is_object()) throw SceneError(where + ": \"set\" must be an object");
-        for (const auto& item : step["set"].items()) apply_override(current, item.key() + "=" + item.value().dump());
+        apply_overrides(current, step["set"]);
     }
     if (step.contains("out") && !step["out"].is_string())
         throw SceneError(where + ": \"out\" must be a file name, got " + std::string(step["out"].type_name()));

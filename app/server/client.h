@@ -1,0 +1,66 @@
+// The client side of vseeds-server's protocol: connect, hello, send scenes and edits, receive
+// frames and keep the picture they paint. Used by the tests and, next, by the explorer.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "core/util/image.h"
+#include "frame_io.h"
+#include "image_patch.h"
+
+namespace vs::server {
+
+// The server answered with an error frame (its message is what()).
+class ServerError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// What a render of one version brought: every frame's header in order, and its end.
+struct RenderUpdate {
+    std::vector<nlohmann::json> frames;  // image, cancelled and error headers, then done
+    nlohmann::json done;                 // the done frame (null when the version was refused)
+    std::string error;                   // the error frame's message for this version, if any
+    std::vector<nlohmann::json> images() const;  // the image headers of this version
+};
+
+class Client {
+public:
+    // Connects to host:port (IPv4 or "localhost"). Throws std::runtime_error.
+    Client(const std::string& host, int port, int timeout_ms = 10000);
+    ~Client();
+    Client(const Client&) = delete;
+    Client& operator=(const Client&) = delete;
+
+    // Says hello; returns the welcome header (volume, scene). Throws ServerError when refused.
+    nlohmann::json hello(const std::string& token = "", PixelFormat pixels = PixelFormat::float_rgb);
+
+    // Each returns the version the server gives the message (1 for the first scene or edit).
+    int send_scene(const nlohmann::json& scene);
+    int send_edit(const nlohmann::json& set);
+    void request_volume_info();
+    void bye();
+
+    // The next frame; an image frame is painted into image() first. Throws FrameTimeout when
+    // none arrives in time, ConnectionClosed when the server closed.
+    Frame receive();
+    // Receives until the done or the error of `version`, painting images.
+    RenderUpdate wait_for(int version);
+
+    const Image& image() const { return image_; }
+    int fd() const { return fd_; }
+    void set_timeout(int ms) { timeout_ms_ = ms; }
+
+private:
+    int fd_ = -1;
+    int timeout_ms_;
+    int sent_ = 0;
+    Image image_;
+    FrameLimits limits_;
+};
+
+}  // namespace vs::server

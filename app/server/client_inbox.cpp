@@ -1,0 +1,68 @@
+// The reader thread of a session: frames in arrival order, and a cancel for each that
+// supersedes the scene being rendered.
+#include "client_inbox.h"
+
+#include <sys/socket.h>
+
+namespace vs::server {
+
+ClientInbox::ClientInbox(int fd, const FrameLimits& limits, CancelToken& cancel)
+    : fd_(fd), limits_(limits), cancel_(cancel), reader_([this] { read_loop(); }) {}
+
+ClientInbox::~ClientInbox() {
+    ::shutdown(fd_, SHUT_RD);  // wakes a recv() in progress with end of stream
+    reader_.join();
+}
+
+void ClientInbox::push(Inbound in, bool cancels) {
+    std::lock_guard lock(mutex_);
+    queue_.push_back(std::move(in));
+    if (cancels) cancel_.cancel();
+    arrived_.notify_all();
+}
+
+void ClientInbox::read_loop() {
+    for (;;) {
+        try {
+            Frame f = read_frame(fd_, limits_);
+            const std::string type = f.header["type"].get<std::string>();
+            // volume_info does not change the picture, so it lets the render finish.
+            push({Inbound::frame, std::move(f), {}}, type != "volume_info");
+        } catch (const FrameError& e) {
+            push({Inbound::invalid, {}, e.what()}, true);
+            break;  // the session closes this client; what follows a bad frame is only drained
+        } catch (const std::exception&) {  // ConnectionClosed, or no memory for a payload
+            push({Inbound::closed, {}, {}}, true);
+            break;
+        }
+    }
+    char junk[4096];
+    while (::recv(fd_, junk, sizeof junk, 0) > 0) {
+    }
+    std::lock_guard lock(mutex_);
+    stopped_ = true;
+    arrived_.notify_all();
+}
+
+void ClientInbox::wait_for_close(int ms) {
+    std::unique_lock lock(mutex_);
+    arrived_.wait_for(lock, std::chrono::milliseconds(ms), [this] { return stopped_; });
+}
+
+std::optional<Inbound> ClientInbox::next(bool wait) {
+    std::unique_lock lock(mutex_);
+    if (wait) arrived_.wait(lock, [this] { return !queue_.empty(); });
+    if (queue_.empty()) return std::nullopt;
+    Inbound in = std::move(queue_.front());
+    queue_.pop_front();
+    return in;
+}
+
+bool ClientInbox::start_render() {
+    std::lock_guard lock(mutex_);
+    if (!queue_.empty()) return false;
+    cancel_.reset();
+    return true;
+}
+
+}  // namespace vs::server

@@ -1,0 +1,58 @@
+// What a client sent, read on a thread of its own so that reading never waits on a render:
+// every scene, edit or bye that arrives cancels the render in flight (newest wins).
+#pragma once
+
+#include <condition_variable>
+#include <deque>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "core/util/cancel.h"
+#include "frame_io.h"
+
+namespace vs::server {
+
+struct Inbound {
+    enum Kind { frame, invalid, closed } kind = frame;
+    Frame message;        // kind == frame
+    std::string problem;  // kind == invalid: why the frame broke the protocol
+};
+
+class ClientInbox {
+public:
+    // Starts reading `fd`; `cancel` is the token of the session's renders.
+    ClientInbox(int fd, const FrameLimits& limits, CancelToken& cancel);
+    // Stops reading (shuts the socket for reading) and joins the thread.
+    ~ClientInbox();
+    ClientInbox(const ClientInbox&) = delete;
+    ClientInbox& operator=(const ClientInbox&) = delete;
+
+    // The next message, waiting for one when `wait`; nothing when none is queued and not `wait`.
+    std::optional<Inbound> next(bool wait);
+
+    // Resets the cancel token for a new render, unless a message is queued (which would have
+    // cancelled it): returns false then, and the caller reads the queue first. Atomic with
+    // the reader's queue-then-cancel, so no message's cancel is lost.
+    bool start_render();
+
+    // Waits up to `ms` for the client to close its side (after ours was shut for writing), so
+    // the close that follows sends no reset that could discard what the client has not read.
+    void wait_for_close(int ms);
+
+private:
+    void read_loop();
+    void push(Inbound in, bool cancels);
+
+    int fd_;
+    FrameLimits limits_;
+    CancelToken& cancel_;
+    std::mutex mutex_;
+    std::condition_variable arrived_;
+    std::deque<Inbound> queue_;
+    bool stopped_ = false;  // the reader met the end of the stream
+    std::thread reader_;
+};
+
+}  // namespace vs::server

@@ -1,0 +1,24 @@
+// The render backend of one process: vs::render over the loaded volume on one RenderCaches.
+#pragma once
+
+#include "core/render/renderer.h"
+#include "render_backend.h"
+
+namespace vs::server {
+
+class InProcessBackend : public RenderBackend {
+public:
+    explicit InProcessBackend(VolumePtr volume);
+    const VolumeSummary& volume() const override { return summary_; }
+    RenderResult render(const Scene& scene, const CancelToken& cancel, const LevelCallback& on_level) override;
+
+private:
+    VolumePtr volume_;
+    VolumeSummary summary_;
+    RenderCaches caches_;
+};
+
+// The summary of a whole volume held in this process.
+VolumeSummary summarise(const Volume& volume);
+
+}  // namespace vs::server

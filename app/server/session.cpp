@@ -1,0 +1,281 @@
+// A client's session: the hello, then a loop that takes what the client sent, keeps the
+// newest valid scene and renders it, sending each level's dirty rectangle as it finishes.
+#include "session.h"
+
+#include <chrono>
+
+#include <poll.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include "app/render_stats_json.h"
+#include "client_inbox.h"
+#include "core/scene/scene_validation.h"
+#include "core/scene_file/scene_json.h"
+#include "core/util/escaped_text.h"
+#include "image_patch.h"
+
+namespace vs::server {
+
+using nlohmann::json;
+
+json volume_json(const VolumeSummary& v) {
+    return {{"name", escape_invalid_utf8(v.name)},
+            {"dims", {v.dims.x, v.dims.y, v.dims.z}},
+            {"spacing", {v.spacing.x, v.spacing.y, v.spacing.z}},
+            {"range", {v.range.min, v.range.max}},
+            {"histogram", v.histogram}};
+}
+
+void refuse(int fd, const std::string& message) {
+    try {
+        write_frame(fd, {{"type", "error"}, {"message", message}});
+    } catch (const ConnectionClosed&) {
+    }
+    ::shutdown(fd, SHUT_WR);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(1);
+    char junk[4096];
+    for (;;) {
+        const auto left =
+            std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now()).count();
+        pollfd p{fd, POLLIN, 0};
+        if (left <= 0 || ::poll(&p, 1, int(left)) <= 0 || ::recv(fd, junk, sizeof junk, 0) <= 0) break;
+    }
+    ::close(fd);
+}
+
+namespace {
+
+// A message the client got wrong: it gets an error frame, and the session goes on.
+struct Refused {
+    std::string message;
+};
+
+// A message that ends the session: the client gets `message` (if any) and is closed.
+struct Ended {
+    std::string message;
+};
+
+struct Hello {
+    PixelFormat format = PixelFormat::float_rgb;
+};
+
+Hello check_hello(const Frame& f, const SessionRules& rules) {
+    const json& h = f.header;
+    if (h["type"] != "hello") throw Ended{"the first frame must be a hello, not \"" + h["type"].get<std::string>() + "\""};
+    if (h.value("protocol", -1) != kProtocolVersion)
+        throw Ended{"this server speaks protocol " + std::to_string(kProtocolVersion) + "; the hello asked for " +
+                    (h.contains("protocol") ? h["protocol"].dump() : std::string("none"))};
+    if (!rules.token.empty()) {
+        const json token = h.value("token", json());
+        if (!token.is_string() || token.get<std::string>() != rules.token)
+            throw Ended{"the token is wrong: this server needs the one it was started with (--token)"};
+    }
+    Hello hello;
+    const json format = h.value("pixels", json("f32"));
+    const auto parsed = format.is_string() ? parse_pixel_format(format.get<std::string>()) : std::nullopt;
+    if (!parsed) throw Ended{"hello \"pixels\" must be \"f32\" or \"srgb8\", not " + format.dump()};
+    hello.format = *parsed;
+    return hello;
+}
+
+class Session {
+public:
+    Session(int fd, RenderBackend& backend, const OpenedScene& opened, const Log& log, PixelFormat format,
+            CancelToken& cancel)
+        : fd_(fd), backend_(backend), opened_(opened), log_(log), format_(format), cancel_(cancel),
+          scene_json_(opened.json), scene_(opened.scene) {}
+
+    // Runs until the client is done; throws Ended when the session must close with a message.
+    void run(ClientInbox& inbox) {
+        for (;;) {
+            take_messages(inbox, /*wait=*/!pending_);
+            if (!pending_) continue;
+            if (!inbox.start_render()) continue;  // something newer is queued: read it first
+            render_current();
+        }
+    }
+
+private:
+    void send(json header, const std::vector<std::uint8_t>& payload = {}) { write_frame(fd_, std::move(header), payload); }
+
+    void take_messages(ClientInbox& inbox, bool wait) {
+        for (bool first = true;; first = false) {
+            std::optional<Inbound> in = inbox.next(wait && first);
+            if (!in) return;
+            if (in->kind == Inbound::closed) throw Ended{};
+            if (in->kind == Inbound::invalid) throw Ended{in->problem};
+            take(in->message);
+        }
+    }
+
+    void take(const Frame& f) {
+        const std::string type = f.header["type"].get<std::string>();
+        if (!f.payload.empty()) throw Ended{"a client's \"" + type + "\" frame carries no payload"};
+        if (type == "scene" || type == "edit") {
+            const int version = ++received_;
+            try {
+                accept(type == "scene" ? whole_scene(f.header) : edited_scene(f.header), version);
+            } catch (const Refused& r) {
+                send({{"type", "error"}, {"version", version}, {"message", r.message}});
+            }
+        } else if (type == "volume_info") {
+            send({{"type", "volume_info"}, {"volume", volume_json(backend_.volume())}});
+        } else if (type == "bye") {
+            throw Ended{};
+        } else {
+            throw Ended{"unknown frame type \"" + type + "\" (expected scene, edit, volume_info or bye)"};
+        }
+    }
+
+    json whole_scene(const json& h) const {
+        if (!h.contains("scene") || !h["scene"].is_object()) throw Refused{"a scene frame needs \"scene\": {...}"};
+        json s = h["scene"];
+        // A scene that names no volume renders the one the server holds.
+        if (!s.contains("volume")) s["volume"] = opened_.json["volume"];
+        return s;
+    }
+
+    json edited_scene(const json& h) const {
+        if (!h.contains("set")) throw Refused{"an edit frame needs \"set\": {\"key.path\": value, ...}"};
+        json s = scene_json_;
+        try {
+            apply_overrides(s, h["set"]);
+        } catch (const std::exception& e) {
+            throw Refused{std::string("edit refused: ") + e.what()};
+        }
+        return s;
+    }
+
+    // Takes `candidate` as the current scene if it is valid and shows the server's volume.
+    void accept(const json& candidate, int version) {
+        Scene scene;
+        try {
+            scene = scene_from_json(candidate, opened_.base_dir);
+            validate_scene(scene);
+        } catch (const std::exception& e) {
+            throw Refused{std::string("refused: ") + e.what() + "; the previous scene stays"};
+        }
+        if (!same_voxels(scene.volume, opened_.scene.volume))
+            throw Refused{"refused: scene key \"volume\" must name the volume this server holds (" +
+                          backend_.volume().name + "); the previous scene stays"};
+        scene_json_ = candidate;
+        scene_ = std::move(scene);
+        version_ = version;
+        pending_ = true;
+    }
+
+    void send_patch(const Image& image, const Rect& rect, int stride) {
+        EncodedPatch p = encode_patch(image, rect, format_);
+        json h = {{"type", "image"}, {"version", version_}, {"stride", stride}};
+        h.update(p.fields);
+        send(std::move(h), p.payload);
+        sent_level_ = true;
+    }
+
+    // The client's picture follows the renderer's only from the dirty rectangles on: a new
+    // client, a new size or a render abandoned after some levels get whole images.
+    Rect rect_to_send(const Image& image, const Rect& dirty) const {
+        const bool in_step = synced_ && image.width == sent_width_ && image.height == sent_height_;
+        return in_step ? dirty : image.bounds();
+    }
+
+    void render_current() {
+        sent_level_ = false;
+        const auto on_level = [this](const Image& image, const LevelReport& level) {
+            const Rect r = rect_to_send(image, level.dirty);
+            if (r.empty()) return;
+            send_patch(image, r, level.stride);
+            synced_ = true;
+            sent_width_ = image.width;
+            sent_height_ = image.height;
+        };
+        RenderResult result;
+        try {
+            result = backend_.render(scene_, cancel_, on_level);
+        } catch (const RenderCancelled&) {
+            if (sent_level_) synced_ = false;  // the client holds part of an abandoned picture
+            log_("render of version " + std::to_string(version_) + " cancelled");
+            send({{"type", "cancelled"}, {"version", version_}});
+            return;  // still pending: the loop reads what cancelled it, then renders the newest
+        } catch (const ConnectionClosed&) {
+            throw;
+        } catch (const std::exception& e) {
+            pending_ = false;
+            send({{"type", "error"}, {"version", version_}, {"message", std::string("render failed: ") + e.what()}});
+            return;
+        }
+        pending_ = false;
+        // An unchanged frame paints no level; a client that lacks the picture gets it whole.
+        const Rect r = rect_to_send(result.image, Rect{});
+        if (!r.empty()) on_level(result.image, LevelReport{1, result.stats.ms, r});
+        json stats = stats_json(result.stats, "");
+        stats.erase("out");
+        send({{"type", "done"}, {"version", version_}, {"path", to_string(result.stats.path)}, {"stats", stats}});
+    }
+
+    int fd_;
+    RenderBackend& backend_;
+    const OpenedScene& opened_;
+    const Log& log_;
+    PixelFormat format_;
+    CancelToken& cancel_;  // fired by the client's reader when a newer message arrives
+    json scene_json_;
+    Scene scene_;
+    int received_ = 0;   // scene and edit frames so far: the nth carries version n
+    int version_ = 0;    // the version of the current scene (0: the server's own)
+    bool pending_ = false;
+    bool synced_ = false;
+    bool sent_level_ = false;
+    int sent_width_ = 0, sent_height_ = 0;
+};
+
+}  // namespace
+
+void serve_client(int fd, RenderBackend& backend, const OpenedScene& opened, const SessionRules& rules,
+                  const Log& log) {
+    Hello hello;
+    try {
+        hello = check_hello(read_frame(fd, rules.limits, rules.hello_timeout_ms), rules);
+        write_frame(fd, {{"type", "welcome"},
+                         {"protocol", kProtocolVersion},
+                         {"pixels", to_string(hello.format)},
+                         {"volume", volume_json(backend.volume())},
+                         {"scene", opened.json}});
+    } catch (const Ended& e) {
+        log("client refused: " + e.message);
+        return refuse(fd, e.message);
+    } catch (const FrameError& e) {
+        log(std::string("client refused: ") + e.what());
+        return refuse(fd, e.what());
+    } catch (const std::exception& e) {  // closed, silent past the timeout
+        log(std::string("client gone before its hello: ") + e.what());
+        return refuse(fd, e.what());
+    }
+    log("client welcomed");
+    CancelToken cancel;
+    Session session(fd, backend, opened, log, hello.format, cancel);
+    {
+        ClientInbox inbox(fd, rules.limits, cancel);
+        try {
+            session.run(inbox);
+        } catch (const Ended& e) {
+            if (!e.message.empty()) {
+                log("client closed: " + e.message);
+                try {
+                    write_frame(fd, {{"type", "error"}, {"message", e.message}});
+                } catch (const ConnectionClosed&) {
+                }
+            } else {
+                log("client left");
+            }
+        } catch (const std::exception& e) {
+            log(std::string("client lost: ") + e.what());
+        }
+        ::shutdown(fd, SHUT_WR);
+        inbox.wait_for_close(1000);
+    }
+    ::close(fd);
+}
+
+}  // namespace vs::server

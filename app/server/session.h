@@ -1,0 +1,46 @@
+// One client's session: hello and welcome, then scenes and edits rendered newest first, each
+// progressive level sent as it finishes, until the client says bye, leaves or breaks the rules.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/scene/scene.h"
+#include "frame_io.h"
+#include "render_backend.h"
+
+namespace vs::server {
+
+inline constexpr int kProtocolVersion = 1;
+
+// The scene the server opened with: every session starts from it, and every scene a client
+// sends must name the same volume.
+struct OpenedScene {
+    nlohmann::json json;   // complete (scene_to_json)
+    Scene scene;
+    std::string base_dir;  // relative volume paths resolve against it
+};
+
+struct SessionRules {
+    std::string token;        // empty: no token asked for (loopback only)
+    FrameLimits limits;
+    int hello_timeout_ms = 10000;  // a connection that says nothing is not a client
+};
+
+using Log = std::function<void(const std::string&)>;
+
+// Serves the client on `fd` until it is done, then closes `fd`. Never throws: whatever the
+// client sends, the server goes on accepting the next one.
+void serve_client(int fd, RenderBackend& backend, const OpenedScene& opened, const SessionRules& rules,
+                  const Log& log);
+
+// Sends an error frame, lets the peer read it (our side shut for writing, its bytes drained for
+// up to a second, so the close sends no reset that could discard the frame) and closes `fd`.
+void refuse(int fd, const std::string& message);
+
+// The volume as the welcome and volume_info frames describe it.
+nlohmann::json volume_json(const VolumeSummary& volume);
+
+}  // namespace vs::server
