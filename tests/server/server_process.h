@@ -1,0 +1,40 @@
+// vseeds-server as a subprocess for the tests: started on port 0, its port read from stdout,
+// its log kept in a file, stopped when the test ends.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace vs::server_test {
+
+class ServerProcess {
+public:
+    // Starts `vseeds-server ARGS`; waits (30 s at most) for "listening on ADDR:PORT" or the
+    // process's end. started() says which.
+    explicit ServerProcess(const std::vector<std::string>& args);
+    ~ServerProcess();  // SIGTERM, then SIGKILL if it does not stop within 10 s
+
+    bool started() const { return port_ > 0; }
+    int port() const { return port_; }
+    // The exit code of a server that did not start (waited for), else -1.
+    int exit_code();
+    // What the server wrote to stderr so far.
+    std::string log() const;
+    // Waits up to `ms` for `text` to appear in the log.
+    bool log_shows(const std::string& text, int ms) const;
+
+private:
+    int pid_ = -1;
+    int port_ = 0;
+    int exit_code_ = -1;
+    std::string log_path_;
+};
+
+// A scene file for the tests: a 64^3 sphere phantom at 64x64 with a seed, written to a
+// scratch file whose path is returned.
+nlohmann::json test_scene();
+std::string write_scene_file(const nlohmann::json& scene, const std::string& name);
+
+}  // namespace vs::server_test

@@ -1,0 +1,45 @@
+// Clients and local reference renders for the server tests.
+#include "server_test_helpers.h"
+
+#include <chrono>
+#include <thread>
+
+#include "app/server/server.h"
+#include "core/scene_file/scene_json.h"
+#include "core/scene_file/scene_volume.h"
+
+namespace vs::server_test {
+
+std::unique_ptr<server::Client> welcomed_client(int port, server::PixelFormat pixels, const std::string& token) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+    for (;;) {
+        auto client = std::make_unique<server::Client>("127.0.0.1", port);
+        try {
+            client->hello(token, pixels);
+            return client;
+        } catch (const server::ServerError& e) {
+            if (std::string(e.what()) != server::kBusyMessage || std::chrono::steady_clock::now() > deadline) throw;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+}
+
+Image local_renders(const std::vector<nlohmann::json>& scenes) {
+    RenderCaches caches;
+    CancelToken never;
+    VolumePtr volume;
+    Image last;
+    for (const nlohmann::json& j : scenes) {
+        const Scene scene = scene_from_json(j);
+        if (!volume) volume = load_scene_volume(scene);
+        last = render(scene, volume, caches, never).image;
+    }
+    return last;
+}
+
+nlohmann::json edited(nlohmann::json scene, const nlohmann::json& set) {
+    apply_overrides(scene, set);
+    return scene;
+}
+
+}  // namespace vs::server_test
