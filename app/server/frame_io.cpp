@@ -82,7 +82,9 @@ Frame read_frame(int fd, const FrameLimits& limits, int timeout_ms) {
 
 void write_frame(int fd, json header, const std::vector<std::uint8_t>& payload) {
     if (!payload.empty()) header["payload_bytes"] = payload.size();
-    const std::string text = header.dump();
+    // A message may quote a client's or a file's bytes: ones that are not UTF-8 are replaced
+    // rather than failing the frame.
+    const std::string text = header.dump(-1, ' ', false, json::error_handler_t::replace);
     const auto n = std::uint32_t(text.size());
     std::vector<std::uint8_t> bytes(4 + text.size());
     bytes[0] = std::uint8_t(n);

@@ -3,11 +3,13 @@
 
 #include <cerrno>
 #include <cstring>
+#include <mutex>
 #include <thread>
 
 #include <poll.h>
 #include <sys/socket.h>
 #include <sys/time.h>
+#include <unistd.h>
 
 namespace vs::server {
 
@@ -20,12 +22,40 @@ void limit_send_stalls(int fd) {
     ::setsockopt(fd, SOL_SOCKET, SO_SNDTIMEO, &t, sizeof t);
 }
 
+// The socket of the client in session, closed by the session's thread when it ends, shut down
+// by the accept loop when the server stops; the lock keeps the two from crossing (a shutdown
+// of a number already closed and reused).
+class SessionSocket {
+public:
+    void open(int fd) {
+        std::lock_guard lock(mutex_);
+        fd_ = fd;
+    }
+    void close() {
+        std::lock_guard lock(mutex_);
+        ::close(fd_);
+        fd_ = -1;
+    }
+    bool in_use() {
+        std::lock_guard lock(mutex_);
+        return fd_ >= 0;
+    }
+    void disconnect() {
+        std::lock_guard lock(mutex_);
+        if (fd_ >= 0) ::shutdown(fd_, SHUT_RDWR);
+    }
+
+private:
+    std::mutex mutex_;
+    int fd_ = -1;
+};
+
 }  // namespace
 
 void serve(int listen_fd, RenderBackend& backend, const OpenedScene& opened, const SessionRules& rules,
            const Log& log, const std::atomic<bool>& stop) {
     std::thread session;
-    std::atomic<bool> in_session{false};
+    SessionSocket client;
     while (!stop.load()) {
         pollfd p{listen_fd, POLLIN, 0};
         if (::poll(&p, 1, 200) <= 0) continue;
@@ -35,18 +65,20 @@ void serve(int listen_fd, RenderBackend& backend, const OpenedScene& opened, con
             continue;
         }
         limit_send_stalls(fd);
-        if (in_session.load()) {
+        if (client.in_use()) {
             log("second client refused: busy");
             refuse(fd, kBusyMessage);
+            ::close(fd);
             continue;
         }
         if (session.joinable()) session.join();
-        in_session.store(true);
+        client.open(fd);
         session = std::thread([&, fd] {
             serve_client(fd, backend, opened, rules, log);
-            in_session.store(false);
+            client.close();
         });
     }
+    client.disconnect();
     if (session.joinable()) session.join();
 }
 

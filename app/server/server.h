@@ -12,7 +12,8 @@ inline constexpr const char* kBusyMessage = "the server is busy with another cli
 
 // Accepts clients on `listen_fd` until `stop` is set (checked a few times a second), serving
 // each on a thread of its own so that the loop can refuse others meanwhile. The backend, and
-// with it the volume and the caches, serves every client in turn.
+// with it the volume and the caches, serves every client in turn. On stop, the client in
+// session is disconnected (its render cancelled) and waited for.
 void serve(int listen_fd, RenderBackend& backend, const OpenedScene& opened, const SessionRules& rules,
            const Log& log, const std::atomic<bool>& stop);
 

@@ -6,7 +6,6 @@
 
 #include <poll.h>
 #include <sys/socket.h>
-#include <unistd.h>
 
 #include "app/render_stats_json.h"
 #include "client_inbox.h"
@@ -41,7 +40,6 @@ void refuse(int fd, const std::string& message) {
         pollfd p{fd, POLLIN, 0};
         if (left <= 0 || ::poll(&p, 1, int(left)) <= 0 || ::recv(fd, junk, sizeof junk, 0) <= 0) break;
     }
-    ::close(fd);
 }
 
 namespace {
@@ -275,7 +273,6 @@ void serve_client(int fd, RenderBackend& backend, const OpenedScene& opened, con
         ::shutdown(fd, SHUT_WR);
         inbox.wait_for_close(1000);
     }
-    ::close(fd);
 }
 
 }  // namespace vs::server

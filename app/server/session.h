@@ -31,13 +31,15 @@ struct SessionRules {
 
 using Log = std::function<void(const std::string&)>;
 
-// Serves the client on `fd` until it is done, then closes `fd`. Never throws: whatever the
-// client sends, the server goes on accepting the next one.
+// Serves the client on `fd` until it is done; the caller closes `fd` (so that, until then, it
+// may shut the socket down to end the session from outside). Never throws: whatever the client
+// sends, the server goes on accepting the next one.
 void serve_client(int fd, RenderBackend& backend, const OpenedScene& opened, const SessionRules& rules,
                   const Log& log);
 
-// Sends an error frame, lets the peer read it (our side shut for writing, its bytes drained for
-// up to a second, so the close sends no reset that could discard the frame) and closes `fd`.
+// Sends an error frame and lets the peer read it: our side shut for writing, its bytes drained
+// for up to a second, so the close that the caller does next sends no reset that could discard
+// the frame.
 void refuse(int fd, const std::string& message);
 
 // The volume as the welcome and volume_info frames describe it.

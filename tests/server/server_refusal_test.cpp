@@ -141,5 +141,13 @@ TEST(ServerRefusal, FramesThatBreakTheProtocolCloseOnlyThatClient) {
     EXPECT_TRUE(server_still_renders(server.port()));
 }
 
+TEST(ServerRefusal, SigtermStopsTheServerWithAClientConnected) {
+    auto server = std::make_unique<ServerProcess>(args({}));
+    ASSERT_TRUE(server->started()) << server->log();
+    auto client = welcomed_client(server->port());
+    server.reset();  // fails the test unless the server ends within 10 s of SIGTERM
+    EXPECT_THROW(client->receive(), server::ConnectionClosed);
+}
+
 }  // namespace
 }  // namespace vs::server_test
