@@ -109,7 +109,7 @@ private:
 
     void take(const Frame& f) {
         const std::string type = f.header["type"].get<std::string>();
-        if (!f.payload.empty()) throw Ended{"a client's \"" + type + "\" frame carries no payload"};
+        if (!f.payload.empty()) throw Ended{"a client's \"" + type + "\" frame must carry no payload"};
         if (type == "scene" || type == "edit") {
             const int version = ++received_;
             try {
@@ -200,6 +200,7 @@ private:
             throw;
         } catch (const std::exception& e) {
             pending_ = false;
+            if (sent_level_) synced_ = false;
             send({{"type", "error"}, {"version", version_}, {"message", std::string("render failed: ") + e.what()}});
             return;
         }

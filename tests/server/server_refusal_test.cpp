@@ -54,6 +54,26 @@ bool server_still_renders(int port) {
     return !client->wait_for(client->send_scene(test_scene())).done.is_null();
 }
 
+// A connection the server holds waiting for its hello (it says nothing until then), made
+// again while the server is busy still ending the previous session.
+std::unique_ptr<Client> connection_awaiting_hello(int port) {
+    for (int attempt = 0; attempt < 200; ++attempt) {
+        auto client = std::make_unique<Client>("127.0.0.1", port);
+        client->set_timeout(200);
+        try {
+            const server::Frame f = client->receive();
+            EXPECT_EQ(f.header.value("message", ""), server::kBusyMessage) << f.header.dump();
+        } catch (const server::FrameTimeout&) {
+            client->set_timeout(10000);
+            return client;
+        } catch (const server::ConnectionClosed&) {
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    ADD_FAILURE() << "the server stayed busy for 10 s";
+    return std::make_unique<Client>("127.0.0.1", port);
+}
+
 void send_raw(Client& client, const std::string& bytes) {
     ASSERT_EQ(::send(client.fd(), bytes.data(), bytes.size(), MSG_NOSIGNAL), ssize_t(bytes.size()));
 }
@@ -109,9 +129,9 @@ TEST(ServerRefusal, FramesThatBreakTheProtocolCloseOnlyThatClient) {
     ServerProcess server(args({}));
     ASSERT_TRUE(server.started()) << server.log();
     {
-        Client c("127.0.0.1", server.port());
-        send_raw(c, std::string("\xff\xff\xff\x7f", 4));  // a 2 GiB header
-        expect_error_then_close(c, "over the limit");
+        auto c = connection_awaiting_hello(server.port());
+        send_raw(*c, std::string("\xff\xff\xff\x7f", 4));  // a 2 GiB header
+        expect_error_then_close(*c, "over the limit");
     }
     {
         auto c = welcomed_client(server.port());
@@ -129,14 +149,19 @@ TEST(ServerRefusal, FramesThatBreakTheProtocolCloseOnlyThatClient) {
         expect_error_then_close(*c, "type");
     }
     {
-        Client c("127.0.0.1", server.port());
-        send_raw(c, prefixed(R"({"type": "scene", "scene": {}})"));
-        expect_error_then_close(c, "hello");
+        auto c = welcomed_client(server.port());
+        send_raw(*c, prefixed(R"({"type": "edit", "set": {}, "payload_bytes": 3})") + "abc");
+        expect_error_then_close(*c, "must carry no payload");
     }
     {
-        Client c("127.0.0.1", server.port());
-        send_raw(c, prefixed(R"({"type": "hello", "protocol": 99})"));
-        expect_error_then_close(c, "protocol");
+        auto c = connection_awaiting_hello(server.port());
+        send_raw(*c, prefixed(R"({"type": "scene", "scene": {}})"));
+        expect_error_then_close(*c, "hello");
+    }
+    {
+        auto c = connection_awaiting_hello(server.port());
+        send_raw(*c, prefixed(R"({"type": "hello", "protocol": 99})"));
+        expect_error_then_close(*c, "protocol");
     }
     EXPECT_TRUE(server_still_renders(server.port()));
 }

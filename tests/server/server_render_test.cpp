@@ -60,6 +60,13 @@ TEST_F(ServerRender, FloatImageEqualsALocalRender) {
     EXPECT_EQ(compare_images(client->image(), local).max_abs, 0.0);
 }
 
+TEST_F(ServerRender, EmptyEditRendersTheServersOwnScene) {
+    auto client = welcomed_client(server_->port());
+    const server::RenderUpdate u = client->wait_for(client->send_edit(json::object()));
+    ASSERT_FALSE(u.done.is_null()) << u.error;
+    EXPECT_EQ(compare_images(client->image(), local_renders({test_scene()})).max_abs, 0.0);
+}
+
 TEST_F(ServerRender, Srgb8ImageIsWithinOneStepOfALocalRender) {
     auto client = welcomed_client(server_->port(), PixelFormat::srgb8);
     const server::RenderUpdate u = client->wait_for(client->send_scene(test_scene()));
