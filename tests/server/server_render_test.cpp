@@ -137,6 +137,33 @@ TEST_F(ServerRender, NewestEditWins) {
     EXPECT_EQ(compare_images(client->image(), local_renders({final_scene})).max_abs, 0.0);
 }
 
+TEST_F(ServerRender, EditDuringARenderCancelsItAndTheNewestRenders) {
+    auto client = welcomed_client(server_->port());
+    const json scene = test_scene();
+    ASSERT_FALSE(client->wait_for(client->send_scene(scene)).done.is_null());
+    // The reference mode at 512^2 takes seconds: the next edit arrives while it runs.
+    const int slow = client->send_edit({{"render.reference", true}, {"image.width", 512}, {"image.height", 512}});
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    const json back = {{"render.reference", false}, {"image.width", 64}, {"image.height", 64},
+                       {"opacity_map.points", {{0, 0}, {0.2, 0.1}, {1, 0.9}}}};
+    const int fast = client->send_edit(back);
+    bool slow_cancelled = false, slow_done = false;
+    for (;;) {
+        const json h = client->receive().header;
+        if (h["type"] == "error") FAIL() << h.dump();
+        const int v = h.value("version", -1);
+        if (v == slow && h["type"] == "cancelled") slow_cancelled = true;
+        if (v == slow && h["type"] == "done") slow_done = true;
+        if (v == fast && h["type"] == "done") {
+            EXPECT_EQ(h["path"], "recomposite");  // the reference render left the samples cached
+            break;
+        }
+    }
+    EXPECT_TRUE(slow_cancelled);
+    EXPECT_FALSE(slow_done);
+    EXPECT_EQ(compare_images(client->image(), local_renders({scene, edited(scene, back)})).max_abs, 0.0);
+}
+
 TEST_F(ServerRender, ClientLeavingMidRenderCancelsItAndTheNextClientKeepsTheCaches) {
     const json scene = test_scene();
     {
