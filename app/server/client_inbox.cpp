@@ -2,6 +2,9 @@
 // supersedes the scene being rendered.
 #include "client_inbox.h"
 
+#include <cerrno>
+
+#include <poll.h>
 #include <sys/socket.h>
 
 namespace vs::server {
@@ -23,11 +26,19 @@ void ClientInbox::push(Inbound in, bool cancels) {
 
 void ClientInbox::read_loop() {
     for (;;) {
+        // An idle client may wait as long as it likes between frames, but a frame once begun
+        // must arrive whole in time: half a frame and then silence would hold the server.
+        pollfd p{fd_, POLLIN, 0};
+        if (::poll(&p, 1, -1) < 0 && errno == EINTR) continue;
         try {
-            Frame f = read_frame(fd_, limits_);
+            Frame f = read_frame(fd_, limits_, kFrameTimeoutMs);
             const std::string type = f.header["type"].get<std::string>();
             // volume_info does not change the picture, so it lets the render finish.
             push({Inbound::frame, std::move(f), {}}, type != "volume_info");
+        } catch (const FrameTimeout&) {
+            push({Inbound::invalid, {}, "a frame begun did not arrive whole within " +
+                                            std::to_string(kFrameTimeoutMs / 1000) + " s"}, true);
+            break;
         } catch (const FrameError& e) {
             push({Inbound::invalid, {}, e.what()}, true);
             break;  // the session closes this client; what follows a bad frame is only drained

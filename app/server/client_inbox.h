@@ -14,6 +14,9 @@
 
 namespace vs::server {
 
+// How long the rest of a frame may take once its first byte has come.
+inline constexpr int kFrameTimeoutMs = 30000;
+
 struct Inbound {
     enum Kind { frame, invalid, closed } kind = frame;
     Frame message;        // kind == frame
