@@ -19,6 +19,7 @@
 #include "core/io/mapped_voxels.h"
 #include "core/io/volume_info.h"
 #include "core/maps/map_choice.h"
+#include "core/render/cache_completion.h"
 #include "core/render/renderer.h"
 #include "core/scene_file/scene_json.h"
 #include "core/scene_file/scene_sequence.h"
@@ -204,6 +205,17 @@ std::vector<VolumePtr> load_step_volumes(const Scene& scene, const VolumePtr& vo
     });
 }
 
+// With sampling.complete_when_idle, what the explorer does while the user looks at a final
+// image, done between two renders of a sequence: the cache completed, its time the render's
+// idle_ms (apart from its ms).
+void complete_when_idle(const Scene& scene, const VolumePtr& volume, RenderCaches& caches, json& render_stats) {
+    if (!scene.sampling.complete_when_idle) return;
+    CancelToken never;
+    const CompletionStats done = complete_sample_cache(scene, volume, caches, never);
+    render_stats["idle_ms"] = done.ms;
+    render_stats["idle_samples"] = done.samples;
+}
+
 // Renders the scene, then each step on the same caches; returns the stats of every render.
 json render_all(const CliOptions& o, const Scene& scene, const VolumePtr& volume, const std::vector<SequenceStep>& steps,
                 const std::vector<VolumePtr>& volumes, PendingImages& pending) {
@@ -213,12 +225,14 @@ json render_all(const CliOptions& o, const Scene& scene, const VolumePtr& volume
     RenderResult first = render(scene, volume, caches, never);
     if (!o.output.empty()) pending.push_back({"output", o.output, std::move(first.image)});
     stats.push_back(stats_json(first.stats, o.output));
+    if (!steps.empty()) complete_when_idle(scene, volume, caches, stats.back());
     for (std::size_t i = 0; i < steps.size(); ++i) {
         const SequenceStep& step = steps[i];
         RenderResult r = render(step.scene, volumes[i], caches, never);
         if (!step.out.empty())
             pending.push_back({"sequence step " + std::to_string(i + 1) + " output", step.out, std::move(r.image)});
         stats.push_back(stats_json(r.stats, step.out));
+        if (i + 1 < steps.size()) complete_when_idle(step.scene, volumes[i], caches, stats.back());
     }
     return stats;
 }

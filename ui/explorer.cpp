@@ -52,6 +52,8 @@ Explorer::Explorer(const ExplorerOptions& options) : options_(options) {
     // show from the start what Cut Away (C) will do; scene files keep the cut they state.
     initial_.cut.floor = 0.0;
     initial_.cut.facing = CutFacing::viewer;
+    // And they complete the sample cache while the user looks, so that reveals re-composite.
+    initial_.sampling.complete_when_idle = true;
     if (options_.remember_recent || !options_.config_dir.empty()) config_ = config_folder(options_.config_dir);
     state.files.recent = load_recent_files(config_);
     pane_sizes_ = load_pane_sizes(config_).value_or(PaneSizes{});

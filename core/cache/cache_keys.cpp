@@ -9,6 +9,7 @@ SampleKey sample_key(const Scene& s, const Volume& volume) {
     SampleKey key{volume.id(), s.image.width, s.image.height, s.camera, s.sampling,
                   s.lighting, s.render.reference};
     key.sampling.preintegrated = false;
+    key.sampling.complete_when_idle = false;  // when the cache fills, not what it holds
     return key;
 }
 

@@ -104,6 +104,15 @@ void ChunkPool::reset(std::uint64_t max_slots, std::size_t sample_bytes, std::si
     ++generation_;
 }
 
+void ChunkPool::trim() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (std::size_t b = blocks_for(next_); b < blocks_.size(); ++b)
+        if (blocks_[b]) {
+            free_blocks().give(blocks_[b], block_bytes());
+            blocks_[b] = nullptr;
+        }
+}
+
 std::uint32_t ChunkPool::take() {
     Cursor& c = cursors_.local();
     if (c.generation != generation_ || c.next == c.end) {

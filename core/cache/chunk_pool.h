@@ -61,6 +61,9 @@ public:
 
     // Gives every block back (to the free list) and forgets every slot.
     void release();
+    // Gives back the blocks no slot handed out since the last reset lies in: after a fill of a
+    // new view, what an earlier view (or its idle-time completion) needed beyond this one's.
+    void trim();
 
     // A slot for the calling thread (safe to call from several threads at once).
     std::uint32_t take();

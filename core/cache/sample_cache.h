@@ -66,6 +66,9 @@ public:
     SampleCache& operator=(const SampleCache&) = delete;
     // Forgets everything; the pool keeps its blocks for the next fill.
     void clear();
+    // Gives back the pool's blocks that hold no stored chunk (ChunkPool::trim); not concurrently
+    // with a walk.
+    void trim() { pool_.trim(); }
 
     // The cache's worst-case size for the given ray geometries (only pixels on the `stride`
     // grid): every chunk of every ray sampled. The budget is held against this, so that no

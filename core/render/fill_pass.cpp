@@ -60,6 +60,8 @@ void fill_pass(Frame& f, Image& image, RenderStats& st, const SampleKey& key) {
     f.run(image, f.full(), st, fill, uncached);
     cache.key = key;
     cache.complete = true;
+    // The last view's idle-time completion may have taken far more blocks than this view needs.
+    cache.trim();
 }
 
 }  // namespace vs

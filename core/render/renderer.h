@@ -14,6 +14,7 @@
 namespace vs {
 
 class RenderCachesImpl;
+struct CompletionStats;
 
 // What survives between renders: gradient volume, sample cache, the last image for overlays.
 // One RenderCaches serves one render at a time.
@@ -30,6 +31,7 @@ private:
     // What the caches hold, and when it is valid, is the renderer's business alone.
     friend RenderResult render(const Scene&, const VolumePtr&, RenderCaches&, const CancelToken&, const LevelCallback&,
                                const RenderPolicy&);
+    friend CompletionStats complete_sample_cache(const Scene&, const VolumePtr&, RenderCaches&, const CancelToken&);
     RenderCachesImpl& impl() { return *impl_; }
     std::unique_ptr<RenderCachesImpl> impl_;
 };

@@ -73,6 +73,9 @@ struct SamplingSettings {
     GradientMethod gradient = GradientMethod::central;
     bool preintegrated = false;  // classify segments by their end values (core/README.md, Classification)
     GradientStorage gradient_storage = GradientStorage::automatic;
+    // After a final image, sample while idle what it did not need (complete_sample_cache), so
+    // reveals re-composite; the explorer's scenes turn it on, vseeds-render's default is off.
+    bool complete_when_idle = false;
     bool operator==(const SamplingSettings&) const = default;
 };
 

@@ -94,6 +94,11 @@ const SceneField kFields[] = {
      "gradients from compact cells (8 B/voxel) or from the voxels at every sample; auto: cells when they fit "
      "(at most 2 GiB and a quarter of the available memory)",
      "\"on_the_fly\""},
+    {"sampling.complete_when_idle", member([](Scene& s) -> auto& { return s.sampling.complete_when_idle; }),
+     I::none,
+     "after a final image, sample while idle what it did not need, so that reveals re-composite (vseeds-render: "
+     "between the steps of a sequence, reported as idle_ms)",
+     "true"},
     {"sampling.preintegrated", member([](Scene& s) -> auto& { return s.sampling.preintegrated; }), I::composite,
      "classify each segment by the values at its two ends (pre-integration): sharp maps at coarse steps",
      "true"},

@@ -121,6 +121,31 @@ TEST(CliSequence, ReferenceAppliesToEveryStep) {
     for (const auto& render : nlohmann::json::parse(in)) EXPECT_EQ(render["path"], "reference");
 }
 
+// sampling.complete_when_idle: the cache is completed between the steps, that time reported
+// apart as idle_ms, and a step that reveals what the first image hid samples nothing.
+TEST(CliSequence, CompletingWhenIdleMakesARevealARecompositeAndReportsItsTime) {
+    const std::string seq = temp("idle_seq.json");
+    std::ofstream(seq) << "[{\"set\": {\"opacity_map.points\": [[0, 0.002], [3272, 0.002]]}}]";
+    auto stats_of = [&](const std::string& idle, const std::string& name) {
+        const std::string stats = temp(name);
+        const CliRun r = run("--set image.width=24 --set image.height=24 --set sampling.complete_when_idle=" + idle +
+                             " --sequence " + seq + " --stats " + stats);
+        EXPECT_EQ(r.code, 0) << r.err;
+        std::ifstream in(stats);
+        return nlohmann::json::parse(in);
+    };
+    const nlohmann::json on = stats_of("true", "idle_on.json"), off = stats_of("false", "idle_off.json");
+    ASSERT_EQ(on.size(), 2u);
+    EXPECT_TRUE(on[0].contains("idle_ms"));
+    EXPECT_GT(on[0]["idle_samples"].get<double>(), 0.0);
+    EXPECT_FALSE(on[1].contains("idle_ms")) << "nothing follows the last step";
+    EXPECT_EQ(on[1]["path"], "recomposite");
+    EXPECT_EQ(on[1]["samples"], 0);
+    EXPECT_FALSE(off[0].contains("idle_ms"));
+    EXPECT_EQ(off[1]["path"], "recomposite");
+    EXPECT_GT(off[1]["samples"].get<double>(), 0.0) << "without completion the reveal samples what it shows";
+}
+
 // A scene file after "--set KEY=VALUE" is the scene, not a second override.
 TEST(CliArguments, ASceneAfterASetIsTheScene) {
     const std::string scene = temp("after_set.vseeds.json"), out = temp("after_set.png");

@@ -212,5 +212,68 @@ TEST(RenderWorker, ShutdownRightAfterARealRequestReturns) {
     SUCCEED();
 }
 
+// The scene of tiny_scene(0) with opaque skin, completing its cache while idle, and the same
+// scene with the skin made clear (a reveal).
+std::pair<Published, Published> completing_and_revealed() {
+    Published p = tiny_scene(0);
+    Scene s = *p.scene;
+    s.sampling.complete_when_idle = true;
+    s.render.progressive = false;
+    s.opacity_map.explicit_points() = {{0, 0}, {700, 0}, {900, 1}, {1100, 1}, {1300, 0}, {2000, 0}, {2400, 0.8}};
+    Scene clear = s;
+    clear.opacity_map.explicit_points() = {{0, 0}, {700, 0}, {900, 0.02}, {1100, 0.02}, {1300, 0}, {2000, 0}, {2400, 0.8}};
+    return {{std::make_shared<const Scene>(s), p.volume}, {std::make_shared<const Scene>(clear), p.volume}};
+}
+
+bool wait_for_completions(const RenderWorker& worker, std::uint64_t n) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (worker.completions() < n)
+        if (std::chrono::steady_clock::now() > deadline) return false;
+        else std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    return true;
+}
+
+TEST(RenderWorker, IdleAfterAFinalImageItCompletesTheCacheAndARevealThenSamplesNothing) {
+    const auto [opaque, clear] = completing_and_revealed();
+    RenderWorker worker;
+    worker.submit(request_for(opaque, 1));
+    const std::vector<RenderUpdate> first = drain(worker);
+    ASSERT_FALSE(first.empty());
+    EXPECT_GT(first.back().stats.samples, 0u);
+    ASSERT_TRUE(wait_for_completions(worker, 1)) << "no completion within 20 s of the final image";
+    worker.submit(request_for(clear, 2));
+    const std::vector<RenderUpdate> reveal = drain(worker);
+    ASSERT_FALSE(reveal.empty());
+    ASSERT_TRUE(reveal.back().finished);
+    EXPECT_EQ(reveal.back().stats.path, RenderPath::recomposite);
+    EXPECT_EQ(reveal.back().stats.samples, 0u);
+}
+
+TEST(RenderWorker, ARequestDuringTheIdleDelayIsServedAtOnceWithoutACompletion) {
+    const auto [opaque, clear] = completing_and_revealed();
+    RenderWorker worker(&vs::render, std::chrono::seconds(60));
+    worker.submit(request_for(opaque, 1));
+    drain(worker);
+    // Within the idle delay: no completion starts, the reveal samples what it needs itself.
+    worker.submit(request_for(clear, 2));
+    const std::vector<RenderUpdate> reveal = drain(worker);
+    ASSERT_FALSE(reveal.empty());
+    EXPECT_EQ(reveal.back().stats.path, RenderPath::recomposite);
+    EXPECT_GT(reveal.back().stats.samples, 0u);
+    EXPECT_EQ(worker.completions(), 0u);
+}
+
+TEST(RenderWorker, WithoutTheSceneKeyTheCacheStaysLazy) {
+    auto [opaque, clear] = completing_and_revealed();
+    Scene s = *opaque.scene;
+    s.sampling.complete_when_idle = false;
+    opaque.scene = std::make_shared<const Scene>(s);
+    RenderWorker worker;
+    worker.submit(request_for(opaque, 1));
+    drain(worker);
+    std::this_thread::sleep_for(RenderWorker::kIdleDelay * 3);
+    EXPECT_EQ(worker.completions(), 0u);
+}
+
 }  // namespace
 }  // namespace vs::testing

@@ -9,6 +9,7 @@
 #include <tbb/task_arena.h>
 #include <tbb/task_scheduler_observer.h>
 
+#include "core/render/cache_completion.h"
 #include "core/util/memory_budget.h"
 
 namespace vs::ui {
@@ -29,8 +30,8 @@ public:
 
 }  // namespace
 
-RenderWorker::RenderWorker(RenderFunction render_function)
-    : render_function_(std::move(render_function)), thread_([this] { run(); }) {}
+RenderWorker::RenderWorker(RenderFunction render_function, std::chrono::milliseconds idle_delay)
+    : render_function_(std::move(render_function)), idle_delay_(idle_delay), thread_([this] { run(); }) {}
 
 RenderWorker::~RenderWorker() {
     {
@@ -45,7 +46,7 @@ RenderWorker::~RenderWorker() {
 void RenderWorker::submit(RenderRequest request) {
     {
         std::lock_guard lock(mutex_);
-        if (running_ && running_version_ < request.version) cancel_.cancel();
+        if ((running_ && running_version_ < request.version) || completing_) cancel_.cancel();
         queued_ = std::move(request);
     }
     wake_.notify_all();
@@ -68,6 +69,11 @@ bool RenderWorker::busy() const {
     return running_ || queued_;
 }
 
+std::uint64_t RenderWorker::completions() const {
+    std::lock_guard lock(mutex_);
+    return completions_;
+}
+
 void RenderWorker::post(RenderUpdate update) {
     std::lock_guard lock(mutex_);
     if (mailbox_ && mailbox_->image) {
@@ -84,7 +90,7 @@ void RenderWorker::post(RenderUpdate update) {
     mailbox_ = std::move(update);
 }
 
-void RenderWorker::render_one(const RenderRequest& request) {
+bool RenderWorker::render_one(const RenderRequest& request) {
     const std::uint64_t version = request.version;
     RenderUpdate final_update;
     final_update.version = version;
@@ -108,12 +114,34 @@ void RenderWorker::render_one(const RenderRequest& request) {
         final_update.finished = true;
         final_update.stats = std::move(r.stats);
     } catch (const RenderCancelled&) {
-        return;  // a newer request (or shutdown) replaced it: it is never reported as finished
+        return false;  // a newer request (or shutdown) replaced it: it is never reported as finished
     } catch (const std::exception& e) {
         final_update.finished = true;
         final_update.error = error_message(e);
     }
+    const bool ok = final_update.error.empty();
     post(std::move(final_update));
+    return ok;
+}
+
+void RenderWorker::complete_while_idle(tbb::task_arena& arena, const RenderRequest& request) {
+    if (!request.scene->sampling.complete_when_idle || !request.policy.use_cache) return;
+    {
+        std::unique_lock lock(mutex_);
+        if (wake_.wait_for(lock, idle_delay_, [&] { return quit_ || queued_; })) return;
+        completing_ = true;
+        cancel_.reset();
+    }
+    CompletionStats done;
+    try {
+        arena.execute([&] { done = complete_sample_cache(*request.scene, request.volume, caches_, cancel_); });
+    } catch (const std::exception&) {
+        // Out of memory or a volume gone bad: the cache stays as the render left it, which is
+        // still valid; the next render reports whatever the problem is.
+    }
+    std::lock_guard lock(mutex_);
+    completing_ = false;
+    if (done.completed) ++completions_;
 }
 
 void RenderWorker::run() {
@@ -133,9 +161,13 @@ void RenderWorker::run() {
             // Reset under the lock: a submit() between here and the render cancels it again.
             cancel_.reset();
         }
-        arena.execute([&] { render_one(request); });
-        std::lock_guard lock(mutex_);
-        running_ = false;
+        bool finished = false;
+        arena.execute([&] { finished = render_one(request); });
+        {
+            std::lock_guard lock(mutex_);
+            running_ = false;
+        }
+        if (finished) complete_while_idle(arena, request);
     }
 }
 

@@ -1,7 +1,9 @@
 // The explorer's render thread: renders the newest request, cancelling stale ones, and hands
-// progressive levels back through a mailbox the UI polls once a frame.
+// progressive levels back through a mailbox the UI polls once a frame. Idle after a final image
+// whose scene asks for it (sampling.complete_when_idle), it completes the sample cache.
 #pragma once
 
+#include <chrono>
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
@@ -10,6 +12,8 @@
 #include <optional>
 #include <string>
 #include <thread>
+
+#include <tbb/task_arena.h>
 
 #include "core/render/renderer.h"
 
@@ -42,7 +46,11 @@ using RenderFunction = std::function<RenderResult(const Scene&, const VolumePtr&
 
 class RenderWorker {
 public:
-    explicit RenderWorker(RenderFunction render_function = &vs::render);
+    // How long the worker waits after a final image before it completes the cache.
+    static constexpr std::chrono::milliseconds kIdleDelay{300};
+
+    explicit RenderWorker(RenderFunction render_function = &vs::render,
+                          std::chrono::milliseconds idle_delay = kIdleDelay);
     ~RenderWorker();  // cancels a render in flight and waits for the thread
     RenderWorker(const RenderWorker&) = delete;
     RenderWorker& operator=(const RenderWorker&) = delete;
@@ -51,22 +59,32 @@ public:
     void submit(RenderRequest request);
     // Never blocks on a render: the lock is only held while the mailbox is swapped.
     std::optional<RenderUpdate> take();
-    // Nothing queued, nothing rendering, nothing waiting in the mailbox.
+    // Nothing queued, nothing rendering, nothing waiting in the mailbox (completing the
+    // cache in the background counts as idle: it stops the moment a request comes).
     bool idle() const;
+    // Finished idle-time completions (for tests and the HUD).
+    std::uint64_t completions() const;
     // True while a render is queued or in flight.
     bool busy() const;
 
 private:
     void run();
-    void render_one(const RenderRequest& request);
+    // True when it finished with an image.
+    bool render_one(const RenderRequest& request);
+    // After `request` finished: once nothing new came for the idle delay, completes the cache for
+    // it until it is done or a request cancels it.
+    void complete_while_idle(tbb::task_arena& arena, const RenderRequest& request);
     void post(RenderUpdate update);
 
     RenderFunction render_function_;
+    const std::chrono::milliseconds idle_delay_;
     mutable std::mutex mutex_;
     std::condition_variable wake_;
     std::optional<RenderRequest> queued_;
     std::uint64_t running_version_ = 0;
     bool running_ = false;
+    bool completing_ = false;
+    std::uint64_t completions_ = 0;
     bool quit_ = false;
     std::optional<RenderUpdate> mailbox_;
     CancelToken cancel_;
