@@ -81,6 +81,9 @@ void Explorer::poll_render() {
             }
         }
     }
+    const std::optional<CompletionReport> done = worker_.last_completion();
+    state.render.cache_completed = done && done->version == state.render.shown_version;
+    state.render.completed_bytes = state.render.cache_completed ? done->cache_bytes : 0;
     state.render.rendering = worker_.busy();
 }
 
@@ -231,6 +234,7 @@ nlohmann::json Explorer::state_json() const {
                {{"path", state.render.has_stats ? to_string(state.render.stats.path) : ""},
                 {"ms", state.render.stats.ms},
                 {"cache_bytes", state.render.stats.cache_bytes},
+                {"cache_completed", state.render.cache_completed},
                 {"error", state.render.render_error},
                 {"published_version", state.render.published_version},
                 {"shown_version", state.render.shown_version}}}};

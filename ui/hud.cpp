@@ -21,12 +21,15 @@ void hud_line(const RenderStatus& st) {
     const char* path = s.path == RenderPath::recomposite ? "cache (re-composite)"
                        : s.path == RenderPath::unchanged ? "cache (unchanged)"
                                                          : to_string(s.path);
-    const double mb = double(s.cache_bytes) / (1024.0 * 1024.0);
+    const double mb = double(st.cache_completed ? st.completed_bytes : s.cache_bytes) / (1024.0 * 1024.0);
     ImGui::TextDisabled("%s %.0f ms  cache %.0f MB%s   UI %.0f fps (%.1f ms)", path, s.ms, mb,
-                        s.cache_stride == 4 ? " (over budget)" : "", io.Framerate, ui_ms);
+                        s.cache_stride == 4 ? " (over budget)" : st.cache_completed ? " (complete)" : "",
+                        io.Framerate, ui_ms);
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("Last render: its path (fresh samples, cache re-composite or overlay), its time and the "
-                          "sample cache's size.\nUI: the explorer's own frame rate and frame time.");
+                          "sample cache's size; \"complete\": while you looked, the rest of the view was sampled "
+                          "too, so edits that reveal hidden material re-composite.\nUI: the explorer's own frame "
+                          "rate and frame time.");
 }
 
 }  // namespace vs::ui

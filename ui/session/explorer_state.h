@@ -95,6 +95,9 @@ struct RenderStatus {
     bool rendering = false;
     RenderStats stats;
     bool has_stats = false;
+    // The shown image's cache was completed while idle (its size then is completed_bytes).
+    bool cache_completed = false;
+    std::size_t completed_bytes = 0;
     std::string render_error;
     std::uint64_t published_version = 0, shown_version = 0;
     bool stale = false;        // edits not yet published (Live off)

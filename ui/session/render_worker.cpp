@@ -74,6 +74,11 @@ std::uint64_t RenderWorker::completions() const {
     return completions_;
 }
 
+std::optional<CompletionReport> RenderWorker::last_completion() const {
+    std::lock_guard lock(mutex_);
+    return last_completion_;
+}
+
 void RenderWorker::post(RenderUpdate update) {
     std::lock_guard lock(mutex_);
     if (mailbox_ && mailbox_->image) {
@@ -139,9 +144,13 @@ void RenderWorker::complete_while_idle(tbb::task_arena& arena, const RenderReque
         // Out of memory or a volume gone bad: the cache stays as the render left it, which is
         // still valid; the next render reports whatever the problem is.
     }
+    const std::size_t bytes = caches_.sample_cache_bytes();
     std::lock_guard lock(mutex_);
     completing_ = false;
-    if (done.completed) ++completions_;
+    if (done.completed) {
+        ++completions_;
+        last_completion_ = CompletionReport{request.version, done.samples, done.ms, bytes};
+    }
 }
 
 void RenderWorker::run() {

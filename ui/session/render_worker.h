@@ -40,6 +40,14 @@ struct RenderUpdate {
     std::string error;   // the scene could not be rendered
 };
 
+// The last idle-time completion of the cache that ran to its end.
+struct CompletionReport {
+    std::uint64_t version = 0;  // the request whose cache it completed
+    std::uint64_t samples = 0;
+    double ms = 0.0;
+    std::size_t cache_bytes = 0;  // the cache's size after it
+};
+
 // vs::render's signature; tests substitute one that pauses, to order events between threads.
 using RenderFunction = std::function<RenderResult(const Scene&, const VolumePtr&, RenderCaches&, const CancelToken&,
                                                   const LevelCallback&, const RenderPolicy&)>;
@@ -62,8 +70,9 @@ public:
     // Nothing queued, nothing rendering, nothing waiting in the mailbox (completing the
     // cache in the background counts as idle: it stops the moment a request comes).
     bool idle() const;
-    // Finished idle-time completions (for tests and the HUD).
+    // Finished idle-time completions (for tests), and the last one.
     std::uint64_t completions() const;
+    std::optional<CompletionReport> last_completion() const;
     // True while a render is queued or in flight.
     bool busy() const;
 
@@ -85,6 +94,7 @@ private:
     bool running_ = false;
     bool completing_ = false;
     std::uint64_t completions_ = 0;
+    std::optional<CompletionReport> last_completion_;
     bool quit_ = false;
     std::optional<RenderUpdate> mailbox_;
     CancelToken cancel_;
