@@ -1,6 +1,7 @@
 # vseeds-bench: the speed and accuracy harness (core/README.md, Accuracy and budgets); its CTest smoke run.
 add_executable(vseeds-bench vseeds_bench.cpp bench_scenes.cpp bench_timing.cpp bench_paths.cpp bench_sweep.cpp
-                            bench_vtk.cpp bench_report.cpp bench_plot.cpp bench_plan.cpp bench_memory.cpp bench_big.cpp)
+                            bench_vtk.cpp bench_report.cpp bench_plot.cpp bench_plan.cpp bench_memory.cpp bench_big.cpp
+                            bench_child.cpp bench_mpi.cpp)
 target_link_libraries(vseeds-bench PRIVATE vseeds_core vseeds_warnings CLI11::CLI11)
 add_dependencies(vseeds-bench vseeds-render)  # the big-volume case runs it as a child
 target_compile_definitions(vseeds-bench PRIVATE

@@ -4,51 +4,11 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
-#include <stdexcept>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-
+#include "bench_child.h"
 #include "core/io/phantom_writer.h"
 
-extern char** environ;
-
 namespace vs::bench {
-namespace {
-
-// Runs argv to completion; the peak RSS of the child alone (its own rusage, not the bench's).
-int run_child(const std::vector<std::string>& args, const std::string& stderr_file, double& wall_s, double& peak_rss_gb) {
-    std::vector<char*> argv;
-    for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t actions;
-    posix_spawn_file_actions_init(&actions);
-    posix_spawn_file_actions_addopen(&actions, 2, stderr_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const auto start = std::chrono::steady_clock::now();
-    pid_t pid = 0;
-    const int spawned = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-    posix_spawn_file_actions_destroy(&actions);
-    if (spawned != 0) throw std::runtime_error("cannot start " + args[0]);
-    int status = 0;
-    rusage usage{};
-    if (wait4(pid, &status, 0, &usage) != pid) throw std::runtime_error("lost the child " + args[0]);
-    wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    peak_rss_gb = double(usage.ru_maxrss) * 1024.0 / 1e9;  // ru_maxrss is in KiB on Linux
-    return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-}
-
-std::string last_line(const std::string& file) {
-    std::ifstream in(file);
-    std::string line, last;
-    while (std::getline(in, line))
-        if (!line.empty()) last = line;
-    return last;
-}
-
-}  // namespace
 
 std::vector<BigVolumeRow> run_big_volume(const std::string& render_exe, const std::string& folder, glm::ivec3 size,
                                          int image) {

@@ -13,6 +13,7 @@
 #include "core/scene/scene_fields.h"
 #include "core/util/allocator_policy.h"
 #include "bench_big.h"
+#include "bench_mpi.h"
 #include "bench_plan.h"
 #include "bench_plot.h"
 #include "bench_report.h"
@@ -188,6 +189,8 @@ int main(int argc, char** argv) {
     std::vector<std::string> only, sweep_only;
     int big = -1;
     std::string big_folder;
+    std::vector<int> mpi_ranks;
+    vs::bench::MpiBenchOptions mpi;
     app.add_flag("--quick", quick, "a small subset that finishes in under two minutes");
     app.add_flag("--smoke", smoke, "with --quick: a tiny run (< 20 s) that checks the harness, no VTK");
     app.add_option("--out", out, "folder for CSVs, plots and summary.md");
@@ -200,6 +203,12 @@ int main(int argc, char** argv) {
     app.add_option("--scenes", only, "only these scenes (names as printed)");
     app.add_option("--sweep-scenes", sweep_only, "sweep time against error on these scenes instead of the mode's");
     app.add_option("--big", big, "edge of the big uint16 volume case, e.g. 1024 (0: skip; the full run's default is 1024)");
+    app.add_option("--mpi", mpi_ranks, "only the data-parallel case: vseeds-render under mpirun at these rank counts "
+                                       "(e.g. 1 2 3 4), into OUT/mpi.md and OUT/mpi.csv")->expected(1, 64);
+    app.add_option("--mpi-volume", mpi.volume, "with --mpi: the Marschner-Lobb phantom's edge")->capture_default_str();
+    app.add_option("--mpi-file", mpi.volume_file, "with --mpi: render this volume file instead of the phantom");
+    app.add_option("--mpi-image", mpi.image, "with --mpi: image width and height")->capture_default_str();
+    app.add_option("--mpi-repeats", mpi.repeats, "with --mpi: runs per rank count (medians)")->capture_default_str();
     app.add_option("--big-folder", big_folder, "where the big volume's raw file is written and reused (default: OUT/big)");
     std::string storage_name = "auto";
     add_enum_option<vs::GradientStorage>(
@@ -214,6 +223,18 @@ int main(int argc, char** argv) {
                                        "--out (and --assets if given)");
     CLI11_PARSE(app, argc, argv);
     if (!replot.empty()) return replot_sweep(replot, out, assets);
+    if (!mpi_ranks.empty()) {
+        mpi.render_exe = VSEEDS_RENDER_EXE;
+        mpi.folder = out;
+        mpi.ranks = mpi_ranks;
+        try {
+            vs::bench::run_mpi_bench(mpi);
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "vseeds-bench: %s\n", e.what());
+            return 1;
+        }
+        return 0;
+    }
     const auto storage = enum_named<vs::GradientStorage>(storage_name);
 
     const auto start = std::chrono::steady_clock::now();
