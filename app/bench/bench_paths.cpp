@@ -3,6 +3,7 @@
 
 #include <algorithm>
 
+#include "core/render/cache_completion.h"
 #include "core/render/renderer.h"
 
 namespace vs::bench {
@@ -18,6 +19,9 @@ const std::vector<MeasureSpec>& measure_specs() {
         {"overlay", RenderPath::overlay, "overlay after a seed move"},
         {"reveal", RenderPath::recomposite,
          "re-composite right after a camera move's fill, skin made transparent to show bone (samples what it newly reaches)"},
+        {"reveal_after_idle", RenderPath::recomposite,
+         "the same reveal after the fill's cache was completed while idle (complete_sample_cache, untimed: the "
+         "explorer does it while the user looks)"},
     };
     return specs;
 }
@@ -38,13 +42,14 @@ std::vector<PathRow> measure_paths(const BenchScene& b, int size, const Repeats&
         else if (measure == "recomposite_opacity") edit = [&](Scene& s) { toggle_opacity(s, base); };
         else if (measure == "recomposite_colour") edit = [&](Scene& s) { toggle_colour(s, base); };
         else if (measure == "overlay") edit = [&](Scene& s) { toggle_seed(s, base); };
-        else edit = [&](Scene& s) {
+        else edit = [&, after_idle = measure == "reveal_after_idle"](Scene& s) {
             // Each reveal follows a fill of a new view (untimed), so it finds the tails behind
             // the skin unsampled, as after a real camera move.
             toggle_camera(s, base);
             s.opacity_map.explicit_points() = *base.opacity_map.points();
             const CancelToken never;
             render(s, b.volume, caches, never);
+            if (after_idle) complete_sample_cache(s, b.volume, caches, never);
             reveal_bone(s, base, *b.volume);
         };
         scene.render.progressive = measure == "first_level";

@@ -31,7 +31,7 @@ std::string vtk_counterpart(const std::string& measure) {
         {"recomposite_opacity", "opacity"}, {"recomposite_colour", "colour"},
         // VTK re-renders every opacity edit in full; its re-render after the 0.9 scaling is the
         // nearest operation it has (a reveal makes its rays run deeper, so no faster for it).
-        {"reveal", "opacity"}};
+        {"reveal", "opacity"}, {"reveal_after_idle", "opacity"}};
     const auto it = m.find(measure);
     return it == m.end() ? "" : it->second;
 }
@@ -108,7 +108,8 @@ std::string headline_table(const BenchResults& r, int size) {
     struct Column { const char* measure; const char* title; };
     const Column columns[] = {{"fresh", "fill after a camera move"}, {"drag_uncached", "camera move, cache off (drags)"},
                               {"first_level", "first progressive level"}, {"recomposite_opacity", "opacity edit"},
-                              {"reveal", "reveal"}, {"overlay", "seed move"}};
+                              {"reveal", "reveal"}, {"reveal_after_idle", "reveal after idle"},
+                              {"overlay", "seed move"}};
     std::string s = "| scene |";
     for (const Column& c : columns) s += std::string(" ") + c.title + " |";
     s += " VTK after a camera move | VTK after an opacity edit | cache MB after the fill |\n|---|";
