@@ -52,6 +52,8 @@ Explorer::Explorer(const ExplorerOptions& options) : options_(options) {
     // show from the start what Cut Away (C) will do; scene files keep the cut they state.
     initial_.cut.floor = 0.0;
     initial_.cut.facing = CutFacing::viewer;
+    // And they complete the sample cache while the user looks, so that reveals re-composite.
+    initial_.sampling.complete_when_idle = true;
     if (options_.remember_recent || !options_.config_dir.empty()) config_ = config_folder(options_.config_dir);
     state.files.recent = load_recent_files(config_);
     pane_sizes_ = load_pane_sizes(config_).value_or(PaneSizes{});
@@ -79,6 +81,9 @@ void Explorer::poll_render() {
             }
         }
     }
+    const std::optional<CompletionReport> done = worker_.last_completion();
+    state.render.cache_completed = done && done->version == state.render.shown_version;
+    state.render.completed_bytes = state.render.cache_completed ? done->cache_bytes : 0;
     state.render.rendering = worker_.busy();
 }
 
@@ -229,6 +234,7 @@ nlohmann::json Explorer::state_json() const {
                {{"path", state.render.has_stats ? to_string(state.render.stats.path) : ""},
                 {"ms", state.render.stats.ms},
                 {"cache_bytes", state.render.stats.cache_bytes},
+                {"cache_completed", state.render.cache_completed},
                 {"error", state.render.render_error},
                 {"published_version", state.render.published_version},
                 {"shown_version", state.render.shown_version}}}};
