@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include "core/seeds/focus_maps.h"
-#include "core/util/image_io.h"
 #include "test_support.h"
 
 namespace vs {
@@ -183,10 +182,6 @@ TEST(SeedMapsReveal, AFocusMapShowsWhatTheGlobalMapsHideAndTheLazyCacheSamplesIt
         EXPECT_GT(now.x - now.z, was.x - was.z + 0.04) << "pre " << pre << " was " << was.x << " " << was.y << " "
                                                        << was.z << " now " << now.x << " " << now.y << " " << now.z;
         ASSERT_GT(seed_palette_colour(0).x, seed_palette_colour(0).z + 0.5);
-        if (!pre) {
-            write_image(before.image, "/tmp/x/reveal_before.png");
-            write_image(after.image, "/tmp/x/reveal_after.png");
-        }
     }
 }
 
