@@ -6,8 +6,7 @@
 namespace vs {
 
 SampleKey sample_key(const Scene& s, const Volume& volume) {
-    SampleKey key{volume.id(), s.image.width, s.image.height, s.camera, s.sampling,
-                  s.lighting, s.render.reference};
+    SampleKey key{volume.id(), s.image.width, s.image.height, s.camera, s.sampling, s.render.reference};
     key.sampling.preintegrated = false;
     return key;
 }
@@ -19,6 +18,7 @@ CompositeKey composite_key(const Scene& s, const Volume& volume) {
                      s.matte, s.cut, s.image.background, s.render.ert};
     key.matte.seeds.clear();
     key.preintegrated = s.sampling.preintegrated && !s.render.reference;
+    key.lighting = s.lighting;
     return key;
 }
 

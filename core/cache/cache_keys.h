@@ -12,8 +12,9 @@
 namespace vs {
 
 // Everything a sample cache's samples depend on: the volume, the rays (image size and camera),
-// where along them and how finely they are sampled, and the shading stored with each sample.
-// sampling.preintegrated is left false here: it changes how samples composite, not the samples.
+// where along them and how finely they are sampled. Not the lighting: a sample stores its
+// normal code, which a composite shades (core/README.md, Shading). sampling.preintegrated is
+// left false here: it changes how samples composite, not the samples.
 // Here, below the renderer, because the sample cache keeps the key it was filled under.
 struct SampleKey {
     // Every Volume gets a new id when it is built, so a file re-loaded after it changed on disk
@@ -22,7 +23,6 @@ struct SampleKey {
     int width = 0, height = 0;
     CameraSettings camera;
     SamplingSettings sampling;
-    LightingSettings lighting;
     bool reference = false;
     bool operator==(const SampleKey&) const = default;
 };
@@ -41,6 +41,7 @@ struct CompositeKey {
     glm::dvec3 background{0.0};
     double ert = 0.0;
     bool preintegrated = false;  // sampling.preintegrated, off in the reference mode
+    LightingSettings lighting;   // the shade table the cached normal codes are shaded through
     bool operator==(const CompositeKey&) const = default;
 };
 

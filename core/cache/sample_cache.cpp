@@ -45,7 +45,7 @@ void SampleCache::clear() {
 }
 
 void SampleCache::allocate(const std::vector<RayGeometry>& rays, int w, int h, int s, int bits,
-                           ValueRange range, double max_shade) {
+                           ValueRange range) {
     width = w;
     height = h;
     stride = s;
@@ -76,8 +76,6 @@ void SampleCache::allocate(const std::vector<RayGeometry>& rays, int w, int h, i
     // A constant volume has no span: every value quantises to 0 and decodes to the minimum.
     value_to_q_ = range.span() > 0 ? q_max_ / double(range.span()) : 0.0;
     q_to_value_ = double(range.span()) / q_max_;
-    shade_to_q_ = max_shade > 0 ? 65535.0 / max_shade : 0.0;
-    q_to_shade_ = max_shade / 65535.0;
     decode_min_ = float(value_min_);
     decode_step_ = float(q_to_value_);
 }

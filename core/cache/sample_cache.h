@@ -1,4 +1,4 @@
-// The paper's sample cache: per ray its geometry, per sample the quantised value and shade.
+// The paper's sample cache: per ray its geometry, per sample the quantised value and normal code.
 #pragma once
 
 #include <algorithm>
@@ -18,20 +18,22 @@
 
 namespace vs {
 
-// One cached sample: quantised value and unorm16 shade side by side, so a chunk of 32 is two
-// 64-byte lines (16-bit values) or 96 bytes (8-bit), read together where the re-composite
-// jumps into a ray.
+// One cached sample: quantised value and 16-bit normal code (core/march/normal_code.h) side by
+// side, so a chunk of 32 is two 64-byte lines (16-bit values) or 96 bytes (8-bit), read
+// together where the re-composite jumps into a ray. The code, not the shade, is stored, so the
+// samples do not depend on the lighting: a composite shades them through the frame's table.
 struct CachedSample16 {
     std::uint16_t value;
-    std::uint16_t shade;
+    std::uint16_t code;
 };
 #pragma pack(push, 1)
 struct CachedSample8 {
     std::uint8_t value;
-    std::uint16_t shade;
+    std::uint16_t code;
 };
 #pragma pack(pop)
 static_assert(sizeof(CachedSample8) == 3, "8-bit samples take three bytes");
+static_assert(sizeof(CachedSample16) == 4, "16-bit samples take four bytes");
 
 // What the cache keeps per chunk of kChunk samples of one ray, in the ray's directory (one
 // sequential stream per ray): the quantised value range, for the transparency test, and the
@@ -74,7 +76,7 @@ public:
                                     int value_bits);
     // An empty cache for these rays: directories sized, no chunk known, no sample taken.
     void allocate(const std::vector<RayGeometry>& rays, int width, int height, int stride,
-                  int value_bits, ValueRange range, double max_shade);
+                  int value_bits, ValueRange range);
 
     bool has_pixel(int x, int y) const { return x % stride == 0 && y % stride == 0; }
     // The index of pixel (x, y)'s ray (it must be on the grid).
@@ -103,24 +105,21 @@ public:
     // One chunk's samples quantised as the cache stores them, with their range.
     struct QuantisedChunk {
         alignas(64) std::uint16_t value[kChunk];
-        alignas(64) std::uint16_t shade[kChunk];
+        alignas(64) std::uint16_t code[kChunk];
         std::uint16_t min, max;
         int n;
     };
-    // Quantises the n samples (n <= kChunk: all the ray has there) of one chunk. Plain loops
-    // over the lanes, which vectorise.
-    void quantise_chunk(const float* __restrict value, const float* __restrict shade, int n,
+    // Quantises the values of the n samples (n <= kChunk: all the ray has there) of one chunk
+    // and keeps their normal codes. Plain loops over the lanes, which vectorise.
+    void quantise_chunk(const float* __restrict value, const std::uint16_t* __restrict code, int n,
                         QuantisedChunk& out) const {
-        const double lo = value_min_, to_q = value_to_q_, top = q_max_, to_s = shade_to_q_;
+        const double lo = value_min_, to_q = value_to_q_, top = q_max_;
         for (int j = 0; j < n; ++j) {
             double qd = (double(value[j]) - lo) * to_q;
             qd = qd > 0.0 ? qd : 0.0;  // NaN-safe: NaN becomes 0
             qd = qd < top ? qd : top;
-            double sd = double(shade[j]) * to_s;
-            sd = sd > 0.0 ? sd : 0.0;
-            sd = sd < 65535.0 ? sd : 65535.0;
             out.value[j] = std::uint16_t(qd + 0.5);
-            out.shade[j] = std::uint16_t(sd + 0.5);
+            out.code[j] = code[j];
         }
         std::uint16_t q_lo = 0xFFFF, q_hi = 0;
         for (int j = 0; j < n; ++j) {
@@ -137,10 +136,10 @@ public:
         const std::uint32_t slot = pool_.take();
         if (value_bits == 8) {
             CachedSample8* out = pool_.samples<CachedSample8>(slot);
-            for (int j = 0; j < q.n; ++j) out[j] = {std::uint8_t(q.value[j]), q.shade[j]};
+            for (int j = 0; j < q.n; ++j) out[j] = {std::uint8_t(q.value[j]), q.code[j]};
         } else {
             CachedSample16* out = pool_.samples<CachedSample16>(slot);
-            for (int j = 0; j < q.n; ++j) out[j] = {q.value[j], q.shade[j]};
+            for (int j = 0; j < q.n; ++j) out[j] = {q.value[j], q.code[j]};
         }
         directory_[std::size_t(first_[ray]) + c] = ChunkEntry{slot, q.min, q.max};
     }
@@ -187,7 +186,6 @@ public:
     // Starts fetching a sampled chunk's samples and composite.
     void prefetch_chunk(const ChunkEntry& e) const;
 
-    float shade_scale() const { return float(q_to_shade_); }
     float decode(std::uint16_t q) const { return decode_min_ + float(q) * decode_step_; }
 
     // What the cache holds now: directories, rays and the pool's blocks.
@@ -214,7 +212,6 @@ private:
     std::uint8_t epoch_ = 1;  // a chunk's composite is valid iff its epoch equals this
     std::optional<CompositeTablesKey> composites_key_;
     double value_min_ = 0, value_to_q_ = 0, q_to_value_ = 0, q_max_ = 0;
-    double shade_to_q_ = 0, q_to_shade_ = 0;
     float decode_min_ = 0, decode_step_ = 0;
 };
 

@@ -1,6 +1,8 @@
 // A cached chunk composited in two passes: its per-sample terms (plain or general), then the recurrence (lane_composite.h).
 #pragma once
 
+#include <cstdint>
+
 #include <glm/vec3.hpp>
 
 #include "core/cache/sample_cache.h"
@@ -9,31 +11,35 @@
 #include "core/march/lane_tables.h"
 #include "core/march/lane_terms.h"
 #include "core/march/ray_march.h"
+#include "core/march/ray_sampler.h"
 #include "core/march/render_setup.h"
 #include "core/march/seed_blend_lanes.h"
 
 namespace vs {
 
-// Dequantised values and shades of the n samples of one cached chunk.
+// Dequantised values and shades of the n samples of one cached chunk, samples [k0, k0 + n) of
+// the ray `sampler` samples: the shades from their normal codes through the frame's table.
 template <class Sample>
-inline void unpack_samples(const SampleCache& cache, const Sample* samples, int n, float* value, float* shade) {
-    const float shade_scale = cache.shade_scale();
+inline void unpack_samples(const SampleCache& cache, const RaySampler& sampler, const Sample* samples, int k0, int n,
+                           float* value, float* shade) {
+    alignas(64) std::uint16_t code[ChunkLanes::kMax];
     for (int j = 0; j < n; ++j) {
         const Sample s = samples[j];
         value[j] = cache.decode(s.value);
-        shade[j] = float(s.shade) * shade_scale;
+        code[j] = s.code;
     }
+    sampler.shade_codes(k0, code, n, shade);
 }
 
 // A cached chunk of n samples with B = 0 through the interior table (premultiplied, length-
 // and mn-corrected), or the pre-integrated one, `prev` and `prev_shade` being the value and
-// shade of the sample before the chunk.
+// shade of the sample before the chunk; the chunk holds samples [k0, k0 + n) of `sampler`'s ray.
 template <class Sample>
-void plain_lanes(const SampleCache& cache, const Sample* samples, int n, const CompositeTables& tables, float prev,
-                 float prev_shade, ChunkLanes& out) {
+void plain_lanes(const SampleCache& cache, const RaySampler& sampler, const Sample* samples, int k0, int n,
+                 const CompositeTables& tables, float prev, float prev_shade, ChunkLanes& out) {
     alignas(64) float value[ChunkLanes::kMax], shade[ChunkLanes::kMax], seg_shade[ChunkLanes::kMax];
     if (n <= 0) __builtin_unreachable();  // a chunk has samples (tells the compiler `value` is written)
-    unpack_samples(cache, samples, n, value, shade);
+    unpack_samples(cache, sampler, samples, k0, n, value, shade);
     if (tables.preintegrated) {
         const PreintegrationTable& p = tables.pairs;
         lanes::pair_rows(prev, value, p, p.interior, out.r, out.g, out.b, out.keep, n);
@@ -141,11 +147,11 @@ inline void general_lanes(const RenderSetup& s, const RayState<float>& st, const
 // general_lanes for the cached chunk holding samples [k0, k0 + n) of a ray (`in_seed_span` as
 // there: a ray's end chunks are general for their short segments, mostly away from the seeds).
 template <class Sample>
-void general_lanes(const RenderSetup& s, const RayState<float>& st, const SampleCache& cache, const Sample* samples,
-                   int k0, int n, const CompositeTables& tables, int last, bool in_seed_span, float prev,
-                   float prev_shade, ChunkLanes& out) {
+void general_lanes(const RenderSetup& s, const RayState<float>& st, const SampleCache& cache,
+                   const RaySampler& sampler, const Sample* samples, int k0, int n, const CompositeTables& tables,
+                   int last, bool in_seed_span, float prev, float prev_shade, ChunkLanes& out) {
     alignas(64) float value[ChunkLanes::kMax], shade[ChunkLanes::kMax];
-    unpack_samples(cache, samples, n, value, shade);
+    unpack_samples(cache, sampler, samples, k0, n, value, shade);
     general_lanes(s, st, value, shade, k0, n, tables, last, in_seed_span, k0 > 0 ? prev : value[0],
                   k0 > 0 ? prev_shade : shade[0], out);
 }

@@ -1,18 +1,22 @@
 // Fresh samples of one ray a chunk at a time: positions, the lane fetch and the lane shader.
 #pragma once
 
+#include <cstdint>
+
 #include <glm/vec3.hpp>
 
 #include "core/march/gradient_volume.h"
+#include "core/march/normal_code.h"
 #include "core/march/ray_march.h"
 #include "core/march/render_setup.h"
 
 namespace vs {
 
 // Samples [k0, k0 + n) of a ray (n <= kLanes): the value and shade S of each, at the same
-// positions march_reference uses, fetched with GradientVolume::sample_lanes and shaded with
-// Shader::shade_lanes. Shared by the cache fill and the uncached fresh path, so both see the
-// same samples.
+// positions march_reference uses, fetched with GradientVolume::sample_lanes and shaded through
+// the frame's ShadeTable from their normal codes (or, without a table, Shader::shade_lanes).
+// Shared by the cache fill, the cached walks (which store the codes and shade them here) and
+// the uncached fresh path, so all see the same samples and the same shades.
 class RaySampler {
 public:
     static constexpr int kLanes = GradientVolume::kLanes;
@@ -31,9 +35,29 @@ public:
             d[j] = depth_.at(t);
         }
     }
+    // Value and normal code at n positions from positions().
+    void sample_codes(const float* qx, const float* qy, const float* qz, int n, float* value,
+                      std::uint16_t* code) const {
+        alignas(64) float gx[kLanes], gy[kLanes], gz[kLanes];
+        grad_.sample_lanes(qx, qy, qz, n, value, gx, gy, gz);
+        normal_code::encode(gx, gy, gz, float(s_.shader.min_gradient), n, code);
+    }
+    // The shades of samples [k0, k0 + n) from their normal codes (the frame's table must be set).
+    void shade_codes(int k0, const std::uint16_t* code, int n, float* shade) const {
+        alignas(64) float d[kLanes];
+        if (s_.shader.depth_cue)
+            for (int j = 0; j < n; ++j) d[j] = depth_.at(st_.midpoint(k0 + j));
+        s_.shade_table->shade(code, d, eye_, n, shade);
+    }
     // Value and shade at n positions from positions().
     void sample_at(const float* qx, const float* qy, const float* qz, const float* d, int n, float* value,
                    float* shade) const {
+        if (s_.shade_table) {
+            alignas(64) std::uint16_t code[kLanes];
+            sample_codes(qx, qy, qz, n, value, code);
+            s_.shade_table->shade(code, d, eye_, n, shade);
+            return;
+        }
         alignas(64) float gx[kLanes], gy[kLanes], gz[kLanes];
         grad_.sample_lanes(qx, qy, qz, n, value, gx, gy, gz);
         s_.shader.shade_lanes(gx, gy, gz, d, eye_, shade, n);

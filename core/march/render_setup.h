@@ -9,6 +9,7 @@
 #include "core/matte/matte.h"
 #include "core/scene/scene.h"
 #include "core/march/seed_maps.h"
+#include "core/march/shade_table.h"
 #include "core/march/shading.h"
 #include "core/maps/transfer_function.h"
 
@@ -31,6 +32,9 @@ struct RenderSetup {
     bool reference;
     bool preintegrated;  // sampling.preintegrated, never in the reference mode
     SeedMaps seed_maps;  // the seeds' own maps (none when no seed has any)
+    // The frame's shade table over normal codes, which the float paths shade through (set by
+    // the renderer's frame); null: shade in float from the gradient, as the reference does.
+    const ShadeTable* shade_table = nullptr;
 
     // The volume's rigid map between grid space (where everything here lives) and world space.
     const PhysicalSpace& space() const { return volume->physical_space(); }

@@ -33,16 +33,11 @@ struct Shader {
     template <class T>
     void shade_lanes(const T* __restrict gx, const T* __restrict gy, const T* __restrict gz,
                      const T* __restrict depth, const glm::vec<3, T>& eye, T* __restrict out, int n) const {
-        const glm::vec<3, T> l(light);
-        const T gmin = T(min_gradient), ambient = T(ka), cue = T(k);
-        const glm::vec<3, T> h_sum = eye + l;
-        const T h_len = glm::length(h_sum);
-        // E = -L has no half vector: the highlight is then taken as zero.
-        const bool specular = ks != 0.0 && h_len > T(1e-12);
-        const glm::vec<3, T> h = specular ? h_sum / h_len : glm::vec<3, T>(0);
+        const T gmin = T(min_gradient);
+        glm::vec<3, T> h;
+        const bool specular = half_vector(eye, h);
         for (int j0 = 0; j0 < n; j0 += kShadeLanes) {
             const int lanes = n - j0 < kShadeLanes ? n - j0 : kShadeLanes;
-            T* __restrict s = out + j0;
             // -gradient / |gradient| where |gradient| > min_gradient; elsewhere no normal
             // (lit = 0: ambient only).
             alignas(64) T nx[kShadeLanes], ny[kShadeLanes], nz[kShadeLanes], lit[kShadeLanes];
@@ -55,38 +50,68 @@ struct Shader {
                 ny[j] = y * inv;
                 nz[j] = z * inv;
                 lit[j] = has_normal ? T(1) : T(0);
-                s[j] = ambient;
             }
-            if (kd != 0.0) {
-                const T kd_t = T(kd);
-                for (int j = 0; j < lanes; ++j)
-                    s[j] += kd_t * lit[j] * facing(nx[j] * l.x + ny[j] * l.y + nz[j] * l.z);
-            }
-            if (specular) {
-                alignas(64) T c[kShadeLanes];
-                for (int j = 0; j < lanes; ++j) c[j] = facing(nx[j] * h.x + ny[j] * h.y + nz[j] * h.z);
-                power_lanes(c, lanes);
-                const T ks_t = T(ks);
-                for (int j = 0; j < lanes; ++j) s[j] += ks_t * lit[j] * c[j];
-            }
-            if (depth_cue) {
-                // Rounding can put a sample a hair outside the bounding sphere; d is clamped
-                // to [0, 1].
-                for (int j = 0; j < lanes; ++j) {
-                    T d = depth[j0 + j];
-                    d = d > T(0) ? d : T(0);
-                    d = d < T(1) ? d : T(1);
-                    s[j] /= d + cue;
-                }
-            }
+            phong_lanes(nx, ny, nz, lit, specular, h, out + j0, lanes);
+            if (depth_cue) depth_cue_lanes(depth + j0, out + j0, lanes);
         }
     }
+
+    // The half vector H = normalize(E + L); false when there is no highlight (ks = 0, or
+    // E = -L, which has no half vector).
+    template <class T>
+    bool half_vector(const glm::vec<3, T>& eye, glm::vec<3, T>& h) const {
+        const glm::vec<3, T> h_sum = eye + glm::vec<3, T>(light);
+        const T h_len = glm::length(h_sum);
+        const bool specular = ks != 0.0 && h_len > T(1e-12);
+        h = specular ? h_sum / h_len : glm::vec<3, T>(0);
+        return specular;
+    }
+
+    // ka + kd N.L + ks (H.N)^m (each facing() as two_sided says, the highlight only where
+    // `specular`) for n <= kShadeLanes unit normals; lit = 0 marks a sample without a normal,
+    // which takes ka alone.
+    template <class T>
+    void phong_lanes(const T* __restrict nx, const T* __restrict ny, const T* __restrict nz,
+                     const T* __restrict lit, bool specular, const glm::vec<3, T>& h, T* __restrict s, int n) const {
+        const glm::vec<3, T> l(light);
+        const T ambient = T(ka);
+        for (int j = 0; j < n; ++j) s[j] = ambient;
+        if (kd != 0.0) {
+            const T kd_t = T(kd);
+            for (int j = 0; j < n; ++j) s[j] += kd_t * lit[j] * facing(nx[j] * l.x + ny[j] * l.y + nz[j] * l.z);
+        }
+        if (specular) add_specular(nx, ny, nz, lit, h, s, n);
+    }
+
+    // s += ks (H.N)^m for n <= kShadeLanes unit normals (lit = 0: none).
+    template <class T>
+    void add_specular(const T* __restrict nx, const T* __restrict ny, const T* __restrict nz,
+                      const T* __restrict lit, const glm::vec<3, T>& h, T* __restrict s, int n) const {
+        alignas(64) T c[kShadeLanes];
+        for (int j = 0; j < n; ++j) c[j] = facing(nx[j] * h.x + ny[j] * h.y + nz[j] * h.z);
+        power_lanes(c, n);
+        const T ks_t = T(ks);
+        for (int j = 0; j < n; ++j) s[j] += ks_t * lit[j] * c[j];
+    }
+
+    // s /= d + k for n samples at depth-cue distances d. Rounding can put a sample a hair
+    // outside the bounding sphere; d is clamped to [0, 1].
+    template <class T>
+    void depth_cue_lanes(const T* __restrict depth, T* __restrict s, int n) const {
+        const T cue = T(k);
+        for (int j = 0; j < n; ++j) {
+            T d = depth[j];
+            d = d > T(0) ? d : T(0);
+            d = d < T(1) ? d : T(1);
+            s[j] /= d + cue;
+        }
+    }
+
+    static constexpr int kShadeLanes = 16;  // phong_lanes and add_specular take at most this many
     // The largest S any sample can take; scales the 16-bit shade in the sample cache.
     double max_shade() const { return (ka + kd + ks) / (depth_cue ? k : 1.0); }
 
 private:
-    static constexpr int kShadeLanes = 16;  // shade_lanes works through its lanes in blocks of this
-
     // x^m in place (n <= kShadeLanes); the usual small integer exponents by repeated squaring,
     // far cheaper than pow(), with the loop over the exponent's bits outside the loops over
     // lanes. (The last step multiplies into x rather than copying the result back: GCC makes a

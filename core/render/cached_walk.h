@@ -31,12 +31,13 @@ inline bool transparent(const Frame& f, const ChunkEntry& chunk, float front_lo,
 // from its samples through the interior table (the identity where `clear()` says it is
 // transparent, which applies exactly as a no-op: c + 0 t, t x 1). With `reuse` a stored one is
 // used, and with `keep` a built one is stored, so that later walks neither read its samples nor
-// test its range again. `front(shade)` gives the value and shade before the chunk
+// test its range again. The chunk holds samples [k0, k0 + n) of `sampler`'s ray. `front(shade)` gives the value and shade before the chunk
 // (pre-integrated), asked only when the samples are read. Counts the samples it reads into
 // `visited`.
 template <class Sample, class Clear, class Front>
-ChunkComposite plain_chunk(Frame& f, const ChunkEntry& e, int n, bool reuse, bool keep, const Clear& clear,
-                           const Front& front, ChunkLanes& lanes, std::uint64_t& visited) {
+ChunkComposite plain_chunk(Frame& f, const RaySampler& sampler, const ChunkEntry& e, int k0, int n, bool reuse,
+                           bool keep, const Clear& clear, const Front& front, ChunkLanes& lanes,
+                           std::uint64_t& visited) {
     SampleCache& cache = f.caches.samples;
     if (reuse)
         if (const ChunkComposite* stored = cache.chunk_composite(e)) return *stored;
@@ -44,7 +45,7 @@ ChunkComposite plain_chunk(Frame& f, const ChunkEntry& e, int n, bool reuse, boo
     if (!clear()) {
         float prev = 0.0f, prev_shade = 0.0f;
         if (f.tables->preintegrated) prev = front(prev_shade);
-        plain_lanes(cache, cache.chunk_samples<Sample>(e), n, *f.tables, prev, prev_shade, lanes);
+        plain_lanes(cache, sampler, cache.chunk_samples<Sample>(e), k0, n, *f.tables, prev, prev_shade, lanes);
         cc = lanes.composite();
         visited += std::uint64_t(n);
     }
@@ -185,18 +186,20 @@ private:
         return ray_.st.touches_seed_maps(int(k.c0), int(k.end));
     }
 
-    // Samples n positions and quantises them into ray_.taken.
-    [[gnu::always_inline]] void take(const float* qx, const float* qy, const float* qz, const float* d, int n) {
-        alignas(64) float value[kChunk], shade[kChunk];
-        ray_.sampler.sample_at(qx, qy, qz, d, n, value, shade);
-        ray_.cache.quantise_chunk(value, shade, n, ray_.taken);
+    // Samples n positions and quantises them into ray_.taken (values and normal codes: the
+    // depth cue, like the rest of the shading, is applied when the samples are composited).
+    [[gnu::always_inline]] void take(const float* qx, const float* qy, const float* qz, int n) {
+        alignas(64) float value[kChunk];
+        alignas(64) std::uint16_t code[kChunk];
+        ray_.sampler.sample_codes(qx, qy, qz, n, value, code);
+        ray_.cache.quantise_chunk(value, code, n, ray_.taken);
         sampled_ += std::uint64_t(n);
     }
 
     // Samples chunk k, whose range was found visible.
     [[gnu::always_inline]] void sample(Chunk& k) {
         if (!k.first_visit) ray_.sampler.positions(int(k.c0), k.n, k.qx, k.qy, k.qz, k.d);
-        take(k.qx, k.qy, k.qz, k.d, k.n);
+        take(k.qx, k.qy, k.qz, k.n);
     }
 
     // The conservative range let through a chunk whose samples all classify transparent
@@ -218,7 +221,7 @@ private:
     [[gnu::always_inline]] float last_sample(std::uint32_t c, float& shade) const {
         const SampleCache& cache = ray_.cache;
         const Sample last_one = cache.chunk_samples<Sample>(cache.entry(ray_.r, c))[kChunk - 1];
-        shade = float(last_one.shade) * cache.shade_scale();
+        ray_.sampler.shade_codes(int(c * kChunk + kChunk - 1), &last_one.code, 1, &shade);
         return cache.decode(last_one.value);
     }
 
@@ -233,7 +236,7 @@ private:
             if (!cache.entry(ray_.r, k.c - 1).sampled()) {
                 alignas(64) float px[kChunk], py[kChunk], pz[kChunk], pd[kChunk];
                 ray_.sampler.positions(int(k.c0 - kChunk), int(kChunk), px, py, pz, pd);
-                take(px, py, pz, pd, int(kChunk));
+                take(px, py, pz, int(kChunk));
                 cache.store_chunk(ray_.r, k.c - 1, ray_.taken);
             }
             front_lo_ = front_hi_ = last_sample(k.c - 1, front_shade_);
@@ -267,12 +270,13 @@ private:
         auto clear = [&]() { return transparent(ray_.f, e, front_lo_, front_hi_, seed_maps(k)); };
         if (plain) {
             auto before = [&](float& shade) { return front(k, shade); };
-            acc_.apply(plain_chunk<Sample>(ray_.f, e, k.n, reuse_, keep_, clear, before, ray_.lanes, visited_));
+            acc_.apply(plain_chunk<Sample>(ray_.f, ray_.sampler, e, int(k.c0), k.n, reuse_, keep_, clear, before,
+                                           ray_.lanes, visited_));
         } else if (!clear()) {
             float prev = 0.0f, prev_shade = 0.0f;
             if (ray_.tables.preintegrated && k.c0 > 0) prev = front(k, prev_shade);
-            general_lanes(*ray_.f.setup, ray_.st, cache, cache.chunk_samples<Sample>(e), int(k.c0), k.n, ray_.tables,
-                          last_, in_seed_span, prev, prev_shade, ray_.lanes);
+            general_lanes(*ray_.f.setup, ray_.st, cache, ray_.sampler, cache.chunk_samples<Sample>(e), int(k.c0), k.n,
+                          ray_.tables, last_, in_seed_span, prev, prev_shade, ray_.lanes);
             acc_.apply(ray_.lanes.composite());
             visited_ += std::uint64_t(k.n);
         }

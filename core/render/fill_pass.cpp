@@ -44,8 +44,7 @@ void fill_pass(Frame& f, Image& image, RenderStats& st, const SampleKey& key) {
         f.run(image, f.full(), st, uncached);
         return;
     }
-    cache.allocate(rays, w, f.height(), stride, f.scene.sampling.value_bits, f.volume.range(),
-                   f.setup->shader.max_shade());
+    cache.allocate(rays, w, f.height(), stride, f.scene.sampling.value_bits, f.volume.range());
     f.bind_chunk_composites();
     f.prepare_cached_walks();
     // A fill is the cached walk on empty rays: it samples what this scene shows (early

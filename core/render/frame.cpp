@@ -15,9 +15,15 @@ void Counters::report(RenderStats& st) const {
 Frame::Frame(const Scene& s, const VolumePtr& v, RenderCachesImpl& c, const CancelToken& cancel_token,
              const LevelCallback& level, const RenderPolicy& policy)
     : scene(s), volume(*v), caches(c), cancel(cancel_token), on_level(level),
-      use_cache(s.render.cache && policy.use_cache), start(RenderClock::now()), setup(make_render_setup(s, v, &c.seed_maps)),
-      grad(c.gradient(*v, s.sampling.gradient, s.sampling.gradient_storage)),
-      background(s.image.background) {}
+      use_cache(s.render.cache && policy.use_cache && policy.table_shading), start(RenderClock::now()),
+      setup(make_render_setup(s, v, &c.seed_maps)), grad(c.gradient(*v, s.sampling.gradient, s.sampling.gradient_storage)),
+      background(s.image.background) {
+    // Built only when the lighting or the view direction changed since the last frame.
+    if (policy.table_shading) {
+        c.shade_table.prepare(setup->shader, setup->camera);
+        setup->shade_table = &c.shade_table;
+    }
+}
 
 void Frame::prepare_skip_grid() {
     skip = std::make_unique<SkipGrid>(caches.block_ranges(volume), setup->table, setup->spacing);

@@ -8,6 +8,7 @@
 #include "core/march/composite_tables.h"
 #include "core/march/gradient_volume.h"
 #include "core/march/seed_maps.h"
+#include "core/march/shade_table.h"
 #include "core/march/skip_grid.h"
 #include "core/render/path_choice.h"
 
@@ -25,6 +26,7 @@ public:
 
     SampleCache samples;
     CompositeTables tables;  // for the current maps; rebuilt when tables.key changes
+    ShadeTable shade_table;  // for the current lighting and view direction; rebuilt when its key changes
     SeedMapsCache seed_maps;  // the last frame's seeds' own classifications
 
     LastFrame last;  // for overlays and unchanged frames

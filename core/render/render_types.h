@@ -79,6 +79,10 @@ using LevelCallback = std::function<void(const Image&, const LevelReport&)>;
 // vseeds-bench `fresh` against `drag_uncached`). Off means the same as the scene's render.cache off.
 struct RenderPolicy {
     bool use_cache = true;
+    // Off: fresh samples are shaded in float from their gradients instead of through the shade
+    // table over normal codes, and nothing is cached (the cache holds codes). No user setting:
+    // the tests measure the table's error against it (core/README.md, Shading).
+    bool table_shading = true;
 };
 
 }  // namespace vs

@@ -66,7 +66,7 @@ double worst_recomposite_error(Scene base, const VolumePtr& volume, int bits, in
 TEST(SampleCache, RayPrefixIsKeptOnlyForTheTablesItWasMadeWith) {
     SampleCache cache;
     const std::vector<RayGeometry> rays(4, RayGeometry{0.0f, 40.0f, 0.0f, 80});
-    cache.allocate(rays, 2, 2, 1, 16, ValueRange{0.0f, 1.0f}, 1.0);
+    cache.allocate(rays, 2, 2, 1, 16, ValueRange{0.0f, 1.0f});
     EXPECT_FALSE(cache.keeps_ray_prefixes()) << "no room until a walk asks for it";
     cache.keep_ray_prefixes();
     ASSERT_TRUE(cache.keeps_ray_prefixes());
@@ -95,7 +95,7 @@ TEST(SampleCache, RayPrefixIsKeptOnlyForTheTablesItWasMadeWith) {
         ASSERT_EQ(cache.ray_prefix(1), nullptr) << "after " << i + 1 << " new tables";
     }
     cache.set_ray_prefix(1, p);
-    cache.allocate(rays, 2, 2, 1, 16, ValueRange{0.0f, 1.0f}, 1.0);
+    cache.allocate(rays, 2, 2, 1, 16, ValueRange{0.0f, 1.0f});
     EXPECT_FALSE(cache.keeps_ray_prefixes()) << "a new fill";
     cache.keep_ray_prefixes();
     EXPECT_EQ(cache.ray_prefix(1), nullptr) << "a new fill";
@@ -237,14 +237,6 @@ TEST(SampleCache, EveryKeyFieldForcesAFreshRender) {
     cases.add("sampling.step", [](Scene& s) { s.sampling.step = 0.7; });
     cases.add("sampling.value_bits", [](Scene& s) { s.sampling.value_bits = 8; });
     cases.add("sampling.gradient", [](Scene& s) { s.sampling.gradient = GradientMethod::sobel; });
-    cases.add("lighting.ka", [](Scene& s) { s.lighting.ka = 0.3; });
-    cases.add("lighting.kd", [](Scene& s) { s.lighting.kd = 0.3; });
-    cases.add("lighting.ks", [](Scene& s) { s.lighting.ks = 0.5; });
-    cases.add("lighting.m", [](Scene& s) { s.lighting.m = 3; });
-    cases.add("lighting.light_dir", [](Scene& s) { s.lighting.light_dir = {1, 0, 1}; });
-    cases.add("lighting.two_sided", [](Scene& s) { s.lighting.two_sided = false; });
-    cases.add("lighting.depth_cue", [](Scene& s) { s.lighting.depth_cue = false; });
-    cases.add("lighting.k", [](Scene& s) { s.lighting.k = 2.0; });
     cases.add("render.reference", [](Scene& s) { s.render.reference = true; });
     for (const auto& [name, scene] : cases) {
         const RenderPath path = path_after_change(base, scene);
@@ -268,6 +260,15 @@ TEST(SampleCache, EveryNonKeyFieldReusesTheCache) {
     cases.add("render.ert", [](Scene& s) { s.render.ert = 0.01; });
     cases.add("sampling.preintegrated", [](Scene& s) { s.sampling.preintegrated = true; });
     cases.add("render.progressive", [](Scene& s) { s.render.progressive = true; s.image.background = {0, 0, 1}; });
+    // The cache stores normal codes, which the composite shades through the lighting's table.
+    cases.add("lighting.ka", [](Scene& s) { s.lighting.ka = 0.3; });
+    cases.add("lighting.kd", [](Scene& s) { s.lighting.kd = 0.3; });
+    cases.add("lighting.ks", [](Scene& s) { s.lighting.ks = 0.5; });
+    cases.add("lighting.m", [](Scene& s) { s.lighting.m = 3; });
+    cases.add("lighting.light_dir", [](Scene& s) { s.lighting.light_dir = {1, 0, 1}; });
+    cases.add("lighting.two_sided", [](Scene& s) { s.lighting.two_sided = false; });
+    cases.add("lighting.depth_cue", [](Scene& s) { s.lighting.depth_cue = false; });
+    cases.add("lighting.k", [](Scene& s) { s.lighting.k = 2.0; });
     for (const auto& [name, scene] : cases) {
         const RenderPath path = path_after_change(base, scene);
         EXPECT_TRUE(path == RenderPath::recomposite || path == RenderPath::overlay) << name << " gave " << to_string(path);

@@ -149,7 +149,7 @@ public:
         const ValueRange r = volume.range();
         const Box box = data_box(volume);
         const glm::dvec3 size = box.hi - box.lo;
-        switch (pick(9)) {
+        switch (pick(10)) {
         case 0: {  // camera move
             glm::dvec3 d = s.camera.eye_dir + glm::dvec3(u(-0.3, 0.3), u(-0.3, 0.3), u(-0.3, 0.3));
             s.camera.eye_dir = glm::normalize(d);
@@ -193,6 +193,9 @@ public:
             s.matte.mx = u(0.5, 4.0);
             s.matte.enhance_opacity = pick(4) != 0;
             break;
+        case 8:  // lighting: the cache holds normal codes, so this re-composites
+            random_lighting(s.lighting);
+            break;
         default:  // termination threshold and the overlay machinery
             s.render.ert = pick(2) ? 0.0 : u(0.0, 1.0 / 1024);
             s.matte.desaturate = pick(2) == 0;
@@ -201,6 +204,21 @@ public:
     }
 
 private:
+    // One of the lighting settings changed (the depth cue's k only while it is on).
+    void random_lighting(LightingSettings& l) {
+        switch (pick(7)) {
+        case 0: l.ka = u(0, 0.5); break;
+        case 1: l.kd = u(0, 1); break;
+        case 2: l.ks = u(0, 1); break;
+        case 3: l.m = pick(2) ? double(pick(40)) : u(1, 30); break;
+        case 4: l.light_dir = glm::normalize(glm::dvec3(u(-1, 1), u(-1, 1), u(0.1, 1))); break;
+        case 5: l.two_sided = !l.two_sided; break;
+        default:
+            l.depth_cue = pick(3) != 0;
+            l.k = u(0.2, 3);
+            break;
+        }
+    }
     double u(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng_); }
     int pick(int n) { return std::uniform_int_distribution<int>(0, n - 1)(rng_); }
     // Opacity `a` over [lo, hi], the points outside it kept.
@@ -242,10 +260,11 @@ Scene sequence_start(int k) {
 }
 
 // 200 seeded sequences of edits; after each step the cached image (whatever path the renderer
-// took: fill, re-composite with lazy sampling, overlay) equals an uncached fresh render.
+// took: fill, re-composite with lazy sampling or after a lighting edit, overlay) equals an
+// uncached fresh render.
 TEST(LazyCache, RandomEditSequencesMatchUncachedRenders) {
     constexpr int kSequences = 200, kSteps = 6;
-    int lazy_recomposites = 0, overlays = 0;
+    int lazy_recomposites = 0, overlays = 0, lighting_recomposites = 0;
     for (int k = 0; k < kSequences; ++k) {
         RandomEdits edits(std::uint32_t(1000 + k));
         Scene s = sequence_start(k);
@@ -253,8 +272,10 @@ TEST(LazyCache, RandomEditSequencesMatchUncachedRenders) {
         RenderCaches caches;
         CancelToken never;
         for (int step = 0; step < kSteps; ++step) {
+            const LightingSettings lighting_before = s.lighting;
             if (step > 0) edits.apply(s, *volume);
             const RenderResult r = render(s, volume, caches, never);
+            if (!(s.lighting == lighting_before) && r.stats.path == RenderPath::recomposite) ++lighting_recomposites;
             if (r.stats.path != RenderPath::fresh && r.stats.samples > 0) ++lazy_recomposites;
             if (r.stats.path == RenderPath::overlay) ++overlays;
             const double e = error_against_uncached(r, s, volume);
@@ -264,6 +285,7 @@ TEST(LazyCache, RandomEditSequencesMatchUncachedRenders) {
     // The sequences exercise what they are meant to.
     EXPECT_GT(lazy_recomposites, 20);
     EXPECT_GT(overlays, 10);
+    EXPECT_GT(lighting_recomposites, 20);
 }
 
 }  // namespace

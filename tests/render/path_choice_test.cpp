@@ -68,5 +68,18 @@ TEST(PathChoice, ANewCompositeOrNoUsableLastFrameRecomposites) {
     EXPECT_EQ(h.path(), RenderPath::recomposite) << "the last frame was of other samples";
 }
 
+// The cache holds normal codes, not shades: lighting is part of the composite, so any lighting
+// edit keeps the samples and re-composites (an edit of seeds and lighting together too).
+TEST(PathChoice, ALightingEditRecompositesFromTheSamples) {
+    Fixture f;
+    Scene lit = f.scene;
+    lit.lighting.ks = 0.6;
+    const FrameKeys now = frame_keys(lit, *testing::small_head());
+    EXPECT_EQ(now.samples, f.now.samples);
+    EXPECT_EQ(choose_path(lit, true, &f.now.samples, f.last, now), RenderPath::recomposite);
+    lit.matte.seeds[0].position.x += 5;
+    EXPECT_EQ(choose_path(lit, true, &f.now.samples, f.last, now), RenderPath::recomposite);
+}
+
 }  // namespace
 }  // namespace vs
