@@ -15,6 +15,8 @@ const std::vector<MeasureSpec>& measure_specs() {
         {"first_level", RenderPath::fresh, "first progressive level (stride 4) after a camera move"},
         {"recomposite_opacity", RenderPath::recomposite, "re-composite after an opacity edit"},
         {"recomposite_colour", RenderPath::recomposite, "re-composite after a colour edit"},
+        {"recomposite_lighting", RenderPath::recomposite,
+         "re-composite after a lighting edit (light turned 10 degrees: the shade table is rebuilt)"},
         {"overlay", RenderPath::overlay, "overlay after a seed move"},
         {"reveal", RenderPath::recomposite,
          "re-composite right after a camera move's fill, skin made transparent to show bone (samples what it newly reaches)"},
@@ -37,6 +39,7 @@ std::vector<PathRow> measure_paths(const BenchScene& b, int size, const Repeats&
         else if (measure == "fresh" || measure == "drag_uncached" || measure == "first_level") edit = [&](Scene& s) { toggle_camera(s, base); };
         else if (measure == "recomposite_opacity") edit = [&](Scene& s) { toggle_opacity(s, base); };
         else if (measure == "recomposite_colour") edit = [&](Scene& s) { toggle_colour(s, base); };
+        else if (measure == "recomposite_lighting") edit = [&](Scene& s) { toggle_lighting(s, base); };
         else if (measure == "overlay") edit = [&](Scene& s) { toggle_seed(s, base); };
         else edit = [&](Scene& s) {
             // Each reveal follows a fill of a new view (untimed), so it finds the tails behind

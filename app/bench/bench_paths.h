@@ -12,7 +12,7 @@ namespace vs::bench {
 struct PathRow {
     std::string scene;
     int width = 0, height = 0;
-    std::string measure;  // cold, fresh, drag_uncached, first_level, recomposite_opacity, recomposite_colour, overlay, reveal
+    std::string measure;  // cold, fresh, drag_uncached, first_level, recomposite_opacity, recomposite_colour, recomposite_lighting, overlay, reveal
     RenderPath path = RenderPath::fresh;  // the renderer's path, as asserted
     Summary ms;   // wall time of render(); for first_level, of RenderStats.levels[0].ms
     Summary cpu;  // process CPU time of render() (for first_level: of the whole render)

@@ -29,6 +29,8 @@ std::string vtk_counterpart(const std::string& measure) {
     static const std::map<std::string, std::string> m = {
         {"cold", "first"}, {"fresh", "camera"}, {"drag_uncached", "camera"}, {"first_level", "camera"},
         {"recomposite_opacity", "opacity"}, {"recomposite_colour", "colour"},
+        // VTK re-renders in full for a lighting edit too: its opacity re-render is that work.
+        {"recomposite_lighting", "opacity"},
         // VTK re-renders every opacity edit in full; its re-render after the 0.9 scaling is the
         // nearest operation it has (a reveal makes its rays run deeper, so no faster for it).
         {"reveal", "opacity"}};

@@ -122,6 +122,14 @@ void toggle_colour(Scene& s, const Scene& base) {
         for (ColourKey& k : s.colour_map.explicit_keys()) k.rgb *= 0.9;
 }
 
+void toggle_lighting(Scene& s, const Scene& base) {
+    const glm::dvec3 a = glm::normalize(base.lighting.light_dir);
+    const double t = 10.0 * M_PI / 180.0;
+    // Camera space: y is up, so the rotation keeps y and turns x and z.
+    const glm::dvec3 b(a.x * std::cos(t) + a.z * std::sin(t), a.y, -a.x * std::sin(t) + a.z * std::cos(t));
+    s.lighting.light_dir = glm::normalize(s.lighting.light_dir) == a ? b : a;
+}
+
 void toggle_seed(Scene& s, const Scene& base) {
     const Seed& b = base.matte.seeds.front();
     Seed& seed = s.matte.seeds.front();

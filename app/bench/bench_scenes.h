@@ -28,6 +28,7 @@ void set_image_size(Scene& s, int width, int height);
 void toggle_camera(Scene& s, const Scene& base);   // eye direction rotated by 4 degrees
 void toggle_opacity(Scene& s, const Scene& base);  // every opacity scaled by 0.9
 void toggle_colour(Scene& s, const Scene& base);   // every colour scaled by 0.9
+void toggle_lighting(Scene& s, const Scene& base); // the light turned by 10 degrees about the camera's up
 void toggle_seed(Scene& s, const Scene& base);     // the seed moved by a quarter of its radius
 
 // True when the colour and opacity maps are those of `base` (the reference's maps).
