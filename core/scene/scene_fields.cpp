@@ -29,8 +29,8 @@ auto member(F f) {
 using I = Invalidates;
 
 // `invalidates` follows the renderer's cache keys: the sample cache depends on the volume, the
-// image size, camera, sampling, lighting and reference mode; a composite on the maps, matte
-// (but its seeds), cut, background and ERT; seeds alone repaint an overlay; the rest changes
+// image size, camera, sampling and reference mode; a composite on the maps, matte (but its
+// seeds), cut, background, ERT and lighting (the samples hold normal codes); seeds alone repaint an overlay; the rest changes
 // how a render runs, not what it shows.
 const SceneField kFields[] = {
     {"format", Composite{"\"vseeds-scene\""}, I::none, "identifies the file as a scene", nullptr},
@@ -97,21 +97,21 @@ const SceneField kFields[] = {
     {"sampling.preintegrated", member([](Scene& s) -> auto& { return s.sampling.preintegrated; }), I::composite,
      "classify each segment by the values at its two ends (pre-integration): sharp maps at coarse steps",
      "true"},
-    {"lighting.ka", member([](Scene& s) -> auto& { return s.lighting.ka; }), I::samples, "ambient weight", "0.2",
+    {"lighting.ka", member([](Scene& s) -> auto& { return s.lighting.ka; }), I::composite, "ambient weight", "0.2",
      {.min = 0, .max = kMaxLightWeight, .phrase = "ka, kd and ks must be between 0 and 1000", .reported_as = "lighting"}},
-    {"lighting.kd", member([](Scene& s) -> auto& { return s.lighting.kd; }), I::samples, "diffuse weight", "0.5",
+    {"lighting.kd", member([](Scene& s) -> auto& { return s.lighting.kd; }), I::composite, "diffuse weight", "0.5",
      {.min = 0, .max = kMaxLightWeight, .phrase = "ka, kd and ks must be between 0 and 1000", .reported_as = "lighting"}},
-    {"lighting.ks", member([](Scene& s) -> auto& { return s.lighting.ks; }), I::samples, "specular weight", "0.3",
+    {"lighting.ks", member([](Scene& s) -> auto& { return s.lighting.ks; }), I::composite, "specular weight", "0.3",
      {.min = 0, .max = kMaxLightWeight, .phrase = "ka, kd and ks must be between 0 and 1000", .reported_as = "lighting"}},
-    {"lighting.m", member([](Scene& s) -> auto& { return s.lighting.m; }), I::samples, "specular exponent", "20",
+    {"lighting.m", member([](Scene& s) -> auto& { return s.lighting.m; }), I::composite, "specular exponent", "20",
      {.min = 0, .max = 1e6}},
-    {"lighting.light_dir", member([](Scene& s) -> auto& { return s.lighting.light_dir; }), I::samples,
+    {"lighting.light_dir", member([](Scene& s) -> auto& { return s.lighting.light_dir; }), I::composite,
      "camera space: x right, y up, z toward the viewer", "[1, 0, 0]"},
-    {"lighting.two_sided", member([](Scene& s) -> auto& { return s.lighting.two_sided; }), I::samples,
+    {"lighting.two_sided", member([](Scene& s) -> auto& { return s.lighting.two_sided; }), I::composite,
      "light back faces as front faces", "false"},
-    {"lighting.depth_cue.enabled", member([](Scene& s) -> auto& { return s.lighting.depth_cue; }), I::samples,
+    {"lighting.depth_cue.enabled", member([](Scene& s) -> auto& { return s.lighting.depth_cue; }), I::composite,
      "dim with depth (the paper's eq. 3)", "false"},
-    {"lighting.depth_cue.k", member([](Scene& s) -> auto& { return s.lighting.k; }), I::samples,
+    {"lighting.depth_cue.k", member([](Scene& s) -> auto& { return s.lighting.k; }), I::composite,
      "depth cue constant", "2",
      {.min = kMinDepthCueK, .max = 1e6,
       .phrase = "must be between 0.01 and 1e6 (it divides the shading; a smaller k leaves the cached shade too coarse)",
