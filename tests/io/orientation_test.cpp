@@ -66,6 +66,18 @@ glm::ivec2 brightest_pixel(const Image& a) {
     return {int(best % std::size_t(a.width)), int(best / std::size_t(a.width))};
 }
 
+// The scene rendered with float shading from the gradient, uncached: the normal's 16-bit code
+// is taken in grid space, so storages that turn the grid round the object quantise the same
+// normal to different codes (up to 1e-3 apart in the image, core/README.md, Shading); float
+// shading leaves only the rays' float rounding to compare.
+Image render_float_shaded(const Scene& scene, const VolumePtr& volume) {
+    RenderCaches caches;
+    CancelToken never;
+    RenderPolicy policy;
+    policy.table_shading = false;
+    return render(scene, volume, caches, never, {}, policy).image;
+}
+
 // The same voxels with the identity physical space: what a reader that ignored orientation gives.
 VolumePtr without_orientation(const Volume& v) {
     return std::make_shared<const Volume>(v.nx(), v.ny(), v.nz(), v.spacing(), v.voxels(), v.source_type(), v.name());
@@ -86,7 +98,7 @@ void expect_same_renders(const std::function<std::string(const test::TempDir&, c
                          bool right_handed_only) {
     test::TempDir dir;
     for (const Projection projection : {Projection::orthographic, Projection::perspective}) {
-        std::optional<Image> reference;
+        std::optional<Image> reference, table_reference;
         std::optional<glm::dvec3> reference_pick;
         glm::ivec2 pick_at{0};
         for (std::size_t n = 0; n < test::storages().size(); ++n) {
@@ -98,7 +110,8 @@ void expect_same_renders(const std::function<std::string(const test::TempDir&, c
             for (int a = 0; a < 3; ++a) EXPECT_NEAR(volume->spacing()[a], grid.spacing[a], 1e-5) << storage.name;
             expect_space_near(volume->physical_space(), grid.space, storage.name);
             const Scene scene = world_scene(projection);
-            const Image image = render_once(scene, volume).image;
+            const Image image = render_float_shaded(scene, volume);
+            const Image table_image = render_once(scene, volume).image;
             if (!reference) pick_at = brightest_pixel(image);
             Scene unmatted = scene;  // the matte's mn would keep the opacity below the threshold
             unmatted.matte.enabled = false;
@@ -106,6 +119,7 @@ void expect_same_renders(const std::function<std::string(const test::TempDir&, c
             if (!reference) {
                 ASSERT_GT(max_value(image), 0.2) << "the object must be visible";
                 reference = image;
+                table_reference = table_image;
                 reference_pick = pick;
                 ASSERT_TRUE(pick.has_value());
                 continue;
@@ -114,6 +128,8 @@ void expect_same_renders(const std::function<std::string(const test::TempDir&, c
             std::cout << "[ measured ] " << storage.name << (projection == Projection::perspective ? " perspective" : " orthographic")
                       << ": max |difference| to identity " << d << "\n";
             EXPECT_LE(d, 1e-5) << storage.name;  // float rounding only: the rays are the same rays
+            // Through the shade table: within the normal codes' bound of one another.
+            EXPECT_LE(max_difference(table_image, *table_reference), 1.0 / 255) << storage.name << " table shading";
             ASSERT_TRUE(pick.has_value()) << storage.name;
             EXPECT_LT(glm::length(*pick - *reference_pick), 1e-3) << storage.name << ": picking returns world points";
             if (std::string(storage.name) == "flipped") {
