@@ -113,7 +113,7 @@ bool cut_controls(Scene& s, const Volume& v, PaneRects& rects) {
 
 bool render_controls(Scene& s, ViewToggles& view) {
     RenderSettings& r = s.render;
-    bool changed = checkbox("Cache samples", r.cache, "Keep every ray's samples so map and seed edits re-composite "
+    bool changed = checkbox("Cache samples", r.cache, "Keep every ray's samples so map, seed and lighting edits re-composite "
                             "without re-sampling.");
     ImGui::SameLine();
     changed |= checkbox("Use overlays", r.overlay, "After a seed edit, re-composite only the pixels near the old and new seed.");
