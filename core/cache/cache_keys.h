@@ -46,8 +46,9 @@ struct CompositeKey {
 };
 
 // What the interior composite tables (core/march/composite_tables.h) are built for: the
-// composite, and the segment length and value range they tabulate. Here because the sample
-// cache records under which tables its chunk composites were made.
+// composite, and the segment length and value range they tabulate (the tables themselves
+// ignore the composite's lighting). Here because the sample cache records under which tables,
+// and lighting, its chunk composites were made.
 struct CompositeTablesKey {
     CompositeKey composite;
     double step = 0.0;        // world units

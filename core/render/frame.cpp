@@ -38,7 +38,11 @@ void Frame::prepare_cached_walks() {
 
 void Frame::prepare_tables(const CompositeKey& composite) {
     CompositeTables& t = caches.tables;
-    const CompositeTablesKey key = composite_tables_key(*setup, composite);
+    CompositeTablesKey key = composite_tables_key(*setup, composite);
+    // The chunk composites and ray prefixes were shaded with the lighting; the tables classify
+    // and correct opacity only, so a lighting edit keeps them.
+    chunk_composites_key = key;
+    key.composite.lighting = {};
     if (t.key != key) {
         build_composite_tables(*setup, t);
         t.key = key;
@@ -49,7 +53,7 @@ void Frame::prepare_tables(const CompositeKey& composite) {
 
 void Frame::bind_chunk_composites() {
     SampleCache& cache = caches.samples;
-    if (cache.composites_key() != tables->key) cache.invalidate_chunk_composites(*tables->key);
+    if (cache.composites_key() != chunk_composites_key) cache.invalidate_chunk_composites(chunk_composites_key);
 }
 
 }  // namespace vs

@@ -61,6 +61,9 @@ struct Frame {
     const glm::vec3 background;
     Counters counters;
     const CompositeTables* tables = nullptr;  // set by prepare_tables
+    // What this frame's chunk composites are made under: the tables' key with the lighting
+    // (set by prepare_tables).
+    CompositeTablesKey chunk_composites_key;
     std::unique_ptr<SkipGrid> skip;           // set by prepare_skip_grid
     const BlockRanges* ranges = nullptr;      // set by prepare_cached_walks
     // Set by the overlay pass: its walks store the chunk composites that later overlays reuse.
@@ -79,7 +82,7 @@ struct Frame {
     void prepare_cached_walks();
     // Points `tables` at tables for the current maps, building them only when they changed.
     void prepare_tables(const CompositeKey& composite);
-    // Chunk composites built under other tables (or by another fill) are forgotten.
+    // Chunk composites built under other tables or lighting (or by another fill) are forgotten.
     void bind_chunk_composites();
 
     // shade(x, y) over `mask` of `image`, coarse to fine when the scene is progressive; see
