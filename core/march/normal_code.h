@@ -26,15 +26,17 @@ constexpr int kCodes = kSide * kSide;
 // The octahedral map divides by |N|_1, so the gradient needs no normalising first.
 inline void encode(const float* __restrict gx, const float* __restrict gy, const float* __restrict gz,
                    float min_gradient, int n, std::uint16_t* __restrict code) {
-    const float g2min = min_gradient * min_gradient;
     constexpr float half = 0.5f * float(kSide - 1);
     for (int j = 0; j < n; ++j) {
         const float x = -gx[j], y = -gy[j], z = -gz[j];
         const float ax = x < 0.0f ? -x : x, ay = y < 0.0f ? -y : y, az = z < 0.0f ? -z : z;
         const float l1 = ax + ay + az;
-        const bool has_normal = x * x + y * y + z * z > g2min && l1 > 0.0f;
-        const float inv = 1.0f / (has_normal ? l1 : 1.0f);
+        const float inv = 1.0f / (l1 > 0.0f ? l1 : 1.0f);
         float u = x * inv, v = y * inv;
+        // |gradient| > min_gradient, tested on the gradient over its L1 norm (components in
+        // [-1, 1]), so that no square overflows, whatever the data's range.
+        const float w = z * inv, r = min_gradient * inv;
+        const bool has_normal = l1 > 0.0f && u * u + v * v + w * w > r * r;
         // The lower half unfolds: (u, v) -> (1 - |v|, 1 - |u|) with u's and v's signs.
         const float au = u < 0.0f ? -u : u, av = v < 0.0f ? -v : v;
         const float fu = u < 0.0f ? av - 1.0f : 1.0f - av;

@@ -60,6 +60,14 @@ TEST(NormalCode, NoGradientIsTheReservedCodeAndNothingElseIs) {
     EXPECT_EQ(code[0], normal_code::kNone);
     EXPECT_EQ(code[1], normal_code::kNone);
     EXPECT_NE(code[2], normal_code::kNone);
+    // Gradients whose squares overflow a float (data ranges near 1e30) still have normals.
+    const float bx = 3e25f, by = -2e25f, bz = 1e25f;
+    std::uint16_t big;
+    normal_code::encode(&bx, &by, &bz, 1e20f, 1, &big);
+    ASSERT_NE(big, normal_code::kNone);
+    float nx, ny, nz;
+    normal_code::decode(&big, 1, &nx, &ny, &nz);
+    EXPECT_NEAR(nx * 3 - ny * 2 + nz, -std::sqrt(14.0f), 0.01f) << "N = -gradient / |gradient|";
     // The reserved corner (u = v = 1) is the lower pole; a normal there gets the opposite corner.
     const float px = 0.0f, py = 0.0f, pz = 1.0f;  // N = (0, 0, -1)
     std::uint16_t pole;
