@@ -34,9 +34,10 @@ inline void encode(const float* __restrict gx, const float* __restrict gy, const
         const float inv = 1.0f / (l1 > 0.0f ? l1 : 1.0f);
         float u = x * inv, v = y * inv;
         // |gradient| > min_gradient, tested on the gradient over its L1 norm (components in
-        // [-1, 1]), so that no square overflows, whatever the data's range.
+        // [-1, 1]), so that no square overflows, whatever the data's range. A zero gradient
+        // fails it (0 > r^2 never holds).
         const float w = z * inv, r = min_gradient * inv;
-        const bool has_normal = l1 > 0.0f && u * u + v * v + w * w > r * r;
+        const bool has_normal = u * u + v * v + w * w > r * r;
         // The lower half unfolds: (u, v) -> (1 - |v|, 1 - |u|) with u's and v's signs.
         const float au = u < 0.0f ? -u : u, av = v < 0.0f ? -v : v;
         const float fu = u < 0.0f ? av - 1.0f : 1.0f - av;
