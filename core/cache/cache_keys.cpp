@@ -6,8 +6,7 @@
 namespace vs {
 
 SampleKey sample_key(const Scene& s, const Volume& volume) {
-    SampleKey key{volume.id(), s.image.width, s.image.height, s.camera, s.sampling,
-                  s.lighting, s.render.reference};
+    SampleKey key{volume.id(), s.image.width, s.image.height, s.camera, s.sampling, s.render.reference};
     key.sampling.preintegrated = false;
     key.sampling.complete_when_idle = false;  // when the cache fills, not what it holds
     return key;
@@ -20,6 +19,7 @@ CompositeKey composite_key(const Scene& s, const Volume& volume) {
                      s.matte, s.cut, s.image.background, s.render.ert};
     key.matte.seeds.clear();
     key.preintegrated = s.sampling.preintegrated && !s.render.reference;
+    key.lighting = s.lighting;
     return key;
 }
 
