@@ -20,7 +20,10 @@ namespace vs {
 // loop of subtractions and maxima the compiler vectorises (the build's two passes cost about
 // 1.15x one, against 1.9x with the gradients). Sobel, and the voxels that need the operator's border handling, go
 // through the gradients themselves.
-CellQuantisation measure_cells(const Volume& v, const GradientOperator& op) {
+namespace {
+
+// The largest gradient component and whether every value is an integer, over the whole volume.
+CellMeasure measure_volume(const Volume& v, const GradientOperator& op) {
     const glm::ivec3 n = v.dims();
     const int nx = n.x, nz = n.z;
     const glm::dvec3 inv2h = 0.5 / v.spacing();
@@ -92,7 +95,52 @@ CellQuantisation measure_cells(const Volume& v, const GradientOperator& op) {
     const float min = v.range().min;
     const bool integral = min == std::floor(min) &&
                           std::all_of(slice_integral.begin(), slice_integral.end(), [](std::uint8_t b) { return b != 0; });
-    return CellQuantisation(v.range(), integral, max_gradient);
+    return {max_gradient, integral};
+}
+
+}  // namespace
+
+CellMeasure measure_gradients(const Volume& v, GradientMethod method) {
+    const GradientOperator op(v, method);
+    if (!v.part()) return measure_volume(v, op);
+    // A part: over the voxels it owns, whose gradients are the whole grid's (the ghost layer
+    // holds their neighbours; at the whole grid's border the part's border is the whole's).
+    const VolumePart& p = *v.part();
+    glm::ivec3 lo, hi;
+    for (int a = 0; a < 3; ++a) {
+        lo[a] = p.owned.lo[a] - p.held.lo[a];
+        hi[a] = (p.on_border(a, true) ? p.whole_dims[a] : p.owned.hi[a]) - p.held.lo[a];
+    }
+    std::vector<float> slice_max(std::size_t(std::max(hi.z - lo.z, 0)), 0.0f);
+    std::vector<std::uint8_t> slice_integral(slice_max.size(), 1);
+    parallel_for(lo.z, hi.z, [&](int k) {
+        float m = 0.0f;
+        bool integral = true;
+        for (int j = lo.y; j < hi.y; ++j)
+            for (int i = lo.x; i < hi.x; ++i) {
+                const glm::dvec4 c = op.cell(i, j, k);
+                m = std::max(m, float(std::max({std::abs(c.y), std::abs(c.z), std::abs(c.w)})));
+                integral &= c.x == std::floor(c.x);
+            }
+        slice_max[std::size_t(k - lo.z)] = m;
+        slice_integral[std::size_t(k - lo.z)] = integral;
+    });
+    CellMeasure out;
+    out.max_gradient = slice_max.empty() ? 0.0f : *std::max_element(slice_max.begin(), slice_max.end());
+    out.integral = std::all_of(slice_integral.begin(), slice_integral.end(), [](std::uint8_t b) { return b != 0; });
+    return out;
+}
+
+CellQuantisation measure_cells(const Volume& v, const GradientOperator& op) {
+    if (v.part()) {
+        // A part quantises as the whole grid does, by the measure every part agreed on.
+        const WholeCells& w = v.part()->cells;
+        const float max = op.sobel() ? w.max_sobel : w.max_central;
+        const float min = v.range().min;
+        if (max >= 0.0f) return CellQuantisation(v.range(), w.integral && min == std::floor(min), max);
+    }
+    const CellMeasure m = measure_volume(v, op);
+    return CellQuantisation(v.range(), m.integral, m.max_gradient);
 }
 
 }  // namespace vs

@@ -82,7 +82,17 @@ void slice_gradients(const Volume& v, const GradientOperator& op, int k, const R
     });
 }
 
-// The first pass over the volume: what the cells' integers stand for (gradient_measure.cpp).
+// The first pass over the volume: what the cells' integers stand for (gradient_measure.cpp). A
+// part (Volume::part) with its whole grid's measure takes that (WholeCells).
 CellQuantisation measure_cells(const Volume& v, const GradientOperator& op);
+
+// What measure_cells measures: the largest gradient component under `method` and whether every
+// value is an integer; for a part, over the voxels it owns only, so that combining every part's
+// (largest of the maxima, all integral) gives the whole grid's (WholeCells).
+struct CellMeasure {
+    float max_gradient = 0.0f;
+    bool integral = true;
+};
+CellMeasure measure_gradients(const Volume& v, GradientMethod method);
 
 }  // namespace vs

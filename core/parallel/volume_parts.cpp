@@ -1,9 +1,11 @@
 // A part of a volume already in memory.
 #include "volume_parts.h"
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
 
+#include "core/march/gradient_slices.h"
 #include "core/volume/volume_box.h"
 
 namespace vs {
@@ -20,6 +22,16 @@ VolumePart describe_part(glm::ivec3 whole_dims, const GridBox& owned, const Grid
     return p;
 }
 
+WholeCells whole_cells(const Volume& whole) {
+    const CellMeasure central = measure_gradients(whole, GradientMethod::central);
+    const CellMeasure sobel = measure_gradients(whole, GradientMethod::sobel);
+    return {central.max_gradient, sobel.max_gradient, central.integral && sobel.integral};
+}
+
+WholeCells combine_cells(const WholeCells& a, const WholeCells& b) {
+    return {std::max(a.max_central, b.max_central), std::max(a.max_sobel, b.max_sobel), a.integral && b.integral};
+}
+
 VolumePtr extract_part(const Volume& whole, const GridSplit& split, int part, int ghost) {
     if (part < 0 || std::size_t(part) >= split.owned.size())
         throw std::invalid_argument("extract_part: no part " + std::to_string(part));
@@ -27,7 +39,9 @@ VolumePtr extract_part(const Volume& whole, const GridSplit& split, int part, in
     const GridBox& owned = split.owned[std::size_t(part)];
     const GridBox held = held_box(owned, whole.dims(), ghost);
     std::shared_ptr<Volume> volume = copy_box(whole, held);
-    volume->set_part(describe_part(whole.dims(), owned, held, whole.physical_space(), whole.range()));
+    VolumePart description = describe_part(whole.dims(), owned, held, whole.physical_space(), whole.range());
+    description.cells = whole_cells(whole);
+    volume->set_part(description);
     return volume;
 }
 

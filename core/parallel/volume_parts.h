@@ -11,6 +11,12 @@ namespace vs {
 // their box from a file build the same thing without the whole volume (LoadOptions::box_of).
 VolumePtr extract_part(const Volume& whole, const GridSplit& split, int part, int ghost);
 
+// The measure the compact cells of `whole` are quantised by (both operators), which parts cut
+// from it carry; a rank that holds only its part measures its owned voxels
+// (measure_gradients) and the ranks combine theirs with combine_cells.
+WholeCells whole_cells(const Volume& whole);
+WholeCells combine_cells(const WholeCells& a, const WholeCells& b);
+
 // The VolumePart of `owned` in a whole grid of `whole_dims` with `held` voxels, the whole
 // grid's physical space and value range.
 VolumePart describe_part(glm::ivec3 whole_dims, const GridBox& owned, const GridBox& held,

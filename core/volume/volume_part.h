@@ -31,6 +31,16 @@ struct GridBox {
 // `owned`: trilinear sampling and the gradients at the cell corners need one voxel past a face
 // and one more, and the sample before the first owned one (whose value and shade the first
 // owned segment reads) lies up to one step outside it.
+// The whole grid's measure that the compact gradient cells are quantised by (the largest
+// gradient component under each operator, and whether every value is an integer): measured on
+// a part alone it would differ from the whole's (a part sees fewer voxels, and the one-sided
+// differences at its held box's faces), and so would its samples. Negative: not measured (the
+// part then measures its own held voxels, which is exact only for on-the-fly gradients).
+struct WholeCells {
+    float max_central = -1.0f, max_sobel = -1.0f;
+    bool integral = false;
+};
+
 struct VolumePart {
     glm::ivec3 whole_dims{0};
     GridBox owned;  // continuous coordinates, see above
@@ -40,6 +50,7 @@ struct VolumePart {
     // so classification and quantisation agree across parts).
     PhysicalSpace whole_space;
     float whole_min = 0.0f, whole_max = 0.0f;
+    WholeCells cells;
 
     // Whether face `axis` low (`high` false) or high of the owned box lies on the whole grid's border.
     bool on_border(int axis, bool high) const {

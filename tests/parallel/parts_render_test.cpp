@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "core/march/gradient_slices.h"
 #include "core/march/render_setup.h"
 #include "core/parallel/part_order.h"
 #include "core/parallel/partial_images.h"
@@ -208,6 +209,30 @@ TEST(GridSplit, PartsTileTheGridAndAreOrderedFrontToBack) {
         }
     EXPECT_THROW(split_grid({3, 3, 3}, 64), std::invalid_argument);
     EXPECT_THROW(split_grid({30, 30, 30}, 0), std::invalid_argument);
+}
+
+// What each rank measures of its owned voxels, combined, is the whole grid's measure: the
+// compact cells of every part quantise as the whole's do.
+TEST(VolumePart, OwnedVoxelMeasuresCombineToTheWholeGridsCellMeasure) {
+    for (const VolumePtr& whole : {head(), VolumePtr(make_marschner_lobb_phantom({33, 30, 27}))}) {
+        const WholeCells expected = whole_cells(*whole);
+        for (int parts : {2, 3, 5}) {
+            const GridSplit split = split_grid(whole->dims(), parts);
+            WholeCells combined{0.0f, 0.0f, true};
+            for (int p = 0; p < parts; ++p) {
+                auto part = std::const_pointer_cast<Volume>(extract_part(*whole, split, p, 3));
+                VolumePart unmeasured = *part->part();
+                unmeasured.cells = {};
+                part->set_part(unmeasured);
+                const CellMeasure c = measure_gradients(*part, GradientMethod::central);
+                const CellMeasure s = measure_gradients(*part, GradientMethod::sobel);
+                combined = combine_cells(combined, {c.max_gradient, s.max_gradient, c.integral && s.integral});
+            }
+            EXPECT_EQ(combined.max_central, expected.max_central) << parts << " parts";
+            EXPECT_EQ(combined.max_sobel, expected.max_sobel) << parts << " parts";
+            EXPECT_EQ(combined.integral, expected.integral) << parts << " parts";
+        }
+    }
 }
 
 TEST(VolumePart, ADescriptionThatDoesNotFitTheVolumeIsRefused) {
