@@ -1,7 +1,7 @@
 // Plain and zlib/gzip file reading for every reader that does its own data I/O.
 #include "core/io/file_bytes.h"
 
-#include <zlib.h>
+#include "core/io/file_inflater.h"
 
 #include <algorithm>
 #include <fstream>
@@ -20,46 +20,6 @@ std::ifstream open_at(const LoadContext& ctx, const std::string& file, std::uint
     if (!in) ctx.fail_in(file, "cannot seek to byte " + std::to_string(offset));
     return in;
 }
-
-// A zlib inflate stream reading `in` through a buffer, for the readers of zlib and gzip data;
-// ends the stream when it goes out of scope. 15 window bits + 32: both zlib and gzip headers
-// (MetaImage writes zlib, .gz files gzip).
-class FileInflater {
-public:
-    FileInflater(const LoadContext& ctx, const std::string& file, std::ifstream& in)
-        : ctx_(ctx), file_(file), in_(in), input_(1 << 16) {
-        if (inflateInit2(&zs, 15 + 32) != Z_OK) ctx.fail_in(file, "cannot initialise zlib");
-    }
-    ~FileInflater() { inflateEnd(&zs); }
-    FileInflater(const FileInflater&) = delete;
-    FileInflater& operator=(const FileInflater&) = delete;
-
-    // Reads more input when the last is used up; the bytes read, 0 at the end of the file.
-    std::size_t refill() {
-        if (zs.avail_in != 0) return zs.avail_in;
-        in_.read(reinterpret_cast<char*>(input_.data()), std::streamsize(input_.size()));
-        zs.next_in = input_.data();
-        zs.avail_in = uInt(in_.gcount());
-        return zs.avail_in;
-    }
-    // Inflates into [out, out + n); fails naming the file when the data is corrupt.
-    int inflate_into(unsigned char* out, std::size_t n) {
-        zs.next_out = out;
-        zs.avail_out = uInt(n);
-        const int status = inflate(&zs, Z_NO_FLUSH);
-        if (status == Z_NEED_DICT || status == Z_DATA_ERROR || status == Z_MEM_ERROR || status == Z_STREAM_ERROR)
-            ctx_.fail_in(file_, std::string("corrupt compressed data (zlib: ") + (zs.msg ? zs.msg : zError(status)) +
-                                    ")");
-        return status;
-    }
-    z_stream zs{};
-
-private:
-    const LoadContext& ctx_;
-    const std::string& file_;
-    std::ifstream& in_;
-    std::vector<unsigned char> input_;
-};
 
 }  // namespace
 
@@ -102,9 +62,7 @@ std::uintmax_t max_inflated_bytes(std::uintmax_t compressed) {
     return compressed * kMaxDeflateRatio + 1024;  // + room for tiny streams' fixed overhead
 }
 
-std::vector<unsigned char> inflate_file(const LoadContext& ctx, const std::string& file,
-                                        std::uintmax_t offset, std::size_t expected,
-                                        double from, double to) {
+void check_inflatable(const LoadContext& ctx, const std::string& file, std::uintmax_t offset, std::uintmax_t expected) {
     const std::uintmax_t size = regular_file_size(ctx, file);
     if (offset >= size) ctx.fail_in(file, "compressed data missing: the file ends at byte " +
                                               std::to_string(size));
@@ -114,6 +72,12 @@ std::vector<unsigned char> inflate_file(const LoadContext& ctx, const std::strin
           << expected << " bytes the header promises";
         ctx.fail_in(file, m.str());
     }
+}
+
+std::vector<unsigned char> inflate_file(const LoadContext& ctx, const std::string& file,
+                                        std::uintmax_t offset, std::size_t expected,
+                                        double from, double to) {
+    check_inflatable(ctx, file, offset, expected);
     std::ifstream in = open_at(ctx, file, offset);
     FileInflater inflater(ctx, file, in);
     std::vector<unsigned char> out;

@@ -23,6 +23,10 @@ std::vector<unsigned char> read_file_bytes(const LoadContext& ctx, const std::st
 void read_file_into(const LoadContext& ctx, const std::string& file, std::uintmax_t offset, void* destination,
                     std::size_t length, double from = 0.0, double to = 1.0);
 
+// Fails naming the file when the compressed data from `offset` cannot inflate to `expected`
+// bytes (max_inflated_bytes), or is missing: checked before allocating for them.
+void check_inflatable(const LoadContext& ctx, const std::string& file, std::uintmax_t offset, std::uintmax_t expected);
+
 // Inflates the zlib or gzip stream (detected from its header) that starts at `offset` into
 // exactly `expected` bytes. The output grows only as data actually decompresses, so a header
 // claiming a huge volume over a tiny stream never causes a huge allocation. Fails naming the

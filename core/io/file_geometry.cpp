@@ -1,6 +1,8 @@
 // Spacing and orthonormal directions from a header's axis vectors, with sheared grids refused.
 #include "core/io/file_geometry.h"
 
+#include "core/volume/volume_box.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -137,9 +139,12 @@ VolumePtr make_volume(const LoadContext& ctx, int nx, int ny, int nz, const File
     std::vector<std::string> notes = ctx.notes();
     try {
         const FileGeometry geometry = overridden_geometry(file_geometry, ctx.options(), ctx.path(), notes);
-        auto volume = std::make_shared<Volume>(nx, ny, nz, geometry.spacing, std::move(voxels), source_type,
+        // A box read (LoadContext::read_box) holds the box, placed where copy_box would put it.
+        const GridBox box = ctx.box().value_or(GridBox{{0, 0, 0}, {nx, ny, nz}});
+        const glm::ivec3 n = box.size();
+        auto volume = std::make_shared<Volume>(n.x, n.y, n.z, geometry.spacing, std::move(voxels), source_type,
                                                display_name(ctx.path()));
-        volume->set_physical_space(geometry.space);
+        volume->set_physical_space(box_space(geometry.space, geometry.spacing, box.lo));
         volume->set_modality(std::move(modality));
         volume->set_value_calibration(std::move(calibration));
         for (std::string& note : notes) volume->add_note(std::move(note));

@@ -43,7 +43,9 @@ FileGeometry overridden_geometry(const FileGeometry& file, const LoadOptions& op
                                  std::vector<std::string>& notes);
 
 // Makes a volume and hands it its physical space (after overrides), modality and what the file
-// states its values measure before it is shared.
+// states its values measure before it is shared. `nx`, `ny`, `nz` are the file's grid; after a
+// LoadContext::read_box the voxels are the box's and the volume is the box, placed as copy_box
+// places a box of the whole.
 VolumePtr make_volume(const LoadContext& ctx, int nx, int ny, int nz, const FileGeometry& geometry,
                       VoxelStorage voxels, ScalarType source_type, std::string modality = {},
                       ValueCalibration calibration = {});

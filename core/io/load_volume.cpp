@@ -80,8 +80,9 @@ VolumePtr load_volume_unguarded(const io::LoadContext& ctx, const std::string& p
                      "explicit raw layout)");
         volume = reader(ctx);
     }
-    if (options.box_of) {
-        // The generic box read: the whole grid, then the box copied out.
+    if (options.box_of && !ctx.box()) {
+        // The reader could not read a box of this layout (core/io/README.md, "Loading a box"):
+        // it read the whole grid, and the box is copied out.
         const GridBox box = options.box_of(volume->dims());
         try {
             volume = copy_box(*volume, box);

@@ -3,6 +3,7 @@
 
 #include "core/util/memory_budget.h"
 #include "core/util/path_status.h"
+#include "core/volume/volume_box.h"
 
 #include <algorithm>
 #include <bit>
@@ -40,8 +41,21 @@ void LoadContext::progress(double fraction) const {
     if (options_.progress) options_.progress(fraction);
 }
 
-std::size_t checked_voxel_count(const LoadContext& ctx, std::int64_t nx, std::int64_t ny,
-                                std::int64_t nz, ScalarType source) {
+std::optional<GridBox> LoadContext::read_box(glm::ivec3 dims, ScalarType source) const {
+    if (!options_.box_of) return std::nullopt;
+    const GridBox box = options_.box_of(dims);
+    if (const auto problem = box_problem(box, dims)) fail(*problem);
+    const glm::ivec3 n = box.size();
+    checked_voxel_count(*this, n.x, n.y, n.z, source);
+    box_ = box;
+    return box;
+}
+
+namespace {
+
+// The dimension checks of checked_voxel_count up to `limit` voxels, and the memory check when asked.
+std::size_t checked_count(const LoadContext& ctx, std::int64_t nx, std::int64_t ny, std::int64_t nz,
+                          ScalarType source, std::int64_t limit, bool check_memory) {
     std::ostringstream dims;
     dims << nx << "x" << ny << "x" << nz;
     if (nx <= 0 || ny <= 0 || nz <= 0)
@@ -54,14 +68,27 @@ std::size_t checked_voxel_count(const LoadContext& ctx, std::int64_t nx, std::in
         m << "dimensions " << dims.str() << " exceed the limit of " << kMaxAxis << " voxels along an axis";
         ctx.fail(m.str());
     }
-    const std::int64_t limit = Volume::kMaxVoxels;
     if (nx * ny > limit || nz > limit / (nx * ny)) {
         std::ostringstream m;
         m << "dimensions " << dims.str() << " exceed the limit of " << limit << " voxels";
         ctx.fail(m.str());
     }
-    if (auto shortfall = volume_memory_shortfall(nx, ny, nz, source)) ctx.fail(*shortfall);
+    if (check_memory)
+        if (auto shortfall = volume_memory_shortfall(nx, ny, nz, source)) ctx.fail(*shortfall);
     return std::size_t(nx * ny * nz);
+}
+
+}  // namespace
+
+std::size_t checked_voxel_count(const LoadContext& ctx, std::int64_t nx, std::int64_t ny,
+                                std::int64_t nz, ScalarType source) {
+    return checked_count(ctx, nx, ny, nz, source, Volume::kMaxVoxels, true);
+}
+
+std::size_t checked_grid_count(const LoadContext& ctx, std::int64_t nx, std::int64_t ny, std::int64_t nz,
+                               ScalarType source) {
+    if (!ctx.options().box_of) return checked_voxel_count(ctx, nx, ny, nz, source);
+    return checked_count(ctx, nx, ny, nz, source, kMaxBoxedGridVoxels, false);
 }
 
 std::uint64_t resident_bytes_per_voxel(StorageType storage, std::uint64_t voxels,

@@ -42,12 +42,22 @@ public:
     int frames() const { return frames_; }
     void set_frames(int frames) const { frames_ = frames; }
 
+    // For a reader that reads only a box (LoadOptions::box_of), once the grid's `dims` are known:
+    // the box to read, or nothing when the options ask for none. Fails naming the file and the
+    // box when it is empty or outside the grid, and checks the box (the grid was not: see
+    // checked_grid_count) against the memory at the storage width of `source`. The box is then
+    // the reader's: make_volume builds the box, and load_volume copies nothing out.
+    std::optional<GridBox> read_box(glm::ivec3 dims, ScalarType source) const;
+    // The box read_box handed out, if it did.
+    const std::optional<GridBox>& box() const { return box_; }
+
 private:
     std::string path_;
     const LoadOptions& options_;
     mutable std::vector<std::string> notes_;
     mutable int frames_ = 1;
     mutable double last_fraction_ = 0.0;
+    mutable std::optional<GridBox> box_;
 };
 
 // nx*ny*nz as a voxel count, refusing (with a clear error) non-positive or overflowing
@@ -56,6 +66,17 @@ private:
 // is allocated. Callers that do not know the type yet get the widest storage, f32.
 std::size_t checked_voxel_count(const LoadContext& ctx, std::int64_t nx, std::int64_t ny,
                                 std::int64_t nz, ScalarType source = ScalarType::f32);
+// checked_voxel_count for readers that read only a box when LoadOptions::box_of asks for one:
+// with box_of the grid is never held, so it is checked only for sane dimensions (up to
+// kMaxBoxedGridVoxels) and not against the memory, which LoadContext::read_box checks for the
+// box; without box_of it is checked_voxel_count. A reader that then reads the whole after all
+// (a layout it cannot read a box of) calls checked_voxel_count first.
+std::size_t checked_grid_count(const LoadContext& ctx, std::int64_t nx, std::int64_t ny, std::int64_t nz,
+                               ScalarType source = ScalarType::f32);
+// The largest grid a box may be read from: 2^40 voxels (4 TiB of float32), far beyond what one
+// machine holds, so that each rank of a data-parallel render can read its part of it.
+inline constexpr std::int64_t kMaxBoxedGridVoxels = std::int64_t(1) << 40;
+
 // The compact cells of four 16-bit integers (value, gradient) the kernels sample where they are
 // kept (core/march/gradient_volume.h; the skip grid's block ranges add 1/64 byte, within the
 // rounding of the memory check).

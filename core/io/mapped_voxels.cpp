@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "core/io/box_bytes.h"
 #include "core/io/file_bytes.h"
 
 namespace vs::io {
@@ -16,7 +17,51 @@ bool holds_non_finite(const float* values, std::size_t count) {
     return found;
 }
 
+// `count` samples of `type` that `fill` writes as the file stores them into the memory it is
+// given, swapped (`swap`) or converted into owned storage: in place at the storage width, or
+// through a buffer for f64, which is wider than its storage. `from`..`to` is the progress of the
+// fill and the conversion together.
+template <class Fill>
+VoxelStorage stored_voxels(const LoadContext& ctx, std::size_t count, ScalarType type, bool swap, double from,
+                           double to, Fill&& fill) {
+    const double middle = from + (to - from) * 0.6;
+    if (type == ScalarType::f64) {
+        std::vector<unsigned char> data(byte_count(count, type));
+        fill(data.data(), from, middle);
+        return owned_voxels(ctx, data.data(), count, type, swap, middle, to);
+    }
+    // Read straight into the storage and swapped or converted there: never held twice.
+    VoxelStorage storage = VoxelStorage::allocate(storage_type_for(type), count);
+    fill(storage.mutable_data(), from, middle);
+    convert_in_place(ctx, storage, type, swap, middle, to);
+    return storage;
+}
+
+std::size_t box_count(const GridBox& box) {
+    const glm::ivec3 n = box.size();
+    return std::size_t(n.x) * std::size_t(n.y) * std::size_t(n.z);
+}
+
 }  // namespace
+
+VoxelStorage file_box_voxels(const LoadContext& ctx, const std::string& file, std::uintmax_t offset, glm::ivec3 dims,
+                             const GridBox& box, ScalarType type, bool big_endian, double from, double to) {
+    const StoredBox stored{dims, scalar_type_size(type), box};
+    check_file_holds(ctx, file, offset, std::size_t(stored.end()));  // before allocating anything
+    return stored_voxels(ctx, box_count(box), type, big_endian != host_is_big_endian(), from, to,
+                         [&](void* bytes, double a, double b) { read_box_into(ctx, file, offset, stored, bytes, a, b); });
+}
+
+VoxelStorage inflated_box_voxels(const LoadContext& ctx, const std::string& file, std::uintmax_t offset,
+                                 std::uintmax_t skip, glm::ivec3 dims, const GridBox& box, ScalarType type,
+                                 bool big_endian, double from, double to) {
+    const StoredBox stored{dims, scalar_type_size(type), box};
+    check_inflatable(ctx, file, offset, skip + stored.end());  // before allocating anything
+    return stored_voxels(ctx, box_count(box), type, big_endian != host_is_big_endian(), from, to,
+                         [&](void* bytes, double a, double b) {
+                             inflate_box_into(ctx, file, offset, skip, stored, bytes, a, b);
+                         });
+}
 
 bool can_map(const LoadContext& ctx, std::uintmax_t offset, ScalarType type, bool big_endian) {
     // u32, i32 and f64 are converted to f32, which a map cannot do.
@@ -29,19 +74,9 @@ VoxelStorage file_voxels(const LoadContext& ctx, const std::string& file, std::u
                          std::size_t count, ScalarType type, bool big_endian, double from, double to) {
     const std::size_t bytes = byte_count(count, type);
     check_file_holds(ctx, file, offset, bytes);  // before allocating or mapping anything
-    const bool swap = big_endian != host_is_big_endian();
-    const double middle = from + (to - from) * 0.6;
-    if (type == ScalarType::f64) {  // wider than its storage: through a buffer
-        const auto data = read_file_bytes(ctx, file, offset, bytes, from, middle);
-        return owned_voxels(ctx, data.data(), count, type, swap, middle, to);
-    }
-    if (!can_map(ctx, offset, type, big_endian)) {
-        // Read straight into the storage and swapped or converted there: never held twice.
-        VoxelStorage storage = VoxelStorage::allocate(storage_type_for(type), count);
-        read_file_into(ctx, file, offset, storage.mutable_data(), bytes, from, middle);
-        convert_in_place(ctx, storage, type, swap, middle, to);
-        return storage;
-    }
+    if (!can_map(ctx, offset, type, big_endian))
+        return stored_voxels(ctx, count, type, big_endian != host_is_big_endian(), from, to,
+                             [&](void* data, double a, double b) { read_file_into(ctx, file, offset, data, bytes, a, b); });
     std::shared_ptr<const MappedFile> map;
     try {
         map = MappedFile::open(file, offset, bytes);

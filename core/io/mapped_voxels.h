@@ -23,6 +23,18 @@ VoxelStorage file_voxels(const LoadContext& ctx, const std::string& file, std::u
                          std::size_t count, ScalarType type, bool big_endian, double from = 0.0,
                          double to = 1.0);
 
+// The voxels of `box` of a grid of `dims` samples of `type`, stored x fastest from byte
+// `offset` of `file` (core/io/box_bytes.h), into owned storage swapped or converted as
+// file_voxels does: only the box's rows are read, and the file must hold only those.
+VoxelStorage file_box_voxels(const LoadContext& ctx, const std::string& file, std::uintmax_t offset, glm::ivec3 dims,
+                             const GridBox& box, ScalarType type, bool big_endian, double from = 0.0,
+                             double to = 1.0);
+// The same from the zlib or gzip stream at byte `offset` of `file`, the grid starting `skip`
+// bytes into the inflated data: inflated up to the box's end, the box kept.
+VoxelStorage inflated_box_voxels(const LoadContext& ctx, const std::string& file, std::uintmax_t offset,
+                                 std::uintmax_t skip, glm::ivec3 dims, const GridBox& box, ScalarType type,
+                                 bool big_endian, double from = 0.0, double to = 1.0);
+
 // Whether file_voxels maps such data rather than reading it.
 bool can_map(const LoadContext& ctx, std::uintmax_t offset, ScalarType type, bool big_endian);
 

@@ -1,5 +1,6 @@
 // MetaImage volumes (.mha with LOCAL data, .mhd + .raw/.zraw): hand-parsed header, zlib for compressed data.
 #include <filesystem>
+#include <optional>
 #include <fstream>
 #include <sstream>
 
@@ -29,7 +30,10 @@ VolumePtr read_metaimage(const LoadContext& ctx) {
     const std::uintmax_t header_file_size = regular_file_size(ctx, ctx.path());
     const MetaImageHeader header =
         parse_metaimage_header(ctx, read_header_text(ctx, header_file_size));
-    const std::size_t voxels = checked_voxel_count(ctx, header.dims[0], header.dims[1], header.dims[2], header.type);
+    const std::size_t voxels = checked_grid_count(ctx, header.dims[0], header.dims[1], header.dims[2], header.type);
+    const glm::ivec3 grid{int(header.dims[0]), int(header.dims[1]), int(header.dims[2])};
+    // Every MetaImage layout read here is one block of samples, so a box is always read alone.
+    const std::optional<GridBox> box = ctx.read_box(grid, header.type);
     const std::size_t bytes = byte_count(voxels, header.type);
 
     // The data: after the header in this file (LOCAL), or in a file beside the header.
@@ -59,6 +63,11 @@ VolumePtr read_metaimage(const LoadContext& ctx) {
                                        " bytes but the file holds " +
                                        std::to_string(data_file_size - offset) + " after the header");
         }
+        if (box)
+            return make_volume(ctx, grid.x, grid.y, grid.z, geometry,
+                               inflated_box_voxels(ctx, data_file, offset, 0, grid, *box, header.type,
+                                                   header.big_endian, 0.02, 0.95),
+                               header.type);
         const auto data = inflate_file(ctx, data_file, offset, bytes, 0.02, 0.7);
         return make_volume(ctx, int(header.dims[0]), int(header.dims[1]), int(header.dims[2]), geometry,
                            owned_voxels(ctx, data.data(), voxels, header.type,
@@ -73,9 +82,12 @@ VolumePtr read_metaimage(const LoadContext& ctx) {
           << (offset > data_file_size ? 0 : data_file_size - offset);
         ctx.fail_in(data_file, m.str());
     }
-    // Uncompressed: mapped where the layout allows (a MET_DOUBLE or foreign-endian file is read).
-    return make_volume(ctx, int(header.dims[0]), int(header.dims[1]), int(header.dims[2]), geometry,
-                       file_voxels(ctx, data_file, offset, voxels, header.type, header.big_endian, 0.02, 0.95),
+    // Uncompressed: mapped where the layout allows (a MET_DOUBLE or foreign-endian file is read);
+    // a box's rows are read.
+    return make_volume(ctx, grid.x, grid.y, grid.z, geometry,
+                       box ? file_box_voxels(ctx, data_file, offset, grid, *box, header.type, header.big_endian, 0.02,
+                                             0.95)
+                           : file_voxels(ctx, data_file, offset, voxels, header.type, header.big_endian, 0.02, 0.95),
                        header.type);
 }
 

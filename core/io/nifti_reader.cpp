@@ -8,9 +8,11 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <sstream>
 
 #include "core/util/held_stderr.h"
+#include "core/io/box_bytes.h"
 #include "core/io/file_bytes.h"
 #include "core/io/file_geometry.h"
 #include "core/io/format_readers.h"
@@ -103,6 +105,35 @@ FileGeometry nifti_geometry(const LoadContext& ctx, const nifti_image& nim, glm:
     return geometry_from_axes(ctx, axes, lps_from_ras({m->m[0][3], m->m[1][3], m->m[2][3]}), true, spacing, source);
 }
 
+// The volume of `count` samples of `type` at `data` (swapped when `swap`): integers at their
+// own width when unscaled, everything else as float32, scaled by scl_slope and scl_inter when
+// `scaled`. `nifticlib_start` is where in the data file the samples came from when nifticlib
+// read them, so that the NaN and Inf it hid are restored (restore_non_finite); a box read from
+// the file's own bytes (make_volume builds the box the context holds) keeps them as they are.
+VolumePtr converted_volume(const LoadContext& ctx, const nifti_image& nim, glm::ivec3 grid, glm::dvec3 spacing,
+                           const void* data, std::size_t count, ScalarType type, bool swap, bool scaled,
+                           const std::string& data_file, std::optional<std::uintmax_t> nifticlib_start = {}) {
+    const bool integer_storage = type == ScalarType::u8 || type == ScalarType::i8 || type == ScalarType::u16 ||
+                                 type == ScalarType::i16;
+    if (!scaled && integer_storage)  // at its own width; integers have no NaN for nifticlib to hide
+        return make_volume(ctx, grid.x, grid.y, grid.z, nifti_geometry(ctx, nim, spacing),
+                           owned_voxels(ctx, data, count, type, swap, 0.7, 0.95), type, {},
+                           nifti_calibration(nim, scaled));
+    std::vector<float> values;
+    convert_samples(ctx, data, count, type, swap, values, 0.7, 0.9);
+    if (nifticlib_start) restore_non_finite(ctx, nim, data_file, *nifticlib_start, type, values);
+    if (scaled) rescale_values(ctx, data_file, values, nim.scl_slope, nim.scl_inter, "scl_slope", "scl_inter");
+    ctx.progress(0.95);
+    // Scaled data is float by nature; unscaled u32, i32 and f64 are held as float32 too.
+    if (!scaled && (type == ScalarType::u32 || type == ScalarType::i32 || type == ScalarType::f64)) {
+        const auto inexact = std::count_if(values.begin(), values.end(),
+                                           [](float v) { return std::fabs(v) > float(1 << 24); });
+        note_float32_storage(ctx, type, std::size_t(inexact));
+    }
+    return make_volume(ctx, grid.x, grid.y, grid.z, nifti_geometry(ctx, nim, spacing),
+                       VoxelStorage::from_floats(std::move(values)), type, {}, nifti_calibration(nim, scaled));
+}
+
 }  // namespace
 
 VolumePtr read_nifti(const LoadContext& ctx) {
@@ -144,7 +175,8 @@ VolumePtr read_nifti(const LoadContext& ctx) {
     const bool finite_scale = std::isfinite(nim.scl_slope) && std::isfinite(nim.scl_inter);
     const bool scaled = finite_scale && nim.scl_slope != 0.0 && (nim.scl_slope != 1.0 || nim.scl_inter != 0.0);
     // Scaled data is held as float32 whatever the file's type: the memory check counts that.
-    const std::size_t voxels = checked_voxel_count(ctx, nx, ny, nz, scaled ? ScalarType::f32 : type);
+    const ScalarType held_as = scaled ? ScalarType::f32 : type;
+    const std::size_t voxels = checked_grid_count(ctx, nx, ny, nz, held_as);
     const std::size_t bytes = byte_count(voxels, type);
     // Every frame must be in the file (the size check), though only one is read.
     const std::uintmax_t file_bytes = std::uintmax_t(bytes) * std::uintmax_t(frames);
@@ -188,16 +220,36 @@ VolumePtr read_nifti(const LoadContext& ctx) {
     // The frame is one contiguous block when the axes before its own (dim[4] for a component
     // axis) hold one sample each, as for every 3-D file and time series.
     const bool frame_contiguous = frame_axis == 0 || frame_axis == 4 || nim.dim[4] <= 1;
+    const std::uintmax_t start = offset + std::uintmax_t(bytes) * std::uintmax_t(ctx.frame());
+    // nifti_short_order() is the host's order in nifticlib's terms.
+    const bool swap = nim.byteorder != nifti_short_order();
+    const bool big_endian = host_is_big_endian() != swap;
+    const glm::ivec3 grid{int(nx), int(ny), int(nz)};
+    // A box of a contiguous frame is read without nifticlib: its rows from the file, or its
+    // slices from the inflated stream. Other layouts are read whole (and held, so checked
+    // against the memory); load_volume copies the box out.
+    const std::optional<GridBox> box = frame_contiguous ? ctx.read_box(grid, held_as) : std::nullopt;
+    if (ctx.options().box_of && !box) checked_voxel_count(ctx, nx, ny, nz, held_as);
+    if (box && !compressed && !scaled)
+        return make_volume(ctx, grid.x, grid.y, grid.z, nifti_geometry(ctx, nim, spacing),
+                           file_box_voxels(ctx, data_file, start, grid, *box, type, big_endian, 0.05, 0.95), type,
+                           {}, nifti_calibration(nim, scaled));
+    if (box) {
+        const StoredBox stored{grid, scalar_type_size(type), *box};
+        // The stream is the whole file (header included), so the frame starts `start` bytes in.
+        const auto data = compressed ? inflate_box_bytes(ctx, data_file, 0, start, stored, 0.05, 0.7)
+                                     : read_box_bytes(ctx, data_file, start, stored, 0.05, 0.7);
+        const glm::ivec3 n = box->size();
+        return converted_volume(ctx, nim, grid, spacing, data.data(),
+                                std::size_t(n.x) * std::size_t(n.y) * std::size_t(n.z), type, swap, scaled,
+                                data_file);
+    }
     // Uncompressed and unscaled: the file's own bytes are the voxels, mapped where the byte
     // order and alignment allow (file_voxels), and NaN/Inf stay as they are in the file.
-    if (!compressed && !scaled && frame_contiguous) {
-        const std::uintmax_t start = offset + std::uintmax_t(bytes) * std::uintmax_t(ctx.frame());
-        // nifti_short_order() is the host's order in nifticlib's terms.
-        const bool big_endian = host_is_big_endian() != (nim.byteorder != nifti_short_order());
+    if (!compressed && !scaled && frame_contiguous)
         return make_volume(ctx, int(nx), int(ny), int(nz), nifti_geometry(ctx, nim, spacing),
                            file_voxels(ctx, data_file, start, voxels, type, big_endian, 0.05, 0.95), type, {},
                            nifti_calibration(nim, scaled));
-    }
 
     // nifticlib reads, decompresses and byte-swaps to native order; for a 4-D file it reads the
     // one frame ("collapsing" the other axes: -1 keeps an axis whole, an index picks one slice).
@@ -216,25 +268,8 @@ VolumePtr read_nifti(const LoadContext& ctx) {
         data = frame;
     }
     ctx.progress(0.7);
-    const bool integer_storage = type == ScalarType::u8 || type == ScalarType::i8 || type == ScalarType::u16 ||
-                                 type == ScalarType::i16;
-    if (!scaled && integer_storage)  // at its own width; integers have no NaN for nifticlib to hide
-        return make_volume(ctx, int(nx), int(ny), int(nz), nifti_geometry(ctx, nim, spacing),
-                           owned_voxels(ctx, data, voxels, type, false, 0.7, 0.95), type, {},
-                           nifti_calibration(nim, scaled));
-    std::vector<float> values;
-    convert_samples(ctx, data, voxels, type, false, values, 0.7, 0.9);
-    restore_non_finite(ctx, nim, data_file, offset + std::uintmax_t(bytes) * std::uintmax_t(ctx.frame()), type, values);
-    if (scaled) rescale_values(ctx, data_file, values, nim.scl_slope, nim.scl_inter, "scl_slope", "scl_inter");
-    ctx.progress(0.95);
-    // Scaled data is float by nature; unscaled u32, i32 and f64 are held as float32 too.
-    if (!scaled && (type == ScalarType::u32 || type == ScalarType::i32 || type == ScalarType::f64)) {
-        const auto inexact = std::count_if(values.begin(), values.end(),
-                                           [](float v) { return std::fabs(v) > float(1 << 24); });
-        note_float32_storage(ctx, type, std::size_t(inexact));
-    }
-    return make_volume(ctx, int(nx), int(ny), int(nz), nifti_geometry(ctx, nim, spacing),
-                       VoxelStorage::from_floats(std::move(values)), type, {}, nifti_calibration(nim, scaled));
+    // nifticlib has swapped the samples to native order and hidden NaN and Inf as 0.
+    return converted_volume(ctx, nim, grid, spacing, data, voxels, type, false, scaled, data_file, start);
 }
 
 }  // namespace vs::io

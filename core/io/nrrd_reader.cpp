@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/util/held_stderr.h"
+#include "core/io/box_bytes.h"
 #include "core/io/file_bytes.h"
 #include "core/io/file_geometry.h"
 #include "core/io/format_readers.h"
@@ -311,6 +312,35 @@ std::optional<MappableData> mappable_data(const LoadContext& ctx, const NrrdIoSt
     return data;
 }
 
+// Where a box of the voxels can be read from without teem: the single data file, the byte its
+// data starts at and, for gzip, how many inflated bytes come before the frame read (the byte
+// skip applies to the inflated data there, as teem applies it). Raw data where it could be mapped
+// (mappable_data), and gzip under the same conditions with a byte skip of 0 or more; nothing
+// for ascii and hex, several data files, per-file skips or a frame axis other than the slowest.
+struct BoxData {
+    std::string file;
+    std::uintmax_t offset = 0;
+    bool compressed = false;
+    std::uintmax_t skip = 0;
+};
+
+std::optional<BoxData> box_data_of(const LoadContext& ctx, const NrrdIoState& io, const Nrrd& h, ScalarType type,
+                                   std::size_t voxels, bool series, unsigned frame_axis) {
+    if (io.encoding == nrrdEncodingRaw) {
+        const auto mapped = mappable_data(ctx, io, h, type, voxels, series, frame_axis);
+        if (!mapped) return std::nullopt;
+        return BoxData{mapped->file, mapped->offset, false, 0};
+    }
+    if (io.encoding != nrrdEncodingGzip || io.dataFSkip || io.byteSkip < 0) return std::nullopt;
+    if (series && frame_axis != h.dim - 1) return std::nullopt;
+    const auto files = data_files(ctx, io);
+    if (files.size() != 1) return std::nullopt;
+    const long data_start = data_position(ctx.path());
+    if (data_start < 0) return std::nullopt;
+    return BoxData{files.front(), std::uintmax_t(data_start), true,
+                   std::uintmax_t(io.byteSkip) + byte_count(voxels, type) * std::uintmax_t(ctx.frame())};
+}
+
 // What the header states its values measure (core/io/value_statements.h): sample units and
 // the key/value pairs, copied out of teem.
 ValueCalibration nrrd_calibration(const Nrrd& n) {
@@ -360,11 +390,36 @@ VolumePtr read_nrrd(const LoadContext& ctx) {
         if (series && a == frame_axis) frames = clamped(a);
         else dims[d++] = clamped(a);
     }
-    const std::size_t voxels = checked_voxel_count(ctx, dims[0], dims[1], dims[2]);
+    const std::size_t voxels = checked_grid_count(ctx, dims[0], dims[1], dims[2], type);
     check_frame(ctx, frames, components ? "components per voxel" : "time frames");
-    check_data_fits(ctx, *header.io, byte_count(voxels, type) * std::size_t(frames));
+    const glm::ivec3 grid{int(dims[0]), int(dims[1]), int(dims[2])};
+    const std::uintmax_t frame_bytes = byte_count(voxels, type);
+    const std::optional<BoxData> box_data =
+        ctx.options().box_of ? box_data_of(ctx, *header.io, h, type, voxels, series, frame_axis) : std::nullopt;
+    // The box is asked for only when this layout can be read by box; otherwise the whole is
+    // read (and held, so checked against the memory) and load_volume copies the box out.
+    const std::optional<GridBox> box = box_data ? ctx.read_box(grid, type) : std::nullopt;
+    if (ctx.options().box_of && !box) checked_voxel_count(ctx, dims[0], dims[1], dims[2], type);
+    // A raw box needs only its own bytes in the file; compressed data must still be able to
+    // hold everything up to the box's end (an upper bound, checked before allocating).
+    const StoredBox stored{grid, scalar_type_size(type), box.value_or(GridBox{})};
+    check_data_fits(ctx, *header.io,
+                    box ? std::size_t(box_data->compressed ? box_data->skip + stored.end() : 0)
+                        : std::size_t(frame_bytes * std::uintmax_t(frames)));
     ctx.progress(0.05);
     const ValueCalibration calibration = nrrd_calibration(h);
+    if (box) {
+        const glm::dvec3 spacing = axis_spacings(h, series ? frame_axis : NRRD_DIM_MAX);
+        const FileGeometry geometry =
+            h.spaceDim > 0 ? nrrd_geometry(ctx, h, spacing) : FileGeometry{spacing, PhysicalSpace{}};
+        const bool big_endian = header.io->endian == airEndianBig;
+        VoxelStorage voxels_of_box =
+            box_data->compressed
+                ? inflated_box_voxels(ctx, box_data->file, box_data->offset, box_data->skip, grid, *box, type,
+                                      big_endian, 0.05, 0.95)
+                : file_box_voxels(ctx, box_data->file, box_data->offset, grid, *box, type, big_endian, 0.05, 0.95);
+        return make_volume(ctx, grid.x, grid.y, grid.z, geometry, std::move(voxels_of_box), type, {}, calibration);
+    }
     if (const auto mapped = mappable_data(ctx, *header.io, h, type, voxels, series, frame_axis)) {
         const glm::dvec3 spacing = axis_spacings(h, series ? frame_axis : NRRD_DIM_MAX);
         const FileGeometry geometry =

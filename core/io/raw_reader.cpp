@@ -68,10 +68,15 @@ RawLayout parse_raw_layout(const std::string& text) {
 namespace io {
 
 VolumePtr read_raw(const LoadContext& ctx, const RawLayout& layout) {
-    const std::size_t voxels = checked_voxel_count(ctx, layout.nx, layout.ny, layout.nz, layout.type);
+    const std::size_t voxels = checked_grid_count(ctx, layout.nx, layout.ny, layout.nz, layout.type);
+    const glm::ivec3 dims{layout.nx, layout.ny, layout.nz};
+    const std::optional<GridBox> box = ctx.read_box(dims, layout.type);
     const std::size_t bytes = byte_count(voxels, layout.type);
     const std::uintmax_t size = regular_file_size(ctx, ctx.path());
-    if (size != layout.header_bytes + std::uintmax_t(bytes)) {
+    // A box read needs only the box's rows (file_box_voxels checks they are there), so a file cut
+    // short after them still gives its box; a file longer than the layout is wrong either way.
+    const std::uintmax_t expected = layout.header_bytes + std::uintmax_t(bytes);
+    if (box ? size > expected : size != expected) {
         std::ostringstream m;
         m << "header and data sizes disagree: " << layout.nx << "x" << layout.ny << "x"
           << layout.nz << " " << scalar_type_name(layout.type) << " needs "
@@ -79,7 +84,9 @@ VolumePtr read_raw(const LoadContext& ctx, const RawLayout& layout) {
         ctx.fail(m.str());
     }
     VoxelStorage storage =
-        file_voxels(ctx, ctx.path(), layout.header_bytes, voxels, layout.type, layout.big_endian, 0.0, 0.95);
+        box ? file_box_voxels(ctx, ctx.path(), layout.header_bytes, dims, *box, layout.type, layout.big_endian, 0.0,
+                              0.95)
+            : file_voxels(ctx, ctx.path(), layout.header_bytes, voxels, layout.type, layout.big_endian, 0.0, 0.95);
     return make_volume(ctx, layout.nx, layout.ny, layout.nz, layout.spacing, std::move(storage), layout.type);
 }
 
@@ -107,7 +114,7 @@ VolumePtr read_raw_by_name(const LoadContext& ctx) {
         ctx.fail("unknown type \"" + type_name + "\" in the file name (uint8 int8 uint16 int16 "
                  "uint32 int32 float32 float64)");
     // Before narrowing to int: the dimensions are within the voxel limit once this passes.
-    checked_voxel_count(ctx, dims[0], dims[1], dims[2], layout.type);
+    checked_grid_count(ctx, dims[0], dims[1], dims[2], layout.type);
     layout.nx = int(dims[0]);
     layout.ny = int(dims[1]);
     layout.nz = int(dims[2]);

@@ -13,14 +13,25 @@ PhysicalSpace box_space(const PhysicalSpace& space, glm::dvec3 spacing, glm::ive
     return s;
 }
 
-std::shared_ptr<Volume> copy_box(const Volume& volume, const GridBox& box) {
-    const glm::ivec3 d = volume.dims();
-    if (box.empty()) throw std::invalid_argument("volume box is empty");
+std::string box_text(const GridBox& box) {
+    std::string text;
     for (int a = 0; a < 3; ++a)
-        if (box.lo[a] < 0 || box.hi[a] > d[a])
-            throw std::invalid_argument("volume box [" + std::to_string(box.lo[a]) + ", " + std::to_string(box.hi[a]) +
-                                        ") along axis " + std::to_string(a) + " is outside the grid of " +
-                                        std::to_string(d[a]) + " voxels");
+        text += (a ? " x [" : "[") + std::to_string(box.lo[a]) + ", " + std::to_string(box.hi[a]) + ")";
+    return text;
+}
+
+std::optional<std::string> box_problem(const GridBox& box, glm::ivec3 dims) {
+    if (box.empty()) return "volume box " + box_text(box) + " is empty";
+    for (int a = 0; a < 3; ++a)
+        if (box.lo[a] < 0 || box.hi[a] > dims[a])
+            return "volume box " + box_text(box) + ": [" + std::to_string(box.lo[a]) + ", " +
+                   std::to_string(box.hi[a]) + ") along axis " + std::to_string(a) + " is outside the grid of " +
+                   std::to_string(dims[a]) + " voxels";
+    return std::nullopt;
+}
+
+std::shared_ptr<Volume> copy_box(const Volume& volume, const GridBox& box) {
+    if (const auto problem = box_problem(box, volume.dims())) throw std::invalid_argument(*problem);
     const glm::ivec3 n = box.size();
     const VoxelStorage& src = volume.voxels();
     const std::size_t element = storage_type_size(src.type());
