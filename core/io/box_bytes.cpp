@@ -84,8 +84,9 @@ void inflate_box_into(const LoadContext& ctx, const std::string& file, std::uint
     const glm::ivec3 n = stored.box.size();
     const GridBox& box = stored.box;
     const std::size_t grid_row = std::size_t(stored.dims.x) * stored.element;
-    // One slice's rows of the box at a time: the rows in between are inflated there too.
-    std::vector<unsigned char> rows(grid_row * std::size_t(n.y));
+    // One slice's rows of the box at a time, up to the end of its last row (a stream may end
+    // right there): the parts of rows outside the box are inflated there too.
+    std::vector<unsigned char> rows(grid_row * std::size_t(n.y - 1) + std::size_t(box.hi.x) * stored.element);
     auto* out = static_cast<unsigned char*>(destination);
     std::uintmax_t at = 0;  // inflated bytes of the grid passed so far
     inflater.read_exactly(nullptr, std::size_t(skip), expected);

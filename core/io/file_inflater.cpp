@@ -34,11 +34,14 @@ void FileInflater::read_exactly(unsigned char* out, std::size_t n, std::uintmax_
     for (std::size_t done = 0; done < n;) {
         const std::size_t want = out ? std::min<std::size_t>(n - done, std::size_t(1) << 30)
                                      : std::min(n - done, scratch.size());
-        const int status = refill() == 0 ? Z_BUF_ERROR : inflate_into(out ? out + done : scratch.data(), want);
+        // Inflated even when the file has no more input: zlib may still hold output.
+        refill();
+        const int status = inflate_into(out ? out + done : scratch.data(), want);
         const std::size_t got = want - zs.avail_out;
         done += got;
         produced_ += got;
-        if (done < n && (status == Z_STREAM_END || (status == Z_BUF_ERROR && zs.avail_in == 0 && got == 0))) {
+        // Z_BUF_ERROR: no progress was possible, so the input is used up before the stream's end.
+        if (done < n && (status == Z_STREAM_END || status == Z_BUF_ERROR)) {
             std::ostringstream m;
             m << "truncated compressed data: got " << produced_ << " of the " << expected
               << " bytes the header describes";

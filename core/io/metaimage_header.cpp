@@ -204,7 +204,7 @@ MetaImageHeader parse_metaimage_header(const LoadContext& ctx, std::string_view 
         ctx.fail("unsupported MetaImage ElementType \"" + type_name +
                  "\" (MET_UCHAR MET_CHAR MET_USHORT MET_SHORT MET_UINT MET_INT MET_FLOAT MET_DOUBLE)");
     // After the type: the memory check counts the voxels at their storage width.
-    checked_voxel_count(ctx, result.dims[0], result.dims[1], result.dims[2], result.type);
+    checked_grid_count(ctx, result.dims[0], result.dims[1], result.dims[2], result.type);
     if (const auto* channels = header.find("ElementNumberOfChannels"); channels && *channels != "1")
         ctx.fail("MetaImage has " + *channels + " channels per voxel; only scalar volumes are read");
     if (!header.boolean("BinaryData", true)) ctx.fail("ASCII MetaImage data is not supported");

@@ -195,10 +195,25 @@ VolumePtr read_nifti(const LoadContext& ctx) {
                                                            : "before the start of the image file"));
     const std::uintmax_t offset = std::uintmax_t(nim.iname_offset);
     const bool compressed = nifti_is_gzfile(data_file.c_str());
+    // The frame is one contiguous block when the axes before its own (dim[4] for a component
+    // axis) hold one sample each, as for every 3-D file and time series.
+    const bool frame_contiguous = frame_axis == 0 || frame_axis == 4 || nim.dim[4] <= 1;
+    const glm::ivec3 grid{int(nx), int(ny), int(nz)};
+    // A box of a contiguous frame is read without nifticlib: its rows from the file, or its
+    // slices from the inflated stream. Other layouts are read whole (and held, so checked
+    // against the memory); load_volume copies the box out.
+    const std::optional<GridBox> box = frame_contiguous ? ctx.read_box(grid, held_as) : std::nullopt;
+    if (ctx.options().box_of && !box) checked_voxel_count(ctx, nx, ny, nz, held_as);
+    // A box needs the file to hold only what comes up to the box's end (the bytes after it are
+    // never read); a whole read needs every frame.
+    const std::uintmax_t needed =
+        box ? std::uintmax_t(bytes) * std::uintmax_t(ctx.frame()) + StoredBox{grid, scalar_type_size(type), *box}.end()
+            : file_bytes;
     const std::uintmax_t capacity = compressed ? max_inflated_bytes(size) : size;
-    if (capacity < offset || capacity - offset < file_bytes) {
+    if (capacity < offset || capacity - offset < needed) {
         std::ostringstream m;
-        m << "truncated data: the header describes " << file_bytes << " bytes from byte " << offset
+        m << "truncated data: " << (box ? "the box needs " : "the header describes ") << needed << " bytes from byte "
+          << offset
           << " but the " << (compressed ? "compressed " : "") << "file holds " << size << " bytes";
         ctx.fail_in(data_file, m.str());
     }
@@ -217,19 +232,10 @@ VolumePtr read_nifti(const LoadContext& ctx) {
     }
     const glm::dvec3 spacing{voxel_size(nim.pixdim[1]), voxel_size(nim.pixdim[2]),
                              voxel_size(nim.pixdim[3])};
-    // The frame is one contiguous block when the axes before its own (dim[4] for a component
-    // axis) hold one sample each, as for every 3-D file and time series.
-    const bool frame_contiguous = frame_axis == 0 || frame_axis == 4 || nim.dim[4] <= 1;
     const std::uintmax_t start = offset + std::uintmax_t(bytes) * std::uintmax_t(ctx.frame());
     // nifti_short_order() is the host's order in nifticlib's terms.
     const bool swap = nim.byteorder != nifti_short_order();
     const bool big_endian = host_is_big_endian() != swap;
-    const glm::ivec3 grid{int(nx), int(ny), int(nz)};
-    // A box of a contiguous frame is read without nifticlib: its rows from the file, or its
-    // slices from the inflated stream. Other layouts are read whole (and held, so checked
-    // against the memory); load_volume copies the box out.
-    const std::optional<GridBox> box = frame_contiguous ? ctx.read_box(grid, held_as) : std::nullopt;
-    if (ctx.options().box_of && !box) checked_voxel_count(ctx, nx, ny, nz, held_as);
     if (box && !compressed && !scaled)
         return make_volume(ctx, grid.x, grid.y, grid.z, nifti_geometry(ctx, nim, spacing),
                            file_box_voxels(ctx, data_file, start, grid, *box, type, big_endian, 0.05, 0.95), type,

@@ -7,6 +7,7 @@
 
 #include "core/io/folder_listing.h"
 #include "core/io/load_volume.h"
+#include "format_writer_helpers.h"
 #include "io_test_helpers.h"
 
 namespace vs {
@@ -14,58 +15,10 @@ namespace {
 
 using OIIO::TypeDesc;
 using test::Grid;
-
-TypeDesc oiio_type(ScalarType type) {
-    switch (type) {
-        case ScalarType::u8: return TypeDesc::UINT8;
-        case ScalarType::i8: return TypeDesc::INT8;
-        case ScalarType::u16: return TypeDesc::UINT16;
-        case ScalarType::i16: return TypeDesc::INT16;
-        case ScalarType::u32: return TypeDesc::UINT32;
-        case ScalarType::i32: return TypeDesc::INT32;
-        case ScalarType::f32: return TypeDesc::FLOAT;
-        case ScalarType::f64: return TypeDesc::DOUBLE;
-    }
-    return TypeDesc::UNKNOWN;
-}
-
-std::vector<unsigned char> slice_samples(const Grid& grid, int k, ScalarType type, double offset) {
-    std::vector<double> values;
-    for (int j = 0; j < grid.ny; ++j)
-        for (int i = 0; i < grid.nx; ++i) values.push_back(grid.value(i, j, k) + offset);
-    return test::encode_samples(values, type, std::endian::native == std::endian::big);
-}
-
-// All slices of `grid` as pages of one TIFF, written through OIIO's multi-subimage API.
-void write_multipage_tiff(const std::string& path, const Grid& grid, ScalarType type, double offset) {
-    auto out = OIIO::ImageOutput::create(path);
-    ASSERT_TRUE(out);
-    ASSERT_TRUE(out->supports("multiimage"));
-    std::vector<OIIO::ImageSpec> specs(std::size_t(grid.nz), OIIO::ImageSpec(grid.nx, grid.ny, 1, oiio_type(type)));
-    ASSERT_TRUE(out->open(path, grid.nz, specs.data())) << out->geterror();
-    for (int k = 0; k < grid.nz; ++k) {
-        if (k > 0) {
-            ASSERT_TRUE(out->open(path, specs[std::size_t(k)], OIIO::ImageOutput::AppendSubimage));
-        }
-        ASSERT_TRUE(out->write_image(oiio_type(type), slice_samples(grid, k, type, offset).data()))
-            << out->geterror();
-    }
-    out->close();
-}
-
-void write_image(const std::string& path, int width, int height, ScalarType type,
-                 const std::vector<unsigned char>& samples, int channels = 1) {
-    auto out = OIIO::ImageOutput::create(path);
-    ASSERT_TRUE(out) << path;
-    ASSERT_TRUE(out->open(path, OIIO::ImageSpec(width, height, channels, oiio_type(type))));
-    ASSERT_TRUE(out->write_image(oiio_type(type), samples.data())) << out->geterror();
-    out->close();
-}
-
-double offset_for(ScalarType type) {
-    return (type == ScalarType::i8 || type == ScalarType::i16 || type == ScalarType::i32 ||
-            type == ScalarType::f32 || type == ScalarType::f64) ? -60.0 : 0.0;
-}
+using test::offset_for;
+using test::write_multipage_tiff;
+using test::write_image;
+using test::slice_samples;
 
 TEST(TiffStack, MultiPageEveryType) {
     test::TempDir dir;

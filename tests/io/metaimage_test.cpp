@@ -5,67 +5,16 @@
 #include <filesystem>
 
 #include "core/io/load_volume.h"
+#include "format_writer_helpers.h"
 #include "io_test_helpers.h"
 
 namespace vs {
 namespace {
 
 using test::Grid;
-
-const char* met_type(ScalarType type) {
-    switch (type) {
-        case ScalarType::u8: return "MET_UCHAR";
-        case ScalarType::i8: return "MET_CHAR";
-        case ScalarType::u16: return "MET_USHORT";
-        case ScalarType::i16: return "MET_SHORT";
-        case ScalarType::u32: return "MET_UINT";
-        case ScalarType::i32: return "MET_INT";
-        case ScalarType::f32: return "MET_FLOAT";
-        case ScalarType::f64: return "MET_DOUBLE";
-    }
-    return "?";
-}
-
-std::string header_text(const Grid& grid, ScalarType type, bool big_endian, bool compressed,
-                        const std::string& data_file, std::size_t compressed_size = 0) {
-    std::string text = "ObjectType = Image\nNDims = 3\nBinaryData = True\n";
-    text += std::string("BinaryDataByteOrderMSB = ") + (big_endian ? "True" : "False") + "\n";
-    text += std::string("CompressedData = ") + (compressed ? "True" : "False") + "\n";
-    if (compressed && compressed_size > 0) text += "CompressedDataSize = " + std::to_string(compressed_size) + "\n";
-    text += "TransformMatrix = 1 0 0 0 1 0 0 0 1\nOffset = 0 0 0\n";
-    text += "ElementSpacing = 0.5 0.75 3\n";
-    text += "DimSize = " + std::to_string(grid.nx) + " " + std::to_string(grid.ny) + " " +
-            std::to_string(grid.nz) + "\n";
-    text += std::string("ElementType = ") + met_type(type) + "\n";
-    text += "ElementDataFile = " + data_file + "\n";
-    return text;
-}
-
-// Writes `grid` as MetaImage: a single .mha, or a .mhd beside a .raw or .zraw data file.
-std::string write_metaimage(const test::TempDir& dir, const std::string& stem, const Grid& grid,
-                            ScalarType type, double offset, bool big_endian, bool compressed,
-                            bool detached) {
-    const auto raw = test::encode_samples(grid.values(offset), type, big_endian);
-    const auto data = compressed ? test::compress(raw, false) : raw;
-    if (detached) {
-        const std::string data_name = stem + (compressed ? ".zraw" : ".raw");
-        test::write_file(dir.file(data_name), data);
-        const std::string path = dir.file(stem + ".mhd");
-        test::write_file(path, header_text(grid, type, big_endian, compressed, data_name, data.size()));
-        return path;
-    }
-    const std::string path = dir.file(stem + ".mha");
-    const std::string text = header_text(grid, type, big_endian, compressed, "LOCAL", data.size());
-    std::vector<unsigned char> bytes(text.begin(), text.end());
-    bytes.insert(bytes.end(), data.begin(), data.end());
-    test::write_file(path, bytes);
-    return path;
-}
-
-double offset_for(ScalarType type) {
-    return (type == ScalarType::i8 || type == ScalarType::i16 || type == ScalarType::i32 ||
-            type == ScalarType::f32 || type == ScalarType::f64) ? -60.0 : 0.0;
-}
+using test::offset_for;
+using test::write_metaimage;
+using test::header_text;
 
 TEST(MetaImageRoundTrip, EveryTypeOrderCompressionAndLayout) {
     test::TempDir dir;

@@ -10,73 +10,18 @@
 #include <filesystem>
 
 #include "core/io/load_volume.h"
+#include "format_writer_helpers.h"
 #include "io_test_helpers.h"
 
 namespace vs {
 namespace {
 
 using test::Grid;
-
-int nifti_datatype(ScalarType type) {
-    switch (type) {
-        case ScalarType::u8: return DT_UINT8;
-        case ScalarType::i8: return DT_INT8;
-        case ScalarType::u16: return DT_UINT16;
-        case ScalarType::i16: return DT_INT16;
-        case ScalarType::u32: return DT_UINT32;
-        case ScalarType::i32: return DT_INT32;
-        case ScalarType::f32: return DT_FLOAT32;
-        case ScalarType::f64: return DT_FLOAT64;
-    }
-    return DT_UNKNOWN;
-}
-
-struct NiftiWrite {
-    int file_type = NIFTI_FTYPE_NIFTI1_1;
-    double slope = 0.0, intercept = 0.0;
-    glm::dvec3 pixdim{0.8, 0.9, 2.5};
-    std::vector<double> values;  // instead of the grid's, when not empty
-};
-
-// Writes `grid` (+offset) as `type` with nifti_image_write; `path` picks .nii/.nii.gz/.hdr.
-void write_with_nifticlib(const std::string& path, const Grid& grid, ScalarType type, double offset,
-                          const NiftiWrite& how) {
-    const int64_t dims[8] = {3, grid.nx, grid.ny, grid.nz, 1, 1, 1, 1};
-    nifti_image* nim = nifti_make_new_nim(dims, nifti_datatype(type), 1);
-    ASSERT_NE(nim, nullptr);
-    ASSERT_EQ(nifti_set_filenames(nim, path.c_str(), 0, 1), 0);
-    nim->nifti_type = how.file_type;  // after set_filenames, which guesses a type from the name
-    const auto samples = test::encode_samples(how.values.empty() ? grid.values(offset) : how.values, type,
-                                              std::endian::native == std::endian::big);
-    std::memcpy(nim->data, samples.data(), samples.size());
-    nim->dx = nim->pixdim[1] = how.pixdim.x;
-    nim->dy = nim->pixdim[2] = how.pixdim.y;
-    nim->dz = nim->pixdim[3] = how.pixdim.z;
-    nim->scl_slope = how.slope;
-    nim->scl_inter = how.intercept;
-    if (how.file_type == NIFTI_FTYPE_NIFTI2_1) {
-        // Debian's nifticlib 3.0.1 computes a data offset of 0 for single-file NIfTI-2 and
-        // overwrites its own header, so the header comes from nifticlib's converter and the
-        // file is assembled here: 540-byte header, 4-byte extension flag, data at 544.
-        nim->iname_offset = 544;
-        nifti_2_header header{};
-        ASSERT_EQ(nifti_convert_nim2n2hdr(nim, &header), 0);
-        std::vector<unsigned char> bytes(544 + samples.size(), 0);
-        std::memcpy(bytes.data(), &header, sizeof header);
-        std::memcpy(bytes.data() + 544, samples.data(), samples.size());
-        const bool gzip = path.size() > 3 && path.compare(path.size() - 3, 3, ".gz") == 0;
-        test::write_file(path, gzip ? test::compress(bytes, true) : bytes);
-    } else {
-        nifti_image_write(nim);
-    }
-    nifti_image_free(nim);
-    ASSERT_TRUE(std::filesystem::exists(path)) << "nifticlib did not write " << path;
-}
-
-double offset_for(ScalarType type) {
-    return (type == ScalarType::i8 || type == ScalarType::i16 || type == ScalarType::i32 ||
-            type == ScalarType::f32 || type == ScalarType::f64) ? -60.0 : 0.0;
-}
+using test::offset_for;
+using test::write_with_nifticlib;
+using test::NiftiWrite;
+using test::nifti_datatype;
+using test::write_series_with_nifticlib;
 
 TEST(NiftiRoundTrip, EveryTypeAndFileKind) {
     test::TempDir dir;
@@ -230,22 +175,6 @@ TEST(NiftiBadInput, HeaderClaimsMoreThanTheFileHolds) {
     test::expect_load_error(path, {"exceed the limit"});
     patch_nifti1_dims(path, 1000, 1000, 100);  // 1e8 bytes promised, 408 held
     test::expect_load_error(path, {"truncated", "100000000 bytes"});
-}
-
-// A float32 series of `frames` volumes along dim[axis] (4: time, 5: components); frame t holds
-// the grid's values plus 100 t.
-void write_series_with_nifticlib(const std::string& path, const Grid& grid, int frames, int axis) {
-    std::int64_t dims[8] = {axis, grid.nx, grid.ny, grid.nz, 1, 1, 1, 1};
-    dims[axis] = frames;
-    nifti_image* nim = nifti_make_new_nim(dims, DT_FLOAT32, 1);
-    ASSERT_NE(nim, nullptr);
-    ASSERT_EQ(nifti_set_filenames(nim, path.c_str(), 0, 1), 0);
-    const std::vector<double> values = grid.values();
-    auto* data = static_cast<float*>(nim->data);
-    for (int t = 0; t < frames; ++t)
-        for (std::size_t n = 0; n < values.size(); ++n) data[std::size_t(t) * values.size() + n] = float(values[n] + 100.0 * t);
-    nifti_image_write(nim);
-    nifti_image_free(nim);
 }
 
 TEST(NiftiFrames, OneFrameOfATimeSeriesOrOneComponentIsRead) {

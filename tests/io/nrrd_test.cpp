@@ -6,65 +6,15 @@
 #include <filesystem>
 
 #include "core/io/load_volume.h"
+#include "format_writer_helpers.h"
 #include "io_test_helpers.h"
 
 namespace vs {
 namespace {
 
 using test::Grid;
-
-int teem_type(ScalarType type) {
-    switch (type) {
-        case ScalarType::u8: return nrrdTypeUChar;
-        case ScalarType::i8: return nrrdTypeChar;
-        case ScalarType::u16: return nrrdTypeUShort;
-        case ScalarType::i16: return nrrdTypeShort;
-        case ScalarType::u32: return nrrdTypeUInt;
-        case ScalarType::i32: return nrrdTypeInt;
-        case ScalarType::f32: return nrrdTypeFloat;
-        case ScalarType::f64: return nrrdTypeDouble;
-    }
-    return nrrdTypeUnknown;
-}
-
-struct NrrdWrite {
-    const NrrdEncoding* encoding = nrrdEncodingRaw;
-    int endian = airEndianLittle;
-    bool space_directions = false;  // else "spacings"
-};
-
-// Saves `grid` (+offset) as `type` through teem's nrrdSave; spacing (0.5, 1.5, 2.5).
-void save_with_teem(const std::string& path, const Grid& grid, ScalarType type, double offset,
-                    const NrrdWrite& how) {
-    // teem's writer records io->endian but writes memory as it is (unu swaps beforehand), so
-    // the samples are laid out in the byte order the header will declare.
-    auto samples = test::encode_samples(grid.values(offset), type, how.endian == airEndianBig);
-    Nrrd* nrrd = nrrdNew();
-    size_t sizes[3] = {size_t(grid.nx), size_t(grid.ny), size_t(grid.nz)};
-    ASSERT_EQ(nrrdWrap_nva(nrrd, samples.data(), teem_type(type), 3, sizes), 0);
-    if (how.space_directions) {
-        nrrdSpaceSet(nrrd, nrrdSpaceRightAnteriorSuperior);
-        // Oblique (perpendicular) axes: only the vectors' norms (0.5, 1.5, 2.5) are the grid
-        // spacing. Sheared ones are refused (orientation_headers_test.cpp).
-        const double dirs[3][3] = {{0.3, 0.4, 0.0}, {-1.2, 0.9, 0.0}, {0.0, 0.0, 2.5}};
-        for (int a = 0; a < 3; ++a)
-            for (int c = 0; c < 3; ++c) nrrd->axis[a].spaceDirection[c] = dirs[a][c];
-    } else {
-        nrrdAxisInfoSet_va(nrrd, nrrdAxisInfoSpacing, 0.5, 1.5, 2.5);
-    }
-    NrrdIoState* io = nrrdIoStateNew();
-    io->encoding = how.encoding;
-    io->endian = how.endian;
-    const int status = nrrdSave(path.c_str(), nrrd, io);
-    nrrdIoStateNix(io);
-    nrrdNix(nrrd);  // the samples are ours
-    ASSERT_EQ(status, 0) << biffGetDone(NRRD);
-}
-
-double offset_for(ScalarType type) {
-    return (type == ScalarType::i8 || type == ScalarType::i16 || type == ScalarType::i32 ||
-            type == ScalarType::f32 || type == ScalarType::f64) ? -60.0 : 0.0;
-}
+using test::offset_for;
+using test::save_with_teem;
 
 TEST(NrrdRoundTrip, EveryTypeEncodingAndEndianness) {
     test::TempDir dir;
