@@ -9,6 +9,7 @@
 #include <glm/vec2.hpp>
 
 #include "core/io/loader_support.h"
+#include "core/volume/volume_box.h"
 #include "core/util/parallel_for.h"
 
 namespace vs {
@@ -158,8 +159,24 @@ PhantomField phantom_field(const std::string& name, glm::ivec3 size, float value
     if (name == "uniform") return {name, glm::dvec3(1.0), [value](int, int, int) { return value; }};
     if (name == "sphere") return {name, glm::dvec3(1.0), sphere_field(size)};
     if (name == "marschner-lobb") return {name, glm::dvec3(1.0), marschner_lobb_field(size)};
-    if (name == "head") return {name, head_spacing(size), head_field(size)};
+    if (name == "head") return {name, head_spacing(size), head_field(size), ScalarType::u16};
     throw std::invalid_argument("unknown phantom \"" + name + "\" (known: uniform, sphere, marschner-lobb, head)");
+}
+
+VolumePtr make_phantom_box(const std::string& name, glm::ivec3 size, float value, const GridBox& box) {
+    if (size == glm::ivec3(0)) size = default_phantom_size(name);
+    const PhantomField field = phantom_field(name, size, value);
+    if (const auto problem = box_problem(box, size)) throw std::invalid_argument("phantom \"" + name + "\": " + *problem);
+    const glm::ivec3 n = box.size();
+    if (auto shortfall = io::volume_memory_shortfall(n.x, n.y, n.z))
+        throw std::runtime_error("phantom \"" + name + "\": " + *shortfall);
+    // The field at whole-grid indices: the box holds exactly the whole phantom's values there.
+    auto volume = std::make_shared<Volume>(
+        n.x, n.y, n.z, field.spacing,
+        fill(n, [&](int i, int j, int k) { return field.value(box.lo.x + i, box.lo.y + j, box.lo.z + k); }),
+        field.source_type, field.name);
+    volume->set_physical_space(box_space(PhysicalSpace{}, field.spacing, box.lo));
+    return volume;
 }
 
 VolumePtr make_phantom(const std::string& name, glm::ivec3 size, float value) {

@@ -34,8 +34,16 @@ struct PhantomField {
     std::string name;
     glm::dvec3 spacing;
     std::function<float(int, int, int)> value;
+    ScalarType source_type = ScalarType::f32;  // what make_phantom's volume says it was
 };
 // Throws std::invalid_argument naming an unknown phantom.
 PhantomField phantom_field(const std::string& name, glm::ivec3 size, float value = 0.0f);
+
+// The voxels of `box` (whole-grid indices inside a grid of `size`, (0,0,0) for the default) of
+// the phantom make_phantom builds: the same values, evaluated only at the box's voxels, as a
+// volume placed where the box sits (as copy_box would place it). For a data-parallel render of a
+// phantom too big for one machine. Throws std::invalid_argument for an unknown phantom or a box
+// outside the grid, std::runtime_error when the box does not fit in memory.
+VolumePtr make_phantom_box(const std::string& name, glm::ivec3 size, float value, const GridBox& box);
 
 }  // namespace vs

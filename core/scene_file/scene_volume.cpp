@@ -3,21 +3,23 @@
 
 #include "core/io/file_geometry.h"
 #include "core/io/phantoms.h"
+#include "core/volume/volume_box.h"
 #include "core/scene_file/scene_json.h"
 
 namespace vs {
 
 namespace {
 
-// A phantom with the scene's spacing / origin overrides: a new Volume sharing the voxels.
-VolumePtr with_overrides(VolumePtr phantom, const LoadOptions& o) {
+// A phantom, or the box of one whose first voxel is `box_lo`, with the scene's spacing / origin
+// overrides: a new Volume sharing the voxels. A phantom's whole grid sits at the identity.
+VolumePtr with_overrides(VolumePtr phantom, const LoadOptions& o, glm::ivec3 box_lo = glm::ivec3(0)) {
     if (!o.spacing && !o.origin && o.orientation.empty()) return phantom;
     std::vector<std::string> notes;
     const io::FileGeometry g =
-        io::overridden_geometry({phantom->spacing(), phantom->physical_space()}, o, "phantom " + phantom->name(), notes);
+        io::overridden_geometry({phantom->spacing(), PhysicalSpace{}}, o, "phantom " + phantom->name(), notes);
     auto copy = std::make_shared<Volume>(phantom->nx(), phantom->ny(), phantom->nz(), g.spacing, phantom->voxels(),
                                          phantom->source_type(), phantom->name());
-    copy->set_physical_space(g.space);
+    copy->set_physical_space(box_space(g.space, g.spacing, box_lo));
     for (std::string& note : notes) copy->add_note(std::move(note));
     return copy;
 }
@@ -36,7 +38,15 @@ VolumePtr load_scene_volume(const Scene& scene, const LoadOptions& options) {
         return load_volume(v.path, o);
     }
     try {
-        return with_overrides(make_phantom(v.phantom, v.size.value_or(glm::ivec3(0)), float(v.value)), o);
+        const glm::ivec3 size = v.size.value_or(default_phantom_size(v.phantom));
+        if (!o.box_of) return with_overrides(make_phantom(v.phantom, size, float(v.value)), o);
+        // Only the box is evaluated (each voxel is a function of its index alone).
+        const GridBox box = o.box_of(size);
+        if (const auto problem = box_problem(box, size))
+            throw VolumeLoadError("phantom " + v.phantom + ": " + *problem);
+        return with_overrides(make_phantom_box(v.phantom, size, float(v.value), box), o, box.lo);
+    } catch (const VolumeLoadError&) {
+        throw;  // a box outside the phantom's grid
     } catch (const std::invalid_argument& e) {
         throw SceneError(std::string("scene key \"volume\": ") + e.what());
     } catch (const std::runtime_error& e) {  // too big for this machine's memory

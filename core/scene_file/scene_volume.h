@@ -12,8 +12,9 @@ struct LoadedScene {
     VolumePtr volume;
 };
 
-// The volume scene.volume names. Throws VolumeLoadError (file problems) or SceneError (bad
-// phantom).
+// The volume scene.volume names. Throws VolumeLoadError (file problems, a box outside the grid)
+// or SceneError (bad phantom). `options.box_of` reads only a box of it: a file as load_volume
+// reads one, a phantom evaluated only at the box's voxels (make_phantom_box).
 VolumePtr load_scene_volume(const Scene& scene, const LoadOptions& options = {});
 
 // The scene the CLI and the explorer open with no arguments: the head phantom with maps that

@@ -11,6 +11,7 @@
 
 #include "box_read_helpers.h"
 #include "core/io/load_volume.h"
+#include "core/scene_file/scene_volume.h"
 #include "core/volume/volume_box.h"
 #include "format_writer_helpers.h"
 #include "io_test_helpers.h"
@@ -222,6 +223,41 @@ TEST(BoxRead, BoxOutsideTheGridOrEmptyIsRefusedNamingFileAndBox) {
                                 test::box_options({}, {{-1, 0, 0}, {4, 4, 4}}, {13, 11, 9}));
         test::expect_load_error(path, {path, "[2, 2)", "empty"},
                                 test::box_options({}, {{0, 2, 0}, {4, 2, 4}}, {13, 11, 9}));
+    }
+}
+
+// The scene-level loader: phantoms evaluated only at the box's voxels, with the scene's overrides,
+// and files through load_volume.
+TEST(BoxRead, ScenePhantomsAndFiles) {
+    int compared = 0;
+    for (const char* name : {"uniform", "sphere", "marschner-lobb", "head"})
+        for (int overrides = 0; overrides < 4; ++overrides) {
+            SCOPED_TRACE(std::string(name) + " overrides " + std::to_string(overrides));
+            Scene scene;
+            scene.volume.phantom = name;
+            scene.volume.size = glm::ivec3(13, 11, 9);
+            scene.volume.value = 300.0;
+            if (overrides == 1) scene.volume.spacing = glm::dvec3(0.25, 2.0, 3.5);
+            if (overrides == 2) scene.volume.origin = glm::dvec3(-7.0, 3.5, 120.25);
+            if (overrides == 3) scene.volume.orientation = "RAI";
+            compared += test::expect_box_reads_match([&](const LoadOptions& o) { return load_scene_volume(scene, o); });
+        }
+    test::TempDir dir;
+    Scene scene;
+    scene.volume.path = dir.file("volume.nrrd");
+    scene.volume.spacing = glm::dvec3(0.25, 2.0, 3.5);
+    test::save_with_teem(scene.volume.path, box_grid(), ScalarType::i16, -60, {nrrdEncodingGzip, airEndianBig});
+    compared += test::expect_box_reads_match([&](const LoadOptions& o) { return load_scene_volume(scene, o); });
+    report(compared);
+
+    Scene head;
+    head.volume.phantom = "head";
+    try {
+        load_scene_volume(head, test::box_options({}, {{0, 0, 0}, {256, 256, 129}}, {256, 256, 128}));
+        ADD_FAILURE() << "a box outside the phantom's grid loaded";
+    } catch (const VolumeLoadError& e) {
+        EXPECT_NE(std::string(e.what()).find("phantom head"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("[0, 129)"), std::string::npos) << e.what();
     }
 }
 
