@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -78,12 +79,10 @@ void check_claimed_size(const LoadContext& ctx, const std::string& file, const O
     }
 }
 
-// Appends one 2D image (the current subimage of `input`) to `samples`, as raw samples of the
-// file's own type (native order), kept at that width until finish() — OIIO's float conversion
-// would normalise integers to [0,1] and lose the data's real values. Colour images are read by
-// their first channel, which is the grey value of the greyscale-as-RGB slices scanners write.
-void append_image(const LoadContext& ctx, OIIO::ImageInput& input, int subimage,
-                  const std::string& file, StackLayout& layout, std::vector<unsigned char>& samples) {
+// Checks one 2D image (the current subimage of `input`) against the stack's layout, which the
+// first image sets: the same size and type throughout.
+void check_image(const LoadContext& ctx, const OIIO::ImageInput& input, int subimage, const std::string& file,
+                 StackLayout& layout) {
     const OIIO::ImageSpec& spec = input.spec();
     if (spec.depth > 1) ctx.fail_in(file, "volume images (depth > 1) are not read as slices");
     ScalarType type{};
@@ -101,27 +100,42 @@ void append_image(const LoadContext& ctx, OIIO::ImageInput& input, int subimage,
           << " is " << spec.width << "x" << spec.height << " " << scalar_type_name(type);
         ctx.fail(m.str());
     }
+}
+
+// Reads one 2D image (the current subimage of `input`, already checked) as raw samples of the
+// file's own type (native order), kept at that width until finish() — OIIO's float conversion
+// would normalise integers to [0,1] and lose the data's real values. Colour images are read by
+// their first channel, which is the grey value of the greyscale-as-RGB slices scanners write.
+// With a box, only the box's rows of the image are kept; otherwise the image is appended whole.
+void append_image(const LoadContext& ctx, OIIO::ImageInput& input, int subimage, const std::string& file,
+                  const StackLayout& layout, const std::optional<GridBox>& box, std::vector<unsigned char>& samples) {
+    const OIIO::ImageSpec& spec = input.spec();
     const std::size_t pixels = std::size_t(spec.width) * std::size_t(spec.height);
-    const std::size_t slice_bytes = pixels * read_as.size();
+    const std::size_t sample = layout.read_as.size();
+    const std::size_t slice_bytes = pixels * sample;
     check_claimed_size(ctx, file, input, pixels * spec.format.size() * std::size_t(std::max(spec.nchannels, 1)));
-    const std::size_t slices_after = samples.size() / slice_bytes + 1;
-    checked_voxel_count(ctx, layout.width, layout.height, std::int64_t(slices_after), layout.type);
+    std::vector<unsigned char> image(box ? slice_bytes : 0);
     const std::size_t had = samples.size();
-    samples.resize(had + slice_bytes);
-    unsigned char* bytes = samples.data() + had;
+    if (!box) samples.resize(had + slice_bytes);
+    unsigned char* bytes = box ? image.data() : samples.data() + had;
     // A truncated slice may "succeed" with the missing rows zeroed; OpenImageIO still records
     // libtiff's or libpng's complaint, so any error text makes the slice unreadable.
-    const bool read = input.read_image(subimage, 0, 0, 1, read_as, bytes);
+    const bool read = input.read_image(subimage, 0, 0, 1, layout.read_as, bytes);
     const std::string complaint = one_line_error(input.geterror());
     if (!read || !complaint.empty())
         ctx.fail_in(file, "cannot read image data: " + (complaint.empty() ? oiio_error(&input) : complaint));
+    if (!box) return;
+    const std::size_t row = std::size_t(box->size().x) * sample;
+    for (int j = box->lo.y; j < box->hi.y; ++j) {
+        const unsigned char* from = image.data() + (std::size_t(j) * std::size_t(layout.width) + std::size_t(box->lo.x)) * sample;
+        samples.insert(samples.end(), from, from + row);
+    }
 }
 
-// The stack at its own width (owned_voxels: u32, i32 and f64 become f32 with a note).
-VolumePtr finish(const LoadContext& ctx, const StackLayout& layout, const std::vector<unsigned char>& samples) {
-    const std::size_t pixels = std::size_t(layout.width) * std::size_t(layout.height);
+// The stack of `depth` images at its own width (owned_voxels: u32, i32 and f64 become f32 with a
+// note); `samples` are the whole stack's, or the box's after LoadContext::read_box.
+VolumePtr finish(const LoadContext& ctx, const StackLayout& layout, int depth, const std::vector<unsigned char>& samples) {
     const std::size_t count = samples.size() / layout.read_as.size();
-    const int depth = int(count / pixels);
     const ScalarType sample_type = layout.read_as == TypeDesc::FLOAT ? ScalarType::f32 : layout.type;
     if (layout.channels > 1)
         ctx.note("the images have " + std::to_string(layout.channels) +
@@ -131,16 +145,38 @@ VolumePtr finish(const LoadContext& ctx, const StackLayout& layout, const std::v
                        owned_voxels(ctx, samples.data(), count, sample_type, false, 0.95, 0.98), layout.type);
 }
 
+// The box of a stack of `depth` images of `layout` (LoadOptions::box_of), or nothing; the stack's
+// grid is checked whole only when no box is read.
+std::optional<GridBox> stack_box(const LoadContext& ctx, const StackLayout& layout, std::size_t depth) {
+    checked_grid_count(ctx, layout.width, layout.height, std::int64_t(depth), layout.type);
+    return ctx.read_box({layout.width, layout.height, int(depth)}, layout.type);
+}
+
+// Whether image k of the stack lies in the box (every image does without one).
+bool in_box(const std::optional<GridBox>& box, std::size_t k) {
+    return !box || (int(k) >= box->lo.z && int(k) < box->hi.z);
+}
+
+// Samples of the whole stack, or of the box, reserved up front when the box is known.
+std::vector<unsigned char> stack_samples(const StackLayout& layout, const std::optional<GridBox>& box) {
+    std::vector<unsigned char> samples;
+    if (box) {
+        const glm::ivec3 n = box->size();
+        samples.reserve(std::size_t(n.x) * std::size_t(n.y) * std::size_t(n.z) * layout.read_as.size());
+    }
+    return samples;
+}
+
 VolumePtr read_multipage(const LoadContext& ctx) {
     regular_file_size(ctx, ctx.path());
     auto input = OIIO::ImageInput::open(ctx.path());
     if (!input) ctx.fail("cannot open image: " + oiio_error(nullptr));
+    // The pages' headers first (OIIO has no page count): the box needs the stack's depth.
     StackLayout layout;
-    std::vector<unsigned char> samples;
     int pages = 0;
     for (; input->seek_subimage(pages, 0); ++pages) {
-        append_image(ctx, *input, pages, ctx.path(), layout, samples);
-        ctx.progress(0.5);  // the page count is unknown until the end
+        check_image(ctx, *input, pages, ctx.path(), layout);
+        ctx.progress(0.1);
     }
     // Seeking past the last page fails quietly; a page chain that breaks off (a truncated
     // file) fails with libtiff's "Failed to read directory at offset N", which OIIO passes on.
@@ -149,8 +185,16 @@ VolumePtr read_multipage(const LoadContext& ctx) {
     const std::string seek_error = input->geterror();
     if (seek_error.find("directory") != std::string::npos)
         ctx.fail("truncated or corrupt image after page " + std::to_string(pages) + ": " + seek_error);
-    if (samples.empty()) ctx.fail("image holds no readable pages");
-    return finish(ctx, layout, samples);
+    if (pages == 0) ctx.fail("image holds no readable pages");
+    const std::optional<GridBox> box = stack_box(ctx, layout, std::size_t(pages));
+    std::vector<unsigned char> samples = stack_samples(layout, box);
+    for (int page = 0; page < pages; ++page) {
+        if (!in_box(box, std::size_t(page))) continue;
+        if (!input->seek_subimage(page, 0)) ctx.fail("page " + std::to_string(page + 1) + " cannot be read again: " + oiio_error(input.get()));
+        append_image(ctx, *input, page, ctx.path(), layout, box, samples);
+        ctx.progress(0.1 + 0.85 * double(page + 1) / double(pages));
+    }
+    return finish(ctx, layout, pages, samples);
 }
 
 // True for a file whose extension names an image format OpenImageIO reads: such a file in a
@@ -204,16 +248,26 @@ VolumePtr read_folder(const LoadContext& ctx) {
         if (is_image_file(file)) slices.push_back(file);
     if (slices.empty()) ctx.fail("folder holds no readable images");
     check_no_missing_slice(ctx, slices);
+    // The first image sets the layout, and with it the box; only the box's images are read
+    // after it (the others are not opened, so their own problems go unseen).
     StackLayout layout;
+    std::optional<GridBox> box;
     std::vector<unsigned char> samples;
-    std::size_t done = 0;
-    for (const auto& file : slices) {
+    for (std::size_t k = 0; k < slices.size(); ++k) {
+        if (k > 0 && !in_box(box, k)) continue;
+        const std::string& file = slices[k];
         auto input = OIIO::ImageInput::open(file);
         if (!input) ctx.fail_in(file, "slice cannot be read: " + oiio_error(nullptr));
-        append_image(ctx, *input, 0, file, layout, samples);
-        ctx.progress(0.95 * double(++done) / double(slices.size()));
+        check_image(ctx, *input, 0, file, layout);
+        if (k == 0) {
+            box = stack_box(ctx, layout, slices.size());
+            samples = stack_samples(layout, box);
+            if (!in_box(box, 0)) continue;
+        }
+        append_image(ctx, *input, 0, file, layout, box, samples);
+        ctx.progress(0.95 * double(k + 1) / double(slices.size()));
     }
-    return finish(ctx, layout, samples);
+    return finish(ctx, layout, int(slices.size()), samples);
 }
 
 }  // namespace

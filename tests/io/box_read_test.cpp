@@ -226,6 +226,43 @@ TEST(BoxRead, BoxOutsideTheGridOrEmptyIsRefusedNamingFileAndBox) {
     }
 }
 
+TEST(BoxRead, ImageStacks) {
+    int compared = 0;
+    test::TempDir dir;
+    const Grid grid = box_grid();
+    for (ScalarType type : test::all_scalar_types()) {
+        const std::string path = dir.file(std::string(scalar_type_name(type)) + ".tif");
+        test::write_multipage_tiff(path, grid, type, test::offset_for(type));
+        compared += test::expect_box_reads_match(path);
+    }
+    for (const char* ext : {".png", ".tif"}) {
+        const std::filesystem::path folder = dir.path() / (std::string("folder") + ext);
+        std::filesystem::create_directories(folder);
+        for (int k = 0; k < grid.nz; ++k)
+            test::write_image((folder / ("slice" + std::to_string(k + 1) + ext)).string(), grid.nx, grid.ny,
+                              ScalarType::u16, test::slice_samples(grid, k, ScalarType::u16, 0));
+        compared += test::expect_box_reads_match(folder.string());
+    }
+    report(compared);
+}
+
+// A folder whose images outside the box's slices are garbage: the box reads as from the intact
+// folder (those files are never opened), the whole is refused.
+TEST(BoxReadAlone, ImageFolderSlicesOutsideTheBoxAreNeverRead) {
+    test::TempDir dir;
+    const Grid grid = box_grid();
+    const glm::ivec3 dims{grid.nx, grid.ny, grid.nz};
+    const GridBox box{{2, 1, 3}, {11, 9, 6}};
+    auto slice = [&](int k) { return dir.file("slice" + std::to_string(k + 1) + ".png"); };
+    for (int k = 0; k < grid.nz; ++k)
+        test::write_image(slice(k), grid.nx, grid.ny, ScalarType::u8, test::slice_samples(grid, k, ScalarType::u8, 0));
+    const VolumePtr whole = load_volume(dir.path().string());
+    for (int k = 0; k < grid.nz; ++k)
+        if (k != 0 && (k < box.lo.z || k >= box.hi.z)) test::write_file(slice(k), std::string("not a PNG"));
+    test::expect_same_volume(*load_volume(dir.path().string(), test::box_options({}, box, dims)), *copy_box(*whole, box));
+    EXPECT_THROW(load_volume(dir.path().string()), VolumeLoadError);
+}
+
 // The scene-level loader: phantoms evaluated only at the box's voxels, with the scene's overrides,
 // and files through load_volume.
 TEST(BoxRead, ScenePhantomsAndFiles) {
