@@ -85,6 +85,7 @@ struct DicomSlice {
     long instance_number = 0;
     bool monochrome1 = false;  // PhotometricInterpretation MONOCHROME1: the lowest value shows white
     std::vector<float> values;
+    float min = 0.0f, max = 0.0f;  // of the values, kept when a box read lets the values go
 };
 
 // The plane and rescale tags as stored (core/io/dicom_plane.h) applied to `slice`; returns the stored
@@ -106,10 +107,9 @@ std::string read_slice_geometry_tags(const std::string& file, DicomSlice& slice)
 // preset here reads high values as dense and bright, as MONOCHROME2 does. So the values are
 // mirrored within their range, v -> min + max - v, which keeps the range and the histogram's
 // shape, and the user is told.
-void invert_monochrome1(const LoadContext& ctx, std::vector<float>& values) {
-    const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
-    if (lo == values.end()) return;
-    const double sum = double(*lo) + double(*hi);
+// `sum` is min + max of the whole series (a box is mirrored within the whole's range, as its
+// copy out of the whole would be).
+void invert_monochrome1(const LoadContext& ctx, std::vector<float>& values, double sum) {
     for (float& v : values) v = float(sum - double(v));
     ctx.note("PhotometricInterpretation is MONOCHROME1 (lowest value shows white): values were "
              "inverted within their range so that bright means dense, as in MONOCHROME2");
@@ -310,8 +310,29 @@ FileGeometry dicom_geometry(const LoadContext& ctx, const DicomSlice& first, glm
                               first.has_orientation, spacing, {"ImageOrientationPatient"});
 }
 
+// The voxels of `box` of the sorted series: only the slices in its z range are decoded again
+// (every slice was decoded once for its header and range), each cropped to the box's rows.
+std::vector<float> box_of_series(const LoadContext& ctx, const std::vector<DicomSlice>& slices, const GridBox& box) {
+    const glm::ivec3 n = box.size();
+    std::vector<float> values;
+    values.reserve(std::size_t(n.x) * std::size_t(n.y) * std::size_t(n.z));
+    for (int k = box.lo.z; k < box.hi.z; ++k) {
+        DicomSlice slice;
+        decode_slice(ctx, slices[std::size_t(k)].file, slice);  // it survived GDCM's parse in the first pass
+        for (int j = box.lo.y; j < box.hi.y; ++j) {
+            const auto row = slice.values.begin() + std::ptrdiff_t(std::size_t(j) * std::size_t(slice.columns) + std::size_t(box.lo.x));
+            values.insert(values.end(), row, row + n.x);
+        }
+        ctx.progress(0.9 + 0.05 * double(k - box.lo.z + 1) / double(n.z));
+    }
+    return values;
+}
+
 VolumePtr read_dicom_series(const LoadContext& ctx, const std::vector<std::string>& files,
                             bool is_folder) {
+    // A box of a series of single-frame files keeps no slice's values in the first pass (a
+    // multi-frame file is decoded whole by GDCM, so it is read whole and the box copied out).
+    const bool keep_only_range = ctx.options().box_of && files.size() > 1;
     std::vector<DicomSlice> slices;
     std::size_t done = 0;
     for (const auto& file : files) {
@@ -332,8 +353,15 @@ VolumePtr read_dicom_series(const LoadContext& ctx, const std::vector<std::strin
                              " and " + display_name(file) + " differ in SeriesInstanceUID)");
                 // A slice missing its image plane module is refused by the position sort instead.
                 if (slice.has_position == first.has_position) check_same_grid(ctx, first, slice);
-                // Fail before the slices add up to more than a volume may hold.
-                checked_voxel_count(ctx, first.columns, first.rows, std::int64_t(slices.size()) + 1);
+                // Fail before the slices add up to more than a volume may hold (a box read
+                // holds one slice at a time here, so only the grid's size is checked).
+                checked_grid_count(ctx, first.columns, first.rows, std::int64_t(slices.size()) + 1);
+            }
+            if (keep_only_range && slice.frames == 1) {
+                const auto [lo, hi] = std::minmax_element(slice.values.begin(), slice.values.end());
+                slice.min = *lo;
+                slice.max = *hi;
+                std::vector<float>().swap(slice.values);
             }
             slices.push_back(std::move(slice));
         }
@@ -351,11 +379,28 @@ VolumePtr read_dicom_series(const LoadContext& ctx, const std::vector<std::strin
         slice_spacing = sort_along_normal(ctx, slices);
         nz = int(slices.size());
     }
-    const std::size_t slice_voxels = std::size_t(nx) * std::size_t(ny) * std::size_t(slices.front().frames);
-    std::vector<float> values(checked_voxel_count(ctx, nx, ny, nz));
-    for (std::size_t n = 0; n < slices.size(); ++n)
-        std::copy(slices[n].values.begin(), slices[n].values.end(), values.begin() + std::ptrdiff_t(n * slice_voxels));
-    if (first.monochrome1) invert_monochrome1(ctx, values);
+    std::vector<float> values;
+    if (keep_only_range && first.frames == 1) {
+        const std::optional<GridBox> box = ctx.read_box({nx, ny, nz}, ScalarType::f32);
+        values = box_of_series(ctx, slices, *box);
+        if (first.monochrome1) {
+            float lo = first.min, hi = first.max;
+            for (const DicomSlice& slice : slices) {
+                lo = std::min(lo, slice.min);
+                hi = std::max(hi, slice.max);
+            }
+            invert_monochrome1(ctx, values, double(lo) + double(hi));
+        }
+    } else {
+        const std::size_t slice_voxels = std::size_t(nx) * std::size_t(ny) * std::size_t(slices.front().frames);
+        values.resize(checked_voxel_count(ctx, nx, ny, nz));
+        for (std::size_t n = 0; n < slices.size(); ++n)
+            std::copy(slices[n].values.begin(), slices[n].values.end(), values.begin() + std::ptrdiff_t(n * slice_voxels));
+        if (first.monochrome1) {
+            const auto [lo, hi] = std::minmax_element(values.begin(), values.end());
+            invert_monochrome1(ctx, values, double(*lo) + double(*hi));
+        }
+    }
     const glm::dvec3 spacing{slices.front().spacing.x, slices.front().spacing.y, slice_spacing};
     // Held as float32: the modality rescale (and MONOCHROME1's inversion) make the values physical
     // units that the stored integer type need not hold; the memory check counted 4 bytes.

@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "box_read_helpers.h"
+#include "dicom_slice_writer.h"
 #include "core/io/load_volume.h"
 #include "core/scene_file/scene_volume.h"
 #include "core/volume/volume_box.h"
@@ -261,6 +262,40 @@ TEST(BoxReadAlone, ImageFolderSlicesOutsideTheBoxAreNeverRead) {
         if (k != 0 && (k < box.lo.z || k >= box.hi.z)) test::write_file(slice(k), std::string("not a PNG"));
     test::expect_same_volume(*load_volume(dir.path().string(), test::box_options({}, box, dims)), *copy_box(*whole, box));
     EXPECT_THROW(load_volume(dir.path().string()), VolumeLoadError);
+}
+
+TEST(BoxRead, DicomSeries) {
+    int compared = 0;
+    test::TempDir dir;
+    LoadOptions origin;
+    origin.origin = glm::dvec3(-7.0, 3.5, 120.25);
+    for (std::size_t n = 0; n < 3; ++n) {  // the right-handed storages: DICOM grids are right-handed
+        const std::filesystem::path folder = dir.path() / test::storages()[n].name;
+        std::filesystem::create_directories(folder);
+        test::write_dicom_oriented(folder.string(), test::store_object(test::storages()[n], {13, 11, 9}, {0.7, 1.1, 1.9}));
+        for (const LoadOptions& options : {LoadOptions{}, origin})
+            compared += test::expect_box_reads_match(folder.string(), options);
+    }
+    // MONOCHROME1 with a rescale: the box is mirrored within the whole series' range.
+    const Grid grid = box_grid();
+    const std::filesystem::path folder = dir.path() / "monochrome1";
+    std::filesystem::create_directories(folder);
+    test::SliceSpec spec;
+    spec.columns = grid.nx;
+    spec.rows = grid.ny;
+    spec.monochrome1 = true;
+    spec.slope = 2.0;
+    spec.intercept = -1024.0;
+    spec.series_uid = test::new_series_uid();
+    for (int k = 0; k < grid.nz; ++k) {
+        spec.position = {0.0, 0.0, 2.5 * k};
+        std::vector<double> values;
+        for (int j = 0; j < grid.ny; ++j)
+            for (int i = 0; i < grid.nx; ++i) values.push_back(grid.value(i, j, k));
+        test::write_slice((folder / ("IM" + std::to_string(k) + ".dcm")).string(), spec, values);
+    }
+    compared += test::expect_box_reads_match(folder.string());
+    report(compared);
 }
 
 // The scene-level loader: phantoms evaluated only at the box's voxels, with the scene's overrides,
