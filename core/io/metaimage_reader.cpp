@@ -74,7 +74,9 @@ VolumePtr read_metaimage(const LoadContext& ctx) {
                                         header.big_endian != host_is_big_endian(), 0.7, 0.95),
                            header.type);
     }
-    if (offset > data_file_size || data_file_size - offset != bytes) {
+    // A box read needs only the bytes up to the box's end (file_box_voxels checks they are
+    // there); more data than the header describes is wrong either way.
+    if (offset > data_file_size || (box ? data_file_size - offset > bytes : data_file_size - offset != bytes)) {
         std::ostringstream m;
         m << "header and data sizes disagree: " << header.dims[0] << "x" << header.dims[1]
           << "x" << header.dims[2] << " " << scalar_type_name(header.type) << " needs "

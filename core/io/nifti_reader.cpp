@@ -144,7 +144,10 @@ VolumePtr read_nifti(const LoadContext& ctx) {
 
     // nifticlib's znz layer reads a gzip stream cut short, even by only its trailer, and says
     // nothing (a bad checksum reads as a bad header): the stream is checked whole first.
-    if (nifti_is_gzfile(ctx.path().c_str())) check_compressed_stream_ends(ctx, ctx.path(), 0.0, 0.05);
+    // A box read inflates the stream itself, up to the box's end, and checks it that far only:
+    // a rank of a data-parallel render must not inflate the whole file once more.
+    const bool check_stream = !ctx.options().box_of;
+    if (check_stream && nifti_is_gzfile(ctx.path().c_str())) check_compressed_stream_ends(ctx, ctx.path(), 0.0, 0.05);
     // Header only (read_data = 0): nifticlib allocates nvox * nbyper when loading data, so
     // sizes are checked against the data file first.
     NiftiImage image(nifti_image_read(ctx.path().c_str(), 0));
@@ -217,7 +220,7 @@ VolumePtr read_nifti(const LoadContext& ctx) {
           << " but the " << (compressed ? "compressed " : "") << "file holds " << size << " bytes";
         ctx.fail_in(data_file, m.str());
     }
-    if (compressed && data_file != ctx.path()) check_compressed_stream_ends(ctx, data_file, 0.0, 0.05);
+    if (check_stream && compressed && data_file != ctx.path()) check_compressed_stream_ends(ctx, data_file, 0.0, 0.05);
     ctx.progress(0.05);
 
     // scl_slope 0 means "no scaling" (the NIfTI-1 standard); otherwise value = slope * v + inter.
