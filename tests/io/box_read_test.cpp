@@ -430,6 +430,10 @@ TEST(BoxReadAlone, UncompressedFilesOfAGridTooBigToHold) {
     const std::string nhdr = dir.file("huge.nhdr");
     test::write_file(nhdr, kHugeNrrdFields + "encoding: raw\ndata file: huge.raw\n");
     expect_box_of_huge_grid(nhdr);
+    const std::string skips = dir.file("huge_skips.nrrd");  // a line and 3 bytes skipped before the data
+    write_sparse_grid(skips, text_bytes(kHugeNrrdFields + "encoding: raw\nline skip: 1\nbyte skip: 3\n\nskipped\nxyz"),
+                      kHugeBox);
+    expect_box_of_huge_grid(skips);
 
     const std::string nii = dir.file("huge.nii");
     write_sparse_grid(nii, huge_nifti_header(dir), kHugeBox);
@@ -459,6 +463,12 @@ TEST(BoxReadAlone, CompressedStreamsThatEndAtTheBox) {
     test::write_file(dir.file("huge.raw.gz"), gz);
     test::write_file(nhdr, kHugeNrrdFields + "encoding: gzip\ndata file: huge.raw.gz\n");
     expect_box_of_huge_grid(nhdr);
+    const std::string skip = dir.file("huge_skip.nhdr");  // the byte skip applies to the inflated data
+    std::vector<unsigned char> skipped = {1, 2, 3, 4};
+    skipped.insert(skipped.end(), data.begin(), data.end());
+    test::write_file(dir.file("huge_skip.raw.gz"), test::compress(skipped, true));
+    test::write_file(skip, kHugeNrrdFields + "encoding: gzip\nbyte skip: 4\ndata file: huge_skip.raw.gz\n");
+    expect_box_of_huge_grid(skip);
 
     const std::string nii = dir.file("huge.nii.gz");
     std::vector<unsigned char> nifti = huge_nifti_header(dir);
