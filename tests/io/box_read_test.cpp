@@ -33,16 +33,20 @@ Grid box_grid() {
     return grid;
 }
 
-// How many boxes a test compared, in its output (a test that compares none is caught by the EXPECT).
-void report(int compared) {
-    EXPECT_GT(compared, 0);
-    std::printf("[ measured ] %d box reads compared with the whole read's box\n", compared);
-}
-
-TEST(BoxRead, RawEveryTypeByteOrderAndHeader) {
-    int compared = 0;
+// A folder for the fixtures, the grid they hold, and how many boxes the test compared, reported
+// in its output (a test that compares none fails).
+class BoxRead : public ::testing::Test {
+protected:
+    void TearDown() override {
+        EXPECT_GT(compared, 0);
+        std::printf("[ measured ] %d box reads compared with the whole read's box\n", compared);
+    }
     test::TempDir dir;
     const Grid grid = box_grid();
+    int compared = 0;
+};
+
+TEST_F(BoxRead, RawEveryTypeByteOrderAndHeader) {
     for (ScalarType type : test::all_scalar_types())
         for (bool big_endian : {false, true})
             for (std::size_t header : {std::size_t(0), std::size_t(3)}) {
@@ -56,23 +60,15 @@ TEST(BoxRead, RawEveryTypeByteOrderAndHeader) {
                 options.raw = RawLayout{grid.nx, grid.ny, grid.nz, type, big_endian, {0.5, 1.5, 2.5}, header};
                 compared += test::expect_box_reads_match(path, options);
             }
-    report(compared);
 }
 
-TEST(BoxRead, RawByName) {
-    int compared = 0;
-    test::TempDir dir;
-    const Grid grid = box_grid();
+TEST_F(BoxRead, RawByName) {
     const std::string path = dir.file("volume_13x11x9_uint16.raw");
     test::write_file(path, test::encode_samples(grid.values(), ScalarType::u16, false));
     compared += test::expect_box_reads_match(path);
-    report(compared);
 }
 
-TEST(BoxRead, NrrdEveryTypeEncodingEndianAndFile) {
-    int compared = 0;
-    test::TempDir dir;
-    const Grid grid = box_grid();
+TEST_F(BoxRead, NrrdEveryTypeEncodingEndianAndFile) {
     for (ScalarType type : test::all_scalar_types())
         for (const NrrdEncoding* encoding : {nrrdEncodingRaw, nrrdEncodingGzip, nrrdEncodingAscii})
             for (int endian : {airEndianLittle, airEndianBig})
@@ -82,7 +78,6 @@ TEST(BoxRead, NrrdEveryTypeEncodingEndianAndFile) {
                     test::save_with_teem(path, grid, type, test::offset_for(type), {encoding, endian, endian == airEndianBig});
                     compared += test::expect_box_reads_match(path);
                 }
-    report(compared);
 }
 
 // A 4-D float NRRD of three frames (frame t: the grid plus 100 t), the frames the slowest axis or
@@ -113,10 +108,7 @@ std::string write_nrrd_series(const test::TempDir& dir, const Grid& grid, bool g
     return path;
 }
 
-TEST(BoxRead, NrrdFramesAndByteSkip) {
-    int compared = 0;
-    test::TempDir dir;
-    const Grid grid = box_grid();
+TEST_F(BoxRead, NrrdFramesAndByteSkip) {
     for (bool gzip : {false, true})
         for (bool frames_first : {false, true})
             for (const char* skip : {"0", "5"}) {
@@ -125,13 +117,9 @@ TEST(BoxRead, NrrdFramesAndByteSkip) {
                 options.frame = 1;
                 compared += test::expect_box_reads_match(path, options);
             }
-    report(compared);
 }
 
-TEST(BoxRead, NiftiEveryTypeAndFileKind) {
-    int compared = 0;
-    test::TempDir dir;
-    const Grid grid = box_grid();
+TEST_F(BoxRead, NiftiEveryTypeAndFileKind) {
     const std::pair<const char*, int> kinds[] = {{".nii", NIFTI_FTYPE_NIFTI1_1},     {".nii.gz", NIFTI_FTYPE_NIFTI1_1},
                                                  {".hdr", NIFTI_FTYPE_NIFTI1_2},     {"_v2.hdr", NIFTI_FTYPE_NIFTI2_2},
                                                  {"_v2.nii", NIFTI_FTYPE_NIFTI2_1}, {"_v2.nii.gz", NIFTI_FTYPE_NIFTI2_1}};
@@ -149,13 +137,9 @@ TEST(BoxRead, NiftiEveryTypeAndFileKind) {
                 test::write_with_nifticlib(path, grid, type, test::offset_for(type), how);
                 compared += test::expect_box_reads_match(path);
             }
-    report(compared);
 }
 
-TEST(BoxRead, NiftiFrames) {
-    int compared = 0;
-    test::TempDir dir;
-    const Grid grid = box_grid();
+TEST_F(BoxRead, NiftiFrames) {
     for (int axis : {4, 5})
         for (const char* ext : {".nii", ".nii.gz"}) {
             const std::string path = dir.file("series" + std::to_string(axis) + ext);
@@ -164,31 +148,17 @@ TEST(BoxRead, NiftiFrames) {
             options.frame = 2;
             compared += test::expect_box_reads_match(path, options);
         }
-    report(compared);
 }
 
-TEST(BoxRead, MetaImageEveryTypeOrderCompressionAndLayout) {
-    int compared = 0;
-    test::TempDir dir;
-    const Grid grid = box_grid();
-    for (ScalarType type : test::all_scalar_types())
-        for (bool big_endian : {false, true})
-            for (bool compressed : {false, true})
-                for (bool detached : {false, true}) {
-                    const std::string stem = std::string(scalar_type_name(type)) + (big_endian ? "_be" : "_le") +
-                                             (compressed ? "_z" : "") + (detached ? "_d" : "");
-                    const std::string path = test::write_metaimage(dir, stem, grid, type, test::offset_for(type),
-                                                                   big_endian, compressed, detached);
-                    compared += test::expect_box_reads_match(path);
-                }
-    report(compared);
+TEST_F(BoxRead, MetaImageEveryTypeOrderCompressionAndLayout) {
+    test::for_each_metaimage(dir, grid, [&](const std::string& path, ScalarType) {
+        compared += test::expect_box_reads_match(path);
+    });
 }
 
 // Oriented files in every format that states a place, read plain and with each override: the
 // box sits where copy_box puts it in the overridden space.
-TEST(BoxRead, OrientedFilesAndOverrides) {
-    int compared = 0;
-    test::TempDir dir;
+TEST_F(BoxRead, OrientedFilesAndOverrides) {
     const test::StoredGrid g = test::store_object(test::storages()[2], {13, 11, 9}, {0.7, 1.1, 1.9});
     std::vector<std::string> paths = {dir.file("ras.nrrd"), dir.file("lps.nhdr"), dir.file("sform.nii"),
                                       dir.file("qform.nii.gz"), dir.file("oriented.mha")};
@@ -204,10 +174,9 @@ TEST(BoxRead, OrientedFilesAndOverrides) {
     for (const std::string& path : paths)
         for (const LoadOptions& options : {LoadOptions{}, spacing, origin, orientation})
             compared += test::expect_box_reads_match(path, options);
-    report(compared);
 }
 
-TEST(BoxRead, BoxOutsideTheGridOrEmptyIsRefusedNamingFileAndBox) {
+TEST(BoxReadErrors, BoxOutsideTheGridOrEmptyIsRefusedNamingFileAndBox) {
     test::TempDir dir;
     const Grid grid = box_grid();
     const std::string raw = dir.file("volume_13x11x9_uint8.raw");
@@ -227,10 +196,7 @@ TEST(BoxRead, BoxOutsideTheGridOrEmptyIsRefusedNamingFileAndBox) {
     }
 }
 
-TEST(BoxRead, ImageStacks) {
-    int compared = 0;
-    test::TempDir dir;
-    const Grid grid = box_grid();
+TEST_F(BoxRead, ImageStacks) {
     for (ScalarType type : test::all_scalar_types()) {
         const std::string path = dir.file(std::string(scalar_type_name(type)) + ".tif");
         test::write_multipage_tiff(path, grid, type, test::offset_for(type));
@@ -244,7 +210,6 @@ TEST(BoxRead, ImageStacks) {
                               ScalarType::u16, test::slice_samples(grid, k, ScalarType::u16, 0));
         compared += test::expect_box_reads_match(folder.string());
     }
-    report(compared);
 }
 
 // A folder whose images outside the box's slices are garbage: the box reads as from the intact
@@ -264,9 +229,7 @@ TEST(BoxReadAlone, ImageFolderSlicesOutsideTheBoxAreNeverRead) {
     EXPECT_THROW(load_volume(dir.path().string()), VolumeLoadError);
 }
 
-TEST(BoxRead, DicomSeries) {
-    int compared = 0;
-    test::TempDir dir;
+TEST_F(BoxRead, DicomSeries) {
     LoadOptions origin;
     origin.origin = glm::dvec3(-7.0, 3.5, 120.25);
     for (std::size_t n = 0; n < 3; ++n) {  // the right-handed storages: DICOM grids are right-handed
@@ -277,7 +240,6 @@ TEST(BoxRead, DicomSeries) {
             compared += test::expect_box_reads_match(folder.string(), options);
     }
     // MONOCHROME1 with a rescale: the box is mirrored within the whole series' range.
-    const Grid grid = box_grid();
     const std::filesystem::path folder = dir.path() / "monochrome1";
     std::filesystem::create_directories(folder);
     test::SliceSpec spec;
@@ -295,13 +257,11 @@ TEST(BoxRead, DicomSeries) {
         test::write_slice((folder / ("IM" + std::to_string(k) + ".dcm")).string(), spec, values);
     }
     compared += test::expect_box_reads_match(folder.string());
-    report(compared);
 }
 
 // The scene-level loader: phantoms evaluated only at the box's voxels, with the scene's overrides,
 // and files through load_volume.
-TEST(BoxRead, ScenePhantomsAndFiles) {
-    int compared = 0;
+TEST_F(BoxRead, ScenePhantomsAndFiles) {
     for (const char* name : {"uniform", "sphere", "marschner-lobb", "head"})
         for (int overrides = 0; overrides < 4; ++overrides) {
             SCOPED_TRACE(std::string(name) + " overrides " + std::to_string(overrides));
@@ -314,13 +274,11 @@ TEST(BoxRead, ScenePhantomsAndFiles) {
             if (overrides == 3) scene.volume.orientation = "RAI";
             compared += test::expect_box_reads_match([&](const LoadOptions& o) { return load_scene_volume(scene, o); });
         }
-    test::TempDir dir;
     Scene scene;
     scene.volume.path = dir.file("volume.nrrd");
     scene.volume.spacing = glm::dvec3(0.25, 2.0, 3.5);
     test::save_with_teem(scene.volume.path, box_grid(), ScalarType::i16, -60, {nrrdEncodingGzip, airEndianBig});
     compared += test::expect_box_reads_match([&](const LoadOptions& o) { return load_scene_volume(scene, o); });
-    report(compared);
 
     Scene head;
     head.volume.phantom = "head";

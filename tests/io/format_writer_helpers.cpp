@@ -167,6 +167,19 @@ std::string write_metaimage(const test::TempDir& dir, const std::string& stem, c
     return path;
 }
 
+void for_each_metaimage(const TempDir& dir, const Grid& grid,
+                        const std::function<void(const std::string& path, ScalarType type)>& visit) {
+    for (ScalarType type : all_scalar_types())
+        for (bool big_endian : {false, true})
+            for (bool compressed : {false, true})
+                for (bool detached : {false, true}) {
+                    const std::string stem = std::string(scalar_type_name(type)) + (big_endian ? "_be" : "_le") +
+                                             (compressed ? "_z" : "") + (detached ? "_d" : "");
+                    visit(write_metaimage(dir, stem, grid, type, offset_for(type), big_endian, compressed, detached),
+                          type);
+                }
+}
+
 OIIO::TypeDesc oiio_type(ScalarType type) {
     switch (type) {
         case ScalarType::u8: return OIIO::TypeDesc::UINT8;

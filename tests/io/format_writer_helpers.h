@@ -6,6 +6,7 @@
 #include <nifti2_io.h>
 #include <OpenImageIO/typedesc.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -49,6 +50,11 @@ std::string header_text(const Grid& grid, ScalarType type, bool big_endian, bool
 std::string write_metaimage(const TempDir& dir, const std::string& stem, const Grid& grid,
                             ScalarType type, double offset, bool big_endian, bool compressed,
                             bool detached);
+
+// `grid` (+offset_for(type)) written as MetaImage in every type, byte order, compression and
+// layout (.mha, .mhd + data file), `visit` called with each file and its type.
+void for_each_metaimage(const TempDir& dir, const Grid& grid,
+                        const std::function<void(const std::string& path, ScalarType type)>& visit);
 
 OIIO::TypeDesc oiio_type(ScalarType type);
 // Slice k of `grid` (+offset) as samples of `type` in the host's byte order.

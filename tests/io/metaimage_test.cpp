@@ -19,20 +19,13 @@ using test::header_text;
 TEST(MetaImageRoundTrip, EveryTypeOrderCompressionAndLayout) {
     test::TempDir dir;
     const Grid grid;
-    for (ScalarType type : test::all_scalar_types())
-        for (bool big_endian : {false, true})
-            for (bool compressed : {false, true})
-                for (bool detached : {false, true}) {
-                    const std::string stem = std::string(scalar_type_name(type)) + (big_endian ? "_be" : "_le") +
-                                             (compressed ? "_z" : "") + (detached ? "_d" : "");
-                    const std::string path = write_metaimage(dir, stem, grid, type, offset_for(type),
-                                                             big_endian, compressed, detached);
-                    SCOPED_TRACE(path);
-                    const VolumePtr volume = load_volume(path);
-                    EXPECT_EQ(volume->source_type(), type);
-                    EXPECT_EQ(volume->spacing(), glm::dvec3(0.5, 0.75, 3));
-                    test::expect_grid(*volume, grid, offset_for(type));
-                }
+    test::for_each_metaimage(dir, grid, [&](const std::string& path, ScalarType type) {
+        SCOPED_TRACE(path);
+        const VolumePtr volume = load_volume(path);
+        EXPECT_EQ(volume->source_type(), type);
+        EXPECT_EQ(volume->spacing(), glm::dvec3(0.5, 0.75, 3));
+        test::expect_grid(*volume, grid, offset_for(type));
+    });
 }
 
 TEST(MetaImageRoundTrip, HeaderSizeSkipsAndMinusOneMeansAtTheEnd) {
