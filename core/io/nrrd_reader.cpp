@@ -390,7 +390,9 @@ VolumePtr read_nrrd(const LoadContext& ctx) {
         if (series && a == frame_axis) frames = clamped(a);
         else dims[d++] = clamped(a);
     }
-    const std::size_t voxels = checked_grid_count(ctx, dims[0], dims[1], dims[2], type);
+    // The whole is checked at f32, as before the type mattered here: teem holds the file's
+    // samples while they are copied out at their own width.
+    const std::size_t voxels = checked_grid_count(ctx, dims[0], dims[1], dims[2]);
     check_frame(ctx, frames, components ? "components per voxel" : "time frames");
     const glm::ivec3 grid{int(dims[0]), int(dims[1]), int(dims[2])};
     const std::uintmax_t frame_bytes = byte_count(voxels, type);
@@ -399,7 +401,7 @@ VolumePtr read_nrrd(const LoadContext& ctx) {
     // The box is asked for only when this layout can be read by box; otherwise the whole is
     // read (and held, so checked against the memory) and load_volume copies the box out.
     const std::optional<GridBox> box = box_data ? ctx.read_box(grid, type) : std::nullopt;
-    if (ctx.options().box_of && !box) checked_voxel_count(ctx, dims[0], dims[1], dims[2], type);
+    if (ctx.options().box_of && !box) checked_voxel_count(ctx, dims[0], dims[1], dims[2]);
     // A raw box needs only its own bytes in the file; compressed data must still be able to
     // hold everything up to the box's end (an upper bound, checked before allocating).
     const StoredBox stored{grid, scalar_type_size(type), box.value_or(GridBox{})};
@@ -408,11 +410,15 @@ VolumePtr read_nrrd(const LoadContext& ctx) {
                         : std::size_t(frame_bytes * std::uintmax_t(frames)));
     ctx.progress(0.05);
     const ValueCalibration calibration = nrrd_calibration(h);
-    if (box) {
+    // The geometry of the header pass, for data read without teem (a 4-D file's frames are then
+    // its last axis, which the geometry leaves out).
+    const auto header_geometry = [&] {
         const glm::dvec3 spacing = axis_spacings(h, series ? frame_axis : NRRD_DIM_MAX);
-        const FileGeometry geometry =
-            h.spaceDim > 0 ? nrrd_geometry(ctx, h, spacing) : FileGeometry{spacing, PhysicalSpace{}};
-        const bool big_endian = header.io->endian == airEndianBig;
+        return h.spaceDim > 0 ? nrrd_geometry(ctx, h, spacing) : FileGeometry{spacing, PhysicalSpace{}};
+    };
+    const bool big_endian = header.io->endian == airEndianBig;
+    if (box) {
+        const FileGeometry geometry = header_geometry();
         VoxelStorage voxels_of_box =
             box_data->compressed
                 ? inflated_box_voxels(ctx, box_data->file, box_data->offset, box_data->skip, grid, *box, type,
@@ -421,10 +427,7 @@ VolumePtr read_nrrd(const LoadContext& ctx) {
         return make_volume(ctx, grid.x, grid.y, grid.z, geometry, std::move(voxels_of_box), type, {}, calibration);
     }
     if (const auto mapped = mappable_data(ctx, *header.io, h, type, voxels, series, frame_axis)) {
-        const glm::dvec3 spacing = axis_spacings(h, series ? frame_axis : NRRD_DIM_MAX);
-        const FileGeometry geometry =
-            h.spaceDim > 0 ? nrrd_geometry(ctx, h, spacing) : FileGeometry{spacing, PhysicalSpace{}};
-        const bool big_endian = header.io->endian == airEndianBig;
+        const FileGeometry geometry = header_geometry();
         return make_volume(ctx, int(dims[0]), int(dims[1]), int(dims[2]), geometry,
                            file_voxels(ctx, mapped->file, mapped->offset, voxels, type, big_endian, 0.05, 0.95),
                            type, {}, calibration);
