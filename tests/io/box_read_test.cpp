@@ -70,7 +70,7 @@ TEST_F(BoxRead, RawByName) {
 
 TEST_F(BoxRead, NrrdEveryTypeEncodingEndianAndFile) {
     for (ScalarType type : test::all_scalar_types())
-        for (const NrrdEncoding* encoding : {nrrdEncodingRaw, nrrdEncodingGzip, nrrdEncodingAscii})
+        for (const NrrdEncoding* encoding : {nrrdEncodingRaw, nrrdEncodingGzip, nrrdEncodingAscii, nrrdEncodingHex})
             for (int endian : {airEndianLittle, airEndianBig})
                 for (const char* ext : {".nrrd", ".nhdr"}) {
                     const std::string path = dir.file(std::string(scalar_type_name(type)) + "_" + encoding->name +
@@ -137,6 +137,20 @@ TEST_F(BoxRead, NiftiEveryTypeAndFileKind) {
                 test::write_with_nifticlib(path, grid, type, test::offset_for(type), how);
                 compared += test::expect_box_reads_match(path);
             }
+}
+
+// An ANALYZE-style pair with both files gzipped (nifticlib writes .hdr.gz and .img.gz), opened
+// by its image file.
+TEST_F(BoxRead, NiftiGzippedPair) {
+    for (bool scaled : {false, true}) {
+        const std::string stem = dir.file(scaled ? "pair_scaled" : "pair");
+        test::NiftiWrite how;
+        how.file_type = NIFTI_FTYPE_NIFTI1_2;
+        how.slope = scaled ? 0.5 : 0.0;
+        test::write_with_nifticlib(stem + ".hdr.gz", grid, ScalarType::i16, -60, how);
+        ASSERT_TRUE(std::filesystem::exists(stem + ".img.gz"));
+        compared += test::expect_box_reads_match(stem + ".img.gz");
+    }
 }
 
 TEST_F(BoxRead, NiftiFrames) {
