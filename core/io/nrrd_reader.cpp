@@ -18,6 +18,7 @@
 #include "core/io/file_geometry.h"
 #include "core/io/format_readers.h"
 #include "core/io/mapped_voxels.h"
+#include "core/io/nrrd_key_values.h"
 #include "core/io/value_statements.h"
 
 namespace vs::io {
@@ -311,10 +312,9 @@ std::optional<MappableData> mappable_data(const LoadContext& ctx, const NrrdIoSt
     return data;
 }
 
-// What the header states its values measure (core/io/value_statements.h): sample units and
-// the key/value pairs, copied out of teem.
-ValueCalibration nrrd_calibration(const Nrrd& n) {
-    std::vector<std::pair<std::string, std::string>> pairs;
+// The key/value pairs copied out of teem (which may hand out its own pointers or copies).
+KeyValues key_values_of(const Nrrd& n) {
+    KeyValues pairs;
     for (unsigned i = 0; i < nrrdKeyValueSize(&n); ++i) {
         char *key = nullptr, *value = nullptr;
         nrrdKeyValueIndex(&n, &key, &value, i);
@@ -324,7 +324,13 @@ ValueCalibration nrrd_calibration(const Nrrd& n) {
             std::free(value);
         }
     }
-    return io::nrrd_calibration(n.sampleUnits ? n.sampleUnits : "", pairs);
+    return pairs;
+}
+
+// What the header states its values measure (core/io/value_statements.h): sample units and
+// the key/value pairs.
+ValueCalibration nrrd_calibration(const Nrrd& n) {
+    return io::nrrd_calibration(n.sampleUnits ? n.sampleUnits : "", key_values_of(n));
 }
 
 }  // namespace
@@ -398,6 +404,22 @@ VolumePtr read_nrrd(const LoadContext& ctx) {
     return make_volume(ctx, int(dims[0]), int(dims[1]), int(dims[2]), geometry,
                        owned_voxels(ctx, full.nrrd->data, voxels, type, false, 0.7, 0.95), type, {},
                        calibration);
+}
+
+KeyValues read_nrrd_key_values(const std::string& path) {
+    const LoadOptions options;
+    const LoadContext ctx(path, options);
+    std::lock_guard<std::mutex> lock(g_teem_mutex);
+    nrrdStateVerboseIO = 0;
+    const HeldStderr quiet;
+    regular_file_size(ctx, ctx.path());
+    check_detached_files(ctx);
+    TeemNrrd header;
+    nrrdIoStateSet(header.io, nrrdIoStateSkipData, AIR_TRUE);
+    if (nrrdLoad(header.nrrd, ctx.path().c_str(), header.io) != 0)
+        ctx.fail("cannot read NRRD header: " + take_teem_error());
+    if (header.io->format != nrrdFormatNRRD) ctx.fail("not a NRRD file");
+    return key_values_of(*header.nrrd);
 }
 
 }  // namespace vs::io
