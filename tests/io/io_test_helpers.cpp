@@ -1,6 +1,8 @@
 // Shared fixtures for the loader tests: temp folders, sample encoding, compression, assertions.
 #include "io_test_helpers.h"
 
+#include <nifti2_io.h>
+#include <teem/nrrd.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -110,6 +112,34 @@ const std::vector<ScalarType>& all_scalar_types() {
                                                    ScalarType::u32, ScalarType::i32,
                                                    ScalarType::f32, ScalarType::f64};
     return kTypes;
+}
+
+int teem_type(ScalarType type) {
+    switch (type) {
+        case ScalarType::u8: return nrrdTypeUChar;
+        case ScalarType::i8: return nrrdTypeChar;
+        case ScalarType::u16: return nrrdTypeUShort;
+        case ScalarType::i16: return nrrdTypeShort;
+        case ScalarType::u32: return nrrdTypeUInt;
+        case ScalarType::i32: return nrrdTypeInt;
+        case ScalarType::f32: return nrrdTypeFloat;
+        case ScalarType::f64: return nrrdTypeDouble;
+    }
+    return nrrdTypeUnknown;
+}
+
+int nifti_datatype(ScalarType type) {
+    switch (type) {
+        case ScalarType::u8: return DT_UINT8;
+        case ScalarType::i8: return DT_INT8;
+        case ScalarType::u16: return DT_UINT16;
+        case ScalarType::i16: return DT_INT16;
+        case ScalarType::u32: return DT_UINT32;
+        case ScalarType::i32: return DT_INT32;
+        case ScalarType::f32: return DT_FLOAT32;
+        case ScalarType::f64: return DT_FLOAT64;
+    }
+    return DT_UNKNOWN;
 }
 
 void expect_load_error(const std::string& path, const std::vector<std::string>& parts,

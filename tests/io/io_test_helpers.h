@@ -50,6 +50,9 @@ std::vector<unsigned char> compress(const std::vector<unsigned char>& bytes, boo
 void expect_grid(const Volume& volume, const Grid& grid, double offset = 0.0);
 
 const std::vector<ScalarType>& all_scalar_types();
+// The format libraries' codes for `type`: teem's nrrdType and nifticlib's DT_ datatype.
+int teem_type(ScalarType type);
+int nifti_datatype(ScalarType type);
 
 // Runs `load` and expects a VolumeLoadError whose message contains every one of `parts`.
 void expect_load_error(const std::string& path, const std::vector<std::string>& parts,

@@ -16,20 +16,7 @@ namespace vs {
 namespace {
 
 using test::Grid;
-
-int nifti_datatype(ScalarType type) {
-    switch (type) {
-        case ScalarType::u8: return DT_UINT8;
-        case ScalarType::i8: return DT_INT8;
-        case ScalarType::u16: return DT_UINT16;
-        case ScalarType::i16: return DT_INT16;
-        case ScalarType::u32: return DT_UINT32;
-        case ScalarType::i32: return DT_INT32;
-        case ScalarType::f32: return DT_FLOAT32;
-        case ScalarType::f64: return DT_FLOAT64;
-    }
-    return DT_UNKNOWN;
-}
+using test::nifti_datatype;
 
 struct NiftiWrite {
     int file_type = NIFTI_FTYPE_NIFTI1_1;

@@ -12,20 +12,7 @@ namespace vs {
 namespace {
 
 using test::Grid;
-
-int teem_type(ScalarType type) {
-    switch (type) {
-        case ScalarType::u8: return nrrdTypeUChar;
-        case ScalarType::i8: return nrrdTypeChar;
-        case ScalarType::u16: return nrrdTypeUShort;
-        case ScalarType::i16: return nrrdTypeShort;
-        case ScalarType::u32: return nrrdTypeUInt;
-        case ScalarType::i32: return nrrdTypeInt;
-        case ScalarType::f32: return nrrdTypeFloat;
-        case ScalarType::f64: return nrrdTypeDouble;
-    }
-    return nrrdTypeUnknown;
-}
+using test::teem_type;
 
 struct NrrdWrite {
     const NrrdEncoding* encoding = nrrdEncodingRaw;

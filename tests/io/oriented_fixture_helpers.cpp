@@ -5,6 +5,7 @@
 #include <nifti2_io.h>
 #include <teem/nrrd.h>
 
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -60,15 +61,23 @@ namespace {
 // The LPS step of one voxel along grid axis a.
 glm::dvec3 axis_step(const StoredGrid& g, int a) { return g.space.directions[a] * g.spacing[a]; }
 
+// The grid's values as native-order samples of `type`.
+std::vector<unsigned char> native_samples(const StoredGrid& g, ScalarType type) {
+    return encode_samples(std::vector<double>(g.values.begin(), g.values.end()), type,
+                          std::endian::native == std::endian::big);
+}
+
 }  // namespace
 
-void write_nrrd_oriented(const std::string& path, const StoredGrid& g, const std::string& space_name) {
+void write_nrrd_oriented(const std::string& path, const StoredGrid& g, const std::string& space_name, ScalarType type,
+                         const std::vector<std::pair<std::string, std::string>>& key_values) {
     const bool ras = space_name == "RAS";
     const glm::dvec3 sign = ras ? glm::dvec3(-1, -1, 1) : glm::dvec3(1);
     Nrrd* nrrd = nrrdNew();
-    std::vector<float> data = g.values;
+    std::vector<unsigned char> data = native_samples(g, type);
     const std::size_t sizes[3] = {std::size_t(g.dims.x), std::size_t(g.dims.y), std::size_t(g.dims.z)};
-    ASSERT_EQ(nrrdWrap_nva(nrrd, data.data(), nrrdTypeFloat, 3, sizes), 0);
+    ASSERT_EQ(nrrdWrap_nva(nrrd, data.data(), teem_type(type), 3, sizes), 0);
+    for (const auto& [key, value] : key_values) ASSERT_EQ(nrrdKeyValueAdd(nrrd, key.c_str(), value.c_str()), 0);
     ASSERT_EQ(nrrdSpaceSet(nrrd, ras ? nrrdSpaceRightAnteriorSuperior : nrrdSpaceLeftPosteriorSuperior), 0);
     double dirs[3][NRRD_SPACE_DIM_MAX] = {};
     for (int a = 0; a < 3; ++a)
@@ -81,12 +90,13 @@ void write_nrrd_oriented(const std::string& path, const StoredGrid& g, const std
     ASSERT_EQ(status, 0) << "teem could not write " << path;
 }
 
-void write_nifti_oriented(const std::string& path, const StoredGrid& g, bool use_qform) {
+void write_nifti_oriented(const std::string& path, const StoredGrid& g, bool use_qform, ScalarType type) {
     const int64_t dims[8] = {3, g.dims.x, g.dims.y, g.dims.z, 1, 1, 1, 1};
-    nifti_image* nim = nifti_make_new_nim(dims, DT_FLOAT32, 1);
+    nifti_image* nim = nifti_make_new_nim(dims, nifti_datatype(type), 1);
     ASSERT_NE(nim, nullptr);
     ASSERT_EQ(nifti_set_filenames(nim, path.c_str(), 0, 1), 0);
-    std::memcpy(nim->data, g.values.data(), g.values.size() * sizeof(float));
+    const std::vector<unsigned char> samples = native_samples(g, type);
+    std::memcpy(nim->data, samples.data(), samples.size());
     // RAS: negate the LPS x and y rows.
     nifti_dmat44 m{};
     for (int a = 0; a < 3; ++a) {

@@ -2,12 +2,14 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
 #include "core/volume/physical_space.h"
+#include "core/volume/scalar_type.h"
 
 namespace vs::test {
 
@@ -36,10 +38,15 @@ const std::vector<Storage>& storages();
 double world_object(glm::dvec3 p);
 StoredGrid store_object(const Storage& storage, glm::ivec3 world_dims, glm::dvec3 world_spacing);
 
-// Writers with each format's own library or layout. `nrrd_space` is teem's name ("RAS", "LPS").
-void write_nrrd_oriented(const std::string& path, const StoredGrid& g, const std::string& nrrd_space);
+// Writers with each format's own library or layout, the samples as `type` (f32 unless said:
+// label maps are written as integers). `nrrd_space` is teem's name ("RAS", "LPS"); `key_values`
+// become the NRRD header's "key:=value" lines.
+void write_nrrd_oriented(const std::string& path, const StoredGrid& g, const std::string& nrrd_space,
+                         ScalarType type = ScalarType::f32,
+                         const std::vector<std::pair<std::string, std::string>>& key_values = {});
 // NIfTI-1 with the geometry in the sform (code 1), or with `use_qform` in the qform alone.
-void write_nifti_oriented(const std::string& path, const StoredGrid& g, bool use_qform);
+void write_nifti_oriented(const std::string& path, const StoredGrid& g, bool use_qform,
+                          ScalarType type = ScalarType::f32);
 void write_metaimage_oriented(const std::string& path, const StoredGrid& g);
 // One CT slice file per k, int16 (values rounded), IPP/IOP from the grid; right-handed grids only.
 void write_dicom_oriented(const std::string& folder, const StoredGrid& g);
