@@ -14,6 +14,8 @@ stage "Setup and build ($build)"
 
 # A real MR volume from Debian's insighttoolkit5-examples (the test skips if it can't be had).
 "$root/tests/io/fetch_real_data.sh" "$build/real-data"
+# The Colin27 template and the AAL atlas from Debian's mricron-data, for the label map tests.
+"$root/tests/labels/fetch_atlas_data.sh" "$build/real-data"
 
 stage "CTest suites"
 (cd "$build" && ctest --output-on-failure -j "$(nproc)" --timeout 900)
