@@ -1,0 +1,114 @@
+// 3D Slicer's .seg.nrrd: the label map and its segments' names, colours and values from one file.
+#include <gtest/gtest.h>
+
+#include "core/labels/label_load.h"
+#include "core/labels/label_table_load.h"
+#include "io_test_helpers.h"
+#include "label_fixture_helpers.h"
+
+namespace vs {
+namespace {
+
+using KeyValues = std::vector<std::pair<std::string, std::string>>;
+
+test::StoredGrid small_grid() {
+    test::StoredGrid g = test::placed_grid({6, 5, 4}, {0.5, 0.5, 1.0}, glm::dmat3(1.0), {-3.0, 2.0, 7.0});
+    for (std::size_t n = 0; n < g.values.size(); ++n) g.values[n] = float(n % 3 == 0 ? 0 : n % 3 == 1 ? 5 : 12);
+    return g;
+}
+
+// Slicer's keys for two segments on layer 0 and one on layer 1, as Slicer 5 writes them.
+KeyValues slicer_keys() {
+    return {{"Segmentation_MasterRepresentation", "Binary labelmap"},
+            {"Segment0_ID", "Segment_1"},
+            {"Segment0_Name", "liver"},
+            {"Segment0_Color", "0.866667 0.509804 0.396078"},
+            {"Segment0_LabelValue", "5"},
+            {"Segment0_Layer", "0"},
+            {"Segment1_ID", "Segment_2"},
+            {"Segment1_Name", "portal vein"},
+            {"Segment1_Color", "0 0.5 1"},
+            {"Segment1_LabelValue", "12"},
+            {"Segment1_Layer", "0"},
+            {"Segment2_ID", "Segment_3"},
+            {"Segment2_Name", "tumour"},
+            {"Segment2_Color", "1 1 0"},
+            {"Segment2_LabelValue", "1"},
+            {"Segment2_Layer", "1"}};
+}
+
+TEST(Segmentation, HeaderSegmentsAreTheTable) {
+    test::TempDir dir;
+    const std::string path = dir.file("organs.seg.nrrd");
+    test::write_nrrd_oriented(path, small_grid(), "RAS", ScalarType::u8, slicer_keys());
+    LabelTableFormat format{};
+    const LabelTable table = load_label_table(path, 0, &format);
+    EXPECT_EQ(format, LabelTableFormat::segmentation);
+    ASSERT_EQ(table.size(), 2u);
+    EXPECT_EQ(table.find(5)->name, "liver");
+    EXPECT_FLOAT_EQ(table.find(5)->colour.x, 0.866667f);
+    EXPECT_FLOAT_EQ(table.find(5)->colour.z, 0.396078f);
+    EXPECT_EQ(table.find(12)->name, "portal vein");
+    EXPECT_EQ(table.find(12)->colour, glm::vec3(0.0f, 0.5f, 1.0f));
+    EXPECT_EQ(table.find(1), nullptr);  // on layer 1
+    ASSERT_FALSE(table.notes().empty());
+    EXPECT_NE(table.notes()[0].find("1 segment lies on other layers"), std::string::npos) << table.notes()[0];
+    const LabelTable layer1 = load_label_table(path, 1);
+    ASSERT_EQ(layer1.size(), 1u);
+    EXPECT_EQ(layer1.find(1)->name, "tumour");
+
+    // The same file is the label map, on the scan's grid as it is.
+    const VolumePtr scan = test::scan_volume(small_grid());
+    const LabelVolume map = load_label_volume(path, *scan);
+    EXPECT_EQ(map.present(), (std::vector<std::uint16_t>{5, 12}));
+    EXPECT_EQ(complete_label_table(table, map).size(), 2u);
+}
+
+TEST(Segmentation, OlderFilesWithoutLabelValuesAreOneLayerPerSegment) {
+    test::TempDir dir;
+    const std::string path = dir.file("old.seg.nrrd");
+    test::write_nrrd_oriented(path, small_grid(), "LPS", ScalarType::u8,
+                              {{"Segment0_ID", "a"}, {"Segment0_Name", "first"}, {"Segment1_ID", "b"},
+                               {"Segment1_Name", "second"}});
+    const LabelTable table = load_label_table(path, 1);
+    ASSERT_EQ(table.size(), 1u);
+    EXPECT_EQ(table.find(1)->name, "second");
+    EXPECT_EQ(table.find(1)->colour, generated_label_colour(1));
+}
+
+TEST(Segmentation, BadHeadersNameTheKey) {
+    test::TempDir dir;
+    const auto with = [&](const std::string& name, KeyValues keys) {
+        const std::string path = dir.file(name);
+        test::write_nrrd_oriented(path, small_grid(), "LPS", ScalarType::u8, keys);
+        return path;
+    };
+    const auto expect_error = [](const std::string& path, const std::vector<std::string>& parts) {
+        try {
+            load_label_table(path);
+            ADD_FAILURE() << "no LabelError for " << path;
+        } catch (const LabelError& e) {
+            for (const std::string& part : parts)
+                EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << "'" << part << "' not in: " << e.what();
+        }
+    };
+    const std::string colour = with("colour.seg.nrrd", {{"Segment0_Name", "a"}, {"Segment0_Color", "0.5 1.5 0"},
+                                                        {"Segment0_LabelValue", "1"}});
+    expect_error(colour, {colour, "Segment0_Color", "outside 0..1"});
+    const std::string short_colour = with("short.seg.nrrd", {{"Segment0_Name", "a"}, {"Segment0_Color", "0.5 1"},
+                                                             {"Segment0_LabelValue", "1"}});
+    expect_error(short_colour, {short_colour, "Segment0_Color", "three numbers"});
+    const std::string value = with("value.seg.nrrd", {{"Segment0_Name", "a"}, {"Segment0_LabelValue", "one"}});
+    expect_error(value, {value, "Segment0_LabelValue", "not an integer"});
+    const std::string twice = with("twice.seg.nrrd", {{"Segment0_Name", "a"}, {"Segment0_LabelValue", "3"},
+                                                      {"Segment1_Name", "b"}, {"Segment1_LabelValue", "3"}});
+    expect_error(twice, {twice, "Segment1_LabelValue", "label 3"});
+    const std::string none = with("plain.nrrd", {});
+    expect_error(none, {none, "no segments"});
+    const std::string not_nrrd = dir.file("fake.nrrd");
+    test::write_file(not_nrrd, std::string("hello\n"));
+    expect_error(not_nrrd, {not_nrrd});
+}
+
+}  // namespace
+}  // namespace vs
