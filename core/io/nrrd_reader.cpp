@@ -333,20 +333,25 @@ ValueCalibration nrrd_calibration(const Nrrd& n) {
     return io::nrrd_calibration(n.sampleUnits ? n.sampleUnits : "", key_values_of(n));
 }
 
+// Pass 1 of every read: the header alone, after the checks that keep teem from blocking on a
+// FIFO; teem still checks that detached data files can be opened. Called with g_teem_mutex held.
+void load_header(const LoadContext& ctx, TeemNrrd& header) {
+    regular_file_size(ctx, ctx.path());
+    check_detached_files(ctx);
+    nrrdIoStateSet(header.io, nrrdIoStateSkipData, AIR_TRUE);
+    if (nrrdLoad(header.nrrd, ctx.path().c_str(), header.io) != 0)
+        ctx.fail("cannot read NRRD header: " + take_teem_error());
+    if (header.io->format != nrrdFormatNRRD) ctx.fail("not a NRRD file");
+}
+
 }  // namespace
 
 VolumePtr read_nrrd(const LoadContext& ctx) {
     std::lock_guard<std::mutex> lock(g_teem_mutex);
     nrrdStateVerboseIO = 0;  // teem's warnings ("finished reading raw data, but file not at EOF")
     const HeldStderr quiet;  // and anything else it prints: its errors come through biff
-    regular_file_size(ctx, ctx.path());
-    check_detached_files(ctx);
     TeemNrrd header;
-    // Pass 1: the header alone. teem still checks that detached data files can be opened.
-    nrrdIoStateSet(header.io, nrrdIoStateSkipData, AIR_TRUE);
-    if (nrrdLoad(header.nrrd, ctx.path().c_str(), header.io) != 0)
-        ctx.fail("cannot read NRRD header: " + take_teem_error());
-    if (header.io->format != nrrdFormatNRRD) ctx.fail("not a NRRD file");
+    load_header(ctx, header);
     const Nrrd& h = *header.nrrd;
     ScalarType type{};
     if (!scalar_type_from_teem(h.type, type))
@@ -412,13 +417,8 @@ KeyValues read_nrrd_key_values(const std::string& path) {
     std::lock_guard<std::mutex> lock(g_teem_mutex);
     nrrdStateVerboseIO = 0;
     const HeldStderr quiet;
-    regular_file_size(ctx, ctx.path());
-    check_detached_files(ctx);
     TeemNrrd header;
-    nrrdIoStateSet(header.io, nrrdIoStateSkipData, AIR_TRUE);
-    if (nrrdLoad(header.nrrd, ctx.path().c_str(), header.io) != 0)
-        ctx.fail("cannot read NRRD header: " + take_teem_error());
-    if (header.io->format != nrrdFormatNRRD) ctx.fail("not a NRRD file");
+    load_header(ctx, header);
     return key_values_of(*header.nrrd);
 }
 

@@ -3,7 +3,11 @@
 
 #include <cmath>
 
+#include <gtest/gtest.h>
+
 #include <glm/geometric.hpp>
+
+#include "core/labels/label_volume.h"
 
 namespace vs::test {
 
@@ -36,6 +40,16 @@ VolumePtr scan_volume(const StoredGrid& g) {
     auto volume = std::make_shared<Volume>(g.dims.x, g.dims.y, g.dims.z, g.spacing, g.values, ScalarType::f32, "scan");
     volume->set_physical_space(g.space);
     return volume;
+}
+
+void expect_label_error(const std::function<void()>& action, const std::vector<std::string>& parts) {
+    try {
+        action();
+        ADD_FAILURE() << "no LabelError";
+    } catch (const LabelError& e) {
+        for (const std::string& part : parts)
+            EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << "'" << part << "' not in: " << e.what();
+    }
 }
 
 glm::dmat3 rotation(glm::dvec3 axis, double degrees) {

@@ -2,8 +2,10 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
@@ -31,6 +33,9 @@ glm::dvec3 voxel_world(const StoredGrid& g, glm::ivec3 index);
 
 // A scan in memory on `g` (its values, spacing and physical space), as a loader would make it.
 VolumePtr scan_volume(const StoredGrid& g);
+
+// Runs `action` and expects a LabelError whose message contains every one of `parts`.
+void expect_label_error(const std::function<void()>& action, const std::vector<std::string>& parts);
 
 // A rotation by `degrees` about the unit `axis`.
 glm::dmat3 rotation(glm::dvec3 axis, double degrees);

@@ -33,13 +33,8 @@ StoredGrid labels_on_scan(std::vector<float> values) {
 }
 
 void expect_label_error(const std::string& path, const Volume& scan, const std::vector<std::string>& parts) {
-    try {
-        load_label_volume(path, scan);
-        ADD_FAILURE() << "no LabelError for " << path;
-    } catch (const LabelError& e) {
-        for (const std::string& part : parts)
-            EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << "'" << part << "' not in: " << e.what();
-    }
+    SCOPED_TRACE(path);
+    test::expect_label_error([&] { load_label_volume(path, scan); }, parts);
 }
 
 TEST(LabelLoad, SameGridTakenAsItIs) {

@@ -8,6 +8,7 @@
 
 #include "core/labels/label_table_load.h"
 #include "io_test_helpers.h"
+#include "label_fixture_helpers.h"
 
 namespace vs {
 namespace {
@@ -18,14 +19,28 @@ void expect_colour(const LabelEntry& e, glm::vec3 rgb255) {
     for (int c = 0; c < 3; ++c) EXPECT_FLOAT_EQ(e.colour[c], rgb255[c] / 255.0f) << e.name << " channel " << c;
 }
 
+// The table's entry for `value` has these fields.
+void expect_entry(const LabelTable& table, std::uint16_t value, const std::string& name, glm::vec3 rgb255,
+                  float opacity, bool visible) {
+    const LabelEntry* e = table.find(value);
+    ASSERT_NE(e, nullptr) << "no entry for " << value;
+    EXPECT_EQ(e->name, name);
+    expect_colour(*e, rgb255);
+    EXPECT_FLOAT_EQ(e->opacity, opacity) << name;
+    EXPECT_EQ(e->visible, visible) << name;
+}
+
+// The table at `path`, expecting it to be read as `format`.
+LabelTable table_read_as(const std::string& path, LabelTableFormat format) {
+    LabelTableFormat read{};
+    LabelTable table = load_label_table(path, 0, &read);
+    EXPECT_EQ(read, format) << path;
+    return table;
+}
+
 void expect_table_error(const std::string& path, const std::vector<std::string>& parts) {
-    try {
-        load_label_table(path);
-        ADD_FAILURE() << "no LabelError for " << path;
-    } catch (const LabelError& e) {
-        for (const std::string& part : parts)
-            EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << "'" << part << "' not in: " << e.what();
-    }
+    SCOPED_TRACE(path);
+    test::expect_label_error([&] { load_label_table(path); }, parts);
 }
 
 TEST(LabelTable, ItkSnapLabelDescription) {
@@ -39,22 +54,10 @@ TEST(LabelTable, ItkSnapLabelDescription) {
                                  "    1   255    0    0        1  1  1    \"Left ventricle\"\n"
                                  "\r\n"
                                  "   12     0  128  255     0.25  0  1    \"Tumour core\"\r\n"));
-    LabelTableFormat format{};
-    const LabelTable table = load_label_table(path, 0, &format);
-    EXPECT_EQ(format, LabelTableFormat::itksnap);
+    const LabelTable table = table_read_as(path, LabelTableFormat::itksnap);
     ASSERT_EQ(table.size(), 3u);
-    const LabelEntry* lv = table.find(1);
-    ASSERT_NE(lv, nullptr);
-    EXPECT_EQ(lv->name, "Left ventricle");
-    expect_colour(*lv, {255, 0, 0});
-    EXPECT_FLOAT_EQ(lv->opacity, 1.0f);
-    EXPECT_TRUE(lv->visible);
-    const LabelEntry* core = table.find(12);
-    ASSERT_NE(core, nullptr);
-    EXPECT_EQ(core->name, "Tumour core");
-    expect_colour(*core, {0, 128, 255});
-    EXPECT_FLOAT_EQ(core->opacity, 0.25f);
-    EXPECT_FALSE(core->visible);
+    expect_entry(table, 1, "Left ventricle", {255, 0, 0}, 1.0f, true);
+    expect_entry(table, 12, "Tumour core", {0, 128, 255}, 0.25f, false);
     EXPECT_EQ(table.find(2), nullptr);
     ASSERT_FALSE(table.notes().empty());
     EXPECT_NE(table.notes().back().find("ITK-SNAP"), std::string::npos);
@@ -65,15 +68,11 @@ TEST(LabelTable, SlicerColourTableAlphaIsOpacity) {
     const std::string path = dir.file("GenericColors.ctbl");
     write_file(path, std::string("# Color table file GenericColors.ctbl\n# 3 values\n"
                                  "0 Background 0 0 0 0\n1 tissue 128 174 128 255\n7 vessel 216 101 79 51\n"));
-    LabelTableFormat format{};
-    const LabelTable table = load_label_table(path, 0, &format);
-    EXPECT_EQ(format, LabelTableFormat::slicer);
+    const LabelTable table = table_read_as(path, LabelTableFormat::slicer);
     ASSERT_EQ(table.size(), 3u);
-    EXPECT_EQ(table.find(1)->name, "tissue");
-    expect_colour(*table.find(1), {128, 174, 128});
-    EXPECT_FLOAT_EQ(table.find(1)->opacity, 1.0f);
-    EXPECT_FLOAT_EQ(table.find(7)->opacity, 51.0f / 255.0f);
-    EXPECT_FLOAT_EQ(table.find(0)->opacity, 0.0f);
+    expect_entry(table, 0, "Background", {0, 0, 0}, 0.0f, true);
+    expect_entry(table, 1, "tissue", {128, 174, 128}, 1.0f, true);
+    expect_entry(table, 7, "vessel", {216, 101, 79}, 51.0f / 255.0f, true);
 }
 
 TEST(LabelTable, FreeSurferColourLutFourthNumberIsTransparency) {
@@ -85,22 +84,16 @@ TEST(LabelTable, FreeSurferColourLutFourthNumberIsTransparency) {
                              "17  Left-Hippocampus                      220 216  20 102\n";
     const std::string path = dir.file("lut.txt");
     write_file(path, text);
-    LabelTableFormat format{};
-    const LabelTable table = load_label_table(path, 0, &format);
-    EXPECT_EQ(format, LabelTableFormat::freesurfer);
-    EXPECT_EQ(table.find(2)->name, "Left-Cerebral-White-Matter");
-    expect_colour(*table.find(17), {220, 216, 20});
-    EXPECT_FLOAT_EQ(table.find(2)->opacity, 1.0f);
-    EXPECT_FLOAT_EQ(table.find(17)->opacity, 1.0f - 102.0f / 255.0f);
+    const LabelTable table = table_read_as(path, LabelTableFormat::freesurfer);
+    expect_entry(table, 2, "Left-Cerebral-White-Matter", {245, 245, 245}, 1.0f, true);
+    expect_entry(table, 17, "Left-Hippocampus", {220, 216, 20}, 1.0f - 102.0f / 255.0f, true);
     // The file's name says FreeSurfer too; and a headerless table whose fourth numbers are all 0.
     const std::string named = dir.file("FreeSurferColorLUT.txt");
     write_file(named, std::string("5 Left-Inf-Lat-Vent 196 58 250 200\n"));
-    load_label_table(named, 0, &format);
-    EXPECT_EQ(format, LabelTableFormat::freesurfer);
+    table_read_as(named, LabelTableFormat::freesurfer);
     const std::string zeros = dir.file("zeros.txt");
     write_file(zeros, std::string("1 a 1 2 3 0\n2 b 4 5 6 0\n"));
-    EXPECT_FLOAT_EQ(load_label_table(zeros, 0, &format).find(1)->opacity, 1.0f);
-    EXPECT_EQ(format, LabelTableFormat::freesurfer);
+    expect_entry(table_read_as(zeros, LabelTableFormat::freesurfer), 1, "a", {1, 2, 3}, 1.0f, true);
 }
 
 // MRIcron's planar LUT: 256 reds, then greens, then blues.
@@ -121,13 +114,10 @@ TEST(LabelTable, MricronNamesWithTheLutBeside) {
     write_file(dir.file("atlas.nii.lut"), planar_lut());
     for (const std::string& path : {names, dir.file("atlas.nii.lut")}) {
         SCOPED_TRACE(path);
-        LabelTableFormat format{};
-        const LabelTable table = load_label_table(path, 0, &format);
-        EXPECT_EQ(format, LabelTableFormat::mricron);
+        const LabelTable table = table_read_as(path, LabelTableFormat::mricron);
         ASSERT_EQ(table.size(), 3u);
-        EXPECT_EQ(table.find(1)->name, "Precentral_L");
-        expect_colour(*table.find(1), {1, 254, 3});
-        expect_colour(*table.find(2), {2, 253, 6});
+        expect_entry(table, 1, "Precentral_L", {1, 254, 3}, 1.0f, true);
+        expect_entry(table, 2, "Precentral_R", {2, 253, 6}, 1.0f, true);
         // Beyond the LUT's 256 entries: a generated colour.
         EXPECT_EQ(table.find(300)->colour, generated_label_colour(300));
     }
@@ -139,38 +129,34 @@ TEST(LabelTable, MricronNamesWithTheLutBeside) {
 }
 
 TEST(LabelTable, BadTablesNameTheFileAndLine) {
-    test::TempDir dir;
-    const auto table_file = [&](const std::string& name, const std::string& text) {
-        const std::string path = dir.file(name);
-        write_file(path, text);
-        return path;
+    struct Bad {
+        const char* name;
+        std::string text;
+        std::vector<std::string> parts;  // besides the file's path, which every message names
     };
-    const std::string garbage = table_file("garbage.txt", "this is not a label table at all\n");
-    expect_table_error(garbage, {garbage, "line 1", "not a label table line"});
-    const std::string columns = table_file("columns.ctbl", "# c\n1 a 1 2 3 255\n2 b 1 2 3\n");
-    expect_table_error(columns, {columns, "line 3", "6 fields", "has 5"});
-    const std::string colour = table_file("colour.ctbl", "1 a 1 2 3 255\n2 b 1 256 3 255\n");
-    expect_table_error(colour, {colour, "line 2", "256", "0..255"});
-    const std::string word = table_file("word.ctbl", "1 a 1 2 3 255\n2 b 1 x 3 255\n");
-    expect_table_error(word, {word, "line 2", "\"x\" is not an integer"});
-    const std::string opacity = table_file("opacity.txt", "1 1 2 3 1.5 1 1 \"a\"\n");
-    expect_table_error(opacity, {opacity, "line 1", "opacity 1.5"});
-    const std::string snap_columns = table_file("snap.txt", "1 1 2 3 1 1 1 \"a\"\n2 1 2 3 1 1 \"b\"\n");
-    expect_table_error(snap_columns, {snap_columns, "line 2", "8 fields"});
-    const std::string quote = table_file("quote.txt", "1 1 2 3 1 1 1 \"open\n");
-    expect_table_error(quote, {quote, "line 1", "not closed"});
-    const std::string twice = table_file("twice.txt", "4 a\n5 b\n4 c\n");
-    expect_table_error(twice, {twice, "line 3", "label 4", "first on line 1"});
-    const std::string value = table_file("value.txt", "70000 big\n");
-    expect_table_error(value, {value, "line 1", "70000", "0..65535"});
-    const std::string negative = table_file("negative.txt", "-1 below\n");
-    expect_table_error(negative, {negative, "line 1", "-1"});
-    const std::string empty = table_file("empty.txt", "# nothing\n\n");
-    expect_table_error(empty, {empty, "no labels"});
-    const std::string binary = table_file("binary.txt", std::string("1 a\n2 \x01 b\n"));
-    expect_table_error(binary, {binary, "line 2", "control character"});
-    const std::string lut = table_file("short.lut", std::string(700, '\0'));
-    expect_table_error(lut, {lut, "768 bytes", "700"});
+    const std::vector<Bad> bad = {
+        {"garbage.txt", "this is not a label table at all\n", {"line 1", "not a label table line"}},
+        {"columns.ctbl", "# c\n1 a 1 2 3 255\n2 b 1 2 3\n", {"line 3", "6 fields", "has 5"}},
+        {"colour.ctbl", "1 a 1 2 3 255\n2 b 1 256 3 255\n", {"line 2", "256", "0..255"}},
+        {"word.ctbl", "1 a 1 2 3 255\n2 b 1 x 3 255\n", {"line 2", "\"x\" is not an integer"}},
+        {"opacity.txt", "1 1 2 3 1.5 1 1 \"a\"\n", {"line 1", "opacity 1.5"}},
+        {"snap.txt", "1 1 2 3 1 1 1 \"a\"\n2 1 2 3 1 1 \"b\"\n", {"line 2", "8 fields"}},
+        {"quote.txt", "1 1 2 3 1 1 1 \"open\n", {"line 1", "not closed"}},
+        {"twice.txt", "4 a\n5 b\n4 c\n", {"line 3", "label 4", "first on line 1"}},
+        {"value.txt", "70000 big\n", {"line 1", "70000", "0..65535"}},
+        {"negative.txt", "-1 below\n", {"line 1", "-1"}},
+        {"empty.txt", "# nothing\n\n", {"no labels"}},
+        {"binary.txt", "1 a\n2 \x01 b\n", {"line 2", "control character"}},
+        {"short.lut", std::string(700, '\0'), {"768 bytes", "700"}},
+    };
+    test::TempDir dir;
+    for (const Bad& b : bad) {
+        const std::string path = dir.file(b.name);
+        write_file(path, b.text);
+        std::vector<std::string> parts = b.parts;
+        parts.push_back(path);
+        expect_table_error(path, parts);
+    }
     expect_table_error(dir.file("absent.txt"), {dir.file("absent.txt")});
     expect_table_error(dir.path().string(), {dir.path().string(), "folder"});
 }

@@ -84,13 +84,8 @@ TEST(Segmentation, BadHeadersNameTheKey) {
         return path;
     };
     const auto expect_error = [](const std::string& path, const std::vector<std::string>& parts) {
-        try {
-            load_label_table(path);
-            ADD_FAILURE() << "no LabelError for " << path;
-        } catch (const LabelError& e) {
-            for (const std::string& part : parts)
-                EXPECT_NE(std::string(e.what()).find(part), std::string::npos) << "'" << part << "' not in: " << e.what();
-        }
+        SCOPED_TRACE(path);
+        test::expect_label_error([&] { load_label_table(path); }, parts);
     };
     const std::string colour = with("colour.seg.nrrd", {{"Segment0_Name", "a"}, {"Segment0_Color", "0.5 1.5 0"},
                                                         {"Segment0_LabelValue", "1"}});
