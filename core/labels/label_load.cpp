@@ -38,7 +38,8 @@ LabelVolume load_label_volume(const std::string& path, const Volume& scan, const
         for (const std::string& note : file->notes()) map.add_note(note);
         return map;
     }
-    ResampledLabels resampled = resample_labels(labels, *file, scan);
+    ResampledLabels resampled = resample_labels(labels, *file, scan, options.cancel);
+    if (resampled.cancelled) throw LabelError(path + ": loading cancelled");
     if (resampled.inside == 0)
         throw LabelError(path + ": the label map does not overlap the scan: no voxel centre of the scan lies in "
                          "its grid (its first voxel is at " +

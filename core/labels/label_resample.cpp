@@ -45,7 +45,8 @@ bool same_grid(const Volume& a, const Volume& b) {
            near(sa.directions[1], sb.directions[1]) && near(sa.directions[2], sb.directions[2]);
 }
 
-ResampledLabels resample_labels(const VoxelStorage& labels, const Volume& label_grid, const Volume& scan) {
+ResampledLabels resample_labels(const VoxelStorage& labels, const Volume& label_grid, const Volume& scan,
+                                const std::atomic<bool>* cancel) {
     const IndexMap map = index_map(label_grid, scan);
     const glm::dvec3 limit = glm::dvec3(label_grid.dims());
     const std::size_t lnx = std::size_t(label_grid.nx()), lny = std::size_t(label_grid.ny());
@@ -53,6 +54,7 @@ ResampledLabels resample_labels(const VoxelStorage& labels, const Volume& label_
     std::vector<std::size_t> inside(std::size_t(scan.nz()), 0);
     const auto resample = [&](const auto* from, auto* to) {
         parallel_for(0, scan.nz(), [&](int k) {
+            if (cancel && cancel->load(std::memory_order_relaxed)) return;
             std::size_t hits = 0;
             for (int j = 0; j < scan.ny(); ++j) {
                 const glm::dvec3 row = map.base + map.step[2] * double(k) + map.step[1] * double(j);
@@ -75,6 +77,7 @@ ResampledLabels resample_labels(const VoxelStorage& labels, const Volume& label_
     if (labels.type() == StorageType::u8) resample(labels.as<std::uint8_t>(), out.labels.mutable_as<std::uint8_t>());
     else resample(labels.as<std::uint16_t>(), out.labels.mutable_as<std::uint16_t>());
     for (const std::size_t hits : inside) out.inside += hits;
+    out.cancelled = cancel && cancel->load();
     return out;
 }
 

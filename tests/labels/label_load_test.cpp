@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "core/labels/label_load.h"
+#include "core/labels/label_resample.h"
 #include "io_test_helpers.h"
 #include "label_fixture_helpers.h"
 
@@ -187,6 +188,15 @@ TEST(LabelLoad, ValuesThatAreNotLabelsAreRefused) {
     const std::string nan = write_with("nan.nrrd", std::numeric_limits<float>::quiet_NaN(), ScalarType::f32);
     expect_label_error(nan, *scan, {nan, "not finite"});
     expect_label_error(dir.file("absent.nrrd"), *scan, {dir.file("absent.nrrd")});
+}
+
+TEST(LabelLoad, ACancelledResamplingSaysSo) {
+    const VolumePtr scan = test::scan_volume(scan_grid());
+    const VolumePtr other = test::scan_volume(test::placed_grid({8, 8, 8}, glm::dvec3(2.0), glm::dmat3(1.0), {20, 0, 5}));
+    const VoxelStorage labels = VoxelStorage::allocate(StorageType::u8, other->voxel_count());
+    const std::atomic<bool> cancel{true};
+    EXPECT_TRUE(resample_labels(labels, *other, *scan, &cancel).cancelled);
+    EXPECT_FALSE(resample_labels(labels, *other, *scan).cancelled);
 }
 
 }  // namespace
