@@ -32,12 +32,13 @@ LabelVolume load_label_volume(const std::string& path, const Volume& scan, const
         throw LabelError(e.what());  // the loader's message names the file already
     }
     const VoxelStorage labels = integer_labels(*file, path);
-    const std::string name = std::filesystem::path(path).filename().string();
-    if (same_grid(*file, scan)) {
-        LabelVolume map(scan.dims(), labels, name);
+    // The map on the scan's grid, with the loader's notes about the file.
+    const auto map_of = [&](VoxelStorage on_scan) {
+        LabelVolume map(scan.dims(), std::move(on_scan), std::filesystem::path(path).filename().string());
         for (const std::string& note : file->notes()) map.add_note(note);
         return map;
-    }
+    };
+    if (same_grid(*file, scan)) return map_of(labels);
     ResampledLabels resampled = resample_labels(labels, *file, scan, options.cancel);
     if (resampled.cancelled) throw LabelError(path + ": loading cancelled");
     if (resampled.inside == 0)
@@ -46,8 +47,7 @@ LabelVolume load_label_volume(const std::string& path, const Volume& scan, const
                          millimetres(file->physical_space().origin) + " LPS, the scan's at " +
                          millimetres(scan.physical_space().origin) +
                          "); check the two files' origins and orientations");
-    LabelVolume map(scan.dims(), std::move(resampled.labels), name);
-    for (const std::string& note : file->notes()) map.add_note(note);
+    LabelVolume map = map_of(std::move(resampled.labels));
     std::ostringstream note;
     note << "The label map's " << grid_size(*file) << " grid differs from the scan's " << grid_size(scan)
          << ": its labels were resampled into the scan's grid through physical space (nearest voxel); "
