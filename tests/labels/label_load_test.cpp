@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <utility>
 #include <limits>
 
 #include <glm/geometric.hpp>
@@ -101,24 +103,37 @@ TEST(LabelLoad, BallOnOtherGridsLandsOnTheScansVoxels) {
     struct Case {
         const char* name;
         StoredGrid grid;
+        bool right_handed;  // DICOM slices can only stack along the cross product of their axes
     };
     const std::vector<Case> cases = {
-        {"permuted", test::placed_grid({29, 33, 21}, {0.8, 0.7, 1.1}, permuted, {40.0, 27.0, 5.0})},
-        {"mirrored", test::placed_grid({24, 20, 23}, {1.0, 1.2, 1.0}, mirrored, {17.0, 4.0, 28.0})},
-        {"oblique", test::placed_grid(n_oblique, s_oblique, oblique,
-                                      ball.centre - oblique * (glm::dvec3(n_oblique - 1) * s_oblique * 0.5))},
+        {"permuted", test::placed_grid({29, 33, 21}, {0.8, 0.7, 1.1}, permuted, {40.0, 27.0, 5.0}), true},
+        {"mirrored", test::placed_grid({24, 20, 23}, {1.0, 1.2, 1.0}, mirrored, {17.0, 4.0, 28.0}), false},
+        {"oblique",
+         test::placed_grid(n_oblique, s_oblique, oblique,
+                           ball.centre - oblique * (glm::dvec3(n_oblique - 1) * s_oblique * 0.5)),
+         true},
     };
     for (const Case& c : cases) {
         const StoredGrid labelled = test::with_ball(c.grid, ball, 300.0f);  // 300: held at 16 bits
         const double shell = 0.5 * glm::length(c.grid.spacing) + 1e-9;
-        for (const char* writer : {"nrrd LPS", "nrrd RAS", "nifti sform", "nifti qform"}) {
-            SCOPED_TRACE(std::string(c.name) + ", " + writer);
-            const std::string w(writer);
-            const std::string path = dir.file(std::string(c.name) + (w.rfind("nrrd", 0) == 0 ? ".nrrd" : ".nii.gz"));
-            if (w.rfind("nrrd", 0) == 0)
+        // Each writer and the name its file gets (a DICOM series is a folder).
+        const std::vector<std::pair<std::string, std::string>> writers = {
+            {"nrrd LPS", "lps.nrrd"},      {"nrrd RAS", "ras.nrrd"},          {"nifti sform", "sform.nii.gz"},
+            {"nifti qform", "qform.nii.gz"}, {"metaimage", "meta.mha"}, {"dicom", "dicom"}};
+        for (const auto& [w, file] : writers) {
+            SCOPED_TRACE(std::string(c.name) + ", " + w);
+            const std::string path = dir.file(std::string(c.name) + "-" + file);
+            if (w.rfind("nrrd", 0) == 0) {
                 test::write_nrrd_oriented(path, labelled, w == "nrrd RAS" ? "RAS" : "LPS", ScalarType::u16);
-            else
+            } else if (w.rfind("nifti", 0) == 0) {
                 test::write_nifti_oriented(path, labelled, w == "nifti qform", ScalarType::i16);
+            } else if (w == "metaimage") {
+                test::write_metaimage_oriented(path, labelled);  // float samples holding integers
+            } else {
+                if (!c.right_handed) continue;
+                std::filesystem::create_directories(path);
+                test::write_dicom_oriented(path, labelled);
+            }
             const LabelVolume map = load_label_volume(path, *scan);
             ASSERT_EQ(map.dims(), scan->dims());
             EXPECT_EQ(map.type(), StorageType::u16);
