@@ -1,5 +1,6 @@
 // 3D Slicer's .seg.nrrd: the label map and its segments' names, colours and values from one file.
 #include <gtest/gtest.h>
+#include <teem/nrrd.h>
 
 #include "core/labels/label_load.h"
 #include "core/labels/label_table_load.h"
@@ -62,6 +63,57 @@ TEST(Segmentation, HeaderSegmentsAreTheTable) {
     const LabelVolume map = load_label_volume(path, *scan);
     EXPECT_EQ(map.present(), (std::vector<std::uint16_t>{5, 12}));
     EXPECT_EQ(complete_label_table(table, map).size(), 2u);
+}
+
+// Slicer's layered file: overlapping segments on two layers along a first "list" axis, the three
+// spatial axes after it. Layer 0 holds labels 1 and 2 (by x), layer 1 label 1 where x >= 3.
+void write_layered(const std::string& path) {
+    const std::size_t sizes[4] = {2, 6, 5, 4};
+    std::vector<std::uint8_t> data;
+    for (std::size_t k = 0; k < sizes[3]; ++k)
+        for (std::size_t j = 0; j < sizes[2]; ++j)
+            for (std::size_t i = 0; i < sizes[1]; ++i) {
+                data.push_back(i < 3 ? 1 : 2);
+                data.push_back(i >= 3 ? 1 : 0);
+            }
+    Nrrd* nrrd = nrrdNew();
+    ASSERT_EQ(nrrdWrap_nva(nrrd, data.data(), nrrdTypeUChar, 4, sizes), 0);
+    ASSERT_EQ(nrrdSpaceSet(nrrd, nrrdSpaceLeftPosteriorSuperior), 0);
+    double none[NRRD_SPACE_DIM_MAX] = {AIR_NAN, AIR_NAN, AIR_NAN};
+    double x[NRRD_SPACE_DIM_MAX] = {0.5, 0, 0}, y[NRRD_SPACE_DIM_MAX] = {0, 0.5, 0}, z[NRRD_SPACE_DIM_MAX] = {0, 0, 1};
+    nrrdAxisInfoSet_va(nrrd, nrrdAxisInfoSpaceDirection, none, x, y, z);
+    nrrdAxisInfoSet_va(nrrd, nrrdAxisInfoKind, nrrdKindList, nrrdKindDomain, nrrdKindDomain, nrrdKindDomain);
+    const double origin[3] = {-3.0, 2.0, 7.0};
+    ASSERT_EQ(nrrdSpaceOriginSet(nrrd, origin), 0);
+    const std::vector<std::pair<const char*, const char*>> keys = {
+        {"Segment0_Name", "left"},  {"Segment0_LabelValue", "1"}, {"Segment0_Layer", "0"},
+        {"Segment1_Name", "right"}, {"Segment1_LabelValue", "2"}, {"Segment1_Layer", "0"},
+        {"Segment2_Name", "overlap"}, {"Segment2_LabelValue", "1"}, {"Segment2_Layer", "1"}};
+    for (const auto& [key, value] : keys) ASSERT_EQ(nrrdKeyValueAdd(nrrd, key, value), 0);
+    const int status = nrrdSave(path.c_str(), nrrd, nullptr);
+    nrrdNix(nrrd);
+    ASSERT_EQ(status, 0);
+}
+
+TEST(Segmentation, LayersAreReadOneAtATime) {
+    test::TempDir dir;
+    const std::string path = dir.file("layered.seg.nrrd");
+    write_layered(path);
+    const VolumePtr scan = test::scan_volume(small_grid());
+    for (int layer = 0; layer < 2; ++layer) {
+        SCOPED_TRACE("layer " + std::to_string(layer));
+        LoadOptions options;
+        options.frame = layer;
+        const LabelVolume map = load_label_volume(path, *scan, options);
+        const LabelTable table = load_label_table(path, layer);
+        const std::vector<std::uint16_t> present = layer == 0 ? std::vector<std::uint16_t>{1, 2}
+                                                              : std::vector<std::uint16_t>{1};
+        EXPECT_EQ(map.present(), present);
+        EXPECT_EQ(table.find(1)->name, layer == 0 ? "left" : "overlap");
+        EXPECT_EQ(table.size(), layer == 0 ? 2u : 1u);
+        for (int i = 0; i < 6; ++i)
+            EXPECT_EQ(map.at(std::size_t(i)), layer == 0 ? (i < 3 ? 1 : 2) : (i >= 3 ? 1 : 0)) << "x " << i;
+    }
 }
 
 TEST(Segmentation, OlderFilesWithoutLabelValuesAreOneLayerPerSegment) {
