@@ -91,10 +91,7 @@ TEST(DicomDamage, SeededRandomHeaderMutationsNeverAbort) {
     std::mt19937 random(35);
     const std::string mutated = dir.file("mutated.dcm");
     for (int round = 0; round < 400; ++round) {
-        std::vector<unsigned char> copy = bytes;
-        for (int n = 0; n < 3; ++n)
-            copy[std::uniform_int_distribution<std::size_t>(128, header - 1)(random)] = (unsigned char)(random());
-        test::write_file(mutated, copy);
+        test::write_file(mutated, test::with_random_bytes(bytes, 3, 128, header - 1, random));
         expect_volume_or_refusal(mutated, "mutated.dcm", "round " + std::to_string(round));
     }
 }

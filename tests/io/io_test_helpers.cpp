@@ -63,6 +63,13 @@ void append_sample(std::vector<unsigned char>& out, double value, bool big_endia
 }
 }  // namespace
 
+std::vector<unsigned char> with_random_bytes(std::vector<unsigned char> bytes, int count, std::size_t first,
+                                             std::size_t last, std::mt19937& random) {
+    for (int n = 0; n < count; ++n)
+        bytes[std::uniform_int_distribution<std::size_t>(first, last)(random)] = (unsigned char)(random());
+    return bytes;
+}
+
 std::vector<unsigned char> encode_samples(const std::vector<double>& values, ScalarType type,
                                           bool big_endian) {
     std::vector<unsigned char> out;

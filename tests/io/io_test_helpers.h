@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,11 @@ struct Grid {
 void write_file(const std::string& path, const std::vector<unsigned char>& bytes);
 void write_file(const std::string& path, const std::string& text);
 std::vector<unsigned char> read_file(const std::string& path);
+
+// `bytes` with `count` bytes at random places in [first, last] set to random values: the damage
+// the seeded mutation tests make.
+std::vector<unsigned char> with_random_bytes(std::vector<unsigned char> bytes, int count, std::size_t first,
+                                             std::size_t last, std::mt19937& random);
 
 // Samples encoded as `type` in the given byte order.
 std::vector<unsigned char> encode_samples(const std::vector<double>& values, ScalarType type,

@@ -33,11 +33,9 @@ TEST(TableDamage, SeededRandomByteChangesGiveATableOrARefusal) {
     std::mt19937 random(51);
     for (const auto& [name, text] : samples) {
         const std::string path = dir.file("mutated-" + name);
+        const std::vector<unsigned char> bytes(text.begin(), text.end());
         for (int round = 0; round < 300; ++round) {
-            std::string copy = text;
-            for (int n = 0; n < 3; ++n)
-                copy[std::uniform_int_distribution<std::size_t>(0, copy.size() - 1)(random)] = char(random());
-            test::write_file(path, copy);
+            test::write_file(path, test::with_random_bytes(bytes, 3, 0, bytes.size() - 1, random));
             expect_table_or_refusal(path, name + " round " + std::to_string(round));
         }
     }
@@ -50,10 +48,7 @@ TEST(TableDamage, SeededRandomByteChangesGiveATableOrARefusal) {
     const std::size_t header = bytes.size() - 64;
     const std::string mutated = dir.file("mutated.seg.nrrd");
     for (int round = 0; round < 300; ++round) {
-        std::vector<unsigned char> copy = bytes;
-        for (int n = 0; n < 2; ++n)
-            copy[std::uniform_int_distribution<std::size_t>(4, header - 1)(random)] = (unsigned char)(random());
-        test::write_file(mutated, copy);
+        test::write_file(mutated, test::with_random_bytes(bytes, 2, 4, header - 1, random));
         expect_table_or_refusal(mutated, "seg.nrrd round " + std::to_string(round));
     }
 }
