@@ -19,6 +19,7 @@
 #include "core/io/file_geometry.h"
 #include "core/io/format_readers.h"
 #include "core/io/mapped_voxels.h"
+#include "core/io/nrrd_key_values.h"
 #include "core/io/value_statements.h"
 
 namespace vs::io {
@@ -341,10 +342,9 @@ std::optional<BoxData> box_data_of(const LoadContext& ctx, const NrrdIoState& io
                    std::uintmax_t(io.byteSkip) + byte_count(voxels, type) * std::uintmax_t(ctx.frame())};
 }
 
-// What the header states its values measure (core/io/value_statements.h): sample units and
-// the key/value pairs, copied out of teem.
-ValueCalibration nrrd_calibration(const Nrrd& n) {
-    std::vector<std::pair<std::string, std::string>> pairs;
+// The key/value pairs copied out of teem (which may hand out its own pointers or copies).
+KeyValues key_values_of(const Nrrd& n) {
+    KeyValues pairs;
     for (unsigned i = 0; i < nrrdKeyValueSize(&n); ++i) {
         char *key = nullptr, *value = nullptr;
         nrrdKeyValueIndex(&n, &key, &value, i);
@@ -354,7 +354,24 @@ ValueCalibration nrrd_calibration(const Nrrd& n) {
             std::free(value);
         }
     }
-    return io::nrrd_calibration(n.sampleUnits ? n.sampleUnits : "", pairs);
+    return pairs;
+}
+
+// What the header states its values measure (core/io/value_statements.h): sample units and
+// the key/value pairs.
+ValueCalibration nrrd_calibration(const Nrrd& n) {
+    return io::nrrd_calibration(n.sampleUnits ? n.sampleUnits : "", key_values_of(n));
+}
+
+// Pass 1 of every read: the header alone, after the checks that keep teem from blocking on a
+// FIFO; teem still checks that detached data files can be opened. Called with g_teem_mutex held.
+void load_header(const LoadContext& ctx, TeemNrrd& header) {
+    regular_file_size(ctx, ctx.path());
+    check_detached_files(ctx);
+    nrrdIoStateSet(header.io, nrrdIoStateSkipData, AIR_TRUE);
+    if (nrrdLoad(header.nrrd, ctx.path().c_str(), header.io) != 0)
+        ctx.fail("cannot read NRRD header: " + take_teem_error());
+    if (header.io->format != nrrdFormatNRRD) ctx.fail("not a NRRD file");
 }
 
 }  // namespace
@@ -363,14 +380,8 @@ VolumePtr read_nrrd(const LoadContext& ctx) {
     std::lock_guard<std::mutex> lock(g_teem_mutex);
     nrrdStateVerboseIO = 0;  // teem's warnings ("finished reading raw data, but file not at EOF")
     const HeldStderr quiet;  // and anything else it prints: its errors come through biff
-    regular_file_size(ctx, ctx.path());
-    check_detached_files(ctx);
     TeemNrrd header;
-    // Pass 1: the header alone. teem still checks that detached data files can be opened.
-    nrrdIoStateSet(header.io, nrrdIoStateSkipData, AIR_TRUE);
-    if (nrrdLoad(header.nrrd, ctx.path().c_str(), header.io) != 0)
-        ctx.fail("cannot read NRRD header: " + take_teem_error());
-    if (header.io->format != nrrdFormatNRRD) ctx.fail("not a NRRD file");
+    load_header(ctx, header);
     const Nrrd& h = *header.nrrd;
     ScalarType type{};
     if (!scalar_type_from_teem(h.type, type))
@@ -456,6 +467,17 @@ VolumePtr read_nrrd(const LoadContext& ctx) {
     return make_volume(ctx, int(dims[0]), int(dims[1]), int(dims[2]), geometry,
                        owned_voxels(ctx, full.nrrd->data, voxels, type, false, 0.7, 0.95), type, {},
                        calibration);
+}
+
+KeyValues read_nrrd_key_values(const std::string& path) {
+    const LoadOptions options;
+    const LoadContext ctx(path, options);
+    std::lock_guard<std::mutex> lock(g_teem_mutex);
+    nrrdStateVerboseIO = 0;
+    const HeldStderr quiet;
+    TeemNrrd header;
+    load_header(ctx, header);
+    return key_values_of(*header.nrrd);
 }
 
 }  // namespace vs::io

@@ -15,20 +15,6 @@ double offset_for(ScalarType type) {
             type == ScalarType::f32 || type == ScalarType::f64) ? -60.0 : 0.0;
 }
 
-int teem_type(ScalarType type) {
-    switch (type) {
-        case ScalarType::u8: return nrrdTypeUChar;
-        case ScalarType::i8: return nrrdTypeChar;
-        case ScalarType::u16: return nrrdTypeUShort;
-        case ScalarType::i16: return nrrdTypeShort;
-        case ScalarType::u32: return nrrdTypeUInt;
-        case ScalarType::i32: return nrrdTypeInt;
-        case ScalarType::f32: return nrrdTypeFloat;
-        case ScalarType::f64: return nrrdTypeDouble;
-    }
-    return nrrdTypeUnknown;
-}
-
 void save_with_teem(const std::string& path, const Grid& grid, ScalarType type, double offset,
                     const NrrdWrite& how) {
     // teem's writer records io->endian but writes memory as it is (unu swaps beforehand), so
@@ -54,20 +40,6 @@ void save_with_teem(const std::string& path, const Grid& grid, ScalarType type, 
     nrrdIoStateNix(io);
     nrrdNix(nrrd);  // the samples are ours
     ASSERT_EQ(status, 0) << biffGetDone(NRRD);
-}
-
-int nifti_datatype(ScalarType type) {
-    switch (type) {
-        case ScalarType::u8: return DT_UINT8;
-        case ScalarType::i8: return DT_INT8;
-        case ScalarType::u16: return DT_UINT16;
-        case ScalarType::i16: return DT_INT16;
-        case ScalarType::u32: return DT_UINT32;
-        case ScalarType::i32: return DT_INT32;
-        case ScalarType::f32: return DT_FLOAT32;
-        case ScalarType::f64: return DT_FLOAT64;
-    }
-    return DT_UNKNOWN;
 }
 
 void write_with_nifticlib(const std::string& path, const Grid& grid, ScalarType type, double offset,

@@ -19,7 +19,6 @@ namespace vs::test {
 // A value offset that exercises the negative range of the signed types (-60), 0 for the others.
 double offset_for(ScalarType type);
 
-int teem_type(ScalarType type);
 struct NrrdWrite {
     const NrrdEncoding* encoding = nrrdEncodingRaw;
     int endian = airEndianLittle;
@@ -29,7 +28,6 @@ struct NrrdWrite {
 void save_with_teem(const std::string& path, const Grid& grid, ScalarType type, double offset,
                     const NrrdWrite& how);
 
-int nifti_datatype(ScalarType type);
 struct NiftiWrite {
     int file_type = NIFTI_FTYPE_NIFTI1_1;
     double slope = 0.0, intercept = 0.0;
