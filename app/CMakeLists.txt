@@ -1,6 +1,17 @@
 # Thin executables over vseeds_core: the headless renderer (and, with the UI, the explorer).
 add_executable(vseeds-render vseeds_render.cpp render_cli.cpp slice_output.cpp)
 target_link_libraries(vseeds-render PRIVATE vseeds_core vseeds_warnings CLI11::CLI11)
+# Data-parallel rendering under mpirun (app/mpi), where MPI is installed; without it
+# vseeds-render builds and runs as the one-process program it always is.
+option(VSEEDS_MPI "Build vseeds-render's data-parallel mode when MPI is found" ON)
+if(VSEEDS_MPI)
+  find_package(MPI COMPONENTS CXX)
+endif()
+if(MPI_CXX_FOUND)
+  add_subdirectory(mpi)
+  target_link_libraries(vseeds-render PRIVATE vseeds_mpi)
+  target_compile_definitions(vseeds-render PRIVATE VSEEDS_WITH_MPI)
+endif()
 # Big test volumes without holding them in memory: a phantom written to a raw file in slabs.
 add_executable(vseeds-phantom vseeds_phantom.cpp)
 target_link_libraries(vseeds-phantom PRIVATE vseeds_core vseeds_warnings CLI11::CLI11)

@@ -1,8 +1,10 @@
 // Argument handling, scene assembly and the render/sequence loop of vseeds-render.
 #include "render_cli.h"
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 
 #include <unistd.h>
@@ -23,6 +25,7 @@
 #include "core/scene_file/scene_json.h"
 #include "core/scene_file/scene_sequence.h"
 #include "core/scene_file/scene_volume.h"
+#include "render_ranks.h"
 #include "slice_output.h"
 
 namespace vs {
@@ -106,12 +109,13 @@ bool overrides_key(const CliOptions& o, const std::string& key) {
 // The default scene's maps are placed for the head phantom's values; a volume given with
 // --volume or --raw and no scene file starts with the maps the explorer would choose for it
 // (core/maps/map_choice.h), unless an override sets them.
-void choose_maps_for_command_line_volume(const CliOptions& o, Scene& scene, const Volume& volume) {
+// Ranks choose from the whole volume's values (RenderRanks::values), so all render the same maps.
+void choose_maps_for_command_line_volume(const CliOptions& o, Scene& scene, const Volume& volume, RenderRanks& ranks) {
     if (!o.scene_path.empty() || (o.volume_path.empty() && o.raw.empty())) return;
-    MapChoice c = choose_maps(volume, scene.volume.units);
+    MapChoice c = choose_maps(ranks.values(volume), scene.volume.units);
     if (!overrides_key(o, "colour_map")) scene.colour_map = std::move(c.colour);
     if (!overrides_key(o, "opacity_map")) scene.opacity_map = std::move(c.opacity);
-    std::cerr << "vseeds-render: note: " << c.why << "\n";
+    if (ranks.writes_outputs()) std::cerr << "vseeds-render: note: " << c.why << "\n";
 }
 
 int print_volume_info(const CliOptions& o) {
@@ -133,18 +137,21 @@ void check_destination(const std::string& path, const char* what) {
         throw CliError(std::string(what) + " \"" + path + "\": folder \"" + folder.string() + "\" is not writable");
 }
 
-void check_outputs(const CliOptions& o) {
+// `folders`: whether this process writes, so the folders must exist where it runs.
+void check_outputs(const CliOptions& o, bool folders) {
     if (o.output.empty() && o.sequence_path.empty() && o.slice_output.empty())
         throw CliError("no output: give -o OUT.png|.exr|.tiff");
     if (!o.output.empty()) check_output_path(o.output);
     if (!o.slice_output.empty()) check_output_path(o.slice_output);
+    if (!folders) return;
     if (!o.output.empty()) check_destination(o.output, "output");
     if (!o.slice_output.empty()) check_destination(o.slice_output, "slice output");
     if (!o.stats_path.empty()) check_destination(o.stats_path, "stats file");
 }
 
 // The whole sequence, checked (outputs included) before anything renders.
-std::vector<SequenceStep> read_sequence(const CliOptions& o, const json& scene_json, const std::string& base_dir) {
+std::vector<SequenceStep> read_sequence(const CliOptions& o, const json& scene_json, const std::string& base_dir,
+                                        bool folders) {
     if (o.sequence_path.empty()) return {};
     const json seq = read_json_input(o.sequence_path, "sequence file");
     if (!seq.is_array()) throw CliError("sequence file \"" + o.sequence_path + "\" must be a JSON list of steps");
@@ -153,7 +160,7 @@ std::vector<SequenceStep> read_sequence(const CliOptions& o, const json& scene_j
     for (std::size_t i = 0; i < steps.size(); ++i) {
         if (steps[i].out.empty()) continue;
         check_output_path(steps[i].out);
-        check_destination(steps[i].out, ("sequence step " + std::to_string(i + 1) + " output").c_str());
+        if (folders) check_destination(steps[i].out, ("sequence step " + std::to_string(i + 1) + " output").c_str());
     }
     return steps;
 }
@@ -196,70 +203,117 @@ void print_notes(const Volume& volume) {
 // Every step's volume, loaded before anything renders (step_volumes says which reuse the
 // scene's).
 std::vector<VolumePtr> load_step_volumes(const Scene& scene, const VolumePtr& volume,
-                                         const std::vector<SequenceStep>& steps) {
-    return step_volumes(scene, volume, steps, [](const Scene& step) {
-        VolumePtr loaded = load_scene_volume(step);
-        print_notes(*loaded);
+                                         const std::vector<SequenceStep>& steps, RenderRanks& ranks, double max_step) {
+    return step_volumes(scene, volume, steps, [&ranks, max_step](const Scene& step) {
+        VolumePtr loaded = ranks.load(step, max_step);
+        if (ranks.writes_outputs()) print_notes(*loaded);
         return loaded;
     });
 }
 
+// Runs `work` on every process and agrees on how it went (RenderRanks::agree): a failure on any
+// process throws on all of them, so none waits for the others in a later step.
+void together(RenderRanks& ranks, bool name_rank, const std::function<void()>& work) {
+    std::exception_ptr failure;
+    try {
+        work();
+    } catch (...) {
+        failure = std::current_exception();
+    }
+    ranks.agree(failure, name_rank);
+}
+
+// The longest sampling step of the scene and its sequence, in voxels: a step of s voxel steps
+// (the smallest spacing) moves at most s voxels along any axis.
+double longest_step(const Scene& scene, const std::vector<SequenceStep>& steps) {
+    double step = scene.sampling.step;
+    for (const SequenceStep& s : steps) step = std::max(step, s.scene.sampling.step);
+    return step;
+}
+
+// One render and its image as this process delivers it (RenderRanks::finish), with its stats.
+RenderResult render_step(const Scene& scene, const VolumePtr& volume, RenderCaches& caches, RenderRanks& ranks,
+                         const std::string& out, json& stats) {
+    const auto start = std::chrono::steady_clock::now();
+    RenderResult r;
+    CancelToken never;
+    together(ranks, true, [&] { r = render(scene, volume, caches, never); });
+    r.image = ranks.finish(scene, *volume, r);
+    const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    json s = stats_json(r.stats, out);
+    ranks.add_rank_stats(s, r.stats, wall_ms);
+    stats.push_back(std::move(s));
+    return r;
+}
+
 // Renders the scene, then each step on the same caches; returns the stats of every render.
 json render_all(const CliOptions& o, const Scene& scene, const VolumePtr& volume, const std::vector<SequenceStep>& steps,
-                const std::vector<VolumePtr>& volumes, PendingImages& pending) {
+                const std::vector<VolumePtr>& volumes, RenderRanks& ranks, PendingImages& pending) {
     RenderCaches caches;
-    CancelToken never;
     json stats = json::array();
-    RenderResult first = render(scene, volume, caches, never);
-    if (!o.output.empty()) pending.push_back({"output", o.output, std::move(first.image)});
-    stats.push_back(stats_json(first.stats, o.output));
+    RenderResult first = render_step(scene, volume, caches, ranks, o.output, stats);
+    if (!o.output.empty() && ranks.writes_outputs()) pending.push_back({"output", o.output, std::move(first.image)});
     for (std::size_t i = 0; i < steps.size(); ++i) {
         const SequenceStep& step = steps[i];
-        RenderResult r = render(step.scene, volumes[i], caches, never);
-        if (!step.out.empty())
+        RenderResult r = render_step(step.scene, volumes[i], caches, ranks, step.out, stats);
+        if (!step.out.empty() && ranks.writes_outputs())
             pending.push_back({"sequence step " + std::to_string(i + 1) + " output", step.out, std::move(r.image)});
-        stats.push_back(stats_json(r.stats, step.out));
     }
     return stats;
 }
 
-int run(const CliOptions& o) {
+// Every step is the same for one process and for each rank of a data-parallel run, except
+// those RenderRanks does; every step that can fail on some ranks only ends in `together`.
+int run(const CliOptions& o, RenderRanks& ranks) {
+    const bool writer = ranks.writes_outputs();
     if (o.list_keys) {
-        std::cout << scene_keys_markdown();
+        if (writer) std::cout << scene_keys_markdown();
         return 0;
     }
-    if (!o.info_path.empty()) return print_volume_info(o);
-    check_outputs(o);
+    if (!o.info_path.empty()) return writer ? print_volume_info(o) : 0;
     json scene_json;
     std::string base_dir;
-    Scene scene = assemble_scene(o, scene_json, base_dir);
-    std::vector<SequenceStep> steps = read_sequence(o, scene_json, base_dir);
+    Scene scene;
+    std::vector<SequenceStep> steps;
+    together(ranks, false, [&] {
+        check_outputs(o, writer);
+        if (ranks.count() > 1 && !o.slice_output.empty())
+            throw CliError("--slice-out needs the whole volume in one process: give it to a run without mpirun");
+        scene = assemble_scene(o, scene_json, base_dir);
+        steps = read_sequence(o, scene_json, base_dir, writer);
+    });
 
-    const VolumePtr volume = load_scene_volume(scene);
-    choose_maps_for_command_line_volume(o, scene, *volume);
-    const std::vector<VolumePtr> volumes = load_step_volumes(scene, volume, steps);
-    if (volume->non_finite_count() > 0)
+    const double max_step = longest_step(scene, steps);
+    const VolumePtr volume = ranks.load(scene, max_step);
+    choose_maps_for_command_line_volume(o, scene, *volume, ranks);
+    const std::vector<VolumePtr> volumes = load_step_volumes(scene, volume, steps, ranks, max_step);
+    if (writer && volume->non_finite_count() > 0)
         std::cerr << "vseeds-render: note: " << volume->non_finite_count()
                   << " NaN/Inf voxels were set to the minimum value\n";
-    print_notes(*volume);
+    if (writer) print_notes(*volume);
     PendingImages pending;
     if (!o.slice_output.empty()) pending.push_back({"slice output", o.slice_output, render_slice_view(scene, *volume)});
     json stats;
-    if (!o.output.empty() || !o.sequence_path.empty()) stats = render_all(o, scene, volume, steps, volumes, pending);
+    if (!o.output.empty() || !o.sequence_path.empty()) stats = render_all(o, scene, volume, steps, volumes, ranks, pending);
     // A mapped file that shrank under the render read as zeros there: the images are wrong.
-    if (const auto change = io::mapped_file_change(*volume)) {
-        if (const auto map = io::mapped_file_of(*volume); map && map->damaged()) throw CliError(*change);
-        std::cerr << "vseeds-render: warning: " << one_line(*change) << "\n";
-    }
+    together(ranks, true, [&] {
+        if (const auto change = io::mapped_file_change(*volume)) {
+            if (const auto map = io::mapped_file_of(*volume); map && map->damaged()) throw CliError(*change);
+            std::cerr << "vseeds-render: warning: " << one_line(*change) << "\n";
+        }
+    });
     const bool with_stats = !o.stats_path.empty() && !stats.is_null();
-    write_outputs(pending, with_stats ? o.stats_path : "",
-                  with_stats ? (o.sequence_path.empty() ? stats[0] : stats).dump(2) + "\n" : "");
+    together(ranks, false, [&] {
+        if (writer)
+            write_outputs(pending, with_stats ? o.stats_path : "",
+                          with_stats ? (o.sequence_path.empty() ? stats[0] : stats).dump(2) + "\n" : "");
+    });
     return 0;
 }
 
 }  // namespace
 
-int run_render_cli(int argc, char** argv) {
+int run_render_cli(int argc, char** argv, RenderRanks& ranks) {
     CLI::App app{"vseeds-render: render a VolumeSeeds scene headless (PNG, EXR or TIFF)"};
     CliOptions o;
     app.add_option("scene", o.scene_path, "scene file (.vseeds.json); default: the built-in head phantom scene");
@@ -274,18 +328,33 @@ int run_render_cli(int argc, char** argv) {
     app.add_option("--slice-out", o.slice_output, "also write the slicer's view: the cut plane through the first seed");
     app.add_flag("--list-keys", o.list_keys, "print the scene file's keys as a markdown table and exit");
     app.add_flag("--reference", o.reference, "reference mode: double precision, 1/16 voxel steps, no cache");
+    // Every rank parses the same arguments alike; rank 0 alone speaks.
+    const bool speaks = ranks.writes_outputs();
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
+        return speaks ? app.exit(e) : 0;
     } catch (const CLI::ParseError& e) {
-        std::cerr << "vseeds-render: error: " << one_line(e.what()) << " (see --help)\n";
+        if (speaks) std::cerr << "vseeds-render: error: " << one_line(e.what()) << " (see --help)\n";
         return 2;
     }
     try {
-        return run(o);
+        return run(o, ranks);
+    } catch (const RankFailure& e) {
+        if (speaks) {
+            std::cerr << "vseeds-render: ";
+            if (e.name_rank()) std::cerr << "rank " << e.rank() << ": ";
+            else std::cerr << "error: ";
+            std::cerr << one_line(e.what()) << "\n";
+        }
+        return 1;
     } catch (const std::exception& e) {
-        std::cerr << "vseeds-render: error: " << one_line(error_message(e)) << "\n";
+        if (ranks.count() == 1) {
+            std::cerr << "vseeds-render: error: " << one_line(error_message(e)) << "\n";
+            return 1;
+        }
+        std::cerr << "vseeds-render: rank " << ranks.rank() << ": " << one_line(error_message(e)) << "\n";
+        ranks.abort_run();
         return 1;
     }
 }

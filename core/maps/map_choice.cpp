@@ -42,16 +42,16 @@ std::string format_value(double v) {
 namespace {
 
 // The guess from modality and histogram, for files that state no unit.
-ValueUnits guessed_units(const Volume& v) {
-    const ValueRange r = v.range();
-    const bool ct = v.modality() == "CT";
+ValueUnits guessed_units(const VolumeValues& v) {
+    const ValueRange r = v.range;
+    const bool ct = v.modality == "CT";
     if (ct && r.min < -500.0f) return ValueUnits::hounsfield;
     if (ct) return ValueUnits::ct_stored;
-    if (!v.modality().empty()) return ValueUnits::relative;
-    const auto bins = v.histogram(kStatsBins);
+    if (!v.modality.empty()) return ValueUnits::relative;
+    const auto bins = v.histogram();
     if (r.min <= -900.0f && r.max >= 300.0f && histogram_fraction(bins, r, -1100.0, -850.0) >= 0.01)
         return ValueUnits::hounsfield;
-    if (integer_type(v.source_type()) && r.min >= -50.0f && r.min <= 50.0f && r.max >= 1500.0f && r.max <= 4095.0f &&
+    if (integer_type(v.source_type) && r.min >= -50.0f && r.min <= 50.0f && r.max >= 1500.0f && r.max <= 4095.0f &&
         histogram_fraction(bins, r, r.min, r.min + 300.0) >= 0.2 &&
         histogram_fraction(bins, r, r.min + 900.0, r.min + 1200.0) >= 0.02)
         return ValueUnits::ct_stored;
@@ -70,8 +70,17 @@ ValueUnits units_of(UnitsSetting s) {
 
 }  // namespace
 
+VolumeValues volume_values(const Volume& v) {
+    return {v.range(), v.modality(), v.source_type(), v.value_calibration(),
+            [&v] { return v.histogram(kStatsBins); }};
+}
+
 UnitsDecision decide_value_units(const Volume& v, UnitsSetting setting) {
-    const ValueCalibration& c = v.value_calibration();
+    return decide_value_units(volume_values(v), setting);
+}
+
+UnitsDecision decide_value_units(const VolumeValues& v, UnitsSetting setting) {
+    const ValueCalibration& c = v.calibration;
     const std::string stated = c.statement.empty() ? "" : " (" + c.statement + ")";
     if (setting != UnitsSetting::automatic) {
         const ValueUnits u = units_of(setting);
@@ -92,15 +101,17 @@ UnitsDecision decide_value_units(const Volume& v, UnitsSetting setting) {
     }
     const ValueUnits u = guessed_units(v);
     return {u, UnitsBasis::guessed,
-            std::string(value_units_name(u)) + ", guessed from the " + (v.modality().empty() ? "" : "modality and ") +
+            std::string(value_units_name(u)) + ", guessed from the " + (v.modality.empty() ? "" : "modality and ") +
                 "value range (the file states no unit)"};
 }
 
 ValueUnits value_units(const Volume& v, UnitsSetting setting) { return decide_value_units(v, setting).units; }
 
-MapChoice choose_maps(const Volume& v, UnitsSetting setting) {
+MapChoice choose_maps(const Volume& v, UnitsSetting setting) { return choose_maps(volume_values(v), setting); }
+
+MapChoice choose_maps(const VolumeValues& v, UnitsSetting setting) {
     MapChoice c;
-    const ValueUnits units = value_units(v, setting);
+    const ValueUnits units = decide_value_units(v, setting).units;
     if (units != ValueUnits::relative) {
         const char* name = units == ValueUnits::hounsfield ? "ct-hu-skin-bone" : "ct-skin-bone";
         c.colour.source = ColourPresetSource{name};
@@ -108,8 +119,8 @@ MapChoice choose_maps(const Volume& v, UnitsSetting setting) {
         c.why = std::string("maps: ") + name + " (" + value_units_name(units) + ")";
         return c;
     }
-    const ValueRange r = v.range();
-    const auto bins = v.histogram(kStatsBins);
+    const ValueRange r = v.range;
+    const auto bins = v.histogram();
     const double t = otsu_threshold(bins, r);
     const double top = std::max(histogram_percentile(bins, 0.99, r), t + 1e-6 * std::max(double(r.span()), 1.0));
     c.colour.source = ColourPresetSource{"mri-warm"};

@@ -4,8 +4,11 @@
 // everything else (MRI, microscopy, phantoms).
 #pragma once
 
+#include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/maps/map_settings.h"
 #include "core/volume/volume.h"
@@ -31,6 +34,19 @@ struct UnitsDecision {
     std::string why;  // for the user: "HU, stated by the file (DICOM RescaleIntercept -1024, ...)"
 };
 
+// What the choice reads of a volume: its value range, what its file states (modality, source
+// type, calibration) and, only when a guess needs it, its histogram of kStatsBins bins over the
+// range. A data-parallel rank fills it from the reduced statistics of every rank's own voxels, so
+// every rank chooses what one process would for the whole volume.
+struct VolumeValues {
+    ValueRange range;
+    std::string modality;
+    ScalarType source_type = ScalarType::f32;
+    ValueCalibration calibration;
+    std::function<std::vector<std::uint64_t>()> histogram;
+};
+VolumeValues volume_values(const Volume& volume);
+
 // A setting other than automatic decides. Otherwise the file's statement (the volume's
 // value_calibration()) does, whatever the value range: stated HU is hounsfield, stated other
 // units are relative. Only a file that states nothing (or a rescale without a unit, which is
@@ -40,6 +56,7 @@ struct UnitsDecision {
 // (no modality) integer data from about 0 to 1500..4095 whose histogram shows air at the bottom
 // (>= 20 % of voxels within 300 of the minimum) and soft tissue 900..1200 above it (>= 2 %):
 // ct_stored. Everything else: relative.
+UnitsDecision decide_value_units(const VolumeValues& values, UnitsSetting setting = UnitsSetting::automatic);
 UnitsDecision decide_value_units(const Volume& volume, UnitsSetting setting = UnitsSetting::automatic);
 ValueUnits value_units(const Volume& volume, UnitsSetting setting = UnitsSetting::automatic);
 
@@ -53,6 +70,7 @@ struct MapChoice {
 // colours over the range, and an opacity that is zero up to Otsu's threshold between background
 // and object and rises to a surface by a quarter of the way to the 99th percentile (so the
 // background never fogs the view).
+MapChoice choose_maps(const VolumeValues& values, UnitsSetting setting = UnitsSetting::automatic);
 MapChoice choose_maps(const Volume& volume, UnitsSetting setting = UnitsSetting::automatic);
 
 }  // namespace vs

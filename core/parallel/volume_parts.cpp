@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/view/camera.h"
 #include "core/volume/volume_box.h"
 
 namespace vs {
@@ -29,6 +30,25 @@ VolumePtr extract_part(const Volume& whole, const GridSplit& split, int part, in
     std::shared_ptr<Volume> volume = copy_box(whole, held);
     volume->set_part(describe_part(whole.dims(), owned, held, whole.physical_space(), whole.range()));
     return volume;
+}
+
+GridBox owned_voxels(const VolumePart& part) {
+    GridBox box;
+    for (int a = 0; a < 3; ++a) {
+        // A face on the border owns everything outward of it, the last voxel included.
+        box.lo[a] = (part.on_border(a, false) ? 0 : part.owned.lo[a]) - part.held.lo[a];
+        box.hi[a] = (part.on_border(a, true) ? part.whole_dims[a] : part.owned.hi[a]) - part.held.lo[a];
+    }
+    return box;
+}
+
+std::vector<int> parts_front_to_back(const Scene& scene, const GridSplit& split, glm::dvec3 spacing,
+                                     const PhysicalSpace& whole_space) {
+    const Camera camera = Camera(scene.camera, scene.image.width, scene.image.height,
+                                 world_box(split.dims, spacing, whole_space))
+                              .in_grid_space(whole_space);
+    // Grid space over the spacing is voxel space; a direction keeps its sign per axis.
+    return visibility_order(split, camera.eye() / spacing, camera.forward() / spacing, !camera.perspective());
 }
 
 }  // namespace vs

@@ -1,6 +1,9 @@
 // A part of a volume already in memory, as one rank of a data-parallel render would hold it (tests, and one machine without a file to map).
 #pragma once
 
+#include <vector>
+
+#include "core/scene/scene.h"
 #include "core/volume/grid_split.h"
 #include "core/volume/volume.h"
 
@@ -15,5 +18,16 @@ VolumePtr extract_part(const Volume& whole, const GridSplit& split, int part, in
 // grid's physical space and value range.
 VolumePart describe_part(glm::ivec3 whole_dims, const GridBox& owned, const GridBox& held,
                          const PhysicalSpace& whole_space, ValueRange whole_range);
+
+// The voxels whose samples `part` owns (VolumePart::owns at their centres), as indices into
+// its held box: the boxes of a split's parts tile the whole grid's voxels, so statistics over
+// them (range, histogram) add up to the whole volume's.
+GridBox owned_voxels(const VolumePart& part);
+
+// The parts of `split` front to back for the camera of `scene` (its defaults framing the whole
+// grid of `spacing` placed by `whole_space`, as one process would frame it), through
+// visibility_order in whole-grid voxel coordinates.
+std::vector<int> parts_front_to_back(const Scene& scene, const GridSplit& split, glm::dvec3 spacing,
+                                     const PhysicalSpace& whole_space);
 
 }  // namespace vs

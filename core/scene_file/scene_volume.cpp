@@ -4,6 +4,7 @@
 #include "core/io/file_geometry.h"
 #include "core/io/phantoms.h"
 #include "core/scene_file/scene_json.h"
+#include "core/volume/volume_box.h"
 
 namespace vs {
 
@@ -36,7 +37,11 @@ VolumePtr load_scene_volume(const Scene& scene, const LoadOptions& options) {
         return load_volume(v.path, o);
     }
     try {
-        return with_overrides(make_phantom(v.phantom, v.size.value_or(glm::ivec3(0)), float(v.value)), o);
+        VolumePtr phantom = with_overrides(make_phantom(v.phantom, v.size.value_or(glm::ivec3(0)), float(v.value)), o);
+        // A phantom is computed whole (it is small); a box asked of it is copied out, as the
+        // generic file read does.
+        if (o.box_of) phantom = copy_box(*phantom, o.box_of(phantom->dims()));
+        return phantom;
     } catch (const std::invalid_argument& e) {
         throw SceneError(std::string("scene key \"volume\": ") + e.what());
     } catch (const std::runtime_error& e) {  // too big for this machine's memory

@@ -13,7 +13,7 @@ struct LoadedScene {
 };
 
 // The volume scene.volume names. Throws VolumeLoadError (file problems) or SceneError (bad
-// phantom).
+// phantom). `options.box_of` applies to phantoms too (they are made whole, then the box copied).
 VolumePtr load_scene_volume(const Scene& scene, const LoadOptions& options = {});
 
 // The scene the CLI and the explorer open with no arguments: the head phantom with maps that

@@ -13,21 +13,21 @@ namespace vs {
 
 double Box::bounding_radius() const { return 0.5 * glm::length(hi - lo); }
 
-Box data_box(const Volume& v) {
-    Box b{glm::dvec3(0.0), v.world_extent()};
-    const glm::ivec3 n = v.dims();
+Box data_box(glm::ivec3 n, glm::dvec3 spacing) {
+    Box b{glm::dvec3(0.0), glm::dvec3(n - 1) * spacing};
     for (int a = 0; a < 3; ++a) {
         if (n[a] == 1) {
-            b.lo[a] = -0.5 * v.spacing()[a];
-            b.hi[a] = 0.5 * v.spacing()[a];
+            b.lo[a] = -0.5 * spacing[a];
+            b.hi[a] = 0.5 * spacing[a];
         }
     }
     return b;
 }
 
-Box world_box(const Volume& v) {
-    const Box grid = data_box(v);
-    const PhysicalSpace& space = v.physical_space();
+Box data_box(const Volume& v) { return data_box(v.dims(), v.spacing()); }
+
+Box world_box(glm::ivec3 dims, glm::dvec3 spacing, const PhysicalSpace& space) {
+    const Box grid = data_box(dims, spacing);
     Box b{glm::dvec3(std::numeric_limits<double>::infinity()),
           glm::dvec3(-std::numeric_limits<double>::infinity())};
     for (int corner = 0; corner < 8; ++corner) {
@@ -39,6 +39,8 @@ Box world_box(const Volume& v) {
     }
     return b;
 }
+
+Box world_box(const Volume& v) { return world_box(v.dims(), v.spacing(), v.physical_space()); }
 
 bool clip_ray(const Ray& ray, const Box& box, double& t0, double& t1) {
     t0 = ray.t_min;

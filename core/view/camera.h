@@ -23,9 +23,12 @@ struct Box {
 };
 
 Box data_box(const Volume& volume);
+Box data_box(glm::ivec3 dims, glm::dvec3 spacing);
 // The axis-aligned box in world (physical) space around the data box's eight corners; equal to
-// data_box() when the volume's physical space is the identity.
+// data_box() when the volume's physical space is the identity. The second form is for a grid
+// known by its dims and space alone (the whole grid of which a data-parallel rank holds a part).
 Box world_box(const Volume& volume);
+Box world_box(glm::ivec3 dims, glm::dvec3 spacing, const PhysicalSpace& space);
 
 // Clips a ray to the box: returns false when it misses, else [t0, t1] with t0 >= ray.t_min.
 bool clip_ray(const Ray& ray, const Box& box, double& t0, double& t1);

@@ -11,6 +11,8 @@
 #include <stdexcept>
 #include <type_traits>
 
+#include "core/volume/box_values.h"
+
 namespace vs {
 namespace {
 
@@ -202,29 +204,7 @@ std::vector<std::uint64_t> Volume::histogram(int bins) const {
     bins = std::clamp(bins, 1, 1 << 16);
     std::lock_guard<std::mutex> lock(histogram_cache_->mutex);
     auto& cached = histogram_cache_->counts[bins];
-    if (cached.empty()) {
-        std::vector<std::uint64_t> counts(std::size_t(bins), 0);
-        const double span = range_.span();
-        auto bin_of = [&](double v) {
-            const int b = span > 0 ? int((v - range_.min) / span * bins) : 0;
-            return std::size_t(std::clamp(b, 0, bins - 1));
-        };
-        voxels_.visit([&](const auto* p) {
-            using T = std::remove_cv_t<std::remove_pointer_t<decltype(p)>>;
-            if constexpr (std::is_integral_v<T>) {
-                // Count each integer value once, then bin the at most 65536 values: the same bins
-                // as binning every voxel, without a division per voxel of a big scan.
-                std::vector<std::uint64_t> per_value(std::size_t(1) << (8 * sizeof(T)), 0);
-                constexpr int lowest = std::numeric_limits<T>::lowest();
-                for (std::size_t i = 0; i < voxels_.count(); ++i) per_value[std::size_t(int(p[i]) - lowest)]++;
-                for (std::size_t v = 0; v < per_value.size(); ++v)
-                    if (per_value[v]) counts[bin_of(double(int(v) + lowest))] += per_value[v];
-            } else {
-                for (std::size_t i = 0; i < voxels_.count(); ++i) counts[bin_of(double(p[i]))]++;
-            }
-        });
-        cached = std::move(counts);
-    }
+    if (cached.empty()) cached = box_histogram(*this, GridBox{{0, 0, 0}, dims()}, range_, bins);
     return cached;
 }
 

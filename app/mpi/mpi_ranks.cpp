@@ -1,0 +1,166 @@
+// One rank's load, reductions, failure agreement, compositing and stats.
+#include "mpi_ranks.h"
+
+#include <optional>
+
+#include "core/parallel/partial_images.h"
+#include "core/parallel/volume_parts.h"
+#include "core/volume/box_values.h"
+#include "core/volume/value_stats.h"
+#include "direct_send.h"
+#include "rank_agreement.h"
+#include "rank_stats.h"
+
+namespace vs {
+namespace {
+
+// Runs `work`, then every rank agrees on how it went.
+template <class Work>
+void agreed(MpiRanks& ranks, bool name_rank, Work&& work) {
+    std::exception_ptr failure;
+    try {
+        work();
+    } catch (...) {
+        failure = std::current_exception();
+    }
+    ranks.agree(failure, name_rank);
+}
+
+// Rank 0's part starts at voxel 0 on every axis (the split puts part 0 lowest), so its physical
+// space is the whole grid's, bit for bit; the others take it from rank 0.
+PhysicalSpace whole_space_from_rank0(const PhysicalSpace& mine, MPI_Comm comm) {
+    double values[13];
+    for (int c = 0; c < 3; ++c) {
+        values[c] = mine.origin[c];
+        for (int r = 0; r < 3; ++r) values[3 + 3 * c + r] = mine.directions[c][r];
+    }
+    values[12] = mine.anatomical ? 1.0 : 0.0;
+    MPI_Bcast(values, 13, MPI_DOUBLE, 0, comm);
+    PhysicalSpace space;
+    for (int c = 0; c < 3; ++c) {
+        space.origin[c] = values[c];
+        for (int r = 0; r < 3; ++r) space.directions[c][r] = values[3 + 3 * c + r];
+    }
+    space.anatomical = values[12] != 0.0;
+    return space;
+}
+
+// What a render changed, as the union of its levels' dirty rectangles (all of it when it
+// reports none, nothing when it changed nothing).
+Rect changed_rect(const RenderResult& r) {
+    if (r.stats.path == RenderPath::unchanged) return {};
+    if (r.stats.levels.empty()) return r.image.bounds();
+    Rect changed;
+    for (const LevelReport& level : r.stats.levels) changed = changed.united(level.dirty);
+    return changed;
+}
+
+}  // namespace
+
+MpiRanks::MpiRanks() {
+    MPI_Comm_rank(comm_, &rank_);
+    MPI_Comm_size(comm_, &size_);
+}
+
+void MpiRanks::agree(std::exception_ptr failure, bool name_rank) { agree_across_ranks(comm_, failure, name_rank); }
+
+void MpiRanks::abort_run() { MPI_Abort(comm_, 1); }
+
+VolumePtr MpiRanks::load(const Scene& scene, double max_step_voxels) {
+    const int ghost = VolumePart::ghost_needed(max_step_voxels);
+    std::optional<GridSplit> split;
+    LoadOptions options;
+    // The file's grid is known only inside the load: the box is chosen there.
+    options.box_of = [&](glm::ivec3 dims) {
+        split = split_grid(dims, size_);
+        return held_box(split->owned[std::size_t(rank_)], dims, ghost);
+    };
+    VolumePtr loaded;
+    agreed(*this, true, [&] {
+        loaded = load_scene_volume(scene, options);
+        if (!split) throw std::logic_error("the loader never asked which box to load");
+    });
+    const glm::ivec3 dims = split->dims;
+    const GridBox& owned = split->owned[std::size_t(rank_)];
+    const GridBox held = held_box(owned, dims, ghost);
+    // The whole range is the range of the owned voxels of every rank (the held boxes overlap).
+    const ValueRange mine = box_range(*loaded, owned_voxels(describe_part(dims, owned, held, {}, {})));
+    float lo = mine.min, hi = mine.max;
+    MPI_Allreduce(&mine.min, &lo, 1, MPI_FLOAT, MPI_MIN, comm_);
+    MPI_Allreduce(&mine.max, &hi, 1, MPI_FLOAT, MPI_MAX, comm_);
+    const PhysicalSpace whole_space = whole_space_from_rank0(loaded->physical_space(), comm_);
+    agreed(*this, true, [&] {
+        // The loader made this volume for us alone and nothing shares it yet, so describing it
+        // as a part (which only set_part may do, before sharing) is safe.
+        std::const_pointer_cast<Volume>(loaded)->set_part(
+            describe_part(dims, owned, held, whole_space, ValueRange{lo, hi}));
+    });
+    return loaded;
+}
+
+VolumeValues MpiRanks::values(const Volume& volume) {
+    VolumeValues values = volume_values(volume);
+    if (!volume.part()) return values;
+    // Every rank asks for the histogram alike (the choice reads the same reduced values), so the
+    // reduction inside is reached by all of them or by none.
+    values.histogram = [this, &volume] {
+        const VolumePart& part = *volume.part();
+        std::vector<std::uint64_t> mine = box_histogram(volume, owned_voxels(part), volume.range(), kStatsBins);
+        std::vector<std::uint64_t> all(mine.size());
+        MPI_Allreduce(mine.data(), all.data(), int(mine.size()), MPI_UINT64_T, MPI_SUM, comm_);
+        return all;
+    };
+    return values;
+}
+
+Image MpiRanks::finish(const Scene& scene, const Volume& volume, RenderResult& result) {
+    agreed(*this, true, [&] {
+        if (!volume.part() || !result.image.partial())
+            throw std::runtime_error("the renderer returned a whole image, not a partial one: this build's renderer "
+                                     "does not render parts of a volume");
+    });
+    const Image& partial = result.image;
+    // A frame of another size starts a new composite (every rank sees the same sizes).
+    const bool new_frame = composite_.width != partial.width || composite_.height != partial.height;
+    if (new_frame) composite_ = empty_partial(partial.width, partial.height);
+    const Rect mine = new_frame ? partial.bounds() : changed_rect(result);
+    // The union of every rank's changed rectangle: MIN of (x0, y0, -x1, -y1); an empty one
+    // is (width, height, 0, 0) so that it never widens the union.
+    int corners[4] = {mine.empty() ? partial.width : mine.x0, mine.empty() ? partial.height : mine.y0,
+                      mine.empty() ? 0 : -mine.x1, mine.empty() ? 0 : -mine.y1};
+    int united[4];
+    MPI_Allreduce(corners, united, 4, MPI_INT, MPI_MIN, comm_);
+    const Rect changed{united[0], united[1], -united[2], -united[3]};
+    const VolumePart& part = *volume.part();
+    const std::vector<int> order =
+        parts_front_to_back(scene, split_grid(part.whole_dims, size_), volume.spacing(), part.whole_space);
+    bytes_sent_ = direct_send(partial, changed, order, comm_, rank_ == 0 ? &composite_ : nullptr);
+    if (rank_ != 0) return {};
+    return over_background(composite_, glm::vec3(scene.image.background));
+}
+
+void MpiRanks::add_rank_stats(nlohmann::json& stats, const RenderStats& mine, double wall_ms) {
+    const nlohmann::json entry = {{"rank", rank_},
+                                  {"path", to_string(mine.path)},
+                                  {"ms", mine.ms},
+                                  {"samples", mine.samples},
+                                  {"samples_visited", mine.samples_visited},
+                                  {"bytes_sent", bytes_sent_},
+                                  {"peak_rss_bytes", peak_rss_bytes()}};
+    nlohmann::json per_rank = gather_to_rank0(entry, comm_);
+    if (rank_ != 0) return;
+    // Every sample belongs to one rank, so the run's samples are the sum; the time is rank 0's
+    // render with the compositing, which waits for the slowest rank.
+    std::uint64_t samples = 0, visited = 0;
+    for (const nlohmann::json& r : per_rank) {
+        samples += r.at("samples").get<std::uint64_t>();
+        visited += r.at("samples_visited").get<std::uint64_t>();
+    }
+    stats["ms"] = wall_ms;
+    stats["samples"] = samples;
+    stats["samples_visited"] = visited;
+    stats["ranks"] = size_;
+    stats["per_rank"] = std::move(per_rank);
+}
+
+}  // namespace vs
