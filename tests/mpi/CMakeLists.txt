@@ -1,0 +1,37 @@
+# Data-parallel vseeds-render (label mpi), registered only where MPI and mpirun are found: the MPI
+# pieces under mpirun at 1 to 4 ranks, the golden scenes rendered under mpirun against the
+# one-process goldens, and the CLI (a sequence of edits, per-rank stats, faults). Not in
+# sanitizer builds: Open MPI's own allocations and threads are not built for ASan or TSan.
+if(NOT TARGET vseeds_mpi OR NOT MPIEXEC_EXECUTABLE OR VSEEDS_SANITIZE)
+  return()
+endif()
+set(_mpirun ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG})
+
+# The MPI pieces (direct send, failure agreement, a rank's part and reductions), run by every rank.
+add_executable(vseeds_mpi_tests mpi_test_main.cpp direct_send_test.cpp rank_agreement_test.cpp mpi_ranks_test.cpp)
+target_link_libraries(vseeds_mpi_tests PRIVATE vseeds_mpi vseeds_warnings GTest::gtest)
+foreach(_np 1 2 3 4)
+  add_test(NAME mpi_units_np${_np} COMMAND ${_mpirun} ${_np} $<TARGET_FILE:vseeds_mpi_tests>)
+  set_tests_properties(mpi_units_np${_np} PROPERTIES LABELS mpi TIMEOUT 120 PROCESSORS 2)
+endforeach()
+
+# Every golden case (tests/golden) through mpirun -np N vseeds-render, compared by the golden
+# test itself with the one-process expected images (max abs 1/255, RMSE 1e-4), paths and levels
+# included. The wrapper is what the golden test runs in place of vseeds-render.
+file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/mpi_render.sh
+     CONTENT "#!/bin/sh\n# vseeds-render under mpirun at VSEEDS_MPI_NP ranks (the golden test runs this).\nexec ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG} \"\${VSEEDS_MPI_NP:-2}\" $<TARGET_FILE:vseeds-render> \"$@\"\n"
+     FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE WORLD_READ WORLD_EXECUTE)
+foreach(_np 1 2 3 4)
+  add_test(NAME mpi_golden_np${_np} COMMAND $<TARGET_FILE:vseeds_golden_tests>)
+  set_tests_properties(mpi_golden_np${_np} PROPERTIES LABELS mpi TIMEOUT 600 PROCESSORS 2
+    ENVIRONMENT "VSEEDS_GOLDEN_RENDER=${CMAKE_CURRENT_BINARY_DIR}/mpi_render.sh;VSEEDS_MPI_NP=${_np}")
+endforeach()
+
+# vseeds-render under mpirun as users run it (this binary is one process; it starts mpirun).
+add_executable(vseeds_mpi_cli_tests mpi_cli_test.cpp ${PROJECT_SOURCE_DIR}/tests/cli/cli_test_helpers.cpp)
+target_link_libraries(vseeds_mpi_cli_tests PRIVATE vseeds_core vseeds_warnings nlohmann_json::nlohmann_json GTest::gtest_main)
+target_include_directories(vseeds_mpi_cli_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(vseeds_mpi_cli_tests PRIVATE VSEEDS_BINARY_DIR="${PROJECT_BINARY_DIR}"
+                           VSEEDS_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+add_dependencies(vseeds_mpi_cli_tests vseeds-render)
+gtest_discover_tests(vseeds_mpi_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 2)

@@ -1,0 +1,116 @@
+// vseeds-render under mpirun as users run it: a sequence of edits equals the one-process renders, stats per rank, a bad file named by rank.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/cli_test_helpers.h"
+#include "core/util/image.h"
+#include "core/util/image_io.h"
+
+namespace vs {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string mpirun(int ranks) {
+    return std::string(VSEEDS_MPIEXEC) + " --allow-run-as-root --oversubscribe -np " + std::to_string(ranks);
+}
+
+std::vector<std::string> lines_starting(const std::string& text, const std::string& prefix) {
+    std::vector<std::string> found;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+        if (line.rfind(prefix, 0) == 0) found.push_back(line);
+    return found;
+}
+
+// Camera, opacity, colour, lighting and seed edits, each step written out.
+void write_sequence(const std::string& path, const std::string& out_prefix) {
+    const nlohmann::json steps = nlohmann::json::parse(R"([
+        {"set": {"camera.eye_dir": [0.8, -0.5, 0.3]}},
+        {"set": {"opacity_map.points": [[0, 0], [500, 0], [800, 0.3], [1000, 0], [1300, 0.6], [3272, 0.9]]}},
+        {"set": {"colour_map.keys": [[0, 0, 0, 0], [800, 0.4, 0.6, 0.9], [3272, 1, 1, 0.8]]}},
+        {"set": {"lighting.kd": 0.4, "lighting.ks": 0.5, "lighting.light_dir": [0.3, 0.6, 1]}},
+        {"set": {"matte.enabled": true, "matte.mx": 2.0, "matte.seeds": [{"position": [128, 100, 134], "radius": 60}]}},
+        {"set": {"matte.seeds": [{"position": [140, 92, 124], "radius": 60}]}}
+    ])");
+    nlohmann::json seq = nlohmann::json::array();
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        nlohmann::json step = steps[i];
+        step["out"] = out_prefix + std::to_string(i + 1) + ".exr";
+        seq.push_back(step);
+    }
+    std::ofstream(path) << seq.dump(2);
+}
+
+const char* kSmall = "--set image.width=72 --set image.height=56 ";
+
+TEST(MpiCli, ASequenceOfEditsEqualsTheOneProcessRenders) {
+    const std::string one_seq = cli_test::temp("one_seq.json"), one_prefix = cli_test::temp("one_step");
+    write_sequence(one_seq, one_prefix);
+    const cli_test::CliRun one =
+        cli_test::run(std::string(kSmall) + "-o " + cli_test::temp("one_first.exr") + " --sequence " + one_seq);
+    ASSERT_EQ(one.code, 0) << one.err;
+    for (const int ranks : {2, 3, 4}) {
+        const std::string tag = "np" + std::to_string(ranks);
+        const std::string seq = cli_test::temp(tag + "_seq.json"), prefix = cli_test::temp(tag + "_step");
+        const std::string stats = cli_test::temp(tag + "_stats.json");
+        write_sequence(seq, prefix);
+        const cli_test::CliRun run =
+            cli_test::run_after(mpirun(ranks), std::string(kSmall) + "-o " + cli_test::temp(tag + "_first.exr") +
+                                                   " --sequence " + seq + " --stats " + stats);
+        ASSERT_EQ(run.code, 0) << tag << ": " << run.err;
+        for (int step = 0; step <= 6; ++step) {
+            const std::string a = step == 0 ? cli_test::temp("one_first.exr") : one_prefix + std::to_string(step) + ".exr";
+            const std::string b = step == 0 ? cli_test::temp(tag + "_first.exr") : prefix + std::to_string(step) + ".exr";
+            ASSERT_TRUE(fs::exists(a) && fs::exists(b)) << tag << " step " << step;
+            const ImageError d = compare_images(read_image(a), read_image(b));
+            EXPECT_LE(d.max_abs, 1.0 / 255.0) << tag << " step " << step << ": RMSE " << d.rmse;
+        }
+        std::ifstream in(stats);
+        const nlohmann::json s = nlohmann::json::parse(in);
+        ASSERT_TRUE(s.is_array());
+        ASSERT_EQ(s.size(), 7u);
+        for (const nlohmann::json& render : s) {
+            EXPECT_EQ(render.at("ranks"), ranks);
+            ASSERT_EQ(render.at("per_rank").size(), std::size_t(ranks));
+            for (int r = 0; r < ranks; ++r) {
+                const nlohmann::json& e = render["per_rank"][std::size_t(r)];
+                EXPECT_EQ(e.at("rank"), r);
+                for (const char* key : {"path", "ms", "samples", "bytes_sent", "peak_rss_bytes"})
+                    EXPECT_TRUE(e.contains(key)) << key;
+                EXPECT_GT(e.at("peak_rss_bytes").get<long long>(), 0);
+            }
+        }
+    }
+}
+
+TEST(MpiCli, ABadFileIsNamedWithTheRankAndEveryRankExitsNonZero) {
+    const std::string bad = cli_test::temp("bad.nrrd"), out = cli_test::temp("bad_out.png");
+    std::ofstream(bad) << "NRRD0004\ntype: ushort\ndimension: 3\nsizes: 40 40 40\nencoding: raw\n\nshort";
+    const cli_test::CliRun run = cli_test::run_after(mpirun(3), "--volume " + bad + " -o " + out);
+    EXPECT_NE(run.code, 0);
+    const std::vector<std::string> ours = lines_starting(run.err, "vseeds-render:");
+    ASSERT_EQ(ours.size(), 1u) << run.err;
+    EXPECT_EQ(ours[0].rfind("vseeds-render: rank ", 0), 0u) << ours[0];
+    EXPECT_NE(ours[0].find("bad.nrrd"), std::string::npos) << ours[0];
+    EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(MpiCli, ASceneErrorReadsAsInOneProcess) {
+    const cli_test::CliRun run =
+        cli_test::run_after(mpirun(2), "--set camera.nonsense=1 -o " + cli_test::temp("scene_error.png"));
+    EXPECT_NE(run.code, 0);
+    const std::vector<std::string> ours = lines_starting(run.err, "vseeds-render:");
+    ASSERT_EQ(ours.size(), 1u) << run.err;
+    EXPECT_EQ(ours[0], lines_starting(cli_test::run("--set camera.nonsense=1 -o " + cli_test::temp("x.png")).err,
+                                      "vseeds-render:")
+                           .at(0));
+}
+
+}  // namespace
+}  // namespace vs
