@@ -238,7 +238,7 @@ RenderResult render_step(const Scene& scene, const VolumePtr& volume, RenderCach
     RenderResult r;
     CancelToken never;
     together(ranks, true, [&] { r = render(scene, volume, caches, never); });
-    r.image = ranks.finish(scene, *volume, r);
+    r.image = ranks.finish(scene, volume, r);
     const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     json s = stats_json(r.stats, out);
     ranks.add_rank_stats(s, r.stats, wall_ms);

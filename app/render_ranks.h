@@ -54,7 +54,7 @@ public:
     }
     // The displayable image of a render of `scene`: one process's image as it is; for ranks,
     // rank 0 gets the composite of every rank's partial image and the others an empty image.
-    virtual Image finish(const Scene& /*scene*/, const Volume& /*volume*/, RenderResult& result) {
+    virtual Image finish(const Scene& /*scene*/, const VolumePtr& /*volume*/, RenderResult& result) {
         return std::move(result.image);
     }
     // Adds what the ranks did to one render's stats (`wall_ms`: its render and compositing).

@@ -3,6 +3,7 @@
 
 #include <optional>
 
+#include "core/parallel/part_order.h"
 #include "core/parallel/partial_images.h"
 #include "core/parallel/volume_parts.h"
 #include "core/volume/box_values.h"
@@ -113,9 +114,9 @@ VolumeValues MpiRanks::values(const Volume& volume) {
     return values;
 }
 
-Image MpiRanks::finish(const Scene& scene, const Volume& volume, RenderResult& result) {
+Image MpiRanks::finish(const Scene& scene, const VolumePtr& volume, RenderResult& result) {
     agreed(*this, true, [&] {
-        if (!volume.part() || !result.image.partial())
+        if (!volume->part() || !result.image.partial())
             throw std::runtime_error("the renderer returned a whole image, not a partial one: this build's renderer "
                                      "does not render parts of a volume");
     });
@@ -131,9 +132,7 @@ Image MpiRanks::finish(const Scene& scene, const Volume& volume, RenderResult& r
     int united[4];
     MPI_Allreduce(corners, united, 4, MPI_INT, MPI_MIN, comm_);
     const Rect changed{united[0], united[1], -united[2], -united[3]};
-    const VolumePart& part = *volume.part();
-    const std::vector<int> order =
-        parts_front_to_back(scene, split_grid(part.whole_dims, size_), volume.spacing(), part.whole_space);
+    const std::vector<int> order = scene_visibility_order(split_grid(volume->part()->whole_dims, size_), scene, volume);
     bytes_sent_ = direct_send(partial, changed, order, comm_, rank_ == 0 ? &composite_ : nullptr);
     if (rank_ != 0) return {};
     return over_background(composite_, glm::vec3(scene.image.background));

@@ -23,7 +23,7 @@ public:
     VolumePtr load(const Scene& scene, double max_step_voxels) override;
     VolumeValues values(const Volume& volume) override;
     void agree(std::exception_ptr failure, bool name_rank) override;
-    Image finish(const Scene& scene, const Volume& volume, RenderResult& result) override;
+    Image finish(const Scene& scene, const VolumePtr& volume, RenderResult& result) override;
     void add_rank_stats(nlohmann::json& stats, const RenderStats& mine, double wall_ms) override;
     void abort_run() override;
 

@@ -4,7 +4,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/view/camera.h"
 #include "core/volume/volume_box.h"
 
 namespace vs {
@@ -40,15 +39,6 @@ GridBox owned_voxels(const VolumePart& part) {
         box.hi[a] = (part.on_border(a, true) ? part.whole_dims[a] : part.owned.hi[a]) - part.held.lo[a];
     }
     return box;
-}
-
-std::vector<int> parts_front_to_back(const Scene& scene, const GridSplit& split, glm::dvec3 spacing,
-                                     const PhysicalSpace& whole_space) {
-    const Camera camera = Camera(scene.camera, scene.image.width, scene.image.height,
-                                 world_box(split.dims, spacing, whole_space))
-                              .in_grid_space(whole_space);
-    // Grid space over the spacing is voxel space; a direction keeps its sign per axis.
-    return visibility_order(split, camera.eye() / spacing, camera.forward() / spacing, !camera.perspective());
 }
 
 }  // namespace vs

@@ -1,9 +1,6 @@
 // A part of a volume already in memory, as one rank of a data-parallel render would hold it (tests, and one machine without a file to map).
 #pragma once
 
-#include <vector>
-
-#include "core/scene/scene.h"
 #include "core/volume/grid_split.h"
 #include "core/volume/volume.h"
 
@@ -23,11 +20,5 @@ VolumePart describe_part(glm::ivec3 whole_dims, const GridBox& owned, const Grid
 // its held box: the boxes of a split's parts tile the whole grid's voxels, so statistics over
 // them (range, histogram) add up to the whole volume's.
 GridBox owned_voxels(const VolumePart& part);
-
-// The parts of `split` front to back for the camera of `scene` (its defaults framing the whole
-// grid of `spacing` placed by `whole_space`, as one process would frame it), through
-// visibility_order in whole-grid voxel coordinates.
-std::vector<int> parts_front_to_back(const Scene& scene, const GridSplit& split, glm::dvec3 spacing,
-                                     const PhysicalSpace& whole_space);
 
 }  // namespace vs

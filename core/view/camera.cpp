@@ -13,6 +13,8 @@ namespace vs {
 
 double Box::bounding_radius() const { return 0.5 * glm::length(hi - lo); }
 
+Box data_box(const Volume& v) { return data_box(v.dims(), v.spacing()); }
+
 Box data_box(glm::ivec3 n, glm::dvec3 spacing) {
     Box b{glm::dvec3(0.0), glm::dvec3(n - 1) * spacing};
     for (int a = 0; a < 3; ++a) {
@@ -24,10 +26,9 @@ Box data_box(glm::ivec3 n, glm::dvec3 spacing) {
     return b;
 }
 
-Box data_box(const Volume& v) { return data_box(v.dims(), v.spacing()); }
+Box world_box(const Volume& v) { return world_box(data_box(v), v.physical_space()); }
 
-Box world_box(glm::ivec3 dims, glm::dvec3 spacing, const PhysicalSpace& space) {
-    const Box grid = data_box(dims, spacing);
+Box world_box(const Box& grid, const PhysicalSpace& space) {
     Box b{glm::dvec3(std::numeric_limits<double>::infinity()),
           glm::dvec3(-std::numeric_limits<double>::infinity())};
     for (int corner = 0; corner < 8; ++corner) {
@@ -39,8 +40,6 @@ Box world_box(glm::ivec3 dims, glm::dvec3 spacing, const PhysicalSpace& space) {
     }
     return b;
 }
-
-Box world_box(const Volume& v) { return world_box(v.dims(), v.spacing(), v.physical_space()); }
 
 bool clip_ray(const Ray& ray, const Box& box, double& t0, double& t1) {
     t0 = ray.t_min;

@@ -50,23 +50,23 @@ void write_sequence(const std::string& path, const std::string& out_prefix) {
 const char* kSmall = "--set image.width=72 --set image.height=56 ";
 
 TEST(MpiCli, ASequenceOfEditsEqualsTheOneProcessRenders) {
+    // cli_test::temp clears its path, so each is asked for once.
     const std::string one_seq = cli_test::temp("one_seq.json"), one_prefix = cli_test::temp("one_step");
+    const std::string one_first = cli_test::temp("one_first.exr");
     write_sequence(one_seq, one_prefix);
-    const cli_test::CliRun one =
-        cli_test::run(std::string(kSmall) + "-o " + cli_test::temp("one_first.exr") + " --sequence " + one_seq);
+    const cli_test::CliRun one = cli_test::run(std::string(kSmall) + "-o " + one_first + " --sequence " + one_seq);
     ASSERT_EQ(one.code, 0) << one.err;
     for (const int ranks : {2, 3, 4}) {
         const std::string tag = "np" + std::to_string(ranks);
         const std::string seq = cli_test::temp(tag + "_seq.json"), prefix = cli_test::temp(tag + "_step");
-        const std::string stats = cli_test::temp(tag + "_stats.json");
+        const std::string stats = cli_test::temp(tag + "_stats.json"), first = cli_test::temp(tag + "_first.exr");
         write_sequence(seq, prefix);
-        const cli_test::CliRun run =
-            cli_test::run_after(mpirun(ranks), std::string(kSmall) + "-o " + cli_test::temp(tag + "_first.exr") +
-                                                   " --sequence " + seq + " --stats " + stats);
+        const cli_test::CliRun run = cli_test::run_after(
+            mpirun(ranks), std::string(kSmall) + "-o " + first + " --sequence " + seq + " --stats " + stats);
         ASSERT_EQ(run.code, 0) << tag << ": " << run.err;
         for (int step = 0; step <= 6; ++step) {
-            const std::string a = step == 0 ? cli_test::temp("one_first.exr") : one_prefix + std::to_string(step) + ".exr";
-            const std::string b = step == 0 ? cli_test::temp(tag + "_first.exr") : prefix + std::to_string(step) + ".exr";
+            const std::string a = step == 0 ? one_first : one_prefix + std::to_string(step) + ".exr";
+            const std::string b = step == 0 ? first : prefix + std::to_string(step) + ".exr";
             ASSERT_TRUE(fs::exists(a) && fs::exists(b)) << tag << " step " << step;
             const ImageError d = compare_images(read_image(a), read_image(b));
             EXPECT_LE(d.max_abs, 1.0 / 255.0) << tag << " step " << step << ": RMSE " << d.rmse;

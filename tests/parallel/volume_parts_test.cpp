@@ -1,11 +1,10 @@
-// owned_voxels tiles the grid's voxels exactly once; parts_front_to_back orders the parts as the camera sees them.
+// owned_voxels tiles the grid's voxels exactly once.
 #include <gtest/gtest.h>
 
 #include <vector>
 
 #include "core/io/phantoms.h"
 #include "core/parallel/volume_parts.h"
-#include "core/view/camera.h"
 
 namespace vs {
 namespace {
@@ -31,38 +30,6 @@ TEST(OwnedVoxels, EveryVoxelOfTheGridIsOwnedByExactlyOnePart) {
         }
         for (int count : owners) ASSERT_EQ(count, 1) << parts << " parts";
     }
-}
-
-TEST(PartsFrontToBack, FollowsTheViewDirectionAcrossTheGrid) {
-    // Two parts split along x (the longest axis): looking along +x, the low part is in front.
-    const glm::ivec3 dims{40, 10, 10};
-    const GridSplit split = split_grid(dims, 2);
-    ASSERT_EQ(split.nodes.size(), 1u);
-    ASSERT_EQ(split.nodes[0].axis, 0);
-    Scene scene;
-    scene.camera.eye_dir = {-1.0, 0.0, 0.0};  // viewer at -x, looking along +x
-    scene.camera.up = {0.0, 0.0, 1.0};
-    const glm::dvec3 spacing{1.0, 2.0, 2.0};
-    EXPECT_EQ(parts_front_to_back(scene, split, spacing, PhysicalSpace{}), (std::vector<int>{0, 1}));
-    scene.camera.eye_dir = {1.0, 0.0, 0.0};
-    EXPECT_EQ(parts_front_to_back(scene, split, spacing, PhysicalSpace{}), (std::vector<int>{1, 0}));
-    // A grid whose i axis points to world -x: the same world view sees the parts the other way.
-    PhysicalSpace flipped;
-    flipped.directions[0] = {-1.0, 0.0, 0.0};
-    EXPECT_EQ(parts_front_to_back(scene, split, spacing, flipped), (std::vector<int>{0, 1}));
-    // Perspective with the eye inside the high part, looking back toward -x: the high part first.
-    scene.camera.projection = Projection::perspective;
-    scene.camera.target = glm::dvec3{10.0, 9.0, 9.0};
-    scene.camera.distance = 25.0;  // eye at x = 35: inside part 1 (x >= 20)
-    EXPECT_EQ(parts_front_to_back(scene, split, spacing, PhysicalSpace{}), (std::vector<int>{1, 0}));
-}
-
-TEST(WorldBox, OfDimsAndSpaceEqualsTheVolumes) {
-    const VolumePtr v = make_phantom("head", {20, 1, 9}, 0.0f);
-    const Box a = world_box(*v), b = world_box(v->dims(), v->spacing(), v->physical_space());
-    EXPECT_EQ(a.lo, b.lo);
-    EXPECT_EQ(a.hi, b.hi);
-    EXPECT_LT(a.lo.y, 0.0);  // a single-voxel axis is widened
 }
 
 }  // namespace
