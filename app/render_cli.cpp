@@ -4,7 +4,6 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <iostream>
 
 #include <unistd.h>
@@ -211,18 +210,6 @@ std::vector<VolumePtr> load_step_volumes(const Scene& scene, const VolumePtr& vo
     });
 }
 
-// Runs `work` on every process and agrees on how it went (RenderRanks::agree): a failure on any
-// process throws on all of them, so none waits for the others in a later step.
-void together(RenderRanks& ranks, bool name_rank, const std::function<void()>& work) {
-    std::exception_ptr failure;
-    try {
-        work();
-    } catch (...) {
-        failure = std::current_exception();
-    }
-    ranks.agree(failure, name_rank);
-}
-
 // The longest sampling step of the scene and its sequence, in voxels: a step of s voxel steps
 // (the smallest spacing) moves at most s voxels along any axis.
 double longest_step(const Scene& scene, const std::vector<SequenceStep>& steps) {
@@ -237,7 +224,7 @@ RenderResult render_step(const Scene& scene, const VolumePtr& volume, RenderCach
     const auto start = std::chrono::steady_clock::now();
     RenderResult r;
     CancelToken never;
-    together(ranks, true, [&] { r = render(scene, volume, caches, never); });
+    ranks.together(true, [&] { r = render(scene, volume, caches, never); });
     r.image = ranks.finish(scene, volume, r);
     const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     json s = stats_json(r.stats, out);
@@ -275,7 +262,7 @@ int run(const CliOptions& o, RenderRanks& ranks) {
     std::string base_dir;
     Scene scene;
     std::vector<SequenceStep> steps;
-    together(ranks, false, [&] {
+    ranks.together(false, [&] {
         check_outputs(o, writer);
         if (ranks.count() > 1 && !o.slice_output.empty())
             throw CliError("--slice-out needs the whole volume in one process: give it to a run without mpirun");
@@ -296,14 +283,14 @@ int run(const CliOptions& o, RenderRanks& ranks) {
     json stats;
     if (!o.output.empty() || !o.sequence_path.empty()) stats = render_all(o, scene, volume, steps, volumes, ranks, pending);
     // A mapped file that shrank under the render read as zeros there: the images are wrong.
-    together(ranks, true, [&] {
+    ranks.together(true, [&] {
         if (const auto change = io::mapped_file_change(*volume)) {
             if (const auto map = io::mapped_file_of(*volume); map && map->damaged()) throw CliError(*change);
             std::cerr << "vseeds-render: warning: " << one_line(*change) << "\n";
         }
     });
     const bool with_stats = !o.stats_path.empty() && !stats.is_null();
-    together(ranks, false, [&] {
+    ranks.together(false, [&] {
         if (writer)
             write_outputs(pending, with_stats ? o.stats_path : "",
                           with_stats ? (o.sequence_path.empty() ? stats[0] : stats).dump(2) + "\n" : "");

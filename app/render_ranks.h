@@ -2,6 +2,7 @@
 #pragma once
 
 #include <exception>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -51,6 +52,17 @@ public:
     // ranks throw RankFailure naming the lowest failed rank (`name_rank` false: unless all failed).
     virtual void agree(std::exception_ptr failure, bool /*name_rank*/) {
         if (failure) std::rethrow_exception(failure);
+    }
+    // Runs `work` on every process, then agree()s on how it went: a failure on any process
+    // throws on all of them, so none is left waiting for the others in a later step.
+    void together(bool name_rank, const std::function<void()>& work) {
+        std::exception_ptr failure;
+        try {
+            work();
+        } catch (...) {
+            failure = std::current_exception();
+        }
+        agree(failure, name_rank);
     }
     // The displayable image of a render of `scene`: one process's image as it is; for ranks,
     // rank 0 gets the composite of every rank's partial image and the others an empty image.

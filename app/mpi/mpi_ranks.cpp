@@ -15,18 +15,6 @@
 namespace vs {
 namespace {
 
-// Runs `work`, then every rank agrees on how it went.
-template <class Work>
-void agreed(MpiRanks& ranks, bool name_rank, Work&& work) {
-    std::exception_ptr failure;
-    try {
-        work();
-    } catch (...) {
-        failure = std::current_exception();
-    }
-    ranks.agree(failure, name_rank);
-}
-
 // Rank 0's part starts at voxel 0 on every axis (the split puts part 0 lowest), so its physical
 // space is the whole grid's, bit for bit; the others take it from rank 0.
 PhysicalSpace whole_space_from_rank0(const PhysicalSpace& mine, MPI_Comm comm) {
@@ -77,7 +65,7 @@ VolumePtr MpiRanks::load(const Scene& scene, double max_step_voxels) {
         return held_box(split->owned[std::size_t(rank_)], dims, ghost);
     };
     VolumePtr loaded;
-    agreed(*this, true, [&] {
+    together(true, [&] {
         loaded = load_scene_volume(scene, options);
         if (!split) throw std::logic_error("the loader never asked which box to load");
     });
@@ -90,7 +78,7 @@ VolumePtr MpiRanks::load(const Scene& scene, double max_step_voxels) {
     MPI_Allreduce(&mine.min, &lo, 1, MPI_FLOAT, MPI_MIN, comm_);
     MPI_Allreduce(&mine.max, &hi, 1, MPI_FLOAT, MPI_MAX, comm_);
     const PhysicalSpace whole_space = whole_space_from_rank0(loaded->physical_space(), comm_);
-    agreed(*this, true, [&] {
+    together(true, [&] {
         // The loader made this volume for us alone and nothing shares it yet, so describing it
         // as a part (which only set_part may do, before sharing) is safe.
         std::const_pointer_cast<Volume>(loaded)->set_part(
@@ -115,7 +103,7 @@ VolumeValues MpiRanks::values(const Volume& volume) {
 }
 
 Image MpiRanks::finish(const Scene& scene, const VolumePtr& volume, RenderResult& result) {
-    agreed(*this, true, [&] {
+    together(true, [&] {
         if (!volume->part() || !result.image.partial())
             throw std::runtime_error("the renderer returned a whole image, not a partial one: this build's renderer "
                                      "does not render parts of a volume");

@@ -8,20 +8,13 @@
 
 #include "core/parallel/partial_images.h"
 #include "direct_send.h"
+#include "mpi_test_helpers.h"
 
 namespace vs {
 namespace {
 
-int world_rank() {
-    int r = 0;
-    MPI_Comm_rank(MPI_COMM_WORLD, &r);
-    return r;
-}
-int world_size() {
-    int n = 1;
-    MPI_Comm_size(MPI_COMM_WORLD, &n);
-    return n;
-}
+using mpi_test::world_rank;
+using mpi_test::world_size;
 
 // Part p's partial image: a different translucent colour per part and pixel, some pixels empty.
 Image synthetic_partial(int p, int width, int height, float shift = 0.0f) {

@@ -3,22 +3,15 @@
 
 #include <stdexcept>
 
+#include "mpi_test_helpers.h"
 #include "rank_agreement.h"
 #include "render_ranks.h"
 
 namespace vs {
 namespace {
 
-int world_rank() {
-    int r = 0;
-    MPI_Comm_rank(MPI_COMM_WORLD, &r);
-    return r;
-}
-int world_size() {
-    int n = 1;
-    MPI_Comm_size(MPI_COMM_WORLD, &n);
-    return n;
-}
+using mpi_test::world_rank;
+using mpi_test::world_size;
 
 std::exception_ptr failure(const std::string& what) { return std::make_exception_ptr(std::runtime_error(what)); }
 
