@@ -28,7 +28,8 @@ std::vector<std::string> lines_starting(const std::string& text, const std::stri
     return found;
 }
 
-// Camera, opacity, colour, lighting and seed edits, each step written out.
+// Camera, opacity, colour, lighting and seed edits, and a longer step (so the ranks load the
+// ghost the longest step needs), each step written out.
 void write_sequence(const std::string& path, const std::string& out_prefix) {
     const nlohmann::json steps = nlohmann::json::parse(R"([
         {"set": {"camera.eye_dir": [0.8, -0.5, 0.3]}},
@@ -36,7 +37,8 @@ void write_sequence(const std::string& path, const std::string& out_prefix) {
         {"set": {"colour_map.keys": [[0, 0, 0, 0], [800, 0.4, 0.6, 0.9], [3272, 1, 1, 0.8]]}},
         {"set": {"lighting.kd": 0.4, "lighting.ks": 0.5, "lighting.light_dir": [0.3, 0.6, 1]}},
         {"set": {"matte.enabled": true, "matte.mx": 2.0, "matte.seeds": [{"position": [128, 100, 134], "radius": 60}]}},
-        {"set": {"matte.seeds": [{"position": [140, 92, 124], "radius": 60}]}}
+        {"set": {"matte.seeds": [{"position": [140, 92, 124], "radius": 60}]}},
+        {"set": {"sampling.step": 1.5}}
     ])");
     nlohmann::json seq = nlohmann::json::array();
     for (std::size_t i = 0; i < steps.size(); ++i) {
@@ -64,7 +66,7 @@ TEST(MpiCli, ASequenceOfEditsEqualsTheOneProcessRenders) {
         const cli_test::CliRun run = cli_test::run_after(
             mpirun(ranks), std::string(kSmall) + "-o " + first + " --sequence " + seq + " --stats " + stats);
         ASSERT_EQ(run.code, 0) << tag << ": " << run.err;
-        for (int step = 0; step <= 6; ++step) {
+        for (int step = 0; step <= 7; ++step) {
             const std::string a = step == 0 ? one_first : one_prefix + std::to_string(step) + ".exr";
             const std::string b = step == 0 ? first : prefix + std::to_string(step) + ".exr";
             ASSERT_TRUE(fs::exists(a) && fs::exists(b)) << tag << " step " << step;
@@ -74,7 +76,7 @@ TEST(MpiCli, ASequenceOfEditsEqualsTheOneProcessRenders) {
         std::ifstream in(stats);
         const nlohmann::json s = nlohmann::json::parse(in);
         ASSERT_TRUE(s.is_array());
-        ASSERT_EQ(s.size(), 7u);
+        ASSERT_EQ(s.size(), 8u);
         for (const nlohmann::json& render : s) {
             EXPECT_EQ(render.at("ranks"), ranks);
             ASSERT_EQ(render.at("per_rank").size(), std::size_t(ranks));
