@@ -20,6 +20,7 @@
 #include "core/io/mapped_voxels.h"
 #include "core/io/volume_info.h"
 #include "core/maps/map_choice.h"
+#include "core/render/cache_completion.h"
 #include "core/render/renderer.h"
 #include "core/scene_file/scene_json.h"
 #include "core/scene_file/scene_sequence.h"
@@ -210,6 +211,17 @@ std::vector<VolumePtr> load_step_volumes(const Scene& scene, const VolumePtr& vo
     });
 }
 
+// With sampling.complete_when_idle, what the explorer does while the user looks at a final
+// image, done between two renders of a sequence: the cache completed, its time the render's
+// idle_ms (apart from its ms).
+void complete_when_idle(const Scene& scene, const VolumePtr& volume, RenderCaches& caches, json& render_stats) {
+    if (!scene.sampling.complete_when_idle) return;
+    CancelToken never;
+    const CompletionStats done = complete_sample_cache(scene, volume, caches, never);
+    render_stats["idle_ms"] = done.ms;
+    render_stats["idle_samples"] = done.samples;
+}
+
 // The longest sampling step of the scene and its sequence, in voxels: a step of s voxel steps
 // (the smallest spacing) moves at most s voxels along any axis.
 double longest_step(const Scene& scene, const std::vector<SequenceStep>& steps) {
@@ -240,11 +252,14 @@ json render_all(const CliOptions& o, const Scene& scene, const VolumePtr& volume
     json stats = json::array();
     RenderResult first = render_step(scene, volume, caches, ranks, o.output, stats);
     if (!o.output.empty() && ranks.writes_outputs()) pending.push_back({"output", o.output, std::move(first.image)});
+    if (!steps.empty()) ranks.together(true, [&] { complete_when_idle(scene, volume, caches, stats.back()); });
     for (std::size_t i = 0; i < steps.size(); ++i) {
         const SequenceStep& step = steps[i];
         RenderResult r = render_step(step.scene, volumes[i], caches, ranks, step.out, stats);
         if (!step.out.empty() && ranks.writes_outputs())
             pending.push_back({"sequence step " + std::to_string(i + 1) + " output", step.out, std::move(r.image)});
+        if (i + 1 < steps.size())
+            ranks.together(true, [&] { complete_when_idle(step.scene, volumes[i], caches, stats.back()); });
     }
     return stats;
 }
