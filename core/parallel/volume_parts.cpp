@@ -45,4 +45,14 @@ VolumePtr extract_part(const Volume& whole, const GridSplit& split, int part, in
     return volume;
 }
 
+GridBox owned_voxels(const VolumePart& part) {
+    GridBox box;
+    for (int a = 0; a < 3; ++a) {
+        // A face on the border owns everything outward of it, the last voxel included.
+        box.lo[a] = (part.on_border(a, false) ? 0 : part.owned.lo[a]) - part.held.lo[a];
+        box.hi[a] = (part.on_border(a, true) ? part.whole_dims[a] : part.owned.hi[a]) - part.held.lo[a];
+    }
+    return box;
+}
+
 }  // namespace vs

@@ -22,4 +22,9 @@ WholeCells combine_cells(const WholeCells& a, const WholeCells& b);
 VolumePart describe_part(glm::ivec3 whole_dims, const GridBox& owned, const GridBox& held,
                          const PhysicalSpace& whole_space, ValueRange whole_range);
 
+// The voxels whose samples `part` owns (VolumePart::owns at their centres), as indices into
+// its held box: the boxes of a split's parts tile the whole grid's voxels, so statistics over
+// them (range, histogram) add up to the whole volume's.
+GridBox owned_voxels(const VolumePart& part);
+
 }  // namespace vs

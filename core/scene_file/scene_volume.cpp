@@ -3,8 +3,8 @@
 
 #include "core/io/file_geometry.h"
 #include "core/io/phantoms.h"
-#include "core/volume/volume_box.h"
 #include "core/scene_file/scene_json.h"
+#include "core/volume/volume_box.h"
 
 namespace vs {
 
