@@ -50,9 +50,9 @@ bool overrides_key(const SceneSource& o, const std::string& key) {
     return false;
 }
 
-std::string choose_maps_for_command_line_volume(const SceneSource& o, Scene& scene, const Volume& volume) {
+std::string choose_maps_for_command_line_volume(const SceneSource& o, Scene& scene, const VolumeValues& values) {
     if (!o.scene_path.empty() || (o.volume_path.empty() && o.raw.empty())) return "";
-    MapChoice c = choose_maps(volume, scene.volume.units);
+    MapChoice c = choose_maps(values, scene.volume.units);
     if (!overrides_key(o, "colour_map")) scene.colour_map = std::move(c.colour);
     if (!overrides_key(o, "opacity_map")) scene.opacity_map = std::move(c.opacity);
     return c.why;

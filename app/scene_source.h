@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/maps/map_choice.h"
 #include "core/scene/scene.h"
 #include "core/volume/volume.h"
 
@@ -44,6 +45,7 @@ bool overrides_key(const SceneSource& o, const std::string& key);
 // --volume or --raw and no scene file starts with the maps the explorer would choose for it
 // (core/maps/map_choice.h), unless an override sets them. Returns why they were chosen, or
 // an empty string when the scene keeps its maps.
-std::string choose_maps_for_command_line_volume(const SceneSource& o, Scene& scene, const Volume& volume);
+// `values`: the volume's (volume_values), or a data-parallel run's whole grid's (RenderRanks::values).
+std::string choose_maps_for_command_line_volume(const SceneSource& o, Scene& scene, const VolumeValues& values);
 
 }  // namespace vs

@@ -22,7 +22,7 @@ Opened open_scene(const std::string& path) {
     Scene scene = assemble_scene(source, scene_json, o.scene.base_dir);
     o.volume = load_scene_volume(scene);
     for (const std::string& note : o.volume->notes()) o.notes += one_line(note) + "\n";
-    if (const std::string why = choose_maps_for_command_line_volume(source, scene, *o.volume); !why.empty())
+    if (const std::string why = choose_maps_for_command_line_volume(source, scene, volume_values(*o.volume)); !why.empty())
         o.notes += one_line(why) + "\n";
     o.scene.json = scene_to_json(scene);
     o.scene.scene = std::move(scene);

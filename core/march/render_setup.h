@@ -10,6 +10,7 @@
 #include "core/matte/matte.h"
 #include "core/scene/scene.h"
 #include "core/march/seed_maps.h"
+#include "core/march/shade_table.h"
 #include "core/march/shading.h"
 #include "core/maps/transfer_function.h"
 
@@ -32,6 +33,9 @@ struct RenderSetup {
     bool reference;
     bool preintegrated;  // sampling.preintegrated, never in the reference mode
     SeedMaps seed_maps;  // the seeds' own maps (none when no seed has any)
+    // The frame's shade table over normal codes, which the float paths shade through (set by
+    // the renderer's frame); null: shade in float from the gradient, as the reference does.
+    const ShadeTable* shade_table = nullptr;
     // A part of a whole grid (Volume::part): everything above is in the whole grid's space and
     // `box` is the whole grid's, the samplers subtract `voxel_offset` (the whole-grid index of
     // the part's first voxel) to find the part's voxels, rays sample only the part's own run

@@ -21,7 +21,8 @@ std::uint64_t complete_ray(const Frame& f, SampleCache& cache, std::size_t r, co
     const RenderSetup& s = *f.setup;
     const RayState<float> st = begin_ray<float>(s, ray, g);
     const RaySampler sampler(s, f.grad, ray, st);
-    alignas(64) float qx[kChunk], qy[kChunk], qz[kChunk], d[kChunk], value[kChunk], shade[kChunk];
+    alignas(64) float qx[kChunk], qy[kChunk], qz[kChunk], d[kChunk], value[kChunk];
+    alignas(64) std::uint16_t code[kChunk];
     SampleCache::QuantisedChunk taken;
     std::uint64_t samples = 0;
     const std::uint32_t chunks = (g.n + kChunk - 1) / kChunk;
@@ -37,8 +38,9 @@ std::uint64_t complete_ray(const Frame& f, SampleCache& cache, std::size_t r, co
             chunk_value_range(*f.ranges, qx, qy, qz, n, lo, hi);
             cache.add_unsampled(r, lo, hi);
         }
-        sampler.sample_at(qx, qy, qz, d, n, value, shade);
-        cache.quantise_chunk(value, shade, n, taken);
+        // Values and normal codes, as the walks store them (core/README.md, Shading).
+        sampler.sample_codes(qx, qy, qz, n, value, code);
+        cache.quantise_chunk(value, code, n, taken);
         cache.store_chunk(r, c, taken);
         samples += std::uint64_t(n);
     }

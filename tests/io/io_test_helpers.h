@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -40,6 +41,11 @@ void write_file(const std::string& path, const std::vector<unsigned char>& bytes
 void write_file(const std::string& path, const std::string& text);
 std::vector<unsigned char> read_file(const std::string& path);
 
+// `bytes` with `count` bytes at random places in [first, last] set to random values: the damage
+// the seeded mutation tests make.
+std::vector<unsigned char> with_random_bytes(std::vector<unsigned char> bytes, int count, std::size_t first,
+                                             std::size_t last, std::mt19937& random);
+
 // Samples encoded as `type` in the given byte order.
 std::vector<unsigned char> encode_samples(const std::vector<double>& values, ScalarType type,
                                           bool big_endian);
@@ -50,6 +56,9 @@ std::vector<unsigned char> compress(const std::vector<unsigned char>& bytes, boo
 void expect_grid(const Volume& volume, const Grid& grid, double offset = 0.0);
 
 const std::vector<ScalarType>& all_scalar_types();
+// The format libraries' codes for `type`: teem's nrrdType and nifticlib's DT_ datatype.
+int teem_type(ScalarType type);
+int nifti_datatype(ScalarType type);
 
 // Runs `load` and expects a VolumeLoadError whose message contains every one of `parts`.
 void expect_load_error(const std::string& path, const std::vector<std::string>& parts,
