@@ -221,7 +221,9 @@ private:
     [[gnu::always_inline]] float last_sample(std::uint32_t c, float& shade) const {
         const SampleCache& cache = ray_.cache;
         const Sample last_one = cache.chunk_samples<Sample>(cache.entry(ray_.r, c))[kChunk - 1];
-        ray_.sampler.shade_codes(int(c * kChunk + kChunk - 1), &last_one.code, 1, &shade);
+        // Copied out of the sample: in an 8-bit cache the code sits unaligned in a packed record.
+        const std::uint16_t code = last_one.code;
+        ray_.sampler.shade_codes(int(c * kChunk + kChunk - 1), &code, 1, &shade);
         return cache.decode(last_one.value);
     }
 
