@@ -22,14 +22,19 @@ public:
     static constexpr int kLanes = GradientVolume::kLanes;
 
     RaySampler(const RenderSetup& s, const GradientVolume& grad, const Ray& ray, const RayState<float>& st)
-        : s_(s), grad_(grad), st_(st), inv_spacing_(1.0 / s.spacing), eye_(-st.dir), depth_(s, ray) {}
+        : s_(s), grad_(grad), st_(st), inv_spacing_(1.0 / s.spacing), offset_(s.voxel_offset), eye_(-st.dir),
+          depth_(s, ray) {}
 
     // Voxel-space positions (of this volume's voxels: a part's are offset from the whole
     // grid's) and depth-cue distances of samples [k0, k0 + n).
     void positions(int k0, int n, float* qx, float* qy, float* qz, float* d) const {
+        // The offset in a local: read through the setup, it could alias the outputs, and the
+        // loop would reload it every lane instead of vectorising (the cache fill, which finds
+        // the positions of every chunk it enters, took 1.4x as long).
+        const glm::vec3 offset = offset_;
         for (int j = 0; j < n; ++j) {
             const float t = st_.midpoint(k0 + j);
-            const glm::vec3 q = (st_.origin + st_.dir * t) * inv_spacing_ - s_.voxel_offset;
+            const glm::vec3 q = (st_.origin + st_.dir * t) * inv_spacing_ - offset;
             qx[j] = q.x;
             qy[j] = q.y;
             qz[j] = q.z;
@@ -73,7 +78,7 @@ private:
     const RenderSetup& s_;
     const GradientVolume& grad_;
     const RayState<float>& st_;
-    glm::vec3 inv_spacing_, eye_;
+    glm::vec3 inv_spacing_, offset_, eye_;
     DepthAlongRay<float> depth_;
 };
 
