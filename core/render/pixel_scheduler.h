@@ -59,6 +59,7 @@ void run_levels(Image& image, const PixelMask& mask, bool progressive, const Can
     const int tiles_x = (r.x1 + kTile - 1) / kTile - first_x;
     const int tiles_y = (r.y1 + kTile - 1) / kTile - first_y;
     const std::vector<int> strides = progressive ? std::vector<int>{4, 2, 1} : std::vector<int>{1};
+    const bool partial = image.partial();  // a part's image keeps each pixel's transmittance
     for (const int s : strides) {
         [[maybe_unused]] const bool previewing = has_preview && progressive && s == 4;
         // Pixels computed at a coarser level are skipped, unless that level was the preview.
@@ -82,7 +83,6 @@ void run_levels(Image& image, const PixelMask& mask, bool progressive, const Can
                             c = previewing ? preview(gx, gy) : shade(gx, gy);
                         else
                             c = shade(gx, gy);
-                        const bool partial = image.partial();
                         for (int y = by0; y < by1; ++y)
                             for (int x = bx0; x < bx1; ++x)
                                 if (mask.contains(x, y)) {

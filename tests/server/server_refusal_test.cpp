@@ -54,8 +54,9 @@ bool server_still_renders(int port) {
     return !client->wait_for(client->send_scene(test_scene())).done.is_null();
 }
 
-// A connection the server holds waiting for its hello (it says nothing until then), made
-// again while the server is busy still ending the previous session.
+// A connection the server holds waiting for its hello (it says nothing until then). A server
+// still ending the previous session answers "busy", so the connection is retried until one is
+// held.
 std::unique_ptr<Client> connection_awaiting_hello(int port) {
     for (int attempt = 0; attempt < 200; ++attempt) {
         auto client = std::make_unique<Client>("127.0.0.1", port);
