@@ -2,10 +2,12 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include <glm/vec3.hpp>
 
+#include "core/labels/label_look.h"
 #include "core/scene/scene.h"
 #include "core/volume/volume.h"
 
@@ -24,6 +26,8 @@ struct SampleKey {
     CameraSettings camera;
     SamplingSettings sampling;
     bool reference = false;
+    // The label map whose labels the samples carry (LabelVolume::id), 0 for none.
+    std::uint64_t labels_id = 0;
     bool operator==(const SampleKey&) const = default;
 };
 
@@ -42,6 +46,7 @@ struct CompositeKey {
     double ert = 0.0;
     bool preintegrated = false;  // sampling.preintegrated, off in the reference mode
     LightingSettings lighting;   // the shade table the cached normal codes are shaded through
+    std::optional<LabelLook> labels;  // how the samples' labels are drawn, when they are
     bool operator==(const CompositeKey&) const = default;
 };
 
@@ -57,8 +62,9 @@ struct CompositeTablesKey {
     bool operator==(const CompositeTablesKey&) const = default;
 };
 
-SampleKey sample_key(const Scene& scene, const Volume& volume);
+// `labels`: the label map drawn with the volume, or null.
+SampleKey sample_key(const Scene& scene, const Volume& volume, const LabelLayer* labels = nullptr);
 // Presets and templates resolve against the volume's range.
-CompositeKey composite_key(const Scene& scene, const Volume& volume);
+CompositeKey composite_key(const Scene& scene, const Volume& volume, const LabelLayer* labels = nullptr);
 
 }  // namespace vs

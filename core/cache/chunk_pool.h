@@ -87,10 +87,13 @@ public:
             __builtin_prefetch(&b->epoch[slot & (kSlots - 1)]);
         }
     }
+    // The slot's first sample; a slot holds chunk_samples records of sample_bytes (a sample,
+    // and what the cache keeps beside it: SampleCache, labels), so the samples of a chunk are
+    // followed by whatever else the cache keeps for it.
     template <class Sample>
     Sample* samples(std::uint32_t slot) {
-        return reinterpret_cast<Sample*>(blocks_[slot >> kSlotShift]) +
-               std::size_t(slot & (kSlots - 1)) * chunk_samples_;
+        return reinterpret_cast<Sample*>(blocks_[slot >> kSlotShift] +
+                                         std::size_t(slot & (kSlots - 1)) * chunk_samples_ * sample_bytes_);
     }
     template <class Sample>
     const Sample* samples(std::uint32_t slot) const {

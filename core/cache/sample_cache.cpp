@@ -17,17 +17,20 @@ std::uint64_t cached_chunks(const std::vector<RayGeometry>& rays, int width, int
     }
     return n;
 }
-std::size_t sample_bytes(int value_bits) {
-    return value_bits == 8 ? sizeof(CachedSample8) : sizeof(CachedSample16);
+// A sample's record in a slot: the sample, and its labels' share of ChunkLabels when labelled.
+std::size_t sample_bytes(int value_bits, bool labelled) {
+    static_assert(sizeof(ChunkLabels) % SampleCache::kChunk == 0, "labels take whole bytes per sample");
+    return (value_bits == 8 ? sizeof(CachedSample8) : sizeof(CachedSample16)) +
+           (labelled ? sizeof(ChunkLabels) / SampleCache::kChunk : 0);
 }
 constexpr std::size_t kPerRay = sizeof(RayGeometry) + 2 * sizeof(std::uint32_t);
 }  // namespace
 
 std::size_t SampleCache::bytes_needed(const std::vector<RayGeometry>& rays, int width, int stride,
-                                      int value_bits) {
+                                      int value_bits, bool labelled) {
     const std::size_t pixels = rays.size() / std::size_t(stride * stride) + 1;
     const std::uint64_t chunks = cached_chunks(rays, width, stride);
-    return std::size_t(chunks) * sizeof(ChunkEntry) + ChunkPool::bytes_for(chunks, sample_bytes(value_bits), kChunk) +
+    return std::size_t(chunks) * sizeof(ChunkEntry) + ChunkPool::bytes_for(chunks, sample_bytes(value_bits, labelled), kChunk) +
            pixels * kPerRay + RayPrefixTable::bytes_at_most(pixels);  // a prefix for every ray at worst
 }
 
@@ -45,11 +48,12 @@ void SampleCache::clear() {
 }
 
 void SampleCache::allocate(const std::vector<RayGeometry>& rays, int w, int h, int s, int bits,
-                           ValueRange range) {
+                           ValueRange range, bool labelled) {
     width = w;
     height = h;
     stride = s;
     value_bits = bits;
+    labelled_ = labelled;
     complete = false;
     const int cols = (w + s - 1) / s, rows = (h + s - 1) / s;
     rays_.assign(std::size_t(cols) * rows, RayGeometry{});
@@ -68,7 +72,7 @@ void SampleCache::allocate(const std::vector<RayGeometry>& rays, int w, int h, i
         }
     }
     directory_.reset(total);  // entries are written as walks reach them
-    pool_.reset(total, sample_bytes(bits), kChunk);
+    pool_.reset(total, sample_bytes(bits, labelled), kChunk);
     epoch_ = 1;
     composites_key_.reset();
     q_max_ = bits == 8 ? 255.0 : 65535.0;
@@ -101,7 +105,7 @@ void SampleCache::prefetch_chunk(const ChunkEntry& e) const {
     pool_.prefetch_composite(e.slot);
     const char* s = value_bits == 8 ? reinterpret_cast<const char*>(pool_.samples<CachedSample8>(e.slot))
                                     : reinterpret_cast<const char*>(pool_.samples<CachedSample16>(e.slot));
-    for (std::size_t b = 0; b < kChunk * sample_bytes(value_bits); b += kLine) __builtin_prefetch(s + b);
+    for (std::size_t b = 0; b < kChunk * sample_bytes(value_bits, labelled_); b += kLine) __builtin_prefetch(s + b);
 }
 
 std::size_t SampleCache::bytes() const {

@@ -35,6 +35,15 @@ struct CachedSample8 {
 static_assert(sizeof(CachedSample8) == 3, "8-bit samples take three bytes");
 static_assert(sizeof(CachedSample16) == 4, "16-bit samples take four bytes");
 
+// The labels of one chunk's samples (LabelMix, core/march/label_samples.h): in a cache drawn
+// with a label map, each slot holds them after the chunk's samples, as three arrays.
+struct ChunkLabels {
+    static constexpr int kSamples = 32;  // SampleCache::kChunk
+    std::uint16_t first[kSamples];
+    std::uint16_t second[kSamples];
+    std::uint8_t share[kSamples];
+};
+
 // What the cache keeps per chunk of kChunk samples of one ray, in the ray's directory (one
 // sequential stream per ray): the quantised value range, for the transparency test, and the
 // pool slot of its samples. A chunk no walk needed (its range classified transparent) has no
@@ -75,11 +84,14 @@ public:
     // The cache's worst-case size for the given ray geometries (only pixels on the `stride`
     // grid): every chunk of every ray sampled. The budget is held against this, so that no
     // later edit can make the cache outgrow it. Nothing is allocated.
+    // `labelled`: the samples carry labels (ChunkLabels beside each chunk's samples).
     static std::size_t bytes_needed(const std::vector<RayGeometry>& rays, int width, int stride,
-                                    int value_bits);
+                                    int value_bits, bool labelled = false);
     // An empty cache for these rays: directories sized, no chunk known, no sample taken.
     void allocate(const std::vector<RayGeometry>& rays, int width, int height, int stride,
-                  int value_bits, ValueRange range);
+                  int value_bits, ValueRange range, bool labelled = false);
+    // Whether each chunk's samples carry their labels.
+    bool labelled() const { return labelled_; }
 
     bool has_pixel(int x, int y) const { return x % stride == 0 && y % stride == 0; }
     // The index of pixel (x, y)'s ray (it must be on the grid).
@@ -94,6 +106,7 @@ public:
     // (Marschner-Lobb 256^3 and the CT head at 512^2); 64 makes re-composites and overlays
     // slower (coarser transparency tests and seed spans).
     static constexpr std::uint64_t kChunk = 32;
+    static_assert(ChunkLabels::kSamples == int(kChunk), "a chunk's labels are as many as its samples");
 
     // The ray's chunks with an entry, and entry c (c < known(ray)).
     std::uint32_t known(std::size_t ray) const { return known_[ray]; }
@@ -111,6 +124,7 @@ public:
         alignas(64) std::uint16_t code[kChunk];
         std::uint16_t min, max;
         int n;
+        ChunkLabels labels;  // written by the walk only when the cache is labelled()
     };
     // Quantises the values of the n samples (n <= kChunk: all the ray has there) of one chunk
     // and keeps their normal codes. Plain loops over the lanes, which vectorise.
@@ -144,6 +158,7 @@ public:
             CachedSample16* out = pool_.samples<CachedSample16>(slot);
             for (int j = 0; j < q.n; ++j) out[j] = {q.value[j], q.code[j]};
         }
+        if (labelled_) *chunk_labels_at(slot) = q.labels;
         directory_[std::size_t(first_[ray]) + c] = ChunkEntry{slot, q.min, q.max};
     }
     // Records chunk c (< known(ray)) as not sampled with its samples' exact range: sampling
@@ -154,6 +169,10 @@ public:
     // The samples of a sampled chunk, of the cache's value width.
     template <class Sample>
     const Sample* chunk_samples(const ChunkEntry& e) const { return pool_.samples<Sample>(e.slot); }
+    // The labels of a sampled chunk's samples (the cache must be labelled()).
+    const ChunkLabels& chunk_labels(const ChunkEntry& e) const {
+        return *const_cast<SampleCache*>(this)->chunk_labels_at(e.slot);
+    }
 
     // Chunk composites are valid for one set of composite tables (their key; none after a
     // fill); a new key or a new fill forgets them all in O(1) by moving to the next epoch.
@@ -198,6 +217,12 @@ public:
     std::uint64_t sample_capacity() const { return std::uint64_t(directory_.size()) * kChunk; }
 
 private:
+    // The labels sit after the slot's samples (alignment 2 suffices: they are 16- and 8-bit).
+    ChunkLabels* chunk_labels_at(std::uint32_t slot) {
+        char* samples = reinterpret_cast<char*>(pool_.samples<std::uint8_t>(slot));
+        return reinterpret_cast<ChunkLabels*>(samples + kChunk * std::size_t(value_bits == 8 ? sizeof(CachedSample8)
+                                                                                           : sizeof(CachedSample16)));
+    }
     std::uint16_t quantise_floor(float v) const {
         const double q = std::floor((double(v) - value_min_) * value_to_q_);
         return std::uint16_t(q > 0.0 ? (q < q_max_ ? q : q_max_) : 0.0);
@@ -212,6 +237,7 @@ private:
     RayPrefixTable prefixes_;            // each ray's kept prefix
     HugePageArray<ChunkEntry> directory_;
     ChunkPool pool_;
+    bool labelled_ = false;
     std::uint8_t epoch_ = 1;  // a chunk's composite is valid iff its epoch equals this
     std::optional<CompositeTablesKey> composites_key_;
     double value_min_ = 0, value_to_q_ = 0, q_to_value_ = 0, q_max_ = 0;

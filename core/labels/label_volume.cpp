@@ -32,10 +32,15 @@ std::vector<std::uint16_t> labels_present(const LabelVolume& map) {
     return present;
 }
 
+std::uint64_t next_label_volume_id() {
+    static std::atomic<std::uint64_t> counter{1};
+    return counter++;
+}
+
 }  // namespace
 
 LabelVolume::LabelVolume(glm::ivec3 dims, VoxelStorage labels, std::string name)
-    : dims_(dims), labels_(std::move(labels)), name_(std::move(name)) {
+    : dims_(dims), labels_(std::move(labels)), name_(std::move(name)), id_(next_label_volume_id()) {
     if (labels_.type() != StorageType::u8 && labels_.type() != StorageType::u16)
         throw std::invalid_argument("LabelVolume: labels must be u8 or u16");
     if (dims.x <= 0 || dims.y <= 0 || dims.z <= 0 ||

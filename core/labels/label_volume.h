@@ -39,6 +39,9 @@ public:
         return type() == StorageType::u8 ? labels_.as<std::uint8_t>()[index] : labels_.as<std::uint16_t>()[index];
     }
     const std::string& name() const { return name_; }
+    // A process-unique id: samples cached with this map's labels are never reused for another
+    // (a copy keeps it: it holds the same labels).
+    std::uint64_t id() const { return id_; }
 
     // The distinct non-zero labels the map holds, ascending (found once, when built).
     const std::vector<std::uint16_t>& present() const { return present_; }
@@ -59,6 +62,7 @@ private:
     glm::ivec3 dims_;
     VoxelStorage labels_;
     std::string name_;
+    std::uint64_t id_;
     std::vector<std::uint16_t> present_;
     std::vector<std::string> notes_;
 };

@@ -7,6 +7,7 @@
 
 #include "core/cache/sample_cache.h"
 #include "core/march/composite_tables.h"
+#include "core/march/label_samples.h"
 #include "core/march/lane_composite.h"
 #include "core/march/lane_tables.h"
 #include "core/march/lane_terms.h"
@@ -58,10 +59,11 @@ void plain_lanes(const SampleCache& cache, const RaySampler& sampler, const Samp
 // where B = 0 exactly, so it is not evaluated. Pre-integrated, each sample's classification is
 // its segment's equivalent one, from the value before it (`prev` before the first) to its own,
 // its shade the mean of its ends' (`prev_shade` before the first), and B is taken at the
-// middle of that segment (core/README.md, Classification).
+// middle of that segment (core/README.md, Classification). With a label map drawn, `labels`
+// holds the samples' labels (each segment drawn with its back sample's).
 inline void general_lanes(const RenderSetup& s, const RayState<float>& st, const float* value, const float* shade,
                           int k0, int n, const CompositeTables& tables, int last, bool in_seed_span, float prev,
-                          float prev_shade, ChunkLanes& out) {
+                          float prev_shade, ChunkLanes& out, const LabelLanes& labels = {}) {
     constexpr int kMax = ChunkLanes::kMax;
     alignas(64) float t[kMax], b[kMax], a[kMax];
     alignas(64) float cr[kMax], cg[kMax], cb[kMax], opacity[kMax], shade_of_segment[kMax];
@@ -97,6 +99,8 @@ inline void general_lanes(const RenderSetup& s, const RayState<float>& st, const
         gamma0 = 1.0f;
         gamma1 = 0.0f;
     }
+    // Labels scale the opacity (and colour) a sample classified to, whatever the maps were.
+    if (s.labels && labels) lanes::label_terms(s.labels->look, labels, cr, cg, cb, opacity, n);
     const AlphaCorrection& correction = *tables.interior_alpha;
     const bool grey = m.active && m.desaturate;
     const float* table = correction.table();
@@ -150,11 +154,12 @@ inline void general_lanes(const RenderSetup& s, const RayState<float>& st, const
 template <class Sample>
 void general_lanes(const RenderSetup& s, const RayState<float>& st, const SampleCache& cache,
                    const RaySampler& sampler, const Sample* samples, int k0, int n, const CompositeTables& tables,
-                   int last, bool in_seed_span, float prev, float prev_shade, ChunkLanes& out) {
+                   int last, bool in_seed_span, float prev, float prev_shade, ChunkLanes& out,
+                   const LabelLanes& labels = {}) {
     alignas(64) float value[ChunkLanes::kMax], shade[ChunkLanes::kMax];
     unpack_samples(cache, sampler, samples, k0, n, value, shade);
     general_lanes(s, st, value, shade, k0, n, tables, last, in_seed_span, k0 > 0 ? prev : value[0],
-                  k0 > 0 ? prev_shade : shade[0], out);
+                  k0 > 0 ? prev_shade : shade[0], out, labels);
 }
 
 }  // namespace vs

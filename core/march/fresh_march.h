@@ -66,24 +66,28 @@ inline glm::vec4 march_fresh_lanes(const RenderSetup& s, const GradientVolume& g
             }
         }
         alignas(64) float value[kLanes], shade[kLanes];
+        ChunkLabels labels;
+        ChunkLabels* const labels_out = s.labels ? &labels : nullptr;
+        LabelLanes label_lanes = s.labels ? LabelLanes(labels) : LabelLanes();
         const float* v = value;
         const float* sh = shade;
         int n = int(std::min<std::uint32_t>(kLanes, g.n - i));
         if (front_pending) {
             // One chunk from sample i - 1: its first lane is the front of sample i's segment.
             n = int(std::min<std::uint32_t>(kLanes, g.n - i + 1));
-            sampler.sample(int(i) - 1, n, value, shade);
+            sampler.sample(int(i) - 1, n, value, shade, labels_out);
             prev = value[0];
             prev_shade = shade[0];
             ++v, ++sh, --n, ++taken;
+            label_lanes = label_lanes.from(1);
             front_pending = false;
         } else {
-            sampler.sample(int(i), n, value, shade);
+            sampler.sample(int(i), n, value, shade, labels_out);
         }
         const bool in_seed_span = st.touches_seeds(int(i), int(i) + n);
         // The first sample's segment has no front: it classifies as its own value alone.
         general_lanes(s, st, v, sh, int(i), n, tables, last, in_seed_span, i > 0 ? prev : v[0], i > 0 ? prev_shade : sh[0],
-                      lanes);
+                      lanes, label_lanes);
         acc.apply(lanes.composite());
         prev = v[n - 1];
         prev_shade = sh[n - 1];

@@ -10,6 +10,7 @@
 #include <glm/vec4.hpp>
 
 #include "core/march/gradient_volume.h"
+#include "core/march/label_samples.h"
 #include "core/march/render_setup.h"
 #include "core/march/skip_grid.h"
 #include "core/view/ray_geometry.h"
@@ -166,14 +167,20 @@ glm::vec<4, T> matte_sample(const RenderSetup& s, const RayState<T>& st, int i, 
     return blend_seed_maps(cls, b, sum, own, a_own, ac_own);
 }
 
+// `labels`: the sample's labels where the setup draws a label map (else null).
 template <class T>
 inline void composite_sample(const RenderSetup& s, RayState<T>& st, int i, T value, T shade,
-                             const glm::vec<4, T>& global) {
+                             const glm::vec<4, T>& global, const LabelMix* labels = nullptr) {
     // gamma * 0 = 0: nothing the matte can do, unless a seed's own map lends opacity.
     if (!(global.w > T(0)) && !(s.matte.active && s.matte.seed_maps)) return;
     T b = T(0), gamma = T(1);
     glm::vec<4, T> cls = global;
     if (s.matte.active) cls = matte_sample(s, st, i, value, global, b, gamma);
+    if (s.labels && labels) {
+        glm::vec<3, T> rgb(cls);
+        apply_label_mix(s.labels->look, labels->first, labels->second, labels->share, rgb, cls.w);
+        cls = glm::vec<4, T>(rgb, cls.w);
+    }
     const T a = std::clamp(gamma * cls.w, T(0), T(1));
     if (!(a > T(0))) return;
     // A segment of no length adds nothing, however opaque (a part's lead sample).
@@ -235,9 +242,12 @@ glm::vec4 march_reference(const RenderSetup& s, const GradientVolume& grad, cons
     const DepthAlongRay<T> depth(s, ray);
     for (std::uint32_t i = 0; i < g.n; ++i) {
         const T t = st.midpoint(int(i));
-        const glm::vec<4, T> vg = grad.sample<T>((st.origin + st.dir * t) * inv_spacing - V3(s.voxel_offset));
+        const V3 q = (st.origin + st.dir * t) * inv_spacing - V3(s.voxel_offset);
+        const glm::vec<4, T> vg = grad.sample<T>(q);
         const T shade = s.shader.shade(V3(vg.y, vg.z, vg.w), eye, depth.at(t));
-        composite_sample(s, st, int(i), vg.x, shade, glm::vec<4, T>(classify(vg.x)));
+        LabelMix labels;
+        if (s.labels) labels = label_mix_at<T>(*s.labels->map, q);
+        composite_sample(s, st, int(i), vg.x, shade, glm::vec<4, T>(classify(vg.x)), s.labels ? &labels : nullptr);
     }
     return finish_ray(s, st);
 }

@@ -6,6 +6,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/march/gradient_volume.h"
+#include "core/march/label_samples.h"
 #include "core/march/normal_code.h"
 #include "core/march/ray_march.h"
 #include "core/march/render_setup.h"
@@ -68,10 +69,16 @@ public:
         grad_.sample_lanes(qx, qy, qz, n, value, gx, gy, gz);
         s_.shader.shade_lanes(gx, gy, gz, d, eye_, shade, n);
     }
-    void sample(int k0, int n, float* value, float* shade) const {
+    // `labels` (when the frame draws a label map, else untouched): the samples' labels.
+    void sample(int k0, int n, float* value, float* shade, ChunkLabels* labels = nullptr) const {
         alignas(64) float qx[kLanes], qy[kLanes], qz[kLanes], d[kLanes];
         positions(k0, n, qx, qy, qz, d);
         sample_at(qx, qy, qz, d, n, value, shade);
+        if (labels) labels_at(qx, qy, qz, n, *labels);
+    }
+    // The labels at n positions from positions(), when the frame draws a label map.
+    void labels_at(const float* qx, const float* qy, const float* qz, int n, ChunkLabels& out) const {
+        if (s_.labels) label_mixes(*s_.labels->map, qx, qy, qz, n, out);
     }
 
 private:

@@ -5,6 +5,7 @@
 
 #include <memory>
 
+#include "core/labels/label_look.h"
 #include "core/view/camera.h"
 #include "core/view/ray_geometry.h"
 #include "core/matte/matte.h"
@@ -43,6 +44,8 @@ struct RenderSetup {
     const VolumePart* part = nullptr;
     glm::vec3 voxel_offset{0.0f};
     glm::vec3 background{0.0f};
+    // A label map drawn with the volume, on its grid (core/README.md, Labels), or null.
+    const LabelLayer* labels = nullptr;
 
     // The volume's rigid map between grid space (where everything here lives) and world space:
     // a part's is the whole grid's.

@@ -41,6 +41,7 @@ std::uint64_t complete_ray(const Frame& f, SampleCache& cache, std::size_t r, co
         // Values and normal codes, as the walks store them (core/README.md, Shading).
         sampler.sample_codes(qx, qy, qz, n, value, code);
         cache.quantise_chunk(value, code, n, taken);
+        if (cache.labelled()) sampler.labels_at(qx, qy, qz, n, taken.labels);
         cache.store_chunk(r, c, taken);
         samples += std::uint64_t(n);
     }
@@ -50,14 +51,13 @@ std::uint64_t complete_ray(const Frame& f, SampleCache& cache, std::size_t r, co
 }  // namespace
 
 CompletionStats complete_sample_cache(const Scene& scene, const VolumePtr& volume, RenderCaches& caches,
-                                      const CancelToken& cancel) {
+                                      const CancelToken& cancel, const RenderPolicy& policy) {
     CompletionStats stats;
     RenderCachesImpl& impl = caches.impl();
     SampleCache& cache = impl.samples;
     if (!volume || !cache.complete || !scene.render.cache || scene.render.reference) return stats;
-    if (!(cache.key == frame_keys(scene, *volume).samples)) return stats;
+    if (!(cache.key == frame_keys(scene, *volume, policy.labels.get()).samples)) return stats;
     const LevelCallback no_levels;
-    const RenderPolicy policy;
     Frame f(scene, volume, impl, cancel, no_levels, policy);
     f.prepare_cached_walks();
     const int stride = cache.stride;

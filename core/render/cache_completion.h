@@ -19,8 +19,9 @@ struct CompletionStats {
 // material, in value ranges transparent now), in parallel, so that a later edit revealing them
 // is a re-composite. It stays inside the cache's budget (the cache was sized for every chunk)
 // and returns at once, leaving every ray consistent, when `cancel` fires. A no-op unless the
-// caches hold a complete sample cache for `scene` over `volume`.
+// caches hold a complete sample cache for `scene` over `volume` (and `policy.labels`, the
+// label map the render drew).
 CompletionStats complete_sample_cache(const Scene& scene, const VolumePtr& volume, RenderCaches& caches,
-                                      const CancelToken& cancel);
+                                      const CancelToken& cancel, const RenderPolicy& policy = {});
 
 }  // namespace vs

@@ -193,6 +193,7 @@ private:
         alignas(64) std::uint16_t code[kChunk];
         ray_.sampler.sample_codes(qx, qy, qz, n, value, code);
         ray_.cache.quantise_chunk(value, code, n, ray_.taken);
+        if (labelled_) ray_.sampler.labels_at(qx, qy, qz, n, ray_.taken.labels);
         sampled_ += std::uint64_t(n);
     }
 
@@ -263,12 +264,13 @@ private:
     // store them, so their memory follows the seeds; any walk uses those still valid). Other
     // chunks go through the general per-sample matte and opacity correction. With overlays
     // off, no chunk composite is kept or reused: every pixel is composited from its samples
-    // (the same arithmetic, so the same bits).
+    // (the same arithmetic, so the same bits). Samples drawn with labels are all general: the
+    // interior table cannot hold what each sample's labels make of it.
     [[gnu::always_inline]] void composite(const Chunk& k) {
         SampleCache& cache = ray_.cache;
         const ChunkEntry& e = cache.entry(ray_.r, k.c);
         const bool in_seed_span = ray_.st.touches_seeds(int(k.c0), int(k.end));
-        const bool plain = k.c0 > 0 && int(k.end) <= last_ && !in_seed_span;
+        const bool plain = k.c0 > 0 && int(k.end) <= last_ && !in_seed_span && !labelled_;
         auto clear = [&]() { return transparent(ray_.f, e, front_lo_, front_hi_, seed_maps(k)); };
         if (plain) {
             auto before = [&](float& shade) { return front(k, shade); };
@@ -278,7 +280,8 @@ private:
             float prev = 0.0f, prev_shade = 0.0f;
             if (ray_.tables.preintegrated && k.c0 > 0) prev = front(k, prev_shade);
             general_lanes(*ray_.f.setup, ray_.st, cache, ray_.sampler, cache.chunk_samples<Sample>(e), int(k.c0), k.n,
-                          ray_.tables, last_, in_seed_span, prev, prev_shade, ray_.lanes);
+                          ray_.tables, last_, in_seed_span, prev, prev_shade, ray_.lanes,
+                          labelled_ ? LabelLanes(cache.chunk_labels(e)) : LabelLanes());
             acc_.apply(ray_.lanes.composite());
             visited_ += std::uint64_t(k.n);
         }
@@ -297,6 +300,7 @@ private:
     const float ert_;
     const int last_;
     const bool reuse_, keep_;
+    const bool labelled_ = ray_.cache.labelled();
     bool prefixes_ = false;
     std::uint32_t span_chunk_ = kNoSpan, keep_at_ = 0;
     std::uint64_t visited_ = 0, sampled_ = 0;

@@ -22,8 +22,9 @@ int cache_stride(const Frame& f, const std::vector<RayGeometry>& rays) {
     const double budget =
         mb ? *mb * 1024.0 * 1024.0 : double(default_cache_budget(available_memory_bytes(), f.caches.samples.bytes()));
     const int bits = f.scene.sampling.value_bits;
-    if (double(SampleCache::bytes_needed(rays, f.width(), 1, bits)) <= budget) return 1;
-    if (double(SampleCache::bytes_needed(rays, f.width(), 4, bits)) <= budget) return 4;
+    const bool labelled = f.setup->labels != nullptr;
+    if (double(SampleCache::bytes_needed(rays, f.width(), 1, bits, labelled)) <= budget) return 1;
+    if (double(SampleCache::bytes_needed(rays, f.width(), 4, bits, labelled)) <= budget) return 4;
     return 0;
 }
 
@@ -44,7 +45,8 @@ void fill_pass(Frame& f, Image& image, RenderStats& st, const SampleKey& key) {
         f.run(image, f.full(), st, uncached);
         return;
     }
-    cache.allocate(rays, w, f.height(), stride, f.scene.sampling.value_bits, f.volume.range());
+    cache.allocate(rays, w, f.height(), stride, f.scene.sampling.value_bits, f.volume.range(),
+                   f.setup->labels != nullptr);
     f.bind_chunk_composites();
     f.prepare_cached_walks();
     // A fill is the cached walk on empty rays: it samples what this scene shows (early

@@ -3,8 +3,8 @@
 
 namespace vs {
 
-FrameKeys frame_keys(const Scene& scene, const Volume& volume) {
-    return {sample_key(scene, volume), composite_key(scene, volume)};
+FrameKeys frame_keys(const Scene& scene, const Volume& volume, const LabelLayer* labels) {
+    return {sample_key(scene, volume, labels), composite_key(scene, volume, labels)};
 }
 
 RenderPath choose_path(const Scene& scene, bool use_cache, const SampleKey* cached, const LastFrame& last,

@@ -15,7 +15,8 @@ struct FrameKeys {
     SampleKey samples;
     CompositeKey composite;
 };
-FrameKeys frame_keys(const Scene& scene, const Volume& volume);
+// `labels`: the label map drawn with the volume (RenderPolicy::labels), or null.
+FrameKeys frame_keys(const Scene& scene, const Volume& volume, const LabelLayer* labels = nullptr);
 
 // The last finished composite, for overlays: valid while its sample cache and composite key
 // still hold; `seeds` are the seeds it was composited with.

@@ -20,25 +20,36 @@ std::optional<glm::dvec3> walk_ray(const RenderSetup& s, double x, double y, Sto
     const glm::dvec3 inv_spacing = 1.0 / s.spacing;
     for (std::uint32_t i = 0; i < g.n; ++i) {
         const glm::dvec3 p(st.position(int(i)));
-        const float v = sample_trilinear(*s.volume, p * inv_spacing - glm::dvec3(s.voxel_offset));
-        composite_sample(s, st, int(i), v, 1.0f, s.table.lookup(v));
+        const glm::dvec3 q = p * inv_spacing - glm::dvec3(s.voxel_offset);
+        const float v = sample_trilinear(*s.volume, q);
+        LabelMix labels;
+        if (s.labels) labels = label_mix_at<double>(*s.labels->map, q);
+        composite_sample(s, st, int(i), v, 1.0f, s.table.lookup(v), s.labels ? &labels : nullptr);
         if (stop(st.trans)) return s.space().world_from_grid(p);  // the setup is in grid space
     }
     return std::nullopt;
 }
 
+// The label layer if it can be drawn over `volume` (on its grid), else none: a pick never fails
+// on a label map the render would refuse.
+const LabelLayer* drawable(const LabelLayer* labels, const Volume& volume) {
+    return labels && labels->map && labels->map->dims() == volume.dims() ? labels : nullptr;
+}
+
 }  // namespace
 
 std::optional<glm::dvec3> pick_surface(const Scene& scene, const VolumePtr& volume, double x, double y,
-                                        double threshold) {
+                                        double threshold, const LabelLayer* labels) {
     const std::unique_ptr<RenderSetup> setup = make_render_setup(scene, volume);
+    setup->labels = drawable(labels, *volume);
     const float stop = float(1.0 - threshold);
     return walk_ray(*setup, x, y, [&](float trans) { return trans <= stop; });
 }
 
 std::optional<glm::dvec3> pick_displayed_surface(const Scene& scene, const VolumePtr& volume, double x, double y,
-                                                 double fraction, double min_alpha) {
+                                                 double fraction, double min_alpha, const LabelLayer* labels) {
     const std::unique_ptr<RenderSetup> setup = make_render_setup(scene, volume);
+    setup->labels = drawable(labels, *volume);
     float final_trans = 1.0f;
     walk_ray(*setup, x, y, [&](float trans) {
         final_trans = trans;

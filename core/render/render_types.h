@@ -5,11 +5,13 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string_view>
 #include <utility>
 #include <vector>
 
+#include "core/labels/label_look.h"
 #include "core/util/image.h"
 
 namespace vs {
@@ -83,6 +85,9 @@ struct RenderPolicy {
     // table over normal codes, and nothing is cached (the cache holds codes). No user setting:
     // the tests measure the table's error against it (core/README.md, Shading).
     bool table_shading = true;
+    // A label map drawn with the volume (core/README.md, Labels), or none. Loaded data beside
+    // the volume, as the volume is beside the scene: its map must be on the volume's grid.
+    std::shared_ptr<const LabelLayer> labels;
 };
 
 }  // namespace vs

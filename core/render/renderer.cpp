@@ -46,7 +46,7 @@ RenderResult run_frame(Frame& f) {
     RenderResult result;
     RenderStats& st = result.stats;
     RenderCachesImpl& caches = f.caches;
-    const FrameKeys now = frame_keys(f.scene, f.volume);
+    const FrameKeys now = frame_keys(f.scene, f.volume, f.setup->labels);
     st.path = choose_path(f.scene, f.use_cache, caches.samples.complete ? &caches.samples.key : nullptr,
                           caches.last, now);
     if (st.path == RenderPath::reference) {

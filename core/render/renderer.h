@@ -31,7 +31,8 @@ private:
     // What the caches hold, and when it is valid, is the renderer's business alone.
     friend RenderResult render(const Scene&, const VolumePtr&, RenderCaches&, const CancelToken&, const LevelCallback&,
                                const RenderPolicy&);
-    friend CompletionStats complete_sample_cache(const Scene&, const VolumePtr&, RenderCaches&, const CancelToken&);
+    friend CompletionStats complete_sample_cache(const Scene&, const VolumePtr&, RenderCaches&, const CancelToken&,
+                                                 const RenderPolicy&);
     RenderCachesImpl& impl() { return *impl_; }
     std::unique_ptr<RenderCachesImpl> impl_;
 };
