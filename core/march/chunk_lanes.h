@@ -95,7 +95,7 @@ inline void general_lanes(const RenderSetup& s, const RayState<float>& st, const
     }
     if (matte_here && m.blends()) {
         // The seeds' own maps and the cut's floor: gamma(B, C) is folded into the opacity.
-        lanes::blend_seed_lanes(s, st, t, value, prev, tables.preintegrated, n, cr, cg, cb, opacity, b);
+        lanes::blend_seed_lanes(s, st, t, value, prev, tables.preintegrated, n, cr, cg, cb, opacity, b, labels);
         gamma0 = 1.0f;
         gamma1 = 0.0f;
     }

@@ -134,9 +134,10 @@ private:
 // the reference path, one sample at a time (the float paths use chunk_lanes.h).
 // The matte's B and gamma at sample i, and the classification the seeds' own maps blend
 // `cls` into (core/README.md, "Seeds with their own maps"), exactly.
+// `labels`: the sample's labels, for the matte's label rules (null: none drawn).
 template <class T>
 glm::vec<4, T> matte_sample(const RenderSetup& s, const RayState<T>& st, int i, T value, const glm::vec<4, T>& cls,
-                            T& b, T& gamma) {
+                            T& b, T& gamma, const LabelMix* labels = nullptr) {
     const Matte& m = s.matte;
     b = T(0);
     if (!(i >= st.seed_lo && i < st.seed_hi)) {
@@ -152,7 +153,8 @@ glm::vec<4, T> matte_sample(const RenderSetup& s, const RayState<T>& st, int i, 
     T c = T(0), sum = T(0), own = T(0), a_own = T(0);
     glm::vec<3, T> ac_own(T(0));
     for (std::size_t k = 0; k < m.seeds.size(); ++k) {
-        const auto w = m.seed_weight(m.seeds[k], p, value);
+        auto w = m.seed_weight(m.seeds[k], p, value);
+        if (labels) m.apply_label_rules(int(k), *labels, w.beta, w.w);
         b = std::max(b, w.w);
         c = std::max(c, w.beta - w.w);
         sum += w.w;
@@ -175,7 +177,7 @@ inline void composite_sample(const RenderSetup& s, RayState<T>& st, int i, T val
     if (!(global.w > T(0)) && !(s.matte.active && s.matte.seed_maps)) return;
     T b = T(0), gamma = T(1);
     glm::vec<4, T> cls = global;
-    if (s.matte.active) cls = matte_sample(s, st, i, value, global, b, gamma);
+    if (s.matte.active) cls = matte_sample(s, st, i, value, global, b, gamma, s.labels ? labels : nullptr);
     if (s.labels && labels) {
         glm::vec<3, T> rgb(cls);
         apply_label_mix(s.labels->look, labels->first, labels->second, labels->share, rgb, cls.w);

@@ -29,7 +29,7 @@ Matte Matte::from_scene(const Scene& scene, double voxel_step) {
 
 bool Matte::support(const Ray& ray, const Seed& seed, double& t0, double& t1) const {
     if (!ray_sphere_interval(ray, seed.position, seed.radius, t0, t1)) return false;
-    if (!cut || selective || std::isinf(r_cut) || removes()) return true;
+    if (!cut || selective || !cut_labels.empty() || std::isinf(r_cut) || removes()) return true;
     // The cut factor is 0 where delta = (p - s) . n <= -r_cut (or < 0 when r_cut is 0); delta
     // is affine along the ray.
     const double limit = -std::max(r_cut, 0.0);

@@ -12,6 +12,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
+#include "core/labels/label_mix.h"
 #include "core/view/camera.h"
 #include "core/scene/scene.h"
 
@@ -68,6 +69,11 @@ struct Matte {
     std::optional<double> floor;
     // Some seed has its own opacity or colour map (core/README.md, "Seeds with their own maps").
     bool seed_maps = false;
+    // The label rules (core/README.md, Labels), kept only where a label map is drawn: seed k
+    // acts on label seed_labels[k] alone (0, or past the end: on every label), and with
+    // cut_labels set the cut applies only to the labels it marks (cut_labels[l] != 0).
+    std::vector<std::uint16_t> seed_labels;
+    std::vector<std::uint8_t> cut_labels;
 
     static Matte from_scene(const Scene& scene, double voxel_step);
 
@@ -79,8 +85,39 @@ struct Matte {
     // The cut lowers gamma in front of the planes toward a floor other than m0: C matters.
     bool removes() const { return cut && f() != m0(); }
     double f() const { return floor.value_or(m0()); }
-    // Samples need more than B: C, or the seeds' own maps (the general blend, not gamma(B)).
-    bool blends() const { return seed_maps || removes(); }
+    // Samples need more than B: C, the seeds' own maps or the label rules (the general blend,
+    // not gamma(B)).
+    bool blends() const { return seed_maps || removes() || label_rules(); }
+
+    std::uint16_t seed_label(int k) const {
+        return k >= 0 && std::size_t(k) < seed_labels.size() ? seed_labels[std::size_t(k)] : 0;
+    }
+    bool label_rules() const {
+        if (!cut_labels.empty()) return true;
+        for (std::uint16_t l : seed_labels)
+            if (l != 0) return true;
+        return false;
+    }
+    // Without a label map drawn there are no labels to restrict anything to.
+    void drop_label_rules() {
+        seed_labels.clear();
+        cut_labels.clear();
+    }
+    // Seed k's beta_k and w_k at a sample of labels `m` under the label rules: the cut takes
+    // away only the share of the sample in the labels it applies to, and a seed restricted to
+    // a label acts only by that label's share.
+    template <class T>
+    void apply_label_rules(int k, const LabelMix& m, T& beta, T& w) const {
+        if (!cut_labels.empty()) {
+            const T cut_share = label_share<T>(m, [&](std::uint16_t l) { return l < cut_labels.size() && cut_labels[l]; });
+            w = beta - (beta - w) * cut_share;
+        }
+        if (const std::uint16_t only = seed_label(k)) {
+            const T share = label_share<T>(m, [&](std::uint16_t l) { return l == only; });
+            beta *= share;
+            w *= share;
+        }
+    }
 
     // B(p) = max_k beta(|p - s_k|, r_k) cut_k(p), exactly (cos); `value` is V for the
     // selective cut. The float paths use MatteAlongRay instead.
@@ -115,6 +152,7 @@ struct Matte {
     // sphere, and with a cut that applies to every value and does not remove (floor = m0), only
     // the part no further than r_cut in front of the cut plane (further in front w_k = 0, and C,
     // which is not 0 there, is multiplied by f - m0 = 0). False when the seed cannot touch the ray.
+    // A cut by labels acts only on part of the samples, so it bounds nothing, as a cut by values.
     bool support(const Ray& ray, const Seed& seed, double& t0, double& t1) const;
 
     template <class T>

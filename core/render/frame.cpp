@@ -28,6 +28,8 @@ Frame::Frame(const Scene& s, const VolumePtr& v, RenderCachesImpl& c, const Canc
         // A part would need the label map's box too; a data-parallel run does not load one yet.
         if (setup->part) throw SceneError("labels: label maps are not drawn in data-parallel renders yet");
         setup->labels = &labels;
+    } else {
+        setup->matte.drop_label_rules();
     }
     // Built only when the lighting or the view direction changed since the last frame.
     if (policy.table_shading) {
