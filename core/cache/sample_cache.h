@@ -35,13 +35,14 @@ struct CachedSample8 {
 static_assert(sizeof(CachedSample8) == 3, "8-bit samples take three bytes");
 static_assert(sizeof(CachedSample16) == 4, "16-bit samples take four bytes");
 
-// The labels of one chunk's samples (LabelMix, core/march/label_samples.h): in a cache drawn
-// with a label map, each slot holds them after the chunk's samples, as three arrays.
+// The labels of one chunk's samples, 2 bytes each: in a cache drawn with a label map, each slot
+// holds them after the chunk's samples. A sample whose eight voxels share one label keeps that
+// label; one where they differ keeps kMixed, and its LabelMix is found again from the map when
+// it is composited (core/README.md, Labels).
 struct ChunkLabels {
     static constexpr int kSamples = 32;  // SampleCache::kChunk
-    std::uint16_t first[kSamples];
-    std::uint16_t second[kSamples];
-    std::uint8_t share[kSamples];
+    static constexpr std::uint16_t kMixed = 0xFFFF;
+    std::uint16_t label[kSamples];
 };
 
 // What the cache keeps per chunk of kChunk samples of one ray, in the ray's directory (one

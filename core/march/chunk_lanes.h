@@ -150,16 +150,19 @@ inline void general_lanes(const RenderSetup& s, const RayState<float>& st, const
 }
 
 // general_lanes for the cached chunk holding samples [k0, k0 + n) of a ray (`in_seed_span` as
-// there: a ray's end chunks are general for their short segments, mostly away from the seeds).
+// there: a ray's end chunks are general for their short segments, mostly away from the seeds),
+// with `labels`, the chunk's label codes, where the frame draws a label map.
 template <class Sample>
 void general_lanes(const RenderSetup& s, const RayState<float>& st, const SampleCache& cache,
                    const RaySampler& sampler, const Sample* samples, int k0, int n, const CompositeTables& tables,
                    int last, bool in_seed_span, float prev, float prev_shade, ChunkLanes& out,
-                   const LabelLanes& labels = {}) {
+                   const ChunkLabels* labels = nullptr) {
     alignas(64) float value[ChunkLanes::kMax], shade[ChunkLanes::kMax];
     unpack_samples(cache, sampler, samples, k0, n, value, shade);
+    LabelMixes mixes;
+    if (labels) sampler.expand_labels(k0, n, *labels, mixes);
     general_lanes(s, st, value, shade, k0, n, tables, last, in_seed_span, k0 > 0 ? prev : value[0],
-                  k0 > 0 ? prev_shade : shade[0], out, labels);
+                  k0 > 0 ? prev_shade : shade[0], out, labels ? LabelLanes(mixes) : LabelLanes());
 }
 
 }  // namespace vs

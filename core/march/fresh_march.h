@@ -66,8 +66,8 @@ inline glm::vec4 march_fresh_lanes(const RenderSetup& s, const GradientVolume& g
             }
         }
         alignas(64) float value[kLanes], shade[kLanes];
-        ChunkLabels labels;
-        ChunkLabels* const labels_out = s.labels ? &labels : nullptr;
+        LabelMixes labels;
+        LabelMixes* const labels_out = s.labels ? &labels : nullptr;
         LabelLanes label_lanes = s.labels ? LabelLanes(labels) : LabelLanes();
         const float* v = value;
         const float* sh = shade;

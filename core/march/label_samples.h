@@ -1,4 +1,4 @@
-// The labels of a chunk's samples in the lane kernels: found at the samples' positions, and drawn over their classification.
+// The labels of a chunk's samples in the lane kernels: found at the samples' positions, kept in the cache as codes, and drawn over their classification.
 #pragma once
 
 #include <cstdint>
@@ -8,15 +8,49 @@
 
 namespace vs {
 
-// The mixes of n samples at voxel-space positions (qx, qy, qz), as the cache keeps them.
-inline void label_mixes(const LabelVolume& map, const float* qx, const float* qy, const float* qz, int n,
-                        ChunkLabels& out) {
-    for (int j = 0; j < n; ++j) {
-        const LabelMix m = label_mix_at<float>(map, {qx[j], qy[j], qz[j]});
-        out.first[j] = m.first;
-        out.second[j] = m.second;
-        out.share[j] = m.share;
+// The LabelMix of each sample of a chunk, as three arrays.
+struct LabelMixes {
+    static constexpr int kMax = int(SampleCache::kChunk);
+    std::uint16_t first[kMax];
+    std::uint16_t second[kMax];
+    std::uint8_t share[kMax];
+    LabelMix at(int j) const { return {first[j], second[j], share[j]}; }
+    void set(int j, const LabelMix& m) {
+        first[j] = m.first;
+        second[j] = m.second;
+        share[j] = m.share;
     }
+};
+
+// The mixes of n samples at voxel-space positions (qx, qy, qz).
+inline void label_mixes(const LabelVolume& map, const float* qx, const float* qy, const float* qz, int n,
+                        LabelMixes& out) {
+    for (int j = 0; j < n; ++j) out.set(j, label_mix_at<float>(map, {qx[j], qy[j], qz[j]}));
+}
+
+// What the cache keeps of n mixes: a sample inside one label keeps it, one across labels kMixed.
+inline void label_codes(const LabelMixes& mixes, int n, ChunkLabels& out) {
+    for (int j = 0; j < n; ++j) out.label[j] = mixes.first[j] == mixes.second[j] ? mixes.first[j] : ChunkLabels::kMixed;
+}
+
+// The mixes of n cached samples from their codes: a sample inside one label is that label
+// whole; a mixed one's is found again from the map, at the positions `positions(qx, qy, qz)`
+// writes (asked only when the chunk has a mixed sample), so it is the mix the walk found.
+template <class Positions>
+void expand_label_codes(const LabelVolume& map, const ChunkLabels& codes, int n, const Positions& positions,
+                        LabelMixes& out) {
+    bool mixed = false;
+    for (int j = 0; j < n; ++j) {
+        const std::uint16_t l = codes.label[j];
+        mixed = mixed || l == ChunkLabels::kMixed;
+        out.first[j] = out.second[j] = l;
+        out.share[j] = 255;
+    }
+    if (!mixed) return;
+    alignas(64) float qx[LabelMixes::kMax], qy[LabelMixes::kMax], qz[LabelMixes::kMax];
+    positions(qx, qy, qz);
+    for (int j = 0; j < n; ++j)
+        if (codes.label[j] == ChunkLabels::kMixed) out.set(j, label_mix_at<float>(map, {qx[j], qy[j], qz[j]}));
 }
 
 // The labels of a run of samples, as the lane kernels read them: null `first` for none.
@@ -25,7 +59,7 @@ struct LabelLanes {
     const std::uint16_t* second = nullptr;
     const std::uint8_t* share = nullptr;
     LabelLanes() = default;
-    explicit LabelLanes(const ChunkLabels& l) : first(l.first), second(l.second), share(l.share) {}
+    explicit LabelLanes(const LabelMixes& m) : first(m.first), second(m.second), share(m.share) {}
     explicit operator bool() const { return first != nullptr; }
     LabelMix at(int j) const { return {first[j], second[j], share[j]}; }
     // The same run from its k-th sample.

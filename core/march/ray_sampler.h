@@ -70,15 +70,28 @@ public:
         s_.shader.shade_lanes(gx, gy, gz, d, eye_, shade, n);
     }
     // `labels` (when the frame draws a label map, else untouched): the samples' labels.
-    void sample(int k0, int n, float* value, float* shade, ChunkLabels* labels = nullptr) const {
+    void sample(int k0, int n, float* value, float* shade, LabelMixes* labels = nullptr) const {
         alignas(64) float qx[kLanes], qy[kLanes], qz[kLanes], d[kLanes];
         positions(k0, n, qx, qy, qz, d);
         sample_at(qx, qy, qz, d, n, value, shade);
         if (labels) labels_at(qx, qy, qz, n, *labels);
     }
     // The labels at n positions from positions(), when the frame draws a label map.
-    void labels_at(const float* qx, const float* qy, const float* qz, int n, ChunkLabels& out) const {
+    void labels_at(const float* qx, const float* qy, const float* qz, int n, LabelMixes& out) const {
         if (s_.labels) label_mixes(*s_.labels->map, qx, qy, qz, n, out);
+    }
+    // The codes the cache keeps of the labels at n positions (the frame must draw a label map).
+    void label_codes_at(const float* qx, const float* qy, const float* qz, int n, ChunkLabels& out) const {
+        LabelMixes mixes;
+        label_mixes(*s_.labels->map, qx, qy, qz, n, mixes);
+        label_codes(mixes, n, out);
+    }
+    // The labels of cached samples [k0, k0 + n) from their codes (the frame must draw a label map).
+    void expand_labels(int k0, int n, const ChunkLabels& codes, LabelMixes& out) const {
+        expand_label_codes(*s_.labels->map, codes, n, [&](float* qx, float* qy, float* qz) {
+            alignas(64) float d[kLanes];
+            positions(k0, n, qx, qy, qz, d);
+        }, out);
     }
 
 private:

@@ -41,7 +41,7 @@ std::uint64_t complete_ray(const Frame& f, SampleCache& cache, std::size_t r, co
         // Values and normal codes, as the walks store them (core/README.md, Shading).
         sampler.sample_codes(qx, qy, qz, n, value, code);
         cache.quantise_chunk(value, code, n, taken);
-        if (cache.labelled()) sampler.labels_at(qx, qy, qz, n, taken.labels);
+        if (cache.labelled()) sampler.label_codes_at(qx, qy, qz, n, taken.labels);
         cache.store_chunk(r, c, taken);
         samples += std::uint64_t(n);
     }

@@ -193,7 +193,7 @@ private:
         alignas(64) std::uint16_t code[kChunk];
         ray_.sampler.sample_codes(qx, qy, qz, n, value, code);
         ray_.cache.quantise_chunk(value, code, n, ray_.taken);
-        if (labelled_) ray_.sampler.labels_at(qx, qy, qz, n, ray_.taken.labels);
+        if (labelled_) ray_.sampler.label_codes_at(qx, qy, qz, n, ray_.taken.labels);
         sampled_ += std::uint64_t(n);
     }
 
@@ -281,7 +281,7 @@ private:
             if (ray_.tables.preintegrated && k.c0 > 0) prev = front(k, prev_shade);
             general_lanes(*ray_.f.setup, ray_.st, cache, ray_.sampler, cache.chunk_samples<Sample>(e), int(k.c0), k.n,
                           ray_.tables, last_, in_seed_span, prev, prev_shade, ray_.lanes,
-                          labelled_ ? LabelLanes(cache.chunk_labels(e)) : LabelLanes());
+                          labelled_ ? &cache.chunk_labels(e) : nullptr);
             acc_.apply(ray_.lanes.composite());
             visited_ += std::uint64_t(k.n);
         }

@@ -201,6 +201,22 @@ TEST(LabelRendering, HidingSamplesNothingAndShowingAgainIsALazyReveal) {
     EXPECT_LT(compare_images(back.image, uncached(s, front).image).max_abs, 1.0 / 255);
 }
 
+// Two bytes a stored sample: its label, or "mixed" where its voxels' labels differ (the mix is
+// found again from the map when composited).
+TEST(LabelRendering, TheCacheGrowsByTwoBytesAStoredSample) {
+    Scene s = ball_scene();
+    s.image.width = s.image.height = 320;
+    CancelToken never;
+    RenderCaches plain_caches, labelled_caches;
+    const RenderResult plain = render(s, ball(), plain_caches, never);
+    const RenderResult labelled = render(s, ball(), labelled_caches, never, {}, with(layer()));
+    ASSERT_EQ(plain.stats.samples_cached, labelled.stats.samples_cached);
+    ASSERT_GT(plain.stats.samples_cached, 500000u);
+    const double growth = double(labelled.stats.cache_bytes - plain.stats.cache_bytes) / double(plain.stats.samples_cached);
+    EXPECT_LE(growth, 2.1);  // blocks of 1024 slots: the last is part empty
+    EXPECT_GE(growth, 1.9);
+}
+
 TEST(LabelRendering, ANewLabelMapOrNoneResamples) {
     const Scene s = ball_scene();
     RenderCaches caches;
