@@ -35,14 +35,21 @@ struct CachedSample8 {
 static_assert(sizeof(CachedSample8) == 3, "8-bit samples take three bytes");
 static_assert(sizeof(CachedSample16) == 4, "16-bit samples take four bytes");
 
-// The labels of one chunk's samples, 2 bytes each: in a cache drawn with a label map, each slot
-// holds them after the chunk's samples. A sample whose eight voxels share one label keeps that
-// label; one where they differ keeps kMixed, and its LabelMix is found again from the map when
-// it is composited (core/README.md, Labels).
+// The labels of one chunk's samples (their LabelMix: two labels and the first's share), 2 bytes
+// a sample: in a cache drawn with a label map, each slot holds them after the chunk's samples
+// (core/README.md, Labels). The labels of a chunk come from a palette of four; a sample keeps
+// its two labels' places in it and its share. A chunk whose samples meet more labels keeps
+// `too_many`, and its mixes are found again from the map when it is composited.
 struct ChunkLabels {
     static constexpr int kSamples = 32;  // SampleCache::kChunk
-    static constexpr std::uint16_t kMixed = 0xFFFF;
-    std::uint16_t label[kSamples];
+    static constexpr int kPalette = 4;
+    std::uint16_t palette[kPalette];
+    std::uint8_t places[kSamples / 2];  // per sample 4 bits: first's place (low 2), second's (high 2)
+    std::uint8_t share[kSamples];
+    std::uint8_t too_many;
+    std::uint8_t used;       // palette entries used: 1 when every sample lies inside palette[0]
+    std::uint8_t unused[6];  // to 2 bytes a sample
+    bool single() const { return !too_many && used == 1; }
 };
 
 // What the cache keeps per chunk of kChunk samples of one ray, in the ray's directory (one

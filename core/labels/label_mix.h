@@ -24,30 +24,53 @@ struct LabelMix {
     std::uint8_t share = 255;
 };
 
-// The mix at voxel-space point q (voxel centres at integers), clamped to the grid as the
-// trilinear fetch clamps it, so the eight voxels are the fetch's.
+// The eight voxels a trilinear fetch at voxel-space point q reads (voxel centres at integers,
+// clamped to the grid as the fetch clamps it), corner c at +x if c & 1, +y if c & 2, +z if
+// c & 4, with q's fractions within the cell.
 template <class T>
-LabelMix label_mix_at(const LabelVolume& map, glm::vec<3, T> q) {
-    const glm::ivec3 n = map.dims();
-    int i0[3], i1[3];
+struct LabelCell {
+    std::uint16_t label[8];
     T f[3];
+    bool uniform() const {
+        bool same = true;
+        for (int c = 1; c < 8; ++c) same = same && label[c] == label[0];
+        return same;
+    }
+};
+template <class T>
+LabelCell<T> label_cell_at(const LabelVolume& map, glm::vec<3, T> q) {
+    const glm::ivec3 n = map.dims();
+    LabelCell<T> cell;
+    int i0[3], step[3];
     for (int a = 0; a < 3; ++a) {
         const T c = std::clamp(q[a], T(0), T(n[a] - 1));
         i0[a] = std::min(int(c), std::max(n[a] - 2, 0));
-        i1[a] = std::min(i0[a] + 1, n[a] - 1);
-        f[a] = c - T(i0[a]);
+        step[a] = i0[a] + 1 < n[a] ? 1 : 0;
+        cell.f[a] = c - T(i0[a]);
     }
     const std::size_t nx = std::size_t(n.x), nxy = nx * std::size_t(n.y);
-    std::uint16_t label[8];
+    const std::size_t base = std::size_t(i0[2]) * nxy + std::size_t(i0[1]) * nx + std::size_t(i0[0]);
+    const std::size_t dx = std::size_t(step[0]), dy = std::size_t(step[1]) * nx, dz = std::size_t(step[2]) * nxy;
+    map.visit([&](const auto* labels) {
+        const auto* p = labels + base;
+        cell.label[0] = p[0], cell.label[1] = p[dx], cell.label[2] = p[dy], cell.label[3] = p[dy + dx];
+        p += dz;
+        cell.label[4] = p[0], cell.label[5] = p[dx], cell.label[6] = p[dy], cell.label[7] = p[dy + dx];
+    });
+    return cell;
+}
+
+// The mix at voxel-space point q. The labels are read first: a sample inside one label (nearly
+// all) needs no weights, and one where two meet (nearly all the others) no grouping.
+template <class T>
+LabelMix label_mix_at(const LabelVolume& map, glm::vec<3, T> q) {
+    const LabelCell<T> cell = label_cell_at(map, q);
+    if (cell.uniform()) return {cell.label[0], cell.label[0], 255};
+    const T* f = cell.f;
     T weight[8];
-    for (int c = 0; c < 8; ++c) {
-        const int x = c & 1 ? i1[0] : i0[0], y = c & 2 ? i1[1] : i0[1], z = c & 4 ? i1[2] : i0[2];
-        label[c] = map.at(std::size_t(z) * nxy + std::size_t(y) * nx + std::size_t(x));
+    for (int c = 0; c < 8; ++c)
         weight[c] = (c & 1 ? f[0] : T(1) - f[0]) * (c & 2 ? f[1] : T(1) - f[1]) * (c & 4 ? f[2] : T(1) - f[2]);
-    }
-    bool uniform = true;
-    for (int c = 1; c < 8; ++c) uniform = uniform && label[c] == label[0];
-    if (uniform) return {label[0], label[0], 255};
+    const std::uint16_t* label = cell.label;
     // Each distinct label's summed weight; the two largest (ties to the lower corner index).
     std::uint16_t distinct[8];
     T sum[8];
@@ -66,7 +89,15 @@ LabelMix label_mix_at(const LabelVolume& map, glm::vec<3, T> q) {
         if (d != a && sum[d] > sum[b]) b = d;
     const T both = sum[a] + sum[b];
     const T share = both > T(0) ? sum[a] / both : T(1);
-    return {distinct[a], distinct[b], std::uint8_t(std::lround(double(share) * 255.0))};
+    return {distinct[a], distinct[b], std::uint8_t(int(share * T(255) + T(0.5)))};
+}
+
+// What the cache keeps of the mix at q (ChunkLabels): the label where the eight voxels share
+// one, else `mixed`; no weights needed.
+template <class T>
+std::uint16_t label_code_at(const LabelVolume& map, glm::vec<3, T> q, std::uint16_t mixed) {
+    const LabelCell<T> cell = label_cell_at(map, q);
+    return cell.uniform() ? cell.label[0] : mixed;
 }
 
 // The label of the voxel nearest to q: what a probe or a hover names.

@@ -35,19 +35,49 @@ inline void unpack_samples(const SampleCache& cache, const RaySampler& sampler, 
 // A cached chunk of n samples with B = 0 through the interior table (premultiplied, length-
 // and mn-corrected), or the pre-integrated one, `prev` and `prev_shade` being the value and
 // shade of the sample before the chunk; the chunk holds samples [k0, k0 + n) of `sampler`'s ray.
+// With `labels` (the chunk's samples' labels: pre-integrated, only ones labels_fit_interior_table
+// accepted), each row is drawn with its sample's label (pre-integrated: the segment's back
+// sample's); a sample the table cannot serve (across labels, or of a label of fractional
+// opacity) gets an entry of its own, from its classification drawn with its labels (`setup`:
+// the frame's).
 template <class Sample>
 void plain_lanes(const SampleCache& cache, const RaySampler& sampler, const Sample* samples, int k0, int n,
-                 const CompositeTables& tables, float prev, float prev_shade, ChunkLanes& out) {
+                 const CompositeTables& tables, float prev, float prev_shade, ChunkLanes& out,
+                 const RenderSetup* setup = nullptr, const LabelMixes* labels = nullptr) {
     alignas(64) float value[ChunkLanes::kMax], shade[ChunkLanes::kMax], seg_shade[ChunkLanes::kMax];
     if (n <= 0) __builtin_unreachable();  // a chunk has samples (tells the compiler `value` is written)
     unpack_samples(cache, sampler, samples, k0, n, value, shade);
     if (tables.preintegrated) {
         const PreintegrationTable& p = tables.pairs;
         lanes::pair_rows(prev, value, p, p.interior, out.r, out.g, out.b, out.keep, n);
+        if (labels) lanes::label_rows(setup->labels->look, *labels, out.r, out.g, out.b, out.keep, n);
         lanes::segment_shades(shade, prev_shade, seg_shade, n);
         lanes::interior_terms(seg_shade, out.r, out.g, out.b, out.keep, n);
     } else {
         lanes::table_rows(value, &tables.interior[0].x, tables.min, tables.scale, out.r, out.g, out.b, out.keep, n);
+        if (labels) {
+            const LabelLook& look = setup->labels->look;
+            const LabelMixes& mixes = *labels;
+            const bool whole = lanes::one_label(mixes, n) && label_fits_interior_table(look, mixes, 0);
+            if (whole) lanes::uniform_label_rows(look, mixes.first[0], out.r, out.g, out.b, out.keep, n);
+            for (int j = 0; j < n && !whole; ++j) {
+                if (label_fits_interior_table(look, mixes, j)) {
+                    lanes::label_row(look, mixes.first[j], out.r, out.g, out.b, out.keep, j);
+                    continue;
+                }
+                const glm::vec4 c = setup->table.lookup(value[j]);
+                glm::vec3 rgb(c);
+                float a = c.w;
+                apply_label_mix(look, mixes.first[j], mixes.second[j], mixes.share[j], rgb, a);
+                const AlphaCorrection& correction = *tables.interior_alpha;
+                const glm::vec4 row = interior_entry(glm::vec4(rgb, a), tables.gamma0, tables.grey,
+                                                     [&](float x) { return correction.corrected(x); });
+                out.r[j] = row.x;
+                out.g[j] = row.y;
+                out.b[j] = row.z;
+                out.keep[j] = row.w;
+            }
+        }
         lanes::interior_terms(shade, out.r, out.g, out.b, out.keep, n);
     }
     out.n = n;
@@ -151,18 +181,16 @@ inline void general_lanes(const RenderSetup& s, const RayState<float>& st, const
 
 // general_lanes for the cached chunk holding samples [k0, k0 + n) of a ray (`in_seed_span` as
 // there: a ray's end chunks are general for their short segments, mostly away from the seeds),
-// with `labels`, the chunk's label codes, where the frame draws a label map.
+// with `labels`, the chunk's samples' labels, where the frame draws a label map.
 template <class Sample>
 void general_lanes(const RenderSetup& s, const RayState<float>& st, const SampleCache& cache,
                    const RaySampler& sampler, const Sample* samples, int k0, int n, const CompositeTables& tables,
                    int last, bool in_seed_span, float prev, float prev_shade, ChunkLanes& out,
-                   const ChunkLabels* labels = nullptr) {
+                   const LabelMixes* labels = nullptr) {
     alignas(64) float value[ChunkLanes::kMax], shade[ChunkLanes::kMax];
     unpack_samples(cache, sampler, samples, k0, n, value, shade);
-    LabelMixes mixes;
-    if (labels) sampler.expand_labels(k0, n, *labels, mixes);
     general_lanes(s, st, value, shade, k0, n, tables, last, in_seed_span, k0 > 0 ? prev : value[0],
-                  k0 > 0 ? prev_shade : shade[0], out, labels ? LabelLanes(mixes) : LabelLanes());
+                  k0 > 0 ? prev_shade : shade[0], out, labels ? LabelLanes(*labels) : LabelLanes());
 }
 
 }  // namespace vs

@@ -22,6 +22,8 @@ void build_composite_tables(const RenderSetup& s, CompositeTables& t) {
     const float exponent = float(s.step / s.voxel_step);
     // The step in voxel units as the scene gives it: step / dt0 need not round back to 0.5.
     t.interior_alpha = std::make_unique<AlphaCorrection>(s.scene->sampling.step);
+    t.gamma0 = gamma0;
+    t.grey = grey;
     for (int i = 0; i < n; ++i) {
         const glm::vec4 c = s.table.lookup(float(double(range.min) + double(range.span()) * i / (n - 1)));
         t.interior[std::size_t(i)] = interior_entry(c, gamma0, exponent, grey);

@@ -25,6 +25,11 @@ struct CompositeTables {
     std::unique_ptr<AlphaCorrection> interior_alpha;  // for seed-span samples of full length
     std::vector<glm::vec4> interior;
     float min = 0.0f, scale = 0.0f;  // value -> continuous table index
+    // What each interior entry was made with (interior_entry, with interior_alpha's
+    // correction): gamma = mn (or 1) and desaturation, for samples whose entry is made on its
+    // own (labels).
+    float gamma0 = 1.0f;
+    bool grey = false;
     // With sampling.preintegrated, segments classify by their (front, back) values instead.
     bool preintegrated = false;
     PreintegrationTable pairs;  // built only when preintegrated

@@ -28,29 +28,50 @@ inline void label_mixes(const LabelVolume& map, const float* qx, const float* qy
     for (int j = 0; j < n; ++j) out.set(j, label_mix_at<float>(map, {qx[j], qy[j], qz[j]}));
 }
 
-// What the cache keeps of n mixes: a sample inside one label keeps it, one across labels kMixed.
-inline void label_codes(const LabelMixes& mixes, int n, ChunkLabels& out) {
-    for (int j = 0; j < n; ++j) out.label[j] = mixes.first[j] == mixes.second[j] ? mixes.first[j] : ChunkLabels::kMixed;
+// What the cache keeps of n mixes (ChunkLabels): their labels' places in the chunk's palette
+// and their shares, or `too_many` where they meet more labels than the palette holds.
+inline void encode_label_mixes(const LabelMixes& mixes, int n, ChunkLabels& out) {
+    int used = 0;
+    auto place = [&](std::uint16_t label) {
+        for (int p = 0; p < used; ++p)
+            if (out.palette[p] == label) return p;
+        if (used == ChunkLabels::kPalette) return -1;
+        out.palette[used] = label;
+        return used++;
+    };
+    out.too_many = 0;
+    out.used = 0;
+    for (int j = 0; j < n; ++j) {
+        const int a = place(mixes.first[j]), b = place(mixes.second[j]);
+        if (a < 0 || b < 0) {
+            out.too_many = 1;
+            return;
+        }
+        out.used = std::uint8_t(used);
+        const int shift = 4 * (j & 1);
+        out.places[j / 2] = std::uint8_t((out.places[j / 2] & ~(0xF << shift)) | ((a | (b << 2)) << shift));
+        out.share[j] = mixes.share[j];
+    }
 }
 
-// The mixes of n cached samples from their codes: a sample inside one label is that label
-// whole; a mixed one's is found again from the map, at the positions `positions(qx, qy, qz)`
-// writes (asked only when the chunk has a mixed sample), so it is the mix the walk found.
+// The mixes of n cached samples from what the cache keeps of them; a chunk that kept
+// `too_many` has them found again from the map, at the positions `positions(qx, qy, qz)`
+// writes: the walk's own, so they are the mixes the walk found.
 template <class Positions>
-void expand_label_codes(const LabelVolume& map, const ChunkLabels& codes, int n, const Positions& positions,
+void decode_label_mixes(const LabelVolume& map, const ChunkLabels& kept, int n, const Positions& positions,
                         LabelMixes& out) {
-    bool mixed = false;
-    for (int j = 0; j < n; ++j) {
-        const std::uint16_t l = codes.label[j];
-        mixed = mixed || l == ChunkLabels::kMixed;
-        out.first[j] = out.second[j] = l;
-        out.share[j] = 255;
+    if (!kept.too_many) {
+        for (int j = 0; j < n; ++j) {
+            const int places = kept.places[j / 2] >> (4 * (j & 1));
+            out.first[j] = kept.palette[places & 3];
+            out.second[j] = kept.palette[(places >> 2) & 3];
+            out.share[j] = kept.share[j];
+        }
+        return;
     }
-    if (!mixed) return;
     alignas(64) float qx[LabelMixes::kMax], qy[LabelMixes::kMax], qz[LabelMixes::kMax];
     positions(qx, qy, qz);
-    for (int j = 0; j < n; ++j)
-        if (codes.label[j] == ChunkLabels::kMixed) out.set(j, label_mix_at<float>(map, {qx[j], qy[j], qz[j]}));
+    label_mixes(map, qx, qy, qz, n, out);
 }
 
 // The labels of a run of samples, as the lane kernels read them: null `first` for none.
@@ -70,7 +91,66 @@ struct LabelLanes {
     }
 };
 
+// Whether n cached samples can be drawn through the interior table: each lies inside one label
+// (no mix) whose opacity scale is 0 or 1, so scaling the table's corrected opacity by it is
+// exact (a fractional scale must scale the opacity before its correction for the step).
+inline bool label_fits_interior_table(const LabelLook& look, const LabelMixes& mixes, int j) {
+    if (mixes.share[j] != 255) return false;  // the first label alone
+    const float o = look.style(mixes.first[j]).opacity;
+    return o == 0.0f || o == 1.0f;
+}
+inline bool labels_fit_interior_table(const LabelLook& look, const LabelMixes& mixes, int n) {
+    for (int j = 0; j < n; ++j)
+        if (!label_fits_interior_table(look, mixes, j)) return false;
+    return true;
+}
+
 namespace lanes {
+
+// Interior-table row j (premultiplied colour, corrected opacity) drawn with its sample's label,
+// in place, for a sample labels_fit_interior_table accepts: a hidden label's row becomes zero,
+// a shown one's colour its own (replace) or the map's times it (tint).
+inline void label_row(const LabelLook& look, std::uint16_t label, float* r, float* g, float* b, float* a, int j) {
+    const LabelStyle& st = look.style(label);
+    const float o = st.opacity;
+    if (label != 0 && look.mode == LabelColourMode::replace) {
+        r[j] = st.colour.x * a[j];
+        g[j] = st.colour.y * a[j];
+        b[j] = st.colour.z * a[j];
+    } else if (label != 0 && look.mode == LabelColourMode::tint) {
+        r[j] *= st.colour.x;
+        g[j] *= st.colour.y;
+        b[j] *= st.colour.z;
+    }
+    r[j] *= o;
+    g[j] *= o;
+    b[j] *= o;
+    a[j] *= o;
+}
+// label_row for n samples all of one label: the same arithmetic, in loops that vectorise.
+inline void uniform_label_rows(const LabelLook& look, std::uint16_t label, float* __restrict r, float* __restrict g,
+                               float* __restrict b, float* __restrict a, int n) {
+    const LabelStyle& st = look.style(label);
+    const float o = st.opacity;
+    if (label != 0 && look.mode == LabelColourMode::replace) {
+        for (int j = 0; j < n; ++j) r[j] = st.colour.x * a[j], g[j] = st.colour.y * a[j], b[j] = st.colour.z * a[j];
+    } else if (label != 0 && look.mode == LabelColourMode::tint) {
+        for (int j = 0; j < n; ++j) r[j] *= st.colour.x, g[j] *= st.colour.y, b[j] *= st.colour.z;
+    }
+    if (o == 1.0f) return;
+    for (int j = 0; j < n; ++j) r[j] *= o, g[j] *= o, b[j] *= o, a[j] *= o;
+}
+// Whether n mixes all lie inside one label (the first's).
+inline bool one_label(const LabelMixes& mixes, int n) {
+    bool same = true;
+    for (int j = 0; j < n; ++j) same = same && mixes.share[j] == 255 && mixes.first[j] == mixes.first[0];
+    return same;
+}
+inline void label_rows(const LabelLook& look, const LabelMixes& mixes, float* r, float* g, float* b, float* a,
+                       int n) {
+    if (one_label(mixes, n)) return uniform_label_rows(look, mixes.first[0], r, g, b, a, n);
+    for (int j = 0; j < n; ++j) label_row(look, mixes.first[j], r, g, b, a, j);
+}
 
 // apply_label_mix over n lanes of classified colour (cr, cg, cb) and opacity, in place.
 inline void label_terms(const LabelLook& look, const LabelLanes& labels, float* cr, float* cg, float* cb,

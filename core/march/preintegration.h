@@ -18,12 +18,17 @@ namespace vs {
 // gamma0 scales the opacity, alpha is corrected for a segment of `exponent` dt0, rgb' is the
 // colour desaturated when `grey`. The one rule for the plain interior table and the
 // pre-integrated one, so a segment whose front and back agree is composited identically.
-inline glm::vec4 interior_entry(const glm::vec4& c, float gamma0, float exponent, bool grey) {
+// `correct(a)` may stand in for 1 - (1 - a)^exponent with a closed form (AlphaCorrection).
+template <class Correct>
+glm::vec4 interior_entry(const glm::vec4& c, float gamma0, bool grey, const Correct& correct) {
     const float a = std::clamp(gamma0 * c.w, 0.0f, 1.0f);
-    const float alpha = a >= 1.0f ? 1.0f : (a > 0.0f ? 1.0f - std::pow(1.0f - a, exponent) : 0.0f);
+    const float alpha = a >= 1.0f ? 1.0f : (a > 0.0f ? correct(a) : 0.0f);
     glm::vec3 rgb(c);
     if (grey) rgb = glm::vec3(0.2126f * rgb.x + 0.7152f * rgb.y + 0.0722f * rgb.z);
     return glm::vec4(rgb * alpha, alpha);
+}
+inline glm::vec4 interior_entry(const glm::vec4& c, float gamma0, float exponent, bool grey) {
+    return interior_entry(c, gamma0, grey, [&](float a) { return 1.0f - std::pow(1.0f - a, exponent); });
 }
 
 // One pre-integrated table over kSize x kSize (front, back) value pairs evenly spaced over the

@@ -122,6 +122,15 @@ public:
     }
     Law law() const { return law_; }
     float exponent() const { return exponent_; }
+    // The correction of one opacity a in [0, 1), exactly (the table law by pow()).
+    float corrected(float a) const {
+        switch (law_) {
+        case Law::identity: return a;
+        case Law::square_root: return 1.0f - std::sqrt(1.0f - a);
+        case Law::fourth_root: return 1.0f - std::sqrt(std::sqrt(1.0f - a));
+        default: return 1.0f - std::pow(1.0f - a, exponent_);
+        }
+    }
     const float* table() const { return v_.data(); }
 
 private:

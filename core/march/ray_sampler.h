@@ -80,15 +80,16 @@ public:
     void labels_at(const float* qx, const float* qy, const float* qz, int n, LabelMixes& out) const {
         if (s_.labels) label_mixes(*s_.labels->map, qx, qy, qz, n, out);
     }
-    // The codes the cache keeps of the labels at n positions (the frame must draw a label map).
+    // What the cache keeps of the labels at n positions (the frame must draw a label map).
     void label_codes_at(const float* qx, const float* qy, const float* qz, int n, ChunkLabels& out) const {
         LabelMixes mixes;
         label_mixes(*s_.labels->map, qx, qy, qz, n, mixes);
-        label_codes(mixes, n, out);
+        encode_label_mixes(mixes, n, out);
     }
-    // The labels of cached samples [k0, k0 + n) from their codes (the frame must draw a label map).
+    // The labels of cached samples [k0, k0 + n) from what the cache kept (the frame must draw a
+    // label map).
     void expand_labels(int k0, int n, const ChunkLabels& codes, LabelMixes& out) const {
-        expand_label_codes(*s_.labels->map, codes, n, [&](float* qx, float* qy, float* qz) {
+        decode_label_mixes(*s_.labels->map, codes, n, [&](float* qx, float* qy, float* qz) {
             alignas(64) float d[kLanes];
             positions(k0, n, qx, qy, qz, d);
         }, out);

@@ -37,7 +37,7 @@ inline bool transparent(const Frame& f, const ChunkEntry& chunk, float front_lo,
 template <class Sample, class Clear, class Front>
 ChunkComposite plain_chunk(Frame& f, const RaySampler& sampler, const ChunkEntry& e, int k0, int n, bool reuse,
                            bool keep, const Clear& clear, const Front& front, ChunkLanes& lanes,
-                           std::uint64_t& visited) {
+                           std::uint64_t& visited, const LabelMixes* labels) {
     SampleCache& cache = f.caches.samples;
     if (reuse)
         if (const ChunkComposite* stored = cache.chunk_composite(e)) return *stored;
@@ -45,7 +45,8 @@ ChunkComposite plain_chunk(Frame& f, const RaySampler& sampler, const ChunkEntry
     if (!clear()) {
         float prev = 0.0f, prev_shade = 0.0f;
         if (f.tables->preintegrated) prev = front(prev_shade);
-        plain_lanes(cache, sampler, cache.chunk_samples<Sample>(e), k0, n, *f.tables, prev, prev_shade, lanes);
+        plain_lanes(cache, sampler, cache.chunk_samples<Sample>(e), k0, n, *f.tables, prev, prev_shade, lanes,
+                    f.setup.get(), labels);
         cc = lanes.composite();
         visited += std::uint64_t(n);
     }
@@ -264,24 +265,41 @@ private:
     // store them, so their memory follows the seeds; any walk uses those still valid). Other
     // chunks go through the general per-sample matte and opacity correction. With overlays
     // off, no chunk composite is kept or reused: every pixel is composited from its samples
-    // (the same arithmetic, so the same bits). Samples drawn with labels are all general: the
-    // interior table cannot hold what each sample's labels make of it.
+    // (the same arithmetic, so the same bits). Pre-integrated, chunks drawn with labels are plain
+    // only where each sample lies inside one label shown whole or hidden
+    // (labels_fit_interior_table); plain samples make entries of their own where not.
     [[gnu::always_inline]] void composite(const Chunk& k) {
         SampleCache& cache = ray_.cache;
         const ChunkEntry& e = cache.entry(ray_.r, k.c);
         const bool in_seed_span = ray_.st.touches_seeds(int(k.c0), int(k.end));
-        const bool plain = k.c0 > 0 && int(k.end) <= last_ && !in_seed_span && !labelled_;
+        // Most chunks lie inside one label: hidden, the chunk adds nothing; shown whole with
+        // the colour map's colours, it composites as without labels.
+        LabelMixes mixes;
+        const LabelMixes* labels = nullptr;
+        if (labelled_) {
+            const ChunkLabels& kept = cache.chunk_labels(e);
+            const LabelLook& look = ray_.f.setup->labels->look;
+            const std::uint16_t only = kept.palette[0];
+            const float opacity = kept.single() ? look.style(only).opacity : -1.0f;
+            if (opacity == 0.0f) return;
+            if (!(opacity == 1.0f && (only == 0 || look.mode == LabelColourMode::off))) {
+                ray_.sampler.expand_labels(int(k.c0), k.n, kept, mixes);
+                labels = &mixes;
+            }
+        }
+        const bool plain = k.c0 > 0 && int(k.end) <= last_ && !in_seed_span &&
+                           (!labels || !ray_.tables.preintegrated ||
+                            labels_fit_interior_table(ray_.f.setup->labels->look, mixes, k.n));
         auto clear = [&]() { return transparent(ray_.f, e, front_lo_, front_hi_, seed_maps(k)); };
         if (plain) {
             auto before = [&](float& shade) { return front(k, shade); };
             acc_.apply(plain_chunk<Sample>(ray_.f, ray_.sampler, e, int(k.c0), k.n, reuse_, keep_, clear, before,
-                                           ray_.lanes, visited_));
+                                           ray_.lanes, visited_, labels));
         } else if (!clear()) {
             float prev = 0.0f, prev_shade = 0.0f;
             if (ray_.tables.preintegrated && k.c0 > 0) prev = front(k, prev_shade);
             general_lanes(*ray_.f.setup, ray_.st, cache, ray_.sampler, cache.chunk_samples<Sample>(e), int(k.c0), k.n,
-                          ray_.tables, last_, in_seed_span, prev, prev_shade, ray_.lanes,
-                          labelled_ ? &cache.chunk_labels(e) : nullptr);
+                          ray_.tables, last_, in_seed_span, prev, prev_shade, ray_.lanes, labels);
             acc_.apply(ray_.lanes.composite());
             visited_ += std::uint64_t(k.n);
         }
