@@ -212,6 +212,14 @@ int run(const CliOptions& o, RenderRanks& ranks) {
 
     const double max_step = longest_step(scene, steps);
     const VolumePtr volume = ranks.load(scene, max_step);
+    // The label map is read now, so a bad one fails the run with its key's message; the renderer
+    // does not draw labels yet, and says so.
+    ranks.together(false, [&] {
+        const SceneLabelsPtr labels = load_scene_labels(scene, *volume);
+        if (labels && writer)
+            std::cerr << "vseeds-render: note: labels.path: " << labels->map.present().size() << " labels of "
+                      << labels->map.name() << " loaded; the renderer does not draw labels yet\n";
+    });
     // Ranks choose from the whole volume's values (RenderRanks::values), so all render the same maps.
     if (const std::string why = choose_maps_for_command_line_volume(o, scene, ranks.values(*volume));
         !why.empty() && writer)

@@ -1,6 +1,6 @@
 // The scene: every parameter of a rendering, as plain data shared by the CLI, explorer and tests.
 // It describes the volume and never holds it: the loaded volume travels beside the scene. The
-// maps' and seeds' vocabularies live in their own folders; the scene composes them.
+// maps', labels' and seeds' vocabularies live in their own folders; the scene composes them.
 #pragma once
 
 #include <limits>
@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/maps/label_settings.h"
 #include "core/maps/map_settings.h"
 #include "core/seeds/seed_settings.h"
 
@@ -112,6 +113,7 @@ struct Scene {
     OpacityMapSettings opacity_map;
     MatteSettings matte;
     CutSettings cut;
+    LabelSettings labels;
     RenderSettings render;
 };
 

@@ -149,10 +149,11 @@ const SceneField kFields[] = {
      "grey outside the seeds", "true"},
     {"matte.seeds",
      Composite{"[{\"position\": [x, y, z], \"radius\": number or \"inf\", \"opacity_map\": {...} or null, "
-               "\"colour_map\": {...} or null, \"cut_normal\": [x, y, z] or null}, ...]"},
+               "\"colour_map\": {...} or null, \"cut_normal\": [x, y, z] or null, \"label\": integer}, ...]"},
      I::seeds,
      "seed spheres in world units; a seed's own maps (read like the global ones) blend with the global maps "
-     "inside its region; cut_normal: its own cut plane",
+     "inside its region; cut_normal: its own cut plane; label: the only label it acts on (labels.path; 0 or "
+     "absent: any)",
      "[{\"position\": [4, 4, 4], \"radius\": 3}]"},
     {"cut.enabled", member([](Scene& s) -> auto& { return s.cut.enabled; }), I::composite,
      "cut away what lies in front of a plane through each seed, inside the seed's region", "true"},
@@ -168,6 +169,32 @@ const SceneField kFields[] = {
     {"cut.floor", member([](Scene& s) -> auto& { return s.cut.floor; }), I::composite,
      "what the matte's gamma falls to in front of the plane: 0 removes; null: matte.mn (the paper)", "0",
      {.min = 0}},
+    {"cut.remove_labels", member([](Scene& s) -> auto& { return s.cut.remove_labels; }), I::composite,
+     "selective cut by label: only voxels of these labels are cut (and only those in cut.values); empty: any",
+     "[3, 4]", {.min = 0, .max = kMaxLabelValue, .show_value = true}},
+    {"cut.keep_labels", member([](Scene& s) -> auto& { return s.cut.keep_labels; }), I::composite,
+     "voxels of these labels are never cut; empty: none kept", "[5]",
+     {.min = 0, .max = kMaxLabelValue, .show_value = true}},
+    {"labels.path", PathMember{[](Scene& s) -> auto& { return s.labels.path; }}, I::samples,
+     "a label map (integer volume: NRRD, .seg.nrrd, NIfTI, ...), relative to the scene's folder, resampled onto "
+     "the volume's grid through physical space; empty: no labels",
+     "\"labels.nrrd\""},
+    {"labels.table", PathMember{[](Scene& s) -> auto& { return s.labels.table; }}, I::composite,
+     "label names and colours (ITK-SNAP, 3D Slicer, FreeSurfer, MRIcron .txt or .lut); empty: the label file's "
+     "own (.seg.nrrd), MRIcron's .lut and .txt beside it, else generated colours",
+     "\"labels.txt\""},
+    {"labels.items", Composite{"[{\"value\": integer, \"name\": string, \"colour\": [r, g, b], \"opacity\": number, "
+                               "\"visible\": boolean}, ...]"},
+     I::composite, "per-label overrides of the table; a field left out keeps the table's",
+     "[{\"value\": 1, \"visible\": false}]"},
+    {"labels.unlabelled", member([](Scene& s) -> auto& { return s.labels.unlabelled; }), I::composite,
+     "voxels of label 0 (or outside the label map): drawn as the maps say, or hidden", "\"hide\""},
+    {"labels.colour_mode", member([](Scene& s) -> auto& { return s.labels.colour_mode; }), I::composite,
+     "a label's colour replaces the colour map's, tints it (multiplies), or is not used", "\"tint\""},
+    {"labels.slicer.style", member([](Scene& s) -> auto& { return s.labels.slicer_style; }), I::none,
+     "how the explorer's slicer draws labels: outlines, translucent fills, or not at all", "\"fill\""},
+    {"labels.slicer.opacity", member([](Scene& s) -> auto& { return s.labels.slicer_opacity; }), I::none,
+     "opacity of the slicer's label outlines or fills", "0.3", {.min = 0, .max = 1}},
     {"render.cache", member([](Scene& s) -> auto& { return s.render.cache; }), I::samples,
      "keep the samples for re-composites", "false"},
     {"render.overlay", member([](Scene& s) -> auto& { return s.render.overlay; }), I::none,
@@ -213,6 +240,13 @@ constexpr std::pair<const char*, UnitsSetting> kUnits[] = {{"auto", UnitsSetting
                                                            {"ct_stored", UnitsSetting::ct_stored},
                                                            {"relative", UnitsSetting::relative}};
 
+constexpr std::pair<const char*, UnlabelledDisplay> kUnlabelled[] = {{"show", UnlabelledDisplay::show},
+                                                                   {"hide", UnlabelledDisplay::hide}};
+constexpr std::pair<const char*, LabelColourMode> kLabelColourModes[] = {
+    {"replace", LabelColourMode::replace}, {"tint", LabelColourMode::tint}, {"off", LabelColourMode::off}};
+constexpr std::pair<const char*, SlicerLabelStyle> kSlicerLabelStyles[] = {
+    {"outline", SlicerLabelStyle::outline}, {"fill", SlicerLabelStyle::fill}, {"off", SlicerLabelStyle::off}};
+
 template <class E>
 std::string names_text(EnumNames<E> names) {
     std::string text;
@@ -230,6 +264,7 @@ template <> struct TypeText<glm::dvec3> { static std::string get() { return "[x,
 template <> struct TypeText<std::optional<double>> { static std::string get() { return "number or null"; } };
 template <> struct TypeText<std::optional<glm::dvec3>> { static std::string get() { return "[x, y, z] or null"; } };
 template <> struct TypeText<std::optional<glm::ivec3>> { static std::string get() { return "[nx, ny, nz] or null"; } };
+template <> struct TypeText<std::vector<int>> { static std::string get() { return "[integer, ...]"; } };
 template <> struct TypeText<std::optional<std::array<double, 2>>> {
     static std::string get() { return "[lo, hi] or null"; }
 };
@@ -313,5 +348,8 @@ EnumNames<ColourSpace> enum_names(ColourSpace) { return kSpaces; }
 EnumNames<OpacityInterpolation> enum_names(OpacityInterpolation) { return kInterpolations; }
 EnumNames<CutFacing> enum_names(CutFacing) { return kCutFacings; }
 EnumNames<UnitsSetting> enum_names(UnitsSetting) { return kUnits; }
+EnumNames<UnlabelledDisplay> enum_names(UnlabelledDisplay) { return kUnlabelled; }
+EnumNames<LabelColourMode> enum_names(LabelColourMode) { return kLabelColourModes; }
+EnumNames<SlicerLabelStyle> enum_names(SlicerLabelStyle) { return kSlicerLabelStyles; }
 
 }  // namespace vs

@@ -41,7 +41,8 @@ using FieldAccess =
                  Member<std::optional<double>>, Member<std::optional<glm::dvec3>>, Member<std::optional<glm::ivec3>>,
                  Member<std::optional<std::array<double, 2>>>, Member<Projection>, Member<GradientMethod>,
                  Member<GradientStorage>, Member<ColourSpace>, Member<OpacityInterpolation>, Member<CutFacing>,
-                 Member<UnitsSetting>, PathMember, Composite>;
+                 Member<UnitsSetting>, Member<UnlabelledDisplay>, Member<LabelColourMode>, Member<SlicerLabelStyle>,
+                 Member<std::vector<int>>, PathMember, Composite>;
 
 // The values a number may take. A violation reads "scene key "K": must be ...", generated from
 // the bounds unless `phrase` says it otherwise; `show_value` adds ", got V" (and states a closed
@@ -90,6 +91,12 @@ EnumNames<ColourSpace> enum_names(ColourSpace);
 EnumNames<OpacityInterpolation> enum_names(OpacityInterpolation);
 EnumNames<CutFacing> enum_names(CutFacing);
 EnumNames<UnitsSetting> enum_names(UnitsSetting);
+EnumNames<UnlabelledDisplay> enum_names(UnlabelledDisplay);
+EnumNames<LabelColourMode> enum_names(LabelColourMode);
+EnumNames<SlicerLabelStyle> enum_names(SlicerLabelStyle);
+
+// Label values as a scene states them: integers 0..65535 (0: unlabelled).
+inline constexpr int kMaxLabelValue = 65535;
 
 template <class E>
 const char* name_of(E value) {

@@ -43,6 +43,8 @@ void check_ranges(const Scene& s) {
                 }
                 else if constexpr (std::is_same_v<A, Member<std::optional<double>>>) {
                     if (const auto& v = access.get(s)) check(*v);
+                } else if constexpr (std::is_same_v<A, Member<std::vector<int>>>) {
+                    for (const int v : access.get(s)) check(v);
                 } else if constexpr (std::is_same_v<A, Member<std::optional<glm::dvec3>>>) {
                     if (const auto& v = access.get(s))
                         for (int c = 0; c < 3; ++c) check((*v)[c]);
@@ -62,6 +64,23 @@ void check_direction(const glm::dvec3& v, const std::string& key) {
     if (v == glm::dvec3(0)) fail(key, "must not be zero");
     if (!std::isfinite(length)) fail(key, "is too long: its length overflows; scale it down (a direction such as [1, 1, 0])");
     if (!(length > 1e-12)) fail(key, "is too short to give a direction; scale it up (a direction such as [1, 1, 0])");
+}
+
+// Label items: each value once, colours and opacities in [0, 1].
+void check_labels(const LabelSettings& labels) {
+    for (std::size_t i = 0; i < labels.items.size(); ++i) {
+        const LabelItem& item = labels.items[i];
+        const std::string key = "labels.items[" + std::to_string(i) + "]";
+        for (std::size_t j = 0; j < i; ++j)
+            if (labels.items[j].value == item.value)
+                fail("labels.items", "label " + std::to_string(item.value) + " is given twice (items " +
+                                         std::to_string(j) + " and " + std::to_string(i) + ")");
+        if (item.colour && !(glm::all(glm::greaterThanEqual(*item.colour, glm::dvec3(0))) &&
+                             glm::all(glm::lessThanEqual(*item.colour, glm::dvec3(1)))))
+            fail(key + ".colour", "must be r, g, b in [0, 1]");
+        if (item.opacity && !(*item.opacity >= 0 && *item.opacity <= 1))
+            fail(key + ".opacity", "must be in [0, 1], got " + shortest(*item.opacity));
+    }
 }
 
 }  // namespace
@@ -97,7 +116,14 @@ void validate_scene(const Scene& s) {
         if (seed.colour_map) check_colours(*seed.colour_map, key + ".colour_map");
         if (seed.opacity_map) check_opacities(*seed.opacity_map, key + ".opacity_map");
         if (seed.cut_normal) check_direction(*seed.cut_normal, key + ".cut_normal");
+        check(seed.label >= 0 && seed.label <= kMaxLabelValue, key + ".label",
+              "must be a label value between 0 and 65535 (0: any), got " + std::to_string(seed.label));
     }
+    for (const int kept : s.cut.keep_labels)
+        for (const int removed : s.cut.remove_labels)
+            check(kept != removed, "cut.keep_labels",
+                  "label " + std::to_string(kept) + " is also in cut.remove_labels; a label is either kept or cut");
+    check_labels(s.labels);
     check_direction(s.cut.normal, "cut.normal");
     if (!s.volume.orientation.empty()) {
         std::string problem;

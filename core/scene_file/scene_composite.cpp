@@ -138,11 +138,49 @@ void read_seeds(const json& x, const std::string& p, Scene& s, const std::string
         sr.with("cut_normal", [&](const json& y, const std::string& q) {
             if (!y.is_null()) seed.cut_normal = read_vec3(y, q);
         });
+        sr.with("label", [&](const json& y, const std::string& q) { seed.label = read_integer(y, q); });
         s.matte.seeds.push_back(std::move(seed));
     }
 }
 
 json vec3_json(glm::dvec3 v) { return json::array({v.x, v.y, v.z}); }
+
+// A label value: an integer in 0..65535.
+std::uint16_t read_label_value(const json& x, const std::string& p) {
+    const int v = read_integer(x, p);
+    if (v < 0 || v > kMaxLabelValue) fail_key(p, "must be a label value between 0 and 65535, got " + std::to_string(v));
+    return std::uint16_t(v);
+}
+
+void read_label_items(const json& x, const std::string& p, Scene& s, const std::string&) {
+    if (!x.is_array()) fail_key(p, "must be an array of {\"value\": ..., ...}");
+    s.labels.items.clear();
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        const std::string ip = p + "[" + std::to_string(i) + "]";
+        if (!x[i].is_object() || !x[i].contains("value")) fail_key(ip, "must be an object with a \"value\"");
+        LabelItem item;
+        ObjectReader r(x[i], ip);
+        r.with("value", [&](const json& y, const std::string& q) { item.value = read_label_value(y, q); });
+        r.with("name", [&](const json& y, const std::string& q) { item.name = read_string(y, q); });
+        r.with("colour", [&](const json& y, const std::string& q) { item.colour = read_vec3(y, q); });
+        r.with("opacity", [&](const json& y, const std::string& q) { item.opacity = read_number(y, q); });
+        r.with("visible", [&](const json& y, const std::string& q) { item.visible = read_boolean(y, q); });
+        s.labels.items.push_back(std::move(item));
+    }
+}
+
+std::optional<json> write_label_items(const Scene& s) {
+    json out = json::array();
+    for (const LabelItem& item : s.labels.items) {
+        json one = {{"value", item.value}};
+        if (item.name) one["name"] = *item.name;
+        if (item.colour) one["colour"] = vec3_json(*item.colour);
+        if (item.opacity) one["opacity"] = *item.opacity;
+        if (item.visible) one["visible"] = *item.visible;
+        out.push_back(std::move(one));
+    }
+    return out;
+}
 
 std::optional<json> write_seeds(const Scene& s) { return seeds_to_json(s.matte.seeds); }
 
@@ -202,6 +240,7 @@ const CompositeField kComposites[] = {
     {"opacity_map.template", read_opacity_template, write_opacity_template},
     {"opacity_map.params", read_opacity_params, write_opacity_params},
     {"matte.seeds", read_seeds, write_seeds},
+    {"labels.items", read_label_items, write_label_items},
 };
 
 // A map's source keys, of which a section may hold one; `companion` belongs to source `owner`.
@@ -256,6 +295,7 @@ json seeds_to_json(const std::vector<Seed>& seeds) {
         if (seed.opacity_map) one["opacity_map"] = seed_map_json(*seed.opacity_map, "opacity_map", &Scene::opacity_map);
         if (seed.colour_map) one["colour_map"] = seed_map_json(*seed.colour_map, "colour_map", &Scene::colour_map);
         if (seed.cut_normal) one["cut_normal"] = vec3_json(*seed.cut_normal);
+        if (seed.label != 0) one["label"] = seed.label;
         j.push_back(std::move(one));
     }
     return j;

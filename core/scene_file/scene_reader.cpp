@@ -23,6 +23,11 @@ T read_value(const json& x, const std::string& p) {
         if (x.is_null()) return std::nullopt;
         if (!x.is_array() || x.size() != 3) fail_key(p, "must be an array of 3 integers");
         return glm::ivec3(read_integer(x[0], p + "[0]"), read_integer(x[1], p + "[1]"), read_integer(x[2], p + "[2]"));
+    } else if constexpr (std::is_same_v<T, std::vector<int>>) {
+        if (!x.is_array()) fail_key(p, "must be an array of integers");
+        std::vector<int> values;
+        for (std::size_t i = 0; i < x.size(); ++i) values.push_back(read_integer(x[i], p + "[" + std::to_string(i) + "]"));
+        return values;
     } else if constexpr (std::is_same_v<T, std::optional<std::array<double, 2>>>) {
         if (x.is_null()) return std::nullopt;
         const auto n = read_numbers(x, p, 2);

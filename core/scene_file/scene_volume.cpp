@@ -54,6 +54,12 @@ VolumePtr load_scene_volume(const Scene& scene, const LoadOptions& options) {
     }
 }
 
+LoadedScene load_scene(const Scene& scene, const LoadOptions& options) {
+    VolumePtr volume = load_scene_volume(scene, options);
+    SceneLabelsPtr labels = load_scene_labels(scene, *volume, options);
+    return {scene, std::move(volume), std::move(labels)};
+}
+
 Scene default_scene() {
     Scene s;
     s.volume.phantom = "head";

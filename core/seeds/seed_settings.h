@@ -20,6 +20,9 @@ struct Seed {
     std::optional<ColourMapSettings> colour_map;
     // This seed's cut plane normal, pointing away from the viewer; null: the cut's.
     std::optional<glm::dvec3> cut_normal;
+    // The label map's label this seed acts on (core/maps/label_settings.h): its matte reaches only
+    // that label's voxels; 0: every voxel, labelled or not.
+    int label = 0;
     bool operator==(const Seed&) const = default;
 };
 
@@ -44,6 +47,10 @@ struct CutSettings {
     glm::dvec3 normal{0.0, 1.0, 0.0};  // points away from the viewer
     std::optional<double> r_cut;       // world units; default 2 voxel steps
     std::optional<std::array<double, 2>> values;  // selective cut: only V in [lo, hi]
+    // Selective cut by label, beside the value range (both must hold): only voxels of
+    // remove_labels are cut (empty: any label), and voxels of keep_labels never are.
+    std::vector<int> remove_labels;
+    std::vector<int> keep_labels;
     // What gamma falls to in front of a seed's plane inside its region: 0 removes what lies
     // there; null: the matte's mn, the paper's virtual cut (de-emphasised, not removed).
     std::optional<double> floor;

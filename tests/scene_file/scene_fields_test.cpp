@@ -65,6 +65,14 @@ TEST(SceneFields, CompositeRowsHaveReadersAndEveryFieldAnExample) {
     }
 }
 
+// Keys the renderer does not read yet (label rendering comes with the renewed sample walk; the
+// cut's label lists already re-composite, as the cache keys hold the whole cut): their
+// column states what a change will redo once it does, and a render today shows them unchanged.
+// When the renderer reads one, this test fails for it: take it off the list.
+bool renderer_ignores_yet(const std::string& key) {
+    return key.rfind("labels.", 0) == 0;
+}
+
 TEST(SceneFields, EachChangeRedoesWhatTheTableSays) {
     const std::string dir = example_dir();
     const json base = json::parse(kBase);
@@ -82,7 +90,8 @@ TEST(SceneFields, EachChangeRedoesWhatTheTableSays) {
         RenderCaches caches;
         CancelToken never;
         ASSERT_EQ(path_name(render(before, before_volume, caches, never).stats), "fresh");
-        EXPECT_EQ(path_name(render(after, after_volume, caches, never).stats), expected_path(f.invalidates, after))
+        const std::string expected = renderer_ignores_yet(f.key) ? "unchanged" : expected_path(f.invalidates, after);
+        EXPECT_EQ(path_name(render(after, after_volume, caches, never).stats), expected)
             << f.key << " is declared to invalidate " << invalidates_name(f.invalidates);
     }
 }
