@@ -116,7 +116,7 @@ void Explorer::sync_cut_normal() {
 bool Explorer::idle(double now) const {
     const SlicerState& sl = state.slicer;
     const bool slicer_settled = now - sl.last_motion > kSlicerSettleSeconds && !sl.resample;
-    return !load_ && worker_.idle() && (!state.render.stale || !state.render.live) && slicer_settled && !gesture_.pending();
+    return !load_ && !labels_pane_.loading() && worker_.idle() && (!state.render.stale || !state.render.live) && slicer_settled && !gesture_.pending();
 }
 
 void Explorer::shortcuts() {
@@ -160,13 +160,15 @@ void Explorer::frame(double now) {
     state.edited = false;
     state.render.render_requested = false;
     poll_load();
+    labels_pane_.sync(state, state.message);
     if (state.files.requested_volume) {
         reload_volume(*state.files.requested_volume);
         state.files.requested_volume.reset();
     }
     poll_render();
     check_mapped_file(now);
-    const Layout layout = layout_panes(ImGui::GetIO().DisplaySize, ImGui::GetFrameHeightWithSpacing(), pane_sizes_);
+    const Layout layout = layout_panes(ImGui::GetIO().DisplaySize, ImGui::GetFrameHeightWithSpacing(), pane_sizes_,
+                                       LabelsPane::wanted(state));
     if (begin_pane("##files", layout.files, ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_MenuBar)) {
         menu_bar(*this);
         file_bar(*this);
@@ -175,12 +177,12 @@ void Explorer::frame(double now) {
     ExplorerState& st = state;
     if (state.volume) {
         if (begin_pane("Controls", layout.controls) &&
-            controls_pane(st, st.seeds, st.view, st.files, st.message, st.rects))
+            controls_pane(st, st.seeds, st.label_tool, st.view, st.files, st.message, st.rects))
             state.edit();
         ImGui::End();
         mark_maps_changed();
         if (begin_pane("Slicer", layout.slicer, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse) &&
-            slicer_view(st, st.seeds, st.slicer, st.message, st.rects, slice_display_, now))
+            slicer_view(st, st.seeds, st.label_tool, st.slicer, st.message, st.rects, slice_display_, now))
             state.edit();
         ImGui::End();
         if (begin_pane("Render", layout.render, ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse) &&
@@ -190,6 +192,12 @@ void Explorer::frame(double now) {
         if (begin_pane("Maps", layout.maps, ImGuiWindowFlags_NoScrollbar) && maps_pane_.draw(st.scene, *st.volume, st.seeds, st.rects))
             state.edit();
         ImGui::End();
+        if (LabelsPane::wanted(state)) {
+            if (begin_pane("Labels", layout.labels, ImGuiWindowFlags_NoScrollbar) &&
+                labels_pane_.draw(st, st.label_tool, st.rects))
+                state.edit();
+            ImGui::End();
+        }
     }
     if (state.volume && pane_splitters(layout, pane_sizes_, state.rects)) {
         try {
@@ -207,6 +215,7 @@ void Explorer::frame(double now) {
         state.files.open_path = chosen;
         open_path(chosen);
     }
+    if (labels_pane_.draw_browser(state, state.files.recent, state.message, state.rects)) state.edit();
     shortcuts();
     sync_cut_normal();
     record_history(now);
@@ -246,6 +255,11 @@ nlohmann::json Explorer::state_json() const {
     j["seed_numbers"] = seed_numbers(s, state.seeds);
     j["open_path"] = state.files.open_path;
     j["pane_sizes"] = {{"controls", pane_sizes_.controls}, {"slicer", pane_sizes_.slicer}, {"maps", pane_sizes_.maps}};
+    const SceneLabels* labels = state.labels.get();
+    j["labels"] = {{"path", s.labels.path},
+                   {"loaded", labels ? nlohmann::json(labels->map.present().size()) : nlohmann::json()},
+                   {"loading", labels_pane_.loading()},
+                   {"selected", state.label_tool.selected}};
     j["history"] = {{"undo", history_.undo_count()}, {"redo", history_.redo_count()}, {"pending", gesture_.pending()}};
     const SlicePlane& p = state.slicer.plane;
     j["slice"] = {{"centre", {p.centre.x, p.centre.y, p.centre.z}}, {"normal", {p.normal.x, p.normal.y, p.normal.z}},

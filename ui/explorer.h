@@ -12,6 +12,7 @@
 
 #include "ui/file_browser.h"
 #include "ui/image_texture.h"
+#include "ui/labels_pane.h"
 #include "ui/panes.h"
 #include "ui/session/explorer_state.h"
 #include "ui/session/load_purpose.h"
@@ -51,6 +52,8 @@ public:
     // the message names the absolute path written.
     void export_image(const std::string& path);
     void show_open_dialog();
+    // File > Open label map...: the file browser, choosing the scene's labels.path.
+    void show_label_map_dialog();
     void cancel_load();
     // Undo and redo of scene edits (ui/session/undo_history.h); a gesture still in progress is
     // committed first, so Ctrl+Z during a quiet spell undoes the edit just made.
@@ -125,6 +128,7 @@ private:
     std::shared_ptr<const Image> shown_image_;  // the pixels the texture holds (for export)
     SliceDisplay slice_display_;
     MapsPane maps_pane_;
+    LabelsPane labels_pane_;
     std::filesystem::path config_;  // empty: remember nothing
     PaneSizes pane_sizes_;
     FileBrowser browser_;

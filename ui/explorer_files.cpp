@@ -56,6 +56,16 @@ void Explorer::show_open_dialog() {
     browser_.open(folder);
 }
 
+void Explorer::show_label_map_dialog() {
+    std::error_code ec;
+    const std::string& labels = state.scene.labels.path;
+    const std::string& volume = state.scene.volume.path;
+    const std::string& near = !labels.empty() ? labels : volume;
+    const std::string folder = near.empty() ? std::filesystem::current_path(ec).string()
+                                            : std::filesystem::absolute(near, ec).parent_path().string();
+    labels_pane_.browse(folder);
+}
+
 void Explorer::save_as_window() {
     FileSession& f = state.files;
     if (f.save_as_open) {

@@ -109,6 +109,7 @@ void Explorer::take_reloaded_volume(VolumeLoadJob& job) {
     const VolumePtr data = job.result()->volume;
     const bool moved = carry_scene_to_geometry(state.scene, *state.volume, *data);
     state.volume = data;
+    state.labels = job.result()->labels;
     state.scene.volume = job.result()->scene.volume;
     if (moved) {
         state.opened_camera = state.scene.camera;
@@ -133,6 +134,7 @@ void Explorer::take_restored_volume(VolumeLoadJob& job, const SceneSnapshot& s) 
     const VolumePtr data = job.result()->volume;
     const bool moved = data->physical_space() != state.volume->physical_space() || data->spacing() != state.volume->spacing();
     state.volume = data;
+    state.labels = job.result()->labels;
     if (moved) {
         const SlicerLook look = state.slicer.look;
         state.slicer = SlicerState{};
@@ -159,6 +161,8 @@ void Explorer::take_opened_scene(VolumeLoadJob& job, const LoadPurpose& purpose)
     const bool keep_message = first && state.message.error;
     state.scene = std::move(loaded.scene);
     state.volume = std::move(loaded.volume);
+    state.labels = std::move(loaded.labels);
+    state.label_tool = LabelTool{};
     state.opened_camera = state.scene.camera;
     state.seeds = seed_tool_for(state.scene, *state.volume);
     state.slicer = SlicerState{};
@@ -200,6 +204,9 @@ void Explorer::take_opened_scene(VolumeLoadJob& job, const LoadPurpose& purpose)
         text += "Opened " + job.label() + " (" + describe(*state.volume) + ")" +
                 (maps_note.empty() ? "" : "; " + maps_note) + ".";
         for (const std::string& note : state.volume->notes()) text += " Note: " + note + ".";
+        if (state.labels)
+            text += " Label map " + state.labels->map.name() + ": " + std::to_string(state.labels->map.present().size()) +
+                    " labels.";
         state.say(text, false);
         state.message.offer_flips = unoriented;
     }

@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include "core/io/loader_support.h"
+#include "core/labels/label_lookup.h"
 #include "core/view/standard_views.h"
 #include "ui/panes.h"
 #include "ui/session/geometry_edits.h"
@@ -43,6 +44,31 @@ std::string resident_text(const Volume& v, const VolumeFacts& f, GradientStorage
                   double(f.bytes + cell_bytes) / (1024.0 * 1024.0), storage_type_name(v.voxels().type()),
                   f.mapped ? "mapped from the file" : "in memory", cells ? "gradient cells" : "gradients on the fly");
     return s;
+}
+
+// The label map and the selected label: its voxel count, volume and the scan's values inside it.
+void label_rows(const SceneLabels& labels, const LabelSettings& settings, const LabelTool& tool, bool hounsfield) {
+    row("labels", labels.map.name() + ": " + std::to_string(labels.map.present().size()) + " labels");
+    if (tool.selected < 0) {
+        row("label", "(none selected: pick one in the Labels pane, or Ctrl+click it in the slicer)");
+        return;
+    }
+    const std::uint16_t value = std::uint16_t(tool.selected);
+    const LabelTable shown = apply_label_items(labels.table, settings);
+    const LabelEntry* entry = shown.find(value);
+    row("label", std::to_string(value) + (entry ? " " + entry->name : ""));
+    const LabelStatistics* s = labels.statistics_of(value);
+    if (!s) {
+        row("voxels", "0 (the map holds no voxel of this label)");
+        return;
+    }
+    char text[160];
+    std::snprintf(text, sizeof text, "%llu (%.1f mm^3, %.2f ml)", static_cast<unsigned long long>(s->voxels),
+                  s->volume_mm3, s->volume_mm3 / 1000.0);
+    row("voxels", text);
+    const char* unit = hounsfield ? " HU" : "";
+    std::snprintf(text, sizeof text, "mean %.4g%s  min %.4g  max %.4g", s->mean, unit, s->min, s->max);
+    row("inside", text);
 }
 
 }  // namespace
@@ -140,7 +166,7 @@ bool units_controls(EditedScene& st, Message& message, PaneRects& rects) {
 
 }  // namespace
 
-bool info_pane(EditedScene& st, FileSession& files, Message& message, PaneRects& rects) {
+bool info_pane(EditedScene& st, const LabelTool& labels, FileSession& files, Message& message, PaneRects& rects) {
     if (!ImGui::CollapsingHeader("Information", ImGuiTreeNodeFlags_DefaultOpen)) return false;
     const Scene& s = st.scene;
     const Volume& v = *st.volume;
@@ -176,6 +202,7 @@ bool info_pane(EditedScene& st, FileSession& files, Message& message, PaneRects&
                               std::to_string(s.volume.frame));
         row("source", !s.volume.path.empty() ? s.volume.path : !s.volume.phantom.empty() ? "phantom: " + s.volume.phantom : "?");
         row("modality", v.modality().empty() ? "(not in the file)" : v.modality());
+        if (st.labels) label_rows(*st.labels, st.scene.labels, labels, f.decision.units == ValueUnits::hounsfield);
         ImGui::EndTable();
     }
     const bool units_changed = units_controls(st, message, rects);

@@ -1,5 +1,6 @@
 // The information pane (dims, type, spacing, origin, orientation, range, percentiles, memory,
-// source, modality) and the maps-on-open controls (keep maps, reset maps).
+// source, modality, the selected label's statistics) and the maps-on-open controls (keep maps,
+// reset maps).
 #pragma once
 
 #include "ui/session/explorer_state.h"
@@ -7,7 +8,8 @@
 namespace vs::ui {
 
 // A collapsing section in the current window, ending with "Keep maps" and "Reset maps"; true
-// when the maps changed.
-bool info_pane(EditedScene& scene, FileSession& files, Message& message, PaneRects& rects);
+// when the maps changed. With a label map, the selected label's statistics (measured once, when
+// the map loaded) follow the volume's rows.
+bool info_pane(EditedScene& scene, const LabelTool& labels, FileSession& files, Message& message, PaneRects& rects);
 
 }  // namespace vs::ui

@@ -15,7 +15,7 @@ void record_rect(PaneRects& rects, const char* name, ImVec2 min, ImVec2 max) {
     rects[name] = {min.x, min.y, max.x, max.y};
 }
 
-Layout layout_panes(ImVec2 display, float line, const PaneSizes& sizes) {
+Layout layout_panes(ImVec2 display, float line, const PaneSizes& sizes, bool labels) {
     Layout l;
     const float files_h = 3.0f * line + 6.0f;  // the menu bar, the file fields, the message line
     l.files = {{0, 0}, {display.x, files_h}};
@@ -34,6 +34,12 @@ Layout layout_panes(ImVec2 display, float line, const PaneSizes& sizes) {
     l.slicer = {{right_x, files_h}, {slicer_w, views_h}};
     l.render = {{right_x + slicer_w, files_h}, {right_w - slicer_w, views_h}};
     l.maps = {{right_x, files_h + views_h}, {right_w, maps_h}};
+    if (labels) {
+        // A third of the strip, enough for a label's row (checkbox, swatch, name, opacity, count).
+        const float labels_w = share(0.38, right_w, 26.0f * line, 20.0f * line);
+        l.maps.size.x = right_w - labels_w;
+        l.labels = {{right_x + right_w - labels_w, files_h + views_h}, {labels_w, maps_h}};
+    }
     return l;
 }
 

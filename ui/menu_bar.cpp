@@ -12,8 +12,12 @@ void menu_bar(Explorer& ex) {
     ExplorerState& st = ex.state;
     ViewToggles& view = st.view;
     if (!ImGui::BeginMenuBar()) return;
-    if (ImGui::BeginMenu("File")) {
+    const bool file_open = ImGui::BeginMenu("File");
+    record_rect(st.rects, "menu_file");
+    if (file_open) {
         if (ImGui::MenuItem("Open...", "Ctrl+O")) ex.show_open_dialog();
+        if (ImGui::MenuItem("Open label map...", nullptr, false, bool(st.volume))) ex.show_label_map_dialog();
+        record_rect(st.rects, "menu_open_labels");
         if (ImGui::MenuItem("Save", "Ctrl+S", false, bool(st.volume))) ex.save();
         if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S", false, bool(st.volume))) ex.ask_save_as();
         if (ImGui::MenuItem("Export image", "Ctrl+E", false, bool(st.volume))) ex.export_image(st.files.export_path);

@@ -21,12 +21,14 @@ struct PaneRect {
 
 struct Layout {
     PaneRect files, controls, slicer, render, maps;
+    PaneRect labels;  // beside the maps when a label map is open; empty otherwise
 };
 
 // Files bar across the top, controls on the left, slicer and render view side by side, the map
 // makers under them; the splitters' fractions (ui/splitter.h) of the window, kept above minimum
 // sizes. `line` is one ImGui frame height with spacing.
-Layout layout_panes(ImVec2 display, float line, const PaneSizes& sizes);
+// With `labels`, the Labels pane takes the right part of the maps' strip.
+Layout layout_panes(ImVec2 display, float line, const PaneSizes& sizes, bool labels = false);
 
 // How long after the last drag or wheel step the slicer waits before sampling at full resolution.
 inline constexpr double kSlicerSettleSeconds = 0.15;
@@ -36,12 +38,12 @@ inline constexpr double kSlicerSettleSeconds = 0.15;
 // and the menu act through the Explorer's file and undo actions.
 void file_bar(Explorer& explorer);
 void menu_bar(Explorer& explorer);
-bool controls_pane(EditedScene& scene, SeedTool& seeds, ViewToggles& view, FileSession& files, Message& message,
-                   PaneRects& rects);
+bool controls_pane(EditedScene& scene, SeedTool& seeds, const LabelTool& labels, ViewToggles& view, FileSession& files,
+                   Message& message, PaneRects& rects);
 // The seeds, each with a swatch of its own maps' colour (click: edit them in the Maps panel), and
 // for the selected one its radius and the Own maps / Use global maps toggle.
 bool seed_list(Scene& scene, const Volume& volume, SeedTool& seeds, PaneRects& rects);
-bool slicer_view(EditedScene& scene, SeedTool& seeds, SlicerState& slicer, Message& message, PaneRects& rects,
+bool slicer_view(EditedScene& scene, SeedTool& seeds, LabelTool& labels, SlicerState& slicer, Message& message, PaneRects& rects,
                  SliceDisplay& display, double now);
 bool render_view(EditedScene& scene, SeedTool& seeds, SlicerState& slicer, ViewToggles& toggles, RenderStatus& render,
                  Message& message, PaneRects& rects, const ImageTexture& texture);

@@ -2,6 +2,7 @@
 // GL state back to ImGui's backend (ImDrawCallback_ResetRenderState).
 #include "slice_display.h"
 
+#include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -60,11 +61,12 @@ SliceDisplay::SliceDisplay() {
     vao_ = vao;
     slice_tex_ = make_texture(GL_LINEAR);
     lut_tex_ = make_texture(GL_LINEAR);
+    labels_tex_ = make_texture(GL_NEAREST);  // labels are categories: no blending between pixels
 }
 
 SliceDisplay::~SliceDisplay() {
-    const GLuint textures[2] = {slice_tex_, lut_tex_};
-    glDeleteTextures(2, textures);
+    const GLuint textures[3] = {slice_tex_, lut_tex_, labels_tex_};
+    glDeleteTextures(3, textures);
     const GLuint vao = vao_;
     glDeleteVertexArrays(1, &vao);
     glDeleteProgram(program_);
@@ -114,6 +116,15 @@ void SliceDisplay::upload_lut(const std::vector<float>& rgba) {
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, kLutSize, 1, 0, GL_RGBA, GL_FLOAT, rgba.data());
 }
 
+void SliceDisplay::upload_labels(const std::vector<std::uint32_t>& rgba, int w, int h) {
+    has_labels_ = !rgba.empty() && rgba.size() == std::size_t(w) * std::size_t(h);
+    if (!has_labels_) return;
+    glBindTexture(GL_TEXTURE_2D, labels_tex_);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+}
+
 void SliceDisplay::draw(ImDrawList* list, ImVec2 min, ImVec2 max, glm::vec3 outside) {
     if (!has_slice()) return;
     min_ = min;
@@ -121,6 +132,8 @@ void SliceDisplay::draw(ImDrawList* list, ImVec2 min, ImVec2 max, glm::vec3 outs
     outside_ = outside;
     list->AddCallback(&SliceDisplay::draw_callback, this);
     list->AddCallback(ImDrawCallback_ResetRenderState, nullptr);
+    // Row 0 of the layer is the slice's top row, as ImGui's texture coordinates have it.
+    if (has_labels_) list->AddImage(ImTextureID(std::intptr_t(labels_tex_)), min, max);
 }
 
 void SliceDisplay::draw_callback(const ImDrawList*, const ImDrawCmd* cmd) {

@@ -11,11 +11,15 @@
 #include <glm/geometric.hpp>
 #include <imgui.h>
 
+#include "core/labels/label_lookup.h"
+#include "core/view/label_slice.h"
 #include "core/view/navigation.h"
 #include "core/view/standard_views.h"
 #include "ui/data_probe.h"
 #include "ui/panes.h"
 #include "ui/scale_bar.h"
+#include "ui/session/label_edits.h"
+#include "ui/session/label_overlay.h"
 #include "ui/session/seed_maps.h"
 #include "ui/session/seed_edits.h"
 #include "ui/session/seed_handles.h"
@@ -85,9 +89,43 @@ void draw_edge_labels(ImDrawList* draw, const SlicePlane& plane, ImVec2 min, ImV
     put(-plane.v, ImVec2(mid.x, max.y - m), ImVec2(0.5f, 1.0f));
 }
 
+// The label layer, made again when the slice was sampled again (`resampled`), the map changed,
+// or its look or the selected label did; empty without a map.
+void update_label_layer(const EditedScene& st, const LabelTool& tool, SlicerState& sl, SliceDisplay& display,
+                        bool resampled) {
+    if (!st.labels) {
+        if (sl.label_map) display.upload_labels({}, 0, 0);
+        sl.label_map.reset();
+        sl.label_values.clear();
+        return;
+    }
+    const bool new_map = sl.label_map != st.labels;
+    if (resampled || new_map)
+        sl.label_values = sample_label_slice(*st.volume, st.labels->map, sl.plane, sl.sampled_w, sl.sampled_h);
+    if (!resampled && !new_map && sl.label_look == st.scene.labels && sl.label_selected == tool.selected) return;
+    sl.label_map = st.labels;
+    sl.label_look = st.scene.labels;
+    sl.label_selected = tool.selected;
+    const LabelLookup lookup = resolve_label_lookup(st.scene.labels, st.labels->table);
+    display.upload_labels(label_overlay_pixels(sl.label_values, sl.sampled_w, sl.sampled_h, lookup,
+                                               st.scene.labels.slicer_style, st.scene.labels.slicer_opacity, tool.selected),
+                          sl.sampled_w, sl.sampled_h);
+}
+
+// The name of the label under the pointer, in a box beside it (left of it near the right edge).
+void draw_label_name(ImDrawList* draw, ImVec2 pointer, ImVec2 view_max, const std::string& name) {
+    const ImVec2 size = ImGui::CalcTextSize(name.c_str());
+    ImVec2 at(pointer.x + 14.0f, pointer.y + 10.0f);
+    if (at.x + size.x + 4.0f > view_max.x) at.x = pointer.x - 14.0f - size.x;
+    if (at.y + size.y + 4.0f > view_max.y) at.y = pointer.y - 10.0f - size.y;
+    draw->AddRectFilled(ImVec2(at.x - 3.0f, at.y - 2.0f), ImVec2(at.x + size.x + 3.0f, at.y + size.y + 2.0f),
+                        IM_COL32(0, 0, 0, 170), 3.0f);
+    draw->AddText(at, IM_COL32(255, 255, 255, 255), name.c_str());
+}
+
 }  // namespace
 
-bool slicer_view(EditedScene& st, SeedTool& seeds, SlicerState& sl, Message& message, PaneRects& rects,
+bool slicer_view(EditedScene& st, SeedTool& seeds, LabelTool& labels, SlicerState& sl, Message& message, PaneRects& rects,
                  SliceDisplay& display, double now) {
     const Scene& scene = st.scene;
     const Volume& volume = *st.volume;
@@ -132,12 +170,23 @@ bool slicer_view(EditedScene& st, SeedTool& seeds, SlicerState& sl, Message& mes
         sl.maps_changed = true;
     }
     if (hovered && io.MouseWheel != 0.0f) sl.plane = push_slice(sl.plane, io.MouseWheel * 2.0 * volume.voxel_step());
-    // A left click on empty slice plants a new seed; a click on a handle only selected it (above).
+    // A left click on empty slice plants a new seed; a click on a handle only selected it (above);
+    // Ctrl+click selects the label under the pointer instead.
     if (ImGui::IsItemDeactivated() && ImGui::IsMouseReleased(ImGuiMouseButton_Left) &&
         io.MouseDragMaxDistanceSqr[0] <= kClickSlop * kClickSlop && sl.grab_seed < 0) {
         const glm::dvec2 at = local(io.MouseClickedPos[0], origin);
         const glm::dvec3 p = slice_point(sl.plane, at.x, at.y, w, h);
-        if (inside_volume(volume, p)) {
+        if (io.KeyCtrl && st.labels) {
+            const std::optional<std::uint16_t> value = label_at(volume, st.labels->map, p);
+            if (value && *value != 0) {
+                labels.selected = *value;
+                labels.scroll_to = true;
+                const LabelTable shown = apply_label_items(st.labels->table, scene.labels);
+                message.say("Selected " + label_probe_text(st.labels.get(), shown, volume, p) + ".", false);
+            } else {
+                message.say("No label there: Ctrl+click a labelled voxel to select its label.", true);
+            }
+        } else if (inside_volume(volume, p)) {
             plant_focused_seed(st.scene, *st.volume, seeds, p);
             message.say("Planted seed " + std::to_string(seed_number(scene, seeds, seeds.selected)) + ".", false);
             changed = true;
@@ -154,12 +203,14 @@ bool slicer_view(EditedScene& st, SeedTool& seeds, SlicerState& sl, Message& mes
     const int divisor = moving ? kCoarseDivisor : 1;
     const float fb = io.DisplayFramebufferScale.y;
     const int sw = std::max(int(w * fb) / divisor, 1), sh = std::max(int(h * fb) / divisor, 1);
-    if (sl.resample || sw != sl.sampled_w || sh != sl.sampled_h) {
+    const bool resampled = sl.resample || sw != sl.sampled_w || sh != sl.sampled_h;
+    if (resampled) {
         display.upload_slice(sample_slice(volume, sl.plane, sw, sh));
         sl.sampled_w = sw;
         sl.sampled_h = sh;
         sl.resample = false;  // settling changes the resolution, which samples again
     }
+    update_label_layer(st, labels, sl, display, resampled);
     if (sl.maps_changed) {
         if (sl.look.colour_map)
             display.upload_maps(scene.colour_map, scene.opacity_map, volume.range());
@@ -182,12 +233,25 @@ bool slicer_view(EditedScene& st, SeedTool& seeds, SlicerState& sl, Message& mes
         const char* hint = hover.part == HandlePart::marker   ? "drag: move seed"
                            : hover.part == HandlePart::circle ? "drag: radius"
                                                               : "click: new seed";
-        hint_line(probe_text(st.facts, volume, st.scene.volume.units, probe_voxel(volume, p)) + " ", {hint}, false);
+        std::string lead = probe_text(st.facts, volume, st.scene.volume.units, probe_voxel(volume, p));
+        if (st.labels) {
+            const LabelTable shown = apply_label_items(st.labels->table, scene.labels);
+            const std::string name = label_probe_text(st.labels.get(), shown, volume, p);
+            if (!name.empty()) lead += "  " + name;
+            if (!name.empty() && name != "unlabelled") draw_label_name(draw, io.MousePos, end, name);
+        }
+        if (st.labels) hint_line(lead + " ", {hint, "ctrl+click: select label"}, false);
+        else hint_line(lead + " ", {hint}, false);
     } else {
         char lead[64];
         std::snprintf(lead, sizeof lead, "offset %.1f%s", offset, moving ? "  (coarse)" : "");
-        hint_line(lead, {"click: new seed", "drag: turn", "shift-drag: pan", "right-drag: window/level", "wheel: move"},
-                  true);
+        if (st.labels)
+            hint_line(lead, {"click: new seed", "ctrl+click: select label", "drag: turn", "shift-drag: pan",
+                             "right-drag: window/level", "wheel: move"},
+                      true);
+        else
+            hint_line(lead, {"click: new seed", "drag: turn", "shift-drag: pan", "right-drag: window/level", "wheel: move"},
+                      true);
     }
     return changed;
 }

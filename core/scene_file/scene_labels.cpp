@@ -50,7 +50,7 @@ SceneLabelsPtr load_scene_labels(const Scene& scene, const Volume& scan, const L
         key = "labels.path";
         std::vector<LabelStatistics> statistics = label_statistics(map, scan);
         LabelTable complete = complete_label_table(table, map);
-        return std::make_shared<const SceneLabels>(SceneLabels{settings.path, settings.table, std::move(map),
+        return std::make_shared<const SceneLabels>(SceneLabels{settings.path, settings.table, scan.id(), std::move(map),
                                                                std::move(complete), std::move(statistics)});
     } catch (const LabelError& e) {
         throw SceneError("scene key \"" + std::string(key) + "\": " + e.what());

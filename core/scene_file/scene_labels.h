@@ -19,6 +19,7 @@ namespace vs {
 struct SceneLabels {
     std::string path;        // the labels.path and labels.table they were loaded for
     std::string table_path;
+    std::uint64_t scan = 0;  // Volume::id() of the scan whose grid they are on
     LabelVolume map;
     LabelTable table;
     std::vector<LabelStatistics> statistics;

@@ -20,14 +20,14 @@ LoadedScene sphere_scene() {
 }
 
 TEST(GeometryEdits, EachFlipTurnsOneAnatomicalPair) {
-    const auto [s, volume] = sphere_scene();
+    const auto [s, volume, labels] = sphere_scene();
     EXPECT_EQ(with_flipped_axis(s.volume, *volume, 0).orientation, "RPS");
     EXPECT_EQ(with_flipped_axis(s.volume, *volume, 1).orientation, "LAS");
     EXPECT_EQ(with_flipped_axis(s.volume, *volume, 2).orientation, "LPI");
 }
 
 TEST(GeometryEdits, AReloadWithAnotherOrientationKeepsSeedsOnTheirVoxels) {
-    auto [s, volume] = sphere_scene();
+    auto [s, volume, labels] = sphere_scene();
     const glm::dvec3 voxel(2, 3, 11);  // a grid index
     s.matte.seeds.push_back({voxel * volume->spacing(), 4.0});
     s.cut.normal = glm::dvec3(0, 0, 1);

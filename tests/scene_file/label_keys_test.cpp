@@ -7,6 +7,7 @@
 
 #include "core/scene_file/scene_json.h"
 #include "core/scene_file/scene_volume.h"
+#include "label_nrrd_fixture.h"
 
 namespace vs {
 namespace {
@@ -122,36 +123,16 @@ TEST(LabelKeys, EachBadValueNamesItsKey) {
     expect_error(R"({"cut": {"remove_labels": [3], "keep_labels": [3]}})", "label 3 is also in cut.remove_labels");
 }
 
-// A 4 x 4 x 4 uint8 label NRRD, its first voxel at `origin` (LPS mm), unit spacing: labels 1
-// in the lower half along z, 2 in the upper.
-std::string write_label_nrrd(const std::filesystem::path& path, glm::dvec3 origin) {
-    std::ofstream out(path, std::ios::binary);
-    out << "NRRD0004\ntype: uint8\ndimension: 3\nspace: left-posterior-superior\nsizes: 4 4 4\n"
-        << "space directions: (1,0,0) (0,1,0) (0,0,1)\nspace origin: (" << origin.x << "," << origin.y << ","
-        << origin.z << ")\nencoding: raw\n\n";
-    for (int z = 0; z < 4; ++z)
-        for (int i = 0; i < 16; ++i) out.put(char(z < 2 ? 1 : 2));
-    return path.string();
-}
-
 std::filesystem::path temp_folder() {
     const auto dir = std::filesystem::path(::testing::TempDir()) / "vseeds_label_keys";
     std::filesystem::create_directories(dir);
     return dir;
 }
 
-Scene uniform_scene() {
-    Scene s;
-    s.volume.phantom = "uniform";
-    s.volume.size = glm::ivec3(4, 4, 4);
-    s.volume.value = 5.0;
-    return s;
-}
-
 TEST(LabelKeys, LoadingASceneLoadsItsLabelsWithTableAndStatistics) {
     const auto dir = temp_folder();
-    Scene s = uniform_scene();
-    s.labels.path = write_label_nrrd(dir / "halves.nrrd", glm::dvec3(0));
+    Scene s = testing::halves_scan_scene();
+    s.labels.path = testing::write_halves_label_nrrd(dir / "halves.nrrd", glm::dvec3(0));
     std::ofstream(dir / "halves.txt") << "1 1 0 0 1 1 1 \"lower\"\n2 0 0 1 1 1 1 \"upper\"\n";  // ITK-SNAP
     s.labels.table = (dir / "halves.txt").string();
     const LoadedScene loaded = load_scene(s);
@@ -172,7 +153,7 @@ TEST(LabelKeys, LoadingASceneLoadsItsLabelsWithTableAndStatistics) {
 
 TEST(LabelKeys, ALabelFileThatCannotServeTheScanIsNamedByItsKey) {
     const auto dir = temp_folder();
-    Scene s = uniform_scene();
+    Scene s = testing::halves_scan_scene();
     const VolumePtr scan = load_scene_volume(s);
     auto message = [&](const Scene& scene) {
         try {
@@ -182,12 +163,12 @@ TEST(LabelKeys, ALabelFileThatCannotServeTheScanIsNamedByItsKey) {
         }
         return std::string("(accepted)");
     };
-    s.labels.path = write_label_nrrd(dir / "far.nrrd", glm::dvec3(1000, 1000, 1000));
+    s.labels.path = testing::write_halves_label_nrrd(dir / "far.nrrd", glm::dvec3(1000, 1000, 1000));
     EXPECT_NE(message(s).find("scene key \"labels.path\""), std::string::npos) << message(s);
     EXPECT_NE(message(s).find("does not overlap the scan"), std::string::npos) << message(s);
     s.labels.path = (dir / "absent.nrrd").string();
     EXPECT_NE(message(s).find("scene key \"labels.path\""), std::string::npos) << message(s);
-    s.labels.path = write_label_nrrd(dir / "near.nrrd", glm::dvec3(0));
+    s.labels.path = testing::write_halves_label_nrrd(dir / "near.nrrd", glm::dvec3(0));
     std::ofstream(dir / "broken.txt") << "1 1 0 0 1 1 1 \"unclosed\n";
     s.labels.table = (dir / "broken.txt").string();
     EXPECT_NE(message(s).find("scene key \"labels.table\""), std::string::npos) << message(s);

@@ -14,6 +14,7 @@
 
 #include "core/render/renderer.h"
 #include "core/scene/scene.h"
+#include "core/scene_file/scene_labels.h"
 #include "core/view/data_probe.h"
 #include "core/view/slice.h"
 #include "core/volume/volume.h"
@@ -31,6 +32,7 @@ struct EditedScene {
     CameraSettings opened_camera;
     bool edited = false;       // a pane changed the scene this frame
     VolumeFactsCache facts;
+    SceneLabelsPtr labels;     // the label map scene.labels names, on volume's grid; null: none loaded
 
     void edit() { edited = true; }
 };
@@ -45,7 +47,19 @@ struct SlicerState {
     int grab_seed = -1;           // the seed whose handle the current press holds
     int grab_part = 0;            // 1: its marker (move), 2: its circle (radius); 0: the plane
     SlicerLook look;              // orientation, greyscale window or colour map
+    // The label layer (ui/session/label_overlay.h): the labels under the sampled slice's pixels,
+    // for the map `label_map`, and the look and selection its pixels were last made with.
+    std::vector<std::uint16_t> label_values;
+    SceneLabelsPtr label_map;
+    std::optional<LabelSettings> label_look;
+    int label_selected = -1;
     std::optional<SlicerOrientation> highlighted;  // the orientation button lit: the plane shown
+};
+
+// The label the Labels pane, the slicer's Ctrl+click and the information pane share.
+struct LabelTool {
+    int selected = -1;        // a label value; -1: none
+    bool scroll_to = false;   // the Labels pane brings the selected label into view once
 };
 
 // What the views draw over the images, and the requests keys and menus make of the render view.
@@ -125,6 +139,7 @@ using PaneRects = std::map<std::string, std::array<float, 4>>;
 // The whole state: the edited scene with each concept beside it.
 struct ExplorerState : EditedScene {
     SeedTool seeds;            // the selected seed and the radius of new ones
+    LabelTool label_tool;
     SlicerState slicer;
     ViewToggles view;
     FileSession files;

@@ -52,6 +52,12 @@ Scene scene_for_new_volume(const Scene& current, const LoadedScene& opened, bool
     s.cut.enabled = false;
     s.cut.values.reset();
     s.cut.r_cut.reset();
+    // The label map was drawn on the old scan; its display choices stay.
+    s.labels.path.clear();
+    s.labels.table.clear();
+    s.labels.items.clear();
+    s.cut.keep_labels.clear();
+    s.cut.remove_labels.clear();
     if (keep_maps && maps_suit(current, v.range())) {
         if (maps_note) *maps_note = "maps kept";
         return s;

@@ -1,0 +1,224 @@
+// The Labels pane: the list of labels with their looks, the slicer's label display, and the
+// background load that keeps the loaded label map the one the scene names.
+#include "ui/labels_pane.h"
+
+#include <cstdio>
+#include <filesystem>
+
+#include "core/labels/label_lookup.h"
+#include "ui/panes.h"
+#include "ui/session/label_edits.h"
+#include "ui/widgets.h"
+
+namespace vs::ui {
+namespace {
+
+bool same_files(const LabelSettings& a, const LabelSettings& b) { return a.path == b.path && a.table == b.table; }
+
+std::string loaded_text(const SceneLabels& labels) {
+    std::string text = "Label map " + labels.map.name() + ": " + std::to_string(labels.map.present().size()) +
+                       " labels.";
+    for (const std::string& note : labels.map.notes()) text += " Note: " + note;
+    for (const std::string& note : labels.table.notes()) text += " " + note;
+    return text;
+}
+
+std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+
+// A choice among an enum's values, in declaration order; true when it changed.
+template <class E, std::size_t N>
+bool enum_combo(const char* label, E& value, const char* const (&names)[N], const char* tip) {
+    int index = int(value);
+    const bool changed = ImGui::Combo(label, &index, names, int(N));
+    tooltip(tip);
+    if (changed && index != int(value)) {
+        value = E(index);
+        return true;
+    }
+    return false;
+}
+
+}  // namespace
+
+void LabelsPane::sync(EditedScene& st, Message& message) {
+    if (!st.volume) return;
+    const LabelSettings& want = st.scene.labels;
+    if (job_ && job_->done()) {
+        if (same_files(job_->settings(), want) && job_->scan() == st.volume) {
+            if (job_->result()) {
+                st.labels = job_->result();
+                message.say(loaded_text(*st.labels), false);
+            } else {
+                failed_ = job_->settings();
+                failed_scan_ = st.volume->id();
+                message.say(job_->error(), true);
+            }
+        }
+        job_.reset();
+    }
+    if (want.path.empty()) {
+        st.labels.reset();
+        return;
+    }
+    if (st.labels && st.labels->loaded_for(want) && st.labels->scan == st.volume->id()) return;
+    st.labels.reset();  // another map's, or on another grid
+    if (same_files(failed_, want) && failed_scan_ == st.volume->id()) return;
+    if (job_ && same_files(job_->settings(), want) && job_->scan() == st.volume) return;
+    job_ = std::make_unique<LabelLoadJob>(want, st.volume);
+}
+
+bool LabelsPane::header(EditedScene& st, PaneRects& rects) {
+    LabelSettings& labels = st.scene.labels;
+    bool changed = false;
+    if (st.labels) {
+        ImGui::Text("%s: %zu labels", st.labels->map.name().c_str(), st.labels->map.present().size());
+    } else if (job_) {
+        ImGui::Text("Loading %s...", file_name(labels.path).c_str());
+    } else {
+        ImGui::TextDisabled("%s did not load (see the message line).", file_name(labels.path).c_str());
+    }
+    if (!labels.path.empty()) tooltip(labels.path.c_str());
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Close map")) {
+        changed |= set_label_map(st.scene, "");
+    }
+    record_rect(rects, "labels_close");
+    tooltip("Stop showing this label map (labels.path empty); Ctrl+Z brings it back.");
+
+    const float field = 7.0f * ImGui::GetFontSize();
+    ImGui::SetNextItemWidth(field);
+    constexpr const char* kStyles[] = {"outlines", "fills", "hidden"};  // in SlicerLabelStyle order
+    static_assert(int(SlicerLabelStyle::outline) == 0 && int(SlicerLabelStyle::off) == 2);
+    changed |= enum_combo("slicer", labels.slicer_style, kStyles,
+                          "How the slicer draws the labels over the slice: their outlines or translucent fills "
+                          "(labels.slicer.style). The selected label is drawn both ways.");
+    record_rect(rects, "labels_slicer_style");
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(field);
+    changed |= slider("##slicer_opacity", labels.slicer_opacity, 0.0, 1.0,
+                      "Opacity of the slicer's label outlines or fills (labels.slicer.opacity).", "%.2f");
+    record_rect(rects, "labels_slicer_opacity");
+    ImGui::SameLine();
+    bool hide_unlabelled = labels.unlabelled == UnlabelledDisplay::hide;
+    if (checkbox("Hide unlabelled", hide_unlabelled,
+                 "Hide the voxels no label claims (label 0) in the render (labels.unlabelled).")) {
+        labels.unlabelled = hide_unlabelled ? UnlabelledDisplay::hide : UnlabelledDisplay::show;
+        changed = true;
+    }
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(field);
+    constexpr const char* kModes[] = {"replace", "tint", "off"};  // in LabelColourMode order
+    static_assert(int(LabelColourMode::replace) == 0 && int(LabelColourMode::off) == 2);
+    changed |= enum_combo("render colour", labels.colour_mode, kModes,
+                          "In the render, a label's colour replaces the colour map's, tints it, or is not used "
+                          "(labels.colour_mode). Note: the render view does not draw labels yet; these settings "
+                          "are saved with the scene and shown in the slicer.");
+
+    filter_.Draw("filter", 12.0f * ImGui::GetFontSize());
+    record_rect(rects, "labels_filter");
+    tooltip("Show only the labels whose name or number contains this text (comma-separated alternatives, "
+            "-text excludes).");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Show all") && st.labels) changed |= show_all_labels(st.scene, st.labels->table);
+    record_rect(rects, "labels_show_all");
+    tooltip("Make every label visible again (their colours and opacities stay).");
+    ImGui::SameLine();
+    ImGui::TextDisabled("(the render view does not draw labels yet)");
+    return changed;
+}
+
+bool LabelsPane::list(EditedScene& st, LabelTool& tool, PaneRects& rects) {
+    const SceneLabels& loaded = *st.labels;
+    const LabelTable shown = apply_label_items(loaded.table, st.scene.labels);
+    std::vector<const LabelEntry*> rows;
+    for (const LabelEntry& e : shown.entries()) {
+        if (e.value == 0) continue;  // the background is labels.unlabelled's, above
+        const std::string text = std::to_string(e.value) + " " + e.name;
+        if (filter_.PassFilter(text.c_str())) rows.push_back(&e);
+    }
+    constexpr ImGuiTableFlags kFlags = ImGuiTableFlags_ScrollY | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
+                                       ImGuiTableFlags_SizingFixedFit;
+    if (!ImGui::BeginTable("##labels", 7, kFlags)) return false;
+    ImGui::TableSetupScrollFreeze(0, 1);
+    ImGui::TableSetupColumn("show");
+    ImGui::TableSetupColumn("colour");
+    ImGui::TableSetupColumn("value");
+    ImGui::TableSetupColumn("name", ImGuiTableColumnFlags_WidthStretch);
+    ImGui::TableSetupColumn("opacity", ImGuiTableColumnFlags_WidthFixed, 6.0f * ImGui::GetFontSize());
+    ImGui::TableSetupColumn("voxels");
+    ImGui::TableSetupColumn("");
+    ImGui::TableHeadersRow();
+    bool changed = false;
+    ImGuiListClipper clipper;
+    clipper.Begin(int(rows.size()));
+    int scroll_row = -1;
+    if (tool.scroll_to)
+        for (int i = 0; i < int(rows.size()); ++i)
+            if (rows[std::size_t(i)]->value == tool.selected) scroll_row = i;
+    if (scroll_row >= 0) clipper.ForceDisplayRangeByIndices(scroll_row, scroll_row + 1);
+    while (clipper.Step()) {
+        for (int i = clipper.DisplayStart; i < clipper.DisplayEnd; ++i) {
+            const LabelEntry& e = *rows[std::size_t(i)];
+            const std::string id = std::to_string(e.value);
+            ImGui::TableNextRow();
+            ImGui::PushID(int(e.value));
+            ImGui::TableNextColumn();
+            bool visible = e.visible;
+            if (ImGui::Checkbox("##visible", &visible))
+                changed |= set_label_visible(st.scene, loaded.table, e.value, visible);
+            record_rect(rects, ("label_visible_" + id).c_str());
+            tooltip("Show or hide this label (labels.items[].visible).");
+            ImGui::TableNextColumn();
+            float rgb[3] = {e.colour.x, e.colour.y, e.colour.z};
+            if (ImGui::ColorEdit3("##colour", rgb, ImGuiColorEditFlags_NoInputs | ImGuiColorEditFlags_NoLabel))
+                changed |= set_label_colour(st.scene, loaded.table, e.value, glm::dvec3(rgb[0], rgb[1], rgb[2]));
+            record_rect(rects, ("label_colour_" + id).c_str());
+            ImGui::TableNextColumn();
+            ImGui::TextUnformatted(id.c_str());
+            ImGui::TableNextColumn();
+            if (ImGui::Selectable(e.name.c_str(), tool.selected == int(e.value),
+                                  ImGuiSelectableFlags_SpanAllColumns | ImGuiSelectableFlags_AllowItemOverlap))
+                tool.selected = tool.selected == int(e.value) ? -1 : int(e.value);
+            record_rect(rects, ("label_row_" + id).c_str());
+            if (i == scroll_row) ImGui::SetScrollHereY(0.5f);
+            tooltip("Select this label: the information pane shows its statistics and the slicer draws it "
+                    "brighter (Ctrl+click a voxel in the slicer selects its label).");
+            ImGui::TableNextColumn();
+            ImGui::SetNextItemWidth(-FLT_MIN);
+            float opacity = e.opacity;
+            if (ImGui::SliderFloat("##opacity", &opacity, 0.0f, 1.0f, "%.2f"))
+                changed |= set_label_opacity(st.scene, loaded.table, e.value, opacity);
+            record_rect(rects, ("label_opacity_" + id).c_str());
+            tooltip("Scales the opacity of this label's voxels in the render (labels.items[].opacity).");
+            ImGui::TableNextColumn();
+            const LabelStatistics* stats = loaded.statistics_of(e.value);
+            ImGui::Text("%llu", static_cast<unsigned long long>(stats ? stats->voxels : 0));
+            ImGui::TableNextColumn();
+            if (ImGui::SmallButton("only")) changed |= show_only_label(st.scene, loaded.table, e.value);
+            record_rect(rects, ("label_only_" + id).c_str());
+            tooltip("Show only this label; Show all brings the others back.");
+            ImGui::PopID();
+        }
+    }
+    tool.scroll_to = false;
+    ImGui::EndTable();
+    return changed;
+}
+
+bool LabelsPane::draw(EditedScene& st, LabelTool& tool, PaneRects& rects) {
+    bool changed = header(st, rects);
+    if (st.labels) changed |= list(st, tool, rects);
+    return changed;
+}
+
+bool LabelsPane::draw_browser(EditedScene& st, const std::vector<std::string>& recent, Message& message,
+                              PaneRects& rects) {
+    const std::string chosen = browser_.draw(recent, rects);
+    if (chosen.empty() || !st.volume) return false;
+    std::error_code ec;
+    const std::filesystem::path absolute = std::filesystem::absolute(chosen, ec);
+    message.say("Loading the label map " + file_name(chosen) + "...", false);
+    return set_label_map(st.scene, ec ? chosen : absolute.lexically_normal().string());
+}
+
+}  // namespace vs::ui

@@ -1,0 +1,48 @@
+// The Labels pane: the loaded label map's labels in a searchable list (visibility, colour,
+// opacity, voxel count, show only / show all), the slicer's label display, and opening a label
+// map; it also keeps the loaded map in step with the scene's labels.path and volume.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <imgui.h>
+
+#include "ui/file_browser.h"
+#include "ui/session/explorer_state.h"
+#include "ui/session/label_load_job.h"
+
+namespace vs::ui {
+
+class LabelsPane {
+public:
+    // Once a frame, before the panes: takes a finished load in, and starts loading the map
+    // scene.labels names when the loaded one is another's or on another scan's grid (an open,
+    // an undo, a reload of the volume); a map that failed is not tried again until the settings
+    // or the volume change. Messages go to `message`.
+    void sync(EditedScene& scene, Message& message);
+    bool loading() const { return bool(job_); }
+    // Whether the pane has anything to show (a map named or loaded).
+    static bool wanted(const EditedScene& scene) { return !scene.scene.labels.path.empty() || scene.labels; }
+
+    // Draws the pane into the current window; true when the scene changed.
+    bool draw(EditedScene& scene, LabelTool& tool, PaneRects& rects);
+
+    // File > Open label map...: the file browser in `folder`; draw_browser shows it and, on a
+    // choice, sets labels.path (true: the scene changed).
+    void browse(const std::string& folder) { browser_.open(folder); }
+    bool draw_browser(EditedScene& scene, const std::vector<std::string>& recent, Message& message, PaneRects& rects);
+
+private:
+    bool header(EditedScene& scene, PaneRects& rects);
+    bool list(EditedScene& scene, LabelTool& tool, PaneRects& rects);
+
+    std::unique_ptr<LabelLoadJob> job_;
+    LabelSettings failed_;           // the settings whose map last failed, with failed_scan_
+    std::uint64_t failed_scan_ = 0;
+    ImGuiTextFilter filter_;
+    FileBrowser browser_;
+};
+
+}  // namespace vs::ui
