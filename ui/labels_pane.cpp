@@ -85,7 +85,8 @@ bool LabelsPane::header(EditedScene& st, PaneRects& rects) {
     record_rect(rects, "labels_close");
     tooltip("Stop showing this label map (labels.path empty); Ctrl+Z brings it back.");
 
-    const float field = 7.0f * ImGui::GetFontSize();
+    // Each control goes on the line while there is room, so a narrow pane wraps rather than clips.
+    const float field = 6.0f * ImGui::GetFontSize();
     ImGui::SetNextItemWidth(field);
     constexpr const char* kStyles[] = {"outlines", "fills", "hidden"};  // in SlicerLabelStyle order
     static_assert(int(SlicerLabelStyle::outline) == 0 && int(SlicerLabelStyle::off) == 2);
@@ -93,19 +94,19 @@ bool LabelsPane::header(EditedScene& st, PaneRects& rects) {
                           "How the slicer draws the labels over the slice: their outlines or translucent fills "
                           "(labels.slicer.style). The selected label is drawn both ways.");
     record_rect(rects, "labels_slicer_style");
-    ImGui::SameLine();
+    same_line_if_room(field);
     ImGui::SetNextItemWidth(field);
     changed |= slider("##slicer_opacity", labels.slicer_opacity, 0.0, 1.0,
                       "Opacity of the slicer's label outlines or fills (labels.slicer.opacity).", "%.2f");
     record_rect(rects, "labels_slicer_opacity");
-    ImGui::SameLine();
+    same_line_if_room(ImGui::CalcTextSize("Hide unlabelled").x + 2.0f * ImGui::GetFrameHeight());
     bool hide_unlabelled = labels.unlabelled == UnlabelledDisplay::hide;
     if (checkbox("Hide unlabelled", hide_unlabelled,
                  "Hide the voxels no label claims (label 0) in the render (labels.unlabelled).")) {
         labels.unlabelled = hide_unlabelled ? UnlabelledDisplay::hide : UnlabelledDisplay::show;
         changed = true;
     }
-    ImGui::SameLine();
+    same_line_if_room(field + ImGui::CalcTextSize("render colour").x);
     ImGui::SetNextItemWidth(field);
     constexpr const char* kModes[] = {"replace", "tint", "off"};  // in LabelColourMode order
     static_assert(int(LabelColourMode::replace) == 0 && int(LabelColourMode::off) == 2);
@@ -114,16 +115,20 @@ bool LabelsPane::header(EditedScene& st, PaneRects& rects) {
                           "(labels.colour_mode). Note: the render view does not draw labels yet; these settings "
                           "are saved with the scene and shown in the slicer.");
 
-    filter_.Draw("filter", 12.0f * ImGui::GetFontSize());
+    filter_.Draw("filter", 10.0f * ImGui::GetFontSize());
     record_rect(rects, "labels_filter");
     tooltip("Show only the labels whose name or number contains this text (comma-separated alternatives, "
             "-text excludes).");
-    ImGui::SameLine();
+    same_line_if_room(ImGui::CalcTextSize("Show all").x + 2.0f * ImGui::GetStyle().FramePadding.x);
     if (ImGui::SmallButton("Show all") && st.labels) changed |= show_all_labels(st.scene, st.labels->table);
     record_rect(rects, "labels_show_all");
     tooltip("Make every label visible again (their colours and opacities stay).");
-    ImGui::SameLine();
-    ImGui::TextDisabled("(the render view does not draw labels yet)");
+    // Said where there is room; the render colour's tooltip says it too.
+    const char* note = "(the render view does not draw labels yet)";
+    if (room_on_line(ImGui::CalcTextSize(note).x)) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("%s", note);
+    }
     return changed;
 }
 
@@ -140,13 +145,14 @@ bool LabelsPane::list(EditedScene& st, LabelTool& tool, PaneRects& rects) {
                                        ImGuiTableFlags_SizingFixedFit;
     if (!ImGui::BeginTable("##labels", 7, kFlags)) return false;
     ImGui::TableSetupScrollFreeze(0, 1);
+    // The controls first and the count last, so a narrow pane clips only the count.
     ImGui::TableSetupColumn("show");
     ImGui::TableSetupColumn("colour");
+    ImGui::TableSetupColumn("");
     ImGui::TableSetupColumn("value");
     ImGui::TableSetupColumn("name", ImGuiTableColumnFlags_WidthStretch);
-    ImGui::TableSetupColumn("opacity", ImGuiTableColumnFlags_WidthFixed, 6.0f * ImGui::GetFontSize());
+    ImGui::TableSetupColumn("opacity", ImGuiTableColumnFlags_WidthFixed, 4.5f * ImGui::GetFontSize());
     ImGui::TableSetupColumn("voxels");
-    ImGui::TableSetupColumn("");
     ImGui::TableHeadersRow();
     bool changed = false;
     ImGuiListClipper clipper;
@@ -174,6 +180,10 @@ bool LabelsPane::list(EditedScene& st, LabelTool& tool, PaneRects& rects) {
                 changed |= set_label_colour(st.scene, loaded.table, e.value, glm::dvec3(rgb[0], rgb[1], rgb[2]));
             record_rect(rects, ("label_colour_" + id).c_str());
             ImGui::TableNextColumn();
+            if (ImGui::SmallButton("only")) changed |= show_only_label(st.scene, loaded.table, e.value);
+            record_rect(rects, ("label_only_" + id).c_str());
+            tooltip("Show only this label; Show all brings the others back.");
+            ImGui::TableNextColumn();
             ImGui::TextUnformatted(id.c_str());
             ImGui::TableNextColumn();
             if (ImGui::Selectable(e.name.c_str(), tool.selected == int(e.value),
@@ -193,10 +203,6 @@ bool LabelsPane::list(EditedScene& st, LabelTool& tool, PaneRects& rects) {
             ImGui::TableNextColumn();
             const LabelStatistics* stats = loaded.statistics_of(e.value);
             ImGui::Text("%llu", static_cast<unsigned long long>(stats ? stats->voxels : 0));
-            ImGui::TableNextColumn();
-            if (ImGui::SmallButton("only")) changed |= show_only_label(st.scene, loaded.table, e.value);
-            record_rect(rects, ("label_only_" + id).c_str());
-            tooltip("Show only this label; Show all brings the others back.");
             ImGui::PopID();
         }
     }

@@ -35,8 +35,8 @@ Layout layout_panes(ImVec2 display, float line, const PaneSizes& sizes, bool lab
     l.render = {{right_x + slicer_w, files_h}, {right_w - slicer_w, views_h}};
     l.maps = {{right_x, files_h + views_h}, {right_w, maps_h}};
     if (labels) {
-        // A third of the strip, enough for a label's row (checkbox, swatch, name, opacity, count).
-        const float labels_w = share(0.38, right_w, 26.0f * line, 20.0f * line);
+        // Two fifths of the strip, at least enough for a label's controls and a short name.
+        const float labels_w = share(0.4, right_w, 17.0f * line, 14.0f * line);
         l.maps.size.x = right_w - labels_w;
         l.labels = {{right_x + right_w - labels_w, files_h + views_h}, {labels_w, maps_h}};
     }

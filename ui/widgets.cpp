@@ -10,9 +10,13 @@
 
 namespace vs::ui {
 
-void same_line_if_room(float width) {
+bool room_on_line(float width) {
     const float line_end = ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x + width;
-    if (line_end <= ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x) ImGui::SameLine();
+    return line_end <= ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+}
+
+void same_line_if_room(float width) {
+    if (room_on_line(width)) ImGui::SameLine();
 }
 
 void hint_line(const std::string& lead, std::initializer_list<const char*> hints, bool dim) {

@@ -12,6 +12,8 @@ namespace vs::ui {
 // SameLine() when an item `width` pixels wide still fits on the current line, else a new line:
 // labels wrap instead of being clipped in a narrow pane.
 void same_line_if_room(float width);
+// Whether an item `width` pixels wide still fits on the current line after the last item.
+bool room_on_line(float width);
 
 // One status line: `lead`, then as many of `hints` as fit the pane's width; when some do not, a
 // "(more)" whose tooltip lists them all, so nothing is cut mid-word at any width or text scale.

@@ -10,7 +10,7 @@ if(NOT VSEEDS_XVFB_RUN)
 endif()
 add_executable(vseeds_ui_tests ui_test.cpp explorer_edits_test.cpp file_browser_test.cpp views_ui_test.cpp
                input_quit_test.cpp status_line_test.cpp maps_ui_test.cpp cut_ui_test.cpp volume_facts_ui_test.cpp
-               ui_test_helpers.cpp dicom_fixture.cpp ../io/dicom_slice_writer_helpers.cpp)
+               labels_ui_test.cpp ui_test_helpers.cpp dicom_fixture.cpp ../io/dicom_slice_writer_helpers.cpp)
 target_sources(vseeds_ui_tests PRIVATE seed_maps_ui_test.cpp)
 target_link_libraries(vseeds_ui_tests PRIVATE vseeds_core vseeds_volume_libs vseeds_warnings GTest::gtest_main)
 target_include_directories(vseeds_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
