@@ -16,6 +16,7 @@ const HelpRow kHelpRows[] = {
     {"Slicer", "shift-drag", "pan the plane"},
     {"Slicer", "wheel", "move the plane along its normal"},
     {"Slicer", "right-drag", "window/level: left/right narrows/widens the window, up/down lowers/raises the level"},
+    {"Slicer", "ctrl+click", "select the label under the pointer in the Labels pane (with a label map)"},
     {"Render", "drag", "orbit the camera"},
     {"Render", "right-drag", "pan the camera"},
     {"Render", "wheel", "zoom"},
