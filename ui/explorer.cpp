@@ -194,7 +194,7 @@ void Explorer::frame(double now) {
         ImGui::End();
         if (LabelsPane::wanted(state)) {
             if (begin_pane("Labels", layout.labels, ImGuiWindowFlags_NoScrollbar) &&
-                labels_pane_.draw(st, st.label_tool, st.rects))
+                labels_pane_.draw(st, st.label_tool, st.seeds, st.rects))
                 state.edit();
             ImGui::End();
         }

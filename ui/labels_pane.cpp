@@ -211,8 +211,42 @@ bool LabelsPane::list(EditedScene& st, LabelTool& tool, PaneRects& rects) {
     return changed;
 }
 
-bool LabelsPane::draw(EditedScene& st, LabelTool& tool, PaneRects& rects) {
+// What the selected label restricts: the selected seed (matte.seeds[k].label) and the cut
+// (cut.keep_labels, cut.remove_labels).
+bool LabelsPane::restrictions(Scene& scene, const LabelTool& tool, const SeedTool& seeds, PaneRects& rects) {
+    if (tool.selected <= 0) return false;
+    const std::uint16_t value = std::uint16_t(tool.selected);
+    bool changed = false;
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextDisabled("label %d:", tool.selected);
+    const bool has_seed = seeds.selected >= 0 && seeds.selected < int(scene.matte.seeds.size());
+    bool seed_on = has_seed && scene.matte.seeds[std::size_t(seeds.selected)].label == tool.selected;
+    same_line_if_room(ImGui::CalcTextSize("selected seed acts on it only").x + ImGui::GetFrameHeight());
+    if (!has_seed) ImGui::BeginDisabled();
+    if (checkbox("selected seed acts on it only", seed_on,
+                 "The selected seed's matte reaches only this label's voxels (matte.seeds[k].label; off: every "
+                 "voxel)."))
+        changed |= set_seed_label(scene, seeds.selected, value, seed_on);
+    if (!has_seed) ImGui::EndDisabled();
+    record_rect(rects, "label_seed_only");
+    bool keep = contains_label(scene.cut.keep_labels, value);
+    same_line_if_room(ImGui::CalcTextSize("never cut").x + ImGui::GetFrameHeight());
+    if (checkbox("never cut", keep, "The cut-away leaves this label's voxels (cut.keep_labels)."))
+        changed |= set_cut_keeps_label(scene, value, keep);
+    record_rect(rects, "label_keep");
+    bool cut_only = contains_label(scene.cut.remove_labels, value);
+    same_line_if_room(ImGui::CalcTextSize("cut only such").x + ImGui::GetFrameHeight());
+    if (checkbox("cut only such", cut_only,
+                 "The cut-away removes only the voxels of the labels ticked so (cut.remove_labels; none ticked: "
+                 "any label)."))
+        changed |= set_cut_removes_label(scene, value, cut_only);
+    record_rect(rects, "label_cut_only");
+    return changed;
+}
+
+bool LabelsPane::draw(EditedScene& st, LabelTool& tool, const SeedTool& seeds, PaneRects& rects) {
     bool changed = header(st, rects);
+    if (st.labels) changed |= restrictions(st.scene, tool, seeds, rects);
     if (st.labels) changed |= list(st, tool, rects);
     return changed;
 }

@@ -26,8 +26,9 @@ public:
     // Whether the pane has anything to show (a map named or loaded).
     static bool wanted(const EditedScene& scene) { return !scene.scene.labels.path.empty() || scene.labels; }
 
-    // Draws the pane into the current window; true when the scene changed.
-    bool draw(EditedScene& scene, LabelTool& tool, PaneRects& rects);
+    // Draws the pane into the current window; true when the scene changed. `seeds` says which
+    // seed the selected label may restrict.
+    bool draw(EditedScene& scene, LabelTool& tool, const SeedTool& seeds, PaneRects& rects);
 
     // File > Open label map...: the file browser in `folder`; draw_browser shows it and, on a
     // choice, sets labels.path (true: the scene changed).
@@ -37,6 +38,7 @@ public:
 private:
     bool header(EditedScene& scene, PaneRects& rects);
     bool list(EditedScene& scene, LabelTool& tool, PaneRects& rects);
+    static bool restrictions(Scene& scene, const LabelTool& tool, const SeedTool& seeds, PaneRects& rects);
 
     std::unique_ptr<LabelLoadJob> job_;
     LabelSettings failed_;           // the settings whose map last failed, with failed_scan_

@@ -82,6 +82,29 @@ TEST(LabelEdits, ANewLabelMapDropsTheOldOnesOverridesAndRestrictions) {
     EXPECT_FALSE(set_label_map(s, "/a/new.nrrd"));
 }
 
+TEST(LabelEdits, ASeedAndTheCutAreRestrictedToLabels) {
+    Scene s;
+    s.matte.seeds = {Seed{{1, 2, 3}, 4}, Seed{{5, 6, 7}, 2}};
+    EXPECT_TRUE(set_seed_label(s, 1, 12, true));
+    EXPECT_EQ(s.matte.seeds[1].label, 12);
+    EXPECT_EQ(s.matte.seeds[0].label, 0);
+    EXPECT_FALSE(set_seed_label(s, 1, 7, false)) << "clearing another label leaves this one";
+    EXPECT_TRUE(set_seed_label(s, 1, 12, false));
+    EXPECT_EQ(s.matte.seeds[1].label, 0);
+    EXPECT_FALSE(set_seed_label(s, 5, 12, true)) << "no seed 5";
+
+    EXPECT_TRUE(set_cut_removes_label(s, 9, true));
+    EXPECT_TRUE(set_cut_removes_label(s, 3, true));
+    EXPECT_EQ(s.cut.remove_labels, (std::vector<int>{3, 9}));
+    EXPECT_TRUE(set_cut_keeps_label(s, 3, true)) << "kept: no longer cut-only";
+    EXPECT_EQ(s.cut.keep_labels, (std::vector<int>{3}));
+    EXPECT_EQ(s.cut.remove_labels, (std::vector<int>{9}));
+    EXPECT_FALSE(set_cut_keeps_label(s, 3, true));
+    validate_scene(s);
+    EXPECT_TRUE(set_cut_keeps_label(s, 3, false));
+    EXPECT_TRUE(s.cut.keep_labels.empty());
+}
+
 SceneSnapshot snapshot_of(const Scene& s) { return {std::make_shared<const Scene>(s)}; }
 
 TEST(LabelEdits, EachEditIsUndoneAndRedoneAndSavedWithTheSession) {

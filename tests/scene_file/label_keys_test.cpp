@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "core/scene_file/scene_json.h"
+#include "expect_scene_error.h"
 #include "core/scene_file/scene_volume.h"
 #include "label_nrrd_fixture.h"
 
@@ -84,16 +85,6 @@ TEST(LabelKeys, OverridesSetTheLabelKeys) {
     EXPECT_FALSE(s.labels.items[0].visible.has_value());
     EXPECT_EQ(s.cut.keep_labels, (std::vector<int>{4, 5}));
     EXPECT_EQ(s.matte.seeds[0].label, 12);
-}
-
-void expect_error(const std::string& text, const std::string& fragment) {
-    try {
-        validate_scene(scene_from_json(json::parse(text)));
-        ADD_FAILURE() << "accepted: " << text;
-    } catch (const SceneError& e) {
-        EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos)
-            << "message \"" << e.what() << "\" lacks \"" << fragment << "\"";
-    }
 }
 
 TEST(LabelKeys, EachBadValueNamesItsKey) {

@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "core/scene_file/scene_json.h"
+#include "expect_scene_error.h"
 #include "core/scene_file/scene_volume.h"
 
 namespace vs {
@@ -79,16 +80,6 @@ TEST(SceneJson, DesignExampleParsesAndMissingKeysTakeDefaults) {
     const Scene empty = scene_from_json(json::object());
     EXPECT_EQ(empty.image.width, 512);
     EXPECT_EQ(empty.volume.phantom, "head");
-}
-
-void expect_error(const std::string& text, const std::string& fragment) {
-    try {
-        validate_scene(scene_from_json(json::parse(text)));
-        ADD_FAILURE() << "accepted: " << text;
-    } catch (const SceneError& e) {
-        EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos)
-            << "message \"" << e.what() << "\" lacks \"" << fragment << "\"";
-    }
 }
 
 TEST(SceneJson, EachMalformedSceneNamesItsProblem) {

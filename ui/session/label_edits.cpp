@@ -2,6 +2,7 @@
 #include "label_edits.h"
 
 #include <algorithm>
+#include <utility>
 
 #include <glm/common.hpp>
 
@@ -62,6 +63,39 @@ bool show_all_labels(Scene& scene, const LabelTable& table) {
     for (const LabelEntry& e : table.entries())
         if (e.value != 0) changed |= set_label_visible(scene, table, e.value, true);
     return changed;
+}
+
+bool contains_label(const std::vector<int>& labels, std::uint16_t value) {
+    return std::find(labels.begin(), labels.end(), int(value)) != labels.end();
+}
+
+bool set_seed_label(Scene& scene, int seed, std::uint16_t value, bool on) {
+    if (seed < 0 || seed >= int(scene.matte.seeds.size())) return false;
+    int& label = scene.matte.seeds[std::size_t(seed)].label;
+    const int next = on ? int(value) : (label == int(value) ? 0 : label);
+    return std::exchange(label, next) != next;
+}
+
+namespace {
+
+// Puts `value` in `list` (ascending) or takes it out; true on a change.
+bool set_in(std::vector<int>& list, std::uint16_t value, bool on) {
+    if (contains_label(list, value) == on) return false;
+    if (on) list.insert(std::lower_bound(list.begin(), list.end(), int(value)), int(value));
+    else list.erase(std::find(list.begin(), list.end(), int(value)));
+    return true;
+}
+
+}  // namespace
+
+bool set_cut_keeps_label(Scene& scene, std::uint16_t value, bool on) {
+    const bool changed = set_in(scene.cut.keep_labels, value, on);
+    return (on && set_in(scene.cut.remove_labels, value, false)) || changed;
+}
+
+bool set_cut_removes_label(Scene& scene, std::uint16_t value, bool on) {
+    const bool changed = set_in(scene.cut.remove_labels, value, on);
+    return (on && set_in(scene.cut.keep_labels, value, false)) || changed;
 }
 
 bool set_label_map(Scene& scene, const std::string& path) {

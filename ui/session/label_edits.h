@@ -25,6 +25,15 @@ bool show_only_label(Scene& scene, const LabelTable& table, std::uint16_t value)
 // Every label of the table visible again (their colours and opacities stay).
 bool show_all_labels(Scene& scene, const LabelTable& table);
 
+// Restrictions to one label: seed `seed` acts only on `value` (or, with `on` false, on any
+// voxel again); the cut never cuts `value` (cut.keep_labels) or cuts only the listed labels
+// (cut.remove_labels). A label is kept or cut-only, never both: adding it to one list takes it
+// off the other. False when nothing changed (or `seed` is no seed).
+bool set_seed_label(Scene& scene, int seed, std::uint16_t value, bool on);
+bool set_cut_keeps_label(Scene& scene, std::uint16_t value, bool on);
+bool set_cut_removes_label(Scene& scene, std::uint16_t value, bool on);
+bool contains_label(const std::vector<int>& labels, std::uint16_t value);
+
 // A newly chosen label map: labels.path set (the table: the file's own or the one beside it),
 // the old map's overrides, label restrictions and cut labels dropped. False when it is open.
 bool set_label_map(Scene& scene, const std::string& path);
