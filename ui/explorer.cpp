@@ -116,7 +116,8 @@ void Explorer::sync_cut_normal() {
 bool Explorer::idle(double now) const {
     const SlicerState& sl = state.slicer;
     const bool slicer_settled = now - sl.last_motion > kSlicerSettleSeconds && !sl.resample;
-    return !load_ && !labels_pane_.loading() && worker_.idle() && (!state.render.stale || !state.render.live) && slicer_settled && !gesture_.pending();
+    return !load_ && !labels_pane_.loading() && worker_.idle() && (!state.render.stale || !state.render.live) &&
+           slicer_settled && !gesture_.pending();
 }
 
 void Explorer::shortcuts() {

@@ -13,16 +13,6 @@
 namespace vs::ui {
 namespace {
 
-bool same_files(const LabelSettings& a, const LabelSettings& b) { return a.path == b.path && a.table == b.table; }
-
-std::string loaded_text(const SceneLabels& labels) {
-    std::string text = "Label map " + labels.map.name() + ": " + std::to_string(labels.map.present().size()) +
-                       " labels.";
-    for (const std::string& note : labels.map.notes()) text += " Note: " + note;
-    for (const std::string& note : labels.table.notes()) text += " " + note;
-    return text;
-}
-
 std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
 
 // A choice among an enum's values, in declaration order; true when it changed.
@@ -40,39 +30,12 @@ bool enum_combo(const char* label, E& value, const char* const (&names)[N], cons
 
 }  // namespace
 
-void LabelsPane::sync(EditedScene& st, Message& message) {
-    if (!st.volume) return;
-    const LabelSettings& want = st.scene.labels;
-    if (job_ && job_->done()) {
-        if (same_files(job_->settings(), want) && job_->scan() == st.volume) {
-            if (job_->result()) {
-                st.labels = job_->result();
-                message.say(loaded_text(*st.labels), false);
-            } else {
-                failed_ = job_->settings();
-                failed_scan_ = st.volume->id();
-                message.say(job_->error(), true);
-            }
-        }
-        job_.reset();
-    }
-    if (want.path.empty()) {
-        st.labels.reset();
-        return;
-    }
-    if (st.labels && st.labels->loaded_for(want) && st.labels->scan == st.volume->id()) return;
-    st.labels.reset();  // another map's, or on another grid
-    if (same_files(failed_, want) && failed_scan_ == st.volume->id()) return;
-    if (job_ && same_files(job_->settings(), want) && job_->scan() == st.volume) return;
-    job_ = std::make_unique<LabelLoadJob>(want, st.volume);
-}
-
 bool LabelsPane::header(EditedScene& st, PaneRects& rects) {
     LabelSettings& labels = st.scene.labels;
     bool changed = false;
     if (st.labels) {
         ImGui::Text("%s: %zu labels", st.labels->map.name().c_str(), st.labels->map.present().size());
-    } else if (job_) {
+    } else if (sync_.loading()) {
         ImGui::Text("Loading %s...", file_name(labels.path).c_str());
     } else {
         ImGui::TextDisabled("%s did not load (see the message line).", file_name(labels.path).c_str());

@@ -3,7 +3,6 @@
 // map; it also keeps the loaded map in step with the scene's labels.path and volume.
 #pragma once
 
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,18 +10,15 @@
 
 #include "ui/file_browser.h"
 #include "ui/session/explorer_state.h"
-#include "ui/session/label_load_job.h"
+#include "ui/session/label_sync.h"
 
 namespace vs::ui {
 
 class LabelsPane {
 public:
-    // Once a frame, before the panes: takes a finished load in, and starts loading the map
-    // scene.labels names when the loaded one is another's or on another scan's grid (an open,
-    // an undo, a reload of the volume); a map that failed is not tried again until the settings
-    // or the volume change. Messages go to `message`.
-    void sync(EditedScene& scene, Message& message);
-    bool loading() const { return bool(job_); }
+    // Once a frame, before the panes: the loaded map follows the scene (ui/session/label_sync.h).
+    void sync(EditedScene& scene, Message& message) { sync_.sync(scene, message); }
+    bool loading() const { return sync_.loading(); }
     // Whether the pane has anything to show (a map named or loaded).
     static bool wanted(const EditedScene& scene) { return !scene.scene.labels.path.empty() || scene.labels; }
 
@@ -40,9 +36,7 @@ private:
     bool list(EditedScene& scene, LabelTool& tool, PaneRects& rects);
     static bool restrictions(Scene& scene, const LabelTool& tool, const SeedTool& seeds, PaneRects& rects);
 
-    std::unique_ptr<LabelLoadJob> job_;
-    LabelSettings failed_;           // the settings whose map last failed, with failed_scan_
-    std::uint64_t failed_scan_ = 0;
+    LabelSync sync_;
     ImGuiTextFilter filter_;
     FileBrowser browser_;
 };

@@ -21,6 +21,7 @@ Opened open_scene(const std::string& path) {
     nlohmann::json scene_json;
     Scene scene = assemble_scene(source, scene_json, o.scene.base_dir);
     o.volume = load_scene_volume(scene);
+    o.labels = load_scene_labels(scene, *o.volume);
     for (const std::string& note : o.volume->notes()) o.notes += one_line(note) + "\n";
     if (const std::string why = choose_maps_for_command_line_volume(source, scene, volume_values(*o.volume)); !why.empty())
         o.notes += one_line(why) + "\n";

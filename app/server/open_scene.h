@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "core/scene_file/scene_labels.h"
 #include "core/volume/volume.h"
 #include "session.h"
 
@@ -11,6 +12,7 @@ namespace vs::server {
 struct Opened {
     OpenedScene scene;
     VolumePtr volume;
+    SceneLabelsPtr labels;  // the scene's label map (null: none); the renderer does not draw it yet
     std::string notes;  // what the loader and the map choice said, one line each
 };
 

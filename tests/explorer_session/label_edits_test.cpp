@@ -13,6 +13,7 @@
 #include "ui/session/label_edits.h"
 #include "ui/session/label_load_job.h"
 #include "ui/session/label_overlay.h"
+#include "ui/session/label_sync.h"
 #include "ui/session/undo_history.h"
 
 namespace vs::testing {
@@ -158,6 +159,61 @@ TEST(LabelLoadJob, LoadsOntoTheScanOrSaysWhyNot) {
     EXPECT_FALSE(wait(far).result());
     EXPECT_NE(far.error().find("scene key \"labels.path\""), std::string::npos) << far.error();
     EXPECT_NE(far.error().find("does not overlap"), std::string::npos) << far.error();
+}
+
+// Syncs until the background load is over, as the explorer's frames do.
+void settle(LabelSync& sync, EditedScene& st, Message& message) {
+    sync.sync(st, message);
+    while (sync.loading()) {
+        std::this_thread::yield();
+        sync.sync(st, message);
+    }
+}
+
+TEST(LabelSync, TheLoadedMapFollowsTheScenesLabelsPathAndVolume) {
+    const auto dir = std::filesystem::path(::testing::TempDir()) / "vseeds_label_sync";
+    std::filesystem::create_directories(dir);
+    EditedScene st;
+    st.scene = halves_scan_scene();
+    st.volume = load_scene_volume(st.scene);
+    const std::string halves = write_halves_label_nrrd(dir / "halves.nrrd");
+    const std::string far = write_halves_label_nrrd(dir / "far.nrrd", glm::dvec3(-500, 0, 0));
+    LabelSync sync;
+    Message message;
+    settle(sync, st, message);
+    EXPECT_FALSE(st.labels) << "no labels.path, no map";
+
+    set_label_map(st.scene, halves);  // File > Open label map...
+    settle(sync, st, message);
+    ASSERT_TRUE(st.labels);
+    EXPECT_NE(message.text.find("Label map halves.nrrd: 2 labels."), std::string::npos) << message.text;
+    const SceneLabelsPtr first = st.labels;
+    sync.sync(st, message);
+    EXPECT_EQ(st.labels, first) << "nothing to load again";
+    EXPECT_FALSE(sync.loading());
+
+    set_label_map(st.scene, far);
+    settle(sync, st, message);
+    EXPECT_FALSE(st.labels);
+    EXPECT_TRUE(message.error);
+    EXPECT_NE(message.text.find("does not overlap"), std::string::npos) << message.text;
+    message = {};
+    sync.sync(st, message);
+    EXPECT_FALSE(sync.loading()) << "a map that failed is not tried again every frame";
+    EXPECT_TRUE(message.text.empty());
+
+    st.scene.labels.path = halves;  // an undo back to the map that loaded
+    settle(sync, st, message);
+    ASSERT_TRUE(st.labels);
+    st.volume = load_scene_volume(st.scene);  // the volume read again (another frame, a new geometry)
+    settle(sync, st, message);
+    ASSERT_TRUE(st.labels);
+    EXPECT_NE(st.labels, first) << "loaded again onto the new scan";
+    EXPECT_EQ(st.labels->scan, st.volume->id());
+
+    st.scene.labels.path.clear();  // Close map
+    sync.sync(st, message);
+    EXPECT_FALSE(st.labels);
 }
 
 // A 5 x 5 image holding a 3 x 3 square of label 7 in its middle.

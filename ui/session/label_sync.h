@@ -1,0 +1,29 @@
+// Keeps the explorer's loaded label map the one its scene names: after an open, an undo, a new
+// label map or a reload of the volume, the map is loaded again in the background
+// (LabelLoadJob). No ImGui or GL here.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+
+#include "ui/session/explorer_state.h"
+#include "ui/session/label_load_job.h"
+
+namespace vs::ui {
+
+class LabelSync {
+public:
+    // Once a frame: takes a finished load in (its result into scene.labels, or its error into
+    // `message`), and starts loading the map scene.labels names when the loaded one is another's
+    // or on another scan's grid. A map that failed is not tried again until the settings or the
+    // volume change. Without labels.path the loaded map is dropped.
+    void sync(EditedScene& scene, Message& message);
+    bool loading() const { return bool(job_); }
+
+private:
+    std::unique_ptr<LabelLoadJob> job_;
+    LabelSettings failed_;  // the settings whose map last failed on the scan failed_scan_
+    std::uint64_t failed_scan_ = 0;
+};
+
+}  // namespace vs::ui
