@@ -46,7 +46,7 @@ struct CompositeKey {
     double ert = 0.0;
     bool preintegrated = false;  // sampling.preintegrated, off in the reference mode
     LightingSettings lighting;   // the shade table the cached normal codes are shaded through
-    std::optional<LabelLook> labels;  // how the samples' labels are drawn, when they are
+    std::optional<LabelLookup> labels;  // how the samples' labels are drawn, when they are
     bool operator==(const CompositeKey&) const = default;
 };
 

@@ -7,7 +7,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "core/labels/label_look.h"
+#include "core/labels/label_lookup.h"
+#include "core/labels/label_volume.h"
 
 namespace vs {
 
@@ -114,19 +115,20 @@ std::uint16_t nearest_label(const LabelVolume& map, glm::vec<3, T> q) {
 // of the two labels' colours weighted by their share of that opacity; unlabelled voxels keep
 // the colour map's colour.
 template <class T>
-inline void apply_label_mix(const LabelLook& look, std::uint16_t first, std::uint16_t second, std::uint8_t share,
+inline void apply_label_mix(const LabelLookup& look, std::uint16_t first, std::uint16_t second, std::uint8_t share,
                             glm::vec<3, T>& colour, T& opacity) {
-    const LabelStyle& a = look.style(first);
-    const LabelStyle& b = look.style(second);
+    const LabelLook a = look.look(first);
+    const LabelLook b = look.look(second);
     const T wa = T(share) * T(1.0 / 255.0);
     const T fa = wa * T(a.opacity), fb = (T(1) - wa) * T(b.opacity);
     const T f = fa + fb;
     opacity *= f;
-    if (look.mode == LabelColourMode::off || !(f > T(0))) return;
-    auto colour_of = [&](std::uint16_t label, const LabelStyle& s) {
+    const LabelColourMode mode = look.colour_mode();
+    if (mode == LabelColourMode::off || !(f > T(0))) return;
+    auto colour_of = [&](std::uint16_t label, const LabelLook& s) {
         if (label == 0) return colour;
         const glm::vec<3, T> c(s.colour);
-        return look.mode == LabelColourMode::replace ? c : colour * c;
+        return mode == LabelColourMode::replace ? c : colour * c;
     };
     colour = (colour_of(first, a) * fa + colour_of(second, b) * fb) / f;
 }

@@ -56,7 +56,7 @@ void plain_lanes(const SampleCache& cache, const RaySampler& sampler, const Samp
     } else {
         lanes::table_rows(value, &tables.interior[0].x, tables.min, tables.scale, out.r, out.g, out.b, out.keep, n);
         if (labels) {
-            const LabelLook& look = setup->labels->look;
+            const LabelLookup& look = setup->labels->look;
             const LabelMixes& mixes = *labels;
             const bool whole = lanes::one_label(mixes, n) && label_fits_interior_table(look, mixes, 0);
             if (whole) lanes::uniform_label_rows(look, mixes.first[0], out.r, out.g, out.b, out.keep, n);

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "core/cache/sample_cache.h"
+#include "core/labels/label_look.h"
 #include "core/labels/label_mix.h"
 
 namespace vs {
@@ -94,12 +95,12 @@ struct LabelLanes {
 // Whether n cached samples can be drawn through the interior table: each lies inside one label
 // (no mix) whose opacity scale is 0 or 1, so scaling the table's corrected opacity by it is
 // exact (a fractional scale must scale the opacity before its correction for the step).
-inline bool label_fits_interior_table(const LabelLook& look, const LabelMixes& mixes, int j) {
+inline bool label_fits_interior_table(const LabelLookup& look, const LabelMixes& mixes, int j) {
     if (mixes.share[j] != 255) return false;  // the first label alone
-    const float o = look.style(mixes.first[j]).opacity;
+    const float o = look.look(mixes.first[j]).opacity;
     return o == 0.0f || o == 1.0f;
 }
-inline bool labels_fit_interior_table(const LabelLook& look, const LabelMixes& mixes, int n) {
+inline bool labels_fit_interior_table(const LabelLookup& look, const LabelMixes& mixes, int n) {
     for (int j = 0; j < n; ++j)
         if (!label_fits_interior_table(look, mixes, j)) return false;
     return true;
@@ -110,14 +111,14 @@ namespace lanes {
 // Interior-table row j (premultiplied colour, corrected opacity) drawn with its sample's label,
 // in place, for a sample labels_fit_interior_table accepts: a hidden label's row becomes zero,
 // a shown one's colour its own (replace) or the map's times it (tint).
-inline void label_row(const LabelLook& look, std::uint16_t label, float* r, float* g, float* b, float* a, int j) {
-    const LabelStyle& st = look.style(label);
+inline void label_row(const LabelLookup& look, std::uint16_t label, float* r, float* g, float* b, float* a, int j) {
+    const LabelLook st = look.look(label);
     const float o = st.opacity;
-    if (label != 0 && look.mode == LabelColourMode::replace) {
+    if (label != 0 && look.colour_mode() == LabelColourMode::replace) {
         r[j] = st.colour.x * a[j];
         g[j] = st.colour.y * a[j];
         b[j] = st.colour.z * a[j];
-    } else if (label != 0 && look.mode == LabelColourMode::tint) {
+    } else if (label != 0 && look.colour_mode() == LabelColourMode::tint) {
         r[j] *= st.colour.x;
         g[j] *= st.colour.y;
         b[j] *= st.colour.z;
@@ -128,13 +129,13 @@ inline void label_row(const LabelLook& look, std::uint16_t label, float* r, floa
     a[j] *= o;
 }
 // label_row for n samples all of one label: the same arithmetic, in loops that vectorise.
-inline void uniform_label_rows(const LabelLook& look, std::uint16_t label, float* __restrict r, float* __restrict g,
-                               float* __restrict b, float* __restrict a, int n) {
-    const LabelStyle& st = look.style(label);
+inline void uniform_label_rows(const LabelLookup& look, std::uint16_t label, float* __restrict r,
+                               float* __restrict g, float* __restrict b, float* __restrict a, int n) {
+    const LabelLook st = look.look(label);
     const float o = st.opacity;
-    if (label != 0 && look.mode == LabelColourMode::replace) {
+    if (label != 0 && look.colour_mode() == LabelColourMode::replace) {
         for (int j = 0; j < n; ++j) r[j] = st.colour.x * a[j], g[j] = st.colour.y * a[j], b[j] = st.colour.z * a[j];
-    } else if (label != 0 && look.mode == LabelColourMode::tint) {
+    } else if (label != 0 && look.colour_mode() == LabelColourMode::tint) {
         for (int j = 0; j < n; ++j) r[j] *= st.colour.x, g[j] *= st.colour.y, b[j] *= st.colour.z;
     }
     if (o == 1.0f) return;
@@ -146,14 +147,14 @@ inline bool one_label(const LabelMixes& mixes, int n) {
     for (int j = 0; j < n; ++j) same = same && mixes.share[j] == 255 && mixes.first[j] == mixes.first[0];
     return same;
 }
-inline void label_rows(const LabelLook& look, const LabelMixes& mixes, float* r, float* g, float* b, float* a,
+inline void label_rows(const LabelLookup& look, const LabelMixes& mixes, float* r, float* g, float* b, float* a,
                        int n) {
     if (one_label(mixes, n)) return uniform_label_rows(look, mixes.first[0], r, g, b, a, n);
     for (int j = 0; j < n; ++j) label_row(look, mixes.first[j], r, g, b, a, j);
 }
 
 // apply_label_mix over n lanes of classified colour (cr, cg, cb) and opacity, in place.
-inline void label_terms(const LabelLook& look, const LabelLanes& labels, float* cr, float* cg, float* cb,
+inline void label_terms(const LabelLookup& look, const LabelLanes& labels, float* cr, float* cg, float* cb,
                         float* opacity, int n) {
     for (int j = 0; j < n; ++j) {
         glm::vec3 c(cr[j], cg[j], cb[j]);

@@ -1,6 +1,8 @@
 // Building the matte from a scene, and the ray-sphere test that bounds where B(p) can be > 0.
 #include "matte.h"
 
+#include <algorithm>
+
 namespace vs {
 
 Matte Matte::from_scene(const Scene& scene, double voxel_step) {
@@ -16,6 +18,17 @@ Matte Matte::from_scene(const Scene& scene, double voxel_step) {
     for (Seed& seed : m.seeds) {
         if (seed.cut_normal) seed.cut_normal = glm::normalize(*seed.cut_normal);
         m.seed_maps = m.seed_maps || seed.opacity_map || seed.colour_map;
+    }
+    // The label rules (kept only where a label map is drawn: the render's frame drops them
+    // otherwise). A cut by labels marks the labels it applies to: remove_labels (all when
+    // empty) but never keep_labels.
+    for (const Seed& seed : m.seeds) m.seed_labels.push_back(std::uint16_t(std::clamp(seed.label, 0, 65535)));
+    if (!scene.cut.remove_labels.empty() || !scene.cut.keep_labels.empty()) {
+        m.cut_labels.assign(65536, scene.cut.remove_labels.empty() ? 1 : 0);
+        for (int l : scene.cut.remove_labels)
+            if (l >= 0 && l < 65536) m.cut_labels[std::size_t(l)] = 1;
+        for (int l : scene.cut.keep_labels)
+            if (l >= 0 && l < 65536) m.cut_labels[std::size_t(l)] = 0;
     }
     m.floor = scene.cut.floor;
     m.r_cut = scene.cut.r_cut.value_or(2.0 * voxel_step);

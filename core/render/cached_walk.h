@@ -273,16 +273,18 @@ private:
         const ChunkEntry& e = cache.entry(ray_.r, k.c);
         const bool in_seed_span = ray_.st.touches_seeds(int(k.c0), int(k.end));
         // Most chunks lie inside one label: hidden, the chunk adds nothing; shown whole with
-        // the colour map's colours, it composites as without labels.
+        // the colour map's colours, it composites as without labels, unless the matte's label
+        // rules (a seed's label, a cut by labels) reach it.
         LabelMixes mixes;
         const LabelMixes* labels = nullptr;
         if (labelled_) {
             const ChunkLabels& kept = cache.chunk_labels(e);
-            const LabelLook& look = ray_.f.setup->labels->look;
+            const LabelLookup& look = ray_.f.setup->labels->look;
             const std::uint16_t only = kept.palette[0];
-            const float opacity = kept.single() ? look.style(only).opacity : -1.0f;
+            const float opacity = kept.single() ? look.look(only).opacity : -1.0f;
             if (opacity == 0.0f) return;
-            if (!(opacity == 1.0f && (only == 0 || look.mode == LabelColourMode::off))) {
+            const bool rules_here = in_seed_span && ray_.f.setup->matte.label_rules();
+            if (rules_here || !(opacity == 1.0f && (only == 0 || look.colour_mode() == LabelColourMode::off))) {
                 ray_.sampler.expand_labels(int(k.c0), k.n, kept, mixes);
                 labels = &mixes;
             }

@@ -59,4 +59,12 @@ SceneLabelsPtr load_scene_labels(const Scene& scene, const Volume& scan, const L
     }
 }
 
+std::shared_ptr<const LabelLayer> label_layer(const SceneLabelsPtr& labels, const Scene& scene) {
+    if (!labels || !labels->loaded_for(scene.labels)) return nullptr;
+    auto layer = std::make_shared<LabelLayer>();
+    layer->map = std::shared_ptr<const LabelVolume>(labels, &labels->map);
+    layer->look = resolve_label_lookup(scene.labels, labels->table);
+    return layer;
+}
+
 }  // namespace vs

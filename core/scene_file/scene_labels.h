@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/io/load_volume.h"
+#include "core/labels/label_look.h"
 #include "core/labels/label_statistics.h"
 #include "core/labels/label_table.h"
 #include "core/labels/label_volume.h"
@@ -42,5 +43,10 @@ std::string companion_label_table(const std::string& path);
 // SceneError "scene key "labels.path": ..." (or labels.table) with core/labels' message when a
 // file cannot be read, holds no labels or does not overlap the scan; `options.cancel` stops it.
 SceneLabelsPtr load_scene_labels(const Scene& scene, const Volume& scan, const LoadOptions& options = {});
+
+// What the renderer draws of `labels` under `scene`'s label settings (RenderPolicy::labels): the
+// map and the settings resolved over its table; null without labels, or when they were loaded
+// for other settings (a labels.path or labels.table not loaded yet). The layer shares the map.
+std::shared_ptr<const LabelLayer> label_layer(const SceneLabelsPtr& labels, const Scene& scene);
 
 }  // namespace vs

@@ -40,11 +40,28 @@ std::shared_ptr<const LabelVolume> halves() {
     return map;
 }
 
+// A label layer the tests edit: the looks of labels 0 (unlabelled), 1 and 2, and the mode.
+struct EditableLook {
+    std::vector<LabelLook> styles;
+    LabelColourMode mode = LabelColourMode::replace;
+};
+struct TestLayer {
+    std::shared_ptr<const LabelVolume> map;
+    EditableLook look;
+    // The layer as the renderer takes it.
+    std::shared_ptr<const LabelLayer> get() const {
+        auto l = std::make_shared<LabelLayer>();
+        l->map = map;
+        l->look = LabelLookup(look.styles, look.mode);
+        return l;
+    }
+};
+
 // Both halves shown in their own colours, unlabelled voxels in the colour map's.
-std::shared_ptr<LabelLayer> layer() {
-    auto l = std::make_shared<LabelLayer>();
+std::shared_ptr<TestLayer> layer() {
+    auto l = std::make_shared<TestLayer>();
     l->map = halves();
-    l->look.styles = {LabelStyle{}, LabelStyle{{1, 0, 0}, 1.0f}, LabelStyle{{0, 0, 1}, 1.0f}};
+    l->look.styles = {LabelLook{}, LabelLook{{1, 0, 0}, 1.0f}, LabelLook{{0, 0, 1}, 1.0f}};
     return l;
 }
 
@@ -57,13 +74,13 @@ Scene ball_scene() {
     return s;
 }
 
-RenderPolicy with(std::shared_ptr<const LabelLayer> labels) {
+RenderPolicy with(const std::shared_ptr<TestLayer>& labels) {
     RenderPolicy p;
-    p.labels = std::move(labels);
+    p.labels = labels->get();
     return p;
 }
 
-RenderResult uncached(Scene s, const std::shared_ptr<const LabelLayer>& labels) {
+RenderResult uncached(Scene s, const std::shared_ptr<TestLayer>& labels) {
     s.render.cache = false;
     RenderCaches caches;
     CancelToken never;
@@ -99,8 +116,8 @@ TEST(LabelMix, IsOneLabelInsideARegionAndMixesTwoAcrossTheirBoundary) {
 // Hiding label 2 fades it over one voxel, as a trilinear sample fades a surface; nearest-voxel
 // labels would drop from 1 to 0 in one step (the staircase).
 TEST(LabelMix, AHiddenLabelFadesContinuouslyAcrossItsBoundary) {
-    LabelLook look;
-    look.styles = {LabelStyle{}, LabelStyle{{1, 1, 1}, 1.0f}, LabelStyle{{1, 1, 1}, 0.0f}};
+    const LabelLookup look({LabelLook{}, LabelLook{{1, 1, 1}, 1.0f}, LabelLook{{1, 1, 1}, 0.0f}},
+                           LabelColourMode::replace);
     double previous = -1.0, largest_jump = 0.0;
     for (double x = 14.0; x <= 17.0; x += 0.01) {
         const LabelMix m = label_mix_at<double>(*halves(), {x, 16.0, 16.0});
@@ -160,19 +177,19 @@ TEST(LabelRendering, EditsOfTheLookRecompositeAndMatchAnUncachedRender) {
     CancelToken never;
     auto base = layer();
     ASSERT_EQ(render(s, ball(), caches, never, {}, with(base)).stats.path, RenderPath::fresh);
-    std::vector<std::shared_ptr<LabelLayer>> edits;
+    std::vector<std::shared_ptr<TestLayer>> edits;
     auto edit = [&](auto change) {
-        auto l = std::make_shared<LabelLayer>(*(edits.empty() ? base : edits.back()));
+        auto l = std::make_shared<TestLayer>(*(edits.empty() ? base : edits.back()));
         change(l->look);
         edits.push_back(l);
     };
-    edit([](LabelLook& k) { k.styles[1].opacity = 0.0f; });                 // hide
-    edit([](LabelLook& k) { k.styles[2].colour = {0.2f, 0.9f, 0.3f}; });     // recolour
-    edit([](LabelLook& k) { k.styles[2].opacity = 0.4f; });                  // opacity
-    edit([](LabelLook& k) { k.mode = LabelColourMode::tint; });              // tint
-    edit([](LabelLook& k) { k.styles[0].opacity = 0.0f; });                  // unlabelled hidden
-    edit([](LabelLook& k) { k.styles[1].opacity = 1.0f; });                  // show again
-    edit([](LabelLook& k) { k.mode = LabelColourMode::off; });
+    edit([](EditableLook& k) { k.styles[1].opacity = 0.0f; });                 // hide
+    edit([](EditableLook& k) { k.styles[2].colour = {0.2f, 0.9f, 0.3f}; });     // recolour
+    edit([](EditableLook& k) { k.styles[2].opacity = 0.4f; });                  // opacity
+    edit([](EditableLook& k) { k.mode = LabelColourMode::tint; });              // tint
+    edit([](EditableLook& k) { k.styles[0].opacity = 0.0f; });                  // unlabelled hidden
+    edit([](EditableLook& k) { k.styles[1].opacity = 1.0f; });                  // show again
+    edit([](EditableLook& k) { k.mode = LabelColourMode::off; });
     for (std::size_t i = 0; i < edits.size(); ++i) {
         const RenderResult r = render(s, ball(), caches, never, {}, with(edits[i]));
         EXPECT_EQ(r.stats.path, RenderPath::recomposite) << "edit " << i;
@@ -290,6 +307,69 @@ TEST(LabelRendering, AfterIdleCompletionShowingAHiddenLabelSamplesNothing) {
     EXPECT_LT(compare_images(r.image, uncached(s, shown).image).max_abs, 1.0 / 255);
 }
 
+// A seed restricted to label 1 emphasises label 1 near it and leaves label 2 as if it were not
+// there; a cut that keeps label 2 removes only label 1 in front of its plane.
+TEST(LabelRendering, ASeedOnOneLabelAndACutByLabelsActOnlyWhereTheirLabelsAre) {
+    Scene none = ball_scene();
+    none.matte.enabled = true;
+    none.matte.mn = 0.2;
+    Scene seeded = none;
+    seeded.matte.seeds = {{glm::dvec3(16, 16, 16), 14.0}};
+    seeded.matte.seeds[0].label = 1;
+    const auto l = layer();
+    const Image without = uncached(none, l).image, with_seed = uncached(seeded, l).image;
+    int right = 0, left_brighter = 0;
+    for (int u = 0; u < kPixels; ++u) {
+        const double x = column_x(none, u);
+        for (int v = 0; v < kPixels; ++v) {
+            if (x > 17.0) {
+                EXPECT_NEAR(alpha(with_seed, u, v), alpha(without, u, v), 1e-6) << u << " " << v;
+                ++right;
+            } else if (x < 14.0 && x > 6.0) {
+                left_brighter += alpha(with_seed, u, v) > alpha(without, u, v) + 0.01 ? 1 : 0;
+            }
+        }
+    }
+    EXPECT_GT(right, 100);
+    EXPECT_GT(left_brighter, 50);
+    // Cached, after the seed without its label, the restricted seed is an overlay.
+    Scene unrestricted = seeded;
+    unrestricted.matte.seeds[0].label = 0;
+    RenderCaches caches;
+    CancelToken never;
+    render(unrestricted, ball(), caches, never, {}, with(l));
+    const RenderResult overlay = render(seeded, ball(), caches, never, {}, with(l));
+    EXPECT_EQ(overlay.stats.path, RenderPath::overlay);
+    EXPECT_LT(compare_images(overlay.image, with_seed).max_abs, 1.0 / 255);
+
+    Scene cut = seeded;
+    cut.matte.seeds[0].label = 0;
+    cut.cut.enabled = true;
+    cut.cut.floor = 0.0;
+    cut.cut.normal = {0, 1, 0};  // away from the viewer: the front half of the ball is cut
+    Scene kept = cut;
+    kept.cut.keep_labels = {2};
+    const Image all_cut = uncached(cut, l).image, some_cut = uncached(kept, l).image;
+    const Image uncut = uncached(unrestricted, l).image;
+    int right_kept = 0, left_cut = 0;
+    for (int u = 0; u < kPixels; ++u) {
+        const double x = column_x(none, u);
+        for (int v = kPixels / 2 - 2; v <= kPixels / 2 + 2; ++v) {
+            if (x > 18.0 && x < 26.0) {
+                EXPECT_NEAR(alpha(some_cut, u, v), alpha(uncut, u, v), 1e-6) << u << " " << v;
+                right_kept += alpha(all_cut, u, v) < alpha(uncut, u, v) - 0.005 ? 1 : 0;
+            } else if (x < 14.0 && x > 6.0) {
+                EXPECT_NEAR(alpha(some_cut, u, v), alpha(all_cut, u, v), 1e-6) << u << " " << v;
+                left_cut += 1;
+            }
+        }
+    }
+    EXPECT_GT(right_kept, 5);  // the cut does remove label 2 where nothing keeps it
+    EXPECT_GT(left_cut, 10);
+    const RenderResult cached = render(kept, ball(), caches, never, {}, with(l));
+    EXPECT_LT(compare_images(cached.image, some_cut).max_abs, 1.0 / 255);
+}
+
 TEST(LabelRendering, PickingPassesThroughAHiddenLabel) {
     Scene s = ball_scene();
     s.opacity_map = {OpacityPoints{{0.0, 0.0}, {0.2, 0.0}, {0.3, 1.0}, {1.0, 1.0}}, OpacityInterpolation::linear};
@@ -299,11 +379,11 @@ TEST(LabelRendering, PickingPassesThroughAHiddenLabel) {
     while (u < kPixels && column_x(s, u) < 20.0) ++u;
     ASSERT_LT(u, kPixels);
     EXPECT_TRUE(pick_surface(s, ball(), u + 0.5, kPixels / 2 + 0.5).has_value());
-    EXPECT_FALSE(pick_surface(s, ball(), u + 0.5, kPixels / 2 + 0.5, 0.5, hidden.get()).has_value());
+    EXPECT_FALSE(pick_surface(s, ball(), u + 0.5, kPixels / 2 + 0.5, 0.5, hidden->get().get()).has_value());
 }
 
 TEST(LabelRendering, ALabelMapOffTheVolumesGridIsRefusedByName) {
-    auto l = std::make_shared<LabelLayer>();
+    auto l = std::make_shared<TestLayer>();
     VoxelStorage storage = VoxelStorage::allocate(StorageType::u8, 8);
     l->map = std::make_shared<const LabelVolume>(glm::ivec3(2, 2, 2), std::move(storage), "tiny");
     try {
