@@ -6,7 +6,7 @@ target_link_libraries(vseeds_app_scene PUBLIC vseeds_core PRIVATE vseeds_warning
 add_executable(vseeds-render vseeds_render.cpp render_cli.cpp slice_output.cpp)
 target_link_libraries(vseeds-render PRIVATE vseeds_app_scene vseeds_core vseeds_warnings CLI11::CLI11)
 # Data-parallel rendering under mpirun (app/mpi), where MPI is installed; without it
-# vseeds-render builds and runs as the one-process program it always is.
+# vseeds-render and vseeds-server build and run as the one-process programs they always are.
 option(VSEEDS_MPI "Build vseeds-render's data-parallel mode when MPI is found" ON)
 if(VSEEDS_MPI)
   find_package(MPI COMPONENTS CXX)
@@ -19,6 +19,10 @@ endif()
 add_subdirectory(server)
 add_executable(vseeds-server vseeds_server.cpp)
 target_link_libraries(vseeds-server PRIVATE vseeds_server vseeds_warnings CLI11::CLI11)
+if(TARGET vseeds_server_mpi)
+  target_link_libraries(vseeds-server PRIVATE vseeds_server_mpi)
+  target_compile_definitions(vseeds-server PRIVATE VSEEDS_WITH_MPI)
+endif()
 # Big test volumes without holding them in memory: a phantom written to a raw file in slabs.
 add_executable(vseeds-phantom vseeds_phantom.cpp)
 target_link_libraries(vseeds-phantom PRIVATE vseeds_core vseeds_warnings CLI11::CLI11)

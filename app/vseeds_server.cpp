@@ -1,21 +1,30 @@
 // vseeds-server: keeps a volume and the renderer's caches between edits and renders for one
-// client at a time over TCP (protocol: app/server/README.md).
+// client at a time over TCP (protocol: app/server/README.md); under mpirun, every rank renders
+// its part and rank 0 serves the client.
 #include <atomic>
 #include <csignal>
+#include <functional>
 #include <iostream>
+#include <memory>
 #include <mutex>
+#include <optional>
 
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 
-#include "core/util/allocator_policy.h"
-#include "core/util/escaped_text.h"
-#include "core/util/memory_budget.h"
+#include "app/render_ranks.h"
 #include "app/server/in_process_backend.h"
 #include "app/server/listen_address.h"
 #include "app/server/open_scene.h"
 #include "app/server/server.h"
+#include "core/util/allocator_policy.h"
+#include "core/util/escaped_text.h"
+#include "core/util/memory_budget.h"
+#ifdef VSEEDS_WITH_MPI
+#include "app/mpi/mpi_session.h"
+#include "app/server/mpi_backend.h"
+#endif
 
 namespace {
 
@@ -24,6 +33,8 @@ static_assert(std::atomic<bool>::is_always_lock_free, "the signal handler sets i
 
 void on_signal(int) { g_stop.store(true); }
 
+// Every rank installs it: mpirun passes a SIGTERM or SIGINT on to all ranks, and the ranks
+// other than 0 must not die of it but wait for rank 0 to tell them to stop.
 void stop_on_signals() {
     struct sigaction sa {};
     sa.sa_handler = on_signal;
@@ -33,15 +44,106 @@ void stop_on_signals() {
     std::signal(SIGPIPE, SIG_IGN);  // a client gone mid-send is an error return, not a death
 }
 
+struct Options {
+    std::string path, listen = "127.0.0.1:7070", token;
+};
+
+// What serves once the scene is open: on rank 0 (or the one process) the backend it serves
+// with; every other rank renders what rank 0 hands out until it stops, and gets none.
+using MakeBackend = std::function<std::unique_ptr<vs::server::RenderBackend>(vs::server::Opened&)>;
+
+int run(const Options& o, vs::RenderRanks& ranks, const MakeBackend& make_backend) {
+    const bool speaks = ranks.writes_outputs();
+    try {
+        vs::server::ListenAddress address;
+        ranks.together(false, [&] {
+            address = vs::server::parse_listen_address(o.listen);
+            if (!vs::server::is_loopback(address) && o.token.empty())
+                throw std::invalid_argument("listening on " + address.host +
+                                            " lets other machines connect: give --token SECRET (clients send it in "
+                                            "their hello), or listen on 127.0.0.1 and reach it through an ssh tunnel");
+        });
+        vs::server::Opened opened = vs::server::open_scene(o.path, ranks);
+        if (speaks) std::cerr << opened.notes;
+        int port = 0, listen_fd = -1;
+        ranks.together(false, [&] {
+            if (speaks) listen_fd = vs::server::open_listener(address, port);
+        });
+        stop_on_signals();
+        const std::unique_ptr<vs::server::RenderBackend> backend = make_backend(opened);
+        if (!backend) return 0;
+        std::cout << "listening on " << address.host << ":" << port << std::endl;  // flushed: tests read it
+        std::mutex log_mutex;
+        const vs::server::Log log = [&log_mutex](const std::string& line) {
+            std::lock_guard lock(log_mutex);
+            std::cerr << "vseeds-server: " << vs::one_line(line) << std::endl;
+        };
+        vs::server::serve(listen_fd, *backend, opened.scene, {o.token, {}, 10000}, log, g_stop);
+        ::close(listen_fd);
+        return 0;
+    } catch (const vs::RankFailure& e) {
+        if (speaks)
+            std::cerr << "vseeds-server: " << (e.name_rank() ? "rank " + std::to_string(e.rank()) + ": " : "error: ")
+                      << vs::one_line(e.what()) << "\n";
+        return 1;
+    } catch (const std::exception& e) {
+        if (ranks.count() == 1) {
+            std::cerr << "vseeds-server: error: " << vs::one_line(vs::error_message(e)) << "\n";
+            return 1;
+        }
+        // Outside every agreed step: the other ranks would wait for this one for ever.
+        std::cerr << "vseeds-server: rank " << ranks.rank() << ": " << vs::one_line(vs::error_message(e)) << "\n";
+        ranks.abort_run();
+        return 1;
+    }
+}
+
+// Every rank parses the same arguments alike; rank 0 alone speaks. The exit code when the
+// program ends here.
+std::optional<int> parse_arguments(CLI::App& app, int argc, char** argv, bool speaks) {
+    try {
+        app.parse(argc, argv);
+        return std::nullopt;
+    } catch (const CLI::CallForHelp& e) {
+        return speaks ? app.exit(e) : 0;
+    } catch (const CLI::ParseError& e) {
+        if (speaks) std::cerr << "vseeds-server: error: " << vs::one_line(e.what()) << " (see --help)\n";
+        return 2;
+    }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     vs::keep_image_blocks_in_heap();
     CLI::App app{"vseeds-server: keep a volume loaded and render it for one client at a time over TCP"};
-    std::string path, listen = "127.0.0.1:7070", token;
-    app.add_option("file", path, "a volume or a scene file (.json)")->required();
-    app.add_option("--listen", listen, "ADDR:PORT to listen on (default 127.0.0.1:7070; port 0 picks a free one)");
-    app.add_option("--token", token, "a secret every client must send in its hello (required off loopback)");
+    Options o;
+    app.add_option("file", o.path, "a volume or a scene file (.json)")->required();
+    app.add_option("--listen", o.listen, "ADDR:PORT to listen on (default 127.0.0.1:7070; port 0 picks a free one)");
+    app.add_option("--token", o.token, "a secret every client must send in its hello (required off loopback)");
+#ifdef VSEEDS_WITH_MPI
+    // MPI starts only when mpirun started this process: a plain run is the one-process server.
+    if (vs::launched_by_mpirun()) {
+        std::unique_ptr<vs::MpiSession> session;
+        try {
+            session = std::make_unique<vs::MpiSession>(argc, argv, /*threads=*/true);
+        } catch (const std::exception& e) {
+            std::cerr << "vseeds-server: error: " << vs::one_line(e.what()) << "\n";
+            return 1;
+        }
+        vs::MpiRanks ranks;
+        if (const std::optional<int> code = parse_arguments(app, argc, argv, ranks.writes_outputs())) return *code;
+        const vs::server::ServerComms comms(ranks.comm());
+        return run(o, ranks, [&](vs::server::Opened& opened) -> std::unique_ptr<vs::server::RenderBackend> {
+            vs::server::VolumeSummary summary = vs::server::summarise_ranks(ranks, *opened.volume);
+            if (ranks.rank() != 0) {
+                vs::server::serve_rank_renders(ranks, comms, opened.volume, opened.scene.base_dir);
+                return nullptr;
+            }
+            return std::make_unique<vs::server::MpiBackend>(ranks, comms, opened.volume, std::move(summary));
+        });
+    }
+#endif
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -50,29 +152,8 @@ int main(int argc, char** argv) {
         std::cerr << "vseeds-server: error: " << vs::one_line(e.what()) << " (see --help)\n";
         return 2;
     }
-    try {
-        const vs::server::ListenAddress address = vs::server::parse_listen_address(listen);
-        if (!vs::server::is_loopback(address) && token.empty())
-            throw std::invalid_argument("listening on " + address.host +
-                                        " lets other machines connect: give --token SECRET (clients send it in "
-                                        "their hello), or listen on 127.0.0.1 and reach it through an ssh tunnel");
-        vs::server::Opened opened = vs::server::open_scene(path);
-        std::cerr << opened.notes;
-        vs::server::InProcessBackend backend(opened.volume);
-        int port = 0;
-        const int listen_fd = vs::server::open_listener(address, port);
-        stop_on_signals();
-        std::cout << "listening on " << address.host << ":" << port << std::endl;  // flushed: tests read it
-        std::mutex log_mutex;
-        const vs::server::Log log = [&log_mutex](const std::string& line) {
-            std::lock_guard lock(log_mutex);
-            std::cerr << "vseeds-server: " << vs::one_line(line) << std::endl;
-        };
-        vs::server::serve(listen_fd, backend, opened.scene, {token, {}, 10000}, log, g_stop);
-        ::close(listen_fd);
-        return 0;
-    } catch (const std::exception& e) {
-        std::cerr << "vseeds-server: error: " << vs::one_line(vs::error_message(e)) << "\n";
-        return 1;
-    }
+    vs::RenderRanks one_process;
+    return run(o, one_process, [](vs::server::Opened& opened) -> std::unique_ptr<vs::server::RenderBackend> {
+        return std::make_unique<vs::server::InProcessBackend>(opened.volume);
+    });
 }

@@ -36,17 +36,15 @@ PhysicalSpace whole_space_from_rank0(const PhysicalSpace& mine, MPI_Comm comm) {
     return space;
 }
 
-// What a render changed, as the union of its levels' dirty rectangles (all of it when it
-// reports none, nothing when it changed nothing).
-Rect changed_rect(const RenderResult& r) {
+}  // namespace
+
+Rect rect_changed_by(const RenderResult& r) {
     if (r.stats.path == RenderPath::unchanged) return {};
     if (r.stats.levels.empty()) return r.image.bounds();
     Rect changed;
     for (const LevelReport& level : r.stats.levels) changed = changed.united(level.dirty);
     return changed;
 }
-
-}  // namespace
 
 MpiRanks::MpiRanks() {
     MPI_Comm_rank(comm_, &rank_);
@@ -109,32 +107,38 @@ VolumePtr MpiRanks::load(const Scene& scene, double max_step_voxels) {
     return loaded;
 }
 
+std::vector<std::uint64_t> MpiRanks::whole_histogram(const Volume& volume, int bins) {
+    if (!volume.part()) return volume.histogram(bins);
+    std::vector<std::uint64_t> mine = box_histogram(volume, owned_voxels(*volume.part()), volume.range(), bins);
+    std::vector<std::uint64_t> all(mine.size());
+    MPI_Allreduce(mine.data(), all.data(), int(mine.size()), MPI_UINT64_T, MPI_SUM, comm_);
+    return all;
+}
+
 VolumeValues MpiRanks::values(const Volume& volume) {
     VolumeValues values = volume_values(volume);
     if (!volume.part()) return values;
     // Every rank asks for the histogram alike (the choice reads the same reduced values), so the
     // reduction inside is reached by all of them or by none.
-    values.histogram = [this, &volume] {
-        const VolumePart& part = *volume.part();
-        std::vector<std::uint64_t> mine = box_histogram(volume, owned_voxels(part), volume.range(), kStatsBins);
-        std::vector<std::uint64_t> all(mine.size());
-        MPI_Allreduce(mine.data(), all.data(), int(mine.size()), MPI_UINT64_T, MPI_SUM, comm_);
-        return all;
-    };
+    values.histogram = [this, &volume] { return whole_histogram(volume, kStatsBins); };
     return values;
 }
 
 Image MpiRanks::finish(const Scene& scene, const VolumePtr& volume, RenderResult& result) {
+    return composite(scene, volume, result.image, rect_changed_by(result));
+}
+
+Image MpiRanks::composite(const Scene& scene, const VolumePtr& volume, const Image& partial, const Rect& changed_here,
+                          Rect* united_out) {
     together(true, [&] {
-        if (!volume->part() || !result.image.partial())
+        if (!volume->part() || !partial.partial())
             throw std::runtime_error("the renderer returned a whole image, not a partial one: this build's renderer "
                                      "does not render parts of a volume");
     });
-    const Image& partial = result.image;
     // A frame of another size starts a new composite (every rank sees the same sizes).
     const bool new_frame = composite_.width != partial.width || composite_.height != partial.height;
     if (new_frame) composite_ = empty_partial(partial.width, partial.height);
-    const Rect mine = new_frame ? partial.bounds() : changed_rect(result);
+    const Rect mine = new_frame ? partial.bounds() : changed_here;
     // The union of every rank's changed rectangle: MIN of (x0, y0, -x1, -y1); an empty one
     // is (width, height, 0, 0) so that it never widens the union.
     int corners[4] = {mine.empty() ? partial.width : mine.x0, mine.empty() ? partial.height : mine.y0,
@@ -142,8 +146,9 @@ Image MpiRanks::finish(const Scene& scene, const VolumePtr& volume, RenderResult
     int united[4];
     MPI_Allreduce(corners, united, 4, MPI_INT, MPI_MIN, comm_);
     const Rect changed{united[0], united[1], -united[2], -united[3]};
+    if (united_out) *united_out = changed.empty() ? Rect{} : changed;
     const std::vector<int> order = scene_visibility_order(split_grid(volume->part()->whole_dims, size_), scene, volume);
-    bytes_sent_ = direct_send(partial, changed, order, comm_, rank_ == 0 ? &composite_ : nullptr);
+    bytes_sent_ += direct_send(partial, changed, order, comm_, rank_ == 0 ? &composite_ : nullptr);
     if (rank_ != 0) return {};
     return over_background(composite_, glm::vec3(scene.image.background));
 }
@@ -156,6 +161,7 @@ void MpiRanks::add_rank_stats(nlohmann::json& stats, const RenderStats& mine, do
                                   {"samples_visited", mine.samples_visited},
                                   {"bytes_sent", bytes_sent_},
                                   {"peak_rss_bytes", peak_rss_bytes()}};
+    bytes_sent_ = 0;
     nlohmann::json per_rank = gather_to_rank0(entry, comm_);
     if (rank_ != 0) return;
     // Every sample belongs to one rank, so the run's samples are the sum; the time is rank 0's

@@ -27,11 +27,29 @@ public:
     void add_rank_stats(nlohmann::json& stats, const RenderStats& mine, double wall_ms) override;
     void abort_run() override;
 
+    // finish() for one progressive level (or, from finish, the whole render): every rank's
+    // `partial` composited into rank 0's kept composite over the union of the ranks' `mine`
+    // rectangles (the whole image when the size changed or after forget_composite), which
+    // `united` receives. Collective. Rank 0 gets the composite over the background.
+    Image composite(const Scene& scene, const VolumePtr& volume, const Image& partial, const Rect& mine,
+                    Rect* united = nullptr);
+    // The composite no longer matches the ranks' images (a render abandoned after some of its
+    // levels were composited): the next composite covers the whole image.
+    void forget_composite() { composite_ = {}; }
+    // The histogram of the whole volume `volume` is a part of, in `bins` equal bins over its
+    // whole range: each rank counts its owned voxels, the counts are summed. Collective.
+    std::vector<std::uint64_t> whole_histogram(const Volume& volume, int bins);
+    MPI_Comm comm() const { return comm_; }
+
 private:
     MPI_Comm comm_ = MPI_COMM_WORLD;
     int rank_ = 0, size_ = 1;
     Image composite_;               // rank 0: the last frame's composited partial image
-    std::size_t bytes_sent_ = 0;    // by the last finish
+    std::size_t bytes_sent_ = 0;    // by the composites since the last add_rank_stats
 };
+
+// What a render changed, as the union of its levels' dirty rectangles (all of it when it
+// reports none, nothing when it changed nothing): what finish() composites.
+Rect rect_changed_by(const RenderResult& result);
 
 }  // namespace vs

@@ -1,5 +1,5 @@
-// What the server renders with: one implementation in this process now (InProcessBackend), a
-// data-parallel one later (rank 0 serving the client, every rank rendering its part).
+// What the server renders with: this process (InProcessBackend) or, under mpirun, every rank
+// rendering its part with rank 0 serving the client (MpiBackend).
 #pragma once
 
 #include <cstdint>
@@ -7,6 +7,7 @@
 #include <vector>
 
 #include <glm/vec3.hpp>
+#include <nlohmann/json.hpp>
 
 #include "core/render/render_types.h"
 #include "core/scene/scene.h"
@@ -35,6 +36,8 @@ public:
     // next, calling `on_level` for each progressive level with the whole image so far. Throws
     // RenderCancelled when `cancel` fires, SceneError for a scene the renderer refuses.
     virtual RenderResult render(const Scene& scene, const CancelToken& cancel, const LevelCallback& on_level) = 0;
+    // What the backend adds to the stats of its last render (a data-parallel one: its ranks).
+    virtual void add_render_stats(nlohmann::json& /*stats*/) const {}
 };
 
 }  // namespace vs::server

@@ -210,6 +210,7 @@ private:
         if (!r.empty()) on_level(result.image, LevelReport{1, result.stats.ms, r});
         json stats = stats_json(result.stats, "");
         stats.erase("out");
+        backend_.add_render_stats(stats);
         send({{"type", "done"}, {"version", version_}, {"path", to_string(result.stats.path)}, {"stats", stats}});
     }
 

@@ -1,0 +1,61 @@
+// Rank 0 hands each scene to the other ranks and renders in step with them; the others loop over what it hands out.
+#include "mpi_backend.h"
+
+#include "app/mpi/lockstep_render.h"
+#include "app/mpi/rank_work.h"
+#include "core/scene_file/scene_json.h"
+
+namespace vs::server {
+
+ServerComms::ServerComms(MPI_Comm world) {
+    MPI_Comm_dup(world, &work);
+    MPI_Comm_dup(world, &cancel);
+}
+
+ServerComms::~ServerComms() {
+    MPI_Comm_free(&cancel);
+    MPI_Comm_free(&work);
+}
+
+VolumeSummary summarise_ranks(MpiRanks& ranks, const Volume& volume) {
+    const glm::ivec3 dims = volume.part() ? volume.part()->whole_dims : volume.dims();
+    return {volume.name(), dims, volume.spacing(), volume.range(), ranks.whole_histogram(volume, 256)};
+}
+
+MpiBackend::MpiBackend(MpiRanks& ranks, const ServerComms& comms, VolumePtr volume, VolumeSummary summary)
+    : ranks_(ranks), comms_(comms), volume_(std::move(volume)), summary_(std::move(summary)) {}
+
+MpiBackend::~MpiBackend() { send_work(comms_.work, {WorkTag::stop, {}}); }
+
+RenderResult MpiBackend::render(const Scene& scene, const CancelToken& cancel, const LevelCallback& on_level) {
+    send_work(comms_.work, {WorkTag::render, scene_to_json(scene).dump()});
+    InStepResult r = render_in_step(ranks_, comms_.cancel, scene, volume_, caches_, cancel, on_level);
+    rank_stats_ = std::move(r.rank_stats);
+    return std::move(r.result);
+}
+
+void MpiBackend::add_render_stats(nlohmann::json& stats) const { stats.update(rank_stats_); }
+
+void serve_rank_renders(MpiRanks& ranks, const ServerComms& comms, const VolumePtr& volume, const std::string& base_dir) {
+    RenderCaches caches;
+    const CancelToken unused;  // only rank 0's token is read; the others' comes by the relay
+    for (;;) {
+        const Work work = wait_for_work(comms.work);
+        if (work.tag == WorkTag::stop) return;
+        Scene scene;
+        std::exception_ptr unreadable;
+        try {
+            scene = scene_from_json(nlohmann::json::parse(work.text), base_dir);
+        } catch (...) {
+            unreadable = std::current_exception();
+        }
+        try {
+            render_in_step(ranks, comms.cancel, scene, volume, caches, unused, {}, unreadable);
+        } catch (const RenderCancelled&) {
+        } catch (const RankFailure&) {
+            // agreed: rank 0 reports it to its client
+        }
+    }
+}
+
+}  // namespace vs::server
