@@ -35,3 +35,16 @@ target_compile_definitions(vseeds_mpi_cli_tests PRIVATE VSEEDS_BINARY_DIR="${PRO
                            VSEEDS_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 add_dependencies(vseeds_mpi_cli_tests vseeds-render)
 gtest_discover_tests(vseeds_mpi_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 2)
+
+# vseeds-server under mpirun at 1 to 4 ranks (this binary is one process; it starts mpirun):
+# each edit of a session against one-process renders, faults, and a long random sequence of
+# edits through both vseeds-render --sequence and the server.
+add_executable(vseeds_mpi_server_tests mpi_server_test.cpp mpi_server_helpers.cpp mpi_random_sequence_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/server/server_process.cpp ${PROJECT_SOURCE_DIR}/tests/server/server_test_helpers.cpp
+  ${PROJECT_SOURCE_DIR}/tests/cli/cli_test_helpers.cpp)
+target_link_libraries(vseeds_mpi_server_tests PRIVATE vseeds_server vseeds_warnings GTest::gtest_main)
+target_include_directories(vseeds_mpi_server_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(vseeds_mpi_server_tests PRIVATE VSEEDS_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  VSEEDS_MPIEXEC="${MPIEXEC_EXECUTABLE}" VSEEDS_SERVER_BINARY="$<TARGET_FILE:vseeds-server>")
+add_dependencies(vseeds_mpi_server_tests vseeds-server vseeds-render)
+gtest_discover_tests(vseeds_mpi_server_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 2)

@@ -24,12 +24,14 @@ std::string scratch(const std::string& name) {
 
 }  // namespace
 
-ServerProcess::ServerProcess(const std::vector<std::string>& args) {
+ServerProcess::ServerProcess(const std::vector<std::string>& args, const std::vector<std::string>& launcher) {
     static int count = 0;
     log_path_ = scratch("log_" + std::to_string(++count) + ".txt");
     // Everything the child needs is made before the fork: the test process has threads, and
     // a child of a threaded process may only call async-signal-safe functions.
-    std::vector<char*> argv{const_cast<char*>(VSEEDS_SERVER_BINARY)};
+    std::vector<char*> argv;
+    for (const std::string& a : launcher) argv.push_back(const_cast<char*>(a.c_str()));
+    argv.push_back(const_cast<char*>(VSEEDS_SERVER_BINARY));
     for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
     const int err = ::open(log_path_.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);

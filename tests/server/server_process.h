@@ -11,12 +11,14 @@ namespace vs::server_test {
 
 class ServerProcess {
 public:
-    // Starts `vseeds-server ARGS`; waits (30 s at most) for "listening on ADDR:PORT" or the
+    // Starts `LAUNCHER vseeds-server ARGS` (a launcher such as `mpirun -np 2`, its program
+    // given by absolute path, or none); waits (30 s at most) for "listening on ADDR:PORT" or the
     // process's end. started() says which.
-    explicit ServerProcess(const std::vector<std::string>& args);
+    explicit ServerProcess(const std::vector<std::string>& args, const std::vector<std::string>& launcher = {});
     ~ServerProcess();  // SIGTERM, then SIGKILL if it does not stop within 10 s
 
     bool started() const { return port_ > 0; }
+    int pid() const { return pid_; }  // the launcher's, when there is one
     int port() const { return port_; }
     // The exit code of a server that did not start (waited for), else -1.
     int exit_code();

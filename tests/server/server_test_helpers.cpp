@@ -24,17 +24,22 @@ std::unique_ptr<server::Client> welcomed_client(int port, server::PixelFormat pi
     }
 }
 
-Image local_renders(const std::vector<nlohmann::json>& scenes) {
+std::vector<RenderResult> local_render_results(const std::vector<nlohmann::json>& scenes) {
     RenderCaches caches;
     CancelToken never;
     VolumePtr volume;
-    Image last;
+    std::vector<RenderResult> results;
     for (const nlohmann::json& j : scenes) {
         const Scene scene = scene_from_json(j);
         if (!volume) volume = load_scene_volume(scene);
-        last = render(scene, volume, caches, never).image;
+        results.push_back(render(scene, volume, caches, never));
     }
-    return last;
+    return results;
+}
+
+Image local_renders(const std::vector<nlohmann::json>& scenes) {
+    std::vector<RenderResult> results = local_render_results(scenes);
+    return results.empty() ? Image{} : std::move(results.back().image);
 }
 
 nlohmann::json edited(nlohmann::json scene, const nlohmann::json& set) {

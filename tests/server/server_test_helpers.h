@@ -18,6 +18,8 @@ std::unique_ptr<server::Client> welcomed_client(int port, server::PixelFormat pi
 
 // Renders each scene in turn on one set of caches, as the server does; returns the last image.
 Image local_renders(const std::vector<nlohmann::json>& scenes);
+// The same, every render's result.
+std::vector<RenderResult> local_render_results(const std::vector<nlohmann::json>& scenes);
 
 // `scene` with the "key.path": value overrides of `set` applied (scene_json's apply_overrides).
 nlohmann::json edited(nlohmann::json scene, const nlohmann::json& set);
