@@ -42,7 +42,7 @@ Rect composite_strip(const Rect& rect, int r, int ranks) {
 }
 
 std::size_t direct_send(const Image& partial, const Rect& rect, const std::vector<int>& order, MPI_Comm comm,
-                        Image* composite) {
+                        Image* composite, const StripObserver& before_part) {
     int rank = 0, size = 1;
     MPI_Comm_rank(comm, &rank);
     MPI_Comm_size(comm, &size);
@@ -75,8 +75,10 @@ std::size_t direct_send(const Image& partial, const Rect& rect, const std::vecto
     // Front to back over my strip.
     Image strip = empty_partial(mine.width(), std::max(mine.height(), 0));
     if (!mine.empty())
-        for (int part : order)
+        for (int part : order) {
+            if (before_part) before_part(part, strip, mine);
             composite_behind(strip, unpack(received.data() + receive_offsets[std::size_t(part)], strip.width, strip.height));
+        }
 
     // Rank 0 gathers every strip.
     std::vector<float> mine_packed;

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include <mpi.h>
@@ -16,9 +17,12 @@ namespace vs {
 // front to back (composite_behind), and rank 0 gathers the composited strips into `composite`
 // (rank 0 only: a partial image of the whole frame, kept between renders so that an overlay
 // sends only its dirty rectangle). Every rank passes the same `rect` and `order`. Returns the
-// bytes this rank sent to other ranks.
+// bytes this rank sent to other ranks. `before_part`, when given, sees each part's turn in this
+// rank's strip: the part, the strip composited so far (what lies in front of it) and where the
+// strip lies in the frame.
+using StripObserver = std::function<void(int part, const Image& front, const Rect& strip)>;
 std::size_t direct_send(const Image& partial, const Rect& rect, const std::vector<int>& order, MPI_Comm comm,
-                        Image* composite);
+                        Image* composite, const StripObserver& before_part = {});
 
 // The rows [y0, y1) of `rect` that rank `r` of `ranks` composites.
 Rect composite_strip(const Rect& rect, int r, int ranks);

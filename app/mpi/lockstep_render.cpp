@@ -133,7 +133,7 @@ InStepResult render_in_step(MpiRanks& ranks, MPI_Comm cancel_comm, const Scene& 
         int path = int(r.stats.path), run_path = path;
         MPI_Allreduce(&path, &run_path, 1, MPI_INT, MPI_MIN, ranks.comm());
         costliest = RenderPath(run_path);
-        composite = ranks.composite(scene, volume, r.image, rect_changed_by(r), &united);
+        composite = ranks.composite(scene, volume, r.image, rect_changed_by(r), &united, true);
         ranks.add_rank_stats(out.rank_stats, r.stats, ms_since(start));
         levels = step.levels();
     }

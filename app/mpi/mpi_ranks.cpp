@@ -10,6 +10,7 @@
 #include "core/parallel/volume_parts.h"
 #include "core/volume/box_values.h"
 #include "core/volume/value_stats.h"
+#include "behind_opaque.h"
 #include "direct_send.h"
 #include "rank_agreement.h"
 #include "rank_stats.h"
@@ -125,11 +126,11 @@ VolumeValues MpiRanks::values(const Volume& volume) {
 }
 
 Image MpiRanks::finish(const Scene& scene, const VolumePtr& volume, RenderResult& result) {
-    return composite(scene, volume, result.image, rect_changed_by(result));
+    return composite(scene, volume, result.image, rect_changed_by(result), nullptr, true);
 }
 
 Image MpiRanks::composite(const Scene& scene, const VolumePtr& volume, const Image& partial, const Rect& changed_here,
-                          Rect* united_out) {
+                          Rect* united_out, bool count_behind_opaque) {
     together(true, [&] {
         if (!volume->part() || !partial.partial())
             throw std::runtime_error("the renderer returned a whole image, not a partial one: this build's renderer "
@@ -148,7 +149,18 @@ Image MpiRanks::composite(const Scene& scene, const VolumePtr& volume, const Ima
     const Rect changed{united[0], united[1], -united[2], -united[3]};
     if (united_out) *united_out = changed.empty() ? Rect{} : changed;
     const std::vector<int> order = scene_visibility_order(split_grid(volume->part()->whole_dims, size_), scene, volume);
-    bytes_sent_ += direct_send(partial, changed, order, comm_, rank_ == 0 ? &composite_ : nullptr);
+    if (!count_behind_opaque) {
+        bytes_sent_ += direct_send(partial, changed, order, comm_, rank_ == 0 ? &composite_ : nullptr);
+    } else {
+        // Each rank counts in its own strip; rank 0 sums the strips.
+        BehindOpaque behind(scene, volume, size_);
+        bytes_sent_ += direct_send(partial, changed, order, comm_, rank_ == 0 ? &composite_ : nullptr,
+                                   [&behind](int part, const Image& front, const Rect& strip) {
+                                       behind.before_part(part, front, strip);
+                                   });
+        behind_opaque_.assign(std::size_t(size_), 0);
+        MPI_Reduce(behind.counts().data(), behind_opaque_.data(), size_, MPI_UINT64_T, MPI_SUM, 0, comm_);
+    }
     if (rank_ != 0) return {};
     return over_background(composite_, glm::vec3(scene.image.background));
 }
@@ -171,8 +183,16 @@ void MpiRanks::add_rank_stats(nlohmann::json& stats, const RenderStats& mine, do
         samples += r.at("samples").get<std::uint64_t>();
         visited += r.at("samples_visited").get<std::uint64_t>();
     }
+    // Rank 0 alone has the sums of every strip's count.
+    std::uint64_t behind = 0;
+    for (std::size_t r = 0; r < per_rank.size() && r < behind_opaque_.size(); ++r) {
+        per_rank[r]["samples_behind_opaque"] = behind_opaque_[r];
+        behind += behind_opaque_[r];
+    }
+    behind_opaque_.clear();
     stats["ms"] = wall_ms;
     stats["samples"] = samples;
+    stats["samples_behind_opaque"] = behind;
     stats["samples_visited"] = visited;
     stats["ranks"] = size_;
     stats["per_rank"] = std::move(per_rank);

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
+#include <vector>
 
 #include <mpi.h>
 
@@ -31,8 +33,10 @@ public:
     // `partial` composited into rank 0's kept composite over the union of the ranks' `mine`
     // rectangles (the whole image when the size changed or after forget_composite), which
     // `united` receives. Collective. Rank 0 gets the composite over the background.
+    // `count_behind_opaque`: the render's final composite, whose samples behind opaque pixels
+    // (behind_opaque.h) the next add_rank_stats reports.
     Image composite(const Scene& scene, const VolumePtr& volume, const Image& partial, const Rect& mine,
-                    Rect* united = nullptr);
+                    Rect* united = nullptr, bool count_behind_opaque = false);
     // The composite no longer matches the ranks' images (a render abandoned after some of its
     // levels were composited): the next composite covers the whole image.
     void forget_composite() { composite_ = {}; }
@@ -46,6 +50,7 @@ private:
     int rank_ = 0, size_ = 1;
     Image composite_;               // rank 0: the last frame's composited partial image
     std::size_t bytes_sent_ = 0;    // by the composites since the last add_rank_stats
+    std::vector<std::uint64_t> behind_opaque_;  // rank 0: per rank, of the last final composite
 };
 
 // What a render changed, as the union of its levels' dirty rectangles (all of it when it

@@ -91,6 +91,33 @@ TEST(MpiCli, ASequenceOfEditsEqualsTheOneProcessRenders) {
     }
 }
 
+// Samples behind opaque pixels: counted by each rank behind an opaque front, only where rays
+// terminate early at all, and summed over the ranks.
+TEST(MpiCli, SamplesBehindOpaquePixelsAreCountedPerRank) {
+    const std::string opaque = "--set image.width=48 --set image.height=48 --set camera.eye_dir=[0.3,-0.4,1] "
+                               "--set 'opacity_map.points=[[0,0],[500,1],[3272,1]]' ";
+    for (const char* ert : {"0.1", "0"}) {
+        const std::string stats = cli_test::temp(std::string("behind_") + ert + ".json");
+        const cli_test::CliRun run = cli_test::run_after(
+            mpirun(3), opaque + "--set render.ert=" + ert + " -o " + cli_test::temp("behind.png") + " --stats " + stats);
+        ASSERT_EQ(run.code, 0) << run.err;
+        std::ifstream in(stats);
+        const nlohmann::json s = nlohmann::json::parse(in);
+        std::uint64_t sum = 0, zero_ranks = 0;
+        for (const nlohmann::json& r : s.at("per_rank")) {
+            sum += r.at("samples_behind_opaque").get<std::uint64_t>();
+            zero_ranks += r["samples_behind_opaque"] == 0 ? 1 : 0;
+        }
+        EXPECT_EQ(s.at("samples_behind_opaque").get<std::uint64_t>(), sum) << ert;
+        if (std::string(ert) == "0") {
+            EXPECT_EQ(sum, 0u) << "no ray terminates early, so no sample is behind an opaque front";
+        } else {
+            EXPECT_GT(sum, 0u) << "the skin is opaque: the ranks behind it march on";
+            EXPECT_GE(zero_ranks, 1u) << "the rank in front of every pixel wastes nothing";
+        }
+    }
+}
+
 TEST(MpiCli, ABadFileIsNamedWithTheRankAndEveryRankExitsNonZero) {
     const std::string bad = cli_test::temp("bad.nrrd"), out = cli_test::temp("bad_out.png");
     std::ofstream(bad) << "NRRD0004\ntype: ushort\ndimension: 3\nsizes: 40 40 40\nencoding: raw\n\nshort";

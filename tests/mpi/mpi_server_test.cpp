@@ -65,6 +65,9 @@ TEST_P(MpiServer, EachEditEqualsAOneProcessRenderAndTakesTheCachedPath) {
     EXPECT_EQ(strides, std::vector<int>({4, 2, 1}));
     EXPECT_EQ(first.done["stats"]["ranks"], ranks);
     ASSERT_EQ(first.done["stats"]["per_rank"].size(), std::size_t(ranks));
+    for (const json& r : first.done["stats"]["per_rank"])
+        for (const char* key : {"rank", "path", "samples", "bytes_sent", "samples_behind_opaque"})
+            EXPECT_TRUE(r.contains(key)) << key << " in " << r.dump();
     EXPECT_LE(compare_images(client->image(), server_test::local_renders(scenes)).max_abs, kLevel);
 
     for (const Step& step : session_steps()) {
