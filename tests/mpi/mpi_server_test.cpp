@@ -152,6 +152,35 @@ TEST(MpiServerFaults, AClientLeavingMidRenderCancelsEveryRankAndTheNextClientRec
               kLevel);
 }
 
+TEST(MpiServerFaults, AnEditDuringARenderCancelsEveryRankAndTheNewestRecomposites) {
+    const json scene = small_scene();
+    auto server = start_server(2, scene, "newest.vseeds.json");
+    ASSERT_TRUE(server->started()) << server->log();
+    auto client = welcomed_client(server->port());
+    ASSERT_FALSE(client->wait_for(client->send_scene(scene)).done.is_null());
+    // The reference mode at 320^2 takes seconds: the next edit arrives while every rank renders.
+    const int slow = client->send_edit({{"render.reference", true}, {"image.width", 320}, {"image.height", 320}});
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    const json back = {{"render.reference", false}, {"image.width", 48}, {"image.height", 48},
+                       {"opacity_map.points", {{0, 0}, {0.2, 0.1}, {1, 0.9}}}};
+    const int fast = client->send_edit(back);
+    bool slow_cancelled = false, slow_done = false;
+    for (;;) {
+        const json h = client->receive().header;
+        ASSERT_NE(h["type"], "error") << h.dump();
+        const int v = h.value("version", -1);
+        if (v == slow && h["type"] == "cancelled") slow_cancelled = true;
+        if (v == slow && h["type"] == "done") slow_done = true;
+        if (v == fast && h["type"] == "done") {
+            EXPECT_EQ(h["path"], "recomposite");
+            break;
+        }
+    }
+    EXPECT_TRUE(slow_cancelled);
+    EXPECT_FALSE(slow_done);
+    EXPECT_LE(compare_images(client->image(), server_test::local_renders({scene, edited(scene, back)})).max_abs, kLevel);
+}
+
 TEST(MpiServerFaults, SigtermToRankZeroEndsEveryRank) {
     auto server = start_server(3, small_scene(), "sigterm.vseeds.json");
     ASSERT_TRUE(server->started()) << server->log();
