@@ -144,14 +144,7 @@ int main(int argc, char** argv) {
         });
     }
 #endif
-    try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
-        return app.exit(e);
-    } catch (const CLI::ParseError& e) {
-        std::cerr << "vseeds-server: error: " << vs::one_line(e.what()) << " (see --help)\n";
-        return 2;
-    }
+    if (const std::optional<int> code = parse_arguments(app, argc, argv, true)) return *code;
     vs::RenderRanks one_process;
     return run(o, one_process, [](vs::server::Opened& opened) -> std::unique_ptr<vs::server::RenderBackend> {
         return std::make_unique<vs::server::InProcessBackend>(opened.volume);
