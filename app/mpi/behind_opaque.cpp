@@ -5,7 +5,8 @@ namespace vs {
 
 BehindOpaque::BehindOpaque(const Scene& scene, const VolumePtr& volume, int parts)
     : counts_(std::size_t(parts), 0) {
-    if (!volume->part()) return;
+    // Nothing terminates early without a threshold (the reference mode has none): no setup.
+    if (!volume->part() || scene.render.ert <= 0.0 || scene.render.reference) return;
     std::unique_ptr<RenderSetup> setup = make_render_setup(scene, volume);
     if (setup->ert <= 0.0) return;
     const glm::ivec3 dims = volume->part()->whole_dims;
