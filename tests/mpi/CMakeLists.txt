@@ -1,6 +1,7 @@
 # Data-parallel vseeds-render (label mpi), registered only where MPI and mpirun are found: the MPI
 # pieces under mpirun at 1 to 4 ranks, the golden scenes rendered under mpirun against the
-# one-process goldens, and the CLI (a sequence of edits, per-rank stats, faults). Not in
+# one-process goldens, the CLI (a sequence of edits, per-rank stats, faults) and vseeds-server
+# under mpirun (sessions, random sequences, faults). Not in
 # sanitizer builds: Open MPI's own allocations and threads are not built for ASan or TSan.
 if(NOT TARGET vseeds_mpi OR NOT MPIEXEC_EXECUTABLE OR VSEEDS_SANITIZE)
   return()
