@@ -1,4 +1,4 @@
-# Data-parallel vseeds-render (label mpi), registered only where MPI and mpirun are found: the MPI
+# Data-parallel vseeds-render and vseeds-server (label mpi), registered only where MPI and mpirun are found: the MPI
 # pieces under mpirun at 1 to 4 ranks, the golden scenes rendered under mpirun against the
 # one-process goldens, the CLI (a sequence of edits, per-rank stats, faults) and vseeds-server
 # under mpirun (sessions, random sequences, faults). Not in
