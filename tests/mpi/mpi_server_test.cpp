@@ -129,56 +129,51 @@ TEST(MpiServerFaults, ARefusedSceneIsRefusedByEveryRankAndTheServerGoesOn) {
     EXPECT_LE(compare_images(client->image(), server_test::local_renders({edited(scene, good)})).max_abs, kLevel);
 }
 
-TEST(MpiServerFaults, AClientLeavingMidRenderCancelsEveryRankAndTheNextClientRecomposites) {
-    const json scene = small_scene();
-    auto server = start_server(2, scene, "leaving.vseeds.json");
-    ASSERT_TRUE(server->started()) << server->log();
-    {
-        auto first = welcomed_client(server->port());
-        ASSERT_FALSE(first->wait_for(first->send_scene(scene)).done.is_null());
-        // The reference mode at 320^2 takes seconds: long enough to leave in the middle.
-        first->send_edit({{"render.reference", true}, {"image.width", 320}, {"image.height", 320}});
-        std::this_thread::sleep_for(std::chrono::milliseconds(300));
+// A server at 2 ranks, and a client's render that takes seconds on both.
+class MidRender : public ::testing::Test {
+protected:
+    void SetUp() override {
+        server_ = start_server(2, scene_, "mid_render.vseeds.json");
+        ASSERT_TRUE(server_->started()) << server_->log();
     }
-    EXPECT_TRUE(server->log_shows("cancelled", 10000)) << server->log();
-    auto second = welcomed_client(server->port());
-    const json opacity = {{"opacity_map.points", {{0, 0}, {0.2, 0.1}, {1, 0.9}}}};
-    const server::RenderUpdate u = second->wait_for(second->send_scene(edited(scene, opacity)));
+    // The scene rendered, then the reference mode at 320^2 begun: returns its version.
+    int start_slow_render(server::Client& client) {
+        EXPECT_FALSE(client.wait_for(client.send_scene(scene_)).done.is_null());
+        const int slow = client.send_edit({{"render.reference", true}, {"image.width", 320}, {"image.height", 320}});
+        std::this_thread::sleep_for(std::chrono::milliseconds(300));  // every rank is rendering it
+        return slow;
+    }
+    const json scene_ = small_scene();
+    const json opacity_ = {{"opacity_map.points", {{0, 0}, {0.2, 0.1}, {1, 0.9}}}};
+    std::unique_ptr<server_test::ServerProcess> server_;
+};
+
+TEST_F(MidRender, AClientLeavingCancelsEveryRankAndTheNextClientRecomposites) {
+    start_slow_render(*welcomed_client(server_->port()));  // and the client leaves
+    EXPECT_TRUE(server_->log_shows("cancelled", 10000)) << server_->log();
+    auto second = welcomed_client(server_->port());
+    const server::RenderUpdate u = second->wait_for(second->send_scene(edited(scene_, opacity_)));
     ASSERT_FALSE(u.done.is_null()) << u.error;
     EXPECT_EQ(u.done["path"], "recomposite");
     // Every rank kept its samples through the cancel.
     for (const json& r : u.done["stats"]["per_rank"]) EXPECT_EQ(r["path"], "recomposite") << r.dump();
-    EXPECT_LE(compare_images(second->image(), server_test::local_renders({scene, edited(scene, opacity)})).max_abs,
+    EXPECT_LE(compare_images(second->image(), server_test::local_renders({scene_, edited(scene_, opacity_)})).max_abs,
               kLevel);
 }
 
-TEST(MpiServerFaults, AnEditDuringARenderCancelsEveryRankAndTheNewestRecomposites) {
-    const json scene = small_scene();
-    auto server = start_server(2, scene, "newest.vseeds.json");
-    ASSERT_TRUE(server->started()) << server->log();
-    auto client = welcomed_client(server->port());
-    ASSERT_FALSE(client->wait_for(client->send_scene(scene)).done.is_null());
-    // The reference mode at 320^2 takes seconds: the next edit arrives while every rank renders.
-    const int slow = client->send_edit({{"render.reference", true}, {"image.width", 320}, {"image.height", 320}});
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    const json back = {{"render.reference", false}, {"image.width", 48}, {"image.height", 48},
-                       {"opacity_map.points", {{0, 0}, {0.2, 0.1}, {1, 0.9}}}};
-    const int fast = client->send_edit(back);
-    bool slow_cancelled = false, slow_done = false;
-    for (;;) {
-        const json h = client->receive().header;
-        ASSERT_NE(h["type"], "error") << h.dump();
-        const int v = h.value("version", -1);
-        if (v == slow && h["type"] == "cancelled") slow_cancelled = true;
-        if (v == slow && h["type"] == "done") slow_done = true;
-        if (v == fast && h["type"] == "done") {
-            EXPECT_EQ(h["path"], "recomposite");
-            break;
-        }
-    }
-    EXPECT_TRUE(slow_cancelled);
-    EXPECT_FALSE(slow_done);
-    EXPECT_LE(compare_images(client->image(), server_test::local_renders({scene, edited(scene, back)})).max_abs, kLevel);
+TEST_F(MidRender, AnEditCancelsEveryRankAndTheNewestRecomposites) {
+    auto client = welcomed_client(server_->port());
+    const int slow = start_slow_render(*client);
+    json set = {{"render.reference", false}, {"image.width", 48}, {"image.height", 48}};
+    set.update(opacity_);
+    const int fast = client->send_edit(set);
+    const server_test::Overtaken o = server_test::wait_past(*client, slow, fast);
+    ASSERT_TRUE(o.error.empty()) << o.error;
+    EXPECT_EQ(o.fast_done["path"], "recomposite");  // the reference render left the samples cached
+    EXPECT_TRUE(o.slow_cancelled);
+    EXPECT_FALSE(o.slow_done);
+    EXPECT_LE(compare_images(client->image(), server_test::local_renders({scene_, edited(scene_, set)})).max_abs,
+              kLevel);
 }
 
 TEST(MpiServerFaults, SigtermToRankZeroEndsEveryRank) {

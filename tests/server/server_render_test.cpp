@@ -147,20 +147,11 @@ TEST_F(ServerRender, EditDuringARenderCancelsItAndTheNewestRenders) {
     const json back = {{"render.reference", false}, {"image.width", 64}, {"image.height", 64},
                        {"opacity_map.points", {{0, 0}, {0.2, 0.1}, {1, 0.9}}}};
     const int fast = client->send_edit(back);
-    bool slow_cancelled = false, slow_done = false;
-    for (;;) {
-        const json h = client->receive().header;
-        if (h["type"] == "error") FAIL() << h.dump();
-        const int v = h.value("version", -1);
-        if (v == slow && h["type"] == "cancelled") slow_cancelled = true;
-        if (v == slow && h["type"] == "done") slow_done = true;
-        if (v == fast && h["type"] == "done") {
-            EXPECT_EQ(h["path"], "recomposite");  // the reference render left the samples cached
-            break;
-        }
-    }
-    EXPECT_TRUE(slow_cancelled);
-    EXPECT_FALSE(slow_done);
+    const Overtaken o = wait_past(*client, slow, fast);
+    ASSERT_TRUE(o.error.empty()) << o.error;
+    EXPECT_EQ(o.fast_done["path"], "recomposite");  // the reference render left the samples cached
+    EXPECT_TRUE(o.slow_cancelled);
+    EXPECT_FALSE(o.slow_done);
     EXPECT_EQ(compare_images(client->image(), local_renders({scene, edited(scene, back)})).max_abs, 0.0);
 }
 

@@ -42,6 +42,25 @@ Image local_renders(const std::vector<nlohmann::json>& scenes) {
     return results.empty() ? Image{} : std::move(results.back().image);
 }
 
+Overtaken wait_past(server::Client& client, int slow, int fast) {
+    Overtaken o;
+    for (;;) {
+        const nlohmann::json h = client.receive().header;
+        const std::string type = h.value("type", std::string());
+        if (type == "error") {
+            o.error = h.dump();
+            return o;
+        }
+        const int v = h.value("version", -1);
+        if (v == slow && type == "cancelled") o.slow_cancelled = true;
+        if (v == slow && type == "done") o.slow_done = true;
+        if (v == fast && type == "done") {
+            o.fast_done = h;
+            return o;
+        }
+    }
+}
+
 nlohmann::json edited(nlohmann::json scene, const nlohmann::json& set) {
     apply_overrides(scene, set);
     return scene;

@@ -21,6 +21,15 @@ Image local_renders(const std::vector<nlohmann::json>& scenes);
 // The same, every render's result.
 std::vector<RenderResult> local_render_results(const std::vector<nlohmann::json>& scenes);
 
+// What became of the render of version `slow` that version `fast` overtook, read until `fast`'s
+// done (or an error, which `error` holds).
+struct Overtaken {
+    bool slow_cancelled = false, slow_done = false;
+    nlohmann::json fast_done;
+    std::string error;
+};
+Overtaken wait_past(server::Client& client, int slow, int fast);
+
 // `scene` with the "key.path": value overrides of `set` applied (scene_json's apply_overrides).
 nlohmann::json edited(nlohmann::json scene, const nlohmann::json& set);
 
