@@ -1,6 +1,7 @@
 // Argument handling, scene assembly and the render/sequence loop of vseeds-render.
 #include "render_cli.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -136,13 +137,45 @@ std::vector<VolumePtr> load_step_volumes(const Scene& scene, const VolumePtr& vo
     });
 }
 
+// The label map of the scene and of each step (null where none is named), loaded before
+// anything renders, so a bad one fails the run with its key's message; a step naming the same
+// map over the same volume shares the one before's.
+std::vector<SceneLabelsPtr> load_labels(const Scene& scene, const VolumePtr& volume,
+                                        const std::vector<SequenceStep>& steps, const std::vector<VolumePtr>& volumes,
+                                        RenderRanks& ranks) {
+    const bool any = !scene.labels.path.empty() ||
+                     std::any_of(steps.begin(), steps.end(), [](const SequenceStep& s) { return !s.scene.labels.path.empty(); });
+    std::vector<SceneLabelsPtr> labels(steps.size() + 1);
+    if (!any) return labels;
+    ranks.together(false, [&] {
+        if (ranks.count() > 1)
+            throw CliError("labels.path: label maps are not drawn in data-parallel runs yet: render it without mpirun");
+        labels[0] = load_scene_labels(scene, *volume);
+        for (std::size_t i = 0; i < steps.size(); ++i) {
+            const Scene& s = steps[i].scene;
+            const SceneLabelsPtr& before = labels[i];
+            const bool same = before && before->loaded_for(s.labels) && before->scan == volumes[i]->id();
+            labels[i + 1] = same ? before : load_scene_labels(s, *volumes[i]);
+        }
+    });
+    return labels;
+}
+
+// The renderer's policy for `scene` with its label map.
+RenderPolicy policy_for(const Scene& scene, const SceneLabelsPtr& labels) {
+    RenderPolicy p;
+    p.labels = label_layer(labels, scene);
+    return p;
+}
+
 // With sampling.complete_when_idle, what the explorer does while the user looks at a final
 // image, done between two renders of a sequence: the cache completed, its time the render's
 // idle_ms (apart from its ms).
-void complete_when_idle(const Scene& scene, const VolumePtr& volume, RenderCaches& caches, json& render_stats) {
+void complete_when_idle(const Scene& scene, const VolumePtr& volume, const SceneLabelsPtr& labels,
+                        RenderCaches& caches, json& render_stats) {
     if (!scene.sampling.complete_when_idle) return;
     CancelToken never;
-    const CompletionStats done = complete_sample_cache(scene, volume, caches, never);
+    const CompletionStats done = complete_sample_cache(scene, volume, caches, never, policy_for(scene, labels));
     render_stats["idle_ms"] = done.ms;
     render_stats["idle_samples"] = done.samples;
 }
@@ -156,12 +189,12 @@ double longest_step(const Scene& scene, const std::vector<SequenceStep>& steps) 
 }
 
 // One render and its image as this process delivers it (RenderRanks::finish), with its stats.
-RenderResult render_step(const Scene& scene, const VolumePtr& volume, RenderCaches& caches, RenderRanks& ranks,
-                         const std::string& out, json& stats) {
+RenderResult render_step(const Scene& scene, const VolumePtr& volume, const SceneLabelsPtr& labels,
+                         RenderCaches& caches, RenderRanks& ranks, const std::string& out, json& stats) {
     const auto start = std::chrono::steady_clock::now();
     RenderResult r;
     CancelToken never;
-    ranks.together(true, [&] { r = render(scene, volume, caches, never); });
+    ranks.together(true, [&] { r = render(scene, volume, caches, never, {}, policy_for(scene, labels)); });
     r.image = ranks.finish(scene, volume, r);
     const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     json s = stats_json(r.stats, out);
@@ -171,20 +204,22 @@ RenderResult render_step(const Scene& scene, const VolumePtr& volume, RenderCach
 }
 
 // Renders the scene, then each step on the same caches; returns the stats of every render.
+// `labels`: the scene's label map, then each step's (load_labels).
 json render_all(const CliOptions& o, const Scene& scene, const VolumePtr& volume, const std::vector<SequenceStep>& steps,
-                const std::vector<VolumePtr>& volumes, RenderRanks& ranks, PendingImages& pending) {
+                const std::vector<VolumePtr>& volumes, const std::vector<SceneLabelsPtr>& labels, RenderRanks& ranks,
+                PendingImages& pending) {
     RenderCaches caches;
     json stats = json::array();
-    RenderResult first = render_step(scene, volume, caches, ranks, o.output, stats);
+    RenderResult first = render_step(scene, volume, labels[0], caches, ranks, o.output, stats);
     if (!o.output.empty() && ranks.writes_outputs()) pending.push_back({"output", o.output, std::move(first.image)});
-    if (!steps.empty()) ranks.together(true, [&] { complete_when_idle(scene, volume, caches, stats.back()); });
+    if (!steps.empty()) ranks.together(true, [&] { complete_when_idle(scene, volume, labels[0], caches, stats.back()); });
     for (std::size_t i = 0; i < steps.size(); ++i) {
         const SequenceStep& step = steps[i];
-        RenderResult r = render_step(step.scene, volumes[i], caches, ranks, step.out, stats);
+        RenderResult r = render_step(step.scene, volumes[i], labels[i + 1], caches, ranks, step.out, stats);
         if (!step.out.empty() && ranks.writes_outputs())
             pending.push_back({"sequence step " + std::to_string(i + 1) + " output", step.out, std::move(r.image)});
         if (i + 1 < steps.size())
-            ranks.together(true, [&] { complete_when_idle(step.scene, volumes[i], caches, stats.back()); });
+            ranks.together(true, [&] { complete_when_idle(step.scene, volumes[i], labels[i + 1], caches, stats.back()); });
     }
     return stats;
 }
@@ -212,19 +247,12 @@ int run(const CliOptions& o, RenderRanks& ranks) {
 
     const double max_step = longest_step(scene, steps);
     const VolumePtr volume = ranks.load(scene, max_step);
-    // The label map is read now, so a bad one fails the run with its key's message; the renderer
-    // does not draw labels yet, and says so.
-    ranks.together(false, [&] {
-        const SceneLabelsPtr labels = load_scene_labels(scene, *volume);
-        if (labels && writer)
-            std::cerr << "vseeds-render: note: labels.path: " << labels->map.present().size() << " labels of "
-                      << labels->map.name() << " loaded; the renderer does not draw labels yet\n";
-    });
     // Ranks choose from the whole volume's values (RenderRanks::values), so all render the same maps.
     if (const std::string why = choose_maps_for_command_line_volume(o, scene, ranks.values(*volume));
         !why.empty() && writer)
         std::cerr << "vseeds-render: note: " << why << "\n";
     const std::vector<VolumePtr> volumes = load_step_volumes(scene, volume, steps, ranks, max_step);
+    const std::vector<SceneLabelsPtr> labels = load_labels(scene, volume, steps, volumes, ranks);
     if (writer && volume->non_finite_count() > 0)
         std::cerr << "vseeds-render: note: " << volume->non_finite_count()
                   << " NaN/Inf voxels were set to the minimum value\n";
@@ -232,7 +260,7 @@ int run(const CliOptions& o, RenderRanks& ranks) {
     PendingImages pending;
     if (!o.slice_output.empty()) pending.push_back({"slice output", o.slice_output, render_slice_view(scene, *volume)});
     json stats;
-    if (!o.output.empty() || !o.sequence_path.empty()) stats = render_all(o, scene, volume, steps, volumes, ranks, pending);
+    if (!o.output.empty() || !o.sequence_path.empty()) stats = render_all(o, scene, volume, steps, volumes, labels, ranks, pending);
     // A mapped file that shrank under the render read as zeros there: the images are wrong.
     ranks.together(true, [&] {
         if (const auto change = io::mapped_file_change(*volume)) {

@@ -2,18 +2,21 @@
 #pragma once
 
 #include "core/render/renderer.h"
+#include "core/scene_file/scene_labels.h"
 #include "render_backend.h"
 
 namespace vs::server {
 
 class InProcessBackend : public RenderBackend {
 public:
-    explicit InProcessBackend(VolumePtr volume);
+    // `labels`: the opening scene's label map, if it names one.
+    explicit InProcessBackend(VolumePtr volume, SceneLabelsPtr labels = nullptr);
     const VolumeSummary& volume() const override { return summary_; }
     RenderResult render(const Scene& scene, const CancelToken& cancel, const LevelCallback& on_level) override;
 
 private:
     VolumePtr volume_;
+    SceneLabelsPtr labels_;  // the label map the last scene named (kept for the next)
     VolumeSummary summary_;
     RenderCaches caches_;
 };

@@ -1,6 +1,7 @@
-# Data-parallel vseeds-render (label mpi), registered only where MPI and mpirun are found: the MPI
+# Data-parallel vseeds-render and vseeds-server (label mpi), registered only where MPI and mpirun are found: the MPI
 # pieces under mpirun at 1 to 4 ranks, the golden scenes rendered under mpirun against the
-# one-process goldens, and the CLI (a sequence of edits, per-rank stats, faults). Not in
+# one-process goldens, the CLI (a sequence of edits, per-rank stats, faults) and vseeds-server
+# under mpirun (sessions, random sequences, faults). Not in
 # sanitizer builds: Open MPI's own allocations and threads are not built for ASan or TSan.
 if(NOT TARGET vseeds_mpi OR NOT MPIEXEC_EXECUTABLE OR VSEEDS_SANITIZE)
   return()
@@ -35,3 +36,16 @@ target_compile_definitions(vseeds_mpi_cli_tests PRIVATE VSEEDS_BINARY_DIR="${PRO
                            VSEEDS_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 add_dependencies(vseeds_mpi_cli_tests vseeds-render)
 gtest_discover_tests(vseeds_mpi_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 2)
+
+# vseeds-server under mpirun at 1 to 4 ranks (this binary is one process; it starts mpirun):
+# each edit of a session against one-process renders, faults, and a long random sequence of
+# edits through both vseeds-render --sequence and the server.
+add_executable(vseeds_mpi_server_tests mpi_server_test.cpp mpi_server_helpers.cpp mpi_random_sequence_test.cpp
+  ${PROJECT_SOURCE_DIR}/tests/server/server_process.cpp ${PROJECT_SOURCE_DIR}/tests/server/server_test_helpers.cpp
+  ${PROJECT_SOURCE_DIR}/tests/cli/cli_test_helpers.cpp)
+target_link_libraries(vseeds_mpi_server_tests PRIVATE vseeds_server vseeds_warnings GTest::gtest_main)
+target_include_directories(vseeds_mpi_server_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(vseeds_mpi_server_tests PRIVATE VSEEDS_BINARY_DIR="${PROJECT_BINARY_DIR}"
+  VSEEDS_MPIEXEC="${MPIEXEC_EXECUTABLE}" VSEEDS_SERVER_BINARY="$<TARGET_FILE:vseeds-server>")
+add_dependencies(vseeds_mpi_server_tests vseeds-server vseeds-render)
+gtest_discover_tests(vseeds_mpi_server_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 2)
