@@ -1,11 +1,11 @@
 // The ranks meet once per progressive level (and, once ended, until all have): one reduction says whether any stopped, whether all ended and the coarsest level, then a preview is composited.
-#include "core/scene/scene_validation.h"
 #include "lockstep_render.h"
 
 #include <chrono>
 #include <exception>
 
 #include "cancel_relay.h"
+#include "core/scene/scene_validation.h"
 
 namespace vs {
 namespace {
