@@ -94,6 +94,9 @@ void Explorer::publish() {
     request.scene = std::make_shared<const Scene>(state.scene);
     request.volume = state.volume;
     request.policy.use_cache = !state.render.camera_dragging;
+    // Null while the map the scene names is loading: the scan shows without it until then.
+    request.policy.labels = label_layer(state.labels, state.scene);
+    state.render.published_labels = state.labels;
     request.version = state.render.published_version;
     worker_.submit(std::move(request));
     state.render.stale = false;
@@ -221,7 +224,7 @@ void Explorer::frame(double now) {
     sync_cut_normal();
     record_history(now);
     mark_maps_changed();
-    if (state.edited) state.render.stale = true;
+    if (state.edited || state.labels != state.render.published_labels) state.render.stale = true;
     if ((state.render.stale && state.render.live) || state.render.render_requested) publish();
 }
 

@@ -114,6 +114,9 @@ struct RenderStatus {
     std::size_t completed_bytes = 0;
     std::string render_error;
     std::uint64_t published_version = 0, shown_version = 0;
+    // The label map the last published scene was drawn with: a map that finishes loading after
+    // the scene's edit is a reason to render again.
+    SceneLabelsPtr published_labels;
     bool stale = false;        // edits not yet published (Live off)
     // The camera is being dragged: its renders then skip the sample cache (RenderPolicy; a fill
     // samples every ray to its end, many times the work of an early-terminating, space-skipping

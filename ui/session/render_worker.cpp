@@ -139,7 +139,7 @@ void RenderWorker::complete_while_idle(tbb::task_arena& arena, const RenderReque
     }
     CompletionStats done;
     try {
-        arena.execute([&] { done = complete_sample_cache(*request.scene, request.volume, caches_, cancel_); });
+        arena.execute([&] { done = complete_sample_cache(*request.scene, request.volume, caches_, cancel_, request.policy); });
     } catch (const std::exception&) {
         // Out of memory or a volume gone bad: the cache stays as the render left it, which is
         // still valid; the next render reports whatever the problem is.
