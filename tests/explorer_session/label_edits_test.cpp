@@ -59,9 +59,10 @@ TEST(LabelEdits, ShowOnlyThenShowAll) {
     EXPECT_FALSE(only.look(2).visible);
     EXPECT_TRUE(only.look(3).visible) << "the table hid it; show only shows it";
     EXPECT_EQ(only.look(3).opacity, 0.5f);
+    EXPECT_FALSE(only.look(0).visible) << "the structure alone: the unlabelled voxels go too";
     EXPECT_TRUE(show_all_labels(s, table));
     const LabelLookup all = resolve_label_lookup(s.labels, table);
-    for (std::uint16_t v = 1; v <= 3; ++v) EXPECT_TRUE(all.look(v).visible) << v;
+    for (std::uint16_t v = 0; v <= 3; ++v) EXPECT_TRUE(all.look(v).visible) << v;
     ASSERT_EQ(s.labels.items.size(), 1u) << "only the table's hidden label needs an override";
     EXPECT_EQ(s.labels.items[0].value, 3);
 }

@@ -52,14 +52,15 @@ bool set_label_opacity(Scene& scene, const LabelTable& table, std::uint16_t valu
 }
 
 bool show_only_label(Scene& scene, const LabelTable& table, std::uint16_t value) {
-    bool changed = false;
+    // The structure alone: the scan around it (its unlabelled voxels) goes too.
+    bool changed = std::exchange(scene.labels.unlabelled, UnlabelledDisplay::hide) != UnlabelledDisplay::hide;
     for (const LabelEntry& e : table.entries())
         if (e.value != 0) changed |= set_label_visible(scene, table, e.value, e.value == value);
     return changed;
 }
 
 bool show_all_labels(Scene& scene, const LabelTable& table) {
-    bool changed = false;
+    bool changed = std::exchange(scene.labels.unlabelled, UnlabelledDisplay::show) != UnlabelledDisplay::show;
     for (const LabelEntry& e : table.entries())
         if (e.value != 0) changed |= set_label_visible(scene, table, e.value, true);
     return changed;

@@ -20,9 +20,11 @@ namespace vs::ui {
 bool set_label_visible(Scene& scene, const LabelTable& table, std::uint16_t value, bool visible);
 bool set_label_colour(Scene& scene, const LabelTable& table, std::uint16_t value, glm::dvec3 colour);
 bool set_label_opacity(Scene& scene, const LabelTable& table, std::uint16_t value, double opacity);
-// Only `value` of the table's labels (not the background) stays visible.
+// Only `value` of the table's labels stays visible, and the unlabelled voxels are hidden: the
+// structure alone.
 bool show_only_label(Scene& scene, const LabelTable& table, std::uint16_t value);
-// Every label of the table visible again (their colours and opacities stay).
+// Every label of the table, and the unlabelled voxels, visible again (their colours and
+// opacities stay).
 bool show_all_labels(Scene& scene, const LabelTable& table);
 
 // Restrictions to one label: seed `seed` acts only on `value` (or, with `on` false, on any
