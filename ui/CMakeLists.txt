@@ -1,7 +1,10 @@
-# The explorer's libraries: vseeds_explorer_core (ui/session, no GL, always built) and, with
+# The explorer's libraries: vseeds_explorer_core (ui/session, no GL, always built), vseeds_remote
+# (ui/remote, no GL, always built: vseeds-server needs its frames) and, with
 # VSEEDS_BUILD_UI, vseeds_ui: Dear ImGui panes in a GLFW window (OpenGL 3.3 core). The vseeds
 # executable over them is built in app/.
 add_subdirectory(session)
+# The explorer as a client of vseeds-server, and the protocol's frames (the server links them).
+add_subdirectory(remote)
 if(NOT VSEEDS_BUILD_UI)
   return()
 endif()
@@ -28,5 +31,5 @@ add_library(vseeds_ui STATIC ${VSEEDS_UI_SOURCES} ${VSEEDS_SHADER_HEADER})
 target_include_directories(vseeds_ui PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_compile_definitions(vseeds_ui PRIVATE GLFW_INCLUDE_NONE
                            VSEEDS_FONT_PATH="/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")
-target_link_libraries(vseeds_ui PUBLIC vseeds_explorer_core PkgConfig::IMGUI
+target_link_libraries(vseeds_ui PUBLIC vseeds_explorer_core vseeds_remote PkgConfig::IMGUI
                       PRIVATE vseeds_warnings PkgConfig::GLFW OpenGL::GL)

@@ -45,7 +45,7 @@ bool text_field_active() {
 
 }  // namespace
 
-Explorer::Explorer(const ExplorerOptions& options) : options_(options) {
+Explorer::Explorer(const ExplorerOptions& options) : options_(options), worker_(std::make_unique<RenderWorker>()) {
     initial_ = default_scene();
     initial_.image.width = initial_.image.height = options.render_size;
     // The explorer's own scenes cut by removing, on planes facing the viewer, so the Controls
@@ -67,7 +67,7 @@ Explorer::Explorer(const ExplorerOptions& options) : options_(options) {
 Explorer::~Explorer() = default;
 
 void Explorer::poll_render() {
-    if (std::optional<RenderUpdate> u = worker_.take()) {
+    if (std::optional<RenderUpdate> u = worker_->take()) {
         if (u->image) {
             render_texture_.upload(*u->image, u->dirty);
             shown_image_ = u->image;
@@ -81,10 +81,10 @@ void Explorer::poll_render() {
             }
         }
     }
-    const std::optional<CompletionReport> done = worker_.last_completion();
+    const std::optional<CompletionReport> done = worker_->last_completion();
     state.render.cache_completed = done && done->version == state.render.shown_version;
     state.render.completed_bytes = state.render.cache_completed ? done->cache_bytes : 0;
-    state.render.rendering = worker_.busy();
+    state.render.rendering = worker_->busy();
 }
 
 void Explorer::publish() {
@@ -95,7 +95,7 @@ void Explorer::publish() {
     request.volume = state.volume;
     request.policy.use_cache = !state.render.camera_dragging;
     request.version = state.render.published_version;
-    worker_.submit(std::move(request));
+    worker_->submit(std::move(request));
     state.render.stale = false;
 }
 
@@ -116,7 +116,7 @@ void Explorer::sync_cut_normal() {
 bool Explorer::idle(double now) const {
     const SlicerState& sl = state.slicer;
     const bool slicer_settled = now - sl.last_motion > kSlicerSettleSeconds && !sl.resample;
-    return !load_ && worker_.idle() && (!state.render.stale || !state.render.live) && slicer_settled && !gesture_.pending();
+    return !load_ && worker_->idle() && (!state.render.stale || !state.render.live) && slicer_settled && !gesture_.pending();
 }
 
 void Explorer::shortcuts() {

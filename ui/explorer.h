@@ -68,7 +68,7 @@ public:
 
     // No render queued or running, no load running, the slicer at full resolution.
     bool idle(double now) const;
-    bool rendering() const { return worker_.busy(); }
+    bool rendering() const { return worker_->busy(); }
     // Seeds, the last message, the render status and the whole scene, for tests and tools.
     nlohmann::json state_json() const;
 
@@ -119,7 +119,7 @@ private:
 
     ExplorerOptions options_;
     Scene initial_;                // for "reset view"
-    RenderWorker worker_;
+    std::unique_ptr<Worker> worker_;  // local or remote: chosen once, in the constructor
     std::optional<Load> load_;
     ImageTexture render_texture_;
     std::shared_ptr<const Image> shown_image_;  // the pixels the texture holds (for export)

@@ -99,7 +99,7 @@ void Explorer::export_image(const std::string& raw_path) {
     try {
         write_image(*shown_image_, path);
         state.files.export_path = path;  // shown in the field: the absolute path written
-        state.say("Exported the image to " + path + (worker_.busy() ? " (a newer render is still running)." : "."),
+        state.say("Exported the image to " + path + (worker_->busy() ? " (a newer render is still running)." : "."),
                   false);
     } catch (const std::exception& e) {
         state.say(e.what(), true);

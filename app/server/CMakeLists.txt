@@ -1,6 +1,6 @@
-# The render server's library: frames, the protocol's sessions, the accept loop, the render
-# backend and the client side (linked by vseeds-server, its tests and, next, the explorer).
+# The render server's library: the protocol's sessions, the accept loop and the render backend
+# (linked by vseeds-server and its tests). Frames, image patches and the client are in
+# ui/remote (vseeds_remote), which the explorer links too.
 add_library(vseeds_server STATIC
-  frame_io.cpp image_patch.cpp listen_address.cpp client_inbox.cpp session.cpp server.cpp
-  in_process_backend.cpp open_scene.cpp client.cpp)
-target_link_libraries(vseeds_server PUBLIC vseeds_app_scene vseeds_core Threads::Threads PRIVATE ZLIB::ZLIB vseeds_warnings)
+  listen_address.cpp client_inbox.cpp session.cpp server.cpp in_process_backend.cpp open_scene.cpp)
+target_link_libraries(vseeds_server PUBLIC vseeds_remote vseeds_app_scene vseeds_core Threads::Threads PRIVATE vseeds_warnings)

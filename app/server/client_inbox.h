@@ -10,7 +10,7 @@
 #include <thread>
 
 #include "core/util/cancel.h"
-#include "frame_io.h"
+#include "ui/remote/frame_io.h"
 
 namespace vs::server {
 

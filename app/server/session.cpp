@@ -12,7 +12,7 @@
 #include "core/scene/scene_validation.h"
 #include "core/scene_file/scene_json.h"
 #include "core/util/escaped_text.h"
-#include "image_patch.h"
+#include "ui/remote/image_patch.h"
 
 namespace vs::server {
 

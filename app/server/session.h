@@ -8,12 +8,11 @@
 #include <nlohmann/json.hpp>
 
 #include "core/scene/scene.h"
-#include "frame_io.h"
+#include "ui/remote/frame_io.h"
+#include "ui/remote/protocol.h"
 #include "render_backend.h"
 
 namespace vs::server {
-
-inline constexpr int kProtocolVersion = 1;
 
 // The scene the server opened with: every session starts from it, and every scene a client
 // sends must name the same volume.

@@ -55,7 +55,7 @@ ui::RenderRequest request_for(const Published& published, std::uint64_t version,
     return r;
 }
 
-std::vector<ui::RenderUpdate> drain(ui::RenderWorker& worker) {
+std::vector<ui::RenderUpdate> drain(ui::Worker& worker) {
     std::vector<ui::RenderUpdate> out;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
     while (std::chrono::steady_clock::now() < deadline) {

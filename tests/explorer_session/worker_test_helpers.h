@@ -45,7 +45,7 @@ Published tiny_seed_scene(int variant);
 ui::RenderRequest request_for(const Published& published, std::uint64_t version, bool use_cache = true);
 
 // Takes every update the worker posts until it is idle (nothing queued, running or waiting).
-std::vector<ui::RenderUpdate> drain(ui::RenderWorker& worker);
+std::vector<ui::RenderUpdate> drain(ui::Worker& worker);
 
 // Copies each update's dirty rectangle into `texture`, as the explorer uploads its texture.
 void apply(Image& texture, const ui::RenderUpdate& update);

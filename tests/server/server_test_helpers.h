@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/server/client.h"
+#include "ui/remote/client.h"
 #include "core/render/renderer.h"
 
 namespace vs::server_test {

@@ -1,5 +1,5 @@
 // The client side of vseeds-server's protocol: connect, hello, send scenes and edits, receive
-// frames and keep the picture they paint. Used by the tests and, next, by the explorer.
+// frames and keep the picture they paint. Used by the server's tests and the explorer's RemoteWorker.
 #pragma once
 
 #include <stdexcept>

@@ -1,0 +1,74 @@
+// What the explorer renders through: a worker that takes the newest request, hands progressive
+// levels back through a mailbox the UI polls once a frame, and never makes the UI wait. The
+// local RenderWorker renders in this process; the RemoteWorker (ui/remote) asks vseeds-server.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "core/render/render_types.h"
+#include "core/scene/scene.h"
+#include "core/volume/volume.h"
+
+namespace vs::ui {
+
+// What to render: the user's scene as it was published, how to render it, and which
+// publication it is (versions only grow; a newer one makes every older one stale).
+struct RenderRequest {
+    std::shared_ptr<const Scene> scene;
+    VolumePtr volume;  // the volume scene->volume names (null for a remote worker: the server holds it)
+    RenderPolicy policy;
+    std::uint64_t version = 0;
+};
+
+// What the worker has produced since the UI last looked: the image so far (a private copy)
+// and the union of every rectangle that changed, so a missed level is never lost.
+struct RenderUpdate {
+    std::uint64_t version = 0;
+    std::shared_ptr<const Image> image;  // null when only an error is reported
+    Rect dirty;
+    int stride = 1;
+    bool finished = false;
+    RenderStats stats;   // valid when finished
+    std::string error;   // the scene could not be rendered
+};
+
+// The last idle-time completion of the cache that ran to its end.
+struct CompletionReport {
+    std::uint64_t version = 0;  // the request whose cache it completed
+    std::uint64_t samples = 0;
+    double ms = 0.0;
+    std::size_t cache_bytes = 0;  // the cache's size after it
+};
+
+// Where the pictures come from, for the status line: a local worker is always "connected".
+struct WorkerLink {
+    bool remote = false;
+    bool connected = true;
+    std::string server;         // host:port of a remote worker
+    std::string problem;        // why the connection was lost or refused (empty while it is fine)
+    double round_trip_ms = 0.0; // the last request's submit to its done, as the UI saw it
+    double server_ms = 0.0;     // what the server spent rendering it
+};
+
+class Worker {
+public:
+    virtual ~Worker() = default;
+    // Queues a request, replacing any queued one, and cancels an older render in flight.
+    virtual void submit(RenderRequest request) = 0;
+    // What came since the last take; never blocks on a render or the network.
+    virtual std::optional<RenderUpdate> take() = 0;
+    // Nothing queued, nothing rendering, nothing waiting in the mailbox.
+    virtual bool idle() const = 0;
+    // True while a render is queued or in flight.
+    virtual bool busy() const = 0;
+    // The last idle-time completion of the cache that ran to its end.
+    virtual std::optional<CompletionReport> last_completion() const = 0;
+    virtual WorkerLink link() const { return {}; }
+    // Asks a lost connection to be made again (the last request is re-sent); local: nothing.
+    virtual void reconnect() {}
+};
+
+}  // namespace vs::ui
