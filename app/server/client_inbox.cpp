@@ -17,6 +17,10 @@ ClientInbox::~ClientInbox() {
     reader_.join();
 }
 
+bool is_query(const std::string& type) {
+    return type == "volume_info" || type == "slice" || type == "probe" || type == "pick" || type == "volume_facts";
+}
+
 void ClientInbox::push(Inbound in, bool cancels) {
     std::lock_guard lock(mutex_);
     queue_.push_back(std::move(in));
@@ -33,8 +37,8 @@ void ClientInbox::read_loop() {
         try {
             Frame f = read_frame(fd_, limits_, kFrameTimeoutMs);
             const std::string type = f.header["type"].get<std::string>();
-            // volume_info does not change the picture, so it lets the render finish.
-            push({Inbound::frame, std::move(f), {}}, type != "volume_info");
+            const bool cancels = !is_query(type);
+            push({Inbound::frame, std::move(f), {}}, cancels);
         } catch (const FrameTimeout&) {
             push({Inbound::invalid, {}, "a frame begun did not arrive whole within " +
                                             std::to_string(kFrameTimeoutMs / 1000) + " s"}, true);
@@ -67,6 +71,15 @@ std::optional<Inbound> ClientInbox::next(bool wait) {
     Inbound in = std::move(queue_.front());
     queue_.pop_front();
     return in;
+}
+
+std::optional<Frame> ClientInbox::next_query() {
+    std::lock_guard lock(mutex_);
+    if (queue_.empty() || queue_.front().kind != Inbound::frame || !is_query(queue_.front().message.header["type"]))
+        return std::nullopt;
+    Frame f = std::move(queue_.front().message);
+    queue_.pop_front();
+    return f;
 }
 
 bool ClientInbox::start_render() {

@@ -17,6 +17,10 @@ namespace vs::server {
 // How long the rest of a frame may take once its first byte has come.
 inline constexpr int kFrameTimeoutMs = 30000;
 
+// Questions that do not change the picture (volume_info and protocol 2's slice, probe, pick,
+// volume_facts): they let the render in flight finish, and may be answered between its levels.
+bool is_query(const std::string& type);
+
 struct Inbound {
     enum Kind { frame, invalid, closed } kind = frame;
     Frame message;        // kind == frame
@@ -34,6 +38,10 @@ public:
 
     // The next message, waiting for one when `wait`; nothing when none is queued and not `wait`.
     std::optional<Inbound> next(bool wait);
+
+    // The first queued message when it is a query (nothing sent before it waits), else nothing:
+    // answered at once, it sees the scene every message before it made.
+    std::optional<Frame> next_query();
 
     // Resets the cancel token for a new render, unless a message is queued (which would have
     // cancelled it): returns false then, and the caller reads the queue first. Atomic with

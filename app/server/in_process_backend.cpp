@@ -1,6 +1,8 @@
 // Rendering in the server's own process, on caches that outlive clients.
 #include "in_process_backend.h"
 
+#include "core/render/picking.h"
+
 namespace vs::server {
 
 VolumeSummary summarise(const Volume& v) { return {v.name(), v.dims(), v.spacing(), v.range(), v.histogram()}; }
@@ -9,6 +11,23 @@ InProcessBackend::InProcessBackend(VolumePtr volume) : volume_(std::move(volume)
 
 RenderResult InProcessBackend::render(const Scene& scene, const CancelToken& cancel, const LevelCallback& on_level) {
     return vs::render(scene, volume_, caches_, cancel, on_level);
+}
+
+SliceImage InProcessBackend::slice(const SliceRequest& r) { return sample_slice(*volume_, r.plane, r.width, r.height); }
+
+ProbeSample InProcessBackend::probe(glm::dvec3 world) { return probe_voxel(*volume_, world); }
+
+std::optional<glm::dvec3> InProcessBackend::pick(const Scene& scene, const PickRequest& r) {
+    return r.displayed ? pick_displayed_surface(scene, volume_, r.x, r.y, r.fraction, r.min_alpha)
+                       : pick_surface(scene, volume_, r.x, r.y, r.threshold);
+}
+
+VolumeDescription InProcessBackend::describe(UnitsSetting units) {
+    const Volume& v = *volume_;
+    const ui::VolumeFacts& f = facts_.of(v, units);
+    return {v.name(),   v.dims(),  v.spacing(), v.physical_space(), scalar_type_name(v.source_type()),
+            v.modality(), v.frame_count(), v.range(), f.p1, f.p50, f.p99, f.bytes,
+            value_units_name(f.units), f.decision.why};
 }
 
 }  // namespace vs::server

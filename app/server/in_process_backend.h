@@ -3,6 +3,7 @@
 
 #include "core/render/renderer.h"
 #include "render_backend.h"
+#include "ui/session/volume_facts.h"
 
 namespace vs::server {
 
@@ -11,11 +12,16 @@ public:
     explicit InProcessBackend(VolumePtr volume);
     const VolumeSummary& volume() const override { return summary_; }
     RenderResult render(const Scene& scene, const CancelToken& cancel, const LevelCallback& on_level) override;
+    SliceImage slice(const SliceRequest& request) override;
+    ProbeSample probe(glm::dvec3 world) override;
+    std::optional<glm::dvec3> pick(const Scene& scene, const PickRequest& request) override;
+    VolumeDescription describe(UnitsSetting units) override;
 
 private:
     VolumePtr volume_;
     VolumeSummary summary_;
     RenderCaches caches_;
+    ui::VolumeFactsCache facts_;  // the explorer's own: the pane shows the same numbers either way
 };
 
 // The summary of a whole volume held in this process.

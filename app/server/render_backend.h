@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 #include "core/scene/scene.h"
 #include "core/util/cancel.h"
 #include "core/volume/volume.h"
+#include "ui/remote/query_messages.h"
 
 namespace vs::server {
 
@@ -35,6 +37,21 @@ public:
     // next, calling `on_level` for each progressive level with the whole image so far. Throws
     // RenderCancelled when `cancel` fires, SceneError for a scene the renderer refuses.
     virtual RenderResult render(const Scene& scene, const CancelToken& cancel, const LevelCallback& on_level) = 0;
+
+    // What a client without the voxels asks of them (protocol 2; ui/remote/query_messages.h).
+    // Each is quick next to a render. Throw std::exception (the client gets its what()).
+    // The slicer's oblique slice (sample_slice).
+    virtual SliceImage slice(const SliceRequest& request) = 0;
+    // The data probe at a world point (probe_voxel).
+    virtual ProbeSample probe(glm::dvec3 world) = 0;
+    // The surface under an image point of `scene`, the session's current scene (picking.h).
+    virtual std::optional<glm::dvec3> pick(const Scene& scene, const PickRequest& request) = 0;
+    // The information pane's facts, the units decided under `units` (the scene's volume.units).
+    virtual VolumeDescription describe(UnitsSetting units) = 0;
+    // True when the session may call slice, probe, pick and describe from inside render's
+    // on_level (so the slicer is answered while a long render runs); a backend whose queries
+    // need every rank while a render holds them says false, and they wait for the render's end.
+    virtual bool answers_between_levels() const { return true; }
 };
 
 }  // namespace vs::server

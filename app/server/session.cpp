@@ -13,6 +13,7 @@
 #include "core/scene_file/scene_json.h"
 #include "core/util/escaped_text.h"
 #include "ui/remote/image_patch.h"
+#include "ui/remote/query_messages.h"
 
 namespace vs::server {
 
@@ -56,20 +57,25 @@ struct Ended {
 
 struct Hello {
     PixelFormat format = PixelFormat::float_rgb;
+    int protocol = kProtocolVersion;
 };
 
 Hello check_hello(const Frame& f, const SessionRules& rules) {
     const json& h = f.header;
     if (h["type"] != "hello") throw Ended{"the first frame must be a hello, not \"" + h["type"].get<std::string>() + "\""};
-    if (h.value("protocol", -1) != kProtocolVersion)
-        throw Ended{"this server speaks protocol " + std::to_string(kProtocolVersion) + "; the hello asked for " +
-                    (h.contains("protocol") ? h["protocol"].dump() : std::string("none"))};
+    const json protocol = h.value("protocol", json());
+    if (!protocol.is_number_integer() || protocol.get<int>() < kOldestProtocolVersion ||
+        protocol.get<int>() > kProtocolVersion)
+        throw Ended{"this server speaks protocol " + std::to_string(kOldestProtocolVersion) + " to " +
+                    std::to_string(kProtocolVersion) + "; the hello asked for " +
+                    (h.contains("protocol") ? protocol.dump() : std::string("none"))};
     if (!rules.token.empty()) {
         const json token = h.value("token", json());
         if (!token.is_string() || token.get<std::string>() != rules.token)
             throw Ended{"the token is wrong: this server needs the one it was started with (--token)"};
     }
     Hello hello;
+    hello.protocol = protocol.get<int>();
     const json format = h.value("pixels", json("f32"));
     const auto parsed = format.is_string() ? parse_pixel_format(format.get<std::string>()) : std::nullopt;
     if (!parsed) throw Ended{"hello \"pixels\" must be \"f32\" or \"srgb8\", not " + format.dump()};
@@ -86,6 +92,7 @@ public:
 
     // Runs until the client is done; throws Ended when the session must close with a message.
     void run(ClientInbox& inbox) {
+        inbox_ = &inbox;
         for (;;) {
             take_messages(inbox, /*wait=*/!pending_);
             if (!pending_) continue;
@@ -117,13 +124,52 @@ private:
             } catch (const Refused& r) {
                 send({{"type", "error"}, {"version", version}, {"message", r.message}});
             }
-        } else if (type == "volume_info") {
-            send({{"type", "volume_info"}, {"volume", volume_json(backend_.volume())}});
+        } else if (is_query(type)) {
+            answer(f.header);
         } else if (type == "bye") {
             throw Ended{};
         } else {
-            throw Ended{"unknown frame type \"" + type + "\" (expected scene, edit, volume_info or bye)"};
+            throw Ended{"unknown frame type \"" + type +
+                        "\" (expected scene, edit, volume_info, slice, probe, pick, volume_facts or bye)"};
         }
+    }
+
+    // A question about the volume, answered with the session's current scene; one the client
+    // got wrong, or the backend could not answer, gets error {id, message} and the session goes on.
+    void answer(const json& h) {
+        const std::string type = h["type"].get<std::string>();
+        const json id = h.value("id", json());
+        try {
+            if (type == "volume_info") {
+                send({{"type", "volume_info"}, {"volume", volume_json(backend_.volume())}});
+            } else if (type == "slice") {
+                EncodedSlice e = encode_slice(backend_.slice(parse_slice_request(h)));
+                json out = {{"type", "slice"}, {"id", id}};
+                out.update(e.fields);
+                send(std::move(out), e.payload);
+            } else if (type == "probe") {
+                json out = probe_answer_json(backend_.probe(parse_probe_request(h)));
+                out.update({{"type", "probe"}, {"id", id}});
+                send(std::move(out));
+            } else if (type == "pick") {
+                json out = pick_answer_json(backend_.pick(scene_, parse_pick_request(h)));
+                out.update({{"type", "pick"}, {"id", id}, {"version", version_}});
+                send(std::move(out));
+            } else if (type == "volume_facts") {
+                send({{"type", "volume_facts"}, {"id", id}, {"volume", description_json(backend_.describe(scene_.volume.units))}});
+            }
+        } catch (const ConnectionClosed&) {
+            throw;
+        } catch (const std::exception& e) {
+            send({{"type", "error"}, {"id", id}, {"message", type + " refused: " + e.what()}});
+        }
+    }
+
+    // Questions that came during a render are answered between its levels, unless something
+    // sent before them (a newer scene) waits: they must see what it makes.
+    void answer_waiting_queries() {
+        if (!inbox_ || !backend_.answers_between_levels()) return;
+        while (std::optional<Frame> q = inbox_->next_query()) answer(q->header);
     }
 
     json whole_scene(const json& h) const {
@@ -181,6 +227,7 @@ private:
     void render_current() {
         sent_level_ = false;
         const auto on_level = [this](const Image& image, const LevelReport& level) {
+            answer_waiting_queries();
             const Rect r = rect_to_send(image, level.dirty);
             if (r.empty()) return;
             send_patch(image, r, level.stride);
@@ -218,6 +265,7 @@ private:
     const OpenedScene& opened_;
     const Log& log_;
     PixelFormat format_;
+    ClientInbox* inbox_ = nullptr;
     CancelToken& cancel_;  // fired by the client's reader when a newer message arrives
     json scene_json_;
     Scene scene_;
@@ -237,7 +285,7 @@ void serve_client(int fd, RenderBackend& backend, const OpenedScene& opened, con
     try {
         hello = check_hello(read_frame(fd, rules.limits, rules.hello_timeout_ms), rules);
         write_frame(fd, {{"type", "welcome"},
-                         {"protocol", kProtocolVersion},
+                         {"protocol", hello.protocol},
                          {"pixels", to_string(hello.format)},
                          {"volume", volume_json(backend.volume())},
                          {"scene", opened.json}});

@@ -65,6 +65,24 @@ int Client::send_edit(const json& set) {
 
 void Client::request_volume_info() { write_frame(fd_, {{"type", "volume_info"}}); }
 
+int Client::ask(const std::string& type, json fields) {
+    fields["type"] = type;
+    fields["id"] = ++asked_;
+    write_frame(fd_, fields);
+    return asked_;
+}
+
+Frame Client::wait_for_answer(int id) {
+    for (;;) {
+        Frame f = receive();
+        const json& h = f.header;
+        if (h["type"] == "error" && !h.contains("version") && !h.contains("id")) throw ServerError(h.value("message", ""));
+        if (h.value("id", json()) != json(id)) continue;
+        if (h["type"] == "error") throw ServerError(h.value("message", ""));
+        return f;
+    }
+}
+
 void Client::bye() { write_frame(fd_, {{"type", "bye"}}); }
 
 Frame Client::receive() {

@@ -43,6 +43,12 @@ public:
     int send_scene(const nlohmann::json& scene);
     int send_edit(const nlohmann::json& set);
     void request_volume_info();
+    // Sends a question (slice, probe, pick, volume_facts) with `fields` and a fresh id; returns
+    // the id its answer (or error) carries.
+    int ask(const std::string& type, nlohmann::json fields = nlohmann::json::object());
+    // Receives until the answer or error of question `id` (images on the way are painted);
+    // throws ServerError for an error answer.
+    Frame wait_for_answer(int id);
     void bye();
 
     // The next frame; an image frame is painted into image() first. Throws FrameTimeout when
@@ -59,6 +65,7 @@ private:
     int fd_ = -1;
     int timeout_ms_;
     int sent_ = 0;
+    int asked_ = 0;
     Image image_;
     FrameLimits limits_;
 };

@@ -1,4 +1,4 @@
-// Packing image rectangles for the wire and unpacking them, with zlib for the compression.
+// Packing image rectangles for the wire and unpacking them (zlib_bytes compresses them).
 #include "image_patch.h"
 
 #include <algorithm>
@@ -7,7 +7,7 @@
 #include <cstring>
 #include <stdexcept>
 
-#include <zlib.h>
+#include "zlib_bytes.h"
 
 namespace vs::server {
 
@@ -47,12 +47,7 @@ std::vector<std::uint8_t> raw_pixels(const Image& image, const Rect& r, PixelFor
 
 EncodedPatch encode_patch(const Image& image, const Rect& rect, PixelFormat format) {
     const std::vector<std::uint8_t> raw = raw_pixels(image, rect, format);
-    uLongf size = compressBound(uLong(raw.size()));
-    std::vector<std::uint8_t> packed(size);
-    // Level 1: the link is local or a tunnel, and the render is what the user waits for.
-    if (compress2(packed.data(), &size, raw.data(), uLong(raw.size()), 1) != Z_OK)
-        throw std::runtime_error("zlib could not compress an image patch");
-    packed.resize(size);
+    std::vector<std::uint8_t> packed = deflate_bytes(raw);
     return {{{"rect", {rect.x0, rect.y0, rect.x1, rect.y1}},
              {"width", image.width},
              {"height", image.height},
@@ -74,10 +69,7 @@ void paint_patch(const json& h, const std::vector<std::uint8_t>& payload, Image&
     const std::size_t raw_bytes = std::size_t(r.width()) * r.height() * bytes_per_pixel(*format);
     if (h.value("raw_bytes", std::size_t(0)) != raw_bytes)
         throw std::runtime_error("an image frame's raw_bytes does not match its rect");
-    std::vector<std::uint8_t> raw(raw_bytes);
-    uLongf size = uLongf(raw_bytes);
-    if (uncompress(raw.data(), &size, payload.data(), uLong(payload.size())) != Z_OK || size != raw_bytes)
-        throw std::runtime_error("an image frame's payload is not the zlib stream of its pixels");
+    const std::vector<std::uint8_t> raw = inflate_bytes(payload, raw_bytes, "an image frame");
     if (image.width != w || image.height != hgt) image = Image(w, hgt);
     const std::uint8_t* in = raw.data();
     for (int y = r.y0; y < r.y1; ++y)
