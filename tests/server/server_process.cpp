@@ -74,6 +74,13 @@ ServerProcess::~ServerProcess() {
     ::waitpid(pid_, nullptr, 0);
 }
 
+void ServerProcess::kill() {
+    if (pid_ <= 0 || exit_code_ >= 0) return;
+    ::kill(pid_, SIGKILL);
+    ::waitpid(pid_, nullptr, 0);
+    exit_code_ = 128 + SIGKILL;
+}
+
 int ServerProcess::exit_code() {
     if (exit_code_ >= 0 || pid_ <= 0) return exit_code_;
     for (int i = 0; i < 300; ++i) {

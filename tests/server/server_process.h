@@ -20,6 +20,8 @@ public:
     int port() const { return port_; }
     // The exit code of a server that did not start (waited for), else -1.
     int exit_code();
+    // SIGKILL, as a crash or a lost machine would end it (the destructor then does nothing).
+    void kill();
     // What the server wrote to stderr so far.
     std::string log() const;
     // Waits up to `ms` for `text` to appear in the log.

@@ -81,18 +81,7 @@ std::optional<CompletionReport> RenderWorker::last_completion() const {
 
 void RenderWorker::post(RenderUpdate update) {
     std::lock_guard lock(mutex_);
-    if (mailbox_ && mailbox_->image) {
-        if (!update.image) {
-            // An error report must not drop pixels the UI has not uploaded yet.
-            update.image = mailbox_->image;
-            update.dirty = mailbox_->dirty;
-        } else if (mailbox_->image->width != update.image->width || mailbox_->image->height != update.image->height) {
-            update.dirty = update.image->bounds();  // a new size replaces the texture whole
-        } else {
-            update.dirty = update.dirty.united(mailbox_->dirty);
-        }
-    }
-    mailbox_ = std::move(update);
+    post_to_mailbox(mailbox_, std::move(update));
 }
 
 bool RenderWorker::render_one(const RenderRequest& request) {

@@ -53,6 +53,11 @@ struct WorkerLink {
     double server_ms = 0.0;     // what the server spent rendering it
 };
 
+// Posts `update` into a worker's one-slot mailbox, keeping what the UI has not taken yet: the
+// dirty rectangles unite (a new size replaces the texture whole), and an error report keeps
+// the pixels before it. The caller holds the mailbox's lock.
+void post_to_mailbox(std::optional<RenderUpdate>& mailbox, RenderUpdate update);
+
 class Worker {
 public:
     virtual ~Worker() = default;

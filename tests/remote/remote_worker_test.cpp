@@ -1,0 +1,123 @@
+// The remote worker's pictures against the local worker's on the same requests: a fresh render,
+// a re-composite and an overlay painted from their dirty rectangles, newest wins, and the
+// status it reports (round trip, the server's time).
+#include <gtest/gtest.h>
+
+#include "core/scene_file/scene_json.h"
+#include "core/scene_file/scene_volume.h"
+#include "remote_test_helpers.h"
+#include "server_process.h"
+#include "server_test_helpers.h"
+#include "worker_test_helpers.h"
+#include "ui/session/render_worker.h"
+
+namespace vs::remote_test {
+namespace {
+
+using nlohmann::json;
+using server_test::edited;
+using server_test::ServerProcess;
+using server_test::test_scene;
+using server_test::write_scene_file;
+
+constexpr float kOneStep = 1.0f / 255.0f;
+
+class RemoteWorkerTest : public ::testing::Test {
+protected:
+    void SetUp() override {
+        server_ = std::make_unique<ServerProcess>(std::vector<std::string>{
+            write_scene_file(test_scene(), "remote.vseeds.json"), "--listen", "127.0.0.1:0"});
+        ASSERT_TRUE(server_->started()) << server_->log();
+        volume_ = load_scene_volume(scene_from_json(test_scene()));
+    }
+    ui::RemoteTarget target() const { return {"127.0.0.1", server_->port(), ""}; }
+    // The same scenes as requests for the remote (no volume) and the local worker.
+    std::vector<ui::RenderRequest> requests(const std::vector<json>& scenes, bool local) const {
+        std::vector<ui::RenderRequest> out;
+        for (std::size_t i = 0; i < scenes.size(); ++i) out.push_back(request_from(scenes[i], i + 1, local ? volume_ : nullptr));
+        return out;
+    }
+    std::unique_ptr<ServerProcess> server_;
+    VolumePtr volume_;
+};
+
+std::vector<json> fresh_recomposite_overlay() {
+    const json first = test_scene();
+    const json opacity = edited(first, {{"opacity_map.points", {{0, 0}, {0.2, 0.1}, {1, 0.8}}}});
+    const json moved = edited(opacity, {{"matte.seeds", {{{"position", {40, 30, 32}}, {"radius", 8}}}}});
+    return {first, opacity, moved};
+}
+
+TEST_F(RemoteWorkerTest, PicturesPaintedFromRectanglesMatchTheLocalWorker) {
+    ui::RemoteWorker remote(target());
+    ui::RenderWorker local;
+    const std::vector<json> scenes = fresh_recomposite_overlay();
+    const WorkerRun r = run_requests(remote, requests(scenes, false));
+    const WorkerRun l = run_requests(local, requests(scenes, true));
+    ASSERT_EQ(r.finished.size(), 3u);
+    ASSERT_EQ(l.finished.size(), 3u);
+    for (std::size_t i = 0; i < 3; ++i) {
+        EXPECT_TRUE(r.finished[i].error.empty()) << r.finished[i].error;
+        EXPECT_EQ(r.finished[i].stats.path, l.finished[i].stats.path) << "request " << i + 1;
+        EXPECT_EQ(r.finished[i].version, i + 1);
+    }
+    EXPECT_EQ(r.finished[0].stats.path, RenderPath::fresh);
+    EXPECT_EQ(r.finished[1].stats.path, RenderPath::recomposite);
+    EXPECT_EQ(r.finished[2].stats.path, RenderPath::overlay);
+    // The texture was painted only through each update's dirty rectangle.
+    const ImageError e = compare_images(r.texture, l.texture);
+    EXPECT_LE(e.max_abs, kOneStep + 1e-6f);
+    // And it is the final image of the last request.
+    EXPECT_LE(compare_images(*r.finished.back().image, l.texture).max_abs, kOneStep + 1e-6f);
+}
+
+TEST_F(RemoteWorkerTest, FloatPixelsAreExact) {
+    ui::RemoteWorker remote(target(), server::PixelFormat::float_rgb);
+    ui::RenderWorker local;
+    const std::vector<json> scenes = fresh_recomposite_overlay();
+    const WorkerRun r = run_requests(remote, requests(scenes, false));
+    const WorkerRun l = run_requests(local, requests(scenes, true));
+    EXPECT_EQ(compare_images(r.texture, l.texture).max_abs, 0.0);
+}
+
+TEST_F(RemoteWorkerTest, TheNewestOfAQuickBurstIsTheOneFinished) {
+    ui::RemoteWorker remote(target());
+    ASSERT_TRUE(wait_until([&] { return remote.link().connected; })) << remote.link().problem;
+    std::vector<json> scenes;
+    for (double azimuth : {0.0, 1.0, 2.0, 3.0}) {
+        const double a = azimuth * 0.4;
+        scenes.push_back(edited(test_scene(), {{"camera.eye_dir", {std::cos(a), -std::sin(a), 0.2}}}));
+    }
+    const std::vector<ui::RenderRequest> rs = requests(scenes, false);
+    for (const ui::RenderRequest& r : rs) remote.submit(r);
+    Image texture;
+    std::vector<std::uint64_t> finished;
+    ASSERT_TRUE(wait_until([&] {
+        while (auto u = remote.take()) {
+            vs::testing::apply(texture, *u);
+            if (u->finished) finished.push_back(u->version);
+        }
+        return !finished.empty() && finished.back() == 4 && remote.idle();
+    }));
+    EXPECT_EQ(finished, std::vector<std::uint64_t>{4});
+    ui::RenderWorker local;
+    const WorkerRun l = run_requests(local, {request_from(scenes.back(), 1, volume_)});
+    EXPECT_LE(compare_images(texture, l.texture).max_abs, kOneStep + 1e-6f);
+}
+
+TEST_F(RemoteWorkerTest, TheLinkReportsTheRoundTripAndTheServersTime) {
+    ui::RemoteWorker remote(target());
+    const WorkerRun r = run_requests(remote, requests({test_scene()}, false));
+    ASSERT_EQ(r.finished.size(), 1u);
+    const ui::WorkerLink link = remote.link();
+    EXPECT_TRUE(link.remote);
+    EXPECT_TRUE(link.connected);
+    EXPECT_EQ(link.server, target().text());
+    EXPECT_GT(link.server_ms, 0.0);
+    EXPECT_EQ(link.server_ms, r.finished[0].stats.ms);
+    EXPECT_GE(link.round_trip_ms, link.server_ms);  // the round trip holds the render
+    EXPECT_TRUE(remote.welcome()["volume"]["dims"] == json({64, 64, 64}));
+}
+
+}  // namespace
+}  // namespace vs::remote_test
