@@ -198,7 +198,7 @@ bool controls_pane(EditedScene& st, SeedTool& seeds, ViewToggles& view, FileSess
     frame_slider(st, files, rects);  // 4-D files only
     if (ImGui::CollapsingHeader("Seeds and matte", ImGuiTreeNodeFlags_DefaultOpen)) changed |= seed_controls(st.scene, *st.volume, seeds, rects);
     if (ImGui::CollapsingHeader("Cut-away", ImGuiTreeNodeFlags_DefaultOpen)) changed |= cut_controls(st.scene, *st.volume, rects);
-    if (ImGui::CollapsingHeader("Seed list", ImGuiTreeNodeFlags_DefaultOpen)) changed |= seed_list(st.scene, *st.volume, seeds, rects);
+    if (ImGui::CollapsingHeader("Seed list", ImGuiTreeNodeFlags_DefaultOpen)) changed |= seed_list(st.scene, *st.volume, *st.voxels, seeds, rects);
     if (ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) changed |= render_controls(st.scene, view);
     // Open by default: with it the pane is full at 1280 x 800 rather than half empty.
     if (ImGui::CollapsingHeader("Lighting", ImGuiTreeNodeFlags_DefaultOpen)) changed |= lighting_controls(st.scene);

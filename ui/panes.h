@@ -40,7 +40,7 @@ bool controls_pane(EditedScene& scene, SeedTool& seeds, ViewToggles& view, FileS
                    PaneRects& rects);
 // The seeds, each with a swatch of its own maps' colour (click: edit them in the Maps panel), and
 // for the selected one its radius and the Own maps / Use global maps toggle.
-bool seed_list(Scene& scene, const Volume& volume, SeedTool& seeds, PaneRects& rects);
+bool seed_list(Scene& scene, const Volume& volume, VoxelSource& voxels, SeedTool& seeds, PaneRects& rects);
 bool slicer_view(EditedScene& scene, SeedTool& seeds, SlicerState& slicer, Message& message, PaneRects& rects,
                  SliceDisplay& display, double now);
 bool render_view(EditedScene& scene, SeedTool& seeds, SlicerState& slicer, ViewToggles& toggles, RenderStatus& render,

@@ -132,22 +132,31 @@ bool render_view(EditedScene& st, SeedTool& seeds, SlicerState& slicer, ViewTogg
     const bool ctrl_drag = active && io.KeyCtrl && ImGui::IsMouseDragging(ImGuiMouseButton_Left, kClickSlop) && moved;
     const bool ctrl_click = ImGui::IsItemDeactivated() && io.KeyCtrl && ImGui::IsMouseReleased(ImGuiMouseButton_Left) &&
                             io.MouseDragMaxDistanceSqr[0] <= kClickSlop * kClickSlop;
-    if ((ctrl_drag && selected_seed(s, seeds)) || ctrl_click) {
-        const glm::dvec2 at = to_image(ctrl_click ? io.MouseClickedPos[0] : io.MousePos, min, size, s);
+    if ((ctrl_drag && selected_seed(s, seeds)) || ctrl_click)
+        render.pick = PendingPick{to_image(ctrl_click ? io.MouseClickedPos[0] : io.MousePos, min, size, s), ctrl_click};
+    // Asked each frame until answered: a local pick answers at once, a server's a frame or more later.
+    if (render.pick) {
+        const PendingPick pick = *render.pick;
         try {
-            if (const auto p = pick_displayed_surface(s, st.volume, at.x, at.y)) {
-                if (ctrl_click) {
-                    plant_focused_seed(s, *st.volume, seeds, *p);
-                    message.say("Planted seed " + std::to_string(seed_number(s, seeds, seeds.selected)) + " on the surface.", false);
-                } else {
-                    move_seed(s, seeds, seeds.selected, *p);
-                    if (message.error) message.say("", false);
+            if (const auto answer = st.voxels->pick_displayed(s, st.volume, render.published_version, pick.at)) {
+                render.pick.reset();
+                if (const auto p = *answer) {
+                    if (pick.plant) {
+                        const bool focused = plant_focused_seed(s, *st.voxels, *st.volume, seeds, *p);
+                        message.say("Planted seed " + std::to_string(seed_number(s, seeds, seeds.selected)) +
+                                        (focused ? " on the surface." : " on the surface (with the global maps)."),
+                                    false);
+                    } else if (selected_seed(s, seeds)) {
+                        move_seed(s, seeds, seeds.selected, *p);
+                        if (message.error) message.say("", false);
+                    }
+                    changed = true;
+                } else if (pick.plant) {
+                    message.say("Nothing visible under the cursor to plant a seed on.", true);
                 }
-                changed = true;
-            } else if (ctrl_click) {
-                message.say("Nothing visible under the cursor to plant a seed on.", true);
             }
         } catch (const std::exception& e) {
+            render.pick.reset();
             message.say(e.what(), true);
         }
     }

@@ -32,7 +32,7 @@ bool radius_row(Scene& scene, SeedTool& tool, const Seed& s) {
 
 // The selected seed's maps: its own (a focus band around the value under it, editable in the
 // Maps panel) or the global ones; true when that changed.
-bool maps_row(Scene& scene, const Volume& volume, SeedTool& tool, int i, PaneRects& rects) {
+bool maps_row(Scene& scene, const Volume& volume, VoxelSource& voxels, SeedTool& tool, int i, PaneRects& rects) {
     bool changed = false;
     if (has_own_maps(scene.matte.seeds[std::size_t(i)])) {
         if (ImGui::SmallButton("Use global maps")) changed = use_global_maps(scene, i);
@@ -44,7 +44,7 @@ bool maps_row(Scene& scene, const Volume& volume, SeedTool& tool, int i, PaneRec
         tooltip("Edit this seed's maps in the Maps panel.");
     } else {
         if (ImGui::SmallButton("Own maps")) {
-            changed = give_focus_maps(scene, volume, i);
+            changed = give_focus_maps(scene, voxels, volume, i);
             tool.maps_seed = i;
         }
         record_rect(rects, "seed_own_maps");
@@ -72,7 +72,7 @@ void swatch(const Scene& scene, const Volume& volume, SeedTool& tool, int i) {
 
 }  // namespace
 
-bool seed_list(Scene& scene, const Volume& volume, SeedTool& tool, PaneRects& rects) {
+bool seed_list(Scene& scene, const Volume& volume, VoxelSource& voxels, SeedTool& tool, PaneRects& rects) {
     auto& seeds = scene.matte.seeds;
     if (seeds.empty()) {
         ImGui::TextDisabled("Click in the slicer to plant a seed.");
@@ -100,7 +100,7 @@ bool seed_list(Scene& scene, const Volume& volume, SeedTool& tool, PaneRects& re
         if (tool.selected == i) {
             ImGui::Indent();
             changed |= radius_row(scene, tool, seeds[std::size_t(i)]);
-            changed |= maps_row(scene, volume, tool, i, rects);
+            changed |= maps_row(scene, volume, voxels, tool, i, rects);
             ImGui::Unindent();
         }
         ImGui::PopID();

@@ -138,8 +138,10 @@ bool slicer_view(EditedScene& st, SeedTool& seeds, SlicerState& sl, Message& mes
         const glm::dvec2 at = local(io.MouseClickedPos[0], origin);
         const glm::dvec3 p = slice_point(sl.plane, at.x, at.y, w, h);
         if (inside_volume(volume, p)) {
-            plant_focused_seed(st.scene, *st.volume, seeds, p);
-            message.say("Planted seed " + std::to_string(seed_number(scene, seeds, seeds.selected)) + ".", false);
+            const bool focused = plant_focused_seed(st.scene, *st.voxels, *st.volume, seeds, p);
+            message.say("Planted seed " + std::to_string(seed_number(scene, seeds, seeds.selected)) +
+                            (focused ? "." : " (with the global maps: the server gives no focus maps yet)."),
+                        false);
             changed = true;
         } else {
             message.say("Click inside the volume to plant a seed.", true);
@@ -155,10 +157,16 @@ bool slicer_view(EditedScene& st, SeedTool& seeds, SlicerState& sl, Message& mes
     const float fb = io.DisplayFramebufferScale.y;
     const int sw = std::max(int(w * fb) / divisor, 1), sh = std::max(int(h * fb) / divisor, 1);
     if (sl.resample || sw != sl.sampled_w || sh != sl.sampled_h) {
-        display.upload_slice(sample_slice(volume, sl.plane, sw, sh));
-        sl.sampled_w = sw;
-        sl.sampled_h = sh;
-        sl.resample = false;  // settling changes the resolution, which samples again
+        // A remote slice comes a frame or more later: the newest one shows meanwhile, and the
+        // plane is asked for again until its own answer has come.
+        if (std::optional<SliceAnswer> slice = st.voxels->slice(volume, sl.plane, sw, sh)) {
+            display.upload_slice(slice->image);
+            if (slice->exact) {
+                sl.sampled_w = sw;
+                sl.sampled_h = sh;
+                sl.resample = false;  // settling changes the resolution, which samples again
+            }
+        }
     }
     if (sl.maps_changed) {
         if (sl.look.colour_map)
@@ -182,7 +190,9 @@ bool slicer_view(EditedScene& st, SeedTool& seeds, SlicerState& sl, Message& mes
         const char* hint = hover.part == HandlePart::marker   ? "drag: move seed"
                            : hover.part == HandlePart::circle ? "drag: radius"
                                                               : "click: new seed";
-        hint_line(probe_text(st.facts, volume, st.scene.volume.units, probe_voxel(volume, p)) + " ", {hint}, false);
+        const std::optional<ProbeSample> probe = st.voxels->probe(volume, p);
+        hint_line((probe ? probe_text(st.facts, volume, st.scene.volume.units, *probe) : std::string("probing...")) + " ",
+                  {hint}, false);
     } else {
         char lead[64];
         std::snprintf(lead, sizeof lead, "offset %.1f%s", offset, moving ? "  (coarse)" : "");

@@ -12,6 +12,7 @@ namespace vs {
 
 std::unique_ptr<RenderSetup> make_render_setup(const Scene& scene, VolumePtr volume, SeedMapsCache* seed_maps) {
     if (!volume) throw std::logic_error("make_render_setup: no volume");
+    volume->require_voxels("rendering");
     const Volume& v = *volume;
     // A part renders in the whole grid's space, over the whole grid's box (core/README.md,
     // "Data-parallel rendering"); its range() is already the whole grid's.

@@ -78,6 +78,7 @@ RenderResult render(const Scene& scene, const VolumePtr& volume, RenderCaches& c
                     const LevelCallback& on_level, const RenderPolicy& policy) {
     validate_scene(scene);
     if (!volume) throw SceneError("scene key \"volume\": no volume is loaded");
+    volume->require_voxels("rendering");
     RenderCachesImpl& impl = caches.impl();
     try {
         Frame frame(scene, volume, impl, cancel, on_level, policy);

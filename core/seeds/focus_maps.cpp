@@ -78,6 +78,7 @@ glm::dvec3 seed_palette_colour(int seed_index) {
 }
 
 FocusMaps seed_focus_maps(const Volume& volume, glm::dvec3 position, double radius, int seed_index) {
+    volume.require_voxels("a seed's focus maps");
     FocusMaps out;
     const ValueRange range = volume.range();
     const double span = double(range.span());

@@ -6,6 +6,7 @@
 namespace vs {
 
 ProbeSample probe_voxel(const Volume& volume, glm::dvec3 world) {
+    volume.require_voxels("the data probe");
     ProbeSample s;
     s.world = world;
     const glm::dvec3 index = volume.physical_space().grid_from_world(world) / volume.spacing();

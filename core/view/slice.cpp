@@ -50,6 +50,7 @@ bool inside_volume(const Volume& volume, glm::dvec3 p) {
 }
 
 SliceImage sample_slice(const Volume& volume, const SlicePlane& plane, int w, int h) {
+    volume.require_voxels("slicing");
     SliceImage img;
     img.width = w;
     img.height = h;

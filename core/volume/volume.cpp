@@ -164,6 +164,40 @@ Volume::Volume(int nx, int ny, int nz, glm::dvec3 spacing, VoxelStorage voxels, 
     check_value_range(range_, voxel_step());
 }
 
+Volume::Volume(Described, glm::ivec3 dims, glm::dvec3 spacing, ScalarType source_type, std::string name)
+    : dims_{dims.x, dims.y, dims.z},
+      spacing_(spacing),
+      source_type_(source_type),
+      name_(std::move(name)),
+      id_(next_volume_id()),
+      holds_voxels_(false),
+      histogram_cache_(std::make_shared<HistogramCache>()) {
+    if (dims.x <= 0 || dims.y <= 0 || dims.z <= 0 || std::int64_t(dims.x) * dims.y * dims.z > kMaxVoxels)
+        throw std::invalid_argument("a described volume's dimensions must be positive and within the voxel limit");
+    check_spacing(spacing_);
+}
+
+std::shared_ptr<Volume> Volume::described(glm::ivec3 dims, glm::dvec3 spacing, ScalarType source_type, std::string name,
+                                          ValueRange range, std::map<int, std::vector<std::uint64_t>> histograms) {
+    auto v = std::shared_ptr<Volume>(new Volume(Described{}, dims, spacing, source_type, std::move(name)));
+    if (!std::isfinite(range.min) || !std::isfinite(range.max) || range.min > range.max)
+        throw std::invalid_argument("a described volume's range must be finite, min <= max");
+    v->range_ = range;
+    check_value_range(v->range_, v->voxel_step());
+    for (auto& [bins, counts] : histograms)
+        if (int(counts.size()) != bins || bins < 1)
+            throw std::invalid_argument("a described volume's histogram of " + std::to_string(bins) + " bins has " +
+                                        std::to_string(counts.size()) + " counts");
+    v->histogram_cache_->counts = std::move(histograms);
+    return v;
+}
+
+void Volume::require_voxels(const char* what) const {
+    if (!holds_voxels_)
+        throw std::invalid_argument(std::string(what) + ": the voxels of \"" + name_ +
+                                    "\" are held by another process (a render server), not this one");
+}
+
 double Volume::voxel_step() const { return std::min({spacing_.x, spacing_.y, spacing_.z}); }
 
 void Volume::set_physical_space(const PhysicalSpace& space) {
@@ -203,6 +237,9 @@ glm::dvec3 Volume::world_extent() const {
 std::vector<std::uint64_t> Volume::histogram(int bins) const {
     bins = std::clamp(bins, 1, 1 << 16);
     std::lock_guard<std::mutex> lock(histogram_cache_->mutex);
+    if (!holds_voxels_ && !histogram_cache_->counts.count(bins))
+        throw std::invalid_argument("the histogram of " + std::to_string(bins) + " bins of \"" + name_ +
+                                    "\" is not known here: its voxels are held by another process");
     auto& cached = histogram_cache_->counts[bins];
     if (cached.empty()) cached = box_histogram(*this, GridBox{{0, 0, 0}, dims()}, range_, bins);
     return cached;

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -39,6 +40,18 @@ public:
     // The same with float voxels (phantoms, tests), kept as f32.
     Volume(int nx, int ny, int nz, glm::dvec3 spacing, std::vector<float> values,
            ScalarType source_type, std::string name);
+
+    // A volume described but not held: its voxels live in another process (a render server's),
+    // which renders, slices and probes it; this one has the facts (dims, spacing, name, source
+    // type, range) and the histograms it is given, so panes that show facts, maps and geometry
+    // work over it. It holds no voxels (holds_voxels() false): every voxel reader refuses it
+    // through require_voxels(), and histogram() gives only the bin counts given.
+    static std::shared_ptr<Volume> described(glm::ivec3 dims, glm::dvec3 spacing, ScalarType source_type,
+                                             std::string name, ValueRange range,
+                                             std::map<int, std::vector<std::uint64_t>> histograms);
+    bool holds_voxels() const { return holds_voxels_; }
+    // Throws std::invalid_argument naming `what` and the volume when holds_voxels() is false.
+    void require_voxels(const char* what) const;
 
     // 2^34 voxels (a 2048^3 scan; 4096x4096x1024): every voxel index is a std::size_t.
     static constexpr std::int64_t kMaxVoxels = std::int64_t(1) << 34;
@@ -101,7 +114,8 @@ public:
     // How many non-finite voxels were replaced by the range minimum when the volume was built.
     std::size_t non_finite_count() const { return non_finite_; }
 
-    // Counts of voxel values in `bins` equal bins over range(); computed once, then cached.
+    // Counts of voxel values in `bins` equal bins over range(); computed once, then cached. A
+    // described volume throws std::invalid_argument for a bin count it was not given.
     std::vector<std::uint64_t> histogram(int bins = 256) const;
 
 private:
@@ -119,6 +133,9 @@ private:
     ValueRange range_;
     std::optional<VolumePart> part_;
     std::size_t non_finite_ = 0;
+    bool holds_voxels_ = true;
+    struct Described {};
+    Volume(Described, glm::ivec3 dims, glm::dvec3 spacing, ScalarType source_type, std::string name);
     struct HistogramCache;
     std::shared_ptr<HistogramCache> histogram_cache_;
 };

@@ -7,6 +7,7 @@
 #include <optional>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,7 @@
 #include "ui/session/seed_edits.h"
 #include "ui/session/slicer_look.h"
 #include "ui/session/volume_facts.h"
+#include "ui/session/voxel_source.h"
 
 namespace vs::ui {
 
@@ -31,6 +33,8 @@ struct EditedScene {
     CameraSettings opened_camera;
     bool edited = false;       // a pane changed the scene this frame
     VolumeFactsCache facts;
+    // Answers questions about the voxels: the local volume, or the server holding it.
+    std::shared_ptr<VoxelSource> voxels = std::make_shared<LocalVoxels>();
 
     void edit() { edited = true; }
 };
@@ -87,6 +91,12 @@ struct ProbeCache {
     std::optional<ProbeSample> sample;
 };
 
+// A pick in the render view waiting for its answer: plant a seed there, or move the selected one.
+struct PendingPick {
+    glm::dvec2 at{0.0};
+    bool plant = false;
+};
+
 // What is published to the render worker and what the render view shows: the newest finished
 // render's stats, or why it failed.
 struct RenderStatus {
@@ -106,6 +116,7 @@ struct RenderStatus {
     // render) and the release publishes once more with the cache, so edits after it re-composite.
     bool camera_dragging = false;
     ProbeCache probe;
+    std::optional<PendingPick> pick;  // a ctrl-click or ctrl-drag's pick not answered yet
 };
 
 // The message line under the file fields; with `offer_flips` it leads with the orientation

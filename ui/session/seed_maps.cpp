@@ -18,11 +18,17 @@ bool in_range(const Scene& scene, int i) { return i >= 0 && i < int(scene.matte.
 bool has_own_maps(const Seed& seed) { return seed.opacity_map || seed.colour_map; }
 
 bool give_focus_maps(Scene& scene, const Volume& volume, int i) {
+    LocalVoxels local;
+    return give_focus_maps(scene, local, volume, i);
+}
+
+bool give_focus_maps(Scene& scene, VoxelSource& voxels, const Volume& volume, int i) {
     if (!in_range(scene, i)) return false;
     Seed& seed = scene.matte.seeds[std::size_t(i)];
-    FocusMaps maps = seed_focus_maps(volume, seed.position, seed.radius, i);
-    seed.opacity_map = std::move(maps.opacity);
-    seed.colour_map = std::move(maps.colour);
+    std::optional<FocusMaps> maps = voxels.focus_maps(volume, seed.position, seed.radius, i);
+    if (!maps) return false;
+    seed.opacity_map = std::move(maps->opacity);
+    seed.colour_map = std::move(maps->colour);
     return true;
 }
 
@@ -35,10 +41,16 @@ bool use_global_maps(Scene& scene, int i) {
 }
 
 void plant_focused_seed(Scene& scene, const Volume& volume, SeedTool& tool, glm::dvec3 p) {
+    LocalVoxels local;
+    plant_focused_seed(scene, local, volume, tool, p);
+}
+
+bool plant_focused_seed(Scene& scene, VoxelSource& voxels, const Volume& volume, SeedTool& tool, glm::dvec3 p) {
     apply_first_seed_defaults(scene, volume, tool);
     add_seed(scene, tool, p);
-    give_focus_maps(scene, volume, tool.selected);
+    const bool focused = give_focus_maps(scene, voxels, volume, tool.selected);
     tool.maps_seed = tool.selected;
+    return focused;
 }
 
 int maps_target(const Scene& scene, const SeedTool& tool) {

@@ -10,6 +10,7 @@
 
 #include "core/scene/scene.h"
 #include "core/volume/volume.h"
+#include "voxel_source.h"
 #include "ui/session/seed_edits.h"
 
 namespace vs::ui {
@@ -21,6 +22,9 @@ bool has_own_maps(const Seed& seed);
 // value under it and its palette colour. Reads a few hundred voxels whatever the volume's size.
 // False (nothing changes) when i is out of range.
 bool give_focus_maps(Scene& scene, const Volume& volume, int i);
+// The same with the maps `voxels` gives (a render server gives none yet: then false, and
+// nothing changes).
+bool give_focus_maps(Scene& scene, VoxelSource& voxels, const Volume& volume, int i);
 
 // Seed i uses the global maps again (its own are dropped); false when it had none or i is out
 // of range.
@@ -29,6 +33,9 @@ bool use_global_maps(Scene& scene, int i);
 // A click's new seed at p: the first seed's matte defaults (ui/session/first_seed.h), the seed
 // added and selected (ui/session/seed_edits.h), its focus maps, and the Maps panel set to edit them.
 void plant_focused_seed(Scene& scene, const Volume& volume, SeedTool& tool, glm::dvec3 p);
+// The same with the focus maps `voxels` gives; returns false when it gave none (the seed is
+// planted with the global maps).
+bool plant_focused_seed(Scene& scene, VoxelSource& voxels, const Volume& volume, SeedTool& tool, glm::dvec3 p);
 
 // The seed whose maps the Maps panel edits: the tool's choice while that seed exists and has maps
 // of its own, else -1 (the global maps).
