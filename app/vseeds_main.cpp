@@ -1,4 +1,5 @@
-// vseeds: the interactive explorer. `vseeds [VOLUME | SCENE.json]`; the headless options drive it
+// vseeds: the interactive explorer. `vseeds [VOLUME | SCENE.json]`, or `vseeds --connect HOST:PORT`
+// on a vseeds-server's volume; the headless options drive it
 // from tests (replayed input, a screenshot, a state dump).
 #include <cstdio>
 
@@ -13,6 +14,9 @@ int main(int argc, char** argv) {
     std::string size;
     CLI::App app{"VolumeSeeds explorer: plant seeds on a slice, cut away, explore a volume."};
     app.add_option("file", o.explorer.open, "a volume or a scene file (.json); default: the built-in head phantom");
+    app.add_option("--connect", o.explorer.connect, "explore the volume of the vseeds-server at HOST:PORT "
+                   "(it renders, slices and probes; nothing is loaded here)");
+    app.add_option("--token", o.explorer.token, "the token the server was started with (--connect)");
     app.add_option("--size", size, "window size WxH in screen coordinates (default 1400x900)");
     app.add_option("--render-size", o.explorer.render_size, "rendered image side for new scenes (default 384)")
         ->check(CLI::Range(16, 4096));

@@ -12,6 +12,7 @@
 #include "core/scene_file/scene_json.h"
 #include "core/scene_file/scene_volume.h"
 #include "ui/help_overlay.h"
+#include "ui/remote/remote_worker.h"
 #include "ui/panes.h"
 #include "ui/splitter.h"
 #include "ui/session/config_folder.h"
@@ -45,7 +46,7 @@ bool text_field_active() {
 
 }  // namespace
 
-Explorer::Explorer(const ExplorerOptions& options) : options_(options), worker_(std::make_unique<RenderWorker>()) {
+Explorer::Explorer(const ExplorerOptions& options) : options_(options), worker_(std::make_shared<RenderWorker>()) {
     initial_ = default_scene();
     initial_.image.width = initial_.image.height = options.render_size;
     // The explorer's own scenes cut by removing, on planes facing the viewer, so the Controls
@@ -57,7 +58,9 @@ Explorer::Explorer(const ExplorerOptions& options) : options_(options), worker_(
     if (options_.remember_recent || !options_.config_dir.empty()) config_ = config_folder(options_.config_dir);
     state.files.recent = load_recent_files(config_);
     pane_sizes_ = load_pane_sizes(config_).value_or(PaneSizes{});
-    if (options.open.empty()) {
+    if (!options.connect.empty()) {
+        connect_to(options.connect, options.token);
+    } else if (options.open.empty()) {
         load_default_volume();
     } else {
         open_path(options.open);
@@ -85,6 +88,7 @@ void Explorer::poll_render() {
     state.render.cache_completed = done && done->version == state.render.shown_version;
     state.render.completed_bytes = state.render.cache_completed ? done->cache_bytes : 0;
     state.render.rendering = worker_->busy();
+    state.render.link = worker_->link();
 }
 
 void Explorer::publish() {
@@ -116,7 +120,10 @@ void Explorer::sync_cut_normal() {
 bool Explorer::idle(double now) const {
     const SlicerState& sl = state.slicer;
     const bool slicer_settled = now - sl.last_motion > kSlicerSettleSeconds && !sl.resample;
-    return !load_ && worker_->idle() && (!state.render.stale || !state.render.live) && slicer_settled && !gesture_.pending();
+    // Connected but not yet described: the server's volume and scene are still to come.
+    const bool awaiting_volume = remote_ && !state.volume && (remote_->connecting() || remote_->link().connected);
+    return !load_ && !awaiting_volume && worker_->idle() && (!state.render.stale || !state.render.live) && slicer_settled &&
+           !gesture_.pending();
 }
 
 void Explorer::shortcuts() {
@@ -164,6 +171,7 @@ void Explorer::frame(double now) {
         reload_volume(*state.files.requested_volume);
         state.files.requested_volume.reset();
     }
+    poll_connection();
     poll_render();
     check_mapped_file(now);
     const Layout layout = layout_panes(ImGui::GetIO().DisplaySize, ImGui::GetFrameHeightWithSpacing(), pane_sizes_);
@@ -199,6 +207,8 @@ void Explorer::frame(double now) {
         }
     }
     load_progress_window();
+    connection_window();
+    connect_dialog_window();
     save_as_window();
     unsaved_changes_window();
     finish_save_for_prompt();

@@ -23,6 +23,9 @@
 
 namespace vs::ui {
 
+class RemoteWorker;
+class RemoteVoxels;
+
 struct ExplorerOptions {
     std::string open;         // a volume or a scene file; empty: the built-in head phantom
     int render_size = 384;    // image side for scenes the explorer makes (files keep theirs)
@@ -30,6 +33,10 @@ struct ExplorerOptions {
     // `config_dir` when given, else the user's; headless runs keep nothing unless given one.
     bool remember_recent = true;
     std::string config_dir;
+    // "HOST:PORT" of a vseeds-server to explore instead of a local file (the volume stays
+    // there), and the token it was started with.
+    std::string connect;
+    std::string token;
 };
 
 class Explorer {
@@ -51,6 +58,10 @@ public:
     // the message names the absolute path written.
     void export_image(const std::string& path);
     void show_open_dialog();
+    // Explores the volume of the vseeds-server at "HOST:PORT": it renders, slices, probes and
+    // picks; this process holds the scene (seeds, maps, camera), which a reconnect re-sends.
+    void connect_to(const std::string& address, const std::string& token);
+    void show_connect_dialog() { connect_dialog_ = true; }
     void cancel_load();
     // Undo and redo of scene edits (ui/session/undo_history.h); a gesture still in progress is
     // committed first, so Ctrl+Z during a quiet spell undoes the edit just made.
@@ -111,6 +122,13 @@ private:
     void sync_cut_normal();
     void shortcuts();
     void load_progress_window();
+    // The connection: the server's volume and scene once it has answered, a drop's message
+    // and Reconnect button, the Connect dialog.
+    void poll_connection();
+    void take_connected_volume(VolumePtr volume, Scene scene);
+    void connection_window();
+    void connect_dialog_window();
+    void use_local_worker();
     void save_as_window();
     SceneSnapshot snapshot() const;
     void restore(const SceneSnapshot& s);
@@ -119,7 +137,13 @@ private:
 
     ExplorerOptions options_;
     Scene initial_;                // for "reset view"
-    std::unique_ptr<Worker> worker_;  // local or remote: chosen once, in the constructor
+    std::shared_ptr<Worker> worker_;  // local, or remote while connected to a server
+    std::shared_ptr<RemoteWorker> remote_;         // the same worker when remote, else null
+    std::shared_ptr<RemoteVoxels> remote_voxels_;  // its questions about the voxels
+    bool facts_asked_ = false;    // the connection's volume_facts is on its way
+    bool was_connected_ = false;  // what poll_connection saw last, to say a drop once
+    bool connect_dialog_ = false;
+    std::string connect_address_ = "127.0.0.1:7070", connect_token_;
     std::optional<Load> load_;
     ImageTexture render_texture_;
     std::shared_ptr<const Image> shown_image_;  // the pixels the texture holds (for export)

@@ -45,6 +45,7 @@ void Explorer::open_path(const std::string& raw_path) {
 // A failed open leaves the session as it was: the path field goes back to the file that is
 // open, and the error stays in the message line.
 void Explorer::open_now(const std::string& path) {
+    use_local_worker();  // a file opened here is rendered here, even while connected
     const std::string name = std::filesystem::path(path).filename().string();
     Scene s;
     LoadPurpose purpose;
@@ -77,6 +78,9 @@ void Explorer::load_default_volume() { start_load(initial_, "the head phantom", 
 // swapped, so maps, seeds, the slicer and the undo history stay as they are. A geometry change
 // carries the seeds onto the same voxels and shows the default view of the corrected volume.
 void Explorer::reload_volume(const VolumeRequest& request) {
+    if (!state.volume->holds_voxels())
+        return state.say("The server holds this volume: another frame, spacing, origin or orientation needs it "
+                         "opened again there.", true);
     if (load_) return state.say("Still loading " + load_->job->label() + ": press Esc to cancel it first.", true);
     Scene s = state.scene;
     s.volume = request.volume;

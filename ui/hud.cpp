@@ -25,6 +25,11 @@ void hud_line(const RenderStatus& st) {
     ImGui::TextDisabled("%s %.0f ms  cache %.0f MB%s   UI %.0f fps (%.1f ms)", path, s.ms, mb,
                         s.cache_stride == 4 ? " (over budget)" : st.cache_completed ? " (complete)" : "",
                         io.Framerate, ui_ms);
+    if (st.link.remote) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("  server %s: round trip %.0f ms (rendering %.0f ms)", st.link.server.c_str(),
+                            st.link.round_trip_ms, st.link.server_ms);
+    }
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("Last render: its path (fresh samples, cache re-composite or overlay), its time and the "
                           "sample cache's size; \"complete\": while you looked, the rest of the view was sampled "

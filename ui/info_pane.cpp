@@ -35,6 +35,7 @@ std::string triple(glm::dvec3 v, const char* format = "%g, %g, %g") {
 // their own width, plus the compact gradient cells when the scene's storage keeps them (the same
 // rule the render caches follow), as --info says it.
 std::string resident_text(const Volume& v, const VolumeFacts& f, GradientStorage storage) {
+    if (!v.holds_voxels()) return "on the render server: none in this process";
     const bool cells = storage == GradientStorage::automatic ? f.auto_keeps_cells : storage == GradientStorage::cells;
     const std::uint64_t cell_bytes = cells ? io::kCellBytesPerVoxel * std::uint64_t(v.voxel_count()) : 0;
     const double per_voxel = double(f.bytes + cell_bytes) / double(v.voxel_count());

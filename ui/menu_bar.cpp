@@ -14,6 +14,7 @@ void menu_bar(Explorer& ex) {
     if (!ImGui::BeginMenuBar()) return;
     if (ImGui::BeginMenu("File")) {
         if (ImGui::MenuItem("Open...", "Ctrl+O")) ex.show_open_dialog();
+        if (ImGui::MenuItem("Connect...")) ex.show_connect_dialog();
         if (ImGui::MenuItem("Save", "Ctrl+S", false, bool(st.volume))) ex.save();
         if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S", false, bool(st.volume))) ex.ask_save_as();
         if (ImGui::MenuItem("Export image", "Ctrl+E", false, bool(st.volume))) ex.export_image(st.files.export_path);

@@ -2,6 +2,7 @@
 #include "in_process_backend.h"
 
 #include "core/render/picking.h"
+#include "core/volume/value_stats.h"
 
 namespace vs::server {
 
@@ -27,7 +28,7 @@ VolumeDescription InProcessBackend::describe(UnitsSetting units) {
     const ui::VolumeFacts& f = facts_.of(v, units);
     return {v.name(),   v.dims(),  v.spacing(), v.physical_space(), scalar_type_name(v.source_type()),
             v.modality(), v.frame_count(), v.range(), f.p1, f.p50, f.p99, f.bytes,
-            value_units_name(f.units), f.decision.why};
+            value_units_name(f.units), f.decision.why, v.value_calibration(), v.histogram(kStatsBins)};
 }
 
 }  // namespace vs::server

@@ -60,7 +60,7 @@ public:
     int ny() const { return dims_[1]; }
     int nz() const { return dims_[2]; }
     glm::ivec3 dims() const { return {dims_[0], dims_[1], dims_[2]}; }
-    std::size_t voxel_count() const { return voxels_.count(); }
+    std::size_t voxel_count() const { return std::size_t(dims_[0]) * std::size_t(dims_[1]) * std::size_t(dims_[2]); }
     glm::dvec3 spacing() const { return spacing_; }
     // One voxel step dt0 = min(spacing), in world units (core/README.md, Coordinates).
     double voxel_step() const;

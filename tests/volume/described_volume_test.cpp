@@ -25,7 +25,8 @@ TEST(DescribedVolume, HasItsFactsAndTheHistogramsGiven) {
     EXPECT_EQ(v->spacing(), glm::dvec3(0.5, 0.5, 2.0));
     EXPECT_EQ(v->range(), (ValueRange{-1024.0f, 3071.0f}));
     EXPECT_EQ(v->world_extent(), glm::dvec3(19.5, 14.5, 38.0));
-    EXPECT_EQ(v->voxel_count(), 0u);
+    EXPECT_EQ(v->voxel_count(), 40u * 30u * 20u);
+    EXPECT_EQ(v->voxels().count(), 0u);
     EXPECT_EQ(v->histogram(256), std::vector<std::uint64_t>(256, 10));
     EXPECT_THROW(v->histogram(4096), std::invalid_argument);
     EXPECT_NE(v->id(), described_head()->id());

@@ -17,6 +17,23 @@ namespace {
 
 json vec_json(glm::dvec3 v) { return {v.x, v.y, v.z}; }
 
+constexpr std::pair<StatedUnits, const char*> kStatedUnits[] = {{StatedUnits::not_stated, "not_stated"},
+                                                                {StatedUnits::rescaled, "rescaled"},
+                                                                {StatedUnits::hounsfield, "hounsfield"},
+                                                                {StatedUnits::other, "other"}};
+
+const char* stated_units_name(StatedUnits u) {
+    for (const auto& [value, name] : kStatedUnits)
+        if (value == u) return name;
+    return "not_stated";
+}
+
+StatedUnits parse_stated_units(const std::string& name) {
+    for (const auto& [value, n] : kStatedUnits)
+        if (name == n) return value;
+    throw QueryError("\"calibration.units\" must be not_stated, rescaled, hounsfield or other, not \"" + name + "\"");
+}
+
 double number_field(const json& j, const char* key) {
     if (!j.contains(key) || !j[key].is_number() || !std::isfinite(j[key].get<double>()))
         throw QueryError(std::string("\"") + key + "\" must be a finite number");
@@ -169,7 +186,10 @@ json description_json(const VolumeDescription& d) {
             {"range", {d.range.min, d.range.max}},
             {"percentiles", {{"p1", d.p1}, {"p50", d.p50}, {"p99", d.p99}}},
             {"bytes", d.bytes},
-            {"units", {{"units", d.units}, {"why", escape_invalid_utf8(d.units_why)}}}};
+            {"units", {{"units", d.units}, {"why", escape_invalid_utf8(d.units_why)}}},
+            {"calibration",
+             {{"units", stated_units_name(d.calibration.units)}, {"statement", escape_invalid_utf8(d.calibration.statement)}}},
+            {"histogram_fine", d.fine_histogram}};
 }
 
 VolumeDescription parse_description(const json& j) {
@@ -193,6 +213,9 @@ VolumeDescription parse_description(const json& j) {
         d.bytes = j.at("bytes").get<std::uint64_t>();
         d.units = j.at("units").at("units").get<std::string>();
         d.units_why = j.at("units").at("why").get<std::string>();
+        d.calibration.units = parse_stated_units(j.at("calibration").at("units").get<std::string>());
+        d.calibration.statement = j.at("calibration").at("statement").get<std::string>();
+        d.fine_histogram = j.at("histogram_fine").get<std::vector<std::uint64_t>>();
     } catch (const json::exception& e) {
         throw QueryError(std::string("a volume_facts answer is incomplete: ") + e.what());
     }

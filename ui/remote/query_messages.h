@@ -16,6 +16,7 @@
 #include "core/view/data_probe.h"
 #include "core/view/slice.h"
 #include "core/volume/physical_space.h"
+#include "core/volume/value_calibration.h"
 #include "core/volume/volume.h"
 
 namespace vs::server {
@@ -79,6 +80,8 @@ struct VolumeDescription {
     std::uint64_t bytes = 0;                // the voxels at their own width
     std::string units;                      // value_units_name
     std::string units_why;
+    ValueCalibration calibration;           // what the file states the values measure
+    std::vector<std::uint64_t> fine_histogram;  // kStatsBins counts over the range (the percentiles' and map choice's)
 };
 nlohmann::json description_json(const VolumeDescription& d);
 VolumeDescription parse_description(const nlohmann::json& fields);

@@ -22,6 +22,7 @@
 #include "ui/session/slicer_look.h"
 #include "ui/session/volume_facts.h"
 #include "ui/session/voxel_source.h"
+#include "ui/session/worker.h"
 
 namespace vs::ui {
 
@@ -117,6 +118,7 @@ struct RenderStatus {
     bool camera_dragging = false;
     ProbeCache probe;
     std::optional<PendingPick> pick;  // a ctrl-click or ctrl-drag's pick not answered yet
+    WorkerLink link;                  // where the pictures come from (a server: its round trip)
 };
 
 // The message line under the file fields; with `offer_flips` it leads with the orientation

@@ -1,0 +1,143 @@
+// The explorer on a vseeds-server session: connecting (the command line's --connect or File >
+// Connect...), taking the server's volume and scene once it has answered, saying a drop or a
+// refusal with the server's reason, and reconnecting, which re-sends the session's scene.
+#include "explorer.h"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "core/scene_file/scene_json.h"
+#include "ui/remote/remote_volume.h"
+#include "ui/remote/remote_voxels.h"
+#include "ui/remote/remote_worker.h"
+#include "ui/session/seed_edits.h"
+#include "ui/panes.h"
+#include "ui/widgets.h"
+
+namespace vs::ui {
+
+void Explorer::connect_to(const std::string& address, const std::string& token) {
+    std::string problem;
+    const std::optional<RemoteTarget> parsed = parse_remote_target(address, problem);
+    if (!parsed) {
+        state.say("Cannot connect: " + problem + ".", true);
+        if (!state.volume && !load_) load_default_volume();
+        return;
+    }
+    RemoteTarget target = *parsed;
+    target.token = token;
+    remote_ = std::make_shared<RemoteWorker>(target);
+    remote_voxels_ = std::make_shared<RemoteVoxels>(remote_);
+    worker_ = remote_;
+    state.voxels = remote_voxels_;
+    facts_asked_ = false;
+    was_connected_ = false;
+    state.say("Connecting to " + target.text() + "...", false);
+}
+
+void Explorer::use_local_worker() {
+    if (!remote_) return;
+    remote_.reset();
+    remote_voxels_.reset();
+    worker_ = std::make_shared<RenderWorker>();
+    state.voxels = std::make_shared<LocalVoxels>();
+}
+
+// Called once a frame: the first answer of a connection brings the volume's description; a
+// connection that ends is said once, with what the server or the network said.
+void Explorer::poll_connection() {
+    if (!remote_) return;
+    const WorkerLink link = remote_->link();
+    if (link.connected && !was_connected_) {
+        was_connected_ = true;
+        if (state.volume) {
+            state.say("Reconnected to " + link.server + ": the session's scene was sent again.", false);
+        } else if (!facts_asked_) {
+            remote_voxels_->ask_facts();
+            facts_asked_ = true;
+        }
+    }
+    if (!link.connected && !remote_->connecting() && (was_connected_ || !link.problem.empty())) {
+        if (was_connected_ || state.message.text.rfind("Connecting", 0) == 0)
+            state.say(link.problem + (state.volume ? ". The session stays here: Reconnect sends it again." : "."), true);
+        was_connected_ = false;
+    }
+    if (state.volume || !facts_asked_) return;
+    std::optional<RemoteAnswer> facts = remote_voxels_->take_facts();
+    if (!facts) return;
+    if (!facts->error.empty()) return state.say("The server did not describe its volume: " + facts->error, true);
+    try {
+        const nlohmann::json welcome = remote_->welcome();
+        VolumePtr volume = described_volume(welcome.at("volume"), facts->facts_answer);
+        take_connected_volume(std::move(volume), scene_from_json(welcome.at("scene")));
+    } catch (const std::exception& e) {
+        state.say(e.what(), true);
+    }
+}
+
+// As opening a scene file does: the server's scene becomes the opened view, the slicer starts
+// afresh, the undo history starts from it.
+void Explorer::take_connected_volume(VolumePtr volume, Scene scene) {
+    state.scene = std::move(scene);
+    state.volume = std::move(volume);
+    state.opened_camera = state.scene.camera;
+    state.seeds = seed_tool_for(state.scene, *state.volume);
+    state.slicer = SlicerState{};
+    cut_sync_.reset();
+    state.edit();
+    history_.reset(snapshot());
+    mark_saved();
+    gesture_.clear();
+    state.files.opened_scene.clear();
+    state.files.opened_path = state.files.open_path = "";
+    const glm::ivec3 d = state.volume->dims();
+    state.say("Connected to " + remote_->link().server + ": " + state.volume->name() + " (" + std::to_string(d.x) + "x" +
+                  std::to_string(d.y) + "x" + std::to_string(d.z) + " " + scalar_type_name(state.volume->source_type()) +
+                  ") is rendered, sliced and probed there.",
+              false);
+}
+
+void Explorer::connection_window() {
+    if (!remote_ || remote_->link().connected || remote_->connecting()) return;
+    const ImVec2 display = ImGui::GetIO().DisplaySize;
+    ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
+    ImGui::SetNextWindowSize(ImVec2(std::min(display.x * 0.6f, 36.0f * ImGui::GetFontSize()), 0.0f));
+    ImGui::Begin("Connection", nullptr,
+                 ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                     ImGuiWindowFlags_NoSavedSettings);
+    ImGui::TextWrapped("%s", remote_->link().problem.c_str());
+    if (state.volume) ImGui::TextWrapped("The session (seeds, maps, camera) is kept here and sent again on reconnect.");
+    if (ImGui::Button("Reconnect")) {
+        remote_->reconnect();
+        state.say("Reconnecting to " + remote_->link().server + "...", false);
+    }
+    record_rect(state.rects, "reconnect");
+    tooltip("Connect to the same server again and send it the session's scene.");
+    ImGui::SameLine();
+    if (ImGui::Button("Connect elsewhere...")) connect_dialog_ = true;
+    ImGui::End();
+}
+
+void Explorer::connect_dialog_window() {
+    if (!connect_dialog_) return;
+    ImGui::OpenPopup("Connect to a server");
+    ImGui::SetNextWindowSize(ImVec2(30.0f * ImGui::GetFontSize(), 0.0f));
+    if (!ImGui::BeginPopupModal("Connect to a server", nullptr, ImGuiWindowFlags_NoSavedSettings)) return;
+    ImGui::TextWrapped("A vseeds-server renders its volume for this window (the volume stays there). Across machines, "
+                       "tunnel it: ssh -L 7070:localhost:7070 cluster, then connect to 127.0.0.1:7070.");
+    ImGui::InputText("host:port", &connect_address_);
+    ImGui::InputText("token", &connect_token_, ImGuiInputTextFlags_Password);
+    if (ImGui::Button("Connect")) {
+        connect_dialog_ = false;
+        connect_to(connect_address_, connect_token_);
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel")) {
+        connect_dialog_ = false;
+        ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+}
+
+}  // namespace vs::ui
