@@ -119,7 +119,8 @@ void Explorer::sync_cut_normal() {
 
 bool Explorer::idle(double now) const {
     const SlicerState& sl = state.slicer;
-    const bool slicer_settled = now - sl.last_motion > kSlicerSettleSeconds && !sl.resample;
+    // Without a volume (a connection refused before the server described one) there is no slicer.
+    const bool slicer_settled = !state.volume || (now - sl.last_motion > kSlicerSettleSeconds && !sl.resample);
     // Connected but not yet described: the server's volume and scene are still to come.
     const bool awaiting_volume = remote_ && !state.volume && (remote_->connecting() || remote_->link().connected);
     return !load_ && !awaiting_volume && worker_->idle() && (!state.render.stale || !state.render.live) && slicer_settled &&
@@ -248,6 +249,10 @@ nlohmann::json Explorer::state_json() const {
                 {"error", state.render.render_error},
                 {"published_version", state.render.published_version},
                 {"shown_version", state.render.shown_version}}}};
+    j["link"] = {{"remote", state.render.link.remote},
+                 {"connected", state.render.link.connected},
+                 {"server", state.render.link.server},
+                 {"problem", state.render.link.problem}};
     j["rects"] = state.rects;
     j["show_slice_plane"] = state.view.show_slice_plane;
     j["save_as_open"] = save_as_shown_;

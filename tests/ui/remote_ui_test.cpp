@@ -1,0 +1,82 @@
+// The explorer on a vseeds-server session under Xvfb: `--connect` shows the server's volume (the
+// slicer's slice and the render come from the server), a click in the slicer plants a seed and
+// a click in the opacity plot edits the global map, each rendered by the server; the picture
+// equals the one the explorer renders locally for the same scene. A wrong token is refused with
+// the server's reason.
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "core/util/image_io.h"
+#include "server_process.h"
+#include "ui_test_helpers.h"
+
+namespace vs::testing {
+namespace {
+
+using nlohmann::json;
+using server_test::ServerProcess;
+
+TEST(ExplorerRemote, ASeedPlantedAndAMapEditedOverAConnectionRenderAsLocally) {
+    const std::string dir = test_folder("remote_plant");
+    write_small_scene(dir + "/small.vseeds.json", 0.2, false);
+    ServerProcess server({dir + "/small.vseeds.json", "--listen", "127.0.0.1:0"});
+    ASSERT_TRUE(server.started()) << server.log();
+    const std::string address = "127.0.0.1:" + std::to_string(server.port());
+
+    const ExplorerRun first = run_explorer(dir, {"--connect", address, "--screenshot", dir + "/layout.png"});
+    ASSERT_EQ(first.exit_code, 0) << first.log;
+    const json& layout = first.state;
+    EXPECT_NE(layout["message"]["text"].get<std::string>().find("Connected to " + address), std::string::npos)
+        << layout["message"];
+    EXPECT_EQ(layout["link"]["remote"], true);
+    EXPECT_EQ(layout["link"]["connected"], true);
+    EXPECT_EQ(layout["volume"]["name"], "head");
+    EXPECT_EQ(layout["render"]["error"], "");
+    EXPECT_EQ(layout["render"]["shown_version"], layout["render"]["published_version"]);
+
+    json events = {{{"type", "wait_idle"}}};
+    click(events, centre_of(layout, "slicer"));
+    settle_and_shoot(events, dir, "planted");
+    const auto m = rect_of(layout, "opacity_map");
+    click(events, {m[0] + 0.5f * (m[2] - m[0]), m[1] + 40.0f});
+    settle_and_shoot(events, dir, "edited");
+    const ExplorerRun r = run_explorer(dir, {"--connect", address}, events);
+    ASSERT_EQ(r.exit_code, 0) << r.log;
+    const json planted = read_json(dir + "/planted.json");
+    const json edited = read_json(dir + "/edited.json");
+    ASSERT_EQ(planted["seeds"].size(), 1u) << planted["message"];
+    EXPECT_NE(planted["message"]["text"].get<std::string>().find("Planted seed 1"), std::string::npos);
+    EXPECT_GT(edited["scene"]["opacity_map"]["points"].size(), layout["scene"]["opacity_map"]["points"].size());
+    EXPECT_EQ(edited["render"]["error"], "");
+    EXPECT_EQ(edited["render"]["shown_version"], edited["render"]["published_version"]);
+    EXPECT_TRUE(server.log_shows("client welcomed", 1000));
+
+    // The same scene opened locally: the render view shows the same picture (the selected
+    // seed's outline aside: which seed a scene file selects is its own affair).
+    const std::string scene_path = dir + "/edited_scene.vseeds.json";
+    std::ofstream(scene_path) << edited["scene"].dump(2);
+    const ExplorerRun local = run_explorer(dir, {scene_path, "--screenshot", dir + "/local.png"});
+    ASSERT_EQ(local.exit_code, 0) << local.log;
+    const RegionDiff d = diff_in_rect(read_image(dir + "/edited.png"), read_image(dir + "/local.png"),
+                                      rect_of(edited, "render"), {outline_of(seed_on_screen(edited, 0))});
+    EXPECT_EQ(d.total, 0) << d.outside << " of them outside the seed's outline";
+}
+
+TEST(ExplorerRemote, AWrongTokenIsShownWithTheServersReason) {
+    const std::string dir = test_folder("remote_token");
+    write_small_scene(dir + "/small.vseeds.json", 0.2, false);
+    ServerProcess server({dir + "/small.vseeds.json", "--listen", "127.0.0.1:0", "--token", "right"});
+    ASSERT_TRUE(server.started()) << server.log();
+    const ExplorerRun r = run_explorer(dir, {"--connect", "127.0.0.1:" + std::to_string(server.port()), "--token",
+                                             "wrong", "--screenshot", dir + "/refused.png"});
+    ASSERT_EQ(r.exit_code, 0) << r.log;
+    EXPECT_EQ(r.state["link"]["connected"], false);
+    EXPECT_NE(r.state["link"]["problem"].get<std::string>().find("token is wrong"), std::string::npos) << r.state["link"];
+    EXPECT_EQ(r.state["message"]["error"], true);
+    EXPECT_NE(r.state["message"]["text"].get<std::string>().find("token is wrong"), std::string::npos);
+    EXPECT_FALSE(r.state.contains("volume"));
+}
+
+}  // namespace
+}  // namespace vs::testing
