@@ -16,10 +16,6 @@ namespace vs::remote_test {
 namespace {
 
 using nlohmann::json;
-using server_test::edited;
-using server_test::ServerProcess;
-using server_test::test_scene;
-using server_test::write_scene_file;
 
 TEST(RemoteLink, AServerKilledMidRenderIsADropAndAReconnectBringsThePictureBack) {
     const std::string file = write_scene_file(test_scene(), "link.vseeds.json");

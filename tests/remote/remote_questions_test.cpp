@@ -14,16 +14,11 @@ namespace vs::remote_test {
 namespace {
 
 using nlohmann::json;
-using server_test::edited;
-using server_test::ServerProcess;
-using server_test::test_scene;
-using server_test::write_scene_file;
 
 class RemoteQuestions : public ::testing::Test {
 protected:
     void SetUp() override {
-        server_ = std::make_unique<ServerProcess>(std::vector<std::string>{
-            write_scene_file(test_scene(), "questions.vseeds.json"), "--listen", "127.0.0.1:0"});
+        server_ = start_test_server("questions.vseeds.json");
         ASSERT_TRUE(server_->started()) << server_->log();
         volume_ = load_scene_volume(scene_from_json(test_scene()));
         remote_ = std::make_unique<ui::RemoteWorker>(ui::RemoteTarget{"127.0.0.1", server_->port(), ""});

@@ -10,10 +10,19 @@
 #include <nlohmann/json.hpp>
 
 #include "core/util/image.h"
+#include "server_process.h"
+#include "server_test_helpers.h"
 #include "ui/remote/remote_worker.h"
 #include "ui/session/worker.h"
 
 namespace vs::remote_test {
+
+// The server tests' scene, edits and subprocess serve these tests too.
+using server_test::edited;
+using server_test::ServerProcess;
+using server_test::start_test_server;
+using server_test::test_scene;
+using server_test::write_scene_file;
 
 // The scene `json` describes as the explorer would publish it, with `volume` (null for remote).
 ui::RenderRequest request_from(const nlohmann::json& scene, std::uint64_t version, VolumePtr volume = nullptr);

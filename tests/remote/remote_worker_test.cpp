@@ -15,18 +15,13 @@ namespace vs::remote_test {
 namespace {
 
 using nlohmann::json;
-using server_test::edited;
-using server_test::ServerProcess;
-using server_test::test_scene;
-using server_test::write_scene_file;
 
 constexpr float kOneStep = 1.0f / 255.0f;
 
 class RemoteWorkerTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        server_ = std::make_unique<ServerProcess>(std::vector<std::string>{
-            write_scene_file(test_scene(), "remote.vseeds.json"), "--listen", "127.0.0.1:0"});
+        server_ = start_test_server("remote.vseeds.json");
         ASSERT_TRUE(server_->started()) << server_->log();
         volume_ = load_scene_volume(scene_from_json(test_scene()));
     }

@@ -21,8 +21,7 @@ using server::Client;
 class ServerQuery : public ::testing::Test {
 protected:
     void SetUp() override {
-        server_ = std::make_unique<ServerProcess>(std::vector<std::string>{
-            write_scene_file(test_scene(), "query.vseeds.json"), "--listen", "127.0.0.1:0"});
+        server_ = start_test_server("query.vseeds.json");
         ASSERT_TRUE(server_->started()) << server_->log();
         local_ = load_scene_volume(scene_from_json(test_scene()));
     }

@@ -21,8 +21,7 @@ using server::PixelFormat;
 class ServerRender : public ::testing::Test {
 protected:
     void SetUp() override {
-        server_ = std::make_unique<ServerProcess>(std::vector<std::string>{
-            write_scene_file(test_scene(), "render.vseeds.json"), "--listen", "127.0.0.1:0"});
+        server_ = start_test_server("render.vseeds.json");
         ASSERT_TRUE(server_->started()) << server_->log();
     }
     std::unique_ptr<ServerProcess> server_;

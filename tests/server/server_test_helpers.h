@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "server_process.h"
 #include "ui/remote/client.h"
 #include "core/render/renderer.h"
 
@@ -15,6 +16,10 @@ namespace vs::server_test {
 // is busy (a client that just left may still be leaving).
 std::unique_ptr<server::Client> welcomed_client(int port, server::PixelFormat pixels = server::PixelFormat::float_rgb,
                                                 const std::string& token = "");
+
+// The server on test_scene() (written to scratch file `name`) on a free loopback port, with
+// `extra` arguments; check started() (and show log()) before using it.
+std::unique_ptr<ServerProcess> start_test_server(const std::string& name, const std::vector<std::string>& extra = {});
 
 // Renders each scene in turn on one set of caches, as the server does; returns the last image.
 Image local_renders(const std::vector<nlohmann::json>& scenes);

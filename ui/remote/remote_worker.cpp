@@ -94,9 +94,7 @@ void RemoteWorker::submit(RenderRequest request) {
 
 std::optional<RenderUpdate> RemoteWorker::take() {
     std::lock_guard lock(mutex_);
-    std::optional<RenderUpdate> out;
-    out.swap(mailbox_);
-    return out;
+    return take_from_mailbox(mailbox_);
 }
 
 bool RemoteWorker::idle() const {

@@ -54,9 +54,7 @@ void RenderWorker::submit(RenderRequest request) {
 
 std::optional<RenderUpdate> RenderWorker::take() {
     std::lock_guard lock(mutex_);
-    std::optional<RenderUpdate> out;
-    out.swap(mailbox_);
-    return out;
+    return take_from_mailbox(mailbox_);
 }
 
 bool RenderWorker::idle() const {

@@ -57,6 +57,12 @@ struct WorkerLink {
 // dirty rectangles unite (a new size replaces the texture whole), and an error report keeps
 // the pixels before it. The caller holds the mailbox's lock.
 void post_to_mailbox(std::optional<RenderUpdate>& mailbox, RenderUpdate update);
+// Empties the mailbox into what it returns (the caller holds its lock).
+inline std::optional<RenderUpdate> take_from_mailbox(std::optional<RenderUpdate>& mailbox) {
+    std::optional<RenderUpdate> out;
+    out.swap(mailbox);
+    return out;
+}
 
 class Worker {
 public:
