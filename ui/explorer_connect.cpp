@@ -26,6 +26,9 @@ void Explorer::connect_to(const std::string& address, const std::string& token) 
     }
     RemoteTarget target = *parsed;
     target.token = token;
+    // Another server (or a local volume) gives way whole: the new server describes its own.
+    state.volume.reset();
+    cancel_load();
     remote_ = std::make_shared<RemoteWorker>(target);
     remote_voxels_ = std::make_shared<RemoteVoxels>(remote_);
     worker_ = remote_;
@@ -58,7 +61,8 @@ void Explorer::poll_connection() {
         }
     }
     if (!link.connected && !remote_->connecting() && (was_connected_ || !link.problem.empty())) {
-        if (was_connected_ || state.message.text.rfind("Connecting", 0) == 0)
+        const std::string& said = state.message.text;
+        if (was_connected_ || said.rfind("Connecting", 0) == 0 || said.rfind("Reconnecting", 0) == 0)
             state.say(link.problem + (state.volume ? ". The session stays here: Reconnect sends it again." : "."), true);
         was_connected_ = false;
     }

@@ -15,16 +15,12 @@ namespace {
 
 using nlohmann::json;
 
-class RemoteQuestions : public ::testing::Test {
+class RemoteQuestions : public server_test::ServerTest {
 protected:
     void SetUp() override {
-        server_ = start_test_server("questions.vseeds.json");
-        ASSERT_TRUE(server_->started()) << server_->log();
-        volume_ = load_scene_volume(scene_from_json(test_scene()));
-        remote_ = std::make_unique<ui::RemoteWorker>(ui::RemoteTarget{"127.0.0.1", server_->port(), ""});
+        ServerTest::SetUp();
+        if (server_->started()) remote_ = std::make_unique<ui::RemoteWorker>(ui::RemoteTarget{"127.0.0.1", server_->port(), ""});
     }
-    std::unique_ptr<ServerProcess> server_;
-    VolumePtr volume_;
     std::unique_ptr<ui::RemoteWorker> remote_;
 };
 
@@ -47,7 +43,7 @@ TEST_F(RemoteQuestions, SlicesAtThePlanesTheSlicerShowsMatchLocalSampling) {
         const auto a = wait_for_answer(*remote_, id);
         ASSERT_TRUE(a.has_value());
         ASSERT_TRUE(a->error.empty()) << a->error;
-        const SliceImage local = sample_slice(*volume_, plane, 60, 40);
+        const SliceImage local = sample_slice(*local_, plane, 60, 40);
         ASSERT_EQ(a->slice_image.value.size(), local.value.size());
         float worst = 0.0f;
         for (std::size_t i = 0; i < local.value.size(); ++i)
@@ -61,7 +57,7 @@ TEST_F(RemoteQuestions, ProbesPicksAndFactsMatchTheLocalOnes) {
     const glm::dvec3 point{33.4, 30.2, 29.9};
     const auto probe = wait_for_answer(*remote_, remote_->ask_probe(point));
     ASSERT_TRUE(probe && probe->error.empty());
-    const ProbeSample local_probe = probe_voxel(*volume_, point);
+    const ProbeSample local_probe = probe_voxel(*local_, point);
     EXPECT_EQ(probe->probe_sample.voxel, local_probe.voxel);
     EXPECT_NEAR(probe->probe_sample.value, local_probe.value, 1.0 / 255.0);
 
@@ -70,7 +66,7 @@ TEST_F(RemoteQuestions, ProbesPicksAndFactsMatchTheLocalOnes) {
     remote_->submit(request_from(side, 1));
     const auto pick = wait_for_answer(*remote_, remote_->ask_pick({30.0, 34.0, true, 0.5, 0.02, 0.5}));
     ASSERT_TRUE(pick && pick->error.empty());
-    const auto local_pick = pick_displayed_surface(scene_from_json(side), volume_, 30.0, 34.0);
+    const auto local_pick = pick_displayed_surface(scene_from_json(side), local_, 30.0, 34.0);
     ASSERT_TRUE(local_pick.has_value());
     ASSERT_TRUE(pick->pick_point.has_value());
     EXPECT_LE(glm::length(*pick->pick_point - *local_pick), 1e-9);
@@ -78,8 +74,8 @@ TEST_F(RemoteQuestions, ProbesPicksAndFactsMatchTheLocalOnes) {
     const auto facts = wait_for_answer(*remote_, remote_->ask_facts());
     ASSERT_TRUE(facts && facts->error.empty());
     ui::VolumeFactsCache cache;
-    const ui::VolumeFacts& f = cache.of(*volume_, UnitsSetting::automatic);
-    EXPECT_EQ(facts->facts_answer.dims, volume_->dims());
+    const ui::VolumeFacts& f = cache.of(*local_, UnitsSetting::automatic);
+    EXPECT_EQ(facts->facts_answer.dims, local_->dims());
     EXPECT_EQ(facts->facts_answer.p50, f.p50);
     EXPECT_EQ(facts->facts_answer.units, value_units_name(f.units));
 }

@@ -18,22 +18,15 @@ using nlohmann::json;
 
 constexpr float kOneStep = 1.0f / 255.0f;
 
-class RemoteWorkerTest : public ::testing::Test {
+class RemoteWorkerTest : public server_test::ServerTest {
 protected:
-    void SetUp() override {
-        server_ = start_test_server("remote.vseeds.json");
-        ASSERT_TRUE(server_->started()) << server_->log();
-        volume_ = load_scene_volume(scene_from_json(test_scene()));
-    }
     ui::RemoteTarget target() const { return {"127.0.0.1", server_->port(), ""}; }
     // The same scenes as requests for the remote (no volume) and the local worker.
     std::vector<ui::RenderRequest> requests(const std::vector<json>& scenes, bool local) const {
         std::vector<ui::RenderRequest> out;
-        for (std::size_t i = 0; i < scenes.size(); ++i) out.push_back(request_from(scenes[i], i + 1, local ? volume_ : nullptr));
+        for (std::size_t i = 0; i < scenes.size(); ++i) out.push_back(request_from(scenes[i], i + 1, local ? local_ : nullptr));
         return out;
     }
-    std::unique_ptr<ServerProcess> server_;
-    VolumePtr volume_;
 };
 
 std::vector<json> fresh_recomposite_overlay() {
@@ -96,7 +89,7 @@ TEST_F(RemoteWorkerTest, TheNewestOfAQuickBurstIsTheOneFinished) {
     }));
     EXPECT_EQ(finished, std::vector<std::uint64_t>{4});
     ui::RenderWorker local;
-    const WorkerRun l = run_requests(local, {request_from(scenes.back(), 1, volume_)});
+    const WorkerRun l = run_requests(local, {request_from(scenes.back(), 1, local_)});
     EXPECT_LE(compare_images(texture, l.texture).max_abs, kOneStep + 1e-6f);
 }
 

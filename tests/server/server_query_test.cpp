@@ -18,16 +18,7 @@ namespace {
 using nlohmann::json;
 using server::Client;
 
-class ServerQuery : public ::testing::Test {
-protected:
-    void SetUp() override {
-        server_ = start_test_server("query.vseeds.json");
-        ASSERT_TRUE(server_->started()) << server_->log();
-        local_ = load_scene_volume(scene_from_json(test_scene()));
-    }
-    std::unique_ptr<ServerProcess> server_;
-    VolumePtr local_;
-};
+class ServerQuery : public ServerTest {};
 
 SlicePlane oblique_plane() {
     SlicePlane p;

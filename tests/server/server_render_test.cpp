@@ -18,14 +18,7 @@ using nlohmann::json;
 using server::Client;
 using server::PixelFormat;
 
-class ServerRender : public ::testing::Test {
-protected:
-    void SetUp() override {
-        server_ = start_test_server("render.vseeds.json");
-        ASSERT_TRUE(server_->started()) << server_->log();
-    }
-    std::unique_ptr<ServerProcess> server_;
-};
+class ServerRender : public ServerTest {};
 
 TEST_F(ServerRender, WelcomeDescribesTheVolumeAndTheScene) {
     auto client = std::make_unique<Client>("127.0.0.1", server_->port());

@@ -30,6 +30,13 @@ std::unique_ptr<ServerProcess> start_test_server(const std::string& name, const 
     return std::make_unique<ServerProcess>(args);
 }
 
+void ServerTest::SetUp() {
+    server_ = start_test_server(std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                                ".vseeds.json");
+    ASSERT_TRUE(server_->started()) << server_->log();
+    local_ = load_scene_volume(scene_from_json(test_scene()));
+}
+
 Image local_renders(const std::vector<nlohmann::json>& scenes) {
     RenderCaches caches;
     CancelToken never;

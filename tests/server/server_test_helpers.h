@@ -4,6 +4,8 @@
 
 #include <memory>
 
+#include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
 
 #include "server_process.h"
@@ -20,6 +22,14 @@ std::unique_ptr<server::Client> welcomed_client(int port, server::PixelFormat pi
 // The server on test_scene() (written to scratch file `name`) on a free loopback port, with
 // `extra` arguments; check started() (and show log()) before using it.
 std::unique_ptr<ServerProcess> start_test_server(const std::string& name, const std::vector<std::string>& extra = {});
+
+// A test with the server on test_scene() and, to compare with, the scene's volume loaded here.
+class ServerTest : public ::testing::Test {
+protected:
+    void SetUp() override;  // a server that does not start fails the test, with its log
+    std::unique_ptr<ServerProcess> server_;
+    VolumePtr local_;
+};
 
 // Renders each scene in turn on one set of caches, as the server does; returns the last image.
 Image local_renders(const std::vector<nlohmann::json>& scenes);
