@@ -12,6 +12,7 @@
 #include "core/scene_file/scene_json.h"
 #include "core/scene_file/scene_volume.h"
 #include "ui/help_overlay.h"
+#include "ui/remote/remote_voxels.h"
 #include "ui/remote/remote_worker.h"
 #include "ui/panes.h"
 #include "ui/splitter.h"
@@ -123,7 +124,8 @@ bool Explorer::idle(double now) const {
     const bool slicer_settled = !state.volume || (now - sl.last_motion > kSlicerSettleSeconds && !sl.resample);
     // Connected but not yet described: the server's volume and scene are still to come.
     const bool awaiting_volume = remote_ && !state.volume && (remote_->connecting() || remote_->link().connected);
-    return !load_ && !awaiting_volume && worker_->idle() && (!state.render.stale || !state.render.live) && slicer_settled &&
+    const bool awaiting_maps = remote_voxels_ && remote_voxels_->focus_pending() && remote_->link().connected;
+    return !load_ && !awaiting_volume && !awaiting_maps && worker_->idle() && (!state.render.stale || !state.render.live) && slicer_settled &&
            !gesture_.pending();
 }
 

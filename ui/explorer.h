@@ -126,6 +126,7 @@ private:
     // and Reconnect button, the Connect dialog.
     void poll_connection();
     void take_connected_volume(VolumePtr volume, Scene scene);
+    void take_focus_maps();
     void connection_window();
     void connect_dialog_window();
     void use_local_worker();

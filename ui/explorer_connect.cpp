@@ -3,6 +3,8 @@
 // refusal with the server's reason, and reconnecting, which re-sends the session's scene.
 #include "explorer.h"
 
+#include <cstring>
+
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
@@ -66,6 +68,7 @@ void Explorer::poll_connection() {
             state.say(link.problem + (state.volume ? ". The session stays here: Reconnect sends it again." : "."), true);
         was_connected_ = false;
     }
+    take_focus_maps();
     if (state.volume || !facts_asked_) return;
     std::optional<RemoteAnswer> facts = remote_voxels_->take_facts();
     if (!facts) return;
@@ -77,6 +80,24 @@ void Explorer::poll_connection() {
     } catch (const std::exception& e) {
         state.say(e.what(), true);
     }
+}
+
+// A seed planted over the connection got the global maps; its own come a frame or more later
+// and are given to it if it is still where it was planted and has none yet (one more edit).
+void Explorer::take_focus_maps() {
+    const auto came = remote_voxels_->take_focus_maps();
+    if (!came) return;
+    const auto& [asked, maps] = *came;
+    std::vector<Seed>& seeds = state.scene.matte.seeds;
+    if (asked.seed_index < 0 || std::size_t(asked.seed_index) >= seeds.size()) return;
+    Seed& seed = seeds[std::size_t(asked.seed_index)];
+    if (seed.position != asked.position || seed.opacity_map || seed.colour_map) return;
+    seed.opacity_map = maps.opacity;
+    seed.colour_map = maps.colour;
+    state.edit();
+    std::string& said = state.message.text;
+    if (const std::size_t at = said.find("are on their way from"); at != std::string::npos)
+        said.replace(at, std::strlen("are on their way from"), "came from");
 }
 
 // As opening a scene file does: the server's scene becomes the opened view, the slicer starts

@@ -144,7 +144,7 @@ bool render_view(EditedScene& st, SeedTool& seeds, SlicerState& slicer, ViewTogg
                     if (pick.plant) {
                         const bool focused = plant_focused_seed(s, *st.voxels, *st.volume, seeds, *p);
                         message.say("Planted seed " + std::to_string(seed_number(s, seeds, seeds.selected)) +
-                                        (focused ? " on the surface." : " on the surface (with the global maps)."),
+                                        (focused ? " on the surface." : " on the surface; its own maps are on their way from the server."),
                                     false);
                     } else if (selected_seed(s, seeds)) {
                         move_seed(s, seeds, seeds.selected, *p);

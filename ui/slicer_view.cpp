@@ -140,7 +140,7 @@ bool slicer_view(EditedScene& st, SeedTool& seeds, SlicerState& sl, Message& mes
         if (inside_volume(volume, p)) {
             const bool focused = plant_focused_seed(st.scene, *st.voxels, *st.volume, seeds, p);
             message.say("Planted seed " + std::to_string(seed_number(scene, seeds, seeds.selected)) +
-                            (focused ? "." : " (with the global maps: the server gives no focus maps yet)."),
+                            (focused ? "." : "; its own maps are on their way from the server."),
                         false);
             changed = true;
         } else {

@@ -18,7 +18,8 @@ ClientInbox::~ClientInbox() {
 }
 
 bool is_query(const std::string& type) {
-    return type == "volume_info" || type == "slice" || type == "probe" || type == "pick" || type == "volume_facts";
+    return type == "volume_info" || type == "slice" || type == "probe" || type == "pick" || type == "volume_facts" ||
+           type == "focus_maps";
 }
 
 void ClientInbox::push(Inbound in, bool cancels) {

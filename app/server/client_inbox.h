@@ -18,7 +18,7 @@ namespace vs::server {
 inline constexpr int kFrameTimeoutMs = 30000;
 
 // Questions that do not change the picture (volume_info and protocol 2's slice, probe, pick,
-// volume_facts): they let the render in flight finish, and may be answered between its levels.
+// volume_facts, focus_maps): they let the render in flight finish, and may be answered between its levels.
 bool is_query(const std::string& type);
 
 struct Inbound {

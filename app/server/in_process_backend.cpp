@@ -23,6 +23,10 @@ std::optional<glm::dvec3> InProcessBackend::pick(const Scene& scene, const PickR
                        : pick_surface(scene, volume_, r.x, r.y, r.threshold);
 }
 
+FocusMaps InProcessBackend::focus_maps(const FocusRequest& r) {
+    return seed_focus_maps(*volume_, r.position, r.radius, r.seed_index);
+}
+
 VolumeDescription InProcessBackend::describe(UnitsSetting units) {
     const Volume& v = *volume_;
     const ui::VolumeFacts& f = facts_.of(v, units);

@@ -15,6 +15,7 @@ public:
     SliceImage slice(const SliceRequest& request) override;
     ProbeSample probe(glm::dvec3 world) override;
     std::optional<glm::dvec3> pick(const Scene& scene, const PickRequest& request) override;
+    FocusMaps focus_maps(const FocusRequest& request) override;
     VolumeDescription describe(UnitsSetting units) override;
 
 private:

@@ -46,6 +46,8 @@ public:
     virtual ProbeSample probe(glm::dvec3 world) = 0;
     // The surface under an image point of `scene`, the session's current scene (picking.h).
     virtual std::optional<glm::dvec3> pick(const Scene& scene, const PickRequest& request) = 0;
+    // A new seed's focus maps (seed_focus_maps).
+    virtual FocusMaps focus_maps(const FocusRequest& request) = 0;
     // The information pane's facts, the units decided under `units` (the scene's volume.units).
     virtual VolumeDescription describe(UnitsSetting units) = 0;
     // True when the session may call slice, probe, pick and describe from inside render's

@@ -130,7 +130,7 @@ private:
             throw Ended{};
         } else {
             throw Ended{"unknown frame type \"" + type +
-                        "\" (expected scene, edit, volume_info, slice, probe, pick, volume_facts or bye)"};
+                        "\" (expected scene, edit, volume_info, slice, probe, pick, volume_facts, focus_maps or bye)"};
         }
     }
 
@@ -154,6 +154,11 @@ private:
             } else if (type == "pick") {
                 json out = pick_answer_json(backend_.pick(scene_, parse_pick_request(h)));
                 out.update({{"type", "pick"}, {"id", id}, {"version", version_}});
+                send(std::move(out));
+            } else if (type == "focus_maps") {
+                const FocusRequest r = parse_focus_request(h);
+                json out = focus_answer_json(scene_, r, backend_.focus_maps(r));
+                out.update({{"type", "focus_maps"}, {"id", id}});
                 send(std::move(out));
             } else if (type == "volume_facts") {
                 send({{"type", "volume_facts"}, {"id", id}, {"volume", description_json(backend_.describe(scene_.volume.units))}});

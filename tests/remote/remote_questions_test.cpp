@@ -71,6 +71,12 @@ TEST_F(RemoteQuestions, ProbesPicksAndFactsMatchTheLocalOnes) {
     ASSERT_TRUE(pick->pick_point.has_value());
     EXPECT_LE(glm::length(*pick->pick_point - *local_pick), 1e-9);
 
+    const auto focus = wait_for_answer(*remote_, remote_->ask_focus_maps({point, 6.0, 1}));
+    ASSERT_TRUE(focus && focus->error.empty()) << (focus ? focus->error : "no answer");
+    const FocusMaps local_focus = seed_focus_maps(*local_, point, 6.0, 1);
+    EXPECT_EQ(focus->focus_maps.opacity, local_focus.opacity);
+    EXPECT_EQ(focus->focus_maps.colour, local_focus.colour);
+
     const auto facts = wait_for_answer(*remote_, remote_->ask_facts());
     ASSERT_TRUE(facts && facts->error.empty());
     ui::VolumeFactsCache cache;

@@ -84,6 +84,19 @@ TEST_F(ServerQuery, PicksUseTheSessionsCurrentScene) {
     EXPECT_TRUE(hit.has_value());  // the sphere fills the middle of the view
 }
 
+TEST_F(ServerQuery, FocusMapsEqualTheLocalOnes) {
+    auto client = welcomed_client(server_->port());
+    for (const server::FocusRequest& r : {server::FocusRequest{{30.5, 33.0, 28.0}, 8.0, 0},
+                                          server::FocusRequest{{10.0, 50.0, 40.0}, 0.0, 3}}) {
+        const server::Frame f = client->wait_for_answer(client->ask("focus_maps", server::focus_request_json(r)));
+        const FocusMaps remote = server::parse_focus_answer(f.header, test_scene());
+        const FocusMaps local = seed_focus_maps(*local_, r.position, r.radius, r.seed_index);
+        EXPECT_EQ(remote.opacity, local.opacity);
+        EXPECT_EQ(remote.colour, local.colour);
+        EXPECT_EQ(remote.centre, local.centre);
+    }
+}
+
 TEST_F(ServerQuery, TheFactsAreTheInformationPanesOwn) {
     auto client = welcomed_client(server_->port());
     const server::Frame f = client->wait_for_answer(client->ask("volume_facts"));

@@ -1,6 +1,7 @@
 // The explorer on a vseeds-server session under Xvfb: `--connect` shows the server's volume (the
-// slicer's slice and the render come from the server), a click in the slicer plants a seed and
-// a click in the opacity plot edits the global map, each rendered by the server; the picture
+// slicer's slice and the render come from the server), a click in the slicer plants a seed (its
+// focus maps from the server) and a click in the opacity plot edits its map, each rendered by
+// the server; the picture
 // equals the one the explorer renders locally for the same scene. A wrong token is refused with
 // the server's reason.
 #include <fstream>
@@ -47,7 +48,11 @@ TEST(ExplorerRemote, ASeedPlantedAndAMapEditedOverAConnectionRenderAsLocally) {
     const json edited = read_json(dir + "/edited.json");
     ASSERT_EQ(planted["seeds"].size(), 1u) << planted["message"];
     EXPECT_NE(planted["message"]["text"].get<std::string>().find("Planted seed 1"), std::string::npos);
-    EXPECT_GT(edited["scene"]["opacity_map"]["points"].size(), layout["scene"]["opacity_map"]["points"].size());
+    // The server's focus maps reached the seed, as a local planting gives them, and the Maps
+    // panel edits them.
+    EXPECT_TRUE(planted["seeds"][0].contains("opacity_map")) << planted["seeds"][0];
+    EXPECT_EQ(planted["maps_target"], 0);
+    EXPECT_NE(edited["seeds"][0]["opacity_map"], planted["seeds"][0]["opacity_map"]);
     EXPECT_EQ(edited["render"]["error"], "");
     EXPECT_EQ(edited["render"]["shown_version"], edited["render"]["published_version"]);
     EXPECT_TRUE(server.log_shows("client welcomed", 1000));

@@ -6,6 +6,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "core/scene_file/scene_json.h"
 #include "core/util/escaped_text.h"
 #include "zlib_bytes.h"
 
@@ -170,6 +171,53 @@ std::optional<glm::dvec3> parse_pick_answer(const json& j) {
     if (!j.contains("hit") || !j["hit"].is_boolean()) throw QueryError("a pick answer needs \"hit\"");
     if (!j["hit"].get<bool>()) return std::nullopt;
     return vec_field(j, "point");
+}
+
+json focus_request_json(const FocusRequest& r) {
+    return {{"position", vec_json(r.position)},
+            {"radius", std::isfinite(r.radius) && r.radius > 0.0 ? r.radius : 0.0},
+            {"seed_index", r.seed_index}};
+}
+
+FocusRequest parse_focus_request(const json& j) {
+    FocusRequest r;
+    r.position = vec_field(j, "position");
+    r.radius = number_field(j, "radius");
+    const double index = number_field(j, "seed_index");
+    if (index < 0 || index > 1e6 || index != std::floor(index)) throw QueryError("\"seed_index\" must be a whole number >= 0");
+    r.seed_index = int(index);
+    return r;
+}
+
+json focus_answer_json(const Scene& scene, const FocusRequest& r, const FocusMaps& maps) {
+    Scene holder = scene;
+    Seed seed;
+    seed.position = r.position;
+    seed.radius = r.radius > 0.0 ? r.radius : 1.0;
+    seed.opacity_map = maps.opacity;
+    seed.colour_map = maps.colour;
+    holder.matte.seeds = {seed};
+    return {{"seed", seeds_to_json(holder.matte.seeds).at(0)}, {"centre", maps.centre}, {"half_width", maps.half_width}};
+}
+
+FocusMaps parse_focus_answer(const json& j, const json& scene_json) {
+    if (!j.contains("seed") || !j["seed"].is_object()) throw QueryError("a focus_maps answer needs \"seed\": {...}");
+    json holder = scene_json;
+    holder["matte"]["seeds"] = json::array({j["seed"]});
+    Scene scene;
+    try {
+        scene = scene_from_json(holder);
+    } catch (const std::exception& e) {
+        throw QueryError(std::string("a focus_maps answer's seed does not read: ") + e.what());
+    }
+    const Seed& seed = scene.matte.seeds.at(0);
+    if (!seed.opacity_map || !seed.colour_map) throw QueryError("a focus_maps answer's seed has no maps of its own");
+    FocusMaps maps;
+    maps.opacity = *seed.opacity_map;
+    maps.colour = *seed.colour_map;
+    maps.centre = j.value("centre", 0.0);
+    maps.half_width = j.value("half_width", 0.0);
+    return maps;
 }
 
 json description_json(const VolumeDescription& d) {

@@ -13,6 +13,8 @@
 #include <nlohmann/json.hpp>
 
 #include "core/maps/map_choice.h"
+#include "core/scene/scene.h"
+#include "core/seeds/focus_maps.h"
 #include "core/view/data_probe.h"
 #include "core/view/slice.h"
 #include "core/volume/physical_space.h"
@@ -64,6 +66,21 @@ nlohmann::json pick_request_json(const PickRequest& request);
 PickRequest parse_pick_request(const nlohmann::json& fields);
 nlohmann::json pick_answer_json(const std::optional<glm::dvec3>& point);
 std::optional<glm::dvec3> parse_pick_answer(const nlohmann::json& fields);
+
+// A new seed's focus maps (seed_focus_maps) at `position` with `radius` (not positive and
+// finite: the default spread) for the seed numbered `seed_index` (its palette colour).
+struct FocusRequest {
+    glm::dvec3 position{0.0};
+    double radius = 0.0;
+    int seed_index = 0;
+};
+nlohmann::json focus_request_json(const FocusRequest& request);
+FocusRequest parse_focus_request(const nlohmann::json& fields);
+// The answer carries the maps as a seed of the scene file (matte.seeds' entry) holding them:
+// the scene file's own writer and reader, so the wire needs no map format of its own.
+// `scene_json`: any complete scene (the seed is read as one of its seeds).
+nlohmann::json focus_answer_json(const Scene& scene, const FocusRequest& request, const FocusMaps& maps);
+FocusMaps parse_focus_answer(const nlohmann::json& fields, const nlohmann::json& scene_json);
 
 // What the information pane shows of a volume, beyond volume_info's name, dims, range and
 // histogram; the units as decided under the session's scene's volume.units.

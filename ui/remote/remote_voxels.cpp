@@ -23,6 +23,9 @@ void RemoteVoxels::pump() {
             probe_came_ = a.probe_sample;
         } else if (a.kind == RemoteAnswer::pick && pick_asked_ && a.id == pick_asked_->second) {
             pick_came_ = std::move(a);
+        } else if (a.kind == RemoteAnswer::focus && focus_asked_ && a.id == focus_asked_->second) {
+            focus_came_ = {focus_asked_->first, std::move(a.focus_maps)};
+            focus_asked_.reset();
         } else if (a.kind == RemoteAnswer::facts && a.id == facts_id_) {
             facts_came_ = std::move(a);
         }
@@ -59,6 +62,17 @@ std::optional<std::optional<glm::dvec3>> RemoteVoxels::pick_displayed(const Scen
     pick_asked_.reset();
     if (!a.error.empty()) throw std::runtime_error(a.error);
     return a.pick_point;
+}
+
+std::optional<FocusMaps> RemoteVoxels::focus_maps(const Volume&, glm::dvec3 position, double radius, int seed_index) {
+    const server::FocusRequest r{position, radius, seed_index};
+    focus_asked_ = {r, worker_->ask_focus_maps(r)};
+    return std::nullopt;
+}
+
+std::optional<std::pair<server::FocusRequest, FocusMaps>> RemoteVoxels::take_focus_maps() {
+    pump();
+    return std::exchange(focus_came_, std::nullopt);
 }
 
 void RemoteVoxels::ask_facts() {

@@ -20,9 +20,12 @@ public:
     // A pick the server refused (an invalid scene) throws its message.
     std::optional<std::optional<glm::dvec3>> pick_displayed(const Scene& scene, const VolumePtr& volume,
                                                              std::uint64_t scene_version, glm::dvec2 at) override;
-    // None yet: the protocol has no focus-map question, so seeds planted remotely keep the
-    // global maps.
-    std::optional<FocusMaps> focus_maps(const Volume&, glm::dvec3, double, int) override { return std::nullopt; }
+    // Asks the server: nullopt now, and the answer from take_focus_maps() once it came.
+    std::optional<FocusMaps> focus_maps(const Volume& volume, glm::dvec3 position, double radius, int seed_index) override;
+    // The focus maps asked for last, once they came, with what they were asked for.
+    std::optional<std::pair<server::FocusRequest, FocusMaps>> take_focus_maps();
+    // Focus maps were asked for and have not been taken yet.
+    bool focus_pending() const { return focus_asked_ || focus_came_; }
 
     // The facts answer, once it came (the explorer asks for it when it connects).
     void ask_facts();
@@ -53,6 +56,8 @@ private:
     std::optional<ProbeSample> probe_came_;
     std::optional<std::pair<PickKey, std::uint64_t>> pick_asked_;
     std::optional<RemoteAnswer> pick_came_;  // the answer to pick_asked_
+    std::optional<std::pair<server::FocusRequest, std::uint64_t>> focus_asked_;
+    std::optional<std::pair<server::FocusRequest, FocusMaps>> focus_came_;
     std::uint64_t facts_id_ = 0;
     std::optional<RemoteAnswer> facts_came_;
 };

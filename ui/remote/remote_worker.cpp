@@ -30,6 +30,7 @@ const char* question_type(RemoteAnswer::Kind k) {
         case RemoteAnswer::probe: return "probe";
         case RemoteAnswer::pick: return "pick";
         case RemoteAnswer::facts: return "volume_facts";
+        case RemoteAnswer::focus: return "focus_maps";
     }
     return "?";
 }
@@ -154,6 +155,9 @@ std::uint64_t RemoteWorker::ask_slice(const server::SliceRequest& r) { return as
 std::uint64_t RemoteWorker::ask_probe(glm::dvec3 world) { return ask(RemoteAnswer::probe, server::probe_request_json(world)); }
 std::uint64_t RemoteWorker::ask_pick(const server::PickRequest& r) { return ask(RemoteAnswer::pick, server::pick_request_json(r)); }
 std::uint64_t RemoteWorker::ask_facts() { return ask(RemoteAnswer::facts, json::object()); }
+std::uint64_t RemoteWorker::ask_focus_maps(const server::FocusRequest& r) {
+    return ask(RemoteAnswer::focus, server::focus_request_json(r));
+}
 
 std::vector<RemoteAnswer> RemoteWorker::take_answers() {
     std::lock_guard lock(mutex_);
@@ -364,6 +368,8 @@ void RemoteWorker::answer(const json& h, const std::vector<std::uint8_t>& payloa
             a.probe_sample = server::parse_probe_answer(h);
         } else if (a.kind == RemoteAnswer::pick) {
             a.pick_point = server::parse_pick_answer(h);
+        } else if (a.kind == RemoteAnswer::focus) {
+            a.focus_maps = server::parse_focus_answer(h, welcome().value("scene", json::object()));
         } else {
             a.facts_answer = server::parse_description(h.value("volume", json::object()));
         }

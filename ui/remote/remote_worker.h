@@ -37,7 +37,7 @@ std::optional<RemoteTarget> parse_remote_target(const std::string& text, std::st
 
 // A question's answer, tagged with the id its ask_* returned.
 struct RemoteAnswer {
-    enum Kind { slice, probe, pick, facts };
+    enum Kind { slice, probe, pick, facts, focus };
     Kind kind = slice;
     std::uint64_t id = 0;
     std::string error;  // the server refused the question (or the connection went first)
@@ -45,6 +45,7 @@ struct RemoteAnswer {
     ProbeSample probe_sample;
     std::optional<glm::dvec3> pick_point;
     server::VolumeDescription facts_answer;
+    FocusMaps focus_maps;
 };
 
 class RemoteWorker : public Worker {
@@ -84,6 +85,7 @@ public:
     std::uint64_t ask_probe(glm::dvec3 world);
     std::uint64_t ask_pick(const server::PickRequest& request);
     std::uint64_t ask_facts();
+    std::uint64_t ask_focus_maps(const server::FocusRequest& request);
     std::vector<RemoteAnswer> take_answers();
 
 private:
