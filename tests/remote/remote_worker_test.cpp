@@ -93,6 +93,20 @@ TEST_F(RemoteWorkerTest, TheNewestOfAQuickBurstIsTheOneFinished) {
     EXPECT_LE(compare_images(texture, l.texture).max_abs, kOneStep + 1e-6f);
 }
 
+TEST_F(RemoteWorkerTest, ACameraDragsPolicySkipsTheServersCacheAsItSkipsTheLocalOne) {
+    ui::RemoteWorker remote(target());
+    ui::RenderWorker local;
+    std::vector<ui::RenderRequest> r = requests({test_scene()}, false), l = requests({test_scene()}, true);
+    r[0].policy.use_cache = l[0].policy.use_cache = false;
+    const WorkerRun rr = run_requests(remote, r), lr = run_requests(local, l);
+    ASSERT_EQ(rr.finished.size(), 1u);
+    ASSERT_EQ(lr.finished.size(), 1u);
+    EXPECT_EQ(lr.finished[0].stats.cache_stride, 0);
+    EXPECT_EQ(rr.finished[0].stats.cache_stride, lr.finished[0].stats.cache_stride);
+    EXPECT_EQ(rr.finished[0].stats.samples_cached, 0u);
+    EXPECT_LE(compare_images(rr.texture, lr.texture).max_abs, kOneStep + 1e-6f);
+}
+
 TEST_F(RemoteWorkerTest, TheLinkReportsTheRoundTripAndTheServersTime) {
     ui::RemoteWorker remote(target());
     const WorkerRun r = run_requests(remote, requests({test_scene()}, false));

@@ -286,7 +286,11 @@ void RemoteWorker::send_waiting(Connection& c) {
         }
     }
     if (request) {
-        const int server_version = c.send_scene(scene_to_json(*request->scene));
+        // The policy travels in the scene: a camera drag's frames skip the server's cache as
+        // they skip the local one (RenderPolicy::use_cache means render.cache off).
+        Scene scene = *request->scene;
+        if (!request->policy.use_cache) scene.render.cache = false;
+        const int server_version = c.send_scene(scene_to_json(scene));
         std::lock_guard lock(mutex_);
         request_of_[server_version] = request->version;
         in_flight_ = true;
