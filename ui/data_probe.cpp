@@ -3,7 +3,6 @@
 
 #include <cstdio>
 
-#include "core/render/picking.h"
 
 namespace vs::ui {
 
@@ -14,23 +13,6 @@ std::string probe_text(VolumeFactsCache& facts, const Volume& v, UnitsSetting un
     std::snprintf(text, sizeof text, "%g%s  voxel (%d, %d, %d)  world (%.1f, %.1f, %.1f) mm", double(s.value), unit,
                   s.voxel.x, s.voxel.y, s.voxel.z, s.world.x, s.world.y, s.world.z);
     return text;
-}
-
-std::optional<ProbeSample> render_probe(ProbeCache& cache, const Scene& scene, const VolumePtr& data, glm::dvec2 at,
-                                        std::uint64_t version) {
-    std::optional<ProbeSample>& last = cache.sample;
-    const std::uint64_t volume = data->id();
-    if (at == cache.at && version == cache.version && volume == cache.volume) return last;
-    cache.at = at;
-    cache.version = version;
-    cache.volume = volume;
-    last.reset();
-    try {
-        if (const auto p = pick_surface(scene, data, at.x, at.y)) last = probe_voxel(*data, *p);
-    } catch (const std::exception&) {
-        // An invalid scene mid-edit: no probe this frame; the render view says what is wrong.
-    }
-    return last;
 }
 
 void draw_probe_label(ImDrawList* draw, ImVec2 min, ImVec2 max, const std::string& text) {

@@ -19,12 +19,6 @@ namespace vs::ui {
 // `facts` knows the volume's units.
 std::string probe_text(VolumeFactsCache& facts, const Volume& volume, UnitsSetting units, const ProbeSample& sample);
 
-// The probe at the first visible surface under image point `at` (pick_surface), recomputed only
-// when the point, `scene_version` or the volume changes (`cache` keeps the last answer); nullopt
-// when nothing visible is there.
-std::optional<ProbeSample> render_probe(ProbeCache& cache, const Scene& scene, const VolumePtr& volume,
-                                        glm::dvec2 at, std::uint64_t scene_version);
-
 // The probe text on a dark band along the top of a view.
 void draw_probe_label(ImDrawList* draw, ImVec2 min, ImVec2 max, const std::string& text);
 

@@ -181,9 +181,12 @@ bool render_view(EditedScene& st, SeedTool& seeds, SlicerState& slicer, ViewTogg
                                 st.volume->physical_space().anatomical);
         draw_scale_bar(draw, min, max, view.pixel_size_at(*resolve_camera(s.camera, box).target) * s.image.height / size.y);
         if (hovered && !active) {
-            const auto probe = render_probe(render.probe, s, st.volume, to_image(io.MousePos, min, size, s), render.published_version);
-            const char* none = st.volume->holds_voxels() ? "no visible surface here" : "no probe here: the server holds the voxels";
-            draw_probe_label(draw, min, max, probe ? probe_text(st.facts, *st.volume, st.scene.volume.units, *probe) : none);
+            const auto probe = st.voxels->surface_probe(render.probe, s, st.volume, to_image(io.MousePos, min, size, s),
+                                                        render.published_version);
+            draw_probe_label(draw, min, max,
+                             !probe    ? "probing..."
+                             : *probe ? probe_text(st.facts, *st.volume, st.scene.volume.units, **probe)
+                                      : "no visible surface here");
         }
     }
     if (toggles.show_mapping) {

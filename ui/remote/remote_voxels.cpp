@@ -23,6 +23,17 @@ void RemoteVoxels::pump() {
             probe_came_ = a.probe_sample;
         } else if (a.kind == RemoteAnswer::pick && pick_asked_ && a.id == pick_asked_->second) {
             pick_came_ = std::move(a);
+        } else if (a.kind == RemoteAnswer::surface_pick && surface_pick_asked_ && a.id == surface_pick_asked_->second) {
+            const PickKey key = surface_pick_asked_->first;
+            surface_pick_asked_.reset();
+            if (a.error.empty() && a.pick_point) {
+                surface_probe_asked_ = {key, worker_->ask(RemoteAnswer::surface_probe, server::probe_request_json(*a.pick_point))};
+            } else {
+                surface_came_ = std::optional<ProbeSample>();  // nothing visible (or an invalid scene)
+            }
+        } else if (a.kind == RemoteAnswer::surface_probe && surface_probe_asked_ && a.id == surface_probe_asked_->second) {
+            surface_probe_asked_.reset();
+            surface_came_ = a.error.empty() ? std::optional<ProbeSample>(a.probe_sample) : std::nullopt;
         } else if (a.kind == RemoteAnswer::focus && focus_asked_ && a.id == focus_asked_->second) {
             focus_came_ = {focus_asked_->first, std::move(a.focus_maps)};
             focus_asked_.reset();
@@ -62,6 +73,19 @@ std::optional<std::optional<glm::dvec3>> RemoteVoxels::pick_displayed(const Scen
     pick_asked_.reset();
     if (!a.error.empty()) throw std::runtime_error(a.error);
     return a.pick_point;
+}
+
+std::optional<std::optional<ProbeSample>> RemoteVoxels::surface_probe(ProbeCache& cache, const Scene&, const VolumePtr&,
+                                                                      glm::dvec2 at, std::uint64_t version) {
+    pump();
+    if (at != cache.at || version != cache.version) {
+        cache.at = at;
+        cache.version = version;
+        server::PickRequest r{at.x, at.y, false, 0.5, 0.02, 0.5};
+        surface_pick_asked_ = {PickKey{at, version}, worker_->ask(RemoteAnswer::surface_pick, server::pick_request_json(r))};
+        surface_probe_asked_.reset();
+    }
+    return surface_came_;
 }
 
 std::optional<FocusMaps> RemoteVoxels::focus_maps(const Volume&, glm::dvec3 position, double radius, int seed_index) {

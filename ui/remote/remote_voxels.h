@@ -20,6 +20,9 @@ public:
     // A pick the server refused (an invalid scene) throws its message.
     std::optional<std::optional<glm::dvec3>> pick_displayed(const Scene& scene, const VolumePtr& volume,
                                                              std::uint64_t scene_version, glm::dvec2 at) override;
+    // A pick ("first" surface) then a probe at its point; the newest result meanwhile.
+    std::optional<std::optional<ProbeSample>> surface_probe(ProbeCache& cache, const Scene& scene, const VolumePtr& volume,
+                                                             glm::dvec2 at, std::uint64_t scene_version) override;
     // Asks the server: nullopt now, and the answer from take_focus_maps() once it came.
     std::optional<FocusMaps> focus_maps(const Volume& volume, glm::dvec3 position, double radius, int seed_index) override;
     // The focus maps asked for last, once they came, with what they were asked for.
@@ -56,6 +59,8 @@ private:
     std::optional<ProbeSample> probe_came_;
     std::optional<std::pair<PickKey, std::uint64_t>> pick_asked_;
     std::optional<RemoteAnswer> pick_came_;  // the answer to pick_asked_
+    std::optional<std::pair<PickKey, std::uint64_t>> surface_pick_asked_, surface_probe_asked_;
+    std::optional<std::optional<ProbeSample>> surface_came_;  // the newest hover probe's result
     std::optional<std::pair<server::FocusRequest, std::uint64_t>> focus_asked_;
     std::optional<std::pair<server::FocusRequest, FocusMaps>> focus_came_;
     std::uint64_t facts_id_ = 0;

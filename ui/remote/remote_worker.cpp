@@ -28,7 +28,9 @@ const char* question_type(RemoteAnswer::Kind k) {
     switch (k) {
         case RemoteAnswer::slice: return "slice";
         case RemoteAnswer::probe: return "probe";
-        case RemoteAnswer::pick: return "pick";
+        case RemoteAnswer::pick:
+        case RemoteAnswer::surface_pick: return "pick";
+        case RemoteAnswer::surface_probe: return "probe";
         case RemoteAnswer::facts: return "volume_facts";
         case RemoteAnswer::focus: return "focus_maps";
     }
@@ -368,9 +370,9 @@ void RemoteWorker::answer(const json& h, const std::vector<std::uint8_t>& payloa
             a.error = h.value("message", "");
         } else if (a.kind == RemoteAnswer::slice) {
             a.slice_image = server::decode_slice(h, payload);
-        } else if (a.kind == RemoteAnswer::probe) {
+        } else if (a.kind == RemoteAnswer::probe || a.kind == RemoteAnswer::surface_probe) {
             a.probe_sample = server::parse_probe_answer(h);
-        } else if (a.kind == RemoteAnswer::pick) {
+        } else if (a.kind == RemoteAnswer::pick || a.kind == RemoteAnswer::surface_pick) {
             a.pick_point = server::parse_pick_answer(h);
         } else if (a.kind == RemoteAnswer::focus) {
             a.focus_maps = server::parse_focus_answer(h, welcome().value("scene", json::object()));

@@ -37,7 +37,10 @@ std::optional<RemoteTarget> parse_remote_target(const std::string& text, std::st
 
 // A question's answer, tagged with the id its ask_* returned.
 struct RemoteAnswer {
-    enum Kind { slice, probe, pick, facts, focus };
+    // surface_pick and surface_probe are the render view's hover probe: a pick and a probe on
+    // the wire, kept apart from the slicer's probe and the planting pick so neither replaces
+    // the other.
+    enum Kind { slice, probe, pick, facts, focus, surface_pick, surface_probe };
     Kind kind = slice;
     std::uint64_t id = 0;
     std::string error;  // the server refused the question (or the connection went first)
@@ -81,6 +84,7 @@ public:
     // Questions, queued until connected; a newer question of a kind replaces a queued one of
     // that kind that has not been sent (newest wins, as for renders), and one of each kind is
     // in flight at a time. Each returns the id its answer will carry.
+    std::uint64_t ask(RemoteAnswer::Kind kind, nlohmann::json fields);
     std::uint64_t ask_slice(const server::SliceRequest& request);
     std::uint64_t ask_probe(glm::dvec3 world);
     std::uint64_t ask_pick(const server::PickRequest& request);
@@ -95,7 +99,6 @@ private:
     };
     class Connection;
 
-    std::uint64_t ask(RemoteAnswer::Kind kind, nlohmann::json fields);
     void run();
     void wake();
     void serve(Connection& c);

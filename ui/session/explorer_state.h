@@ -86,11 +86,6 @@ struct FileSession {
 
 // The render probe's last answer, recomputed only when the point, the published scene or the
 // volume changes (a pick walks the rays).
-struct ProbeCache {
-    glm::dvec2 at{-1e9};
-    std::uint64_t version = ~std::uint64_t(0), volume = 0;
-    std::optional<ProbeSample> sample;
-};
 
 // A pick in the render view waiting for its answer: plant a seed there, or move the selected one.
 struct PendingPick {

@@ -18,6 +18,13 @@
 
 namespace vs::ui {
 
+// The render view's last hover probe: what it was asked for and what it found.
+struct ProbeCache {
+    glm::dvec2 at{-1e9};
+    std::uint64_t version = ~std::uint64_t(0), volume = 0;
+    std::optional<ProbeSample> sample;
+};
+
 struct SliceAnswer {
     SliceImage image;
     bool exact = true;  // false: the newest slice that came, for an earlier plane or size
@@ -36,7 +43,14 @@ public:
     // Throws what pick_displayed_surface throws (an invalid scene).
     virtual std::optional<std::optional<glm::dvec3>> pick_displayed(const Scene& scene, const VolumePtr& volume,
                                                                      std::uint64_t scene_version, glm::dvec2 at) = 0;
-    // A seed's focus maps (seed_focus_maps); nullopt where they cannot be had (remote, for now).
+    // The probe at the first visible surface under image point `at` (pick_surface) of `scene`
+    // (publication `scene_version`), asked again only when the point, the version or the volume
+    // changes (`cache` keeps the last answer): the inner nullopt when nothing visible is there
+    // (or the scene is invalid mid-edit), the outer while a server's answer is on its way.
+    virtual std::optional<std::optional<ProbeSample>> surface_probe(ProbeCache& cache, const Scene& scene,
+                                                                     const VolumePtr& volume, glm::dvec2 at,
+                                                                     std::uint64_t scene_version) = 0;
+    // A seed's focus maps (seed_focus_maps); remote: nullopt now, the answer later.
     virtual std::optional<FocusMaps> focus_maps(const Volume& volume, glm::dvec3 position, double radius,
                                                 int seed_index) = 0;
 };
@@ -48,6 +62,8 @@ public:
     std::optional<ProbeSample> probe(const Volume& volume, glm::dvec3 world) override;
     std::optional<std::optional<glm::dvec3>> pick_displayed(const Scene& scene, const VolumePtr& volume,
                                                              std::uint64_t scene_version, glm::dvec2 at) override;
+    std::optional<std::optional<ProbeSample>> surface_probe(ProbeCache& cache, const Scene& scene, const VolumePtr& volume,
+                                                             glm::dvec2 at, std::uint64_t scene_version) override;
     std::optional<FocusMaps> focus_maps(const Volume& volume, glm::dvec3 position, double radius,
                                         int seed_index) override;
 };
