@@ -12,6 +12,8 @@
 #include "core/scene_file/scene_json.h"
 #include "core/scene_file/scene_volume.h"
 #include "ui/help_overlay.h"
+#include "ui/remote/remote_voxels.h"
+#include "ui/remote/remote_worker.h"
 #include "ui/panes.h"
 #include "ui/splitter.h"
 #include "ui/session/config_folder.h"
@@ -45,7 +47,7 @@ bool text_field_active() {
 
 }  // namespace
 
-Explorer::Explorer(const ExplorerOptions& options) : options_(options) {
+Explorer::Explorer(const ExplorerOptions& options) : options_(options), worker_(std::make_shared<RenderWorker>()) {
     initial_ = default_scene();
     initial_.image.width = initial_.image.height = options.render_size;
     // The explorer's own scenes cut by removing, on planes facing the viewer, so the Controls
@@ -57,7 +59,9 @@ Explorer::Explorer(const ExplorerOptions& options) : options_(options) {
     if (options_.remember_recent || !options_.config_dir.empty()) config_ = config_folder(options_.config_dir);
     state.files.recent = load_recent_files(config_);
     pane_sizes_ = load_pane_sizes(config_).value_or(PaneSizes{});
-    if (options.open.empty()) {
+    if (!options.connect.empty()) {
+        connect_to(options.connect, options.token);
+    } else if (options.open.empty()) {
         load_default_volume();
     } else {
         open_path(options.open);
@@ -67,7 +71,7 @@ Explorer::Explorer(const ExplorerOptions& options) : options_(options) {
 Explorer::~Explorer() = default;
 
 void Explorer::poll_render() {
-    if (std::optional<RenderUpdate> u = worker_.take()) {
+    if (std::optional<RenderUpdate> u = worker_->take()) {
         if (u->image) {
             render_texture_.upload(*u->image, u->dirty);
             shown_image_ = u->image;
@@ -81,10 +85,11 @@ void Explorer::poll_render() {
             }
         }
     }
-    const std::optional<CompletionReport> done = worker_.last_completion();
+    const std::optional<CompletionReport> done = worker_->last_completion();
     state.render.cache_completed = done && done->version == state.render.shown_version;
     state.render.completed_bytes = state.render.cache_completed ? done->cache_bytes : 0;
-    state.render.rendering = worker_.busy();
+    state.render.rendering = worker_->busy();
+    state.render.link = worker_->link();
 }
 
 void Explorer::publish() {
@@ -96,9 +101,10 @@ void Explorer::publish() {
     request.policy.use_cache = !state.render.camera_dragging;
     // Null while the map the scene names is loading: the scan shows without it until then.
     request.policy.labels = label_layer(state.labels, state.scene);
+    state.voxels->draw_labels(request.policy.labels);
     state.render.published_labels = state.labels;
     request.version = state.render.published_version;
-    worker_.submit(std::move(request));
+    worker_->submit(std::move(request));
     state.render.stale = false;
 }
 
@@ -118,9 +124,13 @@ void Explorer::sync_cut_normal() {
 
 bool Explorer::idle(double now) const {
     const SlicerState& sl = state.slicer;
-    const bool slicer_settled = now - sl.last_motion > kSlicerSettleSeconds && !sl.resample;
-    return !load_ && !labels_pane_.loading() && worker_.idle() && (!state.render.stale || !state.render.live) &&
-           slicer_settled && !gesture_.pending();
+    // Without a volume (a connection refused before the server described one) there is no slicer.
+    const bool slicer_settled = !state.volume || (now - sl.last_motion > kSlicerSettleSeconds && !sl.resample);
+    // Connected but not yet described: the server's volume and scene are still to come.
+    const bool awaiting_volume = remote_ && !state.volume && (remote_->connecting() || remote_->link().connected);
+    const bool awaiting_maps = remote_voxels_ && remote_voxels_->focus_pending() && remote_->link().connected;
+    return !load_ && !labels_pane_.loading() && !awaiting_volume && !awaiting_maps && worker_->idle() &&
+           (!state.render.stale || !state.render.live) && slicer_settled && !gesture_.pending();
 }
 
 void Explorer::shortcuts() {
@@ -169,6 +179,7 @@ void Explorer::frame(double now) {
         reload_volume(*state.files.requested_volume);
         state.files.requested_volume.reset();
     }
+    poll_connection();
     poll_render();
     check_mapped_file(now);
     const Layout layout = layout_panes(ImGui::GetIO().DisplaySize, ImGui::GetFrameHeightWithSpacing(), pane_sizes_,
@@ -211,6 +222,8 @@ void Explorer::frame(double now) {
         }
     }
     load_progress_window();
+    connection_window();
+    connect_dialog_window();
     save_as_window();
     unsaved_changes_window();
     finish_save_for_prompt();
@@ -251,6 +264,10 @@ nlohmann::json Explorer::state_json() const {
                 {"error", state.render.render_error},
                 {"published_version", state.render.published_version},
                 {"shown_version", state.render.shown_version}}}};
+    j["link"] = {{"remote", state.render.link.remote},
+                 {"connected", state.render.link.connected},
+                 {"server", state.render.link.server},
+                 {"problem", state.render.link.problem}};
     j["rects"] = state.rects;
     j["show_slice_plane"] = state.view.show_slice_plane;
     j["save_as_open"] = save_as_shown_;

@@ -187,8 +187,10 @@ bool slicer_view(EditedScene& st, SeedTool& seeds, LabelTool& labels, SlicerStat
                 message.say("No label there: Ctrl+click a labelled voxel to select its label.", true);
             }
         } else if (inside_volume(volume, p)) {
-            plant_focused_seed(st.scene, *st.volume, seeds, p);
-            message.say("Planted seed " + std::to_string(seed_number(scene, seeds, seeds.selected)) + ".", false);
+            const bool focused = plant_focused_seed(st.scene, *st.voxels, *st.volume, seeds, p);
+            message.say("Planted seed " + std::to_string(seed_number(scene, seeds, seeds.selected)) +
+                            (focused ? "." : "; its own maps are on their way from the server."),
+                        false);
             changed = true;
         } else {
             message.say("Click inside the volume to plant a seed.", true);
@@ -203,12 +205,19 @@ bool slicer_view(EditedScene& st, SeedTool& seeds, LabelTool& labels, SlicerStat
     const int divisor = moving ? kCoarseDivisor : 1;
     const float fb = io.DisplayFramebufferScale.y;
     const int sw = std::max(int(w * fb) / divisor, 1), sh = std::max(int(h * fb) / divisor, 1);
-    const bool resampled = sl.resample || sw != sl.sampled_w || sh != sl.sampled_h;
-    if (resampled) {
-        display.upload_slice(sample_slice(volume, sl.plane, sw, sh));
-        sl.sampled_w = sw;
-        sl.sampled_h = sh;
-        sl.resample = false;  // settling changes the resolution, which samples again
+    bool resampled = false;
+    if (sl.resample || sw != sl.sampled_w || sh != sl.sampled_h) {
+        // A remote slice comes a frame or more later: the newest one shows meanwhile, and the
+        // plane is asked for again until its own answer has come.
+        if (std::optional<SliceAnswer> slice = st.voxels->slice(volume, sl.plane, sw, sh)) {
+            display.upload_slice(slice->image);
+            if (slice->exact) {
+                sl.sampled_w = sw;
+                sl.sampled_h = sh;
+                sl.resample = false;  // settling changes the resolution, which samples again
+                resampled = true;
+            }
+        }
     }
     update_label_layer(st, labels, sl, display, resampled);
     if (sl.maps_changed) {
@@ -233,7 +242,8 @@ bool slicer_view(EditedScene& st, SeedTool& seeds, LabelTool& labels, SlicerStat
         const char* hint = hover.part == HandlePart::marker   ? "drag: move seed"
                            : hover.part == HandlePart::circle ? "drag: radius"
                                                               : "click: new seed";
-        std::string lead = probe_text(st.facts, volume, st.scene.volume.units, probe_voxel(volume, p));
+        const std::optional<ProbeSample> probe = st.voxels->probe(volume, p);
+        std::string lead = probe ? probe_text(st.facts, volume, st.scene.volume.units, *probe) : std::string("probing...");
         if (st.labels) {
             const LabelTable shown = apply_label_items(st.labels->table, scene.labels);
             const std::string name = label_probe_text(st.labels.get(), shown, volume, p);

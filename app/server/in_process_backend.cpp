@@ -1,6 +1,9 @@
 // Rendering in the server's own process, on caches that outlive clients.
 #include "in_process_backend.h"
 
+#include "core/render/picking.h"
+#include "core/volume/value_stats.h"
+
 namespace vs::server {
 
 VolumeSummary summarise(const Volume& v) { return {v.name(), v.dims(), v.spacing(), v.range(), v.histogram()}; }
@@ -15,6 +18,28 @@ RenderResult InProcessBackend::render(const Scene& scene, const CancelToken& can
     RenderPolicy policy;
     policy.labels = label_layer(labels_, scene);
     return vs::render(scene, volume_, caches_, cancel, on_level, policy);
+}
+
+SliceImage InProcessBackend::slice(const SliceRequest& r) { return sample_slice(*volume_, r.plane, r.width, r.height); }
+
+ProbeSample InProcessBackend::probe(glm::dvec3 world) { return probe_voxel(*volume_, world); }
+
+std::optional<glm::dvec3> InProcessBackend::pick(const Scene& scene, const PickRequest& r) {
+    const std::shared_ptr<const LabelLayer> labels = label_layer(labels_, scene);
+    return r.displayed ? pick_displayed_surface(scene, volume_, r.x, r.y, r.fraction, r.min_alpha, labels.get())
+                       : pick_surface(scene, volume_, r.x, r.y, r.threshold, labels.get());
+}
+
+FocusMaps InProcessBackend::focus_maps(const FocusRequest& r) {
+    return seed_focus_maps(*volume_, r.position, r.radius, r.seed_index);
+}
+
+VolumeDescription InProcessBackend::describe(UnitsSetting units) {
+    const Volume& v = *volume_;
+    const ui::VolumeFacts& f = facts_.of(v, units);
+    return {v.name(),   v.dims(),  v.spacing(), v.physical_space(), scalar_type_name(v.source_type()),
+            v.modality(), v.frame_count(), v.range(), f.p1, f.p50, f.p99, f.bytes,
+            value_units_name(f.units), f.decision.why, v.value_calibration(), v.histogram(kStatsBins)};
 }
 
 }  // namespace vs::server

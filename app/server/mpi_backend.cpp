@@ -1,6 +1,9 @@
 // Rank 0 hands each scene to the other ranks and renders in step with them; the others loop over what it hands out.
 #include "mpi_backend.h"
 
+#include <stdexcept>
+#include <string>
+
 #include "app/mpi/lockstep_render.h"
 #include "app/mpi/rank_work.h"
 #include "core/scene_file/scene_json.h"
@@ -57,5 +60,18 @@ void serve_rank_renders(MpiRanks& ranks, const ServerComms& comms, const VolumeP
         }
     }
 }
+
+namespace {
+[[noreturn]] void refuse(const char* what) {
+    throw std::runtime_error(std::string("a data-parallel server does not answer ") + what +
+                             " yet: every rank holds only its box of the volume");
+}
+}  // namespace
+
+SliceImage MpiBackend::slice(const SliceRequest&) { refuse("slice questions"); }
+ProbeSample MpiBackend::probe(glm::dvec3) { refuse("probe questions"); }
+std::optional<glm::dvec3> MpiBackend::pick(const Scene&, const PickRequest&) { refuse("pick questions"); }
+FocusMaps MpiBackend::focus_maps(const FocusRequest&) { refuse("focus map questions"); }
+VolumeDescription MpiBackend::describe(UnitsSetting) { refuse("volume_facts questions"); }
 
 }  // namespace vs::server

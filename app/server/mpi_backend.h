@@ -36,6 +36,15 @@ public:
     const VolumeSummary& volume() const override { return summary_; }
     RenderResult render(const Scene& scene, const CancelToken& cancel, const LevelCallback& on_level) override;
     void add_render_stats(nlohmann::json& stats) const override;
+    // The voxel questions of a client without the voxels need the whole volume, which no rank
+    // holds: each is refused with a message saying so (the explorer over a data-parallel
+    // server renders, but its slicer, probe and picks wait for a backend that gathers them).
+    SliceImage slice(const SliceRequest& request) override;
+    ProbeSample probe(glm::dvec3 world) override;
+    std::optional<glm::dvec3> pick(const Scene& scene, const PickRequest& request) override;
+    FocusMaps focus_maps(const FocusRequest& request) override;
+    VolumeDescription describe(UnitsSetting units) override;
+    bool answers_between_levels() const override { return false; }
 
 private:
     MpiRanks& ranks_;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "core/scene/scene.h"
 #include "core/util/cancel.h"
 #include "core/volume/volume.h"
+#include "ui/remote/query_messages.h"
 
 namespace vs::server {
 
@@ -38,6 +40,23 @@ public:
     virtual RenderResult render(const Scene& scene, const CancelToken& cancel, const LevelCallback& on_level) = 0;
     // What the backend adds to the stats of its last render (a data-parallel one: its ranks).
     virtual void add_render_stats(nlohmann::json& /*stats*/) const {}
+
+    // What a client without the voxels asks of them (protocol 2; ui/remote/query_messages.h).
+    // Each is quick next to a render. Throw std::exception (the client gets its what()).
+    // The slicer's oblique slice (sample_slice).
+    virtual SliceImage slice(const SliceRequest& request) = 0;
+    // The data probe at a world point (probe_voxel).
+    virtual ProbeSample probe(glm::dvec3 world) = 0;
+    // The surface under an image point of `scene`, the session's current scene (picking.h).
+    virtual std::optional<glm::dvec3> pick(const Scene& scene, const PickRequest& request) = 0;
+    // A new seed's focus maps (seed_focus_maps).
+    virtual FocusMaps focus_maps(const FocusRequest& request) = 0;
+    // The information pane's facts, the units decided under `units` (the scene's volume.units).
+    virtual VolumeDescription describe(UnitsSetting units) = 0;
+    // True when the session may call slice, probe, pick and describe from inside render's
+    // on_level (so the slicer is answered while a long render runs); a backend whose queries
+    // need every rank while a render holds them says false, and they wait for the render's end.
+    virtual bool answers_between_levels() const { return true; }
 };
 
 }  // namespace vs::server

@@ -24,6 +24,19 @@ std::unique_ptr<server::Client> welcomed_client(int port, server::PixelFormat pi
     }
 }
 
+std::unique_ptr<ServerProcess> start_test_server(const std::string& name, const std::vector<std::string>& extra) {
+    std::vector<std::string> args{write_scene_file(test_scene(), name), "--listen", "127.0.0.1:0"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return std::make_unique<ServerProcess>(args);
+}
+
+void ServerTest::SetUp() {
+    server_ = start_test_server(std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
+                                ".vseeds.json");
+    ASSERT_TRUE(server_->started()) << server_->log();
+    local_ = load_scene_volume(scene_from_json(test_scene()));
+}
+
 std::vector<RenderResult> local_render_results(const std::vector<nlohmann::json>& scenes) {
     RenderCaches caches;
     CancelToken never;

@@ -7,6 +7,7 @@
 #include <optional>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -21,6 +22,8 @@
 #include "ui/session/seed_edits.h"
 #include "ui/session/slicer_look.h"
 #include "ui/session/volume_facts.h"
+#include "ui/session/voxel_source.h"
+#include "ui/session/worker.h"
 
 namespace vs::ui {
 
@@ -33,6 +36,8 @@ struct EditedScene {
     bool edited = false;       // a pane changed the scene this frame
     VolumeFactsCache facts;
     SceneLabelsPtr labels;     // the label map scene.labels names, on volume's grid; null: none loaded
+    // Answers questions about the voxels: the local volume, or the server holding it.
+    std::shared_ptr<VoxelSource> voxels = std::make_shared<LocalVoxels>();
 
     void edit() { edited = true; }
 };
@@ -95,10 +100,11 @@ struct FileSession {
 
 // The render probe's last answer, recomputed only when the point, the published scene or the
 // volume changes (a pick walks the rays).
-struct ProbeCache {
-    glm::dvec2 at{-1e9};
-    std::uint64_t version = ~std::uint64_t(0), volume = 0;
-    std::optional<ProbeSample> sample;
+
+// A pick in the render view waiting for its answer: plant a seed there, or move the selected one.
+struct PendingPick {
+    glm::dvec2 at{0.0};
+    bool plant = false;
 };
 
 // What is published to the render worker and what the render view shows: the newest finished
@@ -123,6 +129,8 @@ struct RenderStatus {
     // render) and the release publishes once more with the cache, so edits after it re-composite.
     bool camera_dragging = false;
     ProbeCache probe;
+    std::optional<PendingPick> pick;  // a ctrl-click or ctrl-drag's pick not answered yet
+    WorkerLink link;                  // where the pictures come from (a server: its round trip)
 };
 
 // The message line under the file fields; with `offer_flips` it leads with the orientation
