@@ -30,7 +30,8 @@ double process_cpu_ms() {
 }  // namespace
 
 Timing time_renders(const std::string& what, Scene& scene, const VolumePtr& volume, RenderCaches& caches,
-                    const Edit& edit, RenderPath expected_path, const Repeats& repeats, const Observe& observe) {
+                    const Edit& edit, RenderPath expected_path, const Repeats& repeats, const Observe& observe,
+                    const PolicyOf& policy_of) {
     using Clock = std::chrono::steady_clock;
     const CancelToken never;
     Timing t;
@@ -43,7 +44,8 @@ Timing time_renders(const std::string& what, Scene& scene, const VolumePtr& volu
         edit(scene);
         const double cpu_start = process_cpu_ms();
         const auto start = Clock::now();
-        RenderResult r = render(scene, volume, caches, never);
+        const RenderPolicy policy = policy_of ? policy_of(scene) : RenderPolicy{};
+        RenderResult r = render(scene, volume, caches, never, {}, policy);
         const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
         const double cpu = process_cpu_ms() - cpu_start;
         if (r.stats.path != expected_path)

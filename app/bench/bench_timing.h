@@ -41,10 +41,13 @@ Summary summarize(std::vector<double> v);
 using Edit = std::function<void(Scene&)>;
 // Called after every render (warm-up included) with the scene it rendered and the result.
 using Observe = std::function<void(const Scene&, const RenderResult&)>;
+// The renderer's policy for a scene (its label map drawn, where it has one).
+using PolicyOf = std::function<RenderPolicy(const Scene&)>;
 
 // Applies `edit` then renders `scene` over `volume`, warm-up plus counted runs, all with the same caches. Throws
 // PathMismatch naming `what` if any render reports another path than `expected_path`.
 Timing time_renders(const std::string& what, Scene& scene, const VolumePtr& volume, RenderCaches& caches,
-                    const Edit& edit, RenderPath expected_path, const Repeats& repeats, const Observe& observe = {});
+                    const Edit& edit, RenderPath expected_path, const Repeats& repeats, const Observe& observe = {},
+                    const PolicyOf& policy_of = {});
 
 }  // namespace vs::bench
