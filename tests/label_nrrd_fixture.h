@@ -9,8 +9,10 @@
 #include <glm/vec3.hpp>
 
 #include "core/scene/scene.h"
+#include "own_temp_folder.h"
 
 namespace vs::testing {
+
 
 // A 4 x 4 x 4 uint8 label NRRD at `path`, its first voxel at `origin` (LPS mm), unit spacing:
 // label 1 in the slices z = 0, 1 and label 2 in z = 2, 3. Returns the path.

@@ -61,13 +61,13 @@ void FileBrowser::select(int i) {
 
 std::string FileBrowser::draw(const std::vector<std::string>& recent, PaneRects& rects) {
     if (open_requested_) {
-        ImGui::OpenPopup("Open");
+        ImGui::OpenPopup(title_.c_str());
         open_requested_ = false;
     }
     const ImVec2 display = ImGui::GetIO().DisplaySize;
     ImGui::SetNextWindowPos(ImVec2(display.x * 0.5f, display.y * 0.5f), ImGuiCond_Always, ImVec2(0.5f, 0.5f));
     ImGui::SetNextWindowSize(ImVec2(display.x * 0.8f, display.y * 0.8f), ImGuiCond_Always);
-    if (!ImGui::BeginPopupModal("Open", nullptr, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoResize |
+    if (!ImGui::BeginPopupModal(title_.c_str(), nullptr, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoResize |
                                                      ImGuiWindowFlags_NoMove)) {
         preview_job_.reset();
         return {};

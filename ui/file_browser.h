@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,8 @@ namespace vs::ui {
 
 class FileBrowser {
 public:
+    // `title` names the dialog, and tells two browsers' dialogs apart (ImGui knows a popup by it).
+    explicit FileBrowser(std::string title = "Open") : title_(std::move(title)) {}
     // Opens the dialog in `folder` (empty: the working folder).
     void open(const std::string& folder);
     // Draws the dialog while open (its places include the folders of `recent`); returns the path
@@ -25,6 +28,7 @@ private:
     void select(int i);
     std::string chosen_path() const;
 
+    std::string title_;
     bool open_requested_ = false;
     std::string folder_, folder_field_, error_;
     std::vector<BrowserEntry> entries_;

@@ -38,7 +38,7 @@ private:
 
     LabelSync sync_;
     ImGuiTextFilter filter_;
-    FileBrowser browser_;
+    FileBrowser browser_{"Open label map"};
 };
 
 }  // namespace vs::ui

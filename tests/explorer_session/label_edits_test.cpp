@@ -130,7 +130,7 @@ TEST(LabelEdits, EachEditIsUndoneAndRedoneAndSavedWithTheSession) {
     EXPECT_EQ(history.redo()->scene->labels, before_only->scene->labels);
     EXPECT_EQ(history.redo()->scene->labels, edited.labels);
 
-    const auto file = std::filesystem::path(::testing::TempDir()) / "vseeds_label_session.vseeds.json";
+    const auto file = own_temp_folder("vseeds_label_session") / "session.vseeds.json";
     save_scene_file(edited, file.string());
     const Scene reopened = load_scene_file(file.string());
     EXPECT_EQ(reopened.labels, edited.labels);
@@ -142,8 +142,7 @@ LabelLoadJob& wait(LabelLoadJob& job) {
 }
 
 TEST(LabelLoadJob, LoadsOntoTheScanOrSaysWhyNot) {
-    const auto dir = std::filesystem::path(::testing::TempDir()) / "vseeds_label_job";
-    std::filesystem::create_directories(dir);
+    const auto dir = own_temp_folder("vseeds_label_job");
     const VolumePtr scan = load_scene_volume(halves_scan_scene());
     LabelSettings settings;
     settings.path = write_halves_label_nrrd(dir / "halves.nrrd");
@@ -171,8 +170,7 @@ void settle(LabelSync& sync, EditedScene& st, Message& message) {
 }
 
 TEST(LabelSync, TheLoadedMapFollowsTheScenesLabelsPathAndVolume) {
-    const auto dir = std::filesystem::path(::testing::TempDir()) / "vseeds_label_sync";
-    std::filesystem::create_directories(dir);
+    const auto dir = own_temp_folder("vseeds_label_sync");
     EditedScene st;
     st.scene = halves_scan_scene();
     st.volume = load_scene_volume(st.scene);
@@ -253,8 +251,7 @@ TEST(LabelOverlay, OutlinesFillsAndTheSelectedLabel) {
 }
 
 TEST(LabelOverlay, TheSliceShowsTheLabelOfTheNearestVoxel) {
-    const auto dir = std::filesystem::path(::testing::TempDir()) / "vseeds_label_slice";
-    std::filesystem::create_directories(dir);
+    const auto dir = own_temp_folder("vseeds_label_slice");
     Scene scene = halves_scan_scene();
     scene.labels.path = write_halves_label_nrrd(dir / "halves.nrrd");
     const LoadedScene loaded = load_scene(scene);

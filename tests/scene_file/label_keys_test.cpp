@@ -114,11 +114,7 @@ TEST(LabelKeys, EachBadValueNamesItsKey) {
     expect_error(R"({"cut": {"remove_labels": [3], "keep_labels": [3]}})", "label 3 is also in cut.remove_labels");
 }
 
-std::filesystem::path temp_folder() {
-    const auto dir = std::filesystem::path(::testing::TempDir()) / "vseeds_label_keys";
-    std::filesystem::create_directories(dir);
-    return dir;
-}
+std::filesystem::path temp_folder() { return testing::own_temp_folder("vseeds_label_keys"); }
 
 TEST(LabelKeys, LoadingASceneLoadsItsLabelsWithTableAndStatistics) {
     const auto dir = temp_folder();

@@ -11,6 +11,7 @@
 #include "core/scene_file/scene_composite.h"
 #include "core/scene_file/scene_json.h"
 #include "core/scene_file/scene_volume.h"
+#include "own_temp_folder.h"
 
 namespace vs {
 namespace {
@@ -41,8 +42,7 @@ const char* kBase = R"({"volume": {"phantom": "sphere", "size": [16, 16, 16]},
 
 // The files the table's examples name, in the folder the scene is read against.
 std::string example_dir() {
-    const auto dir = std::filesystem::path(::testing::TempDir()) / "vseeds_scene_fields";
-    std::filesystem::create_directories(dir);
+    const auto dir = testing::own_temp_folder("vseeds_scene_fields");
     std::ofstream(dir / "v_16x16x16_uint8.raw", std::ios::binary) << std::string(16 * 16 * 16, '\x40');
     std::ofstream(dir / "map.json") << R"([{"Name": "m", "ColorSpace": "RGB", "RGBPoints": [0, 1, 0, 0, 1, 0, 0, 1]}])";
     return dir.string();

@@ -1,7 +1,8 @@
 // The Labels pane and the slicer's label layer under Xvfb, on Debian's mricron-data (the AAL
 // atlas over the Colin27 template): the map loads with its MRIcron table, fills show each
 // region's colour on the slice, hiding, show only and show all are scene edits that Ctrl+Z
-// undoes, and Ctrl+click in the slicer selects the label under the pointer.
+// undoes, Ctrl+click in the slicer selects the label under the pointer, and File > Open label
+// map... opens one over a scan.
 #include <filesystem>
 #include <fstream>
 
@@ -24,13 +25,14 @@ const std::string kTemplates = "/usr/share/mricron/templates";
 
 // A scene of ch2 with the AAL atlas, its labels filled opaquely in the slicer, so a pixel of a
 // region shows exactly the region's colour.
-std::string write_atlas_scene(const std::string& dir) {
+std::string write_atlas_scene(const std::string& dir, bool with_labels = true) {
     const std::string path = dir + "/atlas.vseeds.json";
     json scene = {{"format", "vseeds-scene"},
                   {"version", 1},
                   {"volume", {{"path", kTemplates + "/ch2.nii.gz"}}},
                   {"labels", {{"path", kTemplates + "/aal.nii.gz"}, {"slicer", {{"style", "fill"}, {"opacity", 1.0}}}}},
                   {"image", {{"width", 96}, {"height", 96}}}};
+    if (!with_labels) scene.erase("labels");
     std::ofstream(path) << scene.dump(1);
     return path;
 }
@@ -72,11 +74,16 @@ glm::vec3 pixel(const Image& image, std::array<float, 2> at) {
     return image.pixels[std::size_t(at[1]) * std::size_t(image.width) + std::size_t(at[0])];
 }
 
-TEST(ExplorerLabels, AnAtlasShowsInTheSlicerAndItsLabelsAreEditedUndoablyAndPickedByCtrlClick) {
+// Why the tests cannot run here, or empty.
+std::string missing_data() {
     for (const char* name : {"ch2.nii.gz", "aal.nii.gz", "aal.nii.lut"})
         if (!std::filesystem::exists(kTemplates + "/" + name))
-            GTEST_SKIP() << kTemplates << "/" << name << " is absent: install Debian's mricron-data "
-                         << "(scripts/debian-packages.txt lists it)";
+            return kTemplates + "/" + name + " is absent: install Debian's mricron-data (scripts/debian-packages.txt lists it)";
+    return "";
+}
+
+TEST(ExplorerLabels, AnAtlasShowsInTheSlicerAndItsLabelsAreEditedUndoablyAndPickedByCtrlClick) {
+    if (const std::string why = missing_data(); !why.empty()) GTEST_SKIP() << why;
     const std::string dir = test_folder("labels_atlas");
     const std::string scene = write_atlas_scene(dir);
     const ExplorerRun layout = run_explorer(dir, {scene, "--screenshot", dir + "/layout.png"});
@@ -125,6 +132,48 @@ TEST(ExplorerLabels, AnAtlasShowsInTheSlicerAndItsLabelsAreEditedUndoablyAndPick
               std::string::npos)
         << said;
     EXPECT_EQ(selected["scene"]["matte"]["seeds"].size(), 0u) << "Ctrl+click plants no seed";
+}
+
+// The File menu's Open label map... browses the scan's folder; choosing the atlas there sets
+// labels.path, loads it in the background and shows the Labels pane; Ctrl+Z closes it again.
+TEST(ExplorerLabels, FileOpenLabelMapOpensTheAtlasOverTheScan) {
+    if (const std::string why = missing_data(); !why.empty()) GTEST_SKIP() << why;
+    const std::string dir = test_folder("labels_open");
+    const std::string scene = write_atlas_scene(dir, false);
+    json menu = {{{"type", "wait_idle"}}};
+    const ExplorerRun plain = run_explorer(dir, {scene, "--screenshot", dir + "/plain.png"});
+    ASSERT_EQ(plain.exit_code, 0) << plain.log;
+    EXPECT_TRUE(plain.state["labels"]["loaded"].is_null());
+    EXPECT_FALSE(plain.state["rects"].contains("labels_filter")) << "no label map, no Labels pane";
+    for (const json& e : click_on(plain.state, "menu_file")) menu.push_back(e);
+    menu.push_back({{"type", "wait"}, {"frames", 3}});
+    const ExplorerRun with_menu = run_explorer(dir, {scene}, menu);
+    ASSERT_TRUE(with_menu.state["rects"].contains("menu_open_labels")) << with_menu.state["rects"];
+    json browse = menu;
+    for (const json& e : click_on(with_menu.state, "menu_open_labels")) browse.push_back(e);
+    browse.push_back({{"type", "wait"}, {"frames", 5}});
+    const ExplorerRun browsing = run_explorer(dir, {scene}, browse);
+    ASSERT_TRUE(browsing.state["rects"].contains("browser:aal.nii.gz"))
+        << "the browser opens in the scan's folder: " << browsing.state["rects"];
+
+    json events = browse;
+    for (const json& e : click_on(browsing.state, "browser:aal.nii.gz")) events.push_back(e);
+    events.push_back({{"type", "wait"}, {"frames", 5}});
+    for (const json& e : click_on(browsing.state, "browser_open")) events.push_back(e);
+    settle_and_shoot(events, dir, "opened");
+    events.push_back(key("Z", true));
+    settle_and_shoot(events, dir, "undone");
+    const ExplorerRun r = run_explorer(dir, {scene}, events);
+    ASSERT_EQ(r.exit_code, 0) << r.log;
+    const json opened = read_json(dir + "/opened.json");
+    EXPECT_EQ(opened["scene"]["labels"]["path"], kTemplates + "/aal.nii.gz");
+    EXPECT_EQ(opened["labels"]["loaded"], 116) << opened["message"];
+    EXPECT_TRUE(opened["rects"].contains("labels_filter"));
+    EXPECT_NE(opened["message"]["text"].get<std::string>().find("Label map aal.nii.gz: 116 labels."), std::string::npos)
+        << opened["message"];
+    const json undone = read_json(dir + "/undone.json");
+    EXPECT_EQ(undone["scene"]["labels"]["path"], "");
+    EXPECT_TRUE(undone["labels"]["loaded"].is_null());
 }
 
 }  // namespace
