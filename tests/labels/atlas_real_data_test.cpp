@@ -11,12 +11,17 @@
 namespace vs {
 namespace {
 
-std::string real_file(const std::string& name) { return std::string(VSEEDS_REAL_DATA_DIR) + "/" + name; }
+// The fetched copy, else the installed package's (mricron-data puts them in its templates folder).
+std::string real_file(const std::string& name) {
+    const std::string fetched = std::string(VSEEDS_REAL_DATA_DIR) + "/" + name;
+    const std::string installed = "/usr/share/mricron/templates/" + name;
+    return !std::filesystem::exists(fetched) && std::filesystem::exists(installed) ? installed : fetched;
+}
 
 TEST(AtlasRealData, AalOntoColin27EveryRegionNamedAndColoured) {
     for (const char* name : {"ch2.nii.gz", "aal.nii.gz", "aal.nii.txt", "aal.nii.lut"})
         if (!std::filesystem::exists(real_file(name)))
-            GTEST_SKIP() << real_file(name) << " is absent: run tests/labels/fetch_atlas_data.sh " << VSEEDS_REAL_DATA_DIR
+            GTEST_SKIP() << real_file(name) << " is absent: install mricron-data or run tests/labels/fetch_atlas_data.sh " << VSEEDS_REAL_DATA_DIR
                          << " (it needs apt-get download mricron-data)";
     const VolumePtr scan = load_volume(real_file("ch2.nii.gz"));
     const LabelVolume map = load_label_volume(real_file("aal.nii.gz"), *scan);
