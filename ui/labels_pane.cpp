@@ -75,8 +75,7 @@ bool LabelsPane::header(EditedScene& st, PaneRects& rects) {
     static_assert(int(LabelColourMode::replace) == 0 && int(LabelColourMode::off) == 2);
     changed |= enum_combo("render colour", labels.colour_mode, kModes,
                           "In the render, a label's colour replaces the colour map's, tints it, or is not used "
-                          "(labels.colour_mode). Note: the render view does not draw labels yet; these settings "
-                          "are saved with the scene and shown in the slicer.");
+                          "(labels.colour_mode): then labels only show, hide and scale opacity.");
 
     filter_.Draw("filter", 10.0f * ImGui::GetFontSize());
     record_rect(rects, "labels_filter");
@@ -85,13 +84,7 @@ bool LabelsPane::header(EditedScene& st, PaneRects& rects) {
     same_line_if_room(ImGui::CalcTextSize("Show all").x + 2.0f * ImGui::GetStyle().FramePadding.x);
     if (ImGui::SmallButton("Show all") && st.labels) changed |= show_all_labels(st.scene, st.labels->table);
     record_rect(rects, "labels_show_all");
-    tooltip("Make every label visible again (their colours and opacities stay).");
-    // Said where there is room; the render colour's tooltip says it too.
-    const char* note = "(the render view does not draw labels yet)";
-    if (room_on_line(ImGui::CalcTextSize(note).x)) {
-        ImGui::SameLine();
-        ImGui::TextDisabled("%s", note);
-    }
+    tooltip("Make every label and the unlabelled voxels visible again (their colours and opacities stay).");
     return changed;
 }
 
@@ -145,7 +138,7 @@ bool LabelsPane::list(EditedScene& st, LabelTool& tool, PaneRects& rects) {
             ImGui::TableNextColumn();
             if (ImGui::SmallButton("only")) changed |= show_only_label(st.scene, loaded.table, e.value);
             record_rect(rects, ("label_only_" + id).c_str());
-            tooltip("Show only this label; Show all brings the others back.");
+            tooltip("Show only this label (the unlabelled voxels hide too); Show all brings the others back.");
             ImGui::TableNextColumn();
             ImGui::TextUnformatted(id.c_str());
             ImGui::TableNextColumn();

@@ -179,9 +179,11 @@ const SceneField kFields[] = {
      "a label map (integer volume: NRRD, .seg.nrrd, NIfTI, ...), relative to the scene's folder, resampled onto "
      "the volume's grid through physical space; empty: no labels",
      "\"labels.nrrd\""},
-    {"labels.table", PathMember{[](Scene& s) -> auto& { return s.labels.table; }}, I::composite,
+    // Samples, not composite: a new table reloads the map with it, and a reloaded map is another
+    // map to the sample cache (LabelVolume::id).
+    {"labels.table", PathMember{[](Scene& s) -> auto& { return s.labels.table; }}, I::samples,
      "label names and colours (ITK-SNAP, 3D Slicer, FreeSurfer, MRIcron .txt or .lut); empty: the label file's "
-     "own (.seg.nrrd), MRIcron's .lut and .txt beside it, else generated colours",
+     "own (.seg.nrrd), MRIcron's .lut and .txt beside it, else generated colours; a change loads the map again",
      "\"labels.txt\""},
     {"labels.items", Composite{"[{\"value\": integer, \"name\": string, \"colour\": [r, g, b], \"opacity\": number, "
                                "\"visible\": boolean}, ...]"},

@@ -36,15 +36,28 @@ std::string expected_path(Invalidates what, const Scene& changed) {
 
 // A tiny scene with the cache, the matte with a seed and an opacity template on, so changes of
 // seeds overlay and a template's params have a template to belong to.
+// It draws a label map, so that the label keys have one to change.
 const char* kBase = R"({"volume": {"phantom": "sphere", "size": [16, 16, 16]},
     "image": {"width": 16, "height": 16}, "opacity_map": {"template": "ramp"},
-    "matte": {"enabled": true, "seeds": [{"position": [8, 8, 8], "radius": 4}]}, "render": {"cache": true}})";
+    "matte": {"enabled": true, "seeds": [{"position": [8, 8, 8], "radius": 4}]}, "render": {"cache": true},
+    "labels": {"path": "base_labels.nrrd"}})";
+
+// A 16^3 uint8 NRRD label map on the sphere phantom's grid, label `left` for x < 8 and `right` beyond.
+void write_label_map(const std::filesystem::path& path, char left, char right) {
+    std::string voxels;
+    for (int i = 0; i < 16 * 16 * 16; ++i) voxels += i % 16 < 8 ? left : right;
+    std::ofstream(path, std::ios::binary) << "NRRD0004\ntype: uint8\ndimension: 3\nsizes: 16 16 16\nencoding: raw\n\n"
+                                          << voxels;
+}
 
 // The files the table's examples name, in the folder the scene is read against.
 std::string example_dir() {
     const auto dir = testing::own_temp_folder("vseeds_scene_fields");
     std::ofstream(dir / "v_16x16x16_uint8.raw", std::ios::binary) << std::string(16 * 16 * 16, '\x40');
     std::ofstream(dir / "map.json") << R"([{"Name": "m", "ColorSpace": "RGB", "RGBPoints": [0, 1, 0, 0, 1, 0, 0, 1]}])";
+    write_label_map(dir / "base_labels.nrrd", 1, 2);
+    write_label_map(dir / "labels.nrrd", 3, 4);
+    std::ofstream(dir / "labels.txt") << "1 255 0 0 1 1 1 \"one\"\n2 0 0 255 0.5 1 1 \"two\"\n";
     return dir.string();
 }
 
@@ -65,12 +78,19 @@ TEST(SceneFields, CompositeRowsHaveReadersAndEveryFieldAnExample) {
     }
 }
 
-// Keys the renderer does not read yet (label rendering comes with the renewed sample walk; the
-// cut's label lists already re-composite, as the cache keys hold the whole cut): their
-// column states what a change will redo once it does, and a render today shows them unchanged.
-// When the renderer reads one, this test fails for it: take it off the list.
-bool renderer_ignores_yet(const std::string& key) {
-    return key.rfind("labels.", 0) == 0;
+// What a render of `scene` draws of its label map, loaded as the CLI and the explorer load it:
+// again only when the scene names another or the scan changed (`loaded` keeps it). A key that
+// moves the scan (its origin, orientation, spacing or file) can take it off the label map: then
+// it renders without, and the move redoes the samples either way.
+RenderPolicy label_policy(const Scene& scene, const VolumePtr& volume, SceneLabelsPtr& loaded) {
+    RenderPolicy p;
+    try {
+        if (!loaded || !loaded->loaded_for(scene.labels) || loaded->scan != volume->id())
+            loaded = load_scene_labels(scene, *volume);
+        p.labels = label_layer(loaded, scene);
+    } catch (const SceneError&) {
+    }
+    return p;
 }
 
 TEST(SceneFields, EachChangeRedoesWhatTheTableSays) {
@@ -89,9 +109,12 @@ TEST(SceneFields, EachChangeRedoesWhatTheTableSays) {
         const VolumePtr after_volume = same_voxels(after.volume, before.volume) ? before_volume : load_scene_volume(after);
         RenderCaches caches;
         CancelToken never;
-        ASSERT_EQ(path_name(render(before, before_volume, caches, never).stats), "fresh");
-        const std::string expected = renderer_ignores_yet(f.key) ? "unchanged" : expected_path(f.invalidates, after);
-        EXPECT_EQ(path_name(render(after, after_volume, caches, never).stats), expected)
+        SceneLabelsPtr labels;
+        ASSERT_EQ(path_name(render(before, before_volume, caches, never, {}, label_policy(before, before_volume, labels)).stats),
+                  "fresh");
+        const std::string expected = expected_path(f.invalidates, after);
+        EXPECT_EQ(path_name(render(after, after_volume, caches, never, {}, label_policy(after, after_volume, labels)).stats),
+                  expected)
             << f.key << " is declared to invalidate " << invalidates_name(f.invalidates);
     }
 }
