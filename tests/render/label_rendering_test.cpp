@@ -218,8 +218,7 @@ TEST(LabelRendering, HidingSamplesNothingAndShowingAgainIsALazyReveal) {
     EXPECT_LT(compare_images(back.image, uncached(s, front).image).max_abs, 1.0 / 255);
 }
 
-// Two bytes a stored sample: its label, or "mixed" where its voxels' labels differ (the mix is
-// found again from the map when composited).
+// Two bytes a stored sample: each chunk's palette of labels and its samples' places and shares.
 TEST(LabelRendering, TheCacheGrowsByTwoBytesAStoredSample) {
     Scene s = ball_scene();
     s.image.width = s.image.height = 320;
@@ -227,9 +226,11 @@ TEST(LabelRendering, TheCacheGrowsByTwoBytesAStoredSample) {
     RenderCaches plain_caches, labelled_caches;
     const RenderResult plain = render(s, ball(), plain_caches, never);
     const RenderResult labelled = render(s, ball(), labelled_caches, never, {}, with(layer()));
-    ASSERT_EQ(plain.stats.samples_cached, labelled.stats.samples_cached);
+    // Slots are handed out in runs per thread, so the two may hold a few runs more or less.
     ASSERT_GT(plain.stats.samples_cached, 500000u);
-    const double growth = double(labelled.stats.cache_bytes - plain.stats.cache_bytes) / double(plain.stats.samples_cached);
+    EXPECT_NEAR(double(labelled.stats.samples_cached) / double(plain.stats.samples_cached), 1.0, 0.01);
+    auto per_sample = [](const RenderStats& st) { return double(st.cache_bytes) / double(st.samples_cached); };
+    const double growth = per_sample(labelled.stats) - per_sample(plain.stats);
     EXPECT_LE(growth, 2.1);  // blocks of 1024 slots: the last is part empty
     EXPECT_GE(growth, 1.9);
 }
