@@ -79,10 +79,7 @@ void check_outputs(const CliOptions& o, bool folders) {
 std::vector<SequenceStep> read_sequence(const CliOptions& o, const json& scene_json, const std::string& base_dir,
                                         bool folders) {
     if (o.sequence_path.empty()) return {};
-    const json seq = read_json_input(o.sequence_path, "sequence file");
-    if (!seq.is_array()) throw CliError("sequence file \"" + o.sequence_path + "\" must be a JSON list of steps");
-    std::vector<SequenceStep> steps =
-        read_sequence_steps(seq, scene_json, base_dir, [&o](Scene& scene) { apply_command_line(o, scene); });
+    std::vector<SequenceStep> steps = read_sequence_file(o, o.sequence_path, scene_json, base_dir);
     for (std::size_t i = 0; i < steps.size(); ++i) {
         if (steps[i].out.empty()) continue;
         check_output_path(steps[i].out);

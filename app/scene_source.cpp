@@ -43,6 +43,13 @@ Scene assemble_scene(const SceneSource& o, json& scene_json, std::string& base_d
     return scene;
 }
 
+std::vector<SequenceStep> read_sequence_file(const SceneSource& o, const std::string& path, const json& scene_json,
+                                             const std::string& base_dir) {
+    const json seq = read_json_input(path, "sequence file");
+    if (!seq.is_array()) throw CliError("sequence file \"" + path + "\" must be a JSON list of steps");
+    return read_sequence_steps(seq, scene_json, base_dir, [&o](Scene& scene) { apply_command_line(o, scene); });
+}
+
 bool overrides_key(const SceneSource& o, const std::string& key) {
     for (const std::string& s : o.overrides)
         if (s.compare(0, key.size(), key) == 0 && (s.size() == key.size() || s[key.size()] == '.' || s[key.size()] == '='))

@@ -10,6 +10,7 @@
 
 #include "core/maps/map_choice.h"
 #include "core/scene/scene.h"
+#include "core/scene_file/scene_sequence.h"
 #include "core/volume/volume.h"
 
 namespace vs {
@@ -37,6 +38,12 @@ void apply_command_line(const SceneSource& o, Scene& scene);
 // `scene_json` receives the scene's JSON before the command-line volume, `base_dir` the folder
 // relative volume paths resolve against.
 Scene assemble_scene(const SceneSource& o, nlohmann::json& scene_json, std::string& base_dir);
+
+// The steps of the sequence file `path` over the scene `assemble_scene` built (its `scene_json`
+// and `base_dir`), each adjusted by apply_command_line; a missing, malformed or non-list file is
+// a CliError naming it, a bad step a SceneError naming the step.
+std::vector<SequenceStep> read_sequence_file(const SceneSource& o, const std::string& path,
+                                             const nlohmann::json& scene_json, const std::string& base_dir);
 
 // Whether an override sets `key` or a key below it.
 bool overrides_key(const SceneSource& o, const std::string& key);

@@ -28,6 +28,18 @@ foreach(_np 1 2 3 4)
     ENVIRONMENT "VSEEDS_GOLDEN_RENDER=${CMAKE_CURRENT_BINARY_DIR}/mpi_render.sh;VSEEDS_MPI_NP=${_np}")
 endforeach()
 
+# Every golden case through vseeds-server under mpirun at N ranks: vseeds_server_render
+# (tests/server) takes vseeds-render's command line, starts `mpirun -np VSEEDS_MPI_NP
+# vseeds-server`, sends the scene and each step as a scene frame and writes what the server
+# painted. VSEEDS_GOLDEN_SERVER=1 makes the golden test skip, with the reason, the cases the
+# server cannot serve by design (tests/golden/README.md lists them).
+foreach(_np 1 2 3 4)
+  add_test(NAME mpi_server_golden_np${_np} COMMAND $<TARGET_FILE:vseeds_golden_tests>)
+  set_tests_properties(mpi_server_golden_np${_np} PROPERTIES LABELS mpi TIMEOUT 600 PROCESSORS 2
+    ENVIRONMENT "VSEEDS_GOLDEN_RENDER=$<TARGET_FILE:vseeds_server_render>;VSEEDS_MPI_NP=${_np};VSEEDS_GOLDEN_SERVER=1")
+endforeach()
+add_dependencies(vseeds_golden_tests vseeds_server_render)
+
 # vseeds-render under mpirun as users run it (this binary is one process; it starts mpirun).
 add_executable(vseeds_mpi_cli_tests mpi_cli_test.cpp ${PROJECT_SOURCE_DIR}/tests/cli/cli_test_helpers.cpp)
 target_link_libraries(vseeds_mpi_cli_tests PRIVATE vseeds_core vseeds_warnings nlohmann_json::nlohmann_json GTest::gtest_main)
@@ -41,9 +53,9 @@ gtest_discover_tests(vseeds_mpi_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS
 # each edit of a session against one-process renders, faults, and a long random sequence of
 # edits through both vseeds-render --sequence and the server.
 add_executable(vseeds_mpi_server_tests mpi_server_test.cpp mpi_server_helpers.cpp mpi_random_sequence_test.cpp
-  ${PROJECT_SOURCE_DIR}/tests/server/server_process.cpp ${PROJECT_SOURCE_DIR}/tests/server/server_test_helpers.cpp
+  ${PROJECT_SOURCE_DIR}/tests/server/server_test_helpers.cpp
   ${PROJECT_SOURCE_DIR}/tests/cli/cli_test_helpers.cpp)
-target_link_libraries(vseeds_mpi_server_tests PRIVATE vseeds_server vseeds_warnings GTest::gtest_main)
+target_link_libraries(vseeds_mpi_server_tests PRIVATE vseeds_server vseeds_server_process vseeds_warnings GTest::gtest_main)
 target_include_directories(vseeds_mpi_server_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(vseeds_mpi_server_tests PRIVATE VSEEDS_BINARY_DIR="${PROJECT_BINARY_DIR}"
   VSEEDS_MPIEXEC="${MPIEXEC_EXECUTABLE}" VSEEDS_SERVER_BINARY="$<TARGET_FILE:vseeds-server>")
