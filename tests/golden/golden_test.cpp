@@ -297,11 +297,30 @@ void check_paths(const Case& c, const fs::path& stats_file) {
     }
 }
 
+// With VSEEDS_GOLDEN_SERVER=1 the renderer is vseeds-server behind vseeds_server_render
+// (tests/server), which serves every case but those it cannot by design: the server keeps the
+// one volume it opened, so a step that names another volume has nothing to be compared with.
+// Returns why the server cannot serve the case, or "".
+std::string not_for_the_server(const Case& c) {
+    if (env_or("VSEEDS_GOLDEN_SERVER", "0") != "1") return "";
+    const json steps = c.spec.value("steps", json::array());
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+        const json sets = steps[i].value("set", json::object());  // kept: items() refers to it
+        for (const auto& item : sets.items())
+            if (item.key() == "volume" || item.key().rfind("volume.", 0) == 0)
+                return "step " + std::to_string(i + 1) + " sets " + item.key() +
+                       ", and the server keeps the one volume it opened";
+    }
+    return "";
+}
+
 class Golden : public ::testing::TestWithParam<Case> {};
 
 TEST_P(Golden, MatchesExpected) {
     const Case& c = GetParam();
     ASSERT_TRUE(c.error.empty()) << c.error;
+    if (const std::string why = not_for_the_server(c); !why.empty())
+        GTEST_SKIP() << "case " << c.name << " is not served by vseeds-server: " << why;
     if (c.spec.contains("requires")) {
         const std::string needed = expand(c.spec["requires"].get<std::string>());
         if (!fs::exists(needed))

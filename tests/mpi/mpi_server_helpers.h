@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "server/rank_process.h"
 #include "server/server_process.h"
 
 namespace vs::mpi_server_test {
@@ -23,9 +24,8 @@ std::unique_ptr<server_test::ServerProcess> start_server(int ranks, const nlohma
 // runs in well under a second per render on two cores.
 nlohmann::json small_scene();
 
-// The process id of rank `rank` among the children of mpirun `launcher_pid` (Open MPI tells
-// each its rank in the environment), or -1.
-int rank_pid(int launcher_pid, int rank);
+// The process id of rank `rank` among the children of mpirun `launcher_pid`, or -1.
+using server_test::rank_pid;
 
 // "npN": the name of a test run at N ranks.
 inline std::string ranks_name(const ::testing::TestParamInfo<int>& info) { return "np" + std::to_string(info.param); }

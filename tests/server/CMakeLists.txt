@@ -1,6 +1,6 @@
-# vseeds-server as a subprocess (server_process.*): linked by the server's tests, the data-parallel
+# vseeds-server as a subprocess (server_process.*) and its ranks under mpirun (rank_process.*): linked by the server's tests, the data-parallel
 # server tests, the remote worker's tests and vseeds_server_render.
-add_library(vseeds_server_process STATIC server_process.cpp)
+add_library(vseeds_server_process STATIC server_process.cpp rank_process.cpp)
 target_link_libraries(vseeds_server_process PUBLIC nlohmann_json::nlohmann_json GTest::gtest PRIVATE vseeds_warnings)
 target_include_directories(vseeds_server_process PUBLIC ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(vseeds_server_process PRIVATE VSEEDS_SERVER_BINARY="$<TARGET_FILE:vseeds-server>")

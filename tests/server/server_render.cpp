@@ -1,11 +1,10 @@
 // vseeds_server_render: vseeds-render's command line served by vseeds-server (under mpirun at
 // VSEEDS_MPI_NP ranks, or one process), so the golden suite can judge the server's pictures.
-#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,6 +19,7 @@
 #include "core/util/escaped_text.h"
 #include "core/util/image_io.h"
 #include "core/util/memory_budget.h"
+#include "rank_process.h"
 #include "server_process.h"
 #include "ui/remote/client.h"
 
@@ -43,6 +43,20 @@ std::vector<std::string> launcher() {
     if (std::string(np).find_first_not_of("0123456789") != std::string::npos || std::atoi(np) < 1)
         throw vs::CliError("VSEEDS_MPI_NP=\"" + std::string(np) + "\" must be a rank count of 1 or more");
     return {VSEEDS_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-np", np};
+}
+
+// SIGTERM to the server, under mpirun to rank 0, which stops every rank (mpirun, signalled,
+// would end the job with SIGCONT, SIGTERM and SIGKILL a second apart, and exit 1); a server
+// that does not end cleanly within 30 s is an error (the ServerProcess then kills it).
+void stop(vs::server_test::ServerProcess& server, bool under_mpirun) {
+    const int target = under_mpirun ? vs::server_test::rank_pid(server.pid(), 0) : server.pid();
+    if (target <= 0) throw vs::CliError("cannot find rank 0 of the server among mpirun's children to stop it");
+    ::kill(target, SIGTERM);
+    const int code = server.exit_code();
+    if (code != 0)
+        throw vs::CliError("vseeds-server did not stop cleanly on SIGTERM (" +
+                           (code < 0 ? std::string("still running after 30 s") : "exit " + std::to_string(code)) +
+                           "): " + vs::one_line(server.log()));
 }
 
 // One render through the session: the picture it leaves and its stats shaped as --stats writes them.
@@ -72,9 +86,6 @@ int run(const Options& o) {
     const std::vector<vs::SequenceStep> steps =
         abs.sequence_path.empty() ? std::vector<vs::SequenceStep>{}
                                   : vs::read_sequence_file(abs, abs.sequence_path, scene_json, base_dir);
-    for (const vs::SequenceStep& step : steps)
-        if (step.scene.volume.path != scene.volume.path || step.scene.volume.phantom != scene.volume.phantom)
-            throw vs::CliError("a sequence step changes the volume: the server keeps the one it opened");
 
     const fs::path dir = fs::temp_directory_path() / ("vseeds_server_render_" + std::to_string(::getpid()));
     fs::create_directories(dir);
@@ -98,7 +109,8 @@ int run(const Options& o) {
         } catch (const std::exception& e) {
             throw vs::CliError(std::string(e.what()) + "; server log: " + vs::one_line(server.log()));
         }
-    }  // SIGTERM to the server (or to mpirun, which passes it on)
+        stop(server, !launcher().empty());
+    }
     fs::remove_all(dir);
 
     // Every output written as one set, as vseeds-render writes them.
