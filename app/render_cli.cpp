@@ -24,6 +24,7 @@
 #include "core/scene_file/scene_json.h"
 #include "core/scene_file/scene_sequence.h"
 #include "core/scene_file/scene_volume.h"
+#include "render_options.h"
 #include "render_ranks.h"
 #include "render_stats_json.h"
 #include "scene_source.h"
@@ -34,8 +35,8 @@ namespace {
 
 using nlohmann::json;
 
-struct CliOptions : SceneSource {
-    std::string output, stats_path, info_path, sequence_path, slice_output;
+struct CliOptions : RenderOptions {
+    std::string info_path;
     bool list_keys = false;
 };
 
@@ -279,18 +280,9 @@ int run(const CliOptions& o, RenderRanks& ranks) {
 int run_render_cli(int argc, char** argv, RenderRanks& ranks) {
     CLI::App app{"vseeds-render: render a VolumeSeeds scene headless (PNG, EXR or TIFF)"};
     CliOptions o;
-    app.add_option("scene", o.scene_path, "scene file (.vseeds.json); default: the built-in head phantom scene");
-    app.add_option("-o,--output", o.output, "output image: .png (8-bit), .tif/.tiff (16-bit), .exr (float)");
-    // One value per --set, so a scene file after "--set KEY=VALUE" is the scene, not an override.
-    app.add_option("--set", o.overrides, "override a scene key: key.path=JSON (repeatable)")->allow_extra_args(false);
-    app.add_option("--stats", o.stats_path, "write render statistics (JSON) to this file");
-    app.add_option("--volume", o.volume_path, "render this volume file or folder instead of the scene's");
-    app.add_option("--raw", o.raw, "layout of a headerless raw volume: NX,NY,NZ:type[:le|be[:SX,SY,SZ]]");
+    add_render_options(app, o);
     app.add_option("--info", o.info_path, "print a summary of a volume file and exit");
-    app.add_option("--sequence", o.sequence_path, "JSON list of {\"set\": {...}, \"out\": FILE} steps rendered in order");
-    app.add_option("--slice-out", o.slice_output, "also write the slicer's view: the cut plane through the first seed");
     app.add_flag("--list-keys", o.list_keys, "print the scene file's keys as a markdown table and exit");
-    app.add_flag("--reference", o.reference, "reference mode: double precision, 1/16 voxel steps, no cache");
     // Every rank parses the same arguments alike; rank 0 alone speaks.
     const bool speaks = ranks.writes_outputs();
     try {

@@ -38,7 +38,6 @@ foreach(_np 1 2 3 4)
   set_tests_properties(mpi_server_golden_np${_np} PROPERTIES LABELS mpi TIMEOUT 600 PROCESSORS 2
     ENVIRONMENT "VSEEDS_GOLDEN_RENDER=$<TARGET_FILE:vseeds_server_render>;VSEEDS_MPI_NP=${_np};VSEEDS_GOLDEN_SERVER=1")
 endforeach()
-add_dependencies(vseeds_golden_tests vseeds_server_render)
 
 # vseeds-render under mpirun as users run it (this binary is one process; it starts mpirun).
 add_executable(vseeds_mpi_cli_tests mpi_cli_test.cpp ${PROJECT_SOURCE_DIR}/tests/cli/cli_test_helpers.cpp)

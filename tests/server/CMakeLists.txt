@@ -20,3 +20,8 @@ add_executable(vseeds_server_render server_render.cpp)
 target_link_libraries(vseeds_server_render PRIVATE vseeds_server vseeds_server_process vseeds_warnings CLI11::CLI11)
 target_include_directories(vseeds_server_render PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(vseeds_server_render PRIVATE VSEEDS_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+# Every golden case through the one-process server (tests/mpi runs them under mpirun at 1 to 4 ranks).
+add_test(NAME server_golden COMMAND $<TARGET_FILE:vseeds_golden_tests>)
+set_tests_properties(server_golden PROPERTIES LABELS server TIMEOUT 300
+  ENVIRONMENT "VSEEDS_GOLDEN_RENDER=$<TARGET_FILE:vseeds_server_render>;VSEEDS_GOLDEN_SERVER=1")
+add_dependencies(vseeds_golden_tests vseeds_server_render)

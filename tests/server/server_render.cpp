@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include "app/render_options.h"
 #include "app/scene_source.h"
 #include "core/scene_file/scene_json.h"
 #include "core/util/atomic_file.h"
@@ -32,9 +33,7 @@ using nlohmann::json;
 // minute without a frame means the server is stuck.
 constexpr int kFrameTimeoutMs = 60000;
 
-struct Options : vs::SceneSource {
-    std::string output, stats_path, sequence_path, slice_output;
-};
+using Options = vs::RenderOptions;
 
 // `mpirun -np N` from VSEEDS_MPI_NP, or no launcher (the one-process server) when it is unset.
 std::vector<std::string> launcher() {
@@ -126,15 +125,9 @@ int run(const Options& o) {
 int main(int argc, char** argv) {
     CLI::App app{"vseeds_server_render: vseeds-render's command line, rendered by vseeds-server"};
     Options o;
-    app.add_option("scene", o.scene_path, "scene file (.vseeds.json); default: the built-in head phantom scene");
-    app.add_option("-o,--output", o.output, "output image: .png, .tif/.tiff, .exr");
-    app.add_option("--set", o.overrides, "override a scene key: key.path=JSON (repeatable)")->allow_extra_args(false);
-    app.add_option("--stats", o.stats_path, "write render statistics (JSON) to this file");
-    app.add_option("--sequence", o.sequence_path, "JSON list of {\"set\": {...}, \"out\": FILE} steps rendered in order");
-    app.add_option("--volume", o.volume_path, "refused: the server's volume comes from the scene");
-    app.add_option("--raw", o.raw, "refused: the server's volume comes from the scene");
-    app.add_option("--slice-out", o.slice_output, "refused: the server does not draw the slicer's view");
-    app.add_flag("--reference", o.reference, "reference mode: double precision, 1/16 voxel steps, no cache");
+    // vseeds-render's options, so the golden test's command line parses alike; those the server
+    // cannot honour are refused by run().
+    vs::add_render_options(app, o);
     CLI11_PARSE(app, argc, argv);
     try {
         return run(o);
