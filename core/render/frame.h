@@ -19,10 +19,6 @@
 
 namespace vs {
 
-// Composites (fresh or cached; never the reference or a cache fill) may stop once transmittance
-// falls below this: the pixel then differs from the untruncated sum by at most
-// 2^-12 (max S + |background|), under 1/16 of a display level.
-constexpr double kCompositeErt = 1.0 / 4096.0;
 
 // Per-thread tallies, summed once at the end: shared atomics bounced one cache line between
 // the cores on every pixel.

@@ -16,6 +16,11 @@
 
 namespace vs {
 
+// Composites (fresh or cached; never the reference or a cache fill) may stop once transmittance
+// falls below this: the pixel then differs from the untruncated sum by at most
+// 2^-12 (max S + |background|), under 1/16 of a display level.
+constexpr double kCompositeErt = 1.0 / 4096.0;
+
 struct LevelReport {
     int stride = 1;     // 4, 2, 1: the progressive level just finished
     double ms = 0.0;    // time since the render started

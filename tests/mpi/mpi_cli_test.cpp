@@ -91,15 +91,16 @@ TEST(MpiCli, ASequenceOfEditsEqualsTheOneProcessRenders) {
     }
 }
 
-// Samples behind opaque pixels: counted by each rank behind an opaque front, only where rays
-// terminate early at all, and summed over the ranks.
+// Samples behind opaque pixels: counted by each rank behind an opaque front, wherever rays
+// terminate early (with render.ert 0 too: composites stop below kCompositeErt; the reference
+// mode never does), and summed over the ranks.
 TEST(MpiCli, SamplesBehindOpaquePixelsAreCountedPerRank) {
     const std::string opaque = "--set image.width=48 --set image.height=48 --set camera.eye_dir=[0.3,-0.4,1] "
                                "--set 'opacity_map.points=[[0,0],[500,1],[3272,1]]' ";
-    for (const char* ert : {"0.1", "0"}) {
-        const std::string stats = cli_test::temp(std::string("behind_") + ert + ".json");
+    for (const std::string set : {"render.ert=0.1", "render.ert=0", "render.reference=true"}) {
+        const std::string stats = cli_test::temp("behind_" + set.substr(7) + ".json");
         const cli_test::CliRun run = cli_test::run_after(
-            mpirun(3), opaque + "--set render.ert=" + ert + " -o " + cli_test::temp("behind.png") + " --stats " + stats);
+            mpirun(3), opaque + "--set " + set + " -o " + cli_test::temp("behind.png") + " --stats " + stats);
         ASSERT_EQ(run.code, 0) << run.err;
         std::ifstream in(stats);
         const nlohmann::json s = nlohmann::json::parse(in);
@@ -108,8 +109,8 @@ TEST(MpiCli, SamplesBehindOpaquePixelsAreCountedPerRank) {
             sum += r.at("samples_behind_opaque").get<std::uint64_t>();
             zero_ranks += r["samples_behind_opaque"] == 0 ? 1 : 0;
         }
-        EXPECT_EQ(s.at("samples_behind_opaque").get<std::uint64_t>(), sum) << ert;
-        if (std::string(ert) == "0") {
+        EXPECT_EQ(s.at("samples_behind_opaque").get<std::uint64_t>(), sum) << set;
+        if (set == "render.reference=true") {
             EXPECT_EQ(sum, 0u) << "no ray terminates early, so no sample is behind an opaque front";
         } else {
             EXPECT_GT(sum, 0u) << "the skin is opaque: the ranks behind it march on";
