@@ -62,7 +62,7 @@ LabelCell<T> label_cell_at(const LabelVolume& map, glm::vec<3, T> q) {
 }
 
 // The mix at voxel-space point q. The labels are read first: a sample inside one label (nearly
-// all) needs no weights, and one where two meet (nearly all the others) no grouping.
+// all) needs no weights.
 template <class T>
 LabelMix label_mix_at(const LabelVolume& map, glm::vec<3, T> q) {
     const LabelCell<T> cell = label_cell_at(map, q);
@@ -91,23 +91,6 @@ LabelMix label_mix_at(const LabelVolume& map, glm::vec<3, T> q) {
     const T both = sum[a] + sum[b];
     const T share = both > T(0) ? sum[a] / both : T(1);
     return {distinct[a], distinct[b], std::uint8_t(int(share * T(255) + T(0.5)))};
-}
-
-// What the cache keeps of the mix at q (ChunkLabels): the label where the eight voxels share
-// one, else `mixed`; no weights needed.
-template <class T>
-std::uint16_t label_code_at(const LabelVolume& map, glm::vec<3, T> q, std::uint16_t mixed) {
-    const LabelCell<T> cell = label_cell_at(map, q);
-    return cell.uniform() ? cell.label[0] : mixed;
-}
-
-// The label of the voxel nearest to q: what a probe or a hover names.
-template <class T>
-std::uint16_t nearest_label(const LabelVolume& map, glm::vec<3, T> q) {
-    const glm::ivec3 n = map.dims();
-    int i[3];
-    for (int a = 0; a < 3; ++a) i[a] = std::clamp(int(std::floor(q[a] + T(0.5))), 0, n[a] - 1);
-    return map.at((std::size_t(i[2]) * std::size_t(n.y) + std::size_t(i[1])) * std::size_t(n.x) + std::size_t(i[0]));
 }
 
 // One sample's classified colour and opacity drawn with its labels: the opacity scaled by the

@@ -62,7 +62,7 @@ void plain_lanes(const SampleCache& cache, const RaySampler& sampler, const Samp
             if (whole) lanes::uniform_label_rows(look, mixes.first[0], out.r, out.g, out.b, out.keep, n);
             for (int j = 0; j < n && !whole; ++j) {
                 if (label_fits_interior_table(look, mixes, j)) {
-                    lanes::label_row(look, mixes.first[j], out.r, out.g, out.b, out.keep, j);
+                    lanes::uniform_label_rows(look, mixes.first[j], out.r + j, out.g + j, out.b + j, out.keep + j, 1);
                     continue;
                 }
                 const glm::vec4 c = setup->table.lookup(value[j]);

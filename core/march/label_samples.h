@@ -108,27 +108,10 @@ inline bool labels_fit_interior_table(const LabelLookup& look, const LabelMixes&
 
 namespace lanes {
 
-// Interior-table row j (premultiplied colour, corrected opacity) drawn with its sample's label,
-// in place, for a sample labels_fit_interior_table accepts: a hidden label's row becomes zero,
-// a shown one's colour its own (replace) or the map's times it (tint).
-inline void label_row(const LabelLookup& look, std::uint16_t label, float* r, float* g, float* b, float* a, int j) {
-    const LabelLook st = look.look(label);
-    const float o = st.opacity;
-    if (label != 0 && look.colour_mode() == LabelColourMode::replace) {
-        r[j] = st.colour.x * a[j];
-        g[j] = st.colour.y * a[j];
-        b[j] = st.colour.z * a[j];
-    } else if (label != 0 && look.colour_mode() == LabelColourMode::tint) {
-        r[j] *= st.colour.x;
-        g[j] *= st.colour.y;
-        b[j] *= st.colour.z;
-    }
-    r[j] *= o;
-    g[j] *= o;
-    b[j] *= o;
-    a[j] *= o;
-}
-// label_row for n samples all of one label: the same arithmetic, in loops that vectorise.
+// Interior-table rows (premultiplied colour, corrected opacity) of n samples all inside one
+// label, drawn with it in place, for samples labels_fit_interior_table accepts: a hidden
+// label's rows become zero, a shown one's colour its own (replace) or the map's times it
+// (tint). Loops over the lanes, which vectorise.
 inline void uniform_label_rows(const LabelLookup& look, std::uint16_t label, float* __restrict r,
                                float* __restrict g, float* __restrict b, float* __restrict a, int n) {
     const LabelLook st = look.look(label);
@@ -147,10 +130,13 @@ inline bool one_label(const LabelMixes& mixes, int n) {
     for (int j = 0; j < n; ++j) same = same && mixes.share[j] == 255 && mixes.first[j] == mixes.first[0];
     return same;
 }
+// uniform_label_rows over each run of samples of one label.
 inline void label_rows(const LabelLookup& look, const LabelMixes& mixes, float* r, float* g, float* b, float* a,
                        int n) {
-    if (one_label(mixes, n)) return uniform_label_rows(look, mixes.first[0], r, g, b, a, n);
-    for (int j = 0; j < n; ++j) label_row(look, mixes.first[j], r, g, b, a, j);
+    for (int j0 = 0, j1 = 0; j0 < n; j0 = j1) {
+        while (j1 < n && mixes.first[j1] == mixes.first[j0]) ++j1;
+        uniform_label_rows(look, mixes.first[j0], r + j0, g + j0, b + j0, a + j0, j1 - j0);
+    }
 }
 
 // apply_label_mix over n lanes of classified colour (cr, cg, cb) and opacity, in place.

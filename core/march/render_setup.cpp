@@ -10,7 +10,17 @@
 
 namespace vs {
 
-std::unique_ptr<RenderSetup> make_render_setup(const Scene& scene, VolumePtr volume, SeedMapsCache* seed_maps) {
+std::string label_layer_problem(const LabelLayer& labels, const Volume& volume) {
+    if (!labels.map) return "a label layer without a label map";
+    if (labels.map->dims() != volume.dims())
+        return "the label map is not on the volume's grid (resample it onto the scan first)";
+    // A part would need the label map's box too; a data-parallel run does not load one yet.
+    if (volume.part()) return "label maps are not drawn in data-parallel renders yet";
+    return {};
+}
+
+std::unique_ptr<RenderSetup> make_render_setup(const Scene& scene, VolumePtr volume, SeedMapsCache* seed_maps,
+                                               const LabelLayer* labels) {
     if (!volume) throw std::logic_error("make_render_setup: no volume");
     volume->require_voxels("rendering");
     const Volume& v = *volume;
@@ -72,6 +82,13 @@ std::unique_ptr<RenderSetup> make_render_setup(const Scene& scene, VolumePtr vol
     setup->seed_maps = build_seed_maps(m, scene, setup->table, range, setup->preintegrated,
                                        m.active ? float(m.gamma(0.0)) : 1.0f, float(setup->step / dt0),
                                        m.active && m.desaturate, seed_maps);
+    if (labels) {
+        if (const std::string problem = label_layer_problem(*labels, v); !problem.empty())
+            throw SceneError("labels: " + problem);
+        setup->labels = labels;
+    } else {
+        setup->matte.drop_label_rules();
+    }
     return setup;
 }
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 #include "core/labels/label_look.h"
 #include "core/view/camera.h"
@@ -74,7 +75,13 @@ RayGeometry part_ray_geometry(const Ray& ray, const RayGeometry& g, const Volume
 
 // Builds the setup for `scene` over `volume`; the scene must have passed validate_scene. The
 // seeds' own classifications come from `seed_maps` where it holds them (and are kept there).
+// `labels`, the label map drawn (RenderPolicy::labels), must be drawable (label_layer_problem:
+// a SceneError otherwise); without one the matte's label rules are dropped.
 std::unique_ptr<RenderSetup> make_render_setup(const Scene& scene, VolumePtr volume,
-                                               SeedMapsCache* seed_maps = nullptr);
+                                               SeedMapsCache* seed_maps = nullptr, const LabelLayer* labels = nullptr);
+
+// Why `labels` cannot be drawn over `volume` (not on its grid, or `volume` a part of a
+// data-parallel render), or empty when they can.
+std::string label_layer_problem(const LabelLayer& labels, const Volume& volume);
 
 }  // namespace vs

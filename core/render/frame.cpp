@@ -1,8 +1,6 @@
 // The frame's setup, its tallies, and the composite tables and skip grid it prepares on demand.
 #include "frame.h"
 
-#include "core/scene/scene_validation.h"
-
 namespace vs {
 
 void Counters::report(RenderStats& st) const {
@@ -18,19 +16,9 @@ Frame::Frame(const Scene& s, const VolumePtr& v, RenderCachesImpl& c, const Canc
              const LevelCallback& level, const RenderPolicy& policy)
     : scene(s), volume(*v), caches(c), cancel(cancel_token), on_level(level),
       use_cache(s.render.cache && policy.use_cache && policy.table_shading), start(RenderClock::now()),
-      setup(make_render_setup(s, v, &c.seed_maps)), grad(c.gradient(*v, s.sampling.gradient, s.sampling.gradient_storage)),
+      setup(make_render_setup(s, v, &c.seed_maps, policy.labels.get())),
+      grad(c.gradient(*v, s.sampling.gradient, s.sampling.gradient_storage)),
       background(setup->background) {
-    if (policy.labels) {
-        const LabelLayer& labels = *policy.labels;
-        if (!labels.map) throw SceneError("labels: a label layer without a label map");
-        if (labels.map->dims() != v->dims())
-            throw SceneError("labels: the label map is not on the volume's grid (resample it onto the scan first)");
-        // A part would need the label map's box too; a data-parallel run does not load one yet.
-        if (setup->part) throw SceneError("labels: label maps are not drawn in data-parallel renders yet");
-        setup->labels = &labels;
-    } else {
-        setup->matte.drop_label_rules();
-    }
     // Built only when the lighting or the view direction changed since the last frame.
     if (policy.table_shading) {
         c.shade_table.prepare(setup->shader, setup->camera);

@@ -30,31 +30,24 @@ std::optional<glm::dvec3> walk_ray(const RenderSetup& s, double x, double y, Sto
     return std::nullopt;
 }
 
-// Draws `labels` if they can be drawn over `volume` (on its grid), else none, as the render's
-// frame does (without labels there are no label rules): a pick never fails on a label map the
+// `labels` if they can be drawn over `volume`, else none: a pick never fails on a label map the
 // render would refuse.
-void draw_labels(RenderSetup& setup, const LabelLayer* labels, const Volume& volume) {
-    if (labels && labels->map && labels->map->dims() == volume.dims()) {
-        setup.labels = labels;
-    } else {
-        setup.matte.drop_label_rules();
-    }
+const LabelLayer* drawable(const LabelLayer* labels, const Volume& volume) {
+    return labels && label_layer_problem(*labels, volume).empty() ? labels : nullptr;
 }
 
 }  // namespace
 
 std::optional<glm::dvec3> pick_surface(const Scene& scene, const VolumePtr& volume, double x, double y,
                                         double threshold, const LabelLayer* labels) {
-    const std::unique_ptr<RenderSetup> setup = make_render_setup(scene, volume);
-    draw_labels(*setup, labels, *volume);
+    const std::unique_ptr<RenderSetup> setup = make_render_setup(scene, volume, nullptr, drawable(labels, *volume));
     const float stop = float(1.0 - threshold);
     return walk_ray(*setup, x, y, [&](float trans) { return trans <= stop; });
 }
 
 std::optional<glm::dvec3> pick_displayed_surface(const Scene& scene, const VolumePtr& volume, double x, double y,
                                                  double fraction, double min_alpha, const LabelLayer* labels) {
-    const std::unique_ptr<RenderSetup> setup = make_render_setup(scene, volume);
-    draw_labels(*setup, labels, *volume);
+    const std::unique_ptr<RenderSetup> setup = make_render_setup(scene, volume, nullptr, drawable(labels, *volume));
     float final_trans = 1.0f;
     walk_ray(*setup, x, y, [&](float trans) {
         final_trans = trans;

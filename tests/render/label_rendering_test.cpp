@@ -10,6 +10,7 @@
 #include "core/render/picking.h"
 #include "core/scene/scene_validation.h"
 #include "core/view/camera.h"
+#include "core/view/label_slice.h"
 #include "test_support.h"
 
 namespace vs {
@@ -109,8 +110,9 @@ TEST(LabelMix, IsOneLabelInsideARegionAndMixesTwoAcrossTheirBoundary) {
     EXPECT_EQ(across.first, 1);
     EXPECT_EQ(across.second, 2);
     EXPECT_EQ(across.share, 191);
-    EXPECT_EQ(nearest_label<double>(map, {15.25, 16.0, 16.0}), 1);
-    EXPECT_EQ(nearest_label<double>(map, {15.75, 16.0, 16.0}), 2);
+    // The ball's grid is its world space (spacing 1, origin 0): the nearest voxel names the label.
+    EXPECT_EQ(label_at(*ball(), map, {15.25, 16.0, 16.0}), std::optional<std::uint16_t>(1));
+    EXPECT_EQ(label_at(*ball(), map, {15.75, 16.0, 16.0}), std::optional<std::uint16_t>(2));
 }
 
 // Hiding label 2 fades it over one voxel, as a trilinear sample fades a surface; nearest-voxel

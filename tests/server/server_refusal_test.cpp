@@ -55,8 +55,8 @@ bool server_still_renders(int port) {
 }
 
 // A connection the server holds waiting for its hello (it says nothing until then). A server
-// still ending the previous session answers "busy", so the connection is retried until one is
-// held.
+// that has not yet finished with its previous client answers "busy": such a connection is
+// dropped and another made, until one is held.
 std::unique_ptr<Client> connection_awaiting_hello(int port) {
     for (int attempt = 0; attempt < 200; ++attempt) {
         auto client = std::make_unique<Client>("127.0.0.1", port);
