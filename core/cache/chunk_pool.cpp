@@ -91,6 +91,7 @@ void ChunkPool::reset(std::uint64_t max_slots, std::size_t sample_bytes, std::si
         release_blocks();
         sample_bytes_ = sample_bytes;
         chunk_samples_ = chunk_samples;
+        slot_bytes_ = chunk_samples * sample_bytes;
     }
     capacity_ = capacity_for(max_slots);
     if (capacity_ >= kNone) throw std::length_error("sample cache: more chunks than a 32-bit slot index holds");

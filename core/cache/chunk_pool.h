@@ -92,8 +92,7 @@ public:
     // followed by whatever else the cache keeps for it.
     template <class Sample>
     Sample* samples(std::uint32_t slot) {
-        return reinterpret_cast<Sample*>(blocks_[slot >> kSlotShift] +
-                                         std::size_t(slot & (kSlots - 1)) * chunk_samples_ * sample_bytes_);
+        return reinterpret_cast<Sample*>(blocks_[slot >> kSlotShift] + std::size_t(slot & (kSlots - 1)) * slot_bytes_);
     }
     template <class Sample>
     const Sample* samples(std::uint32_t slot) const {
@@ -134,6 +133,7 @@ private:
     std::vector<char*> blocks_;  // sized at reset; null until a run first reaches the block
     LazyBlocks<CompositeBlock> composites_;  // one per block of slots; emptied at every reset
     std::size_t sample_bytes_ = 0, chunk_samples_ = 0;
+    std::size_t slot_bytes_ = 0;  // chunk_samples_ * sample_bytes_
     std::uint64_t next_ = 0, capacity_ = 0, generation_ = 0;
     std::mutex mutex_;  // guards next_ and block allocation
     tbb::enumerable_thread_specific<Cursor> cursors_;

@@ -32,6 +32,32 @@ inline void unpack_samples(const SampleCache& cache, const RaySampler& sampler, 
     sampler.shade_codes(k0, code, n, shade);
 }
 
+// The interior-table rows in `out` of n samples of values `value` drawn with their labels (see
+// plain_lanes). Not inlined: the unlabelled chunks' loop stays as it was without labels.
+[[gnu::noinline]] inline void interior_label_rows(const RenderSetup& setup, const CompositeTables& tables,
+                                                  const LabelMixes& mixes, const float* value, ChunkLanes& out, int n) {
+    const LabelLookup& look = setup.labels->look;
+    if (lanes::one_label(mixes, n) && label_fits_interior_table(look, mixes, 0))
+        return lanes::uniform_label_rows(look, mixes.first[0], out.r, out.g, out.b, out.keep, n);
+    const AlphaCorrection& correction = *tables.interior_alpha;
+    for (int j = 0; j < n; ++j) {
+        if (label_fits_interior_table(look, mixes, j)) {
+            lanes::uniform_label_rows(look, mixes.first[j], out.r + j, out.g + j, out.b + j, out.keep + j, 1);
+            continue;
+        }
+        const glm::vec4 c = setup.table.lookup(value[j]);
+        glm::vec3 rgb(c);
+        float a = c.w;
+        apply_label_mix(look, mixes.first[j], mixes.second[j], mixes.share[j], rgb, a);
+        const glm::vec4 row = interior_entry(glm::vec4(rgb, a), tables.gamma0, tables.grey,
+                                             [&](float x) { return correction.corrected(x); });
+        out.r[j] = row.x;
+        out.g[j] = row.y;
+        out.b[j] = row.z;
+        out.keep[j] = row.w;
+    }
+}
+
 // A cached chunk of n samples with B = 0 through the interior table (premultiplied, length-
 // and mn-corrected), or the pre-integrated one, `prev` and `prev_shade` being the value and
 // shade of the sample before the chunk; the chunk holds samples [k0, k0 + n) of `sampler`'s ray.
@@ -55,29 +81,7 @@ void plain_lanes(const SampleCache& cache, const RaySampler& sampler, const Samp
         lanes::interior_terms(seg_shade, out.r, out.g, out.b, out.keep, n);
     } else {
         lanes::table_rows(value, &tables.interior[0].x, tables.min, tables.scale, out.r, out.g, out.b, out.keep, n);
-        if (labels) {
-            const LabelLookup& look = setup->labels->look;
-            const LabelMixes& mixes = *labels;
-            const bool whole = lanes::one_label(mixes, n) && label_fits_interior_table(look, mixes, 0);
-            if (whole) lanes::uniform_label_rows(look, mixes.first[0], out.r, out.g, out.b, out.keep, n);
-            for (int j = 0; j < n && !whole; ++j) {
-                if (label_fits_interior_table(look, mixes, j)) {
-                    lanes::uniform_label_rows(look, mixes.first[j], out.r + j, out.g + j, out.b + j, out.keep + j, 1);
-                    continue;
-                }
-                const glm::vec4 c = setup->table.lookup(value[j]);
-                glm::vec3 rgb(c);
-                float a = c.w;
-                apply_label_mix(look, mixes.first[j], mixes.second[j], mixes.share[j], rgb, a);
-                const AlphaCorrection& correction = *tables.interior_alpha;
-                const glm::vec4 row = interior_entry(glm::vec4(rgb, a), tables.gamma0, tables.grey,
-                                                     [&](float x) { return correction.corrected(x); });
-                out.r[j] = row.x;
-                out.g[j] = row.y;
-                out.b[j] = row.z;
-                out.keep[j] = row.w;
-            }
-        }
+        if (labels) interior_label_rows(*setup, tables, *labels, value, out, n);
         lanes::interior_terms(shade, out.r, out.g, out.b, out.keep, n);
     }
     out.n = n;

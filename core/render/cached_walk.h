@@ -272,22 +272,12 @@ private:
         SampleCache& cache = ray_.cache;
         const ChunkEntry& e = cache.entry(ray_.r, k.c);
         const bool in_seed_span = ray_.st.touches_seeds(int(k.c0), int(k.end));
-        // Most chunks lie inside one label: hidden, the chunk adds nothing; shown whole with
-        // the colour map's colours, it composites as without labels, unless the matte's label
-        // rules (a seed's label, a cut by labels) reach it.
         LabelMixes mixes;
         const LabelMixes* labels = nullptr;
         if (labelled_) {
-            const ChunkLabels& kept = cache.chunk_labels(e);
-            const LabelLookup& look = ray_.f.setup->labels->look;
-            const std::uint16_t only = kept.palette[0];
-            const float opacity = kept.single() ? look.look(only).opacity : -1.0f;
-            if (opacity == 0.0f) return;
-            const bool rules_here = in_seed_span && ray_.f.setup->matte.label_rules();
-            if (rules_here || !(opacity == 1.0f && (only == 0 || look.colour_mode() == LabelColourMode::off))) {
-                ray_.sampler.expand_labels(int(k.c0), k.n, kept, mixes);
-                labels = &mixes;
-            }
+            const LabelsHere here = labels_here(e, k, in_seed_span, mixes);
+            if (here == LabelsHere::nothing) return;
+            if (here == LabelsHere::mixes) labels = &mixes;
         }
         const bool plain = k.c0 > 0 && int(k.end) <= last_ && !in_seed_span &&
                            (!labels || !ray_.tables.preintegrated ||
@@ -305,6 +295,26 @@ private:
             acc_.apply(ray_.lanes.composite());
             visited_ += std::uint64_t(k.n);
         }
+    }
+
+    // What chunk k's labels make of it in a labelled cache. Most chunks lie inside one label:
+    // hidden, the chunk adds nothing; shown whole with the colour map's colours, it composites
+    // as without labels, unless the matte's label rules (a seed's label, a cut by labels) reach
+    // it; else its samples' mixes are decoded into `mixes`. Not inlined: unlabelled walks, the
+    // common case, keep the step they had (inlined, their re-composites measured 6% slower).
+    enum class LabelsHere { nothing, none, mixes };
+    [[gnu::noinline]] LabelsHere labels_here(const ChunkEntry& e, const Chunk& k, bool in_seed_span,
+                                             LabelMixes& mixes) const {
+        const ChunkLabels& kept = ray_.cache.chunk_labels(e);
+        const LabelLookup& look = ray_.f.setup->labels->look;
+        const std::uint16_t only = kept.palette[0];
+        const float opacity = kept.single() ? look.look(only).opacity : -1.0f;
+        if (opacity == 0.0f) return LabelsHere::nothing;
+        const bool rules_here = in_seed_span && ray_.f.setup->matte.label_rules();
+        if (!rules_here && opacity == 1.0f && (only == 0 || look.colour_mode() == LabelColourMode::off))
+            return LabelsHere::none;
+        ray_.sampler.expand_labels(int(k.c0), k.n, kept, mixes);
+        return LabelsHere::mixes;
     }
 
     // The ray's colour from the running composite, and the frame's counters.
