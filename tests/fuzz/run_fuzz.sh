@@ -29,10 +29,11 @@ flags=(-std=c++20 -g -O1 -fno-omit-frame-pointer -DGLM_FORCE_XYZW_ONLY -DVSEEDS_
 libs=(-lteem -lnifti2 -lznz -lgdcmMSFF -lgdcmDSED -lgdcmCommon
       $(pkg-config --libs OpenImageIO) -lz -ltbb -lpthread)
 
-# The core folders the loaders and the scene reader need (core/layers.txt: everything below
-# view/), instrumented for coverage and ASan; rebuilt only when changed.
+# The core folders the loaders and the scene reader need (core/layers.txt: the scene reader
+# loads label maps too, so labels/ is among them; nothing from view/ up),
+# instrumented for coverage and ASan; rebuilt only when changed.
 sources=()
-for folder in util volume scene io maps scene_file; do sources+=("$root"/core/$folder/*.cpp); done
+for folder in util volume maps scene io labels scene_file; do sources+=("$root"/core/$folder/*.cpp); done
 objects=()
 for src in "${sources[@]}"; do
   rel="${src#$root/core/}"
