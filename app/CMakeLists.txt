@@ -2,7 +2,7 @@
 # UI, the explorer).
 # How a program opens its scene and reports a render, shared by vseeds-render and vseeds-server,
 # and vseeds-render's scene and output options (also taken by tests/server's vseeds_server_render).
-add_library(vseeds_app_scene STATIC scene_source.cpp render_stats_json.cpp render_options.cpp)
+add_library(vseeds_app_scene STATIC scene_source.cpp render_stats_json.cpp render_options.cpp rank_labels.cpp)
 target_link_libraries(vseeds_app_scene PUBLIC vseeds_core CLI11::CLI11 PRIVATE vseeds_warnings)
 add_executable(vseeds-render vseeds_render.cpp render_cli.cpp slice_output.cpp)
 target_link_libraries(vseeds-render PRIVATE vseeds_app_scene vseeds_core vseeds_warnings CLI11::CLI11)

@@ -25,6 +25,7 @@
 #include "core/scene_file/scene_sequence.h"
 #include "core/scene_file/scene_volume.h"
 #include "render_options.h"
+#include "rank_labels.h"
 #include "render_ranks.h"
 #include "render_stats_json.h"
 #include "scene_source.h"
@@ -137,33 +138,16 @@ std::vector<VolumePtr> load_step_volumes(const Scene& scene, const VolumePtr& vo
 
 // The label map of the scene and of each step (null where none is named), loaded before
 // anything renders, so a bad one fails the run with its key's message; a step naming the same
-// map over the same volume shares the one before's.
+// map over the same volume shares the one before's. Under mpirun each rank loads the map onto
+// its own part (load_labels_on_ranks).
 std::vector<SceneLabelsPtr> load_labels(const Scene& scene, const VolumePtr& volume,
                                         const std::vector<SequenceStep>& steps, const std::vector<VolumePtr>& volumes,
                                         RenderRanks& ranks) {
-    const bool any = !scene.labels.path.empty() ||
-                     std::any_of(steps.begin(), steps.end(), [](const SequenceStep& s) { return !s.scene.labels.path.empty(); });
     std::vector<SceneLabelsPtr> labels(steps.size() + 1);
-    if (!any) return labels;
-    ranks.together(false, [&] {
-        if (ranks.count() > 1)
-            throw CliError("labels.path: label maps are not drawn in data-parallel runs yet: render it without mpirun");
-        labels[0] = load_scene_labels(scene, *volume);
-        for (std::size_t i = 0; i < steps.size(); ++i) {
-            const Scene& s = steps[i].scene;
-            const SceneLabelsPtr& before = labels[i];
-            const bool same = before && before->loaded_for(s.labels) && before->scan == volumes[i]->id();
-            labels[i + 1] = same ? before : load_scene_labels(s, *volumes[i]);
-        }
-    });
+    labels[0] = load_labels_on_ranks(scene, *volume, ranks, false);
+    for (std::size_t i = 0; i < steps.size(); ++i)
+        labels[i + 1] = load_labels_on_ranks(steps[i].scene, *volumes[i], ranks, false, labels[i]);
     return labels;
-}
-
-// The renderer's policy for `scene` with its label map.
-RenderPolicy policy_for(const Scene& scene, const SceneLabelsPtr& labels) {
-    RenderPolicy p;
-    p.labels = label_layer(labels, scene);
-    return p;
 }
 
 // With sampling.complete_when_idle, what the explorer does while the user looks at a final
@@ -173,7 +157,7 @@ void complete_when_idle(const Scene& scene, const VolumePtr& volume, const Scene
                         RenderCaches& caches, json& render_stats) {
     if (!scene.sampling.complete_when_idle) return;
     CancelToken never;
-    const CompletionStats done = complete_sample_cache(scene, volume, caches, never, policy_for(scene, labels));
+    const CompletionStats done = complete_sample_cache(scene, volume, caches, never, label_policy(labels, scene));
     render_stats["idle_ms"] = done.ms;
     render_stats["idle_samples"] = done.samples;
 }
@@ -192,7 +176,7 @@ RenderResult render_step(const Scene& scene, const VolumePtr& volume, const Scen
     const auto start = std::chrono::steady_clock::now();
     RenderResult r;
     CancelToken never;
-    ranks.together(true, [&] { r = render(scene, volume, caches, never, {}, policy_for(scene, labels)); });
+    ranks.together(true, [&] { r = render(scene, volume, caches, never, {}, label_policy(labels, scene)); });
     r.image = ranks.finish(scene, volume, r);
     const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     json s = stats_json(r.stats, out);

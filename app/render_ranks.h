@@ -1,6 +1,7 @@
 // What vseeds-render does differently as one rank of a data-parallel run (app/mpi) than as one process: these steps, and only these.
 #pragma once
 
+#include <cstdint>
 #include <exception>
 #include <functional>
 #include <stdexcept>
@@ -47,6 +48,8 @@ public:
     virtual VolumePtr load(const Scene& scene, double /*max_step_voxels*/) { return load_scene_volume(scene); }
     // What map choice reads of the whole volume `volume` is (a part of).
     virtual VolumeValues values(const Volume& volume) { return volume_values(volume); }
+    // `mine` summed over every process (collective).
+    virtual std::uint64_t sum(std::uint64_t mine) { return mine; }
     // Called by every process after a step that may fail on some of them, with what failed here
     // (or nothing): if any failed, every process throws. One process rethrows its own failure;
     // ranks throw RankFailure naming the lowest failed rank (`name_rank` false: unless all failed).

@@ -137,10 +137,10 @@ int main(int argc, char** argv) {
         return run(o, ranks, [&](vs::server::Opened& opened) -> std::unique_ptr<vs::server::RenderBackend> {
             vs::server::VolumeSummary summary = vs::server::summarise_ranks(ranks, *opened.volume);
             if (ranks.rank() != 0) {
-                vs::server::serve_rank_renders(ranks, comms, opened.volume, opened.scene.base_dir);
+                vs::server::serve_rank_renders(ranks, comms, opened.volume, opened.scene.base_dir, opened.labels);
                 return nullptr;
             }
-            return std::make_unique<vs::server::MpiBackend>(ranks, comms, opened.volume, std::move(summary));
+            return std::make_unique<vs::server::MpiBackend>(ranks, comms, opened.volume, std::move(summary), opened.labels);
         });
     }
 #endif

@@ -101,7 +101,7 @@ private:
 
 InStepResult render_in_step(MpiRanks& ranks, MPI_Comm cancel_comm, const Scene& scene, const VolumePtr& volume,
                             RenderCaches& caches, const CancelToken& cancel, const CompositeCallback& on_composite,
-                            std::exception_ptr failed_here) {
+                            std::exception_ptr failed_here, const RenderPolicy& policy) {
     const auto start = Clock::now();
     InStepResult out;
     RenderResult& r = out.result;
@@ -117,13 +117,11 @@ InStepResult render_in_step(MpiRanks& ranks, MPI_Comm cancel_comm, const Scene& 
         bool cancelled = false;
         try {
             if (failure) std::rethrow_exception(failure);
-            // Every rank has the same scene, so all refuse it alike.
-            if (!scene.labels.path.empty())
-                throw SceneError("scene key \"labels.path\": label maps are not drawn in data-parallel renders yet");
             r = render(scene, volume, caches, ranks.rank() == 0 ? cancel : relayed,
                        [&step](const Image& image, const LevelReport& level) {
                            step.meet(Report::level, image, level.dirty, level.stride);
-                       });
+                       },
+                       policy);
         } catch (const RenderCancelled&) {
             if (step.stopped()) throw;
             cancelled = true;

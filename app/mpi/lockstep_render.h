@@ -34,8 +34,9 @@ struct InStepResult {
 // exception out of `on_composite` (rank 0's client gone) stops every rank the same way and is
 // rethrown on rank 0. `failed_here`: what this rank could not do before the render (read the
 // scene rank 0 sent): it renders nothing and stops every rank as a failed render would.
+// `policy` is this rank's: its label layer is the scene's map on this rank's part.
 InStepResult render_in_step(MpiRanks& ranks, MPI_Comm cancel_comm, const Scene& scene, const VolumePtr& volume,
                             RenderCaches& caches, const CancelToken& cancel, const CompositeCallback& on_composite,
-                            std::exception_ptr failed_here = nullptr);
+                            std::exception_ptr failed_here = nullptr, const RenderPolicy& policy = {});
 
 }  // namespace vs

@@ -54,6 +54,12 @@ MpiRanks::MpiRanks() {
 
 void MpiRanks::agree(std::exception_ptr failure, bool name_rank) { agree_across_ranks(comm_, failure, name_rank); }
 
+std::uint64_t MpiRanks::sum(std::uint64_t mine) {
+    std::uint64_t all = 0;
+    MPI_Allreduce(&mine, &all, 1, MPI_UINT64_T, MPI_SUM, comm_);
+    return all;
+}
+
 void MpiRanks::abort_run() { MPI_Abort(comm_, 1); }
 
 VolumePtr MpiRanks::load(const Scene& scene, double max_step_voxels) {

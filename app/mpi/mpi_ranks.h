@@ -24,6 +24,7 @@ public:
     int rank() const override { return rank_; }
     VolumePtr load(const Scene& scene, double max_step_voxels) override;
     VolumeValues values(const Volume& volume) override;
+    std::uint64_t sum(std::uint64_t mine) override;
     void agree(std::exception_ptr failure, bool name_rank) override;
     Image finish(const Scene& scene, const VolumePtr& volume, RenderResult& result) override;
     void add_rank_stats(nlohmann::json& stats, const RenderStats& mine, double wall_ms) override;

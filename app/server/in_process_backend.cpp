@@ -15,9 +15,7 @@ RenderResult InProcessBackend::render(const Scene& scene, const CancelToken& can
     // A scene naming another label map loads it (a SceneError naming labels.path when it cannot).
     if (!scene.labels.path.empty() && !(labels_ && labels_->loaded_for(scene.labels)))
         labels_ = load_scene_labels(scene, *volume_);
-    RenderPolicy policy;
-    policy.labels = label_layer(labels_, scene);
-    return vs::render(scene, volume_, caches_, cancel, on_level, policy);
+    return vs::render(scene, volume_, caches_, cancel, on_level, label_policy(labels_, scene));
 }
 
 SliceImage InProcessBackend::slice(const SliceRequest& r) { return sample_slice(*volume_, r.plane, r.width, r.height); }

@@ -6,6 +6,7 @@
 
 #include "app/mpi/lockstep_render.h"
 #include "app/mpi/rank_work.h"
+#include "app/rank_labels.h"
 #include "core/scene_file/scene_json.h"
 
 namespace vs::server {
@@ -25,22 +26,27 @@ VolumeSummary summarise_ranks(MpiRanks& ranks, const Volume& volume) {
     return {volume.name(), dims, volume.spacing(), volume.range(), ranks.whole_histogram(volume, 256)};
 }
 
-MpiBackend::MpiBackend(MpiRanks& ranks, const ServerComms& comms, VolumePtr volume, VolumeSummary summary)
-    : ranks_(ranks), comms_(comms), volume_(std::move(volume)), summary_(std::move(summary)) {}
+MpiBackend::MpiBackend(MpiRanks& ranks, const ServerComms& comms, VolumePtr volume, VolumeSummary summary,
+                       SceneLabelsPtr labels)
+    : ranks_(ranks), comms_(comms), volume_(std::move(volume)), summary_(std::move(summary)), labels_(std::move(labels)) {}
 
 MpiBackend::~MpiBackend() { send_work(comms_.work, {WorkTag::stop, {}}); }
 
 RenderResult MpiBackend::render(const Scene& scene, const CancelToken& cancel, const LevelCallback& on_level) {
     send_work(comms_.work, {WorkTag::render, scene_to_json(scene).dump()});
-    InStepResult r = render_in_step(ranks_, comms_.cancel, scene, volume_, caches_, cancel, on_level);
+    labels_ = load_labels_on_ranks(scene, *volume_, ranks_, false, labels_);
+    InStepResult r = render_in_step(ranks_, comms_.cancel, scene, volume_, caches_, cancel, on_level, nullptr,
+                                    label_policy(labels_, scene));
     rank_stats_ = std::move(r.rank_stats);
     return std::move(r.result);
 }
 
 void MpiBackend::add_render_stats(nlohmann::json& stats) const { stats.update(rank_stats_); }
 
-void serve_rank_renders(MpiRanks& ranks, const ServerComms& comms, const VolumePtr& volume, const std::string& base_dir) {
+void serve_rank_renders(MpiRanks& ranks, const ServerComms& comms, const VolumePtr& volume, const std::string& base_dir,
+                        SceneLabelsPtr labels) {
     RenderCaches caches;
+    // `labels` is kept while the scenes name that map.
     const CancelToken unused;  // only rank 0's token is read; the others' comes by the relay
     for (;;) {
         const Work work = wait_for_work(comms.work);
@@ -53,10 +59,11 @@ void serve_rank_renders(MpiRanks& ranks, const ServerComms& comms, const VolumeP
             unreadable = std::current_exception();
         }
         try {
-            render_in_step(ranks, comms.cancel, scene, volume, caches, unused, {}, unreadable);
+            labels = load_labels_on_ranks(scene, *volume, ranks, false, labels, unreadable);
+            render_in_step(ranks, comms.cancel, scene, volume, caches, unused, {}, nullptr, label_policy(labels, scene));
         } catch (const RenderCancelled&) {
         } catch (const RankFailure&) {
-            // agreed: rank 0 reports it to its client
+            // agreed (a label map that cannot be read too): rank 0 reports it to its client
         }
     }
 }

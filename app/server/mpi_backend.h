@@ -5,6 +5,7 @@
 
 #include "app/mpi/mpi_ranks.h"
 #include "core/render/renderer.h"
+#include "core/scene_file/scene_labels.h"
 #include "open_scene.h"
 #include "render_backend.h"
 
@@ -31,7 +32,9 @@ VolumeSummary summarise_ranks(MpiRanks& ranks, const Volume& volume);
 // returns the composite, one per progressive level. The destructor tells the other ranks to stop.
 class MpiBackend : public RenderBackend {
 public:
-    MpiBackend(MpiRanks& ranks, const ServerComms& comms, VolumePtr volume, VolumeSummary summary);
+    // `labels`: the opened scene's label map on rank 0's part (null: none).
+    MpiBackend(MpiRanks& ranks, const ServerComms& comms, VolumePtr volume, VolumeSummary summary,
+               SceneLabelsPtr labels = nullptr);
     ~MpiBackend() override;
     const VolumeSummary& volume() const override { return summary_; }
     RenderResult render(const Scene& scene, const CancelToken& cancel, const LevelCallback& on_level) override;
@@ -52,11 +55,14 @@ private:
     VolumePtr volume_;
     VolumeSummary summary_;
     RenderCaches caches_;
+    SceneLabelsPtr labels_;      // the scenes' label map on rank 0's part, kept while they name it
     nlohmann::json rank_stats_;  // of the last render
 };
 
 // Every rank but 0: renders its part of each scene rank 0 hands out, on caches kept from one
-// render to the next, until rank 0's MpiBackend stops. `base_dir` resolves the scene's paths.
-void serve_rank_renders(MpiRanks& ranks, const ServerComms& comms, const VolumePtr& volume, const std::string& base_dir);
+// render to the next, until rank 0's MpiBackend stops. `base_dir` resolves the scene's paths;
+// `labels` is the opened scene's label map on this rank's part (null: none).
+void serve_rank_renders(MpiRanks& ranks, const ServerComms& comms, const VolumePtr& volume, const std::string& base_dir,
+                        SceneLabelsPtr labels = nullptr);
 
 }  // namespace vs::server

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "app/rank_labels.h"
 #include "app/scene_source.h"
 #include "core/scene_file/scene_json.h"
 #include "core/util/escaped_text.h"
@@ -24,12 +25,8 @@ Opened open_scene(const std::string& path, RenderRanks& ranks) {
         scene = assemble_scene(source, scene_json, o.scene.base_dir);
     });
     o.volume = ranks.load(scene, std::max(scene.sampling.step, kRankStepAllowance));
-    // A rank holds a box of the scan, and the renderer does not draw label maps on parts yet.
-    ranks.together(false, [&] {
-        if (ranks.count() > 1 && !scene.labels.path.empty())
-            throw std::runtime_error("labels.path: label maps are not drawn in data-parallel renders yet: serve it without mpirun");
-        o.labels = load_scene_labels(scene, *o.volume);
-    });
+    // Under mpirun each rank reads the map onto its own box of the scan.
+    o.labels = load_labels_on_ranks(scene, *o.volume, ranks, false);
     for (const std::string& note : o.volume->notes()) o.notes += one_line(note) + "\n";
     if (const std::string why = choose_maps_for_command_line_volume(source, scene, ranks.values(*o.volume)); !why.empty())
         o.notes += one_line(why) + "\n";

@@ -13,7 +13,7 @@ namespace vs::server {
 struct Opened {
     OpenedScene scene;
     VolumePtr volume;
-    SceneLabelsPtr labels;  // the scene's label map (null: none; always none under mpirun, for now)
+    SceneLabelsPtr labels;  // the scene's label map (null: none), under mpirun on this rank's part
     std::string notes;  // what the loader and the map choice said, one line each
 };
 

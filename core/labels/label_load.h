@@ -15,6 +15,12 @@ namespace vs {
 // are when the grids are the same (same_grid), else resampled through physical space
 // (resample_labels), with a note saying so. Throws LabelError naming the file when it cannot be
 // read, does not hold labels, or does not overlap the scan at all.
+// A part of a data-parallel scan (Volume::part) reads only its held box of a file on the whole
+// scan's grid, and is not refused when it alone misses the map: the caller sums
+// LabelVolume::voxels_inside over the parts and refuses with label_overlap_problem when the sum is 0.
 LabelVolume load_label_volume(const std::string& path, const Volume& scan, const LoadOptions& options = {});
+
+// "PATH: the label map does not overlap the scan: ...".
+std::string label_overlap_problem(const std::string& path);
 
 }  // namespace vs

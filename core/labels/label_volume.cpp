@@ -47,6 +47,7 @@ LabelVolume::LabelVolume(glm::ivec3 dims, VoxelStorage labels, std::string name)
         std::size_t(dims.x) * std::size_t(dims.y) * std::size_t(dims.z) != labels_.count())
         throw std::invalid_argument("LabelVolume: dimensions do not match the label count");
     present_ = labels_present(*this);
+    inside_ = labels_.count();
 }
 
 }  // namespace vs

@@ -47,6 +47,12 @@ public:
     const std::vector<std::uint16_t>& present() const { return present_; }
     std::uint16_t max_label() const { return present_.empty() ? 0 : present_.back(); }
 
+    // How many of the scan's voxel centres lie inside the label file's grid (all of them when
+    // the grids are the same): a part of a data-parallel scan may lie outside a map that the
+    // whole scan overlaps, so its caller sums this over the parts (load_label_volume).
+    std::size_t voxels_inside() const { return inside_; }
+    void set_voxels_inside(std::size_t inside) { inside_ = inside; }
+
     // Sentences for the user about how the map was read (resampled, a layer chosen, ...).
     const std::vector<std::string>& notes() const { return notes_; }
     void add_note(std::string note) { notes_.push_back(std::move(note)); }
@@ -64,6 +70,7 @@ private:
     std::string name_;
     std::uint64_t id_;
     std::vector<std::uint16_t> present_;
+    std::size_t inside_ = 0;
     std::vector<std::string> notes_;
 };
 

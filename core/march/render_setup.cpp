@@ -14,8 +14,8 @@ std::string label_layer_problem(const LabelLayer& labels, const Volume& volume) 
     if (!labels.map) return "a label layer without a label map";
     if (labels.map->dims() != volume.dims())
         return "the label map is not on the volume's grid (resample it onto the scan first)";
-    // A part would need the label map's box too; a data-parallel run does not load one yet.
-    if (volume.part()) return "label maps are not drawn in data-parallel renders yet";
+    // A part's map is on the part's held grid (load_label_volume reads it so), indexed by the
+    // same local voxel positions as its samples.
     return {};
 }
 

@@ -67,4 +67,10 @@ std::shared_ptr<const LabelLayer> label_layer(const SceneLabelsPtr& labels, cons
     return layer;
 }
 
+RenderPolicy label_policy(const SceneLabelsPtr& labels, const Scene& scene) {
+    RenderPolicy policy;
+    policy.labels = label_layer(labels, scene);
+    return policy;
+}
+
 }  // namespace vs

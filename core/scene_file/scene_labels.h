@@ -10,6 +10,7 @@
 #include "core/labels/label_statistics.h"
 #include "core/labels/label_table.h"
 #include "core/labels/label_volume.h"
+#include "core/render/render_types.h"
 #include "core/scene/scene.h"
 
 namespace vs {
@@ -48,5 +49,8 @@ SceneLabelsPtr load_scene_labels(const Scene& scene, const Volume& scan, const L
 // map and the settings resolved over its table; null without labels, or when they were loaded
 // for other settings (a labels.path or labels.table not loaded yet). The layer shares the map.
 std::shared_ptr<const LabelLayer> label_layer(const SceneLabelsPtr& labels, const Scene& scene);
+
+// The renderer's policy for `scene` drawn with `labels` (label_layer; nothing else set).
+RenderPolicy label_policy(const SceneLabelsPtr& labels, const Scene& scene);
 
 }  // namespace vs

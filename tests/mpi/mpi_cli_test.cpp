@@ -142,5 +142,37 @@ TEST(MpiCli, ASceneErrorReadsAsInOneProcess) {
                            .at(0));
 }
 
+// A 4^3 label map of label 1 with its first voxel at `origin` (LPS mm).
+std::string write_corner_labels(const std::string& name, const std::string& origin) {
+    const std::string path = cli_test::temp(name);
+    std::ofstream out(path, std::ios::binary);
+    out << "NRRD0004\ntype: uint8\ndimension: 3\nspace: left-posterior-superior\nsizes: 4 4 4\n"
+           "space directions: (1,0,0) (0,1,0) (0,0,1)\nspace origin: "
+        << origin << "\nencoding: raw\n\n"
+        << std::string(64, '\1');
+    return path;
+}
+
+// Each rank reads the label map onto its own part; one that only some parts overlap draws, and
+// one that no part overlaps is refused as in one process, naming the key, with no rank named.
+TEST(MpiCli, ALabelMapIsJudgedByWhatTheWholeScanOverlaps) {
+    const std::string corner = write_corner_labels("corner_labels.nrrd", "(0,0,0)");
+    const std::string out = cli_test::temp("corner_labels.png");
+    const cli_test::CliRun drawn = cli_test::run_after(mpirun(3), kSmall + std::string("--set labels.path=") + corner + " -o " + out);
+    EXPECT_EQ(drawn.code, 0) << drawn.err;
+    EXPECT_TRUE(fs::exists(out));
+
+    const std::string far = write_corner_labels("far_labels.nrrd", "(5000,5000,5000)");
+    const std::string far_out = cli_test::temp("far_labels.png");
+    const cli_test::CliRun refused = cli_test::run_after(mpirun(3), kSmall + std::string("--set labels.path=") + far + " -o " + far_out);
+    EXPECT_NE(refused.code, 0);
+    const std::vector<std::string> ours = lines_starting(refused.err, "vseeds-render:");
+    ASSERT_EQ(ours.size(), 1u) << refused.err;
+    EXPECT_NE(ours[0].find("labels.path"), std::string::npos) << ours[0];
+    EXPECT_NE(ours[0].find("does not overlap the scan"), std::string::npos) << ours[0];
+    EXPECT_EQ(ours[0].find("rank "), std::string::npos) << ours[0];
+    EXPECT_FALSE(fs::exists(far_out));
+}
+
 }  // namespace
 }  // namespace vs
