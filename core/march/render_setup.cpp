@@ -97,17 +97,20 @@ RayGeometry RenderSetup::ray_geometry(const Ray& ray) const {
     return part ? part_ray_geometry(ray, g, *part, spacing, step) : g;
 }
 
-RayGeometry part_ray_geometry(const Ray& ray, const RayGeometry& g, const VolumePart& part, glm::dvec3 spacing,
-                              double step) {
-    if (g.n == 0) return g;
+bool part_owns_sample(const Ray& ray, const RayGeometry& g, const VolumePart& part, glm::dvec3 spacing, double step,
+                      std::uint32_t i) {
     // Sample i belongs to the part whose owned box holds its midpoint, in whole-grid voxel
     // coordinates, computed here in double from the whole ray's geometry: every rank computes
     // the same numbers, so every sample belongs to exactly one part.
-    auto owns = [&](std::uint32_t i) {
-        const double s0 = std::max(double(g.t_in), double(g.t_grid) + step * double(i));
-        const double s1 = std::min(double(g.t_out), double(g.t_grid) + step * double(i + 1));
-        return part.owns((ray.origin + ray.dir * (0.5 * (s0 + s1))) / spacing);
-    };
+    const double s0 = std::max(double(g.t_in), double(g.t_grid) + step * double(i));
+    const double s1 = std::min(double(g.t_out), double(g.t_grid) + step * double(i + 1));
+    return part.owns((ray.origin + ray.dir * (0.5 * (s0 + s1))) / spacing);
+}
+
+RayGeometry part_ray_geometry(const Ray& ray, const RayGeometry& g, const VolumePart& part, glm::dvec3 spacing,
+                              double step) {
+    if (g.n == 0) return g;
+    auto owns = [&](std::uint32_t i) { return part_owns_sample(ray, g, part, spacing, step, i); };
     // A first guess from the ray clipped to the owned box (its border faces out to the whole
     // box), a step wider each way; the exact test then moves each end by a sample or two.
     const Box whole = data_box(part.whole_dims, spacing);

@@ -68,6 +68,12 @@ inline const ClassificationTable& visibility_table(const RenderSetup& s, bool se
     return seed_maps && s.seed_maps.coverage ? *s.seed_maps.coverage : s.table;
 }
 
+// Whether sample `i` of whole-ray geometry `g` (for a grid of `spacing`, sampled every `step`)
+// is `part`'s: its midpoint, in double, lies in the part's owned box. Every part computes the
+// same numbers, so each sample is exactly one part's.
+bool part_owns_sample(const Ray& ray, const RayGeometry& g, const VolumePart& part, glm::dvec3 spacing, double step,
+                      std::uint32_t i);
+
 // The run of whole-ray geometry `g` whose samples `part` owns (RayGeometry: with a lead sample
 // before it unless it starts the ray); no samples (n = 0) where the part holds none of them.
 RayGeometry part_ray_geometry(const Ray& ray, const RayGeometry& g, const VolumePart& part, glm::dvec3 spacing,

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <optional>
+#include <vector>
 
 #include <glm/vec3.hpp>
 
@@ -30,5 +31,20 @@ std::optional<glm::dvec3> pick_surface(const Scene& scene, const VolumePtr& volu
 std::optional<glm::dvec3> pick_displayed_surface(const Scene& scene, const VolumePtr& volume, double x, double y,
                                                  double fraction = kPickFraction, double min_alpha = kPickMinAlpha,
                                                  const LabelLayer* labels = nullptr);
+
+// A pick over a volume held in parts (a data-parallel server's ranks, core/README.md,
+// Data-parallel rendering): each part gives the values of the samples along the pixel's ray
+// that it owns, 0 at the others (one per sample of the whole ray, at the positions one
+// process samples), so the parts' values summed are the one-process ray's; the picks below
+// then composite those values as pick_surface and pick_displayed_surface do, and find the
+// same point. A whole volume's pick_ray_values are the whole ray's. No label map is drawn
+// (a data-parallel render draws none).
+std::vector<float> pick_ray_values(const Scene& scene, const VolumePtr& volume, double x, double y);
+std::optional<glm::dvec3> pick_surface_along(const Scene& scene, const VolumePtr& volume, double x, double y,
+                                              const std::vector<float>& values, double threshold = kPickThreshold);
+std::optional<glm::dvec3> pick_displayed_surface_along(const Scene& scene, const VolumePtr& volume, double x, double y,
+                                                       const std::vector<float>& values,
+                                                       double fraction = kPickFraction,
+                                                       double min_alpha = kPickMinAlpha);
 
 }  // namespace vs

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 #include <vector>
 
 #include "core/volume/trilinear.h"
@@ -11,16 +12,24 @@
 namespace vs {
 namespace {
 
-// The voxel-space point of a world position.
-glm::dvec3 voxel_from_world(const Volume& v, glm::dvec3 world) {
-    return v.physical_space().grid_from_world(world) / v.spacing();
-}
+// Where a volume's voxels sit in the grid it reads for: its own, or for a part of a
+// data-parallel volume the whole grid (whose map, dims and ownership the part knows).
+struct GridFrame {
+    const VolumePart* part = nullptr;
+    glm::ivec3 n{0};     // the whole grid's dims
+    glm::ivec3 offset{0};  // the whole-grid index of the volume's first voxel
+    const PhysicalSpace* space = nullptr;
+    explicit GridFrame(const Volume& v)
+        : part(v.part() ? &*v.part() : nullptr), n(part ? part->whole_dims : v.dims()),
+          offset(part ? part->held.lo : glm::ivec3(0)), space(part ? &part->whole_space : &v.physical_space()) {}
+    bool owns(glm::ivec3 voxel) const { return !part || part->owns(glm::dvec3(voxel)); }
+};
 
-// Values of the voxels whose centres lie within `reach` (world units) of voxel-space point q, and
-// always the voxel nearest to q. The reach is at most kFocusSpreadSteps voxel steps, so this
-// reads at most 7^3 voxels, whatever the seed's radius.
-std::vector<float> neighbourhood(const Volume& v, glm::dvec3 q, double reach) {
-    const glm::ivec3 n = v.dims();
+// Appends the values of the voxels whose centres lie within `reach` (world units) of
+// whole-grid voxel point q and that `volume` owns. The reach is at most kFocusSpreadSteps voxel
+// steps, so this reads at most 7^3 voxels, whatever the seed's radius.
+void neighbourhood(const Volume& v, const GridFrame& grid, glm::dvec3 q, double reach, std::vector<float>& values) {
+    const glm::ivec3 n = grid.n;
     const glm::dvec3 sp = v.spacing();
     int lo[3], hi[3];
     for (int a = 0; a < 3; ++a) {
@@ -31,19 +40,15 @@ std::vector<float> neighbourhood(const Volume& v, glm::dvec3 q, double reach) {
         lo[a] = std::min(lo[a], int(std::lround(c)));
         hi[a] = std::max(hi[a], int(std::lround(c)));
     }
-    std::vector<float> values;
     const double reach2 = reach * reach;
     for (int k = lo[2]; k <= hi[2]; ++k)
         for (int j = lo[1]; j <= hi[1]; ++j)
             for (int i = lo[0]; i <= hi[0]; ++i) {
                 const glm::dvec3 d = (glm::dvec3(i, j, k) - q) * sp;
-                if (d.x * d.x + d.y * d.y + d.z * d.z <= reach2) values.push_back(v.at(i, j, k));
+                if (d.x * d.x + d.y * d.y + d.z * d.z > reach2 || !grid.owns({i, j, k})) continue;
+                const glm::ivec3 l = glm::ivec3(i, j, k) - grid.offset;
+                values.push_back(v.at(l.x, l.y, l.z));
             }
-    if (values.empty()) {
-        const auto at = [&](int a) { return std::clamp(int(std::lround(q[a])), 0, n[a] - 1); };
-        values.push_back(v.at(at(0), at(1), at(2)));
-    }
-    return values;
 }
 
 // The interquartile range of `values` (nearest-rank quartiles; reorders them).
@@ -77,18 +82,44 @@ glm::dvec3 seed_palette_colour(int seed_index) {
     return palette[std::size_t(k)];
 }
 
-FocusMaps seed_focus_maps(const Volume& volume, glm::dvec3 position, double radius, int seed_index) {
+FocusReading read_focus(const Volume& volume, glm::dvec3 position, double radius) {
     volume.require_voxels("a seed's focus maps");
-    FocusMaps out;
-    const ValueRange range = volume.range();
-    const double span = double(range.span());
-    glm::dvec3 q = voxel_from_world(volume, position);
+    const GridFrame grid(volume);
+    FocusReading out;
+    glm::dvec3 q = grid.space->grid_from_world(position) / volume.spacing();
     for (int a = 0; a < 3; ++a)
         if (!std::isfinite(q[a])) q[a] = 0.0;
-    const double centre = double(sample_trilinear(volume, q));
+    // The value under the seed, clamped to the whole box, read by the part that owns the point
+    // (clamping first changes nothing: the trilinear fetch clamps the same way).
+    const glm::dvec3 c = glm::clamp(q, glm::dvec3(0.0), glm::dvec3(grid.n - 1));
+    if (!grid.part || grid.part->owns(c)) out.centre = double(sample_trilinear(volume, c - glm::dvec3(grid.offset)));
     const double step = volume.voxel_step();
     const double r = std::isfinite(radius) && radius > 0.0 ? radius : kFocusSpreadSteps * step;
-    std::vector<float> values = neighbourhood(volume, q, std::min(r, kFocusSpreadSteps * step));
+    neighbourhood(volume, grid, q, std::min(r, kFocusSpreadSteps * step), out.around);
+    // The voxel nearest the seed, which stands in when no voxel centre lies within the reach.
+    glm::ivec3 nearest;
+    for (int a = 0; a < 3; ++a) nearest[a] = std::clamp(int(std::lround(q[a])), 0, grid.n[a] - 1);
+    if (grid.owns(nearest)) {
+        const glm::ivec3 l = nearest - grid.offset;
+        out.nearest = volume.at(l.x, l.y, l.z);
+    }
+    return out;
+}
+
+FocusMaps seed_focus_maps(const Volume& volume, glm::dvec3 position, double radius, int seed_index) {
+    return focus_maps_from(read_focus(volume, position, radius), volume.range(), seed_index);
+}
+
+FocusMaps focus_maps_from(const FocusReading& reading, ValueRange range, int seed_index) {
+    if (!reading.centre) throw std::invalid_argument("a seed's focus maps: no value under the seed was read");
+    std::vector<float> values = reading.around;
+    if (values.empty()) {
+        if (!reading.nearest) throw std::invalid_argument("a seed's focus maps: the voxel nearest the seed was not read");
+        values.push_back(*reading.nearest);
+    }
+    FocusMaps out;
+    const double span = double(range.span());
+    const double centre = *reading.centre;
     // A constant volume has no span to take fractions of: a band one unit wide still marks it.
     const double unit = span > 0.0 ? span : std::max(1.0, std::abs(centre));
     const double half = std::clamp(interquartile_range(values), kFocusMinHalfWidth * unit,
@@ -110,3 +141,4 @@ FocusMaps seed_focus_maps(const Volume& volume, glm::dvec3 position, double radi
 }
 
 }  // namespace vs
+

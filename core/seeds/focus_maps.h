@@ -3,6 +3,9 @@
 // with their own maps").
 #pragma once
 
+#include <optional>
+#include <vector>
+
 #include <glm/vec3.hpp>
 
 #include "core/maps/map_settings.h"
@@ -36,6 +39,24 @@ inline constexpr double kFocusSpreadSteps = 3.0;
 // steps when the radius is not positive and finite). Deterministic and finite for any input: a
 // position outside the box reads the nearest border values, a non-finite coordinate is taken as 0.
 FocusMaps seed_focus_maps(const Volume& volume, glm::dvec3 position, double radius, int seed_index);
+
+// What seed_focus_maps reads of the voxels: the value under the seed (trilinear), the voxels
+// whose centres lie within the spread's reach (in no particular order: only their quartiles
+// count) and the voxel nearest the seed (which stands in when the reach holds no centre).
+struct FocusReading {
+    std::optional<double> centre;
+    std::vector<float> around;
+    std::optional<float> nearest;
+};
+
+// The reading of `volume`. A part of a data-parallel volume (Volume::part) reads in the whole
+// grid's space and keeps only what it owns (VolumePart::owns: the centre's point, the voxels'
+// centres), so the parts' readings joined are the whole volume's, exactly.
+FocusReading read_focus(const Volume& volume, glm::dvec3 position, double radius);
+
+// The maps of a whole reading over the whole volume's value range; throws std::invalid_argument
+// when the reading lacks the centre (or, with no voxel around, the nearest voxel).
+FocusMaps focus_maps_from(const FocusReading& reading, ValueRange range, int seed_index);
 
 // The seed palette's colour for a seed number (linear RGB in [0, 1]; distinct for the first
 // kSeedPaletteSize seeds, then repeating).

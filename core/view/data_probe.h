@@ -15,7 +15,10 @@ struct ProbeSample {
 };
 
 // The nearest voxel to `world` (world -> grid through the volume's physical space, then grid /
-// spacing rounded); `inside` false, and no value, when that falls off the grid.
+// spacing rounded); `inside` false, and no value, when that falls off the grid. A part of a
+// data-parallel volume (Volume::part) answers for the whole grid, `value` 0 unless it owns the
+// voxel (its centre, VolumePart::owns, as owned_voxels counts it): the parts' values sum to the
+// whole volume's.
 ProbeSample probe_voxel(const Volume& volume, glm::dvec3 world);
 
 }  // namespace vs

@@ -59,15 +59,22 @@ SliceImage sample_slice(const Volume& volume, const SlicePlane& plane, int w, in
     const ValueRange range = volume.range();
     const double inv_span = range.span() > 0 ? 1.0 / range.span() : 0.0;
     const glm::dvec3 spacing = volume.spacing();
-    const Box box = data_box(volume);
-    const PhysicalSpace& space = volume.physical_space();
+    // A part of a data-parallel volume answers in the whole grid's space and box, and only the
+    // pixels whose point it owns (their trilinear corners lie in its ghost); subtracting its
+    // integral voxel offset is exact, so each owned pixel is the one-process value.
+    const VolumePart* part = volume.part() ? &*volume.part() : nullptr;
+    const Box box = part ? data_box(part->whole_dims, spacing) : data_box(volume);
+    const PhysicalSpace& space = part ? part->whole_space : volume.physical_space();
+    const glm::dvec3 offset = part ? glm::dvec3(part->held.lo) : glm::dvec3(0.0);
     parallel_for(0, h, [&](int y) {
         for (int x = 0; x < w; ++x) {
             const glm::dvec3 p = space.grid_from_world(slice_point(plane, x + 0.5, y + 0.5, w, h));
             if (!inside_box(box, p)) continue;
+            const glm::dvec3 q = p / spacing;
+            if (part && !part->owns(q)) continue;
             const std::size_t i = std::size_t(y) * w + x;
             img.inside[i] = 1.0f;
-            img.value[i] = float((sample_trilinear(volume, p / spacing) - range.min) * inv_span);
+            img.value[i] = float((sample_trilinear(volume, q - offset) - range.min) * inv_span);
         }
     });
     return img;

@@ -50,7 +50,10 @@ struct SliceImage {
 };
 
 // Samples the world-space plane trilinearly at every pixel centre (in parallel), each point
-// carried into grid space by the volume's rigid map (core/README.md, Coordinates).
+// carried into grid space by the volume's rigid map (core/README.md, Coordinates). A part of a
+// data-parallel volume (Volume::part) samples only the pixels whose point it owns
+// (VolumePart::owns), value and inside 0 elsewhere: every point of the whole box is owned by
+// exactly one part, so the parts' slices sum to the whole volume's, exactly.
 SliceImage sample_slice(const Volume& volume, const SlicePlane& plane, int w, int h);
 
 // The radius of the circle where a sphere meets the plane; 0 when they do not meet.
