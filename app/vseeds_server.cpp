@@ -140,7 +140,8 @@ int main(int argc, char** argv) {
                 vs::server::serve_rank_renders(ranks, comms, opened.volume, opened.scene.base_dir);
                 return nullptr;
             }
-            return std::make_unique<vs::server::MpiBackend>(ranks, comms, opened.volume, std::move(summary));
+            return std::make_unique<vs::server::MpiBackend>(ranks, comms, opened.volume, std::move(summary),
+                                                             opened.scene.base_dir);
         });
     }
 #endif

@@ -2,7 +2,7 @@
 #include "in_process_backend.h"
 
 #include "core/render/picking.h"
-#include "core/volume/value_stats.h"
+#include "volume_description.h"
 
 namespace vs::server {
 
@@ -34,12 +34,6 @@ FocusMaps InProcessBackend::focus_maps(const FocusRequest& r) {
     return seed_focus_maps(*volume_, r.position, r.radius, r.seed_index);
 }
 
-VolumeDescription InProcessBackend::describe(UnitsSetting units) {
-    const Volume& v = *volume_;
-    const ui::VolumeFacts& f = facts_.of(v, units);
-    return {v.name(),   v.dims(),  v.spacing(), v.physical_space(), scalar_type_name(v.source_type()),
-            v.modality(), v.frame_count(), v.range(), f.p1, f.p50, f.p99, f.bytes,
-            value_units_name(f.units), f.decision.why, v.value_calibration(), v.histogram(kStatsBins)};
-}
+VolumeDescription InProcessBackend::describe(UnitsSetting units) { return describe_volume(*volume_, facts_.of(*volume_, units)); }
 
 }  // namespace vs::server

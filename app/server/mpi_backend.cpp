@@ -7,6 +7,8 @@
 #include "app/mpi/lockstep_render.h"
 #include "app/mpi/rank_work.h"
 #include "core/scene_file/scene_json.h"
+#include "core/volume/value_stats.h"
+#include "volume_description.h"
 
 namespace vs::server {
 
@@ -25,8 +27,10 @@ VolumeSummary summarise_ranks(MpiRanks& ranks, const Volume& volume) {
     return {volume.name(), dims, volume.spacing(), volume.range(), ranks.whole_histogram(volume, 256)};
 }
 
-MpiBackend::MpiBackend(MpiRanks& ranks, const ServerComms& comms, VolumePtr volume, VolumeSummary summary)
-    : ranks_(ranks), comms_(comms), volume_(std::move(volume)), summary_(std::move(summary)) {}
+MpiBackend::MpiBackend(MpiRanks& ranks, const ServerComms& comms, VolumePtr volume, VolumeSummary summary,
+                       std::string base_dir)
+    : ranks_(ranks), comms_(comms), volume_(std::move(volume)), summary_(std::move(summary)),
+      base_dir_(std::move(base_dir)) {}
 
 MpiBackend::~MpiBackend() { send_work(comms_.work, {WorkTag::stop, {}}); }
 
@@ -45,6 +49,14 @@ void serve_rank_renders(MpiRanks& ranks, const ServerComms& comms, const VolumeP
     for (;;) {
         const Work work = wait_for_work(comms.work);
         if (work.tag == WorkTag::stop) return;
+        if (work.tag == WorkTag::question) {
+            try {
+                answer_in_step(ranks, comms.work, volume, base_dir, work.text);
+            } catch (const std::exception&) {
+                // agreed by every rank: rank 0 answers its client with the error
+            }
+            continue;
+        }
         Scene scene;
         std::exception_ptr unreadable;
         try {
@@ -61,17 +73,37 @@ void serve_rank_renders(MpiRanks& ranks, const ServerComms& comms, const VolumeP
     }
 }
 
-namespace {
-[[noreturn]] void refuse(const char* what) {
-    throw std::runtime_error(std::string("a data-parallel server does not answer ") + what +
-                             " yet: every rank holds only its box of the volume");
+RankAnswer MpiBackend::ask(const std::string& question) {
+    send_work(comms_.work, {WorkTag::question, question});
+    return answer_in_step(ranks_, comms_.work, volume_, base_dir_, question);
 }
-}  // namespace
 
-SliceImage MpiBackend::slice(const SliceRequest&) { refuse("slice questions"); }
-ProbeSample MpiBackend::probe(glm::dvec3) { refuse("probe questions"); }
-std::optional<glm::dvec3> MpiBackend::pick(const Scene&, const PickRequest&) { refuse("pick questions"); }
-FocusMaps MpiBackend::focus_maps(const FocusRequest&) { refuse("focus map questions"); }
-VolumeDescription MpiBackend::describe(UnitsSetting) { refuse("volume_facts questions"); }
+SliceImage MpiBackend::slice(const SliceRequest& r) { return ask(slice_question(r)).slice; }
+ProbeSample MpiBackend::probe(glm::dvec3 world) { return ask(probe_question(world)).probe; }
+std::optional<glm::dvec3> MpiBackend::pick(const Scene& scene, const PickRequest& r) {
+    return ask(pick_question(scene, r)).pick;
+}
+FocusMaps MpiBackend::focus_maps(const FocusRequest& r) { return ask(focus_question(r)).focus; }
+
+VolumeDescription MpiBackend::describe(UnitsSetting units) {
+    const Volume& mine = *volume_;
+    if (!whole_) {
+        // The header is every rank's alike; the fine histogram is the sum of the ranks' owned
+        // voxels' (as the one-process histogram counts them, exactly).
+        std::vector<std::uint64_t> fine = ask(fine_histogram_question()).fine_histogram;
+        const VolumePart* part = mine.part() ? &*mine.part() : nullptr;
+        auto whole = Volume::described(summary_.dims, mine.spacing(), mine.source_type(), mine.name(), mine.range(),
+                                       {{kStatsBins, std::move(fine)}, {int(summary_.histogram.size()), summary_.histogram}});
+        whole->set_physical_space(part ? part->whole_space : mine.physical_space());
+        whole->set_modality(mine.modality());
+        whole->set_value_calibration(mine.value_calibration());
+        whole->set_frame_count(mine.frame_count());
+        whole_ = std::move(whole);
+    }
+    ui::VolumeFacts facts = facts_.of(*whole_, units);
+    // The voxels at their own width, of the whole grid (a described volume holds none).
+    facts.bytes = std::uint64_t(whole_->voxel_count()) * storage_type_size(mine.voxels().type());
+    return describe_volume(*whole_, facts);
+}
 
 }  // namespace vs::server

@@ -5,8 +5,10 @@
 
 #include "app/mpi/mpi_ranks.h"
 #include "core/render/renderer.h"
+#include "mpi_questions.h"
 #include "open_scene.h"
 #include "render_backend.h"
+#include "ui/session/volume_facts.h"
 
 namespace vs::server {
 
@@ -31,14 +33,16 @@ VolumeSummary summarise_ranks(MpiRanks& ranks, const Volume& volume);
 // returns the composite, one per progressive level. The destructor tells the other ranks to stop.
 class MpiBackend : public RenderBackend {
 public:
-    MpiBackend(MpiRanks& ranks, const ServerComms& comms, VolumePtr volume, VolumeSummary summary);
+    // `base_dir` resolves the paths of the scenes a pick hands out (the opening scene's).
+    MpiBackend(MpiRanks& ranks, const ServerComms& comms, VolumePtr volume, VolumeSummary summary,
+               std::string base_dir);
     ~MpiBackend() override;
     const VolumeSummary& volume() const override { return summary_; }
     RenderResult render(const Scene& scene, const CancelToken& cancel, const LevelCallback& on_level) override;
     void add_render_stats(nlohmann::json& stats) const override;
-    // The voxel questions of a client without the voxels need the whole volume, which no rank
-    // holds: each is refused with a message saying so (the explorer over a data-parallel
-    // server renders, but its slicer, probe and picks wait for a backend that gathers them).
+    // The questions of a client without the voxels: handed to every rank, each answering the
+    // share its box owns, reduced to rank 0 (mpi_questions.h), so each answer is the
+    // one-process server's. They need every rank, which a render holds: they wait for its end.
     SliceImage slice(const SliceRequest& request) override;
     ProbeSample probe(glm::dvec3 world) override;
     std::optional<glm::dvec3> pick(const Scene& scene, const PickRequest& request) override;
@@ -53,6 +57,12 @@ private:
     VolumeSummary summary_;
     RenderCaches caches_;
     nlohmann::json rank_stats_;  // of the last render
+    std::string base_dir_;
+    // The whole volume described (its header, the reduced fine histogram), made at the first
+    // volume_facts question, and the explorer's facts over it.
+    VolumePtr whole_;
+    ui::VolumeFactsCache facts_;
+    RankAnswer ask(const std::string& question);
 };
 
 // Every rank but 0: renders its part of each scene rank 0 hands out, on caches kept from one

@@ -60,3 +60,16 @@ target_compile_definitions(vseeds_mpi_server_tests PRIVATE VSEEDS_BINARY_DIR="${
   VSEEDS_MPIEXEC="${MPIEXEC_EXECUTABLE}" VSEEDS_SERVER_BINARY="$<TARGET_FILE:vseeds-server>")
 add_dependencies(vseeds_mpi_server_tests vseeds-server vseeds-render)
 gtest_discover_tests(vseeds_mpi_server_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mpi TIMEOUT 300 PROCESSORS 2)
+
+# The questions (slice, probe, pick, focus maps, facts) and the explorer's remote worker against
+# a two-rank server: the server's and the remote worker's own tests (tests/server,
+# tests/remote), their server started under `mpirun -np VSEEDS_MPI_NP` (server_process.h), each
+# answer compared with the local volume's (app/server/README.md, Tests). At 3 ranks the
+# questions' tests too, whose volume then splits twice.
+foreach(_np 2 3)
+  add_test(NAME mpi_server_queries_np${_np} COMMAND $<TARGET_FILE:vseeds_server_tests> --gtest_filter=ServerQuery*)
+  set_tests_properties(mpi_server_queries_np${_np} PROPERTIES LABELS mpi TIMEOUT 600 PROCESSORS 2
+    ENVIRONMENT "VSEEDS_MPI_NP=${_np}")
+endforeach()
+add_test(NAME mpi_remote_np2 COMMAND $<TARGET_FILE:vseeds_remote_tests>)
+set_tests_properties(mpi_remote_np2 PROPERTIES LABELS mpi TIMEOUT 600 PROCESSORS 2 ENVIRONMENT "VSEEDS_MPI_NP=2")

@@ -3,7 +3,8 @@
 add_library(vseeds_server_process STATIC server_process.cpp rank_process.cpp)
 target_link_libraries(vseeds_server_process PUBLIC nlohmann_json::nlohmann_json GTest::gtest PRIVATE vseeds_warnings)
 target_include_directories(vseeds_server_process PUBLIC ${PROJECT_SOURCE_DIR}/tests)
-target_compile_definitions(vseeds_server_process PRIVATE VSEEDS_SERVER_BINARY="$<TARGET_FILE:vseeds-server>")
+target_compile_definitions(vseeds_server_process PRIVATE VSEEDS_SERVER_BINARY="$<TARGET_FILE:vseeds-server>"
+  VSEEDS_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 add_dependencies(vseeds_server_process vseeds-server)
 
 # vseeds-server's tests: the server runs as a subprocess on port 0 and the tests speak to it
@@ -19,7 +20,6 @@ gtest_discover_tests(vseeds_server_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS 
 add_executable(vseeds_server_render server_render.cpp)
 target_link_libraries(vseeds_server_render PRIVATE vseeds_server vseeds_server_process vseeds_warnings CLI11::CLI11)
 target_include_directories(vseeds_server_render PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(vseeds_server_render PRIVATE VSEEDS_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 # Every golden case through the one-process server (tests/mpi runs them under mpirun at 1 to 4 ranks).
 add_test(NAME server_golden COMMAND $<TARGET_FILE:vseeds_golden_tests>)
 set_tests_properties(server_golden PROPERTIES LABELS server TIMEOUT 300

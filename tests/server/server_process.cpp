@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <csignal>
 #include <fstream>
+#include <stdexcept>
 #include <thread>
 
 #include <fcntl.h>
@@ -23,6 +25,16 @@ std::string scratch(const std::string& name) {
 }
 
 }  // namespace
+
+std::vector<std::string> launcher_from_environment() {
+    const char* np = std::getenv("VSEEDS_MPI_NP");
+    if (!np || !*np) return {};
+    if (std::string(np).find_first_not_of("0123456789") != std::string::npos || std::atoi(np) < 1)
+        throw std::invalid_argument("VSEEDS_MPI_NP=\"" + std::string(np) + "\" must be a rank count of 1 or more");
+    if (std::string(VSEEDS_MPIEXEC).empty())
+        throw std::invalid_argument("VSEEDS_MPI_NP is set but this build found no mpirun");
+    return {VSEEDS_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-np", np};
+}
 
 ServerProcess::ServerProcess(const std::vector<std::string>& args, const std::vector<std::string>& launcher) {
     static int count = 0;

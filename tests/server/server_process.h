@@ -36,6 +36,12 @@ private:
     std::string log_path_;
 };
 
+// `mpirun -np N` (as root, oversubscribed) when the environment sets VSEEDS_MPI_NP=N, else no
+// launcher (the one-process server): the server tests, the remote worker's and the golden suite
+// through the server run against a data-parallel server so. Throws std::invalid_argument for a
+// VSEEDS_MPI_NP that is not a rank count, or in a build without mpirun.
+std::vector<std::string> launcher_from_environment();
+
 // A scene file for the tests: a 64^3 sphere phantom at 64x64 with a seed, written to a
 // scratch file whose path is returned.
 nlohmann::json test_scene();

@@ -1,6 +1,8 @@
 // Protocol 2's questions against the same questions asked of a local volume: slices, probes,
 // picks on the session's current scene and the volume's facts; bad questions are refused by
-// id and the session goes on; a protocol 1 hello is still welcome.
+// id and the session goes on; a protocol 1 hello is still welcome. With VSEEDS_MPI_NP set the
+// server runs under mpirun (label mpi): the 64^3 volume is split at 32, so the slices, probes
+// and pick rays below cross the ranks' boundary, and the answers must still be the local ones.
 #include <gtest/gtest.h>
 
 #include "core/render/picking.h"
@@ -10,6 +12,7 @@
 #include "server_process.h"
 #include "server_test_helpers.h"
 #include "ui/remote/query_messages.h"
+#include "core/volume/value_stats.h"
 #include "ui/session/volume_facts.h"
 
 namespace vs::server_test {
@@ -30,90 +33,198 @@ SlicePlane oblique_plane() {
     return orthonormalised(p);
 }
 
-TEST_F(ServerQuery, AnObliqueSliceEqualsTheLocalOne) {
-    auto client = welcomed_client(server_->port());
-    const server::SliceRequest request{oblique_plane(), 47, 31};
-    const server::Frame f = client->wait_for_answer(client->ask("slice", server::slice_request_json(request)));
-    ASSERT_EQ(f.header["type"], "slice");
+// The server's slice of `request` equals the local one, value for value; returns how many
+// pixels lie inside the data box.
+float expect_slice_as_local(Client& client, const Volume& local, const server::SliceRequest& request) {
+    const server::Frame f = client.wait_for_answer(client.ask("slice", server::slice_request_json(request)));
+    EXPECT_EQ(f.header["type"], "slice");
     const SliceImage remote = server::decode_slice(f.header, f.payload);
-    const SliceImage local = sample_slice(*local_, request.plane, request.width, request.height);
-    ASSERT_EQ(remote.width, 47);
-    ASSERT_EQ(remote.height, 31);
-    EXPECT_EQ(remote.value, local.value);
-    EXPECT_EQ(remote.inside, local.inside);
+    const SliceImage mine = sample_slice(local, request.plane, request.width, request.height);
+    EXPECT_EQ(remote.width, request.width);
+    EXPECT_EQ(remote.height, request.height);
+    EXPECT_EQ(remote.value, mine.value);
+    EXPECT_EQ(remote.inside, mine.inside);
     float inside = 0.0f;
     for (float x : remote.inside) inside += x;
-    EXPECT_GT(inside, 0.0f);  // the plane crosses the data box
-    EXPECT_LT(inside, float(remote.inside.size()));
+    return inside;
 }
 
-TEST_F(ServerQuery, ProbesEqualTheLocalOnesInsideAndOutside) {
-    auto client = welcomed_client(server_->port());
-    for (const glm::dvec3 p : {glm::dvec3(31.2, 30.7, 33.9), glm::dvec3(5.0, 60.0, 12.0), glm::dvec3(-40.0, 0.0, 0.0)}) {
-        const server::Frame f = client->wait_for_answer(client->ask("probe", server::probe_request_json(p)));
-        const ProbeSample remote = server::parse_probe_answer(f.header);
-        const ProbeSample local = probe_voxel(*local_, p);
-        EXPECT_EQ(remote.inside, local.inside);
-        EXPECT_EQ(remote.voxel, local.voxel);
-        EXPECT_EQ(remote.value, local.value);
-        EXPECT_EQ(remote.world, local.world);
+void expect_probe_as_local(Client& client, const Volume& local, glm::dvec3 p) {
+    const server::Frame f = client.wait_for_answer(client.ask("probe", server::probe_request_json(p)));
+    const ProbeSample remote = server::parse_probe_answer(f.header);
+    const ProbeSample mine = probe_voxel(local, p);
+    EXPECT_EQ(remote.inside, mine.inside) << p.x << " " << p.y << " " << p.z;
+    EXPECT_EQ(remote.voxel, mine.voxel);
+    EXPECT_EQ(remote.value, mine.value);
+    EXPECT_EQ(remote.world, mine.world);
+}
+
+// The server's pick in its current scene (`scene`, version `version`) equals the local one;
+// returns whether it hit.
+bool expect_pick_as_local(Client& client, const Scene& scene, const VolumePtr& local, const server::PickRequest& r,
+                          int version) {
+    const server::Frame f = client.wait_for_answer(client.ask("pick", server::pick_request_json(r)));
+    EXPECT_EQ(f.header["version"], version);
+    const auto remote = server::parse_pick_answer(f.header);
+    const auto mine = r.displayed ? pick_displayed_surface(scene, local, r.x, r.y, r.fraction, r.min_alpha)
+                                  : pick_surface(scene, local, r.x, r.y, r.threshold);
+    EXPECT_EQ(remote.has_value(), mine.has_value()) << "pick at " << r.x << ", " << r.y;
+    if (remote && mine) {
+        EXPECT_EQ(*remote, *mine) << "pick at " << r.x << ", " << r.y;
     }
+    return remote.has_value();
 }
 
-TEST_F(ServerQuery, PicksUseTheSessionsCurrentScene) {
-    auto client = welcomed_client(server_->port());
-    // The scene sent last turns the camera: the pick must see it, even before its render ends.
-    json turned = edited(test_scene(), {{"camera.eye_dir", {1, 0, 0}}});
-    client->send_scene(turned);
-    const server::PickRequest centre{32.0, 32.0, true, 0.5, 0.02, 0.5};
-    const server::PickRequest corner{1.0, 1.0, false, 0.5, 0.02, 0.5};
-    const Scene scene = scene_from_json(turned);
-    for (const server::PickRequest& r : {centre, corner}) {
-        const server::Frame f = client->wait_for_answer(client->ask("pick", server::pick_request_json(r)));
-        EXPECT_EQ(f.header["version"], 1);
-        const auto remote = server::parse_pick_answer(f.header);
-        const auto local = r.displayed ? pick_displayed_surface(scene, local_, r.x, r.y, r.fraction, r.min_alpha)
-                                       : pick_surface(scene, local_, r.x, r.y, r.threshold);
-        ASSERT_EQ(remote.has_value(), local.has_value());
-        if (local) {
-            EXPECT_EQ(*remote, *local);
-        }
-    }
-    const auto hit = server::parse_pick_answer(
-        client->wait_for_answer(client->ask("pick", server::pick_request_json(centre))).header);
-    EXPECT_TRUE(hit.has_value());  // the sphere fills the middle of the view
+void expect_focus_as_local(Client& client, const Volume& local, const server::FocusRequest& r, const json& scene) {
+    const server::Frame f = client.wait_for_answer(client.ask("focus_maps", server::focus_request_json(r)));
+    const FocusMaps remote = server::parse_focus_answer(f.header, scene);
+    const FocusMaps mine = seed_focus_maps(local, r.position, r.radius, r.seed_index);
+    EXPECT_EQ(remote.opacity, mine.opacity);
+    EXPECT_EQ(remote.colour, mine.colour);
+    EXPECT_EQ(remote.centre, mine.centre);
 }
 
-TEST_F(ServerQuery, FocusMapsEqualTheLocalOnes) {
-    auto client = welcomed_client(server_->port());
-    for (const server::FocusRequest& r : {server::FocusRequest{{30.5, 33.0, 28.0}, 8.0, 0},
-                                          server::FocusRequest{{10.0, 50.0, 40.0}, 0.0, 3}}) {
-        const server::Frame f = client->wait_for_answer(client->ask("focus_maps", server::focus_request_json(r)));
-        const FocusMaps remote = server::parse_focus_answer(f.header, test_scene());
-        const FocusMaps local = seed_focus_maps(*local_, r.position, r.radius, r.seed_index);
-        EXPECT_EQ(remote.opacity, local.opacity);
-        EXPECT_EQ(remote.colour, local.colour);
-        EXPECT_EQ(remote.centre, local.centre);
-    }
-}
-
-TEST_F(ServerQuery, TheFactsAreTheInformationPanesOwn) {
-    auto client = welcomed_client(server_->port());
-    const server::Frame f = client->wait_for_answer(client->ask("volume_facts"));
+void expect_facts_as_local(Client& client, const Volume& local) {
+    const server::Frame f = client.wait_for_answer(client.ask("volume_facts"));
     const server::VolumeDescription d = server::parse_description(f.header["volume"]);
     ui::VolumeFactsCache cache;
-    const ui::VolumeFacts& facts = cache.of(*local_, UnitsSetting::automatic);
-    EXPECT_EQ(d.name, "sphere");
-    EXPECT_EQ(d.dims, glm::ivec3(64));
-    EXPECT_EQ(d.spacing, glm::dvec3(1.0));
-    EXPECT_EQ(d.space, local_->physical_space());
-    EXPECT_EQ(d.range, local_->range());
+    const ui::VolumeFacts& facts = cache.of(local, UnitsSetting::automatic);
+    EXPECT_EQ(d.name, local.name());
+    EXPECT_EQ(d.dims, local.dims());
+    EXPECT_EQ(d.spacing, local.spacing());
+    EXPECT_EQ(d.space, local.physical_space());
+    EXPECT_EQ(d.source_type, scalar_type_name(local.source_type()));
+    EXPECT_EQ(d.modality, local.modality());
+    EXPECT_EQ(d.frames, local.frame_count());
+    EXPECT_EQ(d.range, local.range());
     EXPECT_EQ(d.p1, facts.p1);
     EXPECT_EQ(d.p50, facts.p50);
     EXPECT_EQ(d.p99, facts.p99);
     EXPECT_EQ(d.bytes, facts.bytes);
     EXPECT_EQ(d.units, value_units_name(facts.units));
     EXPECT_EQ(d.units_why, facts.decision.why);
+    EXPECT_EQ(d.calibration, local.value_calibration());
+    EXPECT_EQ(d.fine_histogram, local.histogram(kStatsBins));
+}
+
+// A plane facing along x through world x = `x` (the ranks' boundary of the 64^3 volume at 32,
+// its far face at 63).
+SlicePlane plane_across_x(double x, double height) {
+    SlicePlane p;
+    p.centre = {x, 31.5, 31.5};
+    p.normal = {1.0, 0.0, 0.0};
+    p.u = {0.0, 1.0, 0.0};
+    p.v = glm::cross(p.normal, p.u);
+    p.height = height;
+    return p;
+}
+
+TEST_F(ServerQuery, AnObliqueSliceEqualsTheLocalOne) {
+    auto client = welcomed_client(server_->port());
+    const float inside = expect_slice_as_local(*client, *local_, {oblique_plane(), 47, 31});
+    EXPECT_GT(inside, 0.0f);  // the plane crosses the data box
+    EXPECT_LT(inside, 47.0f * 31.0f);
+}
+
+TEST_F(ServerQuery, SlicesOnTheSplitPlaneAndTheFarFacesEqualTheLocalOnes) {
+    auto client = welcomed_client(server_->port());
+    // 63 world units high over 64 pixels: pixel centres fall on and between voxel centres; the
+    // planes at 0 and 63 lie on the grid's faces, so every point of them must be inside.
+    for (const double x : {0.0, 31.5, 32.0, 63.0}) {
+        const float inside = expect_slice_as_local(*client, *local_, {plane_across_x(x, 63.0), 64, 64});
+        EXPECT_EQ(inside, 64.0f * 64.0f) << "plane at x = " << x;
+    }
+}
+
+TEST_F(ServerQuery, ProbesEqualTheLocalOnesInsideAndOutside) {
+    auto client = welcomed_client(server_->port());
+    for (const glm::dvec3 p : {glm::dvec3(31.2, 30.7, 33.9), glm::dvec3(5.0, 60.0, 12.0), glm::dvec3(-40.0, 0.0, 0.0),
+                               glm::dvec3(31.5, 32.0, 32.0), glm::dvec3(32.0, 32.0, 32.0), glm::dvec3(31.49, 20.0, 40.0),
+                               glm::dvec3(63.0, 63.0, 63.0), glm::dvec3(63.4, 0.0, 31.0), glm::dvec3(63.6, 0.0, 31.0)})
+        expect_probe_as_local(*client, *local_, p);
+}
+
+TEST_F(ServerQuery, PicksUseTheSessionsCurrentScene) {
+    auto client = welcomed_client(server_->port());
+    // The scene sent last turns the camera: the pick must see it, even before its render ends.
+    // Its rays run along x, across the ranks' boundary.
+    json turned = edited(test_scene(), {{"camera.eye_dir", {1, 0, 0}}});
+    client->send_scene(turned);
+    const Scene scene = scene_from_json(turned);
+    const server::PickRequest centre{32.0, 32.0, true, 0.5, 0.02, 0.5};
+    EXPECT_TRUE(expect_pick_as_local(*client, scene, local_, centre, 1));  // the sphere fills the middle
+    expect_pick_as_local(*client, scene, local_, {1.0, 1.0, false, 0.5, 0.02, 0.5}, 1);
+    for (const double x : {20.5, 32.0, 40.25})
+        for (const bool displayed : {true, false})
+            expect_pick_as_local(*client, scene, local_, {x, 27.0, displayed, 0.5, 0.02, 0.3}, 1);
+}
+
+TEST_F(ServerQuery, PicksAlongTheSplitAxisFromBothSidesEqualTheLocalOnes) {
+    auto client = welcomed_client(server_->port());
+    int version = 0;
+    for (const json& eye : {json{-1, 0, 0}, json{1, 0.3, 0.2}, json{0.2, 1, 0}}) {
+        const json scene_json = edited(test_scene(), {{"camera.eye_dir", eye}});
+        client->send_scene(scene_json);
+        ++version;
+        const Scene scene = scene_from_json(scene_json);
+        for (const double x : {16.5, 31.0, 33.7, 48.0})
+            for (const bool displayed : {true, false})
+                expect_pick_as_local(*client, scene, local_, {x, 30.5, displayed, 0.5, 0.02, 0.4}, version);
+    }
+}
+
+TEST_F(ServerQuery, FocusMapsEqualTheLocalOnes) {
+    auto client = welcomed_client(server_->port());
+    // Seeds on and about the ranks' boundary (the spread's voxels come from both sides), inside,
+    // outside the box and with a reach too small to hold a voxel centre.
+    for (const server::FocusRequest& r :
+         {server::FocusRequest{{30.5, 33.0, 28.0}, 8.0, 0}, server::FocusRequest{{10.0, 50.0, 40.0}, 0.0, 3},
+          server::FocusRequest{{32.0, 32.0, 32.0}, 0.0, 1}, server::FocusRequest{{31.6, 20.0, 44.0}, 2.5, 2},
+          server::FocusRequest{{90.0, -4.0, 32.0}, 5.0, 4}, server::FocusRequest{{31.5, 31.5, 31.5}, 0.2, 5}})
+        expect_focus_as_local(*client, *local_, r, test_scene());
+}
+
+TEST_F(ServerQuery, TheFactsAreTheInformationPanesOwn) {
+    auto client = welcomed_client(server_->port());
+    EXPECT_EQ(local_->name(), "sphere");
+    EXPECT_EQ(local_->dims(), glm::ivec3(64));
+    expect_facts_as_local(*client, *local_);
+    expect_facts_as_local(*client, *local_);  // the second from what the first reduced
+}
+
+// A non-cubic, anisotropic volume: its ranks split along its longest axis, where the slices,
+// probes and picks below cross; every answer equals the local volume's.
+TEST(ServerQueryShapes, ANonCubicVolumeAnswersAsTheLocalOne) {
+    const json scene_json = edited(test_scene(), {{"volume.size", {52, 30, 37}},
+                                                  {"volume.spacing", {0.9, 1.3, 1.1}},
+                                                  {"image.width", 48},
+                                                  {"image.height", 40},
+                                                  {"camera.eye_dir", {1, 0.2, 0.1}}});
+    ServerProcess server({write_scene_file(scene_json, "non_cubic.vseeds.json"), "--listen", "127.0.0.1:0"},
+                         launcher_from_environment());
+    ASSERT_TRUE(server.started()) << server.log();
+    const Scene scene = scene_from_json(scene_json);
+    const VolumePtr local = load_scene_volume(scene);
+    auto client = welcomed_client(server.port());
+    client->send_scene(scene_json);
+    SlicePlane p = oblique_plane();
+    p.centre = {23.4, 19.5, 20.0};
+    EXPECT_GT(expect_slice_as_local(*client, *local, {p, 41, 29}), 0.0f);
+    for (const double x : {0.0, 23.4, 45.9}) {
+        SlicePlane across = plane_across_x(x, 48.0);
+        across.centre.y = 19.0;
+        across.centre.z = 20.0;
+        EXPECT_GT(expect_slice_as_local(*client, *local, {across, 33, 35}), 0.0f);
+    }
+    for (const glm::dvec3 w : {glm::dvec3(23.4, 19.5, 20.0), glm::dvec3(22.95, 10.0, 5.0), glm::dvec3(45.9, 37.7, 39.6),
+                               glm::dvec3(0.0, 0.0, 0.0), glm::dvec3(47.0, 10.0, 10.0)})
+        expect_probe_as_local(*client, *local, w);
+    for (const double x : {10.0, 24.0, 24.5, 37.0})
+        for (const bool displayed : {true, false})
+            expect_pick_as_local(*client, scene, local, {x, 20.5, displayed, 0.5, 0.02, 0.3}, 1);
+    expect_focus_as_local(*client, *local, {{23.4, 19.5, 20.0}, 0.0, 0}, scene_json);
+    expect_focus_as_local(*client, *local, {{22.9, 30.0, 21.0}, 3.0, 1}, scene_json);
+    expect_facts_as_local(*client, *local);
 }
 
 TEST_F(ServerQuery, ABadQuestionIsRefusedByIdAndTheSessionGoesOn) {

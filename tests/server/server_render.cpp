@@ -37,11 +37,11 @@ using Options = vs::RenderOptions;
 
 // `mpirun -np N` from VSEEDS_MPI_NP, or no launcher (the one-process server) when it is unset.
 std::vector<std::string> launcher() {
-    const char* np = std::getenv("VSEEDS_MPI_NP");
-    if (!np || !*np) return {};
-    if (std::string(np).find_first_not_of("0123456789") != std::string::npos || std::atoi(np) < 1)
-        throw vs::CliError("VSEEDS_MPI_NP=\"" + std::string(np) + "\" must be a rank count of 1 or more");
-    return {VSEEDS_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-np", np};
+    try {
+        return vs::server_test::launcher_from_environment();
+    } catch (const std::invalid_argument& e) {
+        throw vs::CliError(e.what());
+    }
 }
 
 // SIGTERM to the server, under mpirun to rank 0, which stops every rank (mpirun, signalled,

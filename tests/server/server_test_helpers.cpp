@@ -27,7 +27,7 @@ std::unique_ptr<server::Client> welcomed_client(int port, server::PixelFormat pi
 std::unique_ptr<ServerProcess> start_test_server(const std::string& name, const std::vector<std::string>& extra) {
     std::vector<std::string> args{write_scene_file(test_scene(), name), "--listen", "127.0.0.1:0"};
     args.insert(args.end(), extra.begin(), extra.end());
-    return std::make_unique<ServerProcess>(args);
+    return std::make_unique<ServerProcess>(args, launcher_from_environment());
 }
 
 void ServerTest::SetUp() {
