@@ -9,8 +9,11 @@ endif()
 set(_mpirun ${MPIEXEC_EXECUTABLE} --allow-run-as-root --oversubscribe ${MPIEXEC_NUMPROC_FLAG})
 
 # The MPI pieces (direct send, failure agreement, a rank's part and reductions), run by every rank.
-add_executable(vseeds_mpi_tests mpi_test_main.cpp direct_send_test.cpp rank_agreement_test.cpp mpi_ranks_test.cpp)
-target_link_libraries(vseeds_mpi_tests PRIVATE vseeds_mpi vseeds_warnings GTest::gtest)
+# And the server's questions answered by every rank's share.
+add_executable(vseeds_mpi_tests mpi_test_main.cpp direct_send_test.cpp rank_agreement_test.cpp mpi_ranks_test.cpp
+  mpi_questions_test.cpp)
+target_link_libraries(vseeds_mpi_tests PRIVATE vseeds_mpi vseeds_server_mpi vseeds_warnings GTest::gtest)
+target_include_directories(vseeds_mpi_tests PRIVATE ${PROJECT_SOURCE_DIR})
 foreach(_np 1 2 3 4)
   add_test(NAME mpi_units_np${_np} COMMAND ${_mpirun} ${_np} $<TARGET_FILE:vseeds_mpi_tests>)
   set_tests_properties(mpi_units_np${_np} PROPERTIES LABELS mpi TIMEOUT 120 PROCESSORS 2)

@@ -227,6 +227,43 @@ TEST(ServerQueryShapes, ANonCubicVolumeAnswersAsTheLocalOne) {
     expect_facts_as_local(*client, *local);
 }
 
+// The rank count VSEEDS_MPI_NP asks the server to run at (0: one process).
+int ranks_asked() {
+    const std::vector<std::string> launcher = launcher_from_environment();
+    return launcher.empty() ? 0 : std::stoi(launcher.back());
+}
+
+TEST_F(ServerQuery, TheServerRunsAtTheRanksAsked) {
+    auto client = welcomed_client(server_->port());
+    const server::RenderUpdate u = client->wait_for(client->send_scene(test_scene()));
+    ASSERT_FALSE(u.done.is_null()) << u.error;
+    if (ranks_asked() > 0) {
+        EXPECT_EQ(u.done["stats"]["ranks"], ranks_asked());  // its answers above came from parts
+    } else {
+        EXPECT_FALSE(u.done["stats"].contains("ranks"));
+    }
+}
+
+TEST_F(ServerQuery, AQuestionTheRanksRefuseIsAnErrorAndTheSessionGoesOn) {
+    if (ranks_asked() == 0) GTEST_SKIP() << "one process holds the whole volume and refuses no step";
+    auto client = welcomed_client(server_->port());
+    // A step longer than the ranks' ghost layer: every rank refuses the render and the pick in
+    // it alike; the server answers both with errors and goes on with the next question.
+    const json long_step = edited(test_scene(), {{"sampling.step", 6.0}});
+    const server::RenderUpdate refused = client->wait_for(client->send_scene(long_step));
+    EXPECT_NE(refused.error.find("ghost"), std::string::npos) << refused.error;
+    try {
+        client->wait_for_answer(client->ask("pick", server::pick_request_json({32.0, 32.0, true, 0.5, 0.02, 0.5})));
+        FAIL() << "a pick with a step longer than the ranks' ghost was answered";
+    } catch (const server::ServerError& e) {
+        EXPECT_NE(std::string(e.what()).find("ghost"), std::string::npos) << e.what();
+    }
+    expect_probe_as_local(*client, *local_, {31.5, 32.0, 32.0});
+    const server::RenderUpdate fine = client->wait_for(client->send_scene(test_scene()));
+    EXPECT_FALSE(fine.done.is_null()) << fine.error;
+    expect_pick_as_local(*client, scene_from_json(test_scene()), local_, {32.0, 32.0, true, 0.5, 0.02, 0.5}, 2);
+}
+
 TEST_F(ServerQuery, ABadQuestionIsRefusedByIdAndTheSessionGoesOn) {
     auto client = welcomed_client(server_->port());
     json bad = server::slice_request_json({oblique_plane(), 16, 16});
