@@ -6,6 +6,8 @@
 
 #include <sys/resource.h>
 
+#include "gather_varying.h"
+
 namespace vs {
 
 long long peak_rss_bytes() {
@@ -15,27 +17,11 @@ long long peak_rss_bytes() {
 }
 
 nlohmann::json gather_to_rank0(const nlohmann::json& mine, MPI_Comm comm) {
-    int rank = 0, size = 1;
-    MPI_Comm_rank(comm, &rank);
-    MPI_Comm_size(comm, &size);
     const std::string text = mine.dump();
-    const int length = int(text.size());
-    std::vector<int> lengths(rank == 0 ? static_cast<std::size_t>(size) : 0), offsets(lengths.size());
-    MPI_Gather(&length, 1, MPI_INT, lengths.data(), 1, MPI_INT, 0, comm);
-    std::string all;
-    if (rank == 0) {
-        int total = 0;
-        for (int r = 0; r < size; ++r) {
-            offsets[std::size_t(r)] = total;
-            total += lengths[std::size_t(r)];
-        }
-        all.resize(std::size_t(total));
-    }
-    MPI_Gatherv(text.data(), length, MPI_CHAR, all.data(), lengths.data(), offsets.data(), MPI_CHAR, 0, comm);
+    const Gathered<char> g = gather_varying(comm, text.data(), int(text.size()), MPI_CHAR);
     nlohmann::json list = nlohmann::json::array();
-    if (rank == 0)
-        for (int r = 0; r < size; ++r)
-            list.push_back(nlohmann::json::parse(all.substr(std::size_t(offsets[std::size_t(r)]), std::size_t(lengths[std::size_t(r)]))));
+    for (std::size_t r = 0; r < g.counts.size(); ++r)
+        list.push_back(nlohmann::json::parse(g.all.begin() + g.offsets[r], g.all.begin() + g.offsets[r] + g.counts[r]));
     return list;
 }
 

@@ -1,4 +1,4 @@
-// Rank 0 hands each scene to the other ranks and renders in step with them; the others loop over what it hands out.
+// Rank 0 hands each scene and question to the other ranks and renders or answers in step with them; the others loop over what it hands out.
 #include "mpi_backend.h"
 
 #include <stdexcept>

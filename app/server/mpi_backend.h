@@ -1,4 +1,4 @@
-// The render server under mpirun: rank 0 serves the client with an MpiBackend, every other rank renders its part of whatever rank 0 hands out (built only where MPI is found).
+// The render server under mpirun: rank 0 serves the client with an MpiBackend, every other rank renders its part of whatever rank 0 hands out and answers its share of the questions (built only where MPI is found).
 #pragma once
 
 #include <mpi.h>
@@ -66,7 +66,8 @@ private:
 };
 
 // Every rank but 0: renders its part of each scene rank 0 hands out, on caches kept from one
-// render to the next, until rank 0's MpiBackend stops. `base_dir` resolves the scene's paths.
+// render to the next, and answers its share of each question (mpi_questions.h), until rank 0's
+// MpiBackend stops. `base_dir` resolves the scenes' paths.
 void serve_rank_renders(MpiRanks& ranks, const ServerComms& comms, const VolumePtr& volume, const std::string& base_dir);
 
 }  // namespace vs::server

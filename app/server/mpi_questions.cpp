@@ -4,6 +4,7 @@
 #include <exception>
 #include <stdexcept>
 
+#include "app/mpi/gather_varying.h"
 #include "app/mpi/rank_agreement.h"
 #include "core/render/picking.h"
 #include "core/scene_file/scene_json.h"
@@ -61,27 +62,6 @@ void sum_to_rank0(MPI_Comm comm, std::vector<float>& values) {
     MPI_Comm_rank(comm, &rank);
     if (rank == 0) MPI_Reduce(MPI_IN_PLACE, values.data(), int(values.size()), MPI_FLOAT, MPI_SUM, 0, comm);
     else MPI_Reduce(values.data(), nullptr, int(values.size()), MPI_FLOAT, MPI_SUM, 0, comm);
-}
-
-// Every rank's `mine` joined on rank 0, in rank order.
-std::vector<float> gather_to_rank0(MPI_Comm comm, const std::vector<float>& mine) {
-    int rank = 0, size = 1;
-    MPI_Comm_rank(comm, &rank);
-    MPI_Comm_size(comm, &size);
-    int count = int(mine.size());
-    std::vector<int> counts(static_cast<std::size_t>(size)), offsets(static_cast<std::size_t>(size));
-    MPI_Gather(&count, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
-    std::vector<float> all;
-    if (rank == 0) {
-        int total = 0;
-        for (int r = 0; r < size; ++r) {
-            offsets[std::size_t(r)] = total;
-            total += counts[std::size_t(r)];
-        }
-        all.resize(std::size_t(total));
-    }
-    MPI_Gatherv(mine.data(), count, MPI_FLOAT, all.data(), counts.data(), offsets.data(), MPI_FLOAT, 0, comm);
-    return all;
 }
 
 // The one value of the rank that has it (`mine` where this rank has one), on rank 0.
@@ -149,7 +129,7 @@ RankAnswer answer_in_step(MpiRanks& ranks, MPI_Comm comm, const VolumePtr& volum
                          : pick_surface_along(s.scene, volume, s.pick.x, s.pick.y, s.ray, s.pick.threshold);
     } else if (s.kind == "focus_maps") {
         FocusReading whole;
-        whole.around = gather_to_rank0(comm, s.focus.around);
+        whole.around = gather_varying(comm, s.focus.around.data(), int(s.focus.around.size()), MPI_FLOAT).all;
         whole.centre = the_one_on_rank0(comm, s.focus.centre);
         whole.nearest = the_one_on_rank0(comm, s.focus.nearest);
         if (ranks.rank() == 0) a.focus = focus_maps_from(whole, volume->range(), s.seed_index);

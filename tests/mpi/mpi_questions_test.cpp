@@ -41,17 +41,9 @@ protected:
 };
 
 TEST_F(MpiQuestions, SlicesAndProbesAreTheWholeVolumesExactly) {
-    SlicePlane tilted;
-    tilted.centre = {22.0, 18.5, 14.0};
-    tilted.normal = glm::normalize(glm::dvec3(0.4, 0.3, 1.0));
-    tilted.u = glm::normalize(glm::cross(glm::dvec3(0.0, 1.0, 0.0), tilted.normal));
-    tilted.v = glm::cross(tilted.normal, tilted.u);
-    tilted.height = 50.0;
-    SlicePlane far = tilted;  // the whole grid's far x face
-    far.centre = {44.0, 18.5, 14.0};
-    far.normal = {1.0, 0.0, 0.0};
-    far.u = {0.0, 1.0, 0.0};
-    far.v = glm::cross(far.normal, far.u);
+    // A tilted plane through the middle, and the whole grid's far x face (every point inside).
+    const SlicePlane tilted = orthonormalised({{22.0, 18.5, 14.0}, {0.4, 0.3, 1.0}, {1.0, 0.0, 0.0}, {}, 50.0});
+    const SlicePlane far = orthonormalised({{44.0, 18.5, 14.0}, {1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {}, 50.0});
     for (const SlicePlane& p : {tilted, far}) {
         const SliceImage got = ask(slice_question({p, 53, 41})).slice;
         if (!rank0()) continue;

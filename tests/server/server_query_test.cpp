@@ -114,7 +114,7 @@ SlicePlane plane_across_x(double x, double height) {
     p.centre = {x, 31.5, 31.5};
     p.normal = {1.0, 0.0, 0.0};
     p.u = {0.0, 1.0, 0.0};
-    p.v = glm::cross(p.normal, p.u);
+    p.v = glm::cross(p.u, p.normal);
     p.height = height;
     return p;
 }
