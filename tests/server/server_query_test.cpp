@@ -1,8 +1,8 @@
 // Protocol 2's questions against the same questions asked of a local volume: slices, probes,
 // picks on the session's current scene and the volume's facts; bad questions are refused by
 // id and the session goes on; a protocol 1 hello is still welcome. With VSEEDS_MPI_NP set the
-// server runs under mpirun (label mpi): the 64^3 volume is split at 32, so the slices, probes
-// and pick rays below cross the ranks' boundary, and the answers must still be the local ones.
+// server runs under mpirun (label mpi): at 2 ranks the 64^3 volume (63 cells a side) is split at
+// x = 31, so the slices, probes and pick rays below cross and touch the ranks' boundary, and the answers must still be the local ones.
 #include <gtest/gtest.h>
 
 #include "core/render/picking.h"
@@ -107,7 +107,7 @@ void expect_facts_as_local(Client& client, const Volume& local) {
     EXPECT_EQ(d.fine_histogram, local.histogram(kStatsBins));
 }
 
-// A plane facing along x through world x = `x` (the ranks' boundary of the 64^3 volume at 32,
+// A plane facing along x through world x = `x` (the ranks' boundary of the 64^3 volume at 31,
 // its far face at 63).
 SlicePlane plane_across_x(double x, double height) {
     SlicePlane p;
@@ -130,7 +130,7 @@ TEST_F(ServerQuery, SlicesOnTheSplitPlaneAndTheFarFacesEqualTheLocalOnes) {
     auto client = welcomed_client(server_->port());
     // 63 world units high over 64 pixels: pixel centres fall on and between voxel centres; the
     // planes at 0 and 63 lie on the grid's faces, so every point of them must be inside.
-    for (const double x : {0.0, 31.5, 32.0, 63.0}) {
+    for (const double x : {0.0, 31.0, 31.5, 32.0, 63.0}) {
         const float inside = expect_slice_as_local(*client, *local_, {plane_across_x(x, 63.0), 64, 64});
         EXPECT_EQ(inside, 64.0f * 64.0f) << "plane at x = " << x;
     }
@@ -139,7 +139,8 @@ TEST_F(ServerQuery, SlicesOnTheSplitPlaneAndTheFarFacesEqualTheLocalOnes) {
 TEST_F(ServerQuery, ProbesEqualTheLocalOnesInsideAndOutside) {
     auto client = welcomed_client(server_->port());
     for (const glm::dvec3 p : {glm::dvec3(31.2, 30.7, 33.9), glm::dvec3(5.0, 60.0, 12.0), glm::dvec3(-40.0, 0.0, 0.0),
-                               glm::dvec3(31.5, 32.0, 32.0), glm::dvec3(32.0, 32.0, 32.0), glm::dvec3(31.49, 20.0, 40.0),
+                               glm::dvec3(31.5, 32.0, 32.0), glm::dvec3(31.0, 32.0, 32.0), glm::dvec3(30.5, 20.0, 40.0),
+                               glm::dvec3(30.49, 20.0, 40.0), glm::dvec3(32.0, 32.0, 32.0),
                                glm::dvec3(63.0, 63.0, 63.0), glm::dvec3(63.4, 0.0, 31.0), glm::dvec3(63.6, 0.0, 31.0)})
         expect_probe_as_local(*client, *local_, p);
 }
@@ -179,7 +180,7 @@ TEST_F(ServerQuery, FocusMapsEqualTheLocalOnes) {
     // outside the box and with a reach too small to hold a voxel centre.
     for (const server::FocusRequest& r :
          {server::FocusRequest{{30.5, 33.0, 28.0}, 8.0, 0}, server::FocusRequest{{10.0, 50.0, 40.0}, 0.0, 3},
-          server::FocusRequest{{32.0, 32.0, 32.0}, 0.0, 1}, server::FocusRequest{{31.6, 20.0, 44.0}, 2.5, 2},
+          server::FocusRequest{{32.0, 32.0, 32.0}, 0.0, 1}, server::FocusRequest{{31.0, 20.0, 44.0}, 2.5, 2},
           server::FocusRequest{{90.0, -4.0, 32.0}, 5.0, 4}, server::FocusRequest{{31.5, 31.5, 31.5}, 0.2, 5}})
         expect_focus_as_local(*client, *local_, r, test_scene());
 }
@@ -210,13 +211,14 @@ TEST(ServerQueryShapes, ANonCubicVolumeAnswersAsTheLocalOne) {
     SlicePlane p = oblique_plane();
     p.centre = {23.4, 19.5, 20.0};
     EXPECT_GT(expect_slice_as_local(*client, *local, {p, 41, 29}), 0.0f);
-    for (const double x : {0.0, 23.4, 45.9}) {
+    for (const double x : {0.0, 22.5, 23.4, 45.9}) {
         SlicePlane across = plane_across_x(x, 48.0);
         across.centre.y = 19.0;
         across.centre.z = 20.0;
         EXPECT_GT(expect_slice_as_local(*client, *local, {across, 33, 35}), 0.0f);
     }
-    for (const glm::dvec3 w : {glm::dvec3(23.4, 19.5, 20.0), glm::dvec3(22.95, 10.0, 5.0), glm::dvec3(45.9, 37.7, 39.6),
+    for (const glm::dvec3 w : {glm::dvec3(23.4, 19.5, 20.0), glm::dvec3(22.95, 10.0, 5.0), glm::dvec3(22.5, 10.0, 5.0),
+                               glm::dvec3(22.0, 10.0, 5.0), glm::dvec3(45.9, 37.7, 39.6),
                                glm::dvec3(0.0, 0.0, 0.0), glm::dvec3(47.0, 10.0, 10.0)})
         expect_probe_as_local(*client, *local, w);
     for (const double x : {10.0, 24.0, 24.5, 37.0})
