@@ -1,4 +1,5 @@
 // Replay scripts without a window: parsing, bad events, and the input each frame carries.
+#include <cstdio>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -120,6 +121,21 @@ TEST(ReplayScript, WaitIdleWaitsForTwoIdleFramesAndWaitCountsFrames) {
     r.advance(0.0, false);
     EXPECT_EQ(r.advance(0.0, false).state, "s.json");
     EXPECT_TRUE(r.finished());
+}
+
+TEST(ReplayScript, WaitFileWaitsUntilThePathExists) {
+    const std::string path = ::testing::TempDir() + "vseeds_replay_wait_file";
+    std::remove(path.c_str());
+    Replay r = replay_of({{{"type", "wait_file"}, {"path", path}}, {{"type", "state"}, {"path", "s.json"}}});
+    EXPECT_EQ(r.advance(0.0, true).state, "");
+    EXPECT_EQ(r.advance(0.0, true).state, "");
+    EXPECT_EQ(r.waiting_on(), "event 0 (wait_file)");
+    std::ofstream(path) << "go";
+    r.advance(0.0, false);
+    EXPECT_EQ(r.advance(0.0, false).state, "s.json");
+    EXPECT_TRUE(r.finished());
+    std::remove(path.c_str());
+    EXPECT_THROW(parse_replay_event({{"type", "wait_file"}}), std::runtime_error) << "it needs its path";
 }
 
 TEST(ReplayScript, TimedEventsWaitForTheirTime) {

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <stdexcept>
 #include <utility>
 
@@ -73,13 +74,14 @@ ReplayEvent parse_replay_event(const json& j) {
         if (!e.key) throw std::runtime_error("unknown key \"" + j["key"].get<std::string>() + "\"");
     }
     constexpr const char* kTypes[] = {"move", "down", "up", "wheel", "key", "text", "drop",
-                                   "wait_idle", "wait", "screenshot", "state", "tap", "click", "stall", "close"};
+                                   "wait_idle", "wait", "wait_file", "screenshot", "state", "tap", "click", "stall",
+                                   "close"};
     if (std::find(std::begin(kTypes), std::end(kTypes), e.type) == std::end(kTypes))
         throw std::runtime_error("unknown event type \"" + e.type + "\"");
     if (e.button < 0 || e.button > 2) throw std::runtime_error("button must be 0, 1 or 2");
     if (e.type == "stall" && !(e.ms > 0.0 && e.ms <= 60000.0))
         throw std::runtime_error("a stall needs \"ms\" between 0 and 60000");
-    if ((e.type == "drop" || e.type == "screenshot" || e.type == "state") && e.text.empty())
+    if ((e.type == "drop" || e.type == "screenshot" || e.type == "state" || e.type == "wait_file") && e.text.empty())
         throw std::runtime_error("a " + e.type + " event needs a \"path\"");
     return e;
 }
@@ -146,6 +148,8 @@ ReplayInput Replay::advance(double now, bool idle) {
         bool fired = e.t < 0.0 || now - start_ >= e.t;
         if (fired && e.type == "wait") fired = ++frames_left_ >= e.frames;
         if (fired && e.type == "wait_idle") fired = idle_frames_ >= 2;
+        // A stat a frame: how a test tells the replay that something outside it has happened.
+        if (fired && e.type == "wait_file") fired = std::filesystem::exists(e.text);
         if (fired) {
             ++next_;
             fire(e, input);

@@ -5,6 +5,7 @@
 // [{"type": "move", "x": 300, "y": 200}, {"type": "down", "button": 0}, {"type": "up"},
 //  {"type": "key", "key": "C", "ctrl": false}, {"type": "wheel", "dy": 1}, {"type": "text", "text": "a"},
 //  {"type": "drop", "path": "x.raw"}, {"type": "wait_idle"}, {"type": "wait", "frames": 5},
+//  {"type": "wait_file", "path": "go"},
 //  {"type": "screenshot", "path": "a.png"}, {"type": "state", "path": "a.json"},
 //  {"type": "tap", "key": "Z", "ctrl": true}, {"type": "click", "button": 0}, {"type": "stall", "ms": 300},
 //  {"type": "close"}]
@@ -12,7 +13,8 @@
 // (held from that event on; for a key or a tap, during that press only). Each event takes at
 // least one frame; a key press takes two. A tap (a key) and a click (a button) are pressed and
 // released within one frame, as a quick tap arrives during a slow frame; a stall makes its frame
-// take that long; close asks to close the window, as the window manager's close button does.
+// take that long; close asks to close the window, as the window manager's close button does;
+// wait_file waits until the path exists (a test's signal that it did something outside).
 // The app feeds all of it through the same input queue as real input (ui/session/input_queue.h).
 // Numbers are checked, not cast: "frames" is an integer from 1 to 1000000, "button" 0 to 2, and
 // "t", "x", "y", "dy" finite numbers of at most 1e9 in size.
@@ -46,7 +48,7 @@ struct ReplayEvent {
     std::optional<ReplayKey> key;
     int frames = 1;
     int shift = -1, ctrl = -1;  // -1: unchanged
-    std::string text;           // text, drop, screenshot and state paths
+    std::string text;           // text, drop, wait_file, screenshot and state paths
     double ms = 0.0;            // a stall's length
 };
 
