@@ -1,40 +1,109 @@
-// The HUD line: the worker's last render statistics and ImGui's running frame-rate average.
+// The HUD: the worker's last render statistics, ImGui's running frame-rate average and, when
+// connected, the server's round trip, laid out in the width and lines the render view leaves.
 #include "hud.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+#include <vector>
 
 #include <imgui.h>
 
 namespace vs::ui {
+namespace {
 
-void hud_line(const RenderStatus& st) {
+// One part of the HUD in its full words and in a shorter form for narrow panes.
+struct HudPart {
+    std::string full, brief;
+};
+
+template <typename... Args>
+std::string format(const char* pattern, Args... args) {
+    char text[256];
+    std::snprintf(text, sizeof text, pattern, args...);
+    return text;
+}
+
+std::vector<HudPart> hud_parts(const RenderStatus& st) {
+    const ImGuiIO& io = ImGui::GetIO();
+    const float ui_ms = io.Framerate > 0.0f ? 1000.0f / io.Framerate : 0.0f;
+    std::vector<HudPart> parts;
+    if (!st.has_stats) {
+        parts.push_back({"rendering the first frame...", "rendering..."});
+    } else {
+        const RenderStats& s = st.stats;
+        // The paper's three cases: sampled fresh, re-composited from the cache, or an overlay.
+        const char* path = s.path == RenderPath::recomposite ? "cache (re-composite)"
+                           : s.path == RenderPath::unchanged ? "cache (unchanged)"
+                                                             : to_string(s.path);
+        const double mb = double(st.cache_completed ? st.completed_bytes : s.cache_bytes) / (1024.0 * 1024.0);
+        const char* note = s.cache_stride == 4 ? " (over budget)" : st.cache_completed ? " (complete)" : "";
+        parts.push_back({format("%s %.0f ms  cache %.0f MB%s", path, s.ms, mb, note), format("%s %.0f ms", path, s.ms)});
+    }
+    parts.push_back({format("UI %.0f fps (%.1f ms)", io.Framerate, ui_ms), format("UI %.0f ms", ui_ms)});
+    if (st.link.remote)
+        parts.push_back({format("server %s: round trip %.0f ms (rendering %.0f ms)", st.link.server.c_str(),
+                                st.link.round_trip_ms, st.link.server_ms),
+                         format("round trip %.0f ms (server %.0f ms)", st.link.round_trip_ms, st.link.server_ms)});
+    return parts;
+}
+
+// The parts placed on lines of at most `width` pixels, in order; each line joins its parts with
+// a wide gap. A part wider than the width takes a line of its own (and is clipped there).
+std::vector<std::string> lay_out(const std::vector<std::string>& parts, float width) {
+    std::vector<std::string> lines;
+    for (const std::string& part : parts) {
+        if (!lines.empty() && ImGui::CalcTextSize((lines.back() + "   " + part).c_str()).x <= width)
+            lines.back() += "   " + part;
+        else
+            lines.push_back(part);
+    }
+    return lines;
+}
+
+// The fullest words that fit in `max_lines`: all in full, then the last part (the server's,
+// when connected) brief, then all brief (clipped to the lines if even that does not fit).
+std::vector<std::string> fitted_lines(const std::vector<HudPart>& parts, float width, int max_lines) {
+    const std::size_t n = parts.size();
+    std::vector<std::string> lines;
+    for (const std::size_t brief_from : {n, n - 1, std::size_t(0)}) {
+        std::vector<std::string> words;
+        for (std::size_t i = 0; i < n; ++i) words.push_back(i < brief_from ? parts[i].full : parts[i].brief);
+        lines = lay_out(words, width);
+        if (int(lines.size()) <= max_lines) return lines;
+    }
+    lines.resize(std::size_t(max_lines));
+    return lines;
+}
+
+}  // namespace
+
+void hud_line(const RenderStatus& st, int max_lines) {
     if (!st.render_error.empty()) {
         ImGui::TextColored(ImVec4(1.0f, 0.45f, 0.4f, 1.0f), "%s", st.render_error.c_str());
         return;
     }
-    const ImGuiIO& io = ImGui::GetIO();
-    const float ui_ms = io.Framerate > 0.0f ? 1000.0f / io.Framerate : 0.0f;
-    if (!st.has_stats) {
-        ImGui::TextDisabled("rendering the first frame...   UI %.0f fps", io.Framerate);
-        return;
-    }
-    const RenderStats& s = st.stats;
-    // The paper's three cases: sampled fresh, re-composited from the cache, or an overlay.
-    const char* path = s.path == RenderPath::recomposite ? "cache (re-composite)"
-                       : s.path == RenderPath::unchanged ? "cache (unchanged)"
-                                                         : to_string(s.path);
-    const double mb = double(st.cache_completed ? st.completed_bytes : s.cache_bytes) / (1024.0 * 1024.0);
-    ImGui::TextDisabled("%s %.0f ms  cache %.0f MB%s   UI %.0f fps (%.1f ms)", path, s.ms, mb,
-                        s.cache_stride == 4 ? " (over budget)" : st.cache_completed ? " (complete)" : "",
-                        io.Framerate, ui_ms);
-    if (st.link.remote) {
-        ImGui::SameLine();
-        ImGui::TextDisabled("  server %s: round trip %.0f ms (rendering %.0f ms)", st.link.server.c_str(),
-                            st.link.round_trip_ms, st.link.server_ms);
-    }
-    if (ImGui::IsItemHovered())
-        ImGui::SetTooltip("Last render: its path (fresh samples, cache re-composite or overlay), its time and the "
-                          "sample cache's size; \"complete\": while you looked, the rest of the view was sampled "
-                          "too, so edits that reveal hidden material re-composite.\nUI: the explorer's own frame "
-                          "rate and frame time.");
+    const std::vector<HudPart> parts = hud_parts(st);
+    ImGui::BeginGroup();
+    for (const std::string& line : fitted_lines(parts, ImGui::GetContentRegionAvail().x, std::max(max_lines, 1)))
+        ImGui::TextDisabled("%s", line.c_str());
+    ImGui::EndGroup();
+    if (!ImGui::IsItemHovered()) return;
+    std::string all;
+    for (const HudPart& p : parts) all += p.full + "\n";
+    all += "Last render: its path (fresh samples, cache re-composite or overlay), its time and the sample cache's size; "
+           "\"complete\": while you looked, the rest of the view was sampled too, so edits that reveal hidden material "
+           "re-composite.\nUI: the explorer's own frame rate and frame time.";
+    if (st.link.remote)
+        all += "\nServer: the round trip of the last render, from the edit to its last pixels here, and the server's "
+               "own render time.";
+    // ImGui's own place, under the mouse: off the image, so a screenshot with the pointer resting
+    // on the HUD still shows the whole picture.
+    ImGui::BeginTooltip();
+    ImGui::PushTextWrapPos(36.0f * ImGui::GetFontSize());
+    ImGui::TextUnformatted(all.c_str());
+    ImGui::PopTextWrapPos();
+    ImGui::EndTooltip();
 }
 
 }  // namespace vs::ui

@@ -84,6 +84,7 @@ bool render_view(EditedScene& st, SeedTool& seeds, SlicerState& slicer, ViewTogg
     toolbar(render, toggles);
     bool view_changed = view_buttons(st, slicer, rects);
     ImVec2 avail = ImGui::GetContentRegionAvail();
+    const float room_below_toolbar = avail.y;  // the image's and the HUD's
     avail.y -= ImGui::GetTextLineHeightWithSpacing();
     // Fit the image into the pane, keeping its aspect ratio, centred.
     const float aspect = float(s.image.width) / float(s.image.height);
@@ -195,7 +196,9 @@ bool render_view(EditedScene& st, SeedTool& seeds, SlicerState& slicer, ViewTogg
                          st.volume->range());
     }
     ImGui::SetCursorScreenPos(ImVec2(cursor.x, max.y + ImGui::GetStyle().ItemSpacing.y));
-    hud_line(render);
+    // One line is kept for the HUD; where the pane is narrower than the image is tall it may
+    // wrap into the room left below the image.
+    hud_line(render, int((room_below_toolbar - size.y) / ImGui::GetTextLineHeightWithSpacing()));
     return changed;
 }
 
