@@ -6,7 +6,9 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <thread>
 #include <variant>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -116,6 +118,8 @@ private:
     void take_reloaded_volume(VolumeLoadJob& job);
     void take_restored_volume(VolumeLoadJob& job, const SceneSnapshot& s);
     void take_opened_scene(VolumeLoadJob& job, const LoadPurpose& purpose);
+    void take_session_view(const std::string& scene_path);
+    void take_opened_file(const std::string& path, bool scene_file);
     void load_default_volume();
     void reload_volume(const VolumeRequest& request);
     void mark_maps_changed();
@@ -129,10 +133,14 @@ private:
     // and Reconnect button, the Connect dialog.
     void poll_connection();
     void take_connected_volume(VolumePtr volume, Scene scene);
+    // A scene file of the server's volume, opened while connected: rendered there, not here.
+    bool open_over_connection(const std::string& path);
+    void take_connected_scene(Scene scene, const std::string& session_path = "");
     void take_focus_maps();
     void connection_window();
     void connect_dialog_window();
     void use_local_worker();
+    void retire_connection();
     void save_as_window();
     SceneSnapshot snapshot() const;
     void restore(const SceneSnapshot& s);
@@ -178,6 +186,9 @@ private:
     bool unsaved_shown_ = false;  // the prompt was on screen this frame
     bool saving_for_prompt_ = false;  // the prompt's Save went to Save As; go on once it closes
     bool quit_confirmed_ = false;
+    // Connections given up (another server, a local file): each ends on a thread of its own,
+    // since saying bye to a server, or giving up connecting to one, may take seconds.
+    std::vector<std::jthread> retired_connections_;
 };
 
 }  // namespace vs::ui

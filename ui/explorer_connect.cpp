@@ -1,9 +1,11 @@
 // The explorer on a vseeds-server session: connecting (the command line's --connect or File >
 // Connect...), taking the server's volume and scene once it has answered, saying a drop or a
-// refusal with the server's reason, and reconnecting, which re-sends the session's scene.
+// refusal with the server's reason, reconnecting, which re-sends the session's scene, and
+// opening a session of the server's volume there.
 #include "explorer.h"
 
 #include <cstring>
+#include <filesystem>
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -13,6 +15,7 @@
 #include "ui/remote/remote_voxels.h"
 #include "ui/remote/remote_worker.h"
 #include "ui/session/seed_edits.h"
+#include "ui/session/session_files.h"
 #include "ui/panes.h"
 #include "ui/widgets.h"
 
@@ -31,6 +34,7 @@ void Explorer::connect_to(const std::string& address, const std::string& token) 
     // Another server (or a local volume) gives way whole: the new server describes its own.
     state.volume.reset();
     cancel_load();
+    retire_connection();
     remote_ = std::make_shared<RemoteWorker>(target);
     remote_voxels_ = std::make_shared<RemoteVoxels>(remote_);
     worker_ = remote_;
@@ -42,10 +46,20 @@ void Explorer::connect_to(const std::string& address, const std::string& token) 
 
 void Explorer::use_local_worker() {
     if (!remote_) return;
-    remote_.reset();
-    remote_voxels_.reset();
+    retire_connection();
     worker_ = std::make_shared<RenderWorker>();
     state.voxels = std::make_shared<LocalVoxels>();
+}
+
+// The UI thread never waits on the network: the connection's worker, whose destructor says bye
+// and joins its network thread (which may be connecting, for seconds, to a host that does not
+// answer), is let go on a thread of its own once nothing here refers to it.
+void Explorer::retire_connection() {
+    if (!remote_) return;
+    remote_voxels_.reset();
+    state.voxels = std::make_shared<LocalVoxels>();
+    worker_.reset();
+    retired_connections_.emplace_back([last = std::move(remote_)]() mutable { last.reset(); });
 }
 
 // Called once a frame: the first answer of a connection brings the volume's description; a
@@ -103,16 +117,8 @@ void Explorer::take_focus_maps() {
 // As opening a scene file does: the server's scene becomes the opened view, the slicer starts
 // afresh, the undo history starts from it.
 void Explorer::take_connected_volume(VolumePtr volume, Scene scene) {
-    state.scene = std::move(scene);
     state.volume = std::move(volume);
-    state.opened_camera = state.scene.camera;
-    state.seeds = seed_tool_for(state.scene, *state.volume);
-    state.slicer = SlicerState{};
-    cut_sync_.reset();
-    state.edit();
-    history_.reset(snapshot());
-    mark_saved();
-    gesture_.clear();
+    take_connected_scene(std::move(scene));
     state.files.opened_scene.clear();
     state.files.opened_path = state.files.open_path = "";
     const glm::ivec3 d = state.volume->dims();
@@ -120,6 +126,39 @@ void Explorer::take_connected_volume(VolumePtr volume, Scene scene) {
                   std::to_string(d.y) + "x" + std::to_string(d.z) + " " + scalar_type_name(state.volume->source_type()) +
                   ") is rendered, sliced and probed there.",
               false);
+}
+
+void Explorer::take_connected_scene(Scene scene, const std::string& session_path) {
+    state.scene = std::move(scene);
+    state.opened_camera = state.scene.camera;
+    state.seeds = seed_tool_for(state.scene, *state.volume);
+    state.slicer = SlicerState{};
+    cut_sync_.reset();
+    if (!session_path.empty()) take_session_view(session_path);
+    state.edit();
+    history_.reset(snapshot());
+    mark_saved();
+    gesture_.clear();
+}
+
+// A session saved while connected (or any scene file) of the volume the server holds opens
+// over the connection: the server renders it, nothing is read here. False for a scene of
+// another volume, which opens here as any file does.
+bool Explorer::open_over_connection(const std::string& path) {
+    if (!remote_ || !state.volume || !is_scene_file_path(path)) return false;
+    Scene scene;
+    try {
+        scene = load_scene_file(path);
+    } catch (const std::exception&) {
+        return false;  // opened here, which says what is wrong with the file
+    }
+    if (!same_voxels(scene.volume, state.scene.volume)) return false;
+    take_connected_scene(std::move(scene), path);
+    take_opened_file(path, true);
+    state.say("Opened " + std::filesystem::path(path).filename().string() + " on the server at " +
+                  remote_->link().server + ", which holds its volume.",
+              false);
+    return true;
 }
 
 void Explorer::connection_window() {

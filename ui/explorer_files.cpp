@@ -10,6 +10,7 @@
 
 #include "core/scene_file/scene_json.h"
 #include "core/util/image_io.h"
+#include "ui/remote/remote_worker.h"
 #include "ui/session/seed_edits.h"
 #include "ui/session/session_files.h"
 
@@ -22,6 +23,9 @@ void Explorer::save_scene(const std::string& raw_path) {
         save_scene_file(state.scene, path);
         SessionView view{std::nullopt, state.seeds.selected, seed_numbers(state.scene, state.seeds)};
         if (state.slicer.placed) view.plane = state.slicer.plane;
+        // Connected, the scene names the volume by the server's path: the session says which
+        // server that path is on, so a local open that cannot find it can say where it is.
+        if (remote_) view.server = remote_->link().server;
         save_session_view(path, view);
         state.files.scene_path = path;
         state.files.scene_path_owned = true;

@@ -28,6 +28,17 @@ std::string describe(const Volume& v) {
            scalar_type_name(v.source_type());
 }
 
+// A session saved while connected names the volume by its path on the server's machine: when
+// that cannot be read here, the message says first which server holds it, then the reader's words.
+std::string failed_open_message(const LoadPurpose& purpose, const std::string& error) {
+    const auto* scene_file = std::get_if<LoadSceneFile>(&purpose);
+    const std::optional<SessionView> view = scene_file ? load_session_view(scene_file->path) : std::nullopt;
+    if (!view || view->server.empty()) return error;
+    return "This session was saved on the server at " + view->server + " and its volume is not on this machine (" +
+           error + "): connect to that server (vseeds --connect " + view->server +
+           ", or File > Connect...) and open the session there, or copy the volume to the same path here.";
+}
+
 }  // namespace
 
 void Explorer::start_load(Scene scene, std::string label, LoadPurpose purpose) {
@@ -45,7 +56,8 @@ void Explorer::open_path(const std::string& raw_path) {
 // A failed open leaves the session as it was: the path field goes back to the file that is
 // open, and the error stays in the message line.
 void Explorer::open_now(const std::string& path) {
-    use_local_worker();  // a file opened here is rendered here, even while connected
+    if (open_over_connection(path)) return;
+    use_local_worker();  // any other file opened here is rendered here, even while connected
     const std::string name = std::filesystem::path(path).filename().string();
     Scene s;
     LoadPurpose purpose;
@@ -99,7 +111,7 @@ void Explorer::poll_load() {
     if (const auto* restored = std::get_if<LoadRestoredSnapshot>(&load.purpose))
         return take_restored_volume(*load.job, restored->snapshot);
     if (!load.job->result()) {
-        state.say(load.job->error(), true);
+        state.say(failed_open_message(load.purpose, load.job->error()), true);
         state.files.open_path = state.files.opened_path;
         // With nothing open yet the explorer still shows something to explore.
         if (!state.volume && !load.job->cancelled()) load_default_volume();
@@ -171,32 +183,16 @@ void Explorer::take_opened_scene(VolumeLoadJob& job, const LoadPurpose& purpose)
     state.seeds = seed_tool_for(state.scene, *state.volume);
     state.slicer = SlicerState{};
     cut_sync_.reset();
-    if (scene_file)
-        if (const auto view = load_session_view(scene_file->path)) {
-            select_seed(state.scene, state.seeds, view->selected);
-            set_seed_numbers(state.scene, state.seeds, view->seed_numbers);
-            if (view->plane) {
-                state.slicer.plane = *view->plane;
-                state.slicer.placed = true;
-                state.slicer.look.orientation =
-                    shown_orientation(state.scene, *state.volume, *view->plane).value_or(state.slicer.look.orientation);
-            }
-        }
+    if (scene_file) take_session_view(scene_file->path);
     state.edit();
     history_.reset(snapshot());
     mark_saved();
-    FileSession& files = state.files;
-    files.opened_scene = scene_file ? scene_file->path : std::string();
-    if (scene_file) {
-        files.scene_path = scene_file->path;
-        files.scene_path_owned = is_users_own_session(scene_file->path);
-    }
     gesture_.clear();
-    const std::string* path = scene_file ? &scene_file->path : volume_file ? &volume_file->path : nullptr;
-    files.opened_path = files.open_path = path ? *path : std::string();
-    if (path) {
-        add_recent_file(files.recent, *path);
-        save_recent_files(config_, files.recent);
+    if (scene_file) {
+        take_opened_file(scene_file->path, true);
+    } else {
+        state.files.opened_scene.clear();
+        take_opened_file(volume_file ? volume_file->path : std::string(), false);
     }
     if (!keep_message) {
         // A file that states no orientation may show upside down or mirrored: say so first, next
@@ -214,6 +210,35 @@ void Explorer::take_opened_scene(VolumeLoadJob& job, const LoadPurpose& purpose)
         state.say(text, false);
         state.message.offer_flips = unoriented;
     }
+}
+
+// The explorer's part of a session saved beside its scene file: the selected seed, the seeds'
+// numbers and the slice plane.
+void Explorer::take_session_view(const std::string& scene_path) {
+    const auto view = load_session_view(scene_path);
+    if (!view) return;
+    select_seed(state.scene, state.seeds, view->selected);
+    set_seed_numbers(state.scene, state.seeds, view->seed_numbers);
+    if (view->plane) {
+        state.slicer.plane = *view->plane;
+        state.slicer.placed = true;
+        state.slicer.look.orientation =
+            shown_orientation(state.scene, *state.volume, *view->plane).value_or(state.slicer.look.orientation);
+    }
+}
+
+// The file now open (a scene file is also the session Save writes to, when it is the user's
+// own), in the path field and the recent files; empty: none (the head phantom).
+void Explorer::take_opened_file(const std::string& path, bool scene_file) {
+    FileSession& files = state.files;
+    if (scene_file) {
+        files.opened_scene = files.scene_path = path;
+        files.scene_path_owned = is_users_own_session(path);
+    }
+    files.opened_path = files.open_path = path;
+    if (path.empty()) return;
+    add_recent_file(files.recent, path);
+    save_recent_files(config_, files.recent);
 }
 
 void Explorer::load_progress_window() {

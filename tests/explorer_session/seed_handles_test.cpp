@@ -114,6 +114,10 @@ TEST(SessionFiles, TheSessionViewRoundTrips) {
     EXPECT_EQ(back->seed_numbers, (std::vector<int>{2, 3, 7}));
     EXPECT_NEAR(glm::length(back->plane->centre - p.centre), 0.0, 1e-12);
     EXPECT_NEAR(glm::length(back->plane->normal - p.normal), 0.0, 1e-12);
+    EXPECT_EQ(back->server, "") << "a session saved from a local volume names no server";
+    save_session_view(scene, {std::nullopt, 0, {1}, "cluster:7070"});
+    ASSERT_TRUE(load_session_view(scene));
+    EXPECT_EQ(load_session_view(scene)->server, "cluster:7070");
     std::ofstream(session_view_path(scene)) << "{ broken";
     EXPECT_FALSE(load_session_view(scene)) << "a damaged file is ignored";
     std::filesystem::remove_all(dir);

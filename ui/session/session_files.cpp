@@ -89,6 +89,7 @@ std::string session_view_path(const std::string& scene_path) {
 
 void save_session_view(const std::string& scene_path, const SessionView& view) {
     json j = {{"selected_seed", view.selected}, {"seed_numbers", view.seed_numbers}};
+    if (!view.server.empty()) j["server"] = view.server;
     if (view.plane) {
         const SlicePlane& s = *view.plane;
         j["slice_plane"] = {{"centre", vec(s.centre)}, {"normal", vec(s.normal)}, {"u", vec(s.u)}, {"v", vec(s.v)},
@@ -111,6 +112,7 @@ std::optional<SessionView> load_session_view(const std::string& scene_path) {
     try {
         v.selected = j.value("selected_seed", -1);
         if (j.contains("seed_numbers")) v.seed_numbers = j["seed_numbers"].get<std::vector<int>>();
+        v.server = j.value("server", std::string());
         if (j.contains("slice_plane")) {
             const json& p = j["slice_plane"];
             SlicePlane s;

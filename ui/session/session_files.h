@@ -34,6 +34,9 @@ struct SessionView {
     std::optional<SlicePlane> plane;
     int selected = -1;
     std::vector<int> seed_numbers;  // the seeds' numbers (ui/session/seed_edits.h); empty: 1, 2, ...
+    // "HOST:PORT" of the vseeds-server the session was saved from (empty: saved from a local
+    // volume). The scene then names the volume by the server's path, which may not exist here.
+    std::string server;
 };
 
 // "NAME.explorer.json" beside "NAME.json" (or beside any other name).
