@@ -14,6 +14,7 @@
 #include "ui/remote/remote_volume.h"
 #include "ui/remote/remote_voxels.h"
 #include "ui/remote/remote_worker.h"
+#include "ui/session/change_words.h"
 #include "ui/session/seed_edits.h"
 #include "ui/session/session_files.h"
 #include "ui/panes.h"
@@ -78,8 +79,10 @@ void Explorer::poll_connection() {
     }
     if (!link.connected && !remote_->connecting() && (was_connected_ || !link.problem.empty())) {
         const std::string& said = state.message.text;
-        if (was_connected_ || said.rfind("Connecting", 0) == 0 || said.rfind("Reconnecting", 0) == 0)
-            state.say(link.problem + (state.volume ? ". The session stays here: Reconnect sends it again." : "."), true);
+        if (was_connected_ || said.rfind("Connecting", 0) == 0 || said.rfind("Reconnecting", 0) == 0) {
+            const std::string then = state.volume ? ". The session stays here: Reconnect sends it again." : ".";
+            state.say(as_sentence(link.problem) + then, true);
+        }
         was_connected_ = false;
     }
     take_focus_maps();

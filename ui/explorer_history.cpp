@@ -1,7 +1,6 @@
 // The explorer's undo and redo: scene snapshots, one history entry per edit gesture.
 #include "explorer.h"
 
-#include <cctype>
 #include <cmath>
 #include <string>
 
@@ -91,12 +90,9 @@ void Explorer::record_history(double now) {
         const SceneSnapshot* present = history_.present();
         const SceneSnapshot before = present ? *present : SceneSnapshot{};
         if (history_.commit(snapshot()) && before.scene) {
-            std::string words = describe_change(*before.scene, before.seed_numbers, state.scene,
+            const std::string words = describe_change(*before.scene, before.seed_numbers, state.scene,
                                                 seed_numbers(state.scene, state.seeds));
-            if (is_seed_move_or_delete(words)) {
-                words[0] = char(std::toupper(static_cast<unsigned char>(words[0])));
-                state.say(words + ".", false);
-            }
+            if (is_seed_move_or_delete(words)) state.say(as_sentence(words) + ".", false);
         }
     }
     restored_ = false;

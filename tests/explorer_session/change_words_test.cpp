@@ -42,5 +42,11 @@ TEST(ChangeWords, OtherEditsNameThePartOfTheScene) {
     EXPECT_EQ(describe_change(s, {1}, s, {1}), "");
 }
 
+TEST(ChangeWords, WordsBegunAsASentence) {
+    EXPECT_EQ(as_sentence("moved seed 3"), "Moved seed 3");
+    EXPECT_EQ(as_sentence("Already"), "Already");
+    EXPECT_EQ(as_sentence(""), "");
+}
+
 }  // namespace
 }  // namespace vs::testing

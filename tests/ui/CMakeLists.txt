@@ -19,7 +19,7 @@ target_compile_definitions(vseeds_ui_tests PRIVATE VSEEDS_SERVER_BINARY="$<TARGE
 # vseeds-render makes the picture a session saved while connected should show.
 target_compile_definitions(vseeds_ui_tests PRIVATE VSEEDS_RENDER_BINARY="$<TARGET_FILE:vseeds-render>")
 add_dependencies(vseeds_ui_tests vseeds-server vseeds-render)
-target_link_libraries(vseeds_ui_tests PRIVATE vseeds_core vseeds_volume_libs vseeds_server_process vseeds_warnings GTest::gtest_main)
+target_link_libraries(vseeds_ui_tests PRIVATE vseeds_core vseeds_volume_libs vseeds_remote vseeds_server_process vseeds_warnings GTest::gtest_main)
 target_include_directories(vseeds_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_compile_definitions(vseeds_ui_tests PRIVATE
   VSEEDS_EXPLORER="$<TARGET_FILE:vseeds>" VSEEDS_XVFB_RUN="${VSEEDS_XVFB_RUN}"

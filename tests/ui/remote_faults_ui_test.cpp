@@ -2,6 +2,7 @@
 // keeps running with its session (seeds, maps, camera) and says so; once the server is back on
 // the same port, Reconnect sends the session again and the picture is the one a local open of
 // that session shows. The replay waits on files the test writes (wait_file) to stay in step.
+// A server busy with another client is refused with its reason.
 #include <atomic>
 #include <chrono>
 #include <filesystem>
@@ -12,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "core/util/image_io.h"
+#include "ui/remote/client.h"
 #include "server_process.h"
 #include "ui_test_helpers.h"
 
@@ -127,6 +129,23 @@ TEST(ExplorerRemoteFaults, AServerKilledMidRenderLeavesTheSessionAndReconnectSen
     const RegionDiff d = diff_in_rect(read_image(dir + "/reconnected.png"), read_image(dir + "/local.png"),
                                       rect_of(back, "render"), {outline_of(seed_on_screen(back, 0))});
     EXPECT_EQ(d.total, 0) << d.outside << " of them outside the seed's outline";
+}
+
+TEST(ExplorerRemoteFaults, ABusyServerIsShownWithItsReason) {
+    const std::string dir = test_folder("remote_busy");
+    write_small_scene(dir + "/small.vseeds.json", 0.2, false);
+    ServerProcess server({dir + "/small.vseeds.json", "--listen", "127.0.0.1:0"});
+    ASSERT_TRUE(server.started()) << server.log();
+    server::Client other("127.0.0.1", server.port());
+    other.hello();
+    const ExplorerRun r = run_explorer(dir, {"--connect", "127.0.0.1:" + std::to_string(server.port()), "--screenshot",
+                                             dir + "/busy.png"});
+    ASSERT_EQ(r.exit_code, 0) << r.log;
+    EXPECT_EQ(r.state["link"]["connected"], false);
+    EXPECT_NE(r.state["link"]["problem"].get<std::string>().find("busy with another client"), std::string::npos)
+        << r.state["link"];
+    EXPECT_EQ(r.state["message"]["error"], true);
+    EXPECT_NE(r.state["message"]["text"].get<std::string>().find("busy"), std::string::npos) << r.state["message"];
 }
 
 }  // namespace

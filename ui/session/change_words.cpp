@@ -2,6 +2,7 @@
 #include "change_words.h"
 
 #include <algorithm>
+#include <cctype>
 #include <utility>
 
 #include "core/scene_file/scene_json.h"
@@ -71,6 +72,11 @@ std::string describe_change(const Scene& before, const std::vector<int>& nb, con
 
 bool is_seed_move_or_delete(const std::string& words) {
     return words.starts_with("moved seed") || words.starts_with("deleted seed");
+}
+
+std::string as_sentence(std::string words) {
+    if (!words.empty()) words[0] = char(std::toupper(static_cast<unsigned char>(words[0])));
+    return words;
 }
 
 }  // namespace vs::ui

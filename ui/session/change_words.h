@@ -19,4 +19,8 @@ std::string describe_change(const Scene& before, const std::vector<int>& before_
 // edit ends; plants report themselves as they happen).
 bool is_seed_move_or_delete(const std::string& words);
 
+// The words begun as a sentence: their first letter in upper case ("moved seed 3" becomes
+// "Moved seed 3"; a network's "the connection was lost" becomes "The connection was lost").
+std::string as_sentence(std::string words);
+
 }  // namespace vs::ui
