@@ -61,14 +61,14 @@ std::vector<std::string> lay_out(const std::vector<std::string>& parts, float wi
     return lines;
 }
 
-// The fullest words that fit in `max_lines`: all in full, then the last part (the server's,
-// when connected) brief, then all brief (clipped to the lines if even that does not fit).
+// The fullest words that fit in `max_lines`: all in full, else the parts shortened from the
+// last (the server's, when connected) back to the first, clipped to the lines if even all
+// shortened do not fit.
 std::vector<std::string> fitted_lines(const std::vector<HudPart>& parts, float width, int max_lines) {
-    const std::size_t n = parts.size();
     std::vector<std::string> lines;
-    for (const std::size_t brief_from : {n, n - 1, std::size_t(0)}) {
+    for (std::size_t full = parts.size() + 1; full-- > 0;) {  // the first `full` parts in full
         std::vector<std::string> words;
-        for (std::size_t i = 0; i < n; ++i) words.push_back(i < brief_from ? parts[i].full : parts[i].brief);
+        for (std::size_t i = 0; i < parts.size(); ++i) words.push_back(i < full ? parts[i].full : parts[i].brief);
         lines = lay_out(words, width);
         if (int(lines.size()) <= max_lines) return lines;
     }
