@@ -13,7 +13,8 @@ add_executable(vseeds_ui_tests ui_test.cpp explorer_edits_test.cpp file_browser_
                labels_ui_test.cpp ui_test_helpers.cpp dicom_fixture.cpp ../io/dicom_slice_writer_helpers.cpp)
 target_sources(vseeds_ui_tests PRIVATE seed_maps_ui_test.cpp)
 # The explorer over a connection: a vseeds-server subprocess, as the server's tests start it.
-target_sources(vseeds_ui_tests PRIVATE remote_ui_test.cpp remote_session_ui_test.cpp remote_faults_ui_test.cpp)
+target_sources(vseeds_ui_tests PRIVATE remote_ui_test.cpp remote_session_ui_test.cpp remote_faults_ui_test.cpp
+               remote_ui_helpers.cpp)
 target_include_directories(vseeds_ui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../server)
 target_compile_definitions(vseeds_ui_tests PRIVATE VSEEDS_SERVER_BINARY="$<TARGET_FILE:vseeds-server>")
 # vseeds-render makes the picture a session saved while connected should show.

@@ -12,10 +12,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/util/image_io.h"
 #include "ui/remote/client.h"
-#include "server_process.h"
-#include "ui_test_helpers.h"
+#include "remote_ui_helpers.h"
 
 namespace vs::testing {
 namespace {
@@ -122,12 +120,7 @@ TEST(ExplorerRemoteFaults, AServerKilledMidRenderLeavesTheSessionAndReconnectSen
     EXPECT_TRUE(server->log_shows("client welcomed", 1000)) << "the restarted server got the session";
 
     // Its picture is the session's: as a local open of the same scene shows it.
-    const std::string scene_path = dir + "/session.vseeds.json";
-    std::ofstream(scene_path) << back["scene"].dump(2);
-    const ExplorerRun local = run_explorer(dir, {scene_path, "--screenshot", dir + "/local.png"});
-    ASSERT_EQ(local.exit_code, 0) << local.log;
-    const RegionDiff d = diff_in_rect(read_image(dir + "/reconnected.png"), read_image(dir + "/local.png"),
-                                      rect_of(back, "render"), {outline_of(seed_on_screen(back, 0))});
+    const RegionDiff d = against_local_open(dir, "session", back, dir + "/reconnected.png");
     EXPECT_EQ(d.total, 0) << d.outside << " of them outside the seed's outline";
 }
 

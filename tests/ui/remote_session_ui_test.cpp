@@ -10,8 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "core/util/image_io.h"
-#include "server_process.h"
-#include "ui_test_helpers.h"
+#include "remote_ui_helpers.h"
 
 namespace vs::testing {
 namespace {
@@ -37,13 +36,11 @@ void save_as(json& events, const std::string& path) {
 
 TEST(ExplorerRemoteSession, EditsUndoAndASavedSessionOverAConnectionShowAsTheyDoLocally) {
     const std::string dir = test_folder("remote_session");
-    write_small_scene(dir + "/small.vseeds.json", 0.2, false);
-    ServerProcess server({dir + "/small.vseeds.json", "--listen", "127.0.0.1:0"});
-    ASSERT_TRUE(server.started()) << server.log();
-    const std::string address = "127.0.0.1:" + std::to_string(server.port());
-    const ExplorerRun first = run_explorer(dir, {"--connect", address, "--screenshot", dir + "/layout.png"});
-    ASSERT_EQ(first.exit_code, 0) << first.log;
-    const json& layout = first.state;
+    const ConnectedLayout connected = connect_to_small_scene(dir);
+    ASSERT_TRUE(connected.server->started()) << connected.server->log();
+    ASSERT_EQ(connected.layout.exit_code, 0) << connected.layout.log;
+    const std::string& address = connected.address;
+    const json& layout = connected.layout.state;
     ASSERT_EQ(layout["link"]["connected"], true) << layout["link"];
 
     json events = {{{"type", "wait_idle"}}};

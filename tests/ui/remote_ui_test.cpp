@@ -4,13 +4,9 @@
 // the server; the picture
 // equals the one the explorer renders locally for the same scene. A wrong token is refused with
 // the server's reason.
-#include <fstream>
-
 #include <gtest/gtest.h>
 
-#include "core/util/image_io.h"
-#include "server_process.h"
-#include "ui_test_helpers.h"
+#include "remote_ui_helpers.h"
 
 namespace vs::testing {
 namespace {
@@ -20,14 +16,11 @@ using server_test::ServerProcess;
 
 TEST(ExplorerRemote, ASeedPlantedAndAMapEditedOverAConnectionRenderAsLocally) {
     const std::string dir = test_folder("remote_plant");
-    write_small_scene(dir + "/small.vseeds.json", 0.2, false);
-    ServerProcess server({dir + "/small.vseeds.json", "--listen", "127.0.0.1:0"});
-    ASSERT_TRUE(server.started()) << server.log();
-    const std::string address = "127.0.0.1:" + std::to_string(server.port());
-
-    const ExplorerRun first = run_explorer(dir, {"--connect", address, "--screenshot", dir + "/layout.png"});
-    ASSERT_EQ(first.exit_code, 0) << first.log;
-    const json& layout = first.state;
+    const ConnectedLayout c = connect_to_small_scene(dir);
+    ASSERT_TRUE(c.server->started()) << c.server->log();
+    ASSERT_EQ(c.layout.exit_code, 0) << c.layout.log;
+    const std::string& address = c.address;
+    const json& layout = c.layout.state;
     EXPECT_NE(layout["message"]["text"].get<std::string>().find("Connected to " + address), std::string::npos)
         << layout["message"];
     EXPECT_EQ(layout["link"]["remote"], true);
@@ -55,16 +48,11 @@ TEST(ExplorerRemote, ASeedPlantedAndAMapEditedOverAConnectionRenderAsLocally) {
     EXPECT_NE(edited["seeds"][0]["opacity_map"], planted["seeds"][0]["opacity_map"]);
     EXPECT_EQ(edited["render"]["error"], "");
     EXPECT_EQ(edited["render"]["shown_version"], edited["render"]["published_version"]);
-    EXPECT_TRUE(server.log_shows("client welcomed", 1000));
+    EXPECT_TRUE(c.server->log_shows("client welcomed", 1000));
 
     // The same scene opened locally: the render view shows the same picture (the selected
     // seed's outline aside: which seed a scene file selects is its own affair).
-    const std::string scene_path = dir + "/edited_scene.vseeds.json";
-    std::ofstream(scene_path) << edited["scene"].dump(2);
-    const ExplorerRun local = run_explorer(dir, {scene_path, "--screenshot", dir + "/local.png"});
-    ASSERT_EQ(local.exit_code, 0) << local.log;
-    const RegionDiff d = diff_in_rect(read_image(dir + "/edited.png"), read_image(dir + "/local.png"),
-                                      rect_of(edited, "render"), {outline_of(seed_on_screen(edited, 0))});
+    const RegionDiff d = against_local_open(dir, "edited", edited, dir + "/edited.png");
     EXPECT_EQ(d.total, 0) << d.outside << " of them outside the seed's outline";
 }
 
