@@ -38,23 +38,26 @@ std::vector<HudPart> hud_parts(const RenderStatus& st) {
                                                              : to_string(s.path);
         const double mb = double(st.cache_completed ? st.completed_bytes : s.cache_bytes) / (1024.0 * 1024.0);
         const char* note = s.cache_stride == 4 ? " (over budget)" : st.cache_completed ? " (complete)" : "";
-        parts.push_back({format("%s %.0f ms  cache %.0f MB%s", path, s.ms, mb, note), format("%s %.0f ms", path, s.ms)});
+        parts.push_back({format("%s %.0f ms  cache %.0f MB%s", path, s.ms, mb, note),
+                         format("%s %.0f ms", to_string(s.path), s.ms)});
     }
     parts.push_back({format("UI %.0f fps (%.1f ms)", io.Framerate, ui_ms), format("UI %.0f ms", ui_ms)});
     if (st.link.remote)
         parts.push_back({format("server %s: round trip %.0f ms (rendering %.0f ms)", st.link.server.c_str(),
                                 st.link.round_trip_ms, st.link.server_ms),
-                         format("round trip %.0f ms (server %.0f ms)", st.link.round_trip_ms, st.link.server_ms)});
+                         format("round trip %.0f ms", st.link.round_trip_ms)});
     return parts;
 }
+
+constexpr const char* kGap = "   ";
 
 // The parts placed on lines of at most `width` pixels, in order; each line joins its parts with
 // a wide gap. A part wider than the width takes a line of its own (and is clipped there).
 std::vector<std::string> lay_out(const std::vector<std::string>& parts, float width) {
     std::vector<std::string> lines;
     for (const std::string& part : parts) {
-        if (!lines.empty() && ImGui::CalcTextSize((lines.back() + "   " + part).c_str()).x <= width)
-            lines.back() += "   " + part;
+        if (!lines.empty() && ImGui::CalcTextSize((lines.back() + kGap + part).c_str()).x <= width)
+            lines.back() += kGap + part;
         else
             lines.push_back(part);
     }
@@ -62,8 +65,8 @@ std::vector<std::string> lay_out(const std::vector<std::string>& parts, float wi
 }
 
 // The fullest words that fit in `max_lines`: all in full, else the parts shortened from the
-// last (the server's, when connected) back to the first, clipped to the lines if even all
-// shortened do not fit.
+// last (the server's, when connected) back to the first; if even all shortened do not fit,
+// the last line holds the rest.
 std::vector<std::string> fitted_lines(const std::vector<HudPart>& parts, float width, int max_lines) {
     std::vector<std::string> lines;
     for (std::size_t full = parts.size() + 1; full-- > 0;) {  // the first `full` parts in full
@@ -72,7 +75,10 @@ std::vector<std::string> fitted_lines(const std::vector<HudPart>& parts, float w
         lines = lay_out(words, width);
         if (int(lines.size()) <= max_lines) return lines;
     }
-    lines.resize(std::size_t(max_lines));
+    // The rest joins the last line, to be clipped at the pane's edge rather than left out.
+    const std::size_t last = std::size_t(max_lines) - 1;
+    for (std::size_t i = last + 1; i < lines.size(); ++i) lines[last] += kGap + lines[i];
+    lines.resize(last + 1);
     return lines;
 }
 
@@ -91,9 +97,9 @@ void hud_line(const RenderStatus& st, int max_lines) {
     if (!ImGui::IsItemHovered()) return;
     std::string all;
     for (const HudPart& p : parts) all += p.full + "\n";
-    all += "Last render: its path (fresh samples, cache re-composite or overlay), its time and the sample cache's size; "
-           "\"complete\": while you looked, the rest of the view was sampled too, so edits that reveal hidden material "
-           "re-composite.\nUI: the explorer's own frame rate and frame time.";
+    all += "Last render: its path (fresh samples, cache re-composite or overlay), its time and the sample cache's "
+           "size; \"complete\": while you looked, the rest of the view was sampled too, so edits that reveal hidden "
+           "material re-composite.\nUI: the explorer's own frame rate and frame time.";
     if (st.link.remote)
         all += "\nServer: the round trip of the last render, from the edit to its last pixels here, and the server's "
                "own render time.";

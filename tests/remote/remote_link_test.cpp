@@ -1,8 +1,14 @@
 // The remote worker when the connection fails: a server killed in the middle of a render is
 // reported as a drop (no crash, nothing left busy); after a restart on the same port, a
 // reconnect re-sends the scene and the picture comes back the same; a wrong token and a busy
-// server are reported with the server's reason; nothing listening is reported too.
+// server are reported with the server's reason; nothing listening, and a program that is not a
+// server, are reported too.
+#include <thread>
+
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include "core/scene_file/scene_json.h"
 #include "core/scene_file/scene_volume.h"
@@ -122,6 +128,36 @@ TEST(RemoteLink, ABusyServerAndNoServerAreReported) {
     EXPECT_NE(problem.find("HOST:PORT"), std::string::npos);
     EXPECT_FALSE(ui::parse_remote_target("localhost:70000", problem));
     EXPECT_NE(problem.find("port"), std::string::npos);
+}
+
+// A port where a web server answers: its "HTTP/1.1 400" is no frame, and the worker says that
+// the program there is not a vseeds-server rather than only that a header is too long.
+TEST(RemoteLink, AProgramThatIsNotAServerIsNamedSo) {
+    const int listener = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+    ASSERT_GE(listener, 0);
+    sockaddr_in sa{};
+    sa.sin_family = AF_INET;
+    sa.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    socklen_t length = sizeof sa;
+    ASSERT_EQ(::bind(listener, reinterpret_cast<sockaddr*>(&sa), sizeof sa), 0);
+    ASSERT_EQ(::listen(listener, 1), 0);
+    ASSERT_EQ(::getsockname(listener, reinterpret_cast<sockaddr*>(&sa), &length), 0);
+    std::thread web([listener] {
+        const int fd = ::accept(listener, nullptr, nullptr);
+        if (fd < 0) return;
+        char hello[256];
+        [[maybe_unused]] const ssize_t got = ::recv(fd, hello, sizeof hello, 0);
+        const char answer[] = "HTTP/1.1 400 Bad Request\r\nContent-Length: 0\r\n\r\n";
+        [[maybe_unused]] const ssize_t put = ::send(fd, answer, sizeof answer - 1, MSG_NOSIGNAL);
+        ::close(fd);
+    });
+    ui::RemoteWorker remote({"127.0.0.1", int(ntohs(sa.sin_port)), ""});
+    const bool ended = wait_until([&] { return !remote.connecting(); });
+    web.join();
+    ::close(listener);
+    ASSERT_TRUE(ended);
+    EXPECT_FALSE(remote.link().connected);
+    EXPECT_NE(remote.link().problem.find("not a vseeds-server"), std::string::npos) << remote.link().problem;
 }
 
 }  // namespace

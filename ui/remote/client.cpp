@@ -47,7 +47,15 @@ json Client::hello(const std::string& token, PixelFormat pixels) {
     json h = {{"type", "hello"}, {"protocol", kProtocolVersion}, {"pixels", to_string(pixels)}};
     if (!token.empty()) h["token"] = token;
     write_frame(fd_, h);
-    Frame f = receive();
+    Frame f;
+    try {
+        f = receive();
+    } catch (const FrameError& e) {
+        // Something else listens there (a web server, another program's port): say so, not
+        // only what its first bytes looked like as a frame.
+        throw std::runtime_error(std::string("the program there is not a vseeds-server: its answer to the hello is "
+                                             "not the protocol's (") + e.what() + ")");
+    }
     if (f.header["type"] == "error") throw ServerError(f.header.value("message", ""));
     if (f.header["type"] != "welcome") throw std::runtime_error("the server answered the hello with " + f.header.dump());
     return f.header;
