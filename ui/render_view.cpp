@@ -199,6 +199,7 @@ bool render_view(EditedScene& st, SeedTool& seeds, SlicerState& slicer, ViewTogg
     // One line is kept for the HUD; where the pane is narrower than the image is tall it may
     // wrap into the room left below the image.
     hud_line(render, int((room_below_toolbar - size.y) / ImGui::GetTextLineHeightWithSpacing()));
+    record_rect(rects, "hud");
     return changed;
 }
 

@@ -2,7 +2,8 @@
 // slicer's slice and the render come from the server), a click in the slicer plants a seed (its
 // focus maps from the server) and a click in the opacity plot edits its map, each rendered by
 // the server; the picture
-// equals the one the explorer renders locally for the same scene. A wrong token is refused with
+// equals the one the explorer renders locally for the same scene, and the HUD with the server's
+// round trip fits in the render pane. A wrong token is refused with
 // the server's reason.
 #include <gtest/gtest.h>
 
@@ -49,6 +50,13 @@ TEST(ExplorerRemote, ASeedPlantedAndAMapEditedOverAConnectionRenderAsLocally) {
     EXPECT_EQ(edited["render"]["error"], "");
     EXPECT_EQ(edited["render"]["shown_version"], edited["render"]["published_version"]);
     EXPECT_TRUE(c.server->log_shows("client welcomed", 1000));
+
+    // The HUD, the server's round trip included, keeps inside the render pane (1100 px wide in
+    // these runs, the Maps pane below it): it shortens its words or wraps rather than running off.
+    const auto hud = rect_of(edited, "hud");
+    EXPECT_LE(hud[2], 1100.0f) << "the HUD runs off the window";
+    EXPECT_LE(hud[3], rect_of(edited, "split_maps")[1]) << "the HUD runs into the Maps pane";
+    EXPECT_GT(hud[3] - hud[1], 0.0f);
 
     // The same scene opened locally: the render view shows the same picture (the selected
     // seed's outline aside: which seed a scene file selects is its own affair).
