@@ -2,15 +2,12 @@
 // slicer's slice and the render come from the server), a click in the slicer plants a seed (its
 // focus maps from the server) and a click in the opacity plot edits its map, each rendered by
 // the server; the picture
-// equals the one the explorer renders locally for the same scene. A wrong token is refused with
+// equals the one the explorer renders locally for the same scene, and the HUD with the server's
+// round trip fits in the render pane. A wrong token is refused with
 // the server's reason.
-#include <fstream>
-
 #include <gtest/gtest.h>
 
-#include "core/util/image_io.h"
-#include "server_process.h"
-#include "ui_test_helpers.h"
+#include "remote_ui_helpers.h"
 
 namespace vs::testing {
 namespace {
@@ -20,14 +17,11 @@ using server_test::ServerProcess;
 
 TEST(ExplorerRemote, ASeedPlantedAndAMapEditedOverAConnectionRenderAsLocally) {
     const std::string dir = test_folder("remote_plant");
-    write_small_scene(dir + "/small.vseeds.json", 0.2, false);
-    ServerProcess server({dir + "/small.vseeds.json", "--listen", "127.0.0.1:0"});
-    ASSERT_TRUE(server.started()) << server.log();
-    const std::string address = "127.0.0.1:" + std::to_string(server.port());
-
-    const ExplorerRun first = run_explorer(dir, {"--connect", address, "--screenshot", dir + "/layout.png"});
-    ASSERT_EQ(first.exit_code, 0) << first.log;
-    const json& layout = first.state;
+    const ConnectedLayout c = connect_to_small_scene(dir);
+    ASSERT_TRUE(c.server->started()) << c.server->log();
+    ASSERT_EQ(c.layout.exit_code, 0) << c.layout.log;
+    const std::string& address = c.address;
+    const json& layout = c.layout.state;
     EXPECT_NE(layout["message"]["text"].get<std::string>().find("Connected to " + address), std::string::npos)
         << layout["message"];
     EXPECT_EQ(layout["link"]["remote"], true);
@@ -55,16 +49,18 @@ TEST(ExplorerRemote, ASeedPlantedAndAMapEditedOverAConnectionRenderAsLocally) {
     EXPECT_NE(edited["seeds"][0]["opacity_map"], planted["seeds"][0]["opacity_map"]);
     EXPECT_EQ(edited["render"]["error"], "");
     EXPECT_EQ(edited["render"]["shown_version"], edited["render"]["published_version"]);
-    EXPECT_TRUE(server.log_shows("client welcomed", 1000));
+    EXPECT_TRUE(c.server->log_shows("client welcomed", 1000));
+
+    // The HUD, the server's round trip included, keeps inside the render pane (1100 px wide in
+    // these runs, the Maps pane below it): it shortens its words or wraps rather than running off.
+    const auto hud = rect_of(edited, "hud");
+    EXPECT_LE(hud[2], 1100.0f) << "the HUD runs off the window";
+    EXPECT_LE(hud[3], rect_of(edited, "split_maps")[1]) << "the HUD runs into the Maps pane";
+    EXPECT_GT(hud[3] - hud[1], 0.0f);
 
     // The same scene opened locally: the render view shows the same picture (the selected
     // seed's outline aside: which seed a scene file selects is its own affair).
-    const std::string scene_path = dir + "/edited_scene.vseeds.json";
-    std::ofstream(scene_path) << edited["scene"].dump(2);
-    const ExplorerRun local = run_explorer(dir, {scene_path, "--screenshot", dir + "/local.png"});
-    ASSERT_EQ(local.exit_code, 0) << local.log;
-    const RegionDiff d = diff_in_rect(read_image(dir + "/edited.png"), read_image(dir + "/local.png"),
-                                      rect_of(edited, "render"), {outline_of(seed_on_screen(edited, 0))});
+    const RegionDiff d = against_local_open(dir, "edited", edited, dir + "/edited.png");
     EXPECT_EQ(d.total, 0) << d.outside << " of them outside the seed's outline";
 }
 
