@@ -17,6 +17,7 @@
 #include "app/server/in_process_backend.h"
 #include "app/server/listen_address.h"
 #include "app/server/open_scene.h"
+#include "app/server/served_files.h"
 #include "app/server/server.h"
 #include "core/util/allocator_policy.h"
 #include "core/util/escaped_text.h"
@@ -46,6 +47,7 @@ void stop_on_signals() {
 
 struct Options {
     std::string path, listen = "127.0.0.1:7070", token;
+    std::string files;  // the folder the clients' file browser shows (empty: the opened file's)
 };
 
 // What serves once the scene is open: on rank 0 (or the one process) the backend it serves
@@ -63,6 +65,11 @@ int run(const Options& o, vs::RenderRanks& ranks, const MakeBackend& make_backen
                                             " lets other machines connect: give --token SECRET (clients send it in "
                                             "their hello), or listen on 127.0.0.1 and reach it through an ssh tunnel");
         });
+        // Rank 0 alone serves the client, so its file system is the one shown.
+        std::optional<vs::server::ServedFiles> files;
+        ranks.together(false, [&] {
+            if (speaks) files.emplace(o.files.empty() ? vs::server::default_files_root(o.path) : o.files);
+        });
         vs::server::Opened opened = vs::server::open_scene(o.path, ranks);
         if (speaks) std::cerr << opened.notes;
         int port = 0, listen_fd = -1;
@@ -78,7 +85,7 @@ int run(const Options& o, vs::RenderRanks& ranks, const MakeBackend& make_backen
             std::lock_guard lock(log_mutex);
             std::cerr << "vseeds-server: " << vs::one_line(line) << std::endl;
         };
-        vs::server::serve(listen_fd, *backend, opened.scene, {o.token, {}, 10000}, log, g_stop);
+        vs::server::serve(listen_fd, *backend, opened.scene, {o.token, {}, 10000, files ? &*files : nullptr}, log, g_stop);
         ::close(listen_fd);
         return 0;
     } catch (const vs::RankFailure& e) {
@@ -121,6 +128,8 @@ int main(int argc, char** argv) {
     app.add_option("file", o.path, "a volume or a scene file (.json)")->required();
     app.add_option("--listen", o.listen, "ADDR:PORT to listen on (default 127.0.0.1:7070; port 0 picks a free one)");
     app.add_option("--token", o.token, "a secret every client must send in its hello (required off loopback)");
+    app.add_option("--files", o.files,
+                   "DIR whose files (and folders below) the clients' file browser shows (default: the folder of FILE)");
 #ifdef VSEEDS_WITH_MPI
     // MPI starts only when mpirun started this process: a plain run is the one-process server.
     if (vs::launched_by_mpirun()) {

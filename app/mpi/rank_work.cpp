@@ -42,7 +42,7 @@ Work wait_for_work(MPI_Comm comm) {
     Work work;
     broadcast(comm, header, work.text, true);
     work.tag = static_cast<WorkTag>(header[0]);
-    if (work.tag != WorkTag::render && work.tag != WorkTag::stop)
+    if (work.tag != WorkTag::render && work.tag != WorkTag::stop && work.tag != WorkTag::complete)
         throw std::runtime_error("rank work: unknown tag " + std::to_string(header[0]));
     return work;
 }

@@ -10,6 +10,7 @@ namespace vs {
 enum class WorkTag : int {
     render = 1,  // the text is a scene's JSON (scene_to_json): every rank renders its part of it
     stop = 2,    // the job is over: the other ranks leave their loop
+    complete = 3,  // the text is the last rendered scene's JSON: every rank completes its cache while the client is idle
 };
 
 struct Work {

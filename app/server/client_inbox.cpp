@@ -19,13 +19,13 @@ ClientInbox::~ClientInbox() {
 
 bool is_query(const std::string& type) {
     return type == "volume_info" || type == "slice" || type == "probe" || type == "pick" || type == "volume_facts" ||
-           type == "focus_maps";
+           type == "focus_maps" || type == "list_files" || type == "read_scene";
 }
 
 void ClientInbox::push(Inbound in, bool cancels) {
     std::lock_guard lock(mutex_);
     queue_.push_back(std::move(in));
-    if (cancels) cancel_.cancel();
+    if (cancels || any_cancels_) cancel_.cancel();
     arrived_.notify_all();
 }
 
@@ -74,6 +74,15 @@ std::optional<Inbound> ClientInbox::next(bool wait) {
     return in;
 }
 
+std::optional<Inbound> ClientInbox::next_within(int ms) {
+    std::unique_lock lock(mutex_);
+    arrived_.wait_for(lock, std::chrono::milliseconds(ms), [this] { return !queue_.empty(); });
+    if (queue_.empty()) return std::nullopt;
+    Inbound in = std::move(queue_.front());
+    queue_.pop_front();
+    return in;
+}
+
 std::optional<Frame> ClientInbox::next_query() {
     std::lock_guard lock(mutex_);
     if (queue_.empty() || queue_.front().kind != Inbound::frame || !is_query(queue_.front().message.header["type"]))
@@ -88,6 +97,19 @@ bool ClientInbox::start_render() {
     if (!queue_.empty()) return false;
     cancel_.reset();
     return true;
+}
+
+bool ClientInbox::start_completion() {
+    std::lock_guard lock(mutex_);
+    if (!queue_.empty()) return false;
+    cancel_.reset();
+    any_cancels_ = true;
+    return true;
+}
+
+void ClientInbox::end_completion() {
+    std::lock_guard lock(mutex_);
+    any_cancels_ = false;
 }
 
 }  // namespace vs::server

@@ -18,7 +18,8 @@ namespace vs::server {
 inline constexpr int kFrameTimeoutMs = 30000;
 
 // Questions that do not change the picture (volume_info and protocol 2's slice, probe, pick,
-// volume_facts, focus_maps): they let the render in flight finish, and may be answered between its levels.
+// volume_facts, focus_maps, list_files, read_scene): they let the render in flight finish, and
+// may be answered between its levels.
 bool is_query(const std::string& type);
 
 struct Inbound {
@@ -38,6 +39,8 @@ public:
 
     // The next message, waiting for one when `wait`; nothing when none is queued and not `wait`.
     std::optional<Inbound> next(bool wait);
+    // The next message, waiting up to `ms` for one; nothing when none came.
+    std::optional<Inbound> next_within(int ms);
 
     // The first queued message when it is a query (nothing sent before it waits), else nothing:
     // answered at once, it sees the scene every message before it made.
@@ -47,6 +50,10 @@ public:
     // cancelled it): returns false then, and the caller reads the queue first. Atomic with
     // the reader's queue-then-cancel, so no message's cancel is lost.
     bool start_render();
+    // As start_render, for an idle-time completion of the cache: until end_completion() every
+    // message cancels it, questions too, since the client is no longer idle.
+    bool start_completion();
+    void end_completion();
 
     // Waits up to `ms` for the client to close its side (after ours was shut for writing), so
     // the close that follows sends no reset that could discard what the client has not read.
@@ -63,6 +70,7 @@ private:
     std::condition_variable arrived_;
     std::deque<Inbound> queue_;
     bool stopped_ = false;  // the reader met the end of the stream
+    bool any_cancels_ = false;  // a completion runs: questions cancel it too
     std::thread reader_;
 };
 

@@ -1,6 +1,7 @@
 // Rendering in the server's own process, on caches that outlive clients.
 #include "in_process_backend.h"
 
+#include "core/render/cache_completion.h"
 #include "core/render/picking.h"
 #include "core/volume/value_stats.h"
 
@@ -18,6 +19,13 @@ RenderResult InProcessBackend::render(const Scene& scene, const CancelToken& can
     RenderPolicy policy;
     policy.labels = label_layer(labels_, scene);
     return vs::render(scene, volume_, caches_, cancel, on_level, policy);
+}
+
+IdleCompletion InProcessBackend::complete_cache(const Scene& scene, const CancelToken& cancel) {
+    RenderPolicy policy;
+    policy.labels = label_layer(labels_, scene);  // the label map the render drew: the cache's key holds it
+    const CompletionStats done = complete_sample_cache(scene, volume_, caches_, cancel, policy);
+    return {done.completed, done.ms, done.samples, caches_.sample_cache_bytes()};
 }
 
 SliceImage InProcessBackend::slice(const SliceRequest& r) { return sample_slice(*volume_, r.plane, r.width, r.height); }

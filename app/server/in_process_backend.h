@@ -14,6 +14,7 @@ public:
     explicit InProcessBackend(VolumePtr volume, SceneLabelsPtr labels = nullptr);
     const VolumeSummary& volume() const override { return summary_; }
     RenderResult render(const Scene& scene, const CancelToken& cancel, const LevelCallback& on_level) override;
+    IdleCompletion complete_cache(const Scene& scene, const CancelToken& cancel) override;
     SliceImage slice(const SliceRequest& request) override;
     ProbeSample probe(glm::dvec3 world) override;
     std::optional<glm::dvec3> pick(const Scene& scene, const PickRequest& request) override;

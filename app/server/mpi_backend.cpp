@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "app/mpi/lockstep_completion.h"
 #include "app/mpi/lockstep_render.h"
 #include "app/mpi/rank_work.h"
 #include "core/scene_file/scene_json.h"
@@ -39,12 +40,40 @@ RenderResult MpiBackend::render(const Scene& scene, const CancelToken& cancel, c
 
 void MpiBackend::add_render_stats(nlohmann::json& stats) const { stats.update(rank_stats_); }
 
+IdleCompletion MpiBackend::complete_cache(const Scene& scene, const CancelToken& cancel) {
+    send_work(comms_.work, {WorkTag::complete, scene_to_json(scene).dump()});
+    const RanksCompletion done = complete_in_step(ranks_, comms_.cancel, scene, volume_, caches_, cancel);
+    return {done.completed, done.ms, done.samples, done.cache_bytes};
+}
+
+namespace {
+
+// A rank's part of rank 0's complete_cache, on the caches its renders keep.
+void complete_rank_cache(MpiRanks& ranks, const ServerComms& comms, const VolumePtr& volume, RenderCaches& caches,
+                         const std::string& scene_text, const std::string& base_dir) {
+    const CancelToken unused;  // only rank 0's token is read; the others' comes by the relay
+    Scene scene;
+    bool unreadable = false;
+    try {
+        scene = scene_from_json(nlohmann::json::parse(scene_text), base_dir);
+    } catch (const std::exception&) {
+        unreadable = true;  // still takes part, so the ranks stay in step
+    }
+    complete_in_step(ranks, comms.cancel, scene, volume, caches, unused, unreadable);
+}
+
+}  // namespace
+
 void serve_rank_renders(MpiRanks& ranks, const ServerComms& comms, const VolumePtr& volume, const std::string& base_dir) {
     RenderCaches caches;
     const CancelToken unused;  // only rank 0's token is read; the others' comes by the relay
     for (;;) {
         const Work work = wait_for_work(comms.work);
         if (work.tag == WorkTag::stop) return;
+        if (work.tag == WorkTag::complete) {
+            complete_rank_cache(ranks, comms, volume, caches, work.text, base_dir);
+            continue;
+        }
         Scene scene;
         std::exception_ptr unreadable;
         try {

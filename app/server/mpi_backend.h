@@ -36,6 +36,9 @@ public:
     const VolumeSummary& volume() const override { return summary_; }
     RenderResult render(const Scene& scene, const CancelToken& cancel, const LevelCallback& on_level) override;
     void add_render_stats(nlohmann::json& stats) const override;
+    // Hands the scene out with the "complete" tag: every rank completes its own cache
+    // (app/mpi/lockstep_completion.h), cancelled through the same relay as a render.
+    IdleCompletion complete_cache(const Scene& scene, const CancelToken& cancel) override;
     // The voxel questions of a client without the voxels need the whole volume, which no rank
     // holds: each is refused with a message saying so (the explorer over a data-parallel
     // server renders, but its slicer, probe and picks wait for a backend that gathers them).

@@ -28,6 +28,15 @@ struct VolumeSummary {
     std::vector<std::uint64_t> histogram;  // equal bins over `range`
 };
 
+// What an idle-time completion of the sample cache did (summed over the ranks of a
+// data-parallel backend; `ms` the slowest rank's).
+struct IdleCompletion {
+    bool completed = false;  // every chunk of every cached ray is now sampled (on every rank)
+    double ms = 0.0;
+    std::uint64_t samples = 0;
+    std::uint64_t cache_bytes = 0;  // the cache's size after it
+};
+
 class RenderBackend {
 public:
     virtual ~RenderBackend() = default;
@@ -40,6 +49,11 @@ public:
     virtual RenderResult render(const Scene& scene, const CancelToken& cancel, const LevelCallback& on_level) = 0;
     // What the backend adds to the stats of its last render (a data-parallel one: its ranks).
     virtual void add_render_stats(nlohmann::json& /*stats*/) const {}
+    // Completes the sample cache the last render of `scene` left lazy (complete_sample_cache,
+    // core/README.md, Completed while idle), called while the client asks nothing; returns at
+    // once, the cache consistent, when `cancel` fires. Not completed when the caches hold no
+    // complete sample cache for `scene`.
+    virtual IdleCompletion complete_cache(const Scene& scene, const CancelToken& cancel) = 0;
 
     // What a client without the voxels asks of them (protocol 2; ui/remote/query_messages.h).
     // Each is quick next to a render. Throw std::exception (the client gets its what()).

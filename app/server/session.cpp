@@ -12,6 +12,7 @@
 #include "core/scene/scene_validation.h"
 #include "core/scene_file/scene_json.h"
 #include "core/util/escaped_text.h"
+#include "ui/remote/file_messages.h"
 #include "ui/remote/image_patch.h"
 #include "ui/remote/query_messages.h"
 
@@ -85,15 +86,21 @@ Hello check_hello(const Frame& f, const SessionRules& rules) {
 
 class Session {
 public:
-    Session(int fd, RenderBackend& backend, const OpenedScene& opened, const Log& log, PixelFormat format,
-            CancelToken& cancel)
-        : fd_(fd), backend_(backend), opened_(opened), log_(log), format_(format), cancel_(cancel),
-          scene_json_(opened.json), scene_(opened.scene) {}
+    Session(int fd, RenderBackend& backend, const OpenedScene& opened, const Log& log, const Hello& hello,
+            const ServedFiles* files, CancelToken& cancel)
+        : fd_(fd), backend_(backend), opened_(opened), log_(log), format_(hello.format), protocol_(hello.protocol),
+          files_(files), cancel_(cancel), scene_json_(opened.json), scene_(opened.scene) {}
 
     // Runs until the client is done; throws Ended when the session must close with a message.
     void run(ClientInbox& inbox) {
         inbox_ = &inbox;
         for (;;) {
+            if (!pending_ && completion_due_) {
+                // Idle after a final image: the cache is completed once nothing came for a while.
+                if (std::optional<Inbound> in = inbox.next_within(kIdleCompletionDelayMs)) take_inbound(std::move(*in));
+                else complete_cache(inbox);
+                continue;
+            }
             take_messages(inbox, /*wait=*/!pending_);
             if (!pending_) continue;
             if (!inbox.start_render()) continue;  // something newer is queued: read it first
@@ -108,10 +115,44 @@ private:
         for (bool first = true;; first = false) {
             std::optional<Inbound> in = inbox.next(wait && first);
             if (!in) return;
-            if (in->kind == Inbound::closed) throw Ended{};
-            if (in->kind == Inbound::invalid) throw Ended{in->problem};
-            take(in->message);
+            take_inbound(std::move(*in));
         }
+    }
+
+    void take_inbound(Inbound in) {
+        if (in.kind == Inbound::closed) throw Ended{};
+        if (in.kind == Inbound::invalid) throw Ended{in.problem};
+        take(in.message);
+    }
+
+    // The idle-time completion of the cache (core/README.md, Completed while idle): any message
+    // cancels it at the next row of rays; a cancelled one is taken up again once the client is
+    // idle again (what it sampled stays), a finished one is reported by a `completed` frame.
+    void complete_cache(ClientInbox& inbox) {
+        if (!inbox.start_completion()) return;  // something came meanwhile: read it first
+        IdleCompletion done;
+        try {
+            done = backend_.complete_cache(scene_, cancel_);
+        } catch (const ConnectionClosed&) {
+            inbox.end_completion();
+            throw;
+        } catch (const std::exception& e) {
+            // The cache stays as the render left it, which is still valid.
+            log_(std::string("idle completion of the cache failed: ") + e.what());
+            completion_due_ = false;
+        }
+        inbox.end_completion();
+        if (!cancel_.cancelled()) completion_due_ = false;
+        if (!done.completed) return;
+        completion_due_ = false;
+        log_("cache of version " + std::to_string(version_) + " completed: " + std::to_string(done.samples) + " samples");
+        // A protocol 1 client knows no completed frame.
+        if (protocol_ >= 2)
+            send({{"type", "completed"},
+                  {"version", version_},
+                  {"ms", done.ms},
+                  {"samples", done.samples},
+                  {"cache_bytes", done.cache_bytes}});
     }
 
     void take(const Frame& f) {
@@ -130,7 +171,8 @@ private:
             throw Ended{};
         } else {
             throw Ended{"unknown frame type \"" + type +
-                        "\" (expected scene, edit, volume_info, slice, probe, pick, volume_facts, focus_maps or bye)"};
+                        "\" (expected scene, edit, volume_info, slice, probe, pick, volume_facts, focus_maps, "
+                        "list_files, read_scene or bye)"};
         }
     }
 
@@ -162,12 +204,36 @@ private:
                 send(std::move(out));
             } else if (type == "volume_facts") {
                 send({{"type", "volume_facts"}, {"id", id}, {"volume", description_json(backend_.describe(scene_.volume.units))}});
+            } else if (type == "list_files") {
+                json out = folder_answer_json(served_files().list(parse_files_request(h)));
+                out.update({{"type", "list_files"}, {"id", id}});
+                send(std::move(out));
+            } else if (type == "read_scene") {
+                const std::string path = served_files().resolve(parse_read_scene_request(h));
+                send({{"type", "read_scene"}, {"id", id}, {"path", path}, {"scene", served_scene(path)}});
             }
         } catch (const ConnectionClosed&) {
             throw;
         } catch (const std::exception& e) {
             send({{"type", "error"}, {"id", id}, {"message", type + " refused: " + e.what()}});
         }
+    }
+
+    const ServedFiles& served_files() const {
+        if (!files_) throw std::runtime_error("this server shows no files");
+        return *files_;
+    }
+
+    // A scene file below the served root, read as the server reads its own (relative paths
+    // against the file's folder), checked, and shown only when it shows the server's volume.
+    json served_scene(const std::string& path) const {
+        Scene scene = load_scene_file(path);
+        validate_scene(scene);
+        if (!same_voxels(scene.volume, opened_.scene.volume))
+            throw std::runtime_error(one_line(path) + " shows another volume (" + one_line(scene.volume.path) +
+                                     ") than the one this server holds (" + backend_.volume().name +
+                                     "): a server holds one volume, start one on that scene to explore it");
+        return scene_to_json(scene);
     }
 
     // Questions that came during a render are answered between its levels, unless something
@@ -212,6 +278,7 @@ private:
         scene_ = std::move(scene);
         version_ = version;
         pending_ = true;
+        completion_due_ = false;
     }
 
     void send_patch(const Image& image, const Rect& rect, int stride) {
@@ -264,6 +331,9 @@ private:
         stats.erase("out");
         backend_.add_render_stats(stats);
         send({{"type", "done"}, {"version", version_}, {"path", to_string(result.stats.path)}, {"stats", stats}});
+        // As the explorer's worker: a scene that asks for it, rendered with the cache (a camera
+        // drag's frames are not), is completed once the client is idle.
+        completion_due_ = scene_.sampling.complete_when_idle && scene_.render.cache && !scene_.render.reference;
     }
 
     int fd_;
@@ -271,6 +341,8 @@ private:
     const OpenedScene& opened_;
     const Log& log_;
     PixelFormat format_;
+    int protocol_;
+    const ServedFiles* files_;
     ClientInbox* inbox_ = nullptr;
     CancelToken& cancel_;  // fired by the client's reader when a newer message arrives
     json scene_json_;
@@ -278,10 +350,22 @@ private:
     int received_ = 0;   // scene and edit frames so far: the nth carries version n
     int version_ = 0;    // the version of the current scene (0: the server's own)
     bool pending_ = false;
+    bool completion_due_ = false;  // the final image's cache waits to be completed while idle
     bool synced_ = false;
     bool sent_level_ = false;
     int sent_width_ = 0, sent_height_ = 0;
 };
+
+// What this server answers beyond protocol 2's first questions (file_messages.h): a client
+// asks only for what the welcome lists, so old and new ends meet without a new protocol number.
+json features(const SessionRules& rules) {
+    json f = json::array({kCompletedFeature});
+    if (rules.files) {
+        f.push_back(kListFilesFeature);
+        f.push_back(kReadSceneFeature);
+    }
+    return f;
+}
 
 }  // namespace
 
@@ -293,6 +377,7 @@ void serve_client(int fd, RenderBackend& backend, const OpenedScene& opened, con
         write_frame(fd, {{"type", "welcome"},
                          {"protocol", hello.protocol},
                          {"pixels", to_string(hello.format)},
+                         {"features", features(rules)},
                          {"volume", volume_json(backend.volume())},
                          {"scene", opened.json}});
     } catch (const Ended& e) {
@@ -307,7 +392,7 @@ void serve_client(int fd, RenderBackend& backend, const OpenedScene& opened, con
     }
     log("client welcomed");
     CancelToken cancel;
-    Session session(fd, backend, opened, log, hello.format, cancel);
+    Session session(fd, backend, opened, log, hello, rules.files, cancel);
     {
         ClientInbox inbox(fd, rules.limits, cancel);
         try {

@@ -11,6 +11,7 @@
 #include "ui/remote/frame_io.h"
 #include "ui/remote/protocol.h"
 #include "render_backend.h"
+#include "served_files.h"
 
 namespace vs::server {
 
@@ -26,7 +27,12 @@ struct SessionRules {
     std::string token;        // empty: no token asked for (loopback only)
     FrameLimits limits;
     int hello_timeout_ms = 10000;  // a connection that says nothing is not a client
+    const ServedFiles* files = nullptr;  // what list_files and read_scene may reach (null: nothing)
 };
+
+// How long a session waits after a final image, with nothing from the client, before it
+// completes the sample cache (as the explorer's own worker waits).
+inline constexpr int kIdleCompletionDelayMs = 300;
 
 using Log = std::function<void(const std::string&)>;
 
