@@ -130,6 +130,7 @@ private:
     // idle again (what it sampled stays), a finished one is reported by a `completed` frame.
     void complete_cache(ClientInbox& inbox) {
         if (!inbox.start_completion()) return;  // something came meanwhile: read it first
+        log_("completing the cache of version " + std::to_string(version_));
         IdleCompletion done;
         try {
             done = backend_.complete_cache(scene_, cancel_);
@@ -143,6 +144,7 @@ private:
         }
         inbox.end_completion();
         if (!cancel_.cancelled()) completion_due_ = false;
+        else if (!done.completed) log_("completion of version " + std::to_string(version_) + " gave way to the client");
         if (!done.completed) return;
         completion_due_ = false;
         log_("cache of version " + std::to_string(version_) + " completed: " + std::to_string(done.samples) + " samples");
