@@ -65,12 +65,12 @@ int run(const Options& o, vs::RenderRanks& ranks, const MakeBackend& make_backen
                                             " lets other machines connect: give --token SECRET (clients send it in "
                                             "their hello), or listen on 127.0.0.1 and reach it through an ssh tunnel");
         });
+        vs::server::Opened opened = vs::server::open_scene(o.path, ranks);
         // Rank 0 alone serves the client, so its file system is the one shown.
         std::optional<vs::server::ServedFiles> files;
         ranks.together(false, [&] {
             if (speaks) files.emplace(o.files.empty() ? vs::server::default_files_root(o.path) : o.files);
         });
-        vs::server::Opened opened = vs::server::open_scene(o.path, ranks);
         if (speaks) std::cerr << opened.notes;
         int port = 0, listen_fd = -1;
         ranks.together(false, [&] {

@@ -12,6 +12,7 @@
 #include "core/scene_file/scene_json.h"
 #include "core/scene_file/scene_volume.h"
 #include "ui/help_overlay.h"
+#include "ui/remote/remote_folders.h"
 #include "ui/remote/remote_voxels.h"
 #include "ui/remote/remote_worker.h"
 #include "ui/panes.h"
@@ -129,7 +130,8 @@ bool Explorer::idle(double now) const {
     // Connected but not yet described: the server's volume and scene are still to come.
     const bool awaiting_volume = remote_ && !state.volume && (remote_->connecting() || remote_->link().connected);
     const bool awaiting_maps = remote_voxels_ && remote_voxels_->focus_pending() && remote_->link().connected;
-    return !load_ && !labels_pane_.loading() && !awaiting_volume && !awaiting_maps && worker_->idle() &&
+    const bool awaiting_scene = remote_folders_ && remote_folders_->scene_pending() && remote_->link().connected;
+    return !load_ && !labels_pane_.loading() && !awaiting_volume && !awaiting_maps && !awaiting_scene && worker_->idle() &&
            (!state.render.stale || !state.render.live) && slicer_settled && !gesture_.pending();
 }
 
@@ -229,8 +231,12 @@ void Explorer::frame(double now) {
     finish_save_for_prompt();
     help_overlay(state.view.show_help);
     if (const std::string chosen = browser_.draw(state.files.recent, state.rects); !chosen.empty()) {
-        state.files.open_path = chosen;
-        open_path(chosen);
+        if (!browser_.shows_local_files()) {
+            open_server_path(chosen, browser_.chosen_kind());
+        } else {
+            state.files.open_path = chosen;
+            open_path(chosen);
+        }
     }
     if (labels_pane_.draw_browser(state, state.files.recent, state.message, state.rects)) state.edit();
     shortcuts();

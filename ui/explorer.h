@@ -26,6 +26,8 @@ namespace vs::ui {
 
 class RemoteWorker;
 class RemoteVoxels;
+class RemoteFolders;
+struct ServerScene;
 
 struct ExplorerOptions {
     std::string open;         // a volume or a scene file; empty: the built-in head phantom
@@ -99,6 +101,7 @@ private:
     struct PendingQuit {};
     struct PendingOpen {
         std::string path;
+        bool on_server = false;  // a scene file of the server's (read there, not here)
     };
     using PendingAction = std::variant<PendingQuit, PendingOpen>;
 
@@ -129,6 +132,13 @@ private:
     // and Reconnect button, the Connect dialog.
     void poll_connection();
     void take_connected_volume(VolumePtr volume, Scene scene);
+    // What the server's file browser chose (ui/explorer_server_files.cpp): a scene file of the
+    // server's volume is read there and opened; another volume is refused, saying why.
+    void open_server_path(const std::string& path, EntryKind kind);
+    void open_server_scene_now(const std::string& path);
+    void take_server_scene(const ServerScene& read);
+    // The server's scene (the welcome's, or a scene file read there) becomes the opened view.
+    void adopt_server_scene(Scene scene);
     void take_focus_maps();
     void connection_window();
     void connect_dialog_window();
@@ -144,6 +154,8 @@ private:
     std::shared_ptr<Worker> worker_;  // local, or remote while connected to a server
     std::shared_ptr<RemoteWorker> remote_;         // the same worker when remote, else null
     std::shared_ptr<RemoteVoxels> remote_voxels_;  // its questions about the voxels
+    std::shared_ptr<RemoteFolders> remote_folders_;  // its file browser's questions
+    std::shared_ptr<FolderSource> local_folders_ = std::make_shared<LocalFolders>();
     bool facts_asked_ = false;    // the connection's volume_facts is on its way
     bool was_connected_ = false;  // what poll_connection saw last, to say a drop once
     bool connect_dialog_ = false;

@@ -9,6 +9,7 @@
 #include <imgui_stdlib.h>
 
 #include "core/scene_file/scene_json.h"
+#include "ui/remote/remote_folders.h"
 #include "ui/remote/remote_volume.h"
 #include "ui/remote/remote_voxels.h"
 #include "ui/remote/remote_worker.h"
@@ -33,6 +34,7 @@ void Explorer::connect_to(const std::string& address, const std::string& token) 
     cancel_load();
     remote_ = std::make_shared<RemoteWorker>(target);
     remote_voxels_ = std::make_shared<RemoteVoxels>(remote_);
+    remote_folders_ = std::make_shared<RemoteFolders>(remote_);
     worker_ = remote_;
     state.voxels = remote_voxels_;
     facts_asked_ = false;
@@ -44,6 +46,8 @@ void Explorer::use_local_worker() {
     if (!remote_) return;
     remote_.reset();
     remote_voxels_.reset();
+    remote_folders_.reset();
+    browser_.use(local_folders_);
     worker_ = std::make_shared<RenderWorker>();
     state.voxels = std::make_shared<LocalVoxels>();
 }
@@ -69,6 +73,7 @@ void Explorer::poll_connection() {
         was_connected_ = false;
     }
     take_focus_maps();
+    if (const std::optional<ServerScene> read = remote_folders_->take_scene()) take_server_scene(*read);
     if (state.volume || !facts_asked_) return;
     std::optional<RemoteAnswer> facts = remote_voxels_->take_facts();
     if (!facts) return;
@@ -100,13 +105,26 @@ void Explorer::take_focus_maps() {
         said.replace(at, std::strlen("are on their way from"), "came from");
 }
 
-// As opening a scene file does: the server's scene becomes the opened view, the slicer starts
-// afresh, the undo history starts from it.
 void Explorer::take_connected_volume(VolumePtr volume, Scene scene) {
-    state.scene = std::move(scene);
     state.volume = std::move(volume);
+    // The explorer's sessions complete the server's cache while the user looks, as its own
+    // scenes do locally: the server's scene came from its command line, where the key is off.
+    scene.sampling.complete_when_idle = true;
+    adopt_server_scene(std::move(scene));
+    const glm::ivec3 d = state.volume->dims();
+    state.say("Connected to " + remote_->link().server + ": " + state.volume->name() + " (" + std::to_string(d.x) + "x" +
+                  std::to_string(d.y) + "x" + std::to_string(d.z) + " " + scalar_type_name(state.volume->source_type()) +
+                  ") is rendered, sliced and probed there.",
+              false);
+}
+
+// As opening a scene file does: the server's scene becomes the opened view, the slicer starts
+// afresh, the undo history starts from it. Its files are the server's: Save asks for a file here.
+void Explorer::adopt_server_scene(Scene scene) {
+    state.scene = std::move(scene);
     state.opened_camera = state.scene.camera;
     state.seeds = seed_tool_for(state.scene, *state.volume);
+    state.label_tool = LabelTool{};
     state.slicer = SlicerState{};
     cut_sync_.reset();
     state.edit();
@@ -114,12 +132,8 @@ void Explorer::take_connected_volume(VolumePtr volume, Scene scene) {
     mark_saved();
     gesture_.clear();
     state.files.opened_scene.clear();
+    state.files.scene_path.clear();
     state.files.opened_path = state.files.open_path = "";
-    const glm::ivec3 d = state.volume->dims();
-    state.say("Connected to " + remote_->link().server + ": " + state.volume->name() + " (" + std::to_string(d.x) + "x" +
-                  std::to_string(d.y) + "x" + std::to_string(d.z) + " " + scalar_type_name(state.volume->source_type()) +
-                  ") is rendered, sliced and probed there.",
-              false);
 }
 
 void Explorer::connection_window() {

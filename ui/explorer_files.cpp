@@ -10,6 +10,9 @@
 
 #include "core/scene_file/scene_json.h"
 #include "core/util/image_io.h"
+#include "ui/remote/file_messages.h"
+#include "ui/remote/remote_folders.h"
+#include "ui/session/label_sync.h"
 #include "ui/session/seed_edits.h"
 #include "ui/session/session_files.h"
 
@@ -47,8 +50,19 @@ void Explorer::ask_save_as() {
     state.files.save_as_open = true;
 }
 
-// The in-app browser, starting in the session's folder (or the working folder).
+// The in-app browser, starting in the session's folder (or the working folder); while
+// connected, the server's folders, from the root it shows.
 void Explorer::show_open_dialog() {
+    if (remote_) {
+        if (!remote_->link().connected)
+            return state.say("Not connected: the server's files show once Reconnect has connected again.", true);
+        if (!remote_->offers(server::kListFilesFeature))
+            return state.say("This vseeds-server does not list its files (an older version): start the newer one, or "
+                             "disconnect and open a file here.", true);
+        browser_.use(remote_folders_);
+        return browser_.open("");
+    }
+    browser_.use(local_folders_);
     std::error_code ec;
     const std::string& scene_path = state.files.scene_path;
     const std::string folder = scene_path.empty() ? std::filesystem::current_path(ec).string()
@@ -57,6 +71,7 @@ void Explorer::show_open_dialog() {
 }
 
 void Explorer::show_label_map_dialog() {
+    if (remote_) return state.say(std::string(kNoLabelsOverConnection) + ".", true);
     std::error_code ec;
     const std::string& labels = state.scene.labels.path;
     const std::string& volume = state.scene.volume.path;

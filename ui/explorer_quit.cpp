@@ -39,7 +39,8 @@ void Explorer::proceed() {
     const PendingAction action = std::move(*pending_);
     pending_.reset();
     if (std::holds_alternative<PendingQuit>(action)) quit_confirmed_ = true;
-    else open_now(std::get<PendingOpen>(action).path);
+    else if (const PendingOpen& open = std::get<PendingOpen>(action); open.on_server) open_server_scene_now(open.path);
+    else open_now(open.path);
 }
 
 // The prompt's Save went to Save As (no file of the user's own yet): once the dialog closes, go

@@ -13,7 +13,7 @@ ServedFiles::ServedFiles(const std::string& root) {
     std::error_code ec;
     const fs::path canonical = fs::canonical(root, ec);
     if (ec || !fs::is_directory(canonical, ec))
-        throw std::runtime_error("--files " + one_line(root) + ": not a folder this server can list" +
+        throw std::runtime_error("the folder to show clients (--files), " + one_line(root) + ", is not one this server can list" +
                                  (ec ? " (" + ec.message() + ")" : std::string()));
     root_ = canonical.string();
 }
@@ -39,15 +39,8 @@ ServerFolder ServedFiles::list(const FilesRequest& request) const {
     out.root = root_;
     std::error_code ec;
     if (!fs::is_directory(out.path, ec)) throw std::runtime_error(one_line(out.path) + " is not a folder");
-    for (ui::BrowserEntry& e : ui::list_folder(out.path, request.all_files)) {
-        if (escape_invalid_utf8(e.name) != e.name) continue;
-        ServerEntry entry{std::move(e.name), e.kind, 0};
-        if (entry.kind != ui::EntryKind::folder && entry.kind != ui::EntryKind::dicom_folder) {
-            const std::uintmax_t bytes = fs::file_size(fs::path(out.path) / entry.name, ec);
-            entry.bytes = ec ? 0 : bytes;
-        }
-        out.entries.push_back(std::move(entry));
-    }
+    for (ui::BrowserEntry& e : ui::list_folder(out.path, request.all_files))
+        if (escape_invalid_utf8(e.name) == e.name) out.entries.push_back(std::move(e));
     return out;
 }
 

@@ -77,7 +77,7 @@ protected:
 
 std::vector<std::string> names(const server::ServerFolder& f) {
     std::vector<std::string> out;
-    for (const server::ServerEntry& e : f.entries) out.push_back(e.name);
+    for (const ui::BrowserEntry& e : f.entries) out.push_back(e.name);
     return out;
 }
 
@@ -97,7 +97,7 @@ TEST_F(ServerFiles, TheRootIsListedAsTheExplorerListsAFolder) {
     // Folders first, then files, in natural order; notes.txt only with all_files.
     EXPECT_EQ(names(f), (std::vector<std::string>{"link_in", "link_out", "sub", "other.vseeds.json", "same.vseeds.json",
                                                   "scan.nrrd"}));
-    for (const server::ServerEntry& e : f.entries) {
+    for (const ui::BrowserEntry& e : f.entries) {
         if (e.name == "sub" || e.name == "link_in" || e.name == "link_out") {
             EXPECT_EQ(e.kind, ui::EntryKind::folder);
         }
@@ -163,6 +163,15 @@ TEST(ServerFilesDefault, WithoutFilesTheOpenedScenesFolderIsListedAndTheWelcomeS
     const server::Frame f = client->wait_for_answer(client->ask("list_files", server::files_request_json({"", false})));
     const std::string folder = fs::canonical(fs::path(::testing::TempDir())).string();
     EXPECT_EQ(server::parse_folder_answer(f.header).root, folder);
+}
+
+TEST(ServerFilesDefault, AFilesFolderThatIsNoneStopsTheServerWithItsName) {
+    ServerProcess server({write_scene_file(test_scene(), "files_missing.vseeds.json"), "--listen", "127.0.0.1:0",
+                          "--files", "/nonexistent/served"});
+    EXPECT_FALSE(server.started());
+    EXPECT_EQ(server.exit_code(), 1);
+    EXPECT_NE(server.log().find("(--files), /nonexistent/served, is not one this server can list"), std::string::npos)
+        << server.log();
 }
 
 }  // namespace

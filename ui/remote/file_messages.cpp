@@ -60,7 +60,7 @@ FilesRequest parse_files_request(const json& j) {
 
 json folder_answer_json(const ServerFolder& f) {
     json entries = json::array();
-    for (const ServerEntry& e : f.entries)
+    for (const ui::BrowserEntry& e : f.entries)
         entries.push_back({{"name", e.name}, {"kind", entry_kind_name(e.kind)}, {"bytes", e.bytes}});
     return {{"path", f.path}, {"root", f.root}, {"entries", std::move(entries)}};
 }
@@ -73,7 +73,7 @@ ServerFolder parse_folder_answer(const json& j) {
     if (!entries.is_array()) throw QueryError("\"entries\" must be an array");
     for (const json& e : entries) {
         if (!e.is_object()) throw QueryError("each entry must be {name, kind, bytes}");
-        ServerEntry out;
+        ui::BrowserEntry out;
         out.name = string_field(e, "name", true);
         if (out.name.empty() || out.name.find('/') != std::string::npos || out.name == "." || out.name == "..")
             throw QueryError("an entry's \"name\" must be one file name, not \"" + out.name + "\"");

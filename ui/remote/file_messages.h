@@ -28,17 +28,11 @@ struct FilesRequest {
 nlohmann::json files_request_json(const FilesRequest& request);
 FilesRequest parse_files_request(const nlohmann::json& fields);
 
-struct ServerEntry {
-    std::string name;
-    ui::EntryKind kind = ui::EntryKind::other;
-    std::uint64_t bytes = 0;  // a file's size; 0 for folders
-};
-
 // A listed folder: its canonical path, the root the server lists below, and its entries in the
 // explorer's order (ui/session/file_browser_model.h).
 struct ServerFolder {
     std::string path, root;
-    std::vector<ServerEntry> entries;
+    std::vector<ui::BrowserEntry> entries;
 };
 nlohmann::json folder_answer_json(const ServerFolder& folder);
 ServerFolder parse_folder_answer(const nlohmann::json& fields);

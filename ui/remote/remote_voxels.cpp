@@ -8,7 +8,9 @@ namespace vs::ui {
 RemoteVoxels::RemoteVoxels(std::shared_ptr<RemoteWorker> worker) : worker_(std::move(worker)) {}
 
 void RemoteVoxels::pump() {
-    for (RemoteAnswer& a : worker_->take_answers()) {
+    for (RemoteAnswer& a : worker_->take_answers_of({RemoteAnswer::slice, RemoteAnswer::probe, RemoteAnswer::pick,
+                                                     RemoteAnswer::facts, RemoteAnswer::focus, RemoteAnswer::surface_pick,
+                                                     RemoteAnswer::surface_probe})) {
         if (!a.error.empty() && a.kind != RemoteAnswer::pick && a.kind != RemoteAnswer::facts) continue;
         if (a.kind == RemoteAnswer::slice && slice_asked_ && a.id == slice_asked_->second) {
             slice_came_ = {slice_asked_->first, std::move(a.slice_image)};

@@ -2,6 +2,7 @@
 // wake-up eventfd, sending what the UI queued and posting what the server sends.
 #include "remote_worker.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 
@@ -33,6 +34,8 @@ const char* question_type(RemoteAnswer::Kind k) {
         case RemoteAnswer::surface_probe: return "probe";
         case RemoteAnswer::facts: return "volume_facts";
         case RemoteAnswer::focus: return "focus_maps";
+        case RemoteAnswer::files: return "list_files";
+        case RemoteAnswer::scene_file: return "read_scene";
     }
     return "?";
 }
@@ -135,6 +138,16 @@ bool RemoteWorker::connecting() const {
     return connecting_;
 }
 
+bool RemoteWorker::offers(const std::string& feature) const {
+    std::lock_guard lock(mutex_);
+    return server::welcome_offers(welcome_, feature);
+}
+
+std::optional<CompletionReport> RemoteWorker::last_completion() const {
+    std::lock_guard lock(mutex_);
+    return last_completion_;
+}
+
 int RemoteWorker::connections() const {
     std::lock_guard lock(mutex_);
     return connections_;
@@ -161,9 +174,26 @@ std::uint64_t RemoteWorker::ask_focus_maps(const server::FocusRequest& r) {
     return ask(RemoteAnswer::focus, server::focus_request_json(r));
 }
 
+std::uint64_t RemoteWorker::ask_files(const server::FilesRequest& r) {
+    return ask(RemoteAnswer::files, server::files_request_json(r));
+}
+std::uint64_t RemoteWorker::ask_scene_file(const std::string& path) {
+    return ask(RemoteAnswer::scene_file, server::read_scene_request_json(path));
+}
+
 std::vector<RemoteAnswer> RemoteWorker::take_answers() {
     std::lock_guard lock(mutex_);
     return std::exchange(answers_, {});
+}
+
+std::vector<RemoteAnswer> RemoteWorker::take_answers_of(std::initializer_list<RemoteAnswer::Kind> kinds) {
+    std::lock_guard lock(mutex_);
+    std::vector<RemoteAnswer> taken;
+    const auto wanted = [&](const RemoteAnswer& a) { return std::find(kinds.begin(), kinds.end(), a.kind) != kinds.end(); };
+    for (RemoteAnswer& a : answers_)
+        if (wanted(a)) taken.push_back(std::move(a));
+    std::erase_if(answers_, wanted);
+    return taken;
 }
 
 void RemoteWorker::post(RenderUpdate update) {
@@ -292,6 +322,9 @@ void RemoteWorker::send_waiting(Connection& c) {
         // they skip the local one (RenderPolicy::use_cache means render.cache off).
         Scene scene = *request->scene;
         if (!request->policy.use_cache) scene.render.cache = false;
+        // No label map over a connection (kNoLabelsOverConnection, ui/session/label_sync.h): the
+        // server draws none either, so the picture matches what the panes can show.
+        scene.labels = LabelSettings{};
         const int server_version = c.send_scene(scene_to_json(scene));
         std::lock_guard lock(mutex_);
         request_of_[server_version] = request->version;
@@ -312,6 +345,7 @@ void RemoteWorker::handle(Connection& c, const json& h, const std::vector<std::u
     const std::string type = h["type"].get<std::string>();
     if (type == "error" && !h.contains("version") && !h.contains("id")) throw server::ServerError(h.value("message", ""));
     if (h.contains("id") && type != "image") return answer(h, payload);
+    if (type == "completed") return completed(h);
     if (type != "image" && type != "done" && type != "error") return;  // cancelled, volume_info
     const int server_version = h.value("version", -1);
     std::uint64_t version = 0;
@@ -351,6 +385,25 @@ void RemoteWorker::handle(Connection& c, const json& h, const std::vector<std::u
     }
 }
 
+// The server completed the cache of one of this connection's versions while the UI looked: the
+// HUD says "(complete)" for it as it does locally (ui/session/worker.h).
+void RemoteWorker::completed(const json& h) {
+    const int server_version = h.value("version", -1);
+    std::lock_guard lock(mutex_);
+    const auto it = request_of_.find(server_version);
+    if (it == request_of_.end()) return;  // the server's own scene, or a version of another connection
+    CompletionReport r;
+    r.version = it->second;
+    try {
+        r.samples = h.value("samples", std::uint64_t(0));
+        r.ms = h.value("ms", 0.0);
+        r.cache_bytes = h.value("cache_bytes", std::size_t(0));
+    } catch (const json::exception&) {
+        return;  // a report that does not read says nothing; the pictures are unaffected
+    }
+    last_completion_ = r;
+}
+
 void RemoteWorker::answer(const json& h, const std::vector<std::uint8_t>& payload) {
     const std::uint64_t id = h.value("id", std::uint64_t(0));
     RemoteAnswer a;
@@ -374,6 +427,11 @@ void RemoteWorker::answer(const json& h, const std::vector<std::uint8_t>& payloa
             a.probe_sample = server::parse_probe_answer(h);
         } else if (a.kind == RemoteAnswer::pick || a.kind == RemoteAnswer::surface_pick) {
             a.pick_point = server::parse_pick_answer(h);
+        } else if (a.kind == RemoteAnswer::files) {
+            a.folder = server::parse_folder_answer(h);
+        } else if (a.kind == RemoteAnswer::scene_file) {
+            a.scene_path = h.value("path", std::string());
+            a.scene_json = h.value("scene", json::object());
         } else if (a.kind == RemoteAnswer::focus) {
             a.focus_maps = server::parse_focus_answer(h, welcome().value("scene", json::object()));
         } else {

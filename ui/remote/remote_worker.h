@@ -10,6 +10,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
+#include <initializer_list>
 #include <map>
 #include <mutex>
 #include <optional>
@@ -19,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "ui/remote/file_messages.h"
 #include "ui/remote/image_patch.h"
 #include "ui/remote/query_messages.h"
 #include "ui/session/worker.h"
@@ -40,7 +42,8 @@ struct RemoteAnswer {
     // surface_pick and surface_probe are the render view's hover probe: a pick and a probe on
     // the wire, kept apart from the slicer's probe and the planting pick so neither replaces
     // the other.
-    enum Kind { slice, probe, pick, facts, focus, surface_pick, surface_probe };
+    // files and scene_file are the file browser's: a folder of the server's, a scene file read there.
+    enum Kind { slice, probe, pick, facts, focus, surface_pick, surface_probe, files, scene_file };
     Kind kind = slice;
     std::uint64_t id = 0;
     std::string error;  // the server refused the question (or the connection went first)
@@ -49,6 +52,9 @@ struct RemoteAnswer {
     std::optional<glm::dvec3> pick_point;
     server::VolumeDescription facts_answer;
     FocusMaps focus_maps;
+    server::ServerFolder folder;
+    std::string scene_path;     // scene_file: the file read (canonical, on the server)
+    nlohmann::json scene_json;  // scene_file: the scene, complete
 };
 
 class RemoteWorker : public Worker {
@@ -67,8 +73,9 @@ public:
     // Also idle while the connection is down: nothing will come until a reconnect.
     bool idle() const override;
     bool busy() const override;
-    // The server completes no cache while idle for a client: always nullopt.
-    std::optional<CompletionReport> last_completion() const override { return std::nullopt; }
+    // The server's last idle-time completion of its cache that ran to its end (its `completed`
+    // frame), under the request version whose scene it completed; nullopt until one came.
+    std::optional<CompletionReport> last_completion() const override;
     WorkerLink link() const override;
     // After a drop or refusal: connects again and re-sends the newest request.
     void reconnect() override;
@@ -76,6 +83,8 @@ public:
     // The welcome of the current connection (volume summary, the server's scene); null until
     // the first hello succeeds. Kept after a drop.
     nlohmann::json welcome() const;
+    // True when the server that welcomed this connection answers `feature` (file_messages.h).
+    bool offers(const std::string& feature) const;
     // True while a connection attempt is under way.
     bool connecting() const;
     // Drops the connections made (for tests: the first is 1, a reconnect makes 2).
@@ -90,7 +99,12 @@ public:
     std::uint64_t ask_pick(const server::PickRequest& request);
     std::uint64_t ask_facts();
     std::uint64_t ask_focus_maps(const server::FocusRequest& request);
+    std::uint64_t ask_files(const server::FilesRequest& request);
+    std::uint64_t ask_scene_file(const std::string& path);
     std::vector<RemoteAnswer> take_answers();
+    // Only the answers of `kinds` (the others stay for whoever asked them: the voxels' and the
+    // file browser's questions are taken by different owners).
+    std::vector<RemoteAnswer> take_answers_of(std::initializer_list<RemoteAnswer::Kind> kinds);
 
 private:
     struct Question {
@@ -105,6 +119,7 @@ private:
     void send_waiting(Connection& c);
     void handle(Connection& c, const nlohmann::json& header, const std::vector<std::uint8_t>& payload);
     void answer(const nlohmann::json& header, const std::vector<std::uint8_t>& payload);
+    void completed(const nlohmann::json& header);
     void dropped(const std::string& problem);
     void post(RenderUpdate update);
 
@@ -127,6 +142,7 @@ private:
     int in_flight_server_version_ = 0;     // the number the server gave it
     std::map<int, std::uint64_t> request_of_;  // server version -> request version, this connection
     std::chrono::steady_clock::time_point sent_at_;
+    std::optional<CompletionReport> last_completion_;
     double round_trip_ms_ = 0.0, server_ms_ = 0.0;
     std::optional<RenderUpdate> mailbox_;
     std::uint64_t next_question_id_ = 0;

@@ -40,7 +40,10 @@ std::vector<BrowserEntry> list_folder(const std::string& folder, bool all_files)
             folders.push_back({name, dicom ? EntryKind::dicom_folder : EntryKind::folder});
         } else {
             const EntryKind kind = kind_of_file(name);
-            if (all_files || kind != EntryKind::other) files.push_back({name, kind});
+            if (all_files || kind != EntryKind::other) {
+                const std::uintmax_t bytes = e.file_size(ec);
+                files.push_back({name, kind, ec ? 0 : std::uint64_t(bytes)});
+            }
         }
     }
     auto by_name = [](const BrowserEntry& a, const BrowserEntry& b) { return io::natural_less(a.name, b.name); };

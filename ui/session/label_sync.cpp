@@ -37,6 +37,12 @@ void LabelSync::sync(EditedScene& st, Message& message) {
         st.labels.reset();
         return;
     }
+    if (!st.volume->holds_voxels()) {
+        st.labels.reset();
+        if (want.path != refused_path_) message.say(std::string(kNoLabelsOverConnection) + " (labels.path " + want.path + ").", true);
+        refused_path_ = want.path;
+        return;
+    }
     if (st.labels && st.labels->loaded_for(want) && st.labels->scan == st.volume->id()) return;
     st.labels.reset();  // another map's, or on another grid
     if (same_files(failed_, want) && failed_scan_ == st.volume->id()) return;
