@@ -2,7 +2,7 @@
 # local RenderWorker on the same requests. Reuses the server tests' subprocess and the explorer
 # session tests' mailbox helpers.
 add_executable(vseeds_remote_tests remote_worker_test.cpp remote_questions_test.cpp remote_link_test.cpp
-  remote_voxels_test.cpp
+  remote_voxels_test.cpp remote_files_test.cpp
   remote_test_helpers.cpp
   ${PROJECT_SOURCE_DIR}/tests/server/server_test_helpers.cpp
   ${PROJECT_SOURCE_DIR}/tests/explorer_session/worker_test_helpers.cpp)

@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include "core/scene_file/scene_json.h"
-#include "own_temp_folder.h"
 #include "server_process.h"
+#include "served_tree.h"
 #include "server_test_helpers.h"
 #include "ui/remote/file_messages.h"
 
@@ -19,30 +19,6 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 using server::Client;
-
-// root/: a volume's name (10 bytes), a scene of the server's volume and one of another, a text
-// file, a folder, a link to that folder and a link out of the root.
-struct ServedTree {
-    fs::path root, outside;
-    ServedTree() {
-        const fs::path base = vs::testing::own_temp_folder("server_files_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-        fs::remove_all(base);
-        root = base / "root";
-        outside = base / "outside";
-        fs::create_directories(root / "sub");
-        fs::create_directories(outside);
-        std::ofstream(root / "scan.nrrd") << "0123456789";
-        std::ofstream(root / "notes.txt") << "not a volume";
-        std::ofstream(root / "sub" / "deeper.nhdr") << "x";
-        std::ofstream(root / "same.vseeds.json") << test_scene().dump();
-        json other = test_scene();
-        other["volume"]["size"] = {32, 32, 32};
-        std::ofstream(root / "other.vseeds.json") << other.dump();
-        std::ofstream(outside / "secret.vseeds.json") << test_scene().dump();
-        fs::create_directory_symlink(root / "sub", root / "link_in");
-        fs::create_directory_symlink(outside, root / "link_out");
-    }
-};
 
 class ServerFiles : public ::testing::Test {
 protected:

@@ -13,21 +13,6 @@ namespace {
 using nlohmann::json;
 using server::Client;
 
-// The sphere phantom (1 at the centre, 0 at its surface) with an opaque shell just inside the
-// surface: rays stop there, so the first render never samples the core behind it.
-json opaque_shell(bool complete_when_idle, int side = 64) {
-    return edited(test_scene(), {{"matte.enabled", false},
-                                 {"opacity_map.points", json::parse("[[-1,0],[0.05,0],[0.1,1],[0.3,1],[0.35,0],[1,0]]")},
-                                 {"sampling.complete_when_idle", complete_when_idle},
-                                 {"image.width", side},
-                                 {"image.height", side}});
-}
-
-// The same with the shell nearly clear and the core shown: a reveal of what the shell hid.
-json revealed(json scene) {
-    return edited(std::move(scene), {{"opacity_map.points", json::parse("[[-1,0],[0.05,0],[0.1,0.02],[0.3,0.02],[0.35,0],[0.7,0],[0.9,0.5],[1,0.5]]")}});
-}
-
 // Frames until the `completed` of `version`, failing on a done or error of any later one.
 json wait_for_completed(Client& client, int version) {
     for (;;) {

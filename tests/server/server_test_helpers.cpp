@@ -74,6 +74,19 @@ Overtaken wait_past(server::Client& client, int slow, int fast) {
     }
 }
 
+nlohmann::json opaque_shell(bool complete_when_idle, int side) {
+    return edited(test_scene(), {{"matte.enabled", false},
+                                 {"opacity_map.points", nlohmann::json::parse("[[-1,0],[0.05,0],[0.1,1],[0.3,1],[0.35,0],[1,0]]")},
+                                 {"sampling.complete_when_idle", complete_when_idle},
+                                 {"image.width", side},
+                                 {"image.height", side}});
+}
+
+nlohmann::json revealed(nlohmann::json scene) {
+    const char* clear_shell_shown_core = "[[-1,0],[0.05,0],[0.1,0.02],[0.3,0.02],[0.35,0],[0.7,0],[0.9,0.5],[1,0.5]]";
+    return edited(std::move(scene), {{"opacity_map.points", nlohmann::json::parse(clear_shell_shown_core)}});
+}
+
 nlohmann::json edited(nlohmann::json scene, const nlohmann::json& set) {
     apply_overrides(scene, set);
     return scene;

@@ -45,6 +45,12 @@ struct Overtaken {
 };
 Overtaken wait_past(server::Client& client, int slow, int fast);
 
+// The sphere phantom (1 at the centre, 0 at its surface) with an opaque shell just inside the
+// surface, at side x side: rays stop there, so the first render never samples the core behind it.
+nlohmann::json opaque_shell(bool complete_when_idle, int side = 64);
+// The same with the shell nearly clear and the core shown: a reveal of what the shell hid.
+nlohmann::json revealed(nlohmann::json scene);
+
 // `scene` with the "key.path": value overrides of `set` applied (scene_json's apply_overrides).
 nlohmann::json edited(nlohmann::json scene, const nlohmann::json& set);
 
