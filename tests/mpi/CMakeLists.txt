@@ -52,6 +52,7 @@ gtest_discover_tests(vseeds_mpi_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS
 # each edit of a session against one-process renders, faults, and a long random sequence of
 # edits through both vseeds-render --sequence and the server.
 add_executable(vseeds_mpi_server_tests mpi_server_test.cpp mpi_server_helpers.cpp mpi_random_sequence_test.cpp
+  mpi_server_idle_test.cpp
   ${PROJECT_SOURCE_DIR}/tests/server/server_test_helpers.cpp
   ${PROJECT_SOURCE_DIR}/tests/cli/cli_test_helpers.cpp)
 target_link_libraries(vseeds_mpi_server_tests PRIVATE vseeds_server vseeds_server_process vseeds_warnings GTest::gtest_main)
