@@ -131,7 +131,8 @@ bool Explorer::idle(double now) const {
     const bool awaiting_volume = remote_ && !state.volume && (remote_->connecting() || remote_->link().connected);
     const bool awaiting_maps = remote_voxels_ && remote_voxels_->focus_pending() && remote_->link().connected;
     const bool awaiting_scene = remote_folders_ && remote_folders_->scene_pending() && remote_->link().connected;
-    return !load_ && !labels_pane_.loading() && !awaiting_volume && !awaiting_maps && !awaiting_scene && worker_->idle() &&
+    return !load_ && !labels_pane_.loading() && !awaiting_volume && !awaiting_maps && !awaiting_scene &&
+           !browser_.listing() && worker_->idle() &&
            (!state.render.stale || !state.render.live) && slicer_settled && !gesture_.pending();
 }
 

@@ -21,6 +21,8 @@ public:
     // Lists `source`'s folders from the next open on (this machine's by default).
     void use(std::shared_ptr<FolderSource> source) { model_.use(std::move(source)); }
     bool shows_local_files() const { return model_.source().local(); }
+    // A folder's listing is on its way (the server's take a round trip).
+    bool listing() const { return model_.listing(); }
     // Opens the dialog in `folder` (empty: where the source starts).
     void open(const std::string& folder);
     // Draws the dialog while open (its places include the folders of `recent`); returns the path

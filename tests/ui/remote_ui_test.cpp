@@ -4,6 +4,7 @@
 // the server; the picture
 // equals the one the explorer renders locally for the same scene. A wrong token is refused with
 // the server's reason.
+#include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -66,6 +67,58 @@ TEST(ExplorerRemote, ASeedPlantedAndAMapEditedOverAConnectionRenderAsLocally) {
     const RegionDiff d = diff_in_rect(read_image(dir + "/edited.png"), read_image(dir + "/local.png"),
                                       rect_of(edited, "render"), {outline_of(seed_on_screen(edited, 0))});
     EXPECT_EQ(d.total, 0) << d.outside << " of them outside the seed's outline";
+}
+
+// Ctrl+O while connected, then `entry` of the server's folder selected and opened.
+json open_server_entry(const json& layout, const std::string& entry) {
+    json events = {{{"type", "wait_idle"}}, {{"type", "key"}, {"key", "O"}, {"ctrl", true}}, {{"type", "wait"}, {"frames", 5}},
+                   {{"type", "wait_idle"}}};
+    for (const json& e : replay::click_on(layout, "browser:" + entry)) events.push_back(e);
+    events.push_back({{"type", "wait"}, {"frames", 5}});
+    for (const json& e : replay::click_on(layout, "browser_open")) events.push_back(e);
+    events.push_back({{"type", "wait"}, {"frames", 5}});
+    events.push_back({{"type", "wait_idle"}});
+    return events;
+}
+
+TEST(ExplorerRemote, TheOpenDialogListsTheServersFilesOpensItsSceneAndRefusesAnotherVolume) {
+    const std::string dir = test_folder("remote_files");
+    write_small_scene(dir + "/small.vseeds.json", 0.2, false);
+    std::filesystem::create_directories(dir + "/served");
+    write_small_scene(dir + "/served/served_scene.vseeds.json", 0.45, true);
+    std::ofstream(dir + "/served/ball.raw") << "not read here";
+    ServerProcess server({dir + "/small.vseeds.json", "--listen", "127.0.0.1:0", "--files", dir + "/served"});
+    ASSERT_TRUE(server.started()) << server.log();
+    const std::string address = "127.0.0.1:" + std::to_string(server.port());
+
+    // The dialog opened: the server's folder (only the server's --files folder holds these).
+    const json open_only = {{{"type", "wait_idle"}}, {{"type", "key"}, {"key", "O"}, {"ctrl", true}},
+                            {{"type", "wait"}, {"frames", 5}}, {{"type", "wait_idle"}}};
+    const ExplorerRun browsing = run_explorer(dir, {"--connect", address}, open_only);
+    ASSERT_EQ(browsing.exit_code, 0) << browsing.log;
+    const json& rects = browsing.state["rects"];
+    ASSERT_TRUE(rects.contains("browser:served_scene.vseeds.json")) << rects;
+    ASSERT_TRUE(rects.contains("browser:ball.raw")) << rects;
+    EXPECT_FALSE(rects.contains("browser:small.vseeds.json")) << "this machine's folder is not shown";
+
+    const ExplorerRun volume = run_explorer(dir, {"--connect", address}, open_server_entry(browsing.state, "ball.raw"));
+    ASSERT_EQ(volume.exit_code, 0) << volume.log;
+    const json& refused = volume.state["message"];
+    EXPECT_TRUE(refused["error"].get<bool>()) << refused;
+    EXPECT_NE(refused["text"].get<std::string>().find("the server holds one volume"), std::string::npos) << refused;
+    EXPECT_EQ(volume.state["link"]["connected"], true);
+
+    const ExplorerRun scene =
+        run_explorer(dir, {"--connect", address}, open_server_entry(browsing.state, "served_scene.vseeds.json"));
+    ASSERT_EQ(scene.exit_code, 0) << scene.log;
+    EXPECT_NE(scene.state["message"]["text"].get<std::string>().find("Opened served_scene.vseeds.json from the server"),
+              std::string::npos)
+        << scene.state["message"];
+    EXPECT_EQ(scene.state["scene"]["matte"]["mn"], 0.45);
+    EXPECT_EQ(scene.state["seeds"].size(), 1u);
+    EXPECT_EQ(scene.state["link"]["connected"], true);
+    EXPECT_EQ(scene.state["render"]["error"], "");
+    EXPECT_EQ(scene.state["render"]["shown_version"], scene.state["render"]["published_version"]);
 }
 
 TEST(ExplorerRemote, AWrongTokenIsShownWithTheServersReason) {
