@@ -12,19 +12,8 @@ namespace {
 using nlohmann::json;
 using server_test::opaque_shell;
 using server_test::revealed;
+using server_test::wait_for_completed;
 using server_test::welcomed_client;
-
-// Frames until the `completed` of `version`; null on an error.
-json wait_for_completed(server::Client& client, int version) {
-    for (;;) {
-        const json h = client.receive().header;
-        if (h["type"] == "completed" && h["version"] == version) return h;
-        if (h["type"] == "error") {
-            ADD_FAILURE() << h.dump();
-            return {};
-        }
-    }
-}
 
 class MpiServerIdle : public ::testing::TestWithParam<int> {};
 

@@ -27,9 +27,7 @@ std::vector<std::string> names(const ui::BrowserModel& m) {
 class RemoteFilesTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        server_ = start_test_server(std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-                                        ".vseeds.json",
-                                    {"--files", tree_.root.string()});
+        server_ = tree_.start_server();
         ASSERT_TRUE(server_->started()) << server_->log();
         worker_ = std::make_shared<ui::RemoteWorker>(ui::RemoteTarget{"127.0.0.1", server_->port(), ""});
         folders_ = std::make_shared<ui::RemoteFolders>(worker_);

@@ -10,6 +10,7 @@
 
 #include "own_temp_folder.h"
 #include "server_process.h"
+#include "server_test_helpers.h"
 
 namespace vs::server_test {
 
@@ -37,6 +38,11 @@ struct ServedTree {
         std::ofstream(outside / "secret.vseeds.json") << test_scene().dump();
         std::filesystem::create_directory_symlink(root / "sub", root / "link_in");
         std::filesystem::create_directory_symlink(outside, root / "link_out");
+    }
+    // The test server showing this tree (--files root), its scene file named after the test.
+    std::unique_ptr<ServerProcess> start_server() const {
+        const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+        return start_test_server(test + ".vseeds.json", {"--files", root.string()});
     }
 };
 

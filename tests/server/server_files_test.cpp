@@ -23,9 +23,7 @@ using server::Client;
 class ServerFiles : public ::testing::Test {
 protected:
     void SetUp() override {
-        server_ = start_test_server(std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-                                        ".vseeds.json",
-                                    {"--files", tree_.root.string()});
+        server_ = tree_.start_server();
         ASSERT_TRUE(server_->started()) << server_->log();
         client_ = std::make_unique<Client>("127.0.0.1", server_->port());
         welcome_ = client_->hello();

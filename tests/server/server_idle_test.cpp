@@ -13,18 +13,6 @@ namespace {
 using nlohmann::json;
 using server::Client;
 
-// Frames until the `completed` of `version`, failing on a done or error of any later one.
-json wait_for_completed(Client& client, int version) {
-    for (;;) {
-        const json h = client.receive().header;
-        if (h["type"] == "completed" && h["version"] == version) return h;
-        if (h["type"] == "error") {
-            ADD_FAILURE() << h.dump();
-            return {};
-        }
-    }
-}
-
 TEST(ServerIdle, WithoutCompletionARevealSamplesWhatTheShellHid) {
     // The control: the reveal needs samples when nothing completed the cache.
     auto server = start_test_server("idle_control.vseeds.json");

@@ -74,6 +74,17 @@ Overtaken wait_past(server::Client& client, int slow, int fast) {
     }
 }
 
+nlohmann::json wait_for_completed(server::Client& client, int version) {
+    for (;;) {
+        const nlohmann::json h = client.receive().header;
+        if (h["type"] == "completed" && h["version"] == version) return h;
+        if (h["type"] == "error") {
+            ADD_FAILURE() << h.dump();
+            return {};
+        }
+    }
+}
+
 nlohmann::json opaque_shell(bool complete_when_idle, int side) {
     return edited(test_scene(), {{"matte.enabled", false},
                                  {"opacity_map.points", nlohmann::json::parse("[[-1,0],[0.05,0],[0.1,1],[0.3,1],[0.35,0],[1,0]]")},

@@ -51,6 +51,10 @@ nlohmann::json opaque_shell(bool complete_when_idle, int side = 64);
 // The same with the shell nearly clear and the core shown: a reveal of what the shell hid.
 nlohmann::json revealed(nlohmann::json scene);
 
+// Frames until the `completed` of `version` (the idle completion's report); null, the test
+// failed, on an error frame.
+nlohmann::json wait_for_completed(server::Client& client, int version);
+
 // `scene` with the "key.path": value overrides of `set` applied (scene_json's apply_overrides).
 nlohmann::json edited(nlohmann::json scene, const nlohmann::json& set);
 
