@@ -14,6 +14,7 @@ namespace vs::ui {
 void Explorer::open_server_path(const std::string& path, EntryKind kind) {
     const std::string name = std::filesystem::path(path).filename().string();
     if (!remote_ || !state.volume) return state.say("Not connected to a server: " + name + " is the server's.", true);
+    if (kind == EntryKind::other) return state.say(name + " is neither a volume nor a scene file.", true);
     if (kind != EntryKind::scene) {
         if (path == state.scene.volume.path) return state.say(name + " is the volume this server holds: it is open.", false);
         return state.say("Cannot open " + name + " here: the server holds one volume (" + state.volume->name() +

@@ -134,9 +134,6 @@ private:
         IdleCompletion done;
         try {
             done = backend_.complete_cache(scene_, cancel_);
-        } catch (const ConnectionClosed&) {
-            inbox.end_completion();
-            throw;
         } catch (const std::exception& e) {
             // The cache stays as the render left it, which is still valid.
             log_(std::string("idle completion of the cache failed: ") + e.what());
