@@ -85,7 +85,8 @@ int run(const Options& o, vs::RenderRanks& ranks, const MakeBackend& make_backen
             std::lock_guard lock(log_mutex);
             std::cerr << "vseeds-server: " << vs::one_line(line) << std::endl;
         };
-        vs::server::serve(listen_fd, *backend, opened.scene, {o.token, {}, 10000, files ? &*files : nullptr}, log, g_stop);
+        const vs::server::SessionRules rules{o.token, {}, 10000, files ? &*files : nullptr};
+        vs::server::serve(listen_fd, *backend, opened.scene, rules, log, g_stop);
         ::close(listen_fd);
         return 0;
     } catch (const vs::RankFailure& e) {

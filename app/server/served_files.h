@@ -21,7 +21,8 @@ public:
     // named, so the user sees where the server's browser ends.
     std::string resolve(const std::string& path) const;
 
-    // The folder `request.path` names, listed as the explorer lists its own (list_folder). Names that are not valid UTF-8 are left out: JSON holds only UTF-8, and
+    // The folder `request.path` names, listed as the explorer lists its own (list_folder).
+    // Names that are not valid UTF-8 are left out: JSON holds only UTF-8, and
     // an escaped name would not name the file when it comes back.
     ServerFolder list(const FilesRequest& request) const;
 

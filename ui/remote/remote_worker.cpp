@@ -189,7 +189,9 @@ std::vector<RemoteAnswer> RemoteWorker::take_answers() {
 std::vector<RemoteAnswer> RemoteWorker::take_answers_of(std::initializer_list<RemoteAnswer::Kind> kinds) {
     std::lock_guard lock(mutex_);
     std::vector<RemoteAnswer> taken;
-    const auto wanted = [&](const RemoteAnswer& a) { return std::find(kinds.begin(), kinds.end(), a.kind) != kinds.end(); };
+    const auto wanted = [&](const RemoteAnswer& a) {
+        return std::find(kinds.begin(), kinds.end(), a.kind) != kinds.end();
+    };
     for (RemoteAnswer& a : answers_)
         if (wanted(a)) taken.push_back(std::move(a));
     std::erase_if(answers_, wanted);

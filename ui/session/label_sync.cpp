@@ -39,7 +39,8 @@ void LabelSync::sync(EditedScene& st, Message& message) {
     }
     if (!st.volume->holds_voxels()) {
         st.labels.reset();
-        if (want.path != refused_path_) message.say(std::string(kNoLabelsOverConnection) + " (labels.path " + want.path + ").", true);
+        if (want.path != refused_path_)
+            message.say(std::string(kNoLabelsOverConnection) + " (labels.path " + want.path + ").", true);
         refused_path_ = want.path;
         return;
     }
