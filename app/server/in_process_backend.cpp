@@ -1,6 +1,7 @@
 // Rendering in the server's own process, on caches that outlive clients.
 #include "in_process_backend.h"
 
+#include "core/render/cache_completion.h"
 #include "core/render/picking.h"
 #include "volume_description.h"
 
@@ -16,6 +17,12 @@ RenderResult InProcessBackend::render(const Scene& scene, const CancelToken& can
     if (!scene.labels.path.empty() && !(labels_ && labels_->loaded_for(scene.labels)))
         labels_ = load_scene_labels(scene, *volume_);
     return vs::render(scene, volume_, caches_, cancel, on_level, label_policy(labels_, scene));
+}
+
+IdleCompletion InProcessBackend::complete_cache(const Scene& scene, const CancelToken& cancel) {
+    // The label map the render drew: the cache's key holds it.
+    const CompletionStats done = complete_sample_cache(scene, volume_, caches_, cancel, label_policy(labels_, scene));
+    return {done.completed, done.ms, done.samples, caches_.sample_cache_bytes()};
 }
 
 SliceImage InProcessBackend::slice(const SliceRequest& r) { return sample_slice(*volume_, r.plane, r.width, r.height); }

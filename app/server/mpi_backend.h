@@ -42,6 +42,9 @@ public:
     const VolumeSummary& volume() const override { return summary_; }
     RenderResult render(const Scene& scene, const CancelToken& cancel, const LevelCallback& on_level) override;
     void add_render_stats(nlohmann::json& stats) const override;
+    // Hands the scene out with the "complete" tag: every rank completes its own cache
+    // (app/mpi/lockstep_completion.h), cancelled through the same relay as a render.
+    IdleCompletion complete_cache(const Scene& scene, const CancelToken& cancel) override;
     // The questions of a client without the voxels: handed to every rank, each answering the
     // share its box owns, reduced to rank 0 (mpi_questions.h), so each answer is the
     // one-process server's. They need every rank, which a render holds: they wait for its end.
