@@ -65,4 +65,12 @@ glm::dmat3 rotation(glm::dvec3 axis, double degrees) {
     return r;
 }
 
+StoredGrid label_scan_grid() {
+    glm::dmat3 d(1.0);
+    d[0] = {-1.0, 0.0, 0.0};
+    StoredGrid g = placed_grid({40, 36, 30}, {1.0, 1.2, 0.9}, d, {49.0, -5.0, 3.0});
+    for (std::size_t n = 0; n < g.values.size(); ++n) g.values[n] = float(n % 1000);
+    return g;
+}
+
 }  // namespace vs::test

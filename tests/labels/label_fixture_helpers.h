@@ -31,6 +31,10 @@ StoredGrid with_ball(StoredGrid g, const Ball& ball, float label);
 // The world point of voxel (i, j, k) of `g`.
 glm::dvec3 voxel_world(const StoredGrid& g, glm::ivec3 index);
 
+// The scan the loading tests put labels on: 40x36x30, anisotropic, off the origin, i reversed
+// (toward the right), so a map's or a part's placement in world space counts.
+StoredGrid label_scan_grid();
+
 // A scan in memory on `g` (its values, spacing and physical space), as a loader would make it.
 VolumePtr scan_volume(const StoredGrid& g);
 

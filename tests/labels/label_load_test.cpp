@@ -19,18 +19,10 @@ namespace {
 using test::Ball;
 using test::StoredGrid;
 
-// The scan every test puts labels on: anisotropic, off the origin, i reversed (toward the right).
-StoredGrid scan_grid() {
-    glm::dmat3 d(1.0);
-    d[0] = {-1.0, 0.0, 0.0};
-    StoredGrid g = test::placed_grid({40, 36, 30}, {1.0, 1.2, 0.9}, d, {49.0, -5.0, 3.0});
-    for (std::size_t n = 0; n < g.values.size(); ++n) g.values[n] = float(n % 1000);
-    return g;
-}
 
 // A label map on the scan's own grid holding `values` (which must have the scan's voxel count).
 StoredGrid labels_on_scan(std::vector<float> values) {
-    StoredGrid g = scan_grid();
+    StoredGrid g = test::label_scan_grid();
     g.values = std::move(values);
     return g;
 }
@@ -42,7 +34,7 @@ void expect_label_error(const std::string& path, const Volume& scan, const std::
 
 TEST(LabelLoad, SameGridTakenAsItIs) {
     test::TempDir dir;
-    const VolumePtr scan = test::scan_volume(scan_grid());
+    const VolumePtr scan = test::scan_volume(test::label_scan_grid());
     std::vector<float> values(scan->voxel_count());
     for (std::size_t n = 0; n < values.size(); ++n) values[n] = float((n * 7) % 13);
     const std::string path = dir.file("same.nrrd");
@@ -58,7 +50,7 @@ TEST(LabelLoad, SameGridTakenAsItIs) {
 
 TEST(LabelLoad, KeepsTheNarrowestWidthThatHoldsTheLabels) {
     test::TempDir dir;
-    const VolumePtr scan = test::scan_volume(scan_grid());
+    const VolumePtr scan = test::scan_volume(test::label_scan_grid());
     std::vector<float> values(scan->voxel_count(), 0.0f);
     values[5] = 200.0f;
     const std::string small = dir.file("small.nii.gz");
@@ -84,7 +76,7 @@ TEST(LabelLoad, KeepsTheNarrowestWidthThatHoldsTheLabels) {
 // ball labelled on the scan's own grid.
 TEST(LabelLoad, BallOnOtherGridsLandsOnTheScansVoxels) {
     const Ball ball;
-    const StoredGrid scan_g = scan_grid();
+    const StoredGrid scan_g = test::label_scan_grid();
     const VolumePtr scan = test::scan_volume(scan_g);
     test::TempDir dir;
     const std::string on_scan_path = dir.file("on_scan.nrrd");
@@ -169,7 +161,7 @@ TEST(LabelLoad, BallOnOtherGridsLandsOnTheScansVoxels) {
 
 TEST(LabelLoad, LabelMapBesideTheScanIsRefused) {
     test::TempDir dir;
-    const VolumePtr scan = test::scan_volume(scan_grid());
+    const VolumePtr scan = test::scan_volume(test::label_scan_grid());
     const std::string path = dir.file("far.nrrd");
     test::write_nrrd_oriented(path, test::with_ball(test::placed_grid({10, 10, 10}, glm::dvec3(1.0), glm::dmat3(1.0),
                                                                       {500.0, 0.0, 0.0}),
@@ -185,7 +177,7 @@ TEST(LabelLoad, LabelMapBesideTheScanIsRefused) {
 
 TEST(LabelLoad, ValuesThatAreNotLabelsAreRefused) {
     test::TempDir dir;
-    const VolumePtr scan = test::scan_volume(scan_grid());
+    const VolumePtr scan = test::scan_volume(test::label_scan_grid());
     const std::size_t at_1_2_3 = std::size_t(scan->index(1, 2, 3));
     const auto write_with = [&](const std::string& name, float value, ScalarType type) {
         std::vector<float> values(scan->voxel_count(), 1.0f);
@@ -206,7 +198,7 @@ TEST(LabelLoad, ValuesThatAreNotLabelsAreRefused) {
 }
 
 TEST(LabelLoad, ACancelledResamplingSaysSo) {
-    const VolumePtr scan = test::scan_volume(scan_grid());
+    const VolumePtr scan = test::scan_volume(test::label_scan_grid());
     const VolumePtr other = test::scan_volume(test::placed_grid({8, 8, 8}, glm::dvec3(2.0), glm::dmat3(1.0), {20, 0, 5}));
     const VoxelStorage labels = VoxelStorage::allocate(StorageType::u8, other->voxel_count());
     const std::atomic<bool> cancel{true};

@@ -18,15 +18,6 @@ using test::StoredGrid;
 
 constexpr int kParts = 3, kGhost = 2;
 
-// The scan: anisotropic, off the origin, i reversed, so a part's placement in world space counts.
-StoredGrid scan_grid() {
-    glm::dmat3 d(1.0);
-    d[0] = {-1.0, 0.0, 0.0};
-    StoredGrid g = test::placed_grid({40, 36, 30}, {1.0, 1.2, 0.9}, d, {49.0, -5.0, 3.0});
-    for (std::size_t n = 0; n < g.values.size(); ++n) g.values[n] = float(n % 1000);
-    return g;
-}
-
 // Every part's map equals the whole scan's map over the part's held box, voxel for voxel.
 void expect_parts_match_whole(const std::string& path, const Volume& scan) {
     const LabelVolume whole = load_label_volume(path, scan);
@@ -50,7 +41,7 @@ void expect_parts_match_whole(const std::string& path, const Volume& scan) {
 
 TEST(LabelParts, APartReadsItsBoxOfAMapOnTheScansGrid) {
     test::TempDir dir;
-    const StoredGrid g = scan_grid();
+    const StoredGrid g = test::label_scan_grid();
     const VolumePtr scan = test::scan_volume(g);
     StoredGrid labels = g;
     for (std::size_t n = 0; n < labels.values.size(); ++n) labels.values[n] = float((n * 7) % 13);
@@ -67,7 +58,7 @@ TEST(LabelParts, APartReadsItsBoxOfAMapOnTheScansGrid) {
 
 TEST(LabelParts, AMapOnAnotherGridIsResampledOntoEachPart) {
     test::TempDir dir;
-    const VolumePtr scan = test::scan_volume(scan_grid());
+    const VolumePtr scan = test::scan_volume(test::label_scan_grid());
     glm::dmat3 permuted;  // every axis moved
     permuted[0] = {0, -1, 0};
     permuted[1] = {0, 0, 1};
@@ -82,7 +73,7 @@ TEST(LabelParts, AMapOnAnotherGridIsResampledOntoEachPart) {
 // parts' overlap), but a whole scan that misses a map is refused.
 TEST(LabelParts, APartOutsideTheMapIsNotRefusedButAScanOutsideItIs) {
     test::TempDir dir;
-    const VolumePtr scan = test::scan_volume(scan_grid());
+    const VolumePtr scan = test::scan_volume(test::label_scan_grid());
     // Near the scan's first voxel (world 49, -5, 3; i runs toward -x).
     StoredGrid corner = test::placed_grid({6, 6, 6}, {1.0, 1.0, 1.0}, glm::dmat3(1.0), {44.0, -5.0, 3.0});
     for (float& v : corner.values) v = 4.0f;
