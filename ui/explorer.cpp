@@ -1,6 +1,7 @@
 // The explorer's frame: polls the load and the render, draws the panes and publishes the scene.
 #include "explorer.h"
 
+#include <chrono>
 #include <utility>
 
 #include <GLFW/glfw3.h>
@@ -73,7 +74,12 @@ Explorer::~Explorer() = default;
 void Explorer::poll_render() {
     if (std::optional<RenderUpdate> u = worker_->take()) {
         if (u->image) {
+            const auto start = std::chrono::steady_clock::now();
             render_texture_.upload(*u->image, u->dirty);
+            const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+            if (u->version != state.render.display_version) state.render.display_ms = 0.0;
+            state.render.display_version = u->version;
+            state.render.display_ms += ms;
             shown_image_ = u->image;
         }
         if (u->finished) {
@@ -263,11 +269,22 @@ nlohmann::json Explorer::state_json() const {
                 {"cache_completed", state.render.cache_completed},
                 {"error", state.render.render_error},
                 {"published_version", state.render.published_version},
-                {"shown_version", state.render.shown_version}}}};
-    j["link"] = {{"remote", state.render.link.remote},
-                 {"connected", state.render.link.connected},
-                 {"server", state.render.link.server},
-                 {"problem", state.render.link.problem}};
+                {"shown_version", state.render.shown_version},
+                {"display_ms", state.render.display_ms},
+                {"display_version", state.render.display_version}}}};
+    const WorkerLink& link = state.render.link;
+    const LinkStages& st = link.stages;
+    j["link"] = {{"remote", link.remote},
+                 {"connected", link.connected},
+                 {"server", link.server},
+                 {"problem", link.problem},
+                 {"round_trip_ms", link.round_trip_ms},
+                 {"server_ms", link.server_ms},
+                 {"stages",
+                  {{"render_ms", st.render_ms}, {"compositing_ms", st.compositing_ms}, {"encoding_ms", st.encoding_ms},
+                   {"sending_ms", st.sending_ms}, {"transfer_ms", st.transfer_ms}, {"decoding_ms", st.decoding_ms},
+                   {"painting_ms", st.painting_ms}, {"payload_bytes", st.payload_bytes}, {"patches", st.patches},
+                   {"ranks", st.ranks}}}};
     j["rects"] = state.rects;
     j["show_slice_plane"] = state.view.show_slice_plane;
     j["save_as_open"] = save_as_shown_;

@@ -25,16 +25,27 @@ void hud_line(const RenderStatus& st) {
     ImGui::TextDisabled("%s %.0f ms  cache %.0f MB%s   UI %.0f fps (%.1f ms)", path, s.ms, mb,
                         s.cache_stride == 4 ? " (over budget)" : st.cache_completed ? " (complete)" : "",
                         io.Framerate, ui_ms);
-    if (st.link.remote) {
-        ImGui::SameLine();
-        ImGui::TextDisabled("  server %s: round trip %.0f ms (rendering %.0f ms)", st.link.server.c_str(),
-                            st.link.round_trip_ms, st.link.server_ms);
-    }
     if (ImGui::IsItemHovered())
         ImGui::SetTooltip("Last render: its path (fresh samples, cache re-composite or overlay), its time and the "
                           "sample cache's size; \"complete\": while you looked, the rest of the view was sampled "
                           "too, so edits that reveal hidden material re-composite.\nUI: the explorer's own frame "
                           "rate and frame time.");
+    if (st.link.remote) {
+        ImGui::SameLine();
+        ImGui::TextDisabled("  server %s: round trip %.0f ms (rendering %.0f ms)", st.link.server.c_str(),
+                            st.link.round_trip_ms, st.link.server_ms);
+        if (ImGui::IsItemHovered()) {
+            const LinkStages& g = st.link.stages;
+            ImGui::SetTooltip("The last render over the network, stage by stage:\n"
+                              "ranks' render %.1f ms (%d rank%s), compositing %.1f ms\n"
+                              "encoding %.1f ms, sending %.1f ms (the server's)\n"
+                              "transfer %.1f ms, decoding %.1f ms, painting %.1f ms (here)\n"
+                              "display %.1f ms (texture uploads); %.0f KB in %d rectangle%s",
+                              g.render_ms, g.ranks, g.ranks == 1 ? "" : "s", g.compositing_ms, g.encoding_ms,
+                              g.sending_ms, g.transfer_ms, g.decoding_ms, g.painting_ms, st.display_ms,
+                              double(g.payload_bytes) / 1024.0, g.patches, g.patches == 1 ? "" : "s");
+        }
+    }
 }
 
 }  // namespace vs::ui

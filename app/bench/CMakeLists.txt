@@ -1,12 +1,20 @@
 # vseeds-bench: the speed and accuracy harness (core/README.md, Accuracy and budgets); its CTest smoke run.
 add_executable(vseeds-bench vseeds_bench.cpp bench_scenes.cpp bench_timing.cpp bench_paths.cpp bench_sweep.cpp
                             bench_vtk.cpp bench_report.cpp bench_plot.cpp bench_plan.cpp bench_memory.cpp bench_big.cpp
-                            bench_child.cpp bench_mpi.cpp)
-target_link_libraries(vseeds-bench PRIVATE vseeds_core vseeds_warnings CLI11::CLI11)
-add_dependencies(vseeds-bench vseeds-render)  # the big-volume case runs it as a child
+                            bench_child.cpp bench_mpi.cpp bench_remote.cpp)
+# The remote case drives the explorer's workers (local and remote: GL-free libraries).
+target_link_libraries(vseeds-bench PRIVATE vseeds_remote vseeds_explorer_core vseeds_core vseeds_warnings CLI11::CLI11)
+add_dependencies(vseeds-bench vseeds-render vseeds-server)  # the big-volume and remote cases run them as children
+if(TARGET vseeds_server_mpi)
+  set(VSEEDS_BENCH_SERVER_MPI true)
+else()
+  set(VSEEDS_BENCH_SERVER_MPI false)
+endif()
 target_compile_definitions(vseeds-bench PRIVATE
   VSEEDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VSEEDS_RENDER_EXE="$<TARGET_FILE:vseeds-render>"
+  VSEEDS_SERVER_EXE="$<TARGET_FILE:vseeds-server>"
+  VSEEDS_SERVER_MPI=${VSEEDS_BENCH_SERVER_MPI}
   VSEEDS_BENCH_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
   VSEEDS_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 

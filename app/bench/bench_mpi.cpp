@@ -21,16 +21,9 @@ const char* const kStepNames[] = {"fill (cold)", "recomposite_opacity", "recompo
                                   "fill (camera move)"};
 
 json bench_scene(const MpiBenchOptions& o) {
-    const double c = 0.5 * (o.volume - 1);
-    json volume = o.volume_file.empty() ? json{{"phantom", "marschner-lobb"}, {"size", {o.volume, o.volume, o.volume}}}
-                                        : json{{"path", o.volume_file}};
-    return {{"format", "vseeds-scene"},
-            {"version", 1},
-            {"volume", volume},
-            {"image", {{"width", o.image}, {"height", o.image}}},
-            {"sampling", {{"step", 0.5}}},
-            {"matte", {{"enabled", true}, {"seeds", {{{"position", {c, c, c}}, {"radius", 0.1 * o.volume}}}}}},
-            {"render", {{"progressive", false}}}};
+    json scene = seed_scene_json(o.volume, o.image, o.volume_file);
+    scene["render"] = {{"progressive", false}};
+    return scene;
 }
 
 json bench_sequence(const MpiBenchOptions& o) {
@@ -86,6 +79,18 @@ std::vector<StepSample> read_stats(const std::string& file) {
 }
 
 }  // namespace
+
+json seed_scene_json(int volume, int image, const std::string& volume_file) {
+    const double c = 0.5 * (volume - 1);
+    json v = volume_file.empty() ? json{{"phantom", "marschner-lobb"}, {"size", {volume, volume, volume}}}
+                                 : json{{"path", volume_file}};
+    return {{"format", "vseeds-scene"},
+            {"version", 1},
+            {"volume", v},
+            {"image", {{"width", image}, {"height", image}}},
+            {"sampling", {{"step", 0.5}}},
+            {"matte", {{"enabled", true}, {"seeds", {{{"position", {c, c, c}}, {"radius", 0.1 * volume}}}}}}};
+}
 
 std::string run_mpi_bench(const MpiBenchOptions& o) {
     namespace fs = std::filesystem;

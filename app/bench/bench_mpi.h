@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 namespace vs::bench {
 
 struct MpiBenchOptions {
@@ -16,6 +18,10 @@ struct MpiBenchOptions {
     int image = 512;
     std::string volume_file;      // instead of the phantom: this file (e.g. a big raw scan)
 };
+
+// The data-parallel and remote runs' scene: Marschner-Lobb at `volume`^3 (or `volume_file`) at
+// `image`^2, step 0.5 voxel, the matte on with one seed at the centre, radius a tenth of the edge.
+nlohmann::json seed_scene_json(int volume, int image, const std::string& volume_file = "");
 
 // Runs the scene and its edits (fill, opacity and colour re-composites, a seed moved, a camera
 // move) at every rank count, `repeats` times, and writes mpi.csv and mpi.md into the folder:

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <ctime>
+#include <fstream>
 
 namespace vs::bench {
 
@@ -17,6 +18,13 @@ Summary summarize(std::vector<double> v) {
     s.max = v.back();
     s.n = int(n);
     return s;
+}
+
+std::string load_average() {
+    std::ifstream in("/proc/loadavg");
+    std::string a, b, c;
+    in >> a >> b >> c;
+    return a + " " + b + " " + c;
 }
 
 namespace {

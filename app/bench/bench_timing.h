@@ -38,6 +38,10 @@ struct Summary {
 };
 Summary summarize(std::vector<double> v);
 
+// The machine's load average (/proc/loadavg's three figures): near the core count, other work
+// shared the machine and wall times carry it.
+std::string load_average();
+
 using Edit = std::function<void(Scene&)>;
 // Called after every render (warm-up included) with the scene it rendered and the result.
 using Observe = std::function<void(const Scene&, const RenderResult&)>;

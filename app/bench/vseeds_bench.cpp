@@ -16,6 +16,7 @@
 #include "bench_mpi.h"
 #include "bench_plan.h"
 #include "bench_plot.h"
+#include "bench_remote.h"
 #include "bench_report.h"
 #include "bench_vtk.h"
 
@@ -23,13 +24,6 @@ namespace fs = std::filesystem;
 using namespace vs::bench;
 
 namespace {
-
-std::string load_average() {
-    std::ifstream in("/proc/loadavg");
-    std::string a, b, c;
-    in >> a >> b >> c;
-    return a + " " + b + " " + c;
-}
 
 // When the run started, so a reader can tell a current table from an old one.
 std::string utc_now() {
@@ -218,6 +212,16 @@ int main(int argc, char** argv) {
     app.add_flag("--preintegrated", preintegrated, "sampling.preintegrated on for every scene's path measures");
     std::vector<std::string> measures;
     app.add_option("--measures", measures, "only these path measures (fresh always runs: it fills the cache)");
+    bool remote = false;
+    vs::bench::RemoteBenchOptions remote_options;
+    app.add_flag("--remote", remote, "only the explorer over the network: opacity edits and seed moves through "
+                                     "vseeds-server on the loopback address, stage by stage, into OUT/remote.md and "
+                                     "OUT/remote.json");
+    app.add_option("--remote-ranks", remote_options.ranks, "with --remote: the servers, 1 for one process, N > 1 "
+                                                           "under mpirun -np N")->capture_default_str();
+    app.add_option("--remote-volume", remote_options.volume, "with --remote: the Marschner-Lobb phantom's edge")->capture_default_str();
+    app.add_option("--remote-image", remote_options.image, "with --remote: image width and height")->capture_default_str();
+    app.add_option("--remote-edits", remote_options.edits, "with --remote: counted edits of each kind (medians)")->capture_default_str();
     std::string replot;
     app.add_option("--replot", replot, "only draw the time-against-error plots again from this time_vs_error.csv, into "
                                        "--out (and --assets if given)");
@@ -229,6 +233,18 @@ int main(int argc, char** argv) {
         mpi.ranks = mpi_ranks;
         try {
             vs::bench::run_mpi_bench(mpi);
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "vseeds-bench: %s\n", e.what());
+            return 1;
+        }
+        return 0;
+    }
+    if (remote) {
+        remote_options.server_exe = VSEEDS_SERVER_EXE;
+        remote_options.mpi_built = VSEEDS_SERVER_MPI;
+        remote_options.folder = out;
+        try {
+            std::printf("\n%s", vs::bench::run_remote_bench(remote_options).c_str());
         } catch (const std::exception& e) {
             std::fprintf(stderr, "vseeds-bench: %s\n", e.what());
             return 1;

@@ -1,6 +1,8 @@
 // One rank's load, reductions, failure agreement, compositing and stats.
 #include "mpi_ranks.h"
 
+#include <algorithm>
+#include <chrono>
 #include <optional>
 
 #include "core/march/gradient_slices.h"
@@ -137,6 +139,7 @@ Image MpiRanks::finish(const Scene& scene, const VolumePtr& volume, RenderResult
 
 Image MpiRanks::composite(const Scene& scene, const VolumePtr& volume, const Image& partial, const Rect& changed_here,
                           Rect* united_out, bool count_behind_opaque) {
+    const auto start = std::chrono::steady_clock::now();
     together(true, [&] {
         if (!volume->part() || !partial.partial())
             throw std::runtime_error("the renderer returned a whole image, not a partial one: this build's renderer "
@@ -167,8 +170,12 @@ Image MpiRanks::composite(const Scene& scene, const VolumePtr& volume, const Ima
         behind_opaque_.assign(std::size_t(size_), 0);
         MPI_Reduce(behind.counts().data(), behind_opaque_.data(), size_, MPI_UINT64_T, MPI_SUM, 0, comm_);
     }
-    if (rank_ != 0) return {};
-    return over_background(composite_, glm::vec3(scene.image.background));
+    Image out = rank_ == 0 ? over_background(composite_, glm::vec3(scene.image.background)) : Image{};
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    composite_ms_ += ms;
+    // The final composite follows the render; a preview's is made inside it, from its levels.
+    if (!count_behind_opaque) preview_composite_ms_ += ms;
+    return out;
 }
 
 void MpiRanks::add_rank_stats(nlohmann::json& stats, const RenderStats& mine, double wall_ms) {
@@ -178,8 +185,11 @@ void MpiRanks::add_rank_stats(nlohmann::json& stats, const RenderStats& mine, do
                                   {"samples", mine.samples},
                                   {"samples_visited", mine.samples_visited},
                                   {"bytes_sent", bytes_sent_},
+                                  {"composite_ms", composite_ms_},
+                                  {"render_ms", std::max(0.0, mine.ms - preview_composite_ms_)},
                                   {"peak_rss_bytes", peak_rss_bytes()}};
     bytes_sent_ = 0;
+    composite_ms_ = preview_composite_ms_ = 0.0;
     nlohmann::json per_rank = gather_to_rank0(entry, comm_);
     if (rank_ != 0) return;
     // Every sample belongs to one rank, so the run's samples are the sum; the time is rank 0's

@@ -51,6 +51,9 @@ private:
     int rank_ = 0, size_ = 1;
     Image composite_;               // rank 0: the last frame's composited partial image
     std::size_t bytes_sent_ = 0;    // by the composites since the last add_rank_stats
+    // Their time (direct send and gather), and that of the ones made inside the render (its
+    // previews), which the rank's render_ms leaves out.
+    double composite_ms_ = 0.0, preview_composite_ms_ = 0.0;
     std::vector<std::uint64_t> behind_opaque_;  // rank 0: per rank, of the last final composite
 };
 

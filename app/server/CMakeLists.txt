@@ -2,7 +2,7 @@
 # (linked by vseeds-server and its tests). Frames, image patches and the client are in
 # ui/remote (vseeds_remote), which the explorer links too.
 add_library(vseeds_server STATIC
-  listen_address.cpp client_inbox.cpp session.cpp server.cpp in_process_backend.cpp open_scene.cpp)
+  listen_address.cpp client_inbox.cpp session.cpp server.cpp in_process_backend.cpp open_scene.cpp render_timing.cpp)
 target_link_libraries(vseeds_server PUBLIC vseeds_remote vseeds_app_scene vseeds_core Threads::Threads PRIVATE vseeds_warnings)
 # Under mpirun (app/mpi, where MPI is found): rank 0's MpiBackend and the other ranks' loop.
 if(TARGET vseeds_mpi)

@@ -9,6 +9,7 @@
 
 #include "app/render_stats_json.h"
 #include "client_inbox.h"
+#include "render_timing.h"
 #include "core/scene/scene_validation.h"
 #include "core/scene_file/scene_json.h"
 #include "core/util/escaped_text.h"
@@ -174,7 +175,9 @@ private:
     // sent before them (a newer scene) waits: they must see what it makes.
     void answer_waiting_queries() {
         if (!inbox_ || !backend_.answers_between_levels()) return;
+        const auto start = SessionTiming::Clock::now();
         while (std::optional<Frame> q = inbox_->next_query()) answer(q->header);
+        timing_.questions_ms += SessionTiming::ms_since(start);
     }
 
     json whole_scene(const json& h) const {
@@ -215,10 +218,17 @@ private:
     }
 
     void send_patch(const Image& image, const Rect& rect, int stride) {
+        const auto start = SessionTiming::Clock::now();
         EncodedPatch p = encode_patch(image, rect, format_);
+        timing_.encoding_ms += SessionTiming::ms_since(start);
+        timing_.payload_bytes += p.payload.size();
+        timing_.raw_bytes += p.fields.value("raw_bytes", std::uint64_t(0));
+        ++timing_.patches;
         json h = {{"type", "image"}, {"version", version_}, {"stride", stride}};
         h.update(p.fields);
+        const auto sending = SessionTiming::Clock::now();
         send(std::move(h), p.payload);
+        timing_.sending_ms += SessionTiming::ms_since(sending);
         sent_level_ = true;
     }
 
@@ -241,8 +251,11 @@ private:
             sent_height_ = image.height;
         };
         RenderResult result;
+        timing_ = SessionTiming{};
         try {
             result = backend_.render(scene_, cancel_, on_level);
+            timing_.render_call_ms = SessionTiming::ms_since(timing_.start);
+            timing_.inside_call_ms = timing_.own_ms();
         } catch (const RenderCancelled&) {
             if (sent_level_) synced_ = false;  // the client holds part of an abandoned picture
             log_("render of version " + std::to_string(version_) + " cancelled");
@@ -263,6 +276,7 @@ private:
         json stats = stats_json(result.stats, "");
         stats.erase("out");
         backend_.add_render_stats(stats);
+        stats["timing"] = timing_json(timing_, stats);
         send({{"type", "done"}, {"version", version_}, {"path", to_string(result.stats.path)}, {"stats", stats}});
     }
 
@@ -281,6 +295,7 @@ private:
     bool synced_ = false;
     bool sent_level_ = false;
     int sent_width_ = 0, sent_height_ = 0;
+    SessionTiming timing_;  // of the render in hand
 };
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "core/scene_file/scene_volume.h"
 #include "mpi_server_helpers.h"
 #include "server/server_test_helpers.h"
+#include "server/timing_checks.h"
 
 namespace vs::mpi_server_test {
 namespace {
@@ -72,8 +73,12 @@ TEST_P(MpiServer, EachEditEqualsAOneProcessRenderAndTakesTheCachedPath) {
 
     for (const Step& step : session_steps()) {
         scenes.push_back(edited(scenes.back(), step.set));
-        const server::RenderUpdate u = client->wait_for(client->send_edit(step.set));
+        const auto sent = std::chrono::steady_clock::now();
+        const int version = client->send_edit(step.set);
+        const server::RenderUpdate u = client->wait_for(version);
+        const double round_trip_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - sent).count();
         ASSERT_FALSE(u.done.is_null()) << step.what << ": " << u.error;
+        server_test::expect_consistent_timing(u, client->take_receive_timing(version), round_trip_ms, ranks, step.what);
         const std::vector<RenderResult> local = server_test::local_render_results(scenes);
         const std::string local_path = to_string(local.back().stats.path);
         EXPECT_EQ(u.done["path"], local_path) << step.what;

@@ -118,6 +118,16 @@ TEST_F(RemoteWorkerTest, TheLinkReportsTheRoundTripAndTheServersTime) {
     EXPECT_GT(link.server_ms, 0.0);
     EXPECT_EQ(link.server_ms, r.finished[0].stats.ms);
     EXPECT_GE(link.round_trip_ms, link.server_ms);  // the round trip holds the render
+    // The stages: the server's from its done stats, this side's measured on the way.
+    const ui::LinkStages& g = link.stages;
+    EXPECT_GT(g.patches, 0);
+    EXPECT_GT(g.payload_bytes, 0u);
+    EXPECT_EQ(g.ranks, 1);
+    EXPECT_EQ(g.compositing_ms, 0.0);
+    for (const double ms : {g.render_ms, g.encoding_ms, g.sending_ms, g.transfer_ms, g.decoding_ms, g.painting_ms})
+        EXPECT_GE(ms, 0.0);
+    EXPECT_GT(g.decoding_ms + g.painting_ms, 0.0);
+    EXPECT_LE(g.render_ms + g.encoding_ms + g.sending_ms, link.round_trip_ms);
     EXPECT_TRUE(remote.welcome()["volume"]["dims"] == json({64, 64, 64}));
 }
 

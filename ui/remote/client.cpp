@@ -2,6 +2,7 @@
 #include "client.h"
 
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 
 #include <arpa/inet.h>
@@ -87,8 +88,23 @@ void Client::bye() { write_frame(fd_, {{"type", "bye"}}); }
 
 Frame Client::receive() {
     Frame f = read_frame(fd_, limits_, timeout_ms_);
-    if (f.header["type"] == "image") paint_patch(f.header, f.payload, image_);
+    if (f.header["type"] == "image") {
+        const auto start = std::chrono::steady_clock::now();
+        paint_patch(f.header, f.payload, image_);
+        ReceiveTiming& t = received_[f.header.value("version", -1)];
+        t.decoding_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        t.transfer_ms += f.transfer_ms;
+        t.payload_bytes += f.payload.size();
+        ++t.patches;
+    }
     return f;
+}
+
+ReceiveTiming Client::take_receive_timing(int version) {
+    const auto it = received_.find(version);
+    const ReceiveTiming t = it == received_.end() ? ReceiveTiming{} : it->second;
+    received_.erase(received_.begin(), received_.upper_bound(version));
+    return t;
 }
 
 RenderUpdate Client::wait_for(int version) {

@@ -2,6 +2,8 @@
 // frames and keep the picture they paint. Used by the server's tests and the explorer's RemoteWorker.
 #pragma once
 
+#include <cstdint>
+#include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -26,6 +28,15 @@ struct RenderUpdate {
     nlohmann::json done;                 // the done frame (null when the version was refused)
     std::string error;                   // the error frame's message for this version, if any
     std::vector<nlohmann::json> images() const;  // the image headers of this version
+};
+
+// What this side spent receiving one version's image frames (ui/remote/README.md, Timing).
+struct ReceiveTiming {
+    double transfer_ms = 0.0;  // first byte to last of each image frame, summed
+    double decoding_ms = 0.0;  // zlib and unpacking into the picture (paint_patch), summed
+    double painting_ms = 0.0;  // the caller's own: a RemoteWorker's copy of the picture for the UI
+    std::uint64_t payload_bytes = 0;  // the image frames' payloads, as they crossed the network
+    int patches = 0;
 };
 
 class Client {
@@ -57,6 +68,11 @@ public:
     // Receives until the done or the error of `version`, painting images.
     RenderUpdate wait_for(int version);
 
+    // The image frames of `version` received so far, for the caller to add its own stages to.
+    ReceiveTiming& receive_timing(int version) { return received_[version]; }
+    // Those of `version`, forgotten with every older version's (a cancelled one's never come).
+    ReceiveTiming take_receive_timing(int version);
+
     const Image& image() const { return image_; }
     int fd() const { return fd_; }
     void set_timeout(int ms) { timeout_ms_ = ms; }
@@ -68,6 +84,7 @@ private:
     int asked_ = 0;
     Image image_;
     FrameLimits limits_;
+    std::map<int, ReceiveTiming> received_;  // server version -> its image frames' timing
 };
 
 }  // namespace vs::server

@@ -17,8 +17,10 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-// Reads exactly `n` bytes; `deadline` unset waits for ever.
-void read_exact(int fd, std::uint8_t* out, std::size_t n, const std::optional<Clock::time_point>& deadline) {
+// Reads exactly `n` bytes; `deadline` unset waits for ever. `first_byte`, when given and unset,
+// gets the time the first of them arrived.
+void read_exact(int fd, std::uint8_t* out, std::size_t n, const std::optional<Clock::time_point>& deadline,
+                std::optional<Clock::time_point>* first_byte = nullptr) {
     while (n > 0) {
         if (deadline) {
             const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(*deadline - Clock::now()).count();
@@ -31,6 +33,7 @@ void read_exact(int fd, std::uint8_t* out, std::size_t n, const std::optional<Cl
         const ssize_t got = ::recv(fd, out, n, 0);
         if (got < 0 && errno == EINTR) continue;
         if (got <= 0) throw ConnectionClosed(got == 0 ? "the peer closed the connection" : std::strerror(errno));
+        if (first_byte && !*first_byte) *first_byte = Clock::now();
         out += got;
         n -= std::size_t(got);
     }
@@ -52,7 +55,8 @@ Frame read_frame(int fd, const FrameLimits& limits, int timeout_ms) {
     std::optional<Clock::time_point> deadline;
     if (timeout_ms >= 0) deadline = Clock::now() + std::chrono::milliseconds(timeout_ms);
     std::uint8_t prefix[4];
-    read_exact(fd, prefix, 4, deadline);
+    std::optional<Clock::time_point> first_byte;
+    read_exact(fd, prefix, 4, deadline, &first_byte);
     const std::uint32_t length = std::uint32_t(prefix[0]) | std::uint32_t(prefix[1]) << 8 |
                                  std::uint32_t(prefix[2]) << 16 | std::uint32_t(prefix[3]) << 24;
     if (length == 0) throw FrameError("a frame's header is empty");
@@ -77,6 +81,7 @@ Frame read_frame(int fd, const FrameLimits& limits, int timeout_ms) {
         frame.payload.resize(n.get<std::size_t>());
         read_exact(fd, frame.payload.data(), frame.payload.size(), deadline);
     }
+    frame.transfer_ms = std::chrono::duration<double, std::milli>(Clock::now() - *first_byte).count();
     return frame;
 }
 

@@ -15,6 +15,9 @@ namespace vs::server {
 struct Frame {
     nlohmann::json header;              // always an object with a string "type"
     std::vector<std::uint8_t> payload;  // empty unless the header states "payload_bytes"
+    // From the frame's first byte in this process to its last (read_frame's; 0 for frames
+    // made here): what the network and the peer's writes took, the wait before it excluded.
+    double transfer_ms = 0.0;
 };
 
 // A frame that breaks the protocol (oversized, not JSON, no type): the peer gets an error

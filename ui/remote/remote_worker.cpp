@@ -41,6 +41,23 @@ double ms_since(std::chrono::steady_clock::time_point t) {
     return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
 
+// A render's stages: the server's from its done stats' timing, this side's from the connection.
+LinkStages link_stages(const json& stats, const server::ReceiveTiming& here) {
+    const json timing = stats.value("timing", json::object());
+    LinkStages s;
+    s.render_ms = timing.value("render_ms", 0.0);
+    s.compositing_ms = timing.value("compositing_ms", 0.0);
+    s.encoding_ms = timing.value("encoding_ms", 0.0);
+    s.sending_ms = timing.value("sending_ms", 0.0);
+    s.transfer_ms = here.transfer_ms;
+    s.decoding_ms = here.decoding_ms;
+    s.painting_ms = here.painting_ms;
+    s.payload_bytes = here.payload_bytes;
+    s.patches = here.patches;
+    s.ranks = stats.value("ranks", 1);
+    return s;
+}
+
 }  // namespace
 
 std::optional<RemoteTarget> parse_remote_target(const std::string& text, std::string& problem) {
@@ -112,7 +129,7 @@ bool RemoteWorker::busy() const {
 
 WorkerLink RemoteWorker::link() const {
     std::lock_guard lock(mutex_);
-    return {true, connected_, target_.text(), problem_, round_trip_ms_, server_ms_};
+    return {true, connected_, target_.text(), problem_, round_trip_ms_, server_ms_, stages_};
 }
 
 void RemoteWorker::reconnect() {
@@ -328,12 +345,15 @@ void RemoteWorker::handle(Connection& c, const json& h, const std::vector<std::u
         const json rect = h["rect"];
         RenderUpdate u;
         u.version = version;
+        const auto painting = std::chrono::steady_clock::now();
         u.image = std::make_shared<const Image>(c.image());
+        c.receive_timing(server_version).painting_ms += ms_since(painting);
         u.dirty = Rect{rect[0].get<int>(), rect[1].get<int>(), rect[2].get<int>(), rect[3].get<int>()};
         u.stride = h.value("stride", 1);
         return post(std::move(u));
     }
     if (!newest) return;  // an older version that finished before the server saw the newer one
+    const server::ReceiveTiming received = c.take_receive_timing(server_version);
     RenderUpdate u;
     u.version = version;
     u.finished = true;
@@ -346,7 +366,10 @@ void RemoteWorker::handle(Connection& c, const json& h, const std::vector<std::u
         std::lock_guard lock(mutex_);
         in_flight_ = false;
         round_trip_ms_ = ms_since(sent_at_);
-        if (u.error.empty()) server_ms_ = u.stats.ms;
+        if (u.error.empty()) {
+            server_ms_ = u.stats.ms;
+            stages_ = link_stages(h.value("stats", json::object()), received);
+        }
         post_to_mailbox(mailbox_, std::move(u));
     }
 }

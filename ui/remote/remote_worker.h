@@ -128,6 +128,7 @@ private:
     std::map<int, std::uint64_t> request_of_;  // server version -> request version, this connection
     std::chrono::steady_clock::time_point sent_at_;
     double round_trip_ms_ = 0.0, server_ms_ = 0.0;
+    LinkStages stages_;
     std::optional<RenderUpdate> mailbox_;
     std::uint64_t next_question_id_ = 0;
     std::map<RemoteAnswer::Kind, Question> waiting_questions_;   // not sent yet

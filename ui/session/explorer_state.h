@@ -131,6 +131,10 @@ struct RenderStatus {
     ProbeCache probe;
     std::optional<PendingPick> pick;  // a ctrl-click or ctrl-drag's pick not answered yet
     WorkerLink link;                  // where the pictures come from (a server: its round trip)
+    // Display: the texture uploads of the dirty rectangles of `display_version` so far, summed
+    // (the explorer's own cheap timer around glTexSubImage2D, which copies them into GL).
+    double display_ms = 0.0;
+    std::uint64_t display_version = 0;
 };
 
 // The message line under the file fields; with `offer_flips` it leads with the orientation

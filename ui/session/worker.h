@@ -43,6 +43,21 @@ struct CompletionReport {
     std::size_t cache_bytes = 0;  // the cache's size after it
 };
 
+// The last finished remote render, stage by stage (ui/remote/README.md, Timing): the server's
+// figures from its done stats, this side's measured by the worker. All zero for a local worker.
+struct LinkStages {
+    double render_ms = 0.0;       // the ranks' rendering, as rank 0 waited for the slowest
+    double compositing_ms = 0.0;  // direct send and gather (0 for a one-process server)
+    double encoding_ms = 0.0;     // the server's packing (srgb8, f32) and zlib
+    double sending_ms = 0.0;      // the server's socket writes
+    double transfer_ms = 0.0;     // each image frame's first byte to its last, here, summed
+    double decoding_ms = 0.0;     // zlib and unpacking into the worker's picture
+    double painting_ms = 0.0;     // the picture copied into the updates the UI takes
+    std::uint64_t payload_bytes = 0;  // the image frames' payloads received
+    int patches = 0;
+    int ranks = 1;
+};
+
 // Where the pictures come from, for the status line: a local worker is always "connected".
 struct WorkerLink {
     bool remote = false;
@@ -51,6 +66,7 @@ struct WorkerLink {
     std::string problem;        // why the connection was lost or refused (empty while it is fine)
     double round_trip_ms = 0.0; // the last request's submit to its done, as the UI saw it
     double server_ms = 0.0;     // what the server spent rendering it
+    LinkStages stages;          // the same render, stage by stage
 };
 
 // Posts `update` into a worker's one-slot mailbox, keeping what the UI has not taken yet: the
