@@ -281,7 +281,7 @@ nlohmann::json Explorer::state_json() const {
                  {"round_trip_ms", link.round_trip_ms},
                  {"server_ms", link.server_ms},
                  {"stages",
-                  {{"render_ms", st.render_ms}, {"compositing_ms", st.compositing_ms}, {"encoding_ms", st.encoding_ms},
+                  {{"server_ms", st.server_ms}, {"handout_ms", st.handout_ms}, {"render_ms", st.render_ms}, {"compositing_ms", st.compositing_ms}, {"encoding_ms", st.encoding_ms},
                    {"sending_ms", st.sending_ms}, {"transfer_ms", st.transfer_ms}, {"decoding_ms", st.decoding_ms},
                    {"painting_ms", st.painting_ms}, {"payload_bytes", st.payload_bytes}, {"patches", st.patches},
                    {"ranks", st.ranks}}}};

@@ -37,11 +37,11 @@ void hud_line(const RenderStatus& st) {
         if (ImGui::IsItemHovered()) {
             const LinkStages& g = st.link.stages;
             ImGui::SetTooltip("The last render over the network, stage by stage:\n"
-                              "ranks' render %.1f ms (%d rank%s), compositing %.1f ms\n"
+                              "server %.1f ms: hand-out %.1f ms, ranks' render %.1f ms (%d rank%s), compositing %.1f ms\n"
                               "encoding %.1f ms, sending %.1f ms (the server's)\n"
                               "transfer %.1f ms, decoding %.1f ms, painting %.1f ms (here)\n"
                               "display %.1f ms (texture uploads); %.0f KB in %d rectangle%s",
-                              g.render_ms, g.ranks, g.ranks == 1 ? "" : "s", g.compositing_ms, g.encoding_ms,
+                              g.server_ms, g.handout_ms, g.render_ms, g.ranks, g.ranks == 1 ? "" : "s", g.compositing_ms, g.encoding_ms,
                               g.sending_ms, g.transfer_ms, g.decoding_ms, g.painting_ms, st.display_ms,
                               double(g.payload_bytes) / 1024.0, g.patches, g.patches == 1 ? "" : "s");
         }

@@ -164,6 +164,8 @@ struct Stage {
 const Stage kStages[] = {
     {"round_trip_ms", [](const Sample& s) { return s.round_trip_ms; }},
     {"server_render_ms", [](const Sample& s) { return s.stats.ms; }},
+    {"server_ms", [](const Sample& s) { return s.link.stages.server_ms; }},
+    {"handout_ms", [](const Sample& s) { return s.link.stages.handout_ms; }},
     {"render_ms", [](const Sample& s) { return s.link.stages.render_ms; }},
     {"compositing_ms", [](const Sample& s) { return s.link.stages.compositing_ms; }},
     {"encoding_ms", [](const Sample& s) { return s.link.stages.encoding_ms; }},
@@ -242,9 +244,9 @@ std::string run_remote_bench(const RemoteBenchOptions& o) {
     }
 
     std::ostringstream md;
-    md << "| server | edit | path | round trip ms | local ms | network adds ms | server ms | ranks' render | "
+    md << "| server | edit | path | round trip ms | local ms | network adds ms | server ms | hand-out | ranks' render | "
           "compositing | encoding | sending | transfer | decoding | painting | KB sent | rectangles |\n"
-          "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+          "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     json& out_rows = report["rows"] = json::array();
     for (const Row& row : rows) {
         for (const bool seed : {false, true}) {
@@ -268,11 +270,11 @@ std::string run_remote_bench(const RemoteBenchOptions& o) {
             for (const Sample& s : here) r["local_samples"].push_back(sample_json(s));
             char line[512];
             std::snprintf(line, sizeof line,
-                          "| %s | %s | %s | %.1f | %.1f | %+.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | "
+                          "| %s | %s | %s | %.1f | %.1f | %+.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | "
                           "%.0f | %.0f |\n",
                           row.server.c_str(), seed ? "seed move" : "opacity edit", r["paths"].get<std::string>().c_str(),
                           m["round_trip_ms"].get<double>(), local_ms, r["network_adds_ms"].get<double>(),
-                          m["server_render_ms"].get<double>(), m["render_ms"].get<double>(),
+                          m["server_ms"].get<double>(), m["handout_ms"].get<double>(), m["render_ms"].get<double>(),
                           m["compositing_ms"].get<double>(), m["encoding_ms"].get<double>(),
                           m["sending_ms"].get<double>(), m["transfer_ms"].get<double>(),
                           m["decoding_ms"].get<double>(), m["painting_ms"].get<double>(),

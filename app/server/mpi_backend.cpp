@@ -1,6 +1,7 @@
 // Rank 0 hands each scene to the other ranks and renders in step with them; the others loop over what it hands out.
 #include "mpi_backend.h"
 
+#include <chrono>
 #include <stdexcept>
 #include <string>
 
@@ -33,11 +34,14 @@ MpiBackend::MpiBackend(MpiRanks& ranks, const ServerComms& comms, VolumePtr volu
 MpiBackend::~MpiBackend() { send_work(comms_.work, {WorkTag::stop, {}}); }
 
 RenderResult MpiBackend::render(const Scene& scene, const CancelToken& cancel, const LevelCallback& on_level) {
+    const auto start = std::chrono::steady_clock::now();
     send_work(comms_.work, {WorkTag::render, scene_to_json(scene).dump()});
+    const double handout_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     labels_ = load_labels_on_ranks(scene, *volume_, ranks_, false, labels_);
     InStepResult r = render_in_step(ranks_, comms_.cancel, scene, volume_, caches_, cancel, on_level, nullptr,
                                     label_policy(labels_, scene));
     rank_stats_ = std::move(r.rank_stats);
+    rank_stats_["handout_ms"] = handout_ms;  // the scene handed to the ranks: the timing's own stage
     return std::move(r.result);
 }
 

@@ -11,6 +11,8 @@ json timing_json(const SessionTiming& t, const json& stats) {
     // Rank 0 is the one the client waits for: its time in direct send and gather is the
     // compositing on the way to the client. One process composites nothing.
     double compositing_ms = 0.0;
+    // Handing the scene to the ranks (a data-parallel backend's broadcast before they render).
+    const double handout_ms = stats.value("handout_ms", 0.0);
     json per_rank = json::array();
     if (const auto ranks = stats.find("per_rank"); ranks != stats.end() && ranks->is_array() && !ranks->empty()) {
         compositing_ms = ranks->front().value("composite_ms", 0.0);
@@ -19,8 +21,9 @@ json timing_json(const SessionTiming& t, const json& stats) {
     // What is left of the render call when the session's own work inside its level callbacks
     // and the compositing are taken out: the rendering, as rank 0 waited for its slowest rank.
     const double render_ms =
-        std::max(0.0, t.render_call_ms - t.inside_call_ms - compositing_ms);
+        std::max(0.0, t.render_call_ms - t.inside_call_ms - compositing_ms - handout_ms);
     json out = {{"server_ms", SessionTiming::ms_since(t.start)},
+                {"handout_ms", handout_ms},
                 {"render_ms", render_ms},
                 {"compositing_ms", compositing_ms},
                 {"encoding_ms", t.encoding_ms},

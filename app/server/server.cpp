@@ -11,6 +11,8 @@
 #include <sys/time.h>
 #include <unistd.h>
 
+#include "ui/remote/frame_io.h"
+
 namespace vs::server {
 
 namespace {
@@ -65,6 +67,7 @@ void serve(int listen_fd, RenderBackend& backend, const OpenedScene& opened, con
             continue;
         }
         limit_send_stalls(fd);
+        send_without_delay(fd);
         if (client.in_use()) {
             log("second client refused: busy");
             refuse(fd, kBusyMessage);

@@ -127,7 +127,8 @@ TEST_F(RemoteWorkerTest, TheLinkReportsTheRoundTripAndTheServersTime) {
     for (const double ms : {g.render_ms, g.encoding_ms, g.sending_ms, g.transfer_ms, g.decoding_ms, g.painting_ms})
         EXPECT_GE(ms, 0.0);
     EXPECT_GT(g.decoding_ms + g.painting_ms, 0.0);
-    EXPECT_LE(g.render_ms + g.encoding_ms + g.sending_ms, link.round_trip_ms);
+    EXPECT_LE(g.render_ms + g.encoding_ms + g.sending_ms, g.server_ms);
+    EXPECT_LE(g.server_ms, link.round_trip_ms);
     EXPECT_TRUE(remote.welcome()["volume"]["dims"] == json({64, 64, 64}));
 }
 

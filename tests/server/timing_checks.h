@@ -19,7 +19,8 @@ inline void expect_consistent_timing(const server::RenderUpdate& u, const server
     ASSERT_TRUE(u.done.contains("stats")) << what;
     ASSERT_TRUE(u.done["stats"].contains("timing")) << what << ": " << u.done.dump();
     const nlohmann::json& t = u.done["stats"]["timing"];
-    for (const char* key : {"server_ms", "render_ms", "compositing_ms", "encoding_ms", "sending_ms", "questions_ms"}) {
+    for (const char* key :
+         {"server_ms", "handout_ms", "render_ms", "compositing_ms", "encoding_ms", "sending_ms", "questions_ms"}) {
         ASSERT_TRUE(t.contains(key) && t[key].is_number()) << what << ": " << key << " in " << t.dump();
         EXPECT_GE(t[key].get<double>(), 0.0) << what << ": " << key;
     }
@@ -41,7 +42,7 @@ inline void expect_consistent_timing(const server::RenderUpdate& u, const server
     }
     // Nested intervals: the stages lie inside the server's time, which lies inside the round
     // trip (the server starts after the scene arrived and stops before the done is sent).
-    const double stages = t["render_ms"].get<double>() + t["compositing_ms"].get<double>() +
+    const double stages = t["handout_ms"].get<double>() + t["render_ms"].get<double>() + t["compositing_ms"].get<double>() +
                           t["encoding_ms"].get<double>() + t["sending_ms"].get<double>() +
                           t["questions_ms"].get<double>();
     EXPECT_LE(stages, t["server_ms"].get<double>() + 1e-6) << what << ": " << t.dump();
@@ -49,6 +50,7 @@ inline void expect_consistent_timing(const server::RenderUpdate& u, const server
     EXPECT_GE(t["server_ms"].get<double>(), u.done["stats"]["ms"].get<double>() - 1e-6) << what;
     if (ranks == 0) {
         EXPECT_EQ(t["compositing_ms"].get<double>(), 0.0) << what << ": one process composites nothing";
+        EXPECT_EQ(t["handout_ms"].get<double>(), 0.0) << what << ": one process hands out nothing";
         EXPECT_FALSE(t.contains("render_ms_per_rank")) << what;
         return;
     }

@@ -38,6 +38,7 @@ Client::Client(const std::string& host, int port, int timeout_ms) : timeout_ms_(
         ::close(fd_);
         throw std::runtime_error("cannot connect to " + host + ":" + std::to_string(port) + ": " + why);
     }
+    send_without_delay(fd_);
 }
 
 Client::~Client() {

@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cstring>
 
+#include <netinet/in.h>
+#include <netinet/tcp.h>
 #include <poll.h>
 #include <sys/socket.h>
 
@@ -83,6 +85,11 @@ Frame read_frame(int fd, const FrameLimits& limits, int timeout_ms) {
     }
     frame.transfer_ms = std::chrono::duration<double, std::milli>(Clock::now() - *first_byte).count();
     return frame;
+}
+
+void send_without_delay(int fd) {
+    const int on = 1;
+    ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &on, sizeof on);
 }
 
 void write_frame(int fd, json header, const std::vector<std::uint8_t>& payload) {

@@ -50,6 +50,12 @@ struct FrameLimits {
 // object with a string "type", ConnectionClosed at end of stream.
 Frame read_frame(int fd, const FrameLimits& limits, int timeout_ms = -1);
 
+// Sends every write at once (TCP_NODELAY) on a connected socket. Frames are written header
+// then payload, and a render's frames follow one another with nothing to answer them, so
+// Nagle's algorithm would hold each frame's last partial segment until the peer's delayed
+// acknowledgement: about 40 ms per edit on Linux, even over the loopback address.
+void send_without_delay(int fd);
+
 // Writes one frame, setting "payload_bytes" in the header when there is a payload. Throws
 // ConnectionClosed when the peer is gone. Never raises SIGPIPE.
 void write_frame(int fd, nlohmann::json header, const std::vector<std::uint8_t>& payload = {});

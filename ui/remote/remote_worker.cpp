@@ -45,6 +45,8 @@ double ms_since(std::chrono::steady_clock::time_point t) {
 LinkStages link_stages(const json& stats, const server::ReceiveTiming& here) {
     const json timing = stats.value("timing", json::object());
     LinkStages s;
+    s.server_ms = timing.value("server_ms", 0.0);
+    s.handout_ms = timing.value("handout_ms", 0.0);
     s.render_ms = timing.value("render_ms", 0.0);
     s.compositing_ms = timing.value("compositing_ms", 0.0);
     s.encoding_ms = timing.value("encoding_ms", 0.0);

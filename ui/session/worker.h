@@ -46,6 +46,8 @@ struct CompletionReport {
 // The last finished remote render, stage by stage (ui/remote/README.md, Timing): the server's
 // figures from its done stats, this side's measured by the worker. All zero for a local worker.
 struct LinkStages {
+    double server_ms = 0.0;       // the server's whole time for it, from taking it up to its done
+    double handout_ms = 0.0;      // the scene handed to the ranks (a data-parallel server)
     double render_ms = 0.0;       // the ranks' rendering, as rank 0 waited for the slowest
     double compositing_ms = 0.0;  // direct send and gather (0 for a one-process server)
     double encoding_ms = 0.0;     // the server's packing (srgb8, f32) and zlib
