@@ -27,4 +27,12 @@ if(BUILD_TESTING OR VSEEDS_BUILD_TESTS)
              COMMAND vseeds-bench --quick --smoke --no-assets --out ${CMAKE_CURRENT_BINARY_DIR}/smoke-out)
   cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL
     set_tests_properties vseeds_bench_smoke PROPERTIES TIMEOUT 120 LABELS bench)
+  # The remote case's harness on a tiny scene, one process and two ranks: servers started and
+  # stopped, the paths asserted, the report written (its figures are not checked).
+  cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL
+    add_test NAME vseeds_bench_remote_smoke
+             COMMAND vseeds-bench --remote --remote-volume 32 --remote-image 64 --remote-edits 1
+                     --out ${CMAKE_CURRENT_BINARY_DIR}/remote-smoke-out)
+  cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL
+    set_tests_properties vseeds_bench_remote_smoke PROPERTIES TIMEOUT 180 LABELS "bench;server" PROCESSORS 2)
 endif()

@@ -82,16 +82,29 @@ struct EditRuns {
     std::vector<Sample> opacity, seed;
 };
 
+// Numbers of another path than the one measured would be of the wrong thing (as vseeds-bench's
+// path measures, the run stops).
+void expect_path(const Sample& s, RenderPath path, const std::string& what) {
+    if (s.stats.path != path)
+        throw PathMismatch(what + " took the " + to_string(s.stats.path) + " path, not " + to_string(path));
+}
+
 // The fill, one warm-up of each edit back and forth, then the counted edits, toggling.
-EditRuns run_edits(ui::Worker& worker, const Edits& e, const VolumePtr& volume, int edits) {
+EditRuns run_edits(ui::Worker& worker, const Edits& e, const VolumePtr& volume, int edits, const std::string& who) {
     std::uint64_t version = 0;
     EditRuns out;
     run_request(worker, e.base, volume, ++version);
     for (int i = 0; i < 2; ++i) run_request(worker, i % 2 ? e.base : e.opacity_b, volume, ++version);
-    for (int i = 0; i < edits; ++i) out.opacity.push_back(run_request(worker, i % 2 ? e.base : e.opacity_b, volume, ++version));
+    for (int i = 0; i < edits; ++i) {
+        out.opacity.push_back(run_request(worker, i % 2 ? e.base : e.opacity_b, volume, ++version));
+        expect_path(out.opacity.back(), RenderPath::recomposite, who + ": an opacity edit");
+    }
     if (edits % 2) run_request(worker, e.base, volume, ++version);  // back to the base's opacity, uncounted
     for (int i = 0; i < 2; ++i) run_request(worker, i % 2 ? e.base : e.seed_b, volume, ++version);
-    for (int i = 0; i < edits; ++i) out.seed.push_back(run_request(worker, i % 2 ? e.base : e.seed_b, volume, ++version));
+    for (int i = 0; i < edits; ++i) {
+        out.seed.push_back(run_request(worker, i % 2 ? e.base : e.seed_b, volume, ++version));
+        expect_path(out.seed.back(), RenderPath::overlay, who + ": a seed move");
+    }
     return out;
 }
 
@@ -173,6 +186,13 @@ const Stage kStages[] = {
     {"transfer_ms", [](const Sample& s) { return s.link.stages.transfer_ms; }},
     {"decoding_ms", [](const Sample& s) { return s.link.stages.decoding_ms; }},
     {"painting_ms", [](const Sample& s) { return s.link.stages.painting_ms; }},
+    // The round trip outside every stage above: the scene's way to the server and its reading
+    // and checking there, the done's way back, and the threads' wake-ups on both sides.
+    {"elsewhere_ms",
+     [](const Sample& s) {
+         const ui::LinkStages& g = s.link.stages;
+         return s.round_trip_ms - g.server_ms - g.transfer_ms - g.decoding_ms - g.painting_ms;
+     }},
     {"payload_bytes", [](const Sample& s) { return double(s.link.stages.payload_bytes); }},
     {"patches", [](const Sample& s) { return double(s.link.stages.patches); }},
 };
@@ -217,7 +237,7 @@ std::string run_remote_bench(const RemoteBenchOptions& o) {
     {
         const VolumePtr volume = load_scene_volume(edits.base);
         ui::RenderWorker worker;
-        local = run_edits(worker, edits, volume, o.edits);
+        local = run_edits(worker, edits, volume, o.edits, "the local worker");
     }
     struct Row {
         std::string server;
@@ -236,17 +256,24 @@ std::string run_remote_bench(const RemoteBenchOptions& o) {
             ServerChild server(o, scene_file, ranks);
             ui::RemoteWorker worker({"127.0.0.1", server.port(), ""});
             wait_for_welcome(worker);
-            rows.push_back({name, run_edits(worker, edits, nullptr, o.edits)});
+            rows.push_back({name, run_edits(worker, edits, nullptr, o.edits, name)});
+        } catch (const PathMismatch&) {
+            throw;
         } catch (const std::exception& e) {
             notes.push_back(name + ": skipped, " + e.what());
             std::printf("  skipped: %s\n", e.what());
         }
     }
 
+    if (rows.empty()) {
+        std::string why;
+        for (const std::string& n : notes) why += "; " + n;
+        throw std::runtime_error("no server could be measured" + why);
+    }
     std::ostringstream md;
     md << "| server | edit | path | round trip ms | local ms | network adds ms | server ms | hand-out | ranks' render | "
-          "compositing | encoding | sending | transfer | decoding | painting | KB sent | rectangles |\n"
-          "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+          "compositing | encoding | sending | transfer | decoding | painting | elsewhere | KB sent | rectangles |\n"
+          "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     json& out_rows = report["rows"] = json::array();
     for (const Row& row : rows) {
         for (const bool seed : {false, true}) {
@@ -270,14 +297,14 @@ std::string run_remote_bench(const RemoteBenchOptions& o) {
             for (const Sample& s : here) r["local_samples"].push_back(sample_json(s));
             char line[512];
             std::snprintf(line, sizeof line,
-                          "| %s | %s | %s | %.1f | %.1f | %+.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | "
+                          "| %s | %s | %s | %.1f | %.1f | %+.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | "
                           "%.0f | %.0f |\n",
                           row.server.c_str(), seed ? "seed move" : "opacity edit", r["paths"].get<std::string>().c_str(),
                           m["round_trip_ms"].get<double>(), local_ms, r["network_adds_ms"].get<double>(),
                           m["server_ms"].get<double>(), m["handout_ms"].get<double>(), m["render_ms"].get<double>(),
                           m["compositing_ms"].get<double>(), m["encoding_ms"].get<double>(),
                           m["sending_ms"].get<double>(), m["transfer_ms"].get<double>(),
-                          m["decoding_ms"].get<double>(), m["painting_ms"].get<double>(),
+                          m["decoding_ms"].get<double>(), m["painting_ms"].get<double>(), m["elsewhere_ms"].get<double>(),
                           m["payload_bytes"].get<double>() / 1024.0, m["patches"].get<double>());
             md << line;
             out_rows.push_back(std::move(r));
