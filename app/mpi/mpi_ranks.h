@@ -39,8 +39,12 @@ public:
     Image composite(const Scene& scene, const VolumePtr& volume, const Image& partial, const Rect& mine,
                     Rect* united = nullptr, bool count_behind_opaque = false);
     // The composite no longer matches the ranks' images (a render abandoned after some of its
-    // levels were composited): the next composite covers the whole image.
-    void forget_composite() { composite_ = {}; }
+    // levels were composited): the next composite covers the whole image, and the abandoned
+    // render's composite times are not counted as the next render's.
+    void forget_composite() {
+        composite_ = {};
+        composite_ms_ = preview_composite_ms_ = 0.0;
+    }
     // The histogram of the whole volume `volume` is a part of, in `bins` equal bins over its
     // whole range: each rank counts its owned voxels, the counts are summed. Collective.
     std::vector<std::uint64_t> whole_histogram(const Volume& volume, int bins);

@@ -157,9 +157,14 @@ TEST_F(MidRender, AClientLeavingCancelsEveryRankAndTheNextClientRecomposites) {
     start_slow_render(*welcomed_client(server_->port()));  // and the client leaves
     EXPECT_TRUE(server_->log_shows("cancelled", 10000)) << server_->log();
     auto second = welcomed_client(server_->port());
-    const server::RenderUpdate u = second->wait_for(second->send_scene(edited(scene_, opacity_)));
+    const auto sent = std::chrono::steady_clock::now();
+    const int version = second->send_scene(edited(scene_, opacity_));
+    const server::RenderUpdate u = second->wait_for(version);
+    const double round_trip_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - sent).count();
     ASSERT_FALSE(u.done.is_null()) << u.error;
     EXPECT_EQ(u.done["path"], "recomposite");
+    // The cancelled render's composites are not counted as this one's.
+    server_test::expect_consistent_timing(u, second->take_receive_timing(version), round_trip_ms, 2, "after a cancel");
     // Every rank kept its samples through the cancel.
     for (const json& r : u.done["stats"]["per_rank"]) EXPECT_EQ(r["path"], "recomposite") << r.dump();
     EXPECT_LE(compare_images(second->image(), server_test::local_renders({scene_, edited(scene_, opacity_)})).max_abs,
