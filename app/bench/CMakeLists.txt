@@ -5,6 +5,16 @@ add_executable(vseeds-bench vseeds_bench.cpp bench_scenes.cpp bench_timing.cpp b
 # The remote case drives the explorer's workers (local and remote: GL-free libraries).
 target_link_libraries(vseeds-bench PRIVATE vseeds_remote vseeds_explorer_core vseeds_core vseeds_warnings CLI11::CLI11)
 add_dependencies(vseeds-bench vseeds-render vseeds-server)  # the big-volume and remote cases run them as children
+# Its display stage uploads into a texture as the explorer does, where the explorer is built.
+if(TARGET vseeds_ui)
+  find_package(OpenGL REQUIRED)
+  pkg_check_modules(GLFW REQUIRED IMPORTED_TARGET glfw3)
+  target_sources(vseeds-bench PRIVATE bench_display.cpp)
+  target_link_libraries(vseeds-bench PRIVATE vseeds_ui PkgConfig::GLFW OpenGL::GL)
+  target_compile_definitions(vseeds-bench PRIVATE GLFW_INCLUDE_NONE)
+else()
+  target_sources(vseeds-bench PRIVATE bench_no_display.cpp)
+endif()
 if(TARGET vseeds_server_mpi)
   set(VSEEDS_BENCH_SERVER_MPI true)
 else()

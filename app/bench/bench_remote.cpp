@@ -14,6 +14,7 @@
 #include <sys/wait.h>
 
 #include "bench_child.h"
+#include "bench_display.h"
 #include "bench_mpi.h"
 #include "bench_timing.h"
 #include "core/scene_file/scene_json.h"
@@ -32,12 +33,14 @@ double ms_since(Clock::time_point t) { return std::chrono::duration<double, std:
 // One edit as the explorer saw it: submit to the finished update taken (polled every 0.2 ms,
 // far finer than a UI frame, so the figure is the pipeline's, not the frame rate's).
 struct Sample {
-    double round_trip_ms = 0.0;
+    double round_trip_ms = 0.0;  // the uploads into the texture left out (they are display_ms)
+    double display_ms = 0.0;     // every update's dirty rectangle uploaded, as the explorer does
     RenderStats stats;
     ui::WorkerLink link;  // a remote worker's: its server's stages and this side's
 };
 
-Sample run_request(ui::Worker& worker, const Scene& scene, const VolumePtr& volume, std::uint64_t version) {
+Sample run_request(ui::Worker& worker, DisplayTimer& display, const Scene& scene, const VolumePtr& volume,
+                   std::uint64_t version) {
     ui::RenderRequest r;
     r.scene = std::make_shared<const Scene>(scene);
     r.volume = volume;
@@ -45,15 +48,18 @@ Sample run_request(ui::Worker& worker, const Scene& scene, const VolumePtr& volu
     const auto start = Clock::now();
     worker.submit(std::move(r));
     const auto deadline = start + std::chrono::minutes(5);
+    double display_ms = 0.0;
     while (Clock::now() < deadline) {
         std::optional<ui::RenderUpdate> u = worker.take();
         if (!u) {
             std::this_thread::sleep_for(std::chrono::microseconds(200));
             continue;
         }
+        const double taken_ms = ms_since(start) - display_ms;
+        if (u->image) display_ms += display.upload(*u->image, u->dirty);
         if (!u->finished || u->version != version) continue;
         if (!u->error.empty()) throw std::runtime_error("render " + std::to_string(version) + " failed: " + u->error);
-        return {ms_since(start), u->stats, worker.link()};
+        return {taken_ms, display_ms, u->stats, worker.link()};
     }
     const ui::WorkerLink link = worker.link();
     throw std::runtime_error("render " + std::to_string(version) + " did not finish within 5 minutes" +
@@ -90,19 +96,23 @@ void expect_path(const Sample& s, RenderPath path, const std::string& what) {
 }
 
 // The fill, one warm-up of each edit back and forth, then the counted edits, toggling.
-EditRuns run_edits(ui::Worker& worker, const Edits& e, const VolumePtr& volume, int edits, const std::string& who) {
+EditRuns run_edits(ui::Worker& worker, DisplayTimer& display, const Edits& e, const VolumePtr& volume, int edits,
+                   const std::string& who) {
     std::uint64_t version = 0;
     EditRuns out;
-    run_request(worker, e.base, volume, ++version);
-    for (int i = 0; i < 2; ++i) run_request(worker, i % 2 ? e.base : e.opacity_b, volume, ++version);
+    const auto edit_and_wait = [&](const Scene& scene, const VolumePtr& v, std::uint64_t n) {
+        return run_request(worker, display, scene, v, n);
+    };
+    edit_and_wait(e.base, volume, ++version);
+    for (int i = 0; i < 2; ++i) edit_and_wait(i % 2 ? e.base : e.opacity_b, volume, ++version);
     for (int i = 0; i < edits; ++i) {
-        out.opacity.push_back(run_request(worker, i % 2 ? e.base : e.opacity_b, volume, ++version));
+        out.opacity.push_back(edit_and_wait(i % 2 ? e.base : e.opacity_b, volume, ++version));
         expect_path(out.opacity.back(), RenderPath::recomposite, who + ": an opacity edit");
     }
-    if (edits % 2) run_request(worker, e.base, volume, ++version);  // back to the base's opacity, uncounted
-    for (int i = 0; i < 2; ++i) run_request(worker, i % 2 ? e.base : e.seed_b, volume, ++version);
+    if (edits % 2) edit_and_wait(e.base, volume, ++version);  // back to the base's opacity, uncounted
+    for (int i = 0; i < 2; ++i) edit_and_wait(i % 2 ? e.base : e.seed_b, volume, ++version);
     for (int i = 0; i < edits; ++i) {
-        out.seed.push_back(run_request(worker, i % 2 ? e.base : e.seed_b, volume, ++version));
+        out.seed.push_back(edit_and_wait(i % 2 ? e.base : e.seed_b, volume, ++version));
         expect_path(out.seed.back(), RenderPath::overlay, who + ": a seed move");
     }
     return out;
@@ -193,6 +203,7 @@ const Stage kStages[] = {
          const ui::LinkStages& g = s.link.stages;
          return s.round_trip_ms - g.server_ms - g.transfer_ms - g.decoding_ms - g.painting_ms;
      }},
+    {"display_ms", [](const Sample& s) { return s.display_ms; }},
     {"payload_bytes", [](const Sample& s) { return double(s.link.stages.payload_bytes); }},
     {"patches", [](const Sample& s) { return double(s.link.stages.patches); }},
 };
@@ -233,11 +244,13 @@ std::string run_remote_bench(const RemoteBenchOptions& o) {
                 o.image, o.edits, o.edits);
     std::printf("local worker (no network)\n");
     std::fflush(stdout);
+    DisplayTimer display;
+    if (!display.available()) notes.push_back("display not measured: " + display.why_not());
     EditRuns local;
     {
         const VolumePtr volume = load_scene_volume(edits.base);
         ui::RenderWorker worker;
-        local = run_edits(worker, edits, volume, o.edits, "the local worker");
+        local = run_edits(worker, display, edits, volume, o.edits, "the local worker");
     }
     struct Row {
         std::string server;
@@ -256,7 +269,7 @@ std::string run_remote_bench(const RemoteBenchOptions& o) {
             ServerChild server(o, scene_file, ranks);
             ui::RemoteWorker worker({"127.0.0.1", server.port(), ""});
             wait_for_welcome(worker);
-            rows.push_back({name, run_edits(worker, edits, nullptr, o.edits, name)});
+            rows.push_back({name, run_edits(worker, display, edits, nullptr, o.edits, name)});
         } catch (const PathMismatch&) {
             throw;
         } catch (const std::exception& e) {
@@ -272,8 +285,9 @@ std::string run_remote_bench(const RemoteBenchOptions& o) {
     }
     std::ostringstream md;
     md << "| server | edit | path | round trip ms | local ms | network adds ms | server ms | hand-out | ranks' render | "
-          "compositing | encoding | sending | transfer | decoding | painting | elsewhere | KB sent | rectangles |\n"
-          "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+          "compositing | encoding | sending | transfer | decoding | painting | elsewhere | display | local display | "
+          "KB sent | rectangles |\n"
+          "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     json& out_rows = report["rows"] = json::array();
     for (const Row& row : rows) {
         for (const bool seed : {false, true}) {
@@ -298,6 +312,7 @@ std::string run_remote_bench(const RemoteBenchOptions& o) {
             char line[512];
             std::snprintf(line, sizeof line,
                           "| %s | %s | %s | %.1f | %.1f | %+.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | %.1f | "
+                          "%.1f | %.1f | "
                           "%.0f | %.0f |\n",
                           row.server.c_str(), seed ? "seed move" : "opacity edit", r["paths"].get<std::string>().c_str(),
                           m["round_trip_ms"].get<double>(), local_ms, r["network_adds_ms"].get<double>(),
@@ -305,6 +320,7 @@ std::string run_remote_bench(const RemoteBenchOptions& o) {
                           m["compositing_ms"].get<double>(), m["encoding_ms"].get<double>(),
                           m["sending_ms"].get<double>(), m["transfer_ms"].get<double>(),
                           m["decoding_ms"].get<double>(), m["painting_ms"].get<double>(), m["elsewhere_ms"].get<double>(),
+                          m["display_ms"].get<double>(), median_of(here, [](const Sample& s) { return s.display_ms; }),
                           m["payload_bytes"].get<double>() / 1024.0, m["patches"].get<double>());
             md << line;
             out_rows.push_back(std::move(r));
@@ -314,8 +330,9 @@ std::string run_remote_bench(const RemoteBenchOptions& o) {
     notes.push_back("medians of " + std::to_string(o.edits) + " edits each, after a fill and two warm-up edits; load "
                     "average " + report["load_average_start"].get<std::string>() + " at the start, " +
                     report["load_average_end"].get<std::string>() + " at the end");
-    notes.push_back("display (the explorer's texture upload of the dirty rectangle) is not measured here: the "
-                    "explorer's state file has it as render.display_ms, and its HUD's server tooltip");
+    if (display.available())
+        notes.push_back("display: every update's dirty rectangle uploaded into a float RGB texture (ui/image_texture) "
+                        "of a hidden window's GL context, then glFinish; the round trips leave it out");
     report["notes"] = notes;
     md << "\n";
     for (const std::string& n : notes) md << "- " << n << "\n";
