@@ -100,9 +100,22 @@ void hud_line(const RenderStatus& st, int max_lines) {
     all += "Last render: its path (fresh samples, cache re-composite or overlay), its time and the sample cache's "
            "size; \"complete\": while you looked, the rest of the view was sampled too, so edits that reveal hidden "
            "material re-composite.\nUI: the explorer's own frame rate and frame time.";
-    if (st.link.remote)
+    if (st.link.remote) {
         all += "\nServer: the round trip of the last render, from the edit to its last pixels here, and the server's "
                "own render time.";
+        const LinkStages& g = st.link.stages;
+        char stages[768];
+        std::snprintf(stages, sizeof stages,
+                      "\nThe last render over the network, stage by stage:\n"
+                      "server %.1f ms: hand-out %.1f ms, ranks' render %.1f ms (%d rank%s), compositing %.1f ms\n"
+                      "encoding %.1f ms, sending %.1f ms (the server's)\n"
+                      "transfer %.1f ms, decoding %.1f ms, painting %.1f ms (here)\n"
+                      "display %.1f ms (texture uploads); %.0f KB in %d rectangle%s",
+                      g.server_ms, g.handout_ms, g.render_ms, g.ranks, g.ranks == 1 ? "" : "s", g.compositing_ms,
+                      g.encoding_ms, g.sending_ms, g.transfer_ms, g.decoding_ms, g.painting_ms, st.display_ms,
+                      double(g.payload_bytes) / 1024.0, g.patches, g.patches == 1 ? "" : "s");
+        all += stages;
+    }
     // ImGui's own place, under the mouse: off the image, so a screenshot with the pointer resting
     // on the HUD still shows the whole picture.
     ImGui::BeginTooltip();

@@ -3,7 +3,7 @@
 # ui/remote (vseeds_remote), which the explorer links too.
 add_library(vseeds_server STATIC
   listen_address.cpp client_inbox.cpp session.cpp server.cpp in_process_backend.cpp
-  volume_description.cpp open_scene.cpp served_files.cpp)
+  volume_description.cpp open_scene.cpp served_files.cpp render_timing.cpp)
 target_link_libraries(vseeds_server PUBLIC vseeds_remote vseeds_app_scene vseeds_core Threads::Threads PRIVATE vseeds_warnings)
 # Under mpirun (app/mpi, where MPI is found): rank 0's MpiBackend, the other ranks' loop and the
 # questions every rank answers its share of.

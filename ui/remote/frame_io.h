@@ -15,6 +15,9 @@ namespace vs::server {
 struct Frame {
     nlohmann::json header;              // always an object with a string "type"
     std::vector<std::uint8_t> payload;  // empty unless the header states "payload_bytes"
+    // From the frame's first byte in this process to its last (read_frame's; 0 for frames
+    // made here): what the network and the peer's writes took, the wait before it excluded.
+    double transfer_ms = 0.0;
 };
 
 // A frame that breaks the protocol (oversized, not JSON, no type): the peer gets an error
@@ -46,6 +49,12 @@ struct FrameLimits {
 // arrived in time. Throws FrameError for a frame beyond `limits` or whose header is not a JSON
 // object with a string "type", ConnectionClosed at end of stream.
 Frame read_frame(int fd, const FrameLimits& limits, int timeout_ms = -1);
+
+// Sends every write at once (TCP_NODELAY) on a connected socket. Frames are written header
+// then payload, and a render's frames follow one another with nothing to answer them, so
+// Nagle's algorithm would hold each frame's last partial segment until the peer's delayed
+// acknowledgement: about 40 ms per edit on Linux, even over the loopback address.
+void send_without_delay(int fd);
 
 // Writes one frame, setting "payload_bytes" in the header when there is a payload. Throws
 // ConnectionClosed when the peer is gone. Never raises SIGPIPE.

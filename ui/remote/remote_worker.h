@@ -144,6 +144,7 @@ private:
     std::chrono::steady_clock::time_point sent_at_;
     std::optional<CompletionReport> last_completion_;
     double round_trip_ms_ = 0.0, server_ms_ = 0.0;
+    LinkStages stages_;
     std::optional<RenderUpdate> mailbox_;
     std::uint64_t next_question_id_ = 0;
     std::map<RemoteAnswer::Kind, Question> waiting_questions_;   // not sent yet
