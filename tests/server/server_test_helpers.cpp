@@ -1,6 +1,7 @@
 // Clients and local reference renders for the server tests.
 #include "server_test_helpers.h"
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -75,14 +76,24 @@ Overtaken wait_past(server::Client& client, int slow, int fast) {
 }
 
 nlohmann::json wait_for_completed(server::Client& client, int version) {
+    // A completion samples the whole view, which under a sanitizer or on a loaded machine takes
+    // far longer than a frame is allowed to: the wait is long, the frames it reads are not.
+    const int frame_timeout = client.timeout();
+    client.set_timeout(std::max(frame_timeout, 180000));
+    nlohmann::json found;
     for (;;) {
         const nlohmann::json h = client.receive().header;
-        if (h["type"] == "completed" && h["version"] == version) return h;
+        if (h["type"] == "completed" && h["version"] == version) {
+            found = h;
+            break;
+        }
         if (h["type"] == "error") {
             ADD_FAILURE() << h.dump();
-            return {};
+            break;
         }
     }
+    client.set_timeout(frame_timeout);
+    return found;
 }
 
 nlohmann::json opaque_shell(bool complete_when_idle, int side) {

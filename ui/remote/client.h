@@ -76,6 +76,7 @@ public:
     const Image& image() const { return image_; }
     int fd() const { return fd_; }
     void set_timeout(int ms) { timeout_ms_ = ms; }
+    int timeout() const { return timeout_ms_; }
 
 private:
     int fd_ = -1;

@@ -386,6 +386,7 @@ void RemoteWorker::handle(Connection& c, const json& h, const std::vector<std::u
         const auto painting = std::chrono::steady_clock::now();
         u.image = std::make_shared<const Image>(c.image());
         c.receive_timing(server_version).painting_ms += ms_since(painting);
+        painted_ = u.image;
         u.dirty = Rect{rect[0].get<int>(), rect[1].get<int>(), rect[2].get<int>(), rect[3].get<int>()};
         u.stride = h.value("stride", 1);
         return post(std::move(u));
@@ -399,6 +400,10 @@ void RemoteWorker::handle(Connection& c, const json& h, const std::vector<std::u
         u.error = h.value("message", "");
     } else {
         u.stats = server::stats_from_json(h.value("stats", json::object()));
+        // The finished update holds the picture as the local worker's does (its pixels were
+        // all posted with their rectangles, so it repaints nothing): the UI may have taken the
+        // last rectangle before the done arrived.
+        u.image = painted_;
     }
     {
         std::lock_guard lock(mutex_);

@@ -146,6 +146,7 @@ private:
     double round_trip_ms_ = 0.0, server_ms_ = 0.0;
     LinkStages stages_;
     std::optional<RenderUpdate> mailbox_;
+    std::shared_ptr<const Image> painted_;  // the picture as last painted (the network thread's)
     std::uint64_t next_question_id_ = 0;
     std::map<RemoteAnswer::Kind, Question> waiting_questions_;   // not sent yet
     std::map<RemoteAnswer::Kind, Question> asked_;               // sent, not answered
