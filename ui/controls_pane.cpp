@@ -192,7 +192,7 @@ bool lighting_controls(Scene& s) {
 }  // namespace
 
 bool controls_pane(EditedScene& st, SeedTool& seeds, const LabelTool& labels, ViewToggles& view, FileSession& files,
-                   Message& message, PaneRects& rects) {
+                   Message& message, PaneRects& rects, const WorkerLink& link) {
     bool changed = false;
     ImGui::PushItemWidth(-6.0f * ImGui::GetFontSize());
     frame_slider(st, files, rects);  // 4-D files only
@@ -202,7 +202,7 @@ bool controls_pane(EditedScene& st, SeedTool& seeds, const LabelTool& labels, Vi
     if (ImGui::CollapsingHeader("Rendering", ImGuiTreeNodeFlags_DefaultOpen)) changed |= render_controls(st.scene, view);
     // Open by default: with it the pane is full at 1280 x 800 rather than half empty.
     if (ImGui::CollapsingHeader("Lighting", ImGuiTreeNodeFlags_DefaultOpen)) changed |= lighting_controls(st.scene);
-    changed |= info_pane(st, labels, files, message, rects);
+    changed |= info_pane(st, labels, files, message, rects, link);
     ImGui::PopItemWidth();
     return changed;
 }

@@ -201,7 +201,7 @@ void Explorer::frame(double now) {
     ExplorerState& st = state;
     if (state.volume) {
         if (begin_pane("Controls", layout.controls) &&
-            controls_pane(st, st.seeds, st.label_tool, st.view, st.files, st.message, st.rects))
+            controls_pane(st, st.seeds, st.label_tool, st.view, st.files, st.message, st.rects, st.render.link))
             state.edit();
         ImGui::End();
         mark_maps_changed();

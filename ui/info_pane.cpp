@@ -3,11 +3,13 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include <imgui.h>
 
 #include "core/io/loader_support.h"
 #include "core/labels/label_lookup.h"
+#include "core/util/memory_budget.h"
 #include "core/view/standard_views.h"
 #include "ui/panes.h"
 #include "ui/session/geometry_edits.h"
@@ -45,6 +47,16 @@ std::string resident_text(const Volume& v, const VolumeFacts& f, GradientStorage
                   double(f.bytes + cell_bytes) / (1024.0 * 1024.0), storage_type_name(v.voxels().type()),
                   f.mapped ? "mapped from the file" : "in memory", cells ? "gradient cells" : "gradients on the fly");
     return s;
+}
+
+// The render server's peak resident memory, per rank under mpirun: the volume's boxes, the
+// caches and everything else each process holds.
+std::string server_memory_text(const LinkStages& stages) {
+    const std::vector<std::uint64_t>& peaks = stages.peak_rss_bytes;
+    if (peaks.size() == 1) return format_bytes(peaks[0]) + " peak resident";
+    std::string text = "peak resident per rank:";
+    for (std::size_t r = 0; r < peaks.size(); ++r) text += (r ? ", " : " ") + std::to_string(r) + ": " + format_bytes(peaks[r]);
+    return text;
 }
 
 // The label map and the selected label: its voxel count, volume and the scan's values inside it.
@@ -167,7 +179,8 @@ bool units_controls(EditedScene& st, Message& message, PaneRects& rects) {
 
 }  // namespace
 
-bool info_pane(EditedScene& st, const LabelTool& labels, FileSession& files, Message& message, PaneRects& rects) {
+bool info_pane(EditedScene& st, const LabelTool& labels, FileSession& files, Message& message, PaneRects& rects,
+               const WorkerLink& link) {
     if (!ImGui::CollapsingHeader("Information", ImGuiTreeNodeFlags_DefaultOpen)) return false;
     const Scene& s = st.scene;
     const Volume& v = *st.volume;
@@ -198,6 +211,7 @@ bool info_pane(EditedScene& st, const LabelTool& labels, FileSession& files, Mes
         row("percentiles", pct);
         row("units", f.decision.why);
         row("resident", resident_text(v, f, s.sampling.gradient_storage));
+        if (link.remote && !link.stages.peak_rss_bytes.empty()) row("server memory", server_memory_text(link.stages));
         if (v.frame_count() > 1)
             row("frames", std::to_string(v.frame_count()) + " along the fourth axis; this is frame " +
                               std::to_string(s.volume.frame));

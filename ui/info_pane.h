@@ -9,7 +9,9 @@ namespace vs::ui {
 
 // A collapsing section in the current window, ending with "Keep maps" and "Reset maps"; true
 // when the maps changed. With a label map, the selected label's statistics (measured once, when
-// the map loaded) follow the volume's rows.
-bool info_pane(EditedScene& scene, const LabelTool& labels, FileSession& files, Message& message, PaneRects& rects);
+// the map loaded) follow the volume's rows. Over a connection (`link`), the server's memory: each
+// rank's peak resident set, as its last render reported it.
+bool info_pane(EditedScene& scene, const LabelTool& labels, FileSession& files, Message& message, PaneRects& rects,
+               const WorkerLink& link);
 
 }  // namespace vs::ui

@@ -38,8 +38,9 @@ inline constexpr double kSlicerSettleSeconds = 0.15;
 // and the menu act through the Explorer's file and undo actions.
 void file_bar(Explorer& explorer);
 void menu_bar(Explorer& explorer);
+// `link`: where the pictures come from (a render server's ranks' memory goes in the information).
 bool controls_pane(EditedScene& scene, SeedTool& seeds, const LabelTool& labels, ViewToggles& view, FileSession& files,
-                   Message& message, PaneRects& rects);
+                   Message& message, PaneRects& rects, const WorkerLink& link);
 // The seeds, each with a swatch of its own maps' colour (click: edit them in the Maps panel), and
 // for the selected one its radius and the Own maps / Use global maps toggle.
 bool seed_list(Scene& scene, const Volume& volume, VoxelSource& voxels, SeedTool& seeds, PaneRects& rects);

@@ -1,20 +1,12 @@
-// Per-rank stats: the peak RSS, and a gather of each rank's JSON as text.
+// Per-rank stats: a gather of each rank's JSON as text.
 #include "rank_stats.h"
 
 #include <string>
 #include <vector>
 
-#include <sys/resource.h>
-
 #include "gather_varying.h"
 
 namespace vs {
-
-long long peak_rss_bytes() {
-    rusage usage{};
-    if (getrusage(RUSAGE_SELF, &usage) != 0) return -1;
-    return static_cast<long long>(usage.ru_maxrss) * 1024;  // Linux reports KiB
-}
 
 nlohmann::json gather_to_rank0(const nlohmann::json& mine, MPI_Comm comm) {
     const std::string text = mine.dump();

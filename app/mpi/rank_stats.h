@@ -4,10 +4,9 @@
 #include <nlohmann/json.hpp>
 #include <mpi.h>
 
-namespace vs {
+#include "core/util/memory_budget.h"  // peak_rss_bytes
 
-// This process's peak resident memory in bytes (getrusage's ru_maxrss).
-long long peak_rss_bytes();
+namespace vs {
 
 // Collective over `comm`: rank 0 gets every rank's `mine`, in rank order; the others an empty list.
 nlohmann::json gather_to_rank0(const nlohmann::json& mine, MPI_Comm comm);

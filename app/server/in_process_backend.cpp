@@ -3,6 +3,7 @@
 
 #include "core/render/cache_completion.h"
 #include "core/render/picking.h"
+#include "core/util/memory_budget.h"
 #include "volume_description.h"
 
 namespace vs::server {
@@ -24,6 +25,8 @@ IdleCompletion InProcessBackend::complete_cache(const Scene& scene, const Cancel
     const CompletionStats done = complete_sample_cache(scene, volume_, caches_, cancel, label_policy(labels_, scene));
     return {done.completed, done.ms, done.samples, caches_.sample_cache_bytes()};
 }
+
+void InProcessBackend::add_render_stats(nlohmann::json& stats) const { stats["peak_rss_bytes"] = peak_rss_bytes(); }
 
 SliceImage InProcessBackend::slice(const SliceRequest& r) { return sample_slice(*volume_, r.plane, r.width, r.height); }
 

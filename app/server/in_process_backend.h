@@ -20,6 +20,8 @@ public:
     std::optional<glm::dvec3> pick(const Scene& scene, const PickRequest& request) override;
     FocusMaps focus_maps(const FocusRequest& request) override;
     VolumeDescription describe(UnitsSetting units) override;
+    // The process's peak resident memory (`peak_rss_bytes`), for the client's information pane.
+    void add_render_stats(nlohmann::json& stats) const override;
 
 private:
     VolumePtr volume_;

@@ -1,5 +1,7 @@
-// Available memory from /proc/meminfo and the cgroup limit; memory messages.
+// Available memory from /proc/meminfo and the cgroup limit, the process's peak; memory messages.
 #include "memory_budget.h"
+
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -35,6 +37,12 @@ std::optional<std::uint64_t> cgroup_headroom() {
 }
 
 }  // namespace
+
+long long peak_rss_bytes() {
+    rusage usage{};
+    if (getrusage(RUSAGE_SELF, &usage) != 0) return -1;
+    return static_cast<long long>(usage.ru_maxrss) * 1024;  // Linux reports KiB
+}
 
 std::optional<std::uint64_t> available_memory_bytes() {
     const auto mem = meminfo_available();

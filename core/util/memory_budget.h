@@ -13,6 +13,9 @@ namespace vs {
 // when neither can be read (then no estimate is refused).
 std::optional<std::uint64_t> available_memory_bytes();
 
+// This process's peak resident memory in bytes so far (getrusage's ru_maxrss); -1 when unknown.
+long long peak_rss_bytes();
+
 // The sample cache's budget when the scene sets none: half of the memory available now plus
 // what the cache already holds (a refill frees that first, so counting it keeps the budget
 // steady from render to render), or 2 GiB when the available memory cannot be read.

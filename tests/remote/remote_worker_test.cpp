@@ -129,6 +129,9 @@ TEST_F(RemoteWorkerTest, TheLinkReportsTheRoundTripAndTheServersTime) {
     EXPECT_GT(g.decoding_ms + g.painting_ms, 0.0);
     EXPECT_LE(g.render_ms + g.encoding_ms + g.sending_ms, g.server_ms);
     EXPECT_LE(g.server_ms, link.round_trip_ms);
+    // The server's memory for the information pane: one peak per rank, each a process's.
+    ASSERT_EQ(g.peak_rss_bytes.size(), std::size_t(g.ranks));
+    for (const std::uint64_t bytes : g.peak_rss_bytes) EXPECT_GT(bytes, std::uint64_t(8) << 20);
     EXPECT_TRUE(remote.welcome()["volume"]["dims"] == json({64, 64, 64}));
 }
 

@@ -60,6 +60,20 @@ LinkStages link_stages(const json& stats, const server::ReceiveTiming& here) {
     s.payload_bytes = here.payload_bytes;
     s.patches = here.patches;
     s.ranks = stats.value("ranks", 1);
+    // Each rank's peak under mpirun, the one process's otherwise; a figure that does not read is
+    // left out (it only informs).
+    const auto peak_of = [](const json& j) {
+        const json& p = j.contains("peak_rss_bytes") ? j.at("peak_rss_bytes") : json();
+        return p.is_number_integer() && p.get<long long>() > 0 ? std::optional<std::uint64_t>(p.get<std::uint64_t>())
+                                                               : std::nullopt;
+    };
+    if (const auto per_rank = stats.find("per_rank"); per_rank != stats.end() && per_rank->is_array()) {
+        for (const json& r : *per_rank)
+            if (r.is_object())
+                if (const auto peak = peak_of(r)) s.peak_rss_bytes.push_back(*peak);
+    } else if (const auto peak = peak_of(stats)) {
+        s.peak_rss_bytes.push_back(*peak);
+    }
     return s;
 }
 

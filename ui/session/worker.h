@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/render/render_types.h"
 #include "core/scene/scene.h"
@@ -58,6 +59,7 @@ struct LinkStages {
     std::uint64_t payload_bytes = 0;  // the image frames' payloads received
     int patches = 0;
     int ranks = 1;
+    std::vector<std::uint64_t> peak_rss_bytes;  // the server's, per rank (one for a one-process server)
 };
 
 // Where the pictures come from, for the status line: a local worker is always "connected".
