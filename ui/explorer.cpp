@@ -291,7 +291,7 @@ nlohmann::json Explorer::state_json() const {
                   {{"server_ms", st.server_ms}, {"handout_ms", st.handout_ms}, {"render_ms", st.render_ms}, {"compositing_ms", st.compositing_ms}, {"encoding_ms", st.encoding_ms},
                    {"sending_ms", st.sending_ms}, {"transfer_ms", st.transfer_ms}, {"decoding_ms", st.decoding_ms},
                    {"painting_ms", st.painting_ms}, {"payload_bytes", st.payload_bytes}, {"patches", st.patches},
-                   {"ranks", st.ranks}}}};
+                   {"ranks", st.ranks}, {"peak_rss_bytes", st.peak_rss_bytes}}}};
     j["rects"] = state.rects;
     j["show_slice_plane"] = state.view.show_slice_plane;
     j["save_as_open"] = save_as_shown_;

@@ -122,8 +122,11 @@ TEST_F(RemoteWorkerTest, TheLinkReportsTheRoundTripAndTheServersTime) {
     const ui::LinkStages& g = link.stages;
     EXPECT_GT(g.patches, 0);
     EXPECT_GT(g.payload_bytes, 0u);
-    EXPECT_EQ(g.ranks, 1);
-    EXPECT_EQ(g.compositing_ms, 0.0);
+    // One process unless the tests run against a data-parallel server (VSEEDS_MPI_NP).
+    EXPECT_EQ(g.ranks, server_test::ranks_from_environment());
+    if (g.ranks == 1) {
+        EXPECT_EQ(g.compositing_ms, 0.0);
+    }
     for (const double ms : {g.render_ms, g.encoding_ms, g.sending_ms, g.transfer_ms, g.decoding_ms, g.painting_ms})
         EXPECT_GE(ms, 0.0);
     EXPECT_GT(g.decoding_ms + g.painting_ms, 0.0);

@@ -36,6 +36,11 @@ std::vector<std::string> launcher_from_environment() {
     return {VSEEDS_MPIEXEC, "--allow-run-as-root", "--oversubscribe", "-np", np};
 }
 
+int ranks_from_environment() {
+    const std::vector<std::string> launcher = launcher_from_environment();
+    return launcher.empty() ? 1 : std::atoi(launcher.back().c_str());
+}
+
 ServerProcess::ServerProcess(const std::vector<std::string>& args, const std::vector<std::string>& launcher) {
     static int count = 0;
     log_path_ = scratch("log_" + std::to_string(++count) + ".txt");

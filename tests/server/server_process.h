@@ -41,6 +41,8 @@ private:
 // through the server run against a data-parallel server so. Throws std::invalid_argument for a
 // VSEEDS_MPI_NP that is not a rank count, or in a build without mpirun.
 std::vector<std::string> launcher_from_environment();
+// The ranks the server runs at under launcher_from_environment(): VSEEDS_MPI_NP, else 1.
+int ranks_from_environment();
 
 // A scene file for the tests: a 64^3 sphere phantom at 64x64 with a seed, written to a
 // scratch file whose path is returned.

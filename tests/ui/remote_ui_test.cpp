@@ -29,6 +29,9 @@ TEST(ExplorerRemote, ASeedPlantedAndAMapEditedOverAConnectionRenderAsLocally) {
         << layout["message"];
     EXPECT_EQ(layout["link"]["remote"], true);
     EXPECT_EQ(layout["link"]["connected"], true);
+    // The server's memory, as the information pane shows it: one process, one peak.
+    ASSERT_EQ(layout["link"]["stages"]["peak_rss_bytes"].size(), 1u) << layout["link"];
+    EXPECT_GT(layout["link"]["stages"]["peak_rss_bytes"][0].get<std::uint64_t>(), std::uint64_t(8) << 20);
     EXPECT_EQ(layout["volume"]["name"], "head");
     EXPECT_EQ(layout["render"]["error"], "");
     EXPECT_EQ(layout["render"]["shown_version"], layout["render"]["published_version"]);
