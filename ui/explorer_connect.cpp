@@ -128,10 +128,8 @@ void Explorer::take_connected_volume(VolumePtr volume, Scene scene) {
     // scenes do locally: the server's scene came from its command line, where the key is off.
     scene.sampling.complete_when_idle = true;
     adopt_server_scene(std::move(scene));
-    const glm::ivec3 d = state.volume->dims();
-    state.say("Connected to " + remote_->link().server + ": " + state.volume->name() + " (" + std::to_string(d.x) + "x" +
-                  std::to_string(d.y) + "x" + std::to_string(d.z) + " " + scalar_type_name(state.volume->source_type()) +
-                  ") is rendered, sliced and probed there.",
+    state.say("Connected to " + remote_->link().server + ": " + state.volume->name() + " (" +
+                  volume_size_words(*state.volume) + ") is rendered, sliced and probed there.",
               false);
 }
 

@@ -11,6 +11,7 @@
 #include "core/scene_file/scene_json.h"
 #include "core/scene_file/scene_volume.h"
 #include "core/view/standard_views.h"
+#include "ui/session/change_words.h"
 #include "ui/session/geometry_edits.h"
 #include "ui/session/recent_files.h"
 #include "ui/session/scene_edits.h"
@@ -22,20 +23,14 @@
 namespace vs::ui {
 namespace {
 
-std::string describe(const Volume& v) {
-    const glm::ivec3 d = v.dims();
-    return std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z) + " " +
-           scalar_type_name(v.source_type());
-}
-
 // A session saved while connected names the volume by its path on the server's machine: when
 // that cannot be read here, the message says first which server holds it, then the reader's words.
 std::string failed_open_message(const LoadPurpose& purpose, const std::string& error) {
     const auto* scene_file = std::get_if<LoadSceneFile>(&purpose);
     const std::optional<SessionView> view = scene_file ? load_session_view(scene_file->path) : std::nullopt;
     if (!view || view->server.empty()) return error;
-    return "This session was saved on the server at " + view->server + " and its volume is not on this machine (" +
-           error + "): connect to that server (vseeds --connect " + view->server +
+    return "This session's volume is on the server at " + view->server + ", not on this machine (" + error +
+           "): connect to that server (vseeds --connect " + view->server +
            ", or File > Connect...) and open the session there, or copy the volume to the same path here.";
 }
 
@@ -136,7 +131,7 @@ void Explorer::take_reloaded_volume(VolumeLoadJob& job) {
     state.edit();
     std::string text = "Showing " + job.label() +
                        (data->frame_count() > 1 ? " of " + std::to_string(data->frame_count()) : "") + " (" +
-                       describe(*data) + ").";
+                       volume_size_words(*data) + ").";
     if (moved)
         for (const std::string& note : data->notes()) text += " Note: " + note + ".";
     state.say(text, false);
@@ -160,7 +155,7 @@ void Explorer::take_restored_volume(VolumeLoadJob& job, const SceneSnapshot& s) 
             default_view(*data, double(scene.image.width) / double(std::max(scene.image.height, 1)), scene.camera);
     }
     restore_in_place(s);
-    state.say("Back to " + job.label() + " (" + describe(*data) + ").", false);
+    state.say("Back to " + job.label() + " (" + volume_size_words(*data) + ").", false);
     state.message.offer_flips = !data->physical_space().anatomical && !state.scene.volume.path.empty();
 }
 
@@ -201,7 +196,7 @@ void Explorer::take_opened_scene(VolumeLoadJob& job, const LoadPurpose& purpose)
         std::string text = unoriented ? job.label() + " states no orientation: shown on its grid axes with +z up; flip it "
                                         "if it is upside down or mirrored. "
                                       : "";
-        text += "Opened " + job.label() + " (" + describe(*state.volume) + ")" +
+        text += "Opened " + job.label() + " (" + volume_size_words(*state.volume) + ")" +
                 (maps_note.empty() ? "" : "; " + maps_note) + ".";
         for (const std::string& note : state.volume->notes()) text += " Note: " + note + ".";
         if (state.labels)

@@ -79,4 +79,10 @@ std::string as_sentence(std::string words) {
     return words;
 }
 
+std::string volume_size_words(const Volume& v) {
+    const glm::ivec3 d = v.dims();
+    return std::to_string(d.x) + "x" + std::to_string(d.y) + "x" + std::to_string(d.z) + " " +
+           scalar_type_name(v.source_type());
+}
+
 }  // namespace vs::ui

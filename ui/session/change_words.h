@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/scene/scene.h"
+#include "core/volume/volume.h"
 
 namespace vs::ui {
 
@@ -22,5 +23,8 @@ bool is_seed_move_or_delete(const std::string& words);
 // The words begun as a sentence: their first letter in upper case ("moved seed 3" becomes
 // "Moved seed 3"; a network's "the connection was lost" becomes "The connection was lost").
 std::string as_sentence(std::string words);
+
+// A volume's size and type for the status line: "256x256x113 uint16".
+std::string volume_size_words(const Volume& volume);
 
 }  // namespace vs::ui
