@@ -19,6 +19,9 @@
 #include <optional>
 #include <sstream>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include "core/io/dicom_plane.h"
 #include "core/io/dicom_structure.h"
 #include "core/io/file_geometry.h"
@@ -410,9 +413,28 @@ VolumePtr read_dicom_series(const LoadContext& ctx, const std::vector<std::strin
                                           first.modality}));
 }
 
+// The first bytes of a file, read without ever blocking: pseudo-files such as /proc/kmsg call
+// themselves regular and block a plain read until the kernel logs something, so the Open
+// dialog browsing "/" would hang. Those report a size of 0 and honour O_NONBLOCK.
+bool has_part10_magic(const std::filesystem::path& path) {
+    std::error_code ec;
+    if (std::filesystem::file_size(path, ec) < 132 || ec) return false;
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0) return false;
+    char magic[132] = {};
+    const ssize_t got = ::read(fd, magic, sizeof magic);
+    ::close(fd);
+    // A DICOM Part 10 file: 128-byte preamble, then "DICM".
+    return got == ssize_t(sizeof magic) && std::memcmp(magic + 128, "DICM", 4) == 0;
+}
+
 }  // namespace
 
 bool folder_has_dicom(const std::string& folder) {
+    // A series is DICOM throughout, so a few files decide; probing every file of a large folder
+    // of something else (listed by the Open dialog for each sub-folder) would cost a read each.
+    constexpr int probes_at_most = 32;
+    int probed = 0;
     std::error_code ec;
     for (std::filesystem::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
         std::error_code type_ec;
@@ -420,10 +442,8 @@ bool folder_has_dicom(const std::string& folder) {
         std::string ext = it->path().extension().string();
         std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return char(std::tolower(c)); });
         if (ext == ".dcm") return true;
-        // A DICOM Part 10 file: 128-byte preamble, then "DICM".
-        char magic[132] = {};
-        std::ifstream in(it->path(), std::ios::binary);
-        if (in.read(magic, sizeof magic) && std::memcmp(magic + 128, "DICM", 4) == 0) return true;
+        if (probed < probes_at_most && has_part10_magic(it->path())) return true;
+        ++probed;
     }
     return false;
 }
