@@ -22,6 +22,7 @@
 #include "core/util/allocator_policy.h"
 #include "core/util/escaped_text.h"
 #include "core/util/memory_budget.h"
+#include "core/util/thread_priority.h"
 #ifdef VSEEDS_WITH_MPI
 #include "app/mpi/mpi_session.h"
 #include "app/server/mpi_backend.h"
@@ -48,6 +49,7 @@ void stop_on_signals() {
 struct Options {
     std::string path, listen = "127.0.0.1:7070", token;
     std::string files;  // the folder the clients' file browser shows (empty: the opened file's)
+    int nice = vs::render_nice;
 };
 
 // What serves once the scene is open: on rank 0 (or the one process) the backend it serves
@@ -59,6 +61,8 @@ int run(const Options& o, vs::RenderRanks& ranks, const MakeBackend& make_backen
     try {
         vs::server::ListenAddress address;
         ranks.together(false, [&] {
+            // Before the scene's load starts the readers' and the renderer's threads.
+            vs::set_process_nice(o.nice);
             address = vs::server::parse_listen_address(o.listen);
             if (!vs::server::is_loopback(address) && o.token.empty())
                 throw std::invalid_argument("listening on " + address.host +
@@ -131,6 +135,10 @@ int main(int argc, char** argv) {
     app.add_option("--token", o.token, "a secret every client must send in its hello (required off loopback)");
     app.add_option("--files", o.files,
                    "DIR whose files (and folders below) the clients' file browser shows (default: the folder of FILE)");
+    app.add_option("--nice", o.nice,
+                   "the nice value the server renders at, 0 (normal) to 19; the default, 10, is the explorer's own "
+                   "render threads': an explorer on the same machine keeps its display rate")
+        ->check(CLI::Range(0, 19));
 #ifdef VSEEDS_WITH_MPI
     // MPI starts only when mpirun started this process: a plain run is the one-process server.
     if (vs::launched_by_mpirun()) {

@@ -3,21 +3,18 @@
 
 #include <exception>
 
-#include <sys/resource.h>
-#include <unistd.h>
-
 #include <tbb/task_arena.h>
 #include <tbb/task_scheduler_observer.h>
 
 #include "core/render/cache_completion.h"
 #include "core/util/memory_budget.h"
+#include "core/util/thread_priority.h"
 
 namespace vs::ui {
 namespace {
 
-// Render threads run at a lower priority (nice 10) than the UI thread, so on a machine with
-// few cores the UI keeps its display rate while the renderer takes whatever is left.
-void lower_this_thread_priority() { setpriority(PRIO_PROCESS, static_cast<id_t>(gettid()), 10); }
+// Render threads run at a lower priority than the UI thread (render_nice).
+void lower_this_thread_priority() { set_this_thread_nice(render_nice); }
 
 class LowPriorityObserver : public tbb::task_scheduler_observer {
 public:
