@@ -64,8 +64,21 @@ void write_screenshot(const std::string& path, GLFWwindow* window) {
 void write_state(const std::string& path, const Explorer& explorer, const FrameTimes& times) {
     nlohmann::json j = explorer.state_json();
     j["frame_times"] = times.summary();
+    // What the last frame gave OpenGL to draw: under a software rasteriser its cost follows these.
+    const ImGuiIO& io = ImGui::GetIO();
+    j["draw"] = {{"vertices", io.MetricsRenderVertices}, {"indices", io.MetricsRenderIndices},
+                 {"windows", io.MetricsRenderWindows}};
     // A state dump reports; a file name that is not UTF-8 shows with U+FFFD for its bad bytes.
     write_file_atomically(path, j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + '\n');
+}
+
+// The panes draw no background of their own (begin_pane): the frame is cleared to the colour
+// a window background would have had over the desktop colour beneath it.
+ImVec4 window_clear_colour() {
+    const ImVec4 bg = ImGui::GetStyleColorVec4(ImGuiCol_WindowBg);
+    const ImVec4 desk(0.08f, 0.08f, 0.09f, 1.0f);
+    auto over = [&](float c, float d) { return c * bg.w + d * (1.0f - bg.w); };
+    return ImVec4(over(bg.x, desk.x), over(bg.y, desk.y), over(bg.z, desk.z), 1.0f);
 }
 
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
@@ -203,7 +216,8 @@ private:
         int fw = 0, fh = 0;
         glfwGetFramebufferSize(window_, &fw, &fh);
         glViewport(0, 0, fw, fh);
-        glClearColor(0.08f, 0.08f, 0.09f, 1.0f);
+        const ImVec4 clear = window_clear_colour();
+        glClearColor(clear.x, clear.y, clear.z, 1.0f);
         glClear(GL_COLOR_BUFFER_BIT);
         ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     }

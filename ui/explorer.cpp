@@ -31,11 +31,14 @@ namespace vs::ui {
 namespace {
 
 // Every pane is a fixed window laid out by layout_panes, so the panes follow the window size.
+// The panes tile the window, so their background is the frame's clear colour (window_clear_colour)
+// and is not drawn: a software rasteriser pays for every pixel of a window-sized quad, blended.
 bool begin_pane(const char* title, const PaneRect& r, ImGuiWindowFlags extra = 0) {
     ImGui::SetNextWindowPos(r.pos);
     ImGui::SetNextWindowSize(r.size);
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
-                                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus | extra;
+                                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus |
+                                   ImGuiWindowFlags_NoBackground | extra;
     return ImGui::Begin(title, nullptr, flags);
 }
 
