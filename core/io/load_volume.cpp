@@ -72,6 +72,10 @@ VolumePtr load_volume_unguarded(const io::LoadContext& ctx, const std::string& p
     } else if (std::filesystem::is_directory(status)) {
         volume = io::folder_has_dicom(path) ? io::read_dicom(ctx) : io::read_image_stack(ctx);
     } else {
+        // A volume is a regular file with bytes in it. A device or a FIFO may block a read or
+        // never end, and the kernel's pseudo-files call themselves regular with 0 bytes while a
+        // read of one (/proc/kmsg) waits for the kernel: none reaches a reader or the sniffing.
+        if (io::regular_file_size(ctx, path) == 0) ctx.fail("the file is empty (0 bytes)");
         Reader reader = reader_by_extension(path);
         if (!reader) reader = reader_by_contents(path);
         if (!reader)
