@@ -21,10 +21,14 @@ TextFile read_text_file(const std::string& path, std::uintmax_t max_bytes) {
     if (std::filesystem::is_directory(status)) return {std::nullopt, true, "is a folder, not a file"};
     if (!std::filesystem::is_regular_file(status))
         return {std::nullopt, true, "is not a regular file (a FIFO, socket or device cannot be read)"};
-    if (std::filesystem::file_size(path, ec) > max_bytes)
+    const std::uintmax_t size = std::filesystem::file_size(path, ec);
+    if (size > max_bytes)
         return {std::nullopt, false, "is larger than " + std::to_string(max_bytes >> 20) + " MB, too large for this file"};
     std::ifstream in(path, std::ios::binary);
     if (!in) return {std::nullopt, true, std::string("cannot be opened: ") + std::strerror(errno)};
+    // Opened but taken at its word and not read: the kernel's pseudo-files say they hold 0
+    // bytes, and a read of one (/proc/kmsg) waits for the kernel.
+    if (size == 0 && !ec) return {std::string(), false, ""};
     return {std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), false, ""};
 }
 

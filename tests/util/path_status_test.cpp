@@ -75,5 +75,21 @@ TEST(PathStatus, AFolderWithoutSearchPermissionIsNotMissing) {
     fs::remove_all(dir);
 }
 
+TEST(PathStatus, AFileThatSaysItIsEmptyIsReadAsEmptyWithoutWaitingOnIt) {
+    const fs::path dir = scratch("empty_text");
+    fs::create_directories(dir);
+    std::ofstream(dir / "empty.json").close();
+    const TextFile empty = read_text_file((dir / "empty.json").string(), 1000);
+    ASSERT_TRUE(empty.text.has_value()) << empty.problem;
+    EXPECT_TRUE(empty.text->empty());
+    // The kernel's pseudo-files claim 0 bytes; a read of /proc/kmsg would wait for the kernel.
+    if (fs::exists("/proc/kmsg") && ::getuid() == 0) {
+        const TextFile kmsg = read_text_file("/proc/kmsg", 1000);
+        ASSERT_TRUE(kmsg.text.has_value()) << kmsg.problem;
+        EXPECT_TRUE(kmsg.text->empty());
+    }
+    fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace vs
