@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/util/atomic_file.h"
+#include "core/util/elapsed.h"
 #include "core/util/escaped_text.h"
 #include "core/util/image_io.h"
 #include "core/util/memory_budget.h"
@@ -178,7 +179,7 @@ RenderResult render_step(const Scene& scene, const VolumePtr& volume, const Scen
     CancelToken never;
     ranks.together(true, [&] { r = render(scene, volume, caches, never, {}, label_policy(labels, scene)); });
     r.image = ranks.finish(scene, volume, r);
-    const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const double wall_ms = ms_since(start);
     json s = stats_json(r.stats, out);
     ranks.add_rank_stats(s, r.stats, wall_ms);
     stats.push_back(std::move(s));

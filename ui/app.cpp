@@ -16,6 +16,7 @@
 #include "core/util/escaped_text.h"
 #include "core/util/image_io.h"
 #include "ui/gl.h"
+#include "ui/gl_context.h"
 #include "ui/replay.h"
 #include "ui/window_input.h"
 #include "ui/session/frame_times.h"
@@ -94,10 +95,7 @@ bool has_input(const ImGuiIO& io) {
 GLFWwindow* open_window(const AppOptions& options, bool headless) {
     glfwSetErrorCallback(on_glfw_error);
     if (!glfwInit()) return std::fprintf(stderr, "vseeds: cannot start GLFW (is there a display?)\n"), nullptr;
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    hint_gl_context();
     glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
     GLFWwindow* window = glfwCreateWindow(options.width, options.height, "VolumeSeeds", nullptr, nullptr);
     if (!window) {

@@ -1,7 +1,6 @@
 // The explorer's frame: polls the load and the render, draws the panes and publishes the scene.
 #include "explorer.h"
 
-#include <chrono>
 #include <utility>
 
 #include <GLFW/glfw3.h>
@@ -12,6 +11,7 @@
 #include "core/maps/map_choice.h"
 #include "core/scene_file/scene_json.h"
 #include "core/scene_file/scene_volume.h"
+#include "core/util/elapsed.h"
 #include "ui/help_overlay.h"
 #include "ui/remote/remote_folders.h"
 #include "ui/remote/remote_voxels.h"
@@ -78,9 +78,9 @@ Explorer::~Explorer() = default;
 void Explorer::poll_render() {
     if (std::optional<RenderUpdate> u = worker_->take()) {
         if (u->image) {
-            const auto start = std::chrono::steady_clock::now();
+            const auto start = SteadyClock::now();
             render_texture_.upload(*u->image, u->dirty);
-            const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+            const double ms = ms_since(start);
             if (u->version != state.render.display_version) state.render.display_ms = 0.0;
             state.render.display_version = u->version;
             state.render.display_ms += ms;
@@ -291,10 +291,19 @@ nlohmann::json Explorer::state_json() const {
                  {"round_trip_ms", link.round_trip_ms},
                  {"server_ms", link.server_ms},
                  {"stages",
-                  {{"server_ms", st.server_ms}, {"handout_ms", st.handout_ms}, {"render_ms", st.render_ms}, {"compositing_ms", st.compositing_ms}, {"encoding_ms", st.encoding_ms},
-                   {"sending_ms", st.sending_ms}, {"transfer_ms", st.transfer_ms}, {"decoding_ms", st.decoding_ms},
-                   {"painting_ms", st.painting_ms}, {"payload_bytes", st.payload_bytes}, {"patches", st.patches},
-                   {"ranks", st.ranks}, {"peak_rss_bytes", st.peak_rss_bytes}}}};
+                  {{"server_ms", st.server_ms},
+                   {"handout_ms", st.handout_ms},
+                   {"render_ms", st.render_ms},
+                   {"compositing_ms", st.compositing_ms},
+                   {"encoding_ms", st.encoding_ms},
+                   {"sending_ms", st.sending_ms},
+                   {"transfer_ms", st.transfer_ms},
+                   {"decoding_ms", st.decoding_ms},
+                   {"painting_ms", st.painting_ms},
+                   {"payload_bytes", st.payload_bytes},
+                   {"patches", st.patches},
+                   {"ranks", st.ranks},
+                   {"peak_rss_bytes", st.peak_rss_bytes}}}};
     j["rects"] = state.rects;
     j["show_slice_plane"] = state.view.show_slice_plane;
     j["save_as_open"] = save_as_shown_;

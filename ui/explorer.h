@@ -121,6 +121,10 @@ private:
     void take_reloaded_volume(VolumeLoadJob& job);
     void take_restored_volume(VolumeLoadJob& job, const SceneSnapshot& s);
     void take_opened_scene(VolumeLoadJob& job, const LoadPurpose& purpose);
+    // `scene` replaces the open one whole, over the open volume: its camera becomes the opened
+    // view, its seeds the selection, the slicer starts afresh and the undo history starts from
+    // it; `session_path` (a scene file) brings the explorer's view saved beside it.
+    void start_from_scene(Scene scene, const std::string& session_path = "");
     void take_session_view(const std::string& scene_path);
     void take_opened_file(const std::string& path, bool scene_file);
     void load_default_volume();
@@ -138,7 +142,6 @@ private:
     void take_connected_volume(VolumePtr volume, Scene scene);
     // A scene file of the server's volume, opened while connected: rendered there, not here.
     bool open_over_connection(const std::string& path);
-    void take_connected_scene(Scene scene, const std::string& session_path = "");
     // What the server's file browser chose (ui/explorer_server_files.cpp): a scene file of the
     // server's volume is read there and opened; another volume is refused, saying why.
     void open_server_path(const std::string& path, EntryKind kind);

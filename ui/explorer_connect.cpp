@@ -136,26 +136,10 @@ void Explorer::take_connected_volume(VolumePtr volume, Scene scene) {
 // The server's scene (the welcome's, or a scene file read there) becomes the opened view, as
 // opening a scene file does. Its files are the server's: Save asks for a file here.
 void Explorer::adopt_server_scene(Scene scene) {
-    take_connected_scene(std::move(scene));
+    start_from_scene(std::move(scene));
     state.files.opened_scene.clear();
     state.files.scene_path.clear();
     state.files.opened_path = state.files.open_path = "";
-}
-
-// A scene rendered over the connection becomes the opened view: the slicer starts afresh, the
-// undo history starts from it; `session_path` (a session file here) brings its explorer view.
-void Explorer::take_connected_scene(Scene scene, const std::string& session_path) {
-    state.scene = std::move(scene);
-    state.opened_camera = state.scene.camera;
-    state.seeds = seed_tool_for(state.scene, *state.volume);
-    state.label_tool = LabelTool{};
-    state.slicer = SlicerState{};
-    cut_sync_.reset();
-    if (!session_path.empty()) take_session_view(session_path);
-    state.edit();
-    history_.reset(snapshot());
-    mark_saved();
-    gesture_.clear();
 }
 
 // A session saved while connected (or any scene file) of the volume the server holds opens
@@ -170,7 +154,7 @@ bool Explorer::open_over_connection(const std::string& path) {
         return false;  // opened here, which says what is wrong with the file
     }
     if (!same_voxels(scene.volume, state.scene.volume)) return false;
-    take_connected_scene(std::move(scene), path);
+    start_from_scene(std::move(scene), path);
     take_opened_file(path, true);
     state.say("Opened " + std::filesystem::path(path).filename().string() + " on the server at " +
                   remote_->link().server + ", which holds its volume.",

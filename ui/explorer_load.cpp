@@ -24,14 +24,14 @@ namespace vs::ui {
 namespace {
 
 // A session saved while connected names the volume by its path on the server's machine: when
-// that cannot be read here, the message says first which server holds it, then the reader's words.
+// that cannot be read here, the message names the server that holds it, then the reader's words.
 std::string failed_open_message(const LoadPurpose& purpose, const std::string& error) {
     const auto* scene_file = std::get_if<LoadSceneFile>(&purpose);
     const std::optional<SessionView> view = scene_file ? load_session_view(scene_file->path) : std::nullopt;
     if (!view || view->server.empty()) return error;
-    return "This session's volume is on the server at " + view->server + ", not on this machine (" + error +
+    return "The session's volume is held by the server at " + view->server + " and cannot be read here (" + error +
            "): connect to that server (vseeds --connect " + view->server +
-           ", or File > Connect...) and open the session there, or copy the volume to the same path here.";
+           ", or File > Connect...) and open the session there, or put the volume at the same path here.";
 }
 
 }  // namespace
@@ -159,8 +159,8 @@ void Explorer::take_restored_volume(VolumeLoadJob& job, const SceneSnapshot& s) 
     state.message.offer_flips = !data->physical_space().anatomical && !state.scene.volume.path.empty();
 }
 
-// A new scene replaces the open one whole: its camera becomes the opened view, its seeds the
-// selection, the slicer starts afresh and the undo history starts from it.
+// A loaded volume and its scene replace the open ones whole (start_from_scene), and the file
+// opened becomes the one shown and the newest recent file.
 void Explorer::take_opened_scene(VolumeLoadJob& job, const LoadPurpose& purpose) {
     const auto* volume_file = std::get_if<LoadVolumeFile>(&purpose);
     const auto* scene_file = std::get_if<LoadSceneFile>(&purpose);
@@ -170,19 +170,9 @@ void Explorer::take_opened_scene(VolumeLoadJob& job, const LoadPurpose& purpose)
     if (volume_file)
         loaded.scene = scene_for_new_volume(first ? initial_ : state.scene, loaded, state.files.keep_maps, &maps_note);
     const bool keep_message = first && state.message.error;
-    state.scene = std::move(loaded.scene);
     state.volume = std::move(loaded.volume);
     state.labels = std::move(loaded.labels);
-    state.label_tool = LabelTool{};
-    state.opened_camera = state.scene.camera;
-    state.seeds = seed_tool_for(state.scene, *state.volume);
-    state.slicer = SlicerState{};
-    cut_sync_.reset();
-    if (scene_file) take_session_view(scene_file->path);
-    state.edit();
-    history_.reset(snapshot());
-    mark_saved();
-    gesture_.clear();
+    start_from_scene(std::move(loaded.scene), scene_file ? scene_file->path : std::string());
     if (scene_file) {
         take_opened_file(scene_file->path, true);
     } else {
@@ -205,6 +195,20 @@ void Explorer::take_opened_scene(VolumeLoadJob& job, const LoadPurpose& purpose)
         state.say(text, false);
         state.message.offer_flips = unoriented;
     }
+}
+
+void Explorer::start_from_scene(Scene scene, const std::string& session_path) {
+    state.scene = std::move(scene);
+    state.opened_camera = state.scene.camera;
+    state.seeds = seed_tool_for(state.scene, *state.volume);
+    state.label_tool = LabelTool{};
+    state.slicer = SlicerState{};
+    cut_sync_.reset();
+    if (!session_path.empty()) take_session_view(session_path);
+    state.edit();
+    history_.reset(snapshot());
+    mark_saved();
+    gesture_.clear();
 }
 
 // The explorer's part of a session saved beside its scene file: the selected seed, the seeds'

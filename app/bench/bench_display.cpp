@@ -1,11 +1,11 @@
 // The display stage of vseeds-bench --remote under a hidden GLFW window (built where the explorer is).
 #include "bench_display.h"
 
-#include <chrono>
-
 #include <GLFW/glfw3.h>
 
 #include "ui/gl.h"
+#include "ui/gl_context.h"
+#include "core/util/elapsed.h"
 #include "ui/image_texture.h"
 
 namespace vs::bench {
@@ -21,10 +21,7 @@ DisplayTimer::DisplayTimer() {
         return;
     }
     glfwWindowHint(GLFW_VISIBLE, GLFW_FALSE);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
-    glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
-    glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
-    glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+    ui::hint_gl_context();
     GLFWwindow* window = glfwCreateWindow(64, 64, "vseeds-bench", nullptr, nullptr);
     if (!window) {
         glfwTerminate();
@@ -46,10 +43,10 @@ DisplayTimer::~DisplayTimer() {
 
 double DisplayTimer::upload(const Image& image, const Rect& dirty) {
     if (!context_) return 0.0;
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = SteadyClock::now();
     context_->texture->upload(image, dirty);
     glFinish();
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return ms_since(start);
 }
 
 }  // namespace vs::bench

@@ -19,6 +19,7 @@
 #include "bench_timing.h"
 #include "core/scene_file/scene_json.h"
 #include "core/scene_file/scene_volume.h"
+#include "core/util/elapsed.h"
 #include "ui/remote/remote_worker.h"
 #include "ui/session/render_worker.h"
 
@@ -26,9 +27,7 @@ namespace vs::bench {
 namespace {
 
 using json = nlohmann::json;
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+using Clock = SteadyClock;
 
 // One edit as the explorer saw it: submit to the finished update taken (polled every 0.2 ms,
 // far finer than a UI frame, so the figure is the pipeline's, not the frame rate's).

@@ -6,6 +6,8 @@
 #include <ctime>
 #include <fstream>
 
+#include "core/util/elapsed.h"
+
 namespace vs::bench {
 
 Summary summarize(std::vector<double> v) {
@@ -54,7 +56,7 @@ Timing time_renders(const std::string& what, Scene& scene, const VolumePtr& volu
         const auto start = Clock::now();
         const RenderPolicy policy = policy_of ? policy_of(scene) : RenderPolicy{};
         RenderResult r = render(scene, volume, caches, never, {}, policy);
-        const double ms = std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+        const double ms = ms_since(start);
         const double cpu = process_cpu_ms() - cpu_start;
         if (r.stats.path != expected_path)
             throw PathMismatch(what + ": expected the \"" + to_string(expected_path) + "\" path, the renderer took \"" +

@@ -6,15 +6,12 @@
 
 #include "cancel_relay.h"
 #include "core/scene/scene_validation.h"
+#include "core/util/elapsed.h"
 
 namespace vs {
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double ms_since(Clock::time_point start) {
-    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+using Clock = SteadyClock;
 
 // The path names order the paths from the costliest to the cheapest, so the run's path (the
 // costliest any rank took) is a MIN reduction; the reference mode is every rank's or none's.

@@ -2,10 +2,10 @@
 #include "mpi_ranks.h"
 
 #include <algorithm>
-#include <chrono>
 #include <optional>
 
 #include "core/march/gradient_slices.h"
+#include "core/util/elapsed.h"
 #include "core/march/gradient_volume.h"
 #include "core/parallel/part_order.h"
 #include "core/parallel/partial_images.h"
@@ -139,7 +139,7 @@ Image MpiRanks::finish(const Scene& scene, const VolumePtr& volume, RenderResult
 
 Image MpiRanks::composite(const Scene& scene, const VolumePtr& volume, const Image& partial, const Rect& changed_here,
                           Rect* united_out, bool count_behind_opaque) {
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = SteadyClock::now();
     together(true, [&] {
         if (!volume->part() || !partial.partial())
             throw std::runtime_error("the renderer returned a whole image, not a partial one: this build's renderer "
@@ -171,7 +171,7 @@ Image MpiRanks::composite(const Scene& scene, const VolumePtr& volume, const Ima
         MPI_Reduce(behind.counts().data(), behind_opaque_.data(), size_, MPI_UINT64_T, MPI_SUM, 0, comm_);
     }
     Image out = rank_ == 0 ? over_background(composite_, glm::vec3(scene.image.background)) : Image{};
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const double ms = ms_since(start);
     composite_ms_ += ms;
     // The final composite follows the render; a preview's is made inside it, from its levels.
     if (!count_behind_opaque) preview_composite_ms_ += ms;

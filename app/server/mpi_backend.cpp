@@ -1,7 +1,6 @@
 // Rank 0 hands each scene and question to the other ranks and renders or answers in step with them; the others loop over what it hands out.
 #include "mpi_backend.h"
 
-#include <chrono>
 #include <stdexcept>
 #include <string>
 
@@ -10,6 +9,7 @@
 #include "app/mpi/rank_work.h"
 #include "app/rank_labels.h"
 #include "core/scene_file/scene_json.h"
+#include "core/util/elapsed.h"
 #include "core/volume/value_stats.h"
 #include "volume_description.h"
 
@@ -38,9 +38,9 @@ MpiBackend::MpiBackend(MpiRanks& ranks, const ServerComms& comms, VolumePtr volu
 MpiBackend::~MpiBackend() { send_work(comms_.work, {WorkTag::stop, {}}); }
 
 RenderResult MpiBackend::render(const Scene& scene, const CancelToken& cancel, const LevelCallback& on_level) {
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = SteadyClock::now();
     send_work(comms_.work, {WorkTag::render, scene_to_json(scene).dump()});
-    const double handout_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    const double handout_ms = ms_since(start);
     labels_ = load_labels_on_ranks(scene, *volume_, ranks_, false, labels_);
     InStepResult r = render_in_step(ranks_, comms_.cancel, scene, volume_, caches_, cancel, on_level, nullptr,
                                     label_policy(labels_, scene));

@@ -22,7 +22,7 @@ json timing_json(const SessionTiming& t, const json& stats) {
     // and the compositing are taken out: the rendering, as rank 0 waited for its slowest rank.
     const double render_ms =
         std::max(0.0, t.render_call_ms - t.inside_call_ms - compositing_ms - handout_ms);
-    json out = {{"server_ms", SessionTiming::ms_since(t.start)},
+    json out = {{"server_ms", ms_since(t.start)},
                 {"handout_ms", handout_ms},
                 {"render_ms", render_ms},
                 {"compositing_ms", compositing_ms},

@@ -1,18 +1,18 @@
 // What one render cost the server stage by stage: the "timing" of a done frame's stats.
 #pragma once
 
-#include <chrono>
 #include <cstdint>
 
 #include <nlohmann/json.hpp>
+
+#include "core/util/elapsed.h"
 
 namespace vs::server {
 
 // What a session does for one render besides rendering, summed over the render's image frames.
 // Kept always: two clock reads per frame next to a zlib pass over its pixels.
 struct SessionTiming {
-    using Clock = std::chrono::steady_clock;
-    Clock::time_point start = Clock::now();  // the render taken up (the scene already read)
+    SteadyClock::time_point start = SteadyClock::now();  // the render taken up (the scene already read)
     double render_call_ms = 0.0;  // the backend's render(), the level callbacks inside it included
     double inside_call_ms = 0.0;  // the session's own work (below) done inside that call
     double encoding_ms = 0.0;     // packing the rectangles (srgb8 or f32) and zlib
@@ -21,9 +21,6 @@ struct SessionTiming {
     std::uint64_t payload_bytes = 0, raw_bytes = 0;
     int patches = 0;
     double own_ms() const { return encoding_ms + sending_ms + questions_ms; }
-    static double ms_since(Clock::time_point t) {
-        return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
-    }
 };
 
 // The done stats' "timing" (app/server/README.md, Timing): `stats` is what the backend reported

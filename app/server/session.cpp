@@ -240,9 +240,9 @@ private:
     // sent before them (a newer scene) waits: they must see what it makes.
     void answer_waiting_queries() {
         if (!inbox_ || !backend_.answers_between_levels()) return;
-        const auto start = SessionTiming::Clock::now();
+        const auto start = SteadyClock::now();
         while (std::optional<Frame> q = inbox_->next_query()) answer(q->header);
-        timing_.questions_ms += SessionTiming::ms_since(start);
+        timing_.questions_ms += ms_since(start);
     }
 
     json whole_scene(const json& h) const {
@@ -284,17 +284,17 @@ private:
     }
 
     void send_patch(const Image& image, const Rect& rect, int stride) {
-        const auto start = SessionTiming::Clock::now();
+        const auto start = SteadyClock::now();
         EncodedPatch p = encode_patch(image, rect, format_);
-        timing_.encoding_ms += SessionTiming::ms_since(start);
+        timing_.encoding_ms += ms_since(start);
         timing_.payload_bytes += p.payload.size();
         timing_.raw_bytes += p.fields.value("raw_bytes", std::uint64_t(0));
         ++timing_.patches;
         json h = {{"type", "image"}, {"version", version_}, {"stride", stride}};
         h.update(p.fields);
-        const auto sending = SessionTiming::Clock::now();
+        const auto sending = SteadyClock::now();
         send(std::move(h), p.payload);
-        timing_.sending_ms += SessionTiming::ms_since(sending);
+        timing_.sending_ms += ms_since(sending);
         sent_level_ = true;
     }
 
@@ -320,7 +320,7 @@ private:
         timing_ = SessionTiming{};
         try {
             result = backend_.render(scene_, cancel_, on_level);
-            timing_.render_call_ms = SessionTiming::ms_since(timing_.start);
+            timing_.render_call_ms = ms_since(timing_.start);
             timing_.inside_call_ms = timing_.own_ms();
         } catch (const RenderCancelled&) {
             if (sent_level_) synced_ = false;  // the client holds part of an abandoned picture

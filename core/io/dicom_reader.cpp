@@ -19,11 +19,9 @@
 #include <optional>
 #include <sstream>
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include "core/io/dicom_plane.h"
 #include "core/io/dicom_structure.h"
+#include "core/io/file_bytes.h"
 #include "core/io/file_geometry.h"
 #include "core/io/folder_listing.h"
 #include "core/io/isolated_parse.h"
@@ -413,19 +411,11 @@ VolumePtr read_dicom_series(const LoadContext& ctx, const std::vector<std::strin
                                           first.modality}));
 }
 
-// The first bytes of a file, read without ever blocking: pseudo-files such as /proc/kmsg call
-// themselves regular and block a plain read until the kernel logs something, so the Open
-// dialog browsing "/" would hang. Those report a size of 0 and honour O_NONBLOCK.
+// A DICOM Part 10 file: 128-byte preamble, then "DICM". Read through file_head, which never
+// blocks: the Open dialog asks this of every sub-folder it lists, "/proc" among them.
 bool has_part10_magic(const std::filesystem::path& path) {
-    std::error_code ec;
-    if (std::filesystem::file_size(path, ec) < 132 || ec) return false;
-    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
-    if (fd < 0) return false;
-    char magic[132] = {};
-    const ssize_t got = ::read(fd, magic, sizeof magic);
-    ::close(fd);
-    // A DICOM Part 10 file: 128-byte preamble, then "DICM".
-    return got == ssize_t(sizeof magic) && std::memcmp(magic + 128, "DICM", 4) == 0;
+    const std::string head = file_head(path.string(), 132);
+    return head.size() == 132 && head.compare(128, 4, "DICM") == 0;
 }
 
 }  // namespace

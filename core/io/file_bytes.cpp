@@ -4,10 +4,31 @@
 #include "core/io/file_inflater.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include <fcntl.h>
+#include <unistd.h>
+
 namespace vs::io {
+
+std::string file_head(const std::string& path, std::size_t n) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec) || std::filesystem::file_size(path, ec) == 0 || ec) return {};
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+    if (fd < 0) return {};
+    std::string head(n, '\0');
+    std::size_t got = 0;
+    while (got < n) {
+        const ssize_t r = ::read(fd, head.data() + got, n - got);
+        if (r <= 0) break;
+        got += std::size_t(r);
+    }
+    ::close(fd);
+    head.resize(got);
+    return head;
+}
 
 namespace {
 

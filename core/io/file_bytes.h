@@ -10,6 +10,12 @@
 
 namespace vs::io {
 
+// Up to the first `n` bytes of `path`, for a sniffer deciding its format: never blocks and
+// never fails. Empty for what is not a regular file or says it holds 0 bytes (the kernel's
+// pseudo-files call themselves regular and empty, and a read of /proc/kmsg waits for the
+// kernel); the read itself is non-blocking, and short where the file is.
+std::string file_head(const std::string& path, std::size_t n);
+
 // Fails naming the file ("truncated data: needs N bytes from byte O but the file holds S bytes")
 // when it holds fewer than `length` bytes from `offset`.
 void check_file_holds(const LoadContext& ctx, const std::string& file, std::uintmax_t offset, std::size_t length);

@@ -4,9 +4,9 @@
 #include <algorithm>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
 
 #include "core/util/path_status.h"
+#include "core/io/file_bytes.h"
 #include "core/io/format_readers.h"
 #include "core/volume/volume_box.h"
 
@@ -46,10 +46,9 @@ Reader reader_by_extension(const std::string& path) {
 
 // For files whose extension says nothing: the formats' magic numbers.
 Reader reader_by_contents(const std::string& path) {
-    char head[352] = {};
-    std::ifstream in(path, std::ios::binary);
-    in.read(head, sizeof head);
-    const auto got = std::size_t(in.gcount());
+    const std::string bytes = io::file_head(path, 352);
+    const char* head = bytes.data();
+    const std::size_t got = bytes.size();
     if (got >= 4 && std::memcmp(head, "NRRD", 4) == 0) return io::read_nrrd;
     if (got >= 348 && (std::memcmp(head + 344, "n+1", 4) == 0)) return io::read_nifti;
     if (got >= 8 && (std::memcmp(head + 4, "n+2", 4) == 0)) return io::read_nifti;

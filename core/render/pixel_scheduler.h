@@ -9,6 +9,7 @@
 #include <glm/vec4.hpp>
 
 #include "core/util/cancel.h"
+#include "core/util/elapsed.h"
 #include "core/util/image.h"
 #include "core/util/parallel_for.h"
 #include "core/render/render_types.h"
@@ -31,11 +32,7 @@ struct PixelMask {
     }
 };
 
-using RenderClock = std::chrono::steady_clock;
-
-inline double ms_since(RenderClock::time_point start) {
-    return std::chrono::duration<double, std::milli>(RenderClock::now() - start).count();
-}
+using RenderClock = SteadyClock;
 
 // `shade(x, y)` gives the pixel's colour and transmittance (kept where the image is partial).
 // At stride s every pixel on the s-grid (absolute image coordinates) not computed at a coarser

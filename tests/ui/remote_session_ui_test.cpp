@@ -160,7 +160,7 @@ TEST(ExplorerRemoteSession, ASessionSavedWhileConnectedNamesItsServer) {
     const std::string said = missing.state["message"]["text"].get<std::string>();
     EXPECT_EQ(missing.state["message"]["error"], true);
     EXPECT_NE(said.find("top_down.nhdr"), std::string::npos) << said;
-    EXPECT_NE(said.find("volume is on the server at " + address + ", not on this machine"),
+    EXPECT_NE(said.find("volume is held by the server at " + address + " and cannot be read here"),
               std::string::npos)
         << said;
     EXPECT_NE(said.find("vseeds --connect " + address), std::string::npos) << said;

@@ -2,7 +2,6 @@
 #include "client.h"
 
 #include <cerrno>
-#include <chrono>
 #include <cstring>
 
 #include <arpa/inet.h>
@@ -10,6 +9,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include "core/util/elapsed.h"
 #include "protocol.h"
 
 namespace vs::server {
@@ -98,10 +98,10 @@ void Client::bye() { write_frame(fd_, {{"type", "bye"}}); }
 Frame Client::receive() {
     Frame f = read_frame(fd_, limits_, timeout_ms_);
     if (f.header["type"] == "image") {
-        const auto start = std::chrono::steady_clock::now();
+        const auto start = SteadyClock::now();
         paint_patch(f.header, f.payload, image_);
         ReceiveTiming& t = received_[f.header.value("version", -1)];
-        t.decoding_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        t.decoding_ms += ms_since(start);
         t.transfer_ms += f.transfer_ms;
         t.payload_bytes += f.payload.size();
         ++t.patches;

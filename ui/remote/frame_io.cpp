@@ -10,6 +10,7 @@
 #include <poll.h>
 #include <sys/socket.h>
 
+#include "core/util/elapsed.h"
 #include "core/util/json_depth.h"
 
 namespace vs::server {
@@ -83,7 +84,7 @@ Frame read_frame(int fd, const FrameLimits& limits, int timeout_ms) {
         frame.payload.resize(n.get<std::size_t>());
         read_exact(fd, frame.payload.data(), frame.payload.size(), deadline);
     }
-    frame.transfer_ms = std::chrono::duration<double, std::milli>(Clock::now() - *first_byte).count();
+    frame.transfer_ms = ms_since(*first_byte);
     return frame;
 }
 

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "core/scene_file/scene_json.h"
+#include "core/util/elapsed.h"
 #include "ui/remote/client.h"
 #include "ui/remote/remote_stats.h"
 
@@ -40,9 +41,6 @@ const char* question_type(RemoteAnswer::Kind k) {
     return "?";
 }
 
-double ms_since(std::chrono::steady_clock::time_point t) {
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
-}
 
 // A render's stages: the server's from its done stats' timing, this side's from the connection.
 LinkStages link_stages(const json& stats, const server::ReceiveTiming& here) {
