@@ -6,6 +6,7 @@
 
 #include "core/labels/label_resample.h"
 #include "core/labels/label_values.h"
+#include "core/labels/segment_layout.h"
 
 namespace vs {
 
@@ -35,6 +36,40 @@ LoadOptions part_options(const Volume& scan, const LoadOptions& options, bool& b
     return o;
 }
 
+bool ends_with(const std::string& s, const std::string& end) {
+    return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
+}
+
+// The start of the loader's note that a file of several frames had one of them read: for a
+// segmentation whose layers are merged, the merge's note says what was read instead.
+constexpr const char* kFramesNote = "the file holds ";
+
+// A .seg.nrrd's `frames` layers merged into one map (labels::SegmentLayout); `first` is layer 0's
+// labels, `read_layer(L)` reads layer L of the file.
+template <class ReadLayer>
+VoxelStorage merged_layers(const std::string& path, int frames, VoxelStorage first, const ReadLayer& read_layer,
+                           std::vector<std::string>& notes) {
+    const labels::SegmentLayout layout = labels::read_segment_layout(path);
+    std::vector<VoxelStorage> layers;
+    layers.push_back(std::move(first));
+    for (int l = 1; l < frames; ++l) {
+        layers.push_back(integer_labels(*read_layer(l), path));
+    }
+    std::size_t overlaps = 0;
+    VoxelStorage merged = labels::merge_segment_layers(layout, layers, overlaps);
+    std::ostringstream note;
+    note << "The segmentation keeps its segments on " << frames << " layers; they are merged into one map";
+    if (layout.renumbered > 0)
+        note << ", " << layout.renumbered << " segment" << (layout.renumbered == 1 ? "" : "s")
+             << " taking a new label where an earlier layer uses its value";
+    note << ".";
+    if (overlaps > 0)
+        note << " " << overlaps << " voxel" << (overlaps == 1 ? " lies" : "s lie")
+             << " in segments of more than one layer; the later layer's segment is shown there.";
+    notes.push_back(note.str());
+    return merged;
+}
+
 VolumePtr load_label_file(const std::string& path, const LoadOptions& options) {
     try {
         return load_volume(path, options);
@@ -49,22 +84,39 @@ std::string label_overlap_problem(const std::string& path) {
     return path + ": the label map does not overlap the scan: no voxel centre of the scan lies in its grid";
 }
 
-LabelVolume load_label_volume(const std::string& path, const Volume& scan, const LoadOptions& options) {
+LabelVolume load_label_volume(const std::string& path, const Volume& scan, const LoadOptions& options, int layer) {
     const bool part = scan.part().has_value();
-    bool boxed = false;
-    VolumePtr file = load_label_file(path, part_options(scan, options, boxed));
-    // A box of a file on the whole grid's dimensions but not on its space (another spacing,
-    // origin or orientation) is no use: that file is resampled from the whole of it.
-    if (boxed && !same_grid(*file, scan)) file = load_label_file(path, options);
-    const VoxelStorage labels = integer_labels(*file, path);
+    // One layer (frame) of the file: a box of it for a part of the scan, unless the file's grid
+    // has the whole grid's dimensions but not its space (another spacing, origin or
+    // orientation), when a box is no use and the file is resampled from the whole of it.
+    const auto read_layer = [&](int frame) {
+        bool boxed = false;
+        LoadOptions o = part_options(scan, options, boxed);
+        if (layer != labels::kMergedLayers) o.frame = layer;
+        else o.frame = frame;
+        VolumePtr read = load_label_file(path, o);
+        if (boxed && !same_grid(*read, scan)) {
+            LoadOptions whole = options;
+            whole.frame = o.frame;
+            read = load_label_file(path, whole);
+        }
+        return read;
+    };
+    VolumePtr file = read_layer(0);
+    VoxelStorage values = integer_labels(*file, path);
+    std::vector<std::string> merge_notes;
+    if (layer == labels::kMergedLayers && file->frame_count() > 1 && ends_with(path, ".seg.nrrd"))
+        values = merged_layers(path, file->frame_count(), std::move(values), read_layer, merge_notes);
     // The map on the scan's grid, with the loader's notes about the file.
     const auto map_of = [&](VoxelStorage on_scan) {
         LabelVolume map(scan.dims(), std::move(on_scan), std::filesystem::path(path).filename().string());
-        for (const std::string& note : file->notes()) map.add_note(note);
+        for (const std::string& note : file->notes())
+            if (merge_notes.empty() || note.rfind(kFramesNote, 0) != 0) map.add_note(note);
+        for (const std::string& note : merge_notes) map.add_note(note);
         return map;
     };
-    if (same_grid(*file, scan)) return map_of(labels);
-    ResampledLabels resampled = resample_labels(labels, *file, scan, options.cancel);
+    if (same_grid(*file, scan)) return map_of(std::move(values));
+    ResampledLabels resampled = resample_labels(values, *file, scan, options.cancel);
     if (resampled.cancelled) throw LabelError(path + ": loading cancelled");
     // A part that misses the map is no fault while the whole scan overlaps it: the caller sums
     // voxels_inside over the parts.

@@ -29,8 +29,8 @@ LabelTable read_mricron_names(const std::string& path, const std::vector<TableLi
 std::array<glm::vec3, 256> read_mricron_lut(const std::string& path);
 
 // 3D Slicer's .seg.nrrd: its segments in the header's Segment<N>_Name, _Color ("r g b" in 0..1),
-// _LabelValue and _Layer keys. Only the segments of `layer` are kept (a label map reads one
-// layer), with a note naming how many others there are.
+// _LabelValue and _Layer keys: the segments of `layer`, with a note naming how many others there
+// are, or with kMergedLayers (segment_layout.h) every segment at its label in the merged map.
 LabelTable read_segment_table(const std::string& path, int layer);
 
 }  // namespace vs::labels

@@ -95,16 +95,14 @@ void write_layered(const std::string& path) {
     ASSERT_EQ(status, 0);
 }
 
-TEST(Segmentation, LayersAreReadOneAtATime) {
+TEST(Segmentation, OneLayerIsReadWhenNamed) {
     test::TempDir dir;
     const std::string path = dir.file("layered.seg.nrrd");
     write_layered(path);
     const VolumePtr scan = test::scan_volume(small_grid());
     for (int layer = 0; layer < 2; ++layer) {
         SCOPED_TRACE("layer " + std::to_string(layer));
-        LoadOptions options;
-        options.frame = layer;
-        const LabelVolume map = load_label_volume(path, *scan, options);
+        const LabelVolume map = load_label_volume(path, *scan, {}, layer);
         const LabelTable table = load_label_table(path, layer);
         const std::vector<std::uint16_t> present = layer == 0 ? std::vector<std::uint16_t>{1, 2}
                                                               : std::vector<std::uint16_t>{1};
@@ -114,6 +112,41 @@ TEST(Segmentation, LayersAreReadOneAtATime) {
         for (int i = 0; i < 6; ++i)
             EXPECT_EQ(map.at(std::size_t(i)), layer == 0 ? (i < 3 ? 1 : 2) : (i >= 3 ? 1 : 0)) << "x " << i;
     }
+}
+
+// By default every layer is read and merged: "overlap" (layer 1's label 1) collides with
+// layer 0's "left" and takes label 3, the first above every value the file uses; where it
+// overlaps "right" (x >= 3), the later layer's segment is drawn.
+TEST(Segmentation, LayersAreMergedIntoOneMap) {
+    test::TempDir dir;
+    const std::string path = dir.file("layered.seg.nrrd");
+    write_layered(path);
+    const VolumePtr scan = test::scan_volume(small_grid());
+    const LabelVolume map = load_label_volume(path, *scan);
+    EXPECT_EQ(map.present(), (std::vector<std::uint16_t>{1, 3}));
+    for (int i = 0; i < 6; ++i) EXPECT_EQ(map.at(std::size_t(i)), i < 3 ? 1 : 3) << "x " << i;
+    std::string notes;
+    for (const std::string& note : map.notes()) notes += note + "\n";
+    EXPECT_NE(notes.find("2 layers"), std::string::npos) << notes;
+    EXPECT_NE(notes.find("60 voxels lie in segments of more than one layer"), std::string::npos) << notes;
+    EXPECT_EQ(notes.find("frame 0 was read"), std::string::npos) << notes;
+
+    const LabelTable table = load_label_table(path);
+    ASSERT_EQ(table.size(), 3u);
+    EXPECT_EQ(table.find(1)->name, "left");
+    EXPECT_EQ(table.find(2)->name, "right");
+    EXPECT_EQ(table.find(3)->name, "overlap");
+    EXPECT_EQ(complete_label_table(table, map).size(), 3u);
+}
+
+// Merged labels run out where a layer's values already reach the top of 16 bits.
+TEST(Segmentation, MergedLabelsThatDoNotFitAreRefused) {
+    test::TempDir dir;
+    const std::string path = dir.file("full.seg.nrrd");
+    test::write_nrrd_oriented(path, small_grid(), "LPS", ScalarType::u8,
+                              {{"Segment0_Name", "top"}, {"Segment0_LabelValue", "65535"}, {"Segment0_Layer", "0"},
+                               {"Segment1_Name", "again"}, {"Segment1_LabelValue", "65535"}, {"Segment1_Layer", "1"}});
+    test::expect_label_error([&] { load_label_table(path); }, {path, "below 65536"});
 }
 
 TEST(Segmentation, OlderFilesWithoutLabelValuesAreOneLayerPerSegment) {

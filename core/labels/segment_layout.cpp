@@ -1,0 +1,172 @@
+// read_segment_layout: the Segment<N>_ keys of a .seg.nrrd header, and the merged labels.
+#include "core/labels/segment_layout.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "core/io/load_volume.h"
+#include "core/io/nrrd_key_values.h"
+#include "core/labels/label_volume.h"
+
+namespace vs::labels {
+
+namespace {
+
+[[noreturn]] void key_error(const std::string& path, const std::string& key, const std::string& problem) {
+    throw LabelError(path + ": header key " + key + ": " + problem);
+}
+
+long long integer_of(const std::string& path, const std::string& key, const std::string& text, long long lo,
+                     long long hi) {
+    long long value = 0;
+    const auto first = text.find_first_not_of(' '), last = text.find_last_not_of(' ');
+    const std::string word = first == std::string::npos ? "" : text.substr(first, last - first + 1);
+    const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
+    if (error != std::errc() || end != word.data() + word.size())
+        key_error(path, key, "\"" + text + "\" is not an integer");
+    if (value < lo || value > hi)
+        key_error(path, key, text + " is outside " + std::to_string(lo) + ".." + std::to_string(hi));
+    return value;
+}
+
+glm::vec3 colour_of(const std::string& path, const std::string& key, const std::string& text) {
+    std::istringstream in(text);
+    glm::vec3 colour{0.0f};
+    for (int c = 0; c < 3; ++c) {
+        double v = 0.0;
+        if (!(in >> v) || !std::isfinite(v)) key_error(path, key, "\"" + text + "\" is not three numbers (r g b)");
+        if (v < 0.0 || v > 1.0) key_error(path, key, "colour component " + std::to_string(v) + " is outside 0..1");
+        colour[c] = float(v);
+    }
+    std::string rest;
+    if (in >> rest) key_error(path, key, "\"" + text + "\" is not three numbers (r g b)");
+    return colour;
+}
+
+// Each segment's merged label (see SegmentLayout).
+void merge_values(const std::string& path, SegmentLayout& layout) {
+    std::vector<std::size_t> order(layout.segments.size());
+    for (std::size_t n = 0; n < order.size(); ++n) order[n] = n;
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return layout.segments[a].layer < layout.segments[b].layer;
+    });
+    std::uint32_t next = 1;
+    for (const Segment& s : layout.segments) next = std::max<std::uint32_t>(next, std::uint32_t(s.value) + 1);
+    std::set<std::uint16_t> taken;
+    for (const std::size_t n : order) {
+        Segment& s = layout.segments[n];
+        s.merged = s.value;
+        if (s.value == 0 || taken.insert(s.value).second) continue;
+        if (next > 65535)
+            throw LabelError(path + ": the segmentation's " + std::to_string(layout.segments.size()) +
+                             " segments cannot all be numbered below 65536 once its layers are merged");
+        s.merged = std::uint16_t(next++);
+        taken.insert(s.merged);
+        ++layout.renumbered;
+    }
+}
+
+}  // namespace
+
+std::uint16_t SegmentLayout::merged_value(int layer, std::uint16_t value) const {
+    for (const Segment& s : segments)
+        if (s.layer == layer && s.value == value) return s.merged;
+    return value;
+}
+
+SegmentLayout read_segment_layout(const std::string& path) {
+    io::KeyValues pairs;
+    try {
+        pairs = io::read_nrrd_key_values(path);
+    } catch (const VolumeLoadError& e) {
+        throw LabelError(e.what());
+    }
+    const std::map<std::string, std::string> keys(pairs.begin(), pairs.end());
+    const auto value_of = [&](const std::string& key) -> const std::string* {
+        const auto it = keys.find(key);
+        return it == keys.end() ? nullptr : &it->second;
+    };
+    SegmentLayout layout;
+    std::map<std::pair<int, std::uint16_t>, std::string> value_owner;
+    for (int n = 0;; ++n) {
+        const std::string prefix = "Segment" + std::to_string(n) + "_";
+        const std::string* name = value_of(prefix + "Name");
+        const std::string* id = value_of(prefix + "ID");
+        if (!name && !id) break;
+        const std::string* layer_text = value_of(prefix + "Layer");
+        const std::string* value_text = value_of(prefix + "LabelValue");
+        Segment s;
+        s.name = name ? *name : *id;
+        // Slicer's older files keep one binary layer per segment and state neither key.
+        s.layer = layer_text ? int(integer_of(path, prefix + "Layer", *layer_text, 0, 1 << 20)) : value_text ? 0 : n;
+        if (value_text) s.value = std::uint16_t(integer_of(path, prefix + "LabelValue", *value_text, 0, 65535));
+        else s.value_implied = true;
+        if (const std::string* colour = value_of(prefix + "Color")) s.colour = colour_of(path, prefix + "Color", *colour);
+        if (const auto [it, fresh] = value_owner.emplace(std::pair(s.layer, s.value), prefix + "LabelValue"); !fresh)
+            key_error(path, prefix + "LabelValue",
+                      "label " + std::to_string(s.value) + " is also " + it->second + "'s, on the same layer");
+        layout.layers = std::max(layout.layers, s.layer + 1);
+        layout.segments.push_back(std::move(s));
+    }
+    merge_values(path, layout);
+    return layout;
+}
+
+namespace {
+
+std::uint16_t label_at(const VoxelStorage& labels, std::size_t n) {
+    return labels.type() == StorageType::u8 ? labels.as<std::uint8_t>()[n] : labels.as<std::uint16_t>()[n];
+}
+
+// Per layer, its values' merged labels (a table over the 16-bit values its voxels can hold).
+std::vector<std::vector<std::uint16_t>> merged_tables(const SegmentLayout& layout, const std::vector<VoxelStorage>& layers) {
+    std::vector<std::vector<std::uint16_t>> tables(layers.size());
+    for (std::size_t l = 0; l < layers.size(); ++l) {
+        std::vector<std::uint16_t>& t = tables[l];
+        t.resize(layers[l].type() == StorageType::u8 ? 256 : 65536);
+        for (std::size_t v = 0; v < t.size(); ++v) t[v] = std::uint16_t(v);
+        for (const Segment& s : layout.segments)
+            if (s.layer == int(l) && s.value < t.size()) t[s.value] = s.merged;
+    }
+    return tables;
+}
+
+template <class T>
+void write_merged(const std::vector<VoxelStorage>& layers, const std::vector<std::vector<std::uint16_t>>& tables,
+                  T* out, std::size_t& overlaps) {
+    const std::size_t count = layers.front().count();
+    for (std::size_t n = 0; n < count; ++n) {
+        std::uint16_t label = 0;
+        int labelled = 0;
+        for (std::size_t l = 0; l < layers.size(); ++l)
+            if (const std::uint16_t v = label_at(layers[l], n)) {
+                label = tables[l][v];
+                ++labelled;
+            }
+        out[n] = T(label);
+        overlaps += labelled > 1 ? 1 : 0;
+    }
+}
+
+}  // namespace
+
+VoxelStorage merge_segment_layers(const SegmentLayout& layout, const std::vector<VoxelStorage>& layers,
+                                  std::size_t& overlaps) {
+    overlaps = 0;
+    if (layers.empty()) return VoxelStorage::allocate(StorageType::u8, 0);
+    const auto tables = merged_tables(layout, layers);
+    // A u8 layer's labels stay below 256 unless a segment took a new label above.
+    bool wide = false;
+    for (std::size_t l = 0; l < layers.size(); ++l) wide = wide || layers[l].type() != StorageType::u8;
+    for (const Segment& s : layout.segments) wide = wide || s.merged > 255;
+    VoxelStorage out = VoxelStorage::allocate(wide ? StorageType::u16 : StorageType::u8, layers.front().count());
+    if (wide) write_merged(layers, tables, out.mutable_as<std::uint16_t>(), overlaps);
+    else write_merged(layers, tables, out.mutable_as<std::uint8_t>(), overlaps);
+    return out;
+}
+
+}  // namespace vs::labels
