@@ -126,6 +126,22 @@ void print_notes(const Volume& volume) {
     for (const std::string& note : volume.notes()) std::cerr << "vseeds-render: note: " << one_line(note) << "\n";
 }
 
+// What loading each label map and table noted (a table naming labels the map does not hold, a
+// map resampled or merged from layers), once per map. Under mpirun a map's notes count the
+// voxels of rank 0's part only, so there only the tables' are printed.
+void print_label_notes(const std::vector<SceneLabelsPtr>& labels, bool whole_volume) {
+    const SceneLabels* before = nullptr;
+    for (const SceneLabelsPtr& l : labels) {
+        if (!l || l.get() == before) continue;
+        before = l.get();
+        if (whole_volume)
+            for (const std::string& note : l->map.notes())
+                std::cerr << "vseeds-render: note: labels: " << one_line(note) << "\n";
+        for (const std::string& note : l->table.notes())
+            std::cerr << "vseeds-render: note: labels: " << one_line(note) << "\n";
+    }
+}
+
 // Every step's volume, loaded before anything renders (step_volumes says which reuse the
 // scene's).
 std::vector<VolumePtr> load_step_volumes(const Scene& scene, const VolumePtr& volume,
@@ -240,6 +256,7 @@ int run(const CliOptions& o, RenderRanks& ranks) {
         std::cerr << "vseeds-render: note: " << volume->non_finite_count()
                   << " NaN/Inf voxels were set to the minimum value\n";
     if (writer) print_notes(*volume);
+    if (writer) print_label_notes(labels, ranks.count() == 1);
     PendingImages pending;
     if (!o.slice_output.empty()) pending.push_back({"slice output", o.slice_output, render_slice_view(scene, *volume)});
     json stats;

@@ -29,10 +29,6 @@ LabelTable read_segment_table(const std::string& path, int layer) {
     if (other_layers > 0)
         table.add_note(std::to_string(other_layers) + " segment" + (other_layers == 1 ? " lies" : "s lie") +
                        " on other layers than layer " + std::to_string(layer) + ", which is the one read.");
-    if (merged && layout.renumbered > 0)
-        table.add_note("The segments lie on " + std::to_string(layout.layers) + " layers, merged into one map: " +
-                       std::to_string(layout.renumbered) + " segment" + (layout.renumbered == 1 ? "" : "s") +
-                       " whose label value another layer uses first took a new label.");
     if (implied_values > 0)
         table.add_note("The header states no Segment<N>_LabelValue: each segment is its layer's 1s.");
     return table;
