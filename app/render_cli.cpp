@@ -129,7 +129,27 @@ void print_notes(const Volume& volume) {
 // What loading each label map and table noted (a table naming labels the map does not hold, a
 // map resampled or merged from layers), once per map. Under mpirun a map's notes count the
 // voxels of rank 0's part only, so there only the tables' are printed.
-void print_label_notes(const std::vector<SceneLabelsPtr>& labels, bool whole_volume) {
+// The scene's seeds and selective cut naming labels its map does not hold (they then act on
+// nothing, or on every voxel) are pointed out too.
+void print_label_notes(const Scene& scene, const std::vector<SceneLabelsPtr>& labels, bool whole_volume) {
+    if (whole_volume && !labels.empty() && labels.front()) {
+        const std::vector<std::uint16_t>& present = labels.front()->map.present();
+        const auto absent = [&](int label) {
+            return label > 0 && !std::binary_search(present.begin(), present.end(), std::uint16_t(label));
+        };
+        const auto say = [](const std::string& key, int label, const char* effect) {
+            std::cerr << "vseeds-render: note: " << key << ": label " << label << " is not in the label map, so "
+                      << effect << "\n";
+        };
+        for (std::size_t k = 0; k < scene.matte.seeds.size(); ++k)
+            if (absent(scene.matte.seeds[k].label))
+                say("matte.seeds[" + std::to_string(k) + "].label", scene.matte.seeds[k].label,
+                    "the seed emphasises nothing");
+        for (const int label : scene.cut.remove_labels)
+            if (absent(label)) say("cut.remove_labels", label, "the cut removes no voxel of it");
+        for (const int label : scene.cut.keep_labels)
+            if (absent(label)) say("cut.keep_labels", label, "the cut keeps no voxel of it");
+    }
     const SceneLabels* before = nullptr;
     for (const SceneLabelsPtr& l : labels) {
         if (!l || l.get() == before) continue;
@@ -256,7 +276,7 @@ int run(const CliOptions& o, RenderRanks& ranks) {
         std::cerr << "vseeds-render: note: " << volume->non_finite_count()
                   << " NaN/Inf voxels were set to the minimum value\n";
     if (writer) print_notes(*volume);
-    if (writer) print_label_notes(labels, ranks.count() == 1);
+    if (writer) print_label_notes(scene, labels, ranks.count() == 1);
     PendingImages pending;
     if (!o.slice_output.empty()) pending.push_back({"slice output", o.slice_output, render_slice_view(scene, *volume)});
     json stats;
