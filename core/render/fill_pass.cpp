@@ -32,33 +32,46 @@ int cache_stride(const Frame& f, const std::vector<RayGeometry>& rays) {
 
 void fill_pass(Frame& f, Image& image, RenderStats& st, const SampleKey& key) {
     const int w = f.width();
-    const std::vector<RayGeometry> rays = frame_rays(f);
-    const int stride = cache_stride(f, rays);
+    const RenderSetup& setup = *f.setup;
     SampleCache& cache = f.caches.samples;
     // Invalid until the fill completes; allocate() below reuses the pool's blocks.
     cache.complete = false;
     cache.key = {};
     f.prepare_skip_grid();  // for pixels sampled without caching
-    auto uncached = [&](int x, int y) { return fresh_ray(f, f.setup->camera.pixel_ray(x, y), rays[std::size_t(y) * w + x]); };
-    if (stride == 0) {
-        cache.clear();
-        f.run(image, f.full(), st, uncached);
-        return;
-    }
-    cache.allocate(rays, w, f.height(), stride, f.scene.sampling.value_bits, f.volume.range(),
-                   f.setup->labels != nullptr);
-    f.bind_chunk_composites();
-    f.prepare_cached_walks();
+    // The preview (the first progressive level, uncached) finds its rays' geometry on its own:
+    // it is drawn before the frame's rays and the cache are laid out (lay_out), which took a
+    // fifth of its time at 512^2.
+    auto preview = [&](int x, int y) {
+        const Ray ray = setup.camera.pixel_ray(x, y);
+        return fresh_ray(f, ray, setup.ray_geometry(ray));
+    };
+    std::vector<RayGeometry> rays;
+    int stride = 0;
+    auto lay_out = [&] {
+        rays = frame_rays(f);
+        stride = cache_stride(f, rays);
+        if (stride == 0) {
+            cache.clear();
+            return;
+        }
+        cache.allocate(rays, w, f.height(), stride, f.scene.sampling.value_bits, f.volume.range(),
+                       f.setup->labels != nullptr);
+        f.bind_chunk_composites();
+        f.prepare_cached_walks();
+    };
     // A fill is the cached walk on empty rays: it samples what this scene shows (early
     // termination and skipping, as an uncached render), stores it, and composites each pixel
-    // from what it stored, exactly as every later re-composite will.
+    // from what it stored, exactly as every later re-composite will. Pixels off the cache's
+    // grid (or every pixel, when no cache fits the budget) are sampled without caching.
     auto fill = [&](int x, int y) {
-        if (!cache.has_pixel(x, y)) return uncached(x, y);
+        if (stride == 0 || !cache.has_pixel(x, y))
+            return fresh_ray(f, setup.camera.pixel_ray(x, y), rays[std::size_t(y) * w + x]);
         return cached_pixel(f, x, y);
     };
     // The first level uncached (nothing quantised or stored, so a little sooner); those
     // pixels are filled at the next level.
-    f.run(image, f.full(), st, fill, uncached);
+    f.run(image, f.full(), st, fill, preview, lay_out);
+    if (stride == 0) return;
     cache.key = key;
     cache.complete = true;
     // The last view's idle-time completion may have taken far more blocks than this view needs.

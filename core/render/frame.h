@@ -91,11 +91,12 @@ struct Frame {
     void bind_chunk_composites();
 
     // shade(x, y) over `mask` of `image`, coarse to fine when the scene is progressive; see
-    // run_levels for `preview`.
-    template <class Shade, class Preview = std::nullptr_t>
-    void run(Image& image, const PixelMask& mask, RenderStats& st, Shade&& shade, Preview&& preview = nullptr) {
+    // run_levels for `preview` and `before_shade`.
+    template <class Shade, class Preview = std::nullptr_t, class BeforeShade = std::nullptr_t>
+    void run(Image& image, const PixelMask& mask, RenderStats& st, Shade&& shade, Preview&& preview = nullptr,
+             BeforeShade&& before_shade = nullptr) {
         run_levels(image, mask, scene.render.progressive, cancel, start, st, on_level, std::forward<Shade>(shade),
-                   std::forward<Preview>(preview));
+                   std::forward<Preview>(preview), std::forward<BeforeShade>(before_shade));
     }
 };
 

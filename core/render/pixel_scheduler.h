@@ -41,12 +41,16 @@ using RenderClock = SteadyClock;
 // With a `preview(x, y)` the first level (stride 4) is drawn with it instead, and its pixels
 // are computed with `shade` again at stride 2: for a filling render, a preview that neither
 // samples to the end of the ray nor stores shows the new view sooner, and the cache is
-// filled behind it.
-template <class Shade, class Preview = std::nullptr_t>
+// filled behind it. `before_shade()`, where given, runs once on this thread before the first
+// level that calls `shade` (after the preview, or first of all): what only `shade` needs is made
+// ready there, so the preview does not wait for it.
+template <class Shade, class Preview = std::nullptr_t, class BeforeShade = std::nullptr_t>
 void run_levels(Image& image, const PixelMask& mask, bool progressive, const CancelToken& cancel,
                 RenderClock::time_point start, RenderStats& stats, const LevelCallback& on_level,
-                Shade&& shade, Preview&& preview = nullptr) {
+                Shade&& shade, Preview&& preview = nullptr, BeforeShade&& before_shade = nullptr) {
     constexpr bool has_preview = !std::is_same_v<std::decay_t<Preview>, std::nullptr_t>;
+    constexpr bool has_before_shade = !std::is_same_v<std::decay_t<BeforeShade>, std::nullptr_t>;
+    [[maybe_unused]] bool shade_ready = false;
     const Rect r = mask.bounds;
     if (r.empty()) return;
     // Tiles sit on an absolute 32-pixel grid, so no progressive block straddles two tiles and
@@ -59,6 +63,11 @@ void run_levels(Image& image, const PixelMask& mask, bool progressive, const Can
     const bool partial = image.partial();  // a part's image keeps each pixel's transmittance
     for (const int s : strides) {
         [[maybe_unused]] const bool previewing = has_preview && progressive && s == 4;
+        if constexpr (has_before_shade)
+            if (!previewing && !shade_ready) {
+                before_shade();
+                shade_ready = true;
+            }
         // Pixels computed at a coarser level are skipped, unless that level was the preview.
         const bool skip_coarser = progressive && s < 4 && !(has_preview && s == 2);
         parallel_for_range(IndexRange(0, tiles_x * tiles_y), [&](const IndexRange& range) {
