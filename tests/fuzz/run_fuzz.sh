@@ -3,16 +3,17 @@
 # its seed corpus for SECONDS. Usage: tests/fuzz/run_fuzz.sh SECONDS [FORMAT...]
 # Formats: nrrd nii mha dcm tif layout (volume headers, DICOM through GDCM's parse, TIFF
 # through OpenImageIO and libtiff: fuzz_loader.cpp) and scene sequence set (scene
-# files, sequence files, --set overrides, fuzz_scene.cpp); default: all. Exits non-zero if any fuzzer found a crash;
+# files, sequence files, --set overrides, fuzz_scene.cpp) and table seg (label tables and 3D
+# Slicer segmentations, fuzz_labels.cpp); default: all. Exits non-zero if any fuzzer found a crash;
 # the crashing input is saved as tests/fuzz/crashes/<format>-crash-<hash>, which
-# tests/io/fuzz_crashes_test.cpp and tests/scene_file/fuzz_crashes_test.cpp then replay in the
-# normal test suite.
+# tests/io/fuzz_crashes_test.cpp, tests/scene_file/fuzz_crashes_test.cpp and
+# tests/labels/fuzz_crashes_test.cpp then replay in the normal test suite.
 set -euo pipefail
 
 seconds=${1:?usage: run_fuzz.sh SECONDS [FORMAT...]}
 shift
 formats=("$@")
-[[ ${#formats[@]} -gt 0 ]] || formats=(nrrd nii mha dcm tif layout scene sequence set)
+[[ ${#formats[@]} -gt 0 ]] || formats=(nrrd nii mha dcm tif layout scene sequence set table seg)
 
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -50,7 +51,11 @@ for format in "${formats[@]}"; do
   corpus="$here/corpus/$format"
   [[ -d "$corpus" ]] || { echo "run_fuzz: no seed corpus $corpus" >&2; exit 2; }
   binary="$build/fuzz_$format"
-  case "$format" in scene|sequence|set) harness="$here/fuzz_scene.cpp" ;; *) harness="$here/fuzz_loader.cpp" ;; esac
+  case "$format" in
+    scene|sequence|set) harness="$here/fuzz_scene.cpp" ;;
+    table|seg) harness="$here/fuzz_labels.cpp" ;;
+    *) harness="$here/fuzz_loader.cpp" ;;
+  esac
   "$cxx" "${flags[@]}" -fsanitize=fuzzer,address -DVSEEDS_FUZZ_FORMAT="\"$format\"" \
     "$harness" "${objects[@]}" "${libs[@]}" -o "$binary"
   # New inputs go to a scratch copy so the committed seed corpus stays small.

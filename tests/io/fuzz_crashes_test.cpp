@@ -21,8 +21,9 @@ TEST(FuzzCrashes, EveryRecordedCrashIsNowAnError) {
         const auto dash = name.find('-');
         if (!entry.is_regular_file() || dash == std::string::npos) continue;
         const std::string format = name.substr(0, dash);
-        // The scene fuzzers' crashes are replayed by tests/scene_file.
-        if (format == "scene" || format == "sequence" || format == "set") continue;
+        // The scene fuzzers' crashes are replayed by tests/scene_file, the label fuzzers' by tests/labels.
+        if (format == "scene" || format == "sequence" || format == "set" || format == "table" || format == "seg")
+            continue;
         SCOPED_TRACE(name);
         ++replayed;
         if (format == "layout") {  // the raw-layout fuzzer feeds text to parse_raw_layout

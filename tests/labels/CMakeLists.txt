@@ -13,5 +13,6 @@ target_link_libraries(vseeds_labels_tests PRIVATE vseeds_core vseeds_volume_libs
 set(VSEEDS_REAL_DATA_DIR "${CMAKE_BINARY_DIR}/real-data" CACHE PATH
     "Folder tests/io/fetch_real_data.sh downloads real volumes into")
 target_compile_definitions(vseeds_labels_tests PRIVATE
-  VSEEDS_REAL_DATA_DIR="${VSEEDS_REAL_DATA_DIR}")
+  VSEEDS_REAL_DATA_DIR="${VSEEDS_REAL_DATA_DIR}"
+  VSEEDS_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(vseeds_labels_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS labels)
