@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sets everything up (packages, a strict-warnings build) and runs every test: the CTest suites,
-# a bounded fuzzing run of the header parsers and scene readers, and the suites again under ASan+UBSan and under
+# a bounded fuzzing run of the header parsers, scene readers and label readers, and the suites again under ASan+UBSan and under
 # TSan (scripts/sanitize.sh). Each stage's wall time is printed at the end.
 # VSEEDS_QUICK=1 runs only the CTest suites (for a fast edit-test loop).
 set -euo pipefail
@@ -21,7 +21,7 @@ stage "CTest suites"
 (cd "$build" && ctest --output-on-failure -j "$(nproc)" --timeout 900)
 
 if [[ "${VSEEDS_QUICK:-0}" == 1 ]]; then exit 0; fi
-stage "Fuzzing the header parsers and the scene readers, 20 s per format"
+stage "Fuzzing the header parsers, the scene readers and the label readers, 20 s per format"
 "$root/tests/fuzz/run_fuzz.sh" 20
 stage "Sanitizers (their own stage times above)"
 JOBS="$(nproc)" "$root/scripts/sanitize.sh" all
