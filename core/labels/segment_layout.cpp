@@ -59,8 +59,10 @@ void merge_values(const std::string& path, SegmentLayout& layout) {
     std::set<std::uint16_t> taken;
     for (const std::size_t n : order) {
         Segment& s = layout.segments[n];
+        // Value 0 too: its voxels are background whatever its label, but two segments of value 0
+        // must still be two entries of the table.
         s.merged = s.value;
-        if (s.value == 0 || taken.insert(s.value).second) continue;
+        if (taken.insert(s.value).second) continue;
         if (next > 65535)
             throw LabelError(path + ": the segmentation's " + std::to_string(layout.segments.size()) +
                              " segments cannot all be numbered below 65536 once its layers are merged");
