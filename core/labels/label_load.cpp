@@ -1,6 +1,7 @@
 // load_label_volume: load, check the values, then take or resample onto the scan's grid.
 #include "core/labels/label_load.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <sstream>
 
@@ -44,21 +45,26 @@ bool ends_with(const std::string& s, const std::string& end) {
 // segmentation whose layers are merged, the merge's note says what was read instead.
 constexpr const char* kFramesNote = "the file holds ";
 
-// A .seg.nrrd's `frames` layers merged into one map (labels::SegmentLayout); `first` is layer 0's
-// labels, `read_layer(L)` reads layer L of the file.
+// A .seg.nrrd's layers merged into one map (labels::SegmentLayout): the layers its header names,
+// of the file's `frames`; `first` is layer 0's labels, `read_layer(L)` reads layer L of the file.
+// Frames past the named layers are not Slicer's and are left (a note says so): a 4-D file with a
+// long fourth axis would otherwise be read again once per frame.
 template <class ReadLayer>
 VoxelStorage merged_layers(const std::string& path, int frames, VoxelStorage first, const ReadLayer& read_layer,
                            std::vector<std::string>& notes) {
     const labels::SegmentLayout layout = labels::read_segment_layout(path);
-    std::vector<VoxelStorage> layers;
-    layers.push_back(std::move(first));
-    for (int l = 1; l < frames; ++l) {
-        layers.push_back(integer_labels(*read_layer(l), path));
+    const int layers = std::min(frames, layout.layers);
+    if (layers <= 1) {
+        notes.push_back("The file holds " + std::to_string(frames) +
+                        " frames, but its header names segments on its first layer only: that layer was read.");
+        return first;
     }
+    VoxelStorage merged;
     std::size_t overlaps = 0;
-    VoxelStorage merged = labels::merge_segment_layers(layout, layers, overlaps);
+    labels::merge_segment_layer(layout, 0, first, merged, overlaps);
+    for (int l = 1; l < layers; ++l) labels::merge_segment_layer(layout, l, integer_labels(*read_layer(l), path), merged, overlaps);
     std::ostringstream note;
-    note << "The segmentation keeps its segments on " << frames << " layers; they are merged into one map";
+    note << "The segmentation keeps its segments on " << layers << " layers; they are merged into one map";
     if (layout.renumbered > 0)
         note << ", " << layout.renumbered << " segment" << (layout.renumbered == 1 ? "" : "s")
              << " taking a new label where an earlier layer uses its value";
@@ -66,6 +72,9 @@ VoxelStorage merged_layers(const std::string& path, int frames, VoxelStorage fir
     if (overlaps > 0)
         note << " " << overlaps << " voxel" << (overlaps == 1 ? " lies" : "s lie")
              << " in segments of more than one layer; the later layer's segment is shown there.";
+    if (frames > layers)
+        note << " The file's other " << (frames - layers) << " frame" << (frames - layers == 1 ? "" : "s")
+             << " hold no segment the header names and were not read.";
     notes.push_back(note.str());
     return merged;
 }

@@ -124,51 +124,40 @@ std::uint16_t label_at(const VoxelStorage& labels, std::size_t n) {
     return labels.type() == StorageType::u8 ? labels.as<std::uint8_t>()[n] : labels.as<std::uint16_t>()[n];
 }
 
-// Per layer, its values' merged labels (a table over the 16-bit values its voxels can hold).
-std::vector<std::vector<std::uint16_t>> merged_tables(const SegmentLayout& layout, const std::vector<VoxelStorage>& layers) {
-    std::vector<std::vector<std::uint16_t>> tables(layers.size());
-    for (std::size_t l = 0; l < layers.size(); ++l) {
-        std::vector<std::uint16_t>& t = tables[l];
-        t.resize(layers[l].type() == StorageType::u8 ? 256 : 65536);
-        for (std::size_t v = 0; v < t.size(); ++v) t[v] = std::uint16_t(v);
-        for (const Segment& s : layout.segments)
-            if (s.layer == int(l) && s.value < t.size()) t[s.value] = s.merged;
-    }
-    return tables;
+// `labels` (of the layer whose merged labels `table` gives) drawn over `out`.
+template <class T>
+void draw_over(const VoxelStorage& labels, const std::vector<std::uint16_t>& table, T* out, std::size_t& overlaps) {
+    const std::size_t count = labels.count();
+    for (std::size_t n = 0; n < count; ++n)
+        if (const std::uint16_t v = label_at(labels, n)) {
+            overlaps += out[n] != 0 ? 1 : 0;
+            out[n] = T(table[v]);
+        }
 }
 
-template <class T>
-void write_merged(const std::vector<VoxelStorage>& layers, const std::vector<std::vector<std::uint16_t>>& tables,
-                  T* out, std::size_t& overlaps) {
-    const std::size_t count = layers.front().count();
-    for (std::size_t n = 0; n < count; ++n) {
-        std::uint16_t label = 0;
-        int labelled = 0;
-        for (std::size_t l = 0; l < layers.size(); ++l)
-            if (const std::uint16_t v = label_at(layers[l], n)) {
-                label = tables[l][v];
-                ++labelled;
-            }
-        out[n] = T(label);
-        overlaps += labelled > 1 ? 1 : 0;
-    }
+VoxelStorage widened(const VoxelStorage& narrow) {
+    VoxelStorage wide = VoxelStorage::allocate(StorageType::u16, narrow.count());
+    std::uint16_t* out = wide.mutable_as<std::uint16_t>();
+    for (std::size_t n = 0; n < narrow.count(); ++n) out[n] = label_at(narrow, n);
+    return wide;
 }
 
 }  // namespace
 
-VoxelStorage merge_segment_layers(const SegmentLayout& layout, const std::vector<VoxelStorage>& layers,
-                                  std::size_t& overlaps) {
-    overlaps = 0;
-    if (layers.empty()) return VoxelStorage::allocate(StorageType::u8, 0);
-    const auto tables = merged_tables(layout, layers);
-    // A u8 layer's labels stay below 256 unless a segment took a new label above.
-    bool wide = false;
-    for (std::size_t l = 0; l < layers.size(); ++l) wide = wide || layers[l].type() != StorageType::u8;
-    for (const Segment& s : layout.segments) wide = wide || s.merged > 255;
-    VoxelStorage out = VoxelStorage::allocate(wide ? StorageType::u16 : StorageType::u8, layers.front().count());
-    if (wide) write_merged(layers, tables, out.mutable_as<std::uint16_t>(), overlaps);
-    else write_merged(layers, tables, out.mutable_as<std::uint8_t>(), overlaps);
-    return out;
+void merge_segment_layer(const SegmentLayout& layout, int layer, const VoxelStorage& labels, VoxelStorage& merged,
+                         std::size_t& overlaps) {
+    // The layer's values' merged labels, over every value its voxels can hold.
+    std::vector<std::uint16_t> table(labels.type() == StorageType::u8 ? 256 : 65536);
+    for (std::size_t v = 0; v < table.size(); ++v) table[v] = std::uint16_t(v);
+    bool wide = labels.type() != StorageType::u8;
+    for (const Segment& s : layout.segments) {
+        if (s.layer == layer && s.value < table.size()) table[s.value] = s.merged;
+        wide = wide || s.merged > 255;
+    }
+    if (merged.count() == 0) merged = VoxelStorage::allocate(wide ? StorageType::u16 : StorageType::u8, labels.count());
+    else if (wide && merged.type() == StorageType::u8) merged = widened(merged);
+    if (merged.type() == StorageType::u8) draw_over(labels, table, merged.mutable_as<std::uint8_t>(), overlaps);
+    else draw_over(labels, table, merged.mutable_as<std::uint16_t>(), overlaps);
 }
 
 }  // namespace vs::labels

@@ -46,10 +46,12 @@ struct SegmentLayout {
 // empty layout.
 SegmentLayout read_segment_layout(const std::string& path);
 
-// The layers' labels (layers[L] holds layer L's, u8 or u16, all on one grid) as one map: each
-// voxel takes the merged label of the last layer that labels it, u8 when every merged label fits
-// in 8 bits. `overlaps` counts the voxels that more than one layer labels.
-VoxelStorage merge_segment_layers(const SegmentLayout& layout, const std::vector<VoxelStorage>& layers,
-                                  std::size_t& overlaps);
+// Draws layer `layer`'s labels (u8 or u16, on the grid of every layer) over `merged`, each
+// nonzero voxel taking its merged label, so later layers lie over earlier ones: `merged` is
+// empty before the first layer and is made then, u8 while every merged label fits in 8 bits.
+// Adds to `overlaps` the voxels an earlier layer had labelled. One layer at a time, so a map of
+// many layers never holds more than the merged map and one layer.
+void merge_segment_layer(const SegmentLayout& layout, int layer, const VoxelStorage& labels, VoxelStorage& merged,
+                         std::size_t& overlaps);
 
 }  // namespace vs::labels

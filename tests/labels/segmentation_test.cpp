@@ -67,7 +67,7 @@ TEST(Segmentation, HeaderSegmentsAreTheTable) {
 
 // Slicer's layered file: overlapping segments on two layers along a first "list" axis, the three
 // spatial axes after it. Layer 0 holds labels 1 and 2 (by x), layer 1 label 1 where x >= 3.
-void write_layered(const std::string& path) {
+void write_layered(const std::string& path, bool name_layer_1 = true) {
     const std::size_t sizes[4] = {2, 6, 5, 4};
     std::vector<std::uint8_t> data;
     for (std::size_t k = 0; k < sizes[3]; ++k)
@@ -85,10 +85,11 @@ void write_layered(const std::string& path) {
     nrrdAxisInfoSet_va(nrrd, nrrdAxisInfoKind, nrrdKindList, nrrdKindDomain, nrrdKindDomain, nrrdKindDomain);
     const double origin[3] = {-3.0, 2.0, 7.0};
     ASSERT_EQ(nrrdSpaceOriginSet(nrrd, origin), 0);
-    const std::vector<std::pair<const char*, const char*>> keys = {
+    std::vector<std::pair<const char*, const char*>> keys = {
         {"Segment0_Name", "left"},  {"Segment0_LabelValue", "1"}, {"Segment0_Layer", "0"},
-        {"Segment1_Name", "right"}, {"Segment1_LabelValue", "2"}, {"Segment1_Layer", "0"},
-        {"Segment2_Name", "overlap"}, {"Segment2_LabelValue", "1"}, {"Segment2_Layer", "1"}};
+        {"Segment1_Name", "right"}, {"Segment1_LabelValue", "2"}, {"Segment1_Layer", "0"}};
+    if (name_layer_1)
+        keys.insert(keys.end(), {{"Segment2_Name", "overlap"}, {"Segment2_LabelValue", "1"}, {"Segment2_Layer", "1"}});
     for (const auto& [key, value] : keys) ASSERT_EQ(nrrdKeyValueAdd(nrrd, key, value), 0);
     const int status = nrrdSave(path.c_str(), nrrd, nullptr);
     nrrdNix(nrrd);
@@ -137,6 +138,21 @@ TEST(Segmentation, LayersAreMergedIntoOneMap) {
     EXPECT_EQ(table.find(2)->name, "right");
     EXPECT_EQ(table.find(3)->name, "overlap");
     EXPECT_EQ(complete_label_table(table, map).size(), 3u);
+}
+
+// A fourth axis the header names no segments on is not one of Slicer's layers: only the first
+// is read, and the note says so (not the loader's, which names a scene key for scans).
+TEST(Segmentation, FramesTheHeaderNamesNoSegmentOnAreNotMerged) {
+    test::TempDir dir;
+    const std::string path = dir.file("unnamed.seg.nrrd");
+    write_layered(path, false);
+    const VolumePtr scan = test::scan_volume(small_grid());
+    const LabelVolume map = load_label_volume(path, *scan);
+    EXPECT_EQ(map.present(), (std::vector<std::uint16_t>{1, 2}));
+    std::string notes;
+    for (const std::string& note : map.notes()) notes += note + "\n";
+    EXPECT_NE(notes.find("first layer only"), std::string::npos) << notes;
+    EXPECT_EQ(notes.find("volume.frame"), std::string::npos) << notes;
 }
 
 // Merged labels run out where a layer's values already reach the top of 16 bits.
