@@ -3,10 +3,10 @@
 
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <string>
 
 #include "io_test_helpers.h"
+#include "tests/fuzz/fuzz_files.h"
 #include "tests/fuzz/label_fuzz_target.h"
 
 namespace vs {
@@ -14,12 +14,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-const fs::path kFuzzFolder = fs::path(VSEEDS_SOURCE_DIR) / "tests/fuzz";
+const fs::path kFuzzFolder = fuzz::fuzz_folder();
+using fuzz::file_bytes;
 
 // The seeds are good files: each loads without an error, so the fuzzers start from inputs that
 // reach the readers' ends rather than their first refusal.
@@ -30,10 +26,10 @@ TEST(LabelFuzzInputs, SeedCorpusLoads) {
         for (const auto& entry : fs::directory_iterator(kFuzzFolder / "corpus" / kind)) {
             SCOPED_TRACE(entry.path().string());
             const std::string path = dir.file("seed" + std::string(kind == "seg" ? ".seg.nrrd" : ".txt"));
-            std::ofstream(path, std::ios::binary) << slurp(entry.path());
+            std::ofstream(path, std::ios::binary) << file_bytes(entry.path());
             const LabelTable table = load_label_table(path);
             EXPECT_GT(table.size(), 0u);
-            fuzz::feed_label_file(kind, slurp(entry.path()), dir.file("fed"));
+            fuzz::feed_label_file(kind, file_bytes(entry.path()), dir.file("fed"));
             ++fed;
         }
     }
@@ -47,7 +43,7 @@ TEST(LabelFuzzInputs, EveryRecordedCrashIsNowALabelError) {
         const std::string kind = name.substr(0, name.find('-'));
         if (kind != "table" && kind != "seg") continue;
         SCOPED_TRACE(name);
-        fuzz::feed_label_file(kind, slurp(entry.path()), dir.file("crash"));
+        fuzz::feed_label_file(kind, file_bytes(entry.path()), dir.file("crash"));
     }
 }
 

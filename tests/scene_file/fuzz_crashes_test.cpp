@@ -3,10 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <string>
 
+#include "tests/fuzz/fuzz_files.h"
 #include "tests/fuzz/scene_fuzz_target.h"
 
 namespace vs {
@@ -14,19 +13,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-    std::ifstream in(p, std::ios::binary);
-    return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-const fs::path kFuzzFolder = fs::path(VSEEDS_SOURCE_DIR) / "tests/fuzz";
+const fs::path kFuzzFolder = fuzz::fuzz_folder();
+using fuzz::file_bytes;
 
 TEST(SceneFuzzInputs, SeedCorpusIsAcceptedAndReadsBack) {
     int fed = 0;
     for (const std::string kind : {"scene", "sequence", "set"}) {
         for (const auto& entry : fs::directory_iterator(kFuzzFolder / "corpus" / kind)) {
             SCOPED_TRACE(entry.path().string());
-            const std::string text = slurp(entry.path());
+            const std::string text = file_bytes(entry.path());
             fuzz::feed_scene_text(kind, text);  // aborts on a scene that does not read back
             ++fed;
         }
@@ -40,7 +35,7 @@ TEST(SceneFuzzInputs, EveryRecordedCrashIsNowARefusal) {
         const std::string kind = name.substr(0, name.find('-'));
         if (kind != "scene" && kind != "sequence" && kind != "set") continue;
         SCOPED_TRACE(name);
-        fuzz::feed_scene_text(kind, slurp(entry.path()));
+        fuzz::feed_scene_text(kind, file_bytes(entry.path()));
     }
 }
 
