@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cstring>
 #include <cmath>
 #include <map>
 #include <set>
@@ -154,8 +155,11 @@ void merge_segment_layer(const SegmentLayout& layout, int layer, const VoxelStor
         if (s.layer == layer && s.value < table.size()) table[s.value] = s.merged;
         wide = wide || s.merged > 255;
     }
-    if (merged.count() == 0) merged = VoxelStorage::allocate(wide ? StorageType::u16 : StorageType::u8, labels.count());
-    else if (wide && merged.type() == StorageType::u8) merged = widened(merged);
+    if (merged.count() == 0) {
+        // allocate() leaves the memory as it finds it: every voxel starts as background.
+        merged = VoxelStorage::allocate(wide ? StorageType::u16 : StorageType::u8, labels.count());
+        std::memset(merged.mutable_data(), 0, merged.bytes());
+    } else if (wide && merged.type() == StorageType::u8) merged = widened(merged);
     if (merged.type() == StorageType::u8) draw_over(labels, table, merged.mutable_as<std::uint8_t>(), overlaps);
     else draw_over(labels, table, merged.mutable_as<std::uint16_t>(), overlaps);
 }
