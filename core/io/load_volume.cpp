@@ -21,10 +21,6 @@ std::string lower_case(std::string s) {
     return s;
 }
 
-bool ends_with(const std::string& s, const std::string& suffix) {
-    return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
 Reader reader_by_extension(const std::string& path) {
     const std::string name = lower_case(io::display_name(path));
     static const struct {
@@ -40,7 +36,7 @@ Reader reader_by_extension(const std::string& path) {
         {".raw", io::read_raw_by_name},
     };
     for (const auto& entry : kSuffixes)
-        if (ends_with(name, entry.suffix)) return entry.reader;
+        if (name.ends_with(entry.suffix)) return entry.reader;
     return nullptr;
 }
 

@@ -37,10 +37,6 @@ LoadOptions part_options(const Volume& scan, const LoadOptions& options, bool& b
     return o;
 }
 
-bool ends_with(const std::string& s, const std::string& end) {
-    return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
-}
-
 // The start of the loader's note that a file of several frames had one of them read: for a
 // segmentation whose layers are merged, the merge's note says what was read instead.
 constexpr const char* kFramesNote = "the file holds ";
@@ -101,20 +97,20 @@ LabelVolume load_label_volume(const std::string& path, const Volume& scan, const
     const auto read_layer = [&](int frame) {
         bool boxed = false;
         LoadOptions o = part_options(scan, options, boxed);
-        if (layer != labels::kMergedLayers) o.frame = layer;
-        else o.frame = frame;
+        o.frame = frame;
         VolumePtr read = load_label_file(path, o);
         if (boxed && !same_grid(*read, scan)) {
             LoadOptions whole = options;
-            whole.frame = o.frame;
+            whole.frame = frame;
             read = load_label_file(path, whole);
         }
         return read;
     };
-    VolumePtr file = read_layer(0);
+    const bool merge = layer == labels::kMergedLayers;
+    VolumePtr file = read_layer(merge ? 0 : layer);
     VoxelStorage values = integer_labels(*file, path);
     std::vector<std::string> merge_notes;
-    if (layer == labels::kMergedLayers && file->frame_count() > 1 && ends_with(path, ".seg.nrrd"))
+    if (merge && file->frame_count() > 1 && path.ends_with(".seg.nrrd"))
         values = merged_layers(path, file->frame_count(), std::move(values), read_layer, merge_notes);
     // The map on the scan's grid, with the loader's notes about the file.
     const auto map_of = [&](VoxelStorage on_scan) {

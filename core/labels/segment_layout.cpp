@@ -75,12 +75,6 @@ void merge_values(const std::string& path, SegmentLayout& layout) {
 
 }  // namespace
 
-std::uint16_t SegmentLayout::merged_value(int layer, std::uint16_t value) const {
-    for (const Segment& s : segments)
-        if (s.layer == layer && s.value == value) return s.merged;
-    return value;
-}
-
 SegmentLayout read_segment_layout(const std::string& path) {
     io::KeyValues pairs;
     try {
@@ -121,25 +115,29 @@ SegmentLayout read_segment_layout(const std::string& path) {
 
 namespace {
 
-std::uint16_t label_at(const VoxelStorage& labels, std::size_t n) {
-    return labels.type() == StorageType::u8 ? labels.as<std::uint8_t>()[n] : labels.as<std::uint16_t>()[n];
+// f(labels) on the labels as the u8 or u16 array they are (integer_labels gives only those).
+template <class F>
+void with_labels(const VoxelStorage& labels, F&& f) {
+    if (labels.type() == StorageType::u8) f(labels.as<std::uint8_t>());
+    else f(labels.as<std::uint16_t>());
 }
 
 // `labels` (of the layer whose merged labels `table` gives) drawn over `out`.
-template <class T>
-void draw_over(const VoxelStorage& labels, const std::vector<std::uint16_t>& table, T* out, std::size_t& overlaps) {
-    const std::size_t count = labels.count();
+template <class In, class Out>
+void draw_over(const In* labels, std::size_t count, const std::vector<std::uint16_t>& table, Out* out,
+               std::size_t& overlaps) {
     for (std::size_t n = 0; n < count; ++n)
-        if (const std::uint16_t v = label_at(labels, n)) {
+        if (const In v = labels[n]) {
             overlaps += out[n] != 0 ? 1 : 0;
-            out[n] = T(table[v]);
+            out[n] = Out(table[v]);
         }
 }
 
 VoxelStorage widened(const VoxelStorage& narrow) {
     VoxelStorage wide = VoxelStorage::allocate(StorageType::u16, narrow.count());
+    const std::uint8_t* in = narrow.as<std::uint8_t>();
     std::uint16_t* out = wide.mutable_as<std::uint16_t>();
-    for (std::size_t n = 0; n < narrow.count(); ++n) out[n] = label_at(narrow, n);
+    for (std::size_t n = 0; n < narrow.count(); ++n) out[n] = in[n];
     return wide;
 }
 
@@ -160,8 +158,10 @@ void merge_segment_layer(const SegmentLayout& layout, int layer, const VoxelStor
         merged = VoxelStorage::allocate(wide ? StorageType::u16 : StorageType::u8, labels.count());
         std::memset(merged.mutable_data(), 0, merged.bytes());
     } else if (wide && merged.type() == StorageType::u8) merged = widened(merged);
-    if (merged.type() == StorageType::u8) draw_over(labels, table, merged.mutable_as<std::uint8_t>(), overlaps);
-    else draw_over(labels, table, merged.mutable_as<std::uint16_t>(), overlaps);
+    with_labels(labels, [&](const auto* in) {
+        if (merged.type() == StorageType::u8) draw_over(in, labels.count(), table, merged.mutable_as<std::uint8_t>(), overlaps);
+        else draw_over(in, labels.count(), table, merged.mutable_as<std::uint16_t>(), overlaps);
+    });
 }
 
 }  // namespace vs::labels

@@ -30,14 +30,11 @@ struct Segment {
 // a voxel in two segments, so the layers are merged: every segment keeps its own value unless a
 // segment before it (in layer order, then header order) already has that value, and then takes
 // the next value above every value the file uses. Where segments overlap, the later layer's is
-// drawn (merge_segment_layers).
+// drawn (merge_segment_layer).
 struct SegmentLayout {
     std::vector<Segment> segments;  // in header order
     int layers = 1;                 // one past the highest layer named
     int renumbered = 0;             // segments whose merged label differs from their value
-
-    // The merged label of `value` on `layer`: its segment's, else the value itself.
-    std::uint16_t merged_value(int layer, std::uint16_t value) const;
 };
 
 // Parses the header's segments. Throws LabelError naming the file and the key for an unreadable

@@ -9,14 +9,6 @@
 #include "core/scene/scene_validation.h"
 
 namespace vs {
-namespace {
-
-bool ends_with(const std::string& s, const std::string& end) {
-    return s.size() >= end.size() && s.compare(s.size() - end.size(), end.size(), end) == 0;
-}
-
-}  // namespace
-
 const LabelStatistics* SceneLabels::statistics_of(std::uint16_t value) const {
     const auto it = std::lower_bound(statistics.begin(), statistics.end(), value,
                                      [](const LabelStatistics& s, std::uint16_t v) { return s.value < v; });
@@ -24,9 +16,9 @@ const LabelStatistics* SceneLabels::statistics_of(std::uint16_t value) const {
 }
 
 std::string companion_label_table(const std::string& path) {
-    if (ends_with(path, ".seg.nrrd")) return path;
+    if (path.ends_with(".seg.nrrd")) return path;
     // MRIcron keeps an atlas's colours and names beside it, named after the uncompressed image.
-    const std::string image = ends_with(path, ".gz") ? path.substr(0, path.size() - 3) : path;
+    const std::string image = path.ends_with(".gz") ? path.substr(0, path.size() - 3) : path;
     for (const char* extension : {".lut", ".txt"}) {
         std::error_code error;
         if (std::filesystem::is_regular_file(image + extension, error)) return image + extension;
