@@ -2,15 +2,13 @@
 // format (VSEEDS_FUZZ_FORMAT: "nrrd", "nii", "mha", "dcm", "tif") and loaded, through the
 // format library's own parse (teem, nifticlib, GDCM, OpenImageIO); only VolumeLoadError may come out.
 // Format "layout" fuzzes parse_raw_layout() on the input text instead.
-#include <unistd.h>
-
 #include <cstddef>
 #include <cstdint>
-#include <filesystem>
 #include <fstream>
 #include <string>
 
 #include "core/io/load_volume.h"
+#include "fuzz_scratch.h"
 
 #ifndef VSEEDS_FUZZ_FORMAT
 #error "build with -DVSEEDS_FUZZ_FORMAT=\"nrrd\" (or nii, mha, dcm, tif, layout)"
@@ -19,12 +17,7 @@
 namespace {
 
 const std::string& input_path() {
-    static const std::string path = [] {
-        const auto dir = std::filesystem::temp_directory_path() /
-                         ("vseeds-fuzz-" + std::to_string(::getpid()));
-        std::filesystem::create_directories(dir);
-        return (dir / ("input." VSEEDS_FUZZ_FORMAT)).string();
-    }();
+    static const std::string path = vs::fuzz::scratch_input_stem() + "." VSEEDS_FUZZ_FORMAT;
     return path;
 }
 
