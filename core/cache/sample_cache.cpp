@@ -100,6 +100,15 @@ void SampleCache::prefetch_directory(std::size_t ray) const {
     for (std::uint64_t b = 0; b < bytes; b += kLine) __builtin_prefetch(d + b);
 }
 
+void SampleCache::prefetch_ray_start(std::size_t ray, int chunks) const {
+    std::uint32_t c = 0;
+    if (keeps_ray_prefixes())
+        if (const RayPrefix* p = ray_prefix(ray)) c = p->chunk;
+    const ChunkEntry* d = directory_.data() + std::size_t(first_[ray]);
+    for (const std::uint32_t n = known_[ray]; c < n && chunks > 0; ++c)
+        if (d[c].sampled()) prefetch_chunk(d[c]), --chunks;
+}
+
 void SampleCache::prefetch_chunk(const ChunkEntry& e) const {
     constexpr std::size_t kLine = 64;
     pool_.prefetch_composite(e.slot);

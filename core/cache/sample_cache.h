@@ -213,6 +213,10 @@ public:
     }
     // Starts fetching the ray's directory, so that its misses overlap.
     void prefetch_directory(std::size_t ray) const;
+    // Starts fetching what a walk of the ray reads first: the first `chunks` sampled chunks
+    // from its kept prefix's chunk on (or from the first chunk). Reads its directory and
+    // prefix, so only the thread that walks the ray may call it.
+    void prefetch_ray_start(std::size_t ray, int chunks) const;
     // Starts fetching a sampled chunk's samples and composite.
     void prefetch_chunk(const ChunkEntry& e) const;
 

@@ -34,6 +34,10 @@ struct PixelMask {
 
 using RenderClock = SteadyClock;
 
+// Work is split into tiles of kRenderTile x kRenderTile pixels on an absolute grid, each run by
+// one thread: the pixels of a tile's row are shaded in order by the same thread.
+inline constexpr int kRenderTile = 32;
+
 // `shade(x, y)` gives the pixel's colour and transmittance (kept where the image is partial).
 // At stride s every pixel on the s-grid (absolute image coordinates) not computed at a coarser
 // level is computed and its value fills the s x s block it heads, inside the mask; stride 1
@@ -55,7 +59,7 @@ void run_levels(Image& image, const PixelMask& mask, bool progressive, const Can
     if (r.empty()) return;
     // Tiles sit on an absolute 32-pixel grid, so no progressive block straddles two tiles and
     // no pixel is computed (or its cache slot written) twice.
-    constexpr int kTile = 32;
+    constexpr int kTile = kRenderTile;
     const int first_x = r.x0 / kTile, first_y = r.y0 / kTile;
     const int tiles_x = (r.x1 + kTile - 1) / kTile - first_x;
     const int tiles_y = (r.y1 + kTile - 1) / kTile - first_y;
