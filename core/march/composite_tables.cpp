@@ -21,7 +21,7 @@ void build_composite_tables(const RenderSetup& s, CompositeTables& t) {
     // A full interior segment is exactly one step long: dt_i / dt0 = step / dt0.
     const float exponent = float(s.step / s.voxel_step);
     // The step in voxel units as the scene gives it: step / dt0 need not round back to 0.5.
-    t.interior_alpha = std::make_unique<AlphaCorrection>(s.scene->sampling.step);
+    t.interior_alpha = std::make_unique<AlphaCorrection>(s.step_voxels);
     t.gamma0 = gamma0;
     t.grey = grey;
     for (int i = 0; i < n; ++i) {

@@ -67,6 +67,7 @@ std::unique_ptr<RenderSetup> make_render_setup(const Scene& scene, VolumePtr vol
         (reference ? 1.0 / 16.0 : scene.sampling.step) * dt0, reference ? 0.0 : scene.render.ert,
         reference, scene.sampling.preintegrated && !reference});
     setup->part = part;
+    setup->step_voxels = reference ? 1.0 / 16.0 : scene.sampling.step;
     setup->background = part ? glm::vec3(0.0f) : glm::vec3(scene.image.background);
     if (part) {
         setup->voxel_offset = glm::vec3(part->held.lo);

@@ -45,6 +45,9 @@ struct RenderSetup {
     const VolumePart* part = nullptr;
     glm::vec3 voxel_offset{0.0f};
     glm::vec3 background{0.0f};
+    // The step in voxel steps dt0 as the scene gives it (step / voxel_step need not round back
+    // to it), for the opacity correction's law; set with `step`.
+    double step_voxels = 0.5;
     // A label map drawn with the volume, on its grid (core/README.md, Labels), or null.
     const LabelLayer* labels = nullptr;
 
