@@ -18,6 +18,8 @@ MemoryRow measure_memory(const BenchScene& b) {
     const GradientVolume& g = caches.gradient(volume, b.scene.sampling.gradient, b.scene.sampling.gradient_storage);
     row.cells = g.bytes();
     row.skip = BlockRanges(volume).bytes();
+    if (const PreviewLevel* level = caches.preview_level(volume, b.scene.sampling.gradient, b.scene.sampling.gradient_storage))
+        row.preview = level->bytes();
     return row;
 }
 

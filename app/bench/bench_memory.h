@@ -14,7 +14,8 @@ struct MemoryRow {
     std::size_t values = 0;  // the Volume's voxels at their own width
     std::size_t cells = 0;   // the GradientVolume's compact cells
     std::size_t skip = 0;    // the skip grid's block ranges
-    std::size_t total() const { return values + cells + skip; }
+    std::size_t preview = 0;  // the progressive preview's half-resolution level, where it has one
+    std::size_t total() const { return values + cells + skip + preview; }
     double per_voxel(std::size_t bytes) const { return voxels ? double(bytes) / double(voxels) : 0.0; }
 };
 

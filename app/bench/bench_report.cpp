@@ -149,11 +149,13 @@ std::string headline_table(const BenchResults& r, int size) {
 
 std::string memory_table(const BenchResults& r) {
     std::string s =
-        "| scene | voxels | values B/voxel | cells B/voxel | skip grid B/voxel | total B/voxel | total MB |\n"
-        "|---|---:|---:|---:|---:|---:|---:|\n";
+        "| scene | voxels | values B/voxel | cells B/voxel | skip grid B/voxel | preview level B/voxel | total B/voxel | "
+        "total MB |\n"
+        "|---|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const MemoryRow& m : r.memory)
-        s += fmt("| %s | %zu | %.2f | %.2f | %.3f | %.2f | %s |\n", m.scene.c_str(), m.voxels, m.per_voxel(m.values),
-                 m.per_voxel(m.cells), m.per_voxel(m.skip), m.per_voxel(m.total()),
+        s += fmt("| %s | %zu | %.2f | %.2f | %.3f | %.2f | %.2f | %s |\n", m.scene.c_str(), m.voxels,
+                 m.per_voxel(m.values), m.per_voxel(m.cells), m.per_voxel(m.skip), m.per_voxel(m.preview),
+                 m.per_voxel(m.total()),
                  mb(m.total()).c_str());
     return s;
 }

@@ -38,13 +38,11 @@ void fill_pass(Frame& f, Image& image, RenderStats& st, const SampleKey& key) {
     cache.complete = false;
     cache.key = {};
     f.prepare_skip_grid();  // for pixels sampled without caching
-    // The preview (the first progressive level, uncached) finds its rays' geometry on its own:
-    // it is drawn before the frame's rays and the cache are laid out (lay_out), which took a
-    // fifth of its time at 512^2.
-    auto preview = [&](int x, int y) {
-        const Ray ray = setup.camera.pixel_ray(x, y);
-        return fresh_ray(f, ray, setup.ray_geometry(ray));
-    };
+    f.prepare_preview();
+    // The preview (the first progressive level, uncached, from the preview level where there
+    // is one) finds its rays' geometry on its own: it is drawn before the frame's rays and the
+    // cache are laid out (lay_out), which took a fifth of its time at 512^2.
+    auto preview = [&](int x, int y) { return preview_pixel(f, x, y); };
     std::vector<RayGeometry> rays;
     int stride = 0;
     auto lay_out = [&] {

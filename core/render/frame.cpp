@@ -38,19 +38,41 @@ void Frame::prepare_cached_walks() {
     if (caches.samples.stride != 1) prepare_skip_grid();
 }
 
-void Frame::prepare_tables(const CompositeKey& composite) {
-    CompositeTables& t = caches.tables;
-    CompositeTablesKey key = composite_tables_key(*setup, composite);
-    // The chunk composites and ray prefixes were shaded with the lighting; the tables classify
-    // and correct opacity only, so a lighting edit keeps them.
-    chunk_composites_key = key;
+namespace {
+
+// Builds `t` for `s` and the composite unless it holds them already; returns their key with
+// the lighting (which the tables do not depend on: a lighting edit keeps them).
+CompositeTablesKey refresh_tables(const RenderSetup& s, CompositeTables& t, const CompositeKey& composite) {
+    const CompositeTablesKey lit = composite_tables_key(s, composite);
+    CompositeTablesKey key = lit;
     key.composite.lighting = {};
     if (t.key != key) {
-        build_composite_tables(*setup, t);
+        build_composite_tables(s, t);
         t.key = key;
     }
-    tables = &t;
+    return lit;
+}
+
+}  // namespace
+
+void Frame::prepare_tables(const CompositeKey& composite) {
+    // The chunk composites and ray prefixes were shaded with the lighting; the tables classify
+    // and correct opacity only.
+    chunk_composites_key = refresh_tables(*setup, caches.tables, composite);
+    tables = &caches.tables;
     bind_chunk_composites();
+}
+
+void Frame::prepare_preview() {
+    if (!scene.render.progressive) return;
+    PreviewLevel* level = caches.preview_level(volume, scene.sampling.gradient, scene.sampling.gradient_storage);
+    preview = preview_setup(*setup, level);
+    if (!preview) return;
+    refresh_tables(*preview, level->tables, chunk_composites_key.composite);
+    preview_tables = &level->tables;
+    preview_grad = level->grad.get();
+    preview_skip = std::make_unique<SkipGrid>(*level->ranges, preview->table, preview->spacing,
+                                              glm::dvec3(preview->voxel_offset) * preview->spacing);
 }
 
 void Frame::bind_chunk_composites() {

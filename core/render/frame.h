@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <utility>
 
 #include <tbb/enumerable_thread_specific.h>
@@ -13,6 +14,7 @@
 #include "core/march/render_setup.h"
 #include "core/march/skip_grid.h"
 #include "core/render/pixel_scheduler.h"
+#include "core/render/preview_level.h"
 #include "core/render/render_caches.h"
 #include "core/render/render_types.h"
 #include "core/util/cancel.h"
@@ -61,6 +63,12 @@ struct Frame {
     // (set by prepare_tables).
     CompositeTablesKey chunk_composites_key;
     std::unique_ptr<SkipGrid> skip;           // set by prepare_skip_grid
+    // The progressive preview's setup, samples, tables and skip grid (set by prepare_preview
+    // where the frame can use a preview level; else the preview samples the volume itself).
+    std::optional<RenderSetup> preview;
+    const GradientVolume* preview_grad = nullptr;
+    const CompositeTables* preview_tables = nullptr;
+    std::unique_ptr<SkipGrid> preview_skip;
     const BlockRanges* ranges = nullptr;      // set by prepare_cached_walks
     // Set by the overlay pass: its walks store the chunk composites that later overlays reuse.
     bool overlay_pass = false;
@@ -87,6 +95,9 @@ struct Frame {
     void prepare_cached_walks();
     // Points `tables` at tables for the current maps, building them only when they changed.
     void prepare_tables(const CompositeKey& composite);
+    // For a progressive frame, the preview's level (core/README.md, Progressive refinement),
+    // after prepare_tables.
+    void prepare_preview();
     // Chunk composites built under other tables or lighting (or by another fill) are forgotten.
     void bind_chunk_composites();
 

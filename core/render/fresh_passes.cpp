@@ -11,7 +11,12 @@ void reference_pass(Frame& f, Image& image, RenderStats& st) {
 
 void uncached_pass(Frame& f, Image& image, RenderStats& st) {
     f.prepare_skip_grid();
-    f.run(image, f.full(), st, [&](int x, int y) { return fresh_pixel(f, x, y); });
+    f.prepare_preview();
+    auto pixel = [&](int x, int y) { return fresh_pixel(f, x, y); };
+    // With a preview level its first level is the coarse preview, whose pixels the next level
+    // computes again; without, the first level's pixels are already the final ones.
+    if (f.preview) f.run(image, f.full(), st, pixel, [&](int x, int y) { return preview_pixel(f, x, y); });
+    else f.run(image, f.full(), st, pixel);
 }
 
 }  // namespace vs

@@ -34,4 +34,19 @@ inline glm::vec4 fresh_pixel(Frame& f, int x, int y) {
     return fresh_ray(f, ray, f.setup->ray_geometry(ray));
 }
 
+// A pixel of the progressive preview: from the frame's preview level where prepare_preview set
+// one (the same rays through the half-resolution volume at twice the step), else fresh.
+inline glm::vec4 preview_pixel(Frame& f, int x, int y) {
+    if (!f.preview) return fresh_pixel(f, x, y);
+    const RenderSetup& s = *f.preview;
+    const Ray ray = s.camera.pixel_ray(x, y);
+    const RayGeometry g = s.ray_geometry(ray);
+    if (g.n == 0) return f.empty_pixel();
+    std::uint32_t taken = 0;
+    const glm::vec4 c = march_fresh_lanes(s, *f.preview_grad, ray, g, *f.preview_tables, f.composite_ert(),
+                                          f.preview_skip.get(), taken);
+    f.counters.add(1, taken, taken);
+    return c;
+}
+
 }  // namespace vs

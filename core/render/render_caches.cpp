@@ -2,6 +2,7 @@
 #include "render_caches.h"
 
 #include "core/render/renderer.h"
+#include "core/volume/half_resolution.h"
 
 namespace vs {
 
@@ -22,6 +23,22 @@ const BlockRanges& RenderCachesImpl::block_ranges(const Volume& volume) {
         ranges_volume_id_ = volume.id();
     }
     return *ranges_;
+}
+
+PreviewLevel* RenderCachesImpl::preview_level(const Volume& volume, GradientMethod method, GradientStorage storage) {
+    if (!PreviewLevel::worth_building(volume)) return nullptr;
+    if (!preview_ || preview_volume_id_ != volume.id() || preview_method_ != method || preview_storage_ != storage) {
+        preview_.reset();
+        auto level = std::make_unique<PreviewLevel>();
+        level->volume = half_resolution(volume);
+        level->grad = std::make_unique<GradientVolume>(*level->volume, method, storage);
+        level->ranges = std::make_unique<BlockRanges>(*level->volume);
+        preview_ = std::move(level);
+        preview_volume_id_ = volume.id();
+        preview_method_ = method;
+        preview_storage_ = storage;
+    }
+    return preview_.get();
 }
 
 RenderCaches::RenderCaches() : impl_(std::make_unique<RenderCachesImpl>()) {}

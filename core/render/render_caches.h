@@ -11,6 +11,7 @@
 #include "core/march/shade_table.h"
 #include "core/march/skip_grid.h"
 #include "core/render/path_choice.h"
+#include "core/render/preview_level.h"
 
 namespace vs {
 
@@ -23,6 +24,9 @@ public:
 
     // The block value ranges of a volume, built on first use.
     const BlockRanges& block_ranges(const Volume& volume);
+    // The progressive preview's level of a volume, built on first use with the gradients' method
+    // and storage, or null where the volume gets none (PreviewLevel::worth_building).
+    PreviewLevel* preview_level(const Volume& volume, GradientMethod method, GradientStorage storage);
 
     SampleCache samples;
     CompositeTables tables;  // for the current maps; rebuilt when tables.key changes
@@ -38,6 +42,10 @@ private:
     std::unique_ptr<GradientVolume> gradient_;
     std::uint64_t ranges_volume_id_ = 0;
     std::unique_ptr<BlockRanges> ranges_;
+    std::uint64_t preview_volume_id_ = 0;
+    GradientMethod preview_method_ = GradientMethod::central;
+    GradientStorage preview_storage_ = GradientStorage::automatic;
+    std::unique_ptr<PreviewLevel> preview_;
 };
 
 }  // namespace vs
