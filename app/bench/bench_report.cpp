@@ -270,7 +270,8 @@ std::string summary_markdown(const BenchResults& r, const std::vector<std::strin
     s += "\n## Resident memory besides the sample cache\n\n"
          "Bytes of what a render keeps per volume, counted from the objects themselves: the Volume's voxels "
          "at their own width, the compact value and gradient cells the kernels sample, "
-         "the skip grid's block ranges. The sample cache is the `cache MB` column above.\n\n" +
+         "the skip grid's block ranges, and the progressive preview's half-resolution level (its voxels, cells and "
+         "block ranges; volumes of 2^21 to 2^28 voxels). The sample cache is the `cache MB` column above.\n\n" +
          memory_table(r);
     if (!r.big.empty())
         s += "\n## Big volumes\n\n"
