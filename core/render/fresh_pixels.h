@@ -19,14 +19,21 @@ inline glm::vec4 reference_pixel(Frame& f, int x, int y) {
     return march_reference<double>(s, f.grad, ray, g, exact);
 }
 
+// The ray of geometry `g` sampled fresh under setup `s` (the frame's or its preview's), with
+// early termination and, given a skip grid, empty-space skipping; counted in the frame's tallies.
+inline glm::vec4 fresh_ray(Frame& f, const RenderSetup& s, const GradientVolume& grad, const CompositeTables& tables,
+                           const SkipGrid* skip, const Ray& ray, const RayGeometry& g) {
+    if (g.n == 0) return f.empty_pixel();
+    std::uint32_t taken = 0;
+    const glm::vec4 c = march_fresh_lanes(s, grad, ray, g, tables, f.composite_ert(), skip, taken);
+    f.counters.add(1, taken, taken);
+    return c;
+}
+
 // With early termination, and empty-space skipping where the frame prepared its skip grid;
 // needs the frame's tables.
 inline glm::vec4 fresh_ray(Frame& f, const Ray& ray, const RayGeometry& g) {
-    if (g.n == 0) return f.empty_pixel();
-    std::uint32_t taken = 0;
-    const glm::vec4 c = march_fresh_lanes(*f.setup, f.grad, ray, g, *f.tables, f.composite_ert(), f.skip.get(), taken);
-    f.counters.add(1, taken, taken);
-    return c;
+    return fresh_ray(f, *f.setup, f.grad, *f.tables, f.skip.get(), ray, g);
 }
 
 inline glm::vec4 fresh_pixel(Frame& f, int x, int y) {
@@ -40,13 +47,7 @@ inline glm::vec4 preview_pixel(Frame& f, int x, int y) {
     if (!f.preview) return fresh_pixel(f, x, y);
     const RenderSetup& s = *f.preview;
     const Ray ray = s.camera.pixel_ray(x, y);
-    const RayGeometry g = s.ray_geometry(ray);
-    if (g.n == 0) return f.empty_pixel();
-    std::uint32_t taken = 0;
-    const glm::vec4 c = march_fresh_lanes(s, *f.preview_grad, ray, g, *f.preview_tables, f.composite_ert(),
-                                          f.preview_skip.get(), taken);
-    f.counters.add(1, taken, taken);
-    return c;
+    return fresh_ray(f, s, *f.preview_grad, *f.preview_tables, f.preview_skip.get(), ray, s.ray_geometry(ray));
 }
 
 }  // namespace vs
