@@ -26,7 +26,10 @@ const BlockRanges& RenderCachesImpl::block_ranges(const Volume& volume) {
 }
 
 PreviewLevel* RenderCachesImpl::preview_level(const Volume& volume, GradientMethod method, GradientStorage storage) {
-    if (!PreviewLevel::worth_building(volume)) return nullptr;
+    if (!PreviewLevel::worth_building(volume)) {
+        preview_.reset();  // another volume's level is not kept beside this one
+        return nullptr;
+    }
     if (!preview_ || preview_volume_id_ != volume.id() || preview_method_ != method || preview_storage_ != storage) {
         preview_.reset();
         auto level = std::make_unique<PreviewLevel>();

@@ -27,6 +27,8 @@ public:
     // The progressive preview's level of a volume, built on first use with the gradients' method
     // and storage, or null where the volume gets none (PreviewLevel::worth_building).
     PreviewLevel* preview_level(const Volume& volume, GradientMethod method, GradientStorage storage);
+    // What the preview level kept now holds (0 when none is).
+    std::size_t preview_level_bytes() const { return preview_ ? preview_->bytes() : 0; }
 
     SampleCache samples;
     CompositeTables tables;  // for the current maps; rebuilt when tables.key changes

@@ -6,6 +6,7 @@
 
 #include "core/io/phantoms.h"
 #include "core/render/preview_level.h"
+#include "core/render/render_caches.h"
 #include "core/volume/half_resolution.h"
 #include "test_support.h"
 
@@ -44,6 +45,20 @@ TEST(PreviewLevel, IsBuiltForVolumesBetweenItsBounds) {
     EXPECT_FALSE(PreviewLevel::worth_building(*make_uniform_phantom({127, 128, 128}, 1.0f)));  // under 2^21 voxels
     EXPECT_FALSE(PreviewLevel::worth_building(*make_uniform_phantom({9000, 16, 15}, 1.0f)));  // an axis under 16
     EXPECT_FALSE(PreviewLevel::worth_building(*volume({256, 256, 256})));  // voxels held elsewhere
+}
+
+// A level is kept for the volume drawn last only: opening a volume that gets none drops the
+// previous volume's.
+TEST(PreviewLevel, OnlyTheLastVolumesLevelIsKept) {
+    RenderCachesImpl caches;
+    const VolumePtr big = make_uniform_phantom({128, 128, 128}, 1.0f);
+    const VolumePtr small = make_uniform_phantom({32, 32, 32}, 1.0f);
+    const PreviewLevel* level = caches.preview_level(*big, GradientMethod::central, GradientStorage::cells);
+    ASSERT_NE(level, nullptr);
+    EXPECT_EQ(level->volume->dims(), glm::ivec3(64, 64, 64));
+    EXPECT_EQ(caches.preview_level(*big, GradientMethod::central, GradientStorage::cells), level);  // kept
+    EXPECT_EQ(caches.preview_level(*small, GradientMethod::central, GradientStorage::cells), nullptr);
+    EXPECT_EQ(caches.preview_level_bytes(), 0u);
 }
 
 // Rays along +y through a uniform 128^3 slab: 127 voxel steps of opacity a0 whatever the
