@@ -13,38 +13,29 @@ namespace vs {
 namespace {
 
 namespace fs = std::filesystem;
-
-const fs::path kFuzzFolder = fuzz::fuzz_folder();
 using fuzz::file_bytes;
 
 // The seeds are good files: each loads without an error, so the fuzzers start from inputs that
 // reach the readers' ends rather than their first refusal.
 TEST(LabelFuzzInputs, SeedCorpusLoads) {
     test::TempDir dir;
-    int fed = 0;
-    for (const std::string kind : {"table", "seg"}) {
-        for (const auto& entry : fs::directory_iterator(kFuzzFolder / "corpus" / kind)) {
-            SCOPED_TRACE(entry.path().string());
-            const std::string path = dir.file("seed" + std::string(kind == "seg" ? ".seg.nrrd" : ".txt"));
-            std::ofstream(path, std::ios::binary) << file_bytes(entry.path());
-            const LabelTable table = load_label_table(path);
-            EXPECT_GT(table.size(), 0u);
-            fuzz::feed_label_file(kind, file_bytes(entry.path()), dir.file("fed"));
-            ++fed;
-        }
-    }
+    const int fed = fuzz::for_each_seed({"table", "seg"}, [&](const std::string& kind, const fs::path& seed) {
+        SCOPED_TRACE(seed.string());
+        const std::string path = dir.file("seed" + std::string(kind == "seg" ? ".seg.nrrd" : ".txt"));
+        std::ofstream(path, std::ios::binary) << file_bytes(seed);
+        const LabelTable table = load_label_table(path);
+        EXPECT_GT(table.size(), 0u);
+        fuzz::feed_label_file(kind, file_bytes(seed), dir.file("fed"));
+    });
     EXPECT_GE(fed, 7);
 }
 
 TEST(LabelFuzzInputs, EveryRecordedCrashIsNowALabelError) {
     test::TempDir dir;
-    for (const auto& entry : fs::directory_iterator(kFuzzFolder / "crashes")) {
-        const std::string name = entry.path().filename().string();
-        const std::string kind = name.substr(0, name.find('-'));
-        if (kind != "table" && kind != "seg") continue;
-        SCOPED_TRACE(name);
-        fuzz::feed_label_file(kind, file_bytes(entry.path()), dir.file("crash"));
-    }
+    fuzz::for_each_recorded_crash({"table", "seg"}, [&](const std::string& kind, const fs::path& crash) {
+        SCOPED_TRACE(crash.filename().string());
+        fuzz::feed_label_file(kind, file_bytes(crash), dir.file("crash"));
+    });
 }
 
 }  // namespace

@@ -12,31 +12,22 @@ namespace vs {
 namespace {
 
 namespace fs = std::filesystem;
-
-const fs::path kFuzzFolder = fuzz::fuzz_folder();
 using fuzz::file_bytes;
 
 TEST(SceneFuzzInputs, SeedCorpusIsAcceptedAndReadsBack) {
-    int fed = 0;
-    for (const std::string kind : {"scene", "sequence", "set"}) {
-        for (const auto& entry : fs::directory_iterator(kFuzzFolder / "corpus" / kind)) {
-            SCOPED_TRACE(entry.path().string());
-            const std::string text = file_bytes(entry.path());
-            fuzz::feed_scene_text(kind, text);  // aborts on a scene that does not read back
-            ++fed;
-        }
-    }
+    const int fed =
+        fuzz::for_each_seed({"scene", "sequence", "set"}, [](const std::string& kind, const fs::path& seed) {
+            SCOPED_TRACE(seed.string());
+            fuzz::feed_scene_text(kind, file_bytes(seed));  // aborts on a scene that does not read back
+        });
     EXPECT_GE(fed, 6);
 }
 
 TEST(SceneFuzzInputs, EveryRecordedCrashIsNowARefusal) {
-    for (const auto& entry : fs::directory_iterator(kFuzzFolder / "crashes")) {
-        const std::string name = entry.path().filename().string();
-        const std::string kind = name.substr(0, name.find('-'));
-        if (kind != "scene" && kind != "sequence" && kind != "set") continue;
-        SCOPED_TRACE(name);
-        fuzz::feed_scene_text(kind, file_bytes(entry.path()));
-    }
+    fuzz::for_each_recorded_crash({"scene", "sequence", "set"}, [](const std::string& kind, const fs::path& crash) {
+        SCOPED_TRACE(crash.filename().string());
+        fuzz::feed_scene_text(kind, file_bytes(crash));
+    });
 }
 
 }  // namespace
