@@ -61,17 +61,17 @@ std::unique_ptr<RenderSetup> make_render_setup(const Scene& scene, VolumePtr vol
     OpacityFunction opacity(scene.opacity_map, range);
     ClassificationTable table(colour, opacity, range);
     const bool reference = scene.render.reference;
+    const double step_voxels = reference ? 1.0 / 16.0 : scene.sampling.step;
     auto setup = std::unique_ptr<RenderSetup>(new RenderSetup{
         &scene, std::move(volume), box, camera, shader, std::move(matte),
         std::move(colour), std::move(opacity), std::move(table), v.spacing(), dt0,
-        (reference ? 1.0 / 16.0 : scene.sampling.step) * dt0, reference ? 0.0 : scene.render.ert,
+        step_voxels * dt0, reference ? 0.0 : scene.render.ert,
         reference, scene.sampling.preintegrated && !reference});
     setup->part = part;
-    setup->step_voxels = reference ? 1.0 / 16.0 : scene.sampling.step;
+    setup->step_voxels = step_voxels;
     setup->background = part ? glm::vec3(0.0f) : glm::vec3(scene.image.background);
     if (part) {
         setup->voxel_offset = glm::vec3(part->held.lo);
-        const double step_voxels = setup->step / dt0;
         if (part->ghost() < VolumePart::ghost_needed(step_voxels))
             throw SceneError("scene key \"sampling.step\": a step of " + std::to_string(step_voxels) +
                              " voxels needs a ghost layer of " + std::to_string(VolumePart::ghost_needed(step_voxels)) +

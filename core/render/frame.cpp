@@ -69,8 +69,7 @@ void Frame::prepare_preview() {
     preview = preview_setup(*setup, level);
     if (!preview) return;
     refresh_tables(*preview, level->tables, chunk_composites_key.composite);
-    preview_tables = &level->tables;
-    preview_grad = level->grad.get();
+    preview_level = level;
     preview_skip = std::make_unique<SkipGrid>(*level->ranges, preview->table, preview->spacing,
                                               glm::dvec3(preview->voxel_offset) * preview->spacing);
 }

@@ -63,11 +63,10 @@ struct Frame {
     // (set by prepare_tables).
     CompositeTablesKey chunk_composites_key;
     std::unique_ptr<SkipGrid> skip;           // set by prepare_skip_grid
-    // The progressive preview's setup, samples, tables and skip grid (set by prepare_preview
+    // The progressive preview's setup, level and skip grid (set by prepare_preview
     // where the frame can use a preview level; else the preview samples the volume itself).
     std::optional<RenderSetup> preview;
-    const GradientVolume* preview_grad = nullptr;
-    const CompositeTables* preview_tables = nullptr;
+    const PreviewLevel* preview_level = nullptr;  // its gradients and tables
     std::unique_ptr<SkipGrid> preview_skip;
     const BlockRanges* ranges = nullptr;      // set by prepare_cached_walks
     // Set by the overlay pass: its walks store the chunk composites that later overlays reuse.

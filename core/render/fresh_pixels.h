@@ -47,7 +47,8 @@ inline glm::vec4 preview_pixel(Frame& f, int x, int y) {
     if (!f.preview) return fresh_pixel(f, x, y);
     const RenderSetup& s = *f.preview;
     const Ray ray = s.camera.pixel_ray(x, y);
-    return fresh_ray(f, s, *f.preview_grad, *f.preview_tables, f.preview_skip.get(), ray, s.ray_geometry(ray));
+    const PreviewLevel& level = *f.preview_level;
+    return fresh_ray(f, s, *level.grad, level.tables, f.preview_skip.get(), ray, s.ray_geometry(ray));
 }
 
 }  // namespace vs
