@@ -40,13 +40,61 @@ namespace lanes {
 }
 #endif
 
+#if defined(__AVX2__)
+// table_rows' lerps for the whole groups of eight of n samples, row[k] being sample k's row i
+// (times 4) and frac[k] its fraction; returns how many samples it did.
+[[gnu::always_inline]] inline int lerp_rows_by_columns(const float* __restrict rows, const int* row,
+                                                       const float* frac, int n, float* __restrict r,
+                                                       float* __restrict g, float* __restrict b,
+                                                       float* __restrict a) {
+    // In each 128-bit half, the 4x4 transpose of four samples' rows.
+    auto transpose4 = [](__m256& x0, __m256& x1, __m256& x2, __m256& x3) {
+        const __m256 t0 = _mm256_unpacklo_ps(x0, x1), t1 = _mm256_unpackhi_ps(x0, x1);
+        const __m256 t2 = _mm256_unpacklo_ps(x2, x3), t3 = _mm256_unpackhi_ps(x2, x3);
+        auto low = [](__m256 u, __m256 v) {
+            return _mm256_castpd_ps(_mm256_unpacklo_pd(_mm256_castps_pd(u), _mm256_castps_pd(v)));
+        };
+        auto high = [](__m256 u, __m256 v) {
+            return _mm256_castpd_ps(_mm256_unpackhi_pd(_mm256_castps_pd(u), _mm256_castps_pd(v)));
+        };
+        x0 = low(t0, t2), x1 = high(t0, t2), x2 = low(t1, t3), x3 = high(t1, t3);
+    };
+    int j = 0;
+    for (; j + 8 <= n; j += 8) {
+        auto pair = [&](int k) { return _mm256_loadu_ps(rows + row[j + k]); };
+        // After the transposes, channel c of samples j..j+3 is x_c: (rows i | rows i + 1),
+        // and of samples j+4..j+7 y_c.
+        __m256 x0 = pair(0), x1 = pair(1), x2 = pair(2), x3 = pair(3);
+        __m256 y0 = pair(4), y1 = pair(5), y2 = pair(6), y3 = pair(7);
+        transpose4(x0, x1, x2, x3);
+        transpose4(y0, y1, y2, y3);
+        const __m256 f = _mm256_load_ps(frac + j);
+        auto column = [&](__m256 x, __m256 y, float* __restrict out) {
+            const __m256 at_i = _mm256_permute2f128_ps(x, y, 0x20), at_next = _mm256_permute2f128_ps(x, y, 0x31);
+            _mm256_storeu_ps(out + j, lerp(at_i, at_next, f));
+        };
+        column(x0, y0, r);
+        column(x1, y1, g);
+        column(x2, y2, b);
+        column(x3, y3, a);
+    }
+    return j;
+}
+#endif
+
 // Rows of an (r, g, b, a) table of ClassificationTable::kSize entries, linearly interpolated
 // at n values (index (value - lo) * scale, clamped), into four arrays.
 //
-// Written by hand with SSE (the x86-64 baseline) because what GCC makes of the plain loop is
-// sixteen 4-lane gathers per 8 samples with 64-bit indices and spills, which profiled as over
-// half of a re-composite: here each sample is two 16-byte row loads and a lerp, and four
-// samples are transposed into the four arrays. Other targets take the plain loop.
+// Written by hand because what GCC makes of the plain loop is sixteen 4-lane gathers per 8
+// samples with 64-bit indices and spills, which profiled as over half of a re-composite (and
+// AVX2 gathers of the columns are slower still on the machines measured). With AVX2, a
+// sample's rows i and i + 1 are one 32-byte load, eight samples' loads are transposed into
+// columns (rows i in one half of each register, rows i + 1 in the other), and the lerps run
+// on the columns, eight samples per FMA with the fractions loaded as a vector: the same
+// arithmetic per element as the lerp of rows, so the same bits, in 0.83 of the time timed
+// alone (docs/performance.md, A re-composite). With SSE alone (the x86-64 baseline) each sample is two 16-byte row
+// loads and a lerp, and four samples are transposed into the four arrays. Other targets take
+// the plain loop.
 inline void table_rows(const float* __restrict value, const float* __restrict rows, float lo, float scale,
                        float* __restrict r, float* __restrict g, float* __restrict b, float* __restrict a, int n) {
     constexpr int size = ClassificationTable::kSize;
@@ -65,11 +113,14 @@ inline void table_rows(const float* __restrict value, const float* __restrict ro
         frac[j] = x - float(i);
     }
     int j = 0;
+#if defined(__AVX2__)
+    j = lerp_rows_by_columns(rows, row, frac, n, r, g, b, a);
+#endif
 #if defined(__SSE2__)
     auto lerp_row = [&](int k) {
         return lerp(_mm_loadu_ps(rows + row[k]), _mm_loadu_ps(rows + row[k] + 4), _mm_set1_ps(frac[k]));
     };
-    j = sse::store_rows_as_columns(lerp_row, n, r, g, b, a);
+    j = sse::store_rows_as_columns(lerp_row, n, r, g, b, a, j);
 #endif
     for (; j < n; ++j) {
         const float* p = rows + row[j];

@@ -9,14 +9,16 @@ namespace vs::sse {
 // a + (b - a) t, per component.
 [[gnu::always_inline]] inline __m128 lerp(__m128 a, __m128 b, __m128 t) { return _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(b, a), t)); }
 
-// For k from 0, stores the four components of row(k) (an __m128) at c0[k], c1[k], c2[k], c3[k],
-// four rows transposed at a time; returns how many rows it stored (n rounded down to a multiple
-// of 4), the caller doing the rest. With AVX eight rows go at a time with 32-byte stores: the
-// kernels that read these arrays load 32 bytes, and a load spanning two 16-byte stores cannot
-// be forwarded from them (a stall of over ten cycles, 7% of a re-composite).
+// For k from `from` (0 unless the caller did the first rows itself), stores the four
+// components of row(k) (an __m128) at c0[k], c1[k], c2[k], c3[k], four rows transposed at a
+// time; returns where it stopped (the rows left, fewer than 4, are the caller's). With AVX
+// eight rows go at a time with 32-byte stores: the kernels that read these arrays load 32
+// bytes, and a load spanning two 16-byte stores cannot be forwarded from them (a stall of over
+// ten cycles, 7% of a re-composite).
 template <class Row>
-[[gnu::always_inline]] inline int store_rows_as_columns(Row&& row, int n, float* c0, float* c1, float* c2, float* c3) {
-    int j = 0;
+[[gnu::always_inline]] inline int store_rows_as_columns(Row&& row, int n, float* c0, float* c1, float* c2, float* c3,
+                                                        int from = 0) {
+    int j = from;
 #if defined(__AVX__)
     for (; j + 8 <= n; j += 8) {
         __m128 v0 = row(j), v1 = row(j + 1), v2 = row(j + 2), v3 = row(j + 3);
