@@ -11,8 +11,6 @@
 
 namespace vs {
 
-double Box::bounding_radius() const { return 0.5 * glm::length(hi - lo); }
-
 Box data_box(const Volume& v) { return data_box(v.dims(), v.spacing()); }
 
 Box data_box(glm::ivec3 n, glm::dvec3 spacing) {

@@ -1,6 +1,7 @@
 // Pixel rays of the orthographic and perspective cameras (core/README.md, Coordinates); box clipping.
 #pragma once
 
+#include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
 #include "core/scene/scene.h"
@@ -19,7 +20,8 @@ struct Ray {
 struct Box {
     glm::dvec3 lo, hi;
     glm::dvec3 centre() const { return 0.5 * (lo + hi); }
-    double bounding_radius() const;
+    // Inline: every ray's depth cue reads it (called out of line, 1.7% of a re-composite).
+    double bounding_radius() const { return 0.5 * glm::length(hi - lo); }
 };
 
 Box data_box(const Volume& volume);
