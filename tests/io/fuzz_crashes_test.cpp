@@ -6,45 +6,40 @@
 
 #include "core/io/load_volume.h"
 #include "io_test_helpers.h"
+#include "tests/fuzz/fuzz_files.h"
 
 namespace vs {
 namespace {
 
 TEST(FuzzCrashes, EveryRecordedCrashIsNowAnError) {
-    const std::filesystem::path folder = std::filesystem::path(VSEEDS_SOURCE_DIR) / "tests/fuzz/crashes";
-    ASSERT_TRUE(std::filesystem::is_directory(folder)) << folder;
-    int replayed = 0;
+    ASSERT_TRUE(std::filesystem::is_directory(fuzz::fuzz_folder() / "crashes")) << fuzz::fuzz_folder();
     test::TempDir dir;
-    for (const auto& entry : std::filesystem::directory_iterator(folder)) {
-        // Crash files are named <format>-<anything>; the format gives the extension to load as.
-        const std::string name = entry.path().filename().string();
-        const auto dash = name.find('-');
-        if (!entry.is_regular_file() || dash == std::string::npos) continue;
-        const std::string format = name.substr(0, dash);
-        // The scene fuzzers' crashes are replayed by tests/scene_file, the label fuzzers' by tests/labels.
-        if (format == "scene" || format == "sequence" || format == "set" || format == "table" || format == "seg")
-            continue;
-        SCOPED_TRACE(name);
-        ++replayed;
+    // Crash files are named <format>-<anything>; the format gives the extension to load as. The
+    // scene fuzzers' crashes are replayed by tests/scene_file, the label fuzzers' by tests/labels.
+    auto volume_kind = [](const std::string& kind) {
+        return !fuzz::is_one_of(kind, fuzz::kSceneKinds) && !fuzz::is_one_of(kind, fuzz::kLabelKinds);
+    };
+    const int replayed = fuzz::for_each_recorded_crash_where(volume_kind, [&](const std::string& format,
+                                                                              const std::filesystem::path& crash) {
+        SCOPED_TRACE(crash.filename().string());
         if (format == "layout") {  // the raw-layout fuzzer feeds text to parse_raw_layout
-            const auto bytes = test::read_file(entry.path().string());
             try {
-                parse_raw_layout(std::string(bytes.begin(), bytes.end()));
+                parse_raw_layout(fuzz::file_bytes(crash));
             } catch (const VolumeLoadError&) {
             }
-            continue;
+            return;
         }
         const std::string path = dir.file("input." + format);
-        std::filesystem::copy_file(entry.path(), path, std::filesystem::copy_options::overwrite_existing);
+        std::filesystem::copy_file(crash, path, std::filesystem::copy_options::overwrite_existing);
         try {
             load_volume(path);
         } catch (const VolumeLoadError& e) {
             EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
         }
-    }
+    });
     std::cout << "replayed " << replayed << " recorded fuzz crash input(s)\n";
     // A moved or emptied folder must not turn this test green by replaying nothing.
-    EXPECT_GT(replayed, 0) << "no <format>-<name> crash file in " << folder;
+    EXPECT_GT(replayed, 0) << "no <format>-<name> crash file in " << fuzz::fuzz_folder() / "crashes";
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ using fuzz::file_bytes;
 // reach the readers' ends rather than their first refusal.
 TEST(LabelFuzzInputs, SeedCorpusLoads) {
     test::TempDir dir;
-    const int fed = fuzz::for_each_seed({"table", "seg"}, [&](const std::string& kind, const fs::path& seed) {
+    const int fed = fuzz::for_each_seed(fuzz::kLabelKinds, [&](const std::string& kind, const fs::path& seed) {
         SCOPED_TRACE(seed.string());
         const std::string path = dir.file("seed" + std::string(kind == "seg" ? ".seg.nrrd" : ".txt"));
         std::ofstream(path, std::ios::binary) << file_bytes(seed);
@@ -32,7 +32,7 @@ TEST(LabelFuzzInputs, SeedCorpusLoads) {
 
 TEST(LabelFuzzInputs, EveryRecordedCrashIsNowALabelError) {
     test::TempDir dir;
-    fuzz::for_each_recorded_crash({"table", "seg"}, [&](const std::string& kind, const fs::path& crash) {
+    fuzz::for_each_recorded_crash(fuzz::kLabelKinds, [&](const std::string& kind, const fs::path& crash) {
         SCOPED_TRACE(crash.filename().string());
         fuzz::feed_label_file(kind, file_bytes(crash), dir.file("crash"));
     });

@@ -16,7 +16,7 @@ using fuzz::file_bytes;
 
 TEST(SceneFuzzInputs, SeedCorpusIsAcceptedAndReadsBack) {
     const int fed =
-        fuzz::for_each_seed({"scene", "sequence", "set"}, [](const std::string& kind, const fs::path& seed) {
+        fuzz::for_each_seed(fuzz::kSceneKinds, [](const std::string& kind, const fs::path& seed) {
             SCOPED_TRACE(seed.string());
             fuzz::feed_scene_text(kind, file_bytes(seed));  // aborts on a scene that does not read back
         });
@@ -24,7 +24,7 @@ TEST(SceneFuzzInputs, SeedCorpusIsAcceptedAndReadsBack) {
 }
 
 TEST(SceneFuzzInputs, EveryRecordedCrashIsNowARefusal) {
-    fuzz::for_each_recorded_crash({"scene", "sequence", "set"}, [](const std::string& kind, const fs::path& crash) {
+    fuzz::for_each_recorded_crash(fuzz::kSceneKinds, [](const std::string& kind, const fs::path& crash) {
         SCOPED_TRACE(crash.filename().string());
         fuzz::feed_scene_text(kind, file_bytes(crash));
     });
