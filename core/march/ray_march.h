@@ -228,10 +228,13 @@ std::uint32_t sample_after_block(const RayState<T>& st, const SkipGrid& grid, gl
 }
 
 // The depth-cue distance d along a ray; d(p) is affine along it: d(origin) + t (dir . f) / 2R.
+// Only the depth cue reads d, so without it the line is not worked out (d = 0): every ray of
+// every path makes one.
 template <class T>
 struct DepthAlongRay {
-    T d0, rate;
+    T d0 = T(0), rate = T(0);
     DepthAlongRay(const RenderSetup& s, const Ray& ray) {
+        if (!s.shader.depth_cue) return;
         const double r = s.box.bounding_radius();
         d0 = T(s.depth(ray.origin));
         rate = r > 0 ? T(glm::dot(ray.dir, s.camera.forward()) / (2.0 * r)) : T(0);
