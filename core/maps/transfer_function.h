@@ -70,11 +70,19 @@ public:
     float index_min() const { return min_; }
     float index_scale() const { return scale_; }
     // True when every value in [lo, hi] classifies to zero opacity (empty-space skipping).
+    // lookup() interpolates between neighbours, so the entries tested are widened by one on
+    // each side: from index(lo) - 1 to index(hi) + 2, within the table.
     bool transparent_between(float lo, float hi) const {
-        auto index = [&](float v) { return std::clamp(int((v - min_) * scale_), 0, kSize - 1); };
-        // lookup() interpolates between neighbours, so widen by one entry on each side.
-        const int a = std::max(index(lo) - 1, 0);
-        const int b = std::min(index(hi) + 2, kSize - 1);
+        // The widened indices are clamped as floats and then truncated, which gives the same
+        // integers as clamping the truncated index (a NaN clamps to the low end, as INT_MIN
+        // did), with no branch: every walk tests every chunk it meets here, and the integer
+        // clamps compiled to branches that mispredicted wherever ranges reach the table's ends.
+        auto clamped = [](float x, float low, float high) {
+            x = x > low ? x : low;
+            return x < high ? x : high;
+        };
+        const int a = int(clamped((lo - min_) * scale_, 1.0f, float(kSize - 1))) - 1;
+        const int b = int(clamped((hi - min_) * scale_, 0.0f, float(kSize - 3))) + 2;
         return opaque_prefix_[std::size_t(b) + 1] - opaque_prefix_[std::size_t(a)] == 0;
     }
     // Counts `other`'s opaque entries as this table's for transparent_between (the entries

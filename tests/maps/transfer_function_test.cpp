@@ -1,7 +1,11 @@
 // Colour keys and opacity points: interpolation, Oklab, and monotone cubic staying in range.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
 #include <random>
+#include <vector>
 
 #include "core/maps/transfer_function.h"
 
@@ -95,6 +99,54 @@ TEST(ClassificationTable, MatchesTheExactMapsAndReportsTransparentRanges) {
     EXPECT_TRUE(t.transparent_between(0, 39));
     EXPECT_FALSE(t.transparent_between(0, 41));
     EXPECT_FALSE(t.transparent_between(70, 80));
+}
+
+// transparent_between against its rule read entry by entry: [lo, hi] is transparent when no
+// entry from index(lo) - 1 to index(hi) + 2 (within the table) has opacity, index(v) being
+// the entry at or below v, the table's ends beyond it, and the low end for NaN.
+TEST(ClassificationTable, TransparentBetweenTestsTheWidenedEntriesOfEveryRange) {
+    ColourMapSettings c{ColourKeys{{0, {1, 1, 1}}}, ColourSpace::rgb};
+    // Opaque in two narrow bands and at the top end, transparent elsewhere.
+    OpacityMapSettings o{OpacityPoints{{0, 0}, {30, 0}, {30.02, 0.5}, {30.04, 0}, {70, 0}, {70.5, 1}, {71, 0},
+                                       {99.98, 0}, {100, 1}},
+                         OpacityInterpolation::linear};
+    const ClassificationTable t(c, o, {0, 100});
+    constexpr int n = ClassificationTable::kSize;
+    auto index = [&](float v) {
+        const float x = (v - t.index_min()) * t.index_scale();
+        if (std::isnan(x) || x < 0.0f) return 0;
+        return x >= float(n - 1) ? n - 1 : int(std::floor(x));
+    };
+    auto span = [&](float lo, float hi, int& a, int& b) {
+        a = std::max(index(lo) - 1, 0);
+        b = std::min(index(hi) + 2, n - 1);
+    };
+    auto by_entries = [&](float lo, float hi) {
+        int a, b;
+        span(lo, hi, a, b);
+        for (int i = a; i <= b; ++i)
+            if (t.raw()[4 * i + 3] > 0.0f) return false;
+        return true;
+    };
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> value(-20.0f, 120.0f);
+    const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+    std::vector<float> values = {-inf, -1.0f, 0.0f, 29.9f, 30.0f, 30.03f, 69.9f, 70.0f, 99.9f, 100.0f, 130.0f, inf, nan};
+    for (int i = 0; i < 1000; ++i) values.push_back(value(rng));
+    // Values on and beside entry boundaries, where truncation and the widening meet.
+    for (int i : {0, 1, 2, n - 4, n - 3, n - 2, n - 1})
+        for (float d : {-1e-3f, 0.0f, 1e-3f}) values.push_back(t.index_min() + (float(i) + d) / t.index_scale());
+    int transparent = 0;
+    for (float lo : values)
+        for (float hi : values) {
+            int a, b;
+            span(lo, hi, a, b);
+            if (a > b) continue;  // hi below lo: no range
+            const bool expected = by_entries(lo, hi);
+            ASSERT_EQ(t.transparent_between(lo, hi), expected) << "[" << lo << ", " << hi << "]";
+            transparent += expected ? 1 : 0;
+        }
+    EXPECT_GT(transparent, 1000);  // both answers were tested
 }
 
 TEST(ClassificationTable, ConstantVolumeRangeDoesNotDivideByZero) {
