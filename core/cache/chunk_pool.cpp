@@ -8,6 +8,8 @@
 
 #include <tbb/task_arena.h>
 
+#include "core/util/huge_pages.h"
+
 namespace vs {
 namespace {
 
@@ -28,9 +30,7 @@ public:
                     return p;
                 }
         }
-        void* p = std::aligned_alloc(64, (bytes + 63) / 64 * 64);
-        if (!p) throw std::bad_alloc();
-        return static_cast<char*>(p);
+        return static_cast<char*>(allocate_on_huge_pages(bytes));
     }
     void give(char* p, std::size_t bytes) {
         {
@@ -65,9 +65,17 @@ std::uint64_t ChunkPool::capacity_for(std::uint64_t max_slots) {
     return max_slots + threads * kRun;
 }
 
+int ChunkPool::block_shift_for(std::uint64_t capacity) {
+    int shift = kMaxBlockShift;
+    while (shift > kMinBlockShift && (capacity >> shift) < kMinBlocks) --shift;
+    return shift;
+}
+
 std::size_t ChunkPool::bytes_for(std::uint64_t max_slots, std::size_t sample_bytes, std::size_t chunk_samples) {
-    const std::size_t blocks = blocks_for(capacity_for(max_slots));
-    return blocks * block_bytes(sample_bytes, chunk_samples) + LazyBlocks<CompositeBlock>::bytes_at_most(blocks);
+    const std::uint64_t capacity = capacity_for(max_slots);
+    const int shift = block_shift_for(capacity);
+    return blocks_for(capacity, shift) * block_bytes(shift, sample_bytes, chunk_samples) +
+           LazyBlocks<CompositeBlock>::bytes_at_most(blocks_for(capacity, kCompositeShift));
 }
 
 void ChunkPool::release_blocks() {
@@ -87,27 +95,31 @@ void ChunkPool::release() {
 }
 
 void ChunkPool::reset(std::uint64_t max_slots, std::size_t sample_bytes, std::size_t chunk_samples) {
-    if (sample_bytes != sample_bytes_ || chunk_samples != chunk_samples_) {
-        release_blocks();
+    const std::uint64_t capacity = capacity_for(max_slots);
+    if (capacity >= kNone) throw std::length_error("sample cache: more chunks than a 32-bit slot index holds");
+    const int shift = block_shift_for(capacity);
+    if (sample_bytes != sample_bytes_ || chunk_samples != chunk_samples_ || shift != block_shift_) {
+        release_blocks();  // blocks of another size
         sample_bytes_ = sample_bytes;
         chunk_samples_ = chunk_samples;
         slot_bytes_ = chunk_samples * sample_bytes;
+        block_shift_ = shift;
     }
-    capacity_ = capacity_for(max_slots);
-    if (capacity_ >= kNone) throw std::length_error("sample cache: more chunks than a 32-bit slot index holds");
-    const std::size_t blocks = blocks_for(capacity_);
+    capacity_ = capacity;
+    const std::size_t blocks = blocks_for(capacity_, block_shift_);
     // Blocks past the new size go back to the free list; the others are kept for reuse.
     for (std::size_t b = blocks; b < blocks_.size(); ++b)
         if (blocks_[b]) free_blocks().give(blocks_[b], block_bytes());
     blocks_.resize(blocks, nullptr);
-    composites_.reset(blocks);  // stored composites of earlier slots must not outlive them
+    // Stored composites of earlier slots must not outlive them.
+    composites_.reset(blocks_for(capacity_, kCompositeShift));
     next_ = 0;
     ++generation_;
 }
 
 void ChunkPool::trim() {
     std::lock_guard<std::mutex> lock(mutex_);
-    for (std::size_t b = blocks_for(next_); b < blocks_.size(); ++b)
+    for (std::size_t b = blocks_for(next_, block_shift_); b < blocks_.size(); ++b)
         if (blocks_[b]) {
             free_blocks().give(blocks_[b], block_bytes());
             blocks_[b] = nullptr;
@@ -123,8 +135,8 @@ std::uint32_t ChunkPool::take() {
         c.end = next_ + kRun;
         c.generation = generation_;
         next_ += kRun;
-        // kSlots is a multiple of kRun, so a run lies in one block.
-        char*& block = blocks_[std::size_t(c.next >> kSlotShift)];
+        // A block holds a whole number of runs, so a run lies in one block.
+        char*& block = blocks_[std::size_t(c.next >> block_shift_)];
         if (!block) block = free_blocks().take(block_bytes());
     }
     return std::uint32_t(c.next++);

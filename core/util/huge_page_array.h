@@ -4,18 +4,17 @@
 #include <cstddef>
 #include <cstdlib>
 #include <memory>
-#include <new>
 #include <type_traits>
 
-#include <sys/mman.h>
+#include "core/util/huge_pages.h"
 
 namespace vs {
 
-// The renderer's big arrays (the sample cache, hundreds of MB, and the gradient volume) are
-// read along rays that jump between distant pages; with 4 KB pages nearly every ray start is a
-// TLB miss and a fill faults in one page per 4 KB. 2 MB pages (madvise, as Debian's default
-// THP policy requires) make both rare. Elements are left uninitialised: every one is written
-// before it is read, and zeroing hundreds of MB first would only cost time.
+// The renderer's big arrays (the sample cache's directory and the gradient volume) are read
+// along rays that jump between distant pages; with 4 KB pages nearly every ray start is a TLB
+// miss and a fill faults in one page per 4 KB. 2 MB pages (allocate_on_huge_pages) make both
+// rare. Elements are left uninitialised: every one is written before it is read, and zeroing
+// hundreds of MB first would only cost time.
 template <class T>
 class HugePageArray {
     static_assert(std::is_trivially_default_constructible_v<T> && std::is_trivially_destructible_v<T>,
@@ -41,16 +40,7 @@ public:
     std::size_t size() const { return size_; }
 
 private:
-    static constexpr std::size_t kHugePage = std::size_t(2) << 20;
-    static T* allocate(std::size_t n) {
-        const std::size_t bytes = n * sizeof(T);
-        const std::size_t align = bytes >= kHugePage ? kHugePage : 64;
-        const std::size_t rounded = (bytes + align - 1) / align * align;
-        void* p = std::aligned_alloc(align, rounded);
-        if (!p) throw std::bad_alloc();
-        if (align == kHugePage) madvise(p, rounded, MADV_HUGEPAGE);  // advice: ignored without THP
-        return static_cast<T*>(p);
-    }
+    static T* allocate(std::size_t n) { return static_cast<T*>(allocate_on_huge_pages(n * sizeof(T))); }
     struct Free {
         void operator()(T* p) const { std::free(p); }
     };
