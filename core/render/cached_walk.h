@@ -129,6 +129,9 @@ private:
         std::uint32_t c = 0, c0 = 0, end = 0;
         int n = 0;
         bool first_visit = false;
+        // Sampled by this step with its samples' range found visible (keep_range): the
+        // composite need not test that range again.
+        bool visible = false;
         alignas(64) float qx[kChunk], qy[kChunk], qz[kChunk], d[kChunk];
     };
 
@@ -209,12 +212,14 @@ private:
     // kept (true: the chunk adds nothing), and a later walk that finds that visible samples it
     // again. Pre-integrated its samples are kept, as the next chunk's first segment starts at
     // its last one.
-    [[gnu::always_inline]] bool keep_range(const Chunk& k) {
+    [[gnu::always_inline]] bool keep_range(Chunk& k) {
         const SampleCache::QuantisedChunk& taken = ray_.taken;
-        if (ray_.tables.preintegrated ||
-            !transparent(ray_.f, ChunkEntry{ChunkPool::kNone, taken.min, taken.max}, front_lo_, front_hi_,
-                         seed_maps(k)))
+        if (ray_.tables.preintegrated) return false;
+        if (!transparent(ray_.f, ChunkEntry{ChunkPool::kNone, taken.min, taken.max}, front_lo_, front_hi_,
+                         seed_maps(k))) {
+            k.visible = true;
             return false;
+        }
         ray_.cache.keep_range_only(ray_.r, k.c, taken);
         return true;
     }
@@ -282,7 +287,8 @@ private:
         const bool plain = k.c0 > 0 && int(k.end) <= last_ && !in_seed_span &&
                            (!labels || !ray_.tables.preintegrated ||
                             labels_fit_interior_table(ray_.f.setup->labels->look, mixes, k.n));
-        auto clear = [&]() { return transparent(ray_.f, e, front_lo_, front_hi_, seed_maps(k)); };
+        // The chunk stored just now has e's range, tested already (k.visible).
+        auto clear = [&]() { return !k.visible && transparent(ray_.f, e, front_lo_, front_hi_, seed_maps(k)); };
         if (plain) {
             auto before = [&](float& shade) { return front(k, shade); };
             acc_.apply(plain_chunk<Sample>(ray_.f, ray_.sampler, e, int(k.c0), k.n, reuse_, keep_, clear, before,
