@@ -220,7 +220,17 @@ public:
     // Starts fetching a sampled chunk's samples and composite.
     void prefetch_chunk(const ChunkEntry& e) const;
 
-    float decode(std::uint16_t q) const { return decode_min_ + float(q) * decode_step_; }
+    // As one FMA where there is one, which kernels that dequantise eight at once repeat
+    // (decode_min, decode_step) to the bit.
+    float decode(std::uint16_t q) const {
+#if defined(__FMA__)
+        return std::fma(float(q), decode_step_, decode_min_);
+#else
+        return decode_min_ + float(q) * decode_step_;
+#endif
+    }
+    float decode_min() const { return decode_min_; }
+    float decode_step() const { return decode_step_; }
 
     // What the cache holds now: directories, rays and the pool's blocks.
     std::size_t bytes() const;

@@ -87,6 +87,39 @@ void plain_lanes(const SampleCache& cache, const RaySampler& sampler, const Samp
     out.n = n;
 }
 
+#if defined(__AVX2__) && defined(__FMA__)
+// plain_lanes and ChunkLanes::composite in one pass, for a whole chunk of 16-bit samples with
+// no labels and no pre-integration, shaded by their shade-table entries alone
+// (ShadeTable::entry_alone): most of what a re-composite composites. Eight samples at a time
+// are dequantised, read from the interior table, shaded and composited in registers, where the
+// two passes write and read six arrays between three calls. The same arithmetic in the same
+// order, so the same bits (tests/march/interior_chunk_test.cpp).
+inline ChunkComposite interior_chunk_composite(const SampleCache& cache, const CachedSample16* samples,
+                                               const CompositeTables& tables, const float* shades) {
+    static_assert(sizeof(CachedSample16) == 4, "a sample is one 32-bit lane: value low, code high");
+    const __m256 step = _mm256_set1_ps(cache.decode_step()), low = _mm256_set1_ps(cache.decode_min());
+    const __m256 ones = _mm256_set1_ps(1.0f);
+    const __m256i low_half = _mm256_set1_epi32(0xFFFF);
+    const float* rows = &tables.interior[0].x;
+    ChunkLanes::Scan scan;
+    for (int q = 0; q < ChunkLanes::kMax; q += 8) {
+        const __m256i s = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(samples + q));
+        const __m256 value = _mm256_fmadd_ps(_mm256_cvtepi32_ps(_mm256_and_si256(s, low_half)), step, low);
+        alignas(32) int row[8];
+        const __m256 f = lanes::eight_table_coordinates(value, tables.min, tables.scale, row);
+        __m256 r, g, b, a;
+        lanes::lerp_eight_rows(rows, row, f, r, g, b, a);
+        // Eight scalar loads from the 256 KB table: a gather measured the same.
+        alignas(32) int code[8];
+        _mm256_store_si256(reinterpret_cast<__m256i*>(code), _mm256_srli_epi32(s, 16));
+        const __m256 shade = _mm256_setr_ps(shades[code[0]], shades[code[1]], shades[code[2]], shades[code[3]],
+                                            shades[code[4]], shades[code[5]], shades[code[6]], shades[code[7]]);
+        scan.add(_mm256_mul_ps(r, shade), _mm256_mul_ps(g, shade), _mm256_mul_ps(b, shade), _mm256_sub_ps(ones, a));
+    }
+    return scan.composite();
+}
+#endif
+
 // Samples [k0, k0 + n) of a ray in general, from their values and shades: the matte's B,
 // gamma, desaturation, and the opacity correction for each segment's own length (the cut end
 // segments are shorter). `in_seed_span` false says the samples lie outside the ray's seed span,

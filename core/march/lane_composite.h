@@ -65,38 +65,52 @@ struct ChunkLanes {
     // recurrence takes over a third of the walk's own time (core/README.md, Compositing).
     ChunkComposite composite_scan() const {
         static_assert(kMax % 8 == 0, "whole vectors");
-        const __m256 ones = _mm256_set1_ps(1.0f);
-        const __m256i by1 = _mm256_setr_epi32(0, 0, 1, 2, 3, 4, 5, 6);
-        const __m256i by2 = _mm256_setr_epi32(0, 0, 0, 1, 2, 3, 4, 5);
-        const __m256i by4 = _mm256_setr_epi32(0, 0, 0, 0, 0, 1, 2, 3);
-        const __m256i top = _mm256_set1_epi32(7);
-        // x shifted up by k lanes, ones shifted in.
-        auto shifted = [&](__m256 x, __m256i by, auto low_lanes) {
-            return _mm256_blend_ps(_mm256_permutevar8x32_ps(x, by), ones, decltype(low_lanes)::value);
-        };
-        using L1 = std::integral_constant<int, 0x01>;
-        using L2 = std::integral_constant<int, 0x03>;
-        using L4 = std::integral_constant<int, 0x0F>;
-        __m256 carry = ones, sr = _mm256_setzero_ps(), sg = sr, sb = sr;
-        for (int q = 0; q < kMax; q += 8) {
-            __m256 p = _mm256_load_ps(keep + q);  // becomes the inclusive product within the vector
+        Scan scan;
+        for (int q = 0; q < kMax; q += 8)
+            scan.add(_mm256_load_ps(r + q), _mm256_load_ps(g + q), _mm256_load_ps(b + q), _mm256_load_ps(keep + q));
+        return scan.composite();
+    }
+
+    // composite_scan's recurrence, eight samples' terms at a time, front to back: for kernels
+    // that make the terms in registers and composite them as they go.
+    class Scan {
+    public:
+        [[gnu::always_inline]] void add(__m256 tr, __m256 tg, __m256 tb, __m256 tkeep) {
+            const __m256 ones = _mm256_set1_ps(1.0f);
+            const __m256i by1 = _mm256_setr_epi32(0, 0, 1, 2, 3, 4, 5, 6);
+            const __m256i by2 = _mm256_setr_epi32(0, 0, 0, 1, 2, 3, 4, 5);
+            const __m256i by4 = _mm256_setr_epi32(0, 0, 0, 0, 0, 1, 2, 3);
+            // x shifted up by k lanes, ones shifted in.
+            auto shifted = [&](__m256 x, __m256i by, auto low_lanes) {
+                return _mm256_blend_ps(_mm256_permutevar8x32_ps(x, by), ones, decltype(low_lanes)::value);
+            };
+            using L1 = std::integral_constant<int, 0x01>;
+            using L2 = std::integral_constant<int, 0x03>;
+            using L4 = std::integral_constant<int, 0x0F>;
+            __m256 p = tkeep;  // becomes the inclusive product within the vector
             p = _mm256_mul_ps(p, shifted(p, by1, L1{}));
             p = _mm256_mul_ps(p, shifted(p, by2, L2{}));
             p = _mm256_mul_ps(p, shifted(p, by4, L4{}));
-            const __m256 in_front = _mm256_mul_ps(carry, shifted(p, by1, L1{}));
-            sr = _mm256_fmadd_ps(_mm256_load_ps(r + q), in_front, sr);
-            sg = _mm256_fmadd_ps(_mm256_load_ps(g + q), in_front, sg);
-            sb = _mm256_fmadd_ps(_mm256_load_ps(b + q), in_front, sb);
-            carry = _mm256_mul_ps(carry, _mm256_permutevar8x32_ps(p, top));
+            const __m256 in_front = _mm256_mul_ps(carry_, shifted(p, by1, L1{}));
+            sr_ = _mm256_fmadd_ps(tr, in_front, sr_);
+            sg_ = _mm256_fmadd_ps(tg, in_front, sg_);
+            sb_ = _mm256_fmadd_ps(tb, in_front, sb_);
+            carry_ = _mm256_mul_ps(carry_, _mm256_permutevar8x32_ps(p, _mm256_set1_epi32(7)));
         }
-        auto sum = [](__m256 v) {
-            __m128 x = _mm_add_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
-            x = _mm_add_ps(x, _mm_movehl_ps(x, x));
-            x = _mm_add_ss(x, _mm_shuffle_ps(x, x, 1));
-            return _mm_cvtss_f32(x);
-        };
-        return {glm::vec3(sum(sr), sum(sg), sum(sb)), _mm256_cvtss_f32(carry)};
-    }
+        // The terms added so far, composited in front of transmittance 1.
+        [[gnu::always_inline]] ChunkComposite composite() const {
+            auto sum = [](__m256 v) {
+                __m128 x = _mm_add_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps(v, 1));
+                x = _mm_add_ps(x, _mm_movehl_ps(x, x));
+                x = _mm_add_ss(x, _mm_shuffle_ps(x, x, 1));
+                return _mm_cvtss_f32(x);
+            };
+            return {glm::vec3(sum(sr_), sum(sg_), sum(sb_)), _mm256_cvtss_f32(carry_)};
+        }
+
+    private:
+        __m256 carry_ = _mm256_set1_ps(1.0f), sr_ = _mm256_setzero_ps(), sg_ = sr_, sb_ = sr_;
+    };
 #endif
 };
 

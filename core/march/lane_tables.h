@@ -41,12 +41,12 @@ namespace lanes {
 #endif
 
 #if defined(__AVX2__)
-// table_rows' lerps for the whole groups of eight of n samples, row[k] being sample k's row i
-// (times 4) and frac[k] its fraction; returns how many samples it did.
-[[gnu::always_inline]] inline int lerp_rows_by_columns(const float* __restrict rows, const int* row,
-                                                       const float* frac, int n, float* __restrict r,
-                                                       float* __restrict g, float* __restrict b,
-                                                       float* __restrict a) {
+// The lerped rows of eight samples as four columns (r, g, b, a): row[k] is sample k's row i
+// (times 4) and f the eight fractions. A sample's rows i and i + 1 are one 32-byte load; the
+// eight loads are transposed so that each channel's rows i sit in one half of a register and
+// its rows i + 1 in the other, and the lerps run on the columns.
+[[gnu::always_inline]] inline void lerp_eight_rows(const float* __restrict rows, const int* row, __m256 f, __m256& r,
+                                                   __m256& g, __m256& b, __m256& a) {
     // In each 128-bit half, the 4x4 transpose of four samples' rows.
     auto transpose4 = [](__m256& x0, __m256& x1, __m256& x2, __m256& x3) {
         const __m256 t0 = _mm256_unpacklo_ps(x0, x1), t1 = _mm256_unpackhi_ps(x0, x1);
@@ -59,26 +59,52 @@ namespace lanes {
         };
         x0 = low(t0, t2), x1 = high(t0, t2), x2 = low(t1, t3), x3 = high(t1, t3);
     };
+    auto pair = [&](int k) { return _mm256_loadu_ps(rows + row[k]); };
+    // After the transposes, channel c of samples 0..3 is x_c: (rows i | rows i + 1), and of
+    // samples 4..7 y_c.
+    __m256 x0 = pair(0), x1 = pair(1), x2 = pair(2), x3 = pair(3);
+    __m256 y0 = pair(4), y1 = pair(5), y2 = pair(6), y3 = pair(7);
+    transpose4(x0, x1, x2, x3);
+    transpose4(y0, y1, y2, y3);
+    auto column = [&](__m256 x, __m256 y) {
+        return lerp(_mm256_permute2f128_ps(x, y, 0x20), _mm256_permute2f128_ps(x, y, 0x31), f);
+    };
+    r = column(x0, y0);
+    g = column(x1, y1);
+    b = column(x2, y2);
+    a = column(x3, y3);
+}
+
+// table_rows' lerps for the whole groups of eight of n samples, row[k] being sample k's row i
+// (times 4) and frac[k] its fraction; returns how many samples it did.
+[[gnu::always_inline]] inline int lerp_rows_by_columns(const float* __restrict rows, const int* row,
+                                                       const float* frac, int n, float* __restrict r,
+                                                       float* __restrict g, float* __restrict b,
+                                                       float* __restrict a) {
     int j = 0;
     for (; j + 8 <= n; j += 8) {
-        auto pair = [&](int k) { return _mm256_loadu_ps(rows + row[j + k]); };
-        // After the transposes, channel c of samples j..j+3 is x_c: (rows i | rows i + 1),
-        // and of samples j+4..j+7 y_c.
-        __m256 x0 = pair(0), x1 = pair(1), x2 = pair(2), x3 = pair(3);
-        __m256 y0 = pair(4), y1 = pair(5), y2 = pair(6), y3 = pair(7);
-        transpose4(x0, x1, x2, x3);
-        transpose4(y0, y1, y2, y3);
-        const __m256 f = _mm256_load_ps(frac + j);
-        auto column = [&](__m256 x, __m256 y, float* __restrict out) {
-            const __m256 at_i = _mm256_permute2f128_ps(x, y, 0x20), at_next = _mm256_permute2f128_ps(x, y, 0x31);
-            _mm256_storeu_ps(out + j, lerp(at_i, at_next, f));
-        };
-        column(x0, y0, r);
-        column(x1, y1, g);
-        column(x2, y2, b);
-        column(x3, y3, a);
+        __m256 cr, cg, cb, ca;
+        lerp_eight_rows(rows, row + j, _mm256_load_ps(frac + j), cr, cg, cb, ca);
+        _mm256_storeu_ps(r + j, cr);
+        _mm256_storeu_ps(g + j, cg);
+        _mm256_storeu_ps(b + j, cb);
+        _mm256_storeu_ps(a + j, ca);
     }
     return j;
+}
+#endif
+
+#if defined(__AVX2__)
+// table_rows' row indices (times 4, into the eight ints at `row`) and fractions (returned) of
+// eight values, with the same arithmetic as its index loop below, on one register.
+[[gnu::always_inline]] inline __m256 eight_table_coordinates(__m256 value, float lo, float scale, int* row) {
+    constexpr int size = ClassificationTable::kSize;
+    __m256 x = _mm256_mul_ps(_mm256_sub_ps(value, _mm256_set1_ps(lo)), _mm256_set1_ps(scale));
+    x = _mm256_max_ps(x, _mm256_setzero_ps());  // NaN-safe: for a NaN maxps gives its second operand, 0
+    x = _mm256_min_ps(x, _mm256_set1_ps(float(size - 1)));
+    const __m256i i = _mm256_min_epi32(_mm256_cvttps_epi32(x), _mm256_set1_epi32(size - 2));
+    _mm256_store_si256(reinterpret_cast<__m256i*>(row), _mm256_slli_epi32(i, 2));
+    return _mm256_sub_ps(x, _mm256_cvtepi32_ps(i));
 }
 #endif
 

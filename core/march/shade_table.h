@@ -42,6 +42,10 @@ public:
                float* __restrict out) const;
 
     bool depth_cue() const { return shader_.depth_cue; }
+    // Whether S is the entry alone (no per-ray highlight, no depth cue), and the entries by
+    // code, for kernels that shade in registers.
+    bool entry_alone() const { return !key_->per_ray_specular && !shader_.depth_cue; }
+    const float* entries() const { return entries_.data(); }
     const std::optional<ShadeTableKey>& key() const { return key_; }
 
 private:

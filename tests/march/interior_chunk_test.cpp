@@ -1,0 +1,85 @@
+// interior_chunk_composite (one pass in registers) against the two passes it stands for, bit for bit.
+#include <cstdint>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "core/march/chunk_lanes.h"
+
+namespace vs {
+namespace {
+
+#if defined(__AVX2__) && defined(__FMA__)
+
+constexpr int kSize = ClassificationTable::kSize;
+constexpr int kMax = int(SampleCache::kChunk);
+
+// The two passes of a plain chunk shaded by entry alone, as plain_lanes and the walk make them:
+// the samples dequantised and shaded from the table (unpack_samples), the interior rows
+// (table_rows), the terms (interior_terms), then the recurrence (ChunkLanes::composite).
+ChunkComposite two_passes(const SampleCache& cache, const CachedSample16* samples, const CompositeTables& tables,
+                          const std::vector<float>& shades) {
+    alignas(64) float value[kMax], shade[kMax];
+    for (int j = 0; j < kMax; ++j) {
+        value[j] = cache.decode(samples[j].value);
+        shade[j] = shades[samples[j].code];
+    }
+    ChunkLanes lanes;
+    lanes::table_rows(value, &tables.interior[0].x, tables.min, tables.scale, lanes.r, lanes.g, lanes.b, lanes.keep,
+                      kMax);
+    lanes::interior_terms(shade, lanes.r, lanes.g, lanes.b, lanes.keep, kMax);
+    lanes.n = kMax;
+    return lanes.composite();
+}
+
+bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+TEST(InteriorChunk, OnePassEqualsTheTwoPassesBitForBit) {
+    std::mt19937 rng(5);
+    // A cache over [-3, 9] and an interior table over a narrower range, so that some values fall
+    // below and above the table and clamp to its ends.
+    SampleCache cache;
+    cache.allocate({}, 0, 0, 1, 16, ValueRange{-3.0, 9.0});
+    CompositeTables tables;
+    tables.interior.resize(kSize);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    for (glm::vec4& row : tables.interior) {
+        // Premultiplied rows: some entries transparent, some nearly opaque.
+        const float alpha = unit(rng) < 0.3f ? 0.0f : unit(rng);
+        row = glm::vec4(unit(rng) * alpha, unit(rng) * alpha, unit(rng) * alpha, alpha);
+    }
+    tables.min = -1.0f;
+    tables.scale = float(kSize - 1) / 8.0f;
+    std::vector<float> shades(normal_code::kCodes);
+    for (float& s : shades) s = 0.1f + 1.3f * unit(rng);
+    std::uniform_int_distribution<int> any16(0, 0xFFFF), band(20000, 24000);
+    int opaque_runs = 0;
+    for (int trial = 0; trial < 2000; ++trial) {
+        alignas(64) CachedSample16 samples[kMax];
+        for (int j = 0; j < kMax; ++j) {
+            // Some chunks vary little, as most do, some span the whole range.
+            const int q = trial % 3 == 0 ? any16(rng) : band(rng);
+            samples[j] = {std::uint16_t(q), std::uint16_t(any16(rng))};
+        }
+        if (trial % 7 == 0) samples[3].value = 0, samples[4].value = 0xFFFF;  // the cache's ends
+        const ChunkComposite want = two_passes(cache, samples, tables, shades);
+        const ChunkComposite got = interior_chunk_composite(cache, samples, tables, shades.data());
+        for (int c = 0; c < 3; ++c)
+            ASSERT_TRUE(same_bits(got.colour[c], want.colour[c]))
+                << "trial " << trial << " channel " << c << ": " << got.colour[c] << " vs " << want.colour[c];
+        ASSERT_TRUE(same_bits(got.trans, want.trans)) << "trial " << trial << ": " << got.trans << " vs " << want.trans;
+        opaque_runs += want.trans < 0.5f ? 1 : 0;
+    }
+    EXPECT_GT(opaque_runs, 100) << "chunks that composite to well below full transmittance were tested";
+}
+
+#else
+
+TEST(InteriorChunk, OnePassEqualsTheTwoPassesBitForBit) { GTEST_SKIP() << "the one-pass kernel needs AVX2 and FMA"; }
+
+#endif
+
+}  // namespace
+}  // namespace vs
