@@ -28,54 +28,43 @@ inline bool transparent(const Frame& f, const ChunkEntry& chunk, float front_lo,
     return f.tables->transparent_between(visibility_table(*f.setup, seed_maps), lo, hi);
 }
 
-// Whether the frame's plain chunks of whole length and no labels composite in one pass
-// (interior_chunk_composite): a 16-bit cache, no pre-integration, shades by entry alone.
-inline bool interior_in_one_pass(const Frame& f) {
-#if defined(__AVX2__) && defined(__FMA__)
-    const ShadeTable* shades = f.setup->shade_table;
-    return f.caches.samples.value_bits == 16 && !f.tables->preintegrated && shades && shades->entry_alone();
-#else
-    (void)f;
-    return false;
-#endif
-}
-
 // The B = 0 composite of the sampled plain chunk `e` of n samples: the stored one, or built
 // from its samples through the interior table (the identity where `clear()` says it is
-// transparent, which applies exactly as a no-op: c + 0 t, t x 1). With `reuse` a stored one is
-// used, and with `keep` a built one is stored, so that later walks neither read its samples nor
-// test its range again. The chunk holds samples [k0, k0 + n) of `sampler`'s ray. `front(shade)`
-// gives the value and shade before the chunk (pre-integrated), asked only when the samples are
-// read. `one_pass`: interior_in_one_pass for the frame. Counts the samples it reads into
-// `visited`. Inlined by force, as are the walk's other steps: GCC's size limits otherwise
-// leave it, and then RaySampler::positions and SampleCache::store_chunk, out of line in the
-// fill's copy of the walk (a reveal then measured 12% more CPU time).
+// transparent, which applies exactly as a no-op: c + 0 t, t x 1), in one pass where the frame
+// allows (Frame::interior_in_one_pass) and the chunk is whole and unlabelled. With `reuse` a
+// stored one is used, and with `keep` a built one is stored, so that later walks neither read
+// its samples nor test its range again. The chunk holds samples [k0, k0 + n) of `sampler`'s
+// ray. `front(shade)` gives the value and shade before the chunk (pre-integrated), asked only
+// when the samples are read. Counts the samples it reads into `visited`. Inlined by force, as
+// are the walk's other steps: GCC's size limits otherwise leave it, and then
+// RaySampler::positions and SampleCache::store_chunk, out of line in the fill's copy of the
+// walk (a reveal then measured 12% more CPU time).
 template <class Sample, class Clear, class Front>
 [[gnu::always_inline]] inline ChunkComposite plain_chunk(Frame& f, const RaySampler& sampler, const ChunkEntry& e,
-                                                         int k0, int n, bool reuse, bool keep, bool one_pass,
-                                                         const Clear& clear, const Front& front, ChunkLanes& lanes,
+                                                         int k0, int n, bool reuse, bool keep, const Clear& clear,
+                                                         const Front& front, ChunkLanes& lanes,
                                                          std::uint64_t& visited, const LabelMixes* labels) {
     SampleCache& cache = f.caches.samples;
     if (reuse)
         if (const ChunkComposite* stored = cache.chunk_composite(e)) return *stored;
     ChunkComposite cc{glm::vec3(0.0f), 1.0f};
     if (!clear()) {
+        bool one_pass = false;
 #if defined(__AVX2__) && defined(__FMA__)
         if constexpr (std::is_same_v<Sample, CachedSample16>) {
-            if (one_pass && n == int(SampleCache::kChunk) && !labels) {
+            one_pass = f.interior_in_one_pass && n == int(SampleCache::kChunk) && !labels;
+            if (one_pass)
                 cc = interior_chunk_composite(cache, cache.chunk_samples<Sample>(e), *f.tables,
                                               f.setup->shade_table->entries());
-                visited += std::uint64_t(n);
-                if (keep) cache.set_chunk_composite(e, cc);
-                return cc;
-            }
         }
 #endif
-        float prev = 0.0f, prev_shade = 0.0f;
-        if (f.tables->preintegrated) prev = front(prev_shade);
-        plain_lanes(cache, sampler, cache.chunk_samples<Sample>(e), k0, n, *f.tables, prev, prev_shade, lanes,
-                    f.setup.get(), labels);
-        cc = lanes.composite();
+        if (!one_pass) {
+            float prev = 0.0f, prev_shade = 0.0f;
+            if (f.tables->preintegrated) prev = front(prev_shade);
+            plain_lanes(cache, sampler, cache.chunk_samples<Sample>(e), k0, n, *f.tables, prev, prev_shade, lanes,
+                        f.setup.get(), labels);
+            cc = lanes.composite();
+        }
         visited += std::uint64_t(n);
     }
     if (keep) cache.set_chunk_composite(e, cc);
@@ -89,8 +78,7 @@ template <class Sample, class Clear, class Front>
 struct CachedRay {
     CachedRay(Frame& frame, const Ray& ray, std::size_t index)
         : f(frame), cache(frame.caches.samples), tables(*frame.tables), r(index), g(cache.geometry(index)),
-          st(begin_ray<float>(*frame.setup, ray, g)), sampler(*frame.setup, frame.grad, ray, st),
-          one_pass(interior_in_one_pass(frame)) {}
+          st(begin_ray<float>(*frame.setup, ray, g)), sampler(*frame.setup, frame.grad, ray, st) {}
     Frame& f;
     SampleCache& cache;
     const CompositeTables& tables;
@@ -98,7 +86,6 @@ struct CachedRay {
     const RayGeometry& g;
     RayState<float> st;
     const RaySampler sampler;
-    const bool one_pass;  // interior_in_one_pass
     ChunkLanes lanes;
     SampleCache::QuantisedChunk taken;  // a chunk's samples, sampled and quantised by the walk
 };
@@ -321,8 +308,8 @@ private:
         auto clear = [&]() { return !k.visible && transparent(ray_.f, e, front_lo_, front_hi_, seed_maps(k)); };
         if (plain) {
             auto before = [&](float& shade) { return front(k, shade); };
-            acc_.apply(plain_chunk<Sample>(ray_.f, ray_.sampler, e, int(k.c0), k.n, reuse_, keep_, ray_.one_pass,
-                                           clear, before, ray_.lanes, visited_, labels));
+            acc_.apply(plain_chunk<Sample>(ray_.f, ray_.sampler, e, int(k.c0), k.n, reuse_, keep_, clear,
+                                           before, ray_.lanes, visited_, labels));
         } else if (!clear()) {
             float prev = 0.0f, prev_shade = 0.0f;
             if (ray_.tables.preintegrated && k.c0 > 0) prev = front(k, prev_shade);

@@ -60,6 +60,9 @@ void Frame::prepare_tables(const CompositeKey& composite) {
     // and correct opacity only.
     chunk_composites_key = refresh_tables(*setup, caches.tables, composite);
     tables = &caches.tables;
+#if defined(__AVX2__) && defined(__FMA__)
+    interior_in_one_pass = !tables->preintegrated && setup->shade_table && setup->shade_table->entry_alone();
+#endif
     bind_chunk_composites();
 }
 

@@ -59,6 +59,10 @@ struct Frame {
     const glm::vec3 background;  // none for a part (RenderSetup::background)
     Counters counters;
     const CompositeTables* tables = nullptr;  // set by prepare_tables
+    // Whether the cached walks composite a whole plain chunk of 16-bit samples without labels
+    // in one pass (interior_chunk_composite): with AVX2 and FMA, no pre-integration, and shades
+    // that are the shade table's entries alone (set by prepare_tables).
+    bool interior_in_one_pass = false;
     // What this frame's chunk composites are made under: the tables' key with the lighting
     // (set by prepare_tables).
     CompositeTablesKey chunk_composites_key;
