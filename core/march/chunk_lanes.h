@@ -101,21 +101,29 @@ inline ChunkComposite interior_chunk_composite(const SampleCache& cache, const C
     const __m256 ones = _mm256_set1_ps(1.0f);
     const __m256i low_half = _mm256_set1_epi32(0xFFFF);
     const float* rows = &tables.interior[0].x;
-    ChunkLanes::Scan scan;
-    for (int q = 0; q < ChunkLanes::kMax; q += 8) {
-        const __m256i s = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(samples + q));
+    // Stage by stage over the chunk's four vectors, not vector by vector: each vector's chain
+    // of table reads is long, and its neighbours' independent chains, next to it in program
+    // order, fill the core's wait.
+    constexpr int kVectors = ChunkLanes::kMax / 8;
+    __m256 r[kVectors], g[kVectors], b[kVectors], a[kVectors], shade[kVectors];
+#pragma GCC unroll 4
+    for (int v = 0; v < kVectors; ++v) {
+        const __m256i s = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(samples + 8 * v));
         const __m256 value = _mm256_fmadd_ps(_mm256_cvtepi32_ps(_mm256_and_si256(s, low_half)), step, low);
         alignas(32) int row[8];
         const __m256 f = lanes::eight_table_coordinates(value, tables.min, tables.scale, row);
-        __m256 r, g, b, a;
-        lanes::lerp_eight_rows(rows, row, f, r, g, b, a);
+        lanes::lerp_eight_rows(rows, row, f, r[v], g[v], b[v], a[v]);
         // Eight scalar loads from the 256 KB table: a gather measured the same.
         alignas(32) int code[8];
         _mm256_store_si256(reinterpret_cast<__m256i*>(code), _mm256_srli_epi32(s, 16));
-        const __m256 shade = _mm256_setr_ps(shades[code[0]], shades[code[1]], shades[code[2]], shades[code[3]],
-                                            shades[code[4]], shades[code[5]], shades[code[6]], shades[code[7]]);
-        scan.add(_mm256_mul_ps(r, shade), _mm256_mul_ps(g, shade), _mm256_mul_ps(b, shade), _mm256_sub_ps(ones, a));
+        shade[v] = _mm256_setr_ps(shades[code[0]], shades[code[1]], shades[code[2]], shades[code[3]],
+                                  shades[code[4]], shades[code[5]], shades[code[6]], shades[code[7]]);
     }
+    ChunkLanes::Scan scan;
+#pragma GCC unroll 4
+    for (int v = 0; v < kVectors; ++v)
+        scan.add(_mm256_mul_ps(r[v], shade[v]), _mm256_mul_ps(g[v], shade[v]), _mm256_mul_ps(b[v], shade[v]),
+                 _mm256_sub_ps(ones, a[v]));
     return scan.composite();
 }
 #endif
