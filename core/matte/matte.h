@@ -9,6 +9,10 @@
 #include <type_traits>
 #include <vector>
 
+#if defined(__AVX2__) && defined(__FMA__)
+#include <immintrin.h>
+#endif
+
 #include <glm/geometric.hpp>
 #include <glm/vec3.hpp>
 
@@ -33,23 +37,38 @@ T seed_falloff(T d, T r) {
 // degree 9 is within 2e-7 of cos^2 on [0, 1] in float: no sqrt, no cos, no table to gather
 // from, just FMAs the vectoriser can use. Selects, not branches, and NaN gives 0. The fast
 // (float) paths use it; the reference uses cos.
+inline constexpr float kSeedFalloffTaylor[] = {1.0f,
+                                               -2.4674011002723395f,
+                                               2.029356063208384f,
+                                               -0.6676313844272946f,
+                                               0.11766531517944656f,
+                                               -0.012903445695007025f,
+                                               0.000964787154701961f,
+                                               -5.2319052462422825e-05f,
+                                               2.151534793516472e-06f,
+                                               -6.93947623110688e-08f};
 [[gnu::always_inline]] inline float seed_falloff_sq(float u) {
-    constexpr float c[] = {1.0f,
-                           -2.4674011002723395f,
-                           2.029356063208384f,
-                           -0.6676313844272946f,
-                           0.11766531517944656f,
-                           -0.012903445695007025f,
-                           0.000964787154701961f,
-                           -5.2319052462422825e-05f,
-                           2.151534793516472e-06f,
-                           -6.93947623110688e-08f};
+    const float* c = kSeedFalloffTaylor;
     const float x = u > 0.0f ? (u < 1.0f ? u : 1.0f) : 0.0f;
     float p = c[9];
     for (int k = 8; k >= 0; --k) p = p * x + c[k];
     p = p > 0.0f ? p : 0.0f;
     return u < 1.0f ? p : 0.0f;
 }
+
+#if defined(__AVX2__) && defined(__FMA__)
+// seed_falloff_sq at eight u: its selects and its FMAs (which the compiler makes of p * x + c
+// where the target has them), so the same bits, for kernels that keep B in registers.
+[[gnu::always_inline]] inline __m256 seed_falloff_sq(__m256 u) {
+    const float* c = kSeedFalloffTaylor;
+    const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f);
+    const __m256 x = _mm256_and_ps(_mm256_cmp_ps(u, zero, _CMP_GT_OQ), _mm256_min_ps(u, one));
+    __m256 p = _mm256_set1_ps(c[9]);
+    for (int k = 8; k >= 0; --k) p = _mm256_fmadd_ps(p, x, _mm256_set1_ps(c[k]));
+    p = _mm256_max_ps(p, zero);
+    return _mm256_and_ps(_mm256_cmp_ps(u, one, _CMP_LT_OQ), p);
+}
+#endif
 
 struct Matte {
     bool active = false;      // matte enabled; with no seeds B = 0 everywhere, so gamma = mn
@@ -215,6 +234,25 @@ public:
     // weight() for n samples at parameters t[] with values v[], into b[]: one vectorised pass
     // per seed over the samples (see seed_weights).
     void weights(const float* t, const float* v, int n, float* b) const;
+
+    // Whether weights() is the largest of the seeds' sphere falloffs alone: no cut, and no
+    // more seeds on the ray than kInline.
+    bool spheres_alone() const { return !overflow_ && !matte_->cut; }
+#if defined(__AVX2__) && defined(__FMA__)
+    // weights() at eight parameters t where spheres_alone(): sphere_weights' arithmetic, so the
+    // same bits, for kernels that keep B in registers.
+    [[gnu::always_inline]] __m256 weights_of_spheres(__m256 t) const {
+        __m256 b = _mm256_setzero_ps();
+        for (int k = 0; k < count_; ++k) {
+            const Term& term = terms_[std::size_t(k)];
+            const __m256 dt = _mm256_sub_ps(t, _mm256_set1_ps(term.t_closest));
+            const __m256 u = _mm256_mul_ps(_mm256_fmadd_ps(dt, dt, _mm256_set1_ps(term.h2)),
+                                           _mm256_set1_ps(term.whole ? 0.0f : term.inv_r2));
+            b = _mm256_max_ps(b, seed_falloff_sq(u));
+        }
+        return b;
+    }
+#endif
 
     // Every seed added, one by one, for the general blend (Matte::blends): how many, which seed
     // of the matte each is, and its beta_k and w_k at n samples (t[], v[]) into beta[] and w[].

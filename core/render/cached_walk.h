@@ -10,6 +10,7 @@
 #include "core/march/chunk_range.h"
 #include "core/march/ray_march.h"
 #include "core/march/ray_sampler.h"
+#include "core/march/seed_span_chunk.h"
 #include "core/render/frame.h"
 
 namespace vs {
@@ -311,13 +312,30 @@ private:
             acc_.apply(plain_chunk<Sample>(ray_.f, ray_.sampler, e, int(k.c0), k.n, reuse_, keep_, clear,
                                            before, ray_.lanes, visited_, labels));
         } else if (!clear()) {
-            float prev = 0.0f, prev_shade = 0.0f;
-            if (ray_.tables.preintegrated && k.c0 > 0) prev = front(k, prev_shade);
-            general_lanes(*ray_.f.setup, ray_.st, cache, ray_.sampler, cache.chunk_samples<Sample>(e), int(k.c0), k.n,
-                          ray_.tables, last_, in_seed_span, prev, prev_shade, ray_.lanes, labels);
-            acc_.apply(ray_.lanes.composite());
+            if (seed_span_chunk(k, in_seed_span, labels)) {
+#if defined(__AVX2__) && defined(__FMA__)
+                if constexpr (std::is_same_v<Sample, CachedSample16>)
+                    acc_.apply(seed_span_chunk_composite(cache, cache.chunk_samples<Sample>(e), *ray_.f.setup,
+                                                         ray_.st, ray_.tables, int(k.c0)));
+#endif
+            } else {
+                float prev = 0.0f, prev_shade = 0.0f;
+                if (ray_.tables.preintegrated && k.c0 > 0) prev = front(k, prev_shade);
+                general_lanes(*ray_.f.setup, ray_.st, cache, ray_.sampler, cache.chunk_samples<Sample>(e), int(k.c0),
+                              k.n, ray_.tables, last_, in_seed_span, prev, prev_shade, ray_.lanes, labels);
+                acc_.apply(ray_.lanes.composite());
+            }
             visited_ += std::uint64_t(k.n);
         }
+    }
+
+    // Whether chunk k, not plain, composites in one pass (seed_span_chunk_composite): a whole
+    // chunk of 16-bit samples in the seed span, away from the ray's end segments, without
+    // labels, on a ray whose matte is its spheres alone, in a frame that allows it.
+    [[gnu::always_inline]] bool seed_span_chunk(const Chunk& k, bool in_seed_span, const LabelMixes* labels) const {
+        if constexpr (!std::is_same_v<Sample, CachedSample16>) return false;
+        return ray_.f.seed_span_in_one_pass && in_seed_span && k.n == int(kChunk) && k.c0 > 0 &&
+               int(k.end) <= last_ && !labels && ray_.st.matte.spheres_alone();
     }
 
     // What chunk k's labels make of it in a labelled cache. Most chunks lie inside one label:

@@ -1,6 +1,8 @@
 // The frame's setup, its tallies, and the composite tables and skip grid it prepares on demand.
 #include "frame.h"
 
+#include "core/march/seed_span_chunk.h"
+
 namespace vs {
 
 void Counters::report(RenderStats& st) const {
@@ -62,6 +64,7 @@ void Frame::prepare_tables(const CompositeKey& composite) {
     tables = &caches.tables;
 #if defined(__AVX2__) && defined(__FMA__)
     interior_in_one_pass = !tables->preintegrated && setup->shade_table && setup->shade_table->entry_alone();
+    seed_span_in_one_pass = vs::seed_span_in_one_pass(*setup, *tables);
 #endif
     bind_chunk_composites();
 }

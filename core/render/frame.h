@@ -63,6 +63,10 @@ struct Frame {
     // in one pass (interior_chunk_composite): with AVX2 and FMA, no pre-integration, and shades
     // that are the shade table's entries alone (set by prepare_tables).
     bool interior_in_one_pass = false;
+    // Whether they composite a whole chunk inside a ray's seed span in one pass
+    // (seed_span_chunk_composite) where its ray's matte is its spheres alone (set by
+    // prepare_tables).
+    bool seed_span_in_one_pass = false;
     // What this frame's chunk composites are made under: the tables' key with the lighting
     // (set by prepare_tables).
     CompositeTablesKey chunk_composites_key;
