@@ -9,6 +9,7 @@
 #include "core/march/composite_tables.h"
 #include "core/march/label_samples.h"
 #include "core/march/lane_composite.h"
+#include "core/march/lane_shades.h"
 #include "core/march/lane_tables.h"
 #include "core/march/lane_terms.h"
 #include "core/march/ray_march.h"
@@ -89,13 +90,19 @@ void plain_lanes(const SampleCache& cache, const RaySampler& sampler, const Samp
 
 #if defined(__AVX2__) && defined(__FMA__)
 // plain_lanes and ChunkLanes::composite in one pass, for a whole chunk of 16-bit samples with
-// no labels and no pre-integration, shaded by their shade-table entries alone
-// (ShadeTable::entry_alone): most of what a re-composite composites. Eight samples at a time
-// are dequantised, read from the interior table, shaded and composited in registers, where the
-// two passes write and read six arrays between three calls. The same arithmetic in the same
-// order, so the same bits (tests/march/interior_chunk_test.cpp).
-inline ChunkComposite interior_chunk_composite(const SampleCache& cache, const CachedSample16* samples,
-                                               const CompositeTables& tables, const float* shades) {
+// no labels and no pre-integration, shaded by their shade-table entries (with the depth cue
+// where it is on: lanes::EntryShades): most of what a re-composite composites. The chunk holds
+// samples [k0, k0 + kChunk) of the ray `st` (its midpoints are read only for the cue). Eight
+// samples at a time are dequantised, read from the interior table, shaded and composited in
+// registers, where the two passes write and read six arrays between three calls. The same
+// arithmetic in the same order, so the same bits (tests/march/interior_chunk_test.cpp). `Cue`
+// says whether shades.cue is on.
+template <bool Cue>
+[[gnu::always_inline]] inline ChunkComposite interior_chunk_composite(const SampleCache& cache,
+                                                                      const CachedSample16* samples,
+                                                                      const CompositeTables& tables,
+                                                                      const lanes::EntryShades& shades,
+                                                                      const RayState<float>& st, int k0) {
     static_assert(sizeof(CachedSample16) == 4, "a sample is one 32-bit lane: value low, code high");
     const __m256 step = _mm256_set1_ps(cache.decode_step()), low = _mm256_set1_ps(cache.decode_min());
     const __m256 ones = _mm256_set1_ps(1.0f);
@@ -113,11 +120,7 @@ inline ChunkComposite interior_chunk_composite(const SampleCache& cache, const C
         alignas(32) int row[8];
         const __m256 f = lanes::eight_table_coordinates(value, tables.min, tables.scale, row);
         lanes::lerp_eight_rows(rows, row, f, r[v], g[v], b[v], a[v]);
-        // Eight scalar loads from the 256 KB table: a gather measured the same.
-        alignas(32) int code[8];
-        _mm256_store_si256(reinterpret_cast<__m256i*>(code), _mm256_srli_epi32(s, 16));
-        shade[v] = _mm256_setr_ps(shades[code[0]], shades[code[1]], shades[code[2]], shades[code[3]],
-                                  shades[code[4]], shades[code[5]], shades[code[6]], shades[code[7]]);
+        shade[v] = shades.of<Cue>(s, Cue ? lanes::eight_midpoints(st, k0 + 8 * v) : _mm256_setzero_ps());
     }
     ChunkLanes::Scan scan;
 #pragma GCC unroll 4

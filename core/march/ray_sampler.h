@@ -49,6 +49,9 @@ public:
         grad_.sample_lanes(qx, qy, qz, n, value, gx, gy, gz);
         normal_code::encode(gx, gy, gz, float(s_.shader.min_gradient), n, code);
     }
+    // The ray's state and its depth-cue line (zero without the cue).
+    const RayState<float>& state() const { return st_; }
+    const DepthAlongRay<float>& depth() const { return depth_; }
     // The shades of samples [k0, k0 + n) from their normal codes (the frame's table must be set).
     void shade_codes(int k0, const std::uint16_t* code, int n, float* shade) const {
         alignas(64) float d[kLanes];

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "core/march/lane_composite.h"
+#include "core/march/lane_shades.h"
 #include "core/march/lane_tables.h"
 
 namespace vs {
@@ -11,7 +12,7 @@ namespace vs {
 #if defined(__AVX2__) && defined(__FMA__)
 
 bool seed_span_in_one_pass(const RenderSetup& s, const CompositeTables& tables) {
-    return !tables.preintegrated && s.shade_table && s.shade_table->entry_alone() && s.matte.active &&
+    return !tables.preintegrated && s.shade_table && s.shade_table->entry_per_code() && s.matte.active &&
            !s.matte.blends() && tables.interior_alpha &&
            tables.interior_alpha->law() != AlphaCorrection::Law::table;
 }
@@ -29,36 +30,30 @@ template <AlphaCorrection::Law Law>
     static_assert(Law != AlphaCorrection::Law::table, "the table law is not closed");
 }
 
-template <AlphaCorrection::Law Law, bool Grey>
+template <AlphaCorrection::Law Law, bool Grey, bool Cue>
 ChunkComposite composite_chunk(const SampleCache& cache, const CachedSample16* samples, const RenderSetup& s,
-                               const RayState<float>& st, int k0) {
+                               const RayState<float>& st, const lanes::EntryShades& shades, int k0) {
     static_assert(sizeof(CachedSample16) == 4, "a sample is one 32-bit lane: value low, code high");
     const Matte& m = s.matte;
     // As general_lanes: without enhancement gamma = 1.
     const __m256 gamma0 = _mm256_set1_ps(m.enhance ? float(m.mn) : 1.0f);
     const __m256 gamma1 = _mm256_set1_ps(m.enhance ? float(m.mx - m.mn) : 0.0f);
     const __m256 step = _mm256_set1_ps(cache.decode_step()), low = _mm256_set1_ps(cache.decode_min());
-    const __m256 zero = _mm256_setzero_ps(), ones = _mm256_set1_ps(1.0f), half = _mm256_set1_ps(0.5f);
-    const __m256 t_in = _mm256_set1_ps(st.t_in), t_out = _mm256_set1_ps(st.t_out);
-    const __m256 t_grid = _mm256_set1_ps(st.t_grid), t_step = _mm256_set1_ps(st.step);
+    const __m256 zero = _mm256_setzero_ps(), ones = _mm256_set1_ps(1.0f);
     const __m256i low_half = _mm256_set1_epi32(0xFFFF);
-    const float* shades = s.shade_table->entries();
     const float* rows = s.table.raw();
     // Stage by stage over the chunk's four vectors, not vector by vector: each vector's chain
     // (the falloff polynomial's nine FMAs, the table reads, a square root) is long, and its
     // neighbours' independent chains, next to it in program order, fill the core's wait.
     constexpr int kVectors = ChunkLanes::kMax / 8;
     __m256i packed[kVectors];
-    __m256 b[kVectors], cr[kVectors], cg[kVectors], cb[kVectors], opacity[kVectors], shade[kVectors];
+    __m256 t[kVectors], b[kVectors], cr[kVectors], cg[kVectors], cb[kVectors], opacity[kVectors], shade[kVectors];
 #pragma GCC unroll 4
     for (int v = 0; v < kVectors; ++v) {
         packed[v] = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(samples + 8 * v));
-        // The midpoints (RayState::midpoint) of samples k0 + 8v .. k0 + 8v + 7, and B there.
-        const __m256i k = _mm256_add_epi32(_mm256_set1_epi32(k0 + 8 * v), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
-        const __m256 start = _mm256_max_ps(_mm256_fmadd_ps(t_step, _mm256_cvtepi32_ps(k), t_grid), t_in);
-        const __m256 end = _mm256_min_ps(
-            _mm256_fmadd_ps(t_step, _mm256_cvtepi32_ps(_mm256_add_epi32(k, _mm256_set1_epi32(1))), t_grid), t_out);
-        b[v] = st.matte.weights_of_spheres(_mm256_mul_ps(half, _mm256_add_ps(start, end)));
+        // B at the samples' midpoints.
+        t[v] = lanes::eight_midpoints(st, k0 + 8 * v);
+        b[v] = st.matte.weights_of_spheres(t[v]);
     }
 #pragma GCC unroll 4
     for (int v = 0; v < kVectors; ++v) {
@@ -67,11 +62,7 @@ ChunkComposite composite_chunk(const SampleCache& cache, const CachedSample16* s
         alignas(32) int row[8];
         const __m256 f = lanes::eight_table_coordinates(value, s.table.index_min(), s.table.index_scale(), row);
         lanes::lerp_eight_rows(rows, row, f, cr[v], cg[v], cb[v], opacity[v]);
-        // Eight scalar loads from the 256 KB table, as interior_chunk_composite.
-        alignas(32) int code[8];
-        _mm256_store_si256(reinterpret_cast<__m256i*>(code), _mm256_srli_epi32(packed[v], 16));
-        shade[v] = _mm256_setr_ps(shades[code[0]], shades[code[1]], shades[code[2]], shades[code[3]],
-                                  shades[code[4]], shades[code[5]], shades[code[6]], shades[code[7]]);
+        shade[v] = shades.of<Cue>(packed[v], t[v]);
     }
     ChunkLanes::Scan scan;
 #pragma GCC unroll 4
@@ -96,21 +87,25 @@ ChunkComposite composite_chunk(const SampleCache& cache, const CachedSample16* s
 
 template <AlphaCorrection::Law Law>
 ChunkComposite composite_chunk(const SampleCache& cache, const CachedSample16* samples, const RenderSetup& s,
-                               const RayState<float>& st, int k0) {
-    return s.matte.desaturate ? composite_chunk<Law, true>(cache, samples, s, st, k0)
-                              : composite_chunk<Law, false>(cache, samples, s, st, k0);
+                               const RayState<float>& st, const lanes::EntryShades& shades, int k0) {
+    if (shades.cue)
+        return s.matte.desaturate ? composite_chunk<Law, true, true>(cache, samples, s, st, shades, k0)
+                                  : composite_chunk<Law, false, true>(cache, samples, s, st, shades, k0);
+    return s.matte.desaturate ? composite_chunk<Law, true, false>(cache, samples, s, st, shades, k0)
+                              : composite_chunk<Law, false, false>(cache, samples, s, st, shades, k0);
 }
 
 }  // namespace
 
 ChunkComposite seed_span_chunk_composite(const SampleCache& cache, const CachedSample16* samples,
                                          const RenderSetup& s, const RayState<float>& st,
-                                         const CompositeTables& tables, int k0) {
+                                         const CompositeTables& tables, const lanes::EntryShades& shades,
+                                         int k0) {
     using Law = AlphaCorrection::Law;
     switch (tables.interior_alpha->law()) {
-    case Law::identity: return composite_chunk<Law::identity>(cache, samples, s, st, k0);
-    case Law::square_root: return composite_chunk<Law::square_root>(cache, samples, s, st, k0);
-    case Law::fourth_root: return composite_chunk<Law::fourth_root>(cache, samples, s, st, k0);
+    case Law::identity: return composite_chunk<Law::identity>(cache, samples, s, st, shades, k0);
+    case Law::square_root: return composite_chunk<Law::square_root>(cache, samples, s, st, shades, k0);
+    case Law::fourth_root: return composite_chunk<Law::fourth_root>(cache, samples, s, st, shades, k0);
     case Law::table: break;
     }
     throw std::logic_error("seed_span_chunk_composite: the table law needs general_lanes (seed_span_in_one_pass)");

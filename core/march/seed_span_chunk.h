@@ -4,6 +4,7 @@
 #include "core/cache/chunk_pool.h"
 #include "core/cache/sample_cache.h"
 #include "core/march/composite_tables.h"
+#include "core/march/lane_shades.h"
 #include "core/march/ray_march.h"
 #include "core/march/render_setup.h"
 
@@ -11,8 +12,8 @@ namespace vs {
 
 #if defined(__AVX2__) && defined(__FMA__)
 // Whether a frame's seed-span chunks can take seed_span_chunk_composite: the conditions of the
-// plain chunks' one pass (no pre-integration, shades that are the shade table's entries
-// alone), a matte with no blend (no seed's own maps, no cut that removes, no label rules), and
+// plain chunks' one pass (no pre-integration, shades that are the shade table's entries, with
+// the depth cue where it is on: lanes::EntryShades), a matte with no blend (no seed's own maps, no cut that removes, no label rules), and
 // an opacity correction by a closed law (the table law needs pow() for nearly opaque samples).
 bool seed_span_in_one_pass(const RenderSetup& s, const CompositeTables& tables);
 
@@ -26,7 +27,8 @@ bool seed_span_in_one_pass(const RenderSetup& s, const CompositeTables& tables);
 // arithmetic in the same order, so the same bits (tests/march/seed_span_chunk_test.cpp).
 ChunkComposite seed_span_chunk_composite(const SampleCache& cache, const CachedSample16* samples,
                                          const RenderSetup& s, const RayState<float>& st,
-                                         const CompositeTables& tables, int k0);
+                                         const CompositeTables& tables, const lanes::EntryShades& shades,
+                                         int k0);
 #endif
 
 }  // namespace vs

@@ -42,10 +42,12 @@ public:
                float* __restrict out) const;
 
     bool depth_cue() const { return shader_.depth_cue; }
-    // Whether S is the entry alone (no per-ray highlight, no depth cue), and the entries by
-    // code, for kernels that shade in registers.
-    bool entry_alone() const { return !key_->per_ray_specular && !shader_.depth_cue; }
+    // Whether S is the entry, divided by the depth cue where that is on (no per-ray highlight),
+    // and the entries by code and the cue's k, for kernels that shade in registers
+    // (lanes::EntryShades).
+    bool entry_per_code() const { return !key_->per_ray_specular; }
     const float* entries() const { return entries_.data(); }
+    float cue_k() const { return float(shader_.k); }
     const std::optional<ShadeTableKey>& key() const { return key_; }
 
 private:

@@ -29,6 +29,17 @@ inline bool transparent(const Frame& f, const ChunkEntry& chunk, float front_lo,
     return f.tables->transparent_between(visibility_table(*f.setup, seed_maps), lo, hi);
 }
 
+#if defined(__AVX2__) && defined(__FMA__)
+// interior_chunk_composite with the depth cue, out of the walk: inlined beside the kernel
+// without it, the walk's re-composites measured 3-5% slower.
+[[gnu::noinline]] inline ChunkComposite depth_cued_interior_chunk(const Frame& f, const RaySampler& sampler,
+                                                                  const CachedSample16* samples, int k0) {
+    return interior_chunk_composite<true>(f.caches.samples, samples, *f.tables,
+                                          lanes::EntryShades::of_ray(*f.setup->shade_table, sampler.depth()),
+                                          sampler.state(), k0);
+}
+#endif
+
 // The B = 0 composite of the sampled plain chunk `e` of n samples: the stored one, or built
 // from its samples through the interior table (the identity where `clear()` says it is
 // transparent, which applies exactly as a no-op: c + 0 t, t x 1), in one pass where the frame
@@ -54,9 +65,12 @@ template <class Sample, class Clear, class Front>
 #if defined(__AVX2__) && defined(__FMA__)
         if constexpr (std::is_same_v<Sample, CachedSample16>) {
             one_pass = f.interior_in_one_pass && n == int(SampleCache::kChunk) && !labels;
-            if (one_pass)
-                cc = interior_chunk_composite(cache, cache.chunk_samples<Sample>(e), *f.tables,
-                                              f.setup->shade_table->entries());
+            if (one_pass) {
+                const Sample* samples = cache.chunk_samples<Sample>(e);
+                cc = f.depth_cued ? depth_cued_interior_chunk(f, sampler, samples, k0)
+                                  : interior_chunk_composite<false>(cache, samples, *f.tables,
+                                                                    lanes::EntryShades{f.shade_entries}, sampler.state(), k0);
+            }
         }
 #endif
         if (!one_pass) {
@@ -315,8 +329,9 @@ private:
             if (seed_span_chunk(k, in_seed_span, labels)) {
 #if defined(__AVX2__) && defined(__FMA__)
                 if constexpr (std::is_same_v<Sample, CachedSample16>)
-                    acc_.apply(seed_span_chunk_composite(cache, cache.chunk_samples<Sample>(e), *ray_.f.setup,
-                                                         ray_.st, ray_.tables, int(k.c0)));
+                    acc_.apply(seed_span_chunk_composite(
+                        cache, cache.chunk_samples<Sample>(e), *ray_.f.setup, ray_.st, ray_.tables,
+                        lanes::EntryShades::of_ray(*ray_.f.setup->shade_table, ray_.sampler.depth()), int(k.c0)));
 #endif
             } else {
                 float prev = 0.0f, prev_shade = 0.0f;

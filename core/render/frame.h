@@ -61,8 +61,13 @@ struct Frame {
     const CompositeTables* tables = nullptr;  // set by prepare_tables
     // Whether the cached walks composite a whole plain chunk of 16-bit samples without labels
     // in one pass (interior_chunk_composite): with AVX2 and FMA, no pre-integration, and shades
-    // that are the shade table's entries alone (set by prepare_tables).
+    // that are the shade table's entries, with the depth cue where it is on (set by
+    // prepare_tables).
     bool interior_in_one_pass = false;
+    // For those: the shade table's entries, and whether the depth cue divides them (set by
+    // prepare_tables).
+    const float* shade_entries = nullptr;
+    bool depth_cued = false;
     // Whether they composite a whole chunk inside a ray's seed span in one pass
     // (seed_span_chunk_composite) where its ray's matte is its spheres alone (set by
     // prepare_tables).

@@ -16,15 +16,23 @@ namespace {
 constexpr int kSize = ClassificationTable::kSize;
 constexpr int kMax = int(SampleCache::kChunk);
 
-// The two passes of a plain chunk shaded by entry alone, as plain_lanes and the walk make them:
-// the samples dequantised and shaded from the table (unpack_samples), the interior rows
-// (table_rows), the terms (interior_terms), then the recurrence (ChunkLanes::composite).
+// The two passes of a plain chunk shaded by its entries, as plain_lanes and the walk make them:
+// the samples dequantised and shaded from the table (unpack_samples; with the cue, divided as
+// Shader::depth_cue_lanes does at DepthAlongRay::at of the samples' midpoints), the interior
+// rows (table_rows), the terms (interior_terms), then the recurrence (ChunkLanes::composite).
 ChunkComposite two_passes(const SampleCache& cache, const CachedSample16* samples, const CompositeTables& tables,
-                          const std::vector<float>& shades) {
-    alignas(64) float value[kMax], shade[kMax];
+                          const std::vector<float>& shades, const lanes::EntryShades& cue, const RayState<float>& st,
+                          int k0) {
+    alignas(64) float value[kMax], shade[kMax], depth[kMax];
     for (int j = 0; j < kMax; ++j) {
         value[j] = cache.decode(samples[j].value);
         shade[j] = shades[samples[j].code];
+        depth[j] = cue.d0 + cue.rate * st.midpoint(k0 + j);
+    }
+    if (cue.cue) {
+        Shader shader{};
+        shader.k = double(cue.k);
+        shader.depth_cue_lanes(depth, shade, kMax);
     }
     ChunkLanes lanes;
     lanes::table_rows(value, &tables.interior[0].x, tables.min, tables.scale, lanes.r, lanes.g, lanes.b, lanes.keep,
@@ -55,8 +63,16 @@ TEST(InteriorChunk, OnePassEqualsTheTwoPassesBitForBit) {
     std::vector<float> shades(normal_code::kCodes);
     for (float& s : shades) s = 0.1f + 1.3f * unit(rng);
     std::uniform_int_distribution<int> any16(0, 0xFFFF), band(20000, 24000);
+    // A ray from t = -3.1 to 40.7 in steps of 0.37; its depth line crosses [0, 1] along it, so
+    // the cue's clamps are met at both ends.
+    RayState<float> st;
+    st.t_in = -3.1f, st.t_out = 40.7f, st.t_grid = -3.25f, st.step = 0.37f;
+    const float cue_k = 0.75f;
     int opaque_runs = 0;
     for (int trial = 0; trial < 2000; ++trial) {
+        const bool cue = trial % 2 == 1;
+        const lanes::EntryShades entries{shades.data(), cue, -0.2f, cue ? 0.031f : 0.0f, cue_k};
+        const int k0 = int(SampleCache::kChunk) * (trial % 4);
         alignas(64) CachedSample16 samples[kMax];
         for (int j = 0; j < kMax; ++j) {
             // Some chunks vary little, as most do, some span the whole range.
@@ -64,11 +80,12 @@ TEST(InteriorChunk, OnePassEqualsTheTwoPassesBitForBit) {
             samples[j] = {std::uint16_t(q), std::uint16_t(any16(rng))};
         }
         if (trial % 7 == 0) samples[3].value = 0, samples[4].value = 0xFFFF;  // the cache's ends
-        const ChunkComposite want = two_passes(cache, samples, tables, shades);
-        const ChunkComposite got = interior_chunk_composite(cache, samples, tables, shades.data());
+        const ChunkComposite want = two_passes(cache, samples, tables, shades, entries, st, k0);
+        const ChunkComposite got = cue ? interior_chunk_composite<true>(cache, samples, tables, entries, st, k0)
+                                       : interior_chunk_composite<false>(cache, samples, tables, entries, st, k0);
         for (int c = 0; c < 3; ++c)
             ASSERT_TRUE(same_bits(got.colour[c], want.colour[c]))
-                << "trial " << trial << " channel " << c << ": " << got.colour[c] << " vs " << want.colour[c];
+                << "trial " << trial << (cue ? " (cue)" : "") << " channel " << c << ": " << got.colour[c] << " vs " << want.colour[c];
         ASSERT_TRUE(same_bits(got.trans, want.trans)) << "trial " << trial << ": " << got.trans << " vs " << want.trans;
         opaque_runs += want.trans < 0.5f ? 1 : 0;
     }

@@ -3,6 +3,7 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <random>
 #include <vector>
 
@@ -24,7 +25,7 @@ bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 // One matte and step to test the kernel under: the law follows the step (1, 0.5, 0.25 voxel).
 struct Case {
     double step;
-    bool enhance, desaturate;
+    bool enhance, desaturate, cue;
     std::vector<double> radii;  // the seeds', one per seed, in box diagonals; infinity: the whole volume
 };
 
@@ -36,6 +37,7 @@ struct Frame1 {
     CompositeTables tables;
     RayGeometry g;
     RayState<float> st;
+    std::optional<DepthAlongRay<float>> depth;
     SampleCache cache;
 };
 
@@ -44,7 +46,7 @@ std::unique_ptr<Frame1> frame_for(const Case& c) {
     Scene& s = f->scene;
     s = testing::small_head_scene(16);
     s.sampling.step = c.step;
-    s.lighting.depth_cue = false;  // the one passes shade by the table entry alone
+    s.lighting.depth_cue = c.cue;
     s.matte.enabled = true;
     s.matte.mn = 0.2;
     s.matte.mx = 1.0;
@@ -64,18 +66,22 @@ std::unique_ptr<Frame1> frame_for(const Case& c) {
     const Ray ray = f->setup->camera.pixel_ray(8, 8);
     f->g = f->setup->ray_geometry(ray);
     f->st = begin_ray<float>(*f->setup, ray, f->g);
+    f->depth.emplace(*f->setup, ray);
     f->cache.allocate({}, 0, 0, 1, 16, f->setup->volume->range());
     return f;
 }
 
-// The two passes of the walk's general chunk shaded by entry alone: the samples dequantised and
-// shaded from the table (unpack_samples), general_lanes in the seed span, then the recurrence.
+// The two passes of the walk's general chunk: the samples dequantised and shaded by the table
+// (unpack_samples, RaySampler::shade_codes), general_lanes in the seed span, then the recurrence.
 ChunkComposite two_passes(const Frame1& f, const CachedSample16* samples, int k0) {
-    alignas(64) float value[kMax], shade[kMax];
+    alignas(64) float value[kMax], shade[kMax], depth[kMax];
+    alignas(64) std::uint16_t code[kMax];
     for (int j = 0; j < kMax; ++j) {
         value[j] = f.cache.decode(samples[j].value);
-        shade[j] = f.shades.entries()[samples[j].code];
+        code[j] = samples[j].code;
+        depth[j] = f.depth->at(f.st.midpoint(k0 + j));
     }
+    f.shades.shade(code, depth, -f.st.dir, kMax, shade);
     ChunkLanes lanes;
     general_lanes(*f.setup, f.st, value, shade, k0, kMax, f.tables, int(f.g.n) - 1, true, 0.0f, 0.0f, lanes);
     return lanes.composite();
@@ -84,10 +90,11 @@ ChunkComposite two_passes(const Frame1& f, const CachedSample16* samples, int k0
 TEST(SeedSpanChunk, OnePassEqualsGeneralLanesBitForBit) {
     const double inf = std::numeric_limits<double>::infinity();
     const std::vector<Case> cases = {
-        {0.5, true, false, {0.2}},             // the explorer's default: the square-root law
-        {1.0, true, true, {0.15, 0.3}},        // identity, desaturated, two seeds
-        {0.25, false, false, {0.25}},          // fourth root, no enhancement
-        {0.5, true, true, {0.1, 0.2, inf}},    // a seed over the whole volume: B = 1 everywhere
+        {0.5, true, false, false, {0.2}},           // the bench's scenes: the square-root law
+        {0.5, true, false, true, {0.2}},            // the explorer's default: with the depth cue
+        {1.0, true, true, false, {0.15, 0.3}},      // identity, desaturated, two seeds
+        {0.25, false, false, true, {0.25}},         // fourth root, no enhancement
+        {0.5, true, true, false, {0.1, 0.2, inf}},  // a seed over the whole volume: B = 1 everywhere
     };
     std::mt19937 rng(7);
     std::uniform_int_distribution<int> any16(0, 0xFFFF), band(20000, 40000);
@@ -113,7 +120,8 @@ TEST(SeedSpanChunk, OnePassEqualsGeneralLanesBitForBit) {
             if (trial % 7 == 0) samples[3].value = 0, samples[4].value = 0xFFFF;  // the cache's ends
             const ChunkComposite want = two_passes(*f, samples, k0);
             const ChunkComposite got =
-                seed_span_chunk_composite(f->cache, samples, *f->setup, f->st, f->tables, k0);
+                seed_span_chunk_composite(f->cache, samples, *f->setup, f->st, f->tables,
+                                          lanes::EntryShades::of_ray(f->shades, *f->depth), k0);
             for (int c = 0; c < 3; ++c)
                 ASSERT_TRUE(same_bits(got.colour[c], want.colour[c]))
                     << "trial " << trial << " channel " << c << ": " << got.colour[c] << " vs " << want.colour[c];
@@ -127,7 +135,7 @@ TEST(SeedSpanChunk, OnePassEqualsGeneralLanesBitForBit) {
 
 // The frames it does not serve take general_lanes: pre-integration, a cut, a seed's own map.
 TEST(SeedSpanChunk, FramesItCannotServeAreRefused) {
-    const std::unique_ptr<Frame1> f = frame_for({0.5, true, false, {0.2}});
+    const std::unique_ptr<Frame1> f = frame_for({0.5, true, false, false, {0.2}});
     CompositeTables table_law;
     RenderSetup odd_step = *f->setup;
     odd_step.step_voxels = 0.3;
