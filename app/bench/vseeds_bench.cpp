@@ -210,6 +210,9 @@ int main(int argc, char** argv) {
         "sampling.gradient_storage for every scene: compare cells with on_the_fly (default auto)");
     bool preintegrated = false;
     app.add_flag("--preintegrated", preintegrated, "sampling.preintegrated on for every scene's path measures");
+    bool depth_cue = false;
+    app.add_flag("--depth-cue", depth_cue,
+                 "lighting.depth_cue on for every scene's path measures (a new scene's default; VTK has none)");
     std::vector<std::string> measures;
     app.add_option("--measures", measures, "only these path measures (fresh always runs: it fills the cache)");
     bool remote = false;
@@ -272,7 +275,7 @@ int main(int argc, char** argv) {
     r.notes.push_back("date: " + utc_now());
     r.notes.push_back("source: " + source_revision() + " (as built; \"dirty\" means uncommitted edits in the tree)");
     r.notes.push_back("scenes: step 0.5 voxel, 16-bit cache, central gradients, shading on (ka 0.1, kd 0.7, ks 0.2, "
-                      "m 10, headlight), depth cue off, linear opacity, matte on with one seed; repeats: " +
+                      "m 10, headlight), depth cue " + std::string(depth_cue ? "on (VTK has none)" : "off") + ", linear opacity, matte on with one seed; repeats: " +
                       std::to_string(plan.repeats.warmup) + " warm-up, then " + std::to_string(plan.repeats.min_runs) +
                       ".." + std::to_string(plan.repeats.max_runs) + " counted; gradient storage " + storage_name);
 
@@ -295,6 +298,7 @@ int main(int argc, char** argv) {
             if (auto b = build_scene(spec, r.notes)) {
                 b->scene.sampling.gradient_storage = storage;
                 if (preintegrated) b->scene.sampling.preintegrated = true;
+                if (depth_cue) b->scene.lighting.depth_cue = true;
                 run_scene(plan, *b, vtk ? &*vtk : nullptr, r);
             }
     } catch (const PathMismatch& e) {
