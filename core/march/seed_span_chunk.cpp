@@ -43,24 +43,24 @@ ChunkComposite composite_chunk(const SampleCache& cache, const CachedSample16* s
     const __m256i low_half = _mm256_set1_epi32(0xFFFF);
     const float* rows = s.table.raw();
     // Stage by stage over the chunk's four vectors, not vector by vector: each vector's chain
-    // (the falloff polynomial's nine FMAs, the table reads, a square root) is long, and its
+    // (the falloff polynomials' nine FMAs, the table reads, a square root) is long, and its
     // neighbours' independent chains, next to it in program order, fill the core's wait.
     constexpr int kVectors = ChunkLanes::kMax / 8;
     __m256i packed[kVectors];
-    __m256 t[kVectors], b[kVectors], cr[kVectors], cg[kVectors], cb[kVectors], opacity[kVectors], shade[kVectors];
+    __m256 value[kVectors], t[kVectors], b[kVectors], cr[kVectors], cg[kVectors], cb[kVectors], opacity[kVectors], shade[kVectors];
 #pragma GCC unroll 4
     for (int v = 0; v < kVectors; ++v) {
         packed[v] = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(samples + 8 * v));
-        // B at the samples' midpoints.
+        value[v] = _mm256_fmadd_ps(_mm256_cvtepi32_ps(_mm256_and_si256(packed[v], low_half)), step, low);
+        // B at the samples' midpoints (a selective cut reads their values).
         t[v] = lanes::eight_midpoints(st, k0 + 8 * v);
-        b[v] = st.matte.weights_of_spheres(t[v]);
+        b[v] = st.matte.weights_of_eight(t[v], value[v]);
     }
 #pragma GCC unroll 4
     for (int v = 0; v < kVectors; ++v) {
         // The classification (lanes::table_rows of the setup's table).
-        const __m256 value = _mm256_fmadd_ps(_mm256_cvtepi32_ps(_mm256_and_si256(packed[v], low_half)), step, low);
         alignas(32) int row[8];
-        const __m256 f = lanes::eight_table_coordinates(value, s.table.index_min(), s.table.index_scale(), row);
+        const __m256 f = lanes::eight_table_coordinates(value[v], s.table.index_min(), s.table.index_scale(), row);
         lanes::lerp_eight_rows(rows, row, f, cr[v], cg[v], cb[v], opacity[v]);
         shade[v] = shades.of<Cue>(packed[v], t[v]);
     }

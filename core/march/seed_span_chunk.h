@@ -13,15 +13,16 @@ namespace vs {
 #if defined(__AVX2__) && defined(__FMA__)
 // Whether a frame's seed-span chunks can take seed_span_chunk_composite: the conditions of the
 // plain chunks' one pass (no pre-integration, shades that are the shade table's entries, with
-// the depth cue where it is on: lanes::EntryShades), a matte with no blend (no seed's own maps, no cut that removes, no label rules), and
-// an opacity correction by a closed law (the table law needs pow() for nearly opaque samples).
+// the depth cue where it is on: lanes::EntryShades), a matte with no blend (no seed's own maps,
+// no cut that removes, no label rules; the paper's cut-away is B's), and an opacity correction
+// by a closed law (the table law needs pow() for nearly opaque samples).
 bool seed_span_in_one_pass(const RenderSetup& s, const CompositeTables& tables);
 
 // What general_lanes and ChunkLanes::composite make of a whole chunk of 16-bit samples that
 // lies inside the ray's seed span and away from its end segments (samples [k0, k0 + kChunk),
 // k0 > 0, the last sample of the ray behind them), without labels, in a frame where
-// seed_span_in_one_pass holds, on a ray whose matte is its spheres alone
-// (MatteAlongRay::spheres_alone). Eight samples at a time are dequantised, shaded, given B at
+// seed_span_in_one_pass holds, on a ray whose matte has a form on eight lanes
+// (MatteAlongRay::weights_in_lanes). Eight samples at a time are dequantised, shaded, given B at
 // their midpoints, classified, scaled by gamma (and desaturated), corrected and composited in
 // registers, where the two passes write and read a dozen arrays between five calls: the same
 // arithmetic in the same order, so the same bits (tests/march/seed_span_chunk_test.cpp).

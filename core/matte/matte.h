@@ -235,20 +235,40 @@ public:
     // per seed over the samples (see seed_weights).
     void weights(const float* t, const float* v, int n, float* b) const;
 
-    // Whether weights() is the largest of the seeds' sphere falloffs alone: no cut, and no
-    // more seeds on the ray than kInline.
-    bool spheres_alone() const { return !overflow_ && !matte_->cut; }
+    // Whether weights() has a form on eight lanes (weights_of_eight): no more seeds on the ray
+    // than kInline.
+    bool weights_in_lanes() const { return !overflow_; }
 #if defined(__AVX2__) && defined(__FMA__)
-    // weights() at eight parameters t where spheres_alone(): sphere_weights' arithmetic, so the
-    // same bits, for kernels that keep B in registers.
-    [[gnu::always_inline]] __m256 weights_of_spheres(__m256 t) const {
-        __m256 b = _mm256_setzero_ps();
+    // weights() at eight parameters t and values v where weights_in_lanes(): sphere_weights' or,
+    // with a cut, seed_weights' arithmetic (their selects, and the FMAs the compiler makes of
+    // them), so the same bits, for kernels that keep B in registers.
+    [[gnu::always_inline]] __m256 weights_of_eight(__m256 t, __m256 v) const {
+        const __m256 ones = _mm256_set1_ps(1.0f), zero = _mm256_setzero_ps();
+        auto set = [](float x) { return _mm256_set1_ps(x); };
+        auto one_where = [&](__m256 mask) { return _mm256_and_ps(mask, ones); };
+        const bool cut = matte_->cut;
+        const float selective = matte_->selective ? 1.0f : 0.0f;
+        const __m256 lo = set(float(matte_->cut_lo)), hi = set(float(matte_->cut_hi));
+        __m256 b = zero;
         for (int k = 0; k < count_; ++k) {
             const Term& term = terms_[std::size_t(k)];
-            const __m256 dt = _mm256_sub_ps(t, _mm256_set1_ps(term.t_closest));
-            const __m256 u = _mm256_mul_ps(_mm256_fmadd_ps(dt, dt, _mm256_set1_ps(term.h2)),
-                                           _mm256_set1_ps(term.whole ? 0.0f : term.inv_r2));
-            b = _mm256_max_ps(b, seed_falloff_sq(u));
+            const __m256 dt = _mm256_sub_ps(t, set(term.t_closest));
+            const __m256 beta = seed_falloff_sq(
+                _mm256_mul_ps(_mm256_fmadd_ps(dt, dt, set(term.h2)), set(term.whole ? 0.0f : term.inv_r2)));
+            if (!cut) {
+                b = _mm256_max_ps(b, beta);
+                continue;
+            }
+            // seed_term_at's w: beta times the cut's falloff where the cut applies (in front of
+            // the plane, and for a selective cut inside its values), else beta.
+            const __m256 delta = _mm256_fmadd_ps(set(term.delta_rate), t, set(term.delta0));
+            const __m256 kept = _mm256_mul_ps(seed_falloff_sq(_mm256_mul_ps(_mm256_mul_ps(delta, delta), set(inv_rcut2_))),
+                                              set(cut_zero_ ? 0.0f : 1.0f));
+            const __m256 in_range = _mm256_mul_ps(one_where(_mm256_cmp_ps(v, lo, _CMP_GE_OQ)),
+                                                  one_where(_mm256_cmp_ps(v, hi, _CMP_LE_OQ)));
+            const __m256 cut_here = _mm256_fmadd_ps(in_range, set(selective), set(1.0f - selective));
+            const __m256 applies = _mm256_mul_ps(cut_here, one_where(_mm256_cmp_ps(delta, zero, _CMP_LT_OQ)));
+            b = _mm256_max_ps(b, _mm256_mul_ps(beta, _mm256_fmadd_ps(kept, applies, _mm256_sub_ps(ones, applies))));
         }
         return b;
     }

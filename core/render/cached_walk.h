@@ -346,11 +346,11 @@ private:
 
     // Whether chunk k, not plain, composites in one pass (seed_span_chunk_composite): a whole
     // chunk of 16-bit samples in the seed span, away from the ray's end segments, without
-    // labels, on a ray whose matte is its spheres alone, in a frame that allows it.
+    // labels, on a ray whose matte has a form on eight lanes, in a frame that allows it.
     [[gnu::always_inline]] bool seed_span_chunk(const Chunk& k, bool in_seed_span, const LabelMixes* labels) const {
         if constexpr (!std::is_same_v<Sample, CachedSample16>) return false;
         return ray_.f.seed_span_in_one_pass && in_seed_span && k.n == int(kChunk) && k.c0 > 0 &&
-               int(k.end) <= last_ && !labels && ray_.st.matte.spheres_alone();
+               int(k.end) <= last_ && !labels && ray_.st.matte.weights_in_lanes();
     }
 
     // What chunk k's labels make of it in a labelled cache. Most chunks lie inside one label:

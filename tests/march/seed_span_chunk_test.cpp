@@ -1,5 +1,6 @@
 // seed_span_chunk_composite (one pass in registers) against general_lanes and the scan it stands for, bit for bit.
 #include <cstdint>
+#include <array>
 #include <cstring>
 #include <limits>
 #include <memory>
@@ -27,6 +28,9 @@ struct Case {
     double step;
     bool enhance, desaturate, cue;
     std::vector<double> radii;  // the seeds', one per seed, in box diagonals; infinity: the whole volume
+    // The paper's cut-away (facing the viewer): off, on, on for the data values of a band of the
+    // head's range alone, or with r_cut = 0 (all of the front cut).
+    enum class Cut { none, plane, selective, sharp } cut = Cut::none;
 };
 
 // A frame's pieces for small_head() under case c, seen through the image's central pixel.
@@ -59,6 +63,12 @@ std::unique_ptr<Frame1> frame_for(const Case& c) {
     for (std::size_t k = 0; k < c.radii.size(); ++k)
         s.matte.seeds.push_back({centre + glm::dvec3(0.02 * double(k), -0.03 * double(k), 0.01) * diagonal,
                                  c.radii[k] * diagonal});
+    if (c.cut != Case::Cut::none) {
+        s.cut.enabled = true;
+        s.cut.facing = CutFacing::viewer;
+        if (c.cut == Case::Cut::selective) s.cut.values = std::array<double, 2>{800.0, 1800.0};
+        if (c.cut == Case::Cut::sharp) s.cut.r_cut = 0.0;
+    }
     f->setup = make_render_setup(s, head);
     f->shades.prepare(f->setup->shader, f->setup->camera);
     f->setup->shade_table = &f->shades;
@@ -95,6 +105,9 @@ TEST(SeedSpanChunk, OnePassEqualsGeneralLanesBitForBit) {
         {1.0, true, true, false, {0.15, 0.3}},      // identity, desaturated, two seeds
         {0.25, false, false, true, {0.25}},         // fourth root, no enhancement
         {0.5, true, true, false, {0.1, 0.2, inf}},  // a seed over the whole volume: B = 1 everywhere
+        {0.5, true, false, false, {0.2}, Case::Cut::plane},         // the cut-away
+        {1.0, true, false, true, {0.2, 0.25}, Case::Cut::selective},  // the cut for some values alone
+        {0.25, true, true, false, {0.3}, Case::Cut::sharp},           // the whole front cut
     };
     std::mt19937 rng(7);
     std::uniform_int_distribution<int> any16(0, 0xFFFF), band(20000, 40000);
@@ -102,7 +115,7 @@ TEST(SeedSpanChunk, OnePassEqualsGeneralLanesBitForBit) {
         const std::unique_ptr<Frame1> f = frame_for(cases[ci]);
         SCOPED_TRACE(::testing::Message() << "case " << ci);
         ASSERT_TRUE(seed_span_in_one_pass(*f->setup, f->tables));
-        ASSERT_TRUE(f->st.matte.spheres_alone());
+        ASSERT_TRUE(f->st.matte.weights_in_lanes());
         // The whole chunks of the seed span away from the ray's end segments.
         std::vector<int> starts;
         for (int k0 = kMax; k0 + kMax <= int(f->g.n) - 1; k0 += kMax)
@@ -133,7 +146,8 @@ TEST(SeedSpanChunk, OnePassEqualsGeneralLanesBitForBit) {
     }
 }
 
-// The frames it does not serve take general_lanes: pre-integration, a cut, a seed's own map.
+// The frames and rays it does not serve take general_lanes: the table law, a cut that removes,
+// no matte, more seeds on a ray than MatteAlongRay keeps in line.
 TEST(SeedSpanChunk, FramesItCannotServeAreRefused) {
     const std::unique_ptr<Frame1> f = frame_for({0.5, true, false, false, {0.2}});
     CompositeTables table_law;
@@ -141,11 +155,14 @@ TEST(SeedSpanChunk, FramesItCannotServeAreRefused) {
     odd_step.step_voxels = 0.3;
     build_composite_tables(odd_step, table_law);
     EXPECT_FALSE(seed_span_in_one_pass(odd_step, table_law)) << "the table law";
-    RenderSetup cut = *f->setup;
-    cut.matte.cut = true;
-    MatteAlongRay along;
-    along.reset(cut.matte, f->setup->camera.pixel_ray(8, 8));
-    EXPECT_FALSE(along.spheres_alone()) << "a cut";
+    RenderSetup removing = *f->setup;
+    removing.matte.cut = true;
+    removing.matte.floor = 0.0;
+    EXPECT_FALSE(seed_span_in_one_pass(removing, f->tables)) << "a cut that removes";
+    MatteAlongRay crowded;
+    crowded.reset(f->setup->matte, f->setup->camera.pixel_ray(8, 8));
+    for (int k = 0; k <= MatteAlongRay::kInline; ++k) crowded.add(f->setup->matte.seeds[0]);
+    EXPECT_FALSE(crowded.weights_in_lanes()) << "more seeds on the ray than kInline";
     RenderSetup off = *f->setup;
     off.matte.active = false;
     EXPECT_FALSE(seed_span_in_one_pass(off, f->tables)) << "no matte";
