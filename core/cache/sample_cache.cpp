@@ -45,6 +45,7 @@ void SampleCache::clear() {
     directory_.reset(0);
     pool_.release();
     composites_key_.reset();
+    composites_stored_.store(false, std::memory_order_relaxed);
 }
 
 void SampleCache::allocate(const std::vector<RayGeometry>& rays, int w, int h, int s, int bits,
@@ -75,6 +76,7 @@ void SampleCache::allocate(const std::vector<RayGeometry>& rays, int w, int h, i
     pool_.reset(total, sample_bytes(bits, labelled), kChunk);
     epoch_ = 1;
     composites_key_.reset();
+    composites_stored_.store(false, std::memory_order_relaxed);
     q_max_ = bits == 8 ? 255.0 : 65535.0;
     value_min_ = range.min;
     // A constant volume has no span: every value quantises to 0 and decodes to the minimum.
@@ -86,6 +88,7 @@ void SampleCache::allocate(const std::vector<RayGeometry>& rays, int w, int h, i
 
 void SampleCache::invalidate_chunk_composites(const CompositeTablesKey& tables_key) {
     composites_key_ = tables_key;
+    composites_stored_.store(false, std::memory_order_relaxed);
     if (++epoch_ == 0) {  // wrapped: old epochs would come back to life
         pool_.for_each_epoch([](std::uint8_t& e) { e = 0; });
         prefixes_.for_each([](RayPrefix& p) { p.epoch = 0; });
@@ -111,7 +114,7 @@ void SampleCache::prefetch_ray_start(std::size_t ray, int chunks) const {
 
 void SampleCache::prefetch_chunk(const ChunkEntry& e) const {
     constexpr std::size_t kLine = 64;
-    pool_.prefetch_composite(e.slot);
+    if (has_chunk_composites()) pool_.prefetch_composite(e.slot);
     const char* s = value_bits == 8 ? reinterpret_cast<const char*>(pool_.samples<CachedSample8>(e.slot))
                                     : reinterpret_cast<const char*>(pool_.samples<CachedSample16>(e.slot));
     for (std::size_t b = 0; b < kChunk * sample_bytes(value_bits, labelled_); b += kLine) __builtin_prefetch(s + b);

@@ -2,6 +2,7 @@
 #pragma once
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -191,7 +192,15 @@ public:
     }
     void set_chunk_composite(const ChunkEntry& e, const ChunkComposite& cc) {
         pool_.set_composite(e.slot, cc, epoch_);
+        if (!composites_stored_.load(std::memory_order_relaxed))
+            composites_stored_.store(true, std::memory_order_relaxed);
     }
+    // Whether any chunk composite was stored in this epoch. Once overlays have stored some,
+    // nearly every block of them exists, and looking one up reads its epoch byte: a cache miss
+    // for every chunk a re-composite under new maps walks, for a composite it cannot use. So
+    // walks look them up only where this says there may be one (a walk that finds it false
+    // while others store builds the composite from its samples: the same bits).
+    bool has_chunk_composites() const { return composites_stored_.load(std::memory_order_relaxed); }
     // Ray prefixes are kept only where overlays can use them (the matte on): a table for one
     // per ray, made before a walk (not concurrently with one) and forgotten by the next fill;
     // its memory is taken by the rays that keep one (RayPrefixTable).
@@ -217,7 +226,7 @@ public:
     // from its kept prefix's chunk on (or from the first chunk). Reads its directory and
     // prefix, so only the thread that walks the ray may call it.
     void prefetch_ray_start(std::size_t ray, int chunks) const;
-    // Starts fetching a sampled chunk's samples and composite.
+    // Starts fetching a sampled chunk's samples, and its composite where one may be stored.
     void prefetch_chunk(const ChunkEntry& e) const;
 
     // As one FMA where there is one, which kernels that dequantise eight at once repeat
@@ -261,6 +270,7 @@ private:
     ChunkPool pool_;
     bool labelled_ = false;
     std::uint8_t epoch_ = 1;  // a chunk's composite is valid iff its epoch equals this
+    std::atomic<bool> composites_stored_{false};  // has_chunk_composites
     std::optional<CompositeTablesKey> composites_key_;
     double value_min_ = 0, value_to_q_ = 0, q_to_value_ = 0, q_max_ = 0;
     float decode_min_ = 0, decode_step_ = 0;

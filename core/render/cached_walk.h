@@ -323,8 +323,8 @@ private:
         auto clear = [&]() { return !k.visible && transparent(ray_.f, e, front_lo_, front_hi_, seed_maps(k)); };
         if (plain) {
             auto before = [&](float& shade) { return front(k, shade); };
-            acc_.apply(plain_chunk<Sample>(ray_.f, ray_.sampler, e, int(k.c0), k.n, reuse_, keep_, clear,
-                                           before, ray_.lanes, visited_, labels));
+            acc_.apply(plain_chunk<Sample>(ray_.f, ray_.sampler, e, int(k.c0), k.n, reuse_composites_, keep_,
+                                           clear, before, ray_.lanes, visited_, labels));
         } else if (!clear()) {
             if (seed_span_chunk(k, in_seed_span, labels)) {
 #if defined(__AVX2__) && defined(__FMA__)
@@ -386,6 +386,8 @@ private:
     const float ert_;
     const int last_;
     const bool reuse_, keep_;
+    // Stored chunk composites are looked up only where some may be valid (has_chunk_composites).
+    const bool reuse_composites_ = reuse_ && ray_.cache.has_chunk_composites();
     const bool labelled_ = ray_.cache.labelled();
     bool prefixes_ = false;
     std::uint32_t span_chunk_ = kNoSpan, keep_at_ = 0;

@@ -101,6 +101,37 @@ TEST(SampleCache, RayPrefixIsKeptOnlyForTheTablesItWasMadeWith) {
     EXPECT_EQ(cache.ray_prefix(1), nullptr) << "a new fill";
 }
 
+// Walks look stored chunk composites up only once some were stored under the current tables:
+// after new tables or a new fill the flag says none may be valid, as the epoch does.
+TEST(SampleCache, ChunkCompositesAreLookedUpOnlyOnceSomeAreStoredUnderTheTables) {
+    SampleCache cache;
+    const std::vector<RayGeometry> rays(4, RayGeometry{0.0f, 40.0f, 0.0f, 80});
+    cache.allocate(rays, 2, 2, 1, 16, ValueRange{0.0f, 1.0f});
+    EXPECT_FALSE(cache.has_chunk_composites()) << "a new fill stores none";
+    cache.add_unsampled(0, 0.0f, 1.0f);
+    SampleCache::QuantisedChunk taken{};
+    taken.n = int(SampleCache::kChunk);
+    taken.max = 0xFFFF;
+    cache.store_chunk(0, 0, taken);
+    const ChunkEntry& e = cache.entry(0, 0);
+    ASSERT_TRUE(e.sampled());
+    EXPECT_EQ(cache.chunk_composite(e), nullptr);
+    cache.set_chunk_composite(e, {glm::vec3(0.5f), 0.25f});
+    EXPECT_TRUE(cache.has_chunk_composites());
+    ASSERT_NE(cache.chunk_composite(e), nullptr);
+    EXPECT_EQ(cache.chunk_composite(e)->trans, 0.25f);
+    CompositeTablesKey key;
+    cache.invalidate_chunk_composites(key);
+    EXPECT_FALSE(cache.has_chunk_composites()) << "new tables";
+    EXPECT_EQ(cache.chunk_composite(e), nullptr) << "new tables";
+    cache.set_chunk_composite(e, {glm::vec3(0.5f), 0.25f});
+    EXPECT_TRUE(cache.has_chunk_composites()) << "stored under the new tables";
+    cache.allocate(rays, 2, 2, 1, 16, ValueRange{0.0f, 1.0f});
+    EXPECT_FALSE(cache.has_chunk_composites()) << "a new fill";
+    cache.clear();
+    EXPECT_FALSE(cache.has_chunk_composites()) << "cleared";
+}
+
 // The prefixes serve overlays, which need the matte: without it a fill keeps none. With a
 // matte that changes nothing (mn = mx = 1) the same chunks are sampled, so the two caches
 // differ by the prefix table alone, and only the rays whose seed span lies behind the front
