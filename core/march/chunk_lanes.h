@@ -96,13 +96,20 @@ void plain_lanes(const SampleCache& cache, const RaySampler& sampler, const Samp
 // samples at a time are dequantised, read from the interior table, shaded and composited in
 // registers, where the two passes write and read six arrays between three calls. The same
 // arithmetic in the same order, so the same bits (tests/march/interior_chunk_test.cpp). `Cue`
-// says whether shades.cue is on.
-template <bool Cue>
+// says whether shades.cue is on; `change` alters each vector's rows (r, g, b, alpha) as they
+// are read, as UniformLabelRows does for a chunk inside one label.
+// The interior rows as the table gives them.
+struct TableRowsAsTheyAre {
+    [[gnu::always_inline]] void operator()(__m256&, __m256&, __m256&, __m256&) const {}
+};
+
+template <bool Cue, class RowChange = TableRowsAsTheyAre>
 [[gnu::always_inline]] inline ChunkComposite interior_chunk_composite(const SampleCache& cache,
                                                                       const CachedSample16* samples,
                                                                       const CompositeTables& tables,
                                                                       const lanes::EntryShades& shades,
-                                                                      const RayState<float>& st, int k0) {
+                                                                      const RayState<float>& st, int k0,
+                                                                      const RowChange& change = {}) {
     static_assert(sizeof(CachedSample16) == 4, "a sample is one 32-bit lane: value low, code high");
     const __m256 step = _mm256_set1_ps(cache.decode_step()), low = _mm256_set1_ps(cache.decode_min());
     const __m256 ones = _mm256_set1_ps(1.0f);
@@ -120,6 +127,7 @@ template <bool Cue>
         alignas(32) int row[8];
         const __m256 f = lanes::eight_table_coordinates(value, tables.min, tables.scale, row);
         lanes::lerp_eight_rows(rows, row, f, r[v], g[v], b[v], a[v]);
+        change(r[v], g[v], b[v], a[v]);
         shade[v] = shades.of<Cue>(s, Cue ? lanes::eight_midpoints(st, k0 + 8 * v) : _mm256_setzero_ps());
     }
     ChunkLanes::Scan scan;
@@ -129,6 +137,22 @@ template <bool Cue>
                  _mm256_sub_ps(ones, a[v]));
     return scan.composite();
 }
+
+// lanes::uniform_label_rows of a label shown whole (opacity 1) in colour, on eight rows in
+// registers: its colour in place of the map's (replace) or times it (tint).
+struct UniformLabelRows {
+    glm::vec3 colour;
+    bool replace;
+    static UniformLabelRows of(const LabelLookup& look, std::uint16_t label) {
+        return {look.look(label).colour, look.colour_mode() == LabelColourMode::replace};
+    }
+    [[gnu::always_inline]] void operator()(__m256& r, __m256& g, __m256& b, const __m256& a) const {
+        const __m256 cr = _mm256_set1_ps(colour.x), cg = _mm256_set1_ps(colour.y), cb = _mm256_set1_ps(colour.z);
+        r = _mm256_mul_ps(cr, replace ? a : r);
+        g = _mm256_mul_ps(cg, replace ? a : g);
+        b = _mm256_mul_ps(cb, replace ? a : b);
+    }
+};
 #endif
 
 // Samples [k0, k0 + n) of a ray in general, from their values and shades: the matte's B,

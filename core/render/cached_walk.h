@@ -40,10 +40,26 @@ inline bool transparent(const Frame& f, const ChunkEntry& chunk, float front_lo,
 }
 #endif
 
+#if defined(__AVX2__) && defined(__FMA__)
+// interior_chunk_composite of a chunk inside one label shown whole in colour
+// (UniformLabelRows), out of the walk, as only labelled walks take it.
+[[gnu::noinline]] inline ChunkComposite uniform_label_interior_chunk(const Frame& f, const RaySampler& sampler,
+                                                                     const CachedSample16* samples, int k0,
+                                                                     std::uint16_t label) {
+    const UniformLabelRows rows = UniformLabelRows::of(f.setup->labels->look, label);
+    const lanes::EntryShades shades = lanes::EntryShades::of_ray(*f.setup->shade_table, sampler.depth());
+    const SampleCache& cache = f.caches.samples;
+    return f.depth_cued ? interior_chunk_composite<true>(cache, samples, *f.tables, shades, sampler.state(), k0, rows)
+                        : interior_chunk_composite<false>(cache, samples, *f.tables, shades, sampler.state(), k0, rows);
+}
+#endif
+
 // The B = 0 composite of the sampled plain chunk `e` of n samples: the stored one, or built
 // from its samples through the interior table (the identity where `clear()` says it is
 // transparent, which applies exactly as a no-op: c + 0 t, t x 1), in one pass where the frame
-// allows (Frame::interior_in_one_pass) and the chunk is whole and unlabelled. With `reuse` a
+// allows (Frame::interior_in_one_pass) and the chunk is whole and its samples' labels need no
+// mixes (`labels` null; a non-zero `uniform_label`, only given where the one pass is taken:
+// the one label it lies in, shown whole in its colour). With `reuse` a
 // stored one is used, and with `keep` a built one is stored, so that later walks neither read
 // its samples nor test its range again. The chunk holds samples [k0, k0 + n) of `sampler`'s
 // ray. `front(shade)` gives the value and shade before the chunk (pre-integrated), asked only
@@ -55,7 +71,8 @@ template <class Sample, class Clear, class Front>
 [[gnu::always_inline]] inline ChunkComposite plain_chunk(Frame& f, const RaySampler& sampler, const ChunkEntry& e,
                                                          int k0, int n, bool reuse, bool keep, const Clear& clear,
                                                          const Front& front, ChunkLanes& lanes,
-                                                         std::uint64_t& visited, const LabelMixes* labels) {
+                                                         std::uint64_t& visited, const LabelMixes* labels,
+                                                         std::uint16_t uniform_label) {
     SampleCache& cache = f.caches.samples;
     if (reuse)
         if (const ChunkComposite* stored = cache.chunk_composite(e)) return *stored;
@@ -67,7 +84,8 @@ template <class Sample, class Clear, class Front>
             one_pass = f.interior_in_one_pass && n == int(SampleCache::kChunk) && !labels;
             if (one_pass) {
                 const Sample* samples = cache.chunk_samples<Sample>(e);
-                cc = f.depth_cued ? depth_cued_interior_chunk(f, sampler, samples, k0)
+                cc = uniform_label ? uniform_label_interior_chunk(f, sampler, samples, k0, uniform_label)
+                   : f.depth_cued  ? depth_cued_interior_chunk(f, sampler, samples, k0)
                                   : interior_chunk_composite<false>(cache, samples, *f.tables,
                                                                     lanes::EntryShades{f.shade_entries}, sampler.state(), k0);
             }
@@ -309,22 +327,24 @@ private:
         SampleCache& cache = ray_.cache;
         const ChunkEntry& e = cache.entry(ray_.r, k.c);
         const bool in_seed_span = ray_.st.touches_seeds(int(k.c0), int(k.end));
+        const bool plain_here = k.c0 > 0 && int(k.end) <= last_ && !in_seed_span;
         LabelMixes mixes;
         const LabelMixes* labels = nullptr;
+        std::uint16_t uniform_label = 0;
         if (labelled_) {
-            const LabelsHere here = labels_here(e, k, in_seed_span, mixes);
+            const LabelsHere here = labels_here(e, k, in_seed_span, plain_here && plain_in_one_pass(k), mixes);
             if (here == LabelsHere::nothing) return;
             if (here == LabelsHere::mixes) labels = &mixes;
+            if (here == LabelsHere::uniform) uniform_label = ray_.cache.chunk_labels(e).palette[0];
         }
-        const bool plain = k.c0 > 0 && int(k.end) <= last_ && !in_seed_span &&
-                           (!labels || !ray_.tables.preintegrated ||
-                            labels_fit_interior_table(ray_.f.setup->labels->look, mixes, k.n));
+        const bool plain = plain_here && (!labels || !ray_.tables.preintegrated ||
+                                          labels_fit_interior_table(ray_.f.setup->labels->look, mixes, k.n));
         // The chunk stored just now has e's range, tested already (k.visible).
         auto clear = [&]() { return !k.visible && transparent(ray_.f, e, front_lo_, front_hi_, seed_maps(k)); };
         if (plain) {
             auto before = [&](float& shade) { return front(k, shade); };
             acc_.apply(plain_chunk<Sample>(ray_.f, ray_.sampler, e, int(k.c0), k.n, reuse_composites_, keep_,
-                                           clear, before, ray_.lanes, visited_, labels));
+                                           clear, before, ray_.lanes, visited_, labels, uniform_label));
         } else if (!clear()) {
             if (seed_span_chunk(k, in_seed_span, labels)) {
 #if defined(__AVX2__) && defined(__FMA__)
@@ -344,6 +364,12 @@ private:
         }
     }
 
+    // Whether plain chunk k composites in one pass (plain_chunk: interior_chunk_composite).
+    [[gnu::always_inline]] bool plain_in_one_pass(const Chunk& k) const {
+        if constexpr (!std::is_same_v<Sample, CachedSample16>) return false;
+        return ray_.f.interior_in_one_pass && k.n == int(kChunk);
+    }
+
     // Whether chunk k, not plain, composites in one pass (seed_span_chunk_composite): a whole
     // chunk of 16-bit samples in the seed span, away from the ray's end segments, without
     // labels, on a ray whose matte has a form on eight lanes, in a frame that allows it.
@@ -358,8 +384,11 @@ private:
     // as without labels, unless the matte's label rules (a seed's label, a cut by labels) reach
     // it; else its samples' mixes are decoded into `mixes`. Not inlined: unlabelled walks, the
     // common case, keep the step they had (inlined, their re-composites measured 6% slower).
-    enum class LabelsHere { nothing, none, mixes };
-    [[gnu::noinline]] LabelsHere labels_here(const ChunkEntry& e, const Chunk& k, bool in_seed_span,
+    // Where the chunk is plain and will take the one pass (`one_pass`), one label shown whole in
+    // its own colour needs no mixes either: its rows are changed as they are read
+    // (UniformLabelRows; the label is the chunk's palette[0]).
+    enum class LabelsHere { nothing, none, uniform, mixes };
+    [[gnu::noinline]] LabelsHere labels_here(const ChunkEntry& e, const Chunk& k, bool in_seed_span, bool one_pass,
                                              LabelMixes& mixes) const {
         const ChunkLabels& kept = ray_.cache.chunk_labels(e);
         const LabelLookup& look = ray_.f.setup->labels->look;
@@ -369,6 +398,7 @@ private:
         const bool rules_here = in_seed_span && ray_.f.setup->matte.label_rules();
         if (!rules_here && opacity == 1.0f && (only == 0 || look.colour_mode() == LabelColourMode::off))
             return LabelsHere::none;
+        if (!rules_here && opacity == 1.0f && one_pass) return LabelsHere::uniform;
         ray_.sampler.expand_labels(int(k.c0), k.n, kept, mixes);
         return LabelsHere::mixes;
     }

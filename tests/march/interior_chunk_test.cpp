@@ -92,6 +92,59 @@ TEST(InteriorChunk, OnePassEqualsTheTwoPassesBitForBit) {
     EXPECT_GT(opaque_runs, 100) << "chunks that composite to well below full transmittance were tested";
 }
 
+// A chunk inside one label shown whole in colour: the two passes draw it with
+// lanes::uniform_label_rows between the table read and the terms (plain_lanes through
+// interior_label_rows), the one pass changes the rows as it reads them (UniformLabelRows).
+TEST(InteriorChunk, OneLabelInColourEqualsTheTwoPassesBitForBit) {
+    std::mt19937 rng(11);
+    SampleCache cache;
+    cache.allocate({}, 0, 0, 1, 16, ValueRange{-3.0, 9.0});
+    CompositeTables tables;
+    tables.interior.resize(kSize);
+    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+    for (glm::vec4& row : tables.interior) {
+        const float alpha = unit(rng) < 0.3f ? 0.0f : unit(rng);
+        row = glm::vec4(unit(rng) * alpha, unit(rng) * alpha, unit(rng) * alpha, alpha);
+    }
+    tables.min = -1.0f;
+    tables.scale = float(kSize - 1) / 8.0f;
+    std::vector<float> shades(normal_code::kCodes);
+    for (float& s : shades) s = 0.1f + 1.3f * unit(rng);
+    RayState<float> st;
+    st.t_in = 0.0f, st.t_out = 40.0f, st.t_grid = 0.0f, st.step = 0.5f;
+    const lanes::EntryShades entries{shades.data(), false, 0.0f, 0.0f, 1.0f};
+    std::uniform_int_distribution<int> any16(0, 0xFFFF);
+    constexpr std::uint16_t label = 3;
+    for (const LabelColourMode mode : {LabelColourMode::replace, LabelColourMode::tint}) {
+        std::vector<LabelLook> looks(5);
+        looks[label].colour = glm::vec3(0.8f, 0.31f, 0.57f);
+        const LabelLookup look(looks, mode);
+        for (int trial = 0; trial < 300; ++trial) {
+            alignas(64) CachedSample16 samples[kMax];
+            for (int j = 0; j < kMax; ++j) samples[j] = {std::uint16_t(any16(rng)), std::uint16_t(any16(rng))};
+            alignas(64) float value[kMax], shade[kMax];
+            for (int j = 0; j < kMax; ++j) {
+                value[j] = cache.decode(samples[j].value);
+                shade[j] = shades[samples[j].code];
+            }
+            ChunkLanes lanes;
+            lanes::table_rows(value, &tables.interior[0].x, tables.min, tables.scale, lanes.r, lanes.g, lanes.b,
+                              lanes.keep, kMax);
+            lanes::uniform_label_rows(look, label, lanes.r, lanes.g, lanes.b, lanes.keep, kMax);
+            lanes::interior_terms(shade, lanes.r, lanes.g, lanes.b, lanes.keep, kMax);
+            lanes.n = kMax;
+            const ChunkComposite want = lanes.composite();
+            const ChunkComposite got = interior_chunk_composite<false>(cache, samples, tables, entries, st, kMax,
+                                                                       UniformLabelRows::of(look, label));
+            for (int c = 0; c < 3; ++c)
+                ASSERT_TRUE(same_bits(got.colour[c], want.colour[c]))
+                    << (mode == LabelColourMode::replace ? "replace" : "tint") << ", trial " << trial << " channel "
+                    << c << ": " << got.colour[c] << " vs " << want.colour[c];
+            ASSERT_TRUE(same_bits(got.trans, want.trans)) << "trial " << trial;
+        }
+    }
+}
+
 #else
 
 TEST(InteriorChunk, OnePassEqualsTheTwoPassesBitForBit) { GTEST_SKIP() << "the one-pass kernel needs AVX2 and FMA"; }
