@@ -44,24 +44,33 @@ ChunkComposite two_passes(const SampleCache& cache, const CachedSample16* sample
 
 bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
+// A cache over [-3, 9], an interior table over a narrower range (so that some values fall below
+// and above the table and clamp to its ends) of random premultiplied rows, some transparent and
+// some nearly opaque, and random shade entries.
+struct RandomChunkTables {
+    SampleCache cache;
+    CompositeTables tables;
+    std::vector<float> shades;
+    explicit RandomChunkTables(std::mt19937& rng) : shades(normal_code::kCodes) {
+        cache.allocate({}, 0, 0, 1, 16, ValueRange{-3.0, 9.0});
+        tables.interior.resize(kSize);
+        std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+        for (glm::vec4& row : tables.interior) {
+            const float alpha = unit(rng) < 0.3f ? 0.0f : unit(rng);
+            row = glm::vec4(unit(rng) * alpha, unit(rng) * alpha, unit(rng) * alpha, alpha);
+        }
+        tables.min = -1.0f;
+        tables.scale = float(kSize - 1) / 8.0f;
+        for (float& s : shades) s = 0.1f + 1.3f * unit(rng);
+    }
+};
+
 TEST(InteriorChunk, OnePassEqualsTheTwoPassesBitForBit) {
     std::mt19937 rng(5);
-    // A cache over [-3, 9] and an interior table over a narrower range, so that some values fall
-    // below and above the table and clamp to its ends.
-    SampleCache cache;
-    cache.allocate({}, 0, 0, 1, 16, ValueRange{-3.0, 9.0});
-    CompositeTables tables;
-    tables.interior.resize(kSize);
-    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-    for (glm::vec4& row : tables.interior) {
-        // Premultiplied rows: some entries transparent, some nearly opaque.
-        const float alpha = unit(rng) < 0.3f ? 0.0f : unit(rng);
-        row = glm::vec4(unit(rng) * alpha, unit(rng) * alpha, unit(rng) * alpha, alpha);
-    }
-    tables.min = -1.0f;
-    tables.scale = float(kSize - 1) / 8.0f;
-    std::vector<float> shades(normal_code::kCodes);
-    for (float& s : shades) s = 0.1f + 1.3f * unit(rng);
+    const RandomChunkTables random(rng);
+    const SampleCache& cache = random.cache;
+    const CompositeTables& tables = random.tables;
+    const std::vector<float>& shades = random.shades;
     std::uniform_int_distribution<int> any16(0, 0xFFFF), band(20000, 24000);
     // A ray from t = -3.1 to 40.7 in steps of 0.37; its depth line crosses [0, 1] along it, so
     // the cue's clamps are met at both ends.
@@ -97,22 +106,10 @@ TEST(InteriorChunk, OnePassEqualsTheTwoPassesBitForBit) {
 // interior_label_rows), the one pass changes the rows as it reads them (UniformLabelRows).
 TEST(InteriorChunk, OneLabelInColourEqualsTheTwoPassesBitForBit) {
     std::mt19937 rng(11);
-    SampleCache cache;
-    cache.allocate({}, 0, 0, 1, 16, ValueRange{-3.0, 9.0});
-    CompositeTables tables;
-    tables.interior.resize(kSize);
-    std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-    for (glm::vec4& row : tables.interior) {
-        const float alpha = unit(rng) < 0.3f ? 0.0f : unit(rng);
-        row = glm::vec4(unit(rng) * alpha, unit(rng) * alpha, unit(rng) * alpha, alpha);
-    }
-    tables.min = -1.0f;
-    tables.scale = float(kSize - 1) / 8.0f;
-    std::vector<float> shades(normal_code::kCodes);
-    for (float& s : shades) s = 0.1f + 1.3f * unit(rng);
+    const RandomChunkTables random(rng);
     RayState<float> st;
     st.t_in = 0.0f, st.t_out = 40.0f, st.t_grid = 0.0f, st.step = 0.5f;
-    const lanes::EntryShades entries{shades.data(), false, 0.0f, 0.0f, 1.0f};
+    const lanes::EntryShades entries{random.shades.data(), false, 0.0f, 0.0f, 1.0f};
     std::uniform_int_distribution<int> any16(0, 0xFFFF);
     constexpr std::uint16_t label = 3;
     for (const LabelColourMode mode : {LabelColourMode::replace, LabelColourMode::tint}) {
@@ -124,17 +121,17 @@ TEST(InteriorChunk, OneLabelInColourEqualsTheTwoPassesBitForBit) {
             for (int j = 0; j < kMax; ++j) samples[j] = {std::uint16_t(any16(rng)), std::uint16_t(any16(rng))};
             alignas(64) float value[kMax], shade[kMax];
             for (int j = 0; j < kMax; ++j) {
-                value[j] = cache.decode(samples[j].value);
-                shade[j] = shades[samples[j].code];
+                value[j] = random.cache.decode(samples[j].value);
+                shade[j] = random.shades[samples[j].code];
             }
             ChunkLanes lanes;
-            lanes::table_rows(value, &tables.interior[0].x, tables.min, tables.scale, lanes.r, lanes.g, lanes.b,
+            lanes::table_rows(value, &random.tables.interior[0].x, random.tables.min, random.tables.scale, lanes.r, lanes.g, lanes.b,
                               lanes.keep, kMax);
             lanes::uniform_label_rows(look, label, lanes.r, lanes.g, lanes.b, lanes.keep, kMax);
             lanes::interior_terms(shade, lanes.r, lanes.g, lanes.b, lanes.keep, kMax);
             lanes.n = kMax;
             const ChunkComposite want = lanes.composite();
-            const ChunkComposite got = interior_chunk_composite<false>(cache, samples, tables, entries, st, kMax,
+            const ChunkComposite got = interior_chunk_composite<false>(random.cache, samples, random.tables, entries, st, kMax,
                                                                        UniformLabelRows::of(look, label));
             for (int c = 0; c < 3; ++c)
                 ASSERT_TRUE(same_bits(got.colour[c], want.colour[c]))
