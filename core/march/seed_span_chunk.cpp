@@ -24,7 +24,8 @@ template <AlphaCorrection::Law Law>
 [[gnu::always_inline]] inline __m256 corrected(__m256 a) {
     const __m256 ones = _mm256_set1_ps(1.0f);
     if constexpr (Law == AlphaCorrection::Law::identity) return a;
-    if constexpr (Law == AlphaCorrection::Law::square_root) return _mm256_sub_ps(ones, _mm256_sqrt_ps(_mm256_sub_ps(ones, a)));
+    if constexpr (Law == AlphaCorrection::Law::square_root)
+        return _mm256_sub_ps(ones, _mm256_sqrt_ps(_mm256_sub_ps(ones, a)));
     if constexpr (Law == AlphaCorrection::Law::fourth_root)
         return _mm256_sub_ps(ones, _mm256_sqrt_ps(_mm256_sqrt_ps(_mm256_sub_ps(ones, a))));
     static_assert(Law != AlphaCorrection::Law::table, "the table law is not closed");
@@ -47,7 +48,8 @@ ChunkComposite composite_chunk(const SampleCache& cache, const CachedSample16* s
     // neighbours' independent chains, next to it in program order, fill the core's wait.
     constexpr int kVectors = ChunkLanes::kMax / 8;
     __m256i packed[kVectors];
-    __m256 value[kVectors], t[kVectors], b[kVectors], cr[kVectors], cg[kVectors], cb[kVectors], opacity[kVectors], shade[kVectors];
+    __m256 value[kVectors], t[kVectors], b[kVectors];
+    __m256 cr[kVectors], cg[kVectors], cb[kVectors], opacity[kVectors], shade[kVectors];
 #pragma GCC unroll 4
     for (int v = 0; v < kVectors; ++v) {
         packed[v] = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(samples + 8 * v));

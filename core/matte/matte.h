@@ -262,8 +262,8 @@ public:
             // seed_term_at's w: beta times the cut's falloff where the cut applies (in front of
             // the plane, and for a selective cut inside its values), else beta.
             const __m256 delta = _mm256_fmadd_ps(set(term.delta_rate), t, set(term.delta0));
-            const __m256 kept = _mm256_mul_ps(seed_falloff_sq(_mm256_mul_ps(_mm256_mul_ps(delta, delta), set(inv_rcut2_))),
-                                              set(cut_zero_ ? 0.0f : 1.0f));
+            const __m256 cut_u = _mm256_mul_ps(_mm256_mul_ps(delta, delta), set(inv_rcut2_));
+            const __m256 kept = _mm256_mul_ps(seed_falloff_sq(cut_u), set(cut_zero_ ? 0.0f : 1.0f));
             const __m256 in_range = _mm256_mul_ps(one_where(_mm256_cmp_ps(v, lo, _CMP_GE_OQ)),
                                                   one_where(_mm256_cmp_ps(v, hi, _CMP_LE_OQ)));
             const __m256 cut_here = _mm256_fmadd_ps(in_range, set(selective), set(1.0f - selective));

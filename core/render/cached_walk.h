@@ -84,10 +84,11 @@ template <class Sample, class Clear, class Front>
             one_pass = f.interior_in_one_pass && n == int(SampleCache::kChunk) && !labels;
             if (one_pass) {
                 const Sample* samples = cache.chunk_samples<Sample>(e);
+                const lanes::EntryShades entries{f.shade_entries};
                 cc = uniform_label ? uniform_label_interior_chunk(f, sampler, samples, k0, uniform_label)
-                   : f.depth_cued  ? depth_cued_interior_chunk(f, sampler, samples, k0)
-                                  : interior_chunk_composite<false>(cache, samples, *f.tables,
-                                                                    lanes::EntryShades{f.shade_entries}, sampler.state(), k0);
+                     : f.depth_cued
+                         ? depth_cued_interior_chunk(f, sampler, samples, k0)
+                         : interior_chunk_composite<false>(cache, samples, *f.tables, entries, sampler.state(), k0);
             }
         }
 #endif

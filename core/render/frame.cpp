@@ -65,7 +65,10 @@ void Frame::prepare_tables(const CompositeKey& composite) {
 #if defined(__AVX2__) && defined(__FMA__)
     interior_in_one_pass = !tables->preintegrated && setup->shade_table && setup->shade_table->entry_per_code();
     seed_span_in_one_pass = vs::seed_span_in_one_pass(*setup, *tables);
-    if (interior_in_one_pass) shade_entries = setup->shade_table->entries(), depth_cued = setup->shade_table->depth_cue();
+    if (interior_in_one_pass) {
+        shade_entries = setup->shade_table->entries();
+        depth_cued = setup->shade_table->depth_cue();
+    }
 #endif
     bind_chunk_composites();
 }

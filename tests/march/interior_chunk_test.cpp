@@ -94,7 +94,8 @@ TEST(InteriorChunk, OnePassEqualsTheTwoPassesBitForBit) {
                                        : interior_chunk_composite<false>(cache, samples, tables, entries, st, k0);
         for (int c = 0; c < 3; ++c)
             ASSERT_TRUE(same_bits(got.colour[c], want.colour[c]))
-                << "trial " << trial << (cue ? " (cue)" : "") << " channel " << c << ": " << got.colour[c] << " vs " << want.colour[c];
+                << "trial " << trial << (cue ? " (cue)" : "") << " channel " << c << ": " << got.colour[c] << " vs "
+                << want.colour[c];
         ASSERT_TRUE(same_bits(got.trans, want.trans)) << "trial " << trial << ": " << got.trans << " vs " << want.trans;
         opaque_runs += want.trans < 0.5f ? 1 : 0;
     }
@@ -125,13 +126,13 @@ TEST(InteriorChunk, OneLabelInColourEqualsTheTwoPassesBitForBit) {
                 shade[j] = random.shades[samples[j].code];
             }
             ChunkLanes lanes;
-            lanes::table_rows(value, &random.tables.interior[0].x, random.tables.min, random.tables.scale, lanes.r, lanes.g, lanes.b,
-                              lanes.keep, kMax);
+            const CompositeTables& t = random.tables;
+            lanes::table_rows(value, &t.interior[0].x, t.min, t.scale, lanes.r, lanes.g, lanes.b, lanes.keep, kMax);
             lanes::uniform_label_rows(look, label, lanes.r, lanes.g, lanes.b, lanes.keep, kMax);
             lanes::interior_terms(shade, lanes.r, lanes.g, lanes.b, lanes.keep, kMax);
             lanes.n = kMax;
             const ChunkComposite want = lanes.composite();
-            const ChunkComposite got = interior_chunk_composite<false>(random.cache, samples, random.tables, entries, st, kMax,
+            const ChunkComposite got = interior_chunk_composite<false>(random.cache, samples, t, entries, st, kMax,
                                                                        UniformLabelRows::of(look, label));
             for (int c = 0; c < 3; ++c)
                 ASSERT_TRUE(same_bits(got.colour[c], want.colour[c]))

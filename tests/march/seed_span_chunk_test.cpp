@@ -120,8 +120,8 @@ TEST(SeedSpanChunk, OnePassEqualsGeneralLanesBitForBit) {
         std::vector<int> starts;
         for (int k0 = kMax; k0 + kMax <= int(f->g.n) - 1; k0 += kMax)
             if (f->st.touches_seeds(k0, k0 + kMax)) starts.push_back(k0);
-        ASSERT_FALSE(starts.empty()) << "the central ray meets the seeds in whole chunks: " << f->g.n << " samples, span "
-                                     << f->st.seed_lo << ".." << f->st.seed_hi;
+        ASSERT_FALSE(starts.empty()) << "the central ray meets the seeds in whole chunks: " << f->g.n
+                                     << " samples, span " << f->st.seed_lo << ".." << f->st.seed_hi;
         int weighted = 0;
         for (int trial = 0; trial < 400; ++trial) {
             const int k0 = starts[std::size_t(trial) % starts.size()];
