@@ -187,8 +187,10 @@ public:
     // fill); a new key or a new fill forgets them all in O(1) by moving to the next epoch.
     const std::optional<CompositeTablesKey>& composites_key() const { return composites_key_; }
     void invalidate_chunk_composites(const CompositeTablesKey& tables_key);
+    // The chunk's composite stored under the current tables, or null (at once where none is:
+    // has_chunk_composites).
     const ChunkComposite* chunk_composite(const ChunkEntry& e) const {
-        return pool_.composite(e.slot, epoch_);
+        return has_chunk_composites() ? pool_.composite(e.slot, epoch_) : nullptr;
     }
     void set_chunk_composite(const ChunkEntry& e, const ChunkComposite& cc) {
         pool_.set_composite(e.slot, cc, epoch_);
@@ -198,8 +200,9 @@ public:
     // Whether any chunk composite was stored in this epoch. Once overlays have stored some,
     // nearly every block of them exists, and looking one up reads its epoch byte: a cache miss
     // for every chunk a re-composite under new maps walks, for a composite it cannot use. So
-    // walks look them up only where this says there may be one (a walk that finds it false
-    // while others store builds the composite from its samples: the same bits).
+    // chunk_composite and prefetch_chunk look only where this says there may be one (a walk
+    // that finds it false while others store builds the composite from its samples: the same
+    // bits).
     bool has_chunk_composites() const { return composites_stored_.load(std::memory_order_relaxed); }
     // Ray prefixes are kept only where overlays can use them (the matte on): a table for one
     // per ray, made before a walk (not concurrently with one) and forgotten by the next fill;

@@ -94,6 +94,18 @@ void plain_lanes(const SampleCache& cache, const RaySampler& sampler, const Samp
 }
 
 #if defined(__AVX2__) && defined(__FMA__)
+// Whether a frame's whole chunks can composite in one pass at all: no pre-integration, and
+// shades that are the shade table's entries, with the depth cue where it is on
+// (lanes::EntryShades).
+inline bool chunks_in_one_pass(const RenderSetup& s, const CompositeTables& tables) {
+    return !tables.preintegrated && s.shade_table && s.shade_table->entry_per_code();
+}
+
+// The interior rows as the table gives them.
+struct TableRowsAsTheyAre {
+    [[gnu::always_inline]] void operator()(__m256&, __m256&, __m256&, __m256&) const {}
+};
+
 // plain_lanes and ChunkLanes::composite in one pass, for a whole chunk of 16-bit samples with
 // no labels and no pre-integration, shaded by their shade-table entries (with the depth cue
 // where it is on: lanes::EntryShades): most of what a re-composite composites. The chunk holds
@@ -103,11 +115,6 @@ void plain_lanes(const SampleCache& cache, const RaySampler& sampler, const Samp
 // arithmetic in the same order, so the same bits (tests/march/interior_chunk_test.cpp). `Cue`
 // says whether shades.cue is on; `change` alters each vector's rows (r, g, b, alpha) as they
 // are read, as UniformLabelRows does for a chunk inside one label.
-// The interior rows as the table gives them.
-struct TableRowsAsTheyAre {
-    [[gnu::always_inline]] void operator()(__m256&, __m256&, __m256&, __m256&) const {}
-};
-
 template <bool Cue, class RowChange = TableRowsAsTheyAre>
 [[gnu::always_inline]] inline ChunkComposite interior_chunk_composite(const SampleCache& cache,
                                                                       const CachedSample16* samples,

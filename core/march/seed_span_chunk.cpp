@@ -3,17 +3,14 @@
 
 #include <stdexcept>
 
-#include "core/march/lane_composite.h"
-#include "core/march/lane_shades.h"
-#include "core/march/lane_tables.h"
+#include "core/march/chunk_lanes.h"
 
 namespace vs {
 
 #if defined(__AVX2__) && defined(__FMA__)
 
 bool seed_span_in_one_pass(const RenderSetup& s, const CompositeTables& tables) {
-    return !tables.preintegrated && s.shade_table && s.shade_table->entry_per_code() && s.matte.active &&
-           !s.matte.blends() && tables.interior_alpha &&
+    return chunks_in_one_pass(s, tables) && s.matte.active && !s.matte.blends() && tables.interior_alpha &&
            tables.interior_alpha->law() != AlphaCorrection::Law::table;
 }
 

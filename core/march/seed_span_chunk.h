@@ -11,9 +11,8 @@
 namespace vs {
 
 #if defined(__AVX2__) && defined(__FMA__)
-// Whether a frame's seed-span chunks can take seed_span_chunk_composite: the conditions of the
-// plain chunks' one pass (no pre-integration, shades that are the shade table's entries, with
-// the depth cue where it is on: lanes::EntryShades), a matte with no blend (no seed's own maps,
+// Whether a frame's seed-span chunks can take seed_span_chunk_composite: chunks_in_one_pass, a
+// matte with no blend (no seed's own maps,
 // no cut that removes, no label rules; the paper's cut-away is B's), and an opacity correction
 // by a closed law (the table law needs pow() for nearly opaque samples).
 bool seed_span_in_one_pass(const RenderSetup& s, const CompositeTables& tables);

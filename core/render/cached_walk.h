@@ -30,29 +30,28 @@ inline bool transparent(const Frame& f, const ChunkEntry& chunk, float front_lo,
 }
 
 #if defined(__AVX2__) && defined(__FMA__)
-// interior_chunk_composite with the depth cue, out of the walk: inlined beside the kernel
-// without it, the walk's re-composites measured 3-5% slower.
-[[gnu::noinline]] inline ChunkComposite depth_cued_interior_chunk(const Frame& f, const RaySampler& sampler,
-                                                                  const CachedSample16* samples, int k0) {
-    return interior_chunk_composite<true>(f.caches.samples, samples, *f.tables,
-                                          lanes::EntryShades::of_ray(*f.setup->shade_table, sampler.depth()),
-                                          sampler.state(), k0);
+// interior_chunk_composite out of the walk, for the chunks the walk's inlined kernel does not
+// serve: shaded with the depth cue, or with their rows changed (UniformLabelRows, a chunk inside
+// one label shown in its colour). Inlined beside the uncued kernel, the cued one made the walk's
+// re-composites 3-5% slower.
+template <class RowChange = TableRowsAsTheyAre>
+[[gnu::noinline]] ChunkComposite interior_chunk_apart(const Frame& f, const RaySampler& sampler,
+                                                      const CachedSample16* samples, int k0,
+                                                      const RowChange& change = {}) {
+    const lanes::EntryShades shades = lanes::EntryShades::of_ray(*f.setup->shade_table, sampler.depth());
+    const SampleCache& cache = f.caches.samples;
+    return f.depth_cued ? interior_chunk_composite<true>(cache, samples, *f.tables, shades, sampler.state(), k0, change)
+                        : interior_chunk_composite<false>(cache, samples, *f.tables, shades, sampler.state(), k0, change);
 }
 #endif
 
-#if defined(__AVX2__) && defined(__FMA__)
-// interior_chunk_composite of a chunk inside one label shown whole in colour
-// (UniformLabelRows), out of the walk, as only labelled walks take it.
-[[gnu::noinline]] inline ChunkComposite uniform_label_interior_chunk(const Frame& f, const RaySampler& sampler,
-                                                                     const CachedSample16* samples, int k0,
-                                                                     std::uint16_t label) {
-    const UniformLabelRows rows = UniformLabelRows::of(f.setup->labels->look, label);
-    const lanes::EntryShades shades = lanes::EntryShades::of_ray(*f.setup->shade_table, sampler.depth());
-    const SampleCache& cache = f.caches.samples;
-    return f.depth_cued ? interior_chunk_composite<true>(cache, samples, *f.tables, shades, sampler.state(), k0, rows)
-                        : interior_chunk_composite<false>(cache, samples, *f.tables, shades, sampler.state(), k0, rows);
+// Whether a plain chunk of n samples composites in one pass, its labels needing no mixes: the
+// frame allows it and the chunk is whole, of 16-bit samples.
+template <class Sample>
+[[gnu::always_inline]] inline bool plain_in_one_pass(const Frame& f, int n) {
+    if constexpr (!std::is_same_v<Sample, CachedSample16>) return false;
+    return f.interior_in_one_pass && n == int(SampleCache::kChunk);
 }
-#endif
 
 // The B = 0 composite of the sampled plain chunk `e` of n samples: the stored one, or built
 // from its samples through the interior table (the identity where `clear()` says it is
@@ -81,13 +80,14 @@ template <class Sample, class Clear, class Front>
         bool one_pass = false;
 #if defined(__AVX2__) && defined(__FMA__)
         if constexpr (std::is_same_v<Sample, CachedSample16>) {
-            one_pass = f.interior_in_one_pass && n == int(SampleCache::kChunk) && !labels;
+            one_pass = plain_in_one_pass<Sample>(f, n) && !labels;
             if (one_pass) {
                 const Sample* samples = cache.chunk_samples<Sample>(e);
                 const lanes::EntryShades entries{f.shade_entries};
-                cc = uniform_label ? uniform_label_interior_chunk(f, sampler, samples, k0, uniform_label)
+                cc = uniform_label ? interior_chunk_apart(f, sampler, samples, k0,
+                                                          UniformLabelRows::of(f.setup->labels->look, uniform_label))
                      : f.depth_cued
-                         ? depth_cued_interior_chunk(f, sampler, samples, k0)
+                         ? interior_chunk_apart(f, sampler, samples, k0)
                          : interior_chunk_composite<false>(cache, samples, *f.tables, entries, sampler.state(), k0);
             }
         }
@@ -333,10 +333,10 @@ private:
         const LabelMixes* labels = nullptr;
         std::uint16_t uniform_label = 0;
         if (labelled_) {
-            const LabelsHere here = labels_here(e, k, in_seed_span, plain_here && plain_in_one_pass(k), mixes);
+            const bool one_pass = plain_here && plain_in_one_pass<Sample>(ray_.f, k.n);
+            const LabelsHere here = labels_here(e, k, in_seed_span, one_pass, mixes, uniform_label);
             if (here == LabelsHere::nothing) return;
             if (here == LabelsHere::mixes) labels = &mixes;
-            if (here == LabelsHere::uniform) uniform_label = ray_.cache.chunk_labels(e).palette[0];
         }
         const bool plain = plain_here && (!labels || !ray_.tables.preintegrated ||
                                           labels_fit_interior_table(ray_.f.setup->labels->look, mixes, k.n));
@@ -344,8 +344,8 @@ private:
         auto clear = [&]() { return !k.visible && transparent(ray_.f, e, front_lo_, front_hi_, seed_maps(k)); };
         if (plain) {
             auto before = [&](float& shade) { return front(k, shade); };
-            acc_.apply(plain_chunk<Sample>(ray_.f, ray_.sampler, e, int(k.c0), k.n, reuse_composites_, keep_,
-                                           clear, before, ray_.lanes, visited_, labels, uniform_label));
+            acc_.apply(plain_chunk<Sample>(ray_.f, ray_.sampler, e, int(k.c0), k.n, reuse_, keep_, clear, before,
+                                           ray_.lanes, visited_, labels, uniform_label));
         } else if (!clear()) {
             if (seed_span_chunk(k, in_seed_span, labels)) {
 #if defined(__AVX2__) && defined(__FMA__)
@@ -365,12 +365,6 @@ private:
         }
     }
 
-    // Whether plain chunk k composites in one pass (plain_chunk: interior_chunk_composite).
-    [[gnu::always_inline]] bool plain_in_one_pass(const Chunk& k) const {
-        if constexpr (!std::is_same_v<Sample, CachedSample16>) return false;
-        return ray_.f.interior_in_one_pass && k.n == int(kChunk);
-    }
-
     // Whether chunk k, not plain, composites in one pass (seed_span_chunk_composite): a whole
     // chunk of 16-bit samples in the seed span, away from the ray's end segments, without
     // labels, on a ray whose matte has a form on eight lanes, in a frame that allows it.
@@ -387,10 +381,10 @@ private:
     // common case, keep the step they had (inlined, their re-composites measured 6% slower).
     // Where the chunk is plain and will take the one pass (`one_pass`), one label shown whole in
     // its own colour needs no mixes either: its rows are changed as they are read
-    // (UniformLabelRows; the label is the chunk's palette[0]).
+    // (UniformLabelRows; that label into `uniform_label`).
     enum class LabelsHere { nothing, none, uniform, mixes };
     [[gnu::noinline]] LabelsHere labels_here(const ChunkEntry& e, const Chunk& k, bool in_seed_span, bool one_pass,
-                                             LabelMixes& mixes) const {
+                                             LabelMixes& mixes, std::uint16_t& uniform_label) const {
         const ChunkLabels& kept = ray_.cache.chunk_labels(e);
         const LabelLookup& look = ray_.f.setup->labels->look;
         const std::uint16_t only = kept.palette[0];
@@ -399,7 +393,10 @@ private:
         const bool rules_here = in_seed_span && ray_.f.setup->matte.label_rules();
         if (!rules_here && opacity == 1.0f && (only == 0 || look.colour_mode() == LabelColourMode::off))
             return LabelsHere::none;
-        if (!rules_here && opacity == 1.0f && one_pass) return LabelsHere::uniform;
+        if (!rules_here && opacity == 1.0f && one_pass) {
+            uniform_label = only;
+            return LabelsHere::uniform;
+        }
         ray_.sampler.expand_labels(int(k.c0), k.n, kept, mixes);
         return LabelsHere::mixes;
     }
@@ -417,8 +414,6 @@ private:
     const float ert_;
     const int last_;
     const bool reuse_, keep_;
-    // Stored chunk composites are looked up only where some may be valid (has_chunk_composites).
-    const bool reuse_composites_ = reuse_ && ray_.cache.has_chunk_composites();
     const bool labelled_ = ray_.cache.labelled();
     bool prefixes_ = false;
     std::uint32_t span_chunk_ = kNoSpan, keep_at_ = 0;

@@ -1,6 +1,7 @@
 // The frame's setup, its tallies, and the composite tables and skip grid it prepares on demand.
 #include "frame.h"
 
+#include "core/march/chunk_lanes.h"
 #include "core/march/seed_span_chunk.h"
 
 namespace vs {
@@ -63,7 +64,7 @@ void Frame::prepare_tables(const CompositeKey& composite) {
     chunk_composites_key = refresh_tables(*setup, caches.tables, composite);
     tables = &caches.tables;
 #if defined(__AVX2__) && defined(__FMA__)
-    interior_in_one_pass = !tables->preintegrated && setup->shade_table && setup->shade_table->entry_per_code();
+    interior_in_one_pass = chunks_in_one_pass(*setup, *tables);
     seed_span_in_one_pass = vs::seed_span_in_one_pass(*setup, *tables);
     if (interior_in_one_pass) {
         shade_entries = setup->shade_table->entries();

@@ -64,12 +64,12 @@ struct Frame {
     // that are the shade table's entries, with the depth cue where it is on (set by
     // prepare_tables).
     bool interior_in_one_pass = false;
-    // For those: the shade table's entries, and whether the depth cue divides them (set by
-    // prepare_tables).
+    // For those: the shade table's entries, and whether the depth cue divides them, read once a
+    // frame instead of through the setup's table for every chunk (set by prepare_tables).
     const float* shade_entries = nullptr;
     bool depth_cued = false;
     // Whether they composite a whole chunk inside a ray's seed span in one pass
-    // (seed_span_chunk_composite) where its ray's matte is its spheres alone (set by
+    // (seed_span_chunk_composite) where its ray's matte has a form on eight lanes (set by
     // prepare_tables).
     bool seed_span_in_one_pass = false;
     // What this frame's chunk composites are made under: the tables' key with the lighting
