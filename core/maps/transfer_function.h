@@ -5,6 +5,10 @@
 
 #include <vector>
 
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
@@ -85,6 +89,26 @@ public:
         const int b = int(clamped((hi - min_) * scale_, 0.0f, float(kSize - 3))) + 2;
         return opaque_prefix_[std::size_t(b) + 1] - opaque_prefix_[std::size_t(a)] == 0;
     }
+#if defined(__AVX2__)
+    // transparent_between for eight ranges at once, as a mask of the lanes it holds for (bit j:
+    // lane j). The same arithmetic: max_ps(x, low) is x > low ? x : low, NaN included, and
+    // min_ps likewise, so every lane answers as the scalar test does.
+    int transparent_between_eight(__m256 lo, __m256 hi) const {
+        const __m256 m = _mm256_set1_ps(min_), s = _mm256_set1_ps(scale_);
+        auto clamped = [](__m256 x, float low, float high) {
+            return _mm256_min_ps(_mm256_max_ps(x, _mm256_set1_ps(low)), _mm256_set1_ps(high));
+        };
+        const __m256i a = _mm256_sub_epi32(
+            _mm256_cvttps_epi32(clamped(_mm256_mul_ps(_mm256_sub_ps(lo, m), s), 1.0f, float(kSize - 1))),
+            _mm256_set1_epi32(1));
+        const __m256i b1 = _mm256_add_epi32(
+            _mm256_cvttps_epi32(clamped(_mm256_mul_ps(_mm256_sub_ps(hi, m), s), 0.0f, float(kSize - 3))),
+            _mm256_set1_epi32(3));
+        const int* prefix = opaque_prefix_.data();
+        const __m256i opaque = _mm256_sub_epi32(_mm256_i32gather_epi32(prefix, b1, 4), _mm256_i32gather_epi32(prefix, a, 4));
+        return _mm256_movemask_ps(_mm256_castsi256_ps(_mm256_cmpeq_epi32(opaque, _mm256_setzero_si256())));
+    }
+#endif
     // Counts `other`'s opaque entries as this table's for transparent_between (the entries
     // themselves stay): the test then holds only where both tables are transparent. Both
     // tables must be over the same range.

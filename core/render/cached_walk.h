@@ -8,6 +8,7 @@
 #include "core/cache/sample_cache.h"
 #include "core/march/chunk_lanes.h"
 #include "core/march/chunk_range.h"
+#include "core/march/chunk_visibility.h"
 #include "core/march/ray_march.h"
 #include "core/march/ray_sampler.h"
 #include "core/march/seed_span_chunk.h"
@@ -152,6 +153,11 @@ public:
         const std::uint32_t start = resume();
         for (std::uint32_t c = start, c0 = start * kChunk; c0 < ray_.g.n && acc_.trans >= ert_; ++c, c0 += kChunk) {
             if (prefixes_ && c == keep_at_ && c > start) keep_prefix(c);
+            if (const std::uint32_t v = next_visible(c); v != c) {
+                // Chunks [c, v) add nothing: the loop goes on from v.
+                c = v - 1, c0 = c * kChunk;
+                continue;
+            }
             Chunk k;
             k.c = c;
             k.c0 = c0;
@@ -207,6 +213,33 @@ private:
         return 0;
     }
 
+    // The chunk at or after c the walk steps into next: c, or past chunks with an entry whose
+    // range the frame's maps classify transparent (ChunkVisibility), which add nothing. Never
+    // past the chunk where the walk keeps its prefix. Only where `passes_` allows.
+    [[gnu::always_inline]] std::uint32_t next_visible(std::uint32_t c) {
+#if defined(__AVX2__) && defined(__FMA__)
+        if (!passes_) return c;
+        std::uint32_t v = c;
+        while (true) {
+            if (!visibility_.covers(v)) {
+                if (v >= ray_.cache.known(ray_.r)) break;
+                const RayState<float>& st = ray_.st;
+                const bool maps = st.maps_hi > st.maps_lo;
+                visibility_ = ChunkVisibility::of(
+                    ray_.cache, ray_.r, v, kVisibilityWindow, ray_.f.setup->table,
+                    maps ? std::uint32_t(std::max(st.maps_lo, 0)) / kChunk : 0,
+                    maps ? (std::uint32_t(std::max(st.maps_hi, 0)) + kChunk - 1) / kChunk : 0);
+            }
+            v = visibility_.next(v);
+            if (v < visibility_.end) break;
+        }
+        if (prefixes_ && keep_at_ > c && v > keep_at_) v = keep_at_;
+        return v;
+#else
+        return c;
+#endif
+    }
+
     // Keeps the composite in front of chunk c as the ray's prefix.
     [[gnu::always_inline]] void keep_prefix(std::uint32_t c) {
         RayPrefix p;
@@ -229,8 +262,10 @@ private:
             ray_.sampler.positions(int(k.c0), k.n, k.qx, k.qy, k.qz, k.d);
             chunk_value_range(*ray_.f.ranges, k.qx, k.qy, k.qz, k.n, lo, hi);
             cache.add_unsampled(r, lo, hi);
-        } else if (k.c + 1 < cache.known(r) && cache.entry(r, k.c + 1).sampled()) {
-            cache.prefetch_chunk(cache.entry(r, k.c + 1));
+        } else {
+            // The next chunk the walk steps into, not one it will pass over.
+            const std::uint32_t next = visibility_.covers(k.c + 1) ? visibility_.next(k.c + 1) : k.c + 1;
+            if (next < cache.known(r) && cache.entry(r, next).sampled()) cache.prefetch_chunk(cache.entry(r, next));
         }
         if (k.c == 0 && ray_.tables.preintegrated)
             front_lo_ = cache.decode(cache.entry(r, 0).min), front_hi_ = cache.decode(cache.entry(r, 0).max);
@@ -410,10 +445,18 @@ private:
     }
 
     static constexpr std::uint32_t kNoSpan = ~std::uint32_t(0), kPrefixMargin = 1;
+    // Chunks whose ranges are tested at once: a re-composite's ray walks about ten.
+    static constexpr std::uint32_t kVisibilityWindow = 16;
+    ChunkVisibility visibility_;
     CachedRay& ray_;
     const float ert_;
     const int last_;
     const bool reuse_, keep_;
+    // Whether the walk passes over transparent chunks a window at a time (next_visible). Not
+    // pre-integrated, where a chunk's range also decides the next one's first segment, and not
+    // in overlays: their walks from the kept prefix through the seed span meet about one
+    // transparent chunk a ray, and the windows made them 5% slower.
+    const bool passes_ = !ray_.tables.preintegrated && !ray_.f.overlay_pass;
     const bool labelled_ = ray_.cache.labelled();
     bool prefixes_ = false;
     std::uint32_t span_chunk_ = kNoSpan, keep_at_ = 0;

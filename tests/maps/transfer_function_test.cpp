@@ -101,16 +101,31 @@ TEST(ClassificationTable, MatchesTheExactMapsAndReportsTransparentRanges) {
     EXPECT_FALSE(t.transparent_between(70, 80));
 }
 
+// A table over [0, 100] opaque in two narrow bands and at the top end, transparent elsewhere.
+ClassificationTable two_bands_and_the_top() {
+    ColourMapSettings c{ColourKeys{{0, {1, 1, 1}}}, ColourSpace::rgb};
+    OpacityMapSettings o{OpacityPoints{{0, 0}, {30, 0}, {30.02, 0.5}, {30.04, 0}, {70, 0}, {70.5, 1}, {71, 0},
+                                       {99.98, 0}, {100, 1}},
+                         OpacityInterpolation::linear};
+    return ClassificationTable(c, o, {0, 100});
+}
+
+// Values for the transparency tests of that table: its bands' edges, the ends, infinities and
+// NaN, and values on and beside entry boundaries, where truncation and the widening meet.
+std::vector<float> edge_values(const ClassificationTable& t) {
+    constexpr int n = ClassificationTable::kSize;
+    const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
+    std::vector<float> values = {-inf, -1.0f, 0.0f, 29.9f, 30.0f, 30.03f, 69.9f, 70.0f, 99.9f, 100.0f, 130.0f, inf, nan};
+    for (int i : {0, 1, 2, n - 4, n - 3, n - 2, n - 1})
+        for (float d : {-1e-3f, 0.0f, 1e-3f}) values.push_back(t.index_min() + (float(i) + d) / t.index_scale());
+    return values;
+}
+
 // transparent_between against its rule read entry by entry: [lo, hi] is transparent when no
 // entry from index(lo) - 1 to index(hi) + 2 (within the table) has opacity, index(v) being
 // the entry at or below v, the table's ends beyond it, and the low end for NaN.
 TEST(ClassificationTable, TransparentBetweenTestsTheWidenedEntriesOfEveryRange) {
-    ColourMapSettings c{ColourKeys{{0, {1, 1, 1}}}, ColourSpace::rgb};
-    // Opaque in two narrow bands and at the top end, transparent elsewhere.
-    OpacityMapSettings o{OpacityPoints{{0, 0}, {30, 0}, {30.02, 0.5}, {30.04, 0}, {70, 0}, {70.5, 1}, {71, 0},
-                                       {99.98, 0}, {100, 1}},
-                         OpacityInterpolation::linear};
-    const ClassificationTable t(c, o, {0, 100});
+    const ClassificationTable t = two_bands_and_the_top();
     constexpr int n = ClassificationTable::kSize;
     auto index = [&](float v) {
         const float x = (v - t.index_min()) * t.index_scale();
@@ -130,12 +145,8 @@ TEST(ClassificationTable, TransparentBetweenTestsTheWidenedEntriesOfEveryRange) 
     };
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> value(-20.0f, 120.0f);
-    const float inf = std::numeric_limits<float>::infinity(), nan = std::numeric_limits<float>::quiet_NaN();
-    std::vector<float> values = {-inf, -1.0f, 0.0f, 29.9f, 30.0f, 30.03f, 69.9f, 70.0f, 99.9f, 100.0f, 130.0f, inf, nan};
+    std::vector<float> values = edge_values(t);
     for (int i = 0; i < 1000; ++i) values.push_back(value(rng));
-    // Values on and beside entry boundaries, where truncation and the widening meet.
-    for (int i : {0, 1, 2, n - 4, n - 3, n - 2, n - 1})
-        for (float d : {-1e-3f, 0.0f, 1e-3f}) values.push_back(t.index_min() + (float(i) + d) / t.index_scale());
     int transparent = 0;
     for (float lo : values)
         for (float hi : values) {
@@ -148,6 +159,36 @@ TEST(ClassificationTable, TransparentBetweenTestsTheWidenedEntriesOfEveryRange) 
         }
     EXPECT_GT(transparent, 1000);  // both answers were tested
 }
+
+#if defined(__AVX2__)
+// The eight-lane test answers as the scalar one in every lane, NaN, infinities and ranges
+// that run backwards included (the walks pass over chunks on its word).
+TEST(ClassificationTable, TransparentBetweenEightAnswersAsTheScalarTest) {
+    const ClassificationTable t = two_bands_and_the_top();
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> value(-20.0f, 120.0f);
+    const std::vector<float> values = edge_values(t);
+    std::uniform_int_distribution<std::size_t> pick(0, values.size() - 1);
+    int transparent = 0, lanes = 0;
+    for (int trial = 0; trial < 20000; ++trial) {
+        alignas(32) float lo[8], hi[8];
+        for (int j = 0; j < 8; ++j) {
+            // Half the lanes from the listed values, half random; random ranges mostly ordered.
+            lo[j] = trial % 2 ? values[pick(rng)] : value(rng);
+            hi[j] = trial % 2 ? values[pick(rng)] : lo[j] + 10.0f * float(j) * value(rng) / 120.0f;
+        }
+        const int mask = t.transparent_between_eight(_mm256_load_ps(lo), _mm256_load_ps(hi));
+        for (int j = 0; j < 8; ++j) {
+            const bool expected = t.transparent_between(lo[j], hi[j]);
+            ASSERT_EQ((mask >> j & 1) != 0, expected) << "lane " << j << ": [" << lo[j] << ", " << hi[j] << "]";
+            transparent += expected ? 1 : 0;
+            ++lanes;
+        }
+    }
+    EXPECT_GT(transparent, lanes / 10);  // both answers were tested
+    EXPECT_LT(transparent, lanes - lanes / 10);
+}
+#endif
 
 TEST(ClassificationTable, ConstantVolumeRangeDoesNotDivideByZero) {
     ColourMapSettings c;
