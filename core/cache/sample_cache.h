@@ -127,6 +127,14 @@ public:
         ++known_[ray];
     }
 
+    // Records chunk `known(ray)` as not sampled, with the widest range: for a chunk the walk is
+    // about to sample, whose entry store_chunk or keep_range_only then writes in full.
+    void add_to_sample(std::size_t ray) {
+        directory_[std::size_t(first_[ray]) + known_[ray]] =
+            ChunkEntry{ChunkPool::kNone, 0, std::uint16_t(q_max_)};
+        ++known_[ray];
+    }
+
     // One chunk's samples quantised as the cache stores them, with their range.
     struct QuantisedChunk {
         alignas(64) std::uint16_t value[kChunk];

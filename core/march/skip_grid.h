@@ -55,6 +55,8 @@ public:
     bool transparent(glm::ivec3 b) const {
         return flags_[(std::size_t(b.z) * blocks_.y + b.y) * blocks_.x + b.x] != 0;
     }
+    // The same for the block of index b (BlockRanges::index_of).
+    bool transparent_block(int b) const { return flags_[std::size_t(b)] != 0; }
     // The value range of block b's voxels (with apron), for tests wider than transparent(b).
     void range(glm::ivec3 b, float& lo, float& hi) const {
         const std::size_t i = (std::size_t(b.z) * blocks_.y + b.y) * blocks_.x + b.x;

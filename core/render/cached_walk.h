@@ -165,7 +165,7 @@ public:
             k.n = int(k.end - c0);
             enter(k);
             if (!cache.entry(ray_.r, c).sampled()) {
-                if (transparent(ray_.f, cache.entry(ray_.r, c), front_lo_, front_hi_, seed_maps(k))) {
+                if (!k.to_sample && transparent(ray_.f, cache.entry(ray_.r, c), front_lo_, front_hi_, seed_maps(k))) {
                     next_front(k);
                     continue;
                 }
@@ -186,6 +186,8 @@ private:
         std::uint32_t c = 0, c0 = 0, end = 0;
         int n = 0;
         bool first_visit = false;
+        // Met for the first time and known visible before its range was found (enter).
+        bool to_sample = false;
         // Sampled by this step with its samples' range found visible (keep_range): the
         // composite need not test that range again.
         bool visible = false;
@@ -258,10 +260,15 @@ private:
         const std::size_t r = ray_.r;
         k.first_visit = k.c == cache.known(r);
         if (k.first_visit) {
-            float lo, hi;
             ray_.sampler.positions(int(k.c0), k.n, k.qx, k.qy, k.qz, k.d);
-            chunk_value_range(*ray_.f.ranges, k.qx, k.qy, k.qz, k.n, lo, hi);
-            cache.add_unsampled(r, lo, hi);
+            k.to_sample = visible_by_its_ends(k);
+            if (k.to_sample) {
+                cache.add_to_sample(r);
+            } else {
+                float lo, hi;
+                chunk_value_range(*ray_.f.ranges, k.qx, k.qy, k.qz, k.n, lo, hi);
+                cache.add_unsampled(r, lo, hi);
+            }
         } else {
             // The next chunk the walk steps into, not one it will pass over.
             const std::uint32_t next = visibility_.covers(k.c + 1) ? visibility_.next(k.c + 1) : k.c + 1;
@@ -269,6 +276,22 @@ private:
         }
         if (k.c == 0 && ray_.tables.preintegrated)
             front_lo_ = cache.decode(cache.entry(r, 0).min), front_hi_ = cache.decode(cache.entry(r, 0).max);
+    }
+
+    // Whether chunk k, met for the first time, is visible by the skip grid's flags for the
+    // blocks of its first and last samples. Its conservative range holds both blocks' ranges,
+    // so it is then visible too, under the global maps and any wider test (a seed's maps); it
+    // will be sampled, which writes its entry, and its range need not be found (in a fill that
+    // took a sixth of the time, spent mostly on the chunks that are sampled). Not
+    // pre-integrated, where the range also decides the next chunk's first segment, and only
+    // where the frame has a skip grid (fills).
+    [[gnu::always_inline]] bool visible_by_its_ends(const Chunk& k) const {
+        const SkipGrid* skip = ray_.f.skip.get();
+        if (!skip || ray_.tables.preintegrated) return false;
+        const BlockRanges& ranges = *ray_.f.ranges;
+        const int last = k.n - 1;
+        return !skip->transparent_block(ranges.index_of(k.qx[0], k.qy[0], k.qz[0])) ||
+               !skip->transparent_block(ranges.index_of(k.qx[last], k.qy[last], k.qz[last]));
     }
 
     // Whether chunk k reaches where a seed's own maps apply (its transparency is then theirs too).

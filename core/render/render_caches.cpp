@@ -49,6 +49,7 @@ RenderCaches::~RenderCaches() = default;
 std::size_t RenderCaches::sample_cache_bytes() const {
     return impl_->samples.complete ? impl_->samples.bytes() : 0;
 }
+const SampleCache& RenderCaches::sample_cache() const { return impl_->samples; }
 void RenderCaches::clear() {
     // The old caches go first, so their blocks are free for the new ones to reuse warm.
     impl_.reset();

@@ -14,6 +14,7 @@
 namespace vs {
 
 class RenderCachesImpl;
+class SampleCache;
 struct CompletionStats;
 
 // What survives between renders: gradient volume, sample cache, the last image for overlays.
@@ -25,6 +26,9 @@ public:
     RenderCaches(const RenderCaches&) = delete;
     RenderCaches& operator=(const RenderCaches&) = delete;
     std::size_t sample_cache_bytes() const;
+    // The sample cache as the last render left it, to be read only (tests check what a walk
+    // stored in it).
+    const SampleCache& sample_cache() const;
     void clear();
 
 private:

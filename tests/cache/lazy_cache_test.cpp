@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <random>
 
+#include "core/cache/sample_cache.h"
+#include "core/march/chunk_range.h"
+#include "core/march/ray_sampler.h"
 #include "core/march/render_setup.h"
 #include "core/view/camera.h"
 #include "core/view/ray_geometry.h"
@@ -109,6 +112,57 @@ TEST(LazyCache, ChunkWhoseSamplesAreAllTransparentKeepsOnlyItsRange) {
         EXPECT_GT(wider.stats.samples, 0u);
         EXPECT_LE(error_against_uncached(wider, s), kLevel);
     }
+}
+
+// After a fill every chunk entry says what its walk found, however the walk decided to sample
+// it: a sampled chunk holds its samples' exact range; one not sampled, its conservative range
+// (the blocks its samples fall in) or, sampled and found all transparent, its samples' exact
+// range, which lies inside that. A fill samples a chunk the skip grid shows by its ends
+// without finding its range first: its entry must not keep the widest range it starts with.
+TEST(LazyCache, AFillLeavesEveryChunkWithItsOwnRange) {
+    Scene s = testing::small_head_scene(40);
+    s.opacity_map.explicit_points() = {{0, 0}, {950, 0}, {1000, 0.1}, {1050, 0}, {1800, 0}, {2000, 0.3}, {2400, 0}};
+    RenderCaches caches;
+    CancelToken never;
+    const VolumePtr& head = testing::small_head();
+    ASSERT_EQ(render(s, head, caches, never).stats.path, RenderPath::fresh);
+    const SampleCache& cache = caches.sample_cache();
+    const std::unique_ptr<RenderSetup> setup = make_render_setup(s, head);
+    const GradientVolume grad(*head, s.sampling.gradient, GradientStorage::cells);  // for the sampler; not sampled
+    const BlockRanges ranges(*head);
+    const float step = cache.decode_step();
+    int sampled = 0, ranges_only = 0;
+    for (int y = 0; y < s.image.height; ++y)
+        for (int x = 0; x < s.image.width; ++x) {
+            const std::size_t r = cache.ray_index(x, y);
+            const Ray ray = setup->camera.pixel_ray(x, y);
+            const RayState<float> st = begin_ray<float>(*setup, ray, cache.geometry(r));
+            const RaySampler sampler(*setup, grad, ray, st);
+            for (std::uint32_t c = 0; c < cache.known(r); ++c) {
+                const ChunkEntry& e = cache.entry(r, c);
+                const int k0 = int(c * SampleCache::kChunk);
+                const int n = int(std::min<std::uint64_t>(SampleCache::kChunk, cache.geometry(r).n - std::uint64_t(k0)));
+                if (e.sampled()) {
+                    const CachedSample16* samples = cache.chunk_samples<CachedSample16>(e);
+                    std::uint16_t lo = 0xFFFF, hi = 0;
+                    for (int j = 0; j < n; ++j) lo = std::min(lo, samples[j].value), hi = std::max(hi, samples[j].value);
+                    ASSERT_EQ(e.min, lo) << "ray " << r << " chunk " << c;
+                    ASSERT_EQ(e.max, hi) << "ray " << r << " chunk " << c;
+                    ++sampled;
+                    continue;
+                }
+                alignas(64) float qx[RaySampler::kLanes], qy[RaySampler::kLanes], qz[RaySampler::kLanes],
+                    d[RaySampler::kLanes];
+                sampler.positions(k0, n, qx, qy, qz, d);
+                float lo = 0.0f, hi = 0.0f;
+                chunk_value_range(ranges, qx, qy, qz, n, lo, hi);
+                ASSERT_GE(cache.decode(e.min), lo - step) << "ray " << r << " chunk " << c;
+                ASSERT_LE(cache.decode(e.max), hi + step) << "ray " << r << " chunk " << c;
+                ++ranges_only;
+            }
+        }
+    EXPECT_GT(sampled, 100);
+    EXPECT_GT(ranges_only, 100);
 }
 
 // A re-composite cancelled after its first progressive level (which sampled some tails), then
